@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Writes tests/fixtures/pinocchio_<preset>.json: M, C, C q' + G, G, RNEA and ABA computed by
+Pinocchio on the arm of a shipped preset, at seeded random states.
+
+    pip install pin numpy
+    python3 scripts/pinocchio_fixtures.py
+
+The arm is built exactly as fuzzyarm builds it: revolute joints about z, link i along its x axis,
+the next joint at x = length, the centre of mass at x = com, gravity along -y.
+"""
+import json
+import pathlib
+
+import numpy as np
+import pinocchio as pin
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+PRESETS = ["paper-nominal", "three-link"]
+STATES = 25
+
+
+def build(arm):
+    model = pin.Model()
+    parent = 0
+    placement = pin.SE3.Identity()
+    for i, link in enumerate(arm["links"]):
+        joint = model.addJoint(parent, pin.JointModelRZ(), placement, f"joint{i + 1}")
+        inertia = pin.Inertia(
+            link["mass"],
+            np.array([link["com"], 0.0, 0.0]),
+            np.diag([link["inertia"]] * 3),
+        )
+        model.appendBodyToJoint(joint, inertia, pin.SE3.Identity())
+        parent = joint
+        placement = pin.SE3(np.eye(3), np.array([link["length"], 0.0, 0.0]))
+    model.gravity.linear = np.array([0.0, -arm["gravity"], 0.0])
+    return model
+
+
+def main():
+    rng = np.random.default_rng(20201215)
+    for name in PRESETS:
+        preset = json.loads((ROOT / "assets" / "presets" / f"{name}.json").read_text())
+        arm = preset["arm"]
+        model = build(arm)
+        data = model.createData()
+        n = model.nq
+        states = []
+        for _ in range(STATES):
+            q = rng.uniform(-np.pi, np.pi, n)
+            dq = rng.uniform(-3.0, 3.0, n)
+            ddq = rng.uniform(-5.0, 5.0, n)
+            tau = rng.uniform(-20.0, 20.0, n)
+            mass = pin.crba(model, data, q)
+            mass = np.triu(mass) + np.triu(mass, 1).T
+            states.append({
+                "q": q.tolist(),
+                "dq": dq.tolist(),
+                "ddq": ddq.tolist(),
+                "tau": tau.tolist(),
+                "M": mass.tolist(),
+                "C": pin.computeCoriolisMatrix(model, data, q, dq).tolist(),
+                "nle": pin.nonLinearEffects(model, data, q, dq).tolist(),
+                "G": pin.computeGeneralizedGravity(model, data, q).tolist(),
+                "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
+                "aba": pin.aba(model, data, q, dq, tau).tolist(),
+            })
+        out = ROOT / "tests" / "fixtures" / f"pinocchio_{name}.json"
+        out.write_text(json.dumps({
+            "preset": name,
+            "generator": f"scripts/pinocchio_fixtures.py, pinocchio {pin.__version__}",
+            "arm": arm,
+            "states": states,
+        }, indent=1) + "\n")
+        print(f"wrote {out.relative_to(ROOT)} ({STATES} states, {n} joints)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,493 @@
+//! The command-line front end: parse, call the library, print. Thin on purpose.
+
+use anyhow::{Context, Result, anyhow, bail};
+use clap::{Args, Parser, Subcommand};
+use fuzzyarm::claims::{self, ClaimResult};
+use fuzzyarm::config::Config;
+use fuzzyarm::control::ControllerKind;
+use fuzzyarm::linalg::{ZERO_VECTOR, vector_from_slice};
+use fuzzyarm::model::arm::{self, ArmData, ArmModel};
+use fuzzyarm::presets;
+use fuzzyarm::sim::{self, RunOutput};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use serde_json::json;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(Parser)]
+#[command(
+    name = "fuzzyarm",
+    version,
+    about = "Robust tracking control of multi-joint arms with an adaptive fuzzy disturbance observer",
+    long_about = "Without a subcommand the interactive app opens (once it is built); with one, fuzzyarm is this batch CLI."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Run one controller and write its signals (CSV) and metrics (JSON).
+    Simulate {
+        #[command(flatten)]
+        scenario: Scenario,
+        /// pd, smc, l2, proposed or conventional (default: the first of the config's controllers).
+        #[arg(long)]
+        controller: Option<String>,
+        /// Recorded signals, one column per signal and joint.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Metrics, with the same keys as `compare`.
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// Run every controller on one scenario; print metrics and the paper's claims beside them.
+    Compare {
+        #[command(flatten)]
+        scenario: Scenario,
+        #[arg(long)]
+        json: Option<PathBuf>,
+    },
+    /// Print M(q), C(q, q') and G(q) of a preset's arm at one state.
+    Dynamics {
+        #[command(flatten)]
+        scenario: Scenario,
+        /// Joint positions, comma-separated, rad.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        q: Vec<f64>,
+        /// Joint velocities, comma-separated, rad/s (default zeros).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        dq: Vec<f64>,
+        /// Use the true plant (with mismatch) instead of the nominal arm.
+        #[arg(long)]
+        plant: bool,
+        /// Print JSON instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// List or show the shipped presets.
+    Preset {
+        #[command(subcommand)]
+        action: PresetAction,
+    },
+    /// Print the configuration's JSON Schema.
+    Schema,
+    /// Check a configuration file; prints every problem with its field path.
+    Validate { file: PathBuf },
+    /// Run one controller over a grid of parameter values, in parallel, into a CSV.
+    Sweep {
+        #[command(flatten)]
+        scenario: Scenario,
+        #[arg(long)]
+        controller: String,
+        /// A field and its values, e.g. `control.c=10,20,40`; repeat for more axes.
+        #[arg(long = "grid", required = true)]
+        grids: Vec<String>,
+        #[arg(long)]
+        csv: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+pub enum PresetAction {
+    List,
+    Show { name: String },
+}
+
+/// Where a scenario comes from, and command-line overrides.
+#[derive(Args)]
+pub struct Scenario {
+    /// A configuration file (JSON).
+    #[arg(long, conflicts_with = "preset")]
+    config: Option<PathBuf>,
+    /// A shipped preset (see `fuzzyarm preset list`).
+    #[arg(long)]
+    preset: Option<String>,
+    /// Override a field: `--set control.c=30 --set simulation.dt=5e-4`.
+    #[arg(long = "set")]
+    overrides: Vec<String>,
+}
+
+impl Scenario {
+    fn load(&self) -> Result<Config> {
+        let mut config = match (&self.config, &self.preset) {
+            (Some(path), _) => read_config(path)?,
+            (None, Some(name)) => presets::load(name)?,
+            (None, None) => bail!("give --config FILE or --preset NAME"),
+        };
+        for assignment in &self.overrides {
+            config = config
+                .with_override(assignment)
+                .map_err(|e| anyhow!("--set {assignment}: {e}"))?;
+        }
+        Ok(config)
+    }
+}
+
+fn read_config(path: &Path) -> Result<Config> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    Config::from_json(&text).map_err(|e| anyhow!("{}:\n{e}", path.display()))
+}
+
+fn controller_kind(name: &str) -> Result<ControllerKind> {
+    ControllerKind::from_name(name).ok_or_else(|| {
+        anyhow!("unknown controller '{name}'; use one of pd, smc, l2, proposed, conventional")
+    })
+}
+
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Simulate {
+            scenario,
+            controller,
+            csv,
+            json,
+        } => simulate(&scenario.load()?, controller.as_deref(), csv, json),
+        Command::Compare { scenario, json } => compare(&scenario.load()?, json),
+        Command::Dynamics {
+            scenario,
+            q,
+            dq,
+            plant,
+            json,
+        } => dynamics(&scenario.load()?, &q, &dq, plant, json),
+        Command::Preset { action } => {
+            match action {
+                PresetAction::List => {
+                    for name in presets::names() {
+                        let config = presets::load(name)?;
+                        println!("{name:16} {}", config.description);
+                    }
+                }
+                PresetAction::Show { name } => print!("{}", presets::load(&name)?.to_json()),
+            }
+            Ok(())
+        }
+        Command::Schema => {
+            print!("{}", Config::json_schema());
+            Ok(())
+        }
+        Command::Validate { file } => {
+            let config = read_config(&file)?;
+            println!(
+                "{}: valid ({} joints, controllers: {})",
+                file.display(),
+                config.dof(),
+                config.controllers.iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
+            );
+            Ok(())
+        }
+        Command::Sweep {
+            scenario,
+            controller,
+            grids,
+            csv,
+        } => sweep(&scenario.load()?, &controller, &grids, &csv),
+    }
+}
+
+fn write_file(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
+    let file =
+        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    let mut out = std::io::BufWriter::new(file);
+    write(&mut out)
+        .and_then(|_| out.flush())
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn run_json(run: &RunOutput) -> serde_json::Value {
+    json!({
+        "controller": run.kind.name(),
+        "metrics": run.metrics,
+        "divergence": run.divergence,
+        "stability": run.stability,
+    })
+}
+
+fn print_run_notes(run: &RunOutput) {
+    if let Some(warning) = &run.stability.warning {
+        eprintln!("warning ({}): {warning}", run.kind);
+    }
+    if let Some(divergence) = &run.divergence {
+        eprintln!("{}: {divergence}; the figures cover the time before it", run.kind);
+    }
+}
+
+fn simulate(
+    config: &Config,
+    controller: Option<&str>,
+    csv: Option<PathBuf>,
+    json_path: Option<PathBuf>,
+) -> Result<()> {
+    let kind = match controller {
+        Some(name) => controller_kind(name)?,
+        None => config.controllers[0],
+    };
+    let run = sim::run(config, kind)?;
+    print_run_notes(&run);
+    let m = &run.metrics;
+    println!(
+        "{} on {}: {:.3} s simulated, max|e| = {}, max|e'| after {} s = {}, peak|tau| = {}, {:.0}x real time",
+        kind.label(),
+        scenario_name(config),
+        m.simulated_seconds,
+        joints(&m.max_abs_e),
+        config.simulation.settle_time,
+        joints(&m.max_abs_de_after_settle),
+        joints(&m.peak_abs_tau),
+        m.sim_seconds_per_wall_second
+    );
+    if let Some(path) = csv {
+        write_file(&path, |out| run.recorder.write_csv(out))?;
+    }
+    if let Some(path) = json_path {
+        let document = json!({"scenario": scenario_name(config), "runs": [run_json(&run)]});
+        write_file(&path, |out| writeln!(out, "{document:#}"))?;
+    }
+    if run.divergence.is_some() {
+        bail!("the run diverged (see above)");
+    }
+    Ok(())
+}
+
+fn scenario_name(config: &Config) -> &str {
+    if config.name.is_empty() { "(unnamed)" } else { &config.name }
+}
+
+/// Per-joint values as `1.23e-2 / 4.56e-3`.
+fn joints(values: &[f64]) -> String {
+    values.iter().map(|v| format!("{v:.3e}")).collect::<Vec<_>>().join(" / ")
+}
+
+/// Whether `config` is the shipped preset of the same name, unchanged.
+fn is_unchanged_preset(config: &Config) -> bool {
+    presets::load(&config.name).is_ok_and(|preset| preset == *config)
+}
+
+fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
+    let runs: Vec<RunOutput> = ControllerKind::ALL
+        .par_iter()
+        .map(|&kind| sim::run(config, kind))
+        .collect::<Result<_, _>>()?;
+    println!("scenario: {}  ({})", scenario_name(config), config.description);
+    println!(
+        "dt = {} s, {:?} control, period {} s, horizon {} s; per-joint values as joint 1 / joint 2 / ...\n",
+        config.simulation.dt,
+        config.simulation.evaluation,
+        config.simulation.control_period(),
+        config.simulation.horizon
+    );
+    for run in &runs {
+        print_run_notes(run);
+    }
+    let rows: [(&str, fn(&fuzzyarm::Metrics) -> String); 11] = [
+        ("max |e| (rad)", |m| joints(&m.max_abs_e)),
+        ("max |e'| after settle (rad/s)", |m| joints(&m.max_abs_de_after_settle)),
+        ("RMS e (rad)", |m| joints(&m.rms_e)),
+        ("max |e| after 2 s (rad)", |m| joints(&m.max_abs_e_after_2s)),
+        ("peak |tau| (N m)", |m| joints(&m.peak_abs_tau)),
+        ("tau p-p after 2 s (N m)", |m| joints(&m.tau_pp_after_2s)),
+        ("chattering (N m/s)", |m| joints(&m.chattering_index)),
+        ("RMS d_hat - d after 1 s (N m)", |m| {
+            m.rms_dhat_error_after_1s.as_deref().map_or("-".into(), joints)
+        }),
+        ("L2 gain ||s|| / ||d - d_hat||", |m| {
+            m.l2_gain.map_or("-".into(), |g| format!("{g:.3e}"))
+        }),
+        ("L2 target lambda", |m| {
+            m.l2_gain_target.map_or("-".into(), |g| format!("{g}"))
+        }),
+        ("sim s / wall s", |m| format!("{:.0}", m.sim_seconds_per_wall_second)),
+    ];
+    let width = 22;
+    print!("{:32}", "");
+    for run in &runs {
+        print!("{:>width$}", run.kind.name());
+    }
+    println!();
+    for (label, cell) in rows {
+        print!("{label:32}");
+        for run in &runs {
+            let text = if run.divergence.is_some() && label.starts_with("max |e|") {
+                format!("{} (diverged)", cell(&run.metrics))
+            } else {
+                cell(&run.metrics)
+            };
+            print!("{text:>width$}");
+        }
+        println!();
+    }
+
+    let results = claims_for_runs(config, &runs);
+    if results.is_empty() {
+        println!("\nThe paper reports no figures for this scenario.");
+    } else {
+        println!("\nThe paper's claims beside the measurement (held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one):", claims::SLACK, claims::SLACK);
+        if !is_unchanged_preset(config) {
+            println!("(this configuration differs from the shipped preset; the paper's figures refer to the preset)");
+        }
+        println!("{:5} {:70} {:>12} {:>12}  verdict", "sec.", "claim", "paper", "measured");
+        for r in &results {
+            let measured = r.measured.map_or("-".to_string(), |m| format!("{m:.3e}"));
+            println!("{:5} {:70} {:>12} {:>12}  {}", r.section, r.claim, r.paper, measured, r.verdict);
+        }
+        let held = results.iter().filter(|r| r.verdict == "held").count();
+        println!(
+            "\n{held} of {} claims held under the consistent model of NOTES.md; the others differ from the paper as measured here.",
+            results.len()
+        );
+    }
+    if let Some(path) = json_path {
+        let document = json!({
+            "scenario": scenario_name(config),
+            "runs": runs.iter().map(run_json).collect::<Vec<_>>(),
+            "claims": results,
+        });
+        write_file(&path, |out| writeln!(out, "{document:#}"))?;
+    }
+    Ok(())
+}
+
+fn claims_for_runs(config: &Config, runs: &[RunOutput]) -> Vec<ClaimResult> {
+    let measured: Vec<(ControllerKind, Option<&fuzzyarm::Metrics>)> = runs
+        .iter()
+        .map(|run| (run.kind, run.divergence.is_none().then_some(&run.metrics)))
+        .collect();
+    claims::evaluate(claims::claims_for(&config.name), &measured)
+}
+
+fn dynamics(config: &Config, q: &[f64], dq: &[f64], plant: bool, as_json: bool) -> Result<()> {
+    let n = config.dof();
+    if q.len() != n {
+        bail!("--q: needs {n} comma-separated values (one per joint), got {}", q.len());
+    }
+    if !dq.is_empty() && dq.len() != n {
+        bail!("--dq: needs {n} comma-separated values (one per joint), got {}", dq.len());
+    }
+    if let Some(v) = q.iter().chain(dq).find(|v| !v.is_finite()) {
+        bail!("--q/--dq: values must be finite, got {v}");
+    }
+    let model = if plant {
+        fuzzyarm::model::Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?.arm
+    } else {
+        ArmModel::new(&config.arm.links, config.arm.gravity)?
+    };
+    let (q, dq) = (vector_from_slice(q), if dq.is_empty() { ZERO_VECTOR } else { vector_from_slice(dq) });
+    let mut data = ArmData::new(&model);
+    arm::compute_angles(&model, &mut data, &q);
+    arm::mass_matrix(&model, &mut data);
+    arm::coriolis_matrix(&model, &mut data, &dq);
+    arm::gravity_torque(&model, &mut data);
+    let matrix = |m: &fuzzyarm::linalg::JointMatrix| -> Vec<Vec<f64>> {
+        (0..n).map(|j| m[j][..n].to_vec()).collect()
+    };
+    let (mass, coriolis, gravity) = (matrix(&data.mass), matrix(&data.coriolis), data.gravity[..n].to_vec());
+    if as_json {
+        println!("{:#}", json!({"q": &q[..n], "dq": &dq[..n], "M": mass, "C": coriolis, "G": gravity}));
+    } else {
+        let print_matrix = |name: &str, rows: &[Vec<f64>]| {
+            println!("{name} =");
+            for row in rows {
+                println!("  [{}]", row.iter().map(|v| format!("{v:>20.15}")).collect::<Vec<_>>().join(", "));
+            }
+        };
+        print_matrix("M(q)", &mass);
+        print_matrix("C(q, q')", &coriolis);
+        println!("G(q) =\n  [{}]", gravity.iter().map(|v| format!("{v:>20.15}")).collect::<Vec<_>>().join(", "));
+    }
+    Ok(())
+}
+
+/// Splits `a,b,[c,d]` on the commas outside brackets.
+fn split_values(text: &str) -> Vec<String> {
+    let mut values = Vec::new();
+    let (mut depth, mut current) = (0i32, String::new());
+    for ch in text.chars() {
+        match ch {
+            '[' | '{' => depth += 1,
+            ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                values.push(std::mem::take(&mut current));
+                continue;
+            }
+            _ => {}
+        }
+        current.push(ch);
+    }
+    values.push(current);
+    values.into_iter().map(|v| v.trim().to_string()).filter(|v| !v.is_empty()).collect()
+}
+
+fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Result<()> {
+    let kind = controller_kind(controller)?;
+    let axes: Vec<(String, Vec<String>)> = grids
+        .iter()
+        .map(|grid| {
+            let (path, values) = grid
+                .split_once('=')
+                .ok_or_else(|| anyhow!("--grid {grid}: expected field=v1,v2,..."))?;
+            let values = split_values(values);
+            if values.is_empty() {
+                bail!("--grid {grid}: no values");
+            }
+            Ok((path.trim().to_string(), values))
+        })
+        .collect::<Result<_>>()?;
+    // Every point of the grid, validated before anything runs.
+    let mut points: Vec<(Vec<String>, Config)> = vec![(Vec::new(), config.clone())];
+    for (path, values) in &axes {
+        let mut next = Vec::with_capacity(points.len() * values.len());
+        for (labels, base) in &points {
+            for value in values {
+                let changed = base
+                    .with_override(&format!("{path}={value}"))
+                    .map_err(|e| anyhow!("--grid {path}={value}: {e}"))?;
+                let mut labels = labels.clone();
+                labels.push(value.clone());
+                next.push((labels, changed));
+            }
+        }
+        points = next;
+    }
+    let progress = ProgressBar::new(points.len() as u64).with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
+            .expect("a valid template"),
+    );
+    let runs: Vec<(Vec<String>, RunOutput)> = points
+        .into_par_iter()
+        .map(|(labels, point)| {
+            let run = sim::run(&point, kind);
+            progress.inc(1);
+            run.map(|run| (labels, run))
+        })
+        .collect::<Result<_, _>>()?;
+    progress.finish_and_clear();
+
+    let n = config.dof();
+    let metric_names = ["max_abs_e", "max_abs_de_after_settle", "rms_e", "max_abs_e_after_2s", "peak_abs_tau", "tau_pp_after_2s", "chattering_index", "rms_dhat_error_after_1s"];
+    let diverged = runs.iter().filter(|(_, run)| run.divergence.is_some()).count();
+    write_file(csv, |out| {
+        let mut header: Vec<String> = axes.iter().map(|(path, _)| path.clone()).collect();
+        header.push("diverged_at".into());
+        for name in metric_names {
+            header.extend((1..=n).map(|j| format!("{name}_{j}")));
+        }
+        writeln!(out, "{}", header.join(","))?;
+        for (labels, run) in &runs {
+            let m = &run.metrics;
+            let mut row: Vec<String> = labels.iter().map(|l| format!("\"{}\"", l.replace('"', "'"))).collect();
+            row.push(run.divergence.as_ref().map_or(String::new(), |d| d.time.to_string()));
+            let dhat = m.rms_dhat_error_after_1s.clone().unwrap_or_else(|| vec![f64::NAN; n]);
+            for values in [&m.max_abs_e, &m.max_abs_de_after_settle, &m.rms_e, &m.max_abs_e_after_2s, &m.peak_abs_tau, &m.tau_pp_after_2s, &m.chattering_index, &dhat] {
+                row.extend(values.iter().map(|v| if v.is_nan() { String::new() } else { v.to_string() }));
+            }
+            writeln!(out, "{}", row.join(","))?;
+        }
+        Ok(())
+    })?;
+    println!("{} runs of {} written to {} ({diverged} diverged)", runs.len(), kind.name(), csv.display());
+    Ok(())
+}

@@ -1,0 +1,432 @@
+//! The adaptive fuzzy disturbance observers (Eq. 8-11, 13).
+//!
+//! The estimate is `d_hat_i = w_i . phi(x)` and the adaptive law `w_i' = -beta s_i phi(x)` (Eq. 13;
+//! its sign cancels the cross term of `V = 1/2 s'Ms + 1/(2 beta) |W~|^2`, NOTES.md).
+//! - **Per joint** (the paper's proposal): joint `i` has its own fuzzy system on `x_i = (e_i, s_i)`,
+//!   `m x m` rules.
+//! - **Conventional**: one fuzzy system on all `2n` inputs, `m^(2n)` rules, one basis shared by
+//!   every joint's weight vector.
+//!
+//! Both walk their rules in one fused pass per evaluation: the basis value of a rule, its
+//! contribution to the estimate and its weight update are computed together, and the full basis
+//! vector is never stored (the conventional observer keeps only the `m^(2n-2)` products of its
+//! leading inputs and the `m^2` products of the last two).
+
+use crate::fuzzy::{self, MAX_MEMBERSHIPS, MembershipGrid, RULE_LIMIT};
+use crate::linalg::{JointVector, MAX_JOINTS};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Which signals feed each joint's fuzzy system.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ObserverInputs {
+    /// `(e_i, s_i)`, the paper's choice.
+    #[default]
+    ErrorAndSliding,
+    /// `(q_i, q_i')`: can represent friction `sgn(q')`, which `(e, s)` cannot (NOTES.md).
+    PositionAndVelocity,
+}
+
+/// The fuzzy observer's parameters (shared by the per-joint and the conventional structure).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ObserverParameters {
+    /// Adaptation gain beta of Eq. 13 (0 freezes the weights).
+    pub beta: f64,
+    /// Membership functions per input, 2..=9.
+    pub memberships: usize,
+    #[serde(default)]
+    pub inputs: ObserverInputs,
+    /// Span of the membership centres for e, rad.
+    pub error_span: [f64; 2],
+    /// Span for s, rad/s.
+    pub sliding_span: [f64; 2],
+    /// Span for q (state inputs), rad.
+    pub position_span: [f64; 2],
+    /// Span for q' (state inputs), rad/s.
+    pub velocity_span: [f64; 2],
+    /// Gaussian width as a multiple of the centre spacing (NOTES.md: 1).
+    #[serde(default = "one")]
+    pub width_factor: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl ObserverParameters {
+    fn spans(&self) -> ([f64; 2], [f64; 2]) {
+        match self.inputs {
+            ObserverInputs::ErrorAndSliding => (self.error_span, self.sliding_span),
+            ObserverInputs::PositionAndVelocity => (self.position_span, self.velocity_span),
+        }
+    }
+
+    /// Rules per joint of the per-joint observer, `m^2`.
+    pub fn per_joint_rules(&self) -> usize {
+        self.memberships * self.memberships
+    }
+
+    /// Rules of the conventional observer on an `n`-joint arm, `m^(2n)` (None on overflow).
+    pub fn conventional_rules(&self, joints: usize) -> Option<usize> {
+        fuzzy::rule_count(self.memberships, 2 * joints)
+    }
+}
+
+/// How the basis is computed: the fast separable path, or the paper's plain formula (for tests).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BasisEvaluation {
+    #[default]
+    Fast,
+    Reference,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ObserverError {
+    #[error(
+        "control.observer.memberships: the conventional observer needs m^(2n) = {memberships}^{inputs} = {rules} rules, above the limit of {RULE_LIMIT}; use fewer membership functions"
+    )]
+    RuleLimit {
+        memberships: usize,
+        inputs: usize,
+        rules: String,
+    },
+    #[error("control.observer.memberships: must be in {min}..={max}, got {got}", min = fuzzy::MIN_MEMBERSHIPS, max = MAX_MEMBERSHIPS)]
+    Memberships { got: usize },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Structure {
+    PerJoint,
+    Conventional,
+}
+
+/// One fused pass's update rule, per joint.
+#[derive(Clone, Copy)]
+enum Pass {
+    /// Sampled: `w -= rate * phi` with `rate = beta * period * s_i`.
+    Sampled { rate: f64 },
+    /// RK4 stage 0 at the step's weights: `k = slope * phi`, `slope = -beta s_i`.
+    First { slope: f64 },
+    /// RK4 stages 1 and 2 at `w + alpha k_prev`.
+    Middle { slope: f64, alpha: f64 },
+    /// RK4 stage 3 at `w + dt k_prev`, then `w += dt/6 (k0 + 2 k1 + 2 k2 + k3)`.
+    Last { slope: f64, alpha: f64, sixth: f64 },
+}
+
+/// The fused kernel on one contiguous chunk of rules whose basis values are `prefix * tail[r]`.
+/// Returns the chunk's contribution to the estimate.
+#[inline(always)]
+fn fused_chunk(
+    prefix: f64,
+    tail: &[f64],
+    weights: &mut [f64],
+    previous: &mut [f64],
+    sum: &mut [f64],
+    pass: Pass,
+) -> f64 {
+    let mut estimate = 0.0;
+    match pass {
+        Pass::Sampled { rate } => {
+            let rate = rate * prefix;
+            for (w, &t) in weights.iter_mut().zip(tail) {
+                estimate += *w * t;
+                *w -= rate * t;
+            }
+            estimate * prefix
+        }
+        Pass::First { slope } => {
+            for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
+                let phi = prefix * t;
+                estimate += w * phi;
+                let slope_now = slope * phi;
+                *k = slope_now;
+                *acc = slope_now;
+            }
+            estimate
+        }
+        Pass::Middle { slope, alpha } => {
+            for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
+                let phi = prefix * t;
+                estimate += (w + alpha * *k) * phi;
+                let slope_now = slope * phi;
+                *k = slope_now;
+                *acc += 2.0 * slope_now;
+            }
+            estimate
+        }
+        Pass::Last {
+            slope,
+            alpha,
+            sixth,
+        } => {
+            for (((w, k), acc), &t) in weights.iter_mut().zip(previous).zip(sum).zip(tail) {
+                let phi = prefix * t;
+                estimate += (*w + alpha * *k) * phi;
+                *w += sixth * (*acc + slope * phi);
+            }
+            estimate
+        }
+    }
+}
+
+/// An adaptive fuzzy observer, per joint or conventional.
+pub struct FuzzyObserver {
+    structure: Structure,
+    joints: usize,
+    memberships: usize,
+    inputs: ObserverInputs,
+    /// Grids of the two inputs of a joint (the same for every joint).
+    grids: [MembershipGrid; 2],
+    beta: f64,
+    /// Length of each joint's weight vector: `m^2` or `m^(2n)`.
+    rules: usize,
+    /// `joints x rules`, joint-major.
+    weights: Vec<f64>,
+    /// RK4: the previous stage's weight slope, and the running weighted sum of slopes.
+    stage_slope: Vec<f64>,
+    stage_sum: Vec<f64>,
+    /// Normalised memberships of every input, `2n x m`.
+    memberships_buffer: [[f64; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+    /// Conventional: basis products of the leading `2n - 2` inputs.
+    prefix: Vec<f64>,
+    /// Basis products of a joint's two inputs (`m^2`).
+    tail: [f64; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
+    basis: BasisEvaluation,
+    reference_basis: Vec<f64>,
+}
+
+impl FuzzyObserver {
+    pub fn new(
+        structure: Structure,
+        joints: usize,
+        parameters: &ObserverParameters,
+        basis: BasisEvaluation,
+    ) -> Result<Self, ObserverError> {
+        let m = parameters.memberships;
+        if !(fuzzy::MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS).contains(&m) {
+            return Err(ObserverError::Memberships { got: m });
+        }
+        let rules = match structure {
+            Structure::PerJoint => m * m,
+            Structure::Conventional => match parameters.conventional_rules(joints) {
+                Some(rules) if rules <= RULE_LIMIT => rules,
+                other => {
+                    return Err(ObserverError::RuleLimit {
+                        memberships: m,
+                        inputs: 2 * joints,
+                        rules: other.map_or("more than 2^64".into(), |r| r.to_string()),
+                    });
+                }
+            },
+        };
+        let (first, second) = parameters.spans();
+        let grids = [
+            MembershipGrid::new(m, first[0], first[1], parameters.width_factor),
+            MembershipGrid::new(m, second[0], second[1], parameters.width_factor),
+        ];
+        let prefix_len = match structure {
+            Structure::PerJoint => 1,
+            Structure::Conventional => rules / (m * m),
+        };
+        Ok(Self {
+            structure,
+            joints,
+            memberships: m,
+            inputs: parameters.inputs,
+            grids,
+            beta: parameters.beta,
+            rules,
+            weights: vec![0.0; joints * rules],
+            stage_slope: vec![0.0; joints * rules],
+            stage_sum: vec![0.0; joints * rules],
+            memberships_buffer: [[0.0; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+            prefix: vec![0.0; prefix_len],
+            tail: [0.0; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
+            basis,
+            reference_basis: Vec::new(),
+        })
+    }
+
+    pub fn structure(&self) -> Structure {
+        self.structure
+    }
+
+    pub fn inputs(&self) -> ObserverInputs {
+        self.inputs
+    }
+
+    /// Rules per weight vector.
+    pub fn rules(&self) -> usize {
+        self.rules
+    }
+
+    pub fn beta(&self) -> f64 {
+        self.beta
+    }
+
+    pub fn set_beta(&mut self, beta: f64) {
+        self.beta = beta;
+    }
+
+    pub fn reset(&mut self) {
+        self.weights.fill(0.0);
+        self.stage_slope.fill(0.0);
+        self.stage_sum.fill(0.0);
+    }
+
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    pub fn weight_norm(&self) -> f64 {
+        self.weights.iter().map(|w| w * w).sum::<f64>().sqrt()
+    }
+
+    /// Computes `d_hat` from each joint's inputs `(first[i], second[i])` and sliding variable
+    /// `s[i]`, advancing the weights as `update` says. Allocation-free on the fast path.
+    pub fn estimate(
+        &mut self,
+        first: &JointVector,
+        second: &JointVector,
+        s: &JointVector,
+        update: super::WeightUpdate,
+        out: &mut JointVector,
+    ) {
+        let beta = self.beta;
+        let pass_for = |s_i: f64| match update {
+            super::WeightUpdate::Sampled { period } => Pass::Sampled {
+                rate: beta * period * s_i,
+            },
+            super::WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { slope: -beta * s_i },
+            super::WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
+                slope: -beta * s_i,
+                alpha: 0.5 * dt,
+            },
+            super::WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
+                slope: -beta * s_i,
+                alpha: dt,
+                sixth: dt / 6.0,
+            },
+        };
+        let (n, m, rules) = (self.joints, self.memberships, self.rules);
+        if self.basis == BasisEvaluation::Reference {
+            self.estimate_reference(first, second, s, &pass_for, out);
+            return;
+        }
+        for i in 0..n {
+            self.grids[0].normalized(first[i], &mut self.memberships_buffer[2 * i]);
+            self.grids[1].normalized(second[i], &mut self.memberships_buffer[2 * i + 1]);
+        }
+        match self.structure {
+            Structure::PerJoint => {
+                for i in 0..n {
+                    let pass = pass_for(s[i]);
+                    let [u, v] = [self.memberships_buffer[2 * i], self.memberships_buffer[2 * i + 1]];
+                    let range = i * rules..(i + 1) * rules;
+                    let (weights, previous, sum) = (
+                        &mut self.weights[range.clone()],
+                        &mut self.stage_slope[range.clone()],
+                        &mut self.stage_sum[range],
+                    );
+                    let mut estimate = 0.0;
+                    for (a, &u_a) in u[..m].iter().enumerate() {
+                        let chunk = a * m..(a + 1) * m;
+                        estimate += fused_chunk(
+                            u_a,
+                            &v[..m],
+                            &mut weights[chunk.clone()],
+                            &mut previous[chunk.clone()],
+                            &mut sum[chunk],
+                            pass,
+                        );
+                    }
+                    out[i] = estimate;
+                }
+            }
+            Structure::Conventional => {
+                // Leading inputs' products, expanded in place (last input fastest).
+                let mut len = 1;
+                self.prefix[0] = 1.0;
+                for input in 0..2 * n - 2 {
+                    let mu = &self.memberships_buffer[input];
+                    for idx in (0..len).rev() {
+                        let value = self.prefix[idx];
+                        for k in (0..m).rev() {
+                            self.prefix[idx * m + k] = value * mu[k];
+                        }
+                    }
+                    len *= m;
+                }
+                let (u, v) = (
+                    self.memberships_buffer[2 * n - 2],
+                    self.memberships_buffer[2 * n - 1],
+                );
+                for a in 0..m {
+                    for b in 0..m {
+                        self.tail[a * m + b] = u[a] * v[b];
+                    }
+                }
+                let tail = &self.tail[..m * m];
+                for i in 0..n {
+                    let pass = pass_for(s[i]);
+                    let range = i * rules..(i + 1) * rules;
+                    let (weights, previous, sum) = (
+                        &mut self.weights[range.clone()],
+                        &mut self.stage_slope[range.clone()],
+                        &mut self.stage_sum[range],
+                    );
+                    let mut estimate = 0.0;
+                    for (o, &p) in self.prefix.iter().enumerate() {
+                        let chunk = o * m * m..(o + 1) * m * m;
+                        estimate += fused_chunk(
+                            p,
+                            tail,
+                            &mut weights[chunk.clone()],
+                            &mut previous[chunk.clone()],
+                            &mut sum[chunk],
+                            pass,
+                        );
+                    }
+                    out[i] = estimate;
+                }
+            }
+        }
+    }
+
+    /// The paper's plain formula: one exp per membership function and the full normalising sum
+    /// over every rule (allocates; for testing the fast path).
+    fn estimate_reference(
+        &mut self,
+        first: &JointVector,
+        second: &JointVector,
+        s: &JointVector,
+        pass_for: &dyn Fn(f64) -> Pass,
+        out: &mut JointVector,
+    ) {
+        let (n, rules) = (self.joints, self.rules);
+        let mut phi = std::mem::take(&mut self.reference_basis);
+        if self.structure == Structure::Conventional {
+            let grids: Vec<MembershipGrid> =
+                (0..2 * n).map(|k| self.grids[k % 2].clone()).collect();
+            let inputs: Vec<f64> = (0..n).flat_map(|i| [first[i], second[i]]).collect();
+            fuzzy::reference_basis(&grids, &inputs, &mut phi);
+        }
+        for i in 0..n {
+            if self.structure == Structure::PerJoint {
+                fuzzy::reference_basis(&self.grids, &[first[i], second[i]], &mut phi);
+            }
+            let range = i * rules..(i + 1) * rules;
+            out[i] = fused_chunk(
+                1.0,
+                &phi,
+                &mut self.weights[range.clone()],
+                &mut self.stage_slope[range.clone()],
+                &mut self.stage_sum[range],
+                pass_for(s[i]),
+            );
+        }
+        self.reference_basis = phi;
+    }
+}

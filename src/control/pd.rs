@@ -1,0 +1,49 @@
+//! Baseline: PD compensation, `tau = G0(q) - Kp e - Kd e'` (PD plus gravity compensation).
+
+use super::{ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate};
+use crate::linalg::{JointVector, vector_from_slice};
+use crate::model::arm::{self, ArmData, ArmModel};
+
+pub struct PdGravity {
+    nominal: ArmModel,
+    data: ArmData,
+    kp: JointVector,
+    kd: JointVector,
+}
+
+impl PdGravity {
+    pub fn new(nominal: &ArmModel, parameters: &ControlParameters) -> Self {
+        let mut pd = Self {
+            nominal: nominal.clone(),
+            data: ArmData::new(nominal),
+            kp: [0.0; crate::linalg::MAX_JOINTS],
+            kd: [0.0; crate::linalg::MAX_JOINTS],
+        };
+        pd.set_gains(parameters);
+        pd
+    }
+}
+
+impl Controller for PdGravity {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::Pd
+    }
+
+    fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
+        arm::compute_angles(&self.nominal, &mut self.data, input.q);
+        arm::gravity_torque(&self.nominal, &mut self.data);
+        for j in 0..self.nominal.dof() {
+            let e = input.q[j] - input.reference.position[j];
+            let de = input.dq[j] - input.reference.velocity[j];
+            out.tau[j] = self.data.gravity[j] - self.kp[j] * e - self.kd[j] * de;
+            out.estimate[j] = 0.0;
+        }
+    }
+
+    fn set_gains(&mut self, parameters: &ControlParameters) {
+        self.kp = vector_from_slice(&parameters.pd.kp);
+        self.kd = vector_from_slice(&parameters.pd.kd);
+    }
+
+    fn reset(&mut self) {}
+}

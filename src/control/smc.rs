@@ -1,0 +1,61 @@
+//! Baseline: computed-torque sliding-mode control,
+//! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (NOTES.md, "Baselines"),
+//! with an optional boundary layer replacing sgn(s) by sat(s / width).
+
+use super::{
+    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, SmcGains,
+    TrackingErrors, WeightUpdate, computed_torque,
+};
+use crate::model::arm::{ArmData, ArmModel};
+use crate::model::plant::sgn;
+
+pub struct SlidingMode {
+    nominal: ArmModel,
+    data: ArmData,
+    c: f64,
+    gains: SmcGains,
+}
+
+impl SlidingMode {
+    pub fn new(nominal: &ArmModel, parameters: &ControlParameters) -> Self {
+        Self {
+            nominal: nominal.clone(),
+            data: ArmData::new(nominal),
+            c: parameters.c,
+            gains: parameters.smc,
+        }
+    }
+}
+
+/// sgn(s), or its saturated linear version inside a boundary layer of half-width `width`.
+#[inline]
+pub fn switching(s: f64, width: f64) -> f64 {
+    if width > 0.0 {
+        (s / width).clamp(-1.0, 1.0)
+    } else {
+        sgn(s)
+    }
+}
+
+impl Controller for SlidingMode {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::Smc
+    }
+
+    fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
+        let n = self.nominal.dof();
+        let errors = TrackingErrors::new(n, input, self.c);
+        computed_torque(&self.nominal, &mut self.data, input, &errors, self.c, &mut out.tau);
+        for j in 0..n {
+            out.tau[j] -= self.gains.k * switching(errors.s[j], self.gains.boundary_layer);
+            out.estimate[j] = 0.0;
+        }
+    }
+
+    fn set_gains(&mut self, parameters: &ControlParameters) {
+        self.c = parameters.c;
+        self.gains = parameters.smc;
+    }
+
+    fn reset(&mut self) {}
+}

@@ -1,0 +1,21 @@
+//! fuzzyarm: robust tracking control of multi-joint arms with an adaptive fuzzy disturbance
+//! observer, after N. Wang et al., JESTR 13(4), 2020, as corrected in `shared/paper/NOTES.md`.
+//!
+//! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
+//! [`claims`]. The core knows nothing of a GUI and builds for `wasm32-unknown-unknown`.
+
+pub mod claims;
+pub mod config;
+pub mod control;
+pub mod fuzzy;
+pub mod linalg;
+pub mod metrics;
+pub mod model;
+pub mod presets;
+pub mod sim;
+pub mod trajectory;
+
+pub use config::{Config, ConfigError, FieldError};
+pub use control::ControllerKind;
+pub use metrics::Metrics;
+pub use sim::{RunOutput, Simulation, run};

@@ -1,0 +1,147 @@
+//! Fixed-capacity joint-space vectors and matrices.
+//!
+//! The arm has at most [`MAX_JOINTS`] joints, chosen at run time. Storing joint quantities in
+//! fixed arrays (only the leading `n` entries are meaningful) keeps every per-step computation
+//! free of heap allocation without fixing `n` at compile time, which is why this small module
+//! exists instead of nalgebra's dynamic (allocating) or static (compile-time sized) matrices.
+
+/// Largest number of joints an arm may have.
+pub const MAX_JOINTS: usize = 6;
+
+/// A joint-space vector; entries at index `n` and above are unused and kept at zero.
+pub type JointVector = [f64; MAX_JOINTS];
+
+/// A joint-space matrix, row-major; only the leading `n x n` block is meaningful.
+pub type JointMatrix = [[f64; MAX_JOINTS]; MAX_JOINTS];
+
+pub const ZERO_VECTOR: JointVector = [0.0; MAX_JOINTS];
+pub const ZERO_MATRIX: JointMatrix = [[0.0; MAX_JOINTS]; MAX_JOINTS];
+
+/// `out = a * v` on the leading `n x n` block.
+#[inline]
+pub fn mat_vec(n: usize, a: &JointMatrix, v: &JointVector, out: &mut JointVector) {
+    for (row, out_j) in a.iter().zip(out.iter_mut()).take(n) {
+        *out_j = dot(n, row, v);
+    }
+}
+
+/// Dot product of the leading `n` entries.
+#[inline]
+pub fn dot(n: usize, a: &JointVector, b: &JointVector) -> f64 {
+    a.iter().zip(b).take(n).map(|(x, y)| x * y).sum()
+}
+
+/// `v' a v` on the leading `n x n` block.
+#[inline]
+pub fn quadratic_form(n: usize, a: &JointMatrix, v: &JointVector) -> f64 {
+    let mut av = ZERO_VECTOR;
+    mat_vec(n, a, v, &mut av);
+    dot(n, v, &av)
+}
+
+/// The matrix was not symmetric positive definite (Cholesky met a non-positive pivot).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NotPositiveDefinite;
+
+/// Solves `a x = b` for a symmetric positive definite `a` by Cholesky (`a = L L'`).
+/// Reads only the lower triangle of `a`.
+pub fn cholesky_solve(
+    n: usize,
+    a: &JointMatrix,
+    b: &JointVector,
+    x: &mut JointVector,
+) -> Result<(), NotPositiveDefinite> {
+    let mut l = ZERO_MATRIX;
+    for j in 0..n {
+        let mut diag = a[j][j];
+        for k in 0..j {
+            diag -= l[j][k] * l[j][k];
+        }
+        // `!(diag > 0)` also rejects NaN.
+        if !(diag > 0.0) {
+            return Err(NotPositiveDefinite);
+        }
+        let ljj = diag.sqrt();
+        l[j][j] = ljj;
+        for i in (j + 1)..n {
+            let mut sum = a[i][j];
+            for k in 0..j {
+                sum -= l[i][k] * l[j][k];
+            }
+            l[i][j] = sum / ljj;
+        }
+    }
+    // Forward substitution L y = b, then back substitution L' x = y (in place).
+    for i in 0..n {
+        let mut sum = b[i];
+        for k in 0..i {
+            sum -= l[i][k] * x[k];
+        }
+        x[i] = sum / l[i][i];
+    }
+    for i in (0..n).rev() {
+        let mut sum = x[i];
+        for k in (i + 1)..n {
+            sum -= l[k][i] * x[k];
+        }
+        x[i] = sum / l[i][i];
+    }
+    Ok(())
+}
+
+/// Smallest eigenvalue of the leading `n x n` block of a symmetric matrix (not for hot loops).
+pub fn smallest_eigenvalue(n: usize, a: &JointMatrix) -> f64 {
+    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    m.symmetric_eigenvalues().min()
+}
+
+/// Copies the leading `n` entries of a slice into a zero-padded joint vector.
+pub fn vector_from_slice(values: &[f64]) -> JointVector {
+    let mut v = ZERO_VECTOR;
+    for (dst, src) in v.iter_mut().zip(values) {
+        *dst = *src;
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cholesky_solves_a_known_system() {
+        let mut a = ZERO_MATRIX;
+        a[0] = [4.0, 2.0, 0.6, 0.0, 0.0, 0.0];
+        a[1] = [2.0, 3.0, 0.4, 0.0, 0.0, 0.0];
+        a[2] = [0.6, 0.4, 2.0, 0.0, 0.0, 0.0];
+        let expected = vector_from_slice(&[1.0, -2.0, 0.5]);
+        let mut b = ZERO_VECTOR;
+        mat_vec(3, &a, &expected, &mut b);
+        let mut x = ZERO_VECTOR;
+        cholesky_solve(3, &a, &b, &mut x).unwrap();
+        for i in 0..3 {
+            assert!((x[i] - expected[i]).abs() < 1e-14, "{x:?}");
+        }
+    }
+
+    #[test]
+    fn cholesky_rejects_indefinite_and_nan() {
+        let mut a = ZERO_MATRIX;
+        a[0][0] = 1.0;
+        a[1][0] = 2.0;
+        a[0][1] = 2.0;
+        a[1][1] = 1.0;
+        let mut x = ZERO_VECTOR;
+        assert_eq!(cholesky_solve(2, &a, &ZERO_VECTOR, &mut x), Err(NotPositiveDefinite));
+        a[1][1] = f64::NAN;
+        assert_eq!(cholesky_solve(2, &a, &ZERO_VECTOR, &mut x), Err(NotPositiveDefinite));
+    }
+
+    #[test]
+    fn smallest_eigenvalue_of_diagonal() {
+        let mut a = ZERO_MATRIX;
+        a[0][0] = 3.0;
+        a[1][1] = 0.5;
+        assert!((smallest_eigenvalue(2, &a) - 0.5).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,464 @@
+//! Planar serial arm of revolute joints built from physical link parameters (NOTES.md, "Plant").
+//!
+//! Joint `j` rotates about the z axis, link `i` points along its x axis, gravity points along -y.
+//! With absolute link angles `theta_i = q_0 + ... + q_i`, the kinetic energy gives
+//!
+//!   M_jk = sum_{i >= max(j,k)} [ I_i + m_i sum_{a=j..i} sum_{b=k..i} l_a l_b cos(theta_a - theta_b) ]
+//!
+//! where `l_a` is the length of link `a` for `a < i` and the centre-of-mass distance of link `i`
+//! for `a = i`. Every `cos(theta_a - theta_b)` with `a < b` is a "pair term": `M` is a constant
+//! matrix plus one constant coefficient matrix per pair times that cosine, all precomputed here.
+//! The Coriolis matrix follows from the Christoffel symbols of `M` (so `M' - 2C` is skew-symmetric)
+//! and gravity from the potential `V = sum_a gamma_a sin(theta_a)`.
+//!
+//! Algorithms follow Pinocchio's split: a read-only [`ArmModel`] and a mutable [`ArmData`]
+//! workspace, so evaluating the dynamics allocates nothing.
+
+use crate::linalg::{
+    JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
+    cholesky_solve, dot, mat_vec,
+};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// Physical parameters of one link (SI units).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LinkParameters {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Length from this joint to the next, m.
+    pub length: f64,
+    /// Distance from this joint to the link's centre of mass along the link, m.
+    pub com: f64,
+    /// Moment of inertia about the centre of mass (z axis), kg m^2.
+    pub inertia: f64,
+}
+
+impl LinkParameters {
+    /// A uniform rod: centre of mass at mid-length, inertia m l^2 / 12.
+    pub fn uniform_rod(mass: f64, length: f64) -> Self {
+        Self {
+            mass,
+            length,
+            com: 0.5 * length,
+            inertia: mass * length * length / 12.0,
+        }
+    }
+}
+
+/// Number of pair terms `cos(theta_a - theta_b)`, `a < b`, for the largest arm.
+const MAX_PAIRS: usize = MAX_JOINTS * (MAX_JOINTS - 1) / 2;
+
+#[derive(Debug, Clone, PartialEq)]
+struct PairTerm {
+    /// The pair's angle is `theta_b - theta_a = q_{a+1} + ... + q_b`.
+    a: usize,
+    b: usize,
+    /// Coefficient of `cos(theta_b - theta_a)` in `M`.
+    coefficient: JointMatrix,
+}
+
+impl PairTerm {
+    /// Whether joint `l` moves the pair's angle (`a < l <= b`).
+    #[inline]
+    fn spans(&self, l: usize) -> bool {
+        self.a < l && l <= self.b
+    }
+}
+
+/// The arm's constant description: link parameters and the precomputed dynamic coefficients.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmModel {
+    links: Vec<LinkParameters>,
+    gravity: f64,
+    mass_constant: JointMatrix,
+    pairs: Vec<PairTerm>,
+    /// `G_j = sum_{a >= j} gamma_a cos(theta_a)`.
+    gravity_coefficients: JointVector,
+}
+
+/// Why an arm could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ArmError {
+    #[error("an arm needs 1 to {MAX_JOINTS} links, got {0}")]
+    LinkCount(usize),
+    #[error("link {index}: {message}")]
+    Link { index: usize, message: String },
+}
+
+impl ArmModel {
+    /// Builds the model; `gravity` is the magnitude of gravity along -y (m/s^2).
+    pub fn new(links: &[LinkParameters], gravity: f64) -> Result<Self, ArmError> {
+        let n = links.len();
+        if n == 0 || n > MAX_JOINTS {
+            return Err(ArmError::LinkCount(n));
+        }
+        for (index, link) in links.iter().enumerate() {
+            let finite = [link.mass, link.length, link.com, link.inertia]
+                .iter()
+                .all(|v| v.is_finite());
+            let message = if !finite {
+                Some("parameters must be finite".to_string())
+            } else if link.mass <= 0.0 {
+                Some(format!("mass must be > 0, got {}", link.mass))
+            } else if link.length <= 0.0 {
+                Some(format!("length must be > 0, got {}", link.length))
+            } else if link.inertia < 0.0 {
+                Some(format!("inertia must be >= 0, got {}", link.inertia))
+            } else if link.inertia + link.mass * link.com * link.com <= 0.0 {
+                Some("inertia about the joint (inertia + mass com^2) must be > 0".to_string())
+            } else {
+                None
+            };
+            if let Some(message) = message {
+                return Err(ArmError::Link { index, message });
+            }
+        }
+
+        let mut mass_constant = ZERO_MATRIX;
+        let mut pairs = Vec::with_capacity(n * (n - 1) / 2);
+        for a in 0..n {
+            for b in (a + 1)..n {
+                pairs.push(PairTerm {
+                    a,
+                    b,
+                    coefficient: ZERO_MATRIX,
+                });
+            }
+        }
+        let pair_index = |a: usize, b: usize| -> usize {
+            // Pairs are stored in order (0,1), (0,2), ..., (1,2), ...
+            let (a, b) = if a < b { (a, b) } else { (b, a) };
+            a * n - a * (a + 1) / 2 + (b - a - 1)
+        };
+        // Lever arm of absolute angle `a` in the position of link `i`'s centre of mass.
+        let lever = |a: usize, i: usize| {
+            if a < i {
+                links[a].length
+            } else {
+                links[i].com
+            }
+        };
+        for (i, link) in links.iter().enumerate() {
+            for j in 0..=i {
+                for k in 0..=i {
+                    mass_constant[j][k] += link.inertia;
+                    for a in j..=i {
+                        for b in k..=i {
+                            let coefficient = link.mass * lever(a, i) * lever(b, i);
+                            if a == b {
+                                mass_constant[j][k] += coefficient;
+                            } else {
+                                pairs[pair_index(a, b)].coefficient[j][k] += coefficient;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+
+        let mut gravity_coefficients = ZERO_VECTOR;
+        for a in 0..n {
+            let outboard_mass: f64 = links[a + 1..].iter().map(|l| l.mass).sum();
+            gravity_coefficients[a] =
+                gravity * (links[a].mass * links[a].com + links[a].length * outboard_mass);
+        }
+
+        Ok(Self {
+            links: links.to_vec(),
+            gravity,
+            mass_constant,
+            pairs,
+            gravity_coefficients,
+        })
+    }
+
+    /// Number of joints.
+    #[inline]
+    pub fn dof(&self) -> usize {
+        self.links.len()
+    }
+
+    pub fn links(&self) -> &[LinkParameters] {
+        &self.links
+    }
+
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// Total reach when fully stretched, m.
+    pub fn reach(&self) -> f64 {
+        self.links.iter().map(|l| l.length).sum()
+    }
+}
+
+/// Workspace for the algorithms on one [`ArmModel`]; the results of the last call live here.
+#[derive(Debug, Clone)]
+pub struct ArmData {
+    cos_theta: JointVector,
+    sin_theta: JointVector,
+    /// `cos` and `sin` of each pair angle `theta_b - theta_a`.
+    cos_pair: [f64; MAX_PAIRS],
+    sin_pair: [f64; MAX_PAIRS],
+    /// Mass matrix `M(q)`.
+    pub mass: JointMatrix,
+    /// Coriolis matrix `C(q, q')` (Christoffel form).
+    pub coriolis: JointMatrix,
+    /// Coriolis and centrifugal torque `C(q, q') q'`.
+    pub coriolis_torque: JointVector,
+    /// Gravity torque `G(q)`.
+    pub gravity: JointVector,
+    /// Joint acceleration from the last [`forward_dynamics`].
+    pub acceleration: JointVector,
+}
+
+impl ArmData {
+    pub fn new(_model: &ArmModel) -> Self {
+        Self {
+            cos_theta: ZERO_VECTOR,
+            sin_theta: ZERO_VECTOR,
+            cos_pair: [0.0; MAX_PAIRS],
+            sin_pair: [0.0; MAX_PAIRS],
+            mass: ZERO_MATRIX,
+            coriolis: ZERO_MATRIX,
+            coriolis_torque: ZERO_VECTOR,
+            gravity: ZERO_VECTOR,
+            acceleration: ZERO_VECTOR,
+        }
+    }
+}
+
+/// Absolute link angles' and pair angles' sines and cosines: the only trigonometry the
+/// dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
+pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
+    let mut theta = 0.0;
+    for i in 0..model.dof() {
+        theta += q[i];
+        let (s, c) = theta.sin_cos();
+        data.sin_theta[i] = s;
+        data.cos_theta[i] = c;
+    }
+    for (p, pair) in model.pairs.iter().enumerate() {
+        let (ca, sa) = (data.cos_theta[pair.a], data.sin_theta[pair.a]);
+        let (cb, sb) = (data.cos_theta[pair.b], data.sin_theta[pair.b]);
+        data.cos_pair[p] = cb * ca + sb * sa;
+        data.sin_pair[p] = sb * ca - cb * sa;
+    }
+}
+
+/// `data.mass = M(q)` (after [`compute_angles`]).
+pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
+    let n = model.dof();
+    data.mass = model.mass_constant;
+    for (p, pair) in model.pairs.iter().enumerate() {
+        let c = data.cos_pair[p];
+        for j in 0..n {
+            for k in 0..n {
+                data.mass[j][k] += c * pair.coefficient[j][k];
+            }
+        }
+    }
+}
+
+/// Rate of each pair angle, `q'_{a+1} + ... + q'_b`.
+#[inline]
+fn pair_rate(pair: &PairTerm, dq: &JointVector) -> f64 {
+    dq[pair.a + 1..=pair.b].iter().sum()
+}
+
+/// `data.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
+/// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
+pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    let n = model.dof();
+    data.coriolis = ZERO_MATRIX;
+    for (p, pair) in model.pairs.iter().enumerate() {
+        // dM/dq_l = -sin(pair) * coefficient for every l the pair spans.
+        let half_slope = -0.5 * data.sin_pair[p];
+        let rate = pair_rate(pair, dq);
+        let mut a_dq = ZERO_VECTOR;
+        mat_vec(n, &pair.coefficient, dq, &mut a_dq);
+        for j in 0..n {
+            for k in 0..n {
+                let mut term = pair.coefficient[j][k] * rate;
+                if pair.spans(k) {
+                    term += a_dq[j];
+                }
+                if pair.spans(j) {
+                    term -= a_dq[k];
+                }
+                data.coriolis[j][k] += half_slope * term;
+            }
+        }
+    }
+}
+
+/// `data.coriolis_torque = C(q, q') q'` without forming `C` (after [`compute_angles`]).
+pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    let n = model.dof();
+    data.coriolis_torque = ZERO_VECTOR;
+    for (p, pair) in model.pairs.iter().enumerate() {
+        let slope = -data.sin_pair[p];
+        let rate = pair_rate(pair, dq);
+        let mut a_dq = ZERO_VECTOR;
+        mat_vec(n, &pair.coefficient, dq, &mut a_dq);
+        let half_quadratic = 0.5 * dot(n, dq, &a_dq);
+        for j in 0..n {
+            let mut term = rate * a_dq[j];
+            if pair.spans(j) {
+                term -= half_quadratic;
+            }
+            data.coriolis_torque[j] += slope * term;
+        }
+    }
+}
+
+/// `data.gravity = G(q)` (after [`compute_angles`]).
+pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
+    let n = model.dof();
+    let mut suffix = 0.0;
+    for a in (0..n).rev() {
+        suffix += model.gravity_coefficients[a] * data.cos_theta[a];
+        data.gravity[a] = suffix;
+    }
+}
+
+/// Time derivative of the mass matrix, `M'(q, q') = sum_l dM/dq_l q'_l` (after [`compute_angles`]).
+pub fn mass_matrix_derivative(model: &ArmModel, data: &ArmData, dq: &JointVector) -> JointMatrix {
+    let n = model.dof();
+    let mut out = ZERO_MATRIX;
+    for (p, pair) in model.pairs.iter().enumerate() {
+        let factor = -data.sin_pair[p] * pair_rate(pair, dq);
+        for j in 0..n {
+            for k in 0..n {
+                out[j][k] += factor * pair.coefficient[j][k];
+            }
+        }
+    }
+    out
+}
+
+/// Kinetic energy `1/2 q'' M q'` (after [`mass_matrix`]).
+pub fn kinetic_energy(model: &ArmModel, data: &ArmData, dq: &JointVector) -> f64 {
+    0.5 * crate::linalg::quadratic_form(model.dof(), &data.mass, dq)
+}
+
+/// Potential energy of gravity, zero with every link horizontal (after [`compute_angles`]).
+pub fn potential_energy(model: &ArmModel, data: &ArmData) -> f64 {
+    (0..model.dof())
+        .map(|a| model.gravity_coefficients[a] * data.sin_theta[a])
+        .sum()
+}
+
+/// Forward dynamics of Eq. 1: solves `M(q) q'' = tau - C(q, q') q' - G(q) - d` into
+/// `data.acceleration`, leaving `M`, `C q'` and `G` in `data` as well.
+pub fn forward_dynamics(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &JointVector,
+    dq: &JointVector,
+    tau_minus_d: &JointVector,
+) -> Result<(), NotPositiveDefinite> {
+    compute_angles(model, data, q);
+    mass_matrix(model, data);
+    coriolis_torque(model, data, dq);
+    gravity_torque(model, data);
+    let mut rhs = ZERO_VECTOR;
+    for j in 0..model.dof() {
+        rhs[j] = tau_minus_d[j] - data.coriolis_torque[j] - data.gravity[j];
+    }
+    cholesky_solve(model.dof(), &data.mass, &rhs, &mut data.acceleration)
+}
+
+/// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance).
+pub fn inverse_dynamics(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &JointVector,
+    dq: &JointVector,
+    ddq: &JointVector,
+) -> JointVector {
+    compute_angles(model, data, q);
+    mass_matrix(model, data);
+    coriolis_torque(model, data, dq);
+    gravity_torque(model, data);
+    let mut tau = ZERO_VECTOR;
+    mat_vec(model.dof(), &data.mass, ddq, &mut tau);
+    for j in 0..model.dof() {
+        tau[j] += data.coriolis_torque[j] + data.gravity[j];
+    }
+    tau
+}
+
+/// Positions (x, y) of every joint and of the tip, base first: `n + 1` points.
+pub fn joint_positions(model: &ArmModel, q: &[f64]) -> Vec<[f64; 2]> {
+    let mut points = Vec::with_capacity(model.dof() + 1);
+    let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
+    points.push([x, y]);
+    for (link, qi) in model.links.iter().zip(q) {
+        theta += qi;
+        x += link.length * theta.cos();
+        y += link.length * theta.sin();
+        points.push([x, y]);
+    }
+    points
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::linalg::vector_from_slice;
+
+    fn paper_arm() -> ArmModel {
+        ArmModel::new(
+            &[
+                LinkParameters::uniform_rod(2.0 / 3.0, 1.5),
+                LinkParameters::uniform_rod(4.0 / 3.0, 1.5),
+            ],
+            1.0,
+        )
+        .unwrap()
+    }
+
+    /// NOTES.md's closed form: p1 = 3.5, p2 = 1, p3 = 1.5, g1 = 2.5, g2 = 1.
+    #[test]
+    fn two_rods_reproduce_the_papers_matrices() {
+        let (p1, p2, p3, g1, g2) = (3.5, 1.0, 1.5, 2.5, 1.0);
+        let model = paper_arm();
+        let mut data = ArmData::new(&model);
+        for &(q1, q2, dq1, dq2) in &[(0.3, -1.2, 0.7, -2.0), (2.0, 3.0, -1.0, 0.5), (0.0, 0.0, 1.0, 1.0)] {
+            let q = vector_from_slice(&[q1, q2]);
+            let dq = vector_from_slice(&[dq1, dq2]);
+            compute_angles(&model, &mut data, &q);
+            mass_matrix(&model, &mut data);
+            coriolis_matrix(&model, &mut data, &dq);
+            gravity_torque(&model, &mut data);
+            let (c2, s2) = (q2.cos(), q2.sin());
+            let m = [[p1 + p2 + 2.0 * p3 * c2, p2 + p3 * c2], [p2 + p3 * c2, p2]];
+            let c = [[-p3 * dq2 * s2, -p3 * (dq1 + dq2) * s2], [p3 * dq1 * s2, 0.0]];
+            let g = [g1 * q1.cos() + g2 * (q1 + q2).cos(), g2 * (q1 + q2).cos()];
+            for j in 0..2 {
+                assert!((data.gravity[j] - g[j]).abs() < 1e-14);
+                for k in 0..2 {
+                    assert!((data.mass[j][k] - m[j][k]).abs() < 1e-14);
+                    assert!((data.coriolis[j][k] - c[j][k]).abs() < 1e-14);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_bad_links() {
+        assert_eq!(ArmModel::new(&[], 1.0), Err(ArmError::LinkCount(0)));
+        let bad = LinkParameters { mass: -1.0, ..LinkParameters::uniform_rod(1.0, 1.0) };
+        assert!(matches!(ArmModel::new(&[bad], 1.0), Err(ArmError::Link { index: 0, .. })));
+    }
+
+    #[test]
+    fn tip_position_of_a_stretched_arm() {
+        let model = paper_arm();
+        let points = joint_positions(&model, &[0.0, std::f64::consts::FRAC_PI_2]);
+        assert!((points[2][0] - 1.5).abs() < 1e-12 && (points[2][1] - 1.5).abs() < 1e-12);
+    }
+}

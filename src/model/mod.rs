@@ -1,0 +1,6 @@
+//! The arm and the true plant (Eq. 1, 17-20).
+pub mod arm;
+pub mod plant;
+
+pub use arm::{ArmData, ArmError, ArmModel, LinkParameters};
+pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters};

@@ -1,0 +1,215 @@
+//! The true plant: what the controller's nominal model does not know (NOTES.md, "Plant").
+//!
+//! Eq. 1 is `M(q) q'' + C(q, q') q' + G(q) + d = tau`. Relative to the nominal `M0, C0, G0` the
+//! controller uses, the total disturbance is
+//! `d = friction + external + (M - M0) q'' + (C - C0) q' + (G - G0)`,
+//! where the last three terms are the "model parameter perturbation" of the paper.
+
+use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
+use crate::model::arm::{ArmError, ArmModel, LinkParameters};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// How the true plant differs from the nominal arm, and the disturbance torques acting on it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlantParameters {
+    /// Factor on every link's mass and inertia in the true plant (1 = no mismatch).
+    pub mass_scale: f64,
+    /// Point mass at the tip of the last link in the true plant, kg.
+    pub payload_mass: f64,
+    pub friction: FrictionParameters,
+    pub external: ExternalTorque,
+}
+
+impl Default for PlantParameters {
+    fn default() -> Self {
+        Self {
+            mass_scale: 1.0,
+            payload_mass: 0.0,
+            friction: FrictionParameters::default(),
+            external: ExternalTorque::None,
+        }
+    }
+}
+
+/// Joint friction `d_f = coulomb * sgn(q') + viscous * q'` (paper section 4.2: coulomb = 30 N m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct FrictionParameters {
+    /// Coulomb friction amplitude, N m.
+    pub coulomb: f64,
+    /// 0 for the exact sgn(q'); otherwise sgn is replaced by tanh(q' / smoothing), rad/s.
+    pub smoothing: f64,
+    /// Viscous friction coefficient, N m s/rad.
+    pub viscous: f64,
+}
+
+/// External disturbance torque per joint, entering `d` on the left of Eq. 1.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ExternalTorque {
+    #[default]
+    None,
+    /// `torque` from `start_time` on.
+    Step { start_time: f64, torque: Vec<f64> },
+    /// `amplitude * sin(angular_frequency * t)`.
+    Sine {
+        amplitude: Vec<f64>,
+        angular_frequency: f64,
+    },
+}
+
+/// The true plant: its own arm model and the disturbance torques.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plant {
+    pub arm: ArmModel,
+    friction: FrictionParameters,
+    external: ExternalTorque,
+    external_vector: JointVector,
+}
+
+impl Plant {
+    pub fn new(
+        nominal_links: &[LinkParameters],
+        gravity: f64,
+        parameters: &PlantParameters,
+    ) -> Result<Self, ArmError> {
+        let arm = ArmModel::new(&true_links(nominal_links, parameters), gravity)?;
+        let external_vector = match &parameters.external {
+            ExternalTorque::None => ZERO_VECTOR,
+            ExternalTorque::Step { torque, .. } => crate::linalg::vector_from_slice(torque),
+            ExternalTorque::Sine { amplitude, .. } => crate::linalg::vector_from_slice(amplitude),
+        };
+        Ok(Self {
+            arm,
+            friction: parameters.friction,
+            external: parameters.external.clone(),
+            external_vector,
+        })
+    }
+
+    pub fn friction(&self) -> &FrictionParameters {
+        &self.friction
+    }
+
+    /// Friction can change while a simulation runs (a live slider).
+    pub fn set_friction(&mut self, friction: FrictionParameters) {
+        self.friction = friction;
+    }
+
+    /// The part of `d` that is not model mismatch: friction plus external torque at time `t`.
+    #[inline]
+    pub fn disturbance(&self, t: f64, dq: &JointVector, out: &mut JointVector) {
+        let external_factor = match self.external {
+            ExternalTorque::None => 0.0,
+            ExternalTorque::Step { start_time, .. } => {
+                if t >= start_time {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            ExternalTorque::Sine {
+                angular_frequency, ..
+            } => (angular_frequency * t).sin(),
+        };
+        let f = &self.friction;
+        for j in 0..self.arm.dof() {
+            let direction = if f.smoothing > 0.0 {
+                (dq[j] / f.smoothing).tanh()
+            } else {
+                sgn(dq[j])
+            };
+            out[j] = f.coulomb * direction
+                + f.viscous * dq[j]
+                + external_factor * self.external_vector[j];
+        }
+        for slot in out.iter_mut().take(MAX_JOINTS).skip(self.arm.dof()) {
+            *slot = 0.0;
+        }
+    }
+}
+
+/// sgn with sgn(0) = 0, as in the paper's friction and sliding-mode laws.
+#[inline]
+pub fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// The true plant's links: masses and inertias scaled, the payload lumped into the last link.
+pub fn true_links(nominal: &[LinkParameters], parameters: &PlantParameters) -> Vec<LinkParameters> {
+    let mut links: Vec<LinkParameters> = nominal
+        .iter()
+        .map(|l| LinkParameters {
+            mass: l.mass * parameters.mass_scale,
+            inertia: l.inertia * parameters.mass_scale,
+            ..*l
+        })
+        .collect();
+    if let Some(last) = links.last_mut()
+        && parameters.payload_mass > 0.0
+    {
+        let payload = parameters.payload_mass;
+        let mass = last.mass + payload;
+        let com = (last.mass * last.com + payload * last.length) / mass;
+        let inertia = last.inertia
+            + last.mass * (last.com - com).powi(2)
+            + payload * (last.length - com).powi(2);
+        *last = LinkParameters {
+            mass,
+            length: last.length,
+            com,
+            inertia,
+        };
+    }
+    links
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn payload_moves_the_centre_of_mass_and_adds_inertia() {
+        let rod = LinkParameters::uniform_rod(1.0, 2.0);
+        let links = true_links(
+            &[rod],
+            &PlantParameters {
+                payload_mass: 1.0,
+                ..Default::default()
+            },
+        );
+        let l = links[0];
+        assert_eq!(l.mass, 2.0);
+        assert!((l.com - 1.5).abs() < 1e-15);
+        // Inertia about the joint must be the rod's m l^2 / 3 plus the payload's m l^2.
+        let about_joint = l.inertia + l.mass * l.com * l.com;
+        assert!((about_joint - (4.0 / 3.0 + 4.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn friction_opposes_motion_and_is_zero_at_rest() {
+        let plant = Plant::new(
+            &[LinkParameters::uniform_rod(1.0, 1.0); 2],
+            1.0,
+            &PlantParameters {
+                friction: FrictionParameters {
+                    coulomb: 30.0,
+                    ..Default::default()
+                },
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let mut d = ZERO_VECTOR;
+        plant.disturbance(0.0, &crate::linalg::vector_from_slice(&[0.5, 0.0]), &mut d);
+        assert_eq!(&d[..2], &[30.0, 0.0]);
+    }
+}

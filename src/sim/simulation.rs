@@ -1,0 +1,521 @@
+//! One controller on one scenario, stepped with fixed-step RK4 on the augmented state
+//! `(q, q', observer weights)`.
+//!
+//! The per-step loop allocates nothing: every buffer is sized when the simulation is built. The
+//! batch [`run`] and the incremental [`Simulation::step`] are the same code, so an app stepping
+//! frame by frame gets the batch results.
+
+use crate::config::{Config, Evaluation};
+use crate::control::{
+    self, ControlInput, ControlOutput, Controller, ControllerKind, TrackingErrors, WeightUpdate,
+    observer::BasisEvaluation,
+};
+use crate::linalg::{JointVector, ZERO_VECTOR, quadratic_form};
+use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::model::arm::{self, ArmData, ArmModel};
+use crate::model::plant::Plant;
+use crate::sim::recorder::{Recorder, Sample};
+use crate::sim::stability::{self, StabilityReport};
+use crate::trajectory::{self, JointReference, JointTrajectory};
+use serde::Serialize;
+use web_time::Instant;
+
+/// Why a simulation could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    #[error(transparent)]
+    Config(#[from] crate::config::ConfigError),
+    #[error("arm: {0}")]
+    Arm(#[from] crate::model::ArmError),
+    #[error(transparent)]
+    Observer(#[from] control::observer::ObserverError),
+}
+
+/// A run that stopped because the state left the physically meaningful range.
+#[derive(Debug, Clone, PartialEq, Serialize, thiserror::Error)]
+#[error("diverged at t = {time:.4} s: {reason}")]
+pub struct Divergence {
+    /// Simulated time of the last good state, s.
+    pub time: f64,
+    /// Which quantity and why, e.g. "joint 2 velocity is 1.3e3 rad/s, beyond the 1000 rad/s bound".
+    pub reason: String,
+}
+
+/// Where a simulation stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Status {
+    Running,
+    Diverged(Divergence),
+}
+
+/// Options that are not part of the configuration document.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SimulationOptions {
+    /// Samples the recorder keeps (default: the whole horizon at the record rate).
+    pub record_capacity: Option<usize>,
+    /// Fast separable basis (default) or the paper's plain formula (for tests).
+    pub basis: BasisEvaluation,
+}
+
+/// The integrated state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    pub step: u64,
+    pub q: JointVector,
+    pub dq: JointVector,
+}
+
+pub struct Simulation {
+    kind: ControllerKind,
+    config: Config,
+    options: SimulationOptions,
+    joints: usize,
+    dt: f64,
+    steps_per_control: u64,
+    steps_per_record: u64,
+    plant: Plant,
+    plant_data: ArmData,
+    nominal: ArmModel,
+    nominal_data: ArmData,
+    controller: Box<dyn Controller>,
+    trajectory: Vec<JointTrajectory>,
+    state: State,
+    initial: State,
+    /// Controller output held over the control period (sampled), or at the step start.
+    held: ControlOutput,
+    stage_output: ControlOutput,
+    reference: JointReference,
+    stage_reference: JointReference,
+    disturbance: JointVector,
+    recorder: Recorder,
+    metrics: MetricsAccumulator,
+    status: Status,
+    stability: StabilityReport,
+    wall_seconds: f64,
+}
+
+impl Simulation {
+    /// Builds a simulation of `kind` on a validated copy of `config`.
+    pub fn new(config: &Config, kind: ControllerKind) -> Result<Self, BuildError> {
+        Self::with_options(config, kind, SimulationOptions::default())
+    }
+
+    pub fn with_options(
+        config: &Config,
+        kind: ControllerKind,
+        options: SimulationOptions,
+    ) -> Result<Self, BuildError> {
+        config.validate()?;
+        let joints = config.dof();
+        let nominal = ArmModel::new(&config.arm.links, config.arm.gravity)?;
+        let plant = Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?;
+        let controller = control::build(kind, &nominal, &config.control, options.basis)?;
+        let sim = &config.simulation;
+        let capacity = options
+            .record_capacity
+            .unwrap_or((sim.horizon * sim.record_rate).ceil() as usize + 1);
+        let mut initial = State {
+            step: 0,
+            q: ZERO_VECTOR,
+            dq: ZERO_VECTOR,
+        };
+        initial.q[..config.initial.q.len()].copy_from_slice(&config.initial.q);
+        initial.dq[..config.initial.dq.len()].copy_from_slice(&config.initial.dq);
+        let stability = stability::predict(config, &plant.arm, kind);
+        Ok(Self {
+            kind,
+            config: config.clone(),
+            options,
+            joints,
+            dt: sim.dt,
+            steps_per_control: sim.steps_per_control() as u64,
+            steps_per_record: sim.steps_per_record() as u64,
+            plant_data: ArmData::new(&plant.arm),
+            plant,
+            nominal_data: ArmData::new(&nominal),
+            nominal,
+            controller,
+            trajectory: config.trajectory.clone(),
+            state: initial,
+            initial,
+            held: ControlOutput::default(),
+            stage_output: ControlOutput::default(),
+            reference: JointReference::default(),
+            stage_reference: JointReference::default(),
+            disturbance: ZERO_VECTOR,
+            recorder: Recorder::new(joints, capacity),
+            metrics: Self::new_metrics(config, kind),
+            status: Status::Running,
+            stability,
+            wall_seconds: 0.0,
+        })
+    }
+
+    fn new_metrics(config: &Config, kind: ControllerKind) -> MetricsAccumulator {
+        let sim = &config.simulation;
+        MetricsAccumulator::new(
+            config.dof(),
+            sim.dt,
+            sim.horizon_steps(),
+            sim.settle_time,
+            kind.has_observer(),
+            kind.is_l2_family().then_some(config.control.l2.lambda),
+        )
+    }
+
+    pub fn kind(&self) -> ControllerKind {
+        self.kind
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn time(&self) -> f64 {
+        self.state.step as f64 * self.dt
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    pub fn status(&self) -> &Status {
+        &self.status
+    }
+
+    pub fn stability(&self) -> &StabilityReport {
+        &self.stability
+    }
+
+    pub fn recorder(&self) -> &Recorder {
+        &self.recorder
+    }
+
+    pub fn controller(&self) -> &dyn Controller {
+        self.controller.as_ref()
+    }
+
+    /// The true plant's arm (for drawing).
+    pub fn plant_arm(&self) -> &ArmModel {
+        &self.plant.arm
+    }
+
+    /// Whether the metrics window `[0, horizon]` is complete.
+    pub fn horizon_reached(&self) -> bool {
+        self.state.step >= self.config.simulation.horizon_steps()
+    }
+
+    /// The figures over `[0, min(t, horizon)]`.
+    pub fn metrics(&self) -> Metrics {
+        self.metrics.metrics(self.wall_seconds)
+    }
+
+    /// Back to t = 0 with the same configuration: state, weights, recorder and metrics.
+    pub fn reset(&mut self) {
+        self.state = self.initial;
+        self.controller.reset();
+        self.held = ControlOutput::default();
+        self.recorder.clear();
+        self.metrics = Self::new_metrics(&self.config, self.kind);
+        self.status = Status::Running;
+        self.wall_seconds = 0.0;
+    }
+
+    /// Applies a new configuration. Gains and friction apply live, keeping the state; anything
+    /// else (arm, trajectory, controller set, observer structure, step sizes) rebuilds the
+    /// simulation from t = 0. Returns whether it restarted. On error nothing changes.
+    pub fn update_config(&mut self, config: &Config) -> Result<bool, BuildError> {
+        config.validate()?;
+        if !needs_restart(&self.config, config) {
+            self.controller.set_gains(&config.control);
+            self.plant.set_friction(config.plant.friction);
+            self.config = config.clone();
+            self.stability = stability::predict(&self.config, &self.plant.arm, self.kind);
+            // The L2 target follows lambda; the accumulated figures stay.
+            self.metrics.set_l2_target(self.kind.is_l2_family().then_some(config.control.l2.lambda));
+            return Ok(false);
+        }
+        *self = Self::with_options(config, self.kind, self.options)?;
+        Ok(true)
+    }
+
+    /// Runs to the end of the horizon (or the divergence).
+    pub fn run(&mut self) -> Result<(), Divergence> {
+        let remaining = self
+            .config
+            .simulation
+            .horizon_steps()
+            .saturating_sub(self.state.step);
+        self.step(remaining).map(|_| ())
+    }
+
+    /// Advances `steps` integration steps; returns how many were taken. A diverged simulation
+    /// takes none and returns its divergence again.
+    pub fn step(&mut self, steps: u64) -> Result<u64, Divergence> {
+        if let Status::Diverged(divergence) = &self.status {
+            return Err(divergence.clone());
+        }
+        let started = Instant::now();
+        let mut taken = 0;
+        let mut outcome = Ok(());
+        while taken < steps {
+            outcome = self.step_once();
+            if outcome.is_err() {
+                break;
+            }
+            taken += 1;
+        }
+        self.wall_seconds += started.elapsed().as_secs_f64();
+        match outcome {
+            Ok(()) => Ok(taken),
+            Err(divergence) => {
+                self.status = Status::Diverged(divergence.clone());
+                Err(divergence)
+            }
+        }
+    }
+
+    /// Steps for at most `budget` seconds of wall time or `max_steps` steps, whichever is first
+    /// (an app's per-frame budget). Checks the clock every 64 steps.
+    pub fn step_for(&mut self, max_steps: u64, budget: f64) -> Result<u64, Divergence> {
+        let started = Instant::now();
+        let mut taken = 0;
+        while taken < max_steps {
+            let chunk = (max_steps - taken).min(64);
+            taken += self.step(chunk)?;
+            if started.elapsed().as_secs_f64() >= budget {
+                break;
+            }
+        }
+        Ok(taken)
+    }
+
+    /// The plant's acceleration for a torque at one RK4 stage state.
+    #[inline]
+    fn plant_acceleration(
+        &mut self,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+        tau: &JointVector,
+    ) -> Result<JointVector, String> {
+        self.plant.disturbance(t, dq, &mut self.disturbance);
+        let mut net = ZERO_VECTOR;
+        for j in 0..self.joints {
+            net[j] = tau[j] - self.disturbance[j];
+        }
+        arm::forward_dynamics(&self.plant.arm, &mut self.plant_data, q, dq, &net)
+            .map_err(|_| "the plant's mass matrix is not positive definite".to_string())?;
+        Ok(self.plant_data.acceleration)
+    }
+
+    /// The torque at one RK4 stage: the held sample, or a fresh evaluation (continuous).
+    #[inline]
+    fn stage_torque(&mut self, stage: usize, t: f64, q: &JointVector, dq: &JointVector) -> JointVector {
+        match self.config.simulation.evaluation {
+            Evaluation::Sampled => self.held.tau,
+            Evaluation::Continuous => {
+                trajectory::evaluate(&self.trajectory, t, &mut self.stage_reference);
+                let input = ControlInput {
+                    t,
+                    q,
+                    dq,
+                    reference: &self.stage_reference,
+                };
+                self.controller.compute(
+                    &input,
+                    WeightUpdate::Rk4Stage { stage, dt: self.dt },
+                    &mut self.stage_output,
+                );
+                if stage == 0 {
+                    self.held = self.stage_output;
+                }
+                self.stage_output.tau
+            }
+        }
+    }
+
+    fn step_once(&mut self) -> Result<(), Divergence> {
+        let n = self.joints;
+        let dt = self.dt;
+        let step = self.state.step;
+        let t = step as f64 * dt;
+        let (q, dq) = (self.state.q, self.state.dq);
+        let diverged = |reason: String| Divergence { time: t, reason };
+
+        trajectory::evaluate(&self.trajectory, t, &mut self.reference);
+        let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
+        if sampled && step % self.steps_per_control == 0 {
+            let input = ControlInput {
+                t,
+                q: &q,
+                dq: &dq,
+                reference: &self.reference,
+            };
+            let period = self.steps_per_control as f64 * dt;
+            self.controller
+                .compute(&input, WeightUpdate::Sampled { period }, &mut self.held);
+        }
+
+        // RK4 stage 0 at the step start (its values feed the metrics and the recorder).
+        let tau0 = self.stage_torque(0, t, &q, &dq);
+        if let Some(j) = (0..n).find(|&j| !tau0[j].is_finite()) {
+            return Err(diverged(format!("joint {} torque is not finite", j + 1)));
+        }
+        let a1 = self.plant_acceleration(t, &q, &dq, &tau0).map_err(diverged)?;
+        let errors = TrackingErrors::new(
+            n,
+            &ControlInput {
+                t,
+                q: &q,
+                dq: &dq,
+                reference: &self.reference,
+            },
+            self.config.control.c,
+        );
+        self.metrics.step(step, &errors.e, &errors.de, &tau0);
+        if step % self.steps_per_record == 0 {
+            self.record(step, t, &q, &dq, &tau0, &a1, &errors);
+        }
+
+        // Stages 1-3.
+        let half = 0.5 * dt;
+        let mut q_stage = ZERO_VECTOR;
+        let mut dq_stage = ZERO_VECTOR;
+        for j in 0..n {
+            q_stage[j] = q[j] + half * dq[j];
+            dq_stage[j] = dq[j] + half * a1[j];
+        }
+        let v2 = dq_stage;
+        let tau = self.stage_torque(1, t + half, &q_stage, &dq_stage);
+        let a2 = self.plant_acceleration(t + half, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+        for j in 0..n {
+            q_stage[j] = q[j] + half * v2[j];
+            dq_stage[j] = dq[j] + half * a2[j];
+        }
+        let v3 = dq_stage;
+        let tau = self.stage_torque(2, t + half, &q_stage, &dq_stage);
+        let a3 = self.plant_acceleration(t + half, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+        for j in 0..n {
+            q_stage[j] = q[j] + dt * v3[j];
+            dq_stage[j] = dq[j] + dt * a3[j];
+        }
+        let v4 = dq_stage;
+        let tau = self.stage_torque(3, t + dt, &q_stage, &dq_stage);
+        let a4 = self.plant_acceleration(t + dt, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+
+        let sixth = dt / 6.0;
+        let mut next = self.state;
+        next.step = step + 1;
+        for j in 0..n {
+            next.q[j] = q[j] + sixth * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
+            next.dq[j] = dq[j] + sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
+        }
+        let bound = self.config.simulation.max_velocity;
+        for j in 0..n {
+            if !next.q[j].is_finite() {
+                return Err(diverged(format!("joint {} position is not finite", j + 1)));
+            }
+            if !next.dq[j].is_finite() {
+                return Err(diverged(format!("joint {} velocity is not finite", j + 1)));
+            }
+            if next.dq[j].abs() > bound {
+                return Err(diverged(format!(
+                    "joint {} velocity is {:.3e} rad/s, beyond the {bound} rad/s bound (simulation.max_velocity)",
+                    j + 1,
+                    next.dq[j]
+                )));
+            }
+        }
+        self.state = next;
+        Ok(())
+    }
+
+    /// Records the step-start sample. `a1` is the true acceleration there, so the true total
+    /// disturbance relative to the nominal model is `d = tau - M0 q'' - C0 q' - G0` (Eq. 1).
+    #[allow(clippy::too_many_arguments)]
+    fn record(
+        &mut self,
+        step: u64,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+        tau: &JointVector,
+        a1: &JointVector,
+        errors: &TrackingErrors,
+    ) {
+        let n = self.joints;
+        let nominal_torque = arm::inverse_dynamics(&self.nominal, &mut self.nominal_data, q, dq, a1);
+        let mut d = ZERO_VECTOR;
+        for j in 0..n {
+            d[j] = tau[j] - nominal_torque[j];
+        }
+        let estimate = self.held.estimate;
+        self.metrics.sample(step, &errors.s, &d, &estimate);
+        // plant_data still holds M(q) of stage 0.
+        let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.mass, &errors.s);
+        let weight_norm = self.controller.weight_norm();
+        let weight_term = match self.controller.adaptation_gain() {
+            Some(beta) if beta > 0.0 => weight_norm * weight_norm / (2.0 * beta),
+            _ => 0.0,
+        };
+        let mut sample = Sample {
+            t,
+            joint: [ZERO_VECTOR; 8],
+            scalar: [weight_norm, v_tracking, v_tracking + weight_term],
+        };
+        sample.joint[0] = *q;
+        sample.joint[1] = self.reference.position;
+        sample.joint[2] = errors.e;
+        sample.joint[3] = errors.de;
+        sample.joint[4] = errors.s;
+        sample.joint[5] = *tau;
+        sample.joint[6] = d;
+        sample.joint[7] = estimate;
+        self.recorder.push(&sample);
+    }
+}
+
+/// Whether going from `old` to `new` needs a restart (anything but live gains and friction).
+pub fn needs_restart(old: &Config, new: &Config) -> bool {
+    let mut masked = new.clone();
+    masked.control.c = old.control.c;
+    masked.control.pd = old.control.pd.clone();
+    masked.control.smc = old.control.smc;
+    masked.control.l2 = old.control.l2;
+    masked.control.observer.beta = old.control.observer.beta;
+    masked.plant.friction = old.plant.friction;
+    masked != *old
+}
+
+/// Everything a finished batch run produces.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    pub kind: ControllerKind,
+    pub metrics: Metrics,
+    pub recorder: Recorder,
+    pub stability: StabilityReport,
+    /// Set if the run stopped early; the metrics and recorder hold what came before.
+    pub divergence: Option<Divergence>,
+}
+
+/// Runs `kind` on `config` over the horizon.
+pub fn run(config: &Config, kind: ControllerKind) -> Result<RunOutput, BuildError> {
+    run_with(config, kind, SimulationOptions::default())
+}
+
+pub fn run_with(
+    config: &Config,
+    kind: ControllerKind,
+    options: SimulationOptions,
+) -> Result<RunOutput, BuildError> {
+    let mut simulation = Simulation::with_options(config, kind, options)?;
+    let divergence = simulation.run().err();
+    Ok(RunOutput {
+        kind,
+        metrics: simulation.metrics(),
+        stability: simulation.stability.clone(),
+        recorder: simulation.recorder,
+        divergence,
+    })
+}

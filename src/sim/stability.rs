@@ -1,0 +1,127 @@
+//! The step-size predictor (NOTES.md, "Stiffness").
+//!
+//! Near the reference, Eq. 12 gives `M s' = -k s + ...` with `k = 1/(2 lambda^2) + 1/2`, so the
+//! fastest closed-loop rate is about `k / lambda_min(M)`: 556 / 0.150 = 3.7e3 1/s for the paper's
+//! gains. Fixed-step RK4 is stable for `dt * rate < 2.785` (its real-axis limit); a controller
+//! held over a control period `Ts` behaves like forward Euler on that mode, stable for
+//! `Ts * rate < 2`. The predictor evaluates this before a run so the user is warned instead of
+//! surprised by a divergence.
+
+use crate::config::{Config, Evaluation};
+use crate::control::ControllerKind;
+use crate::linalg::{JointVector, ZERO_VECTOR, smallest_eigenvalue};
+use crate::model::arm::{self, ArmData, ArmModel};
+use serde::Serialize;
+
+/// RK4's stability limit on the negative real axis.
+pub const RK4_REAL_AXIS_LIMIT: f64 = 2.785;
+/// Forward Euler's (a zero-order-held linear feedback).
+pub const HOLD_LIMIT: f64 = 2.0;
+
+/// What the predictor found for one controller on one scenario.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StabilityReport {
+    /// Smallest eigenvalue of the true plant's M(q) over all configurations, kg m^2.
+    pub smallest_inertia: f64,
+    /// Fastest closed-loop rate, 1/s (None: the law has no linear rate, e.g. exact sgn).
+    pub fastest_rate: Option<f64>,
+    /// Largest stable step for the step that matters (dt continuous, control period sampled), s.
+    pub step_limit: Option<f64>,
+    /// The step compared with the limit, s.
+    pub step: f64,
+    /// Which step that is: "dt" or "control period".
+    pub step_name: &'static str,
+    /// The step is beyond (or within 20% of) the limit.
+    pub warning: Option<String>,
+    /// Other facts worth showing (chattering of an exact sgn law).
+    pub note: Option<String>,
+}
+
+/// Smallest eigenvalue of M over a grid of configurations (M depends on q_2..q_n only).
+pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
+    let n = model.dof();
+    let dims = n.saturating_sub(1);
+    if dims == 0 {
+        let mut data = ArmData::new(model);
+        arm::compute_angles(model, &mut data, &ZERO_VECTOR);
+        arm::mass_matrix(model, &mut data);
+        return data.mass[0][0];
+    }
+    // About 20 000 configurations whatever n is: 20 000 points per dimension for 1, 141 for 2, ...
+    let per_dim = ((20_000f64).powf(1.0 / dims as f64).floor() as usize).max(4);
+    let total = per_dim.pow(dims as u32);
+    let mut data = ArmData::new(model);
+    let mut q: JointVector = ZERO_VECTOR;
+    let mut smallest = f64::INFINITY;
+    for index in 0..total {
+        let mut rest = index;
+        for joint in q.iter_mut().take(n).skip(1) {
+            *joint = (rest % per_dim) as f64 / per_dim as f64 * std::f64::consts::TAU;
+            rest /= per_dim;
+        }
+        arm::compute_angles(model, &mut data, &q);
+        arm::mass_matrix(model, &mut data);
+        smallest = smallest.min(smallest_eigenvalue(n, &data.mass));
+    }
+    smallest
+}
+
+/// Largest root magnitude of `a r^2 + b r + c = 0` (the fastest mode of a second-order loop).
+fn fastest_root(a: f64, b: f64, c: f64) -> f64 {
+    let discriminant = b * b - 4.0 * a * c;
+    if discriminant >= 0.0 {
+        (b + discriminant.sqrt()) / (2.0 * a)
+    } else {
+        (c / a).sqrt()
+    }
+}
+
+/// Predicts the step limit for `kind` on `config`'s true plant.
+pub fn predict(config: &Config, plant_arm: &ArmModel, kind: ControllerKind) -> StabilityReport {
+    let inertia = smallest_mass_eigenvalue(plant_arm);
+    let control = &config.control;
+    let fastest_rate = match kind {
+        ControllerKind::Pd => {
+            let kp = control.pd.kp.iter().copied().fold(0.0, f64::max);
+            let kd = control.pd.kd.iter().copied().fold(0.0, f64::max);
+            Some(fastest_root(inertia, kd, kp))
+        }
+        ControllerKind::Smc => (control.smc.boundary_layer > 0.0)
+            .then(|| (control.smc.k / control.smc.boundary_layer / inertia).max(control.c)),
+        ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
+            // With an observer, the weights add a spring of stiffness <= beta (|phi|^2 <= 1).
+            let beta = if kind.has_observer() { control.observer.beta } else { 0.0 };
+            Some(fastest_root(inertia, control.l2.sliding_gain(), beta).max(control.c))
+        }
+    };
+    let sim = &config.simulation;
+    let (step, step_name, factor) = match sim.evaluation {
+        Evaluation::Continuous => (sim.dt, "dt", RK4_REAL_AXIS_LIMIT),
+        Evaluation::Sampled => (sim.control_period(), "control period", HOLD_LIMIT),
+    };
+    let step_limit = fastest_rate.map(|rate| factor / rate);
+    let warning = match (fastest_rate, step_limit) {
+        (Some(rate), Some(limit)) if step > limit => Some(format!(
+            "{step_name} = {step:.3e} s exceeds the stability limit {limit:.2e} s for the fastest closed-loop rate {rate:.3e} 1/s (smallest inertia {inertia:.3} kg m^2): expect the run to diverge"
+        )),
+        (Some(rate), Some(limit)) if step > 0.8 * limit => Some(format!(
+            "{step_name} = {step:.3e} s is within 20% of the stability limit {limit:.2e} s (fastest rate {rate:.3e} 1/s)"
+        )),
+        _ => None,
+    };
+    let note = (fastest_rate.is_none() && sim.evaluation == Evaluation::Sampled).then(|| {
+        format!(
+            "exact sgn(s) has no linear rate; sampled, it chatters with an amplitude in s of about K Ts / lambda_min(M) = {:.2e} rad/s",
+            control.smc.k * sim.control_period() / inertia
+        )
+    });
+    StabilityReport {
+        smallest_inertia: inertia,
+        fastest_rate,
+        step_limit,
+        step,
+        step_name,
+        warning,
+        note,
+    }
+}

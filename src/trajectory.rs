@@ -1,0 +1,182 @@
+//! Reference trajectories per joint, each with analytic qd, qd', qd''.
+
+use crate::linalg::{JointVector, ZERO_VECTOR};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The desired motion of one joint.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum JointTrajectory {
+    /// `offset + amplitude * sin(angular_frequency * t + phase)` (paper: sin t).
+    Sine {
+        amplitude: f64,
+        /// rad/s
+        angular_frequency: f64,
+        #[serde(default)]
+        phase: f64,
+        #[serde(default)]
+        offset: f64,
+    },
+    /// `initial` before `time`, `target` from then on (velocity and acceleration zero).
+    Step {
+        #[serde(default)]
+        initial: f64,
+        target: f64,
+        time: f64,
+    },
+    /// Minimum-jerk move from `start` to `goal` over `[start_time, start_time + duration]`.
+    MinimumJerk {
+        start: f64,
+        goal: f64,
+        #[serde(default)]
+        start_time: f64,
+        duration: f64,
+    },
+}
+
+/// Desired position, velocity and acceleration of one joint.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Reference {
+    pub position: f64,
+    pub velocity: f64,
+    pub acceleration: f64,
+}
+
+impl JointTrajectory {
+    pub fn at(&self, t: f64) -> Reference {
+        match *self {
+            JointTrajectory::Sine {
+                amplitude,
+                angular_frequency: w,
+                phase,
+                offset,
+            } => {
+                let (s, c) = (w * t + phase).sin_cos();
+                Reference {
+                    position: offset + amplitude * s,
+                    velocity: amplitude * w * c,
+                    acceleration: -amplitude * w * w * s,
+                }
+            }
+            JointTrajectory::Step {
+                initial,
+                target,
+                time,
+            } => Reference {
+                position: if t >= time { target } else { initial },
+                ..Default::default()
+            },
+            JointTrajectory::MinimumJerk {
+                start,
+                goal,
+                start_time,
+                duration,
+            } => {
+                let tau = ((t - start_time) / duration).clamp(0.0, 1.0);
+                let delta = goal - start;
+                let (t2, t3) = (tau * tau, tau * tau * tau);
+                let inside = t > start_time && t < start_time + duration;
+                let scale = if inside { 1.0 } else { 0.0 };
+                Reference {
+                    position: start + delta * t3 * (10.0 - 15.0 * tau + 6.0 * t2),
+                    velocity: scale * delta * 30.0 * t2 * (1.0 - tau).powi(2) / duration,
+                    acceleration: scale * delta * 60.0 * tau * (1.0 - tau) * (1.0 - 2.0 * tau)
+                        / (duration * duration),
+                }
+            }
+        }
+    }
+}
+
+/// Desired joint vectors at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointReference {
+    pub position: JointVector,
+    pub velocity: JointVector,
+    pub acceleration: JointVector,
+}
+
+impl Default for JointReference {
+    fn default() -> Self {
+        Self {
+            position: ZERO_VECTOR,
+            velocity: ZERO_VECTOR,
+            acceleration: ZERO_VECTOR,
+        }
+    }
+}
+
+/// Evaluates every joint's trajectory at `t` into `out`.
+pub fn evaluate(joints: &[JointTrajectory], t: f64, out: &mut JointReference) {
+    for (j, trajectory) in joints.iter().enumerate() {
+        let r = trajectory.at(t);
+        out.position[j] = r.position;
+        out.velocity[j] = r.velocity;
+        out.acceleration[j] = r.acceleration;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Velocity and acceleration must be the derivatives of position (central differences).
+    fn check_derivatives(trajectory: JointTrajectory, times: &[f64]) {
+        let h = 1e-5;
+        for &t in times {
+            let r = trajectory.at(t);
+            let (before, after) = (trajectory.at(t - h), trajectory.at(t + h));
+            let velocity = (after.position - before.position) / (2.0 * h);
+            let acceleration = (after.velocity - before.velocity) / (2.0 * h);
+            assert!((velocity - r.velocity).abs() < 1e-6, "{trajectory:?} v at {t}");
+            assert!((acceleration - r.acceleration).abs() < 1e-5, "{trajectory:?} a at {t}");
+        }
+    }
+
+    #[test]
+    fn sine_and_minimum_jerk_derivatives_are_consistent() {
+        check_derivatives(
+            JointTrajectory::Sine {
+                amplitude: 1.3,
+                angular_frequency: 2.0,
+                phase: 0.4,
+                offset: -0.2,
+            },
+            &[0.0, 0.7, 3.1],
+        );
+        check_derivatives(
+            JointTrajectory::MinimumJerk {
+                start: 0.5,
+                goal: -1.0,
+                start_time: 1.0,
+                duration: 2.0,
+            },
+            &[0.5, 1.3, 2.0, 2.9, 3.5],
+        );
+    }
+
+    #[test]
+    fn minimum_jerk_reaches_the_goal_at_rest() {
+        let move_ = JointTrajectory::MinimumJerk {
+            start: 0.0,
+            goal: 1.0,
+            start_time: 0.0,
+            duration: 1.5,
+        };
+        let end = move_.at(1.5);
+        assert!((end.position - 1.0).abs() < 1e-15 && end.velocity == 0.0);
+        assert!((move_.at(0.75).position - 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn step_switches_at_its_time() {
+        let step = JointTrajectory::Step {
+            initial: 0.0,
+            target: 0.5,
+            time: 1.0,
+        };
+        assert_eq!(step.at(0.99).position, 0.0);
+        assert_eq!(step.at(1.0).position, 0.5);
+    }
+}

@@ -1,0 +1,90 @@
+//! The arm's dynamics against Pinocchio (fixtures written by scripts/pinocchio_fixtures.py).
+
+use fuzzyarm::linalg::{JointVector, vector_from_slice};
+use fuzzyarm::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+struct Fixture {
+    preset: String,
+    arm: Arm,
+    states: Vec<State>,
+}
+
+#[derive(Deserialize)]
+struct Arm {
+    gravity: f64,
+    links: Vec<LinkParameters>,
+}
+
+#[derive(Deserialize)]
+#[allow(non_snake_case)]
+struct State {
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    tau: Vec<f64>,
+    M: Vec<Vec<f64>>,
+    C: Vec<Vec<f64>>,
+    nle: Vec<f64>,
+    G: Vec<f64>,
+    rnea: Vec<f64>,
+    aba: Vec<f64>,
+}
+
+const TOLERANCE: f64 = 1e-12;
+
+fn close(what: &str, got: f64, expected: f64) {
+    assert!(
+        (got - expected).abs() <= TOLERANCE * expected.abs().max(1.0),
+        "{what}: fuzzyarm {got:.17e} vs Pinocchio {expected:.17e}"
+    );
+}
+
+fn check(file: &str) {
+    let text = std::fs::read_to_string(format!("{}/tests/fixtures/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let fixture: Fixture = serde_json::from_str(&text).unwrap();
+    // The fixture must be of the arm the preset ships (same parameters), or it proves nothing.
+    let preset = fuzzyarm::presets::load(&fixture.preset).unwrap();
+    assert_eq!(preset.arm.links, fixture.arm.links, "fixture arm differs from preset {}", fixture.preset);
+    assert_eq!(preset.arm.gravity, fixture.arm.gravity);
+
+    let model = ArmModel::new(&fixture.arm.links, fixture.arm.gravity).unwrap();
+    let n = model.dof();
+    let mut data = ArmData::new(&model);
+    assert!(fixture.states.len() >= 20);
+    for (k, s) in fixture.states.iter().enumerate() {
+        let (q, dq): (JointVector, JointVector) = (vector_from_slice(&s.q), vector_from_slice(&s.dq));
+        arm::compute_angles(&model, &mut data, &q);
+        arm::mass_matrix(&model, &mut data);
+        arm::coriolis_matrix(&model, &mut data, &dq);
+        arm::coriolis_torque(&model, &mut data, &dq);
+        arm::gravity_torque(&model, &mut data);
+        for j in 0..n {
+            close(&format!("state {k} G[{j}]"), data.gravity[j], s.G[j]);
+            close(&format!("state {k} (Cq'+G)[{j}]"), data.coriolis_torque[j] + data.gravity[j], s.nle[j]);
+            for i in 0..n {
+                close(&format!("state {k} M[{j}][{i}]"), data.mass[j][i], s.M[j][i]);
+                close(&format!("state {k} C[{j}][{i}]"), data.coriolis[j][i], s.C[j][i]);
+            }
+        }
+        let tau = arm::inverse_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.ddq));
+        for j in 0..n {
+            close(&format!("state {k} rnea[{j}]"), tau[j], s.rnea[j]);
+        }
+        arm::forward_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.tau)).unwrap();
+        for j in 0..n {
+            close(&format!("state {k} aba[{j}]"), data.acceleration[j], s.aba[j]);
+        }
+    }
+}
+
+#[test]
+fn two_link_paper_arm_matches_pinocchio() {
+    check("pinocchio_paper-nominal.json");
+}
+
+#[test]
+fn three_link_arm_matches_pinocchio() {
+    check("pinocchio_three-link.json");
+}
