@@ -29,6 +29,8 @@ pub struct MembershipGrid {
     first_centre: f64,
     spacing: f64,
     width: f64,
+    inverse_spacing: f64,
+    inverse_width: f64,
     /// `spacing / width`.
     ratio: f64,
     /// `exp(-(j * ratio)^2)` for `j = 0..count`.
@@ -53,6 +55,8 @@ impl MembershipGrid {
             first_centre: low,
             spacing,
             width,
+            inverse_spacing: 1.0 / spacing,
+            inverse_width: 1.0 / width,
             ratio,
             decay,
         }
@@ -70,23 +74,36 @@ impl MembershipGrid {
         self.width
     }
 
-    /// Normalised memberships `mu_k(x) / sum_k mu_k(x)` into `out[..count]`, with one `exp`.
+    /// Normalised memberships `mu_k(x) / sum_k mu_k(x)` into `out[..count]`.
+    pub fn normalized(&self, x: f64, out: &mut [f64]) {
+        let inverse_sum = 1.0 / self.relative(x, out);
+        for value in &mut out[..self.count] {
+            *value *= inverse_sum;
+        }
+    }
+
+    /// Memberships relative to the nearest centre's, `mu_k(x) / mu_{k0}(x)`, into
+    /// `out[..count]`; returns their sum. Dividing by the sum gives the normalised memberships,
+    /// which the observers fold into one reciprocal per joint. One `exp`, no division.
     ///
     /// Relative to the nearest centre `k0`, `mu_{k0+j} / mu_{k0} = a^j exp(-(j ratio)^2)` with
-    /// `a = exp(2 ratio v)` and `v = (x - c_{k0}) / w`; the common factor `mu_{k0}` cancels in the
-    /// normalisation. Every ratio is at most 1 and the nearest one is exactly 1, so nothing
-    /// underflows to 0/0 or overflows, however far `x` is outside the span.
-    #[inline]
-    pub fn normalized(&self, x: f64, out: &mut [f64]) {
+    /// `a = exp(2 ratio v)` and `v = (x - c_{k0}) / w`. Every ratio is at most 1 and the
+    /// nearest one is exactly 1, so nothing underflows to 0/0 or overflows, however far `x` is
+    /// outside the span.
+    #[inline(always)]
+    pub fn relative(&self, x: f64, out: &mut [f64]) -> f64 {
         let m = self.count;
-        let position = (x - self.first_centre) / self.spacing;
-        let nearest = if position.is_nan() {
-            0
+        let position = (x - self.first_centre) * self.inverse_spacing;
+        // Round to the nearest centre without libm's `round` (a call on baseline x86-64);
+        // `as usize` saturates, and sends NaN to 0.
+        let nearest = if position > 0.0 {
+            ((position + 0.5) as usize).min(m - 1)
         } else {
-            position.round().clamp(0.0, (m - 1) as f64) as usize
+            0
         };
-        let v = (x - self.centre(nearest)) / self.width;
+        let v = (x - self.centre(nearest)) * self.inverse_width;
         let a = (2.0 * self.ratio * v).exp();
+        let inverse_a = 1.0 / a;
         out[nearest] = 1.0;
         let mut sum = 1.0;
         let mut power = 1.0;
@@ -96,7 +113,6 @@ impl MembershipGrid {
             out[nearest + j] = value;
             sum += value;
         }
-        let inverse_a = 1.0 / a;
         power = 1.0;
         for j in 1..=nearest {
             power *= inverse_a;
@@ -104,10 +120,7 @@ impl MembershipGrid {
             out[nearest - j] = value;
             sum += value;
         }
-        let inverse_sum = 1.0 / sum;
-        for value in &mut out[..m] {
-            *value *= inverse_sum;
-        }
+        sum
     }
 
     /// The plain formula, one `exp` per membership function, not normalised (reference path).

@@ -43,56 +43,99 @@ pub fn quadratic_form(n: usize, a: &JointMatrix, v: &JointVector) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NotPositiveDefinite;
 
-/// Solves `a x = b` for a symmetric positive definite `a` by Cholesky (`a = L L'`).
-/// Reads only the lower triangle of `a`.
+/// Calls `$f::<N>(args)` with the compile-time `N` equal to the run-time joint count `$n`
+/// (1..=6), so small-arm loops unroll and touch only the `N x N` block.
+#[macro_export]
+macro_rules! with_dof {
+    ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
+        match $n {
+            1 => $f::<1>($($arg),*),
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            _ => $f::<6>($($arg),*),
+        }
+    };
+}
+
+/// Solves `a x = b` for a symmetric positive definite `a` by an LDL' factorisation (Cholesky
+/// without square roots; one division per pivot). Reads only the lower triangle of `a`.
 pub fn cholesky_solve(
     n: usize,
     a: &JointMatrix,
     b: &JointVector,
     x: &mut JointVector,
 ) -> Result<(), NotPositiveDefinite> {
-    let mut l = ZERO_MATRIX;
-    for j in 0..n {
-        let mut diag = a[j][j];
+    with_dof!(n, cholesky_solve_n(a, b, x))
+}
+
+/// [`cholesky_solve`] for a compile-time size. The divisions and square roots of a plain
+/// Cholesky form one long dependency chain that dominated the step time; LDL' keeps `N`
+/// reciprocals and multiplies by them.
+#[inline(always)]
+pub fn cholesky_solve_n<const N: usize>(
+    a: &JointMatrix,
+    b: &JointVector,
+    x: &mut JointVector,
+) -> Result<(), NotPositiveDefinite> {
+    let mut l = [[0.0; N]; N];
+    let mut d = [0.0; N];
+    let mut inverse_d = [0.0; N];
+    for j in 0..N {
+        let mut pivot = a[j][j];
         for k in 0..j {
-            diag -= l[j][k] * l[j][k];
+            pivot -= l[j][k] * l[j][k] * d[k];
         }
-        // `!(diag > 0)` also rejects NaN.
-        if !(diag > 0.0) {
+        // `!(pivot > 0)` also rejects NaN: M must be positive definite.
+        if !(pivot > 0.0) {
             return Err(NotPositiveDefinite);
         }
-        let ljj = diag.sqrt();
-        l[j][j] = ljj;
-        for i in (j + 1)..n {
+        d[j] = pivot;
+        inverse_d[j] = 1.0 / pivot;
+        for i in (j + 1)..N {
             let mut sum = a[i][j];
             for k in 0..j {
-                sum -= l[i][k] * l[j][k];
+                sum -= l[i][k] * l[j][k] * d[k];
             }
-            l[i][j] = sum / ljj;
+            l[i][j] = sum * inverse_d[j];
         }
     }
-    // Forward substitution L y = b, then back substitution L' x = y (in place).
-    for i in 0..n {
+    // L y = b (unit lower triangular), then D z = y, then L' x = z.
+    for i in 0..N {
         let mut sum = b[i];
         for k in 0..i {
             sum -= l[i][k] * x[k];
         }
-        x[i] = sum / l[i][i];
+        x[i] = sum;
     }
-    for i in (0..n).rev() {
+    for i in 0..N {
+        x[i] *= inverse_d[i];
+    }
+    for i in (0..N).rev() {
         let mut sum = x[i];
-        for k in (i + 1)..n {
+        for k in (i + 1)..N {
             sum -= l[k][i] * x[k];
         }
-        x[i] = sum / l[i][i];
+        x[i] = sum;
     }
     Ok(())
 }
 
 /// Smallest eigenvalue of the leading `n x n` block of a symmetric matrix (not for hot loops).
 pub fn smallest_eigenvalue(n: usize, a: &JointMatrix) -> f64 {
-    let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
-    m.symmetric_eigenvalues().min()
+    match n {
+        1 => a[0][0],
+        2 => {
+            let mean = 0.5 * (a[0][0] + a[1][1]);
+            let half_gap = (0.5 * (a[0][0] - a[1][1])).hypot(a[0][1]);
+            mean - half_gap
+        }
+        _ => {
+            let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+            m.symmetric_eigenvalues().min()
+        }
+    }
 }
 
 /// Copies the leading `n` entries of a slice into a zero-padded joint vector.
@@ -138,10 +181,15 @@ mod tests {
     }
 
     #[test]
-    fn smallest_eigenvalue_of_diagonal() {
+    fn smallest_eigenvalue_closed_form_matches_nalgebra() {
         let mut a = ZERO_MATRIX;
         a[0][0] = 3.0;
         a[1][1] = 0.5;
-        assert!((smallest_eigenvalue(2, &a) - 0.5).abs() < 1e-14);
+        a[0][1] = 0.7;
+        a[1][0] = 0.7;
+        let general = nalgebra::Matrix2::new(3.0, 0.7, 0.7, 0.5).symmetric_eigenvalues().min();
+        assert!((smallest_eigenvalue(2, &a) - general).abs() < 1e-14);
+        a[2][2] = 0.1;
+        assert!((smallest_eigenvalue(3, &a) - 0.1).abs() < 1e-14);
     }
 }

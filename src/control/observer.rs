@@ -116,7 +116,8 @@ enum Pass {
 }
 
 /// The fused kernel on one contiguous chunk of rules whose basis values are `prefix * tail[r]`.
-/// Returns the chunk's contribution to the estimate.
+/// Returns the chunk's contribution to the estimate. (Splitting the sum over several
+/// accumulators was measured slower: it defeats the unrolling of the fixed-length chunks.)
 #[inline(always)]
 fn fused_chunk(
     prefix: f64,
@@ -169,6 +170,72 @@ fn fused_chunk(
             estimate
         }
     }
+}
+
+/// Calls `$f::<M>(args)` with the compile-time `M` equal to the membership count (2..=9), so
+/// the rule loops have fixed lengths and unroll.
+macro_rules! with_memberships {
+    ($m:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
+        match $m {
+            2 => $f::<2>($($arg),*),
+            3 => $f::<3>($($arg),*),
+            4 => $f::<4>($($arg),*),
+            5 => $f::<5>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            7 => $f::<7>($($arg),*),
+            8 => $f::<8>($($arg),*),
+            _ => $f::<9>($($arg),*),
+        }
+    };
+}
+
+/// Joint `i`'s `M x M` rules in one fused pass: basis `scale * u_a * v_b`.
+#[inline(always)]
+fn per_joint_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, scale: f64, pass: Pass) -> f64 {
+    let rules = M * M;
+    let u = observer.memberships_buffer[2 * i];
+    let v = observer.memberships_buffer[2 * i + 1];
+    let range = i * rules..(i + 1) * rules;
+    let weights = &mut observer.weights[range.clone()];
+    let previous = &mut observer.stage_slope[range.clone()];
+    let sum = &mut observer.stage_sum[range];
+    let mut estimate = 0.0;
+    for a in 0..M {
+        let chunk = a * M..(a + 1) * M;
+        estimate += fused_chunk(
+            scale * u[a],
+            &v[..M],
+            &mut weights[chunk.clone()],
+            &mut previous[chunk.clone()],
+            &mut sum[chunk],
+            pass,
+        );
+    }
+    estimate
+}
+
+/// Joint `i`'s weight vector against the shared conventional basis `prefix[o] * tail[r]`.
+#[inline(always)]
+fn conventional_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, pass: Pass) -> f64 {
+    let rules = observer.rules;
+    let tail = &observer.tail[..M * M];
+    let range = i * rules..(i + 1) * rules;
+    let weights = &mut observer.weights[range.clone()];
+    let previous = &mut observer.stage_slope[range.clone()];
+    let sum = &mut observer.stage_sum[range];
+    let mut estimate = 0.0;
+    for (o, &p) in observer.prefix.iter().enumerate() {
+        let chunk = o * M * M..(o + 1) * M * M;
+        estimate += fused_chunk(
+            p,
+            tail,
+            &mut weights[chunk.clone()],
+            &mut previous[chunk.clone()],
+            &mut sum[chunk],
+            pass,
+        );
+    }
+    estimate
 }
 
 /// An adaptive fuzzy observer, per joint or conventional.
@@ -310,45 +377,31 @@ impl FuzzyObserver {
                 sixth: dt / 6.0,
             },
         };
-        let (n, m, rules) = (self.joints, self.memberships, self.rules);
+        let (n, m) = (self.joints, self.memberships);
         if self.basis == BasisEvaluation::Reference {
             self.estimate_reference(first, second, s, &pass_for, out);
             return;
         }
+        // Relative memberships of every input; one reciprocal per joint (per-joint structure)
+        // or overall (conventional) normalises them.
+        let mut scale = [1.0; MAX_JOINTS];
         for i in 0..n {
-            self.grids[0].normalized(first[i], &mut self.memberships_buffer[2 * i]);
-            self.grids[1].normalized(second[i], &mut self.memberships_buffer[2 * i + 1]);
+            let sum_first = self.grids[0].relative(first[i], &mut self.memberships_buffer[2 * i]);
+            let sum_second =
+                self.grids[1].relative(second[i], &mut self.memberships_buffer[2 * i + 1]);
+            scale[i] = 1.0 / (sum_first * sum_second);
         }
         match self.structure {
             Structure::PerJoint => {
                 for i in 0..n {
-                    let pass = pass_for(s[i]);
-                    let [u, v] = [self.memberships_buffer[2 * i], self.memberships_buffer[2 * i + 1]];
-                    let range = i * rules..(i + 1) * rules;
-                    let (weights, previous, sum) = (
-                        &mut self.weights[range.clone()],
-                        &mut self.stage_slope[range.clone()],
-                        &mut self.stage_sum[range],
-                    );
-                    let mut estimate = 0.0;
-                    for (a, &u_a) in u[..m].iter().enumerate() {
-                        let chunk = a * m..(a + 1) * m;
-                        estimate += fused_chunk(
-                            u_a,
-                            &v[..m],
-                            &mut weights[chunk.clone()],
-                            &mut previous[chunk.clone()],
-                            &mut sum[chunk],
-                            pass,
-                        );
-                    }
-                    out[i] = estimate;
+                    out[i] = with_memberships!(m, per_joint_pass(self, i, scale[i], pass_for(s[i])));
                 }
             }
             Structure::Conventional => {
+                let overall: f64 = scale[..n].iter().product();
                 // Leading inputs' products, expanded in place (last input fastest).
                 let mut len = 1;
-                self.prefix[0] = 1.0;
+                self.prefix[0] = overall;
                 for input in 0..2 * n - 2 {
                     let mu = &self.memberships_buffer[input];
                     for idx in (0..len).rev() {
@@ -368,28 +421,8 @@ impl FuzzyObserver {
                         self.tail[a * m + b] = u[a] * v[b];
                     }
                 }
-                let tail = &self.tail[..m * m];
                 for i in 0..n {
-                    let pass = pass_for(s[i]);
-                    let range = i * rules..(i + 1) * rules;
-                    let (weights, previous, sum) = (
-                        &mut self.weights[range.clone()],
-                        &mut self.stage_slope[range.clone()],
-                        &mut self.stage_sum[range],
-                    );
-                    let mut estimate = 0.0;
-                    for (o, &p) in self.prefix.iter().enumerate() {
-                        let chunk = o * m * m..(o + 1) * m * m;
-                        estimate += fused_chunk(
-                            p,
-                            tail,
-                            &mut weights[chunk.clone()],
-                            &mut previous[chunk.clone()],
-                            &mut sum[chunk],
-                            pass,
-                        );
-                    }
-                    out[i] = estimate;
+                    out[i] = with_memberships!(m, conventional_pass(self, i, pass_for(s[i])));
                 }
             }
         }

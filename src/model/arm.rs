@@ -16,8 +16,9 @@
 
 use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
-    cholesky_solve, dot, mat_vec,
+    cholesky_solve_n, mat_vec,
 };
+use crate::with_dof;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -233,8 +234,13 @@ impl ArmData {
 /// Absolute link angles' and pair angles' sines and cosines: the only trigonometry the
 /// dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
 pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
+    with_dof!(model.dof(), compute_angles_n(model, data, q))
+}
+
+#[inline(always)]
+fn compute_angles_n<const N: usize>(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
     let mut theta = 0.0;
-    for i in 0..model.dof() {
+    for i in 0..N {
         theta += q[i];
         let (s, c) = theta.sin_cos();
         data.sin_theta[i] = s;
@@ -250,12 +256,18 @@ pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
 
 /// `data.mass = M(q)` (after [`compute_angles`]).
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
-    let n = model.dof();
-    data.mass = model.mass_constant;
+    with_dof!(model.dof(), mass_matrix_n(model, data))
+}
+
+#[inline(always)]
+fn mass_matrix_n<const N: usize>(model: &ArmModel, data: &mut ArmData) {
+    for j in 0..N {
+        data.mass[j][..N].copy_from_slice(&model.mass_constant[j][..N]);
+    }
     for (p, pair) in model.pairs.iter().enumerate() {
         let c = data.cos_pair[p];
-        for j in 0..n {
-            for k in 0..n {
+        for j in 0..N {
+            for k in 0..N {
                 data.mass[j][k] += c * pair.coefficient[j][k];
             }
         }
@@ -268,19 +280,36 @@ fn pair_rate(pair: &PairTerm, dq: &JointVector) -> f64 {
     dq[pair.a + 1..=pair.b].iter().sum()
 }
 
+/// `A q'` for a pair's coefficient matrix.
+#[inline(always)]
+fn coefficient_times<const N: usize>(pair: &PairTerm, dq: &JointVector) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (j, value) in out.iter_mut().enumerate() {
+        for k in 0..N {
+            *value += pair.coefficient[j][k] * dq[k];
+        }
+    }
+    out
+}
+
 /// `data.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
 /// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    let n = model.dof();
-    data.coriolis = ZERO_MATRIX;
+    with_dof!(model.dof(), coriolis_matrix_n(model, data, dq))
+}
+
+#[inline(always)]
+fn coriolis_matrix_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    for row in data.coriolis.iter_mut().take(N) {
+        row[..N].fill(0.0);
+    }
     for (p, pair) in model.pairs.iter().enumerate() {
         // dM/dq_l = -sin(pair) * coefficient for every l the pair spans.
         let half_slope = -0.5 * data.sin_pair[p];
         let rate = pair_rate(pair, dq);
-        let mut a_dq = ZERO_VECTOR;
-        mat_vec(n, &pair.coefficient, dq, &mut a_dq);
-        for j in 0..n {
-            for k in 0..n {
+        let a_dq = coefficient_times::<N>(pair, dq);
+        for j in 0..N {
+            for k in 0..N {
                 let mut term = pair.coefficient[j][k] * rate;
                 if pair.spans(k) {
                     term += a_dq[j];
@@ -296,15 +325,21 @@ pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
 
 /// `data.coriolis_torque = C(q, q') q'` without forming `C` (after [`compute_angles`]).
 pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    let n = model.dof();
-    data.coriolis_torque = ZERO_VECTOR;
+    with_dof!(model.dof(), coriolis_torque_n(model, data, dq))
+}
+
+#[inline(always)]
+fn coriolis_torque_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    data.coriolis_torque[..N].fill(0.0);
     for (p, pair) in model.pairs.iter().enumerate() {
         let slope = -data.sin_pair[p];
         let rate = pair_rate(pair, dq);
-        let mut a_dq = ZERO_VECTOR;
-        mat_vec(n, &pair.coefficient, dq, &mut a_dq);
-        let half_quadratic = 0.5 * dot(n, dq, &a_dq);
-        for j in 0..n {
+        let a_dq = coefficient_times::<N>(pair, dq);
+        let mut half_quadratic = 0.0;
+        for j in 0..N {
+            half_quadratic += 0.5 * dq[j] * a_dq[j];
+        }
+        for j in 0..N {
             let mut term = rate * a_dq[j];
             if pair.spans(j) {
                 term -= half_quadratic;
@@ -316,9 +351,13 @@ pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
 
 /// `data.gravity = G(q)` (after [`compute_angles`]).
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
-    let n = model.dof();
+    with_dof!(model.dof(), gravity_torque_n(model, data))
+}
+
+#[inline(always)]
+fn gravity_torque_n<const N: usize>(model: &ArmModel, data: &mut ArmData) {
     let mut suffix = 0.0;
-    for a in (0..n).rev() {
+    for a in (0..N).rev() {
         suffix += model.gravity_coefficients[a] * data.cos_theta[a];
         data.gravity[a] = suffix;
     }
@@ -360,15 +399,26 @@ pub fn forward_dynamics(
     dq: &JointVector,
     tau_minus_d: &JointVector,
 ) -> Result<(), NotPositiveDefinite> {
-    compute_angles(model, data, q);
-    mass_matrix(model, data);
-    coriolis_torque(model, data, dq);
-    gravity_torque(model, data);
+    with_dof!(model.dof(), forward_dynamics_n(model, data, q, dq, tau_minus_d))
+}
+
+#[inline(always)]
+fn forward_dynamics_n<const N: usize>(
+    model: &ArmModel,
+    data: &mut ArmData,
+    q: &JointVector,
+    dq: &JointVector,
+    tau_minus_d: &JointVector,
+) -> Result<(), NotPositiveDefinite> {
+    compute_angles_n::<N>(model, data, q);
+    mass_matrix_n::<N>(model, data);
+    coriolis_torque_n::<N>(model, data, dq);
+    gravity_torque_n::<N>(model, data);
     let mut rhs = ZERO_VECTOR;
-    for j in 0..model.dof() {
+    for j in 0..N {
         rhs[j] = tau_minus_d[j] - data.coriolis_torque[j] - data.gravity[j];
     }
-    cholesky_solve(model.dof(), &data.mass, &rhs, &mut data.acceleration)
+    cholesky_solve_n::<N>(&data.mass, &rhs, &mut data.acceleration)
 }
 
 /// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance).

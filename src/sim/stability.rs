@@ -47,8 +47,13 @@ pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
         arm::mass_matrix(model, &mut data);
         return data.mass[0][0];
     }
-    // About 20 000 configurations whatever n is: 20 000 points per dimension for 1, 141 for 2, ...
-    let per_dim = ((20_000f64).powf(1.0 / dims as f64).floor() as usize).max(4);
+    // A fine grid for the 2-link arm (M depends on q2 alone: 0.5 degree steps), about 4 000
+    // configurations for more links (64 per angle for 3, 16 for 4, ...).
+    let per_dim = if dims == 1 {
+        720
+    } else {
+        ((4_096f64).powf(1.0 / dims as f64).floor() as usize).max(4)
+    };
     let total = per_dim.pow(dims as u32);
     let mut data = ArmData::new(model);
     let mut q: JointVector = ZERO_VECTOR;
