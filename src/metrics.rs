@@ -29,7 +29,8 @@ pub struct Metrics {
     pub chattering_index: Vec<f64>,
     /// RMS of d_hat - d after 1 s, N m; null for laws without an observer.
     pub rms_dhat_error_after_1s: Option<Vec<f64>>,
-    /// ||s||_2 / ||d - d_hat||_2 over the horizon (vector norms); null if the denominator is 0.
+    /// ||s||_2 / ||d - d_hat||_2 over the horizon (vector norms); null when there is nothing to
+    /// attenuate (RMS of d - d_hat below 1e-9 N m: round-off, e.g. no disturbance and no estimate).
     pub l2_gain: Option<f64>,
     /// The attenuation level lambda the L2 laws are designed for; null for the baselines.
     pub l2_gain_target: Option<f64>,
@@ -64,7 +65,11 @@ pub struct MetricsAccumulator {
     dhat_samples: u64,
     sliding2: f64,
     residual2: f64,
+    sample_count: u64,
 }
+
+/// Below this RMS of `d - d_hat` (N m) the L2-gain ratio is round-off over round-off.
+const MIN_RESIDUAL_RMS: f64 = 1e-9;
 
 impl MetricsAccumulator {
     pub fn new(
@@ -99,6 +104,7 @@ impl MetricsAccumulator {
             dhat_samples: 0,
             sliding2: 0.0,
             residual2: 0.0,
+            sample_count: 0,
         }
     }
 
@@ -147,6 +153,7 @@ impl MetricsAccumulator {
         if !self.covers(step) {
             return;
         }
+        self.sample_count += 1;
         let observed = step >= self.observer_step;
         if observed {
             self.dhat_samples += 1;
@@ -187,7 +194,9 @@ impl MetricsAccumulator {
                     .map(|s| (s / self.dhat_samples as f64).sqrt())
                     .collect()
             }),
-            l2_gain: (self.residual2 > 0.0).then(|| (self.sliding2 / self.residual2).sqrt()),
+            l2_gain: (self.sample_count > 0
+                && self.residual2 / self.sample_count as f64 > MIN_RESIDUAL_RMS * MIN_RESIDUAL_RMS)
+                .then(|| (self.sliding2 / self.residual2).sqrt()),
             l2_gain_target: self.l2_target,
             simulated_seconds: simulated,
             sim_seconds_per_wall_second: if wall_seconds > 0.0 {

@@ -1,0 +1,131 @@
+//! Physics invariants of the arm on random arms and states (proptest).
+
+use fuzzyarm::linalg::{JointMatrix, JointVector, ZERO_VECTOR, smallest_eigenvalue};
+use fuzzyarm::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use proptest::prelude::*;
+
+fn link() -> impl Strategy<Value = LinkParameters> {
+    (0.1..5.0f64, 0.2..2.0f64, 0.0..1.0f64, 0.0..0.5f64).prop_map(|(mass, length, com, inertia)| {
+        LinkParameters {
+            mass,
+            length,
+            com: com * length,
+            // Keep inertia about the joint positive even with com = 0.
+            inertia: inertia * mass * length * length + 1e-3,
+        }
+    })
+}
+
+fn arm_and_state() -> impl Strategy<Value = (ArmModel, JointVector, JointVector)> {
+    (1usize..=6).prop_flat_map(|n| {
+        (
+            proptest::collection::vec(link(), n),
+            0.0..10.0f64,
+            proptest::collection::vec(-4.0..4.0f64, n),
+            proptest::collection::vec(-3.0..3.0f64, n),
+        )
+            .prop_map(|(links, gravity, q, dq)| {
+                (
+                    ArmModel::new(&links, gravity).unwrap(),
+                    fuzzyarm::linalg::vector_from_slice(&q),
+                    fuzzyarm::linalg::vector_from_slice(&dq),
+                )
+            })
+    })
+}
+
+fn mass_at(model: &ArmModel, q: &JointVector) -> JointMatrix {
+    let mut data = ArmData::new(model);
+    arm::compute_angles(model, &mut data, q);
+    arm::mass_matrix(model, &mut data);
+    data.mass
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn mass_matrix_is_symmetric_positive_definite((model, q, _dq) in arm_and_state()) {
+        let n = model.dof();
+        let m = mass_at(&model, &q);
+        for j in 0..n {
+            for k in 0..n {
+                prop_assert!((m[j][k] - m[k][j]).abs() <= 1e-12 * m[j][j].abs().max(1.0));
+            }
+        }
+        prop_assert!(smallest_eigenvalue(n, &m) > 0.0);
+    }
+
+    #[test]
+    fn m_dot_minus_two_c_is_skew_symmetric((model, q, dq) in arm_and_state()) {
+        let n = model.dof();
+        let mut data = ArmData::new(&model);
+        arm::compute_angles(&model, &mut data, &q);
+        arm::coriolis_matrix(&model, &mut data, &dq);
+        arm::coriolis_torque(&model, &mut data, &dq);
+        let m_dot = arm::mass_matrix_derivative(&model, &data, &dq);
+        // M' from the model agrees with a central difference along q'.
+        let h = 1e-6;
+        let mut ahead = q;
+        let mut behind = q;
+        for j in 0..n {
+            ahead[j] += h * dq[j];
+            behind[j] -= h * dq[j];
+        }
+        let (m_ahead, m_behind) = (mass_at(&model, &ahead), mass_at(&model, &behind));
+        let scale = m_dot.iter().flatten().fold(1.0f64, |a, b| a.max(b.abs()));
+        for j in 0..n {
+            for k in 0..n {
+                let numeric = (m_ahead[j][k] - m_behind[j][k]) / (2.0 * h);
+                prop_assert!((numeric - m_dot[j][k]).abs() < 1e-6 * scale);
+                let skew = (m_dot[j][k] - 2.0 * data.coriolis[j][k]) + (m_dot[k][j] - 2.0 * data.coriolis[k][j]);
+                prop_assert!(skew.abs() < 1e-11 * scale, "N + N' = {skew} at ({j}, {k})");
+            }
+            // C q' formed from the matrix equals the matrix-free version.
+            let from_matrix: f64 = (0..n).map(|k| data.coriolis[j][k] * dq[k]).sum();
+            prop_assert!((from_matrix - data.coriolis_torque[j]).abs() < 1e-11 * scale.max(1.0) * 10.0);
+        }
+    }
+
+    #[test]
+    fn energy_is_conserved_without_torque_or_friction((model, q, dq) in arm_and_state()) {
+        // Free motion under gravity, RK4 at 1e-4 s for 0.5 s: E = T + V must stay constant to
+        // the integrator's accuracy (error ~ dt^4 per unit time; 1e-7 relative is generous
+        // for these rates yet a sign error in C or G shows up as 1e-2 or more).
+        let n = model.dof();
+        let mut data = ArmData::new(&model);
+        let energy = |data: &mut ArmData, q: &JointVector, dq: &JointVector| {
+            arm::compute_angles(&model, data, q);
+            arm::mass_matrix(&model, data);
+            arm::kinetic_energy(&model, data, dq) + arm::potential_energy(&model, data)
+        };
+        let accel = |data: &mut ArmData, q: &JointVector, dq: &JointVector| {
+            arm::forward_dynamics(&model, data, q, dq, &ZERO_VECTOR).unwrap();
+            data.acceleration
+        };
+        let e0 = energy(&mut data, &q, &dq);
+        let scale = e0.abs() + arm::kinetic_energy(&model, &data, &dq) + model.gravity() * 10.0 + 1.0;
+        let (mut q, mut dq) = (q, dq);
+        let dt = 1e-4;
+        for _ in 0..5000 {
+            let a1 = accel(&mut data, &q, &dq);
+            let step = |base: &JointVector, slope: &JointVector, h: f64| {
+                let mut out = *base;
+                for j in 0..n { out[j] += h * slope[j]; }
+                out
+            };
+            let (q2, v2) = (step(&q, &dq, dt / 2.0), step(&dq, &a1, dt / 2.0));
+            let a2 = accel(&mut data, &q2, &v2);
+            let (q3, v3) = (step(&q, &v2, dt / 2.0), step(&dq, &a2, dt / 2.0));
+            let a3 = accel(&mut data, &q3, &v3);
+            let (q4, v4) = (step(&q, &v3, dt), step(&dq, &a3, dt));
+            let a4 = accel(&mut data, &q4, &v4);
+            for j in 0..n {
+                q[j] += dt / 6.0 * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
+                dq[j] += dt / 6.0 * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
+            }
+        }
+        let e1 = energy(&mut data, &q, &dq);
+        prop_assert!((e1 - e0).abs() < 1e-7 * scale, "E drifted from {e0} to {e1}");
+    }
+}

@@ -1,0 +1,97 @@
+//! The incremental Simulation API the app drives frame by frame.
+
+use fuzzyarm::control::ControllerKind::{self, *};
+use fuzzyarm::sim::{Signal, Simulation, run};
+
+fn friction() -> fuzzyarm::Config {
+    fuzzyarm::presets::load("paper-friction").unwrap()
+}
+
+#[test]
+fn stepping_in_chunks_gives_the_batch_result() {
+    let config = friction();
+    for kind in [Proposed, Conventional, Smc] {
+        let batch = run(&config, kind).unwrap();
+        let mut incremental = Simulation::new(&config, kind).unwrap();
+        let mut taken = 0;
+        for chunk in [1u64, 7, 333, 1000, 12_345].iter().cycle() {
+            if incremental.horizon_reached() {
+                break;
+            }
+            taken += incremental.step(*chunk.min(&(100_000 - taken))).unwrap();
+        }
+        assert_eq!(taken, 100_000);
+        let (a, b) = (&batch.metrics, incremental.metrics());
+        assert_eq!(a.max_abs_e, b.max_abs_e, "{kind}");
+        assert_eq!(a.rms_dhat_error_after_1s, b.rms_dhat_error_after_1s);
+        assert_eq!(batch.recorder.len(), incremental.recorder().len());
+        let last = |r: &fuzzyarm::sim::Recorder| r.row(r.len() - 1).to_vec();
+        assert_eq!(last(&batch.recorder), last(incremental.recorder()));
+    }
+}
+
+#[test]
+fn reset_returns_to_t0_and_reproduces_the_run() {
+    let config = friction();
+    let mut simulation = Simulation::new(&config, Proposed).unwrap();
+    simulation.step(5000).unwrap();
+    let first = simulation.metrics();
+    simulation.step(5000).unwrap();
+    simulation.reset();
+    assert_eq!(simulation.time(), 0.0);
+    assert!(simulation.recorder().is_empty());
+    assert_eq!(simulation.controller().weight_norm(), 0.0);
+    simulation.step(5000).unwrap();
+    assert_eq!(simulation.metrics().max_abs_e, first.max_abs_e);
+}
+
+fn steady_error(kind: ControllerKind, c: f64) -> f64 {
+    let config = friction();
+    let mut simulation = Simulation::new(&config, kind).unwrap();
+    simulation.step(20_000).unwrap();
+    let changed = config.with_override(&format!("control.c={c}")).unwrap();
+    let restarted = simulation.update_config(&changed).unwrap();
+    assert!(!restarted, "a gain change applies live");
+    assert_eq!(simulation.time(), 2.0, "live change keeps the state");
+    simulation.step(30_000).unwrap();
+    let e: Vec<f64> = simulation.recorder().values(Signal::Joint(2, 0)).collect();
+    e[e.len() - 1000..].iter().fold(0.0, |a, b| a.max(b.abs()))
+}
+
+#[test]
+fn a_live_gain_change_changes_the_trajectory() {
+    // Steady error under friction is about F / (k c): doubling c halves it.
+    let (base, doubled) = (steady_error(L2, 20.0), steady_error(L2, 40.0));
+    let ratio = base / doubled;
+    assert!((1.6..2.4).contains(&ratio), "steady error ratio {ratio} for c 20 -> 40");
+}
+
+#[test]
+fn structural_changes_restart_and_bad_ones_change_nothing() {
+    let config = friction();
+    let mut simulation = Simulation::new(&config, Proposed).unwrap();
+    simulation.step(1000).unwrap();
+    let more_rules = config.with_override("control.observer.memberships=7").unwrap();
+    assert!(simulation.update_config(&more_rules).unwrap(), "memberships need a restart");
+    assert_eq!(simulation.time(), 0.0);
+    simulation.step(1000).unwrap();
+    let mut bad = more_rules.clone();
+    bad.control.l2.lambda = -0.5;
+    let error = simulation.update_config(&bad).unwrap_err().to_string();
+    assert!(error.contains("control.l2.lambda"), "{error}");
+    assert_eq!(simulation.config(), &more_rules, "a rejected config is not half-applied");
+    assert_eq!(simulation.time(), 0.1);
+}
+
+#[test]
+fn live_friction_change_applies_to_the_plant() {
+    let config = friction();
+    let mut with = Simulation::new(&config, L2).unwrap();
+    let mut without = Simulation::new(&config, L2).unwrap();
+    let frictionless = config.with_override("plant.friction.coulomb=0").unwrap();
+    assert!(!without.update_config(&frictionless).unwrap());
+    with.step(30_000).unwrap();
+    without.step(30_000).unwrap();
+    let steady = |s: &Simulation| s.recorder().values(Signal::Joint(2, 0)).skip(2000).fold(0.0, |a: f64, b| a.max(b.abs()));
+    assert!(steady(&without) < 0.01 * steady(&with));
+}
