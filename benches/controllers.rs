@@ -12,7 +12,10 @@ use std::time::Duration;
 fn ten_seconds(c: &mut Criterion) {
     let config = fuzzyarm::presets::load("paper-friction").unwrap();
     let mut group = c.benchmark_group("paper-friction 10 s");
-    group.sample_size(10).measurement_time(Duration::from_secs(4)).warm_up_time(Duration::from_secs(1));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(4))
+        .warm_up_time(Duration::from_secs(1));
     for kind in ControllerKind::ALL {
         group.bench_function(kind.name(), |b| {
             b.iter(|| {
@@ -25,8 +28,18 @@ fn ten_seconds(c: &mut Criterion) {
     // The plain formula (exp per membership function, full normalising sum), for the ratio.
     for kind in [ControllerKind::Proposed, ControllerKind::Conventional] {
         group.bench_function(format!("{}-plain-basis", kind.name()), |b| {
-            let options = SimulationOptions { basis: BasisEvaluation::Reference, ..Default::default() };
-            b.iter(|| black_box(run_with(black_box(&config), kind, options).unwrap().metrics.max_abs_e[0]))
+            let options = SimulationOptions {
+                basis: BasisEvaluation::Reference,
+                ..Default::default()
+            };
+            b.iter(|| {
+                black_box(
+                    run_with(black_box(&config), kind, options)
+                        .unwrap()
+                        .metrics
+                        .max_abs_e[0],
+                )
+            })
         });
     }
     group.finish();

@@ -114,33 +114,171 @@ use Measure::{Ratio, Single};
 
 /// Section 4.1: no disturbance.
 pub const NOMINAL_CLAIMS: &[Claim] = &[
-    claim("4.1", "PD overshoot about 0.1 rad (max |e|)", Single(Pd, MaxAbsE), None, About(0.1)),
-    claim("4.1", "SMC overshoot about 0.03 rad (max |e|)", Single(Smc, MaxAbsE), None, About(0.03)),
-    claim("4.1", "proposed overshoot about 0.01 rad (max |e|)", Single(Proposed, MaxAbsE), None, AtMost(0.01)),
-    claim("4.1", "proposed 10x more accurate than PD (max |e|)", Ratio(Pd, Proposed, MaxAbsE), None, RatioAtLeast(10.0)),
-    claim("4.1", "proposed 3.3x more accurate than SMC (max |e|)", Ratio(Smc, Proposed, MaxAbsE), None, RatioAtLeast(3.3)),
-    claim("4.1", "proposed steady precision 5e-5 rad (max |e| after 2 s)", Single(Proposed, MaxAbsEAfter2s), None, AtMost(5e-5)),
-    claim("4.1", "proposed steady torque amplitude within 10 N m", Single(Proposed, TorqueAmplitudeAfter2s), None, Bound(10.0)),
-    claim("4.1", "proposed steady torque amplitude 1/5 of PD's", Ratio(Pd, Proposed, TorqueAmplitudeAfter2s), None, RatioAtLeast(5.0)),
-    claim("4.1", "proposed steady torque amplitude 1/40 of SMC's", Ratio(Smc, Proposed, TorqueAmplitudeAfter2s), None, RatioAtLeast(40.0)),
+    claim(
+        "4.1",
+        "PD overshoot about 0.1 rad (max |e|)",
+        Single(Pd, MaxAbsE),
+        None,
+        About(0.1),
+    ),
+    claim(
+        "4.1",
+        "SMC overshoot about 0.03 rad (max |e|)",
+        Single(Smc, MaxAbsE),
+        None,
+        About(0.03),
+    ),
+    claim(
+        "4.1",
+        "proposed overshoot about 0.01 rad (max |e|)",
+        Single(Proposed, MaxAbsE),
+        None,
+        AtMost(0.01),
+    ),
+    claim(
+        "4.1",
+        "proposed 10x more accurate than PD (max |e|)",
+        Ratio(Pd, Proposed, MaxAbsE),
+        None,
+        RatioAtLeast(10.0),
+    ),
+    claim(
+        "4.1",
+        "proposed 3.3x more accurate than SMC (max |e|)",
+        Ratio(Smc, Proposed, MaxAbsE),
+        None,
+        RatioAtLeast(3.3),
+    ),
+    claim(
+        "4.1",
+        "proposed steady precision 5e-5 rad (max |e| after 2 s)",
+        Single(Proposed, MaxAbsEAfter2s),
+        None,
+        AtMost(5e-5),
+    ),
+    claim(
+        "4.1",
+        "proposed steady torque amplitude within 10 N m",
+        Single(Proposed, TorqueAmplitudeAfter2s),
+        None,
+        Bound(10.0),
+    ),
+    claim(
+        "4.1",
+        "proposed steady torque amplitude 1/5 of PD's",
+        Ratio(Pd, Proposed, TorqueAmplitudeAfter2s),
+        None,
+        RatioAtLeast(5.0),
+    ),
+    claim(
+        "4.1",
+        "proposed steady torque amplitude 1/40 of SMC's",
+        Ratio(Smc, Proposed, TorqueAmplitudeAfter2s),
+        None,
+        RatioAtLeast(40.0),
+    ),
 ];
 
 /// Section 4.2: Coulomb friction 30 sgn(q').
 pub const FRICTION_CLAIMS: &[Claim] = &[
-    claim("4.2", "SMC max position error joint 1: 0.125 rad", Single(Smc, MaxAbsE), Some(0), About(0.125)),
-    claim("4.2", "SMC max position error joint 2: 0.1155 rad", Single(Smc, MaxAbsE), Some(1), About(0.1155)),
-    claim("4.2", "proposed max position error joint 1: 6e-3 rad", Single(Proposed, MaxAbsE), Some(0), AtMost(6e-3)),
-    claim("4.2", "proposed max position error joint 2: 9.5e-3 rad", Single(Proposed, MaxAbsE), Some(1), AtMost(9.5e-3)),
-    claim("4.2", "position error 1/20 of SMC's, joint 1", Ratio(Smc, Proposed, MaxAbsE), Some(0), RatioAtLeast(20.0)),
-    claim("4.2", "position error 1/11 of SMC's, joint 2", Ratio(Smc, Proposed, MaxAbsE), Some(1), RatioAtLeast(11.0)),
-    claim("4.2", "SMC velocity error after 0.15 s, joint 1: 0.6 rad/s", Single(Smc, MaxAbsDeAfterSettle), Some(0), About(0.6)),
-    claim("4.2", "SMC velocity error after 0.15 s, joint 2: 0.65 rad/s", Single(Smc, MaxAbsDeAfterSettle), Some(1), About(0.65)),
-    claim("4.2", "proposed velocity error after 0.15 s: 0.07 rad/s", Single(Proposed, MaxAbsDeAfterSettle), None, AtMost(0.07)),
-    claim("4.2", "velocity error 8.57x smaller than SMC's, joint 1", Ratio(Smc, Proposed, MaxAbsDeAfterSettle), Some(0), RatioAtLeast(8.57)),
-    claim("4.2", "velocity error 9.57x smaller than SMC's, joint 2", Ratio(Smc, Proposed, MaxAbsDeAfterSettle), Some(1), RatioAtLeast(9.57)),
-    claim("4.2", "adaptive observer 4x more accurate than conventional (RMS d_hat - d)", Ratio(Conventional, Proposed, RmsDhatError), None, RatioAtLeast(4.0)),
-    claim("4.2", "peak torque 6x lower than SMC's", Ratio(Smc, Proposed, PeakAbsTau), None, RatioAtLeast(6.0)),
-    claim("4.2", "smooth control: chattering index 10x below SMC's", Ratio(Smc, Proposed, Chattering), None, RatioAtLeast(10.0)),
+    claim(
+        "4.2",
+        "SMC max position error joint 1: 0.125 rad",
+        Single(Smc, MaxAbsE),
+        Some(0),
+        About(0.125),
+    ),
+    claim(
+        "4.2",
+        "SMC max position error joint 2: 0.1155 rad",
+        Single(Smc, MaxAbsE),
+        Some(1),
+        About(0.1155),
+    ),
+    claim(
+        "4.2",
+        "proposed max position error joint 1: 6e-3 rad",
+        Single(Proposed, MaxAbsE),
+        Some(0),
+        AtMost(6e-3),
+    ),
+    claim(
+        "4.2",
+        "proposed max position error joint 2: 9.5e-3 rad",
+        Single(Proposed, MaxAbsE),
+        Some(1),
+        AtMost(9.5e-3),
+    ),
+    claim(
+        "4.2",
+        "position error 1/20 of SMC's, joint 1",
+        Ratio(Smc, Proposed, MaxAbsE),
+        Some(0),
+        RatioAtLeast(20.0),
+    ),
+    claim(
+        "4.2",
+        "position error 1/11 of SMC's, joint 2",
+        Ratio(Smc, Proposed, MaxAbsE),
+        Some(1),
+        RatioAtLeast(11.0),
+    ),
+    claim(
+        "4.2",
+        "SMC velocity error after 0.15 s, joint 1: 0.6 rad/s",
+        Single(Smc, MaxAbsDeAfterSettle),
+        Some(0),
+        About(0.6),
+    ),
+    claim(
+        "4.2",
+        "SMC velocity error after 0.15 s, joint 2: 0.65 rad/s",
+        Single(Smc, MaxAbsDeAfterSettle),
+        Some(1),
+        About(0.65),
+    ),
+    claim(
+        "4.2",
+        "proposed velocity error after 0.15 s: 0.07 rad/s",
+        Single(Proposed, MaxAbsDeAfterSettle),
+        None,
+        AtMost(0.07),
+    ),
+    claim(
+        "4.2",
+        "velocity error 8.57x smaller than SMC's, joint 1",
+        Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
+        Some(0),
+        RatioAtLeast(8.57),
+    ),
+    claim(
+        "4.2",
+        "velocity error 9.57x smaller than SMC's, joint 2",
+        Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
+        Some(1),
+        RatioAtLeast(9.57),
+    ),
+    claim(
+        "4.2",
+        "adaptive observer 4x more accurate than conventional (RMS d_hat - d)",
+        Ratio(Conventional, Proposed, RmsDhatError),
+        None,
+        RatioAtLeast(4.0),
+    ),
+    claim(
+        "4.2",
+        "peak torque 6x lower than SMC's",
+        Ratio(Smc, Proposed, PeakAbsTau),
+        None,
+        RatioAtLeast(6.0),
+    ),
+    claim(
+        "4.2",
+        "smooth control: chattering index 10x below SMC's",
+        Ratio(Smc, Proposed, Chattering),
+        None,
+        RatioAtLeast(10.0),
+    ),
 ];
 
 /// The claims that belong to a shipped scenario, by preset name.
@@ -175,7 +313,10 @@ pub fn evaluate(claims: &[Claim], runs: &[(ControllerKind, Option<&Metrics>)]) -
                 }
             };
             let (paper, holds): (String, Box<dyn Fn(f64) -> bool>) = match claim.expectation {
-                About(x) => (format!("about {x}"), Box::new(move |m| m >= x / SLACK && m <= x * SLACK)),
+                About(x) => (
+                    format!("about {x}"),
+                    Box::new(move |m| m >= x / SLACK && m <= x * SLACK),
+                ),
                 AtMost(x) => (format!("{x}"), Box::new(move |m| m <= x * SLACK)),
                 Bound(x) => (format!("<= {x}"), Box::new(move |m| m <= x)),
                 RatioAtLeast(r) => (format!("{r}x"), Box::new(move |m| m >= r / SLACK)),
@@ -228,7 +369,10 @@ mod tests {
         // 0.2 is within a factor 2 of 0.125.
         assert_eq!(by_text("SMC max position error joint 1").verdict, "held");
         // 0.02 > 2 x 6e-3.
-        assert_eq!(by_text("proposed max position error joint 1").verdict, "not held");
+        assert_eq!(
+            by_text("proposed max position error joint 1").verdict,
+            "not held"
+        );
         // ratio 10 >= 20 / 2.
         assert_eq!(by_text("1/20").verdict, "held");
         assert_eq!(by_text("1/11").verdict, "held");

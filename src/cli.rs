@@ -176,7 +176,12 @@ pub fn run(cli: Cli) -> Result<()> {
                 "{}: valid ({} joints, controllers: {})",
                 file.display(),
                 config.dof(),
-                config.controllers.iter().map(|k| k.name()).collect::<Vec<_>>().join(", ")
+                config
+                    .controllers
+                    .iter()
+                    .map(|k| k.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
             );
             Ok(())
         }
@@ -189,7 +194,10 @@ pub fn run(cli: Cli) -> Result<()> {
     }
 }
 
-fn write_file(path: &Path, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<()> {
+fn write_file(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
     let file =
         std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
     let mut out = std::io::BufWriter::new(file);
@@ -212,7 +220,10 @@ fn print_run_notes(run: &RunOutput) {
         eprintln!("warning ({}): {warning}", run.kind);
     }
     if let Some(divergence) = &run.divergence {
-        eprintln!("{}: {divergence}; the figures cover the time before it", run.kind);
+        eprintln!(
+            "{}: {divergence}; the figures cover the time before it",
+            run.kind
+        );
     }
 }
 
@@ -254,12 +265,20 @@ fn simulate(
 }
 
 fn scenario_name(config: &Config) -> &str {
-    if config.name.is_empty() { "(unnamed)" } else { &config.name }
+    if config.name.is_empty() {
+        "(unnamed)"
+    } else {
+        &config.name
+    }
 }
 
 /// Per-joint values as `1.23e-2 / 4.56e-3`.
 fn joints(values: &[f64]) -> String {
-    values.iter().map(|v| format!("{v:.3e}")).collect::<Vec<_>>().join(" / ")
+    values
+        .iter()
+        .map(|v| format!("{v:.3e}"))
+        .collect::<Vec<_>>()
+        .join(" / ")
 }
 
 /// Whether `config` is the shipped preset of the same name, unchanged.
@@ -267,12 +286,19 @@ fn is_unchanged_preset(config: &Config) -> bool {
     presets::load(&config.name).is_ok_and(|preset| preset == *config)
 }
 
+/// Formats one metric of a run for the comparison table.
+type MetricCell = fn(&fuzzyarm::Metrics) -> String;
+
 fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     let runs: Vec<RunOutput> = ControllerKind::ALL
         .par_iter()
         .map(|&kind| sim::run(config, kind))
         .collect::<Result<_, _>>()?;
-    println!("scenario: {}  ({})", scenario_name(config), config.description);
+    println!(
+        "scenario: {}  ({})",
+        scenario_name(config),
+        config.description
+    );
     println!(
         "dt = {} s, {:?} control, period {} s, horizon {} s; per-joint values as joint 1 / joint 2 / ...\n",
         config.simulation.dt,
@@ -283,16 +309,20 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     for run in &runs {
         print_run_notes(run);
     }
-    let rows: [(&str, fn(&fuzzyarm::Metrics) -> String); 11] = [
+    let rows: [(&str, MetricCell); 11] = [
         ("max |e| (rad)", |m| joints(&m.max_abs_e)),
-        ("max |e'| after settle (rad/s)", |m| joints(&m.max_abs_de_after_settle)),
+        ("max |e'| after settle (rad/s)", |m| {
+            joints(&m.max_abs_de_after_settle)
+        }),
         ("RMS e (rad)", |m| joints(&m.rms_e)),
         ("max |e| after 2 s (rad)", |m| joints(&m.max_abs_e_after_2s)),
         ("peak |tau| (N m)", |m| joints(&m.peak_abs_tau)),
         ("tau p-p after 2 s (N m)", |m| joints(&m.tau_pp_after_2s)),
         ("chattering (N m/s)", |m| joints(&m.chattering_index)),
         ("RMS d_hat - d after 1 s (N m)", |m| {
-            m.rms_dhat_error_after_1s.as_deref().map_or("-".into(), joints)
+            m.rms_dhat_error_after_1s
+                .as_deref()
+                .map_or("-".into(), joints)
         }),
         ("L2 gain ||s|| / ||d - d_hat||", |m| {
             m.l2_gain.map_or("-".into(), |g| format!("{g:.3e}"))
@@ -300,7 +330,9 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
         ("L2 target lambda", |m| {
             m.l2_gain_target.map_or("-".into(), |g| format!("{g}"))
         }),
-        ("sim s / wall s", |m| format!("{:.0}", m.sim_seconds_per_wall_second)),
+        ("sim s / wall s", |m| {
+            format!("{:.0}", m.sim_seconds_per_wall_second)
+        }),
     ];
     let width = 22;
     print!("{:32}", "");
@@ -325,14 +357,26 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     if results.is_empty() {
         println!("\nThe paper reports no figures for this scenario.");
     } else {
-        println!("\nThe paper's claims beside the measurement (held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one):", claims::SLACK, claims::SLACK);
+        println!(
+            "\nThe paper's claims beside the measurement (held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one):",
+            claims::SLACK,
+            claims::SLACK
+        );
         if !is_unchanged_preset(config) {
-            println!("(this configuration differs from the shipped preset; the paper's figures refer to the preset)");
+            println!(
+                "(this configuration differs from the shipped preset; the paper's figures refer to the preset)"
+            );
         }
-        println!("{:5} {:70} {:>12} {:>12}  verdict", "sec.", "claim", "paper", "measured");
+        println!(
+            "{:5} {:70} {:>12} {:>12}  verdict",
+            "sec.", "claim", "paper", "measured"
+        );
         for r in &results {
             let measured = r.measured.map_or("-".to_string(), |m| format!("{m:.3e}"));
-            println!("{:5} {:70} {:>12} {:>12}  {}", r.section, r.claim, r.paper, measured, r.verdict);
+            println!(
+                "{:5} {:70} {:>12} {:>12}  {}",
+                r.section, r.claim, r.paper, measured, r.verdict
+            );
         }
         let held = results.iter().filter(|r| r.verdict == "held").count();
         println!(
@@ -362,10 +406,16 @@ fn claims_for_runs(config: &Config, runs: &[RunOutput]) -> Vec<ClaimResult> {
 fn dynamics(config: &Config, q: &[f64], dq: &[f64], plant: bool, as_json: bool) -> Result<()> {
     let n = config.dof();
     if q.len() != n {
-        bail!("--q: needs {n} comma-separated values (one per joint), got {}", q.len());
+        bail!(
+            "--q: needs {n} comma-separated values (one per joint), got {}",
+            q.len()
+        );
     }
     if !dq.is_empty() && dq.len() != n {
-        bail!("--dq: needs {n} comma-separated values (one per joint), got {}", dq.len());
+        bail!(
+            "--dq: needs {n} comma-separated values (one per joint), got {}",
+            dq.len()
+        );
     }
     if let Some(v) = q.iter().chain(dq).find(|v| !v.is_finite()) {
         bail!("--q/--dq: values must be finite, got {v}");
@@ -375,7 +425,14 @@ fn dynamics(config: &Config, q: &[f64], dq: &[f64], plant: bool, as_json: bool) 
     } else {
         ArmModel::new(&config.arm.links, config.arm.gravity)?
     };
-    let (q, dq) = (vector_from_slice(q), if dq.is_empty() { ZERO_VECTOR } else { vector_from_slice(dq) });
+    let (q, dq) = (
+        vector_from_slice(q),
+        if dq.is_empty() {
+            ZERO_VECTOR
+        } else {
+            vector_from_slice(dq)
+        },
+    );
     let mut data = ArmData::new(&model);
     arm::compute_angles(&model, &mut data, &q);
     arm::mass_matrix(&model, &mut data);
@@ -384,19 +441,39 @@ fn dynamics(config: &Config, q: &[f64], dq: &[f64], plant: bool, as_json: bool) 
     let matrix = |m: &fuzzyarm::linalg::JointMatrix| -> Vec<Vec<f64>> {
         (0..n).map(|j| m[j][..n].to_vec()).collect()
     };
-    let (mass, coriolis, gravity) = (matrix(&data.mass), matrix(&data.coriolis), data.gravity[..n].to_vec());
+    let (mass, coriolis, gravity) = (
+        matrix(&data.mass),
+        matrix(&data.coriolis),
+        data.gravity[..n].to_vec(),
+    );
     if as_json {
-        println!("{:#}", json!({"q": &q[..n], "dq": &dq[..n], "M": mass, "C": coriolis, "G": gravity}));
+        println!(
+            "{:#}",
+            json!({"q": &q[..n], "dq": &dq[..n], "M": mass, "C": coriolis, "G": gravity})
+        );
     } else {
         let print_matrix = |name: &str, rows: &[Vec<f64>]| {
             println!("{name} =");
             for row in rows {
-                println!("  [{}]", row.iter().map(|v| format!("{v:>20.15}")).collect::<Vec<_>>().join(", "));
+                println!(
+                    "  [{}]",
+                    row.iter()
+                        .map(|v| format!("{v:>20.15}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
             }
         };
         print_matrix("M(q)", &mass);
         print_matrix("C(q, q')", &coriolis);
-        println!("G(q) =\n  [{}]", gravity.iter().map(|v| format!("{v:>20.15}")).collect::<Vec<_>>().join(", "));
+        println!(
+            "G(q) =\n  [{}]",
+            gravity
+                .iter()
+                .map(|v| format!("{v:>20.15}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
     }
     Ok(())
 }
@@ -418,7 +495,11 @@ fn split_values(text: &str) -> Vec<String> {
         current.push(ch);
     }
     values.push(current);
-    values.into_iter().map(|v| v.trim().to_string()).filter(|v| !v.is_empty()).collect()
+    values
+        .into_iter()
+        .map(|v| v.trim().to_string())
+        .filter(|v| !v.is_empty())
+        .collect()
 }
 
 fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Result<()> {
@@ -467,8 +548,20 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
     progress.finish_and_clear();
 
     let n = config.dof();
-    let metric_names = ["max_abs_e", "max_abs_de_after_settle", "rms_e", "max_abs_e_after_2s", "peak_abs_tau", "tau_pp_after_2s", "chattering_index", "rms_dhat_error_after_1s"];
-    let diverged = runs.iter().filter(|(_, run)| run.divergence.is_some()).count();
+    let metric_names = [
+        "max_abs_e",
+        "max_abs_de_after_settle",
+        "rms_e",
+        "max_abs_e_after_2s",
+        "peak_abs_tau",
+        "tau_pp_after_2s",
+        "chattering_index",
+        "rms_dhat_error_after_1s",
+    ];
+    let diverged = runs
+        .iter()
+        .filter(|(_, run)| run.divergence.is_some())
+        .count();
     write_file(csv, |out| {
         let mut header: Vec<String> = axes.iter().map(|(path, _)| path.clone()).collect();
         header.push("diverged_at".into());
@@ -478,16 +571,46 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
         writeln!(out, "{}", header.join(","))?;
         for (labels, run) in &runs {
             let m = &run.metrics;
-            let mut row: Vec<String> = labels.iter().map(|l| format!("\"{}\"", l.replace('"', "'"))).collect();
-            row.push(run.divergence.as_ref().map_or(String::new(), |d| d.time.to_string()));
-            let dhat = m.rms_dhat_error_after_1s.clone().unwrap_or_else(|| vec![f64::NAN; n]);
-            for values in [&m.max_abs_e, &m.max_abs_de_after_settle, &m.rms_e, &m.max_abs_e_after_2s, &m.peak_abs_tau, &m.tau_pp_after_2s, &m.chattering_index, &dhat] {
-                row.extend(values.iter().map(|v| if v.is_nan() { String::new() } else { v.to_string() }));
+            let mut row: Vec<String> = labels
+                .iter()
+                .map(|l| format!("\"{}\"", l.replace('"', "'")))
+                .collect();
+            row.push(
+                run.divergence
+                    .as_ref()
+                    .map_or(String::new(), |d| d.time.to_string()),
+            );
+            let dhat = m
+                .rms_dhat_error_after_1s
+                .clone()
+                .unwrap_or_else(|| vec![f64::NAN; n]);
+            for values in [
+                &m.max_abs_e,
+                &m.max_abs_de_after_settle,
+                &m.rms_e,
+                &m.max_abs_e_after_2s,
+                &m.peak_abs_tau,
+                &m.tau_pp_after_2s,
+                &m.chattering_index,
+                &dhat,
+            ] {
+                row.extend(values.iter().map(|v| {
+                    if v.is_nan() {
+                        String::new()
+                    } else {
+                        v.to_string()
+                    }
+                }));
             }
             writeln!(out, "{}", row.join(","))?;
         }
         Ok(())
     })?;
-    println!("{} runs of {} written to {} ({diverged} diverged)", runs.len(), kind.name(), csv.display());
+    println!(
+        "{} runs of {} written to {} ({diverged} diverged)",
+        runs.len(),
+        kind.name(),
+        csv.display()
+    );
     Ok(())
 }

@@ -191,11 +191,18 @@ impl Checker {
         if !self.finite(path, value) {
             return;
         }
-        let above_low = if closed_low { value >= low } else { value > low };
+        let above_low = if closed_low {
+            value >= low
+        } else {
+            value > low
+        };
         if !above_low || value > high {
             let open = if closed_low { "[" } else { "(" };
             let message = if !above_low && high == f64::MAX {
-                format!("must be {} {low}, got {value}", if closed_low { ">=" } else { ">" })
+                format!(
+                    "must be {} {low}, got {value}",
+                    if closed_low { ">=" } else { ">" }
+                )
             } else {
                 format!("must be in {open}{low}, {high}], got {value}")
             };
@@ -215,7 +222,10 @@ impl Checker {
         if len == expected {
             true
         } else {
-            self.fail(path, format!("must have {expected} entries (one per joint), got {len}"));
+            self.fail(
+                path,
+                format!("must have {expected} entries (one per joint), got {len}"),
+            );
             false
         }
     }
@@ -227,10 +237,17 @@ impl Checker {
     }
 
     fn span(&mut self, path: &str, span: [f64; 2]) {
-        if self.finite(&format!("{path}[0]"), span[0]) && self.finite(&format!("{path}[1]"), span[1])
+        if self.finite(&format!("{path}[0]"), span[0])
+            && self.finite(&format!("{path}[1]"), span[1])
             && span[0] >= span[1]
         {
-            self.fail(path, format!("must be [low, high] with low < high, got [{}, {}]", span[0], span[1]));
+            self.fail(
+                path,
+                format!(
+                    "must be [low, high] with low < high, got [{}, {}]",
+                    span[0], span[1]
+                ),
+            );
         }
     }
 }
@@ -242,7 +259,11 @@ impl Config {
         let config: Config = serde_path_to_error::deserialize(deserializer).map_err(|error| {
             let path = error.path().to_string();
             ConfigError::Parse(FieldError {
-                path: if path == "." { "(document)".into() } else { path },
+                path: if path == "." {
+                    "(document)".into()
+                } else {
+                    path
+                },
                 message: error.into_inner().to_string(),
             })
         })?;
@@ -277,7 +298,10 @@ impl Config {
         let n = self.arm.links.len();
         check.non_negative("arm.gravity", self.arm.gravity, 100.0);
         if n == 0 || n > MAX_JOINTS {
-            check.fail("arm.links", format!("must have 1 to {MAX_JOINTS} links, got {n}"));
+            check.fail(
+                "arm.links",
+                format!("must have 1 to {MAX_JOINTS} links, got {n}"),
+            );
         }
         for (i, link) in self.arm.links.iter().enumerate() {
             let path = |field: &str| format!("arm.links[{i}].{field}");
@@ -362,7 +386,10 @@ impl Config {
                 }
             }
         }
-        for (field, values) in [("initial.q", &self.initial.q), ("initial.dq", &self.initial.dq)] {
+        for (field, values) in [
+            ("initial.q", &self.initial.q),
+            ("initial.dq", &self.initial.dq),
+        ] {
             if !values.is_empty() && check.length(field, values.len(), n) {
                 check.finite_all(field, values);
             }
@@ -377,12 +404,18 @@ impl Config {
         }
         for (i, kind) in self.controllers.iter().enumerate() {
             if self.controllers[..i].contains(kind) {
-                check.fail(format!("controllers[{i}]"), format!("{kind} is listed twice"));
+                check.fail(
+                    format!("controllers[{i}]"),
+                    format!("{kind} is listed twice"),
+                );
             }
         }
         let control = &self.control;
         check.positive("control.c", control.c, 1e4);
-        for (field, gains) in [("control.pd.kp", &control.pd.kp), ("control.pd.kd", &control.pd.kd)] {
+        for (field, gains) in [
+            ("control.pd.kp", &control.pd.kp),
+            ("control.pd.kd", &control.pd.kd),
+        ] {
             if check.length(field, gains.len(), n) {
                 for (i, &g) in gains.iter().enumerate() {
                     check.non_negative(&format!("{field}[{i}]"), g, 1e7);
@@ -390,7 +423,11 @@ impl Config {
             }
         }
         check.non_negative("control.smc.k", control.smc.k, 1e6);
-        check.non_negative("control.smc.boundary_layer", control.smc.boundary_layer, 1e3);
+        check.non_negative(
+            "control.smc.boundary_layer",
+            control.smc.boundary_layer,
+            1e3,
+        );
         check.range("control.l2.lambda", control.l2.lambda, 1e-4, 1e3, true);
         let observer = &control.observer;
         check.non_negative("control.observer.beta", observer.beta, 1e9);
@@ -426,7 +463,13 @@ impl Config {
         for (path, span) in used_spans {
             check.span(path, span);
         }
-        check.range("control.observer.width_factor", observer.width_factor, 0.0, 100.0, false);
+        check.range(
+            "control.observer.width_factor",
+            observer.width_factor,
+            0.0,
+            100.0,
+            false,
+        );
 
         // Simulation.
         let sim = &self.simulation;
@@ -435,11 +478,18 @@ impl Config {
         check.positive("simulation.max_velocity", sim.max_velocity, 1e9);
         check.non_negative("simulation.settle_time", sim.settle_time, 1e6);
         if sim.dt.is_finite() && sim.dt > 0.0 {
-            check.positive("simulation.record_rate", sim.record_rate, 1.0 / sim.dt * (1.0 + 1e-9));
+            check.positive(
+                "simulation.record_rate",
+                sim.record_rate,
+                1.0 / sim.dt * (1.0 + 1e-9),
+            );
             if sim.horizon.is_finite() && sim.horizon / sim.dt > MAX_STEPS {
                 check.fail(
                     "simulation.horizon",
-                    format!("horizon / dt must be at most {MAX_STEPS:e} steps, got {:e}", sim.horizon / sim.dt),
+                    format!(
+                        "horizon / dt must be at most {MAX_STEPS:e} steps, got {:e}",
+                        sim.horizon / sim.dt
+                    ),
                 );
             }
             if sim.horizon.is_finite()
@@ -456,10 +506,16 @@ impl Config {
             }
             if let Some(period) = sim.control_period {
                 let ratio = period / sim.dt;
-                if !period.is_finite() || ratio < 1.0 - 1e-9 || (ratio - ratio.round()).abs() > 1e-6 * ratio {
+                if !period.is_finite()
+                    || ratio < 1.0 - 1e-9
+                    || (ratio - ratio.round()).abs() > 1e-6 * ratio
+                {
                     check.fail(
                         "simulation.control_period",
-                        format!("must be a whole multiple (>= 1) of simulation.dt = {}, got {period}", sim.dt),
+                        format!(
+                            "must be a whole multiple (>= 1) of simulation.dt = {}, got {period}",
+                            sim.dt
+                        ),
                     );
                 }
             }

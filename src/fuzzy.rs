@@ -199,7 +199,7 @@ mod tests {
         assert_eq!(out[0], 1.0);
         // The plain formula gives 0/0 there, which is why the fast path is the default.
         let mut plain = Vec::new();
-        reference_basis(&[grid.clone()], &[1e6], &mut plain);
+        reference_basis(std::slice::from_ref(&grid), &[1e6], &mut plain);
         assert!(plain[0].is_nan());
     }
 

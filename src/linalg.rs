@@ -87,8 +87,8 @@ pub fn cholesky_solve_n<const N: usize>(
         for k in 0..j {
             pivot -= l[j][k] * l[j][k] * d[k];
         }
-        // `!(pivot > 0)` also rejects NaN: M must be positive definite.
-        if !(pivot > 0.0) {
+        // M must be positive definite; NaN fails too.
+        if pivot.is_nan() || pivot <= 0.0 {
             return Err(NotPositiveDefinite);
         }
         d[j] = pivot;
@@ -175,9 +175,15 @@ mod tests {
         a[0][1] = 2.0;
         a[1][1] = 1.0;
         let mut x = ZERO_VECTOR;
-        assert_eq!(cholesky_solve(2, &a, &ZERO_VECTOR, &mut x), Err(NotPositiveDefinite));
+        assert_eq!(
+            cholesky_solve(2, &a, &ZERO_VECTOR, &mut x),
+            Err(NotPositiveDefinite)
+        );
         a[1][1] = f64::NAN;
-        assert_eq!(cholesky_solve(2, &a, &ZERO_VECTOR, &mut x), Err(NotPositiveDefinite));
+        assert_eq!(
+            cholesky_solve(2, &a, &ZERO_VECTOR, &mut x),
+            Err(NotPositiveDefinite)
+        );
     }
 
     #[test]
@@ -187,7 +193,9 @@ mod tests {
         a[1][1] = 0.5;
         a[0][1] = 0.7;
         a[1][0] = 0.7;
-        let general = nalgebra::Matrix2::new(3.0, 0.7, 0.7, 0.5).symmetric_eigenvalues().min();
+        let general: f64 = nalgebra::Matrix2::new(3.0, 0.7, 0.7, 0.5)
+            .symmetric_eigenvalues()
+            .min();
         assert!((smallest_eigenvalue(2, &a) - general).abs() < 1e-14);
         a[2][2] = 0.1;
         assert!((smallest_eigenvalue(3, &a) - 0.1).abs() < 1e-14);

@@ -178,7 +178,10 @@ impl MetricsAccumulator {
         Metrics {
             max_abs_e: per_joint(&self.max_abs_e),
             max_abs_de_after_settle: per_joint(&self.max_abs_de_after_settle),
-            rms_e: self.sum_e2[..n].iter().map(|s| (s / steps).sqrt()).collect(),
+            rms_e: self.sum_e2[..n]
+                .iter()
+                .map(|s| (s / steps).sqrt())
+                .collect(),
             max_abs_e_after_2s: per_joint(&self.max_abs_e_steady),
             peak_abs_tau: per_joint(&self.peak_abs_tau),
             tau_pp_after_2s: (0..n)

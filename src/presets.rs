@@ -4,10 +4,22 @@ use crate::config::{Config, ConfigError};
 
 /// Name and JSON text of every shipped preset, the default first.
 pub const PRESETS: &[(&str, &str)] = &[
-    ("paper-friction", include_str!("../assets/presets/paper-friction.json")),
-    ("paper-nominal", include_str!("../assets/presets/paper-nominal.json")),
-    ("paper-mismatch", include_str!("../assets/presets/paper-mismatch.json")),
-    ("three-link", include_str!("../assets/presets/three-link.json")),
+    (
+        "paper-friction",
+        include_str!("../assets/presets/paper-friction.json"),
+    ),
+    (
+        "paper-nominal",
+        include_str!("../assets/presets/paper-nominal.json"),
+    ),
+    (
+        "paper-mismatch",
+        include_str!("../assets/presets/paper-mismatch.json"),
+    ),
+    (
+        "three-link",
+        include_str!("../assets/presets/three-link.json"),
+    ),
 ];
 
 /// The preset the app opens on.

@@ -129,8 +129,14 @@ mod tests {
             let (before, after) = (trajectory.at(t - h), trajectory.at(t + h));
             let velocity = (after.position - before.position) / (2.0 * h);
             let acceleration = (after.velocity - before.velocity) / (2.0 * h);
-            assert!((velocity - r.velocity).abs() < 1e-6, "{trajectory:?} v at {t}");
-            assert!((acceleration - r.acceleration).abs() < 1e-5, "{trajectory:?} a at {t}");
+            assert!(
+                (velocity - r.velocity).abs() < 1e-6,
+                "{trajectory:?} v at {t}"
+            );
+            assert!(
+                (acceleration - r.acceleration).abs() < 1e-5,
+                "{trajectory:?} a at {t}"
+            );
         }
     }
 

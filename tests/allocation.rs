@@ -41,7 +41,12 @@ fn stepping_allocates_nothing() {
                 // 2000 steps cross 200 recorder samples and the metrics windows' first step.
                 simulation.step(2000).unwrap();
                 let after = ALLOCATIONS.load(Ordering::SeqCst);
-                assert_eq!(after - before, 0, "{preset} {kind} {evaluation:?}: {} allocations", after - before);
+                assert_eq!(
+                    after - before,
+                    0,
+                    "{preset} {kind} {evaluation:?}: {} allocations",
+                    after - before
+                );
             }
         }
     }

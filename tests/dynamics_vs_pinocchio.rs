@@ -42,11 +42,19 @@ fn close(what: &str, got: f64, expected: f64) {
 }
 
 fn check(file: &str) {
-    let text = std::fs::read_to_string(format!("{}/tests/fixtures/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let text = std::fs::read_to_string(format!(
+        "{}/tests/fixtures/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
     let fixture: Fixture = serde_json::from_str(&text).unwrap();
     // The fixture must be of the arm the preset ships (same parameters), or it proves nothing.
     let preset = fuzzyarm::presets::load(&fixture.preset).unwrap();
-    assert_eq!(preset.arm.links, fixture.arm.links, "fixture arm differs from preset {}", fixture.preset);
+    assert_eq!(
+        preset.arm.links, fixture.arm.links,
+        "fixture arm differs from preset {}",
+        fixture.preset
+    );
     assert_eq!(preset.arm.gravity, fixture.arm.gravity);
 
     let model = ArmModel::new(&fixture.arm.links, fixture.arm.gravity).unwrap();
@@ -54,7 +62,8 @@ fn check(file: &str) {
     let mut data = ArmData::new(&model);
     assert!(fixture.states.len() >= 20);
     for (k, s) in fixture.states.iter().enumerate() {
-        let (q, dq): (JointVector, JointVector) = (vector_from_slice(&s.q), vector_from_slice(&s.dq));
+        let (q, dq): (JointVector, JointVector) =
+            (vector_from_slice(&s.q), vector_from_slice(&s.dq));
         arm::compute_angles(&model, &mut data, &q);
         arm::mass_matrix(&model, &mut data);
         arm::coriolis_matrix(&model, &mut data, &dq);
@@ -62,10 +71,22 @@ fn check(file: &str) {
         arm::gravity_torque(&model, &mut data);
         for j in 0..n {
             close(&format!("state {k} G[{j}]"), data.gravity[j], s.G[j]);
-            close(&format!("state {k} (Cq'+G)[{j}]"), data.coriolis_torque[j] + data.gravity[j], s.nle[j]);
+            close(
+                &format!("state {k} (Cq'+G)[{j}]"),
+                data.coriolis_torque[j] + data.gravity[j],
+                s.nle[j],
+            );
             for i in 0..n {
-                close(&format!("state {k} M[{j}][{i}]"), data.mass[j][i], s.M[j][i]);
-                close(&format!("state {k} C[{j}][{i}]"), data.coriolis[j][i], s.C[j][i]);
+                close(
+                    &format!("state {k} M[{j}][{i}]"),
+                    data.mass[j][i],
+                    s.M[j][i],
+                );
+                close(
+                    &format!("state {k} C[{j}][{i}]"),
+                    data.coriolis[j][i],
+                    s.C[j][i],
+                );
             }
         }
         let tau = arm::inverse_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.ddq));
@@ -74,7 +95,11 @@ fn check(file: &str) {
         }
         arm::forward_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.tau)).unwrap();
         for j in 0..n {
-            close(&format!("state {k} aba[{j}]"), data.acceleration[j], s.aba[j]);
+            close(
+                &format!("state {k} aba[{j}]"),
+                data.acceleration[j],
+                s.aba[j],
+            );
         }
     }
 }

@@ -39,7 +39,10 @@ fn friction_is_rejected_by_the_robust_gain_not_by_the_observer() {
     // = 2.7e-3 rad. Both L2 laws must sit at that level (within a factor 2) ...
     for m in [&proposed, &l2] {
         let steady = max_over_joints(&m.max_abs_e_after_2s);
-        assert!((1.35e-3..5.4e-3).contains(&steady), "steady max|e| = {steady}");
+        assert!(
+            (1.35e-3..5.4e-3).contains(&steady),
+            "steady max|e| = {steady}"
+        );
     }
     // ... and PD (Kp = 100 against 30 N m of friction: e ~ 0.3 rad) far above it.
     assert!(max_over_joints(&pd.max_abs_e_after_2s) > 0.1);
@@ -54,13 +57,18 @@ fn state_inputs_or_a_larger_beta_let_the_observer_learn_the_friction() {
     let base = preset("paper-friction");
     let paper = run(&base, Proposed).unwrap().metrics;
     let paper_residual = max_over_joints(paper.rms_dhat_error_after_1s.as_ref().unwrap());
-    let state = base.with_override("control.observer.inputs=\"position_and_velocity\"").unwrap();
+    let state = base
+        .with_override("control.observer.inputs=\"position_and_velocity\"")
+        .unwrap();
     let state = state.with_override("control.observer.beta=20000").unwrap();
     let out = run(&state, Proposed).unwrap();
     assert!(out.divergence.is_none());
     let residual = max_over_joints(out.metrics.rms_dhat_error_after_1s.as_ref().unwrap());
     // A real improvement, not noise: the residual at least halves.
-    assert!(residual < 0.5 * paper_residual, "{residual} vs paper inputs {paper_residual}");
+    assert!(
+        residual < 0.5 * paper_residual,
+        "{residual} vs paper inputs {paper_residual}"
+    );
 }
 
 #[test]
@@ -94,16 +102,25 @@ fn evaluating_sgn_at_every_stage_hides_part_of_the_chattering() {
 #[test]
 fn the_stability_predictor_gives_the_notes_limits() {
     let mut config = preset("paper-friction");
-    let report = fuzzyarm::sim::Simulation::new(&config, Proposed).unwrap().stability().clone();
+    let report = fuzzyarm::sim::Simulation::new(&config, Proposed)
+        .unwrap()
+        .stability()
+        .clone();
     // NOTES.md: lambda_min(M) = 0.150, rate 556 / 0.150 = 3.7e3 1/s, sampled limit 5.4e-4 s.
     assert!((report.smallest_inertia - 0.150).abs() < 0.0015);
     let rate = report.fastest_rate.unwrap();
     assert!((rate / 3.7e3 - 1.0).abs() < 0.01, "rate {rate}");
     assert!((report.step_limit.unwrap() / 5.4e-4 - 1.0).abs() < 0.01);
     config.simulation.evaluation = Evaluation::Continuous;
-    let report = fuzzyarm::sim::Simulation::new(&config, Proposed).unwrap().stability().clone();
+    let report = fuzzyarm::sim::Simulation::new(&config, Proposed)
+        .unwrap()
+        .stability()
+        .clone();
     assert!((report.step_limit.unwrap() / 7.5e-4 - 1.0).abs() < 0.01);
-    assert!(report.warning.is_none(), "dt = 1e-4 is well inside the limit");
+    assert!(
+        report.warning.is_none(),
+        "dt = 1e-4 is well inside the limit"
+    );
 }
 
 /// Runs `kind` with one override and says whether it diverged (and whether it was warned).
@@ -113,28 +130,58 @@ fn diverges(kind: ControllerKind, overrides: &[&str]) -> (bool, bool) {
         config = config.with_override(o).unwrap();
     }
     let out = run(&config, kind).unwrap();
-    let warned = out.stability.warning.as_deref().is_some_and(|w| w.contains("exceeds"));
+    let warned = out
+        .stability
+        .warning
+        .as_deref()
+        .is_some_and(|w| w.contains("exceeds"));
     (out.divergence.is_some(), warned)
 }
 
 #[test]
 fn divergence_beyond_the_rk4_limit_is_predicted_and_caught() {
     // 7% beyond the predicted limits: must diverge, and the predictor must have said so.
-    assert_eq!(diverges(Proposed, &["simulation.evaluation=\"continuous\"", "simulation.dt=8e-4"]), (true, true));
-    assert_eq!(diverges(Proposed, &["simulation.control_period=6e-4"]), (true, true));
+    assert_eq!(
+        diverges(
+            Proposed,
+            &["simulation.evaluation=\"continuous\"", "simulation.dt=8e-4"]
+        ),
+        (true, true)
+    );
+    assert_eq!(
+        diverges(Proposed, &["simulation.control_period=6e-4"]),
+        (true, true)
+    );
     // 7% inside them: must run the 10 s.
-    assert_eq!(diverges(Proposed, &["simulation.evaluation=\"continuous\"", "simulation.dt=7e-4"]), (false, false));
-    assert_eq!(diverges(Proposed, &["simulation.control_period=5e-4"]), (false, false));
+    assert_eq!(
+        diverges(
+            Proposed,
+            &["simulation.evaluation=\"continuous\"", "simulation.dt=7e-4"]
+        ),
+        (false, false)
+    );
+    assert_eq!(
+        diverges(Proposed, &["simulation.control_period=5e-4"]),
+        (false, false)
+    );
 }
 
 #[test]
 fn a_diverged_run_says_when_and_why_and_keeps_what_came_before() {
-    let config = preset("paper-friction").with_override("simulation.control_period=1e-3").unwrap();
+    let config = preset("paper-friction")
+        .with_override("simulation.control_period=1e-3")
+        .unwrap();
     let out = run(&config, L2).unwrap();
     let divergence = out.divergence.expect("1e-3 s is twice the sampled limit");
-    assert!(divergence.time > 0.0 && divergence.time < 1.0, "{divergence}");
+    assert!(
+        divergence.time > 0.0 && divergence.time < 1.0,
+        "{divergence}"
+    );
     let text = divergence.to_string();
-    assert!(text.starts_with("diverged at t = ") && text.contains("joint"), "{text}");
+    assert!(
+        text.starts_with("diverged at t = ") && text.contains("joint"),
+        "{text}"
+    );
     assert!(!out.recorder.is_empty());
     assert!((out.metrics.simulated_seconds - divergence.time).abs() < 2e-3);
 }

@@ -63,7 +63,10 @@ fn a_live_gain_change_changes_the_trajectory() {
     // Steady error under friction is about F / (k c): doubling c halves it.
     let (base, doubled) = (steady_error(L2, 20.0), steady_error(L2, 40.0));
     let ratio = base / doubled;
-    assert!((1.6..2.4).contains(&ratio), "steady error ratio {ratio} for c 20 -> 40");
+    assert!(
+        (1.6..2.4).contains(&ratio),
+        "steady error ratio {ratio} for c 20 -> 40"
+    );
 }
 
 #[test]
@@ -71,15 +74,24 @@ fn structural_changes_restart_and_bad_ones_change_nothing() {
     let config = friction();
     let mut simulation = Simulation::new(&config, Proposed).unwrap();
     simulation.step(1000).unwrap();
-    let more_rules = config.with_override("control.observer.memberships=7").unwrap();
-    assert!(simulation.update_config(&more_rules).unwrap(), "memberships need a restart");
+    let more_rules = config
+        .with_override("control.observer.memberships=7")
+        .unwrap();
+    assert!(
+        simulation.update_config(&more_rules).unwrap(),
+        "memberships need a restart"
+    );
     assert_eq!(simulation.time(), 0.0);
     simulation.step(1000).unwrap();
     let mut bad = more_rules.clone();
     bad.control.l2.lambda = -0.5;
     let error = simulation.update_config(&bad).unwrap_err().to_string();
     assert!(error.contains("control.l2.lambda"), "{error}");
-    assert_eq!(simulation.config(), &more_rules, "a rejected config is not half-applied");
+    assert_eq!(
+        simulation.config(),
+        &more_rules,
+        "a rejected config is not half-applied"
+    );
     assert_eq!(simulation.time(), 0.1);
 }
 
@@ -92,6 +104,11 @@ fn live_friction_change_applies_to_the_plant() {
     assert!(!without.update_config(&frictionless).unwrap());
     with.step(30_000).unwrap();
     without.step(30_000).unwrap();
-    let steady = |s: &Simulation| s.recorder().values(Signal::Joint(2, 0)).skip(2000).fold(0.0, |a: f64, b| a.max(b.abs()));
+    let steady = |s: &Simulation| {
+        s.recorder()
+            .values(Signal::Joint(2, 0))
+            .skip(2000)
+            .fold(0.0, |a: f64, b| a.max(b.abs()))
+    };
     assert!(steady(&without) < 0.01 * steady(&with));
 }

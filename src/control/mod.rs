@@ -71,7 +71,10 @@ impl ControllerKind {
 
     /// Whether the law estimates the disturbance.
     pub fn has_observer(self) -> bool {
-        matches!(self, ControllerKind::Proposed | ControllerKind::Conventional)
+        matches!(
+            self,
+            ControllerKind::Proposed | ControllerKind::Conventional
+        )
     }
 
     /// Whether the law is Eq. 12's robust L2 law (with or without observer).
@@ -202,9 +205,9 @@ pub fn build(
     Ok(match kind {
         ControllerKind::Pd => Box::new(pd::PdGravity::new(nominal, parameters)),
         ControllerKind::Smc => Box::new(smc::SlidingMode::new(nominal, parameters)),
-        ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => Box::new(
-            robust_l2::RobustL2::new(kind, nominal, parameters, basis)?,
-        ),
+        ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
+            Box::new(robust_l2::RobustL2::new(kind, nominal, parameters, basis)?)
+        }
     })
 }
 

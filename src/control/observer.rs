@@ -191,7 +191,12 @@ macro_rules! with_memberships {
 
 /// Joint `i`'s `M x M` rules in one fused pass: basis `scale * u_a * v_b`.
 #[inline(always)]
-fn per_joint_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, scale: f64, pass: Pass) -> f64 {
+fn per_joint_pass<const M: usize>(
+    observer: &mut FuzzyObserver,
+    i: usize,
+    scale: f64,
+    pass: Pass,
+) -> f64 {
     let rules = M * M;
     let u = observer.memberships_buffer[2 * i];
     let v = observer.memberships_buffer[2 * i + 1];
@@ -394,7 +399,8 @@ impl FuzzyObserver {
         match self.structure {
             Structure::PerJoint => {
                 for i in 0..n {
-                    out[i] = with_memberships!(m, per_joint_pass(self, i, scale[i], pass_for(s[i])));
+                    out[i] =
+                        with_memberships!(m, per_joint_pass(self, i, scale[i], pass_for(s[i])));
                 }
             }
             Structure::Conventional => {

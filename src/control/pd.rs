@@ -1,6 +1,8 @@
 //! Baseline: PD compensation, `tau = G0(q) - Kp e - Kd e'` (PD plus gravity compensation).
 
-use super::{ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate};
+use super::{
+    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate,
+};
 use crate::linalg::{JointVector, vector_from_slice};
 use crate::model::arm::{self, ArmData, ArmModel};
 

@@ -63,7 +63,14 @@ impl Controller for RobustL2 {
     fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
         let n = self.nominal.dof();
         let errors = TrackingErrors::new(n, input, self.c);
-        computed_torque(&self.nominal, &mut self.data, input, &errors, self.c, &mut out.tau);
+        computed_torque(
+            &self.nominal,
+            &mut self.data,
+            input,
+            &errors,
+            self.c,
+            &mut out.tau,
+        );
         out.estimate = ZERO_VECTOR;
         if let Some(observer) = &mut self.observer {
             let (first, second) = match observer.inputs() {
@@ -92,7 +99,9 @@ impl Controller for RobustL2 {
     }
 
     fn weight_norm(&self) -> f64 {
-        self.observer.as_ref().map_or(0.0, FuzzyObserver::weight_norm)
+        self.observer
+            .as_ref()
+            .map_or(0.0, FuzzyObserver::weight_norm)
     }
 
     fn adaptation_gain(&self) -> Option<f64> {

@@ -45,7 +45,14 @@ impl Controller for SlidingMode {
     fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
         let n = self.nominal.dof();
         let errors = TrackingErrors::new(n, input, self.c);
-        computed_torque(&self.nominal, &mut self.data, input, &errors, self.c, &mut out.tau);
+        computed_torque(
+            &self.nominal,
+            &mut self.data,
+            input,
+            &errors,
+            self.c,
+            &mut out.tau,
+        );
         for j in 0..n {
             out.tau[j] -= self.gains.k * switching(errors.s[j], self.gains.boundary_layer);
             out.estimate[j] = 0.0;

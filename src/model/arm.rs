@@ -135,11 +135,7 @@ impl ArmModel {
         };
         // Lever arm of absolute angle `a` in the position of link `i`'s centre of mass.
         let lever = |a: usize, i: usize| {
-            if a < i {
-                links[a].length
-            } else {
-                links[i].com
-            }
+            if a < i { links[a].length } else { links[i].com }
         };
         for (i, link) in links.iter().enumerate() {
             for j in 0..=i {
@@ -399,7 +395,10 @@ pub fn forward_dynamics(
     dq: &JointVector,
     tau_minus_d: &JointVector,
 ) -> Result<(), NotPositiveDefinite> {
-    with_dof!(model.dof(), forward_dynamics_n(model, data, q, dq, tau_minus_d))
+    with_dof!(
+        model.dof(),
+        forward_dynamics_n(model, data, q, dq, tau_minus_d)
+    )
 }
 
 #[inline(always)]
@@ -477,7 +476,11 @@ mod tests {
         let (p1, p2, p3, g1, g2) = (3.5, 1.0, 1.5, 2.5, 1.0);
         let model = paper_arm();
         let mut data = ArmData::new(&model);
-        for &(q1, q2, dq1, dq2) in &[(0.3, -1.2, 0.7, -2.0), (2.0, 3.0, -1.0, 0.5), (0.0, 0.0, 1.0, 1.0)] {
+        for &(q1, q2, dq1, dq2) in &[
+            (0.3, -1.2, 0.7, -2.0),
+            (2.0, 3.0, -1.0, 0.5),
+            (0.0, 0.0, 1.0, 1.0),
+        ] {
             let q = vector_from_slice(&[q1, q2]);
             let dq = vector_from_slice(&[dq1, dq2]);
             compute_angles(&model, &mut data, &q);
@@ -486,7 +489,10 @@ mod tests {
             gravity_torque(&model, &mut data);
             let (c2, s2) = (q2.cos(), q2.sin());
             let m = [[p1 + p2 + 2.0 * p3 * c2, p2 + p3 * c2], [p2 + p3 * c2, p2]];
-            let c = [[-p3 * dq2 * s2, -p3 * (dq1 + dq2) * s2], [p3 * dq1 * s2, 0.0]];
+            let c = [
+                [-p3 * dq2 * s2, -p3 * (dq1 + dq2) * s2],
+                [p3 * dq1 * s2, 0.0],
+            ];
             let g = [g1 * q1.cos() + g2 * (q1 + q2).cos(), g2 * (q1 + q2).cos()];
             for j in 0..2 {
                 assert!((data.gravity[j] - g[j]).abs() < 1e-14);
@@ -501,8 +507,14 @@ mod tests {
     #[test]
     fn rejects_bad_links() {
         assert_eq!(ArmModel::new(&[], 1.0), Err(ArmError::LinkCount(0)));
-        let bad = LinkParameters { mass: -1.0, ..LinkParameters::uniform_rod(1.0, 1.0) };
-        assert!(matches!(ArmModel::new(&[bad], 1.0), Err(ArmError::Link { index: 0, .. })));
+        let bad = LinkParameters {
+            mass: -1.0,
+            ..LinkParameters::uniform_rod(1.0, 1.0)
+        };
+        assert!(matches!(
+            ArmModel::new(&[bad], 1.0),
+            Err(ArmError::Link { index: 0, .. })
+        ));
     }
 
     #[test]

@@ -10,7 +10,10 @@ pub const JOINT_SIGNALS: [(&str, &str); 8] = [
     ("de", "velocity error e', rad/s"),
     ("s", "sliding variable e' + c e, rad/s"),
     ("tau", "applied torque, N m"),
-    ("d", "true total disturbance relative to the nominal model, N m"),
+    (
+        "d",
+        "true total disturbance relative to the nominal model, N m",
+    ),
     ("dhat", "observer estimate d_hat, N m"),
 ];
 

@@ -232,7 +232,8 @@ impl Simulation {
             self.config = config.clone();
             self.stability = stability::predict(&self.config, &self.plant.arm, self.kind);
             // The L2 target follows lambda; the accumulated figures stay.
-            self.metrics.set_l2_target(self.kind.is_l2_family().then_some(config.control.l2.lambda));
+            self.metrics
+                .set_l2_target(self.kind.is_l2_family().then_some(config.control.l2.lambda));
             return Ok(false);
         }
         *self = Self::with_options(config, self.kind, self.options)?;
@@ -311,7 +312,13 @@ impl Simulation {
 
     /// The torque at one RK4 stage: the held sample, or a fresh evaluation (continuous).
     #[inline]
-    fn stage_torque(&mut self, stage: usize, t: f64, q: &JointVector, dq: &JointVector) -> JointVector {
+    fn stage_torque(
+        &mut self,
+        stage: usize,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+    ) -> JointVector {
         match self.config.simulation.evaluation {
             Evaluation::Sampled => self.held.tau,
             Evaluation::Continuous => {
@@ -345,7 +352,7 @@ impl Simulation {
 
         trajectory::evaluate(&self.trajectory, t, &mut self.reference);
         let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
-        if sampled && step % self.steps_per_control == 0 {
+        if sampled && step.is_multiple_of(self.steps_per_control) {
             let input = ControlInput {
                 t,
                 q: &q,
@@ -362,7 +369,9 @@ impl Simulation {
         if let Some(j) = (0..n).find(|&j| !tau0[j].is_finite()) {
             return Err(diverged(format!("joint {} torque is not finite", j + 1)));
         }
-        let a1 = self.plant_acceleration(t, &q, &dq, &tau0).map_err(diverged)?;
+        let a1 = self
+            .plant_acceleration(t, &q, &dq, &tau0)
+            .map_err(diverged)?;
         let errors = TrackingErrors::new(
             n,
             &ControlInput {
@@ -374,7 +383,7 @@ impl Simulation {
             self.config.control.c,
         );
         self.metrics.step(step, &errors.e, &errors.de, &tau0);
-        if step % self.steps_per_record == 0 {
+        if step.is_multiple_of(self.steps_per_record) {
             self.record(step, t, &q, &dq, &tau0, &a1, &errors);
         }
 
@@ -388,21 +397,27 @@ impl Simulation {
         }
         let v2 = dq_stage;
         let tau = self.stage_torque(1, t + half, &q_stage, &dq_stage);
-        let a2 = self.plant_acceleration(t + half, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+        let a2 = self
+            .plant_acceleration(t + half, &q_stage, &dq_stage, &tau)
+            .map_err(diverged)?;
         for j in 0..n {
             q_stage[j] = q[j] + half * v2[j];
             dq_stage[j] = dq[j] + half * a2[j];
         }
         let v3 = dq_stage;
         let tau = self.stage_torque(2, t + half, &q_stage, &dq_stage);
-        let a3 = self.plant_acceleration(t + half, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+        let a3 = self
+            .plant_acceleration(t + half, &q_stage, &dq_stage, &tau)
+            .map_err(diverged)?;
         for j in 0..n {
             q_stage[j] = q[j] + dt * v3[j];
             dq_stage[j] = dq[j] + dt * a3[j];
         }
         let v4 = dq_stage;
         let tau = self.stage_torque(3, t + dt, &q_stage, &dq_stage);
-        let a4 = self.plant_acceleration(t + dt, &q_stage, &dq_stage, &tau).map_err(diverged)?;
+        let a4 = self
+            .plant_acceleration(t + dt, &q_stage, &dq_stage, &tau)
+            .map_err(diverged)?;
 
         let sixth = dt / 6.0;
         let mut next = self.state;
@@ -445,7 +460,8 @@ impl Simulation {
         errors: &TrackingErrors,
     ) {
         let n = self.joints;
-        let nominal_torque = arm::inverse_dynamics(&self.nominal, &mut self.nominal_data, q, dq, a1);
+        let nominal_torque =
+            arm::inverse_dynamics(&self.nominal, &mut self.nominal_data, q, dq, a1);
         let mut d = ZERO_VECTOR;
         for j in 0..n {
             d[j] = tau[j] - nominal_torque[j];

@@ -95,7 +95,11 @@ pub fn predict(config: &Config, plant_arm: &ArmModel, kind: ControllerKind) -> S
             .then(|| (control.smc.k / control.smc.boundary_layer / inertia).max(control.c)),
         ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
             // With an observer, the weights add a spring of stiffness <= beta (|phi|^2 <= 1).
-            let beta = if kind.has_observer() { control.observer.beta } else { 0.0 };
+            let beta = if kind.has_observer() {
+                control.observer.beta
+            } else {
+                0.0
+            };
             Some(fastest_root(inertia, control.l2.sliding_gain(), beta).max(control.c))
         }
     };

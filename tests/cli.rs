@@ -1,0 +1,272 @@
+//! The command-line front end, run as a user would.
+
+use std::process::{Command, Output};
+
+fn fuzzyarm(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fuzzyarm"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn temp(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("fuzzyarm-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn compare_prints_the_table_with_the_papers_claims_and_writes_json() {
+    let json = temp("compare.json");
+    let out = fuzzyarm(&[
+        "compare",
+        "--preset",
+        "paper-friction",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    for needle in [
+        "max |e| (rad)",
+        "proposed",
+        "conventional",
+        "0.1155",
+        "verdict",
+        "not held",
+        "claims held",
+    ] {
+        assert!(text.contains(needle), "missing {needle:?} in\n{text}");
+    }
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(document["scenario"], "paper-friction");
+    let runs = document["runs"].as_array().unwrap();
+    let names: Vec<&str> = runs
+        .iter()
+        .map(|r| r["controller"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["pd", "smc", "l2", "proposed", "conventional"]);
+    for run in runs {
+        let metrics = &run["metrics"];
+        for key in [
+            "max_abs_e",
+            "max_abs_de_after_settle",
+            "rms_e",
+            "max_abs_e_after_2s",
+            "peak_abs_tau",
+            "tau_pp_after_2s",
+        ] {
+            assert_eq!(metrics[key].as_array().unwrap().len(), 2, "{key}");
+        }
+        assert!(metrics["sim_seconds_per_wall_second"].as_f64().unwrap() > 0.0);
+        let has_observer =
+            ["proposed", "conventional"].contains(&run["controller"].as_str().unwrap());
+        assert_eq!(metrics["rms_dhat_error_after_1s"].is_null(), !has_observer);
+    }
+    assert!(document["claims"].as_array().unwrap().len() >= 10);
+}
+
+#[test]
+fn simulate_writes_csv_and_json() {
+    let (csv, json) = (temp("run.csv"), temp("run.json"));
+    let out = fuzzyarm(&[
+        "simulate",
+        "--preset",
+        "paper-nominal",
+        "--controller",
+        "smc",
+        "--set",
+        "simulation.horizon=1",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(&header[..5], ["t", "q1", "q2", "qd1", "qd2"]);
+    assert!(header.contains(&"dhat2") && header.contains(&"lyapunov"));
+    // Samples are taken at step starts over [0, horizon): t = 0, 1 ms, ..., 999 ms.
+    assert_eq!(lines.count(), 1000);
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(document["runs"][0]["controller"], "smc");
+}
+
+#[test]
+fn user_errors_exit_nonzero_with_one_clear_line() {
+    for (args, needle) in [
+        (
+            vec!["compare", "--preset", "nope"],
+            "no preset named 'nope'",
+        ),
+        (
+            vec![
+                "simulate",
+                "--preset",
+                "paper-friction",
+                "--controller",
+                "mpc",
+            ],
+            "unknown controller 'mpc'",
+        ),
+        (
+            vec![
+                "simulate",
+                "--preset",
+                "paper-friction",
+                "--set",
+                "control.l2.lambda=-0.5",
+            ],
+            "control.l2.lambda: must be in",
+        ),
+        (
+            vec!["validate", "/nonexistent/file.json"],
+            "cannot read /nonexistent/file.json",
+        ),
+        (
+            vec!["dynamics", "--preset", "paper-nominal", "--q", "1"],
+            "--q: needs 2",
+        ),
+    ] {
+        let out = fuzzyarm(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = stderr(&out);
+        assert!(
+            err.starts_with("error: ") && err.contains(needle),
+            "{args:?}: {err}"
+        );
+        assert!(
+            !err.contains("panicked") && !err.contains("backtrace"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn a_diverging_run_reports_when_and_fails() {
+    let out = fuzzyarm(&[
+        "simulate",
+        "--preset",
+        "paper-friction",
+        "--controller",
+        "l2",
+        "--set",
+        "simulation.control_period=1e-3",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("exceeds the stability limit") && err.contains("diverged at t = "),
+        "{err}"
+    );
+}
+
+#[test]
+fn validate_reports_every_problem() {
+    let file = temp("bad.json");
+    let text = fuzzyarm::presets::text("paper-friction")
+        .unwrap()
+        .replace("\"lambda\": 0.03", "\"lambda\": -1.0")
+        .replace("\"memberships\": 5", "\"memberships\": 1");
+    std::fs::write(&file, text).unwrap();
+    let out = fuzzyarm(&["validate", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = stderr(&out);
+    assert!(
+        err.contains("control.l2.lambda") && err.contains("control.observer.memberships"),
+        "{err}"
+    );
+    let out = fuzzyarm(&["validate", "assets/presets/three-link.json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+}
+
+#[test]
+fn dynamics_prints_the_papers_matrices() {
+    let out = fuzzyarm(&[
+        "dynamics",
+        "--preset",
+        "paper-nominal",
+        "--q",
+        "0.5,-1",
+        "--dq",
+        "0.2,0.3",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let m11 = v["M"][0][0].as_f64().unwrap();
+    assert!(
+        (m11 - (4.5 + 3.0 * (-1.0f64).cos())).abs() < 1e-12,
+        "M11 = p1 + p2 + 2 p3 cos q2"
+    );
+    let g2 = v["G"][1].as_f64().unwrap();
+    assert!((g2 - (-0.5f64).cos()).abs() < 1e-12, "G2 = g2 cos(q1 + q2)");
+}
+
+#[test]
+fn presets_schema_and_sweep() {
+    let out = fuzzyarm(&["preset", "list"]);
+    let text = stdout(&out);
+    for name in [
+        "paper-nominal",
+        "paper-friction",
+        "paper-mismatch",
+        "three-link",
+    ] {
+        assert!(text.contains(name));
+    }
+    let out = fuzzyarm(&["preset", "show", "paper-mismatch"]);
+    assert_eq!(
+        stdout(&out),
+        fuzzyarm::presets::text("paper-mismatch").unwrap()
+    );
+    let out = fuzzyarm(&["schema"]);
+    assert_eq!(stdout(&out), include_str!("../assets/config.schema.json"));
+
+    let csv = temp("sweep.csv");
+    let out = fuzzyarm(&[
+        "sweep",
+        "--preset",
+        "paper-friction",
+        "--controller",
+        "l2",
+        "--set",
+        "simulation.horizon=0.5",
+        "--grid",
+        "control.c=10,40",
+        "--grid",
+        "simulation.control_period=1e-4,1e-3",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stdout(&out).contains("4 runs of l2") && stdout(&out).contains("diverged"));
+    // Piped, so no progress bar may appear.
+    assert!(!stderr(&out).contains("runs,"), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 5);
+    assert!(lines[0].starts_with("control.c,simulation.control_period,diverged_at,max_abs_e_1"));
+    // Ts = 1e-3 is beyond the sampled limit: those rows record a divergence time.
+    assert!(
+        lines
+            .iter()
+            .skip(1)
+            .filter(|l| l.split(',').nth(2) != Some(""))
+            .count()
+            == 2,
+        "{text}"
+    );
+}
