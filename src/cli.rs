@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 )]
 pub struct Cli {
     #[command(subcommand)]
-    pub command: Command,
+    pub command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -138,8 +138,9 @@ fn controller_kind(name: &str) -> Result<ControllerKind> {
     })
 }
 
-pub fn run(cli: Cli) -> Result<()> {
-    match cli.command {
+/// Runs a CLI command.
+pub fn run(command: Command) -> Result<()> {
+    match command {
         Command::Simulate {
             scenario,
             controller,

@@ -2,8 +2,11 @@
 //! observer, after N. Wang et al., JESTR 13(4), 2020, as corrected in `shared/paper/NOTES.md`.
 //!
 //! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
-//! [`claims`]. The core knows nothing of a GUI and builds for `wasm32-unknown-unknown`.
+//! [`claims`]. The core knows nothing of a GUI and builds for `wasm32-unknown-unknown`; the
+//! interactive app (`app`, `render`) sits behind the default `app` feature.
 
+#[cfg(feature = "app")]
+pub mod app;
 pub mod claims;
 pub mod config;
 pub mod control;
@@ -12,6 +15,8 @@ pub mod linalg;
 pub mod metrics;
 pub mod model;
 pub mod presets;
+#[cfg(feature = "app")]
+pub mod render;
 pub mod sim;
 pub mod trajectory;
 

@@ -1,0 +1,316 @@
+//! The left panel (presets, controllers, gains, plant, observer, simulation, configuration I/O)
+//! and the transport bar.
+
+use super::{FuzzyArmApp, controller_color, io};
+use crate::config::{Config, Evaluation};
+use crate::control::{ControllerKind, ObserverInputs};
+use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
+use crate::presets;
+use eframe::egui;
+
+/// Play/pause, step, reset, speed, run to the end.
+pub fn transport_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+    let label = if app.playing { "Pause" } else { "Play" };
+    if ui.button(label).on_hover_text("Space").clicked() {
+        app.playing = !app.playing;
+    }
+    if ui
+        .button("Step")
+        .on_hover_text("one control period (Right arrow)")
+        .clicked()
+    {
+        app.playing = false;
+        app.step_control_period();
+    }
+    if ui
+        .button("Reset")
+        .on_hover_text("back to t = 0 (Backspace)")
+        .clicked()
+    {
+        app.reset();
+    }
+    ui.add(
+        egui::Slider::new(&mut app.speed, 0.1..=10.0)
+            .logarithmic(true)
+            .text("speed")
+            .suffix("x"),
+    );
+    let horizon = app.config().simulation.horizon;
+    if ui
+        .add_enabled(
+            !app.session().horizon_reached(),
+            egui::Button::new(format!("Run to {horizon} s")),
+        )
+        .on_hover_text("simulate to the end of the metrics horizon as fast as possible")
+        .clicked()
+    {
+        app.run_to_end();
+    }
+}
+
+/// A labelled section.
+fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut egui::Ui)) {
+    egui::CollapsingHeader::new(title)
+        .default_open(open)
+        .show(ui, body);
+}
+
+pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+    preset_ui(app, ui);
+    let mut draft = app.config().clone();
+    section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
+    section(ui, "Gains", true, |ui| {
+        app.c_slider_rect = Some(gains_ui(ui, &mut draft))
+    });
+    section(ui, "Observer", true, |ui| observer_ui(ui, &mut draft));
+    section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
+    section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
+    if draft != *app.config() {
+        let _ = app.apply_config(draft);
+    }
+    section(ui, "Configuration (JSON, CSV)", false, |ui| {
+        io::io_ui(app, ui)
+    });
+}
+
+fn preset_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+    let mut chosen = None;
+    ui.horizontal(|ui| {
+        ui.label("Preset");
+        let shown = if app.preset().is_empty() {
+            "(custom)"
+        } else {
+            app.preset()
+        };
+        egui::ComboBox::from_id_salt("preset")
+            .selected_text(shown.to_string())
+            .show_ui(ui, |ui| {
+                for name in presets::names() {
+                    if ui.selectable_label(app.preset() == name, name).clicked() {
+                        chosen = Some(name);
+                    }
+                }
+            });
+    });
+    if let Some(name) = chosen {
+        app.load_preset(name);
+    }
+    let description = app.config().description.clone();
+    if !description.is_empty() {
+        ui.label(egui::RichText::new(description).small().weak());
+    }
+}
+
+fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    for kind in ControllerKind::ALL {
+        let mut on = draft.controllers.contains(&kind);
+        ui.horizontal(|ui| {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
+            ui.painter().rect_filled(rect, 2.0, controller_color(kind));
+            ui.checkbox(&mut on, kind.label());
+        });
+        let listed = draft.controllers.contains(&kind);
+        if on && !listed {
+            draft.controllers.push(kind);
+            // Keep the canonical order so colours and tables stay put.
+            draft
+                .controllers
+                .sort_by_key(|k| ControllerKind::ALL.iter().position(|a| a == k));
+        } else if !on && listed && draft.controllers.len() > 1 {
+            draft.controllers.retain(|k| *k != kind);
+        }
+    }
+    ui.label(
+        egui::RichText::new("(changing the set restarts from t = 0)")
+            .small()
+            .weak(),
+    );
+}
+
+/// Applies one value to every joint of a per-joint gain vector.
+fn all_joints_slider(
+    ui: &mut egui::Ui,
+    values: &mut [f64],
+    range: std::ops::RangeInclusive<f64>,
+    text: &str,
+    suffix: &str,
+) {
+    let mut value = values.first().copied().unwrap_or(0.0);
+    let uniform = values.iter().all(|v| *v == value);
+    let label = if uniform {
+        text.to_string()
+    } else {
+        format!("{text} (joints differ; sets all)")
+    };
+    if ui
+        .add(
+            egui::Slider::new(&mut value, range)
+                .logarithmic(true)
+                .text(label)
+                .suffix(suffix),
+        )
+        .changed()
+    {
+        values.iter_mut().for_each(|v| *v = value);
+    }
+}
+
+/// Returns the rectangle of the c slider.
+fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
+    let control = &mut draft.control;
+    let c = ui
+        .add(
+            egui::Slider::new(&mut control.c, 1.0..=100.0)
+                .text("c (sliding slope)")
+                .suffix(" 1/s"),
+        )
+        .on_hover_text("s = e' + c e (Eq. 6); used by SMC and the L2 laws");
+    ui.add(
+        egui::Slider::new(&mut control.l2.lambda, 0.005..=1.0)
+            .logarithmic(true)
+            .text("lambda (L2 level)"),
+    )
+    .on_hover_text("Eq. 12: the gain on s is 1/(2 lambda^2) + 1/2");
+    ui.label(
+        egui::RichText::new(format!("gain on s: {:.1}", control.l2.sliding_gain()))
+            .small()
+            .weak(),
+    );
+    ui.add(
+        egui::Slider::new(&mut control.observer.beta, 0.0..=1e6)
+            .logarithmic(true)
+            .text("beta (adaptation)"),
+    )
+    .on_hover_text("Eq. 13: w' = -beta s phi");
+    all_joints_slider(ui, &mut control.pd.kp, 1.0..=1e4, "Kp (PD)", " N m/rad");
+    all_joints_slider(ui, &mut control.pd.kd, 0.1..=1e3, "Kd (PD)", " N m s/rad");
+    ui.add(
+        egui::Slider::new(&mut control.smc.k, 0.0..=500.0)
+            .text("K (SMC)")
+            .suffix(" N m"),
+    );
+    ui.add(
+        egui::Slider::new(&mut control.smc.boundary_layer, 0.0..=1.0)
+            .text("SMC boundary layer")
+            .suffix(" rad/s"),
+    )
+    .on_hover_text("0 = exact sgn(s); otherwise sat(s / width)");
+    c.rect
+}
+
+fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let joints = draft.dof();
+    let observer = &mut draft.control.observer;
+    ui.add(
+        egui::Slider::new(&mut observer.memberships, MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS)
+            .text("membership functions per input"),
+    )
+    .on_hover_text("changing it restarts from t = 0");
+    let conventional = observer.conventional_rules(joints);
+    let over = conventional.is_none_or(|r| r > RULE_LIMIT);
+    ui.label(format!(
+        "rules: {} per joint (proposed), {} (conventional, m^{})",
+        observer.per_joint_rules(),
+        conventional.map_or("too many".to_string(), |r| r.to_string()),
+        2 * joints
+    ));
+    if over {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!("above the limit of {RULE_LIMIT}: the conventional controller cannot run"),
+        );
+        if draft.controllers.contains(&ControllerKind::Conventional) {
+            draft
+                .controllers
+                .retain(|k| *k != ControllerKind::Conventional);
+            if draft.controllers.is_empty() {
+                draft.controllers.push(ControllerKind::Proposed);
+            }
+        }
+    }
+    let observer = &mut draft.control.observer;
+    ui.horizontal(|ui| {
+        ui.label("inputs");
+        ui.radio_value(
+            &mut observer.inputs,
+            ObserverInputs::ErrorAndSliding,
+            "(e, s) paper",
+        );
+        ui.radio_value(
+            &mut observer.inputs,
+            ObserverInputs::PositionAndVelocity,
+            "(q, q')",
+        );
+    });
+}
+
+fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let plant = &mut draft.plant;
+    ui.add(
+        egui::Slider::new(&mut plant.friction.coulomb, 0.0..=60.0)
+            .text("Coulomb friction")
+            .suffix(" N m"),
+    )
+    .on_hover_text("d = F sgn(q') per joint (paper section 4.2: 30 N m); applies live");
+    let mut mismatch = (plant.mass_scale - 1.0) * 100.0;
+    if ui
+        .add(
+            egui::Slider::new(&mut mismatch, 0.0..=50.0)
+                .text("plant heavier by")
+                .suffix(" %"),
+        )
+        .on_hover_text("true link masses and inertias relative to the controller's model; restarts")
+        .changed()
+    {
+        plant.mass_scale = 1.0 + mismatch / 100.0;
+    }
+}
+
+fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let sim = &mut draft.simulation;
+    let mut dt = sim.dt;
+    if ui
+        .add(
+            egui::Slider::new(&mut dt, 1e-5..=1e-3)
+                .logarithmic(true)
+                .text("dt")
+                .suffix(" s"),
+        )
+        .changed()
+    {
+        let multiple = sim.steps_per_control();
+        sim.dt = dt;
+        sim.control_period = (multiple > 1).then_some(dt * multiple as f64);
+    }
+    let mut multiple = sim.steps_per_control();
+    if ui
+        .add(egui::Slider::new(&mut multiple, 1..=20).text("control period (x dt)"))
+        .changed()
+    {
+        sim.control_period = (multiple > 1).then_some(sim.dt * multiple as f64);
+    }
+    ui.label(
+        egui::RichText::new(format!("control period {:.2e} s", sim.control_period()))
+            .small()
+            .weak(),
+    );
+    ui.horizontal(|ui| {
+        ui.label("controller evaluated");
+        ui.radio_value(&mut sim.evaluation, Evaluation::Sampled, "sampled (ZOH)");
+        ui.radio_value(
+            &mut sim.evaluation,
+            Evaluation::Continuous,
+            "every RK4 stage",
+        );
+    });
+    ui.add(
+        egui::Slider::new(&mut sim.horizon, 1.0..=60.0)
+            .text("metrics horizon")
+            .suffix(" s"),
+    );
+    ui.label(
+        egui::RichText::new("(these restart from t = 0)")
+            .small()
+            .weak(),
+    );
+}

@@ -1,0 +1,360 @@
+//! Configuration in and out: JSON export (save dialog natively, a download in the browser),
+//! import by file picker, drag and drop, or pasted text (an invalid document changes nothing and
+//! shows every error), CSV export of the recorded signals, and on the web the URL fragment and
+//! the state published on the canvas for tests.
+
+use super::FuzzyArmApp;
+use super::session::Session;
+use eframe::egui;
+use std::sync::mpsc::{Receiver, Sender, channel};
+
+/// A file's text arriving (asynchronously on the web), with where it came from.
+type Arrival = (String, Result<String, String>);
+
+pub struct Io {
+    sender: Sender<Arrival>,
+    receiver: Receiver<Arrival>,
+    /// Errors of the last rejected import, shown until the next import.
+    pub import_errors: Vec<String>,
+    pub import_origin: String,
+    /// The JSON text box (copy / paste).
+    text: String,
+    /// Last configuration written to the URL fragment.
+    published_config: String,
+    published_at: f64,
+}
+
+impl Default for Io {
+    fn default() -> Self {
+        let (sender, receiver) = channel();
+        Self {
+            sender,
+            receiver,
+            import_errors: Vec::new(),
+            import_origin: String::new(),
+            text: String::new(),
+            published_config: String::new(),
+            published_at: f64::NEG_INFINITY,
+        }
+    }
+}
+
+impl Io {
+    /// Texts that arrived since the last frame: picked or dropped files.
+    pub fn poll(&mut self, ctx: &egui::Context) -> Vec<Arrival> {
+        for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            let name = file.path().display().to_string();
+            read_dropped(file, name, self.sender.clone());
+        }
+        self.receiver.try_iter().collect()
+    }
+}
+
+fn utf8(bytes: Vec<u8>) -> Result<String, String> {
+    String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
+    let _ = sender.send((name, file.bytes().and_then(utf8)));
+}
+
+#[cfg(target_arch = "wasm32")]
+fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let text = file.bytes_async().await.and_then(utf8);
+        let _ = sender.send((name, text));
+    });
+}
+
+/// Opens a file picker; the chosen file's text arrives through [`Io::poll`].
+fn pick_file(sender: Sender<Arrival>) {
+    #[cfg(target_arch = "wasm32")]
+    wasm_bindgen_futures::spawn_local(async move {
+        let dialog = rfd::AsyncFileDialog::new().add_filter("fuzzyarm configuration", &["json"]);
+        if let Some(file) = dialog.pick_file().await {
+            let _ = sender.send((file.file_name(), utf8(file.read().await)));
+        }
+    });
+    // A dialog blocks its thread, so not the UI's.
+    #[cfg(not(target_arch = "wasm32"))]
+    std::thread::spawn(move || {
+        let dialog = rfd::FileDialog::new().add_filter("fuzzyarm configuration", &["json"]);
+        if let Some(path) = dialog.pick_file() {
+            let text = std::fs::read(&path)
+                .map_err(|e| e.to_string())
+                .and_then(utf8);
+            let _ = sender.send((path.display().to_string(), text));
+        }
+    });
+}
+
+/// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
+pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(), String> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        download(suggested_name, mime, &contents)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = mime;
+        let name = suggested_name.to_string();
+        std::thread::spawn(move || {
+            if let Some(path) = rfd::FileDialog::new().set_file_name(&name).save_file()
+                && let Err(error) = std::fs::write(&path, contents)
+            {
+                log::error!("could not write {}: {error}", path.display());
+            }
+        });
+        Ok(())
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download(name: &str, mime: &str, contents: &str) -> Result<(), String> {
+    use wasm_bindgen::JsCast as _;
+    let fail = |what: &str| format!("download failed: {what}");
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(contents));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|_| fail("blob"))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no document"))?;
+    let anchor: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|_| fail("anchor"))?
+        .dyn_into()
+        .map_err(|_| fail("anchor"))?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
+}
+
+/// The recorded signals of every run side by side: `t`, then each controller's columns
+/// prefixed with its name, rows matched by time. A run that stopped early leaves its cells empty.
+pub fn signals_csv(session: &Session) -> String {
+    let runs = session.runs();
+    let Some(longest) = runs
+        .iter()
+        .map(|r| r.simulation.recorder())
+        .max_by_key(|r| r.len())
+    else {
+        return String::new();
+    };
+    let mut header = vec!["t".to_string()];
+    for run in runs {
+        let names = run.simulation.recorder().header();
+        header.extend(
+            names
+                .iter()
+                .skip(1)
+                .map(|n| format!("{}.{n}", run.kind.name())),
+        );
+    }
+    let mut out = header.join(",");
+    out.push('\n');
+    let tolerance = 0.5 * session.config().simulation.dt;
+    let mut cursors = vec![0usize; runs.len()];
+    for i in 0..longest.len() {
+        let t = longest.row(i)[0];
+        out.push_str(&t.to_string());
+        for (run, cursor) in runs.iter().zip(&mut cursors) {
+            let recorder = run.simulation.recorder();
+            while *cursor < recorder.len() && recorder.row(*cursor)[0] < t - tolerance {
+                *cursor += 1;
+            }
+            let row = (*cursor < recorder.len()
+                && (recorder.row(*cursor)[0] - t).abs() <= tolerance)
+                .then(|| recorder.row(*cursor));
+            for k in 1..recorder.header().len() {
+                out.push(',');
+                if let Some(row) = row {
+                    out.push_str(&row[k].to_string());
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+pub fn io_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Export JSON")
+            .on_hover_text("the current configuration, in the schema of assets/config.schema.json")
+            .clicked()
+        {
+            let name = file_stem(app.config());
+            if let Err(error) = save_text(
+                &format!("{name}.json"),
+                "application/json",
+                app.config().to_json(),
+            ) {
+                app.notice = Some(super::Notice::Error(error));
+            }
+        }
+        if ui
+            .button("Import JSON…")
+            .on_hover_text("or drop a .json file on the window")
+            .clicked()
+        {
+            pick_file(app.io.sender.clone());
+        }
+        if ui
+            .button("Export CSV")
+            .on_hover_text("the recorded signals of every run")
+            .clicked()
+        {
+            let name = file_stem(app.config());
+            if let Err(error) = save_text(
+                &format!("{name}-signals.csv"),
+                "text/csv",
+                signals_csv(app.session()),
+            ) {
+                app.notice = Some(super::Notice::Error(error));
+            }
+        }
+    });
+    ui.horizontal(|ui| {
+        if ui.button("Copy JSON").clicked() {
+            ui.ctx().copy_text(app.config().to_json());
+        }
+        if ui.button("Show current").clicked() {
+            app.io.text = app.config().to_json();
+        }
+        if ui
+            .button("Apply text")
+            .on_hover_text("import the JSON in the box below")
+            .clicked()
+        {
+            let text = app.io.text.clone();
+            let _ = app.import_json("the pasted text", &text);
+        }
+    });
+    ui.add(
+        egui::TextEdit::multiline(&mut app.io.text)
+            .code_editor()
+            .desired_rows(6)
+            .hint_text("paste a configuration here, then Apply text"),
+    );
+    if !app.io.import_errors.is_empty() {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            format!("{} was rejected; nothing changed:", app.io.import_origin),
+        );
+        for error in &app.io.import_errors {
+            ui.colored_label(ui.visuals().error_fg_color, format!("• {error}"));
+        }
+    }
+}
+
+fn file_stem(config: &crate::config::Config) -> String {
+    let name: String = config
+        .name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if name.is_empty() {
+        "fuzzyarm".into()
+    } else {
+        name
+    }
+}
+
+/// `#config=<json>` from the page URL (web only).
+pub fn config_from_url() -> Option<String> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let hash = web_sys::window()?.location().hash().ok()?;
+        let encoded = hash.strip_prefix("#config=")?;
+        js_sys::decode_uri_component(encoded).ok().map(String::from)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    None
+}
+
+/// On the web: keeps the configuration in the URL fragment, and publishes the state on the
+/// canvas (`data-sim-time`, `data-status`) and in the title, at most 10 times a second.
+/// eframe exposes no accessibility tree on the web, so this is how a test reads the app.
+pub fn publish_to_page(app: &mut FuzzyArmApp) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let now = js_sys::Date::now() / 1000.0;
+        if now - app.io.published_at < 0.1 {
+            return;
+        }
+        app.io.published_at = now;
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let compact = serde_json::to_string(app.config()).unwrap_or_default();
+        if compact != app.io.published_config {
+            let fragment = format!(
+                "#config={}",
+                String::from(js_sys::encode_uri_component(&compact))
+            );
+            if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
+                let _ = history.replace_state_with_url(
+                    &wasm_bindgen::JsValue::NULL,
+                    "",
+                    Some(&fragment),
+                );
+            }
+            app.io.published_config = compact;
+        }
+        let status = status_json(app);
+        if let Some(canvas) = document.get_element_by_id("the_canvas_id") {
+            let _ = canvas.set_attribute("data-sim-time", &format!("{:.4}", app.session().time()));
+            let _ = canvas.set_attribute("data-status", &status);
+        }
+        document.set_title(&format!("fuzzyarm — t = {:.1} s", app.session().time()));
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = (&app.io.published_config, app.io.published_at);
+}
+
+/// The state a test needs: time, whether playing, the c gain, each run's status and error, and
+/// where the c slider is (in points, which are CSS pixels at zoom 1).
+pub fn status_json(app: &FuzzyArmApp) -> String {
+    let runs: Vec<serde_json::Value> = app
+        .session()
+        .runs()
+        .iter()
+        .map(|run| {
+            let metrics = run.simulation.metrics();
+            serde_json::json!({
+                "controller": run.kind.name(),
+                "t": run.simulation.time(),
+                "max_abs_e": metrics.max_abs_e,
+                "last_e": run.simulation.recorder().values(crate::sim::Signal::Joint(2, 0)).last(),
+                "diverged": run.diverged().map(ToString::to_string),
+            })
+        })
+        .collect();
+    let slider = app
+        .c_slider_rect
+        .map(|r| [r.min.x, r.min.y, r.width(), r.height()]);
+    serde_json::json!({
+        "t": app.session().time(),
+        "playing": app.playing,
+        "preset": app.preset(),
+        "c": app.config().control.c,
+        "runs": runs,
+        "frame_ms": app.clock.frame_ms().0,
+        "real_time_factor": app.clock.real_time_factor,
+        "c_slider": slider,
+    })
+    .to_string()
+}

@@ -1,0 +1,150 @@
+//! The metrics table per controller, the stability predictor's warnings, and the paper's claims
+//! beside the measured figures for the paper presets.
+
+use super::controller_color;
+use super::session::Session;
+use crate::claims;
+use crate::metrics::Metrics;
+use eframe::egui;
+
+fn joints(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:.2e}"))
+        .collect::<Vec<_>>()
+        .join(" / ")
+}
+
+type Cell = fn(&Metrics) -> String;
+
+const COLUMNS: [(&str, &str, Cell); 9] = [
+    ("max |e|", "rad, over [0, horizon]", |m| {
+        joints(&m.max_abs_e)
+    }),
+    ("max |e'| settled", "rad/s, after the settle time", |m| {
+        joints(&m.max_abs_de_after_settle)
+    }),
+    ("RMS e", "rad", |m| joints(&m.rms_e)),
+    ("max |e| > 2 s", "rad, steady precision", |m| {
+        joints(&m.max_abs_e_after_2s)
+    }),
+    ("peak |tau|", "N m", |m| joints(&m.peak_abs_tau)),
+    ("tau p-p > 2 s", "N m", |m| joints(&m.tau_pp_after_2s)),
+    (
+        "chattering",
+        "total variation of tau per second, N m/s",
+        |m| joints(&m.chattering_index),
+    ),
+    ("RMS d_hat - d", "N m, after 1 s", |m| {
+        m.rms_dhat_error_after_1s
+            .as_deref()
+            .map_or("-".into(), joints)
+    }),
+    (
+        "L2 gain (lambda)",
+        "||s|| / ||d - d_hat|| beside the target lambda",
+        |m| {
+            format!(
+                "{} ({})",
+                m.l2_gain.map_or("-".into(), |g| format!("{g:.2e}")),
+                m.l2_gain_target.map_or("-".into(), |l| format!("{l}"))
+            )
+        },
+    ),
+];
+
+pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
+    let horizon = session.config().simulation.horizon;
+    let done = session.horizon_reached();
+    ui.label(format!(
+        "Metrics over [0, {horizon} s]{}; per joint as joint 1 / joint 2 / ...",
+        if done {
+            ""
+        } else {
+            " (partial: the horizon is not reached yet)"
+        }
+    ));
+    egui::Grid::new("metrics").striped(true).show(ui, |ui| {
+        ui.strong("controller");
+        for (title, hint, _) in COLUMNS {
+            ui.strong(title).on_hover_text(hint);
+        }
+        ui.end_row();
+        for run in session.runs() {
+            let metrics = run.simulation.metrics();
+            ui.colored_label(controller_color(run.kind), run.kind.label());
+            for (_, _, cell) in COLUMNS {
+                ui.monospace(cell(&metrics));
+            }
+            ui.end_row();
+        }
+    });
+    for run in session.runs() {
+        let color = controller_color(run.kind);
+        if let Some(divergence) = run.diverged() {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                format!(
+                    "{}: {divergence} — this run stopped; the others go on",
+                    run.kind.name()
+                ),
+            );
+        }
+        let stability = run.simulation.stability();
+        if let Some(warning) = &stability.warning {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!("{}: {warning}", run.kind.name()),
+            );
+        }
+        if let Some(note) = &stability.note {
+            ui.colored_label(color, format!("{}: {note}", run.kind.name()));
+        }
+    }
+    let name = &session.config().name;
+    let paper = claims::claims_for(name);
+    if paper.is_empty() {
+        return;
+    }
+    ui.separator();
+    let unchanged = crate::presets::load(name).is_ok_and(|p| p == *session.config());
+    ui.label(format!(
+        "The paper's claims (section {}) beside this run{}. Held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one. NOTES.md explains the consistent model; where a claim is not held the paper's figure does not follow from it.",
+        paper[0].section,
+        if unchanged { "" } else { " (the configuration differs from the preset the paper's figures refer to)" },
+        claims::SLACK,
+        claims::SLACK
+    ));
+    let metrics: Vec<_> = session
+        .runs()
+        .iter()
+        .map(|r| (r.kind, r.simulation.metrics(), r.diverged().is_none()))
+        .collect();
+    let measured: Vec<_> = metrics
+        .iter()
+        .map(|(k, m, ok)| (*k, ok.then_some(m)))
+        .collect();
+    egui::Grid::new("claims").striped(true).show(ui, |ui| {
+        ui.strong("claim");
+        ui.strong("paper");
+        ui.strong("measured");
+        ui.strong("verdict");
+        ui.end_row();
+        for result in claims::evaluate(paper, &measured) {
+            ui.label(result.claim);
+            ui.monospace(&result.paper);
+            ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
+            let verdict = if done {
+                result.verdict.to_string()
+            } else {
+                format!("{} (so far)", result.verdict)
+            };
+            match result.verdict {
+                "held" => ui.colored_label(egui::Color32::from_rgb(60, 170, 90), verdict),
+                "not held" => ui.colored_label(ui.visuals().warn_fg_color, verdict),
+                _ => ui.weak(verdict),
+            };
+            ui.end_row();
+        }
+    });
+}

@@ -1,0 +1,409 @@
+//! The interactive app: eframe's `App`, owning the simulations, the configuration and the clock.
+//! Panels live in their own files; functions that draw take `&mut Ui` and are named `*_ui`.
+
+mod controls_ui;
+pub mod io;
+mod metrics_ui;
+pub mod plots_ui;
+pub mod session;
+
+use crate::config::Config;
+use crate::control::ControllerKind;
+use crate::presets;
+use crate::render::arm_view::{self, ArmView};
+use eframe::egui;
+use session::{Applied, Session};
+use web_time::Instant;
+
+/// Wall time the simulations may take per frame; beyond it the real-time factor drops.
+pub const STEP_BUDGET_SECONDS: f64 = 0.008;
+/// Budget per frame while running to the end of the horizon.
+const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
+/// Storage key of the last configuration.
+const CONFIG_KEY: &str = "fuzzyarm-config";
+
+/// One colour per controller, the same in every view.
+pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
+    match kind {
+        ControllerKind::Pd => egui::Color32::from_rgb(120, 144, 156),
+        ControllerKind::Smc => egui::Color32::from_rgb(239, 140, 40),
+        ControllerKind::L2 => egui::Color32::from_rgb(156, 110, 220),
+        ControllerKind::Proposed => egui::Color32::from_rgb(60, 180, 90),
+        ControllerKind::Conventional => egui::Color32::from_rgb(225, 70, 80),
+    }
+}
+
+/// A message shown in the top bar until dismissed or replaced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Notice {
+    Info(String),
+    Error(String),
+}
+
+/// Measures the real-time factor over about a second and the app's CPU time per frame.
+pub struct FrameClock {
+    window_started: Instant,
+    window_sim_start: f64,
+    pub real_time_factor: f64,
+    frame_ms: Vec<f32>,
+    next_frame: usize,
+}
+
+impl FrameClock {
+    fn new() -> Self {
+        Self {
+            window_started: Instant::now(),
+            window_sim_start: 0.0,
+            real_time_factor: 0.0,
+            frame_ms: Vec::with_capacity(120),
+            next_frame: 0,
+        }
+    }
+
+    fn observe(&mut self, sim_time: f64) {
+        let elapsed = self.window_started.elapsed().as_secs_f64();
+        if elapsed >= 1.0 || sim_time < self.window_sim_start {
+            self.real_time_factor = ((sim_time - self.window_sim_start) / elapsed).max(0.0);
+            self.window_started = Instant::now();
+            self.window_sim_start = sim_time;
+        }
+    }
+
+    fn record_frame(&mut self, milliseconds: f32) {
+        if self.frame_ms.len() < 120 {
+            self.frame_ms.push(milliseconds);
+        } else {
+            self.frame_ms[self.next_frame] = milliseconds;
+            self.next_frame = (self.next_frame + 1) % 120;
+        }
+    }
+
+    /// Median and maximum CPU time of the app's own work per frame over the last 120 frames.
+    pub fn frame_ms(&self) -> (f32, f32) {
+        if self.frame_ms.is_empty() {
+            return (0.0, 0.0);
+        }
+        let mut sorted = self.frame_ms.clone();
+        sorted.sort_by(f32::total_cmp);
+        (sorted[sorted.len() / 2], sorted[sorted.len() - 1])
+    }
+}
+
+pub struct FuzzyArmApp {
+    session: Session,
+    preset: String,
+    pub playing: bool,
+    /// Simulated seconds per real second.
+    pub speed: f64,
+    running_to_end: bool,
+    /// Simulated time owed to the simulations from real time passed.
+    time_debt: f64,
+    pub clock: FrameClock,
+    notice: Option<Notice>,
+    plots: plots_ui::PlotSettings,
+    arm_view: ArmView,
+    io: io::Io,
+    /// Rectangle of the c slider, published to the web page for the browser test.
+    pub c_slider_rect: Option<egui::Rect>,
+    frame_started: Option<Instant>,
+}
+
+impl FuzzyArmApp {
+    /// The app on `config` (already validated), playing.
+    pub fn with_config(config: Config, preset: &str) -> Self {
+        let session = Session::new(config).expect("a validated configuration builds");
+        Self {
+            session,
+            preset: preset.to_string(),
+            playing: true,
+            speed: 1.0,
+            running_to_end: false,
+            time_debt: 0.0,
+            clock: FrameClock::new(),
+            notice: None,
+            plots: plots_ui::PlotSettings::default(),
+            arm_view: ArmView::default(),
+            io: io::Io::default(),
+            c_slider_rect: None,
+            frame_started: None,
+        }
+    }
+
+    /// Built by eframe: registers the wgpu arm renderer, then restores the configuration from
+    /// the URL (web), else the last session, else the default preset.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+            arm_view::register(render_state);
+        }
+        let mut notice = None;
+        let mut start = |text: &str, origin: &str| match Config::from_json(text) {
+            Ok(config) => Some(config),
+            Err(error) => {
+                notice = Some(Notice::Error(format!(
+                    "could not restore the {origin}: {error}"
+                )));
+                None
+            }
+        };
+        let from_url =
+            io::config_from_url().and_then(|text| start(&text, "configuration in the URL"));
+        let stored = || {
+            cc.storage
+                .and_then(|s| s.get_string(CONFIG_KEY))
+                .and_then(|text| Config::from_json(&text).ok())
+        };
+        let (config, preset) = match from_url.or_else(stored) {
+            Some(config) => {
+                let preset = if presets::names().any(|n| n == config.name) {
+                    config.name.clone()
+                } else {
+                    String::new()
+                };
+                (config, preset)
+            }
+            None => (
+                presets::load(presets::DEFAULT_PRESET).expect("the default preset is valid"),
+                presets::DEFAULT_PRESET.to_string(),
+            ),
+        };
+        let mut app = Self::with_config(config, &preset);
+        app.notice = notice;
+        app.arm_view.gpu = cc.wgpu_render_state.is_some();
+        app
+    }
+
+    pub fn session(&self) -> &Session {
+        &self.session
+    }
+
+    pub fn config(&self) -> &Config {
+        self.session.config()
+    }
+
+    pub fn notice(&self) -> Option<&Notice> {
+        self.notice.as_ref()
+    }
+
+    pub fn preset(&self) -> &str {
+        &self.preset
+    }
+
+    /// Applies a configuration to the running simulations: live, or a restart that says why.
+    /// On error nothing changes and the error is shown.
+    pub fn apply_config(&mut self, config: Config) -> Result<(), String> {
+        match self.session.apply(config) {
+            Ok(Applied::Restarted(reasons)) => {
+                self.notice = Some(Notice::Info(format!(
+                    "restarted from t = 0: {}",
+                    reasons.join(", ")
+                )));
+                self.time_debt = 0.0;
+                Ok(())
+            }
+            Ok(Applied::Live | Applied::Unchanged) => Ok(()),
+            Err(error) => {
+                let message = error.to_string();
+                self.notice = Some(Notice::Error(message.clone()));
+                Err(message)
+            }
+        }
+    }
+
+    /// Replaces the configuration by an imported JSON text; invalid text changes nothing.
+    pub fn import_json(&mut self, origin: &str, text: &str) -> Result<(), Vec<String>> {
+        match Config::from_json(text) {
+            Ok(config) => {
+                self.preset = if presets::load(&config.name).is_ok_and(|p| p == config) {
+                    config.name.clone()
+                } else {
+                    String::new()
+                };
+                self.apply_config(config).map_err(|e| vec![e])?;
+                self.notice = Some(Notice::Info(format!("imported {origin}")));
+                self.io.import_errors.clear();
+                Ok(())
+            }
+            Err(error) => {
+                let errors: Vec<String> = error.errors().iter().map(ToString::to_string).collect();
+                self.io.import_errors = errors.clone();
+                self.io.import_origin = origin.to_string();
+                self.notice = Some(Notice::Error(format!(
+                    "{origin} was not imported ({} problem{}); the configuration is unchanged",
+                    errors.len(),
+                    if errors.len() == 1 { "" } else { "s" }
+                )));
+                Err(errors)
+            }
+        }
+    }
+
+    pub fn load_preset(&mut self, name: &str) {
+        match presets::load(name) {
+            Ok(config) => {
+                if self.apply_config(config).is_ok() {
+                    self.preset = name.to_string();
+                }
+            }
+            Err(error) => self.notice = Some(Notice::Error(error.to_string())),
+        }
+    }
+
+    pub fn reset(&mut self) {
+        self.session.reset();
+        self.time_debt = 0.0;
+        self.running_to_end = false;
+    }
+
+    /// One control period forward (paused stepping).
+    pub fn step_control_period(&mut self) {
+        let steps = self.config().simulation.steps_per_control() as u64;
+        self.session.step_for(steps, f64::INFINITY);
+    }
+
+    pub fn run_to_end(&mut self) {
+        self.running_to_end = true;
+    }
+
+    /// Advances the simulations for `real_dt` seconds of real time at the current speed.
+    pub fn advance(&mut self, real_dt: f64) {
+        let dt = self.config().simulation.dt;
+        if self.running_to_end {
+            let remaining = self.config().simulation.horizon_steps() as f64
+                - (self.session.time() / dt).round();
+            if remaining <= 0.0 || self.session.all_stopped() {
+                self.running_to_end = false;
+            } else {
+                self.session
+                    .step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
+            }
+            return;
+        }
+        if !self.playing || self.session.all_stopped() {
+            self.time_debt = 0.0;
+            return;
+        }
+        self.time_debt += real_dt * self.speed;
+        let steps = (self.time_debt / dt).floor();
+        if steps >= 1.0 {
+            let taken = self.session.step_for(steps as u64, STEP_BUDGET_SECONDS);
+            // What the budget did not allow is dropped: the real-time factor falls instead.
+            self.time_debt = if (taken as f64) < steps {
+                0.0
+            } else {
+                self.time_debt - steps * dt
+            };
+        }
+    }
+
+    fn handle_keys(&mut self, ctx: &egui::Context) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let (space, right, backspace) = ctx.input(|i| {
+            (
+                i.key_pressed(egui::Key::Space),
+                i.key_pressed(egui::Key::ArrowRight),
+                i.key_pressed(egui::Key::Backspace),
+            )
+        });
+        if space {
+            self.playing = !self.playing;
+        }
+        if right {
+            self.playing = false;
+            self.step_control_period();
+        }
+        if backspace {
+            self.reset();
+        }
+    }
+
+    fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.heading("fuzzyarm");
+            ui.separator();
+            controls_ui::transport_ui(self, ui);
+            ui.separator();
+            let (median, max) = self.clock.frame_ms();
+            ui.label(format!(
+                "t = {:.3} s   {:.2}x real time   frame {:.2} ms (max {:.1})",
+                self.session.time(),
+                self.clock.real_time_factor,
+                median,
+                max
+            ))
+            .on_hover_text("simulated time; measured real-time factor; the app's CPU time per frame (median and max of the last 120 frames, GPU excluded)");
+        });
+        let mut dismiss = false;
+        if let Some(notice) = &self.notice {
+            ui.horizontal(|ui| {
+                match notice {
+                    Notice::Info(text) => ui.label(text),
+                    Notice::Error(text) => ui.colored_label(ui.visuals().error_fg_color, text),
+                };
+                dismiss = ui.small_button("dismiss").clicked();
+            });
+        }
+        if dismiss {
+            self.notice = None;
+        }
+    }
+}
+
+impl eframe::App for FuzzyArmApp {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.frame_started = Some(Instant::now());
+        self.handle_keys(ctx);
+        for (origin, text) in self.io.poll(ctx) {
+            match text {
+                Ok(text) => {
+                    let _ = self.import_json(&origin, &text);
+                }
+                Err(error) => {
+                    self.notice = Some(Notice::Error(format!("could not read {origin}: {error}")))
+                }
+            }
+        }
+        let real_dt = ctx.input(|i| i.unstable_dt).clamp(0.0, 0.25) as f64;
+        self.advance(real_dt);
+        self.clock.observe(self.session.time());
+        if self.playing || self.running_to_end {
+            ctx.request_repaint();
+        }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+        egui::Panel::left("controls")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(self, ui));
+            });
+        egui::Panel::bottom("metrics")
+            .resizable(true)
+            .default_size(220.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::both().show(ui, |ui| metrics_ui::metrics_ui(self.session(), ui));
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            let height = ui.available_height();
+            ui.horizontal_top(|ui| {
+                let side = (ui.available_width() * 0.38).min(height).max(120.0);
+                ui.allocate_ui(egui::vec2(side, height), |ui| {
+                    self.arm_view.ui(ui, &self.session);
+                });
+                ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &mut self.plots));
+            });
+        });
+        io::publish_to_page(self);
+        if let Some(started) = self.frame_started.take() {
+            self.clock
+                .record_frame(started.elapsed().as_secs_f32() * 1000.0);
+        }
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(CONFIG_KEY, self.session.config().to_json());
+    }
+}

@@ -1,0 +1,271 @@
+//! The simulations the app runs: one per selected controller, on the same scenario, stepped in
+//! lockstep within a wall-clock budget per frame. Knows nothing of egui.
+
+use crate::config::Config;
+use crate::control::ControllerKind;
+use crate::sim::simulation::needs_restart;
+use crate::sim::{BuildError, Simulation, SimulationOptions, Status};
+use web_time::Instant;
+
+/// Seconds of history each run keeps for the plots (at least the horizon).
+pub const HISTORY_SECONDS: f64 = 20.0;
+
+/// Steps taken between checks of the clock; small enough to keep runs in lockstep.
+const CHUNK: u64 = 64;
+
+/// One controller's simulation.
+pub struct Run {
+    pub kind: ControllerKind,
+    pub simulation: Simulation,
+}
+
+impl Run {
+    pub fn diverged(&self) -> Option<&crate::sim::Divergence> {
+        match self.simulation.status() {
+            Status::Diverged(d) => Some(d),
+            Status::Running => None,
+        }
+    }
+}
+
+/// What applying a configuration did.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Applied {
+    /// Gains or friction changed on the running simulations.
+    Live,
+    /// The runs were rebuilt from t = 0, for these reasons.
+    Restarted(Vec<&'static str>),
+    /// Nothing changed.
+    Unchanged,
+}
+
+pub struct Session {
+    config: Config,
+    runs: Vec<Run>,
+}
+
+fn build_runs(config: &Config) -> Result<Vec<Run>, BuildError> {
+    let sim = &config.simulation;
+    let capacity = (sim.horizon.max(HISTORY_SECONDS) * sim.record_rate).ceil() as usize + 1;
+    let options = SimulationOptions {
+        record_capacity: Some(capacity),
+        ..Default::default()
+    };
+    config
+        .controllers
+        .iter()
+        .map(|&kind| {
+            Ok(Run {
+                kind,
+                simulation: Simulation::with_options(config, kind, options)?,
+            })
+        })
+        .collect()
+}
+
+/// Why going from `old` to `new` restarts the runs (empty: it applies live).
+pub fn restart_reasons(old: &Config, new: &Config) -> Vec<&'static str> {
+    let mut reasons = Vec::new();
+    if old.controllers != new.controllers {
+        reasons.push("the controller set changed");
+    }
+    if old.arm != new.arm {
+        reasons.push("the arm changed");
+    }
+    let (a, b) = (&old.control.observer, &new.control.observer);
+    if a.memberships != b.memberships {
+        reasons.push("the membership count changed");
+    }
+    if a.inputs != b.inputs
+        || a.width_factor != b.width_factor
+        || a.error_span != b.error_span
+        || a.sliding_span != b.sliding_span
+        || a.position_span != b.position_span
+        || a.velocity_span != b.velocity_span
+    {
+        reasons.push("the observer's inputs changed");
+    }
+    if old.plant.mass_scale != new.plant.mass_scale
+        || old.plant.payload_mass != new.plant.payload_mass
+    {
+        reasons.push("the plant mismatch changed");
+    }
+    if old.plant.external != new.plant.external {
+        reasons.push("the external torque changed");
+    }
+    if old.trajectory != new.trajectory || old.initial != new.initial {
+        reasons.push("the trajectory changed");
+    }
+    if old.simulation != new.simulation {
+        reasons.push("the simulation settings changed");
+    }
+    if reasons.is_empty() && needs_restart(old, new) {
+        reasons.push("the configuration changed");
+    }
+    reasons
+}
+
+impl Session {
+    pub fn new(config: Config) -> Result<Self, BuildError> {
+        let runs = build_runs(&config)?;
+        Ok(Self { config, runs })
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn runs(&self) -> &[Run] {
+        &self.runs
+    }
+
+    /// Simulated time of the runs still going (they move in lockstep), else of the furthest.
+    pub fn time(&self) -> f64 {
+        let running = self.runs.iter().filter(|r| r.diverged().is_none());
+        running
+            .map(|r| r.simulation.time())
+            .reduce(f64::max)
+            .or_else(|| {
+                self.runs
+                    .iter()
+                    .map(|r| r.simulation.time())
+                    .reduce(f64::max)
+            })
+            .unwrap_or(0.0)
+    }
+
+    /// Whether every run has stopped (diverged), so stepping does nothing.
+    pub fn all_stopped(&self) -> bool {
+        self.runs.iter().all(|r| r.diverged().is_some())
+    }
+
+    pub fn horizon_reached(&self) -> bool {
+        self.runs
+            .iter()
+            .all(|r| r.diverged().is_some() || r.simulation.horizon_reached())
+    }
+
+    /// Applies a configuration: live where possible, else a rebuild from t = 0. On error the
+    /// session is unchanged.
+    pub fn apply(&mut self, config: Config) -> Result<Applied, BuildError> {
+        config.validate()?;
+        if config == self.config {
+            return Ok(Applied::Unchanged);
+        }
+        let reasons = restart_reasons(&self.config, &config);
+        if reasons.is_empty() {
+            for run in &mut self.runs {
+                run.simulation.update_config(&config)?;
+            }
+            self.config = config;
+            Ok(Applied::Live)
+        } else {
+            self.runs = build_runs(&config)?;
+            self.config = config;
+            Ok(Applied::Restarted(reasons))
+        }
+    }
+
+    pub fn reset(&mut self) {
+        for run in &mut self.runs {
+            run.simulation.reset();
+        }
+    }
+
+    /// Advances every run by up to `steps` integration steps, round-robin in chunks so they
+    /// stay in lockstep, stopping when `budget` seconds of wall time are spent. Returns the steps
+    /// taken by the runs still going. A run that diverges stops; the others go on.
+    pub fn step_for(&mut self, steps: u64, budget: f64) -> u64 {
+        let started = Instant::now();
+        let mut taken = 0;
+        while taken < steps && !self.all_stopped() {
+            let chunk = (steps - taken).min(CHUNK);
+            for run in &mut self.runs {
+                if run.diverged().is_none() {
+                    // A divergence is kept in the run's status and shown by the UI.
+                    let _ = run.simulation.step(chunk);
+                }
+            }
+            taken += chunk;
+            if started.elapsed().as_secs_f64() >= budget {
+                break;
+            }
+        }
+        taken
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn friction() -> Config {
+        crate::presets::load("paper-friction").unwrap()
+    }
+
+    #[test]
+    fn runs_stay_in_lockstep_and_gain_changes_apply_live() {
+        let mut session = Session::new(friction()).unwrap();
+        assert_eq!(session.runs().len(), 5);
+        session.step_for(1000, 10.0);
+        assert!(
+            session
+                .runs()
+                .iter()
+                .all(|r| r.simulation.time() == session.time())
+        );
+        let changed = session.config().with_override("control.c=30").unwrap();
+        assert_eq!(session.apply(changed).unwrap(), Applied::Live);
+        assert!((session.time() - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn structural_changes_restart_with_a_reason_and_errors_change_nothing() {
+        let mut session = Session::new(friction()).unwrap();
+        session.step_for(100, 10.0);
+        let more = session
+            .config()
+            .with_override("control.observer.memberships=7")
+            .unwrap();
+        assert_eq!(
+            session.apply(more.clone()).unwrap(),
+            Applied::Restarted(vec!["the membership count changed"])
+        );
+        assert_eq!(session.time(), 0.0);
+        let mut bad = more.clone();
+        bad.simulation.dt = -1.0;
+        assert!(session.apply(bad).is_err());
+        assert_eq!(session.config(), &more);
+    }
+
+    #[test]
+    fn a_diverging_run_stops_and_the_others_go_on() {
+        let mut config = friction();
+        config.controllers = vec![ControllerKind::Pd, ControllerKind::L2];
+        config.simulation.control_period = Some(1e-3);
+        let mut session = Session::new(config).unwrap();
+        session.step_for(20_000, 10.0);
+        let l2 = &session.runs()[1];
+        assert!(
+            l2.diverged().is_some(),
+            "L2 at Ts = 1e-3 s is beyond its limit"
+        );
+        assert!(session.runs()[0].diverged().is_none());
+        assert!(
+            (session.time() - 2.0).abs() < 1e-9,
+            "PD went on to {}",
+            session.time()
+        );
+    }
+
+    #[test]
+    fn the_budget_stops_an_unbounded_request() {
+        let mut session = Session::new(friction()).unwrap();
+        let taken = session.step_for(u64::MAX, 0.005);
+        assert!(
+            taken > 0 && taken < u64::MAX,
+            "stepping must end on the budget"
+        );
+        assert_eq!(taken % CHUNK, 0);
+    }
+}

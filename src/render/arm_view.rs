@@ -1,0 +1,440 @@
+//! The arm view: every running controller's arm in its colour, the desired pose as a ghost and
+//! the end-effector trails, drawn by a custom wgpu pipeline (capsule impostors, `arm.wgsl`)
+//! through egui_wgpu's `CallbackTrait`, as in egui's `custom3d_wgpu` demo. Mouse: drag to pan,
+//! scroll to zoom, double-click to reset. Without a wgpu renderer (a test harness with no GPU)
+//! the same scene is drawn with egui's painter.
+//!
+//! There is no depth buffer (egui's render pass has none): the scene is drawn back to front,
+//! the shading gives the links and joints their depth.
+
+use crate::app::controller_color;
+use crate::app::session::Session;
+use crate::model::arm::joint_positions;
+use crate::sim::Signal;
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
+
+/// One capsule instance (a segment with a radius), as the vertex buffer holds it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Capsule {
+    pub a: [f32; 2],
+    pub b: [f32; 2],
+    pub radius: f32,
+    /// Unmultiplied RGBA in 0..1.
+    pub color: [f32; 4],
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct ViewUniform {
+    scale: [f32; 2],
+    offset: [f32; 2],
+    light: [f32; 4],
+    pixel: f32,
+    pad: [f32; 3],
+}
+
+/// GPU resources, created once and kept in egui_wgpu's callback resources.
+struct ArmResources {
+    pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    uniforms: wgpu::Buffer,
+    instances: wgpu::Buffer,
+    capacity: usize,
+    count: u32,
+}
+
+const INITIAL_CAPACITY: usize = 1024;
+
+fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("fuzzyarm capsules"),
+        size: (capacity * std::mem::size_of::<Capsule>()) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// Creates the pipeline for the window's format and stores it for the callbacks.
+pub fn register(render_state: &egui_wgpu::RenderState) {
+    let device = &render_state.device;
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("fuzzyarm arm shader"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("arm.wgsl").into()),
+    });
+    let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("fuzzyarm view"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: std::num::NonZeroU64::new(
+                    std::mem::size_of::<ViewUniform>() as u64
+                ),
+            },
+            count: None,
+        }],
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("fuzzyarm arm"),
+        bind_group_layouts: &[Some(&bind_group_layout)],
+        ..Default::default()
+    });
+    let attributes =
+        wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4];
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("fuzzyarm arm"),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Capsule>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &attributes,
+            })],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: render_state.target_format,
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    });
+    let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("fuzzyarm view"),
+        size: std::mem::size_of::<ViewUniform>() as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("fuzzyarm view"),
+        layout: &bind_group_layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: uniforms.as_entire_binding(),
+        }],
+    });
+    render_state
+        .renderer
+        .write()
+        .callback_resources
+        .insert(ArmResources {
+            pipeline,
+            bind_group,
+            uniforms,
+            instances: instance_buffer(device, INITIAL_CAPACITY),
+            capacity: INITIAL_CAPACITY,
+            count: 0,
+        });
+}
+
+/// One frame's scene for the GPU.
+struct ArmCallback {
+    view: ViewUniform,
+    capsules: Vec<Capsule>,
+}
+
+impl egui_wgpu::CallbackTrait for ArmCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(arm) = resources.get_mut::<ArmResources>() else {
+            return Vec::new();
+        };
+        if self.capsules.len() > arm.capacity {
+            arm.capacity = self.capsules.len().next_power_of_two();
+            arm.instances = instance_buffer(device, arm.capacity);
+        }
+        queue.write_buffer(&arm.uniforms, 0, bytemuck::bytes_of(&self.view));
+        queue.write_buffer(&arm.instances, 0, bytemuck::cast_slice(&self.capsules));
+        arm.count = self.capsules.len() as u32;
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(arm) = resources.get::<ArmResources>() else {
+            return;
+        };
+        if arm.count == 0 {
+            return;
+        }
+        render_pass.set_pipeline(&arm.pipeline);
+        render_pass.set_bind_group(0, &arm.bind_group, &[]);
+        render_pass.set_vertex_buffer(0, arm.instances.slice(..));
+        render_pass.draw(0..6, 0..arm.count);
+    }
+}
+
+/// Zoom and pan of the view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmView {
+    /// World point at the centre of the view, m.
+    pub centre: [f64; 2],
+    /// 1 = the whole reach fits.
+    pub zoom: f64,
+    /// Whether a wgpu renderer registered the pipeline.
+    pub gpu: bool,
+}
+
+impl Default for ArmView {
+    fn default() -> Self {
+        Self {
+            centre: [0.0, 0.0],
+            zoom: 1.0,
+            gpu: false,
+        }
+    }
+}
+
+fn rgba(color: egui::Color32, alpha: f32) -> [f32; 4] {
+    let [r, g, b, _] = color.to_array();
+    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, alpha]
+}
+
+/// Seconds of end-effector trail, and the spacing of its points.
+const TRAIL_SECONDS: f64 = 2.0;
+const TRAIL_SPACING: f64 = 0.01;
+
+/// The scene in world coordinates, back to front: ghost of the desired pose, trails, arms
+/// (thicker first so coincident arms show as rings), joints.
+pub fn scene(session: &Session) -> Vec<Capsule> {
+    let Some(first) = session.runs().first() else {
+        return Vec::new();
+    };
+    let model = first.simulation.plant_arm();
+    let reach = model.reach() as f32;
+    let (link_radius, joint_radius) = (0.035 * reach, 0.05 * reach);
+    let joints = model.dof();
+    let mut capsules = Vec::new();
+    let chain = |q: &[f64], radius: f32, color: [f32; 4], out: &mut Vec<Capsule>| {
+        let points = joint_positions(model, q);
+        for pair in points.windows(2) {
+            out.push(Capsule {
+                a: [pair[0][0] as f32, pair[0][1] as f32],
+                b: [pair[1][0] as f32, pair[1][1] as f32],
+                radius,
+                color,
+            });
+        }
+        points
+    };
+    // Base.
+    capsules.push(Capsule {
+        a: [-0.08 * reach, -0.02 * reach],
+        b: [0.08 * reach, -0.02 * reach],
+        radius: 0.04 * reach,
+        color: [0.35, 0.37, 0.42, 1.0],
+    });
+    // Desired pose from the newest recorded reference.
+    let recorder = first.simulation.recorder();
+    if !recorder.is_empty() {
+        let qd: Vec<f64> = (0..joints)
+            .map(|j| recorder.values(Signal::Joint(1, j)).last().unwrap_or(0.0))
+            .collect();
+        chain(
+            &qd,
+            link_radius * 1.35,
+            [0.9, 0.92, 0.95, 0.22],
+            &mut capsules,
+        );
+    }
+    // Trails.
+    for run in session.runs() {
+        let recorder = run.simulation.recorder();
+        let Some(now) = recorder.values(Signal::Time).last() else {
+            continue;
+        };
+        let stride =
+            ((TRAIL_SPACING * session.config().simulation.record_rate).round() as usize).max(1);
+        let count = recorder.len();
+        let start = count
+            .saturating_sub((TRAIL_SECONDS * session.config().simulation.record_rate) as usize);
+        let tips: Vec<(f64, [f64; 2])> = (start..count)
+            .step_by(stride)
+            .map(|i| {
+                let row = recorder.row(i);
+                let q = &row[1..1 + joints];
+                (row[0], *joint_positions(model, q).last().unwrap())
+            })
+            .collect();
+        let color = controller_color(run.kind);
+        for pair in tips.windows(2) {
+            let age = ((now - pair[1].0) / TRAIL_SECONDS).clamp(0.0, 1.0) as f32;
+            capsules.push(Capsule {
+                a: [pair[0].1[0] as f32, pair[0].1[1] as f32],
+                b: [pair[1].1[0] as f32, pair[1].1[1] as f32],
+                radius: 0.006 * reach,
+                color: rgba(color, 0.85 * (1.0 - age)),
+            });
+        }
+    }
+    // Arms and joints.
+    let mut joint_spheres = Vec::new();
+    for (k, run) in session.runs().iter().enumerate() {
+        let shrink = 1.0 - 0.12 * k as f32;
+        let q = run.simulation.state().q;
+        let color = controller_color(run.kind);
+        let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
+        let points = chain(
+            &q[..joints],
+            link_radius * shrink,
+            rgba(color, alpha),
+            &mut capsules,
+        );
+        for p in &points[..joints] {
+            let p = [p[0] as f32, p[1] as f32];
+            joint_spheres.push(Capsule {
+                a: p,
+                b: p,
+                radius: joint_radius * shrink,
+                color: [0.82, 0.84, 0.88, alpha],
+            });
+        }
+        let tip = points[joints];
+        let tip = [tip[0] as f32, tip[1] as f32];
+        joint_spheres.push(Capsule {
+            a: tip,
+            b: tip,
+            radius: 0.6 * joint_radius * shrink,
+            color: rgba(color, alpha),
+        });
+    }
+    capsules.extend(joint_spheres);
+    capsules
+}
+
+impl ArmView {
+    /// Pixels (points) per metre in a rectangle.
+    fn points_per_metre(&self, rect: egui::Rect, reach: f64) -> f64 {
+        rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
+    }
+
+    pub fn ui(&mut self, ui: &mut egui::Ui, session: &Session) {
+        let size = ui.available_size();
+        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        let Some(first) = session.runs().first() else {
+            return;
+        };
+        let reach = first.simulation.plant_arm().reach();
+        let ppm = self.points_per_metre(rect, reach);
+        if response.dragged() {
+            let delta = response.drag_delta();
+            self.centre[0] -= delta.x as f64 / ppm;
+            self.centre[1] += delta.y as f64 / ppm;
+        }
+        if response.hovered() {
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y) as f64;
+            if scroll != 0.0 {
+                self.zoom = (self.zoom * (scroll * 0.003).exp()).clamp(0.2, 20.0);
+            }
+        }
+        if response.double_clicked() {
+            self.zoom = 1.0;
+            self.centre = [0.0, 0.0];
+        }
+        let ppm = self.points_per_metre(rect, reach);
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 4.0, egui::Color32::from_rgb(24, 27, 33));
+        let to_screen = |p: [f64; 2]| {
+            rect.center()
+                + egui::vec2(
+                    ((p[0] - self.centre[0]) * ppm) as f32,
+                    (-(p[1] - self.centre[1]) * ppm) as f32,
+                )
+        };
+        painter.circle_stroke(
+            to_screen([0.0, 0.0]),
+            (reach * ppm) as f32,
+            egui::Stroke::new(1.0, egui::Color32::from_gray(55)),
+        );
+        painter.line_segment(
+            [
+                to_screen([-reach * 1.1, 0.0]),
+                to_screen([reach * 1.1, 0.0]),
+            ],
+            egui::Stroke::new(1.0, egui::Color32::from_gray(50)),
+        );
+        let capsules = scene(session);
+        if self.gpu {
+            let pixels_per_point = ui.ctx().pixels_per_point() as f64;
+            let scale = [
+                2.0 * ppm / rect.width() as f64,
+                2.0 * ppm / rect.height() as f64,
+            ];
+            let view = ViewUniform {
+                scale: [scale[0] as f32, scale[1] as f32],
+                offset: [
+                    (-self.centre[0] * scale[0]) as f32,
+                    (-self.centre[1] * scale[1]) as f32,
+                ],
+                light: [-0.45, 0.55, 0.7, 0.0],
+                pixel: (1.0 / (ppm * pixels_per_point)) as f32,
+                pad: [0.0; 3],
+            };
+            painter.add(egui_wgpu::Callback::new_paint_callback(
+                rect,
+                ArmCallback { view, capsules },
+            ));
+        } else {
+            for c in &capsules {
+                let color = egui::Color32::from_rgba_unmultiplied(
+                    (c.color[0] * 255.0) as u8,
+                    (c.color[1] * 255.0) as u8,
+                    (c.color[2] * 255.0) as u8,
+                    (c.color[3] * 255.0) as u8,
+                );
+                let (a, b) = (
+                    to_screen([c.a[0] as f64, c.a[1] as f64]),
+                    to_screen([c.b[0] as f64, c.b[1] as f64]),
+                );
+                let width = 2.0 * c.radius * ppm as f32;
+                painter.line_segment([a, b], egui::Stroke::new(width, color));
+                painter.circle_filled(a, width / 2.0, color);
+                painter.circle_filled(b, width / 2.0, color);
+            }
+        }
+        let time = session.time();
+        painter.text(
+            rect.left_top() + egui::vec2(8.0, 6.0),
+            egui::Align2::LEFT_TOP,
+            format!("t = {time:.2} s   ghost: desired pose   drag: pan, scroll: zoom"),
+            egui::FontId::proportional(12.0),
+            egui::Color32::from_gray(170),
+        );
+        let mut y = 24.0;
+        for run in session.runs() {
+            painter.text(
+                rect.left_top() + egui::vec2(8.0, y),
+                egui::Align2::LEFT_TOP,
+                run.kind.label(),
+                egui::FontId::proportional(12.0),
+                controller_color(run.kind),
+            );
+            y += 15.0;
+        }
+    }
+}

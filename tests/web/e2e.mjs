@@ -1,0 +1,166 @@
+// The web build in a real headless Chromium: serves dist/ on 127.0.0.1, loads the page, and fails
+// on a blank canvas, any console error, page error or failed request (a missing favicon too), or
+// a simulation that does not advance. Drags the c slider and checks the run changes, checks
+// Space pauses, and that the URL fragment reproduces the setup in a fresh page.
+// Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
+import { chromium } from "playwright-core";
+import { PNG } from "pngjs";
+import http from "node:http";
+import fs from "node:fs";
+import path from "node:path";
+
+const dist = path.resolve(process.argv[2] ?? "dist");
+const shots = path.resolve("target/web-screenshots");
+fs.mkdirSync(shots, { recursive: true });
+const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".png": "image/png", ".json": "application/json", ".css": "text/css", ".ico": "image/x-icon" };
+
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, "http://127.0.0.1");
+  let file = path.join(dist, decodeURIComponent(url.pathname));
+  if (!file.startsWith(dist)) { res.writeHead(403).end(); return; }
+  if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, "index.html");
+  if (!fs.existsSync(file)) { res.writeHead(404).end("not found"); return; }
+  res.writeHead(200, { "content-type": types[path.extname(file)] ?? "application/octet-stream" });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+const problems = [];
+const results = {};
+// playwright-core gives every launch a fresh, empty profile.
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+});
+
+function watch(page, label) {
+  page.on("console", (m) => {
+    if (m.type() === "error") problems.push(`${label} console error: ${m.text()}`);
+    if (/panicked/i.test(m.text())) problems.push(`${label} panic: ${m.text()}`);
+  });
+  page.on("pageerror", (e) => problems.push(`${label} page error: ${e.message}`));
+  page.on("requestfailed", (r) => problems.push(`${label} request failed: ${r.url()} ${r.failure()?.errorText}`));
+  page.on("response", (r) => { if (r.status() >= 400) problems.push(`${label} HTTP ${r.status()}: ${r.url()}`); });
+}
+
+const status = (page) => page.evaluate(() => JSON.parse(document.getElementById("the_canvas_id").dataset.status ?? "null"));
+const simTime = (page) => page.evaluate(() => Number(document.getElementById("the_canvas_id").dataset.simTime ?? "NaN"));
+const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
+async function waitFor(what, predicate, timeoutMs) {
+  const until = Date.now() + timeoutMs;
+  while (Date.now() < until) { if (await predicate()) return; await sleep(50); }
+  throw new Error(`timed out waiting for ${what}`);
+}
+function check(condition, message) { if (!condition) problems.push(message); return condition; }
+
+/// Fraction of distinct colours and luminance spread of a screenshot: a blank page has ~1 colour.
+function pictureStats(buffer) {
+  const png = PNG.sync.read(buffer);
+  const colours = new Set();
+  let sum = 0, sumSq = 0, n = 0;
+  for (let y = 0; y < png.height; y += 4) for (let x = 0; x < png.width; x += 4) {
+    const i = (y * png.width + x) * 4;
+    const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    colours.add((r << 16) | (g << 8) | b);
+    const l = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    sum += l; sumSq += l * l; n++;
+  }
+  const mean = sum / n;
+  return { colours: colours.size, spread: Math.sqrt(Math.max(sumSq / n - mean * mean, 0)) };
+}
+
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "page");
+  const started = Date.now();
+  await page.goto(base + "index.html");
+  await waitFor("the simulation to start", async () => (await simTime(page)) > 0, 30_000);
+  results.interactive_ms = Date.now() - started;
+  await waitFor("1 s of simulated time", async () => (await simTime(page)) >= 1.0, 60_000);
+
+  // The app is running: the arm, the plots and the panels are drawn.
+  const shot = await page.screenshot({ path: path.join(shots, "app.png") });
+  const stats = pictureStats(shot);
+  results.screenshot = stats;
+  check(stats.colours > 200 && stats.spread > 15, `the page looks blank: ${JSON.stringify(stats)}`);
+  const loading = await page.evaluate(() => document.getElementById("loading_text")?.textContent ?? null);
+  check(loading === null, `the loading/failure text is still shown: ${loading}`);
+
+  const first = await status(page);
+  check(first?.preset === "paper-friction" && first?.playing === true, `not playing paper-friction: ${JSON.stringify(first)}`);
+  check(first?.runs?.length === 5, "all five controllers run");
+  const t1 = await simTime(page);
+  await sleep(1000);
+  const t2 = await simTime(page);
+  results.sim_seconds_per_second = t2 - t1;
+  check(t2 > t1 + 0.1, `simulated time does not advance: ${t1} -> ${t2}`);
+
+  // Steady error of the proposed law under friction is about F / (k c): dragging c from 20 up
+  // must shrink it.
+  const proposedError = async () => {
+    let worst = 0;
+    for (let k = 0; k < 12; k++) {
+      const s = await status(page);
+      const run = s.runs.find((r) => r.controller === "proposed");
+      worst = Math.max(worst, Math.abs(run.last_e ?? 0));
+      await sleep(80);
+    }
+    return worst;
+  };
+  await waitFor("past the start-up transient", async () => (await simTime(page)) > 2.5, 60_000);
+  const before = await proposedError();
+  const [x, y, w, h] = first.c_slider;
+  // egui's slider rail is the widget's first `slider_width` (100) points; c spans 1..100 linearly.
+  const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+  await page.mouse.move(railX(20), y + h / 2);
+  await page.mouse.down();
+  await page.mouse.move(railX(90), y + h / 2, { steps: 12 });
+  await page.mouse.up();
+  await waitFor("c to change", async () => (await status(page)).c > 60, 5_000).catch(() => {});
+  const changed = await status(page);
+  results.c_after_drag = changed.c;
+  check(changed.c > 60, `dragging the c slider did not change c: ${changed.c}`);
+  check(changed.t >= first.t, "a gain change applies live (no restart)");
+  await sleep(1500);
+  const after = await proposedError();
+  results.proposed_steady_error = { before, after };
+  check(after < 0.6 * before, `the run did not change with c: |e| ${before} -> ${after}`);
+  await page.screenshot({ path: path.join(shots, "after-drag.png") });
+
+  // Space pauses: time stops.
+  await page.mouse.click(700, 450);
+  await page.keyboard.press("Space");
+  await sleep(300);
+  const paused = await simTime(page);
+  await sleep(700);
+  check((await simTime(page)) === paused && (await status(page)).playing === false, "Space did not pause");
+  await page.keyboard.press("Space");
+
+  // The URL fragment carries the configuration: a fresh page restores the changed c.
+  const url = page.url();
+  check(url.includes("#config="), `no configuration in the URL: ${url}`);
+  const fresh = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(fresh, "fresh page");
+  await fresh.goto(url);
+  await waitFor("the fresh page to start", async () => (await simTime(fresh)) > 0, 30_000);
+  const restored = await status(fresh);
+  results.c_restored = restored.c;
+  check(Math.abs(restored.c - changed.c) < 1e-9, `URL round trip: c ${changed.c} came back as ${restored.c}`);
+  await fresh.screenshot({ path: path.join(shots, "from-url.png") });
+} catch (error) {
+  problems.push(String(error?.stack ?? error));
+} finally {
+  await browser.close();
+  server.close();
+}
+
+console.log(JSON.stringify(results, null, 2));
+if (problems.length) {
+  console.error(`web e2e: ${problems.length} problem(s):\n- ` + problems.join("\n- "));
+  console.log("0 passed, 1 failed");
+  process.exit(1);
+}
+console.log("web e2e: page loads, draws, simulates, reacts to the slider and keys, and round-trips its URL");
+console.log("1 passed, 0 failed");
