@@ -76,13 +76,12 @@ pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
 fn preset_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
     let mut chosen = None;
     ui.horizontal(|ui| {
-        ui.label("Preset");
         let shown = if app.preset().is_empty() {
             "(custom)"
         } else {
             app.preset()
         };
-        egui::ComboBox::from_id_salt("preset")
+        egui::ComboBox::from_label("Preset")
             .selected_text(shown.to_string())
             .show_ui(ui, |ui| {
                 for name in presets::names() {

@@ -106,6 +106,7 @@ pub struct FuzzyArmApp {
     /// Rectangle of the c slider, published to the web page for the browser test.
     pub c_slider_rect: Option<egui::Rect>,
     frame_started: Option<Instant>,
+    last_input_time: Option<f64>,
 }
 
 impl FuzzyArmApp {
@@ -126,6 +127,7 @@ impl FuzzyArmApp {
             io: io::Io::default(),
             c_slider_rect: None,
             frame_started: None,
+            last_input_time: None,
         }
     }
 
@@ -260,6 +262,11 @@ impl FuzzyArmApp {
         self.session.step_for(steps, f64::INFINITY);
     }
 
+    /// Exactly `steps` integration steps, whatever the time they take (tests, scripted runs).
+    pub fn step_exact(&mut self, steps: u64) {
+        self.session.step_for(steps, f64::INFINITY);
+    }
+
     pub fn run_to_end(&mut self) {
         self.running_to_end = true;
     }
@@ -364,7 +371,11 @@ impl eframe::App for FuzzyArmApp {
                 }
             }
         }
-        let real_dt = ctx.input(|i| i.unstable_dt).clamp(0.0, 0.25) as f64;
+        // By input time, not unstable_dt: a frame that egui lays out twice (two passes, two
+        // calls of `logic`) must not advance the simulation twice.
+        let now = ctx.input(|i| i.time);
+        let real_dt = self.last_input_time.map_or(0.0, |last| (now - last).clamp(0.0, 0.25));
+        self.last_input_time = Some(now);
         self.advance(real_dt);
         self.clock.observe(self.session.time());
         if self.playing || self.running_to_end {

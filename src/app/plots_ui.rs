@@ -145,7 +145,8 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
             ui.add(
                 egui::Slider::new(seconds, 0.5..=20.0)
                     .logarithmic(true)
-                    .suffix(" s"),
+                    .suffix(" s")
+                    .text("window"),
             );
         }
         if ui.selectable_label(!scrolling, "full history").clicked() {
