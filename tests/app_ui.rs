@@ -16,16 +16,31 @@ const SIZE: egui::Vec2 = egui::vec2(1400.0, 900.0);
 const FRAME: f32 = 1.0 / 60.0;
 
 fn harness() -> Harness<'static, FuzzyArmApp> {
-    Harness::builder().with_size(SIZE).with_step_dt(FRAME).build_eframe(|cc| FuzzyArmApp::new(cc))
+    Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(|cc| FuzzyArmApp::new(cc))
 }
 
-fn slider<'h>(harness: &'h Harness<'static, FuzzyArmApp>, label: &'h str) -> egui_kittest::Node<'h> {
+fn slider<'h>(
+    harness: &'h Harness<'static, FuzzyArmApp>,
+    label: &'h str,
+) -> egui_kittest::Node<'h> {
     harness.get_by_role_and_label(Role::Slider, label)
 }
 
 fn proposed_last_e(app: &FuzzyArmApp) -> f64 {
-    let run = app.session().runs().iter().find(|r| r.kind == ControllerKind::Proposed).unwrap();
-    run.simulation.recorder().values(fuzzyarm::sim::Signal::Joint(2, 0)).last().unwrap()
+    let run = app
+        .session()
+        .runs()
+        .iter()
+        .find(|r| r.kind == ControllerKind::Proposed)
+        .unwrap();
+    run.simulation
+        .recorder()
+        .values(fuzzyarm::sim::Signal::Joint(2, 0))
+        .last()
+        .unwrap()
 }
 
 #[test]
@@ -45,10 +60,14 @@ fn opens_playing_the_friction_preset_and_simulated_time_advances() {
     let (t1, c1) = (harness.state().session().time(), clock(&harness));
     assert!(c1 - c0 > 0.9, "the harness clock moved {}", c1 - c0);
     let expected = 0.5 * (c1 - c0);
-    assert!(((t1 - t0) - expected).abs() < 60.0 * 1e-4, "simulated {} s, expected {expected}", t1 - t0);
-    // The plots have data: about 1 kHz of samples per run.
+    assert!(
+        ((t1 - t0) - expected).abs() < 60.0 * 1e-4,
+        "simulated {} s, expected {expected}",
+        t1 - t0
+    );
+    // The plots have data: 1 kHz of samples per run over the simulated half second.
     for run in harness.state().session().runs() {
-        assert!(run.simulation.recorder().len() > 800, "{}", run.kind);
+        assert!(run.simulation.recorder().len() > 400, "{}", run.kind);
     }
     harness.get_by_label("position error e (rad)");
 }
@@ -59,7 +78,10 @@ fn sliders_change_gains_live_and_structural_ones_restart() {
     harness.run_steps(30);
     slider(&harness, "c (sliding slope)").set_value_accesskit(40.0);
     harness.run_steps(2);
-    let (c, t) = (harness.state().config().control.c, harness.state().session().time());
+    let (c, t) = (
+        harness.state().config().control.c,
+        harness.state().session().time(),
+    );
     assert_eq!(c, 40.0);
     assert!(t > 0.4, "a gain applies live: t = {t}");
     slider(&harness, "lambda (L2 level)").set_value_accesskit(0.05);
@@ -67,7 +89,14 @@ fn sliders_change_gains_live_and_structural_ones_restart() {
     slider(&harness, "Coulomb friction").set_value_accesskit(10.0);
     harness.run_steps(2);
     let config = harness.state().config().clone();
-    assert_eq!((config.control.l2.lambda, config.control.observer.beta, config.plant.friction.coulomb), (0.05, 5000.0, 10.0));
+    assert_eq!(
+        (
+            config.control.l2.lambda,
+            config.control.observer.beta,
+            config.plant.friction.coulomb
+        ),
+        (0.05, 5000.0, 10.0)
+    );
     assert!(harness.state().session().time() > 0.4);
     // The membership count changes the observers' structure: a restart that says why.
     slider(&harness, "membership functions per input").set_value_accesskit(7.0);
@@ -89,9 +118,15 @@ fn a_changed_gain_changes_the_trajectory() {
     slider(&stiffer, "c (sliding slope)").set_value_accesskit(80.0);
     base.run_steps(120);
     stiffer.run_steps(120);
-    let (a, b) = (proposed_last_e(base.state()), proposed_last_e(stiffer.state()));
+    let (a, b) = (
+        proposed_last_e(base.state()),
+        proposed_last_e(stiffer.state()),
+    );
     // Steady error under friction is about F / (k c): four times c, a quarter of the error.
-    assert!(b.abs() < 0.5 * a.abs(), "|e| with c = 20: {a}, with c = 80: {b}");
+    assert!(
+        b.abs() < 0.5 * a.abs(),
+        "|e| with c = 20: {a}, with c = 80: {b}"
+    );
 }
 
 #[test]
@@ -114,7 +149,11 @@ fn keys_pause_step_and_reset() {
     harness.key_press(egui::Key::Backspace);
     harness.run_steps(1);
     let t = harness.state().session().time();
-    assert!(t < 0.05, "Backspace resets: t = {t}, dt = {:?}", harness.input().predicted_dt);
+    assert!(
+        t < 0.05,
+        "Backspace resets: t = {t}, dt = {:?}",
+        harness.input().predicted_dt
+    );
 }
 
 #[test]
@@ -126,10 +165,15 @@ fn copy_json_exports_exactly_the_configuration() {
     harness.run_steps(2);
     harness.get_by_label("Copy JSON").click();
     harness.run_steps(1);
-    let copied = harness.output().platform_output.commands.iter().find_map(|c| match c {
-        egui::OutputCommand::CopyText(text) => Some(text.clone()),
-        _ => None,
-    });
+    let copied = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .find_map(|c| match c {
+            egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        });
     let copied = copied.expect("Copy JSON puts the configuration on the clipboard");
     assert_eq!(copied, harness.state().config().to_json());
     let parsed = fuzzyarm::Config::from_json(&copied).unwrap();
@@ -154,7 +198,10 @@ impl egui::DroppedFile for Dropped {
 }
 
 fn drop_file(harness: &mut Harness<'static, FuzzyArmApp>, name: &str, text: String) {
-    harness.input_mut().dropped_files.push(Arc::new(Dropped { path: PathBuf::from(name), bytes: text.into_bytes() }));
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: PathBuf::from(name),
+        bytes: text.into_bytes(),
+    }));
     harness.run_steps(2);
 }
 
@@ -164,22 +211,36 @@ fn importing_a_bad_file_changes_nothing_and_shows_every_error() {
     harness.run_steps(20);
     let before = harness.state().config().clone();
     let t = harness.state().session().time();
-    let bad = fuzzyarm::presets::text("paper-nominal").unwrap()
+    let bad = fuzzyarm::presets::text("paper-nominal")
+        .unwrap()
         .replace("\"lambda\": 0.03", "\"lambda\": -0.5")
         .replace("\"memberships\": 5", "\"memberships\": 12");
     drop_file(&mut harness, "bad.json", bad);
     let app = harness.state();
-    assert_eq!(app.config(), &before, "a rejected import leaves the configuration untouched");
+    assert_eq!(
+        app.config(),
+        &before,
+        "a rejected import leaves the configuration untouched"
+    );
     assert!(app.session().time() > t, "and the simulation goes on");
     let notice = format!("{:?}", app.notice());
-    assert!(notice.contains("bad.json was not imported (2 problems)"), "{notice}");
+    assert!(
+        notice.contains("bad.json was not imported (2 problems)"),
+        "{notice}"
+    );
     harness.get_by_label("Configuration (JSON, CSV)").click();
     harness.run_steps(2);
     harness.get_by_label_contains("control.l2.lambda: must be in");
     harness.get_by_label_contains("control.observer.memberships: must be in 2..=9, got 12");
 
     // A good file replaces the configuration and restarts.
-    drop_file(&mut harness, "nominal.json", fuzzyarm::presets::text("paper-nominal").unwrap().to_string());
+    drop_file(
+        &mut harness,
+        "nominal.json",
+        fuzzyarm::presets::text("paper-nominal")
+            .unwrap()
+            .to_string(),
+    );
     assert_eq!(harness.state().preset(), "paper-nominal");
     assert_eq!(harness.state().config().plant.friction.coulomb, 0.0);
 }
@@ -191,7 +252,9 @@ fn pasted_json_is_applied_or_rejected_whole() {
     harness.run_steps(2);
     let before = harness.state().config().clone();
     harness.get_by_role(Role::MultilineTextInput).focus();
-    harness.get_by_role(Role::MultilineTextInput).type_text("{\"schema_version\": 1}");
+    harness
+        .get_by_role(Role::MultilineTextInput)
+        .type_text("{\"schema_version\": 1}");
     harness.run_steps(1);
     harness.get_by_label("Apply text").click();
     harness.run_steps(2);
@@ -203,20 +266,39 @@ fn pasted_json_is_applied_or_rejected_whole() {
 fn a_diverging_run_is_reported_and_the_app_goes_on() {
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     config.simulation.control_period = Some(1e-3);
-    let mut harness = Harness::builder().with_size(SIZE).with_step_dt(FRAME).build_eframe(move |_| FuzzyArmApp::with_config(config, ""));
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, ""));
     harness.run_steps(60);
     let app = harness.state();
-    let l2 = app.session().runs().iter().find(|r| r.kind == ControllerKind::L2).unwrap();
+    let l2 = app
+        .session()
+        .runs()
+        .iter()
+        .find(|r| r.kind == ControllerKind::L2)
+        .unwrap();
     assert!(l2.diverged().is_some());
-    let pd = app.session().runs().iter().find(|r| r.kind == ControllerKind::Pd).unwrap();
-    assert!(pd.diverged().is_none() && pd.simulation.time() > 0.9, "PD goes on");
+    let pd = app
+        .session()
+        .runs()
+        .iter()
+        .find(|r| r.kind == ControllerKind::Pd)
+        .unwrap();
+    assert!(
+        pd.diverged().is_none() && pd.simulation.time() > 0.9,
+        "PD goes on"
+    );
     harness.get_by_label_contains("l2: diverged at t = ");
 }
 
 /// Whether wgpu can give this machine an adapter (lavapipe, llvmpipe or a GPU).
 fn wgpu_adapter_available() -> bool {
     std::panic::catch_unwind(|| {
-        egui_kittest::wgpu::create_render_state(egui_kittest::wgpu::default_wgpu_setup(), Default::default())
+        egui_kittest::wgpu::create_render_state(
+            egui_kittest::wgpu::default_wgpu_setup(),
+            Default::default(),
+        )
     })
     .is_ok()
 }
@@ -224,20 +306,30 @@ fn wgpu_adapter_available() -> bool {
 #[test]
 fn snapshot_of_the_main_view() {
     if !wgpu_adapter_available() {
-        eprintln!("skipped: no wgpu adapter on this machine (install mesa-vulkan-drivers for lavapipe)");
+        eprintln!(
+            "skipped: no wgpu adapter on this machine (install mesa-vulkan-drivers for lavapipe)"
+        );
         return;
     }
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .with_step_dt(FRAME)
         .wgpu()
-        .build_eframe(|cc| FuzzyArmApp::new(cc));
-    // Paused, then exactly 1.6 s of simulation: the picture does not depend on timing.
-    harness.state_mut().playing = false;
+        .build_eframe(|cc| {
+            // Paused from the first frame, then exactly 1.6 s of simulation: the picture does
+            // not depend on how fast this machine steps.
+            let mut app = FuzzyArmApp::new(cc);
+            app.playing = false;
+            app
+        });
     harness.state_mut().step_exact(16_000);
     harness.run_steps(2);
-    // The measured frame time and real-time factor differ from run to run.
+    // The measured frame time and real-time factor differ from run to run; mask a box wider
+    // than that label can grow.
     let readout = harness.get_by_label_contains("real time").rect();
-    harness.mask(readout);
+    harness.mask(egui::Rect::from_min_size(
+        readout.min,
+        egui::vec2(560.0, readout.height()),
+    ));
     harness.snapshot("main_view");
 }

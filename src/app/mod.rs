@@ -374,7 +374,9 @@ impl eframe::App for FuzzyArmApp {
         // By input time, not unstable_dt: a frame that egui lays out twice (two passes, two
         // calls of `logic`) must not advance the simulation twice.
         let now = ctx.input(|i| i.time);
-        let real_dt = self.last_input_time.map_or(0.0, |last| (now - last).clamp(0.0, 0.25));
+        let real_dt = self
+            .last_input_time
+            .map_or(0.0, |last| (now - last).clamp(0.0, 0.25));
         self.last_input_time = Some(now);
         self.advance(real_dt);
         self.clock.observe(self.session.time());
