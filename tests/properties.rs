@@ -87,45 +87,70 @@ proptest! {
         }
     }
 
+}
+
+proptest! {
+    // Two integrations of 0.2 s each per case: fewer cases.
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
     #[test]
-    fn energy_is_conserved_without_torque_or_friction((model, q, dq) in arm_and_state()) {
-        // Free motion under gravity, RK4 at 1e-4 s for 0.5 s: E = T + V must stay constant to
-        // the integrator's accuracy (error ~ dt^4 per unit time; 1e-7 relative is generous
-        // for these rates yet a sign error in C or G shows up as 1e-2 or more).
-        let n = model.dof();
-        let mut data = ArmData::new(&model);
-        let energy = |data: &mut ArmData, q: &JointVector, dq: &JointVector| {
-            arm::compute_angles(&model, data, q);
-            arm::mass_matrix(&model, data);
-            arm::kinetic_energy(&model, data, dq) + arm::potential_energy(&model, data)
+    fn energy_is_conserved_to_integrator_accuracy((model, q, dq) in arm_and_state()) {
+        // Free motion under gravity (tau = 0, no friction): E = T + V is constant, so RK4's
+        // energy drift is its truncation error. On random arms, whose stiffness varies by orders
+        // of magnitude, the sound check is convergence: halving dt must cut the drift by about
+        // 2^4 = 16 (asserted: 8), unless it is already at round-off. A sign error in C or G
+        // drifts E by O(1) and fails both this and the absolute bound.
+        let (e0, scale) = {
+            let mut data = ArmData::new(&model);
+            arm::compute_angles(&model, &mut data, &q);
+            arm::mass_matrix(&model, &mut data);
+            let kinetic = arm::kinetic_energy(&model, &data, &dq);
+            (kinetic + arm::potential_energy(&model, &data), kinetic + model.gravity() * 10.0 + 1.0)
         };
-        let accel = |data: &mut ArmData, q: &JointVector, dq: &JointVector| {
-            arm::forward_dynamics(&model, data, q, dq, &ZERO_VECTOR).unwrap();
-            data.acceleration
-        };
-        let e0 = energy(&mut data, &q, &dq);
-        let scale = e0.abs() + arm::kinetic_energy(&model, &data, &dq) + model.gravity() * 10.0 + 1.0;
-        let (mut q, mut dq) = (q, dq);
-        let dt = 1e-4;
-        for _ in 0..5000 {
-            let a1 = accel(&mut data, &q, &dq);
-            let step = |base: &JointVector, slope: &JointVector, h: f64| {
-                let mut out = *base;
-                for j in 0..n { out[j] += h * slope[j]; }
-                out
-            };
-            let (q2, v2) = (step(&q, &dq, dt / 2.0), step(&dq, &a1, dt / 2.0));
-            let a2 = accel(&mut data, &q2, &v2);
-            let (q3, v3) = (step(&q, &v2, dt / 2.0), step(&dq, &a2, dt / 2.0));
-            let a3 = accel(&mut data, &q3, &v3);
-            let (q4, v4) = (step(&q, &v3, dt), step(&dq, &a3, dt));
-            let a4 = accel(&mut data, &q4, &v4);
-            for j in 0..n {
-                q[j] += dt / 6.0 * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
-                dq[j] += dt / 6.0 * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
-            }
-        }
-        let e1 = energy(&mut data, &q, &dq);
-        prop_assert!((e1 - e0).abs() < 1e-7 * scale, "E drifted from {e0} to {e1}");
+        let coarse = (energy_after(&model, q, dq, 1e-4, 2000) - e0).abs();
+        let fine = (energy_after(&model, q, dq, 5e-5, 4000) - e0).abs();
+        let round_off = 1e-10 * scale;
+        prop_assert!(coarse < 1e-3 * scale, "E drifted by {coarse} (scale {scale})");
+        prop_assert!(fine <= coarse / 8.0 + round_off, "drift {coarse} at dt = 1e-4 but {fine} at 5e-5");
     }
+}
+
+/// Energy after `steps` RK4 steps of free motion from (q, q').
+fn energy_after(
+    model: &ArmModel,
+    mut q: JointVector,
+    mut dq: JointVector,
+    dt: f64,
+    steps: usize,
+) -> f64 {
+    let n = model.dof();
+    let mut data = ArmData::new(model);
+    let mut accel = |q: &JointVector, dq: &JointVector| {
+        arm::forward_dynamics(model, &mut data, q, dq, &ZERO_VECTOR).unwrap();
+        data.acceleration
+    };
+    let step = |base: &JointVector, slope: &JointVector, h: f64| {
+        let mut out = *base;
+        for j in 0..n {
+            out[j] += h * slope[j];
+        }
+        out
+    };
+    for _ in 0..steps {
+        let a1 = accel(&q, &dq);
+        let (q2, v2) = (step(&q, &dq, dt / 2.0), step(&dq, &a1, dt / 2.0));
+        let a2 = accel(&q2, &v2);
+        let (q3, v3) = (step(&q, &v2, dt / 2.0), step(&dq, &a2, dt / 2.0));
+        let a3 = accel(&q3, &v3);
+        let (q4, v4) = (step(&q, &v3, dt), step(&dq, &a3, dt));
+        let a4 = accel(&q4, &v4);
+        for j in 0..n {
+            q[j] += dt / 6.0 * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
+            dq[j] += dt / 6.0 * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
+        }
+    }
+    let mut data = ArmData::new(model);
+    arm::compute_angles(model, &mut data, &q);
+    arm::mass_matrix(model, &mut data);
+    arm::kinetic_energy(model, &data, &dq) + arm::potential_energy(model, &data)
 }

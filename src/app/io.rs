@@ -161,19 +161,19 @@ pub fn signals_csv(session: &Session) -> String {
     let tolerance = 0.5 * session.config().simulation.dt;
     let mut cursors = vec![0usize; runs.len()];
     for i in 0..longest.len() {
-        let t = longest.row(i)[0];
+        let t = longest.value(crate::sim::Signal::Time, i);
         out.push_str(&t.to_string());
         for (run, cursor) in runs.iter().zip(&mut cursors) {
             let recorder = run.simulation.recorder();
-            while *cursor < recorder.len() && recorder.row(*cursor)[0] < t - tolerance {
+            let time = |i: usize| recorder.value(crate::sim::Signal::Time, i);
+            while *cursor < recorder.len() && time(*cursor) < t - tolerance {
                 *cursor += 1;
             }
-            let row = (*cursor < recorder.len()
-                && (recorder.row(*cursor)[0] - t).abs() <= tolerance)
+            let row = (*cursor < recorder.len() && (time(*cursor) - t).abs() <= tolerance)
                 .then(|| recorder.row(*cursor));
             for k in 1..recorder.header().len() {
                 out.push(',');
-                if let Some(row) = row {
+                if let Some(row) = &row {
                     out.push_str(&row[k].to_string());
                 }
             }
@@ -338,7 +338,7 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
                 "controller": run.kind.name(),
                 "t": run.simulation.time(),
                 "max_abs_e": metrics.max_abs_e,
-                "last_e": run.simulation.recorder().values(crate::sim::Signal::Joint(2, 0)).last(),
+                "last_e": run.simulation.recorder().last(crate::sim::Signal::Joint(2, 0)),
                 "diverged": run.diverged().map(ToString::to_string),
             })
         })

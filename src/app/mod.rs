@@ -262,6 +262,11 @@ impl FuzzyArmApp {
         self.session.step_for(steps, f64::INFINITY);
     }
 
+    /// Plots the whole kept history instead of a scrolling window.
+    pub fn show_full_history(&mut self) {
+        self.plots.window = plots_ui::PlotWindow::FullHistory;
+    }
+
     /// Exactly `steps` integration steps, whatever the time they take (tests, scripted runs).
     pub fn step_exact(&mut self, steps: u64) {
         self.session.step_for(steps, f64::INFINITY);

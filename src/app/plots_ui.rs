@@ -34,7 +34,10 @@ impl Default for PlotSettings {
 }
 
 /// Min/max decimation of `(x, y)` samples (x increasing) over `[x0, x1]` into at most two points
-/// per column, each column's extremes kept in time order, appended to `out`.
+/// per pixel column, appended to `out`: the column's minimum and maximum, both at the column's
+/// first sample time (within one pixel, where exactly does not show), the one nearer the
+/// column's first value first so the line continues from the previous column. Non-finite
+/// values are skipped. This is the sample-by-sample reference of [`Columns::decimate`].
 pub fn decimate(
     samples: impl Iterator<Item = (f64, f64)>,
     x0: f64,
@@ -42,45 +45,110 @@ pub fn decimate(
     columns: usize,
     out: &mut Vec<[f64; 2]>,
 ) {
-    let columns = columns.max(1);
-    let scale = columns as f64 / (x1 - x0).max(f64::MIN_POSITIVE);
-    let mut current: Option<(usize, [f64; 2], [f64; 2])> = None;
-    let flush = |bucket: (usize, [f64; 2], [f64; 2]), out: &mut Vec<[f64; 2]>| {
-        let (_, low, high) = bucket;
-        let (first, second) = if low[0] <= high[0] {
-            (low, high)
-        } else {
-            (high, low)
-        };
-        out.push(first);
-        if second != first {
-            out.push(second);
-        }
-    };
+    let scale = columns.max(1) as f64 / (x1 - x0).max(f64::MIN_POSITIVE);
+    // (column, time of its first sample, first value, min, max)
+    let mut current: Option<(usize, f64, f64, f64, f64)> = None;
     for (x, y) in samples {
-        if x < x0 || x > x1 || !y.is_finite() {
+        if x < x0 || x > x1 {
             continue;
         }
         let column = ((x - x0) * scale) as usize;
         match &mut current {
-            Some((c, low, high)) if *c == column => {
-                if y < low[1] {
-                    *low = [x, y];
-                }
-                if y > high[1] {
-                    *high = [x, y];
+            Some((c, _, _, low, high)) if *c == column => {
+                if y.is_finite() {
+                    *low = low.min(y);
+                    *high = high.max(y);
                 }
             }
             _ => {
-                if let Some(bucket) = current.take() {
-                    flush(bucket, out);
+                if let Some(column) = current.take() {
+                    emit(column.1, column.2, column.3, column.4, out);
                 }
-                current = Some((column, [x, y], [x, y]));
+                let start = if y.is_finite() { y } else { f64::NAN };
+                current = Some((
+                    column,
+                    x,
+                    start,
+                    start.min(f64::INFINITY),
+                    start.max(f64::NEG_INFINITY),
+                ));
             }
         }
     }
-    if let Some(bucket) = current {
-        flush(bucket, out);
+    if let Some(column) = current {
+        emit(column.1, column.2, column.3, column.4, out);
+    }
+}
+
+/// One column's two points (or one, or none if it held no finite value).
+#[inline]
+fn emit(t: f64, first: f64, low: f64, high: f64, out: &mut Vec<[f64; 2]>) {
+    if low > high {
+        return;
+    }
+    let start = if first.is_finite() { first } else { low };
+    let (a, b) = if start - low <= high - start {
+        (low, high)
+    } else {
+        (high, low)
+    };
+    out.push([t, a]);
+    if b != a {
+        out.push([t, b]);
+    }
+}
+
+/// Where each pixel column starts in a run's visible samples: computed once per run and frame
+/// from the time series, shared by all of that run's plotted signals.
+pub struct Columns {
+    /// Index of the first visible sample.
+    pub from: usize,
+    /// Times of the visible samples.
+    pub times: Vec<f64>,
+    /// Start of each non-empty column in `times`, with `times.len()` at the end.
+    pub starts: Vec<usize>,
+}
+
+impl Columns {
+    pub fn new(recorder: &crate::sim::Recorder, x0: f64, x1: f64, columns: usize) -> Self {
+        let from = recorder.first_at_or_after(x0);
+        let times: Vec<f64> = recorder
+            .values_from(Signal::Time, from)
+            .take_while(|&t| t <= x1)
+            .collect();
+        let scale = columns.max(1) as f64 / (x1 - x0).max(f64::MIN_POSITIVE);
+        let mut starts = Vec::with_capacity(columns + 1);
+        let mut previous = usize::MAX;
+        for (i, &t) in times.iter().enumerate() {
+            let column = ((t - x0) * scale) as usize;
+            if column != previous {
+                starts.push(i);
+                previous = column;
+            }
+        }
+        starts.push(times.len());
+        Self {
+            from,
+            times,
+            starts,
+        }
+    }
+
+    /// Min/max decimation of `values` (aligned with `times`), as [`decimate`] does it but a
+    /// column at a time: the min and max folds vectorise (`f64::min` skips NaN).
+    pub fn decimate(&self, values: &[f64], out: &mut Vec<[f64; 2]>) {
+        for bounds in self.starts.windows(2) {
+            let column = &values[bounds[0]..bounds[1]];
+            let low = column.iter().copied().fold(f64::INFINITY, f64::min);
+            let high = column.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let low = if low.is_finite() { low } else { f64::INFINITY };
+            let high = if high.is_finite() {
+                high
+            } else {
+                f64::NEG_INFINITY
+            };
+            emit(self.times[bounds[0]], column[0], low, high, out);
+        }
     }
 }
 
@@ -276,6 +344,41 @@ mod tests {
             out.windows(2).all(|w| w[0][0] <= w[1][0]),
             "time order kept"
         );
+    }
+
+    #[test]
+    fn column_decimation_matches_the_sample_by_sample_one() {
+        let mut recorder = crate::sim::Recorder::new(1, 5000);
+        let mut sample = crate::sim::Sample {
+            t: 0.0,
+            joint: [[0.0; 6]; 8],
+            scalar: [0.0; 3],
+        };
+        for i in 0..6000 {
+            sample.t = i as f64 * 1e-3;
+            sample.joint[2][0] = (sample.t * 37.0).sin() * (1.0 + sample.t);
+            recorder.push(&sample);
+        }
+        let (x0, x1, width) = (2.3, 5.7, 333);
+        let mut expected = Vec::new();
+        decimate(
+            recorder
+                .values(Signal::Time)
+                .zip(recorder.values(Signal::Joint(2, 0))),
+            x0,
+            x1,
+            width,
+            &mut expected,
+        );
+        let columns = Columns::new(&recorder, x0, x1, width);
+        let values: Vec<f64> = recorder
+            .values_from(Signal::Joint(2, 0), columns.from)
+            .take(columns.times.len())
+            .collect();
+        let mut got = Vec::new();
+        columns.decimate(&values, &mut got);
+        assert_eq!(got, expected);
+        assert!(got.len() <= 2 * width + 2);
     }
 
     #[test]

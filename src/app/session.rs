@@ -7,8 +7,9 @@ use crate::sim::simulation::needs_restart;
 use crate::sim::{BuildError, Simulation, SimulationOptions, Status};
 use web_time::Instant;
 
-/// Seconds of history each run keeps for the plots (at least the horizon).
-pub const HISTORY_SECONDS: f64 = 20.0;
+/// Seconds of history each run keeps for the plots (at least the horizon): the plots scroll on
+/// past it with bounded memory.
+pub const HISTORY_SECONDS: f64 = 10.0;
 
 /// Steps taken between checks of the clock; small enough to keep runs in lockstep.
 const CHUNK: u64 = 64;

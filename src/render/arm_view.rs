@@ -276,9 +276,13 @@ pub fn scene(session: &Session) -> Vec<Capsule> {
         let tips: Vec<(f64, [f64; 2])> = (start..count)
             .step_by(stride)
             .map(|i| {
-                let row = recorder.row(i);
-                let q = &row[1..1 + joints];
-                (row[0], *joint_positions(model, q).last().unwrap())
+                let q: Vec<f64> = (0..joints)
+                    .map(|j| recorder.value(Signal::Joint(0, j), i))
+                    .collect();
+                (
+                    recorder.value(Signal::Time, i),
+                    *joint_positions(model, &q).last().unwrap(),
+                )
             })
             .collect();
         let color = controller_color(run.kind);

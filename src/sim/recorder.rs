@@ -46,14 +46,15 @@ pub enum Signal {
     Scalar(usize),
 }
 
-/// A ring buffer of samples; the oldest are overwritten once `capacity` is reached.
+/// A ring buffer of samples, stored by column so that one signal's history is contiguous (the
+/// plots read whole series every frame); the oldest samples are overwritten once `capacity` is
+/// reached.
 #[derive(Debug, Clone)]
 pub struct Recorder {
     joints: usize,
-    width: usize,
     capacity: usize,
-    /// `capacity * width` numbers, row-major.
-    rows: Vec<f64>,
+    /// One ring per column, each `capacity` long.
+    columns: Vec<Vec<f64>>,
     start: usize,
     len: usize,
 }
@@ -64,9 +65,8 @@ impl Recorder {
         let capacity = capacity.max(1);
         Self {
             joints,
-            width,
             capacity,
-            rows: vec![0.0; capacity * width],
+            columns: vec![vec![0.0; capacity]; width],
             start: 0,
             len: 0,
         }
@@ -103,14 +103,16 @@ impl Recorder {
             self.start = (self.start + 1) % self.capacity;
             slot
         };
-        let row = &mut self.rows[slot * self.width..(slot + 1) * self.width];
-        row[0] = sample.t;
-        let mut column = 1;
-        for group in &sample.joint {
-            row[column..column + self.joints].copy_from_slice(&group[..self.joints]);
-            column += self.joints;
+        let n = self.joints;
+        self.columns[0][slot] = sample.t;
+        for (group, values) in sample.joint.iter().enumerate() {
+            for (joint, &value) in values.iter().take(n).enumerate() {
+                self.columns[1 + group * n + joint][slot] = value;
+            }
         }
-        row[column..].copy_from_slice(&sample.scalar);
+        for (k, &value) in sample.scalar.iter().enumerate() {
+            self.columns[1 + JOINT_SIGNALS.len() * n + k][slot] = value;
+        }
     }
 
     fn column(&self, signal: Signal) -> usize {
@@ -121,19 +123,63 @@ impl Recorder {
         }
     }
 
-    /// One signal, oldest sample first.
-    pub fn values(&self, signal: Signal) -> impl Iterator<Item = f64> + '_ {
-        let column = self.column(signal);
-        (0..self.len).map(move |i| {
-            let slot = (self.start + i) % self.capacity;
-            self.rows[slot * self.width + column]
-        })
+    /// One signal's history as two contiguous slices, oldest first (the second is empty until
+    /// the ring wraps).
+    pub fn segments(&self, signal: Signal) -> (&[f64], &[f64]) {
+        let column = &self.columns[self.column(signal)];
+        let end = self.start + self.len;
+        if end <= self.capacity {
+            (&column[self.start..end], &[])
+        } else {
+            (&column[self.start..], &column[..end - self.capacity])
+        }
     }
 
-    /// The i-th sample (oldest first) as a row of all columns.
-    pub fn row(&self, i: usize) -> &[f64] {
+    /// One signal, oldest sample first.
+    pub fn values(&self, signal: Signal) -> impl Iterator<Item = f64> + '_ {
+        let (first, second) = self.segments(signal);
+        first.iter().chain(second).copied()
+    }
+
+    /// One signal from sample `from` (oldest = 0) on.
+    pub fn values_from(&self, signal: Signal, from: usize) -> impl Iterator<Item = f64> + '_ {
+        let (first, second) = self.segments(signal);
+        let skip_first = from.min(first.len());
+        let skip_second = from - skip_first;
+        first[skip_first..]
+            .iter()
+            .chain(&second[skip_second.min(second.len())..])
+            .copied()
+    }
+
+    /// The value of a signal at sample `i` (oldest = 0).
+    pub fn value(&self, signal: Signal, i: usize) -> f64 {
+        self.columns[self.column(signal)][(self.start + i) % self.capacity]
+    }
+
+    /// The newest value of a signal.
+    pub fn last(&self, signal: Signal) -> Option<f64> {
+        (!self.is_empty()).then(|| self.value(signal, self.len - 1))
+    }
+
+    /// Index of the first sample at or after time `t` (samples are in time order).
+    pub fn first_at_or_after(&self, t: f64) -> usize {
+        let (mut low, mut high) = (0, self.len);
+        while low < high {
+            let middle = (low + high) / 2;
+            if self.value(Signal::Time, middle) < t {
+                low = middle + 1;
+            } else {
+                high = middle;
+            }
+        }
+        low
+    }
+
+    /// The i-th sample (oldest first), every column (allocates; for export).
+    pub fn row(&self, i: usize) -> Vec<f64> {
         let slot = (self.start + i) % self.capacity;
-        &self.rows[slot * self.width..(slot + 1) * self.width]
+        self.columns.iter().map(|column| column[slot]).collect()
     }
 
     /// Column names: `t`, then `q1 q2 ...`, `qd1 ...`, ..., then the scalars.
@@ -188,6 +234,13 @@ mod tests {
         assert_eq!(times, vec![2.0, 3.0, 4.0]);
         let e2: Vec<f64> = recorder.values(Signal::Joint(2, 1)).collect();
         assert_eq!(e2, vec![2.0, 3.0, 4.0]);
+        assert_eq!(
+            recorder.values_from(Signal::Time, 1).collect::<Vec<_>>(),
+            vec![3.0, 4.0]
+        );
+        assert_eq!(recorder.first_at_or_after(2.5), 1);
+        assert_eq!(recorder.last(Signal::Time), Some(4.0));
+        assert_eq!(recorder.row(0)[0], 2.0);
         let _ = ZERO_VECTOR;
     }
 
