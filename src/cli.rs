@@ -273,13 +273,9 @@ fn scenario_name(config: &Config) -> &str {
     }
 }
 
-/// Per-joint values as `1.23e-2 / 4.56e-3`.
+/// Per-joint values as `1.234e-2 / 4.567e-3`.
 fn joints(values: &[f64]) -> String {
-    values
-        .iter()
-        .map(|v| format!("{v:.3e}"))
-        .collect::<Vec<_>>()
-        .join(" / ")
+    fuzzyarm::metrics::per_joint_text(values, 3)
 }
 
 /// Whether `config` is the shipped preset of the same name, unchanged.

@@ -40,6 +40,15 @@ pub struct Metrics {
     pub sim_seconds_per_wall_second: f64,
 }
 
+/// Per-joint values as text, `1.23e-2 / 4.56e-3`, with `digits` after the point.
+pub fn per_joint_text(values: &[f64], digits: usize) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:.digits$e}"))
+        .collect::<Vec<_>>()
+        .join(" / ")
+}
+
 /// Online accumulator for [`Metrics`].
 #[derive(Debug, Clone)]
 pub struct MetricsAccumulator {

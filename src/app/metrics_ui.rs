@@ -8,11 +8,7 @@ use crate::metrics::Metrics;
 use eframe::egui;
 
 fn joints(values: &[f64]) -> String {
-    values
-        .iter()
-        .map(|v| format!("{v:.2e}"))
-        .collect::<Vec<_>>()
-        .join(" / ")
+    crate::metrics::per_joint_text(values, 2)
 }
 
 type Cell = fn(&Metrics) -> String;

@@ -236,6 +236,20 @@ impl TrackingErrors {
     }
 }
 
+/// The tracking errors and the computed-torque part of SMC and Eq. 2 + 12, into `tau`.
+#[inline]
+pub fn computed_torque_law(
+    nominal: &ArmModel,
+    data: &mut ArmData,
+    input: &ControlInput<'_>,
+    c: f64,
+    tau: &mut JointVector,
+) -> TrackingErrors {
+    let errors = TrackingErrors::new(nominal.dof(), input, c);
+    computed_torque(nominal, data, input, &errors, c, tau);
+    errors
+}
+
 /// Computed-torque part shared by SMC and Eq. 2 + 12:
 /// `M0 (qd'' - c e') + C0(q, q') (qd' - c e) + G0`, i.e. `M0 qd'' + C0 qd' + G0 - c M0 e' - c C0 e`.
 #[inline]

@@ -8,8 +8,8 @@
 
 use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure};
 use super::{
-    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, TrackingErrors,
-    WeightUpdate, computed_torque,
+    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate,
+    computed_torque_law,
 };
 use crate::linalg::ZERO_VECTOR;
 use crate::model::arm::{ArmData, ArmModel};
@@ -62,15 +62,8 @@ impl Controller for RobustL2 {
 
     fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
         let n = self.nominal.dof();
-        let errors = TrackingErrors::new(n, input, self.c);
-        computed_torque(
-            &self.nominal,
-            &mut self.data,
-            input,
-            &errors,
-            self.c,
-            &mut out.tau,
-        );
+        let errors =
+            computed_torque_law(&self.nominal, &mut self.data, input, self.c, &mut out.tau);
         out.estimate = ZERO_VECTOR;
         if let Some(observer) = &mut self.observer {
             let (first, second) = match observer.inputs() {

@@ -4,7 +4,7 @@
 
 use super::{
     ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, SmcGains,
-    TrackingErrors, WeightUpdate, computed_torque,
+    WeightUpdate, computed_torque_law,
 };
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::plant::sgn;
@@ -44,15 +44,8 @@ impl Controller for SlidingMode {
 
     fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
         let n = self.nominal.dof();
-        let errors = TrackingErrors::new(n, input, self.c);
-        computed_torque(
-            &self.nominal,
-            &mut self.data,
-            input,
-            &errors,
-            self.c,
-            &mut out.tau,
-        );
+        let errors =
+            computed_torque_law(&self.nominal, &mut self.data, input, self.c, &mut out.tau);
         for j in 0..n {
             out.tau[j] -= self.gains.k * switching(errors.s[j], self.gains.boundary_layer);
             out.estimate[j] = 0.0;
