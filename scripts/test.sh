@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (scripts/ensure-tools.sh), then runs every check CI runs: format,
 # clippy on native and wasm32, the core alone, all tests (UI tests with egui_kittest and a wgpu
-# snapshot on lavapipe), the benchmarks' build, the web build and its test in headless Chromium,
+# snapshot on lavapipe), the web build and its test in headless Chromium,
 # a native window under Xvfb, and the paper comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,8 +34,7 @@ cargo test --locked --no-default-features
 step "tests, everything (app UI through egui_kittest, wgpu snapshot)"
 cargo test --locked
 
-step "benchmarks build (run them with: cargo bench)"
-cargo bench --locked --no-run
+# The benchmarks are compiled (checked) by clippy --all-targets above; run them with cargo bench.
 
 step "web build (trunk, offline)"
 trunk build --release
