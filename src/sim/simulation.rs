@@ -91,6 +91,8 @@ pub struct Simulation {
     metrics: MetricsAccumulator,
     status: Status,
     stability: StabilityReport,
+    /// Smallest eigenvalue of the true plant's M over all configurations.
+    smallest_inertia: f64,
     wall_seconds: f64,
 }
 
@@ -121,7 +123,9 @@ impl Simulation {
         };
         initial.q[..config.initial.q.len()].copy_from_slice(&config.initial.q);
         initial.dq[..config.initial.dq.len()].copy_from_slice(&config.initial.dq);
-        let stability = stability::predict(config, &plant.arm, kind);
+        // Depends on the plant's arm only, which live changes never alter: computed once.
+        let smallest_inertia = stability::smallest_mass_eigenvalue(&plant.arm);
+        let stability = stability::predict(config, smallest_inertia, kind);
         Ok(Self {
             kind,
             config: config.clone(),
@@ -147,6 +151,7 @@ impl Simulation {
             metrics: Self::new_metrics(config, kind),
             status: Status::Running,
             stability,
+            smallest_inertia,
             wall_seconds: 0.0,
         })
     }
@@ -230,7 +235,7 @@ impl Simulation {
             self.controller.set_gains(&config.control);
             self.plant.set_friction(config.plant.friction);
             self.config = config.clone();
-            self.stability = stability::predict(&self.config, &self.plant.arm, self.kind);
+            self.stability = stability::predict(&self.config, self.smallest_inertia, self.kind);
             // The L2 target follows lambda; the accumulated figures stay.
             self.metrics
                 .set_l2_target(self.kind.is_l2_family().then_some(config.control.l2.lambda));

@@ -81,9 +81,9 @@ fn fastest_root(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
-/// Predicts the step limit for `kind` on `config`'s true plant.
-pub fn predict(config: &Config, plant_arm: &ArmModel, kind: ControllerKind) -> StabilityReport {
-    let inertia = smallest_mass_eigenvalue(plant_arm);
+/// Predicts the step limit for `kind` on `config`, whose true plant's smallest inertia
+/// ([`smallest_mass_eigenvalue`] of its arm) is `inertia`.
+pub fn predict(config: &Config, inertia: f64, kind: ControllerKind) -> StabilityReport {
     let control = &config.control;
     let fastest_rate = match kind {
         ControllerKind::Pd => {
