@@ -545,16 +545,6 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
     progress.finish_and_clear();
 
     let n = config.dof();
-    let metric_names = [
-        "max_abs_e",
-        "max_abs_de_after_settle",
-        "rms_e",
-        "max_abs_e_after_2s",
-        "peak_abs_tau",
-        "tau_pp_after_2s",
-        "chattering_index",
-        "rms_dhat_error_after_1s",
-    ];
     let diverged = runs
         .iter()
         .filter(|(_, run)| run.divergence.is_some())
@@ -562,8 +552,11 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
     write_file(csv, |out| {
         let mut header: Vec<String> = axes.iter().map(|(path, _)| path.clone()).collect();
         header.push("diverged_at".into());
-        for name in metric_names {
-            header.extend((1..=n).map(|j| format!("{name}_{j}")));
+        // Any run's metrics give the column names; every run lists the same fields.
+        if let Some((_, run)) = runs.first() {
+            for (name, _) in run.metrics.per_joint_fields() {
+                header.extend((1..=n).map(|j| format!("{name}_{j}")));
+            }
         }
         writeln!(out, "{}", header.join(","))?;
         for (labels, run) in &runs {
@@ -577,27 +570,11 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
                     .as_ref()
                     .map_or(String::new(), |d| d.time.to_string()),
             );
-            let dhat = m
-                .rms_dhat_error_after_1s
-                .clone()
-                .unwrap_or_else(|| vec![f64::NAN; n]);
-            for values in [
-                &m.max_abs_e,
-                &m.max_abs_de_after_settle,
-                &m.rms_e,
-                &m.max_abs_e_after_2s,
-                &m.peak_abs_tau,
-                &m.tau_pp_after_2s,
-                &m.chattering_index,
-                &dhat,
-            ] {
-                row.extend(values.iter().map(|v| {
-                    if v.is_nan() {
-                        String::new()
-                    } else {
-                        v.to_string()
-                    }
-                }));
+            for (_, values) in m.per_joint_fields() {
+                match values {
+                    Some(values) => row.extend(values.iter().map(|v| v.to_string())),
+                    None => row.extend(std::iter::repeat_n(String::new(), n)),
+                }
             }
             writeln!(out, "{}", row.join(","))?;
         }

@@ -40,6 +40,32 @@ pub struct Metrics {
     pub sim_seconds_per_wall_second: f64,
 }
 
+impl Metrics {
+    /// The per-joint figures with their JSON keys, in a fixed order (None: not measured for this
+    /// controller, e.g. the observer error of a law without observer).
+    pub fn per_joint_fields(&self) -> [(&'static str, Option<&[f64]>); 8] {
+        fn all(values: &[f64]) -> Option<&[f64]> {
+            Some(values)
+        }
+        [
+            ("max_abs_e", all(&self.max_abs_e)),
+            (
+                "max_abs_de_after_settle",
+                all(&self.max_abs_de_after_settle),
+            ),
+            ("rms_e", all(&self.rms_e)),
+            ("max_abs_e_after_2s", all(&self.max_abs_e_after_2s)),
+            ("peak_abs_tau", all(&self.peak_abs_tau)),
+            ("tau_pp_after_2s", all(&self.tau_pp_after_2s)),
+            ("chattering_index", all(&self.chattering_index)),
+            (
+                "rms_dhat_error_after_1s",
+                self.rms_dhat_error_after_1s.as_deref(),
+            ),
+        ]
+    }
+}
+
 /// Per-joint values as text, `1.23e-2 / 4.56e-3`, with `digits` after the point.
 pub fn per_joint_text(values: &[f64], digits: usize) -> String {
     values
