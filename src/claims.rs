@@ -1,13 +1,16 @@
 //! The paper's quantitative claims (section 4, as listed in NOTES.md), checked against measured
 //! metrics. The simulator never tunes toward these; it puts them beside what it measures.
 //!
-//! Rule for "held": figures read off the paper's plots are approximate, so a claimed value
-//! holds when the measurement is within a factor of [`SLACK`] of it (for "about x"), at most
-//! [`SLACK`] times it (for the proposed law's errors, where smaller is better), or when a claimed
-//! ratio "r times better" is measured to be at least r / [`SLACK`]. An explicit bound ("within
-//! 10 N m") must hold as stated.
+//! One rule for "held": a figure read off the paper's plots (a value, or a ratio of two) holds
+//! when the measurement is within a factor of [`SLACK`] of it, either way. An explicit bound
+//! ("within 10 N m") must hold as stated. A threshold the paper does not give (its "smooth
+//! control" has no number) is ours and is marked so. Every ratio against PD or SMC rests on
+//! baseline gains the paper does not give; each result names the gains it assumes. Rows that
+//! compare the proposed law with the L2 law without observer are no claims of the paper: they
+//! show what the observer adds or costs where the paper credits it.
 
-use crate::control::ControllerKind;
+use crate::config::short_number;
+use crate::control::{ControlParameters, ControllerKind};
 use crate::metrics::Metrics;
 use serde::Serialize;
 
@@ -47,17 +50,46 @@ impl Figure {
     }
 }
 
-/// What the paper says about a figure.
+/// What is expected of a figure.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Expectation {
-    /// "about x": within a factor of SLACK either way.
+    /// A figure or ratio read off the paper's plots: within a factor of SLACK either way.
     About(f64),
-    /// "x" for an error of the proposed law: at most SLACK times x.
-    AtMost(f64),
-    /// An explicit bound, to hold as stated.
+    /// An explicit bound of the paper's, to hold as stated.
     Bound(f64),
-    /// "r times better": measured ratio (baseline / proposed) at least r / SLACK.
-    RatioAtLeast(f64),
+    /// A threshold of ours where the paper gives no number: measured at least this.
+    OursAtLeast(f64),
+    /// No claim: shown for reference (the observer's share).
+    Reference,
+}
+
+/// The verdict on one claim.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    Held,
+    NotHeld,
+    /// A controller it needs did not run or diverged.
+    NotMeasured,
+    /// A reference row, not a claim.
+    Reference,
+}
+
+impl Verdict {
+    pub fn text(self) -> &'static str {
+        match self {
+            Verdict::Held => "held",
+            Verdict::NotHeld => "not held",
+            Verdict::NotMeasured => "not measured",
+            Verdict::Reference => "for reference",
+        }
+    }
+}
+
+impl std::fmt::Display for Verdict {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.text())
+    }
 }
 
 /// What is measured for a claim.
@@ -78,17 +110,20 @@ pub struct Claim {
     pub expectation: Expectation,
 }
 
-/// The verdict on one claim.
+/// A claim checked against the runs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClaimResult {
     pub section: &'static str,
     pub claim: &'static str,
-    /// The paper's figure as text, e.g. "0.125 rad" or ">= 20x".
-    pub paper: String,
+    /// The expected figure as text: "~0.125" (the paper's, within a factor 2), "<= 10" (the
+    /// paper's bound), "ours: >= 10" (our threshold), "-" (reference row).
+    pub expected: String,
     /// The measured figure (None if a controller it needs did not run or diverged).
     pub measured: Option<f64>,
-    /// "held", "not held" or "not measured".
-    pub verdict: &'static str,
+    pub verdict: Verdict,
+    /// The baseline gains the figure rests on, which the paper does not give (e.g. "SMC K = 50
+    /// N m"); empty when it rests on the paper's gains only.
+    pub assumes: String,
 }
 
 const fn claim(
@@ -107,8 +142,8 @@ const fn claim(
     }
 }
 
-use ControllerKind::{Conventional, Pd, Proposed, Smc};
-use Expectation::{About, AtMost, Bound, RatioAtLeast};
+use ControllerKind::{Conventional, L2, Pd, Proposed, Smc};
+use Expectation::{About, Bound, OursAtLeast, Reference};
 use Figure::*;
 use Measure::{Ratio, Single};
 
@@ -133,28 +168,42 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
         "proposed overshoot about 0.01 rad (max |e|)",
         Single(Proposed, MaxAbsE),
         None,
-        AtMost(0.01),
+        About(0.01),
     ),
     claim(
         "4.1",
         "proposed 10x more accurate than PD (max |e|)",
         Ratio(Pd, Proposed, MaxAbsE),
         None,
-        RatioAtLeast(10.0),
+        About(10.0),
     ),
     claim(
         "4.1",
         "proposed 3.3x more accurate than SMC (max |e|)",
         Ratio(Smc, Proposed, MaxAbsE),
         None,
-        RatioAtLeast(3.3),
+        About(3.3),
     ),
     claim(
         "4.1",
         "proposed steady precision 5e-5 rad (max |e| after 2 s)",
         Single(Proposed, MaxAbsEAfter2s),
         None,
-        AtMost(5e-5),
+        About(5e-5),
+    ),
+    claim(
+        "4.1",
+        "observer's share (L2 without observer / proposed): max |e| after 2 s",
+        Ratio(L2, Proposed, MaxAbsEAfter2s),
+        None,
+        Reference,
+    ),
+    claim(
+        "4.1",
+        "observer's share (L2 without observer / proposed): max |e|",
+        Ratio(L2, Proposed, MaxAbsE),
+        None,
+        Reference,
     ),
     claim(
         "4.1",
@@ -168,14 +217,14 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
         "proposed steady torque amplitude 1/5 of PD's",
         Ratio(Pd, Proposed, TorqueAmplitudeAfter2s),
         None,
-        RatioAtLeast(5.0),
+        About(5.0),
     ),
     claim(
         "4.1",
         "proposed steady torque amplitude 1/40 of SMC's",
         Ratio(Smc, Proposed, TorqueAmplitudeAfter2s),
         None,
-        RatioAtLeast(40.0),
+        About(40.0),
     ),
 ];
 
@@ -200,28 +249,35 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
         "proposed max position error joint 1: 6e-3 rad",
         Single(Proposed, MaxAbsE),
         Some(0),
-        AtMost(6e-3),
+        About(6e-3),
     ),
     claim(
         "4.2",
         "proposed max position error joint 2: 9.5e-3 rad",
         Single(Proposed, MaxAbsE),
         Some(1),
-        AtMost(9.5e-3),
+        About(9.5e-3),
+    ),
+    claim(
+        "4.2",
+        "observer's share (L2 without observer / proposed): max |e|",
+        Ratio(L2, Proposed, MaxAbsE),
+        None,
+        Reference,
     ),
     claim(
         "4.2",
         "position error 1/20 of SMC's, joint 1",
         Ratio(Smc, Proposed, MaxAbsE),
         Some(0),
-        RatioAtLeast(20.0),
+        About(20.0),
     ),
     claim(
         "4.2",
         "position error 1/11 of SMC's, joint 2",
         Ratio(Smc, Proposed, MaxAbsE),
         Some(1),
-        RatioAtLeast(11.0),
+        About(11.0),
     ),
     claim(
         "4.2",
@@ -242,42 +298,49 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
         "proposed velocity error after 0.15 s: 0.07 rad/s",
         Single(Proposed, MaxAbsDeAfterSettle),
         None,
-        AtMost(0.07),
+        About(0.07),
+    ),
+    claim(
+        "4.2",
+        "observer's share (L2 without observer / proposed): max |e'| > 0.15 s",
+        Ratio(L2, Proposed, MaxAbsDeAfterSettle),
+        None,
+        Reference,
     ),
     claim(
         "4.2",
         "velocity error 8.57x smaller than SMC's, joint 1",
         Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
         Some(0),
-        RatioAtLeast(8.57),
+        About(8.57),
     ),
     claim(
         "4.2",
         "velocity error 9.57x smaller than SMC's, joint 2",
         Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
         Some(1),
-        RatioAtLeast(9.57),
+        About(9.57),
     ),
     claim(
         "4.2",
         "adaptive observer 4x more accurate than conventional (RMS d_hat - d)",
         Ratio(Conventional, Proposed, RmsDhatError),
         None,
-        RatioAtLeast(4.0),
+        About(4.0),
     ),
     claim(
         "4.2",
         "peak torque 6x lower than SMC's",
         Ratio(Smc, Proposed, PeakAbsTau),
         None,
-        RatioAtLeast(6.0),
+        About(6.0),
     ),
     claim(
         "4.2",
-        "smooth control: chattering index 10x below SMC's",
+        "smooth control: SMC's chattering index / proposed's (no number in the paper)",
         Ratio(Smc, Proposed, Chattering),
         None,
-        RatioAtLeast(10.0),
+        OursAtLeast(10.0),
     ),
 ];
 
@@ -290,8 +353,50 @@ pub fn claims_for(scenario: &str) -> &'static [Claim] {
     }
 }
 
-/// Checks `claims` against the runs (controller, metrics; a diverged run counts as not measured).
-pub fn evaluate(claims: &[Claim], runs: &[(ControllerKind, Option<&Metrics>)]) -> Vec<ClaimResult> {
+/// The baseline gains a claim rests on (the paper gives none for PD and SMC).
+fn assumed_gains(measure: Measure, control: &ControlParameters) -> String {
+    let kinds: &[ControllerKind] = match &measure {
+        Single(kind, _) => std::slice::from_ref(kind),
+        Ratio(top, bottom, _) => &[*top, *bottom],
+    };
+    let mut parts = Vec::new();
+    if kinds.contains(&Pd) {
+        parts.push(format!(
+            "PD Kp = {} N m/rad, Kd = {} N m s/rad",
+            per_joint(&control.pd.kp),
+            per_joint(&control.pd.kd)
+        ));
+    }
+    if kinds.contains(&Smc) {
+        let layer = if control.smc.boundary_layer > 0.0 {
+            format!(", boundary layer {} rad/s", control.smc.boundary_layer)
+        } else {
+            ", exact sgn".to_string()
+        };
+        parts.push(format!("SMC K = {} N m{layer}", control.smc.k));
+    }
+    if parts.is_empty() {
+        String::new()
+    } else {
+        format!("{} (ours: the paper gives none)", parts.join("; "))
+    }
+}
+
+/// Gains of all joints as one number when they agree, else as a list.
+fn per_joint(values: &[f64]) -> String {
+    match values.first() {
+        Some(first) if values.iter().all(|v| v == first) => format!("{first}"),
+        _ => format!("{values:?}"),
+    }
+}
+
+/// Checks `claims` against the runs (controller, metrics; a diverged run counts as not
+/// measured); `control` names the baseline gains the comparisons assume.
+pub fn evaluate(
+    claims: &[Claim],
+    runs: &[(ControllerKind, Option<&Metrics>)],
+    control: &ControlParameters,
+) -> Vec<ClaimResult> {
     let metrics_of = |kind: ControllerKind| {
         runs.iter()
             .find(|(k, _)| *k == kind)
@@ -312,30 +417,37 @@ pub fn evaluate(claims: &[Claim], runs: &[(ControllerKind, Option<&Metrics>)]) -
                     }
                 }
             };
-            let (paper, holds): (String, Box<dyn Fn(f64) -> bool>) = match claim.expectation {
-                About(x) => (
-                    format!("about {x}"),
-                    Box::new(move |m| m >= x / SLACK && m <= x * SLACK),
-                ),
-                AtMost(x) => (format!("{x}"), Box::new(move |m| m <= x * SLACK)),
-                Bound(x) => (format!("<= {x}"), Box::new(move |m| m <= x)),
-                RatioAtLeast(r) => (format!("{r}x"), Box::new(move |m| m >= r / SLACK)),
+            let expected = match claim.expectation {
+                About(x) => format!("~{}", short_number(x)),
+                Bound(x) => format!("<= {}", short_number(x)),
+                OursAtLeast(x) => format!("ours: >= {}", short_number(x)),
+                Reference => "-".to_string(),
             };
-            let verdict = match measured {
-                Some(m) if m.is_finite() || matches!(claim.expectation, RatioAtLeast(_)) => {
-                    if holds(m) { "held" } else { "not held" }
-                }
-                _ => "not measured",
+            let verdict = match (measured, claim.expectation) {
+                (None, _) => Verdict::NotMeasured,
+                (Some(_), Reference) => Verdict::Reference,
+                (Some(m), About(x)) => held(m >= x / SLACK && m <= x * SLACK),
+                (Some(m), Bound(x)) => held(m <= x),
+                (Some(m), OursAtLeast(x)) => held(m >= x),
             };
             ClaimResult {
                 section: claim.section,
                 claim: claim.text,
-                paper,
+                expected,
                 measured,
                 verdict,
+                assumes: assumed_gains(claim.measure, control),
             }
         })
         .collect()
+}
+
+fn held(condition: bool) -> Verdict {
+    if condition {
+        Verdict::Held
+    } else {
+        Verdict::NotHeld
+    }
 }
 
 #[cfg(test)]
@@ -350,33 +462,79 @@ mod tests {
             max_abs_e_after_2s: vec![0.0; 2],
             peak_abs_tau: vec![1.0; 2],
             tau_pp_after_2s: vec![0.0; 2],
-            chattering_index: vec![0.0; 2],
+            chattering_index: vec![1.0; 2],
             rms_dhat_error_after_1s: None,
-            l2_gain: None,
-            l2_gain_target: None,
+            l2_bound: None,
             simulated_seconds: 10.0,
             sim_seconds_per_wall_second: 1.0,
         }
     }
 
+    fn control() -> ControlParameters {
+        crate::presets::load("paper-friction").unwrap().control
+    }
+
     #[test]
-    fn verdicts_follow_the_slack_rule() {
+    fn verdicts_follow_one_rule_both_ways() {
         let smc = metrics(0.2);
         let proposed = metrics(0.02);
         let runs = [(Smc, Some(&smc)), (Proposed, Some(&proposed))];
-        let results = evaluate(FRICTION_CLAIMS, &runs);
+        let results = evaluate(FRICTION_CLAIMS, &runs, &control());
         let by_text = |text: &str| results.iter().find(|r| r.claim.contains(text)).unwrap();
         // 0.2 is within a factor 2 of 0.125.
-        assert_eq!(by_text("SMC max position error joint 1").verdict, "held");
+        assert_eq!(
+            by_text("SMC max position error joint 1").verdict,
+            Verdict::Held
+        );
         // 0.02 > 2 x 6e-3.
         assert_eq!(
             by_text("proposed max position error joint 1").verdict,
-            "not held"
+            Verdict::NotHeld
         );
-        // ratio 10 >= 20 / 2.
-        assert_eq!(by_text("1/20").verdict, "held");
-        assert_eq!(by_text("1/11").verdict, "held");
-        // The conventional observer did not run.
-        assert_eq!(by_text("4x more accurate").verdict, "not measured");
+        // ratio 10 is within a factor 2 of 20 and of 11.
+        assert_eq!(by_text("1/20").verdict, Verdict::Held);
+        assert_eq!(by_text("1/11").verdict, Verdict::Held);
+        // The conventional observer and the L2 law did not run.
+        assert_eq!(by_text("4x more accurate").verdict, Verdict::NotMeasured);
+        assert_eq!(by_text("observer's share").verdict, Verdict::NotMeasured);
+        // Our threshold is marked as ours; the comparison names the SMC gain it assumes.
+        let smooth = by_text("smooth control");
+        assert!(smooth.expected.starts_with("ours"), "{}", smooth.expected);
+        assert!(
+            smooth.assumes.contains("SMC K = 50 N m"),
+            "{}",
+            smooth.assumes
+        );
+        assert!(
+            by_text("proposed max position error joint 1")
+                .assumes
+                .is_empty()
+        );
+
+        // Better than the paper by more than the factor is not held either: one rule, both ways.
+        let far_better = metrics(1e-3);
+        let runs = [(Smc, Some(&smc)), (Proposed, Some(&far_better))];
+        let results = evaluate(FRICTION_CLAIMS, &runs, &control());
+        let by_text = |text: &str| results.iter().find(|r| r.claim.contains(text)).unwrap();
+        assert_eq!(
+            by_text("proposed max position error joint 1").verdict,
+            Verdict::NotHeld
+        );
+        // ratio 200 is more than twice 20.
+        assert_eq!(by_text("1/20").verdict, Verdict::NotHeld);
+    }
+
+    #[test]
+    fn the_observers_share_is_a_reference_row() {
+        let l2 = metrics(0.01);
+        let proposed = metrics(0.02);
+        let runs = [(L2, Some(&l2)), (Proposed, Some(&proposed))];
+        let results = evaluate(FRICTION_CLAIMS, &runs, &control());
+        let share = results
+            .iter()
+            .find(|r| r.claim.ends_with("proposed): max |e|"))
+            .unwrap();
+        assert_eq!(share.verdict, Verdict::Reference);
+        assert_eq!(share.measured, Some(0.5));
     }
 }

@@ -2,7 +2,7 @@
 
 use anyhow::{Context, Result, anyhow, bail};
 use clap::{Args, Parser, Subcommand};
-use fuzzyarm::claims::{self, ClaimResult};
+use fuzzyarm::claims::{self, ClaimResult, Verdict};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
 use fuzzyarm::linalg::{ZERO_VECTOR, vector_from_slice};
@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
     name = "fuzzyarm",
     version,
     about = "Robust tracking control of multi-joint arms with an adaptive fuzzy disturbance observer",
-    long_about = "Without a subcommand the interactive app opens (once it is built); with one, fuzzyarm is this batch CLI."
+    long_about = "Without a subcommand the interactive app opens; with one, fuzzyarm is this batch CLI."
 )]
 pub struct Cli {
     #[command(subcommand)]
@@ -306,7 +306,7 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     for run in &runs {
         print_run_notes(run);
     }
-    let rows: [(&str, MetricCell); 11] = [
+    let rows: [(&str, MetricCell); 12] = [
         ("max |e| (rad)", |m| joints(&m.max_abs_e)),
         ("max |e'| after settle (rad/s)", |m| {
             joints(&m.max_abs_de_after_settle)
@@ -321,11 +321,17 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
                 .as_deref()
                 .map_or("-".into(), joints)
         }),
-        ("L2 gain ||s|| / ||d - d_hat||", |m| {
-            m.l2_gain.map_or("-".into(), |g| format!("{g:.3e}"))
+        ("L2: J_s = int |s|^2 dt", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.sliding_energy))
         }),
-        ("L2 target lambda", |m| {
-            m.l2_gain_target.map_or("-".into(), |g| format!("{g}"))
+        ("L2: bound B", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.bound))
+        }),
+        ("L2: margin B / J_s", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.margin))
         }),
         ("sim s / wall s", |m| {
             format!("{:.0}", m.sim_seconds_per_wall_second)
@@ -350,13 +356,13 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
         println!();
     }
 
+    print_l2_bounds(config, &runs);
     let results = claims_for_runs(config, &runs);
     if results.is_empty() {
         println!("\nThe paper reports no figures for this scenario.");
     } else {
         println!(
-            "\nThe paper's claims beside the measurement (held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one):",
-            claims::SLACK,
+            "\nThe paper's claims beside the measurement. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim:",
             claims::SLACK
         );
         if !is_unchanged_preset(config) {
@@ -366,19 +372,33 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
         }
         println!(
             "{:5} {:70} {:>12} {:>12}  verdict",
-            "sec.", "claim", "paper", "measured"
+            "sec.", "claim", "expected", "measured"
         );
         for r in &results {
             let measured = r.measured.map_or("-".to_string(), |m| format!("{m:.3e}"));
             println!(
                 "{:5} {:70} {:>12} {:>12}  {}",
-                r.section, r.claim, r.paper, measured, r.verdict
+                r.section, r.claim, r.expected, measured, r.verdict
             );
         }
-        let held = results.iter().filter(|r| r.verdict == "held").count();
+        let assumed: std::collections::BTreeSet<&str> = results
+            .iter()
+            .map(|r| r.assumes.as_str())
+            .filter(|a| !a.is_empty())
+            .collect();
+        for gains in assumed {
+            println!("Comparisons with a baseline assume {gains}.");
+        }
+        let claims = results
+            .iter()
+            .filter(|r| r.verdict != Verdict::Reference)
+            .count();
+        let held = results
+            .iter()
+            .filter(|r| r.verdict == Verdict::Held)
+            .count();
         println!(
-            "\n{held} of {} claims held under the consistent model of NOTES.md; the others differ from the paper as measured here.",
-            results.len()
+            "\n{held} of {claims} claims held under the consistent model (README, Faithfulness); the others differ from the paper as measured here."
         );
     }
     if let Some(path) = json_path {
@@ -397,7 +417,36 @@ fn claims_for_runs(config: &Config, runs: &[RunOutput]) -> Vec<ClaimResult> {
         .iter()
         .map(|run| (run.kind, run.divergence.is_none().then_some(&run.metrics)))
         .collect();
-    claims::evaluate(claims::claims_for(&config.name), &measured)
+    claims::evaluate(claims::claims_for(&config.name), &measured, &config.control)
+}
+
+/// One line per law of Eq. 12: J_s(T) against the theorem's bound B(T), held or not held.
+fn print_l2_bounds(config: &Config, runs: &[RunOutput]) {
+    println!(
+        "\nThe L2 bound of Eq. 12 (J_s = int_0^T |s|^2 dt <= B = lambda^2 int_0^T |d|^2 dt + s(0)' M0 s(0), \
+         ideal weights W* = 0, W(0) = 0; lambda = {}; the proof covers the continuous-time law):",
+        config.control.l2.lambda
+    );
+    for run in runs {
+        let Some(bound) = run.metrics.l2_bound else {
+            continue;
+        };
+        let verdict = if bound.held { "held" } else { "not held" };
+        let stopped = if run.divergence.is_some() {
+            " (diverged: up to the divergence)"
+        } else {
+            ""
+        };
+        println!(
+            "  {:13} J_s = {:.4e}  B = {:.4e} ({:.4e} from d, {:.4e} from s(0))  B / J_s = {:.3e}  bound {verdict}{stopped}",
+            run.kind.name(),
+            bound.sliding_energy,
+            bound.bound,
+            bound.disturbance_term,
+            bound.start_term,
+            bound.margin
+        );
+    }
 }
 
 fn dynamics(config: &Config, q: &[f64], dq: &[f64], plant: bool, as_json: bool) -> Result<()> {

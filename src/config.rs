@@ -6,7 +6,7 @@
 //! parameters. [`Config::from_json`] parses *and* validates, reporting every problem with its
 //! field path and allowed range, so a document is either accepted whole or not at all.
 
-use crate::control::{ControlParameters, ControllerKind, ObserverInputs};
+use crate::control::{ControlParameters, ControllerKind};
 use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
 use crate::linalg::MAX_JOINTS;
 use crate::model::{ExternalTorque, LinkParameters, PlantParameters};
@@ -21,6 +21,14 @@ pub const SCHEMA_VERSION: u32 = 1;
 pub const MAX_RECORDED_SAMPLES: f64 = 2.0e6;
 /// Most integration steps in one horizon.
 pub const MAX_STEPS: f64 = 1.0e9;
+/// Largest joint angle a document may give (reference positions, offsets, phases, spans), rad:
+/// 16 turns, far beyond any arm's motion; larger values are typing errors, and near 1e16 the
+/// trigonometry of the model loses every digit.
+pub const MAX_ANGLE: f64 = 100.0;
+/// Largest joint speed a document may give (initial velocity, spans), rad/s.
+pub const MAX_SPEED: f64 = 1.0e4;
+/// Largest external torque, N m.
+pub const MAX_TORQUE: f64 = 1.0e6;
 
 /// A complete fuzzyarm setup.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -132,6 +140,21 @@ impl SimulationSettings {
     }
 }
 
+/// A number as short text that reads back as the same value to 12 significant digits: `1e300`,
+/// not 301 digits; `30`, not `30.000000000000004`; `0.03`, `2000000`, `1e-7`.
+pub fn short_number(value: f64) -> String {
+    if !value.is_finite() {
+        return format!("{value}");
+    }
+    let trimmed: f64 = format!("{value:.11e}").parse().unwrap_or(value);
+    let magnitude = trimmed.abs();
+    if magnitude != 0.0 && !(1e-4..1e7).contains(&magnitude) {
+        format!("{trimmed:e}")
+    } else {
+        format!("{trimmed}")
+    }
+}
+
 /// One problem with a configuration: the field's path and what is wrong.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FieldError {
@@ -181,7 +204,10 @@ impl Checker {
         if value.is_finite() {
             true
         } else {
-            self.fail(path, format!("must be a finite number, got {value}"));
+            self.fail(
+                path,
+                format!("must be a finite number, got {}", short_number(value)),
+            );
             false
         }
     }
@@ -198,14 +224,8 @@ impl Checker {
         };
         if !above_low || value > high {
             let open = if closed_low { "[" } else { "(" };
-            let message = if !above_low && high == f64::MAX {
-                format!(
-                    "must be {} {low}, got {value}",
-                    if closed_low { ">=" } else { ">" }
-                )
-            } else {
-                format!("must be in {open}{low}, {high}], got {value}")
-            };
+            let (low, high, value) = (short_number(low), short_number(high), short_number(value));
+            let message = format!("must be in {open}{low}, {high}], got {value}");
             self.fail(path, message);
         }
     }
@@ -230,22 +250,28 @@ impl Checker {
         }
     }
 
-    fn finite_all(&mut self, path: &str, values: &[f64]) {
+    /// `-limit <= value <= limit`.
+    fn within(&mut self, path: &str, value: f64, limit: f64) {
+        self.range(path, value, -limit, limit, true);
+    }
+
+    fn within_all(&mut self, path: &str, values: &[f64], limit: f64) {
         for (i, &v) in values.iter().enumerate() {
-            self.finite(&format!("{path}[{i}]"), v);
+            self.within(&format!("{path}[{i}]"), v, limit);
         }
     }
 
-    fn span(&mut self, path: &str, span: [f64; 2]) {
-        if self.finite(&format!("{path}[0]"), span[0])
-            && self.finite(&format!("{path}[1]"), span[1])
-            && span[0] >= span[1]
-        {
+    fn span(&mut self, path: &str, span: [f64; 2], limit: f64) {
+        let before = self.errors.len();
+        self.within(&format!("{path}[0]"), span[0], limit);
+        self.within(&format!("{path}[1]"), span[1], limit);
+        if self.errors.len() == before && span[0] >= span[1] {
             self.fail(
                 path,
                 format!(
                     "must be [low, high] with low < high, got [{}, {}]",
-                    span[0], span[1]
+                    short_number(span[0]),
+                    short_number(span[1])
                 ),
             );
         }
@@ -334,7 +360,7 @@ impl Config {
             ExternalTorque::Step { start_time, torque } => {
                 check.non_negative("plant.external.start_time", *start_time, 1e6);
                 if check.length("plant.external.torque", torque.len(), n) {
-                    check.finite_all("plant.external.torque", torque);
+                    check.within_all("plant.external.torque", torque, MAX_TORQUE);
                 }
             }
             ExternalTorque::Sine {
@@ -343,7 +369,7 @@ impl Config {
             } => {
                 check.non_negative("plant.external.angular_frequency", *angular_frequency, 1e5);
                 if check.length("plant.external.amplitude", amplitude.len(), n) {
-                    check.finite_all("plant.external.amplitude", amplitude);
+                    check.within_all("plant.external.amplitude", amplitude, MAX_TORQUE);
                 }
             }
         }
@@ -361,16 +387,16 @@ impl Config {
                 } => {
                     check.non_negative(&path("amplitude"), amplitude, 100.0);
                     check.non_negative(&path("angular_frequency"), angular_frequency, 1e4);
-                    check.finite(&path("phase"), phase);
-                    check.finite(&path("offset"), offset);
+                    check.within(&path("phase"), phase, MAX_ANGLE);
+                    check.within(&path("offset"), offset, MAX_ANGLE);
                 }
                 JointTrajectory::Step {
                     initial,
                     target,
                     time,
                 } => {
-                    check.finite(&path("initial"), initial);
-                    check.finite(&path("target"), target);
+                    check.within(&path("initial"), initial, MAX_ANGLE);
+                    check.within(&path("target"), target, MAX_ANGLE);
                     check.non_negative(&path("time"), time, 1e6);
                 }
                 JointTrajectory::MinimumJerk {
@@ -379,19 +405,19 @@ impl Config {
                     start_time,
                     duration,
                 } => {
-                    check.finite(&path("start"), start);
-                    check.finite(&path("goal"), goal);
+                    check.within(&path("start"), start, MAX_ANGLE);
+                    check.within(&path("goal"), goal, MAX_ANGLE);
                     check.non_negative(&path("start_time"), start_time, 1e6);
                     check.positive(&path("duration"), duration, 1e6);
                 }
             }
         }
-        for (field, values) in [
-            ("initial.q", &self.initial.q),
-            ("initial.dq", &self.initial.dq),
+        for (field, values, limit) in [
+            ("initial.q", &self.initial.q, MAX_ANGLE),
+            ("initial.dq", &self.initial.dq, MAX_SPEED),
         ] {
             if !values.is_empty() && check.length(field, values.len(), n) {
-                check.finite_all(field, values);
+                check.within_all(field, values, limit);
             }
         }
 
@@ -450,18 +476,30 @@ impl Config {
                 ),
             }
         }
-        let used_spans = match observer.inputs {
-            ObserverInputs::ErrorAndSliding => [
-                ("control.observer.error_span", observer.error_span),
-                ("control.observer.sliding_span", observer.sliding_span),
-            ],
-            ObserverInputs::PositionAndVelocity => [
-                ("control.observer.position_span", observer.position_span),
-                ("control.observer.velocity_span", observer.velocity_span),
-            ],
-        };
-        for (path, span) in used_spans {
-            check.span(path, span);
+        // Every span, the unused pair too: switching the inputs must not reach an invalid one.
+        for (path, span, limit) in [
+            (
+                "control.observer.error_span",
+                observer.error_span,
+                MAX_ANGLE,
+            ),
+            (
+                "control.observer.sliding_span",
+                observer.sliding_span,
+                MAX_SPEED,
+            ),
+            (
+                "control.observer.position_span",
+                observer.position_span,
+                MAX_ANGLE,
+            ),
+            (
+                "control.observer.velocity_span",
+                observer.velocity_span,
+                MAX_SPEED,
+            ),
+        ] {
+            check.span(path, span, limit);
         }
         check.range(
             "control.observer.width_factor",
@@ -513,8 +551,9 @@ impl Config {
                     check.fail(
                         "simulation.control_period",
                         format!(
-                            "must be a whole multiple (>= 1) of simulation.dt = {}, got {period}",
-                            sim.dt
+                            "must be a whole multiple (>= 1) of simulation.dt = {}, got {}",
+                            short_number(sim.dt),
+                            short_number(period)
                         ),
                     );
                 }

@@ -2,6 +2,7 @@
 //! needs no stored history. Per-step figures use every integration step; figures that need the
 //! true disturbance `d` (which takes an extra nominal-model evaluation) use the recorded samples.
 
+use crate::control::TrackingErrors;
 use crate::linalg::{JointVector, ZERO_VECTOR};
 use serde::{Deserialize, Serialize};
 
@@ -29,11 +30,8 @@ pub struct Metrics {
     pub chattering_index: Vec<f64>,
     /// RMS of d_hat - d after 1 s, N m; null for laws without an observer.
     pub rms_dhat_error_after_1s: Option<Vec<f64>>,
-    /// ||s||_2 / ||d - d_hat||_2 over the horizon (vector norms); null when there is nothing to
-    /// attenuate (RMS of d - d_hat below 1e-9 N m: round-off, e.g. no disturbance and no estimate).
-    pub l2_gain: Option<f64>,
-    /// The attenuation level lambda the L2 laws are designed for; null for the baselines.
-    pub l2_gain_target: Option<f64>,
+    /// The L2 bound of the law of Eq. 12 over the horizon; null for PD and SMC.
+    pub l2_bound: Option<L2Bound>,
     /// Simulated time the figures cover, s.
     pub simulated_seconds: f64,
     /// Simulated seconds per wall-clock second of stepping (0 if not measured).
@@ -75,6 +73,131 @@ pub fn per_joint_text(values: &[f64], digits: usize) -> String {
         .join(" / ")
 }
 
+/// A trapezoidal integral of samples a fixed interval apart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Trapezoid {
+    interval: f64,
+    sum: f64,
+    last: Option<f64>,
+}
+
+impl Trapezoid {
+    fn new(interval: f64) -> Self {
+        Self {
+            interval,
+            sum: 0.0,
+            last: None,
+        }
+    }
+
+    #[inline]
+    fn push(&mut self, value: f64) {
+        if let Some(last) = self.last {
+            self.sum += 0.5 * self.interval * (last + value);
+        }
+        self.last = Some(value);
+    }
+}
+
+/// The inequality the robust law of Eq. 12 guarantees, as a running account.
+///
+/// With V = 1/2 s'M0 s + |W - W*|^2 / (2 beta) and the law of Eq. 12 (the adaptive law
+/// w' = -beta s phi cancels the cross term), V' <= -1/2 |s|^2 + lambda^2/2 |eps|^2 with
+/// eps = d - W*'phi, so
+///
+///     J_s(t) = int_0^t |s|^2 dt  <=  B(t) = int_0^t lambda^2 |eps|^2 dt + 2 V(0).
+///
+/// The ideal weights W* are unknown; W* = 0 is always admissible, giving eps = d (the true total
+/// disturbance against the nominal model) and, with W(0) = 0, 2 V(0) = s(0)' M0(q(0)) s(0).
+/// lambda is taken at each sample, so a live change of lambda is accounted for exactly; a live
+/// change of c or beta changes V at that instant, and the jump is added to the start term.
+/// The proof covers the continuous-time law: with sampled control the inequality may fail, and
+/// then it is reported as not held.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct L2Account {
+    sliding: Trapezoid,
+    disturbance: Trapezoid,
+    start_term: f64,
+}
+
+impl L2Account {
+    /// `step` is the integration step, `sample` the interval between recorded samples, s.
+    pub fn new(step: f64, sample: f64) -> Self {
+        Self {
+            sliding: Trapezoid::new(step),
+            disturbance: Trapezoid::new(sample),
+            start_term: 0.0,
+        }
+    }
+
+    /// 2 V(0) = s(0)' M0(q(0)) s(0) (W(0) = 0).
+    pub fn set_start(&mut self, start_term: f64) {
+        self.start_term = start_term;
+    }
+
+    /// A jump of 2 V at a live parameter change (positive or negative).
+    pub fn add_jump(&mut self, jump: f64) {
+        self.start_term += jump;
+    }
+
+    /// |s|^2 at an integration step.
+    #[inline]
+    pub fn add_sliding(&mut self, joints: usize, s: &JointVector) {
+        self.sliding.push(s[..joints].iter().map(|x| x * x).sum());
+    }
+
+    /// lambda^2 |d|^2 at a recorded sample.
+    #[inline]
+    pub fn add_disturbance(&mut self, joints: usize, lambda: f64, d: &JointVector) {
+        let norm2: f64 = d[..joints].iter().map(|x| x * x).sum();
+        self.disturbance.push(lambda * lambda * norm2);
+    }
+
+    /// J_s so far.
+    pub fn sliding_energy(&self) -> f64 {
+        self.sliding.sum
+    }
+
+    /// B so far.
+    pub fn bound(&self) -> f64 {
+        self.disturbance.sum + self.start_term
+    }
+
+    pub fn summary(&self) -> L2Bound {
+        let sliding_energy = self.sliding_energy();
+        let bound = self.bound();
+        L2Bound {
+            sliding_energy,
+            disturbance_term: self.disturbance.sum,
+            start_term: self.start_term,
+            bound,
+            held: sliding_energy <= bound,
+            margin: if sliding_energy > 0.0 {
+                bound / sliding_energy
+            } else {
+                f64::INFINITY
+            },
+        }
+    }
+}
+
+/// The L2 bound of a run: J_s <= B (see [`L2Account`]). Keys are the CLI's JSON keys.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct L2Bound {
+    /// J_s = int |s|^2 dt over the horizon (trapezoid at every integration step).
+    pub sliding_energy: f64,
+    /// lambda^2 int |d|^2 dt (trapezoid over the recorded samples).
+    pub disturbance_term: f64,
+    /// s(0)' M0(q(0)) s(0), plus the jumps of 2V at live changes of c or beta.
+    pub start_term: f64,
+    /// B = disturbance_term + start_term.
+    pub bound: f64,
+    /// J_s <= B.
+    pub held: bool,
+    /// B / J_s: how conservative the bound is (below 1: violated).
+    pub margin: f64,
+}
+
 /// Online accumulator for [`Metrics`].
 #[derive(Debug, Clone)]
 pub struct MetricsAccumulator {
@@ -85,7 +208,8 @@ pub struct MetricsAccumulator {
     steady_step: u64,
     observer_step: u64,
     has_observer: bool,
-    l2_target: Option<f64>,
+    /// The L2 account over the horizon, for the laws of Eq. 12.
+    l2: Option<L2Account>,
     steps: u64,
     max_abs_e: JointVector,
     max_abs_de_after_settle: JointVector,
@@ -98,13 +222,7 @@ pub struct MetricsAccumulator {
     previous_tau: Option<JointVector>,
     dhat_error2: JointVector,
     dhat_samples: u64,
-    sliding2: f64,
-    residual2: f64,
-    sample_count: u64,
 }
-
-/// Below this RMS of `d - d_hat` (N m) the L2-gain ratio is round-off over round-off.
-const MIN_RESIDUAL_RMS: f64 = 1e-9;
 
 impl MetricsAccumulator {
     pub fn new(
@@ -113,7 +231,7 @@ impl MetricsAccumulator {
         horizon_steps: u64,
         settle_time: f64,
         has_observer: bool,
-        l2_target: Option<f64>,
+        l2: Option<L2Account>,
     ) -> Self {
         let step_of = |t: f64| (t / dt).round() as u64;
         Self {
@@ -124,7 +242,7 @@ impl MetricsAccumulator {
             steady_step: step_of(STEADY_AFTER),
             observer_step: step_of(OBSERVER_AFTER),
             has_observer,
-            l2_target,
+            l2,
             steps: 0,
             max_abs_e: ZERO_VECTOR,
             max_abs_de_after_settle: ZERO_VECTOR,
@@ -137,15 +255,12 @@ impl MetricsAccumulator {
             previous_tau: None,
             dhat_error2: ZERO_VECTOR,
             dhat_samples: 0,
-            sliding2: 0.0,
-            residual2: 0.0,
-            sample_count: 0,
         }
     }
 
-    /// The L2 target follows a live change of lambda.
-    pub fn set_l2_target(&mut self, target: Option<f64>) {
-        self.l2_target = target;
+    /// The L2 account over the horizon (None for PD and SMC).
+    pub fn l2_account(&mut self) -> Option<&mut L2Account> {
+        self.l2.as_mut()
     }
 
     /// Whether step `step` lies inside the metrics window `[0, horizon)`.
@@ -156,9 +271,13 @@ impl MetricsAccumulator {
 
     /// Accumulates the state at the start of integration step `step`.
     #[inline]
-    pub fn step(&mut self, step: u64, e: &JointVector, de: &JointVector, tau: &JointVector) {
+    pub fn step(&mut self, step: u64, errors: &TrackingErrors, tau: &JointVector) {
         if !self.covers(step) {
             return;
+        }
+        let (e, de) = (&errors.e, &errors.de);
+        if let Some(l2) = &mut self.l2 {
+            l2.add_sliding(self.joints, &errors.s);
         }
         self.steps += 1;
         let after_settle = step >= self.settle_step;
@@ -183,21 +302,18 @@ impl MetricsAccumulator {
         self.previous_tau = Some(*tau);
     }
 
-    /// Accumulates a recorded sample's disturbance figures.
-    pub fn sample(&mut self, step: u64, s: &JointVector, d: &JointVector, dhat: &JointVector) {
+    /// Accumulates a recorded sample's disturbance figures; `lambda` is the L2 level in force.
+    pub fn sample(&mut self, step: u64, lambda: f64, d: &JointVector, dhat: &JointVector) {
         if !self.covers(step) {
             return;
         }
-        self.sample_count += 1;
-        let observed = step >= self.observer_step;
-        if observed {
-            self.dhat_samples += 1;
+        if let Some(l2) = &mut self.l2 {
+            l2.add_disturbance(self.joints, lambda, d);
         }
-        for j in 0..self.joints {
-            let residual = dhat[j] - d[j];
-            self.sliding2 += s[j] * s[j];
-            self.residual2 += residual * residual;
-            if observed {
+        if step >= self.observer_step {
+            self.dhat_samples += 1;
+            for j in 0..self.joints {
+                let residual = dhat[j] - d[j];
                 self.dhat_error2[j] += residual * residual;
             }
         }
@@ -232,10 +348,7 @@ impl MetricsAccumulator {
                     .map(|s| (s / self.dhat_samples as f64).sqrt())
                     .collect()
             }),
-            l2_gain: (self.sample_count > 0
-                && self.residual2 / self.sample_count as f64 > MIN_RESIDUAL_RMS * MIN_RESIDUAL_RMS)
-                .then(|| (self.sliding2 / self.residual2).sqrt()),
-            l2_gain_target: self.l2_target,
+            l2_bound: self.l2.as_ref().map(L2Account::summary),
             simulated_seconds: simulated,
             sim_seconds_per_wall_second: if wall_seconds > 0.0 {
                 simulated / wall_seconds

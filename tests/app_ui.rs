@@ -1,6 +1,7 @@
 //! The app through egui_kittest: sliders and keys as a user drives them, the simulation they
 //! control, JSON out and in. The snapshot test renders the whole app, the wgpu arm view included,
-//! where a wgpu adapter exists (lavapipe here); elsewhere it says so and is skipped.
+//! where a wgpu adapter exists (lavapipe here); elsewhere it says so and is skipped, except under
+//! `CI`, where a missing adapter fails it.
 #![cfg(feature = "app")]
 
 use eframe::egui::{self, accesskit::Role};
@@ -306,6 +307,11 @@ fn wgpu_adapter_available() -> bool {
 #[test]
 fn snapshot_of_the_main_view() {
     if !wgpu_adapter_available() {
+        // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "no wgpu adapter under CI: the snapshot cannot be checked (install mesa-vulkan-drivers)"
+        );
         eprintln!(
             "skipped: no wgpu adapter on this machine (install mesa-vulkan-drivers for lavapipe)"
         );
@@ -332,4 +338,128 @@ fn snapshot_of_the_main_view() {
         egui::vec2(560.0, readout.height()),
     ));
     harness.snapshot("main_view");
+}
+
+/// A valid configuration with every slider-bound value outside its slider's range.
+fn beyond_every_slider() -> fuzzyarm::Config {
+    let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
+    for assignment in [
+        "control.c=150",
+        "control.l2.lambda=2.5",
+        "control.observer.beta=2e6",
+        "control.pd.kp=[2e4,2e4]",
+        "control.pd.kd=[0.05,0.05]",
+        "control.smc.k=700",
+        "control.smc.boundary_layer=1.5",
+        "plant.friction.coulomb=80",
+        "plant.mass_scale=0.8",
+        "simulation.dt=2e-6",
+        "simulation.control_period=5e-5",
+        "simulation.horizon=90",
+        "simulation.record_rate=500",
+    ] {
+        config = config.with_override(assignment).unwrap();
+    }
+    config
+}
+
+fn copied_json(harness: &mut Harness<'static, FuzzyArmApp>) -> String {
+    harness.get_by_label("Copy JSON").click();
+    harness.run_steps(1);
+    harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .find_map(|c| match c {
+            egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        })
+        .expect("Copy JSON puts the configuration on the clipboard")
+}
+
+#[test]
+fn values_beyond_the_sliders_ranges_are_kept_exactly() {
+    let wanted = beyond_every_slider();
+    // As a restored session or URL gives it (the app built on it) ...
+    let restored = wanted.clone();
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(restored, ""));
+    open_sections(&mut harness);
+    harness.run_steps(10);
+    assert_eq!(
+        harness.state().config(),
+        &wanted,
+        "restored configuration rewritten"
+    );
+    assert_eq!(copied_json(&mut harness), wanted.to_json());
+    // The sliders show the exact values, not their range's ends.
+    use egui_kittest::kittest::NodeT as _;
+    for (label, value) in [
+        ("c (sliding slope)", 150.0),
+        ("beta (adaptation)", 2e6),
+        ("K (SMC)", 700.0),
+    ] {
+        let shown = slider(&harness, label).accesskit_node().numeric_value();
+        assert_eq!(shown, Some(value), "{label}");
+    }
+
+    // ... and as a dropped file gives it, over the default preset.
+    let mut harness = harness_with_sections();
+    drop_file(&mut harness, "beyond.json", wanted.to_json());
+    harness.run_steps(10);
+    assert_eq!(
+        harness.state().config(),
+        &wanted,
+        "imported configuration rewritten"
+    );
+    assert_eq!(copied_json(&mut harness), wanted.to_json());
+
+    // A drag is the user's own edit: then the value is clamped into the range.
+    slider(&harness, "c (sliding slope)").set_value_accesskit(40.0);
+    harness.run_steps(2);
+    let mut edited = wanted.clone();
+    edited.control.c = 40.0;
+    assert_eq!(harness.state().config(), &edited, "only c changed");
+}
+
+/// Opens the Simulation and Configuration sections, one click per frame (a click lands where
+/// its widget was when it was queued).
+fn open_sections(harness: &mut Harness<'static, FuzzyArmApp>) {
+    harness.get_by_label("Simulation").click();
+    harness.run_steps(2);
+    harness.get_by_label("Configuration (JSON, CSV)").click();
+    harness.run_steps(2);
+}
+
+/// The default app with the Simulation and Configuration sections open.
+fn harness_with_sections() -> Harness<'static, FuzzyArmApp> {
+    let mut harness = harness();
+    open_sections(&mut harness);
+    harness
+}
+
+#[test]
+fn the_l2_bound_is_shown_for_the_laws_of_eq_12() {
+    let mut harness = harness();
+    harness.state_mut().step_exact(5_000);
+    harness.run_steps(2);
+    harness.get_by_label("L2 bound J_s <= B");
+    harness.get_by_label_contains("L2 bound of Eq. 12: J_s(t)");
+    let app = harness.state();
+    for run in app.session().runs() {
+        let bound = run.simulation.metrics().l2_bound;
+        assert_eq!(bound.is_some(), run.kind.is_l2_family(), "{}", run.kind);
+        if let Some(bound) = bound {
+            assert!(bound.held, "{}: {bound:?}", run.kind);
+        }
+    }
+    assert!(
+        harness
+            .query_all_by_label_contains("held, B/J_s = ")
+            .count()
+            >= 3
+    );
 }

@@ -55,8 +55,7 @@ fn validation_lists_every_error_with_its_path_and_range() {
         "{text:#?}"
     );
     assert!(
-        has("simulation.dt: must be in [0.0000001, 0.1], got 0")
-            || has("simulation.dt: must be in [1e-7"),
+        has("simulation.dt: must be in [1e-7, 0.1], got 0"),
         "{text:#?}"
     );
     assert!(
@@ -172,6 +171,72 @@ fn non_finite_and_extreme_values_are_rejected_not_panicked_on() {
         Config::from_json(&preset_text("paper-friction").replace("\"c\": 20.0", "\"c\": 1e999"))
             .is_err()
     );
+}
+
+#[test]
+fn values_far_outside_any_physical_range_are_refused_in_short_form() {
+    let base = Config::from_json(preset_text("paper-friction")).unwrap();
+    for (path, value, message) in [
+        (
+            "trajectory[0].offset",
+            "1e300",
+            "must be in [-100, 100], got 1e300",
+        ),
+        (
+            "trajectory[1].phase",
+            "-4e12",
+            "must be in [-100, 100], got -4e12",
+        ),
+        (
+            "initial.q",
+            "[0, 1e200]",
+            "must be in [-100, 100], got 1e200",
+        ),
+        (
+            "initial.dq",
+            "[1e30, 0]",
+            "must be in [-10000, 10000], got 1e30",
+        ),
+        (
+            "plant.external",
+            r#"{"kind":"step","start_time":0,"torque":[1e20,0]}"#,
+            "must be in [-1000000, 1000000], got 1e20",
+        ),
+        ("control.c", "1e300", "must be in (0, 10000], got 1e300"),
+    ] {
+        let error = base
+            .with_override(&format!("{path}={value}"))
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains(path), "{path}={value}: {error}");
+        assert!(error.contains(message), "{path}={value}: {error}");
+        assert!(error.len() < 200, "short numbers: {error}");
+    }
+}
+
+#[test]
+fn spans_unused_by_the_current_inputs_are_checked_too() {
+    // The app switches the observer's inputs live: every span must be valid beforehand.
+    let base = Config::from_json(preset_text("paper-friction")).unwrap();
+    assert_eq!(
+        base.control.observer.inputs,
+        fuzzyarm::control::ObserverInputs::ErrorAndSliding
+    );
+    for path in [
+        "control.observer.position_span",
+        "control.observer.velocity_span",
+    ] {
+        let error = base
+            .with_override(&format!("{path}=[1, -1]"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains(&format!(
+                "{path}: must be [low, high] with low < high, got [1, -1]"
+            )),
+            "{error}"
+        );
+    }
 }
 
 #[test]

@@ -13,20 +13,164 @@ fn max_over_joints(values: &[f64]) -> f64 {
     values.iter().copied().fold(0.0, f64::max)
 }
 
+/// Largest eigenvalue of a symmetric 2x2 matrix and its unit eigenvector.
+fn slow_mode(m: [[f64; 2]; 2]) -> (f64, [f64; 2]) {
+    let (a, b, d) = (m[0][0], m[0][1], m[1][1]);
+    let lambda = 0.5 * (a + d) + (0.25 * (a - d) * (a - d) + b * b).sqrt();
+    let (x, y) = (b, lambda - a);
+    let norm = (x * x + y * y).sqrt();
+    (lambda, [x / norm, y / norm])
+}
+
 #[test]
 fn proposed_law_without_disturbance_tracks_to_the_papers_precision() {
-    let out = run(&preset("paper-nominal"), Proposed).unwrap();
+    let config = preset("paper-nominal");
+    let out = run(&config, Proposed).unwrap();
     assert!(out.divergence.is_none());
     let m = &out.metrics;
-    // The start is off the reference velocity by 1 rad/s (s(0) = -1); with c = 20 the position
-    // error peaks at about |s(0)| / (k / lambda_min(M) + c) .. |s(0)| / c, i.e. 3e-4 .. 5e-2 rad.
-    // The paper reads "about 0.01 rad" off its plot.
+    // The start-up overshoot, from the model. Eq. 12 gives M0 s' = -(k + C0) s + (d_hat - d), so
+    // with no disturbance, C0 ~ 0 near rest and d_hat ~ 0 early, s decays along the eigenvectors
+    // of M0(q(0)) at rates k / lambda_i. The slow mode (lambda_max = 8.35) carries the overshoot:
+    // its component a = v . s(0) decays at r = k / lambda_max, and e' = s - c e from e(0) = 0
+    // peaks at a (e^{-c t*} - e^{-r t*}) / (r - c), t* = ln(r / c) / (r - c). The fast mode
+    // (rate k / lambda_min = 3.7e3 1/s) adds at most |s(0)| / 3.7e3 = 4e-4 rad (4%); q moves by
+    // under 0.05 rad over t*, so M0 and C0 change by a few percent: 15% covers both.
+    let arm = fuzzyarm::model::ArmModel::new(&config.arm.links, config.arm.gravity).unwrap();
+    let mut data = fuzzyarm::model::ArmData::new(&arm);
+    let zero = [0.0; 6];
+    fuzzyarm::model::arm::inverse_dynamics(&arm, &mut data, &zero, &zero, &zero);
+    let mass = [
+        [data.mass[0][0], data.mass[0][1]],
+        [data.mass[1][0], data.mass[1][1]],
+    ];
+    let (lambda_max, v) = slow_mode(mass);
+    let k = config.control.l2.sliding_gain();
+    let c = config.control.c;
+    let s0 = [-1.0, -1.0]; // e'(0) = q'(0) - qd'(0) = -1, e(0) = 0.
+    let a = v[0] * s0[0] + v[1] * s0[1];
+    let r = k / lambda_max;
+    let t_peak = (r / c).ln() / (r - c);
+    let peak = a.abs() * ((-c * t_peak).exp() - (-r * t_peak).exp()) / (r - c);
+    let predicted = peak * v[0].abs().max(v[1].abs());
     let overshoot = max_over_joints(&m.max_abs_e);
-    assert!((3e-3..3e-2).contains(&overshoot), "max|e| = {overshoot}");
-    // With no disturbance the nominal model is exact; steady error must be far below the
-    // paper's 5e-5 rad and in any case below 1e-4 rad.
+    assert!(
+        (overshoot / predicted - 1.0).abs() < 0.15,
+        "max|e| = {overshoot}, slow-mode prediction {predicted}"
+    );
+    // With no disturbance the nominal model is exact, so a steady error comes only from the
+    // observer's estimate: d_hat / (k c) per N m. The paper's 5e-5 rad is met if the spurious
+    // estimate stays below 5e-5 * k c = 0.56 N m; the L2 law without observer has none and
+    // settles to round-off and the exponential tail (below 1e-6 rad after 2 s: the slow mode's
+    // rate c = 20 1/s leaves e^{-40} of the overshoot).
     let steady = max_over_joints(&m.max_abs_e_after_2s);
-    assert!(steady < 1e-4, "max|e| after 2 s = {steady}");
+    assert!(steady < 5e-5, "max|e| after 2 s = {steady}");
+    let l2 = run(&config, L2).unwrap().metrics;
+    assert!(max_over_joints(&l2.max_abs_e_after_2s) < 1e-6);
+}
+
+#[test]
+fn the_l2_bound_without_disturbance_is_the_energy_balance() {
+    // With d = 0 and no observer, V = 1/2 s'M0 s has V' = -k |s|^2 exactly (M0' - 2 C0 is
+    // skew), so J_s(T) = (V(0) - V(T)) / k: just below V(0) / k once s has decayed, while the
+    // bound is B = 2 V(0). Continuous evaluation, so only RK4 and the trapezoid err: on the fast
+    // mode (h k / lambda_min = 0.37) the trapezoid overestimates by 5%, and that mode carries
+    // 0.5% of V(0), so the balance holds to 1%.
+    let mut config = preset("paper-nominal");
+    config.simulation.evaluation = Evaluation::Continuous;
+    let out = run(&config, L2).unwrap();
+    let bound = out.metrics.l2_bound.expect("the L2 law has a bound");
+    let k = config.control.l2.sliding_gain();
+    let v0 = 0.5 * bound.start_term;
+    assert!(
+        (bound.start_term - 13.5).abs() < 1e-9,
+        "s(0)'M0 s(0) = 13.5 for s(0) = (-1, -1)"
+    );
+    assert!(
+        bound.disturbance_term < 1e-20,
+        "round-off only: {}",
+        bound.disturbance_term
+    );
+    let balance = bound.sliding_energy * k / v0;
+    assert!((0.99..1.01).contains(&balance), "J_s k / V(0) = {balance}");
+    assert!(bound.held && bound.margin > 1.0);
+    // PD and SMC are not the law of Eq. 12: no bound.
+    assert!(run(&config, Pd).unwrap().metrics.l2_bound.is_none());
+}
+
+#[test]
+fn the_l2_bound_holds_under_friction_with_the_frictions_energy() {
+    // d = 30 sgn(q') per joint: |d|^2 = 2 * 30^2 except while a joint is at rest (the start and
+    // the reversals of q' = cos t, instants of measure zero), so the disturbance term is
+    // lambda^2 * 1800 * T = 16.2 to within a percent, the same for every law of Eq. 12.
+    let config = preset("paper-friction");
+    let lambda = config.control.l2.lambda;
+    let expected = lambda * lambda * 2.0 * 30.0 * 30.0 * config.simulation.horizon;
+    for kind in [L2, Proposed, Conventional] {
+        let bound = run(&config, kind).unwrap().metrics.l2_bound.unwrap();
+        assert!(
+            (bound.disturbance_term / expected - 1.0).abs() < 0.01,
+            "{kind}: {} vs {expected}",
+            bound.disturbance_term
+        );
+        assert!(
+            bound.held,
+            "{kind}: J_s = {} > B = {}",
+            bound.sliding_energy, bound.bound
+        );
+    }
+}
+
+#[test]
+fn the_adaptive_law_learns_a_constant_torque() {
+    // A constant external torque on the nominal arm: d = (5, -3) N m from t = 0. The arm starts
+    // on the reference (q'(0) = qd'(0) = 1), so s(0) = 0 and only d drives the weights. The
+    // normalised basis sums to 1, so the ideal weights w_i* = d_i (every rule) represent d
+    // exactly. Near the surface s ~ (d_hat - d) / k, so w' = -beta s phi gives
+    // (d_hat - d)' ~ -(beta / k) |phi|^2 (d_hat - d): with width = spacing, at most about 3 x 3
+    // rules are significant (a membership 1.5 spacings away is below e^{-2.25} = 0.1), so
+    // |phi|^2 >= 1/9 and the rate is at least beta / (9 k) = 20 1/s at beta = 1e5, slow next to
+    // the tracking loop (k / lambda_max = 66 1/s) so s stays on its quasi-steady value. Along
+    // the orbit of sin t the inputs (q, q') cross one membership spacing (0.75) in about 0.75 s,
+    // and a rule entering the basis starts from a stale weight: the estimate lags d by at most
+    // about 1 / (20 1/s * 0.75 s) = 7%. Hence 10% of |d| over [8, 10] s, after one full period
+    // of the orbit. A wrong sign of the law makes the estimate run away from d and fails it.
+    let config = preset("paper-nominal")
+        .with_override(r#"plant.external={"kind":"step","start_time":0,"torque":[5,-3]}"#)
+        .unwrap()
+        .with_override(r#"control.observer.inputs="position_and_velocity""#)
+        .unwrap()
+        .with_override("control.observer.beta=1e5")
+        .unwrap()
+        .with_override("initial.dq=[1,1]")
+        .unwrap();
+    let out = run(&config, Proposed).unwrap();
+    assert!(out.divergence.is_none(), "{:?}", out.divergence);
+    let recorder = &out.recorder;
+    let from = recorder.first_at_or_after(8.0);
+    for (joint, torque) in [(0, 5.0_f64), (1, -3.0_f64)] {
+        let d: Vec<f64> = recorder
+            .values_from(Signal::Joint(6, joint), from)
+            .collect();
+        let d_hat: Vec<f64> = recorder
+            .values_from(Signal::Joint(7, joint), from)
+            .collect();
+        // The true disturbance is the torque itself (no friction, no mismatch).
+        assert!(
+            d.iter().all(|v| (v - torque).abs() < 1e-6),
+            "joint {joint}: d != {torque}"
+        );
+        let rms = (d
+            .iter()
+            .zip(&d_hat)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>()
+            / d.len() as f64)
+            .sqrt();
+        assert!(
+            rms < 0.1 * torque.abs(),
+            "joint {joint}: RMS(d_hat - d) over [8, 10] s = {rms} N m against d = {torque}"
+        );
+    }
 }
 
 #[test]

@@ -55,6 +55,60 @@ fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut eg
         .show(ui, body);
 }
 
+/// Rounds a dragged value to 4 significant digits, so a drag gives 37.28, not 37.2840909.
+fn round_dragged(value: f64) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(3 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
+/// Adds a slider over `range` that leaves a value outside the range as it is until the user
+/// drags or types a new one (`SliderClamping::Edits`: egui's default clamps and writes back
+/// every frame, which silently rewrote imported and shared configurations) and shows the exact
+/// value. A drag rounds the new value to 4 significant digits.
+fn value_slider(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    text: impl Into<egui::WidgetText>,
+    suffix: &str,
+    logarithmic: bool,
+) -> egui::Response {
+    let mut edited = *value;
+    let response = ui.add(
+        egui::Slider::new(&mut edited, range)
+            .clamping(egui::SliderClamping::Edits)
+            .custom_formatter(|v, _| crate::config::short_number(v))
+            .logarithmic(logarithmic)
+            .text(text)
+            .suffix(suffix),
+    );
+    if response.changed() {
+        *value = if response.dragged() {
+            round_dragged(edited)
+        } else {
+            edited
+        };
+    }
+    response
+}
+
+/// An integer slider that, likewise, keeps an existing value outside its range.
+fn count_slider(
+    ui: &mut egui::Ui,
+    value: &mut usize,
+    range: std::ops::RangeInclusive<usize>,
+    text: &str,
+) -> egui::Response {
+    ui.add(
+        egui::Slider::new(value, range)
+            .clamping(egui::SliderClamping::Edits)
+            .text(text),
+    )
+}
+
 pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
     preset_ui(app, ui);
     let mut draft = app.config().clone();
@@ -141,15 +195,7 @@ fn all_joints_slider(
     } else {
         format!("{text} (joints differ; sets all)")
     };
-    if ui
-        .add(
-            egui::Slider::new(&mut value, range)
-                .logarithmic(true)
-                .text(label)
-                .suffix(suffix),
-        )
-        .changed()
-    {
+    if value_slider(ui, &mut value, range, label, suffix, true).changed() {
         values.iter_mut().for_each(|v| *v = value);
     }
 }
@@ -157,41 +203,62 @@ fn all_joints_slider(
 /// Returns the rectangle of the c slider.
 fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
     let control = &mut draft.control;
-    let c = ui
-        .add(
-            egui::Slider::new(&mut control.c, 1.0..=100.0)
-                .text("c (sliding slope)")
-                .suffix(" 1/s"),
-        )
-        .on_hover_text("s = e' + c e (Eq. 6); used by SMC and the L2 laws");
-    ui.add(
-        egui::Slider::new(&mut control.l2.lambda, 0.005..=1.0)
-            .logarithmic(true)
-            .text("lambda (L2 level)"),
+    let c = value_slider(
+        ui,
+        &mut control.c,
+        1.0..=100.0,
+        "c (sliding slope)",
+        " 1/s",
+        false,
     )
-    .on_hover_text("Eq. 12: the gain on s is 1/(2 lambda^2) + 1/2");
+    .on_hover_text(
+        "s = e' + c e (Eq. 6; the printed Eq. 6 reads c e', a misprint: with c e' the sliding \
+         variable would not contain the position error). Used by SMC and the L2 laws.",
+    );
+    value_slider(
+        ui,
+        &mut control.l2.lambda,
+        0.005..=1.0,
+        "lambda (L2 level)",
+        "",
+        true,
+    )
+    .on_hover_text(
+        "Eq. 12: the gain on s is 1/(2 lambda^2) + 1/2. The printed Eqs. 15-16 square beta \
+         where lambda^2 completes the square; the bound shown under the metrics uses lambda^2.",
+    );
     ui.label(
         egui::RichText::new(format!("gain on s: {:.1}", control.l2.sliding_gain()))
             .small()
             .weak(),
     );
-    ui.add(
-        egui::Slider::new(&mut control.observer.beta, 0.0..=1e6)
-            .logarithmic(true)
-            .text("beta (adaptation)"),
+    value_slider(
+        ui,
+        &mut control.observer.beta,
+        0.0..=1e6,
+        "beta (adaptation)",
+        "",
+        true,
     )
-    .on_hover_text("Eq. 13: w' = -beta s phi");
+    .on_hover_text("Eq. 13: w' = -beta s phi (sign as printed; it cancels the cross term of V)");
     all_joints_slider(ui, &mut control.pd.kp, 1.0..=1e4, "Kp (PD)", " N m/rad");
     all_joints_slider(ui, &mut control.pd.kd, 0.1..=1e3, "Kd (PD)", " N m s/rad");
-    ui.add(
-        egui::Slider::new(&mut control.smc.k, 0.0..=500.0)
-            .text("K (SMC)")
-            .suffix(" N m"),
-    );
-    ui.add(
-        egui::Slider::new(&mut control.smc.boundary_layer, 0.0..=1.0)
-            .text("SMC boundary layer")
-            .suffix(" rad/s"),
+    value_slider(
+        ui,
+        &mut control.smc.k,
+        0.0..=500.0,
+        "K (SMC)",
+        " N m",
+        false,
+    )
+    .on_hover_text("the paper gives no SMC gain; 50 N m is ours");
+    value_slider(
+        ui,
+        &mut control.smc.boundary_layer,
+        0.0..=1.0,
+        "SMC boundary layer",
+        " rad/s",
+        false,
     )
     .on_hover_text("0 = exact sgn(s); otherwise sat(s / width)");
     c.rect
@@ -200,11 +267,14 @@ fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
 fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let joints = draft.dof();
     let observer = &mut draft.control.observer;
-    ui.add(
-        egui::Slider::new(&mut observer.memberships, MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS)
-            .text("membership functions per input"),
+    let memberships_changed = count_slider(
+        ui,
+        &mut observer.memberships,
+        MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS,
+        "membership functions per input",
     )
-    .on_hover_text("changing it restarts from t = 0");
+    .on_hover_text("changing it restarts from t = 0")
+    .changed();
     let conventional = observer.conventional_rules(joints);
     let over = conventional.is_none_or(|r| r > RULE_LIMIT);
     ui.label(format!(
@@ -218,7 +288,8 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
             ui.visuals().warn_fg_color,
             format!("above the limit of {RULE_LIMIT}: the conventional controller cannot run"),
         );
-        if draft.controllers.contains(&ControllerKind::Conventional) {
+        // Only the user's own edit of the count drops the conventional controller.
+        if memberships_changed && draft.controllers.contains(&ControllerKind::Conventional) {
             draft
                 .controllers
                 .retain(|k| *k != ControllerKind::Conventional);
@@ -245,21 +316,26 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
 
 fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let plant = &mut draft.plant;
-    ui.add(
-        egui::Slider::new(&mut plant.friction.coulomb, 0.0..=60.0)
-            .text("Coulomb friction")
-            .suffix(" N m"),
+    value_slider(
+        ui,
+        &mut plant.friction.coulomb,
+        0.0..=60.0,
+        "Coulomb friction",
+        " N m",
+        false,
     )
     .on_hover_text("d = F sgn(q') per joint (paper section 4.2: 30 N m); applies live");
     let mut mismatch = (plant.mass_scale - 1.0) * 100.0;
-    if ui
-        .add(
-            egui::Slider::new(&mut mismatch, 0.0..=50.0)
-                .text("plant heavier by")
-                .suffix(" %"),
-        )
-        .on_hover_text("true link masses and inertias relative to the controller's model; restarts")
-        .changed()
+    if value_slider(
+        ui,
+        &mut mismatch,
+        0.0..=50.0,
+        "plant heavier by",
+        " %",
+        false,
+    )
+    .on_hover_text("true link masses and inertias relative to the controller's model; restarts")
+    .changed()
     {
         plant.mass_scale = 1.0 + mismatch / 100.0;
     }
@@ -268,24 +344,13 @@ fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
 fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let sim = &mut draft.simulation;
     let mut dt = sim.dt;
-    if ui
-        .add(
-            egui::Slider::new(&mut dt, 1e-5..=1e-3)
-                .logarithmic(true)
-                .text("dt")
-                .suffix(" s"),
-        )
-        .changed()
-    {
+    if value_slider(ui, &mut dt, 1e-5..=1e-3, "dt", " s", true).changed() {
         let multiple = sim.steps_per_control();
         sim.dt = dt;
         sim.control_period = (multiple > 1).then_some(dt * multiple as f64);
     }
     let mut multiple = sim.steps_per_control();
-    if ui
-        .add(egui::Slider::new(&mut multiple, 1..=20).text("control period (x dt)"))
-        .changed()
-    {
+    if count_slider(ui, &mut multiple, 1..=20, "control period (x dt)").changed() {
         sim.control_period = (multiple > 1).then_some(sim.dt * multiple as f64);
     }
     ui.label(
@@ -302,10 +367,13 @@ fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
             "every RK4 stage",
         );
     });
-    ui.add(
-        egui::Slider::new(&mut sim.horizon, 1.0..=60.0)
-            .text("metrics horizon")
-            .suffix(" s"),
+    value_slider(
+        ui,
+        &mut sim.horizon,
+        1.0..=60.0,
+        "metrics horizon",
+        " s",
+        false,
     );
     ui.label(
         egui::RichText::new("(these restart from t = 0)")

@@ -343,18 +343,42 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
             })
         })
         .collect();
-    let slider = app
-        .c_slider_rect
-        .map(|r| [r.min.x, r.min.y, r.width(), r.height()]);
+    let l2_bounds: Vec<serde_json::Value> = app
+        .session()
+        .runs()
+        .iter()
+        .filter_map(|run| {
+            let bound = run.simulation.metrics().l2_bound?;
+            Some(serde_json::json!({
+                "controller": run.kind.name(),
+                "sliding_energy": bound.sliding_energy,
+                "bound": bound.bound,
+                "held": bound.held,
+            }))
+        })
+        .collect();
+    let rect = |r: eframe::egui::Rect| [r.min.x, r.min.y, r.width(), r.height()];
+    let slider = app.c_slider_rect.map(rect);
+    let plots: Vec<serde_json::Value> = app
+        .plots
+        .drawn
+        .iter()
+        .map(|(title, r)| serde_json::json!({ "title": title, "rect": rect(*r) }))
+        .collect();
     serde_json::json!({
         "t": app.session().time(),
         "playing": app.playing,
         "preset": app.preset(),
         "c": app.config().control.c,
+        "beta": app.config().control.observer.beta,
+        "coulomb": app.config().plant.friction.coulomb,
+        "smc_k": app.config().control.smc.k,
         "runs": runs,
         "frame_ms": app.clock.frame_ms().0,
         "real_time_factor": app.clock.real_time_factor,
         "c_slider": slider,
+        "plots": plots,
+        "l2_bounds": l2_bounds,
     })
     .to_string()
 }

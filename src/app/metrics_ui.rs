@@ -3,7 +3,7 @@
 
 use super::controller_color;
 use super::session::Session;
-use crate::claims;
+use crate::claims::{self, Verdict};
 use crate::metrics::Metrics;
 use eframe::egui;
 
@@ -36,18 +36,31 @@ const COLUMNS: [(&str, &str, Cell); 9] = [
             .as_deref()
             .map_or("-".into(), joints)
     }),
-    (
-        "L2 gain (lambda)",
-        "||s|| / ||d - d_hat|| beside the target lambda",
-        |m| {
+    ("L2 bound J_s <= B", L2_BOUND_HINT, |m| {
+        m.l2_bound.map_or("-".into(), |b| {
             format!(
-                "{} ({})",
-                m.l2_gain.map_or("-".into(), |g| format!("{g:.2e}")),
-                m.l2_gain_target.map_or("-".into(), |l| format!("{l}"))
+                "{:.2e} {} {:.2e} ({})",
+                b.sliding_energy,
+                if b.held { "<=" } else { ">" },
+                b.bound,
+                if b.held {
+                    format!("held, B/J_s = {:.1e}", b.margin)
+                } else {
+                    "NOT held".to_string()
+                }
             )
-        },
-    ),
+        })
+    }),
 ];
+
+/// What the bound column shows, in the theorem's terms.
+pub const L2_BOUND_HINT: &str = "The L2 law of Eq. 12 guarantees J_s(t) = int_0^t |s|^2 dt <= B(t) = \
+lambda^2 int_0^t |eps|^2 dt + 2 V(0), with V = 1/2 s'M0 s + |W - W*|^2 / (2 beta). The ideal weights \
+W* are unknown: W* = 0 is always admissible, so eps = d (the true total disturbance against the \
+nominal model) and, with W(0) = 0, 2 V(0) = s(0)' M0(q(0)) s(0). B/J_s says how conservative the \
+bound is. The proof covers the continuous-time law; sampled control can break it at a large \
+control period, and then this says NOT held. (The printed Eqs. 15-16 write beta^2 where lambda^2 \
+completes the square.)";
 
 pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
     let horizon = session.config().simulation.horizon;
@@ -105,11 +118,10 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
     ui.separator();
     let unchanged = crate::presets::load(name).is_ok_and(|p| p == *session.config());
     ui.label(format!(
-        "The paper's claims (section {}) beside this run{}. Held: within a factor {} of the paper's figure, ratios at least 1/{} of the claimed one. NOTES.md explains the consistent model; where a claim is not held the paper's figure does not follow from it.",
+        "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (README, Faithfulness): where a claim is not held, the paper's figure does not follow from it.",
         paper[0].section,
         if unchanged { "" } else { " (the configuration differs from the preset the paper's figures refer to)" },
         claims::SLACK,
-        claims::SLACK
     ));
     let metrics: Vec<_> = session
         .runs()
@@ -120,15 +132,19 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
         .iter()
         .map(|(k, m, ok)| (*k, ok.then_some(m)))
         .collect();
+    let results = claims::evaluate(paper, &measured, &session.config().control);
     egui::Grid::new("claims").striped(true).show(ui, |ui| {
         ui.strong("claim");
-        ui.strong("paper");
+        ui.strong("expected");
         ui.strong("measured");
         ui.strong("verdict");
         ui.end_row();
-        for result in claims::evaluate(paper, &measured) {
-            ui.label(result.claim);
-            ui.monospace(&result.paper);
+        for result in &results {
+            let label = ui.label(result.claim);
+            if !result.assumes.is_empty() {
+                label.on_hover_text(format!("assumes {}", result.assumes));
+            }
+            ui.monospace(&result.expected);
             ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
             let verdict = if done {
                 result.verdict.to_string()
@@ -136,11 +152,23 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
                 format!("{} (so far)", result.verdict)
             };
             match result.verdict {
-                "held" => ui.colored_label(egui::Color32::from_rgb(60, 170, 90), verdict),
-                "not held" => ui.colored_label(ui.visuals().warn_fg_color, verdict),
-                _ => ui.weak(verdict),
+                Verdict::Held => ui.colored_label(egui::Color32::from_rgb(60, 170, 90), verdict),
+                Verdict::NotHeld => ui.colored_label(ui.visuals().warn_fg_color, verdict),
+                Verdict::NotMeasured | Verdict::Reference => ui.weak(verdict),
             };
             ui.end_row();
         }
     });
+    let assumed: std::collections::BTreeSet<&str> = results
+        .iter()
+        .map(|r| r.assumes.as_str())
+        .filter(|a| !a.is_empty())
+        .collect();
+    for gains in assumed {
+        ui.label(
+            egui::RichText::new(format!("Comparisons with a baseline assume {gains}."))
+                .small()
+                .weak(),
+        );
+    }
 }

@@ -22,6 +22,8 @@ pub struct PlotSettings {
     pub window: PlotWindow,
     /// Which joints are drawn.
     pub joints: [bool; crate::linalg::MAX_JOINTS],
+    /// Where each plot was drawn last frame, by title (published to the web page for tests).
+    pub drawn: Vec<(&'static str, egui::Rect)>,
 }
 
 impl Default for PlotSettings {
@@ -29,9 +31,17 @@ impl Default for PlotSettings {
         Self {
             window: PlotWindow::Scrolling { seconds: 5.0 },
             joints: [true; crate::linalg::MAX_JOINTS],
+            drawn: Vec::new(),
         }
     }
 }
+
+/// Plots the central panel holds; each gets at least [`MIN_PLOT_HEIGHT`] points, and the column
+/// scrolls when the window is shorter than that.
+const PLOT_COUNT: f32 = 5.0;
+const MIN_PLOT_HEIGHT: f32 = 70.0;
+/// Space of a plot's title line and the gap after it, points.
+const PLOT_TITLE_HEIGHT: f32 = 22.0;
 
 /// Min/max decimation of `(x, y)` samples (x increasing) over `[x0, x1]` into at most two points
 /// per pixel column, appended to `out`: the column's minimum and maximum, both at the column's
@@ -178,6 +188,9 @@ const QUANTITIES: [Quantity; 3] = [
 ];
 const TRUE_DISTURBANCE: usize = 6;
 const ESTIMATE: usize = 7;
+/// Scalar signals of the L2 bound (recorder's SCALAR_SIGNALS).
+const SLIDING_ENERGY: usize = 3;
+const BOUND: usize = 4;
 
 fn joint_style(joint: usize) -> LineStyle {
     match joint {
@@ -204,7 +217,10 @@ fn x_range(session: &Session, window: PlotWindow) -> (f64, f64) {
 
 pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSettings) {
     let joints = session.config().dof();
-    ui.horizontal(|ui| {
+    let width = ui.available_width();
+    settings.drawn.clear();
+    // Wrapped, so the row never widens the column past the window.
+    ui.horizontal_wrapped(|ui| {
         let scrolling = matches!(settings.window, PlotWindow::Scrolling { .. });
         if ui.selectable_label(scrolling, "scrolling").clicked() && !scrolling {
             settings.window = PlotWindow::Scrolling { seconds: 5.0 };
@@ -235,18 +251,36 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
         }
     });
     let (x0, x1) = x_range(session, settings.window);
-    let height = ((ui.available_height() - 8.0) / 4.0 - 6.0).max(60.0);
-    let columns = (ui.available_width() * ui.ctx().pixels_per_point()) as usize;
+    let height =
+        ((ui.available_height() - 8.0) / PLOT_COUNT - PLOT_TITLE_HEIGHT).max(MIN_PLOT_HEIGHT);
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, true])
+        .show(ui, |ui| {
+            ui.set_max_width(width);
+            plot_column_ui(ui, session, settings, (x0, x1), width, height);
+        });
+}
+
+fn plot_column_ui(
+    ui: &mut egui::Ui,
+    session: &Session,
+    settings: &mut PlotSettings,
+    (x0, x1): (f64, f64),
+    width: f32,
+    height: f32,
+) {
+    let joints = session.config().dof();
+    let columns = (width * ui.ctx().pixels_per_point()) as usize;
     let link = egui::Id::unique("fuzzyarm linked plots");
     let mut buffer = Vec::new();
     let mut series =
-        |run: &super::session::Run, group: usize, joint: usize| -> PlotPoints<'static> {
+        |run: &super::session::Run, signal: Signal, map: fn(f64) -> f64| -> PlotPoints<'static> {
             buffer.clear();
             let recorder = run.simulation.recorder();
             decimate(
                 recorder
                     .values(Signal::Time)
-                    .zip(recorder.values(Signal::Joint(group, joint))),
+                    .zip(recorder.values(signal).map(map)),
                 x0,
                 x1,
                 columns,
@@ -254,34 +288,56 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
             );
             PlotPoints::from(buffer.clone())
         };
-    let plot = |ui: &mut egui::Ui,
-                id: &str,
-                title: String,
-                lines: &mut dyn FnMut(&mut egui_plot::PlotUi<'_>)| {
+    let identity = |v: f64| v;
+    let drawn = &mut settings.drawn;
+    let mut plot = |ui: &mut egui::Ui,
+                    id: &'static str,
+                    title: String,
+                    log_scale: bool,
+                    lines: &mut dyn FnMut(&mut egui_plot::PlotUi<'_>)| {
         ui.label(egui::RichText::new(title).small().strong());
-        Plot::new(id)
+        let mut plot = Plot::new(id)
+            .width(width)
             .height(height)
             .link_axis(link, [true, false])
             .link_cursor(link, [true, false])
-            .allow_scroll(false)
-            .show(ui, |plot_ui| {
-                plot_ui.set_plot_bounds_x(x0..=x1);
-                plot_ui.set_auto_bounds([false, true]);
-                lines(plot_ui);
-            });
+            .allow_scroll(false);
+        if log_scale {
+            plot = plot
+                .y_axis_formatter(|mark, _| format!("{:.0e}", 10f64.powf(mark.value)))
+                .label_formatter(|hover| match hover {
+                    egui_plot::HoverPosition::NearDataPoint {
+                        plot_name,
+                        position,
+                        ..
+                    } => Some(format!(
+                        "{plot_name}\nt = {:.3} s\n{:.3e}",
+                        position.x,
+                        10f64.powf(position.y)
+                    )),
+                    egui_plot::HoverPosition::Elsewhere { .. } => None,
+                });
+        }
+        let response = plot.show(ui, |plot_ui| {
+            plot_ui.set_plot_bounds_x(x0..=x1);
+            plot_ui.set_auto_bounds([false, true]);
+            lines(plot_ui);
+        });
+        drawn.push((id, response.response.rect));
     };
     for quantity in QUANTITIES {
         plot(
             ui,
             quantity.title,
             format!("{} ({})", quantity.title, quantity.unit),
+            false,
             &mut |plot_ui| {
                 for run in session.runs() {
                     for joint in (0..joints).filter(|&j| settings.joints[j]) {
                         plot_ui.line(
                             Line::new(
                                 format!("{} j{}", run.kind.name(), joint + 1),
-                                series(run, quantity.group, joint),
+                                series(run, Signal::Joint(quantity.group, joint), identity),
                             )
                             .color(controller_color(run.kind))
                             .style(joint_style(joint)),
@@ -295,6 +351,7 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
         ui,
         "disturbance",
         "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
+        false,
         &mut |plot_ui| {
             for run in session.runs().iter().filter(|r| r.kind.has_observer()) {
                 for joint in (0..joints).filter(|&j| settings.joints[j]) {
@@ -302,7 +359,7 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
                     plot_ui.line(
                         Line::new(
                             format!("{} d j{}", run.kind.name(), joint + 1),
-                            series(run, TRUE_DISTURBANCE, joint),
+                            series(run, Signal::Joint(TRUE_DISTURBANCE, joint), identity),
                         )
                         .color(color.gamma_multiply(0.35))
                         .width(3.0)
@@ -311,12 +368,38 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
                     plot_ui.line(
                         Line::new(
                             format!("{} d_hat j{}", run.kind.name(), joint + 1),
-                            series(run, ESTIMATE, joint),
+                            series(run, Signal::Joint(ESTIMATE, joint), identity),
                         )
                         .color(color)
                         .style(joint_style(joint)),
                     );
                 }
+            }
+        },
+    );
+    plot(
+        ui,
+        "L2 bound",
+        "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0) (dashed), log scale".into(),
+        true,
+        &mut |plot_ui| {
+            for run in session.runs().iter().filter(|r| r.kind.is_l2_family()) {
+                let color = controller_color(run.kind);
+                plot_ui.line(
+                    Line::new(
+                        format!("{} J_s", run.kind.name()),
+                        series(run, Signal::Scalar(SLIDING_ENERGY), f64::log10),
+                    )
+                    .color(color),
+                );
+                plot_ui.line(
+                    Line::new(
+                        format!("{} B", run.kind.name()),
+                        series(run, Signal::Scalar(BOUND), f64::log10),
+                    )
+                    .color(color)
+                    .style(LineStyle::Dashed { length: 8.0 }),
+                );
             }
         },
     );
@@ -352,7 +435,7 @@ mod tests {
         let mut sample = crate::sim::Sample {
             t: 0.0,
             joint: [[0.0; 6]; 8],
-            scalar: [0.0; 3],
+            scalar: [0.0; 5],
         };
         for i in 0..6000 {
             sample.t = i as f64 * 1e-3;

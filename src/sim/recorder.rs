@@ -18,12 +18,20 @@ pub const JOINT_SIGNALS: [(&str, &str); 8] = [
 ];
 
 /// Scalar signals after the joint groups.
-pub const SCALAR_SIGNALS: [(&str, &str); 3] = [
+pub const SCALAR_SIGNALS: [(&str, &str); 5] = [
     ("weight_norm", "Euclidean norm of all observer weights"),
     ("v_tracking", "1/2 s' M(q) s with the true plant's M"),
     (
         "lyapunov",
         "1/2 s' M s + |W|^2 / (2 beta): V with the unknown ideal weights W* taken as 0",
+    ),
+    (
+        "l2_sliding_energy",
+        "J_s = int_0^t |s|^2 dt (L2 laws only; NaN for PD and SMC)",
+    ),
+    (
+        "l2_bound",
+        "B = int_0^t lambda^2 |d|^2 dt + s(0)' M0 s(0), the theorem's bound on J_s (W* = 0, W(0) = 0)",
     ),
 ];
 
@@ -34,7 +42,7 @@ pub struct Sample {
     /// In the order of [`JOINT_SIGNALS`].
     pub joint: [JointVector; 8],
     /// In the order of [`SCALAR_SIGNALS`].
-    pub scalar: [f64; 3],
+    pub scalar: [f64; 5],
 }
 
 /// Which column of a recorder.
@@ -219,7 +227,7 @@ mod tests {
         Sample {
             t,
             joint: [[t; 6]; 8],
-            scalar: [t, 0.0, 0.0],
+            scalar: [t, 0.0, 0.0, 0.0, 0.0],
         }
     }
 

@@ -11,7 +11,7 @@ use crate::control::{
     observer::BasisEvaluation,
 };
 use crate::linalg::{JointVector, ZERO_VECTOR, quadratic_form};
-use crate::metrics::{Metrics, MetricsAccumulator};
+use crate::metrics::{L2Account, Metrics, MetricsAccumulator};
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::model::plant::Plant;
 use crate::sim::recorder::{Recorder, Sample};
@@ -89,6 +89,9 @@ pub struct Simulation {
     disturbance: JointVector,
     recorder: Recorder,
     metrics: MetricsAccumulator,
+    /// The L2 bound's running account for the recorder (the metrics keep their own over the
+    /// horizon); None for PD and SMC.
+    l2: Option<L2Account>,
     status: Status,
     stability: StabilityReport,
     /// Smallest eigenvalue of the true plant's M over all configurations.
@@ -149,6 +152,7 @@ impl Simulation {
             disturbance: ZERO_VECTOR,
             recorder: Recorder::new(joints, capacity),
             metrics: Self::new_metrics(config, kind),
+            l2: Self::new_l2_account(config, kind),
             status: Status::Running,
             stability,
             smallest_inertia,
@@ -164,8 +168,44 @@ impl Simulation {
             sim.horizon_steps(),
             sim.settle_time,
             kind.has_observer(),
-            kind.is_l2_family().then_some(config.control.l2.lambda),
+            Self::new_l2_account(config, kind),
         )
+    }
+
+    /// The bound's account for the laws of Eq. 12: |s|^2 at every step, d at every sample.
+    fn new_l2_account(config: &Config, kind: ControllerKind) -> Option<L2Account> {
+        let sim = &config.simulation;
+        kind.is_l2_family()
+            .then(|| L2Account::new(sim.dt, sim.steps_per_record() as f64 * sim.dt))
+    }
+
+    /// 2 V = s' M0(q) s + |W|^2 / beta at the current state for slope `c` and gain `beta`
+    /// (W* = 0; with beta = 0 the weights are frozen, and V is infinite unless they are zero).
+    fn twice_lyapunov(&mut self, c: f64, beta: f64) -> f64 {
+        let n = self.joints;
+        let t = self.time();
+        let mut reference = JointReference::default();
+        trajectory::evaluate(&self.trajectory, t, &mut reference);
+        let (q, dq) = (self.state.q, self.state.dq);
+        let input = ControlInput {
+            t,
+            q: &q,
+            dq: &dq,
+            reference: &reference,
+        };
+        let errors = TrackingErrors::new(n, &input, c);
+        arm::compute_angles(&self.nominal, &mut self.nominal_data, &q);
+        arm::mass_matrix(&self.nominal, &mut self.nominal_data);
+        let tracking = quadratic_form(n, &self.nominal_data.mass, &errors.s);
+        let w = self.controller.weight_norm();
+        let weights = if w == 0.0 {
+            0.0
+        } else if beta > 0.0 {
+            w * w / beta
+        } else {
+            f64::INFINITY
+        };
+        tracking + weights
     }
 
     pub fn kind(&self) -> ControllerKind {
@@ -222,6 +262,7 @@ impl Simulation {
         self.held = ControlOutput::default();
         self.recorder.clear();
         self.metrics = Self::new_metrics(&self.config, self.kind);
+        self.l2 = Self::new_l2_account(&self.config, self.kind);
         self.status = Status::Running;
         self.wall_seconds = 0.0;
     }
@@ -232,13 +273,29 @@ impl Simulation {
     pub fn update_config(&mut self, config: &Config) -> Result<bool, BuildError> {
         config.validate()?;
         if !needs_restart(&self.config, config) {
+            // c and beta change V at this instant: the bound carries the jump.
+            let (old, new) = (&self.config.control, &config.control);
+            let jump = if self.l2.is_some()
+                && (old.c != new.c || old.observer.beta != new.observer.beta)
+            {
+                let (old_c, old_beta) = (old.c, old.observer.beta);
+                let (new_c, new_beta) = (new.c, new.observer.beta);
+                self.twice_lyapunov(new_c, new_beta) - self.twice_lyapunov(old_c, old_beta)
+            } else {
+                0.0
+            };
+            if let Some(l2) = &mut self.l2 {
+                l2.add_jump(jump);
+            }
+            if self.metrics.covers(self.state.step)
+                && let Some(l2) = self.metrics.l2_account()
+            {
+                l2.add_jump(jump);
+            }
             self.controller.set_gains(&config.control);
             self.plant.set_friction(config.plant.friction);
             self.config = config.clone();
             self.stability = stability::predict(&self.config, self.smallest_inertia, self.kind);
-            // The L2 target follows lambda; the accumulated figures stay.
-            self.metrics
-                .set_l2_target(self.kind.is_l2_family().then_some(config.control.l2.lambda));
             return Ok(false);
         }
         *self = Self::with_options(config, self.kind, self.options)?;
@@ -387,7 +444,10 @@ impl Simulation {
             },
             self.config.control.c,
         );
-        self.metrics.step(step, &errors.e, &errors.de, &tau0);
+        self.metrics.step(step, &errors, &tau0);
+        if let Some(l2) = &mut self.l2 {
+            l2.add_sliding(n, &errors.s);
+        }
         if step.is_multiple_of(self.steps_per_record) {
             self.record(step, t, &q, &dq, &tau0, &a1, &errors);
         }
@@ -472,7 +532,23 @@ impl Simulation {
             d[j] = tau[j] - nominal_torque[j];
         }
         let estimate = self.held.estimate;
-        self.metrics.sample(step, &errors.s, &d, &estimate);
+        let lambda = self.config.control.l2.lambda;
+        if step == 0 {
+            // nominal_data holds M0(q(0)) from the inverse dynamics above.
+            let start = quadratic_form(n, &self.nominal_data.mass, &errors.s);
+            self.l2.iter_mut().for_each(|l2| l2.set_start(start));
+            if let Some(l2) = self.metrics.l2_account() {
+                l2.set_start(start);
+            }
+        }
+        self.metrics.sample(step, lambda, &d, &estimate);
+        let (sliding_energy, bound) = match &mut self.l2 {
+            Some(l2) => {
+                l2.add_disturbance(n, lambda, &d);
+                (l2.sliding_energy(), l2.bound())
+            }
+            None => (f64::NAN, f64::NAN),
+        };
         // plant_data still holds M(q) of stage 0.
         let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.mass, &errors.s);
         let weight_norm = self.controller.weight_norm();
@@ -483,7 +559,13 @@ impl Simulation {
         let mut sample = Sample {
             t,
             joint: [ZERO_VECTOR; 8],
-            scalar: [weight_norm, v_tracking, v_tracking + weight_term],
+            scalar: [
+                weight_norm,
+                v_tracking,
+                v_tracking + weight_term,
+                sliding_energy,
+                bound,
+            ],
         };
         sample.joint[0] = *q;
         sample.joint[1] = self.reference.position;
