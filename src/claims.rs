@@ -1,4 +1,4 @@
-//! The paper's quantitative claims (section 4, as listed in NOTES.md), checked against measured
+//! The paper's quantitative claims (section 4, as the paper states them), checked against measured
 //! metrics. The simulator never tunes toward these; it puts them beside what it measures.
 //!
 //! One rule for "held": a figure read off the paper's plots (a value, or a ratio of two) holds

@@ -1,4 +1,4 @@
-//! The paper's scenarios, measured. Each assertion states what NOTES.md or the physics leads one
+//! The paper's scenarios, measured. Each assertion states what the model or the physics leads one
 //! to expect, with a tolerance argued from that, not from the measured value.
 
 use fuzzyarm::config::{Config, Evaluation};
@@ -190,7 +190,7 @@ fn friction_is_rejected_by_the_robust_gain_not_by_the_observer() {
     }
     // ... and PD (Kp = 100 against 30 N m of friction: e ~ 0.3 rad) far above it.
     assert!(max_over_joints(&pd.max_abs_e_after_2s) > 0.1);
-    // NOTES.md: inputs (e, s) cannot represent 30 sgn(q'); with beta = 800 the estimate
+    // The model: inputs (e, s) cannot represent 30 sgn(q'); with beta = 800 the estimate
     // captures little of it. The residual stays above half the friction's RMS (30 N m).
     let residual = max_over_joints(proposed.rms_dhat_error_after_1s.as_ref().unwrap());
     assert!(residual > 15.0, "rms(d_hat - d) = {residual}");
@@ -236,7 +236,7 @@ fn evaluating_sgn_at_every_stage_hides_part_of_the_chattering() {
     let sampled = run(&config, Smc).unwrap().metrics;
     config.simulation.evaluation = Evaluation::Continuous;
     let continuous = run(&config, Smc).unwrap().metrics;
-    // NOTES.md: RK4 stages of a sgn law cancel. On this arm that is what happens to joint 2
+    // The model: RK4 stages of a sgn law cancel. On this arm that is what happens to joint 2
     // (measured about 1000x less variation); joint 1 keeps chattering even so, which the
     // simulator shows as it is.
     let ratio = sampled.chattering_index[1] / continuous.chattering_index[1];
@@ -250,7 +250,7 @@ fn the_stability_predictor_gives_the_notes_limits() {
         .unwrap()
         .stability()
         .clone();
-    // NOTES.md: lambda_min(M) = 0.150, rate 556 / 0.150 = 3.7e3 1/s, sampled limit 5.4e-4 s.
+    // The model: lambda_min(M) = 0.150, rate 556 / 0.150 = 3.7e3 1/s, sampled limit 5.4e-4 s.
     assert!((report.smallest_inertia - 0.150).abs() < 0.0015);
     let rate = report.fastest_rate.unwrap();
     assert!((rate / 3.7e3 - 1.0).abs() < 0.01, "rate {rate}");
@@ -332,7 +332,7 @@ fn a_diverged_run_says_when_and_why_and_keeps_what_came_before() {
 
 #[test]
 fn step_sizes_1e4_and_5e4_agree() {
-    // NOTES.md: fixed-step RK4 at 1e-4 and 5e-4 s agree to about 2e-4 rad. Continuous
+    // The model: fixed-step RK4 at 1e-4 and 5e-4 s agree to about 2e-4 rad. Continuous
     // evaluation, so only the integration step changes. Compared on the common 1 ms samples.
     let mut config = preset("paper-friction");
     config.simulation.evaluation = Evaluation::Continuous;

@@ -7,8 +7,13 @@ use crate::claims::{self, Verdict};
 use crate::metrics::Metrics;
 use eframe::egui;
 
+/// Per-joint values stacked, joint 1 on top, so the table fits a window's width.
 fn joints(values: &[f64]) -> String {
-    crate::metrics::per_joint_text(values, 2)
+    values
+        .iter()
+        .map(|v| format!("{v:.2e}"))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 type Cell = fn(&Metrics) -> String;
@@ -39,7 +44,7 @@ const COLUMNS: [(&str, &str, Cell); 9] = [
     ("L2 bound J_s <= B", L2_BOUND_HINT, |m| {
         m.l2_bound.map_or("-".into(), |b| {
             format!(
-                "{:.2e} {} {:.2e} ({})",
+                "{:.2e} {} {:.2e}\n{}",
                 b.sliding_energy,
                 if b.held { "<=" } else { ">" },
                 b.bound,
@@ -66,7 +71,7 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
     let horizon = session.config().simulation.horizon;
     let done = session.horizon_reached();
     ui.label(format!(
-        "Metrics over [0, {horizon} s]{}; per joint as joint 1 / joint 2 / ...",
+        "Metrics over [0, {horizon} s]{}; per joint, joint 1 on top",
         if done {
             ""
         } else {
@@ -117,12 +122,19 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
     }
     ui.separator();
     let unchanged = crate::presets::load(name).is_ok_and(|p| p == *session.config());
-    ui.label(format!(
-        "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (README, Faithfulness): where a claim is not held, the paper's figure does not follow from it.",
-        paper[0].section,
-        if unchanged { "" } else { " (the configuration differs from the preset the paper's figures refer to)" },
-        claims::SLACK,
-    ));
+    wrapped_label(
+        ui,
+        format!(
+            "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (README, Faithfulness): where a claim is not held, the paper's figure does not follow from it.",
+            paper[0].section,
+            if unchanged {
+                ""
+            } else {
+                " (the configuration differs from the preset the paper's figures refer to)"
+            },
+            claims::SLACK,
+        ),
+    );
     let metrics: Vec<_> = session
         .runs()
         .iter()
@@ -171,4 +183,13 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
                 .weak(),
         );
     }
+}
+
+/// A paragraph wrapped to the visible width (the table's scroll area is wider than the panel).
+fn wrapped_label(ui: &mut egui::Ui, text: String) {
+    let width = ui.clip_rect().width().max(200.0) - 16.0;
+    ui.scope(|ui| {
+        ui.set_max_width(width);
+        ui.add(egui::Label::new(text).wrap());
+    });
 }

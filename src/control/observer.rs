@@ -1,7 +1,7 @@
 //! The adaptive fuzzy disturbance observers (Eq. 8-11, 13).
 //!
 //! The estimate is `d_hat_i = w_i . phi(x)` and the adaptive law `w_i' = -beta s_i phi(x)` (Eq. 13;
-//! its sign cancels the cross term of `V = 1/2 s'Ms + 1/(2 beta) |W~|^2`, NOTES.md).
+//! its sign cancels the cross term of `V = 1/2 s'Ms + 1/(2 beta) |W~|^2`; README, "Faithfulness").
 //! - **Per joint** (the paper's proposal): joint `i` has its own fuzzy system on `x_i = (e_i, s_i)`,
 //!   `m x m` rules.
 //! - **Conventional**: one fuzzy system on all `2n` inputs, `m^(2n)` rules, one basis shared by
@@ -24,7 +24,7 @@ pub enum ObserverInputs {
     /// `(e_i, s_i)`, the paper's choice.
     #[default]
     ErrorAndSliding,
-    /// `(q_i, q_i')`: can represent friction `sgn(q')`, which `(e, s)` cannot (NOTES.md).
+    /// `(q_i, q_i')`: can represent friction `sgn(q')`, which `(e, s)` cannot (README "Faithfulness").
     PositionAndVelocity,
 }
 
@@ -46,7 +46,7 @@ pub struct ObserverParameters {
     pub position_span: [f64; 2],
     /// Span for q' (state inputs), rad/s.
     pub velocity_span: [f64; 2],
-    /// Gaussian width as a multiple of the centre spacing (NOTES.md: 1).
+    /// Gaussian width as a multiple of the centre spacing (The model: 1).
     #[serde(default = "one")]
     pub width_factor: f64,
 }

@@ -1,5 +1,5 @@
 //! Baseline: computed-torque sliding-mode control,
-//! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (NOTES.md, "Baselines"),
+//! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (README, "Faithfulness"),
 //! with an optional boundary layer replacing sgn(s) by sat(s / width).
 
 use super::{

@@ -1,4 +1,4 @@
-//! Planar serial arm of revolute joints built from physical link parameters (NOTES.md, "Plant").
+//! Planar serial arm of revolute joints built from physical link parameters (README, "Faithfulness").
 //!
 //! Joint `j` rotates about the z axis, link `i` points along its x axis, gravity points along -y.
 //! With absolute link angles `theta_i = q_0 + ... + q_i`, the kinetic energy gives
@@ -470,7 +470,7 @@ mod tests {
         .unwrap()
     }
 
-    /// NOTES.md's closed form: p1 = 3.5, p2 = 1, p3 = 1.5, g1 = 2.5, g2 = 1.
+    /// The closed form of the paper's constants: p1 = 3.5, p2 = 1, p3 = 1.5, g1 = 2.5, g2 = 1.
     #[test]
     fn two_rods_reproduce_the_papers_matrices() {
         let (p1, p2, p3, g1, g2) = (3.5, 1.0, 1.5, 2.5, 1.0);

@@ -1,4 +1,4 @@
-//! The step-size predictor (NOTES.md, "Stiffness").
+//! The step-size predictor (README, "Faithfulness").
 //!
 //! Near the reference, Eq. 12 gives `M s' = -k s + ...` with `k = 1/(2 lambda^2) + 1/2`, so the
 //! fastest closed-loop rate is about `k / lambda_min(M)`: 556 / 0.150 = 3.7e3 1/s for the paper's

@@ -1,7 +1,9 @@
 // The web build in a real headless Chromium: serves dist/ on 127.0.0.1, loads the page, and fails
 // on a blank canvas, any console error, page error or failed request (a missing favicon too), or
 // a simulation that does not advance. Drags the c slider and checks the run changes, checks
-// Space pauses, and that the URL fragment reproduces the setup in a fresh page.
+// Space pauses, and that the URL fragment reproduces the setup in a fresh page; that a shared
+// link with values beyond the sliders' ranges is not rewritten; and that the plots lie inside the
+// canvas at 1280x720, 1400x900 and 1920x1080.
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
@@ -149,6 +151,57 @@ try {
   results.c_restored = restored.c;
   check(Math.abs(restored.c - changed.c) < 1e-9, `URL round trip: c ${changed.c} came back as ${restored.c}`);
   await fresh.screenshot({ path: path.join(shots, "from-url.png") });
+  await fresh.close();
+
+  // A shared link with values outside every slider's range runs exactly as written: neither
+  // the fragment nor the published gains change while it plays.
+  const shared = JSON.parse(fs.readFileSync(path.resolve("tests/web/beyond-sliders.json"), "utf8"));
+  const link = base + "index.html#config=" + encodeURIComponent(JSON.stringify(shared));
+  const outside = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(outside, "shared link");
+  await outside.goto(link);
+  await waitFor("the shared link to start", async () => (await simTime(outside)) > 0, 30_000);
+  const fragmentBefore = await outside.evaluate(() => window.location.hash);
+  const statusBefore = await status(outside);
+  await sleep(2000);
+  const fragmentAfter = await outside.evaluate(() => window.location.hash);
+  const statusAfter = await status(outside);
+  const gains = (s) => ({ c: s.c, beta: s.beta, coulomb: s.coulomb, smc_k: s.smc_k });
+  results.shared_link_gains = gains(statusAfter);
+  check(fragmentAfter === fragmentBefore, "the shared link's fragment was rewritten");
+  check(JSON.stringify(gains(statusBefore)) === JSON.stringify({ c: 150, beta: 2e6, coulomb: 80, smc_k: 700 }),
+        `the shared link's gains were changed on load: ${JSON.stringify(gains(statusBefore))}`);
+  check(JSON.stringify(gains(statusAfter)) === JSON.stringify(gains(statusBefore)),
+        `the shared link's gains changed while playing: ${JSON.stringify(gains(statusAfter))}`);
+  const sharedConfig = JSON.parse(decodeURIComponent(fragmentAfter.slice("#config=".length)));
+  check(JSON.stringify(sharedConfig) === JSON.stringify(shared), "the fragment no longer holds the shared configuration");
+  await outside.close();
+
+  // At each classroom size the plots lie inside the canvas (nothing clipped at the right or
+  // bottom edge), and the page is not blank.
+  results.layout = {};
+  for (const [width, height] of [[1280, 720], [1400, 900], [1920, 1080]]) {
+    const sized = await browser.newPage({ viewport: { width, height } });
+    watch(sized, `${width}x${height}`);
+    await sized.goto(base + "index.html");
+    await waitFor(`the ${width}x${height} page to start`, async () => (await simTime(sized)) > 0.5, 60_000);
+    await sleep(500);
+    const s = await status(sized);
+    const shotPath = path.join(shots, `app-${width}x${height}.png`);
+    const picture = pictureStats(await sized.screenshot({ path: shotPath }));
+    check(picture.colours > 200, `${width}x${height} looks blank`);
+    check(s.plots?.length === 5, `${width}x${height}: ${s.plots?.length} plots published`);
+    for (const plot of s.plots ?? []) {
+      const [x, y, w, h] = plot.rect;
+      const inside = x >= 0 && y >= 0 && x + w <= width + 0.5 && w > 100 && h > 40;
+      // The plot column scrolls vertically when the window is short: a plot below the fold is
+      // reachable, but none may run past the right edge.
+      check(inside, `${width}x${height}: plot "${plot.title}" at ${JSON.stringify(plot.rect)} runs outside the canvas`);
+    }
+    const lowest = Math.max(...(s.plots ?? []).map((p) => p.rect[1] + p.rect[3]));
+    results.layout[`${width}x${height}`] = { plots: s.plots?.length, lowest_plot_bottom: Math.round(lowest) };
+    await sized.close();
+  }
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {
