@@ -456,10 +456,5 @@ fn the_l2_bound_is_shown_for_the_laws_of_eq_12() {
             assert!(bound.held, "{}: {bound:?}", run.kind);
         }
     }
-    assert!(
-        harness
-            .query_all_by_label_contains("held, B/J_s = ")
-            .count()
-            >= 3
-    );
+    assert!(harness.query_all_by_label_contains("held, B/J_s ").count() >= 3);
 }

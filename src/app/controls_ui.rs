@@ -125,6 +125,32 @@ pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
     section(ui, "Configuration (JSON, CSV)", false, |ui| {
         io::io_ui(app, ui)
     });
+    section(
+        ui,
+        "Where this departs from the printed paper",
+        false,
+        faithfulness_ui,
+    );
+}
+
+/// The corrections the simulator makes to the printed equations, in a student's terms.
+fn faithfulness_ui(ui: &mut egui::Ui) {
+    for text in [
+        "Eq. 6 prints s = e' + c e'. With that, s would not contain the position error; the law \
+         is built on s = e' + c e, and so is this simulator.",
+        "Eqs. 15-16 write beta^2 where lambda^2 completes the square: the gain on s is \
+         1/(2 lambda^2) + 1/2, and the L2 bound under the metrics uses lambda^2.",
+        "The printed nominal inertia matrix M0 is not positive definite (at q2 = pi its \
+         determinant is negative), so no arm has it. This arm is the consistent one behind the \
+         printed constants: two uniform rods, 2/3 and 4/3 kg, 1.5 m, gravity scaled to 1.",
+        "The printed Coriolis matrix does not belong to the printed M. Here C comes from M's \
+         Christoffel symbols, so M' - 2C is skew-symmetric, as the stability proof needs.",
+        "The paper gives no gains for PD and sliding mode: Kp = 100, Kd = 20 and K = 50 N m are \
+         ours, and every comparison with them says so.",
+    ] {
+        ui.add(egui::Label::new(egui::RichText::new(text).small()).wrap());
+        ui.add_space(2.0);
+    }
 }
 
 fn preset_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {

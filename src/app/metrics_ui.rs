@@ -49,7 +49,7 @@ const COLUMNS: [(&str, &str, Cell); 9] = [
                 if b.held { "<=" } else { ">" },
                 b.bound,
                 if b.held {
-                    format!("held, B/J_s = {:.1e}", b.margin)
+                    format!("held, B/J_s {:.1e}", b.margin)
                 } else {
                     "NOT held".to_string()
                 }
