@@ -1,5 +1,6 @@
 //! fuzzyarm: robust tracking control of multi-joint arms with an adaptive fuzzy disturbance
-//! observer, after N. Wang et al., JESTR 13(4), 2020, as corrected in `shared/paper/README "Faithfulness"`.
+//! observer, after N. Wang et al., JESTR 13(4), 2020, with the printed equations corrected as
+//! README's "Faithfulness" says.
 //!
 //! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
 //! [`claims`]. The core knows nothing of a GUI and builds for `wasm32-unknown-unknown`; the

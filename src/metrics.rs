@@ -105,7 +105,9 @@ impl Trapezoid {
 /// w' = -beta s phi cancels the cross term), V' <= -1/2 |s|^2 + lambda^2/2 |eps|^2 with
 /// eps = d - W*'phi, so
 ///
-///     J_s(t) = int_0^t |s|^2 dt  <=  B(t) = int_0^t lambda^2 |eps|^2 dt + 2 V(0).
+/// ```text
+/// J_s(t) = int_0^t |s|^2 dt  <=  B(t) = int_0^t lambda^2 |eps|^2 dt + 2 V(0).
+/// ```
 ///
 /// The ideal weights W* are unknown; W* = 0 is always admissible, giving eps = d (the true total
 /// disturbance against the nominal model) and, with W(0) = 0, 2 V(0) = s(0)' M0(q(0)) s(0).

@@ -25,7 +25,10 @@ fn stepping_in_chunks_gives_the_batch_result() {
         assert_eq!(a.max_abs_e, b.max_abs_e, "{kind}");
         assert_eq!(a.rms_dhat_error_after_1s, b.rms_dhat_error_after_1s);
         assert_eq!(batch.recorder.len(), incremental.recorder().len());
-        let last = |r: &fuzzyarm::sim::Recorder| r.row(r.len() - 1).to_vec();
+        // Bit for bit (the bound's columns are NaN for SMC, and NaN != NaN).
+        let last = |r: &fuzzyarm::sim::Recorder| -> Vec<u64> {
+            r.row(r.len() - 1).iter().map(|v| v.to_bits()).collect()
+        };
         assert_eq!(last(&batch.recorder), last(incremental.recorder()));
     }
 }
@@ -111,4 +114,46 @@ fn live_friction_change_applies_to_the_plant() {
             .fold(0.0, |a: f64, b| a.max(b.abs()))
     };
     assert!(steady(&without) < 0.01 * steady(&with));
+}
+
+#[test]
+fn a_live_change_of_c_carries_its_jump_of_v_into_the_l2_bound() {
+    // With d = 0 and no observer, V' = -k |s|^2 between changes, so k J_s(T) = V(0) + jumps
+    // - V(T). Raising c from 20 to 200 during the start-up overshoot (e ~ 1e-2 rad) makes s jump
+    // by 180 e: the bound's start term must carry that jump of 2V, and the balance must still
+    // close to 1% (as without a change; continuous evaluation, only RK4 and the trapezoid err).
+    let mut config = fuzzyarm::presets::load("paper-nominal").unwrap();
+    config.simulation.evaluation = fuzzyarm::config::Evaluation::Continuous;
+    let mut simulation = Simulation::new(&config, L2).unwrap();
+    simulation.step(200).unwrap(); // 20 ms
+    let before = simulation.metrics().l2_bound.unwrap();
+    let mut stiffer = config.clone();
+    stiffer.control.c = 200.0;
+    assert!(
+        !simulation.update_config(&stiffer).unwrap(),
+        "c applies live"
+    );
+    let after = simulation.metrics().l2_bound.unwrap();
+    assert!(
+        after.start_term > before.start_term + 1e-3,
+        "the jump of 2V: {} -> {}",
+        before.start_term,
+        after.start_term
+    );
+    simulation.run().unwrap();
+    let bound = simulation.metrics().l2_bound.unwrap();
+    let k = config.control.l2.sliding_gain();
+    let balance = bound.sliding_energy * k / (0.5 * bound.start_term);
+    assert!(
+        (0.99..1.01).contains(&balance),
+        "k J_s / (V(0) + jumps) = {balance}"
+    );
+    assert!(bound.held);
+    // The recorded running account agrees with the metrics' at the horizon's last sample.
+    let recorded = simulation.recorder().last(Signal::Scalar(4)).unwrap();
+    assert!(
+        (recorded - bound.bound).abs() <= 1e-9 * bound.bound,
+        "{recorded} vs {}",
+        bound.bound
+    );
 }

@@ -24,7 +24,7 @@ pub enum ObserverInputs {
     /// `(e_i, s_i)`, the paper's choice.
     #[default]
     ErrorAndSliding,
-    /// `(q_i, q_i')`: can represent friction `sgn(q')`, which `(e, s)` cannot (README "Faithfulness").
+    /// `(q_i, q_i')`: can represent friction `sgn(q')`, which `(e, s)` cannot.
     PositionAndVelocity,
 }
 
@@ -46,7 +46,7 @@ pub struct ObserverParameters {
     pub position_span: [f64; 2],
     /// Span for q' (state inputs), rad/s.
     pub velocity_span: [f64; 2],
-    /// Gaussian width as a multiple of the centre spacing (The model: 1).
+    /// Gaussian width as a multiple of the centre spacing (default 1: width = spacing).
     #[serde(default = "one")]
     pub width_factor: f64,
 }

@@ -1,6 +1,6 @@
-//! Baseline: computed-torque sliding-mode control,
-//! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (README, "Faithfulness"),
-//! with an optional boundary layer replacing sgn(s) by sat(s / width).
+//! Baseline: the paper's computed-torque sliding-mode control,
+//! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (the gain K is ours: the paper gives
+//! none), with an optional boundary layer replacing sgn(s) by sat(s / width).
 
 use super::{
     ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, SmcGains,

@@ -1,4 +1,4 @@
-//! The step-size predictor (README, "Faithfulness").
+//! The step-size predictor: the closed loop's fastest rate against RK4's and the zero-order hold's limits.
 //!
 //! Near the reference, Eq. 12 gives `M s' = -k s + ...` with `k = 1/(2 lambda^2) + 1/2`, so the
 //! fastest closed-loop rate is about `k / lambda_min(M)`: 556 / 0.150 = 3.7e3 1/s for the paper's
