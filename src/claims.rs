@@ -442,6 +442,15 @@ pub fn evaluate(
         .collect()
 }
 
+/// The distinct baseline gains a set of results assumes, each once, in a stable order.
+pub fn assumed_baselines(results: &[ClaimResult]) -> std::collections::BTreeSet<&str> {
+    results
+        .iter()
+        .map(|r| r.assumes.as_str())
+        .filter(|a| !a.is_empty())
+        .collect()
+}
+
 fn held(condition: bool) -> Verdict {
     if condition {
         Verdict::Held

@@ -381,12 +381,7 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
                 r.section, r.claim, r.expected, measured, r.verdict
             );
         }
-        let assumed: std::collections::BTreeSet<&str> = results
-            .iter()
-            .map(|r| r.assumes.as_str())
-            .filter(|a| !a.is_empty())
-            .collect();
-        for gains in assumed {
+        for gains in claims::assumed_baselines(&results) {
             println!("Comparisons with a baseline assume {gains}.");
         }
         let claims = results

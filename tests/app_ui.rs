@@ -164,18 +164,7 @@ fn copy_json_exports_exactly_the_configuration() {
     harness.run_steps(2);
     harness.get_by_label("Configuration (JSON, CSV)").click();
     harness.run_steps(2);
-    harness.get_by_label("Copy JSON").click();
-    harness.run_steps(1);
-    let copied = harness
-        .output()
-        .platform_output
-        .commands
-        .iter()
-        .find_map(|c| match c {
-            egui::OutputCommand::CopyText(text) => Some(text.clone()),
-            _ => None,
-        });
-    let copied = copied.expect("Copy JSON puts the configuration on the clipboard");
+    let copied = copied_json(&mut harness);
     assert_eq!(copied, harness.state().config().to_json());
     let parsed = fuzzyarm::Config::from_json(&copied).unwrap();
     assert_eq!(&parsed, harness.state().config());

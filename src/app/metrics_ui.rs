@@ -171,12 +171,7 @@ pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
             ui.end_row();
         }
     });
-    let assumed: std::collections::BTreeSet<&str> = results
-        .iter()
-        .map(|r| r.assumes.as_str())
-        .filter(|a| !a.is_empty())
-        .collect();
-    for gains in assumed {
+    for gains in claims::assumed_baselines(&results) {
         ui.label(
             egui::RichText::new(format!("Comparisons with a baseline assume {gains}."))
                 .small()

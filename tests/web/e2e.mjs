@@ -193,9 +193,7 @@ try {
     check(s.plots?.length === 5, `${width}x${height}: ${s.plots?.length} plots published`);
     for (const plot of s.plots ?? []) {
       const [x, y, w, h] = plot.rect;
-      const inside = x >= 0 && y >= 0 && x + w <= width + 0.5 && w > 100 && h > 40;
-      // The plot column scrolls vertically when the window is short: a plot below the fold is
-      // reachable, but none may run past the right edge.
+      const inside = x >= 0 && y >= 0 && x + w <= width + 0.5 && y + h <= height + 0.5 && w > 100 && h > 40;
       check(inside, `${width}x${height}: plot "${plot.title}" at ${JSON.stringify(plot.rect)} runs outside the canvas`);
     }
     const lowest = Math.max(...(s.plots ?? []).map((p) => p.rect[1] + p.rect[3]));
