@@ -4,6 +4,7 @@
 
 use super::controller_color;
 use super::session::Session;
+use crate::control::ControllerKind;
 use crate::sim::Signal;
 use eframe::egui;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints};
@@ -149,8 +150,11 @@ impl Columns {
     pub fn decimate(&self, values: &[f64], out: &mut Vec<[f64; 2]>) {
         for bounds in self.starts.windows(2) {
             let column = &values[bounds[0]..bounds[1]];
-            let low = column.iter().copied().fold(f64::INFINITY, f64::min);
-            let high = column.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            // Non-finite values (log10 of 0, NaN) are skipped as the reference does: as NaN,
+            // which `f64::min` and `f64::max` ignore.
+            let finite = |v: &f64| if v.is_finite() { *v } else { f64::NAN };
+            let low = column.iter().map(finite).fold(f64::INFINITY, f64::min);
+            let high = column.iter().map(finite).fold(f64::NEG_INFINITY, f64::max);
             let low = if low.is_finite() { low } else { f64::INFINITY };
             let high = if high.is_finite() {
                 high
@@ -272,21 +276,31 @@ fn plot_column_ui(
     let joints = session.config().dof();
     let columns = (width * ui.ctx().pixels_per_point()) as usize;
     let link = egui::Id::unique("fuzzyarm linked plots");
-    let mut buffer = Vec::new();
+    // Each run's pixel columns once per frame, shared by all of its plotted signals.
+    let run_columns: Vec<(ControllerKind, Columns)> = session
+        .runs()
+        .iter()
+        .map(|run| {
+            let recorder = run.simulation.recorder();
+            (run.kind, Columns::new(recorder, x0, x1, columns))
+        })
+        .collect();
+    let mut values = Vec::new();
     let mut series =
         |run: &super::session::Run, signal: Signal, map: fn(f64) -> f64| -> PlotPoints<'static> {
-            buffer.clear();
-            let recorder = run.simulation.recorder();
-            decimate(
-                recorder
-                    .values(Signal::Time)
-                    .zip(recorder.values(signal).map(map)),
-                x0,
-                x1,
-                columns,
-                &mut buffer,
-            );
-            PlotPoints::from(buffer.clone())
+            let mut points = Vec::new();
+            if let Some((_, columns)) = run_columns.iter().find(|(kind, _)| *kind == run.kind) {
+                values.clear();
+                values.extend(
+                    run.simulation
+                        .recorder()
+                        .values_from(signal, columns.from)
+                        .take(columns.times.len())
+                        .map(map),
+                );
+                columns.decimate(&values, &mut points);
+            }
+            PlotPoints::from(points)
         };
     let identity = |v: f64| v;
     let drawn = &mut settings.drawn;
@@ -439,7 +453,12 @@ mod tests {
         };
         for i in 0..6000 {
             sample.t = i as f64 * 1e-3;
-            sample.joint[2][0] = (sample.t * 37.0).sin() * (1.0 + sample.t);
+            sample.joint[2][0] = match i {
+                // Non-finite values inside a column are skipped by both.
+                3000 => f64::NEG_INFINITY,
+                3001 => f64::NAN,
+                _ => (sample.t * 37.0).sin() * (1.0 + sample.t),
+            };
             recorder.push(&sample);
         }
         let (x0, x1, width) = (2.3, 5.7, 333);

@@ -374,7 +374,7 @@ pub fn mass_matrix_derivative(model: &ArmModel, data: &ArmData, dq: &JointVector
     out
 }
 
-/// Kinetic energy `1/2 q'' M q'` (after [`mass_matrix`]).
+/// Kinetic energy `1/2 q' M q'` (after [`mass_matrix`]).
 pub fn kinetic_energy(model: &ArmModel, data: &ArmData, dq: &JointVector) -> f64 {
     0.5 * crate::linalg::quadratic_form(model.dof(), &data.mass, dq)
 }

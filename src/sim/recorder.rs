@@ -221,7 +221,6 @@ impl Recorder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::ZERO_VECTOR;
 
     fn sample(t: f64) -> Sample {
         Sample {
@@ -249,7 +248,6 @@ mod tests {
         assert_eq!(recorder.first_at_or_after(2.5), 1);
         assert_eq!(recorder.last(Signal::Time), Some(4.0));
         assert_eq!(recorder.row(0)[0], 2.0);
-        let _ = ZERO_VECTOR;
     }
 
     #[test]
