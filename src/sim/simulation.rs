@@ -280,7 +280,15 @@ impl Simulation {
             {
                 let (old_c, old_beta) = (old.c, old.observer.beta);
                 let (new_c, new_beta) = (new.c, new.observer.beta);
-                self.twice_lyapunov(new_c, new_beta) - self.twice_lyapunov(old_c, old_beta)
+                let before = self.twice_lyapunov(old_c, old_beta);
+                let after = self.twice_lyapunov(new_c, new_beta);
+                // Frozen nonzero weights (beta = 0) make V infinite: the bound then says
+                // nothing, and stays infinite even when beta comes back.
+                if before.is_finite() && after.is_finite() {
+                    after - before
+                } else {
+                    f64::INFINITY
+                }
             } else {
                 0.0
             };
