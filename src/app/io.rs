@@ -340,21 +340,12 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
                 "max_abs_e": metrics.max_abs_e,
                 "last_e": run.simulation.recorder().last(crate::sim::Signal::Joint(2, 0)),
                 "diverged": run.diverged().map(ToString::to_string),
+                "l2_bound": metrics.l2_bound.map(|b| serde_json::json!({
+                    "sliding_energy": b.sliding_energy,
+                    "bound": b.bound,
+                    "held": b.held,
+                })),
             })
-        })
-        .collect();
-    let l2_bounds: Vec<serde_json::Value> = app
-        .session()
-        .runs()
-        .iter()
-        .filter_map(|run| {
-            let bound = run.simulation.metrics().l2_bound?;
-            Some(serde_json::json!({
-                "controller": run.kind.name(),
-                "sliding_energy": bound.sliding_energy,
-                "bound": bound.bound,
-                "held": bound.held,
-            }))
         })
         .collect();
     let rect = |r: eframe::egui::Rect| [r.min.x, r.min.y, r.width(), r.height()];
@@ -378,7 +369,6 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
         "real_time_factor": app.clock.real_time_factor,
         "c_slider": slider,
         "plots": plots,
-        "l2_bounds": l2_bounds,
     })
     .to_string()
 }
