@@ -4,6 +4,11 @@
 //! the UI pass, plot decimation, and kittest's own accessibility bookkeeping (so this is an
 //! upper bound of what eframe's frame costs). `cargo bench --bench app_frame`; figures in README.
 
+#![allow(
+    clippy::unwrap_used,
+    reason = "a benchmark whose setup fails must stop"
+)]
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use egui_kittest::Harness;
 use fuzzyarm::app::FuzzyArmApp;
@@ -22,7 +27,7 @@ fn frame(c: &mut Criterion) {
         .with_size(eframe::egui::vec2(1400.0, 900.0))
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_| {
-            let mut app = FuzzyArmApp::with_config(config, "paper-friction");
+            let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
             app.playing = false;
             app
         });

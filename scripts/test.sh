@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing (scripts/ensure-tools.sh), then runs every check CI runs: format,
-# clippy on native and wasm32, the core alone, all tests (UI tests with egui_kittest and a wgpu
-# snapshot on lavapipe), the web build and its test in headless Chromium,
+# clippy on native and wasm32, the core crate's tests (crates/fuzzyarm-core, no GUI crate in its
+# build), the app's and the CLI's tests (egui_kittest and a wgpu snapshot on lavapipe), the web
+# build and its test in headless Chromium,
 # a native window under Xvfb, and the paper comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,24 +18,32 @@ bash scripts/ensure-tools.sh test
 step "format"
 cargo fmt --all --check
 
-step "clippy, native, all targets and features"
-cargo clippy --locked --all-targets -- -D warnings
-cargo clippy --locked --all-targets --no-default-features -- -D warnings
+step "clippy, native, every crate and target, with and without the app"
+cargo clippy --locked --workspace --all-targets -- -D warnings
+cargo clippy --locked --workspace --all-targets --no-default-features -- -D warnings
 
-step "clippy, wasm32 (core alone, and the app)"
-cargo clippy --locked --target wasm32-unknown-unknown --no-default-features --lib -- -D warnings
-cargo clippy --locked --target wasm32-unknown-unknown --lib --bins -- -D warnings
+step "clippy, wasm32 (the core, and the app)"
+cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm-core -- -D warnings
+cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm --lib --bins -- -D warnings
 
-step "build, wasm32 core alone"
-cargo build --locked --target wasm32-unknown-unknown --no-default-features --lib
+step "build, wasm32 core"
+cargo build --locked --target wasm32-unknown-unknown -p fuzzyarm-core
 
-step "tests, core alone"
-cargo test --locked --no-default-features
+step "the core has no GUI or CLI crate among its dependencies"
+if cargo tree --locked -p fuzzyarm-core -e normal,dev --prefix none \
+    | grep -E '^(eframe|egui[a-z_-]*|wgpu[a-z_-]*|winit|clap|rayon|indicatif|anyhow) '; then
+    echo "fuzzyarm-core must not depend on the crates above" >&2
+    exit 1
+fi
 
-step "tests, everything (app UI through egui_kittest, wgpu snapshot)"
-cargo test --locked
+step "tests, the core (crates/fuzzyarm-core)"
+cargo test --locked -p fuzzyarm-core
 
-# The benchmarks are compiled (checked) by clippy --all-targets above; run them with cargo bench.
+step "tests, the app and the CLI (egui_kittest, wgpu snapshot)"
+cargo test --locked -p fuzzyarm
+
+# The benchmarks are compiled (checked) by clippy --all-targets above; run them with
+# cargo bench -p fuzzyarm-bench (the core) and cargo bench --bench app_frame (the app).
 
 step "web build (trunk, offline)"
 trunk build --release

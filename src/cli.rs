@@ -574,10 +574,9 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
         }
         points = next;
     }
-    let progress = ProgressBar::new(points.len() as u64).with_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")
-            .expect("a valid template"),
-    );
+    let style =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")?;
+    let progress = ProgressBar::new(points.len() as u64).with_style(style);
     let runs: Vec<(Vec<String>, RunOutput)> = points
         .into_par_iter()
         .map(|(labels, point)| {

@@ -1,27 +1,10 @@
-//! fuzzyarm: robust tracking control of multi-joint arms with an adaptive fuzzy disturbance
-//! observer, after N. Wang et al., JESTR 13(4), 2020, with the printed equations corrected as
-//! README's "Faithfulness" says.
-//!
-//! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
-//! [`claims`]. The core knows nothing of a GUI and builds for `wasm32-unknown-unknown`; the
-//! interactive app (`app`, `render`) sits behind the default `app` feature.
+//! fuzzyarm: the interactive lab (`app`, `render`, behind the default `app` feature) over the
+//! simulation core, [`fuzzyarm_core`], which it re-exports so `fuzzyarm::config` and the rest
+//! name the same modules.
 
 #[cfg(feature = "app")]
 pub mod app;
-pub mod claims;
-pub mod config;
-pub mod control;
-pub mod fuzzy;
-pub mod linalg;
-pub mod metrics;
-pub mod model;
-pub mod presets;
 #[cfg(feature = "app")]
 pub mod render;
-pub mod sim;
-pub mod trajectory;
 
-pub use config::{Config, ConfigError, FieldError};
-pub use control::ControllerKind;
-pub use metrics::Metrics;
-pub use sim::{RunOutput, Simulation, run};
+pub use fuzzyarm_core::*;

@@ -73,15 +73,21 @@ fn main() {
         }
     }));
     wasm_bindgen_futures::spawn_local(async move {
-        let document = web_sys::window()
-            .expect("no window")
-            .document()
-            .expect("no document");
-        let canvas = document
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            log::error!("fuzzyarm needs a browser window with a document");
+            return;
+        };
+        let Some(canvas) = document
             .get_element_by_id("the_canvas_id")
-            .expect("the page has no #the_canvas_id")
-            .dyn_into::<web_sys::HtmlCanvasElement>()
-            .expect("#the_canvas_id is not a canvas");
+            .and_then(|element| element.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            let message = "fuzzyarm could not start: the page has no <canvas id=\"the_canvas_id\">";
+            log::error!("{message}");
+            if let Some(loading) = document.get_element_by_id("loading_text") {
+                loading.set_text_content(Some(message));
+            }
+            return;
+        };
         let started = runner
             .start(
                 canvas,

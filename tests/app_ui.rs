@@ -3,10 +3,16 @@
 //! where a wgpu adapter exists (lavapipe here); elsewhere it says so and is skipped, except under
 //! `CI`, where a missing adapter fails it.
 #![cfg(feature = "app")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::{Harness, kittest::Queryable};
-use fuzzyarm::app::FuzzyArmApp;
+use fuzzyarm::app::error::AppError;
+use fuzzyarm::app::{FuzzyArmApp, Notice};
 use fuzzyarm::control::ControllerKind;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -39,7 +45,10 @@ fn proposed_last_e(app: &FuzzyArmApp) -> f64 {
         .unwrap();
     run.simulation
         .recorder()
-        .values(fuzzyarm::sim::Signal::Joint(2, 0))
+        .values(fuzzyarm::sim::Signal::Joint(
+            fuzzyarm::sim::JointSignal::Error,
+            0,
+        ))
         .last()
         .unwrap()
 }
@@ -213,11 +222,17 @@ fn importing_a_bad_file_changes_nothing_and_shows_every_error() {
         "a rejected import leaves the configuration untouched"
     );
     assert!(app.session().time() > t, "and the simulation goes on");
-    let notice = format!("{:?}", app.notice());
-    assert!(
-        notice.contains("bad.json was not imported (2 problems)"),
-        "{notice}"
-    );
+    match app.notice() {
+        Some(Notice::Error(error @ AppError::Rejected { origin, errors })) => {
+            assert_eq!(origin, "bad.json");
+            assert_eq!(errors.len(), 2, "{errors:?}");
+            assert!(
+                error.to_string().starts_with("bad.json was not imported (2 problems)"),
+                "{error}"
+            );
+        }
+        other => panic!("expected the rejected import in the top bar, got {other:?}"),
+    }
     harness.get_by_label("Configuration (JSON, CSV)").click();
     harness.run_steps(2);
     harness.get_by_label_contains("control.l2.lambda: must be in");
@@ -249,7 +264,14 @@ fn pasted_json_is_applied_or_rejected_whole() {
     harness.get_by_label("Apply text").click();
     harness.run_steps(2);
     assert_eq!(harness.state().config(), &before);
-    assert!(format!("{:?}", harness.state().notice()).contains("the pasted text was not imported"));
+    assert!(
+        matches!(
+            harness.state().notice(),
+            Some(Notice::Error(AppError::Rejected { origin, .. })) if origin == "the pasted text"
+        ),
+        "{:?}",
+        harness.state().notice()
+    );
 }
 
 #[test]
@@ -259,7 +281,7 @@ fn a_diverging_run_is_reported_and_the_app_goes_on() {
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(config, ""));
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
     harness.run_steps(60);
     let app = harness.state();
     let l2 = app
@@ -375,7 +397,7 @@ fn values_beyond_the_sliders_ranges_are_kept_exactly() {
     let mut harness = Harness::builder()
         .with_size(SIZE)
         .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(restored, ""));
+        .build_eframe(move |_| FuzzyArmApp::with_config(restored, "").unwrap());
     open_sections(&mut harness);
     harness.run_steps(10);
     assert_eq!(

@@ -1,4 +1,9 @@
 //! The command-line front end, run as a user would.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
 use std::process::{Command, Output};
 

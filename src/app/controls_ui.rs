@@ -9,7 +9,7 @@ use crate::presets;
 use eframe::egui;
 
 /// Play/pause, step, reset, speed, run to the end.
-pub fn transport_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+pub fn transport_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let label = if app.playing { "Pause" } else { "Play" };
     if ui.button(label).on_hover_text("Space").clicked() {
         app.playing = !app.playing;
@@ -109,8 +109,8 @@ fn count_slider(
     )
 }
 
-pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
-    preset_ui(app, ui);
+pub fn controls_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
+    preset_ui(ui, app);
     let mut draft = app.config().clone();
     section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
     section(ui, "Gains", true, |ui| {
@@ -120,10 +120,10 @@ pub fn controls_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
     section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
     section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
     if draft != *app.config() {
-        let _ = app.apply_config(draft);
+        app.apply_config(draft);
     }
     section(ui, "Configuration (JSON, CSV)", false, |ui| {
-        io::io_ui(app, ui)
+        io::io_ui(ui, app)
     });
     section(
         ui,
@@ -153,7 +153,7 @@ fn faithfulness_ui(ui: &mut egui::Ui) {
     }
 }
 
-fn preset_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+fn preset_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let mut chosen = None;
     ui.horizontal(|ui| {
         let shown = if app.preset().is_empty() {

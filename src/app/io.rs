@@ -4,7 +4,8 @@
 //! the state published on the canvas for tests.
 
 use super::FuzzyArmApp;
-use super::session::Session;
+use super::error::AppError;
+use crate::session::Session;
 use eframe::egui;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
@@ -14,13 +15,14 @@ type Arrival = (String, Result<String, String>);
 pub struct Io {
     sender: Sender<Arrival>,
     receiver: Receiver<Arrival>,
-    /// Errors of the last rejected import, shown until the next import.
-    pub import_errors: Vec<String>,
-    pub import_origin: String,
+    /// The last rejected import ([`AppError::Rejected`]), listed until the next import.
+    pub rejected: Option<AppError>,
     /// The JSON text box (copy / paste).
     text: String,
     /// Last configuration written to the URL fragment.
+    #[cfg(target_arch = "wasm32")]
     published_config: String,
+    #[cfg(target_arch = "wasm32")]
     published_at: f64,
 }
 
@@ -30,10 +32,11 @@ impl Default for Io {
         Self {
             sender,
             receiver,
-            import_errors: Vec::new(),
-            import_origin: String::new(),
+            rejected: None,
             text: String::new(),
+            #[cfg(target_arch = "wasm32")]
             published_config: String::new(),
+            #[cfg(target_arch = "wasm32")]
             published_at: f64::NEG_INFINITY,
         }
     }
@@ -54,16 +57,23 @@ fn utf8(bytes: Vec<u8>) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
 }
 
+/// Hands a file's text to the UI; the UI is gone only when the app is closing.
+fn deliver(sender: &Sender<Arrival>, arrival: Arrival) {
+    if let Err(lost) = sender.send(arrival) {
+        log::warn!("{} arrived after the app closed", (lost.0).0);
+    }
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
-    let _ = sender.send((name, file.bytes().and_then(utf8)));
+    deliver(&sender, (name, file.bytes().and_then(utf8)));
 }
 
 #[cfg(target_arch = "wasm32")]
 fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
     wasm_bindgen_futures::spawn_local(async move {
         let text = file.bytes_async().await.and_then(utf8);
-        let _ = sender.send((name, text));
+        deliver(&sender, (name, text));
     });
 }
 
@@ -73,7 +83,7 @@ fn pick_file(sender: Sender<Arrival>) {
     wasm_bindgen_futures::spawn_local(async move {
         let dialog = rfd::AsyncFileDialog::new().add_filter("fuzzyarm configuration", &["json"]);
         if let Some(file) = dialog.pick_file().await {
-            let _ = sender.send((file.file_name(), utf8(file.read().await)));
+            deliver(&sender, (file.file_name(), utf8(file.read().await)));
         }
     });
     // A dialog blocks its thread, so not the UI's.
@@ -84,23 +94,27 @@ fn pick_file(sender: Sender<Arrival>) {
             let text = std::fs::read(&path)
                 .map_err(|e| e.to_string())
                 .and_then(utf8);
-            let _ = sender.send((path.display().to_string(), text));
+            deliver(&sender, (path.display().to_string(), text));
         }
     });
 }
 
 /// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
-pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(), String> {
+pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(), AppError> {
     #[cfg(target_arch = "wasm32")]
     {
         download(suggested_name, mime, &contents)
     }
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let _ = mime;
         let name = suggested_name.to_string();
+        let extension = name.rsplit('.').next().unwrap_or_default().to_string();
+        let filter = mime.to_string();
         std::thread::spawn(move || {
-            if let Some(path) = rfd::FileDialog::new().set_file_name(&name).save_file()
+            let dialog = rfd::FileDialog::new()
+                .set_file_name(&name)
+                .add_filter(filter, &[extension]);
+            if let Some(path) = dialog.save_file()
                 && let Err(error) = std::fs::write(&path, contents)
             {
                 log::error!("could not write {}: {error}", path.display());
@@ -111,9 +125,9 @@ pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(
 }
 
 #[cfg(target_arch = "wasm32")]
-fn download(name: &str, mime: &str, contents: &str) -> Result<(), String> {
+fn download(name: &str, mime: &str, contents: &str) -> Result<(), AppError> {
     use wasm_bindgen::JsCast as _;
-    let fail = |what: &str| format!("download failed: {what}");
+    let fail = AppError::Download;
     let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(contents));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
@@ -131,8 +145,8 @@ fn download(name: &str, mime: &str, contents: &str) -> Result<(), String> {
     anchor.set_href(&url);
     anchor.set_download(name);
     anchor.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
-    Ok(())
+    // The click has started the download; the object URL only holds the blob's memory.
+    web_sys::Url::revoke_object_url(&url).map_err(|_| fail("revoke object URL"))
 }
 
 /// The recorded signals of every run side by side: `t`, then each controller's columns
@@ -183,7 +197,7 @@ pub fn signals_csv(session: &Session) -> String {
     out
 }
 
-pub fn io_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
+pub fn io_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("Export JSON")
@@ -234,7 +248,7 @@ pub fn io_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
             .clicked()
         {
             let text = app.io.text.clone();
-            let _ = app.import_json("the pasted text", &text);
+            app.import_json("the pasted text", &text);
         }
     });
     ui.add(
@@ -243,12 +257,12 @@ pub fn io_ui(app: &mut FuzzyArmApp, ui: &mut egui::Ui) {
             .desired_rows(6)
             .hint_text("paste a configuration here, then Apply text"),
     );
-    if !app.io.import_errors.is_empty() {
+    if let Some(AppError::Rejected { origin, errors }) = &app.io.rejected {
         ui.colored_label(
             ui.visuals().error_fg_color,
-            format!("{} was rejected; nothing changed:", app.io.import_origin),
+            format!("{origin} was rejected; nothing changed:"),
         );
-        for error in &app.io.import_errors {
+        for error in errors {
             ui.colored_label(ui.visuals().error_fg_color, format!("• {error}"));
         }
     }
@@ -288,8 +302,8 @@ pub fn config_from_url() -> Option<String> {
 /// On the web: keeps the configuration in the URL fragment, and publishes the state on the
 /// canvas (`data-sim-time`, `data-status`) and in the title, at most 10 times a second.
 /// eframe exposes no accessibility tree on the web, so this is how a test reads the app.
+#[cfg(target_arch = "wasm32")]
 pub fn publish_to_page(app: &mut FuzzyArmApp) {
-    #[cfg(target_arch = "wasm32")]
     {
         let now = js_sys::Date::now() / 1000.0;
         if now - app.io.published_at < 0.1 {
@@ -305,25 +319,36 @@ pub fn publish_to_page(app: &mut FuzzyArmApp) {
                 "#config={}",
                 String::from(js_sys::encode_uri_component(&compact))
             );
-            if let Some(history) = web_sys::window().and_then(|w| w.history().ok()) {
-                let _ = history.replace_state_with_url(
-                    &wasm_bindgen::JsValue::NULL,
-                    "",
-                    Some(&fragment),
-                );
+            let replaced = web_sys::window()
+                .and_then(|w| w.history().ok())
+                .map(|history| {
+                    history.replace_state_with_url(
+                        &wasm_bindgen::JsValue::NULL,
+                        "",
+                        Some(&fragment),
+                    )
+                });
+            if let Some(Err(error)) = replaced {
+                log::warn!("could not keep the configuration in the URL: {error:?}");
             }
             app.io.published_config = compact;
         }
         let status = status_json(app);
         if let Some(canvas) = document.get_element_by_id("the_canvas_id") {
-            let _ = canvas.set_attribute("data-sim-time", &format!("{:.4}", app.session().time()));
-            let _ = canvas.set_attribute("data-status", &status);
+            let time = format!("{:.4}", app.session().time());
+            for (name, value) in [("data-sim-time", time.as_str()), ("data-status", &status)] {
+                if let Err(error) = canvas.set_attribute(name, value) {
+                    log::warn!("could not publish {name}: {error:?}");
+                }
+            }
         }
         document.set_title(&format!("fuzzyarm — t = {:.1} s", app.session().time()));
     }
-    #[cfg(not(target_arch = "wasm32"))]
-    let _ = (&app.io.published_config, app.io.published_at);
 }
+
+/// Natively there is no page to publish to.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn publish_to_page(_: &mut FuzzyArmApp) {}
 
 /// The state a test needs: time, whether playing, the c gain, each run's status and error, and
 /// where the c slider is (in points, which are CSS pixels at zoom 1).
@@ -338,7 +363,7 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
                 "controller": run.kind.name(),
                 "t": run.simulation.time(),
                 "max_abs_e": metrics.max_abs_e,
-                "last_e": run.simulation.recorder().last(crate::sim::Signal::Joint(2, 0)),
+                "last_e": run.simulation.recorder().last(crate::sim::Signal::Joint(crate::sim::JointSignal::Error, 0)),
                 "diverged": run.diverged().map(ToString::to_string),
                 "l2_bound": metrics.l2_bound.map(|b| serde_json::json!({
                     "sliding_energy": b.sliding_energy,

@@ -2,9 +2,9 @@
 //! beside the measured figures for the paper presets.
 
 use super::controller_color;
-use super::session::Session;
 use crate::claims::{self, Verdict};
 use crate::metrics::Metrics;
+use crate::session::Session;
 use eframe::egui;
 
 /// Per-joint values stacked, joint 1 on top, so the table fits a window's width.
@@ -67,7 +67,7 @@ bound is. The proof covers the continuous-time law; sampled control can break it
 control period, and then this says NOT held. (The printed Eqs. 15-16 write beta^2 where lambda^2 \
 completes the square.)";
 
-pub fn metrics_ui(session: &Session, ui: &mut egui::Ui) {
+pub fn metrics_ui(ui: &mut egui::Ui, session: &Session) {
     let horizon = session.config().simulation.horizon;
     let done = session.horizon_reached();
     ui.label(format!(

@@ -1,18 +1,22 @@
 //! The interactive app: eframe's `App`, owning the simulations, the configuration and the clock.
-//! Panels live in their own files; functions that draw take `&mut Ui` and are named `*_ui`.
+//! Panels live in their own files; functions that draw are named `*_ui` and take `ui: &mut Ui`
+//! first (after `self`), as in egui's demo.
 
+mod arm_scene;
 mod controls_ui;
+pub mod error;
 pub mod io;
 mod metrics_ui;
 pub mod plots_ui;
-pub mod session;
 
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::presets;
 use crate::render::arm_view::{self, ArmView};
+use crate::session::{Applied, Session};
+use crate::sim::BuildError;
 use eframe::egui;
-use session::{Applied, Session};
+use error::AppError;
 use web_time::Instant;
 
 /// Wall time the simulations may take per frame; beyond it the real-time factor drops.
@@ -37,7 +41,7 @@ pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Notice {
     Info(String),
-    Error(String),
+    Error(AppError),
 }
 
 /// Measures the real-time factor over about a second and the app's CPU time per frame.
@@ -111,9 +115,9 @@ pub struct FuzzyArmApp {
 
 impl FuzzyArmApp {
     /// The app on `config` (already validated), playing.
-    pub fn with_config(config: Config, preset: &str) -> Self {
-        let session = Session::new(config).expect("a validated configuration builds");
-        Self {
+    pub fn with_config(config: Config, preset: &str) -> Result<Self, BuildError> {
+        let session = Session::new(config)?;
+        Ok(Self {
             session,
             preset: preset.to_string(),
             playing: true,
@@ -128,7 +132,18 @@ impl FuzzyArmApp {
             c_slider_rect: None,
             frame_started: None,
             last_input_time: None,
-        }
+        })
+    }
+
+    /// The app on the default preset.
+    pub fn with_default_preset() -> Self {
+        #[expect(
+            clippy::expect_used,
+            reason = "the shipped presets are validated and built by the tests (presets::tests)"
+        )]
+        let config = presets::load(presets::DEFAULT_PRESET).expect("the default preset is valid");
+        #[expect(clippy::expect_used, reason = "as above")]
+        Self::with_config(config, presets::DEFAULT_PRESET).expect("the default preset builds")
     }
 
     /// Built by eframe: registers the wgpu arm renderer, then restores the configuration from
@@ -141,9 +156,10 @@ impl FuzzyArmApp {
         let mut start = |text: &str, origin: &str| match Config::from_json(text) {
             Ok(config) => Some(config),
             Err(error) => {
-                notice = Some(Notice::Error(format!(
-                    "could not restore the {origin}: {error}"
-                )));
+                notice = Some(Notice::Error(AppError::Restore {
+                    origin: origin.to_string(),
+                    error,
+                }));
                 None
             }
         };
@@ -154,21 +170,22 @@ impl FuzzyArmApp {
                 .and_then(|s| s.get_string(CONFIG_KEY))
                 .and_then(|text| Config::from_json(&text).ok())
         };
-        let (config, preset) = match from_url.or_else(stored) {
-            Some(config) => {
-                let preset = if presets::names().any(|n| n == config.name) {
-                    config.name.clone()
-                } else {
-                    String::new()
-                };
-                (config, preset)
+        let restored = from_url.or_else(stored).map(|config| {
+            let preset = if presets::names().any(|n| n == config.name) {
+                config.name.clone()
+            } else {
+                String::new()
+            };
+            Self::with_config(config, &preset)
+        });
+        let mut app = match restored {
+            Some(Ok(app)) => app,
+            Some(Err(error)) => {
+                notice = Some(Notice::Error(AppError::Build(error)));
+                Self::with_default_preset()
             }
-            None => (
-                presets::load(presets::DEFAULT_PRESET).expect("the default preset is valid"),
-                presets::DEFAULT_PRESET.to_string(),
-            ),
+            None => Self::with_default_preset(),
         };
-        let mut app = Self::with_config(config, &preset);
         app.notice = notice;
         app.arm_view.gpu = cc.wgpu_render_state.is_some();
         app
@@ -192,61 +209,66 @@ impl FuzzyArmApp {
 
     /// Applies a configuration to the running simulations: live, or a restart that says why.
     /// On error nothing changes and the error is shown.
-    pub fn apply_config(&mut self, config: Config) -> Result<(), String> {
-        match self.session.apply(config) {
-            Ok(Applied::Restarted(reasons)) => {
+    pub fn apply_config(&mut self, config: Config) {
+        if let Err(error) = self.try_apply(config) {
+            self.notice = Some(Notice::Error(error));
+        }
+    }
+
+    fn try_apply(&mut self, config: Config) -> Result<(), AppError> {
+        match self.session.apply(config)? {
+            Applied::Restarted(reasons) => {
+                let reasons: Vec<String> = reasons.iter().map(ToString::to_string).collect();
                 self.notice = Some(Notice::Info(format!(
                     "restarted from t = 0: {}",
                     reasons.join(", ")
                 )));
                 self.time_debt = 0.0;
-                Ok(())
             }
-            Ok(Applied::Live | Applied::Unchanged) => Ok(()),
-            Err(error) => {
-                let message = error.to_string();
-                self.notice = Some(Notice::Error(message.clone()));
-                Err(message)
-            }
+            Applied::Live | Applied::Unchanged => {}
         }
+        Ok(())
     }
 
-    /// Replaces the configuration by an imported JSON text; invalid text changes nothing.
-    pub fn import_json(&mut self, origin: &str, text: &str) -> Result<(), Vec<String>> {
-        match Config::from_json(text) {
-            Ok(config) => {
-                self.preset = if presets::load(&config.name).is_ok_and(|p| p == config) {
+    /// Replaces the configuration by an imported JSON text; invalid text changes nothing, and
+    /// its problems are shown in the top bar and listed under the JSON box.
+    pub fn import_json(&mut self, origin: &str, text: &str) {
+        let outcome = Config::from_json(text)
+            .map_err(|error| AppError::Rejected {
+                origin: origin.to_string(),
+                errors: error.errors(),
+            })
+            .and_then(|config| {
+                let preset = if presets::load(&config.name).is_ok_and(|p| p == config) {
                     config.name.clone()
                 } else {
                     String::new()
                 };
-                self.apply_config(config).map_err(|e| vec![e])?;
-                self.notice = Some(Notice::Info(format!("imported {origin}")));
-                self.io.import_errors.clear();
+                self.try_apply(config)?;
+                self.preset = preset;
                 Ok(())
+            });
+        match outcome {
+            Ok(()) => {
+                self.notice = Some(Notice::Info(format!("imported {origin}")));
+                self.io.rejected = None;
             }
             Err(error) => {
-                let errors: Vec<String> = error.errors().iter().map(ToString::to_string).collect();
-                self.io.import_errors = errors.clone();
-                self.io.import_origin = origin.to_string();
-                self.notice = Some(Notice::Error(format!(
-                    "{origin} was not imported ({} problem{}); the configuration is unchanged",
-                    errors.len(),
-                    if errors.len() == 1 { "" } else { "s" }
-                )));
-                Err(errors)
+                if let AppError::Rejected { .. } = &error {
+                    self.io.rejected = Some(error.clone());
+                }
+                self.notice = Some(Notice::Error(error));
             }
         }
     }
 
     pub fn load_preset(&mut self, name: &str) {
-        match presets::load(name) {
-            Ok(config) => {
-                if self.apply_config(config).is_ok() {
-                    self.preset = name.to_string();
-                }
-            }
-            Err(error) => self.notice = Some(Notice::Error(error.to_string())),
+        let outcome = presets::load(name)
+            .map_err(AppError::Preset)
+            .and_then(|config| self.try_apply(config));
+        match outcome {
+            Ok(()) => self.preset = name.to_string(),
+            Err(error) => self.notice = Some(Notice::Error(error)),
         }
     }
 
@@ -334,7 +356,7 @@ impl FuzzyArmApp {
         ui.horizontal_wrapped(|ui| {
             ui.heading("fuzzyarm");
             ui.separator();
-            controls_ui::transport_ui(self, ui);
+            controls_ui::transport_ui(ui, self);
             ui.separator();
             let (median, max) = self.clock.frame_ms();
             ui.label(format!(
@@ -351,7 +373,9 @@ impl FuzzyArmApp {
             ui.horizontal(|ui| {
                 match notice {
                     Notice::Info(text) => ui.label(text),
-                    Notice::Error(text) => ui.colored_label(ui.visuals().error_fg_color, text),
+                    Notice::Error(error) => {
+                        ui.colored_label(ui.visuals().error_fg_color, error.to_string())
+                    }
                 };
                 dismiss = ui.small_button("dismiss").clicked();
             });
@@ -368,12 +392,8 @@ impl eframe::App for FuzzyArmApp {
         self.handle_keys(ctx);
         for (origin, text) in self.io.poll(ctx) {
             match text {
-                Ok(text) => {
-                    let _ = self.import_json(&origin, &text);
-                }
-                Err(error) => {
-                    self.notice = Some(Notice::Error(format!("could not read {origin}: {error}")))
-                }
+                Ok(text) => self.import_json(&origin, &text),
+                Err(reason) => self.notice = Some(Notice::Error(AppError::Read { origin, reason })),
             }
         }
         // By input time, not unstable_dt: a frame that egui lays out twice (two passes, two
@@ -396,20 +416,20 @@ impl eframe::App for FuzzyArmApp {
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(self, ui));
+                egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(ui, self));
             });
         egui::Panel::bottom("metrics")
             .resizable(true)
             .default_size(220.0)
             .show(ui, |ui| {
-                egui::ScrollArea::both().show(ui, |ui| metrics_ui::metrics_ui(self.session(), ui));
+                egui::ScrollArea::both().show(ui, |ui| metrics_ui::metrics_ui(ui, self.session()));
             });
         egui::CentralPanel::default().show(ui, |ui| {
             let height = ui.available_height();
             ui.horizontal_top(|ui| {
                 let side = (ui.available_width() * 0.38).min(height).max(120.0);
                 ui.allocate_ui(egui::vec2(side, height), |ui| {
-                    self.arm_view.ui(ui, &self.session);
+                    self.arm_view.ui(ui, &arm_scene::arm_scene(&self.session));
                 });
                 ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &mut self.plots));
             });

@@ -3,9 +3,9 @@
 //! history of every controller at 1 kHz stays cheap to draw.
 
 use super::controller_color;
-use super::session::Session;
 use crate::control::ControllerKind;
-use crate::sim::Signal;
+use crate::session::Session;
+use crate::sim::{JointSignal, ScalarSignal, Signal};
 use eframe::egui;
 use egui_plot::{Line, LineStyle, Plot, PlotPoints};
 
@@ -166,35 +166,30 @@ impl Columns {
     }
 }
 
-/// The plotted quantity: a recorder signal group (index into JOINT_SIGNALS).
+/// A plotted per-joint quantity: one recorded signal, one plot.
 struct Quantity {
     title: &'static str,
     unit: &'static str,
-    group: usize,
+    signal: JointSignal,
 }
 
 const QUANTITIES: [Quantity; 3] = [
     Quantity {
         title: "position error e",
         unit: "rad",
-        group: 2,
+        signal: JointSignal::Error,
     },
     Quantity {
         title: "velocity error e'",
         unit: "rad/s",
-        group: 3,
+        signal: JointSignal::VelocityError,
     },
     Quantity {
         title: "torque tau",
         unit: "N m",
-        group: 5,
+        signal: JointSignal::Torque,
     },
 ];
-const TRUE_DISTURBANCE: usize = 6;
-const ESTIMATE: usize = 7;
-/// Scalar signals of the L2 bound (recorder's SCALAR_SIGNALS).
-const SLIDING_ENERGY: usize = 3;
-const BOUND: usize = 4;
 
 fn joint_style(joint: usize) -> LineStyle {
     match joint {
@@ -287,7 +282,7 @@ fn plot_column_ui(
         .collect();
     let mut values = Vec::new();
     let mut series =
-        |run: &super::session::Run, signal: Signal, map: fn(f64) -> f64| -> PlotPoints<'static> {
+        |run: &crate::session::Run, signal: Signal, map: fn(f64) -> f64| -> PlotPoints<'static> {
             let mut points = Vec::new();
             if let Some((_, columns)) = run_columns.iter().find(|(kind, _)| *kind == run.kind) {
                 values.clear();
@@ -351,7 +346,7 @@ fn plot_column_ui(
                         plot_ui.line(
                             Line::new(
                                 format!("{} j{}", run.kind.name(), joint + 1),
-                                series(run, Signal::Joint(quantity.group, joint), identity),
+                                series(run, Signal::Joint(quantity.signal, joint), identity),
                             )
                             .color(controller_color(run.kind))
                             .style(joint_style(joint)),
@@ -373,7 +368,11 @@ fn plot_column_ui(
                     plot_ui.line(
                         Line::new(
                             format!("{} d j{}", run.kind.name(), joint + 1),
-                            series(run, Signal::Joint(TRUE_DISTURBANCE, joint), identity),
+                            series(
+                                run,
+                                Signal::Joint(JointSignal::Disturbance, joint),
+                                identity,
+                            ),
                         )
                         .color(color.gamma_multiply(0.35))
                         .width(3.0)
@@ -382,7 +381,7 @@ fn plot_column_ui(
                     plot_ui.line(
                         Line::new(
                             format!("{} d_hat j{}", run.kind.name(), joint + 1),
-                            series(run, Signal::Joint(ESTIMATE, joint), identity),
+                            series(run, Signal::Joint(JointSignal::Estimate, joint), identity),
                         )
                         .color(color)
                         .style(joint_style(joint)),
@@ -402,14 +401,14 @@ fn plot_column_ui(
                 plot_ui.line(
                     Line::new(
                         format!("{} J_s", run.kind.name()),
-                        series(run, Signal::Scalar(SLIDING_ENERGY), f64::log10),
+                        series(run, Signal::Scalar(ScalarSignal::SlidingEnergy), f64::log10),
                     )
                     .color(color),
                 );
                 plot_ui.line(
                     Line::new(
                         format!("{} B", run.kind.name()),
-                        series(run, Signal::Scalar(BOUND), f64::log10),
+                        series(run, Signal::Scalar(ScalarSignal::L2Bound), f64::log10),
                     )
                     .color(color)
                     .style(LineStyle::Dashed { length: 8.0 }),
@@ -446,14 +445,10 @@ mod tests {
     #[test]
     fn column_decimation_matches_the_sample_by_sample_one() {
         let mut recorder = crate::sim::Recorder::new(1, 5000);
-        let mut sample = crate::sim::Sample {
-            t: 0.0,
-            joint: [[0.0; 6]; 8],
-            scalar: [0.0; 5],
-        };
+        let mut sample = crate::sim::Sample::at(0.0);
         for i in 0..6000 {
             sample.t = i as f64 * 1e-3;
-            sample.joint[2][0] = match i {
+            sample[JointSignal::Error][0] = match i {
                 // Non-finite values inside a column are skipped by both.
                 3000 => f64::NEG_INFINITY,
                 3001 => f64::NAN,
@@ -466,7 +461,7 @@ mod tests {
         decimate(
             recorder
                 .values(Signal::Time)
-                .zip(recorder.values(Signal::Joint(2, 0))),
+                .zip(recorder.values(Signal::Joint(JointSignal::Error, 0))),
             x0,
             x1,
             width,
@@ -474,7 +469,7 @@ mod tests {
         );
         let columns = Columns::new(&recorder, x0, x1, width);
         let values: Vec<f64> = recorder
-            .values_from(Signal::Joint(2, 0), columns.from)
+            .values_from(Signal::Joint(JointSignal::Error, 0), columns.from)
             .take(columns.times.len())
             .collect();
         let mut got = Vec::new();

@@ -1,16 +1,14 @@
-//! The arm view: every running controller's arm in its colour, the desired pose as a ghost and
-//! the end-effector trails, drawn by a custom wgpu pipeline (capsule impostors, `arm.wgsl`)
-//! through egui_wgpu's `CallbackTrait`, as in egui's `custom3d_wgpu` demo. Mouse: drag to pan,
-//! scroll to zoom, double-click to reset. Without a wgpu renderer (a test harness with no GPU)
-//! the same scene is drawn with egui's painter.
+//! The arm view: planar arms, a ghost pose and end-effector trails, drawn by a custom wgpu
+//! pipeline (capsule impostors, `arm.wgsl`) through egui_wgpu's `CallbackTrait`, as in egui's
+//! `custom3d_wgpu` demo. Mouse: drag to pan, scroll to zoom, double-click to reset. Without a
+//! wgpu renderer (a test harness with no GPU) the same scene is drawn with egui's painter.
+//!
+//! It draws an [`ArmScene`] of plain values and knows nothing of simulations or of the app,
+//! which builds the scene (as rerun's `re_renderer` knows nothing of its viewer).
 //!
 //! There is no depth buffer (egui's render pass has none): the scene is drawn back to front,
 //! the shading gives the links and joints their depth.
 
-use crate::app::controller_color;
-use crate::app::session::Session;
-use crate::model::arm::joint_positions;
-use crate::sim::Signal;
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -210,124 +208,137 @@ impl Default for ArmView {
     }
 }
 
-fn rgba(color: egui::Color32, alpha: f32) -> [f32; 4] {
-    let [r, g, b, _] = color.to_array();
-    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, alpha]
+/// One planar arm: relative joint angles on the scene's links, in one colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmPose {
+    /// Relative joint angles, rad, base first (as many as the scene has links).
+    pub angles: Vec<f64>,
+    pub color: egui::Color32,
+    /// Half the width of a link, m.
+    pub link_radius: f64,
+    /// Radius of a joint's disc, m; 0 draws no joints.
+    pub joint_radius: f64,
 }
 
-/// Seconds of end-effector trail, and the spacing of its points.
-const TRAIL_SECONDS: f64 = 2.0;
-const TRAIL_SPACING: f64 = 0.01;
+/// A polyline fading from transparent (oldest point) to its colour (newest).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trail {
+    /// World points, m, oldest first.
+    pub points: Vec<[f64; 2]>,
+    pub color: egui::Color32,
+    /// Half the line's width, m.
+    pub radius: f64,
+}
 
-/// The scene in world coordinates, back to front: ghost of the desired pose, trails, arms
-/// (thicker first so coincident arms show as rings), joints.
-pub fn scene(session: &Session) -> Vec<Capsule> {
-    let Some(first) = session.runs().first() else {
-        return Vec::new();
-    };
-    let model = first.simulation.plant_arm();
-    let reach = model.reach() as f32;
-    let (link_radius, joint_radius) = (0.035 * reach, 0.05 * reach);
-    let joints = model.dof();
-    let mut capsules = Vec::new();
-    let chain = |q: &[f64], radius: f32, color: [f32; 4], out: &mut Vec<Capsule>| {
-        let points = joint_positions(model, q);
-        for pair in points.windows(2) {
-            out.push(Capsule {
-                a: [pair[0][0] as f32, pair[0][1] as f32],
-                b: [pair[1][0] as f32, pair[1][1] as f32],
-                radius,
-                color,
-            });
+/// Everything the view draws, in world coordinates (m, y up, base at the origin).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ArmScene {
+    /// Link lengths, m, base first.
+    pub link_lengths: Vec<f64>,
+    /// Drawn first, behind everything (the desired pose).
+    pub ghost: Option<ArmPose>,
+    pub trails: Vec<Trail>,
+    /// Drawn in order, each over the ones before; joints over all links.
+    pub arms: Vec<ArmPose>,
+    /// Lines of text at the top left, each in its colour.
+    pub legend: Vec<(String, egui::Color32)>,
+}
+
+impl ArmScene {
+    /// How far the arm reaches from its base, m.
+    pub fn reach(&self) -> f64 {
+        self.link_lengths.iter().sum()
+    }
+
+    /// The base and every joint's position, then the tip.
+    pub fn chain(&self, angles: &[f64]) -> Vec<[f64; 2]> {
+        let mut points = Vec::with_capacity(self.link_lengths.len() + 1);
+        let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
+        points.push([x, y]);
+        for (length, angle) in self.link_lengths.iter().zip(angles) {
+            theta += angle;
+            x += length * theta.cos();
+            y += length * theta.sin();
+            points.push([x, y]);
         }
         points
-    };
-    // Base.
-    capsules.push(Capsule {
+    }
+}
+
+fn rgba(color: egui::Color32) -> [f32; 4] {
+    // Unmultiplied: the shader premultiplies.
+    let [r, g, b, a] = color.to_srgba_unmultiplied();
+    [r, g, b, a].map(|c| c as f32 / 255.0)
+}
+
+fn point(p: [f64; 2]) -> [f32; 2] {
+    [p[0] as f32, p[1] as f32]
+}
+
+/// The scene as capsules, back to front: base, ghost, trails, links (in the arms' order, so
+/// thicker arms drawn first show as rings around coincident thinner ones), joints and tips.
+pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
+    let reach = scene.reach() as f32;
+    let mut capsules = vec![Capsule {
         a: [-0.08 * reach, -0.02 * reach],
         b: [0.08 * reach, -0.02 * reach],
         radius: 0.04 * reach,
         color: [0.35, 0.37, 0.42, 1.0],
-    });
-    // Desired pose from the newest recorded reference.
-    let recorder = first.simulation.recorder();
-    if !recorder.is_empty() {
-        let qd: Vec<f64> = (0..joints)
-            .map(|j| recorder.values(Signal::Joint(1, j)).last().unwrap_or(0.0))
-            .collect();
-        chain(
-            &qd,
-            link_radius * 1.35,
-            [0.9, 0.92, 0.95, 0.22],
-            &mut capsules,
-        );
+    }];
+    let links = |pose: &ArmPose, out: &mut Vec<Capsule>| {
+        let points = scene.chain(&pose.angles);
+        for pair in points.windows(2) {
+            out.push(Capsule {
+                a: point(pair[0]),
+                b: point(pair[1]),
+                radius: pose.link_radius as f32,
+                color: rgba(pose.color),
+            });
+        }
+        points
+    };
+    if let Some(ghost) = &scene.ghost {
+        links(ghost, &mut capsules);
     }
-    // Trails.
-    for run in session.runs() {
-        let recorder = run.simulation.recorder();
-        let Some(now) = recorder.values(Signal::Time).last() else {
+    for trail in &scene.trails {
+        let segments = trail.points.len().saturating_sub(1).max(1) as f32;
+        let color = rgba(trail.color);
+        for (k, pair) in trail.points.windows(2).enumerate() {
+            let fade = (k + 1) as f32 / segments;
+            capsules.push(Capsule {
+                a: point(pair[0]),
+                b: point(pair[1]),
+                radius: trail.radius as f32,
+                color: [color[0], color[1], color[2], color[3] * fade],
+            });
+        }
+    }
+    let mut joints = Vec::new();
+    for arm in &scene.arms {
+        let points = links(arm, &mut capsules);
+        let color = rgba(arm.color);
+        if arm.joint_radius <= 0.0 {
+            continue;
+        }
+        let Some((tip, inner)) = points.split_last() else {
             continue;
         };
-        let stride =
-            ((TRAIL_SPACING * session.config().simulation.record_rate).round() as usize).max(1);
-        let count = recorder.len();
-        let start = count
-            .saturating_sub((TRAIL_SECONDS * session.config().simulation.record_rate) as usize);
-        let tips: Vec<(f64, [f64; 2])> = (start..count)
-            .step_by(stride)
-            .map(|i| {
-                let q: Vec<f64> = (0..joints)
-                    .map(|j| recorder.value(Signal::Joint(0, j), i))
-                    .collect();
-                (
-                    recorder.value(Signal::Time, i),
-                    *joint_positions(model, &q).last().unwrap(),
-                )
-            })
-            .collect();
-        let color = controller_color(run.kind);
-        for pair in tips.windows(2) {
-            let age = ((now - pair[1].0) / TRAIL_SECONDS).clamp(0.0, 1.0) as f32;
-            capsules.push(Capsule {
-                a: [pair[0].1[0] as f32, pair[0].1[1] as f32],
-                b: [pair[1].1[0] as f32, pair[1].1[1] as f32],
-                radius: 0.006 * reach,
-                color: rgba(color, 0.85 * (1.0 - age)),
+        for &p in inner {
+            joints.push(Capsule {
+                a: point(p),
+                b: point(p),
+                radius: arm.joint_radius as f32,
+                color: [0.82, 0.84, 0.88, color[3]],
             });
         }
-    }
-    // Arms and joints.
-    let mut joint_spheres = Vec::new();
-    for (k, run) in session.runs().iter().enumerate() {
-        let shrink = 1.0 - 0.12 * k as f32;
-        let q = run.simulation.state().q;
-        let color = controller_color(run.kind);
-        let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
-        let points = chain(
-            &q[..joints],
-            link_radius * shrink,
-            rgba(color, alpha),
-            &mut capsules,
-        );
-        for p in &points[..joints] {
-            let p = [p[0] as f32, p[1] as f32];
-            joint_spheres.push(Capsule {
-                a: p,
-                b: p,
-                radius: joint_radius * shrink,
-                color: [0.82, 0.84, 0.88, alpha],
-            });
-        }
-        let tip = points[joints];
-        let tip = [tip[0] as f32, tip[1] as f32];
-        joint_spheres.push(Capsule {
-            a: tip,
-            b: tip,
-            radius: 0.6 * joint_radius * shrink,
-            color: rgba(color, alpha),
+        joints.push(Capsule {
+            a: point(*tip),
+            b: point(*tip),
+            radius: 0.6 * arm.joint_radius as f32,
+            color,
         });
     }
-    capsules.extend(joint_spheres);
+    capsules.extend(joints);
     capsules
 }
 
@@ -337,13 +348,13 @@ impl ArmView {
         rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
     }
 
-    pub fn ui(&mut self, ui: &mut egui::Ui, session: &Session) {
+    pub fn ui(&mut self, ui: &mut egui::Ui, scene: &ArmScene) {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
-        let Some(first) = session.runs().first() else {
+        let reach = scene.reach();
+        if reach <= 0.0 {
             return;
-        };
-        let reach = first.simulation.plant_arm().reach();
+        }
         let ppm = self.points_per_metre(rect, reach);
         if response.dragged() {
             let delta = response.drag_delta();
@@ -382,7 +393,7 @@ impl ArmView {
             ],
             egui::Stroke::new(1.0, egui::Color32::from_gray(50)),
         );
-        let capsules = scene(session);
+        let capsules = capsules(scene);
         if self.gpu {
             let pixels_per_point = ui.ctx().pixels_per_point() as f64;
             let scale = [
@@ -421,24 +432,16 @@ impl ArmView {
                 painter.circle_filled(b, width / 2.0, color);
             }
         }
-        let time = session.time();
-        painter.text(
-            rect.left_top() + egui::vec2(8.0, 6.0),
-            egui::Align2::LEFT_TOP,
-            format!("t = {time:.2} s   ghost: desired pose   drag: pan, scroll: zoom"),
-            egui::FontId::proportional(12.0),
-            egui::Color32::from_gray(170),
-        );
-        let mut y = 24.0;
-        for run in session.runs() {
+        let mut y = 6.0;
+        for (text, color) in &scene.legend {
             painter.text(
                 rect.left_top() + egui::vec2(8.0, y),
                 egui::Align2::LEFT_TOP,
-                run.kind.label(),
+                text,
                 egui::FontId::proportional(12.0),
-                controller_color(run.kind),
+                *color,
             );
-            y += 15.0;
+            y += if y == 6.0 { 18.0 } else { 15.0 };
         }
     }
 }

@@ -2,56 +2,170 @@
 
 use crate::linalg::JointVector;
 
-/// Per-joint signal groups, in column order.
-pub const JOINT_SIGNALS: [(&str, &str); 8] = [
-    ("q", "joint position, rad"),
-    ("qd", "desired position, rad"),
-    ("e", "position error q - qd, rad"),
-    ("de", "velocity error e', rad/s"),
-    ("s", "sliding variable e' + c e, rad/s"),
-    ("tau", "applied torque, N m"),
-    (
-        "d",
-        "true total disturbance relative to the nominal model, N m",
-    ),
-    ("dhat", "observer estimate d_hat, N m"),
-];
+/// A recorded per-joint quantity. [`JointSignal::ALL`] is the recorder's column order, the CSV's
+/// and every view's: add a quantity here (and where [`Sample`] is filled) and it is recorded,
+/// exported and plottable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum JointSignal {
+    Position,
+    Desired,
+    Error,
+    VelocityError,
+    Sliding,
+    Torque,
+    Disturbance,
+    Estimate,
+}
 
-/// Scalar signals after the joint groups.
-pub const SCALAR_SIGNALS: [(&str, &str); 5] = [
-    ("weight_norm", "Euclidean norm of all observer weights"),
-    ("v_tracking", "1/2 s' M(q) s with the true plant's M"),
-    (
-        "lyapunov",
-        "1/2 s' M s + |W|^2 / (2 beta): V with the unknown ideal weights W* taken as 0",
-    ),
-    (
-        "l2_sliding_energy",
-        "J_s = int_0^t |s|^2 dt (L2 laws only; NaN for PD and SMC)",
-    ),
-    (
-        "l2_bound",
-        "B = int_0^t lambda^2 |d|^2 dt + s(0)' M0 s(0), the theorem's bound on J_s (W* = 0, W(0) = 0)",
-    ),
-];
+impl JointSignal {
+    pub const ALL: [JointSignal; 8] = [
+        JointSignal::Position,
+        JointSignal::Desired,
+        JointSignal::Error,
+        JointSignal::VelocityError,
+        JointSignal::Sliding,
+        JointSignal::Torque,
+        JointSignal::Disturbance,
+        JointSignal::Estimate,
+    ];
 
-/// One recorded instant.
+    /// Position in [`JointSignal::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The CSV column prefix (joint numbers follow: `e1`, `e2`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            JointSignal::Position => "q",
+            JointSignal::Desired => "qd",
+            JointSignal::Error => "e",
+            JointSignal::VelocityError => "de",
+            JointSignal::Sliding => "s",
+            JointSignal::Torque => "tau",
+            JointSignal::Disturbance => "d",
+            JointSignal::Estimate => "dhat",
+        }
+    }
+
+    pub const fn description(self) -> &'static str {
+        match self {
+            JointSignal::Position => "joint position, rad",
+            JointSignal::Desired => "desired position, rad",
+            JointSignal::Error => "position error q - qd, rad",
+            JointSignal::VelocityError => "velocity error e', rad/s",
+            JointSignal::Sliding => "sliding variable e' + c e, rad/s",
+            JointSignal::Torque => "applied torque, N m",
+            JointSignal::Disturbance => "true total disturbance relative to the nominal model, N m",
+            JointSignal::Estimate => "observer estimate d_hat, N m",
+        }
+    }
+}
+
+/// A recorded scalar of a run. [`ScalarSignal::ALL`] is the column order after the joints'.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ScalarSignal {
+    WeightNorm,
+    TrackingEnergy,
+    Lyapunov,
+    SlidingEnergy,
+    L2Bound,
+}
+
+impl ScalarSignal {
+    pub const ALL: [ScalarSignal; 5] = [
+        ScalarSignal::WeightNorm,
+        ScalarSignal::TrackingEnergy,
+        ScalarSignal::Lyapunov,
+        ScalarSignal::SlidingEnergy,
+        ScalarSignal::L2Bound,
+    ];
+
+    /// Position in [`ScalarSignal::ALL`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The CSV column name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            ScalarSignal::WeightNorm => "weight_norm",
+            ScalarSignal::TrackingEnergy => "v_tracking",
+            ScalarSignal::Lyapunov => "lyapunov",
+            ScalarSignal::SlidingEnergy => "l2_sliding_energy",
+            ScalarSignal::L2Bound => "l2_bound",
+        }
+    }
+
+    pub const fn description(self) -> &'static str {
+        match self {
+            ScalarSignal::WeightNorm => "Euclidean norm of all observer weights",
+            ScalarSignal::TrackingEnergy => "1/2 s' M(q) s with the true plant's M",
+            ScalarSignal::Lyapunov => {
+                "1/2 s' M s + |W|^2 / (2 beta): V with the unknown ideal weights W* taken as 0"
+            }
+            ScalarSignal::SlidingEnergy => {
+                "J_s = int_0^t |s|^2 dt (L2 laws only; NaN for PD and SMC)"
+            }
+            ScalarSignal::L2Bound => {
+                "B = int_0^t lambda^2 |d|^2 dt + s(0)' M0 s(0), the theorem's bound on J_s (W* = 0, W(0) = 0)"
+            }
+        }
+    }
+}
+
+/// One recorded instant; index it by signal: `sample[JointSignal::Error][j]`.
 #[derive(Debug, Clone, Copy)]
 pub struct Sample {
     pub t: f64,
-    /// In the order of [`JOINT_SIGNALS`].
-    pub joint: [JointVector; 8],
-    /// In the order of [`SCALAR_SIGNALS`].
-    pub scalar: [f64; 5],
+    joint: [JointVector; JointSignal::ALL.len()],
+    scalar: [f64; ScalarSignal::ALL.len()],
+}
+
+impl Sample {
+    /// Time `t`, every signal zero.
+    pub fn at(t: f64) -> Self {
+        Self {
+            t,
+            joint: [[0.0; crate::linalg::MAX_JOINTS]; JointSignal::ALL.len()],
+            scalar: [0.0; ScalarSignal::ALL.len()],
+        }
+    }
+}
+
+impl std::ops::Index<JointSignal> for Sample {
+    type Output = JointVector;
+    fn index(&self, signal: JointSignal) -> &JointVector {
+        &self.joint[signal.index()]
+    }
+}
+
+impl std::ops::IndexMut<JointSignal> for Sample {
+    fn index_mut(&mut self, signal: JointSignal) -> &mut JointVector {
+        &mut self.joint[signal.index()]
+    }
+}
+
+impl std::ops::Index<ScalarSignal> for Sample {
+    type Output = f64;
+    fn index(&self, signal: ScalarSignal) -> &f64 {
+        &self.scalar[signal.index()]
+    }
+}
+
+impl std::ops::IndexMut<ScalarSignal> for Sample {
+    fn index_mut(&mut self, signal: ScalarSignal) -> &mut f64 {
+        &mut self.scalar[signal.index()]
+    }
 }
 
 /// Which column of a recorder.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Signal {
     Time,
-    /// Group index into [`JOINT_SIGNALS`] and joint.
-    Joint(usize, usize),
-    Scalar(usize),
+    /// A per-joint quantity of joint `.1` (0-based).
+    Joint(JointSignal, usize),
+    Scalar(ScalarSignal),
 }
 
 /// A ring buffer of samples, stored by column so that one signal's history is contiguous (the
@@ -69,7 +183,7 @@ pub struct Recorder {
 
 impl Recorder {
     pub fn new(joints: usize, capacity: usize) -> Self {
-        let width = 1 + JOINT_SIGNALS.len() * joints + SCALAR_SIGNALS.len();
+        let width = 1 + JointSignal::ALL.len() * joints + ScalarSignal::ALL.len();
         let capacity = capacity.max(1);
         Self {
             joints,
@@ -113,21 +227,23 @@ impl Recorder {
         };
         let n = self.joints;
         self.columns[0][slot] = sample.t;
-        for (group, values) in sample.joint.iter().enumerate() {
-            for (joint, &value) in values.iter().take(n).enumerate() {
-                self.columns[1 + group * n + joint][slot] = value;
+        for signal in JointSignal::ALL {
+            for (joint, &value) in sample[signal].iter().take(n).enumerate() {
+                let column = self.column(Signal::Joint(signal, joint));
+                self.columns[column][slot] = value;
             }
         }
-        for (k, &value) in sample.scalar.iter().enumerate() {
-            self.columns[1 + JOINT_SIGNALS.len() * n + k][slot] = value;
+        for signal in ScalarSignal::ALL {
+            let column = self.column(Signal::Scalar(signal));
+            self.columns[column][slot] = sample[signal];
         }
     }
 
     fn column(&self, signal: Signal) -> usize {
         match signal {
             Signal::Time => 0,
-            Signal::Joint(group, joint) => 1 + group * self.joints + joint,
-            Signal::Scalar(k) => 1 + JOINT_SIGNALS.len() * self.joints + k,
+            Signal::Joint(signal, joint) => 1 + signal.index() * self.joints + joint,
+            Signal::Scalar(signal) => 1 + JointSignal::ALL.len() * self.joints + signal.index(),
         }
     }
 
@@ -193,10 +309,11 @@ impl Recorder {
     /// Column names: `t`, then `q1 q2 ...`, `qd1 ...`, ..., then the scalars.
     pub fn header(&self) -> Vec<String> {
         let mut names = vec!["t".to_string()];
-        for (group, _) in JOINT_SIGNALS {
+        for signal in JointSignal::ALL {
+            let group = signal.name();
             names.extend((1..=self.joints).map(|j| format!("{group}{j}")));
         }
-        names.extend(SCALAR_SIGNALS.iter().map(|(name, _)| name.to_string()));
+        names.extend(ScalarSignal::ALL.map(|signal| signal.name().to_string()));
         names
     }
 
@@ -223,11 +340,12 @@ mod tests {
     use super::*;
 
     fn sample(t: f64) -> Sample {
-        Sample {
-            t,
-            joint: [[t; 6]; 8],
-            scalar: [t, 0.0, 0.0, 0.0, 0.0],
+        let mut sample = Sample::at(t);
+        for signal in JointSignal::ALL {
+            sample[signal] = [t; 6];
         }
+        sample[ScalarSignal::WeightNorm] = t;
+        sample
     }
 
     #[test]
@@ -239,7 +357,9 @@ mod tests {
         assert_eq!(recorder.len(), 3);
         let times: Vec<f64> = recorder.values(Signal::Time).collect();
         assert_eq!(times, vec![2.0, 3.0, 4.0]);
-        let e2: Vec<f64> = recorder.values(Signal::Joint(2, 1)).collect();
+        let e2: Vec<f64> = recorder
+            .values(Signal::Joint(JointSignal::Error, 1))
+            .collect();
         assert_eq!(e2, vec![2.0, 3.0, 4.0]);
         assert_eq!(
             recorder.values_from(Signal::Time, 1).collect::<Vec<_>>(),

@@ -1,14 +1,19 @@
 //! The fast observer path (one exp per input, separable normalisation, fused passes) must give
 //! the same run as the paper's plain formula (exp per membership function, normalising sum over
 //! every rule, stored basis vector).
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::config::Evaluation;
-use fuzzyarm::control::ControllerKind;
-use fuzzyarm::control::observer::BasisEvaluation;
-use fuzzyarm::sim::{SimulationOptions, run_with};
+use fuzzyarm_core::config::Evaluation;
+use fuzzyarm_core::control::ControllerKind;
+use fuzzyarm_core::control::observer::BasisEvaluation;
+use fuzzyarm_core::sim::{SimulationOptions, run_with};
 
 fn compare(preset: &str, kind: ControllerKind, evaluation: Evaluation, horizon: f64) {
-    let mut config = fuzzyarm::presets::load(preset).unwrap();
+    let mut config = fuzzyarm_core::presets::load(preset).unwrap();
     config.simulation.evaluation = evaluation;
     config.simulation.horizon = horizon;
     let run = |basis| {
@@ -42,7 +47,9 @@ fn compare(preset: &str, kind: ControllerKind, evaluation: Evaluation, horizon: 
     // The observer did something: a run that never adapts would pass trivially.
     let weights = fast
         .recorder
-        .values(fuzzyarm::sim::Signal::Scalar(0))
+        .values(fuzzyarm_core::sim::Signal::Scalar(
+            fuzzyarm_core::sim::ScalarSignal::WeightNorm,
+        ))
         .fold(0.0, f64::max);
     assert!(weights > 1.0, "{kind}: weight norm stayed at {weights}");
 }

@@ -1,12 +1,17 @@
 //! The paper's scenarios, measured. Each assertion states what the model or the physics leads one
 //! to expect, with a tolerance argued from that, not from the measured value.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::config::{Config, Evaluation};
-use fuzzyarm::control::ControllerKind::{self, *};
-use fuzzyarm::sim::{Signal, run};
+use fuzzyarm_core::config::{Config, Evaluation};
+use fuzzyarm_core::control::ControllerKind::{self, *};
+use fuzzyarm_core::sim::{JointSignal, Signal, run};
 
 fn preset(name: &str) -> Config {
-    fuzzyarm::presets::load(name).unwrap()
+    fuzzyarm_core::presets::load(name).unwrap()
 }
 
 fn max_over_joints(values: &[f64]) -> f64 {
@@ -35,10 +40,10 @@ fn proposed_law_without_disturbance_tracks_to_the_papers_precision() {
     // peaks at a (e^{-c t*} - e^{-r t*}) / (r - c), t* = ln(r / c) / (r - c). The fast mode
     // (rate k / lambda_min = 3.7e3 1/s) adds at most |s(0)| / 3.7e3 = 4e-4 rad (4%); q moves by
     // under 0.05 rad over t*, so M0 and C0 change by a few percent: 15% covers both.
-    let arm = fuzzyarm::model::ArmModel::new(&config.arm.links, config.arm.gravity).unwrap();
-    let mut data = fuzzyarm::model::ArmData::new(&arm);
+    let arm = fuzzyarm_core::model::ArmModel::new(&config.arm.links, config.arm.gravity).unwrap();
+    let mut data = fuzzyarm_core::model::ArmData::new(&arm);
     let zero = [0.0; 6];
-    fuzzyarm::model::arm::inverse_dynamics(&arm, &mut data, &zero, &zero, &zero);
+    fuzzyarm_core::model::arm::inverse_dynamics(&arm, &mut data, &zero, &zero, &zero);
     let mass = [
         [data.mass[0][0], data.mass[0][1]],
         [data.mass[1][0], data.mass[1][1]],
@@ -149,10 +154,10 @@ fn the_adaptive_law_learns_a_constant_torque() {
     let from = recorder.first_at_or_after(8.0);
     for (joint, torque) in [(0, 5.0_f64), (1, -3.0_f64)] {
         let d: Vec<f64> = recorder
-            .values_from(Signal::Joint(6, joint), from)
+            .values_from(Signal::Joint(JointSignal::Disturbance, joint), from)
             .collect();
         let d_hat: Vec<f64> = recorder
-            .values_from(Signal::Joint(7, joint), from)
+            .values_from(Signal::Joint(JointSignal::Estimate, joint), from)
             .collect();
         // The true disturbance is the torque itself (no friction, no mismatch).
         assert!(
@@ -246,7 +251,7 @@ fn evaluating_sgn_at_every_stage_hides_part_of_the_chattering() {
 #[test]
 fn the_stability_predictor_gives_the_notes_limits() {
     let mut config = preset("paper-friction");
-    let report = fuzzyarm::sim::Simulation::new(&config, Proposed)
+    let report = fuzzyarm_core::sim::Simulation::new(&config, Proposed)
         .unwrap()
         .stability()
         .clone();
@@ -256,7 +261,7 @@ fn the_stability_predictor_gives_the_notes_limits() {
     assert!((rate / 3.7e3 - 1.0).abs() < 0.01, "rate {rate}");
     assert!((report.step_limit.unwrap() / 5.4e-4 - 1.0).abs() < 0.01);
     config.simulation.evaluation = Evaluation::Continuous;
-    let report = fuzzyarm::sim::Simulation::new(&config, Proposed)
+    let report = fuzzyarm_core::sim::Simulation::new(&config, Proposed)
         .unwrap()
         .stability()
         .clone();
@@ -342,8 +347,12 @@ fn step_sizes_1e4_and_5e4_agree() {
     assert_eq!(fine.recorder.len(), coarse.recorder.len());
     let mut worst: f64 = 0.0;
     for joint in 0..2 {
-        let a = fine.recorder.values(Signal::Joint(2, joint));
-        let b = coarse.recorder.values(Signal::Joint(2, joint));
+        let a = fine
+            .recorder
+            .values(Signal::Joint(JointSignal::Error, joint));
+        let b = coarse
+            .recorder
+            .values(Signal::Joint(JointSignal::Error, joint));
         worst = a.zip(b).map(|(x, y)| (x - y).abs()).fold(worst, f64::max);
     }
     // "About 2e-4": allow up to twice that.

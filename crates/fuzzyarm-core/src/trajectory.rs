@@ -1,5 +1,6 @@
 //! Reference trajectories per joint, each with analytic qd, qd', qd''.
 
+use crate::check::{ANGLE, Checker, Range, TIME};
 use crate::linalg::{JointVector, ZERO_VECTOR};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -10,27 +11,48 @@ use serde::{Deserialize, Serialize};
 pub enum JointTrajectory {
     /// `offset + amplitude * sin(angular_frequency * t + phase)` (paper: sin t).
     Sine {
+        /// rad
+        #[schemars(transform = JointTrajectory::AMPLITUDE.schema())]
         amplitude: f64,
         /// rad/s
+        #[schemars(transform = JointTrajectory::ANGULAR_FREQUENCY.schema())]
         angular_frequency: f64,
+        /// rad
         #[serde(default)]
+        #[schemars(transform = ANGLE.schema())]
         phase: f64,
+        /// rad
         #[serde(default)]
+        #[schemars(transform = ANGLE.schema())]
         offset: f64,
     },
     /// `initial` before `time`, `target` from then on (velocity and acceleration zero).
     Step {
+        /// rad
         #[serde(default)]
+        #[schemars(transform = ANGLE.schema())]
         initial: f64,
+        /// rad
+        #[schemars(transform = ANGLE.schema())]
         target: f64,
+        /// s
+        #[schemars(transform = TIME.schema())]
         time: f64,
     },
     /// Minimum-jerk move from `start` to `goal` over `[start_time, start_time + duration]`.
     MinimumJerk {
+        /// rad
+        #[schemars(transform = ANGLE.schema())]
         start: f64,
+        /// rad
+        #[schemars(transform = ANGLE.schema())]
         goal: f64,
+        /// s
         #[serde(default)]
+        #[schemars(transform = TIME.schema())]
         start_time: f64,
+        /// s
+        #[schemars(transform = JointTrajectory::DURATION.schema())]
         duration: f64,
     },
 }
@@ -44,6 +66,50 @@ pub struct Reference {
 }
 
 impl JointTrajectory {
+    pub const AMPLITUDE: Range = Range::non_negative(100.0);
+    pub const ANGULAR_FREQUENCY: Range = Range::non_negative(1e4);
+    pub const DURATION: Range = Range::positive(1e6);
+
+    pub fn check(&self, check: &mut Checker) {
+        match *self {
+            JointTrajectory::Sine {
+                amplitude,
+                angular_frequency,
+                phase,
+                offset,
+            } => {
+                check.range("amplitude", amplitude, Self::AMPLITUDE);
+                check.range(
+                    "angular_frequency",
+                    angular_frequency,
+                    Self::ANGULAR_FREQUENCY,
+                );
+                check.range("phase", phase, ANGLE);
+                check.range("offset", offset, ANGLE);
+            }
+            JointTrajectory::Step {
+                initial,
+                target,
+                time,
+            } => {
+                check.range("initial", initial, ANGLE);
+                check.range("target", target, ANGLE);
+                check.range("time", time, TIME);
+            }
+            JointTrajectory::MinimumJerk {
+                start,
+                goal,
+                start_time,
+                duration,
+            } => {
+                check.range("start", start, ANGLE);
+                check.range("goal", goal, ANGLE);
+                check.range("start_time", start_time, TIME);
+                check.range("duration", duration, Self::DURATION);
+            }
+        }
+    }
+
     pub fn at(&self, t: f64) -> Reference {
         match *self {
             JointTrajectory::Sine {

@@ -5,6 +5,7 @@
 //! `d = friction + external + (M - M0) q'' + (C - C0) q' + (G - G0)`,
 //! where the last three terms are the "model parameter perturbation" of the paper.
 
+use crate::check::{Checker, Range};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmError, ArmModel, LinkParameters};
 use schemars::JsonSchema;
@@ -15,11 +16,25 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields, default)]
 pub struct PlantParameters {
     /// Factor on every link's mass and inertia in the true plant (1 = no mismatch).
+    #[schemars(transform = PlantParameters::MASS_SCALE.schema())]
     pub mass_scale: f64,
     /// Point mass at the tip of the last link in the true plant, kg.
+    #[schemars(transform = PlantParameters::PAYLOAD_MASS.schema())]
     pub payload_mass: f64,
     pub friction: FrictionParameters,
     pub external: ExternalTorque,
+}
+
+impl PlantParameters {
+    pub const MASS_SCALE: Range = Range::closed(0.1, 10.0);
+    pub const PAYLOAD_MASS: Range = Range::non_negative(1e4);
+
+    pub fn check(&self, joints: usize, check: &mut Checker) {
+        check.range("mass_scale", self.mass_scale, Self::MASS_SCALE);
+        check.range("payload_mass", self.payload_mass, Self::PAYLOAD_MASS);
+        check.field("friction", |check| self.friction.check(check));
+        check.field("external", |check| self.external.check(joints, check));
+    }
 }
 
 impl Default for PlantParameters {
@@ -38,11 +53,26 @@ impl Default for PlantParameters {
 #[serde(deny_unknown_fields, default)]
 pub struct FrictionParameters {
     /// Coulomb friction amplitude, N m.
+    #[schemars(transform = FrictionParameters::COULOMB.schema())]
     pub coulomb: f64,
     /// 0 for the exact sgn(q'); otherwise sgn is replaced by tanh(q' / smoothing), rad/s.
+    #[schemars(transform = FrictionParameters::SMOOTHING.schema())]
     pub smoothing: f64,
     /// Viscous friction coefficient, N m s/rad.
+    #[schemars(transform = FrictionParameters::VISCOUS.schema())]
     pub viscous: f64,
+}
+
+impl FrictionParameters {
+    pub const COULOMB: Range = Range::non_negative(1e4);
+    pub const SMOOTHING: Range = Range::non_negative(100.0);
+    pub const VISCOUS: Range = Range::non_negative(1e4);
+
+    pub fn check(&self, check: &mut Checker) {
+        check.range("coulomb", self.coulomb, Self::COULOMB);
+        check.range("smoothing", self.smoothing, Self::SMOOTHING);
+        check.range("viscous", self.viscous, Self::VISCOUS);
+    }
 }
 
 /// External disturbance torque per joint, entering `d` on the left of Eq. 1.
@@ -52,12 +82,51 @@ pub enum ExternalTorque {
     #[default]
     None,
     /// `torque` from `start_time` on.
-    Step { start_time: f64, torque: Vec<f64> },
+    Step {
+        /// s
+        #[schemars(transform = ExternalTorque::TIME.schema())]
+        start_time: f64,
+        /// N m, one per joint.
+        #[schemars(transform = ExternalTorque::TORQUE.schema())]
+        torque: Vec<f64>,
+    },
     /// `amplitude * sin(angular_frequency * t)`.
     Sine {
+        /// N m, one per joint.
+        #[schemars(transform = ExternalTorque::TORQUE.schema())]
         amplitude: Vec<f64>,
+        /// rad/s
+        #[schemars(transform = ExternalTorque::ANGULAR_FREQUENCY.schema())]
         angular_frequency: f64,
     },
+}
+
+impl ExternalTorque {
+    /// Largest external torque, N m.
+    pub const TORQUE: Range = Range::symmetric(1e6);
+    pub const TIME: Range = Range::non_negative(1e6);
+    pub const ANGULAR_FREQUENCY: Range = Range::non_negative(1e5);
+
+    pub fn check(&self, joints: usize, check: &mut Checker) {
+        match self {
+            ExternalTorque::None => {}
+            ExternalTorque::Step { start_time, torque } => {
+                check.range("start_time", *start_time, Self::TIME);
+                check.joint_values("torque", torque, joints, Self::TORQUE);
+            }
+            ExternalTorque::Sine {
+                amplitude,
+                angular_frequency,
+            } => {
+                check.range(
+                    "angular_frequency",
+                    *angular_frequency,
+                    Self::ANGULAR_FREQUENCY,
+                );
+                check.joint_values("amplitude", amplitude, joints, Self::TORQUE);
+            }
+        }
+    }
 }
 
 /// The true plant: its own arm model and the disturbance torques.

@@ -1,7 +1,12 @@
 //! Physics invariants of the arm on random arms and states (proptest).
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::linalg::{JointMatrix, JointVector, ZERO_VECTOR, smallest_eigenvalue};
-use fuzzyarm::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use fuzzyarm_core::linalg::{JointMatrix, JointVector, ZERO_VECTOR, smallest_eigenvalue};
+use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, LinkParameters};
 use proptest::prelude::*;
 
 fn link() -> impl Strategy<Value = LinkParameters> {
@@ -27,8 +32,8 @@ fn arm_and_state() -> impl Strategy<Value = (ArmModel, JointVector, JointVector)
             .prop_map(|(links, gravity, q, dq)| {
                 (
                     ArmModel::new(&links, gravity).unwrap(),
-                    fuzzyarm::linalg::vector_from_slice(&q),
-                    fuzzyarm::linalg::vector_from_slice(&dq),
+                    fuzzyarm_core::linalg::vector_from_slice(&q),
+                    fuzzyarm_core::linalg::vector_from_slice(&dq),
                 )
             })
     })

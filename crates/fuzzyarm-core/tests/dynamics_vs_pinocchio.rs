@@ -1,7 +1,12 @@
 //! The arm's dynamics against Pinocchio (fixtures written by scripts/pinocchio_fixtures.py).
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::linalg::{JointVector, vector_from_slice};
-use fuzzyarm::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use fuzzyarm_core::linalg::{JointVector, vector_from_slice};
+use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, LinkParameters};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -49,7 +54,7 @@ fn check(file: &str) {
     .unwrap();
     let fixture: Fixture = serde_json::from_str(&text).unwrap();
     // The fixture must be of the arm the preset ships (same parameters), or it proves nothing.
-    let preset = fuzzyarm::presets::load(&fixture.preset).unwrap();
+    let preset = fuzzyarm_core::presets::load(&fixture.preset).unwrap();
     assert_eq!(
         preset.arm.links, fixture.arm.links,
         "fixture arm differs from preset {}",

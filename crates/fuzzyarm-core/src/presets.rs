@@ -6,19 +6,19 @@ use crate::config::{Config, ConfigError};
 pub const PRESETS: &[(&str, &str)] = &[
     (
         "paper-friction",
-        include_str!("../assets/presets/paper-friction.json"),
+        include_str!("../../../assets/presets/paper-friction.json"),
     ),
     (
         "paper-nominal",
-        include_str!("../assets/presets/paper-nominal.json"),
+        include_str!("../../../assets/presets/paper-nominal.json"),
     ),
     (
         "paper-mismatch",
-        include_str!("../assets/presets/paper-mismatch.json"),
+        include_str!("../../../assets/presets/paper-mismatch.json"),
     ),
     (
         "three-link",
-        include_str!("../assets/presets/three-link.json"),
+        include_str!("../../../assets/presets/three-link.json"),
     ),
 ];
 

@@ -14,6 +14,7 @@
 //! Algorithms follow Pinocchio's split: a read-only [`ArmModel`] and a mutable [`ArmData`]
 //! workspace, so evaluating the dynamics allocates nothing.
 
+use crate::check::{Checker, FieldError, Range};
 use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
     cholesky_solve_n, mat_vec,
@@ -27,16 +28,81 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct LinkParameters {
     /// Mass, kg.
+    #[schemars(transform = LinkParameters::MASS.schema())]
     pub mass: f64,
     /// Length from this joint to the next, m.
+    #[schemars(transform = LinkParameters::LENGTH.schema())]
     pub length: f64,
-    /// Distance from this joint to the link's centre of mass along the link, m.
+    /// Distance from this joint to the link's centre of mass along the link, m; in [0, length].
+    #[schemars(transform = LinkParameters::LENGTH_OR_ZERO.schema())]
     pub com: f64,
     /// Moment of inertia about the centre of mass (z axis), kg m^2.
+    #[schemars(transform = LinkParameters::INERTIA.schema())]
     pub inertia: f64,
 }
 
 impl LinkParameters {
+    /// A document's ranges: beyond any arm the app is for, they are typing errors.
+    pub const MASS: Range = Range::positive(1e4);
+    pub const LENGTH: Range = Range::positive(100.0);
+    const LENGTH_OR_ZERO: Range = Range::non_negative(100.0);
+    pub const INERTIA: Range = Range::non_negative(1e6);
+
+    /// The document's ranges, then what the dynamics need ([`LinkParameters::check_physics`]).
+    pub fn check(&self, check: &mut Checker) {
+        let before = check.error_count();
+        check.range("mass", self.mass, Self::MASS);
+        check.range("length", self.length, Self::LENGTH);
+        check.range("inertia", self.inertia, Self::INERTIA);
+        check.range("com", self.com, Self::LENGTH_OR_ZERO);
+        if check.error_count() == before {
+            self.check_physics(check);
+        }
+    }
+
+    /// What the dynamics need, whatever the size: positive mass and length, the centre of mass
+    /// on the link, and inertia about the joint. The true plant's scaled links are checked by
+    /// this alone.
+    pub fn check_physics(&self, check: &mut Checker) {
+        let finite = [self.mass, self.length, self.com, self.inertia]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            check.fail("", "parameters must be finite");
+        } else if self.mass <= 0.0 {
+            check.fail("mass", format!("must be > 0, got {}", self.mass));
+        } else if self.length <= 0.0 {
+            check.fail("length", format!("must be > 0, got {}", self.length));
+        } else if self.inertia < 0.0 {
+            check.fail("inertia", format!("must be >= 0, got {}", self.inertia));
+        } else if self.com < 0.0 || self.com > self.length {
+            check.fail(
+                "com",
+                format!("must be in [0, length = {}], got {}", self.length, self.com),
+            );
+        } else if self.inertia + self.mass * self.com * self.com <= 0.0 {
+            check.fail(
+                "inertia",
+                "inertia + mass * com^2 must be > 0 (the link needs inertia about its joint)",
+            );
+        }
+    }
+
+    /// 1 to [`MAX_JOINTS`] links, each checked by `check_link` (`check` or `check_physics`).
+    pub fn check_chain(
+        links: &[LinkParameters],
+        check: &mut Checker,
+        check_link: fn(&LinkParameters, &mut Checker),
+    ) {
+        let n = links.len();
+        if n == 0 || n > MAX_JOINTS {
+            check.fail("", format!("must have 1 to {MAX_JOINTS} links, got {n}"));
+        }
+        for (i, link) in links.iter().enumerate() {
+            check.index(i, |check| check_link(link, check));
+        }
+    }
+
     /// A uniform rod: centre of mass at mid-length, inertia m l^2 / 12.
     pub fn uniform_rod(mass: f64, length: f64) -> Self {
         Self {
@@ -79,43 +145,18 @@ pub struct ArmModel {
     gravity_coefficients: JointVector,
 }
 
-/// Why an arm could not be built.
+/// Why an arm could not be built: every problem of its links.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ArmError {
-    #[error("an arm needs 1 to {MAX_JOINTS} links, got {0}")]
-    LinkCount(usize),
-    #[error("link {index}: {message}")]
-    Link { index: usize, message: String },
-}
+#[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
+pub struct ArmError(pub Vec<FieldError>);
 
 impl ArmModel {
     /// Builds the model; `gravity` is the magnitude of gravity along -y (m/s^2).
     pub fn new(links: &[LinkParameters], gravity: f64) -> Result<Self, ArmError> {
+        let mut check = Checker::at("links");
+        LinkParameters::check_chain(links, &mut check, LinkParameters::check_physics);
+        check.finish().map_err(ArmError)?;
         let n = links.len();
-        if n == 0 || n > MAX_JOINTS {
-            return Err(ArmError::LinkCount(n));
-        }
-        for (index, link) in links.iter().enumerate() {
-            let finite = [link.mass, link.length, link.com, link.inertia]
-                .iter()
-                .all(|v| v.is_finite());
-            let message = if !finite {
-                Some("parameters must be finite".to_string())
-            } else if link.mass <= 0.0 {
-                Some(format!("mass must be > 0, got {}", link.mass))
-            } else if link.length <= 0.0 {
-                Some(format!("length must be > 0, got {}", link.length))
-            } else if link.inertia < 0.0 {
-                Some(format!("inertia must be >= 0, got {}", link.inertia))
-            } else if link.inertia + link.mass * link.com * link.com <= 0.0 {
-                Some("inertia about the joint (inertia + mass com^2) must be > 0".to_string())
-            } else {
-                None
-            };
-            if let Some(message) = message {
-                return Err(ArmError::Link { index, message });
-            }
-        }
 
         let mut mass_constant = ZERO_MATRIX;
         let mut pairs = Vec::with_capacity(n * (n - 1) / 2);
@@ -506,15 +547,14 @@ mod tests {
 
     #[test]
     fn rejects_bad_links() {
-        assert_eq!(ArmModel::new(&[], 1.0), Err(ArmError::LinkCount(0)));
+        let error = ArmModel::new(&[], 1.0).unwrap_err();
+        assert_eq!(error.to_string(), "links: must have 1 to 6 links, got 0");
         let bad = LinkParameters {
             mass: -1.0,
             ..LinkParameters::uniform_rod(1.0, 1.0)
         };
-        assert!(matches!(
-            ArmModel::new(&[bad], 1.0),
-            Err(ArmError::Link { index: 0, .. })
-        ));
+        let error = ArmModel::new(&[bad], 1.0).unwrap_err();
+        assert_eq!(error.0[0].path, "links[0].mass");
     }
 
     #[test]

@@ -12,7 +12,8 @@
 //! vector is never stored (the conventional observer keeps only the `m^(2n-2)` products of its
 //! leading inputs and the `m^2` products of the last two).
 
-use crate::fuzzy::{self, MAX_MEMBERSHIPS, MembershipGrid, RULE_LIMIT};
+use crate::check::{ANGLE, Checker, FieldError, Range, SPEED};
+use crate::fuzzy::{self, MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, MembershipGrid, RULE_LIMIT};
 use crate::linalg::{JointVector, MAX_JOINTS};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -33,21 +34,28 @@ pub enum ObserverInputs {
 #[serde(deny_unknown_fields)]
 pub struct ObserverParameters {
     /// Adaptation gain beta of Eq. 13 (0 freezes the weights).
+    #[schemars(transform = ObserverParameters::BETA.schema())]
     pub beta: f64,
-    /// Membership functions per input, 2..=9.
+    /// Membership functions per input.
+    #[schemars(range(min = MIN_MEMBERSHIPS, max = MAX_MEMBERSHIPS))]
     pub memberships: usize,
     #[serde(default)]
     pub inputs: ObserverInputs,
     /// Span of the membership centres for e, rad.
+    #[schemars(transform = ANGLE.schema())]
     pub error_span: [f64; 2],
     /// Span for s, rad/s.
+    #[schemars(transform = SPEED.schema())]
     pub sliding_span: [f64; 2],
     /// Span for q (state inputs), rad.
+    #[schemars(transform = ANGLE.schema())]
     pub position_span: [f64; 2],
     /// Span for q' (state inputs), rad/s.
+    #[schemars(transform = SPEED.schema())]
     pub velocity_span: [f64; 2],
     /// Gaussian width as a multiple of the centre spacing (default 1: width = spacing).
     #[serde(default = "one")]
+    #[schemars(transform = ObserverParameters::WIDTH_FACTOR.schema())]
     pub width_factor: f64,
 }
 
@@ -56,6 +64,47 @@ fn one() -> f64 {
 }
 
 impl ObserverParameters {
+    pub const BETA: Range = Range::non_negative(1e9);
+    pub const WIDTH_FACTOR: Range = Range::positive(100.0);
+
+    /// Every field; every span too, the unused pair as well, so switching the inputs cannot
+    /// reach an invalid one.
+    pub fn check(&self, check: &mut Checker) {
+        check.range("beta", self.beta, Self::BETA);
+        self.check_memberships(check);
+        check.span("error_span", self.error_span, ANGLE);
+        check.span("sliding_span", self.sliding_span, SPEED);
+        check.span("position_span", self.position_span, ANGLE);
+        check.span("velocity_span", self.velocity_span, SPEED);
+        check.range("width_factor", self.width_factor, Self::WIDTH_FACTOR);
+    }
+
+    fn check_memberships(&self, check: &mut Checker) {
+        let m = self.memberships;
+        if !(MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS).contains(&m) {
+            check.fail(
+                "memberships",
+                format!("must be in {MIN_MEMBERSHIPS}..={MAX_MEMBERSHIPS}, got {m}"),
+            );
+        }
+    }
+
+    /// The conventional observer's `m^(2n)` rules within [`RULE_LIMIT`].
+    pub fn check_conventional_rules(&self, joints: usize, check: &mut Checker) {
+        let m = self.memberships;
+        match self.conventional_rules(joints) {
+            Some(rules) if rules <= RULE_LIMIT => {}
+            rules => check.fail(
+                "memberships",
+                format!(
+                    "the conventional observer needs m^(2n) = {m}^{} = {} rules, above the limit of {RULE_LIMIT}; use fewer membership functions or drop the conventional controller",
+                    2 * joints,
+                    rules.map_or("more than 2^64".to_string(), |r| r.to_string())
+                ),
+            ),
+        }
+    }
+
     fn spans(&self) -> ([f64; 2], [f64; 2]) {
         match self.inputs {
             ObserverInputs::ErrorAndSliding => (self.error_span, self.sliding_span),
@@ -82,19 +131,10 @@ pub enum BasisEvaluation {
     Reference,
 }
 
+/// Why an observer could not be built: its membership count, or its rule count.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ObserverError {
-    #[error(
-        "control.observer.memberships: the conventional observer needs m^(2n) = {memberships}^{inputs} = {rules} rules, above the limit of {RULE_LIMIT}; use fewer membership functions"
-    )]
-    RuleLimit {
-        memberships: usize,
-        inputs: usize,
-        rules: String,
-    },
-    #[error("control.observer.memberships: must be in {min}..={max}, got {got}", min = fuzzy::MIN_MEMBERSHIPS, max = MAX_MEMBERSHIPS)]
-    Memberships { got: usize },
-}
+#[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
+pub struct ObserverError(pub Vec<FieldError>);
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Structure {
@@ -102,17 +142,51 @@ pub enum Structure {
     Conventional,
 }
 
-/// One fused pass's update rule, per joint.
+/// The adaptive law, Eq. 13: the rate of one rule's weight, `w' = -beta s_i phi`, for joint
+/// `i`'s sliding variable `s_i` and the rule's basis value `phi`. Every pass calls it, the fused
+/// fast path and the plain reference alike: changing the law is this one edit, and
+/// `tests/fast_path.rs` still compares two independent integrations of it.
+#[inline(always)]
+pub fn weight_rate(beta: f64, s_i: f64, phi: f64) -> f64 {
+    -beta * s_i * phi
+}
+
+/// One fused pass's update of a joint's weights, each integrating [`weight_rate`].
 #[derive(Clone, Copy)]
 enum Pass {
-    /// Sampled: `w -= rate * phi` with `rate = beta * period * s_i`.
-    Sampled { rate: f64 },
-    /// RK4 stage 0 at the step's weights: `k = slope * phi`, `slope = -beta s_i`.
-    First { slope: f64 },
+    /// Sampled: after the estimate, one explicit step over the control period, `w += period w'`.
+    Sampled { beta: f64, s: f64, period: f64 },
+    /// RK4 stage 0 at the step's weights: `k0 = w'`.
+    First { beta: f64, s: f64 },
     /// RK4 stages 1 and 2 at `w + alpha k_prev`.
-    Middle { slope: f64, alpha: f64 },
+    Middle { beta: f64, s: f64, alpha: f64 },
     /// RK4 stage 3 at `w + dt k_prev`, then `w += dt/6 (k0 + 2 k1 + 2 k2 + k3)`.
-    Last { slope: f64, alpha: f64, sixth: f64 },
+    Last {
+        beta: f64,
+        s: f64,
+        alpha: f64,
+        sixth: f64,
+    },
+}
+
+impl Pass {
+    fn new(update: super::WeightUpdate, beta: f64, s: f64) -> Self {
+        match update {
+            super::WeightUpdate::Sampled { period } => Pass::Sampled { beta, s, period },
+            super::WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { beta, s },
+            super::WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
+                beta,
+                s,
+                alpha: 0.5 * dt,
+            },
+            super::WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
+                beta,
+                s,
+                alpha: dt,
+                sixth: dt / 6.0,
+            },
+        }
+    }
 }
 
 /// The fused kernel on one contiguous chunk of rules whose basis values are `prefix * tail[r]`.
@@ -129,47 +203,45 @@ fn fused_chunk(
 ) -> f64 {
     let mut estimate = 0.0;
     match pass {
-        Pass::Sampled { rate } => {
-            let rate = rate * prefix;
+        Pass::Sampled { beta, s, period } => {
             for (w, &t) in weights.iter_mut().zip(tail) {
                 estimate += *w * t;
-                *w -= rate * t;
+                *w += period * weight_rate(beta, s, prefix * t);
             }
-            estimate * prefix
+            return estimate * prefix;
         }
-        Pass::First { slope } => {
+        Pass::First { beta, s } => {
             for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
                 estimate += w * phi;
-                let slope_now = slope * phi;
-                *k = slope_now;
-                *acc = slope_now;
+                let rate = weight_rate(beta, s, phi);
+                *k = rate;
+                *acc = rate;
             }
-            estimate
         }
-        Pass::Middle { slope, alpha } => {
+        Pass::Middle { beta, s, alpha } => {
             for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
                 estimate += (w + alpha * *k) * phi;
-                let slope_now = slope * phi;
-                *k = slope_now;
-                *acc += 2.0 * slope_now;
+                let rate = weight_rate(beta, s, phi);
+                *k = rate;
+                *acc += 2.0 * rate;
             }
-            estimate
         }
         Pass::Last {
-            slope,
+            beta,
+            s,
             alpha,
             sixth,
         } => {
             for (((w, k), acc), &t) in weights.iter_mut().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
                 estimate += (*w + alpha * *k) * phi;
-                *w += sixth * (*acc + slope * phi);
+                *w += sixth * (*acc + weight_rate(beta, s, phi));
             }
-            estimate
         }
     }
+    estimate
 }
 
 /// Calls `$f::<M>(args)` with the compile-time `M` equal to the membership count (2..=9), so
@@ -266,7 +338,9 @@ pub struct FuzzyObserver {
     /// Basis products of a joint's two inputs (`m^2`).
     tail: [f64; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
     basis: BasisEvaluation,
+    /// The reference path's basis vector and RK4 stage rates (empty on the fast path).
     reference_basis: Vec<f64>,
+    reference_stages: Vec<[f64; 4]>,
 }
 
 impl FuzzyObserver {
@@ -276,22 +350,17 @@ impl FuzzyObserver {
         parameters: &ObserverParameters,
         basis: BasisEvaluation,
     ) -> Result<Self, ObserverError> {
-        let m = parameters.memberships;
-        if !(fuzzy::MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS).contains(&m) {
-            return Err(ObserverError::Memberships { got: m });
+        let mut check = Checker::at("control.observer");
+        parameters.check_memberships(&mut check);
+        if structure == Structure::Conventional && check.is_clean() {
+            parameters.check_conventional_rules(joints, &mut check);
         }
+        check.finish().map_err(ObserverError)?;
+        let m = parameters.memberships;
         let rules = match structure {
             Structure::PerJoint => m * m,
-            Structure::Conventional => match parameters.conventional_rules(joints) {
-                Some(rules) if rules <= RULE_LIMIT => rules,
-                other => {
-                    return Err(ObserverError::RuleLimit {
-                        memberships: m,
-                        inputs: 2 * joints,
-                        rules: other.map_or("more than 2^64".into(), |r| r.to_string()),
-                    });
-                }
-            },
+            // Checked just above to be within the limit.
+            Structure::Conventional => parameters.conventional_rules(joints).unwrap_or(0),
         };
         let (first, second) = parameters.spans();
         let grids = [
@@ -318,6 +387,7 @@ impl FuzzyObserver {
             tail: [0.0; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
             basis,
             reference_basis: Vec::new(),
+            reference_stages: Vec::new(),
         })
     }
 
@@ -346,6 +416,7 @@ impl FuzzyObserver {
         self.weights.fill(0.0);
         self.stage_slope.fill(0.0);
         self.stage_sum.fill(0.0);
+        self.reference_stages.fill([0.0; 4]);
     }
 
     pub fn weights(&self) -> &[f64] {
@@ -367,24 +438,10 @@ impl FuzzyObserver {
         out: &mut JointVector,
     ) {
         let beta = self.beta;
-        let pass_for = |s_i: f64| match update {
-            super::WeightUpdate::Sampled { period } => Pass::Sampled {
-                rate: beta * period * s_i,
-            },
-            super::WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { slope: -beta * s_i },
-            super::WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
-                slope: -beta * s_i,
-                alpha: 0.5 * dt,
-            },
-            super::WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
-                slope: -beta * s_i,
-                alpha: dt,
-                sixth: dt / 6.0,
-            },
-        };
+        let pass_for = |s_i: f64| Pass::new(update, beta, s_i);
         let (n, m) = (self.joints, self.memberships);
         if self.basis == BasisEvaluation::Reference {
-            self.estimate_reference(first, second, s, &pass_for, out);
+            self.estimate_reference(first, second, s, update, out);
             return;
         }
         // Relative memberships of every input; one reciprocal per joint (per-joint structure)
@@ -435,17 +492,21 @@ impl FuzzyObserver {
     }
 
     /// The paper's plain formula: one exp per membership function and the full normalising sum
-    /// over every rule (allocates; for testing the fast path).
+    /// over every rule, a stored basis vector, and the weights integrated by a plain explicit
+    /// step or a textbook RK4 that keeps its four stage rates (allocates; checks the fast path).
     fn estimate_reference(
         &mut self,
         first: &JointVector,
         second: &JointVector,
         s: &JointVector,
-        pass_for: &dyn Fn(f64) -> Pass,
+        update: super::WeightUpdate,
         out: &mut JointVector,
     ) {
-        let (n, rules) = (self.joints, self.rules);
+        let (n, rules, beta) = (self.joints, self.rules, self.beta);
         let mut phi = std::mem::take(&mut self.reference_basis);
+        if self.reference_stages.len() != self.weights.len() {
+            self.reference_stages = vec![[0.0; 4]; self.weights.len()];
+        }
         if self.structure == Structure::Conventional {
             let grids: Vec<MembershipGrid> =
                 (0..2 * n).map(|k| self.grids[k % 2].clone()).collect();
@@ -457,14 +518,38 @@ impl FuzzyObserver {
                 fuzzy::reference_basis(&self.grids, &[first[i], second[i]], &mut phi);
             }
             let range = i * rules..(i + 1) * rules;
-            out[i] = fused_chunk(
-                1.0,
-                &phi,
-                &mut self.weights[range.clone()],
-                &mut self.stage_slope[range.clone()],
-                &mut self.stage_sum[range],
-                pass_for(s[i]),
-            );
+            let weights = &mut self.weights[range.clone()];
+            let stages = &mut self.reference_stages[range];
+            out[i] = match update {
+                super::WeightUpdate::Sampled { period } => {
+                    let estimate = weights.iter().zip(&phi).map(|(w, p)| w * p).sum();
+                    for (w, &p) in weights.iter_mut().zip(&phi) {
+                        *w += period * weight_rate(beta, s[i], p);
+                    }
+                    estimate
+                }
+                super::WeightUpdate::Rk4Stage { stage, dt } => {
+                    // The stage's weights: w, w + dt/2 k0, w + dt/2 k1, w + dt k2.
+                    let offset = |k: &[f64; 4]| match stage {
+                        0 => 0.0,
+                        1 | 2 => 0.5 * dt * k[stage - 1],
+                        _ => dt * k[2],
+                    };
+                    let estimate = weights
+                        .iter()
+                        .zip(stages.iter())
+                        .zip(&phi)
+                        .map(|((w, k), p)| (w + offset(k)) * p)
+                        .sum();
+                    for ((w, k), &p) in weights.iter_mut().zip(stages.iter_mut()).zip(&phi) {
+                        k[stage.min(3)] = weight_rate(beta, s[i], p);
+                        if stage >= 3 {
+                            *w += dt / 6.0 * (k[0] + 2.0 * k[1] + 2.0 * k[2] + k[3]);
+                        }
+                    }
+                    estimate
+                }
+            };
         }
         self.reference_basis = phi;
     }

@@ -1,9 +1,11 @@
 //! Fixed-step simulation, recording and the step-size predictor.
 pub mod recorder;
+pub mod restart;
 pub mod simulation;
 pub mod stability;
 
-pub use recorder::{Recorder, Sample, Signal};
+pub use recorder::{JointSignal, Recorder, Sample, ScalarSignal, Signal};
+pub use restart::{RestartReason, needs_restart, restart_reasons};
 pub use simulation::{
     BuildError, Divergence, RunOutput, Simulation, SimulationOptions, State, Status, run, run_with,
 };

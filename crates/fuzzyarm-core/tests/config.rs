@@ -1,14 +1,19 @@
 //! The configuration document: round trips, validation with field paths, schema, presets.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::config::{Config, ConfigError};
+use fuzzyarm_core::config::{Config, ConfigError};
 
 fn preset_text(name: &str) -> &'static str {
-    fuzzyarm::presets::text(name).unwrap()
+    fuzzyarm_core::presets::text(name).unwrap()
 }
 
 #[test]
 fn shipped_presets_are_valid_canonical_and_round_trip_byte_for_byte() {
-    for name in fuzzyarm::presets::names() {
+    for name in fuzzyarm_core::presets::names() {
         let text = preset_text(name);
         let config = Config::from_json(text).unwrap();
         assert_eq!(config.name, name);
@@ -84,7 +89,7 @@ fn the_conventional_rule_limit_is_enforced_with_an_error() {
     // Without the conventional controller the same membership count is fine (7^2 per joint).
     config
         .controllers
-        .retain(|k| *k != fuzzyarm::ControllerKind::Conventional);
+        .retain(|k| *k != fuzzyarm_core::ControllerKind::Conventional);
     config.validate().unwrap();
     // 5 on 3 joints is 15 625 rules: allowed.
     let mut config = Config::from_json(preset_text("three-link")).unwrap();
@@ -123,7 +128,7 @@ fn overrides_set_nested_fields_and_reject_bad_ones_without_change() {
     assert_eq!(changed.control.pd.kp, vec![50.0, 60.0]);
     let changed = config.with_override("trajectory[1].amplitude=0.5").unwrap();
     assert!(
-        matches!(changed.trajectory[1], fuzzyarm::trajectory::JointTrajectory::Sine { amplitude, .. } if amplitude == 0.5)
+        matches!(changed.trajectory[1], fuzzyarm_core::trajectory::JointTrajectory::Sine { amplitude, .. } if amplitude == 0.5)
     );
     assert!(
         config
@@ -220,7 +225,7 @@ fn spans_unused_by_the_current_inputs_are_checked_too() {
     let base = Config::from_json(preset_text("paper-friction")).unwrap();
     assert_eq!(
         base.control.observer.inputs,
-        fuzzyarm::control::ObserverInputs::ErrorAndSliding
+        fuzzyarm_core::control::ObserverInputs::ErrorAndSliding
     );
     for path in [
         "control.observer.position_span",
@@ -241,7 +246,7 @@ fn spans_unused_by_the_current_inputs_are_checked_too() {
 
 #[test]
 fn shipped_schema_is_up_to_date() {
-    let shipped = include_str!("../assets/config.schema.json");
+    let shipped = include_str!("../../../assets/config.schema.json");
     assert_eq!(
         shipped,
         Config::json_schema(),
@@ -262,5 +267,45 @@ fn shipped_schema_is_up_to_date() {
             schema["properties"].get(field).is_some(),
             "{field} missing from schema"
         );
+    }
+}
+
+#[test]
+fn the_schema_shows_the_ranges_validation_enforces() {
+    use fuzzyarm_core::control::{ControlParameters, L2Gains, PdGains};
+    use fuzzyarm_core::model::LinkParameters;
+    let schema: serde_json::Value = serde_json::from_str(&Config::json_schema()).unwrap();
+    let definitions = &schema["$defs"];
+    let base = Config::from_json(preset_text("paper-friction")).unwrap();
+    for (definition, field, items, path, range) in [
+        ("ControlParameters", "c", false, "control.c", ControlParameters::C),
+        ("L2Gains", "lambda", false, "control.l2.lambda", L2Gains::LAMBDA),
+        ("PdGains", "kp", true, "control.pd.kp[1]", PdGains::GAIN),
+        ("LinkParameters", "mass", false, "arm.links[0].mass", LinkParameters::MASS),
+    ] {
+        let mut property = &definitions[definition]["properties"][field];
+        if items {
+            property = &property["items"];
+        }
+        let low_key = if range.low_open { "exclusiveMinimum" } else { "minimum" };
+        let shown = |key: &str| property[key].as_f64();
+        assert_eq!(shown(low_key), Some(range.low), "{path}: {property}");
+        assert_eq!(shown("maximum"), Some(range.high), "{path}: {property}");
+        // The ends as the schema states them, and just past each.
+        let just_past_high = range.high * (1.0 + 1e-9);
+        let just_below_low = range.low - 1e-9 * range.low.abs().max(1.0);
+        assert!(base.with_override(&format!("{path}={}", range.high)).is_ok(), "{path}");
+        for outside in [just_past_high, just_below_low] {
+            let error = base
+                .with_override(&format!("{path}={outside:e}"))
+                .unwrap_err()
+                .to_string();
+            assert!(error.contains(path), "{path}={outside}: {error}");
+        }
+        if range.low_open {
+            assert!(base.with_override(&format!("{path}={}", range.low)).is_err());
+        } else {
+            assert!(base.with_override(&format!("{path}={}", range.low)).is_ok());
+        }
     }
 }

@@ -14,7 +14,8 @@ use crate::linalg::{JointVector, ZERO_VECTOR, quadratic_form};
 use crate::metrics::{L2Account, Metrics, MetricsAccumulator};
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::model::plant::Plant;
-use crate::sim::recorder::{Recorder, Sample};
+use crate::sim::recorder::{JointSignal, Recorder, Sample, ScalarSignal};
+use crate::sim::restart::needs_restart;
 use crate::sim::stability::{self, StabilityReport};
 use crate::trajectory::{self, JointReference, JointTrajectory};
 use serde::Serialize;
@@ -267,9 +268,9 @@ impl Simulation {
         self.wall_seconds = 0.0;
     }
 
-    /// Applies a new configuration. Gains and friction apply live, keeping the state; anything
-    /// else (arm, trajectory, controller set, observer structure, step sizes) rebuilds the
-    /// simulation from t = 0. Returns whether it restarted. On error nothing changes.
+    /// Applies a new configuration: live, keeping the state, when [`restart_reasons`](crate::sim::restart_reasons) finds
+    /// none; otherwise the simulation is rebuilt from t = 0. Returns whether it restarted. On
+    /// error nothing changes.
     pub fn update_config(&mut self, config: &Config) -> Result<bool, BuildError> {
         config.validate()?;
         if !needs_restart(&self.config, config) {
@@ -564,39 +565,31 @@ impl Simulation {
             Some(beta) if beta > 0.0 => weight_norm * weight_norm / (2.0 * beta),
             _ => 0.0,
         };
-        let mut sample = Sample {
-            t,
-            joint: [ZERO_VECTOR; 8],
-            scalar: [
-                weight_norm,
-                v_tracking,
-                v_tracking + weight_term,
-                sliding_energy,
-                bound,
-            ],
-        };
-        sample.joint[0] = *q;
-        sample.joint[1] = self.reference.position;
-        sample.joint[2] = errors.e;
-        sample.joint[3] = errors.de;
-        sample.joint[4] = errors.s;
-        sample.joint[5] = *tau;
-        sample.joint[6] = d;
-        sample.joint[7] = estimate;
+        // Exhaustive matches: a new signal does not compile until it is recorded here.
+        let mut sample = Sample::at(t);
+        for signal in JointSignal::ALL {
+            sample[signal] = match signal {
+                JointSignal::Position => *q,
+                JointSignal::Desired => self.reference.position,
+                JointSignal::Error => errors.e,
+                JointSignal::VelocityError => errors.de,
+                JointSignal::Sliding => errors.s,
+                JointSignal::Torque => *tau,
+                JointSignal::Disturbance => d,
+                JointSignal::Estimate => estimate,
+            };
+        }
+        for signal in ScalarSignal::ALL {
+            sample[signal] = match signal {
+                ScalarSignal::WeightNorm => weight_norm,
+                ScalarSignal::TrackingEnergy => v_tracking,
+                ScalarSignal::Lyapunov => v_tracking + weight_term,
+                ScalarSignal::SlidingEnergy => sliding_energy,
+                ScalarSignal::L2Bound => bound,
+            };
+        }
         self.recorder.push(&sample);
     }
-}
-
-/// Whether going from `old` to `new` needs a restart (anything but live gains and friction).
-pub fn needs_restart(old: &Config, new: &Config) -> bool {
-    let mut masked = new.clone();
-    masked.control.c = old.control.c;
-    masked.control.pd = old.control.pd.clone();
-    masked.control.smc = old.control.smc;
-    masked.control.l2 = old.control.l2;
-    masked.control.observer.beta = old.control.observer.beta;
-    masked.plant.friction = old.plant.friction;
-    masked != *old
 }
 
 /// Everything a finished batch run produces.

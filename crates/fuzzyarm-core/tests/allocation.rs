@@ -1,8 +1,14 @@
+#![allow(unsafe_code)] // A counting global allocator is unsafe by its trait; nothing else here is.
 //! The per-step loop performs no heap allocation: counted by a global allocator.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::config::Evaluation;
-use fuzzyarm::control::ControllerKind;
-use fuzzyarm::sim::Simulation;
+use fuzzyarm_core::config::Evaluation;
+use fuzzyarm_core::control::ControllerKind;
+use fuzzyarm_core::sim::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -33,7 +39,7 @@ fn stepping_allocates_nothing() {
     for preset in ["paper-friction", "three-link"] {
         for evaluation in [Evaluation::Sampled, Evaluation::Continuous] {
             for kind in ControllerKind::ALL {
-                let mut config = fuzzyarm::presets::load(preset).unwrap();
+                let mut config = fuzzyarm_core::presets::load(preset).unwrap();
                 config.simulation.evaluation = evaluation;
                 let mut simulation = Simulation::new(&config, kind).unwrap();
                 simulation.step(10).unwrap(); // first steps outside the count

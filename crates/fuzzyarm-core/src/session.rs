@@ -3,8 +3,9 @@
 
 use crate::config::Config;
 use crate::control::ControllerKind;
-use crate::sim::simulation::needs_restart;
-use crate::sim::{BuildError, Simulation, SimulationOptions, Status};
+use crate::sim::{
+    BuildError, RestartReason, Simulation, SimulationOptions, Status, restart_reasons,
+};
 use web_time::Instant;
 
 /// Seconds of history each run keeps for the plots (at least the horizon): the plots scroll on
@@ -35,7 +36,7 @@ pub enum Applied {
     /// Gains or friction changed on the running simulations.
     Live,
     /// The runs were rebuilt from t = 0, for these reasons.
-    Restarted(Vec<&'static str>),
+    Restarted(Vec<RestartReason>),
     /// Nothing changed.
     Unchanged,
 }
@@ -62,48 +63,6 @@ fn build_runs(config: &Config) -> Result<Vec<Run>, BuildError> {
             })
         })
         .collect()
-}
-
-/// Why going from `old` to `new` restarts the runs (empty: it applies live).
-pub fn restart_reasons(old: &Config, new: &Config) -> Vec<&'static str> {
-    let mut reasons = Vec::new();
-    if old.controllers != new.controllers {
-        reasons.push("the controller set changed");
-    }
-    if old.arm != new.arm {
-        reasons.push("the arm changed");
-    }
-    let (a, b) = (&old.control.observer, &new.control.observer);
-    if a.memberships != b.memberships {
-        reasons.push("the membership count changed");
-    }
-    if a.inputs != b.inputs
-        || a.width_factor != b.width_factor
-        || a.error_span != b.error_span
-        || a.sliding_span != b.sliding_span
-        || a.position_span != b.position_span
-        || a.velocity_span != b.velocity_span
-    {
-        reasons.push("the observer's inputs changed");
-    }
-    if old.plant.mass_scale != new.plant.mass_scale
-        || old.plant.payload_mass != new.plant.payload_mass
-    {
-        reasons.push("the plant mismatch changed");
-    }
-    if old.plant.external != new.plant.external {
-        reasons.push("the external torque changed");
-    }
-    if old.trajectory != new.trajectory || old.initial != new.initial {
-        reasons.push("the trajectory changed");
-    }
-    if old.simulation != new.simulation {
-        reasons.push("the simulation settings changed");
-    }
-    if reasons.is_empty() && needs_restart(old, new) {
-        reasons.push("the configuration changed");
-    }
-    reasons
 }
 
 impl Session {
@@ -182,9 +141,12 @@ impl Session {
         while taken < steps && !self.all_stopped() {
             let chunk = (steps - taken).min(CHUNK);
             for run in &mut self.runs {
-                if run.diverged().is_none() {
-                    // A divergence is kept in the run's status and shown by the UI.
-                    let _ = run.simulation.step(chunk);
+                // A divergence stops only its run: it is kept in the run's status, which the
+                // UI shows, and the loop skips the run from then on.
+                if run.diverged().is_none()
+                    && let Err(divergence) = run.simulation.step(chunk)
+                {
+                    debug_assert_eq!(run.diverged(), Some(&divergence));
                 }
             }
             taken += chunk;
@@ -230,7 +192,7 @@ mod tests {
             .unwrap();
         assert_eq!(
             session.apply(more.clone()).unwrap(),
-            Applied::Restarted(vec!["the membership count changed"])
+            Applied::Restarted(vec![RestartReason::Memberships])
         );
         assert_eq!(session.time(), 0.0);
         let mut bad = more.clone();

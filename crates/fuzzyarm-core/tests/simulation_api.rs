@@ -1,10 +1,15 @@
 //! The incremental Simulation API the app drives frame by frame.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
 
-use fuzzyarm::control::ControllerKind::{self, *};
-use fuzzyarm::sim::{Signal, Simulation, run};
+use fuzzyarm_core::control::ControllerKind::{self, *};
+use fuzzyarm_core::sim::{JointSignal, ScalarSignal, Signal, Simulation, run};
 
-fn friction() -> fuzzyarm::Config {
-    fuzzyarm::presets::load("paper-friction").unwrap()
+fn friction() -> fuzzyarm_core::Config {
+    fuzzyarm_core::presets::load("paper-friction").unwrap()
 }
 
 #[test]
@@ -26,7 +31,7 @@ fn stepping_in_chunks_gives_the_batch_result() {
         assert_eq!(a.rms_dhat_error_after_1s, b.rms_dhat_error_after_1s);
         assert_eq!(batch.recorder.len(), incremental.recorder().len());
         // Bit for bit (the bound's columns are NaN for SMC, and NaN != NaN).
-        let last = |r: &fuzzyarm::sim::Recorder| -> Vec<u64> {
+        let last = |r: &fuzzyarm_core::sim::Recorder| -> Vec<u64> {
             r.row(r.len() - 1).iter().map(|v| v.to_bits()).collect()
         };
         assert_eq!(last(&batch.recorder), last(incremental.recorder()));
@@ -57,7 +62,10 @@ fn steady_error(kind: ControllerKind, c: f64) -> f64 {
     assert!(!restarted, "a gain change applies live");
     assert_eq!(simulation.time(), 2.0, "live change keeps the state");
     simulation.step(30_000).unwrap();
-    let e: Vec<f64> = simulation.recorder().values(Signal::Joint(2, 0)).collect();
+    let e: Vec<f64> = simulation
+        .recorder()
+        .values(Signal::Joint(JointSignal::Error, 0))
+        .collect();
     e[e.len() - 1000..].iter().fold(0.0, |a, b| a.max(b.abs()))
 }
 
@@ -109,7 +117,7 @@ fn live_friction_change_applies_to_the_plant() {
     without.step(30_000).unwrap();
     let steady = |s: &Simulation| {
         s.recorder()
-            .values(Signal::Joint(2, 0))
+            .values(Signal::Joint(JointSignal::Error, 0))
             .skip(2000)
             .fold(0.0, |a: f64, b| a.max(b.abs()))
     };
@@ -122,8 +130,8 @@ fn a_live_change_of_c_carries_its_jump_of_v_into_the_l2_bound() {
     // - V(T). Raising c from 20 to 200 during the start-up overshoot (e ~ 1e-2 rad) makes s jump
     // by 180 e: the bound's start term must carry that jump of 2V, and the balance must still
     // close to 1% (as without a change; continuous evaluation, only RK4 and the trapezoid err).
-    let mut config = fuzzyarm::presets::load("paper-nominal").unwrap();
-    config.simulation.evaluation = fuzzyarm::config::Evaluation::Continuous;
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.simulation.evaluation = fuzzyarm_core::config::Evaluation::Continuous;
     let mut simulation = Simulation::new(&config, L2).unwrap();
     simulation.step(200).unwrap(); // 20 ms
     let before = simulation.metrics().l2_bound.unwrap();
@@ -150,7 +158,10 @@ fn a_live_change_of_c_carries_its_jump_of_v_into_the_l2_bound() {
     );
     assert!(bound.held);
     // The recorded running account agrees with the metrics' at the horizon's last sample.
-    let recorded = simulation.recorder().last(Signal::Scalar(4)).unwrap();
+    let recorded = simulation
+        .recorder()
+        .last(Signal::Scalar(ScalarSignal::L2Bound))
+        .unwrap();
     assert!(
         (recorded - bound.bound).abs() <= 1e-9 * bound.bound,
         "{recorded} vs {}",

@@ -1,16 +1,21 @@
 //! 10 s of `paper-friction` at dt = 1e-4 s (100 000 RK4 steps) for each controller, as the
 //! issue's targets are stated: proposed under 20 ms (500x real time), the 625-rule conventional
-//! observer under 65 ms (150x). `cargo bench --bench controllers`; medians in README.
+//! observer under 65 ms (150x). `cargo bench -p fuzzyarm-bench`; medians in README.
+
+#![allow(
+    clippy::unwrap_used,
+    reason = "a benchmark whose setup fails must stop"
+)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fuzzyarm::control::ControllerKind;
-use fuzzyarm::control::observer::BasisEvaluation;
-use fuzzyarm::sim::{SimulationOptions, run_with};
+use fuzzyarm_core::control::ControllerKind;
+use fuzzyarm_core::control::observer::BasisEvaluation;
+use fuzzyarm_core::sim::{SimulationOptions, run_with};
 use std::hint::black_box;
 use std::time::Duration;
 
 fn ten_seconds(c: &mut Criterion) {
-    let config = fuzzyarm::presets::load("paper-friction").unwrap();
+    let config = fuzzyarm_core::presets::load("paper-friction").unwrap();
     let mut group = c.benchmark_group("paper-friction 10 s");
     group
         .sample_size(10)

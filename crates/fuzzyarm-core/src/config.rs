@@ -1,0 +1,395 @@
+//! The configuration document: one JSON file holding the arm, the plant's mismatch and
+//! disturbances, the trajectory, the controllers and their gains, and the simulation settings.
+//!
+//! Parameters are plain serde structs with defaults (as Rapier's `IntegrationParameters`): the
+//! same structs are the JSON, the JSON Schema (`assets/config.schema.json`) and the library's
+//! parameters. [`Config::from_json`] parses *and* validates, reporting every problem with its
+//! field path and allowed range, so a document is either accepted whole or not at all.
+
+pub use crate::check::FieldError;
+use crate::check::{ANGLE, Checker, Range, SPEED, TIME};
+use crate::control::{ControlParameters, ControllerKind};
+use crate::model::{LinkParameters, PlantParameters};
+use crate::trajectory::JointTrajectory;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The schema version this build reads and writes.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Most samples a recorder may hold for a run (protects memory: a sample is up to 52 numbers).
+pub const MAX_RECORDED_SAMPLES: f64 = 2.0e6;
+/// Most integration steps in one horizon.
+pub const MAX_STEPS: f64 = 1.0e9;
+
+/// A complete fuzzyarm setup.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Must be 1.
+    pub schema_version: u32,
+    /// Short name (presets use theirs; the paper's claims are shown for the paper presets).
+    #[serde(default)]
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    pub arm: ArmParameters,
+    #[serde(default)]
+    pub plant: PlantParameters,
+    /// One trajectory per joint.
+    pub trajectory: Vec<JointTrajectory>,
+    #[serde(default)]
+    pub initial: InitialState,
+    /// Controllers to run on this scenario, each in its own simulation.
+    pub controllers: Vec<ControllerKind>,
+    pub control: ControlParameters,
+    #[serde(default)]
+    pub simulation: SimulationSettings,
+}
+
+/// The nominal arm: what the controller's model M0, C0, G0 is built from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ArmParameters {
+    /// Magnitude of gravity along -y, m/s^2 (the paper's scaled arm: 1).
+    #[schemars(transform = ArmParameters::GRAVITY.schema())]
+    pub gravity: f64,
+    /// 1 to 6 links, base first.
+    #[schemars(length(min = 1, max = crate::linalg::MAX_JOINTS))]
+    pub links: Vec<LinkParameters>,
+}
+
+impl ArmParameters {
+    pub const GRAVITY: Range = Range::non_negative(100.0);
+
+    pub fn check(&self, check: &mut Checker) {
+        check.range("gravity", self.gravity, Self::GRAVITY);
+        check.field("links", |check| {
+            LinkParameters::check_chain(&self.links, check, LinkParameters::check)
+        });
+    }
+}
+
+/// Initial joint state; empty vectors mean zeros.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct InitialState {
+    /// rad, one per joint.
+    #[schemars(transform = ANGLE.schema())]
+    pub q: Vec<f64>,
+    /// rad/s, one per joint.
+    #[schemars(transform = SPEED.schema())]
+    pub dq: Vec<f64>,
+}
+
+impl InitialState {
+    pub fn check(&self, joints: usize, check: &mut Checker) {
+        for (field, values, range) in [("q", &self.q, ANGLE), ("dq", &self.dq, SPEED)] {
+            if !values.is_empty() {
+                check.joint_values(field, values, joints, range);
+            }
+        }
+    }
+}
+
+/// Where the controller is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Evaluation {
+    /// Once per control period with zero-order hold (a digital controller; shows chattering).
+    #[default]
+    Sampled,
+    /// At every RK4 stage, observer weights integrated with the plant.
+    Continuous,
+}
+
+/// Integration, sampling, recording and metric settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimulationSettings {
+    /// Fixed RK4 step, s. The default 1e-4 s resolves the fastest closed-loop rate of the paper
+    /// presets ~50 times over (the stability predictor warns well before RK4's limit).
+    #[schemars(transform = SimulationSettings::DT.schema())]
+    pub dt: f64,
+    /// Length of a run and of the metrics window, s; at most 1e9 steps of dt.
+    #[schemars(transform = SimulationSettings::HORIZON.schema())]
+    pub horizon: f64,
+    pub evaluation: Evaluation,
+    /// Control period for sampled evaluation, s; an integer multiple of dt. Null means dt.
+    #[schemars(transform = SimulationSettings::DT.schema())]
+    pub control_period: Option<f64>,
+    /// Recorded samples per second of simulated time, at most 1 / dt, and at most 2e6 samples
+    /// per horizon.
+    #[schemars(transform = SimulationSettings::RECORD_RATE.schema())]
+    pub record_rate: f64,
+    /// A joint faster than this (rad/s) counts as diverged.
+    #[schemars(transform = SimulationSettings::MAX_VELOCITY.schema())]
+    pub max_velocity: f64,
+    /// Velocity-error metric starts after this time, s (paper: 0.15).
+    #[schemars(transform = TIME.schema())]
+    pub settle_time: f64,
+}
+
+impl Default for SimulationSettings {
+    fn default() -> Self {
+        Self {
+            dt: 1e-4,
+            horizon: 10.0,
+            evaluation: Evaluation::Sampled,
+            control_period: None,
+            record_rate: 1000.0,
+            max_velocity: 1000.0,
+            settle_time: 0.15,
+        }
+    }
+}
+
+impl SimulationSettings {
+    pub const DT: Range = Range::closed(1e-7, 0.1);
+    pub const HORIZON: Range = Range::positive(1e6);
+    pub const RECORD_RATE: Range = Range::positive(1e7);
+    pub const MAX_VELOCITY: Range = Range::positive(1e9);
+
+    /// Each field's range, then how they fit together: whole control periods, the step and
+    /// sample budgets.
+    pub fn check(&self, check: &mut Checker) {
+        let dt_ok = check.range("dt", self.dt, Self::DT);
+        let horizon_ok = check.range("horizon", self.horizon, Self::HORIZON);
+        check.range("max_velocity", self.max_velocity, Self::MAX_VELOCITY);
+        check.range("settle_time", self.settle_time, TIME);
+        if !dt_ok {
+            return;
+        }
+        let rate_ok = check.range(
+            "record_rate",
+            self.record_rate,
+            Range::positive(1.0 / self.dt * (1.0 + 1e-9)),
+        );
+        if horizon_ok && self.horizon / self.dt > MAX_STEPS {
+            check.fail(
+                "horizon",
+                format!(
+                    "horizon / dt must be at most {MAX_STEPS:e} steps, got {:e}",
+                    self.horizon / self.dt
+                ),
+            );
+        }
+        if horizon_ok && rate_ok && self.horizon * self.record_rate > MAX_RECORDED_SAMPLES {
+            check.fail(
+                "record_rate",
+                format!(
+                    "horizon * record_rate must be at most {MAX_RECORDED_SAMPLES:e} samples, got {:e}",
+                    self.horizon * self.record_rate
+                ),
+            );
+        }
+        if let Some(period) = self.control_period {
+            let ratio = period / self.dt;
+            if !period.is_finite()
+                || ratio < 1.0 - 1e-9
+                || (ratio - ratio.round()).abs() > 1e-6 * ratio
+            {
+                check.fail(
+                    "control_period",
+                    format!(
+                        "must be a whole multiple (>= 1) of simulation.dt = {}, got {}",
+                        short_number(self.dt),
+                        short_number(period)
+                    ),
+                );
+            }
+        }
+    }
+
+    pub fn control_period(&self) -> f64 {
+        self.control_period.unwrap_or(self.dt)
+    }
+
+    /// Integration steps per control period (validated to be a whole number >= 1).
+    pub fn steps_per_control(&self) -> usize {
+        ((self.control_period() / self.dt).round() as usize).max(1)
+    }
+
+    /// Integration steps between recorded samples.
+    pub fn steps_per_record(&self) -> usize {
+        ((1.0 / (self.record_rate * self.dt)).round() as usize).max(1)
+    }
+
+    /// Integration steps in one horizon.
+    pub fn horizon_steps(&self) -> u64 {
+        (self.horizon / self.dt).round() as u64
+    }
+}
+
+/// A number as short text that reads back as the same value to 12 significant digits: `1e300`,
+/// not 301 digits; `30`, not `30.000000000000004`; `0.03`, `2000000`, `1e-7`.
+pub fn short_number(value: f64) -> String {
+    if !value.is_finite() {
+        return format!("{value}");
+    }
+    let trimmed: f64 = format!("{value:.11e}").parse().unwrap_or(value);
+    let magnitude = trimmed.abs();
+    if magnitude != 0.0 && !(1e-4..1e7).contains(&magnitude) {
+        format!("{trimmed:e}")
+    } else {
+        format!("{trimmed}")
+    }
+}
+
+/// Why a configuration was rejected; lists every problem found.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{0}")]
+    Parse(FieldError),
+    #[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"))]
+    Invalid(Vec<FieldError>),
+}
+
+impl ConfigError {
+    pub fn errors(&self) -> Vec<FieldError> {
+        match self {
+            ConfigError::Parse(e) => vec![e.clone()],
+            ConfigError::Invalid(errors) => errors.clone(),
+        }
+    }
+}
+
+impl Config {
+    /// Parses and validates a JSON document. Unknown fields are errors.
+    pub fn from_json(text: &str) -> Result<Config, ConfigError> {
+        let deserializer = &mut serde_json::Deserializer::from_str(text);
+        let config: Config = serde_path_to_error::deserialize(deserializer).map_err(|error| {
+            let path = error.path().to_string();
+            ConfigError::Parse(FieldError {
+                path: if path == "." {
+                    "(document)".into()
+                } else {
+                    path
+                },
+                message: error.into_inner().to_string(),
+            })
+        })?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The canonical JSON text (pretty, trailing newline). Parsing it gives back an equal config,
+    /// and writing that again gives the same bytes.
+    pub fn to_json(&self) -> String {
+        #[expect(
+            clippy::expect_used,
+            reason = "plain structs with string keys and numbers: serde_json cannot fail on them"
+        )]
+        let mut text = serde_json::to_string_pretty(self).expect("a Config always serialises");
+        text.push('\n');
+        text
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.arm.links.len()
+    }
+
+    /// Checks every field; returns all problems at once. Each part checks itself; what is
+    /// left here is how the parts fit together (one entry per joint, the controller list).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let mut check = Checker::default();
+        if self.schema_version != SCHEMA_VERSION {
+            check.fail(
+                "schema_version",
+                format!("must be {SCHEMA_VERSION}, got {}", self.schema_version),
+            );
+        }
+        let n = self.dof();
+        check.field("arm", |check| self.arm.check(check));
+        check.field("plant", |check| self.plant.check(n, check));
+        check.per_joint("trajectory", self.trajectory.len(), n);
+        for (i, joint) in self.trajectory.iter().enumerate() {
+            check.field("trajectory", |check| {
+                check.index(i, |check| joint.check(check))
+            });
+        }
+        check.field("initial", |check| self.initial.check(n, check));
+        if self.controllers.is_empty() {
+            check.fail(
+                "controllers",
+                "must name at least one of pd, smc, l2, proposed, conventional",
+            );
+        }
+        for (i, kind) in self.controllers.iter().enumerate() {
+            if self.controllers[..i].contains(kind) {
+                check.fail(
+                    &format!("controllers[{i}]"),
+                    format!("{kind} is listed twice"),
+                );
+            }
+        }
+        check.field("control", |check| {
+            let before = check.error_count();
+            self.control.check(n, check);
+            let conventional = self.controllers.contains(&ControllerKind::Conventional);
+            if conventional && n > 0 && check.error_count() == before {
+                check.field("observer", |check| {
+                    self.control.observer.check_conventional_rules(n, check)
+                });
+            }
+        });
+        check.field("simulation", |check| self.simulation.check(check));
+        check.finish().map_err(ConfigError::Invalid)
+    }
+
+    /// A copy with a dotted-path field replaced (`control.c=30`, `simulation.dt=5e-4`,
+    /// `control.pd.kp=[50,50]`, `controllers=["pd","smc"]`). The value is parsed as JSON, or taken
+    /// as a string if that fails. The result is validated; `self` is untouched on error.
+    pub fn with_override(&self, assignment: &str) -> Result<Config, ConfigError> {
+        let field_error = |path: &str, message: String| {
+            ConfigError::Parse(FieldError {
+                path: path.to_string(),
+                message,
+            })
+        };
+        let (path, raw) = assignment
+            .split_once('=')
+            .ok_or_else(|| field_error(assignment, "expected key=value".into()))?;
+        let path = path.trim();
+        let value: serde_json::Value = serde_json::from_str(raw.trim())
+            .unwrap_or_else(|_| serde_json::Value::String(raw.trim().to_string()));
+        let mut document =
+            serde_json::to_value(self).map_err(|error| field_error(path, error.to_string()))?;
+        let mut slot = &mut document;
+        for key in path.split('.') {
+            let (name, index) = match key.split_once('[') {
+                Some((name, rest)) => {
+                    let index = rest
+                        .strip_suffix(']')
+                        .and_then(|i| i.parse::<usize>().ok())
+                        .ok_or_else(|| field_error(path, format!("bad index in '{key}'")))?;
+                    (name, Some(index))
+                }
+                None => (key, None),
+            };
+            slot = slot
+                .get_mut(name)
+                .ok_or_else(|| field_error(path, format!("no field '{name}' here")))?;
+            if let Some(index) = index {
+                slot = slot
+                    .get_mut(index)
+                    .ok_or_else(|| field_error(path, format!("index {index} is out of range")))?;
+            }
+        }
+        *slot = value;
+        Config::from_json(&document.to_string())
+    }
+
+    /// The JSON Schema of the document, as shipped in `assets/config.schema.json`.
+    pub fn json_schema() -> String {
+        let schema = schemars::schema_for!(Config);
+        #[expect(
+            clippy::expect_used,
+            reason = "a schema is a JSON value already: serialising it cannot fail"
+        )]
+        let mut text = serde_json::to_string_pretty(&schema).expect("a schema serialises");
+        text.push('\n');
+        text
+    }
+}

@@ -1,0 +1,25 @@
+//! fuzzyarm's simulation core: robust tracking control of multi-joint arms with an adaptive
+//! fuzzy disturbance observer, after N. Wang et al., JESTR 13(4), 2020, with the printed
+//! equations corrected as README's "Faithfulness" says.
+//!
+//! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
+//! [`claims`]; [`session`] drives the runs an app shows. The core knows nothing of a GUI or a
+//! command line, and builds for `wasm32-unknown-unknown`.
+
+pub mod check;
+pub mod claims;
+pub mod config;
+pub mod control;
+pub mod fuzzy;
+pub mod linalg;
+pub mod metrics;
+pub mod model;
+pub mod presets;
+pub mod session;
+pub mod sim;
+pub mod trajectory;
+
+pub use config::{Config, ConfigError, FieldError};
+pub use control::ControllerKind;
+pub use metrics::Metrics;
+pub use sim::{RunOutput, Simulation, run};

@@ -1,0 +1,188 @@
+//! Which configuration changes apply to running simulations, and which restart them from t = 0.
+//! The one place that decides: [`restart_reasons`]. Gains (c, Kp, Kd, K and its boundary layer,
+//! lambda, beta) and friction apply live; everything that shapes the model, the observer's rule
+//! grid, the scenario or the integration restarts.
+
+use crate::config::Config;
+use crate::control::{ControlParameters, ObserverParameters};
+use crate::model::PlantParameters;
+
+/// Why a change of configuration restarts the runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum RestartReason {
+    SchemaVersion,
+    Controllers,
+    Arm,
+    Memberships,
+    ObserverInputs,
+    PlantMismatch,
+    ExternalTorque,
+    Trajectory,
+    InitialState,
+    Simulation,
+}
+
+impl std::fmt::Display for RestartReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            RestartReason::SchemaVersion => "the schema version changed",
+            RestartReason::Controllers => "the controller set changed",
+            RestartReason::Arm => "the arm changed",
+            RestartReason::Memberships => "the membership count changed",
+            RestartReason::ObserverInputs => "the observer's inputs changed",
+            RestartReason::PlantMismatch => "the plant mismatch changed",
+            RestartReason::ExternalTorque => "the external torque changed",
+            RestartReason::Trajectory => "the trajectory changed",
+            RestartReason::InitialState => "the initial state changed",
+            RestartReason::Simulation => "the simulation settings changed",
+        })
+    }
+}
+
+/// Why going from `old` to `new` restarts the runs, in a fixed order; empty when the change
+/// applies live. The destructuring names every field, so a new field does not compile until it
+/// is sorted here into live or restart.
+pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
+    let Config {
+        schema_version,
+        name: _,        // a label: live
+        description: _, // a label: live
+        arm,
+        plant,
+        trajectory,
+        initial,
+        controllers,
+        control,
+        simulation,
+    } = new;
+    let PlantParameters {
+        mass_scale,
+        payload_mass,
+        friction: _, // live
+        external,
+    } = plant;
+    let ControlParameters {
+        c: _,  // live
+        pd: _, // live
+        smc: _,
+        l2: _,
+        observer,
+    } = control;
+    let ObserverParameters {
+        beta: _, // live
+        memberships,
+        inputs,
+        error_span,
+        sliding_span,
+        position_span,
+        velocity_span,
+        width_factor,
+    } = observer;
+    let (old_observer, old_plant) = (&old.control.observer, &old.plant);
+    [
+        (
+            *schema_version != old.schema_version,
+            RestartReason::SchemaVersion,
+        ),
+        (*controllers != old.controllers, RestartReason::Controllers),
+        (*arm != old.arm, RestartReason::Arm),
+        (
+            *memberships != old_observer.memberships,
+            RestartReason::Memberships,
+        ),
+        (
+            (
+                inputs,
+                error_span,
+                sliding_span,
+                position_span,
+                velocity_span,
+                width_factor,
+            ) != (
+                &old_observer.inputs,
+                &old_observer.error_span,
+                &old_observer.sliding_span,
+                &old_observer.position_span,
+                &old_observer.velocity_span,
+                &old_observer.width_factor,
+            ),
+            RestartReason::ObserverInputs,
+        ),
+        (
+            (mass_scale, payload_mass) != (&old_plant.mass_scale, &old_plant.payload_mass),
+            RestartReason::PlantMismatch,
+        ),
+        (
+            *external != old_plant.external,
+            RestartReason::ExternalTorque,
+        ),
+        (*trajectory != old.trajectory, RestartReason::Trajectory),
+        (*initial != old.initial, RestartReason::InitialState),
+        (*simulation != old.simulation, RestartReason::Simulation),
+    ]
+    .into_iter()
+    .filter_map(|(changed, reason)| changed.then_some(reason))
+    .collect()
+}
+
+/// Whether going from `old` to `new` restarts the runs.
+pub fn needs_restart(old: &Config, new: &Config) -> bool {
+    !restart_reasons(old, new).is_empty()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper() -> Config {
+        crate::presets::load("paper-friction").unwrap()
+    }
+
+    #[test]
+    fn gains_friction_and_labels_apply_live() {
+        let old = paper();
+        let mut new = old.clone();
+        new.name = "mine".into();
+        new.description = "tuned".into();
+        new.control.c = 7.0;
+        new.control.pd.kp[0] = 1.0;
+        new.control.smc.k = 3.0;
+        new.control.smc.boundary_layer = 0.5;
+        new.control.l2.lambda = 0.2;
+        new.control.observer.beta = 9.0;
+        new.plant.friction.coulomb = 1.0;
+        assert_eq!(restart_reasons(&old, &new), vec![]);
+        assert!(!needs_restart(&old, &new));
+    }
+
+    #[test]
+    fn each_structural_change_names_its_reason() {
+        let old = paper();
+        type Change = fn(&mut Config);
+        let cases: [(Change, RestartReason); 8] = [
+            (|c| c.controllers.truncate(1), RestartReason::Controllers),
+            (|c| c.arm.gravity += 1.0, RestartReason::Arm),
+            (
+                |c| c.control.observer.memberships = 3,
+                RestartReason::Memberships,
+            ),
+            (
+                |c| c.control.observer.width_factor = 2.0,
+                RestartReason::ObserverInputs,
+            ),
+            (|c| c.plant.payload_mass = 0.5, RestartReason::PlantMismatch),
+            (
+                |c| c.initial.dq = vec![1.0, 1.0],
+                RestartReason::InitialState,
+            ),
+            (|c| c.simulation.horizon = 3.0, RestartReason::Simulation),
+            (|c| c.trajectory.truncate(1), RestartReason::Trajectory),
+        ];
+        for (change, reason) in cases {
+            let mut new = old.clone();
+            change(&mut new);
+            assert_eq!(restart_reasons(&old, &new), vec![reason]);
+            assert!(needs_restart(&old, &new));
+        }
+    }
+}

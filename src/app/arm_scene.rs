@@ -1,0 +1,104 @@
+//! What the arm view shows of a session, as the plain [`ArmScene`] the renderer draws: each
+//! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
+
+use super::controller_color;
+use crate::model::arm::joint_positions;
+use crate::render::arm_view::{ArmPose, ArmScene, Trail};
+use crate::session::Session;
+use crate::sim::{JointSignal, Signal};
+use eframe::egui::Color32;
+
+/// Seconds of end-effector trail, and the spacing of its points.
+const TRAIL_SECONDS: f64 = 2.0;
+const TRAIL_SPACING: f64 = 0.01;
+
+pub fn arm_scene(session: &Session) -> ArmScene {
+    let Some(first) = session.runs().first() else {
+        return ArmScene::default();
+    };
+    let model = first.simulation.plant_arm();
+    let joints = model.dof();
+    let reach = model.reach();
+    let (link_radius, joint_radius) = (0.035 * reach, 0.05 * reach);
+    let record_rate = session.config().simulation.record_rate;
+
+    // The desired pose from the newest recorded reference.
+    let recorder = first.simulation.recorder();
+    let ghost = (!recorder.is_empty()).then(|| ArmPose {
+        angles: (0..joints)
+            .map(|j| {
+                recorder
+                    .last(Signal::Joint(JointSignal::Desired, j))
+                    .unwrap_or(0.0)
+            })
+            .collect(),
+        color: Color32::from_rgba_unmultiplied(230, 235, 242, 56),
+        link_radius: 1.35 * link_radius,
+        joint_radius: 0.0,
+    });
+
+    let stride = ((TRAIL_SPACING * record_rate).round() as usize).max(1);
+    let trails = session
+        .runs()
+        .iter()
+        .map(|run| {
+            let recorder = run.simulation.recorder();
+            let count = recorder.len();
+            let start = count.saturating_sub((TRAIL_SECONDS * record_rate) as usize);
+            let mut q = vec![0.0; joints];
+            let points = (start..count)
+                .step_by(stride)
+                .filter_map(|i| {
+                    for (j, angle) in q.iter_mut().enumerate() {
+                        *angle = recorder.value(Signal::Joint(JointSignal::Position, j), i);
+                    }
+                    joint_positions(model, &q).last().copied()
+                })
+                .collect();
+            Trail {
+                points,
+                color: controller_color(run.kind).gamma_multiply(0.85),
+                radius: 0.006 * reach,
+            }
+        })
+        .collect();
+
+    // Later arms thinner, so coincident arms show as rings.
+    let arms = session
+        .runs()
+        .iter()
+        .enumerate()
+        .map(|(k, run)| {
+            let shrink = 1.0 - 0.12 * k as f64;
+            let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
+            ArmPose {
+                angles: run.simulation.state().q[..joints].to_vec(),
+                color: controller_color(run.kind).gamma_multiply(alpha),
+                link_radius: link_radius * shrink,
+                joint_radius: joint_radius * shrink,
+            }
+        })
+        .collect();
+
+    let mut legend = vec![(
+        format!(
+            "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
+            session.time()
+        ),
+        Color32::from_gray(170),
+    )];
+    legend.extend(
+        session
+            .runs()
+            .iter()
+            .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
+    );
+
+    ArmScene {
+        link_lengths: model.links().iter().map(|link| link.length).collect(),
+        ghost,
+        trails,
+        arms,
+        legend,
+    }
+}
