@@ -227,7 +227,9 @@ fn importing_a_bad_file_changes_nothing_and_shows_every_error() {
             assert_eq!(origin, "bad.json");
             assert_eq!(errors.len(), 2, "{errors:?}");
             assert!(
-                error.to_string().starts_with("bad.json was not imported (2 problems)"),
+                error
+                    .to_string()
+                    .starts_with("bad.json was not imported (2 problems)"),
                 "{error}"
             );
         }

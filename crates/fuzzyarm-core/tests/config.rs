@@ -278,23 +278,49 @@ fn the_schema_shows_the_ranges_validation_enforces() {
     let definitions = &schema["$defs"];
     let base = Config::from_json(preset_text("paper-friction")).unwrap();
     for (definition, field, items, path, range) in [
-        ("ControlParameters", "c", false, "control.c", ControlParameters::C),
-        ("L2Gains", "lambda", false, "control.l2.lambda", L2Gains::LAMBDA),
+        (
+            "ControlParameters",
+            "c",
+            false,
+            "control.c",
+            ControlParameters::C,
+        ),
+        (
+            "L2Gains",
+            "lambda",
+            false,
+            "control.l2.lambda",
+            L2Gains::LAMBDA,
+        ),
         ("PdGains", "kp", true, "control.pd.kp[1]", PdGains::GAIN),
-        ("LinkParameters", "mass", false, "arm.links[0].mass", LinkParameters::MASS),
+        (
+            "LinkParameters",
+            "mass",
+            false,
+            "arm.links[0].mass",
+            LinkParameters::MASS,
+        ),
     ] {
         let mut property = &definitions[definition]["properties"][field];
         if items {
             property = &property["items"];
         }
-        let low_key = if range.low_open { "exclusiveMinimum" } else { "minimum" };
+        let low_key = if range.low_open {
+            "exclusiveMinimum"
+        } else {
+            "minimum"
+        };
         let shown = |key: &str| property[key].as_f64();
         assert_eq!(shown(low_key), Some(range.low), "{path}: {property}");
         assert_eq!(shown("maximum"), Some(range.high), "{path}: {property}");
         // The ends as the schema states them, and just past each.
         let just_past_high = range.high * (1.0 + 1e-9);
         let just_below_low = range.low - 1e-9 * range.low.abs().max(1.0);
-        assert!(base.with_override(&format!("{path}={}", range.high)).is_ok(), "{path}");
+        assert!(
+            base.with_override(&format!("{path}={}", range.high))
+                .is_ok(),
+            "{path}"
+        );
         for outside in [just_past_high, just_below_low] {
             let error = base
                 .with_override(&format!("{path}={outside:e}"))
@@ -303,7 +329,10 @@ fn the_schema_shows_the_ranges_validation_enforces() {
             assert!(error.contains(path), "{path}={outside}: {error}");
         }
         if range.low_open {
-            assert!(base.with_override(&format!("{path}={}", range.low)).is_err());
+            assert!(
+                base.with_override(&format!("{path}={}", range.low))
+                    .is_err()
+            );
         } else {
             assert!(base.with_override(&format!("{path}={}", range.low)).is_ok());
         }
