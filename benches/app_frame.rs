@@ -2,7 +2,10 @@
 //! `paper-friction` with the full 10 s of history plotted, driven through an egui_kittest
 //! harness without a renderer. Each iteration is one frame of 1/60 s: stepping the simulations,
 //! the UI pass, plot decimation, and kittest's own accessibility bookkeeping (so this is an
-//! upper bound of what eframe's frame costs). `cargo bench --bench app_frame`; figures in README.
+//! upper bound of what eframe's frame costs). After it, what the GPU is given: the last
+//! frame's shapes tessellated, with the triangles inside the plots counted apart, for the five
+//! controllers of the page at 1400x900 and 1920x1080. `cargo bench --bench app_frame`; figures
+//! in README.
 
 #![allow(
     clippy::unwrap_used,
@@ -44,12 +47,66 @@ fn frame(c: &mut Criterion) {
         b.iter(|| harness.step())
     });
     group.finish();
-    let (median, max) = harness.state().clock.frame_ms();
+    let app = &harness.state().profile.app;
+    let (median, max) = (app.median(), app.max());
     println!(
-        "app's own readout (logic + ui, last 120 frames): median {median:.2} ms, max {max:.2} ms; simulated t = {:.2} s",
+        "app's own readout (logic + ui, last 60 frames): median {median:.2} ms, max {max:.2} ms; simulated t = {:.2} s",
         harness.state().session().time()
     );
 }
 
-criterion_group!(benches, frame);
+/// Tessellates the harness's last frame as eframe would: (vertices, triangles, triangles
+/// inside the plots, ms).
+fn tessellation(harness: &Harness<'_, FuzzyArmApp>) -> (usize, usize, usize, f64) {
+    let output = harness.output();
+    let started = std::time::Instant::now();
+    let primitives = harness
+        .ctx
+        .tessellate(output.shapes.clone(), output.pixels_per_point);
+    let milliseconds = started.elapsed().as_secs_f64() * 1000.0;
+    let plots: Vec<eframe::egui::Rect> = harness
+        .state()
+        .plots
+        .drawn
+        .iter()
+        .map(|(_, rect)| *rect)
+        .collect();
+    let (mut vertices, mut triangles, mut in_plots) = (0, 0, 0);
+    for primitive in &primitives {
+        if let eframe::epaint::Primitive::Mesh(mesh) = &primitive.primitive {
+            vertices += mesh.vertices.len();
+            triangles += mesh.indices.len() / 3;
+            if plots
+                .iter()
+                .any(|plot| plot.expand(1.0).contains_rect(primitive.clip_rect))
+            {
+                in_plots += mesh.indices.len() / 3;
+            }
+        }
+    }
+    (vertices, triangles, in_plots, milliseconds)
+}
+
+/// The page's default state: five controllers at 1x on `paper-friction`, 3 s in.
+fn what_the_gpu_gets(_: &mut Criterion) {
+    for (width, height) in [(1400.0, 900.0), (1920.0, 1080.0)] {
+        let config = fuzzyarm::presets::load("paper-friction").unwrap();
+        let mut harness = Harness::builder()
+            .with_size(eframe::egui::vec2(width, height))
+            .with_step_dt(1.0 / 60.0)
+            .build_eframe(move |_| {
+                let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
+                app.playing = false;
+                app
+            });
+        harness.state_mut().step_exact(30_000);
+        harness.run_steps(3);
+        let (vertices, triangles, in_plots, milliseconds) = tessellation(&harness);
+        println!(
+            "{width}x{height}, five controllers at t = 3 s: {vertices} vertices, {triangles} triangles ({in_plots} in the plots), tessellated in {milliseconds:.2} ms"
+        );
+    }
+}
+
+criterion_group!(benches, frame, what_the_gpu_gets);
 criterion_main!(benches);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what fuzzyarm's build and tests need, skipping what is already there.
 #   bash scripts/ensure-tools.sh web    # wasm32 target, Trunk, wasm-bindgen-cli (to serve the web app)
-#   bash scripts/ensure-tools.sh test   # all of that, plus clippy/rustfmt, Debian packages
+#   bash scripts/ensure-tools.sh test   # all of that, plus clippy/rustfmt, the wasm32-wasip1
+#                                       # target, Debian packages
 #                                       # (Chromium, Xvfb, Mesa/lavapipe, ImageMagick) and npm tools
 # Versions are pinned: Trunk 0.21.14 (0.22 needs Rust 1.96), wasm-bindgen-cli exactly the
 # wasm-bindgen of Cargo.lock (Trunk runs offline and cannot download either).
@@ -41,6 +42,12 @@ fi
 for component in clippy rustfmt; do
   rustup component list --installed | grep -q "^$component" || rustup component add "$component"
 done
+# The core compiled to wasm32 for Node's WASI (scripts/wasm-vs-native.sh).
+if rustup target list --installed | grep -qx wasm32-wasip1; then
+  say "rustup target wasm32-wasip1: present"
+else
+  rustup target add wasm32-wasip1
+fi
 
 packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick)
 missing=()

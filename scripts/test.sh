@@ -3,7 +3,8 @@
 # clippy on native and wasm32, the core crate's tests (crates/fuzzyarm-core, no GUI crate in its
 # build), the app's and the CLI's tests (egui_kittest and a wgpu snapshot on lavapipe), the web
 # build and its test in headless Chromium,
-# a native window under Xvfb, and the paper comparison. Usage: bash scripts/test.sh
+# a native window under Xvfb, the core's speed in wasm32 against native, and the paper
+# comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -55,6 +56,9 @@ node tests/web/e2e.mjs dist
 
 step "native window under Xvfb"
 bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native.png
+
+step "the core in wasm32 (the web build's profile, Node's WASI) against native"
+bash scripts/wasm-vs-native.sh
 
 step "the paper comparison"
 cargo run --locked --release --no-default-features -- compare --preset paper-friction

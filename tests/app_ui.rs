@@ -164,6 +164,17 @@ fn keys_pause_step_and_reset() {
         "Backspace resets: t = {t}, dt = {:?}",
         harness.input().predicted_dt
     );
+    // ] doubles the speed up to 10x, [ halves it down to 0.1x.
+    for expected in [2.0, 4.0, 8.0, 10.0, 10.0] {
+        harness.key_press(egui::Key::CloseBracket);
+        harness.run_steps(1);
+        assert_eq!(harness.state().speed, expected);
+    }
+    for _ in 0..8 {
+        harness.key_press(egui::Key::OpenBracket);
+        harness.run_steps(1);
+    }
+    assert_eq!(harness.state().speed, 0.1);
 }
 
 #[test]
@@ -341,6 +352,14 @@ fn snapshot_of_the_main_view() {
             app.playing = false;
             app
         });
+    // lavapipe is a renderer without a GPU: the app starts without smooth drawing there. The
+    // picture is taken with it, since kittest clears to transparent where the app's unfilled
+    // panels rely on eframe clearing to the panel colour.
+    assert!(
+        !harness.state().plots.smooth,
+        "a CPU adapter starts without smooth drawing"
+    );
+    harness.state_mut().plots.smooth = true;
     harness.state_mut().step_exact(16_000);
     harness.run_steps(2);
     // The measured frame time and real-time factor differ from run to run; mask a box wider

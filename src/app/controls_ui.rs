@@ -30,11 +30,12 @@ pub fn transport_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
         app.reset();
     }
     ui.add(
-        egui::Slider::new(&mut app.speed, 0.1..=10.0)
+        egui::Slider::new(&mut app.speed, super::SPEEDS)
             .logarithmic(true)
             .text("speed")
             .suffix("x"),
-    );
+    )
+    .on_hover_text("] doubles, [ halves");
     let horizon = app.config().simulation.horizon;
     if ui
         .add_enabled(

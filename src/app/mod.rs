@@ -8,6 +8,7 @@ pub mod error;
 pub mod io;
 mod metrics_ui;
 pub mod plots_ui;
+pub mod profile;
 
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -19,8 +20,16 @@ use eframe::egui;
 use error::AppError;
 use web_time::Instant;
 
-/// Wall time the simulations may take per frame; beyond it the real-time factor drops.
-pub const STEP_BUDGET_SECONDS: f64 = 0.008;
+/// Share of the frame interval the simulations may take: when frames are slow (a browser
+/// rasterising without a GPU), the simulation still keeps real time and the rest of the
+/// interval stays for drawing. Beyond it the real-time factor drops.
+pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
+/// The simulations' wall-time budget per frame lies within these, s.
+pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
+/// The speeds the transport bar offers, simulated seconds per real second.
+pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+/// Longest frame the simulations catch up on, s: a longer gap (a hidden tab) is not replayed.
+const LONGEST_FRAME_SECONDS: f64 = 0.5;
 /// Budget per frame while running to the end of the horizon.
 const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
 /// Storage key of the last configuration.
@@ -44,13 +53,11 @@ pub enum Notice {
     Error(AppError),
 }
 
-/// Measures the real-time factor over about a second and the app's CPU time per frame.
+/// Measures the real-time factor over about a second.
 pub struct FrameClock {
     window_started: Instant,
     window_sim_start: f64,
     pub real_time_factor: f64,
-    frame_ms: Vec<f32>,
-    next_frame: usize,
 }
 
 impl FrameClock {
@@ -59,8 +66,6 @@ impl FrameClock {
             window_started: Instant::now(),
             window_sim_start: 0.0,
             real_time_factor: 0.0,
-            frame_ms: Vec::with_capacity(120),
-            next_frame: 0,
         }
     }
 
@@ -71,25 +76,6 @@ impl FrameClock {
             self.window_started = Instant::now();
             self.window_sim_start = sim_time;
         }
-    }
-
-    fn record_frame(&mut self, milliseconds: f32) {
-        if self.frame_ms.len() < 120 {
-            self.frame_ms.push(milliseconds);
-        } else {
-            self.frame_ms[self.next_frame] = milliseconds;
-            self.next_frame = (self.next_frame + 1) % 120;
-        }
-    }
-
-    /// Median and maximum CPU time of the app's own work per frame over the last 120 frames.
-    pub fn frame_ms(&self) -> (f32, f32) {
-        if self.frame_ms.is_empty() {
-            return (0.0, 0.0);
-        }
-        let mut sorted = self.frame_ms.clone();
-        sorted.sort_by(f32::total_cmp);
-        (sorted[sorted.len() / 2], sorted[sorted.len() - 1])
     }
 }
 
@@ -103,8 +89,10 @@ pub struct FuzzyArmApp {
     /// Simulated time owed to the simulations from real time passed.
     time_debt: f64,
     pub clock: FrameClock,
+    /// Where the frames go (spans, published in the page status).
+    pub profile: profile::FrameProfile,
     notice: Option<Notice>,
-    plots: plots_ui::PlotSettings,
+    pub plots: plots_ui::PlotSettings,
     arm_view: ArmView,
     io: io::Io,
     /// Rectangle of the c slider, published to the web page for the browser test.
@@ -125,6 +113,7 @@ impl FuzzyArmApp {
             running_to_end: false,
             time_debt: 0.0,
             clock: FrameClock::new(),
+            profile: profile::FrameProfile::default(),
             notice: None,
             plots: plots_ui::PlotSettings::default(),
             arm_view: ArmView::default(),
@@ -188,6 +177,11 @@ impl FuzzyArmApp {
         };
         app.notice = notice;
         app.arm_view.gpu = cc.wgpu_render_state.is_some();
+        // A renderer without a GPU (SwiftShader in a browser, llvmpipe or lavapipe) draws
+        // without anti-aliasing unless the user turns it on.
+        app.plots.smooth = cc.wgpu_render_state.as_ref().is_none_or(|render_state| {
+            render_state.adapter.get_info().device_type != eframe::wgpu::DeviceType::Cpu
+        });
         app
     }
 
@@ -307,8 +301,10 @@ impl FuzzyArmApp {
             if remaining <= 0.0 || self.session.all_stopped() {
                 self.running_to_end = false;
             } else {
+                let started = Instant::now();
                 self.session
                     .step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
+                self.profile.simulate.record(profile::ms(started.elapsed()));
             }
             return;
         }
@@ -319,7 +315,11 @@ impl FuzzyArmApp {
         self.time_debt += real_dt * self.speed;
         let steps = (self.time_debt / dt).floor();
         if steps >= 1.0 {
-            let taken = self.session.step_for(steps as u64, STEP_BUDGET_SECONDS);
+            let budget = (STEP_SHARE_OF_FRAME * self.profile.frame_interval_seconds())
+                .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
+            let started = Instant::now();
+            let taken = self.session.step_for(steps as u64, budget);
+            self.profile.simulate.record(profile::ms(started.elapsed()));
             // What the budget did not allow is dropped: the real-time factor falls instead.
             self.time_debt = if (taken as f64) < steps {
                 0.0
@@ -333,13 +333,21 @@ impl FuzzyArmApp {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let (space, right, backspace) = ctx.input(|i| {
+        let (space, right, backspace, faster, slower) = ctx.input(|i| {
             (
                 i.key_pressed(egui::Key::Space),
                 i.key_pressed(egui::Key::ArrowRight),
                 i.key_pressed(egui::Key::Backspace),
+                i.key_pressed(egui::Key::CloseBracket),
+                i.key_pressed(egui::Key::OpenBracket),
             )
         });
+        if faster {
+            self.speed = (self.speed * 2.0).min(*SPEEDS.end());
+        }
+        if slower {
+            self.speed = (self.speed / 2.0).max(*SPEEDS.start());
+        }
         if space {
             self.playing = !self.playing;
         }
@@ -358,15 +366,21 @@ impl FuzzyArmApp {
             ui.separator();
             controls_ui::transport_ui(ui, self);
             ui.separator();
-            let (median, max) = self.clock.frame_ms();
+            let summary = self.profile.summary();
             ui.label(format!(
-                "t = {:.3} s   {:.2}x real time   frame {:.2} ms (max {:.1})",
+                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
                 self.session.time(),
                 self.clock.real_time_factor,
-                median,
-                max
+                summary.frames_per_second,
+                self.profile.app.median(),
+                self.profile.app.max(),
             ))
-            .on_hover_text("simulated time; measured real-time factor; the app's CPU time per frame (median and max of the last 120 frames, GPU excluded)");
+            .on_hover_text(
+                "simulated time; measured real-time factor; frames per second (median interval \
+                 of the last 60 frames); the app's own CPU time per frame, simulation included \
+                 (median and max of the last 60 frames; tessellation, painting and the GPU \
+                 come on top)",
+            );
         });
         let mut dismiss = false;
         if let Some(notice) = &self.notice {
@@ -387,8 +401,8 @@ impl FuzzyArmApp {
 }
 
 impl eframe::App for FuzzyArmApp {
-    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
-        self.frame_started = Some(Instant::now());
+    fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        self.frame_started = Some(self.profile.start_frame(frame.info().cpu_usage));
         self.handle_keys(ctx);
         for (origin, text) in self.io.poll(ctx) {
             match text {
@@ -401,7 +415,7 @@ impl eframe::App for FuzzyArmApp {
         let now = ctx.input(|i| i.time);
         let real_dt = self
             .last_input_time
-            .map_or(0.0, |last| (now - last).clamp(0.0, 0.25));
+            .map_or(0.0, |last| (now - last).clamp(0.0, LONGEST_FRAME_SECONDS));
         self.last_input_time = Some(now);
         self.advance(real_dt);
         self.clock.observe(self.session.time());
@@ -411,34 +425,61 @@ impl eframe::App for FuzzyArmApp {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        // Feathering (egui's anti-aliasing) triples the triangles of every line; a software
+        // renderer pays for each (README, "The browser's frame").
+        if ui.ctx().tessellation_options(|o| o.feathering) != self.plots.smooth {
+            ui.ctx()
+                .tessellation_options_mut(|o| o.feathering = self.plots.smooth);
+        }
         egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+        // Without smooth drawing the panels leave their fill to the clear colour, which is the
+        // same colour: a filled panel is a textured fill of its whole area, which a software
+        // renderer pays for per pixel.
+        let style = ui.ctx().global_style();
+        let smooth = self.plots.smooth;
+        let unfilled = move |frame: egui::Frame| {
+            if smooth {
+                frame
+            } else {
+                frame.fill(egui::Color32::TRANSPARENT)
+            }
+        };
+        let side_frame = unfilled(egui::Frame::side_top_panel(&style));
         egui::Panel::left("controls")
+            .frame(side_frame)
             .resizable(true)
             .default_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(ui, self));
             });
         egui::Panel::bottom("metrics")
+            .frame(side_frame)
             .resizable(true)
             .default_size(220.0)
             .show(ui, |ui| {
                 egui::ScrollArea::both().show(ui, |ui| metrics_ui::metrics_ui(ui, self.session()));
             });
-        egui::CentralPanel::default().show(ui, |ui| {
+        let central = unfilled(egui::Frame::central_panel(&style));
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
             let height = ui.available_height();
             ui.horizontal_top(|ui| {
                 let side = (ui.available_width() * 0.38).min(height).max(120.0);
                 ui.allocate_ui(egui::vec2(side, height), |ui| {
                     self.arm_view.ui(ui, &arm_scene::arm_scene(&self.session));
                 });
+                let started = Instant::now();
                 ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &mut self.plots));
+                self.profile.plots.record(profile::ms(started.elapsed()));
             });
         });
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {
-            self.clock
-                .record_frame(started.elapsed().as_secs_f32() * 1000.0);
+            self.profile.app.record(profile::ms(started.elapsed()));
         }
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

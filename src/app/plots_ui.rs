@@ -25,6 +25,9 @@ pub struct PlotSettings {
     pub joints: [bool; crate::linalg::MAX_JOINTS],
     /// Where each plot was drawn last frame, by title (published to the web page for tests).
     pub drawn: Vec<(&'static str, egui::Rect)>,
+    /// Anti-aliased drawing (egui's feathering) and filled plot backgrounds. Off by default on
+    /// a renderer without a GPU, where they cost most of the frame.
+    pub smooth: bool,
 }
 
 impl Default for PlotSettings {
@@ -33,6 +36,7 @@ impl Default for PlotSettings {
             window: PlotWindow::Scrolling { seconds: 5.0 },
             joints: [true; crate::linalg::MAX_JOINTS],
             drawn: Vec::new(),
+            smooth: true,
         }
     }
 }
@@ -248,6 +252,12 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
             };
             ui.checkbox(shown, format!("joint {} ({style})", joint + 1));
         }
+        ui.separator();
+        ui.checkbox(&mut settings.smooth, "smooth").on_hover_text(
+            "anti-aliased lines and filled plot backgrounds. Off by default when the page or the \
+             window has no GPU (a software renderer such as SwiftShader): there they take most \
+             of each frame, and turning them off about doubles the frame rate",
+        );
     });
     let (x0, x1) = x_range(session, settings.window);
     let height =
@@ -310,7 +320,10 @@ fn plot_column_ui(
             .height(height)
             .link_axis(link, [true, false])
             .link_cursor(link, [true, false])
-            .allow_scroll(false);
+            .allow_scroll(false)
+            // A filled background is a textured fill of every plot's area, which a software
+            // renderer pays for per pixel.
+            .show_background(settings.smooth);
         if log_scale {
             plot = plot
                 .y_axis_formatter(|mark, _| format!("{:.0e}", 10f64.powf(mark.value)))

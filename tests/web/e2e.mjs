@@ -3,9 +3,11 @@
 // a simulation that does not advance. Drags the c slider and checks the run changes, checks
 // Space pauses, and that the URL fragment reproduces the setup in a fresh page; that a shared
 // link with values beyond the sliders' ranges is not rewritten; and that the plots lie inside the
-// canvas at 1280x720, 1400x900 and 1920x1080.
+// canvas at 1280x720, 1400x900 and 1920x1080; and that the simulation keeps real time (1x with
+// all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone).
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
+import { measure } from "./realtime.mjs";
 import { PNG } from "pngjs";
 import http from "node:http";
 import fs from "node:fs";
@@ -199,6 +201,26 @@ try {
     const lowest = Math.max(...(s.plots ?? []).map((p) => p.rect[1] + p.rect[3]));
     results.layout[`${width}x${height}`] = { plots: s.plots?.length, lowest_plot_bottom: Math.round(lowest) };
     await sized.close();
+  }
+
+  // Real time in this browser (SwiftShader, no GPU): all five controllers keep 1x at both
+  // classroom sizes, and the proposed law alone keeps 10x, over 5 s after a 4 s warm-up. The
+  // frame rate and the frame profile are reported beside them.
+  results.real_time = [];
+  const alone = JSON.parse(fs.readFileSync(path.resolve("assets/presets/paper-friction.json"), "utf8"));
+  alone.controllers = ["proposed"];
+  for (const [label, url, options, least] of [
+    ["five controllers", base + "index.html", { width: 1400, height: 900 }, 0.97],
+    ["five controllers", base + "index.html", { width: 1920, height: 1080 }, 0.97],
+    ["proposed alone", base + "index.html#config=" + encodeURIComponent(JSON.stringify(alone)), { width: 1400, height: 900, speed: 10 }, 9.5],
+  ]) {
+    const r = await measure(browser, url, options);
+    const gained = r.simulated_per_wall;
+    results.real_time.push({ label, size: `${r.width}x${r.height}`, speed: r.speed, simulated_per_wall: +gained.toFixed(3),
+                             browser_fps: +r.browser_fps.toFixed(2), profile: r.profile });
+    check(r.errors.length === 0, `${label} ${r.width}x${r.height}: page errors ${r.errors.join("; ")}`);
+    check(r.runs === (label === "proposed alone" ? 1 : 5), `${label}: ${r.runs} runs`);
+    check(gained >= least, `${label} at ${r.width}x${r.height}, ${r.speed}x: ${gained.toFixed(3)} simulated s per wall s, below ${least}`);
   }
 } catch (error) {
   problems.push(String(error?.stack ?? error));
