@@ -206,6 +206,8 @@ try {
   // Real time in this browser (SwiftShader, no GPU): all five controllers keep 1x at both
   // classroom sizes, and the proposed law alone keeps 10x, over 5 s after a 4 s warm-up. The
   // frame rate and the frame profile are reported beside them.
+  // Alone in the browser: the first page still plays, and would share the two cores.
+  await page.close();
   results.real_time = [];
   const alone = JSON.parse(fs.readFileSync(path.resolve("assets/presets/paper-friction.json"), "utf8"));
   alone.controllers = ["proposed"];

@@ -22,9 +22,13 @@ export async function measure(browser, url, { width, height, speed = 1, warmupMs
   const until = Date.now() + 60_000;
   while (!((await simTime()) > 0) && Date.now() < until) await sleep(50);
   if (speed !== 1) {
-    // ] doubles the speed, from 1x: 2, 4, 8, then the 10x limit.
+    // ] doubles the speed, from 1x: 2, 4, 8, then the 10x limit. A key press can land before
+    // the canvas has the focus, so press until the page reports the speed.
     await page.mouse.click(width / 2, height / 2);
-    for (let k = 0; k < Math.ceil(Math.log2(speed)); k++) await page.keyboard.press("BracketRight");
+    for (let k = 0; k < 12 && ((await status())?.speed ?? 1) < speed; k++) {
+      await page.keyboard.press("BracketRight");
+      await sleep(150);
+    }
   }
   await sleep(warmupMs);
   await page.evaluate(() => {

@@ -237,6 +237,10 @@ impl ArmModel {
 pub struct ArmData {
     cos_theta: JointVector,
     sin_theta: JointVector,
+    /// Per link: the grid cell of the last absolute angle (see [`ANGLE_CELL`]) and the exact
+    /// sine and cosine of the cell's centre.
+    cell: [i64; MAX_JOINTS],
+    cell_sin_cos: [(f64, f64); MAX_JOINTS],
     /// `cos` and `sin` of each pair angle `theta_b - theta_a`.
     cos_pair: [f64; MAX_PAIRS],
     sin_pair: [f64; MAX_PAIRS],
@@ -257,6 +261,8 @@ impl ArmData {
         Self {
             cos_theta: ZERO_VECTOR,
             sin_theta: ZERO_VECTOR,
+            cell: [i64::MIN; MAX_JOINTS],
+            cell_sin_cos: [(0.0, 1.0); MAX_JOINTS],
             cos_pair: [0.0; MAX_PAIRS],
             sin_pair: [0.0; MAX_PAIRS],
             mass: ZERO_MATRIX,
@@ -274,12 +280,64 @@ pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
     with_dof!(model.dof(), compute_angles_n(model, data, q))
 }
 
+/// Width of the cells the absolute angles are sorted into, rad. An angle is its cell's centre
+/// plus an offset of at most half a cell, whose sine and cosine short Taylor series give to
+/// double precision (the first omitted terms, d^11/11! and d^10/10! at d = 0.05, are below
+/// 3e-20). The cells' own sines and cosines are computed exactly and kept: a step of the
+/// simulation moves the angles far less than a cell, so `sin_cos` is called once per cell
+/// crossed instead of at every evaluation. The result depends on the angle alone, not on the
+/// order of the calls, so runs stay bit-for-bit reproducible.
+pub const ANGLE_CELL: f64 = 0.1;
+
+/// `(sin d, cos d)` for `|d| <= ANGLE_CELL / 2`, Horner form of the Taylor series (by
+/// multiplications: a division per term cost more than the `sin_cos` it replaces).
+#[inline(always)]
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    const S3: f64 = 1.0 / 6.0;
+    const S5: f64 = 1.0 / 20.0;
+    const S7: f64 = 1.0 / 42.0;
+    const S9: f64 = 1.0 / 72.0;
+    const C2: f64 = 1.0 / 2.0;
+    const C4: f64 = 1.0 / 12.0;
+    const C6: f64 = 1.0 / 30.0;
+    const C8: f64 = 1.0 / 56.0;
+    let d2 = d * d;
+    let sin = d * (1.0 - d2 * S3 * (1.0 - d2 * S5 * (1.0 - d2 * S7 * (1.0 - d2 * S9))));
+    let cos = 1.0 - d2 * C2 * (1.0 - d2 * C4 * (1.0 - d2 * C6 * (1.0 - d2 * C8)));
+    (sin, cos)
+}
+
+/// `(sin theta, cos theta)` through the angle's cell (see [`ANGLE_CELL`]).
+#[inline(always)]
+fn cell_sin_cos(theta: f64, cell: &mut i64, cached: &mut (f64, f64)) -> (f64, f64) {
+    const CELLS_PER_RADIAN: f64 = 1.0 / ANGLE_CELL;
+    let x = theta * CELLS_PER_RADIAN;
+    // Far angles (and NaN) go straight to sin_cos: the cell index would not be exact there.
+    if x.is_nan() || x.abs() >= 1e12 {
+        return theta.sin_cos();
+    }
+    // Round half away from zero by truncation (a conversion instruction, where `round` is a
+    // library call on the baseline x86-64).
+    let index = (x + 0.5f64.copysign(x)) as i64;
+    let centre = index as f64 * ANGLE_CELL;
+    if *cell != index {
+        *cell = index;
+        *cached = centre.sin_cos();
+    }
+    let (sin_centre, cos_centre) = *cached;
+    let (sin_d, cos_d) = small_sin_cos(theta - centre);
+    (
+        sin_centre * cos_d + cos_centre * sin_d,
+        cos_centre * cos_d - sin_centre * sin_d,
+    )
+}
+
 #[inline(always)]
 fn compute_angles_n<const N: usize>(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
     let mut theta = 0.0;
     for i in 0..N {
         theta += q[i];
-        let (s, c) = theta.sin_cos();
+        let (s, c) = cell_sin_cos(theta, &mut data.cell[i], &mut data.cell_sin_cos[i]);
         data.sin_theta[i] = s;
         data.cos_theta[i] = c;
     }
@@ -555,6 +613,34 @@ mod tests {
         };
         let error = ArmModel::new(&[bad], 1.0).unwrap_err();
         assert_eq!(error.0[0].path, "links[0].mass");
+    }
+
+    #[test]
+    fn cell_trigonometry_matches_sin_cos_whatever_the_order_of_the_calls() {
+        let (mut cell, mut cached) = (i64::MIN, (0.0, 1.0));
+        let mut worst: f64 = 0.0;
+        // Forwards and backwards through many cells, and back to the first angles: the same
+        // angle gives the same bits whichever cell was cached before.
+        let angles: Vec<f64> = (-4000..4000).map(|k| k as f64 * 1.3e-3 - 0.7).collect();
+        let first: Vec<(f64, f64)> = angles
+            .iter()
+            .map(|&a| cell_sin_cos(a, &mut cell, &mut cached))
+            .collect();
+        for (&a, &(s, c)) in angles.iter().zip(&first).rev() {
+            let (s2, c2) = cell_sin_cos(a, &mut cell, &mut cached);
+            assert_eq!(
+                (s.to_bits(), c.to_bits()),
+                (s2.to_bits(), c2.to_bits()),
+                "at {a}"
+            );
+            let (exact_s, exact_c) = a.sin_cos();
+            worst = worst.max((s - exact_s).abs()).max((c - exact_c).abs());
+        }
+        // A few rounding errors of values of size 1.
+        assert!(worst < 1e-15, "largest error {worst:e}");
+        let far = cell_sin_cos(1e15, &mut cell, &mut cached);
+        assert_eq!(far, 1e15f64.sin_cos());
+        assert!(cell_sin_cos(f64::NAN, &mut cell, &mut cached).0.is_nan());
     }
 
     #[test]
