@@ -145,8 +145,12 @@ fn download(name: &str, mime: &str, contents: &str) -> Result<(), AppError> {
     anchor.set_href(&url);
     anchor.set_download(name);
     anchor.click();
-    // The click has started the download; the object URL only holds the blob's memory.
-    web_sys::Url::revoke_object_url(&url).map_err(|_| fail("revoke object URL"))
+    // The click has started the download; the object URL only holds the blob's memory, so a
+    // failure to release it is no failure of the download.
+    if web_sys::Url::revoke_object_url(&url).is_err() {
+        log::warn!("could not release the object URL of {name}");
+    }
+    Ok(())
 }
 
 /// The recorded signals of every run side by side: `t`, then each controller's columns

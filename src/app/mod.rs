@@ -128,7 +128,7 @@ impl FuzzyArmApp {
     pub fn with_default_preset() -> Self {
         #[expect(
             clippy::expect_used,
-            reason = "the shipped presets are validated and built by the tests (presets::tests)"
+            reason = "the shipped presets are validated by tests/config.rs, and the app tests open this one"
         )]
         let config = presets::load(presets::DEFAULT_PRESET).expect("the default preset is valid");
         #[expect(clippy::expect_used, reason = "as above")]
