@@ -25,8 +25,8 @@ pub struct PlotSettings {
     pub joints: [bool; crate::linalg::MAX_JOINTS],
     /// Where each plot was drawn last frame, by title (published to the web page for tests).
     pub drawn: Vec<(&'static str, egui::Rect)>,
-    /// Anti-aliased drawing (egui's feathering) and filled plot backgrounds. Off by default on
-    /// a renderer without a GPU, where they cost most of the frame.
+    /// Anti-aliased drawing (egui's feathering), filled panels and filled plot backgrounds. Off
+    /// by default on a renderer without a GPU, where they cost most of the frame.
     pub smooth: bool,
 }
 
@@ -254,9 +254,9 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
         }
         ui.separator();
         ui.checkbox(&mut settings.smooth, "smooth").on_hover_text(
-            "anti-aliased lines and filled plot backgrounds. Off by default when the page or the \
-             window has no GPU (a software renderer such as SwiftShader): there they take most \
-             of each frame, and turning them off about doubles the frame rate",
+            "anti-aliased lines, filled panels and filled plot backgrounds. Off by default when \
+             the page or the window has no GPU (a software renderer such as SwiftShader): there \
+             they take most of each frame, and turning them off about triples the frame rate",
         );
     });
     let (x0, x1) = x_range(session, settings.window);
