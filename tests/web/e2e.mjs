@@ -7,37 +7,20 @@
 // all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone).
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
-import { measure } from "./realtime.mjs";
+import { measure, realTimeCases } from "./realtime.mjs";
+import { launchChromium, serveDist } from "./serve.mjs";
 import { PNG } from "pngjs";
-import http from "node:http";
 import fs from "node:fs";
 import path from "node:path";
 
 const dist = path.resolve(process.argv[2] ?? "dist");
 const shots = path.resolve("target/web-screenshots");
 fs.mkdirSync(shots, { recursive: true });
-const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".png": "image/png", ".json": "application/json", ".css": "text/css", ".ico": "image/x-icon" };
-
-const server = http.createServer((req, res) => {
-  const url = new URL(req.url, "http://127.0.0.1");
-  let file = path.join(dist, decodeURIComponent(url.pathname));
-  if (!file.startsWith(dist)) { res.writeHead(403).end(); return; }
-  if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, "index.html");
-  if (!fs.existsSync(file)) { res.writeHead(404).end("not found"); return; }
-  res.writeHead(200, { "content-type": types[path.extname(file)] ?? "application/octet-stream" });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-const base = `http://127.0.0.1:${server.address().port}/`;
+const { base, close } = await serveDist(dist);
 
 const problems = [];
 const results = {};
-// playwright-core gives every launch a fresh, empty profile.
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-  args: ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"],
-});
+const browser = await launchChromium(chromium);
 
 function watch(page, label) {
   page.on("console", (m) => {
@@ -209,26 +192,20 @@ try {
   // Alone in the browser: the first page still plays, and would share the two cores.
   await page.close();
   results.real_time = [];
-  const alone = JSON.parse(fs.readFileSync(path.resolve("assets/presets/paper-friction.json"), "utf8"));
-  alone.controllers = ["proposed"];
-  for (const [label, url, options, least] of [
-    ["five controllers", base + "index.html", { width: 1400, height: 900 }, 0.97],
-    ["five controllers", base + "index.html", { width: 1920, height: 1080 }, 0.97],
-    ["proposed alone", base + "index.html#config=" + encodeURIComponent(JSON.stringify(alone)), { width: 1400, height: 900, speed: 10 }, 9.5],
-  ]) {
+  for (const { label, url, options, least, runs } of realTimeCases(base)) {
     const r = await measure(browser, url, options);
     const gained = r.simulated_per_wall;
     results.real_time.push({ label, size: `${r.width}x${r.height}`, speed: r.speed, simulated_per_wall: +gained.toFixed(3),
                              browser_fps: +r.browser_fps.toFixed(2), profile: r.profile });
     check(r.errors.length === 0, `${label} ${r.width}x${r.height}: page errors ${r.errors.join("; ")}`);
-    check(r.runs === (label === "proposed alone" ? 1 : 5), `${label}: ${r.runs} runs`);
+    check(r.runs === runs, `${label}: ${r.runs} runs, not ${runs}`);
     check(gained >= least, `${label} at ${r.width}x${r.height}, ${r.speed}x: ${gained.toFixed(3)} simulated s per wall s, below ${least}`);
   }
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {
   await browser.close();
-  server.close();
+  close();
 }
 
 console.log(JSON.stringify(results, null, 2));

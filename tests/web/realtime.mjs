@@ -4,7 +4,7 @@
 // app's frame profile from the page status.
 // Usage as a module: measure(browser, url, { width, height, speed, warmupMs, windowMs });
 // standalone: node tests/web/realtime.mjs [dist-dir] prints the README's table.
-import http from "node:http";
+import { launchChromium, serveDist } from "./serve.mjs";
 import fs from "node:fs";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
@@ -63,36 +63,31 @@ export async function measure(browser, url, { width, height, speed = 1, warmupMs
   };
 }
 
+/// The pages the real-time targets are stated for, each with the least simulated seconds per
+/// wall second it must keep and the runs it shows: all five controllers at 1x at two classroom sizes, and the
+/// proposed law alone at 10x. `base` is the served dist/ ending in "/".
+export function realTimeCases(base) {
+  const alone = JSON.parse(fs.readFileSync(path.resolve("assets/presets/paper-friction.json"), "utf8"));
+  alone.controllers = ["proposed"];
+  const page = base + "index.html";
+  return [
+    { label: "five controllers, 1x", url: page, options: { width: 1400, height: 900 }, least: 0.97, runs: 5 },
+    { label: "five controllers, 1x", url: page, options: { width: 1920, height: 1080 }, least: 0.97, runs: 5 },
+    { label: "proposed alone, 10x", url: page + "#config=" + encodeURIComponent(JSON.stringify(alone)),
+      options: { width: 1400, height: 900, speed: 10 }, least: 9.5, runs: 1 },
+  ];
+}
+
 if (import.meta.url === pathToFileURL(process.argv[1]).href) {
   const { chromium } = await import("playwright-core");
-  const dist = path.resolve(process.argv[2] ?? "dist");
-  const server = http.createServer((req, res) => {
-    const file = path.join(dist, decodeURIComponent(new URL(req.url, "http://x").pathname));
-    if (!file.startsWith(dist) || !fs.existsSync(file) || fs.statSync(file).isDirectory()) { res.writeHead(404).end(); return; }
-    const type = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm" }[path.extname(file)];
-    res.writeHead(200, type ? { "content-type": type } : {});
-    fs.createReadStream(file).pipe(res);
-  });
-  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-  const base = `http://127.0.0.1:${server.address().port}/index.html`;
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader", "--no-first-run"],
-  });
-  const proposed = JSON.parse(fs.readFileSync(path.resolve("assets/presets/paper-friction.json"), "utf8"));
-  proposed.controllers = ["proposed"];
-  const alone = base + "#config=" + encodeURIComponent(JSON.stringify(proposed));
-  const cases = [
-    ["five controllers, 1x", base, { width: 1400, height: 900 }],
-    ["five controllers, 1x", base, { width: 1920, height: 1080 }],
-    ["proposed alone, 10x", alone, { width: 1400, height: 900, speed: 10 }],
-  ];
+  const { base, close } = await serveDist(process.argv[2] ?? "dist");
+  const browser = await launchChromium(chromium);
   // A third argument picks cases by number: "0,2".
   const picked = process.argv[3]?.split(",").map(Number);
-  for (const [label, url, options] of cases.filter((_, k) => !picked || picked.includes(k))) {
+  for (const { label, url, options } of realTimeCases(base).filter((_, k) => !picked || picked.includes(k))) {
     const r = await measure(browser, url, options);
     console.log(JSON.stringify({ label, ...r }));
   }
   await browser.close();
-  server.close();
+  close();
 }
