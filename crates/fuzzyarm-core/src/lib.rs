@@ -18,6 +18,7 @@ pub mod presets;
 pub mod session;
 pub mod sim;
 pub mod trajectory;
+pub mod trig;
 
 pub use config::{Config, ConfigError, FieldError};
 pub use control::ControllerKind;

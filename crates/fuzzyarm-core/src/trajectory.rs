@@ -1,7 +1,8 @@
 //! Reference trajectories per joint, each with analytic qd, qd', qd''.
 
 use crate::check::{ANGLE, Checker, Range, TIME};
-use crate::linalg::{JointVector, ZERO_VECTOR};
+use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
+use crate::trig::CellSinCos;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -110,7 +111,15 @@ impl JointTrajectory {
         }
     }
 
+    /// The reference at `t`.
     pub fn at(&self, t: f64) -> Reference {
+        self.at_with(t, &mut CellSinCos::default())
+    }
+
+    /// The reference at `t`, the sine's phase through `phase_cell` (a simulation keeps one
+    /// per joint: the phase moves by w dt per step, far less than a cell).
+    #[inline]
+    pub fn at_with(&self, t: f64, phase_cell: &mut CellSinCos) -> Reference {
         match *self {
             JointTrajectory::Sine {
                 amplitude,
@@ -118,7 +127,7 @@ impl JointTrajectory {
                 phase,
                 offset,
             } => {
-                let (s, c) = (w * t + phase).sin_cos();
+                let (s, c) = phase_cell.sin_cos(w * t + phase);
                 Reference {
                     position: offset + amplitude * s,
                     velocity: amplitude * w * c,
@@ -173,10 +182,15 @@ impl Default for JointReference {
     }
 }
 
-/// Evaluates every joint's trajectory at `t` into `out`.
-pub fn evaluate(joints: &[JointTrajectory], t: f64, out: &mut JointReference) {
-    for (j, trajectory) in joints.iter().enumerate() {
-        let r = trajectory.at(t);
+/// Evaluates every joint's trajectory at `t` into `out`, the phases through `phases`.
+pub fn evaluate(
+    joints: &[JointTrajectory],
+    t: f64,
+    phases: &mut [CellSinCos; MAX_JOINTS],
+    out: &mut JointReference,
+) {
+    for ((j, trajectory), phase) in joints.iter().enumerate().zip(phases.iter_mut()) {
+        let r = trajectory.at_with(t, phase);
         out.position[j] = r.position;
         out.velocity[j] = r.velocity;
         out.acceleration[j] = r.acceleration;

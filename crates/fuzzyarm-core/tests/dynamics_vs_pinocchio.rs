@@ -6,7 +6,7 @@
 )]
 
 use fuzzyarm_core::linalg::{JointVector, vector_from_slice};
-use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, DynamicsKernel, LinkParameters};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -62,46 +62,64 @@ fn check(file: &str) {
     );
     assert_eq!(preset.arm.gravity, fixture.arm.gravity);
 
-    let model = ArmModel::new(&fixture.arm.links, fixture.arm.gravity).unwrap();
+    for kernel in [DynamicsKernel::Fastest, DynamicsKernel::General] {
+        let mut model = ArmModel::new(&fixture.arm.links, fixture.arm.gravity).unwrap();
+        model.set_kernel(kernel);
+        // The closed form exists for two links only; a three-link arm stays general.
+        let expected = if model.dof() == 2 {
+            kernel
+        } else {
+            DynamicsKernel::General
+        };
+        assert_eq!(model.kernel(), expected);
+        check_model(&model, &fixture, &format!("{kernel:?}"));
+    }
+}
+
+fn check_model(model: &ArmModel, fixture: &Fixture, label: &str) {
     let n = model.dof();
-    let mut data = ArmData::new(&model);
+    let mut data = ArmData::new(model);
     assert!(fixture.states.len() >= 20);
     for (k, s) in fixture.states.iter().enumerate() {
         let (q, dq): (JointVector, JointVector) =
             (vector_from_slice(&s.q), vector_from_slice(&s.dq));
-        arm::compute_angles(&model, &mut data, &q);
-        arm::mass_matrix(&model, &mut data);
-        arm::coriolis_matrix(&model, &mut data, &dq);
-        arm::coriolis_torque(&model, &mut data, &dq);
-        arm::gravity_torque(&model, &mut data);
+        arm::compute_angles(model, &mut data, &q);
+        arm::mass_matrix(model, &mut data);
+        arm::coriolis_matrix(model, &mut data, &dq);
+        arm::coriolis_torque(model, &mut data, &dq);
+        arm::gravity_torque(model, &mut data);
         for j in 0..n {
-            close(&format!("state {k} G[{j}]"), data.gravity[j], s.G[j]);
             close(
-                &format!("state {k} (Cq'+G)[{j}]"),
+                &format!("{label} state {k} G[{j}]"),
+                data.gravity[j],
+                s.G[j],
+            );
+            close(
+                &format!("{label} state {k} (Cq'+G)[{j}]"),
                 data.coriolis_torque[j] + data.gravity[j],
                 s.nle[j],
             );
             for i in 0..n {
                 close(
-                    &format!("state {k} M[{j}][{i}]"),
+                    &format!("{label} state {k} M[{j}][{i}]"),
                     data.mass[j][i],
                     s.M[j][i],
                 );
                 close(
-                    &format!("state {k} C[{j}][{i}]"),
+                    &format!("{label} state {k} C[{j}][{i}]"),
                     data.coriolis[j][i],
                     s.C[j][i],
                 );
             }
         }
-        let tau = arm::inverse_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.ddq));
+        let tau = arm::inverse_dynamics(model, &mut data, &q, &dq, &vector_from_slice(&s.ddq));
         for j in 0..n {
-            close(&format!("state {k} rnea[{j}]"), tau[j], s.rnea[j]);
+            close(&format!("{label} state {k} rnea[{j}]"), tau[j], s.rnea[j]);
         }
-        arm::forward_dynamics(&model, &mut data, &q, &dq, &vector_from_slice(&s.tau)).unwrap();
+        arm::forward_dynamics(model, &mut data, &q, &dq, &vector_from_slice(&s.tau)).unwrap();
         for j in 0..n {
             close(
-                &format!("state {k} aba[{j}]"),
+                &format!("{label} state {k} aba[{j}]"),
                 data.acceleration[j],
                 s.aba[j],
             );

@@ -1,5 +1,6 @@
 //! 10 s of `paper-friction` per controller, the median of 7 runs, one line per controller:
-//! `<controller> <median ms>`. `scripts/wasm-vs-native.sh` builds it natively and for
+//! `<controller> <median ms>`. Controller names as arguments run only those (for `perf`).
+//! `scripts/wasm-vs-native.sh` builds it natively and for
 //! wasm32-wasip1 with the web build's profile, and prints the two side by side.
 
 use fuzzyarm_core::control::ControllerKind;
@@ -16,7 +17,19 @@ fn main() -> ExitCode {
             return ExitCode::FAILURE;
         }
     };
+    let chosen: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(unknown) = chosen.iter().find(|name| {
+        !ControllerKind::ALL
+            .iter()
+            .any(|k| k.name() == name.as_str())
+    }) {
+        eprintln!("error: unknown controller {unknown:?}");
+        return ExitCode::FAILURE;
+    }
     for kind in ControllerKind::ALL {
+        if !chosen.is_empty() && !chosen.iter().any(|name| name == kind.name()) {
+            continue;
+        }
         let mut times = Vec::with_capacity(RUNS);
         for _ in 0..RUNS {
             let started = Instant::now();

@@ -12,13 +12,17 @@
 //! and gravity from the potential `V = sum_a gamma_a sin(theta_a)`.
 //!
 //! Algorithms follow Pinocchio's split: a read-only [`ArmModel`] and a mutable [`ArmData`]
-//! workspace, so evaluating the dynamics allocates nothing.
+//! workspace, so evaluating the dynamics allocates nothing. A two-link model evaluates the same
+//! dynamics in closed form ([`two_link`](super::two_link)) unless built for the general path
+//! ([`DynamicsKernel`]).
 
 use crate::check::{Checker, FieldError, Range};
 use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
     cholesky_solve_n, mat_vec,
 };
+use crate::model::two_link::{self, TwoLinkAngles, TwoLinkConstants};
+use crate::trig::CellSinCos;
 use crate::with_dof;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -134,6 +138,17 @@ impl PairTerm {
     }
 }
 
+/// Which code evaluates `M`, `C`, `G` and the forward dynamics; chosen once, when the model
+/// is built.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DynamicsKernel {
+    /// The closed form for two links, the general path otherwise.
+    #[default]
+    Fastest,
+    /// The pair-term sums and an LDL' solve for every arm (to test the closed form against).
+    General,
+}
+
 /// The arm's constant description: link parameters and the precomputed dynamic coefficients.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmModel {
@@ -143,6 +158,8 @@ pub struct ArmModel {
     pairs: Vec<PairTerm>,
     /// `G_j = sum_{a >= j} gamma_a cos(theta_a)`.
     gravity_coefficients: JointVector,
+    /// Set for two links under [`DynamicsKernel::Fastest`]: the algorithms use the closed form.
+    two_link: Option<TwoLinkConstants>,
 }
 
 /// Why an arm could not be built: every problem of its links.
@@ -203,13 +220,39 @@ impl ArmModel {
                 gravity * (links[a].mass * links[a].com + links[a].length * outboard_mass);
         }
 
-        Ok(Self {
+        let mut model = Self {
             links: links.to_vec(),
             gravity,
             mass_constant,
             pairs,
             gravity_coefficients,
-        })
+            two_link: None,
+        };
+        model.set_kernel(DynamicsKernel::Fastest);
+        Ok(model)
+    }
+
+    /// Chooses the code that evaluates the dynamics (the closed form applies to two links only).
+    pub fn set_kernel(&mut self, kernel: DynamicsKernel) {
+        self.two_link = match (kernel, self.links.len()) {
+            (DynamicsKernel::Fastest, 2) => Some(TwoLinkConstants {
+                p1_plus_p2: self.mass_constant[0][0],
+                p2: self.mass_constant[1][1],
+                // The pair term's coefficient is [[2 p3, p3], [p3, 0]].
+                p3: self.pairs[0].coefficient[0][1],
+                g1: self.gravity_coefficients[0],
+                g2: self.gravity_coefficients[1],
+            }),
+            _ => None,
+        };
+    }
+
+    pub fn kernel(&self) -> DynamicsKernel {
+        if self.two_link.is_some() {
+            DynamicsKernel::Fastest
+        } else {
+            DynamicsKernel::General
+        }
     }
 
     /// Number of joints.
@@ -237,10 +280,8 @@ impl ArmModel {
 pub struct ArmData {
     cos_theta: JointVector,
     sin_theta: JointVector,
-    /// Per link: the grid cell of the last absolute angle (see [`ANGLE_CELL`]) and the exact
-    /// sine and cosine of the cell's centre.
-    cell: [i64; MAX_JOINTS],
-    cell_sin_cos: [(f64, f64); MAX_JOINTS],
+    /// Per link: the trigonometry of its absolute angle's cell.
+    angle_cells: [CellSinCos; MAX_JOINTS],
     /// `cos` and `sin` of each pair angle `theta_b - theta_a`.
     cos_pair: [f64; MAX_PAIRS],
     sin_pair: [f64; MAX_PAIRS],
@@ -261,8 +302,7 @@ impl ArmData {
         Self {
             cos_theta: ZERO_VECTOR,
             sin_theta: ZERO_VECTOR,
-            cell: [i64::MIN; MAX_JOINTS],
-            cell_sin_cos: [(0.0, 1.0); MAX_JOINTS],
+            angle_cells: [CellSinCos::default(); MAX_JOINTS],
             cos_pair: [0.0; MAX_PAIRS],
             sin_pair: [0.0; MAX_PAIRS],
             mass: ZERO_MATRIX,
@@ -274,62 +314,14 @@ impl ArmData {
     }
 }
 
-/// Absolute link angles' and pair angles' sines and cosines: the only trigonometry the
-/// dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
+/// Absolute link angles' and pair angles' sines and cosines (by [`CellSinCos`]): the only
+/// trigonometry the dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
 pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
+    if model.two_link.is_some() {
+        compute_two_link_angles(data, q);
+        return;
+    }
     with_dof!(model.dof(), compute_angles_n(model, data, q))
-}
-
-/// Width of the cells the absolute angles are sorted into, rad. An angle is its cell's centre
-/// plus an offset of at most half a cell, whose sine and cosine short Taylor series give to
-/// double precision (the first omitted terms, d^11/11! and d^10/10! at d = 0.05, are below
-/// 3e-20). The cells' own sines and cosines are computed exactly and kept: a step of the
-/// simulation moves the angles far less than a cell, so `sin_cos` is called once per cell
-/// crossed instead of at every evaluation. The result depends on the angle alone, not on the
-/// order of the calls, so runs stay bit-for-bit reproducible.
-pub const ANGLE_CELL: f64 = 0.1;
-
-/// `(sin d, cos d)` for `|d| <= ANGLE_CELL / 2`, Horner form of the Taylor series (by
-/// multiplications: a division per term cost more than the `sin_cos` it replaces).
-#[inline(always)]
-fn small_sin_cos(d: f64) -> (f64, f64) {
-    const S3: f64 = 1.0 / 6.0;
-    const S5: f64 = 1.0 / 20.0;
-    const S7: f64 = 1.0 / 42.0;
-    const S9: f64 = 1.0 / 72.0;
-    const C2: f64 = 1.0 / 2.0;
-    const C4: f64 = 1.0 / 12.0;
-    const C6: f64 = 1.0 / 30.0;
-    const C8: f64 = 1.0 / 56.0;
-    let d2 = d * d;
-    let sin = d * (1.0 - d2 * S3 * (1.0 - d2 * S5 * (1.0 - d2 * S7 * (1.0 - d2 * S9))));
-    let cos = 1.0 - d2 * C2 * (1.0 - d2 * C4 * (1.0 - d2 * C6 * (1.0 - d2 * C8)));
-    (sin, cos)
-}
-
-/// `(sin theta, cos theta)` through the angle's cell (see [`ANGLE_CELL`]).
-#[inline(always)]
-fn cell_sin_cos(theta: f64, cell: &mut i64, cached: &mut (f64, f64)) -> (f64, f64) {
-    const CELLS_PER_RADIAN: f64 = 1.0 / ANGLE_CELL;
-    let x = theta * CELLS_PER_RADIAN;
-    // Far angles (and NaN) go straight to sin_cos: the cell index would not be exact there.
-    if x.is_nan() || x.abs() >= 1e12 {
-        return theta.sin_cos();
-    }
-    // Round half away from zero by truncation (a conversion instruction, where `round` is a
-    // library call on the baseline x86-64).
-    let index = (x + 0.5f64.copysign(x)) as i64;
-    let centre = index as f64 * ANGLE_CELL;
-    if *cell != index {
-        *cell = index;
-        *cached = centre.sin_cos();
-    }
-    let (sin_centre, cos_centre) = *cached;
-    let (sin_d, cos_d) = small_sin_cos(theta - centre);
-    (
-        sin_centre * cos_d + cos_centre * sin_d,
-        cos_centre * cos_d - sin_centre * sin_d,
-    )
 }
 
 #[inline(always)]
@@ -337,7 +329,7 @@ fn compute_angles_n<const N: usize>(model: &ArmModel, data: &mut ArmData, q: &Jo
     let mut theta = 0.0;
     for i in 0..N {
         theta += q[i];
-        let (s, c) = cell_sin_cos(theta, &mut data.cell[i], &mut data.cell_sin_cos[i]);
+        let (s, c) = data.angle_cells[i].sin_cos(theta);
         data.sin_theta[i] = s;
         data.cos_theta[i] = c;
     }
@@ -349,8 +341,41 @@ fn compute_angles_n<const N: usize>(model: &ArmModel, data: &mut ArmData, q: &Jo
     }
 }
 
+/// The closed form's angles from [`compute_angles`]' results.
+#[inline(always)]
+fn two_link_angles(data: &ArmData) -> TwoLinkAngles {
+    TwoLinkAngles {
+        cos_q1: data.cos_theta[0],
+        cos_q12: data.cos_theta[1],
+        cos_q2: data.cos_pair[0],
+        sin_q2: data.sin_pair[0],
+    }
+}
+
+/// [`compute_angles_n`] for two links, returning the closed form's angles from registers (read
+/// back from `data`, they would wait on the stores just made).
+#[inline(always)]
+fn compute_two_link_angles(data: &mut ArmData, q: &JointVector) -> TwoLinkAngles {
+    let (s1, c1) = data.angle_cells[0].sin_cos(q[0]);
+    let (s12, c12) = data.angle_cells[1].sin_cos(q[0] + q[1]);
+    let (cos_q2, sin_q2) = (c12 * c1 + s12 * s1, s12 * c1 - c12 * s1);
+    data.sin_theta[..2].copy_from_slice(&[s1, s12]);
+    data.cos_theta[..2].copy_from_slice(&[c1, c12]);
+    data.cos_pair[0] = cos_q2;
+    data.sin_pair[0] = sin_q2;
+    TwoLinkAngles {
+        cos_q1: c1,
+        cos_q12: c12,
+        cos_q2,
+        sin_q2,
+    }
+}
+
 /// `data.mass = M(q)` (after [`compute_angles`]).
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
+    if let Some(k) = &model.two_link {
+        return two_link::mass_matrix(k, &two_link_angles(data), &mut data.mass);
+    }
     with_dof!(model.dof(), mass_matrix_n(model, data))
 }
 
@@ -390,6 +415,9 @@ fn coefficient_times<const N: usize>(pair: &PairTerm, dq: &JointVector) -> [f64;
 /// `data.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
 /// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    if let Some(k) = &model.two_link {
+        return two_link::coriolis_matrix(k, &two_link_angles(data), dq, &mut data.coriolis);
+    }
     with_dof!(model.dof(), coriolis_matrix_n(model, data, dq))
 }
 
@@ -420,6 +448,10 @@ fn coriolis_matrix_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &
 
 /// `data.coriolis_torque = C(q, q') q'` without forming `C` (after [`compute_angles`]).
 pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
+    if let Some(k) = &model.two_link {
+        let angles = two_link_angles(data);
+        return two_link::coriolis_torque(k, &angles, dq, &mut data.coriolis_torque);
+    }
     with_dof!(model.dof(), coriolis_torque_n(model, data, dq))
 }
 
@@ -446,6 +478,9 @@ fn coriolis_torque_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &
 
 /// `data.gravity = G(q)` (after [`compute_angles`]).
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
+    if let Some(k) = &model.two_link {
+        return two_link::gravity_torque(k, &two_link_angles(data), &mut data.gravity);
+    }
     with_dof!(model.dof(), gravity_torque_n(model, data))
 }
 
@@ -494,10 +529,32 @@ pub fn forward_dynamics(
     dq: &JointVector,
     tau_minus_d: &JointVector,
 ) -> Result<(), NotPositiveDefinite> {
+    if let Some(k) = &model.two_link {
+        return two_link_forward_dynamics(k, data, q, dq, tau_minus_d);
+    }
     with_dof!(
         model.dof(),
         forward_dynamics_n(model, data, q, dq, tau_minus_d)
     )
+}
+
+#[inline(always)]
+fn two_link_forward_dynamics(
+    k: &TwoLinkConstants,
+    data: &mut ArmData,
+    q: &JointVector,
+    dq: &JointVector,
+    tau_minus_d: &JointVector,
+) -> Result<(), NotPositiveDefinite> {
+    let angles = compute_two_link_angles(data, q);
+    two_link::mass_matrix(k, &angles, &mut data.mass);
+    two_link::coriolis_torque(k, &angles, dq, &mut data.coriolis_torque);
+    two_link::gravity_torque(k, &angles, &mut data.gravity);
+    let mut rhs = ZERO_VECTOR;
+    for j in 0..2 {
+        rhs[j] = tau_minus_d[j] - data.coriolis_torque[j] - data.gravity[j];
+    }
+    two_link::solve(&data.mass, &rhs, &mut data.acceleration)
 }
 
 #[inline(always)]
@@ -613,34 +670,6 @@ mod tests {
         };
         let error = ArmModel::new(&[bad], 1.0).unwrap_err();
         assert_eq!(error.0[0].path, "links[0].mass");
-    }
-
-    #[test]
-    fn cell_trigonometry_matches_sin_cos_whatever_the_order_of_the_calls() {
-        let (mut cell, mut cached) = (i64::MIN, (0.0, 1.0));
-        let mut worst: f64 = 0.0;
-        // Forwards and backwards through many cells, and back to the first angles: the same
-        // angle gives the same bits whichever cell was cached before.
-        let angles: Vec<f64> = (-4000..4000).map(|k| k as f64 * 1.3e-3 - 0.7).collect();
-        let first: Vec<(f64, f64)> = angles
-            .iter()
-            .map(|&a| cell_sin_cos(a, &mut cell, &mut cached))
-            .collect();
-        for (&a, &(s, c)) in angles.iter().zip(&first).rev() {
-            let (s2, c2) = cell_sin_cos(a, &mut cell, &mut cached);
-            assert_eq!(
-                (s.to_bits(), c.to_bits()),
-                (s2.to_bits(), c2.to_bits()),
-                "at {a}"
-            );
-            let (exact_s, exact_c) = a.sin_cos();
-            worst = worst.max((s - exact_s).abs()).max((c - exact_c).abs());
-        }
-        // A few rounding errors of values of size 1.
-        assert!(worst < 1e-15, "largest error {worst:e}");
-        let far = cell_sin_cos(1e15, &mut cell, &mut cached);
-        assert_eq!(far, 1e15f64.sin_cos());
-        assert!(cell_sin_cos(f64::NAN, &mut cell, &mut cached).0.is_nan());
     }
 
     #[test]

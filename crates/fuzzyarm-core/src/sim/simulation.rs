@@ -10,14 +10,15 @@ use crate::control::{
     self, ControlInput, ControlOutput, Controller, ControllerKind, TrackingErrors, WeightUpdate,
     observer::BasisEvaluation,
 };
-use crate::linalg::{JointVector, ZERO_VECTOR, quadratic_form};
+use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR, quadratic_form};
 use crate::metrics::{L2Account, Metrics, MetricsAccumulator};
-use crate::model::arm::{self, ArmData, ArmModel};
+use crate::model::arm::{self, ArmData, ArmModel, DynamicsKernel};
 use crate::model::plant::Plant;
 use crate::sim::recorder::{JointSignal, Recorder, Sample, ScalarSignal};
 use crate::sim::restart::needs_restart;
 use crate::sim::stability::{self, StabilityReport};
 use crate::trajectory::{self, JointReference, JointTrajectory};
+use crate::trig::CellSinCos;
 use serde::Serialize;
 use web_time::Instant;
 
@@ -56,6 +57,8 @@ pub struct SimulationOptions {
     pub record_capacity: Option<usize>,
     /// Fast separable basis (default) or the paper's plain formula (for tests).
     pub basis: BasisEvaluation,
+    /// The two-link closed form (default) or the general dynamics (for tests).
+    pub dynamics: DynamicsKernel,
 }
 
 /// The integrated state.
@@ -87,6 +90,8 @@ pub struct Simulation {
     stage_output: ControlOutput,
     reference: JointReference,
     stage_reference: JointReference,
+    /// The trajectory's phase per joint (see [`CellSinCos`]).
+    reference_phases: [CellSinCos; MAX_JOINTS],
     disturbance: JointVector,
     recorder: Recorder,
     metrics: MetricsAccumulator,
@@ -113,8 +118,10 @@ impl Simulation {
     ) -> Result<Self, BuildError> {
         config.validate()?;
         let joints = config.dof();
-        let nominal = ArmModel::new(&config.arm.links, config.arm.gravity)?;
-        let plant = Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?;
+        let mut nominal = ArmModel::new(&config.arm.links, config.arm.gravity)?;
+        nominal.set_kernel(options.dynamics);
+        let mut plant = Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?;
+        plant.arm.set_kernel(options.dynamics);
         let controller = control::build(kind, &nominal, &config.control, options.basis)?;
         let sim = &config.simulation;
         let capacity = options
@@ -150,6 +157,7 @@ impl Simulation {
             stage_output: ControlOutput::default(),
             reference: JointReference::default(),
             stage_reference: JointReference::default(),
+            reference_phases: [CellSinCos::default(); MAX_JOINTS],
             disturbance: ZERO_VECTOR,
             recorder: Recorder::new(joints, capacity),
             metrics: Self::new_metrics(config, kind),
@@ -186,7 +194,12 @@ impl Simulation {
         let n = self.joints;
         let t = self.time();
         let mut reference = JointReference::default();
-        trajectory::evaluate(&self.trajectory, t, &mut reference);
+        trajectory::evaluate(
+            &self.trajectory,
+            t,
+            &mut [CellSinCos::default(); MAX_JOINTS],
+            &mut reference,
+        );
         let (q, dq) = (self.state.q, self.state.dq);
         let input = ControlInput {
             t,
@@ -393,7 +406,12 @@ impl Simulation {
         match self.config.simulation.evaluation {
             Evaluation::Sampled => self.held.tau,
             Evaluation::Continuous => {
-                trajectory::evaluate(&self.trajectory, t, &mut self.stage_reference);
+                trajectory::evaluate(
+                    &self.trajectory,
+                    t,
+                    &mut self.reference_phases,
+                    &mut self.stage_reference,
+                );
                 let input = ControlInput {
                     t,
                     q,
@@ -421,7 +439,12 @@ impl Simulation {
         let (q, dq) = (self.state.q, self.state.dq);
         let diverged = |reason: String| Divergence { time: t, reason };
 
-        trajectory::evaluate(&self.trajectory, t, &mut self.reference);
+        trajectory::evaluate(
+            &self.trajectory,
+            t,
+            &mut self.reference_phases,
+            &mut self.reference,
+        );
         let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
         if sampled && step.is_multiple_of(self.steps_per_control) {
             let input = ControlInput {
