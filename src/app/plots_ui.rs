@@ -1,6 +1,8 @@
 //! Linked time plots: position error, velocity error, torque, estimated vs true disturbance.
 //! Every series is decimated to the plot's width (min and max per pixel column), so the full
-//! history of every controller at 1 kHz stays cheap to draw.
+//! history of every controller at 1 kHz stays cheap to draw, and then simplified to the points
+//! that change the drawn line by more than [`SIMPLIFY_TOLERANCE_PIXELS`]: a smooth curve needs
+//! a few dozen, and every point costs two triangles, which a software renderer pays per frame.
 
 use super::controller_color;
 use crate::control::ControllerKind;
@@ -25,6 +27,9 @@ pub struct PlotSettings {
     pub joints: [bool; crate::linalg::MAX_JOINTS],
     /// Where each plot was drawn last frame, by title (published to the web page for tests).
     pub drawn: Vec<(&'static str, egui::Rect)>,
+    /// Each plot's vertical scale last frame, physical pixels per data unit, by title: the
+    /// simplification's tolerance in data units (none before a plot's first frame).
+    pub y_pixels_per_unit: Vec<(&'static str, f64)>,
     /// Anti-aliased drawing (egui's feathering), filled panels and filled plot backgrounds. Off
     /// by default on a renderer without a GPU, where they cost most of the frame.
     pub smooth: bool,
@@ -36,6 +41,7 @@ impl Default for PlotSettings {
             window: PlotWindow::Scrolling { seconds: 5.0 },
             joints: [true; crate::linalg::MAX_JOINTS],
             drawn: Vec::new(),
+            y_pixels_per_unit: Vec::new(),
             smooth: true,
         }
     }
@@ -92,6 +98,86 @@ pub fn decimate(
     }
     if let Some(column) = current {
         emit(column.1, column.2, column.3, column.4, out);
+    }
+}
+
+/// How far a simplified line may stray from the decimated one, physical pixels: under half of
+/// the one-pixel line, so the two look the same.
+pub const SIMPLIFY_TOLERANCE_PIXELS: f64 = 0.4;
+
+/// Douglas-Peucker simplification, its scratch space reused from line to line.
+#[derive(Default)]
+pub struct Simplifier {
+    stack: Vec<(usize, usize)>,
+    keep: Vec<bool>,
+}
+
+impl Simplifier {
+    /// Simplifies `points` into `out` (cleared first): keeps the first and the last point,
+    /// and drops only points within `tolerance` of the kept polyline, distances measured with
+    /// x scaled by `x_scale` and y by `y_scale` (data units to pixels).
+    pub fn simplify(
+        &mut self,
+        points: &[[f64; 2]],
+        (x_scale, y_scale): (f64, f64),
+        tolerance: f64,
+        out: &mut Vec<[f64; 2]>,
+    ) {
+        out.clear();
+        let n = points.len();
+        if n <= 2 || !(x_scale.is_finite() && y_scale.is_finite() && tolerance > 0.0) {
+            out.extend_from_slice(points);
+            return;
+        }
+        let pixel = |p: [f64; 2]| (p[0] * x_scale, p[1] * y_scale);
+        let (stack, keep) = (&mut self.stack, &mut self.keep);
+        keep.clear();
+        keep.resize(n, false);
+        keep[0] = true;
+        keep[n - 1] = true;
+        stack.clear();
+        stack.push((0, n - 1));
+        while let Some((first, last)) = stack.pop() {
+            let (ax, ay) = pixel(points[first]);
+            let (bx, by) = pixel(points[last]);
+            let (dx, dy) = (bx - ax, by - ay);
+            let length_squared = dx * dx + dy * dy;
+            // Squared distances: no square root per point.
+            let (mut worst, mut worst_squared) = (0, tolerance * tolerance);
+            for (i, &point) in points.iter().enumerate().take(last).skip(first + 1) {
+                let (px, py) = pixel(point);
+                // Distance to the segment (not the infinite line): a spike back past an end
+                // point must stay.
+                let along = if length_squared > 0.0 {
+                    (((px - ax) * dx + (py - ay) * dy) / length_squared).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let (ex, ey) = (px - ax - along * dx, py - ay - along * dy);
+                let squared = ex * ex + ey * ey;
+                // Not-a-number coordinates (none reach here from the decimation) are kept.
+                if squared.is_nan() || squared > worst_squared {
+                    worst = i;
+                    worst_squared = if squared.is_nan() {
+                        f64::INFINITY
+                    } else {
+                        squared
+                    };
+                }
+            }
+            if worst != 0 {
+                keep[worst] = true;
+                stack.push((first, worst));
+                stack.push((worst, last));
+            }
+        }
+        out.extend(
+            points
+                .iter()
+                .zip(keep.iter())
+                .filter(|(_, keep)| **keep)
+                .map(|(point, _)| *point),
+        );
     }
 }
 
@@ -290,25 +376,46 @@ fn plot_column_ui(
             (run.kind, Columns::new(recorder, x0, x1, columns))
         })
         .collect();
-    let mut values = Vec::new();
-    let mut series =
-        |run: &crate::session::Run, signal: Signal, map: fn(f64) -> f64| -> PlotPoints<'static> {
-            let mut points = Vec::new();
-            if let Some((_, columns)) = run_columns.iter().find(|(kind, _)| *kind == run.kind) {
-                values.clear();
-                values.extend(
-                    run.simulation
-                        .recorder()
-                        .values_from(signal, columns.from)
-                        .take(columns.times.len())
-                        .map(map),
-                );
-                columns.decimate(&values, &mut points);
-            }
-            PlotPoints::from(points)
-        };
+    let x_pixels_per_unit = columns as f64 / (x1 - x0);
+    let pixels_per_point = f64::from(ui.ctx().pixels_per_point());
+    let y_scales = std::mem::take(&mut settings.y_pixels_per_unit);
+    let y_pixels_per_unit = |id: &str| {
+        y_scales
+            .iter()
+            .find(|(drawn, _)| *drawn == id)
+            .map_or(f64::NAN, |(_, scale)| *scale)
+    };
+    let (mut values, mut decimated) = (Vec::new(), Vec::new());
+    let mut simplifier = Simplifier::default();
+    let mut series = |run: &crate::session::Run,
+                      signal: Signal,
+                      map: fn(f64) -> f64,
+                      y_pixels_per_unit: f64|
+     -> PlotPoints<'static> {
+        let mut points = Vec::new();
+        if let Some((_, columns)) = run_columns.iter().find(|(kind, _)| *kind == run.kind) {
+            values.clear();
+            values.extend(
+                run.simulation
+                    .recorder()
+                    .values_from(signal, columns.from)
+                    .take(columns.times.len())
+                    .map(map),
+            );
+            decimated.clear();
+            columns.decimate(&values, &mut decimated);
+            simplifier.simplify(
+                &decimated,
+                (x_pixels_per_unit, y_pixels_per_unit),
+                SIMPLIFY_TOLERANCE_PIXELS,
+                &mut points,
+            );
+        }
+        PlotPoints::from(points)
+    };
     let identity = |v: f64| v;
     let drawn = &mut settings.drawn;
+    let scales = &mut settings.y_pixels_per_unit;
     let mut plot = |ui: &mut egui::Ui,
                     id: &'static str,
                     title: String,
@@ -346,8 +453,13 @@ fn plot_column_ui(
             lines(plot_ui);
         });
         drawn.push((id, response.response.rect));
+        scales.push((
+            id,
+            response.transform.dpos_dvalue_y().abs() * pixels_per_point,
+        ));
     };
     for quantity in QUANTITIES {
+        let y_scale = y_pixels_per_unit(quantity.title);
         plot(
             ui,
             quantity.title,
@@ -359,7 +471,12 @@ fn plot_column_ui(
                         plot_ui.line(
                             Line::new(
                                 format!("{} j{}", run.kind.name(), joint + 1),
-                                series(run, Signal::Joint(quantity.signal, joint), identity),
+                                series(
+                                    run,
+                                    Signal::Joint(quantity.signal, joint),
+                                    identity,
+                                    y_scale,
+                                ),
                             )
                             .color(controller_color(run.kind))
                             .style(joint_style(joint)),
@@ -369,6 +486,7 @@ fn plot_column_ui(
             },
         );
     }
+    let y_scale = y_pixels_per_unit("disturbance");
     plot(
         ui,
         "disturbance",
@@ -385,6 +503,7 @@ fn plot_column_ui(
                                 run,
                                 Signal::Joint(JointSignal::Disturbance, joint),
                                 identity,
+                                y_scale,
                             ),
                         )
                         .color(color.gamma_multiply(0.35))
@@ -394,7 +513,12 @@ fn plot_column_ui(
                     plot_ui.line(
                         Line::new(
                             format!("{} d_hat j{}", run.kind.name(), joint + 1),
-                            series(run, Signal::Joint(JointSignal::Estimate, joint), identity),
+                            series(
+                                run,
+                                Signal::Joint(JointSignal::Estimate, joint),
+                                identity,
+                                y_scale,
+                            ),
                         )
                         .color(color)
                         .style(joint_style(joint)),
@@ -403,6 +527,7 @@ fn plot_column_ui(
             }
         },
     );
+    let y_scale = y_pixels_per_unit("L2 bound");
     plot(
         ui,
         "L2 bound",
@@ -414,14 +539,24 @@ fn plot_column_ui(
                 plot_ui.line(
                     Line::new(
                         format!("{} J_s", run.kind.name()),
-                        series(run, Signal::Scalar(ScalarSignal::SlidingEnergy), f64::log10),
+                        series(
+                            run,
+                            Signal::Scalar(ScalarSignal::SlidingEnergy),
+                            f64::log10,
+                            y_scale,
+                        ),
                     )
                     .color(color),
                 );
                 plot_ui.line(
                     Line::new(
                         format!("{} B", run.kind.name()),
-                        series(run, Signal::Scalar(ScalarSignal::L2Bound), f64::log10),
+                        series(
+                            run,
+                            Signal::Scalar(ScalarSignal::L2Bound),
+                            f64::log10,
+                            y_scale,
+                        ),
                     )
                     .color(color)
                     .style(LineStyle::Dashed { length: 8.0 }),
@@ -502,5 +637,72 @@ mod tests {
             &mut out,
         );
         assert_eq!(out, vec![[2.0, 3.0]]);
+    }
+    /// Distance in pixels from `point` to the polyline `line`.
+    fn distance_to(line: &[[f64; 2]], point: [f64; 2], (sx, sy): (f64, f64)) -> f64 {
+        line.windows(2)
+            .map(|w| {
+                let (ax, ay, bx, by) = (w[0][0] * sx, w[0][1] * sy, w[1][0] * sx, w[1][1] * sy);
+                let (px, py) = (point[0] * sx, point[1] * sy);
+                let (dx, dy) = (bx - ax, by - ay);
+                let l2 = dx * dx + dy * dy;
+                let u = if l2 > 0.0 {
+                    (((px - ax) * dx + (py - ay) * dy) / l2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (px - ax - u * dx).hypot(py - ay - u * dy)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn simplification_stays_within_its_tolerance_and_drops_most_of_a_smooth_curve() {
+        // 800 columns over 4 s, y at 50 pixels per unit: a sine of 100 pixels' amplitude and
+        // an 800-pixel period. Its curvature is at most A (2 pi / P)^2 = 6.2e-3 per pixel, and a
+        // chord of length L strays k L^2 / 8 from the arc, so segments of 22 pixels fit the
+        // 0.4-pixel tolerance: about 36 for the curve. Douglas-Peucker is not optimal; allow 80.
+        let scales = (200.0, 50.0);
+        let smooth: Vec<[f64; 2]> = (0..800)
+            .map(|i| {
+                let x = i as f64 / 200.0;
+                [x, 2.0 * (std::f64::consts::TAU * x / 4.0).sin()]
+            })
+            .collect();
+        let mut simplifier = Simplifier::default();
+        let mut out = Vec::new();
+        simplifier.simplify(&smooth, scales, SIMPLIFY_TOLERANCE_PIXELS, &mut out);
+        assert!(out.len() <= 80, "{} points kept of 800", out.len());
+        // A chattering signal with a spike, in min/max pairs at the same x as the decimation
+        // makes them: most points stay, and none is lost beyond the tolerance.
+        let mut rough = Vec::new();
+        for i in 0..800 {
+            let x = i as f64 / 200.0;
+            let base = (x * 3.0).sin() + if i == 400 { 8.0 } else { 0.0 };
+            rough.push([x, base - 0.3 * ((i * 7919) % 13) as f64 / 13.0]);
+            rough.push([x, base + 0.3]);
+        }
+        for line in [&smooth, &rough] {
+            simplifier.simplify(line, scales, SIMPLIFY_TOLERANCE_PIXELS, &mut out);
+            assert_eq!(out.first(), line.first());
+            assert_eq!(out.last(), line.last());
+            for &point in line.iter() {
+                let distance = distance_to(&out, point, scales);
+                assert!(
+                    distance <= SIMPLIFY_TOLERANCE_PIXELS + 1e-9,
+                    "{point:?} is {distance} pixels from the simplified line"
+                );
+            }
+        }
+        let spike = out.iter().map(|p| p[1]).fold(f64::MIN, f64::max);
+        assert!(spike > 8.0, "the spike survives: {spike}");
+        // Without a scale yet (a plot's first frame) nothing is dropped.
+        simplifier.simplify(
+            &rough,
+            (200.0, f64::NAN),
+            SIMPLIFY_TOLERANCE_PIXELS,
+            &mut out,
+        );
+        assert_eq!(out, rough);
     }
 }
