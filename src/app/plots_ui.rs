@@ -256,6 +256,14 @@ impl Columns {
     }
 }
 
+/// A plot line of simplified points. egui_plot's "band" drawing, which merges points less than
+/// a pixel apart into one column's range and fills between neighbouring columns, is off: it
+/// assumes a point in every column, and between the far-apart points of a simplified step it
+/// fills a triangle where the line has a corner.
+fn series_line<'a>(name: String, points: PlotPoints<'a>) -> Line<'a> {
+    Line::new(name, points).allow_band(false)
+}
+
 /// A plotted per-joint quantity: one recorded signal, one plot.
 struct Quantity {
     title: &'static str,
@@ -469,7 +477,7 @@ fn plot_column_ui(
                 for run in session.runs() {
                     for joint in (0..joints).filter(|&j| settings.joints[j]) {
                         plot_ui.line(
-                            Line::new(
+                            series_line(
                                 format!("{} j{}", run.kind.name(), joint + 1),
                                 series(
                                     run,
@@ -497,7 +505,7 @@ fn plot_column_ui(
                 for joint in (0..joints).filter(|&j| settings.joints[j]) {
                     let color = controller_color(run.kind);
                     plot_ui.line(
-                        Line::new(
+                        series_line(
                             format!("{} d j{}", run.kind.name(), joint + 1),
                             series(
                                 run,
@@ -511,7 +519,7 @@ fn plot_column_ui(
                         .style(joint_style(joint)),
                     );
                     plot_ui.line(
-                        Line::new(
+                        series_line(
                             format!("{} d_hat j{}", run.kind.name(), joint + 1),
                             series(
                                 run,
@@ -537,7 +545,7 @@ fn plot_column_ui(
             for run in session.runs().iter().filter(|r| r.kind.is_l2_family()) {
                 let color = controller_color(run.kind);
                 plot_ui.line(
-                    Line::new(
+                    series_line(
                         format!("{} J_s", run.kind.name()),
                         series(
                             run,
@@ -549,7 +557,7 @@ fn plot_column_ui(
                     .color(color),
                 );
                 plot_ui.line(
-                    Line::new(
+                    series_line(
                         format!("{} B", run.kind.name()),
                         series(
                             run,

@@ -1,5 +1,5 @@
-// Capsule impostors for the arm view: each instance is a segment a-b with a radius and colour,
-// drawn as a quad around it. The fragment shader finds the distance to the segment, shades the
+// Capsule impostors for the arm view: each capsule is a segment a-b with a radius and colour,
+// drawn as a quad around it (six vertices, each carrying the capsule and its corner). The fragment shader finds the distance to the segment, shades the
 // capsule as a lit 3D tube (or a sphere when a = b), and anti-aliases its edge. Colours are
 // written premultiplied, as egui's render pass blends them.
 
@@ -23,6 +23,10 @@ struct Capsule {
     @location(1) b: vec2<f32>,
     @location(2) radius: f32,
     @location(3) color: vec4<f32>,
+    // 1: a lit tube; 0: a flat fill.
+    @location(4) shading: f32,
+    // The vertex's corner of the quad, (0 or 1, 0 or 1).
+    @location(5) corner: vec2<f32>,
 };
 
 struct Varyings {
@@ -33,15 +37,12 @@ struct Varyings {
     @location(2) radius: f32,
     @location(3) color: vec4<f32>,
     @location(4) direction: vec2<f32>,
+    @location(5) shading: f32,
 };
 
 @vertex
-fn vs_main(@builtin(vertex_index) index: u32, capsule: Capsule) -> Varyings {
-    var corners = array<vec2<f32>, 6>(
-        vec2<f32>(0.0, 0.0), vec2<f32>(1.0, 0.0), vec2<f32>(1.0, 1.0),
-        vec2<f32>(0.0, 0.0), vec2<f32>(1.0, 1.0), vec2<f32>(0.0, 1.0),
-    );
-    let corner = corners[index];
+fn vs_main(capsule: Capsule) -> Varyings {
+    let corner = capsule.corner;
     let delta = capsule.b - capsule.a;
     let length = length(delta);
     var direction = vec2<f32>(1.0, 0.0);
@@ -60,6 +61,7 @@ fn vs_main(@builtin(vertex_index) index: u32, capsule: Capsule) -> Varyings {
     out.radius = capsule.radius;
     out.color = capsule.color;
     out.direction = direction;
+    out.shading = capsule.shading;
     return out;
 }
 
@@ -71,6 +73,10 @@ fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     let coverage = clamp((in.radius - distance) / view.pixel + 0.5, 0.0, 1.0);
     if (coverage <= 0.0) {
         discard;
+    }
+    if (in.shading < 0.5) {
+        let flat_alpha = in.color.a * coverage;
+        return vec4<f32>(in.color.rgb * flat_alpha, flat_alpha);
     }
     let q = clamp(distance / max(in.radius, 1e-6), 0.0, 1.0);
     let across = vec2<f32>(-in.direction.y, in.direction.x);

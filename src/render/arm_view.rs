@@ -12,7 +12,7 @@
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
-/// One capsule instance (a segment with a radius), as the vertex buffer holds it.
+/// One capsule (a segment with a radius), as each of its six vertices carries it.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Capsule {
@@ -21,6 +21,29 @@ pub struct Capsule {
     pub radius: f32,
     /// Unmultiplied RGBA in 0..1.
     pub color: [f32; 4],
+    /// 1 shades a lit tube (or sphere), 0 a flat fill (the view's background).
+    pub shading: f32,
+}
+
+/// A capsule's quad is two triangles over these corners of its bounding box (x along a -> b).
+const QUAD_CORNERS: [[f32; 2]; 6] = [
+    [0.0, 0.0],
+    [1.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 1.0],
+];
+
+/// One vertex of a capsule's quad. The capsules go to the GPU as one plain triangle list, not
+/// as instances: SwiftShader (WebGL2 without a GPU) runs an instanced draw as one draw per
+/// instance, and the trails' thousand instances cost 28 ms a frame there (README, "The
+/// browser's frame").
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+struct CapsuleVertex {
+    capsule: Capsule,
+    corner: [f32; 2],
 }
 
 #[repr(C)]
@@ -38,17 +61,19 @@ struct ArmResources {
     pipeline: wgpu::RenderPipeline,
     bind_group: wgpu::BindGroup,
     uniforms: wgpu::Buffer,
-    instances: wgpu::Buffer,
+    vertex_buffer: wgpu::Buffer,
+    /// Vertices the buffer holds room for.
     capacity: usize,
-    count: u32,
+    /// This frame's vertices, kept to reuse the allocation.
+    vertices: Vec<CapsuleVertex>,
 }
 
-const INITIAL_CAPACITY: usize = 1024;
+const INITIAL_CAPACITY: usize = 6 * 1024;
 
-fn instance_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("fuzzyarm capsules"),
-        size: (capacity * std::mem::size_of::<Capsule>()) as u64,
+        size: (capacity * std::mem::size_of::<CapsuleVertex>()) as u64,
         usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
@@ -82,7 +107,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
         ..Default::default()
     });
     let attributes =
-        wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4];
+        wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2];
     let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("fuzzyarm arm"),
         layout: Some(&layout),
@@ -91,8 +116,8 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
             entry_point: Some("vs_main"),
             compilation_options: Default::default(),
             buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<Capsule>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
+                array_stride: std::mem::size_of::<CapsuleVertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &attributes,
             })],
         },
@@ -134,9 +159,9 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
             pipeline,
             bind_group,
             uniforms,
-            instances: instance_buffer(device, INITIAL_CAPACITY),
+            vertex_buffer: vertex_buffer(device, INITIAL_CAPACITY),
             capacity: INITIAL_CAPACITY,
-            count: 0,
+            vertices: Vec::new(),
         });
 }
 
@@ -158,13 +183,16 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         let Some(arm) = resources.get_mut::<ArmResources>() else {
             return Vec::new();
         };
-        if self.capsules.len() > arm.capacity {
-            arm.capacity = self.capsules.len().next_power_of_two();
-            arm.instances = instance_buffer(device, arm.capacity);
+        arm.vertices.clear();
+        arm.vertices.extend(self.capsules.iter().flat_map(|&capsule| {
+            QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })
+        }));
+        if arm.vertices.len() > arm.capacity {
+            arm.capacity = arm.vertices.len().next_power_of_two();
+            arm.vertex_buffer = vertex_buffer(device, arm.capacity);
         }
         queue.write_buffer(&arm.uniforms, 0, bytemuck::bytes_of(&self.view));
-        queue.write_buffer(&arm.instances, 0, bytemuck::cast_slice(&self.capsules));
-        arm.count = self.capsules.len() as u32;
+        queue.write_buffer(&arm.vertex_buffer, 0, bytemuck::cast_slice(&arm.vertices));
         Vec::new()
     }
 
@@ -177,13 +205,13 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         let Some(arm) = resources.get::<ArmResources>() else {
             return;
         };
-        if arm.count == 0 {
+        if arm.vertices.is_empty() {
             return;
         }
         render_pass.set_pipeline(&arm.pipeline);
         render_pass.set_bind_group(0, &arm.bind_group, &[]);
-        render_pass.set_vertex_buffer(0, arm.instances.slice(..));
-        render_pass.draw(0..6, 0..arm.count);
+        render_pass.set_vertex_buffer(0, arm.vertex_buffer.slice(..));
+        render_pass.draw(0..arm.vertices.len() as u32, 0..1);
     }
 }
 
@@ -265,6 +293,8 @@ impl ArmScene {
     }
 }
 
+const BACKGROUND: egui::Color32 = egui::Color32::from_rgb(24, 27, 33);
+
 fn rgba(color: egui::Color32) -> [f32; 4] {
     // Unmultiplied: the shader premultiplies.
     let [r, g, b, a] = color.to_srgba_unmultiplied();
@@ -284,6 +314,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
         b: [0.08 * reach, -0.02 * reach],
         radius: 0.04 * reach,
         color: [0.35, 0.37, 0.42, 1.0],
+        shading: 1.0,
     }];
     let links = |pose: &ArmPose, out: &mut Vec<Capsule>| {
         let points = scene.chain(&pose.angles);
@@ -293,6 +324,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
                 b: point(pair[1]),
                 radius: pose.link_radius as f32,
                 color: rgba(pose.color),
+                shading: 1.0,
             });
         }
         points
@@ -310,6 +342,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
                 b: point(pair[1]),
                 radius: trail.radius as f32,
                 color: [color[0], color[1], color[2], color[3] * fade],
+                shading: 1.0,
             });
         }
     }
@@ -329,6 +362,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
                 b: point(p),
                 radius: arm.joint_radius as f32,
                 color: [0.82, 0.84, 0.88, color[3]],
+                shading: 1.0,
             });
         }
         joints.push(Capsule {
@@ -336,6 +370,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
             b: point(*tip),
             radius: 0.6 * arm.joint_radius as f32,
             color,
+            shading: 1.0,
         });
     }
     capsules.extend(joints);
@@ -373,7 +408,12 @@ impl ArmView {
         }
         let ppm = self.points_per_metre(rect, reach);
         let painter = ui.painter_at(rect);
-        painter.rect_filled(rect, 4.0, egui::Color32::from_rgb(24, 27, 33));
+        // With wgpu the background is the first capsule, flat and covering the view: egui's
+        // fill samples its font texture at every pixel, which costs a software renderer more
+        // than the whole arm (34 ms a frame in SwiftShader at 1400x900).
+        if !self.gpu {
+            painter.rect_filled(rect, 4.0, BACKGROUND);
+        }
         let to_screen = |p: [f64; 2]| {
             rect.center()
                 + egui::vec2(
@@ -393,8 +433,24 @@ impl ArmView {
             ],
             egui::Stroke::new(1.0, egui::Color32::from_gray(50)),
         );
-        let capsules = capsules(scene);
+        let mut capsules = capsules(scene);
         if self.gpu {
+            let (half_width, half_height) = (
+                f64::from(rect.width()) / 2.0 / ppm,
+                f64::from(rect.height()) / 2.0 / ppm,
+            );
+            // A stadium around the view's horizontal midline, wider than its diagonal.
+            let [x, y] = self.centre;
+            capsules.insert(
+                0,
+                Capsule {
+                    a: point([x - half_width, y]),
+                    b: point([x + half_width, y]),
+                    radius: (2.0 * half_width.hypot(half_height)) as f32,
+                    color: rgba(BACKGROUND),
+                    shading: 0.0,
+                },
+            );
             let pixels_per_point = ui.ctx().pixels_per_point() as f64;
             let scale = [
                 2.0 * ppm / rect.width() as f64,
