@@ -67,7 +67,9 @@ bound is. The proof covers the continuous-time law; sampled control can break it
 control period, and then this says NOT held. (The printed Eqs. 15-16 write beta^2 where lambda^2 \
 completes the square.)";
 
-pub fn metrics_ui(ui: &mut egui::Ui, session: &Session) {
+/// The metrics and claims tables; `striped` fills every other row (a textured fill, which a
+/// software renderer pays for per pixel: off without smooth drawing).
+pub fn metrics_ui(ui: &mut egui::Ui, session: &Session, striped: bool) {
     let horizon = session.config().simulation.horizon;
     let done = session.horizon_reached();
     ui.label(format!(
@@ -78,7 +80,7 @@ pub fn metrics_ui(ui: &mut egui::Ui, session: &Session) {
             " (partial: the horizon is not reached yet)"
         }
     ));
-    egui::Grid::new("metrics").striped(true).show(ui, |ui| {
+    egui::Grid::new("metrics").striped(striped).show(ui, |ui| {
         ui.strong("controller");
         for (title, hint, _) in COLUMNS {
             ui.strong(title).on_hover_text(hint);
@@ -145,7 +147,7 @@ pub fn metrics_ui(ui: &mut egui::Ui, session: &Session) {
         .map(|(k, m, ok)| (*k, ok.then_some(m)))
         .collect();
     let results = claims::evaluate(paper, &measured, &session.config().control);
-    egui::Grid::new("claims").striped(true).show(ui, |ui| {
+    egui::Grid::new("claims").striped(striped).show(ui, |ui| {
         ui.strong("claim");
         ui.strong("expected");
         ui.strong("measured");

@@ -457,7 +457,8 @@ impl eframe::App for FuzzyArmApp {
             .resizable(true)
             .default_size(220.0)
             .show(ui, |ui| {
-                egui::ScrollArea::both().show(ui, |ui| metrics_ui::metrics_ui(ui, self.session()));
+                egui::ScrollArea::both()
+                    .show(ui, |ui| metrics_ui::metrics_ui(ui, &self.session, smooth));
             });
         let central = unfilled(egui::Frame::central_panel(&style));
         egui::CentralPanel::default().frame(central).show(ui, |ui| {

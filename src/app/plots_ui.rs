@@ -439,6 +439,11 @@ fn plot_column_ui(
             // A filled background is a textured fill of every plot's area, which a software
             // renderer pays for per pixel.
             .show_background(settings.smooth);
+        if !settings.smooth {
+            // Grid lines at least 20 points apart instead of 8: the fine ones are faint, and
+            // each costs its pixels (10 ms a frame in SwiftShader at 1400x900).
+            plot = plot.grid_spacing(20.0..=300.0);
+        }
         if log_scale {
             plot = plot
                 .y_axis_formatter(|mark, _| format!("{:.0e}", 10f64.powf(mark.value)))

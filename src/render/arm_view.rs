@@ -106,8 +106,10 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
         bind_group_layouts: &[Some(&bind_group_layout)],
         ..Default::default()
     });
-    let attributes =
-        wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2];
+    // a, b, radius, color, shading, corner.
+    let attributes = wgpu::vertex_attr_array![
+        0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2
+    ];
     let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some("fuzzyarm arm"),
         layout: Some(&layout),
@@ -184,9 +186,11 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
             return Vec::new();
         };
         arm.vertices.clear();
-        arm.vertices.extend(self.capsules.iter().flat_map(|&capsule| {
-            QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })
-        }));
+        arm.vertices.extend(
+            self.capsules
+                .iter()
+                .flat_map(|&capsule| QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })),
+        );
         if arm.vertices.len() > arm.capacity {
             arm.capacity = arm.vertices.len().next_power_of_two();
             arm.vertex_buffer = vertex_buffer(device, arm.capacity);
