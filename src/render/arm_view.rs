@@ -298,6 +298,8 @@ impl ArmScene {
 }
 
 const BACKGROUND: egui::Color32 = egui::Color32::from_rgb(24, 27, 33);
+/// Straight pieces of the reach circle: at 96 a circle of 300 points' radius strays 0.16 points.
+const CIRCLE_SEGMENTS: usize = 96;
 
 fn rgba(color: egui::Color32) -> [f32; 4] {
     // Unmultiplied: the shader premultiplies.
@@ -425,36 +427,49 @@ impl ArmView {
                     (-(p[1] - self.centre[1]) * ppm) as f32,
                 )
         };
-        painter.circle_stroke(
-            to_screen([0.0, 0.0]),
-            (reach * ppm) as f32,
-            egui::Stroke::new(1.0, egui::Color32::from_gray(55)),
-        );
-        painter.line_segment(
-            [
-                to_screen([-reach * 1.1, 0.0]),
-                to_screen([reach * 1.1, 0.0]),
-            ],
-            egui::Stroke::new(1.0, egui::Color32::from_gray(50)),
-        );
+        let (circle_color, axis_color) =
+            (egui::Color32::from_gray(55), egui::Color32::from_gray(50));
         let mut capsules = capsules(scene);
         if self.gpu {
             let (half_width, half_height) = (
                 f64::from(rect.width()) / 2.0 / ppm,
                 f64::from(rect.height()) / 2.0 / ppm,
             );
-            // A stadium around the view's horizontal midline, wider than its diagonal.
+            // The background: a stadium around the view's horizontal midline, wider than its
+            // diagonal. Then the reach circle and the horizontal axis as flat capsules of one
+            // point's width, so they are drawn over it.
             let [x, y] = self.centre;
-            capsules.insert(
-                0,
-                Capsule {
-                    a: point([x - half_width, y]),
-                    b: point([x + half_width, y]),
-                    radius: (2.0 * half_width.hypot(half_height)) as f32,
-                    color: rgba(BACKGROUND),
-                    shading: 0.0,
-                },
+            let flat = |a: [f64; 2], b: [f64; 2], radius: f64, color| Capsule {
+                a: point(a),
+                b: point(b),
+                radius: radius as f32,
+                color: rgba(color),
+                shading: 0.0,
+            };
+            let half_point = 0.5 / ppm;
+            let mut underlay = vec![
+                flat(
+                    [x - half_width, y],
+                    [x + half_width, y],
+                    2.0 * half_width.hypot(half_height),
+                    BACKGROUND,
+                ),
+                flat(
+                    [-reach * 1.1, 0.0],
+                    [reach * 1.1, 0.0],
+                    half_point,
+                    axis_color,
+                ),
+            ];
+            let on_circle = |k: usize| {
+                let angle = std::f64::consts::TAU * k as f64 / CIRCLE_SEGMENTS as f64;
+                [reach * angle.cos(), reach * angle.sin()]
+            };
+            underlay.extend(
+                (0..CIRCLE_SEGMENTS)
+                    .map(|k| flat(on_circle(k), on_circle(k + 1), half_point, circle_color)),
             );
+            capsules.splice(0..0, underlay);
             let pixels_per_point = ui.ctx().pixels_per_point() as f64;
             let scale = [
                 2.0 * ppm / rect.width() as f64,
@@ -475,6 +490,18 @@ impl ArmView {
                 ArmCallback { view, capsules },
             ));
         } else {
+            painter.circle_stroke(
+                to_screen([0.0, 0.0]),
+                (reach * ppm) as f32,
+                egui::Stroke::new(1.0, circle_color),
+            );
+            painter.line_segment(
+                [
+                    to_screen([-reach * 1.1, 0.0]),
+                    to_screen([reach * 1.1, 0.0]),
+                ],
+                egui::Stroke::new(1.0, axis_color),
+            );
             for c in &capsules {
                 let color = egui::Color32::from_rgba_unmultiplied(
                     (c.color[0] * 255.0) as u8,
