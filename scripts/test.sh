@@ -40,6 +40,9 @@ fi
 step "tests, the core (crates/fuzzyarm-core)"
 cargo test --locked -p fuzzyarm-core
 
+step "tests, the tuner (crates/fuzzyarm-tune)"
+cargo test --locked -p fuzzyarm-tune
+
 step "tests, the app and the CLI (egui_kittest, wgpu snapshot)"
 cargo test --locked -p fuzzyarm
 

@@ -88,6 +88,32 @@ pub enum Command {
         #[arg(long)]
         csv: PathBuf,
     },
+    /// Minimise a metric of one controller's run over chosen parameters (Nelder-Mead), subject
+    /// to limits; writes the start and the best configuration with their metrics.
+    Tune {
+        #[command(flatten)]
+        scenario: Scenario,
+        #[arg(long)]
+        controller: String,
+        /// Configuration paths, comma-separated, e.g. `control.c,control.observer.beta`.
+        #[arg(long, value_delimiter = ',', required = true)]
+        params: Vec<String>,
+        /// A per-joint metric of `simulate --json`; the cost is its largest value over the joints.
+        #[arg(long)]
+        cost: String,
+        /// A limit holding for every joint, e.g. `peak_abs_tau<=850`; repeat for more.
+        #[arg(long = "limit")]
+        limits: Vec<String>,
+        /// A parameter's search range, `control.c=5..200`, instead of its default.
+        #[arg(long = "range")]
+        ranges: Vec<String>,
+        /// Runs to spend at most.
+        #[arg(long, default_value_t = 400)]
+        evaluations: usize,
+        /// `{"start": {cost, metrics, config}, "best": {...}, "evaluations", "seconds"}`.
+        #[arg(long)]
+        json: PathBuf,
+    },
 }
 
 #[derive(Subcommand)]
@@ -192,6 +218,26 @@ pub fn run(command: Command) -> Result<()> {
             grids,
             csv,
         } => sweep(&scenario.load()?, &controller, &grids, &csv),
+        Command::Tune {
+            scenario,
+            controller,
+            params,
+            cost,
+            limits,
+            ranges,
+            evaluations,
+            json,
+        } => {
+            let request = TuneRequest {
+                controller: &controller,
+                params: &params,
+                cost,
+                limits: &limits,
+                ranges: &ranges,
+                evaluations,
+            };
+            tune(&scenario.load()?, &request, &json)
+        }
     }
 }
 
@@ -629,5 +675,114 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
         kind.name(),
         csv.display()
     );
+    Ok(())
+}
+
+/// The `tune` command's arguments.
+struct TuneRequest<'a> {
+    controller: &'a str,
+    params: &'a [String],
+    cost: String,
+    limits: &'a [String],
+    ranges: &'a [String],
+    evaluations: usize,
+}
+
+fn tune(config: &Config, request: &TuneRequest<'_>, json_path: &Path) -> Result<()> {
+    use fuzzyarm_tune::{Limit, Parameter, TuneSpec, Tuner};
+    let controller = controller_kind(request.controller)?;
+    let mut ranges = std::collections::HashMap::new();
+    for range in request.ranges {
+        let (path, text) = range
+            .split_once('=')
+            .ok_or_else(|| anyhow!("--range {range}: expected field=low..high"))?;
+        if !request.params.iter().any(|p| p == path.trim()) {
+            bail!("--range {range}: {} is not among --params", path.trim());
+        }
+        ranges.insert(path.trim().to_string(), text.trim().to_string());
+    }
+    let parameters = request
+        .params
+        .iter()
+        .map(|path| Parameter::new(path.trim(), ranges.get(path.trim()).map(String::as_str)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let limits = request
+        .limits
+        .iter()
+        .map(|text| text.parse::<Limit>())
+        .collect::<Result<Vec<_>, _>>()?;
+    if request.evaluations == 0 {
+        bail!("--evaluations must be at least 1");
+    }
+    let spec = TuneSpec {
+        controller,
+        parameters,
+        cost: request.cost.clone(),
+        limits,
+        max_evaluations: request.evaluations,
+    };
+    let started = std::time::Instant::now();
+    let mut tuner = Tuner::new(config, spec.clone())?;
+    let style =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, best {msg}, {elapsed} elapsed")?;
+    let progress = ProgressBar::new(spec.max_evaluations as u64).with_style(style);
+    let finished = tuner.run(|p| {
+        progress.set_position(p.evaluations as u64);
+        progress.set_message(format!("{:.4e}", p.best_cost));
+        true
+    });
+    progress.finish_and_clear();
+    let seconds = started.elapsed().as_secs_f64();
+    let start = tuner.start();
+    let Some(best) = tuner.best() else {
+        bail!(
+            "no run of {} evaluations met the limits ({}); the start broke {}",
+            finished.evaluations,
+            spec.limits
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(", "),
+            start.violated.join(", ")
+        );
+    };
+    let side = |evaluation: &fuzzyarm_tune::Evaluation| {
+        json!({
+            "cost": evaluation.cost,
+            "metrics": evaluation.metrics,
+            "config": evaluation.config,
+        })
+    };
+    let document = json!({
+        "start": side(start),
+        "best": side(&best),
+        "evaluations": finished.evaluations,
+        "seconds": seconds,
+    });
+    write_file(json_path, |out| writeln!(out, "{document:#}"))?;
+    println!(
+        "{} on {}: {} = {:.4e} at the start{}, {:.4e} at the best ({:.2}x lower), {} runs in {seconds:.1} s",
+        controller.label(),
+        scenario_name(config),
+        spec.cost,
+        start.cost,
+        if start.feasible {
+            String::new()
+        } else {
+            format!(" (breaking {})", start.violated.join(", "))
+        },
+        best.cost,
+        start.cost / best.cost,
+        finished.evaluations,
+    );
+    for ((parameter, from), to) in spec.parameters.iter().zip(&start.values).zip(&best.values) {
+        println!(
+            "  {:<28} {from:>12.6e} -> {to:>12.6e}   (searched {}..{}{})",
+            parameter.path,
+            parameter.low,
+            parameter.high,
+            if parameter.log { ", log" } else { "" }
+        );
+    }
     Ok(())
 }

@@ -275,3 +275,169 @@ fn presets_schema_and_sweep() {
         "{text}"
     );
 }
+
+#[test]
+fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cost() {
+    let json = temp("tune.json");
+    let args = [
+        "tune",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=3",
+        "--controller",
+        "proposed",
+        "--params",
+        "control.c,control.l2.lambda,control.observer.beta",
+        "--cost",
+        "max_abs_e_after_2s",
+        "--limit",
+        "peak_abs_tau<=1000",
+        "--evaluations",
+        "30",
+        "--json",
+        json.to_str().unwrap(),
+    ];
+    let out = fuzzyarm(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let keys: Vec<&String> = document.as_object().unwrap().keys().collect();
+    assert_eq!(keys, ["best", "evaluations", "seconds", "start"]);
+    let (start, best) = (&document["start"], &document["best"]);
+    let (start_cost, best_cost) = (
+        start["cost"].as_f64().unwrap(),
+        best["cost"].as_f64().unwrap(),
+    );
+    // The first simplex already holds a vertex with beta 18 times the paper's (a quarter of
+    // the log range 1..1e5); a faster observer cuts the steady error (the paper's own
+    // argument for adaptation), so 30 runs must find a clearly lower cost.
+    assert!(
+        best_cost < 0.8 * start_cost,
+        "best {best_cost:e} against start {start_cost:e}"
+    );
+    let evaluations = document["evaluations"].as_u64().unwrap();
+    // An iteration under way may add up to one more run than the parameter count.
+    assert!((2..=34).contains(&evaluations), "{evaluations} runs");
+    for tau in best["metrics"]["peak_abs_tau"].as_array().unwrap() {
+        assert!(tau.as_f64().unwrap() <= 1000.0, "limit broken: {tau}");
+    }
+    // The cost is the largest over the joints.
+    let largest = best["metrics"]["max_abs_e_after_2s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .fold(f64::MIN, f64::max);
+    assert_eq!(largest, best_cost);
+
+    // best.config, given to simulate --config, gives the same cost to the bit.
+    let config = temp("tuned-config.json");
+    std::fs::write(&config, best["config"].to_string()).unwrap();
+    let metrics = temp("tuned-metrics.json");
+    let out = fuzzyarm(&[
+        "simulate",
+        "--config",
+        config.to_str().unwrap(),
+        "--controller",
+        "proposed",
+        "--json",
+        metrics.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let simulated: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&metrics).unwrap()).unwrap();
+    let again = simulated["runs"][0]["metrics"]["max_abs_e_after_2s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .fold(f64::MIN, f64::max);
+    assert_eq!(again.to_bits(), best_cost.to_bits());
+}
+
+#[test]
+fn tune_names_the_bad_argument() {
+    let json = temp("tune-bad.json");
+    let base = [
+        "tune",
+        "--preset",
+        "paper-friction",
+        "--controller",
+        "proposed",
+        "--json",
+        json.to_str().unwrap(),
+    ];
+    for (extra, needle) in [
+        (
+            vec!["--params", "control.c", "--cost", "max_error"],
+            "--cost max_error: unknown metric",
+        ),
+        (
+            vec![
+                "--params",
+                "control.c",
+                "--cost",
+                "rms_e",
+                "--limit",
+                "peak_abs_tau=<850",
+            ],
+            "--limit peak_abs_tau=<850",
+        ),
+        (
+            vec!["--params", "plant.mass_scale", "--cost", "rms_e"],
+            "--range plant.mass_scale",
+        ),
+        (
+            vec![
+                "--params",
+                "control.c",
+                "--cost",
+                "rms_e",
+                "--range",
+                "control.c=9..3",
+            ],
+            "low < high",
+        ),
+        (
+            vec![
+                "--params",
+                "control.nothing",
+                "--cost",
+                "rms_e",
+                "--range",
+                "control.nothing=1..2",
+            ],
+            "control.nothing",
+        ),
+    ] {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend(extra);
+        let out = fuzzyarm(&args);
+        assert!(!out.status.success(), "{args:?} succeeded");
+        assert!(
+            stderr(&out).contains(needle),
+            "{args:?}: {needle:?} not in {}",
+            stderr(&out)
+        );
+    }
+    // The controller must measure the cost: PD has no observer error.
+    let out = fuzzyarm(&[
+        "tune",
+        "--preset",
+        "paper-friction",
+        "--controller",
+        "pd",
+        "--params",
+        "control.pd.kp",
+        "--cost",
+        "rms_dhat_error_after_1s",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(
+        stderr(&out).contains("does not measure"),
+        "{}",
+        stderr(&out)
+    );
+}

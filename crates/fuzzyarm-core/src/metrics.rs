@@ -39,28 +39,37 @@ pub struct Metrics {
 }
 
 impl Metrics {
+    /// The JSON keys of the per-joint figures, in [`Metrics::per_joint_fields`]' order.
+    pub const PER_JOINT_NAMES: [&'static str; 8] = [
+        "max_abs_e",
+        "max_abs_de_after_settle",
+        "rms_e",
+        "max_abs_e_after_2s",
+        "peak_abs_tau",
+        "tau_pp_after_2s",
+        "chattering_index",
+        "rms_dhat_error_after_1s",
+    ];
+
     /// The per-joint figures with their JSON keys, in a fixed order (None: not measured for this
     /// controller, e.g. the observer error of a law without observer).
     pub fn per_joint_fields(&self) -> [(&'static str, Option<&[f64]>); 8] {
-        fn all(values: &[f64]) -> Option<&[f64]> {
-            Some(values)
-        }
-        [
-            ("max_abs_e", all(&self.max_abs_e)),
-            (
-                "max_abs_de_after_settle",
-                all(&self.max_abs_de_after_settle),
-            ),
-            ("rms_e", all(&self.rms_e)),
-            ("max_abs_e_after_2s", all(&self.max_abs_e_after_2s)),
-            ("peak_abs_tau", all(&self.peak_abs_tau)),
-            ("tau_pp_after_2s", all(&self.tau_pp_after_2s)),
-            ("chattering_index", all(&self.chattering_index)),
-            (
-                "rms_dhat_error_after_1s",
-                self.rms_dhat_error_after_1s.as_deref(),
-            ),
-        ]
+        let values = [
+            Some(self.max_abs_e.as_slice()),
+            Some(self.max_abs_de_after_settle.as_slice()),
+            Some(self.rms_e.as_slice()),
+            Some(self.max_abs_e_after_2s.as_slice()),
+            Some(self.peak_abs_tau.as_slice()),
+            Some(self.tau_pp_after_2s.as_slice()),
+            Some(self.chattering_index.as_slice()),
+            self.rms_dhat_error_after_1s.as_deref(),
+        ];
+        let mut k = 0;
+        values.map(|v| {
+            let name = Self::PER_JOINT_NAMES[k];
+            k += 1;
+            (name, v)
+        })
     }
 }
 

@@ -1,0 +1,696 @@
+//! Gain tuning: minimise one metric of a run, the largest over the joints, subject to limits
+//! on other metrics that hold for every joint, over chosen parameters within ranges.
+//!
+//! The optimiser is argmin's Nelder-Mead, driven one iteration at a time ([`Tuner::step`]) so a
+//! caller can show progress, cancel, or spread the work over frames. It works in coordinates
+//! scaled to [0, 1] per parameter (logarithmic where a range spans decades), so one simplex
+//! size suits every parameter. A run that diverges, or breaks a limit, is infeasible: its
+//! objective is a penalty above every feasible cost, graded by how far it is from feasible, so
+//! the search is pushed back rather than stopped. When the simplex has collapsed the search
+//! restarts around the best point with a smaller simplex, until the evaluation budget is spent.
+
+use argmin::core::{CostFunction, Error as ArgminError, IterState, Problem, Solver, State};
+use argmin::solver::neldermead::NelderMead;
+use fuzzyarm_core::config::Config;
+use fuzzyarm_core::control::ControllerKind;
+use fuzzyarm_core::metrics::Metrics;
+use fuzzyarm_core::sim::{self, Divergence};
+use serde::Serialize;
+use std::cell::RefCell;
+use std::fmt;
+use std::str::FromStr;
+
+/// A tuned parameter: a configuration path and the range searched.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Parameter {
+    /// A path as `--set` takes it, e.g. `control.observer.beta`. A per-joint list (e.g.
+    /// `control.pd.kp`) is set to one value on every joint.
+    pub path: String,
+    pub low: f64,
+    pub high: f64,
+    /// Searched on a logarithmic scale.
+    pub log: bool,
+}
+
+/// Sensible search ranges of the gains and plant values one tunes, logarithmic where a range
+/// spans decades. Wider than the sliders, narrower than what a document may hold.
+pub const DEFAULT_RANGES: &[(&str, f64, f64, bool)] = &[
+    ("control.c", 1.0, 200.0, true),
+    ("control.l2.lambda", 0.005, 1.0, true),
+    ("control.observer.beta", 1.0, 1e5, true),
+    ("control.observer.width_factor", 0.25, 4.0, true),
+    ("control.pd.kp", 1.0, 1e4, true),
+    ("control.pd.kd", 0.1, 1e3, true),
+    ("control.smc.k", 1.0, 1e3, true),
+    ("control.smc.boundary_layer", 0.0, 1.0, false),
+];
+
+impl Parameter {
+    /// The parameter with its default range, or `--range`'s text `low..high` (logarithmic when
+    /// the default is, or when the range spans more than a decade and is positive).
+    pub fn new(path: &str, range: Option<&str>) -> Result<Self, TuneError> {
+        let default = DEFAULT_RANGES.iter().find(|(known, ..)| *known == path);
+        let (low, high, log) = match (range, default) {
+            (Some(text), _) => {
+                let (low, high) = parse_range(text).ok_or_else(|| TuneError::Range {
+                    path: path.to_string(),
+                    message: format!("expected low..high, got '{text}'"),
+                })?;
+                let log = default.map_or(low > 0.0 && high / low > 10.0, |d| d.3 && low > 0.0);
+                (low, high, log)
+            }
+            (None, Some(&(_, low, high, log))) => (low, high, log),
+            (None, None) => {
+                return Err(TuneError::Range {
+                    path: path.to_string(),
+                    message: format!(
+                        "no default range; give one with --range {path}=low..high (defaults exist for {})",
+                        DEFAULT_RANGES
+                            .iter()
+                            .map(|d| d.0)
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                });
+            }
+        };
+        if !(low.is_finite() && high.is_finite() && low < high) {
+            return Err(TuneError::Range {
+                path: path.to_string(),
+                message: format!("the range must be finite with low < high, got {low}..{high}"),
+            });
+        }
+        Ok(Self {
+            path: path.to_string(),
+            low,
+            high,
+            log,
+        })
+    }
+
+    /// The value at scaled coordinate `x` (clamped to [0, 1]).
+    pub fn value(&self, x: f64) -> f64 {
+        let x = if x.is_nan() { 0.5 } else { x.clamp(0.0, 1.0) };
+        let value = if self.log {
+            (self.low.ln() + x * (self.high.ln() - self.low.ln())).exp()
+        } else {
+            self.low + x * (self.high - self.low)
+        };
+        // The ends exactly, not a rounding beyond them.
+        value.clamp(self.low, self.high)
+    }
+
+    /// The scaled coordinate of `value` (clamped to [0, 1]).
+    pub fn coordinate(&self, value: f64) -> f64 {
+        let x = if self.log {
+            (value.max(self.low).ln() - self.low.ln()) / (self.high.ln() - self.low.ln())
+        } else {
+            (value - self.low) / (self.high - self.low)
+        };
+        if x.is_nan() { 0.5 } else { x.clamp(0.0, 1.0) }
+    }
+}
+
+fn parse_range(text: &str) -> Option<(f64, f64)> {
+    let (low, high) = text.split_once("..")?;
+    Some((low.trim().parse().ok()?, high.trim().parse().ok()?))
+}
+
+/// How a limit compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Comparison {
+    #[serde(rename = "<=")]
+    AtMost,
+    #[serde(rename = "<")]
+    Below,
+    #[serde(rename = ">=")]
+    AtLeast,
+    #[serde(rename = ">")]
+    Above,
+}
+
+impl Comparison {
+    const ALL: [(&'static str, Comparison); 4] = [
+        ("<=", Comparison::AtMost),
+        (">=", Comparison::AtLeast),
+        ("<", Comparison::Below),
+        (">", Comparison::Above),
+    ];
+
+    fn holds(self, value: f64, bound: f64) -> bool {
+        match self {
+            Comparison::AtMost => value <= bound,
+            Comparison::Below => value < bound,
+            Comparison::AtLeast => value >= bound,
+            Comparison::Above => value > bound,
+        }
+    }
+}
+
+/// A limit on a metric, holding for every joint: `peak_abs_tau<=850`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Limit {
+    pub metric: String,
+    pub comparison: Comparison,
+    pub bound: f64,
+}
+
+impl FromStr for Limit {
+    type Err = TuneError;
+
+    fn from_str(text: &str) -> Result<Self, TuneError> {
+        let bad = |message: String| TuneError::Limit {
+            limit: text.to_string(),
+            message,
+        };
+        let (at, symbol, comparison) = Comparison::ALL
+            .iter()
+            .find_map(|&(symbol, comparison)| text.find(symbol).map(|at| (at, symbol, comparison)))
+            .ok_or_else(|| bad("expected metric<=value (or <, >=, >)".into()))?;
+        let metric = text[..at].trim().to_string();
+        let bound: f64 = text[at + symbol.len()..]
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("'{}' is not a number", &text[at + symbol.len()..])))?;
+        if !bound.is_finite() {
+            return Err(bad("the bound must be finite".into()));
+        }
+        check_metric_name(&metric).map_err(bad)?;
+        Ok(Self {
+            metric,
+            comparison,
+            bound,
+        })
+    }
+}
+
+impl fmt::Display for Limit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let symbol = Comparison::ALL
+            .iter()
+            .find(|(_, c)| *c == self.comparison)
+            .map_or("?", |(s, _)| s);
+        write!(f, "{}{symbol}{}", self.metric, self.bound)
+    }
+}
+
+/// Checks a per-joint metric name a cost or a limit uses (the keys of `simulate --json`).
+fn check_metric_name(name: &str) -> Result<(), String> {
+    if Metrics::PER_JOINT_NAMES.contains(&name) {
+        Ok(())
+    } else {
+        Err(format!(
+            "unknown metric '{name}'; use one of {}",
+            Metrics::PER_JOINT_NAMES.join(", ")
+        ))
+    }
+}
+
+/// The largest value of a metric over the joints; None if the controller does not measure it.
+pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
+    metrics
+        .per_joint_fields()
+        .into_iter()
+        .find(|(key, _)| *key == name)
+        .and_then(|(_, values)| values)
+        .map(|values| values.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+}
+
+/// What to tune.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuneSpec {
+    pub controller: ControllerKind,
+    pub parameters: Vec<Parameter>,
+    /// A per-joint metric; the cost is its largest value over the joints.
+    pub cost: String,
+    pub limits: Vec<Limit>,
+    /// Evaluations (simulated runs) to spend, at most; an iteration under way may add up to
+    /// one more than the parameter count.
+    pub max_evaluations: usize,
+}
+
+/// Why a tuning could not start.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TuneError {
+    #[error("--range {path}: {message}")]
+    Range { path: String, message: String },
+    #[error("--limit {limit}: {message}")]
+    Limit { limit: String, message: String },
+    #[error("--cost {cost}: {message}")]
+    Cost { cost: String, message: String },
+    #[error("--params {path}: {message}")]
+    Parameter { path: String, message: String },
+    #[error("the starting configuration: {0}")]
+    Start(String),
+}
+
+/// One evaluated configuration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// The cost metric's largest value over the joints (infinite if the run diverged).
+    pub cost: f64,
+    /// No divergence and every limit held.
+    pub feasible: bool,
+    pub metrics: Metrics,
+    pub divergence: Option<Divergence>,
+    /// The limits that failed, as text.
+    pub violated: Vec<String>,
+    #[serde(skip)]
+    pub config: Config,
+    /// The tuned parameters' values, in the spec's order.
+    pub values: Vec<f64>,
+}
+
+/// Where a tuning stands.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    pub evaluations: usize,
+    pub max_evaluations: usize,
+    /// The best feasible cost so far (infinite while none is feasible).
+    pub best_cost: f64,
+    pub finished: bool,
+}
+
+/// Penalty scale for infeasible points: above every feasible cost of the search.
+const INFEASIBLE: f64 = 1e6;
+/// Simplex sizes (in scaled coordinates) of the first search and of each restart.
+const SIMPLEX_SIZES: [f64; 4] = [0.25, 0.12, 0.06, 0.03];
+/// A search stops when its simplex's costs agree to this fraction of the start's cost.
+const COST_TOLERANCE: f64 = 1e-4;
+
+struct Record {
+    evaluations: usize,
+    best: Option<Evaluation>,
+}
+
+/// The objective argmin minimises: the scaled point's configuration, run and judged.
+struct Objective<'a> {
+    base: &'a Config,
+    spec: &'a TuneSpec,
+    /// The feasible cost scale: penalties sit above `INFEASIBLE` times it.
+    scale: f64,
+    record: &'a RefCell<Record>,
+}
+
+impl Objective<'_> {
+    fn objective(&self, evaluation: &Evaluation) -> f64 {
+        if evaluation.feasible {
+            return evaluation.cost;
+        }
+        // Graded: relative violations summed, so the simplex can walk back to feasibility.
+        let violation: f64 = if evaluation.divergence.is_some() {
+            1e3
+        } else {
+            self.spec
+                .limits
+                .iter()
+                .map(|limit| {
+                    let value = limit_value(&evaluation.metrics, limit);
+                    let excess = match limit.comparison {
+                        Comparison::AtMost | Comparison::Below => value - limit.bound,
+                        Comparison::AtLeast | Comparison::Above => limit.bound - value,
+                    };
+                    (excess / limit.bound.abs().max(1e-12)).max(0.0)
+                })
+                .sum()
+        };
+        INFEASIBLE * self.scale * (1.0 + violation)
+    }
+}
+
+impl CostFunction for Objective<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, ArgminError> {
+        let values: Vec<f64> = self
+            .spec
+            .parameters
+            .iter()
+            .zip(x)
+            .map(|(p, &x)| p.value(x))
+            .collect();
+        let mut record = self.record.borrow_mut();
+        record.evaluations += 1;
+        let evaluation = match evaluate(self.base, self.spec, &values) {
+            Ok(evaluation) => evaluation,
+            // A point the document rejects (none should: ranges sit inside the checks).
+            Err(_) => return Ok(INFEASIBLE * self.scale * 1e3),
+        };
+        let objective = self.objective(&evaluation);
+        let better = evaluation.feasible
+            && record
+                .best
+                .as_ref()
+                .is_none_or(|best| !best.feasible || evaluation.cost < best.cost);
+        if better || record.best.is_none() {
+            record.best = Some(evaluation);
+        }
+        Ok(objective)
+    }
+}
+
+fn limit_value(metrics: &Metrics, limit: &Limit) -> f64 {
+    let values = metrics
+        .per_joint_fields()
+        .into_iter()
+        .find(|(key, _)| *key == limit.metric)
+        .and_then(|(_, values)| values)
+        .unwrap_or(&[]);
+    // The value that decides whether the limit holds on every joint.
+    match limit.comparison {
+        Comparison::AtMost | Comparison::Below => {
+            values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        }
+        Comparison::AtLeast | Comparison::Above => {
+            values.iter().copied().fold(f64::INFINITY, f64::min)
+        }
+    }
+}
+
+/// The configuration with the tuned parameters set to `values`.
+pub fn configure(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Config, String> {
+    let document = serde_json::to_value(base).map_err(|e| e.to_string())?;
+    let mut config = base.clone();
+    for (parameter, &value) in spec.parameters.iter().zip(values) {
+        let pointer = format!("/{}", parameter.path.replace('.', "/"));
+        let assignment = match document.pointer(&pointer) {
+            Some(serde_json::Value::Array(items)) => format!(
+                "{}={}",
+                parameter.path,
+                serde_json::Value::from(vec![value; items.len()])
+            ),
+            Some(serde_json::Value::Number(_)) => format!("{}={value}", parameter.path),
+            Some(_) => return Err(format!("{} is not a number", parameter.path)),
+            None => {
+                return Err(format!(
+                    "{} is no field of the configuration",
+                    parameter.path
+                ));
+            }
+        };
+        config = config
+            .with_override(&assignment)
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(config)
+}
+
+/// The tuned parameters' values in `config` (a list's largest entry).
+pub fn current_values(config: &Config, spec: &TuneSpec) -> Result<Vec<f64>, TuneError> {
+    let document = serde_json::to_value(config).map_err(|e| TuneError::Start(e.to_string()))?;
+    spec.parameters
+        .iter()
+        .map(|parameter| {
+            let pointer = format!("/{}", parameter.path.replace('.', "/"));
+            let bad = |message: &str| TuneError::Parameter {
+                path: parameter.path.clone(),
+                message: message.to_string(),
+            };
+            match document.pointer(&pointer) {
+                Some(serde_json::Value::Number(n)) => n.as_f64().ok_or_else(|| bad("not a number")),
+                Some(serde_json::Value::Array(items)) => items
+                    .iter()
+                    .map(|v| v.as_f64().ok_or_else(|| bad("not a list of numbers")))
+                    .try_fold(f64::NEG_INFINITY, |acc, v| v.map(|v| acc.max(v))),
+                Some(_) => Err(bad("not a number or a per-joint list of numbers")),
+                None => Err(bad("no field of the configuration")),
+            }
+        })
+        .collect()
+}
+
+/// Runs the configuration with the parameters at `values` and judges it.
+pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evaluation, String> {
+    let config = configure(base, spec, values)?;
+    let run = sim::run(&config, spec.controller).map_err(|e| e.to_string())?;
+    let cost = if run.divergence.is_some() {
+        f64::INFINITY
+    } else {
+        metric_value(&run.metrics, &spec.cost).unwrap_or(f64::INFINITY)
+    };
+    let violated: Vec<String> = spec
+        .limits
+        .iter()
+        .filter(|limit| {
+            !limit
+                .comparison
+                .holds(limit_value(&run.metrics, limit), limit.bound)
+        })
+        .map(ToString::to_string)
+        .collect();
+    Ok(Evaluation {
+        cost,
+        feasible: run.divergence.is_none() && violated.is_empty() && cost.is_finite(),
+        metrics: run.metrics,
+        divergence: run.divergence,
+        violated,
+        config,
+        values: values.to_vec(),
+    })
+}
+
+type SearchState = IterState<Vec<f64>, (), (), (), (), f64>;
+
+/// A tuning in progress: the start, the best so far, and the search.
+pub struct Tuner {
+    base: Config,
+    spec: TuneSpec,
+    start: Evaluation,
+    record: RefCell<Record>,
+    scale: f64,
+    /// Index into [`SIMPLEX_SIZES`] of the search under way.
+    round: usize,
+    search: Option<(NelderMead<Vec<f64>, f64>, SearchState)>,
+    finished: bool,
+}
+
+impl Tuner {
+    /// Checks the spec against `base`, and evaluates the start (the configuration as given).
+    pub fn new(base: &Config, spec: TuneSpec) -> Result<Self, TuneError> {
+        base.validate()
+            .map_err(|e| TuneError::Start(e.to_string()))?;
+        if spec.parameters.is_empty() {
+            return Err(TuneError::Start("no parameters to tune".into()));
+        }
+        check_metric_name(&spec.cost).map_err(|message| TuneError::Cost {
+            cost: spec.cost.clone(),
+            message,
+        })?;
+        let values = current_values(base, &spec)?;
+        let start = evaluate(base, &spec, &values).map_err(TuneError::Start)?;
+        if metric_value(&start.metrics, &spec.cost).is_none() {
+            return Err(TuneError::Cost {
+                cost: spec.cost.clone(),
+                message: format!("{} does not measure it", spec.controller),
+            });
+        }
+        for limit in &spec.limits {
+            if metric_value(&start.metrics, &limit.metric).is_none() {
+                return Err(TuneError::Limit {
+                    limit: limit.to_string(),
+                    message: format!("{} does not measure {}", spec.controller, limit.metric),
+                });
+            }
+        }
+        let scale = if start.cost.is_finite() && start.cost > 0.0 {
+            start.cost
+        } else {
+            1.0
+        };
+        let best = start.feasible.then(|| start.clone());
+        Ok(Self {
+            base: base.clone(),
+            spec,
+            start,
+            record: RefCell::new(Record {
+                evaluations: 1,
+                best,
+            }),
+            scale,
+            round: 0,
+            search: None,
+            finished: false,
+        })
+    }
+
+    pub fn start(&self) -> &Evaluation {
+        &self.start
+    }
+
+    /// The best feasible evaluation so far (the start if it was feasible and nothing beat it).
+    pub fn best(&self) -> Option<Evaluation> {
+        self.record
+            .borrow()
+            .best
+            .clone()
+            .filter(|best| best.feasible)
+    }
+
+    pub fn progress(&self) -> Progress {
+        let record = self.record.borrow();
+        Progress {
+            evaluations: record.evaluations,
+            max_evaluations: self.spec.max_evaluations,
+            best_cost: record
+                .best
+                .as_ref()
+                .filter(|b| b.feasible)
+                .map_or(f64::INFINITY, |b| b.cost),
+            finished: self.finished,
+        }
+    }
+
+    /// One Nelder-Mead iteration (a few runs; the first call of a search evaluates its simplex).
+    /// Returns the progress; `finished` once the budget is spent or the smallest simplex has
+    /// converged.
+    pub fn step(&mut self) -> Progress {
+        if self.finished || self.record.borrow().evaluations >= self.spec.max_evaluations {
+            self.finished = true;
+            return self.progress();
+        }
+        let objective = Objective {
+            base: &self.base,
+            spec: &self.spec,
+            scale: self.scale,
+            record: &self.record,
+        };
+        let mut problem = Problem::new(objective);
+        let searching = match self.search.take() {
+            Some((mut solver, state)) => match solver.next_iter(&mut problem, state) {
+                Ok((state, _)) => {
+                    let converged =
+                        Solver::<Objective<'_>, SearchState>::terminate(&mut solver, &state)
+                            .terminated()
+                            || state.get_best_cost() <= 0.0;
+                    (!converged).then_some((solver, state))
+                }
+                Err(_) => None,
+            },
+            None => {
+                let size = SIMPLEX_SIZES[self.round];
+                let centre: Vec<f64> = self.centre();
+                let simplex = simplex_around(&centre, size);
+                let solver = NelderMead::new(simplex)
+                    .with_sd_tolerance(COST_TOLERANCE * self.scale)
+                    .ok();
+                solver.and_then(|mut solver| {
+                    solver
+                        .init(&mut problem, IterState::new())
+                        .ok()
+                        .map(|(state, _)| (solver, state))
+                })
+            }
+        };
+        match searching {
+            Some(search) => self.search = Some(search),
+            None => {
+                // This search converged: the next one restarts around the best, smaller.
+                self.round += 1;
+                if self.round >= SIMPLEX_SIZES.len() {
+                    self.finished = true;
+                }
+            }
+        }
+        if self.record.borrow().evaluations >= self.spec.max_evaluations {
+            self.finished = true;
+        }
+        self.progress()
+    }
+
+    /// Steps until finished, calling `report` after each iteration; `report` returning false
+    /// cancels (the best so far is kept).
+    pub fn run(&mut self, mut report: impl FnMut(&Progress) -> bool) -> Progress {
+        loop {
+            let progress = self.step();
+            if !report(&progress) || progress.finished {
+                return progress;
+            }
+        }
+    }
+
+    /// The scaled coordinates of the best point so far, or of the start.
+    fn centre(&self) -> Vec<f64> {
+        let record = self.record.borrow();
+        let values = record
+            .best
+            .as_ref()
+            .filter(|b| b.feasible)
+            .map_or(&self.start.values, |b| &b.values);
+        self.spec
+            .parameters
+            .iter()
+            .zip(values)
+            .map(|(p, &v)| p.coordinate(v))
+            .collect()
+    }
+}
+
+/// `centre` and one vertex per axis, `size` away, stepping inwards from an edge of [0, 1].
+fn simplex_around(centre: &[f64], size: f64) -> Vec<Vec<f64>> {
+    let mut simplex = vec![centre.to_vec()];
+    for axis in 0..centre.len() {
+        let mut vertex = centre.to_vec();
+        vertex[axis] = if centre[axis] + size <= 1.0 {
+            centre[axis] + size
+        } else {
+            centre[axis] - size
+        };
+        simplex.push(vertex);
+    }
+    simplex
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scaled_coordinates_round_trip_on_both_scales() {
+        for parameter in [
+            Parameter::new("control.observer.beta", None).unwrap(),
+            Parameter::new("control.smc.boundary_layer", None).unwrap(),
+        ] {
+            for x in [0.0, 0.25, 0.5, 1.0] {
+                let back = parameter.coordinate(parameter.value(x));
+                assert!(
+                    (back - x).abs() < 1e-12,
+                    "{}: {x} -> {back}",
+                    parameter.path
+                );
+            }
+            assert_eq!(parameter.value(-1.0), parameter.low);
+            assert_eq!(parameter.value(2.0), parameter.high);
+        }
+        let beta = Parameter::new("control.observer.beta", None).unwrap();
+        // Logarithmic: the middle of 1..1e5 is 316, not 50 000.
+        assert!((beta.value(0.5) - 10f64.powf(2.5)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn limits_and_ranges_parse_or_name_the_problem() {
+        let limit: Limit = "peak_abs_tau<=850".parse().unwrap();
+        assert_eq!(
+            (limit.metric.as_str(), limit.comparison, limit.bound),
+            ("peak_abs_tau", Comparison::AtMost, 850.0)
+        );
+        assert_eq!(limit.to_string(), "peak_abs_tau<=850");
+        let greater: Limit = "rms_e > 1e-3".parse().unwrap();
+        assert_eq!(greater.comparison, Comparison::Above);
+        for bad in [
+            "peak_abs_tau",
+            "nonsense<=1",
+            "peak_abs_tau<=x",
+            "peak_abs_tau<=inf",
+        ] {
+            let error = bad.parse::<Limit>().unwrap_err().to_string();
+            assert!(error.starts_with(&format!("--limit {bad}:")), "{error}");
+        }
+        let c = Parameter::new("control.c", Some("5..200")).unwrap();
+        assert_eq!((c.low, c.high, c.log), (5.0, 200.0, true));
+        assert!(Parameter::new("control.c", Some("200..5")).is_err());
+        assert!(Parameter::new("plant.mass_scale", None).is_err());
+        let custom = Parameter::new("plant.mass_scale", Some("0.5..2")).unwrap();
+        assert!(!custom.log);
+    }
+}
