@@ -490,3 +490,105 @@ fn the_l2_bound_is_shown_for_the_laws_of_eq_12() {
     }
     assert!(harness.query_all_by_label_contains("held, B/J_s ").count() >= 3);
 }
+
+#[test]
+fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
+    let mut harness = harness();
+    harness.run_steps(30);
+    harness.state_mut().playing = false;
+    harness.get_by_label("Pin").click();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.designs.list.len(), 1);
+    assert_eq!(app.designs.list[0].name, "design 1");
+    assert_eq!(app.designs.compare, Some(0));
+    assert_eq!(app.designs.list[0].session.config(), app.config());
+    // The design is its configuration simulated from t = 0: it catches up with the live time
+    // within its budget per frame, then stays in lockstep.
+    let caught_up = |h: &Harness<'static, FuzzyArmApp>| {
+        let app = h.state();
+        app.session().time() - app.designs.list[0].session.time()
+    };
+    for _ in 0..600 {
+        if caught_up(&harness).abs() < 0.5e-4 {
+            break;
+        }
+        harness.run_steps(1);
+    }
+    assert!(
+        caught_up(&harness).abs() < 0.5e-4,
+        "behind by {}",
+        caught_up(&harness)
+    );
+    harness.state_mut().playing = true;
+
+    // A live change: the design keeps its gains, and every live row gets a comparison row.
+    slider(&harness, "c (sliding slope)").set_value_accesskit(40.0);
+    harness.run_steps(30);
+    let app = harness.state();
+    assert_eq!(app.config().control.c, 40.0);
+    assert_eq!(app.designs.list[0].session.config().control.c, 20.0);
+    assert_eq!(harness.query_all_by_label("  vs design 1").count(), 5);
+    // The comparison cells give the design's figure and the live change in percent (the
+    // cells scrolled out of the panel are not in the accessibility tree; the first ones are).
+    let percent = harness.query_all_by_label_contains("%").count();
+    assert!(percent >= 5, "{percent} cells with a change");
+
+    // Renamed, hidden, then removed.
+    harness.state_mut().designs.list[0].name = "the paper's c".into();
+    harness.run_steps(2);
+    assert_eq!(harness.query_all_by_label("  vs the paper's c").count(), 5);
+    harness.get_by_label("show").click();
+    harness.run_steps(2);
+    assert!(!harness.state().designs.list[0].visible);
+    harness.get_by_label("remove").click();
+    harness.run_steps(2);
+    assert!(harness.state().designs.list.is_empty());
+    assert_eq!(harness.query_all_by_label_contains("  vs ").count(), 0);
+}
+
+#[test]
+fn snapshot_of_a_comparison_with_a_pinned_design() {
+    if !wgpu_adapter_available() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "no wgpu adapter under CI: the snapshot cannot be checked (install mesa-vulkan-drivers)"
+        );
+        eprintln!("skipped: no wgpu adapter on this machine");
+        return;
+    }
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .wgpu()
+        .build_eframe(|cc| {
+            let mut app = FuzzyArmApp::new(cc);
+            app.playing = false;
+            app
+        });
+    harness.state_mut().plots.smooth = true;
+    // The paper's gains pinned at t = 0, then a stiffer sliding surface and a faster observer
+    // live, 2 s of both.
+    harness.run_steps(1);
+    harness.get_by_label("Pin").click();
+    harness.run_steps(1);
+    let mut stiffer = harness.state().config().clone();
+    stiffer.control.c = 60.0;
+    stiffer.control.observer.beta = 5000.0;
+    harness.state_mut().apply_config(stiffer);
+    harness.state_mut().step_exact(20_000);
+    for _ in 0..2000 {
+        let app = harness.state();
+        if (app.session().time() - app.designs.list[0].session.time()).abs() < 0.5e-4 {
+            break;
+        }
+        harness.run_steps(1);
+    }
+    harness.run_steps(2);
+    let readout = harness.get_by_label_contains("real time").rect();
+    harness.mask(egui::Rect::from_min_size(
+        readout.min,
+        egui::vec2(560.0, readout.height()),
+    ));
+    harness.snapshot("comparison");
+}

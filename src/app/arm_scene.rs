@@ -2,6 +2,7 @@
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
 use super::controller_color;
+use super::plots_ui::GHOST_OPACITY;
 use crate::model::arm::joint_positions;
 use crate::render::arm_view::{ArmPose, ArmScene, Trail};
 use crate::session::Session;
@@ -12,7 +13,9 @@ use eframe::egui::Color32;
 const TRAIL_SECONDS: f64 = 2.0;
 const TRAIL_SPACING: f64 = 0.01;
 
-pub fn arm_scene(session: &Session) -> ArmScene {
+/// The scene of the live runs, with each of `designs`' runs as a ghost arm at its current time
+/// (the designs run in lockstep with the live runs).
+pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
     let Some(first) = session.runs().first() else {
         return ArmScene::default();
     };
@@ -80,6 +83,17 @@ pub fn arm_scene(session: &Session) -> ArmScene {
         })
         .collect();
 
+    let ghost_arms = designs
+        .iter()
+        .flat_map(|(_, design)| design.runs())
+        .map(|run| ArmPose {
+            angles: run.simulation.state().q[..joints].to_vec(),
+            color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
+            link_radius: 0.8 * link_radius,
+            joint_radius: 0.0,
+        })
+        .collect();
+
     let mut legend = vec![(
         format!(
             "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
@@ -94,9 +108,24 @@ pub fn arm_scene(session: &Session) -> ArmScene {
             .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
     );
 
+    if !designs.is_empty() {
+        legend.push((
+            format!(
+                "faint arms: pinned {}",
+                designs
+                    .iter()
+                    .map(|(name, _)| *name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Color32::from_gray(150),
+        ));
+    }
+
     ArmScene {
         link_lengths: model.links().iter().map(|link| link.length).collect(),
         ghost,
+        ghost_arms,
         trails,
         arms,
         legend,

@@ -123,6 +123,9 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     if draft != *app.config() {
         app.apply_config(draft);
     }
+    section(ui, "Designs (pin and compare)", true, |ui| {
+        super::designs::designs_ui(ui, app)
+    });
     section(ui, "Configuration (JSON, CSV)", false, |ui| {
         io::io_ui(ui, app)
     });

@@ -293,14 +293,80 @@ fn file_stem(config: &crate::config::Config) -> String {
 
 /// `#config=<json>` from the page URL (web only).
 pub fn config_from_url() -> Option<String> {
+    fragment_field("config")
+}
+
+/// `&designs=<json>` from the page URL, which only a link made by "Copy link with designs"
+/// holds (web only).
+pub fn designs_from_url() -> Option<String> {
+    fragment_field("designs")
+}
+
+/// One `name=<URI-encoded text>` field of the URL fragment `#a=..&b=..` (encoding turns any
+/// `&` of the text into `%26`, so the fields split on `&`).
+fn fragment_field(name: &str) -> Option<String> {
     #[cfg(target_arch = "wasm32")]
     {
         let hash = web_sys::window()?.location().hash().ok()?;
-        let encoded = hash.strip_prefix("#config=")?;
+        let encoded = hash
+            .strip_prefix('#')?
+            .split('&')
+            .find_map(|field| field.strip_prefix(name)?.strip_prefix('='))?;
         js_sys::decode_uri_component(encoded).ok().map(String::from)
     }
     #[cfg(not(target_arch = "wasm32"))]
-    None
+    {
+        let _ = name;
+        None
+    }
+}
+
+/// A link to this page with the configuration and the pinned designs in its fragment (web);
+/// natively, the same fragment alone, for a page to be opened with.
+pub fn link_with_designs(app: &FuzzyArmApp) -> String {
+    let encode = |text: &str| -> String {
+        #[cfg(target_arch = "wasm32")]
+        {
+            String::from(js_sys::encode_uri_component(text))
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            // The characters encodeURIComponent leaves as they are.
+            text.bytes()
+                .map(|b| match b {
+                    b'A'..=b'Z'
+                    | b'a'..=b'z'
+                    | b'0'..=b'9'
+                    | b'-'
+                    | b'_'
+                    | b'.'
+                    | b'!'
+                    | b'~'
+                    | b'*'
+                    | b'\''
+                    | b'('
+                    | b')' => (b as char).to_string(),
+                    _ => format!("%{b:02X}"),
+                })
+                .collect()
+        }
+    };
+    let config = serde_json::to_string(app.config()).unwrap_or_default();
+    let fragment = format!(
+        "#config={}&designs={}",
+        encode(&config),
+        encode(&app.designs.to_storage())
+    );
+    #[cfg(target_arch = "wasm32")]
+    {
+        let page = web_sys::window()
+            .and_then(|w| w.location().href().ok())
+            .map(|href| href.split('#').next().unwrap_or_default().to_string())
+            .unwrap_or_default();
+        format!("{page}{fragment}")
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    fragment
 }
 
 /// On the web: keeps the configuration in the URL fragment, and publishes the state on the
@@ -400,6 +466,11 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
         "real_time_factor": app.clock.real_time_factor,
         "c_slider": slider,
         "plots": plots,
+        "designs": app.designs.list.iter().map(|d| serde_json::json!({
+            "name": d.name,
+            "visible": d.visible,
+            "t": d.session.time(),
+        })).collect::<Vec<_>>(),
     })
     .to_string()
 }

@@ -7,6 +7,9 @@ use crate::metrics::Metrics;
 use crate::session::Session;
 use eframe::egui;
 
+/// The colour of a figure better than the compared design's.
+const BETTER: egui::Color32 = egui::Color32::from_rgb(60, 170, 90);
+
 /// Per-joint values stacked, joint 1 on top, so the table fits a window's width.
 fn joints(values: &[f64]) -> String {
     values
@@ -17,6 +20,59 @@ fn joints(values: &[f64]) -> String {
 }
 
 type Cell = fn(&Metrics) -> String;
+/// A column's per-joint values where lower is better (None: not comparable, or not measured).
+type Values = fn(&Metrics) -> Option<Vec<f64>>;
+
+/// The comparable columns' values, in [`COLUMNS`]' order; the L2 bound's verdict is not a
+/// number to compare.
+const VALUES: [Values; 9] = [
+    |m| Some(m.max_abs_e.clone()),
+    |m| Some(m.max_abs_de_after_settle.clone()),
+    |m| Some(m.rms_e.clone()),
+    |m| Some(m.max_abs_e_after_2s.clone()),
+    |m| Some(m.peak_abs_tau.clone()),
+    |m| Some(m.tau_pp_after_2s.clone()),
+    |m| Some(m.chattering_index.clone()),
+    |m| m.rms_dhat_error_after_1s.clone(),
+    |_| None,
+];
+
+/// Whether the live value is better or worse than the design's, by the largest over the
+/// joints; within 0.5% is even.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Change {
+    Better,
+    Worse,
+    Even,
+}
+
+pub fn change(live: &[f64], design: &[f64]) -> Change {
+    let largest = |values: &[f64]| values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let (live, design) = (largest(live), largest(design));
+    if !(live.is_finite() && design.is_finite()) || (live - design).abs() <= 0.005 * design.abs() {
+        Change::Even
+    } else if live < design {
+        Change::Better
+    } else {
+        Change::Worse
+    }
+}
+
+/// A design's per-joint values, each with the live run's change against it in percent.
+fn compared_text(live: &[f64], design: &[f64]) -> String {
+    live.iter()
+        .zip(design)
+        .map(|(l, d)| {
+            let percent = if *d != 0.0 {
+                format!("{:+.0}%", 100.0 * (l - d) / d.abs())
+            } else {
+                String::new()
+            };
+            format!("{d:.2e} {percent}")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
 
 const COLUMNS: [(&str, &str, Cell); 9] = [
     ("max |e|", "rad, over [0, horizon]", |m| {
@@ -68,8 +124,14 @@ control period, and then this says NOT held. (The printed Eqs. 15-16 write beta^
 completes the square.)";
 
 /// The metrics and claims tables; `striped` fills every other row (a textured fill, which a
-/// software renderer pays for per pixel: off without smooth drawing).
-pub fn metrics_ui(ui: &mut egui::Ui, session: &Session, striped: bool) {
+/// software renderer pays for per pixel: off without smooth drawing). With a compared design
+/// (its name and runs), each live row is followed by the design's figures and the change.
+pub fn metrics_ui(
+    ui: &mut egui::Ui,
+    session: &Session,
+    compared: Option<(&str, &Session)>,
+    striped: bool,
+) {
     let horizon = session.config().simulation.horizon;
     let done = session.horizon_reached();
     ui.label(format!(
@@ -91,6 +153,40 @@ pub fn metrics_ui(ui: &mut egui::Ui, session: &Session, striped: bool) {
             ui.colored_label(controller_color(run.kind), run.kind.label());
             for (_, _, cell) in COLUMNS {
                 ui.monospace(cell(&metrics));
+            }
+            ui.end_row();
+            let Some((name, design)) = compared else {
+                continue;
+            };
+            let Some(pinned) = design.runs().iter().find(|r| r.kind == run.kind) else {
+                continue;
+            };
+            let pinned_metrics = pinned.simulation.metrics();
+            ui.label(egui::RichText::new(format!("  vs {name}")).weak())
+                .on_hover_text(format!(
+                    "the pinned design '{name}' at t = {:.2} s; each cell: its value, then the \
+                     live run's change against it (green: better, red: worse, by the largest \
+                     over the joints)",
+                    pinned.simulation.time()
+                ));
+            for ((_, _, cell), values) in COLUMNS.iter().zip(VALUES) {
+                match (values(&metrics), values(&pinned_metrics)) {
+                    (Some(live), Some(design)) => {
+                        let text = egui::RichText::new(compared_text(&live, &design)).monospace();
+                        match change(&live, &design) {
+                            Change::Better => ui.colored_label(BETTER, text),
+                            Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
+                            Change::Even => ui.label(text),
+                        };
+                    }
+                    _ => {
+                        ui.label(
+                            egui::RichText::new(cell(&pinned_metrics))
+                                .monospace()
+                                .weak(),
+                        );
+                    }
+                }
             }
             ui.end_row();
         }

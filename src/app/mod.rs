@@ -4,6 +4,7 @@
 
 mod arm_scene;
 mod controls_ui;
+pub mod designs;
 pub mod error;
 pub mod io;
 mod metrics_ui;
@@ -30,10 +31,14 @@ pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
 pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
 /// Longest frame the simulations catch up on, s: a longer gap (a hidden tab) is not replayed.
 const LONGEST_FRAME_SECONDS: f64 = 0.5;
+/// The pinned designs' least budget per frame, s.
+const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
 /// Budget per frame while running to the end of the horizon.
 const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
 /// Storage key of the last configuration.
 const CONFIG_KEY: &str = "fuzzyarm-config";
+/// Storage key of the pinned designs.
+const DESIGNS_KEY: &str = "fuzzyarm-designs";
 
 /// One colour per controller, the same in every view.
 pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
@@ -93,6 +98,8 @@ pub struct FuzzyArmApp {
     pub profile: profile::FrameProfile,
     notice: Option<Notice>,
     pub plots: plots_ui::PlotSettings,
+    /// Pinned designs, simulated beside the live runs.
+    pub designs: designs::Designs,
     arm_view: ArmView,
     io: io::Io,
     /// Rectangle of the c slider, published to the web page for the browser test.
@@ -116,6 +123,7 @@ impl FuzzyArmApp {
             profile: profile::FrameProfile::default(),
             notice: None,
             plots: plots_ui::PlotSettings::default(),
+            designs: designs::Designs::default(),
             arm_view: ArmView::default(),
             io: io::Io::default(),
             c_slider_rect: None,
@@ -175,6 +183,19 @@ impl FuzzyArmApp {
             }
             None => Self::with_default_preset(),
         };
+        // A shared link's designs, else the ones kept from the last session.
+        let stored_designs =
+            io::designs_from_url().or_else(|| cc.storage.and_then(|s| s.get_string(DESIGNS_KEY)));
+        if let Some(text) = stored_designs {
+            let (designs, dropped) = designs::Designs::from_storage(&text);
+            app.designs = designs;
+            if !dropped.is_empty() && notice.is_none() {
+                notice = Some(Notice::Info(format!(
+                    "pinned designs left out, their configuration no longer valid: {}",
+                    dropped.join("; ")
+                )));
+            }
+        }
         app.notice = notice;
         app.arm_view.gpu = cc.wgpu_render_state.is_some();
         // A renderer without a GPU (SwiftShader in a browser, llvmpipe or lavapipe) draws
@@ -301,10 +322,8 @@ impl FuzzyArmApp {
             if remaining <= 0.0 || self.session.all_stopped() {
                 self.running_to_end = false;
             } else {
-                let started = Instant::now();
                 self.session
                     .step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
-                self.profile.simulate.record(profile::ms(started.elapsed()));
             }
             return;
         }
@@ -315,11 +334,8 @@ impl FuzzyArmApp {
         self.time_debt += real_dt * self.speed;
         let steps = (self.time_debt / dt).floor();
         if steps >= 1.0 {
-            let budget = (STEP_SHARE_OF_FRAME * self.profile.frame_interval_seconds())
-                .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
-            let started = Instant::now();
+            let budget = self.step_budget();
             let taken = self.session.step_for(steps as u64, budget);
-            self.profile.simulate.record(profile::ms(started.elapsed()));
             // What the budget did not allow is dropped: the real-time factor falls instead.
             self.time_debt = if (taken as f64) < steps {
                 0.0
@@ -327,6 +343,12 @@ impl FuzzyArmApp {
                 self.time_debt - steps * dt
             };
         }
+    }
+
+    /// The simulations' wall-time budget this frame: a share of the frame interval.
+    fn step_budget(&self) -> f64 {
+        (STEP_SHARE_OF_FRAME * self.profile.frame_interval_seconds())
+            .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end())
     }
 
     fn handle_keys(&mut self, ctx: &egui::Context) {
@@ -417,7 +439,16 @@ impl eframe::App for FuzzyArmApp {
             .last_input_time
             .map_or(0.0, |last| (now - last).clamp(0.0, LONGEST_FRAME_SECONDS));
         self.last_input_time = Some(now);
+        let started = Instant::now();
         self.advance(real_dt);
+        // The designs follow the live time in what the live runs left of the budget (at least
+        // DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all).
+        if !self.designs.list.is_empty() {
+            let left = self.step_budget() - started.elapsed().as_secs_f64();
+            self.designs
+                .step_to(self.session.time(), left.max(DESIGNS_LEAST_BUDGET_SECONDS));
+        }
+        self.profile.simulate.record(profile::ms(started.elapsed()));
         self.clock.observe(self.session.time());
         if self.playing || self.running_to_end {
             ctx.request_repaint();
@@ -457,19 +488,35 @@ impl eframe::App for FuzzyArmApp {
             .resizable(true)
             .default_size(220.0)
             .show(ui, |ui| {
-                egui::ScrollArea::both()
-                    .show(ui, |ui| metrics_ui::metrics_ui(ui, &self.session, smooth));
+                egui::ScrollArea::both().show(ui, |ui| {
+                    metrics_ui::metrics_ui(
+                        ui,
+                        &self.session,
+                        self.designs
+                            .compared()
+                            .map(|d| (d.name.as_str(), &d.session)),
+                        smooth,
+                    )
+                });
             });
         let central = unfilled(egui::Frame::central_panel(&style));
+        let designs: Vec<(&str, &Session)> = self
+            .designs
+            .list
+            .iter()
+            .filter(|d| d.visible)
+            .map(|d| (d.name.as_str(), &d.session))
+            .collect();
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             let height = ui.available_height();
             ui.horizontal_top(|ui| {
                 let side = (ui.available_width() * 0.38).min(height).max(120.0);
                 ui.allocate_ui(egui::vec2(side, height), |ui| {
-                    self.arm_view.ui(ui, &arm_scene::arm_scene(&self.session));
+                    self.arm_view
+                        .ui(ui, &arm_scene::arm_scene(&self.session, &designs));
                 });
                 let started = Instant::now();
-                ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &mut self.plots));
+                ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots));
                 self.profile.plots.record(profile::ms(started.elapsed()));
             });
         });
@@ -485,5 +532,6 @@ impl eframe::App for FuzzyArmApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(CONFIG_KEY, self.session.config().to_json());
+        storage.set_string(DESIGNS_KEY, self.designs.to_storage());
     }
 }

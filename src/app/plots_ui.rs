@@ -5,7 +5,6 @@
 //! a few dozen, and every point costs two triangles, which a software renderer pays per frame.
 
 use super::controller_color;
-use crate::control::ControllerKind;
 use crate::session::Session;
 use crate::sim::{JointSignal, ScalarSignal, Signal};
 use eframe::egui;
@@ -312,7 +311,13 @@ fn x_range(session: &Session, window: PlotWindow) -> (f64, f64) {
     }
 }
 
-pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSettings) {
+/// The plot column: the live runs, and each of `designs` (name, runs) as ghost traces.
+pub fn plots_ui(
+    ui: &mut egui::Ui,
+    session: &Session,
+    designs: &[(&str, &Session)],
+    settings: &mut PlotSettings,
+) {
     let joints = session.config().dof();
     let width = ui.available_width();
     settings.drawn.clear();
@@ -360,13 +365,38 @@ pub fn plots_ui(ui: &mut egui::Ui, session: &Session, settings: &mut PlotSetting
         .auto_shrink([false, true])
         .show(ui, |ui| {
             ui.set_max_width(width);
-            plot_column_ui(ui, session, settings, (x0, x1), width, height);
+            plot_column_ui(ui, session, designs, settings, (x0, x1), width, height);
         });
 }
+
+/// A run whose signals are plotted: a live one, or a pinned design's (drawn as a ghost).
+struct Trace<'a> {
+    run: &'a crate::session::Run,
+    /// The run's pixel columns, found once per frame and shared by all of its signals.
+    columns: Columns,
+    /// Appended to the legend names: empty for a live run, " (design name)" for a design's.
+    suffix: String,
+    ghost: bool,
+}
+
+impl Trace<'_> {
+    fn color(&self) -> egui::Color32 {
+        let color = controller_color(self.run.kind);
+        if self.ghost {
+            color.gamma_multiply(GHOST_OPACITY)
+        } else {
+            color
+        }
+    }
+}
+
+/// How much of its colour a pinned design's trace keeps.
+pub const GHOST_OPACITY: f32 = 0.35;
 
 fn plot_column_ui(
     ui: &mut egui::Ui,
     session: &Session,
+    designs: &[(&str, &Session)],
     settings: &mut PlotSettings,
     (x0, x1): (f64, f64),
     width: f32,
@@ -375,15 +405,29 @@ fn plot_column_ui(
     let joints = session.config().dof();
     let columns = (width * ui.ctx().pixels_per_point()) as usize;
     let link = egui::Id::unique("fuzzyarm linked plots");
-    // Each run's pixel columns once per frame, shared by all of its plotted signals.
-    let run_columns: Vec<(ControllerKind, Columns)> = session
-        .runs()
+    let trace = |run, suffix: String, ghost| Trace {
+        run,
+        columns: Columns::new(run.simulation.recorder(), x0, x1, columns),
+        suffix,
+        ghost,
+    };
+    // The designs first, so the live lines are drawn over their ghosts.
+    let mut traces: Vec<Trace<'_>> = designs
         .iter()
-        .map(|run| {
-            let recorder = run.simulation.recorder();
-            (run.kind, Columns::new(recorder, x0, x1, columns))
+        .flat_map(|(name, design)| {
+            design
+                .runs()
+                .iter()
+                .map(move |run| (run, format!(" ({name})")))
         })
+        .map(|(run, suffix)| trace(run, suffix, true))
         .collect();
+    traces.extend(
+        session
+            .runs()
+            .iter()
+            .map(|run| trace(run, String::new(), false)),
+    );
     let x_pixels_per_unit = columns as f64 / (x1 - x0);
     let pixels_per_point = f64::from(ui.ctx().pixels_per_point());
     let y_scales = std::mem::take(&mut settings.y_pixels_per_unit);
@@ -395,30 +439,31 @@ fn plot_column_ui(
     };
     let (mut values, mut decimated) = (Vec::new(), Vec::new());
     let mut simplifier = Simplifier::default();
-    let mut series = |run: &crate::session::Run,
+    let mut series = |trace: &Trace<'_>,
                       signal: Signal,
                       map: fn(f64) -> f64,
                       y_pixels_per_unit: f64|
      -> PlotPoints<'static> {
         let mut points = Vec::new();
-        if let Some((_, columns)) = run_columns.iter().find(|(kind, _)| *kind == run.kind) {
-            values.clear();
-            values.extend(
-                run.simulation
-                    .recorder()
-                    .values_from(signal, columns.from)
-                    .take(columns.times.len())
-                    .map(map),
-            );
-            decimated.clear();
-            columns.decimate(&values, &mut decimated);
-            simplifier.simplify(
-                &decimated,
-                (x_pixels_per_unit, y_pixels_per_unit),
-                SIMPLIFY_TOLERANCE_PIXELS,
-                &mut points,
-            );
-        }
+        let columns = &trace.columns;
+        values.clear();
+        values.extend(
+            trace
+                .run
+                .simulation
+                .recorder()
+                .values_from(signal, columns.from)
+                .take(columns.times.len())
+                .map(map),
+        );
+        decimated.clear();
+        columns.decimate(&values, &mut decimated);
+        simplifier.simplify(
+            &decimated,
+            (x_pixels_per_unit, y_pixels_per_unit),
+            SIMPLIFY_TOLERANCE_PIXELS,
+            &mut points,
+        );
         PlotPoints::from(points)
     };
     let identity = |v: f64| v;
@@ -479,19 +524,19 @@ fn plot_column_ui(
             format!("{} ({})", quantity.title, quantity.unit),
             false,
             &mut |plot_ui| {
-                for run in session.runs() {
+                for trace in &traces {
                     for joint in (0..joints).filter(|&j| settings.joints[j]) {
                         plot_ui.line(
                             series_line(
-                                format!("{} j{}", run.kind.name(), joint + 1),
+                                format!("{} j{}{}", trace.run.kind.name(), joint + 1, trace.suffix),
                                 series(
-                                    run,
+                                    trace,
                                     Signal::Joint(quantity.signal, joint),
                                     identity,
                                     y_scale,
                                 ),
                             )
-                            .color(controller_color(run.kind))
+                            .color(trace.color())
                             .style(joint_style(joint)),
                         );
                     }
@@ -506,14 +551,15 @@ fn plot_column_ui(
         "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
         false,
         &mut |plot_ui| {
-            for run in session.runs().iter().filter(|r| r.kind.has_observer()) {
+            for trace in traces.iter().filter(|t| t.run.kind.has_observer()) {
                 for joint in (0..joints).filter(|&j| settings.joints[j]) {
-                    let color = controller_color(run.kind);
+                    let (name, color) = (trace.run.kind.name(), trace.color());
+                    let suffix = &trace.suffix;
                     plot_ui.line(
                         series_line(
-                            format!("{} d j{}", run.kind.name(), joint + 1),
+                            format!("{name} d j{}{suffix}", joint + 1),
                             series(
-                                run,
+                                trace,
                                 Signal::Joint(JointSignal::Disturbance, joint),
                                 identity,
                                 y_scale,
@@ -525,9 +571,9 @@ fn plot_column_ui(
                     );
                     plot_ui.line(
                         series_line(
-                            format!("{} d_hat j{}", run.kind.name(), joint + 1),
+                            format!("{name} d_hat j{}{suffix}", joint + 1),
                             series(
-                                run,
+                                trace,
                                 Signal::Joint(JointSignal::Estimate, joint),
                                 identity,
                                 y_scale,
@@ -547,13 +593,13 @@ fn plot_column_ui(
         "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0) (dashed), log scale".into(),
         true,
         &mut |plot_ui| {
-            for run in session.runs().iter().filter(|r| r.kind.is_l2_family()) {
-                let color = controller_color(run.kind);
+            for trace in traces.iter().filter(|t| t.run.kind.is_l2_family()) {
+                let (name, color, suffix) = (trace.run.kind.name(), trace.color(), &trace.suffix);
                 plot_ui.line(
                     series_line(
-                        format!("{} J_s", run.kind.name()),
+                        format!("{name} J_s{suffix}"),
                         series(
-                            run,
+                            trace,
                             Signal::Scalar(ScalarSignal::SlidingEnergy),
                             f64::log10,
                             y_scale,
@@ -563,9 +609,9 @@ fn plot_column_ui(
                 );
                 plot_ui.line(
                     series_line(
-                        format!("{} B", run.kind.name()),
+                        format!("{name} B{suffix}"),
                         series(
-                            run,
+                            trace,
                             Signal::Scalar(ScalarSignal::L2Bound),
                             f64::log10,
                             y_scale,

@@ -269,6 +269,8 @@ pub struct ArmScene {
     pub link_lengths: Vec<f64>,
     /// Drawn first, behind everything (the desired pose).
     pub ghost: Option<ArmPose>,
+    /// Drawn next, links only (pinned designs' arms).
+    pub ghost_arms: Vec<ArmPose>,
     pub trails: Vec<Trail>,
     /// Drawn in order, each over the ones before; joints over all links.
     pub arms: Vec<ArmPose>,
@@ -311,7 +313,7 @@ fn point(p: [f64; 2]) -> [f32; 2] {
     [p[0] as f32, p[1] as f32]
 }
 
-/// The scene as capsules, back to front: base, ghost, trails, links (in the arms' order, so
+/// The scene as capsules, back to front: base, ghost, ghost arms, trails, links (in the arms' order, so
 /// thicker arms drawn first show as rings around coincident thinner ones), joints and tips.
 pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
     let reach = scene.reach() as f32;
@@ -337,6 +339,9 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
     };
     if let Some(ghost) = &scene.ghost {
         links(ghost, &mut capsules);
+    }
+    for arm in &scene.ghost_arms {
+        links(arm, &mut capsules);
     }
     for trail in &scene.trails {
         let segments = trail.points.len().saturating_sub(1).max(1) as f32;
