@@ -4,7 +4,7 @@
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::sim::{
-    BuildError, RestartReason, Simulation, SimulationOptions, Status, restart_reasons,
+    BuildError, RestartReason, Simulation, SimulationOptions, Snapshot, Status, restart_reasons,
 };
 use web_time::Instant;
 
@@ -15,10 +15,69 @@ pub const HISTORY_SECONDS: f64 = 10.0;
 /// Steps taken between checks of the clock; small enough to keep runs in lockstep.
 const CHUNK: u64 = 64;
 
+/// Simulated seconds between a run's snapshots: a fork re-simulates at most this much.
+pub const SNAPSHOT_SECONDS: f64 = 0.25;
+
 /// One controller's simulation.
 pub struct Run {
     pub kind: ControllerKind,
     pub simulation: Simulation,
+    /// Snapshots in time order, the first at t = 0 (or the oldest kept): where a fork starts.
+    snapshots: Vec<Snapshot>,
+}
+
+impl Run {
+    fn new(kind: ControllerKind, simulation: Simulation) -> Self {
+        let snapshots = vec![simulation.snapshot()];
+        Self {
+            kind,
+            simulation,
+            snapshots,
+        }
+    }
+
+    /// Takes a snapshot when the last one is `SNAPSHOT_SECONDS` old, and forgets those older
+    /// than the recorder's history (no fork can reach before it).
+    fn keep_snapshots(&mut self) {
+        let dt = self.simulation.config().simulation.dt;
+        let interval = (SNAPSHOT_SECONDS / dt).round().max(1.0) as u64;
+        let step = self.simulation.state().step;
+        if self
+            .snapshots
+            .last()
+            .is_none_or(|last| step >= last.step() + interval)
+        {
+            self.snapshots.push(self.simulation.snapshot());
+        }
+        let oldest = self
+            .simulation
+            .recorder()
+            .values(crate::sim::Signal::Time)
+            .next()
+            .unwrap_or(0.0);
+        let oldest_step = (oldest / dt).floor() as u64;
+        // Keep the last snapshot at or before the oldest sample.
+        let keep_from = self
+            .snapshots
+            .iter()
+            .rposition(|s| s.step() <= oldest_step)
+            .unwrap_or(0);
+        self.snapshots.drain(..keep_from);
+    }
+}
+
+/// Why a fork could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ForkError {
+    #[error(transparent)]
+    Build(#[from] BuildError),
+    #[error(
+        "a fork keeps the runs' structure; {} need a restart from t = 0",
+        .0.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+    )]
+    NeedsRestart(Vec<RestartReason>),
+    #[error("t = {time} s is outside the kept history ({oldest} to {newest} s)")]
+    OutsideHistory { time: f64, oldest: f64, newest: f64 },
 }
 
 impl Run {
@@ -57,10 +116,10 @@ fn build_runs(config: &Config) -> Result<Vec<Run>, BuildError> {
         .controllers
         .iter()
         .map(|&kind| {
-            Ok(Run {
+            Ok(Run::new(
                 kind,
-                simulation: Simulation::with_options(config, kind, options)?,
-            })
+                Simulation::with_options(config, kind, options)?,
+            ))
         })
         .collect()
 }
@@ -129,7 +188,57 @@ impl Session {
     pub fn reset(&mut self) {
         for run in &mut self.runs {
             run.simulation.reset();
+            run.snapshots = vec![run.simulation.snapshot()];
         }
+    }
+
+    /// The span of simulated time every run can fork at: from the newest of the runs' oldest
+    /// snapshots to the current time.
+    pub fn forkable(&self) -> (f64, f64) {
+        let oldest = self
+            .runs
+            .iter()
+            .filter_map(|r| r.snapshots.first())
+            .map(|s| s.step() as f64 * self.config.simulation.dt)
+            .fold(0.0, f64::max);
+        (oldest, self.time())
+    }
+
+    /// Goes back to simulated time `time` in every run (from the nearest snapshot before it,
+    /// re-simulated to the exact step), keeps the history before it, and applies `config` from
+    /// there on. With an unchanged configuration the runs then continue bit for bit as they
+    /// would have. A change that needs a restart is refused; on error nothing changes.
+    pub fn fork_at(&mut self, time: f64, config: Config) -> Result<(), ForkError> {
+        config.validate().map_err(BuildError::from)?;
+        let reasons = restart_reasons(&self.config, &config);
+        if !reasons.is_empty() {
+            return Err(ForkError::NeedsRestart(reasons));
+        }
+        let (oldest, newest) = self.forkable();
+        let dt = self.config.simulation.dt;
+        if !(time >= oldest - 0.5 * dt && time <= newest + 0.5 * dt) {
+            return Err(ForkError::OutsideHistory {
+                time,
+                oldest,
+                newest,
+            });
+        }
+        let target = (time / dt).round() as u64;
+        for run in &mut self.runs {
+            let Some(index) = run.snapshots.iter().rposition(|s| s.step() <= target) else {
+                continue;
+            };
+            run.snapshots.truncate(index + 1);
+            run.simulation.restore(&run.snapshots[index]);
+            let behind = target - run.snapshots[index].step();
+            // A run that diverged before `time` stops again where it did.
+            let _ = run.simulation.step(behind);
+        }
+        for run in &mut self.runs {
+            run.simulation.update_config(&config)?;
+        }
+        self.config = config;
+        Ok(())
     }
 
     /// Advances every run by up to `steps` integration steps, round-robin in chunks so they
@@ -148,6 +257,7 @@ impl Session {
                 {
                     debug_assert_eq!(run.diverged(), Some(&divergence));
                 }
+                run.keep_snapshots();
             }
             taken += chunk;
             if started.elapsed().as_secs_f64() >= budget {

@@ -223,6 +223,8 @@ impl Default for ControlOutput {
 /// A control law over the nominal model.
 pub trait Controller: Send {
     fn kind(&self) -> ControllerKind;
+    /// A copy with the same adapted state (a simulation's snapshot keeps one).
+    fn clone_box(&self) -> Box<dyn Controller>;
     /// Computes the torque; must not allocate.
     fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput);
     /// Applies the gains that may change while running ([`crate::sim::restart`] decides which).

@@ -316,6 +316,7 @@ fn conventional_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, pas
 }
 
 /// An adaptive fuzzy observer, per joint or conventional.
+#[derive(Clone)]
 pub struct FuzzyObserver {
     structure: Structure,
     joints: usize,

@@ -6,6 +6,7 @@ use super::{
 use crate::linalg::{JointVector, vector_from_slice};
 use crate::model::arm::{self, ArmData, ArmModel};
 
+#[derive(Clone)]
 pub struct PdGravity {
     nominal: ArmModel,
     data: ArmData,
@@ -27,6 +28,10 @@ impl PdGravity {
 }
 
 impl Controller for PdGravity {
+    fn clone_box(&self) -> Box<dyn Controller> {
+        Box::new(self.clone())
+    }
+
     fn kind(&self) -> ControllerKind {
         ControllerKind::Pd
     }

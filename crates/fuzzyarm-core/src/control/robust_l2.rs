@@ -14,6 +14,7 @@ use super::{
 use crate::linalg::ZERO_VECTOR;
 use crate::model::arm::{ArmData, ArmModel};
 
+#[derive(Clone)]
 pub struct RobustL2 {
     kind: ControllerKind,
     nominal: ArmModel,
@@ -56,6 +57,10 @@ impl RobustL2 {
 }
 
 impl Controller for RobustL2 {
+    fn clone_box(&self) -> Box<dyn Controller> {
+        Box::new(self.clone())
+    }
+
     fn kind(&self) -> ControllerKind {
         self.kind
     }

@@ -9,6 +9,7 @@ use super::{
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::plant::sgn;
 
+#[derive(Clone)]
 pub struct SlidingMode {
     nominal: ArmModel,
     data: ArmData,
@@ -38,6 +39,10 @@ pub fn switching(s: f64, width: f64) -> f64 {
 }
 
 impl Controller for SlidingMode {
+    fn clone_box(&self) -> Box<dyn Controller> {
+        Box::new(self.clone())
+    }
+
     fn kind(&self) -> ControllerKind {
         ControllerKind::Smc
     }

@@ -7,6 +7,7 @@ pub mod stability;
 pub use recorder::{JointSignal, Recorder, Sample, ScalarSignal, Signal};
 pub use restart::{RestartReason, needs_restart, restart_reasons};
 pub use simulation::{
-    BuildError, Divergence, RunOutput, Simulation, SimulationOptions, State, Status, run, run_with,
+    BuildError, Divergence, RunOutput, Simulation, SimulationOptions, Snapshot, State, Status, run,
+    run_with,
 };
 pub use stability::StabilityReport;

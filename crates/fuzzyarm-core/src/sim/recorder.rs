@@ -215,6 +215,11 @@ impl Recorder {
         self.len = 0;
     }
 
+    /// Drops the samples at or after time `t` (a simulation restored to `t` records them again).
+    pub fn truncate_from(&mut self, t: f64) {
+        self.len = self.first_at_or_after(t);
+    }
+
     /// Appends a sample without allocating.
     pub fn push(&mut self, sample: &Sample) {
         let slot = if self.len < self.capacity {

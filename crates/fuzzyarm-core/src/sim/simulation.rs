@@ -615,6 +615,74 @@ impl Simulation {
     }
 }
 
+/// A simulation's full state at one step: what stepping on from there needs (q, q', the
+/// controller with its adapted weights and held sample, the metrics' accumulators, the L2
+/// account, the configuration in effect), so a restored simulation continues bit for bit.
+/// The recorder is not in it: restoring drops its samples from the snapshot's time on, and
+/// stepping records them again.
+pub struct Snapshot {
+    state: State,
+    controller: Box<dyn Controller>,
+    held: ControlOutput,
+    metrics: MetricsAccumulator,
+    l2: Option<L2Account>,
+    status: Status,
+    config: Config,
+    stability: StabilityReport,
+}
+
+impl Clone for Snapshot {
+    fn clone(&self) -> Self {
+        Self {
+            state: self.state,
+            controller: self.controller.clone_box(),
+            held: self.held,
+            metrics: self.metrics.clone(),
+            l2: self.l2,
+            status: self.status.clone(),
+            config: self.config.clone(),
+            stability: self.stability.clone(),
+        }
+    }
+}
+
+impl Snapshot {
+    pub fn step(&self) -> u64 {
+        self.state.step
+    }
+}
+
+impl Simulation {
+    /// The state to come back to (allocates: call it between steps, not inside them).
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            state: self.state,
+            controller: self.controller.clone_box(),
+            held: self.held,
+            metrics: self.metrics.clone(),
+            l2: self.l2,
+            status: self.status.clone(),
+            config: self.config.clone(),
+            stability: self.stability.clone(),
+        }
+    }
+
+    /// Back to `snapshot`, which must be this simulation's (taken since it was built or last
+    /// restarted); the recorder keeps what came before it.
+    pub fn restore(&mut self, snapshot: &Snapshot) {
+        self.state = snapshot.state;
+        self.controller = snapshot.controller.clone_box();
+        self.held = snapshot.held;
+        self.metrics = snapshot.metrics.clone();
+        self.l2 = snapshot.l2;
+        self.status = snapshot.status.clone();
+        self.plant.set_friction(snapshot.config.plant.friction);
+        self.config = snapshot.config.clone();
+        self.stability = snapshot.stability.clone();
+        self.recorder.truncate_from(self.time() - 0.5 * self.dt);
+    }
+}
+
 /// Everything a finished batch run produces.
 #[derive(Debug, Clone)]
 pub struct RunOutput {
