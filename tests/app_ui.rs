@@ -592,3 +592,51 @@ fn snapshot_of_a_comparison_with_a_pinned_design() {
     ));
     harness.snapshot("comparison");
 }
+
+#[test]
+fn scrubbing_shows_an_earlier_time_and_fork_here_goes_on_from_it() {
+    let mut harness = harness();
+    harness.state_mut().playing = false;
+    harness.state_mut().step_exact(20_000);
+    harness.run_steps(2);
+    let error = |h: &Harness<'static, FuzzyArmApp>| {
+        h.state().session().runs()[3]
+            .simulation
+            .recorder()
+            .values(fuzzyarm::sim::Signal::Joint(
+                fuzzyarm::sim::JointSignal::Error,
+                0,
+            ))
+            .collect::<Vec<f64>>()
+    };
+    let before = error(&harness);
+    slider(&harness, "time").set_value_accesskit(1.0);
+    harness.run_steps(2);
+    assert_eq!(harness.state().plots.scrub, Some(1.0));
+    assert!(!harness.state().playing, "scrubbing pauses");
+    // The values at the cursor, per run (the arm view, painted, shows that instant too).
+    harness.get_by_label_contains("t = 1.000 s:   pd e ");
+    // New gains, then a fork: the runs go back to 1 s and on with c = 60 from there.
+    slider(&harness, "c (sliding slope)").set_value_accesskit(60.0);
+    harness.run_steps(2);
+    harness.get_by_label("Fork here").click();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert!(
+        (app.session().time() - 1.0).abs() < 1e-9,
+        "forked at {}",
+        app.session().time()
+    );
+    assert_eq!(app.plots.scrub, None);
+    assert_eq!(app.config().control.c, 60.0);
+    assert!(format!("{:?}", app.notice()).contains("forked at t = 1.000 s"));
+    harness.state_mut().step_exact(10_000);
+    harness.run_steps(1);
+    let after = error(&harness);
+    assert_eq!(
+        after[..1000],
+        before[..1000],
+        "the history before the fork is kept"
+    );
+    assert_ne!(after[1500], before[1500], "c = 60 from the fork on");
+}

@@ -5,7 +5,8 @@ use super::controller_color;
 use super::plots_ui::GHOST_OPACITY;
 use crate::model::arm::joint_positions;
 use crate::render::arm_view::{ArmPose, ArmScene, Trail};
-use crate::session::Session;
+use crate::session::{Run, Session};
+use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
 use eframe::egui::Color32;
 
@@ -13,9 +14,26 @@ use eframe::egui::Color32;
 const TRAIL_SECONDS: f64 = 2.0;
 const TRAIL_SPACING: f64 = 0.01;
 
-/// The scene of the live runs, with each of `designs`' runs as a ghost arm at its current time
-/// (the designs run in lockstep with the live runs).
-pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
+/// The recorded sample of `recorder` nearest after `at`, or its newest.
+fn sample_index(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
+    let newest = recorder.len().checked_sub(1)?;
+    Some(at.map_or(newest, |t| recorder.first_at_or_after(t).min(newest)))
+}
+
+/// A run's joint angles at the scrubbed time `at` (from its recorder), or now.
+fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
+    let recorder = run.simulation.recorder();
+    match (at, sample_index(recorder, at)) {
+        (Some(_), Some(i)) => (0..joints)
+            .map(|j| recorder.value(Signal::Joint(JointSignal::Position, j), i))
+            .collect(),
+        _ => run.simulation.state().q[..joints].to_vec(),
+    }
+}
+
+/// The scene of the live runs, with each of `designs`' runs as a ghost arm (the designs run
+/// in lockstep with the live runs), at the scrubbed time `at` or now.
+pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64>) -> ArmScene {
     let Some(first) = session.runs().first() else {
         return ArmScene::default();
     };
@@ -25,15 +43,11 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
     let (link_radius, joint_radius) = (0.035 * reach, 0.05 * reach);
     let record_rate = session.config().simulation.record_rate;
 
-    // The desired pose from the newest recorded reference.
+    // The desired pose from the recorded reference at that time.
     let recorder = first.simulation.recorder();
-    let ghost = (!recorder.is_empty()).then(|| ArmPose {
+    let ghost = sample_index(recorder, at).map(|i| ArmPose {
         angles: (0..joints)
-            .map(|j| {
-                recorder
-                    .last(Signal::Joint(JointSignal::Desired, j))
-                    .unwrap_or(0.0)
-            })
+            .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
             .collect(),
         color: Color32::from_rgba_unmultiplied(230, 235, 242, 56),
         link_radius: 1.35 * link_radius,
@@ -46,7 +60,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
         .iter()
         .map(|run| {
             let recorder = run.simulation.recorder();
-            let count = recorder.len();
+            let count = sample_index(recorder, at).map_or(0, |i| i + 1);
             let start = count.saturating_sub((TRAIL_SECONDS * record_rate) as usize);
             let mut q = vec![0.0; joints];
             let points = (start..count)
@@ -75,7 +89,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
             let shrink = 1.0 - 0.12 * k as f64;
             let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
             ArmPose {
-                angles: run.simulation.state().q[..joints].to_vec(),
+                angles: angles_at(run, joints, at),
                 color: controller_color(run.kind).gamma_multiply(alpha),
                 link_radius: link_radius * shrink,
                 joint_radius: joint_radius * shrink,
@@ -87,7 +101,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
         .iter()
         .flat_map(|(_, design)| design.runs())
         .map(|run| ArmPose {
-            angles: run.simulation.state().q[..joints].to_vec(),
+            angles: angles_at(run, joints, at),
             color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
             link_radius: 0.8 * link_radius,
             joint_radius: 0.0,
@@ -95,10 +109,16 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)]) -> ArmScene {
         .collect();
 
     let mut legend = vec![(
-        format!(
-            "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
-            session.time()
-        ),
+        match at {
+            Some(t) => format!(
+                "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose",
+                session.time()
+            ),
+            None => format!(
+                "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
+                session.time()
+            ),
+        },
         Color32::from_gray(170),
     )];
     legend.extend(

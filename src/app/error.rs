@@ -28,6 +28,10 @@ pub enum AppError {
     Build(#[from] BuildError),
     #[error(transparent)]
     Preset(#[from] PresetError),
+    /// A fork was refused (a structural change, or a time outside the kept history); the
+    /// runs are unchanged.
+    #[error("no fork: {0}")]
+    Fork(crate::session::ForkError),
     /// The browser refused a step of a download.
     #[error("download failed: {0}")]
     Download(&'static str),

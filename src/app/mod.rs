@@ -287,7 +287,24 @@ impl FuzzyArmApp {
         }
     }
 
+    /// Forks every run at simulated time `t` with the current configuration, and leaves
+    /// scrubbing; a refused fork changes nothing and says why.
+    pub fn fork_at(&mut self, t: f64) {
+        let config = self.config().clone();
+        match self.session.fork_at(t, config) {
+            Ok(()) => {
+                self.plots.scrub = None;
+                self.time_debt = 0.0;
+                self.notice = Some(Notice::Info(format!(
+                    "forked at t = {t:.3} s: the history before it is kept"
+                )));
+            }
+            Err(error) => self.notice = Some(Notice::Error(AppError::Fork(error))),
+        }
+    }
+
     pub fn reset(&mut self) {
+        self.plots.scrub = None;
         self.session.reset();
         self.time_debt = 0.0;
         self.running_to_end = false;
@@ -507,19 +524,33 @@ impl eframe::App for FuzzyArmApp {
             .filter(|d| d.visible)
             .map(|d| (d.name.as_str(), &d.session))
             .collect();
+        let mut fork_at = None;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             let height = ui.available_height();
             ui.horizontal_top(|ui| {
                 let side = (ui.available_width() * 0.38).min(height).max(120.0);
                 ui.allocate_ui(egui::vec2(side, height), |ui| {
-                    self.arm_view
-                        .ui(ui, &arm_scene::arm_scene(&self.session, &designs));
+                    self.arm_view.ui(
+                        ui,
+                        &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
+                    );
                 });
                 let started = Instant::now();
-                ui.vertical(|ui| plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots));
+                let timeline = ui
+                    .vertical(|ui| plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots))
+                    .inner;
+                if timeline.scrubbed {
+                    self.playing = false;
+                }
+                if let Some(t) = timeline.fork {
+                    fork_at = Some(t);
+                }
                 self.profile.plots.record(profile::ms(started.elapsed()));
             });
         });
+        if let Some(t) = fork_at {
+            self.fork_at(t);
+        }
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {
             self.profile.app.record(profile::ms(started.elapsed()));

@@ -32,6 +32,18 @@ pub struct PlotSettings {
     /// Anti-aliased drawing (egui's feathering), filled panels and filled plot backgrounds. Off
     /// by default on a renderer without a GPU, where they cost most of the frame.
     pub smooth: bool,
+    /// The scrubbed time, s (None: the live time). The plots draw a cursor there, the arm view
+    /// shows that instant, and "Fork here" restarts every run from it.
+    pub scrub: Option<f64>,
+}
+
+/// What the user asked of the timeline this frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TimelineAction {
+    /// Scrubbing began (the app pauses).
+    pub scrubbed: bool,
+    /// Fork every run at this time.
+    pub fork: Option<f64>,
 }
 
 impl Default for PlotSettings {
@@ -42,6 +54,7 @@ impl Default for PlotSettings {
             drawn: Vec::new(),
             y_pixels_per_unit: Vec::new(),
             smooth: true,
+            scrub: None,
         }
     }
 }
@@ -311,13 +324,18 @@ fn x_range(session: &Session, window: PlotWindow) -> (f64, f64) {
     }
 }
 
-/// The plot column: the live runs, and each of `designs` (name, runs) as ghost traces.
+/// Height kept under the plots for the timeline and the cursor's values, points.
+const TIMELINE_HEIGHT: f32 = 52.0;
+
+/// The plot column: the live runs, and each of `designs` (name, runs) as ghost traces, then
+/// the timeline.
 pub fn plots_ui(
     ui: &mut egui::Ui,
     session: &Session,
     designs: &[(&str, &Session)],
     settings: &mut PlotSettings,
-) {
+) -> TimelineAction {
+    let mut action = TimelineAction::default();
     let joints = session.config().dof();
     let width = ui.available_width();
     settings.drawn.clear();
@@ -359,14 +377,117 @@ pub fn plots_ui(
         );
     });
     let (x0, x1) = x_range(session, settings.window);
-    let height =
-        ((ui.available_height() - 8.0) / PLOT_COUNT - PLOT_TITLE_HEIGHT).max(MIN_PLOT_HEIGHT);
+    let height = ((ui.available_height() - 8.0 - TIMELINE_HEIGHT) / PLOT_COUNT - PLOT_TITLE_HEIGHT)
+        .max(MIN_PLOT_HEIGHT);
+    let before = settings.scrub;
     egui::ScrollArea::vertical()
         .auto_shrink([false, true])
+        .max_height((ui.available_height() - TIMELINE_HEIGHT).max(MIN_PLOT_HEIGHT))
         .show(ui, |ui| {
             ui.set_max_width(width);
             plot_column_ui(ui, session, designs, settings, (x0, x1), width, height);
         });
+    timeline_ui(ui, session, settings, width, &mut action);
+    action.scrubbed |= settings.scrub.is_some() && settings.scrub != before;
+    action
+}
+
+/// The timeline: a slider over the time every run can fork at, "Fork here" and "Live", and
+/// the runs' values at the scrubbed time.
+fn timeline_ui(
+    ui: &mut egui::Ui,
+    session: &Session,
+    settings: &mut PlotSettings,
+    width: f32,
+    action: &mut TimelineAction,
+) {
+    let (oldest, now) = session.forkable();
+    if let Some(t) = settings.scrub
+        && !(oldest..=now).contains(&t)
+    {
+        settings.scrub = Some(t.clamp(oldest, now));
+    }
+    ui.horizontal(|ui| {
+        let mut t = settings.scrub.unwrap_or(now);
+        ui.spacing_mut().slider_width = (width - 330.0).max(120.0);
+        let slider = ui
+            .add(
+                egui::Slider::new(&mut t, oldest..=now.max(oldest + 1e-6))
+                    .text("time")
+                    .suffix(" s")
+                    // Shown to the millisecond, not rounded to it: a rounded value would read
+                    // as a drag every frame.
+                    .custom_formatter(|value, _| format!("{value:.3}")),
+            )
+            .on_hover_text(
+                "scrub the kept history (or drag on any plot): the plots mark the time, the \
+                 arm view shows that instant, and Fork here restarts every run from there",
+            );
+        if slider.changed() {
+            settings.scrub = Some(t);
+        }
+        let scrubbing = settings.scrub.is_some();
+        if ui
+            .add_enabled(scrubbing, egui::Button::new("Fork here"))
+            .on_hover_text(
+                "go back to this time in every run and go on from there with the current \
+                 gains; the history before it is kept",
+            )
+            .clicked()
+        {
+            action.fork = settings.scrub;
+        }
+        if ui
+            .add_enabled(scrubbing, egui::Button::new("Live"))
+            .on_hover_text("back to the newest time")
+            .clicked()
+        {
+            settings.scrub = None;
+        }
+    });
+    if let Some(t) = settings.scrub {
+        ui.label(
+            egui::RichText::new(cursor_values(session, t))
+                .small()
+                .monospace(),
+        );
+    } else {
+        ui.label(
+            egui::RichText::new("drag the time slider or a plot to scrub the history")
+                .small()
+                .weak(),
+        );
+    }
+}
+
+/// Each run's e, tau, d_hat (joint 1) and weight norm |W| at the sample nearest `t`.
+fn cursor_values(session: &Session, t: f64) -> String {
+    let mut parts = vec![format!("t = {t:.3} s:")];
+    for run in session.runs() {
+        let recorder = run.simulation.recorder();
+        let i = recorder
+            .first_at_or_after(t)
+            .min(recorder.len().saturating_sub(1));
+        if recorder.is_empty() {
+            continue;
+        }
+        let value = |signal| recorder.value(signal, i);
+        let mut text = format!(
+            "{} e {:.2e} tau {:.1}",
+            run.kind.name(),
+            value(Signal::Joint(JointSignal::Error, 0)),
+            value(Signal::Joint(JointSignal::Torque, 0)),
+        );
+        if run.kind.has_observer() {
+            text.push_str(&format!(
+                " d_hat {:.1} |W| {:.2}",
+                value(Signal::Joint(JointSignal::Estimate, 0)),
+                value(Signal::Scalar(ScalarSignal::WeightNorm)),
+            ));
+        }
+        parts.push(text);
+    }
+    parts.join("   ")
 }
 
 /// A run whose signals are plotted: a live one, or a pinned design's (drawn as a ghost).
@@ -467,6 +588,8 @@ fn plot_column_ui(
         PlotPoints::from(points)
     };
     let identity = |v: f64| v;
+    let cursor = settings.scrub;
+    let mut scrubbed_to = None;
     let drawn = &mut settings.drawn;
     let scales = &mut settings.y_pixels_per_unit;
     let mut plot = |ui: &mut egui::Ui,
@@ -481,6 +604,8 @@ fn plot_column_ui(
             .link_axis(link, [true, false])
             .link_cursor(link, [true, false])
             .allow_scroll(false)
+            // Dragging scrubs the time instead of panning (the x range follows the runs).
+            .allow_drag(false)
             // A filled background is a textured fill of every plot's area, which a software
             // renderer pays for per pixel.
             .show_background(settings.smooth);
@@ -509,7 +634,18 @@ fn plot_column_ui(
             plot_ui.set_plot_bounds_x(x0..=x1);
             plot_ui.set_auto_bounds([false, true]);
             lines(plot_ui);
+            if let Some(t) = cursor {
+                plot_ui.vline(
+                    egui_plot::VLine::new("scrubbed time", t)
+                        .color(egui::Color32::from_gray(140))
+                        .style(LineStyle::Dashed { length: 4.0 }),
+                );
+            }
         });
+        let pressed = response.response.dragged() || response.response.clicked();
+        if pressed && let Some(position) = response.response.interact_pointer_pos() {
+            scrubbed_to = Some(response.transform.value_from_position(position).x);
+        }
         drawn.push((id, response.response.rect));
         scales.push((
             id,
@@ -623,6 +759,9 @@ fn plot_column_ui(
             }
         },
     );
+    if let Some(t) = scrubbed_to {
+        settings.scrub = Some(t);
+    }
 }
 
 #[cfg(test)]
