@@ -446,11 +446,10 @@ fn timeline_ui(
         }
     });
     if let Some(t) = settings.scrub {
-        ui.label(
-            egui::RichText::new(cursor_values(session, t))
-                .small()
-                .monospace(),
-        );
+        // One line, cut at the column's edge; the whole of it on hover.
+        let text = cursor_values(session, t);
+        ui.add(egui::Label::new(egui::RichText::new(&text).small().monospace()).truncate())
+            .on_hover_text(text);
     } else {
         ui.label(
             egui::RichText::new("drag the time slider or a plot to scrub the history")
