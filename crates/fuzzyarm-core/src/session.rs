@@ -27,6 +27,13 @@ pub struct Run {
 }
 
 impl Run {
+    pub fn diverged(&self) -> Option<&crate::sim::Divergence> {
+        match self.simulation.status() {
+            Status::Diverged(d) => Some(d),
+            Status::Running => None,
+        }
+    }
+
     fn new(kind: ControllerKind, simulation: Simulation) -> Self {
         let snapshots = vec![simulation.snapshot()];
         Self {
@@ -78,15 +85,6 @@ pub enum ForkError {
     NeedsRestart(Vec<RestartReason>),
     #[error("t = {time} s is outside the kept history ({oldest} to {newest} s)")]
     OutsideHistory { time: f64, oldest: f64, newest: f64 },
-}
-
-impl Run {
-    pub fn diverged(&self) -> Option<&crate::sim::Divergence> {
-        match self.simulation.status() {
-            Status::Diverged(d) => Some(d),
-            Status::Running => None,
-        }
-    }
 }
 
 /// What applying a configuration did.

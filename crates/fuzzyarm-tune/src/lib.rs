@@ -206,13 +206,18 @@ fn check_metric_name(name: &str) -> Result<(), String> {
     }
 }
 
-/// The largest value of a metric over the joints; None if the controller does not measure it.
-pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
+/// A per-joint metric's values; None if the controller does not measure it.
+fn joint_values<'a>(metrics: &'a Metrics, name: &str) -> Option<&'a [f64]> {
     metrics
         .per_joint_fields()
         .into_iter()
         .find(|(key, _)| *key == name)
         .and_then(|(_, values)| values)
+}
+
+/// The largest value of a metric over the joints; None if the controller does not measure it.
+pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
+    joint_values(metrics, name)
         .map(|values| values.iter().copied().fold(f64::NEG_INFINITY, f64::max))
 }
 
@@ -351,12 +356,7 @@ impl CostFunction for Objective<'_> {
 }
 
 fn limit_value(metrics: &Metrics, limit: &Limit) -> f64 {
-    let values = metrics
-        .per_joint_fields()
-        .into_iter()
-        .find(|(key, _)| *key == limit.metric)
-        .and_then(|(_, values)| values)
-        .unwrap_or(&[]);
+    let values = joint_values(metrics, &limit.metric).unwrap_or(&[]);
     // The value that decides whether the limit holds on every joint.
     match limit.comparison {
         Comparison::AtMost | Comparison::Below => {

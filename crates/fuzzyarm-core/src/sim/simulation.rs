@@ -631,21 +631,6 @@ pub struct Snapshot {
     stability: StabilityReport,
 }
 
-impl Clone for Snapshot {
-    fn clone(&self) -> Self {
-        Self {
-            state: self.state,
-            controller: self.controller.clone_box(),
-            held: self.held,
-            metrics: self.metrics.clone(),
-            l2: self.l2,
-            status: self.status.clone(),
-            config: self.config.clone(),
-            stability: self.stability.clone(),
-        }
-    }
-}
-
 impl Snapshot {
     pub fn step(&self) -> u64 {
         self.state.step
