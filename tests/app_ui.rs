@@ -328,8 +328,9 @@ fn wgpu_adapter_available() -> bool {
     .is_ok()
 }
 
-#[test]
-fn snapshot_of_the_main_view() {
+/// The app rendered by wgpu, paused from the first frame, so a picture does not depend on how
+/// fast this machine steps; None, saying why, without a wgpu adapter (a failure under `CI`).
+fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
     if !wgpu_adapter_available() {
         // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
         assert!(
@@ -339,19 +340,39 @@ fn snapshot_of_the_main_view() {
         eprintln!(
             "skipped: no wgpu adapter on this machine (install mesa-vulkan-drivers for lavapipe)"
         );
-        return;
+        return None;
     }
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .wgpu()
-        .build_eframe(|cc| {
-            // Paused from the first frame, then exactly 1.6 s of simulation: the picture does
-            // not depend on how fast this machine steps.
-            let mut app = FuzzyArmApp::new(cc);
-            app.playing = false;
-            app
-        });
+    Some(
+        Harness::builder()
+            .with_size(SIZE)
+            .with_step_dt(FRAME)
+            .wgpu()
+            .build_eframe(|cc| {
+                let mut app = FuzzyArmApp::new(cc);
+                app.playing = false;
+                app
+            }),
+    )
+}
+
+/// Compares the harness's picture with `tests/snapshots/NAME.png`, the top bar's measured
+/// readout masked (the frame time and real-time factor differ from run to run; the box is
+/// wider than that label can grow).
+fn snapshot_without_readout(harness: &mut Harness<'static, FuzzyArmApp>, name: &str) {
+    let readout = harness.get_by_label_contains("real time").rect();
+    harness.mask(egui::Rect::from_min_size(
+        readout.min,
+        egui::vec2(560.0, readout.height()),
+    ));
+    harness.snapshot(name);
+}
+
+#[test]
+fn snapshot_of_the_main_view() {
+    // Exactly 1.6 s of simulation, stepped while paused.
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
     // lavapipe is a renderer without a GPU: the app starts without smooth drawing there. The
     // picture is taken with it, since kittest clears to transparent where the app's unfilled
     // panels rely on eframe clearing to the panel colour.
@@ -362,14 +383,7 @@ fn snapshot_of_the_main_view() {
     harness.state_mut().plots.smooth = true;
     harness.state_mut().step_exact(16_000);
     harness.run_steps(2);
-    // The measured frame time and real-time factor differ from run to run; mask a box wider
-    // than that label can grow.
-    let readout = harness.get_by_label_contains("real time").rect();
-    harness.mask(egui::Rect::from_min_size(
-        readout.min,
-        egui::vec2(560.0, readout.height()),
-    ));
-    harness.snapshot("main_view");
+    snapshot_without_readout(&mut harness, "main_view");
 }
 
 /// A valid configuration with every slider-bound value outside its slider's range.
@@ -549,23 +563,9 @@ fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
 
 #[test]
 fn snapshot_of_a_comparison_with_a_pinned_design() {
-    if !wgpu_adapter_available() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "no wgpu adapter under CI: the snapshot cannot be checked (install mesa-vulkan-drivers)"
-        );
-        eprintln!("skipped: no wgpu adapter on this machine");
+    let Some(mut harness) = paused_wgpu_harness() else {
         return;
-    }
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .wgpu()
-        .build_eframe(|cc| {
-            let mut app = FuzzyArmApp::new(cc);
-            app.playing = false;
-            app
-        });
+    };
     harness.state_mut().plots.smooth = true;
     // The paper's gains pinned at t = 0, then a stiffer sliding surface and a faster observer
     // live, 2 s of both.
@@ -585,12 +585,7 @@ fn snapshot_of_a_comparison_with_a_pinned_design() {
         harness.run_steps(1);
     }
     harness.run_steps(2);
-    let readout = harness.get_by_label_contains("real time").rect();
-    harness.mask(egui::Rect::from_min_size(
-        readout.min,
-        egui::vec2(560.0, readout.height()),
-    ));
-    harness.snapshot("comparison");
+    snapshot_without_readout(&mut harness, "comparison");
 }
 
 #[test]

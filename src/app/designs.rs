@@ -203,17 +203,7 @@ pub fn designs_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     if let Some(index) = export
         && let Some(design) = app.designs.list.get(index)
     {
-        let stem: String = design
-            .name
-            .chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || c == '-' {
-                    c
-                } else {
-                    '_'
-                }
-            })
-            .collect();
+        let stem = super::io::file_stem(&design.name);
         if let Err(error) = super::io::save_text(
             &format!("{stem}.json"),
             "application/json",

@@ -208,7 +208,7 @@ pub fn io_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             .on_hover_text("the current configuration, in the schema of assets/config.schema.json")
             .clicked()
         {
-            let name = file_stem(app.config());
+            let name = file_stem(&app.config().name);
             if let Err(error) = save_text(
                 &format!("{name}.json"),
                 "application/json",
@@ -229,7 +229,7 @@ pub fn io_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             .on_hover_text("the recorded signals of every run")
             .clicked()
         {
-            let name = file_stem(app.config());
+            let name = file_stem(&app.config().name);
             if let Err(error) = save_text(
                 &format!("{name}-signals.csv"),
                 "text/csv",
@@ -272,9 +272,10 @@ pub fn io_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     }
 }
 
-fn file_stem(config: &crate::config::Config) -> String {
-    let name: String = config
-        .name
+/// A file name's stem from a configuration's or a design's name: letters, digits and `-`
+/// kept, anything else `_`; "fuzzyarm" for an empty name.
+pub fn file_stem(name: &str) -> String {
+    let name: String = name
         .chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || c == '-' {

@@ -19,22 +19,73 @@ fn joints(values: &[f64]) -> String {
         .join("\n")
 }
 
-type Cell = fn(&Metrics) -> String;
-/// A column's per-joint values where lower is better (None: not comparable, or not measured).
-type Values = fn(&Metrics) -> Option<Vec<f64>>;
+/// What a column shows: a per-joint figure where lower is better (None: not measured for this
+/// controller), or the L2 bound's verdict, which is not a number to compare.
+#[derive(Clone, Copy)]
+enum Figure {
+    PerJoint(fn(&Metrics) -> Option<&[f64]>),
+    L2Bound,
+}
 
-/// The comparable columns' values, in [`COLUMNS`]' order; the L2 bound's verdict is not a
-/// number to compare.
-const VALUES: [Values; 9] = [
-    |m| Some(m.max_abs_e.clone()),
-    |m| Some(m.max_abs_de_after_settle.clone()),
-    |m| Some(m.rms_e.clone()),
-    |m| Some(m.max_abs_e_after_2s.clone()),
-    |m| Some(m.peak_abs_tau.clone()),
-    |m| Some(m.tau_pp_after_2s.clone()),
-    |m| Some(m.chattering_index.clone()),
-    |m| m.rms_dhat_error_after_1s.clone(),
-    |_| None,
+impl Figure {
+    fn cell(self, m: &Metrics) -> String {
+        match self {
+            Figure::PerJoint(values) => values(m).map_or("-".into(), joints),
+            Figure::L2Bound => m.l2_bound.map_or("-".into(), |b| {
+                format!(
+                    "{:.2e} {} {:.2e}\n{}",
+                    b.sliding_energy,
+                    if b.held { "<=" } else { ">" },
+                    b.bound,
+                    if b.held {
+                        format!("held, B/J_s {:.1e}", b.margin)
+                    } else {
+                        "NOT held".to_string()
+                    }
+                )
+            }),
+        }
+    }
+}
+
+const COLUMNS: [(&str, &str, Figure); 9] = [
+    (
+        "max |e|",
+        "rad, over [0, horizon]",
+        Figure::PerJoint(|m| Some(&m.max_abs_e)),
+    ),
+    (
+        "max |e'| settled",
+        "rad/s, after the settle time",
+        Figure::PerJoint(|m| Some(&m.max_abs_de_after_settle)),
+    ),
+    ("RMS e", "rad", Figure::PerJoint(|m| Some(&m.rms_e))),
+    (
+        "max |e| > 2 s",
+        "rad, steady precision",
+        Figure::PerJoint(|m| Some(&m.max_abs_e_after_2s)),
+    ),
+    (
+        "peak |tau|",
+        "N m",
+        Figure::PerJoint(|m| Some(&m.peak_abs_tau)),
+    ),
+    (
+        "tau p-p > 2 s",
+        "N m",
+        Figure::PerJoint(|m| Some(&m.tau_pp_after_2s)),
+    ),
+    (
+        "chattering",
+        "total variation of tau per second, N m/s",
+        Figure::PerJoint(|m| Some(&m.chattering_index)),
+    ),
+    (
+        "RMS d_hat - d",
+        "N m, after 1 s",
+        Figure::PerJoint(|m| m.rms_dhat_error_after_1s.as_deref()),
+    ),
+    ("L2 bound J_s <= B", L2_BOUND_HINT, Figure::L2Bound),
 ];
 
 /// Whether the live value is better or worse than the design's, by the largest over the
@@ -74,46 +125,6 @@ fn compared_text(live: &[f64], design: &[f64]) -> String {
         .join("\n")
 }
 
-const COLUMNS: [(&str, &str, Cell); 9] = [
-    ("max |e|", "rad, over [0, horizon]", |m| {
-        joints(&m.max_abs_e)
-    }),
-    ("max |e'| settled", "rad/s, after the settle time", |m| {
-        joints(&m.max_abs_de_after_settle)
-    }),
-    ("RMS e", "rad", |m| joints(&m.rms_e)),
-    ("max |e| > 2 s", "rad, steady precision", |m| {
-        joints(&m.max_abs_e_after_2s)
-    }),
-    ("peak |tau|", "N m", |m| joints(&m.peak_abs_tau)),
-    ("tau p-p > 2 s", "N m", |m| joints(&m.tau_pp_after_2s)),
-    (
-        "chattering",
-        "total variation of tau per second, N m/s",
-        |m| joints(&m.chattering_index),
-    ),
-    ("RMS d_hat - d", "N m, after 1 s", |m| {
-        m.rms_dhat_error_after_1s
-            .as_deref()
-            .map_or("-".into(), joints)
-    }),
-    ("L2 bound J_s <= B", L2_BOUND_HINT, |m| {
-        m.l2_bound.map_or("-".into(), |b| {
-            format!(
-                "{:.2e} {} {:.2e}\n{}",
-                b.sliding_energy,
-                if b.held { "<=" } else { ">" },
-                b.bound,
-                if b.held {
-                    format!("held, B/J_s {:.1e}", b.margin)
-                } else {
-                    "NOT held".to_string()
-                }
-            )
-        })
-    }),
-];
-
 /// What the bound column shows, in the theorem's terms.
 pub const L2_BOUND_HINT: &str = "The L2 law of Eq. 12 guarantees J_s(t) = int_0^t |s|^2 dt <= B(t) = \
 lambda^2 int_0^t |eps|^2 dt + 2 V(0), with V = 1/2 s'M0 s + |W - W*|^2 / (2 beta). The ideal weights \
@@ -151,8 +162,8 @@ pub fn metrics_ui(
         for run in session.runs() {
             let metrics = run.simulation.metrics();
             ui.colored_label(controller_color(run.kind), run.kind.label());
-            for (_, _, cell) in COLUMNS {
-                ui.monospace(cell(&metrics));
+            for (_, _, figure) in COLUMNS {
+                ui.monospace(figure.cell(&metrics));
             }
             ui.end_row();
             let Some((name, design)) = compared else {
@@ -169,11 +180,15 @@ pub fn metrics_ui(
                      over the joints)",
                     pinned.simulation.time()
                 ));
-            for ((_, _, cell), values) in COLUMNS.iter().zip(VALUES) {
+            for (_, _, figure) in COLUMNS {
+                let values = |m| match figure {
+                    Figure::PerJoint(values) => values(m),
+                    Figure::L2Bound => None,
+                };
                 match (values(&metrics), values(&pinned_metrics)) {
                     (Some(live), Some(design)) => {
-                        let text = egui::RichText::new(compared_text(&live, &design)).monospace();
-                        match change(&live, &design) {
+                        let text = egui::RichText::new(compared_text(live, design)).monospace();
+                        match change(live, design) {
                             Change::Better => ui.colored_label(BETTER, text),
                             Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
                             Change::Even => ui.label(text),
@@ -181,7 +196,7 @@ pub fn metrics_ui(
                     }
                     _ => {
                         ui.label(
-                            egui::RichText::new(cell(&pinned_metrics))
+                            egui::RichText::new(figure.cell(&pinned_metrics))
                                 .monospace()
                                 .weak(),
                         );
