@@ -9,6 +9,7 @@ use fuzzyarm::linalg::{ZERO_VECTOR, vector_from_slice};
 use fuzzyarm::model::arm::{self, ArmData, ArmModel};
 use fuzzyarm::presets;
 use fuzzyarm::sim::{self, RunOutput};
+use fuzzyarm_tune::sweep::{self, SweepMetric};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde_json::json;
@@ -82,11 +83,20 @@ pub enum Command {
         scenario: Scenario,
         #[arg(long)]
         controller: String,
-        /// A field and its values, e.g. `control.c=10,20,40`; repeat for more axes.
+        /// A field and its values, `control.c=10,20,40`, or a range and a cell count,
+        /// `control.c=5..200:20` (logarithmic where the field's default range is, see `tune`);
+        /// repeat for more axes.
         #[arg(long = "grid", required = true)]
         grids: Vec<String>,
         #[arg(long)]
         csv: PathBuf,
+        /// Also draw the map of two grids as a PNG.
+        #[arg(long)]
+        png: Option<PathBuf>,
+        /// The map's metric: max_abs_e, max_abs_e_after_2s, rms_e, peak_abs_tau,
+        /// chattering_index, rms_dhat_error_after_1s or l2_margin.
+        #[arg(long, default_value = "max_abs_e_after_2s")]
+        metric: String,
     },
     /// Minimise a metric of one controller's run over chosen parameters (Nelder-Mead), subject
     /// to limits; writes the start and the best configuration with their metrics.
@@ -217,7 +227,12 @@ pub fn run(command: Command) -> Result<()> {
             controller,
             grids,
             csv,
-        } => sweep(&scenario.load()?, &controller, &grids, &csv),
+            png,
+            metric,
+        } => {
+            let map = png.as_deref().map(|png| (png, metric.as_str()));
+            sweep(&scenario.load()?, &controller, &grids, &csv, map)
+        }
         Command::Tune {
             scenario,
             controller,
@@ -589,21 +604,67 @@ fn split_values(text: &str) -> Vec<String> {
         .collect()
 }
 
-fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Result<()> {
+/// A grid's values: a list, or `low..high:cells` spread on the field's scale.
+fn grid_values(config: &Config, grid: &str) -> Result<(String, Vec<String>)> {
+    use fuzzyarm_tune::Parameter;
+    use fuzzyarm_tune::sweep::Axis;
+    let (path, text) = grid.split_once('=').ok_or_else(|| {
+        anyhow!("--grid {grid}: expected field=v1,v2,... or field=low..high:cells")
+    })?;
+    let path = path.trim().to_string();
+    if let Some((range, cells)) = text.split_once(':').filter(|(r, _)| r.contains("..")) {
+        let cells: usize = cells
+            .trim()
+            .parse()
+            .map_err(|_| anyhow!("--grid {grid}: '{cells}' is not a cell count"))?;
+        let parameter =
+            Parameter::new(&path, Some(range)).map_err(|e| anyhow!("--grid {grid}: {e}"))?;
+        let axis = Axis::new(parameter, cells).map_err(|e| anyhow!("--grid {grid}: {e}"))?;
+        let dt = config.simulation.dt;
+        // Four significant digits: the labels are the values run, and stay short.
+        let values = (0..cells)
+            .map(|i| {
+                let value = axis.value(i, dt);
+                let rounded: f64 = format!("{value:.3e}").parse().unwrap_or(value);
+                rounded.to_string()
+            })
+            .collect();
+        return Ok((path, values));
+    }
+    let values = split_values(text);
+    if values.is_empty() {
+        bail!("--grid {grid}: no values");
+    }
+    Ok((path, values))
+}
+
+fn sweep(
+    config: &Config,
+    controller: &str,
+    grids: &[String],
+    csv: &Path,
+    map: Option<(&Path, &str)>,
+) -> Result<()> {
     let kind = controller_kind(controller)?;
     let axes: Vec<(String, Vec<String>)> = grids
         .iter()
-        .map(|grid| {
-            let (path, values) = grid
-                .split_once('=')
-                .ok_or_else(|| anyhow!("--grid {grid}: expected field=v1,v2,..."))?;
-            let values = split_values(values);
-            if values.is_empty() {
-                bail!("--grid {grid}: no values");
-            }
-            Ok((path.trim().to_string(), values))
-        })
+        .map(|grid| grid_values(config, grid))
         .collect::<Result<_>>()?;
+    let map = match map {
+        Some((png, metric)) => {
+            let metric = SweepMetric::from_key(metric).ok_or_else(|| {
+                anyhow!(
+                    "--metric {metric}: use one of {}",
+                    SweepMetric::ALL.map(SweepMetric::key).join(", ")
+                )
+            })?;
+            if axes.len() != 2 {
+                bail!("--png draws a map of two grids, {} given", axes.len());
+            }
+            Some((png, metric))
+        }
+        None => None,
+    };
     // Every point of the grid, validated before anything runs.
     let mut points: Vec<(Vec<String>, Config)> = vec![(Vec::new(), config.clone())];
     for (path, values) in &axes {
@@ -675,7 +736,55 @@ fn sweep(config: &Config, controller: &str, grids: &[String], csv: &Path) -> Res
         kind.name(),
         csv.display()
     );
+    if let Some((png, metric)) = map {
+        sweep_png(config, kind, &axes, &runs, png, metric)?;
+        println!("the map of {} drawn in {}", metric.key(), png.display());
+    }
     Ok(())
+}
+
+/// Draws a two-grid sweep's runs as a heat map (rows: the second grid).
+fn sweep_png(
+    config: &Config,
+    kind: ControllerKind,
+    axes: &[(String, Vec<String>)],
+    runs: &[(Vec<String>, RunOutput)],
+    png: &Path,
+    metric: SweepMetric,
+) -> Result<()> {
+    use crate::figures::{HeatCell, HeatMap, heat_map_png};
+    let (columns, rows) = (axes[0].1.len(), axes[1].1.len());
+    // The runs come first grid outermost; a map's cells go row by row of the second.
+    let mut cells = vec![(HeatCell::Missing, false); columns * rows];
+    for (index, (_, run)) in runs.iter().enumerate() {
+        let (column, row) = (index / rows, index % rows);
+        let cell = match (&run.divergence, metric.value(&run.metrics)) {
+            (Some(_), _) => HeatCell::Diverged,
+            (None, Some(value)) => HeatCell::Value(value),
+            (None, None) => HeatCell::Missing,
+        };
+        cells[row * columns + column] = (cell, sweep::rejected(&run.stability));
+    }
+    let title = format!(
+        "{} of {} on {}, {} x {} runs",
+        metric.label(),
+        kind.name(),
+        config.name,
+        columns,
+        rows
+    );
+    heat_map_png(
+        png,
+        &HeatMap {
+            title: &title,
+            x_label: &axes[0].0,
+            y_label: &axes[1].0,
+            x_ticks: &axes[0].1,
+            y_ticks: &axes[1].1,
+            cells: &cells,
+            colour_label: metric.label(),
+        },
+    )
 }
 
 /// The `tune` command's arguments.

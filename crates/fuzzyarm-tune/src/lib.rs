@@ -20,6 +20,8 @@ use std::cell::RefCell;
 use std::fmt;
 use std::str::FromStr;
 
+pub mod sweep;
+
 /// A tuned parameter: a configuration path and the range searched.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Parameter {
@@ -43,6 +45,10 @@ pub const DEFAULT_RANGES: &[(&str, f64, f64, bool)] = &[
     ("control.pd.kd", 0.1, 1e3, true),
     ("control.smc.k", 1.0, 1e3, true),
     ("control.smc.boundary_layer", 0.0, 1.0, false),
+    ("control.observer.memberships", 2.0, 9.0, false),
+    ("plant.friction.coulomb", 0.0, 100.0, false),
+    ("plant.mass_scale", 0.5, 2.0, true),
+    ("simulation.control_period", 1e-4, 1e-2, true),
 ];
 
 impl Parameter {
@@ -91,6 +97,10 @@ impl Parameter {
     /// The value at scaled coordinate `x` (clamped to [0, 1]).
     pub fn value(&self, x: f64) -> f64 {
         let x = if x.is_nan() { 0.5 } else { x.clamp(0.0, 1.0) };
+        // The ends exactly (exp of a log is a rounding away).
+        if x == 0.0 || x == 1.0 {
+            return if x == 0.0 { self.low } else { self.high };
+        }
         let value = if self.log {
             (self.low.ln() + x * (self.high.ln() - self.low.ln())).exp()
         } else {
@@ -98,6 +108,16 @@ impl Parameter {
         };
         // The ends exactly, not a rounding beyond them.
         value.clamp(self.low, self.high)
+    }
+
+    /// The nearest value the field can hold: a count is whole, a control period a whole
+    /// number (at least one) of integration steps `dt`.
+    pub fn quantised(&self, value: f64, dt: f64) -> f64 {
+        match self.path.as_str() {
+            "control.observer.memberships" => value.round(),
+            "simulation.control_period" => (value / dt).round().max(1.0) * dt,
+            _ => value,
+        }
     }
 
     /// The scaled coordinate of `value` (clamped to [0, 1]).
@@ -373,6 +393,7 @@ pub fn configure(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Confi
     let document = serde_json::to_value(base).map_err(|e| e.to_string())?;
     let mut config = base.clone();
     for (parameter, &value) in spec.parameters.iter().zip(values) {
+        let value = parameter.quantised(value, base.simulation.dt);
         let pointer = format!("/{}", parameter.path.replace('.', "/"));
         let assignment = match document.pointer(&pointer) {
             Some(serde_json::Value::Array(items)) => format!(
@@ -381,6 +402,8 @@ pub fn configure(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Confi
                 serde_json::Value::from(vec![value; items.len()])
             ),
             Some(serde_json::Value::Number(_)) => format!("{}={value}", parameter.path),
+            // An optional number left unset (a control period of null means dt).
+            Some(serde_json::Value::Null) => format!("{}={value}", parameter.path),
             Some(_) => return Err(format!("{} is not a number", parameter.path)),
             None => {
                 return Err(format!(
@@ -409,6 +432,9 @@ pub fn current_values(config: &Config, spec: &TuneSpec) -> Result<Vec<f64>, Tune
             };
             match document.pointer(&pointer) {
                 Some(serde_json::Value::Number(n)) => n.as_f64().ok_or_else(|| bad("not a number")),
+                Some(serde_json::Value::Null) if parameter.path == "simulation.control_period" => {
+                    Ok(config.simulation.dt)
+                }
                 Some(serde_json::Value::Array(items)) => items
                     .iter()
                     .map(|v| v.as_f64().ok_or_else(|| bad("not a list of numbers")))
