@@ -135,7 +135,7 @@ pub struct Cell {
     /// The step-size predictor put the step beyond its stability limit.
     pub rejected: bool,
     /// The run's metrics (up to the divergence); None if it did not run.
-    pub metrics: Option<Metrics>,
+    pub metrics: Option<Box<Metrics>>,
 }
 
 impl Cell {
@@ -266,7 +266,7 @@ impl CellRun {
             y: self.y,
             outcome,
             rejected,
-            metrics: Some(metrics),
+            metrics: Some(Box::new(metrics)),
         }
     }
 }
