@@ -53,7 +53,7 @@ fn rgb([r, g, b]: [u8; 3]) -> RGBColor {
 fn tick(ticks: &[String], value: &SegmentValue<i32>) -> String {
     let every = ticks.len().div_ceil(MAP_TICKS).max(1);
     match value {
-        SegmentValue::CenterOf(i) if *i >= 0 && (*i as usize) % every == 0 => {
+        SegmentValue::CenterOf(i) if *i >= 0 && (*i as usize).is_multiple_of(every) => {
             ticks.get(*i as usize).cloned().unwrap_or_default()
         }
         _ => String::new(),
