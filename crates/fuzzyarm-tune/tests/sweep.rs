@@ -1,5 +1,9 @@
 //! Sweep maps: a map computed a slice at a time is the map computed cell by cell, each cell is
 //! the run `simulate` makes, and the marks say what the predictor and the run found.
+#![allow(
+    clippy::unwrap_used,
+    reason = "test helpers: a failure is the test's failure"
+)]
 
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
