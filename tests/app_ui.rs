@@ -635,3 +635,195 @@ fn scrubbing_shows_an_earlier_time_and_fork_here_goes_on_from_it() {
     );
     assert_ne!(after[1500], before[1500], "c = 60 from the fork on");
 }
+
+/// Runs frames until `done` holds, at most `seconds` of wall time (the work is on threads).
+fn run_until(
+    harness: &mut Harness<'static, FuzzyArmApp>,
+    seconds: f64,
+    done: impl Fn(&FuzzyArmApp) -> bool,
+) {
+    let started = std::time::Instant::now();
+    while !done(harness.state()) {
+        assert!(
+            started.elapsed().as_secs_f64() < seconds,
+            "not done after {seconds} s"
+        );
+        harness.run_steps(1);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    harness.run_steps(1);
+}
+
+/// A click at a point of the window.
+fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
+    harness.hover_at(at);
+    harness.run_steps(1);
+    for pressed in [true, false] {
+        harness.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    harness.run_steps(2);
+}
+
+#[test]
+fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell() {
+    let mut harness = harness();
+    harness.state_mut().playing = false;
+    // A short horizon: the debug build's runs are slow.
+    let short = harness
+        .state()
+        .config()
+        .with_override("simulation.horizon=0.3")
+        .unwrap();
+    harness.state_mut().apply_config(short);
+    harness.get_by_label("Sweep map").click();
+    harness.run_steps(2);
+    {
+        let sweep = &mut harness.state_mut().sweep;
+        (sweep.x_cells, sweep.y_cells) = (3, 2);
+        sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
+    }
+    harness.run_steps(1);
+    harness.get_by_label("6 runs of 0.3 s");
+    harness.get_by_label("Compute map").click();
+    run_until(&mut harness, 120.0, |app| {
+        app.sweep.task.as_ref().is_some_and(|t| !t.running())
+    });
+    let task = harness.state().sweep.task.as_ref().unwrap();
+    assert!(task.map.complete() && !task.cancelled && task.seconds.is_some());
+    // Every cell is the run `simulate` makes of its setting.
+    let spec = task.map.spec.clone();
+    for (index, cell) in task.map.cells.iter().enumerate() {
+        let config = spec.config(&task.base, index).unwrap();
+        let run = fuzzyarm::sim::run(&config, spec.controller).unwrap();
+        let expected = run.metrics.max_abs_e.iter().copied().fold(0.0, f64::max);
+        assert_eq!(
+            cell.as_ref().unwrap().value(),
+            Some(expected),
+            "cell {index}"
+        );
+    }
+    harness.get_by_label_contains("done: 6 / 6 runs");
+
+    // A click on the top right cell loads the ranges' ends into the live runs.
+    let grid = harness.state().sweep.map_rect.unwrap();
+    click_at(
+        &mut harness,
+        grid.right_top() + egui::vec2(-grid.width() / 6.0, grid.height() / 4.0),
+    );
+    let app = harness.state();
+    assert_eq!(app.config().control.c, 200.0);
+    assert_eq!(app.config().control.observer.beta, 1e5);
+    assert_eq!(app.sweep.loaded, Some(5));
+    assert!(
+        matches!(app.notice(), Some(Notice::Info(text)) if text.starts_with("loaded the map's cell")),
+        "{:?}",
+        app.notice()
+    );
+
+    // Cancel stops a large map; the cells done stay.
+    {
+        let sweep = &mut harness.state_mut().sweep;
+        (sweep.x_cells, sweep.y_cells) = (30, 30);
+    }
+    harness.run_steps(1);
+    harness.get_by_label("Compute map").click();
+    harness.run_steps(3);
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(2);
+    let task = harness.state().sweep.task.as_ref().unwrap();
+    assert!(task.cancelled && !task.running());
+    let done = task.map.done();
+    assert!(done < 900, "{done} cells");
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().sweep.task.as_ref().unwrap().map.done(),
+        done
+    );
+    harness.get_by_label_contains("cancelled:");
+}
+
+#[test]
+fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_start() {
+    let mut harness = harness();
+    harness.state_mut().playing = false;
+    let short = harness
+        .state()
+        .config()
+        .with_override("simulation.horizon=0.3")
+        .unwrap();
+    harness.state_mut().apply_config(short.clone());
+    harness.get_by_label("Auto-tune").click();
+    harness.run_steps(2);
+    {
+        let tune = &mut harness.state_mut().tune;
+        tune.cost = "max_abs_e";
+        tune.evaluations = 24;
+    }
+    harness.get_by_label("Tune").click();
+    run_until(&mut harness, 300.0, |app| {
+        app.tune.task.as_ref().is_some_and(|t| !t.running())
+    });
+    let task = harness.state().tune.task.as_ref().unwrap();
+    assert!(task.error.is_none(), "{:?}", task.error);
+    let (start, best) = (task.start.clone().unwrap(), task.best.clone().unwrap());
+    assert!(
+        best.cost < start.cost,
+        "{} against {}",
+        best.cost,
+        start.cost
+    );
+    assert!(best.metrics.peak_abs_tau.iter().all(|&tau| tau <= 850.0));
+    assert!(task.progress.unwrap().evaluations >= 24);
+    harness.get_by_label_contains("x lower)");
+
+    harness.get_by_label("Apply and pin").click();
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.config(), &best.config);
+    let names: Vec<&str> = app.designs.list.iter().map(|d| d.name.as_str()).collect();
+    assert_eq!(names, ["before tune 1", "tuned 1"]);
+    assert_eq!(app.designs.list[0].session.config(), &short);
+    assert_eq!(app.designs.compare, Some(0));
+}
+
+#[test]
+fn snapshot_of_a_sweep_map() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().plots.smooth = true;
+    let short = harness
+        .state()
+        .config()
+        .with_override("simulation.horizon=0.4")
+        .unwrap();
+    harness.state_mut().apply_config(short);
+    harness.get_by_label("Sweep map").click();
+    harness.run_steps(2);
+    {
+        let sweep = &mut harness.state_mut().sweep;
+        (sweep.x_cells, sweep.y_cells) = (8, 8);
+        sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
+    }
+    harness.run_steps(1);
+    harness.get_by_label("Compute map").click();
+    run_until(&mut harness, 300.0, |app| {
+        app.sweep.task.as_ref().is_some_and(|t| !t.running())
+    });
+    // Hover a cell for the readout; the progress bar's wall time is masked.
+    let grid = harness.state().sweep.map_rect.unwrap();
+    harness.hover_at(grid.center() + egui::vec2(grid.width() / 5.0, -grid.height() / 5.0));
+    // egui shows a tooltip once the pointer has rested.
+    for _ in 0..60 {
+        harness.run_steps(1);
+    }
+    let progress = harness.get_by_label_contains("done: 64 / 64 runs").rect();
+    harness.mask(progress);
+    snapshot_without_readout(&mut harness, "sweep_map");
+}

@@ -32,6 +32,9 @@ pub enum AppError {
     /// runs are unchanged.
     #[error("no fork: {0}")]
     Fork(crate::session::ForkError),
+    /// A sweep map's cell could not be loaded; the runs are unchanged.
+    #[error("the map's setting was not loaded: {0}")]
+    Sweep(String),
     /// The browser refused a step of a download.
     #[error("download failed: {0}")]
     Download(&'static str),

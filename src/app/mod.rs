@@ -3,6 +3,7 @@
 //! first (after `self`), as in egui's demo.
 
 mod arm_scene;
+pub mod background;
 mod controls_ui;
 pub mod designs;
 pub mod error;
@@ -10,6 +11,8 @@ pub mod io;
 mod metrics_ui;
 pub mod plots_ui;
 pub mod profile;
+pub mod sweep_ui;
+pub mod tune_ui;
 
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -100,6 +103,9 @@ pub struct FuzzyArmApp {
     pub plots: plots_ui::PlotSettings,
     /// Pinned designs, simulated beside the live runs.
     pub designs: designs::Designs,
+    /// The workbench: a sweep map and an auto-tune, each in its window.
+    pub sweep: sweep_ui::SweepPanel,
+    pub tune: tune_ui::TunePanel,
     arm_view: ArmView,
     io: io::Io,
     /// Rectangle of the c slider, published to the web page for the browser test.
@@ -124,6 +130,8 @@ impl FuzzyArmApp {
             notice: None,
             plots: plots_ui::PlotSettings::default(),
             designs: designs::Designs::default(),
+            sweep: sweep_ui::SweepPanel::default(),
+            tune: tune_ui::TunePanel::default(),
             arm_view: ArmView::default(),
             io: io::Io::default(),
             c_slider_rect: None,
@@ -405,6 +413,13 @@ impl FuzzyArmApp {
             ui.separator();
             controls_ui::transport_ui(ui, self);
             ui.separator();
+            ui.toggle_value(&mut self.sweep.open, "Sweep map")
+                .on_hover_text(
+                    "a metric over a grid of two parameters, computed in the background",
+                );
+            ui.toggle_value(&mut self.tune.open, "Auto-tune")
+                .on_hover_text("minimise a metric over chosen gains, under limits on others");
+            ui.separator();
             let summary = self.profile.summary();
             ui.label(format!(
                 "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
@@ -467,7 +482,11 @@ impl eframe::App for FuzzyArmApp {
         }
         self.profile.simulate.record(profile::ms(started.elapsed()));
         self.clock.observe(self.session.time());
-        if self.playing || self.running_to_end {
+        // The workbench's jobs: collected here, worked on here in the browser.
+        self.sweep.poll(sweep_ui::SWEEP_BUDGET_SECONDS);
+        self.tune.poll(tune_ui::TUNE_BUDGET_SECONDS);
+        let working = self.sweep.running() || self.tune.running();
+        if self.playing || self.running_to_end || working {
             ctx.request_repaint();
         }
     }
@@ -551,6 +570,8 @@ impl eframe::App for FuzzyArmApp {
         if let Some(t) = fork_at {
             self.fork_at(t);
         }
+        sweep_ui::sweep_window(ui.ctx(), self);
+        tune_ui::tune_window(ui.ctx(), self);
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {
             self.profile.app.record(profile::ms(started.elapsed()));

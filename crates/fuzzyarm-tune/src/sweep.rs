@@ -410,7 +410,7 @@ impl SweepMap {
 /// A map computed a slice of wall time at a time, cell after cell (a frame budget).
 pub struct SweepJob {
     base: Config,
-    map: SweepMap,
+    spec: SweepSpec,
     next: usize,
     current: Option<(usize, CellRun)>,
 }
@@ -419,46 +419,38 @@ impl SweepJob {
     pub fn new(base: &Config, spec: SweepSpec) -> Self {
         Self {
             base: base.clone(),
-            map: SweepMap::new(spec),
+            spec,
             next: 0,
             current: None,
         }
     }
 
-    pub fn map(&self) -> &SweepMap {
-        &self.map
-    }
-
-    pub fn into_map(self) -> SweepMap {
-        self.map
-    }
-
-    /// Works for about `budget` seconds of wall time (a cell's run is checked every 64
-    /// steps); returns whether the map is complete.
-    pub fn advance(&mut self, budget: f64) -> bool {
+    /// Fills `map` (of this job's spec) for about `budget` seconds of wall time (a cell's run
+    /// is checked every 64 steps); returns whether the map is complete.
+    pub fn advance(&mut self, map: &mut SweepMap, budget: f64) -> bool {
         let started = web_time::Instant::now();
         loop {
             let left = budget - started.elapsed().as_secs_f64();
             if left <= 0.0 {
-                return self.map.complete();
+                return map.complete();
             }
             let (index, mut run) = match self.current.take() {
                 Some(current) => current,
-                None if self.next < self.map.cells.len() => {
+                None if self.next < self.spec.cell_count() => {
                     let index = self.next;
                     self.next += 1;
-                    match CellRun::start(&self.base, &self.map.spec, index) {
+                    match CellRun::start(&self.base, &self.spec, index) {
                         Ok(run) => (index, run),
                         Err(cell) => {
-                            self.map.cells[index] = Some(cell);
+                            map.cells[index] = Some(cell);
                             continue;
                         }
                     }
                 }
-                None => return true,
+                None => return map.complete(),
             };
             match run.advance(left) {
-                Some(cell) => self.map.cells[index] = Some(cell),
+                Some(cell) => map.cells[index] = Some(cell),
                 None => self.current = Some((index, run)),
             }
         }

@@ -43,13 +43,13 @@ fn a_map_in_slices_is_the_map_cell_by_cell_and_each_cell_is_simulate_s_run() {
         metric: SweepMetric::MaxAbsE,
     };
     let mut job = SweepJob::new(&base, spec.clone());
+    let mut map = SweepMap::new(spec.clone());
     let mut slices = 0;
     // Slices far shorter than a cell's run: every run is resumed many times.
-    while !job.advance(2e-4) {
+    while !job.advance(&mut map, 2e-4) {
         slices += 1;
         assert!(slices < 1_000_000, "the job never completes");
     }
-    let map: SweepMap = job.into_map();
     assert!(slices > 2 * spec.cell_count(), "{slices} slices");
     for (index, cell) in map.cells.iter().enumerate() {
         let cell = cell.as_ref().unwrap();
