@@ -54,6 +54,17 @@ pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
     }
 }
 
+/// The workbench windows' frame: without smooth drawing, no shadow (a software renderer pays
+/// for its blur per pixel).
+fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
+    let frame = egui::Frame::window(&ctx.global_style());
+    if smooth {
+        frame
+    } else {
+        frame.shadow(egui::Shadow::NONE)
+    }
+}
+
 /// A message shown in the top bar until dismissed or replaced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Notice {
@@ -413,12 +424,18 @@ impl FuzzyArmApp {
             ui.separator();
             controls_ui::transport_ui(ui, self);
             ui.separator();
-            ui.toggle_value(&mut self.sweep.open, "Sweep map")
-                .on_hover_text(
-                    "a metric over a grid of two parameters, computed in the background",
-                );
-            ui.toggle_value(&mut self.tune.open, "Auto-tune")
-                .on_hover_text("minimise a metric over chosen gains, under limits on others");
+            self.sweep.toggle_rect = Some(
+                ui.toggle_value(&mut self.sweep.open, "Sweep map")
+                    .on_hover_text(
+                        "a metric over a grid of two parameters, computed in the background",
+                    )
+                    .rect,
+            );
+            self.tune.toggle_rect = Some(
+                ui.toggle_value(&mut self.tune.open, "Auto-tune")
+                    .on_hover_text("minimise a metric over chosen gains, under limits on others")
+                    .rect,
+            );
             ui.separator();
             let summary = self.profile.summary();
             ui.label(format!(

@@ -54,7 +54,7 @@ const COLOUR_BAR_WIDTH: f32 = 14.0;
 const COLOUR_BAR_LABELS: f32 = 64.0;
 const AXIS_LABELS: f32 = 18.0;
 /// Wall time a sweep may take of each frame in the browser, s (natively it runs on threads).
-pub const SWEEP_BUDGET_SECONDS: f64 = 0.05;
+pub const SWEEP_BUDGET_SECONDS: f64 = 0.08;
 
 /// The form and the map.
 pub struct SweepPanel {
@@ -71,6 +71,8 @@ pub struct SweepPanel {
     /// Where the start button and the map were drawn (published for the browser test).
     pub start_rect: Option<egui::Rect>,
     pub map_rect: Option<egui::Rect>,
+    /// The top bar's button that opens the window.
+    pub toggle_rect: Option<egui::Rect>,
 }
 
 impl Default for SweepPanel {
@@ -90,6 +92,7 @@ impl Default for SweepPanel {
             task: None,
             loaded: None,
             start_rect: None,
+            toggle_rect: None,
             map_rect: None,
         }
     }
@@ -175,6 +178,7 @@ fn parameter_ui(ui: &mut egui::Ui, id: &str, parameter: &mut Parameter, cells: &
 pub fn sweep_window(ctx: &egui::Context, app: &mut FuzzyArmApp) {
     let mut open = app.sweep.open;
     egui::Window::new("Sweep map")
+        .frame(super::window_frame(ctx, app.plots.smooth))
         .open(&mut open)
         .default_width(460.0)
         .default_pos([340.0, 90.0])
@@ -302,7 +306,7 @@ fn value_text(value: f64) -> String {
 }
 
 /// `value` with `digits` significant digits, in scientific notation when very small or large.
-fn significant(value: f64, digits: usize) -> String {
+pub fn significant(value: f64, digits: usize) -> String {
     if value == 0.0 || !value.is_finite() {
         return format!("{value}");
     }
@@ -330,14 +334,14 @@ fn map_ui(
     let scale = map.scale();
     let width = ui.available_width().max(200.0);
     let (rect, response) = ui.allocate_exact_size(
-        egui::vec2(width, MAP_HEIGHT + 2.0 * AXIS_LABELS),
+        egui::vec2(width, MAP_HEIGHT + 3.0 * AXIS_LABELS),
         egui::Sense::click(),
     );
     let grid = egui::Rect::from_min_max(
-        rect.min + egui::vec2(AXIS_LABELS + 44.0, 0.0),
+        rect.min + egui::vec2(AXIS_LABELS + 44.0, AXIS_LABELS),
         egui::pos2(
             rect.max.x - COLOUR_BAR_WIDTH - COLOUR_BAR_LABELS,
-            rect.min.y + MAP_HEIGHT,
+            rect.min.y + AXIS_LABELS + MAP_HEIGHT,
         ),
     );
     let painter = ui.painter_at(rect);
@@ -515,12 +519,13 @@ fn colour_bar_ui(
     font: &egui::FontId,
 ) {
     let bar = egui::Rect::from_min_max(
-        egui::pos2(grid.max.x + 8.0, grid.min.y + 14.0),
+        egui::pos2(grid.max.x + 8.0, grid.min.y),
         egui::pos2(grid.max.x + 8.0 + COLOUR_BAR_WIDTH, grid.max.y),
     );
+    // The metric names the map, above it.
     painter.text(
-        egui::pos2(bar.min.x, grid.min.y),
-        egui::Align2::LEFT_TOP,
+        egui::pos2(grid.center().x, grid.min.y - 3.0),
+        egui::Align2::CENTER_BOTTOM,
         metric.label(),
         font.clone(),
         text,

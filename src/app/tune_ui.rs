@@ -26,6 +26,8 @@ pub struct TunePanel {
     pub task: Option<TuneTask>,
     /// The start button's rectangle (published for the browser test).
     pub start_rect: Option<egui::Rect>,
+    /// The top bar's button that opens the window.
+    pub toggle_rect: Option<egui::Rect>,
 }
 
 impl Default for TunePanel {
@@ -48,6 +50,7 @@ impl Default for TunePanel {
             evaluations: 200,
             task: None,
             start_rect: None,
+            toggle_rect: None,
         }
     }
 }
@@ -106,6 +109,7 @@ fn metric_combo(ui: &mut egui::Ui, id: &str, metric: &mut String) {
 pub fn tune_window(ctx: &egui::Context, app: &mut FuzzyArmApp) {
     let mut open = app.tune.open;
     egui::Window::new("Auto-tune")
+        .frame(super::window_frame(ctx, app.plots.smooth))
         .open(&mut open)
         .default_width(440.0)
         .default_pos([360.0, 110.0])
@@ -264,7 +268,7 @@ fn tune_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
                 .parameters
                 .iter()
                 .zip(&best.values)
-                .map(|(p, v)| format!("{} = {}", p.path, crate::config::short_number(*v)))
+                .map(|(p, v)| format!("{} = {}", p.path, super::sweep_ui::significant(*v, 4)))
                 .collect();
             ui.weak(values.join(", "));
         }

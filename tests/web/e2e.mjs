@@ -4,7 +4,8 @@
 // Space pauses, and that the URL fragment reproduces the setup in a fresh page; that a shared
 // link with values beyond the sliders' ranges is not rewritten; and that the plots lie inside the
 // canvas at 1280x720, 1400x900 and 1920x1080; and that the simulation keeps real time (1x with
-// all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone).
+// all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone); and that a
+// 20 x 20 sweep map finishes in the page while the live runs keep real time and a drag applies.
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
 import { measure, realTimeCases } from "./realtime.mjs";
@@ -56,6 +57,66 @@ function pictureStats(buffer) {
   }
   const mean = sum / n;
   return { colours: colours.size, spread: Math.sqrt(Math.max(sumSq / n - mean * mean, 0)) };
+}
+
+async function sweepInThePage(browser) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "sweep");
+  await page.goto(base + "index.html");
+  await waitFor("the sweep page to start", async () => (await simTime(page)) > 0.5, 60_000);
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  await page.mouse.click(...centre((await status(page)).sweep_rects.open));
+  await waitFor("the sweep window", async () => (await status(page)).sweep_rects.start !== null, 10_000);
+  const start = (await status(page)).sweep_rects.start;
+  await page.mouse.click(...centre(start));
+  await waitFor("the sweep to start", async () => (await status(page)).sweep?.running === true, 10_000);
+  const samples = [];
+  let dragged = null;
+  const until = Date.now() + 600_000;
+  for (;;) {
+    await sleep(2000);
+    const s = await status(page);
+    samples.push({ fps: s.profile.frames_per_second, rtf: s.real_time_factor, done: s.sweep.done });
+    if (dragged === null && samples.length === 3) {
+      // The page answers while the map is computed: a drag of the c slider applies.
+      const [x, y, w, h] = s.c_slider;
+      const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+      await page.mouse.move(railX(20), y + h / 2);
+      await page.mouse.down();
+      await page.mouse.move(railX(60), y + h / 2, { steps: 6 });
+      await page.mouse.up();
+      const draggedAt = Date.now();
+      await waitFor("c to change during the sweep", async () => (await status(page)).c > 40, 5_000).catch(() => {});
+      dragged = { c: (await status(page)).c, ms: Date.now() - draggedAt };
+      check(dragged.c > 40, `dragging c during the sweep did not apply: c = ${dragged.c}`);
+    }
+    if (!s.sweep.running || Date.now() > until) break;
+  }
+  const done = await status(page);
+  // The picture for README: the finished map with the readout of a cell under the pointer.
+  const [mx, my, mw, mh] = done.sweep_rects.map;
+  await page.mouse.move(mx + mw * 0.7, my + mh * 0.35);
+  await sleep(1500);
+  await page.screenshot({ path: path.join(shots, "sweep-1400x900.png") });
+  check(done.sweep.done === 400 && !done.sweep.running && !done.sweep.cancelled,
+        `the sweep did not finish: ${JSON.stringify(done.sweep)}`);
+  check(done.sweep.x === "control.c" && done.sweep.y === "control.observer.beta", "the map is not of (c, beta)");
+  const median = (values) => values.slice().sort((a, b) => a - b)[Math.floor(values.length / 2)];
+  const fps = median(samples.map((s) => s.fps));
+  const rtf = median(samples.map((s) => s.rtf));
+  check(fps >= 2, `the page slowed to ${fps.toFixed(2)} frames/s during the sweep`);
+  check(rtf >= 0.95, `the live runs fell to ${rtf.toFixed(3)}x real time during the sweep`);
+  // A click on the top right cell loads c = 200 and beta = 1e5 into the live runs.
+  await page.mouse.click(mx + mw - mw / 40, my + mh / 40);
+  await waitFor("the cell's setting to load", async () => {
+    const s = await status(page);
+    return s.c === 200 && s.beta === 1e5;
+  }, 5_000).catch(() => {});
+  const loaded = await status(page);
+  check(loaded.c === 200 && loaded.beta === 1e5, `the clicked cell did not load: c ${loaded.c}, beta ${loaded.beta}`);
+  await page.close();
+  return { seconds: +done.sweep.seconds.toFixed(1), cells: done.sweep.done, median_fps: +fps.toFixed(2),
+           median_real_time_factor: +rtf.toFixed(3), drag: dragged, lowest: done.sweep.lowest };
 }
 
 try {
@@ -201,6 +262,13 @@ try {
     check(r.runs === runs, `${label}: ${r.runs} runs, not ${runs}`);
     check(gained >= least, `${label} at ${r.width}x${r.height}, ${r.speed}x: ${gained.toFixed(3)} simulated s per wall s, below ${least}`);
   }
+
+  // The sweep map of the workbench, 20 x 20 cells of (c, beta) for the proposed law, computed
+  // in a slice of every frame (SWEEP_BUDGET_SECONDS, 80 ms): meanwhile the live runs keep real
+  // time (their budget is 40% of a frame interval, and they need about 10 ms of it) and the
+  // page answers a drag. A frame is the ordinary one (about 150 ms here with the window open)
+  // plus the 80 ms slice, so about 4 frames/s; the bound of 2 allows a machine 2x slower.
+  results.sweep = await sweepInThePage(browser);
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {
