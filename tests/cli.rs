@@ -277,6 +277,117 @@ fn presets_schema_and_sweep() {
 }
 
 #[test]
+fn sweep_spreads_ranges_on_their_scale_and_draws_the_map_as_a_png() {
+    let csv = temp("map.csv");
+    let png = temp("map.png");
+    let out = fuzzyarm(&[
+        "sweep",
+        "--preset",
+        "paper-nominal",
+        "--controller",
+        "l2",
+        "--set",
+        "simulation.horizon=0.5",
+        "--grid",
+        "control.c=5..80:3",
+        "--grid",
+        "simulation.control_period=1e-4..4e-3:3",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--metric",
+        "l2_margin",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stdout(&out).contains("the map of l2_margin drawn in"));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let labels: Vec<String> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
+        .collect();
+    // c on its logarithmic default scale (5, sqrt(5 * 80), 80); the period in whole steps.
+    assert_eq!(labels[0], "\"5\",\"0.0001\"");
+    assert_eq!(labels[3], "\"20\",\"0.0001\"");
+    assert_eq!(labels[8], "\"80\",\"0.004\"");
+    assert_eq!(
+        labels[1], "\"5\",\"0.0006\"",
+        "sqrt(1e-4 * 4e-3) = 6.3e-4, 6 steps of 1e-4"
+    );
+    let picture = image::open(&png).unwrap().to_rgb8();
+    assert_eq!(picture.dimensions(), (960, 760));
+    let colours: std::collections::HashSet<[u8; 3]> = picture.pixels().map(|p| p.0).collect();
+    assert!(colours.len() > 100, "{} colours", colours.len());
+    // A control period of 4 ms is beyond the hold limit (about 0.54 ms at c = 20): those runs
+    // diverge and are drawn grey.
+    assert!(colours.contains(&[150, 150, 150]), "no diverged cell drawn");
+
+    for (args, needle) in [
+        (
+            vec!["--grid", "control.c=5..80:3"],
+            "--png draws a map of two grids, 1 given",
+        ),
+        (
+            vec![
+                "--grid",
+                "control.c=5..80:3",
+                "--grid",
+                "control.observer.beta=1..x:3",
+            ],
+            "--grid control.observer.beta=1..x:3",
+        ),
+        (
+            vec![
+                "--grid",
+                "control.c=5..80:1",
+                "--grid",
+                "control.observer.beta=1..9:3",
+            ],
+            "cells must be in 2..=64",
+        ),
+    ] {
+        let mut command = vec![
+            "sweep",
+            "--preset",
+            "paper-nominal",
+            "--controller",
+            "l2",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--png",
+            png.to_str().unwrap(),
+        ];
+        command.extend(args);
+        let out = fuzzyarm(&command);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(stderr(&out).contains(needle), "{}", stderr(&out));
+    }
+    let out = fuzzyarm(&[
+        "sweep",
+        "--preset",
+        "paper-nominal",
+        "--controller",
+        "l2",
+        "--grid",
+        "control.c=5,10",
+        "--grid",
+        "control.observer.beta=1,9",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--metric",
+        "nope",
+    ]);
+    assert!(
+        stderr(&out).contains("--metric nope: use one of max_abs_e,"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
 fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cost() {
     let json = temp("tune.json");
     let args = [
