@@ -98,6 +98,23 @@ pub enum Command {
         #[arg(long, default_value = "max_abs_e_after_2s")]
         metric: String,
     },
+    /// Write the paper's figure set for a scenario as SVG and PNG: position and velocity error,
+    /// torque, the observers' estimate against the disturbance, the L2 bound.
+    Figures {
+        #[command(flatten)]
+        scenario: Scenario,
+        /// The directory to write into (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Write one self-contained HTML page for a handout: the figures, the metrics table and the
+    /// paper's claims with their verdicts.
+    Report {
+        #[command(flatten)]
+        scenario: Scenario,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Minimise a metric of one controller's run over chosen parameters (Nelder-Mead), subject
     /// to limits; writes the start and the best configuration with their metrics.
     Tune {
@@ -233,6 +250,8 @@ pub fn run(command: Command) -> Result<()> {
             let map = png.as_deref().map(|png| (png, metric.as_str()));
             sweep(&scenario.load()?, &controller, &grids, &csv, map)
         }
+        Command::Figures { scenario, out } => figures(&scenario.load()?, &out),
+        Command::Report { scenario, out } => report(&scenario.load()?, &out),
         Command::Tune {
             scenario,
             controller,
@@ -348,10 +367,7 @@ fn is_unchanged_preset(config: &Config) -> bool {
 type MetricCell = fn(&fuzzyarm::Metrics) -> String;
 
 fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
-    let runs: Vec<RunOutput> = ControllerKind::ALL
-        .par_iter()
-        .map(|&kind| sim::run(config, kind))
-        .collect::<Result<_, _>>()?;
+    let runs = run_all(config)?;
     println!(
         "scenario: {}  ({})",
         scenario_name(config),
@@ -367,37 +383,7 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     for run in &runs {
         print_run_notes(run);
     }
-    let rows: [(&str, MetricCell); 12] = [
-        ("max |e| (rad)", |m| joints(&m.max_abs_e)),
-        ("max |e'| after settle (rad/s)", |m| {
-            joints(&m.max_abs_de_after_settle)
-        }),
-        ("RMS e (rad)", |m| joints(&m.rms_e)),
-        ("max |e| after 2 s (rad)", |m| joints(&m.max_abs_e_after_2s)),
-        ("peak |tau| (N m)", |m| joints(&m.peak_abs_tau)),
-        ("tau p-p after 2 s (N m)", |m| joints(&m.tau_pp_after_2s)),
-        ("chattering (N m/s)", |m| joints(&m.chattering_index)),
-        ("RMS d_hat - d after 1 s (N m)", |m| {
-            m.rms_dhat_error_after_1s
-                .as_deref()
-                .map_or("-".into(), joints)
-        }),
-        ("L2: J_s = int |s|^2 dt", |m| {
-            m.l2_bound
-                .map_or("-".into(), |b| format!("{:.3e}", b.sliding_energy))
-        }),
-        ("L2: bound B", |m| {
-            m.l2_bound
-                .map_or("-".into(), |b| format!("{:.3e}", b.bound))
-        }),
-        ("L2: margin B / J_s", |m| {
-            m.l2_bound
-                .map_or("-".into(), |b| format!("{:.3e}", b.margin))
-        }),
-        ("sim s / wall s", |m| {
-            format!("{:.0}", m.sim_seconds_per_wall_second)
-        }),
-    ];
+    let rows = metric_rows();
     let width = 22;
     print!("{:32}", "");
     for run in &runs {
@@ -467,6 +453,170 @@ fn compare(config: &Config, json_path: Option<PathBuf>) -> Result<()> {
     }
     Ok(())
 }
+
+/// The comparison table's rows: a label and how a run's metrics fill the cell.
+fn metric_rows() -> [(&'static str, MetricCell); 12] {
+    [
+        ("max |e| (rad)", |m| joints(&m.max_abs_e)),
+        ("max |e'| after settle (rad/s)", |m| {
+            joints(&m.max_abs_de_after_settle)
+        }),
+        ("RMS e (rad)", |m| joints(&m.rms_e)),
+        ("max |e| after 2 s (rad)", |m| joints(&m.max_abs_e_after_2s)),
+        ("peak |tau| (N m)", |m| joints(&m.peak_abs_tau)),
+        ("tau p-p after 2 s (N m)", |m| joints(&m.tau_pp_after_2s)),
+        ("chattering (N m/s)", |m| joints(&m.chattering_index)),
+        ("RMS d_hat - d after 1 s (N m)", |m| {
+            m.rms_dhat_error_after_1s
+                .as_deref()
+                .map_or("-".into(), joints)
+        }),
+        ("L2: J_s = int |s|^2 dt", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.sliding_energy))
+        }),
+        ("L2: bound B", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.bound))
+        }),
+        ("L2: margin B / J_s", |m| {
+            m.l2_bound
+                .map_or("-".into(), |b| format!("{:.3e}", b.margin))
+        }),
+        ("sim s / wall s", |m| {
+            format!("{:.0}", m.sim_seconds_per_wall_second)
+        }),
+    ]
+}
+
+/// Every controller on `config`, in parallel.
+fn run_all(config: &Config) -> Result<Vec<RunOutput>> {
+    Ok(ControllerKind::ALL
+        .par_iter()
+        .map(|&kind| sim::run(config, kind))
+        .collect::<Result<_, _>>()?)
+}
+
+fn figures(config: &Config, out: &Path) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let runs = run_all(config)?;
+    for figure in crate::figures::paper_figures(config, &runs) {
+        let [svg, png] = crate::figures::write_figure(out, &figure)?;
+        println!("{}  {}  {}", figure.name, svg.display(), png.display());
+    }
+    Ok(())
+}
+
+/// `text` safe inside HTML.
+fn html(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn report(config: &Config, out: &Path) -> Result<()> {
+    let runs = run_all(config)?;
+    let name = scenario_name(config);
+    let mut page = String::new();
+    page.push_str(&format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>fuzzyarm report: {}</title>\n<style>\n{}\n</style>\n</head>\n<body>\n",
+        html(name),
+        REPORT_STYLE
+    ));
+    page.push_str(&format!(
+        "<h1>fuzzyarm: {}</h1>\n<p>{}</p>\n<p>dt = {} s, {:?} control, period {} s, horizon {} s. Per-joint values as joint 1 / joint 2 / ... The model is the consistent one of the README (section Faithfulness), not the printed equations where they differ.</p>\n",
+        html(name),
+        html(&config.description),
+        config.simulation.dt,
+        config.simulation.evaluation,
+        config.simulation.control_period(),
+        config.simulation.horizon
+    ));
+    page.push_str("<h2>Metrics</h2>\n<table>\n<tr><th></th>");
+    for run in &runs {
+        page.push_str(&format!("<th>{}</th>", html(run.kind.label())));
+    }
+    page.push_str("</tr>\n");
+    for (label, cell) in metric_rows() {
+        page.push_str(&format!("<tr><td>{}</td>", html(label)));
+        for run in &runs {
+            page.push_str(&format!("<td>{}</td>", html(&cell(&run.metrics))));
+        }
+        page.push_str("</tr>\n");
+    }
+    page.push_str("</table>\n");
+    for run in &runs {
+        if let Some(divergence) = &run.divergence {
+            page.push_str(&format!(
+                "<p class=\"warn\">{} diverged at t = {:.4} s: {}; its figures stop there.</p>\n",
+                html(run.kind.label()),
+                divergence.time,
+                html(&divergence.reason)
+            ));
+        }
+    }
+    let results = claims_for_runs(config, &runs);
+    page.push_str("<h2>The paper's claims</h2>\n");
+    if results.is_empty() {
+        page.push_str("<p>The paper reports no figures for this scenario.</p>\n");
+    } else {
+        if !is_unchanged_preset(config) {
+            page.push_str("<p class=\"warn\">This configuration differs from the shipped preset; the paper's figures refer to the preset.</p>\n");
+        }
+        page.push_str(&format!(
+            "<p>Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it either way; a bound of the paper's (&lt;= x) as stated.</p>\n<table>\n<tr><th>section</th><th>claim</th><th>expected</th><th>measured</th><th>verdict</th></tr>\n",
+            claims::SLACK
+        ));
+        for r in &results {
+            let measured = r.measured.map_or("-".to_string(), |m| format!("{m:.3e}"));
+            let class = match r.verdict {
+                Verdict::Held => "held",
+                Verdict::Reference => "reference",
+                _ => "not-held",
+            };
+            page.push_str(&format!(
+                "<tr class=\"{class}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                html(r.section),
+                html(r.claim),
+                html(&r.expected),
+                html(&measured),
+                html(&r.verdict.to_string())
+            ));
+        }
+        page.push_str("</table>\n");
+        for gains in claims::assumed_baselines(&results) {
+            page.push_str(&format!(
+                "<p>Comparisons with a baseline assume {}.</p>\n",
+                html(gains)
+            ));
+        }
+    }
+    page.push_str("<h2>Figures</h2>\n");
+    for figure in crate::figures::paper_figures(config, &runs) {
+        page.push_str(&format!(
+            "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>\n",
+            crate::figures::figure_svg(&figure)?,
+            html(&figure.title)
+        ));
+    }
+    page.push_str(
+        "<p class=\"foot\">Written by <code>fuzzyarm report</code>.</p>\n</body>\n</html>\n",
+    );
+    write_file(out, |file| file.write_all(page.as_bytes()))?;
+    println!("{} written ({} bytes)", out.display(), page.len());
+    Ok(())
+}
+
+/// The report's look: plain, printable.
+const REPORT_STYLE: &str =
+    "body { font-family: system-ui, sans-serif; max-width: 1140px; margin: 2em auto; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 14px; }
+td, th { border: 1px solid #ccc; padding: 3px 8px; text-align: left; }
+td { font-family: ui-monospace, monospace; }
+tr.held td:last-child { color: #17803d; } tr.not-held td:last-child { color: #c0392b; }
+.warn { color: #b35900; } figure { margin: 1.5em 0; } figure svg { max-width: 100%; height: auto; }
+figcaption { font-size: 14px; color: #555; } .foot { color: #777; font-size: 13px; }";
 
 fn claims_for_runs(config: &Config, runs: &[RunOutput]) -> Vec<ClaimResult> {
     let measured: Vec<(ControllerKind, Option<&fuzzyarm::Metrics>)> = runs

@@ -1,7 +1,10 @@
-//! Figures written to files, drawn with plotters: the sweep map as a PNG. Text is set in the
-//! app's own font, so a figure looks the same on every machine and needs no system fonts.
+//! Figures written to files, drawn with plotters: the sweep map as a PNG, and the paper's figure
+//! set of a scenario as SVG and PNG. Text is set in the app's own font, so a figure looks the
+//! same on every machine and needs no system fonts.
 
 use anyhow::{Result, anyhow};
+use fuzzyarm::config::Config;
+use fuzzyarm::sim::{JointSignal, RunOutput, ScalarSignal, Signal};
 use fuzzyarm_tune::sweep::{ColourScale, colour};
 use plotters::coord::ranged1d::SegmentValue;
 use plotters::prelude::*;
@@ -207,4 +210,367 @@ fn colour_bar<DB: DrawingBackend>(
         (FAMILY, 13).into_font().color(&BLACK),
     ))?;
     Ok(())
+}
+
+/// Points per line in a figure at most: the recorded samples are reduced to the smallest and
+/// largest value of each of half as many time buckets, so a chattering torque keeps its extent.
+const LINE_POINTS: usize = 2400;
+/// A time-series figure's size, pixels (and SVG units).
+const FIGURE_SIZE: (u32, u32) = (1100, 720);
+
+/// One line of a panel.
+pub struct Line {
+    /// Its legend entry; None: not listed.
+    pub label: Option<String>,
+    pub colour: [u8; 3],
+    pub dashed: bool,
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One plot of a figure, sharing the time axis with the others.
+pub struct Panel {
+    pub y_label: String,
+    pub log_y: bool,
+    pub lines: Vec<Line>,
+}
+
+/// A figure of panels stacked over a common time axis.
+pub struct Figure {
+    /// File name without extension.
+    pub name: &'static str,
+    pub title: String,
+    pub x_label: String,
+    pub panels: Vec<Panel>,
+}
+
+/// The smallest and largest sample of each bucket of a series, in time order.
+pub fn reduced(times: &[f64], values: &[f64]) -> Vec<(f64, f64)> {
+    let n = times.len().min(values.len());
+    let buckets = LINE_POINTS / 2;
+    if n <= LINE_POINTS {
+        return (0..n).map(|i| (times[i], values[i])).collect();
+    }
+    let mut points = Vec::with_capacity(LINE_POINTS);
+    for b in 0..buckets {
+        let (from, to) = (
+            b * n / buckets,
+            ((b + 1) * n / buckets).max(b * n / buckets + 1),
+        );
+        let range = from..to.min(n);
+        let finite = range.clone().filter(|&i| values[i].is_finite());
+        let low = finite
+            .clone()
+            .min_by(|&i, &j| values[i].total_cmp(&values[j]));
+        let high = finite.max_by(|&i, &j| values[i].total_cmp(&values[j]));
+        if let (Some(low), Some(high)) = (low, high) {
+            let (first, second) = if low <= high {
+                (low, high)
+            } else {
+                (high, low)
+            };
+            points.push((times[first], values[first]));
+            if second != first {
+                points.push((times[second], values[second]));
+            }
+        }
+    }
+    points
+}
+
+/// The range a panel's values span, a little wider; for a log axis, over the positive ones.
+fn value_range(panel: &Panel) -> (f64, f64) {
+    let values = panel
+        .lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.1))
+        .filter(|v| v.is_finite() && (!panel.log_y || *v > 0.0));
+    let (low, high) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+        (lo.min(v), hi.max(v))
+    });
+    if low > high {
+        return if panel.log_y {
+            (1e-3, 1.0)
+        } else {
+            (-1.0, 1.0)
+        };
+    }
+    if panel.log_y {
+        (low / 1.5, high * 1.5)
+    } else {
+        let pad = ((high - low) * 0.05)
+            .max(high.abs().max(low.abs()) * 1e-3)
+            .max(1e-12);
+        (low - pad, high + pad)
+    }
+}
+
+/// An axis tick: three significant digits, and 0 for a rounding of zero (not "-0.0").
+fn tick_label(value: f64) -> String {
+    if value.abs() < 1e-12 {
+        return "0".into();
+    }
+    let exponent = value.abs().log10().floor() as i32;
+    if !(-3..5).contains(&exponent) {
+        return format!("{value:.1e}");
+    }
+    let decimals = (2 - exponent).max(0) as usize;
+    let text = format!("{value:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
+/// Draws `figure` on any plotters backend.
+fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    figure: &Figure,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let (top, body) = root.split_vertically(44);
+    top.draw(&Text::new(
+        figure.title.clone(),
+        (16, 12),
+        (FAMILY, 22).into_font().color(&BLACK),
+    ))?;
+    let t_end = figure
+        .panels
+        .iter()
+        .flat_map(|p| p.lines.iter().flat_map(|l| l.points.last().map(|p| p.0)))
+        .fold(0.0, f64::max)
+        .max(1e-6);
+    let areas = body.split_evenly((figure.panels.len().max(1), 1));
+    for (index, (area, panel)) in areas.iter().zip(&figure.panels).enumerate() {
+        let last = index + 1 == figure.panels.len();
+        let (low, high) = value_range(panel);
+        let mut builder = ChartBuilder::on(area);
+        builder
+            .margin_left(12)
+            .margin_right(24)
+            .margin_top(6)
+            .x_label_area_size(if last { 48 } else { 22 })
+            .y_label_area_size(96);
+        macro_rules! finish {
+            ($chart:expr) => {{
+                let mut chart = $chart;
+                let mut mesh = chart.configure_mesh();
+                mesh.y_desc(panel.y_label.as_str())
+                    .y_label_formatter(&|v| tick_label(*v))
+                    .label_style((FAMILY, 14))
+                    .axis_desc_style((FAMILY, 16))
+                    .light_line_style(RGBColor(236, 236, 236))
+                    .bold_line_style(RGBColor(215, 215, 215));
+                if last {
+                    mesh.x_desc(figure.x_label.as_str());
+                }
+                mesh.draw()?;
+                for line in &panel.lines {
+                    let colour = rgb(line.colour);
+                    let style = colour.stroke_width(if line.dashed { 1 } else { 2 });
+                    let points = line
+                        .points
+                        .iter()
+                        .copied()
+                        .filter(|p| p.1.is_finite() && (!panel.log_y || p.1 > 0.0));
+                    let series = if line.dashed {
+                        chart.draw_series(DashedLineSeries::new(points, 8, 5, style))?
+                    } else {
+                        chart.draw_series(LineSeries::new(points, style))?
+                    };
+                    if let Some(label) = &line.label {
+                        let dashed = line.dashed;
+                        series.label(label.clone()).legend(move |(x, y)| {
+                            // A dashed line's key is two dashes.
+                            let ends = if dashed {
+                                [(0, 8), (13, 22)]
+                            } else {
+                                [(0, 22), (0, 22)]
+                            };
+                            EmptyElement::at((x, y))
+                                + PathElement::new(
+                                    vec![(ends[0].0, 0), (ends[0].1, 0)],
+                                    colour.stroke_width(3),
+                                )
+                                + PathElement::new(
+                                    vec![(ends[1].0, 0), (ends[1].1, 0)],
+                                    colour.stroke_width(3),
+                                )
+                        });
+                    }
+                }
+                if panel.lines.iter().any(|l| l.label.is_some()) {
+                    chart
+                        .configure_series_labels()
+                        .position(SeriesLabelPosition::UpperRight)
+                        .label_font((FAMILY, 14))
+                        .background_style(WHITE.mix(0.85))
+                        .border_style(RGBColor(190, 190, 190))
+                        .draw()?;
+                }
+            }};
+        }
+        if panel.log_y {
+            finish!(builder.build_cartesian_2d(0.0..t_end, (low..high).log_scale())?);
+        } else {
+            finish!(builder.build_cartesian_2d(0.0..t_end, low..high)?);
+        }
+    }
+    root.present()
+}
+
+/// Writes `figure` as `DIR/NAME.svg` and `DIR/NAME.png`; returns the two paths.
+pub fn write_figure(dir: &Path, figure: &Figure) -> Result<[std::path::PathBuf; 2]> {
+    register_font()?;
+    let svg = dir.join(format!("{}.svg", figure.name));
+    let png = dir.join(format!("{}.png", figure.name));
+    let failed = |path: &Path, e: String| anyhow!("drawing {}: {e}", path.display());
+    draw_figure(
+        &SVGBackend::new(&svg, FIGURE_SIZE).into_drawing_area(),
+        figure,
+    )
+    .map_err(|e| failed(&svg, e.to_string()))?;
+    draw_figure(
+        &BitMapBackend::new(&png, FIGURE_SIZE).into_drawing_area(),
+        figure,
+    )
+    .map_err(|e| failed(&png, e.to_string()))?;
+    Ok([svg, png])
+}
+
+/// `figure` as an SVG document in a string (for a self-contained report).
+pub fn figure_svg(figure: &Figure) -> Result<String> {
+    register_font()?;
+    let mut text = String::new();
+    draw_figure(
+        &SVGBackend::with_string(&mut text, FIGURE_SIZE).into_drawing_area(),
+        figure,
+    )
+    .map_err(|e| anyhow!("drawing {}: {e}", figure.name))?;
+    Ok(text)
+}
+
+/// The paper's figure set for the compared runs of one scenario: position error, velocity
+/// error and torque per joint; the observers' estimate against the true disturbance; the L2
+/// bound J_s(t) against B(t) for the laws of Eq. 12. A figure with nothing to show is left out.
+pub fn paper_figures(config: &Config, runs: &[RunOutput]) -> Vec<Figure> {
+    let joints = config.dof();
+    let scenario = if config.name.is_empty() {
+        "(unnamed)"
+    } else {
+        &config.name
+    };
+    let series = |run: &RunOutput, signal: Signal| {
+        let times: Vec<f64> = run.recorder.values(Signal::Time).collect();
+        let values: Vec<f64> = run.recorder.values(signal).collect();
+        reduced(&times, &values)
+    };
+    let legend = |run: &RunOutput| match &run.divergence {
+        Some(d) => format!("{} (diverged at {:.3} s)", run.kind.label(), d.time),
+        None => run.kind.label().to_string(),
+    };
+    let per_joint = |name, title: &str, signal, unit: &str| Figure {
+        name,
+        title: format!("{title}, {scenario}"),
+        x_label: "time t, s".into(),
+        panels: (0..joints)
+            .map(|j| Panel {
+                y_label: format!("joint {}: {unit}", j + 1),
+                log_y: false,
+                lines: runs
+                    .iter()
+                    .map(|run| Line {
+                        label: (j == 0).then(|| legend(run)),
+                        colour: run.kind.rgb(),
+                        dashed: false,
+                        points: series(run, Signal::Joint(signal, j)),
+                    })
+                    .collect(),
+            })
+            .collect(),
+    };
+    let mut figures = vec![
+        per_joint(
+            "position_error",
+            "Position error e = q - qd",
+            JointSignal::Error,
+            "e, rad",
+        ),
+        per_joint(
+            "velocity_error",
+            "Velocity error e'",
+            JointSignal::VelocityError,
+            "e', rad/s",
+        ),
+        per_joint("torque", "Applied torque", JointSignal::Torque, "tau, N m"),
+    ];
+    let observers: Vec<&RunOutput> = runs.iter().filter(|r| r.kind.has_observer()).collect();
+    if let Some(first) = observers.first() {
+        figures.push(Figure {
+            name: "disturbance",
+            title: format!(
+                "The observers' estimate d_hat against the true disturbance d, {scenario}"
+            ),
+            x_label: "time t, s".into(),
+            panels: (0..joints)
+                .map(|j| {
+                    let truth = Line {
+                        label: (j == 0).then(|| "true d".to_string()),
+                        colour: [30, 30, 30],
+                        dashed: true,
+                        points: series(first, Signal::Joint(JointSignal::Disturbance, j)),
+                    };
+                    let estimates = observers.iter().map(|run| Line {
+                        label: (j == 0).then(|| format!("d_hat, {}", legend(run))),
+                        colour: run.kind.rgb(),
+                        dashed: false,
+                        points: series(run, Signal::Joint(JointSignal::Estimate, j)),
+                    });
+                    Panel {
+                        y_label: format!("joint {}: N m", j + 1),
+                        log_y: false,
+                        lines: std::iter::once(truth).chain(estimates).collect(),
+                    }
+                })
+                .collect(),
+        });
+    }
+    let bounded: Vec<&RunOutput> = runs
+        .iter()
+        .filter(|r| r.metrics.l2_bound.is_some())
+        .collect();
+    if !bounded.is_empty() {
+        let lines = bounded
+            .iter()
+            .flat_map(|run| {
+                [
+                    Line {
+                        label: Some(format!("J_s, {}", legend(run))),
+                        colour: run.kind.rgb(),
+                        dashed: false,
+                        points: series(run, Signal::Scalar(ScalarSignal::SlidingEnergy)),
+                    },
+                    Line {
+                        label: Some(format!("B, {}", run.kind.label())),
+                        colour: run.kind.rgb(),
+                        dashed: true,
+                        points: series(run, Signal::Scalar(ScalarSignal::L2Bound)),
+                    },
+                ]
+            })
+            .collect();
+        figures.push(Figure {
+            name: "l2_bound",
+            title: format!(
+                "The L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) (dashed), {scenario}"
+            ),
+            x_label: "time t, s".into(),
+            panels: vec![Panel {
+                y_label: "J_s and B, rad^2/s".into(),
+                log_y: true,
+                lines,
+            }],
+        });
+    }
+    figures
 }

@@ -552,3 +552,89 @@ fn tune_names_the_bad_argument() {
         stderr(&out)
     );
 }
+
+#[test]
+fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_page() {
+    let dir = temp("figures");
+    let out = fuzzyarm(&[
+        "figures",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=1",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let names = [
+        "position_error",
+        "velocity_error",
+        "torque",
+        "disturbance",
+        "l2_bound",
+    ];
+    for name in names {
+        let picture = image::open(dir.join(format!("{name}.png")))
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(picture.dimensions(), (1100, 720), "{name}");
+        let colours: std::collections::HashSet<[u8; 3]> = picture.pixels().map(|p| p.0).collect();
+        assert!(colours.len() > 50, "{name}: {} colours", colours.len());
+        // The conventional law, drawn last, is in every figure in its app colour.
+        assert!(
+            colours.contains(&fuzzyarm::control::ControllerKind::Conventional.rgb()),
+            "{name}: no line in the conventional law's colour"
+        );
+        let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{name}"
+        );
+        assert!(
+            svg.contains("paper-friction") && svg.contains("time t, s"),
+            "{name}"
+        );
+        assert!(svg.contains("L2 + conventional fuzzy"), "{name}: no legend");
+    }
+    let svg = |name: &str| std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
+    assert!(svg("position_error").contains("joint 2: e, rad"));
+    assert!(svg("torque").contains("PD + gravity") && svg("torque").contains("tau, N m"));
+    assert!(svg("disturbance").contains("true d"));
+    assert!(svg("l2_bound").contains("J_s, L2 robust, no observer"));
+
+    let page = temp("report.html");
+    let out = fuzzyarm(&[
+        "report",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=1",
+        "--out",
+        page.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = std::fs::read_to_string(&page).unwrap();
+    assert!(text.starts_with("<!DOCTYPE html>") && text.trim_end().ends_with("</html>"));
+    assert_eq!(
+        text.matches("<svg").count(),
+        names.len(),
+        "every figure inline"
+    );
+    for needle in [
+        "max |e| after 2 s (rad)",
+        "sliding mode",
+        "L2 + adaptive fuzzy (per joint)",
+        "<th>verdict</th>",
+        "differs from the shipped preset",
+    ] {
+        assert!(text.contains(needle), "report lacks {needle:?}");
+    }
+    assert!(text.contains("held</td>"), "no claim verdicts");
+    // Self-contained: nothing to fetch.
+    for reference in ["src=\"http", "href=\"http", "<img", "<link", "<script"] {
+        assert!(
+            !text.contains(reference),
+            "the report refers out: {reference}"
+        );
+    }
+}

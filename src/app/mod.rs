@@ -45,13 +45,8 @@ const DESIGNS_KEY: &str = "fuzzyarm-designs";
 
 /// One colour per controller, the same in every view.
 pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
-    match kind {
-        ControllerKind::Pd => egui::Color32::from_rgb(120, 144, 156),
-        ControllerKind::Smc => egui::Color32::from_rgb(239, 140, 40),
-        ControllerKind::L2 => egui::Color32::from_rgb(156, 110, 220),
-        ControllerKind::Proposed => egui::Color32::from_rgb(60, 180, 90),
-        ControllerKind::Conventional => egui::Color32::from_rgb(225, 70, 80),
-    }
+    let [r, g, b] = kind.rgb();
+    egui::Color32::from_rgb(r, g, b)
 }
 
 /// The workbench windows' frame: without smooth drawing, no shadow (a software renderer pays

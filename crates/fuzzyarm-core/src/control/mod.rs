@@ -66,6 +66,17 @@ impl ControllerKind {
         }
     }
 
+    /// The law's colour in every view and figure, sRGB (the app and the figures share it).
+    pub fn rgb(self) -> [u8; 3] {
+        match self {
+            ControllerKind::Pd => [120, 144, 156],
+            ControllerKind::Smc => [239, 140, 40],
+            ControllerKind::L2 => [156, 110, 220],
+            ControllerKind::Proposed => [60, 180, 90],
+            ControllerKind::Conventional => [225, 70, 80],
+        }
+    }
+
     pub fn from_name(name: &str) -> Option<Self> {
         Self::ALL.into_iter().find(|k| k.name() == name)
     }
