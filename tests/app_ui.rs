@@ -827,3 +827,80 @@ fn snapshot_of_a_sweep_map() {
     harness.mask(progress);
     snapshot_without_readout(&mut harness, "sweep_map");
 }
+
+#[test]
+fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
+    use fuzzyarm::app::embed::Embed;
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .set_embed(Some(Embed::parse("arm,error").unwrap()));
+    harness.run_steps(3);
+    let titles = |h: &Harness<'static, FuzzyArmApp>| -> Vec<&'static str> {
+        h.state().plots.drawn.iter().map(|(t, _)| *t).collect()
+    };
+    assert_eq!(titles(&harness), ["position error e"]);
+    // The error plot takes the height the five shared.
+    let plot = harness.state().plots.drawn[0].1;
+    assert!(plot.height() > 600.0, "{plot:?}");
+    for absent in ["Pin", "Sweep map", "Auto-tune", "Fork here", "full history"] {
+        assert!(
+            harness.query_by_label(absent).is_none(),
+            "{absent} is shown in the embedded page"
+        );
+    }
+    harness.get_by_label("Pause").click();
+    harness.run_steps(2);
+    assert!(!harness.state().playing);
+    harness.get_by_label("Reset").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().session().time(), 0.0);
+
+    harness
+        .state_mut()
+        .set_embed(Some(Embed::parse("metrics").unwrap()));
+    harness.run_steps(2);
+    assert!(titles(&harness).is_empty());
+    harness.get_by_label("L2 + adaptive fuzzy (per joint)");
+
+    harness.state_mut().set_embed(None);
+    harness.run_steps(2);
+    assert_eq!(titles(&harness).len(), 5);
+    harness.get_by_label("Pin");
+}
+
+#[test]
+fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
+    let mut harness = harness();
+    harness.state_mut().playing = false;
+    harness.run_steps(2);
+    let view = harness.state().arm_view().rect.unwrap();
+    let at = view.center();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    // A pinch, as egui reports a two-finger gesture (and ctrl + wheel).
+    harness.event(egui::Event::Zoom(2.0));
+    harness.run_steps(1);
+    assert!((harness.state().arm_view().zoom - 2.0).abs() < 1e-9);
+    // One finger (or the mouse) drags the view.
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.run_steps(1);
+    for k in 1..=10 {
+        harness.hover_at(at + egui::vec2(6.0 * k as f32, 0.0));
+        harness.run_steps(1);
+    }
+    harness.event(egui::Event::PointerButton {
+        pos: at + egui::vec2(60.0, 0.0),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.run_steps(1);
+    let centre = harness.state().arm_view().centre;
+    assert!(centre[0] < -1e-3 && centre[1].abs() < 1e-9, "{centre:?}");
+}

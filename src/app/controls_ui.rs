@@ -11,7 +11,9 @@ use eframe::egui;
 /// Play/pause, step, reset, speed, run to the end.
 pub fn transport_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let label = if app.playing { "Pause" } else { "Play" };
-    if ui.button(label).on_hover_text("Space").clicked() {
+    let play = ui.button(label).on_hover_text("Space");
+    app.play_rect = Some(play.rect);
+    if play.clicked() {
         app.playing = !app.playing;
     }
     if ui

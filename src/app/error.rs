@@ -32,6 +32,9 @@ pub enum AppError {
     /// runs are unchanged.
     #[error("no fork: {0}")]
     Fork(crate::session::ForkError),
+    /// An `#embed=` list named an unknown view; the whole app is shown.
+    #[error("{0}; the whole app is shown")]
+    Embed(super::embed::EmbedError),
     /// A sweep map's cell could not be loaded; the runs are unchanged.
     #[error("the map's setting was not loaded: {0}")]
     Sweep(String),

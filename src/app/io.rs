@@ -325,49 +325,68 @@ fn fragment_field(name: &str) -> Option<String> {
 /// A link to this page with the configuration and the pinned designs in its fragment (web);
 /// natively, the same fragment alone, for a page to be opened with.
 pub fn link_with_designs(app: &FuzzyArmApp) -> String {
-    let encode = |text: &str| -> String {
-        #[cfg(target_arch = "wasm32")]
-        {
-            String::from(js_sys::encode_uri_component(text))
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            // The characters encodeURIComponent leaves as they are.
-            text.bytes()
-                .map(|b| match b {
-                    b'A'..=b'Z'
-                    | b'a'..=b'z'
-                    | b'0'..=b'9'
-                    | b'-'
-                    | b'_'
-                    | b'.'
-                    | b'!'
-                    | b'~'
-                    | b'*'
-                    | b'\''
-                    | b'('
-                    | b')' => (b as char).to_string(),
-                    _ => format!("%{b:02X}"),
-                })
-                .collect()
-        }
-    };
     let config = serde_json::to_string(app.config()).unwrap_or_default();
     let fragment = format!(
         "#config={}&designs={}",
-        encode(&config),
-        encode(&app.designs.to_storage())
+        uri_component(&config),
+        uri_component(&app.designs.to_storage())
     );
+    format!("{}{fragment}", page_address())
+}
+
+/// A link to the whole app (no `#embed=`) on the current configuration; None natively, where
+/// there is no page to link to.
+pub fn full_app_link(app: &FuzzyArmApp) -> Option<String> {
+    let config = serde_json::to_string(app.config()).ok()?;
+    cfg!(target_arch = "wasm32")
+        .then(|| format!("{}#config={}", page_address(), uri_component(&config)))
+}
+
+/// `&embed=arm,error` (or `#embed=...`) from the page URL (web only).
+pub fn embed_from_url() -> Option<String> {
+    fragment_field("embed")
+}
+
+/// The page's address without its fragment (empty natively).
+fn page_address() -> String {
     #[cfg(target_arch = "wasm32")]
     {
-        let page = web_sys::window()
+        web_sys::window()
             .and_then(|w| w.location().href().ok())
             .map(|href| href.split('#').next().unwrap_or_default().to_string())
-            .unwrap_or_default();
-        format!("{page}{fragment}")
+            .unwrap_or_default()
     }
     #[cfg(not(target_arch = "wasm32"))]
-    fragment
+    String::new()
+}
+
+/// `text` encoded as a URI component (encodeURIComponent).
+fn uri_component(text: &str) -> String {
+    #[cfg(target_arch = "wasm32")]
+    {
+        String::from(js_sys::encode_uri_component(text))
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        // The characters encodeURIComponent leaves as they are.
+        text.bytes()
+            .map(|b| match b {
+                b'A'..=b'Z'
+                | b'a'..=b'z'
+                | b'0'..=b'9'
+                | b'-'
+                | b'_'
+                | b'.'
+                | b'!'
+                | b'~'
+                | b'*'
+                | b'\''
+                | b'('
+                | b')' => (b as char).to_string(),
+                _ => format!("%{b:02X}"),
+            })
+            .collect()
+    }
 }
 
 /// On the web: keeps the configuration in the URL fragment, and publishes the state on the
@@ -386,10 +405,11 @@ pub fn publish_to_page(app: &mut FuzzyArmApp) {
         };
         let compact = serde_json::to_string(app.config()).unwrap_or_default();
         if compact != app.io.published_config {
-            let fragment = format!(
-                "#config={}",
-                String::from(js_sys::encode_uri_component(&compact))
-            );
+            // An embedded page stays embedded on reload.
+            let embed = app
+                .embed()
+                .map_or(String::new(), |embed| format!("embed={embed}&"));
+            let fragment = format!("#{embed}config={}", uri_component(&compact));
             let replaced = web_sys::window()
                 .and_then(|w| w.history().ok())
                 .map(|history| {
@@ -467,6 +487,13 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
         "real_time_factor": app.clock.real_time_factor,
         "c_slider": slider,
         "plots": plots,
+        "embed": app.embed().map(ToString::to_string),
+        "play_button": app.play_rect.map(rect),
+        "arm_view": {
+            "rect": app.arm_view().rect.map(rect),
+            "zoom": app.arm_view().zoom,
+            "centre": app.arm_view().centre,
+        },
         "sweep": app.sweep.task.as_ref().map(|task| serde_json::json!({
             "running": task.running(),
             "cancelled": task.cancelled,

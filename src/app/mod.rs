@@ -6,6 +6,7 @@ mod arm_scene;
 pub mod background;
 mod controls_ui;
 pub mod designs;
+pub mod embed;
 pub mod error;
 pub mod io;
 mod metrics_ui;
@@ -112,10 +113,14 @@ pub struct FuzzyArmApp {
     /// The workbench: a sweep map and an auto-tune, each in its window.
     pub sweep: sweep_ui::SweepPanel,
     pub tune: tune_ui::TunePanel,
+    /// Only these views, under a minimal transport bar (`#embed=`); None: the whole app.
+    embed: Option<embed::Embed>,
     arm_view: ArmView,
     io: io::Io,
     /// Rectangle of the c slider, published to the web page for the browser test.
     pub c_slider_rect: Option<egui::Rect>,
+    /// Rectangle of the Play/Pause button, likewise.
+    pub play_rect: Option<egui::Rect>,
     frame_started: Option<Instant>,
     last_input_time: Option<f64>,
 }
@@ -138,9 +143,11 @@ impl FuzzyArmApp {
             designs: designs::Designs::default(),
             sweep: sweep_ui::SweepPanel::default(),
             tune: tune_ui::TunePanel::default(),
+            embed: None,
             arm_view: ArmView::default(),
             io: io::Io::default(),
             c_slider_rect: None,
+            play_rect: None,
             frame_started: None,
             last_input_time: None,
         })
@@ -210,6 +217,11 @@ impl FuzzyArmApp {
                 )));
             }
         }
+        match io::embed_from_url().map(|text| embed::Embed::parse(&text)) {
+            Some(Ok(embed)) => app.set_embed(Some(embed)),
+            Some(Err(error)) => notice = Some(Notice::Error(AppError::Embed(error))),
+            None => {}
+        }
         app.notice = notice;
         app.arm_view.gpu = cc.wgpu_render_state.is_some();
         // A renderer without a GPU (SwiftShader in a browser, llvmpipe or lavapipe) draws
@@ -218,6 +230,24 @@ impl FuzzyArmApp {
             render_state.adapter.get_info().device_type != eframe::wgpu::DeviceType::Cpu
         });
         app
+    }
+
+    /// Shows only `embed`'s views under a minimal transport bar, or the whole app (None).
+    pub fn set_embed(&mut self, embed: Option<embed::Embed>) {
+        self.plots.shown = embed
+            .as_ref()
+            .map_or([true; plots_ui::PLOT_COUNT], embed::Embed::plots);
+        self.plots.controls = embed.is_none();
+        self.embed = embed;
+    }
+
+    /// The arm view's zoom and pan.
+    pub fn arm_view(&self) -> &ArmView {
+        &self.arm_view
+    }
+
+    pub fn embed(&self) -> Option<&embed::Embed> {
+        self.embed.as_ref()
     }
 
     pub fn session(&self) -> &Session {
@@ -413,6 +443,31 @@ impl FuzzyArmApp {
         }
     }
 
+    /// The embedded page's bar: play, reset, the time, and the way to the whole app.
+    fn embed_bar_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let label = if self.playing { "Pause" } else { "Play" };
+            let play = ui.button(label).on_hover_text("Space");
+            self.play_rect = Some(play.rect);
+            if play.clicked() {
+                self.playing = !self.playing;
+            }
+            if ui.button("Reset").on_hover_text("back to t = 0").clicked() {
+                self.reset();
+            }
+            ui.label(format!("t = {:.2} s", self.session.time()));
+            if let Some(link) = io::full_app_link(self) {
+                ui.hyperlink_to("fuzzyarm", link)
+                    .on_hover_text("the whole app on this configuration");
+            } else {
+                ui.weak("fuzzyarm");
+            }
+        });
+        if let Some(Notice::Error(error)) = &self.notice {
+            ui.colored_label(ui.visuals().error_fg_color, error.to_string());
+        }
+    }
+
     fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.heading("fuzzyarm");
@@ -510,7 +565,19 @@ impl eframe::App for FuzzyArmApp {
             ui.ctx()
                 .tessellation_options_mut(|o| o.feathering = self.plots.smooth);
         }
-        egui::Panel::top("top").show(ui, |ui| self.top_bar_ui(ui));
+        let embed = self.embed.clone();
+        let shows = |view| embed.as_ref().is_none_or(|e| e.shows(view));
+        let (arm, plots) = (
+            shows(embed::View::Arm),
+            embed.as_ref().is_none_or(embed::Embed::has_plots),
+        );
+        egui::Panel::top("top").show(ui, |ui| {
+            if embed.is_some() {
+                self.embed_bar_ui(ui);
+            } else {
+                self.top_bar_ui(ui);
+            }
+        });
         // Without smooth drawing the panels leave their fill to the clear colour, which is the
         // same colour: a filled panel is a textured fill of its whole area, which a software
         // renderer pays for per pixel.
@@ -524,29 +591,40 @@ impl eframe::App for FuzzyArmApp {
             }
         };
         let side_frame = unfilled(egui::Frame::side_top_panel(&style));
-        egui::Panel::left("controls")
-            .frame(side_frame)
-            .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(ui, self));
-            });
-        egui::Panel::bottom("metrics")
-            .frame(side_frame)
-            .resizable(true)
-            .default_size(220.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::both().show(ui, |ui| {
-                    metrics_ui::metrics_ui(
-                        ui,
-                        &self.session,
-                        self.designs
-                            .compared()
-                            .map(|d| (d.name.as_str(), &d.session)),
-                        smooth,
-                    )
+        if embed.is_none() {
+            egui::Panel::left("controls")
+                .frame(side_frame)
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(ui, self));
                 });
+        }
+        let metrics = |ui: &mut egui::Ui, session: &Session, designs: &designs::Designs| {
+            egui::ScrollArea::both().show(ui, |ui| {
+                metrics_ui::metrics_ui(
+                    ui,
+                    session,
+                    designs.compared().map(|d| (d.name.as_str(), &d.session)),
+                    smooth,
+                )
             });
+        };
+        // An embedded page of the metrics alone gives them the whole page.
+        let metrics_alone = !arm && !plots;
+        if !plots {
+            self.plots.drawn.clear();
+        }
+        if !arm {
+            self.arm_view.rect = None;
+        }
+        if shows(embed::View::Metrics) && !metrics_alone {
+            egui::Panel::bottom("metrics")
+                .frame(side_frame)
+                .resizable(true)
+                .default_size(220.0)
+                .show(ui, |ui| metrics(ui, &self.session, &self.designs));
+        }
         let central = unfilled(egui::Frame::central_panel(&style));
         let designs: Vec<(&str, &Session)> = self
             .designs
@@ -557,15 +635,28 @@ impl eframe::App for FuzzyArmApp {
             .collect();
         let mut fork_at = None;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
+            if metrics_alone {
+                metrics(ui, &self.session, &self.designs);
+                return;
+            }
             let height = ui.available_height();
             ui.horizontal_top(|ui| {
-                let side = (ui.available_width() * 0.38).min(height).max(120.0);
-                ui.allocate_ui(egui::vec2(side, height), |ui| {
-                    self.arm_view.ui(
-                        ui,
-                        &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
-                    );
-                });
+                if arm {
+                    let side = if plots {
+                        (ui.available_width() * 0.38).min(height).max(120.0)
+                    } else {
+                        ui.available_width()
+                    };
+                    ui.allocate_ui(egui::vec2(side, height), |ui| {
+                        self.arm_view.ui(
+                            ui,
+                            &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
+                        );
+                    });
+                }
+                if !plots {
+                    return;
+                }
                 let started = Instant::now();
                 let timeline = ui
                     .vertical(|ui| plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots))
@@ -582,8 +673,10 @@ impl eframe::App for FuzzyArmApp {
         if let Some(t) = fork_at {
             self.fork_at(t);
         }
-        sweep_ui::sweep_window(ui.ctx(), self);
-        tune_ui::tune_window(ui.ctx(), self);
+        if embed.is_none() {
+            sweep_ui::sweep_window(ui.ctx(), self);
+            tune_ui::tune_window(ui.ctx(), self);
+        }
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {
             self.profile.app.record(profile::ms(started.elapsed()));

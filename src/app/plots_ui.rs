@@ -35,6 +35,12 @@ pub struct PlotSettings {
     /// The scrubbed time, s (None: the live time). The plots draw a cursor there, the arm view
     /// shows that instant, and "Fork here" restarts every run from it.
     pub scrub: Option<f64>,
+    /// Which of the plots are drawn, in the column's order: position error, velocity error,
+    /// torque, disturbance, L2 bound (an embedded page shows some).
+    pub shown: [bool; PLOT_COUNT],
+    /// The window and joint controls above the plots and the timeline below them (off in an
+    /// embedded page, which keeps the legend).
+    pub controls: bool,
 }
 
 /// What the user asked of the timeline this frame.
@@ -55,13 +61,15 @@ impl Default for PlotSettings {
             y_pixels_per_unit: Vec::new(),
             smooth: true,
             scrub: None,
+            shown: [true; PLOT_COUNT],
+            controls: true,
         }
     }
 }
 
 /// Plots the central panel holds; each gets at least [`MIN_PLOT_HEIGHT`] points, and the column
 /// scrolls when the window is shorter than that.
-const PLOT_COUNT: f32 = 5.0;
+pub const PLOT_COUNT: usize = 5;
 const MIN_PLOT_HEIGHT: f32 = 70.0;
 /// Space of a plot's title line and the gap after it, points.
 const PLOT_TITLE_HEIGHT: f32 = 22.0;
@@ -339,55 +347,72 @@ pub fn plots_ui(
     let joints = session.config().dof();
     let width = ui.available_width();
     settings.drawn.clear();
+    if !settings.controls {
+        ui.horizontal_wrapped(|ui| {
+            for run in session.runs() {
+                ui.colored_label(controller_color(run.kind), run.kind.name());
+            }
+        });
+    }
     // Wrapped, so the row never widens the column past the window.
-    ui.horizontal_wrapped(|ui| {
-        let scrolling = matches!(settings.window, PlotWindow::Scrolling { .. });
-        if ui.selectable_label(scrolling, "scrolling").clicked() && !scrolling {
-            settings.window = PlotWindow::Scrolling { seconds: 5.0 };
-        }
-        if let PlotWindow::Scrolling { seconds } = &mut settings.window {
-            ui.add(
-                egui::Slider::new(seconds, 0.5..=20.0)
-                    .logarithmic(true)
-                    .suffix(" s")
-                    .text("window"),
-            );
-        }
-        if ui.selectable_label(!scrolling, "full history").clicked() {
-            settings.window = PlotWindow::FullHistory;
-        }
-        ui.separator();
-        for run in session.runs() {
-            ui.colored_label(controller_color(run.kind), run.kind.name());
-        }
-        ui.separator();
-        for (joint, shown) in settings.joints.iter_mut().enumerate().take(joints) {
-            let style = match joint {
-                0 => "solid",
-                1 => "dashed",
-                _ => "dotted",
-            };
-            ui.checkbox(shown, format!("joint {} ({style})", joint + 1));
-        }
-        ui.separator();
-        ui.checkbox(&mut settings.smooth, "smooth").on_hover_text(
+    if settings.controls {
+        ui.horizontal_wrapped(|ui| {
+            let scrolling = matches!(settings.window, PlotWindow::Scrolling { .. });
+            if ui.selectable_label(scrolling, "scrolling").clicked() && !scrolling {
+                settings.window = PlotWindow::Scrolling { seconds: 5.0 };
+            }
+            if let PlotWindow::Scrolling { seconds } = &mut settings.window {
+                ui.add(
+                    egui::Slider::new(seconds, 0.5..=20.0)
+                        .logarithmic(true)
+                        .suffix(" s")
+                        .text("window"),
+                );
+            }
+            if ui.selectable_label(!scrolling, "full history").clicked() {
+                settings.window = PlotWindow::FullHistory;
+            }
+            ui.separator();
+            for run in session.runs() {
+                ui.colored_label(controller_color(run.kind), run.kind.name());
+            }
+            ui.separator();
+            for (joint, shown) in settings.joints.iter_mut().enumerate().take(joints) {
+                let style = match joint {
+                    0 => "solid",
+                    1 => "dashed",
+                    _ => "dotted",
+                };
+                ui.checkbox(shown, format!("joint {} ({style})", joint + 1));
+            }
+            ui.separator();
+            ui.checkbox(&mut settings.smooth, "smooth").on_hover_text(
             "anti-aliased lines, filled panels and filled plot backgrounds. Off by default when \
              the page or the window has no GPU (a software renderer such as SwiftShader): there \
              they take most of each frame, and turning them off about triples the frame rate",
         );
-    });
+        });
+    }
     let (x0, x1) = x_range(session, settings.window);
-    let height = ((ui.available_height() - 8.0 - TIMELINE_HEIGHT) / PLOT_COUNT - PLOT_TITLE_HEIGHT)
-        .max(MIN_PLOT_HEIGHT);
+    let timeline = if settings.controls {
+        TIMELINE_HEIGHT
+    } else {
+        0.0
+    };
+    let count = settings.shown.iter().filter(|s| **s).count().max(1) as f32;
+    let height =
+        ((ui.available_height() - 8.0 - timeline) / count - PLOT_TITLE_HEIGHT).max(MIN_PLOT_HEIGHT);
     let before = settings.scrub;
     egui::ScrollArea::vertical()
         .auto_shrink([false, true])
-        .max_height((ui.available_height() - TIMELINE_HEIGHT).max(MIN_PLOT_HEIGHT))
+        .max_height((ui.available_height() - timeline).max(MIN_PLOT_HEIGHT))
         .show(ui, |ui| {
             ui.set_max_width(width);
             plot_column_ui(ui, session, designs, settings, (x0, x1), width, height);
         });
-    timeline_ui(ui, session, settings, width, &mut action);
+    if settings.controls {
+        timeline_ui(ui, session, settings, width, &mut action);
+    }
     action.scrubbed |= settings.scrub.is_some() && settings.scrub != before;
     action
 }
@@ -587,6 +612,7 @@ fn plot_column_ui(
         PlotPoints::from(points)
     };
     let identity = |v: f64| v;
+    let shown = settings.shown;
     let cursor = settings.scrub;
     let mut scrubbed_to = None;
     let drawn = &mut settings.drawn;
@@ -651,7 +677,7 @@ fn plot_column_ui(
             response.transform.dpos_dvalue_y().abs() * pixels_per_point,
         ));
     };
-    for quantity in QUANTITIES {
+    for (_, quantity) in QUANTITIES.iter().enumerate().filter(|(i, _)| shown[*i]) {
         let y_scale = y_pixels_per_unit(quantity.title);
         plot(
             ui,
@@ -680,49 +706,52 @@ fn plot_column_ui(
         );
     }
     let y_scale = y_pixels_per_unit("disturbance");
-    plot(
-        ui,
-        "disturbance",
-        "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
-        false,
-        &mut |plot_ui| {
-            for trace in traces.iter().filter(|t| t.run.kind.has_observer()) {
-                for joint in (0..joints).filter(|&j| settings.joints[j]) {
-                    let (name, color) = (trace.run.kind.name(), trace.color());
-                    let suffix = &trace.suffix;
-                    plot_ui.line(
-                        series_line(
-                            format!("{name} d j{}{suffix}", joint + 1),
-                            series(
-                                trace,
-                                Signal::Joint(JointSignal::Disturbance, joint),
-                                identity,
-                                y_scale,
-                            ),
-                        )
-                        .color(color.gamma_multiply(0.35))
-                        .width(3.0)
-                        .style(joint_style(joint)),
-                    );
-                    plot_ui.line(
-                        series_line(
-                            format!("{name} d_hat j{}{suffix}", joint + 1),
-                            series(
-                                trace,
-                                Signal::Joint(JointSignal::Estimate, joint),
-                                identity,
-                                y_scale,
-                            ),
-                        )
-                        .color(color)
-                        .style(joint_style(joint)),
-                    );
+    if shown[3] {
+        plot(
+            ui,
+            "disturbance",
+            "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
+            false,
+            &mut |plot_ui| {
+                for trace in traces.iter().filter(|t| t.run.kind.has_observer()) {
+                    for joint in (0..joints).filter(|&j| settings.joints[j]) {
+                        let (name, color) = (trace.run.kind.name(), trace.color());
+                        let suffix = &trace.suffix;
+                        plot_ui.line(
+                            series_line(
+                                format!("{name} d j{}{suffix}", joint + 1),
+                                series(
+                                    trace,
+                                    Signal::Joint(JointSignal::Disturbance, joint),
+                                    identity,
+                                    y_scale,
+                                ),
+                            )
+                            .color(color.gamma_multiply(0.35))
+                            .width(3.0)
+                            .style(joint_style(joint)),
+                        );
+                        plot_ui.line(
+                            series_line(
+                                format!("{name} d_hat j{}{suffix}", joint + 1),
+                                series(
+                                    trace,
+                                    Signal::Joint(JointSignal::Estimate, joint),
+                                    identity,
+                                    y_scale,
+                                ),
+                            )
+                            .color(color)
+                            .style(joint_style(joint)),
+                        );
+                    }
                 }
-            }
-        },
-    );
+            },
+        );
+    }
     let y_scale = y_pixels_per_unit("L2 bound");
-    plot(
+    if shown[4] {
+        plot(
         ui,
         "L2 bound",
         "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0) (dashed), log scale".into(),
@@ -758,6 +787,7 @@ fn plot_column_ui(
             }
         },
     );
+    }
     if let Some(t) = scrubbed_to {
         settings.scrub = Some(t);
     }

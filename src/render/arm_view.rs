@@ -1,6 +1,7 @@
 //! The arm view: planar arms, a ghost pose and end-effector trails, drawn by a custom wgpu
 //! pipeline (capsule impostors, `arm.wgsl`) through egui_wgpu's `CallbackTrait`, as in egui's
-//! `custom3d_wgpu` demo. Mouse: drag to pan, scroll to zoom, double-click to reset. Without a
+//! `custom3d_wgpu` demo. Mouse or touch: drag to pan, scroll or pinch to zoom, double-click or
+//! double-tap to reset. Without a
 //! wgpu renderer (a test harness with no GPU) the same scene is drawn with egui's painter.
 //!
 //! It draws an [`ArmScene`] of plain values and knows nothing of simulations or of the app,
@@ -228,6 +229,8 @@ pub struct ArmView {
     pub zoom: f64,
     /// Whether a wgpu renderer registered the pipeline.
     pub gpu: bool,
+    /// Where the view was drawn last frame (published to the web page for tests).
+    pub rect: Option<egui::Rect>,
 }
 
 impl Default for ArmView {
@@ -236,6 +239,7 @@ impl Default for ArmView {
             centre: [0.0, 0.0],
             zoom: 1.0,
             gpu: false,
+            rect: None,
         }
     }
 }
@@ -408,11 +412,14 @@ impl ArmView {
             self.centre[1] += delta.y as f64 / ppm;
         }
         if response.hovered() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y) as f64;
-            if scroll != 0.0 {
-                self.zoom = (self.zoom * (scroll * 0.003).exp()).clamp(0.2, 20.0);
+            // A wheel, or a pinch on a touch screen (egui's zoom delta; also ctrl + wheel).
+            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = (f64::from(scroll) * 0.003).exp() * f64::from(pinch);
+            if factor != 1.0 {
+                self.zoom = (self.zoom * factor).clamp(0.2, 20.0);
             }
         }
+        self.rect = Some(rect);
         if response.double_clicked() {
             self.zoom = 1.0;
             self.centre = [0.0, 0.0];

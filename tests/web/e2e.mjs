@@ -5,7 +5,9 @@
 // link with values beyond the sliders' ranges is not rewritten; and that the plots lie inside the
 // canvas at 1280x720, 1400x900 and 1920x1080; and that the simulation keeps real time (1x with
 // all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone); and that a
-// 20 x 20 sweep map finishes in the page while the live runs keep real time and a drag applies.
+// 20 x 20 sweep map finishes in the page while the live runs keep real time and a drag applies;
+// and that the build works from a subpath (/courses/control/fuzzyarm/) as an embedded page
+// (#embed=arm,error at 800x450).
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
 import { measure, realTimeCases } from "./realtime.mjs";
@@ -57,6 +59,33 @@ function pictureStats(buffer) {
   }
   const mean = sum / n;
   return { colours: colours.size, spread: Math.sqrt(Math.max(sumSq / n - mean * mean, 0)) };
+}
+
+async function embeddedUnderASubpath(browser) {
+  const site = await serveDist(dist, "/courses/control/fuzzyarm/");
+  try {
+    const page = await browser.newPage({ viewport: { width: 800, height: 450 } });
+    watch(page, "embedded under a subpath");
+    await page.goto(site.base + "index.html#embed=arm,error");
+    await waitFor("the embedded page to start", async () => (await simTime(page)) > 0.5, 60_000);
+    await sleep(800);
+    const s = await status(page);
+    const picture = pictureStats(await page.screenshot({ path: path.join(shots, "embed-800x450.png") }));
+    check(picture.colours > 100, `the embedded page looks blank: ${JSON.stringify(picture)}`);
+    check(s.embed === "arm,error", `the page is not embedded: ${s.embed}`);
+    check(s.plots?.length === 1 && s.plots[0].title === "position error e",
+          `the embedded page draws ${JSON.stringify(s.plots?.map((p) => p.title))}`);
+    const [x, y, w, h] = s.plots?.[0]?.rect ?? [0, 0, 0, 0];
+    check(x >= 0 && y >= 0 && x + w <= 800.5 && y + h <= 450.5 && w > 300 && h > 250,
+          `the embedded error plot at ${JSON.stringify([x, y, w, h])} does not fill the frame`);
+    // It stays embedded in its own fragment, which carries the configuration too.
+    const hash = await page.evaluate(() => window.location.hash);
+    check(hash.startsWith("#embed=arm,error&config="), `the fragment lost the embed: ${hash.slice(0, 40)}`);
+    await page.close();
+    return { plots: s.plots.map((p) => p.title), colours: picture.colours, sim_seconds: +s.t.toFixed(2) };
+  } finally {
+    site.close();
+  }
 }
 
 async function sweepInThePage(browser) {
@@ -269,6 +298,10 @@ try {
   // page answers a drag. A frame is the ordinary one (about 150 ms here with the window open)
   // plus the 80 ms slice, so about 4 frames/s; the bound of 2 allows a machine 2x slower.
   results.sweep = await sweepInThePage(browser);
+
+  // Embedded in a course page: the same dist/ served under a subpath, opened with only the
+  // arm and the error plot at an iframe's 800x450.
+  results.embed = await embeddedUnderASubpath(browser);
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {

@@ -6,12 +6,15 @@ import path from "node:path";
 
 const types = { ".html": "text/html", ".js": "text/javascript", ".wasm": "application/wasm", ".png": "image/png", ".json": "application/json", ".css": "text/css", ".ico": "image/x-icon" };
 
-/// Serves `dist` on a free port; resolves to { base, close } with `base` ending in "/".
-export async function serveDist(dist) {
+/// Serves `dist` on a free port under `prefix` (a course site's subpath, "/" for the root);
+/// anything outside the prefix is 404, so a page that asks for its files by absolute path
+/// fails. Resolves to { base, close } with `base` the page's directory, ending in "/".
+export async function serveDist(dist, prefix = "/") {
   const root = path.resolve(dist);
   const server = http.createServer((req, res) => {
     const url = new URL(req.url, "http://127.0.0.1");
-    let file = path.join(root, decodeURIComponent(url.pathname));
+    if (!url.pathname.startsWith(prefix)) { res.writeHead(404).end("not found"); return; }
+    let file = path.join(root, decodeURIComponent(url.pathname.slice(prefix.length - 1)));
     if (!file.startsWith(root)) { res.writeHead(403).end(); return; }
     if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, "index.html");
     if (!fs.existsSync(file)) { res.writeHead(404).end("not found"); return; }
@@ -19,7 +22,7 @@ export async function serveDist(dist) {
     fs.createReadStream(file).pipe(res);
   });
   await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
-  return { base: `http://127.0.0.1:${server.address().port}/`, close: () => server.close() };
+  return { base: `http://127.0.0.1:${server.address().port}${prefix}`, close: () => server.close() };
 }
 
 export function launchChromium(chromium) {
