@@ -715,8 +715,12 @@ mod tests {
         let c = Parameter::new("control.c", Some("5..200")).unwrap();
         assert_eq!((c.low, c.high, c.log), (5.0, 200.0, true));
         assert!(Parameter::new("control.c", Some("200..5")).is_err());
-        assert!(Parameter::new("plant.mass_scale", None).is_err());
-        let custom = Parameter::new("plant.mass_scale", Some("0.5..2")).unwrap();
+        // A field without a default range needs one, and is linear unless it spans decades.
+        assert!(Parameter::new("plant.payload_mass", None).is_err());
+        let custom = Parameter::new("plant.payload_mass", Some("0.5..2")).unwrap();
         assert!(!custom.log);
+        assert!(Parameter::new("plant.payload_mass", Some("0.1..20")).unwrap().log);
+        // A default's scale holds for a given range too.
+        assert!(Parameter::new("plant.mass_scale", Some("0.8..1.2")).unwrap().log);
     }
 }
