@@ -7,7 +7,8 @@
 // all five controllers at 1400x900 and 1920x1080, 10x with the proposed law alone); and that a
 // 20 x 20 sweep map finishes in the page while the live runs keep real time and a drag applies;
 // and that the build works from a subpath (/courses/control/fuzzyarm/) as an embedded page
-// (#embed=arm,error at 800x450).
+// (#embed=arm,error at 800x450); and that a tablet (mobile emulation, touch, 1024x768) can
+// tap the transport, drag a slider, and pinch and pan the arm view.
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
 import { measure, realTimeCases } from "./realtime.mjs";
@@ -25,8 +26,14 @@ const problems = [];
 const results = {};
 const browser = await launchChromium(chromium);
 
+/// Chrome's intervention on eframe's document-level touchmove listener, whose preventDefault it
+/// ignores (document touch listeners are passive by default). The page sets `touch-action:
+/// none`, so there is no default action to prevent; the message is eframe's, not a failure.
+const PASSIVE_TOUCHMOVE = /^Unable to preventDefault inside passive event listener due to target being treated as passive/;
+
 function watch(page, label) {
   page.on("console", (m) => {
+    if (m.type() === "error" && PASSIVE_TOUCHMOVE.test(m.text())) { results.passive_touchmove_notes = (results.passive_touchmove_notes ?? 0) + 1; return; }
     if (m.type() === "error") problems.push(`${label} console error: ${m.text()}`);
     if (/panicked/i.test(m.text())) problems.push(`${label} panic: ${m.text()}`);
   });
@@ -86,6 +93,56 @@ async function embeddedUnderASubpath(browser) {
   } finally {
     site.close();
   }
+}
+
+async function onATablet(browser) {
+  const context = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  watch(page, "tablet");
+  await page.goto(base + "index.html");
+  await waitFor("the tablet page to start", async () => (await simTime(page)) > 0.5, 60_000);
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", {
+    type, touchPoints: points.map(([x, y], id) => ({ x, y, id })),
+  });
+  /// Fingers from `from` to `to` (one [x, y] per finger) in `steps` moves.
+  async function gesture(from, to, steps = 8) {
+    await touch("touchStart", from);
+    for (let k = 1; k <= steps; k++) {
+      await touch("touchMove", from.map(([x, y], i) => [x + (to[i][0] - x) * k / steps, y + (to[i][1] - y) * k / steps]));
+      await sleep(40);
+    }
+    await touch("touchEnd", []);
+    await sleep(300);
+  }
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  let s = await status(page);
+  await page.touchscreen.tap(...centre(s.play_button));
+  await waitFor("a tap to pause", async () => (await status(page)).playing === false, 3_000).catch(() => {});
+  const paused = (await status(page)).playing === false;
+  check(paused, "a tap on Pause did not pause");
+  await page.touchscreen.tap(...centre((await status(page)).play_button));
+  await waitFor("a tap to play", async () => (await status(page)).playing === true, 3_000).catch(() => {});
+  check((await status(page)).playing === true, "a tap on Play did not play");
+
+  const [x, y, w, h] = s.c_slider;
+  const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+  await gesture([[railX(20), y + h / 2]], [[railX(60), y + h / 2]]);
+  const c = (await status(page)).c;
+  check(c > 40, `a finger drag on the c slider did not change c: ${c}`);
+
+  const view = (await status(page)).arm_view;
+  const [cx, cy] = centre(view.rect);
+  await gesture([[cx - 30, cy], [cx + 30, cy]], [[cx - 100, cy], [cx + 100, cy]]);
+  const zoomed = (await status(page)).arm_view;
+  check(zoomed.zoom > 1.5, `a pinch did not zoom the arm view: ${zoomed.zoom}`);
+  await gesture([[cx, cy]], [[cx + 80, cy + 40]]);
+  const panned = (await status(page)).arm_view;
+  check(panned.centre[0] < zoomed.centre[0] && panned.centre[1] > zoomed.centre[1],
+        `a finger drag did not pan the arm view: ${JSON.stringify(zoomed.centre)} -> ${JSON.stringify(panned.centre)}`);
+  await page.screenshot({ path: path.join(shots, "touch-1024x768.png") });
+  await context.close();
+  return { paused, c, zoom: +zoomed.zoom.toFixed(3), centre: panned.centre.map((v) => +v.toFixed(4)) };
 }
 
 async function sweepInThePage(browser) {
@@ -302,6 +359,10 @@ try {
   // Embedded in a course page: the same dist/ served under a subpath, opened with only the
   // arm and the error plot at an iframe's 800x450.
   results.embed = await embeddedUnderASubpath(browser);
+
+  // A tablet: Chromium's mobile emulation with touch events at 1024x768. A tap on the
+  // transport, a finger drag on a slider, a pinch and a one-finger drag in the arm view.
+  results.touch = await onATablet(browser);
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {
