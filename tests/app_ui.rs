@@ -654,6 +654,29 @@ fn run_until(
     harness.run_steps(1);
 }
 
+/// The live configuration with a horizon of `horizon` s (the debug build's runs are slow),
+/// applied; returns it.
+fn shorten(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64) -> fuzzyarm::Config {
+    let short = harness
+        .state()
+        .config()
+        .with_override(&format!("simulation.horizon={horizon}"))
+        .unwrap();
+    harness.state_mut().apply_config(short.clone());
+    short
+}
+
+/// Opens the sweep window on a short horizon with `cells` (columns, rows) of max|e|.
+fn open_sweep(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, cells: (usize, usize)) {
+    shorten(harness, horizon);
+    harness.get_by_label("Sweep map").click();
+    harness.run_steps(2);
+    let sweep = &mut harness.state_mut().sweep;
+    (sweep.x_cells, sweep.y_cells) = cells;
+    sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
+    harness.run_steps(1);
+}
+
 /// A click at a point of the window.
 fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
     harness.hover_at(at);
@@ -673,21 +696,7 @@ fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
 fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell() {
     let mut harness = harness();
     harness.state_mut().playing = false;
-    // A short horizon: the debug build's runs are slow.
-    let short = harness
-        .state()
-        .config()
-        .with_override("simulation.horizon=0.3")
-        .unwrap();
-    harness.state_mut().apply_config(short);
-    harness.get_by_label("Sweep map").click();
-    harness.run_steps(2);
-    {
-        let sweep = &mut harness.state_mut().sweep;
-        (sweep.x_cells, sweep.y_cells) = (3, 2);
-        sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
-    }
-    harness.run_steps(1);
+    open_sweep(&mut harness, 0.3, (3, 2));
     harness.get_by_label("6 runs of 0.3 s");
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 120.0, |app| {
@@ -752,12 +761,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
 fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_start() {
     let mut harness = harness();
     harness.state_mut().playing = false;
-    let short = harness
-        .state()
-        .config()
-        .with_override("simulation.horizon=0.3")
-        .unwrap();
-    harness.state_mut().apply_config(short.clone());
+    let short = shorten(&mut harness, 0.3);
     harness.get_by_label("Auto-tune").click();
     harness.run_steps(2);
     {
@@ -798,20 +802,7 @@ fn snapshot_of_a_sweep_map() {
         return;
     };
     harness.state_mut().plots.smooth = true;
-    let short = harness
-        .state()
-        .config()
-        .with_override("simulation.horizon=0.4")
-        .unwrap();
-    harness.state_mut().apply_config(short);
-    harness.get_by_label("Sweep map").click();
-    harness.run_steps(2);
-    {
-        let sweep = &mut harness.state_mut().sweep;
-        (sweep.x_cells, sweep.y_cells) = (8, 8);
-        sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
-    }
-    harness.run_steps(1);
+    open_sweep(&mut harness, 0.4, (8, 8));
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 300.0, |app| {
         app.sweep.task.as_ref().is_some_and(|t| !t.running())
