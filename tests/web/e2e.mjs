@@ -26,14 +26,8 @@ const problems = [];
 const results = {};
 const browser = await launchChromium(chromium);
 
-/// Chrome's intervention on eframe's document-level touchmove listener, whose preventDefault it
-/// ignores (document touch listeners are passive by default). The page sets `touch-action:
-/// none`, so there is no default action to prevent; the message is eframe's, not a failure.
-const PASSIVE_TOUCHMOVE = /^Unable to preventDefault inside passive event listener due to target being treated as passive/;
-
 function watch(page, label) {
   page.on("console", (m) => {
-    if (m.type() === "error" && PASSIVE_TOUCHMOVE.test(m.text())) { results.passive_touchmove_notes = (results.passive_touchmove_notes ?? 0) + 1; return; }
     if (m.type() === "error") problems.push(`${label} console error: ${m.text()}`);
     if (/panicked/i.test(m.text())) problems.push(`${label} panic: ${m.text()}`);
   });

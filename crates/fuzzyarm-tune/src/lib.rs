@@ -719,8 +719,16 @@ mod tests {
         assert!(Parameter::new("plant.payload_mass", None).is_err());
         let custom = Parameter::new("plant.payload_mass", Some("0.5..2")).unwrap();
         assert!(!custom.log);
-        assert!(Parameter::new("plant.payload_mass", Some("0.1..20")).unwrap().log);
+        assert!(
+            Parameter::new("plant.payload_mass", Some("0.1..20"))
+                .unwrap()
+                .log
+        );
         // A default's scale holds for a given range too.
-        assert!(Parameter::new("plant.mass_scale", Some("0.8..1.2")).unwrap().log);
+        assert!(
+            Parameter::new("plant.mass_scale", Some("0.8..1.2"))
+                .unwrap()
+                .log
+        );
     }
 }
