@@ -895,3 +895,76 @@ fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
     let centre = harness.state().arm_view().centre;
     assert!(centre[0] < -1e-3 && centre[1].abs() < 1e-9, "{centre:?}");
 }
+
+#[test]
+fn the_observer_window_shows_memberships_weights_and_d_hat_s_rules_live_and_scrubbed() {
+    let mut harness = harness();
+    harness.state_mut().playing = false;
+    harness.state_mut().step_exact(10_001);
+    harness.get_by_label("Inside the observer").click();
+    harness.run_steps(2);
+    let live = format!(
+        "live, t = {:.3} s; 25 rules per joint",
+        harness.state().session().time()
+    );
+    harness.get_by_label_contains(&live);
+    let splits = harness
+        .query_all_by_label_contains("d_hat = sum w_k phi_k =")
+        .count();
+    assert_eq!(splits, 2, "one split per joint");
+    // The split's sum is the observer's own: the weights against the activations.
+    let app = harness.state();
+    let run = app
+        .session()
+        .runs()
+        .iter()
+        .find(|r| r.kind == ControllerKind::Proposed)
+        .unwrap();
+    let observer = run.simulation.controller().observer().unwrap();
+    let phi = observer.joint_activations(0).unwrap();
+    let sum: f64 = observer
+        .joint_weights(0)
+        .iter()
+        .zip(&phi)
+        .map(|(w, p)| w * p)
+        .sum();
+    harness.get_by_label(&format!("d_hat = sum w_k phi_k = {sum:.3} N m"));
+    assert_eq!(harness.query_all_by_label_contains("rule (").count(), 6);
+
+    // Scrubbed: the snapshot's weights, and it says which.
+    harness.state_mut().plots.scrub = Some(0.6);
+    harness.run_steps(2);
+    let app = harness.state();
+    let (at, _) = app.session().runs()[3].controller_at(0.6).unwrap();
+    assert!(
+        at <= 0.6 && at > 0.6 - fuzzyarm::session::SNAPSHOT_SECONDS - 0.03,
+        "{at}"
+    );
+    harness.get_by_label_contains(&format!(
+        "at t = {at:.2} s, the snapshot at or before the scrubbed 0.600 s"
+    ));
+
+    // The conventional observer: a distribution, not a grid.
+    harness
+        .get_by_role_and_label(Role::Button, "L2 + conventional fuzzy")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(
+        harness
+            .query_all_by_label_contains("625 weights (m^(2n), over every joint's inputs)")
+            .count(),
+        2
+    );
+}
+
+#[test]
+fn snapshot_of_the_observer_window() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().plots.smooth = true;
+    harness.state_mut().step_exact(20_001);
+    harness.get_by_label("Inside the observer").click();
+    harness.run_steps(3);
+    snapshot_without_readout(&mut harness, "observer");
+}

@@ -10,6 +10,7 @@ pub mod embed;
 pub mod error;
 pub mod io;
 mod metrics_ui;
+pub mod observer_ui;
 pub mod plots_ui;
 pub mod profile;
 pub mod sweep_ui;
@@ -113,6 +114,8 @@ pub struct FuzzyArmApp {
     /// The workbench: a sweep map and an auto-tune, each in its window.
     pub sweep: sweep_ui::SweepPanel,
     pub tune: tune_ui::TunePanel,
+    /// The observer window: memberships, weights, d_hat's rules, V(t).
+    pub observer: observer_ui::ObserverPanel,
     /// Only these views, under a minimal transport bar (`#embed=`); None: the whole app.
     embed: Option<embed::Embed>,
     arm_view: ArmView,
@@ -143,6 +146,7 @@ impl FuzzyArmApp {
             designs: designs::Designs::default(),
             sweep: sweep_ui::SweepPanel::default(),
             tune: tune_ui::TunePanel::default(),
+            observer: observer_ui::ObserverPanel::default(),
             embed: None,
             arm_view: ArmView::default(),
             io: io::Io::default(),
@@ -486,6 +490,13 @@ impl FuzzyArmApp {
                     .on_hover_text("minimise a metric over chosen gains, under limits on others")
                     .rect,
             );
+            self.observer.toggle_rect = Some(
+                ui.toggle_value(&mut self.observer.open, "Inside the observer")
+                    .on_hover_text(
+                        "inside the fuzzy observer: memberships, weights, d_hat's strongest                          rules, V(t); follows the scrubbed time",
+                    )
+                    .rect,
+            );
             ui.separator();
             let summary = self.profile.summary();
             ui.label(format!(
@@ -676,6 +687,7 @@ impl eframe::App for FuzzyArmApp {
         if embed.is_none() {
             sweep_ui::sweep_window(ui.ctx(), self);
             tune_ui::tune_window(ui.ctx(), self);
+            observer_ui::observer_window(ui.ctx(), self);
         }
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {

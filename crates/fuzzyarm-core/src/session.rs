@@ -34,6 +34,18 @@ impl Run {
         }
     }
 
+    /// The controller at the last snapshot at or before simulated time `time`, with that
+    /// snapshot's time: a scrubbed time's observer weights, to within [`SNAPSHOT_SECONDS`].
+    pub fn controller_at(&self, time: f64) -> Option<(f64, &dyn crate::control::Controller)> {
+        let dt = self.simulation.config().simulation.dt;
+        let step = (time / dt + 1e-9).floor() as u64;
+        self.snapshots
+            .iter()
+            .rev()
+            .find(|s| s.step() <= step)
+            .map(|s| (s.step() as f64 * dt, s.controller()))
+    }
+
     fn new(kind: ControllerKind, simulation: Simulation) -> Self {
         let snapshots = vec![simulation.snapshot()];
         Self {

@@ -250,6 +250,10 @@ pub trait Controller: Send {
     fn adaptation_gain(&self) -> Option<f64> {
         None
     }
+    /// The law's fuzzy observer, to look into (None without one).
+    fn observer(&self) -> Option<&observer::FuzzyObserver> {
+        None
+    }
 }
 
 /// Builds the controller of `kind` on the nominal arm.

@@ -334,6 +334,8 @@ pub struct FuzzyObserver {
     stage_sum: Vec<f64>,
     /// Normalised memberships of every input, `2n x m`.
     memberships_buffer: [[f64; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+    /// Each joint's two inputs at the last evaluation (to show where they sit on the grids).
+    last_inputs: [[f64; 2]; MAX_JOINTS],
     /// Conventional: basis products of the leading `2n - 2` inputs.
     prefix: Vec<f64>,
     /// Basis products of a joint's two inputs (`m^2`).
@@ -384,6 +386,7 @@ impl FuzzyObserver {
             stage_slope: vec![0.0; joints * rules],
             stage_sum: vec![0.0; joints * rules],
             memberships_buffer: [[0.0; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+            last_inputs: [[0.0; 2]; MAX_JOINTS],
             prefix: vec![0.0; prefix_len],
             tail: [0.0; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
             basis,
@@ -428,6 +431,46 @@ impl FuzzyObserver {
         self.weights.iter().map(|w| w * w).sum::<f64>().sqrt()
     }
 
+    pub fn joints(&self) -> usize {
+        self.joints
+    }
+
+    /// Membership functions per input, m.
+    pub fn memberships(&self) -> usize {
+        self.memberships
+    }
+
+    /// The grids of a joint's two inputs (every joint shares them).
+    pub fn grids(&self) -> &[MembershipGrid; 2] {
+        &self.grids
+    }
+
+    /// Joint `i`'s weights, one per rule (per joint: rule `a * m + b` pairs the first input's
+    /// membership `a` with the second's `b`).
+    pub fn joint_weights(&self, i: usize) -> &[f64] {
+        &self.weights[i * self.rules..(i + 1) * self.rules]
+    }
+
+    /// Joint `i`'s two inputs at the last evaluation.
+    pub fn last_inputs(&self, i: usize) -> [f64; 2] {
+        self.last_inputs[i]
+    }
+
+    /// Joint `i`'s rule activations phi at its last inputs (Eq. 9), rule `a * m + b`, into
+    /// `out`; they sum to 1, and `d_hat_i = sum_k w_k phi_k` (Eq. 11). None for the
+    /// conventional observer, whose rules span every joint's inputs. Allocates (for display).
+    pub fn joint_activations(&self, i: usize) -> Option<Vec<f64>> {
+        if self.structure != Structure::PerJoint || i >= self.joints {
+            return None;
+        }
+        let m = self.memberships;
+        let [first, second] = self.last_inputs[i];
+        let (mut u, mut v) = ([0.0; MAX_MEMBERSHIPS], [0.0; MAX_MEMBERSHIPS]);
+        self.grids[0].normalized(first, &mut u);
+        self.grids[1].normalized(second, &mut v);
+        Some((0..m * m).map(|rule| u[rule / m] * v[rule % m]).collect())
+    }
+
     /// Computes `d_hat` from each joint's inputs `(first[i], second[i])` and sliding variable
     /// `s[i]`, advancing the weights as `update` says. Allocation-free on the fast path.
     pub fn estimate(
@@ -441,6 +484,9 @@ impl FuzzyObserver {
         let beta = self.beta;
         let pass_for = |s_i: f64| Pass::new(update, beta, s_i);
         let (n, m) = (self.joints, self.memberships);
+        for i in 0..n {
+            self.last_inputs[i] = [first[i], second[i]];
+        }
         if self.basis == BasisEvaluation::Reference {
             self.estimate_reference(first, second, s, update, out);
             return;

@@ -105,4 +105,8 @@ impl Controller for RobustL2 {
     fn adaptation_gain(&self) -> Option<f64> {
         self.observer.as_ref().map(FuzzyObserver::beta)
     }
+
+    fn observer(&self) -> Option<&FuzzyObserver> {
+        self.observer.as_ref()
+    }
 }

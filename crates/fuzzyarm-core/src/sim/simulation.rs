@@ -635,6 +635,11 @@ impl Snapshot {
     pub fn step(&self) -> u64 {
         self.state.step
     }
+
+    /// The controller as it was, its adapted weights included.
+    pub fn controller(&self) -> &dyn Controller {
+        self.controller.as_ref()
+    }
 }
 
 impl Simulation {
