@@ -854,6 +854,22 @@ fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
     assert!(titles(&harness).is_empty());
     harness.get_by_label("L2 + adaptive fuzzy (per joint)");
 
+    // The observer view: a panel beside the arm, or the whole page alone.
+    for views in ["arm,observer", "observer"] {
+        harness
+            .state_mut()
+            .set_embed(Some(Embed::parse(views).unwrap()));
+        harness.run_steps(2);
+        assert_eq!(
+            harness
+                .query_all_by_label_contains("d_hat = sum w_k phi_k")
+                .count(),
+            2,
+            "{views}"
+        );
+        assert!(titles(&harness).is_empty(), "{views}");
+    }
+
     harness.state_mut().set_embed(None);
     harness.run_steps(2);
     assert_eq!(titles(&harness).len(), 5);

@@ -496,8 +496,8 @@ fn tune_names_the_bad_argument() {
             "--limit peak_abs_tau=<850",
         ),
         (
-            vec!["--params", "plant.mass_scale", "--cost", "rms_e"],
-            "--range plant.mass_scale",
+            vec!["--params", "plant.payload_mass", "--cost", "rms_e"],
+            "--range plant.payload_mass",
         ),
         (
             vec![

@@ -13,10 +13,11 @@ pub enum View {
     Disturbance,
     Bound,
     Metrics,
+    Observer,
 }
 
 impl View {
-    pub const ALL: [View; 7] = [
+    pub const ALL: [View; 8] = [
         View::Arm,
         View::Error,
         View::Velocity,
@@ -24,6 +25,7 @@ impl View {
         View::Disturbance,
         View::Bound,
         View::Metrics,
+        View::Observer,
     ];
 
     /// The name in `#embed=`.
@@ -36,6 +38,7 @@ impl View {
             View::Disturbance => "disturbance",
             View::Bound => "bound",
             View::Metrics => "metrics",
+            View::Observer => "observer",
         }
     }
 
@@ -47,7 +50,7 @@ impl View {
             View::Torque => Some(2),
             View::Disturbance => Some(3),
             View::Bound => Some(4),
-            View::Arm | View::Metrics => None,
+            View::Arm | View::Metrics | View::Observer => None,
         }
     }
 }

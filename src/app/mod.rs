@@ -621,8 +621,21 @@ impl eframe::App for FuzzyArmApp {
                 )
             });
         };
+        // An embedded page's observer view: a panel at the right, or the page if alone.
+        let observer_view = embed
+            .as_ref()
+            .is_some_and(|e| e.shows(embed::View::Observer));
+        if observer_view && (arm || plots) {
+            egui::Panel::right("observer")
+                .frame(side_frame)
+                .resizable(true)
+                .default_size(600.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| observer_ui::observer_ui(ui, self));
+                });
+        }
         // An embedded page of the metrics alone gives them the whole page.
-        let metrics_alone = !arm && !plots;
+        let metrics_alone = !arm && !plots && !observer_view;
         if !plots {
             self.plots.drawn.clear();
         }
@@ -637,6 +650,11 @@ impl eframe::App for FuzzyArmApp {
                 .show(ui, |ui| metrics(ui, &self.session, &self.designs));
         }
         let central = unfilled(egui::Frame::central_panel(&style));
+        if observer_view && !arm && !plots {
+            egui::CentralPanel::default().frame(central).show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| observer_ui::observer_ui(ui, self));
+            });
+        }
         let designs: Vec<(&str, &Session)> = self
             .designs
             .list
@@ -645,42 +663,47 @@ impl eframe::App for FuzzyArmApp {
             .map(|d| (d.name.as_str(), &d.session))
             .collect();
         let mut fork_at = None;
-        egui::CentralPanel::default().frame(central).show(ui, |ui| {
-            if metrics_alone {
-                metrics(ui, &self.session, &self.designs);
-                return;
-            }
-            let height = ui.available_height();
-            ui.horizontal_top(|ui| {
-                if arm {
-                    let side = if plots {
-                        (ui.available_width() * 0.38).min(height).max(120.0)
-                    } else {
-                        ui.available_width()
-                    };
-                    ui.allocate_ui(egui::vec2(side, height), |ui| {
-                        self.arm_view.ui(
-                            ui,
-                            &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
-                        );
-                    });
-                }
-                if !plots {
+        let central_views = arm || plots || metrics_alone;
+        if central_views {
+            egui::CentralPanel::default().frame(central).show(ui, |ui| {
+                if metrics_alone {
+                    metrics(ui, &self.session, &self.designs);
                     return;
                 }
-                let started = Instant::now();
-                let timeline = ui
-                    .vertical(|ui| plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots))
-                    .inner;
-                if timeline.scrubbed {
-                    self.playing = false;
-                }
-                if let Some(t) = timeline.fork {
-                    fork_at = Some(t);
-                }
-                self.profile.plots.record(profile::ms(started.elapsed()));
+                let height = ui.available_height();
+                ui.horizontal_top(|ui| {
+                    if arm {
+                        let side = if plots {
+                            (ui.available_width() * 0.38).min(height).max(120.0)
+                        } else {
+                            ui.available_width()
+                        };
+                        ui.allocate_ui(egui::vec2(side, height), |ui| {
+                            self.arm_view.ui(
+                                ui,
+                                &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
+                            );
+                        });
+                    }
+                    if !plots {
+                        return;
+                    }
+                    let started = Instant::now();
+                    let timeline = ui
+                        .vertical(|ui| {
+                            plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots)
+                        })
+                        .inner;
+                    if timeline.scrubbed {
+                        self.playing = false;
+                    }
+                    if let Some(t) = timeline.fork {
+                        fork_at = Some(t);
+                    }
+                    self.profile.plots.record(profile::ms(started.elapsed()));
+                });
             });
-        });
+        }
         if let Some(t) = fork_at {
             self.fork_at(t);
         }

@@ -56,7 +56,8 @@ fn input_names(inputs: ObserverInputs) -> [&'static str; 2] {
     }
 }
 
-fn observer_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
+/// The window's contents (also an embedded page's observer view).
+pub fn observer_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let runs: Vec<&Run> = app
         .session
         .runs()
