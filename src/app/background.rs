@@ -25,6 +25,8 @@ pub struct SweepTask {
     /// Wall seconds the map took, once complete.
     pub seconds: Option<f64>,
     pub cancelled: bool,
+    /// Why the map stopped short, if it did.
+    pub failure: Option<String>,
     engine: SweepEngine,
 }
 
@@ -88,6 +90,7 @@ impl SweepTask {
             started: Instant::now(),
             seconds: None,
             cancelled: false,
+            failure: None,
             engine,
         }
     }
@@ -106,13 +109,26 @@ impl SweepTask {
     pub fn poll(&mut self, budget: f64) {
         match &mut self.engine {
             #[cfg(not(target_arch = "wasm32"))]
-            SweepEngine::Threads { cells, .. } => {
-                for (index, cell) in cells.try_iter() {
-                    if let Some(slot) = self.map.cells.get_mut(index) {
-                        *slot = Some(cell);
+            SweepEngine::Threads { cells, .. } => loop {
+                match cells.try_recv() {
+                    Ok((index, cell)) => {
+                        if let Some(slot) = self.map.cells.get_mut(index) {
+                            *slot = Some(cell);
+                        }
+                    }
+                    Err(mpsc::TryRecvError::Empty) => break,
+                    // Every thread is gone: the map is complete, or they stopped short of it.
+                    Err(mpsc::TryRecvError::Disconnected) => {
+                        if !self.map.complete() {
+                            self.failure = Some(
+                                "the sweep's threads stopped before the map was complete".into(),
+                            );
+                            self.engine = SweepEngine::Idle;
+                        }
+                        break;
                     }
                 }
-            }
+            },
             #[cfg(target_arch = "wasm32")]
             SweepEngine::Frames(job) => {
                 job.advance(&mut self.map, budget);
@@ -248,7 +264,19 @@ impl TuneTask {
         match &mut self.engine {
             #[cfg(not(target_arch = "wasm32"))]
             TuneEngine::Thread { reports, .. } => {
-                for report in reports.try_iter() {
+                loop {
+                    let report = match reports.try_recv() {
+                        Ok(report) => report,
+                        Err(mpsc::TryRecvError::Empty) => break,
+                        // The thread is gone without saying it finished.
+                        Err(mpsc::TryRecvError::Disconnected) => {
+                            if !finished {
+                                self.error = Some("the tuning stopped unexpectedly".into());
+                                finished = true;
+                            }
+                            break;
+                        }
+                    };
                     match report {
                         TuneReport::Started(start) => self.start = Some(*start),
                         TuneReport::Stepped(progress, best) => {

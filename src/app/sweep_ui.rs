@@ -263,6 +263,8 @@ fn sweep_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
         "computing"
     } else if task.cancelled {
         "cancelled"
+    } else if task.failure.is_some() {
+        "stopped"
     } else {
         "done"
     };
@@ -274,6 +276,9 @@ fn sweep_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             ))
             .desired_height(16.0),
     );
+    if let Some(failure) = &task.failure {
+        ui.colored_label(ui.visuals().error_fg_color, failure);
+    }
     let (clicked, grid) = map_ui(ui, &task.map, &task.base, panel.loaded);
     panel.map_rect = Some(grid);
     if let Some(index) = clicked {
