@@ -36,14 +36,18 @@ fn slider<'h>(
     harness.get_by_role_and_label(Role::Slider, label)
 }
 
-fn proposed_last_e(app: &FuzzyArmApp) -> f64 {
-    let run = app
-        .session()
+/// The live run of `kind`.
+fn run_of(app: &FuzzyArmApp, kind: ControllerKind) -> &fuzzyarm::session::Run {
+    app.session()
         .runs()
         .iter()
-        .find(|r| r.kind == ControllerKind::Proposed)
-        .unwrap();
-    run.simulation
+        .find(|r| r.kind == kind)
+        .unwrap()
+}
+
+fn proposed_last_e(app: &FuzzyArmApp) -> f64 {
+    run_of(app, ControllerKind::Proposed)
+        .simulation
         .recorder()
         .values(fuzzyarm::sim::Signal::Joint(
             fuzzyarm::sim::JointSignal::Error,
@@ -297,19 +301,9 @@ fn a_diverging_run_is_reported_and_the_app_goes_on() {
         .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
     harness.run_steps(60);
     let app = harness.state();
-    let l2 = app
-        .session()
-        .runs()
-        .iter()
-        .find(|r| r.kind == ControllerKind::L2)
-        .unwrap();
+    let l2 = run_of(app, ControllerKind::L2);
     assert!(l2.diverged().is_some());
-    let pd = app
-        .session()
-        .runs()
-        .iter()
-        .find(|r| r.kind == ControllerKind::Pd)
-        .unwrap();
+    let pd = run_of(app, ControllerKind::Pd);
     assert!(
         pd.diverged().is_none() && pd.simulation.time() > 0.9,
         "PD goes on"
@@ -930,12 +924,7 @@ fn the_observer_window_shows_memberships_weights_and_d_hat_s_rules_live_and_scru
     assert_eq!(splits, 2, "one split per joint");
     // The split's sum is the observer's own: the weights against the activations.
     let app = harness.state();
-    let run = app
-        .session()
-        .runs()
-        .iter()
-        .find(|r| r.kind == ControllerKind::Proposed)
-        .unwrap();
+    let run = run_of(app, ControllerKind::Proposed);
     let observer = run.simulation.controller().observer().unwrap();
     let phi = observer.joint_activations(0).unwrap();
     let sum: f64 = observer

@@ -388,11 +388,15 @@ fn limit_value(metrics: &Metrics, limit: &Limit) -> f64 {
     }
 }
 
-/// The configuration with the tuned parameters set to `values`.
-pub fn configure(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Config, String> {
+/// The configuration with `parameters` set to `values`.
+pub fn configure(
+    base: &Config,
+    parameters: &[Parameter],
+    values: &[f64],
+) -> Result<Config, String> {
     let document = serde_json::to_value(base).map_err(|e| e.to_string())?;
     let mut config = base.clone();
-    for (parameter, &value) in spec.parameters.iter().zip(values) {
+    for (parameter, &value) in parameters.iter().zip(values) {
         let value = parameter.quantised(value, base.simulation.dt);
         let pointer = format!("/{}", parameter.path.replace('.', "/"));
         let assignment = match document.pointer(&pointer) {
@@ -448,7 +452,7 @@ pub fn current_values(config: &Config, spec: &TuneSpec) -> Result<Vec<f64>, Tune
 
 /// Runs the configuration with the parameters at `values` and judges it.
 pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evaluation, String> {
-    let config = configure(base, spec, values)?;
+    let config = configure(base, &spec.parameters, values)?;
     let run = sim::run(&config, spec.controller).map_err(|e| e.to_string())?;
     let cost = if run.divergence.is_some() {
         f64::INFINITY

@@ -180,14 +180,8 @@ impl SweepSpec {
     /// Cell `index`'s configuration.
     pub fn config(&self, base: &Config, index: usize) -> Result<Config, String> {
         let (x, y) = self.values(base, index);
-        let tune = crate::TuneSpec {
-            controller: self.controller,
-            parameters: vec![self.x.parameter.clone(), self.y.parameter.clone()],
-            cost: String::new(),
-            limits: Vec::new(),
-            max_evaluations: 0,
-        };
-        let config = configure(base, &tune, &[x, y])?;
+        let parameters = [self.x.parameter.clone(), self.y.parameter.clone()];
+        let config = configure(base, &parameters, &[x, y])?;
         // Checked as the swept controller's document: the base may not list it, and some
         // checks are per controller (the conventional observer's rule count).
         let mut alone = config.clone();
