@@ -5,6 +5,7 @@ use clap::{Args, Parser, Subcommand};
 use fuzzyarm::claims::{self, ClaimResult, Verdict};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
+use fuzzyarm::lesson;
 use fuzzyarm::linalg::{ZERO_VECTOR, vector_from_slice};
 use fuzzyarm::model::arm::{self, ArmData, ArmModel};
 use fuzzyarm::presets;
@@ -72,6 +73,11 @@ pub enum Command {
     Preset {
         #[command(subcommand)]
         action: PresetAction,
+    },
+    /// List, show or check lessons, or print their JSON Schema.
+    Lesson {
+        #[command(subcommand)]
+        action: LessonAction,
     },
     /// Print the configuration's JSON Schema.
     Schema,
@@ -149,6 +155,19 @@ pub enum PresetAction {
     Show { name: String },
 }
 
+#[derive(Subcommand)]
+pub enum LessonAction {
+    /// The shipped lessons, each with its steps and goals.
+    List,
+    /// A shipped lesson's JSON.
+    Show { name: String },
+    /// Check a lesson file: every problem with its field path; on success, each step's
+    /// title and goal.
+    Check { file: PathBuf },
+    /// The lesson document's JSON Schema (assets/lesson.schema.json).
+    Schema,
+}
+
 /// Where a scenario comes from, and command-line overrides.
 #[derive(Args)]
 pub struct Scenario {
@@ -177,6 +196,49 @@ impl Scenario {
         }
         Ok(config)
     }
+}
+
+fn lesson(action: LessonAction) -> Result<()> {
+    let outline = |lesson: &fuzzyarm::lesson::Lesson| {
+        for (k, step) in lesson.steps.iter().enumerate() {
+            println!("  {}. {}", k + 1, step.title);
+            if let Some(goal) = &step.goal {
+                println!("     goal: {}", goal.all.join(" and "));
+            }
+        }
+    };
+    match action {
+        LessonAction::List => {
+            for name in lesson::names() {
+                let shipped = lesson::load(name)?;
+                println!("{name:16} {}", shipped.title);
+                outline(&shipped);
+            }
+        }
+        LessonAction::Show { name } => {
+            lesson::load(&name)?;
+            let (_, text) = lesson::SHIPPED
+                .iter()
+                .find(|(n, _)| *n == name)
+                .ok_or_else(|| anyhow!("no lesson named '{name}'"))?;
+            print!("{text}");
+        }
+        LessonAction::Check { file } => {
+            let text = std::fs::read_to_string(&file)
+                .with_context(|| format!("cannot read {}", file.display()))?;
+            let checked = fuzzyarm::lesson::Lesson::from_json(&text)
+                .map_err(|e| anyhow!("{}:\n{e}", file.display()))?;
+            println!(
+                "{}: valid, \"{}\", {} steps",
+                file.display(),
+                checked.title,
+                checked.steps.len()
+            );
+            outline(&checked);
+        }
+        LessonAction::Schema => print!("{}", lesson::json_schema()),
+    }
+    Ok(())
 }
 
 fn read_config(path: &Path) -> Result<Config> {
@@ -220,6 +282,7 @@ pub fn run(command: Command) -> Result<()> {
             }
             Ok(())
         }
+        Command::Lesson { action } => lesson(action),
         Command::Schema => {
             print!("{}", Config::json_schema());
             Ok(())
@@ -773,11 +836,7 @@ fn grid_values(config: &Config, grid: &str) -> Result<(String, Vec<String>)> {
         let dt = config.simulation.dt;
         // Four significant digits: the labels are the values run, and stay short.
         let values = (0..cells)
-            .map(|i| {
-                let value = axis.value(i, dt);
-                let rounded: f64 = format!("{value:.3e}").parse().unwrap_or(value);
-                rounded.to_string()
-            })
+            .map(|i| fuzzyarm::config::significant(axis.value(i, dt), 4))
             .collect();
         return Ok((path, values));
     }

@@ -307,18 +307,9 @@ fn value_range(panel: &Panel) -> (f64, f64) {
 /// An axis tick: three significant digits, and 0 for a rounding of zero (not "-0.0").
 fn tick_label(value: f64) -> String {
     if value.abs() < 1e-12 {
-        return "0".into();
-    }
-    let exponent = value.abs().log10().floor() as i32;
-    if !(-3..5).contains(&exponent) {
-        return format!("{value:.1e}");
-    }
-    let decimals = (2 - exponent).max(0) as usize;
-    let text = format!("{value:.decimals$}");
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
+        "0".into()
     } else {
-        text
+        fuzzyarm::config::significant(value, 3)
     }
 }
 

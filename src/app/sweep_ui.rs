@@ -5,6 +5,7 @@
 
 use super::background::SweepTask;
 use super::{FuzzyArmApp, Notice};
+use crate::config::significant;
 use crate::control::ControllerKind;
 use eframe::egui;
 use fuzzyarm_tune::sweep::{Axis, CellOutcome, SweepMap, SweepMetric, SweepSpec, colour};
@@ -308,24 +309,6 @@ fn sweep_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
 /// Text for a value on the colour bar or in the readout: four significant digits.
 fn value_text(value: f64) -> String {
     significant(value, 4)
-}
-
-/// `value` with `digits` significant digits, in scientific notation when very small or large.
-pub fn significant(value: f64, digits: usize) -> String {
-    if value == 0.0 || !value.is_finite() {
-        return format!("{value}");
-    }
-    let exponent = value.abs().log10().floor() as i32;
-    if !(-2..6).contains(&exponent) {
-        return format!("{value:.*e}", digits - 1);
-    }
-    let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
-    let text = format!("{value:.decimals$}");
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        text
-    }
 }
 
 /// Draws the map; returns the cell clicked, and the cells' rectangle.

@@ -268,7 +268,7 @@ fn tune_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
                 .parameters
                 .iter()
                 .zip(&best.values)
-                .map(|(p, v)| format!("{} = {}", p.path, super::sweep_ui::significant(*v, 4)))
+                .map(|(p, v)| format!("{} = {}", p.path, crate::config::significant(*v, 4)))
                 .collect();
             ui.weak(values.join(", "));
         }

@@ -236,6 +236,30 @@ pub fn short_number(value: f64) -> String {
     }
 }
 
+/// `value` rounded to `digits` significant digits (at least 1) for reading, trailing zeros
+/// dropped: plain from 1e-2 up to 1e6 (`0.029`, `830.5`, `12`), scientific outside (`2.9e-5`).
+pub fn significant(value: f64, digits: usize) -> String {
+    let trim = |text: &str| {
+        if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            text.to_string()
+        }
+    };
+    if value == 0.0 || !value.is_finite() {
+        return format!("{value}");
+    }
+    let digits = digits.max(1);
+    let exponent = value.abs().log10().floor() as i32;
+    if !(-2..6).contains(&exponent) {
+        let text = format!("{value:.*e}", digits - 1);
+        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+        return format!("{}e{exponent}", trim(mantissa));
+    }
+    let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
+    trim(&format!("{value:.decimals$}"))
+}
+
 /// Why a configuration was rejected; lists every problem found.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum ConfigError {
@@ -342,42 +366,55 @@ impl Config {
     /// `control.pd.kp=[50,50]`, `controllers=["pd","smc"]`). The value is parsed as JSON, or taken
     /// as a string if that fails. The result is validated; `self` is untouched on error.
     pub fn with_override(&self, assignment: &str) -> Result<Config, ConfigError> {
+        let (path, raw) = assignment.split_once('=').ok_or_else(|| {
+            ConfigError::Parse(FieldError {
+                path: assignment.to_string(),
+                message: "expected key=value".into(),
+            })
+        })?;
+        let value: serde_json::Value = serde_json::from_str(raw.trim())
+            .unwrap_or_else(|_| serde_json::Value::String(raw.trim().to_string()));
+        self.with_changes([(path.trim(), &value)])
+    }
+
+    /// A copy with several dotted-path fields (`control.pd.kp`, `controllers[0]`) set to JSON
+    /// values, validated once when all are set; `self` is untouched on error.
+    pub fn with_changes<'a>(
+        &self,
+        changes: impl IntoIterator<Item = (&'a str, &'a serde_json::Value)>,
+    ) -> Result<Config, ConfigError> {
         let field_error = |path: &str, message: String| {
             ConfigError::Parse(FieldError {
                 path: path.to_string(),
                 message,
             })
         };
-        let (path, raw) = assignment
-            .split_once('=')
-            .ok_or_else(|| field_error(assignment, "expected key=value".into()))?;
-        let path = path.trim();
-        let value: serde_json::Value = serde_json::from_str(raw.trim())
-            .unwrap_or_else(|_| serde_json::Value::String(raw.trim().to_string()));
-        let mut document =
-            serde_json::to_value(self).map_err(|error| field_error(path, error.to_string()))?;
-        let mut slot = &mut document;
-        for key in path.split('.') {
-            let (name, index) = match key.split_once('[') {
-                Some((name, rest)) => {
-                    let index = rest
-                        .strip_suffix(']')
-                        .and_then(|i| i.parse::<usize>().ok())
-                        .ok_or_else(|| field_error(path, format!("bad index in '{key}'")))?;
-                    (name, Some(index))
-                }
-                None => (key, None),
-            };
-            slot = slot
-                .get_mut(name)
-                .ok_or_else(|| field_error(path, format!("no field '{name}' here")))?;
-            if let Some(index) = index {
+        let mut document = serde_json::to_value(self)
+            .map_err(|error| field_error("(document)", error.to_string()))?;
+        for (path, value) in changes {
+            let mut slot = &mut document;
+            for key in path.split('.') {
+                let (name, index) = match key.split_once('[') {
+                    Some((name, rest)) => {
+                        let index = rest
+                            .strip_suffix(']')
+                            .and_then(|i| i.parse::<usize>().ok())
+                            .ok_or_else(|| field_error(path, format!("bad index in '{key}'")))?;
+                        (name, Some(index))
+                    }
+                    None => (key, None),
+                };
                 slot = slot
-                    .get_mut(index)
-                    .ok_or_else(|| field_error(path, format!("index {index} is out of range")))?;
+                    .get_mut(name)
+                    .ok_or_else(|| field_error(path, format!("no field '{name}' here")))?;
+                if let Some(index) = index {
+                    slot = slot.get_mut(index).ok_or_else(|| {
+                        field_error(path, format!("index {index} is out of range"))
+                    })?;
+                }
             }
+            *slot = value.clone();
         }
-        *slot = value;
         Config::from_json(&document.to_string())
     }
 

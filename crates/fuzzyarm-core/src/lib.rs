@@ -11,6 +11,7 @@ pub mod claims;
 pub mod config;
 pub mod control;
 pub mod fuzzy;
+pub mod lesson;
 pub mod linalg;
 pub mod metrics;
 pub mod model;

@@ -71,6 +71,74 @@ impl Metrics {
             (name, v)
         })
     }
+
+    /// A per-joint figure by its JSON key; None if unknown or not measured for this law.
+    pub fn joint_values(&self, name: &str) -> Option<&[f64]> {
+        self.per_joint_fields()
+            .into_iter()
+            .find(|(key, _)| *key == name)
+            .and_then(|(_, values)| values)
+    }
+}
+
+/// How a limit or a goal compares a value with a bound.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Comparison {
+    #[serde(rename = "<=")]
+    AtMost,
+    #[serde(rename = "<")]
+    Below,
+    #[serde(rename = ">=")]
+    AtLeast,
+    #[serde(rename = ">")]
+    Above,
+}
+
+impl Comparison {
+    /// Symbols, the two-character ones first so that `<=` is not read as `<`.
+    pub const ALL: [(&'static str, Comparison); 4] = [
+        ("<=", Comparison::AtMost),
+        (">=", Comparison::AtLeast),
+        ("<", Comparison::Below),
+        (">", Comparison::Above),
+    ];
+
+    pub fn holds(self, value: f64, bound: f64) -> bool {
+        match self {
+            Comparison::AtMost => value <= bound,
+            Comparison::Below => value < bound,
+            Comparison::AtLeast => value >= bound,
+            Comparison::Above => value > bound,
+        }
+    }
+
+    pub fn symbol(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|(_, c)| *c == self)
+            .map_or("?", |(s, _)| s)
+    }
+
+    /// Splits `left <= right` at its first comparison symbol.
+    pub fn split(text: &str) -> Option<(&str, Comparison, &str)> {
+        Self::ALL.iter().find_map(|&(symbol, comparison)| {
+            text.find(symbol)
+                .map(|at| (&text[..at], comparison, &text[at + symbol.len()..]))
+        })
+    }
+
+    /// Of several values (one per joint), the one that decides whether the comparison holds
+    /// for all: the largest against an upper bound, the smallest against a lower one.
+    pub fn deciding(self, values: &[f64]) -> f64 {
+        match self {
+            Comparison::AtMost | Comparison::Below => {
+                values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            }
+            Comparison::AtLeast | Comparison::Above => {
+                values.iter().copied().fold(f64::INFINITY, f64::min)
+            }
+        }
+    }
 }
 
 /// Per-joint values as text, `1.23e-2 / 4.56e-3`, with `digits` after the point.

@@ -13,6 +13,7 @@ use argmin::core::{CostFunction, Error as ArgminError, IterState, Problem, Solve
 use argmin::solver::neldermead::NelderMead;
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
+pub use fuzzyarm_core::metrics::Comparison;
 use fuzzyarm_core::metrics::Metrics;
 use fuzzyarm_core::sim::{self, Divergence};
 use serde::Serialize;
@@ -136,37 +137,6 @@ fn parse_range(text: &str) -> Option<(f64, f64)> {
     Some((low.trim().parse().ok()?, high.trim().parse().ok()?))
 }
 
-/// How a limit compares.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-pub enum Comparison {
-    #[serde(rename = "<=")]
-    AtMost,
-    #[serde(rename = "<")]
-    Below,
-    #[serde(rename = ">=")]
-    AtLeast,
-    #[serde(rename = ">")]
-    Above,
-}
-
-impl Comparison {
-    const ALL: [(&'static str, Comparison); 4] = [
-        ("<=", Comparison::AtMost),
-        (">=", Comparison::AtLeast),
-        ("<", Comparison::Below),
-        (">", Comparison::Above),
-    ];
-
-    fn holds(self, value: f64, bound: f64) -> bool {
-        match self {
-            Comparison::AtMost => value <= bound,
-            Comparison::Below => value < bound,
-            Comparison::AtLeast => value >= bound,
-            Comparison::Above => value > bound,
-        }
-    }
-}
-
 /// A limit on a metric, holding for every joint: `peak_abs_tau<=850`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Limit {
@@ -183,15 +153,13 @@ impl FromStr for Limit {
             limit: text.to_string(),
             message,
         };
-        let (at, symbol, comparison) = Comparison::ALL
-            .iter()
-            .find_map(|&(symbol, comparison)| text.find(symbol).map(|at| (at, symbol, comparison)))
+        let (metric, comparison, bound) = Comparison::split(text)
             .ok_or_else(|| bad("expected metric<=value (or <, >=, >)".into()))?;
-        let metric = text[..at].trim().to_string();
-        let bound: f64 = text[at + symbol.len()..]
+        let metric = metric.trim().to_string();
+        let bound: f64 = bound
             .trim()
             .parse()
-            .map_err(|_| bad(format!("'{}' is not a number", &text[at + symbol.len()..])))?;
+            .map_err(|_| bad(format!("'{bound}' is not a number")))?;
         if !bound.is_finite() {
             return Err(bad("the bound must be finite".into()));
         }
@@ -206,11 +174,13 @@ impl FromStr for Limit {
 
 impl fmt::Display for Limit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let symbol = Comparison::ALL
-            .iter()
-            .find(|(_, c)| *c == self.comparison)
-            .map_or("?", |(s, _)| s);
-        write!(f, "{}{symbol}{}", self.metric, self.bound)
+        write!(
+            f,
+            "{}{}{}",
+            self.metric,
+            self.comparison.symbol(),
+            self.bound
+        )
     }
 }
 
@@ -226,18 +196,10 @@ fn check_metric_name(name: &str) -> Result<(), String> {
     }
 }
 
-/// A per-joint metric's values; None if the controller does not measure it.
-fn joint_values<'a>(metrics: &'a Metrics, name: &str) -> Option<&'a [f64]> {
-    metrics
-        .per_joint_fields()
-        .into_iter()
-        .find(|(key, _)| *key == name)
-        .and_then(|(_, values)| values)
-}
-
 /// The largest value of a metric over the joints; None if the controller does not measure it.
 pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
-    joint_values(metrics, name)
+    metrics
+        .joint_values(name)
         .map(|values| values.iter().copied().fold(f64::NEG_INFINITY, f64::max))
 }
 
@@ -376,16 +338,10 @@ impl CostFunction for Objective<'_> {
 }
 
 fn limit_value(metrics: &Metrics, limit: &Limit) -> f64 {
-    let values = joint_values(metrics, &limit.metric).unwrap_or(&[]);
     // The value that decides whether the limit holds on every joint.
-    match limit.comparison {
-        Comparison::AtMost | Comparison::Below => {
-            values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-        }
-        Comparison::AtLeast | Comparison::Above => {
-            values.iter().copied().fold(f64::INFINITY, f64::min)
-        }
-    }
+    limit
+        .comparison
+        .deciding(metrics.joint_values(&limit.metric).unwrap_or(&[]))
 }
 
 /// The configuration with `parameters` set to `values`.

@@ -1,0 +1,764 @@
+//! Lessons: the paper's argument walked through in steps. A lesson starts from a preset or a
+//! whole configuration; each step has a short text, the changes applied on entering it, the
+//! views it shows and highlights, and optionally a goal: conditions on the live runs' metrics
+//! and on the configuration, which an app checks and reports. The shipped lessons are
+//! `assets/lessons/*.json` (embedded at build time), their schema `assets/lesson.schema.json`.
+
+use crate::check::FieldError;
+use crate::config::{Config, significant};
+use crate::control::ControllerKind;
+use crate::metrics::{Comparison, Metrics};
+use crate::presets;
+use crate::session::Session;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// The lesson document's version; a lesson of another version is rejected.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Name and JSON text of every shipped lesson, in teaching order.
+pub const SHIPPED: &[(&str, &str)] = &[
+    (
+        "three-laws",
+        include_str!("../../../assets/lessons/three-laws.json"),
+    ),
+    (
+        "chattering",
+        include_str!("../../../assets/lessons/chattering.json"),
+    ),
+    (
+        "l2-bound",
+        include_str!("../../../assets/lessons/l2-bound.json"),
+    ),
+    (
+        "observer-learns",
+        include_str!("../../../assets/lessons/observer-learns.json"),
+    ),
+    (
+        "rule-count",
+        include_str!("../../../assets/lessons/rule-count.json"),
+    ),
+];
+
+/// A view an app shows: the arm, one of the plots, the metrics table, the observer's inside,
+/// the lesson's own panel. The names are those of `#embed=`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum View {
+    Arm,
+    /// Position error e per joint.
+    Error,
+    /// Velocity error e'.
+    Velocity,
+    Torque,
+    /// The observers' estimate d_hat against the true disturbance d.
+    Disturbance,
+    /// J_s(t) against the L2 bound.
+    Bound,
+    Metrics,
+    Observer,
+    Lesson,
+}
+
+impl View {
+    pub const ALL: [View; 9] = [
+        View::Arm,
+        View::Error,
+        View::Velocity,
+        View::Torque,
+        View::Disturbance,
+        View::Bound,
+        View::Metrics,
+        View::Observer,
+        View::Lesson,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            View::Arm => "arm",
+            View::Error => "error",
+            View::Velocity => "velocity",
+            View::Torque => "torque",
+            View::Disturbance => "disturbance",
+            View::Bound => "bound",
+            View::Metrics => "metrics",
+            View::Observer => "observer",
+            View::Lesson => "lesson",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<View> {
+        Self::ALL.into_iter().find(|v| v.name() == name)
+    }
+
+    /// The plot it is, in the plot column's order (None: not a plot).
+    pub fn plot(self) -> Option<usize> {
+        match self {
+            View::Error => Some(0),
+            View::Velocity => Some(1),
+            View::Torque => Some(2),
+            View::Disturbance => Some(3),
+            View::Bound => Some(4),
+            View::Arm | View::Metrics | View::Observer | View::Lesson => None,
+        }
+    }
+}
+
+/// Changes to a configuration: dotted paths as `--set` takes them, to JSON values.
+pub type Changes = BTreeMap<String, serde_json::Value>;
+
+/// A lesson document.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    /// Must be 1.
+    pub schema_version: u32,
+    pub title: String,
+    /// One or two sentences: what the lesson shows.
+    pub summary: String,
+    /// Where every step starts from.
+    pub base: Base,
+    /// Changes to the base before the first step.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub set: Changes,
+    /// At least one.
+    pub steps: Vec<Step>,
+}
+
+/// A lesson's starting configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Base {
+    /// A shipped preset by name (`fuzzyarm preset list`).
+    Preset(String),
+    /// A whole configuration document (`assets/config.schema.json`).
+    Config(Box<Config>),
+}
+
+/// One step of a lesson. Entering it sets the configuration to the base with the changes of
+/// the lesson and of every step up to this one, and restarts the runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    pub title: String,
+    /// A few sentences. `*text*` is emphasised; `` `text` `` is set as code or math
+    /// (`s = e' + c e`). A blank line starts a paragraph.
+    pub text: String,
+    /// Changes applied on entering the step, on top of the earlier steps'.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub set: Changes,
+    /// The views shown (empty: all of them).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub show: Vec<View>,
+    /// The views to look at, marked in the app.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub highlight: Vec<View>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<Goal>,
+}
+
+/// What a step asks for, checked on the live runs.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Goal {
+    /// The goal in words, shown above its conditions.
+    pub text: String,
+    /// Conditions that must all hold, each `left op right` with op one of `<`, `<=`, `>`,
+    /// `>=`, `=`. A side is a number, a run's metric `controller.metric`
+    /// (`proposed.max_abs_e_after_2s`; per-joint metrics hold for every joint, and `l2_margin`
+    /// is B / J_s), a configuration path (`control.l2.lambda`), or, after `=`, a word
+    /// (`simulation.evaluation = continuous`).
+    pub all: Vec<String>,
+    /// Simulated time at which the metrics are judged, s (default: the horizon).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub at: Option<f64>,
+    /// Changes that meet the goal from the step's start: what "Show me" applies.
+    pub solution: Changes,
+}
+
+/// Why a lesson was rejected: every problem, each with its field path.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum LessonError {
+    #[error("no lesson named '{name}'; the lessons are: {}", names().collect::<Vec<_>>().join(", "))]
+    Unknown { name: String },
+    #[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"))]
+    Invalid(Vec<FieldError>),
+}
+
+pub fn names() -> impl Iterator<Item = &'static str> {
+    SHIPPED.iter().map(|(name, _)| *name)
+}
+
+/// A shipped lesson, parsed and checked.
+pub fn load(name: &str) -> Result<Lesson, LessonError> {
+    let (_, text) = SHIPPED
+        .iter()
+        .find(|(n, _)| *n == name)
+        .ok_or_else(|| LessonError::Unknown { name: name.into() })?;
+    Lesson::from_json(text)
+}
+
+fn invalid(path: impl Into<String>, message: impl Into<String>) -> FieldError {
+    FieldError {
+        path: path.into(),
+        message: message.into(),
+    }
+}
+
+/// A configuration path's value, as numbers (a per-joint list gives one per joint) or text.
+#[derive(Debug, Clone, PartialEq)]
+enum Reading {
+    Numbers(Vec<f64>),
+    Text(String),
+}
+
+/// Reads `path` (`control.c`, `control.pd.kp`, `controllers[0]`) from `config`.
+fn read_parameter(config: &Config, path: &str) -> Result<Reading, String> {
+    let document = serde_json::to_value(config).map_err(|e| e.to_string())?;
+    let mut value = &document;
+    for key in path.split('.') {
+        let (name, index) = match key.split_once('[') {
+            Some((name, rest)) => (
+                name,
+                Some(
+                    rest.strip_suffix(']')
+                        .and_then(|i| i.parse::<usize>().ok())
+                        .ok_or_else(|| format!("bad index in '{key}'"))?,
+                ),
+            ),
+            None => (key, None),
+        };
+        value = value
+            .get(name)
+            .ok_or_else(|| format!("'{path}' is no field of the configuration"))?;
+        if let Some(index) = index {
+            value = value
+                .get(index)
+                .ok_or_else(|| format!("index {index} of '{name}' is out of range"))?;
+        }
+    }
+    match value {
+        serde_json::Value::Number(n) => Ok(Reading::Numbers(vec![n.as_f64().unwrap_or(f64::NAN)])),
+        serde_json::Value::String(s) => Ok(Reading::Text(s.clone())),
+        serde_json::Value::Bool(b) => Ok(Reading::Text(b.to_string())),
+        // An optional value left unset (a control period of null means dt).
+        serde_json::Value::Null if path == "simulation.control_period" => {
+            Ok(Reading::Numbers(vec![config.simulation.dt]))
+        }
+        serde_json::Value::Null => Ok(Reading::Text("null".into())),
+        serde_json::Value::Array(items) if items.iter().all(serde_json::Value::is_number) => Ok(
+            Reading::Numbers(items.iter().filter_map(serde_json::Value::as_f64).collect()),
+        ),
+        _ => Err(format!(
+            "'{path}' is not a number, a list of numbers or a word"
+        )),
+    }
+}
+
+/// A run's figure a goal reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GoalMetric {
+    /// One of [`Metrics::PER_JOINT_NAMES`].
+    PerJoint(&'static str),
+    /// B / J_s of the L2 bound (below 1: the bound is broken).
+    L2Margin,
+}
+
+impl GoalMetric {
+    fn parse(name: &str) -> Option<GoalMetric> {
+        if name == "l2_margin" {
+            return Some(GoalMetric::L2Margin);
+        }
+        Metrics::PER_JOINT_NAMES
+            .iter()
+            .find(|known| **known == name)
+            .map(|known| GoalMetric::PerJoint(known))
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            GoalMetric::PerJoint(name) => name,
+            GoalMetric::L2Margin => "l2_margin",
+        }
+    }
+
+    /// Whether `kind` measures it.
+    fn measured_by(self, kind: ControllerKind) -> bool {
+        match self {
+            GoalMetric::PerJoint("rms_dhat_error_after_1s") => kind.has_observer(),
+            GoalMetric::PerJoint(_) => true,
+            GoalMetric::L2Margin => kind.is_l2_family(),
+        }
+    }
+
+    fn values(self, metrics: &Metrics) -> Option<Vec<f64>> {
+        match self {
+            GoalMetric::PerJoint(name) => metrics.joint_values(name).map(<[f64]>::to_vec),
+            GoalMetric::L2Margin => metrics.l2_bound.map(|b| vec![b.bound / b.sliding_energy]),
+        }
+    }
+}
+
+/// One side of a condition.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Operand {
+    Number(f64),
+    Metric {
+        controller: ControllerKind,
+        metric: GoalMetric,
+    },
+    Parameter(String),
+    Word(String),
+}
+
+impl Operand {
+    fn parse(text: &str, config: &Config) -> Result<Operand, String> {
+        let text = text.trim();
+        if text.is_empty() {
+            return Err("a side of the condition is empty".into());
+        }
+        if let Ok(number) = text.parse::<f64>() {
+            return if number.is_finite() {
+                Ok(Operand::Number(number))
+            } else {
+                Err(format!("'{text}' is not a finite number"))
+            };
+        }
+        if let Some((head, rest)) = text.split_once('.')
+            && let Some(controller) = ControllerKind::from_name(head)
+        {
+            let metric = GoalMetric::parse(rest).ok_or_else(|| {
+                format!(
+                    "unknown metric '{rest}'; use one of {}, l2_margin",
+                    Metrics::PER_JOINT_NAMES.join(", ")
+                )
+            })?;
+            if !metric.measured_by(controller) {
+                return Err(format!("{head} does not measure {rest}"));
+            }
+            return Ok(Operand::Metric { controller, metric });
+        }
+        if text.contains('.') || read_parameter(config, text).is_ok() {
+            read_parameter(config, text)?;
+            return Ok(Operand::Parameter(text.to_string()));
+        }
+        Ok(Operand::Word(text.to_string()))
+    }
+}
+
+impl fmt::Display for Operand {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Operand::Number(n) => write!(f, "{}", crate::config::short_number(*n)),
+            Operand::Metric { controller, metric } => {
+                write!(f, "{}.{}", controller.name(), metric.name())
+            }
+            Operand::Parameter(path) => write!(f, "{path}"),
+            Operand::Word(word) => write!(f, "{word}"),
+        }
+    }
+}
+
+/// How a condition relates its sides.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relation {
+    Compare(Comparison),
+    Equals,
+}
+
+/// A goal's condition, parsed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Condition {
+    pub left: Operand,
+    pub relation: Relation,
+    pub right: Operand,
+}
+
+impl Condition {
+    /// Parses `left op right`, checking its metrics against the controllers of `config` and
+    /// its paths against its fields.
+    pub fn parse(text: &str, config: &Config) -> Result<Condition, String> {
+        let (left, relation, right) = match Comparison::split(text) {
+            Some((left, comparison, right)) => (left, Relation::Compare(comparison), right),
+            None => {
+                let (left, right) = text.split_once('=').ok_or_else(|| {
+                    format!("'{text}': expected left op right, op one of <, <=, >, >=, =")
+                })?;
+                (left, Relation::Equals, right)
+            }
+        };
+        let left = Operand::parse(left, config).map_err(|e| format!("'{text}': {e}"))?;
+        let right = Operand::parse(right, config).map_err(|e| format!("'{text}': {e}"))?;
+        for side in [&left, &right] {
+            if let Operand::Metric { controller, .. } = side
+                && !config.controllers.contains(controller)
+            {
+                return Err(format!(
+                    "'{text}': {} is not among the step's controllers ({})",
+                    controller.name(),
+                    config
+                        .controllers
+                        .iter()
+                        .map(|k| k.name())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
+        }
+        let words = matches!(left, Operand::Word(_)) || matches!(right, Operand::Word(_));
+        if words && relation != Relation::Equals {
+            return Err(format!("'{text}': a word can only be compared with ="));
+        }
+        if matches!(left, Operand::Number(_) | Operand::Word(_))
+            && matches!(right, Operand::Number(_) | Operand::Word(_))
+        {
+            return Err(format!(
+                "'{text}': one side must be a metric or a configuration field"
+            ));
+        }
+        Ok(Condition {
+            left,
+            relation,
+            right,
+        })
+    }
+
+    /// Whether the condition reads a run's metric (and so waits for the judging time).
+    pub fn reads_metrics(&self) -> bool {
+        [&self.left, &self.right]
+            .iter()
+            .any(|side| matches!(side, Operand::Metric { .. }))
+    }
+
+    fn controllers(&self) -> impl Iterator<Item = ControllerKind> + '_ {
+        [&self.left, &self.right]
+            .into_iter()
+            .filter_map(|side| match side {
+                Operand::Metric { controller, .. } => Some(*controller),
+                _ => None,
+            })
+    }
+
+    /// The condition on the live runs and configuration of `session`.
+    pub fn judge(&self, session: &Session) -> ConditionState {
+        let reading = |side: &Operand| -> Result<Reading, String> {
+            match side {
+                Operand::Number(n) => Ok(Reading::Numbers(vec![*n])),
+                Operand::Word(word) => Ok(Reading::Text(word.clone())),
+                Operand::Parameter(path) => read_parameter(session.config(), path),
+                Operand::Metric { controller, metric } => {
+                    let run = session
+                        .runs()
+                        .iter()
+                        .find(|r| r.kind == *controller)
+                        .ok_or_else(|| format!("{} is not running", controller.name()))?;
+                    metric
+                        .values(&run.simulation.metrics())
+                        .map(Reading::Numbers)
+                        .ok_or_else(|| {
+                            if metric.measured_by(*controller) {
+                                format!("{} not measured yet", metric.name())
+                            } else {
+                                format!("{} does not measure {}", controller.name(), metric.name())
+                            }
+                        })
+                }
+            }
+        };
+        let outcome = reading(&self.left).and_then(|left| {
+            let right = reading(&self.right)?;
+            Ok(compare(&left, self.relation, &right))
+        });
+        match outcome {
+            Ok((holds, shown)) => ConditionState {
+                condition: self.to_string(),
+                value: Some(shown),
+                holds: Some(holds),
+            },
+            Err(problem) => ConditionState {
+                condition: self.to_string(),
+                value: Some(problem),
+                holds: None,
+            },
+        }
+    }
+}
+
+/// Whether `left relation right` holds for every joint, and the deciding value(s) as text.
+fn compare(left: &Reading, relation: Relation, right: &Reading) -> (bool, String) {
+    match (left, right) {
+        (Reading::Numbers(a), Reading::Numbers(b)) => {
+            let pairs: Vec<(f64, f64)> = match (a.len(), b.len()) {
+                (1, _) => b.iter().map(|&y| (a[0], y)).collect(),
+                (_, 1) => a.iter().map(|&x| (x, b[0])).collect(),
+                _ => a.iter().copied().zip(b.iter().copied()).collect(),
+            };
+            let holds_for = |&(x, y): &(f64, f64)| match relation {
+                Relation::Compare(comparison) => comparison.holds(x, y),
+                Relation::Equals => x == y,
+            };
+            let holds = !pairs.is_empty() && pairs.iter().all(holds_for);
+            // Shown: the joint that decides (the first that fails, else the closest call).
+            let deciding = pairs
+                .iter()
+                .find(|p| !holds_for(p))
+                .or_else(|| {
+                    pairs.iter().min_by(|p, q| {
+                        let gap = |(x, y): &&(f64, f64)| (x - y).abs();
+                        gap(p).total_cmp(&gap(q))
+                    })
+                })
+                .copied();
+            let shown = deciding.map_or_else(
+                || "no value".to_string(),
+                |(x, y)| format!("{} vs {}", significant(x, 3), significant(y, 3)),
+            );
+            (holds, shown)
+        }
+        (Reading::Text(a), Reading::Text(b)) => (relation == Relation::Equals && a == b, a.clone()),
+        (Reading::Text(a), Reading::Numbers(_)) | (Reading::Numbers(_), Reading::Text(a)) => {
+            (false, a.clone())
+        }
+    }
+}
+
+impl fmt::Display for Condition {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let symbol = match self.relation {
+            Relation::Compare(comparison) => comparison.symbol(),
+            Relation::Equals => "=",
+        };
+        write!(f, "{} {symbol} {}", self.left, self.right)
+    }
+}
+
+/// One condition's state on the live runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConditionState {
+    pub condition: String,
+    /// The values compared (left vs right), or why there are none.
+    pub value: Option<String>,
+    /// None: cannot be judged (a run missing, a figure not measured).
+    pub holds: Option<bool>,
+}
+
+/// A goal's verdict.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    Met,
+    NotMet,
+    /// The runs have not reached the judging time; the conditions show the values so far.
+    Waiting,
+}
+
+/// A goal judged on the live runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalState {
+    pub verdict: Verdict,
+    /// The simulated time the metrics are judged at, s.
+    pub at: f64,
+    pub conditions: Vec<ConditionState>,
+}
+
+impl Goal {
+    /// The conditions, parsed against `config` (the step's configuration with the solution).
+    pub fn conditions(&self, config: &Config) -> Result<Vec<Condition>, String> {
+        self.all
+            .iter()
+            .map(|text| Condition::parse(text, config))
+            .collect()
+    }
+
+    /// The judging time on `config`: `at`, or the horizon, and never beyond the horizon.
+    pub fn judging_time(&self, config: &Config) -> f64 {
+        self.at
+            .unwrap_or(config.simulation.horizon)
+            .min(config.simulation.horizon)
+    }
+
+    /// The goal's state on `session`'s live runs. Metrics are judged once every run they read
+    /// has reached the judging time or stopped; conditions on the configuration at once.
+    pub fn judge(&self, conditions: &[Condition], session: &Session) -> GoalState {
+        let at = self.judging_time(session.config());
+        let tolerance = 0.5 * session.config().simulation.dt;
+        let reached = |kind: ControllerKind| {
+            session
+                .runs()
+                .iter()
+                .find(|r| r.kind == kind)
+                .is_none_or(|run| {
+                    run.diverged().is_some() || run.simulation.time() >= at - tolerance
+                })
+        };
+        let states: Vec<ConditionState> = conditions.iter().map(|c| c.judge(session)).collect();
+        let all_hold = states.iter().all(|s| s.holds == Some(true));
+        let waiting = conditions
+            .iter()
+            .any(|c| c.controllers().any(|kind| !reached(kind)));
+        let verdict = if waiting {
+            Verdict::Waiting
+        } else if all_hold {
+            Verdict::Met
+        } else {
+            Verdict::NotMet
+        };
+        GoalState {
+            verdict,
+            at,
+            conditions: states,
+        }
+    }
+}
+
+impl Lesson {
+    /// Parses and checks a lesson: its fields (with paths), the base, every step's
+    /// configuration, every goal's conditions and solution. Every problem is listed.
+    pub fn from_json(text: &str) -> Result<Lesson, LessonError> {
+        let deserializer = &mut serde_json::Deserializer::from_str(text);
+        let lesson: Lesson = serde_path_to_error::deserialize(deserializer).map_err(|error| {
+            let path = error.path().to_string();
+            LessonError::Invalid(vec![invalid(
+                if path == "." {
+                    "(document)".into()
+                } else {
+                    path
+                },
+                error.into_inner().to_string(),
+            )])
+        })?;
+        lesson.check()?;
+        Ok(lesson)
+    }
+
+    fn check(&self) -> Result<(), LessonError> {
+        let mut errors = Vec::new();
+        if self.schema_version != SCHEMA_VERSION {
+            errors.push(invalid(
+                "schema_version",
+                format!("must be {SCHEMA_VERSION}, got {}", self.schema_version),
+            ));
+        }
+        if self.title.trim().is_empty() {
+            errors.push(invalid("title", "must not be empty"));
+        }
+        if self.steps.is_empty() {
+            errors.push(invalid("steps", "a lesson needs at least one step"));
+        }
+        match self.base_config() {
+            Err(error) => errors.push(error),
+            Ok(_) => {
+                for (k, step) in self.steps.iter().enumerate() {
+                    let at = |field: &str| format!("steps[{k}].{field}");
+                    if step.title.trim().is_empty() {
+                        errors.push(invalid(at("title"), "must not be empty"));
+                    }
+                    if step.text.trim().is_empty() {
+                        errors.push(invalid(at("text"), "must not be empty"));
+                    }
+                    let config = match self.config_at(k) {
+                        Ok(config) => config,
+                        Err(error) => {
+                            errors.push(error);
+                            continue;
+                        }
+                    };
+                    if let Some(goal) = &step.goal {
+                        errors.extend(goal_problems(goal, &config, &at("goal")));
+                    }
+                }
+            }
+        }
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(LessonError::Invalid(errors))
+        }
+    }
+
+    /// The base with the lesson's own changes.
+    fn base_config(&self) -> Result<Config, FieldError> {
+        let base = match &self.base {
+            Base::Preset(name) => {
+                presets::load(name).map_err(|e| invalid("base.preset", e.to_string()))?
+            }
+            Base::Config(config) => {
+                config
+                    .validate()
+                    .map_err(|e| invalid("base.config", e.to_string()))?;
+                (**config).clone()
+            }
+        };
+        apply(&base, &self.set).map_err(|e| invalid("set", e))
+    }
+
+    /// The configuration on entering step `k` (from 0): the base, with the lesson's changes
+    /// and those of steps 0 to k in order.
+    pub fn config_at(&self, k: usize) -> Result<Config, FieldError> {
+        if k >= self.steps.len() {
+            return Err(invalid(
+                "steps",
+                format!("no step {}; the lesson has {}", k + 1, self.steps.len()),
+            ));
+        }
+        let mut config = self.base_config()?;
+        for (j, step) in self.steps[..=k].iter().enumerate() {
+            config =
+                apply(&config, &step.set).map_err(|e| invalid(format!("steps[{j}].set"), e))?;
+        }
+        Ok(config)
+    }
+}
+
+/// `config` with `changes` applied, or what is wrong.
+pub fn apply(config: &Config, changes: &Changes) -> Result<Config, String> {
+    config
+        .with_changes(changes.iter().map(|(path, value)| (path.as_str(), value)))
+        .map_err(|e| e.to_string().replace('\n', "; "))
+}
+
+fn goal_problems(goal: &Goal, config: &Config, path: &str) -> Vec<FieldError> {
+    let mut errors = Vec::new();
+    if goal.all.is_empty() {
+        errors.push(invalid(
+            format!("{path}.all"),
+            "a goal needs at least one condition",
+        ));
+    }
+    if let Some(at) = goal.at
+        && !(at > 0.0 && at <= config.simulation.horizon)
+    {
+        errors.push(invalid(
+            format!("{path}.at"),
+            format!(
+                "must be in (0, {}] s (the horizon), got {at}",
+                config.simulation.horizon
+            ),
+        ));
+    }
+    match apply(config, &goal.solution) {
+        Err(error) => errors.push(invalid(format!("{path}.solution"), error)),
+        Ok(solved) => {
+            for (i, text) in goal.all.iter().enumerate() {
+                if let Err(error) = Condition::parse(text, &solved) {
+                    errors.push(invalid(format!("{path}.all[{i}]"), error));
+                }
+            }
+        }
+    }
+    errors
+}
+
+/// The JSON Schema of a lesson, as shipped in `assets/lesson.schema.json`.
+pub fn json_schema() -> String {
+    let schema = schemars::schema_for!(Lesson);
+    #[expect(
+        clippy::expect_used,
+        reason = "a schema is a JSON value already: serialising it cannot fail"
+    )]
+    let mut text = serde_json::to_string_pretty(&schema).expect("a schema serialises");
+    text.push('\n');
+    text
+}

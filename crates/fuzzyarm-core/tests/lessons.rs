@@ -1,0 +1,309 @@
+//! The lessons: the shipped schema, every shipped lesson's steps, and each goal judged on real
+//! runs: not met on entering its step, met once its solution is applied.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
+
+use fuzzyarm_core::config::Config;
+use fuzzyarm_core::lesson::{self, Condition, Lesson, LessonError, Verdict};
+use fuzzyarm_core::session::Session;
+
+fn shipped(name: &str) -> Lesson {
+    lesson::load(name).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// `config`'s runs to the goal's judging time (or until every run stopped).
+fn judged(goal: &lesson::Goal, config: Config) -> lesson::GoalState {
+    let conditions = goal.conditions(&config).unwrap();
+    let steps = (goal.judging_time(&config) / config.simulation.dt).round() as u64;
+    let mut session = Session::new(config).unwrap();
+    session.step_for(steps, f64::INFINITY);
+    goal.judge(&conditions, &session)
+}
+
+#[test]
+fn shipped_schema_is_up_to_date() {
+    let shipped = include_str!("../../../assets/lesson.schema.json");
+    assert_eq!(
+        shipped,
+        lesson::json_schema(),
+        "regenerate with `fuzzyarm lesson schema > assets/lesson.schema.json`"
+    );
+    let schema: serde_json::Value = serde_json::from_str(shipped).unwrap();
+    for field in ["schema_version", "title", "summary", "base", "steps"] {
+        assert!(
+            schema["required"]
+                .as_array()
+                .unwrap()
+                .contains(&field.into()),
+            "{field} is not required by the schema"
+        );
+    }
+    // A view list names exactly the app's views.
+    let mut names: Vec<String> = Vec::new();
+    for alternative in schema["$defs"]["View"]["oneOf"].as_array().unwrap() {
+        names.extend(alternative["const"].as_str().map(String::from));
+        for name in alternative["enum"].as_array().into_iter().flatten() {
+            names.extend(name.as_str().map(String::from));
+        }
+    }
+    names.sort();
+    let mut expected: Vec<String> = lesson::View::ALL.iter().map(|v| v.name().into()).collect();
+    expected.sort();
+    assert_eq!(names, expected);
+}
+
+#[test]
+fn every_lesson_file_is_shipped_and_loads() {
+    let directory = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/lessons");
+    let mut files: Vec<String> = std::fs::read_dir(directory)
+        .unwrap()
+        .map(|entry| {
+            let path = entry.unwrap().path();
+            path.file_stem().unwrap().to_string_lossy().into_owned()
+        })
+        .collect();
+    files.sort();
+    let mut names: Vec<String> = lesson::names().map(String::from).collect();
+    names.sort();
+    assert_eq!(files, names, "assets/lessons and lesson::SHIPPED differ");
+    assert!(names.len() >= 5);
+    for name in lesson::names() {
+        let lesson = shipped(name);
+        assert!(lesson.steps.len() >= 2, "{name}: a lesson of one step");
+        assert!(
+            lesson.steps.iter().any(|s| s.goal.is_some()),
+            "{name} has no goal"
+        );
+        // Canonical text round trip: what an editor writes back reads as the same lesson.
+        let text = serde_json::to_string_pretty(&lesson).unwrap();
+        assert_eq!(Lesson::from_json(&text).unwrap(), lesson);
+    }
+}
+
+#[test]
+fn a_step_starts_from_the_base_with_every_earlier_steps_changes() {
+    let lesson = shipped("chattering");
+    let first = lesson.config_at(0).unwrap();
+    let second = lesson.config_at(1).unwrap();
+    let third = lesson.config_at(2).unwrap();
+    assert_eq!(first.plant.friction.coulomb, 30.0);
+    assert_eq!(second.plant.friction.coulomb, 0.0);
+    // Step 3 turns the friction back on; step 2's change would otherwise carry over.
+    assert_eq!(third.plant.friction.coulomb, 30.0);
+    // The lesson's own changes hold in every step, and entering a step twice gives the same.
+    for config in [&first, &second, &third] {
+        assert_eq!(config.controllers.len(), 2);
+    }
+    assert_eq!(lesson.config_at(1).unwrap(), second);
+    let beyond = lesson.config_at(3).unwrap_err();
+    assert_eq!(beyond.path, "steps");
+    assert!(beyond.message.contains("no step 4"), "{beyond}");
+}
+
+/// Every goal of every shipped lesson is what the step asks for: not met when the step
+/// opens, met with its solution, each judged on full runs at the goal's time.
+#[test]
+fn every_goal_is_unmet_on_entering_its_step_and_met_by_its_solution() {
+    for name in lesson::names() {
+        let lesson = shipped(name);
+        for (k, step) in lesson.steps.iter().enumerate() {
+            let Some(goal) = &step.goal else { continue };
+            let entry = lesson.config_at(k).unwrap();
+            let before = judged(goal, entry.clone());
+            assert_eq!(
+                before.verdict,
+                Verdict::NotMet,
+                "{name} step {}: met on entry: {:?}",
+                k + 1,
+                before.conditions
+            );
+            let solved = lesson::apply(&entry, &goal.solution).unwrap();
+            let after = judged(goal, solved);
+            assert_eq!(
+                after.verdict,
+                Verdict::Met,
+                "{name} step {}: the solution does not meet it: {:?}",
+                k + 1,
+                after.conditions
+            );
+            assert!(after.conditions.iter().all(|c| c.holds == Some(true)));
+        }
+    }
+}
+
+#[test]
+fn a_goal_waits_for_its_judging_time_but_not_for_a_parameter() {
+    let lesson = shipped("rule-count");
+    let goal = lesson.steps[2].goal.as_ref().unwrap();
+    let solved = lesson::apply(&lesson.config_at(2).unwrap(), &goal.solution).unwrap();
+    let conditions = goal.conditions(&solved).unwrap();
+    let mut session = Session::new(solved).unwrap();
+    session.step_for(1000, f64::INFINITY);
+    let early = goal.judge(&conditions, &session);
+    assert_eq!(early.verdict, Verdict::Waiting);
+    assert_eq!(early.at, 10.0);
+    // The parameter condition is judged at once; the metric's value so far is shown.
+    assert_eq!(early.conditions[0].holds, Some(true));
+    // The observer's error counts from 1 s: before, there is none; after, the value so far.
+    assert_eq!(early.conditions[1].holds, None);
+    assert_eq!(
+        early.conditions[1].value.as_deref(),
+        Some("rms_dhat_error_after_1s not measured yet")
+    );
+    session.step_for(11_000, f64::INFINITY);
+    let later = goal.judge(&conditions, &session);
+    assert_eq!(later.verdict, Verdict::Waiting);
+    let so_far = later.conditions[1].value.as_deref().unwrap();
+    assert!(so_far.ends_with(" vs 5"), "{so_far}");
+}
+
+fn paper_friction() -> Config {
+    fuzzyarm_core::presets::load("paper-friction").unwrap()
+}
+
+#[test]
+fn conditions_parse_metrics_paths_and_words_and_hold_for_every_joint() {
+    let config = paper_friction();
+    let parse = |text: &str| Condition::parse(text, &config);
+    let c = parse("proposed.max_abs_e_after_2s<1e-3").unwrap();
+    assert!(c.reads_metrics());
+    assert_eq!(c.to_string(), "proposed.max_abs_e_after_2s < 0.001");
+    assert!(!parse("control.pd.kp >= 100").unwrap().reads_metrics());
+    assert!(parse("simulation.evaluation = sampled").is_ok());
+    assert!(parse("conventional.l2_margin >= proposed.l2_margin").is_ok());
+    // A per-joint list holds for every joint: kp = [100, 100] is >= 100 but not > 99 on one.
+    let mut session =
+        Session::new(config.with_override("control.pd.kp=[100,99]").unwrap()).unwrap();
+    let judge = |text: &str, session: &Session| {
+        Condition::parse(text, session.config())
+            .unwrap()
+            .judge(session)
+            .holds
+    };
+    assert_eq!(judge("control.pd.kp >= 99", &session), Some(true));
+    assert_eq!(judge("control.pd.kp > 99", &session), Some(false));
+    assert_eq!(
+        judge("simulation.evaluation = sampled", &session),
+        Some(true)
+    );
+    assert_eq!(
+        judge("simulation.evaluation = continuous", &session),
+        Some(false)
+    );
+    // The null control period reads as dt.
+    assert_eq!(
+        judge("simulation.control_period = 1e-4", &session),
+        Some(true)
+    );
+    session.step_for(100, f64::INFINITY);
+    assert_eq!(judge("pd.peak_abs_tau > 0", &session), Some(true));
+}
+
+#[test]
+fn a_bad_condition_names_what_is_wrong() {
+    let config = paper_friction();
+    let problem = |text: &str| Condition::parse(text, &config).unwrap_err();
+    assert!(problem("proposed.max_e < 1").contains("unknown metric 'max_e'"));
+    assert!(problem("pd.rms_dhat_error_after_1s < 1").contains("pd does not measure"));
+    assert!(problem("smc.l2_margin > 1").contains("smc does not measure"));
+    assert!(problem("control.cc > 1").contains("'control.cc' is no field"));
+    assert!(problem("simulation.evaluation < sampled").contains("only be compared with ="));
+    assert!(problem("1 < 2").contains("one side must be"));
+    assert!(problem("proposed.rms_e").contains("expected left op right"));
+    assert!(problem("proposed.rms_e < inf").contains("not a finite number"));
+    let only_pd = config.with_override(r#"controllers=["pd"]"#).unwrap();
+    assert!(
+        Condition::parse("smc.rms_e < 1", &only_pd)
+            .unwrap_err()
+            .contains("smc is not among the step's controllers (pd)")
+    );
+}
+
+/// A lesson's text with one replacement, and its problems as `path: message` lines.
+fn problems_after(replace: &str, with: &str) -> Vec<String> {
+    let text = lesson::SHIPPED
+        .iter()
+        .find(|(name, _)| *name == "three-laws")
+        .unwrap()
+        .1;
+    assert!(text.contains(replace), "{replace}");
+    match Lesson::from_json(&text.replacen(replace, with, 1)) {
+        Ok(_) => Vec::new(),
+        Err(LessonError::Invalid(errors)) => errors.iter().map(ToString::to_string).collect(),
+        Err(other) => vec![other.to_string()],
+    }
+}
+
+#[test]
+fn a_bad_lesson_is_rejected_with_every_problem_at_its_path() {
+    let one = |replace: &str, with: &str, expected: &str| {
+        let problems = problems_after(replace, with);
+        assert!(
+            problems.iter().any(|p| p.starts_with(expected)),
+            "{expected} not among {problems:?}"
+        );
+    };
+    one(
+        "\"schema_version\": 1",
+        "\"schema_version\": 2",
+        "schema_version: must be 1, got 2",
+    );
+    one(
+        "\"title\": \"Stiffer PD\",",
+        "\"titel\": \"Stiffer PD\",",
+        "steps[1].titel: unknown field `titel`",
+    );
+    one(
+        "\"preset\": \"paper-nominal\"",
+        "\"preset\": \"paper\"",
+        "base.preset: no preset named 'paper'",
+    );
+    one(
+        "\"show\": [\"arm\",",
+        "\"show\": [\"hand\",",
+        "steps[0].show[0]: unknown variant `hand`",
+    );
+    one(
+        "pd.max_abs_e_after_2s < 1e-2",
+        "pd.max_abs_e_after < 1e-2",
+        "steps[1].goal.all[0]: 'pd.max_abs_e_after < 1e-2': unknown metric",
+    );
+    one(
+        "l2.peak_abs_tau <= 300",
+        "proposed.peak_abs_tau <= 300",
+        "steps[2].goal.all[0]: 'proposed.peak_abs_tau <= 300': proposed is not among the step's controllers",
+    );
+    one(
+        "\"control.l2.lambda\": 0.1",
+        "\"control.l2.lamda\": 0.1",
+        "steps[2].goal.solution: control.l2.lamda: no field 'lamda' here",
+    );
+    one(
+        "\"control.l2.lambda\": 0.1",
+        "\"control.l2.lambda\": -1",
+        "steps[2].goal.solution: control.l2.lambda",
+    );
+    one(
+        "\"all\": [\"pd.max_abs_e_after_2s < 1e-2\"",
+        "\"at\": 11, \"all\": [\"pd.max_abs_e_after_2s < 1e-2\"",
+        "steps[1].goal.at: must be in (0, 10] s (the horizon), got 11",
+    );
+    one(
+        "\"set\": { \"controllers\": [\"pd\", \"smc\", \"l2\"] }",
+        "\"set\": { \"controllers\": [\"pid\"] }",
+        "set: controllers[0]: unknown variant `pid`",
+    );
+    // Every problem at once, not only the first.
+    let both = problems_after(
+        "\"schema_version\": 1,\n  \"title\": \"Three laws on one arm\"",
+        "\"schema_version\": 3,\n  \"title\": \" \"",
+    );
+    assert_eq!(both.len(), 2, "{both:?}");
+    assert!(matches!(
+        lesson::load("nonesuch"),
+        Err(LessonError::Unknown { .. })
+    ));
+}
