@@ -10,7 +10,10 @@
 )]
 
 use eframe::egui::{self, accesskit::Role};
-use egui_kittest::{Harness, kittest::Queryable};
+use egui_kittest::{
+    Harness,
+    kittest::{NodeT, Queryable},
+};
 use fuzzyarm::app::error::AppError;
 use fuzzyarm::app::{FuzzyArmApp, Notice};
 use fuzzyarm::control::ControllerKind;
@@ -972,4 +975,267 @@ fn snapshot_of_the_observer_window() {
     harness.get_by_label("Inside the observer").click();
     harness.run_steps(3);
     snapshot_without_readout(&mut harness, "observer");
+}
+
+/// The open lesson's goal verdict on the live runs (None: no goal in this step).
+fn lesson_verdict(app: &FuzzyArmApp) -> Option<fuzzyarm::lesson::Verdict> {
+    let open = app.lesson.open.as_ref()?;
+    open.goal_state(app).map(|state| state.verdict)
+}
+
+/// Clicks the lesson panel's "Run to end" and waits for the goal to be judged.
+fn run_lesson_to_end(harness: &mut Harness<'static, FuzzyArmApp>) -> fuzzyarm::lesson::Verdict {
+    use fuzzyarm::lesson::Verdict;
+    harness.get_by_label("Run to end").click();
+    run_until(harness, 240.0, |app| {
+        lesson_verdict(app) != Some(Verdict::Waiting)
+    });
+    lesson_verdict(harness.state()).unwrap()
+}
+
+/// Every shipped lesson walked as a class would: opened from the Lessons menu, each step on
+/// its own configuration with its views, its goal not met as the step opens, met once "Show me"
+/// has applied the solution and the runs reach the judging time; Next to the last step.
+#[test]
+fn every_lesson_walks_through_its_steps_and_each_goal_is_met() {
+    use fuzzyarm::lesson::{self, Verdict};
+    for name in lesson::names() {
+        let shipped = lesson::load(name).unwrap();
+        let mut harness = harness();
+        harness.run_steps(2);
+        harness.get_by_label("Lessons").click();
+        harness.run_steps(2);
+        harness.get_by_label(&shipped.title).click();
+        harness.run_steps(2);
+        let count = shipped.steps.len();
+        for (k, step) in shipped.steps.iter().enumerate() {
+            let context = format!("{name}, step {}", k + 1);
+            harness.get_by_label(&format!("Step {} of {count}: {}", k + 1, step.title));
+            let entry = shipped.config_at(k).unwrap();
+            assert_eq!(harness.state().config(), &entry, "{context}");
+            assert!(
+                harness.state().session().time() < 0.1,
+                "{context}: not restarted"
+            );
+            let app = harness.state();
+            let open = app.lesson.open.as_ref().unwrap();
+            assert_eq!((open.name.as_str(), open.step), (name, k));
+            for view in lesson::View::ALL {
+                if let Some(plot) = view.plot() {
+                    assert_eq!(
+                        app.plots.highlighted[plot],
+                        step.highlight.contains(&view),
+                        "{context}: {view:?} highlighted"
+                    );
+                    if !step.show.is_empty() {
+                        assert_eq!(
+                            app.plots.shown[plot],
+                            step.show.contains(&view),
+                            "{context}: {view:?} shown"
+                        );
+                    }
+                }
+            }
+            if let Some(goal) = &step.goal {
+                assert_eq!(
+                    run_lesson_to_end(&mut harness),
+                    Verdict::NotMet,
+                    "{context}: met before anything was changed"
+                );
+                harness.get_by_label_contains("Not met (judged at t = ");
+                harness.get_by_label("Show me").click();
+                harness.run_steps(2);
+                let solved = lesson::apply(&entry, &goal.solution).unwrap();
+                assert_eq!(harness.state().config(), &solved, "{context}");
+                assert_eq!(
+                    run_lesson_to_end(&mut harness),
+                    Verdict::Met,
+                    "{context}: the solution does not meet the goal"
+                );
+                harness.get_by_label("Goal met");
+            }
+            if k + 1 < count {
+                harness.get_by_label("Next").click();
+                harness.run_steps(2);
+            }
+        }
+        assert!(
+            harness.get_by_label("Next").accesskit_node().is_disabled(),
+            "{name}: Next after the last step"
+        );
+    }
+}
+
+#[test]
+fn a_lesson_step_resets_goes_back_and_is_published_in_the_status() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.state_mut().open_lesson("l2-bound", 1).unwrap();
+    harness.run_steps(2);
+    let entry = fuzzyarm::lesson::load("l2-bound")
+        .unwrap()
+        .config_at(1)
+        .unwrap();
+    // A change within the step is the user's; Reset step takes the step's settings back.
+    let mut changed = entry.clone();
+    changed.control.l2.lambda = 0.2;
+    harness.state_mut().apply_config(changed);
+    harness.run_steps(2);
+    let status: serde_json::Value =
+        serde_json::from_str(&fuzzyarm::app::io::status_json(harness.state())).unwrap();
+    assert_eq!(status["lesson"]["name"], "l2-bound");
+    assert_eq!(status["lesson"]["step"], 2);
+    assert_eq!(status["lesson"]["steps"], 3);
+    assert_eq!(status["lesson"]["goal"], "waiting");
+    assert!(status["lesson"]["rects"]["next"].is_array());
+    assert_eq!(
+        fuzzyarm::app::io::view_fields(harness.state()),
+        "lesson=l2-bound&step=2&"
+    );
+    harness.get_by_label("Reset step").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().config(), &entry);
+    harness.get_by_label("Previous").click();
+    harness.run_steps(2);
+    harness.get_by_label("Step 1 of 3: A bound on the sliding energy");
+    assert_eq!(harness.state().lesson.open.as_ref().unwrap().step, 0);
+    // A step that does not exist is refused, and the lesson stays where it was.
+    let refused = harness.state_mut().open_lesson("l2-bound", 3).unwrap_err();
+    assert_eq!(
+        refused.to_string(),
+        "lesson 'l2-bound' has steps 1 to 3; there is no step 4"
+    );
+    assert!(
+        harness
+            .state_mut()
+            .open_lesson("nonesuch", 0)
+            .unwrap_err()
+            .to_string()
+            .contains("the lessons are: three-laws, chattering")
+    );
+    assert_eq!(harness.state().lesson.open.as_ref().unwrap().step, 0);
+    harness.get_by_label("Close").click();
+    harness.run_steps(2);
+    assert!(harness.state().lesson.open.is_none());
+    assert_eq!(harness.state().plots.shown, [true; 5]);
+}
+
+#[test]
+fn an_embedded_lesson_shows_its_panel_beside_the_named_views() {
+    use fuzzyarm::app::embed::Embed;
+    let mut harness = harness();
+    harness.state_mut().open_lesson("chattering", 0).unwrap();
+    harness
+        .state_mut()
+        .set_embed(Some(Embed::parse("lesson,torque").unwrap()));
+    harness.run_steps(3);
+    harness.get_by_label("Step 1 of 3: A switching law");
+    let titles: Vec<&str> = harness
+        .state()
+        .plots
+        .drawn
+        .iter()
+        .map(|(t, _)| *t)
+        .collect();
+    assert_eq!(titles, ["torque tau"]);
+    // An embedded page cannot leave the lesson: no Close.
+    assert!(harness.query_by_label("Close").is_none());
+    harness.get_by_label("Next").click();
+    harness.run_steps(2);
+    harness.get_by_label("Step 2 of 3: Sampled, or at every stage");
+}
+
+#[test]
+fn snapshot_of_a_lesson() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().plots.smooth = true;
+    harness.state_mut().open_lesson("chattering", 0).unwrap();
+    harness.state_mut().playing = false;
+    harness.state_mut().step_exact(20_000);
+    harness.run_steps(3);
+    snapshot_without_readout(&mut harness, "lesson");
+}
+
+/// Saves a picture through the "Save PNG" menu's `entry`; returns it, decoded.
+fn export_picture(
+    harness: &mut Harness<'static, FuzzyArmApp>,
+    entry: &str,
+) -> (fuzzyarm::app::export::Exported, image::RgbaImage) {
+    harness.get_by_label("Save PNG").click();
+    harness.run_steps(2);
+    harness.get_by_role_and_label(Role::Button, entry).click();
+    // Asked, drawn labelled for three frames, taken, delivered.
+    harness.run_steps(7);
+    let exported = harness.state().export.last.clone().expect("no picture");
+    let decoded = image::load_from_memory(&exported.png).unwrap().to_rgba8();
+    (exported, decoded)
+}
+
+/// Distinct colours of a picture, sampled on a grid: a blank picture has one or two.
+fn colours(picture: &image::RgbaImage) -> usize {
+    let mut seen = std::collections::HashSet::new();
+    for y in (0..picture.height()).step_by(3) {
+        for x in (0..picture.width()).step_by(3) {
+            seen.insert(picture.get_pixel(x, y).0);
+        }
+    }
+    seen.len()
+}
+
+#[test]
+fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().plots.smooth = true;
+    harness.state_mut().export.save = false;
+    harness.state_mut().step_exact(20_000);
+    harness.run_steps(3);
+    let plot = harness.state().plots.pictured[0].1;
+    let (exported, picture) = export_picture(&mut harness, "position error e");
+    assert_eq!(exported.file_name, "paper-friction-position_error_e.png");
+    // The plot with its title, at the harness's one pixel per point.
+    assert_eq!(
+        (picture.width(), picture.height()),
+        (exported.size[0] as u32, exported.size[1] as u32)
+    );
+    assert!(
+        (picture.width() as f32 - plot.width() - 8.0).abs() <= 1.0,
+        "{plot:?}"
+    );
+    assert!(colours(&picture) > 30, "a blank plot");
+    // Labelled only for the picture: the next frames draw the plots as before.
+    assert!(!harness.state().plots.labelled);
+    harness.get_by_label_contains("saved paper-friction-position_error_e.png");
+    std::fs::create_dir_all("target/exported").unwrap();
+    std::fs::write("target/exported/position_error_e.png", &exported.png).unwrap();
+
+    let arm = harness.state().arm_view().rect.unwrap();
+    let (_, picture) = export_picture(&mut harness, "arm view");
+    assert_eq!(
+        (picture.width(), picture.height()),
+        (arm.width() as u32, arm.height() as u32)
+    );
+    assert!(colours(&picture) > 30, "a blank arm view");
+
+    let (_, picture) = export_picture(&mut harness, "whole window");
+    assert_eq!((picture.width(), picture.height()), (1400, 900));
+    assert!(colours(&picture) > 100);
+}
+
+#[test]
+fn a_picture_of_a_view_that_is_not_shown_says_so_and_saves_nothing() {
+    let mut harness = harness();
+    harness.state_mut().export.save = false;
+    harness.run_steps(2);
+    harness
+        .state_mut()
+        .export
+        .request(fuzzyarm::app::export::Target::Plot("no such plot"));
+    harness.run_steps(6);
+    assert!(harness.state().export.last.is_none());
+    assert!(!harness.state().export.busy());
+    harness.get_by_label_contains("no picture of the no such plot: it is not shown");
 }

@@ -307,12 +307,13 @@ fn sweep_spreads_ranges_on_their_scale_and_draws_the_map_as_a_png() {
         .skip(1)
         .map(|l| l.split(',').take(2).collect::<Vec<_>>().join(","))
         .collect();
-    // c on its logarithmic default scale (5, sqrt(5 * 80), 80); the period in whole steps.
-    assert_eq!(labels[0], "\"5\",\"0.0001\"");
-    assert_eq!(labels[3], "\"20\",\"0.0001\"");
-    assert_eq!(labels[8], "\"80\",\"0.004\"");
+    // c on its logarithmic default scale (5, sqrt(5 * 80), 80); the period in whole steps,
+    // written to four significant digits.
+    assert_eq!(labels[0], "\"5\",\"1e-4\"");
+    assert_eq!(labels[3], "\"20\",\"1e-4\"");
+    assert_eq!(labels[8], "\"80\",\"4e-3\"");
     assert_eq!(
-        labels[1], "\"5\",\"0.0006\"",
+        labels[1], "\"5\",\"6e-4\"",
         "sqrt(1e-4 * 4e-3) = 6.3e-4, 6 steps of 1e-4"
     );
     let picture = image::open(&png).unwrap().to_rgb8();

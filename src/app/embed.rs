@@ -3,68 +3,19 @@
 
 use std::fmt;
 
-/// A view an embedded page can show.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum View {
-    Arm,
-    Error,
-    Velocity,
-    Torque,
-    Disturbance,
-    Bound,
-    Metrics,
-    Observer,
+/// A view an embedded page can show (a lesson's step names them too).
+pub use crate::lesson::View;
+
+/// The known views' names, for the errors.
+fn known() -> String {
+    View::ALL.map(View::name).join(", ")
 }
-
-impl View {
-    pub const ALL: [View; 8] = [
-        View::Arm,
-        View::Error,
-        View::Velocity,
-        View::Torque,
-        View::Disturbance,
-        View::Bound,
-        View::Metrics,
-        View::Observer,
-    ];
-
-    /// The name in `#embed=`.
-    pub fn name(self) -> &'static str {
-        match self {
-            View::Arm => "arm",
-            View::Error => "error",
-            View::Velocity => "velocity",
-            View::Torque => "torque",
-            View::Disturbance => "disturbance",
-            View::Bound => "bound",
-            View::Metrics => "metrics",
-            View::Observer => "observer",
-        }
-    }
-
-    /// The plot it is, in the plot column's order (None: not a plot).
-    pub fn plot(self) -> Option<usize> {
-        match self {
-            View::Error => Some(0),
-            View::Velocity => Some(1),
-            View::Torque => Some(2),
-            View::Disturbance => Some(3),
-            View::Bound => Some(4),
-            View::Arm | View::Metrics | View::Observer => None,
-        }
-    }
-}
-
 /// Why an `#embed=` list was not taken.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum EmbedError {
-    #[error(
-        "#embed: unknown view '{0}'; the views are arm, error, velocity, torque, disturbance, bound, metrics"
-    )]
+    #[error("#embed: unknown view '{0}'; the views are {known}", known = known())]
     Unknown(String),
-    #[error(
-        "#embed: no view named; the views are arm, error, velocity, torque, disturbance, bound, metrics"
-    )]
+    #[error("#embed: no view named; the views are {known}", known = known())]
     Empty,
 }
 
@@ -79,10 +30,8 @@ impl Embed {
     pub fn parse(text: &str) -> Result<Self, EmbedError> {
         let mut views = Vec::new();
         for name in text.split(',').map(str::trim).filter(|n| !n.is_empty()) {
-            let view = View::ALL
-                .into_iter()
-                .find(|v| v.name() == name)
-                .ok_or_else(|| EmbedError::Unknown(name.to_string()))?;
+            let view =
+                View::from_name(name).ok_or_else(|| EmbedError::Unknown(name.to_string()))?;
             if !views.contains(&view) {
                 views.push(view);
             }
@@ -99,8 +48,13 @@ impl Embed {
 
     /// Which of the plot column's plots are shown.
     pub fn plots(&self) -> [bool; super::plots_ui::PLOT_COUNT] {
+        Self::plots_of(&self.views)
+    }
+
+    /// Which of the plot column's plots `views` name.
+    pub fn plots_of(views: &[View]) -> [bool; super::plots_ui::PLOT_COUNT] {
         let mut shown = [false; super::plots_ui::PLOT_COUNT];
-        for index in self.views.iter().filter_map(|v| v.plot()) {
+        for index in views.iter().filter_map(|v| v.plot()) {
             shown[index] = true;
         }
         shown

@@ -38,6 +38,12 @@ pub enum AppError {
     /// A sweep map's cell could not be loaded; the runs are unchanged.
     #[error("the map's setting was not loaded: {0}")]
     Sweep(String),
+    /// A lesson or its step could not be opened; the configuration is unchanged.
+    #[error("{0}")]
+    Lesson(super::lesson_ui::LessonOpenError),
+    /// A picture could not be made; nothing was saved.
+    #[error("{0}")]
+    Export(super::export::ExportError),
     /// The browser refused a step of a download.
     #[error("download failed: {0}")]
     Download(&'static str),

@@ -19,7 +19,7 @@ pub struct Io {
     pub rejected: Option<AppError>,
     /// The JSON text box (copy / paste).
     text: String,
-    /// Last configuration written to the URL fragment.
+    /// Last view fields and configuration written to the URL fragment.
     #[cfg(target_arch = "wasm32")]
     published_config: String,
     #[cfg(target_arch = "wasm32")]
@@ -101,6 +101,11 @@ fn pick_file(sender: Sender<Arrival>) {
 
 /// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
 pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(), AppError> {
+    save_bytes(suggested_name, mime, contents.into_bytes())
+}
+
+/// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
+pub fn save_bytes(suggested_name: &str, mime: &str, contents: Vec<u8>) -> Result<(), AppError> {
     #[cfg(target_arch = "wasm32")]
     {
         download(suggested_name, mime, &contents)
@@ -125,13 +130,13 @@ pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(
 }
 
 #[cfg(target_arch = "wasm32")]
-fn download(name: &str, mime: &str, contents: &str) -> Result<(), AppError> {
+fn download(name: &str, mime: &str, contents: &[u8]) -> Result<(), AppError> {
     use wasm_bindgen::JsCast as _;
     let fail = AppError::Download;
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(contents));
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(contents));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|_| fail("blob"))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
     let document = web_sys::window()
@@ -342,6 +347,43 @@ pub fn full_app_link(app: &FuzzyArmApp) -> Option<String> {
         .then(|| format!("{}#config={}", page_address(), uri_component(&config)))
 }
 
+/// `#lesson=NAME` from the page URL (web only).
+pub fn lesson_from_url() -> Option<String> {
+    fragment_field("lesson")
+}
+
+/// `&step=K` from the page URL, as a step index from 0 (K counts from 1; none: the first).
+pub fn step_from_url() -> Result<usize, AppError> {
+    parse_step(fragment_field("step").as_deref())
+}
+
+fn parse_step(text: Option<&str>) -> Result<usize, AppError> {
+    let Some(text) = text else { return Ok(0) };
+    match text.trim().parse::<usize>() {
+        Ok(step) if step >= 1 => Ok(step - 1),
+        _ => Err(AppError::Lesson(
+            super::lesson_ui::LessonOpenError::BadStep(text.to_string()),
+        )),
+    }
+}
+
+/// The fragment's fields besides the configuration, which keep the page as it is on reload:
+/// `embed=...&` and `lesson=NAME&step=K&`.
+pub fn view_fields(app: &FuzzyArmApp) -> String {
+    let mut fields = String::new();
+    if let Some(embed) = app.embed() {
+        fields.push_str(&format!("embed={embed}&"));
+    }
+    if let Some(open) = app.lesson.open.as_ref() {
+        fields.push_str(&format!(
+            "lesson={}&step={}&",
+            uri_component(&open.name),
+            open.step + 1
+        ));
+    }
+    fields
+}
+
 /// `&embed=arm,error` (or `#embed=...`) from the page URL (web only).
 pub fn embed_from_url() -> Option<String> {
     fragment_field("embed")
@@ -404,12 +446,11 @@ pub fn publish_to_page(app: &mut FuzzyArmApp) {
             return;
         };
         let compact = serde_json::to_string(app.config()).unwrap_or_default();
-        if compact != app.io.published_config {
-            // An embedded page stays embedded on reload.
-            let embed = app
-                .embed()
-                .map_or(String::new(), |embed| format!("embed={embed}&"));
-            let fragment = format!("#{embed}config={}", uri_component(&compact));
+        // An embedded page stays embedded on reload, and a lesson at its step.
+        let fields = view_fields(app);
+        let published = format!("{fields}{compact}");
+        if published != app.io.published_config {
+            let fragment = format!("#{fields}config={}", uri_component(&compact));
             let replaced = web_sys::window()
                 .and_then(|w| w.history().ok())
                 .map(|history| {
@@ -422,7 +463,7 @@ pub fn publish_to_page(app: &mut FuzzyArmApp) {
             if let Some(Err(error)) = replaced {
                 log::warn!("could not keep the configuration in the URL: {error:?}");
             }
-            app.io.published_config = compact;
+            app.io.published_config = published;
         }
         let status = status_json(app);
         if let Some(canvas) = document.get_element_by_id("the_canvas_id") {
@@ -488,6 +529,20 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
         "c_slider": slider,
         "plots": plots,
         "embed": app.embed().map(ToString::to_string),
+        "lesson": super::lesson_ui::status(app),
+        "export": {
+            "busy": app.export.busy(),
+            "last": app.export.last.as_ref().map(|e| serde_json::json!({
+                "file_name": e.file_name,
+                "bytes": e.png.len(),
+                "size": e.size,
+            })),
+            "rects": app.export.rects.iter().map(|(label, r)| serde_json::json!({
+                "label": label,
+                "rect": rect(*r),
+            })).collect::<Vec<_>>(),
+        },
+        "lessons_menu": app.lesson.rects.menu.map(rect),
         "play_button": app.play_rect.map(rect),
         "arm_view": {
             "rect": app.arm_view().rect.map(rect),

@@ -8,7 +8,9 @@ mod controls_ui;
 pub mod designs;
 pub mod embed;
 pub mod error;
+pub mod export;
 pub mod io;
+pub mod lesson_ui;
 mod metrics_ui;
 pub mod observer_ui;
 pub mod plots_ui;
@@ -60,6 +62,16 @@ fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
     } else {
         frame.shadow(egui::Shadow::NONE)
     }
+}
+
+/// Marks a view a lesson's step points at.
+fn highlight(ui: &egui::Ui, rect: egui::Rect) {
+    ui.painter().rect_stroke(
+        rect.shrink(1.0),
+        4.0,
+        egui::Stroke::new(2.0, lesson_ui::HIGHLIGHT),
+        egui::StrokeKind::Inside,
+    );
 }
 
 /// A message shown in the top bar until dismissed or replaced.
@@ -116,6 +128,10 @@ pub struct FuzzyArmApp {
     pub tune: tune_ui::TunePanel,
     /// The observer window: memberships, weights, d_hat's rules, V(t).
     pub observer: observer_ui::ObserverPanel,
+    /// The lesson under way, in a panel at the right.
+    pub lesson: lesson_ui::LessonPanel,
+    /// PNG pictures of the window, the arm view or a plot.
+    pub export: export::Export,
     /// Only these views, under a minimal transport bar (`#embed=`); None: the whole app.
     embed: Option<embed::Embed>,
     arm_view: ArmView,
@@ -147,6 +163,8 @@ impl FuzzyArmApp {
             sweep: sweep_ui::SweepPanel::default(),
             tune: tune_ui::TunePanel::default(),
             observer: observer_ui::ObserverPanel::default(),
+            lesson: lesson_ui::LessonPanel::default(),
+            export: export::Export::default(),
             embed: None,
             arm_view: ArmView::default(),
             io: io::Io::default(),
@@ -187,6 +205,7 @@ impl FuzzyArmApp {
         };
         let from_url =
             io::config_from_url().and_then(|text| start(&text, "configuration in the URL"));
+        let from_url_config = from_url.clone();
         let stored = || {
             cc.storage
                 .and_then(|s| s.get_string(CONFIG_KEY))
@@ -225,6 +244,23 @@ impl FuzzyArmApp {
             Some(Ok(embed)) => app.set_embed(Some(embed)),
             Some(Err(error)) => notice = Some(Notice::Error(AppError::Embed(error))),
             None => {}
+        }
+        // `#lesson=NAME&step=K` opens the lesson at that step; a configuration in the same
+        // link (the page keeps one there) then restores what was changed within the step.
+        if let Some(name) = io::lesson_from_url() {
+            let step = io::step_from_url();
+            let opened = match step {
+                Ok(step) => app.open_lesson(&name, step).map_err(AppError::Lesson),
+                Err(error) => Err(error),
+            };
+            match opened {
+                Ok(()) => {
+                    if let Some(config) = from_url_config {
+                        app.apply_config(config);
+                    }
+                }
+                Err(error) => notice = Some(Notice::Error(error)),
+            }
         }
         app.notice = notice;
         app.arm_view.gpu = cc.wgpu_render_state.is_some();
@@ -478,6 +514,8 @@ impl FuzzyArmApp {
             ui.separator();
             controls_ui::transport_ui(ui, self);
             ui.separator();
+            lesson_ui::lessons_menu_ui(ui, self);
+            export::export_menu_ui(ui, self);
             self.sweep.toggle_rect = Some(
                 ui.toggle_value(&mut self.sweep.open, "Sweep map")
                     .on_hover_text(
@@ -499,14 +537,18 @@ impl FuzzyArmApp {
             );
             ui.separator();
             let summary = self.profile.summary();
-            ui.label(format!(
-                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
-                self.session.time(),
-                self.clock.real_time_factor,
-                summary.frames_per_second,
-                self.profile.app.median(),
-                self.profile.app.max(),
-            ))
+            // One line: on a narrow window the whole readout moves to the next row.
+            ui.add(
+                egui::Label::new(format!(
+                    "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
+                    self.session.time(),
+                    self.clock.real_time_factor,
+                    summary.frames_per_second,
+                    self.profile.app.median(),
+                    self.profile.app.max(),
+                ))
+                .extend(),
+            )
             .on_hover_text(
                 "simulated time; measured real-time factor; frames per second (median interval \
                  of the last 60 frames); the app's own CPU time per frame, simulation included \
@@ -535,6 +577,9 @@ impl FuzzyArmApp {
 impl eframe::App for FuzzyArmApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
         self.frame_started = Some(self.profile.start_frame(frame.info().cpu_usage));
+        self.export_poll(ctx);
+        self.plots.labelled = self.export.labelling();
+        self.plots.solo = self.export.solo_plot();
         self.handle_keys(ctx);
         for (origin, text) in self.io.poll(ctx) {
             match text {
@@ -625,6 +670,35 @@ impl eframe::App for FuzzyArmApp {
         let observer_view = embed
             .as_ref()
             .is_some_and(|e| e.shows(embed::View::Observer));
+        // The lesson: a panel at the right while one is open, or an embedded page's view.
+        let lesson_view = match &embed {
+            Some(e) => e.shows(embed::View::Lesson),
+            None => self.lesson.open.is_some(),
+        };
+        let others = arm || plots || observer_view || shows(embed::View::Metrics);
+        if lesson_view {
+            let panel = |ui: &mut egui::Ui, app: &mut Self| {
+                egui::ScrollArea::vertical()
+                    .id_salt("lesson panel")
+                    .show(ui, |ui| lesson_ui::lesson_ui(ui, app));
+            };
+            if others {
+                egui::Panel::right("lesson")
+                    .frame(side_frame)
+                    .resizable(true)
+                    .default_size(330.0)
+                    .show(ui, |ui| panel(ui, self));
+            } else {
+                egui::CentralPanel::default()
+                    .frame(unfilled(egui::Frame::central_panel(&style)))
+                    .show(ui, |ui| panel(ui, self));
+            }
+        }
+        self.plots.highlighted = std::array::from_fn(|i| {
+            embed::View::ALL
+                .into_iter()
+                .any(|v| v.plot() == Some(i) && self.lesson.highlights(v))
+        });
         if observer_view && (arm || plots) {
             egui::Panel::right("observer")
                 .frame(side_frame)
@@ -635,7 +709,7 @@ impl eframe::App for FuzzyArmApp {
                 });
         }
         // An embedded page of the metrics alone gives them the whole page.
-        let metrics_alone = !arm && !plots && !observer_view;
+        let metrics_alone = shows(embed::View::Metrics) && !arm && !plots && !observer_view;
         if !plots {
             self.plots.drawn.clear();
         }
@@ -647,7 +721,12 @@ impl eframe::App for FuzzyArmApp {
                 .frame(side_frame)
                 .resizable(true)
                 .default_size(220.0)
-                .show(ui, |ui| metrics(ui, &self.session, &self.designs));
+                .show(ui, |ui| {
+                    metrics(ui, &self.session, &self.designs);
+                    if self.lesson.highlights(embed::View::Metrics) {
+                        highlight(ui, ui.min_rect());
+                    }
+                });
         }
         let central = unfilled(egui::Frame::central_panel(&style));
         if observer_view && !arm && !plots {
@@ -678,12 +757,15 @@ impl eframe::App for FuzzyArmApp {
                         } else {
                             ui.available_width()
                         };
-                        ui.allocate_ui(egui::vec2(side, height), |ui| {
+                        let drawn = ui.allocate_ui(egui::vec2(side, height), |ui| {
                             self.arm_view.ui(
                                 ui,
                                 &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
                             );
                         });
+                        if self.lesson.highlights(embed::View::Arm) {
+                            highlight(ui, drawn.response.rect);
+                        }
                     }
                     if !plots {
                         return;
@@ -712,6 +794,7 @@ impl eframe::App for FuzzyArmApp {
             tune_ui::tune_window(ui.ctx(), self);
             observer_ui::observer_window(ui.ctx(), self);
         }
+        self.export_end_of_frame(ui.ctx());
         io::publish_to_page(self);
         if let Some(started) = self.frame_started.take() {
             self.profile.app.record(profile::ms(started.elapsed()));

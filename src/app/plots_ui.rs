@@ -26,6 +26,8 @@ pub struct PlotSettings {
     pub joints: [bool; crate::linalg::MAX_JOINTS],
     /// Where each plot was drawn last frame, by title (published to the web page for tests).
     pub drawn: Vec<(&'static str, egui::Rect)>,
+    /// Each plot with its title above it, by title: an exported plot's picture.
+    pub pictured: Vec<(&'static str, egui::Rect)>,
     /// Each plot's vertical scale last frame, physical pixels per data unit, by title: the
     /// simplification's tolerance in data units (none before a plot's first frame).
     pub y_pixels_per_unit: Vec<(&'static str, f64)>,
@@ -41,7 +43,33 @@ pub struct PlotSettings {
     /// The window and joint controls above the plots and the timeline below them (off in an
     /// embedded page, which keeps the legend).
     pub controls: bool,
+    /// The plots a lesson's step points at, framed in its colour.
+    pub highlighted: [bool; PLOT_COUNT],
+    /// Axis labels with units and a legend by controller, for an exported picture (drawn only
+    /// then: a legend costs a software renderer its pixels every frame).
+    pub labelled: bool,
+    /// One plot alone in the column's whole height, for its exported picture.
+    pub solo: Option<usize>,
 }
+
+impl PlotSettings {
+    /// The plots drawn this frame: the shown ones, or the one being pictured.
+    fn visible(&self) -> [bool; PLOT_COUNT] {
+        match self.solo {
+            Some(solo) => std::array::from_fn(|i| i == solo),
+            None => self.shown,
+        }
+    }
+}
+
+/// The plots' titles (their ids), in the column's order.
+pub const PLOT_TITLES: [&str; PLOT_COUNT] = [
+    QUANTITIES[0].title,
+    QUANTITIES[1].title,
+    QUANTITIES[2].title,
+    "disturbance",
+    "L2 bound",
+];
 
 /// What the user asked of the timeline this frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -58,11 +86,15 @@ impl Default for PlotSettings {
             window: PlotWindow::Scrolling { seconds: 5.0 },
             joints: [true; crate::linalg::MAX_JOINTS],
             drawn: Vec::new(),
+            pictured: Vec::new(),
             y_pixels_per_unit: Vec::new(),
             smooth: true,
             scrub: None,
             shown: [true; PLOT_COUNT],
             controls: true,
+            highlighted: [false; PLOT_COUNT],
+            labelled: false,
+            solo: None,
         }
     }
 }
@@ -287,6 +319,8 @@ fn series_line<'a>(name: String, points: PlotPoints<'a>) -> Line<'a> {
 /// A plotted per-joint quantity: one recorded signal, one plot.
 struct Quantity {
     title: &'static str,
+    /// The y axis of an exported picture.
+    symbol: &'static str,
     unit: &'static str,
     signal: JointSignal,
 }
@@ -294,16 +328,19 @@ struct Quantity {
 const QUANTITIES: [Quantity; 3] = [
     Quantity {
         title: "position error e",
+        symbol: "e",
         unit: "rad",
         signal: JointSignal::Error,
     },
     Quantity {
         title: "velocity error e'",
+        symbol: "e'",
         unit: "rad/s",
         signal: JointSignal::VelocityError,
     },
     Quantity {
         title: "torque tau",
+        symbol: "tau",
         unit: "N m",
         signal: JointSignal::Torque,
     },
@@ -347,6 +384,7 @@ pub fn plots_ui(
     let joints = session.config().dof();
     let width = ui.available_width();
     settings.drawn.clear();
+    settings.pictured.clear();
     if !settings.controls {
         ui.horizontal_wrapped(|ui| {
             for run in session.runs() {
@@ -399,7 +437,7 @@ pub fn plots_ui(
     } else {
         0.0
     };
-    let count = settings.shown.iter().filter(|s| **s).count().max(1) as f32;
+    let count = settings.visible().iter().filter(|s| **s).count().max(1) as f32;
     let height =
         ((ui.available_height() - 8.0 - timeline) / count - PLOT_TITLE_HEIGHT).max(MIN_PLOT_HEIGHT);
     let before = settings.scrub;
@@ -612,17 +650,47 @@ fn plot_column_ui(
         PlotPoints::from(points)
     };
     let identity = |v: f64| v;
-    let shown = settings.shown;
+    let shown = settings.visible();
     let cursor = settings.scrub;
     let mut scrubbed_to = None;
     let drawn = &mut settings.drawn;
+    let pictured = &mut settings.pictured;
     let scales = &mut settings.y_pixels_per_unit;
+    let highlighted = settings.highlighted;
+    let labelled = settings.labelled;
+    // A line's name: short on screen; in an exported picture the controller's label alone, so
+    // the legend has one entry per controller (joints differ by line style, as the title says).
+    let line_name = |trace: &Trace<'_>, what: &str, joint: Option<usize>| match joint {
+        _ if labelled => format!("{}{what}{}", trace.run.kind.label(), trace.suffix),
+        Some(joint) => format!(
+            "{}{what} j{}{}",
+            trace.run.kind.name(),
+            joint + 1,
+            trace.suffix
+        ),
+        None => format!("{}{what}{}", trace.run.kind.name(), trace.suffix),
+    };
+    let joints_note = if labelled && joints > 1 {
+        "; joint 1 solid, joint 2 dashed"
+    } else {
+        ""
+    };
     let mut plot = |ui: &mut egui::Ui,
+                    index: usize,
                     id: &'static str,
                     title: String,
+                    y_label: &str,
                     log_scale: bool,
                     lines: &mut dyn FnMut(&mut egui_plot::PlotUi<'_>)| {
-        ui.label(egui::RichText::new(title).small().strong());
+        let title = format!("{title}{joints_note}");
+        let title = egui::RichText::new(title).small().strong();
+        let caption = ui
+            .label(if highlighted[index] {
+                title.color(super::lesson_ui::HIGHLIGHT)
+            } else {
+                title
+            })
+            .rect;
         let mut plot = Plot::new(id)
             .width(width)
             .height(height)
@@ -638,6 +706,12 @@ fn plot_column_ui(
             // Grid lines at least 20 points apart instead of 8: the fine ones are faint, and
             // each costs its pixels (10 ms a frame in SwiftShader at 1400x900).
             plot = plot.grid_spacing(20.0..=300.0);
+        }
+        if labelled {
+            plot = plot
+                .x_axis_label("t (s)")
+                .y_axis_label(y_label)
+                .legend(egui_plot::Legend::default().position(egui_plot::Corner::RightTop));
         }
         if log_scale {
             plot = plot
@@ -655,41 +729,56 @@ fn plot_column_ui(
                     egui_plot::HoverPosition::Elsewhere { .. } => None,
                 });
         }
-        let response = plot.show(ui, |plot_ui| {
-            plot_ui.set_plot_bounds_x(x0..=x1);
-            plot_ui.set_auto_bounds([false, true]);
-            lines(plot_ui);
-            if let Some(t) = cursor {
-                plot_ui.vline(
-                    egui_plot::VLine::new("scrubbed time", t)
-                        .color(egui::Color32::from_gray(140))
-                        .style(LineStyle::Dashed { length: 4.0 }),
-                );
-            }
+        // In a scope, whose rectangle is the plot's with its axes.
+        let scoped = ui.scope(|ui| {
+            plot.show(ui, |plot_ui| {
+                plot_ui.set_plot_bounds_x(x0..=x1);
+                plot_ui.set_auto_bounds([false, true]);
+                lines(plot_ui);
+                if let Some(t) = cursor {
+                    plot_ui.vline(
+                        egui_plot::VLine::new("scrubbed time", t)
+                            .color(egui::Color32::from_gray(140))
+                            .style(LineStyle::Dashed { length: 4.0 }),
+                    );
+                }
+            })
         });
+        let (response, with_axes) = (scoped.inner, scoped.response.rect);
         let pressed = response.response.dragged() || response.response.clicked();
         if pressed && let Some(position) = response.response.interact_pointer_pos() {
             scrubbed_to = Some(response.transform.value_from_position(position).x);
         }
+        if highlighted[index] {
+            ui.painter().rect_stroke(
+                response.response.rect,
+                2.0,
+                egui::Stroke::new(2.0, super::lesson_ui::HIGHLIGHT),
+                egui::StrokeKind::Outside,
+            );
+        }
         drawn.push((id, response.response.rect));
+        pictured.push((id, caption.union(with_axes)));
         scales.push((
             id,
             response.transform.dpos_dvalue_y().abs() * pixels_per_point,
         ));
     };
-    for (_, quantity) in QUANTITIES.iter().enumerate().filter(|(i, _)| shown[*i]) {
+    for (index, quantity) in QUANTITIES.iter().enumerate().filter(|(i, _)| shown[*i]) {
         let y_scale = y_pixels_per_unit(quantity.title);
         plot(
             ui,
+            index,
             quantity.title,
             format!("{} ({})", quantity.title, quantity.unit),
+            &format!("{} ({})", quantity.symbol, quantity.unit),
             false,
             &mut |plot_ui| {
                 for trace in &traces {
                     for joint in (0..joints).filter(|&j| settings.joints[j]) {
                         plot_ui.line(
                             series_line(
-                                format!("{} j{}{}", trace.run.kind.name(), joint + 1, trace.suffix),
+                                line_name(trace, "", Some(joint)),
                                 series(
                                     trace,
                                     Signal::Joint(quantity.signal, joint),
@@ -709,17 +798,18 @@ fn plot_column_ui(
     if shown[3] {
         plot(
             ui,
+            3,
             "disturbance",
             "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
+            "d_hat, d (N m)",
             false,
             &mut |plot_ui| {
                 for trace in traces.iter().filter(|t| t.run.kind.has_observer()) {
                     for joint in (0..joints).filter(|&j| settings.joints[j]) {
-                        let (name, color) = (trace.run.kind.name(), trace.color());
-                        let suffix = &trace.suffix;
+                        let color = trace.color();
                         plot_ui.line(
                             series_line(
-                                format!("{name} d j{}{suffix}", joint + 1),
+                                line_name(trace, " d", Some(joint)),
                                 series(
                                     trace,
                                     Signal::Joint(JointSignal::Disturbance, joint),
@@ -733,7 +823,7 @@ fn plot_column_ui(
                         );
                         plot_ui.line(
                             series_line(
-                                format!("{name} d_hat j{}{suffix}", joint + 1),
+                                line_name(trace, " d_hat", Some(joint)),
                                 series(
                                     trace,
                                     Signal::Joint(JointSignal::Estimate, joint),
@@ -753,15 +843,17 @@ fn plot_column_ui(
     if shown[4] {
         plot(
         ui,
+        4,
         "L2 bound",
         "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0) (dashed), log scale".into(),
+        "J_s, B (rad^2/s)",
         true,
         &mut |plot_ui| {
             for trace in traces.iter().filter(|t| t.run.kind.is_l2_family()) {
-                let (name, color, suffix) = (trace.run.kind.name(), trace.color(), &trace.suffix);
+                let color = trace.color();
                 plot_ui.line(
                     series_line(
-                        format!("{name} J_s{suffix}"),
+                        line_name(trace, " J_s", None),
                         series(
                             trace,
                             Signal::Scalar(ScalarSignal::SlidingEnergy),
@@ -773,7 +865,7 @@ fn plot_column_ui(
                 );
                 plot_ui.line(
                     series_line(
-                        format!("{name} B{suffix}"),
+                        line_name(trace, " B", None),
                         series(
                             trace,
                             Signal::Scalar(ScalarSignal::L2Bound),

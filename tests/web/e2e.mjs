@@ -8,7 +8,8 @@
 // 20 x 20 sweep map finishes in the page while the live runs keep real time and a drag applies;
 // and that the build works from a subpath (/courses/control/fuzzyarm/) as an embedded page
 // (#embed=arm,error at 800x450); and that a tablet (mobile emulation, touch, 1024x768) can
-// tap the transport, drag a slider, and pinch and pan the arm view.
+// tap the transport, drag a slider, and pinch and pan the arm view; and that every lesson opens
+// from its link (#lesson=NAME&step=K), one walked to its goal under the subpath.
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
 import { chromium } from "playwright-core";
 import { measure, realTimeCases } from "./realtime.mjs";
@@ -84,6 +85,69 @@ async function embeddedUnderASubpath(browser) {
     check(hash.startsWith("#embed=arm,error&config="), `the fragment lost the embed: ${hash.slice(0, 40)}`);
     await page.close();
     return { plots: s.plots.map((p) => p.title), colours: picture.colours, sim_seconds: +s.t.toFixed(2) };
+  } finally {
+    site.close();
+  }
+}
+
+/// Every shipped lesson opens from its link at the site root; one is walked under a subpath:
+/// opened at its last step, "Show me" and "Run to end" meet the goal, Previous moves back, and
+/// the fragment keeps the step so a reload reopens it. Then the lesson as an embedded view.
+async function lessonsFromTheirLinks(browser) {
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const opened = {};
+  const root = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  watch(root, "lessons at the root");
+  for (const name of ["three-laws", "chattering", "l2-bound", "observer-learns", "rule-count"]) {
+    await root.goto("about:blank");
+    await root.goto(base + `index.html#lesson=${name}&step=2`);
+    await waitFor(`lesson ${name} to open`, async () => (await status(root))?.lesson?.name === name, 60_000);
+    const lesson = (await status(root)).lesson;
+    check(lesson.step === 2, `#lesson=${name}&step=2 opened step ${lesson.step}`);
+    opened[name] = lesson.title;
+  }
+  await root.close();
+
+  const site = await serveDist(dist, "/courses/control/fuzzyarm/");
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    watch(page, "lesson under a subpath");
+    await page.goto(site.base + "index.html#lesson=chattering&step=3");
+    await waitFor("the lesson to open", async () => (await status(page))?.lesson?.step === 3, 60_000);
+    let s = await status(page);
+    check(s.coulomb === 30 && s.smc_k === 50, `step 3's configuration: coulomb ${s.coulomb}, K ${s.smc_k}`);
+    await sleep(500);
+    await page.mouse.click(...centre((await status(page)).lesson.rects.show_me));
+    await waitFor("Show me to restart the step", async () => (await status(page)).t < 1, 10_000);
+    await sleep(300);
+    await page.mouse.click(...centre((await status(page)).lesson.rects.run_to_end));
+    const started = Date.now();
+    await waitFor("the goal to be judged", async () => (await status(page)).lesson.goal !== "waiting", 120_000);
+    const judged = await status(page);
+    check(judged.lesson.goal === "met", `Show me and Run to end left the goal ${judged.lesson.goal}`);
+    await page.screenshot({ path: path.join(shots, "lesson-1400x900.png") });
+    const hash = await page.evaluate(() => window.location.hash);
+    check(hash.startsWith("#lesson=chattering&step=3&config="), `the fragment lost the lesson: ${hash.slice(0, 50)}`);
+    await page.mouse.click(...centre(judged.lesson.rects.previous));
+    await waitFor("Previous", async () => (await status(page)).lesson.step === 2, 10_000);
+    await sleep(300);
+    await page.reload();
+    await waitFor("the reloaded lesson", async () => (await status(page))?.lesson?.step === 2, 60_000);
+    s = await status(page);
+    check(s.coulomb === 0, `step 2 after a reload has coulomb ${s.coulomb}, not 0`);
+    await page.close();
+
+    // A lesson in an iframe: its panel beside the torque plot.
+    const embedded = await browser.newPage({ viewport: { width: 800, height: 450 } });
+    watch(embedded, "embedded lesson");
+    await embedded.goto(site.base + "index.html#embed=lesson,torque&lesson=chattering&step=1");
+    await waitFor("the embedded lesson", async () => (await status(embedded))?.lesson?.step === 1, 60_000);
+    await sleep(800);
+    const e = await status(embedded);
+    check(e.plots?.length === 1 && e.plots[0].title === "torque tau", `the embedded lesson draws ${JSON.stringify(e.plots?.map((p) => p.title))}`);
+    await embedded.screenshot({ path: path.join(shots, "lesson-embed-800x450.png") });
+    await embedded.close();
+    return { opened, goal: judged.lesson.goal, seconds_to_judge: +((Date.now() - started) / 1000).toFixed(1) };
   } finally {
     site.close();
   }
@@ -353,6 +417,9 @@ try {
   // Embedded in a course page: the same dist/ served under a subpath, opened with only the
   // arm and the error plot at an iframe's 800x450.
   results.embed = await embeddedUnderASubpath(browser);
+
+  // Lessons from their links: all at the root, one walked under the subpath.
+  results.lessons = await lessonsFromTheirLinks(browser);
 
   // A tablet: Chromium's mobile emulation with touch events at 1024x768. A tap on the
   // transport, a finger drag on a slider, a pinch and a one-finger drag in the arm view.
