@@ -656,7 +656,12 @@ fn plot_column_ui(
     let drawn = &mut settings.drawn;
     let pictured = &mut settings.pictured;
     let scales = &mut settings.y_pixels_per_unit;
-    let highlighted = settings.highlighted;
+    // A lesson's marks are for the screen, not for a picture.
+    let highlighted = if settings.labelled {
+        [false; PLOT_COUNT]
+    } else {
+        settings.highlighted
+    };
     let labelled = settings.labelled;
     // A line's name: short on screen; in an exported picture the controller's label alone, so
     // the legend has one entry per controller (joints differ by line style, as the title says).

@@ -90,6 +90,27 @@ async function embeddedUnderASubpath(browser) {
   }
 }
 
+/// Saves a picture through the Save PNG menu's `entry`: the browser downloads it; checks it is
+/// a PNG of many colours and returns its size.
+async function downloadPicture(page, entry, saveAs) {
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const rectOf = async (label) => (await status(page)).export.rects.find((r) => r.label === label)?.rect;
+  await page.mouse.click(...centre(await rectOf("menu")));
+  await waitFor("the Save PNG menu", async () => (await rectOf(entry)) !== undefined, 5_000);
+  const [download] = await Promise.all([
+    page.waitForEvent("download", { timeout: 30_000 }),
+    page.mouse.click(...centre(await rectOf(entry))),
+  ]);
+  const file = path.join(shots, saveAs);
+  await download.saveAs(file);
+  const bytes = fs.readFileSync(file);
+  const png = PNG.sync.read(bytes);
+  const picture = pictureStats(bytes);
+  check(picture.colours > 30, `the downloaded ${entry} looks blank: ${JSON.stringify(picture)}`);
+  check(download.suggestedFilename().endsWith(".png"), `the download is named ${download.suggestedFilename()}`);
+  return { file: download.suggestedFilename(), size: [png.width, png.height], colours: picture.colours };
+}
+
 /// Every shipped lesson opens from its link at the site root; one is walked under a subpath:
 /// opened at its last step, "Show me" and "Run to end" meet the goal, Previous moves back, and
 /// the fragment keeps the step so a reload reopens it. Then the lesson as an embedded view.
@@ -128,7 +149,9 @@ async function lessonsFromTheirLinks(browser) {
     await page.screenshot({ path: path.join(shots, "lesson-1400x900.png") });
     const hash = await page.evaluate(() => window.location.hash);
     check(hash.startsWith("#lesson=chattering&step=3&config="), `the fragment lost the lesson: ${hash.slice(0, 50)}`);
-    await page.mouse.click(...centre(judged.lesson.rects.previous));
+    // A picture of the highlighted torque plot for the handout: a download of a PNG.
+    const picture = await downloadPicture(page, "torque tau", "lesson-torque.png");
+    await page.mouse.click(...centre((await status(page)).lesson.rects.previous));
     await waitFor("Previous", async () => (await status(page)).lesson.step === 2, 10_000);
     await sleep(300);
     await page.reload();
@@ -147,7 +170,7 @@ async function lessonsFromTheirLinks(browser) {
     check(e.plots?.length === 1 && e.plots[0].title === "torque tau", `the embedded lesson draws ${JSON.stringify(e.plots?.map((p) => p.title))}`);
     await embedded.screenshot({ path: path.join(shots, "lesson-embed-800x450.png") });
     await embedded.close();
-    return { opened, goal: judged.lesson.goal, seconds_to_judge: +((Date.now() - started) / 1000).toFixed(1) };
+    return { opened, goal: judged.lesson.goal, seconds_to_judge: +((Date.now() - started) / 1000).toFixed(1), picture };
   } finally {
     site.close();
   }
