@@ -353,14 +353,23 @@ fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
 }
 
 /// Compares the harness's picture with `tests/snapshots/NAME.png`, the top bar's measured
-/// readout masked (the frame time and real-time factor differ from run to run; the box is
-/// wider than that label can grow).
+/// readout and the runs' measured costs masked (the frame time, the real-time factor and the
+/// costs differ from run to run; the boxes are wider than those labels can grow).
 fn snapshot_without_readout(harness: &mut Harness<'static, FuzzyArmApp>, name: &str) {
     let readout = harness.get_by_label_contains("real time").rect();
-    harness.mask(egui::Rect::from_min_size(
+    let mut masks = vec![egui::Rect::from_min_size(
         readout.min,
         egui::vec2(560.0, readout.height()),
-    ));
+    )];
+    // Each run's measured cost, likewise (wider than "999.9 ms/s").
+    masks.extend(
+        harness
+            .query_all_by_label_contains(" ms/s")
+            .map(|cost| egui::Rect::from_min_size(cost.rect().min, egui::vec2(100.0, 16.0))),
+    );
+    for mask in masks {
+        harness.mask(mask);
+    }
     harness.snapshot(name);
 }
 
@@ -1238,4 +1247,24 @@ fn a_picture_of_a_view_that_is_not_shown_says_so_and_saves_nothing() {
     assert!(harness.state().export.last.is_none());
     assert!(!harness.state().export.busy());
     harness.get_by_label_contains("no picture of the no such plot: it is not shown");
+}
+
+#[test]
+fn a_lesson_step_offers_the_observer_window_without_covering_the_plots() {
+    let mut harness = harness();
+    harness.state_mut().observer.open = true;
+    harness.state_mut().open_lesson("three-laws", 0).unwrap();
+    harness.run_steps(2);
+    // A step without the observer closes its window.
+    assert!(!harness.state().observer.open);
+    harness
+        .state_mut()
+        .open_lesson("observer-learns", 0)
+        .unwrap();
+    harness.run_steps(2);
+    assert!(!harness.state().observer.open);
+    harness.get_by_label("Open Inside the observer").click();
+    harness.run_steps(2);
+    assert!(harness.state().observer.open);
+    assert!(harness.query_by_label("Open Inside the observer").is_none());
 }

@@ -137,7 +137,11 @@ impl FuzzyArmApp {
         let shown = &open.lesson.steps[step].show;
         if self.embed.is_none() && !shown.is_empty() {
             self.plots.shown = super::embed::Embed::plots_of(shown);
-            self.observer.open = shown.contains(&View::Observer);
+            // The observer's window would cover the plots on a classroom screen: the panel
+            // offers to open it, and a step without it closes it.
+            if !shown.contains(&View::Observer) {
+                self.observer.open = false;
+            }
         } else if self.embed.is_none() {
             self.plots.shown = [true; super::plots_ui::PLOT_COUNT];
         }
@@ -301,6 +305,10 @@ pub fn lesson_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let goal = current.goal.clone();
     let highlight: Vec<&str> = current.highlight.iter().map(|v| v.name()).collect();
     let highlight = highlight.join(", ");
+    let wants_observer = app.embed.is_none()
+        && (current.show.contains(&View::Observer) || current.highlight.contains(&View::Observer));
+    let observer_open = app.observer.open;
+    let mut open_observer = false;
     egui::ScrollArea::vertical()
         .id_salt("lesson text")
         .max_height((ui.available_height() - 190.0).max(120.0))
@@ -309,7 +317,13 @@ pub fn lesson_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             if !highlight.is_empty() {
                 ui.colored_label(HIGHLIGHT, format!("Look at: {highlight}"));
             }
+            if wants_observer && !observer_open && ui.button("Open Inside the observer").clicked() {
+                open_observer = true;
+            }
         });
+    if open_observer {
+        app.observer.open = true;
+    }
     let mut action = None;
     if let (Some(goal), Some(state)) = (goal, state) {
         ui.separator();

@@ -158,6 +158,10 @@ pub fn metrics_ui(
         for (title, hint, _) in COLUMNS {
             ui.strong(title).on_hover_text(hint);
         }
+        ui.strong("cost").on_hover_text(
+            "wall-clock milliseconds per simulated second of this run, measured while it is \
+             stepped here, on this machine and in this browser, since the run (re)started",
+        );
         ui.end_row();
         for run in session.runs() {
             let metrics = run.simulation.metrics();
@@ -165,6 +169,10 @@ pub fn metrics_ui(
             for (_, _, figure) in COLUMNS {
                 ui.monospace(figure.cell(&metrics));
             }
+            ui.monospace(
+                run.wall_ms_per_simulated_second()
+                    .map_or("-".into(), |ms| format!("{ms:.1} ms/s")),
+            );
             ui.end_row();
             let Some((name, design)) = compared else {
                 continue;

@@ -528,13 +528,17 @@ impl FuzzyArmApp {
                     .on_hover_text("minimise a metric over chosen gains, under limits on others")
                     .rect,
             );
-            self.observer.toggle_rect = Some(
-                ui.toggle_value(&mut self.observer.open, "Inside the observer")
-                    .on_hover_text(
-                        "inside the fuzzy observer: memberships, weights, d_hat's strongest                          rules, V(t); follows the scrubbed time",
-                    )
-                    .rect,
-            );
+            let observer_marked = self.lesson.highlights(embed::View::Observer);
+            let toggle = ui
+                .toggle_value(&mut self.observer.open, "Inside the observer")
+                .on_hover_text(
+                    "inside the fuzzy observer: memberships, weights, d_hat's strongest rules, \
+                     V(t); follows the scrubbed time",
+                );
+            if observer_marked {
+                highlight(ui, toggle.rect.expand(2.0));
+            }
+            self.observer.toggle_rect = Some(toggle.rect);
             ui.separator();
             let summary = self.profile.summary();
             // One line: on a narrow window the whole readout moves to the next row.

@@ -24,6 +24,9 @@ pub struct Run {
     pub simulation: Simulation,
     /// Snapshots in time order, the first at t = 0 (or the oldest kept): where a fork starts.
     snapshots: Vec<Snapshot>,
+    /// Wall-clock seconds spent stepping this run, and the steps taken, since it (re)started.
+    wall_seconds: f64,
+    steps_taken: u64,
 }
 
 impl Run {
@@ -52,7 +55,16 @@ impl Run {
             kind,
             simulation,
             snapshots,
+            wall_seconds: 0.0,
+            steps_taken: 0,
         }
+    }
+
+    /// What this run costs to simulate here: wall-clock milliseconds per simulated second,
+    /// measured while the session steps it (None before a step since it started).
+    pub fn wall_ms_per_simulated_second(&self) -> Option<f64> {
+        let simulated = self.steps_taken as f64 * self.simulation.config().simulation.dt;
+        (self.steps_taken > 0).then(|| 1e3 * self.wall_seconds / simulated)
     }
 
     /// Takes a snapshot when the last one is `SNAPSHOT_SECONDS` old, and forgets those older
@@ -199,6 +211,7 @@ impl Session {
         for run in &mut self.runs {
             run.simulation.reset();
             run.snapshots = vec![run.simulation.snapshot()];
+            (run.wall_seconds, run.steps_taken) = (0.0, 0);
         }
     }
 
@@ -262,10 +275,13 @@ impl Session {
             for run in &mut self.runs {
                 // A divergence stops only its run: it is kept in the run's status, which the
                 // UI shows, and the loop skips the run from then on.
-                if run.diverged().is_none()
-                    && let Err(divergence) = run.simulation.step(chunk)
-                {
-                    debug_assert_eq!(run.diverged(), Some(&divergence));
+                if run.diverged().is_none() {
+                    let before = Instant::now();
+                    if let Err(divergence) = run.simulation.step(chunk) {
+                        debug_assert_eq!(run.diverged(), Some(&divergence));
+                    }
+                    run.wall_seconds += before.elapsed().as_secs_f64();
+                    run.steps_taken += chunk;
                 }
                 run.keep_snapshots();
             }
@@ -300,6 +316,29 @@ mod tests {
         let changed = session.config().with_override("control.c=30").unwrap();
         assert_eq!(session.apply(changed).unwrap(), Applied::Live);
         assert!((session.time() - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_run_s_cost_is_measured_while_stepped_and_starts_over_on_reset() {
+        let mut session = Session::new(friction()).unwrap();
+        assert!(
+            session
+                .runs()
+                .iter()
+                .all(|r| r.wall_ms_per_simulated_second().is_none())
+        );
+        session.step_for(1000, 10.0);
+        for run in session.runs() {
+            let cost = run.wall_ms_per_simulated_second().unwrap();
+            assert!(cost.is_finite() && cost >= 0.0, "{cost}");
+        }
+        session.reset();
+        assert!(
+            session
+                .runs()
+                .iter()
+                .all(|r| r.wall_ms_per_simulated_second().is_none())
+        );
     }
 
     #[test]
