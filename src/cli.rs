@@ -293,12 +293,7 @@ pub fn run(command: Command) -> Result<()> {
                 "{}: valid ({} joints, controllers: {})",
                 file.display(),
                 config.dof(),
-                config
-                    .controllers
-                    .iter()
-                    .map(|k| k.name())
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                config.controller_names()
             );
             Ok(())
         }

@@ -585,3 +585,22 @@ pub fn status_json(app: &FuzzyArmApp) -> String {
     })
     .to_string()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_link_s_step_counts_from_one_and_a_bad_one_is_named() {
+        assert_eq!(parse_step(None), Ok(0));
+        assert_eq!(parse_step(Some("1")), Ok(0));
+        assert_eq!(parse_step(Some(" 3 ")), Ok(2));
+        for bad in ["0", "two", "-1", ""] {
+            let error = parse_step(Some(bad)).unwrap_err();
+            assert_eq!(
+                error.to_string(),
+                format!("#lesson: step '{bad}' is not a step number (1, 2, ...)")
+            );
+        }
+    }
+}

@@ -10,6 +10,7 @@ use eframe::egui;
 pub const HIGHLIGHT: egui::Color32 = egui::Color32::from_rgb(245, 190, 40);
 
 /// The lesson under way.
+#[derive(Clone)]
 pub struct OpenLesson {
     pub name: String,
     pub lesson: Lesson,
@@ -96,12 +97,12 @@ impl FuzzyArmApp {
     }
 
     /// Enters step `step` of `open`: the step's configuration (with the goal's solution when
-    /// `solved`), runs restarted from t = 0, the step's views shown.
+    /// `solved_step`), runs restarted from t = 0, the step's views shown.
     fn enter_step(
         &mut self,
         mut open: OpenLesson,
         step: usize,
-        solved: bool,
+        solved_step: bool,
     ) -> Result<(), LessonOpenError> {
         let failure = |message: String| LessonOpenError::Enter {
             name: open.name.clone(),
@@ -113,11 +114,16 @@ impl FuzzyArmApp {
             .config_at(step)
             .map_err(|e| failure(e.to_string()))?;
         let goal = open.lesson.steps[step].goal.as_ref();
-        if let Some(goal) = goal.filter(|_| solved) {
-            config = lesson::apply(&config, &goal.solution).map_err(failure)?;
-        }
+        // The conditions read the runs the solution has (as the lesson's check parsed them).
         let conditions = match goal {
-            Some(goal) => goal.conditions(&config).map_err(failure)?,
+            Some(goal) => {
+                let solved = lesson::apply(&config, &goal.solution).map_err(failure)?;
+                let conditions = goal.conditions(&solved).map_err(failure)?;
+                if solved_step {
+                    config = solved;
+                }
+                conditions
+            }
             None => Vec::new(),
         };
         // The preset's name while the step is exactly the preset, else a custom configuration.
@@ -158,18 +164,11 @@ impl FuzzyArmApp {
             return;
         };
         let step = step.min(open.lesson.steps.len() - 1);
-        let name = open.name.clone();
-        let lesson = open.lesson.clone();
-        let current = open.step;
+        let kept = open.clone();
         if let Err(error) = self.enter_step(open, step, solved) {
             self.notice = Some(Notice::Error(super::error::AppError::Lesson(error)));
             // Stay where it was; the configuration was not touched.
-            self.lesson.open = Some(OpenLesson {
-                name,
-                lesson,
-                step: current,
-                conditions: Vec::new(),
-            });
+            self.lesson.open = Some(kept);
         }
     }
 
@@ -288,7 +287,11 @@ fn verdict_text(ui: &egui::Ui, state: &GoalState, now: f64) -> (String, egui::Co
 /// The panel's contents: the step, its goal, and the way through the lesson.
 pub fn lesson_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let Some(open) = app.lesson.open.as_ref() else {
-        ui.label("No lesson open: choose one from the Lessons menu.");
+        ui.label(format!(
+            "No lesson open: choose one from the Lessons menu, or add &lesson=NAME to the link \
+             ({}).",
+            lesson::names().collect::<Vec<_>>().join(", ")
+        ));
         return;
     };
     let (step, count) = (open.step, open.lesson.steps.len());

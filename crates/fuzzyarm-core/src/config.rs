@@ -420,13 +420,27 @@ impl Config {
 
     /// The JSON Schema of the document, as shipped in `assets/config.schema.json`.
     pub fn json_schema() -> String {
-        let schema = schemars::schema_for!(Config);
-        #[expect(
-            clippy::expect_used,
-            reason = "a schema is a JSON value already: serialising it cannot fail"
-        )]
-        let mut text = serde_json::to_string_pretty(&schema).expect("a schema serialises");
-        text.push('\n');
-        text
+        schema_text::<Config>()
     }
+
+    /// The controllers' names, `pd, smc, l2`.
+    pub fn controller_names(&self) -> String {
+        self.controllers
+            .iter()
+            .map(|k| k.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// A document type's JSON Schema as shipped: pretty, with a trailing newline.
+pub fn schema_text<T: schemars::JsonSchema>() -> String {
+    let schema = schemars::schema_for!(T);
+    #[expect(
+        clippy::expect_used,
+        reason = "a schema is a JSON value already: serialising it cannot fail"
+    )]
+    let mut text = serde_json::to_string_pretty(&schema).expect("a schema serialises");
+    text.push('\n');
+    text
 }

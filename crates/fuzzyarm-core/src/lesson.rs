@@ -398,12 +398,7 @@ impl Condition {
                 return Err(format!(
                     "'{text}': {} is not among the step's controllers ({})",
                     controller.name(),
-                    config
-                        .controllers
-                        .iter()
-                        .map(|k| k.name())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    config.controller_names()
                 ));
             }
         }
@@ -753,12 +748,5 @@ fn goal_problems(goal: &Goal, config: &Config, path: &str) -> Vec<FieldError> {
 
 /// The JSON Schema of a lesson, as shipped in `assets/lesson.schema.json`.
 pub fn json_schema() -> String {
-    let schema = schemars::schema_for!(Lesson);
-    #[expect(
-        clippy::expect_used,
-        reason = "a schema is a JSON value already: serialising it cannot fail"
-    )]
-    let mut text = serde_json::to_string_pretty(&schema).expect("a schema serialises");
-    text.push('\n');
-    text
+    crate::config::schema_text::<Lesson>()
 }
