@@ -639,3 +639,41 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
         );
     }
 }
+
+#[test]
+fn lesson_lists_checks_and_prints_the_schema() {
+    let out = fuzzyarm(&["lesson", "list"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let listed = stdout(&out);
+    for name in fuzzyarm::lesson::names() {
+        assert!(listed.contains(name), "{name} not listed");
+    }
+    assert!(
+        listed.contains("goal: simulation.evaluation = continuous and smc.chattering_index < 1e3")
+    );
+
+    let out = fuzzyarm(&["lesson", "schema"]);
+    assert_eq!(stdout(&out), include_str!("../assets/lesson.schema.json"));
+
+    // A teacher's file: valid, then with a misspelt metric, which is named with its path.
+    let shipped = include_str!("../assets/lessons/three-laws.json");
+    let file = temp("lesson.json");
+    std::fs::write(&file, shipped).unwrap();
+    let out = fuzzyarm(&["lesson", "check", file.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(stdout(&out).contains("valid, \"Three laws on one arm\", 3 steps"));
+    std::fs::write(
+        &file,
+        shipped.replace("pd.max_abs_e_after_2s < 1e-2", "pd.max_abs_e_after < 1e-2"),
+    )
+    .unwrap();
+    let out = fuzzyarm(&["lesson", "check", file.to_str().unwrap()]);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains(
+            "steps[1].goal.all[0]: 'pd.max_abs_e_after < 1e-2': unknown metric 'max_abs_e_after'"
+        ),
+        "{}",
+        stderr(&out)
+    );
+}
