@@ -338,7 +338,8 @@ fn energy_plot_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
     };
     ui.label(
         egui::RichText::new(
-            "V(t) = 1/2 s' M s + |W|^2 / (2 beta) (W* taken as 0) and 1/2 s' M s, true plant's M",
+            "V(t) = 1/2 s' M s + |W|^2 / (2 beta) (W* taken as 0), 1/2 s' M s with the true \
+             plant's M, and 1/2 s' M0 s with the controller's nominal M0",
         )
         .small(),
     );
@@ -350,6 +351,10 @@ fn energy_plot_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
         .show(ui, |plot_ui| {
             plot_ui.line(Line::new("V(t)", line(ScalarSignal::Lyapunov)));
             plot_ui.line(Line::new("1/2 s'M s", line(ScalarSignal::TrackingEnergy)));
+            plot_ui.line(
+                Line::new("1/2 s'M0 s", line(ScalarSignal::NominalTrackingEnergy))
+                    .style(egui_plot::LineStyle::Dashed { length: 6.0 }),
+            );
             if let Some(t) = scrub {
                 plot_ui.vline(egui_plot::VLine::new("scrubbed time", t));
             }

@@ -90,3 +90,34 @@ fn a_scrubbed_time_shows_its_snapshot_s_weights() {
         0.0
     );
 }
+
+/// 1/2 s'M0 s is the controller's view of the tracking energy: the true plant's 1/2 s'M s
+/// when the model is exact, and scaled with the mismatch when the plant's links are heavier
+/// (M = mass_scale M0 for this arm, whose inertias scale with its masses).
+#[test]
+fn the_nominal_tracking_energy_is_the_true_one_without_mismatch() {
+    use fuzzyarm_core::sim::ScalarSignal;
+    let energies = |config: &fuzzyarm_core::Config| {
+        let mut simulation = Simulation::new(config, ControllerKind::Proposed).unwrap();
+        simulation.step(5_000).unwrap();
+        let recorder = simulation.recorder();
+        let last = |signal| recorder.last(Signal::Scalar(signal)).unwrap();
+        (
+            last(ScalarSignal::TrackingEnergy),
+            last(ScalarSignal::NominalTrackingEnergy),
+        )
+    };
+    let exact = presets::load("paper-friction").unwrap();
+    let (true_energy, nominal) = energies(&exact);
+    assert!(true_energy > 0.0);
+    assert!(
+        (nominal - true_energy).abs() <= 1e-12 * true_energy,
+        "{nominal} vs {true_energy}"
+    );
+    let heavier = exact.with_override("plant.mass_scale=1.5").unwrap();
+    let (true_energy, nominal) = energies(&heavier);
+    assert!(
+        (true_energy / nominal - 1.5).abs() < 1e-9,
+        "{true_energy} / {nominal}"
+    );
+}

@@ -70,15 +70,17 @@ pub enum ScalarSignal {
     Lyapunov,
     SlidingEnergy,
     L2Bound,
+    NominalTrackingEnergy,
 }
 
 impl ScalarSignal {
-    pub const ALL: [ScalarSignal; 5] = [
+    pub const ALL: [ScalarSignal; 6] = [
         ScalarSignal::WeightNorm,
         ScalarSignal::TrackingEnergy,
         ScalarSignal::Lyapunov,
         ScalarSignal::SlidingEnergy,
         ScalarSignal::L2Bound,
+        ScalarSignal::NominalTrackingEnergy,
     ];
 
     /// Position in [`ScalarSignal::ALL`].
@@ -94,6 +96,7 @@ impl ScalarSignal {
             ScalarSignal::Lyapunov => "lyapunov",
             ScalarSignal::SlidingEnergy => "l2_sliding_energy",
             ScalarSignal::L2Bound => "l2_bound",
+            ScalarSignal::NominalTrackingEnergy => "v_tracking_nominal",
         }
     }
 
@@ -109,6 +112,9 @@ impl ScalarSignal {
             }
             ScalarSignal::L2Bound => {
                 "B = int_0^t lambda^2 |d|^2 dt + s(0)' M0 s(0), the theorem's bound on J_s (W* = 0, W(0) = 0)"
+            }
+            ScalarSignal::NominalTrackingEnergy => {
+                "1/2 s' M0(q) s with the controller's nominal M0 (the true M's unless the plant is mismatched)"
             }
         }
     }

@@ -581,8 +581,9 @@ impl Simulation {
             }
             None => (f64::NAN, f64::NAN),
         };
-        // plant_data still holds M(q) of stage 0.
+        // plant_data still holds M(q) of stage 0, nominal_data M0(q) from the inverse dynamics.
         let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.mass, &errors.s);
+        let v_tracking_nominal = 0.5 * quadratic_form(n, &self.nominal_data.mass, &errors.s);
         let weight_norm = self.controller.weight_norm();
         let weight_term = match self.controller.adaptation_gain() {
             Some(beta) if beta > 0.0 => weight_norm * weight_norm / (2.0 * beta),
@@ -609,6 +610,7 @@ impl Simulation {
                 ScalarSignal::Lyapunov => v_tracking + weight_term,
                 ScalarSignal::SlidingEnergy => sliding_energy,
                 ScalarSignal::L2Bound => bound,
+                ScalarSignal::NominalTrackingEnergy => v_tracking_nominal,
             };
         }
         self.recorder.push(&sample);
