@@ -111,26 +111,32 @@ async function downloadPicture(page, entry, saveAs) {
   return { file: download.suggestedFilename(), size: [png.width, png.height], colours: picture.colours };
 }
 
-/// Every shipped lesson opens from its link at the site root; one is walked under a subpath:
+/// Every shipped lesson opens from its link at the site root and under a subpath; one is walked
+/// there:
 /// opened at its last step, "Show me" and "Run to end" meet the goal, Previous moves back, and
 /// the fragment keeps the step so a reload reopens it. Then the lesson as an embedded view.
 async function lessonsFromTheirLinks(browser) {
   const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   const opened = {};
-  const root = await browser.newPage({ viewport: { width: 1280, height: 720 } });
-  watch(root, "lessons at the root");
-  for (const name of ["three-laws", "chattering", "l2-bound", "observer-learns", "rule-count"]) {
-    await root.goto("about:blank");
-    await root.goto(base + `index.html#lesson=${name}&step=2`);
-    await waitFor(`lesson ${name} to open`, async () => (await status(root))?.lesson?.name === name, 60_000);
-    const lesson = (await status(root)).lesson;
-    check(lesson.step === 2, `#lesson=${name}&step=2 opened step ${lesson.step}`);
-    opened[name] = lesson.title;
+  /// Every lesson's link, from the site at `prefix`.
+  async function openEach(prefix, label) {
+    const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+    watch(page, label);
+    for (const name of ["three-laws", "chattering", "l2-bound", "observer-learns", "rule-count"]) {
+      await page.goto("about:blank");
+      await page.goto(prefix + `index.html#lesson=${name}&step=2`);
+      await waitFor(`lesson ${name} to open (${label})`, async () => (await status(page))?.lesson?.name === name, 60_000);
+      const lesson = (await status(page)).lesson;
+      check(lesson.step === 2, `${label}: #lesson=${name}&step=2 opened step ${lesson.step}`);
+      opened[name] = lesson.title;
+    }
+    await page.close();
   }
-  await root.close();
+  await openEach(base, "lessons at the root");
 
   const site = await serveDist(dist, "/courses/control/fuzzyarm/");
   try {
+    await openEach(site.base, "lessons under a subpath");
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     watch(page, "lesson under a subpath");
     await page.goto(site.base + "index.html#lesson=chattering&step=3");
