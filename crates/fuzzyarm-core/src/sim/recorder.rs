@@ -391,7 +391,9 @@ mod tests {
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 2);
         assert!(lines[0].starts_with("t,q1,q2,qd1,qd2,e1"));
-        assert!(lines[0].ends_with("weight_norm,v_tracking,lyapunov,l2_sliding_energy,l2_bound"));
+        assert!(lines[0].ends_with(
+            "weight_norm,v_tracking,lyapunov,l2_sliding_energy,l2_bound,v_tracking_nominal"
+        ));
         assert_eq!(lines[1].split(',').count(), lines[0].split(',').count());
     }
 }
