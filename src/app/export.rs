@@ -189,9 +189,7 @@ impl FuzzyArmApp {
                 };
                 let Some(region) = region else {
                     self.export.stage = None;
-                    self.notice = Some(Notice::Error(super::error::AppError::Export(
-                        ExportError::NotShown(target.name()),
-                    )));
+                    self.notice = Some(not_shown(target));
                     return;
                 };
                 let sender = self.export.sender.clone();
@@ -226,9 +224,7 @@ impl FuzzyArmApp {
         );
         let region = region.intersect(whole);
         if !(region.width() >= 1.0 && region.height() >= 1.0) {
-            self.notice = Some(Notice::Error(super::error::AppError::Export(
-                ExportError::NotShown(target.name()),
-            )));
+            self.notice = Some(not_shown(target));
             return;
         }
         let picture = image.region(&region, Some(pixels_per_point));
@@ -237,27 +233,35 @@ impl FuzzyArmApp {
             super::io::file_stem(&self.config().name),
             super::io::file_stem(&target.name())
         );
-        let outcome = encode_png(&picture).and_then(|png| {
-            let exported = Exported {
-                file_name: file_name.clone(),
-                png,
-                size: picture.size,
-            };
-            if self.export.save {
-                super::io::save_bytes(&file_name, "image/png", exported.png.clone())
-                    .map_err(|e| ExportError::Encode(e.to_string()))?;
-            }
-            self.export.last = Some(exported);
-            Ok(())
-        });
+        // A download's own failure is reported as one (AppError::Download), not as encoding.
+        let outcome = encode_png(&picture)
+            .map_err(super::error::AppError::Export)
+            .and_then(|png| {
+                if self.export.save {
+                    super::io::save_bytes(&file_name, "image/png", png.clone())?;
+                }
+                self.export.last = Some(Exported {
+                    file_name: file_name.clone(),
+                    png,
+                    size: picture.size,
+                });
+                Ok(())
+            });
         self.notice = Some(match outcome {
             Ok(()) => Notice::Info(format!(
                 "saved {file_name} ({} x {} pixels)",
                 picture.size[0], picture.size[1]
             )),
-            Err(error) => Notice::Error(super::error::AppError::Export(error)),
+            Err(error) => Notice::Error(error),
         });
     }
+}
+
+/// What the top bar says when the view to picture is not on the screen.
+fn not_shown(target: Target) -> Notice {
+    Notice::Error(super::error::AppError::Export(ExportError::NotShown(
+        target.name(),
+    )))
 }
 
 /// Frames drawn labelled before the picture is taken.

@@ -178,18 +178,30 @@ impl FuzzyArmApp {
     }
 }
 
+/// Each shipped lesson's name, title and summary, loaded once: loading checks every step's
+/// configuration, too much to redo in each frame the menu is open.
+fn menu_entries() -> &'static [(&'static str, String, String)] {
+    static ENTRIES: std::sync::OnceLock<Vec<(&'static str, String, String)>> =
+        std::sync::OnceLock::new();
+    ENTRIES.get_or_init(|| {
+        lesson::names()
+            .filter_map(|name| {
+                let shipped = lesson::load(name).ok()?;
+                Some((name, shipped.title, shipped.summary))
+            })
+            .collect()
+    })
+}
+
 /// The Lessons menu of the top bar.
 pub fn lessons_menu_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     let mut chosen = None;
     let response = ui.menu_button("Lessons", |ui| {
-        for name in lesson::names() {
-            let Ok(shipped) = lesson::load(name) else {
-                continue;
-            };
-            let current = app.lesson.open.as_ref().is_some_and(|o| o.name == name);
+        for (name, title, summary) in menu_entries() {
+            let current = app.lesson.open.as_ref().is_some_and(|o| o.name == *name);
             if ui
-                .selectable_label(current, &shipped.title)
-                .on_hover_text(&shipped.summary)
+                .selectable_label(current, title)
+                .on_hover_text(summary)
                 .clicked()
             {
                 chosen = Some(name);
@@ -305,7 +317,7 @@ pub fn lesson_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     );
     ui.separator();
     let text = current.text.clone();
-    let goal = current.goal.clone();
+    let goal_text = current.goal.as_ref().map(|goal| goal.text.clone());
     let highlight: Vec<&str> = current.highlight.iter().map(|v| v.name()).collect();
     let highlight = highlight.join(", ");
     let wants_observer = app.embed.is_none()
@@ -328,11 +340,11 @@ pub fn lesson_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
         app.observer.open = true;
     }
     let mut action = None;
-    if let (Some(goal), Some(state)) = (goal, state) {
+    if let (Some(goal_text), Some(state)) = (goal_text, state) {
         ui.separator();
         egui::Frame::group(ui.style()).show(ui, |ui| {
             ui.label(egui::RichText::new("Goal").strong());
-            ui.add(egui::Label::new(&goal.text).wrap());
+            ui.add(egui::Label::new(goal_text).wrap());
             for condition in &state.conditions {
                 let (mark, colour) = match condition.holds {
                     Some(true) => ("holds", egui::Color32::from_rgb(60, 180, 90)),

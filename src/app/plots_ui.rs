@@ -682,11 +682,11 @@ fn plot_column_ui(
     };
     let mut plot = |ui: &mut egui::Ui,
                     index: usize,
-                    id: &'static str,
                     title: String,
                     y_label: &str,
                     log_scale: bool,
                     lines: &mut dyn FnMut(&mut egui_plot::PlotUi<'_>)| {
+        let id = PLOT_TITLES[index];
         let title = format!("{title}{joints_note}");
         let title = egui::RichText::new(title).small().strong();
         let caption = ui
@@ -774,7 +774,6 @@ fn plot_column_ui(
         plot(
             ui,
             index,
-            quantity.title,
             format!("{} ({})", quantity.title, quantity.unit),
             &format!("{} ({})", quantity.symbol, quantity.unit),
             false,
@@ -799,12 +798,11 @@ fn plot_column_ui(
             },
         );
     }
-    let y_scale = y_pixels_per_unit("disturbance");
+    let y_scale = y_pixels_per_unit(PLOT_TITLES[3]);
     if shown[3] {
         plot(
             ui,
             3,
-            "disturbance",
             "disturbance: estimate d_hat (bright) vs true d (faint), N m".into(),
             "d_hat, d (N m)",
             false,
@@ -844,12 +842,11 @@ fn plot_column_ui(
             },
         );
     }
-    let y_scale = y_pixels_per_unit("L2 bound");
+    let y_scale = y_pixels_per_unit(PLOT_TITLES[4]);
     if shown[4] {
         plot(
         ui,
         4,
-        "L2 bound",
         "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0) (dashed), log scale".into(),
         "J_s, B (rad^2/s)",
         true,

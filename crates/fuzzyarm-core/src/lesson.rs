@@ -340,11 +340,12 @@ impl Operand {
             }
             return Ok(Operand::Metric { controller, metric });
         }
-        if text.contains('.') || read_parameter(config, text).is_ok() {
-            read_parameter(config, text)?;
-            return Ok(Operand::Parameter(text.to_string()));
+        // A dotted text must be a field; another is a field if the configuration has it.
+        match read_parameter(config, text) {
+            Ok(_) => Ok(Operand::Parameter(text.to_string())),
+            Err(problem) if text.contains('.') => Err(problem),
+            Err(_) => Ok(Operand::Word(text.to_string())),
         }
-        Ok(Operand::Word(text.to_string()))
     }
 }
 
