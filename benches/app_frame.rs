@@ -31,13 +31,13 @@ fn frame(c: &mut Criterion) {
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_| {
             let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
-            app.playing = false;
+            app.set_playing(false);
             app
         });
     // 10 s of history first, then play at 1x.
     harness.state_mut().step_exact(100_000);
     harness.state_mut().show_full_history();
-    harness.state_mut().playing = true;
+    harness.state_mut().set_playing(true);
     harness.run_steps(120);
     let mut group = c.benchmark_group("app frame");
     group
@@ -47,7 +47,7 @@ fn frame(c: &mut Criterion) {
         b.iter(|| harness.step())
     });
     group.finish();
-    let app = &harness.state().profile.app;
+    let app = &harness.state().profile().app;
     let (median, max) = (app.median(), app.max());
     println!(
         "app's own readout (logic + ui, last 60 frames): median {median:.2} ms, max {max:.2} ms; simulated t = {:.2} s",
@@ -66,10 +66,9 @@ fn tessellation(harness: &Harness<'_, FuzzyArmApp>) -> (usize, usize, usize, f64
     let milliseconds = started.elapsed().as_secs_f64() * 1000.0;
     let plots: Vec<eframe::egui::Rect> = harness
         .state()
-        .plots
-        .drawn
-        .iter()
-        .map(|(_, rect)| *rect)
+        .rects()
+        .under("plot:")
+        .map(|(_, rect)| rect)
         .collect();
     let (mut vertices, mut triangles, mut in_plots) = (0, 0, 0);
     for primitive in &primitives {
@@ -96,7 +95,7 @@ fn what_the_gpu_gets(_: &mut Criterion) {
             .with_step_dt(1.0 / 60.0)
             .build_eframe(move |_| {
                 let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
-                app.playing = false;
+                app.set_playing(false);
                 app
             });
         harness.state_mut().step_exact(30_000);

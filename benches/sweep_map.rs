@@ -9,24 +9,13 @@
     reason = "a benchmark whose setup fails must stop"
 )]
 
-use fuzzyarm::app::background::{SweepTask, sweep_threads};
-use fuzzyarm::app::sweep_ui::SweepPanel;
-use fuzzyarm::control::ControllerKind;
-use fuzzyarm_tune::Parameter;
-use fuzzyarm_tune::sweep::{Axis, SweepMetric, SweepSpec};
+use fuzzyarm::app::sweep::{SweepForm, SweepTask, sweep_threads};
 use std::time::{Duration, Instant};
 
 fn main() {
     let base = fuzzyarm::presets::load("paper-friction").unwrap();
-    // The app's default map.
-    let panel = SweepPanel::default();
-    let axis = |p: &Parameter, cells| Axis::new(p.clone(), cells).unwrap();
-    let spec = SweepSpec {
-        controller: ControllerKind::Proposed,
-        x: axis(&panel.x, panel.x_cells),
-        y: axis(&panel.y, panel.y_cells),
-        metric: SweepMetric::MaxAbsEAfter2s,
-    };
+    // The app's default map: the proposed law, max|e| after 2 s.
+    let spec = SweepForm::default().spec().unwrap();
     println!(
         "sweep_map: {} x {} cells of ({}, {}), {} threads",
         spec.x.cells,

@@ -4,7 +4,8 @@
 
 use anyhow::{Result, anyhow};
 use fuzzyarm::config::Config;
-use fuzzyarm::sim::{JointSignal, RunOutput, ScalarSignal, Signal};
+use fuzzyarm::plots::{Line as PlotLine, PLOTS, Plot, Role, Scale};
+use fuzzyarm::sim::{RunOutput, Signal};
 use fuzzyarm_tune::sweep::{ColourScale, colour};
 use plotters::coord::ranged1d::SegmentValue;
 use plotters::prelude::*;
@@ -309,7 +310,7 @@ fn tick_label(value: f64) -> String {
     if value.abs() < 1e-12 {
         "0".into()
     } else {
-        fuzzyarm::config::significant(value, 3)
+        fuzzyarm::format::significant(value, 3)
     }
 }
 
@@ -441,127 +442,97 @@ pub fn figure_svg(figure: &Figure) -> Result<String> {
     Ok(text)
 }
 
-/// The paper's figure set for the compared runs of one scenario: position error, velocity
-/// error and torque per joint; the observers' estimate against the true disturbance; the L2
-/// bound J_s(t) against B(t) for the laws of Eq. 12. A figure with nothing to show is left out.
+/// The figure set of one scenario's runs: one figure per plot of [`PLOTS`], with one panel per
+/// joint for a plot of joint signals (the app overlays the joints in one plot), over the same
+/// signals, in the app's colours. A figure with nothing to show is left out.
 pub fn paper_figures(config: &Config, runs: &[RunOutput]) -> Vec<Figure> {
-    let joints = config.dof();
     let scenario = if config.name.is_empty() {
         "(unnamed)"
     } else {
         &config.name
     };
-    let series = |run: &RunOutput, signal: Signal| {
+    PLOTS
+        .iter()
+        .filter_map(|plot| plot_figure(plot, config.dof(), scenario, runs))
+        .collect()
+}
+
+fn plot_figure(
+    plot: &'static Plot,
+    joints: usize,
+    scenario: &str,
+    runs: &[RunOutput],
+) -> Option<Figure> {
+    let drawn: Vec<&RunOutput> = runs.iter().filter(|r| plot.runs.include(r.kind)).collect();
+    drawn.first()?;
+    let panels = if plot.per_joint() { joints } else { 1 };
+    Some(Figure {
+        name: plot.figure,
+        title: format!("{}, {scenario}", plot.title),
+        x_label: "time t, s".into(),
+        panels: (0..panels)
+            .map(|joint| Panel {
+                y_label: if plot.per_joint() {
+                    format!("joint {}: {}, {}", joint + 1, plot.symbol, plot.unit)
+                } else {
+                    format!("{}, {}", plot.symbol, plot.unit)
+                },
+                log_y: plot.scale == Scale::Log,
+                lines: plot
+                    .lines
+                    .iter()
+                    .flat_map(|line| panel_lines(line, joint, &drawn))
+                    .collect(),
+            })
+            .collect(),
+    })
+}
+
+/// One plot line's lines in the panel of `joint`: one per run, but the truth once (from the
+/// first run) in black; the legend lists them in the first panel.
+fn panel_lines(line: &PlotLine, joint: usize, runs: &[&RunOutput]) -> Vec<Line> {
+    let series = |run: &RunOutput| {
         let times: Vec<f64> = run.recorder.values(Signal::Time).collect();
-        let values: Vec<f64> = run.recorder.values(signal).collect();
+        let values: Vec<f64> = run.recorder.values(line.series.signal(joint)).collect();
         reduced(&times, &values)
     };
     let legend = |run: &RunOutput| match &run.divergence {
         Some(d) => format!("{} (diverged at {:.3} s)", run.kind.label(), d.time),
         None => run.kind.label().to_string(),
     };
-    let per_joint = |name, title: &str, signal, unit: &str| Figure {
-        name,
-        title: format!("{title}, {scenario}"),
-        x_label: "time t, s".into(),
-        panels: (0..joints)
-            .map(|j| Panel {
-                y_label: format!("joint {}: {unit}", j + 1),
-                log_y: false,
-                lines: runs
-                    .iter()
-                    .map(|run| Line {
-                        label: (j == 0).then(|| legend(run)),
-                        colour: run.kind.rgb(),
-                        dashed: false,
-                        points: series(run, Signal::Joint(signal, j)),
-                    })
-                    .collect(),
+    let first = joint == 0;
+    match line.role {
+        Role::Truth => runs
+            .first()
+            .map(|run| Line {
+                label: first.then(|| format!("true {}", line.name)),
+                colour: [30, 30, 30],
+                dashed: true,
+                points: series(run),
+            })
+            .into_iter()
+            .collect(),
+        Role::Main | Role::Bound => runs
+            .iter()
+            .map(|run| {
+                let who = if line.role == Role::Bound {
+                    run.kind.label().to_string()
+                } else {
+                    legend(run)
+                };
+                Line {
+                    label: first.then(|| {
+                        if line.name.is_empty() {
+                            who
+                        } else {
+                            format!("{}, {who}", line.name)
+                        }
+                    }),
+                    colour: run.kind.rgb(),
+                    dashed: line.role == Role::Bound,
+                    points: series(run),
+                }
             })
             .collect(),
-    };
-    let mut figures = vec![
-        per_joint(
-            "position_error",
-            "Position error e = q - qd",
-            JointSignal::Error,
-            "e, rad",
-        ),
-        per_joint(
-            "velocity_error",
-            "Velocity error e'",
-            JointSignal::VelocityError,
-            "e', rad/s",
-        ),
-        per_joint("torque", "Applied torque", JointSignal::Torque, "tau, N m"),
-    ];
-    let observers: Vec<&RunOutput> = runs.iter().filter(|r| r.kind.has_observer()).collect();
-    if let Some(first) = observers.first() {
-        figures.push(Figure {
-            name: "disturbance",
-            title: format!(
-                "The observers' estimate d_hat against the true disturbance d, {scenario}"
-            ),
-            x_label: "time t, s".into(),
-            panels: (0..joints)
-                .map(|j| {
-                    let truth = Line {
-                        label: (j == 0).then(|| "true d".to_string()),
-                        colour: [30, 30, 30],
-                        dashed: true,
-                        points: series(first, Signal::Joint(JointSignal::Disturbance, j)),
-                    };
-                    let estimates = observers.iter().map(|run| Line {
-                        label: (j == 0).then(|| format!("d_hat, {}", legend(run))),
-                        colour: run.kind.rgb(),
-                        dashed: false,
-                        points: series(run, Signal::Joint(JointSignal::Estimate, j)),
-                    });
-                    Panel {
-                        y_label: format!("joint {}: N m", j + 1),
-                        log_y: false,
-                        lines: std::iter::once(truth).chain(estimates).collect(),
-                    }
-                })
-                .collect(),
-        });
     }
-    let bounded: Vec<&RunOutput> = runs
-        .iter()
-        .filter(|r| r.metrics.l2_bound.is_some())
-        .collect();
-    if !bounded.is_empty() {
-        let lines = bounded
-            .iter()
-            .flat_map(|run| {
-                [
-                    Line {
-                        label: Some(format!("J_s, {}", legend(run))),
-                        colour: run.kind.rgb(),
-                        dashed: false,
-                        points: series(run, Signal::Scalar(ScalarSignal::SlidingEnergy)),
-                    },
-                    Line {
-                        label: Some(format!("B, {}", run.kind.label())),
-                        colour: run.kind.rgb(),
-                        dashed: true,
-                        points: series(run, Signal::Scalar(ScalarSignal::L2Bound)),
-                    },
-                ]
-            })
-            .collect();
-        figures.push(Figure {
-            name: "l2_bound",
-            title: format!(
-                "The L2 bound of Eq. 12: J_s(t) = int |s|^2 dt (solid) <= B(t) (dashed), {scenario}"
-            ),
-            x_label: "time t, s".into(),
-            panels: vec![Panel {
-                y_label: "J_s and B, rad^2/s".into(),
-                log_y: true,
-                lines,
-            }],
-        });
-    }
-    figures
 }

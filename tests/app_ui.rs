@@ -15,6 +15,7 @@ use egui_kittest::{
     kittest::{NodeT, Queryable},
 };
 use fuzzyarm::app::error::AppError;
+use fuzzyarm::app::job::State;
 use fuzzyarm::app::{FuzzyArmApp, Notice};
 use fuzzyarm::control::ControllerKind;
 use std::path::{Path, PathBuf};
@@ -65,12 +66,12 @@ fn opens_playing_the_friction_preset_and_simulated_time_advances() {
     let mut harness = harness();
     let app = harness.state();
     assert_eq!(app.preset(), "paper-friction");
-    assert!(app.playing);
+    assert!(app.playing());
     assert_eq!(app.session().runs().len(), 5);
     // The simulation follows the harness clock (frames of 1/60 s) at the set speed, to within
     // one integration step per frame. At 0.5x the per-frame budget does not bind even in an
     // unoptimised test build.
-    harness.state_mut().speed = 0.5;
+    harness.state_mut().set_speed(0.5);
     let clock = |h: &Harness<'static, FuzzyArmApp>| h.ctx.input(|i| i.time);
     let (t0, c0) = (harness.state().session().time(), clock(&harness));
     harness.run_steps(60);
@@ -152,7 +153,7 @@ fn keys_pause_step_and_reset() {
     harness.run_steps(10);
     harness.key_press(egui::Key::Space);
     harness.run_steps(1);
-    assert!(!harness.state().playing);
+    assert!(!harness.state().playing());
     let paused = harness.state().session().time();
     harness.run_steps(10);
     assert_eq!(harness.state().session().time(), paused);
@@ -162,7 +163,7 @@ fn keys_pause_step_and_reset() {
     assert!((harness.state().session().time() - paused - period).abs() < 1e-12);
     harness.get_by_label("Play").click();
     harness.run_steps(5);
-    assert!(harness.state().playing && harness.state().session().time() > paused + period);
+    assert!(harness.state().playing() && harness.state().session().time() > paused + period);
     harness.key_press(egui::Key::Backspace);
     harness.run_steps(1);
     let t = harness.state().session().time();
@@ -175,13 +176,13 @@ fn keys_pause_step_and_reset() {
     for expected in [2.0, 4.0, 8.0, 10.0, 10.0] {
         harness.key_press(egui::Key::CloseBracket);
         harness.run_steps(1);
-        assert_eq!(harness.state().speed, expected);
+        assert_eq!(harness.state().speed(), expected);
     }
     for _ in 0..8 {
         harness.key_press(egui::Key::OpenBracket);
         harness.run_steps(1);
     }
-    assert_eq!(harness.state().speed, 0.1);
+    assert_eq!(harness.state().speed(), 0.1);
 }
 
 #[test]
@@ -346,7 +347,7 @@ fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
             .wgpu()
             .build_eframe(|cc| {
                 let mut app = FuzzyArmApp::new(cc);
-                app.playing = false;
+                app.set_playing(false);
                 app
             }),
     )
@@ -383,10 +384,10 @@ fn snapshot_of_the_main_view() {
     // picture is taken with it, since kittest clears to transparent where the app's unfilled
     // panels rely on eframe clearing to the panel colour.
     assert!(
-        !harness.state().plots.smooth,
+        !harness.state().smooth(),
         "a CPU adapter starts without smooth drawing"
     );
-    harness.state_mut().plots.smooth = true;
+    harness.state_mut().set_smooth(true);
     harness.state_mut().step_exact(16_000);
     harness.run_steps(2);
     snapshot_without_readout(&mut harness, "main_view");
@@ -515,19 +516,19 @@ fn the_l2_bound_is_shown_for_the_laws_of_eq_12() {
 fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
     let mut harness = harness();
     harness.run_steps(30);
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     harness.get_by_label("Pin").click();
     harness.run_steps(2);
     let app = harness.state();
-    assert_eq!(app.designs.list.len(), 1);
-    assert_eq!(app.designs.list[0].name, "design 1");
-    assert_eq!(app.designs.compare, Some(0));
-    assert_eq!(app.designs.list[0].session.config(), app.config());
+    assert_eq!(app.designs().list.len(), 1);
+    assert_eq!(app.designs().list[0].name, "design 1");
+    assert_eq!(app.designs().compare, Some(0));
+    assert_eq!(app.designs().list[0].session.config(), app.config());
     // The design is its configuration simulated from t = 0: it catches up with the live time
     // within its budget per frame, then stays in lockstep.
     let caught_up = |h: &Harness<'static, FuzzyArmApp>| {
         let app = h.state();
-        app.session().time() - app.designs.list[0].session.time()
+        app.session().time() - app.designs().list[0].session.time()
     };
     for _ in 0..600 {
         if caught_up(&harness).abs() < 0.5e-4 {
@@ -540,14 +541,14 @@ fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
         "behind by {}",
         caught_up(&harness)
     );
-    harness.state_mut().playing = true;
+    harness.state_mut().set_playing(true);
 
     // A live change: the design keeps its gains, and every live row gets a comparison row.
     slider(&harness, "c (sliding slope)").set_value_accesskit(40.0);
     harness.run_steps(30);
     let app = harness.state();
     assert_eq!(app.config().control.c, 40.0);
-    assert_eq!(app.designs.list[0].session.config().control.c, 20.0);
+    assert_eq!(app.designs().list[0].session.config().control.c, 20.0);
     assert_eq!(harness.query_all_by_label("  vs design 1").count(), 5);
     // The comparison cells give the design's figure and the live change in percent (the
     // cells scrolled out of the panel are not in the accessibility tree; the first ones are).
@@ -555,15 +556,15 @@ fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
     assert!(percent >= 5, "{percent} cells with a change");
 
     // Renamed, hidden, then removed.
-    harness.state_mut().designs.list[0].name = "the paper's c".into();
+    harness.state_mut().designs_mut().list[0].name = "the paper's c".into();
     harness.run_steps(2);
     assert_eq!(harness.query_all_by_label("  vs the paper's c").count(), 5);
     harness.get_by_label("show").click();
     harness.run_steps(2);
-    assert!(!harness.state().designs.list[0].visible);
+    assert!(!harness.state().designs().list[0].visible);
     harness.get_by_label("remove").click();
     harness.run_steps(2);
-    assert!(harness.state().designs.list.is_empty());
+    assert!(harness.state().designs().list.is_empty());
     assert_eq!(harness.query_all_by_label_contains("  vs ").count(), 0);
 }
 
@@ -572,7 +573,7 @@ fn snapshot_of_a_comparison_with_a_pinned_design() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;
     };
-    harness.state_mut().plots.smooth = true;
+    harness.state_mut().set_smooth(true);
     // The paper's gains pinned at t = 0, then a stiffer sliding surface and a faster observer
     // live, 2 s of both.
     harness.run_steps(1);
@@ -585,7 +586,7 @@ fn snapshot_of_a_comparison_with_a_pinned_design() {
     harness.state_mut().step_exact(20_000);
     for _ in 0..2000 {
         let app = harness.state();
-        if (app.session().time() - app.designs.list[0].session.time()).abs() < 0.5e-4 {
+        if (app.session().time() - app.designs().list[0].session.time()).abs() < 0.5e-4 {
             break;
         }
         harness.run_steps(1);
@@ -597,7 +598,7 @@ fn snapshot_of_a_comparison_with_a_pinned_design() {
 #[test]
 fn scrubbing_shows_an_earlier_time_and_fork_here_goes_on_from_it() {
     let mut harness = harness();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     harness.state_mut().step_exact(20_000);
     harness.run_steps(2);
     let error = |h: &Harness<'static, FuzzyArmApp>| {
@@ -613,8 +614,8 @@ fn scrubbing_shows_an_earlier_time_and_fork_here_goes_on_from_it() {
     let before = error(&harness);
     slider(&harness, "time").set_value_accesskit(1.0);
     harness.run_steps(2);
-    assert_eq!(harness.state().plots.scrub, Some(1.0));
-    assert!(!harness.state().playing, "scrubbing pauses");
+    assert_eq!(harness.state().scrub(), Some(1.0));
+    assert!(!harness.state().playing(), "scrubbing pauses");
     // The values at the cursor, per run (the arm view, painted, shows that instant too).
     harness.get_by_label_contains("t = 1.000 s:   pd e ");
     // New gains, then a fork: the runs go back to 1 s and on with c = 60 from there.
@@ -628,7 +629,7 @@ fn scrubbing_shows_an_earlier_time_and_fork_here_goes_on_from_it() {
         "forked at {}",
         app.session().time()
     );
-    assert_eq!(app.plots.scrub, None);
+    assert_eq!(app.scrub(), None);
     assert_eq!(app.config().control.c, 60.0);
     assert!(format!("{:?}", app.notice()).contains("forked at t = 1.000 s"));
     harness.state_mut().step_exact(10_000);
@@ -677,9 +678,9 @@ fn open_sweep(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, cells: 
     shorten(harness, horizon);
     harness.get_by_label("Sweep map").click();
     harness.run_steps(2);
-    let sweep = &mut harness.state_mut().sweep;
-    (sweep.x_cells, sweep.y_cells) = cells;
-    sweep.metric = fuzzyarm_tune::sweep::SweepMetric::MaxAbsE;
+    let form = &mut harness.state_mut().views_mut().sweep.form;
+    (form.x_cells, form.y_cells) = cells;
+    form.metric = fuzzyarm::metrics::metric("max_abs_e").unwrap();
     harness.run_steps(1);
 }
 
@@ -701,15 +702,19 @@ fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
 #[test]
 fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell() {
     let mut harness = harness();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     open_sweep(&mut harness, 0.3, (3, 2));
     harness.get_by_label("6 runs of 0.3 s");
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 120.0, |app| {
-        app.sweep.task.as_ref().is_some_and(|t| !t.running())
+        app.views()
+            .sweep
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
     });
-    let task = harness.state().sweep.task.as_ref().unwrap();
-    assert!(task.map.complete() && !task.cancelled && task.seconds.is_some());
+    let task = harness.state().views().sweep.task.as_ref().unwrap();
+    assert!(task.map.complete() && task.state() == State::Finished);
     // Every cell is the run `simulate` makes of its setting.
     let spec = task.map.spec.clone();
     for (index, cell) in task.map.cells.iter().enumerate() {
@@ -725,7 +730,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     harness.get_by_label_contains("done: 6 / 6 runs");
 
     // A click on the top right cell loads the ranges' ends into the live runs.
-    let grid = harness.state().sweep.map_rect.unwrap();
+    let grid = harness.state().rects().get("sweep.map").unwrap();
     click_at(
         &mut harness,
         grid.right_top() + egui::vec2(-grid.width() / 6.0, grid.height() / 4.0),
@@ -733,7 +738,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     let app = harness.state();
     assert_eq!(app.config().control.c, 200.0);
     assert_eq!(app.config().control.observer.beta, 1e5);
-    assert_eq!(app.sweep.loaded, Some(5));
+    assert_eq!(app.views().sweep.loaded, Some(5));
     assert!(
         matches!(app.notice(), Some(Notice::Info(text)) if text.starts_with("loaded the map's cell")),
         "{:?}",
@@ -742,22 +747,30 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
 
     // Cancel stops a large map; the cells done stay.
     {
-        let sweep = &mut harness.state_mut().sweep;
-        (sweep.x_cells, sweep.y_cells) = (30, 30);
+        let form = &mut harness.state_mut().views_mut().sweep.form;
+        (form.x_cells, form.y_cells) = (30, 30);
     }
     harness.run_steps(1);
     harness.get_by_label("Compute map").click();
     harness.run_steps(3);
     harness.get_by_label("Cancel").click();
     harness.run_steps(2);
-    let task = harness.state().sweep.task.as_ref().unwrap();
-    assert!(task.cancelled && !task.running());
+    let task = harness.state().views().sweep.task.as_ref().unwrap();
+    assert!(task.state() == State::Cancelled && !task.running());
     let done = task.map.done();
     assert!(done < 900, "{done} cells");
     std::thread::sleep(std::time::Duration::from_millis(500));
     harness.run_steps(2);
     assert_eq!(
-        harness.state().sweep.task.as_ref().unwrap().map.done(),
+        harness
+            .state()
+            .views()
+            .sweep
+            .task
+            .as_ref()
+            .unwrap()
+            .map
+            .done(),
         done
     );
     harness.get_by_label_contains("cancelled:");
@@ -766,20 +779,20 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
 #[test]
 fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_start() {
     let mut harness = harness();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     let short = shorten(&mut harness, 0.3);
     harness.get_by_label("Auto-tune").click();
     harness.run_steps(2);
     {
-        let tune = &mut harness.state_mut().tune;
-        tune.cost = "max_abs_e";
-        tune.evaluations = 24;
+        let form = &mut harness.state_mut().views_mut().tune.form;
+        form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
+        form.evaluations = 24;
     }
     harness.get_by_label("Tune").click();
     run_until(&mut harness, 300.0, |app| {
-        app.tune.task.as_ref().is_some_and(|t| !t.running())
+        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
     });
-    let task = harness.state().tune.task.as_ref().unwrap();
+    let task = harness.state().views().tune.task.as_ref().unwrap();
     assert!(task.error.is_none(), "{:?}", task.error);
     let (start, best) = (task.start.clone().unwrap(), task.best.clone().unwrap());
     assert!(
@@ -796,10 +809,10 @@ fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_st
     harness.run_steps(2);
     let app = harness.state();
     assert_eq!(app.config(), &best.config);
-    let names: Vec<&str> = app.designs.list.iter().map(|d| d.name.as_str()).collect();
+    let names: Vec<&str> = app.designs().list.iter().map(|d| d.name.as_str()).collect();
     assert_eq!(names, ["before tune 1", "tuned 1"]);
-    assert_eq!(app.designs.list[0].session.config(), &short);
-    assert_eq!(app.designs.compare, Some(0));
+    assert_eq!(app.designs().list[0].session.config(), &short);
+    assert_eq!(app.designs().compare, Some(0));
 }
 
 #[test]
@@ -807,14 +820,18 @@ fn snapshot_of_a_sweep_map() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;
     };
-    harness.state_mut().plots.smooth = true;
+    harness.state_mut().set_smooth(true);
     open_sweep(&mut harness, 0.4, (8, 8));
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 300.0, |app| {
-        app.sweep.task.as_ref().is_some_and(|t| !t.running())
+        app.views()
+            .sweep
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
     });
     // Hover a cell for the readout; the progress bar's wall time is masked.
-    let grid = harness.state().sweep.map_rect.unwrap();
+    let grid = harness.state().rects().get("sweep.map").unwrap();
     harness.hover_at(grid.center() + egui::vec2(grid.width() / 5.0, -grid.height() / 5.0));
     // egui shows a tooltip once the pointer has rested.
     for _ in 0..60 {
@@ -833,12 +850,16 @@ fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
         .state_mut()
         .set_embed(Some(Embed::parse("arm,error").unwrap()));
     harness.run_steps(3);
-    let titles = |h: &Harness<'static, FuzzyArmApp>| -> Vec<&'static str> {
-        h.state().plots.drawn.iter().map(|(t, _)| *t).collect()
+    let titles = |h: &Harness<'static, FuzzyArmApp>| -> Vec<String> {
+        h.state()
+            .rects()
+            .under("plot:")
+            .map(|(name, _)| name.to_string())
+            .collect()
     };
-    assert_eq!(titles(&harness), ["position error e"]);
+    assert_eq!(titles(&harness), ["error"]);
     // The error plot takes the height the five shared.
-    let plot = harness.state().plots.drawn[0].1;
+    let plot = harness.state().rects().get("plot:error").unwrap();
     assert!(plot.height() > 600.0, "{plot:?}");
     for absent in ["Pin", "Sweep map", "Auto-tune", "Fork here", "full history"] {
         assert!(
@@ -848,7 +869,7 @@ fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
     }
     harness.get_by_label("Pause").click();
     harness.run_steps(2);
-    assert!(!harness.state().playing);
+    assert!(!harness.state().playing());
     harness.get_by_label("Reset").click();
     harness.run_steps(2);
     assert_eq!(harness.state().session().time(), 0.0);
@@ -878,23 +899,23 @@ fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
 
     harness.state_mut().set_embed(None);
     harness.run_steps(2);
-    assert_eq!(titles(&harness).len(), 5);
+    assert_eq!(titles(&harness).len(), fuzzyarm::plots::PLOTS.len());
     harness.get_by_label("Pin");
 }
 
 #[test]
 fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
     let mut harness = harness();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     harness.run_steps(2);
-    let view = harness.state().arm_view().rect.unwrap();
+    let view = harness.state().rects().get("arm_view").unwrap();
     let at = view.center();
     harness.hover_at(at);
     harness.run_steps(1);
     // A pinch, as egui reports a two-finger gesture (and ctrl + wheel).
     harness.event(egui::Event::Zoom(2.0));
     harness.run_steps(1);
-    assert!((harness.state().arm_view().zoom - 2.0).abs() < 1e-9);
+    assert!((harness.state().views().arm.zoom - 2.0).abs() < 1e-9);
     // One finger (or the mouse) drags the view.
     harness.event(egui::Event::PointerButton {
         pos: at,
@@ -914,14 +935,14 @@ fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
         modifiers: egui::Modifiers::NONE,
     });
     harness.run_steps(1);
-    let centre = harness.state().arm_view().centre;
+    let centre = harness.state().views().arm.centre;
     assert!(centre[0] < -1e-3 && centre[1].abs() < 1e-9, "{centre:?}");
 }
 
 #[test]
 fn the_observer_window_shows_memberships_weights_and_d_hat_s_rules_live_and_scrubbed() {
     let mut harness = harness();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     harness.state_mut().step_exact(10_001);
     harness.get_by_label("Inside the observer").click();
     harness.run_steps(2);
@@ -949,7 +970,7 @@ fn the_observer_window_shows_memberships_weights_and_d_hat_s_rules_live_and_scru
     assert_eq!(harness.query_all_by_label_contains("rule (").count(), 6);
 
     // Scrubbed: the snapshot's weights, and it says which.
-    harness.state_mut().plots.scrub = Some(0.6);
+    harness.state_mut().set_scrub(Some(0.6));
     harness.run_steps(2);
     let app = harness.state();
     let (at, _) = app.session().runs()[3].controller_at(0.6).unwrap();
@@ -979,7 +1000,7 @@ fn snapshot_of_the_observer_window() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;
     };
-    harness.state_mut().plots.smooth = true;
+    harness.state_mut().set_smooth(true);
     harness.state_mut().step_exact(20_001);
     harness.get_by_label("Inside the observer").click();
     harness.run_steps(3);
@@ -988,8 +1009,8 @@ fn snapshot_of_the_observer_window() {
 
 /// The open lesson's goal verdict on the live runs (None: no goal in this step).
 fn lesson_verdict(app: &FuzzyArmApp) -> Option<fuzzyarm::lesson::Verdict> {
-    let open = app.lesson.open.as_ref()?;
-    open.goal_state(app).map(|state| state.verdict)
+    let open = app.lesson()?;
+    open.goal_state(app.session()).map(|state| state.verdict)
 }
 
 /// Clicks the lesson panel's "Run to end" and waits for the goal to be judged.
@@ -1027,18 +1048,20 @@ fn every_lesson_walks_through_its_steps_and_each_goal_is_met() {
                 "{context}: not restarted"
             );
             let app = harness.state();
-            let open = app.lesson.open.as_ref().unwrap();
+            let open = app.lesson().unwrap();
             assert_eq!((open.name.as_str(), open.step), (name, k));
-            for view in lesson::View::ALL {
+            let drawn: Vec<&str> = app.rects().under("plot:").map(|(name, _)| name).collect();
+            let layout = app.layout();
+            for view in fuzzyarm::view::View::all() {
                 if let Some(plot) = view.plot() {
                     assert_eq!(
-                        app.plots.highlighted[plot],
+                        layout.highlighted_plots().contains(&plot.name),
                         step.highlight.contains(&view),
                         "{context}: {view:?} highlighted"
                     );
                     if !step.show.is_empty() {
                         assert_eq!(
-                            app.plots.shown[plot],
+                            drawn.contains(&plot.name),
                             step.show.contains(&view),
                             "{context}: {view:?} shown"
                         );
@@ -1090,24 +1113,20 @@ fn a_lesson_step_resets_goes_back_and_is_published_in_the_status() {
     changed.control.l2.lambda = 0.2;
     harness.state_mut().apply_config(changed);
     harness.run_steps(2);
-    let status: serde_json::Value =
-        serde_json::from_str(&fuzzyarm::app::io::status_json(harness.state())).unwrap();
+    let status: serde_json::Value = serde_json::from_str(&harness.state().status_json()).unwrap();
     assert_eq!(status["lesson"]["name"], "l2-bound");
     assert_eq!(status["lesson"]["step"], 2);
     assert_eq!(status["lesson"]["steps"], 3);
     assert_eq!(status["lesson"]["goal"], "waiting");
-    assert!(status["lesson"]["rects"]["next"].is_array());
-    assert_eq!(
-        fuzzyarm::app::io::view_fields(harness.state()),
-        "lesson=l2-bound&step=2&"
-    );
+    assert!(status["rects"]["lesson.next"].is_array());
+    assert_eq!(harness.state().view_fields(), "lesson=l2-bound&step=2&");
     harness.get_by_label("Reset step").click();
     harness.run_steps(2);
     assert_eq!(harness.state().config(), &entry);
     harness.get_by_label("Previous").click();
     harness.run_steps(2);
     harness.get_by_label("Step 1 of 3: A bound on the sliding energy");
-    assert_eq!(harness.state().lesson.open.as_ref().unwrap().step, 0);
+    assert_eq!(harness.state().lesson().unwrap().step, 0);
     // A step that does not exist is refused, and the lesson stays where it was.
     let refused = harness.state_mut().open_lesson("l2-bound", 3).unwrap_err();
     assert_eq!(
@@ -1122,11 +1141,12 @@ fn a_lesson_step_resets_goes_back_and_is_published_in_the_status() {
             .to_string()
             .contains("the lessons are: three-laws, chattering")
     );
-    assert_eq!(harness.state().lesson.open.as_ref().unwrap().step, 0);
+    assert_eq!(harness.state().lesson().unwrap().step, 0);
     harness.get_by_label("Close").click();
     harness.run_steps(2);
-    assert!(harness.state().lesson.open.is_none());
-    assert_eq!(harness.state().plots.shown, [true; 5]);
+    assert!(harness.state().lesson().is_none());
+    let drawn = harness.state().rects().under("plot:").count();
+    assert_eq!(drawn, fuzzyarm::plots::PLOTS.len());
 }
 
 #[test]
@@ -1141,12 +1161,11 @@ fn an_embedded_lesson_shows_its_panel_beside_the_named_views() {
     harness.get_by_label("Step 1 of 3: A switching law");
     let titles: Vec<&str> = harness
         .state()
-        .plots
-        .drawn
-        .iter()
-        .map(|(t, _)| *t)
+        .rects()
+        .under("plot:")
+        .map(|(name, _)| name)
         .collect();
-    assert_eq!(titles, ["torque tau"]);
+    assert_eq!(titles, ["torque"]);
     // An embedded page cannot leave the lesson: no Close.
     assert!(harness.query_by_label("Close").is_none());
     harness.get_by_label("Next").click();
@@ -1159,9 +1178,9 @@ fn snapshot_of_a_lesson() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;
     };
-    harness.state_mut().plots.smooth = true;
+    harness.state_mut().set_smooth(true);
     harness.state_mut().open_lesson("chattering", 0).unwrap();
-    harness.state_mut().playing = false;
+    harness.state_mut().set_playing(false);
     harness.state_mut().step_exact(20_000);
     harness.run_steps(3);
     snapshot_without_readout(&mut harness, "lesson");
@@ -1177,7 +1196,7 @@ fn export_picture(
     harness.get_by_role_and_label(Role::Button, entry).click();
     // Asked, drawn labelled for three frames, taken, delivered.
     harness.run_steps(7);
-    let exported = harness.state().export.last.clone().expect("no picture");
+    let exported = harness.state().export().last.clone().expect("no picture");
     let decoded = image::load_from_memory(&exported.png).unwrap().to_rgba8();
     (exported, decoded)
 }
@@ -1198,11 +1217,11 @@ fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;
     };
-    harness.state_mut().plots.smooth = true;
-    harness.state_mut().export.save = false;
+    harness.state_mut().set_smooth(true);
+    harness.state_mut().export_mut().save = false;
     harness.state_mut().step_exact(20_000);
     harness.run_steps(3);
-    let plot = harness.state().plots.pictured[0].1;
+    let plot = harness.state().rects().get("picture:error").unwrap();
     let (exported, picture) = export_picture(&mut harness, "position error e");
     assert_eq!(exported.file_name, "paper-friction-position_error_e.png");
     // The plot with its title, at the harness's one pixel per point.
@@ -1216,12 +1235,12 @@ fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
     );
     assert!(colours(&picture) > 30, "a blank plot");
     // Labelled only for the picture: the next frames draw the plots as before.
-    assert!(!harness.state().plots.labelled);
+    assert!(!harness.state().export().labelling());
     harness.get_by_label_contains("saved paper-friction-position_error_e.png");
     std::fs::create_dir_all("target/exported").unwrap();
     std::fs::write("target/exported/position_error_e.png", &exported.png).unwrap();
 
-    let arm = harness.state().arm_view().rect.unwrap();
+    let arm = harness.state().rects().get("arm_view").unwrap();
     let (_, picture) = export_picture(&mut harness, "arm view");
     assert_eq!(
         (picture.width(), picture.height()),
@@ -1237,34 +1256,34 @@ fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
 #[test]
 fn a_picture_of_a_view_that_is_not_shown_says_so_and_saves_nothing() {
     let mut harness = harness();
-    harness.state_mut().export.save = false;
+    harness.state_mut().export_mut().save = false;
     harness.run_steps(2);
     harness
         .state_mut()
-        .export
+        .export_mut()
         .request(fuzzyarm::app::export::Target::Plot("no such plot"));
     harness.run_steps(6);
-    assert!(harness.state().export.last.is_none());
-    assert!(!harness.state().export.busy());
+    assert!(harness.state().export().last.is_none());
+    assert!(!harness.state().export().busy());
     harness.get_by_label_contains("no picture of the no such plot: it is not shown");
 }
 
 #[test]
 fn a_lesson_step_offers_the_observer_window_without_covering_the_plots() {
     let mut harness = harness();
-    harness.state_mut().observer.open = true;
+    harness.state_mut().views_mut().observer.open = true;
     harness.state_mut().open_lesson("three-laws", 0).unwrap();
     harness.run_steps(2);
     // A step without the observer closes its window.
-    assert!(!harness.state().observer.open);
+    assert!(!harness.state().views().observer.open);
     harness
         .state_mut()
         .open_lesson("observer-learns", 0)
         .unwrap();
     harness.run_steps(2);
-    assert!(!harness.state().observer.open);
+    assert!(!harness.state().views().observer.open);
     harness.get_by_label("Open Inside the observer").click();
     harness.run_steps(2);
-    assert!(harness.state().observer.open);
+    assert!(harness.state().views().observer.open);
     assert!(harness.query_by_label("Open Inside the observer").is_none());
 }

@@ -1,8 +1,7 @@
 //! What the arm view shows of a session, as the plain [`ArmScene`] the renderer draws: each
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
-use super::controller_color;
-use super::plots_ui::GHOST_OPACITY;
+use super::style::{GHOST_OPACITY, controller_color};
 use crate::model::arm::joint_positions;
 use crate::render::arm_view::{ArmPose, ArmScene, Trail};
 use crate::session::{Run, Session};
@@ -31,6 +30,13 @@ fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
     }
 }
 
+/// Sizes of one scene, from the arm's reach.
+struct Sizes {
+    link_radius: f64,
+    joint_radius: f64,
+    reach: f64,
+}
+
 /// The scene of the live runs, with each of `designs`' runs as a ghost arm (the designs run
 /// in lockstep with the live runs), at the scrubbed time `at` or now.
 pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64>) -> ArmScene {
@@ -40,9 +46,11 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
     let model = first.simulation.plant_arm();
     let joints = model.dof();
     let reach = model.reach();
-    let (link_radius, joint_radius) = (0.035 * reach, 0.05 * reach);
-    let record_rate = session.config().simulation.record_rate;
-
+    let sizes = Sizes {
+        link_radius: 0.035 * reach,
+        joint_radius: 0.05 * reach,
+        reach,
+    };
     // The desired pose from the recorded reference at that time.
     let recorder = first.simulation.recorder();
     let ghost = sample_index(recorder, at).map(|i| ArmPose {
@@ -50,12 +58,56 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
             .collect(),
         color: Color32::from_rgba_unmultiplied(230, 235, 242, 56),
-        link_radius: 1.35 * link_radius,
+        link_radius: 1.35 * sizes.link_radius,
         joint_radius: 0.0,
     });
+    // Later arms thinner, so coincident arms show as rings.
+    let arms = session
+        .runs()
+        .iter()
+        .enumerate()
+        .map(|(k, run)| {
+            let shrink = 1.0 - 0.12 * k as f64;
+            let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
+            ArmPose {
+                angles: angles_at(run, joints, at),
+                color: controller_color(run.kind).gamma_multiply(alpha),
+                link_radius: sizes.link_radius * shrink,
+                joint_radius: sizes.joint_radius * shrink,
+            }
+        })
+        .collect();
+    let ghost_arms = designs
+        .iter()
+        .flat_map(|(_, design)| design.runs())
+        .map(|run| ArmPose {
+            angles: angles_at(run, joints, at),
+            color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
+            link_radius: 0.8 * sizes.link_radius,
+            joint_radius: 0.0,
+        })
+        .collect();
+    ArmScene {
+        link_lengths: model.links().iter().map(|link| link.length).collect(),
+        ghost,
+        ghost_arms,
+        trails: trails(session, model, &sizes, at),
+        arms,
+        legend: legend(session, designs, at),
+    }
+}
 
+/// Each run's end-effector trail over the last [`TRAIL_SECONDS`] before `at` (or now).
+fn trails(
+    session: &Session,
+    model: &crate::model::arm::ArmModel,
+    sizes: &Sizes,
+    at: Option<f64>,
+) -> Vec<Trail> {
+    let record_rate = session.config().simulation.record_rate;
     let stride = ((TRAIL_SPACING * record_rate).round() as usize).max(1);
-    let trails = session
+    let joints = model.dof();
+    session
         .runs()
         .iter()
         .map(|run| {
@@ -75,39 +127,18 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             Trail {
                 points,
                 color: controller_color(run.kind).gamma_multiply(0.85),
-                radius: 0.006 * reach,
+                radius: 0.006 * sizes.reach,
             }
         })
-        .collect();
+        .collect()
+}
 
-    // Later arms thinner, so coincident arms show as rings.
-    let arms = session
-        .runs()
-        .iter()
-        .enumerate()
-        .map(|(k, run)| {
-            let shrink = 1.0 - 0.12 * k as f64;
-            let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
-            ArmPose {
-                angles: angles_at(run, joints, at),
-                color: controller_color(run.kind).gamma_multiply(alpha),
-                link_radius: link_radius * shrink,
-                joint_radius: joint_radius * shrink,
-            }
-        })
-        .collect();
-
-    let ghost_arms = designs
-        .iter()
-        .flat_map(|(_, design)| design.runs())
-        .map(|run| ArmPose {
-            angles: angles_at(run, joints, at),
-            color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
-            link_radius: 0.8 * link_radius,
-            joint_radius: 0.0,
-        })
-        .collect();
-
+/// The time and how to use the view, each run's label in its colour, the pinned designs.
+fn legend(
+    session: &Session,
+    designs: &[(&str, &Session)],
+    at: Option<f64>,
+) -> Vec<(String, Color32)> {
     let mut legend = vec![(
         match at {
             Some(t) => format!(
@@ -127,7 +158,6 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             .iter()
             .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
     );
-
     if !designs.is_empty() {
         legend.push((
             format!(
@@ -141,13 +171,5 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             Color32::from_gray(150),
         ));
     }
-
-    ArmScene {
-        link_lengths: model.links().iter().map(|link| link.length).collect(),
-        ghost,
-        ghost_arms,
-        trails,
-        arms,
-        legend,
-    }
+    legend
 }

@@ -3,8 +3,7 @@
 //! copies the configuration, not the live history: a design is what its configuration does
 //! from t = 0, whatever was changed live before the pin.
 
-use super::FuzzyArmApp;
-use super::error::AppError;
+use super::action::Action;
 use crate::config::Config;
 use crate::session::Session;
 use crate::sim::BuildError;
@@ -135,8 +134,40 @@ impl Designs {
     }
 }
 
+/// A design as the panel shows it.
+pub struct DesignRow<'a> {
+    pub name: &'a str,
+    pub visible: bool,
+    pub compared: bool,
+}
+
+impl Designs {
+    /// The rows of the designs panel.
+    pub fn rows(&self) -> Vec<DesignRow<'_>> {
+        self.list
+            .iter()
+            .enumerate()
+            .map(|(index, design)| DesignRow {
+                name: &design.name,
+                visible: design.visible,
+                compared: self.compare == Some(index),
+            })
+            .collect()
+    }
+
+    /// The shown designs' names and runs, drawn as ghosts.
+    pub fn shown(&self) -> Vec<(&str, &Session)> {
+        self.list
+            .iter()
+            .filter(|d| d.visible)
+            .map(|d| (d.name.as_str(), &d.session))
+            .collect()
+    }
+}
+
 /// The designs panel: pin, and per design show, compare, rename, export and remove.
-pub fn designs_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
+pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
+    let mut actions = Vec::new();
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("Pin")
@@ -146,13 +177,9 @@ pub fn designs_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             )
             .clicked()
         {
-            let name = app.designs.next_name();
-            let config = app.config().clone();
-            if let Err(error) = app.designs.pin(name, config) {
-                app.notice = Some(super::Notice::Error(AppError::Build(error)));
-            }
+            actions.push(Action::Pin);
         }
-        if app.designs.list.is_empty() {
+        if designs.is_empty() {
             ui.weak("no design pinned");
         } else if ui
             .button("Copy link with designs")
@@ -162,59 +189,50 @@ pub fn designs_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
             )
             .clicked()
         {
-            let link = super::io::link_with_designs(app);
-            ui.ctx().copy_text(link);
-            app.notice = Some(super::Notice::Info(
-                "copied a link with the configuration and the pinned designs".into(),
-            ));
+            actions.push(Action::CopyLinkWithDesigns);
         }
     });
-    let mut remove = None;
-    let mut export = None;
-    for (index, design) in app.designs.list.iter_mut().enumerate() {
+    for (index, design) in designs.iter().enumerate() {
         ui.horizontal(|ui| {
-            ui.checkbox(&mut design.visible, "show")
-                .on_hover_text("draw its traces and arms as ghosts");
+            let mut visible = design.visible;
+            if ui
+                .checkbox(&mut visible, "show")
+                .on_hover_text("draw its traces and arms as ghosts")
+                .changed()
+            {
+                actions.push(Action::ShowDesign(index, visible));
+            }
             // The number names the text box for screen readers (and the tests).
             let number = ui.weak(format!("#{}", index + 1));
-            ui.add(egui::TextEdit::singleline(&mut design.name).desired_width(90.0))
-                .on_hover_text("the design's name, in the legend and the metrics")
-                .labelled_by(number.id);
-            let compared = app.designs.compare == Some(index);
+            let mut name = design.name.to_string();
             if ui
-                .selectable_label(compared, "compare")
+                .add(egui::TextEdit::singleline(&mut name).desired_width(90.0))
+                .on_hover_text("the design's name, in the legend and the metrics")
+                .labelled_by(number.id)
+                .changed()
+            {
+                actions.push(Action::RenameDesign(index, name));
+            }
+            if ui
+                .selectable_label(design.compared, "compare")
                 .on_hover_text("the metrics table shows this design beside the live runs")
                 .clicked()
             {
-                app.designs.compare = if compared { None } else { Some(index) };
+                actions.push(Action::Compare((!design.compared).then_some(index)));
             }
             if ui
                 .small_button("JSON")
                 .on_hover_text("export its configuration")
                 .clicked()
             {
-                export = Some(index);
+                actions.push(Action::ExportDesign(index));
             }
             if ui.small_button("remove").clicked() {
-                remove = Some(index);
+                actions.push(Action::RemoveDesign(index));
             }
         });
     }
-    if let Some(index) = export
-        && let Some(design) = app.designs.list.get(index)
-    {
-        let stem = super::io::file_stem(&design.name);
-        if let Err(error) = super::io::save_text(
-            &format!("{stem}.json"),
-            "application/json",
-            design.session.config().to_json(),
-        ) {
-            app.notice = Some(super::Notice::Error(error));
-        }
-    }
-    if let Some(index) = remove {
-        app.designs.remove(index);
-    }
+    actions
 }
 
 #[cfg(test)]
@@ -264,44 +282,5 @@ mod tests {
         assert!((designs.list[0].session.time() - 0.05).abs() < 1e-12);
         designs.step_to(0.02, f64::INFINITY);
         assert!((designs.list[0].session.time() - 0.02).abs() < 1e-12);
-    }
-}
-
-#[cfg(test)]
-mod link_tests {
-    use super::*;
-
-    /// decodeURIComponent for the test.
-    fn decode(text: &str) -> String {
-        let bytes = text.as_bytes();
-        let mut out = Vec::new();
-        let mut i = 0;
-        while i < bytes.len() {
-            if bytes[i] == b'%' {
-                out.push(u8::from_str_radix(&text[i + 1..i + 3], 16).unwrap());
-                i += 3;
-            } else {
-                out.push(bytes[i]);
-                i += 1;
-            }
-        }
-        String::from_utf8(out).unwrap()
-    }
-
-    #[test]
-    fn a_link_with_designs_carries_the_configuration_and_every_design() {
-        let mut app = FuzzyArmApp::with_default_preset();
-        let changed = app.config().with_override("control.c=35").unwrap();
-        app.designs.pin("a & b".into(), changed.clone()).unwrap();
-        let link = super::super::io::link_with_designs(&app);
-        let fields: Vec<&str> = link.strip_prefix('#').unwrap().split('&').collect();
-        assert_eq!(fields.len(), 2, "{link}");
-        let config = Config::from_json(&decode(fields[0].strip_prefix("config=").unwrap()));
-        assert_eq!(&config.unwrap(), app.config());
-        let (designs, dropped) =
-            Designs::from_storage(&decode(fields[1].strip_prefix("designs=").unwrap()));
-        assert!(dropped.is_empty());
-        assert_eq!(designs.list[0].name, "a & b");
-        assert_eq!(designs.list[0].session.config(), &changed);
     }
 }

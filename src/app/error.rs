@@ -1,9 +1,13 @@
-//! What can go wrong in the app. Each error is handled once: shown in the top bar as a
-//! [`super::Notice`], the rejected import's problems also listed under the JSON box.
+//! What can go wrong in the app, and what the top bar says. Each error is reported once, by
+//! `FuzzyArmApp::report`, as a [`Notice`]; a rejected import's problems are also listed under
+//! the JSON box.
 
 use crate::config::{ConfigError, FieldError};
+use crate::lesson::LessonError;
 use crate::presets::PresetError;
+use crate::session::ForkError;
 use crate::sim::BuildError;
+use crate::view::View;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AppError {
@@ -31,20 +35,71 @@ pub enum AppError {
     /// A fork was refused (a structural change, or a time outside the kept history); the
     /// runs are unchanged.
     #[error("no fork: {0}")]
-    Fork(crate::session::ForkError),
+    Fork(#[from] ForkError),
     /// An `#embed=` list named an unknown view; the whole app is shown.
     #[error("{0}; the whole app is shown")]
-    Embed(super::embed::EmbedError),
+    Embed(#[from] EmbedError),
     /// A sweep map's cell could not be loaded; the runs are unchanged.
     #[error("the map's setting was not loaded: {0}")]
     Sweep(String),
     /// A lesson or its step could not be opened; the configuration is unchanged.
-    #[error("{0}")]
-    Lesson(super::lesson_ui::LessonOpenError),
+    #[error(transparent)]
+    Lesson(#[from] LessonOpenError),
     /// A picture could not be made; nothing was saved.
-    #[error("{0}")]
-    Export(super::export::ExportError),
+    #[error(transparent)]
+    Export(#[from] ExportError),
     /// The browser refused a step of a download.
-    #[error("download failed: {0}")]
-    Download(&'static str),
+    #[error(transparent)]
+    Download(#[from] DownloadError),
+}
+
+/// A message shown in the top bar until dismissed or replaced.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Notice {
+    Info(String),
+    Error(AppError),
+}
+
+/// Why a lesson could not be opened.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LessonOpenError {
+    #[error("{0}")]
+    Load(#[from] LessonError),
+    #[error("lesson '{name}' has steps 1 to {steps}; there is no step {step}")]
+    Step {
+        name: String,
+        steps: usize,
+        step: usize,
+    },
+    #[error("#lesson: step '{0}' is not a step number (1, 2, ...)")]
+    BadStep(String),
+    #[error("lesson '{name}', step {step}: {message}")]
+    Enter {
+        name: String,
+        step: usize,
+        message: String,
+    },
+}
+
+/// Why a picture was not made.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ExportError {
+    #[error("no picture of the {0}: it is not shown")]
+    NotShown(String),
+    #[error("the picture could not be encoded as PNG: {0}")]
+    Encode(String),
+}
+
+/// Why the browser refused a download.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("download failed: {0}")]
+pub struct DownloadError(pub &'static str);
+
+/// Why an `#embed=` list was not taken.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EmbedError {
+    #[error("#embed: unknown view '{0}'; the views are {known}", known = View::names())]
+    Unknown(String),
+    #[error("#embed: no view named; the views are {known}", known = View::names())]
+    Empty,
 }

@@ -3,7 +3,8 @@
 //! legend for the picture (only then), over the time window they show. Natively a save dialog
 //! asks where; in the browser the picture is a download.
 
-use super::{FuzzyArmApp, Notice};
+use super::error::{AppError, ExportError};
+use super::files;
 use eframe::egui;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -13,16 +14,28 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 pub enum Target {
     Window,
     Arm,
-    /// A plot by its title (`position error e`).
+    /// A plot by its name (`torque`).
     Plot(&'static str),
 }
 
 impl Target {
+    /// What the picture is called in its file name: a plot by its title (`torque tau`).
     fn name(self) -> String {
         match self {
             Target::Window => "window".into(),
             Target::Arm => "arm".into(),
-            Target::Plot(title) => title.replace('\'', "-dot"),
+            Target::Plot(name) => crate::plots::plot(name)
+                .map_or(name, |plot| plot.title)
+                .replace('\'', "-dot"),
+        }
+    }
+
+    /// The menu's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Target::Window => "whole window",
+            Target::Arm => "arm view",
+            Target::Plot(name) => crate::plots::plot(name).map_or(name, |plot| plot.title),
         }
     }
 }
@@ -56,8 +69,6 @@ pub struct Export {
     /// Whether a picture is saved (a dialog or a download); the tests keep it in `last`.
     pub save: bool,
     pub last: Option<Exported>,
-    /// The menu's entries last drawn (published to the page for the browser test).
-    pub rects: Vec<(String, egui::Rect)>,
 }
 
 impl Default for Export {
@@ -69,18 +80,8 @@ impl Default for Export {
             receiver,
             save: true,
             last: None,
-            rects: Vec::new(),
         }
     }
-}
-
-/// Why a picture was not made.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum ExportError {
-    #[error("no picture of the {0}: it is not shown")]
-    NotShown(String),
-    #[error("the picture could not be encoded as PNG: {0}")]
-    Encode(String),
 }
 
 impl Export {
@@ -99,15 +100,110 @@ impl Export {
 
     /// The plot drawn alone in the column while its picture is taken (the column's height
     /// makes a picture a handout can use; the screen layout is back the frame after).
-    pub fn solo_plot(&self) -> Option<usize> {
+    pub fn solo_plot(&self) -> Option<&'static str> {
         match self.stage {
-            Some(
-                Stage::Labelled(Target::Plot(title), _) | Stage::Taken(Target::Plot(title), _),
-            ) => super::plots_ui::PLOT_TITLES
-                .iter()
-                .position(|t| *t == title),
+            Some(Stage::Labelled(Target::Plot(name), _) | Stage::Taken(Target::Plot(name), _)) => {
+                Some(name)
+            }
             _ => None,
         }
+    }
+
+    /// At the end of a frame: moves a picture on, and takes the screenshot of a labelled
+    /// frame; `region` says where a target was drawn this frame, in points (None: not shown).
+    pub fn end_of_frame(
+        &mut self,
+        ctx: &egui::Context,
+        region: impl Fn(Target) -> Option<egui::Rect>,
+    ) -> Result<(), ExportError> {
+        match self.stage {
+            Some(Stage::Asked(target)) => {
+                self.stage = Some(Stage::Labelled(target, SETTLING_FRAMES));
+                ctx.request_repaint();
+            }
+            Some(Stage::Labelled(target, frames)) if frames > 0 => {
+                self.stage = Some(Stage::Labelled(target, frames - 1));
+                ctx.request_repaint();
+            }
+            Some(Stage::Labelled(target, _)) => {
+                let Some(region) = region(target) else {
+                    self.stage = None;
+                    return Err(ExportError::NotShown(target.name()));
+                };
+                let sender = self.sender.clone();
+                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
+                    egui::ScreenshotCallback::new(move |image| {
+                        // The app is gone only when closing.
+                        let _ = sender.send(image);
+                    }),
+                ));
+                self.stage = Some(Stage::Taken(target, region));
+                ctx.request_repaint();
+            }
+            Some(Stage::Taken(..)) | None => {}
+        }
+        Ok(())
+    }
+
+    /// At the start of a frame: a screenshot that arrived is cropped, encoded and saved as
+    /// `STEM-TARGET.png`. Returns what the top bar says (None: nothing arrived).
+    pub fn poll(&mut self, ctx: &egui::Context, stem: &str) -> Option<Result<String, AppError>> {
+        let Some(Stage::Taken(target, region)) = self.stage else {
+            return None;
+        };
+        let Some(image) = self.receiver.try_iter().last() else {
+            ctx.request_repaint();
+            return None;
+        };
+        self.stage = None;
+        // Within the image: region() indexes its pixels.
+        let pixels_per_point = ctx.pixels_per_point();
+        let whole = egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
+        );
+        let region = region.intersect(whole);
+        if !(region.width() >= 1.0 && region.height() >= 1.0) {
+            return Some(Err(ExportError::NotShown(target.name()).into()));
+        }
+        let picture = image.region(&region, Some(pixels_per_point));
+        let file_name = format!(
+            "{}-{}.png",
+            files::file_stem(stem),
+            files::file_stem(&target.name())
+        );
+        // A download's own failure is reported as one, not as encoding.
+        let png = match encode_png(&picture) {
+            Ok(png) => png,
+            Err(error) => return Some(Err(error.into())),
+        };
+        if self.save
+            && let Err(error) = files::save_bytes(&file_name, "image/png", png.clone())
+        {
+            return Some(Err(error.into()));
+        }
+        let message = format!(
+            "saved {file_name} ({} x {} pixels)",
+            picture.size[0], picture.size[1]
+        );
+        self.last = Some(Exported {
+            file_name,
+            png,
+            size: picture.size,
+        });
+        Some(Ok(message))
+    }
+
+    /// The picture's state for the page status.
+    pub fn status(&self) -> serde_json::Value {
+        serde_json::json!({
+            "busy": self.busy(),
+            "last": self.last.as_ref().map(|e| serde_json::json!({
+                "file_name": e.file_name,
+                "bytes": e.png.len(),
+                "size": e.size,
+            })),
+        })
     }
 }
 
@@ -125,147 +221,8 @@ pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, ExportError> {
     Ok(bytes)
 }
 
-/// The "Save PNG" menu of the top bar.
-pub fn export_menu_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
-    let mut chosen = None;
-    let titles: Vec<&'static str> = app.plots.drawn.iter().map(|(title, _)| *title).collect();
-    let arm_shown = app.arm_view().rect.is_some();
-    let mut rects = Vec::new();
-    ui.add_enabled_ui(!app.export.busy(), |ui| {
-        let response = ui
-            .menu_button("Save PNG", |ui| {
-                let mut entry = |ui: &mut egui::Ui, label: &str, target: Target| {
-                    let response = ui.button(label);
-                    rects.push((label.to_string(), response.rect));
-                    if response.clicked() {
-                        chosen = Some(target);
-                        ui.close();
-                    }
-                };
-                entry(ui, "whole window", Target::Window);
-                if arm_shown {
-                    entry(ui, "arm view", Target::Arm);
-                }
-                for title in titles {
-                    entry(ui, title, Target::Plot(title));
-                }
-            })
-            .response
-            .on_hover_text(
-                "a picture for a handout: the plots with axis labels, units and a legend, over \
-                 the time window they show",
-            );
-        rects.push(("menu".to_string(), response.rect));
-    });
-    app.export.rects = rects;
-    if let Some(target) = chosen {
-        app.export.request(target);
-        ui.ctx().request_repaint();
-    }
-}
-
-impl FuzzyArmApp {
-    /// At the end of a frame: moves an export on, and takes the screenshot of a labelled frame.
-    pub(super) fn export_end_of_frame(&mut self, ctx: &egui::Context) {
-        match self.export.stage {
-            Some(Stage::Asked(target)) => {
-                self.export.stage = Some(Stage::Labelled(target, SETTLING_FRAMES));
-                ctx.request_repaint();
-            }
-            Some(Stage::Labelled(target, frames)) if frames > 0 => {
-                self.export.stage = Some(Stage::Labelled(target, frames - 1));
-                ctx.request_repaint();
-            }
-            Some(Stage::Labelled(target, _)) => {
-                let region = match target {
-                    Target::Window => Some(ctx.content_rect()),
-                    Target::Arm => self.arm_view().rect,
-                    Target::Plot(title) => self
-                        .plots
-                        .pictured
-                        .iter()
-                        .find(|(drawn, _)| *drawn == title)
-                        .map(|(_, rect)| rect.expand(PLOT_MARGIN)),
-                };
-                let Some(region) = region else {
-                    self.export.stage = None;
-                    self.notice = Some(not_shown(target));
-                    return;
-                };
-                let sender = self.export.sender.clone();
-                ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
-                    egui::ScreenshotCallback::new(move |image| {
-                        // The app is gone only when closing.
-                        let _ = sender.send(image);
-                    }),
-                ));
-                self.export.stage = Some(Stage::Taken(target, region));
-                ctx.request_repaint();
-            }
-            Some(Stage::Taken(..)) | None => {}
-        }
-    }
-
-    /// At the start of a frame: a screenshot that arrived is cropped, encoded and saved.
-    pub(super) fn export_poll(&mut self, ctx: &egui::Context) {
-        let Some(Stage::Taken(target, region)) = self.export.stage else {
-            return;
-        };
-        let Some(image) = self.export.receiver.try_iter().last() else {
-            ctx.request_repaint();
-            return;
-        };
-        self.export.stage = None;
-        // Within the image: region() indexes its pixels.
-        let pixels_per_point = ctx.pixels_per_point();
-        let whole = egui::Rect::from_min_size(
-            egui::Pos2::ZERO,
-            egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
-        );
-        let region = region.intersect(whole);
-        if !(region.width() >= 1.0 && region.height() >= 1.0) {
-            self.notice = Some(not_shown(target));
-            return;
-        }
-        let picture = image.region(&region, Some(pixels_per_point));
-        let file_name = format!(
-            "{}-{}.png",
-            super::io::file_stem(&self.config().name),
-            super::io::file_stem(&target.name())
-        );
-        // A download's own failure is reported as one (AppError::Download), not as encoding.
-        let outcome = encode_png(&picture)
-            .map_err(super::error::AppError::Export)
-            .and_then(|png| {
-                if self.export.save {
-                    super::io::save_bytes(&file_name, "image/png", png.clone())?;
-                }
-                self.export.last = Some(Exported {
-                    file_name: file_name.clone(),
-                    png,
-                    size: picture.size,
-                });
-                Ok(())
-            });
-        self.notice = Some(match outcome {
-            Ok(()) => Notice::Info(format!(
-                "saved {file_name} ({} x {} pixels)",
-                picture.size[0], picture.size[1]
-            )),
-            Err(error) => Notice::Error(error),
-        });
-    }
-}
-
-/// What the top bar says when the view to picture is not on the screen.
-fn not_shown(target: Target) -> Notice {
-    Notice::Error(super::error::AppError::Export(ExportError::NotShown(
-        target.name(),
-    )))
-}
-
 /// Frames drawn labelled before the picture is taken.
 const SETTLING_FRAMES: u8 = 2;
 
 /// Points kept around a plot: its title above, its axis labels beside and below.
-const PLOT_MARGIN: f32 = 4.0;
+pub const PLOT_MARGIN: f32 = 4.0;

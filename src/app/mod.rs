@@ -1,31 +1,62 @@
-//! The interactive app: eframe's `App`, owning the simulations, the configuration and the clock.
-//! Panels live in their own files; functions that draw are named `*_ui` and take `ui: &mut Ui`
-//! first (after `self`), as in egui's demo.
+//! The interactive app: eframe's `App`. It owns the session (the live runs, the pinned designs,
+//! the lesson under way, the clock) and the views. Each frame it places the views the
+//! [`Layout`](layout::Layout) shows, collects the [`Action`]s they return, applies them in one
+//! place ([`FuzzyArmApp::apply`]) and reports each error once ([`FuzzyArmApp::report`]). Views
+//! are structs with their own state that read what they are given, as in egui's demo app; no
+//! file of the app imports this one.
 
+mod action;
 mod arm_scene;
-pub mod background;
-mod controls_ui;
+mod config_io;
+mod controls;
+mod decimate;
 pub mod designs;
 pub mod embed;
 pub mod error;
 pub mod export;
-pub mod io;
-pub mod lesson_ui;
-mod metrics_ui;
-pub mod observer_ui;
-pub mod plots_ui;
+mod files;
+pub mod job;
+pub mod layout;
+pub mod lesson;
+mod metrics;
+mod observer;
+mod page;
+pub mod plots;
 pub mod profile;
-pub mod sweep_ui;
-pub mod tune_ui;
+pub mod rects;
+mod style;
+pub mod sweep;
+mod top_bar;
+pub mod transport;
+pub mod tune;
+
+pub use action::{Action, Window};
+pub use error::{AppError, Notice};
 
 use crate::config::Config;
-use crate::control::ControllerKind;
 use crate::presets;
 use crate::render::arm_view::{self, ArmView};
 use crate::session::{Applied, Session};
 use crate::sim::BuildError;
+use crate::view::View;
+use controls::{ControlsInputs, ControlsView};
+use designs::Designs;
 use eframe::egui;
-use error::AppError;
+use embed::Embed;
+use export::Export;
+use files::Inbox;
+use layout::{Layout, Place};
+use lesson::{LessonInputs, OpenLesson};
+use observer::ObserverView;
+use page::{Fragment, Publisher};
+use plots::{PlotInputs, PlotWindow, PlotsView};
+use profile::FrameProfile;
+use rects::Rects;
+use style::{highlight, panel_frame};
+use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
+use top_bar::BarInputs;
+use transport::Transport;
+use tune::{TUNE_BUDGET_SECONDS, TuneView};
 use web_time::Instant;
 
 /// Share of the frame interval the simulations may take: when frames are slow (a browser
@@ -34,144 +65,75 @@ use web_time::Instant;
 pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
 /// The simulations' wall-time budget per frame lies within these, s.
 pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
-/// The speeds the transport bar offers, simulated seconds per real second.
-pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
-/// Longest frame the simulations catch up on, s: a longer gap (a hidden tab) is not replayed.
-const LONGEST_FRAME_SECONDS: f64 = 0.5;
 /// The pinned designs' least budget per frame, s.
 const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
-/// Budget per frame while running to the end of the horizon.
-const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
 /// Storage key of the last configuration.
 const CONFIG_KEY: &str = "fuzzyarm-config";
 /// Storage key of the pinned designs.
 const DESIGNS_KEY: &str = "fuzzyarm-designs";
 
-/// One colour per controller, the same in every view.
-pub fn controller_color(kind: ControllerKind) -> egui::Color32 {
-    let [r, g, b] = kind.rgb();
-    egui::Color32::from_rgb(r, g, b)
-}
-
-/// The workbench windows' frame: without smooth drawing, no shadow (a software renderer pays
-/// for its blur per pixel).
-fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
-    let frame = egui::Frame::window(&ctx.global_style());
-    if smooth {
-        frame
-    } else {
-        frame.shadow(egui::Shadow::NONE)
-    }
-}
-
-/// Marks a view a lesson's step points at.
-fn highlight(ui: &egui::Ui, rect: egui::Rect) {
-    ui.painter().rect_stroke(
-        rect.shrink(1.0),
-        4.0,
-        egui::Stroke::new(2.0, lesson_ui::HIGHLIGHT),
-        egui::StrokeKind::Inside,
-    );
-}
-
-/// A message shown in the top bar until dismissed or replaced.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Notice {
-    Info(String),
-    Error(AppError),
-}
-
-/// Measures the real-time factor over about a second.
-pub struct FrameClock {
-    window_started: Instant,
-    window_sim_start: f64,
-    pub real_time_factor: f64,
-}
-
-impl FrameClock {
-    fn new() -> Self {
-        Self {
-            window_started: Instant::now(),
-            window_sim_start: 0.0,
-            real_time_factor: 0.0,
-        }
-    }
-
-    fn observe(&mut self, sim_time: f64) {
-        let elapsed = self.window_started.elapsed().as_secs_f64();
-        if elapsed >= 1.0 || sim_time < self.window_sim_start {
-            self.real_time_factor = ((sim_time - self.window_sim_start) / elapsed).max(0.0);
-            self.window_started = Instant::now();
-            self.window_sim_start = sim_time;
-        }
-    }
+/// The views' own state.
+#[derive(Default)]
+pub struct Views {
+    pub controls: ControlsView,
+    pub plots: PlotsView,
+    /// The arm view's zoom and pan.
+    pub arm: ArmView,
+    pub observer: ObserverView,
+    pub sweep: SweepView,
+    pub tune: TuneView,
 }
 
 pub struct FuzzyArmApp {
     session: Session,
+    /// The preset's name while the configuration is exactly it (empty: a custom one).
     preset: String,
-    pub playing: bool,
-    /// Simulated seconds per real second.
-    pub speed: f64,
-    running_to_end: bool,
-    /// Simulated time owed to the simulations from real time passed.
-    time_debt: f64,
-    pub clock: FrameClock,
-    /// Where the frames go (spans, published in the page status).
-    pub profile: profile::FrameProfile,
-    notice: Option<Notice>,
-    pub plots: plots_ui::PlotSettings,
     /// Pinned designs, simulated beside the live runs.
-    pub designs: designs::Designs,
-    /// The workbench: a sweep map and an auto-tune, each in its window.
-    pub sweep: sweep_ui::SweepPanel,
-    pub tune: tune_ui::TunePanel,
-    /// The observer window: memberships, weights, d_hat's rules, V(t).
-    pub observer: observer_ui::ObserverPanel,
-    /// The lesson under way, in a panel at the right.
-    pub lesson: lesson_ui::LessonPanel,
-    /// PNG pictures of the window, the arm view or a plot.
-    pub export: export::Export,
-    /// Only these views, under a minimal transport bar (`#embed=`); None: the whole app.
-    embed: Option<embed::Embed>,
-    arm_view: ArmView,
-    io: io::Io,
-    /// Rectangle of the c slider, published to the web page for the browser test.
-    pub c_slider_rect: Option<egui::Rect>,
-    /// Rectangle of the Play/Pause button, likewise.
-    pub play_rect: Option<egui::Rect>,
-    frame_started: Option<Instant>,
-    last_input_time: Option<f64>,
+    designs: Designs,
+    transport: Transport,
+    lesson: Option<OpenLesson>,
+    /// Only these views, under a minimal bar (`#embed=`); None: the whole app.
+    embed: Option<Embed>,
+    /// The scrubbed time, s (None: the live time).
+    scrub: Option<f64>,
+    /// Anti-aliased drawing (egui's feathering), filled panels and plot backgrounds. Off by
+    /// default on a renderer without a GPU, where they cost most of the frame.
+    smooth: bool,
+    views: Views,
+    /// Pictures of the window, the arm view or a plot.
+    export: Export,
+    /// Picked and dropped files.
+    inbox: Inbox,
+    notice: Option<Notice>,
+    /// The last rejected import, listed under the JSON box until the next import.
+    rejected: Option<AppError>,
+    /// Where the frames go.
+    profile: FrameProfile,
+    publisher: Publisher,
+    /// Where the views drew last frame.
+    rects: Rects,
 }
 
 impl FuzzyArmApp {
     /// The app on `config` (already validated), playing.
     pub fn with_config(config: Config, preset: &str) -> Result<Self, BuildError> {
-        let session = Session::new(config)?;
         Ok(Self {
-            session,
+            session: Session::new(config)?,
             preset: preset.to_string(),
-            playing: true,
-            speed: 1.0,
-            running_to_end: false,
-            time_debt: 0.0,
-            clock: FrameClock::new(),
-            profile: profile::FrameProfile::default(),
-            notice: None,
-            plots: plots_ui::PlotSettings::default(),
-            designs: designs::Designs::default(),
-            sweep: sweep_ui::SweepPanel::default(),
-            tune: tune_ui::TunePanel::default(),
-            observer: observer_ui::ObserverPanel::default(),
-            lesson: lesson_ui::LessonPanel::default(),
-            export: export::Export::default(),
+            designs: Designs::default(),
+            transport: Transport::default(),
+            lesson: None,
             embed: None,
-            arm_view: ArmView::default(),
-            io: io::Io::default(),
-            c_slider_rect: None,
-            play_rect: None,
-            frame_started: None,
-            last_input_time: None,
+            scrub: None,
+            smooth: true,
+            views: Views::default(),
+            export: Export::default(),
+            inbox: Inbox::default(),
+            notice: None,
+            rejected: None,
+            profile: FrameProfile::default(),
+            publisher: Publisher::default(),
+            rects: Rects::default(),
         })
     }
 
@@ -187,51 +149,20 @@ impl FuzzyArmApp {
     }
 
     /// Built by eframe: registers the wgpu arm renderer, then restores the configuration from
-    /// the URL (web), else the last session, else the default preset.
+    /// the URL (web), else the last session, else the default preset; then the designs, the
+    /// embedded page and the lesson the link names.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         if let Some(render_state) = cc.wgpu_render_state.as_ref() {
             arm_view::register(render_state);
         }
-        let mut notice = None;
-        let mut start = |text: &str, origin: &str| match Config::from_json(text) {
-            Ok(config) => Some(config),
-            Err(error) => {
-                notice = Some(Notice::Error(AppError::Restore {
-                    origin: origin.to_string(),
-                    error,
-                }));
-                None
-            }
-        };
-        let from_url =
-            io::config_from_url().and_then(|text| start(&text, "configuration in the URL"));
-        let from_url_config = from_url.clone();
-        let stored = || {
-            cc.storage
-                .and_then(|s| s.get_string(CONFIG_KEY))
-                .and_then(|text| Config::from_json(&text).ok())
-        };
-        let restored = from_url.or_else(stored).map(|config| {
-            let preset = if presets::names().any(|n| n == config.name) {
-                config.name.clone()
-            } else {
-                String::new()
-            };
-            Self::with_config(config, &preset)
-        });
-        let mut app = match restored {
-            Some(Ok(app)) => app,
-            Some(Err(error)) => {
-                notice = Some(Notice::Error(AppError::Build(error)));
-                Self::with_default_preset()
-            }
-            None => Self::with_default_preset(),
-        };
+        let fragment = Fragment::read();
+        let stored = |key| cc.storage.and_then(|s| s.get_string(key));
+        let (mut app, problem) = Self::restored(&fragment, stored(CONFIG_KEY));
+        // What the top bar says once the app is built: the last problem met on the way.
+        let mut notice = problem.map(Notice::Error);
         // A shared link's designs, else the ones kept from the last session.
-        let stored_designs =
-            io::designs_from_url().or_else(|| cc.storage.and_then(|s| s.get_string(DESIGNS_KEY)));
-        if let Some(text) = stored_designs {
-            let (designs, dropped) = designs::Designs::from_storage(&text);
+        if let Some(text) = fragment.designs.clone().or_else(|| stored(DESIGNS_KEY)) {
+            let (designs, dropped) = Designs::from_storage(&text);
             app.designs = designs;
             if !dropped.is_empty() && notice.is_none() {
                 notice = Some(Notice::Info(format!(
@@ -240,53 +171,81 @@ impl FuzzyArmApp {
                 )));
             }
         }
-        match io::embed_from_url().map(|text| embed::Embed::parse(&text)) {
-            Some(Ok(embed)) => app.set_embed(Some(embed)),
-            Some(Err(error)) => notice = Some(Notice::Error(AppError::Embed(error))),
-            None => {}
+        if let Some(text) = &fragment.embed {
+            match Embed::parse(text) {
+                Ok(embed) => app.set_embed(Some(embed)),
+                Err(error) => notice = Some(Notice::Error(error.into())),
+            }
         }
         // `#lesson=NAME&step=K` opens the lesson at that step; a configuration in the same
         // link (the page keeps one there) then restores what was changed within the step.
-        if let Some(name) = io::lesson_from_url() {
-            let step = io::step_from_url();
-            let opened = match step {
-                Ok(step) => app.open_lesson(&name, step).map_err(AppError::Lesson),
-                Err(error) => Err(error),
-            };
+        if let Some(name) = &fragment.lesson {
+            let opened = fragment
+                .step_index()
+                .map_err(AppError::from)
+                .and_then(|step| app.open_lesson(name, step));
             match opened {
                 Ok(()) => {
-                    if let Some(config) = from_url_config {
+                    if let Some(Ok(config)) = fragment.config.as_deref().map(Config::from_json) {
                         app.apply_config(config);
                     }
                 }
                 Err(error) => notice = Some(Notice::Error(error)),
             }
         }
+        if let Some(Notice::Error(error)) = &notice {
+            log::warn!("{error}");
+        }
         app.notice = notice;
-        app.arm_view.gpu = cc.wgpu_render_state.is_some();
+        app.views.arm.gpu = cc.wgpu_render_state.is_some();
         // A renderer without a GPU (SwiftShader in a browser, llvmpipe or lavapipe) draws
         // without anti-aliasing unless the user turns it on.
-        app.plots.smooth = cc.wgpu_render_state.as_ref().is_none_or(|render_state| {
+        app.smooth = cc.wgpu_render_state.as_ref().is_none_or(|render_state| {
             render_state.adapter.get_info().device_type != eframe::wgpu::DeviceType::Cpu
         });
         app
     }
 
-    /// Shows only `embed`'s views under a minimal transport bar, or the whole app (None).
-    pub fn set_embed(&mut self, embed: Option<embed::Embed>) {
-        self.plots.shown = embed
-            .as_ref()
-            .map_or([true; plots_ui::PLOT_COUNT], embed::Embed::plots);
-        self.plots.controls = embed.is_none();
+    /// The app on the link's configuration, else the stored one, else the default preset;
+    /// with what could not be restored.
+    fn restored(fragment: &Fragment, stored: Option<String>) -> (Self, Option<AppError>) {
+        let mut problem = None;
+        let from_url = fragment
+            .config
+            .as_deref()
+            .and_then(|text| match Config::from_json(text) {
+                Ok(config) => Some(config),
+                Err(error) => {
+                    problem = Some(AppError::Restore {
+                        origin: "configuration in the URL".into(),
+                        error,
+                    });
+                    None
+                }
+            });
+        let restored = from_url
+            .or_else(|| stored.and_then(|text| Config::from_json(&text).ok()))
+            .map(|config| {
+                let preset = if presets::names().any(|n| n == config.name) {
+                    config.name.clone()
+                } else {
+                    String::new()
+                };
+                Self::with_config(config, &preset)
+            });
+        match restored {
+            Some(Ok(app)) => (app, problem),
+            Some(Err(error)) => (Self::with_default_preset(), Some(error.into())),
+            None => (Self::with_default_preset(), problem),
+        }
+    }
+
+    /// Shows only `embed`'s views under a minimal bar, or the whole app (None).
+    pub fn set_embed(&mut self, embed: Option<Embed>) {
         self.embed = embed;
     }
 
-    /// The arm view's zoom and pan.
-    pub fn arm_view(&self) -> &ArmView {
-        &self.arm_view
-    }
-
-    pub fn embed(&self) -> Option<&embed::Embed> {
+    pub fn embed(&self) -> Option<&Embed> {
         self.embed.as_ref()
     }
 
@@ -306,25 +265,230 @@ impl FuzzyArmApp {
         &self.preset
     }
 
-    /// Applies a configuration to the running simulations: live, or a restart that says why.
-    /// On error nothing changes and the error is shown.
-    pub fn apply_config(&mut self, config: Config) {
-        if let Err(error) = self.try_apply(config) {
-            self.notice = Some(Notice::Error(error));
+    pub fn designs(&self) -> &Designs {
+        &self.designs
+    }
+
+    pub fn designs_mut(&mut self) -> &mut Designs {
+        &mut self.designs
+    }
+
+    pub fn lesson(&self) -> Option<&OpenLesson> {
+        self.lesson.as_ref()
+    }
+
+    pub fn views(&self) -> &Views {
+        &self.views
+    }
+
+    pub fn views_mut(&mut self) -> &mut Views {
+        &mut self.views
+    }
+
+    pub fn export(&self) -> &Export {
+        &self.export
+    }
+
+    pub fn export_mut(&mut self) -> &mut Export {
+        &mut self.export
+    }
+
+    pub fn profile(&self) -> &FrameProfile {
+        &self.profile
+    }
+
+    /// Where the views drew last frame, by name.
+    pub fn rects(&self) -> &Rects {
+        &self.rects
+    }
+
+    pub fn playing(&self) -> bool {
+        self.transport.playing
+    }
+
+    pub fn set_playing(&mut self, playing: bool) {
+        self.transport.playing = playing;
+    }
+
+    pub fn speed(&self) -> f64 {
+        self.transport.speed
+    }
+
+    pub fn set_speed(&mut self, speed: f64) {
+        self.transport.speed = speed;
+    }
+
+    pub fn smooth(&self) -> bool {
+        self.smooth
+    }
+
+    pub fn set_smooth(&mut self, smooth: bool) {
+        self.smooth = smooth;
+    }
+
+    /// The scrubbed time (None: the live time).
+    pub fn scrub(&self) -> Option<f64> {
+        self.scrub
+    }
+
+    pub fn set_scrub(&mut self, scrub: Option<f64>) {
+        self.scrub = scrub;
+    }
+
+    /// The views this frame shows.
+    pub fn layout(&self) -> Layout {
+        Layout::new(
+            self.embed.as_ref(),
+            self.lesson.as_ref().map(OpenLesson::current),
+        )
+    }
+
+    /// Shows `error` in the top bar (an embedded page's bar too): every error goes through
+    /// here, once.
+    pub fn report(&mut self, error: impl Into<AppError>) {
+        let error = error.into();
+        log::warn!("{error}");
+        self.notice = Some(Notice::Error(error));
+    }
+
+    /// Says `text` in the top bar.
+    fn say(&mut self, text: impl Into<String>) {
+        self.notice = Some(Notice::Info(text.into()));
+    }
+
+    /// Carries out what a view asked for; what fails is reported.
+    pub fn apply(&mut self, ctx: &egui::Context, action: Action) {
+        if let Err(error) = self.try_apply(ctx, action) {
+            self.report(error);
         }
     }
 
-    fn try_apply(&mut self, config: Config) -> Result<(), AppError> {
-        match self.session.apply(config)? {
-            Applied::Restarted(reasons) => {
-                let reasons: Vec<String> = reasons.iter().map(ToString::to_string).collect();
-                self.notice = Some(Notice::Info(format!(
-                    "restarted from t = 0: {}",
-                    reasons.join(", ")
-                )));
-                self.time_debt = 0.0;
+    fn try_apply(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
+        match action {
+            Action::TogglePlay => self.transport.playing = !self.transport.playing,
+            Action::Step => {
+                self.transport.playing = false;
+                self.step_control_period();
             }
-            Applied::Live | Applied::Unchanged => {}
+            Action::Reset => self.reset(),
+            Action::SetSpeed(speed) => self.transport.speed = speed,
+            Action::RunToEnd => self.transport.run_to_end(),
+            Action::Apply(config) => self.configure(*config)?,
+            Action::ApplyAndSay { config, note } => {
+                self.configure(*config)?;
+                self.say(note);
+            }
+            Action::LoadPreset(name) => {
+                self.configure(presets::load(name)?)?;
+                self.preset = name.to_string();
+            }
+            Action::Import { origin, text } => self.import_json(&origin, &text),
+            Action::PickFile => self.inbox.pick_file(),
+            Action::ExportConfig => files::save_text(
+                &format!("{}.json", files::file_stem(&self.config().name)),
+                "application/json",
+                self.config().to_json(),
+            )?,
+            Action::ExportCsv => files::save_text(
+                &format!("{}-signals.csv", files::file_stem(&self.config().name)),
+                "text/csv",
+                self.session.signals_csv(),
+            )?,
+            action @ (Action::Pin
+            | Action::PinTuned { .. }
+            | Action::RemoveDesign(_)
+            | Action::RenameDesign(..)
+            | Action::ShowDesign(..)
+            | Action::Compare(_)
+            | Action::ExportDesign(_)
+            | Action::CopyLinkWithDesigns) => self.apply_to_designs(ctx, action)?,
+            Action::Scrub(t) => {
+                if t.is_some() && t != self.scrub {
+                    self.transport.playing = false;
+                }
+                self.scrub = t;
+            }
+            Action::Fork(t) => self.fork_at(t)?,
+            Action::OpenLesson(name) => self.open_lesson(name, 0)?,
+            Action::GoToStep { step, solved } => self.go_to_step(step, solved)?,
+            Action::CloseLesson => self.lesson = None,
+            Action::SetWindow(window, open) => match window {
+                Window::Sweep => self.views.sweep.open = open,
+                Window::Tune => self.views.tune.open = open,
+                Window::Observer => self.views.observer.open = open,
+            },
+            Action::SetSmooth(smooth) => self.smooth = smooth,
+            Action::SavePicture(target) => {
+                self.export.request(target);
+                ctx.request_repaint();
+            }
+            Action::Dismiss => self.notice = None,
+            Action::Fail(error) => return Err(error),
+        }
+        Ok(())
+    }
+
+    /// The pinned designs' actions.
+    fn apply_to_designs(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
+        let designs = &mut self.designs;
+        match action {
+            Action::Pin => designs.pin(designs.next_name(), self.session.config().clone())?,
+            Action::PinTuned { start, best, note } => {
+                let taken = |k: &usize| designs.list.iter().any(|d| d.name == format!("tuned {k}"));
+                let number = (1..).find(|k| !taken(k)).unwrap_or(1);
+                designs.pin(format!("before tune {number}"), *start)?;
+                designs.pin(format!("tuned {number}"), (*best).clone())?;
+                // The live runs become the tuned design; the table compares them with the start.
+                designs.compare = Some(designs.list.len() - 2);
+                self.configure(*best)?;
+                self.say(note);
+            }
+            Action::RemoveDesign(index) => designs.remove(index),
+            Action::RenameDesign(index, name) => {
+                if let Some(design) = designs.list.get_mut(index) {
+                    design.name = name;
+                }
+            }
+            Action::ShowDesign(index, visible) => {
+                if let Some(design) = designs.list.get_mut(index) {
+                    design.visible = visible;
+                }
+            }
+            Action::Compare(index) => designs.compare = index,
+            Action::ExportDesign(index) => {
+                if let Some(design) = designs.list.get(index) {
+                    files::save_text(
+                        &format!("{}.json", files::file_stem(&design.name)),
+                        "application/json",
+                        design.session.config().to_json(),
+                    )?;
+                }
+            }
+            Action::CopyLinkWithDesigns => {
+                ctx.copy_text(page::link_with_designs(
+                    self.session.config(),
+                    &designs.to_storage(),
+                ));
+                self.say("copied a link with the configuration and the pinned designs");
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Applies a configuration to the running simulations: live, or a restart that says why.
+    /// On error nothing changes and the error is shown.
+    pub fn apply_config(&mut self, config: Config) {
+        if let Err(error) = self.configure(config) {
+            self.report(error);
+        }
+    }
+
+    fn configure(&mut self, config: Config) -> Result<(), AppError> {
+        if let Applied::Restarted(reasons) = self.session.apply(config)? {
+            let reasons: Vec<String> = reasons.iter().map(ToString::to_string).collect();
+            self.say(format!("restarted from t = 0: {}", reasons.join(", ")));
+            self.transport.forget_debt();
         }
         Ok(())
     }
@@ -343,55 +507,42 @@ impl FuzzyArmApp {
                 } else {
                     String::new()
                 };
-                self.try_apply(config)?;
+                self.configure(config)?;
                 self.preset = preset;
                 Ok(())
             });
         match outcome {
             Ok(()) => {
-                self.notice = Some(Notice::Info(format!("imported {origin}")));
-                self.io.rejected = None;
+                self.say(format!("imported {origin}"));
+                self.rejected = None;
             }
             Err(error) => {
                 if let AppError::Rejected { .. } = &error {
-                    self.io.rejected = Some(error.clone());
+                    self.rejected = Some(error.clone());
                 }
-                self.notice = Some(Notice::Error(error));
+                self.report(error);
             }
-        }
-    }
-
-    pub fn load_preset(&mut self, name: &str) {
-        let outcome = presets::load(name)
-            .map_err(AppError::Preset)
-            .and_then(|config| self.try_apply(config));
-        match outcome {
-            Ok(()) => self.preset = name.to_string(),
-            Err(error) => self.notice = Some(Notice::Error(error)),
         }
     }
 
     /// Forks every run at simulated time `t` with the current configuration, and leaves
     /// scrubbing; a refused fork changes nothing and says why.
-    pub fn fork_at(&mut self, t: f64) {
+    fn fork_at(&mut self, t: f64) -> Result<(), AppError> {
         let config = self.config().clone();
-        match self.session.fork_at(t, config) {
-            Ok(()) => {
-                self.plots.scrub = None;
-                self.time_debt = 0.0;
-                self.notice = Some(Notice::Info(format!(
-                    "forked at t = {t:.3} s: the history before it is kept"
-                )));
-            }
-            Err(error) => self.notice = Some(Notice::Error(AppError::Fork(error))),
-        }
+        self.session.fork_at(t, config)?;
+        self.scrub = None;
+        self.transport.forget_debt();
+        self.say(format!(
+            "forked at t = {t:.3} s: the history before it is kept"
+        ));
+        Ok(())
     }
 
+    /// Back to t = 0, live.
     pub fn reset(&mut self) {
-        self.plots.scrub = None;
+        self.scrub = None;
         self.session.reset();
-        self.time_debt = 0.0;
-        self.running_to_end = false;
+        self.transport.restarted();
     }
 
     /// One control period forward (paused stepping).
@@ -400,50 +551,54 @@ impl FuzzyArmApp {
         self.session.step_for(steps, f64::INFINITY);
     }
 
-    /// Plots the whole kept history instead of a scrolling window.
-    pub fn show_full_history(&mut self) {
-        self.plots.window = plots_ui::PlotWindow::FullHistory;
-    }
-
     /// Exactly `steps` integration steps, whatever the time they take (tests, scripted runs).
     pub fn step_exact(&mut self, steps: u64) {
         self.session.step_for(steps, f64::INFINITY);
     }
 
-    pub fn run_to_end(&mut self) {
-        self.running_to_end = true;
+    /// Plots the whole kept history instead of a scrolling window.
+    pub fn show_full_history(&mut self) {
+        self.views.plots.window = PlotWindow::FullHistory;
     }
 
-    /// Advances the simulations for `real_dt` seconds of real time at the current speed.
-    pub fn advance(&mut self, real_dt: f64) {
-        let dt = self.config().simulation.dt;
-        if self.running_to_end {
-            let remaining = self.config().simulation.horizon_steps() as f64
-                - (self.session.time() / dt).round();
-            if remaining <= 0.0 || self.session.all_stopped() {
-                self.running_to_end = false;
-            } else {
-                self.session
-                    .step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
-            }
-            return;
+    /// Opens a shipped lesson at step `step` (from 0); on error nothing changes.
+    pub fn open_lesson(&mut self, name: &str, step: usize) -> Result<(), AppError> {
+        let (open, config) = OpenLesson::open(name, step)?;
+        self.enter_step(open, config)
+    }
+
+    /// Moves to step `step` of the open lesson (from 0), or reapplies it (reset); with
+    /// `solved`, its goal's solution on top. A refused step leaves the lesson where it was.
+    fn go_to_step(&mut self, step: usize, solved: bool) -> Result<(), AppError> {
+        let Some(open) = &self.lesson else {
+            return Ok(());
+        };
+        let (open, config) = open.at(step, solved)?;
+        self.enter_step(open, config)
+    }
+
+    /// Enters a lesson's step: its configuration, the runs restarted from t = 0, playing.
+    fn enter_step(&mut self, open: OpenLesson, config: Config) -> Result<(), AppError> {
+        let preset = open.preset(&config);
+        self.configure(config)
+            .map_err(|error| error::LessonOpenError::Enter {
+                name: open.name.clone(),
+                step: open.step + 1,
+                message: error.to_string(),
+            })?;
+        self.preset = preset;
+        // The panel says what changed; "restarted from t = 0" would only repeat it.
+        self.notice = None;
+        self.reset();
+        self.transport.playing = true;
+        // The observer's window would cover the plots on a classroom screen: the panel
+        // offers to open it, and a step that shows views without it closes it.
+        let shown = &open.current().show;
+        if self.embed.is_none() && !shown.is_empty() && !shown.contains(&View::Observer) {
+            self.views.observer.open = false;
         }
-        if !self.playing || self.session.all_stopped() {
-            self.time_debt = 0.0;
-            return;
-        }
-        self.time_debt += real_dt * self.speed;
-        let steps = (self.time_debt / dt).floor();
-        if steps >= 1.0 {
-            let budget = self.step_budget();
-            let taken = self.session.step_for(steps as u64, budget);
-            // What the budget did not allow is dropped: the real-time factor falls instead.
-            self.time_debt = if (taken as f64) < steps {
-                0.0
-            } else {
-                self.time_debt - steps * dt
-            };
-        }
+        self.lesson = Some(open);
+        Ok(())
     }
 
     /// The simulations' wall-time budget this frame: a share of the frame interval.
@@ -452,6 +607,8 @@ impl FuzzyArmApp {
             .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end())
     }
 
+    /// Space plays and pauses, the right arrow steps, backspace resets, `]` and `[` double and
+    /// halve the speed.
     fn handle_keys(&mut self, ctx: &egui::Context) {
         if ctx.egui_wants_keyboard_input() {
             return;
@@ -466,343 +623,415 @@ impl FuzzyArmApp {
             )
         });
         if faster {
-            self.speed = (self.speed * 2.0).min(*SPEEDS.end());
+            self.transport.faster();
         }
         if slower {
-            self.speed = (self.speed / 2.0).max(*SPEEDS.start());
+            self.transport.slower();
         }
-        if space {
-            self.playing = !self.playing;
-        }
-        if right {
-            self.playing = false;
-            self.step_control_period();
-        }
-        if backspace {
-            self.reset();
+        let actions = [
+            space.then_some(Action::TogglePlay),
+            right.then_some(Action::Step),
+            backspace.then_some(Action::Reset),
+        ];
+        for action in actions.into_iter().flatten() {
+            self.apply(ctx, action);
         }
     }
 
-    /// The embedded page's bar: play, reset, the time, and the way to the whole app.
-    fn embed_bar_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
-            let label = if self.playing { "Pause" } else { "Play" };
-            let play = ui.button(label).on_hover_text("Space");
-            self.play_rect = Some(play.rect);
-            if play.clicked() {
-                self.playing = !self.playing;
-            }
-            if ui.button("Reset").on_hover_text("back to t = 0").clicked() {
-                self.reset();
-            }
-            ui.label(format!("t = {:.2} s", self.session.time()));
-            if let Some(link) = io::full_app_link(self) {
-                ui.hyperlink_to("fuzzyarm", link)
-                    .on_hover_text("the whole app on this configuration");
-            } else {
-                ui.weak("fuzzyarm");
-            }
-        });
-        if let Some(Notice::Error(error)) = &self.notice {
-            ui.colored_label(ui.visuals().error_fg_color, error.to_string());
+    /// The bar above the views: the whole app's, or an embedded page's.
+    fn bar_ui(&self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
+        let summary = self.profile.summary();
+        let plots: Vec<&'static str> = layout.plots.iter().map(|plot| plot.name).collect();
+        let inputs = BarInputs {
+            time: self.session.time(),
+            playing: self.transport.playing,
+            speed: self.transport.speed,
+            horizon: self.config().simulation.horizon,
+            horizon_reached: self.session.horizon_reached(),
+            lesson: self.lesson.as_ref().map(|l| l.name.as_str()),
+            arm_shown: layout.arm,
+            plots: &plots,
+            exporting: self.export.busy(),
+            windows: [
+                self.views.sweep.open,
+                self.views.tune.open,
+                self.views.observer.open,
+            ],
+            observer_marked: layout.highlights(View::Observer),
+            readout: format!(
+                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
+                self.session.time(),
+                self.transport.real_time_factor,
+                summary.frames_per_second,
+                self.profile.app.median(),
+                self.profile.app.max(),
+            ),
+            notice: self.notice.as_ref(),
+            full_app_link: layout
+                .embedded
+                .then(|| page::full_app_link(self.config()))
+                .flatten(),
+        };
+        if layout.embedded {
+            top_bar::embed_bar_ui(ui, &inputs)
+        } else {
+            top_bar::top_bar_ui(ui, &inputs)
         }
     }
 
-    fn top_bar_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.heading("fuzzyarm");
-            ui.separator();
-            controls_ui::transport_ui(ui, self);
-            ui.separator();
-            lesson_ui::lessons_menu_ui(ui, self);
-            export::export_menu_ui(ui, self);
-            self.sweep.toggle_rect = Some(
-                ui.toggle_value(&mut self.sweep.open, "Sweep map")
-                    .on_hover_text(
-                        "a metric over a grid of two parameters, computed in the background",
-                    )
-                    .rect,
-            );
-            self.tune.toggle_rect = Some(
-                ui.toggle_value(&mut self.tune.open, "Auto-tune")
-                    .on_hover_text("minimise a metric over chosen gains, under limits on others")
-                    .rect,
-            );
-            let observer_marked = self.lesson.highlights(embed::View::Observer);
-            let toggle = ui
-                .toggle_value(&mut self.observer.open, "Inside the observer")
-                .on_hover_text(
-                    "inside the fuzzy observer: memberships, weights, d_hat's strongest rules, \
-                     V(t); follows the scrubbed time",
-                );
-            if observer_marked {
-                highlight(ui, toggle.rect.expand(2.0));
+    /// Places the views the layout shows: the bar, the side panels, the central views and the
+    /// windows, each view's actions applied once it is drawn, so a view drawn later in the
+    /// frame shows them (a lesson opened from the bar, a step's plots).
+    fn place_views(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        let layout = &self.layout();
+        let actions = egui::Panel::top("top")
+            .show(ui, |ui| self.bar_ui(ui, layout))
+            .inner;
+        self.apply_all(&ctx, actions);
+        let layout = &self.layout();
+        let style = ctx.global_style();
+        let side = panel_frame(egui::Frame::side_top_panel(&style), self.smooth);
+        let central = panel_frame(egui::Frame::central_panel(&style), self.smooth);
+        if layout.whole_app {
+            let actions = egui::Panel::left("controls")
+                .frame(side)
+                .resizable(true)
+                .default_size(300.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .show(ui, |ui| self.controls_ui(ui))
+                        .inner
+                })
+                .inner;
+            self.apply_all(&ctx, actions);
+        }
+        let lesson = match layout.lesson {
+            Some(Place::Side) => {
+                egui::Panel::right("lesson")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(330.0)
+                    .show(ui, |ui| self.lesson_panel_ui(ui, layout))
+                    .inner
             }
-            self.observer.toggle_rect = Some(toggle.rect);
-            ui.separator();
-            let summary = self.profile.summary();
-            // One line: on a narrow window the whole readout moves to the next row.
-            ui.add(
-                egui::Label::new(format!(
-                    "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
-                    self.session.time(),
-                    self.clock.real_time_factor,
-                    summary.frames_per_second,
-                    self.profile.app.median(),
-                    self.profile.app.max(),
-                ))
-                .extend(),
-            )
-            .on_hover_text(
-                "simulated time; measured real-time factor; frames per second (median interval \
-                 of the last 60 frames); the app's own CPU time per frame, simulation included \
-                 (median and max of the last 60 frames; tessellation, painting and the GPU \
-                 come on top)",
-            );
+            Some(Place::Centre) => {
+                egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.lesson_panel_ui(ui, layout))
+                    .inner
+            }
+            None => Vec::new(),
+        };
+        self.apply_all(&ctx, lesson);
+        let layout = &self.layout();
+        match layout.observer {
+            Some(Place::Side) => {
+                egui::Panel::right("observer")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(600.0)
+                    .show(ui, |ui| self.observer_panel_ui(ui));
+            }
+            Some(Place::Centre) => {
+                egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.observer_panel_ui(ui));
+            }
+            None => {}
+        }
+        match layout.metrics {
+            Some(Place::Side) => {
+                egui::Panel::bottom("metrics")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(220.0)
+                    .show(ui, |ui| {
+                        self.metrics_ui(ui);
+                        if layout.highlights(View::Metrics) {
+                            highlight(ui, ui.min_rect());
+                        }
+                    });
+            }
+            Some(Place::Centre) => {
+                egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.metrics_ui(ui));
+            }
+            None => {}
+        }
+        if layout.arm || !layout.plots.is_empty() {
+            let actions = egui::CentralPanel::default()
+                .frame(central)
+                .show(ui, |ui| self.central_ui(ui, layout))
+                .inner;
+            self.apply_all(&ctx, actions);
+        }
+        if layout.whole_app {
+            let actions = self.windows_ui(&ctx);
+            self.apply_all(&ctx, actions);
+        }
+    }
+
+    fn apply_all(&mut self, ctx: &egui::Context, actions: Vec<Action>) {
+        for action in actions {
+            self.apply(ctx, action);
+        }
+    }
+
+    /// The left panel.
+    fn controls_ui(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
+        let rows = self.designs.rows();
+        let inputs = ControlsInputs {
+            config: self.session.config(),
+            preset: &self.preset,
+            designs: &rows,
+            rejected: self.rejected.as_ref(),
+        };
+        self.views.controls.show(ui, &inputs)
+    }
+
+    fn lesson_panel_ui(&self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
+        let inputs = LessonInputs {
+            open: self.lesson.as_ref(),
+            session: &self.session,
+            embedded: layout.embedded,
+            observer_open: self.views.observer.open,
+        };
+        egui::ScrollArea::vertical()
+            .id_salt("lesson panel")
+            .show(ui, |ui| lesson::lesson_ui(ui, &inputs))
+            .inner
+    }
+
+    fn observer_panel_ui(&mut self, ui: &mut egui::Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            self.views.observer.show(ui, &self.session, self.scrub)
         });
-        let mut dismiss = false;
-        if let Some(notice) = &self.notice {
-            ui.horizontal(|ui| {
-                match notice {
-                    Notice::Info(text) => ui.label(text),
-                    Notice::Error(error) => {
-                        ui.colored_label(ui.visuals().error_fg_color, error.to_string())
-                    }
+    }
+
+    fn metrics_ui(&self, ui: &mut egui::Ui) {
+        let compared = self
+            .designs
+            .compared()
+            .map(|d| (d.name.as_str(), &d.session));
+        egui::ScrollArea::both().show(ui, |ui| {
+            metrics::metrics_ui(ui, &self.session, compared, self.smooth)
+        });
+    }
+
+    /// The arm view beside the plot column.
+    fn central_ui(&mut self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
+        let height = ui.available_height();
+        let designs = self.designs.shown();
+        let solo: Vec<&'static crate::plots::Plot> = self
+            .export
+            .solo_plot()
+            .and_then(crate::plots::plot)
+            .into_iter()
+            .collect();
+        let highlighted = layout.highlighted_plots();
+        let mut actions = Vec::new();
+        ui.horizontal_top(|ui| {
+            if layout.arm {
+                let side = if layout.plots.is_empty() {
+                    ui.available_width()
+                } else {
+                    (ui.available_width() * 0.38).min(height).max(120.0)
                 };
-                dismiss = ui.small_button("dismiss").clicked();
-            });
+                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
+                let drawn = ui
+                    .allocate_ui(egui::vec2(side, height), |ui| self.views.arm.ui(ui, &scene))
+                    .inner;
+                rects::record(ui.ctx(), "arm_view", drawn.rect);
+                if layout.highlights(View::Arm) {
+                    highlight(ui, drawn.rect);
+                }
+            }
+            if layout.plots.is_empty() {
+                return;
+            }
+            let started = Instant::now();
+            let inputs = PlotInputs {
+                session: &self.session,
+                designs: &designs,
+                plots: if solo.is_empty() {
+                    &layout.plots
+                } else {
+                    &solo
+                },
+                highlighted: &highlighted,
+                scrub: self.scrub,
+                smooth: self.smooth,
+                controls: layout.whole_app,
+                labelled: self.export.labelling(),
+            };
+            let plots = &mut self.views.plots;
+            actions = ui.vertical(|ui| plots.show(ui, &inputs)).inner;
+            self.profile.plots.record(profile::ms(started.elapsed()));
+        });
+        actions
+    }
+
+    /// The workbench's windows and the observer's.
+    fn windows_ui(&mut self, ctx: &egui::Context) -> Vec<Action> {
+        let config = self.session.config();
+        let mut actions = self.views.sweep.window(ctx, self.smooth, config);
+        actions.extend(self.views.tune.window(ctx, self.smooth, config));
+        self.views
+            .observer
+            .window(ctx, self.smooth, &self.session, self.scrub);
+        actions
+    }
+
+    /// The fragment's fields besides the configuration, which keep the page as it is on
+    /// reload: `embed=...&` and `lesson=NAME&step=K&`.
+    pub fn view_fields(&self) -> String {
+        let mut fields = String::new();
+        if let Some(embed) = &self.embed {
+            fields.push_str(&format!("embed={embed}&"));
         }
-        if dismiss {
-            self.notice = None;
+        if let Some(open) = &self.lesson {
+            fields.push_str(&format!(
+                "lesson={}&step={}&",
+                page::uri_component(&open.name),
+                open.step + 1
+            ));
+        }
+        fields
+    }
+
+    /// The state a test needs, as the page publishes it: the time, the transport, the main
+    /// gains, each run's status and L2 bound, where the views drew, the lesson, the workbench,
+    /// the pictures, the designs and the frame profile.
+    pub fn status_json(&self) -> String {
+        let runs: Vec<serde_json::Value> = self
+            .session
+            .runs()
+            .iter()
+            .map(|run| {
+                let metrics = run.simulation.metrics();
+                serde_json::json!({
+                    "controller": run.kind.name(),
+                    "t": run.simulation.time(),
+                    "max_abs_e": metrics.max_abs_e,
+                    "last_e": run.simulation.recorder().last(crate::sim::Signal::Joint(crate::sim::JointSignal::Error, 0)),
+                    "diverged": run.diverged().map(ToString::to_string),
+                    "l2_bound": metrics.l2_bound.map(|b| serde_json::json!({
+                        "sliding_energy": b.sliding_energy,
+                        "bound": b.bound,
+                        "held": b.held,
+                    })),
+                })
+            })
+            .collect();
+        let config = self.config();
+        serde_json::json!({
+            "t": self.session.time(),
+            "playing": self.transport.playing,
+            "speed": self.transport.speed,
+            "preset": self.preset,
+            "c": config.control.c,
+            "beta": config.control.observer.beta,
+            "coulomb": config.plant.friction.coulomb,
+            "smc_k": config.control.smc.k,
+            "runs": runs,
+            "frame_ms": self.profile.app.median(),
+            "profile": self.profile.summary(),
+            "real_time_factor": self.transport.real_time_factor,
+            "rects": self.rects.to_json(),
+            "plots": self.rects.under("plot:").map(|(name, rect)| serde_json::json!({
+                "name": name,
+                "title": crate::plots::plot(name).map(|plot| plot.title),
+                "rect": [rect.min.x, rect.min.y, rect.width(), rect.height()],
+            })).collect::<Vec<_>>(),
+            "embed": self.embed.as_ref().map(ToString::to_string),
+            "lesson": self.lesson.as_ref().map(|open| open.status(&self.session)),
+            "export": self.export.status(),
+            "arm_view": {
+                "zoom": self.views.arm.zoom,
+                "centre": self.views.arm.centre,
+            },
+            "sweep": self.views.sweep.status(),
+            "tune": self.views.tune.status(),
+            "designs": self.designs.list.iter().map(|d| serde_json::json!({
+                "name": d.name,
+                "visible": d.visible,
+                "t": d.session.time(),
+            })).collect::<Vec<_>>(),
+        })
+        .to_string()
+    }
+
+    /// At the end of a frame: a picture taken where its target was drawn this frame.
+    fn export_end_of_frame(&mut self, ctx: &egui::Context) {
+        let drawn = rects::current(ctx);
+        let region = |target| match target {
+            export::Target::Window => Some(ctx.content_rect()),
+            export::Target::Arm => drawn.get("arm_view"),
+            export::Target::Plot(name) => drawn
+                .get(&format!("picture:{name}"))
+                .map(|rect| rect.expand(export::PLOT_MARGIN)),
+        };
+        if let Err(error) = self.export.end_of_frame(ctx, region) {
+            self.report(error);
         }
     }
 }
 
 impl eframe::App for FuzzyArmApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
-        self.frame_started = Some(self.profile.start_frame(frame.info().cpu_usage));
-        self.export_poll(ctx);
-        self.plots.labelled = self.export.labelling();
-        self.plots.solo = self.export.solo_plot();
+        self.profile.start_frame(frame.info().cpu_usage);
+        match self.export.poll(ctx, &self.session.config().name) {
+            Some(Ok(saved)) => self.say(saved),
+            Some(Err(error)) => self.report(error),
+            None => {}
+        }
         self.handle_keys(ctx);
-        for (origin, text) in self.io.poll(ctx) {
+        for (origin, text) in self.inbox.poll(ctx) {
             match text {
                 Ok(text) => self.import_json(&origin, &text),
-                Err(reason) => self.notice = Some(Notice::Error(AppError::Read { origin, reason })),
+                Err(reason) => self.report(AppError::Read { origin, reason }),
             }
         }
-        // By input time, not unstable_dt: a frame that egui lays out twice (two passes, two
-        // calls of `logic`) must not advance the simulation twice.
-        let now = ctx.input(|i| i.time);
-        let real_dt = self
-            .last_input_time
-            .map_or(0.0, |last| (now - last).clamp(0.0, LONGEST_FRAME_SECONDS));
-        self.last_input_time = Some(now);
+        let real_dt = self.transport.frame_seconds(ctx.input(|i| i.time));
         let started = Instant::now();
-        self.advance(real_dt);
+        let budget = self.step_budget();
+        self.transport.advance(&mut self.session, real_dt, budget);
         // The designs follow the live time in what the live runs left of the budget (at least
         // DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all).
         if !self.designs.list.is_empty() {
-            let left = self.step_budget() - started.elapsed().as_secs_f64();
+            let left = budget - started.elapsed().as_secs_f64();
             self.designs
                 .step_to(self.session.time(), left.max(DESIGNS_LEAST_BUDGET_SECONDS));
         }
         self.profile.simulate.record(profile::ms(started.elapsed()));
-        self.clock.observe(self.session.time());
+        self.transport.observe(self.session.time());
         // The workbench's jobs: collected here, worked on here in the browser.
-        self.sweep.poll(sweep_ui::SWEEP_BUDGET_SECONDS);
-        self.tune.poll(tune_ui::TUNE_BUDGET_SECONDS);
-        let working = self.sweep.running() || self.tune.running();
-        if self.playing || self.running_to_end || working {
+        self.views.sweep.poll(SWEEP_BUDGET_SECONDS);
+        self.views.tune.poll(TUNE_BUDGET_SECONDS);
+        if self.transport.busy() || self.views.sweep.running() || self.views.tune.running() {
             ctx.request_repaint();
         }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         // Feathering (egui's anti-aliasing) triples the triangles of every line; a software
-        // renderer pays for each (README, "The browser's frame").
-        if ui.ctx().tessellation_options(|o| o.feathering) != self.plots.smooth {
+        // renderer pays for each (docs/performance.md, "The browser's frame").
+        if ui.ctx().tessellation_options(|o| o.feathering) != self.smooth {
             ui.ctx()
-                .tessellation_options_mut(|o| o.feathering = self.plots.smooth);
+                .tessellation_options_mut(|o| o.feathering = self.smooth);
         }
-        let embed = self.embed.clone();
-        let shows = |view| embed.as_ref().is_none_or(|e| e.shows(view));
-        let (arm, plots) = (
-            shows(embed::View::Arm),
-            embed.as_ref().is_none_or(embed::Embed::has_plots),
-        );
-        egui::Panel::top("top").show(ui, |ui| {
-            if embed.is_some() {
-                self.embed_bar_ui(ui);
-            } else {
-                self.top_bar_ui(ui);
-            }
-        });
-        // Without smooth drawing the panels leave their fill to the clear colour, which is the
-        // same colour: a filled panel is a textured fill of its whole area, which a software
-        // renderer pays for per pixel.
-        let style = ui.ctx().global_style();
-        let smooth = self.plots.smooth;
-        let unfilled = move |frame: egui::Frame| {
-            if smooth {
-                frame
-            } else {
-                frame.fill(egui::Color32::TRANSPARENT)
-            }
-        };
-        let side_frame = unfilled(egui::Frame::side_top_panel(&style));
-        if embed.is_none() {
-            egui::Panel::left("controls")
-                .frame(side_frame)
-                .resizable(true)
-                .default_size(300.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| controls_ui::controls_ui(ui, self));
-                });
-        }
-        let metrics = |ui: &mut egui::Ui, session: &Session, designs: &designs::Designs| {
-            egui::ScrollArea::both().show(ui, |ui| {
-                metrics_ui::metrics_ui(
-                    ui,
-                    session,
-                    designs.compared().map(|d| (d.name.as_str(), &d.session)),
-                    smooth,
-                )
-            });
-        };
-        // An embedded page's observer view: a panel at the right, or the page if alone.
-        let observer_view = embed
-            .as_ref()
-            .is_some_and(|e| e.shows(embed::View::Observer));
-        // The lesson: a panel at the right while one is open, or an embedded page's view.
-        let lesson_view = match &embed {
-            Some(e) => e.shows(embed::View::Lesson),
-            None => self.lesson.open.is_some(),
-        };
-        let others = arm || plots || observer_view || shows(embed::View::Metrics);
-        if lesson_view {
-            let panel = |ui: &mut egui::Ui, app: &mut Self| {
-                egui::ScrollArea::vertical()
-                    .id_salt("lesson panel")
-                    .show(ui, |ui| lesson_ui::lesson_ui(ui, app));
-            };
-            if others {
-                egui::Panel::right("lesson")
-                    .frame(side_frame)
-                    .resizable(true)
-                    .default_size(330.0)
-                    .show(ui, |ui| panel(ui, self));
-            } else {
-                egui::CentralPanel::default()
-                    .frame(unfilled(egui::Frame::central_panel(&style)))
-                    .show(ui, |ui| panel(ui, self));
-            }
-        }
-        self.plots.highlighted = std::array::from_fn(|i| {
-            embed::View::ALL
-                .into_iter()
-                .any(|v| v.plot() == Some(i) && self.lesson.highlights(v))
-        });
-        if observer_view && (arm || plots) {
-            egui::Panel::right("observer")
-                .frame(side_frame)
-                .resizable(true)
-                .default_size(600.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().show(ui, |ui| observer_ui::observer_ui(ui, self));
-                });
-        }
-        // An embedded page of the metrics alone gives them the whole page.
-        let metrics_alone = shows(embed::View::Metrics) && !arm && !plots && !observer_view;
-        if !plots {
-            self.plots.drawn.clear();
-        }
-        if !arm {
-            self.arm_view.rect = None;
-        }
-        if shows(embed::View::Metrics) && !metrics_alone {
-            egui::Panel::bottom("metrics")
-                .frame(side_frame)
-                .resizable(true)
-                .default_size(220.0)
-                .show(ui, |ui| {
-                    metrics(ui, &self.session, &self.designs);
-                    if self.lesson.highlights(embed::View::Metrics) {
-                        highlight(ui, ui.min_rect());
-                    }
-                });
-        }
-        let central = unfilled(egui::Frame::central_panel(&style));
-        if observer_view && !arm && !plots {
-            egui::CentralPanel::default().frame(central).show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| observer_ui::observer_ui(ui, self));
-            });
-        }
-        let designs: Vec<(&str, &Session)> = self
-            .designs
-            .list
-            .iter()
-            .filter(|d| d.visible)
-            .map(|d| (d.name.as_str(), &d.session))
-            .collect();
-        let mut fork_at = None;
-        let central_views = arm || plots || metrics_alone;
-        if central_views {
-            egui::CentralPanel::default().frame(central).show(ui, |ui| {
-                if metrics_alone {
-                    metrics(ui, &self.session, &self.designs);
-                    return;
-                }
-                let height = ui.available_height();
-                ui.horizontal_top(|ui| {
-                    if arm {
-                        let side = if plots {
-                            (ui.available_width() * 0.38).min(height).max(120.0)
-                        } else {
-                            ui.available_width()
-                        };
-                        let drawn = ui.allocate_ui(egui::vec2(side, height), |ui| {
-                            self.arm_view.ui(
-                                ui,
-                                &arm_scene::arm_scene(&self.session, &designs, self.plots.scrub),
-                            );
-                        });
-                        if self.lesson.highlights(embed::View::Arm) {
-                            highlight(ui, drawn.response.rect);
-                        }
-                    }
-                    if !plots {
-                        return;
-                    }
-                    let started = Instant::now();
-                    let timeline = ui
-                        .vertical(|ui| {
-                            plots_ui::plots_ui(ui, &self.session, &designs, &mut self.plots)
-                        })
-                        .inner;
-                    if timeline.scrubbed {
-                        self.playing = false;
-                    }
-                    if let Some(t) = timeline.fork {
-                        fork_at = Some(t);
-                    }
-                    self.profile.plots.record(profile::ms(started.elapsed()));
-                });
-            });
-        }
-        if let Some(t) = fork_at {
-            self.fork_at(t);
-        }
-        if embed.is_none() {
-            sweep_ui::sweep_window(ui.ctx(), self);
-            tune_ui::tune_window(ui.ctx(), self);
-            observer_ui::observer_window(ui.ctx(), self);
-        }
+        self.place_views(ui);
         self.export_end_of_frame(ui.ctx());
-        io::publish_to_page(self);
-        if let Some(started) = self.frame_started.take() {
-            self.profile.app.record(profile::ms(started.elapsed()));
-        }
+        self.rects = rects::take(ui.ctx());
+        let fields = self.view_fields();
+        let mut publisher = std::mem::take(&mut self.publisher);
+        publisher.publish(&fields, self.session.config(), self.session.time(), || {
+            self.status_json()
+        });
+        self.publisher = publisher;
+        self.profile.end_frame();
     }
 
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {

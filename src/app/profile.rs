@@ -55,11 +55,13 @@ pub struct FrameProfile {
     /// and GPU submission.
     pub eframe_cpu: Span,
     last_start: Option<Instant>,
+    /// The start of the frame under way, until its app span is recorded.
+    frame_started: Option<Instant>,
 }
 
 impl FrameProfile {
-    /// Marks a frame's start; returns it for the app's own span.
-    pub fn start_frame(&mut self, eframe_cpu_seconds: Option<f32>) -> Instant {
+    /// Marks a frame's start.
+    pub fn start_frame(&mut self, eframe_cpu_seconds: Option<f32>) {
         let now = Instant::now();
         if let Some(last) = self.last_start {
             self.interval.record(ms(now - last));
@@ -68,7 +70,14 @@ impl FrameProfile {
             self.eframe_cpu.record(1000.0 * seconds);
         }
         self.last_start = Some(now);
-        now
+        self.frame_started = Some(now);
+    }
+
+    /// Marks the end of the app's work in a frame (once, however many passes it lays out).
+    pub fn end_frame(&mut self) {
+        if let Some(started) = self.frame_started.take() {
+            self.app.record(ms(started.elapsed()));
+        }
     }
 
     /// The median interval between frames, s (0 before two frames).

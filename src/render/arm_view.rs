@@ -229,8 +229,6 @@ pub struct ArmView {
     pub zoom: f64,
     /// Whether a wgpu renderer registered the pipeline.
     pub gpu: bool,
-    /// Where the view was drawn last frame (published to the web page for tests).
-    pub rect: Option<egui::Rect>,
 }
 
 impl Default for ArmView {
@@ -239,7 +237,6 @@ impl Default for ArmView {
             centre: [0.0, 0.0],
             zoom: 1.0,
             gpu: false,
-            rect: None,
         }
     }
 }
@@ -398,13 +395,44 @@ impl ArmView {
         rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
     }
 
-    pub fn ui(&mut self, ui: &mut egui::Ui, scene: &ArmScene) {
+    /// Draws `scene` in all of `ui`'s space: a drag pans, a wheel or a pinch zooms, a double
+    /// click resets. Returns the view's response (its rectangle).
+    pub fn ui(&mut self, ui: &mut egui::Ui, scene: &ArmScene) -> egui::Response {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         let reach = scene.reach();
         if reach <= 0.0 {
-            return;
+            return response;
         }
+        self.interact(ui, &response, rect, reach);
+        let ppm = self.points_per_metre(rect, reach);
+        let painter = ui.painter_at(rect);
+        let capsules = capsules(scene);
+        if self.gpu {
+            self.paint_gpu(ui, &painter, rect, ppm, reach, capsules);
+        } else {
+            // With wgpu the background is the first capsule, flat and covering the view:
+            // egui's fill samples its font texture at every pixel, which costs a software
+            // renderer more than the whole arm (34 ms a frame in SwiftShader at 1400x900).
+            painter.rect_filled(rect, 4.0, BACKGROUND);
+            self.paint_cpu(&painter, rect, ppm, reach, &capsules);
+        }
+        let mut y = 6.0;
+        for (text, color) in &scene.legend {
+            painter.text(
+                rect.left_top() + egui::vec2(8.0, y),
+                egui::Align2::LEFT_TOP,
+                text,
+                egui::FontId::proportional(12.0),
+                *color,
+            );
+            y += if y == 6.0 { 18.0 } else { 15.0 };
+        }
+        response
+    }
+
+    /// Pan by a drag, zoom by a wheel or a pinch, reset by a double click.
+    fn interact(&mut self, ui: &egui::Ui, response: &egui::Response, rect: egui::Rect, reach: f64) {
         let ppm = self.points_per_metre(rect, reach);
         if response.dragged() {
             let delta = response.drag_delta();
@@ -419,19 +447,92 @@ impl ArmView {
                 self.zoom = (self.zoom * factor).clamp(0.2, 20.0);
             }
         }
-        self.rect = Some(rect);
         if response.double_clicked() {
             self.zoom = 1.0;
             self.centre = [0.0, 0.0];
         }
-        let ppm = self.points_per_metre(rect, reach);
-        let painter = ui.painter_at(rect);
-        // With wgpu the background is the first capsule, flat and covering the view: egui's
-        // fill samples its font texture at every pixel, which costs a software renderer more
-        // than the whole arm (34 ms a frame in SwiftShader at 1400x900).
-        if !self.gpu {
-            painter.rect_filled(rect, 4.0, BACKGROUND);
-        }
+    }
+
+    /// The scene as capsules in the view's own pipeline, over a background stadium, the reach
+    /// circle and the horizontal axis drawn as flat capsules.
+    fn paint_gpu(
+        &self,
+        ui: &egui::Ui,
+        painter: &egui::Painter,
+        rect: egui::Rect,
+        ppm: f64,
+        reach: f64,
+        mut capsules: Vec<Capsule>,
+    ) {
+        let (half_width, half_height) = (
+            f64::from(rect.width()) / 2.0 / ppm,
+            f64::from(rect.height()) / 2.0 / ppm,
+        );
+        // The background: a stadium around the view's horizontal midline, wider than its
+        // diagonal. Then the reach circle and the horizontal axis as flat capsules of one
+        // point's width, so they are drawn over it.
+        let [x, y] = self.centre;
+        let flat = |a: [f64; 2], b: [f64; 2], radius: f64, color| Capsule {
+            a: point(a),
+            b: point(b),
+            radius: radius as f32,
+            color: rgba(color),
+            shading: 0.0,
+        };
+        let half_point = 0.5 / ppm;
+        let mut underlay = vec![
+            flat(
+                [x - half_width, y],
+                [x + half_width, y],
+                2.0 * half_width.hypot(half_height),
+                BACKGROUND,
+            ),
+            flat(
+                [-reach * 1.1, 0.0],
+                [reach * 1.1, 0.0],
+                half_point,
+                AXIS_COLOR,
+            ),
+        ];
+        let on_circle = |k: usize| {
+            let angle = std::f64::consts::TAU * k as f64 / CIRCLE_SEGMENTS as f64;
+            [reach * angle.cos(), reach * angle.sin()]
+        };
+        underlay.extend(
+            (0..CIRCLE_SEGMENTS)
+                .map(|k| flat(on_circle(k), on_circle(k + 1), half_point, CIRCLE_COLOR)),
+        );
+        capsules.splice(0..0, underlay);
+        let pixels_per_point = ui.ctx().pixels_per_point() as f64;
+        let scale = [
+            2.0 * ppm / rect.width() as f64,
+            2.0 * ppm / rect.height() as f64,
+        ];
+        let view = ViewUniform {
+            scale: [scale[0] as f32, scale[1] as f32],
+            offset: [
+                (-self.centre[0] * scale[0]) as f32,
+                (-self.centre[1] * scale[1]) as f32,
+            ],
+            light: [-0.45, 0.55, 0.7, 0.0],
+            pixel: (1.0 / (ppm * pixels_per_point)) as f32,
+            pad: [0.0; 3],
+        };
+        painter.add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            ArmCallback { view, capsules },
+        ));
+    }
+
+    /// The scene with egui's painter, where no wgpu renderer is.
+    fn paint_cpu(
+        &self,
+        painter: &egui::Painter,
+        rect: egui::Rect,
+        ppm: f64,
+        reach: f64,
+        capsules: &[Capsule],
+    ) {
         let to_screen = |p: [f64; 2]| {
             rect.center()
                 + egui::vec2(
@@ -439,108 +540,37 @@ impl ArmView {
                     (-(p[1] - self.centre[1]) * ppm) as f32,
                 )
         };
-        let (circle_color, axis_color) =
-            (egui::Color32::from_gray(55), egui::Color32::from_gray(50));
-        let mut capsules = capsules(scene);
-        if self.gpu {
-            let (half_width, half_height) = (
-                f64::from(rect.width()) / 2.0 / ppm,
-                f64::from(rect.height()) / 2.0 / ppm,
+        painter.circle_stroke(
+            to_screen([0.0, 0.0]),
+            (reach * ppm) as f32,
+            egui::Stroke::new(1.0, CIRCLE_COLOR),
+        );
+        painter.line_segment(
+            [
+                to_screen([-reach * 1.1, 0.0]),
+                to_screen([reach * 1.1, 0.0]),
+            ],
+            egui::Stroke::new(1.0, AXIS_COLOR),
+        );
+        for c in capsules {
+            let color = egui::Color32::from_rgba_unmultiplied(
+                (c.color[0] * 255.0) as u8,
+                (c.color[1] * 255.0) as u8,
+                (c.color[2] * 255.0) as u8,
+                (c.color[3] * 255.0) as u8,
             );
-            // The background: a stadium around the view's horizontal midline, wider than its
-            // diagonal. Then the reach circle and the horizontal axis as flat capsules of one
-            // point's width, so they are drawn over it.
-            let [x, y] = self.centre;
-            let flat = |a: [f64; 2], b: [f64; 2], radius: f64, color| Capsule {
-                a: point(a),
-                b: point(b),
-                radius: radius as f32,
-                color: rgba(color),
-                shading: 0.0,
-            };
-            let half_point = 0.5 / ppm;
-            let mut underlay = vec![
-                flat(
-                    [x - half_width, y],
-                    [x + half_width, y],
-                    2.0 * half_width.hypot(half_height),
-                    BACKGROUND,
-                ),
-                flat(
-                    [-reach * 1.1, 0.0],
-                    [reach * 1.1, 0.0],
-                    half_point,
-                    axis_color,
-                ),
-            ];
-            let on_circle = |k: usize| {
-                let angle = std::f64::consts::TAU * k as f64 / CIRCLE_SEGMENTS as f64;
-                [reach * angle.cos(), reach * angle.sin()]
-            };
-            underlay.extend(
-                (0..CIRCLE_SEGMENTS)
-                    .map(|k| flat(on_circle(k), on_circle(k + 1), half_point, circle_color)),
+            let (a, b) = (
+                to_screen([c.a[0] as f64, c.a[1] as f64]),
+                to_screen([c.b[0] as f64, c.b[1] as f64]),
             );
-            capsules.splice(0..0, underlay);
-            let pixels_per_point = ui.ctx().pixels_per_point() as f64;
-            let scale = [
-                2.0 * ppm / rect.width() as f64,
-                2.0 * ppm / rect.height() as f64,
-            ];
-            let view = ViewUniform {
-                scale: [scale[0] as f32, scale[1] as f32],
-                offset: [
-                    (-self.centre[0] * scale[0]) as f32,
-                    (-self.centre[1] * scale[1]) as f32,
-                ],
-                light: [-0.45, 0.55, 0.7, 0.0],
-                pixel: (1.0 / (ppm * pixels_per_point)) as f32,
-                pad: [0.0; 3],
-            };
-            painter.add(egui_wgpu::Callback::new_paint_callback(
-                rect,
-                ArmCallback { view, capsules },
-            ));
-        } else {
-            painter.circle_stroke(
-                to_screen([0.0, 0.0]),
-                (reach * ppm) as f32,
-                egui::Stroke::new(1.0, circle_color),
-            );
-            painter.line_segment(
-                [
-                    to_screen([-reach * 1.1, 0.0]),
-                    to_screen([reach * 1.1, 0.0]),
-                ],
-                egui::Stroke::new(1.0, axis_color),
-            );
-            for c in &capsules {
-                let color = egui::Color32::from_rgba_unmultiplied(
-                    (c.color[0] * 255.0) as u8,
-                    (c.color[1] * 255.0) as u8,
-                    (c.color[2] * 255.0) as u8,
-                    (c.color[3] * 255.0) as u8,
-                );
-                let (a, b) = (
-                    to_screen([c.a[0] as f64, c.a[1] as f64]),
-                    to_screen([c.b[0] as f64, c.b[1] as f64]),
-                );
-                let width = 2.0 * c.radius * ppm as f32;
-                painter.line_segment([a, b], egui::Stroke::new(width, color));
-                painter.circle_filled(a, width / 2.0, color);
-                painter.circle_filled(b, width / 2.0, color);
-            }
-        }
-        let mut y = 6.0;
-        for (text, color) in &scene.legend {
-            painter.text(
-                rect.left_top() + egui::vec2(8.0, y),
-                egui::Align2::LEFT_TOP,
-                text,
-                egui::FontId::proportional(12.0),
-                *color,
-            );
-            y += if y == 6.0 { 18.0 } else { 15.0 };
+            let width = 2.0 * c.radius * ppm as f32;
+            painter.line_segment([a, b], egui::Stroke::new(width, color));
+            painter.circle_filled(a, width / 2.0, color);
+            painter.circle_filled(b, width / 2.0, color);
         }
     }
 }
+
+/// The reach circle's and the horizontal axis's colours.
+const CIRCLE_COLOR: egui::Color32 = egui::Color32::from_gray(55);
+const AXIS_COLOR: egui::Color32 = egui::Color32::from_gray(50);

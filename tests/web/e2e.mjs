@@ -94,7 +94,7 @@ async function embeddedUnderASubpath(browser) {
 /// a PNG of many colours and returns its size.
 async function downloadPicture(page, entry, saveAs) {
   const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
-  const rectOf = async (label) => (await status(page)).export.rects.find((r) => r.label === label)?.rect;
+  const rectOf = async (label) => (await status(page)).rects[`export.${label}`];
   await page.mouse.click(...centre(await rectOf("menu")));
   await waitFor("the Save PNG menu", async () => (await rectOf(entry)) !== undefined, 5_000);
   const [download] = await Promise.all([
@@ -144,10 +144,10 @@ async function lessonsFromTheirLinks(browser) {
     let s = await status(page);
     check(s.coulomb === 30 && s.smc_k === 50, `step 3's configuration: coulomb ${s.coulomb}, K ${s.smc_k}`);
     await sleep(500);
-    await page.mouse.click(...centre((await status(page)).lesson.rects.show_me));
+    await page.mouse.click(...centre((await status(page)).rects["lesson.show_me"]));
     await waitFor("Show me to restart the step", async () => (await status(page)).t < 1, 10_000);
     await sleep(300);
-    await page.mouse.click(...centre((await status(page)).lesson.rects.run_to_end));
+    await page.mouse.click(...centre((await status(page)).rects["lesson.run_to_end"]));
     const started = Date.now();
     await waitFor("the goal to be judged", async () => (await status(page)).lesson.goal !== "waiting", 120_000);
     const judged = await status(page);
@@ -157,7 +157,7 @@ async function lessonsFromTheirLinks(browser) {
     check(hash.startsWith("#lesson=chattering&step=3&config="), `the fragment lost the lesson: ${hash.slice(0, 50)}`);
     // A picture of the highlighted torque plot for the handout: a download of a PNG.
     const picture = await downloadPicture(page, "torque tau", "lesson-torque.png");
-    await page.mouse.click(...centre((await status(page)).lesson.rects.previous));
+    await page.mouse.click(...centre((await status(page)).rects["lesson.previous"]));
     await waitFor("Previous", async () => (await status(page)).lesson.step === 2, 10_000);
     await sleep(300);
     await page.reload();
@@ -204,22 +204,21 @@ async function onATablet(browser) {
   }
   const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   let s = await status(page);
-  await page.touchscreen.tap(...centre(s.play_button));
+  await page.touchscreen.tap(...centre(s.rects.play_button));
   await waitFor("a tap to pause", async () => (await status(page)).playing === false, 3_000).catch(() => {});
   const paused = (await status(page)).playing === false;
   check(paused, "a tap on Pause did not pause");
-  await page.touchscreen.tap(...centre((await status(page)).play_button));
+  await page.touchscreen.tap(...centre((await status(page)).rects.play_button));
   await waitFor("a tap to play", async () => (await status(page)).playing === true, 3_000).catch(() => {});
   check((await status(page)).playing === true, "a tap on Play did not play");
 
-  const [x, y, w, h] = s.c_slider;
+  const [x, y, w, h] = s.rects.c_slider;
   const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
   await gesture([[railX(20), y + h / 2]], [[railX(60), y + h / 2]]);
   const c = (await status(page)).c;
   check(c > 40, `a finger drag on the c slider did not change c: ${c}`);
 
-  const view = (await status(page)).arm_view;
-  const [cx, cy] = centre(view.rect);
+  const [cx, cy] = centre((await status(page)).rects.arm_view);
   await gesture([[cx - 30, cy], [cx + 30, cy]], [[cx - 100, cy], [cx + 100, cy]]);
   const zoomed = (await status(page)).arm_view;
   check(zoomed.zoom > 1.5, `a pinch did not zoom the arm view: ${zoomed.zoom}`);
@@ -238,9 +237,9 @@ async function sweepInThePage(browser) {
   await page.goto(base + "index.html");
   await waitFor("the sweep page to start", async () => (await simTime(page)) > 0.5, 60_000);
   const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
-  await page.mouse.click(...centre((await status(page)).sweep_rects.open));
-  await waitFor("the sweep window", async () => (await status(page)).sweep_rects.start !== null, 10_000);
-  const start = (await status(page)).sweep_rects.start;
+  await page.mouse.click(...centre((await status(page)).rects["sweep.open"]));
+  await waitFor("the sweep window", async () => (await status(page)).rects["sweep.start"] !== undefined, 10_000);
+  const start = (await status(page)).rects["sweep.start"];
   await page.mouse.click(...centre(start));
   await waitFor("the sweep to start", async () => (await status(page)).sweep?.running === true, 10_000);
   const samples = [];
@@ -252,7 +251,7 @@ async function sweepInThePage(browser) {
     samples.push({ fps: s.profile.frames_per_second, rtf: s.real_time_factor, done: s.sweep.done });
     if (dragged === null && samples.length === 3) {
       // The page answers while the map is computed: a drag of the c slider applies.
-      const [x, y, w, h] = s.c_slider;
+      const [x, y, w, h] = s.rects.c_slider;
       const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
       await page.mouse.move(railX(20), y + h / 2);
       await page.mouse.down();
@@ -267,7 +266,7 @@ async function sweepInThePage(browser) {
   }
   const done = await status(page);
   // The picture for README: the finished map with the readout of a cell under the pointer.
-  const [mx, my, mw, mh] = done.sweep_rects.map;
+  const [mx, my, mw, mh] = done.rects["sweep.map"];
   await page.mouse.move(mx + mw * 0.7, my + mh * 0.35);
   await sleep(1500);
   await page.screenshot({ path: path.join(shots, "sweep-1400x900.png") });
@@ -332,7 +331,7 @@ try {
   };
   await waitFor("past the start-up transient", async () => (await simTime(page)) > 2.5, 60_000);
   const before = await proposedError();
-  const [x, y, w, h] = first.c_slider;
+  const [x, y, w, h] = first.rects.c_slider;
   // egui's slider rail is the widget's first `slider_width` (100) points; c spans 1..100 linearly.
   const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
   await page.mouse.move(railX(20), y + h / 2);

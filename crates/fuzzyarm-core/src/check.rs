@@ -3,7 +3,7 @@
 //! both what is checked and what the JSON Schema shows (`#[schemars(transform = RANGE.schema())]`), so
 //! the two cannot disagree.
 
-use crate::config::short_number;
+use crate::format::short_number;
 
 /// Joint angles a document may give (reference positions, offsets, phases, spans), rad: 16
 /// turns, far beyond any arm's motion; larger values are typing errors, and near 1e16 the

@@ -9,46 +9,51 @@
 //! compare the proposed law with the L2 law without observer are no claims of the paper: they
 //! show what the observer adds or costs where the paper credits it.
 
-use crate::config::short_number;
 use crate::control::{ControlParameters, ControllerKind};
+use crate::format::short_number;
 use crate::metrics::Metrics;
 use serde::Serialize;
 
 /// Factor by which a measured figure may differ from the paper's and still count as agreeing.
 pub const SLACK: f64 = 2.0;
 
-/// A per-joint figure taken from [`Metrics`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Figure {
-    MaxAbsE,
-    MaxAbsDeAfterSettle,
-    MaxAbsEAfter2s,
-    /// Half of tau's peak-to-peak after 2 s.
-    TorqueAmplitudeAfter2s,
-    PeakAbsTau,
-    RmsDhatError,
-    Chattering,
+/// A figure a claim reads: a metric of [`METRICS`](crate::metrics::METRICS) by key, times a
+/// factor (half of tau's peak-to-peak is its amplitude).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Figure {
+    pub metric: &'static str,
+    pub factor: f64,
 }
 
 impl Figure {
-    fn value(self, metrics: &Metrics, joint: Option<usize>) -> Option<f64> {
-        let values: Vec<f64> = match self {
-            Figure::MaxAbsE => metrics.max_abs_e.clone(),
-            Figure::MaxAbsDeAfterSettle => metrics.max_abs_de_after_settle.clone(),
-            Figure::MaxAbsEAfter2s => metrics.max_abs_e_after_2s.clone(),
-            Figure::TorqueAmplitudeAfter2s => {
-                metrics.tau_pp_after_2s.iter().map(|pp| pp / 2.0).collect()
-            }
-            Figure::PeakAbsTau => metrics.peak_abs_tau.clone(),
-            Figure::RmsDhatError => metrics.rms_dhat_error_after_1s.clone()?,
-            Figure::Chattering => metrics.chattering_index.clone(),
-        };
-        match joint {
-            Some(j) => values.get(j).copied(),
-            None => values.into_iter().reduce(f64::max),
+    const fn of(metric: &'static str) -> Self {
+        Self {
+            metric,
+            factor: 1.0,
         }
     }
+
+    fn value(self, metrics: &Metrics, joint: Option<usize>) -> Option<f64> {
+        let values = (crate::metrics::metric(self.metric)?.values)(metrics)?;
+        let value = match joint {
+            Some(j) => values.get(j).copied(),
+            None => values.iter().copied().reduce(f64::max),
+        }?;
+        Some(value * self.factor)
+    }
 }
+
+const MAX_ABS_E: Figure = Figure::of("max_abs_e");
+const MAX_ABS_DE_AFTER_SETTLE: Figure = Figure::of("max_abs_de_after_settle");
+const MAX_ABS_E_AFTER_2S: Figure = Figure::of("max_abs_e_after_2s");
+/// Half of tau's peak-to-peak after 2 s.
+const TORQUE_AMPLITUDE_AFTER_2S: Figure = Figure {
+    metric: "tau_pp_after_2s",
+    factor: 0.5,
+};
+const PEAK_ABS_TAU: Figure = Figure::of("peak_abs_tau");
+const RMS_DHAT_ERROR: Figure = Figure::of("rms_dhat_error_after_1s");
+const CHATTERING: Figure = Figure::of("chattering_index");
 
 /// What is expected of a figure.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -144,7 +149,6 @@ const fn claim(
 
 use ControllerKind::{Conventional, L2, Pd, Proposed, Smc};
 use Expectation::{About, Bound, OursAtLeast, Reference};
-use Figure::*;
 use Measure::{Ratio, Single};
 
 /// Section 4.1: no disturbance.
@@ -152,77 +156,77 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     claim(
         "4.1",
         "PD overshoot about 0.1 rad (max |e|)",
-        Single(Pd, MaxAbsE),
+        Single(Pd, MAX_ABS_E),
         None,
         About(0.1),
     ),
     claim(
         "4.1",
         "SMC overshoot about 0.03 rad (max |e|)",
-        Single(Smc, MaxAbsE),
+        Single(Smc, MAX_ABS_E),
         None,
         About(0.03),
     ),
     claim(
         "4.1",
         "proposed overshoot about 0.01 rad (max |e|)",
-        Single(Proposed, MaxAbsE),
+        Single(Proposed, MAX_ABS_E),
         None,
         About(0.01),
     ),
     claim(
         "4.1",
         "proposed 10x more accurate than PD (max |e|)",
-        Ratio(Pd, Proposed, MaxAbsE),
+        Ratio(Pd, Proposed, MAX_ABS_E),
         None,
         About(10.0),
     ),
     claim(
         "4.1",
         "proposed 3.3x more accurate than SMC (max |e|)",
-        Ratio(Smc, Proposed, MaxAbsE),
+        Ratio(Smc, Proposed, MAX_ABS_E),
         None,
         About(3.3),
     ),
     claim(
         "4.1",
         "proposed steady precision 5e-5 rad (max |e| after 2 s)",
-        Single(Proposed, MaxAbsEAfter2s),
+        Single(Proposed, MAX_ABS_E_AFTER_2S),
         None,
         About(5e-5),
     ),
     claim(
         "4.1",
         "observer's share (L2 without observer / proposed): max |e| after 2 s",
-        Ratio(L2, Proposed, MaxAbsEAfter2s),
+        Ratio(L2, Proposed, MAX_ABS_E_AFTER_2S),
         None,
         Reference,
     ),
     claim(
         "4.1",
         "observer's share (L2 without observer / proposed): max |e|",
-        Ratio(L2, Proposed, MaxAbsE),
+        Ratio(L2, Proposed, MAX_ABS_E),
         None,
         Reference,
     ),
     claim(
         "4.1",
         "proposed steady torque amplitude within 10 N m",
-        Single(Proposed, TorqueAmplitudeAfter2s),
+        Single(Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
         Bound(10.0),
     ),
     claim(
         "4.1",
         "proposed steady torque amplitude 1/5 of PD's",
-        Ratio(Pd, Proposed, TorqueAmplitudeAfter2s),
+        Ratio(Pd, Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
         About(5.0),
     ),
     claim(
         "4.1",
         "proposed steady torque amplitude 1/40 of SMC's",
-        Ratio(Smc, Proposed, TorqueAmplitudeAfter2s),
+        Ratio(Smc, Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
         About(40.0),
     ),
@@ -233,112 +237,112 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     claim(
         "4.2",
         "SMC max position error joint 1: 0.125 rad",
-        Single(Smc, MaxAbsE),
+        Single(Smc, MAX_ABS_E),
         Some(0),
         About(0.125),
     ),
     claim(
         "4.2",
         "SMC max position error joint 2: 0.1155 rad",
-        Single(Smc, MaxAbsE),
+        Single(Smc, MAX_ABS_E),
         Some(1),
         About(0.1155),
     ),
     claim(
         "4.2",
         "proposed max position error joint 1: 6e-3 rad",
-        Single(Proposed, MaxAbsE),
+        Single(Proposed, MAX_ABS_E),
         Some(0),
         About(6e-3),
     ),
     claim(
         "4.2",
         "proposed max position error joint 2: 9.5e-3 rad",
-        Single(Proposed, MaxAbsE),
+        Single(Proposed, MAX_ABS_E),
         Some(1),
         About(9.5e-3),
     ),
     claim(
         "4.2",
         "observer's share (L2 without observer / proposed): max |e|",
-        Ratio(L2, Proposed, MaxAbsE),
+        Ratio(L2, Proposed, MAX_ABS_E),
         None,
         Reference,
     ),
     claim(
         "4.2",
         "position error 1/20 of SMC's, joint 1",
-        Ratio(Smc, Proposed, MaxAbsE),
+        Ratio(Smc, Proposed, MAX_ABS_E),
         Some(0),
         About(20.0),
     ),
     claim(
         "4.2",
         "position error 1/11 of SMC's, joint 2",
-        Ratio(Smc, Proposed, MaxAbsE),
+        Ratio(Smc, Proposed, MAX_ABS_E),
         Some(1),
         About(11.0),
     ),
     claim(
         "4.2",
         "SMC velocity error after 0.15 s, joint 1: 0.6 rad/s",
-        Single(Smc, MaxAbsDeAfterSettle),
+        Single(Smc, MAX_ABS_DE_AFTER_SETTLE),
         Some(0),
         About(0.6),
     ),
     claim(
         "4.2",
         "SMC velocity error after 0.15 s, joint 2: 0.65 rad/s",
-        Single(Smc, MaxAbsDeAfterSettle),
+        Single(Smc, MAX_ABS_DE_AFTER_SETTLE),
         Some(1),
         About(0.65),
     ),
     claim(
         "4.2",
         "proposed velocity error after 0.15 s: 0.07 rad/s",
-        Single(Proposed, MaxAbsDeAfterSettle),
+        Single(Proposed, MAX_ABS_DE_AFTER_SETTLE),
         None,
         About(0.07),
     ),
     claim(
         "4.2",
         "observer's share (L2 without observer / proposed): max |e'| > 0.15 s",
-        Ratio(L2, Proposed, MaxAbsDeAfterSettle),
+        Ratio(L2, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         None,
         Reference,
     ),
     claim(
         "4.2",
         "velocity error 8.57x smaller than SMC's, joint 1",
-        Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
+        Ratio(Smc, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         Some(0),
         About(8.57),
     ),
     claim(
         "4.2",
         "velocity error 9.57x smaller than SMC's, joint 2",
-        Ratio(Smc, Proposed, MaxAbsDeAfterSettle),
+        Ratio(Smc, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         Some(1),
         About(9.57),
     ),
     claim(
         "4.2",
         "adaptive observer 4x more accurate than conventional (RMS d_hat - d)",
-        Ratio(Conventional, Proposed, RmsDhatError),
+        Ratio(Conventional, Proposed, RMS_DHAT_ERROR),
         None,
         About(4.0),
     ),
     claim(
         "4.2",
         "peak torque 6x lower than SMC's",
-        Ratio(Smc, Proposed, PeakAbsTau),
+        Ratio(Smc, Proposed, PEAK_ABS_TAU),
         None,
         About(6.0),
     ),
     claim(
         "4.2",
         "smooth control: SMC's chattering index / proposed's (no number in the paper)",
-        Ratio(Smc, Proposed, Chattering),
+        Ratio(Smc, Proposed, CHATTERING),
         None,
         OursAtLeast(10.0),
     ),
@@ -481,6 +485,21 @@ mod tests {
 
     fn control() -> ControlParameters {
         crate::presets::load("paper-friction").unwrap().control
+    }
+
+    #[test]
+    fn every_claim_reads_a_metric_of_the_table() {
+        for claim in NOMINAL_CLAIMS.iter().chain(FRICTION_CLAIMS) {
+            let figure = match claim.measure {
+                Single(_, figure) | Ratio(_, _, figure) => figure,
+            };
+            assert!(
+                crate::metrics::metric(figure.metric).is_some(),
+                "{}: no metric {}",
+                claim.text,
+                figure.metric
+            );
+        }
     }
 
     #[test]

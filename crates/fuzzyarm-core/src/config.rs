@@ -9,6 +9,7 @@
 pub use crate::check::FieldError;
 use crate::check::{ANGLE, Checker, Range, SPEED, TIME};
 use crate::control::{ControlParameters, ControllerKind};
+use crate::format::short_number;
 use crate::model::{LinkParameters, PlantParameters};
 use crate::trajectory::JointTrajectory;
 use schemars::JsonSchema;
@@ -219,45 +220,6 @@ impl SimulationSettings {
     pub fn horizon_steps(&self) -> u64 {
         (self.horizon / self.dt).round() as u64
     }
-}
-
-/// A number as short text that reads back as the same value to 12 significant digits: `1e300`,
-/// not 301 digits; `30`, not `30.000000000000004`; `0.03`, `2000000`, `1e-7`.
-pub fn short_number(value: f64) -> String {
-    if !value.is_finite() {
-        return format!("{value}");
-    }
-    let trimmed: f64 = format!("{value:.11e}").parse().unwrap_or(value);
-    let magnitude = trimmed.abs();
-    if magnitude != 0.0 && !(1e-4..1e7).contains(&magnitude) {
-        format!("{trimmed:e}")
-    } else {
-        format!("{trimmed}")
-    }
-}
-
-/// `value` rounded to `digits` significant digits (at least 1) for reading, trailing zeros
-/// dropped: plain from 1e-2 up to 1e6 (`0.029`, `830.5`, `12`), scientific outside (`2.9e-5`).
-pub fn significant(value: f64, digits: usize) -> String {
-    let trim = |text: &str| {
-        if text.contains('.') {
-            text.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            text.to_string()
-        }
-    };
-    if value == 0.0 || !value.is_finite() {
-        return format!("{value}");
-    }
-    let digits = digits.max(1);
-    let exponent = value.abs().log10().floor() as i32;
-    if !(-2..6).contains(&exponent) {
-        let text = format!("{value:.*e}", digits - 1);
-        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-        return format!("{}e{exponent}", trim(mantissa));
-    }
-    let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
-    trim(&format!("{value:.decimals$}"))
 }
 
 /// Why a configuration was rejected; lists every problem found.

@@ -5,11 +5,13 @@
 //! `assets/lessons/*.json` (embedded at build time), their schema `assets/lesson.schema.json`.
 
 use crate::check::FieldError;
-use crate::config::{Config, significant};
+use crate::config::Config;
 use crate::control::ControllerKind;
-use crate::metrics::{Comparison, Metrics};
+use crate::format::significant;
+use crate::metrics::{self, Comparison, Metric};
 use crate::presets;
 use crate::session::Session;
+use crate::view::View;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -41,70 +43,6 @@ pub const SHIPPED: &[(&str, &str)] = &[
         include_str!("../../../assets/lessons/rule-count.json"),
     ),
 ];
-
-/// A view an app shows: the arm, one of the plots, the metrics table, the observer's inside,
-/// the lesson's own panel. The names are those of `#embed=`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum View {
-    Arm,
-    /// Position error e per joint.
-    Error,
-    /// Velocity error e'.
-    Velocity,
-    Torque,
-    /// The observers' estimate d_hat against the true disturbance d.
-    Disturbance,
-    /// J_s(t) against the L2 bound.
-    Bound,
-    Metrics,
-    Observer,
-    Lesson,
-}
-
-impl View {
-    pub const ALL: [View; 9] = [
-        View::Arm,
-        View::Error,
-        View::Velocity,
-        View::Torque,
-        View::Disturbance,
-        View::Bound,
-        View::Metrics,
-        View::Observer,
-        View::Lesson,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            View::Arm => "arm",
-            View::Error => "error",
-            View::Velocity => "velocity",
-            View::Torque => "torque",
-            View::Disturbance => "disturbance",
-            View::Bound => "bound",
-            View::Metrics => "metrics",
-            View::Observer => "observer",
-            View::Lesson => "lesson",
-        }
-    }
-
-    pub fn from_name(name: &str) -> Option<View> {
-        Self::ALL.into_iter().find(|v| v.name() == name)
-    }
-
-    /// The plot it is, in the plot column's order (None: not a plot).
-    pub fn plot(self) -> Option<usize> {
-        match self {
-            View::Error => Some(0),
-            View::Velocity => Some(1),
-            View::Torque => Some(2),
-            View::Disturbance => Some(3),
-            View::Bound => Some(4),
-            View::Arm | View::Metrics | View::Observer | View::Lesson => None,
-        }
-    }
-}
 
 /// Changes to a configuration: dotted paths as `--set` takes them, to JSON values.
 pub type Changes = BTreeMap<String, serde_json::Value>;
@@ -257,57 +195,13 @@ fn read_parameter(config: &Config, path: &str) -> Result<Reading, String> {
     }
 }
 
-/// A run's figure a goal reads.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GoalMetric {
-    /// One of [`Metrics::PER_JOINT_NAMES`].
-    PerJoint(&'static str),
-    /// B / J_s of the L2 bound (below 1: the bound is broken).
-    L2Margin,
-}
-
-impl GoalMetric {
-    fn parse(name: &str) -> Option<GoalMetric> {
-        if name == "l2_margin" {
-            return Some(GoalMetric::L2Margin);
-        }
-        Metrics::PER_JOINT_NAMES
-            .iter()
-            .find(|known| **known == name)
-            .map(|known| GoalMetric::PerJoint(known))
-    }
-
-    fn name(self) -> &'static str {
-        match self {
-            GoalMetric::PerJoint(name) => name,
-            GoalMetric::L2Margin => "l2_margin",
-        }
-    }
-
-    /// Whether `kind` measures it.
-    fn measured_by(self, kind: ControllerKind) -> bool {
-        match self {
-            GoalMetric::PerJoint("rms_dhat_error_after_1s") => kind.has_observer(),
-            GoalMetric::PerJoint(_) => true,
-            GoalMetric::L2Margin => kind.is_l2_family(),
-        }
-    }
-
-    fn values(self, metrics: &Metrics) -> Option<Vec<f64>> {
-        match self {
-            GoalMetric::PerJoint(name) => metrics.joint_values(name).map(<[f64]>::to_vec),
-            GoalMetric::L2Margin => metrics.l2_bound.map(|b| vec![b.bound / b.sliding_energy]),
-        }
-    }
-}
-
 /// One side of a condition.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Operand {
     Number(f64),
     Metric {
         controller: ControllerKind,
-        metric: GoalMetric,
+        metric: &'static Metric,
     },
     Parameter(String),
     Word(String),
@@ -329,13 +223,8 @@ impl Operand {
         if let Some((head, rest)) = text.split_once('.')
             && let Some(controller) = ControllerKind::from_name(head)
         {
-            let metric = GoalMetric::parse(rest).ok_or_else(|| {
-                format!(
-                    "unknown metric '{rest}'; use one of {}, l2_margin",
-                    Metrics::PER_JOINT_NAMES.join(", ")
-                )
-            })?;
-            if !metric.measured_by(controller) {
+            let metric = metrics::parse_metric(rest)?;
+            if !(metric.measured_by)(controller) {
                 return Err(format!("{head} does not measure {rest}"));
             }
             return Ok(Operand::Metric { controller, metric });
@@ -352,9 +241,9 @@ impl Operand {
 impl fmt::Display for Operand {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Operand::Number(n) => write!(f, "{}", crate::config::short_number(*n)),
+            Operand::Number(n) => write!(f, "{}", crate::format::short_number(*n)),
             Operand::Metric { controller, metric } => {
-                write!(f, "{}.{}", controller.name(), metric.name())
+                write!(f, "{}.{}", controller.name(), metric.key)
             }
             Operand::Parameter(path) => write!(f, "{path}"),
             Operand::Word(word) => write!(f, "{word}"),
@@ -450,14 +339,13 @@ impl Condition {
                         .iter()
                         .find(|r| r.kind == *controller)
                         .ok_or_else(|| format!("{} is not running", controller.name()))?;
-                    metric
-                        .values(&run.simulation.metrics())
-                        .map(Reading::Numbers)
+                    (metric.values)(&run.simulation.metrics())
+                        .map(|values| Reading::Numbers(values.to_vec()))
                         .ok_or_else(|| {
-                            if metric.measured_by(*controller) {
-                                format!("{} not measured yet", metric.name())
+                            if (metric.measured_by)(*controller) {
+                                format!("{} not measured yet", metric.key)
                             } else {
-                                format!("{} does not measure {}", controller.name(), metric.name())
+                                format!("{} does not measure {}", controller.name(), metric.key)
                             }
                         })
                 }

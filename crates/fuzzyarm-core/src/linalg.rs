@@ -45,7 +45,6 @@ pub struct NotPositiveDefinite;
 
 /// Calls `$f::<N>(args)` with the compile-time `N` equal to the run-time joint count `$n`
 /// (1..=6), so small-arm loops unroll and touch only the `N x N` block.
-#[macro_export]
 macro_rules! with_dof {
     ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
         match $n {
@@ -58,6 +57,7 @@ macro_rules! with_dof {
         }
     };
 }
+pub(crate) use with_dof;
 
 /// Solves `a x = b` for a symmetric positive definite `a` by an LDL' factorisation (Cholesky
 /// without square roots; one division per pivot). Reads only the lower triangle of `a`.

@@ -2,7 +2,7 @@
 //! needs no stored history. Per-step figures use every integration step; figures that need the
 //! true disturbance `d` (which takes an extra nominal-model evaluation) use the recorded samples.
 
-use crate::control::TrackingErrors;
+use crate::control::{ControllerKind, TrackingErrors};
 use crate::linalg::{JointVector, ZERO_VECTOR};
 use serde::{Deserialize, Serialize};
 
@@ -11,8 +11,8 @@ pub const STEADY_AFTER: f64 = 2.0;
 /// Time after which the observer's error is measured, s (its adaptation transient excluded).
 pub const OBSERVER_AFTER: f64 = 1.0;
 
-/// Measured figures of one run, per joint unless said otherwise. Keys are the CLI's JSON keys.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Measured figures of one run, per joint unless said otherwise; [`METRICS`] reads them.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Metrics {
     /// max |e| over the horizon, rad.
     pub max_abs_e: Vec<f64>,
@@ -38,46 +38,279 @@ pub struct Metrics {
     pub sim_seconds_per_wall_second: f64,
 }
 
-impl Metrics {
-    /// The JSON keys of the per-joint figures, in [`Metrics::per_joint_fields`]' order.
-    pub const PER_JOINT_NAMES: [&'static str; 8] = [
-        "max_abs_e",
-        "max_abs_de_after_settle",
-        "rms_e",
-        "max_abs_e_after_2s",
-        "peak_abs_tau",
-        "tau_pp_after_2s",
-        "chattering_index",
-        "rms_dhat_error_after_1s",
-    ];
+/// Whether a figure is better low (an error) or high (a margin).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Better {
+    Lower,
+    Higher,
+}
 
-    /// The per-joint figures with their JSON keys, in a fixed order (None: not measured for this
-    /// controller, e.g. the observer error of a law without observer).
-    pub fn per_joint_fields(&self) -> [(&'static str, Option<&[f64]>); 8] {
-        let values = [
-            Some(self.max_abs_e.as_slice()),
-            Some(self.max_abs_de_after_settle.as_slice()),
-            Some(self.rms_e.as_slice()),
-            Some(self.max_abs_e_after_2s.as_slice()),
-            Some(self.peak_abs_tau.as_slice()),
-            Some(self.tau_pp_after_2s.as_slice()),
-            Some(self.chattering_index.as_slice()),
-            self.rms_dhat_error_after_1s.as_deref(),
-        ];
-        let mut k = 0;
-        values.map(|v| {
-            let name = Self::PER_JOINT_NAMES[k];
-            k += 1;
-            (name, v)
+/// One value per joint, or one for the whole run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Shape {
+    PerJoint,
+    Scalar,
+}
+
+/// One measured figure: everything the CLI, the sweeps, the tuner, the lessons, the app's table
+/// and the report need to show it, compare it and read it off a run. [`METRICS`] lists them all.
+#[derive(Debug)]
+pub struct Metric {
+    /// The JSON key (`simulate --json`), and the name a goal, a cost or a limit uses.
+    pub key: &'static str,
+    /// A row's or a picker's label.
+    pub label: &'static str,
+    /// A narrow column's title (the app's table).
+    pub column: &'static str,
+    /// Empty for a ratio.
+    pub unit: &'static str,
+    /// What it measures, in a sentence (a column's hover text).
+    pub about: &'static str,
+    pub shape: Shape,
+    pub better: Better,
+    /// Which laws measure it.
+    pub measured_by: fn(ControllerKind) -> bool,
+    /// Its values on a run: one per joint, or one; None where the law does not measure it.
+    pub values: fn(&Metrics) -> Option<&[f64]>,
+    /// A table's cell where the number alone says too little (the L2 bound's verdict).
+    pub cell: Option<fn(&Metrics) -> Option<String>>,
+}
+
+impl Metric {
+    /// The value that decides a comparison on every joint: the largest where lower is better,
+    /// else the smallest. None where the law does not measure it.
+    pub fn worst(&self, metrics: &Metrics) -> Option<f64> {
+        let values = (self.values)(metrics)?;
+        Some(match self.better {
+            Better::Lower => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            Better::Higher => values.iter().copied().fold(f64::INFINITY, f64::min),
         })
     }
 
-    /// A per-joint figure by its JSON key; None if unknown or not measured for this law.
-    pub fn joint_values(&self, name: &str) -> Option<&[f64]> {
-        self.per_joint_fields()
-            .into_iter()
-            .find(|(key, _)| *key == name)
-            .and_then(|(_, values)| values)
+    /// `label (unit)` (or the label alone for a ratio): a table row's label.
+    pub fn row_label(&self) -> String {
+        if self.unit.is_empty() {
+            self.label.to_string()
+        } else {
+            format!("{} ({})", self.label, self.unit)
+        }
+    }
+
+    /// Its values on a run as text, `1.234e-2 / 4.567e-3` per joint (joint 1 first), or `-`
+    /// where the law does not measure it.
+    pub fn text(&self, metrics: &Metrics) -> String {
+        match (self.values)(metrics) {
+            None => "-".into(),
+            Some(values) => crate::format::per_joint_text(values, 3),
+        }
+    }
+
+    /// `label, unit` (or the label alone for a ratio): a colour bar's or an axis's text.
+    pub fn label_with_unit(&self) -> String {
+        if self.unit.is_empty() {
+            self.label.to_string()
+        } else {
+            format!("{}, {}", self.label, self.unit)
+        }
+    }
+}
+
+impl PartialEq for Metric {
+    fn eq(&self, other: &Self) -> bool {
+        self.key == other.key
+    }
+}
+
+impl Eq for Metric {}
+
+impl Serialize for &'static Metric {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.key)
+    }
+}
+
+fn every_law(_: ControllerKind) -> bool {
+    true
+}
+
+/// The L2 bound as a table shows it: J_s against B, and whether it held with its margin.
+fn l2_cell(metrics: &Metrics) -> Option<String> {
+    metrics.l2_bound.map(|b| {
+        format!(
+            "{:.2e} {} {:.2e}\n{}",
+            b.sliding_energy,
+            if b.held { "<=" } else { ">" },
+            b.bound,
+            if b.held {
+                format!("held, B/J_s {:.1e}", b.margin)
+            } else {
+                "NOT held".to_string()
+            }
+        )
+    })
+}
+
+/// What the L2 bound's figures mean, in the theorem's terms.
+pub const L2_BOUND_ABOUT: &str = "The L2 law of Eq. 12 guarantees J_s(t) = int_0^t |s|^2 dt <= B(t) = \
+lambda^2 int_0^t |eps|^2 dt + 2 V(0), with V = 1/2 s'M0 s + |W - W*|^2 / (2 beta). The ideal weights \
+W* are unknown: W* = 0 is always admissible, so eps = d (the true total disturbance against the \
+nominal model) and, with W(0) = 0, 2 V(0) = s(0)' M0(q(0)) s(0). B/J_s says how conservative the \
+bound is. The proof covers the continuous-time law; sampled control can break it at a large \
+control period, and then this says NOT held. (The printed Eqs. 15-16 write beta^2 where lambda^2 \
+completes the square.)";
+
+/// Every metric, in the order tables show them. A new metric is one entry here (and its
+/// accumulation in [`MetricsAccumulator`]); every consumer iterates this list.
+pub const METRICS: &[Metric] = &[
+    Metric {
+        key: "max_abs_e",
+        label: "max |e|",
+        column: "max |e|",
+        unit: "rad",
+        about: "the largest position error over [0, horizon]",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.max_abs_e),
+        cell: None,
+    },
+    Metric {
+        key: "max_abs_de_after_settle",
+        label: "max |e'| after settle",
+        column: "max |e'| settled",
+        unit: "rad/s",
+        about: "the largest velocity error after the settle time",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.max_abs_de_after_settle),
+        cell: None,
+    },
+    Metric {
+        key: "rms_e",
+        label: "RMS e",
+        column: "RMS e",
+        unit: "rad",
+        about: "the root mean square of the position error over [0, horizon]",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.rms_e),
+        cell: None,
+    },
+    Metric {
+        key: "max_abs_e_after_2s",
+        label: "max |e| after 2 s",
+        column: "max |e| > 2 s",
+        unit: "rad",
+        about: "steady precision: the largest position error after 2 s",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.max_abs_e_after_2s),
+        cell: None,
+    },
+    Metric {
+        key: "peak_abs_tau",
+        label: "peak |tau|",
+        column: "peak |tau|",
+        unit: "N m",
+        about: "the largest applied torque over [0, horizon]",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.peak_abs_tau),
+        cell: None,
+    },
+    Metric {
+        key: "tau_pp_after_2s",
+        label: "tau p-p after 2 s",
+        column: "tau p-p > 2 s",
+        unit: "N m",
+        about: "the torque's peak-to-peak range after 2 s",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.tau_pp_after_2s),
+        cell: None,
+    },
+    Metric {
+        key: "chattering_index",
+        label: "chattering",
+        column: "chattering",
+        unit: "N m/s",
+        about: "the total variation of the torque per second of simulated time",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.chattering_index),
+        cell: None,
+    },
+    Metric {
+        key: "rms_dhat_error_after_1s",
+        label: "RMS d_hat - d after 1 s",
+        column: "RMS d_hat - d",
+        unit: "N m",
+        about: "how far the observer's estimate is from the true disturbance, RMS after 1 s",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: ControllerKind::has_observer,
+        values: |m| m.rms_dhat_error_after_1s.as_deref(),
+        cell: None,
+    },
+    Metric {
+        key: "l2_margin",
+        label: "L2 margin B / J_s",
+        column: "L2 bound J_s <= B",
+        unit: "",
+        about: L2_BOUND_ABOUT,
+        shape: Shape::Scalar,
+        better: Better::Higher,
+        measured_by: ControllerKind::is_l2_family,
+        values: |m| m.l2_bound.as_ref().map(|b| std::slice::from_ref(&b.margin)),
+        cell: Some(l2_cell),
+    },
+];
+
+/// The metric of `key`.
+pub fn metric(key: &str) -> Option<&'static Metric> {
+    METRICS.iter().find(|m| m.key == key)
+}
+
+/// Every metric's key, for an error message.
+pub fn keys() -> String {
+    METRICS.iter().map(|m| m.key).collect::<Vec<_>>().join(", ")
+}
+
+/// A metric by key, or an error that lists the known ones.
+pub fn parse_metric(key: &str) -> Result<&'static Metric, String> {
+    metric(key).ok_or_else(|| format!("unknown metric '{key}'; use one of {}", keys()))
+}
+
+impl Serialize for Metrics {
+    /// Every metric of [`METRICS`] by its key (an array per joint, a number, or null where the
+    /// law does not measure it), then the L2 account and the time the figures cover.
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(METRICS.len() + 3))?;
+        for metric in METRICS {
+            match ((metric.values)(self), metric.shape) {
+                (None, _) => map.serialize_entry(metric.key, &())?,
+                (Some(values), Shape::PerJoint) => map.serialize_entry(metric.key, values)?,
+                (Some(values), Shape::Scalar) => {
+                    map.serialize_entry(metric.key, &values.first().copied())?
+                }
+            }
+        }
+        map.serialize_entry("l2_bound", &self.l2_bound)?;
+        map.serialize_entry("simulated_seconds", &self.simulated_seconds)?;
+        map.serialize_entry(
+            "sim_seconds_per_wall_second",
+            &self.sim_seconds_per_wall_second,
+        )?;
+        map.end()
     }
 }
 
@@ -139,15 +372,6 @@ impl Comparison {
             }
         }
     }
-}
-
-/// Per-joint values as text, `1.23e-2 / 4.56e-3`, with `digits` after the point.
-pub fn per_joint_text(values: &[f64], digits: usize) -> String {
-    values
-        .iter()
-        .map(|v| format!("{v:.digits$e}"))
-        .collect::<Vec<_>>()
-        .join(" / ")
 }
 
 /// A trapezoidal integral of samples a fixed interval apart.
@@ -275,6 +499,21 @@ pub struct L2Bound {
     pub held: bool,
     /// B / J_s: how conservative the bound is (below 1: violated).
     pub margin: f64,
+}
+
+impl L2Bound {
+    /// `J_s = ...  B = ... (... from d, ... from s(0))  B / J_s = ...  bound held`.
+    pub fn describe(&self) -> String {
+        format!(
+            "J_s = {:.4e}  B = {:.4e} ({:.4e} from d, {:.4e} from s(0))  B / J_s = {:.3e}  bound {}",
+            self.sliding_energy,
+            self.bound,
+            self.disturbance_term,
+            self.start_term,
+            self.margin,
+            if self.held { "held" } else { "not held" }
+        )
+    }
 }
 
 /// Online accumulator for [`Metrics`].

@@ -4,7 +4,8 @@
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::sim::{
-    BuildError, RestartReason, Simulation, SimulationOptions, Snapshot, Status, restart_reasons,
+    BuildError, RestartReason, Signal, Simulation, SimulationOptions, Snapshot, Status,
+    restart_reasons,
 };
 use web_time::Instant;
 
@@ -156,6 +157,55 @@ impl Session {
         &self.config
     }
 
+    /// The recorded signals of every run side by side as CSV: `t`, then each run's columns
+    /// prefixed with its controller's name, rows matched by time. A run that stopped early
+    /// leaves its cells empty.
+    pub fn signals_csv(&self) -> String {
+        let Some(longest) = self
+            .runs
+            .iter()
+            .map(|r| r.simulation.recorder())
+            .max_by_key(|r| r.len())
+        else {
+            return String::new();
+        };
+        let mut header = vec!["t".to_string()];
+        for run in &self.runs {
+            let names = run.simulation.recorder().header();
+            header.extend(
+                names
+                    .iter()
+                    .skip(1)
+                    .map(|n| format!("{}.{n}", run.kind.name())),
+            );
+        }
+        let mut out = header.join(",");
+        out.push('\n');
+        let tolerance = 0.5 * self.config().simulation.dt;
+        let mut cursors = vec![0usize; self.runs.len()];
+        for i in 0..longest.len() {
+            let t = longest.value(Signal::Time, i);
+            out.push_str(&t.to_string());
+            for (run, cursor) in self.runs.iter().zip(&mut cursors) {
+                let recorder = run.simulation.recorder();
+                let time = |i: usize| recorder.value(Signal::Time, i);
+                while *cursor < recorder.len() && time(*cursor) < t - tolerance {
+                    *cursor += 1;
+                }
+                let row = (*cursor < recorder.len() && (time(*cursor) - t).abs() <= tolerance)
+                    .then(|| recorder.row(*cursor));
+                for k in 1..recorder.header().len() {
+                    out.push(',');
+                    if let Some(row) = &row {
+                        out.push_str(&row[k].to_string());
+                    }
+                }
+            }
+            out.push('\n');
+        }
+        out
+    }
+
     pub fn runs(&self) -> &[Run] {
         &self.runs
     }
@@ -300,6 +350,50 @@ mod tests {
 
     fn friction() -> Config {
         crate::presets::load("paper-friction").unwrap()
+    }
+
+    #[test]
+    fn the_signals_csv_matches_rows_by_time_and_leaves_a_stopped_run_empty() {
+        // A control period of 1 ms is beyond the L2 laws' hold limit: they diverge early,
+        // PD goes on.
+        let config = friction()
+            .with_override("simulation.control_period=1e-3")
+            .unwrap();
+        let mut session = Session::new(config).unwrap();
+        session.step_for(3000, f64::INFINITY);
+        let csv = session.signals_csv();
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(header[0], "t");
+        assert!(header.contains(&"pd.q1") && header.contains(&"proposed.dhat2"));
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        let pd = session
+            .runs()
+            .iter()
+            .find(|r| r.kind == ControllerKind::Pd)
+            .unwrap();
+        assert_eq!(rows.len(), pd.simulation.recorder().len());
+        assert!(rows.iter().all(|row| row.len() == header.len()));
+        let l2 = header.iter().position(|h| *h == "l2.e1").unwrap();
+        let l2_run = session
+            .runs()
+            .iter()
+            .find(|r| r.kind == ControllerKind::L2)
+            .unwrap();
+        assert!(l2_run.diverged().is_some());
+        let filled = rows.iter().filter(|row| !row[l2].is_empty()).count();
+        assert_eq!(filled, l2_run.simulation.recorder().len());
+        assert!(
+            rows.last().unwrap()[l2].is_empty(),
+            "the stopped run's cells stay empty"
+        );
+        let e1 = header.iter().position(|h| *h == "pd.e1").unwrap();
+        let last = pd.simulation.recorder().len() - 1;
+        let value = pd
+            .simulation
+            .recorder()
+            .value(Signal::Joint(crate::sim::JointSignal::Error, 0), last);
+        assert_eq!(rows[last][e1], value.to_string());
     }
 
     #[test]

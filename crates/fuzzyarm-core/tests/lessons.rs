@@ -50,7 +50,9 @@ fn shipped_schema_is_up_to_date() {
         }
     }
     names.sort();
-    let mut expected: Vec<String> = lesson::View::ALL.iter().map(|v| v.name().into()).collect();
+    let mut expected: Vec<String> = fuzzyarm_core::view::View::all()
+        .map(|v| v.name().into())
+        .collect();
     expected.sort();
     assert_eq!(names, expected);
 }

@@ -14,7 +14,7 @@ use argmin::solver::neldermead::NelderMead;
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
 pub use fuzzyarm_core::metrics::Comparison;
-use fuzzyarm_core::metrics::Metrics;
+use fuzzyarm_core::metrics::{self, Better, Metric, Metrics};
 use fuzzyarm_core::sim::{self, Divergence};
 use serde::Serialize;
 use std::cell::RefCell;
@@ -35,46 +35,181 @@ pub struct Parameter {
     pub log: bool,
 }
 
-/// Sensible search ranges of the gains and plant values one tunes, logarithmic where a range
-/// spans decades. Wider than the sliders, narrower than what a document may hold.
-pub const DEFAULT_RANGES: &[(&str, f64, f64, bool)] = &[
-    ("control.c", 1.0, 200.0, true),
-    ("control.l2.lambda", 0.005, 1.0, true),
-    ("control.observer.beta", 1.0, 1e5, true),
-    ("control.observer.width_factor", 0.25, 4.0, true),
-    ("control.pd.kp", 1.0, 1e4, true),
-    ("control.pd.kd", 0.1, 1e3, true),
-    ("control.smc.k", 1.0, 1e3, true),
-    ("control.smc.boundary_layer", 0.0, 1.0, false),
-    ("control.observer.memberships", 2.0, 9.0, false),
-    ("plant.friction.coulomb", 0.0, 100.0, false),
-    ("plant.mass_scale", 0.5, 2.0, true),
-    ("simulation.control_period", 1e-4, 1e-2, true),
+/// How a field holds its values: any number, a whole count, or a whole number (at least one)
+/// of integration steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Values {
+    Real,
+    Whole,
+    StepsOfDt,
+}
+
+/// A field one tunes or sweeps, with its default range: wider than the sliders, narrower than
+/// what a document may hold, logarithmic where it spans decades.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tunable {
+    /// A path as `--set` takes it.
+    pub path: &'static str,
+    /// A label with the unit, for a picker.
+    pub label: &'static str,
+    pub low: f64,
+    pub high: f64,
+    pub log: bool,
+    pub values: Values,
+}
+
+const fn tunable(
+    path: &'static str,
+    label: &'static str,
+    (low, high): (f64, f64),
+    log: bool,
+    values: Values,
+) -> Tunable {
+    Tunable {
+        path,
+        label,
+        low,
+        high,
+        log,
+        values,
+    }
+}
+
+/// Every field the tuner and the sweep maps offer by default, in the pickers' order. A field
+/// not listed can still be tuned with an explicit range (`--range`).
+pub const TUNABLE: &[Tunable] = &[
+    tunable("control.c", "c, 1/s", (1.0, 200.0), true, Values::Real),
+    tunable(
+        "control.observer.beta",
+        "beta",
+        (1.0, 1e5),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "control.l2.lambda",
+        "lambda",
+        (0.005, 1.0),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "control.smc.k",
+        "K (SMC), N m",
+        (1.0, 1e3),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "control.smc.boundary_layer",
+        "boundary layer, rad/s",
+        (0.0, 1.0),
+        false,
+        Values::Real,
+    ),
+    tunable(
+        "control.pd.kp",
+        "Kp, N m/rad",
+        (1.0, 1e4),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "control.pd.kd",
+        "Kd, N m s/rad",
+        (0.1, 1e3),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "control.observer.memberships",
+        "memberships m",
+        (2.0, 9.0),
+        false,
+        Values::Whole,
+    ),
+    tunable(
+        "control.observer.width_factor",
+        "membership width",
+        (0.25, 4.0),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "plant.friction.coulomb",
+        "Coulomb friction, N m",
+        (0.0, 100.0),
+        false,
+        Values::Real,
+    ),
+    tunable(
+        "plant.mass_scale",
+        "mass mismatch (scale)",
+        (0.5, 2.0),
+        true,
+        Values::Real,
+    ),
+    tunable(
+        "simulation.control_period",
+        "control period, s",
+        (1e-4, 1e-2),
+        true,
+        Values::StepsOfDt,
+    ),
 ];
+
+/// The tunable field at `path`.
+pub fn tunable_at(path: &str) -> Option<&'static Tunable> {
+    TUNABLE.iter().find(|t| t.path == path)
+}
+
+/// [`TUNABLE`] as README's Markdown table (`fuzzyarm parameters` prints it; a test keeps
+/// README's copy the same).
+pub fn tunable_table() -> String {
+    let mut table = String::from(
+        "| field | label | default range | scale | values |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for t in TUNABLE {
+        let values = match t.values {
+            Values::Real => "any",
+            Values::Whole => "whole numbers",
+            Values::StepsOfDt => "whole steps of dt",
+        };
+        table.push_str(&format!(
+            "| `{}` | {} | {} .. {} | {} | {values} |\n",
+            t.path,
+            t.label,
+            t.low,
+            t.high,
+            if t.log { "log" } else { "linear" },
+        ));
+    }
+    table
+}
 
 impl Parameter {
     /// The parameter with its default range, or `--range`'s text `low..high` (logarithmic when
     /// the default is, or when the range spans more than a decade and is positive).
     pub fn new(path: &str, range: Option<&str>) -> Result<Self, TuneError> {
-        let default = DEFAULT_RANGES.iter().find(|(known, ..)| *known == path);
+        let default = tunable_at(path);
         let (low, high, log) = match (range, default) {
             (Some(text), _) => {
                 let (low, high) = parse_range(text).ok_or_else(|| TuneError::Range {
                     path: path.to_string(),
                     message: format!("expected low..high, got '{text}'"),
                 })?;
-                let log = default.map_or(low > 0.0 && high / low > 10.0, |d| d.3 && low > 0.0);
+                let log = default.map_or(low > 0.0 && high / low > 10.0, |d| d.log && low > 0.0);
                 (low, high, log)
             }
-            (None, Some(&(_, low, high, log))) => (low, high, log),
+            (None, Some(default)) => (default.low, default.high, default.log),
             (None, None) => {
                 return Err(TuneError::Range {
                     path: path.to_string(),
                     message: format!(
                         "no default range; give one with --range {path}=low..high (defaults exist for {})",
-                        DEFAULT_RANGES
+                        TUNABLE
                             .iter()
-                            .map(|d| d.0)
+                            .map(|t| t.path)
                             .collect::<Vec<_>>()
                             .join(", ")
                     ),
@@ -114,10 +249,10 @@ impl Parameter {
     /// The nearest value the field can hold: a count is whole, a control period a whole
     /// number (at least one) of integration steps `dt`.
     pub fn quantised(&self, value: f64, dt: f64) -> f64 {
-        match self.path.as_str() {
-            "control.observer.memberships" => value.round(),
-            "simulation.control_period" => (value / dt).round().max(1.0) * dt,
-            _ => value,
+        match tunable_at(&self.path).map_or(Values::Real, |t| t.values) {
+            Values::Whole => value.round(),
+            Values::StepsOfDt => (value / dt).round().max(1.0) * dt,
+            Values::Real => value,
         }
     }
 
@@ -140,7 +275,7 @@ fn parse_range(text: &str) -> Option<(f64, f64)> {
 /// A limit on a metric, holding for every joint: `peak_abs_tau<=850`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Limit {
-    pub metric: String,
+    pub metric: &'static Metric,
     pub comparison: Comparison,
     pub bound: f64,
 }
@@ -155,7 +290,7 @@ impl FromStr for Limit {
         };
         let (metric, comparison, bound) = Comparison::split(text)
             .ok_or_else(|| bad("expected metric<=value (or <, >=, >)".into()))?;
-        let metric = metric.trim().to_string();
+        let metric = metrics::parse_metric(metric.trim()).map_err(bad)?;
         let bound: f64 = bound
             .trim()
             .parse()
@@ -163,7 +298,6 @@ impl FromStr for Limit {
         if !bound.is_finite() {
             return Err(bad("the bound must be finite".into()));
         }
-        check_metric_name(&metric).map_err(bad)?;
         Ok(Self {
             metric,
             comparison,
@@ -177,30 +311,27 @@ impl fmt::Display for Limit {
         write!(
             f,
             "{}{}{}",
-            self.metric,
+            self.metric.key,
             self.comparison.symbol(),
             self.bound
         )
     }
 }
 
-/// Checks a per-joint metric name a cost or a limit uses (the keys of `simulate --json`).
-fn check_metric_name(name: &str) -> Result<(), String> {
-    if Metrics::PER_JOINT_NAMES.contains(&name) {
-        Ok(())
-    } else {
-        Err(format!(
-            "unknown metric '{name}'; use one of {}",
-            Metrics::PER_JOINT_NAMES.join(", ")
-        ))
+/// The metric a tuning minimises: one where lower is better, its worst joint's value.
+pub fn cost_metric(key: &str) -> Result<&'static Metric, TuneError> {
+    let bad = |message: String| TuneError::Cost {
+        cost: key.to_string(),
+        message,
+    };
+    let metric = metrics::parse_metric(key).map_err(bad)?;
+    if metric.better != Better::Lower {
+        return Err(bad(format!(
+            "{key} is better when higher, and a cost is minimised: make it a limit \
+             (--limit '{key}>=...')"
+        )));
     }
-}
-
-/// The largest value of a metric over the joints; None if the controller does not measure it.
-pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
-    metrics
-        .joint_values(name)
-        .map(|values| values.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+    Ok(metric)
 }
 
 /// What to tune.
@@ -208,8 +339,8 @@ pub fn metric_value(metrics: &Metrics, name: &str) -> Option<f64> {
 pub struct TuneSpec {
     pub controller: ControllerKind,
     pub parameters: Vec<Parameter>,
-    /// A per-joint metric; the cost is its largest value over the joints.
-    pub cost: String,
+    /// A metric where lower is better ([`cost_metric`]); the cost is its worst joint's value.
+    pub cost: &'static Metric,
     pub limits: Vec<Limit>,
     /// Evaluations (simulated runs) to spend, at most; an iteration under way may add up to
     /// one more than the parameter count.
@@ -341,7 +472,7 @@ fn limit_value(metrics: &Metrics, limit: &Limit) -> f64 {
     // The value that decides whether the limit holds on every joint.
     limit
         .comparison
-        .deciding(metrics.joint_values(&limit.metric).unwrap_or(&[]))
+        .deciding((limit.metric.values)(metrics).unwrap_or(&[]))
 }
 
 /// The configuration with `parameters` set to `values`.
@@ -413,7 +544,7 @@ pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evalua
     let cost = if run.divergence.is_some() {
         f64::INFINITY
     } else {
-        metric_value(&run.metrics, &spec.cost).unwrap_or(f64::INFINITY)
+        spec.cost.worst(&run.metrics).unwrap_or(f64::INFINITY)
     };
     let violated: Vec<String> = spec
         .limits
@@ -459,23 +590,19 @@ impl Tuner {
         if spec.parameters.is_empty() {
             return Err(TuneError::Start("no parameters to tune".into()));
         }
-        check_metric_name(&spec.cost).map_err(|message| TuneError::Cost {
-            cost: spec.cost.clone(),
-            message,
-        })?;
         let values = current_values(base, &spec)?;
         let start = evaluate(base, &spec, &values).map_err(TuneError::Start)?;
-        if metric_value(&start.metrics, &spec.cost).is_none() {
+        if spec.cost.worst(&start.metrics).is_none() {
             return Err(TuneError::Cost {
-                cost: spec.cost.clone(),
+                cost: spec.cost.key.to_string(),
                 message: format!("{} does not measure it", spec.controller),
             });
         }
         for limit in &spec.limits {
-            if metric_value(&start.metrics, &limit.metric).is_none() {
+            if (limit.metric.values)(&start.metrics).is_none() {
                 return Err(TuneError::Limit {
                     limit: limit.to_string(),
-                    message: format!("{} does not measure {}", spec.controller, limit.metric),
+                    message: format!("{} does not measure {}", spec.controller, limit.metric.key),
                 });
             }
         }
@@ -657,7 +784,7 @@ mod tests {
     fn limits_and_ranges_parse_or_name_the_problem() {
         let limit: Limit = "peak_abs_tau<=850".parse().unwrap();
         assert_eq!(
-            (limit.metric.as_str(), limit.comparison, limit.bound),
+            (limit.metric.key, limit.comparison, limit.bound),
             ("peak_abs_tau", Comparison::AtMost, 850.0)
         );
         assert_eq!(limit.to_string(), "peak_abs_tau<=850");

@@ -6,10 +6,10 @@
 //! value a cell says whether the run diverged, and whether the step-size predictor rejected
 //! the setting before it ran.
 
-use crate::{Parameter, TuneError, configure, metric_value};
+use crate::{Parameter, TuneError, configure};
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
-use fuzzyarm_core::metrics::Metrics;
+use fuzzyarm_core::metrics::{Metric, Metrics};
 use fuzzyarm_core::sim::{Divergence, Simulation, SimulationOptions, StabilityReport};
 use serde::Serialize;
 
@@ -44,70 +44,6 @@ impl Axis {
     pub fn value(&self, i: usize, dt: f64) -> f64 {
         let x = i as f64 / (self.cells - 1) as f64;
         self.parameter.quantised(self.parameter.value(x), dt)
-    }
-}
-
-/// What a map shows: the worst joint's value of a per-joint metric, or the L2 bound's margin.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum SweepMetric {
-    MaxAbsE,
-    MaxAbsEAfter2s,
-    RmsE,
-    PeakAbsTau,
-    ChatteringIndex,
-    RmsDhatErrorAfter1s,
-    /// B / J_s of Eq. 12's bound (below 1: violated); only for the L2 laws.
-    L2Margin,
-}
-
-impl SweepMetric {
-    pub const ALL: [SweepMetric; 7] = [
-        SweepMetric::MaxAbsE,
-        SweepMetric::MaxAbsEAfter2s,
-        SweepMetric::RmsE,
-        SweepMetric::PeakAbsTau,
-        SweepMetric::ChatteringIndex,
-        SweepMetric::RmsDhatErrorAfter1s,
-        SweepMetric::L2Margin,
-    ];
-
-    /// The key of `simulate --json` (the margin: `l2_margin`).
-    pub fn key(self) -> &'static str {
-        match self {
-            SweepMetric::MaxAbsE => "max_abs_e",
-            SweepMetric::MaxAbsEAfter2s => "max_abs_e_after_2s",
-            SweepMetric::RmsE => "rms_e",
-            SweepMetric::PeakAbsTau => "peak_abs_tau",
-            SweepMetric::ChatteringIndex => "chattering_index",
-            SweepMetric::RmsDhatErrorAfter1s => "rms_dhat_error_after_1s",
-            SweepMetric::L2Margin => "l2_margin",
-        }
-    }
-
-    /// A short label with the unit, for a colour bar.
-    pub fn label(self) -> &'static str {
-        match self {
-            SweepMetric::MaxAbsE => "max|e|, rad",
-            SweepMetric::MaxAbsEAfter2s => "max|e| after 2 s, rad",
-            SweepMetric::RmsE => "RMS e, rad",
-            SweepMetric::PeakAbsTau => "peak |tau|, N m",
-            SweepMetric::ChatteringIndex => "chattering, N m/s",
-            SweepMetric::RmsDhatErrorAfter1s => "RMS(d_hat - d) after 1 s, N m",
-            SweepMetric::L2Margin => "L2 margin B / J_s",
-        }
-    }
-
-    pub fn from_key(key: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|m| m.key() == key)
-    }
-
-    /// The metric's value on a run; None if the controller does not measure it.
-    pub fn value(self, metrics: &Metrics) -> Option<f64> {
-        match self {
-            SweepMetric::L2Margin => metrics.l2_bound.map(|bound| bound.margin),
-            _ => metric_value(metrics, self.key()),
-        }
     }
 }
 
@@ -147,13 +83,13 @@ impl Cell {
     }
 }
 
-/// A map to compute: the controller, the axes and the metric.
+/// A map to compute: the controller, the axes and the metric (its worst joint's value).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SweepSpec {
     pub controller: ControllerKind,
     pub x: Axis,
     pub y: Axis,
-    pub metric: SweepMetric,
+    pub metric: &'static Metric,
 }
 
 impl SweepSpec {
@@ -195,7 +131,7 @@ impl SweepSpec {
 pub struct CellRun {
     x: f64,
     y: f64,
-    metric: SweepMetric,
+    metric: &'static Metric,
     simulation: Simulation,
 }
 
@@ -252,7 +188,7 @@ impl CellRun {
             Some(divergence) => CellOutcome::Diverged(divergence),
             None => self
                 .metric
-                .value(&metrics)
+                .worst(&metrics)
                 .map_or(CellOutcome::Unmeasured, CellOutcome::Measured),
         };
         Cell {
@@ -419,32 +355,33 @@ impl SweepJob {
         }
     }
 
-    /// Fills `map` (of this job's spec) for about `budget` seconds of wall time (a cell's run
-    /// is checked every 64 steps); returns whether the map is complete.
-    pub fn advance(&mut self, map: &mut SweepMap, budget: f64) -> bool {
+    /// Evaluates cells for about `budget` seconds of wall time (a cell's run is checked every
+    /// 64 steps), handing each finished one to `done` with its index; returns whether every
+    /// cell is done.
+    pub fn advance(&mut self, budget: f64, mut done: impl FnMut(usize, Cell)) -> bool {
         let started = web_time::Instant::now();
         loop {
+            let finished = self.current.is_none() && self.next >= self.spec.cell_count();
             let left = budget - started.elapsed().as_secs_f64();
-            if left <= 0.0 {
-                return map.complete();
+            if finished || left <= 0.0 {
+                return finished;
             }
             let (index, mut run) = match self.current.take() {
                 Some(current) => current,
-                None if self.next < self.spec.cell_count() => {
+                None => {
                     let index = self.next;
                     self.next += 1;
                     match CellRun::start(&self.base, &self.spec, index) {
                         Ok(run) => (index, run),
                         Err(cell) => {
-                            map.cells[index] = Some(cell);
+                            done(index, cell);
                             continue;
                         }
                     }
                 }
-                None => return map.complete(),
             };
             match run.advance(left) {
-                Some(cell) => map.cells[index] = Some(cell),
+                Some(cell) => done(index, cell),
                 None => self.current = Some((index, run)),
             }
         }

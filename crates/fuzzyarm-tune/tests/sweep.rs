@@ -7,11 +7,11 @@
 
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
-use fuzzyarm_core::metrics::Metrics;
+use fuzzyarm_core::metrics::{Metrics, metric};
 use fuzzyarm_core::{presets, sim};
 use fuzzyarm_tune::Parameter;
 use fuzzyarm_tune::sweep::{
-    Axis, CellOutcome, SweepJob, SweepMap, SweepMetric, SweepSpec, colour, evaluate_cell,
+    Axis, CellOutcome, SweepJob, SweepMap, SweepSpec, colour, evaluate_cell,
 };
 
 fn short(preset: &str, horizon: f64) -> Config {
@@ -40,13 +40,13 @@ fn a_map_in_slices_is_the_map_cell_by_cell_and_each_cell_is_simulate_s_run() {
         controller: ControllerKind::Proposed,
         x: axis("control.c", "5..80", 3),
         y: axis("control.observer.beta", "10..1e4", 2),
-        metric: SweepMetric::MaxAbsE,
+        metric: metric("max_abs_e").unwrap(),
     };
     let mut job = SweepJob::new(&base, spec.clone());
     let mut map = SweepMap::new(spec.clone());
     let mut slices = 0;
     // Slices far shorter than a cell's run: every run is resumed many times.
-    while !job.advance(&mut map, 2e-4) {
+    while !job.advance(2e-4, |index, cell| map.cells[index] = Some(cell)) {
         slices += 1;
         assert!(slices < 1_000_000, "the job never completes");
     }
@@ -85,7 +85,7 @@ fn a_control_period_beyond_the_hold_limit_is_marked_rejected_and_the_run_diverge
         controller: ControllerKind::L2,
         x: axis("simulation.control_period", "1e-4..4e-3", 2),
         y: axis("control.c", "20..20.5", 2),
-        metric: SweepMetric::L2Margin,
+        metric: metric("l2_margin").unwrap(),
     };
     let fine = evaluate_cell(&base, &spec, 0);
     assert!(!fine.rejected);
@@ -111,7 +111,7 @@ fn unmeasured_and_invalid_cells_say_so() {
         controller: ControllerKind::Pd,
         x: axis("control.pd.kp", "10..100", 2),
         y: axis("control.pd.kd", "1..10", 2),
-        metric: SweepMetric::L2Margin,
+        metric: metric("l2_margin").unwrap(),
     };
     assert_eq!(
         evaluate_cell(&base, &pd, 0).outcome,
@@ -121,7 +121,7 @@ fn unmeasured_and_invalid_cells_say_so() {
         controller: ControllerKind::Conventional,
         x: axis("control.observer.memberships", "2..9", 8),
         y: axis("control.c", "-10..10", 2),
-        metric: SweepMetric::RmsE,
+        metric: metric("rms_e").unwrap(),
     };
     let values: Vec<f64> = (0..8).map(|i| conventional.values(&base, i).0).collect();
     assert_eq!(

@@ -18,6 +18,16 @@ use crate::linalg::{JointVector, MAX_JOINTS};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+/// How an adaptive controller advances its weights at this evaluation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WeightUpdate {
+    /// Sampled control: one explicit update over `period` after computing the estimate.
+    Sampled { period: f64 },
+    /// Continuous control: RK4 stage `stage` (0..4) of a step of length `dt`; the weights are
+    /// part of the integrated state and are committed at stage 3.
+    Rk4Stage { stage: usize, dt: f64 },
+}
+
 /// Which signals feed each joint's fuzzy system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
@@ -170,16 +180,16 @@ enum Pass {
 }
 
 impl Pass {
-    fn new(update: super::WeightUpdate, beta: f64, s: f64) -> Self {
+    fn new(update: WeightUpdate, beta: f64, s: f64) -> Self {
         match update {
-            super::WeightUpdate::Sampled { period } => Pass::Sampled { beta, s, period },
-            super::WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { beta, s },
-            super::WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
+            WeightUpdate::Sampled { period } => Pass::Sampled { beta, s, period },
+            WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { beta, s },
+            WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
                 beta,
                 s,
                 alpha: 0.5 * dt,
             },
-            super::WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
+            WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
                 beta,
                 s,
                 alpha: dt,
@@ -431,6 +441,20 @@ impl FuzzyObserver {
         self.weights.iter().map(|w| w * w).sum::<f64>().sqrt()
     }
 
+    /// The weights' share of the Lyapunov function V = 1/2 s'M0 s + |W|^2 / (2 beta), with the
+    /// ideal weights taken as 0, at adaptation gain `beta`: zero for zero weights, infinite for
+    /// nonzero weights that beta = 0 froze.
+    pub fn weight_energy(&self, beta: f64) -> f64 {
+        let norm = self.weight_norm();
+        if norm == 0.0 {
+            0.0
+        } else if beta > 0.0 {
+            norm * norm / (2.0 * beta)
+        } else {
+            f64::INFINITY
+        }
+    }
+
     pub fn joints(&self) -> usize {
         self.joints
     }
@@ -478,7 +502,7 @@ impl FuzzyObserver {
         first: &JointVector,
         second: &JointVector,
         s: &JointVector,
-        update: super::WeightUpdate,
+        update: WeightUpdate,
         out: &mut JointVector,
     ) {
         let beta = self.beta;
@@ -546,7 +570,7 @@ impl FuzzyObserver {
         first: &JointVector,
         second: &JointVector,
         s: &JointVector,
-        update: super::WeightUpdate,
+        update: WeightUpdate,
         out: &mut JointVector,
     ) {
         let (n, rules, beta) = (self.joints, self.rules, self.beta);
@@ -568,14 +592,14 @@ impl FuzzyObserver {
             let weights = &mut self.weights[range.clone()];
             let stages = &mut self.reference_stages[range];
             out[i] = match update {
-                super::WeightUpdate::Sampled { period } => {
+                WeightUpdate::Sampled { period } => {
                     let estimate = weights.iter().zip(&phi).map(|(w, p)| w * p).sum();
                     for (w, &p) in weights.iter_mut().zip(&phi) {
                         *w += period * weight_rate(beta, s[i], p);
                     }
                     estimate
                 }
-                super::WeightUpdate::Rk4Stage { stage, dt } => {
+                WeightUpdate::Rk4Stage { stage, dt } => {
                     // The stage's weights: w, w + dt/2 k0, w + dt/2 k1, w + dt k2.
                     let offset = |k: &[f64; 4]| match stage {
                         0 => 0.0,

@@ -1,8 +1,9 @@
 //! Baseline: PD compensation, `tau = G0(q) - Kp e - Kd e'` (PD plus gravity compensation).
 
-use super::{
-    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate,
-};
+use super::gains::ControlParameters;
+use super::kind::ControllerKind;
+use super::law::{ControlInput, ControlOutput, Controller};
+use super::observer::WeightUpdate;
 use crate::linalg::{JointVector, vector_from_slice};
 use crate::model::arm::{self, ArmData, ArmModel};
 

@@ -6,10 +6,11 @@
 //!
 //! with `s = e' + c e` (Eq. 6 as corrected in README, "Faithfulness") and `d_hat` from the observer (Eq. 11).
 
-use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure};
-use super::{
-    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, WeightUpdate,
-    computed_torque_law,
+use super::gains::ControlParameters;
+use super::kind::ControllerKind;
+use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
+use super::observer::{
+    BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure, WeightUpdate,
 };
 use crate::linalg::ZERO_VECTOR;
 use crate::model::arm::{ArmData, ArmModel};
@@ -100,10 +101,6 @@ impl Controller for RobustL2 {
         self.observer
             .as_ref()
             .map_or(0.0, FuzzyObserver::weight_norm)
-    }
-
-    fn adaptation_gain(&self) -> Option<f64> {
-        self.observer.as_ref().map(FuzzyObserver::beta)
     }
 
     fn observer(&self) -> Option<&FuzzyObserver> {

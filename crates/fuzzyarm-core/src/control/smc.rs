@@ -2,10 +2,10 @@
 //! `tau = M0 (qd'' - c e') + C0 (qd' - c e) + G0 - K sgn(s)` (the gain K is ours: the paper gives
 //! none), with an optional boundary layer replacing sgn(s) by sat(s / width).
 
-use super::{
-    ControlInput, ControlOutput, ControlParameters, Controller, ControllerKind, SmcGains,
-    WeightUpdate, computed_torque_law,
-};
+use super::gains::{ControlParameters, SmcGains};
+use super::kind::ControllerKind;
+use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
+use super::observer::WeightUpdate;
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::plant::sgn;
 

@@ -17,13 +17,13 @@
 //! ([`DynamicsKernel`]).
 
 use crate::check::{Checker, FieldError, Range};
+use crate::linalg::with_dof;
 use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
     cholesky_solve_n, mat_vec,
 };
 use crate::model::two_link::{self, TwoLinkAngles, TwoLinkConstants};
 use crate::trig::CellSinCos;
-use crate::with_dof;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 

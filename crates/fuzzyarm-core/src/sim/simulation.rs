@@ -189,7 +189,8 @@ impl Simulation {
     }
 
     /// 2 V = s' M0(q) s + |W|^2 / beta at the current state for slope `c` and gain `beta`
-    /// (W* = 0; with beta = 0 the weights are frozen, and V is infinite unless they are zero).
+    /// (W* = 0; with beta = 0 the weights are frozen, and V is infinite unless they are zero:
+    /// [`FuzzyObserver::weight_energy`](crate::control::observer::FuzzyObserver::weight_energy)).
     fn twice_lyapunov(&mut self, c: f64, beta: f64) -> f64 {
         let n = self.joints;
         let t = self.time();
@@ -211,14 +212,10 @@ impl Simulation {
         arm::compute_angles(&self.nominal, &mut self.nominal_data, &q);
         arm::mass_matrix(&self.nominal, &mut self.nominal_data);
         let tracking = quadratic_form(n, &self.nominal_data.mass, &errors.s);
-        let w = self.controller.weight_norm();
-        let weights = if w == 0.0 {
-            0.0
-        } else if beta > 0.0 {
-            w * w / beta
-        } else {
-            f64::INFINITY
-        };
+        let weights = self
+            .controller
+            .observer()
+            .map_or(0.0, |observer| 2.0 * observer.weight_energy(beta));
         tracking + weights
     }
 
@@ -585,10 +582,10 @@ impl Simulation {
         let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.mass, &errors.s);
         let v_tracking_nominal = 0.5 * quadratic_form(n, &self.nominal_data.mass, &errors.s);
         let weight_norm = self.controller.weight_norm();
-        let weight_term = match self.controller.adaptation_gain() {
-            Some(beta) if beta > 0.0 => weight_norm * weight_norm / (2.0 * beta),
-            _ => 0.0,
-        };
+        let weight_term = self
+            .controller
+            .observer()
+            .map_or(0.0, |observer| observer.weight_energy(observer.beta()));
         // Exhaustive matches: a new signal does not compile until it is recorded here.
         let mut sample = Sample::at(t);
         for signal in JointSignal::ALL {

@@ -1,53 +1,65 @@
-//! The left panel (presets, controllers, gains, plant, observer, simulation, configuration I/O)
-//! and the transport bar.
+//! The left panel: the preset, the controllers, the gains, the observer, the plant, the
+//! simulation, the pinned designs, the configuration in and out, and where the simulator
+//! departs from the printed paper.
 
-use super::{FuzzyArmApp, controller_color, io};
+use super::action::Action;
+use super::config_io::ConfigView;
+use super::designs::{DesignRow, designs_ui};
+use super::error::AppError;
+use super::rects;
+use super::style::controller_color;
 use crate::config::{Config, Evaluation};
 use crate::control::{ControllerKind, ObserverInputs};
+use crate::format::short_number;
 use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
 use crate::presets;
 use eframe::egui;
 
-/// Play/pause, step, reset, speed, run to the end.
-pub fn transport_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
-    let label = if app.playing { "Pause" } else { "Play" };
-    let play = ui.button(label).on_hover_text("Space");
-    app.play_rect = Some(play.rect);
-    if play.clicked() {
-        app.playing = !app.playing;
-    }
-    if ui
-        .button("Step")
-        .on_hover_text("one control period (Right arrow)")
-        .clicked()
-    {
-        app.playing = false;
-        app.step_control_period();
-    }
-    if ui
-        .button("Reset")
-        .on_hover_text("back to t = 0 (Backspace)")
-        .clicked()
-    {
-        app.reset();
-    }
-    ui.add(
-        egui::Slider::new(&mut app.speed, super::SPEEDS)
-            .logarithmic(true)
-            .text("speed")
-            .suffix("x"),
-    )
-    .on_hover_text("] doubles, [ halves");
-    let horizon = app.config().simulation.horizon;
-    if ui
-        .add_enabled(
-            !app.session().horizon_reached(),
-            egui::Button::new(format!("Run to {horizon} s")),
-        )
-        .on_hover_text("simulate to the end of the metrics horizon as fast as possible")
-        .clicked()
-    {
-        app.run_to_end();
+/// What the panel reads.
+pub struct ControlsInputs<'a> {
+    pub config: &'a Config,
+    /// The preset's name while the configuration is exactly it (empty: a custom one).
+    pub preset: &'a str,
+    pub designs: &'a [DesignRow<'a>],
+    /// The last rejected import, listed under the JSON box until the next import.
+    pub rejected: Option<&'a AppError>,
+}
+
+/// The panel's own state: the JSON box.
+#[derive(Default)]
+pub struct ControlsView {
+    pub config_io: ConfigView,
+}
+
+impl ControlsView {
+    pub fn show(&mut self, ui: &mut egui::Ui, inputs: &ControlsInputs<'_>) -> Vec<Action> {
+        let mut actions = Vec::new();
+        actions.extend(preset_ui(ui, inputs.config, inputs.preset));
+        let mut draft = inputs.config.clone();
+        section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
+        section(ui, "Gains", true, |ui| {
+            let c = gains_ui(ui, &mut draft);
+            rects::record(ui.ctx(), "c_slider", c);
+        });
+        section(ui, "Observer", true, |ui| observer_ui(ui, &mut draft));
+        section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
+        section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
+        if draft != *inputs.config {
+            actions.push(Action::Apply(Box::new(draft)));
+        }
+        section(ui, "Designs (pin and compare)", true, |ui| {
+            actions.extend(designs_ui(ui, inputs.designs));
+        });
+        section(ui, "Configuration (JSON, CSV)", false, |ui| {
+            actions.extend(self.config_io.show(ui, inputs.config, inputs.rejected));
+        });
+        section(
+            ui,
+            "Where this departs from the printed paper",
+            false,
+            faithfulness_ui,
+        );
+        actions
     }
 }
 
@@ -83,7 +95,7 @@ fn value_slider(
     let response = ui.add(
         egui::Slider::new(&mut edited, range)
             .clamping(egui::SliderClamping::Edits)
-            .custom_formatter(|v, _| crate::config::short_number(v))
+            .custom_formatter(|v, _| short_number(v))
             .logarithmic(logarithmic)
             .text(text)
             .suffix(suffix),
@@ -112,33 +124,6 @@ fn count_slider(
     )
 }
 
-pub fn controls_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
-    preset_ui(ui, app);
-    let mut draft = app.config().clone();
-    section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
-    section(ui, "Gains", true, |ui| {
-        app.c_slider_rect = Some(gains_ui(ui, &mut draft))
-    });
-    section(ui, "Observer", true, |ui| observer_ui(ui, &mut draft));
-    section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
-    section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
-    if draft != *app.config() {
-        app.apply_config(draft);
-    }
-    section(ui, "Designs (pin and compare)", true, |ui| {
-        super::designs::designs_ui(ui, app)
-    });
-    section(ui, "Configuration (JSON, CSV)", false, |ui| {
-        io::io_ui(ui, app)
-    });
-    section(
-        ui,
-        "Where this departs from the printed paper",
-        false,
-        faithfulness_ui,
-    );
-}
-
 /// The corrections the simulator makes to the printed equations, in a student's terms.
 fn faithfulness_ui(ui: &mut egui::Ui) {
     for text in [
@@ -159,31 +144,28 @@ fn faithfulness_ui(ui: &mut egui::Ui) {
     }
 }
 
-fn preset_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
+fn preset_ui(ui: &mut egui::Ui, config: &Config, preset: &str) -> Option<Action> {
     let mut chosen = None;
     ui.horizontal(|ui| {
-        let shown = if app.preset().is_empty() {
+        let shown = if preset.is_empty() {
             "(custom)"
         } else {
-            app.preset()
+            preset
         };
         egui::ComboBox::from_label("Preset")
             .selected_text(shown.to_string())
             .show_ui(ui, |ui| {
                 for name in presets::names() {
-                    if ui.selectable_label(app.preset() == name, name).clicked() {
+                    if ui.selectable_label(preset == name, name).clicked() {
                         chosen = Some(name);
                     }
                 }
             });
     });
-    if let Some(name) = chosen {
-        app.load_preset(name);
+    if !config.description.is_empty() {
+        ui.label(egui::RichText::new(&config.description).small().weak());
     }
-    let description = app.config().description.clone();
-    if !description.is_empty() {
-        ui.label(egui::RichText::new(description).small().weak());
-    }
+    chosen.map(Action::LoadPreset)
 }
 
 fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {

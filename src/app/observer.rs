@@ -4,10 +4,11 @@
 //! strongest rules. The conventional observer's m^(2n) weights per joint are too many for a
 //! grid: their distribution instead. Below, V(t) and 1/2 s' M s.
 
-use super::FuzzyArmApp;
+use super::style::window_frame;
 use crate::control::ControllerKind;
 use crate::control::observer::{FuzzyObserver, ObserverInputs, Structure};
-use crate::session::{Run, SNAPSHOT_SECONDS};
+use crate::format::short_number;
+use crate::session::{Run, SNAPSHOT_SECONDS, Session};
 use crate::sim::{ScalarSignal, Signal};
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
@@ -19,33 +20,65 @@ const HISTOGRAM_BINS: usize = 24;
 const MEMBERSHIP_SIZE: egui::Vec2 = egui::vec2(170.0, 64.0);
 const WEIGHT_CELL: f32 = 14.0;
 
-pub struct ObserverPanel {
+/// The window (or an embedded page's panel): which law's observer it shows.
+pub struct ObserverView {
     pub open: bool,
     pub kind: ControllerKind,
-    /// The top bar's button that opens the window.
-    pub toggle_rect: Option<egui::Rect>,
 }
 
-impl Default for ObserverPanel {
+impl Default for ObserverView {
     fn default() -> Self {
         Self {
             open: false,
             kind: ControllerKind::Proposed,
-            toggle_rect: None,
         }
     }
 }
 
-pub fn observer_window(ctx: &egui::Context, app: &mut FuzzyArmApp) {
-    let mut open = app.observer.open;
-    egui::Window::new("Inside the observer")
-        .frame(super::window_frame(ctx, app.plots.smooth))
-        .open(&mut open)
-        .default_pos([380.0, 70.0])
-        .default_width(620.0)
-        .resizable(false)
-        .show(ctx, |ui| observer_ui(ui, app));
-    app.observer.open = open;
+impl ObserverView {
+    /// The window over `ctx`.
+    pub fn window(
+        &mut self,
+        ctx: &egui::Context,
+        smooth: bool,
+        session: &Session,
+        scrub: Option<f64>,
+    ) {
+        let mut open = self.open;
+        egui::Window::new("Inside the observer")
+            .frame(window_frame(ctx, smooth))
+            .open(&mut open)
+            .default_pos([380.0, 70.0])
+            .default_width(620.0)
+            .resizable(false)
+            .show(ctx, |ui| self.show(ui, session, scrub));
+        self.open = open;
+    }
+
+    /// The contents: the chosen law's observer, live or at the scrubbed time `scrub`.
+    pub fn show(&mut self, ui: &mut egui::Ui, session: &Session, scrub: Option<f64>) {
+        let runs: Vec<&Run> = session
+            .runs()
+            .iter()
+            .filter(|r| r.kind.has_observer())
+            .collect();
+        if runs.is_empty() {
+            ui.label("no law with an observer runs: add L2 + adaptive fuzzy or conventional");
+            return;
+        }
+        if !runs.iter().any(|r| r.kind == self.kind) {
+            self.kind = runs[0].kind;
+        }
+        ui.horizontal(|ui| {
+            for run in &runs {
+                ui.selectable_value(&mut self.kind, run.kind, run.kind.label());
+            }
+        });
+        let Some(run) = runs.iter().find(|r| r.kind == self.kind) else {
+            return;
+        };
+        observer_ui(ui, run, scrub);
+    }
 }
 
 /// Input names of the grids, first and second.
@@ -56,31 +89,10 @@ fn input_names(inputs: ObserverInputs) -> [&'static str; 2] {
     }
 }
 
-/// The window's contents (also an embedded page's observer view).
-pub fn observer_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
-    let runs: Vec<&Run> = app
-        .session
-        .runs()
-        .iter()
-        .filter(|r| r.kind.has_observer())
-        .collect();
-    if runs.is_empty() {
-        ui.label("no law with an observer runs: add L2 + adaptive fuzzy or conventional");
-        return;
-    }
-    if !runs.iter().any(|r| r.kind == app.observer.kind) {
-        app.observer.kind = runs[0].kind;
-    }
-    ui.horizontal(|ui| {
-        for run in &runs {
-            ui.selectable_value(&mut app.observer.kind, run.kind, run.kind.label());
-        }
-    });
-    let Some(run) = runs.iter().find(|r| r.kind == app.observer.kind) else {
-        return;
-    };
+/// One run's observer, live or at the snapshot at or before `scrub`.
+fn observer_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
     // Live, or the snapshot at the scrubbed time (its weights and its last inputs agree).
-    let (observer, when) = match app.plots.scrub {
+    let (observer, when) = match scrub {
         Some(t) => match run.controller_at(t) {
             Some((at, controller)) => (
                 controller.observer(),
@@ -102,7 +114,7 @@ pub fn observer_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
     ui.weak(format!(
         "{when}; {} rules per joint, beta = {}, |W| = {:.3}",
         observer.rules(),
-        crate::config::short_number(observer.beta()),
+        short_number(observer.beta()),
         observer.weight_norm()
     ));
     for joint in 0..observer.joints() {
@@ -114,7 +126,7 @@ pub fn observer_ui(ui: &mut egui::Ui, app: &mut FuzzyArmApp) {
         }
     }
     ui.separator();
-    energy_plot_ui(ui, run, app.plots.scrub);
+    energy_plot_ui(ui, run, scrub);
 }
 
 fn per_joint_ui(ui: &mut egui::Ui, observer: &FuzzyObserver, joint: usize) {

@@ -1,0 +1,97 @@
+//! Every controller's gains, as plain serde structs with their checks beside the fields.
+
+use super::observer::ObserverParameters;
+use crate::check::{Checker, Range};
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// PD gains per joint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PdGains {
+    /// N m / rad, one per joint.
+    #[schemars(transform = PdGains::GAIN.schema())]
+    pub kp: Vec<f64>,
+    /// N m s / rad, one per joint.
+    #[schemars(transform = PdGains::GAIN.schema())]
+    pub kd: Vec<f64>,
+}
+
+impl PdGains {
+    pub const GAIN: Range = Range::non_negative(1e7);
+
+    pub fn check(&self, joints: usize, check: &mut Checker) {
+        check.joint_values("kp", &self.kp, joints, Self::GAIN);
+        check.joint_values("kd", &self.kd, joints, Self::GAIN);
+    }
+}
+
+/// Sliding-mode switching gain.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SmcGains {
+    /// Switching gain K, N m.
+    #[schemars(transform = SmcGains::K.schema())]
+    pub k: f64,
+    /// 0 for the exact sgn(s); otherwise sgn is replaced by sat(s / boundary_layer), rad/s.
+    #[serde(default)]
+    #[schemars(transform = SmcGains::BOUNDARY_LAYER.schema())]
+    pub boundary_layer: f64,
+}
+
+impl SmcGains {
+    pub const K: Range = Range::non_negative(1e6);
+    pub const BOUNDARY_LAYER: Range = Range::non_negative(1e3);
+
+    pub fn check(&self, check: &mut Checker) {
+        check.range("k", self.k, Self::K);
+        check.range("boundary_layer", self.boundary_layer, Self::BOUNDARY_LAYER);
+    }
+}
+
+/// The L2-gain attenuation level of Eq. 12.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct L2Gains {
+    /// lambda > 0; the gain on s is 1 / (2 lambda^2) + 1/2.
+    #[schemars(transform = L2Gains::LAMBDA.schema())]
+    pub lambda: f64,
+}
+
+impl L2Gains {
+    pub const LAMBDA: Range = Range::closed(1e-4, 1e3);
+
+    pub fn check(&self, check: &mut Checker) {
+        check.range("lambda", self.lambda, Self::LAMBDA);
+    }
+
+    /// The gain on `s` in Eq. 12: `1 / (2 lambda^2) + 1/2` (Eqs. 15-16 with lambda^2, not beta^2).
+    pub fn sliding_gain(&self) -> f64 {
+        1.0 / (2.0 * self.lambda * self.lambda) + 0.5
+    }
+}
+
+/// Every controller's gains; one plain struct, as it appears in the JSON.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ControlParameters {
+    /// Sliding-surface slope c in s = e' + c e (Eq. 6), 1/s; shared by SMC and the L2 laws.
+    #[schemars(transform = ControlParameters::C.schema())]
+    pub c: f64,
+    pub pd: PdGains,
+    pub smc: SmcGains,
+    pub l2: L2Gains,
+    pub observer: ObserverParameters,
+}
+
+impl ControlParameters {
+    pub const C: Range = Range::positive(1e4);
+
+    pub fn check(&self, joints: usize, check: &mut Checker) {
+        check.range("c", self.c, Self::C);
+        check.field("pd", |check| self.pd.check(joints, check));
+        check.field("smc", |check| self.smc.check(check));
+        check.field("l2", |check| self.l2.check(check));
+        check.field("observer", |check| self.observer.check(check));
+    }
+}

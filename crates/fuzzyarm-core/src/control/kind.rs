@@ -1,0 +1,89 @@
+//! The controllers fuzzyarm compares, by name, label and colour.
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The controllers fuzzyarm compares; the JSON and CLI names are the lower-case ones.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// PD plus gravity compensation.
+    Pd,
+    /// Computed-torque sliding-mode control, `-K sgn(s)`.
+    Smc,
+    /// The L2-gain robust law of Eq. 12 without an observer (ablation).
+    L2,
+    /// Eq. 12 with the per-joint adaptive fuzzy observer (m x m rules per joint).
+    Proposed,
+    /// Eq. 12 with the conventional fuzzy observer over all 2n inputs (m^(2n) rules).
+    Conventional,
+}
+
+impl ControllerKind {
+    pub const ALL: [ControllerKind; 5] = [
+        ControllerKind::Pd,
+        ControllerKind::Smc,
+        ControllerKind::L2,
+        ControllerKind::Proposed,
+        ControllerKind::Conventional,
+    ];
+
+    /// The name used in JSON and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Pd => "pd",
+            ControllerKind::Smc => "smc",
+            ControllerKind::L2 => "l2",
+            ControllerKind::Proposed => "proposed",
+            ControllerKind::Conventional => "conventional",
+        }
+    }
+
+    /// A longer label for tables and legends.
+    pub fn label(self) -> &'static str {
+        match self {
+            ControllerKind::Pd => "PD + gravity",
+            ControllerKind::Smc => "sliding mode",
+            ControllerKind::L2 => "L2 robust, no observer",
+            ControllerKind::Proposed => "L2 + adaptive fuzzy (per joint)",
+            ControllerKind::Conventional => "L2 + conventional fuzzy",
+        }
+    }
+
+    /// The law's colour in every view and figure, sRGB (the app and the figures share it).
+    pub fn rgb(self) -> [u8; 3] {
+        match self {
+            ControllerKind::Pd => [120, 144, 156],
+            ControllerKind::Smc => [239, 140, 40],
+            ControllerKind::L2 => [156, 110, 220],
+            ControllerKind::Proposed => [60, 180, 90],
+            ControllerKind::Conventional => [225, 70, 80],
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+
+    /// Whether the law estimates the disturbance.
+    pub fn has_observer(self) -> bool {
+        matches!(
+            self,
+            ControllerKind::Proposed | ControllerKind::Conventional
+        )
+    }
+
+    /// Whether the law is Eq. 12's robust L2 law (with or without observer).
+    pub fn is_l2_family(self) -> bool {
+        matches!(
+            self,
+            ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional
+        )
+    }
+}
+
+impl std::fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}

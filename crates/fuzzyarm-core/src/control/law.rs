@@ -1,0 +1,126 @@
+//! What every control law shares: its input and output, the [`Controller`] trait, the
+//! tracking errors of Eq. 6 and the computed-torque part of SMC and Eq. 2 + 12.
+
+use super::gains::ControlParameters;
+use super::kind::ControllerKind;
+use super::observer::{FuzzyObserver, WeightUpdate};
+use crate::linalg::{JointVector, ZERO_VECTOR, mat_vec};
+use crate::model::arm::{self, ArmData, ArmModel};
+use crate::trajectory::JointReference;
+
+/// What the controller sees at one evaluation.
+#[derive(Debug, Clone, Copy)]
+pub struct ControlInput<'a> {
+    pub t: f64,
+    pub q: &'a JointVector,
+    pub dq: &'a JointVector,
+    pub reference: &'a JointReference,
+}
+
+/// What a controller produces.
+#[derive(Debug, Clone, Copy)]
+pub struct ControlOutput {
+    pub tau: JointVector,
+    /// Disturbance estimate d_hat (zero for laws without an observer).
+    pub estimate: JointVector,
+}
+
+impl Default for ControlOutput {
+    fn default() -> Self {
+        Self {
+            tau: ZERO_VECTOR,
+            estimate: ZERO_VECTOR,
+        }
+    }
+}
+
+/// A control law over the nominal model.
+pub trait Controller: Send {
+    fn kind(&self) -> ControllerKind;
+    /// A copy with the same adapted state (a simulation's snapshot keeps one).
+    fn clone_box(&self) -> Box<dyn Controller>;
+    /// Computes the torque; must not allocate.
+    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput);
+    /// Applies the gains that may change while running ([`crate::sim::restart`] decides which).
+    fn set_gains(&mut self, parameters: &ControlParameters);
+    /// Forgets adapted state (observer weights).
+    fn reset(&mut self);
+    /// Euclidean norm of all observer weights (0 without an observer).
+    fn weight_norm(&self) -> f64 {
+        0.0
+    }
+    /// The law's fuzzy observer, to look into (None without one).
+    fn observer(&self) -> Option<&FuzzyObserver> {
+        None
+    }
+}
+
+/// Tracking errors of Eq. 6: `e = q - qd`, `e'`, and the sliding variable `s = e' + c e`.
+#[derive(Debug, Clone, Copy)]
+pub struct TrackingErrors {
+    pub e: JointVector,
+    pub de: JointVector,
+    pub s: JointVector,
+}
+
+impl TrackingErrors {
+    #[inline]
+    pub fn new(n: usize, input: &ControlInput<'_>, c: f64) -> Self {
+        let mut errors = Self {
+            e: ZERO_VECTOR,
+            de: ZERO_VECTOR,
+            s: ZERO_VECTOR,
+        };
+        for j in 0..n {
+            errors.e[j] = input.q[j] - input.reference.position[j];
+            errors.de[j] = input.dq[j] - input.reference.velocity[j];
+            errors.s[j] = errors.de[j] + c * errors.e[j];
+        }
+        errors
+    }
+}
+
+/// The tracking errors and the computed-torque part of SMC and Eq. 2 + 12, into `tau`.
+#[inline]
+pub fn computed_torque_law(
+    nominal: &ArmModel,
+    data: &mut ArmData,
+    input: &ControlInput<'_>,
+    c: f64,
+    tau: &mut JointVector,
+) -> TrackingErrors {
+    let errors = TrackingErrors::new(nominal.dof(), input, c);
+    computed_torque(nominal, data, input, &errors, c, tau);
+    errors
+}
+
+/// Computed-torque part shared by SMC and Eq. 2 + 12:
+/// `M0 (qd'' - c e') + C0(q, q') (qd' - c e) + G0`, i.e. `M0 qd'' + C0 qd' + G0 - c M0 e' - c C0 e`.
+#[inline]
+pub fn computed_torque(
+    nominal: &ArmModel,
+    data: &mut ArmData,
+    input: &ControlInput<'_>,
+    errors: &TrackingErrors,
+    c: f64,
+    tau: &mut JointVector,
+) {
+    let n = nominal.dof();
+    arm::compute_angles(nominal, data, input.q);
+    arm::mass_matrix(nominal, data);
+    arm::coriolis_matrix(nominal, data, input.dq);
+    arm::gravity_torque(nominal, data);
+    let mut acceleration = ZERO_VECTOR;
+    let mut velocity = ZERO_VECTOR;
+    for j in 0..n {
+        acceleration[j] = input.reference.acceleration[j] - c * errors.de[j];
+        velocity[j] = input.reference.velocity[j] - c * errors.e[j];
+    }
+    let mut inertial = ZERO_VECTOR;
+    let mut coriolis = ZERO_VECTOR;
+    mat_vec(n, &data.mass, &acceleration, &mut inertial);
+    mat_vec(n, &data.coriolis, &velocity, &mut coriolis);
+    for j in 0..n {
+        tau[j] = inertial[j] + coriolis[j] + data.gravity[j];
+    }
+}

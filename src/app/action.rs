@@ -1,0 +1,87 @@
+//! What a view asks of the app. Views read what they are given and change the session only by
+//! returning actions; `FuzzyArmApp::apply` carries each out, in one place, and reports what
+//! fails.
+
+use super::error::AppError;
+use super::export::Target;
+use crate::config::Config;
+
+/// A window of the whole app, opened from the top bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Window {
+    Sweep,
+    Tune,
+    Observer,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Action {
+    // The transport.
+    TogglePlay,
+    /// One control period forward, paused.
+    Step,
+    /// Back to t = 0.
+    Reset,
+    SetSpeed(f64),
+    /// Simulate to the end of the horizon as fast as the frame allows.
+    RunToEnd,
+
+    // The configuration.
+    /// Live, or a restart that says why.
+    Apply(Box<Config>),
+    /// Like [`Action::Apply`], then says `note` unless that failed.
+    ApplyAndSay {
+        config: Box<Config>,
+        note: String,
+    },
+    LoadPreset(&'static str),
+    /// A JSON text to replace the configuration, from a file or pasted.
+    Import {
+        origin: String,
+        text: String,
+    },
+    /// Open a file picker for a configuration.
+    PickFile,
+    ExportConfig,
+    ExportCsv,
+
+    // Pinned designs.
+    Pin,
+    /// Pin the tuner's start and its result, and run the result live, compared with the start.
+    PinTuned {
+        start: Box<Config>,
+        best: Box<Config>,
+        note: String,
+    },
+    RemoveDesign(usize),
+    RenameDesign(usize, String),
+    ShowDesign(usize, bool),
+    /// The design the metrics table compares with (None: none).
+    Compare(Option<usize>),
+    ExportDesign(usize),
+    CopyLinkWithDesigns,
+
+    // Time.
+    /// Scrub to a time of the kept history (pauses), or back to the live time (None).
+    Scrub(Option<f64>),
+    /// Every run back to this time, going on from there with the current gains.
+    Fork(f64),
+
+    // Lessons.
+    OpenLesson(&'static str),
+    /// Step `step` (from 0) of the open lesson; with `solved`, its goal's solution on top.
+    GoToStep {
+        step: usize,
+        solved: bool,
+    },
+    CloseLesson,
+
+    // The look.
+    SetWindow(Window, bool),
+    SetSmooth(bool),
+    SavePicture(Target),
+    /// Clears the top bar's message.
+    Dismiss,
+    /// Reports what a view met that failed.
+    Fail(AppError),
+}

@@ -1,0 +1,232 @@
+//! A long piece of work done away from the frame, with progress, cancel and its end: natively
+//! on threads, in the browser in a slice of each frame (a page has one thread). Either way the
+//! frame only collects what the work reports, so the app stays responsive. The sweep map and
+//! the auto-tune are both one.
+
+use web_time::Instant;
+
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::{
+    Arc,
+    atomic::{AtomicBool, Ordering},
+    mpsc,
+};
+
+/// Work a [`Job`] runs. It reports what it has done as updates, which the job hands on.
+pub trait Work: Send + 'static {
+    type Update: Send + 'static;
+
+    /// All of the work, on a thread of its own, reporting as it goes; stops early when `cancel`
+    /// is set or `report` returns false (nobody listens). Returns whether it finished.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn run(self, report: &(dyn Fn(Self::Update) -> bool + Sync), cancel: &AtomicBool) -> bool;
+
+    /// About `budget` seconds of the work; returns whether it has finished.
+    #[cfg(target_arch = "wasm32")]
+    fn advance(&mut self, budget: f64, report: &mut dyn FnMut(Self::Update)) -> bool;
+}
+
+/// How a job stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Running,
+    Finished,
+    Cancelled,
+    /// The work ended without finishing (its thread stopped).
+    Stopped,
+}
+
+/// What a thread tells the job.
+#[cfg(not(target_arch = "wasm32"))]
+enum Message<U> {
+    Update(U),
+    Finished,
+}
+
+enum Engine<W: Work> {
+    #[cfg(not(target_arch = "wasm32"))]
+    Thread {
+        messages: mpsc::Receiver<Message<W::Update>>,
+        cancel: Arc<AtomicBool>,
+    },
+    #[cfg(target_arch = "wasm32")]
+    Frames(Box<W>),
+    Idle,
+}
+
+/// A running or ended piece of work.
+pub struct Job<W: Work> {
+    engine: Engine<W>,
+    state: State,
+    started: Instant,
+    /// Wall seconds the work took, once it ended.
+    seconds: Option<f64>,
+}
+
+impl<W: Work> Job<W> {
+    pub fn start(work: W) -> Self {
+        #[cfg(not(target_arch = "wasm32"))]
+        let engine = {
+            let (sender, messages) = mpsc::channel();
+            let cancel = Arc::new(AtomicBool::new(false));
+            let stop = cancel.clone();
+            std::thread::spawn(move || {
+                let report = |update| sender.send(Message::Update(update)).is_ok();
+                if work.run(&report, &stop) {
+                    // The job is gone if this fails: nobody wants to know.
+                    let _ = sender.send(Message::Finished);
+                }
+            });
+            Engine::Thread { messages, cancel }
+        };
+        #[cfg(target_arch = "wasm32")]
+        let engine = Engine::Frames(Box::new(work));
+        Self {
+            engine,
+            state: State::Running,
+            started: Instant::now(),
+            seconds: None,
+        }
+    }
+
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    pub fn running(&self) -> bool {
+        self.state == State::Running
+    }
+
+    /// Wall seconds since the start, or what the work took.
+    pub fn elapsed(&self) -> f64 {
+        self.seconds
+            .unwrap_or_else(|| self.started.elapsed().as_secs_f64())
+    }
+
+    /// Hands on what the work reported since the last poll; in the browser, works for about
+    /// `budget` seconds first.
+    pub fn poll(&mut self, budget: f64, mut apply: impl FnMut(W::Update)) {
+        let ended = match &mut self.engine {
+            #[cfg(not(target_arch = "wasm32"))]
+            Engine::Thread { messages, .. } => {
+                let _ = budget;
+                loop {
+                    match messages.try_recv() {
+                        Ok(Message::Update(update)) => apply(update),
+                        Ok(Message::Finished) => break Some(State::Finished),
+                        Err(mpsc::TryRecvError::Empty) => break None,
+                        // The thread is gone without saying it finished.
+                        Err(mpsc::TryRecvError::Disconnected) => break Some(State::Stopped),
+                    }
+                }
+            }
+            #[cfg(target_arch = "wasm32")]
+            Engine::Frames(work) => work.advance(budget, &mut apply).then_some(State::Finished),
+            Engine::Idle => None,
+        };
+        if let Some(state) = ended {
+            self.end(state);
+        }
+    }
+
+    /// Stops after what is under way; what was reported stays with the caller.
+    pub fn cancel(&mut self, apply: impl FnMut(W::Update)) {
+        self.poll(0.0, apply);
+        if self.running() {
+            #[cfg(not(target_arch = "wasm32"))]
+            if let Engine::Thread { cancel, .. } = &self.engine {
+                cancel.store(true, Ordering::Relaxed);
+            }
+            self.end(State::Cancelled);
+        }
+    }
+
+    fn end(&mut self, state: State) {
+        self.state = state;
+        self.seconds = Some(self.started.elapsed().as_secs_f64());
+        self.engine = Engine::Idle;
+    }
+}
+
+impl<W: Work> Drop for Job<W> {
+    fn drop(&mut self) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if let Engine::Thread { cancel, .. } = &self.engine {
+            cancel.store(true, Ordering::Relaxed);
+        }
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    /// Counts to `to`, reporting each number; `give_up` stops at that number unfinished.
+    struct Count {
+        to: u32,
+        give_up: Option<u32>,
+    }
+
+    impl Work for Count {
+        type Update = u32;
+
+        fn run(self, report: &(dyn Fn(u32) -> bool + Sync), cancel: &AtomicBool) -> bool {
+            for k in 1..=self.to {
+                if self.give_up == Some(k) {
+                    return false;
+                }
+                if cancel.load(Ordering::Relaxed) || !report(k) {
+                    return false;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            true
+        }
+    }
+
+    fn wait(job: &mut Job<Count>, seen: &mut Vec<u32>) {
+        for _ in 0..5000 {
+            job.poll(0.0, |k| seen.push(k));
+            if !job.running() {
+                return;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+        panic!("the job did not end");
+    }
+
+    #[test]
+    fn a_job_hands_on_every_update_then_says_how_it_ended() {
+        let mut seen = Vec::new();
+        let mut job = Job::start(Count {
+            to: 20,
+            give_up: None,
+        });
+        wait(&mut job, &mut seen);
+        assert_eq!(job.state(), State::Finished);
+        assert_eq!(seen, (1..=20).collect::<Vec<_>>());
+        assert!(job.elapsed() > 0.0);
+
+        let mut seen = Vec::new();
+        let mut job = Job::start(Count {
+            to: 20,
+            give_up: Some(5),
+        });
+        wait(&mut job, &mut seen);
+        assert_eq!(job.state(), State::Stopped, "ended without finishing");
+        assert_eq!(seen, (1..5).collect::<Vec<_>>());
+
+        let mut seen = Vec::new();
+        let mut job = Job::start(Count {
+            to: 100_000,
+            give_up: None,
+        });
+        job.cancel(|k| seen.push(k));
+        assert_eq!(job.state(), State::Cancelled);
+        let elapsed = job.elapsed();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        assert_eq!(job.elapsed(), elapsed, "a cancelled job's time stops");
+        job.poll(0.0, |k| seen.push(k));
+        assert!(seen.len() < 100_000);
+    }
+}

@@ -1,0 +1,154 @@
+//! Which views a page shows and where: one plain value computed from the `#embed=` list and the
+//! lesson's step, then placed by `FuzzyArmApp::ui`.
+
+use super::embed::Embed;
+use crate::lesson::Step;
+use crate::plots::{PLOTS, Plot};
+use crate::view::View;
+
+/// Where a view goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Place {
+    /// A panel beside the central views (at the right; the metrics at the bottom).
+    Side,
+    /// The central panel, the view alone.
+    Centre,
+}
+
+/// The views of one frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    /// The embedded page's bar (play, reset, the time, a link) instead of the top bar.
+    pub embedded: bool,
+    /// The controls at the left, and the workbench's windows.
+    pub whole_app: bool,
+    pub arm: bool,
+    /// The plots shown, in the column's order.
+    pub plots: Vec<&'static Plot>,
+    pub lesson: Option<Place>,
+    /// The observer's view as a panel (an embedded page; the whole app has a window).
+    pub observer: Option<Place>,
+    pub metrics: Option<Place>,
+    /// The views the lesson's step points at.
+    pub highlighted: Vec<View>,
+}
+
+impl Layout {
+    /// The whole app (with the lesson's step, if one is open), or an embedded page's views.
+    pub fn new(embed: Option<&Embed>, step: Option<&Step>) -> Self {
+        let highlighted = step.map_or_else(Vec::new, |s| s.highlight.clone());
+        let Some(embed) = embed else {
+            // The whole app: a step's `show` chooses the plots; the rest is always there.
+            let shown = step.map(|s| s.show.as_slice()).unwrap_or_default();
+            let plots = if shown.is_empty() {
+                PLOTS.iter().collect()
+            } else {
+                plots_of(shown)
+            };
+            return Self {
+                embedded: false,
+                whole_app: true,
+                arm: true,
+                plots,
+                lesson: step.map(|_| Place::Side),
+                observer: None,
+                metrics: Some(Place::Side),
+                highlighted,
+            };
+        };
+        let (arm, plots) = (embed.shows(View::Arm), plots_of(&embed.views));
+        let observer = embed.shows(View::Observer);
+        let metrics = embed.shows(View::Metrics);
+        let central = arm || !plots.is_empty();
+        let others = central || observer || metrics;
+        Self {
+            embedded: true,
+            whole_app: false,
+            arm,
+            lesson: embed.shows(View::Lesson).then_some(if others {
+                Place::Side
+            } else {
+                Place::Centre
+            }),
+            observer: observer.then_some(if central { Place::Side } else { Place::Centre }),
+            metrics: metrics.then_some(if central || observer {
+                Place::Side
+            } else {
+                Place::Centre
+            }),
+            plots,
+            highlighted,
+        }
+    }
+
+    pub fn highlights(&self, view: View) -> bool {
+        self.highlighted.contains(&view)
+    }
+
+    /// The names of the plots the step points at.
+    pub fn highlighted_plots(&self) -> Vec<&'static str> {
+        self.highlighted
+            .iter()
+            .filter_map(|v| v.plot().map(|plot| plot.name))
+            .collect()
+    }
+}
+
+/// The plots `views` name, in the column's order.
+fn plots_of(views: &[View]) -> Vec<&'static Plot> {
+    PLOTS
+        .iter()
+        .filter(|plot| views.contains(&View::Plot(plot.name)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn embed(views: &str) -> Layout {
+        Layout::new(Some(&Embed::parse(views).unwrap()), None)
+    }
+
+    fn names(layout: &Layout) -> Vec<&str> {
+        layout.plots.iter().map(|p| p.name).collect()
+    }
+
+    #[test]
+    fn an_embedded_page_places_its_views_and_the_whole_app_all_of_them() {
+        let whole = Layout::new(None, None);
+        assert_eq!(whole.plots.len(), PLOTS.len());
+        assert!(whole.whole_app && whole.arm && whole.lesson.is_none());
+        assert_eq!(whole.metrics, Some(Place::Side));
+
+        let arm_error = embed("arm,error");
+        assert_eq!(names(&arm_error), ["error"]);
+        assert!(arm_error.embedded && !arm_error.whole_app && arm_error.metrics.is_none());
+
+        // Alone, a view takes the page; beside the central views, a panel.
+        assert_eq!(embed("metrics").metrics, Some(Place::Centre));
+        assert_eq!(embed("observer").observer, Some(Place::Centre));
+        assert_eq!(embed("arm,observer").observer, Some(Place::Side));
+        assert_eq!(embed("observer,metrics").metrics, Some(Place::Side));
+        assert_eq!(embed("lesson").lesson, Some(Place::Centre));
+        assert_eq!(embed("lesson,torque").lesson, Some(Place::Side));
+        // The column's order, whatever the list's.
+        assert_eq!(names(&embed("bound,error")), ["error", "bound"]);
+    }
+
+    #[test]
+    fn a_step_shows_its_plots_and_marks_its_views() {
+        let lesson = crate::lesson::load("chattering").unwrap();
+        let step = &lesson.steps[0];
+        let layout = Layout::new(None, Some(step));
+        if !step.show.is_empty() {
+            for plot in &layout.plots {
+                assert!(step.show.contains(&View::Plot(plot.name)), "{}", plot.name);
+            }
+        }
+        for view in &step.highlight {
+            assert!(layout.highlights(*view));
+        }
+        assert_eq!(layout.lesson, Some(Place::Side));
+    }
+}

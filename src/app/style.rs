@@ -1,0 +1,51 @@
+//! The app's look in one place: the controllers' colours, the lesson's highlight, the colours of
+//! better and worse, and frames a software renderer can afford.
+
+use crate::control::ControllerKind;
+use eframe::egui::{self, Color32};
+
+/// The colour that marks the views a lesson's step points at.
+pub const HIGHLIGHT: Color32 = Color32::from_rgb(245, 190, 40);
+/// A figure better than the compared design's, and a claim that held.
+pub const BETTER: Color32 = Color32::from_rgb(60, 170, 90);
+/// A lesson's condition that holds, and its goal met.
+pub const MET: Color32 = Color32::from_rgb(60, 180, 90);
+/// How much of its colour a pinned design's trace or arm keeps.
+pub const GHOST_OPACITY: f32 = 0.35;
+
+/// One colour per controller, the same in every view and figure.
+pub fn controller_color(kind: ControllerKind) -> Color32 {
+    let [r, g, b] = kind.rgb();
+    Color32::from_rgb(r, g, b)
+}
+
+/// The workbench windows' frame: without smooth drawing, no shadow (a software renderer pays
+/// for its blur per pixel).
+pub fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
+    let frame = egui::Frame::window(&ctx.global_style());
+    if smooth {
+        frame
+    } else {
+        frame.shadow(egui::Shadow::NONE)
+    }
+}
+
+/// A panel's frame, unfilled without smooth drawing: the clear colour is the same, and a filled
+/// panel is a textured fill of its whole area, which a software renderer pays for per pixel.
+pub fn panel_frame(frame: egui::Frame, smooth: bool) -> egui::Frame {
+    if smooth {
+        frame
+    } else {
+        frame.fill(Color32::TRANSPARENT)
+    }
+}
+
+/// Marks a view a lesson's step points at.
+pub fn highlight(ui: &egui::Ui, rect: egui::Rect) {
+    ui.painter().rect_stroke(
+        rect.shrink(1.0),
+        4.0,
+        egui::Stroke::new(2.0, HIGHLIGHT),
+        egui::StrokeKind::Inside,
+    );
+}

@@ -1,0 +1,255 @@
+//! The bars above the views: the whole app's (the transport, the Lessons and Save PNG menus,
+//! the workbench's windows, the readout and the top bar's message) and an embedded page's
+//! (play, reset, the time and a link to the whole app).
+
+use super::action::{Action, Window};
+use super::error::Notice;
+use super::export;
+use super::lesson::menu_entries;
+use super::rects;
+use super::style::highlight;
+use super::transport::SPEEDS;
+use eframe::egui;
+
+/// What the bars read.
+pub struct BarInputs<'a> {
+    pub time: f64,
+    pub playing: bool,
+    pub speed: f64,
+    pub horizon: f64,
+    pub horizon_reached: bool,
+    /// The open lesson's name.
+    pub lesson: Option<&'a str>,
+    /// Whether the arm view is shown, and the plots shown by name: what Save PNG offers.
+    pub arm_shown: bool,
+    pub plots: &'a [&'static str],
+    pub exporting: bool,
+    /// Whether the sweep map, the auto-tune and the observer windows are open.
+    pub windows: [bool; 3],
+    /// The observer's toggle is what the lesson's step points at.
+    pub observer_marked: bool,
+    /// The simulated time, the real-time factor, frames per second and the app's own time.
+    pub readout: String,
+    pub notice: Option<&'a Notice>,
+    /// A link to the whole app on this configuration (the page only).
+    pub full_app_link: Option<String>,
+}
+
+/// The whole app's bar.
+pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.horizontal_wrapped(|ui| {
+        ui.heading("fuzzyarm");
+        ui.separator();
+        actions.extend(transport_ui(ui, inputs));
+        ui.separator();
+        actions.extend(lessons_menu_ui(ui, inputs.lesson));
+        actions.extend(save_png_menu_ui(
+            ui,
+            inputs.arm_shown,
+            inputs.plots,
+            inputs.exporting,
+        ));
+        actions.extend(windows_ui(ui, inputs));
+        ui.separator();
+        // One line: on a narrow window the whole readout moves to the next row.
+        ui.add(egui::Label::new(&inputs.readout).extend())
+            .on_hover_text(
+                "simulated time; measured real-time factor; frames per second (median interval \
+                 of the last 60 frames); the app's own CPU time per frame, simulation included \
+                 (median and max of the last 60 frames; tessellation, painting and the GPU \
+                 come on top)",
+            );
+    });
+    if let Some(notice) = inputs.notice {
+        let dismissed = ui
+            .horizontal(|ui| {
+                match notice {
+                    Notice::Info(text) => ui.label(text),
+                    Notice::Error(error) => {
+                        ui.colored_label(ui.visuals().error_fg_color, error.to_string())
+                    }
+                };
+                ui.small_button("dismiss").clicked()
+            })
+            .inner;
+        if dismissed {
+            actions.push(Action::Dismiss);
+        }
+    }
+    actions
+}
+
+/// The embedded page's bar: play, reset, the time, and the way to the whole app.
+pub fn embed_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.horizontal(|ui| {
+        actions.extend(play_ui(ui, inputs.playing));
+        if ui.button("Reset").on_hover_text("back to t = 0").clicked() {
+            actions.push(Action::Reset);
+        }
+        ui.label(format!("t = {:.2} s", inputs.time));
+        match &inputs.full_app_link {
+            Some(link) => {
+                ui.hyperlink_to("fuzzyarm", link)
+                    .on_hover_text("the whole app on this configuration");
+            }
+            None => {
+                ui.weak("fuzzyarm");
+            }
+        }
+    });
+    if let Some(Notice::Error(error)) = inputs.notice {
+        ui.colored_label(ui.visuals().error_fg_color, error.to_string());
+    }
+    actions
+}
+
+fn play_ui(ui: &mut egui::Ui, playing: bool) -> Option<Action> {
+    let label = if playing { "Pause" } else { "Play" };
+    let play = ui.button(label).on_hover_text("Space");
+    rects::record(ui.ctx(), "play_button", play.rect);
+    play.clicked().then_some(Action::TogglePlay)
+}
+
+/// Play/pause, step, reset, speed, run to the end.
+fn transport_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions: Vec<Action> = play_ui(ui, inputs.playing).into_iter().collect();
+    if ui
+        .button("Step")
+        .on_hover_text("one control period (Right arrow)")
+        .clicked()
+    {
+        actions.push(Action::Step);
+    }
+    if ui
+        .button("Reset")
+        .on_hover_text("back to t = 0 (Backspace)")
+        .clicked()
+    {
+        actions.push(Action::Reset);
+    }
+    let mut speed = inputs.speed;
+    if ui
+        .add(
+            egui::Slider::new(&mut speed, SPEEDS)
+                .logarithmic(true)
+                .text("speed")
+                .suffix("x"),
+        )
+        .on_hover_text("] doubles, [ halves")
+        .changed()
+    {
+        actions.push(Action::SetSpeed(speed));
+    }
+    if ui
+        .add_enabled(
+            !inputs.horizon_reached,
+            egui::Button::new(format!("Run to {} s", inputs.horizon)),
+        )
+        .on_hover_text("simulate to the end of the metrics horizon as fast as possible")
+        .clicked()
+    {
+        actions.push(Action::RunToEnd);
+    }
+    actions
+}
+
+/// The Lessons menu.
+fn lessons_menu_ui(ui: &mut egui::Ui, current: Option<&str>) -> Option<Action> {
+    let mut chosen = None;
+    let response = ui.menu_button("Lessons", |ui| {
+        for (name, title, summary) in menu_entries() {
+            if ui
+                .selectable_label(current == Some(*name), title)
+                .on_hover_text(summary)
+                .clicked()
+            {
+                chosen = Some(Action::OpenLesson(name));
+                ui.close();
+            }
+        }
+    });
+    rects::record(ui.ctx(), "lessons_menu", response.response.rect);
+    chosen
+}
+
+/// The toggles of the sweep map, the auto-tune and the observer windows.
+fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let toggles = [
+        (
+            Window::Sweep,
+            "Sweep map",
+            "sweep.open",
+            "a metric over a grid of two parameters, computed in the background",
+        ),
+        (
+            Window::Tune,
+            "Auto-tune",
+            "tune.open",
+            "minimise a metric over chosen gains, under limits on others",
+        ),
+        (
+            Window::Observer,
+            "Inside the observer",
+            "observer.open",
+            "inside the fuzzy observer: memberships, weights, d_hat's strongest rules, V(t); \
+             follows the scrubbed time",
+        ),
+    ];
+    let mut actions = Vec::new();
+    for ((window, label, name, hint), open) in toggles.into_iter().zip(inputs.windows) {
+        let mut toggled = open;
+        let toggle = ui.toggle_value(&mut toggled, label).on_hover_text(hint);
+        if window == Window::Observer && inputs.observer_marked {
+            highlight(ui, toggle.rect.expand(2.0));
+        }
+        rects::record(ui.ctx(), name, toggle.rect);
+        if toggled != open {
+            actions.push(Action::SetWindow(window, toggled));
+        }
+    }
+    actions
+}
+
+/// The "Save PNG" menu of the top bar: the whole window, the arm view if shown, and each plot
+/// shown (`plots`, by name).
+fn save_png_menu_ui(
+    ui: &mut egui::Ui,
+    arm_shown: bool,
+    plots: &[&'static str],
+    busy: bool,
+) -> Option<Action> {
+    let mut chosen = None;
+    ui.add_enabled_ui(!busy, |ui| {
+        let response = ui
+            .menu_button("Save PNG", |ui| {
+                let mut entry = |ui: &mut egui::Ui, target: export::Target| {
+                    let response = ui.button(target.label());
+                    rects::record(
+                        ui.ctx(),
+                        format!("export.{}", target.label()),
+                        response.rect,
+                    );
+                    if response.clicked() {
+                        chosen = Some(target);
+                        ui.close();
+                    }
+                };
+                entry(ui, export::Target::Window);
+                if arm_shown {
+                    entry(ui, export::Target::Arm);
+                }
+                for &name in plots {
+                    entry(ui, export::Target::Plot(name));
+                }
+            })
+            .response
+            .on_hover_text(
+                "a picture for a handout: the plots with axis labels, units and a legend, over \
+                 the time window they show",
+            );
+        rects::record(ui.ctx(), "export.menu", response.rect);
+    });
+    chosen.map(Action::SavePicture)
+}

@@ -1,0 +1,130 @@
+//! The simulations' clock: playing or paused, the speed, running to the end of the horizon,
+//! the simulated time owed to the runs from real time passed, and the measured real-time
+//! factor.
+
+use crate::session::Session;
+use web_time::Instant;
+
+/// The speeds the transport bar offers, simulated seconds per real second.
+pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+/// Longest frame the simulations catch up on, s: a longer gap (a hidden tab) is not replayed.
+const LONGEST_FRAME_SECONDS: f64 = 0.5;
+/// Budget per frame while running to the end of the horizon, s.
+const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
+
+pub struct Transport {
+    pub playing: bool,
+    /// Simulated seconds per real second.
+    pub speed: f64,
+    running_to_end: bool,
+    /// Simulated time owed to the simulations from real time passed.
+    time_debt: f64,
+    /// egui's input time at the last frame.
+    last_input_time: Option<f64>,
+    /// The real-time factor over about a second.
+    pub real_time_factor: f64,
+    window_started: Instant,
+    window_sim_start: f64,
+}
+
+impl Default for Transport {
+    fn default() -> Self {
+        Self {
+            playing: true,
+            speed: 1.0,
+            running_to_end: false,
+            time_debt: 0.0,
+            last_input_time: None,
+            real_time_factor: 0.0,
+            window_started: Instant::now(),
+            window_sim_start: 0.0,
+        }
+    }
+}
+
+impl Transport {
+    /// The real time since the last frame, from egui's input time `now`: by input time, not
+    /// unstable_dt, so a frame that egui lays out twice (two passes, two calls of `logic`)
+    /// does not advance the simulation twice.
+    pub fn frame_seconds(&mut self, now: f64) -> f64 {
+        let real_dt = self
+            .last_input_time
+            .map_or(0.0, |last| (now - last).clamp(0.0, LONGEST_FRAME_SECONDS));
+        self.last_input_time = Some(now);
+        real_dt
+    }
+
+    /// Whether the runs are being simulated to the end of the horizon.
+    pub fn running_to_end(&self) -> bool {
+        self.running_to_end
+    }
+
+    pub fn run_to_end(&mut self) {
+        self.running_to_end = true;
+    }
+
+    /// The runs went back to t = 0 or restarted: nothing is owed, no run to the end goes on.
+    pub fn restarted(&mut self) {
+        self.time_debt = 0.0;
+        self.running_to_end = false;
+    }
+
+    /// A fork or a restart: what real time owed is dropped.
+    pub fn forget_debt(&mut self) {
+        self.time_debt = 0.0;
+    }
+
+    pub fn faster(&mut self) {
+        self.speed = (self.speed * 2.0).min(*SPEEDS.end());
+    }
+
+    pub fn slower(&mut self) {
+        self.speed = (self.speed / 2.0).max(*SPEEDS.start());
+    }
+
+    /// Advances `session` for `real_dt` seconds of real time at the current speed within
+    /// `budget` seconds of wall time (or towards the horizon, when running to the end).
+    pub fn advance(&mut self, session: &mut Session, real_dt: f64, budget: f64) {
+        let dt = session.config().simulation.dt;
+        if self.running_to_end {
+            let remaining =
+                session.config().simulation.horizon_steps() as f64 - (session.time() / dt).round();
+            if remaining <= 0.0 || session.all_stopped() {
+                self.running_to_end = false;
+            } else {
+                session.step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
+            }
+            return;
+        }
+        if !self.playing || session.all_stopped() {
+            self.time_debt = 0.0;
+            return;
+        }
+        self.time_debt += real_dt * self.speed;
+        let steps = (self.time_debt / dt).floor();
+        if steps >= 1.0 {
+            let taken = session.step_for(steps as u64, budget);
+            // What the budget did not allow is dropped: the real-time factor falls instead.
+            self.time_debt = if (taken as f64) < steps {
+                0.0
+            } else {
+                self.time_debt - steps * dt
+            };
+        }
+    }
+
+    /// Measures the real-time factor over about a second of wall time.
+    pub fn observe(&mut self, sim_time: f64) {
+        let elapsed = self.window_started.elapsed().as_secs_f64();
+        if elapsed >= 1.0 || sim_time < self.window_sim_start {
+            self.real_time_factor = ((sim_time - self.window_sim_start) / elapsed).max(0.0);
+            self.window_started = Instant::now();
+            self.window_sim_start = sim_time;
+        }
+    }
+
+    /// Whether frames must keep coming (the runs advance).
+    pub fn busy(&self) -> bool {
+        self.playing || self.running_to_end
+    }
+}

@@ -1,0 +1,86 @@
+//! The command-line front end: one file per subcommand, each thin over the core and the tuner.
+//! Parse, call the library, print.
+
+mod common;
+mod compare;
+mod dynamics;
+mod figures;
+mod lesson;
+mod parameters;
+mod preset;
+mod report;
+mod schema;
+mod simulate;
+mod sweep;
+mod tune;
+mod validate;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "fuzzyarm",
+    version,
+    about = "Robust tracking control of multi-joint arms with an adaptive fuzzy disturbance observer",
+    long_about = "Without a subcommand the interactive app opens; with one, fuzzyarm is this batch CLI."
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+pub enum Command {
+    /// Run one controller and write its signals (CSV) and metrics (JSON).
+    Simulate(simulate::Args),
+    /// Run every controller on one scenario; print metrics and the paper's claims beside them.
+    Compare(compare::Args),
+    /// Print M(q), C(q, q') and G(q) of a preset's arm at one state.
+    Dynamics(dynamics::Args),
+    /// List or show the shipped presets.
+    Preset {
+        #[command(subcommand)]
+        action: preset::Action,
+    },
+    /// List, show or check lessons, or print their JSON Schema.
+    Lesson {
+        #[command(subcommand)]
+        action: lesson::Action,
+    },
+    /// Print the configuration's JSON Schema.
+    Schema,
+    /// Check a configuration file; prints every problem with its field path.
+    Validate(validate::Args),
+    /// Run one controller over a grid of parameter values, in parallel, into a CSV.
+    Sweep(sweep::Args),
+    /// Write the paper's figure set for a scenario as SVG and PNG: position and velocity error,
+    /// torque, the observers' estimate against the disturbance, the L2 bound.
+    Figures(figures::Args),
+    /// Write one self-contained HTML page for a handout: the figures, the metrics table and the
+    /// paper's claims with their verdicts.
+    Report(report::Args),
+    /// Minimise a metric of one controller's run over chosen parameters (Nelder-Mead), subject
+    /// to limits; writes the start and the best configuration with their metrics.
+    Tune(tune::Args),
+    /// The fields `tune` and `sweep` know a default range of, as a Markdown table.
+    Parameters,
+}
+
+/// Runs a CLI command.
+pub fn run(command: Command) -> Result<()> {
+    match command {
+        Command::Simulate(args) => simulate::run(&args),
+        Command::Compare(args) => compare::run(&args),
+        Command::Dynamics(args) => dynamics::run(&args),
+        Command::Preset { action } => preset::run(action),
+        Command::Lesson { action } => lesson::run(action),
+        Command::Schema => schema::run(),
+        Command::Validate(args) => validate::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
+        Command::Figures(args) => figures::run(&args),
+        Command::Report(args) => report::run(&args),
+        Command::Tune(args) => tune::run(&args),
+        Command::Parameters => parameters::run(),
+    }
+}

@@ -1,0 +1,252 @@
+//! `fuzzyarm sweep`: one controller over a grid of parameter values, in parallel, into a CSV,
+//! and the map of two grids as a PNG.
+
+use super::common::{Scenario, controller_kind, write_file};
+use crate::figures::{HeatCell, HeatMap, heat_map_png};
+use anyhow::{Result, anyhow, bail};
+use fuzzyarm::config::Config;
+use fuzzyarm::control::ControllerKind;
+use fuzzyarm::format::significant;
+use fuzzyarm::metrics::{self, METRICS, Metric, Shape};
+use fuzzyarm::sim::{self, RunOutput};
+use fuzzyarm_tune::Parameter;
+use fuzzyarm_tune::sweep::{self, Axis};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    scenario: Scenario,
+    #[arg(long)]
+    controller: String,
+    /// A field and its values, `control.c=10,20,40`, or a range and a cell count,
+    /// `control.c=5..200:20` (logarithmic where the field's default range is, see
+    /// `fuzzyarm parameters`); repeat for more axes.
+    #[arg(long = "grid", required = true)]
+    grids: Vec<String>,
+    #[arg(long)]
+    csv: PathBuf,
+    /// Also draw the map of two grids as a PNG.
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// The map's metric, a key of `simulate --json` (its worst joint's value).
+    #[arg(long, default_value = "max_abs_e_after_2s")]
+    metric: String,
+}
+
+/// Splits `a,b,[c,d]` on the commas outside brackets.
+fn split_values(text: &str) -> Vec<String> {
+    let mut values = Vec::new();
+    let (mut depth, mut current) = (0i32, String::new());
+    for ch in text.chars() {
+        match ch {
+            '[' | '{' => depth += 1,
+            ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                values.push(std::mem::take(&mut current));
+                continue;
+            }
+            _ => {}
+        }
+        current.push(ch);
+    }
+    values.push(current);
+    values
+        .into_iter()
+        .map(|v| v.trim().to_string())
+        .filter(|v| !v.is_empty())
+        .collect()
+}
+
+/// A grid's values: a list, or `low..high:cells` spread on the field's scale.
+fn grid_values(config: &Config, grid: &str) -> Result<(String, Vec<String>)> {
+    let (path, text) = grid.split_once('=').ok_or_else(|| {
+        anyhow!("--grid {grid}: expected field=v1,v2,... or field=low..high:cells")
+    })?;
+    let path = path.trim().to_string();
+    if let Some((range, cells)) = text.split_once(':').filter(|(r, _)| r.contains("..")) {
+        let cells: usize = cells
+            .trim()
+            .parse()
+            .map_err(|_| anyhow!("--grid {grid}: '{cells}' is not a cell count"))?;
+        let parameter =
+            Parameter::new(&path, Some(range)).map_err(|e| anyhow!("--grid {grid}: {e}"))?;
+        let axis = Axis::new(parameter, cells).map_err(|e| anyhow!("--grid {grid}: {e}"))?;
+        let dt = config.simulation.dt;
+        // Four significant digits: the labels are the values run, and stay short.
+        let values = (0..cells)
+            .map(|i| significant(axis.value(i, dt), 4))
+            .collect();
+        return Ok((path, values));
+    }
+    let values = split_values(text);
+    if values.is_empty() {
+        bail!("--grid {grid}: no values");
+    }
+    Ok((path, values))
+}
+
+/// A grid's runs: each point's labels (one per axis) and its run.
+type Runs = Vec<(Vec<String>, RunOutput)>;
+
+pub fn run(args: &Args) -> Result<()> {
+    let config = &args.scenario.load()?;
+    let kind = controller_kind(&args.controller)?;
+    let axes: Vec<(String, Vec<String>)> = args
+        .grids
+        .iter()
+        .map(|grid| grid_values(config, grid))
+        .collect::<Result<_>>()?;
+    let map = match &args.png {
+        Some(png) => {
+            let metric = metrics::metric(&args.metric).ok_or_else(|| {
+                anyhow!("--metric {}: use one of {}", args.metric, metrics::keys())
+            })?;
+            if axes.len() != 2 {
+                bail!("--png draws a map of two grids, {} given", axes.len());
+            }
+            Some((png, metric))
+        }
+        None => None,
+    };
+    let points = grid_points(config, &axes)?;
+    let style =
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")?;
+    let progress = ProgressBar::new(points.len() as u64).with_style(style);
+    let runs: Runs = points
+        .into_par_iter()
+        .map(|(labels, point)| {
+            let run = sim::run(&point, kind);
+            progress.inc(1);
+            run.map(|run| (labels, run))
+        })
+        .collect::<Result<_, _>>()?;
+    progress.finish_and_clear();
+    let diverged = runs
+        .iter()
+        .filter(|(_, run)| run.divergence.is_some())
+        .count();
+    write_file(&args.csv, |out| write_csv(out, config.dof(), &axes, &runs))?;
+    println!(
+        "{} runs of {} written to {} ({diverged} diverged)",
+        runs.len(),
+        kind.name(),
+        args.csv.display()
+    );
+    if let Some((png, metric)) = map {
+        sweep_png(config, kind, &axes, &runs, png, metric)?;
+        println!("the map of {} drawn in {}", metric.key, png.display());
+    }
+    Ok(())
+}
+
+/// Every point of the grid, first axis outermost, validated before anything runs.
+fn grid_points(
+    config: &Config,
+    axes: &[(String, Vec<String>)],
+) -> Result<Vec<(Vec<String>, Config)>> {
+    let mut points: Vec<(Vec<String>, Config)> = vec![(Vec::new(), config.clone())];
+    for (path, values) in axes {
+        let mut next = Vec::with_capacity(points.len() * values.len());
+        for (labels, base) in &points {
+            for value in values {
+                let changed = base
+                    .with_override(&format!("{path}={value}"))
+                    .map_err(|e| anyhow!("--grid {path}={value}: {e}"))?;
+                let mut labels = labels.clone();
+                labels.push(value.clone());
+                next.push((labels, changed));
+            }
+        }
+        points = next;
+    }
+    Ok(points)
+}
+
+/// One row per run: the axes' values, the divergence time, and every metric of [`METRICS`]
+/// (a column per joint, or one).
+fn write_csv(
+    out: &mut dyn Write,
+    joints: usize,
+    axes: &[(String, Vec<String>)],
+    runs: &Runs,
+) -> std::io::Result<()> {
+    let width = |shape| match shape {
+        Shape::PerJoint => joints,
+        Shape::Scalar => 1,
+    };
+    let mut header: Vec<String> = axes.iter().map(|(path, _)| path.clone()).collect();
+    header.push("diverged_at".into());
+    for metric in METRICS {
+        match metric.shape {
+            Shape::PerJoint => header.extend((1..=joints).map(|j| format!("{}_{j}", metric.key))),
+            Shape::Scalar => header.push(metric.key.to_string()),
+        }
+    }
+    writeln!(out, "{}", header.join(","))?;
+    for (labels, run) in runs {
+        let mut row: Vec<String> = labels
+            .iter()
+            .map(|l| format!("\"{}\"", l.replace('"', "'")))
+            .collect();
+        row.push(
+            run.divergence
+                .as_ref()
+                .map_or(String::new(), |d| d.time.to_string()),
+        );
+        for metric in METRICS {
+            match (metric.values)(&run.metrics) {
+                Some(values) => row.extend(values.iter().map(|v| v.to_string())),
+                None => row.extend(std::iter::repeat_n(String::new(), width(metric.shape))),
+            }
+        }
+        writeln!(out, "{}", row.join(","))?;
+    }
+    Ok(())
+}
+
+/// Draws a two-grid sweep's runs as a heat map (rows: the second grid).
+fn sweep_png(
+    config: &Config,
+    kind: ControllerKind,
+    axes: &[(String, Vec<String>)],
+    runs: &Runs,
+    png: &Path,
+    metric: &'static Metric,
+) -> Result<()> {
+    let (columns, rows) = (axes[0].1.len(), axes[1].1.len());
+    // The runs come first grid outermost; a map's cells go row by row of the second.
+    let mut cells = vec![(HeatCell::Missing, false); columns * rows];
+    for (index, (_, run)) in runs.iter().enumerate() {
+        let (column, row) = (index / rows, index % rows);
+        let cell = match (&run.divergence, metric.worst(&run.metrics)) {
+            (Some(_), _) => HeatCell::Diverged,
+            (None, Some(value)) => HeatCell::Value(value),
+            (None, None) => HeatCell::Missing,
+        };
+        cells[row * columns + column] = (cell, sweep::rejected(&run.stability));
+    }
+    let title = format!(
+        "{} of {} on {}, {} x {} runs",
+        metric.label,
+        kind.name(),
+        config.name,
+        columns,
+        rows
+    );
+    heat_map_png(
+        png,
+        &HeatMap {
+            title: &title,
+            x_label: &axes[0].0,
+            y_label: &axes[1].0,
+            x_ticks: &axes[0].1,
+            y_ticks: &axes[1].1,
+            cells: &cells,
+            colour_label: &metric.label_with_unit(),
+        },
+    )
+}
