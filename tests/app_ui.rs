@@ -1287,3 +1287,54 @@ fn a_lesson_step_offers_the_observer_window_without_covering_the_plots() {
     assert!(harness.state().views().observer.open);
     assert!(harness.query_by_label("Open Inside the observer").is_none());
 }
+
+#[test]
+fn the_metrics_table_has_a_column_for_every_metric_of_the_core_s_table() {
+    let mut harness = harness();
+    harness.state_mut().step_exact(2_000);
+    harness.run_steps(2);
+    for metric in fuzzyarm::metrics::METRICS {
+        harness.get_by_label(metric.column);
+    }
+}
+
+#[test]
+fn every_plot_of_the_table_is_drawn_in_the_whole_app_chosen_or_embedded_alone() {
+    use fuzzyarm::app::embed::Embed;
+    use fuzzyarm::plots::PLOTS;
+    let mut harness = harness();
+    harness.run_steps(2);
+    let drawn = |h: &Harness<'static, FuzzyArmApp>| -> Vec<String> {
+        h.state()
+            .rects()
+            .under("plot:")
+            .map(|(name, _)| name.to_string())
+            .collect()
+    };
+    let mut shown: Vec<String> = PLOTS
+        .iter()
+        .filter(|p| p.shown)
+        .map(|p| p.name.to_string())
+        .collect();
+    shown.sort();
+    assert_eq!(drawn(&harness), shown);
+    // The "plots" menu chooses what the column draws.
+    harness.state_mut().views_mut().plots.chosen = PLOTS.iter().map(|p| p.name).collect();
+    harness.run_steps(2);
+    assert_eq!(drawn(&harness).len(), PLOTS.len());
+    harness.get_by_label("plots").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::CheckBox, &PLOTS[0].caption())
+        .click();
+    harness.run_steps(2);
+    assert!(!drawn(&harness).contains(&PLOTS[0].name.to_string()));
+    for plot in PLOTS {
+        harness
+            .state_mut()
+            .set_embed(Some(Embed::parse(plot.name).unwrap()));
+        harness.run_steps(2);
+        assert_eq!(drawn(&harness), [plot.name], "#embed={}", plot.name);
+        harness.get_by_label_contains(&plot.caption());
+    }
+}

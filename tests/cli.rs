@@ -81,6 +81,50 @@ fn compare_prints_the_table_with_the_papers_claims_and_writes_json() {
 }
 
 #[test]
+fn every_metric_of_the_table_is_in_compare_and_its_json_for_the_laws_that_measure_it() {
+    use fuzzyarm::metrics::{METRICS, Shape};
+    let json = temp("every-metric.json");
+    let out = fuzzyarm(&[
+        "compare",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=0.3",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    for metric in METRICS {
+        assert!(
+            text.contains(&metric.row_label()),
+            "no row {}",
+            metric.row_label()
+        );
+        for run in document["runs"].as_array().unwrap() {
+            let kind =
+                fuzzyarm::ControllerKind::from_name(run["controller"].as_str().unwrap()).unwrap();
+            let value = &run["metrics"][metric.key];
+            let context = format!("{} of {kind}: {value}", metric.key);
+            if !(metric.measured_by)(kind) {
+                assert!(value.is_null(), "{context}");
+                continue;
+            }
+            match metric.shape {
+                Shape::PerJoint => {
+                    let values = value.as_array().expect(&context);
+                    assert_eq!(values.len(), 2, "{context}");
+                    assert!(values.iter().all(|v| v.as_f64().is_some()), "{context}");
+                }
+                Shape::Scalar => assert!(value.as_f64().is_some(), "{context}"),
+            }
+        }
+    }
+}
+
+#[test]
 fn simulate_writes_csv_and_json() {
     let (csv, json) = (temp("run.csv"), temp("run.json"));
     let out = fuzzyarm(&[
@@ -597,6 +641,19 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
         );
         assert!(svg.contains("L2 + conventional fuzzy"), "{name}: no legend");
     }
+    // And every plot of the table has its figure.
+    for plot in fuzzyarm::plots::PLOTS {
+        assert!(
+            dir.join(format!("{}.png", plot.figure)).exists(),
+            "{}",
+            plot.figure
+        );
+        assert!(
+            dir.join(format!("{}.svg", plot.figure)).exists(),
+            "{}",
+            plot.figure
+        );
+    }
     let svg = |name: &str| std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
     assert!(svg("position_error").contains("joint 2: e, rad"));
     assert!(svg("torque").contains("PD + gravity") && svg("torque").contains("tau, N m"));
@@ -618,9 +675,10 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
     assert!(text.starts_with("<!DOCTYPE html>") && text.trim_end().ends_with("</html>"));
     assert_eq!(
         text.matches("<svg").count(),
-        names.len(),
+        fuzzyarm::plots::PLOTS.len(),
         "every figure inline"
     );
+    assert!(names.len() <= fuzzyarm::plots::PLOTS.len());
     for needle in [
         "max |e| after 2 s (rad)",
         "sliding mode",

@@ -34,14 +34,16 @@ pub struct Layout {
 }
 
 impl Layout {
-    /// The whole app (with the lesson's step, if one is open), or an embedded page's views.
-    pub fn new(embed: Option<&Embed>, step: Option<&Step>) -> Self {
+    /// The whole app (with the lesson's step, if one is open, and the plots the user chose
+    /// by name), or an embedded page's views.
+    pub fn new(embed: Option<&Embed>, step: Option<&Step>, chosen: &[&'static str]) -> Self {
         let highlighted = step.map_or_else(Vec::new, |s| s.highlight.clone());
         let Some(embed) = embed else {
-            // The whole app: a step's `show` chooses the plots; the rest is always there.
+            // The whole app: a step's `show` chooses the plots, else the user; the rest is
+            // always there.
             let shown = step.map(|s| s.show.as_slice()).unwrap_or_default();
             let plots = if shown.is_empty() {
-                PLOTS.iter().collect()
+                PLOTS.iter().filter(|p| chosen.contains(&p.name)).collect()
             } else {
                 plots_of(shown)
             };
@@ -107,7 +109,12 @@ mod tests {
     use super::*;
 
     fn embed(views: &str) -> Layout {
-        Layout::new(Some(&Embed::parse(views).unwrap()), None)
+        Layout::new(Some(&Embed::parse(views).unwrap()), None, &[])
+    }
+
+    /// The plots the whole app shows from the start.
+    fn shown() -> Vec<&'static str> {
+        PLOTS.iter().filter(|p| p.shown).map(|p| p.name).collect()
     }
 
     fn names(layout: &Layout) -> Vec<&str> {
@@ -116,8 +123,15 @@ mod tests {
 
     #[test]
     fn an_embedded_page_places_its_views_and_the_whole_app_all_of_them() {
-        let whole = Layout::new(None, None);
-        assert_eq!(whole.plots.len(), PLOTS.len());
+        let whole = Layout::new(None, None, &shown());
+        assert_eq!(names(&whole), shown());
+        // The user's choice, in the column's order.
+        let chosen = Layout::new(None, None, &["torque", "error"]);
+        assert_eq!(names(&chosen), ["error", "torque"]);
+        // Every plot embeds alone.
+        for plot in PLOTS {
+            assert_eq!(names(&embed(plot.name)), [plot.name]);
+        }
         assert!(whole.whole_app && whole.arm && whole.lesson.is_none());
         assert_eq!(whole.metrics, Some(Place::Side));
 
@@ -140,7 +154,7 @@ mod tests {
     fn a_step_shows_its_plots_and_marks_its_views() {
         let lesson = crate::lesson::load("chattering").unwrap();
         let step = &lesson.steps[0];
-        let layout = Layout::new(None, Some(step));
+        let layout = Layout::new(None, Some(step), &shown());
         if !step.show.is_empty() {
             for plot in &layout.plots {
                 assert!(step.show.contains(&View::Plot(plot.name)), "{}", plot.name);

@@ -340,6 +340,7 @@ impl FuzzyArmApp {
         Layout::new(
             self.embed.as_ref(),
             self.lesson.as_ref().map(OpenLesson::current),
+            &self.views.plots.chosen,
         )
     }
 
@@ -945,6 +946,7 @@ impl FuzzyArmApp {
                 "title": crate::plots::plot(name).map(|plot| plot.title),
                 "rect": [rect.min.x, rect.min.y, rect.width(), rect.height()],
             })).collect::<Vec<_>>(),
+            "shown_plots": self.layout().plots.iter().map(|p| p.name).collect::<Vec<_>>(),
             "embed": self.embed.as_ref().map(ToString::to_string),
             "lesson": self.lesson.as_ref().map(|open| open.status(&self.session)),
             "export": self.export.status(),

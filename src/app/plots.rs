@@ -8,7 +8,7 @@ use super::decimate::{Columns, SIMPLIFY_TOLERANCE_PIXELS, Simplifier};
 use super::rects;
 use super::style::{GHOST_OPACITY, HIGHLIGHT, controller_color};
 use crate::linalg::MAX_JOINTS;
-use crate::plots::{Line, Plot, Role, Scale};
+use crate::plots::{Line, PLOTS, Plot, Role, Scale};
 use crate::session::{Run, Session};
 use crate::sim::{JointSignal, ScalarSignal, Signal};
 use eframe::egui;
@@ -51,9 +51,12 @@ pub struct PlotInputs<'a> {
     pub labelled: bool,
 }
 
-/// The plot column's own state: the time window, the joints drawn, each plot's scale.
+/// The plot column's own state: the time window, the plots and joints drawn, each plot's
+/// scale.
 pub struct PlotsView {
     pub window: PlotWindow,
+    /// The plots the whole app draws, by name (a lesson's step may choose others).
+    pub chosen: Vec<&'static str>,
     /// Which joints are drawn.
     pub joints: [bool; MAX_JOINTS],
     /// Each plot's vertical scale last frame, physical pixels per data unit, by name: the
@@ -65,6 +68,7 @@ impl Default for PlotsView {
     fn default() -> Self {
         Self {
             window: PlotWindow::Scrolling { seconds: 5.0 },
+            chosen: PLOTS.iter().filter(|p| p.shown).map(|p| p.name).collect(),
             joints: [true; MAX_JOINTS],
             y_pixels_per_unit: Vec::new(),
         }
@@ -149,6 +153,19 @@ impl PlotsView {
             self.window = PlotWindow::FullHistory;
         }
         ui.separator();
+        ui.menu_button("plots", |ui| {
+            for plot in PLOTS {
+                let mut shown = self.chosen.contains(&plot.name);
+                if ui.checkbox(&mut shown, plot.caption()).changed() {
+                    self.chosen.retain(|name| *name != plot.name);
+                    if shown {
+                        self.chosen.push(plot.name);
+                    }
+                }
+            }
+        })
+        .response
+        .on_hover_text("which plots the column draws (a lesson's step chooses its own)");
         for run in inputs.session.runs() {
             ui.colored_label(controller_color(run.kind), run.kind.name());
         }

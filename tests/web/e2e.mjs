@@ -265,7 +265,7 @@ async function sweepInThePage(browser) {
     if (!s.sweep.running || Date.now() > until) break;
   }
   const done = await status(page);
-  // The picture for README: the finished map with the readout of a cell under the pointer.
+  // The picture for docs/performance.md: the finished map with the readout of a cell under the pointer.
   const [mx, my, mw, mh] = done.rects["sweep.map"];
   await page.mouse.move(mx + mw * 0.7, my + mh * 0.35);
   await sleep(1500);
@@ -408,7 +408,8 @@ try {
     const shotPath = path.join(shots, `app-${width}x${height}.png`);
     const picture = pictureStats(await sized.screenshot({ path: shotPath }));
     check(picture.colours > 200, `${width}x${height} looks blank`);
-    check(s.plots?.length === 5, `${width}x${height}: ${s.plots?.length} plots published`);
+    check(s.plots?.length === s.shown_plots?.length && s.plots.length >= 5,
+          `${width}x${height}: ${s.plots?.length} plots published of ${JSON.stringify(s.shown_plots)}`);
     for (const plot of s.plots ?? []) {
       const [x, y, w, h] = plot.rect;
       const inside = x >= 0 && y >= 0 && x + w <= width + 0.5 && y + h <= height + 0.5 && w > 100 && h > 40;

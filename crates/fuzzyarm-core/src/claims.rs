@@ -467,20 +467,14 @@ fn held(condition: bool) -> Verdict {
 mod tests {
     use super::*;
 
+    /// Two joints' figures, zero but max|e| (and a unit peak torque and chattering).
     fn metrics(max_e: f64) -> Metrics {
-        Metrics {
-            max_abs_e: vec![max_e, max_e],
-            max_abs_de_after_settle: vec![0.0; 2],
-            rms_e: vec![0.0; 2],
-            max_abs_e_after_2s: vec![0.0; 2],
-            peak_abs_tau: vec![1.0; 2],
-            tau_pp_after_2s: vec![0.0; 2],
-            chattering_index: vec![1.0; 2],
-            rms_dhat_error_after_1s: None,
-            l2_bound: None,
-            simulated_seconds: 10.0,
-            sim_seconds_per_wall_second: 1.0,
-        }
+        let mut metrics =
+            crate::metrics::MetricsAccumulator::new(2, 1e-4, 0, 0.0, false, None).metrics(0.0);
+        metrics.max_abs_e = vec![max_e, max_e];
+        metrics.peak_abs_tau = vec![1.0; 2];
+        metrics.chattering_index = vec![1.0; 2];
+        metrics
     }
 
     fn control() -> ControlParameters {

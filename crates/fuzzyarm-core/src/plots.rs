@@ -91,6 +91,8 @@ pub struct Plot {
     pub lines: &'static [Line],
     /// The file name of its figure in `fuzzyarm figures`.
     pub figure: &'static str,
+    /// Drawn in the whole app from the start (the user may hide it, or show one that is not).
+    pub shown: bool,
 }
 
 impl Plot {
@@ -129,6 +131,7 @@ pub const PLOTS: &[Plot] = &[
         runs: Runs::All,
         lines: &[main(Series::Joint(JointSignal::Error))],
         figure: "position_error",
+        shown: true,
     },
     Plot {
         name: "velocity",
@@ -139,6 +142,7 @@ pub const PLOTS: &[Plot] = &[
         runs: Runs::All,
         lines: &[main(Series::Joint(JointSignal::VelocityError))],
         figure: "velocity_error",
+        shown: true,
     },
     Plot {
         name: "torque",
@@ -149,6 +153,7 @@ pub const PLOTS: &[Plot] = &[
         runs: Runs::All,
         lines: &[main(Series::Joint(JointSignal::Torque))],
         figure: "torque",
+        shown: true,
     },
     Plot {
         name: "disturbance",
@@ -170,6 +175,7 @@ pub const PLOTS: &[Plot] = &[
             },
         ],
         figure: "disturbance",
+        shown: true,
     },
     Plot {
         name: "bound",
@@ -192,6 +198,7 @@ pub const PLOTS: &[Plot] = &[
             },
         ],
         figure: "l2_bound",
+        shown: true,
     },
 ];
 

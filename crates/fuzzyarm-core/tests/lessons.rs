@@ -309,3 +309,22 @@ fn a_bad_lesson_is_rejected_with_every_problem_at_its_path() {
         Err(LessonError::Unknown { .. })
     ));
 }
+
+#[test]
+fn every_metric_of_the_table_reads_in_a_goal_for_the_laws_that_measure_it() {
+    let config = fuzzyarm_core::presets::load("paper-friction").unwrap();
+    for metric in fuzzyarm_core::metrics::METRICS {
+        for kind in fuzzyarm_core::ControllerKind::ALL {
+            let text = format!("{}.{} < 1", kind.name(), metric.key);
+            let parsed = Condition::parse(&text, &config);
+            if (metric.measured_by)(kind) {
+                assert!(parsed.is_ok(), "{text}: {parsed:?}");
+            } else {
+                assert!(
+                    parsed.unwrap_err().contains("does not measure"),
+                    "{text} is taken"
+                );
+            }
+        }
+    }
+}

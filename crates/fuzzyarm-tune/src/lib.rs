@@ -818,4 +818,20 @@ mod tests {
                 .log
         );
     }
+
+    #[test]
+    fn every_metric_is_a_limit_and_those_better_lower_a_cost() {
+        for metric in metrics::METRICS {
+            let limit: Limit = format!("{}<=1", metric.key).parse().unwrap();
+            assert_eq!(limit.metric, metric);
+            assert_eq!(
+                cost_metric(metric.key).is_ok(),
+                metric.better == Better::Lower,
+                "{}",
+                metric.key
+            );
+        }
+        let error = cost_metric("l2_margin").unwrap_err().to_string();
+        assert!(error.contains("better when higher"), "{error}");
+    }
 }
