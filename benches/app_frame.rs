@@ -5,7 +5,7 @@
 //! upper bound of what eframe's frame costs). After it, what the GPU is given: the last
 //! frame's shapes tessellated, with the triangles inside the plots counted apart, for the five
 //! controllers of the page at 1400x900 and 1920x1080. `cargo bench --bench app_frame`; figures
-//! in README.
+//! in docs/performance.md.
 
 #![allow(
     clippy::unwrap_used,

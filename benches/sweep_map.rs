@@ -2,7 +2,7 @@
 //! `paper-friction`, 400 runs of 10 s, through the app's own `SweepTask` (a rayon pool of all
 //! cores but one), timed from the start to the last cell, three times; prints each and the
 //! median. A whole map takes tens of seconds, so this is a plain timed run, not criterion's
-//! sampling. `cargo bench --bench sweep_map`; the figure is in README ("Sweep maps").
+//! sampling. `cargo bench --bench sweep_map`; the figure is in docs/performance.md ("The sweep map").
 
 #![allow(
     clippy::unwrap_used,

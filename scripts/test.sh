@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing (scripts/ensure-tools.sh), then runs every check CI runs: format,
-# clippy on native and wasm32, the core crate's tests (crates/fuzzyarm-core, no GUI crate in its
-# build), the app's and the CLI's tests (egui_kittest and a wgpu snapshot on lavapipe), the web
-# build and its test in headless Chromium,
-# a native window under Xvfb, the core's speed in wasm32 against native, and the paper
-# comparison. Usage: bash scripts/test.sh
+# clippy on native and wasm32, the architecture check (scripts/architecture.py), the core
+# crate's tests (crates/fuzzyarm-core, no GUI crate in its build), the app's, the CLI's and the
+# docs' tests (egui_kittest and wgpu snapshots on lavapipe), the web build and its test in
+# headless Chromium, a native window under Xvfb, the core's speed in wasm32 against native,
+# and the paper comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,6 +26,9 @@ cargo clippy --locked --workspace --all-targets --no-default-features -- -D warn
 step "clippy, wasm32 (the core, and the app)"
 cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm-core -- -D warnings
 cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm --lib --bins -- -D warnings
+
+step "architecture: no file imports another in a loop, no function in src/ over 100 lines"
+python3 scripts/architecture.py --check
 
 step "build, wasm32 core"
 cargo build --locked --target wasm32-unknown-unknown -p fuzzyarm-core

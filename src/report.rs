@@ -39,7 +39,7 @@ pub fn page(report: &Report<'_>) -> Result<String> {
         html(name),
     );
     page.push_str(&format!(
-        "<h1>fuzzyarm: {}</h1>\n<p>{}</p>\n<p>dt = {} s, {:?} control, period {} s, horizon {} s. Per-joint values as joint 1 / joint 2 / ... The model is the consistent one of the README (section Faithfulness), not the printed equations where they differ.</p>\n",
+        "<h1>fuzzyarm: {}</h1>\n<p>{}</p>\n<p>dt = {} s, {:?} control, period {} s, horizon {} s. Per-joint values as joint 1 / joint 2 / ... The model is the consistent one of docs/model.md, not the printed equations where they differ.</p>\n",
         html(name),
         html(&config.description),
         config.simulation.dt,

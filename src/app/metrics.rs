@@ -205,7 +205,7 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
     wrapped_label(
         ui,
         format!(
-            "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (README, Faithfulness): where a claim is not held, the paper's figure does not follow from it.",
+            "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (see 'Where this departs from the printed paper' in the left panel): where a claim is not held, the paper's figure does not follow from it.",
             paper[0].section,
             if unchanged {
                 ""

@@ -137,6 +137,6 @@ fn print_claims(config: &Config, results: &[claims::ClaimResult]) {
         .filter(|r| r.verdict == Verdict::Held)
         .count();
     println!(
-        "\n{held} of {claims} claims held under the consistent model (README, Faithfulness); the others differ from the paper as measured here."
+        "\n{held} of {claims} claims held under the consistent model (docs/model.md); the others differ from the paper as measured here."
     );
 }

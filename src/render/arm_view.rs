@@ -38,7 +38,7 @@ const QUAD_CORNERS: [[f32; 2]; 6] = [
 
 /// One vertex of a capsule's quad. The capsules go to the GPU as one plain triangle list, not
 /// as instances: SwiftShader (WebGL2 without a GPU) runs an instanced draw as one draw per
-/// instance, and the trails' thousand instances cost 28 ms a frame there (README, "The
+/// instance, and the trails' thousand instances cost 28 ms a frame there (docs/performance.md, "The
 /// browser's frame").
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]

@@ -3,7 +3,7 @@
 // (requestAnimationFrame) and the simulated time gained against the wall clock, and reads the
 // app's frame profile from the page status.
 // Usage as a module: measure(browser, url, { width, height, speed, warmupMs, windowMs });
-// standalone: node tests/web/realtime.mjs [dist-dir] prints the README's table.
+// standalone: node tests/web/realtime.mjs [dist-dir] prints the table of docs/performance.md.
 import { launchChromium, serveDist } from "./serve.mjs";
 import fs from "node:fs";
 import path from "node:path";

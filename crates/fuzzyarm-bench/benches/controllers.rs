@@ -1,6 +1,6 @@
 //! 10 s of `paper-friction` at dt = 1e-4 s (100 000 RK4 steps) for each controller, as the
 //! issue's targets are stated: proposed under 20 ms (500x real time), the 625-rule conventional
-//! observer under 65 ms (150x). `cargo bench -p fuzzyarm-bench`; medians in README.
+//! observer under 65 ms (150x). `cargo bench -p fuzzyarm-bench`; medians in docs/performance.md.
 
 #![allow(
     clippy::unwrap_used,

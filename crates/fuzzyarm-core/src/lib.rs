@@ -1,6 +1,6 @@
 //! fuzzyarm's simulation core: robust tracking control of multi-joint arms with an adaptive
 //! fuzzy disturbance observer, after N. Wang et al., JESTR 13(4), 2020, with the printed
-//! equations corrected as README's "Faithfulness" says.
+//! equations corrected as docs/model.md says.
 //!
 //! Data flows one way: [`config`] -> [`model`] and [`control`] -> [`sim`] -> [`metrics`] and
 //! [`claims`]; [`session`] drives the runs an app shows. The core knows nothing of a GUI or a

@@ -1,7 +1,7 @@
 //! The adaptive fuzzy disturbance observers (Eq. 8-11, 13).
 //!
 //! The estimate is `d_hat_i = w_i . phi(x)` and the adaptive law `w_i' = -beta s_i phi(x)` (Eq. 13;
-//! its sign cancels the cross term of `V = 1/2 s'Ms + 1/(2 beta) |W~|^2`; README, "Faithfulness").
+//! its sign cancels the cross term of `V = 1/2 s'Ms + 1/(2 beta) |W~|^2`; docs/model.md).
 //! - **Per joint** (the paper's proposal): joint `i` has its own fuzzy system on `x_i = (e_i, s_i)`,
 //!   `m x m` rules.
 //! - **Conventional**: one fuzzy system on all `2n` inputs, `m^(2n)` rules, one basis shared by

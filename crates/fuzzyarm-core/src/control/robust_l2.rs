@@ -4,7 +4,7 @@
 //!   tau  = M0 qd'' + C0 qd' + G0 + tau1                                   (Eq. 2)
 //!   tau1 = -c M0 e' - c C0 e - (1/(2 lambda^2) + 1/2) s + d_hat           (Eq. 12)
 //!
-//! with `s = e' + c e` (Eq. 6 as corrected in README, "Faithfulness") and `d_hat` from the observer (Eq. 11).
+//! with `s = e' + c e` (Eq. 6 as corrected in docs/model.md) and `d_hat` from the observer (Eq. 11).
 
 use super::gains::ControlParameters;
 use super::kind::ControllerKind;

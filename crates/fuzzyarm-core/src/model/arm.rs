@@ -1,4 +1,4 @@
-//! Planar serial arm of revolute joints built from physical link parameters (README, "Model").
+//! Planar serial arm of revolute joints built from physical link parameters (docs/model.md, "The model").
 //!
 //! Joint `j` rotates about the z axis, link `i` points along its x axis, gravity points along -y.
 //! With absolute link angles `theta_i = q_0 + ... + q_i`, the kinetic energy gives

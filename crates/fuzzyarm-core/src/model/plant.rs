@@ -1,4 +1,4 @@
-//! The true plant: what the controller's nominal model does not know (README, "Model").
+//! The true plant: what the controller's nominal model does not know (docs/model.md, "The model").
 //!
 //! Eq. 1 is `M(q) q'' + C(q, q') q' + G(q) + d = tau`. Relative to the nominal `M0, C0, G0` the
 //! controller uses, the total disturbance is

@@ -1,4 +1,4 @@
-//! Closed-form dynamics of the two-link arm (Eq. 17-20 of the paper, signs as in README, "Model"):
+//! Closed-form dynamics of the two-link arm (Eq. 17-20 of the paper, signs as in docs/model.md, "The model"):
 //!
 //!   M  = [[p1 + p2 + 2 p3 cos q2, p2 + p3 cos q2], [p2 + p3 cos q2, p2]]
 //!   C q' = p3 sin q2 [-(2 q1' q2' + q2'^2), q1'^2]
