@@ -88,8 +88,9 @@ fn every_metric_of_the_table_is_in_compare_and_its_json_for_the_laws_that_measur
         "compare",
         "--preset",
         "paper-friction",
+        // Past the observer's window of 1 s, so its error is measured.
         "--set",
-        "simulation.horizon=0.3",
+        "simulation.horizon=1.5",
         "--json",
         json.to_str().unwrap(),
     ]);
