@@ -28,6 +28,9 @@ pub struct Metrics {
     pub tau_pp_after_2s: Vec<f64>,
     /// Total variation of tau per second of simulated time, N m/s (large = chattering).
     pub chattering_index: Vec<f64>,
+    /// max |tau'| over the horizon: the largest change of tau from one step to the next, per
+    /// second, N m/s.
+    pub max_abs_tau_rate: Vec<f64>,
     /// RMS of d_hat - d after 1 s, N m; null for laws without an observer.
     pub rms_dhat_error_after_1s: Option<Vec<f64>>,
     /// The L2 bound of the law of Eq. 12 over the horizon; null for PD and SMC.
@@ -246,6 +249,18 @@ pub const METRICS: &[Metric] = &[
         better: Better::Lower,
         measured_by: every_law,
         values: |m| Some(&m.chattering_index),
+        cell: None,
+    },
+    Metric {
+        key: "max_abs_tau_rate",
+        label: "max |tau'|",
+        column: "max |tau'|",
+        unit: "N m/s",
+        about: "the torque's largest rate of change from one step to the next",
+        shape: Shape::PerJoint,
+        better: Better::Lower,
+        measured_by: every_law,
+        values: |m| Some(&m.max_abs_tau_rate),
         cell: None,
     },
     Metric {
@@ -537,6 +552,7 @@ pub struct MetricsAccumulator {
     tau_min_steady: JointVector,
     tau_max_steady: JointVector,
     total_variation: JointVector,
+    max_tau_rate: JointVector,
     previous_tau: Option<JointVector>,
     dhat_error2: JointVector,
     dhat_samples: u64,
@@ -570,6 +586,7 @@ impl MetricsAccumulator {
             tau_min_steady: [f64::INFINITY; crate::linalg::MAX_JOINTS],
             tau_max_steady: [f64::NEG_INFINITY; crate::linalg::MAX_JOINTS],
             total_variation: ZERO_VECTOR,
+            max_tau_rate: ZERO_VECTOR,
             previous_tau: None,
             dhat_error2: ZERO_VECTOR,
             dhat_samples: 0,
@@ -614,7 +631,9 @@ impl MetricsAccumulator {
                 self.tau_max_steady[j] = self.tau_max_steady[j].max(tau[j]);
             }
             if let Some(previous) = &self.previous_tau {
-                self.total_variation[j] += (tau[j] - previous[j]).abs();
+                let change = (tau[j] - previous[j]).abs();
+                self.total_variation[j] += change;
+                self.max_tau_rate[j] = self.max_tau_rate[j].max(change / self.dt);
             }
         }
         self.previous_tau = Some(*tau);
@@ -660,6 +679,7 @@ impl MetricsAccumulator {
                 .iter()
                 .map(|tv| if simulated > 0.0 { tv / simulated } else { 0.0 })
                 .collect(),
+            max_abs_tau_rate: per_joint(&self.max_tau_rate),
             rms_dhat_error_after_1s: (self.has_observer && self.dhat_samples > 0).then(|| {
                 self.dhat_error2[..n]
                     .iter()
