@@ -233,6 +233,16 @@ fn sampled_sliding_mode_chatters_and_the_proposed_law_does_not() {
     // ... while a smooth law's torque varies like the reference torque: |tau'| of order
     // 1e2 N m/s (plus the start-up transient), three orders of magnitude lower.
     assert!(max_over_joints(&proposed.chattering_index) < 1e3);
+    // One switch of sgn(s) from one sampled step to the next moves tau by 2K on top of the
+    // computed torque, which moves by |d tau_ff / dt| dt, of order 1e3 N m/s x 1e-4 s = 0.1 N m,
+    // 0.1% of 2K = 100 N m: the torque's largest rate is 2K / dt to within 1% on every joint.
+    let switching = 2.0 * config.control.smc.k / config.simulation.dt;
+    for (j, &rate) in smc.max_abs_tau_rate.iter().enumerate() {
+        assert!(
+            (rate / switching - 1.0).abs() < 0.01,
+            "SMC joint {j}: max |tau'| {rate:e} against 2K / dt = {switching:e}"
+        );
+    }
 }
 
 #[test]
