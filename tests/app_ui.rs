@@ -899,7 +899,8 @@ fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
 
     harness.state_mut().set_embed(None);
     harness.run_steps(2);
-    assert_eq!(titles(&harness).len(), fuzzyarm::plots::PLOTS.len());
+    let whole_app = fuzzyarm::plots::PLOTS.iter().filter(|p| p.shown).count();
+    assert_eq!(titles(&harness).len(), whole_app);
     harness.get_by_label("Pin");
 }
 
@@ -1146,7 +1147,8 @@ fn a_lesson_step_resets_goes_back_and_is_published_in_the_status() {
     harness.run_steps(2);
     assert!(harness.state().lesson().is_none());
     let drawn = harness.state().rects().under("plot:").count();
-    assert_eq!(drawn, fuzzyarm::plots::PLOTS.len());
+    let whole_app = fuzzyarm::plots::PLOTS.iter().filter(|p| p.shown).count();
+    assert_eq!(drawn, whole_app);
 }
 
 #[test]
