@@ -200,6 +200,17 @@ pub const PLOTS: &[Plot] = &[
         figure: "l2_bound",
         shown: true,
     },
+    Plot {
+        name: "sliding",
+        title: "sliding variable s = e' + c e",
+        unit: "rad/s",
+        symbol: "s",
+        scale: Scale::Linear,
+        runs: Runs::All,
+        lines: &[main(Series::Joint(JointSignal::Sliding))],
+        figure: "sliding_variable",
+        shown: false,
+    },
 ];
 
 /// The plot named `name`.
