@@ -446,11 +446,7 @@ pub fn figure_svg(figure: &Figure) -> Result<String> {
 /// joint for a plot of joint signals (the app overlays the joints in one plot), over the same
 /// signals, in the app's colours. A figure with nothing to show is left out.
 pub fn paper_figures(config: &Config, runs: &[RunOutput]) -> Vec<Figure> {
-    let scenario = if config.name.is_empty() {
-        "(unnamed)"
-    } else {
-        &config.name
-    };
+    let scenario = config.shown_name();
     PLOTS
         .iter()
         .filter_map(|plot| plot_figure(plot, config.dof(), scenario, runs))

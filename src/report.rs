@@ -29,11 +29,7 @@ fn html(text: &str) -> String {
 /// The whole page.
 pub fn page(report: &Report<'_>) -> Result<String> {
     let config = report.config;
-    let name = if config.name.is_empty() {
-        "(unnamed)"
-    } else {
-        &config.name
-    };
+    let name = config.shown_name();
     let mut page = format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>fuzzyarm report: {}</title>\n<style>\n{STYLE}\n</style>\n</head>\n<body>\n",
         html(name),

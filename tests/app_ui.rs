@@ -1327,7 +1327,7 @@ fn every_plot_of_the_table_is_drawn_in_the_whole_app_chosen_or_embedded_alone() 
     harness.get_by_label("plots").click();
     harness.run_steps(2);
     harness
-        .get_by_role_and_label(Role::CheckBox, &PLOTS[0].caption())
+        .get_by_role_and_label(Role::CheckBox, PLOTS[0].label)
         .click();
     harness.run_steps(2);
     assert!(!drawn(&harness).contains(&PLOTS[0].name.to_string()));

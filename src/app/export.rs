@@ -19,23 +19,21 @@ pub enum Target {
 }
 
 impl Target {
-    /// What the picture is called in its file name: a plot by its title (`torque tau`).
-    fn name(self) -> String {
-        match self {
-            Target::Window => "window".into(),
-            Target::Arm => "arm".into(),
-            Target::Plot(name) => crate::plots::plot(name)
-                .map_or(name, |plot| plot.title)
-                .replace('\'', "-dot"),
-        }
-    }
-
-    /// The menu's label.
+    /// The menu's label, and what the picture's file is called after.
     pub fn label(self) -> &'static str {
         match self {
             Target::Window => "whole window",
             Target::Arm => "arm view",
-            Target::Plot(name) => crate::plots::plot(name).map_or(name, |plot| plot.title),
+            Target::Plot(name) => crate::plots::plot(name).map_or(name, |plot| plot.label),
+        }
+    }
+
+    /// What the picture is called in its file name: `window`, `arm`, a plot by its label.
+    fn name(self) -> String {
+        match self {
+            Target::Window => "window".into(),
+            Target::Arm => "arm".into(),
+            Target::Plot(_) => self.label().replace('\'', "-dot"),
         }
     }
 }

@@ -129,9 +129,13 @@ impl<W: Work> Job<W> {
         }
     }
 
-    /// Stops after what is under way; what was reported stays with the caller.
+    /// Stops after what is under way; what was reported stays with the caller. In the
+    /// browser nothing runs meanwhile, so there is nothing to collect and no work is done.
     pub fn cancel(&mut self, apply: impl FnMut(W::Update)) {
+        #[cfg(not(target_arch = "wasm32"))]
         self.poll(0.0, apply);
+        #[cfg(target_arch = "wasm32")]
+        let _ = apply;
         if self.running() {
             #[cfg(not(target_arch = "wasm32"))]
             if let Engine::Thread { cancel, .. } = &self.engine {

@@ -25,6 +25,8 @@ pub struct Layout {
     pub arm: bool,
     /// The plots shown, in the column's order.
     pub plots: Vec<&'static Plot>,
+    /// A lesson's step chose the plots (the user's choice waits until it is closed).
+    pub plots_by_step: bool,
     pub lesson: Option<Place>,
     /// The observer's view as a panel (an embedded page; the whole app has a window).
     pub observer: Option<Place>,
@@ -52,6 +54,7 @@ impl Layout {
                 whole_app: true,
                 arm: true,
                 plots,
+                plots_by_step: !shown.is_empty(),
                 lesson: step.map(|_| Place::Side),
                 observer: None,
                 metrics: Some(Place::Side),
@@ -79,8 +82,15 @@ impl Layout {
                 Place::Centre
             }),
             plots,
+            plots_by_step: false,
             highlighted,
         }
+    }
+
+    /// Whether the plot column is drawn: always in the whole app (its choices and the
+    /// timeline stay when every plot is hidden), in an embedded page when it names a plot.
+    pub fn plot_column(&self) -> bool {
+        self.whole_app || !self.plots.is_empty()
     }
 
     pub fn highlights(&self, view: View) -> bool {

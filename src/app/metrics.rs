@@ -19,11 +19,7 @@ pub enum Change {
 
 /// The live run's worst value against the design's, `better` deciding which way is better.
 pub fn change(live: &[f64], design: &[f64], better: Better) -> Change {
-    let worst = |values: &[f64]| match better {
-        Better::Lower => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        Better::Higher => values.iter().copied().fold(f64::INFINITY, f64::min),
-    };
-    let (live, design) = (worst(live), worst(design));
+    let (live, design) = (better.worst(live), better.worst(design));
     if !(live.is_finite() && design.is_finite()) || (live - design).abs() <= 0.005 * design.abs() {
         Change::Even
     } else if (live < design) == (better == Better::Lower) {

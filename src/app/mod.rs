@@ -158,23 +158,24 @@ impl FuzzyArmApp {
         let fragment = Fragment::read();
         let stored = |key| cc.storage.and_then(|s| s.get_string(key));
         let (mut app, problem) = Self::restored(&fragment, stored(CONFIG_KEY));
-        // What the top bar says once the app is built: the last problem met on the way.
-        let mut notice = problem.map(Notice::Error);
+        // Reported once the app is built, in the order met: the last one shows.
+        let mut problems: Vec<AppError> = problem.into_iter().collect();
+        let mut left_out = None;
         // A shared link's designs, else the ones kept from the last session.
         if let Some(text) = fragment.designs.clone().or_else(|| stored(DESIGNS_KEY)) {
             let (designs, dropped) = Designs::from_storage(&text);
             app.designs = designs;
-            if !dropped.is_empty() && notice.is_none() {
-                notice = Some(Notice::Info(format!(
+            if !dropped.is_empty() {
+                left_out = Some(format!(
                     "pinned designs left out, their configuration no longer valid: {}",
                     dropped.join("; ")
-                )));
+                ));
             }
         }
         if let Some(text) = &fragment.embed {
             match Embed::parse(text) {
                 Ok(embed) => app.set_embed(Some(embed)),
-                Err(error) => notice = Some(Notice::Error(error.into())),
+                Err(error) => problems.push(error.into()),
             }
         }
         // `#lesson=NAME&step=K` opens the lesson at that step; a configuration in the same
@@ -190,13 +191,18 @@ impl FuzzyArmApp {
                         app.apply_config(config);
                     }
                 }
-                Err(error) => notice = Some(Notice::Error(error)),
+                Err(error) => problems.push(error),
             }
         }
-        if let Some(Notice::Error(error)) = &notice {
-            log::warn!("{error}");
+        // What the start-up said on its way (a restart to the link's configuration) is no
+        // news; the designs left out are, unless a problem comes before them.
+        app.notice = None;
+        if let Some(text) = left_out.filter(|_| problems.is_empty()) {
+            app.say(text);
         }
-        app.notice = notice;
+        for problem in problems {
+            app.report(problem);
+        }
         app.views.arm.gpu = cc.wgpu_render_state.is_some();
         // A renderer without a GPU (SwiftShader in a browser, llvmpipe or lavapipe) draws
         // without anti-aliasing unless the user turns it on.
@@ -761,7 +767,7 @@ impl FuzzyArmApp {
             }
             None => {}
         }
-        if layout.arm || !layout.plots.is_empty() {
+        if layout.arm || layout.plot_column() {
             let actions = egui::CentralPanel::default()
                 .frame(central)
                 .show(ui, |ui| self.central_ui(ui, layout))
@@ -835,10 +841,10 @@ impl FuzzyArmApp {
         let mut actions = Vec::new();
         ui.horizontal_top(|ui| {
             if layout.arm {
-                let side = if layout.plots.is_empty() {
-                    ui.available_width()
-                } else {
+                let side = if layout.plot_column() {
                     (ui.available_width() * 0.38).min(height).max(120.0)
+                } else {
+                    ui.available_width()
                 };
                 let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
                 let drawn = ui
@@ -849,7 +855,7 @@ impl FuzzyArmApp {
                     highlight(ui, drawn.rect);
                 }
             }
-            if layout.plots.is_empty() {
+            if !layout.plot_column() {
                 return;
             }
             let started = Instant::now();
@@ -865,6 +871,7 @@ impl FuzzyArmApp {
                 scrub: self.scrub,
                 smooth: self.smooth,
                 controls: layout.whole_app,
+                choose: !layout.plots_by_step,
                 labelled: self.export.labelling(),
             };
             let plots = &mut self.views.plots;
@@ -943,7 +950,7 @@ impl FuzzyArmApp {
             "rects": self.rects.to_json(),
             "plots": self.rects.under("plot:").map(|(name, rect)| serde_json::json!({
                 "name": name,
-                "title": crate::plots::plot(name).map(|plot| plot.title),
+                "title": crate::plots::plot(name).map(|plot| plot.label),
                 "rect": [rect.min.x, rect.min.y, rect.width(), rect.height()],
             })).collect::<Vec<_>>(),
             "shown_plots": self.layout().plots.iter().map(|p| p.name).collect::<Vec<_>>(),
@@ -967,6 +974,9 @@ impl FuzzyArmApp {
 
     /// At the end of a frame: a picture taken where its target was drawn this frame.
     fn export_end_of_frame(&mut self, ctx: &egui::Context) {
+        if !self.export.busy() {
+            return;
+        }
         let drawn = rects::current(ctx);
         let region = |target| match target {
             export::Target::Window => Some(ctx.content_rect()),

@@ -46,6 +46,8 @@ pub struct PlotInputs<'a> {
     /// The window and joint choices above and the timeline below (the whole app, not an
     /// embedded page).
     pub controls: bool,
+    /// The "plots" menu applies (a lesson's step chooses its own plots).
+    pub choose: bool,
     /// Axis labels with units and a legend by controller, for an exported picture (drawn only
     /// then: a legend costs a software renderer its pixels every frame).
     pub labelled: bool,
@@ -153,19 +155,29 @@ impl PlotsView {
             self.window = PlotWindow::FullHistory;
         }
         ui.separator();
-        ui.menu_button("plots", |ui| {
-            for plot in PLOTS {
-                let mut shown = self.chosen.contains(&plot.name);
-                if ui.checkbox(&mut shown, plot.caption()).changed() {
-                    self.chosen.retain(|name| *name != plot.name);
-                    if shown {
-                        self.chosen.push(plot.name);
+        let menu = ui.add_enabled_ui(inputs.choose, |ui| {
+            ui.menu_button("plots", |ui| {
+                for plot in PLOTS {
+                    let mut shown = self.chosen.contains(&plot.name);
+                    if ui
+                        .checkbox(&mut shown, plot.label)
+                        .on_hover_text(plot.caption())
+                        .changed()
+                    {
+                        self.chosen.retain(|name| *name != plot.name);
+                        if shown {
+                            self.chosen.push(plot.name);
+                        }
                     }
                 }
-            }
-        })
-        .response
-        .on_hover_text("which plots the column draws (a lesson's step chooses its own)");
+            })
+        });
+        let menu = menu.inner.response;
+        if inputs.choose {
+            menu.on_hover_text("which plots the column draws");
+        } else {
+            menu.on_disabled_hover_text("the lesson's step chooses the plots; close it to choose");
+        }
         for run in inputs.session.runs() {
             ui.colored_label(controller_color(run.kind), run.kind.name());
         }
@@ -363,14 +375,14 @@ impl Drawer<'_> {
             Scale::Linear => |v| v,
             Scale::Log => f64::log10,
         };
-        let joints: Vec<Option<usize>> = if line.series.per_joint() {
-            (0..self.joints)
-                .filter(|&j| self.shown_joints[j])
-                .map(Some)
-                .collect()
-        } else {
-            vec![None]
-        };
+        // Each shown joint, or once for a scalar.
+        let per_joint = line.series.per_joint();
+        let shown = self.shown_joints;
+        let joints = (0..self.joints)
+            .filter(move |&j| shown[j])
+            .map(Some)
+            .take(if per_joint { usize::MAX } else { 0 })
+            .chain((!per_joint).then_some(None));
         for joint in joints {
             let points = self.series(trace, line.series.signal(joint.unwrap_or(0)), map, y_scale);
             let name = line_name(trace, line.name, joint, self.inputs.labelled);

@@ -142,22 +142,12 @@ impl SweepTask {
 
     /// Collects finished cells; in the browser, works for about `budget` seconds first.
     pub fn poll(&mut self, budget: f64) {
-        let cells = &mut self.map.cells;
-        self.job.poll(budget, |(index, cell)| {
-            if let Some(slot) = cells.get_mut(index) {
-                *slot = Some(cell);
-            }
-        });
+        self.job.poll(budget, place_in(&mut self.map.cells));
     }
 
     /// Stops after the cells under way; the finished ones stay on the map.
     pub fn cancel(&mut self) {
-        let cells = &mut self.map.cells;
-        self.job.cancel(|(index, cell)| {
-            if let Some(slot) = cells.get_mut(index) {
-                *slot = Some(cell);
-            }
-        });
+        self.job.cancel(place_in(&mut self.map.cells));
     }
 
     /// How the map stands, in a word.
@@ -167,6 +157,15 @@ impl SweepTask {
             State::Cancelled => "cancelled",
             State::Stopped => "stopped",
             State::Finished => "done",
+        }
+    }
+}
+
+/// Puts each finished cell in its place.
+fn place_in(cells: &mut [Option<Cell>]) -> impl FnMut((usize, Cell)) + '_ {
+    |(index, cell)| {
+        if let Some(slot) = cells.get_mut(index) {
+            *slot = Some(cell);
         }
     }
 }

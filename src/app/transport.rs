@@ -54,11 +54,6 @@ impl Transport {
         real_dt
     }
 
-    /// Whether the runs are being simulated to the end of the horizon.
-    pub fn running_to_end(&self) -> bool {
-        self.running_to_end
-    }
-
     pub fn run_to_end(&mut self) {
         self.running_to_end = true;
     }

@@ -159,9 +159,7 @@ impl TuneTask {
     /// Collects the reports; in the browser, steps the search for about `budget` seconds (at
     /// least one iteration, a few runs).
     pub fn poll(&mut self, budget: f64) {
-        let mut updates = Vec::new();
-        self.job.poll(budget, |update| updates.push(update));
-        updates.into_iter().for_each(|update| self.take(update));
+        self.collect(|job, report| job.poll(budget, report));
         if self.state() == State::Stopped && self.error.is_none() {
             self.error = Some("the tuning stopped unexpectedly".into());
         }
@@ -169,8 +167,13 @@ impl TuneTask {
 
     /// Stops after the iteration under way; the best so far stays.
     pub fn cancel(&mut self) {
+        self.collect(|job, report| job.cancel(report));
+    }
+
+    /// Takes in what `with` has the job report.
+    fn collect(&mut self, with: impl FnOnce(&mut Job<TuneWork>, &mut dyn FnMut(TuneUpdate))) {
         let mut updates = Vec::new();
-        self.job.cancel(|update| updates.push(update));
+        with(&mut self.job, &mut |update| updates.push(update));
         updates.into_iter().for_each(|update| self.take(update));
     }
 }

@@ -67,14 +67,6 @@ pub fn write_file(
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
-pub fn scenario_name(config: &Config) -> &str {
-    if config.name.is_empty() {
-        "(unnamed)"
-    } else {
-        &config.name
-    }
-}
-
 /// Whether `config` is the shipped preset of the same name, unchanged.
 pub fn is_unchanged_preset(config: &Config) -> bool {
     presets::load(&config.name).is_ok_and(|preset| preset == *config)

@@ -2,8 +2,8 @@
 //! the paper's claims beside them.
 
 use super::common::{
-    Scenario, claims_for_runs, is_unchanged_preset, print_run_notes, run_all, run_json,
-    scenario_name, speed_text, write_file,
+    Scenario, claims_for_runs, is_unchanged_preset, print_run_notes, run_all, run_json, speed_text,
+    write_file,
 };
 use anyhow::Result;
 use fuzzyarm::claims::{self, Verdict};
@@ -26,7 +26,7 @@ pub fn run(args: &Args) -> Result<()> {
     let runs = run_all(&config)?;
     println!(
         "scenario: {}  ({})",
-        scenario_name(&config),
+        config.shown_name(),
         config.description
     );
     println!(
@@ -45,7 +45,7 @@ pub fn run(args: &Args) -> Result<()> {
     print_claims(&config, &results);
     if let Some(path) = &args.json {
         let document = json!({
-            "scenario": scenario_name(&config),
+            "scenario": config.shown_name(),
             "runs": runs.iter().map(run_json).collect::<Vec<_>>(),
             "claims": results,
         });

@@ -54,8 +54,8 @@ pub enum Command {
     Validate(validate::Args),
     /// Run one controller over a grid of parameter values, in parallel, into a CSV.
     Sweep(sweep::Args),
-    /// Write the paper's figure set for a scenario as SVG and PNG: position and velocity error,
-    /// torque, the observers' estimate against the disturbance, the L2 bound.
+    /// Write a scenario's figures as SVG and PNG, one per plot of the app: position and velocity
+    /// error, torque, the observers' estimate against the disturbance, the L2 bound, and more.
     Figures(figures::Args),
     /// Write one self-contained HTML page for a handout: the figures, the metrics table and the
     /// paper's claims with their verdicts.

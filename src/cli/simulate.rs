@@ -1,8 +1,6 @@
 //! `fuzzyarm simulate`: one controller's run, its signals as CSV and its metrics as JSON.
 
-use super::common::{
-    Scenario, controller_kind, print_run_notes, run_json, scenario_name, write_file,
-};
+use super::common::{Scenario, controller_kind, print_run_notes, run_json, write_file};
 use anyhow::{Result, bail};
 use fuzzyarm::metrics::METRICS;
 use fuzzyarm::sim;
@@ -36,7 +34,7 @@ pub fn run(args: &Args) -> Result<()> {
     println!(
         "{} on {}: {:.3} s simulated, {:.0}x real time; per joint, joint 1 first",
         kind.label(),
-        scenario_name(&config),
+        config.shown_name(),
         m.simulated_seconds,
         m.sim_seconds_per_wall_second
     );
@@ -47,7 +45,7 @@ pub fn run(args: &Args) -> Result<()> {
         write_file(path, |out| run.recorder.write_csv(out))?;
     }
     if let Some(path) = &args.json {
-        let document = json!({"scenario": scenario_name(&config), "runs": [run_json(&run)]});
+        let document = json!({"scenario": config.shown_name(), "runs": [run_json(&run)]});
         write_file(path, |out| writeln!(out, "{document:#}"))?;
     }
     if run.divergence.is_some() {

@@ -1,7 +1,7 @@
 //! `fuzzyarm tune`: minimise a metric of one controller's run over chosen parameters
 //! (Nelder-Mead), subject to limits; writes the start and the best with their metrics.
 
-use super::common::{Scenario, controller_kind, scenario_name, write_file};
+use super::common::{Scenario, controller_kind, write_file};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
 use fuzzyarm_tune::{Evaluation, Limit, Parameter, TuneSpec, Tuner, cost_metric};
@@ -128,7 +128,7 @@ fn print_result(
     println!(
         "{} on {}: {} = {:.4e} at the start{}, {:.4e} at the best ({:.2}x lower), {} runs in {seconds:.1} s",
         spec.controller.label(),
-        scenario_name(config),
+        config.shown_name(),
         spec.cost.key,
         start.cost,
         if start.feasible {

@@ -241,6 +241,15 @@ impl ConfigError {
 }
 
 impl Config {
+    /// The name to show: its own, or "(unnamed)".
+    pub fn shown_name(&self) -> &str {
+        if self.name.is_empty() {
+            "(unnamed)"
+        } else {
+            &self.name
+        }
+    }
+
     /// Parses and validates a JSON document. Unknown fields are errors.
     pub fn from_json(text: &str) -> Result<Config, ConfigError> {
         let deserializer = &mut serde_json::Deserializer::from_str(text);

@@ -28,8 +28,8 @@ pub struct Metrics {
     pub tau_pp_after_2s: Vec<f64>,
     /// Total variation of tau per second of simulated time, N m/s (large = chattering).
     pub chattering_index: Vec<f64>,
-    /// max |tau'| over the horizon: the largest change of tau from one step to the next, per
-    /// second, N m/s.
+    /// max |tau'| over the horizon: the largest change of tau from one integration step to the
+    /// next, divided by dt, N m/s (a torque held over a control period jumps in one step).
     pub max_abs_tau_rate: Vec<f64>,
     /// RMS of d_hat - d after 1 s, N m; null for laws without an observer.
     pub rms_dhat_error_after_1s: Option<Vec<f64>>,
@@ -47,6 +47,17 @@ pub struct Metrics {
 pub enum Better {
     Lower,
     Higher,
+}
+
+impl Better {
+    /// The worst of several values (one per joint): the largest where lower is better, the
+    /// smallest where higher is.
+    pub fn worst(self, values: &[f64]) -> f64 {
+        match self {
+            Better::Lower => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            Better::Higher => values.iter().copied().fold(f64::INFINITY, f64::min),
+        }
+    }
 }
 
 /// One value per joint, or one for the whole run.
@@ -85,11 +96,7 @@ impl Metric {
     /// The value that decides a comparison on every joint: the largest where lower is better,
     /// else the smallest. None where the law does not measure it.
     pub fn worst(&self, metrics: &Metrics) -> Option<f64> {
-        let values = (self.values)(metrics)?;
-        Some(match self.better {
-            Better::Lower => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            Better::Higher => values.iter().copied().fold(f64::INFINITY, f64::min),
-        })
+        Some(self.better.worst((self.values)(metrics)?))
     }
 
     /// `label (unit)` (or the label alone for a ratio): a table row's label.
@@ -256,7 +263,7 @@ pub const METRICS: &[Metric] = &[
         label: "max |tau'|",
         column: "max |tau'|",
         unit: "N m/s",
-        about: "the torque's largest rate of change from one step to the next",
+        about: "the torque's largest change from one integration step to the next, per second",
         shape: Shape::PerJoint,
         better: Better::Lower,
         measured_by: every_law,
@@ -379,12 +386,8 @@ impl Comparison {
     /// for all: the largest against an upper bound, the smallest against a lower one.
     pub fn deciding(self, values: &[f64]) -> f64 {
         match self {
-            Comparison::AtMost | Comparison::Below => {
-                values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-            }
-            Comparison::AtLeast | Comparison::Above => {
-                values.iter().copied().fold(f64::INFINITY, f64::min)
-            }
+            Comparison::AtMost | Comparison::Below => Better::Lower.worst(values),
+            Comparison::AtLeast | Comparison::Above => Better::Higher.worst(values),
         }
     }
 }

@@ -78,9 +78,11 @@ impl Runs {
 /// A plot of recorded signals over time.
 #[derive(Debug, PartialEq, Eq)]
 pub struct Plot {
-    /// Its view's name: `#embed=error`, a lesson's `show`, a picture's file name.
+    /// Its view's name: `#embed=error`, a lesson's `show`.
     pub name: &'static str,
-    /// What it shows; a caption reads `title (unit)`.
+    /// A short name: menus, a picture's file name, the page status.
+    pub label: &'static str,
+    /// What it shows; a caption, and a figure's title, reads `title (unit)`.
     pub title: &'static str,
     pub unit: &'static str,
     /// The values axis's symbol: its label reads `symbol (unit)`.
@@ -124,6 +126,7 @@ const fn main(series: Series) -> Line {
 pub const PLOTS: &[Plot] = &[
     Plot {
         name: "error",
+        label: "position error e",
         title: "position error e",
         unit: "rad",
         symbol: "e",
@@ -135,6 +138,7 @@ pub const PLOTS: &[Plot] = &[
     },
     Plot {
         name: "velocity",
+        label: "velocity error e'",
         title: "velocity error e'",
         unit: "rad/s",
         symbol: "e'",
@@ -146,6 +150,7 @@ pub const PLOTS: &[Plot] = &[
     },
     Plot {
         name: "torque",
+        label: "torque tau",
         title: "torque tau",
         unit: "N m",
         symbol: "tau",
@@ -157,7 +162,8 @@ pub const PLOTS: &[Plot] = &[
     },
     Plot {
         name: "disturbance",
-        title: "disturbance: estimate d_hat, true d faint",
+        label: "disturbance",
+        title: "disturbance: estimate d_hat against true d",
         unit: "N m",
         symbol: "d_hat, d",
         scale: Scale::Linear,
@@ -179,6 +185,7 @@ pub const PLOTS: &[Plot] = &[
     },
     Plot {
         name: "bound",
+        label: "L2 bound",
         title: "L2 bound of Eq. 12: J_s(t) = int |s|^2 dt, solid, <= B(t) = lambda^2 int |d|^2 \
                 dt + s(0)'M0 s(0), dashed; log scale",
         unit: "rad^2/s",
@@ -202,6 +209,7 @@ pub const PLOTS: &[Plot] = &[
     },
     Plot {
         name: "sliding",
+        label: "sliding variable s",
         title: "sliding variable s = e' + c e",
         unit: "rad/s",
         symbol: "s",
@@ -227,6 +235,7 @@ mod tests {
         for (i, a) in PLOTS.iter().enumerate() {
             for b in &PLOTS[i + 1..] {
                 assert_ne!(a.name, b.name);
+                assert_ne!(a.label, b.label);
                 assert_ne!(a.figure, b.figure);
             }
             assert!(!a.lines.is_empty(), "{} draws nothing", a.name);

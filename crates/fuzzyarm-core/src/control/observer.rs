@@ -161,6 +161,19 @@ pub fn weight_rate(beta: f64, s_i: f64, phi: f64) -> f64 {
     -beta * s_i * phi
 }
 
+/// The weights' share of the Lyapunov function V = 1/2 s'M0 s + |W|^2 / (2 beta), the ideal
+/// weights taken as 0, for weights of norm `norm` at adaptation gain `beta`: zero for zero
+/// weights, infinite for nonzero weights that beta = 0 froze.
+pub fn weight_energy(norm: f64, beta: f64) -> f64 {
+    if norm == 0.0 {
+        0.0
+    } else if beta > 0.0 {
+        norm * norm / (2.0 * beta)
+    } else {
+        f64::INFINITY
+    }
+}
+
 /// One fused pass's update of a joint's weights, each integrating [`weight_rate`].
 #[derive(Clone, Copy)]
 enum Pass {
@@ -441,18 +454,10 @@ impl FuzzyObserver {
         self.weights.iter().map(|w| w * w).sum::<f64>().sqrt()
     }
 
-    /// The weights' share of the Lyapunov function V = 1/2 s'M0 s + |W|^2 / (2 beta), with the
-    /// ideal weights taken as 0, at adaptation gain `beta`: zero for zero weights, infinite for
-    /// nonzero weights that beta = 0 froze.
+    /// The weights' share of the Lyapunov function at adaptation gain `beta`
+    /// ([`weight_energy`]).
     pub fn weight_energy(&self, beta: f64) -> f64 {
-        let norm = self.weight_norm();
-        if norm == 0.0 {
-            0.0
-        } else if beta > 0.0 {
-            norm * norm / (2.0 * beta)
-        } else {
-            f64::INFINITY
-        }
+        weight_energy(self.weight_norm(), beta)
     }
 
     pub fn joints(&self) -> usize {

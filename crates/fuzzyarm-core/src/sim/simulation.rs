@@ -8,7 +8,7 @@
 use crate::config::{Config, Evaluation};
 use crate::control::{
     self, ControlInput, ControlOutput, Controller, ControllerKind, TrackingErrors, WeightUpdate,
-    observer::BasisEvaluation,
+    observer::{BasisEvaluation, weight_energy},
 };
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR, quadratic_form};
 use crate::metrics::{L2Account, Metrics, MetricsAccumulator};
@@ -585,7 +585,7 @@ impl Simulation {
         let weight_term = self
             .controller
             .observer()
-            .map_or(0.0, |observer| observer.weight_energy(observer.beta()));
+            .map_or(0.0, |observer| weight_energy(weight_norm, observer.beta()));
         // Exhaustive matches: a new signal does not compile until it is recorded here.
         let mut sample = Sample::at(t);
         for signal in JointSignal::ALL {
