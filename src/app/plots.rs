@@ -139,6 +139,9 @@ impl PlotsView {
 
     /// The scrolling window or the full history, the runs' colours, the joints, smooth drawing.
     fn choices_ui(&mut self, ui: &mut egui::Ui, inputs: &PlotInputs<'_>) -> Option<Action> {
+        // First in the row: at its end a narrow column squeezed the button into two lines.
+        self.plots_menu_ui(ui, inputs.choose);
+        ui.separator();
         let scrolling = matches!(self.window, PlotWindow::Scrolling { .. });
         if ui.selectable_label(scrolling, "scrolling").clicked() && !scrolling {
             self.window = PlotWindow::Scrolling { seconds: 5.0 };
@@ -155,29 +158,6 @@ impl PlotsView {
             self.window = PlotWindow::FullHistory;
         }
         ui.separator();
-        let menu = ui.add_enabled_ui(inputs.choose, |ui| {
-            ui.menu_button("plots", |ui| {
-                for plot in PLOTS {
-                    let mut shown = self.chosen.contains(&plot.name);
-                    if ui
-                        .checkbox(&mut shown, plot.label)
-                        .on_hover_text(plot.caption())
-                        .changed()
-                    {
-                        self.chosen.retain(|name| *name != plot.name);
-                        if shown {
-                            self.chosen.push(plot.name);
-                        }
-                    }
-                }
-            })
-        });
-        let menu = menu.inner.response;
-        if inputs.choose {
-            menu.on_hover_text("which plots the column draws");
-        } else {
-            menu.on_disabled_hover_text("the lesson's step chooses the plots; close it to choose");
-        }
         for run in inputs.session.runs() {
             ui.colored_label(controller_color(run.kind), run.kind.name());
         }
@@ -197,6 +177,34 @@ impl PlotsView {
              they take most of each frame, and turning them off about triples the frame rate",
         );
         (smooth != inputs.smooth).then_some(Action::SetSmooth(smooth))
+    }
+
+    /// The "plots" menu: which plots the whole app draws (disabled while a lesson's step
+    /// chooses them).
+    fn plots_menu_ui(&mut self, ui: &mut egui::Ui, choose: bool) {
+        let menu = ui.add_enabled_ui(choose, |ui| {
+            ui.menu_button("plots", |ui| {
+                for plot in PLOTS {
+                    let mut shown = self.chosen.contains(&plot.name);
+                    if ui
+                        .checkbox(&mut shown, plot.label)
+                        .on_hover_text(plot.caption())
+                        .changed()
+                    {
+                        self.chosen.retain(|name| *name != plot.name);
+                        if shown {
+                            self.chosen.push(plot.name);
+                        }
+                    }
+                }
+            })
+        });
+        let menu = menu.inner.response;
+        if choose {
+            menu.on_hover_text("which plots the column draws");
+        } else {
+            menu.on_disabled_hover_text("the lesson's step chooses the plots; close it to choose");
+        }
     }
 
     /// Every plot of `inputs.plots`; returns the time a drag on one scrubbed to.
