@@ -4,7 +4,7 @@
 //! strongest rules. The conventional observer's m^(2n) weights per joint are too many for a
 //! grid: their distribution instead. Below, V(t) and 1/2 s' M s.
 
-use super::style::window_frame;
+use super::style;
 use crate::control::ControllerKind;
 use crate::control::observer::{FuzzyObserver, ObserverInputs, Structure};
 use crate::format::short_number;
@@ -45,13 +45,13 @@ impl ObserverView {
         scrub: Option<f64>,
     ) {
         let mut open = self.open;
-        egui::Window::new("Inside the observer")
-            .frame(window_frame(ctx, smooth))
-            .open(&mut open)
-            .default_pos([380.0, 70.0])
-            .default_width(620.0)
-            .resizable(false)
-            .show(ctx, |ui| self.show(ui, session, scrub));
+        style::window(
+            ctx,
+            "Inside the observer",
+            (smooth, &mut open),
+            (620.0, [380.0, 70.0]),
+            |ui| self.show(ui, session, scrub),
+        );
         self.open = open;
     }
 

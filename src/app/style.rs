@@ -30,6 +30,25 @@ pub fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
     }
 }
 
+/// A window of the whole app (the sweep map, the auto-tune, the observer), open while `open`,
+/// its frame without a shadow unless `smooth`; the contents' result while it is shown.
+pub fn window<R>(
+    ctx: &egui::Context,
+    title: &str,
+    (smooth, open): (bool, &mut bool),
+    (width, position): (f32, [f32; 2]),
+    contents: impl FnOnce(&mut egui::Ui) -> R,
+) -> Option<R> {
+    egui::Window::new(title)
+        .frame(window_frame(ctx, smooth))
+        .open(open)
+        .default_width(width)
+        .default_pos(position)
+        .resizable(false)
+        .show(ctx, contents)
+        .and_then(|shown| shown.inner)
+}
+
 /// A panel's frame, unfilled without smooth drawing: the clear colour is the same, and a filled
 /// panel is a textured fill of its whole area, which a software renderer pays for per pixel.
 pub fn panel_frame(frame: egui::Frame, smooth: bool) -> egui::Frame {

@@ -7,7 +7,7 @@
 use super::action::Action;
 use super::job::{Job, State, Work};
 use super::rects;
-use super::style::window_frame;
+use super::style;
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::{short_number, significant};
@@ -250,16 +250,15 @@ impl SweepView {
     /// The window over `ctx`, on the live configuration.
     pub fn window(&mut self, ctx: &egui::Context, smooth: bool, config: &Config) -> Vec<Action> {
         let mut open = self.open;
-        let mut actions = Vec::new();
-        egui::Window::new("Sweep map")
-            .frame(window_frame(ctx, smooth))
-            .open(&mut open)
-            .default_width(460.0)
-            .default_pos([340.0, 90.0])
-            .resizable(false)
-            .show(ctx, |ui| actions = self.show(ui, config));
+        let shown = style::window(
+            ctx,
+            "Sweep map",
+            (smooth, &mut open),
+            (460.0, [340.0, 90.0]),
+            |ui| self.show(ui, config),
+        );
         self.open = open;
-        actions
+        shown.unwrap_or_default()
     }
 
     fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {

@@ -7,7 +7,7 @@
 use super::action::Action;
 use super::job::{Job, State, Work};
 use super::rects;
-use super::style::window_frame;
+use super::style;
 use super::sweep::{default_parameter, parameter_label};
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -261,16 +261,15 @@ impl TuneView {
     /// The window over `ctx`, tuning from the live configuration.
     pub fn window(&mut self, ctx: &egui::Context, smooth: bool, config: &Config) -> Vec<Action> {
         let mut open = self.open;
-        let mut actions = Vec::new();
-        egui::Window::new("Auto-tune")
-            .frame(window_frame(ctx, smooth))
-            .open(&mut open)
-            .default_width(440.0)
-            .default_pos([360.0, 110.0])
-            .resizable(false)
-            .show(ctx, |ui| actions = self.show(ui, config));
+        let shown = style::window(
+            ctx,
+            "Auto-tune",
+            (smooth, &mut open),
+            (440.0, [360.0, 110.0]),
+            |ui| self.show(ui, config),
+        );
         self.open = open;
-        actions
+        shown.unwrap_or_default()
     }
 
     fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
