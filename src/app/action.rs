@@ -45,21 +45,8 @@ pub enum Action {
     ExportConfig,
     ExportCsv,
 
-    // Pinned designs.
-    Pin,
-    /// Pin the tuner's start and its result, and run the result live, compared with the start.
-    PinTuned {
-        start: Box<Config>,
-        best: Box<Config>,
-        note: String,
-    },
-    RemoveDesign(usize),
-    RenameDesign(usize, String),
-    ShowDesign(usize, bool),
-    /// The design the metrics table compares with (None: none).
-    Compare(Option<usize>),
-    ExportDesign(usize),
-    CopyLinkWithDesigns,
+    /// Something of the pinned designs.
+    Design(DesignAction),
 
     // Time.
     /// Scrub to a time of the kept history (pauses), or back to the live time (None).
@@ -84,4 +71,24 @@ pub enum Action {
     Dismiss,
     /// Reports what a view met that failed.
     Fail(AppError),
+}
+
+/// What the designs panel and the auto-tune ask of the pinned designs.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DesignAction {
+    /// Pin the live configuration.
+    Pin,
+    /// Pin the tuner's start and its result, and run the result live, compared with the start.
+    PinTuned {
+        start: Box<Config>,
+        best: Box<Config>,
+        note: String,
+    },
+    Remove(usize),
+    Rename(usize, String),
+    Show(usize, bool),
+    /// The design the metrics table compares with (None: none).
+    Compare(Option<usize>),
+    Export(usize),
+    CopyLink,
 }

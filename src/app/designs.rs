@@ -3,7 +3,7 @@
 //! copies the configuration, not the live history: a design is what its configuration does
 //! from t = 0, whatever was changed live before the pin.
 
-use super::action::Action;
+use super::action::{Action, DesignAction};
 use crate::config::Config;
 use crate::session::Session;
 use crate::sim::BuildError;
@@ -177,7 +177,7 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
             )
             .clicked()
         {
-            actions.push(Action::Pin);
+            actions.push(Action::Design(DesignAction::Pin));
         }
         if designs.is_empty() {
             ui.weak("no design pinned");
@@ -189,7 +189,7 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
             )
             .clicked()
         {
-            actions.push(Action::CopyLinkWithDesigns);
+            actions.push(Action::Design(DesignAction::CopyLink));
         }
     });
     for (index, design) in designs.iter().enumerate() {
@@ -200,7 +200,7 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
                 .on_hover_text("draw its traces and arms as ghosts")
                 .changed()
             {
-                actions.push(Action::ShowDesign(index, visible));
+                actions.push(Action::Design(DesignAction::Show(index, visible)));
             }
             // The number names the text box for screen readers (and the tests).
             let number = ui.weak(format!("#{}", index + 1));
@@ -211,24 +211,26 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
                 .labelled_by(number.id)
                 .changed()
             {
-                actions.push(Action::RenameDesign(index, name));
+                actions.push(Action::Design(DesignAction::Rename(index, name)));
             }
             if ui
                 .selectable_label(design.compared, "compare")
                 .on_hover_text("the metrics table shows this design beside the live runs")
                 .clicked()
             {
-                actions.push(Action::Compare((!design.compared).then_some(index)));
+                actions.push(Action::Design(DesignAction::Compare(
+                    (!design.compared).then_some(index),
+                )));
             }
             if ui
                 .small_button("JSON")
                 .on_hover_text("export its configuration")
                 .clicked()
             {
-                actions.push(Action::ExportDesign(index));
+                actions.push(Action::Design(DesignAction::Export(index)));
             }
             if ui.small_button("remove").clicked() {
-                actions.push(Action::RemoveDesign(index));
+                actions.push(Action::Design(DesignAction::Remove(index)));
             }
         });
     }

@@ -30,7 +30,7 @@ mod top_bar;
 pub mod transport;
 pub mod tune;
 
-pub use action::{Action, Window};
+pub use action::{Action, DesignAction, Window};
 pub use error::{AppError, Notice};
 
 use crate::config::Config;
@@ -401,14 +401,7 @@ impl FuzzyArmApp {
                 "text/csv",
                 self.session.signals_csv(),
             )?,
-            action @ (Action::Pin
-            | Action::PinTuned { .. }
-            | Action::RemoveDesign(_)
-            | Action::RenameDesign(..)
-            | Action::ShowDesign(..)
-            | Action::Compare(_)
-            | Action::ExportDesign(_)
-            | Action::CopyLinkWithDesigns) => self.apply_to_designs(ctx, action)?,
+            Action::Design(action) => self.apply_to_designs(ctx, action)?,
             Action::Scrub(t) => {
                 if t.is_some() && t != self.scrub {
                     self.transport.playing = false;
@@ -436,11 +429,15 @@ impl FuzzyArmApp {
     }
 
     /// The pinned designs' actions.
-    fn apply_to_designs(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
+    fn apply_to_designs(
+        &mut self,
+        ctx: &egui::Context,
+        action: DesignAction,
+    ) -> Result<(), AppError> {
         let designs = &mut self.designs;
         match action {
-            Action::Pin => designs.pin(designs.next_name(), self.session.config().clone())?,
-            Action::PinTuned { start, best, note } => {
+            DesignAction::Pin => designs.pin(designs.next_name(), self.session.config().clone())?,
+            DesignAction::PinTuned { start, best, note } => {
                 let taken = |k: &usize| designs.list.iter().any(|d| d.name == format!("tuned {k}"));
                 let number = (1..).find(|k| !taken(k)).unwrap_or(1);
                 designs.pin(format!("before tune {number}"), *start)?;
@@ -450,19 +447,19 @@ impl FuzzyArmApp {
                 self.configure(*best)?;
                 self.say(note);
             }
-            Action::RemoveDesign(index) => designs.remove(index),
-            Action::RenameDesign(index, name) => {
+            DesignAction::Remove(index) => designs.remove(index),
+            DesignAction::Rename(index, name) => {
                 if let Some(design) = designs.list.get_mut(index) {
                     design.name = name;
                 }
             }
-            Action::ShowDesign(index, visible) => {
+            DesignAction::Show(index, visible) => {
                 if let Some(design) = designs.list.get_mut(index) {
                     design.visible = visible;
                 }
             }
-            Action::Compare(index) => designs.compare = index,
-            Action::ExportDesign(index) => {
+            DesignAction::Compare(index) => designs.compare = index,
+            DesignAction::Export(index) => {
                 if let Some(design) = designs.list.get(index) {
                     files::save_text(
                         &format!("{}.json", files::file_stem(&design.name)),
@@ -471,14 +468,13 @@ impl FuzzyArmApp {
                     )?;
                 }
             }
-            Action::CopyLinkWithDesigns => {
+            DesignAction::CopyLink => {
                 ctx.copy_text(page::link_with_designs(
                     self.session.config(),
                     &designs.to_storage(),
                 ));
                 self.say("copied a link with the configuration and the pinned designs");
             }
-            _ => {}
         }
         Ok(())
     }

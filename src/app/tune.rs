@@ -4,7 +4,7 @@
 //! cancel. The result is applied to the live runs and pinned against the design it started
 //! from.
 
-use super::action::Action;
+use super::action::{Action, DesignAction};
 use super::job::{Job, State, Work};
 use super::rects;
 use super::style;
@@ -487,12 +487,12 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
     if !clicked {
         return Vec::new();
     }
-    vec![Action::PinTuned {
+    vec![Action::Design(DesignAction::PinTuned {
         start: Box::new(task.base.clone()),
         best: Box::new(best.config.clone()),
         note: format!(
             "applied the tuned setting ({:.2}x lower {cost}), compared with the start",
             start.cost / best.cost
         ),
-    }]
+    })]
 }
