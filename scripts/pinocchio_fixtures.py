@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Writes tests/fixtures/pinocchio_<preset>.json: M, C, C q' + G, G, RNEA and ABA computed by
-Pinocchio on the arm of a shipped preset, at seeded random states.
+Pinocchio on the arm of a shipped preset, at seeded random states; and
+tests/fixtures/pinocchio_urdf_<robot>.json, the same on the shipped URDF robots
+(assets/robots/), the Panda with its fingers locked.
 
     pip install pin numpy
     python3 scripts/pinocchio_fixtures.py
@@ -65,7 +67,7 @@ def main():
                 "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
                 "aba": pin.aba(model, data, q, dq, tau).tolist(),
             })
-        out = ROOT / "tests" / "fixtures" / f"pinocchio_{name}.json"
+        out = ROOT / "crates" / "fuzzyarm-core" / "tests" / "fixtures" / f"pinocchio_{name}.json"
         out.write_text(json.dumps({
             "preset": name,
             "generator": f"scripts/pinocchio_fixtures.py, pinocchio {pin.__version__}",
@@ -75,5 +77,62 @@ def main():
         print(f"wrote {out.relative_to(ROOT)} ({STATES} states, {n} joints)")
 
 
+# Robot file, joints locked (name: value), states.
+ROBOTS = [
+    ("ur5_robot.urdf", {}, 100),
+    ("panda.urdf", {"panda_finger_joint1": 0.02, "panda_finger_joint2": 0.02}, 100),
+]
+
+
+def urdf_fixtures():
+    rng = np.random.default_rng(20261215)
+    for file, locked, count in ROBOTS:
+        path = ROOT / "assets" / "robots" / file
+        full = pin.buildModelFromUrdf(str(path))
+        reference = pin.neutral(full)
+        lock_ids = []
+        for name, value in locked.items():
+            joint = full.getJointId(name)
+            lock_ids.append(joint)
+            reference[full.joints[joint].idx_q] = value
+        model = pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full
+        data = model.createData()
+        n = model.nv
+        low = np.maximum(model.lowerPositionLimit, -np.pi)
+        high = np.minimum(model.upperPositionLimit, np.pi)
+        states = []
+        for _ in range(count):
+            q = rng.uniform(low, high)
+            dq = rng.uniform(-2.0, 2.0, n)
+            ddq = rng.uniform(-5.0, 5.0, n)
+            tau = rng.uniform(-20.0, 20.0, n)
+            mass = pin.crba(model, data, q)
+            mass = np.triu(mass) + np.triu(mass, 1).T
+            states.append({
+                "q": q.tolist(),
+                "dq": dq.tolist(),
+                "ddq": ddq.tolist(),
+                "tau": tau.tolist(),
+                "M": mass.tolist(),
+                "C": pin.computeCoriolisMatrix(model, data, q, dq).tolist(),
+                "nle": pin.nonLinearEffects(model, data, q, dq).tolist(),
+                "G": pin.computeGeneralizedGravity(model, data, q).tolist(),
+                "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
+                "aba": pin.aba(model, data, q, dq, tau).tolist(),
+            })
+        stem = path.stem.replace("_robot", "")
+        out = ROOT / "crates" / "fuzzyarm-core" / "tests" / "fixtures" / f"pinocchio_urdf_{stem}.json"
+        out.write_text(json.dumps({
+            "urdf": file,
+            "locked_joints": locked,
+            "joints": [model.names[i] for i in range(1, model.njoints)],
+            "gravity": model.gravity.linear.tolist(),
+            "generator": f"scripts/pinocchio_fixtures.py, pinocchio {pin.__version__}",
+            "states": states,
+        }, indent=1) + "\n")
+        print(f"wrote {out.relative_to(ROOT)} ({count} states, {n} joints)")
+
+
 if __name__ == "__main__":
     main()
+    urdf_fixtures()

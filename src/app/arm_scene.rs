@@ -2,7 +2,7 @@
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
 use super::style::{GHOST_OPACITY, controller_color};
-use crate::model::arm::joint_positions;
+use crate::model::arm::{ArmData, ArmModel, joint_positions};
 use crate::render::arm_view::{ArmPose, ArmScene, Trail};
 use crate::session::{Run, Session};
 use crate::sim::Recorder;
@@ -30,6 +30,16 @@ fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
     }
 }
 
+/// The arm's points at joint angles `q`, as the view draws them: a planar arm in its plane, a
+/// spatial arm from the front (x to the right, z up) until the view draws in 3-D.
+fn pose_points(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[f64; 2]> {
+    let spatial = model.is_spatial();
+    joint_positions(model, data, q)
+        .into_iter()
+        .map(|[x, y, z]| if spatial { [x, z] } else { [x, y] })
+        .collect()
+}
+
 /// Sizes of one scene, from the arm's reach.
 struct Sizes {
     link_radius: f64,
@@ -46,6 +56,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
     let model = first.simulation.plant_arm();
     let joints = model.dof();
     let reach = model.reach();
+    let mut data = ArmData::new(model);
     let sizes = Sizes {
         link_radius: 0.035 * reach,
         joint_radius: 0.05 * reach,
@@ -54,9 +65,12 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
     // The desired pose from the recorded reference at that time.
     let recorder = first.simulation.recorder();
     let ghost = sample_index(recorder, at).map(|i| ArmPose {
-        angles: (0..joints)
-            .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
-            .collect(),
+        points: {
+            let desired: Vec<f64> = (0..joints)
+                .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
+                .collect();
+            pose_points(model, &mut data, &desired)
+        },
         color: Color32::from_rgba_unmultiplied(230, 235, 242, 56),
         link_radius: 1.35 * sizes.link_radius,
         joint_radius: 0.0,
@@ -70,7 +84,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             let shrink = 1.0 - 0.12 * k as f64;
             let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
             ArmPose {
-                angles: angles_at(run, joints, at),
+                points: pose_points(model, &mut data, &angles_at(run, joints, at)),
                 color: controller_color(run.kind).gamma_multiply(alpha),
                 link_radius: sizes.link_radius * shrink,
                 joint_radius: sizes.joint_radius * shrink,
@@ -81,14 +95,14 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
         .iter()
         .flat_map(|(_, design)| design.runs())
         .map(|run| ArmPose {
-            angles: angles_at(run, joints, at),
+            points: pose_points(model, &mut data, &angles_at(run, joints, at)),
             color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
             link_radius: 0.8 * sizes.link_radius,
             joint_radius: 0.0,
         })
         .collect();
     ArmScene {
-        link_lengths: model.links().iter().map(|link| link.length).collect(),
+        reach,
         ghost,
         ghost_arms,
         trails: trails(session, model, &sizes, at),
@@ -98,15 +112,11 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
 }
 
 /// Each run's end-effector trail over the last [`TRAIL_SECONDS`] before `at` (or now).
-fn trails(
-    session: &Session,
-    model: &crate::model::arm::ArmModel,
-    sizes: &Sizes,
-    at: Option<f64>,
-) -> Vec<Trail> {
+fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -> Vec<Trail> {
     let record_rate = session.config().simulation.record_rate;
     let stride = ((TRAIL_SPACING * record_rate).round() as usize).max(1);
     let joints = model.dof();
+    let mut data = ArmData::new(model);
     session
         .runs()
         .iter()
@@ -121,7 +131,7 @@ fn trails(
                     for (j, angle) in q.iter_mut().enumerate() {
                         *angle = recorder.value(Signal::Joint(JointSignal::Position, j), i);
                     }
-                    joint_positions(model, &q).last().copied()
+                    pose_points(model, &mut data, &q).last().copied()
                 })
                 .collect();
             Trail {

@@ -4,7 +4,7 @@ use super::common::Scenario;
 use anyhow::{Result, bail};
 use fuzzyarm::linalg::{JointMatrix, ZERO_VECTOR, vector_from_slice};
 use fuzzyarm::model::Plant;
-use fuzzyarm::model::arm::{self, ArmData, ArmModel};
+use fuzzyarm::model::arm::{self, ArmData};
 use serde_json::json;
 
 #[derive(clap::Args)]
@@ -44,10 +44,11 @@ pub fn run(args: &Args) -> Result<()> {
     if let Some(v) = q.iter().chain(dq).find(|v| !v.is_finite()) {
         bail!("--q/--dq: values must be finite, got {v}");
     }
+    let nominal = config.arm.model()?;
     let model = if plant {
-        Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?.arm
+        Plant::new(&nominal, &config.plant)?.arm
     } else {
-        ArmModel::new(&config.arm.links, config.arm.gravity)?
+        nominal
     };
     let (q, dq) = (
         vector_from_slice(q),
@@ -58,16 +59,17 @@ pub fn run(args: &Args) -> Result<()> {
         },
     );
     let mut data = ArmData::new(&model);
-    arm::compute_angles(&model, &mut data, &q);
+    arm::kinematics(&model, &mut data, &q);
     arm::mass_matrix(&model, &mut data);
     arm::coriolis_matrix(&model, &mut data, &dq);
     arm::gravity_torque(&model, &mut data);
     let matrix =
         |m: &JointMatrix| -> Vec<Vec<f64>> { (0..n).map(|j| m[j][..n].to_vec()).collect() };
+    let terms = data.terms();
     let (mass, coriolis, gravity) = (
-        matrix(&data.mass),
-        matrix(&data.coriolis),
-        data.gravity[..n].to_vec(),
+        matrix(&terms.mass),
+        matrix(&terms.coriolis),
+        terms.gravity[..n].to_vec(),
     );
     if as_json {
         println!(

@@ -241,11 +241,11 @@ impl Default for ArmView {
     }
 }
 
-/// One planar arm: relative joint angles on the scene's links, in one colour.
+/// One arm in one colour: the points its links join.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmPose {
-    /// Relative joint angles, rad, base first (as many as the scene has links).
-    pub angles: Vec<f64>,
+    /// The base, every joint, then the tip, in world coordinates, m.
+    pub points: Vec<[f64; 2]>,
     pub color: egui::Color32,
     /// Half the width of a link, m.
     pub link_radius: f64,
@@ -266,8 +266,8 @@ pub struct Trail {
 /// Everything the view draws, in world coordinates (m, y up, base at the origin).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ArmScene {
-    /// Link lengths, m, base first.
-    pub link_lengths: Vec<f64>,
+    /// How far the arm reaches from its base, m: the scale of the view.
+    pub reach: f64,
     /// Drawn first, behind everything (the desired pose).
     pub ghost: Option<ArmPose>,
     /// Drawn next, links only (pinned designs' arms).
@@ -277,27 +277,6 @@ pub struct ArmScene {
     pub arms: Vec<ArmPose>,
     /// Lines of text at the top left, each in its colour.
     pub legend: Vec<(String, egui::Color32)>,
-}
-
-impl ArmScene {
-    /// How far the arm reaches from its base, m.
-    pub fn reach(&self) -> f64 {
-        self.link_lengths.iter().sum()
-    }
-
-    /// The base and every joint's position, then the tip.
-    pub fn chain(&self, angles: &[f64]) -> Vec<[f64; 2]> {
-        let mut points = Vec::with_capacity(self.link_lengths.len() + 1);
-        let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
-        points.push([x, y]);
-        for (length, angle) in self.link_lengths.iter().zip(angles) {
-            theta += angle;
-            x += length * theta.cos();
-            y += length * theta.sin();
-            points.push([x, y]);
-        }
-        points
-    }
 }
 
 const BACKGROUND: egui::Color32 = egui::Color32::from_rgb(24, 27, 33);
@@ -317,7 +296,7 @@ fn point(p: [f64; 2]) -> [f32; 2] {
 /// The scene as capsules, back to front: base, ghost, ghost arms, trails, links (in the arms' order, so
 /// thicker arms drawn first show as rings around coincident thinner ones), joints and tips.
 pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
-    let reach = scene.reach() as f32;
+    let reach = scene.reach as f32;
     let mut capsules = vec![Capsule {
         a: [-0.08 * reach, -0.02 * reach],
         b: [0.08 * reach, -0.02 * reach],
@@ -326,8 +305,7 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
         shading: 1.0,
     }];
     let links = |pose: &ArmPose, out: &mut Vec<Capsule>| {
-        let points = scene.chain(&pose.angles);
-        for pair in points.windows(2) {
+        for pair in pose.points.windows(2) {
             out.push(Capsule {
                 a: point(pair[0]),
                 b: point(pair[1]),
@@ -336,7 +314,6 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
                 shading: 1.0,
             });
         }
-        points
     };
     if let Some(ghost) = &scene.ghost {
         links(ghost, &mut capsules);
@@ -360,7 +337,8 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
     }
     let mut joints = Vec::new();
     for arm in &scene.arms {
-        let points = links(arm, &mut capsules);
+        links(arm, &mut capsules);
+        let points = &arm.points;
         let color = rgba(arm.color);
         if arm.joint_radius <= 0.0 {
             continue;
@@ -400,7 +378,7 @@ impl ArmView {
     pub fn ui(&mut self, ui: &mut egui::Ui, scene: &ArmScene) -> egui::Response {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
-        let reach = scene.reach();
+        let reach = scene.reach;
         if reach <= 0.0 {
             return response;
         }

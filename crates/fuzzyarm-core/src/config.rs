@@ -10,10 +10,14 @@ pub use crate::check::FieldError;
 use crate::check::{ANGLE, Checker, Range, SPEED, TIME};
 use crate::control::{ControlParameters, ControllerKind};
 use crate::format::short_number;
-use crate::model::{LinkParameters, PlantParameters};
+use crate::model::spatial::Vec3;
+use crate::model::urdf::{self, UrdfOptions};
+use crate::model::{ArmError, ArmModel, LinkParameters, PlantParameters};
+use crate::robots;
 use crate::trajectory::JointTrajectory;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
 /// The schema version this build reads and writes.
 pub const SCHEMA_VERSION: u32 = 1;
@@ -48,26 +52,112 @@ pub struct Config {
     pub simulation: SimulationSettings,
 }
 
-/// The nominal arm: what the controller's model M0, C0, G0 is built from.
+/// The nominal arm: what the controller's model M0, C0, G0 is built from. Either planar
+/// `links` (the paper's arms) or a `urdf` (a serial arm in 3-D).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ArmParameters {
-    /// Magnitude of gravity along -y, m/s^2 (the paper's scaled arm: 1).
+    /// Magnitude of gravity, m/s^2: along -y for planar links (the paper's scaled arm: 1), along
+    /// -z for a URDF. 9.81 when left out.
+    #[serde(default = "ArmParameters::standard_gravity")]
     #[schemars(transform = ArmParameters::GRAVITY.schema())]
     pub gravity: f64,
-    /// 1 to 6 links, base first.
-    #[schemars(length(min = 1, max = crate::linalg::MAX_JOINTS))]
+    /// A planar arm: 1 to 7 links, base first. Empty with a URDF.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[schemars(length(max = crate::linalg::MAX_JOINTS))]
     pub links: Vec<LinkParameters>,
+    /// A serial arm in 3-D: the URDF document itself, or a file name (`ur5_robot.urdf` and
+    /// `panda.urdf` are shipped; the command line reads other files beside the configuration).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub urdf: Option<String>,
+    /// Joints of the URDF held still, by name, at a value (rad, or m for prismatic joints):
+    /// the Panda's fingers. At most 7 joints may be left moving.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub locked_joints: BTreeMap<String, f64>,
 }
 
 impl ArmParameters {
     pub const GRAVITY: Range = Range::non_negative(100.0);
 
+    fn standard_gravity() -> f64 {
+        9.81
+    }
+
+    /// A planar arm of `links` under `gravity` along -y.
+    pub fn planar(links: Vec<LinkParameters>, gravity: f64) -> Self {
+        Self {
+            gravity,
+            links,
+            urdf: None,
+            locked_joints: BTreeMap::new(),
+        }
+    }
+
+    /// A URDF arm (`source` is the document or a file name) under 9.81 m/s^2 along -z.
+    pub fn urdf(source: String, locked_joints: BTreeMap<String, f64>) -> Self {
+        Self {
+            gravity: Self::standard_gravity(),
+            links: Vec::new(),
+            urdf: Some(source),
+            locked_joints,
+        }
+    }
+
     pub fn check(&self, check: &mut Checker) {
         check.range("gravity", self.gravity, Self::GRAVITY);
-        check.field("links", |check| {
-            LinkParameters::check_chain(&self.links, check, LinkParameters::check)
-        });
+        match &self.urdf {
+            None => {
+                if !self.locked_joints.is_empty() {
+                    check.fail("locked_joints", "only a URDF arm has joints to lock");
+                }
+                check.field("links", |check| {
+                    LinkParameters::check_chain(&self.links, check, LinkParameters::check)
+                });
+            }
+            Some(_) if !self.links.is_empty() => {
+                check.fail("links", "give either planar links or a URDF, not both");
+            }
+            Some(_) => {
+                if let Err(ArmError(errors)) = self.model() {
+                    for error in errors {
+                        check.fail(&error.path, error.message);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The nominal arm model (a URDF is read here, or taken from the reader's cache).
+    pub fn model(&self) -> Result<ArmModel, ArmError> {
+        let Some(source) = &self.urdf else {
+            return ArmModel::planar(&self.links, self.gravity);
+        };
+        let urdf_error = |message: String| {
+            ArmError(vec![FieldError {
+                path: "urdf".into(),
+                message,
+            }])
+        };
+        let text = robots::text(source).ok_or_else(|| {
+            urdf_error(format!(
+                "no URDF named '{source}' is at hand (shipped: {}; the command line reads other files beside the configuration, the app opens them from the file menu or a drop)",
+                robots::shipped_names()
+            ))
+        })?;
+        let options = UrdfOptions {
+            locked_joints: &self.locked_joints,
+            gravity: Vec3::new(0.0, 0.0, -self.gravity),
+        };
+        let chain = urdf::read_cached(&text, &options).map_err(|error| urdf_error(error.0))?;
+        Ok(ArmModel::Spatial(chain))
+    }
+
+    /// Number of moving joints (0 when the arm cannot be built).
+    pub fn dof(&self) -> usize {
+        match &self.urdf {
+            None => self.links.len(),
+            Some(_) => self.model().map_or(0, |model| model.dof()),
+        }
     }
 }
 
@@ -282,7 +372,7 @@ impl Config {
 
     /// Number of joints.
     pub fn dof(&self) -> usize {
-        self.arm.links.len()
+        self.arm.dof()
     }
 
     /// Checks every field; returns all problems at once. Each part checks itself; what is

@@ -18,6 +18,7 @@ pub mod metrics;
 pub mod model;
 pub mod plots;
 pub mod presets;
+pub mod robots;
 pub mod session;
 pub mod sim;
 pub mod trajectory;

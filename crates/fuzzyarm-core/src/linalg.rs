@@ -6,7 +6,7 @@
 //! exists instead of nalgebra's dynamic (allocating) or static (compile-time sized) matrices.
 
 /// Largest number of joints an arm may have.
-pub const MAX_JOINTS: usize = 6;
+pub const MAX_JOINTS: usize = 7;
 
 /// A joint-space vector; entries at index `n` and above are unused and kept at zero.
 pub type JointVector = [f64; MAX_JOINTS];
@@ -44,7 +44,7 @@ pub fn quadratic_form(n: usize, a: &JointMatrix, v: &JointVector) -> f64 {
 pub struct NotPositiveDefinite;
 
 /// Calls `$f::<N>(args)` with the compile-time `N` equal to the run-time joint count `$n`
-/// (1..=6), so small-arm loops unroll and touch only the `N x N` block.
+/// (1..=7), so small-arm loops unroll and touch only the `N x N` block.
 macro_rules! with_dof {
     ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
         match $n {
@@ -53,7 +53,8 @@ macro_rules! with_dof {
             3 => $f::<3>($($arg),*),
             4 => $f::<4>($($arg),*),
             5 => $f::<5>($($arg),*),
-            _ => $f::<6>($($arg),*),
+            6 => $f::<6>($($arg),*),
+            _ => $f::<7>($($arg),*),
         }
     };
 }
@@ -154,9 +155,9 @@ mod tests {
     #[test]
     fn cholesky_solves_a_known_system() {
         let mut a = ZERO_MATRIX;
-        a[0] = [4.0, 2.0, 0.6, 0.0, 0.0, 0.0];
-        a[1] = [2.0, 3.0, 0.4, 0.0, 0.0, 0.0];
-        a[2] = [0.6, 0.4, 2.0, 0.0, 0.0, 0.0];
+        a[0][..3].copy_from_slice(&[4.0, 2.0, 0.6]);
+        a[1][..3].copy_from_slice(&[2.0, 3.0, 0.4]);
+        a[2][..3].copy_from_slice(&[0.6, 0.4, 2.0]);
         let expected = vector_from_slice(&[1.0, -2.0, 0.5]);
         let mut b = ZERO_VECTOR;
         mat_vec(3, &a, &expected, &mut b);

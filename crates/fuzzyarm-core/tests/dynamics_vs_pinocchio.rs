@@ -63,7 +63,7 @@ fn check(file: &str) {
     assert_eq!(preset.arm.gravity, fixture.arm.gravity);
 
     for kernel in [DynamicsKernel::Fastest, DynamicsKernel::General] {
-        let mut model = ArmModel::new(&fixture.arm.links, fixture.arm.gravity).unwrap();
+        let mut model = ArmModel::planar(&fixture.arm.links, fixture.arm.gravity).unwrap();
         model.set_kernel(kernel);
         // The closed form exists for two links only; a three-link arm stays general.
         let expected = if model.dof() == 2 {
@@ -83,7 +83,7 @@ fn check_model(model: &ArmModel, fixture: &Fixture, label: &str) {
     for (k, s) in fixture.states.iter().enumerate() {
         let (q, dq): (JointVector, JointVector) =
             (vector_from_slice(&s.q), vector_from_slice(&s.dq));
-        arm::compute_angles(model, &mut data, &q);
+        arm::kinematics(model, &mut data, &q);
         arm::mass_matrix(model, &mut data);
         arm::coriolis_matrix(model, &mut data, &dq);
         arm::coriolis_torque(model, &mut data, &dq);
@@ -91,23 +91,23 @@ fn check_model(model: &ArmModel, fixture: &Fixture, label: &str) {
         for j in 0..n {
             close(
                 &format!("{label} state {k} G[{j}]"),
-                data.gravity[j],
+                data.terms().gravity[j],
                 s.G[j],
             );
             close(
                 &format!("{label} state {k} (Cq'+G)[{j}]"),
-                data.coriolis_torque[j] + data.gravity[j],
+                data.terms().coriolis_torque[j] + data.terms().gravity[j],
                 s.nle[j],
             );
             for i in 0..n {
                 close(
                     &format!("{label} state {k} M[{j}][{i}]"),
-                    data.mass[j][i],
+                    data.terms().mass[j][i],
                     s.M[j][i],
                 );
                 close(
                     &format!("{label} state {k} C[{j}][{i}]"),
-                    data.coriolis[j][i],
+                    data.terms().coriolis[j][i],
                     s.C[j][i],
                 );
             }
@@ -120,7 +120,7 @@ fn check_model(model: &ArmModel, fixture: &Fixture, label: &str) {
         for j in 0..n {
             close(
                 &format!("{label} state {k} aba[{j}]"),
-                data.acceleration[j],
+                data.terms().acceleration[j],
                 s.aba[j],
             );
         }

@@ -40,13 +40,14 @@ fn proposed_law_without_disturbance_tracks_to_the_papers_precision() {
     // peaks at a (e^{-c t*} - e^{-r t*}) / (r - c), t* = ln(r / c) / (r - c). The fast mode
     // (rate k / lambda_min = 3.7e3 1/s) adds at most |s(0)| / 3.7e3 = 4e-4 rad (4%); q moves by
     // under 0.05 rad over t*, so M0 and C0 change by a few percent: 15% covers both.
-    let arm = fuzzyarm_core::model::ArmModel::new(&config.arm.links, config.arm.gravity).unwrap();
+    let arm =
+        fuzzyarm_core::model::ArmModel::planar(&config.arm.links, config.arm.gravity).unwrap();
     let mut data = fuzzyarm_core::model::ArmData::new(&arm);
-    let zero = [0.0; 6];
+    let zero = [0.0; fuzzyarm_core::linalg::MAX_JOINTS];
     fuzzyarm_core::model::arm::inverse_dynamics(&arm, &mut data, &zero, &zero, &zero);
     let mass = [
-        [data.mass[0][0], data.mass[0][1]],
-        [data.mass[1][0], data.mass[1][1]],
+        [data.terms().mass[0][0], data.terms().mass[0][1]],
+        [data.terms().mass[1][0], data.terms().mass[1][1]],
     ];
     let (lambda_max, v) = slow_mode(mass);
     let k = config.control.l2.sliding_gain();

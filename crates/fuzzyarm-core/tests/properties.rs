@@ -7,6 +7,7 @@
 
 use fuzzyarm_core::linalg::{JointMatrix, JointVector, ZERO_VECTOR, smallest_eigenvalue};
 use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, LinkParameters};
+use fuzzyarm_core::model::planar;
 use proptest::prelude::*;
 
 fn link() -> impl Strategy<Value = LinkParameters> {
@@ -22,7 +23,7 @@ fn link() -> impl Strategy<Value = LinkParameters> {
 }
 
 fn arm_and_state() -> impl Strategy<Value = (ArmModel, JointVector, JointVector)> {
-    (1usize..=6).prop_flat_map(|n| {
+    (1usize..=fuzzyarm_core::linalg::MAX_JOINTS).prop_flat_map(|n| {
         (
             proptest::collection::vec(link(), n),
             0.0..10.0f64,
@@ -31,7 +32,7 @@ fn arm_and_state() -> impl Strategy<Value = (ArmModel, JointVector, JointVector)
         )
             .prop_map(|(links, gravity, q, dq)| {
                 (
-                    ArmModel::new(&links, gravity).unwrap(),
+                    ArmModel::planar(&links, gravity).unwrap(),
                     fuzzyarm_core::linalg::vector_from_slice(&q),
                     fuzzyarm_core::linalg::vector_from_slice(&dq),
                 )
@@ -41,9 +42,9 @@ fn arm_and_state() -> impl Strategy<Value = (ArmModel, JointVector, JointVector)
 
 fn mass_at(model: &ArmModel, q: &JointVector) -> JointMatrix {
     let mut data = ArmData::new(model);
-    arm::compute_angles(model, &mut data, q);
+    arm::kinematics(model, &mut data, q);
     arm::mass_matrix(model, &mut data);
-    data.mass
+    data.terms().mass
 }
 
 proptest! {
@@ -65,10 +66,13 @@ proptest! {
     fn m_dot_minus_two_c_is_skew_symmetric((model, q, dq) in arm_and_state()) {
         let n = model.dof();
         let mut data = ArmData::new(&model);
-        arm::compute_angles(&model, &mut data, &q);
+        arm::kinematics(&model, &mut data, &q);
         arm::coriolis_matrix(&model, &mut data, &dq);
         arm::coriolis_torque(&model, &mut data, &dq);
-        let m_dot = arm::mass_matrix_derivative(&model, &data, &dq);
+        let m_dot = match (&model, &data) {
+            (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::mass_matrix_derivative(arm, data, &dq),
+            _ => unreachable!("the strategy builds planar arms"),
+        };
         // M' from the model agrees with a central difference along q'.
         let h = 1e-6;
         let mut ahead = q;
@@ -83,12 +87,12 @@ proptest! {
             for k in 0..n {
                 let numeric = (m_ahead[j][k] - m_behind[j][k]) / (2.0 * h);
                 prop_assert!((numeric - m_dot[j][k]).abs() < 1e-6 * scale);
-                let skew = (m_dot[j][k] - 2.0 * data.coriolis[j][k]) + (m_dot[k][j] - 2.0 * data.coriolis[k][j]);
+                let skew = (m_dot[j][k] - 2.0 * data.terms().coriolis[j][k]) + (m_dot[k][j] - 2.0 * data.terms().coriolis[k][j]);
                 prop_assert!(skew.abs() < 1e-11 * scale, "N + N' = {skew} at ({j}, {k})");
             }
             // C q' formed from the matrix equals the matrix-free version.
-            let from_matrix: f64 = (0..n).map(|k| data.coriolis[j][k] * dq[k]).sum();
-            prop_assert!((from_matrix - data.coriolis_torque[j]).abs() < 1e-11 * scale.max(1.0) * 10.0);
+            let from_matrix: f64 = (0..n).map(|k| data.terms().coriolis[j][k] * dq[k]).sum();
+            prop_assert!((from_matrix - data.terms().coriolis_torque[j]).abs() < 1e-11 * scale.max(1.0) * 10.0);
         }
     }
 
@@ -107,10 +111,10 @@ proptest! {
         // drifts E by O(1) and fails both this and the absolute bound.
         let (e0, scale) = {
             let mut data = ArmData::new(&model);
-            arm::compute_angles(&model, &mut data, &q);
+            arm::kinematics(&model, &mut data, &q);
             arm::mass_matrix(&model, &mut data);
             let kinetic = arm::kinetic_energy(&model, &data, &dq);
-            (kinetic + arm::potential_energy(&model, &data), kinetic + model.gravity() * 10.0 + 1.0)
+            (kinetic + arm::potential_energy(&model, &data), kinetic + planar_gravity(&model) * 10.0 + 1.0)
         };
         let coarse = (energy_after(&model, q, dq, 1e-4, 2000) - e0).abs();
         let fine = (energy_after(&model, q, dq, 5e-5, 4000) - e0).abs();
@@ -132,7 +136,7 @@ fn energy_after(
     let mut data = ArmData::new(model);
     let mut accel = |q: &JointVector, dq: &JointVector| {
         arm::forward_dynamics(model, &mut data, q, dq, &ZERO_VECTOR).unwrap();
-        data.acceleration
+        data.terms().acceleration
     };
     let step = |base: &JointVector, slope: &JointVector, h: f64| {
         let mut out = *base;
@@ -155,7 +159,14 @@ fn energy_after(
         }
     }
     let mut data = ArmData::new(model);
-    arm::compute_angles(model, &mut data, &q);
+    arm::kinematics(model, &mut data, &q);
     arm::mass_matrix(model, &mut data);
     arm::kinetic_energy(model, &data, &dq) + arm::potential_energy(model, &data)
+}
+
+fn planar_gravity(model: &ArmModel) -> f64 {
+    match model {
+        ArmModel::Planar(arm) => arm.gravity(),
+        ArmModel::Spatial(_) => unreachable!("the strategy builds planar arms"),
+    }
 }

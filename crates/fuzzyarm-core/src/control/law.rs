@@ -106,7 +106,7 @@ pub fn computed_torque(
     tau: &mut JointVector,
 ) {
     let n = nominal.dof();
-    arm::compute_angles(nominal, data, input.q);
+    arm::kinematics(nominal, data, input.q);
     arm::mass_matrix(nominal, data);
     arm::coriolis_matrix(nominal, data, input.dq);
     arm::gravity_torque(nominal, data);
@@ -118,9 +118,10 @@ pub fn computed_torque(
     }
     let mut inertial = ZERO_VECTOR;
     let mut coriolis = ZERO_VECTOR;
-    mat_vec(n, &data.mass, &acceleration, &mut inertial);
-    mat_vec(n, &data.coriolis, &velocity, &mut coriolis);
+    let terms = data.terms();
+    mat_vec(n, &terms.mass, &acceleration, &mut inertial);
+    mat_vec(n, &terms.coriolis, &velocity, &mut coriolis);
     for j in 0..n {
-        tau[j] = inertial[j] + coriolis[j] + data.gravity[j];
+        tau[j] = inertial[j] + coriolis[j] + terms.gravity[j];
     }
 }

@@ -38,12 +38,12 @@ impl Controller for PdGravity {
     }
 
     fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
-        arm::compute_angles(&self.nominal, &mut self.data, input.q);
+        arm::kinematics(&self.nominal, &mut self.data, input.q);
         arm::gravity_torque(&self.nominal, &mut self.data);
         for j in 0..self.nominal.dof() {
             let e = input.q[j] - input.reference.position[j];
             let de = input.dq[j] - input.reference.velocity[j];
-            out.tau[j] = self.data.gravity[j] - self.kp[j] * e - self.kd[j] * de;
+            out.tau[j] = self.data.terms().gravity[j] - self.kp[j] * e - self.kd[j] * de;
             out.estimate[j] = 0.0;
         }
     }

@@ -1,527 +1,164 @@
-//! Planar serial arm of revolute joints built from physical link parameters (docs/model.md, "The model").
+//! The arm whatever its kind: the paper's planar arms in closed form ([`planar`]) or a serial
+//! chain in 3-D from a URDF ([`spatial`]). The controllers, the plant and the simulation call
+//! the algorithms here; each dispatches to the model's own.
 //!
-//! Joint `j` rotates about the z axis, link `i` points along its x axis, gravity points along -y.
-//! With absolute link angles `theta_i = q_0 + ... + q_i`, the kinetic energy gives
-//!
-//!   M_jk = sum_{i >= max(j,k)} [ I_i + m_i sum_{a=j..i} sum_{b=k..i} l_a l_b cos(theta_a - theta_b) ]
-//!
-//! where `l_a` is the length of link `a` for `a < i` and the centre-of-mass distance of link `i`
-//! for `a = i`. Every `cos(theta_a - theta_b)` with `a < b` is a "pair term": `M` is a constant
-//! matrix plus one constant coefficient matrix per pair times that cosine, all precomputed here.
-//! The Coriolis matrix follows from the Christoffel symbols of `M` (so `M' - 2C` is skew-symmetric)
-//! and gravity from the potential `V = sum_a gamma_a sin(theta_a)`.
-//!
-//! Algorithms follow Pinocchio's split: a read-only [`ArmModel`] and a mutable [`ArmData`]
-//! workspace, so evaluating the dynamics allocates nothing. A two-link model evaluates the same
-//! dynamics in closed form ([`two_link`](super::two_link)) unless built for the general path
-//! ([`DynamicsKernel`]).
+//! As in Pinocchio, a read-only [`ArmModel`] and a mutable [`ArmData`] workspace: evaluating the
+//! dynamics allocates nothing, and the results of the last call are in `data.terms()`.
 
-use crate::check::{Checker, FieldError, Range};
-use crate::linalg::with_dof;
-use crate::linalg::{
-    JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
-    cholesky_solve_n, mat_vec,
-};
-use crate::model::two_link::{self, TwoLinkAngles, TwoLinkConstants};
-use crate::trig::CellSinCos;
-use schemars::JsonSchema;
-use serde::{Deserialize, Serialize};
+use crate::linalg::{JointVector, NotPositiveDefinite, ZERO_VECTOR, mat_vec};
+use crate::model::planar::{self, PlanarArm, PlanarData};
+use crate::model::spatial::{self, SpatialData, SpatialModel};
+use crate::model::terms::DynamicsTerms;
 
-/// Physical parameters of one link (SI units).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct LinkParameters {
-    /// Mass, kg.
-    #[schemars(transform = LinkParameters::MASS.schema())]
-    pub mass: f64,
-    /// Length from this joint to the next, m.
-    #[schemars(transform = LinkParameters::LENGTH.schema())]
-    pub length: f64,
-    /// Distance from this joint to the link's centre of mass along the link, m; in [0, length].
-    #[schemars(transform = LinkParameters::LENGTH_OR_ZERO.schema())]
-    pub com: f64,
-    /// Moment of inertia about the centre of mass (z axis), kg m^2.
-    #[schemars(transform = LinkParameters::INERTIA.schema())]
-    pub inertia: f64,
-}
+pub use crate::model::planar::{DynamicsKernel, LinkParameters};
+pub use crate::model::terms::ArmError;
 
-impl LinkParameters {
-    /// A document's ranges: beyond any arm the app is for, they are typing errors.
-    pub const MASS: Range = Range::positive(1e4);
-    pub const LENGTH: Range = Range::positive(100.0);
-    const LENGTH_OR_ZERO: Range = Range::non_negative(100.0);
-    pub const INERTIA: Range = Range::non_negative(1e6);
-
-    /// The document's ranges, then what the dynamics need ([`LinkParameters::check_physics`]).
-    pub fn check(&self, check: &mut Checker) {
-        let before = check.error_count();
-        check.range("mass", self.mass, Self::MASS);
-        check.range("length", self.length, Self::LENGTH);
-        check.range("inertia", self.inertia, Self::INERTIA);
-        check.range("com", self.com, Self::LENGTH_OR_ZERO);
-        if check.error_count() == before {
-            self.check_physics(check);
-        }
-    }
-
-    /// What the dynamics need, whatever the size: positive mass and length, the centre of mass
-    /// on the link, and inertia about the joint. The true plant's scaled links are checked by
-    /// this alone.
-    pub fn check_physics(&self, check: &mut Checker) {
-        let finite = [self.mass, self.length, self.com, self.inertia]
-            .iter()
-            .all(|v| v.is_finite());
-        if !finite {
-            check.fail("", "parameters must be finite");
-        } else if self.mass <= 0.0 {
-            check.fail("mass", format!("must be > 0, got {}", self.mass));
-        } else if self.length <= 0.0 {
-            check.fail("length", format!("must be > 0, got {}", self.length));
-        } else if self.inertia < 0.0 {
-            check.fail("inertia", format!("must be >= 0, got {}", self.inertia));
-        } else if self.com < 0.0 || self.com > self.length {
-            check.fail(
-                "com",
-                format!("must be in [0, length = {}], got {}", self.length, self.com),
-            );
-        } else if self.inertia + self.mass * self.com * self.com <= 0.0 {
-            check.fail(
-                "inertia",
-                "inertia + mass * com^2 must be > 0 (the link needs inertia about its joint)",
-            );
-        }
-    }
-
-    /// 1 to [`MAX_JOINTS`] links, each checked by `check_link` (`check` or `check_physics`).
-    pub fn check_chain(
-        links: &[LinkParameters],
-        check: &mut Checker,
-        check_link: fn(&LinkParameters, &mut Checker),
-    ) {
-        let n = links.len();
-        if n == 0 || n > MAX_JOINTS {
-            check.fail("", format!("must have 1 to {MAX_JOINTS} links, got {n}"));
-        }
-        for (i, link) in links.iter().enumerate() {
-            check.index(i, |check| check_link(link, check));
-        }
-    }
-
-    /// A uniform rod: centre of mass at mid-length, inertia m l^2 / 12.
-    pub fn uniform_rod(mass: f64, length: f64) -> Self {
-        Self {
-            mass,
-            length,
-            com: 0.5 * length,
-            inertia: mass * length * length / 12.0,
-        }
-    }
-}
-
-/// Number of pair terms `cos(theta_a - theta_b)`, `a < b`, for the largest arm.
-const MAX_PAIRS: usize = MAX_JOINTS * (MAX_JOINTS - 1) / 2;
-
+/// An arm's constant description.
 #[derive(Debug, Clone, PartialEq)]
-struct PairTerm {
-    /// The pair's angle is `theta_b - theta_a = q_{a+1} + ... + q_b`.
-    a: usize,
-    b: usize,
-    /// Coefficient of `cos(theta_b - theta_a)` in `M`.
-    coefficient: JointMatrix,
+#[expect(
+    clippy::large_enum_variant,
+    reason = "one model per simulation; boxing the planar arm would put a pointer in the paper's hot loop"
+)]
+pub enum ArmModel {
+    /// The paper's planar arm of rods under gravity along -y.
+    Planar(PlanarArm),
+    /// A serial chain in 3-D (from a URDF), gravity along -z unless configured otherwise.
+    Spatial(SpatialModel),
 }
 
-impl PairTerm {
-    /// Whether joint `l` moves the pair's angle (`a < l <= b`).
-    #[inline]
-    fn spans(&self, l: usize) -> bool {
-        self.a < l && l <= self.b
-    }
-}
-
-/// Which code evaluates `M`, `C`, `G` and the forward dynamics; chosen once, when the model
-/// is built.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum DynamicsKernel {
-    /// The closed form for two links, the general path otherwise.
-    #[default]
-    Fastest,
-    /// The pair-term sums and an LDL' solve for every arm (to test the closed form against).
-    General,
-}
-
-/// The arm's constant description: link parameters and the precomputed dynamic coefficients.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ArmModel {
-    links: Vec<LinkParameters>,
-    gravity: f64,
-    mass_constant: JointMatrix,
-    pairs: Vec<PairTerm>,
-    /// `G_j = sum_{a >= j} gamma_a cos(theta_a)`.
-    gravity_coefficients: JointVector,
-    /// Set for two links under [`DynamicsKernel::Fastest`]: the algorithms use the closed form.
-    two_link: Option<TwoLinkConstants>,
-}
-
-/// Why an arm could not be built: every problem of its links.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{}", .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("; "))]
-pub struct ArmError(pub Vec<FieldError>);
-
-impl ArmModel {
-    /// Builds the model; `gravity` is the magnitude of gravity along -y (m/s^2).
-    pub fn new(links: &[LinkParameters], gravity: f64) -> Result<Self, ArmError> {
-        let mut check = Checker::at("links");
-        LinkParameters::check_chain(links, &mut check, LinkParameters::check_physics);
-        check.finish().map_err(ArmError)?;
-        let n = links.len();
-
-        let mut mass_constant = ZERO_MATRIX;
-        let mut pairs = Vec::with_capacity(n * (n - 1) / 2);
-        for a in 0..n {
-            for b in (a + 1)..n {
-                pairs.push(PairTerm {
-                    a,
-                    b,
-                    coefficient: ZERO_MATRIX,
-                });
-            }
-        }
-        let pair_index = |a: usize, b: usize| -> usize {
-            // Pairs are stored in order (0,1), (0,2), ..., (1,2), ...
-            let (a, b) = if a < b { (a, b) } else { (b, a) };
-            a * n - a * (a + 1) / 2 + (b - a - 1)
-        };
-        // Lever arm of absolute angle `a` in the position of link `i`'s centre of mass.
-        let lever = |a: usize, i: usize| {
-            if a < i { links[a].length } else { links[i].com }
-        };
-        for (i, link) in links.iter().enumerate() {
-            for j in 0..=i {
-                for k in 0..=i {
-                    mass_constant[j][k] += link.inertia;
-                    for a in j..=i {
-                        for b in k..=i {
-                            let coefficient = link.mass * lever(a, i) * lever(b, i);
-                            if a == b {
-                                mass_constant[j][k] += coefficient;
-                            } else {
-                                pairs[pair_index(a, b)].coefficient[j][k] += coefficient;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-
-        let mut gravity_coefficients = ZERO_VECTOR;
-        for a in 0..n {
-            let outboard_mass: f64 = links[a + 1..].iter().map(|l| l.mass).sum();
-            gravity_coefficients[a] =
-                gravity * (links[a].mass * links[a].com + links[a].length * outboard_mass);
-        }
-
-        let mut model = Self {
-            links: links.to_vec(),
-            gravity,
-            mass_constant,
-            pairs,
-            gravity_coefficients,
-            two_link: None,
-        };
-        model.set_kernel(DynamicsKernel::Fastest);
-        Ok(model)
-    }
-
-    /// Chooses the code that evaluates the dynamics (the closed form applies to two links only).
-    pub fn set_kernel(&mut self, kernel: DynamicsKernel) {
-        self.two_link = match (kernel, self.links.len()) {
-            (DynamicsKernel::Fastest, 2) => Some(TwoLinkConstants {
-                p1_plus_p2: self.mass_constant[0][0],
-                p2: self.mass_constant[1][1],
-                // The pair term's coefficient is [[2 p3, p3], [p3, 0]].
-                p3: self.pairs[0].coefficient[0][1],
-                g1: self.gravity_coefficients[0],
-                g2: self.gravity_coefficients[1],
-            }),
-            _ => None,
-        };
-    }
-
-    pub fn kernel(&self) -> DynamicsKernel {
-        if self.two_link.is_some() {
-            DynamicsKernel::Fastest
-        } else {
-            DynamicsKernel::General
-        }
-    }
-
-    /// Number of joints.
-    #[inline]
-    pub fn dof(&self) -> usize {
-        self.links.len()
-    }
-
-    pub fn links(&self) -> &[LinkParameters] {
-        &self.links
-    }
-
-    pub fn gravity(&self) -> f64 {
-        self.gravity
-    }
-
-    /// Total reach when fully stretched, m.
-    pub fn reach(&self) -> f64 {
-        self.links.iter().map(|l| l.length).sum()
-    }
-}
-
-/// Workspace for the algorithms on one [`ArmModel`]; the results of the last call live here.
+/// The workspace of the algorithms on one [`ArmModel`] (made by [`ArmData::new`] for it).
 #[derive(Debug, Clone)]
-pub struct ArmData {
-    cos_theta: JointVector,
-    sin_theta: JointVector,
-    /// Per link: the trigonometry of its absolute angle's cell.
-    angle_cells: [CellSinCos; MAX_JOINTS],
-    /// `cos` and `sin` of each pair angle `theta_b - theta_a`.
-    cos_pair: [f64; MAX_PAIRS],
-    sin_pair: [f64; MAX_PAIRS],
-    /// Mass matrix `M(q)`.
-    pub mass: JointMatrix,
-    /// Coriolis matrix `C(q, q')` (Christoffel form).
-    pub coriolis: JointMatrix,
-    /// Coriolis and centrifugal torque `C(q, q') q'`.
-    pub coriolis_torque: JointVector,
-    /// Gravity torque `G(q)`.
-    pub gravity: JointVector,
-    /// Joint acceleration from the last [`forward_dynamics`].
-    pub acceleration: JointVector,
+#[expect(
+    clippy::large_enum_variant,
+    reason = "the planar workspace is the paper's hot loop and stays inline; the spatial one (4 kB) is boxed"
+)]
+pub enum ArmData {
+    Planar(PlanarData),
+    Spatial(Box<SpatialData>),
 }
 
 impl ArmData {
-    pub fn new(_model: &ArmModel) -> Self {
-        Self {
-            cos_theta: ZERO_VECTOR,
-            sin_theta: ZERO_VECTOR,
-            angle_cells: [CellSinCos::default(); MAX_JOINTS],
-            cos_pair: [0.0; MAX_PAIRS],
-            sin_pair: [0.0; MAX_PAIRS],
-            mass: ZERO_MATRIX,
-            coriolis: ZERO_MATRIX,
-            coriolis_torque: ZERO_VECTOR,
-            gravity: ZERO_VECTOR,
-            acceleration: ZERO_VECTOR,
+    pub fn new(model: &ArmModel) -> Self {
+        match model {
+            ArmModel::Planar(arm) => ArmData::Planar(PlanarData::new(arm)),
+            ArmModel::Spatial(chain) => ArmData::Spatial(Box::new(SpatialData::new(chain))),
+        }
+    }
+
+    /// The results of the last calls: `M`, `C`, `C q'`, `G`, `q''`.
+    #[inline]
+    pub fn terms(&self) -> &DynamicsTerms {
+        match self {
+            ArmData::Planar(data) => &data.terms,
+            ArmData::Spatial(data) => &data.terms,
         }
     }
 }
 
-/// Absolute link angles' and pair angles' sines and cosines (by [`CellSinCos`]): the only
-/// trigonometry the dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
-pub fn compute_angles(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
-    if model.two_link.is_some() {
-        compute_two_link_angles(data, q);
-        return;
+impl ArmModel {
+    /// The paper's planar arm; `gravity` is its magnitude along -y (m/s^2).
+    pub fn planar(links: &[LinkParameters], gravity: f64) -> Result<Self, ArmError> {
+        PlanarArm::new(links, gravity).map(ArmModel::Planar)
     }
-    with_dof!(model.dof(), compute_angles_n(model, data, q))
-}
 
-#[inline(always)]
-fn compute_angles_n<const N: usize>(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
-    let mut theta = 0.0;
-    for i in 0..N {
-        theta += q[i];
-        let (s, c) = data.angle_cells[i].sin_cos(theta);
-        data.sin_theta[i] = s;
-        data.cos_theta[i] = c;
+    /// Number of moving joints.
+    #[inline]
+    pub fn dof(&self) -> usize {
+        match self {
+            ArmModel::Planar(arm) => arm.dof(),
+            ArmModel::Spatial(chain) => chain.dof(),
+        }
     }
-    for (p, pair) in model.pairs.iter().enumerate() {
-        let (ca, sa) = (data.cos_theta[pair.a], data.sin_theta[pair.a]);
-        let (cb, sb) = (data.cos_theta[pair.b], data.sin_theta[pair.b]);
-        data.cos_pair[p] = cb * ca + sb * sa;
-        data.sin_pair[p] = sb * ca - cb * sa;
-    }
-}
 
-/// The closed form's angles from [`compute_angles`]' results.
-#[inline(always)]
-fn two_link_angles(data: &ArmData) -> TwoLinkAngles {
-    TwoLinkAngles {
-        cos_q1: data.cos_theta[0],
-        cos_q12: data.cos_theta[1],
-        cos_q2: data.cos_pair[0],
-        sin_q2: data.sin_pair[0],
+    /// Chooses the planar arm's code (its closed form applies to two links only).
+    pub fn set_kernel(&mut self, kernel: DynamicsKernel) {
+        if let ArmModel::Planar(arm) = self {
+            arm.set_kernel(kernel);
+        }
     }
-}
 
-/// [`compute_angles_n`] for two links, returning the closed form's angles from registers (read
-/// back from `data`, they would wait on the stores just made).
-#[inline(always)]
-fn compute_two_link_angles(data: &mut ArmData, q: &JointVector) -> TwoLinkAngles {
-    let (s1, c1) = data.angle_cells[0].sin_cos(q[0]);
-    let (s12, c12) = data.angle_cells[1].sin_cos(q[0] + q[1]);
-    let (cos_q2, sin_q2) = (c12 * c1 + s12 * s1, s12 * c1 - c12 * s1);
-    data.sin_theta[..2].copy_from_slice(&[s1, s12]);
-    data.cos_theta[..2].copy_from_slice(&[c1, c12]);
-    data.cos_pair[0] = cos_q2;
-    data.sin_pair[0] = sin_q2;
-    TwoLinkAngles {
-        cos_q1: c1,
-        cos_q12: c12,
-        cos_q2,
-        sin_q2,
+    /// The code in use: the planar closed form or the general path (every spatial arm).
+    pub fn kernel(&self) -> DynamicsKernel {
+        match self {
+            ArmModel::Planar(arm) => arm.kernel(),
+            ArmModel::Spatial(_) => DynamicsKernel::General,
+        }
+    }
+
+    /// Distance from the first joint to the tip when stretched (planar) or at `q = 0`
+    /// (spatial), m.
+    pub fn reach(&self) -> f64 {
+        match self {
+            ArmModel::Planar(arm) => arm.reach(),
+            ArmModel::Spatial(chain) => chain.reach(),
+        }
+    }
+
+    /// Whether the arm moves in 3-D (a view needs depth and an orbit camera).
+    pub fn is_spatial(&self) -> bool {
+        matches!(self, ArmModel::Spatial(_))
     }
 }
 
-/// `data.mass = M(q)` (after [`compute_angles`]).
+/// A workspace made for another model: a defect of the caller (debug builds stop on it).
+#[cold]
+fn mismatched() {
+    debug_assert!(false, "ArmData was made for another kind of ArmModel");
+}
+
+/// The kinematics every other algorithm reads: call it first for a new `q`.
+pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::compute_angles(arm, data, q),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::forward_kinematics(chain, data, q)
+        }
+        _ => mismatched(),
+    }
+}
+
+/// `M(q)` (after [`kinematics`]).
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
-    if let Some(k) = &model.two_link {
-        return two_link::mass_matrix(k, &two_link_angles(data), &mut data.mass);
-    }
-    with_dof!(model.dof(), mass_matrix_n(model, data))
-}
-
-#[inline(always)]
-fn mass_matrix_n<const N: usize>(model: &ArmModel, data: &mut ArmData) {
-    for j in 0..N {
-        data.mass[j][..N].copy_from_slice(&model.mass_constant[j][..N]);
-    }
-    for (p, pair) in model.pairs.iter().enumerate() {
-        let c = data.cos_pair[p];
-        for j in 0..N {
-            for k in 0..N {
-                data.mass[j][k] += c * pair.coefficient[j][k];
-            }
-        }
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::mass_matrix(arm, data),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => spatial::crba(chain, data),
+        _ => mismatched(),
     }
 }
 
-/// Rate of each pair angle, `q'_{a+1} + ... + q'_b`.
-#[inline]
-fn pair_rate(pair: &PairTerm, dq: &JointVector) -> f64 {
-    dq[pair.a + 1..=pair.b].iter().sum()
-}
-
-/// `A q'` for a pair's coefficient matrix.
-#[inline(always)]
-fn coefficient_times<const N: usize>(pair: &PairTerm, dq: &JointVector) -> [f64; N] {
-    let mut out = [0.0; N];
-    for (j, value) in out.iter_mut().enumerate() {
-        for k in 0..N {
-            *value += pair.coefficient[j][k] * dq[k];
-        }
-    }
-    out
-}
-
-/// `data.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
-/// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
+/// `C(q, q')` with `M' - 2C` skew-symmetric (after [`kinematics`]).
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    if let Some(k) = &model.two_link {
-        return two_link::coriolis_matrix(k, &two_link_angles(data), dq, &mut data.coriolis);
-    }
-    with_dof!(model.dof(), coriolis_matrix_n(model, data, dq))
-}
-
-#[inline(always)]
-fn coriolis_matrix_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    for row in data.coriolis.iter_mut().take(N) {
-        row[..N].fill(0.0);
-    }
-    for (p, pair) in model.pairs.iter().enumerate() {
-        // dM/dq_l = -sin(pair) * coefficient for every l the pair spans.
-        let half_slope = -0.5 * data.sin_pair[p];
-        let rate = pair_rate(pair, dq);
-        let a_dq = coefficient_times::<N>(pair, dq);
-        for j in 0..N {
-            for k in 0..N {
-                let mut term = pair.coefficient[j][k] * rate;
-                if pair.spans(k) {
-                    term += a_dq[j];
-                }
-                if pair.spans(j) {
-                    term -= a_dq[k];
-                }
-                data.coriolis[j][k] += half_slope * term;
-            }
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_matrix(arm, data, dq),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::coriolis_matrix(chain, data, dq)
         }
+        _ => mismatched(),
     }
 }
 
-/// `data.coriolis_torque = C(q, q') q'` without forming `C` (after [`compute_angles`]).
+/// `C(q, q') q'` without forming `C` (after [`kinematics`]).
 pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    if let Some(k) = &model.two_link {
-        let angles = two_link_angles(data);
-        return two_link::coriolis_torque(k, &angles, dq, &mut data.coriolis_torque);
-    }
-    with_dof!(model.dof(), coriolis_torque_n(model, data, dq))
-}
-
-#[inline(always)]
-fn coriolis_torque_n<const N: usize>(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    data.coriolis_torque[..N].fill(0.0);
-    for (p, pair) in model.pairs.iter().enumerate() {
-        let slope = -data.sin_pair[p];
-        let rate = pair_rate(pair, dq);
-        let a_dq = coefficient_times::<N>(pair, dq);
-        let mut half_quadratic = 0.0;
-        for j in 0..N {
-            half_quadratic += 0.5 * dq[j] * a_dq[j];
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_torque(arm, data, dq),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::coriolis_torque(chain, data, dq)
         }
-        for j in 0..N {
-            let mut term = rate * a_dq[j];
-            if pair.spans(j) {
-                term -= half_quadratic;
-            }
-            data.coriolis_torque[j] += slope * term;
-        }
+        _ => mismatched(),
     }
 }
 
-/// `data.gravity = G(q)` (after [`compute_angles`]).
+/// `G(q)` (after [`kinematics`]).
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
-    if let Some(k) = &model.two_link {
-        return two_link::gravity_torque(k, &two_link_angles(data), &mut data.gravity);
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::gravity_torque(arm, data),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => spatial::gravity(chain, data),
+        _ => mismatched(),
     }
-    with_dof!(model.dof(), gravity_torque_n(model, data))
-}
-
-#[inline(always)]
-fn gravity_torque_n<const N: usize>(model: &ArmModel, data: &mut ArmData) {
-    let mut suffix = 0.0;
-    for a in (0..N).rev() {
-        suffix += model.gravity_coefficients[a] * data.cos_theta[a];
-        data.gravity[a] = suffix;
-    }
-}
-
-/// Time derivative of the mass matrix, `M'(q, q') = sum_l dM/dq_l q'_l` (after [`compute_angles`]).
-pub fn mass_matrix_derivative(model: &ArmModel, data: &ArmData, dq: &JointVector) -> JointMatrix {
-    let n = model.dof();
-    let mut out = ZERO_MATRIX;
-    for (p, pair) in model.pairs.iter().enumerate() {
-        let factor = -data.sin_pair[p] * pair_rate(pair, dq);
-        for j in 0..n {
-            for k in 0..n {
-                out[j][k] += factor * pair.coefficient[j][k];
-            }
-        }
-    }
-    out
-}
-
-/// Kinetic energy `1/2 q' M q'` (after [`mass_matrix`]).
-pub fn kinetic_energy(model: &ArmModel, data: &ArmData, dq: &JointVector) -> f64 {
-    0.5 * crate::linalg::quadratic_form(model.dof(), &data.mass, dq)
-}
-
-/// Potential energy of gravity, zero with every link horizontal (after [`compute_angles`]).
-pub fn potential_energy(model: &ArmModel, data: &ArmData) -> f64 {
-    (0..model.dof())
-        .map(|a| model.gravity_coefficients[a] * data.sin_theta[a])
-        .sum()
 }
 
 /// Forward dynamics of Eq. 1: solves `M(q) q'' = tau - C(q, q') q' - G(q) - d` into
-/// `data.acceleration`, leaving `M`, `C q'` and `G` in `data` as well.
+/// `terms().acceleration`, leaving `M`, `C q'` and `G` in the terms as well.
 pub fn forward_dynamics(
     model: &ArmModel,
     data: &mut ArmData,
@@ -529,54 +166,22 @@ pub fn forward_dynamics(
     dq: &JointVector,
     tau_minus_d: &JointVector,
 ) -> Result<(), NotPositiveDefinite> {
-    if let Some(k) = &model.two_link {
-        return two_link_forward_dynamics(k, data, q, dq, tau_minus_d);
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => {
+            planar::forward_dynamics(arm, data, q, dq, tau_minus_d)
+        }
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::forward_dynamics(chain, data, q, dq, tau_minus_d)
+        }
+        _ => {
+            mismatched();
+            Err(NotPositiveDefinite)
+        }
     }
-    with_dof!(
-        model.dof(),
-        forward_dynamics_n(model, data, q, dq, tau_minus_d)
-    )
 }
 
-#[inline(always)]
-fn two_link_forward_dynamics(
-    k: &TwoLinkConstants,
-    data: &mut ArmData,
-    q: &JointVector,
-    dq: &JointVector,
-    tau_minus_d: &JointVector,
-) -> Result<(), NotPositiveDefinite> {
-    let angles = compute_two_link_angles(data, q);
-    two_link::mass_matrix(k, &angles, &mut data.mass);
-    two_link::coriolis_torque(k, &angles, dq, &mut data.coriolis_torque);
-    two_link::gravity_torque(k, &angles, &mut data.gravity);
-    let mut rhs = ZERO_VECTOR;
-    for j in 0..2 {
-        rhs[j] = tau_minus_d[j] - data.coriolis_torque[j] - data.gravity[j];
-    }
-    two_link::solve(&data.mass, &rhs, &mut data.acceleration)
-}
-
-#[inline(always)]
-fn forward_dynamics_n<const N: usize>(
-    model: &ArmModel,
-    data: &mut ArmData,
-    q: &JointVector,
-    dq: &JointVector,
-    tau_minus_d: &JointVector,
-) -> Result<(), NotPositiveDefinite> {
-    compute_angles_n::<N>(model, data, q);
-    mass_matrix_n::<N>(model, data);
-    coriolis_torque_n::<N>(model, data, dq);
-    gravity_torque_n::<N>(model, data);
-    let mut rhs = ZERO_VECTOR;
-    for j in 0..N {
-        rhs[j] = tau_minus_d[j] - data.coriolis_torque[j] - data.gravity[j];
-    }
-    cholesky_solve_n::<N>(&data.mass, &rhs, &mut data.acceleration)
-}
-
-/// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance).
+/// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance),
+/// leaving `M`, `C q'` and `G` in the terms.
 pub fn inverse_dynamics(
     model: &ArmModel,
     data: &mut ArmData,
@@ -584,98 +189,54 @@ pub fn inverse_dynamics(
     dq: &JointVector,
     ddq: &JointVector,
 ) -> JointVector {
-    compute_angles(model, data, q);
+    kinematics(model, data, q);
     mass_matrix(model, data);
     coriolis_torque(model, data, dq);
     gravity_torque(model, data);
+    let terms = data.terms();
     let mut tau = ZERO_VECTOR;
-    mat_vec(model.dof(), &data.mass, ddq, &mut tau);
+    mat_vec(model.dof(), &terms.mass, ddq, &mut tau);
     for j in 0..model.dof() {
-        tau[j] += data.coriolis_torque[j] + data.gravity[j];
+        tau[j] += terms.coriolis_torque[j] + terms.gravity[j];
     }
     tau
 }
 
-/// Positions (x, y) of every joint and of the tip, base first: `n + 1` points.
-pub fn joint_positions(model: &ArmModel, q: &[f64]) -> Vec<[f64; 2]> {
-    let mut points = Vec::with_capacity(model.dof() + 1);
-    let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
-    points.push([x, y]);
-    for (link, qi) in model.links.iter().zip(q) {
-        theta += qi;
-        x += link.length * theta.cos();
-        y += link.length * theta.sin();
-        points.push([x, y]);
-    }
-    points
+/// Kinetic energy `1/2 q' M q'` (after [`mass_matrix`]).
+pub fn kinetic_energy(model: &ArmModel, data: &ArmData, dq: &JointVector) -> f64 {
+    0.5 * crate::linalg::quadratic_form(model.dof(), &data.terms().mass, dq)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::linalg::vector_from_slice;
-
-    fn paper_arm() -> ArmModel {
-        ArmModel::new(
-            &[
-                LinkParameters::uniform_rod(2.0 / 3.0, 1.5),
-                LinkParameters::uniform_rod(4.0 / 3.0, 1.5),
-            ],
-            1.0,
-        )
-        .unwrap()
-    }
-
-    /// The closed form of the paper's constants: p1 = 3.5, p2 = 1, p3 = 1.5, g1 = 2.5, g2 = 1.
-    #[test]
-    fn two_rods_reproduce_the_papers_matrices() {
-        let (p1, p2, p3, g1, g2) = (3.5, 1.0, 1.5, 2.5, 1.0);
-        let model = paper_arm();
-        let mut data = ArmData::new(&model);
-        for &(q1, q2, dq1, dq2) in &[
-            (0.3, -1.2, 0.7, -2.0),
-            (2.0, 3.0, -1.0, 0.5),
-            (0.0, 0.0, 1.0, 1.0),
-        ] {
-            let q = vector_from_slice(&[q1, q2]);
-            let dq = vector_from_slice(&[dq1, dq2]);
-            compute_angles(&model, &mut data, &q);
-            mass_matrix(&model, &mut data);
-            coriolis_matrix(&model, &mut data, &dq);
-            gravity_torque(&model, &mut data);
-            let (c2, s2) = (q2.cos(), q2.sin());
-            let m = [[p1 + p2 + 2.0 * p3 * c2, p2 + p3 * c2], [p2 + p3 * c2, p2]];
-            let c = [
-                [-p3 * dq2 * s2, -p3 * (dq1 + dq2) * s2],
-                [p3 * dq1 * s2, 0.0],
-            ];
-            let g = [g1 * q1.cos() + g2 * (q1 + q2).cos(), g2 * (q1 + q2).cos()];
-            for j in 0..2 {
-                assert!((data.gravity[j] - g[j]).abs() < 1e-14);
-                for k in 0..2 {
-                    assert!((data.mass[j][k] - m[j][k]).abs() < 1e-14);
-                    assert!((data.coriolis[j][k] - c[j][k]).abs() < 1e-14);
-                }
-            }
+/// Potential energy of gravity (after [`kinematics`]).
+pub fn potential_energy(model: &ArmModel, data: &ArmData) -> f64 {
+    match (model, data) {
+        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::potential_energy(arm, data),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::potential_energy(chain, data)
+        }
+        _ => {
+            mismatched();
+            0.0
         }
     }
+}
 
-    #[test]
-    fn rejects_bad_links() {
-        let error = ArmModel::new(&[], 1.0).unwrap_err();
-        assert_eq!(error.to_string(), "links: must have 1 to 6 links, got 0");
-        let bad = LinkParameters {
-            mass: -1.0,
-            ..LinkParameters::uniform_rod(1.0, 1.0)
-        };
-        let error = ArmModel::new(&[bad], 1.0).unwrap_err();
-        assert_eq!(error.0[0].path, "links[0].mass");
-    }
-
-    #[test]
-    fn tip_position_of_a_stretched_arm() {
-        let model = paper_arm();
-        let points = joint_positions(&model, &[0.0, std::f64::consts::FRAC_PI_2]);
-        assert!((points[2][0] - 1.5).abs() < 1e-12 && (points[2][1] - 1.5).abs() < 1e-12);
+/// Points to draw the arm through, in metres: the base, every joint and the tip. A planar arm
+/// lies in the z = 0 plane (its first joint is the base: `n + 1` points); a spatial arm's base
+/// is the world's origin (`n + 2` points).
+pub fn joint_positions(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[f64; 3]> {
+    match (model, data) {
+        (ArmModel::Planar(arm), _) => planar::joint_positions(arm, q)
+            .into_iter()
+            .map(|[x, y]| [x, y, 0.0])
+            .collect(),
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::forward_kinematics(chain, data, &crate::linalg::vector_from_slice(q));
+            spatial::joint_positions(chain, data)
+        }
+        _ => {
+            mismatched();
+            Vec::new()
+        }
     }
 }

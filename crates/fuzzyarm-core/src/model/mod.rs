@@ -1,7 +1,11 @@
-//! The arm and the true plant (Eq. 1, 17-20).
+//! The arm and the true plant (Eq. 1, 17-20): the paper's planar arms and serial arms in 3-D.
 pub mod arm;
+pub mod planar;
 pub mod plant;
+pub mod spatial;
+pub mod terms;
 pub mod two_link;
+pub mod urdf;
 
 pub use arm::{ArmData, ArmError, ArmModel, DynamicsKernel, LinkParameters};
 pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters};

@@ -18,7 +18,8 @@ pub struct PlantParameters {
     /// Factor on every link's mass and inertia in the true plant (1 = no mismatch).
     #[schemars(transform = PlantParameters::MASS_SCALE.schema())]
     pub mass_scale: f64,
-    /// Point mass at the tip of the last link in the true plant, kg.
+    /// Point mass at the tip of the last link (a URDF arm: at its end effector) in the true
+    /// plant, kg.
     #[schemars(transform = PlantParameters::PAYLOAD_MASS.schema())]
     pub payload_mass: f64,
     pub friction: FrictionParameters,
@@ -139,12 +140,16 @@ pub struct Plant {
 }
 
 impl Plant {
-    pub fn new(
-        nominal_links: &[LinkParameters],
-        gravity: f64,
-        parameters: &PlantParameters,
-    ) -> Result<Self, ArmError> {
-        let arm = ArmModel::new(&true_links(nominal_links, parameters), gravity)?;
+    /// The true plant of a nominal arm: masses scaled, the payload at the tip.
+    pub fn new(nominal: &ArmModel, parameters: &PlantParameters) -> Result<Self, ArmError> {
+        let arm = match nominal {
+            ArmModel::Planar(arm) => {
+                ArmModel::planar(&true_links(arm.links(), parameters), arm.gravity())?
+            }
+            ArmModel::Spatial(chain) => ArmModel::Spatial(
+                chain.with_mismatch(parameters.mass_scale, parameters.payload_mass),
+            ),
+        };
         let external_vector = match &parameters.external {
             ExternalTorque::None => ZERO_VECTOR,
             ExternalTorque::Step { torque, .. } => crate::linalg::vector_from_slice(torque),
@@ -266,8 +271,7 @@ mod tests {
     #[test]
     fn friction_opposes_motion_and_is_zero_at_rest() {
         let plant = Plant::new(
-            &[LinkParameters::uniform_rod(1.0, 1.0); 2],
-            1.0,
+            &ArmModel::planar(&[LinkParameters::uniform_rod(1.0, 1.0); 2], 1.0).unwrap(),
             &PlantParameters {
                 friction: FrictionParameters {
                     coulomb: 30.0,

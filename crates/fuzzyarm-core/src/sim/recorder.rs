@@ -353,7 +353,7 @@ mod tests {
     fn sample(t: f64) -> Sample {
         let mut sample = Sample::at(t);
         for signal in JointSignal::ALL {
-            sample[signal] = [t; 6];
+            sample[signal] = [t; crate::linalg::MAX_JOINTS];
         }
         sample[ScalarSignal::WeightNorm] = t;
         sample

@@ -118,9 +118,9 @@ impl Simulation {
     ) -> Result<Self, BuildError> {
         config.validate()?;
         let joints = config.dof();
-        let mut nominal = ArmModel::new(&config.arm.links, config.arm.gravity)?;
+        let mut nominal = config.arm.model()?;
         nominal.set_kernel(options.dynamics);
-        let mut plant = Plant::new(&config.arm.links, config.arm.gravity, &config.plant)?;
+        let mut plant = Plant::new(&nominal, &config.plant)?;
         plant.arm.set_kernel(options.dynamics);
         let controller = control::build(kind, &nominal, &config.control, options.basis)?;
         let sim = &config.simulation;
@@ -209,9 +209,9 @@ impl Simulation {
             reference: &reference,
         };
         let errors = TrackingErrors::new(n, &input, c);
-        arm::compute_angles(&self.nominal, &mut self.nominal_data, &q);
+        arm::kinematics(&self.nominal, &mut self.nominal_data, &q);
         arm::mass_matrix(&self.nominal, &mut self.nominal_data);
-        let tracking = quadratic_form(n, &self.nominal_data.mass, &errors.s);
+        let tracking = quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
         let weights = self
             .controller
             .observer()
@@ -388,7 +388,7 @@ impl Simulation {
         }
         arm::forward_dynamics(&self.plant.arm, &mut self.plant_data, q, dq, &net)
             .map_err(|_| "the plant's mass matrix is not positive definite".to_string())?;
-        Ok(self.plant_data.acceleration)
+        Ok(self.plant_data.terms().acceleration)
     }
 
     /// The torque at one RK4 stage: the held sample, or a fresh evaluation (continuous).
@@ -564,7 +564,7 @@ impl Simulation {
         let lambda = self.config.control.l2.lambda;
         if step == 0 {
             // nominal_data holds M0(q(0)) from the inverse dynamics above.
-            let start = quadratic_form(n, &self.nominal_data.mass, &errors.s);
+            let start = quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
             self.l2.iter_mut().for_each(|l2| l2.set_start(start));
             if let Some(l2) = self.metrics.l2_account() {
                 l2.set_start(start);
@@ -579,8 +579,9 @@ impl Simulation {
             None => (f64::NAN, f64::NAN),
         };
         // plant_data still holds M(q) of stage 0, nominal_data M0(q) from the inverse dynamics.
-        let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.mass, &errors.s);
-        let v_tracking_nominal = 0.5 * quadratic_form(n, &self.nominal_data.mass, &errors.s);
+        let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.terms().mass, &errors.s);
+        let v_tracking_nominal =
+            0.5 * quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
         let weight_norm = self.controller.weight_norm();
         let weight_term = self
             .controller

@@ -43,9 +43,9 @@ pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
     let dims = n.saturating_sub(1);
     if dims == 0 {
         let mut data = ArmData::new(model);
-        arm::compute_angles(model, &mut data, &ZERO_VECTOR);
+        arm::kinematics(model, &mut data, &ZERO_VECTOR);
         arm::mass_matrix(model, &mut data);
-        return data.mass[0][0];
+        return data.terms().mass[0][0];
     }
     // A fine grid for the 2-link arm (M depends on q2 alone: 0.5 degree steps), about 4 000
     // configurations for more links (64 per angle for 3, 16 for 4, ...).
@@ -64,9 +64,9 @@ pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
             *joint = (rest % per_dim) as f64 / per_dim as f64 * std::f64::consts::TAU;
             rest /= per_dim;
         }
-        arm::compute_angles(model, &mut data, &q);
+        arm::kinematics(model, &mut data, &q);
         arm::mass_matrix(model, &mut data);
-        smallest = smallest.min(smallest_eigenvalue(n, &data.mass));
+        smallest = smallest.min(smallest_eigenvalue(n, &data.terms().mass));
     }
     smallest
 }

@@ -1,0 +1,400 @@
+//! A URDF robot as a [`SpatialModel`], read with the `urdf-rs` crate.
+//!
+//! The robot must be a tree whose moving joints form one serial chain: fixed joints, locked
+//! joints and branches without moving joints (a tool frame, a hand with locked fingers) are
+//! folded into the body they hang from. The base and whatever is fixed to it do not move and
+//! are left out. Meshes are ignored: a view draws capsules between the joints' origins.
+//! Anything else is refused with an error that names the element: floating, planar or
+//! spherical joints, mimic joints, closed chains, branches of moving joints.
+
+use crate::linalg::MAX_JOINTS;
+use crate::model::spatial::{
+    BodyInertia, JointKind, JointLimits, Mat3, Placement, SpatialJoint, SpatialModel, Vec3,
+};
+use std::collections::{BTreeMap, HashMap};
+use std::sync::Mutex;
+
+/// Why a URDF could not be read: what and where, in the robot's own names.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct UrdfError(pub String);
+
+fn fail<T>(message: impl Into<String>) -> Result<T, UrdfError> {
+    Err(UrdfError(message.into()))
+}
+
+/// How to read a robot: which joints to hold, and gravity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UrdfOptions<'a> {
+    /// Joint name and the value it is held at (rad or m).
+    pub locked_joints: &'a BTreeMap<String, f64>,
+    /// Gravity's acceleration in the world frame, m/s^2.
+    pub gravity: Vec3,
+}
+
+/// Reads `text` (a URDF document) into a serial chain.
+pub fn read(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfError> {
+    let robot = urdf_rs::read_from_string(text)
+        .map_err(|error| UrdfError(format!("not a readable URDF: {error}")))?;
+    Chain::new(&robot, options)?.build(&robot, options)
+}
+
+/// [`read`], remembering the last few robots read: a configuration is validated and built
+/// many times (each run, each sweep cell), its URDF parsed once.
+pub fn read_cached(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfError> {
+    type Entry = (
+        String,
+        BTreeMap<String, f64>,
+        [u64; 3],
+        Result<SpatialModel, UrdfError>,
+    );
+    static CACHE: Mutex<Vec<Entry>> = Mutex::new(Vec::new());
+    const KEPT: usize = 8;
+    let gravity = options.gravity.map(f64::to_bits);
+    let gravity = [gravity.x, gravity.y, gravity.z];
+    let same =
+        |entry: &Entry| entry.2 == gravity && entry.1 == *options.locked_joints && entry.0 == text;
+    if let Ok(cache) = CACHE.lock()
+        && let Some(entry) = cache.iter().find(|e| same(e))
+    {
+        return entry.3.clone();
+    }
+    let result = read(text, options);
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() == KEPT {
+            cache.drain(..1);
+        }
+        cache.push((
+            text.to_string(),
+            options.locked_joints.clone(),
+            gravity,
+            result.clone(),
+        ));
+    }
+    result
+}
+
+/// The robot's tree, indexed.
+struct Chain<'a> {
+    links: HashMap<&'a str, &'a urdf_rs::Link>,
+    /// Child joints of each link, in document order.
+    children: HashMap<&'a str, Vec<&'a urdf_rs::Joint>>,
+    root: &'a str,
+}
+
+impl<'a> Chain<'a> {
+    fn new(robot: &'a urdf_rs::Robot, options: &UrdfOptions<'_>) -> Result<Self, UrdfError> {
+        let links: HashMap<&str, &urdf_rs::Link> =
+            robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+        let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
+        let mut parent_of: HashMap<&str, &str> = HashMap::new();
+        for joint in &robot.joints {
+            let name = &joint.name;
+            for end in [&joint.parent.link, &joint.child.link] {
+                if !links.contains_key(end.as_str()) {
+                    return fail(format!(
+                        "joint '{name}' names a link '{end}' the robot lacks"
+                    ));
+                }
+            }
+            if let Some(first) = parent_of.insert(&joint.child.link, name) {
+                return fail(format!(
+                    "link '{}' is the child of joints '{first}' and '{name}': closed chains are not supported",
+                    joint.child.link
+                ));
+            }
+            if joint.mimic.is_some() && !options.locked_joints.contains_key(name) {
+                return fail(format!(
+                    "joint '{name}' is a mimic joint: not supported (lock it with locked_joints)"
+                ));
+            }
+            let unsupported = match joint.joint_type {
+                urdf_rs::JointType::Floating => Some("floating"),
+                urdf_rs::JointType::Planar => Some("planar"),
+                urdf_rs::JointType::Spherical => Some("spherical"),
+                _ => None,
+            };
+            if let Some(kind) = unsupported {
+                return fail(format!(
+                    "joint '{name}' is {kind}: only revolute, continuous, prismatic and fixed joints are supported"
+                ));
+            }
+            children.entry(&joint.parent.link).or_default().push(joint);
+        }
+        for name in options.locked_joints.keys() {
+            match robot.joints.iter().find(|j| &j.name == name) {
+                None => {
+                    return fail(format!(
+                        "locked_joints: the robot has no joint named '{name}'"
+                    ));
+                }
+                Some(j) if j.joint_type == urdf_rs::JointType::Fixed => {
+                    return fail(format!("locked_joints: joint '{name}' is fixed already"));
+                }
+                Some(_) => {}
+            }
+        }
+        let roots: Vec<&str> = robot
+            .links
+            .iter()
+            .map(|l| l.name.as_str())
+            .filter(|l| !parent_of.contains_key(l))
+            .collect();
+        let root = match roots.as_slice() {
+            [root] => *root,
+            [] => return fail("every link has a parent joint: the robot is a closed loop"),
+            many => {
+                return fail(format!(
+                    "the robot has {} root links ({}); a robot is one tree",
+                    many.len(),
+                    many.join(", ")
+                ));
+            }
+        };
+        Ok(Self {
+            links,
+            children,
+            root,
+        })
+    }
+
+    fn is_moving(joint: &urdf_rs::Joint, options: &UrdfOptions<'_>) -> bool {
+        use urdf_rs::JointType::*;
+        matches!(joint.joint_type, Revolute | Continuous | Prismatic)
+            && !options.locked_joints.contains_key(&joint.name)
+    }
+
+    /// Whether a moving joint hangs below `link`.
+    fn moves_below(&self, link: &str, options: &UrdfOptions<'_>) -> bool {
+        self.children.get(link).is_some_and(|joints| {
+            joints
+                .iter()
+                .any(|j| Self::is_moving(j, options) || self.moves_below(&j.child.link, options))
+        })
+    }
+
+    /// A fixed or locked joint's placement, its parent's frame to its child's.
+    fn held_placement(joint: &urdf_rs::Joint, options: &UrdfOptions<'_>) -> Placement {
+        let origin = Placement::from_xyz_rpy(joint.origin.xyz.0, joint.origin.rpy.0);
+        let Some(&value) = options.locked_joints.get(&joint.name) else {
+            return origin;
+        };
+        let axis = Vec3::from(joint.axis.xyz.0);
+        let axis = if axis.norm() > 0.0 {
+            axis.normalize()
+        } else {
+            axis
+        };
+        let motion = match joint.joint_type {
+            urdf_rs::JointType::Prismatic => Placement {
+                rotation: Mat3::identity(),
+                translation: axis * value,
+            },
+            _ => Placement {
+                rotation: *nalgebra::Rotation3::from_axis_angle(
+                    &nalgebra::Unit::new_normalize(axis),
+                    value,
+                )
+                .matrix(),
+                translation: Vec3::zeros(),
+            },
+        };
+        origin.compose(&motion)
+    }
+
+    /// The link's inertia in its own frame.
+    fn link_inertia(link: &urdf_rs::Link) -> Result<BodyInertia, UrdfError> {
+        let inertial = &link.inertial;
+        let i = &inertial.inertia;
+        let tensor = Mat3::new(
+            i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+        );
+        let mass = inertial.mass.value;
+        let name = &link.name;
+        if !mass.is_finite() || mass < 0.0 {
+            return fail(format!(
+                "link '{name}': <mass value> must be >= 0, got {mass}"
+            ));
+        }
+        if tensor.iter().any(|v| !v.is_finite()) {
+            return fail(format!("link '{name}': <inertia> must be finite"));
+        }
+        let smallest = tensor.symmetric_eigenvalues().min();
+        if smallest < -1e-12 * tensor.norm().max(1e-300) {
+            return fail(format!(
+                "link '{name}': <inertia> must be positive semi-definite (smallest eigenvalue {smallest:.3e})"
+            ));
+        }
+        let frame = Placement::from_xyz_rpy(inertial.origin.xyz.0, inertial.origin.rpy.0);
+        Ok(BodyInertia {
+            mass,
+            com: Vec3::zeros(),
+            inertia: tensor,
+        }
+        .placed(&frame))
+    }
+
+    /// Folds `link` and every link held to it by fixed or locked joints, up to the next moving
+    /// joint, into one body in `link`'s frame; returns the body and the frame farthest from the
+    /// link's origin among the branches that end there (the tip, when this is the last body).
+    fn fold(
+        &self,
+        link: &str,
+        options: &UrdfOptions<'_>,
+    ) -> Result<(BodyInertia, Placement), UrdfError> {
+        let mut body = match self.links.get(link) {
+            Some(l) => Self::link_inertia(l)?,
+            None => BodyInertia::ZERO,
+        };
+        let mut tip = Placement::IDENTITY;
+        for joint in self.children.get(link).map(Vec::as_slice).unwrap_or(&[]) {
+            if Self::is_moving(joint, options) {
+                continue;
+            }
+            // A held link on the way to the next moving joint still moves with this body.
+            let placement = Self::held_placement(joint, options);
+            let (child, child_tip) = self.fold(&joint.child.link, options)?;
+            body = body.plus(&child.placed(&placement));
+            let candidate = placement.compose(&child_tip);
+            let leads_on = self.moves_below(&joint.child.link, options);
+            if !leads_on && candidate.translation.norm() > tip.translation.norm() {
+                tip = candidate;
+            }
+        }
+        Ok((body, tip))
+    }
+
+    /// From `link`, the way to the next moving joint: the placement of the fixed path and the
+    /// joint, or None at the chain's end.
+    fn next_moving(
+        &self,
+        link: &str,
+        options: &UrdfOptions<'_>,
+    ) -> Result<Option<(Placement, &'a urdf_rs::Joint)>, UrdfError> {
+        let branches: Vec<&urdf_rs::Joint> = self
+            .children
+            .get(link)
+            .map(Vec::as_slice)
+            .unwrap_or(&[])
+            .iter()
+            .copied()
+            .filter(|j| Self::is_moving(j, options) || self.moves_below(&j.child.link, options))
+            .collect();
+        match branches.as_slice() {
+            [] => Ok(None),
+            [joint] if Self::is_moving(joint, options) => Ok(Some((Placement::IDENTITY, joint))),
+            [joint] => {
+                let held = Self::held_placement(joint, options);
+                Ok(self
+                    .next_moving(&joint.child.link, options)?
+                    .map(|(rest, next)| (held.compose(&rest), next)))
+            }
+            [first, second, ..] => fail(format!(
+                "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch with locked_joints",
+                first.name, second.name
+            )),
+        }
+    }
+
+    fn build(
+        &self,
+        robot: &urdf_rs::Robot,
+        options: &UrdfOptions<'_>,
+    ) -> Result<SpatialModel, UrdfError> {
+        let mut joints = Vec::new();
+        let mut inertias = Vec::new();
+        let mut tip = Placement::IDENTITY;
+        let mut link = self.root;
+        while let Some((path, joint)) = self.next_moving(link, options)? {
+            if joints.len() == MAX_JOINTS {
+                return fail(format!(
+                    "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest with locked_joints",
+                    joint.name,
+                    MAX_JOINTS + 1
+                ));
+            }
+            joints.push(moving_joint(joint, path)?);
+            link = &joint.child.link;
+            let (body, body_tip) = self.fold(link, options)?;
+            inertias.push(body);
+            tip = body_tip;
+        }
+        if joints.is_empty() {
+            return fail(format!(
+                "robot '{}' has no moving joint (revolute, continuous or prismatic, not locked)",
+                robot.name
+            ));
+        }
+        if let Some((joint, _)) = joints
+            .iter()
+            .zip(&inertias)
+            .rev()
+            .take_while(|(_, body)| body.mass <= 0.0 && body.inertia.norm() <= 0.0)
+            .last()
+        {
+            return fail(format!(
+                "joint '{}' moves no mass: its links need an <inertial> with mass or inertia",
+                joint.name
+            ));
+        }
+        Ok(SpatialModel::new(
+            robot.name.clone(),
+            joints,
+            inertias,
+            options.gravity,
+            tip,
+        ))
+    }
+}
+
+/// A moving joint, with the fixed path from the previous moving joint's frame to its own.
+fn moving_joint(joint: &urdf_rs::Joint, path: Placement) -> Result<SpatialJoint, UrdfError> {
+    let name = &joint.name;
+    let axis = Vec3::from(joint.axis.xyz.0);
+    if !axis.iter().all(|v| v.is_finite()) || axis.norm() < 1e-12 {
+        return fail(format!(
+            "joint '{name}': <axis xyz> must be a non-zero vector"
+        ));
+    }
+    let kind = match joint.joint_type {
+        urdf_rs::JointType::Prismatic => JointKind::Prismatic,
+        _ => JointKind::Revolute,
+    };
+    let limit = &joint.limit;
+    let positive_or_none = |v: f64| {
+        if v.is_finite() && v > 0.0 {
+            v
+        } else {
+            f64::INFINITY
+        }
+    };
+    let limits = match joint.joint_type {
+        urdf_rs::JointType::Continuous => JointLimits {
+            velocity: positive_or_none(limit.velocity),
+            effort: positive_or_none(limit.effort),
+            ..JointLimits::NONE
+        },
+        _ => {
+            let bounded =
+                limit.lower.is_finite() && limit.upper.is_finite() && limit.lower < limit.upper;
+            JointLimits {
+                lower: if bounded {
+                    limit.lower
+                } else {
+                    f64::NEG_INFINITY
+                },
+                upper: if bounded { limit.upper } else { f64::INFINITY },
+                velocity: positive_or_none(limit.velocity),
+                effort: positive_or_none(limit.effort),
+            }
+        }
+    };
+    let origin = Placement::from_xyz_rpy(joint.origin.xyz.0, joint.origin.rpy.0);
+    Ok(SpatialJoint {
+        name: name.clone(),
+        kind,
+        axis: axis.normalize(),
+        placement: path.compose(&origin),
+        limits,
+    })
+}

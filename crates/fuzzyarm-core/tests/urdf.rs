@@ -1,0 +1,164 @@
+//! Reading URDF: what is refused, with an error naming the element, and what is folded.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
+
+use fuzzyarm_core::config::ArmParameters;
+use fuzzyarm_core::model::ArmModel;
+use std::collections::BTreeMap;
+
+const LINK: &str = r#"<inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>"#;
+
+/// A robot of links `names` and joints `(name, type, parent, child, extra xml)`.
+fn robot(names: &[&str], joints: &[(&str, &str, &str, &str, &str)]) -> String {
+    let mut text = String::from("<robot name=\"test\">");
+    for name in names {
+        text += &format!("<link name=\"{name}\">{LINK}</link>");
+    }
+    for (name, kind, parent, child, extra) in joints {
+        text += &format!(
+            "<joint name=\"{name}\" type=\"{kind}\"><parent link=\"{parent}\"/><child link=\"{child}\"/>\
+             <axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"2\"/>{extra}</joint>"
+        );
+    }
+    text + "</robot>"
+}
+
+fn error_of(text: &str, locked: &[(&str, f64)]) -> String {
+    let locked: BTreeMap<String, f64> = locked.iter().map(|(n, v)| (n.to_string(), *v)).collect();
+    let arm = ArmParameters::urdf(text.to_string(), locked);
+    arm.model()
+        .expect_err("the robot must be refused")
+        .to_string()
+}
+
+#[test]
+fn unsupported_content_is_refused_by_name() {
+    let floating = robot(&["a", "b"], &[("free", "floating", "a", "b", "")]);
+    assert!(error_of(&floating, &[]).contains("joint 'free' is floating"));
+    let planar = robot(&["a", "b"], &[("slide", "planar", "a", "b", "")]);
+    assert!(error_of(&planar, &[]).contains("joint 'slide' is planar"));
+    let mimic = robot(
+        &["a", "b", "c"],
+        &[
+            ("j1", "revolute", "a", "b", ""),
+            ("j2", "revolute", "b", "c", "<mimic joint=\"j1\"/>"),
+        ],
+    );
+    assert!(error_of(&mimic, &[]).contains("joint 'j2' is a mimic joint"));
+    let closed = robot(
+        &["a", "b", "c"],
+        &[
+            ("j1", "revolute", "a", "b", ""),
+            ("j2", "revolute", "b", "c", ""),
+            ("j3", "revolute", "a", "c", ""),
+        ],
+    );
+    assert!(error_of(&closed, &[]).contains("closed chains are not supported"));
+    let tree = robot(
+        &["a", "b", "c"],
+        &[
+            ("left", "revolute", "a", "b", ""),
+            ("right", "revolute", "a", "c", ""),
+        ],
+    );
+    let message = error_of(&tree, &[]);
+    assert!(message.contains("link 'a' branches") && message.contains("'left'"));
+    assert!(error_of("<robot", &[]).contains("not a readable URDF"));
+    let fixed_only = robot(&["a", "b"], &[("weld", "fixed", "a", "b", "")]);
+    assert!(error_of(&fixed_only, &[]).contains("no moving joint"));
+}
+
+#[test]
+fn locked_joints_are_checked_and_held() {
+    let tree = robot(
+        &["a", "b", "c"],
+        &[
+            ("left", "revolute", "a", "b", ""),
+            ("right", "revolute", "a", "c", ""),
+        ],
+    );
+    assert!(error_of(&tree, &[("elbow", 0.0)]).contains("no joint named 'elbow'"));
+    // Locking one branch leaves a serial chain of the other.
+    let arm = ArmParameters::urdf(tree, [("right".to_string(), 0.5)].into());
+    assert_eq!(arm.model().unwrap().dof(), 1);
+    // Eight moving joints: one too many, unless one is locked.
+    let names: Vec<String> = (0..9).map(|i| format!("l{i}")).collect();
+    let joints: Vec<(String, String, String)> = (0..8)
+        .map(|i| (format!("j{i}"), names[i].clone(), names[i + 1].clone()))
+        .collect();
+    let joint_refs: Vec<(&str, &str, &str, &str, &str)> = joints
+        .iter()
+        .map(|(j, p, c)| (j.as_str(), "revolute", p.as_str(), c.as_str(), ""))
+        .collect();
+    let long = robot(
+        &names.iter().map(String::as_str).collect::<Vec<_>>(),
+        &joint_refs,
+    );
+    assert!(error_of(&long, &[]).contains("more than 7 moving joints"));
+    let arm = ArmParameters::urdf(long, [("j7".to_string(), 0.0)].into());
+    assert_eq!(arm.model().unwrap().dof(), 7);
+}
+
+#[test]
+fn a_massless_end_is_refused() {
+    let text = "<robot name=\"t\"><link name=\"a\"/><link name=\"b\"/>\
+        <joint name=\"spin\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/></joint></robot>";
+    assert!(error_of(text, &[]).contains("joint 'spin' moves no mass"));
+}
+
+#[test]
+fn the_configuration_reports_urdf_errors_at_arm_urdf() {
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.arm = ArmParameters::urdf("missing.urdf".into(), BTreeMap::new());
+    let errors = config.validate().unwrap_err().errors();
+    let urdf = errors.iter().find(|e| e.path == "arm.urdf").unwrap();
+    assert!(
+        urdf.message.contains("no URDF named 'missing.urdf'"),
+        "{urdf}"
+    );
+    // Planar links and a URDF together are refused, and so are locks on a planar arm.
+    let mut both = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    both.arm.urdf = Some("ur5_robot.urdf".into());
+    let errors = both.validate().unwrap_err().errors();
+    assert!(errors.iter().any(|e| e.path == "arm.links"));
+    let mut locked = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    locked.arm.locked_joints.insert("elbow".into(), 0.0);
+    let errors = locked.validate().unwrap_err().errors();
+    assert!(errors.iter().any(|e| e.path == "arm.locked_joints"));
+}
+
+#[test]
+fn the_shipped_robots_read_with_their_limits() {
+    let ur5 = ArmParameters::urdf("ur5_robot.urdf".into(), BTreeMap::new());
+    let ArmModel::Spatial(chain) = ur5.model().unwrap() else {
+        panic!("spatial")
+    };
+    assert_eq!(chain.dof(), 6);
+    let efforts: Vec<f64> = chain.joints().iter().map(|j| j.limits.effort).collect();
+    assert_eq!(efforts, [150.0, 150.0, 150.0, 28.0, 28.0, 28.0]);
+    assert_eq!(chain.gravity().z, -9.81);
+    // The Panda's fingers must be locked: a mimic joint, and two moving branches at the hand.
+    let panda = ArmParameters::urdf("panda.urdf".into(), BTreeMap::new());
+    assert!(
+        panda
+            .model()
+            .unwrap_err()
+            .to_string()
+            .contains("locked_joints")
+    );
+    let locked = [
+        ("panda_finger_joint1".to_string(), 0.0),
+        ("panda_finger_joint2".to_string(), 0.0),
+    ];
+    let panda = ArmParameters::urdf("panda.urdf".into(), locked.into());
+    assert_eq!(panda.model().unwrap().dof(), 7);
+    // Inline text and the file name give the same arm.
+    let inline = ArmParameters::urdf(
+        fuzzyarm_core::robots::text("ur5_robot.urdf").unwrap(),
+        BTreeMap::new(),
+    );
+    assert_eq!(inline.model().unwrap(), ur5.model().unwrap());
+}
