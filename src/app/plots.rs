@@ -301,9 +301,13 @@ impl Drawer<'_> {
         // A lesson's marks are for the screen, not for a picture.
         let highlighted = !inputs.labelled && inputs.highlighted.contains(&plot.name);
         let joints_note = if inputs.labelled && plot.per_joint() && self.joints > 1 {
-            "; joint 1 solid, joint 2 dashed"
+            let styles: Vec<String> = (0..self.joints)
+                .filter(|&j| self.shown_joints[j])
+                .map(|j| format!("joint {} {}", j + 1, joint_style_name(j)))
+                .collect();
+            format!("; {}", styles.join(", "))
         } else {
-            ""
+            String::new()
         };
         let title = egui::RichText::new(format!("{}{joints_note}", plot.caption()))
             .small()
@@ -509,20 +513,23 @@ fn line_name(trace: &Trace<'_>, name: &str, joint: Option<usize>, labelled: bool
     }
 }
 
+/// One line style per joint (up to seven), with the name the joint picker gives it.
+const JOINT_STYLES: [(LineStyle, &str); crate::linalg::MAX_JOINTS] = [
+    (LineStyle::Solid, "solid"),
+    (LineStyle::Dashed { length: 8.0 }, "dashed"),
+    (LineStyle::Dotted { spacing: 5.0 }, "dotted"),
+    (LineStyle::Dashed { length: 3.0 }, "short dashes"),
+    (LineStyle::Dotted { spacing: 10.0 }, "sparse dots"),
+    (LineStyle::Dashed { length: 20.0 }, "long dashes"),
+    (LineStyle::Dotted { spacing: 2.5 }, "dense dots"),
+];
+
 fn joint_style(joint: usize) -> LineStyle {
-    match joint {
-        0 => LineStyle::Solid,
-        1 => LineStyle::Dashed { length: 8.0 },
-        _ => LineStyle::Dotted { spacing: 5.0 },
-    }
+    JOINT_STYLES[joint.min(JOINT_STYLES.len() - 1)].0
 }
 
 fn joint_style_name(joint: usize) -> &'static str {
-    match joint {
-        0 => "solid",
-        1 => "dashed",
-        _ => "dotted",
-    }
+    JOINT_STYLES[joint.min(JOINT_STYLES.len() - 1)].1
 }
 
 /// The x range shown, from the session's recorded span.

@@ -17,22 +17,78 @@ use std::path::Path;
 #[derive(Args)]
 pub struct Scenario {
     /// A configuration file (JSON).
-    #[arg(long, conflicts_with = "preset")]
+    #[arg(long, conflicts_with_all = ["preset", "urdf"])]
     config: Option<std::path::PathBuf>,
     /// A shipped preset (see `fuzzyarm preset list`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "urdf")]
     preset: Option<String>,
+    #[command(flatten)]
+    robot: UrdfSource,
     /// Override a field: `--set control.c=30 --set simulation.dt=5e-4`.
     #[arg(long = "set")]
     overrides: Vec<String>,
 }
 
+/// A URDF file, and the joints to hold: a new configuration with defaults argued from the arm.
+#[derive(Args)]
+pub struct UrdfSource {
+    /// A URDF file: a serial arm in 3-D with default gains and reference (`fuzzyarm preset urdf --urdf FILE`
+    /// prints them).
+    #[arg(long)]
+    pub urdf: Option<std::path::PathBuf>,
+    /// Hold a URDF joint at a value, rad or m: `--locked panda_finger_joint1=0.02`.
+    #[arg(long = "locked", requires = "urdf", value_parser = parse_locked)]
+    pub locked: Vec<(String, f64)>,
+}
+
+fn parse_locked(text: &str) -> std::result::Result<(String, f64), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("expected NAME=VALUE, got '{text}'"))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{value}' is not a number (the value to hold joint '{name}' at)"))?;
+    if !value.is_finite() {
+        return Err(format!("the value of '{name}' must be finite"));
+    }
+    Ok((name.trim().to_string(), value))
+}
+
+impl UrdfSource {
+    /// The default configuration for the URDF, read and registered under its file name (so
+    /// the configuration names the file rather than holding its text).
+    pub fn load(&self) -> Result<Option<Config>> {
+        let Some(path) = &self.urdf else {
+            return Ok(None);
+        };
+        let name = register_urdf(path)?;
+        let stem = path
+            .file_stem()
+            .map_or("urdf".into(), |s| s.to_string_lossy().into_owned());
+        let locked = self.locked.iter().cloned().collect();
+        let config = presets::for_urdf(&stem, name, locked)
+            .map_err(|e| anyhow!("{}:\n{e}", path.display()))?;
+        Ok(Some(config))
+    }
+}
+
+/// Reads a URDF file and registers its text under the name a configuration gives it.
+fn register_urdf(path: &Path) -> Result<String> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let name = path.to_string_lossy().into_owned();
+    fuzzyarm::robots::register(&name, text);
+    Ok(name)
+}
+
 impl Scenario {
     pub fn load(&self) -> Result<Config> {
-        let mut config = match (&self.config, &self.preset) {
-            (Some(path), _) => read_config(path)?,
-            (None, Some(name)) => presets::load(name)?,
-            (None, None) => bail!("give --config FILE or --preset NAME"),
+        let mut config = match (&self.config, &self.preset, self.robot.load()?) {
+            (_, _, Some(config)) => config,
+            (Some(path), _, None) => read_config(path)?,
+            (None, Some(name), None) => presets::load(name)?,
+            (None, None, None) => bail!("give --config FILE, --preset NAME or --urdf FILE"),
         };
         for assignment in &self.overrides {
             config = config
@@ -43,9 +99,22 @@ impl Scenario {
     }
 }
 
+/// Reads a configuration; a URDF it names by a file name that is not shipped is read beside it.
 pub fn read_config(path: &Path) -> Result<Config> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let urdf = serde_json::from_str::<serde_json::Value>(&text)
+        .ok()
+        .and_then(|document| document["arm"]["urdf"].as_str().map(str::to_string));
+    if let Some(name) = urdf
+        && !fuzzyarm::robots::is_inline(&name)
+        && fuzzyarm::robots::text(&name).is_none()
+    {
+        let beside = path.parent().unwrap_or(Path::new(".")).join(&name);
+        if let Ok(urdf_text) = std::fs::read_to_string(&beside) {
+            fuzzyarm::robots::register(&name, urdf_text);
+        }
+    }
     Config::from_json(&text).map_err(|e| anyhow!("{}:\n{e}", path.display()))
 }
 
@@ -78,11 +147,15 @@ pub fn run_json(run: &RunOutput) -> serde_json::Value {
         "metrics": run.metrics,
         "divergence": run.divergence,
         "stability": run.stability,
+        "limit_warnings": run.limit_warnings,
     })
 }
 
 pub fn print_run_notes(run: &RunOutput) {
     if let Some(warning) = &run.stability.warning {
+        eprintln!("warning ({}): {warning}", run.kind);
+    }
+    for warning in &run.limit_warnings {
         eprintln!("warning ({}): {warning}", run.kind);
     }
     if let Some(divergence) = &run.divergence {
@@ -93,9 +166,25 @@ pub fn print_run_notes(run: &RunOutput) {
     }
 }
 
-/// Every controller on `config`, in parallel.
+/// Every controller on `config`, in parallel; the conventional observer only where its
+/// `m^(2n)` rules fit the limit (else it says why on stderr).
 pub fn run_all(config: &Config) -> Result<Vec<RunOutput>> {
-    Ok(ControllerKind::ALL
+    let mut check = fuzzyarm::check::Checker::at("control.observer");
+    config
+        .control
+        .observer
+        .check_conventional_rules(config.dof(), &mut check);
+    let refused = check.finish().err();
+    if let Some(errors) = &refused {
+        for error in errors {
+            eprintln!("conventional: not run: {error}");
+        }
+    }
+    let kinds: Vec<ControllerKind> = ControllerKind::ALL
+        .into_iter()
+        .filter(|kind| *kind != ControllerKind::Conventional || refused.is_none())
+        .collect();
+    Ok(kinds
         .par_iter()
         .map(|&kind| sim::run(config, kind))
         .collect::<Result<_, _>>()?)

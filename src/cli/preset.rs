@@ -1,5 +1,6 @@
-//! `fuzzyarm preset list | show NAME`.
+//! `fuzzyarm preset list | show NAME | urdf FILE`.
 
+use super::common::UrdfSource;
 use anyhow::Result;
 use clap::Subcommand;
 use fuzzyarm::presets;
@@ -7,7 +8,11 @@ use fuzzyarm::presets;
 #[derive(Subcommand)]
 pub enum Action {
     List,
-    Show { name: String },
+    Show {
+        name: String,
+    },
+    /// Print a new configuration for a URDF arm, with defaults argued from it.
+    Urdf(UrdfSource),
 }
 
 pub fn run(action: Action) -> Result<()> {
@@ -19,6 +24,10 @@ pub fn run(action: Action) -> Result<()> {
             }
         }
         Action::Show { name } => print!("{}", presets::load(&name)?.to_json()),
+        Action::Urdf(source) => match source.load()? {
+            Some(config) => print!("{}", config.to_json()),
+            None => anyhow::bail!("give --urdf FILE"),
+        },
     }
     Ok(())
 }

@@ -49,13 +49,36 @@ impl SmcGains {
     }
 }
 
-/// The L2-gain attenuation level of Eq. 12.
+/// The L2-gain attenuation level of Eq. 12, and how the gain on `s` is spread over the joints.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct L2Gains {
     /// lambda > 0; the gain on s is 1 / (2 lambda^2) + 1/2.
     #[schemars(transform = L2Gains::LAMBDA.schema())]
     pub lambda: f64,
+    #[serde(default, skip_serializing_if = "SlidingWeighting::is_paper")]
+    pub weighting: SlidingWeighting,
+}
+
+/// How Eq. 12's term on `s` acts on the joints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum SlidingWeighting {
+    /// `-k s`, the paper's: every joint gets the same gain, so the lightest one sets the
+    /// fastest rate, `k / lambda_min(M0)`.
+    #[default]
+    Identity,
+    /// `-k M0(q) s / lambda_min(M0)`: each joint's gain in proportion to its inertia, so every
+    /// joint closes at the rate the lightest does under `Identity`. Since
+    /// `s' M0 s >= lambda_min(M0) |s|^2`, the L2 bound of Eq. 12 holds with the same lambda.
+    /// For arms whose inertias differ a hundredfold (a UR5's wrist and shoulder).
+    Inertia,
+}
+
+impl SlidingWeighting {
+    fn is_paper(&self) -> bool {
+        *self == SlidingWeighting::Identity
+    }
 }
 
 impl L2Gains {

@@ -15,7 +15,7 @@ pub mod smc;
 
 use crate::model::arm::ArmModel;
 
-pub use gains::{ControlParameters, L2Gains, PdGains, SmcGains};
+pub use gains::{ControlParameters, L2Gains, PdGains, SlidingWeighting, SmcGains};
 pub use kind::ControllerKind;
 pub use law::{
     ControlInput, ControlOutput, Controller, TrackingErrors, computed_torque, computed_torque_law,

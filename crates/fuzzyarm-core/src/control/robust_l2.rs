@@ -5,15 +5,16 @@
 //!   tau1 = -c M0 e' - c C0 e - (1/(2 lambda^2) + 1/2) s + d_hat           (Eq. 12)
 //!
 //! with `s = e' + c e` (Eq. 6 as corrected in docs/model.md) and `d_hat` from the observer (Eq. 11).
+//! With [`SlidingWeighting::Inertia`] the term on `s` is `-k M0(q) s / lambda_min(M0)`.
 
-use super::gains::ControlParameters;
+use super::gains::{ControlParameters, SlidingWeighting};
 use super::kind::ControllerKind;
 use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
 use super::observer::{
     BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure, WeightUpdate,
 };
-use crate::linalg::ZERO_VECTOR;
-use crate::model::arm::{ArmData, ArmModel};
+use crate::linalg::{ZERO_VECTOR, mat_vec};
+use crate::model::arm::{self, ArmData, ArmModel};
 
 #[derive(Clone)]
 pub struct RobustL2 {
@@ -22,6 +23,9 @@ pub struct RobustL2 {
     data: ArmData,
     c: f64,
     sliding_gain: f64,
+    /// `1 / lambda_min(M0)` over the configurations, the nominal arm's.
+    inverse_smallest_inertia: f64,
+    weighting: SlidingWeighting,
     observer: Option<FuzzyObserver>,
 }
 
@@ -48,12 +52,22 @@ impl RobustL2 {
             data: ArmData::new(nominal),
             c: parameters.c,
             sliding_gain: parameters.l2.sliding_gain(),
+            inverse_smallest_inertia: inverse_smallest_inertia(nominal, parameters.l2.weighting),
+            weighting: parameters.l2.weighting,
             observer,
         })
     }
 
     pub fn observer(&self) -> Option<&FuzzyObserver> {
         self.observer.as_ref()
+    }
+}
+
+/// The factor on the gain: `1 / lambda_min(M0)` when weighted by inertia, else 1.
+fn inverse_smallest_inertia(nominal: &ArmModel, weighting: SlidingWeighting) -> f64 {
+    match weighting {
+        SlidingWeighting::Identity => 1.0,
+        SlidingWeighting::Inertia => 1.0 / arm::smallest_mass_eigenvalue(nominal),
     }
 }
 
@@ -78,14 +92,24 @@ impl Controller for RobustL2 {
             };
             observer.estimate(first, second, &errors.s, update, &mut out.estimate);
         }
+        let mut weighted = errors.s;
+        if self.weighting == SlidingWeighting::Inertia {
+            // M0(q) is in the workspace from the computed-torque part above.
+            mat_vec(n, &self.data.terms().mass, &errors.s, &mut weighted);
+        }
+        let gain = self.sliding_gain * self.inverse_smallest_inertia;
         for j in 0..n {
-            out.tau[j] += -self.sliding_gain * errors.s[j] + out.estimate[j];
+            out.tau[j] += -gain * weighted[j] + out.estimate[j];
         }
     }
 
     fn set_gains(&mut self, parameters: &ControlParameters) {
         self.c = parameters.c;
         self.sliding_gain = parameters.l2.sliding_gain();
+        if parameters.l2.weighting != self.weighting {
+            self.weighting = parameters.l2.weighting;
+            self.inverse_smallest_inertia = inverse_smallest_inertia(&self.nominal, self.weighting);
+        }
         if let Some(observer) = &mut self.observer {
             observer.set_beta(parameters.observer.beta);
         }

@@ -240,3 +240,79 @@ pub fn joint_positions(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[
         }
     }
 }
+
+/// The range a joint sweeps when looking for the smallest inertia: its limits, or a full turn.
+fn joint_range(model: &ArmModel, joint: usize) -> (f64, f64) {
+    let full = (0.0, std::f64::consts::TAU);
+    match model {
+        ArmModel::Planar(_) => full,
+        ArmModel::Spatial(chain) => {
+            let limits = &chain.joints()[joint].limits;
+            if limits.lower.is_finite() && limits.upper.is_finite() {
+                (limits.lower, limits.upper)
+            } else {
+                full
+            }
+        }
+    }
+}
+
+/// How light the arm can get, over a grid of configurations: what sets the closed loop's
+/// fastest rate (the stability predictor's and the inertia-weighted law's input).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InertiaBounds {
+    /// Smallest eigenvalue of `M`, kg m^2.
+    pub smallest: f64,
+    /// Per joint, the smallest inertia it drives with the other joints free, `1 / (M^-1)_jj`.
+    pub joint: JointVector,
+}
+
+/// [`InertiaBounds`] over a grid (`M` does not depend on the first joint: it turns the whole
+/// arm). Not for the step loop.
+pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
+    let n = model.dof();
+    let dims = n.saturating_sub(1);
+    let mut data = ArmData::new(model);
+    // A fine grid for two joints (M depends on q2 alone: 0.5 degree steps), about 4 000
+    // configurations for more (64 per angle for 3, 16 for 4, ...); one for a single joint.
+    let per_dim = match dims {
+        0 => 1,
+        1 => 720,
+        _ => ((4_096f64).powf(1.0 / dims as f64).floor() as usize).max(4),
+    };
+    let total = per_dim.pow(dims as u32);
+    let ranges: Vec<(f64, f64)> = (0..n).map(|j| joint_range(model, j)).collect();
+    let mut q: JointVector = ZERO_VECTOR;
+    let mut bounds = InertiaBounds {
+        smallest: f64::INFINITY,
+        joint: [f64::INFINITY; crate::linalg::MAX_JOINTS],
+    };
+    for index in 0..total {
+        let mut rest = index;
+        for (j, joint) in q.iter_mut().enumerate().take(n).skip(1) {
+            let (low, high) = ranges[j];
+            *joint = low + (rest % per_dim) as f64 / per_dim as f64 * (high - low);
+            rest /= per_dim;
+        }
+        kinematics(model, &mut data, &q);
+        mass_matrix(model, &mut data);
+        let mass = &data.terms().mass;
+        bounds.smallest = bounds
+            .smallest
+            .min(crate::linalg::smallest_eigenvalue(n, mass));
+        for j in 0..n {
+            let mut unit = ZERO_VECTOR;
+            unit[j] = 1.0;
+            let mut column = ZERO_VECTOR;
+            if crate::linalg::cholesky_solve(n, mass, &unit, &mut column).is_ok() {
+                bounds.joint[j] = bounds.joint[j].min(1.0 / column[j]);
+            }
+        }
+    }
+    bounds
+}
+
+/// Smallest eigenvalue of `M` over a grid of configurations ([`inertia_bounds`]).
+pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
+    inertia_bounds(model).smallest
+}

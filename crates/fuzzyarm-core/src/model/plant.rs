@@ -33,7 +33,7 @@ impl PlantParameters {
     pub fn check(&self, joints: usize, check: &mut Checker) {
         check.range("mass_scale", self.mass_scale, Self::MASS_SCALE);
         check.range("payload_mass", self.payload_mass, Self::PAYLOAD_MASS);
-        check.field("friction", |check| self.friction.check(check));
+        check.field("friction", |check| self.friction.check(joints, check));
         check.field("external", |check| self.external.check(joints, check));
     }
 }
@@ -49,8 +49,9 @@ impl Default for PlantParameters {
     }
 }
 
-/// Joint friction `d_f = coulomb * sgn(q') + viscous * q'` (paper section 4.2: coulomb = 30 N m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
+/// Joint friction `d_f = coulomb * sgn(q') + viscous * q'` (paper section 4.2: coulomb = 30 N m),
+/// times a factor per joint where `per_joint` gives one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct FrictionParameters {
     /// Coulomb friction amplitude, N m.
@@ -62,17 +63,31 @@ pub struct FrictionParameters {
     /// Viscous friction coefficient, N m s/rad.
     #[schemars(transform = FrictionParameters::VISCOUS.schema())]
     pub viscous: f64,
+    /// Factor on both per joint (a wrist's friction is a fraction of a shoulder's); empty: 1
+    /// for every joint.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schemars(transform = FrictionParameters::FACTOR.schema())]
+    pub per_joint: Vec<f64>,
 }
 
 impl FrictionParameters {
     pub const COULOMB: Range = Range::non_negative(1e4);
     pub const SMOOTHING: Range = Range::non_negative(100.0);
     pub const VISCOUS: Range = Range::non_negative(1e4);
+    pub const FACTOR: Range = Range::non_negative(100.0);
 
-    pub fn check(&self, check: &mut Checker) {
+    pub fn check(&self, joints: usize, check: &mut Checker) {
         check.range("coulomb", self.coulomb, Self::COULOMB);
         check.range("smoothing", self.smoothing, Self::SMOOTHING);
         check.range("viscous", self.viscous, Self::VISCOUS);
+        if !self.per_joint.is_empty() {
+            check.joint_values("per_joint", &self.per_joint, joints, Self::FACTOR);
+        }
+    }
+
+    /// Joint `j`'s factor.
+    pub fn factor(&self, joint: usize) -> f64 {
+        self.per_joint.get(joint).copied().unwrap_or(1.0)
     }
 }
 
@@ -135,6 +150,8 @@ impl ExternalTorque {
 pub struct Plant {
     pub arm: ArmModel,
     friction: FrictionParameters,
+    /// `friction.factor(j)` per joint, read in the step loop.
+    friction_factors: JointVector,
     external: ExternalTorque,
     external_vector: JointVector,
 }
@@ -156,8 +173,9 @@ impl Plant {
             ExternalTorque::Sine { amplitude, .. } => crate::linalg::vector_from_slice(amplitude),
         };
         Ok(Self {
+            friction_factors: friction_factors(&parameters.friction),
             arm,
-            friction: parameters.friction,
+            friction: parameters.friction.clone(),
             external: parameters.external.clone(),
             external_vector,
         })
@@ -169,6 +187,7 @@ impl Plant {
 
     /// Friction can change while a simulation runs (a live slider).
     pub fn set_friction(&mut self, friction: FrictionParameters) {
+        self.friction_factors = friction_factors(&friction);
         self.friction = friction;
     }
 
@@ -195,14 +214,21 @@ impl Plant {
             } else {
                 sgn(dq[j])
             };
-            out[j] = f.coulomb * direction
-                + f.viscous * dq[j]
+            out[j] = self.friction_factors[j] * (f.coulomb * direction + f.viscous * dq[j])
                 + external_factor * self.external_vector[j];
         }
         for slot in out.iter_mut().take(MAX_JOINTS).skip(self.arm.dof()) {
             *slot = 0.0;
         }
     }
+}
+
+fn friction_factors(friction: &FrictionParameters) -> JointVector {
+    let mut factors = [1.0; MAX_JOINTS];
+    for (j, factor) in factors.iter_mut().enumerate() {
+        *factor = friction.factor(j);
+    }
+    factors
 }
 
 /// sgn with sgn(0) = 0, as in the paper's friction and sliding-mode laws.

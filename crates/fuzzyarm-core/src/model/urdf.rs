@@ -105,7 +105,7 @@ impl<'a> Chain<'a> {
             }
             if joint.mimic.is_some() && !options.locked_joints.contains_key(name) {
                 return fail(format!(
-                    "joint '{name}' is a mimic joint: not supported (lock it with locked_joints)"
+                    "joint '{name}' is a mimic joint: not supported (lock it: locked_joints in a configuration, --locked NAME=VALUE on the command line)"
                 ));
             }
             let unsupported = match joint.joint_type {
@@ -290,7 +290,7 @@ impl<'a> Chain<'a> {
                     .map(|(rest, next)| (held.compose(&rest), next)))
             }
             [first, second, ..] => fail(format!(
-                "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch with locked_joints",
+                "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch (locked_joints, or --locked NAME=VALUE)",
                 first.name, second.name
             )),
         }
@@ -308,7 +308,7 @@ impl<'a> Chain<'a> {
         while let Some((path, joint)) = self.next_moving(link, options)? {
             if joints.len() == MAX_JOINTS {
                 return fail(format!(
-                    "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest with locked_joints",
+                    "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest (locked_joints, or --locked NAME=VALUE)",
                     joint.name,
                     MAX_JOINTS + 1
                 ));

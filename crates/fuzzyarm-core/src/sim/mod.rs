@@ -1,9 +1,11 @@
 //! Fixed-step simulation, recording and the step-size predictor.
+pub mod limits;
 pub mod recorder;
 pub mod restart;
 pub mod simulation;
 pub mod stability;
 
+pub use limits::{LimitKind, LimitWarning, limit_warnings};
 pub use recorder::{JointSignal, Recorder, Sample, ScalarSignal, Signal};
 pub use restart::{RestartReason, needs_restart, restart_reasons};
 pub use simulation::{

@@ -65,7 +65,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         c: _,  // live
         pd: _, // live
         smc: _,
-        l2: _,
+        l2: _, // live, lambda and its weighting
         observer,
     } = control;
     let ObserverParameters {

@@ -12,8 +12,9 @@ use crate::control::{
 };
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR, quadratic_form};
 use crate::metrics::{L2Account, Metrics, MetricsAccumulator};
-use crate::model::arm::{self, ArmData, ArmModel, DynamicsKernel};
+use crate::model::arm::{self, ArmData, ArmModel, DynamicsKernel, InertiaBounds};
 use crate::model::plant::Plant;
+use crate::sim::limits::{self, LimitWarning};
 use crate::sim::recorder::{JointSignal, Recorder, Sample, ScalarSignal};
 use crate::sim::restart::needs_restart;
 use crate::sim::stability::{self, StabilityReport};
@@ -100,8 +101,8 @@ pub struct Simulation {
     l2: Option<L2Account>,
     status: Status,
     stability: StabilityReport,
-    /// Smallest eigenvalue of the true plant's M over all configurations.
-    smallest_inertia: f64,
+    /// How light the true plant's arm gets over its configurations.
+    inertia_bounds: InertiaBounds,
     wall_seconds: f64,
 }
 
@@ -135,8 +136,8 @@ impl Simulation {
         initial.q[..config.initial.q.len()].copy_from_slice(&config.initial.q);
         initial.dq[..config.initial.dq.len()].copy_from_slice(&config.initial.dq);
         // Depends on the plant's arm only, which live changes never alter: computed once.
-        let smallest_inertia = stability::smallest_mass_eigenvalue(&plant.arm);
-        let stability = stability::predict(config, smallest_inertia, kind);
+        let inertia_bounds = arm::inertia_bounds(&plant.arm);
+        let stability = stability::predict(config, &inertia_bounds, kind);
         Ok(Self {
             kind,
             config: config.clone(),
@@ -164,7 +165,7 @@ impl Simulation {
             l2: Self::new_l2_account(config, kind),
             status: Status::Running,
             stability,
-            smallest_inertia,
+            inertia_bounds,
             wall_seconds: 0.0,
         })
     }
@@ -251,6 +252,11 @@ impl Simulation {
         self.controller.as_ref()
     }
 
+    /// The arm's joint limits (a URDF's) that the recorded run went beyond.
+    pub fn limit_warnings(&self) -> Vec<LimitWarning> {
+        limits::limit_warnings(&self.nominal, &self.recorder)
+    }
+
     /// The true plant's arm (for drawing).
     pub fn plant_arm(&self) -> &ArmModel {
         &self.plant.arm
@@ -312,9 +318,9 @@ impl Simulation {
                 l2.add_jump(jump);
             }
             self.controller.set_gains(&config.control);
-            self.plant.set_friction(config.plant.friction);
+            self.plant.set_friction(config.plant.friction.clone());
             self.config = config.clone();
-            self.stability = stability::predict(&self.config, self.smallest_inertia, self.kind);
+            self.stability = stability::predict(&self.config, &self.inertia_bounds, self.kind);
             return Ok(false);
         }
         *self = Self::with_options(config, self.kind, self.options)?;
@@ -666,7 +672,8 @@ impl Simulation {
         self.metrics = snapshot.metrics.clone();
         self.l2 = snapshot.l2;
         self.status = snapshot.status.clone();
-        self.plant.set_friction(snapshot.config.plant.friction);
+        self.plant
+            .set_friction(snapshot.config.plant.friction.clone());
         self.config = snapshot.config.clone();
         self.stability = snapshot.stability.clone();
         self.recorder.truncate_from(self.time() - 0.5 * self.dt);
@@ -682,6 +689,8 @@ pub struct RunOutput {
     pub stability: StabilityReport,
     /// Set if the run stopped early; the metrics and recorder hold what came before.
     pub divergence: Option<Divergence>,
+    /// The URDF's joint limits the run went beyond.
+    pub limit_warnings: Vec<LimitWarning>,
 }
 
 /// Runs `kind` on `config` over the horizon.
@@ -700,6 +709,7 @@ pub fn run_with(
         kind,
         metrics: simulation.metrics(),
         stability: simulation.stability.clone(),
+        limit_warnings: simulation.limit_warnings(),
         recorder: simulation.recorder,
         divergence,
     })

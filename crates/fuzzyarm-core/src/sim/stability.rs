@@ -9,8 +9,7 @@
 
 use crate::config::{Config, Evaluation};
 use crate::control::ControllerKind;
-use crate::linalg::{JointVector, ZERO_VECTOR, smallest_eigenvalue};
-use crate::model::arm::{self, ArmData, ArmModel};
+use crate::model::arm::InertiaBounds;
 use serde::Serialize;
 
 /// RK4's stability limit on the negative real axis.
@@ -37,40 +36,6 @@ pub struct StabilityReport {
     pub note: Option<String>,
 }
 
-/// Smallest eigenvalue of M over a grid of configurations (M depends on q_2..q_n only).
-pub fn smallest_mass_eigenvalue(model: &ArmModel) -> f64 {
-    let n = model.dof();
-    let dims = n.saturating_sub(1);
-    if dims == 0 {
-        let mut data = ArmData::new(model);
-        arm::kinematics(model, &mut data, &ZERO_VECTOR);
-        arm::mass_matrix(model, &mut data);
-        return data.terms().mass[0][0];
-    }
-    // A fine grid for the 2-link arm (M depends on q2 alone: 0.5 degree steps), about 4 000
-    // configurations for more links (64 per angle for 3, 16 for 4, ...).
-    let per_dim = if dims == 1 {
-        720
-    } else {
-        ((4_096f64).powf(1.0 / dims as f64).floor() as usize).max(4)
-    };
-    let total = per_dim.pow(dims as u32);
-    let mut data = ArmData::new(model);
-    let mut q: JointVector = ZERO_VECTOR;
-    let mut smallest = f64::INFINITY;
-    for index in 0..total {
-        let mut rest = index;
-        for joint in q.iter_mut().take(n).skip(1) {
-            *joint = (rest % per_dim) as f64 / per_dim as f64 * std::f64::consts::TAU;
-            rest /= per_dim;
-        }
-        arm::kinematics(model, &mut data, &q);
-        arm::mass_matrix(model, &mut data);
-        smallest = smallest.min(smallest_eigenvalue(n, &data.terms().mass));
-    }
-    smallest
-}
-
 /// Largest root magnitude of `a r^2 + b r + c = 0` (the fastest mode of a second-order loop).
 fn fastest_root(a: f64, b: f64, c: f64) -> f64 {
     let discriminant = b * b - 4.0 * a * c;
@@ -81,16 +46,21 @@ fn fastest_root(a: f64, b: f64, c: f64) -> f64 {
     }
 }
 
-/// Predicts the step limit for `kind` on `config`, whose true plant's smallest inertia
-/// ([`smallest_mass_eigenvalue`] of its arm) is `inertia`.
-pub fn predict(config: &Config, inertia: f64, kind: ControllerKind) -> StabilityReport {
+/// Predicts the step limit for `kind` on `config`, whose true plant's arm is as light as
+/// `bounds` ([`inertia_bounds`](crate::model::arm::inertia_bounds) of it) says.
+pub fn predict(config: &Config, bounds: &InertiaBounds, kind: ControllerKind) -> StabilityReport {
     let control = &config.control;
+    let inertia = bounds.smallest;
     let fastest_rate = match kind {
-        ControllerKind::Pd => {
-            let kp = control.pd.kp.iter().copied().fold(0.0, f64::max);
-            let kd = control.pd.kd.iter().copied().fold(0.0, f64::max);
-            Some(fastest_root(inertia, kd, kp))
-        }
+        // Diagonal gains: each joint's loop on the inertia it drives.
+        ControllerKind::Pd => Some(
+            (0..config.dof())
+                .map(|j| {
+                    let gain = |gains: &[f64]| gains.get(j).copied().unwrap_or(0.0);
+                    fastest_root(bounds.joint[j], gain(&control.pd.kd), gain(&control.pd.kp))
+                })
+                .fold(0.0, f64::max),
+        ),
         ControllerKind::Smc => (control.smc.boundary_layer > 0.0)
             .then(|| (control.smc.k / control.smc.boundary_layer / inertia).max(control.c)),
         ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
