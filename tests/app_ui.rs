@@ -1340,3 +1340,158 @@ fn every_plot_of_the_table_is_drawn_in_the_whole_app_chosen_or_embedded_alone() 
         harness.get_by_label_contains(&plot.caption());
     }
 }
+
+#[test]
+fn a_dropped_urdf_opens_as_a_new_configuration_and_a_bad_one_changes_nothing() {
+    let mut harness = harness();
+    harness.run_steps(5);
+    let before = harness.state().config().clone();
+    // A robot with a floating joint is refused by name; the configuration stays.
+    let floating = "<robot name=\"bad\"><link name=\"a\"/><link name=\"b\"/>\
+        <joint name=\"free\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>";
+    drop_file(&mut harness, "bad.urdf", floating.to_string());
+    assert_eq!(harness.state().config(), &before);
+    match harness.state().notice() {
+        Some(Notice::Error(AppError::Rejected { origin, errors })) => {
+            assert_eq!(origin, "bad.urdf");
+            assert_eq!(errors[0].path, "arm.urdf");
+            assert!(
+                errors[0].message.contains("joint 'free' is floating"),
+                "{errors:?}"
+            );
+        }
+        other => panic!("expected the refused robot in the top bar, got {other:?}"),
+    }
+    // The Panda opens with its fingers held, in 3-D, and runs.
+    let panda = fuzzyarm::robots::text("panda.urdf").unwrap();
+    drop_file(&mut harness, "/robots/panda.urdf", panda);
+    let app = harness.state();
+    assert_eq!(app.config().name, "panda");
+    assert_eq!(app.config().dof(), 7);
+    assert!(
+        app.config()
+            .arm
+            .urdf
+            .as_deref()
+            .is_some_and(fuzzyarm::robots::is_inline)
+    );
+    assert_eq!(
+        app.config().arm.locked_joints.keys().collect::<Vec<_>>(),
+        ["panda_finger_joint1", "panda_finger_joint2"]
+    );
+    match app.notice() {
+        Some(Notice::Info(text)) => assert!(
+            text.contains("holding panda_finger_joint1, panda_finger_joint2 still"),
+            "{text}"
+        ),
+        other => panic!("expected what was locked, got {other:?}"),
+    }
+    let t = app.session().time();
+    harness.run_steps(30);
+    assert!(harness.state().session().time() > t);
+    assert!(
+        harness
+            .state()
+            .session()
+            .runs()
+            .iter()
+            .all(|run| run.diverged().is_none())
+    );
+}
+
+#[test]
+fn the_spatial_view_turns_by_a_drag_pans_by_shift_drag_and_resets_by_a_double_click() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("ur5").unwrap());
+    harness.state_mut().set_playing(false);
+    harness.run_steps(3);
+    let view = harness.state().rects().get("arm_view").unwrap();
+    let at = view.center();
+    let start = harness.state().views().arm.orbit.clone();
+    let drag = |harness: &mut Harness<'static, FuzzyArmApp>, modifiers: egui::Modifiers| {
+        harness.hover_at(at);
+        harness.run_steps(1);
+        harness.event(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed: true,
+            modifiers,
+        });
+        harness.run_steps(1);
+        harness.event(egui::Event::ModifiersChanged(modifiers));
+        for k in 1..=10 {
+            harness.hover_at(at + egui::vec2(5.0 * k as f32, 3.0 * k as f32));
+            harness.run_steps(1);
+        }
+        harness.event(egui::Event::PointerButton {
+            pos: at + egui::vec2(50.0, 30.0),
+            button: egui::PointerButton::Primary,
+            pressed: false,
+            modifiers,
+        });
+        harness.run_steps(1);
+        harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    };
+    drag(&mut harness, egui::Modifiers::NONE);
+    let turned = harness.state().views().arm.orbit.clone();
+    assert!(
+        turned.yaw < start.yaw && turned.pitch > start.pitch,
+        "{turned:?}"
+    );
+    assert_eq!(
+        turned.target, start.target,
+        "a plain drag turns, it does not pan"
+    );
+    drag(&mut harness, egui::Modifiers::SHIFT);
+    let panned = harness.state().views().arm.orbit.clone();
+    assert_eq!((panned.yaw, panned.pitch), (turned.yaw, turned.pitch));
+    assert_ne!(panned.target, turned.target, "a shift-drag pans");
+    harness.hover_at(at);
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().views().arm.orbit,
+        start,
+        "a double click resets"
+    );
+}
+
+#[test]
+fn snapshot_of_a_urdf_arm_in_3d() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    let ctx = harness.ctx.clone();
+    harness
+        .state_mut()
+        .apply(&ctx, fuzzyarm::app::Action::LoadPreset("panda"));
+    harness.state_mut().set_smooth(true);
+    harness.state_mut().step_exact(1_600);
+    harness.run_steps(2);
+    snapshot_without_readout(&mut harness, "panda");
+}

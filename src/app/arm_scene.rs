@@ -3,7 +3,7 @@
 
 use super::style::{GHOST_OPACITY, controller_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
-use crate::render::arm_view::{ArmPose, ArmScene, Trail};
+use crate::render::scene::{ArmPose, ArmScene, Trail};
 use crate::session::{Run, Session};
 use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
@@ -30,14 +30,9 @@ fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
     }
 }
 
-/// The arm's points at joint angles `q`, as the view draws them: a planar arm in its plane, a
-/// spatial arm from the front (x to the right, z up) until the view draws in 3-D.
-fn pose_points(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[f64; 2]> {
-    let spatial = model.is_spatial();
+/// The arm's points at joint angles `q`: the base, every joint, the tip.
+fn pose_points(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[f64; 3]> {
     joint_positions(model, data, q)
-        .into_iter()
-        .map(|[x, y, z]| if spatial { [x, z] } else { [x, y] })
-        .collect()
 }
 
 /// Sizes of one scene, from the arm's reach.
@@ -103,6 +98,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
         .collect();
     ArmScene {
         reach,
+        spatial: model.is_spatial(),
         ghost,
         ghost_arms,
         trails: trails(session, model, &sizes, at),
@@ -155,6 +151,9 @@ fn legend(
                 "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose",
                 session.time()
             ),
+            None if session.config().arm.urdf.is_some() => {
+                format!("t = {:.2} s   ghost: desired pose", session.time())
+            }
             None => format!(
                 "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
                 session.time()
@@ -168,6 +167,15 @@ fn legend(
             .iter()
             .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
     );
+    if session.config().arm.urdf.is_some() && at.is_none() {
+        legend.insert(
+            1,
+            (
+                "drag: turn, shift-drag: pan, wheel: zoom".to_string(),
+                Color32::from_gray(150),
+            ),
+        );
+    }
     if !designs.is_empty() {
         legend.push((
             format!(

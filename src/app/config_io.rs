@@ -33,8 +33,11 @@ impl ConfigView {
                 actions.push(Action::ExportConfig);
             }
             if ui
-                .button("Import JSON…")
-                .on_hover_text("or drop a .json file on the window")
+                .button("Import JSON or URDF…")
+                .on_hover_text(
+                    "a configuration (.json), or a robot (.urdf): a new configuration for that \
+                     arm, with defaults argued from it. Or drop either file on the window",
+                )
                 .clicked()
             {
                 actions.push(Action::PickFile);

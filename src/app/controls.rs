@@ -9,7 +9,7 @@ use super::error::AppError;
 use super::rects;
 use super::style::controller_color;
 use crate::config::{Config, Evaluation};
-use crate::control::{ControllerKind, ObserverInputs};
+use crate::control::{ControllerKind, ObserverInputs, SlidingWeighting};
 use crate::format::short_number;
 use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
 use crate::presets;
@@ -138,6 +138,10 @@ fn faithfulness_ui(ui: &mut egui::Ui) {
          Christoffel symbols, so M' - 2C is skew-symmetric, as the stability proof needs.",
         "The paper gives no gains for PD and sliding mode: Kp = 100, Kd = 20 and K = 50 N m are \
          ours, and every comparison with them says so.",
+        "On a robot from a URDF (ur5, panda) the wrist is a hundred times lighter than the \
+         shoulder, and the paper's -k s would be held back by it. There the term on s is \
+         weighted by inertia, -k M0 s / lambda_min(M0): every joint closes as fast as the \
+         lightest, and the L2 bound holds with the same lambda. The paper's presets keep -k s.",
     ] {
         ui.add(egui::Label::new(egui::RichText::new(text).small()).wrap());
         ui.add_space(2.0);
@@ -246,6 +250,22 @@ fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
             .small()
             .weak(),
     );
+    let mut weighted = control.l2.weighting == SlidingWeighting::Inertia;
+    if ui
+        .checkbox(&mut weighted, "weight the term on s by inertia")
+        .on_hover_text(
+            "-k M0(q) s / lambda_min(M0) instead of the paper's -k s: every joint closes at the \
+             rate of the lightest, and the L2 bound holds with the same lambda. For arms whose \
+             joints' inertias differ a hundredfold (the URDF presets use it).",
+        )
+        .changed()
+    {
+        control.l2.weighting = if weighted {
+            SlidingWeighting::Inertia
+        } else {
+            SlidingWeighting::Identity
+        };
+    }
     value_slider(
         ui,
         &mut control.observer.beta,

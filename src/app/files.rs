@@ -26,6 +26,7 @@ impl Inbox {
     /// Texts that arrived since the last frame: picked or dropped files.
     pub fn poll(&mut self, ctx: &egui::Context) -> Vec<Arrival> {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            // A path natively, the file's name alone in a browser.
             let name = file.path().display().to_string();
             read_dropped(file, name, self.sender.clone());
         }
@@ -65,7 +66,8 @@ fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arri
 fn pick_file(sender: Sender<Arrival>) {
     #[cfg(target_arch = "wasm32")]
     wasm_bindgen_futures::spawn_local(async move {
-        let dialog = rfd::AsyncFileDialog::new().add_filter("fuzzyarm configuration", &["json"]);
+        let dialog = rfd::AsyncFileDialog::new()
+            .add_filter("fuzzyarm configuration or URDF robot", &["json", "urdf"]);
         if let Some(file) = dialog.pick_file().await {
             deliver(&sender, (file.file_name(), utf8(file.read().await)));
         }
@@ -73,7 +75,8 @@ fn pick_file(sender: Sender<Arrival>) {
     // A dialog blocks its thread, so not the UI's.
     #[cfg(not(target_arch = "wasm32"))]
     std::thread::spawn(move || {
-        let dialog = rfd::FileDialog::new().add_filter("fuzzyarm configuration", &["json"]);
+        let dialog = rfd::FileDialog::new()
+            .add_filter("fuzzyarm configuration or URDF robot", &["json", "urdf"]);
         if let Some(path) = dialog.pick_file() {
             let text = std::fs::read(&path)
                 .map_err(|e| e.to_string())

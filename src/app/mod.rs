@@ -34,11 +34,11 @@ pub use action::{Action, DesignAction, Window};
 pub use error::{AppError, Notice};
 
 use crate::config::Config;
-use crate::presets;
 use crate::render::arm_view::{self, ArmView};
 use crate::session::{Applied, Session};
 use crate::sim::BuildError;
 use crate::view::View;
+use crate::{defaults, presets};
 use controls::{ControlsInputs, ControlsView};
 use designs::Designs;
 use eframe::egui;
@@ -229,7 +229,18 @@ impl FuzzyArmApp {
                     None
                 }
             });
+        let from_preset = || {
+            let name = fragment.preset.as_deref()?;
+            match presets::load(name) {
+                Ok(config) => Some(config),
+                Err(error) => {
+                    problem = Some(AppError::Preset(error));
+                    None
+                }
+            }
+        };
         let restored = from_url
+            .or_else(from_preset)
             .or_else(|| stored.and_then(|text| Config::from_json(&text).ok()))
             .map(|config| {
                 let preset = if presets::names().any(|n| n == config.name) {
@@ -389,7 +400,7 @@ impl FuzzyArmApp {
                 self.configure(presets::load(name)?)?;
                 self.preset = name.to_string();
             }
-            Action::Import { origin, text } => self.import_json(&origin, &text),
+            Action::Import { origin, text } => self.import_file(&origin, &text),
             Action::PickFile => self.inbox.pick_file(),
             Action::ExportConfig => files::save_text(
                 &format!("{}.json", files::file_stem(&self.config().name)),
@@ -498,6 +509,48 @@ impl FuzzyArmApp {
 
     /// Replaces the configuration by an imported JSON text; invalid text changes nothing, and
     /// its problems are shown in the top bar and listed under the JSON box.
+    /// A picked or dropped file: a configuration (JSON), or a robot (URDF: a new configuration
+    /// with defaults argued from the arm, its text inline).
+    pub fn import_file(&mut self, origin: &str, text: &str) {
+        let is_urdf =
+            origin.to_ascii_lowercase().ends_with(".urdf") || crate::robots::is_inline(text);
+        if !is_urdf {
+            return self.import_json(origin, text);
+        }
+        let name = std::path::Path::new(origin)
+            .file_stem()
+            .map_or("robot".into(), |stem| stem.to_string_lossy().into_owned());
+        let outcome = defaults::for_urdf_text(&name, text)
+            .map_err(|error| AppError::Rejected {
+                origin: origin.to_string(),
+                errors: error.errors(),
+            })
+            .and_then(|(config, locked)| {
+                self.configure(config)?;
+                self.preset = String::new();
+                Ok(locked)
+            });
+        match outcome {
+            Ok(locked) => {
+                self.rejected = None;
+                if locked.is_empty() {
+                    self.say(format!("opened the robot {origin}"));
+                } else {
+                    self.say(format!(
+                        "opened the robot {origin}, holding {} still (arm.locked_joints)",
+                        locked.keys().cloned().collect::<Vec<_>>().join(", ")
+                    ));
+                }
+            }
+            Err(error) => {
+                if let AppError::Rejected { .. } = &error {
+                    self.rejected = Some(error.clone());
+                }
+                self.report(error);
+            }
+        }
+    }
+
     pub fn import_json(&mut self, origin: &str, text: &str) {
         let outcome = Config::from_json(text)
             .map_err(|error| AppError::Rejected {
@@ -998,7 +1051,7 @@ impl eframe::App for FuzzyArmApp {
         self.handle_keys(ctx);
         for (origin, text) in self.inbox.poll(ctx) {
             match text {
-                Ok(text) => self.import_json(&origin, &text),
+                Ok(text) => self.import_file(&origin, &text),
                 Err(reason) => self.report(AppError::Read { origin, reason }),
             }
         }

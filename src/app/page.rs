@@ -1,4 +1,4 @@
-//! The web page around the app: the URL fragment (`#config=...&designs=...`, `#embed=`,
+//! The web page around the app: the URL fragment (`#config=...&designs=...`, `#preset=`, `#embed=`,
 //! `#lesson=NAME&step=K`), links to the page, and the state published on the canvas for tests
 //! (eframe exposes no accessibility tree on the web). Natively there is no page: the fragment
 //! reads as empty and publishing does nothing.
@@ -18,10 +18,16 @@ fn fragment_field(name: &str) -> Option<String> {
             .find_map(|field| field.strip_prefix(name)?.strip_prefix('='))?;
         js_sys::decode_uri_component(encoded).ok().map(String::from)
     }
+    // Natively, what a link's fragment would say, from FUZZYARM_LINK (`#preset=ur5`): the
+    // same start-up as a page's, without decoding (a shell quotes what it needs).
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let _ = name;
-        None
+        let link = std::env::var("FUZZYARM_LINK").ok()?;
+        link.strip_prefix('#')
+            .unwrap_or(&link)
+            .split('&')
+            .find_map(|field| field.strip_prefix(name)?.strip_prefix('='))
+            .map(str::to_string)
     }
 }
 
@@ -36,6 +42,8 @@ pub struct Fragment {
     pub embed: Option<String>,
     /// `#lesson=NAME`.
     pub lesson: Option<String>,
+    /// `#preset=NAME`: a shipped preset (`#config=` wins over it).
+    pub preset: Option<String>,
     /// `&step=K`, K counting from 1.
     pub step: Option<String>,
 }
@@ -48,6 +56,7 @@ impl Fragment {
             designs: fragment_field("designs"),
             embed: fragment_field("embed"),
             lesson: fragment_field("lesson"),
+            preset: fragment_field("preset"),
             step: fragment_field("step"),
         }
     }

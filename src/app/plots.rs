@@ -169,6 +169,17 @@ impl PlotsView {
                 format!("joint {} ({})", joint + 1, joint_style_name(joint)),
             );
         }
+        if joints > 2 {
+            let all = self.joints[..joints].iter().all(|shown| *shown);
+            if ui
+                .small_button(if all { "only joint 1" } else { "all joints" })
+                .clicked()
+            {
+                for (joint, shown) in self.joints.iter_mut().enumerate().take(joints) {
+                    *shown = !all || joint == 0;
+                }
+            }
+        }
         ui.separator();
         let mut smooth = inputs.smooth;
         ui.checkbox(&mut smooth, "smooth").on_hover_text(

@@ -6,8 +6,8 @@ use clap::Args;
 use fuzzyarm::claims::{self, ClaimResult};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
-use fuzzyarm::presets;
 use fuzzyarm::sim::{self, RunOutput};
+use fuzzyarm::{defaults, presets};
 use rayon::prelude::*;
 use serde_json::json;
 use std::io::Write;
@@ -67,7 +67,7 @@ impl UrdfSource {
             .file_stem()
             .map_or("urdf".into(), |s| s.to_string_lossy().into_owned());
         let locked = self.locked.iter().cloned().collect();
-        let config = presets::for_urdf(&stem, name, locked)
+        let config = defaults::for_urdf(&stem, name, locked)
             .map_err(|e| anyhow!("{}:\n{e}", path.display()))?;
         Ok(Some(config))
     }

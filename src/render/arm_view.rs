@@ -1,4 +1,4 @@
-//! The arm view: planar arms, a ghost pose and end-effector trails, drawn by a custom wgpu
+//! The arm view: arms, a ghost pose and end-effector trails, drawn by a custom wgpu
 //! pipeline (capsule impostors, `arm.wgsl`) through egui_wgpu's `CallbackTrait`, as in egui's
 //! `custom3d_wgpu` demo. Mouse or touch: drag to pan, scroll or pinch to zoom, double-click or
 //! double-tap to reset. Without a
@@ -7,9 +7,12 @@
 //! It draws an [`ArmScene`] of plain values and knows nothing of simulations or of the app,
 //! which builds the scene (as rerun's `re_renderer` knows nothing of its viewer).
 //!
-//! There is no depth buffer (egui's render pass has none): the scene is drawn back to front,
-//! the shading gives the links and joints their depth.
+//! A planar arm needs no depth buffer (egui's render pass has none): the scene is drawn back to
+//! front, the shading gives the links and joints their depth. A spatial arm is drawn with one,
+//! offscreen ([`super::spatial_view`]).
 
+use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
+use super::spatial_view::{self, Orbit};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -166,6 +169,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
             capacity: INITIAL_CAPACITY,
             vertices: Vec::new(),
         });
+    spatial_view::register(render_state);
 }
 
 /// One frame's scene for the GPU.
@@ -220,13 +224,17 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
     }
 }
 
-/// Zoom and pan of the view.
+/// Zoom and pan of the planar view, the orbit camera of the spatial one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmView {
-    /// World point at the centre of the view, m.
+    /// World point at the centre of the planar view, m.
     pub centre: [f64; 2],
     /// 1 = the whole reach fits.
     pub zoom: f64,
+    /// The spatial view's camera.
+    pub orbit: Orbit,
+    /// The reach the orbit camera was last reset for (a new arm resets it).
+    orbit_reach: f64,
     /// Whether a wgpu renderer registered the pipeline.
     pub gpu: bool,
 }
@@ -236,60 +244,17 @@ impl Default for ArmView {
         Self {
             centre: [0.0, 0.0],
             zoom: 1.0,
+            orbit: Orbit::default(),
+            orbit_reach: 0.0,
             gpu: false,
         }
     }
 }
 
-/// One arm in one colour: the points its links join.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ArmPose {
-    /// The base, every joint, then the tip, in world coordinates, m.
-    pub points: Vec<[f64; 2]>,
-    pub color: egui::Color32,
-    /// Half the width of a link, m.
-    pub link_radius: f64,
-    /// Radius of a joint's disc, m; 0 draws no joints.
-    pub joint_radius: f64,
-}
-
-/// A polyline fading from transparent (oldest point) to its colour (newest).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Trail {
-    /// World points, m, oldest first.
-    pub points: Vec<[f64; 2]>,
-    pub color: egui::Color32,
-    /// Half the line's width, m.
-    pub radius: f64,
-}
-
-/// Everything the view draws, in world coordinates (m, y up, base at the origin).
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct ArmScene {
-    /// How far the arm reaches from its base, m: the scale of the view.
-    pub reach: f64,
-    /// Drawn first, behind everything (the desired pose).
-    pub ghost: Option<ArmPose>,
-    /// Drawn next, links only (pinned designs' arms).
-    pub ghost_arms: Vec<ArmPose>,
-    pub trails: Vec<Trail>,
-    /// Drawn in order, each over the ones before; joints over all links.
-    pub arms: Vec<ArmPose>,
-    /// Lines of text at the top left, each in its colour.
-    pub legend: Vec<(String, egui::Color32)>,
-}
-
-const BACKGROUND: egui::Color32 = egui::Color32::from_rgb(24, 27, 33);
 /// Straight pieces of the reach circle: at 96 a circle of 300 points' radius strays 0.16 points.
 const CIRCLE_SEGMENTS: usize = 96;
 
-fn rgba(color: egui::Color32) -> [f32; 4] {
-    // Unmultiplied: the shader premultiplies.
-    let [r, g, b, a] = color.to_srgba_unmultiplied();
-    [r, g, b, a].map(|c| c as f32 / 255.0)
-}
-
-fn point(p: [f64; 2]) -> [f32; 2] {
+fn point(p: [f64; 3]) -> [f32; 2] {
     [p[0] as f32, p[1] as f32]
 }
 
@@ -382,6 +347,17 @@ impl ArmView {
         if reach <= 0.0 {
             return response;
         }
+        if scene.spatial {
+            if self.orbit_reach != reach {
+                self.orbit.reset(reach);
+                self.orbit_reach = reach;
+            }
+            self.orbit.interact(ui, &response, rect, reach);
+            let painter = ui.painter_at(rect);
+            spatial_view::paint(ui, &painter, rect, &self.orbit, scene, self.gpu);
+            legend(&painter, rect, scene);
+            return response;
+        }
         self.interact(ui, &response, rect, reach);
         let ppm = self.points_per_metre(rect, reach);
         let painter = ui.painter_at(rect);
@@ -395,17 +371,7 @@ impl ArmView {
             painter.rect_filled(rect, 4.0, BACKGROUND);
             self.paint_cpu(&painter, rect, ppm, reach, &capsules);
         }
-        let mut y = 6.0;
-        for (text, color) in &scene.legend {
-            painter.text(
-                rect.left_top() + egui::vec2(8.0, y),
-                egui::Align2::LEFT_TOP,
-                text,
-                egui::FontId::proportional(12.0),
-                *color,
-            );
-            y += if y == 6.0 { 18.0 } else { 15.0 };
-        }
+        legend(&painter, rect, scene);
         response
     }
 
@@ -451,8 +417,8 @@ impl ArmView {
         // point's width, so they are drawn over it.
         let [x, y] = self.centre;
         let flat = |a: [f64; 2], b: [f64; 2], radius: f64, color| Capsule {
-            a: point(a),
-            b: point(b),
+            a: [a[0] as f32, a[1] as f32],
+            b: [b[0] as f32, b[1] as f32],
             radius: radius as f32,
             color: rgba(color),
             shading: 0.0,
@@ -546,6 +512,21 @@ impl ArmView {
             painter.circle_filled(a, width / 2.0, color);
             painter.circle_filled(b, width / 2.0, color);
         }
+    }
+}
+
+/// The scene's lines of text at the view's top left.
+fn legend(painter: &egui::Painter, rect: egui::Rect, scene: &ArmScene) {
+    let mut y = 6.0;
+    for (text, color) in &scene.legend {
+        painter.text(
+            rect.left_top() + egui::vec2(8.0, y),
+            egui::Align2::LEFT_TOP,
+            text,
+            egui::FontId::proportional(12.0),
+            *color,
+        );
+        y += if y == 6.0 { 18.0 } else { 15.0 };
     }
 }
 

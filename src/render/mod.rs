@@ -1,2 +1,5 @@
-//! Drawing the arm: a custom wgpu pipeline inside egui (egui_wgpu `CallbackTrait`).
+//! Drawing the arm: custom wgpu pipelines inside egui (egui_wgpu `CallbackTrait`), from plain
+//! scene data; nothing here knows the app.
 pub mod arm_view;
+pub mod scene;
+pub mod spatial_view;

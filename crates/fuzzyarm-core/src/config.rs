@@ -148,7 +148,8 @@ impl ArmParameters {
             locked_joints: &self.locked_joints,
             gravity: Vec3::new(0.0, 0.0, -self.gravity),
         };
-        let chain = urdf::read_cached(&text, &options).map_err(|error| urdf_error(error.0))?;
+        let chain =
+            urdf::read_cached(&text, &options).map_err(|error| urdf_error(error.message))?;
         Ok(ArmModel::Spatial(chain))
     }
 

@@ -10,6 +10,7 @@ pub mod check;
 pub mod claims;
 pub mod config;
 pub mod control;
+pub mod defaults;
 pub mod format;
 pub mod fuzzy;
 pub mod lesson;

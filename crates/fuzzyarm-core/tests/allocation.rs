@@ -36,10 +36,14 @@ static GLOBAL: Counting = Counting;
 /// One test function, so no other test thread allocates while this one counts.
 #[test]
 fn stepping_allocates_nothing() {
-    for preset in ["paper-friction", "three-link"] {
+    // The planar arms, and the spatial ones (their conventional observer is beyond the limit).
+    for preset in ["paper-friction", "three-link", "ur5", "panda"] {
         for evaluation in [Evaluation::Sampled, Evaluation::Continuous] {
             for kind in ControllerKind::ALL {
                 let mut config = fuzzyarm_core::presets::load(preset).unwrap();
+                if !config.controllers.contains(&kind) {
+                    continue;
+                }
                 config.simulation.evaluation = evaluation;
                 let mut simulation = Simulation::new(&config, kind).unwrap();
                 simulation.step(10).unwrap(); // first steps outside the count

@@ -162,3 +162,25 @@ fn the_shipped_robots_read_with_their_limits() {
     );
     assert_eq!(inline.model().unwrap(), ur5.model().unwrap());
 }
+
+#[test]
+fn an_imported_urdf_locks_what_it_must_and_says_so() {
+    let text = fuzzyarm_core::robots::text("panda.urdf").unwrap();
+    let (config, locked) = fuzzyarm_core::defaults::for_urdf_text("panda", &text).unwrap();
+    let names: Vec<&str> = locked.keys().map(String::as_str).collect();
+    assert_eq!(names, ["panda_finger_joint1", "panda_finger_joint2"]);
+    assert_eq!(config.dof(), 7);
+    assert!(fuzzyarm_core::robots::is_inline(
+        config.arm.urdf.as_deref().unwrap()
+    ));
+    // A robot that needs nothing locked gets nothing locked.
+    let text = fuzzyarm_core::robots::text("ur5_robot.urdf").unwrap();
+    let (config, locked) = fuzzyarm_core::defaults::for_urdf_text("ur5", &text).unwrap();
+    assert!(locked.is_empty());
+    assert_eq!(config.dof(), 6);
+    // The round trip of an imported configuration keeps it whole.
+    assert_eq!(
+        fuzzyarm_core::Config::from_json(&config.to_json()).unwrap(),
+        config
+    );
+}

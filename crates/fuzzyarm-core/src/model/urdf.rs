@@ -16,11 +16,30 @@ use std::sync::Mutex;
 
 /// Why a URDF could not be read: what and where, in the robot's own names.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{0}")]
-pub struct UrdfError(pub String);
+#[error("{message}")]
+pub struct UrdfError {
+    pub message: String,
+    pub kind: UrdfErrorKind,
+}
+
+/// What kind of problem: the last three go away by locking joints.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UrdfErrorKind {
+    Unsupported,
+    MimicJoint,
+    TooManyJoints,
+    Branches,
+}
 
 fn fail<T>(message: impl Into<String>) -> Result<T, UrdfError> {
-    Err(UrdfError(message.into()))
+    fail_as(UrdfErrorKind::Unsupported, message)
+}
+
+fn fail_as<T>(kind: UrdfErrorKind, message: impl Into<String>) -> Result<T, UrdfError> {
+    Err(UrdfError {
+        message: message.into(),
+        kind,
+    })
 }
 
 /// How to read a robot: which joints to hold, and gravity.
@@ -34,8 +53,10 @@ pub struct UrdfOptions<'a> {
 
 /// Reads `text` (a URDF document) into a serial chain.
 pub fn read(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfError> {
-    let robot = urdf_rs::read_from_string(text)
-        .map_err(|error| UrdfError(format!("not a readable URDF: {error}")))?;
+    let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
+        message: format!("not a readable URDF: {error}"),
+        kind: UrdfErrorKind::Unsupported,
+    })?;
     Chain::new(&robot, options)?.build(&robot, options)
 }
 
@@ -104,9 +125,12 @@ impl<'a> Chain<'a> {
                 ));
             }
             if joint.mimic.is_some() && !options.locked_joints.contains_key(name) {
-                return fail(format!(
-                    "joint '{name}' is a mimic joint: not supported (lock it: locked_joints in a configuration, --locked NAME=VALUE on the command line)"
-                ));
+                return fail_as(
+                    UrdfErrorKind::MimicJoint,
+                    format!(
+                        "joint '{name}' is a mimic joint: not supported (lock it: locked_joints in a configuration, --locked NAME=VALUE on the command line)"
+                    ),
+                );
             }
             let unsupported = match joint.joint_type {
                 urdf_rs::JointType::Floating => Some("floating"),
@@ -289,10 +313,13 @@ impl<'a> Chain<'a> {
                     .next_moving(&joint.child.link, options)?
                     .map(|(rest, next)| (held.compose(&rest), next)))
             }
-            [first, second, ..] => fail(format!(
-                "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch (locked_joints, or --locked NAME=VALUE)",
-                first.name, second.name
-            )),
+            [first, second, ..] => fail_as(
+                UrdfErrorKind::Branches,
+                format!(
+                    "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch (locked_joints, or --locked NAME=VALUE)",
+                    first.name, second.name
+                ),
+            ),
         }
     }
 
@@ -307,11 +334,14 @@ impl<'a> Chain<'a> {
         let mut link = self.root;
         while let Some((path, joint)) = self.next_moving(link, options)? {
             if joints.len() == MAX_JOINTS {
-                return fail(format!(
-                    "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest (locked_joints, or --locked NAME=VALUE)",
-                    joint.name,
-                    MAX_JOINTS + 1
-                ));
+                return fail_as(
+                    UrdfErrorKind::TooManyJoints,
+                    format!(
+                        "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest (locked_joints, or --locked NAME=VALUE)",
+                        joint.name,
+                        MAX_JOINTS + 1
+                    ),
+                );
             }
             joints.push(moving_joint(joint, path)?);
             link = &joint.child.link;
@@ -397,4 +427,58 @@ fn moving_joint(joint: &urdf_rs::Joint, path: Placement) -> Result<SpatialJoint,
         placement: path.compose(&origin),
         limits,
     })
+}
+
+/// The joints to hold so that `text` reads as a serial chain of at most 7 moving joints: its
+/// mimic joints, then, while the moving joints branch or are too many, the last movable joint
+/// in document order (a gripper's, on an arm with one), each at 0 or the nearest limit. An
+/// import uses this and says which joints it locked.
+pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>, UrdfError> {
+    let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
+        message: format!("not a readable URDF: {error}"),
+        kind: UrdfErrorKind::Unsupported,
+    })?;
+    let held_at = |joint: &urdf_rs::Joint| {
+        let (low, high) = (joint.limit.lower, joint.limit.upper);
+        if low.is_finite()
+            && high.is_finite()
+            && low <= high
+            && joint.joint_type != urdf_rs::JointType::Continuous
+        {
+            0.0_f64.clamp(low, high)
+        } else {
+            0.0
+        }
+    };
+    let mut locked: BTreeMap<String, f64> = robot
+        .joints
+        .iter()
+        .filter(|j| j.mimic.is_some())
+        .map(|j| (j.name.clone(), held_at(j)))
+        .collect();
+    let mut movable = robot.joints.iter().rev().filter(|j| {
+        use urdf_rs::JointType::*;
+        matches!(j.joint_type, Revolute | Continuous | Prismatic)
+    });
+    loop {
+        let options = UrdfOptions {
+            locked_joints: &locked,
+            gravity,
+        };
+        match read(text, &options) {
+            Ok(_) => return Ok(locked),
+            Err(error)
+                if matches!(
+                    error.kind,
+                    UrdfErrorKind::TooManyJoints | UrdfErrorKind::Branches
+                ) =>
+            {
+                let Some(joint) = movable.find(|j| !locked.contains_key(&j.name)) else {
+                    return Err(error);
+                };
+                locked.insert(joint.name.clone(), held_at(joint));
+            }
+            Err(error) => return Err(error),
+        }
+    }
 }

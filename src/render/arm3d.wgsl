@@ -1,0 +1,120 @@
+// Capsule impostors in 3-D for the arm view of a spatial arm. Each capsule is a segment a-b in
+// world coordinates with a radius; an orthographic orbit camera projects both ends (a capsule
+// projects to a 2-D capsule of the same radius), the quad around the projected segment is
+// shaded as a lit tube, and each fragment writes the depth of the tube's surface facing the
+// camera, so capsules hide each other where they cross, as a depth buffer would have it.
+
+struct Camera {
+    // View axes in world coordinates: right, up, and forward (away from the viewer); w unused.
+    right: vec4<f32>,
+    up: vec4<f32>,
+    forward: vec4<f32>,
+    // The orbit's target in view coordinates (x, y, depth), w unused.
+    centre: vec4<f32>,
+    // clip = view_xy * scale + offset.
+    scale: vec2<f32>,
+    offset: vec2<f32>,
+    // Light direction in view coordinates (x right, y up, z toward the viewer), w unused.
+    light: vec4<f32>,
+    // World units per physical pixel; the depth range mapped onto 0..1 (half its width).
+    pixel: f32,
+    depth_half_range: f32,
+    pad0: f32,
+    pad1: f32,
+};
+
+@group(0) @binding(0) var<uniform> camera: Camera;
+
+struct Capsule {
+    @location(0) a: vec3<f32>,
+    @location(1) b: vec3<f32>,
+    @location(2) radius: f32,
+    @location(3) color: vec4<f32>,
+    @location(4) shading: f32,
+    // Toward the viewer, world units (a thinner arm shows through a thicker one).
+    @location(5) lift: f32,
+    @location(6) corner: vec2<f32>,
+};
+
+struct Varyings {
+    @builtin(position) position: vec4<f32>,
+    @location(0) local: vec2<f32>,
+    @location(1) length: f32,
+    @location(2) radius: f32,
+    @location(3) color: vec4<f32>,
+    @location(4) direction: vec2<f32>,
+    @location(5) shading: f32,
+    // Depths of the two ends (view units, larger is farther).
+    @location(6) depths: vec2<f32>,
+};
+
+fn to_view(p: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(dot(p, camera.right.xyz), dot(p, camera.up.xyz), dot(p, camera.forward.xyz))
+        - camera.centre.xyz;
+}
+
+@vertex
+fn vs_main(capsule: Capsule) -> Varyings {
+    let a = to_view(capsule.a);
+    let b = to_view(capsule.b);
+    let delta = b.xy - a.xy;
+    let length = length(delta);
+    var direction = vec2<f32>(1.0, 0.0);
+    if (length > 1e-6) {
+        direction = delta / length;
+    }
+    let across = vec2<f32>(-direction.y, direction.x);
+    let pad = capsule.radius + 2.0 * camera.pixel;
+    let u = mix(-pad, length + pad, capsule.corner.x);
+    let v = mix(-pad, pad, capsule.corner.y);
+    let world = a.xy + direction * u + across * v;
+    var out: Varyings;
+    out.position = vec4<f32>(world * camera.scale + camera.offset, 0.5, 1.0);
+    out.local = vec2<f32>(u, v);
+    out.length = length;
+    out.radius = capsule.radius;
+    out.color = capsule.color;
+    out.direction = direction;
+    out.shading = capsule.shading;
+    out.depths = vec2<f32>(a.z, b.z) - vec2<f32>(capsule.lift);
+    return out;
+}
+
+struct Fragment {
+    @location(0) color: vec4<f32>,
+    @builtin(frag_depth) depth: f32,
+};
+
+@fragment
+fn fs_main(in: Varyings) -> Fragment {
+    let along = clamp(in.local.x, 0.0, in.length);
+    let relative = vec2<f32>(in.local.x - along, in.local.y);
+    let distance = length(relative);
+    let coverage = clamp((in.radius - distance) / camera.pixel + 0.5, 0.0, 1.0);
+    if (coverage <= 0.0) {
+        discard;
+    }
+    let t = select(0.0, along / in.length, in.length > 1e-6);
+    let q = clamp(distance / max(in.radius, 1e-6), 0.0, 1.0);
+    let bulge = sqrt(max(1.0 - q * q, 0.0));
+    let surface = mix(in.depths.x, in.depths.y, t) - in.radius * bulge;
+    var out: Fragment;
+    out.depth = clamp(0.5 + 0.5 * surface / camera.depth_half_range, 0.0, 1.0);
+    if (in.shading < 0.5) {
+        let flat_alpha = in.color.a * coverage;
+        out.color = vec4<f32>(in.color.rgb * flat_alpha, flat_alpha);
+        return out;
+    }
+    let across = vec2<f32>(-in.direction.y, in.direction.x);
+    let flat_normal = (in.direction * relative.x + across * relative.y) / max(in.radius, 1e-6);
+    let normal = normalize(vec3<f32>(flat_normal, bulge + 1e-3));
+    let light = normalize(camera.light.xyz);
+    let diffuse = max(dot(normal, light), 0.0);
+    let halfway = normalize(light + vec3<f32>(0.0, 0.0, 1.0));
+    let specular = pow(max(dot(normal, halfway), 0.0), 40.0) * 0.45;
+    let rim = smoothstep(0.82, 1.0, q) * 0.45;
+    let rgb = in.color.rgb * (0.32 + 0.68 * diffuse) * (1.0 - rim) + vec3<f32>(specular);
+    let alpha = in.color.a * coverage;
+    out.color = vec4<f32>(rgb * alpha, alpha);
+    return out;
+}

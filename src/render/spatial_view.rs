@@ -1,0 +1,788 @@
+//! The arm view of a spatial arm: the same capsule impostors as the planar view, seen by an
+//! orthographic orbit camera, drawn with a depth buffer of their own in an offscreen pass that
+//! is then composited into egui's render pass (egui's pass has no depth attachment). The
+//! ground is a grid on z = 0. Opaque capsules write depth; translucent ones (the ghost pose,
+//! pinned designs, trails) are tested against it and drawn back to front after them.
+//!
+//! Without a wgpu renderer (a test harness) the capsules are projected on the CPU and painted
+//! back to front by their depth.
+
+use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
+
+/// A capsule in world coordinates.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Capsule3 {
+    pub a: [f32; 3],
+    pub b: [f32; 3],
+    pub radius: f32,
+    pub color: [f32; 4],
+    /// 1 shades a lit tube (or sphere), 0 a flat line (the grid).
+    pub shading: f32,
+    /// How far its surface is brought toward the viewer, m: a thinner arm inside a thicker one
+    /// in the same pose shows through it, as a ring does in the planar view.
+    pub lift: f32,
+}
+
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct Capsule3Vertex {
+    capsule: Capsule3,
+    corner: [f32; 2],
+}
+
+/// The camera as `arm3d.wgsl` reads it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct CameraUniform {
+    right: [f32; 4],
+    up: [f32; 4],
+    forward: [f32; 4],
+    target: [f32; 4],
+    scale: [f32; 2],
+    offset: [f32; 2],
+    light: [f32; 4],
+    pixel: f32,
+    depth_half_range: f32,
+    pad: [f32; 2],
+}
+
+const QUAD_CORNERS: [[f32; 2]; 6] = [
+    [0.0, 0.0],
+    [1.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 1.0],
+];
+
+/// An orthographic camera orbiting a target point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Orbit {
+    /// Angle about the world's z axis of the direction the camera looks from, rad.
+    pub yaw: f64,
+    /// Elevation of that direction above the ground, rad.
+    pub pitch: f64,
+    /// The point the camera turns about, m.
+    pub target: [f64; 3],
+    /// 1 = the whole reach fits.
+    pub zoom: f64,
+}
+
+impl Default for Orbit {
+    fn default() -> Self {
+        Self {
+            yaw: -0.9,
+            pitch: 0.35,
+            target: [0.0, 0.0, 0.0],
+            zoom: 1.0,
+        }
+    }
+}
+
+type Vec3 = [f64; 3];
+
+fn dot(a: Vec3, b: Vec3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl Orbit {
+    /// Right, up and forward (away from the viewer) in world coordinates.
+    pub fn axes(&self) -> [Vec3; 3] {
+        let (sy, cy) = self.yaw.sin_cos();
+        let (sp, cp) = self.pitch.sin_cos();
+        let from = [cp * cy, cp * sy, sp];
+        let right = [-sy, cy, 0.0];
+        let forward = from.map(|v| -v);
+        // up = right x forward
+        let up = [
+            right[1] * forward[2] - right[2] * forward[1],
+            right[2] * forward[0] - right[0] * forward[2],
+            right[0] * forward[1] - right[1] * forward[0],
+        ];
+        [right, up, forward]
+    }
+
+    /// A world point in view coordinates relative to the target: x right, y up, depth away.
+    pub fn project(&self, p: Vec3) -> Vec3 {
+        let [right, up, forward] = self.axes();
+        let relative = [
+            p[0] - self.target[0],
+            p[1] - self.target[1],
+            p[2] - self.target[2],
+        ];
+        [
+            dot(relative, right),
+            dot(relative, up),
+            dot(relative, forward),
+        ]
+    }
+
+    fn points_per_metre(&self, rect: egui::Rect, reach: f64) -> f64 {
+        rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
+    }
+
+    /// The view at its start for an arm of `reach`: from the front and a little above, aimed
+    /// at the middle of the arm's height.
+    pub fn reset(&mut self, reach: f64) {
+        *self = Self {
+            target: [0.0, 0.0, 0.45 * reach],
+            zoom: 1.3,
+            ..Self::default()
+        };
+    }
+
+    /// A drag turns the view, a shift-drag, a secondary-button drag or two fingers pan it, a
+    /// wheel or a pinch zooms, a double click resets.
+    pub fn interact(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: egui::Rect,
+        reach: f64,
+    ) {
+        let ppm = self.points_per_metre(rect, reach);
+        let (shift, touch) = ui.input(|i| (i.modifiers.shift, i.multi_touch()));
+        let pan = |orbit: &mut Orbit, delta: egui::Vec2| {
+            let [right, up, _] = orbit.axes();
+            for k in 0..3 {
+                orbit.target[k] -=
+                    (f64::from(delta.x) * right[k] - f64::from(delta.y) * up[k]) / ppm;
+            }
+        };
+        if let Some(touch) = touch {
+            pan(self, touch.translation_delta);
+        } else if response.dragged() {
+            let delta = response.drag_delta();
+            if shift || response.dragged_by(egui::PointerButton::Secondary) {
+                pan(self, delta);
+            } else {
+                self.yaw -= f64::from(delta.x) * 0.01;
+                self.pitch = (self.pitch + f64::from(delta.y) * 0.01).clamp(-1.5, 1.5);
+            }
+        }
+        if response.hovered() {
+            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = (f64::from(scroll) * 0.003).exp() * f64::from(pinch);
+            if factor != 1.0 {
+                self.zoom = (self.zoom * factor).clamp(0.2, 20.0);
+            }
+        }
+        if response.double_clicked() {
+            self.reset(reach);
+        }
+    }
+}
+
+/// The capsules of a spatial scene: the opaque ones, and the translucent ones back to front.
+pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule3>, Vec<Capsule3>) {
+    let reach = scene.reach;
+    let point = |p: Vec3| p.map(|v| v as f32);
+    let mut opaque = grid(reach);
+    let mut translucent = Vec::new();
+    // The base: a short post under the first joint.
+    opaque.push(Capsule3 {
+        a: [0.0, 0.0, -0.03 * reach as f32],
+        b: [0.0, 0.0, 0.0],
+        radius: 0.06 * reach as f32,
+        color: [0.35, 0.37, 0.42, 1.0],
+        shading: 1.0,
+        lift: 0.0,
+    });
+    let thickest = scene.arms.first().map_or(0.0, |arm| arm.link_radius);
+    let mut pose = |pose: &ArmPose, joints: bool| {
+        let color = rgba(pose.color);
+        let lift = if joints {
+            (1.1 * (thickest - pose.link_radius)) as f32
+        } else {
+            0.0
+        };
+        let out = if color[3] < 1.0 {
+            &mut translucent
+        } else {
+            &mut opaque
+        };
+        for pair in pose.points.windows(2) {
+            out.push(Capsule3 {
+                a: point(pair[0]),
+                b: point(pair[1]),
+                radius: pose.link_radius as f32,
+                color,
+                shading: 1.0,
+                lift,
+            });
+        }
+        if !joints || pose.joint_radius <= 0.0 {
+            return;
+        }
+        let Some((tip, inner)) = pose.points.split_last() else {
+            return;
+        };
+        // The base's point is the post; the joints are the points between it and the tip.
+        for &p in inner.iter().skip(1) {
+            out.push(Capsule3 {
+                a: point(p),
+                b: point(p),
+                radius: pose.joint_radius as f32,
+                color: [0.82, 0.84, 0.88, color[3]],
+                shading: 1.0,
+                lift,
+            });
+        }
+        out.push(Capsule3 {
+            a: point(*tip),
+            b: point(*tip),
+            radius: 0.6 * pose.joint_radius as f32,
+            color,
+            shading: 1.0,
+            lift,
+        });
+    };
+    if let Some(ghost) = &scene.ghost {
+        pose(ghost, false);
+    }
+    for arm in &scene.ghost_arms {
+        pose(arm, false);
+    }
+    for arm in &scene.arms {
+        pose(arm, true);
+    }
+    for trail in &scene.trails {
+        let segments = trail.points.len().saturating_sub(1).max(1) as f32;
+        let color = rgba(trail.color);
+        for (k, pair) in trail.points.windows(2).enumerate() {
+            let fade = (k + 1) as f32 / segments;
+            translucent.push(Capsule3 {
+                a: point(pair[0]),
+                b: point(pair[1]),
+                radius: trail.radius as f32,
+                color: [color[0], color[1], color[2], color[3] * fade],
+                shading: 1.0,
+                lift: 0.0,
+            });
+        }
+    }
+    sort_back_to_front(&mut translucent, orbit);
+    (opaque, translucent)
+}
+
+/// Farther capsules first, by the depth of their midpoint.
+fn sort_back_to_front(capsules: &mut [Capsule3], orbit: &Orbit) {
+    let depth = |c: &Capsule3| {
+        let mid = [0, 1, 2].map(|k| 0.5 * f64::from(c.a[k] + c.b[k]));
+        orbit.project(mid)[2]
+    };
+    capsules.sort_by(|x, y| depth(y).total_cmp(&depth(x)));
+}
+
+/// A ground grid on z = 0 under the arm, as flat lines.
+fn grid(reach: f64) -> Vec<Capsule3> {
+    const CELLS: i32 = 8;
+    let half = (1.2 * reach) as f32;
+    let step = 2.0 * half / CELLS as f32;
+    let width = 0.004 * reach as f32;
+    let mut lines = Vec::new();
+    for k in 0..=CELLS {
+        let at = -half + k as f32 * step;
+        let color = if k == CELLS / 2 {
+            [0.30, 0.32, 0.37, 1.0]
+        } else {
+            [0.20, 0.22, 0.26, 1.0]
+        };
+        for (a, b) in [
+            ([at, -half, 0.0], [at, half, 0.0]),
+            ([-half, at, 0.0], [half, at, 0.0]),
+        ] {
+            lines.push(Capsule3 {
+                a,
+                b,
+                radius: width,
+                color,
+                shading: 0.0,
+                lift: 0.0,
+            });
+        }
+    }
+    lines
+}
+
+/// The offscreen picture and its depth, at the view's size in pixels.
+struct Offscreen {
+    size: [u32; 2],
+    color: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    composite: wgpu::BindGroup,
+}
+
+/// GPU resources of the spatial view, created once.
+struct SpatialResources {
+    opaque_pipeline: wgpu::RenderPipeline,
+    translucent_pipeline: wgpu::RenderPipeline,
+    composite_pipeline: wgpu::RenderPipeline,
+    composite_layout: wgpu::BindGroupLayout,
+    sampler: wgpu::Sampler,
+    camera_group: wgpu::BindGroup,
+    camera: wgpu::Buffer,
+    vertex_buffer: wgpu::Buffer,
+    capacity: usize,
+    vertices: Vec<Capsule3Vertex>,
+    format: wgpu::TextureFormat,
+    offscreen: Option<Offscreen>,
+}
+
+const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+const INITIAL_CAPACITY: usize = 6 * 1024;
+
+fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("fuzzyarm 3-D capsules"),
+        size: (capacity * std::mem::size_of::<Capsule3Vertex>()) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// Creates the spatial view's pipelines for the window's format.
+pub fn register(render_state: &egui_wgpu::RenderState) {
+    let device = &render_state.device;
+    let format = render_state.target_format;
+    let (camera_layout, camera, camera_group) = camera_binding(device);
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("fuzzyarm 3-D arm shader"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("arm3d.wgsl").into()),
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("fuzzyarm 3-D arm"),
+        bind_group_layouts: &[Some(&camera_layout)],
+        ..Default::default()
+    });
+    let (composite_pipeline, composite_layout) = composite_pipeline(device, format);
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("fuzzyarm composite"),
+        ..Default::default()
+    });
+    render_state
+        .renderer
+        .write()
+        .callback_resources
+        .insert(SpatialResources {
+            opaque_pipeline: capsule_pipeline(device, &shader, &layout, format, true),
+            translucent_pipeline: capsule_pipeline(device, &shader, &layout, format, false),
+            composite_pipeline,
+            composite_layout,
+            sampler,
+            camera_group,
+            camera,
+            vertex_buffer: vertex_buffer(device, INITIAL_CAPACITY),
+            capacity: INITIAL_CAPACITY,
+            vertices: Vec::new(),
+            format,
+            offscreen: None,
+        });
+}
+
+/// The camera's uniform buffer, its layout and its bind group.
+fn camera_binding(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::Buffer, wgpu::BindGroup) {
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("fuzzyarm camera"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: std::num::NonZeroU64::new(
+                    std::mem::size_of::<CameraUniform>() as u64
+                ),
+            },
+            count: None,
+        }],
+    });
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("fuzzyarm camera"),
+        size: std::mem::size_of::<CameraUniform>() as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("fuzzyarm camera"),
+        layout: &layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }],
+    });
+    (layout, buffer, group)
+}
+
+/// The capsules' pipeline into the offscreen target, writing depth (opaque) or not.
+fn capsule_pipeline(
+    device: &wgpu::Device,
+    shader: &wgpu::ShaderModule,
+    layout: &wgpu::PipelineLayout,
+    format: wgpu::TextureFormat,
+    depth_write: bool,
+) -> wgpu::RenderPipeline {
+    let attributes = wgpu::vertex_attr_array![
+        0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32,
+        6 => Float32x2
+    ];
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(if depth_write {
+            "fuzzyarm 3-D opaque"
+        } else {
+            "fuzzyarm 3-D translucent"
+        }),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: shader,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<Capsule3Vertex>() as u64,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: &attributes,
+            })],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: shader,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(depth_write),
+            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            stencil: wgpu::StencilState::default(),
+            bias: wgpu::DepthBiasState::default(),
+        }),
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// The pipeline that draws the offscreen picture into egui's pass, and its texture's layout.
+fn composite_pipeline(
+    device: &wgpu::Device,
+    format: wgpu::TextureFormat,
+) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("fuzzyarm composite shader"),
+        source: wgpu::ShaderSource::Wgsl(include_str!("composite.wgsl").into()),
+    });
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("fuzzyarm composite"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+        ],
+    });
+    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some("fuzzyarm composite"),
+        bind_group_layouts: &[Some(&layout)],
+        ..Default::default()
+    });
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("fuzzyarm composite"),
+        layout: Some(&pipeline_layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_composite"),
+            compilation_options: Default::default(),
+            buffers: &[],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_composite"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format,
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    });
+    (pipeline, layout)
+}
+
+impl SpatialResources {
+    /// The offscreen targets at `size` pixels, made anew when the view's size changes.
+    fn offscreen(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Offscreen {
+        if self.offscreen.as_ref().is_none_or(|o| o.size != size) {
+            let extent = wgpu::Extent3d {
+                width: size[0],
+                height: size[1],
+                depth_or_array_layers: 1,
+            };
+            let texture = |label, format, usage| {
+                device
+                    .create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: extent,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage,
+                        view_formats: &[],
+                    })
+                    .create_view(&wgpu::TextureViewDescriptor::default())
+            };
+            let color = texture(
+                "fuzzyarm 3-D picture",
+                self.format,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+            );
+            let depth = texture(
+                "fuzzyarm 3-D depth",
+                DEPTH_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            );
+            let composite = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("fuzzyarm composite"),
+                layout: &self.composite_layout,
+                entries: &[
+                    wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: wgpu::BindingResource::TextureView(&color),
+                    },
+                    wgpu::BindGroupEntry {
+                        binding: 1,
+                        resource: wgpu::BindingResource::Sampler(&self.sampler),
+                    },
+                ],
+            });
+            self.offscreen = Some(Offscreen {
+                size,
+                color,
+                depth,
+                composite,
+            });
+        }
+        #[expect(clippy::unwrap_used, reason = "set just above")]
+        self.offscreen.as_ref().unwrap()
+    }
+}
+
+/// One frame of the spatial view for the GPU.
+struct SpatialCallback {
+    camera: CameraUniform,
+    opaque: Vec<Capsule3>,
+    translucent: Vec<Capsule3>,
+    /// The view's size in physical pixels.
+    size: [u32; 2],
+}
+
+impl egui_wgpu::CallbackTrait for SpatialCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        let Some(view) = resources.get_mut::<SpatialResources>() else {
+            return Vec::new();
+        };
+        view.vertices.clear();
+        let corners =
+            |&capsule: &Capsule3| QUAD_CORNERS.map(|corner| Capsule3Vertex { capsule, corner });
+        view.vertices.extend(self.opaque.iter().flat_map(corners));
+        let opaque_vertices = view.vertices.len() as u32;
+        view.vertices
+            .extend(self.translucent.iter().flat_map(corners));
+        if view.vertices.len() > view.capacity {
+            view.capacity = view.vertices.len().next_power_of_two();
+            view.vertex_buffer = vertex_buffer(device, view.capacity);
+        }
+        queue.write_buffer(&view.camera, 0, bytemuck::bytes_of(&self.camera));
+        queue.write_buffer(&view.vertex_buffer, 0, bytemuck::cast_slice(&view.vertices));
+        let total = view.vertices.len() as u32;
+        // A clear colour is written as given: linear for an sRGB target, as is otherwise.
+        let srgb = view.format.is_srgb();
+        let channel = |c: f32| {
+            if srgb {
+                srgb_to_linear(c)
+            } else {
+                f64::from(c)
+            }
+        };
+        let background = rgba(BACKGROUND);
+        let offscreen = view.offscreen(device, self.size);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("fuzzyarm 3-D arm"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &offscreen.color,
+                resolve_target: None,
+                depth_slice: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: channel(background[0]),
+                        g: channel(background[1]),
+                        b: channel(background[2]),
+                        a: 1.0,
+                    }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &offscreen.depth,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_bind_group(0, &view.camera_group, &[]);
+        pass.set_vertex_buffer(0, view.vertex_buffer.slice(..));
+        pass.set_pipeline(&view.opaque_pipeline);
+        pass.draw(0..opaque_vertices, 0..1);
+        pass.set_pipeline(&view.translucent_pipeline);
+        pass.draw(opaque_vertices..total, 0..1);
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        render_pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        let Some(view) = resources.get::<SpatialResources>() else {
+            return;
+        };
+        let Some(offscreen) = &view.offscreen else {
+            return;
+        };
+        render_pass.set_pipeline(&view.composite_pipeline);
+        render_pass.set_bind_group(0, &offscreen.composite, &[]);
+        render_pass.draw(0..3, 0..1);
+    }
+}
+
+/// An sRGB channel as linear light.
+fn srgb_to_linear(c: f32) -> f64 {
+    let c = f64::from(c);
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Draws a spatial `scene` in `rect` through the GPU (`gpu`) or egui's painter.
+pub fn paint(
+    ui: &egui::Ui,
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    orbit: &Orbit,
+    scene: &ArmScene,
+    gpu: bool,
+) {
+    let reach = scene.reach;
+    let ppm = orbit.points_per_metre(rect, reach);
+    let (opaque, translucent) = capsules(scene, orbit);
+    if !gpu {
+        painter.rect_filled(rect, 4.0, BACKGROUND);
+        paint_cpu(painter, rect, ppm, orbit, opaque, translucent);
+        return;
+    }
+    let pixels_per_point = f64::from(ui.ctx().pixels_per_point());
+    let size = [
+        ((f64::from(rect.width()) * pixels_per_point).round() as u32).max(1),
+        ((f64::from(rect.height()) * pixels_per_point).round() as u32).max(1),
+    ];
+    let [right, up, forward] = orbit.axes();
+    let target = [
+        dot(orbit.target, right),
+        dot(orbit.target, up),
+        dot(orbit.target, forward),
+    ];
+    let four = |v: Vec3| [v[0] as f32, v[1] as f32, v[2] as f32, 0.0];
+    let camera = CameraUniform {
+        right: four(right),
+        up: four(up),
+        forward: four(forward),
+        target: four(target),
+        scale: [
+            (2.0 * ppm / f64::from(rect.width())) as f32,
+            (2.0 * ppm / f64::from(rect.height())) as f32,
+        ],
+        offset: [0.0, 0.0],
+        light: [-0.45, 0.55, 0.7, 0.0],
+        pixel: (1.0 / (ppm * pixels_per_point)) as f32,
+        depth_half_range: (3.0 * reach) as f32,
+        pad: [0.0; 2],
+    };
+    painter.add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SpatialCallback {
+            camera,
+            opaque,
+            translucent,
+            size,
+        },
+    ));
+}
+
+/// The capsules projected and painted back to front, where no wgpu renderer is.
+fn paint_cpu(
+    painter: &egui::Painter,
+    rect: egui::Rect,
+    ppm: f64,
+    orbit: &Orbit,
+    opaque: Vec<Capsule3>,
+    translucent: Vec<Capsule3>,
+) {
+    let mut all = opaque;
+    all.extend(translucent);
+    sort_back_to_front(&mut all, orbit);
+    let to_screen = |p: [f32; 3]| {
+        let v = orbit.project(p.map(f64::from));
+        rect.center() + egui::vec2((v[0] * ppm) as f32, (-v[1] * ppm) as f32)
+    };
+    for c in &all {
+        let [r, g, b, a] = c.color.map(|v| (v * 255.0) as u8);
+        let color = egui::Color32::from_rgba_unmultiplied(r, g, b, a);
+        let (a, b) = (to_screen(c.a), to_screen(c.b));
+        let width = 2.0 * c.radius * ppm as f32;
+        painter.line_segment([a, b], egui::Stroke::new(width, color));
+        if c.shading > 0.5 {
+            painter.circle_filled(a, width / 2.0, color);
+            painter.circle_filled(b, width / 2.0, color);
+        }
+    }
+}

@@ -1,0 +1,24 @@
+//! The arm view's WGSL shaders parse and validate, as wgpu would check them when the app starts
+//! (the UI tests draw without a GPU, so nothing else compiles them).
+#![allow(clippy::unwrap_used, reason = "a test fails by panicking")]
+
+fn validate(name: &str, source: &str) {
+    let module = naga::front::wgsl::parse_str(source)
+        .unwrap_or_else(|error| panic!("{name}: {}", error.emit_to_string(source)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|error| panic!("{name}: {error:?}"));
+}
+
+#[test]
+fn the_arm_views_shaders_validate() {
+    validate("arm.wgsl", include_str!("../src/render/arm.wgsl"));
+    validate("arm3d.wgsl", include_str!("../src/render/arm3d.wgsl"));
+    validate(
+        "composite.wgsl",
+        include_str!("../src/render/composite.wgsl"),
+    );
+}
