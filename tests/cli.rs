@@ -736,3 +736,144 @@ fn lesson_lists_checks_and_prints_the_schema() {
         stderr(&out)
     );
 }
+
+#[test]
+fn a_urdf_on_the_command_line_gives_its_dynamics_runs_and_a_configuration_to_edit() {
+    let ur5 = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/ur5_robot.urdf");
+    // dynamics --urdf: M, C, G of the moving joints in URDF order; G agrees with the preset's.
+    let out = fuzzyarm(&[
+        "dynamics",
+        "--urdf",
+        ur5,
+        "--q",
+        "0,-1.57,1.57,0,0,0",
+        "--dq",
+        "1,0,0,0,0,0",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    assert_eq!(v["M"].as_array().unwrap().len(), 6);
+    assert_eq!(v["C"][0].as_array().unwrap().len(), 6);
+    let m = |i: usize, j: usize| v["M"][i][j].as_f64().unwrap();
+    assert!(
+        (m(1, 2) - m(2, 1)).abs() < 1e-12 && m(0, 0) > 0.0,
+        "M is symmetric"
+    );
+    // The shoulder pan turns about gravity: it carries no gravity torque.
+    assert!(v["G"][0].as_f64().unwrap().abs() < 1e-12);
+    // simulate --urdf runs with the defaults argued from the arm.
+    let json = temp("ur5.json");
+    let out = fuzzyarm(&[
+        "simulate",
+        "--urdf",
+        ur5,
+        "--controller",
+        "l2",
+        "--set",
+        "simulation.horizon=1",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let run: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(
+        run["runs"][0]["metrics"]["max_abs_e"]
+            .as_array()
+            .unwrap()
+            .len(),
+        6
+    );
+    assert!(
+        run["runs"][0]["limit_warnings"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
+    // preset urdf prints a configuration that validates and names the file.
+    let out = fuzzyarm(&["preset", "urdf", "--urdf", ur5]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let config = fuzzyarm::Config::from_json(&stdout(&out));
+    assert!(
+        config.is_err(),
+        "the file name is registered only in the process that read it"
+    );
+    let document: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    assert_eq!(document["arm"]["urdf"].as_str().unwrap(), ur5);
+    assert_eq!(document["control"]["l2"]["weighting"], "inertia");
+    // The Panda needs its fingers locked, and says how.
+    let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda.urdf");
+    let out = fuzzyarm(&["simulate", "--urdf", panda, "--controller", "pd"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("mimic joint") && stderr(&out).contains("--locked"),
+        "{}",
+        stderr(&out)
+    );
+    let out = fuzzyarm(&[
+        "compare",
+        "--urdf",
+        panda,
+        "--locked",
+        "panda_finger_joint1=0",
+        "--locked",
+        "panda_finger_joint2=0",
+        "--set",
+        "simulation.horizon=0.5",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("conventional: not run"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(stdout(&out).contains("proposed"));
+    let out = fuzzyarm(&["dynamics", "--urdf", panda, "--locked", "elbow", "--q", "0"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("expected NAME=VALUE"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_configuration_naming_a_urdf_beside_it_reads_that_file() {
+    let dir = temp("beside");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/ur5_robot.urdf"),
+        dir.join("my_arm.urdf"),
+    )
+    .unwrap();
+    let mut config: serde_json::Value =
+        serde_json::from_str(fuzzyarm::presets::text("ur5").unwrap()).unwrap();
+    config["arm"]["urdf"] = "my_arm.urdf".into();
+    config["simulation"]["horizon"] = 0.5.into();
+    let path = dir.join("config.json");
+    std::fs::write(&path, config.to_string()).unwrap();
+    let out = fuzzyarm(&[
+        "simulate",
+        "--config",
+        path.to_str().unwrap(),
+        "--controller",
+        "pd",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // Elsewhere the name means nothing, and the error says where such files are read.
+    std::fs::remove_file(dir.join("my_arm.urdf")).unwrap();
+    let out = fuzzyarm(&[
+        "simulate",
+        "--config",
+        path.to_str().unwrap(),
+        "--controller",
+        "pd",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("arm.urdf: no URDF named 'my_arm.urdf'"),
+        "{}",
+        stderr(&out)
+    );
+}

@@ -1009,7 +1009,15 @@ impl FuzzyArmApp {
             "arm_view": {
                 "zoom": self.views.arm.zoom,
                 "centre": self.views.arm.centre,
+                "spatial": self.config().arm.urdf.is_some(),
+                "orbit": {
+                    "yaw": self.views.arm.orbit.yaw,
+                    "pitch": self.views.arm.orbit.pitch,
+                    "target": self.views.arm.orbit.target,
+                    "zoom": self.views.arm.orbit.zoom,
+                },
             },
+            "dof": self.config().dof(),
             "sweep": self.views.sweep.status(),
             "tune": self.views.tune.status(),
             "designs": self.designs.list.iter().map(|d| serde_json::json!({

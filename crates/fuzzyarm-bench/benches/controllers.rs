@@ -1,6 +1,9 @@
 //! 10 s of `paper-friction` at dt = 1e-4 s (100 000 RK4 steps) for each controller, as the
 //! issue's targets are stated: proposed under 20 ms (500x real time), the 625-rule conventional
-//! observer under 65 ms (150x). `cargo bench -p fuzzyarm-bench`; medians in docs/performance.md.
+//! observer under 65 ms (150x); 10 s of `ur5` and `panda` at dt = 1e-3 s (10 000 steps) for each
+//! controller they run; and one evaluation of the spatial algorithms (forward dynamics by CRBA
+//! and LDL' against ABA, RNEA, the Coriolis matrix). `cargo bench -p fuzzyarm-bench`; medians in
+//! docs/performance.md.
 
 #![allow(
     clippy::unwrap_used,
@@ -50,5 +53,82 @@ fn ten_seconds(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, ten_seconds);
+fn robots_ten_seconds(c: &mut Criterion) {
+    for preset in ["ur5", "panda"] {
+        let config = fuzzyarm_core::presets::load(preset).unwrap();
+        let mut group = c.benchmark_group(format!("{preset} 10 s"));
+        group
+            .sample_size(10)
+            .measurement_time(Duration::from_secs(4))
+            .warm_up_time(Duration::from_secs(1));
+        for &kind in &config.controllers {
+            group.bench_function(kind.name(), |b| {
+                b.iter(|| {
+                    let run =
+                        run_with(black_box(&config), kind, SimulationOptions::default()).unwrap();
+                    assert!(run.divergence.is_none());
+                    black_box(run.metrics.max_abs_e[0])
+                })
+            });
+        }
+        group.finish();
+    }
+}
+
+fn spatial_algorithms(c: &mut Criterion) {
+    use fuzzyarm_core::linalg::vector_from_slice;
+    use fuzzyarm_core::model::arm::{ArmData, ArmModel};
+    use fuzzyarm_core::model::spatial;
+    for preset in ["ur5", "panda"] {
+        let config = fuzzyarm_core::presets::load(preset).unwrap();
+        let ArmModel::Spatial(chain) = config.arm.model().unwrap() else {
+            unreachable!("a URDF preset")
+        };
+        let n = chain.dof();
+        let model = ArmModel::Spatial(chain.clone());
+        let ArmData::Spatial(mut data) = ArmData::new(&model) else {
+            unreachable!()
+        };
+        let q = vector_from_slice(&[0.3, -1.1, 0.9, -1.4, 0.5, 1.2, 0.7][..n]);
+        let dq = vector_from_slice(&[0.4, -0.3, 0.8, 0.2, -0.6, 0.5, 0.1][..n]);
+        let tau = vector_from_slice(&[5.0, -20.0, 8.0, 1.0, -0.5, 0.3, 0.2][..n]);
+        let mut group = c.benchmark_group(format!("{preset} dynamics"));
+        group
+            .sample_size(30)
+            .measurement_time(Duration::from_secs(2))
+            .warm_up_time(Duration::from_millis(500));
+        group.bench_function("forward dynamics, CRBA + LDL'", |b| {
+            b.iter(|| {
+                spatial::forward_dynamics(&chain, &mut data, black_box(&q), &dq, &tau).unwrap();
+                black_box(data.terms.acceleration[0])
+            })
+        });
+        group.bench_function("forward dynamics, ABA", |b| {
+            b.iter(|| {
+                spatial::aba(&chain, &mut data, black_box(&q), &dq, &tau).unwrap();
+                black_box(data.terms.acceleration[0])
+            })
+        });
+        group.bench_function("RNEA", |b| {
+            b.iter(|| {
+                spatial::rnea(&chain, &mut data, black_box(&q), &dq, &tau);
+                black_box(data.tau[0])
+            })
+        });
+        group.bench_function(
+            "kinematics + M + C + G (the computed torque's terms)",
+            |b| {
+                b.iter(|| {
+                    spatial::forward_kinematics(&chain, &mut data, black_box(&q));
+                    spatial::crba(&chain, &mut data);
+                    spatial::coriolis_matrix(&chain, &mut data, &dq);
+                    black_box(data.terms.coriolis[0][0])
+                })
+            },
+        );
+        group.finish();
+    }
+}
+
+criterion_group!(benches, ten_seconds, robots_ten_seconds, spatial_algorithms);
 criterion_main!(benches);
