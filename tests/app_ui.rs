@@ -1495,3 +1495,28 @@ fn snapshot_of_a_urdf_arm_in_3d() {
     harness.run_steps(2);
     snapshot_without_readout(&mut harness, "panda");
 }
+
+#[test]
+fn per_joint_gains_that_differ_are_scaled_together_by_their_slider() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("ur5").unwrap());
+    harness.run_steps(2);
+    let before = harness.state().config().control.pd.kp.clone();
+    assert!(
+        before.iter().any(|kp| *kp != before[0]),
+        "ur5's Kp differ per joint"
+    );
+    slider(&harness, "Kp (PD), joint 1 (joints differ; scales all)")
+        .set_value_accesskit(before[0] / 2.0);
+    harness.run_steps(2);
+    let after = &harness.state().config().control.pd.kp;
+    assert_eq!(after[0], before[0] / 2.0);
+    for (a, b) in after.iter().zip(&before) {
+        assert!(
+            (a / b - 0.5).abs() < 1e-12,
+            "the ratios stay: {after:?} from {before:?}"
+        );
+    }
+}

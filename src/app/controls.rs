@@ -198,7 +198,9 @@ fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
     );
 }
 
-/// Applies one value to every joint of a per-joint gain vector.
+/// A per-joint gain vector on one slider: joint 1's value. Equal gains move together; gains
+/// that differ (a URDF arm's, each on its joint's inertia) are scaled together, so their
+/// ratios stay.
 fn all_joints_slider(
     ui: &mut egui::Ui,
     values: &mut [f64],
@@ -206,15 +208,23 @@ fn all_joints_slider(
     text: &str,
     suffix: &str,
 ) {
-    let mut value = values.first().copied().unwrap_or(0.0);
-    let uniform = values.iter().all(|v| *v == value);
+    let first = values.first().copied().unwrap_or(0.0);
+    let mut value = first;
+    let uniform = values.iter().all(|v| *v == first);
     let label = if uniform {
         text.to_string()
     } else {
-        format!("{text} (joints differ; sets all)")
+        format!("{text}, joint 1 (joints differ; scales all)")
     };
     if value_slider(ui, &mut value, range, label, suffix, true).changed() {
-        values.iter_mut().for_each(|v| *v = value);
+        if uniform || first == 0.0 {
+            values.iter_mut().for_each(|v| *v = value);
+        } else {
+            let factor = value / first;
+            values.iter_mut().for_each(|v| *v *= factor);
+            // Joint 1 exactly as the slider says, not as the product rounds.
+            values[0] = value;
+        }
     }
 }
 

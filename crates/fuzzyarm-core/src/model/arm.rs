@@ -107,6 +107,7 @@ fn mismatched() {
 }
 
 /// The kinematics every other algorithm reads: call it first for a new `q`.
+#[inline]
 pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::compute_angles(arm, data, q),
@@ -118,6 +119,7 @@ pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
 }
 
 /// `M(q)` (after [`kinematics`]).
+#[inline]
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::mass_matrix(arm, data),
@@ -127,6 +129,7 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
 }
 
 /// `C(q, q')` with `M' - 2C` skew-symmetric (after [`kinematics`]).
+#[inline]
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_matrix(arm, data, dq),
@@ -138,6 +141,7 @@ pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
 }
 
 /// `C(q, q') q'` without forming `C` (after [`kinematics`]).
+#[inline]
 pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_torque(arm, data, dq),
@@ -149,6 +153,7 @@ pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
 }
 
 /// `G(q)` (after [`kinematics`]).
+#[inline]
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::gravity_torque(arm, data),
@@ -159,6 +164,7 @@ pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
 
 /// Forward dynamics of Eq. 1: solves `M(q) q'' = tau - C(q, q') q' - G(q) - d` into
 /// `terms().acceleration`, leaving `M`, `C q'` and `G` in the terms as well.
+#[inline]
 pub fn forward_dynamics(
     model: &ArmModel,
     data: &mut ArmData,
@@ -182,6 +188,7 @@ pub fn forward_dynamics(
 
 /// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance),
 /// leaving `M`, `C q'` and `G` in the terms.
+#[inline]
 pub fn inverse_dynamics(
     model: &ArmModel,
     data: &mut ArmData,
