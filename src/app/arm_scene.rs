@@ -86,8 +86,10 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
             }
         })
         .collect();
+    // A design of another arm has no pose on this one.
     let ghost_arms = designs
         .iter()
+        .filter(|(_, design)| design.config().arm == session.config().arm)
         .flat_map(|(_, design)| design.runs())
         .map(|run| ArmPose {
             points: pose_points(model, &mut data, &angles_at(run, joints, at)),

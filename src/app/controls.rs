@@ -141,7 +141,8 @@ fn faithfulness_ui(ui: &mut egui::Ui) {
         "On a robot from a URDF (ur5, panda) the wrist is a hundred times lighter than the \
          shoulder, and the paper's -k s would be held back by it. There the term on s is \
          weighted by inertia, -k M0 s / lambda_min(M0): every joint closes as fast as the \
-         lightest, and the L2 bound holds with the same lambda. The paper's presets keep -k s.",
+         lightest, and the L2 bound holds with the same lambda (while the arm is no lighter than \
+         the lambda_min(M0) found on a grid of its configurations). The paper's presets keep -k s.",
     ] {
         ui.add(egui::Label::new(egui::RichText::new(text).small()).wrap());
         ui.add_space(2.0);
@@ -265,8 +266,9 @@ fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
         .checkbox(&mut weighted, "weight the term on s by inertia")
         .on_hover_text(
             "-k M0(q) s / lambda_min(M0) instead of the paper's -k s: every joint closes at the \
-             rate of the lightest, and the L2 bound holds with the same lambda. For arms whose \
-             joints' inertias differ a hundredfold (the URDF presets use it).",
+             rate of the lightest, and the L2 bound holds with the same lambda while the arm \
+             stays no lighter than lambda_min(M0) found on a grid. For arms whose joints' \
+             inertias differ a hundredfold (the URDF presets use it).",
         )
         .changed()
     {

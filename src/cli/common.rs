@@ -110,8 +110,13 @@ pub fn read_config(path: &Path) -> Result<Config> {
         && !fuzzyarm::robots::is_inline(&name)
         && fuzzyarm::robots::text(&name).is_none()
     {
+        // Beside the configuration, else as written (relative to the working directory, as
+        // `preset urdf --urdf FILE` writes it).
         let beside = path.parent().unwrap_or(Path::new(".")).join(&name);
-        if let Ok(urdf_text) = std::fs::read_to_string(&beside) {
+        if let Some(urdf_text) = [beside, Path::new(&name).to_path_buf()]
+            .iter()
+            .find_map(|candidate| std::fs::read_to_string(candidate).ok())
+        {
             fuzzyarm::robots::register(&name, urdf_text);
         }
     }

@@ -620,6 +620,14 @@ impl egui_wgpu::CallbackTrait for SpatialCallback {
         let opaque_vertices = view.vertices.len() as u32;
         view.vertices
             .extend(self.translucent.iter().flat_map(corners));
+        // An sRGB target takes linear colours (the scene's are sRGB), as egui's own pass does.
+        if view.format.is_srgb() {
+            for vertex in &mut view.vertices {
+                for channel in &mut vertex.capsule.color[..3] {
+                    *channel = srgb_to_linear(*channel) as f32;
+                }
+            }
+        }
         if view.vertices.len() > view.capacity {
             view.capacity = view.vertices.len().next_power_of_two();
             view.vertex_buffer = vertex_buffer(device, view.capacity);

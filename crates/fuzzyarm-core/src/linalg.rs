@@ -139,6 +139,17 @@ pub fn smallest_eigenvalue(n: usize, a: &JointMatrix) -> f64 {
     }
 }
 
+/// Largest eigenvalue of the leading `n x n` block of a symmetric matrix (not for hot loops).
+pub fn largest_eigenvalue(n: usize, a: &JointMatrix) -> f64 {
+    match n {
+        1 => a[0][0],
+        _ => {
+            let m = nalgebra::DMatrix::from_fn(n, n, |i, j| a[i][j]);
+            m.symmetric_eigenvalues().max()
+        }
+    }
+}
+
 /// Copies the leading `n` entries of a slice into a zero-padded joint vector.
 pub fn vector_from_slice(values: &[f64]) -> JointVector {
     let mut v = ZERO_VECTOR;

@@ -184,3 +184,57 @@ fn an_imported_urdf_locks_what_it_must_and_says_so() {
         config
     );
 }
+
+#[test]
+fn a_locked_joint_without_an_axis_and_a_singular_arm_are_refused_by_name() {
+    let text = robot(
+        &["a", "b", "c"],
+        &[
+            ("j1", "revolute", "a", "b", ""),
+            ("j2", "revolute", "b", "c", ""),
+        ],
+    )
+    .replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>", 1);
+    assert!(error_of(&text, &[("j1", 0.3)]).contains("joint 'j1' needs a non-zero <axis xyz>"));
+    // The last link: a point mass on its joint's axis drives no inertia about it.
+    let point = "<inertial><mass value=\"1\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial>";
+    let text = format!(
+        "<robot name=\"t\"><link name=\"a\">{LINK}</link><link name=\"b\">{LINK}</link><link name=\"c\">{point}</link>\
+         <joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 1 0\"/></joint>\
+         <joint name=\"spin\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/></joint></robot>"
+    );
+    let message = error_of(&text, &[]);
+    assert!(
+        message.contains("singular") && message.contains("joint 'spin'"),
+        "{message}"
+    );
+}
+
+#[test]
+fn an_import_locks_the_smaller_branch_whatever_the_document_order() {
+    // A gripper written before the arm: its two fingers branch off the hand; locking must take
+    // the fingers, not the arm's joints.
+    let names = ["base", "l1", "l2", "hand", "left", "right"];
+    let fingers_first = robot(
+        &names,
+        &[
+            ("finger_left", "prismatic", "hand", "left", ""),
+            ("finger_right", "prismatic", "hand", "right", ""),
+            ("shoulder", "revolute", "base", "l1", ""),
+            ("elbow", "revolute", "l1", "l2", ""),
+            ("wrist", "revolute", "l2", "hand", ""),
+        ],
+    );
+    let locked = fuzzyarm_core::model::urdf::joints_to_lock(
+        &fingers_first,
+        fuzzyarm_core::model::spatial::Vec3::new(0.0, 0.0, -9.81),
+    )
+    .unwrap();
+    let names: Vec<&str> = locked.keys().map(String::as_str).collect();
+    assert_eq!(
+        names.len(),
+        1,
+        "one finger locked leaves a serial chain: {names:?}"
+    );
+    assert!(names[0].starts_with("finger"), "{names:?}");
+}

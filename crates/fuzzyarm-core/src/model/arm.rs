@@ -5,7 +5,7 @@
 //! As in Pinocchio, a read-only [`ArmModel`] and a mutable [`ArmData`] workspace: evaluating the
 //! dynamics allocates nothing, and the results of the last call are in `data.terms()`.
 
-use crate::linalg::{JointVector, NotPositiveDefinite, ZERO_VECTOR, mat_vec};
+use crate::linalg::{JointMatrix, JointVector, NotPositiveDefinite, ZERO_VECTOR, mat_vec};
 use crate::model::planar::{self, PlanarArm, PlanarData};
 use crate::model::spatial::{self, SpatialData, SpatialModel};
 use crate::model::terms::DynamicsTerms;
@@ -248,15 +248,19 @@ pub fn joint_positions(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[
     }
 }
 
-/// The range a joint sweeps when looking for the smallest inertia: its limits, or a full turn.
+/// The range a joint sweeps when looking for the smallest inertia: its limits, else a full
+/// turn (a revolute joint) or a metre about zero (a prismatic one).
 fn joint_range(model: &ArmModel, joint: usize) -> (f64, f64) {
     let full = (0.0, std::f64::consts::TAU);
     match model {
         ArmModel::Planar(_) => full,
         ArmModel::Spatial(chain) => {
-            let limits = &chain.joints()[joint].limits;
+            let joint = &chain.joints()[joint];
+            let limits = &joint.limits;
             if limits.lower.is_finite() && limits.upper.is_finite() {
                 (limits.lower, limits.upper)
+            } else if joint.kind == crate::model::spatial::JointKind::Prismatic {
+                (-0.5, 0.5)
             } else {
                 full
             }
@@ -266,13 +270,19 @@ fn joint_range(model: &ArmModel, joint: usize) -> (f64, f64) {
 
 /// How light the arm can get, over a grid of configurations: what sets the closed loop's
 /// fastest rate (the stability predictor's and the inertia-weighted law's input).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct InertiaBounds {
     /// Smallest eigenvalue of `M`, kg m^2.
     pub smallest: f64,
     /// Per joint, the smallest inertia it drives with the other joints free, `1 / (M^-1)_jj`.
     pub joint: JointVector,
+    /// `M^-1` at up to [`INVERSE_SAMPLES`] of the grid's configurations, spread over it: what a
+    /// diagonal gain's fastest mode, the largest eigenvalue of `M^-1 K`, is found on.
+    pub inverse_samples: Vec<JointMatrix>,
 }
+
+/// How many of the grid's `M^-1` [`InertiaBounds`] keeps.
+pub const INVERSE_SAMPLES: usize = 256;
 
 /// [`InertiaBounds`] over a grid (`M` does not depend on the first joint: it turns the whole
 /// arm). Not for the step loop.
@@ -293,7 +303,9 @@ pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
     let mut bounds = InertiaBounds {
         smallest: f64::INFINITY,
         joint: [f64::INFINITY; crate::linalg::MAX_JOINTS],
+        inverse_samples: Vec::with_capacity(INVERSE_SAMPLES.min(total)),
     };
+    let stride = total.div_ceil(INVERSE_SAMPLES).max(1);
     for index in 0..total {
         let mut rest = index;
         for (j, joint) in q.iter_mut().enumerate().take(n).skip(1) {
@@ -307,13 +319,23 @@ pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
         bounds.smallest = bounds
             .smallest
             .min(crate::linalg::smallest_eigenvalue(n, mass));
+        let mut inverse = crate::linalg::ZERO_MATRIX;
+        let mut solved = true;
         for j in 0..n {
             let mut unit = ZERO_VECTOR;
             unit[j] = 1.0;
             let mut column = ZERO_VECTOR;
             if crate::linalg::cholesky_solve(n, mass, &unit, &mut column).is_ok() {
                 bounds.joint[j] = bounds.joint[j].min(1.0 / column[j]);
+                for i in 0..n {
+                    inverse[i][j] = column[i];
+                }
+            } else {
+                solved = false;
             }
+        }
+        if solved && index % stride == 0 {
+            bounds.inverse_samples.push(inverse);
         }
     }
     bounds

@@ -9,7 +9,7 @@
 
 use crate::linalg::MAX_JOINTS;
 use crate::model::spatial::{
-    BodyInertia, JointKind, JointLimits, Mat3, Placement, SpatialJoint, SpatialModel, Vec3,
+    self, BodyInertia, JointKind, JointLimits, Mat3, Placement, SpatialJoint, SpatialModel, Vec3,
 };
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Mutex;
@@ -20,6 +20,8 @@ use std::sync::Mutex;
 pub struct UrdfError {
     pub message: String,
     pub kind: UrdfErrorKind,
+    /// For the kinds that locking cures: the joints whose locking would, best first.
+    pub lock: Vec<String>,
 }
 
 /// What kind of problem: the last three go away by locking joints.
@@ -36,11 +38,23 @@ fn fail<T>(message: impl Into<String>) -> Result<T, UrdfError> {
 }
 
 fn fail_as<T>(kind: UrdfErrorKind, message: impl Into<String>) -> Result<T, UrdfError> {
+    fail_locking(kind, message, Vec::new())
+}
+
+fn fail_locking<T>(
+    kind: UrdfErrorKind,
+    message: impl Into<String>,
+    lock: Vec<String>,
+) -> Result<T, UrdfError> {
     Err(UrdfError {
         message: message.into(),
         kind,
+        lock,
     })
 }
+
+/// More links than any arm has: a document this deep is refused before it is walked.
+const MAX_LINKS: usize = 1000;
 
 /// How to read a robot: which joints to hold, and gravity.
 #[derive(Debug, Clone, PartialEq)]
@@ -56,6 +70,7 @@ pub fn read(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfE
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
         message: format!("not a readable URDF: {error}"),
         kind: UrdfErrorKind::Unsupported,
+        lock: Vec::new(),
     })?;
     Chain::new(&robot, options)?.build(&robot, options)
 }
@@ -105,6 +120,12 @@ struct Chain<'a> {
 
 impl<'a> Chain<'a> {
     fn new(robot: &'a urdf_rs::Robot, options: &UrdfOptions<'_>) -> Result<Self, UrdfError> {
+        if robot.links.len() > MAX_LINKS {
+            return fail(format!(
+                "the robot has {} links; at most {MAX_LINKS} are read",
+                robot.links.len()
+            ));
+        }
         let links: HashMap<&str, &urdf_rs::Link> =
             robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
         let mut children: HashMap<&str, Vec<&urdf_rs::Joint>> = HashMap::new();
@@ -145,7 +166,7 @@ impl<'a> Chain<'a> {
             }
             children.entry(&joint.parent.link).or_default().push(joint);
         }
-        for name in options.locked_joints.keys() {
+        for (name, value) in options.locked_joints {
             match robot.joints.iter().find(|j| &j.name == name) {
                 None => {
                     return fail(format!(
@@ -154,6 +175,11 @@ impl<'a> Chain<'a> {
                 }
                 Some(j) if j.joint_type == urdf_rs::JointType::Fixed => {
                     return fail(format!("locked_joints: joint '{name}' is fixed already"));
+                }
+                Some(j) if Vec3::from(j.axis.xyz.0).norm() < 1e-12 || !value.is_finite() => {
+                    return fail(format!(
+                        "locked_joints: joint '{name}' needs a non-zero <axis xyz> and a finite value to be held at"
+                    ));
                 }
                 Some(_) => {}
             }
@@ -195,6 +221,21 @@ impl<'a> Chain<'a> {
                 .iter()
                 .any(|j| Self::is_moving(j, options) || self.moves_below(&j.child.link, options))
         })
+    }
+
+    /// The moving joints from `joint` down, itself first if it moves.
+    fn moving_joints_from(&self, joint: &urdf_rs::Joint, options: &UrdfOptions<'_>) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut stack = vec![joint];
+        while let Some(j) = stack.pop() {
+            if Self::is_moving(j, options) {
+                out.push(j.name.clone());
+            }
+            if let Some(children) = self.children.get(j.child.link.as_str()) {
+                stack.extend(children.iter().copied());
+            }
+        }
+        out
     }
 
     /// A fixed or locked joint's placement, its parent's frame to its child's.
@@ -313,13 +354,22 @@ impl<'a> Chain<'a> {
                     .next_moving(&joint.child.link, options)?
                     .map(|(rest, next)| (held.compose(&rest), next)))
             }
-            [first, second, ..] => fail_as(
-                UrdfErrorKind::Branches,
-                format!(
-                    "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch (locked_joints, or --locked NAME=VALUE)",
-                    first.name, second.name
-                ),
-            ),
+            [first, second, ..] => {
+                // Lock the smaller branch first (a gripper's fingers, not the arm).
+                let mut moving: Vec<Vec<String>> = branches
+                    .iter()
+                    .map(|j| self.moving_joints_from(j, options))
+                    .collect();
+                moving.sort_by_key(Vec::len);
+                fail_locking(
+                    UrdfErrorKind::Branches,
+                    format!(
+                        "link '{link}' branches into moving parts (through joints '{}' and '{}'): only serial chains are supported; lock one branch (locked_joints, or --locked NAME=VALUE)",
+                        first.name, second.name
+                    ),
+                    moving.into_iter().next().unwrap_or_default(),
+                )
+            }
         }
     }
 
@@ -334,13 +384,14 @@ impl<'a> Chain<'a> {
         let mut link = self.root;
         while let Some((path, joint)) = self.next_moving(link, options)? {
             if joints.len() == MAX_JOINTS {
-                return fail_as(
+                return fail_locking(
                     UrdfErrorKind::TooManyJoints,
                     format!(
                         "the chain has more than {MAX_JOINTS} moving joints (joint '{}' is the {}th): lock the rest (locked_joints, or --locked NAME=VALUE)",
                         joint.name,
                         MAX_JOINTS + 1
                     ),
+                    vec![joint.name.clone()],
                 );
             }
             joints.push(moving_joint(joint, path)?);
@@ -367,13 +418,9 @@ impl<'a> Chain<'a> {
                 joint.name
             ));
         }
-        Ok(SpatialModel::new(
-            robot.name.clone(),
-            joints,
-            inertias,
-            options.gravity,
-            tip,
-        ))
+        let model = SpatialModel::new(robot.name.clone(), joints, inertias, options.gravity, tip);
+        check_inertia(&model)?;
+        Ok(model)
     }
 }
 
@@ -430,13 +477,14 @@ fn moving_joint(joint: &urdf_rs::Joint, path: Placement) -> Result<SpatialJoint,
 }
 
 /// The joints to hold so that `text` reads as a serial chain of at most 7 moving joints: its
-/// mimic joints, then, while the moving joints branch or are too many, the last movable joint
-/// in document order (a gripper's, on an arm with one), each at 0 or the nearest limit. An
-/// import uses this and says which joints it locked.
+/// mimic joints, then, while the moving joints branch, every moving joint of the smaller branch
+/// (a gripper's fingers), and while they are too many, those beyond the seventh; each at 0 or
+/// the nearest limit. An import uses this and says which joints it locked.
 pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>, UrdfError> {
     let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
         message: format!("not a readable URDF: {error}"),
         kind: UrdfErrorKind::Unsupported,
+        lock: Vec::new(),
     })?;
     let held_at = |joint: &urdf_rs::Joint| {
         let (low, high) = (joint.limit.lower, joint.limit.upper);
@@ -456,10 +504,6 @@ pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>
         .filter(|j| j.mimic.is_some())
         .map(|j| (j.name.clone(), held_at(j)))
         .collect();
-    let mut movable = robot.joints.iter().rev().filter(|j| {
-        use urdf_rs::JointType::*;
-        matches!(j.joint_type, Revolute | Continuous | Prismatic)
-    });
     loop {
         let options = UrdfOptions {
             locked_joints: &locked,
@@ -471,14 +515,36 @@ pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>
                 if matches!(
                     error.kind,
                     UrdfErrorKind::TooManyJoints | UrdfErrorKind::Branches
-                ) =>
+                ) && !error.lock.is_empty() =>
             {
-                let Some(joint) = movable.find(|j| !locked.contains_key(&j.name)) else {
-                    return Err(error);
-                };
-                locked.insert(joint.name.clone(), held_at(joint));
+                for name in &error.lock {
+                    if let Some(joint) = robot.joints.iter().find(|j| &j.name == name) {
+                        locked.insert(name.clone(), held_at(joint));
+                    }
+                }
             }
             Err(error) => return Err(error),
         }
     }
+}
+
+/// Refuses a chain whose mass matrix is singular at `q = 0`: a joint that drives no inertia
+/// (a massless link on its axis) would make the dynamics and every gain divide by zero.
+fn check_inertia(model: &SpatialModel) -> Result<(), UrdfError> {
+    let n = model.dof();
+    let mut data = spatial::SpatialData::new(model);
+    spatial::forward_kinematics(model, &mut data, &crate::linalg::ZERO_VECTOR);
+    spatial::crba(model, &mut data);
+    let mass = &data.terms.mass;
+    let largest = (0..n).map(|j| mass[j][j]).fold(0.0_f64, f64::max);
+    let smallest = crate::linalg::smallest_eigenvalue(n, mass);
+    if smallest.is_finite() && smallest > 1e-12 * largest.max(1e-300) {
+        return Ok(());
+    }
+    let lightest = (0..n)
+        .min_by(|&a, &b| mass[a][a].total_cmp(&mass[b][b]))
+        .map_or("?", |j| model.joints()[j].name.as_str());
+    fail(format!(
+        "the arm's mass matrix is singular at q = 0 (smallest eigenvalue {smallest:.3e} kg m^2): joint '{lightest}' drives almost no inertia; its links need an <inertial> that it moves"
+    ))
 }

@@ -3,6 +3,7 @@
 //! went beyond. The simulation does not enforce them: a real drive would saturate or stop.
 
 use crate::model::arm::ArmModel;
+use crate::model::spatial::JointKind;
 use crate::sim::recorder::{JointSignal, Recorder, Signal};
 use serde::Serialize;
 
@@ -24,11 +25,14 @@ impl LimitKind {
         }
     }
 
-    fn unit(self) -> &'static str {
-        match self {
-            LimitKind::Position => "rad",
-            LimitKind::Velocity => "rad/s",
-            LimitKind::Effort => "N m",
+    fn unit(self, kind: JointKind) -> &'static str {
+        match (self, kind) {
+            (LimitKind::Position, JointKind::Revolute) => "rad",
+            (LimitKind::Velocity, JointKind::Revolute) => "rad/s",
+            (LimitKind::Effort, JointKind::Revolute) => "N m",
+            (LimitKind::Position, JointKind::Prismatic) => "m",
+            (LimitKind::Velocity, JointKind::Prismatic) => "m/s",
+            (LimitKind::Effort, JointKind::Prismatic) => "N",
         }
     }
 }
@@ -45,11 +49,13 @@ pub struct LimitWarning {
     pub limit: f64,
     /// When it first went beyond, s.
     pub first_time: f64,
+    /// The unit of `value` and `limit` (rad, rad/s, N m; m, m/s, N for a prismatic joint).
+    pub unit: &'static str,
 }
 
 impl std::fmt::Display for LimitWarning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let unit = self.kind.unit();
+        let unit = self.unit;
         write!(
             f,
             "joint {} ({}): {} {:.4} {unit} beyond its limit {:.4} {unit} from t = {:.3} s",
@@ -113,6 +119,7 @@ pub fn limit_warnings(model: &ArmModel, recorder: &Recorder) -> Vec<LimitWarning
                         value,
                         limit,
                         first_time,
+                        unit: kind.unit(joint.kind),
                     });
                 }
             };

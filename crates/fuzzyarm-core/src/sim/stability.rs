@@ -9,6 +9,7 @@
 
 use crate::config::{Config, Evaluation};
 use crate::control::ControllerKind;
+use crate::linalg::{JointMatrix, ZERO_MATRIX, largest_eigenvalue};
 use crate::model::arm::InertiaBounds;
 use serde::Serialize;
 
@@ -36,6 +37,29 @@ pub struct StabilityReport {
     pub note: Option<String>,
 }
 
+/// The fastest rate of the diagonal PD loop `M x'' + Kd x' + Kp x = 0` over the sampled
+/// configurations: the fastest root of `r^2 + a r + b` with `a` and `b` the largest eigenvalues
+/// of `M^-1 Kd` and `M^-1 Kp` (each that of the symmetric `K^1/2 M^-1 K^1/2`). Exact for one
+/// joint; for several, where `Kp` and `Kd` are not proportional, an estimate that takes the
+/// stiffest damping and the stiffest spring together.
+fn pd_rate(joints: usize, bounds: &InertiaBounds, kd: &[f64], kp: &[f64]) -> f64 {
+    let largest = |inverse: &JointMatrix, gains: &[f64]| {
+        let root = |j: usize| gains.get(j).copied().unwrap_or(0.0).max(0.0).sqrt();
+        let mut scaled = ZERO_MATRIX;
+        for i in 0..joints {
+            for j in 0..joints {
+                scaled[i][j] = root(i) * inverse[i][j] * root(j);
+            }
+        }
+        largest_eigenvalue(joints, &scaled)
+    };
+    bounds
+        .inverse_samples
+        .iter()
+        .map(|inverse| fastest_root(1.0, largest(inverse, kd), largest(inverse, kp)))
+        .fold(0.0, f64::max)
+}
+
 /// Largest root magnitude of `a r^2 + b r + c = 0` (the fastest mode of a second-order loop).
 fn fastest_root(a: f64, b: f64, c: f64) -> f64 {
     let discriminant = b * b - 4.0 * a * c;
@@ -52,15 +76,12 @@ pub fn predict(config: &Config, bounds: &InertiaBounds, kind: ControllerKind) ->
     let control = &config.control;
     let inertia = bounds.smallest;
     let fastest_rate = match kind {
-        // Diagonal gains: each joint's loop on the inertia it drives.
-        ControllerKind::Pd => Some(
-            (0..config.dof())
-                .map(|j| {
-                    let gain = |gains: &[f64]| gains.get(j).copied().unwrap_or(0.0);
-                    fastest_root(bounds.joint[j], gain(&control.pd.kd), gain(&control.pd.kp))
-                })
-                .fold(0.0, f64::max),
-        ),
+        ControllerKind::Pd => Some(pd_rate(
+            config.dof(),
+            bounds,
+            &control.pd.kd,
+            &control.pd.kp,
+        )),
         ControllerKind::Smc => (control.smc.boundary_layer > 0.0)
             .then(|| (control.smc.k / control.smc.boundary_layer / inertia).max(control.c)),
         ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
