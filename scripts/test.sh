@@ -62,6 +62,8 @@ node tests/web/e2e.mjs dist
 
 step "native window under Xvfb"
 bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native.png
+# A URDF robot in 3-D, opened as a link would open it.
+FUZZYARM_LINK='#preset=ur5' bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native-ur5.png
 
 step "the core in wasm32 (the web build's profile, Node's WASI) against native"
 bash scripts/wasm-vs-native.sh
