@@ -1520,3 +1520,29 @@ fn per_joint_gains_that_differ_are_scaled_together_by_their_slider() {
         );
     }
 }
+
+#[test]
+fn the_metrics_table_shows_the_joints_the_plots_show() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("panda").unwrap());
+    harness.run_steps(5);
+    harness.get_by_label_contains("per joint, joint 1 on top");
+    harness.get_by_label("only joint 1").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("per joint: joints 1 (as the plots show)");
+    assert_eq!(
+        harness.state().views().plots.joints[..7],
+        [true, false, false, false, false, false, false]
+    );
+    // A per-joint cell now holds one number, not seven (paused: the figures stay put).
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let pd = run_of(harness.state(), ControllerKind::Pd);
+    let first = pd.simulation.metrics().max_abs_e[0];
+    harness.get_by_label(&format!("{first:.2e}"));
+    harness.get_by_label("all joints").click();
+    harness.run_steps(2);
+    harness.get_by_label_contains("per joint, joint 1 on top");
+}

@@ -29,14 +29,30 @@ pub fn change(live: &[f64], design: &[f64], better: Better) -> Change {
     }
 }
 
-/// A metric's cell: its own text where it has one, else the values stacked, joint 1 on top
-/// (so the table fits a window's width), or `-` where the law does not measure it.
-fn cell(metric: &Metric, metrics: &Metrics) -> String {
+/// The values of the joints the plots show (`joints`), in order; a run's single value, or
+/// every joint's when none is shown, as they are.
+fn shown(values: &[f64], joints: &[bool]) -> Vec<f64> {
+    let picked: Vec<f64> = values
+        .iter()
+        .zip(joints)
+        .filter(|(_, shown)| **shown)
+        .map(|(v, _)| *v)
+        .collect();
+    if values.len() < 2 || picked.is_empty() {
+        values.to_vec()
+    } else {
+        picked
+    }
+}
+
+/// A metric's cell: its own text where it has one, else the shown joints' values stacked, the
+/// first on top (so the table fits a window's width), or `-` where the law does not measure it.
+fn cell(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
     if let Some(text) = metric.cell {
         return text(metrics).unwrap_or_else(|| "-".into());
     }
     (metric.values)(metrics).map_or("-".into(), |values| {
-        values
+        shown(values, joints)
             .iter()
             .map(|v| format!("{v:.2e}"))
             .collect::<Vec<_>>()
@@ -72,16 +88,32 @@ fn hint(metric: &Metric) -> String {
 /// The metrics and claims tables; `striped` fills every other row (a textured fill, which a
 /// software renderer pays for per pixel: off without smooth drawing). With a compared design
 /// (its name and runs), each live row is followed by the design's figures and the change.
+///
+/// Per-joint figures are those of the joints the plots show (`joints`), the first on top.
 pub fn metrics_ui(
     ui: &mut egui::Ui,
     session: &Session,
     compared: Option<(&str, &Session)>,
     striped: bool,
+    joints: &[bool],
 ) {
     let horizon = session.config().simulation.horizon;
     let done = session.horizon_reached();
+    let dof = session.config().dof();
+    let listed: Vec<String> = (0..dof)
+        .filter(|&j| joints.get(j).copied().unwrap_or(true))
+        .map(|j| (j + 1).to_string())
+        .collect();
+    let which = if listed.len() == dof || listed.is_empty() {
+        "per joint, joint 1 on top".to_string()
+    } else {
+        format!(
+            "per joint: joints {} (as the plots show)",
+            listed.join(", ")
+        )
+    };
     ui.label(format!(
-        "Metrics over [0, {horizon} s]{}; per joint, joint 1 on top",
+        "Metrics over [0, {horizon} s]{}; {which}",
         if done {
             ""
         } else {
@@ -99,11 +131,11 @@ pub fn metrics_ui(
         );
         ui.end_row();
         for run in session.runs() {
-            run_row_ui(ui, run);
+            run_row_ui(ui, run, joints);
             if let Some((name, design)) = compared
                 && let Some(pinned) = design.runs().iter().find(|r| r.kind == run.kind)
             {
-                design_row_ui(ui, run, pinned, name);
+                design_row_ui(ui, run, pinned, name, joints);
             }
         }
     });
@@ -112,11 +144,11 @@ pub fn metrics_ui(
 }
 
 /// A live run's row: its figures and its cost.
-fn run_row_ui(ui: &mut egui::Ui, run: &Run) {
+fn run_row_ui(ui: &mut egui::Ui, run: &Run, joints: &[bool]) {
     let metrics = run.simulation.metrics();
     ui.colored_label(controller_color(run.kind), run.kind.label());
     for metric in METRICS {
-        ui.monospace(cell(metric, &metrics));
+        ui.monospace(cell(metric, &metrics, joints));
     }
     ui.monospace(
         run.wall_ms_per_simulated_second()
@@ -127,7 +159,7 @@ fn run_row_ui(ui: &mut egui::Ui, run: &Run) {
 
 /// The compared design's row under a live run's: each figure with the live change against
 /// it, green where the live run is better and red where worse.
-fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str) {
+fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints: &[bool]) {
     let (live, design) = (run.simulation.metrics(), pinned.simulation.metrics());
     ui.label(egui::RichText::new(format!("  vs {name}")).weak())
         .on_hover_text(format!(
@@ -141,11 +173,12 @@ fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str) {
             (metric.cell.is_none())
                 .then(|| (metric.values)(m))
                 .flatten()
+                .map(|values| shown(values, joints))
         };
         match (values(&live), values(&design)) {
             (Some(live), Some(theirs)) => {
-                let text = egui::RichText::new(compared_text(live, theirs)).monospace();
-                match change(live, theirs, metric.better) {
+                let text = egui::RichText::new(compared_text(&live, &theirs)).monospace();
+                match change(&live, &theirs, metric.better) {
                     Change::Better => ui.colored_label(BETTER, text),
                     Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
                     Change::Even => ui.label(text),
@@ -153,7 +186,7 @@ fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str) {
             }
             _ => {
                 ui.label(
-                    egui::RichText::new(cell(metric, &design))
+                    egui::RichText::new(cell(metric, &design, joints))
                         .monospace()
                         .weak(),
                 );

@@ -871,8 +871,9 @@ impl FuzzyArmApp {
             .designs
             .compared()
             .map(|d| (d.name.as_str(), &d.session));
+        let joints = &self.views.plots.joints;
         egui::ScrollArea::both().show(ui, |ui| {
-            metrics::metrics_ui(ui, &self.session, compared, self.smooth)
+            metrics::metrics_ui(ui, &self.session, compared, self.smooth, joints)
         });
     }
 
