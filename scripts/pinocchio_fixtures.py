@@ -39,34 +39,42 @@ def build(arm):
     return model
 
 
+def random_states(model, rng, count, low, high, speed):
+    """`count` states with q uniform in [low, high], q' in [-speed, speed], q'' in [-5, 5] and tau in
+    [-20, 20], drawn in that order, each with what Pinocchio computes there."""
+    data = model.createData()
+    n = model.nv
+    states = []
+    for _ in range(count):
+        q = rng.uniform(low, high, n)
+        dq = rng.uniform(-speed, speed, n)
+        ddq = rng.uniform(-5.0, 5.0, n)
+        tau = rng.uniform(-20.0, 20.0, n)
+        mass = pin.crba(model, data, q)
+        mass = np.triu(mass) + np.triu(mass, 1).T
+        states.append({
+            "q": q.tolist(),
+            "dq": dq.tolist(),
+            "ddq": ddq.tolist(),
+            "tau": tau.tolist(),
+            "M": mass.tolist(),
+            "C": pin.computeCoriolisMatrix(model, data, q, dq).tolist(),
+            "nle": pin.nonLinearEffects(model, data, q, dq).tolist(),
+            "G": pin.computeGeneralizedGravity(model, data, q).tolist(),
+            "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
+            "aba": pin.aba(model, data, q, dq, tau).tolist(),
+        })
+    return states
+
+
 def main():
     rng = np.random.default_rng(20201215)
     for name in PRESETS:
         preset = json.loads((ROOT / "assets" / "presets" / f"{name}.json").read_text())
         arm = preset["arm"]
         model = build(arm)
-        data = model.createData()
-        n = model.nq
-        states = []
-        for _ in range(STATES):
-            q = rng.uniform(-np.pi, np.pi, n)
-            dq = rng.uniform(-3.0, 3.0, n)
-            ddq = rng.uniform(-5.0, 5.0, n)
-            tau = rng.uniform(-20.0, 20.0, n)
-            mass = pin.crba(model, data, q)
-            mass = np.triu(mass) + np.triu(mass, 1).T
-            states.append({
-                "q": q.tolist(),
-                "dq": dq.tolist(),
-                "ddq": ddq.tolist(),
-                "tau": tau.tolist(),
-                "M": mass.tolist(),
-                "C": pin.computeCoriolisMatrix(model, data, q, dq).tolist(),
-                "nle": pin.nonLinearEffects(model, data, q, dq).tolist(),
-                "G": pin.computeGeneralizedGravity(model, data, q).tolist(),
-                "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
-                "aba": pin.aba(model, data, q, dq, tau).tolist(),
-            })
+        n = model.nv
+        states = random_states(model, rng, STATES, -np.pi, np.pi, 3.0)
         out = ROOT / "crates" / "fuzzyarm-core" / "tests" / "fixtures" / f"pinocchio_{name}.json"
         out.write_text(json.dumps({
             "preset": name,
@@ -96,30 +104,10 @@ def urdf_fixtures():
             lock_ids.append(joint)
             reference[full.joints[joint].idx_q] = value
         model = pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full
-        data = model.createData()
         n = model.nv
         low = np.maximum(model.lowerPositionLimit, -np.pi)
         high = np.minimum(model.upperPositionLimit, np.pi)
-        states = []
-        for _ in range(count):
-            q = rng.uniform(low, high)
-            dq = rng.uniform(-2.0, 2.0, n)
-            ddq = rng.uniform(-5.0, 5.0, n)
-            tau = rng.uniform(-20.0, 20.0, n)
-            mass = pin.crba(model, data, q)
-            mass = np.triu(mass) + np.triu(mass, 1).T
-            states.append({
-                "q": q.tolist(),
-                "dq": dq.tolist(),
-                "ddq": ddq.tolist(),
-                "tau": tau.tolist(),
-                "M": mass.tolist(),
-                "C": pin.computeCoriolisMatrix(model, data, q, dq).tolist(),
-                "nle": pin.nonLinearEffects(model, data, q, dq).tolist(),
-                "G": pin.computeGeneralizedGravity(model, data, q).tolist(),
-                "rnea": pin.rnea(model, data, q, dq, ddq).tolist(),
-                "aba": pin.aba(model, data, q, dq, tau).tolist(),
-            })
+        states = random_states(model, rng, count, low, high, 2.0)
         stem = path.stem.replace("_robot", "")
         out = ROOT / "crates" / "fuzzyarm-core" / "tests" / "fixtures" / f"pinocchio_urdf_{stem}.json"
         out.write_text(json.dumps({

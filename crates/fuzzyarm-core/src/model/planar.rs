@@ -20,7 +20,7 @@ use crate::check::{Checker, Range};
 use crate::linalg::with_dof;
 use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
-    cholesky_solve_n, mat_vec,
+    cholesky_solve_n,
 };
 use crate::model::terms::{ArmError, DynamicsTerms};
 use crate::model::two_link::{self, TwoLinkAngles, TwoLinkConstants};
@@ -495,11 +495,6 @@ pub fn mass_matrix_derivative(
     out
 }
 
-/// Kinetic energy `1/2 q' M q'` (after [`mass_matrix`]).
-pub fn kinetic_energy(model: &PlanarArm, data: &PlanarData, dq: &JointVector) -> f64 {
-    0.5 * crate::linalg::quadratic_form(model.dof(), &data.terms.mass, dq)
-}
-
 /// Potential energy of gravity, zero with every link horizontal (after [`compute_angles`]).
 pub fn potential_energy(model: &PlanarArm, data: &PlanarData) -> f64 {
     (0..model.dof())
@@ -561,26 +556,6 @@ fn forward_dynamics_n<const N: usize>(
         rhs[j] = tau_minus_d[j] - data.terms.coriolis_torque[j] - data.terms.gravity[j];
     }
     cholesky_solve_n::<N>(&data.terms.mass, &rhs, &mut data.terms.acceleration)
-}
-
-/// Inverse dynamics `M q'' + C q' + G` (the torque for a given acceleration, no disturbance).
-pub fn inverse_dynamics(
-    model: &PlanarArm,
-    data: &mut PlanarData,
-    q: &JointVector,
-    dq: &JointVector,
-    ddq: &JointVector,
-) -> JointVector {
-    compute_angles(model, data, q);
-    mass_matrix(model, data);
-    coriolis_torque(model, data, dq);
-    gravity_torque(model, data);
-    let mut tau = ZERO_VECTOR;
-    mat_vec(model.dof(), &data.terms.mass, ddq, &mut tau);
-    for j in 0..model.dof() {
-        tau[j] += data.terms.coriolis_torque[j] + data.terms.gravity[j];
-    }
-    tau
 }
 
 /// Positions (x, y) of every joint and of the tip, base first: `n + 1` points.
