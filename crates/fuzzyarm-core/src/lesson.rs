@@ -44,6 +44,82 @@ pub const SHIPPED: &[(&str, &str)] = &[
     ),
 ];
 
+/// A web build's list of its lessons, `lessons/index.json` beside the page: each name is a
+/// file `lessons/NAME.json` there. A teacher adds a lesson to a deployed site by adding its
+/// file and its name, without a rebuild. A name of a shipped lesson is the shipped lesson.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LessonIndex {
+    pub lessons: Vec<String>,
+}
+
+impl LessonIndex {
+    /// The shipped lessons' index, as the web build ships it.
+    pub fn shipped() -> Self {
+        Self {
+            lessons: names().map(String::from).collect(),
+        }
+    }
+
+    /// Parses an index; every bad name is listed with its path.
+    pub fn from_json(text: &str) -> Result<Self, LessonError> {
+        let deserializer = &mut serde_json::Deserializer::from_str(text);
+        let index: LessonIndex = serde_path_to_error::deserialize(deserializer)
+            .map_err(|error| LessonError::Invalid(vec![document_error(error)]))?;
+        let mut errors = Vec::new();
+        for (k, name) in index.lessons.iter().enumerate() {
+            if let Err(problem) = check_name(name) {
+                errors.push(invalid(format!("lessons[{k}]"), problem));
+            } else if index.lessons[..k].contains(name) {
+                errors.push(invalid(
+                    format!("lessons[{k}]"),
+                    format!("'{name}' is listed twice"),
+                ));
+            }
+        }
+        if errors.is_empty() {
+            Ok(index)
+        } else {
+            Err(LessonError::Invalid(errors))
+        }
+    }
+
+    /// One name per line, as a teacher edits it.
+    pub fn to_json(&self) -> String {
+        let lines: Vec<String> = self
+            .lessons
+            .iter()
+            .map(|name| format!("    {}", serde_json::Value::from(name.as_str())))
+            .collect();
+        format!("{{\n  \"lessons\": [\n{}\n  ]\n}}\n", lines.join(",\n"))
+    }
+}
+
+/// A lesson's name is its file's stem: letters, digits, `-` and `_`, at most 64.
+pub fn check_name(name: &str) -> Result<(), String> {
+    let allowed = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
+    if name.is_empty() || name.len() > 64 || !name.chars().all(allowed) {
+        Err(format!(
+            "'{name}' is no lesson name: 1 to 64 letters, digits, '-' or '_' (the file NAME.json)"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
+/// The lesson name a file or URL gives: its last segment without `.json` and without a query
+/// or fragment (`lessons/my-lesson.json?v=2` is `my-lesson`).
+pub fn name_of(location: &str) -> String {
+    let path = location.split(['?', '#']).next().unwrap_or_default();
+    let file = path.rsplit(['/', '\\']).next().unwrap_or_default();
+    let stem = file.strip_suffix(".json").unwrap_or(file);
+    if stem.is_empty() {
+        "lesson".into()
+    } else {
+        stem.into()
+    }
+}
+
 /// Changes to a configuration: dotted paths as `--set` takes them, to JSON values.
 pub type Changes = BTreeMap<String, serde_json::Value>;
 
@@ -125,6 +201,16 @@ pub enum LessonError {
     Invalid(Vec<FieldError>),
 }
 
+impl LessonError {
+    /// Every problem with its field path (an unknown name at `name`).
+    pub fn errors(&self) -> Vec<FieldError> {
+        match self {
+            LessonError::Unknown { .. } => vec![invalid("name", self.to_string())],
+            LessonError::Invalid(errors) => errors.clone(),
+        }
+    }
+}
+
 pub fn names() -> impl Iterator<Item = &'static str> {
     SHIPPED.iter().map(|(name, _)| *name)
 }
@@ -136,6 +222,19 @@ pub fn load(name: &str) -> Result<Lesson, LessonError> {
         .find(|(n, _)| *n == name)
         .ok_or_else(|| LessonError::Unknown { name: name.into() })?;
     Lesson::from_json(text)
+}
+
+/// A document that does not parse, with the path where it fails.
+fn document_error(error: serde_path_to_error::Error<serde_json::Error>) -> FieldError {
+    let path = error.path().to_string();
+    invalid(
+        if path == "." {
+            "(document)".into()
+        } else {
+            path
+        },
+        error.into_inner().to_string(),
+    )
 }
 
 fn invalid(path: impl Into<String>, message: impl Into<String>) -> FieldError {
@@ -502,17 +601,8 @@ impl Lesson {
     /// configuration, every goal's conditions and solution. Every problem is listed.
     pub fn from_json(text: &str) -> Result<Lesson, LessonError> {
         let deserializer = &mut serde_json::Deserializer::from_str(text);
-        let lesson: Lesson = serde_path_to_error::deserialize(deserializer).map_err(|error| {
-            let path = error.path().to_string();
-            LessonError::Invalid(vec![invalid(
-                if path == "." {
-                    "(document)".into()
-                } else {
-                    path
-                },
-                error.into_inner().to_string(),
-            )])
-        })?;
+        let lesson: Lesson = serde_path_to_error::deserialize(deserializer)
+            .map_err(|error| LessonError::Invalid(vec![document_error(error)]))?;
         lesson.check()?;
         Ok(lesson)
     }
@@ -531,27 +621,35 @@ impl Lesson {
         if self.steps.is_empty() {
             errors.push(invalid("steps", "a lesson needs at least one step"));
         }
-        match self.base_config() {
-            Err(error) => errors.push(error),
-            Ok(_) => {
-                for (k, step) in self.steps.iter().enumerate() {
-                    let at = |field: &str| format!("steps[{k}].{field}");
-                    if step.title.trim().is_empty() {
-                        errors.push(invalid(at("title"), "must not be empty"));
-                    }
-                    if step.text.trim().is_empty() {
-                        errors.push(invalid(at("text"), "must not be empty"));
-                    }
-                    let config = match self.config_at(k) {
-                        Ok(config) => config,
-                        Err(error) => {
-                            errors.push(error);
-                            continue;
-                        }
-                    };
+        // Past a configuration that cannot be built, the later steps' cannot either: that
+        // problem is named once, at the step that has it.
+        let mut buildable = match self.base_config() {
+            Err(error) => {
+                errors.push(error);
+                false
+            }
+            Ok(_) => true,
+        };
+        for (k, step) in self.steps.iter().enumerate() {
+            let at = |field: &str| format!("steps[{k}].{field}");
+            if step.title.trim().is_empty() {
+                errors.push(invalid(at("title"), "must not be empty"));
+            }
+            if step.text.trim().is_empty() {
+                errors.push(invalid(at("text"), "must not be empty"));
+            }
+            if !buildable {
+                continue;
+            }
+            match self.config_at(k) {
+                Ok(config) => {
                     if let Some(goal) = &step.goal {
                         errors.extend(goal_problems(goal, &config, &at("goal")));
                     }
+                }
+                Err(error) => {
+                    errors.push(error);
+                    buildable = false;
                 }
             }
         }

@@ -57,6 +57,37 @@ fn shipped_schema_is_up_to_date() {
     assert_eq!(names, expected);
 }
 
+/// The web build's `lessons/index.json` is `assets/lessons/index.json`: the shipped lessons in
+/// teaching order, one per line, as `LessonIndex::to_json` writes it.
+#[test]
+fn the_lesson_index_lists_the_shipped_lessons_in_order() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../assets/lessons/index.json"
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let index = lesson::LessonIndex::from_json(&text).unwrap();
+    assert_eq!(index, lesson::LessonIndex::shipped());
+    assert_eq!(
+        text,
+        index.to_json(),
+        "regenerate with LessonIndex::to_json"
+    );
+    // A teacher's line with a bad name, or twice the same, is named by its place.
+    let bad = r#"{"lessons": ["three-laws", "my lesson", "three-laws", "../x"]}"#;
+    let errors = lesson::LessonIndex::from_json(bad).unwrap_err().errors();
+    let paths: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
+    assert_eq!(
+        paths,
+        ["lessons[1]", "lessons[2]", "lessons[3]"],
+        "{errors:?}"
+    );
+    assert!(lesson::LessonIndex::from_json(r#"{"lesson": []}"#).is_err());
+    assert_eq!(lesson::name_of("lessons/my-lesson.json?v=2"), "my-lesson");
+    assert_eq!(lesson::name_of("C:\\courses\\arm.json"), "arm");
+    assert_eq!(lesson::name_of("https://host/x/"), "lesson");
+}
+
 #[test]
 fn every_lesson_file_is_shipped_and_loads() {
     let directory = concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/lessons");
@@ -66,6 +97,7 @@ fn every_lesson_file_is_shipped_and_loads() {
             let path = entry.unwrap().path();
             path.file_stem().unwrap().to_string_lossy().into_owned()
         })
+        .filter(|stem| stem != "index")
         .collect();
     files.sort();
     let mut names: Vec<String> = lesson::names().map(String::from).collect();
