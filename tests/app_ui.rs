@@ -329,6 +329,10 @@ fn wgpu_adapter_available() -> bool {
 /// The app rendered by wgpu, paused from the first frame, so a picture does not depend on how
 /// fast this machine steps; None, saying why, without a wgpu adapter (a failure under `CI`).
 fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
+    paused_wgpu_harness_of(SIZE)
+}
+
+fn paused_wgpu_harness_of(size: egui::Vec2) -> Option<Harness<'static, FuzzyArmApp>> {
     if !wgpu_adapter_available() {
         // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
         assert!(
@@ -342,7 +346,7 @@ fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
     }
     Some(
         Harness::builder()
-            .with_size(SIZE)
+            .with_size(size)
             .with_step_dt(FRAME)
             .wgpu()
             .build_eframe(|cc| {
@@ -1545,4 +1549,172 @@ fn the_metrics_table_shows_the_joints_the_plots_show() {
     harness.get_by_label("all joints").click();
     harness.run_steps(2);
     harness.get_by_label_contains("per joint, joint 1 on top");
+}
+
+/// A teacher's lesson, not compiled in: a shipped one under another name and title.
+fn teachers_lesson() -> serde_json::Value {
+    let mut lesson: serde_json::Value =
+        serde_json::from_str(fuzzyarm::lesson::SHIPPED[0].1).unwrap();
+    lesson["title"] = "A teacher's own lesson".into();
+    lesson
+}
+
+#[test]
+fn a_dropped_lesson_opens_and_a_broken_one_lists_its_problems_and_changes_nothing() {
+    use fuzzyarm::app::error::LessonOpenError;
+    use fuzzyarm::app::library::LessonSource;
+    let mut harness = harness();
+    harness.run_steps(2);
+    drop_file(
+        &mut harness,
+        "my-lesson.json",
+        teachers_lesson().to_string(),
+    );
+    harness.run_steps(2);
+    let open = harness.state().lesson().expect("the dropped lesson opens");
+    assert_eq!(open.name, "my-lesson");
+    assert_eq!(open.source, LessonSource::File("my-lesson.json".into()));
+    assert_eq!(open.step, 0);
+    harness.get_by_label("A teacher's own lesson");
+    let status: serde_json::Value = serde_json::from_str(&harness.state().status_json()).unwrap();
+    assert_eq!(status["lesson"]["source"], "file");
+    // A file cannot be fetched again: the link keeps the configuration only.
+    assert_eq!(harness.state().view_fields(), "");
+
+    // Broken twice over: a step's change out of range and a goal on a metric that is none.
+    harness.run_steps(10);
+    let before = harness.state().config().clone();
+    let t = harness.state().session().time();
+    let mut broken = teachers_lesson();
+    broken["steps"][2]["set"] = serde_json::json!({ "control.l2.lambda": -1 });
+    broken["steps"][1]["goal"]["all"][0] = "pd.nonesuch < 1".into();
+    drop_file(&mut harness, "broken.json", broken.to_string());
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.config(), &before, "a rejected lesson changes nothing");
+    assert!(app.session().time() > t, "and the runs go on");
+    assert_eq!(app.lesson().unwrap().name, "my-lesson");
+    let Some(LessonOpenError::Rejected { origin, errors }) = app.rejected_lesson() else {
+        panic!(
+            "expected the rejected lesson, got {:?}",
+            app.rejected_lesson()
+        );
+    };
+    assert_eq!(origin, "broken.json");
+    let paths: Vec<&str> = errors.iter().map(|e| e.path.as_str()).collect();
+    assert!(
+        paths == ["steps[1].goal.all[0]", "steps[2].set"],
+        "{errors:?}"
+    );
+    assert!(matches!(app.notice(), Some(Notice::Error(_))));
+    // The top bar says it, and the panel lists each problem by its path.
+    let said =
+        harness.query_all_by_label_contains("the lesson broken.json was not opened (2 problems)");
+    assert_eq!(said.count(), 2);
+    harness.get_by_label("steps[1].goal.all[0]");
+    let status: serde_json::Value = serde_json::from_str(&harness.state().status_json()).unwrap();
+    assert!(
+        status["lesson_problems"]["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["path"] == "steps[2].set")
+    );
+    harness.get_by_label("Dismiss").click();
+    harness.run_steps(2);
+    assert!(harness.state().rejected_lesson().is_none());
+
+    // Broken while no lesson is open: the panel opens to say why.
+    harness.get_by_label("Close").click();
+    harness.run_steps(2);
+    drop_file(&mut harness, "broken.json", broken.to_string());
+    harness.run_steps(2);
+    assert!(harness.state().lesson().is_none());
+    harness.get_by_label("steps[2].set");
+    assert!(harness.state().rects().get("lesson.dismiss").is_some());
+}
+
+#[test]
+fn a_narrow_screen_stacks_the_views_and_opens_the_controls_and_the_lesson_in_sheets() {
+    use fuzzyarm::app::layout::Sheet;
+    let phone = egui::vec2(390.0, 844.0);
+    let mut harness = Harness::builder()
+        .with_size(phone)
+        .with_step_dt(FRAME)
+        .build_eframe(|cc| FuzzyArmApp::new(cc));
+    harness.run_steps(3);
+    let app = harness.state();
+    assert!(app.layout().narrow);
+    // The views at the full width, one under the other; nothing past the right edge.
+    let arm = app.rects().get("arm_view").unwrap();
+    assert!(arm.width() > 360.0 && arm.max.x <= phone.x, "{arm:?}");
+    let mut plots: Vec<egui::Rect> = app.rects().under("plot:").map(|(_, r)| r).collect();
+    assert_eq!(plots.len(), app.layout().plots.len());
+    plots.sort_by(|a, b| a.min.y.total_cmp(&b.min.y));
+    assert!(plots[0].min.y >= arm.max.y);
+    for pair in plots.windows(2) {
+        assert!(pair[1].min.y >= pair[0].max.y, "plots overlap: {pair:?}");
+    }
+    for plot in &plots {
+        assert!(
+            plot.min.x >= 0.0 && plot.max.x <= phone.x && plot.width() > 300.0,
+            "{plot:?}"
+        );
+    }
+    // Targets for a finger.
+    for name in [
+        "play_button",
+        "reset_button",
+        "menu",
+        "sheet.Controls",
+        "sheet.Lesson",
+    ] {
+        let rect = app.rects().get(name).unwrap();
+        assert!(
+            rect.height() >= 40.0 && rect.max.x <= phone.x,
+            "{name}: {rect:?}"
+        );
+    }
+    // The controls wait in their sheet.
+    assert!(app.rects().get("c_slider").is_none());
+    harness.get_by_label("Controls").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().sheet(), Some(Sheet::Controls));
+    let slider = harness.state().rects().get("c_slider").unwrap();
+    assert!(
+        slider.height() >= 40.0 && slider.max.x <= phone.x,
+        "{slider:?}"
+    );
+    harness.get_by_label("Hide").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().sheet(), None);
+    // A lesson opens its sheet, with its buttons.
+    harness.state_mut().open_lesson("chattering", 0).unwrap();
+    harness.run_steps(2);
+    assert_eq!(harness.state().sheet(), Some(Sheet::Lesson));
+    let next = harness.state().rects().get("lesson.next").unwrap();
+    assert!(next.height() >= 40.0, "{next:?}");
+    // Wide again, the wide layout: the controls at the left, no sheets, egui's own spacing.
+    harness.set_size(SIZE);
+    harness.run_steps(3);
+    let app = harness.state();
+    assert!(!app.layout().narrow);
+    assert!(app.rects().get("sheet.Controls").is_none());
+    let slider = app.rects().get("c_slider").unwrap();
+    assert!(slider.max.x < 400.0 && slider.height() < 30.0, "{slider:?}");
+}
+
+#[test]
+fn snapshot_of_a_lesson_on_a_phone() {
+    let Some(mut harness) = paused_wgpu_harness_of(egui::vec2(390.0, 844.0)) else {
+        return;
+    };
+    harness.state_mut().set_smooth(true);
+    harness.state_mut().open_lesson("chattering", 0).unwrap();
+    harness.state_mut().set_playing(false);
+    harness.state_mut().step_exact(20_000);
+    harness.run_steps(3);
+    assert!(harness.state().layout().narrow);
+    // The readout is in the menu; the views, the lesson's sheet and the bottom bar are shown.
+    harness.snapshot("phone_lesson");
 }

@@ -55,7 +55,12 @@ pub enum Action {
     Fork(f64),
 
     // Lessons.
-    OpenLesson(&'static str),
+    /// A lesson of the menu by name: shipped, or listed by the site.
+    OpenLesson(String),
+    /// Open a file picker for a lesson.
+    PickLesson,
+    /// Closes the list of a rejected lesson's problems.
+    DismissLessonProblems,
     /// Step `step` (from 0) of the open lesson; with `solved`, its goal's solution on top.
     GoToStep {
         step: usize,
@@ -65,6 +70,8 @@ pub enum Action {
 
     // The look.
     SetWindow(Window, bool),
+    /// Opens a narrow screen's sheet over the views, or closes it (None).
+    SetSheet(Option<super::layout::Sheet>),
     SetSmooth(bool),
     SavePicture(Target),
     /// Clears the top bar's message.

@@ -157,7 +157,7 @@ fn legend(
                 format!("t = {:.2} s   ghost: desired pose", session.time())
             }
             None => format!(
-                "t = {:.2} s   ghost: desired pose   drag: pan, scroll: zoom",
+                "t = {:.2} s   ghost: desired pose   drag: pan, scroll or pinch: zoom",
                 session.time()
             ),
         },
@@ -173,7 +173,7 @@ fn legend(
         legend.insert(
             1,
             (
-                "drag: turn, shift-drag: pan, wheel: zoom".to_string(),
+                "drag: turn, shift-drag or two fingers: pan, wheel or pinch: zoom".to_string(),
                 Color32::from_gray(150),
             ),
         );

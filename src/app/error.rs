@@ -73,6 +73,18 @@ pub enum LessonOpenError {
     },
     #[error("#lesson: step '{0}' is not a step number (1, 2, ...)")]
     BadStep(String),
+    /// A lesson from outside (the site, a URL, a file) that does not check; nothing changed.
+    #[error(
+        "the lesson {origin} was not opened ({count} problem{plural}); nothing changed",
+        count = errors.len(),
+        plural = if errors.len() == 1 { "" } else { "s" }
+    )]
+    Rejected {
+        origin: String,
+        errors: Vec<FieldError>,
+    },
+    #[error("could not fetch the lesson {url}: {reason}")]
+    Fetch { url: String, reason: String },
     #[error("lesson '{name}', step {step}: {message}")]
     Enter {
         name: String,

@@ -33,9 +33,10 @@ impl Inbox {
         self.receiver.try_iter().collect()
     }
 
-    /// Opens a file picker; the chosen file's text arrives through [`Inbox::poll`].
-    pub fn pick_file(&self) {
-        pick_file(self.sender.clone());
+    /// Opens a file picker for `kind`; the chosen file's text arrives through
+    /// [`Inbox::poll`].
+    pub fn pick_file(&self, kind: Picked) {
+        pick_file(self.sender.clone(), kind);
     }
 }
 
@@ -63,11 +64,29 @@ fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arri
     });
 }
 
-fn pick_file(sender: Sender<Arrival>) {
+/// What a picker asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Picked {
+    /// A configuration (JSON) or a robot (URDF).
+    Configuration,
+    /// A lesson (JSON).
+    Lesson,
+}
+
+impl Picked {
+    fn filter(self) -> (&'static str, &'static [&'static str]) {
+        match self {
+            Picked::Configuration => ("fuzzyarm configuration or URDF robot", &["json", "urdf"]),
+            Picked::Lesson => ("fuzzyarm lesson", &["json"]),
+        }
+    }
+}
+
+fn pick_file(sender: Sender<Arrival>, kind: Picked) {
+    let (label, extensions) = kind.filter();
     #[cfg(target_arch = "wasm32")]
     wasm_bindgen_futures::spawn_local(async move {
-        let dialog = rfd::AsyncFileDialog::new()
-            .add_filter("fuzzyarm configuration or URDF robot", &["json", "urdf"]);
+        let dialog = rfd::AsyncFileDialog::new().add_filter(label, extensions);
         if let Some(file) = dialog.pick_file().await {
             deliver(&sender, (file.file_name(), utf8(file.read().await)));
         }
@@ -75,8 +94,7 @@ fn pick_file(sender: Sender<Arrival>) {
     // A dialog blocks its thread, so not the UI's.
     #[cfg(not(target_arch = "wasm32"))]
     std::thread::spawn(move || {
-        let dialog = rfd::FileDialog::new()
-            .add_filter("fuzzyarm configuration or URDF robot", &["json", "urdf"]);
+        let dialog = rfd::FileDialog::new().add_filter(label, extensions);
         if let Some(path) = dialog.pick_file() {
             let text = std::fs::read(&path)
                 .map_err(|e| e.to_string())

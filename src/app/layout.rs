@@ -5,6 +5,34 @@ use super::embed::Embed;
 use crate::lesson::Step;
 use crate::plots::{PLOTS, Plot};
 use crate::view::View;
+use eframe::egui;
+
+/// Below this width (points) the whole app is one column: a phone.
+pub const NARROW_WIDTH: f32 = 700.0;
+/// A screen taller than wide and below this width is one column too: a tablet in portrait
+/// (768 to 834 points), where the side panels would leave the views a strip.
+pub const PORTRAIT_WIDTH: f32 = 1000.0;
+
+/// Whether a screen of `size` points gets the one-column layout.
+pub fn is_narrow(size: egui::Vec2) -> bool {
+    size.x < NARROW_WIDTH || (size.y > size.x && size.x < PORTRAIT_WIDTH)
+}
+
+/// What opens over a narrow screen's views from its bottom bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sheet {
+    Controls,
+    Lesson,
+}
+
+impl Sheet {
+    pub fn label(self) -> &'static str {
+        match self {
+            Sheet::Controls => "Controls",
+            Sheet::Lesson => "Lesson",
+        }
+    }
+}
 
 /// Where a view goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -33,6 +61,9 @@ pub struct Layout {
     pub metrics: Option<Place>,
     /// The views the lesson's step points at.
     pub highlighted: Vec<View>,
+    /// One column (the whole app on a narrow screen): a compact bar, the views stacked and
+    /// scrolling, the controls and the lesson in sheets.
+    pub narrow: bool,
 }
 
 impl Layout {
@@ -59,6 +90,7 @@ impl Layout {
                 observer: None,
                 metrics: Some(Place::Side),
                 highlighted,
+                narrow: false,
             };
         };
         let (arm, plots) = (embed.shows(View::Arm), plots_of(&embed.views));
@@ -84,7 +116,23 @@ impl Layout {
             plots,
             plots_by_step: false,
             highlighted,
+            narrow: false,
         }
+    }
+
+    /// The whole app in one column on a narrow screen of `size` points ([`is_narrow`]); an
+    /// embedded page keeps its own layout (an iframe names the few views it has room for).
+    pub fn for_screen(mut self, size: egui::Vec2) -> Self {
+        self.narrow = self.whole_app && is_narrow(size);
+        self
+    }
+
+    /// The whole app with its lesson panel, to list a lesson's problems while none is open.
+    pub fn with_lesson_panel(mut self) -> Self {
+        if self.whole_app && self.lesson.is_none() {
+            self.lesson = Some(Place::Side);
+        }
+        self
     }
 
     /// Whether the plot column is drawn: always in the whole app (its choices and the
@@ -158,6 +206,17 @@ mod tests {
         assert_eq!(embed("lesson,torque").lesson, Some(Place::Side));
         // The column's order, whatever the list's.
         assert_eq!(names(&embed("bound,error")), ["error", "bound"]);
+    }
+
+    #[test]
+    fn phones_and_portrait_tablets_get_one_column_and_an_embedded_page_keeps_its_own() {
+        let narrow = |w, h| is_narrow(egui::vec2(w, h));
+        assert!(narrow(390.0, 844.0) && narrow(768.0, 1024.0) && narrow(834.0, 1112.0));
+        assert!(narrow(650.0, 400.0), "a phone in landscape is narrow too");
+        assert!(!narrow(1024.0, 768.0) && !narrow(1280.0, 720.0) && !narrow(1000.0, 1400.0));
+        let phone = egui::vec2(390.0, 844.0);
+        assert!(Layout::new(None, None, &[]).for_screen(phone).narrow);
+        assert!(!embed("arm,error").for_screen(phone).narrow);
     }
 
     #[test]

@@ -4,6 +4,7 @@
 
 use super::action::{Action, Window};
 use super::error::LessonOpenError;
+use super::library::LessonSource;
 use super::rects;
 use super::style::{HIGHLIGHT, MET};
 use crate::config::Config;
@@ -15,7 +16,9 @@ use eframe::egui;
 /// The lesson under way.
 #[derive(Debug, Clone)]
 pub struct OpenLesson {
+    /// The file's stem.
     pub name: String,
+    pub source: LessonSource,
     pub lesson: Lesson,
     /// From 0.
     pub step: usize,
@@ -26,7 +29,30 @@ pub struct OpenLesson {
 impl OpenLesson {
     /// A shipped lesson at step `step` (from 0), and the configuration it starts from.
     pub fn open(name: &str, step: usize) -> Result<(Self, Config), LessonOpenError> {
-        let lesson = lesson::load(name)?;
+        Self::new(name, LessonSource::Shipped, lesson::load(name)?, step)
+    }
+
+    /// A lesson's text from `source`, checked like a shipped one, at step `step` (from 0).
+    pub fn from_text(
+        name: &str,
+        source: LessonSource,
+        text: &str,
+        step: usize,
+    ) -> Result<(Self, Config), LessonOpenError> {
+        let lesson = Lesson::from_json(text).map_err(|error| LessonOpenError::Rejected {
+            origin: source.location(name),
+            errors: error.errors(),
+        })?;
+        Self::new(name, source, lesson, step)
+    }
+
+    /// `lesson` (checked) at step `step` (from 0).
+    pub fn new(
+        name: &str,
+        source: LessonSource,
+        lesson: Lesson,
+        step: usize,
+    ) -> Result<(Self, Config), LessonOpenError> {
         if step >= lesson.steps.len() {
             return Err(LessonOpenError::Step {
                 name: name.into(),
@@ -36,6 +62,7 @@ impl OpenLesson {
         }
         let open = Self {
             name: name.into(),
+            source,
             lesson,
             step,
             conditions: Vec::new(),
@@ -71,6 +98,7 @@ impl OpenLesson {
         };
         let open = Self {
             name: self.name.clone(),
+            source: self.source.clone(),
             lesson: self.lesson.clone(),
             step,
             conditions,
@@ -104,6 +132,8 @@ impl OpenLesson {
     pub fn status(&self, session: &Session) -> serde_json::Value {
         serde_json::json!({
             "name": self.name,
+            "source": self.source.kind(),
+            "location": self.source.location(&self.name),
             "step": self.step + 1,
             "steps": self.lesson.steps.len(),
             "title": self.current().title,
@@ -112,24 +142,11 @@ impl OpenLesson {
     }
 }
 
-/// Each shipped lesson's name, title and summary, loaded once: loading checks every step's
-/// configuration, too much to redo in each frame the menu is open.
-pub fn menu_entries() -> &'static [(&'static str, String, String)] {
-    static ENTRIES: std::sync::OnceLock<Vec<(&'static str, String, String)>> =
-        std::sync::OnceLock::new();
-    ENTRIES.get_or_init(|| {
-        lesson::names()
-            .filter_map(|name| {
-                let shipped = lesson::load(name).ok()?;
-                Some((name, shipped.title, shipped.summary))
-            })
-            .collect()
-    })
-}
-
 /// What the panel reads.
 pub struct LessonInputs<'a> {
     pub open: Option<&'a OpenLesson>,
+    /// A lesson from outside that did not check: what the panel lists first.
+    pub rejected: Option<&'a LessonOpenError>,
     pub session: &'a Session,
     /// An embedded page: no Close, and no observer window to offer.
     pub embedded: bool,
@@ -138,6 +155,14 @@ pub struct LessonInputs<'a> {
 
 /// The lesson's panel; its buttons' places go to the registry.
 pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    if let Some(rejected) = inputs.rejected {
+        actions.extend(rejected_ui(ui, rejected));
+        if inputs.open.is_none() {
+            return actions;
+        }
+        ui.separator();
+    }
     let Some(open) = inputs.open else {
         ui.label(format!(
             "No lesson open: choose one from the Lessons menu, or add &lesson=NAME to the link \
@@ -155,7 +180,7 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
         egui::RichText::new(format!("Step {} of {count}: {}", step + 1, current.title)).strong(),
     );
     ui.separator();
-    let mut actions = text_ui(ui, current, inputs);
+    actions.extend(text_ui(ui, current, inputs));
     if let (Some(goal), Some(state)) = (&current.goal, open.goal_state(inputs.session)) {
         ui.separator();
         egui::Frame::group(ui.style()).show(ui, |ui| {
@@ -195,6 +220,24 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
         }
     });
     actions
+}
+
+/// Why a lesson from outside was not opened: each problem with its path, and Dismiss.
+fn rejected_ui(ui: &mut egui::Ui, rejected: &LessonOpenError) -> Option<Action> {
+    let colour = ui.visuals().error_fg_color;
+    ui.colored_label(colour, egui::RichText::new(rejected.to_string()).strong());
+    if let LessonOpenError::Rejected { errors, .. } = rejected {
+        for error in errors {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(egui::RichText::new(&error.path).code());
+                ui.colored_label(colour, &error.message);
+            });
+        }
+        ui.weak("Fix the file (fuzzyarm lesson check FILE lists the same) and open it again.");
+    }
+    let dismiss = ui.button("Dismiss");
+    rects::record(ui.ctx(), "lesson.dismiss", dismiss.rect);
+    dismiss.clicked().then_some(Action::DismissLessonProblems)
 }
 
 /// The step's text, the views to look at, and the observer's window offered where the step

@@ -18,6 +18,7 @@ mod files;
 pub mod job;
 pub mod layout;
 pub mod lesson;
+pub mod library;
 mod metrics;
 mod observer;
 mod page;
@@ -43,10 +44,12 @@ use controls::{ControlsInputs, ControlsView};
 use designs::Designs;
 use eframe::egui;
 use embed::Embed;
+use error::LessonOpenError;
 use export::Export;
 use files::Inbox;
-use layout::{Layout, Place};
+use layout::{Layout, Place, Sheet};
 use lesson::{LessonInputs, OpenLesson};
+use library::{Arrived, LessonSource, Library, Request};
 use observer::ObserverView;
 use page::{Fragment, Publisher};
 use plots::{PlotInputs, PlotWindow, PlotsView};
@@ -67,6 +70,10 @@ pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
 pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
 /// The pinned designs' least budget per frame, s.
 const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
+/// Share of a narrow screen's height a sheet covers: the views above it stay in sight.
+const SHEET_SHARE: f32 = 0.55;
+/// Each plot's height in a narrow screen's stacked views, points.
+const STACKED_PLOT_HEIGHT: f32 = 170.0;
 /// Storage key of the last configuration.
 const CONFIG_KEY: &str = "fuzzyarm-config";
 /// Storage key of the pinned designs.
@@ -92,6 +99,10 @@ pub struct FuzzyArmApp {
     designs: Designs,
     transport: Transport,
     lesson: Option<OpenLesson>,
+    /// The lessons of the menu beyond the shipped ones, and the lessons being fetched.
+    library: Library,
+    /// The last lesson from outside that did not check, listed in the lesson panel.
+    rejected_lesson: Option<LessonOpenError>,
     /// Only these views, under a minimal bar (`#embed=`); None: the whole app.
     embed: Option<Embed>,
     /// The scrubbed time, s (None: the live time).
@@ -112,6 +123,10 @@ pub struct FuzzyArmApp {
     publisher: Publisher,
     /// Where the views drew last frame.
     rects: Rects,
+    /// The screen's size last frame, points: narrow ones get one column (`layout::is_narrow`).
+    screen: egui::Vec2,
+    /// The sheet open over a narrow screen's views.
+    sheet: Option<Sheet>,
 }
 
 impl FuzzyArmApp {
@@ -123,6 +138,8 @@ impl FuzzyArmApp {
             designs: Designs::default(),
             transport: Transport::default(),
             lesson: None,
+            library: Library::default(),
+            rejected_lesson: None,
             embed: None,
             scrub: None,
             smooth: true,
@@ -134,6 +151,8 @@ impl FuzzyArmApp {
             profile: FrameProfile::default(),
             publisher: Publisher::default(),
             rects: Rects::default(),
+            screen: egui::Vec2::INFINITY,
+            sheet: None,
         })
     }
 
@@ -178,20 +197,33 @@ impl FuzzyArmApp {
                 Err(error) => problems.push(error.into()),
             }
         }
-        // `#lesson=NAME&step=K` opens the lesson at that step; a configuration in the same
-        // link (the page keeps one there) then restores what was changed within the step.
-        if let Some(name) = &fragment.lesson {
+        // The site's lessons join the menu when they arrive.
+        app.library.fetch_index();
+        // `#lesson=NAME&step=K` (or `#lesson-url=URL&step=K`) opens the lesson at that step; a
+        // configuration in the same link (the page keeps one there) then restores what was
+        // changed within the step.
+        let link_lesson = fragment
+            .lesson_url
+            .as_ref()
+            .map(|url| {
+                let source = LessonSource::Url(url.clone());
+                (crate::lesson::name_of(url), source)
+            })
+            .or_else(|| fragment.lesson.clone().map(|n| (n, LessonSource::Site)));
+        if let Some((name, source)) = link_lesson {
             let opened = fragment
                 .step_index()
                 .map_err(AppError::from)
-                .and_then(|step| app.open_lesson(name, step));
-            match opened {
-                Ok(()) => {
-                    if let Some(Ok(config)) = fragment.config.as_deref().map(Config::from_json) {
-                        app.apply_config(config);
-                    }
-                }
-                Err(error) => problems.push(error),
+                .and_then(|step| {
+                    app.request_lesson(Request {
+                        name,
+                        source,
+                        step,
+                        config: fragment.config.clone(),
+                    })
+                });
+            if let Err(error) = opened {
+                problems.push(error);
             }
         }
         // What the start-up said on its way (a restart to the link's configuration) is no
@@ -354,11 +386,27 @@ impl FuzzyArmApp {
 
     /// The views this frame shows.
     pub fn layout(&self) -> Layout {
-        Layout::new(
+        let layout = Layout::new(
             self.embed.as_ref(),
             self.lesson.as_ref().map(OpenLesson::current),
             &self.views.plots.chosen,
         )
+        .for_screen(self.screen);
+        if self.rejected_lesson.is_some() {
+            layout.with_lesson_panel()
+        } else {
+            layout
+        }
+    }
+
+    /// The sheet open over a narrow screen's views.
+    pub fn sheet(&self) -> Option<Sheet> {
+        self.sheet
+    }
+
+    /// The last lesson from outside that did not check.
+    pub fn rejected_lesson(&self) -> Option<&LessonOpenError> {
+        self.rejected_lesson.as_ref()
     }
 
     /// Shows `error` in the top bar (an embedded page's bar too): every error goes through
@@ -401,7 +449,7 @@ impl FuzzyArmApp {
                 self.preset = name.to_string();
             }
             Action::Import { origin, text } => self.import_file(&origin, &text),
-            Action::PickFile => self.inbox.pick_file(),
+            Action::PickFile => self.inbox.pick_file(files::Picked::Configuration),
             Action::ExportConfig => files::save_text(
                 &format!("{}.json", files::file_stem(&self.config().name)),
                 "application/json",
@@ -420,7 +468,9 @@ impl FuzzyArmApp {
                 self.scrub = t;
             }
             Action::Fork(t) => self.fork_at(t)?,
-            Action::OpenLesson(name) => self.open_lesson(name, 0)?,
+            Action::OpenLesson(name) => self.open_lesson(&name, 0)?,
+            Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
+            Action::DismissLessonProblems => self.rejected_lesson = None,
             Action::GoToStep { step, solved } => self.go_to_step(step, solved)?,
             Action::CloseLesson => self.lesson = None,
             Action::SetWindow(window, open) => match window {
@@ -428,6 +478,7 @@ impl FuzzyArmApp {
                 Window::Tune => self.views.tune.open = open,
                 Window::Observer => self.views.observer.open = open,
             },
+            Action::SetSheet(sheet) => self.sheet = sheet,
             Action::SetSmooth(smooth) => self.smooth = smooth,
             Action::SavePicture(target) => {
                 self.export.request(target);
@@ -512,6 +563,17 @@ impl FuzzyArmApp {
     /// A picked or dropped file: a configuration (JSON), or a robot (URDF: a new configuration
     /// with defaults argued from the arm, its text inline).
     pub fn import_file(&mut self, origin: &str, text: &str) {
+        if is_lesson(text) {
+            let source = LessonSource::File(origin.to_string());
+            let name = crate::lesson::name_of(origin);
+            let opened = OpenLesson::from_text(&name, source, text, 0)
+                .map_err(|error| self.keep_rejected(error))
+                .and_then(|(open, config)| self.enter_step(open, config));
+            if let Err(error) = opened {
+                self.report(error);
+            }
+            return;
+        }
         let is_urdf =
             origin.to_ascii_lowercase().ends_with(".urdf") || crate::robots::is_inline(text);
         if !is_urdf {
@@ -617,10 +679,94 @@ impl FuzzyArmApp {
         self.views.plots.window = PlotWindow::FullHistory;
     }
 
-    /// Opens a shipped lesson at step `step` (from 0); on error nothing changes.
+    /// Opens a lesson of the menu by name at step `step` (from 0): a shipped one, or one the
+    /// site lists (in the page, a name the menu does not know yet is fetched from the site's
+    /// folder and opens when it arrives). On error nothing changes.
     pub fn open_lesson(&mut self, name: &str, step: usize) -> Result<(), AppError> {
-        let (open, config) = OpenLesson::open(name, step)?;
-        self.enter_step(open, config)
+        self.request_lesson(Request {
+            name: name.to_string(),
+            source: LessonSource::Site,
+            step,
+            config: None,
+        })
+    }
+
+    /// Opens what `request` names now if its text is here, else fetches it; once open, the
+    /// request's configuration is restored within the step.
+    fn request_lesson(&mut self, request: Request) -> Result<(), AppError> {
+        let name = request.name.as_str();
+        let opened = match &request.source {
+            LessonSource::Shipped | LessonSource::Site
+                if crate::lesson::names().any(|n| n == name) =>
+            {
+                OpenLesson::open(name, request.step)?
+            }
+            LessonSource::Shipped | LessonSource::Site => match self.library.site_lesson(name) {
+                Some(Ok(lesson)) => {
+                    OpenLesson::new(name, LessonSource::Site, lesson.clone(), request.step)?
+                }
+                Some(Err(errors)) => {
+                    return Err(self.keep_rejected(LessonOpenError::Rejected {
+                        origin: library::site_url(name),
+                        errors: errors.to_vec(),
+                    }));
+                }
+                None if cfg!(target_arch = "wasm32") => {
+                    crate::lesson::check_name(name).map_err(|_| {
+                        LessonOpenError::Load(crate::lesson::LessonError::Unknown {
+                            name: name.into(),
+                        })
+                    })?;
+                    self.library.fetch_lesson(&library::site_url(name), request);
+                    return Ok(());
+                }
+                None => Err(LessonOpenError::Load(crate::lesson::LessonError::Unknown {
+                    name: name.into(),
+                }))?,
+            },
+            LessonSource::Url(url) | LessonSource::File(url) => {
+                let url = url.clone();
+                self.library.fetch_lesson(&url, request);
+                return Ok(());
+            }
+        };
+        self.enter_requested(opened, request.config.as_deref())
+    }
+
+    /// A fetched lesson, opened if it checks; else its problems are listed.
+    fn open_arrived(&mut self, arrived: Arrived) -> Result<(), AppError> {
+        let Arrived { request, text } = arrived;
+        let text = text.map_err(|reason| LessonOpenError::Fetch {
+            url: request.source.location(&request.name),
+            reason,
+        })?;
+        let opened =
+            OpenLesson::from_text(&request.name, request.source.clone(), &text, request.step)
+                .map_err(|error| self.keep_rejected(error))?;
+        self.enter_requested(opened, request.config.as_deref())
+    }
+
+    /// Enters a lesson's step, then restores a link's configuration within it.
+    fn enter_requested(
+        &mut self,
+        (open, config): (OpenLesson, Config),
+        link_config: Option<&str>,
+    ) -> Result<(), AppError> {
+        self.enter_step(open, config)?;
+        if let Some(Ok(config)) = link_config.map(Config::from_json) {
+            self.apply_config(config);
+        }
+        Ok(())
+    }
+
+    /// A lesson's problems are kept for the lesson panel to list; the error goes on to be
+    /// reported.
+    fn keep_rejected(&mut self, error: LessonOpenError) -> AppError {
+        if let LessonOpenError::Rejected { .. } = &error {
+            self.rejected_lesson = Some(error.clone());
+            self.sheet = Some(Sheet::Lesson);
+        }
+        error.into()
     }
 
     /// Moves to step `step` of the open lesson (from 0), or reapplies it (reset); with
@@ -643,6 +789,9 @@ impl FuzzyArmApp {
                 message: error.to_string(),
             })?;
         self.preset = preset;
+        self.rejected_lesson = None;
+        // On a narrow screen the step's text opens over the views.
+        self.sheet = Some(Sheet::Lesson);
         // The panel says what changed; "restarted from t = 0" would only repeat it.
         self.notice = None;
         self.reset();
@@ -705,6 +854,7 @@ impl FuzzyArmApp {
             horizon: self.config().simulation.horizon,
             horizon_reached: self.session.horizon_reached(),
             lesson: self.lesson.as_ref().map(|l| l.name.as_str()),
+            lessons: &self.library.entries(),
             arm_shown: layout.arm,
             plots: &plots,
             exporting: self.export.busy(),
@@ -730,6 +880,8 @@ impl FuzzyArmApp {
         };
         if layout.embedded {
             top_bar::embed_bar_ui(ui, &inputs)
+        } else if layout.narrow {
+            top_bar::compact_bar_ui(ui, &inputs)
         } else {
             top_bar::top_bar_ui(ui, &inputs)
         }
@@ -746,6 +898,9 @@ impl FuzzyArmApp {
             .inner;
         self.apply_all(&ctx, actions);
         let layout = &self.layout();
+        if layout.narrow {
+            return self.place_narrow(ui, layout);
+        }
         let style = ctx.global_style();
         let side = panel_frame(egui::Frame::side_top_panel(&style), self.smooth);
         let central = panel_frame(egui::Frame::central_panel(&style), self.smooth);
@@ -829,6 +984,121 @@ impl FuzzyArmApp {
         }
     }
 
+    /// A narrow screen: under the compact bar, the views stacked in one scrolling column; the
+    /// bottom bar opens the controls or the lesson in a sheet over the lower part of them.
+    fn place_narrow(&mut self, ui: &mut egui::Ui, layout: &Layout) {
+        let ctx = ui.ctx().clone();
+        let style = ctx.global_style();
+        let side = panel_frame(egui::Frame::side_top_panel(&style), self.smooth);
+        let central = panel_frame(egui::Frame::central_panel(&style), self.smooth);
+        let marked = layout.lesson.is_some();
+        let tabs = egui::Panel::bottom("sheet tabs")
+            .frame(side)
+            .show(ui, |ui| top_bar::sheet_tabs_ui(ui, self.sheet, marked))
+            .inner;
+        self.apply_all(&ctx, tabs.into_iter().collect());
+        if let Some(sheet) = self.sheet {
+            let height = (ctx.content_rect().height() * SHEET_SHARE).max(200.0);
+            let actions = egui::Panel::bottom("sheet")
+                .frame(side)
+                .resizable(false)
+                .exact_size(height)
+                .show(ui, |ui| self.sheet_ui(ui, sheet, layout))
+                .inner;
+            self.apply_all(&ctx, actions);
+        }
+        let layout = &self.layout();
+        let actions = egui::CentralPanel::default()
+            .frame(central)
+            .show(ui, |ui| self.stacked_ui(ui, layout))
+            .inner;
+        self.apply_all(&ctx, actions);
+        let actions = self.windows_ui(&ctx);
+        self.apply_all(&ctx, actions);
+    }
+
+    /// A sheet: its title and Hide, its view scrolling under them.
+    fn sheet_ui(&mut self, ui: &mut egui::Ui, sheet: Sheet, layout: &Layout) -> Vec<Action> {
+        let mut actions = Vec::new();
+        ui.horizontal(|ui| {
+            ui.strong(sheet.label());
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                // "Hide": the lesson panel has its own Close, which closes the lesson.
+                let close = ui.button("Hide").on_hover_text("back to the views");
+                rects::record(ui.ctx(), "sheet.close", close.rect);
+                if close.clicked() {
+                    actions.push(Action::SetSheet(None));
+                }
+            });
+        });
+        ui.separator();
+        actions.extend(match sheet {
+            Sheet::Controls => {
+                egui::ScrollArea::vertical()
+                    .id_salt("controls sheet")
+                    .show(ui, |ui| self.controls_ui(ui))
+                    .inner
+            }
+            Sheet::Lesson => self.lesson_panel_ui(ui, layout),
+        });
+        actions
+    }
+
+    /// A narrow screen's views, one under the other at the full width: the arm, the plots
+    /// with the timeline, the metrics; the column scrolls under a finger.
+    fn stacked_ui(&mut self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
+        let width = ui.available_width();
+        let screen = ui.ctx().content_rect().height();
+        let designs = self.designs.shown();
+        let highlighted = layout.highlighted_plots();
+        let mut actions = Vec::new();
+        egui::ScrollArea::vertical()
+            .id_salt("stacked views")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                ui.set_max_width(width);
+                let side = width.min(screen * 0.45).max(160.0);
+                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
+                let drawn = ui
+                    .allocate_ui(egui::vec2(width, side), |ui| self.views.arm.ui(ui, &scene))
+                    .inner;
+                rects::record(ui.ctx(), "arm_view", drawn.rect);
+                if layout.highlights(View::Arm) {
+                    highlight(ui, drawn.rect);
+                }
+                let started = Instant::now();
+                let inputs = PlotInputs {
+                    session: &self.session,
+                    designs: &designs,
+                    plots: &layout.plots,
+                    highlighted: &highlighted,
+                    scrub: self.scrub,
+                    smooth: self.smooth,
+                    controls: true,
+                    choose: !layout.plots_by_step,
+                    labelled: self.export.labelling(),
+                    stacked: Some(STACKED_PLOT_HEIGHT),
+                };
+                actions = self.views.plots.show(ui, &inputs);
+                self.profile.plots.record(profile::ms(started.elapsed()));
+                ui.separator();
+                let compared = self
+                    .designs
+                    .compared()
+                    .map(|d| (d.name.as_str(), &d.session));
+                let joints = &self.views.plots.joints;
+                let table = egui::ScrollArea::horizontal()
+                    .id_salt("stacked metrics")
+                    .show(ui, |ui| {
+                        metrics::metrics_ui(ui, &self.session, compared, self.smooth, joints)
+                    });
+                if layout.highlights(View::Metrics) {
+                    highlight(ui, table.inner_rect);
+                }
+            });
+        actions
+    }
+
     fn apply_all(&mut self, ctx: &egui::Context, actions: Vec<Action>) {
         for action in actions {
             self.apply(ctx, action);
@@ -850,6 +1120,7 @@ impl FuzzyArmApp {
     fn lesson_panel_ui(&self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
         let inputs = LessonInputs {
             open: self.lesson.as_ref(),
+            rejected: self.rejected_lesson.as_ref(),
             session: &self.session,
             embedded: layout.embedded,
             observer_open: self.views.observer.open,
@@ -923,6 +1194,7 @@ impl FuzzyArmApp {
                 controls: layout.whole_app,
                 choose: !layout.plots_by_step,
                 labelled: self.export.labelling(),
+                stacked: None,
             };
             let plots = &mut self.views.plots;
             actions = ui.vertical(|ui| plots.show(ui, &inputs)).inner;
@@ -949,12 +1221,20 @@ impl FuzzyArmApp {
         if let Some(embed) = &self.embed {
             fields.push_str(&format!("embed={embed}&"));
         }
+        // A lesson from a file cannot be fetched again: a reload keeps only the configuration.
         if let Some(open) = &self.lesson {
-            fields.push_str(&format!(
-                "lesson={}&step={}&",
-                page::uri_component(&open.name),
-                open.step + 1
-            ));
+            let field = match &open.source {
+                LessonSource::Shipped | LessonSource::Site => Some(("lesson", open.name.as_str())),
+                LessonSource::Url(url) => Some(("lesson-url", url.as_str())),
+                LessonSource::File(_) => None,
+            };
+            if let Some((key, value)) = field {
+                fields.push_str(&format!(
+                    "{key}={}&step={}&",
+                    page::uri_component(value),
+                    open.step + 1
+                ));
+            }
         }
         fields
     }
@@ -1004,8 +1284,22 @@ impl FuzzyArmApp {
                 "rect": [rect.min.x, rect.min.y, rect.width(), rect.height()],
             })).collect::<Vec<_>>(),
             "shown_plots": self.layout().plots.iter().map(|p| p.name).collect::<Vec<_>>(),
+            "scrub": self.scrub,
+            "narrow": self.layout().narrow,
+            "sheet": self.sheet.filter(|_| self.layout().narrow).map(Sheet::label),
             "embed": self.embed.as_ref().map(ToString::to_string),
             "lesson": self.lesson.as_ref().map(|open| open.status(&self.session)),
+            "lessons": self.library.status(),
+            "lesson_problems": self.rejected_lesson.as_ref().map(|rejected| serde_json::json!({
+                "message": rejected.to_string(),
+                "errors": match rejected {
+                    LessonOpenError::Rejected { errors, .. } => errors
+                        .iter()
+                        .map(|e| serde_json::json!({"path": e.path, "message": e.message}))
+                        .collect(),
+                    _ => Vec::new(),
+                },
+            })),
             "export": self.export.status(),
             "arm_view": {
                 "zoom": self.views.arm.zoom,
@@ -1058,6 +1352,11 @@ impl eframe::App for FuzzyArmApp {
             None => {}
         }
         self.handle_keys(ctx);
+        for arrived in self.library.poll() {
+            if let Err(error) = self.open_arrived(arrived) {
+                self.report(error);
+            }
+        }
         for (origin, text) in self.inbox.poll(ctx) {
             match text {
                 Ok(text) => self.import_file(&origin, &text),
@@ -1092,6 +1391,13 @@ impl eframe::App for FuzzyArmApp {
             ui.ctx()
                 .tessellation_options_mut(|o| o.feathering = self.smooth);
         }
+        // A narrow screen is touched: targets a finger can hit.
+        let screen = ui.ctx().content_rect().size();
+        let narrow = |size| self.embed.is_none() && layout::is_narrow(size);
+        if narrow(screen) != narrow(self.screen) || self.screen.x.is_infinite() {
+            style::set_touch_spacing(ui.ctx(), narrow(screen));
+        }
+        self.screen = screen;
         self.place_views(ui);
         self.export_end_of_frame(ui.ctx());
         self.rects = rects::take(ui.ctx());
@@ -1112,4 +1418,10 @@ impl eframe::App for FuzzyArmApp {
         storage.set_string(CONFIG_KEY, self.session.config().to_json());
         storage.set_string(DESIGNS_KEY, self.designs.to_storage());
     }
+}
+
+/// Whether a JSON text is a lesson (it has steps) rather than a configuration.
+fn is_lesson(text: &str) -> bool {
+    serde_json::from_str::<serde_json::Value>(text)
+        .is_ok_and(|document| document.get("steps").is_some() && document.get("base").is_some())
 }

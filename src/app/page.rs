@@ -1,5 +1,5 @@
 //! The web page around the app: the URL fragment (`#config=...&designs=...`, `#preset=`, `#embed=`,
-//! `#lesson=NAME&step=K`), links to the page, and the state published on the canvas for tests
+//! `#lesson=NAME&step=K`, `#lesson-url=URL`), links to the page, and the state published on the canvas for tests
 //! (eframe exposes no accessibility tree on the web). Natively there is no page: the fragment
 //! reads as empty and publishing does nothing.
 
@@ -42,6 +42,8 @@ pub struct Fragment {
     pub embed: Option<String>,
     /// `#lesson=NAME`.
     pub lesson: Option<String>,
+    /// `#lesson-url=URL`: a lesson's file, relative to the page or absolute.
+    pub lesson_url: Option<String>,
     /// `#preset=NAME`: a shipped preset (`#config=` wins over it).
     pub preset: Option<String>,
     /// `&step=K`, K counting from 1.
@@ -56,6 +58,7 @@ impl Fragment {
             designs: fragment_field("designs"),
             embed: fragment_field("embed"),
             lesson: fragment_field("lesson"),
+            lesson_url: fragment_field("lesson-url"),
             preset: fragment_field("preset"),
             step: fragment_field("step"),
         }

@@ -51,6 +51,9 @@ pub struct PlotInputs<'a> {
     /// Axis labels with units and a legend by controller, for an exported picture (drawn only
     /// then: a legend costs a software renderer its pixels every frame).
     pub labelled: bool,
+    /// A phone's stacked views: each plot this tall, in the page's own scrolling, scrubbed by
+    /// a tap so that a swipe over a plot scrolls the page (None: the column fills its height).
+    pub stacked: Option<f32>,
 }
 
 /// The plot column's own state: the time window, the plots and joints drawn, each plot's
@@ -120,6 +123,14 @@ impl PlotsView {
         } else {
             0.0
         };
+        if let Some(height) = inputs.stacked {
+            let scrubbed = self.column_ui(ui, inputs, (x0, x1), width, height);
+            actions.extend(scrubbed.map(|t| Action::Scrub(Some(t))));
+            if inputs.controls {
+                actions.extend(timeline_ui(ui, session, inputs.scrub, width));
+            }
+            return actions;
+        }
         let count = inputs.plots.len().max(1) as f32;
         let height = ((ui.available_height() - 8.0 - timeline) / count - PLOT_TITLE_HEIGHT)
             .max(MIN_PLOT_HEIGHT);
@@ -147,6 +158,10 @@ impl PlotsView {
             self.window = PlotWindow::Scrolling { seconds: 5.0 };
         }
         if let PlotWindow::Scrolling { seconds } = &mut self.window {
+            if inputs.stacked.is_some() {
+                // A row of its own on a phone: wrapped, its label would pass the edge.
+                ui.end_row();
+            }
             ui.add(
                 egui::Slider::new(seconds, 0.5..=20.0)
                     .logarithmic(true)
@@ -474,6 +489,15 @@ fn plot_frame(
         // A filled background is a textured fill of every plot's area, which a software
         // renderer pays for per pixel.
         .show_background(inputs.smooth);
+    if inputs.stacked.is_some() {
+        // A finger's swipe scrolls the page; a tap scrubs.
+        frame = frame
+            .sense(egui::Sense::click())
+            .allow_axis_zoom_drag(false)
+            .allow_zoom(false)
+            .allow_double_click_reset(false)
+            .allow_boxed_zoom(false);
+    }
     if !inputs.smooth {
         // Grid lines at least 20 points apart instead of 8: the fine ones are faint, and
         // each costs its pixels (10 ms a frame in SwiftShader at 1400x900).
@@ -576,9 +600,10 @@ fn timeline_ui(
         }
         other => other,
     };
-    ui.horizontal(|ui| {
+    // Wrapped: on a phone the buttons go under the slider rather than past the edge.
+    ui.horizontal_wrapped(|ui| {
         let mut t = scrub.unwrap_or(now);
-        ui.spacing_mut().slider_width = (width - 330.0).max(120.0);
+        ui.spacing_mut().slider_width = (width - 330.0).max(110.0);
         let slider = ui
             .add(
                 egui::Slider::new(&mut t, oldest..=now.max(oldest + 1e-6))

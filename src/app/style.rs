@@ -39,14 +39,22 @@ pub fn window<R>(
     (width, position): (f32, [f32; 2]),
     contents: impl FnOnce(&mut egui::Ui) -> R,
 ) -> Option<R> {
-    egui::Window::new(title)
+    let screen = ctx.content_rect();
+    let window = egui::Window::new(title)
         .frame(window_frame(ctx, smooth))
         .open(open)
-        .default_width(width)
-        .default_pos(position)
-        .resizable(false)
-        .show(ctx, contents)
-        .and_then(|shown| shown.inner)
+        .resizable(false);
+    // On a narrow screen, the screen's width under the bar, scrolling.
+    let window = if super::layout::is_narrow(screen.size()) {
+        let width = screen.width() - 24.0;
+        window
+            .fixed_pos([8.0, 56.0])
+            .fixed_size([width, screen.height() - 140.0])
+            .vscroll(true)
+    } else {
+        window.default_width(width).default_pos(position)
+    };
+    window.show(ctx, contents).and_then(|shown| shown.inner)
 }
 
 /// A panel's frame, unfilled without smooth drawing: the clear colour is the same, and a filled
@@ -67,4 +75,21 @@ pub fn highlight(ui: &egui::Ui, rect: egui::Rect) {
         egui::Stroke::new(2.0, HIGHLIGHT),
         egui::StrokeKind::Inside,
     );
+}
+
+/// Spacing for fingers (targets at least 40 points, sliders wider) on a narrow screen, or
+/// egui's own.
+pub fn set_touch_spacing(ctx: &egui::Context, touch: bool) {
+    ctx.all_styles_mut(|style| {
+        let mut spacing = egui::style::Spacing::default();
+        if touch {
+            spacing.interact_size = egui::vec2(40.0, 40.0);
+            spacing.button_padding = egui::vec2(10.0, 6.0);
+            spacing.item_spacing = egui::vec2(8.0, 6.0);
+            spacing.icon_width = 24.0;
+            spacing.icon_width_inner = 14.0;
+            spacing.slider_width = 170.0;
+        }
+        style.spacing = spacing;
+    });
 }

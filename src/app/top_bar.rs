@@ -5,7 +5,8 @@
 use super::action::{Action, Window};
 use super::error::Notice;
 use super::export;
-use super::lesson::menu_entries;
+use super::layout::Sheet;
+use super::library::MenuEntry;
 use super::rects;
 use super::style::highlight;
 use super::transport::SPEEDS;
@@ -20,6 +21,8 @@ pub struct BarInputs<'a> {
     pub horizon_reached: bool,
     /// The open lesson's name.
     pub lesson: Option<&'a str>,
+    /// The Lessons menu.
+    pub lessons: &'a [MenuEntry<'a>],
     /// Whether the arm view is shown, and the plots shown by name: what Save PNG offers.
     pub arm_shown: bool,
     pub plots: &'a [&'static str],
@@ -43,7 +46,7 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         ui.separator();
         actions.extend(transport_ui(ui, inputs));
         ui.separator();
-        actions.extend(lessons_menu_ui(ui, inputs.lesson));
+        actions.extend(lessons_menu_ui(ui, inputs.lessons, inputs.lesson));
         actions.extend(save_png_menu_ui(
             ui,
             inputs.arm_shown,
@@ -61,22 +64,7 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
                  come on top)",
             );
     });
-    if let Some(notice) = inputs.notice {
-        let dismissed = ui
-            .horizontal(|ui| {
-                match notice {
-                    Notice::Info(text) => ui.label(text),
-                    Notice::Error(error) => {
-                        ui.colored_label(ui.visuals().error_fg_color, error.to_string())
-                    }
-                };
-                ui.small_button("dismiss").clicked()
-            })
-            .inner;
-        if dismissed {
-            actions.push(Action::Dismiss);
-        }
-    }
+    actions.extend(notice_ui(ui, inputs.notice));
     actions
 }
 
@@ -115,20 +103,30 @@ fn play_ui(ui: &mut egui::Ui, playing: bool) -> Option<Action> {
 /// Play/pause, step, reset, speed, run to the end.
 fn transport_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions: Vec<Action> = play_ui(ui, inputs.playing).into_iter().collect();
-    if ui
-        .button("Step")
+    actions.extend(step_ui(ui));
+    actions.extend(reset_ui(ui));
+    actions.extend(speed_ui(ui, inputs));
+    actions
+}
+
+fn step_ui(ui: &mut egui::Ui) -> Option<Action> {
+    ui.button("Step")
         .on_hover_text("one control period (Right arrow)")
         .clicked()
-    {
-        actions.push(Action::Step);
-    }
-    if ui
+        .then_some(Action::Step)
+}
+
+fn reset_ui(ui: &mut egui::Ui) -> Option<Action> {
+    let reset = ui
         .button("Reset")
-        .on_hover_text("back to t = 0 (Backspace)")
-        .clicked()
-    {
-        actions.push(Action::Reset);
-    }
+        .on_hover_text("back to t = 0 (Backspace)");
+    rects::record(ui.ctx(), "reset_button", reset.rect);
+    reset.clicked().then_some(Action::Reset)
+}
+
+/// The speed and Run to the end.
+fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
     let mut speed = inputs.speed;
     if ui
         .add(
@@ -155,22 +153,54 @@ fn transport_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     actions
 }
 
-/// The Lessons menu.
-fn lessons_menu_ui(ui: &mut egui::Ui, current: Option<&str>) -> Option<Action> {
+/// The Lessons menu: the shipped lessons and the site's, then a lesson from a file.
+fn lessons_menu_ui(
+    ui: &mut egui::Ui,
+    entries: &[MenuEntry<'_>],
+    current: Option<&str>,
+) -> Option<Action> {
     let mut chosen = None;
     let response = ui.menu_button("Lessons", |ui| {
-        for (name, title, summary) in menu_entries() {
-            if ui
-                .selectable_label(current == Some(*name), title)
-                .on_hover_text(summary)
-                .clicked()
-            {
-                chosen = Some(Action::OpenLesson(name));
+        chosen = lesson_entries_ui(ui, entries, current);
+    });
+    rects::record(ui.ctx(), "lessons_menu", response.response.rect);
+    chosen
+}
+
+/// Each lesson of the menu, then a lesson from a file; closes the menu on a choice.
+fn lesson_entries_ui(
+    ui: &mut egui::Ui,
+    entries: &[MenuEntry<'_>],
+    current: Option<&str>,
+) -> Option<Action> {
+    let mut chosen = None;
+    {
+        for entry in entries {
+            let title = if entry.problems > 0 {
+                egui::RichText::new(format!("{} (does not check)", entry.title))
+                    .color(ui.visuals().error_fg_color)
+            } else {
+                egui::RichText::new(entry.title)
+            };
+            let item = ui
+                .selectable_label(current == Some(entry.name), title)
+                .on_hover_text(entry.summary);
+            rects::record(ui.ctx(), format!("lessons_menu.{}", entry.name), item.rect);
+            if item.clicked() {
+                chosen = Some(Action::OpenLesson(entry.name.to_string()));
                 ui.close();
             }
         }
-    });
-    rects::record(ui.ctx(), "lessons_menu", response.response.rect);
+        ui.separator();
+        let file = ui.button("Open a lesson file…").on_hover_text(
+            "a lesson's JSON (assets/lesson.schema.json); dropping it on the window opens it too",
+        );
+        rects::record(ui.ctx(), "lessons_menu.file", file.rect);
+        if file.clicked() {
+            chosen = Some(Action::PickLesson);
+            ui.close();
+        }
+    }
     chosen
 }
 
@@ -224,25 +254,7 @@ fn save_png_menu_ui(
     ui.add_enabled_ui(!busy, |ui| {
         let response = ui
             .menu_button("Save PNG", |ui| {
-                let mut entry = |ui: &mut egui::Ui, target: export::Target| {
-                    let response = ui.button(target.label());
-                    rects::record(
-                        ui.ctx(),
-                        format!("export.{}", target.label()),
-                        response.rect,
-                    );
-                    if response.clicked() {
-                        chosen = Some(target);
-                        ui.close();
-                    }
-                };
-                entry(ui, export::Target::Window);
-                if arm_shown {
-                    entry(ui, export::Target::Arm);
-                }
-                for &name in plots {
-                    entry(ui, export::Target::Plot(name));
-                }
+                chosen = picture_entries_ui(ui, arm_shown, plots)
             })
             .response
             .on_hover_text(
@@ -252,4 +264,119 @@ fn save_png_menu_ui(
         rects::record(ui.ctx(), "export.menu", response.rect);
     });
     chosen.map(Action::SavePicture)
+}
+
+/// The pictures Save PNG offers; closes the menu on a choice.
+fn picture_entries_ui(
+    ui: &mut egui::Ui,
+    arm_shown: bool,
+    plots: &[&'static str],
+) -> Option<export::Target> {
+    let mut chosen = None;
+    let mut entry = |ui: &mut egui::Ui, target: export::Target| {
+        let response = ui.button(target.label());
+        rects::record(
+            ui.ctx(),
+            format!("export.{}", target.label()),
+            response.rect,
+        );
+        if response.clicked() {
+            chosen = Some(target);
+            ui.close();
+        }
+    };
+    entry(ui, export::Target::Window);
+    if arm_shown {
+        entry(ui, export::Target::Arm);
+    }
+    for &name in plots {
+        entry(ui, export::Target::Plot(name));
+    }
+    chosen
+}
+
+/// A narrow screen's bar: play or pause, reset, the time, and a menu holding the rest of the
+/// whole app's bar (the transport, the lessons, the pictures, the windows, the readout).
+pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.horizontal(|ui| {
+        actions.extend(play_ui(ui, inputs.playing));
+        actions.extend(reset_ui(ui));
+        ui.label(format!("t = {:.2} s", inputs.time));
+        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+            let menu = ui.menu_button("Menu", |ui| {
+                // Taller than a phone: the menu scrolls under a finger.
+                let room = ui.ctx().content_rect().height() - 70.0;
+                egui::ScrollArea::vertical()
+                    .max_height(room)
+                    .show(ui, |ui| actions.extend(menu_ui(ui, inputs)));
+            });
+            rects::record(ui.ctx(), "menu", menu.response.rect);
+        });
+    });
+    actions.extend(notice_ui(ui, inputs.notice));
+    actions
+}
+
+/// The compact bar's menu, one entry under the other.
+fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+    let mut actions: Vec<Action> = step_ui(ui).into_iter().collect();
+    actions.extend(speed_ui(ui, inputs));
+    ui.separator();
+    ui.weak("Lessons");
+    actions.extend(lesson_entries_ui(ui, inputs.lessons, inputs.lesson));
+    ui.separator();
+    ui.weak("Save PNG");
+    ui.add_enabled_ui(!inputs.exporting, |ui| {
+        let picture = picture_entries_ui(ui, inputs.arm_shown, inputs.plots);
+        actions.extend(picture.map(Action::SavePicture));
+    });
+    ui.separator();
+    actions.extend(windows_ui(ui, inputs));
+    ui.separator();
+    ui.add(egui::Label::new(egui::RichText::new(&inputs.readout).small()).wrap());
+    actions
+}
+
+/// The top bar's message and its dismiss button.
+fn notice_ui(ui: &mut egui::Ui, notice: Option<&Notice>) -> Option<Action> {
+    let notice = notice?;
+    let dismissed = ui
+        .horizontal_wrapped(|ui| {
+            match notice {
+                Notice::Info(text) => ui.label(text),
+                Notice::Error(error) => {
+                    ui.colored_label(ui.visuals().error_fg_color, error.to_string())
+                }
+            };
+            ui.small_button("dismiss").clicked()
+        })
+        .inner;
+    dismissed.then_some(Action::Dismiss)
+}
+
+/// A narrow screen's bottom bar: the sheets that open over the views.
+pub fn sheet_tabs_ui(
+    ui: &mut egui::Ui,
+    open: Option<Sheet>,
+    lesson_marked: bool,
+) -> Option<Action> {
+    let mut chosen = None;
+    ui.columns(2, |columns| {
+        for (ui, sheet) in columns.iter_mut().zip([Sheet::Controls, Sheet::Lesson]) {
+            let shown = open == Some(sheet);
+            let tab = ui.add_sized(
+                [ui.available_width(), ui.spacing().interact_size.y],
+                egui::Button::selectable(shown, sheet.label()),
+            );
+            if sheet == Sheet::Lesson && lesson_marked && !shown {
+                highlight(ui, tab.rect.expand(1.0));
+            }
+            rects::record(ui.ctx(), format!("sheet.{}", sheet.label()), tab.rect);
+            if tab.clicked() {
+                chosen = Some(Action::SetSheet((!shown).then_some(sheet)));
+            }
+        }
+    });
+    chosen
 }

@@ -184,6 +184,211 @@ async function lessonsFromTheirLinks(browser) {
   }
 }
 
+/// Lessons that are not compiled in, as a teacher deploys them: a copy of dist/ under a subpath
+/// with a lesson file added to lessons/ and its name to lessons/index.json, another lesson at a
+/// URL (#lesson-url=), and broken ones of each kind, which list their problems and change nothing.
+async function lessonsFromOutside(browser) {
+  const copy = fs.mkdtempSync(path.join(fs.realpathSync("/tmp"), "fuzzyarm-site-"));
+  fs.cpSync(dist, copy, { recursive: true });
+  const own = JSON.parse(fs.readFileSync(path.join(copy, "lessons", "three-laws.json"), "utf8"));
+  own.title = "A teacher's own lesson";
+  fs.writeFileSync(path.join(copy, "lessons", "teachers-own.json"), JSON.stringify(own, null, 2));
+  const broken = structuredClone(own);
+  broken.steps[1].goal.all[0] = "pd.nonesuch < 1";
+  broken.steps[2].set = { "control.l2.lambda": -1 };
+  fs.writeFileSync(path.join(copy, "lessons", "broken-one.json"), JSON.stringify(broken));
+  const index = JSON.parse(fs.readFileSync(path.join(copy, "lessons", "index.json"), "utf8"));
+  index.lessons.push("teachers-own", "broken-one");
+  fs.writeFileSync(path.join(copy, "lessons", "index.json"), JSON.stringify(index, null, 2));
+  fs.mkdirSync(path.join(copy, "extra"));
+  const linked = structuredClone(own);
+  linked.title = "A lesson at a URL";
+  fs.writeFileSync(path.join(copy, "extra", "url-lesson.json"), JSON.stringify(linked));
+  fs.writeFileSync(path.join(copy, "extra", "broken.json"), JSON.stringify(broken));
+  const site = await serveDist(copy, "/courses/control/fuzzyarm/");
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const out = {};
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    watch(page, "lessons from the site");
+    await page.goto(site.base + "index.html");
+    await waitFor("the site's lessons in the menu", async () => {
+      const menu = (await status(page))?.lessons?.menu ?? [];
+      return menu.some((e) => e.name === "teachers-own" && e.problems === 0) && menu.some((e) => e.name === "broken-one" && e.problems > 0);
+    }, 60_000);
+    out.menu = (await status(page)).lessons.menu.map((e) => `${e.name} (${e.source}${e.problems ? `, ${e.problems} problems` : ""})`);
+    // From the menu, as a student opens it.
+    const before = await status(page);
+    await page.mouse.click(...centre(before.rects.lessons_menu));
+    await waitFor("the Lessons menu", async () => (await status(page)).rects["lessons_menu.teachers-own"] !== undefined, 5_000);
+    await page.mouse.click(...centre((await status(page)).rects["lessons_menu.teachers-own"]));
+    await waitFor("the site's lesson to open", async () => (await status(page))?.lesson?.name === "teachers-own", 10_000);
+    const opened = (await status(page)).lesson;
+    check(opened.source === "site" && opened.title === own.steps[0].title, `the site's lesson opened as ${JSON.stringify(opened)}`);
+    const hash = await page.evaluate(() => window.location.hash);
+    check(hash.startsWith("#lesson=teachers-own&step=1&config="), `the fragment does not name the site's lesson: ${hash.slice(0, 50)}`);
+    // The broken one from the menu: its problems by path, the lesson and the runs unchanged.
+    await page.mouse.click(...centre((await status(page)).rects.lessons_menu));
+    await waitFor("the Lessons menu", async () => (await status(page)).rects["lessons_menu.broken-one"] !== undefined, 5_000);
+    await page.mouse.click(...centre((await status(page)).rects["lessons_menu.broken-one"]));
+    await waitFor("the broken lesson's problems", async () => (await status(page))?.lesson_problems != null, 10_000);
+    const refused = await status(page);
+    const paths = refused.lesson_problems.errors.map((e) => e.path);
+    check(JSON.stringify(paths) === JSON.stringify(["steps[1].goal.all[0]", "steps[2].set"]), `the broken lesson lists ${JSON.stringify(paths)}`);
+    check(refused.lesson?.name === "teachers-own", "a broken lesson closed the open one");
+    await page.screenshot({ path: path.join(shots, "lesson-problems-1400x900.png") });
+    out.site_problems = refused.lesson_problems.errors.map((e) => `${e.path}: ${e.message}`);
+    // A reload reopens the site's lesson from its name.
+    await page.reload();
+    await waitFor("the reloaded site lesson", async () => (await status(page))?.lesson?.name === "teachers-own", 60_000);
+    await page.close();
+
+    // #lesson-url=, relative to the page under the subpath, at step 2, kept over a reload.
+    const linkedPage = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    watch(linkedPage, "lesson from a URL");
+    await linkedPage.goto(site.base + "index.html#lesson-url=extra%2Furl-lesson.json&step=2");
+    await waitFor("the lesson from its URL", async () => (await status(linkedPage))?.lesson?.name === "url-lesson", 60_000);
+    const fromUrl = (await status(linkedPage)).lesson;
+    check(fromUrl.source === "url" && fromUrl.step === 2 && fromUrl.location === "extra/url-lesson.json",
+          `#lesson-url= opened ${JSON.stringify(fromUrl)}`);
+    await sleep(300);
+    const urlHash = await linkedPage.evaluate(() => window.location.hash);
+    check(urlHash.startsWith("#lesson-url=extra%2Furl-lesson.json&step=2&config="), `the fragment lost the lesson's URL: ${urlHash.slice(0, 60)}`);
+    await linkedPage.reload();
+    await waitFor("the reloaded lesson from its URL", async () => (await status(linkedPage))?.lesson?.step === 2, 60_000);
+    out.from_url = { name: fromUrl.name, step: fromUrl.step, title: fromUrl.title };
+    // A broken one at a URL: nothing runs of it, its problems are listed.
+    await linkedPage.goto(site.base + "index.html#lesson-url=extra%2Fbroken.json");
+    await linkedPage.reload();
+    await waitFor("the broken URL lesson's problems", async () => (await status(linkedPage))?.lesson_problems != null, 60_000);
+    const brokenUrl = await status(linkedPage);
+    check(brokenUrl.lesson === null, "a broken lesson at a URL opened");
+    check(brokenUrl.lesson_problems.message.startsWith("the lesson extra/broken.json was not opened (2 problems)"),
+          `the broken URL lesson says ${brokenUrl.lesson_problems.message}`);
+    out.url_problems = brokenUrl.lesson_problems.message;
+    await linkedPage.close();
+  } finally {
+    site.close();
+    fs.rmSync(copy, { recursive: true, force: true });
+  }
+  return out;
+}
+
+/// A phone (390x844, dpr 3) and a tablet in portrait (768x1024, dpr 2), touch, in Chromium's
+/// mobile emulation: one column under a compact bar; every plot at the full width inside the
+/// viewport once scrolled to; targets of 40 px; a swipe scrolls the views; the Controls sheet
+/// opens and a slider follows a finger; a lesson from the menu is walked to its goal.
+async function onAPhone(browser) {
+  const out = {};
+  for (const [width, height, scale] of [[390, 844, 3], [768, 1024, 2]]) {
+    const label = `${width}x${height}`;
+    const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: scale, hasTouch: true, isMobile: true });
+    const page = await context.newPage();
+    watch(page, label);
+    await page.goto(base + "index.html");
+    await waitFor(`the ${label} page to start`, async () => (await simTime(page)) > 0.5, 60_000);
+    await sleep(500);
+    const cdp = await context.newCDPSession(page);
+    const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", { type, touchPoints: points.map(([x, y], id) => ({ x, y, id })) });
+    async function swipe(from, to, steps = 10) {
+      await touch("touchStart", [from]);
+      for (let k = 1; k <= steps; k++) {
+        await touch("touchMove", [[from[0] + (to[0] - from[0]) * k / steps, from[1] + (to[1] - from[1]) * k / steps]]);
+        await sleep(30);
+      }
+      await touch("touchEnd", []);
+      await sleep(400);
+    }
+    const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+    /// Scrolls the open sheet by swipes (at its right, clear of the sliders) until `name` is
+    /// wholly above the bottom bar, as a finger would.
+    const reveal = async (name) => {
+      for (let k = 0; k < 10; k++) {
+        const st = await status(page);
+        const rect = st.rects[name];
+        const floor = st.rects["sheet.Controls"][1];
+        if (rect && rect[1] + rect[3] <= floor && rect[1] >= st.rects["sheet.close"][1]) return;
+        await swipe([width - 30, floor - 40], [width - 30, floor - 200]);
+      }
+    };
+    const tap = async (name) => {
+      if (name.startsWith("lesson.") || name === "c_slider") await reveal(name);
+      const rect = (await status(page)).rects[name];
+      if (!check(rect, `${label}: no ${name} to tap`)) return;
+      await page.touchscreen.tap(...centre(rect));
+      await sleep(400);
+    };
+    let s = await status(page);
+    check(s.narrow === true, `${label}: not the one-column layout`);
+    const shot = pictureStats(await page.screenshot({ path: path.join(shots, `phone-${label}.png`) }));
+    check(shot.colours > 150, `${label} looks blank`);
+    for (const name of ["play_button", "reset_button", "menu", "sheet.Controls", "sheet.Lesson"]) {
+      const [x, y, w, h] = s.rects[name] ?? [NaN, NaN, NaN, NaN];
+      check(x >= 0 && x + w <= width + 0.5 && y >= 0 && y + h <= height + 0.5, `${label}: ${name} at ${JSON.stringify(s.rects[name])} is off screen`);
+      check(h >= 39.5 && w >= 39.5, `${label}: ${name} is ${w.toFixed(0)}x${h.toFixed(0)}, too small for a finger`);
+    }
+    const arm = s.rects.arm_view;
+    check(arm[0] >= 0 && arm[0] + arm[2] <= width + 0.5 && arm[2] > 0.9 * width - 30, `${label}: the arm view at ${JSON.stringify(arm)} is not the full width`);
+    // Every plot at the full width, never past the right edge, shorter than the screen.
+    check(s.plots.length === s.shown_plots.length && s.plots.length >= 5, `${label}: ${s.plots.length} plots of ${s.shown_plots.length}`);
+    for (const plot of s.plots) {
+      const [x, , w, h] = plot.rect;
+      check(x >= 0 && x + w <= width + 0.5 && w > 0.8 * width - 40 && h > 100 && h < height / 2,
+            `${label}: plot "${plot.title}" at ${JSON.stringify(plot.rect)} is not at the full width`);
+    }
+    // A swipe over a plot scrolls the column (a plot scrubs only on a tap), until the last
+    // plot lies wholly inside the viewport.
+    const lowest = (st) => Math.max(...st.plots.map((p) => p.rect[1] + p.rect[3]));
+    const bottom = lowest(s);
+    const tabs = s.rects["sheet.Controls"][1];
+    for (let k = 0; k < 8 && lowest(await status(page)) > tabs; k++) {
+      await swipe([width / 2, tabs - 60], [width / 2, 120]);
+    }
+    s = await status(page);
+    check(lowest(s) < bottom - 200, `${label}: a swipe did not scroll the views (${bottom} -> ${lowest(s)})`);
+    check(s.scrub === undefined || s.scrub === null, `${label}: the swipe scrubbed`);
+    const last = s.plots.reduce((a, b) => (a.rect[1] > b.rect[1] ? a : b));
+    const [, ly, , lh] = last.rect;
+    check(ly >= 0 && ly + lh <= tabs + 0.5, `${label}: scrolled down, the last plot "${last.title}" at ${JSON.stringify(last.rect)} is not inside the viewport`);
+    await page.screenshot({ path: path.join(shots, `phone-${label}-scrolled.png`) });
+    // The Controls sheet: a slider dragged by a finger.
+    await tap("sheet.Controls");
+    await waitFor(`${label}: the Controls sheet`, async () => (await status(page)).sheet === "Controls" && (await status(page)).rects.c_slider, 5_000);
+    await reveal("c_slider");
+    s = await status(page);
+    const c0 = s.c;
+    const [x, y, w, h] = s.rects.c_slider;
+    check(x + w <= width + 0.5 && h >= 39.5, `${label}: the c slider at ${JSON.stringify(s.rects.c_slider)}`);
+    await swipe([x + 20, y + h / 2], [x + 20 + 0.5 * 150, y + h / 2]);
+    const c1 = (await status(page)).c;
+    check(c1 > c0 + 10, `${label}: a finger drag on the c slider moved c from ${c0} to ${c1}`);
+    await page.screenshot({ path: path.join(shots, `phone-${label}-controls.png`) });
+    await tap("sheet.close");
+    check((await status(page)).sheet === null, `${label}: Close left the sheet open`);
+    // A lesson from the menu, walked to its goal in the lesson sheet.
+    await tap("menu");
+    await waitFor(`${label}: the menu`, async () => (await status(page)).rects["lessons_menu.chattering"] !== undefined, 5_000);
+    await tap("lessons_menu.chattering");
+    await waitFor(`${label}: the lesson`, async () => (await status(page))?.lesson?.name === "chattering", 10_000);
+    check((await status(page)).sheet === "Lesson", `${label}: the lesson's sheet did not open`);
+    const steps = (await status(page)).lesson.steps;
+    for (let k = 1; k < steps; k++) {
+      await tap("lesson.next");
+      await waitFor(`${label}: step ${k + 1}`, async () => (await status(page)).lesson.step === k + 1, 10_000);
+    }
+    await tap("lesson.show_me");
+    await sleep(300);
+    await tap("lesson.run_to_end");
+    await waitFor(`${label}: the goal judged`, async () => (await status(page)).lesson.goal !== "waiting", 120_000);
+    s = await status(page);
+    check(s.lesson.goal === "met", `${label}: Show me and Run to end left the goal ${s.lesson.goal}`);
+    await page.screenshot({ path: path.join(shots, `phone-${label}-lesson.png`) });
+    out[label] = { plots: s.plots.length, scrolled_by: Math.round(bottom - lowest(s)), c: [c0, +c1.toFixed(2)], goal: s.lesson.goal };
+    await context.close();
+  }
+  return out;
+}
+
 async function onATablet(browser) {
   const context = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
@@ -353,7 +558,18 @@ async function sweepInThePage(browser) {
            median_real_time_factor: +rtf.toFixed(3), drag: dragged, lowest: done.sweep.lowest };
 }
 
+// E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
+const sections = { onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
+if (only && process.env.CI) problems.push("E2E_ONLY is set under CI: every section must run");
+
 try {
+  if (only) {
+    for (const name of only) {
+      if (!sections[name]) throw new Error(`no section ${name}; the sections are ${Object.keys(sections).join(", ")}`);
+      results[name] = await sections[name](browser);
+    }
+  } else {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   watch(page, "page");
   const started = Date.now();
@@ -512,13 +728,22 @@ try {
   // Lessons from their links: all at the root, one walked under the subpath.
   results.lessons = await lessonsFromTheirLinks(browser);
 
+  // Lessons not compiled in: from the site's lessons/ folder and index, from #lesson-url=,
+  // and broken ones that list their problems.
+  results.lessons_from_outside = await lessonsFromOutside(browser);
+
   // A tablet: Chromium's mobile emulation with touch events at 1024x768. A tap on the
   // transport, a finger drag on a slider, a pinch and a one-finger drag in the arm view.
   results.touch = await onATablet(browser);
 
+  // A phone and a tablet in portrait: the one-column layout, scrolled, a slider and a lesson
+  // by touch.
+  results.phone = await onAPhone(browser);
+
   // The robots from URDF: ur5 and panda from their links in 3-D, turned by a drag; ur5 keeps
   // real time with PD, L2 and the proposed law; a dropped .urdf opens.
   results.robots = await robotsInThePage(browser);
+  }
 } catch (error) {
   problems.push(String(error?.stack ?? error));
 } finally {

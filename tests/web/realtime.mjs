@@ -11,8 +11,10 @@ import { pathToFileURL } from "node:url";
 
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
-export async function measure(browser, url, { width, height, speed = 1, warmupMs = 4000, windowMs = 5000 }) {
-  const page = await browser.newPage({ viewport: { width, height } });
+export async function measure(browser, url, { width, height, speed = 1, warmupMs = 4000, windowMs = 5000, device }) {
+  // A device ({ deviceScaleFactor, isMobile, hasTouch }): Chromium's mobile emulation.
+  const context = await browser.newContext({ viewport: { width, height }, ...(device ?? {}) });
+  const page = await context.newPage();
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
   page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
@@ -49,7 +51,7 @@ export async function measure(browser, url, { width, height, speed = 1, warmupMs
   const frames = await page.evaluate(() => window.__frames);
   const wall = (Date.now() - started) / 1000;
   const s = await status();
-  await page.close();
+  await context.close();
   const [w0, t0] = seen[0] ?? [0, 0];
   const [w1, t1] = seen[seen.length - 1] ?? [0, 0];
   return {
@@ -73,6 +75,9 @@ export function realTimeCases(base) {
   return [
     { label: "five controllers, 1x", url: page, options: { width: 1400, height: 900 }, least: 0.97, runs: 5 },
     { label: "five controllers, 1x", url: page, options: { width: 1920, height: 1080 }, least: 0.97, runs: 5 },
+    // A phone and a tablet in portrait (touch, their pixel ratios): the one-column layout.
+    { label: "five controllers, 1x, phone", url: page, options: { width: 390, height: 844, device: { deviceScaleFactor: 3, isMobile: true, hasTouch: true } }, least: 0.97, runs: 5 },
+    { label: "five controllers, 1x, tablet", url: page, options: { width: 768, height: 1024, device: { deviceScaleFactor: 2, isMobile: true, hasTouch: true } }, least: 0.97, runs: 5 },
     { label: "proposed alone, 10x", url: page + "#config=" + encodeURIComponent(JSON.stringify(alone)),
       options: { width: 1400, height: 900, speed: 10 }, least: 9.5, runs: 1 },
   ];
