@@ -22,6 +22,9 @@ pub enum Action {
 fn outline(lesson: &Lesson) {
     for (k, step) in lesson.steps.iter().enumerate() {
         println!("  {}. {}", k + 1, step.title);
+        if let Some(predict) = &step.predict {
+            println!("     predict: {}", predict.question);
+        }
         if let Some(goal) = &step.goal {
             println!("     goal: {}", goal.all.join(" and "));
         }

@@ -169,8 +169,344 @@ pub struct Step {
     /// The views to look at, marked in the app.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub highlight: Vec<View>,
+    /// A question asked before the step's runs start: they wait for the answer.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub predict: Option<Predict>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal: Option<Goal>,
+}
+
+/// A prediction: the student answers before the runs start; once they reach the judging time
+/// the measured answer is shown beside the student's, with the lesson's sentence. The right
+/// answer is measured on the runs, never written in the lesson.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Predict {
+    /// The question, shown while the runs wait.
+    pub question: String,
+    /// What is measured, which sets the choices offered.
+    pub answer: Answer,
+    /// Shown with the measured answer: what it means.
+    pub reveal: String,
+    /// Simulated time at which the answer is measured, s (default: the horizon).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub at: Option<f64>,
+}
+
+/// What a prediction measures. A per-joint metric counts by its largest joint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Answer {
+    /// The step's controller with the largest value of a metric (`max_abs_e_after_2s`); the
+    /// choices are the step's controllers that measure it.
+    Largest(String),
+    /// The step's controller with the smallest value of a metric.
+    Smallest(String),
+    /// Whether `controller.metric` comes out larger, smaller or about the same (within the
+    /// relative `tolerance`) as on the previous step's configuration.
+    Change {
+        of: String,
+        #[serde(default = "default_tolerance")]
+        tolerance: f64,
+    },
+    /// The value of `controller.metric`: a number right within the relative `tolerance`.
+    Number {
+        of: String,
+        #[serde(default = "default_tolerance")]
+        tolerance: f64,
+    },
+}
+
+fn default_tolerance() -> f64 {
+    0.1
+}
+
+/// A relative tolerance a prediction may give: 0 would demand every digit, above 1 any sign.
+const TOLERANCE: crate::check::Range = crate::check::Range::positive(1.0);
+
+/// A way a metric moved from the previous step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    Larger,
+    Smaller,
+    Same,
+}
+
+impl Direction {
+    pub const ALL: [Direction; 3] = [Direction::Larger, Direction::Smaller, Direction::Same];
+
+    pub fn words(self) -> &'static str {
+        match self {
+            Direction::Larger => "larger",
+            Direction::Smaller => "smaller",
+            Direction::Same => "about the same",
+        }
+    }
+}
+
+/// A student's answer, or the measured one.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Choice {
+    Controller(ControllerKind),
+    Direction(Direction),
+    Number(f64),
+}
+
+impl fmt::Display for Choice {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Choice::Controller(kind) => write!(f, "{}", kind.label()),
+            Choice::Direction(direction) => write!(f, "{}", direction.words()),
+            Choice::Number(value) => write!(f, "{}", significant(*value, 3)),
+        }
+    }
+}
+
+/// A prediction resolved against its step: the metric, the runs it reads, the choices.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Measure {
+    Extreme {
+        metric: &'static Metric,
+        largest: bool,
+        among: Vec<ControllerKind>,
+    },
+    Change {
+        controller: ControllerKind,
+        metric: &'static Metric,
+        tolerance: f64,
+    },
+    Number {
+        controller: ControllerKind,
+        metric: &'static Metric,
+        tolerance: f64,
+    },
+}
+
+/// The measured answer, and the values it was decided on, as text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Measured {
+    pub answer: Choice,
+    pub values: String,
+}
+
+/// A metric's value on a run, counted by its largest joint.
+fn worst(metric: &Metric, metrics: &metrics::Metrics) -> Option<f64> {
+    (metric.values)(metrics)?
+        .iter()
+        .copied()
+        .reduce(f64::max)
+        .filter(|v| v.is_finite())
+}
+
+/// `controller.metric` parsed, and checked against the controllers of `config`.
+fn controller_metric(
+    text: &str,
+    config: &Config,
+) -> Result<(ControllerKind, &'static Metric), String> {
+    let (head, rest) = text
+        .split_once('.')
+        .ok_or_else(|| format!("'{text}': expected controller.metric"))?;
+    let controller =
+        ControllerKind::from_name(head).ok_or_else(|| format!("'{head}' is no controller"))?;
+    let metric = metrics::parse_metric(rest)?;
+    if !(metric.measured_by)(controller) {
+        return Err(format!("{head} does not measure {rest}"));
+    }
+    if !config.controllers.contains(&controller) {
+        return Err(format!(
+            "{head} is not among the step's controllers ({})",
+            config.controller_names()
+        ));
+    }
+    Ok((controller, metric))
+}
+
+impl Predict {
+    /// The prediction on its step's configuration `config`, with the previous step's
+    /// (None on the first step): what it measures, or why it cannot be measured there.
+    pub fn measure(&self, config: &Config, previous: Option<&Config>) -> Result<Measure, String> {
+        let extreme = |key: &str, largest: bool| -> Result<Measure, String> {
+            let metric = metrics::parse_metric(key)?;
+            let among: Vec<ControllerKind> = config
+                .controllers
+                .iter()
+                .copied()
+                .filter(|&kind| (metric.measured_by)(kind))
+                .collect();
+            if among.len() < 2 {
+                return Err(format!(
+                    "fewer than two of the step's controllers ({}) measure {key}: nothing to choose between",
+                    config.controller_names()
+                ));
+            }
+            Ok(Measure::Extreme {
+                metric,
+                largest,
+                among,
+            })
+        };
+        let tolerance_ok = |tolerance: f64| {
+            if TOLERANCE.contains(tolerance) {
+                Ok(())
+            } else {
+                Err(format!("tolerance must be in {TOLERANCE}, got {tolerance}"))
+            }
+        };
+        match &self.answer {
+            Answer::Largest(key) => extreme(key, true),
+            Answer::Smallest(key) => extreme(key, false),
+            Answer::Change { of, tolerance } => {
+                tolerance_ok(*tolerance)?;
+                let (controller, metric) = controller_metric(of, config)?;
+                let previous = previous.ok_or_else(|| {
+                    "the first step has no previous step to compare with".to_string()
+                })?;
+                if !previous.controllers.contains(&controller) {
+                    return Err(format!(
+                        "{} does not run in the previous step ({})",
+                        controller.name(),
+                        previous.controller_names()
+                    ));
+                }
+                Ok(Measure::Change {
+                    controller,
+                    metric,
+                    tolerance: *tolerance,
+                })
+            }
+            Answer::Number { of, tolerance } => {
+                tolerance_ok(*tolerance)?;
+                let (controller, metric) = controller_metric(of, config)?;
+                Ok(Measure::Number {
+                    controller,
+                    metric,
+                    tolerance: *tolerance,
+                })
+            }
+        }
+    }
+
+    /// The judging time on `config`: `at`, or the horizon, and never beyond the horizon.
+    pub fn judging_time(&self, config: &Config) -> f64 {
+        self.at
+            .unwrap_or(config.simulation.horizon)
+            .min(config.simulation.horizon)
+    }
+}
+
+impl Measure {
+    /// The choices offered (none: a number is typed).
+    pub fn choices(&self) -> Vec<Choice> {
+        match self {
+            Measure::Extreme { among, .. } => {
+                among.iter().map(|&k| Choice::Controller(k)).collect()
+            }
+            Measure::Change { .. } => Direction::ALL.map(Choice::Direction).to_vec(),
+            Measure::Number { .. } => Vec::new(),
+        }
+    }
+
+    /// The controllers whose runs the answer reads.
+    pub fn controllers(&self) -> Vec<ControllerKind> {
+        match self {
+            Measure::Extreme { among, .. } => among.clone(),
+            Measure::Change { controller, .. } | Measure::Number { controller, .. } => {
+                vec![*controller]
+            }
+        }
+    }
+
+    /// The metric the answer reads.
+    pub fn metric(&self) -> &'static Metric {
+        match self {
+            Measure::Extreme { metric, .. }
+            | Measure::Change { metric, .. }
+            | Measure::Number { metric, .. } => metric,
+        }
+    }
+
+    /// The answer measured on `session`'s runs (at the judging time); `previous` is the
+    /// metric on the previous step's configuration, for a change.
+    pub fn answer(&self, session: &Session, previous: Option<f64>) -> Result<Measured, String> {
+        let value = |kind: ControllerKind| -> Result<f64, String> {
+            let run = session
+                .runs()
+                .iter()
+                .find(|r| r.kind == kind)
+                .ok_or_else(|| format!("{} is not running", kind.name()))?;
+            worst(self.metric(), &run.simulation.metrics())
+                .ok_or_else(|| format!("{} has no {} yet", kind.name(), self.metric().key))
+        };
+        let shown = |v: f64| format!("{} {}", significant(v, 3), self.metric().unit);
+        match self {
+            Measure::Extreme { largest, among, .. } => {
+                let values = among
+                    .iter()
+                    .map(|&kind| value(kind).map(|v| (kind, v)))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let pick = values
+                    .iter()
+                    .copied()
+                    .reduce(|a, b| if (b.1 > a.1) == *largest { b } else { a })
+                    .ok_or("no run")?;
+                let listed: Vec<String> = values
+                    .iter()
+                    .map(|(kind, v)| format!("{} {}", kind.name(), shown(*v)))
+                    .collect();
+                Ok(Measured {
+                    answer: Choice::Controller(pick.0),
+                    values: listed.join(", "),
+                })
+            }
+            Measure::Change {
+                controller,
+                tolerance,
+                ..
+            } => {
+                let now = value(*controller)?;
+                let before = previous.ok_or("the previous step's value is not measured")?;
+                Ok(Measured {
+                    answer: Choice::Direction(direction(before, now, *tolerance)),
+                    values: format!(
+                        "{}: {} before, {} now",
+                        controller.name(),
+                        shown(before),
+                        shown(now)
+                    ),
+                })
+            }
+            Measure::Number { controller, .. } => {
+                let now = value(*controller)?;
+                Ok(Measured {
+                    answer: Choice::Number(now),
+                    values: format!("{}: {}", controller.name(), shown(now)),
+                })
+            }
+        }
+    }
+
+    /// Whether `chosen` is the measured answer (a number within the tolerance).
+    pub fn is_right(&self, chosen: Choice, measured: &Measured) -> bool {
+        match (self, chosen, measured.answer) {
+            (Measure::Number { tolerance, .. }, Choice::Number(guess), Choice::Number(value)) => {
+                (guess - value).abs() <= tolerance * value.abs()
+            }
+            _ => chosen == measured.answer,
+        }
+    }
+}
+
+/// How `now` compares with `before`: the same within the relative `tolerance`.
+pub fn direction(before: f64, now: f64, tolerance: f64) -> Direction {
+    if (now - before).abs() <= tolerance * before.abs().max(now.abs()) {
+        Direction::Same
+    } else if now > before {
+        Direction::Larger
+    } else {
+        Direction::Smaller
+    }
 }
 
 /// What a step asks for, checked on the live runs.
@@ -646,6 +982,15 @@ impl Lesson {
                     if let Some(goal) = &step.goal {
                         errors.extend(goal_problems(goal, &config, &at("goal")));
                     }
+                    if let Some(predict) = &step.predict {
+                        let previous = k.checked_sub(1).and_then(|j| self.config_at(j).ok());
+                        errors.extend(predict_problems(
+                            predict,
+                            &config,
+                            previous.as_ref(),
+                            &at("predict"),
+                        ));
+                    }
                 }
                 Err(error) => {
                     errors.push(error);
@@ -694,6 +1039,55 @@ impl Lesson {
     }
 }
 
+/// The changes that turn `from` into `to`, as `set` paths: each field that differs, by its
+/// dotted path (a list, or an object whose fields come and go, whole). Applying them to `from`
+/// gives `to` exactly.
+pub fn changes_between(from: &Config, to: &Config) -> Result<Changes, String> {
+    let (from, to) = (
+        serde_json::to_value(from).map_err(|e| e.to_string())?,
+        serde_json::to_value(to).map_err(|e| e.to_string())?,
+    );
+    let mut changes = Changes::new();
+    differences("", &from, &to, &mut changes)?;
+    Ok(changes)
+}
+
+fn differences(
+    path: &str,
+    from: &serde_json::Value,
+    to: &serde_json::Value,
+    changes: &mut Changes,
+) -> Result<(), String> {
+    use serde_json::Value;
+    match (from, to) {
+        (Value::Object(a), Value::Object(b)) => {
+            let same_fields = a.len() == b.len() && a.keys().all(|key| b.contains_key(key));
+            if !same_fields && !path.is_empty() {
+                changes.insert(path.to_string(), to.clone());
+                return Ok(());
+            }
+            for (key, value) in b {
+                let inner = if path.is_empty() {
+                    key.clone()
+                } else {
+                    format!("{path}.{key}")
+                };
+                match a.get(key) {
+                    Some(old) => differences(&inner, old, value, changes)?,
+                    None => return Err(format!("'{inner}' is not a field of the configuration")),
+                }
+            }
+            Ok(())
+        }
+        _ => {
+            if from != to {
+                changes.insert(path.to_string(), to.clone());
+            }
+            Ok(())
+        }
+    }
+}
+
 /// `config` with `changes` applied, or what is wrong.
 pub fn apply(config: &Config, changes: &Changes) -> Result<Config, String> {
     config
@@ -731,6 +1125,70 @@ fn goal_problems(goal: &Goal, config: &Config, path: &str) -> Vec<FieldError> {
         }
     }
     errors
+}
+
+fn predict_problems(
+    predict: &Predict,
+    config: &Config,
+    previous: Option<&Config>,
+    path: &str,
+) -> Vec<FieldError> {
+    let mut errors = Vec::new();
+    if predict.question.trim().is_empty() {
+        errors.push(invalid(format!("{path}.question"), "must not be empty"));
+    }
+    if predict.reveal.trim().is_empty() {
+        errors.push(invalid(format!("{path}.reveal"), "must not be empty"));
+    }
+    if let Some(at) = predict.at
+        && !(at > 0.0 && at <= config.simulation.horizon)
+    {
+        errors.push(invalid(
+            format!("{path}.at"),
+            format!(
+                "must be in (0, {}] s (the horizon), got {at}",
+                config.simulation.horizon
+            ),
+        ));
+    }
+    if let Err(problem) = predict.measure(config, previous) {
+        errors.push(invalid(
+            format!("{path}.answer"),
+            format!("cannot be measured on the step's runs: {problem}"),
+        ));
+    }
+    errors
+}
+
+/// `config`'s runs, stepped to `at` s (or until they all stop): what a prediction's change
+/// compares with on the previous step, measured the same way as the step's own runs.
+pub fn run_to(config: Config, at: f64) -> Result<Session, String> {
+    let steps = (at / config.simulation.dt).round() as u64;
+    let mut session = Session::new(config).map_err(|e| e.to_string())?;
+    session.step_for(steps, f64::INFINITY);
+    Ok(session)
+}
+
+impl Lesson {
+    /// The value a change prediction of step `k` compares with: its metric on the previous
+    /// step's configuration, run alone to the judging time.
+    pub fn previous_value(&self, k: usize, measure: &Measure, at: f64) -> Result<f64, String> {
+        let Measure::Change {
+            controller, metric, ..
+        } = measure
+        else {
+            return Err("only a change compares with the previous step".into());
+        };
+        let j = k
+            .checked_sub(1)
+            .ok_or("the first step has no previous step")?;
+        let mut config = self.config_at(j).map_err(|e| e.to_string())?;
+        config.controllers = vec![*controller];
+        let session = run_to(config, at)?;
+        let run = session.runs().first().ok_or("no run")?;
+        worst(metric, &run.simulation.metrics())
+            .ok_or_else(|| format!("{} measured no {}", controller.name(), metric.key))
+    }
 }
 
 /// The JSON Schema of a lesson, as shipped in `assets/lesson.schema.json`.

@@ -360,3 +360,199 @@ fn every_metric_of_the_table_reads_in_a_goal_for_the_laws_that_measure_it() {
         }
     }
 }
+
+/// Every prediction of the shipped lessons is measured on full runs of its step as it opens,
+/// and decided by a margin the machine's rounding cannot cross: the chosen controller's value
+/// at least 1.5 times the runner-up's, a change outside twice its tolerance band. At least two
+/// lessons ask for one.
+#[test]
+fn every_prediction_is_measured_on_its_step_s_runs_and_decided_by_a_margin() {
+    let mut asking = Vec::new();
+    for name in lesson::names() {
+        let lesson = shipped(name);
+        for (k, step) in lesson.steps.iter().enumerate() {
+            let Some(predict) = &step.predict else {
+                continue;
+            };
+            asking.push(name);
+            let config = lesson.config_at(k).unwrap();
+            let previous = k.checked_sub(1).map(|j| lesson.config_at(j).unwrap());
+            let measure = predict.measure(&config, previous.as_ref()).unwrap();
+            let at = predict.judging_time(&config);
+            let session = lesson::run_to(config, at).unwrap();
+            let before = lesson.previous_value(k, &measure, at).ok();
+            let measured = measure.answer(&session, before).unwrap();
+            assert!(measure.is_right(measured.answer, &measured), "{name}");
+            let worst = |kind| {
+                let run = session.runs().iter().find(|r| r.kind == kind).unwrap();
+                (measure.metric().values)(&run.simulation.metrics())
+                    .unwrap()
+                    .iter()
+                    .copied()
+                    .fold(f64::NEG_INFINITY, f64::max)
+            };
+            match &measure {
+                lesson::Measure::Extreme { largest, among, .. } => {
+                    let mut values: Vec<f64> = among.iter().map(|&k| worst(k)).collect();
+                    values.sort_by(f64::total_cmp);
+                    let (top, next) = if *largest {
+                        (values[values.len() - 1], values[values.len() - 2])
+                    } else {
+                        (1.0 / values[0], 1.0 / values[1])
+                    };
+                    assert!(
+                        top >= 1.5 * next,
+                        "{name} step {}: {}",
+                        k + 1,
+                        measured.values
+                    );
+                }
+                lesson::Measure::Change {
+                    controller,
+                    tolerance,
+                    ..
+                } => {
+                    let (was, now) = (before.unwrap(), worst(*controller));
+                    let ratio = now / was;
+                    assert!(
+                        (ratio - 1.0).abs() > 2.0 * tolerance
+                            || (ratio - 1.0).abs() < tolerance / 2.0,
+                        "{name} step {}: {}",
+                        k + 1,
+                        measured.values
+                    );
+                }
+                lesson::Measure::Number { .. } => {}
+            }
+        }
+    }
+    assert!(asking.len() >= 2, "lessons with a prediction: {asking:?}");
+}
+
+#[test]
+fn a_prediction_that_the_step_s_runs_cannot_answer_is_an_error() {
+    let three: serde_json::Value = serde_json::from_str(
+        lesson::SHIPPED
+            .iter()
+            .find(|(n, _)| *n == "three-laws")
+            .unwrap()
+            .1,
+    )
+    .unwrap();
+    let with = |step: usize, predict: serde_json::Value| {
+        let mut three = three.clone();
+        three["steps"][step]["predict"] = predict;
+        match Lesson::from_json(&three.to_string()) {
+            Ok(_) => Vec::new(),
+            Err(error) => error
+                .errors()
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>(),
+        }
+    };
+    let ask = |answer: serde_json::Value| serde_json::json!({ "question": "?", "answer": answer, "reveal": "so." });
+    // Measured by one of pd, smc and l2 only: nothing to choose between.
+    let errors = with(1, ask(serde_json::json!({ "largest": "l2_margin" })));
+    assert!(
+        errors.len() == 1
+            && errors[0].starts_with("steps[1].predict.answer: cannot be measured")
+            && errors[0].contains("fewer than two"),
+        "{errors:?}"
+    );
+    // A change on the first step has nothing to compare with.
+    let errors = with(
+        0,
+        ask(serde_json::json!({ "change": { "of": "pd.peak_abs_tau" } })),
+    );
+    assert!(
+        errors.len() == 1 && errors[0].contains("no previous step"),
+        "{errors:?}"
+    );
+    // A controller the step does not run, a tolerance of 0, a time past the horizon.
+    let errors = with(
+        1,
+        ask(serde_json::json!({ "number": { "of": "proposed.peak_abs_tau" } })),
+    );
+    assert!(
+        errors.len() == 1 && errors[0].contains("not among the step's controllers"),
+        "{errors:?}"
+    );
+    let errors = with(
+        1,
+        ask(serde_json::json!({ "number": { "of": "pd.peak_abs_tau", "tolerance": 0 } })),
+    );
+    assert!(
+        errors.len() == 1 && errors[0].contains("tolerance must be in (0, 1]"),
+        "{errors:?}"
+    );
+    let mut late = ask(serde_json::json!({ "smallest": "peak_abs_tau" }));
+    late["at"] = 11.0.into();
+    let errors = with(1, late);
+    assert!(
+        errors.len() == 1 && errors[0].starts_with("steps[1].predict.at"),
+        "{errors:?}"
+    );
+    // And a good one passes.
+    assert!(
+        with(
+            1,
+            ask(serde_json::json!({ "change": { "of": "pd.peak_abs_tau" } }))
+        )
+        .is_empty()
+    );
+}
+
+#[test]
+fn a_number_is_right_within_its_tolerance_and_a_change_within_its_band_is_the_same() {
+    use lesson::{Direction, direction};
+    assert_eq!(direction(100.0, 115.0, 0.2), Direction::Same);
+    assert_eq!(direction(100.0, 130.0, 0.2), Direction::Larger);
+    assert_eq!(direction(100.0, 70.0, 0.2), Direction::Smaller);
+    let config = paper_friction();
+    let predict: lesson::Predict = serde_json::from_value(serde_json::json!({
+        "question": "peak torque of the L2 law?",
+        "answer": { "number": { "of": "l2.peak_abs_tau", "tolerance": 0.1 } },
+        "reveal": "so.", "at": 0.5
+    }))
+    .unwrap();
+    let measure = predict.measure(&config, None).unwrap();
+    assert!(measure.choices().is_empty());
+    let session = lesson::run_to(config, 0.5).unwrap();
+    let measured = measure.answer(&session, None).unwrap();
+    let lesson::Choice::Number(value) = measured.answer else {
+        panic!()
+    };
+    assert!(value > 100.0, "{value}");
+    assert!(measure.is_right(lesson::Choice::Number(value * 1.09), &measured));
+    assert!(!measure.is_right(lesson::Choice::Number(value * 1.11), &measured));
+    assert!(!measure.is_right(lesson::Choice::Number(-value), &measured));
+}
+
+/// What a recorded step keeps: the changes between two configurations as `set` paths, which
+/// applied give the second exactly, for gains, lists, words and a whole other arm.
+#[test]
+fn the_changes_between_two_configurations_rebuild_the_second_exactly() {
+    let from = paper_friction();
+    let cases = [
+        from.with_override("control.c=33").unwrap(),
+        from.with_override("control.pd.kp=[500,400]")
+            .unwrap()
+            .with_override("controllers=[\"smc\",\"proposed\"]")
+            .unwrap(),
+        from.with_override("simulation.evaluation=\"continuous\"")
+            .unwrap(),
+        from.with_override("simulation.control_period=5e-4")
+            .unwrap(),
+        fuzzyarm_core::presets::load("paper-nominal").unwrap(),
+        fuzzyarm_core::presets::load("ur5").unwrap(),
+    ];
+    assert!(lesson::changes_between(&from, &from).unwrap().is_empty());
+    for to in cases {
+        let changes = lesson::changes_between(&from, &to).unwrap();
+        assert!(!changes.is_empty());
+        assert_eq!(lesson::apply(&from, &changes).unwrap(), to, "{changes:?}");
+    }
+    let one = lesson::changes_between(&from, &from.with_override("control.c=33").unwrap()).unwrap();
+    assert_eq!(one.keys().collect::<Vec<_>>(), ["control.c"]);
+}
