@@ -1073,6 +1073,24 @@ fn every_lesson_walks_through_its_steps_and_each_goal_is_met() {
                     }
                 }
             }
+            if step.predict.is_some() {
+                // The runs wait for the prediction: the first choice starts them.
+                assert!(
+                    harness.state().lesson().unwrap().awaiting_prediction(),
+                    "{context}"
+                );
+                let (_, first) = harness
+                    .state()
+                    .rects()
+                    .under("predict.choice.")
+                    .next()
+                    .unwrap();
+                click_at(&mut harness, first.center());
+                assert!(
+                    !harness.state().lesson().unwrap().awaiting_prediction(),
+                    "{context}"
+                );
+            }
             if let Some(goal) = &step.goal {
                 assert_eq!(
                     run_lesson_to_end(&mut harness),
@@ -1551,10 +1569,14 @@ fn the_metrics_table_shows_the_joints_the_plots_show() {
     harness.get_by_label_contains("per joint, joint 1 on top");
 }
 
-/// A teacher's lesson, not compiled in: a shipped one under another name and title.
+/// A teacher's lesson, not compiled in: a shipped one (without a prediction, so it plays at
+/// once) under another name and title.
 fn teachers_lesson() -> serde_json::Value {
-    let mut lesson: serde_json::Value =
-        serde_json::from_str(fuzzyarm::lesson::SHIPPED[0].1).unwrap();
+    let (_, text) = fuzzyarm::lesson::SHIPPED
+        .iter()
+        .find(|(name, _)| *name == "l2-bound")
+        .unwrap();
+    let mut lesson: serde_json::Value = serde_json::from_str(text).unwrap();
     lesson["title"] = "A teacher's own lesson".into();
     lesson
 }
@@ -1717,4 +1739,219 @@ fn snapshot_of_a_lesson_on_a_phone() {
     assert!(harness.state().layout().narrow);
     // The readout is in the menu; the views, the lesson's sheet and the bottom bar are shown.
     harness.snapshot("phone_lesson");
+}
+
+/// The open lesson's prediction, as the page publishes it.
+fn prediction_status(app: &FuzzyArmApp) -> serde_json::Value {
+    let status: serde_json::Value = serde_json::from_str(&app.status_json()).unwrap();
+    status["lesson"]["predict"].clone()
+}
+
+#[test]
+fn a_prediction_step_waits_for_the_choice_then_reveals_the_measured_answer() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.state_mut().open_lesson("three-laws", 0).unwrap();
+    harness.run_steps(20);
+    assert_eq!(
+        harness.state().session().time(),
+        0.0,
+        "no run before the choice"
+    );
+    assert!(!harness.state().playing());
+    harness.get_by_label_contains("which law will still be furthest off the reference");
+    let asked = prediction_status(harness.state());
+    assert_eq!(asked["choices"], serde_json::json!(["pd", "smc", "l2"]));
+    assert_eq!(asked["waiting"], true);
+    // Play and Space are refused while the question waits, and say why.
+    harness.get_by_label("Play").click();
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(5);
+    assert_eq!(harness.state().session().time(), 0.0);
+    assert!(matches!(
+        harness.state().notice(),
+        Some(Notice::Error(AppError::AwaitingPrediction))
+    ));
+    // A wrong answer: sliding mode. The runs start.
+    let smc = harness.state().rects().get("predict.choice.smc").unwrap();
+    click_at(&mut harness, smc.center());
+    assert!(harness.state().playing());
+    harness.run_steps(5);
+    assert!(harness.state().session().time() > 0.0);
+    assert_eq!(prediction_status(harness.state())["chosen"], "smc");
+    assert!(
+        prediction_status(harness.state())["measured"].is_null(),
+        "revealed before the runs reached 10 s"
+    );
+    harness.get_by_label_contains("You predicted: sliding mode.");
+    // Run to the answer: the reveal, measured on the runs.
+    harness.get_by_label("Run to the answer").click();
+    run_until(&mut harness, 240.0, |app| {
+        !prediction_status(app)["measured"].is_null()
+    });
+    let revealed = prediction_status(harness.state());
+    assert_eq!(revealed["measured"]["answer"], "pd", "{revealed}");
+    assert_eq!(revealed["right"], false);
+    harness.get_by_label("Measured: PD + gravity.");
+    harness.get_by_label_contains("PD lags by about 0.1 rad after 2 s");
+    // Reset step keeps the answer: the runs start at once, to be measured again.
+    harness.get_by_label("Reset step").click();
+    harness.run_steps(3);
+    assert!(harness.state().playing() && harness.state().session().time() > 0.0);
+    assert_eq!(prediction_status(harness.state())["chosen"], "smc");
+    assert!(prediction_status(harness.state())["measured"].is_null());
+    // The next step asks nothing: it plays at once.
+    harness.get_by_label("Next").click();
+    harness.run_steps(3);
+    assert!(harness.state().playing());
+    assert!(prediction_status(harness.state()).is_null());
+}
+
+#[test]
+fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
+    use fuzzyarm::app::record::GoalDraft;
+    use fuzzyarm::metrics::Comparison;
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.get_by_label("Lessons").click();
+    harness.run_steps(2);
+    harness.get_by_label("Record a lesson…").click();
+    harness.run_steps(2);
+    harness.get_by_label("Start recording here").click();
+    harness.run_steps(2);
+    let start = harness.state().config().clone();
+    let typed = |harness: &mut Harness<'static, FuzzyArmApp>, title: &str, text: &str| {
+        let recording = harness
+            .state_mut()
+            .views_mut()
+            .record
+            .recording
+            .as_mut()
+            .unwrap();
+        recording.draft.title = title.into();
+        recording.draft.text = text.into();
+    };
+    {
+        let recording = harness
+            .state_mut()
+            .views_mut()
+            .record
+            .recording
+            .as_mut()
+            .unwrap();
+        recording.title = "Recorded here".into();
+        recording.summary = "Two steps on c, written in the app.".into();
+    }
+    // Step 1: c raised.
+    harness
+        .state_mut()
+        .apply_config(start.with_override("control.c=30").unwrap());
+    typed(
+        &mut harness,
+        "A stiffer surface",
+        "c is 30 now: watch the error.",
+    );
+    harness.run_steps(2);
+    harness.get_by_label_contains("keeps: control.c = 30");
+    harness.get_by_label("Record step").click();
+    harness.run_steps(2);
+    // Step 2: the observer off, and a goal on the proposed law's error.
+    let second = harness
+        .state()
+        .config()
+        .with_override("control.observer.beta=100")
+        .unwrap();
+    harness.state_mut().apply_config(second.clone());
+    typed(&mut harness, "Your turn", "Bring the error down.");
+    harness
+        .state_mut()
+        .views_mut()
+        .record
+        .recording
+        .as_mut()
+        .unwrap()
+        .draft
+        .goal = Some(GoalDraft {
+        controller: ControllerKind::Proposed,
+        metric: "max_abs_e_after_2s",
+        comparison: Comparison::Below,
+        threshold: 2e-3,
+        text: String::new(),
+    });
+    harness.run_steps(2);
+    harness.get_by_label("Record step").click();
+    harness.run_steps(2);
+    assert!(
+        harness
+            .state()
+            .views()
+            .record
+            .recording
+            .as_ref()
+            .unwrap()
+            .awaiting_solution()
+    );
+    // The solution: the settings that meet it, as changes from the step's start.
+    harness
+        .state_mut()
+        .apply_config(second.with_override("control.c=80").unwrap());
+    harness.run_steps(2);
+    harness.get_by_label("Record the solution").click();
+    harness.run_steps(2);
+    let recording = harness.state().views().record.recording.clone().unwrap();
+    assert!(!recording.awaiting_solution());
+    // What "Export lesson (JSON)" saves.
+    let text = recording.to_json().unwrap();
+    let lesson = fuzzyarm::lesson::Lesson::from_json(&text).unwrap();
+    assert_eq!(
+        lesson.base,
+        fuzzyarm::lesson::Base::Preset("paper-friction".into())
+    );
+    assert_eq!(lesson.steps.len(), 2);
+    assert_eq!(
+        lesson.steps[0].set,
+        [("control.c".to_string(), serde_json::json!(30.0))].into()
+    );
+    assert_eq!(
+        lesson.steps[1].set,
+        [(
+            "control.observer.beta".to_string(),
+            serde_json::json!(100.0)
+        )]
+        .into()
+    );
+    let goal = lesson.steps[1].goal.as_ref().unwrap();
+    assert_eq!(goal.all, ["proposed.max_abs_e_after_2s < 0.002"]);
+    assert_eq!(
+        goal.solution,
+        [("control.c".to_string(), serde_json::json!(80.0))].into()
+    );
+    assert!(lesson.steps[0].show.contains(&fuzzyarm::view::View::Arm));
+    assert_eq!(lesson.config_at(1).unwrap(), second);
+    // It passes `fuzzyarm lesson check`, and opens again from its file as #lesson-url= does.
+    let path = std::env::temp_dir().join(format!("recorded-{}.json", std::process::id()));
+    std::fs::write(&path, &text).unwrap();
+    let checked = std::process::Command::new(env!("CARGO_BIN_EXE_fuzzyarm"))
+        .args(["lesson", "check"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&checked.stdout);
+    assert!(
+        checked.status.success() && said.contains("valid, \"Recorded here\", 2 steps"),
+        "{said}"
+    );
+    let url = path.display().to_string();
+    harness.state_mut().open_lesson_url(&url, 1).unwrap();
+    harness.run_steps(3);
+    let open = harness.state().lesson().expect("the recorded lesson opens");
+    assert_eq!(
+        (open.lesson.title.as_str(), open.step),
+        ("Recorded here", 1)
+    );
+    assert_eq!(harness.state().config(), &second);
+    harness.get_by_label("Show me").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().config().control.c, 80.0);
+    std::fs::remove_file(&path).unwrap();
 }

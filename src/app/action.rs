@@ -12,6 +12,8 @@ pub enum Window {
     Sweep,
     Tune,
     Observer,
+    /// Writing a lesson.
+    Record,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -61,6 +63,10 @@ pub enum Action {
     PickLesson,
     /// Closes the list of a rejected lesson's problems.
     DismissLessonProblems,
+    /// Saves a recorded lesson's JSON.
+    ExportLesson(String),
+    /// The student's answer to the step's prediction: the runs start.
+    Predict(crate::lesson::Choice),
     /// Step `step` (from 0) of the open lesson; with `solved`, its goal's solution on top.
     GoToStep {
         step: usize,

@@ -48,6 +48,9 @@ pub enum AppError {
     /// A picture could not be made; nothing was saved.
     #[error(transparent)]
     Export(#[from] ExportError),
+    /// The transport was asked to run while a lesson's step waits for a prediction.
+    #[error("answer the lesson's question first: the runs wait for your prediction")]
+    AwaitingPrediction,
     /// The browser refused a step of a download.
     #[error(transparent)]
     Download(#[from] DownloadError),

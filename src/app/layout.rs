@@ -141,6 +141,20 @@ impl Layout {
         self.whole_app || !self.plots.is_empty()
     }
 
+    /// The views shown, as a lesson's `show` names them: what a recorded step keeps.
+    pub fn shown_views(&self) -> Vec<View> {
+        let mut views = Vec::new();
+        if self.arm {
+            views.push(View::Arm);
+        }
+        views.extend(self.plots.iter().map(|plot| View::Plot(plot.name)));
+        if self.metrics.is_some() {
+            views.push(View::Metrics);
+        }
+        views.push(View::Lesson);
+        views
+    }
+
     pub fn highlights(&self, view: View) -> bool {
         self.highlighted.contains(&view)
     }

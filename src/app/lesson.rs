@@ -5,6 +5,7 @@
 use super::action::{Action, Window};
 use super::error::LessonOpenError;
 use super::library::LessonSource;
+use super::predict::{Prediction, predict_ui};
 use super::rects;
 use super::style::{HIGHLIGHT, MET};
 use crate::config::Config;
@@ -24,6 +25,8 @@ pub struct OpenLesson {
     pub step: usize,
     /// The step's goal conditions, parsed.
     conditions: Vec<Condition>,
+    /// The step's prediction, while it waits for the student and once revealed.
+    pub prediction: Option<Prediction>,
 }
 
 impl OpenLesson {
@@ -66,6 +69,7 @@ impl OpenLesson {
             lesson,
             step,
             conditions: Vec::new(),
+            prediction: None,
         };
         open.at(step, false)
     }
@@ -96,18 +100,40 @@ impl OpenLesson {
             }
             None => Vec::new(),
         };
+        let prediction = match self.lesson.steps[step].predict.as_ref() {
+            Some(predict) => {
+                let previous = step
+                    .checked_sub(1)
+                    .and_then(|j| self.lesson.config_at(j).ok());
+                Some(Prediction::new(predict, &config, previous.as_ref()).map_err(failure)?)
+            }
+            None => None,
+        };
         let open = Self {
             name: self.name.clone(),
             source: self.source.clone(),
             lesson: self.lesson.clone(),
             step,
             conditions,
+            prediction,
         };
         Ok((open, config))
     }
 
     pub fn current(&self) -> &Step {
         &self.lesson.steps[self.step]
+    }
+
+    /// The runs wait at t = 0 for the student's prediction.
+    pub fn awaiting_prediction(&self) -> bool {
+        self.prediction.as_ref().is_some_and(Prediction::waiting)
+    }
+
+    /// Measures the prediction's answer once the runs have reached its time.
+    pub fn update_prediction(&mut self, session: &Session) {
+        if let Some(prediction) = &mut self.prediction {
+            prediction.update(&self.lesson, self.step, session);
+        }
     }
 
     /// The step's goal on `session`'s live runs (None: no goal in this step).
@@ -138,6 +164,7 @@ impl OpenLesson {
             "steps": self.lesson.steps.len(),
             "title": self.current().title,
             "goal": self.goal_state(session).map(|s| s.verdict),
+            "predict": self.prediction.as_ref().map(Prediction::status),
         })
     }
 }
@@ -181,6 +208,12 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
     );
     ui.separator();
     actions.extend(text_ui(ui, current, inputs));
+    if let (Some(predict), Some(prediction)) = (&current.predict, &open.prediction) {
+        ui.separator();
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            actions.extend(predict_ui(ui, predict, prediction, inputs.session.time()));
+        });
+    }
     if let (Some(goal), Some(state)) = (&current.goal, open.goal_state(inputs.session)) {
         ui.separator();
         egui::Frame::group(ui.style()).show(ui, |ui| {

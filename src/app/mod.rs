@@ -23,7 +23,9 @@ mod metrics;
 mod observer;
 mod page;
 pub mod plots;
+pub mod predict;
 pub mod profile;
+pub mod record;
 pub mod rects;
 mod style;
 pub mod sweep;
@@ -89,6 +91,7 @@ pub struct Views {
     pub observer: ObserverView,
     pub sweep: SweepView,
     pub tune: TuneView,
+    pub record: record::RecordView,
 }
 
 pub struct FuzzyArmApp {
@@ -430,6 +433,15 @@ impl FuzzyArmApp {
     }
 
     fn try_apply(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
+        let runs = matches!(action, Action::TogglePlay | Action::Step | Action::RunToEnd);
+        if runs
+            && self
+                .lesson
+                .as_ref()
+                .is_some_and(OpenLesson::awaiting_prediction)
+        {
+            return Err(AppError::AwaitingPrediction);
+        }
         match action {
             Action::TogglePlay => self.transport.playing = !self.transport.playing,
             Action::Step => {
@@ -471,12 +483,39 @@ impl FuzzyArmApp {
             Action::OpenLesson(name) => self.open_lesson(&name, 0)?,
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
             Action::DismissLessonProblems => self.rejected_lesson = None,
+            Action::ExportLesson(text) => {
+                let name = self
+                    .views
+                    .record
+                    .recording
+                    .as_ref()
+                    .map_or("lesson", |r| r.title.as_str());
+                files::save_text(
+                    &format!(
+                        "{}.json",
+                        files::file_stem(&name.to_lowercase().replace(' ', "-"))
+                    ),
+                    "application/json",
+                    text,
+                )?;
+            }
+            Action::Predict(choice) => {
+                let prediction = self.lesson.as_mut().and_then(|l| l.prediction.as_mut());
+                if let Some(prediction) = prediction.filter(|p| p.waiting()) {
+                    prediction.chosen = Some(choice);
+                    self.transport.playing = true;
+                    if let Some(Notice::Error(AppError::AwaitingPrediction)) = &self.notice {
+                        self.notice = None;
+                    }
+                }
+            }
             Action::GoToStep { step, solved } => self.go_to_step(step, solved)?,
             Action::CloseLesson => self.lesson = None,
             Action::SetWindow(window, open) => match window {
                 Window::Sweep => self.views.sweep.open = open,
                 Window::Tune => self.views.tune.open = open,
                 Window::Observer => self.views.observer.open = open,
+                Window::Record => self.views.record.open = open,
             },
             Action::SetSheet(sheet) => self.sheet = sheet,
             Action::SetSmooth(smooth) => self.smooth = smooth,
@@ -691,6 +730,17 @@ impl FuzzyArmApp {
         })
     }
 
+    /// Opens the lesson at `url` (relative to the page; natively, a file's path) at step
+    /// `step` (from 0), as `#lesson-url=` does: it opens when its text arrives.
+    pub fn open_lesson_url(&mut self, url: &str, step: usize) -> Result<(), AppError> {
+        self.request_lesson(Request {
+            name: crate::lesson::name_of(url),
+            source: LessonSource::Url(url.to_string()),
+            step,
+            config: None,
+        })
+    }
+
     /// Opens what `request` names now if its text is here, else fetches it; once open, the
     /// request's configuration is restored within the step.
     fn request_lesson(&mut self, request: Request) -> Result<(), AppError> {
@@ -775,8 +825,12 @@ impl FuzzyArmApp {
         let Some(open) = &self.lesson else {
             return Ok(());
         };
-        let (open, config) = open.at(step, solved)?;
-        self.enter_step(open, config)
+        let (mut entered, config) = open.at(step, solved)?;
+        // The same step again (Reset step, Show me): the student's prediction stands.
+        if step == open.step {
+            entered.prediction = open.prediction.as_ref().map(|p| p.restarted());
+        }
+        self.enter_step(entered, config)
     }
 
     /// Enters a lesson's step: its configuration, the runs restarted from t = 0, playing.
@@ -795,7 +849,8 @@ impl FuzzyArmApp {
         // The panel says what changed; "restarted from t = 0" would only repeat it.
         self.notice = None;
         self.reset();
-        self.transport.playing = true;
+        // A step that asks for a prediction waits at t = 0 for the answer.
+        self.transport.playing = !open.awaiting_prediction();
         // The observer's window would cover the plots on a classroom screen: the panel
         // offers to open it, and a step that shows views without it closes it.
         let shown = &open.current().show;
@@ -1208,6 +1263,11 @@ impl FuzzyArmApp {
         let config = self.session.config();
         let mut actions = self.views.sweep.window(ctx, self.smooth, config);
         actions.extend(self.views.tune.window(ctx, self.smooth, config));
+        let inputs = record::RecordInputs {
+            config,
+            shown: self.layout().shown_views(),
+        };
+        actions.extend(self.views.record.window(ctx, self.smooth, &inputs));
         self.views
             .observer
             .window(ctx, self.smooth, &self.session, self.scrub);
@@ -1376,6 +1436,9 @@ impl eframe::App for FuzzyArmApp {
         }
         self.profile.simulate.record(profile::ms(started.elapsed()));
         self.transport.observe(self.session.time());
+        if let Some(open) = &mut self.lesson {
+            open.update_prediction(&self.session);
+        }
         // The workbench's jobs: collected here, worked on here in the browser.
         self.views.sweep.poll(SWEEP_BUDGET_SECONDS);
         self.views.tune.poll(TUNE_BUDGET_SECONDS);

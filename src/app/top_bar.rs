@@ -192,6 +192,14 @@ fn lesson_entries_ui(
             }
         }
         ui.separator();
+        let record = ui.button("Record a lesson…").on_hover_text(
+            "write a lesson in the app: each step keeps the settings, views and text you give it",
+        );
+        rects::record(ui.ctx(), "lessons_menu.record", record.rect);
+        if record.clicked() {
+            chosen = Some(Action::SetWindow(Window::Record, true));
+            ui.close();
+        }
         let file = ui.button("Open a lesson file…").on_hover_text(
             "a lesson's JSON (assets/lesson.schema.json); dropping it on the window opens it too",
         );

@@ -389,6 +389,37 @@ async function onAPhone(browser) {
   return out;
 }
 
+/// A prediction step in the page: the runs wait at t = 0 until a choice is tapped, then run;
+/// the reveal shows the measured answer beside it.
+async function predictionInThePage(browser) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "prediction");
+  await page.goto(base + "index.html#lesson=chattering&step=2");
+  await waitFor("the prediction step", async () => (await status(page))?.lesson?.predict?.waiting === true, 60_000);
+  await sleep(1500);
+  const asked = await status(page);
+  check(asked.t === 0 && asked.playing === false, `the runs did not wait for the prediction: t = ${asked.t}`);
+  check(JSON.stringify(asked.lesson.predict.choices) === JSON.stringify(["larger", "smaller", "same"]),
+        `the choices are ${JSON.stringify(asked.lesson.predict.choices)}`);
+  await page.keyboard.press("Space");
+  await sleep(500);
+  check((await status(page)).t === 0, "Space ran the step before the prediction");
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  // The refusal's notice moved the panel down: the button's place now.
+  await sleep(300);
+  await page.mouse.click(...centre((await status(page)).rects["predict.choice.smaller"]));
+  await waitFor("the runs to start", async () => (await status(page)).t > 0.1, 10_000);
+  check((await status(page)).lesson.predict.measured === null, "revealed before the judging time");
+  await page.mouse.click(...centre((await status(page)).rects["predict.run_to_end"]));
+  await waitFor("the reveal", async () => (await status(page)).lesson.predict.measured !== null, 120_000);
+  const revealed = (await status(page)).lesson.predict;
+  check(revealed.chosen === "smaller" && revealed.measured.answer === "larger" && revealed.right === false,
+        `the reveal: ${JSON.stringify(revealed)}`);
+  await page.screenshot({ path: path.join(shots, "predict-1400x900.png") });
+  await page.close();
+  return { chosen: revealed.chosen, measured: revealed.measured, right: revealed.right };
+}
+
 async function onATablet(browser) {
   const context = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
@@ -559,7 +590,7 @@ async function sweepInThePage(browser) {
 }
 
 // E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
-const sections = { onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const sections = { predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 if (only && process.env.CI) problems.push("E2E_ONLY is set under CI: every section must run");
 
@@ -727,6 +758,9 @@ try {
 
   // Lessons from their links: all at the root, one walked under the subpath.
   results.lessons = await lessonsFromTheirLinks(browser);
+
+  // A prediction step: no run before the choice, the reveal after it.
+  results.prediction = await predictionInThePage(browser);
 
   // Lessons not compiled in: from the site's lessons/ folder and index, from #lesson-url=,
   // and broken ones that list their problems.
