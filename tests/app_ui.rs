@@ -1197,16 +1197,22 @@ fn an_embedded_lesson_shows_its_panel_beside_the_named_views() {
     harness.get_by_label("Step 2 of 3: Sampled, or at every stage");
 }
 
-#[test]
-fn snapshot_of_a_lesson() {
-    let Some(mut harness) = paused_wgpu_harness() else {
-        return;
-    };
+/// The chattering lesson's first step 2 s in, paused, rendered at `size`.
+fn paused_lesson_harness(size: egui::Vec2) -> Option<Harness<'static, FuzzyArmApp>> {
+    let mut harness = paused_wgpu_harness_of(size)?;
     harness.state_mut().set_smooth(true);
     harness.state_mut().open_lesson("chattering", 0).unwrap();
     harness.state_mut().set_playing(false);
     harness.state_mut().step_exact(20_000);
     harness.run_steps(3);
+    Some(harness)
+}
+
+#[test]
+fn snapshot_of_a_lesson() {
+    let Some(mut harness) = paused_lesson_harness(SIZE) else {
+        return;
+    };
     snapshot_without_readout(&mut harness, "lesson");
 }
 
@@ -1728,14 +1734,9 @@ fn a_narrow_screen_stacks_the_views_and_opens_the_controls_and_the_lesson_in_she
 
 #[test]
 fn snapshot_of_a_lesson_on_a_phone() {
-    let Some(mut harness) = paused_wgpu_harness_of(egui::vec2(390.0, 844.0)) else {
+    let Some(mut harness) = paused_lesson_harness(egui::vec2(390.0, 844.0)) else {
         return;
     };
-    harness.state_mut().set_smooth(true);
-    harness.state_mut().open_lesson("chattering", 0).unwrap();
-    harness.state_mut().set_playing(false);
-    harness.state_mut().step_exact(20_000);
-    harness.run_steps(3);
     assert!(harness.state().layout().narrow);
     // The readout is in the menu; the views, the lesson's sheet and the bottom bar are shown.
     harness.snapshot("phone_lesson");

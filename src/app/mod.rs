@@ -1013,7 +1013,7 @@ impl FuzzyArmApp {
                     .resizable(true)
                     .default_size(220.0)
                     .show(ui, |ui| {
-                        self.metrics_ui(ui);
+                        self.metrics_ui(ui, egui::ScrollArea::both());
                         if layout.highlights(View::Metrics) {
                             highlight(ui, ui.min_rect());
                         }
@@ -1022,7 +1022,7 @@ impl FuzzyArmApp {
             Some(Place::Centre) => {
                 egui::CentralPanel::default()
                     .frame(central)
-                    .show(ui, |ui| self.metrics_ui(ui));
+                    .show(ui, |ui| self.metrics_ui(ui, egui::ScrollArea::both()));
             }
             None => {}
         }
@@ -1137,18 +1137,18 @@ impl FuzzyArmApp {
                 actions = self.views.plots.show(ui, &inputs);
                 self.profile.plots.record(profile::ms(started.elapsed()));
                 ui.separator();
-                let compared = self
-                    .designs
-                    .compared()
-                    .map(|d| (d.name.as_str(), &d.session));
+                let sideways = egui::ScrollArea::horizontal().id_salt("stacked metrics");
                 let joints = &self.views.plots.joints;
-                let table = egui::ScrollArea::horizontal()
-                    .id_salt("stacked metrics")
-                    .show(ui, |ui| {
-                        metrics::metrics_ui(ui, &self.session, compared, self.smooth, joints)
-                    });
+                let table = metrics_in(
+                    ui,
+                    sideways,
+                    &self.session,
+                    &self.designs,
+                    self.smooth,
+                    joints,
+                );
                 if layout.highlights(View::Metrics) {
-                    highlight(ui, table.inner_rect);
+                    highlight(ui, table);
                 }
             });
         actions
@@ -1192,15 +1192,16 @@ impl FuzzyArmApp {
         });
     }
 
-    fn metrics_ui(&self, ui: &mut egui::Ui) {
-        let compared = self
-            .designs
-            .compared()
-            .map(|d| (d.name.as_str(), &d.session));
+    fn metrics_ui(&self, ui: &mut egui::Ui, scroll: egui::ScrollArea) -> egui::Rect {
         let joints = &self.views.plots.joints;
-        egui::ScrollArea::both().show(ui, |ui| {
-            metrics::metrics_ui(ui, &self.session, compared, self.smooth, joints)
-        });
+        metrics_in(
+            ui,
+            scroll,
+            &self.session,
+            &self.designs,
+            self.smooth,
+            joints,
+        )
     }
 
     /// The arm view beside the plot column.
@@ -1481,6 +1482,24 @@ impl eframe::App for FuzzyArmApp {
         storage.set_string(CONFIG_KEY, self.session.config().to_json());
         storage.set_string(DESIGNS_KEY, self.designs.to_storage());
     }
+}
+
+/// The metrics table in `scroll` (both ways in its panel; sideways in a phone's column),
+/// compared with the design the table compares with; where it drew.
+fn metrics_in(
+    ui: &mut egui::Ui,
+    scroll: egui::ScrollArea,
+    session: &Session,
+    designs: &Designs,
+    smooth: bool,
+    joints: &[bool],
+) -> egui::Rect {
+    let compared = designs.compared().map(|d| (d.name.as_str(), &d.session));
+    scroll
+        .show(ui, |ui| {
+            metrics::metrics_ui(ui, session, compared, smooth, joints)
+        })
+        .inner_rect
 }
 
 /// Whether a JSON text is a lesson (it has steps) rather than a configuration.

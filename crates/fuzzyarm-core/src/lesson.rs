@@ -390,9 +390,7 @@ impl Predict {
 
     /// The judging time on `config`: `at`, or the horizon, and never beyond the horizon.
     pub fn judging_time(&self, config: &Config) -> f64 {
-        self.at
-            .unwrap_or(config.simulation.horizon)
-            .min(config.simulation.horizon)
+        judging_time(self.at, config)
     }
 }
 
@@ -893,9 +891,7 @@ impl Goal {
 
     /// The judging time on `config`: `at`, or the horizon, and never beyond the horizon.
     pub fn judging_time(&self, config: &Config) -> f64 {
-        self.at
-            .unwrap_or(config.simulation.horizon)
-            .min(config.simulation.horizon)
+        judging_time(self.at, config)
     }
 
     /// The goal's state on `session`'s live runs. Metrics are judged once every run they read
@@ -1095,6 +1091,23 @@ pub fn apply(config: &Config, changes: &Changes) -> Result<Config, String> {
         .map_err(|e| e.to_string().replace('\n', "; "))
 }
 
+/// A judging time `at` past the horizon of `config`, named at `path.at`.
+fn time_problem(at: Option<f64>, config: &Config, path: &str) -> Option<FieldError> {
+    let horizon = config.simulation.horizon;
+    at.filter(|&at| !(at > 0.0 && at <= horizon)).map(|at| {
+        invalid(
+            format!("{path}.at"),
+            format!("must be in (0, {horizon}] s (the horizon), got {at}"),
+        )
+    })
+}
+
+/// `at`, or the horizon of `config`, and never beyond the horizon.
+fn judging_time(at: Option<f64>, config: &Config) -> f64 {
+    at.unwrap_or(config.simulation.horizon)
+        .min(config.simulation.horizon)
+}
+
 fn goal_problems(goal: &Goal, config: &Config, path: &str) -> Vec<FieldError> {
     let mut errors = Vec::new();
     if goal.all.is_empty() {
@@ -1103,17 +1116,7 @@ fn goal_problems(goal: &Goal, config: &Config, path: &str) -> Vec<FieldError> {
             "a goal needs at least one condition",
         ));
     }
-    if let Some(at) = goal.at
-        && !(at > 0.0 && at <= config.simulation.horizon)
-    {
-        errors.push(invalid(
-            format!("{path}.at"),
-            format!(
-                "must be in (0, {}] s (the horizon), got {at}",
-                config.simulation.horizon
-            ),
-        ));
-    }
+    errors.extend(time_problem(goal.at, config, path));
     match apply(config, &goal.solution) {
         Err(error) => errors.push(invalid(format!("{path}.solution"), error)),
         Ok(solved) => {
@@ -1140,17 +1143,7 @@ fn predict_problems(
     if predict.reveal.trim().is_empty() {
         errors.push(invalid(format!("{path}.reveal"), "must not be empty"));
     }
-    if let Some(at) = predict.at
-        && !(at > 0.0 && at <= config.simulation.horizon)
-    {
-        errors.push(invalid(
-            format!("{path}.at"),
-            format!(
-                "must be in (0, {}] s (the horizon), got {at}",
-                config.simulation.horizon
-            ),
-        ));
-    }
+    errors.extend(time_problem(predict.at, config, path));
     if let Err(problem) = predict.measure(config, previous) {
         errors.push(invalid(
             format!("{path}.answer"),
