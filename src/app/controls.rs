@@ -92,6 +92,9 @@ fn value_slider(
     logarithmic: bool,
 ) -> egui::Response {
     let mut edited = *value;
+    let text = text.into();
+    let shown = format!("{}{suffix}", short_number(*value));
+    fit_rail(ui, text.text(), &shown);
     let response = ui.add(
         egui::Slider::new(&mut edited, range)
             .clamping(egui::SliderClamping::Edits)
@@ -117,12 +120,35 @@ fn count_slider(
     range: std::ops::RangeInclusive<usize>,
     text: &str,
 ) -> egui::Response {
+    fit_rail(ui, text, &value.to_string());
     ui.add(
         egui::Slider::new(value, range)
             .clamping(egui::SliderClamping::Edits)
             .text(text),
     )
 }
+
+/// Narrows the next slider's rail where its row (rail, value, label) would pass the panel's
+/// edge: a phone's sheet, a narrowed left panel. A slider's label never wraps.
+fn fit_rail(ui: &mut egui::Ui, label: &str, value: &str) {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let width = |text: &str| {
+        ui.fonts_mut(|fonts| {
+            fonts
+                .layout_no_wrap(text.to_string(), font.clone(), egui::Color32::WHITE)
+                .size()
+                .x
+        })
+    };
+    let spacing = ui.spacing();
+    let value_box = (width(value) + 2.0 * spacing.button_padding.x).max(spacing.interact_size.x);
+    let room = ui.available_width() - width(label) - value_box - 2.0 * spacing.item_spacing.x;
+    let standard = ui.ctx().global_style().spacing.slider_width;
+    ui.spacing_mut().slider_width = standard.min(room).max(MIN_RAIL);
+}
+
+/// The shortest rail a slider keeps, points: a finger can still place it.
+const MIN_RAIL: f32 = 80.0;
 
 /// The corrections the simulator makes to the printed equations, in a student's terms.
 fn faithfulness_ui(ui: &mut egui::Ui) {
