@@ -1716,6 +1716,20 @@ fn a_narrow_screen_stacks_the_views_and_opens_the_controls_and_the_lesson_in_she
     harness.get_by_label("Hide").click();
     harness.run_steps(2);
     assert_eq!(harness.state().sheet(), None);
+    // The rest of the bar is in the Menu's sheet; a window from it closes the sheet.
+    harness.get_by_label("Menu").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().sheet(), Some(Sheet::Menu));
+    // Below the sheet's fold: scrolled to, as a finger would.
+    harness.get_by_label("Sweep map").scroll_to_me();
+    harness.run_steps(3);
+    harness.get_by_label("Sweep map").click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().sheet(), None);
+    assert!(harness.state().views().sweep.open);
+    let window = harness.query_by_label("Compute map").map(|n| n.rect());
+    assert!(window.is_some_and(|r| r.max.x <= phone.x), "{window:?}");
+    harness.state_mut().views_mut().sweep.open = false;
     // A lesson opens its sheet, with its buttons.
     harness.state_mut().open_lesson("chattering", 0).unwrap();
     harness.run_steps(2);

@@ -23,6 +23,8 @@ pub fn is_narrow(size: egui::Vec2) -> bool {
 pub enum Sheet {
     Controls,
     Lesson,
+    /// The rest of the whole app's bar.
+    Menu,
 }
 
 impl Sheet {
@@ -30,6 +32,7 @@ impl Sheet {
         match self {
             Sheet::Controls => "Controls",
             Sheet::Lesson => "Lesson",
+            Sheet::Menu => "Menu",
         }
     }
 }

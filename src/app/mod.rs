@@ -483,32 +483,8 @@ impl FuzzyArmApp {
             Action::OpenLesson(name) => self.open_lesson(&name, 0)?,
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
             Action::DismissLessonProblems => self.rejected_lesson = None,
-            Action::ExportLesson(text) => {
-                let name = self
-                    .views
-                    .record
-                    .recording
-                    .as_ref()
-                    .map_or("lesson", |r| r.title.as_str());
-                files::save_text(
-                    &format!(
-                        "{}.json",
-                        files::file_stem(&name.to_lowercase().replace(' ', "-"))
-                    ),
-                    "application/json",
-                    text,
-                )?;
-            }
-            Action::Predict(choice) => {
-                let prediction = self.lesson.as_mut().and_then(|l| l.prediction.as_mut());
-                if let Some(prediction) = prediction.filter(|p| p.waiting()) {
-                    prediction.chosen = Some(choice);
-                    self.transport.playing = true;
-                    if let Some(Notice::Error(AppError::AwaitingPrediction)) = &self.notice {
-                        self.notice = None;
-                    }
-                }
-            }
+            Action::ExportLesson(text) => self.export_lesson(text)?,
+            Action::Predict(choice) => self.predict(choice),
             Action::GoToStep { step, solved } => self.go_to_step(step, solved)?,
             Action::CloseLesson => self.lesson = None,
             Action::SetWindow(window, open) => match window {
@@ -517,7 +493,7 @@ impl FuzzyArmApp {
                 Window::Observer => self.views.observer.open = open,
                 Window::Record => self.views.record.open = open,
             },
-            Action::SetSheet(sheet) => self.sheet = sheet,
+            Action::SetSheet(sheet) => self.set_sheet(sheet),
             Action::SetSmooth(smooth) => self.smooth = smooth,
             Action::SavePicture(target) => {
                 self.export.request(target);
@@ -526,6 +502,48 @@ impl FuzzyArmApp {
             Action::Dismiss => self.notice = None,
             Action::Fail(error) => return Err(error),
         }
+        Ok(())
+    }
+
+    /// Opens a narrow screen's sheet, or closes it. On a phone a window would cover the
+    /// sheet: the sheet takes its place (a sweep or a tune goes on behind it).
+    fn set_sheet(&mut self, sheet: Option<Sheet>) {
+        if sheet.is_some() && self.layout().narrow {
+            let views = &mut self.views;
+            for open in [
+                &mut views.sweep.open,
+                &mut views.tune.open,
+                &mut views.observer.open,
+                &mut views.record.open,
+            ] {
+                *open = false;
+            }
+        }
+        self.sheet = sheet;
+    }
+
+    /// The student's answer to the step's prediction: the runs start.
+    fn predict(&mut self, choice: crate::lesson::Choice) {
+        let prediction = self.lesson.as_mut().and_then(|l| l.prediction.as_mut());
+        if let Some(prediction) = prediction.filter(|p| p.waiting()) {
+            prediction.chosen = Some(choice);
+            self.transport.playing = true;
+            if let Some(Notice::Error(AppError::AwaitingPrediction)) = &self.notice {
+                self.notice = None;
+            }
+        }
+    }
+
+    /// Saves a recorded lesson's JSON under its title.
+    fn export_lesson(&self, text: String) -> Result<(), AppError> {
+        let title = self
+            .views
+            .record
+            .recording
+            .as_ref()
+            .map_or("", |r| r.title.as_str());
+        let stem = files::file_stem(&title.trim().to_lowercase().replace(' ', "-"));
+        files::save_text(&format!("{stem}.json"), "application/json", text)?;
         Ok(())
     }
 
@@ -900,18 +918,36 @@ impl FuzzyArmApp {
 
     /// The bar above the views: the whole app's, or an embedded page's.
     fn bar_ui(&self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
-        let summary = self.profile.summary();
         let plots: Vec<&'static str> = layout.plots.iter().map(|plot| plot.name).collect();
-        let inputs = BarInputs {
+        let lessons = self.library.entries();
+        let inputs = self.bar_inputs(layout, &plots, &lessons);
+        if layout.embedded {
+            top_bar::embed_bar_ui(ui, &inputs)
+        } else if layout.narrow {
+            top_bar::compact_bar_ui(ui, &inputs)
+        } else {
+            top_bar::top_bar_ui(ui, &inputs)
+        }
+    }
+
+    /// What the bars and a narrow screen's menu read.
+    fn bar_inputs<'a>(
+        &'a self,
+        layout: &Layout,
+        plots: &'a [&'static str],
+        lessons: &'a [library::MenuEntry<'a>],
+    ) -> BarInputs<'a> {
+        let summary = self.profile.summary();
+        BarInputs {
             time: self.session.time(),
             playing: self.transport.playing,
             speed: self.transport.speed,
             horizon: self.config().simulation.horizon,
             horizon_reached: self.session.horizon_reached(),
             lesson: self.lesson.as_ref().map(|l| l.name.as_str()),
-            lessons: &self.library.entries(),
+            lessons,
             arm_shown: layout.arm,
-            plots: &plots,
+            plots,
             exporting: self.export.busy(),
             windows: [
                 self.views.sweep.open,
@@ -932,13 +968,7 @@ impl FuzzyArmApp {
                 .embedded
                 .then(|| page::full_app_link(self.config()))
                 .flatten(),
-        };
-        if layout.embedded {
-            top_bar::embed_bar_ui(ui, &inputs)
-        } else if layout.narrow {
-            top_bar::compact_bar_ui(ui, &inputs)
-        } else {
-            top_bar::top_bar_ui(ui, &inputs)
+            sheet: self.sheet,
         }
     }
 
@@ -1095,6 +1125,21 @@ impl FuzzyArmApp {
                     .inner
             }
             Sheet::Lesson => self.lesson_panel_ui(ui, layout),
+            Sheet::Menu => {
+                let plots: Vec<&'static str> = layout.plots.iter().map(|plot| plot.name).collect();
+                let lessons = self.library.entries();
+                let inputs = self.bar_inputs(layout, &plots, &lessons);
+                let mut chosen = egui::ScrollArea::vertical()
+                    .id_salt("menu sheet")
+                    .show(ui, |ui| top_bar::menu_ui(ui, &inputs))
+                    .inner;
+                // A choice closes the menu (a lesson's sheet or a window opens instead);
+                // the speed slider leaves it open.
+                if chosen.iter().any(|a| !matches!(a, Action::SetSpeed(_))) {
+                    chosen.insert(0, Action::SetSheet(None));
+                }
+                chosen
+            }
         });
         actions
     }

@@ -44,13 +44,14 @@ pub fn window<R>(
         .frame(window_frame(ctx, smooth))
         .open(open)
         .resizable(false);
-    // On a narrow screen, the screen's width under the bar, scrolling.
+    // On a narrow screen, the screen's width under the bar, scrolling both ways (a form row
+    // wider than a phone scrolls sideways rather than pass the edge).
     let window = if super::layout::is_narrow(screen.size()) {
         let width = screen.width() - 24.0;
         window
             .fixed_pos([8.0, 56.0])
             .fixed_size([width, screen.height() - 140.0])
-            .vscroll(true)
+            .scroll([true, true])
     } else {
         window.default_width(width).default_pos(position)
     };

@@ -36,6 +36,8 @@ pub struct BarInputs<'a> {
     pub notice: Option<&'a Notice>,
     /// A link to the whole app on this configuration (the page only).
     pub full_app_link: Option<String>,
+    /// The sheet open over a narrow screen's views.
+    pub sheet: Option<Sheet>,
 }
 
 /// The whole app's bar.
@@ -162,12 +164,15 @@ fn lessons_menu_ui(
     let mut chosen = None;
     let response = ui.menu_button("Lessons", |ui| {
         chosen = lesson_entries_ui(ui, entries, current);
+        if chosen.is_some() {
+            ui.close();
+        }
     });
     rects::record(ui.ctx(), "lessons_menu", response.response.rect);
     chosen
 }
 
-/// Each lesson of the menu, then a lesson from a file; closes the menu on a choice.
+/// Each lesson of the menu, then recording one and a lesson from a file.
 fn lesson_entries_ui(
     ui: &mut egui::Ui,
     entries: &[MenuEntry<'_>],
@@ -188,7 +193,6 @@ fn lesson_entries_ui(
             rects::record(ui.ctx(), format!("lessons_menu.{}", entry.name), item.rect);
             if item.clicked() {
                 chosen = Some(Action::OpenLesson(entry.name.to_string()));
-                ui.close();
             }
         }
         ui.separator();
@@ -198,7 +202,6 @@ fn lesson_entries_ui(
         rects::record(ui.ctx(), "lessons_menu.record", record.rect);
         if record.clicked() {
             chosen = Some(Action::SetWindow(Window::Record, true));
-            ui.close();
         }
         let file = ui.button("Open a lesson file…").on_hover_text(
             "a lesson's JSON (assets/lesson.schema.json); dropping it on the window opens it too",
@@ -206,7 +209,6 @@ fn lesson_entries_ui(
         rects::record(ui.ctx(), "lessons_menu.file", file.rect);
         if file.clicked() {
             chosen = Some(Action::PickLesson);
-            ui.close();
         }
     }
     chosen
@@ -262,7 +264,10 @@ fn save_png_menu_ui(
     ui.add_enabled_ui(!busy, |ui| {
         let response = ui
             .menu_button("Save PNG", |ui| {
-                chosen = picture_entries_ui(ui, arm_shown, plots)
+                chosen = picture_entries_ui(ui, arm_shown, plots);
+                if chosen.is_some() {
+                    ui.close();
+                }
             })
             .response
             .on_hover_text(
@@ -274,7 +279,7 @@ fn save_png_menu_ui(
     chosen.map(Action::SavePicture)
 }
 
-/// The pictures Save PNG offers; closes the menu on a choice.
+/// The pictures Save PNG offers.
 fn picture_entries_ui(
     ui: &mut egui::Ui,
     arm_shown: bool,
@@ -290,7 +295,6 @@ fn picture_entries_ui(
         );
         if response.clicked() {
             chosen = Some(target);
-            ui.close();
         }
     };
     entry(ui, export::Target::Window);
@@ -312,22 +316,21 @@ pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> 
         actions.extend(reset_ui(ui));
         ui.label(format!("t = {:.2} s", inputs.time));
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            let menu = ui.menu_button("Menu", |ui| {
-                // Taller than a phone: the menu scrolls under a finger.
-                let room = ui.ctx().content_rect().height() - 70.0;
-                egui::ScrollArea::vertical()
-                    .max_height(room)
-                    .show(ui, |ui| actions.extend(menu_ui(ui, inputs)));
-            });
-            rects::record(ui.ctx(), "menu", menu.response.rect);
+            // A sheet, as the controls are: taller than a phone, it scrolls under a finger.
+            let shown = inputs.sheet == Some(Sheet::Menu);
+            let menu = ui.add(egui::Button::selectable(shown, "Menu"));
+            rects::record(ui.ctx(), "menu", menu.rect);
+            if menu.clicked() {
+                actions.push(Action::SetSheet((!shown).then_some(Sheet::Menu)));
+            }
         });
     });
     actions.extend(notice_ui(ui, inputs.notice));
     actions
 }
 
-/// The compact bar's menu, one entry under the other.
-fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
+/// The compact bar's menu, one entry under the other, in its sheet.
+pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions: Vec<Action> = step_ui(ui).into_iter().collect();
     actions.extend(speed_ui(ui, inputs));
     ui.separator();

@@ -307,12 +307,15 @@ async function onAPhone(browser) {
         const st = await status(page);
         const rect = st.rects[name];
         const floor = st.rects["sheet.Controls"][1];
-        if (rect && rect[1] + rect[3] <= floor && rect[1] >= st.rects["sheet.close"][1]) return;
-        await swipe([width - 30, floor - 40], [width - 30, floor - 200]);
+        const ceiling = st.rects["sheet.close"][1] + st.rects["sheet.close"][3];
+        if (rect && rect[1] + rect[3] <= floor && rect[1] >= ceiling) return;
+        // Below the fold the finger pushes up; above it (scrolled past), down.
+        const [from, to] = !rect || rect[1] >= ceiling ? [floor - 40, floor - 200] : [ceiling + 40, ceiling + 200];
+        await swipe([width - 30, from], [width - 30, to]);
       }
     };
     const tap = async (name) => {
-      if (name.startsWith("lesson.") || name === "c_slider") await reveal(name);
+      if (/^(lesson\.|lessons_menu\.)|\.open$|^c_slider$/.test(name)) await reveal(name);
       const rect = (await status(page)).rects[name];
       if (!check(rect, `${label}: no ${name} to tap`)) return;
       await page.touchscreen.tap(...centre(rect));
@@ -365,9 +368,21 @@ async function onAPhone(browser) {
     await page.screenshot({ path: path.join(shots, `phone-${label}-controls.png`) });
     await tap("sheet.close");
     check((await status(page)).sheet === null, `${label}: Close left the sheet open`);
+    // A workbench window from the Menu's sheet, within the screen.
+    await tap("menu");
+    await waitFor(`${label}: the menu`, async () => (await status(page)).sheet === "Menu", 5_000);
+    await tap("sweep.open");
+    await waitFor(`${label}: the sweep window`, async () => (await status(page)).rects["sweep.start"] !== undefined, 5_000);
+    const start = (await status(page)).rects["sweep.start"];
+    check(start[0] >= 0 && start[0] + start[2] <= width + 0.5 && start[3] >= 39.5, `${label}: Compute map at ${JSON.stringify(start)}`);
+    await page.screenshot({ path: path.join(shots, `phone-${label}-sweep.png`) });
+    // A sheet takes a window's place: the window would cover it.
+    await tap("menu");
+    await waitFor(`${label}: the sweep window to close`, async () => (await status(page)).rects["sweep.start"] === undefined, 5_000);
+    await tap("menu");
     // A lesson from the menu, walked to its goal in the lesson sheet.
     await tap("menu");
-    await waitFor(`${label}: the menu`, async () => (await status(page)).rects["lessons_menu.chattering"] !== undefined, 5_000);
+    await waitFor(`${label}: the menu`, async () => (await status(page)).sheet === "Menu", 5_000);
     await tap("lessons_menu.chattering");
     await waitFor(`${label}: the lesson`, async () => (await status(page))?.lesson?.name === "chattering", 10_000);
     check((await status(page)).sheet === "Lesson", `${label}: the lesson's sheet did not open`);
