@@ -1799,7 +1799,16 @@ fn a_prediction_step_waits_for_the_choice_then_reveals_the_measured_answer() {
         "revealed before the runs reached 10 s"
     );
     harness.get_by_label_contains("You predicted: sliding mode.");
-    // Run to the answer: the reveal, measured on the runs.
+    // The student takes PD out before the reveal: the answer is still measured on the step's
+    // own settings, which run PD.
+    let without_pd = harness
+        .state()
+        .config()
+        .with_override("controllers=[\"smc\",\"l2\"]")
+        .unwrap();
+    harness.state_mut().apply_config(without_pd);
+    harness.run_steps(2);
+    // Run to the answer: the reveal, measured on the step's runs.
     harness.get_by_label("Run to the answer").click();
     run_until(&mut harness, 240.0, |app| {
         !prediction_status(app)["measured"].is_null()
@@ -1809,12 +1818,22 @@ fn a_prediction_step_waits_for_the_choice_then_reveals_the_measured_answer() {
     assert_eq!(revealed["right"], false);
     harness.get_by_label("Measured: PD + gravity.");
     harness.get_by_label_contains("PD lags by about 0.1 rad after 2 s");
-    // Reset step keeps the answer: the runs start at once, to be measured again.
+    assert!(
+        revealed["measured"]["values"]
+            .as_str()
+            .unwrap()
+            .starts_with("pd "),
+        "{revealed}"
+    );
+    // Reset step keeps the answer and its reveal; the runs start at once.
     harness.get_by_label("Reset step").click();
     harness.run_steps(3);
     assert!(harness.state().playing() && harness.state().session().time() > 0.0);
     assert_eq!(prediction_status(harness.state())["chosen"], "smc");
-    assert!(prediction_status(harness.state())["measured"].is_null());
+    assert_eq!(
+        prediction_status(harness.state())["measured"],
+        revealed["measured"]
+    );
     // The next step asks nothing: it plays at once.
     harness.get_by_label("Next").click();
     harness.run_steps(3);

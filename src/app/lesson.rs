@@ -88,6 +88,16 @@ impl OpenLesson {
             .lesson
             .config_at(step)
             .map_err(|e| failure(e.to_string()))?;
+        // On the step's own settings, as the lesson's check measured it (not the solution's).
+        let prediction = match self.lesson.steps[step].predict.as_ref() {
+            Some(predict) => {
+                let previous = step
+                    .checked_sub(1)
+                    .and_then(|j| self.lesson.config_at(j).ok());
+                Some(Prediction::new(predict, &config, previous.as_ref()).map_err(failure)?)
+            }
+            None => None,
+        };
         // The conditions read the runs the solution has (as the lesson's check parsed them).
         let conditions = match self.lesson.steps[step].goal.as_ref() {
             Some(goal) => {
@@ -99,15 +109,6 @@ impl OpenLesson {
                 conditions
             }
             None => Vec::new(),
-        };
-        let prediction = match self.lesson.steps[step].predict.as_ref() {
-            Some(predict) => {
-                let previous = step
-                    .checked_sub(1)
-                    .and_then(|j| self.lesson.config_at(j).ok());
-                Some(Prediction::new(predict, &config, previous.as_ref()).map_err(failure)?)
-            }
-            None => None,
         };
         let open = Self {
             name: self.name.clone(),

@@ -51,11 +51,19 @@ pub fn site_url(name: &str) -> String {
     format!("lessons/{name}.json")
 }
 
-/// A lesson the site lists: checked when it arrived.
+/// A lesson the site lists: checked when it arrived (None: still on its way).
 #[derive(Debug, Clone)]
 struct SiteLesson {
     name: String,
-    lesson: Result<Lesson, Vec<FieldError>>,
+    lesson: Option<Result<Lesson, Vec<FieldError>>>,
+}
+
+/// A lesson the site lists, as far as it has arrived.
+#[derive(Debug, Clone, Copy)]
+pub enum Listed<'a> {
+    Loading,
+    Ready(&'a Lesson),
+    Broken(&'a [FieldError]),
 }
 
 /// One line of the Lessons menu.
@@ -67,6 +75,8 @@ pub struct MenuEntry<'a> {
     pub source: &'static str,
     /// The problems of a lesson that does not check (0: it opens).
     pub problems: usize,
+    /// Its text has not arrived yet.
+    pub loading: bool,
 }
 
 /// A lesson to open once its text is here.
@@ -150,7 +160,7 @@ impl Library {
                         })
                         .and_then(|text| Lesson::from_json(&text).map_err(|e| e.errors()));
                     if let Some(listed) = self.site.iter_mut().find(|l| l.name == name) {
-                        listed.lesson = lesson;
+                        listed.lesson = Some(lesson);
                     }
                 }
                 Purpose::Open(request) => arrived.push(Arrived {
@@ -185,13 +195,7 @@ impl Library {
                         Purpose::Listed(name.clone()),
                         self.sender.clone(),
                     );
-                    self.site.push(SiteLesson {
-                        lesson: Err(vec![FieldError {
-                            path: "(document)".into(),
-                            message: "still loading".into(),
-                        }]),
-                        name,
-                    });
+                    self.site.push(SiteLesson { lesson: None, name });
                 }
             }
             Err(problem) => {
@@ -202,12 +206,14 @@ impl Library {
         }
     }
 
-    /// The site's lesson `name`, checked (None: the site lists no such lesson).
-    pub fn site_lesson(&self, name: &str) -> Option<Result<&Lesson, &[FieldError]>> {
-        self.site
-            .iter()
-            .find(|l| l.name == name)
-            .map(|l| l.lesson.as_ref().map_err(Vec::as_slice))
+    /// The site's lesson `name` (None: the site lists no such lesson).
+    pub fn site_lesson(&self, name: &str) -> Option<Listed<'_>> {
+        let listed = self.site.iter().find(|l| l.name == name)?;
+        Some(match &listed.lesson {
+            None => Listed::Loading,
+            Some(Ok(lesson)) => Listed::Ready(lesson),
+            Some(Err(errors)) => Listed::Broken(errors),
+        })
     }
 
     /// The Lessons menu: the shipped lessons in teaching order, then the site's in its order.
@@ -220,22 +226,26 @@ impl Library {
                 summary,
                 source: LessonSource::Shipped.kind(),
                 problems: 0,
+                loading: false,
             });
-        let site = self.site.iter().map(|listed| match &listed.lesson {
-            Ok(lesson) => MenuEntry {
+        let site = self.site.iter().map(|listed| {
+            let (title, summary, problems) = match &listed.lesson {
+                None => (listed.name.as_str(), "on its way from the site", 0),
+                Some(Ok(lesson)) => (lesson.title.as_str(), lesson.summary.as_str(), 0),
+                Some(Err(errors)) => (
+                    listed.name.as_str(),
+                    "this lesson does not check: open it to see why",
+                    errors.len(),
+                ),
+            };
+            MenuEntry {
                 name: &listed.name,
-                title: &lesson.title,
-                summary: &lesson.summary,
+                title,
+                summary,
                 source: LessonSource::Site.kind(),
-                problems: 0,
-            },
-            Err(errors) => MenuEntry {
-                name: &listed.name,
-                title: &listed.name,
-                summary: "this lesson does not check: open it to see why",
-                source: LessonSource::Site.kind(),
-                problems: errors.len(),
-            },
+                problems,
+                loading: listed.lesson.is_none(),
+            }
         });
         shipped.chain(site).collect()
     }
@@ -248,6 +258,7 @@ impl Library {
             .map(|e| {
                 serde_json::json!({
                     "name": e.name, "title": e.title, "source": e.source, "problems": e.problems,
+                    "loading": e.loading,
                 })
             })
             .collect();

@@ -51,7 +51,7 @@ use export::Export;
 use files::Inbox;
 use layout::{Layout, Place, Sheet};
 use lesson::{LessonInputs, OpenLesson};
-use library::{Arrived, LessonSource, Library, Request};
+use library::{Arrived, LessonSource, Library, Listed, Request};
 use observer::ObserverView;
 use page::{Fragment, Publisher};
 use plots::{PlotInputs, PlotWindow, PlotsView};
@@ -106,6 +106,10 @@ pub struct FuzzyArmApp {
     library: Library,
     /// The last lesson from outside that did not check, listed in the lesson panel.
     rejected_lesson: Option<LessonOpenError>,
+    /// A lesson asked for by its link that is on its way or was refused: its fragment field
+    /// (`lesson` or `lesson-url`), value and step stay in the page's link, so a reload asks
+    /// again (a teacher fixing the file reloads).
+    pending_link: Option<(&'static str, String, usize)>,
     /// Only these views, under a minimal bar (`#embed=`); None: the whole app.
     embed: Option<Embed>,
     /// The scrubbed time, s (None: the live time).
@@ -143,6 +147,7 @@ impl FuzzyArmApp {
             lesson: None,
             library: Library::default(),
             rejected_lesson: None,
+            pending_link: None,
             embed: None,
             scrub: None,
             smooth: true,
@@ -482,7 +487,10 @@ impl FuzzyArmApp {
             Action::Fork(t) => self.fork_at(t)?,
             Action::OpenLesson(name) => self.open_lesson(&name, 0)?,
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
-            Action::DismissLessonProblems => self.rejected_lesson = None,
+            Action::DismissLessonProblems => {
+                self.rejected_lesson = None;
+                self.pending_link = None;
+            }
             Action::ExportLesson(text) => self.export_lesson(text)?,
             Action::Predict(choice) => self.predict(choice),
             Action::GoToStep { step, solved } => self.go_to_step(step, solved)?,
@@ -770,30 +778,35 @@ impl FuzzyArmApp {
                 OpenLesson::open(name, request.step)?
             }
             LessonSource::Shipped | LessonSource::Site => match self.library.site_lesson(name) {
-                Some(Ok(lesson)) => {
+                Some(Listed::Ready(lesson)) => {
                     OpenLesson::new(name, LessonSource::Site, lesson.clone(), request.step)?
                 }
-                Some(Err(errors)) => {
+                Some(Listed::Broken(errors)) => {
                     return Err(self.keep_rejected(LessonOpenError::Rejected {
                         origin: library::site_url(name),
                         errors: errors.to_vec(),
                     }));
                 }
-                None if cfg!(target_arch = "wasm32") => {
+                // Listed but on its way, or unknown yet in the page: fetched for itself.
+                Some(Listed::Loading) | None if cfg!(target_arch = "wasm32") => {
                     crate::lesson::check_name(name).map_err(|_| {
                         LessonOpenError::Load(crate::lesson::LessonError::Unknown {
                             name: name.into(),
                         })
                     })?;
+                    self.pending_link = Some(("lesson", name.to_string(), request.step));
                     self.library.fetch_lesson(&library::site_url(name), request);
                     return Ok(());
                 }
-                None => Err(LessonOpenError::Load(crate::lesson::LessonError::Unknown {
-                    name: name.into(),
-                }))?,
+                Some(Listed::Loading) | None => {
+                    Err(LessonOpenError::Load(crate::lesson::LessonError::Unknown {
+                        name: name.into(),
+                    }))?
+                }
             },
             LessonSource::Url(url) | LessonSource::File(url) => {
                 let url = url.clone();
+                self.pending_link = Some(("lesson-url", url.clone(), request.step));
                 self.library.fetch_lesson(&url, request);
                 return Ok(());
             }
@@ -832,7 +845,7 @@ impl FuzzyArmApp {
     fn keep_rejected(&mut self, error: LessonOpenError) -> AppError {
         if let LessonOpenError::Rejected { .. } = &error {
             self.rejected_lesson = Some(error.clone());
-            self.sheet = Some(Sheet::Lesson);
+            self.set_sheet(Some(Sheet::Lesson));
         }
         error.into()
     }
@@ -844,16 +857,21 @@ impl FuzzyArmApp {
             return Ok(());
         };
         let (mut entered, config) = open.at(step, solved)?;
-        // The same step again (Reset step, Show me): the student's prediction stands.
+        // The same step again (Reset step, Show me): the student's prediction and its
+        // reveal stand (both belong to the step's own settings).
         if step == open.step {
-            entered.prediction = open.prediction.as_ref().map(|p| p.restarted());
+            entered.prediction = open.prediction.clone();
         }
         self.enter_step(entered, config)
     }
 
     /// Enters a lesson's step: its configuration, the runs restarted from t = 0, playing.
-    fn enter_step(&mut self, open: OpenLesson, config: Config) -> Result<(), AppError> {
+    fn enter_step(&mut self, mut open: OpenLesson, config: Config) -> Result<(), AppError> {
         let preset = open.preset(&config);
+        // An embedded page without the lesson's panel cannot ask: it plays.
+        if self.embed.as_ref().is_some_and(|e| !e.shows(View::Lesson)) {
+            open.prediction = None;
+        }
         self.configure(config)
             .map_err(|error| error::LessonOpenError::Enter {
                 name: open.name.clone(),
@@ -862,8 +880,9 @@ impl FuzzyArmApp {
             })?;
         self.preset = preset;
         self.rejected_lesson = None;
+        self.pending_link = None;
         // On a narrow screen the step's text opens over the views.
-        self.sheet = Some(Sheet::Lesson);
+        self.set_sheet(Some(Sheet::Lesson));
         // The panel says what changed; "restarted from t = 0" would only repeat it.
         self.notice = None;
         self.reset();
@@ -1341,6 +1360,12 @@ impl FuzzyArmApp {
                     open.step + 1
                 ));
             }
+        } else if let Some((key, value, step)) = &self.pending_link {
+            fields.push_str(&format!(
+                "{key}={}&step={}&",
+                page::uri_component(value),
+                step + 1
+            ));
         }
         fields
     }
@@ -1391,6 +1416,10 @@ impl FuzzyArmApp {
             })).collect::<Vec<_>>(),
             "shown_plots": self.layout().plots.iter().map(|p| p.name).collect::<Vec<_>>(),
             "scrub": self.scrub,
+            "notice": self.notice.as_ref().map(|notice| match notice {
+                Notice::Info(text) => text.clone(),
+                Notice::Error(error) => error.to_string(),
+            }),
             "narrow": self.layout().narrow,
             "sheet": self.sheet.filter(|_| self.layout().narrow).map(Sheet::label),
             "embed": self.embed.as_ref().map(ToString::to_string),
@@ -1547,8 +1576,9 @@ fn metrics_in(
         .inner_rect
 }
 
-/// Whether a JSON text is a lesson (it has steps) rather than a configuration.
+/// Whether a JSON text is a lesson (it has steps, which no configuration has) rather than a
+/// configuration: a lesson with a broken base is still named as a lesson's problems.
 fn is_lesson(text: &str) -> bool {
     serde_json::from_str::<serde_json::Value>(text)
-        .is_ok_and(|document| document.get("steps").is_some() && document.get("base").is_some())
+        .is_ok_and(|document| document.get("steps").is_some())
 }

@@ -7,7 +7,7 @@ use super::action::Action;
 use super::rects;
 use super::style::MET;
 use crate::config::Config;
-use crate::lesson::{Choice, Lesson, Measure, Measured, Predict};
+use crate::lesson::{self, Choice, Lesson, Measure, Measured, Predict};
 use crate::session::Session;
 use eframe::egui;
 
@@ -15,6 +15,9 @@ use eframe::egui;
 #[derive(Debug, Clone)]
 pub struct Prediction {
     pub measure: Measure,
+    /// The step's configuration as it opens: what the answer is measured on, whatever the
+    /// student changes before the reveal (Show me included).
+    config: Config,
     /// The simulated time the answer is measured at, s.
     pub at: f64,
     pub chosen: Option<Choice>,
@@ -31,6 +34,7 @@ impl Prediction {
     ) -> Result<Self, String> {
         Ok(Self {
             measure: predict.measure(config, previous)?,
+            config: config.clone(),
             at: predict.judging_time(config),
             chosen: None,
             measured: None,
@@ -42,32 +46,20 @@ impl Prediction {
         self.chosen.is_none()
     }
 
-    /// The same prediction on new runs of its step (a reset): the choice kept, the answer to
-    /// be measured again.
-    pub fn restarted(&self) -> Self {
-        Self {
-            measured: None,
-            ..self.clone()
-        }
-    }
-
-    /// Measures the answer once every run it reads has reached the judging time or stopped;
-    /// a change first runs the previous step's configuration to the same time.
+    /// Measures the answer once the live runs it reads have reached the judging time or
+    /// stopped. The live runs serve when they are the step's own and stopped exactly at the
+    /// horizon; otherwise (settings changed, Show me, an earlier judging time the frames ran
+    /// past) the step's configuration runs alone to exactly that time. A change first runs the
+    /// previous step's configuration to the same time.
     pub fn update(&mut self, lesson: &Lesson, step: usize, session: &Session) {
         if self.chosen.is_none() || self.measured.is_some() {
             return;
         }
-        let tolerance = 0.5 * session.config().simulation.dt;
-        let reached = self.measure.controllers().iter().all(|kind| {
-            session
-                .runs()
-                .iter()
-                .find(|r| r.kind == *kind)
-                .is_none_or(|run| {
-                    run.diverged().is_some() || run.simulation.time() >= self.at - tolerance
-                })
-        });
-        if !reached {
+        let kinds = self.measure.controllers();
+        if !kinds
+            .iter()
+            .all(|&kind| lesson::reached(session, kind, self.at))
+        {
             return;
         }
         let previous = match self.measure {
@@ -80,7 +72,16 @@ impl Prediction {
             },
             _ => None,
         };
-        self.measured = Some(self.measure.answer(session, previous));
+        let live = session.config() == &self.config
+            && self.at >= self.config.simulation.horizon
+            && session.horizon_reached();
+        self.measured = Some(if live {
+            self.measure.answer(session, previous)
+        } else {
+            let mut alone = self.config.clone();
+            alone.controllers = kinds;
+            lesson::run_to(alone, self.at).and_then(|runs| self.measure.answer(&runs, previous))
+        });
     }
 
     /// Whether the choice was the measured answer (None: not revealed yet).

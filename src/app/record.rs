@@ -121,7 +121,7 @@ impl Recording {
             at: None,
             solution: lesson::Changes::new(),
         });
-        self.awaiting_solution = goal.is_some();
+        let awaiting = goal.is_some();
         self.steps.push(Step {
             title: draft.title.trim().to_string(),
             text: draft.text.trim().to_string(),
@@ -132,8 +132,33 @@ impl Recording {
             goal,
         });
         self.starts.push(config.clone());
+        // Checked now, so a goal on a metric its controller does not measure is refused here
+        // rather than at export (its solution is checked once recorded).
+        if let Err(error) = self.check_steps() {
+            self.remove_last();
+            return Err(error);
+        }
+        self.awaiting_solution = awaiting;
         self.draft = StepDraft::default();
         Ok(())
+    }
+
+    /// The steps so far checked as a lesson; a goal's empty solution (to be recorded) is let
+    /// through.
+    fn check_steps(&self) -> Result<(), String> {
+        let mut lesson = self.draft_lesson();
+        lesson.title = "(recording)".into();
+        match lesson.check() {
+            Ok(()) => Ok(()),
+            Err(error) => Err(error.to_string().replace('\n', "; ")),
+        }
+    }
+
+    /// Takes the last recorded step back (with its goal and solution).
+    pub fn remove_last(&mut self) {
+        self.steps.pop();
+        self.starts.pop();
+        self.awaiting_solution = false;
     }
 
     /// The settings of `config` meet the last step's goal: what "Show me" will apply, as the
@@ -154,17 +179,21 @@ impl Recording {
         Ok(())
     }
 
-    /// The lesson as recorded so far, checked like any lesson.
-    pub fn lesson(&self) -> Result<Lesson, lesson::LessonError> {
-        let lesson = Lesson {
+    fn draft_lesson(&self) -> Lesson {
+        Lesson {
             schema_version: lesson::SCHEMA_VERSION,
             title: self.title.trim().to_string(),
             summary: self.summary.trim().to_string(),
             base: self.base.clone(),
             set: lesson::Changes::new(),
             steps: self.steps.clone(),
-        };
-        let text = serde_json::to_string_pretty(&lesson).unwrap_or_default();
+        }
+    }
+
+    /// The lesson as recorded so far, checked like any lesson (through its JSON, as it will
+    /// be read back).
+    pub fn lesson(&self) -> Result<Lesson, lesson::LessonError> {
+        let text = serde_json::to_string_pretty(&self.draft_lesson()).unwrap_or_default();
         Lesson::from_json(&text)
     }
 
@@ -236,7 +265,18 @@ impl RecordView {
                 ui.text_edit_singleline(&mut recording.summary);
                 ui.end_row();
             });
-        ui.label(format!("{} steps recorded", recording.steps.len()));
+        ui.horizontal(|ui| {
+            ui.label(format!("{} steps recorded", recording.steps.len()));
+            if ui
+                .add_enabled(
+                    !recording.steps.is_empty(),
+                    egui::Button::new("Remove the last"),
+                )
+                .clicked()
+            {
+                recording.remove_last();
+            }
+        });
         for (k, step) in recording.steps.iter().enumerate() {
             ui.weak(format!("{}. {}", k + 1, step.title));
         }
@@ -298,7 +338,7 @@ impl RecordView {
 
 /// The next step's fields; true when "Record step" was pressed.
 fn step_form_ui(ui: &mut egui::Ui, recording: &mut Recording, inputs: &RecordInputs<'_>) -> bool {
-    let changes = recording.pending_changes(inputs.config).unwrap_or_default();
+    let changes = recording.pending_changes(inputs.config);
     let draft = &mut recording.draft;
     ui.label(egui::RichText::new(format!("Step {}", recording.steps.len() + 1)).strong());
     ui.horizontal(|ui| {
@@ -312,11 +352,17 @@ fn step_form_ui(ui: &mut egui::Ui, recording: &mut Recording, inputs: &RecordInp
             .desired_rows(3),
     );
     rects::record(ui.ctx(), "record.text", text.rect);
-    if changes.is_empty() {
-        ui.weak("no settings changed since the step before");
-    } else {
-        let listed: Vec<String> = changes.iter().map(|(p, v)| format!("{p} = {v}")).collect();
-        ui.weak(format!("keeps: {}", listed.join(", ")));
+    match &changes {
+        Err(problem) => {
+            ui.colored_label(ui.visuals().error_fg_color, problem);
+        }
+        Ok(changes) if changes.is_empty() => {
+            ui.weak("no settings changed since the step before");
+        }
+        Ok(changes) => {
+            let listed: Vec<String> = changes.iter().map(|(p, v)| format!("{p} = {v}")).collect();
+            ui.weak(format!("keeps: {}", listed.join(", ")));
+        }
     }
     ui.horizontal_wrapped(|ui| {
         ui.label("highlight:");

@@ -50,7 +50,7 @@ pub fn window<R>(
         let width = screen.width() - 24.0;
         window
             .fixed_pos([8.0, 56.0])
-            .fixed_size([width, screen.height() - 140.0])
+            .fixed_size([width, (screen.height() - 140.0).max(160.0)])
             .scroll([true, true])
     } else {
         window.default_width(width).default_pos(position)

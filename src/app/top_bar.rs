@@ -184,6 +184,8 @@ fn lesson_entries_ui(
             let title = if entry.problems > 0 {
                 egui::RichText::new(format!("{} (does not check)", entry.title))
                     .color(ui.visuals().error_fg_color)
+            } else if entry.loading {
+                egui::RichText::new(format!("{} (loading…)", entry.title)).weak()
             } else {
                 egui::RichText::new(entry.title)
             };

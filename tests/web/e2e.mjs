@@ -227,7 +227,9 @@ async function lessonsFromOutside(browser) {
     check(opened.source === "site" && opened.title === own.steps[0].title, `the site's lesson opened as ${JSON.stringify(opened)}`);
     const hash = await page.evaluate(() => window.location.hash);
     check(hash.startsWith("#lesson=teachers-own&step=1&config="), `the fragment does not name the site's lesson: ${hash.slice(0, 50)}`);
-    // The broken one from the menu: its problems by path, the lesson and the runs unchanged.
+    // The broken one from the menu: its problems by path, the lesson, the configuration and
+    // the runs unchanged.
+    const unbroken = await status(page);
     await page.mouse.click(...centre((await status(page)).rects.lessons_menu));
     await waitFor("the Lessons menu", async () => (await status(page)).rects["lessons_menu.broken-one"] !== undefined, 5_000);
     await page.mouse.click(...centre((await status(page)).rects["lessons_menu.broken-one"]));
@@ -236,6 +238,9 @@ async function lessonsFromOutside(browser) {
     const paths = refused.lesson_problems.errors.map((e) => e.path);
     check(JSON.stringify(paths) === JSON.stringify(["steps[1].goal.all[0]", "steps[2].set"]), `the broken lesson lists ${JSON.stringify(paths)}`);
     check(refused.lesson?.name === "teachers-own", "a broken lesson closed the open one");
+    check(refused.c === unbroken.c && refused.beta === unbroken.beta && refused.preset === unbroken.preset,
+          `a broken lesson changed the configuration: ${JSON.stringify([unbroken.c, refused.c])}`);
+    check(refused.t > unbroken.t, `the runs stopped for a broken lesson: ${unbroken.t} -> ${refused.t}`);
     await page.screenshot({ path: path.join(shots, "lesson-problems-1400x900.png") });
     out.site_problems = refused.lesson_problems.errors.map((e) => `${e.path}: ${e.message}`);
     // A reload reopens the site's lesson from its name.
@@ -416,9 +421,14 @@ async function predictionInThePage(browser) {
   check(asked.t === 0 && asked.playing === false, `the runs did not wait for the prediction: t = ${asked.t}`);
   check(JSON.stringify(asked.lesson.predict.choices) === JSON.stringify(["larger", "smaller", "same"]),
         `the choices are ${JSON.stringify(asked.lesson.predict.choices)}`);
+  // The keys reach the app once the canvas has the focus: a click on the arm view first.
+  const arm = asked.rects.arm_view;
+  await page.mouse.click(arm[0] + arm[2] / 2, arm[1] + arm[3] / 2);
   await page.keyboard.press("Space");
   await sleep(500);
-  check((await status(page)).t === 0, "Space ran the step before the prediction");
+  const refused = await status(page);
+  check(refused.t === 0, "Space ran the step before the prediction");
+  check(refused.notice?.startsWith("answer the lesson's question first"), `Space was not refused: ${refused.notice}`);
   const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   // The refusal's notice moved the panel down: the button's place now.
   await sleep(300);

@@ -370,6 +370,14 @@ impl Predict {
                         previous.controller_names()
                     ));
                 }
+                // Both values over the same window of time.
+                let at = self.judging_time(config);
+                if at > previous.simulation.horizon {
+                    return Err(format!(
+                        "it is measured at t = {at} s, past the previous step's horizon ({} s)",
+                        previous.simulation.horizon
+                    ));
+                }
                 Ok(Measure::Change {
                     controller,
                     metric,
@@ -496,9 +504,9 @@ impl Measure {
     }
 }
 
-/// How `now` compares with `before`: the same within the relative `tolerance`.
+/// How `now` compares with `before`: the same within `tolerance` of `before`, relative.
 pub fn direction(before: f64, now: f64, tolerance: f64) -> Direction {
-    if (now - before).abs() <= tolerance * before.abs().max(now.abs()) {
+    if (now - before).abs() <= tolerance * before.abs() {
         Direction::Same
     } else if now > before {
         Direction::Larger
@@ -898,16 +906,7 @@ impl Goal {
     /// has reached the judging time or stopped; conditions on the configuration at once.
     pub fn judge(&self, conditions: &[Condition], session: &Session) -> GoalState {
         let at = self.judging_time(session.config());
-        let tolerance = 0.5 * session.config().simulation.dt;
-        let reached = |kind: ControllerKind| {
-            session
-                .runs()
-                .iter()
-                .find(|r| r.kind == kind)
-                .is_none_or(|run| {
-                    run.diverged().is_some() || run.simulation.time() >= at - tolerance
-                })
-        };
+        let reached = |kind: ControllerKind| reached(session, kind, at);
         let states: Vec<ConditionState> = conditions.iter().map(|c| c.judge(session)).collect();
         let all_hold = states.iter().all(|s| s.holds == Some(true));
         let waiting = conditions
@@ -939,7 +938,8 @@ impl Lesson {
         Ok(lesson)
     }
 
-    fn check(&self) -> Result<(), LessonError> {
+    /// Checks a lesson built in memory (a recording) as a file's would be checked.
+    pub fn check(&self) -> Result<(), LessonError> {
         let mut errors = Vec::new();
         if self.schema_version != SCHEMA_VERSION {
             errors.push(invalid(
@@ -1102,6 +1102,16 @@ fn time_problem(at: Option<f64>, config: &Config, path: &str) -> Option<FieldErr
     })
 }
 
+/// Whether `kind`'s run on `session` has reached `at` s or stopped (or does not run).
+pub fn reached(session: &Session, kind: ControllerKind, at: f64) -> bool {
+    let tolerance = 0.5 * session.config().simulation.dt;
+    session
+        .runs()
+        .iter()
+        .find(|r| r.kind == kind)
+        .is_none_or(|run| run.diverged().is_some() || run.simulation.time() >= at - tolerance)
+}
+
 /// `at`, or the horizon of `config`, and never beyond the horizon.
 fn judging_time(at: Option<f64>, config: &Config) -> f64 {
     at.unwrap_or(config.simulation.horizon)
@@ -1153,9 +1163,13 @@ fn predict_problems(
     errors
 }
 
-/// `config`'s runs, stepped to `at` s (or until they all stop): what a prediction's change
-/// compares with on the previous step, measured the same way as the step's own runs.
+/// `config`'s runs, stepped to `at` s, never past the horizon (or until they all stop): what
+/// a prediction measures away from the live runs, the same way as they are measured.
 pub fn run_to(config: Config, at: f64) -> Result<Session, String> {
+    if !at.is_finite() {
+        return Err(format!("cannot run to t = {at} s"));
+    }
+    let at = at.min(config.simulation.horizon);
     let steps = (at / config.simulation.dt).round() as u64;
     let mut session = Session::new(config).map_err(|e| e.to_string())?;
     session.step_for(steps, f64::INFINITY);

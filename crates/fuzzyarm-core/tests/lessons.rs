@@ -506,9 +506,11 @@ fn a_prediction_that_the_step_s_runs_cannot_answer_is_an_error() {
 #[test]
 fn a_number_is_right_within_its_tolerance_and_a_change_within_its_band_is_the_same() {
     use lesson::{Direction, direction};
+    // The band is relative to the previous value, the same width either way.
     assert_eq!(direction(100.0, 115.0, 0.2), Direction::Same);
-    assert_eq!(direction(100.0, 130.0, 0.2), Direction::Larger);
-    assert_eq!(direction(100.0, 70.0, 0.2), Direction::Smaller);
+    assert_eq!(direction(100.0, 81.0, 0.2), Direction::Same);
+    assert_eq!(direction(100.0, 121.0, 0.2), Direction::Larger);
+    assert_eq!(direction(100.0, 79.0, 0.2), Direction::Smaller);
     let config = paper_friction();
     let predict: lesson::Predict = serde_json::from_value(serde_json::json!({
         "question": "peak torque of the L2 law?",
