@@ -190,7 +190,8 @@ async function lessonsFromTheirLinks(browser) {
 async function lessonsFromOutside(browser) {
   const copy = fs.mkdtempSync(path.join(fs.realpathSync("/tmp"), "fuzzyarm-site-"));
   fs.cpSync(dist, copy, { recursive: true });
-  const own = JSON.parse(fs.readFileSync(path.join(copy, "lessons", "three-laws.json"), "utf8"));
+  // A shipped lesson without a prediction (its runs play at once), under another name.
+  const own = JSON.parse(fs.readFileSync(path.join(copy, "lessons", "l2-bound.json"), "utf8"));
   own.title = "A teacher's own lesson";
   fs.writeFileSync(path.join(copy, "lessons", "teachers-own.json"), JSON.stringify(own, null, 2));
   const broken = structuredClone(own);
@@ -319,9 +320,20 @@ async function onAPhone(browser) {
         await swipe([width - 30, from], [width - 30, to]);
       }
     };
+    /// The place of `name` once it has stopped moving (a swiped sheet glides on a while).
+    const settled = async (name) => {
+      let last = null;
+      for (let k = 0; k < 40; k++) {
+        const rect = (await status(page)).rects[name];
+        if (rect && last && JSON.stringify(rect) === JSON.stringify(last)) return rect;
+        last = rect;
+        await sleep(150);
+      }
+      return last;
+    };
     const tap = async (name) => {
       if (/^(lesson\.|lessons_menu\.)|\.open$|^c_slider$/.test(name)) await reveal(name);
-      const rect = (await status(page)).rects[name];
+      const rect = await settled(name);
       if (!check(rect, `${label}: no ${name} to tap`)) return;
       await page.touchscreen.tap(...centre(rect));
       await sleep(400);
@@ -372,7 +384,7 @@ async function onAPhone(browser) {
     check(c1 > c0 + 10, `${label}: a finger drag on the c slider moved c from ${c0} to ${c1}`);
     await page.screenshot({ path: path.join(shots, `phone-${label}-controls.png`) });
     await tap("sheet.close");
-    check((await status(page)).sheet === null, `${label}: Close left the sheet open`);
+    await waitFor(`${label}: Hide to close the sheet`, async () => (await status(page)).sheet === null, 5_000);
     // A workbench window from the Menu's sheet, within the screen.
     await tap("menu");
     await waitFor(`${label}: the menu`, async () => (await status(page)).sheet === "Menu", 5_000);
@@ -396,8 +408,10 @@ async function onAPhone(browser) {
       await tap("lesson.next");
       await waitFor(`${label}: step ${k + 1}`, async () => (await status(page)).lesson.step === k + 1, 10_000);
     }
+    // Show me applies the solution: the configuration in the link changes.
+    const unsolved = await page.evaluate(() => window.location.hash);
     await tap("lesson.show_me");
-    await sleep(300);
+    await waitFor(`${label}: Show me`, async () => (await page.evaluate(() => window.location.hash)) !== unsolved, 10_000);
     await tap("lesson.run_to_end");
     await waitFor(`${label}: the goal judged`, async () => (await status(page)).lesson.goal !== "waiting", 120_000);
     s = await status(page);
