@@ -1854,28 +1854,19 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
     harness.get_by_label("Start recording here").click();
     harness.run_steps(2);
     let start = harness.state().config().clone();
-    let typed = |harness: &mut Harness<'static, FuzzyArmApp>, title: &str, text: &str| {
-        let recording = harness
-            .state_mut()
-            .views_mut()
-            .record
-            .recording
-            .as_mut()
-            .unwrap();
-        recording.draft.title = title.into();
-        recording.draft.text = text.into();
-    };
-    {
-        let recording = harness
-            .state_mut()
-            .views_mut()
-            .record
-            .recording
-            .as_mut()
-            .unwrap();
-        recording.title = "Recorded here".into();
-        recording.summary = "Two steps on c, written in the app.".into();
+    fn recording<'h>(
+        harness: &'h mut Harness<'static, FuzzyArmApp>,
+    ) -> &'h mut fuzzyarm::app::record::Recording {
+        let record = &mut harness.state_mut().views_mut().record;
+        record.recording.as_mut().unwrap()
     }
+    let typed = |harness: &mut Harness<'static, FuzzyArmApp>, title: &str, text: &str| {
+        let draft = &mut recording(harness).draft;
+        draft.title = title.into();
+        draft.text = text.into();
+    };
+    recording(&mut harness).title = "Recorded here".into();
+    recording(&mut harness).summary = "Two steps on c, written in the app.".into();
     // Step 1: c raised.
     harness
         .state_mut()
@@ -1897,15 +1888,7 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
         .unwrap();
     harness.state_mut().apply_config(second.clone());
     typed(&mut harness, "Your turn", "Bring the error down.");
-    harness
-        .state_mut()
-        .views_mut()
-        .record
-        .recording
-        .as_mut()
-        .unwrap()
-        .draft
-        .goal = Some(GoalDraft {
+    recording(&mut harness).draft.goal = Some(GoalDraft {
         controller: ControllerKind::Proposed,
         metric: "max_abs_e_after_2s",
         comparison: Comparison::Below,

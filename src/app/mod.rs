@@ -1178,13 +1178,14 @@ impl FuzzyArmApp {
                 ui.set_max_width(width);
                 let side = width.min(screen * 0.45).max(160.0);
                 let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
-                let drawn = ui
-                    .allocate_ui(egui::vec2(width, side), |ui| self.views.arm.ui(ui, &scene))
-                    .inner;
-                rects::record(ui.ctx(), "arm_view", drawn.rect);
-                if layout.highlights(View::Arm) {
-                    highlight(ui, drawn.rect);
-                }
+                let marked = layout.highlights(View::Arm);
+                arm_ui(
+                    ui,
+                    &mut self.views.arm,
+                    &scene,
+                    egui::vec2(width, side),
+                    marked,
+                );
                 let started = Instant::now();
                 let inputs = PlotInputs {
                     session: &self.session,
@@ -1288,13 +1289,14 @@ impl FuzzyArmApp {
                     ui.available_width()
                 };
                 let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
-                let drawn = ui
-                    .allocate_ui(egui::vec2(side, height), |ui| self.views.arm.ui(ui, &scene))
-                    .inner;
-                rects::record(ui.ctx(), "arm_view", drawn.rect);
-                if layout.highlights(View::Arm) {
-                    highlight(ui, drawn.rect);
-                }
+                let marked = layout.highlights(View::Arm);
+                arm_ui(
+                    ui,
+                    &mut self.views.arm,
+                    &scene,
+                    egui::vec2(side, height),
+                    marked,
+                );
             }
             if !layout.plot_column() {
                 return;
@@ -1555,6 +1557,21 @@ impl eframe::App for FuzzyArmApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(CONFIG_KEY, self.session.config().to_json());
         storage.set_string(DESIGNS_KEY, self.designs.to_storage());
+    }
+}
+
+/// The arm view in `size`, framed when the lesson's step points at it.
+fn arm_ui(
+    ui: &mut egui::Ui,
+    arm: &mut ArmView,
+    scene: &crate::render::scene::ArmScene,
+    size: egui::Vec2,
+    marked: bool,
+) {
+    let drawn = ui.allocate_ui(size, |ui| arm.ui(ui, scene)).inner;
+    rects::record(ui.ctx(), "arm_view", drawn.rect);
+    if marked {
+        highlight(ui, drawn.rect);
     }
 }
 
