@@ -3,7 +3,7 @@
 //! true disturbance `d` (which takes an extra nominal-model evaluation) use the recorded samples.
 
 use crate::control::{ControllerKind, TrackingErrors};
-use crate::linalg::{JointVector, ZERO_VECTOR, with_dof};
+use crate::linalg::{JointVector, ZERO_VECTOR};
 use serde::{Deserialize, Serialize};
 
 /// Time after which the steady-state figures start, s (the "after 2 s").
@@ -461,10 +461,15 @@ impl L2Account {
         self.start_term += jump;
     }
 
-    /// |s|^2 at an integration step.
-    #[inline]
-    pub fn add_sliding(&mut self, joints: usize, s: &JointVector) {
-        self.sliding.push(s[..joints].iter().map(|x| x * x).sum());
+    /// |s|^2 at an integration step, for the simulation's compile-time joint count `N`.
+    #[inline(always)]
+    pub fn add_sliding<const N: usize>(&mut self, s: &JointVector) {
+        // The sum in the order and from the -0.0 of `Iterator::sum`, unrolled.
+        let mut norm2 = -0.0;
+        for x in &s[..N] {
+            norm2 += x * x;
+        }
+        self.sliding.push(norm2);
     }
 
     /// lambda^2 |d|^2 at a recorded sample.
@@ -609,13 +614,8 @@ impl MetricsAccumulator {
         step < self.horizon_steps
     }
 
-    /// Accumulates the state at the start of integration step `step`.
-    #[inline]
-    pub fn step(&mut self, step: u64, errors: &TrackingErrors, tau: &JointVector) {
-        with_dof!(self.joints, self.step_n(step, errors, tau))
-    }
-
-    /// [`Self::step`] for a compile-time joint count `N`, the simulation's.
+    /// Accumulates the state at the start of integration step `step`, for the simulation's
+    /// compile-time joint count `N`.
     #[inline(always)]
     pub fn step_n<const N: usize>(
         &mut self,
@@ -629,34 +629,35 @@ impl MetricsAccumulator {
         }
         let (e, de) = (&errors.e, &errors.de);
         if let Some(l2) = &mut self.l2 {
-            l2.add_sliding(N, &errors.s);
+            l2.add_sliding::<N>(&errors.s);
         }
         self.steps += 1;
         let after_settle = step >= self.settle_step;
         let steady = step >= self.steady_step;
         for j in 0..N {
             let abs_e = e[j].abs();
-            self.max_abs_e[j] = self.max_abs_e[j].max(abs_e);
+            self.max_abs_e[j] = larger(self.max_abs_e[j], abs_e);
             self.sum_e2[j] += e[j] * e[j];
-            self.peak_abs_tau[j] = self.peak_abs_tau[j].max(tau[j].abs());
+            self.peak_abs_tau[j] = larger(self.peak_abs_tau[j], tau[j].abs());
         }
         if after_settle {
             for j in 0..N {
-                self.max_abs_de_after_settle[j] = self.max_abs_de_after_settle[j].max(de[j].abs());
+                self.max_abs_de_after_settle[j] =
+                    larger(self.max_abs_de_after_settle[j], de[j].abs());
             }
         }
         if steady {
             for j in 0..N {
-                self.max_abs_e_steady[j] = self.max_abs_e_steady[j].max(e[j].abs());
-                self.tau_min_steady[j] = self.tau_min_steady[j].min(tau[j]);
-                self.tau_max_steady[j] = self.tau_max_steady[j].max(tau[j]);
+                self.max_abs_e_steady[j] = larger(self.max_abs_e_steady[j], e[j].abs());
+                self.tau_min_steady[j] = smaller(self.tau_min_steady[j], tau[j]);
+                self.tau_max_steady[j] = larger(self.tau_max_steady[j], tau[j]);
             }
         }
         if let Some(previous) = &self.previous_tau {
             for j in 0..N {
                 let change = (tau[j] - previous[j]).abs();
                 self.total_variation[j] += change;
-                self.max_tau_change[j] = self.max_tau_change[j].max(change);
+                self.max_tau_change[j] = larger(self.max_tau_change[j], change);
             }
         }
         self.previous_tau = Some(*tau);
@@ -721,4 +722,19 @@ impl MetricsAccumulator {
             },
         }
     }
+}
+
+/// The larger of a running maximum `a` (never NaN) and `b`: `f64::max` for them, a NaN `b`
+/// leaving `a`. A comparison, where `f64::max` is a library call in wasm32 (its NaN rule has
+/// no instruction there), fourteen a step for two joints. Between +0.0 and -0.0 it keeps `a`,
+/// in wasm32 as natively (wasm32's library `fmin` and `fmax` need not).
+#[inline(always)]
+fn larger(a: f64, b: f64) -> f64 {
+    if b > a { b } else { a }
+}
+
+/// The smaller of a running minimum `a` (never NaN) and `b`, as [`larger`].
+#[inline(always)]
+fn smaller(a: f64, b: f64) -> f64 {
+    if b < a { b } else { a }
 }

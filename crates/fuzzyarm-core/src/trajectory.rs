@@ -118,7 +118,7 @@ impl JointTrajectory {
 
     /// The reference at `t`, the sine's phase through `phase_cell` (a simulation keeps one
     /// per joint: the phase moves by w dt per step, far less than a cell).
-    #[inline]
+    #[inline(always)]
     pub fn at_with(&self, t: f64, phase_cell: &mut CellSinCos) -> Reference {
         match *self {
             JointTrajectory::Sine {
@@ -179,6 +179,26 @@ impl Default for JointReference {
             velocity: ZERO_VECTOR,
             acceleration: ZERO_VECTOR,
         }
+    }
+}
+
+/// [`evaluate`] for the simulation's compile-time joint count `N`, the step's: unrolled.
+#[inline(always)]
+pub fn evaluate_n<const N: usize>(
+    joints: &[JointTrajectory],
+    t: f64,
+    phases: &mut [CellSinCos; MAX_JOINTS],
+    out: &mut JointReference,
+) {
+    // A validated configuration has one trajectory per joint; anything else takes the general path.
+    let Some(joints) = joints.get(..N) else {
+        return evaluate(joints, t, phases, out);
+    };
+    for j in 0..N {
+        let r = joints[j].at_with(t, &mut phases[j]);
+        out.position[j] = r.position;
+        out.velocity[j] = r.velocity;
+        out.acceleration[j] = r.acceleration;
     }
 }
 

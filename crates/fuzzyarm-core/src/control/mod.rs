@@ -68,14 +68,16 @@ impl Law {
         each_law!(self, law => law)
     }
 
+    /// [`Controller::compute`] for the compile-time joint count `N` of the simulation's step,
+    /// which has matched on the joint count already: the law does not match again.
     #[inline(always)]
-    pub fn compute(
+    pub(crate) fn compute_n<const N: usize>(
         &mut self,
         input: &ControlInput<'_>,
         update: WeightUpdate,
         out: &mut ControlOutput,
     ) {
-        each_law!(self, law => law.compute(input, update, out))
+        each_law!(self, law => law.compute_n::<N>(input, update, out))
     }
 
     pub fn set_gains(&mut self, parameters: &ControlParameters) {

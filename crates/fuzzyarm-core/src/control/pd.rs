@@ -4,7 +4,7 @@ use super::gains::ControlParameters;
 use super::kind::ControllerKind;
 use super::law::{ControlInput, ControlOutput, Controller};
 use super::observer::WeightUpdate;
-use crate::linalg::{JointVector, vector_from_slice};
+use crate::linalg::{JointVector, vector_from_slice, with_dof};
 use crate::model::arm::{self, ArmData, ArmModel};
 
 #[derive(Clone)]
@@ -26,6 +26,24 @@ impl PdGravity {
         pd.set_gains(parameters);
         pd
     }
+
+    /// [`Controller::compute`] for a compile-time joint count `N`, the arm's.
+    #[inline(always)]
+    pub(crate) fn compute_n<const N: usize>(
+        &mut self,
+        input: &ControlInput<'_>,
+        _: WeightUpdate,
+        out: &mut ControlOutput,
+    ) {
+        arm::kinematics(&self.nominal, &mut self.data, input.q);
+        arm::gravity_torque(&self.nominal, &mut self.data);
+        for j in 0..N {
+            let e = input.q[j] - input.reference.position[j];
+            let de = input.dq[j] - input.reference.velocity[j];
+            out.tau[j] = self.data.terms().gravity[j] - self.kp[j] * e - self.kd[j] * de;
+            out.estimate[j] = 0.0;
+        }
+    }
 }
 
 impl Controller for PdGravity {
@@ -33,15 +51,8 @@ impl Controller for PdGravity {
         ControllerKind::Pd
     }
 
-    fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
-        arm::kinematics(&self.nominal, &mut self.data, input.q);
-        arm::gravity_torque(&self.nominal, &mut self.data);
-        for j in 0..self.nominal.dof() {
-            let e = input.q[j] - input.reference.position[j];
-            let de = input.dq[j] - input.reference.velocity[j];
-            out.tau[j] = self.data.terms().gravity[j] - self.kp[j] * e - self.kd[j] * de;
-            out.estimate[j] = 0.0;
-        }
+    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
+        with_dof!(self.nominal.dof(), self.compute_n(input, update, out))
     }
 
     fn set_gains(&mut self, parameters: &ControlParameters) {

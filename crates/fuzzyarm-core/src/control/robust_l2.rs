@@ -74,7 +74,7 @@ fn inverse_smallest_inertia(nominal: &ArmModel, weighting: SlidingWeighting) -> 
 impl RobustL2 {
     /// [`Controller::compute`] for a compile-time joint count `N`, the arm's: the loops unroll.
     #[inline(always)]
-    fn compute_n<const N: usize>(
+    pub(crate) fn compute_n<const N: usize>(
         &mut self,
         input: &ControlInput<'_>,
         update: WeightUpdate,

@@ -27,12 +27,15 @@ impl SlidingMode {
             gains: parameters.smc,
         }
     }
-}
 
-impl SlidingMode {
     /// [`Controller::compute`] for a compile-time joint count `N`, the arm's: the loops unroll.
     #[inline(always)]
-    fn compute_n<const N: usize>(&mut self, input: &ControlInput<'_>, out: &mut ControlOutput) {
+    pub(crate) fn compute_n<const N: usize>(
+        &mut self,
+        input: &ControlInput<'_>,
+        _: WeightUpdate,
+        out: &mut ControlOutput,
+    ) {
         let errors =
             computed_torque_law::<N>(&self.nominal, &mut self.data, input, self.c, &mut out.tau);
         for j in 0..N {
@@ -57,8 +60,8 @@ impl Controller for SlidingMode {
         ControllerKind::Smc
     }
 
-    fn compute(&mut self, input: &ControlInput<'_>, _: WeightUpdate, out: &mut ControlOutput) {
-        with_dof!(self.nominal.dof(), self.compute_n(input, out))
+    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
+        with_dof!(self.nominal.dof(), self.compute_n(input, update, out))
     }
 
     fn set_gains(&mut self, parameters: &ControlParameters) {

@@ -107,7 +107,7 @@ fn mismatched() {
 }
 
 /// The kinematics every other algorithm reads: call it first for a new `q`.
-#[inline]
+#[inline(always)]
 pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::compute_angles(arm, data, q),
@@ -119,7 +119,7 @@ pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
 }
 
 /// `M(q)` (after [`kinematics`]).
-#[inline]
+#[inline(always)]
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::mass_matrix(arm, data),
@@ -129,7 +129,7 @@ pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
 }
 
 /// `C(q, q')` with `M' - 2C` skew-symmetric (after [`kinematics`]).
-#[inline]
+#[inline(always)]
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_matrix(arm, data, dq),
@@ -153,7 +153,7 @@ pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
 }
 
 /// `G(q)` (after [`kinematics`]).
-#[inline]
+#[inline(always)]
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
     match (model, data) {
         (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::gravity_torque(arm, data),
@@ -164,7 +164,7 @@ pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
 
 /// Forward dynamics of Eq. 1: solves `M(q) q'' = tau - C(q, q') q' - G(q) - d` into
 /// `terms().acceleration`, leaving `M`, `C q'` and `G` in the terms as well.
-#[inline]
+#[inline(always)]
 pub fn forward_dynamics(
     model: &ArmModel,
     data: &mut ArmData,

@@ -299,11 +299,19 @@ impl PlanarData {
 
 /// Absolute link angles' and pair angles' sines and cosines (by [`CellSinCos`]): the only
 /// trigonometry the dynamics need. Every other algorithm here reads them, so call this first for a new `q`.
+///
+/// The two-link arm's closed forms here are inlined into the caller (the step's hot path); the
+/// general arm's loops are a call.
+#[inline(always)]
 pub fn compute_angles(model: &PlanarArm, data: &mut PlanarData, q: &JointVector) {
     if model.two_link.is_some() {
         compute_two_link_angles(data, q);
         return;
     }
+    general_compute_angles(model, data, q);
+}
+
+fn general_compute_angles(model: &PlanarArm, data: &mut PlanarData, q: &JointVector) {
     with_dof!(model.dof(), compute_angles_n(model, data, q))
 }
 
@@ -355,10 +363,15 @@ fn compute_two_link_angles(data: &mut PlanarData, q: &JointVector) -> TwoLinkAng
 }
 
 /// `data.terms.mass = M(q)` (after [`compute_angles`]).
+#[inline(always)]
 pub fn mass_matrix(model: &PlanarArm, data: &mut PlanarData) {
     if let Some(k) = &model.two_link {
         return two_link::mass_matrix(k, &two_link_angles(data), &mut data.terms.mass);
     }
+    general_mass_matrix(model, data);
+}
+
+fn general_mass_matrix(model: &PlanarArm, data: &mut PlanarData) {
     with_dof!(model.dof(), mass_matrix_n(model, data))
 }
 
@@ -397,10 +410,15 @@ fn coefficient_times<const N: usize>(pair: &PairTerm, dq: &JointVector) -> [f64;
 
 /// `data.terms.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
 /// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
+#[inline(always)]
 pub fn coriolis_matrix(model: &PlanarArm, data: &mut PlanarData, dq: &JointVector) {
     if let Some(k) = &model.two_link {
         return two_link::coriolis_matrix(k, &two_link_angles(data), dq, &mut data.terms.coriolis);
     }
+    general_coriolis_matrix(model, data, dq);
+}
+
+fn general_coriolis_matrix(model: &PlanarArm, data: &mut PlanarData, dq: &JointVector) {
     with_dof!(model.dof(), coriolis_matrix_n(model, data, dq))
 }
 
@@ -460,10 +478,15 @@ fn coriolis_torque_n<const N: usize>(model: &PlanarArm, data: &mut PlanarData, d
 }
 
 /// `data.terms.gravity = G(q)` (after [`compute_angles`]).
+#[inline(always)]
 pub fn gravity_torque(model: &PlanarArm, data: &mut PlanarData) {
     if let Some(k) = &model.two_link {
         return two_link::gravity_torque(k, &two_link_angles(data), &mut data.terms.gravity);
     }
+    general_gravity_torque(model, data);
+}
+
+fn general_gravity_torque(model: &PlanarArm, data: &mut PlanarData) {
     with_dof!(model.dof(), gravity_torque_n(model, data))
 }
 
@@ -504,6 +527,7 @@ pub fn potential_energy(model: &PlanarArm, data: &PlanarData) -> f64 {
 
 /// Forward dynamics of Eq. 1: solves `M(q) q'' = tau - C(q, q') q' - G(q) - d` into
 /// `data.terms.acceleration`, leaving `M`, `C q'` and `G` in `data` as well.
+#[inline(always)]
 pub fn forward_dynamics(
     model: &PlanarArm,
     data: &mut PlanarData,
@@ -514,6 +538,16 @@ pub fn forward_dynamics(
     if let Some(k) = &model.two_link {
         return two_link_forward_dynamics(k, data, q, dq, tau_minus_d);
     }
+    general_forward_dynamics(model, data, q, dq, tau_minus_d)
+}
+
+fn general_forward_dynamics(
+    model: &PlanarArm,
+    data: &mut PlanarData,
+    q: &JointVector,
+    dq: &JointVector,
+    tau_minus_d: &JointVector,
+) -> Result<(), NotPositiveDefinite> {
     with_dof!(
         model.dof(),
         forward_dynamics_n(model, data, q, dq, tau_minus_d)

@@ -6,7 +6,7 @@
 //! where the last three terms are the "model parameter perturbation" of the paper.
 
 use crate::check::{Checker, Range};
-use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR, with_dof};
+use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmError, ArmModel, LinkParameters};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -191,16 +191,12 @@ impl Plant {
         self.friction = friction;
     }
 
-    /// The part of `d` that is not model mismatch: friction plus external torque at time `t`.
-    #[inline]
-    pub fn disturbance(&self, t: f64, dq: &JointVector, out: &mut JointVector) {
-        with_dof!(self.arm.dof(), self.disturbance_n(t, dq, out))
-    }
-
-    /// [`Self::disturbance`] for a compile-time joint count `N`, the arm's.
+    /// The part of `d` that is not model mismatch: friction plus external torque at time `t`,
+    /// for the arm's joint count `N` (compile-time, the simulation's step's).
     #[inline(always)]
-    pub fn disturbance_n<const N: usize>(&self, t: f64, dq: &JointVector, out: &mut JointVector) {
+    pub fn disturbance_n<const N: usize>(&self, t: f64, dq: &JointVector) -> [f64; N] {
         debug_assert_eq!(N, self.arm.dof());
+        let mut out = [0.0; N];
         let external_factor = match self.external {
             ExternalTorque::None => 0.0,
             ExternalTorque::Step { start_time, .. } => {
@@ -224,9 +220,7 @@ impl Plant {
             out[j] = self.friction_factors[j] * (f.coulomb * direction + f.viscous * dq[j])
                 + external_factor * self.external_vector[j];
         }
-        for slot in out.iter_mut().take(MAX_JOINTS).skip(N) {
-            *slot = 0.0;
-        }
+        out
     }
 }
 
@@ -314,8 +308,7 @@ mod tests {
             },
         )
         .unwrap();
-        let mut d = ZERO_VECTOR;
-        plant.disturbance(0.0, &crate::linalg::vector_from_slice(&[0.5, 0.0]), &mut d);
-        assert_eq!(&d[..2], &[30.0, 0.0]);
+        let d = plant.disturbance_n::<2>(0.0, &crate::linalg::vector_from_slice(&[0.5, 0.0]));
+        assert_eq!(d, [30.0, 0.0]);
     }
 }

@@ -100,7 +100,6 @@ pub struct Simulation {
     stage_reference: JointReference,
     /// The trajectory's phase per joint (see [`CellSinCos`]).
     reference_phases: [CellSinCos; MAX_JOINTS],
-    disturbance: JointVector,
     recorder: Recorder,
     metrics: MetricsAccumulator,
     /// The L2 bound's running account for the recorder (the metrics keep their own over the
@@ -169,7 +168,6 @@ impl Simulation {
             reference: JointReference::default(),
             stage_reference: JointReference::default(),
             reference_phases: [CellSinCos::default(); MAX_JOINTS],
-            disturbance: ZERO_VECTOR,
             recorder: Recorder::new(joints, capacity),
             metrics: Self::new_metrics(config, kind),
             l2: Self::new_l2_account(config, kind).filter(|_| !options.metrics_only),
@@ -390,59 +388,57 @@ impl Simulation {
         Ok(taken)
     }
 
-    /// The plant's acceleration for a torque at one RK4 stage state.
-    #[inline]
+    /// The plant's acceleration for a torque at one RK4 stage state (its `N` joints: the step
+    /// reads no more). Inlined: a call's prologue and epilogue were a fifth of its cost.
+    #[inline(always)]
     fn plant_acceleration<const N: usize>(
         &mut self,
         t: f64,
         q: &JointVector,
         dq: &JointVector,
         tau: &JointVector,
-    ) -> Result<JointVector, NotPositiveDefinite> {
-        self.plant.disturbance_n::<N>(t, dq, &mut self.disturbance);
+    ) -> Result<[f64; N], NotPositiveDefinite> {
+        let disturbance = self.plant.disturbance_n::<N>(t, dq);
         let mut net = ZERO_VECTOR;
         for j in 0..N {
-            net[j] = tau[j] - self.disturbance[j];
+            net[j] = tau[j] - disturbance[j];
         }
         arm::forward_dynamics(&self.plant.arm, &mut self.plant_data, q, dq, &net)?;
-        Ok(self.plant_data.terms().acceleration)
+        let acceleration = &self.plant_data.terms().acceleration;
+        Ok(std::array::from_fn(|j| acceleration[j]))
     }
 
-    /// The torque at one RK4 stage: the held sample, or a fresh evaluation (continuous).
+    /// The torque at one RK4 stage, evaluated afresh (continuous evaluation; sampled, the step
+    /// holds the step's sample instead).
     #[inline]
-    fn stage_torque(
+    fn continuous_torque<const N: usize>(
         &mut self,
         stage: usize,
         t: f64,
         q: &JointVector,
         dq: &JointVector,
     ) -> JointVector {
-        match self.config.simulation.evaluation {
-            Evaluation::Sampled => self.held.tau,
-            Evaluation::Continuous => {
-                trajectory::evaluate(
-                    &self.trajectory,
-                    t,
-                    &mut self.reference_phases,
-                    &mut self.stage_reference,
-                );
-                let input = ControlInput {
-                    t,
-                    q,
-                    dq,
-                    reference: &self.stage_reference,
-                };
-                self.controller.compute(
-                    &input,
-                    WeightUpdate::Rk4Stage { stage, dt: self.dt },
-                    &mut self.stage_output,
-                );
-                if stage == 0 {
-                    self.held = self.stage_output;
-                }
-                self.stage_output.tau
-            }
+        trajectory::evaluate_n::<N>(
+            &self.trajectory,
+            t,
+            &mut self.reference_phases,
+            &mut self.stage_reference,
+        );
+        let input = ControlInput {
+            t,
+            q,
+            dq,
+            reference: &self.stage_reference,
+        };
+        self.controller.compute_n::<N>(
+            &input,
+            WeightUpdate::Rk4Stage { stage, dt: self.dt },
+            &mut self.stage_output,
+        );
+        if stage == 0 {
+            self.held = self.stage_output;
         }
+        self.stage_output.tau
     }
 
     fn step_once(&mut self) -> Result<(), Divergence> {
@@ -463,14 +459,15 @@ impl Simulation {
             diverged("the plant's mass matrix is not positive definite".to_string())
         };
 
-        trajectory::evaluate(
+        trajectory::evaluate_n::<N>(
             &self.trajectory,
             t,
             &mut self.reference_phases,
             &mut self.reference,
         );
         let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
-        if sampled && step.is_multiple_of(self.steps_per_control) {
+        // A torque sampled at every step (the paper's) skips the division.
+        if sampled && (self.steps_per_control == 1 || step.is_multiple_of(self.steps_per_control)) {
             let input = ControlInput {
                 t,
                 q: &q,
@@ -478,12 +475,20 @@ impl Simulation {
                 reference: &self.reference,
             };
             let period = self.steps_per_control as f64 * dt;
-            self.controller
-                .compute(&input, WeightUpdate::Sampled { period }, &mut self.held);
+            self.controller.compute_n::<N>(
+                &input,
+                WeightUpdate::Sampled { period },
+                &mut self.held,
+            );
         }
 
-        // RK4 stage 0 at the step start (its values feed the metrics and the recorder).
-        let tau0 = self.stage_torque(0, t, &q, &dq);
+        // RK4 stage 0 at the step start (its values feed the metrics and the recorder); sampled,
+        // every stage holds the step's sample.
+        let tau0 = if sampled {
+            self.held.tau
+        } else {
+            self.continuous_torque::<N>(0, t, &q, &dq)
+        };
         if let Some(j) = (0..n).find(|&j| !tau0[j].is_finite()) {
             return Err(diverged(format!("joint {} torque is not finite", j + 1)));
         }
@@ -502,10 +507,12 @@ impl Simulation {
         );
         self.metrics.step_n::<N>(step, &errors, &tau0);
         if let Some(l2) = &mut self.l2 {
-            l2.add_sliding(n, &errors.s);
+            l2.add_sliding::<N>(&errors.s);
         }
         if step.is_multiple_of(self.steps_per_record) {
-            let d = self.sample_metrics(step, &q, &dq, &tau0, &a1, &errors);
+            let mut acceleration = ZERO_VECTOR;
+            acceleration[..N].copy_from_slice(&a1);
+            let d = self.sample_metrics(step, &q, &dq, &tau0, &acceleration, &errors);
             if !self.options.metrics_only {
                 self.record(t, &q, &tau0, &d, &errors);
             }
@@ -519,8 +526,12 @@ impl Simulation {
             q_stage[j] = q[j] + half * dq[j];
             dq_stage[j] = dq[j] + half * a1[j];
         }
-        let v2 = dq_stage;
-        let tau = self.stage_torque(1, t + half, &q_stage, &dq_stage);
+        let v2: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
+        let tau = if sampled {
+            tau0
+        } else {
+            self.continuous_torque::<N>(1, t + half, &q_stage, &dq_stage)
+        };
         let a2 = self
             .plant_acceleration::<N>(t + half, &q_stage, &dq_stage, &tau)
             .map_err(not_positive_definite)?;
@@ -528,8 +539,12 @@ impl Simulation {
             q_stage[j] = q[j] + half * v2[j];
             dq_stage[j] = dq[j] + half * a2[j];
         }
-        let v3 = dq_stage;
-        let tau = self.stage_torque(2, t + half, &q_stage, &dq_stage);
+        let v3: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
+        let tau = if sampled {
+            tau0
+        } else {
+            self.continuous_torque::<N>(2, t + half, &q_stage, &dq_stage)
+        };
         let a3 = self
             .plant_acceleration::<N>(t + half, &q_stage, &dq_stage, &tau)
             .map_err(not_positive_definite)?;
@@ -537,36 +552,41 @@ impl Simulation {
             q_stage[j] = q[j] + dt * v3[j];
             dq_stage[j] = dq[j] + dt * a3[j];
         }
-        let v4 = dq_stage;
-        let tau = self.stage_torque(3, t + dt, &q_stage, &dq_stage);
+        let v4: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
+        let tau = if sampled {
+            tau0
+        } else {
+            self.continuous_torque::<N>(3, t + dt, &q_stage, &dq_stage)
+        };
         let a4 = self
             .plant_acceleration::<N>(t + dt, &q_stage, &dq_stage, &tau)
             .map_err(not_positive_definite)?;
 
         let sixth = dt / 6.0;
-        let mut next = self.state;
-        next.step = step + 1;
-        for j in 0..n {
-            next.q[j] = q[j] + sixth * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
-            next.dq[j] = dq[j] + sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
-        }
+        let next_q: [f64; N] =
+            std::array::from_fn(|j| q[j] + sixth * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]));
+        let next_dq: [f64; N] =
+            std::array::from_fn(|j| dq[j] + sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]));
         let bound = self.config.simulation.max_velocity;
         for j in 0..n {
-            if !next.q[j].is_finite() {
+            if !next_q[j].is_finite() {
                 return Err(diverged(format!("joint {} position is not finite", j + 1)));
             }
-            if !next.dq[j].is_finite() {
+            if !next_dq[j].is_finite() {
                 return Err(diverged(format!("joint {} velocity is not finite", j + 1)));
             }
-            if next.dq[j].abs() > bound {
+            if next_dq[j].abs() > bound {
                 return Err(diverged(format!(
                     "joint {} velocity is {:.3e} rad/s, beyond the {bound} rad/s bound (simulation.max_velocity)",
                     j + 1,
-                    next.dq[j]
+                    next_dq[j]
                 )));
             }
         }
-        self.state = next;
+        // A diverging step leaves the state where it was; the joints past N stay as they are.
+        self.state.q[..N].copy_from_slice(&next_q);
+        self.state.dq[..N].copy_from_slice(&next_dq);
+        self.state.step = step + 1;
         Ok(())
     }
 
