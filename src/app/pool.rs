@@ -8,7 +8,8 @@
 //! 1` workers work (at least one), each holding one task and resting after it as long as it
 //! took (at most a second), since a page drawn without a GPU needs more than its one core for
 //! its frame rate. A paused page draws a frame only when something changes, so then every core
-//! works, without rest, each worker holding its next task too (never behind a tuning).
+//! works, without rest, each worker holding its next 0.6 s of tasks too (never behind a
+//! tuning): a frame that keeps the page from handing out more does not leave it idle.
 //!
 //! A worker that fails to load or start, or reports an error, breaks the pool for the page's
 //! life: every batch then hears why ([`Batch::poll`]) and does its work in frame slices.
@@ -83,10 +84,13 @@ enum Incoming {
 
 type Inbox = Rc<RefCell<Vec<(u64, Incoming)>>>;
 
-/// Tasks a worker holds while the page is paused: the one it works on and the next, so it goes
-/// on at once when it finishes, though the page may be drawing a frame (0.1-0.3 s on a software
-/// renderer) before it can hand out another. While the live runs play, one (it rests between).
-const TASKS_IN_HAND_PAUSED: usize = 2;
+/// While the page is paused, a worker holds the task it works on and enough after it to last
+/// this long, so it goes on at once when it finishes, though the page may be drawing a frame
+/// (0.1-0.4 s on a software renderer) before it can hand out another. While the live runs
+/// play, one task (it rests between).
+const WORK_IN_HAND_PAUSED: std::time::Duration = std::time::Duration::from_millis(600);
+/// The fewest and the most tasks a worker holds while the page is paused.
+const TASKS_IN_HAND_PAUSED: std::ops::RangeInclusive<usize> = 2..=16;
 /// The longest rest after a task while the live runs play.
 const MAX_REST: std::time::Duration = std::time::Duration::from_secs(1);
 
@@ -101,6 +105,13 @@ struct Slot {
     started: Instant,
     /// Resting after a task until then (while the live runs play).
     rest_until: Option<Instant>,
+    /// Since when it has held tasks without a break, and how many it finished since: their
+    /// mean time. Replies are taken in when the page is free, so those that waited out a frame
+    /// arrive together, and one reply's time alone would be the frame's or nothing.
+    busy_since: Option<Instant>,
+    finished_while_busy: u32,
+    /// That mean when it last ran out of work, in seconds.
+    mean_task_seconds: Option<f64>,
     _on_message: Closure<dyn FnMut(MessageEvent)>,
     _on_error: Closure<dyn FnMut(ErrorEvent)>,
 }
@@ -143,8 +154,32 @@ impl Slot {
             tasks: VecDeque::new(),
             started: Instant::now(),
             rest_until: None,
+            busy_since: None,
+            finished_while_busy: 0,
+            mean_task_seconds: None,
             _on_message: on_message,
             _on_error: on_error,
+        })
+    }
+
+    /// The mean time of the tasks it finished since it last ran out of work, or before.
+    fn mean_task_seconds(&self) -> Option<f64> {
+        match (self.busy_since, self.finished_while_busy) {
+            (Some(since), finished) if finished > 0 => {
+                Some(since.elapsed().as_secs_f64() / f64::from(finished))
+            }
+            _ => self.mean_task_seconds,
+        }
+    }
+
+    /// The tasks to hold while the page is paused: [`WORK_IN_HAND_PAUSED`] of them at
+    /// [`Self::mean_task_seconds`].
+    fn tasks_in_hand_paused(&self) -> usize {
+        let (fewest, most) = (*TASKS_IN_HAND_PAUSED.start(), *TASKS_IN_HAND_PAUSED.end());
+        self.mean_task_seconds().map_or(fewest, |mean| {
+            let tasks = WORK_IN_HAND_PAUSED.as_secs_f64() / mean.max(1e-3);
+            // One works, the others wait behind it.
+            (tasks.ceil() as usize + 1).clamp(fewest, most)
         })
     }
 
@@ -248,6 +283,12 @@ impl Pool {
                         if reply.ends_task() {
                             slot.tasks.pop_front();
                             let now = Instant::now();
+                            slot.finished_while_busy += 1;
+                            if slot.tasks.is_empty() {
+                                slot.mean_task_seconds = slot.mean_task_seconds();
+                                slot.busy_since = None;
+                                slot.finished_while_busy = 0;
+                            }
                             // As long as the task took, at most a second (a tuning takes
                             // minutes, and the frame is not what it waited for).
                             let rest = (now - slot.started).min(MAX_REST);
@@ -291,10 +332,14 @@ impl Pool {
             }
         }
         let keep_a_core = KEEP_A_CORE.with(std::cell::Cell::get);
-        let in_hand = if keep_a_core { 1 } else { TASKS_IN_HAND_PAUSED };
         let now = Instant::now();
         // The first `size` workers work; the others finish what they hold.
         for slot in self.slots.iter_mut().take(size).filter(|s| s.ready) {
+            let in_hand = if keep_a_core {
+                1
+            } else {
+                slot.tasks_in_hand_paused()
+            };
             let resting = keep_a_core && slot.rest_until.is_some_and(|t| t > now);
             let behind_a_long_one = |slot: &Slot| slot.tasks.iter().any(|t| t.long);
             while !resting && slot.tasks.len() < in_hand && !behind_a_long_one(slot) {
@@ -308,6 +353,7 @@ impl Pool {
                 }
                 if slot.tasks.is_empty() {
                     slot.started = now;
+                    slot.busy_since = Some(now);
                 }
                 slot.tasks.push_back(queued);
             }
