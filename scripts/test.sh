@@ -72,7 +72,7 @@ bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/nativ
 # A URDF robot in 3-D, opened as a link would open it.
 FUZZYARM_LINK='#preset=ur5' bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native-ur5.png
 
-step "the core in wasm32 (the web build's profile, Node's WASI) against native"
+step "the core in wasm32 (the web build's profile, under Node's WASI and in Chromium) against native"
 bash scripts/wasm-vs-native.sh
 
 step "the paper comparison"
