@@ -15,6 +15,7 @@ use crate::model::urdf::{self, UrdfOptions};
 use crate::model::{ArmError, ArmModel, LinkParameters, PlantParameters};
 use crate::robots;
 use crate::trajectory::JointTrajectory;
+use crate::uncertainty::Uncertainty;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -50,6 +51,10 @@ pub struct Config {
     pub control: ControlParameters,
     #[serde(default)]
     pub simulation: SimulationSettings,
+    /// The plant's fields known only within distributions, for Monte-Carlo runs and robust
+    /// tuning (absent: the plant is known).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<Uncertainty>,
 }
 
 /// The nominal arm: what the controller's model M0, C0, G0 is built from. Either planar
@@ -421,6 +426,11 @@ impl Config {
             }
         });
         check.field("simulation", |check| self.simulation.check(check));
+        if let Some(uncertainty) = &self.uncertainty {
+            check.field("uncertainty", |check| {
+                uncertainty.check(&self.plant, n, check)
+            });
+        }
         check.finish().map_err(ConfigError::Invalid)
     }
 
@@ -478,6 +488,21 @@ impl Config {
             *slot = value.clone();
         }
         Config::from_json(&document.to_string())
+    }
+
+    /// This configuration on sample `index` of `uncertainty`'s plants, with no `uncertainty`
+    /// of its own: a configuration that reproduces that plant alone.
+    pub fn sampled_plant(&self, uncertainty: &Uncertainty, index: usize) -> Config {
+        self.with_plant_values(uncertainty, &uncertainty.sample(index))
+    }
+
+    /// This configuration with `uncertainty`'s parameters set to `values` (one per parameter,
+    /// in order), with no `uncertainty` of its own.
+    pub fn with_plant_values(&self, uncertainty: &Uncertainty, values: &[f64]) -> Config {
+        let mut config = self.clone();
+        config.uncertainty = None;
+        uncertainty.apply(&mut config.plant, values);
+        config
     }
 
     /// The JSON Schema of the document, as shipped in `assets/config.schema.json`.

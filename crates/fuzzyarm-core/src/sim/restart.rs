@@ -54,6 +54,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         controllers,
         control,
         simulation,
+        uncertainty: _, // read by Monte-Carlo runs only: live
     } = new;
     let PlantParameters {
         mass_scale,

@@ -1,0 +1,72 @@
+//! Uncertain plants in a configuration: a sample is a configuration of its own, and a bad
+//! uncertainty is refused naming the field and the range.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
+
+use fuzzyarm_core::config::Config;
+use fuzzyarm_core::presets;
+use fuzzyarm_core::uncertainty::Uncertainty;
+
+fn uncertainty(parameters: &[&str]) -> Uncertainty {
+    Uncertainty::parse(parameters, 64, 1).expect("parses")
+}
+
+fn with(uncertainty: Uncertainty) -> Config {
+    let mut config = presets::load("paper-friction").expect("a preset");
+    config.uncertainty = Some(uncertainty);
+    config
+}
+
+#[test]
+fn a_sample_is_a_configuration_that_validates_and_has_no_uncertainty() {
+    let config = with(uncertainty(&["plant.mass_scale=0.7..1.5"]));
+    config.validate().expect("valid");
+    let plant = config.sampled_plant(config.uncertainty.as_ref().expect("set"), 3);
+    plant.validate().expect("a sample validates");
+    assert_eq!(plant.uncertainty, None);
+    assert_ne!(plant.plant.mass_scale, config.plant.mass_scale);
+    assert_eq!(plant.control, config.control);
+}
+
+#[test]
+fn bad_uncertainty_names_the_field_and_the_range() {
+    let cases: [(Uncertainty, &str, &str); 5] = [
+        (
+            uncertainty(&["plant.mass=0.7..1.5"]),
+            "uncertainty.parameters[0].path",
+            "cannot be uncertain",
+        ),
+        (
+            uncertainty(&["plant.mass_scale=0.05..1"]),
+            "uncertainty.parameters[0].distribution.low",
+            "must be in [0.1, 10]",
+        ),
+        (
+            uncertainty(&["plant.friction.coulomb=60..0"]),
+            "uncertainty.parameters[0].distribution.high",
+            "must be at least low",
+        ),
+        (
+            uncertainty(&["plant.external.amplitude[0]=0..5"]),
+            "uncertainty.parameters[0].path",
+            "needs plant.external of kind sine",
+        ),
+        (
+            uncertainty(&["plant.mass_scale=1..2", "plant.mass_scale=1..2"]),
+            "uncertainty.parameters[1].path",
+            "listed twice",
+        ),
+    ];
+    for (u, path, message) in cases {
+        let errors = with(u).validate().expect_err("rejected").errors();
+        assert!(
+            errors
+                .iter()
+                .any(|e| e.path == path && e.message.contains(message)),
+            "{path}: {errors:?}"
+        );
+    }
+}
