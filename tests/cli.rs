@@ -460,14 +460,14 @@ fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cos
     let document: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let keys: Vec<&String> = document.as_object().unwrap().keys().collect();
-    assert_eq!(keys, ["best", "evaluations", "seconds", "start"]);
+    assert_eq!(keys, ["at_edge", "best", "evaluations", "seconds", "start"]);
     let (start, best) = (&document["start"], &document["best"]);
     let (start_cost, best_cost) = (
         start["cost"].as_f64().unwrap(),
         best["cost"].as_f64().unwrap(),
     );
-    // The first simplex already holds a vertex with beta 18 times the paper's (a quarter of
-    // the log range 1..1e5); a faster observer cuts the steady error (the paper's own
+    // The first simplex already holds a vertex with beta 32 times the paper's (a quarter of
+    // the log range 1..1e6); a faster observer cuts the steady error (the paper's own
     // argument for adaptation), so 30 runs must find a clearly lower cost.
     assert!(
         best_cost < 0.8 * start_cost,
@@ -489,27 +489,8 @@ fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cos
     assert_eq!(largest, best_cost);
 
     // best.config, given to simulate --config, gives the same cost to the bit.
-    let config = temp("tuned-config.json");
-    std::fs::write(&config, best["config"].to_string()).unwrap();
-    let metrics = temp("tuned-metrics.json");
-    let out = fuzzyarm(&[
-        "simulate",
-        "--config",
-        config.to_str().unwrap(),
-        "--controller",
-        "proposed",
-        "--json",
-        metrics.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let simulated: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&metrics).unwrap()).unwrap();
-    let again = simulated["runs"][0]["metrics"]["max_abs_e_after_2s"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .fold(f64::MIN, f64::max);
+    let simulated = simulated_metrics(&best["config"], "proposed", "tuned");
+    let again = max_of(&simulated["max_abs_e_after_2s"]);
     assert_eq!(again.to_bits(), best_cost.to_bits());
 }
 
@@ -876,4 +857,370 @@ fn a_configuration_naming_a_urdf_beside_it_reads_that_file() {
         "{}",
         stderr(&out)
     );
+}
+
+/// `fuzzyarm robust` on paper-friction, 3 s, over mass and friction.
+fn robust_args<'a>(json: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args = vec![
+        "robust",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=3",
+        "--controller",
+        "l2",
+        "--uncertain",
+        "plant.mass_scale=0.7..1.5",
+        "--uncertain",
+        "plant.friction.coulomb=0..60",
+        "--samples",
+        "9",
+        "--seed",
+        "1",
+    ];
+    if !json.is_empty() {
+        args.extend(["--json", json]);
+    }
+    args.extend(extra);
+    args
+}
+
+/// The metrics of `controller` on `config` (a configuration document), run by `simulate`.
+fn simulated_metrics(
+    config: &serde_json::Value,
+    controller: &str,
+    name: &str,
+) -> serde_json::Value {
+    let path = temp(&format!("{name}-config.json"));
+    std::fs::write(&path, config.to_string()).unwrap();
+    let metrics = temp(&format!("{name}-metrics.json"));
+    let out = fuzzyarm(&[
+        "simulate",
+        "--config",
+        path.to_str().unwrap(),
+        "--controller",
+        controller,
+        "--json",
+        metrics.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let simulated: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&metrics).unwrap()).unwrap();
+    simulated["runs"][0]["metrics"].clone()
+}
+
+/// The largest of a per-joint list.
+fn max_of(values: &serde_json::Value) -> f64 {
+    values
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .fold(f64::MIN, f64::max)
+}
+
+#[test]
+fn robust_gives_each_metric_s_spread_and_its_worst_plant_as_a_configuration_that_reproduces_it() {
+    let json = temp("robust.json");
+    let out = fuzzyarm(&robust_args(json.to_str().unwrap(), &[]));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("over 9 plants") && text.contains("no sample diverged"),
+        "{text}"
+    );
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(document["samples"], 9);
+    assert_eq!(document["seed"], 1);
+    assert_eq!(document["diverged"].as_array().unwrap().len(), 0);
+    let error = &document["metrics"]["max_abs_e_after_2s"];
+    let [min, p50, p95, max] = ["min", "p50", "p95", "max"].map(|k| error[k].as_f64().unwrap());
+    assert!(min <= p50 && p50 <= p95 && p95 <= max, "{error}");
+    // Without an observer the L2 law's steady error grows with what its model lacks, here
+    // friction from 0 to 60 N m: nine plants spread it at least twofold.
+    assert!(max > 2.0 * min, "{error}");
+    // The worst plant for it, run alone, gives the spread's max to the bit.
+    let worst = document["worst"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|w| w["metric"] == "max_abs_e_after_2s")
+        .unwrap();
+    assert_eq!(worst["value"].as_f64().unwrap().to_bits(), max.to_bits());
+    assert!(worst["config"].get("uncertainty").is_none());
+    let simulated = simulated_metrics(&worst["config"], "l2", "robust-worst");
+    let again = max_of(&simulated["max_abs_e_after_2s"]);
+    assert_eq!(again.to_bits(), max.to_bits());
+}
+
+#[test]
+fn sharded_robust_and_sweep_runs_merge_into_the_bytes_of_the_whole_run() {
+    let whole = temp("robust-whole.json");
+    let out = fuzzyarm(&robust_args(whole.to_str().unwrap(), &[]));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let parts: Vec<String> = (0..3)
+        .map(|k| {
+            temp(&format!("robust-{k}.part"))
+                .to_str()
+                .unwrap()
+                .to_string()
+        })
+        .collect();
+    // Run the shards in an order of their own: a merge does not depend on it.
+    for k in [2, 0, 1] {
+        let shard = format!("{k}/3");
+        let out = fuzzyarm(&robust_args(
+            "",
+            &["--shard", &shard, "--partial", &parts[k]],
+        ));
+        assert!(out.status.success(), "{}", stderr(&out));
+    }
+    let merged = temp("robust-merged.json");
+    let out = fuzzyarm(&[
+        "merge",
+        &parts[1],
+        &parts[0],
+        &parts[2],
+        "--json",
+        merged.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let read = |path: &std::path::Path| std::fs::read_to_string(path).unwrap();
+    assert!(
+        read(&merged) == read(&whole),
+        "{}\n---\n{}",
+        read(&merged),
+        read(&whole)
+    );
+    // A shard missing, or one given twice, is named.
+    let out = fuzzyarm(&["merge", &parts[0], &parts[1], "--json", "/dev/null"]);
+    assert!(
+        stderr(&out).contains("missing shards: 2/3"),
+        "{}",
+        stderr(&out)
+    );
+    let out = fuzzyarm(&[
+        "merge",
+        &parts[0],
+        &parts[0],
+        &parts[1],
+        "--json",
+        "/dev/null",
+    ]);
+    assert!(
+        stderr(&out).contains("shard 0/3 is given twice"),
+        "{}",
+        stderr(&out)
+    );
+    let not_partial = temp("not-a-partial.part");
+    std::fs::write(&not_partial, "{}").unwrap();
+    let out = fuzzyarm(&[
+        "merge",
+        not_partial.to_str().unwrap(),
+        "--json",
+        "/dev/null",
+    ]);
+    assert!(
+        stderr(&out).contains("not a fuzzyarm partial result"),
+        "{}",
+        stderr(&out)
+    );
+
+    let sweep = |extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "--preset",
+            "paper-nominal",
+            "--controller",
+            "proposed",
+            "--set",
+            "simulation.horizon=0.5",
+            "--grid",
+            "control.c=5..80:3",
+            "--grid",
+            "control.observer.beta=10,1e9",
+        ];
+        args.extend(extra);
+        let out = fuzzyarm(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+    };
+    let (csv, png) = (temp("sweep-whole.csv"), temp("sweep-whole.png"));
+    let map = ["--png", png.to_str().unwrap(), "--metric", "rms_e"];
+    sweep(&[&["--csv", csv.to_str().unwrap()], &map[..]].concat());
+    let parts: Vec<String> = (0..4)
+        .map(|k| {
+            temp(&format!("sweep-{k}.part"))
+                .to_str()
+                .unwrap()
+                .to_string()
+        })
+        .collect();
+    for (k, part) in parts.iter().enumerate() {
+        sweep(&["--shard", &format!("{k}/4"), "--partial", part]);
+    }
+    let (merged_csv, merged_png) = (temp("sweep-merged.csv"), temp("sweep-merged.png"));
+    let mut args: Vec<&str> = vec!["merge"];
+    args.extend(parts.iter().map(String::as_str));
+    args.extend([
+        "--csv",
+        merged_csv.to_str().unwrap(),
+        "--png",
+        merged_png.to_str().unwrap(),
+    ]);
+    args.extend(["--metric", "rms_e"]);
+    let out = fuzzyarm(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let whole_csv = std::fs::read_to_string(&csv).unwrap();
+    // beta = 1e9 diverges: a divergence crosses the merge too.
+    assert!(
+        whole_csv
+            .lines()
+            .skip(1)
+            .any(|row| row.split(',').nth(2) != Some("")),
+        "{whole_csv}"
+    );
+    assert!(
+        read(&merged_csv) == whole_csv,
+        "{}\n---\n{whole_csv}",
+        read(&merged_csv)
+    );
+    assert_eq!(
+        std::fs::read(&merged_png).unwrap(),
+        std::fs::read(&png).unwrap()
+    );
+}
+
+#[test]
+fn robust_arguments_name_the_field_and_the_range() {
+    for (uncertain, needle) in [
+        (
+            "plant.mass_scale=0.05..1",
+            "--uncertain plant.mass_scale=0.05..1: uncertainty.parameters[0].distribution.low: must be in [0.1, 10]",
+        ),
+        (
+            "plant.mass=1..2",
+            "'plant.mass' cannot be uncertain: use one of plant.mass_scale",
+        ),
+        (
+            "plant.mass_scale=1",
+            "expected LOW..HIGH (uniform) or MEAN~SD (normal)",
+        ),
+        (
+            "plant.external.torque=0..5",
+            "needs plant.external of kind step",
+        ),
+    ] {
+        let out = fuzzyarm(&[
+            "robust",
+            "--preset",
+            "paper-friction",
+            "--controller",
+            "l2",
+            "--uncertain",
+            uncertain,
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{uncertain}");
+        assert!(
+            stderr(&out).contains(needle),
+            "{uncertain}: {}",
+            stderr(&out)
+        );
+    }
+    let out = fuzzyarm(&["robust", "--preset", "paper-friction", "--controller", "l2"]);
+    assert!(
+        stderr(&out).contains("nothing is uncertain"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_on_fresh_ones() {
+    let json = temp("tune-robust.json");
+    let out = fuzzyarm(&[
+        "tune",
+        "--preset",
+        "paper-friction",
+        "--set",
+        "simulation.horizon=3",
+        "--controller",
+        "l2",
+        "--params",
+        "control.c,control.l2.lambda",
+        "--cost",
+        "max_abs_e_after_2s",
+        "--limit",
+        "peak_abs_tau<=1000",
+        "--uncertain",
+        "plant.mass_scale=0.7..1.5",
+        "--uncertain",
+        "plant.friction.coulomb=0..60",
+        "--samples",
+        "4",
+        "--seed",
+        "1",
+        "--statistic",
+        "max",
+        "--evaluations",
+        "12",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("max over 4 plants of max_abs_e_after_2s"),
+        "{text}"
+    );
+    assert!(
+        text.contains("checked on 16 fresh plants (seed 2)"),
+        "{text}"
+    );
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let robust = &document["robust"];
+    assert_eq!(
+        (robust["samples"].as_u64(), robust["seed"].as_u64()),
+        (Some(4), Some(1))
+    );
+    assert_eq!(robust["fresh"]["samples"], 16);
+    assert_eq!(robust["fresh"]["seed"], 2);
+    let best = &document["best"];
+    assert_eq!(best["robust"]["samples"], 4);
+    // Common random numbers: `robust` on the best configuration's same four plants gives the
+    // tuner's cost as the largest of their costs, to the bit.
+    let config = temp("tune-robust-best.json");
+    std::fs::write(&config, best["config"].to_string()).unwrap();
+    let report = temp("tune-robust-check.json");
+    let out = fuzzyarm(&[
+        "robust",
+        "--config",
+        config.to_str().unwrap(),
+        "--controller",
+        "l2",
+        "--uncertain",
+        "plant.mass_scale=0.7..1.5",
+        "--uncertain",
+        "plant.friction.coulomb=0..60",
+        "--samples",
+        "4",
+        "--seed",
+        "1",
+        "--json",
+        report.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let checked: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let worst_cost = checked["metrics"]["max_abs_e_after_2s"]["max"]
+        .as_f64()
+        .unwrap();
+    assert_eq!(
+        worst_cost.to_bits(),
+        best["cost"].as_f64().unwrap().to_bits()
+    );
+    // The limit held on every plant it was tuned on.
+    assert!(checked["metrics"]["peak_abs_tau"]["max"].as_f64().unwrap() <= 1000.0);
+    assert!(best["feasible"].as_bool().unwrap());
 }

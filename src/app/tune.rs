@@ -326,6 +326,7 @@ impl TuneForm {
             cost: self.cost,
             limits: self.limits.clone(),
             max_evaluations: self.evaluations,
+            robust: None,
         })
     }
 }

@@ -8,6 +8,7 @@ use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
 use fuzzyarm::sim::{self, RunOutput};
 use fuzzyarm::{defaults, presets};
+use fuzzyarm_tune::shard::Partial;
 use rayon::prelude::*;
 use serde_json::json;
 use std::io::Write;
@@ -139,6 +140,18 @@ pub fn write_file(
     write(&mut out)
         .and_then(|_| out.flush())
         .with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Writes a shard's partial results and says so: "shard 1/4: 100 runs of proposed ...".
+pub fn write_partial(path: &Path, partial: &Partial, what: &str) -> Result<()> {
+    write_file(path, |out| out.write_all(&partial.encode()))?;
+    println!(
+        "shard {}: {} {what} written to {}",
+        partial.shard,
+        partial.results.len(),
+        path.display()
+    );
+    Ok(())
 }
 
 /// Whether `config` is the shipped preset of the same name, unchanged.

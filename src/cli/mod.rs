@@ -6,9 +6,11 @@ mod compare;
 mod dynamics;
 mod figures;
 mod lesson;
+mod merge;
 mod parameters;
 mod preset;
 mod report;
+mod robust;
 mod schema;
 mod simulate;
 mod sweep;
@@ -63,6 +65,12 @@ pub enum Command {
     /// Minimise a metric of one controller's run over chosen parameters (Nelder-Mead), subject
     /// to limits; writes the start and the best configuration with their metrics.
     Tune(tune::Args),
+    /// Run one controller on every sampled plant of an uncertainty (Monte-Carlo), in parallel;
+    /// prints each metric's spread and writes the worst samples as configurations.
+    Robust(robust::Args),
+    /// Join the `--partial` files of a sharded `sweep` or `robust` into the outputs of the
+    /// unsharded run.
+    Merge(merge::Args),
     /// The fields `tune` and `sweep` know a default range of, as a Markdown table.
     Parameters,
 }
@@ -81,6 +89,8 @@ pub fn run(command: Command) -> Result<()> {
         Command::Figures(args) => figures::run(&args),
         Command::Report(args) => report::run(&args),
         Command::Tune(args) => tune::run(&args),
+        Command::Robust(args) => robust::run(&args),
+        Command::Merge(args) => merge::run(&args),
         Command::Parameters => parameters::run(),
     }
 }

@@ -1,15 +1,16 @@
 //! `fuzzyarm sweep`: one controller over a grid of parameter values, in parallel, into a CSV,
 //! and the map of two grids as a PNG.
 
-use super::common::{Scenario, controller_kind, write_file};
+use super::common::{Scenario, controller_kind, write_file, write_partial};
 use crate::figures::{HeatCell, HeatMap, heat_map_png};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
 use fuzzyarm::format::significant;
-use fuzzyarm::metrics::{self, METRICS, Metric, Shape};
-use fuzzyarm::sim::{self, BatchOutput};
+use fuzzyarm::metrics::{self, METRICS, Metric, Metrics, Shape};
+use fuzzyarm::sim::{self, BatchOutput, Divergence};
 use fuzzyarm_tune::Parameter;
+use fuzzyarm_tune::shard::{ItemResult, Job, Partial, Shard};
 use fuzzyarm_tune::sweep::{self, Axis};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -27,14 +28,27 @@ pub struct Args {
     /// `fuzzyarm parameters`); repeat for more axes.
     #[arg(long = "grid", required = true)]
     grids: Vec<String>,
+    #[command(flatten)]
+    output: Output,
+    /// Run only shard K of N (the points i with i % N == K, K from 0) and write their results
+    /// to `--partial`; `fuzzyarm merge` joins the shards into the outputs of the whole run.
+    #[arg(long, requires = "partial", conflicts_with_all = ["csv", "png"])]
+    shard: Option<Shard>,
+    #[arg(long, requires = "shard")]
+    partial: Option<PathBuf>,
+}
+
+/// What a whole sweep writes (and `fuzzyarm merge` of its shards).
+#[derive(clap::Args)]
+pub struct Output {
     #[arg(long)]
-    csv: PathBuf,
+    pub csv: Option<PathBuf>,
     /// Also draw the map of two grids as a PNG.
     #[arg(long)]
-    png: Option<PathBuf>,
+    pub png: Option<PathBuf>,
     /// The map's metric, a key of `simulate --json` (its worst joint's value).
     #[arg(long, default_value = "max_abs_e_after_2s")]
-    metric: String,
+    pub metric: String,
 }
 
 /// Splits `a,b,[c,d]` on the commas outside brackets.
@@ -89,8 +103,26 @@ fn grid_values(config: &Config, grid: &str) -> Result<(String, Vec<String>)> {
     Ok((path, values))
 }
 
+/// What the outputs read of a point's run.
+pub struct PointRun {
+    pub metrics: Metrics,
+    pub divergence: Option<Divergence>,
+    /// The stability predictor put the step beyond its limit (the map marks the cell).
+    pub rejected: bool,
+}
+
+impl From<BatchOutput> for PointRun {
+    fn from(run: BatchOutput) -> Self {
+        Self {
+            rejected: sweep::rejected(&run.stability),
+            metrics: run.metrics,
+            divergence: run.divergence,
+        }
+    }
+}
+
 /// A grid's runs: each point's labels (one per axis) and its run.
-type Runs = Vec<(Vec<String>, BatchOutput)>;
+pub type Runs = Vec<(Vec<String>, PointRun)>;
 
 pub fn run(args: &Args) -> Result<()> {
     let config = &args.scenario.load()?;
@@ -100,47 +132,128 @@ pub fn run(args: &Args) -> Result<()> {
         .iter()
         .map(|grid| grid_values(config, grid))
         .collect::<Result<_>>()?;
-    let map = match &args.png {
-        Some(png) => {
-            let metric = metrics::metric(&args.metric).ok_or_else(|| {
-                anyhow!("--metric {}: use one of {}", args.metric, metrics::keys())
-            })?;
-            if axes.len() != 2 {
-                bail!("--png draws a map of two grids, {} given", axes.len());
-            }
-            Some((png, metric))
-        }
-        None => None,
-    };
+    if args.shard.is_none() && args.output.csv.is_none() {
+        bail!("give --csv OUT (or --shard K/N --partial OUT to run one shard)");
+    }
+    let map = map_metric(&args.output, &axes)?;
     let points = grid_points(config, &axes)?;
+    let shard = args.shard.unwrap_or(Shard::WHOLE);
+    let points: Vec<(usize, (Vec<String>, Config))> = points
+        .into_iter()
+        .enumerate()
+        .filter(|(index, _)| shard.takes(*index))
+        .collect();
     let style =
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}")?;
     let progress = ProgressBar::new(points.len() as u64).with_style(style);
-    let runs: Runs = points
+    let runs: Vec<(usize, Vec<String>, PointRun)> = points
         .into_par_iter()
-        .map(|(labels, point)| {
+        .map(|(index, (labels, point))| {
             let run = sim::run_metrics(&point, kind);
             progress.inc(1);
-            run.map(|run| (labels, run))
+            run.map(|run| (index, labels, PointRun::from(run)))
         })
         .collect::<Result<_, _>>()?;
     progress.finish_and_clear();
+    if let (Some(shard), Some(path)) = (args.shard, &args.partial) {
+        let total = axes.iter().map(|(_, values)| values.len()).product();
+        let partial = Partial {
+            job: Job::Sweep {
+                base: serde_json::to_string(config)?,
+                controller: kind,
+                axes,
+            },
+            shard,
+            total,
+            results: runs
+                .into_iter()
+                .map(|(index, _, run)| {
+                    (
+                        index,
+                        ItemResult::new(run.metrics, run.divergence, run.rejected),
+                    )
+                })
+                .collect(),
+        };
+        return write_partial(path, &partial, &format!("runs of {}", kind.name()));
+    }
+    let runs: Runs = runs
+        .into_iter()
+        .map(|(_, labels, run)| (labels, run))
+        .collect();
+    write_outputs(config, kind, &axes, &runs, &args.output, map)
+}
+
+/// The map's metric when a PNG is asked for, checked before anything runs.
+fn map_metric(output: &Output, axes: &[(String, Vec<String>)]) -> Result<Option<&'static Metric>> {
+    if output.png.is_none() {
+        return Ok(None);
+    }
+    let metric = metrics::metric(&output.metric)
+        .ok_or_else(|| anyhow!("--metric {}: use one of {}", output.metric, metrics::keys()))?;
+    if axes.len() != 2 {
+        bail!("--png draws a map of two grids, {} given", axes.len());
+    }
+    Ok(Some(metric))
+}
+
+/// The CSV and the map of a whole sweep's runs (a run's, or its merged shards').
+pub fn write_outputs(
+    config: &Config,
+    kind: ControllerKind,
+    axes: &[(String, Vec<String>)],
+    runs: &Runs,
+    output: &Output,
+    map: Option<&'static Metric>,
+) -> Result<()> {
     let diverged = runs
         .iter()
         .filter(|(_, run)| run.divergence.is_some())
         .count();
-    write_file(&args.csv, |out| write_csv(out, config.dof(), &axes, &runs))?;
-    println!(
-        "{} runs of {} written to {} ({diverged} diverged)",
-        runs.len(),
-        kind.name(),
-        args.csv.display()
-    );
-    if let Some((png, metric)) = map {
-        sweep_png(config, kind, &axes, &runs, png, metric)?;
+    if let Some(csv) = &output.csv {
+        write_file(csv, |out| write_csv(out, config.dof(), axes, runs))?;
+        println!(
+            "{} runs of {} written to {} ({diverged} diverged)",
+            runs.len(),
+            kind.name(),
+            csv.display()
+        );
+    }
+    if let (Some(png), Some(metric)) = (&output.png, map) {
+        sweep_png(config, kind, axes, runs, png, metric)?;
         println!("the map of {} drawn in {}", metric.key, png.display());
     }
     Ok(())
+}
+
+/// A merged sweep's outputs: the points' labels made again from the axes, first outermost.
+pub fn write_merged(
+    config: &Config,
+    kind: ControllerKind,
+    axes: &[(String, Vec<String>)],
+    results: Vec<ItemResult>,
+    output: &Output,
+) -> Result<()> {
+    let map = map_metric(output, axes)?;
+    let runs: Runs = results
+        .into_iter()
+        .enumerate()
+        .map(|(index, result)| {
+            let mut rest = index;
+            let mut labels = vec![String::new(); axes.len()];
+            for (slot, (_, values)) in labels.iter_mut().zip(axes).rev() {
+                *slot = values[rest % values.len()].clone();
+                rest /= values.len();
+            }
+            let run = PointRun {
+                metrics: result.metrics.into_metrics(),
+                divergence: result.divergence,
+                rejected: result.rejected,
+            };
+            (labels, run)
+        })
+        .collect();
+    write_outputs(config, kind, axes, &runs, output, map)
 }
 
 /// Every point of the grid, first axis outermost, validated before anything runs.
@@ -227,7 +340,7 @@ fn sweep_png(
             (None, Some(value)) => HeatCell::Value(value),
             (None, None) => HeatCell::Missing,
         };
-        cells[row * columns + column] = (cell, sweep::rejected(&run.stability));
+        cells[row * columns + column] = (cell, run.rejected);
     }
     let title = format!(
         "{} of {} on {}, {} x {} runs",

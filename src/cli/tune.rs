@@ -4,7 +4,9 @@
 use super::common::{Scenario, controller_kind, write_file};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
-use fuzzyarm_tune::{Evaluation, Limit, Parameter, TuneSpec, Tuner, cost_metric};
+use fuzzyarm_tune::{
+    Evaluation, Limit, Parameter, RobustObjective, Statistic, TuneSpec, Tuner, cost_metric,
+};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 use std::path::PathBuf;
@@ -27,17 +29,33 @@ pub struct Args {
     /// A parameter's search range, `control.c=5..200`, instead of its default.
     #[arg(long = "range")]
     ranges: Vec<String>,
-    /// Runs to spend at most.
+    /// Points to evaluate at most (each a run per plant when robust).
     #[arg(long, default_value_t = 400)]
     evaluations: usize,
-    /// `{"start": {cost, metrics, config}, "best": {...}, "evaluations", "seconds"}`.
+    /// Tune over uncertain plants: every point runs on the same plants.
+    #[command(flatten)]
+    plants: super::robust::UncertainArgs,
+    /// Robust: the plants start with the corners of the uniform parameters' box (2^k of the
+    /// `--samples` for k of them), where an effect that grows with a parameter is at its worst.
+    #[arg(long)]
+    corners: bool,
+    /// Robust: the cost is this statistic of the plants' costs, `max`, `p95` or `mean`.
+    #[arg(long, default_value = "max", value_parser = parse_statistic)]
+    statistic: Statistic,
+    /// `{"start": {cost, metrics, config}, "best": {...}, "at_edge", "evaluations", "seconds"}`,
+    /// and when robust `"robust": {statistic, samples, seed, "fresh": {samples, seed, start,
+    /// best}}`.
     #[arg(long)]
     json: PathBuf,
 }
 
+fn parse_statistic(text: &str) -> std::result::Result<Statistic, String> {
+    text.parse()
+}
+
 pub fn run(args: &Args) -> Result<()> {
     let config = &args.scenario.load()?;
-    let spec = spec(args)?;
+    let spec = spec(config, args)?;
     let started = std::time::Instant::now();
     let mut tuner = Tuner::new(config, spec.clone())?;
     let style =
@@ -63,26 +81,97 @@ pub fn run(args: &Args) -> Result<()> {
             start.violated.join(", ")
         );
     };
-    let side = |evaluation: &Evaluation| {
-        json!({
-            "cost": evaluation.cost,
-            "metrics": evaluation.metrics,
-            "config": evaluation.config,
-        })
-    };
-    let document = json!({
+    let at_edge = fuzzyarm_tune::at_edge(&spec, &best.values);
+    print_result(config, &spec, start, &best, finished.evaluations, seconds);
+    if !at_edge.is_empty() {
+        println!(
+            "at the edge of its range: {} (a wider --range may find better)",
+            at_edge.join(", ")
+        );
+    }
+    let mut document = json!({
         "start": side(start),
         "best": side(&best),
+        "at_edge": at_edge,
         "evaluations": finished.evaluations,
         "seconds": seconds,
     });
+    if let Some(robust) = &spec.robust {
+        let fresh = fresh_check(config, &spec, robust, start, &best)?;
+        document["robust"] = json!({
+            "statistic": robust.statistic,
+            "samples": robust.uncertainty.samples,
+            "seed": robust.uncertainty.seed,
+            "corners": robust.corners,
+            "uncertainty": robust.uncertainty,
+            "fresh": fresh,
+        });
+    }
     write_file(&args.json, |out| writeln!(out, "{document:#}"))?;
-    print_result(config, &spec, start, &best, finished.evaluations, seconds);
     Ok(())
 }
 
+fn side(evaluation: &Evaluation) -> serde_json::Value {
+    json!({
+        "cost": evaluation.cost,
+        "feasible": evaluation.feasible,
+        "violated": evaluation.violated,
+        "robust": evaluation.robust,
+        "metrics": evaluation.metrics,
+        "config": evaluation.config,
+    })
+}
+
+/// The start and the best on plants neither was tuned on; printed, and returned for the JSON.
+fn fresh_check(
+    config: &Config,
+    spec: &TuneSpec,
+    robust: &RobustObjective,
+    start: &Evaluation,
+    best: &Evaluation,
+) -> Result<serde_json::Value> {
+    let fresh = TuneSpec {
+        robust: Some(robust.fresh()),
+        ..spec.clone()
+    };
+    let uncertainty = &robust.fresh().uncertainty;
+    let started = std::time::Instant::now();
+    let [start, best] = [start, best].map(|e| fuzzyarm_tune::evaluate(config, &fresh, &e.values));
+    let (start, best) = (
+        start.map_err(|e| anyhow!(e))?,
+        best.map_err(|e| anyhow!(e))?,
+    );
+    println!(
+        "checked on {} fresh plants (seed {}) in {:.1} s:",
+        uncertainty.samples,
+        uncertainty.seed,
+        started.elapsed().as_secs_f64()
+    );
+    for (name, evaluation) in [("start", &start), ("best", &best)] {
+        let spread = evaluation.robust.as_ref().and_then(|r| r.cost_spread);
+        println!(
+            "  {name:<5} {} of {} = {:.4e} (worst plant {}){}",
+            robust.statistic,
+            spec.cost.key,
+            evaluation.cost,
+            spread.map_or("-".to_string(), |s| format!("{:.4e}", s.max)),
+            if evaluation.feasible {
+                ", every limit held on every plant".to_string()
+            } else {
+                format!(", breaking {}", evaluation.violated.join(", "))
+            }
+        );
+    }
+    Ok(json!({
+        "samples": uncertainty.samples,
+        "seed": uncertainty.seed,
+        "start": side(&start),
+        "best": side(&best),
+    }))
+}
+
 /// What to tune, from the arguments; each bad one named.
-fn spec(args: &Args) -> Result<TuneSpec> {
+fn spec(config: &Config, args: &Args) -> Result<TuneSpec> {
     let controller = controller_kind(&args.controller)?;
     let mut ranges = std::collections::HashMap::new();
     for range in &args.ranges {
@@ -107,12 +196,20 @@ fn spec(args: &Args) -> Result<TuneSpec> {
     if args.evaluations == 0 {
         bail!("--evaluations must be at least 1");
     }
+    let robust = super::robust::uncertainty_of(config, &args.plants, 16)?.map(|uncertainty| {
+        RobustObjective {
+            uncertainty,
+            statistic: args.statistic,
+            corners: args.corners,
+        }
+    });
     Ok(TuneSpec {
         controller,
         parameters,
         cost: cost_metric(&args.cost)?,
         limits,
         max_evaluations: args.evaluations,
+        robust,
     })
 }
 
@@ -126,9 +223,19 @@ fn print_result(
     seconds: f64,
 ) {
     println!(
-        "{} on {}: {} = {:.4e} at the start{}, {:.4e} at the best ({:.2}x lower), {} runs in {seconds:.1} s",
+        "{} on {}: {}{} = {:.4e} at the start{}, {:.4e} at the best ({:.2}x lower), {} points in {seconds:.1} s",
         spec.controller.label(),
         config.shown_name(),
+        spec.robust.as_ref().map_or(String::new(), |r| format!(
+            "{} over {} plants{} of ",
+            r.statistic,
+            r.uncertainty.samples,
+            if r.corners {
+                " (the corners among them)"
+            } else {
+                ""
+            }
+        )),
         spec.cost.key,
         start.cost,
         if start.feasible {

@@ -9,7 +9,7 @@
 //! exact float parsing.
 
 use crate::sweep::{self, Cell, CellOutcome, SweepSpec};
-use crate::{Evaluation, Progress, TuneSpec, Tuner, configure};
+use crate::{Evaluation, Progress, RobustEvaluation, TuneSpec, Tuner, configure};
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::metrics::{L2Bound, Metrics};
 use fuzzyarm_core::sim::Divergence;
@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 /// The protocol's version: a worker script of another build says so in its first reply, and
 /// the page does not use it.
-pub const PROTOCOL: u32 = 1;
+pub const PROTOCOL: u32 = 2;
 
 /// One piece of work.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -176,6 +176,20 @@ struct MetricsFields {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MetricsReply(#[serde(with = "MetricsFields")] Metrics);
 
+impl MetricsReply {
+    pub fn new(metrics: Metrics) -> Self {
+        Self(metrics)
+    }
+
+    pub fn metrics(&self) -> &Metrics {
+        &self.0
+    }
+
+    pub fn into_metrics(self) -> Metrics {
+        self.0
+    }
+}
+
 /// A [`Cell`] as a worker sends it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CellReply {
@@ -219,6 +233,8 @@ pub struct EvaluationReply {
     metrics: MetricsReply,
     divergence: Option<Divergence>,
     violated: Vec<String>,
+    violation: f64,
+    robust: Option<RobustEvaluation>,
     values: Vec<f64>,
 }
 
@@ -230,6 +246,8 @@ impl From<&Evaluation> for EvaluationReply {
             metrics: MetricsReply(evaluation.metrics.clone()),
             divergence: evaluation.divergence.clone(),
             violated: evaluation.violated.clone(),
+            violation: evaluation.violation,
+            robust: evaluation.robust.clone(),
             values: evaluation.values.clone(),
         }
     }
@@ -245,6 +263,8 @@ impl EvaluationReply {
             metrics: self.metrics.0,
             divergence: self.divergence,
             violated: self.violated,
+            violation: self.violation,
+            robust: self.robust,
             config,
             values: self.values,
         })

@@ -16,12 +16,16 @@ use fuzzyarm_core::control::ControllerKind;
 pub use fuzzyarm_core::metrics::Comparison;
 use fuzzyarm_core::metrics::{self, Better, Metric, Metrics};
 use fuzzyarm_core::sim::{self, Divergence};
+use fuzzyarm_core::uncertainty::Uncertainty;
+use robust::Spread;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::fmt;
 use std::str::FromStr;
 
 pub mod batch;
+pub mod robust;
+pub mod shard;
 pub mod sweep;
 
 /// A tuned parameter: a configuration path and the range searched.
@@ -80,10 +84,13 @@ const fn tunable(
 /// not listed can still be tuned with an explicit range (`--range`).
 pub const TUNABLE: &[Tunable] = &[
     tunable("control.c", "c, 1/s", (1.0, 200.0), true, Values::Real),
+    // Up to 1e6: at the presets' dt of 1e-4 s the observer's adaptation outruns the RK4 step
+    // beyond about 3e6 (a sweep of paper-friction diverges from 5.6e6), so 1e6 keeps a
+    // factor of three from it. 1e5 cut off the best point of paper-friction (1.3e5).
     tunable(
         "control.observer.beta",
         "beta",
-        (1.0, 1e5),
+        (1.0, 1e6),
         true,
         Values::Real,
     ),
@@ -369,9 +376,116 @@ pub struct TuneSpec {
     #[serde(deserialize_with = "metric_by_key")]
     pub cost: &'static Metric,
     pub limits: Vec<Limit>,
-    /// Evaluations (simulated runs) to spend, at most; an iteration under way may add up to
-    /// one more than the parameter count.
+    /// Evaluations (points, each a run per sample when robust) to spend, at most; an
+    /// iteration under way may add up to one more than the parameter count.
     pub max_evaluations: usize,
+    /// Tune over uncertain plants instead of the one plant of the configuration.
+    #[serde(default)]
+    pub robust: Option<RobustObjective>,
+}
+
+/// How a robust tuning reads a point's costs over its samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Statistic {
+    /// The worst plant's.
+    Max,
+    /// The 95th percentile ([`robust::percentile`]).
+    P95,
+    Mean,
+}
+
+impl Statistic {
+    pub const ALL: [Statistic; 3] = [Statistic::Max, Statistic::P95, Statistic::Mean];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Statistic::Max => "max",
+            Statistic::P95 => "p95",
+            Statistic::Mean => "mean",
+        }
+    }
+
+    /// The statistic of `values` (none NaN; at least one).
+    pub fn of(self, values: &[f64]) -> f64 {
+        match self {
+            Statistic::Max => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            Statistic::P95 => {
+                let mut sorted = values.to_vec();
+                sorted.sort_by(f64::total_cmp);
+                robust::percentile(&sorted, 0.95)
+            }
+            Statistic::Mean => values.iter().sum::<f64>() / values.len() as f64,
+        }
+    }
+}
+
+impl FromStr for Statistic {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        Statistic::ALL
+            .into_iter()
+            .find(|statistic| statistic.name() == text.trim())
+            .ok_or_else(|| format!("'{text}': use max, p95 or mean"))
+    }
+}
+
+impl fmt::Display for Statistic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A tuning over uncertain plants. Every point runs on the same plants (common random
+/// numbers), so its cost is deterministic and two points differ by their gains alone. The cost
+/// is the statistic of the samples' costs; the limits must hold on every sample.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobustObjective {
+    pub uncertainty: Uncertainty,
+    pub statistic: Statistic,
+    /// The plants start with the corners of the uniform parameters' box
+    /// ([`Uncertainty::corners`]), then `samples` less their count of random ones. An effect
+    /// that grows with a parameter (the torque's peak with the mass and the friction) is at
+    /// its worst at a corner, which a few random plants miss.
+    #[serde(default)]
+    pub corners: bool,
+}
+
+impl RobustObjective {
+    /// The check of a result on plants it was not tuned on: random ones of the next seed, four
+    /// times the samples (at most the document's limit), no corners.
+    pub fn fresh(&self) -> Self {
+        let samples = (self.uncertainty.samples * 4).min(Uncertainty::SAMPLES.high as usize);
+        Self {
+            uncertainty: Uncertainty {
+                samples,
+                seed: self.uncertainty.seed.wrapping_add(1),
+                ..self.uncertainty.clone()
+            },
+            statistic: self.statistic,
+            corners: false,
+        }
+    }
+
+    /// The plants' values, one list per plant: the corners if asked for, then random samples
+    /// `0, 1, ...` up to `samples` plants in all.
+    pub fn plant_values(&self) -> Result<Vec<Vec<f64>>, TuneError> {
+        let corners = if self.corners {
+            self.uncertainty.corners()
+        } else {
+            Vec::new()
+        };
+        let samples = self.uncertainty.samples;
+        if corners.len() > samples {
+            return Err(TuneError::Start(format!(
+                "the box has {} corners: --corners needs --samples of at least that, got {samples}",
+                corners.len()
+            )));
+        }
+        let random = (0..samples - corners.len()).map(|index| self.uncertainty.sample(index));
+        Ok(corners.into_iter().chain(random).collect())
+    }
 }
 
 /// Why a tuning could not start.
@@ -400,10 +514,29 @@ pub struct Evaluation {
     pub divergence: Option<Divergence>,
     /// The limits that failed, as text.
     pub violated: Vec<String>,
+    /// How far from feasible: each limit's excess relative to its bound (the worst plant's,
+    /// when robust), summed; 0 when every limit holds.
+    pub violation: f64,
+    /// Robust: the spread of the cost over the plants (`cost` is its statistic), and the
+    /// plants that broke a limit or diverged.
+    pub robust: Option<RobustEvaluation>,
     #[serde(skip)]
     pub config: Config,
     /// The tuned parameters' values, in the spec's order.
     pub values: Vec<f64>,
+}
+
+/// A point's evaluation over uncertain plants.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RobustEvaluation {
+    /// The cost's spread over the plants that ran to the horizon (None if none did).
+    pub cost_spread: Option<Spread>,
+    pub samples: usize,
+    /// Plants on which a limit failed or the run diverged.
+    pub infeasible_samples: usize,
+    /// The plant with the highest cost (the first diverged one, if one did): `metrics` are
+    /// its.
+    pub worst_sample: usize,
 }
 
 /// Where a tuning stands.
@@ -442,22 +575,11 @@ impl Objective<'_> {
         if evaluation.feasible {
             return evaluation.cost;
         }
-        // Graded: relative violations summed, so the simplex can walk back to feasibility.
-        let violation: f64 = if evaluation.divergence.is_some() {
+        // Graded, so the simplex can walk back to feasibility.
+        let violation = if evaluation.divergence.is_some() {
             1e3
         } else {
-            self.spec
-                .limits
-                .iter()
-                .map(|limit| {
-                    let value = limit_value(&evaluation.metrics, limit);
-                    let excess = match limit.comparison {
-                        Comparison::AtMost | Comparison::Below => value - limit.bound,
-                        Comparison::AtLeast | Comparison::Above => limit.bound - value,
-                    };
-                    (excess / limit.bound.abs().max(1e-12)).max(0.0)
-                })
-                .sum()
+            evaluation.violation
         };
         INFEASIBLE * self.scale * (1.0 + violation)
     }
@@ -564,16 +686,108 @@ pub fn current_values(config: &Config, spec: &TuneSpec) -> Result<Vec<f64>, Tune
         .collect()
 }
 
-/// Runs the configuration with the parameters at `values` and judges it.
+/// Runs the configuration with the parameters at `values` and judges it: on its own plant, or
+/// on every sampled plant when the spec is robust.
 pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evaluation, String> {
     let config = configure(base, &spec.parameters, values)?;
-    let run = sim::run_metrics(&config, spec.controller).map_err(|e| e.to_string())?;
+    let Some(robust) = &spec.robust else {
+        let run = sim::run_metrics(&config, spec.controller).map_err(|e| e.to_string())?;
+        let judged = judge(spec, &run);
+        return Ok(Evaluation {
+            cost: judged.cost,
+            feasible: judged.feasible(&run),
+            violated: judged.violated.iter().map(ToString::to_string).collect(),
+            violation: judged.violation,
+            robust: None,
+            metrics: run.metrics,
+            divergence: run.divergence,
+            config,
+            values: values.to_vec(),
+        });
+    };
+    let plants = robust.plant_values().map_err(|e| e.to_string())?;
+    let runs = robust::run_plants(&config, &robust.uncertainty, &plants, spec.controller)?;
+    let judged: Vec<Judged> = runs.iter().map(|run| judge(spec, run)).collect();
+    let diverged = runs.iter().position(|run| run.divergence.is_some());
+    let costs: Vec<f64> = judged
+        .iter()
+        .map(|j| j.cost)
+        .filter(|c| c.is_finite())
+        .collect();
+    let worst_sample = diverged.unwrap_or_else(|| {
+        (0..runs.len())
+            .max_by(|&a, &b| judged[a].cost.total_cmp(&judged[b].cost).then(b.cmp(&a)))
+            .unwrap_or(0)
+    });
+    let cost = if diverged.is_some() || costs.len() < runs.len() || costs.is_empty() {
+        f64::INFINITY
+    } else {
+        robust.statistic.of(&costs)
+    };
+    let infeasible_samples = judged
+        .iter()
+        .zip(&runs)
+        .filter(|(j, run)| !j.feasible(run))
+        .count();
+    // Each limit's worst excess over the plants, and on how many it failed.
+    let mut violated = Vec::new();
+    let mut violation = 0.0;
+    for (l, limit) in spec.limits.iter().enumerate() {
+        let failed = judged
+            .iter()
+            .filter(|j| j.violated.contains(&limit))
+            .count();
+        if failed > 0 {
+            violated.push(format!("{limit} (on {failed} of {} plants)", runs.len()));
+        }
+        violation += judged.iter().map(|j| j.excess[l]).fold(0.0, f64::max);
+    }
+    let mut cost_spread_values = costs.clone();
+    let worst = runs.into_iter().nth(worst_sample).ok_or("no samples")?;
+    Ok(Evaluation {
+        cost,
+        feasible: infeasible_samples == 0 && cost.is_finite(),
+        violated,
+        violation,
+        robust: Some(RobustEvaluation {
+            cost_spread: Spread::of(&mut cost_spread_values),
+            samples: judged.len(),
+            infeasible_samples,
+            worst_sample,
+        }),
+        metrics: worst.metrics,
+        divergence: worst.divergence.map(|d| Divergence {
+            reason: format!("plant {worst_sample}: {}", d.reason),
+            ..d
+        }),
+        config,
+        values: values.to_vec(),
+    })
+}
+
+/// One run judged against the spec.
+struct Judged<'a> {
+    /// The cost metric's worst joint's value; infinite if the run diverged.
+    cost: f64,
+    violated: Vec<&'a Limit>,
+    /// Per limit, the excess relative to the bound (0 where it holds).
+    excess: Vec<f64>,
+    violation: f64,
+}
+
+impl Judged<'_> {
+    fn feasible(&self, run: &sim::BatchOutput) -> bool {
+        run.divergence.is_none() && self.violated.is_empty() && self.cost.is_finite()
+    }
+}
+
+fn judge<'a>(spec: &'a TuneSpec, run: &sim::BatchOutput) -> Judged<'a> {
     let cost = if run.divergence.is_some() {
         f64::INFINITY
     } else {
         spec.cost.worst(&run.metrics).unwrap_or(f64::INFINITY)
     };
-    let violated: Vec<String> = spec
+    let violated = spec
         .limits
         .iter()
         .filter(|limit| {
@@ -581,17 +795,40 @@ pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evalua
                 .comparison
                 .holds(limit_value(&run.metrics, limit), limit.bound)
         })
-        .map(ToString::to_string)
         .collect();
-    Ok(Evaluation {
+    let excess: Vec<f64> = spec
+        .limits
+        .iter()
+        .map(|limit| {
+            let value = limit_value(&run.metrics, limit);
+            let excess = match limit.comparison {
+                Comparison::AtMost | Comparison::Below => value - limit.bound,
+                Comparison::AtLeast | Comparison::Above => limit.bound - value,
+            };
+            (excess / limit.bound.abs().max(1e-12)).max(0.0)
+        })
+        .collect();
+    Judged {
         cost,
-        feasible: run.divergence.is_none() && violated.is_empty() && cost.is_finite(),
-        metrics: run.metrics,
-        divergence: run.divergence,
         violated,
-        config,
-        values: values.to_vec(),
-    })
+        violation: excess.iter().sum(),
+        excess,
+    }
+}
+
+/// The tuned parameters within 1% of an end of their range (in scaled coordinates): a best
+/// point there may lie beyond the range, which a wider `--range` would find.
+pub fn at_edge(spec: &TuneSpec, values: &[f64]) -> Vec<String> {
+    const EDGE: f64 = 0.01;
+    spec.parameters
+        .iter()
+        .zip(values)
+        .filter(|&(parameter, &value)| {
+            let x = parameter.coordinate(value);
+            !(EDGE..=1.0 - EDGE).contains(&x)
+        })
+        .map(|(parameter, _)| parameter.path.clone())
+        .collect()
 }
 
 type SearchState = IterState<Vec<f64>, (), (), (), (), f64>;
@@ -616,6 +853,9 @@ impl Tuner {
             .map_err(|e| TuneError::Start(e.to_string()))?;
         if spec.parameters.is_empty() {
             return Err(TuneError::Start("no parameters to tune".into()));
+        }
+        if let Some(robust) = &spec.robust {
+            robust.plant_values()?;
         }
         let values = current_values(base, &spec)?;
         let start = evaluate(base, &spec, &values).map_err(TuneError::Start)?;
@@ -803,8 +1043,8 @@ mod tests {
             assert_eq!(parameter.value(2.0), parameter.high);
         }
         let beta = Parameter::new("control.observer.beta", None).unwrap();
-        // Logarithmic: the middle of 1..1e5 is 316, not 50 000.
-        assert!((beta.value(0.5) - 10f64.powf(2.5)).abs() < 1e-9);
+        // Logarithmic: the middle of 1..1e6 is 1000, not 500 000.
+        assert!((beta.value(0.5) - 1e3).abs() < 1e-9);
     }
 
     #[test]

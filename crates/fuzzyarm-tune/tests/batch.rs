@@ -119,6 +119,7 @@ fn a_worker_s_tuning_reports_every_iteration_and_ends_where_the_page_s_does() {
         cost: cost_metric("rms_e").unwrap(),
         limits: vec!["peak_abs_tau<=850".parse().unwrap()],
         max_evaluations: 24,
+        robust: None,
     };
     let replies = served(&Task::tune(&base, &spec).unwrap());
     let Some((Reply::TuneStarted(start), steps)) = replies.split_first() else {

@@ -1,0 +1,229 @@
+//! Monte-Carlo runs over uncertain plants: one controller on every sample of an
+//! [`Uncertainty`], and the spread of each metric over the samples.
+//!
+//! A sample's run is a batch run of its own configuration ([`Config::sampled_plant`]), so any
+//! sample can be run again alone, on another machine or in a page's worker, to the same bits.
+//! A metric's spread is over the samples that ran to the horizon, each sample's value being its
+//! worst joint's (the largest where lower is better, as a cost or a limit reads it).
+
+use fuzzyarm_core::config::Config;
+use fuzzyarm_core::control::ControllerKind;
+use fuzzyarm_core::metrics::{Better, METRICS, Metrics};
+use fuzzyarm_core::sim::{self, Divergence};
+use fuzzyarm_core::uncertainty::Uncertainty;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One sample's run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampleRun {
+    pub index: usize,
+    /// The drawn values, one per uncertain parameter.
+    pub values: Vec<f64>,
+    pub metrics: Metrics,
+    /// Set if the run stopped early: the sample is left out of the spreads.
+    pub divergence: Option<Divergence>,
+}
+
+/// Runs `kind` on sample `index` of `uncertainty` over `base`.
+pub fn run_sample(
+    base: &Config,
+    uncertainty: &Uncertainty,
+    kind: ControllerKind,
+    index: usize,
+) -> Result<SampleRun, String> {
+    let config = base.sampled_plant(uncertainty, index);
+    let output =
+        sim::run_metrics(&config, kind).map_err(|error| format!("sample {index}: {error}"))?;
+    Ok(SampleRun {
+        index,
+        values: uncertainty.sample(index),
+        metrics: output.metrics,
+        divergence: output.divergence,
+    })
+}
+
+/// `kind` on `config` with each of `plants`' values set ([`Config::with_plant_values`]), in
+/// order; on every thread natively, one after the other in wasm (a page's worker is one
+/// thread).
+pub fn run_plants(
+    config: &Config,
+    uncertainty: &Uncertainty,
+    plants: &[Vec<f64>],
+    kind: ControllerKind,
+) -> Result<Vec<sim::BatchOutput>, String> {
+    let run = |(index, values): (usize, &Vec<f64>)| {
+        sim::run_metrics(&config.with_plant_values(uncertainty, values), kind)
+            .map_err(|error| format!("plant {index}: {error}"))
+    };
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use rayon::prelude::*;
+        plants.par_iter().enumerate().map(run).collect()
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        plants.iter().enumerate().map(run).collect()
+    }
+}
+
+/// A metric's spread over the samples: its smallest, median, 95th percentile and largest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Spread {
+    pub min: f64,
+    pub p50: f64,
+    pub p95: f64,
+    pub max: f64,
+}
+
+impl Spread {
+    /// Over `values` (none NaN), or None if there are none. Percentiles interpolate linearly
+    /// between the order statistics (`h = (n - 1) q`, as numpy's default and R's type 7).
+    pub fn of(values: &mut [f64]) -> Option<Self> {
+        values.sort_by(f64::total_cmp);
+        let (first, last) = (*values.first()?, *values.last()?);
+        Some(Self {
+            min: first,
+            p50: percentile(values, 0.5),
+            p95: percentile(values, 0.95),
+            max: last,
+        })
+    }
+}
+
+/// The `q` quantile of sorted, non-empty `values`.
+pub fn percentile(sorted: &[f64], q: f64) -> f64 {
+    let h = (sorted.len() - 1) as f64 * q;
+    let below = h.floor() as usize;
+    let above = (below + 1).min(sorted.len() - 1);
+    let fraction = h - below as f64;
+    if fraction == 0.0 {
+        sorted[below]
+    } else {
+        sorted[below] + fraction * (sorted[above] - sorted[below])
+    }
+}
+
+/// The sample worst on one metric, as a configuration that reproduces it alone. Its metrics'
+/// `sim_seconds_per_wall_second` is NaN (null in JSON): the report holds no wall-clock time.
+#[derive(Debug, Clone, Serialize)]
+pub struct Worst {
+    pub metric: &'static str,
+    pub sample: usize,
+    pub value: f64,
+    pub config: Config,
+    pub metrics: Metrics,
+}
+
+/// A sample whose run diverged.
+#[derive(Debug, Clone, Serialize)]
+pub struct Diverged {
+    pub sample: usize,
+    pub values: Vec<f64>,
+    pub time: f64,
+    pub reason: String,
+}
+
+/// What `fuzzyarm robust --json` writes.
+#[derive(Debug, Clone, Serialize)]
+pub struct RobustReport {
+    pub controller: ControllerKind,
+    pub samples: usize,
+    pub seed: u64,
+    pub uncertainty: Uncertainty,
+    /// Each measured metric's spread, by key.
+    pub metrics: BTreeMap<&'static str, Spread>,
+    /// The worst sample of each metric, in the metrics table's order.
+    pub worst: Vec<Worst>,
+    pub diverged: Vec<Diverged>,
+}
+
+/// Sums up `runs` (every sample of `uncertainty`, in any order) of `kind` over `base`.
+pub fn report(
+    base: &Config,
+    uncertainty: &Uncertainty,
+    kind: ControllerKind,
+    runs: &[SampleRun],
+) -> RobustReport {
+    let mut runs: Vec<&SampleRun> = runs.iter().collect();
+    runs.sort_by_key(|run| run.index);
+    let finished: Vec<&SampleRun> = runs
+        .iter()
+        .copied()
+        .filter(|run| run.divergence.is_none())
+        .collect();
+    let mut spreads = BTreeMap::new();
+    let mut worst = Vec::new();
+    for metric in METRICS.iter().filter(|metric| (metric.measured_by)(kind)) {
+        let values: Vec<(usize, f64)> = finished
+            .iter()
+            .filter_map(|run| Some((run.index, metric.worst(&run.metrics)?)))
+            .filter(|(_, value)| !value.is_nan())
+            .collect();
+        let mut sorted: Vec<f64> = values.iter().map(|&(_, value)| value).collect();
+        let Some(spread) = Spread::of(&mut sorted) else {
+            continue;
+        };
+        spreads.insert(metric.key, spread);
+        // The first sample with the worst value, so the choice does not depend on the order.
+        let extreme = match metric.better {
+            Better::Lower => spread.max,
+            Better::Higher => spread.min,
+        };
+        if let Some(&(sample, value)) = values.iter().find(|&&(_, value)| value == extreme)
+            && let Some(run) = finished.iter().find(|run| run.index == sample)
+        {
+            // No wall-clock figure: a run and its merged shards give the same report.
+            let metrics = Metrics {
+                sim_seconds_per_wall_second: f64::NAN,
+                ..run.metrics.clone()
+            };
+            worst.push(Worst {
+                metric: metric.key,
+                sample,
+                value,
+                config: base.sampled_plant(uncertainty, sample),
+                metrics,
+            });
+        }
+    }
+    let diverged = runs
+        .iter()
+        .filter_map(|run| {
+            let divergence = run.divergence.as_ref()?;
+            Some(Diverged {
+                sample: run.index,
+                values: run.values.clone(),
+                time: divergence.time,
+                reason: divergence.reason.clone(),
+            })
+        })
+        .collect();
+    RobustReport {
+        controller: kind,
+        samples: runs.len(),
+        seed: uncertainty.seed,
+        uncertainty: uncertainty.clone(),
+        metrics: spreads,
+        worst,
+        diverged,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn percentiles_interpolate_between_order_statistics() {
+        let sorted = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(percentile(&sorted, 0.5), 3.0);
+        // h = 4 * 0.95 = 3.8: 4 + 0.8 * (5 - 4).
+        assert!((percentile(&sorted, 0.95) - 4.8).abs() < 1e-12);
+        assert_eq!(percentile(&[7.0], 0.95), 7.0);
+        let mut values = vec![3.0, 1.0, 2.0];
+        let spread = Spread::of(&mut values).expect("some");
+        assert_eq!((spread.min, spread.p50, spread.max), (1.0, 2.0, 3.0));
+        assert_eq!(Spread::of(&mut []), None);
+    }
+}
