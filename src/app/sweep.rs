@@ -274,7 +274,11 @@ impl Default for SweepForm {
         let mut x = default_parameter("control.c");
         x.low = 5.0;
         let mut y = default_parameter("control.observer.beta");
+        // The map opens on the region where the observer adapts and the torque stays near the
+        // arm's 850 N m (beyond 1e5 the peak passes it on paper-friction); the tuner searches on
+        // to 1e6.
         y.low = 10.0;
+        y.high = 1e5;
         Self {
             controller: ControllerKind::Proposed,
             x,
