@@ -820,6 +820,37 @@ fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_st
 }
 
 #[test]
+fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    shorten(&mut harness, 0.3);
+    harness.get_by_label("Auto-tune").click();
+    harness.run_steps(2);
+    {
+        let form = &mut harness.state_mut().views_mut().tune.form;
+        form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
+        form.evaluations = 12;
+        // beta alone from the paper's 800, searched up to 1e4: a faster observer lowers the
+        // error (the paper's argument for adaptation) up to beyond 1e5 on this task, so the
+        // best runs into the top of this range.
+        for (tuned, parameter) in &mut form.parameters {
+            *tuned = parameter.path == "control.observer.beta";
+            if *tuned {
+                parameter.high = 1e4;
+            }
+        }
+    }
+    harness.get_by_label("Tune").click();
+    run_until(&mut harness, 300.0, |app| {
+        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
+    });
+    let task = harness.state().views().tune.task.as_ref().unwrap();
+    let best = task.best.as_ref().unwrap();
+    assert!(best.values[0] > 0.99e4, "{:?}", best.values);
+    harness.get_by_label_contains("at the edge of its range: control.observer.beta");
+}
+
+#[test]
 fn snapshot_of_a_sweep_map() {
     let Some(mut harness) = paused_wgpu_harness() else {
         return;

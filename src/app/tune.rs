@@ -416,6 +416,7 @@ impl TuneView {
             "evaluations": task.progress.map(|p| p.evaluations),
             "start_cost": task.start.as_ref().map(|e| e.cost),
             "best_cost": task.best.as_ref().map(|e| e.cost),
+            "at_edge": task.best.as_ref().map(|e| fuzzyarm_tune::at_edge(&task.spec, &e.values)),
             "seconds": task.elapsed(),
             "runner": task.runner().describe(),
             "fallback": match task.runner() {
@@ -568,6 +569,16 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
                 .map(|(p, v)| format!("{} = {}", p.path, significant(*v, 4)))
                 .collect();
             ui.weak(values.join(", "));
+            let at_edge = fuzzyarm_tune::at_edge(&task.spec, &best.values);
+            if !at_edge.is_empty() {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "at the edge of its range: {} (a wider range may find better)",
+                        at_edge.join(", ")
+                    ),
+                );
+            }
         }
         (None, Some(start)) => {
             ui.label(format!(
