@@ -877,6 +877,96 @@ fn snapshot_of_a_sweep_map() {
     snapshot_without_readout(&mut harness, "sweep_map");
 }
 
+/// Opens the robustness window on a short horizon, `samples` plants of mass and friction, the
+/// L2 law and the proposed one, and runs them to the end.
+fn run_robustness(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, samples: usize) {
+    shorten(harness, horizon);
+    harness.get_by_label("Robustness").click();
+    harness.run_steps(2);
+    {
+        let form = &mut harness.state_mut().views_mut().robustness.form;
+        form.samples = samples;
+        for (kind, ticked) in &mut form.controllers {
+            *ticked = matches!(kind, ControllerKind::L2 | ControllerKind::Proposed);
+        }
+    }
+    harness.run_steps(1);
+    harness.get_by_label("Run the plants").click();
+    run_until(harness, 300.0, |app| {
+        app.views()
+            .robustness
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
+    });
+    harness.run_steps(2);
+}
+
+#[test]
+fn the_robustness_window_spreads_each_controller_over_the_plants_and_loads_the_worst() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    run_robustness(&mut harness, 2.5, 6);
+    let task = harness.state().views().robustness.task.as_ref().unwrap();
+    assert_eq!(task.done(), (14, 14), "{:?}", task.error);
+    assert!(task.error.is_none(), "{:?}", task.error);
+    // The L2 law without an observer leaves a steady error that grows with the friction it
+    // does not model (0 to 60 N m over the plants): its spread is wide; every plant ran.
+    let l2 = &task.reports[0];
+    let spread = l2.metrics["max_abs_e_after_2s"];
+    assert!(spread.min <= spread.p50 && spread.p50 <= spread.p95 && spread.p95 <= spread.max);
+    assert!(spread.max > 2.0 * spread.min, "{spread:?}");
+    assert!(l2.diverged.is_empty());
+    // The envelopes and the nominal runs are drawn, and the table names each controller.
+    harness.get_by_label_contains("position error of joint 1 over 6 plants");
+    harness.get_by_label_contains("torque of joint 1 over 6 plants");
+    for run in &task.nominal {
+        assert!(run.as_ref().is_some_and(|r| r.divergence.is_none()));
+    }
+    let worst = l2
+        .worst
+        .iter()
+        .find(|w| w.metric == "max_abs_e_after_2s")
+        .unwrap()
+        .clone();
+    let load = harness.state().rects().get("robust.load.l2").unwrap();
+    click_at(&mut harness, load.center());
+    harness.run_steps(2);
+    let app = harness.state();
+    assert_eq!(app.config(), &worst.config);
+    assert!(
+        matches!(app.notice(), Some(Notice::Info(text)) if text.starts_with("loaded the worst plant of l2")),
+        "{:?}",
+        app.notice()
+    );
+}
+
+#[test]
+fn a_bad_uncertainty_names_the_field_and_starts_nothing() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.get_by_label("Robustness").click();
+    harness.run_steps(2);
+    harness.state_mut().views_mut().robustness.form.parameters = "plant.mass_scale=0.05..1".into();
+    harness.run_steps(2);
+    harness.get_by_label_contains(
+        "uncertainty.parameters[0].distribution.low: must be in [0.1, 10], got 0.05",
+    );
+    assert!(harness.state().views().robustness.task.is_none());
+}
+
+#[test]
+fn snapshot_of_the_robustness_window() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().set_smooth(true);
+    run_robustness(&mut harness, 3.0, 12);
+    let progress = harness.get_by_label_contains("done: 26 / 26 runs").rect();
+    harness.mask(progress);
+    snapshot_without_readout(&mut harness, "robustness");
+}
+
 #[test]
 fn an_embedded_page_shows_only_its_views_under_a_minimal_bar() {
     use fuzzyarm::app::embed::Embed;

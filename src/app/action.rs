@@ -11,6 +11,7 @@ use crate::config::Config;
 pub enum Window {
     Sweep,
     Tune,
+    Robustness,
     Observer,
     /// Writing a lesson.
     Record,

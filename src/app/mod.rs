@@ -29,6 +29,7 @@ pub mod predict;
 pub mod profile;
 pub mod record;
 pub mod rects;
+pub mod robustness;
 mod style;
 pub mod sweep;
 mod top_bar;
@@ -59,6 +60,7 @@ use page::{Fragment, Publisher};
 use plots::{PlotInputs, PlotWindow, PlotsView};
 use profile::FrameProfile;
 use rects::Rects;
+use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
 use style::{highlight, panel_frame};
 use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
 use top_bar::BarInputs;
@@ -97,6 +99,7 @@ pub struct Views {
     pub observer: ObserverView,
     pub sweep: SweepView,
     pub tune: TuneView,
+    pub robustness: RobustnessView,
     pub record: record::RecordView,
 }
 
@@ -504,6 +507,7 @@ impl FuzzyArmApp {
             Action::SetWindow(window, open) => match window {
                 Window::Sweep => self.views.sweep.open = open,
                 Window::Tune => self.views.tune.open = open,
+                Window::Robustness => self.views.robustness.open = open,
                 Window::Observer => self.views.observer.open = open,
                 Window::Record => self.views.record.open = open,
             },
@@ -527,6 +531,7 @@ impl FuzzyArmApp {
             for open in [
                 &mut views.sweep.open,
                 &mut views.tune.open,
+                &mut views.robustness.open,
                 &mut views.observer.open,
                 &mut views.record.open,
             ] {
@@ -977,6 +982,7 @@ impl FuzzyArmApp {
             windows: [
                 self.views.sweep.open,
                 self.views.tune.open,
+                self.views.robustness.open,
                 self.views.observer.open,
             ],
             observer_marked: layout.highlights(View::Observer),
@@ -1336,6 +1342,7 @@ impl FuzzyArmApp {
         let config = self.session.config();
         let mut actions = self.views.sweep.window(ctx, self.smooth, config);
         actions.extend(self.views.tune.window(ctx, self.smooth, config));
+        actions.extend(self.views.robustness.window(ctx, self.smooth, config));
         let inputs = record::RecordInputs {
             config,
             shown: self.layout().shown_views(),
@@ -1457,6 +1464,7 @@ impl FuzzyArmApp {
             },
             "dof": self.config().dof(),
             "sweep": self.views.sweep.status(),
+            "robustness": self.views.robustness.status(),
             "tune": self.views.tune.status(),
             "designs": self.designs.list.iter().map(|d| serde_json::json!({
                 "name": d.name,
@@ -1530,13 +1538,15 @@ impl eframe::App for FuzzyArmApp {
         }
         self.views.sweep.poll(SWEEP_BUDGET_SECONDS);
         self.views.tune.poll(TUNE_BUDGET_SECONDS);
-        let workbench = (&self.views.sweep, &self.views.tune);
-        if self.transport.busy()
-            || workbench.0.needs_every_frame()
-            || workbench.1.needs_every_frame()
-        {
+        self.views.robustness.poll(ROBUST_BUDGET_SECONDS);
+        let views = &self.views;
+        let every_frame = views.sweep.needs_every_frame()
+            || views.tune.needs_every_frame()
+            || views.robustness.needs_every_frame();
+        let running = views.sweep.running() || views.tune.running() || views.robustness.running();
+        if self.transport.busy() || every_frame {
             ctx.request_repaint();
-        } else if workbench.0.running() || workbench.1.running() {
+        } else if running {
             ctx.request_repaint_after(WORKERS_POLL);
         }
     }

@@ -27,8 +27,8 @@ pub struct BarInputs<'a> {
     pub arm_shown: bool,
     pub plots: &'a [&'static str],
     pub exporting: bool,
-    /// Whether the sweep map, the auto-tune and the observer windows are open.
-    pub windows: [bool; 3],
+    /// Whether the sweep map, the auto-tune, the robustness and the observer windows are open.
+    pub windows: [bool; 4],
     /// The observer's toggle is what the lesson's step points at.
     pub observer_marked: bool,
     /// The simulated time, the real-time factor, frames per second and the app's own time.
@@ -216,7 +216,7 @@ fn lesson_entries_ui(
     chosen
 }
 
-/// The toggles of the sweep map, the auto-tune and the observer windows.
+/// The toggles of the sweep map, the auto-tune, the robustness and the observer windows.
 fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let toggles = [
         (
@@ -230,6 +230,13 @@ fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
             "Auto-tune",
             "tune.open",
             "minimise a metric over chosen gains, under limits on others",
+        ),
+        (
+            Window::Robustness,
+            "Robustness",
+            "robust.open",
+            "every controller on sampled plants: the envelopes of e and tau, a metric's spread, \
+             the worst plant",
         ),
         (
             Window::Observer,

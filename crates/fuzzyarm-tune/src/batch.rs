@@ -8,11 +8,14 @@
 //! it (postcard cannot skip the document's optional fields), read back with serde_json's
 //! exact float parsing.
 
+use crate::robust::{self, Trace, TracedRun};
 use crate::sweep::{self, Cell, CellOutcome, SweepSpec};
 use crate::{Evaluation, Progress, RobustEvaluation, TuneSpec, Tuner, configure};
 use fuzzyarm_core::config::Config;
+use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::metrics::{L2Bound, Metrics};
 use fuzzyarm_core::sim::Divergence;
+use fuzzyarm_core::uncertainty::Uncertainty;
 use serde::{Deserialize, Serialize};
 
 /// The protocol's version: a worker script of another build says so in its first reply, and
@@ -31,6 +34,14 @@ pub enum Task {
     /// A whole tuning of `base` (a JSON document): Nelder-Mead's iterations depend on each
     /// other, so one worker runs it and reports after each iteration.
     Tune { base: String, spec: TuneSpec },
+    /// Sample `index` of the uncertainty (a JSON document: postcard cannot read its tagged
+    /// distributions back) over `base`, or the nominal plant for None, with its trace.
+    Trace {
+        base: String,
+        uncertainty: String,
+        controller: ControllerKind,
+        index: Option<usize>,
+    },
 }
 
 impl Task {
@@ -50,6 +61,30 @@ impl Task {
             .map(|index| Task::Cell {
                 base: base.clone(),
                 spec: spec.clone(),
+                index,
+            })
+            .collect())
+    }
+
+    /// Every run of a robustness view: for each controller, the nominal plant and each sample.
+    pub fn traces(
+        base: &Config,
+        uncertainty: &Uncertainty,
+        controllers: &[ControllerKind],
+    ) -> Result<Vec<Self>, String> {
+        let (base, uncertainty_document) = (
+            document(base)?,
+            serde_json::to_string(uncertainty)
+                .map_err(|error| format!("the uncertainty: {error}"))?,
+        );
+        let indices = std::iter::once(None).chain((0..uncertainty.samples).map(Some));
+        Ok(controllers
+            .iter()
+            .flat_map(|&controller| indices.clone().map(move |index| (controller, index)))
+            .map(|(controller, index)| Task::Trace {
+                base: base.clone(),
+                uncertainty: uncertainty_document.clone(),
+                controller,
                 index,
             })
             .collect())
@@ -85,8 +120,44 @@ pub enum Reply {
         progress: Progress,
         best: Option<EvaluationReply>,
     },
+    /// A robustness view's run: the task's only reply.
+    Trace(TraceReply),
     /// The task could not be done: it could not be read, or the tuning could not start.
     Failed(String),
+}
+
+/// A [`TracedRun`] as a worker sends it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TraceReply {
+    controller: ControllerKind,
+    index: Option<usize>,
+    metrics: MetricsReply,
+    divergence: Option<Divergence>,
+    trace: Trace,
+}
+
+impl From<TracedRun> for TraceReply {
+    fn from(run: TracedRun) -> Self {
+        Self {
+            controller: run.controller,
+            index: run.index,
+            metrics: MetricsReply(run.metrics),
+            divergence: run.divergence,
+            trace: run.trace,
+        }
+    }
+}
+
+impl From<TraceReply> for TracedRun {
+    fn from(reply: TraceReply) -> Self {
+        Self {
+            controller: reply.controller,
+            index: reply.index,
+            metrics: reply.metrics.0,
+            divergence: reply.divergence,
+            trace: reply.trace,
+        }
+    }
 }
 
 impl Reply {
@@ -95,7 +166,7 @@ impl Reply {
         match self {
             Reply::Ready { .. } | Reply::TuneStarted(_) => false,
             Reply::TuneStepped { progress, .. } => progress.finished,
-            Reply::Cell { .. } | Reply::Failed(_) => true,
+            Reply::Cell { .. } | Reply::Trace(_) | Reply::Failed(_) => true,
         }
     }
 }
@@ -132,6 +203,22 @@ pub fn serve(bytes: &[u8], send: &mut dyn FnMut(Vec<u8>)) {
             }
             Err(error) => reply(Reply::Failed(error)),
         },
+        Task::Trace {
+            base,
+            uncertainty,
+            controller,
+            index,
+        } => {
+            let run = read_document(&base).and_then(|base| {
+                let uncertainty: Uncertainty = serde_json::from_str(&uncertainty)
+                    .map_err(|error| format!("the uncertainty: {error}"))?;
+                robust::run_traced(&base, &uncertainty, controller, index)
+            });
+            match run {
+                Ok(run) => reply(Reply::Trace(TraceReply::from(run))),
+                Err(error) => reply(Reply::Failed(error)),
+            }
+        }
         Task::Tune { base, spec } => {
             let tuner = read_document(&base)
                 .and_then(|base| Tuner::new(&base, spec).map_err(|error| error.to_string()));

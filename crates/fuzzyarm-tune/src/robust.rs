@@ -9,7 +9,7 @@
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::metrics::{Better, METRICS, Metrics};
-use fuzzyarm_core::sim::{self, Divergence};
+use fuzzyarm_core::sim::{self, Divergence, JointSignal, Recorder, Signal};
 use fuzzyarm_core::uncertainty::Uncertainty;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -210,6 +210,137 @@ pub fn report(
     }
 }
 
+/// Points of a [`Trace`] over the horizon: enough for a plot's envelope, small to send.
+pub const TRACE_POINTS: usize = 201;
+
+/// A run's position error and torque per joint at [`TRACE_POINTS`] evenly spaced times from 0
+/// to the horizon (the recorded sample at or after each): NaN after a divergence.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Trace {
+    /// `[joint][point]`, rad.
+    pub error: Vec<Vec<f64>>,
+    /// `[joint][point]`, N m.
+    pub torque: Vec<Vec<f64>>,
+}
+
+impl Trace {
+    fn of(recorder: &Recorder, horizon: f64, diverged_at: Option<f64>) -> Self {
+        let joints = recorder.joints();
+        let column = |signal: JointSignal, joint: usize| -> Vec<f64> {
+            (0..TRACE_POINTS)
+                .map(|k| {
+                    let t = horizon * k as f64 / (TRACE_POINTS - 1) as f64;
+                    let i = recorder.first_at_or_after(t);
+                    let late = diverged_at.is_some_and(|at| t > at);
+                    if late || i >= recorder.len() {
+                        f64::NAN
+                    } else {
+                        recorder.value(Signal::Joint(signal, joint), i)
+                    }
+                })
+                .collect()
+        };
+        Self {
+            error: (0..joints).map(|j| column(JointSignal::Error, j)).collect(),
+            torque: (0..joints)
+                .map(|j| column(JointSignal::Torque, j))
+                .collect(),
+        }
+    }
+}
+
+/// A sample's run with its trace, or the nominal plant's (`index` None).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TracedRun {
+    pub controller: ControllerKind,
+    pub index: Option<usize>,
+    pub metrics: Metrics,
+    pub divergence: Option<Divergence>,
+    pub trace: Trace,
+}
+
+/// Runs `kind` on sample `index` of `uncertainty` over `base` (the nominal plant for None),
+/// recording its trace.
+pub fn run_traced(
+    base: &Config,
+    uncertainty: &Uncertainty,
+    kind: ControllerKind,
+    index: Option<usize>,
+) -> Result<TracedRun, String> {
+    let config = match index {
+        Some(index) => base.sampled_plant(uncertainty, index),
+        None => Config {
+            uncertainty: None,
+            ..base.clone()
+        },
+    };
+    let run = sim::run(&config, kind).map_err(|error| match index {
+        Some(index) => format!("plant {index}: {error}"),
+        None => format!("the nominal plant: {error}"),
+    })?;
+    let trace = Trace::of(
+        &run.recorder,
+        config.simulation.horizon,
+        run.divergence.as_ref().map(|d| d.time),
+    );
+    Ok(TracedRun {
+        controller: kind,
+        index,
+        metrics: run.metrics,
+        divergence: run.divergence,
+        trace,
+    })
+}
+
+/// A signal's spread over the samples at each point: the min-max and 5-95% bands.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Band {
+    pub min: Vec<f64>,
+    pub p5: Vec<f64>,
+    pub p95: Vec<f64>,
+    pub max: Vec<f64>,
+}
+
+impl Band {
+    /// Over `columns` (one per sample, each of [`TRACE_POINTS`]); a point no sample reached
+    /// (every value NaN) is NaN.
+    pub fn over<'a>(columns: impl Iterator<Item = &'a [f64]> + Clone) -> Self {
+        let mut band = Band::default();
+        let mut values = Vec::new();
+        for point in 0..TRACE_POINTS {
+            values.clear();
+            values.extend(
+                columns
+                    .clone()
+                    .filter_map(|column| column.get(point).copied())
+                    .filter(|value| !value.is_nan()),
+            );
+            let spread = Spread::of(&mut values);
+            let [min, p5, p95, max] = match spread {
+                Some(spread) => [
+                    spread.min,
+                    percentile(&values, 0.05),
+                    spread.p95,
+                    spread.max,
+                ],
+                None => [f64::NAN; 4],
+            };
+            band.min.push(min);
+            band.p5.push(p5);
+            band.p95.push(p95);
+            band.max.push(max);
+        }
+        band
+    }
+}
+
+/// The times of a trace's points over `horizon`.
+pub fn trace_times(horizon: f64) -> Vec<f64> {
+    (0..TRACE_POINTS)
+        .map(|k| horizon * k as f64 / (TRACE_POINTS - 1) as f64)
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -225,5 +356,21 @@ mod tests {
         let spread = Spread::of(&mut values).expect("some");
         assert_eq!((spread.min, spread.p50, spread.max), (1.0, 2.0, 3.0));
         assert_eq!(Spread::of(&mut []), None);
+    }
+
+    #[test]
+    fn a_band_spans_the_samples_at_each_point_and_skips_the_diverged() {
+        let low = vec![1.0; TRACE_POINTS];
+        let high = vec![3.0; TRACE_POINTS];
+        let mut diverged = vec![100.0; TRACE_POINTS];
+        diverged[TRACE_POINTS / 2..].fill(f64::NAN);
+        let band = Band::over([&low[..], &high[..], &diverged[..]].into_iter());
+        let last = TRACE_POINTS - 1;
+        assert_eq!((band.min[last], band.max[last]), (1.0, 3.0));
+        assert_eq!(band.max[0], 100.0);
+        // Linear between 1 and 3 over two samples: 5% is 1.1, 95% is 2.9.
+        assert!((band.p5[last] - 1.1).abs() < 1e-12 && (band.p95[last] - 2.9).abs() < 1e-12);
+        let none = vec![f64::NAN; TRACE_POINTS];
+        assert!(Band::over([&none[..]].into_iter()).min[0].is_nan());
     }
 }

@@ -190,3 +190,37 @@ fn a_task_a_worker_cannot_do_is_a_reply_that_says_why() {
     assert!(replies[0].ends_task());
     assert!(!Reply::Ready { protocol: 1 }.ends_task());
 }
+
+#[test]
+fn a_worker_s_traces_are_the_page_s_to_the_bit() {
+    use fuzzyarm_core::uncertainty::Uncertainty;
+    use fuzzyarm_tune::batch::TraceReply;
+    use fuzzyarm_tune::robust::{self, TRACE_POINTS, TracedRun};
+    let base = short("paper-friction", 0.5);
+    let uncertainty = Uncertainty::parse(&["plant.mass_scale=0.7..1.5"], 2, 1).unwrap();
+    let controllers = [ControllerKind::L2, ControllerKind::Proposed];
+    let tasks = Task::traces(&base, &uncertainty, &controllers).unwrap();
+    // Each controller's nominal plant and its two samples.
+    assert_eq!(tasks.len(), 6);
+    // The wall-clock rate is the one figure no two runs share.
+    let bits = |run: TracedRun| {
+        let mut run = run;
+        run.metrics.sim_seconds_per_wall_second = 0.0;
+        batch::encode(&TraceReply::from(run))
+    };
+    for (task, (controller, index)) in tasks.iter().zip(
+        controllers
+            .iter()
+            .flat_map(|&c| [(c, None), (c, Some(0)), (c, Some(1))]),
+    ) {
+        let [Reply::Trace(reply)] = &served(task)[..] else {
+            panic!("{task:?}")
+        };
+        let served = TracedRun::from(reply.clone());
+        assert_eq!((served.controller, served.index), (controller, index));
+        assert_eq!(served.trace.error.len(), 2);
+        assert_eq!(served.trace.error[0].len(), TRACE_POINTS);
+        let own = robust::run_traced(&base, &uncertainty, controller, index).unwrap();
+        assert_eq!(bits(served), bits(own));
+    }
+}
