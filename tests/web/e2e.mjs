@@ -724,6 +724,44 @@ async function tuneInThePage(browser) {
            best_cost: done.tune.best_cost, runner: running.tune.runner };
 }
 
+/// The robustness window on the page's workers: the default uncertainty (mass scale 0.7..1.5,
+/// friction 0..60 N m, 32 plants) for the L2 law and the proposed one, then the worst plant
+/// of the L2 law loaded as the live run.
+async function robustnessInThePage(browser) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "robustness");
+  await page.goto(base + "index.html");
+  await waitFor("the robustness page to start", async () => (await simTime(page)) > 0.5, 60_000);
+  await page.keyboard.press("Space");
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  await page.mouse.click(...centre((await status(page)).rects["robust.open"]));
+  await waitFor("the robustness window", async () => (await status(page)).rects["robust.start"] !== undefined, 10_000);
+  await page.mouse.click(...centre((await status(page)).rects["robust.start"]));
+  await waitFor("the plants to start", async () => (await status(page)).robustness?.running === true, 10_000);
+  const running = await status(page);
+  await waitFor("the plants to finish", async () => (await status(page)).robustness.running === false, 600_000, 1000);
+  const done = (await status(page)).robustness;
+  check(running.robustness.workers >= 1 && done.fallback === null,
+        `the plants did not run on the batch workers: ${done.runner} (${done.fallback})`);
+  check(done.error === null && done.done === done.runs && done.runs === 2 * 33,
+        `not every plant ran: ${JSON.stringify(done)}`);
+  const l2 = done.spreads.find((s) => s.controller === "l2")?.spread;
+  // The L2 law without an observer: its steady error grows with the friction it does not
+  // model, 0 to 60 N m over the plants, so the spread is wide.
+  check(l2 && l2.min <= l2.p50 && l2.p95 <= l2.max && l2.max > 2 * l2.min, `the l2 spread: ${JSON.stringify(l2)}`);
+  await sleep(500);
+  await page.screenshot({ path: path.join(shots, "robustness-1400x900.png") });
+  const before = await status(page);
+  await page.mouse.click(...centre(before.rects["robust.load.l2"]));
+  await waitFor("the worst plant to load", async () => (await status(page)).coulomb !== before.coulomb, 5_000).catch(() => {});
+  const loaded = await status(page);
+  check(loaded.coulomb !== before.coulomb && loaded.coulomb >= 0 && loaded.coulomb <= 60,
+        `the worst plant did not load: friction ${before.coulomb} -> ${loaded.coulomb}`);
+  await page.close();
+  return { seconds: +done.seconds.toFixed(1), runs: done.runs, runner: done.runner, l2_max_abs_e_after_2s: l2,
+           loaded_friction: loaded.coulomb };
+}
+
 /// A browser without workers: the same sweep in the page's frames, and the window says so.
 async function sweepWithoutWorkers(browser) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -752,7 +790,7 @@ async function sweepWithoutWorkers(browser) {
 }
 
 // E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
-const sections = { sweepInThePage, sweepWithoutWorkers, tuneInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const sections = { sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};
@@ -924,6 +962,8 @@ try {
   results.sweep = await timedSection("sweep", () => sweepInThePage(browser));
   results.sweep_without_workers = await timedSection("sweep_without_workers", () => sweepWithoutWorkers(browser));
   results.tune = await timedSection("tune", () => tuneInThePage(browser));
+  // The robustness window: every plant on the workers, the worst loaded live.
+  results.robustness = await timedSection("robustness", () => robustnessInThePage(browser));
 
   // Embedded in a course page: the same dist/ served under a subpath, opened with only the
   // arm and the error plot at an iframe's 800x450.
