@@ -1127,6 +1127,40 @@ fn robust_arguments_name_the_field_and_the_range() {
             stderr(&out)
         );
     }
+    let tune = |extra: &[&str]| {
+        let mut args = vec![
+            "tune",
+            "--preset",
+            "paper-friction",
+            "--controller",
+            "l2",
+            "--cost",
+            "rms_e",
+            "--json",
+            "/dev/null",
+        ];
+        args.extend(extra);
+        stderr(&fuzzyarm(&args))
+    };
+    let err = tune(&["--params", "control.c", "--statistic", "p95"]);
+    assert!(err.contains("give --uncertain PATH=LOW..HIGH too"), "{err}");
+    let err = tune(&[
+        "--params",
+        "plant.mass_scale",
+        "--uncertain",
+        "plant.mass_scale=1..2",
+    ]);
+    assert!(err.contains("plant.mass_scale: is uncertain too"), "{err}");
+    let err = tune(&[
+        "--params",
+        "control.c",
+        "--uncertain",
+        "plant.mass_scale=1..2",
+        "--samples",
+        "1",
+        "--corners",
+    ]);
+    assert!(err.contains("the box has 2 corners"), "{err}");
     let out = fuzzyarm(&["robust", "--preset", "paper-friction", "--controller", "l2"]);
     assert!(
         stderr(&out).contains("nothing is uncertain"),

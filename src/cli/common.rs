@@ -142,6 +142,16 @@ pub fn write_file(
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
+/// The URDF file `config` names, with its text, for a partial result: a merge on another
+/// machine reads it from there.
+pub fn urdf_file(config: &Config) -> Option<(String, String)> {
+    let name = config.arm.urdf.as_ref()?;
+    if fuzzyarm::robots::is_inline(name) {
+        return None;
+    }
+    Some((name.clone(), fuzzyarm::robots::text(name)?))
+}
+
 /// Writes a shard's partial results and says so: "shard 1/4: 100 runs of proposed ...".
 pub fn write_partial(path: &Path, partial: &Partial, what: &str) -> Result<()> {
     write_file(path, |out| out.write_all(&partial.encode()))?;

@@ -29,6 +29,10 @@ pub fn run(args: &Args) -> Result<()> {
                 std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
             let file = path.display().to_string();
             let partial = Partial::decode(&bytes, &file)?;
+            // The URDF the configuration names, as the shard read it.
+            if let Some((name, text)) = &partial.urdf {
+                fuzzyarm::robots::register(name, text.clone());
+            }
             Ok((file, partial))
         })
         .collect::<Result<Vec<_>>>()?;

@@ -1,7 +1,7 @@
 //! `fuzzyarm robust`: one controller on every sampled plant of an uncertainty, in parallel; the
 //! spread of each metric, the worst sample of each, and the samples that diverged.
 
-use super::common::{Scenario, controller_kind, write_file, write_partial};
+use super::common::{Scenario, controller_kind, urdf_file, write_file, write_partial};
 use anyhow::{Result, anyhow};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
@@ -147,6 +147,7 @@ pub fn run(args: &Args) -> Result<()> {
                 controller: kind,
                 uncertainty: serde_json::to_string(&uncertainty)?,
             },
+            urdf: urdf_file(&config),
             shard,
             total: uncertainty.samples,
             results: runs

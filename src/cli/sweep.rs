@@ -1,7 +1,7 @@
 //! `fuzzyarm sweep`: one controller over a grid of parameter values, in parallel, into a CSV,
 //! and the map of two grids as a PNG.
 
-use super::common::{Scenario, controller_kind, write_file, write_partial};
+use super::common::{Scenario, controller_kind, urdf_file, write_file, write_partial};
 use crate::figures::{HeatCell, HeatMap, heat_map_png};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
@@ -163,6 +163,7 @@ pub fn run(args: &Args) -> Result<()> {
                 controller: kind,
                 axes,
             },
+            urdf: urdf_file(config),
             shard,
             total,
             results: runs

@@ -39,9 +39,10 @@ pub struct Args {
     /// `--samples` for k of them), where an effect that grows with a parameter is at its worst.
     #[arg(long)]
     corners: bool,
-    /// Robust: the cost is this statistic of the plants' costs, `max`, `p95` or `mean`.
-    #[arg(long, default_value = "max", value_parser = parse_statistic)]
-    statistic: Statistic,
+    /// Robust: the cost is this statistic of the plants' costs, `max` (the default), `p95` or
+    /// `mean`.
+    #[arg(long, value_parser = parse_statistic)]
+    statistic: Option<Statistic>,
     /// `{"start": {cost, metrics, config}, "best": {...}, "at_edge", "evaluations", "seconds"}`,
     /// and when robust `"robust": {statistic, samples, seed, "fresh": {samples, seed, start,
     /// best}}`.
@@ -199,10 +200,18 @@ fn spec(config: &Config, args: &Args) -> Result<TuneSpec> {
     let robust = super::robust::uncertainty_of(config, &args.plants, 16)?.map(|uncertainty| {
         RobustObjective {
             uncertainty,
-            statistic: args.statistic,
+            statistic: args.statistic.unwrap_or(Statistic::Max),
             corners: args.corners,
         }
     });
+    let plants = &args.plants;
+    let robust_only = args.statistic.is_some() || args.corners || plants.samples.is_some();
+    if robust.is_none() && (robust_only || plants.seed.is_some()) {
+        bail!(
+            "--statistic, --corners, --samples and --seed tune over uncertain plants: give \
+             --uncertain PATH=LOW..HIGH too"
+        );
+    }
     Ok(TuneSpec {
         controller,
         parameters,

@@ -277,11 +277,25 @@ impl Uncertainty {
         check.field("parameters", |check| {
             for (i, parameter) in self.parameters.iter().enumerate() {
                 check.index(i, |check| {
-                    if self.parameters[..i]
-                        .iter()
-                        .any(|other| other.path == parameter.path)
-                    {
-                        check.fail("path", format!("{} is listed twice", parameter.path));
+                    // The same field twice, or a joint's and every joint's: which wins
+                    // would depend on the order.
+                    let target = Target::parse(&parameter.path).ok();
+                    let overlapped = self.parameters[..i].iter().find(|other| {
+                        match (target, Target::parse(&other.path).ok()) {
+                            (Some(a), Some(b)) => {
+                                a.field.path == b.field.path
+                                    && (a.joint.is_none()
+                                        || b.joint.is_none()
+                                        || a.joint == b.joint)
+                            }
+                            _ => false,
+                        }
+                    });
+                    if let Some(other) = overlapped {
+                        check.fail(
+                            "path",
+                            format!("{} sets what {} sets", parameter.path, other.path),
+                        );
                     }
                     parameter.check(plant, joints, check);
                 });

@@ -7,6 +7,7 @@
 )]
 
 use fuzzyarm_core::config::Config;
+use fuzzyarm_core::model::ExternalTorque;
 use fuzzyarm_core::presets;
 use fuzzyarm_core::uncertainty::Uncertainty;
 
@@ -57,7 +58,7 @@ fn bad_uncertainty_names_the_field_and_the_range() {
         (
             uncertainty(&["plant.mass_scale=1..2", "plant.mass_scale=1..2"]),
             "uncertainty.parameters[1].path",
-            "listed twice",
+            "plant.mass_scale sets what plant.mass_scale sets",
         ),
     ];
     for (u, path, message) in cases {
@@ -69,4 +70,38 @@ fn bad_uncertainty_names_the_field_and_the_range() {
             "{path}: {errors:?}"
         );
     }
+}
+
+#[test]
+fn a_joint_s_value_and_every_joint_s_are_not_both_uncertain() {
+    let stepped = presets::load("paper-friction")
+        .unwrap()
+        .with_override(r#"plant.external={"kind":"step","start_time":1,"torque":[5,-3]}"#)
+        .unwrap();
+    let mut config = stepped.clone();
+    config.uncertainty = Some(uncertainty(&[
+        "plant.external.torque[1]=-5..5",
+        "plant.external.torque[0]=0..10",
+    ]));
+    config.validate().expect("two joints, one each");
+    let plant = config.sampled_plant(config.uncertainty.as_ref().unwrap(), 0);
+    let ExternalTorque::Step { torque, .. } = &plant.plant.external else {
+        panic!("{:?}", plant.plant.external)
+    };
+    assert!(
+        (-5.0..5.0).contains(&torque[1]) && (0.0..10.0).contains(&torque[0]),
+        "{torque:?}"
+    );
+    config.uncertainty = Some(uncertainty(&[
+        "plant.external.torque[1]=-5..5",
+        "plant.external.torque=0..10",
+    ]));
+    let errors = config.validate().unwrap_err().errors();
+    assert!(
+        errors
+            .iter()
+            .any(|e| e.path == "uncertainty.parameters[1].path"
+                && e.message == "plant.external.torque sets what plant.external.torque[1] sets"),
+        "{errors:?}"
+    );
 }

@@ -31,9 +31,10 @@ pub enum Task {
         spec: SweepSpec,
         index: usize,
     },
-    /// A whole tuning of `base` (a JSON document): Nelder-Mead's iterations depend on each
-    /// other, so one worker runs it and reports after each iteration.
-    Tune { base: String, spec: TuneSpec },
+    /// A whole tuning of `base` (a JSON document) by `spec` (a JSON document too: a robust
+    /// one holds tagged distributions, which postcard cannot read back): Nelder-Mead's
+    /// iterations depend on each other, so one worker runs it and reports after each one.
+    Tune { base: String, spec: String },
     /// Sample `index` of the uncertainty (a JSON document: postcard cannot read its tagged
     /// distributions back) over `base`, or the nominal plant for None, with its trace.
     Trace {
@@ -93,7 +94,7 @@ impl Task {
     pub fn tune(base: &Config, spec: &TuneSpec) -> Result<Self, String> {
         Ok(Task::Tune {
             base: document(base)?,
-            spec: spec.clone(),
+            spec: serde_json::to_string(spec).map_err(|error| format!("the tuning: {error}"))?,
         })
     }
 }
@@ -220,8 +221,11 @@ pub fn serve(bytes: &[u8], send: &mut dyn FnMut(Vec<u8>)) {
             }
         }
         Task::Tune { base, spec } => {
-            let tuner = read_document(&base)
-                .and_then(|base| Tuner::new(&base, spec).map_err(|error| error.to_string()));
+            let tuner = read_document(&base).and_then(|base| {
+                let spec: TuneSpec =
+                    serde_json::from_str(&spec).map_err(|error| format!("the tuning: {error}"))?;
+                Tuner::new(&base, spec).map_err(|error| error.to_string())
+            });
             let mut tuner = match tuner {
                 Ok(tuner) => tuner,
                 Err(error) => return reply(Reply::Failed(error)),

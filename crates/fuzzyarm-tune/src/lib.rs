@@ -856,6 +856,20 @@ impl Tuner {
         }
         if let Some(robust) = &spec.robust {
             robust.plant_values()?;
+            // A tuned field that is uncertain too would be overwritten on every plant.
+            let uncertain = |path: &str| {
+                robust
+                    .uncertainty
+                    .parameters
+                    .iter()
+                    .any(|u| u.path.split('[').next() == Some(path))
+            };
+            if let Some(parameter) = spec.parameters.iter().find(|p| uncertain(&p.path)) {
+                return Err(TuneError::Parameter {
+                    path: parameter.path.clone(),
+                    message: "is uncertain too: tune a gain, or leave the field certain".into(),
+                });
+            }
         }
         let values = current_values(base, &spec)?;
         let start = evaluate(base, &spec, &values).map_err(TuneError::Start)?;
@@ -1084,6 +1098,51 @@ mod tests {
                 .unwrap()
                 .log
         );
+    }
+
+    #[test]
+    fn statistics_read_the_plants_costs_as_named() {
+        let costs = [4.0, 1.0, 3.0, 2.0, 5.0];
+        assert_eq!(Statistic::Max.of(&costs), 5.0);
+        assert_eq!(Statistic::Mean.of(&costs), 3.0);
+        // Sorted 1..5, h = 4 * 0.95 = 3.8: 4 + 0.8 (5 - 4).
+        assert!((Statistic::P95.of(&costs) - 4.8).abs() < 1e-12);
+        assert_eq!("p95".parse::<Statistic>(), Ok(Statistic::P95));
+        assert!("median".parse::<Statistic>().is_err());
+    }
+
+    #[test]
+    fn the_corners_come_first_among_the_plants_and_need_room() {
+        let uncertainty = Uncertainty::parse(
+            &["plant.mass_scale=0.7..1.5", "plant.friction.coulomb=0..60"],
+            6,
+            1,
+        )
+        .unwrap();
+        let robust = RobustObjective {
+            uncertainty: uncertainty.clone(),
+            statistic: Statistic::Max,
+            corners: true,
+        };
+        let plants = robust.plant_values().unwrap();
+        assert_eq!(plants.len(), 6);
+        assert_eq!(&plants[..4], &uncertainty.corners()[..]);
+        // Then the random samples from 0 on: the same plants as without corners.
+        assert_eq!(plants[4], uncertainty.sample(0));
+        assert_eq!(plants[5], uncertainty.sample(1));
+        let too_few = RobustObjective {
+            uncertainty: Uncertainty {
+                samples: 3,
+                ..uncertainty
+            },
+            ..robust
+        };
+        let error = too_few.plant_values().unwrap_err().to_string();
+        assert!(error.contains("4 corners"), "{error}");
+        // The fresh check is random plants only, four times as many, of the next seed.
+        let fresh = too_few.fresh();
+        assert!(!fresh.corners);
+        assert_eq!((fresh.uncertainty.samples, fresh.uncertainty.seed), (12, 2));
     }
 
     #[test]

@@ -214,7 +214,8 @@ pub fn report(
 pub const TRACE_POINTS: usize = 201;
 
 /// A run's position error and torque per joint at [`TRACE_POINTS`] evenly spaced times from 0
-/// to the horizon (the recorded sample at or after each): NaN after a divergence.
+/// to the horizon (the recorded sample at or after each, the last one at the horizon): NaN
+/// after a divergence.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Trace {
     /// `[joint][point]`, rad.
@@ -230,9 +231,13 @@ impl Trace {
             (0..TRACE_POINTS)
                 .map(|k| {
                     let t = horizon * k as f64 / (TRACE_POINTS - 1) as f64;
-                    let i = recorder.first_at_or_after(t);
+                    // The recorder's last sample is a step before the horizon: the end of a
+                    // run that did not diverge is that sample.
+                    let i = recorder
+                        .first_at_or_after(t)
+                        .min(recorder.len().saturating_sub(1));
                     let late = diverged_at.is_some_and(|at| t > at);
-                    if late || i >= recorder.len() {
+                    if late || recorder.is_empty() {
                         f64::NAN
                     } else {
                         recorder.value(Signal::Joint(signal, joint), i)

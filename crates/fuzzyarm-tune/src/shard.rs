@@ -109,6 +109,9 @@ pub struct Partial {
     pub total: usize,
     /// `(item, result)` for each of the shard's items, in order.
     pub results: Vec<(usize, ItemResult)>,
+    /// The URDF file the configuration names, `(name, text)`, so the merge reads it as the
+    /// shard did (a configuration holds a file's name, not its text).
+    pub urdf: Option<(String, String)>,
 }
 
 /// Why partials do not join.
@@ -153,10 +156,18 @@ impl Partial {
         let body = bytes
             .strip_prefix(MAGIC)
             .ok_or_else(|| MergeError::NotPartial { file: file.into() })?;
-        postcard::from_bytes(body).map_err(|error| MergeError::Unreadable {
+        let partial: Self = postcard::from_bytes(body).map_err(|error| MergeError::Unreadable {
             file: file.into(),
             message: error.to_string(),
-        })
+        })?;
+        let Shard { index, count } = partial.shard;
+        if count == 0 || index >= count {
+            return Err(MergeError::Unreadable {
+                file: file.into(),
+                message: format!("shard {index}/{count}: K must be below N"),
+            });
+        }
+        Ok(partial)
     }
 }
 
@@ -219,6 +230,30 @@ pub fn merge(partials: Vec<(String, Partial)>) -> Result<(Job, Vec<ItemResult>),
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_partial_with_an_impossible_shard_is_refused_not_panicked_on() {
+        let partial = Partial {
+            job: Job::Sweep {
+                base: String::new(),
+                controller: ControllerKind::L2,
+                axes: Vec::new(),
+            },
+            shard: Shard { index: 3, count: 3 },
+            total: 0,
+            results: Vec::new(),
+            urdf: None,
+        };
+        let error = Partial::decode(&partial.encode(), "p")
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("K must be below N"), "{error}");
+        let zero = Partial {
+            shard: Shard { index: 0, count: 0 },
+            ..partial
+        };
+        assert!(Partial::decode(&zero.encode(), "p").is_err());
+    }
 
     #[test]
     fn shards_split_the_items_between_them_once_each() {

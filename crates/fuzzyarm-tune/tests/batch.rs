@@ -220,7 +220,64 @@ fn a_worker_s_traces_are_the_page_s_to_the_bit() {
         assert_eq!((served.controller, served.index), (controller, index));
         assert_eq!(served.trace.error.len(), 2);
         assert_eq!(served.trace.error[0].len(), TRACE_POINTS);
+        // A run to the horizon has every point, the last one at the horizon's recorded end.
+        assert!(served.divergence.is_none());
+        assert!(
+            served
+                .trace
+                .error
+                .iter()
+                .chain(&served.trace.torque)
+                .flatten()
+                .all(|v| v.is_finite())
+        );
         let own = robust::run_traced(&base, &uncertainty, controller, index).unwrap();
         assert_eq!(bits(served), bits(own));
     }
+}
+
+#[test]
+fn a_robust_tuning_crosses_to_a_worker_and_ends_where_the_page_s_does() {
+    use fuzzyarm_core::uncertainty::Uncertainty;
+    use fuzzyarm_tune::{RobustObjective, Statistic};
+    let base = short("paper-friction", 0.5);
+    let uncertainty = Uncertainty::parse(
+        &["plant.mass_scale=0.7..1.5", "plant.friction.coulomb=20~10"],
+        3,
+        4,
+    )
+    .unwrap();
+    let spec = TuneSpec {
+        controller: ControllerKind::L2,
+        parameters: vec![Parameter::new("control.c", None).unwrap()],
+        cost: cost_metric("rms_e").unwrap(),
+        limits: vec!["peak_abs_tau<=850".parse().unwrap()],
+        max_evaluations: 8,
+        robust: Some(RobustObjective {
+            uncertainty,
+            statistic: Statistic::P95,
+            corners: true,
+        }),
+    };
+    let replies = served(&Task::tune(&base, &spec).unwrap());
+    let Some((Reply::TuneStarted(start), steps)) = replies.split_first() else {
+        panic!("{replies:?}")
+    };
+    let mut tuner = Tuner::new(&base, spec.clone()).unwrap();
+    assert_eq!(
+        evaluation_bits(start, &base, &spec),
+        evaluation_bits(&EvaluationReply::from(tuner.start()), &base, &spec)
+    );
+    tuner.run(|_| true);
+    let Some(Reply::TuneStepped { best, .. }) = steps.last() else {
+        panic!("no step")
+    };
+    assert_eq!(
+        best.as_ref().map(|b| evaluation_bits(b, &base, &spec)),
+        tuner
+            .best()
+            .map(|b| evaluation_bits(&EvaluationReply::from(&b), &base, &spec))
+    );
+    // Two corners (one uniform parameter) and one random plant: three plants a point.
+    assert_eq!(tuner.start().robust.as_ref().map(|r| r.samples), Some(3));
 }
