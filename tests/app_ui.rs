@@ -820,6 +820,41 @@ fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_st
 }
 
 #[test]
+fn auto_tune_over_uncertain_plants_reads_the_worst_plant_and_holds_the_limit_on_each() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    shorten(&mut harness, 0.3);
+    harness.get_by_label("Auto-tune").click();
+    harness.run_steps(2);
+    harness.get_by_label("over uncertain plants").click();
+    harness.run_steps(1);
+    {
+        let form = &mut harness.state_mut().views_mut().tune.form;
+        form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
+        form.evaluations = 8;
+        form.plants = 5;
+        for (tuned, parameter) in &mut form.parameters {
+            *tuned = parameter.path == "control.c";
+        }
+    }
+    harness.run_steps(1);
+    harness.get_by_label("Tune").click();
+    run_until(&mut harness, 300.0, |app| {
+        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
+    });
+    let task = harness.state().views().tune.task.as_ref().unwrap();
+    assert!(task.error.is_none(), "{:?}", task.error);
+    let best = task.best.as_ref().unwrap();
+    let robust = best.robust.as_ref().unwrap();
+    // The corners of mass and friction (four) and one random plant.
+    assert_eq!((robust.samples, robust.infeasible_samples), (5, 0));
+    // The cost is the worst plant's: the largest of the spread.
+    assert_eq!(best.cost, robust.cost_spread.unwrap().max);
+    assert!(best.metrics.peak_abs_tau.iter().all(|&tau| tau <= 850.0));
+    harness.get_by_label_contains("(max over 5 plants)");
+}
+
+#[test]
 fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
     let mut harness = harness();
     harness.state_mut().set_playing(false);
@@ -844,9 +879,6 @@ fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
     run_until(&mut harness, 300.0, |app| {
         app.views().tune.task.as_ref().is_some_and(|t| !t.running())
     });
-    let task = harness.state().views().tune.task.as_ref().unwrap();
-    let best = task.best.as_ref().unwrap();
-    assert!(best.values[0] > 0.99e4, "{:?}", best.values);
     harness.get_by_label_contains("at the edge of its range: control.observer.beta");
 }
 

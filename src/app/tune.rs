@@ -13,8 +13,12 @@ use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::significant;
 use crate::metrics::{Better, METRICS, Metric};
+use crate::uncertainty::Uncertainty;
 use eframe::egui;
-use fuzzyarm_tune::{Comparison, Evaluation, Limit, Parameter, Progress, TUNABLE, TuneSpec, Tuner};
+use fuzzyarm_tune::{
+    Comparison, Evaluation, Limit, Parameter, Progress, RobustObjective, Statistic, TUNABLE,
+    TuneSpec, Tuner,
+};
 
 /// Wall time an auto-tune may take of each frame in the browser, s; an iteration (one to a few
 /// runs) is never split, so a frame may take longer.
@@ -278,6 +282,15 @@ pub struct TuneForm {
     pub cost: &'static Metric,
     pub limits: Vec<Limit>,
     pub evaluations: usize,
+    /// Over uncertain plants: the cost is `statistic` of the plants' costs, the limits hold
+    /// on every plant.
+    pub robust: bool,
+    /// The uncertain fields, one per line as the command line writes them.
+    pub uncertain: String,
+    pub plants: usize,
+    pub seed: u64,
+    pub statistic: Statistic,
+    pub corners: bool,
 }
 
 impl Default for TuneForm {
@@ -297,13 +310,45 @@ impl Default for TuneForm {
                 comparison: Comparison::AtMost,
                 bound: 850.0,
             }],
-            evaluations: 200,
+            // The command line's budget: with beta searched up to 1e6, 200 runs stop at 2.98x
+            // on paper-friction, 400 reach 5.60x (docs/performance.md, "The tuner").
+            evaluations: 400,
+            robust: false,
+            uncertain: "plant.mass_scale=0.7..1.5\nplant.friction.coulomb=0..60".into(),
+            plants: 16,
+            seed: 1,
+            statistic: Statistic::Max,
+            corners: true,
         }
     }
 }
 
 impl TuneForm {
-    fn spec(&self) -> Result<TuneSpec, String> {
+    /// The uncertain plants, checked over `config` as a document's.
+    fn robust(&self, config: &Config) -> Result<Option<RobustObjective>, String> {
+        if !self.robust {
+            return Ok(None);
+        }
+        let lines: Vec<&str> = self
+            .uncertain
+            .lines()
+            .map(str::trim)
+            .filter(|line| !line.is_empty())
+            .collect();
+        let uncertainty = Uncertainty::parse(&lines, self.plants, self.seed)?;
+        let mut checked = config.clone();
+        checked.uncertainty = Some(uncertainty.clone());
+        checked.validate().map_err(|error| error.to_string())?;
+        let robust = RobustObjective {
+            uncertainty,
+            statistic: self.statistic,
+            corners: self.corners,
+        };
+        robust.plant_values().map_err(|error| error.to_string())?;
+        Ok(Some(robust))
+    }
+
+    fn spec(&self, config: &Config) -> Result<TuneSpec, String> {
         let parameters: Vec<Parameter> = self
             .parameters
             .iter()
@@ -326,7 +371,7 @@ impl TuneForm {
             cost: self.cost,
             limits: self.limits.clone(),
             max_evaluations: self.evaluations,
-            robust: None,
+            robust: self.robust(config)?,
         })
     }
 }
@@ -374,7 +419,7 @@ impl TuneView {
     fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
         let running = self.running();
         ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form));
-        let spec = self.form.spec();
+        let spec = self.form.spec(config);
         ui.horizontal(|ui| {
             if running {
                 if ui.button("Cancel").clicked()
@@ -470,6 +515,7 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
     });
     ui.label("subject to, on every joint:");
     limits_ui(ui, &mut form.limits);
+    robust_ui(ui, form);
     ui.label("over (ranges searched):");
     egui::ScrollArea::vertical()
         .max_height(170.0)
@@ -494,6 +540,47 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
                     }
                 });
         });
+}
+
+/// Over uncertain plants: the fields, the plants, the seed, the statistic and the corners.
+fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
+    ui.checkbox(&mut form.robust, "over uncertain plants")
+        .on_hover_text(
+            "every point runs on the same sampled plants: the cost is a statistic of theirs, \
+             and the limits hold on every plant",
+        );
+    if !form.robust {
+        return;
+    }
+    ui.add(
+        egui::TextEdit::multiline(&mut form.uncertain)
+            .desired_rows(2)
+            .desired_width(f32::INFINITY)
+            .code_editor(),
+    );
+    ui.horizontal(|ui| {
+        let label = ui.label("plants");
+        ui.add(egui::DragValue::new(&mut form.plants).range(1..=256))
+            .labelled_by(label.id);
+        let label = ui.label("seed");
+        ui.add(egui::DragValue::new(&mut form.seed))
+            .labelled_by(label.id);
+        let label = ui.label("statistic");
+        egui::ComboBox::from_id_salt("tune statistic")
+            .selected_text(form.statistic.name())
+            .width(60.0)
+            .show_ui(ui, |ui| {
+                for statistic in Statistic::ALL {
+                    ui.selectable_value(&mut form.statistic, statistic, statistic.name());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        ui.checkbox(&mut form.corners, "corners").on_hover_text(
+            "the uniform box's corners among the plants, where an effect that grows with a \
+             parameter is at its worst",
+        );
+    });
 }
 
 fn limits_ui(ui: &mut egui::Ui, limits: &mut Vec<Limit>) {
@@ -556,8 +643,11 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
     let cost = task.spec.cost.key;
     match (&task.best, task.start.as_ref().map(|s| s.cost)) {
         (Some(best), Some(start)) => {
+            let over = task.spec.robust.as_ref().map_or(String::new(), |r| {
+                format!(" ({} over {} plants)", r.statistic, r.uncertainty.samples)
+            });
             ui.label(format!(
-                "best {cost} = {:.4e} (start {start:.4e}, {:.2}x lower)",
+                "best {cost}{over} = {:.4e} (start {start:.4e}, {:.2}x lower)",
                 best.cost,
                 start / best.cost
             ));

@@ -699,7 +699,7 @@ async function sweepInThePage(browser) {
 }
 
 /// The auto-tune on a worker: the task (c, lambda, beta for max|e| after 2 s under
-/// 850 N m, 200 runs) from a paused page.
+/// 850 N m, 400 runs) from a paused page.
 async function tuneInThePage(browser) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   watch(page, "tune");
