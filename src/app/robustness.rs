@@ -23,15 +23,24 @@ pub const ROBUST_BUDGET_SECONDS: f64 = 0.08;
 /// A run of the window: a controller and a plant (None: the nominal one).
 type Item = (ControllerKind, Option<usize>);
 
-fn items(controllers: &[ControllerKind], samples: usize) -> Vec<Item> {
-    controllers
-        .iter()
-        .flat_map(|&kind| {
-            std::iter::once(None)
-                .chain((0..samples).map(Some))
-                .map(move |i| (kind, i))
-        })
-        .collect()
+/// The uncertainty of a form's text (one field per line, as the command line writes them),
+/// checked over `config` as a document's.
+pub fn uncertainty_of_text(
+    config: &Config,
+    text: &str,
+    samples: usize,
+    seed: u64,
+) -> Result<Uncertainty, String> {
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty())
+        .collect();
+    let uncertainty = Uncertainty::parse(&lines, samples, seed)?;
+    config
+        .check_uncertainty(&uncertainty)
+        .map_err(|error| error.to_string())?;
+    Ok(uncertainty)
 }
 
 /// Every run of a robustness view.
@@ -58,7 +67,7 @@ enum PageEngine {
 
 impl RobustWork {
     fn new(base: &Config, uncertainty: &Uncertainty, controllers: &[ControllerKind]) -> Self {
-        let items = items(controllers, uncertainty.samples);
+        let items = robust::traced_runs(controllers, uncertainty.samples);
         #[cfg(target_arch = "wasm32")]
         let engine = match fuzzyarm_tune::batch::Task::traces(base, uncertainty, controllers)
             .and_then(|tasks| super::pool::Batch::submit(&tasks))
@@ -338,16 +347,7 @@ impl RobustnessForm {
     /// The uncertainty over `config`, checked as a document's, and the controllers `config`
     /// runs that are ticked; each problem in words.
     pub fn spec(&self, config: &Config) -> Result<(Uncertainty, Vec<ControllerKind>), String> {
-        let lines: Vec<&str> = self
-            .parameters
-            .lines()
-            .map(str::trim)
-            .filter(|line| !line.is_empty())
-            .collect();
-        let uncertainty = Uncertainty::parse(&lines, self.samples, self.seed)?;
-        let mut checked = config.clone();
-        checked.uncertainty = Some(uncertainty.clone());
-        checked.validate().map_err(|error| error.to_string())?;
+        let uncertainty = uncertainty_of_text(config, &self.parameters, self.samples, self.seed)?;
         let controllers: Vec<ControllerKind> = self
             .controllers
             .iter()

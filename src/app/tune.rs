@@ -13,7 +13,6 @@ use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::significant;
 use crate::metrics::{Better, METRICS, Metric};
-use crate::uncertainty::Uncertainty;
 use eframe::egui;
 use fuzzyarm_tune::{
     Comparison, Evaluation, Limit, Parameter, Progress, RobustObjective, Statistic, TUNABLE,
@@ -329,16 +328,12 @@ impl TuneForm {
         if !self.robust {
             return Ok(None);
         }
-        let lines: Vec<&str> = self
-            .uncertain
-            .lines()
-            .map(str::trim)
-            .filter(|line| !line.is_empty())
-            .collect();
-        let uncertainty = Uncertainty::parse(&lines, self.plants, self.seed)?;
-        let mut checked = config.clone();
-        checked.uncertainty = Some(uncertainty.clone());
-        checked.validate().map_err(|error| error.to_string())?;
+        let uncertainty = super::robustness::uncertainty_of_text(
+            config,
+            &self.uncertain,
+            self.plants,
+            self.seed,
+        )?;
         let robust = RobustObjective {
             uncertainty,
             statistic: self.statistic,

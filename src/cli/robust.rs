@@ -92,9 +92,7 @@ pub fn check_uncertainty(
     uncertainty: &Uncertainty,
     arguments: &[String],
 ) -> Result<()> {
-    let mut config = config.clone();
-    config.uncertainty = Some(uncertainty.clone());
-    config.validate().map_err(|error| {
+    config.check_uncertainty(uncertainty).map_err(|error| {
         let lines: Vec<String> = error
             .errors()
             .iter()

@@ -427,9 +427,7 @@ impl Config {
         });
         check.field("simulation", |check| self.simulation.check(check));
         if let Some(uncertainty) = &self.uncertainty {
-            check.field("uncertainty", |check| {
-                uncertainty.check(&self.plant, n, check)
-            });
+            self.check_uncertainty_into(uncertainty, &mut check);
         }
         check.finish().map_err(ConfigError::Invalid)
     }
@@ -488,6 +486,20 @@ impl Config {
             *slot = value.clone();
         }
         Config::from_json(&document.to_string())
+    }
+
+    /// Checks `uncertainty` over this configuration's plant, as [`Config::validate`] does with
+    /// it set (the paths start at `uncertainty`); the rest of the document is not checked again.
+    pub fn check_uncertainty(&self, uncertainty: &Uncertainty) -> Result<(), ConfigError> {
+        let mut check = Checker::default();
+        self.check_uncertainty_into(uncertainty, &mut check);
+        check.finish().map_err(ConfigError::Invalid)
+    }
+
+    fn check_uncertainty_into(&self, uncertainty: &Uncertainty, check: &mut Checker) {
+        check.field("uncertainty", |check| {
+            uncertainty.check(&self.plant, self.dof(), check)
+        });
     }
 
     /// This configuration on sample `index` of `uncertainty`'s plants, with no `uncertainty`

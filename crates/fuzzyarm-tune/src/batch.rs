@@ -78,10 +78,8 @@ impl Task {
             serde_json::to_string(uncertainty)
                 .map_err(|error| format!("the uncertainty: {error}"))?,
         );
-        let indices = std::iter::once(None).chain((0..uncertainty.samples).map(Some));
-        Ok(controllers
-            .iter()
-            .flat_map(|&controller| indices.clone().map(move |index| (controller, index)))
+        Ok(robust::traced_runs(controllers, uncertainty.samples)
+            .into_iter()
             .map(|(controller, index)| Task::Trace {
                 base: base.clone(),
                 uncertainty: uncertainty_document.clone(),

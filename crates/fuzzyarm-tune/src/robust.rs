@@ -227,10 +227,11 @@ pub struct Trace {
 impl Trace {
     fn of(recorder: &Recorder, horizon: f64, diverged_at: Option<f64>) -> Self {
         let joints = recorder.joints();
+        let times = trace_times(horizon);
         let column = |signal: JointSignal, joint: usize| -> Vec<f64> {
-            (0..TRACE_POINTS)
-                .map(|k| {
-                    let t = horizon * k as f64 / (TRACE_POINTS - 1) as f64;
+            times
+                .iter()
+                .map(|&t| {
                     // The recorder's last sample is a step before the horizon: the end of a
                     // run that did not diverge is that sample.
                     let i = recorder
@@ -252,6 +253,22 @@ impl Trace {
                 .collect(),
         }
     }
+}
+
+/// Every run of a robustness view, in order: for each controller its nominal plant (None),
+/// then each sample.
+pub fn traced_runs(
+    controllers: &[ControllerKind],
+    samples: usize,
+) -> Vec<(ControllerKind, Option<usize>)> {
+    controllers
+        .iter()
+        .flat_map(|&kind| {
+            std::iter::once(None)
+                .chain((0..samples).map(Some))
+                .map(move |index| (kind, index))
+        })
+        .collect()
 }
 
 /// A sample's run with its trace, or the nominal plant's (`index` None).
