@@ -93,7 +93,12 @@ impl Scenario {
         if links.len() != 2 || config.arm.urdf.is_some() {
             return refuse("the two-link planar arm");
         }
-        if config.plant.mass_scale != 1.0 || config.plant.payload_mass != 0.0 {
+        let nominal_links = |factors: &[f64]| factors.iter().all(|&f| f == 1.0);
+        if config.plant.mass_scale != 1.0
+            || config.plant.payload_mass != 0.0
+            || !nominal_links(&config.plant.link_mass_scale)
+            || !nominal_links(&config.plant.link_inertia_scale)
+        {
             return refuse("a plant with the nominal masses");
         }
         if config.plant.external != ExternalTorque::None {

@@ -513,7 +513,13 @@ impl Config {
     pub fn with_plant_values(&self, uncertainty: &Uncertainty, values: &[f64]) -> Config {
         let mut config = self.clone();
         config.uncertainty = None;
-        uncertainty.apply(&mut config.plant, values);
+        // The joint count fills a per-link list; a URDF arm's is read to know it.
+        let per_link = uncertainty
+            .parameters
+            .iter()
+            .any(|p| p.path.starts_with("plant.link_"));
+        let joints = if per_link { self.dof() } else { 0 };
+        uncertainty.apply(&mut config.plant, joints, values);
         config
     }
 

@@ -34,9 +34,10 @@ pub struct Uncertainty {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct UncertainParameter {
-    /// One of [`UNCERTAIN_FIELDS`]: `plant.mass_scale`, `plant.payload_mass`,
-    /// `plant.friction.coulomb`, `plant.friction.viscous`, `plant.external.torque[j]` (a step)
-    /// or `plant.external.amplitude[j]` (a sine); without `[j]`, one value for every joint.
+    /// One of [`UNCERTAIN_FIELDS`]: `plant.mass_scale`, `plant.link_mass_scale[j]`,
+    /// `plant.link_inertia_scale[j]`, `plant.payload_mass`, `plant.friction.coulomb`,
+    /// `plant.friction.viscous`, `plant.external.torque[j]` (a step) or
+    /// `plant.external.amplitude[j]` (a sine); without `[j]`, one value for every joint or link.
     pub path: String,
     pub distribution: Distribution,
 }
@@ -125,6 +126,18 @@ pub const UNCERTAIN_FIELDS: &[UncertainField] = &[
         per_joint: false,
     },
     UncertainField {
+        path: "plant.link_mass_scale",
+        label: "a link's mass and inertia factor",
+        range: PlantParameters::MASS_SCALE,
+        per_joint: true,
+    },
+    UncertainField {
+        path: "plant.link_inertia_scale",
+        label: "a link's inertia factor",
+        range: PlantParameters::MASS_SCALE,
+        per_joint: true,
+    },
+    UncertainField {
         path: "plant.friction.coulomb",
         label: "Coulomb friction, N m",
         range: FrictionParameters::COULOMB,
@@ -203,11 +216,13 @@ impl Target {
         }
     }
 
-    /// Sets the field to `value` in `plant`.
-    fn apply(&self, plant: &mut PlantParameters, value: f64) {
+    /// Sets the field to `value` in `plant` of an arm of `joints` joints.
+    fn apply(&self, plant: &mut PlantParameters, joints: usize, value: f64) {
         let values = match (self.field.path, &mut plant.external) {
             ("plant.mass_scale", _) => return plant.mass_scale = value,
             ("plant.payload_mass", _) => return plant.payload_mass = value,
+            ("plant.link_mass_scale", _) => link_factors(&mut plant.link_mass_scale, joints),
+            ("plant.link_inertia_scale", _) => link_factors(&mut plant.link_inertia_scale, joints),
             ("plant.friction.coulomb", _) => return plant.friction.coulomb = value,
             ("plant.friction.viscous", _) => return plant.friction.viscous = value,
             ("plant.external.torque", ExternalTorque::Step { torque, .. }) => torque,
@@ -224,6 +239,14 @@ impl Target {
             None => values.iter_mut().for_each(|slot| *slot = value),
         }
     }
+}
+
+/// A per-link factor list to set entries of: an empty one (every link at 1) filled out first.
+fn link_factors(factors: &mut Vec<f64>, joints: usize) -> &mut Vec<f64> {
+    if factors.is_empty() {
+        factors.resize(joints, 1.0);
+    }
+    factors
 }
 
 fn field_list() -> String {
@@ -313,11 +336,12 @@ impl Uncertainty {
             .collect()
     }
 
-    /// Sets the parameters of `plant` to `values` (one per parameter, in order).
-    pub fn apply(&self, plant: &mut PlantParameters, values: &[f64]) {
+    /// Sets the parameters of `plant`, of an arm of `joints` joints, to `values` (one per
+    /// parameter, in order).
+    pub fn apply(&self, plant: &mut PlantParameters, joints: usize, values: &[f64]) {
         for (parameter, &value) in self.parameters.iter().zip(values) {
             if let Ok(target) = Target::parse(&parameter.path) {
-                target.apply(plant, value);
+                target.apply(plant, joints, value);
             }
         }
     }

@@ -11,6 +11,7 @@ use fuzzyarm_core::config::ArmParameters;
 use fuzzyarm_core::linalg::{JointMatrix, JointVector, ZERO_VECTOR, vector_from_slice};
 use fuzzyarm_core::model::arm::{self, ArmData, ArmModel};
 use fuzzyarm_core::model::spatial;
+use fuzzyarm_core::model::{Plant, PlantParameters};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -205,7 +206,11 @@ fn planar_as_urdf(links: &[fuzzyarm_core::model::LinkParameters]) -> String {
         parent = name;
         offset = link.length;
     }
-    text + "</robot>"
+    // The end effector at the last link's end, where the planar model puts a payload.
+    text + &format!(
+        "<link name=\"tip\"/><joint name=\"tool\" type=\"fixed\"><parent link=\"{parent}\"/>\
+         <child link=\"tip\"/><origin xyz=\"{offset:e} 0 0\"/></joint></robot>"
+    )
 }
 
 #[test]
@@ -217,56 +222,79 @@ fn planar_presets_written_as_urdf_match_the_planar_model() {
         urdf.gravity = config.arm.gravity;
         let spatial = urdf.model().unwrap();
         assert!(spatial.is_spatial());
+        assert_same_dynamics(preset, &planar, &spatial);
+        // The true plants of both, each link's mass and inertia scaled its own way and a
+        // payload at the tip: the planar links and the URDF bodies are scaled alike.
         let n = planar.dof();
-        assert_eq!(spatial.dof(), n);
-        let (mut planar_data, mut spatial_data) = (ArmData::new(&planar), ArmData::new(&spatial));
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut uniform = |low: f64, high: f64| {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            low + (high - low) * (seed >> 11) as f64 / (1u64 << 53) as f64
+        let plant = PlantParameters {
+            mass_scale: 1.2,
+            payload_mass: 1.5,
+            link_mass_scale: [0.8, 1.5, 1.1][..n].to_vec(),
+            link_inertia_scale: [2.0, 0.5, 3.0][..n].to_vec(),
+            ..Default::default()
         };
-        for _ in 0..100 {
-            let mut q = ZERO_VECTOR;
-            let mut dq = ZERO_VECTOR;
-            let mut tau = ZERO_VECTOR;
-            for j in 0..n {
-                q[j] = uniform(-3.2, 3.2);
-                dq[j] = uniform(-3.0, 3.0);
-                tau[j] = uniform(-20.0, 20.0);
-            }
-            let mut results = Vec::new();
-            for (model, data) in [(&planar, &mut planar_data), (&spatial, &mut spatial_data)] {
-                arm::kinematics(model, data, &q);
-                arm::coriolis_matrix(model, data, &dq);
-                arm::forward_dynamics(model, data, &q, &dq, &tau).unwrap();
-                results.push(data.terms().clone());
-            }
-            let (p, s) = (&results[0], &results[1]);
-            let pairs: [(&str, Vec<f64>, Vec<f64>); 5] = [
-                ("M", rows(n, &p.mass), rows(n, &s.mass)),
-                ("C", rows(n, &p.coriolis), rows(n, &s.coriolis)),
-                (
-                    "C q'",
-                    p.coriolis_torque[..n].to_vec(),
-                    s.coriolis_torque[..n].to_vec(),
-                ),
-                ("G", p.gravity[..n].to_vec(), s.gravity[..n].to_vec()),
-                (
-                    "q''",
-                    p.acceleration[..n].to_vec(),
-                    s.acceleration[..n].to_vec(),
-                ),
-            ];
-            for (what, planar_values, spatial_values) in pairs {
-                let scale = planar_values.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
-                for (a, b) in planar_values.iter().zip(&spatial_values) {
-                    assert!(
-                        (a - b).abs() <= 1e-12 * scale,
-                        "{preset} {what}: planar {a:.17e} vs URDF {b:.17e}"
-                    );
-                }
+        let [planar_plant, spatial_plant] =
+            [&planar, &spatial].map(|model| Plant::new(model, &plant).unwrap().arm);
+        assert_same_dynamics(
+            &format!("{preset}, true plant"),
+            &planar_plant,
+            &spatial_plant,
+        );
+    }
+}
+
+/// M, C, C q', G and q'' of two models of one arm agree to 1e-12 of their size at 100 random
+/// states.
+fn assert_same_dynamics(what: &str, planar: &ArmModel, spatial: &ArmModel) {
+    let n = planar.dof();
+    assert_eq!(spatial.dof(), n);
+    let (mut planar_data, mut spatial_data) = (ArmData::new(planar), ArmData::new(spatial));
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = |low: f64, high: f64| {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        low + (high - low) * (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..100 {
+        let mut q = ZERO_VECTOR;
+        let mut dq = ZERO_VECTOR;
+        let mut tau = ZERO_VECTOR;
+        for j in 0..n {
+            q[j] = uniform(-3.2, 3.2);
+            dq[j] = uniform(-3.0, 3.0);
+            tau[j] = uniform(-20.0, 20.0);
+        }
+        let mut results = Vec::new();
+        for (model, data) in [(planar, &mut planar_data), (spatial, &mut spatial_data)] {
+            arm::kinematics(model, data, &q);
+            arm::coriolis_matrix(model, data, &dq);
+            arm::forward_dynamics(model, data, &q, &dq, &tau).unwrap();
+            results.push(data.terms().clone());
+        }
+        let (p, s) = (&results[0], &results[1]);
+        let pairs: [(&str, Vec<f64>, Vec<f64>); 5] = [
+            ("M", rows(n, &p.mass), rows(n, &s.mass)),
+            ("C", rows(n, &p.coriolis), rows(n, &s.coriolis)),
+            (
+                "C q'",
+                p.coriolis_torque[..n].to_vec(),
+                s.coriolis_torque[..n].to_vec(),
+            ),
+            ("G", p.gravity[..n].to_vec(), s.gravity[..n].to_vec()),
+            (
+                "q''",
+                p.acceleration[..n].to_vec(),
+                s.acceleration[..n].to_vec(),
+            ),
+        ];
+        for (term, planar_values, spatial_values) in pairs {
+            let scale = planar_values.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+            for (a, b) in planar_values.iter().zip(&spatial_values) {
+                assert!(
+                    (a - b).abs() <= 1e-12 * scale,
+                    "{what} {term}: planar {a:.17e} vs URDF {b:.17e}"
+                );
             }
         }
     }

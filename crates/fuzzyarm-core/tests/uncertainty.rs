@@ -105,3 +105,55 @@ fn a_joint_s_value_and_every_joint_s_are_not_both_uncertain() {
         "{errors:?}"
     );
 }
+
+#[test]
+fn a_link_s_mass_and_inertia_may_be_uncertain_one_link_or_all() {
+    let config = with(uncertainty(&[
+        "plant.link_mass_scale[1]=0.5..2",
+        "plant.link_inertia_scale=0.8~0.3",
+    ]));
+    config.validate().expect("valid");
+    for index in 0..8 {
+        let plant = config.sampled_plant(config.uncertainty.as_ref().unwrap(), index);
+        plant.validate().expect("a sample validates");
+        let (mass, inertia) = (
+            &plant.plant.link_mass_scale,
+            &plant.plant.link_inertia_scale,
+        );
+        // Link 0 keeps its model's mass; link 1's is drawn. One draw sets every link's inertia.
+        assert_eq!(mass[0], 1.0, "{mass:?}");
+        assert!((0.5..2.0).contains(&mass[1]), "{mass:?}");
+        assert_eq!(inertia.len(), 2);
+        assert_eq!(inertia[0], inertia[1]);
+        assert!((0.1..=10.0).contains(&inertia[0]), "{inertia:?}");
+    }
+    // A link the arm does not have, and a factor out of range, are named.
+    for (text, path, message) in [
+        (
+            "plant.link_mass_scale[2]=0.5..2",
+            "uncertainty.parameters[0].path",
+            "joint index 2 is out of range: the arm has 2 joints",
+        ),
+        (
+            "plant.link_inertia_scale[0]=0..2",
+            "uncertainty.parameters[0].distribution.low",
+            "must be in [0.1, 10]",
+        ),
+    ] {
+        let errors = with(uncertainty(&[text])).validate().unwrap_err().errors();
+        assert!(
+            errors
+                .iter()
+                .any(|e| e.path == path && e.message.contains(message)),
+            "{text}: {errors:?}"
+        );
+    }
+    // In the document itself, a list of the wrong length is refused by name too.
+    let mut wrong = with(uncertainty(&["plant.mass_scale=1..2"]));
+    wrong.plant.link_mass_scale = vec![1.0, 1.0, 1.0];
+    let errors = wrong.validate().unwrap_err().errors();
+    assert!(
+        errors.iter().any(|e| e.path == "plant.link_mass_scale"),
+        "{errors:?}"
+    );
+}

@@ -22,6 +22,17 @@ pub struct PlantParameters {
     /// plant, kg.
     #[schemars(transform = PlantParameters::PAYLOAD_MASS.schema())]
     pub payload_mass: f64,
+    /// Factor per link (link j moves with joint j) on its mass and inertia, on top of
+    /// `mass_scale`: one link heavier than its model, of the same shape. Empty: 1 for every
+    /// link.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schemars(transform = PlantParameters::MASS_SCALE.schema())]
+    pub link_mass_scale: Vec<f64>,
+    /// Factor per link on its rotational inertia about its centre of mass alone: the mass laid
+    /// out differently than modelled. Empty: 1 for every link.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[schemars(transform = PlantParameters::MASS_SCALE.schema())]
+    pub link_inertia_scale: Vec<f64>,
     pub friction: FrictionParameters,
     pub external: ExternalTorque,
 }
@@ -33,8 +44,26 @@ impl PlantParameters {
     pub fn check(&self, joints: usize, check: &mut Checker) {
         check.range("mass_scale", self.mass_scale, Self::MASS_SCALE);
         check.range("payload_mass", self.payload_mass, Self::PAYLOAD_MASS);
+        for (field, values) in [
+            ("link_mass_scale", &self.link_mass_scale),
+            ("link_inertia_scale", &self.link_inertia_scale),
+        ] {
+            if !values.is_empty() {
+                check.joint_values(field, values, joints, Self::MASS_SCALE);
+            }
+        }
         check.field("friction", |check| self.friction.check(joints, check));
         check.field("external", |check| self.external.check(joints, check));
+    }
+}
+
+impl PlantParameters {
+    /// Link `link`'s factors in the true plant: on its mass (and with it its inertia), and on
+    /// its rotational inertia about its centre of mass.
+    pub fn link_scales(&self, link: usize) -> (f64, f64) {
+        let mass = self.mass_scale * self.link_mass_scale.get(link).copied().unwrap_or(1.0);
+        let inertia = mass * self.link_inertia_scale.get(link).copied().unwrap_or(1.0);
+        (mass, inertia)
     }
 }
 
@@ -43,6 +72,8 @@ impl Default for PlantParameters {
         Self {
             mass_scale: 1.0,
             payload_mass: 0.0,
+            link_mass_scale: Vec::new(),
+            link_inertia_scale: Vec::new(),
             friction: FrictionParameters::default(),
             external: ExternalTorque::None,
         }
@@ -164,7 +195,7 @@ impl Plant {
                 ArmModel::planar(&true_links(arm.links(), parameters), arm.gravity())?
             }
             ArmModel::Spatial(chain) => ArmModel::Spatial(
-                chain.with_mismatch(parameters.mass_scale, parameters.payload_mass),
+                chain.with_mismatch(|link| parameters.link_scales(link), parameters.payload_mass),
             ),
         };
         let external_vector = match &parameters.external {
@@ -244,14 +275,19 @@ pub fn sgn(x: f64) -> f64 {
     }
 }
 
-/// The true plant's links: masses and inertias scaled, the payload lumped into the last link.
+/// The true plant's links: masses and inertias scaled ([`PlantParameters::link_scales`]), the
+/// payload lumped into the last link.
 pub fn true_links(nominal: &[LinkParameters], parameters: &PlantParameters) -> Vec<LinkParameters> {
     let mut links: Vec<LinkParameters> = nominal
         .iter()
-        .map(|l| LinkParameters {
-            mass: l.mass * parameters.mass_scale,
-            inertia: l.inertia * parameters.mass_scale,
-            ..*l
+        .enumerate()
+        .map(|(j, l)| {
+            let (mass, inertia) = parameters.link_scales(j);
+            LinkParameters {
+                mass: l.mass * mass,
+                inertia: l.inertia * inertia,
+                ..*l
+            }
         })
         .collect();
     if let Some(last) = links.last_mut()
@@ -293,6 +329,42 @@ mod tests {
         // Inertia about the joint must be the rod's m l^2 / 3 plus the payload's m l^2.
         let about_joint = l.inertia + l.mass * l.com * l.com;
         assert!((about_joint - (4.0 / 3.0 + 4.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_link_s_factors_scale_its_own_mass_and_inertia() {
+        let rods = [
+            LinkParameters::uniform_rod(1.0, 2.0),
+            LinkParameters::uniform_rod(0.8, 1.5),
+        ];
+        let scaled = |parameters: PlantParameters| true_links(&rods, &parameters);
+        // The same factor on every link is the whole plant's factor, to the bit.
+        assert_eq!(
+            scaled(PlantParameters {
+                link_mass_scale: vec![1.3, 1.3],
+                ..Default::default()
+            }),
+            scaled(PlantParameters {
+                mass_scale: 1.3,
+                ..Default::default()
+            })
+        );
+        // One link's factors touch that link alone; the inertia factor leaves its mass.
+        let links = scaled(PlantParameters {
+            mass_scale: 2.0,
+            link_mass_scale: vec![1.0, 0.5],
+            link_inertia_scale: vec![3.0, 1.0],
+            ..Default::default()
+        });
+        assert_eq!(
+            (links[0].mass, links[0].inertia),
+            (2.0, rods[0].inertia * 6.0)
+        );
+        assert_eq!((links[1].mass, links[1].inertia), (0.8, rods[1].inertia));
+        assert_eq!(
+            (links[0].com, links[1].length),
+            (rods[0].com, rods[1].length)
+        );
     }
 
     #[test]

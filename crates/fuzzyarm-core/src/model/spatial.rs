@@ -269,12 +269,21 @@ impl SpatialModel {
         &self.tip
     }
 
-    /// The true plant's chain: every body's mass and inertia times `mass_scale`, and a point
-    /// `payload` (kg) at the tip.
-    pub fn with_mismatch(&self, mass_scale: f64, payload: f64) -> SpatialModel {
+    /// The true plant's chain: body j's mass and inertia times `scales(j).0`, its rotational
+    /// inertia about its centre of mass times `scales(j).1` in all, and a point `payload` (kg)
+    /// at the tip.
+    pub fn with_mismatch(
+        &self,
+        scales: impl Fn(usize) -> (f64, f64),
+        payload: f64,
+    ) -> SpatialModel {
         let mut out = self.clone();
-        for body in &mut out.inertias {
-            *body = body.scaled(mass_scale);
+        for (j, body) in out.inertias.iter_mut().enumerate() {
+            let (mass, inertia) = scales(j);
+            *body = BodyInertia {
+                inertia: body.inertia * inertia,
+                ..body.scaled(mass)
+            };
         }
         if payload > 0.0
             && let Some(last) = out.inertias.last_mut()

@@ -59,6 +59,8 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
     let PlantParameters {
         mass_scale,
         payload_mass,
+        link_mass_scale,
+        link_inertia_scale,
         friction: _, // live
         external,
     } = plant;
@@ -110,7 +112,9 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             RestartReason::ObserverInputs,
         ),
         (
-            (mass_scale, payload_mass) != (&old_plant.mass_scale, &old_plant.payload_mass),
+            (mass_scale, payload_mass) != (&old_plant.mass_scale, &old_plant.payload_mass)
+                || !same_link_factors(link_mass_scale, &old_plant.link_mass_scale)
+                || !same_link_factors(link_inertia_scale, &old_plant.link_inertia_scale),
             RestartReason::PlantMismatch,
         ),
         (
@@ -124,6 +128,12 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
     .into_iter()
     .filter_map(|(changed, reason)| changed.then_some(reason))
     .collect()
+}
+
+/// Two per-link factor lists alike, an empty one (or a missing entry) being 1.
+fn same_link_factors(a: &[f64], b: &[f64]) -> bool {
+    let at = |list: &[f64], j: usize| list.get(j).copied().unwrap_or(1.0);
+    (0..a.len().max(b.len())).all(|j| at(a, j) == at(b, j))
 }
 
 /// Whether going from `old` to `new` restarts the runs.
@@ -152,6 +162,8 @@ mod tests {
         new.control.l2.lambda = 0.2;
         new.control.observer.beta = 9.0;
         new.plant.friction.coulomb = 1.0;
+        // Every link at 1 written out is the empty list's plant.
+        new.plant.link_mass_scale = vec![1.0, 1.0];
         assert_eq!(restart_reasons(&old, &new), vec![]);
         assert!(!needs_restart(&old, &new));
     }
@@ -160,7 +172,7 @@ mod tests {
     fn each_structural_change_names_its_reason() {
         let old = paper();
         type Change = fn(&mut Config);
-        let cases: [(Change, RestartReason); 8] = [
+        let cases: [(Change, RestartReason); 9] = [
             (|c| c.controllers.truncate(1), RestartReason::Controllers),
             (|c| c.arm.gravity += 1.0, RestartReason::Arm),
             (
@@ -172,6 +184,10 @@ mod tests {
                 RestartReason::ObserverInputs,
             ),
             (|c| c.plant.payload_mass = 0.5, RestartReason::PlantMismatch),
+            (
+                |c| c.plant.link_inertia_scale = vec![1.0, 2.0],
+                RestartReason::PlantMismatch,
+            ),
             (
                 |c| c.initial.dq = vec![1.0, 1.0],
                 RestartReason::InitialState,
