@@ -852,6 +852,25 @@ fn auto_tune_over_uncertain_plants_reads_the_worst_plant_and_holds_the_limit_on_
     assert_eq!(best.cost, robust.cost_spread.unwrap().max);
     assert!(best.metrics.peak_abs_tau.iter().all(|&tau| tau <= 850.0));
     harness.get_by_label_contains("(max over 5 plants)");
+
+    // Then the start and the best are checked on plants neither was tuned on: four times as
+    // many random ones of the next seed, as the command line checks them.
+    let Some(Ok(check)) = &task.fresh else {
+        panic!(
+            "no fresh check: {:?}",
+            task.fresh.as_ref().map(Result::is_ok)
+        )
+    };
+    let fresh = task.spec.fresh().unwrap();
+    let uncertainty = &fresh.robust.as_ref().unwrap().uncertainty;
+    assert_eq!((uncertainty.samples, uncertainty.seed), (20, 2));
+    for (checked, point) in [(&check.start, &task.start), (&check.best, &task.best)] {
+        let own =
+            fuzzyarm_tune::evaluate(&task.base, &fresh, &point.as_ref().unwrap().values).unwrap();
+        assert_eq!(checked.robust, own.robust);
+        assert_eq!(checked.cost.to_bits(), own.cost.to_bits());
+    }
+    harness.get_by_label_contains("on 20 fresh plants (seed 2): worst max_abs_e start");
 }
 
 #[test]

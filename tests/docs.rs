@@ -90,8 +90,9 @@ fn every_path_the_pages_give_exists() {
     let mut missing = Vec::new();
     for (page, text) in pages() {
         for word in words(&text).filter(|w| is_path(w)) {
+            // From the root, as the pages name files, or from the page (a Markdown link).
             let exists = if word.contains('/') {
-                root().join(word).exists()
+                root().join(word).exists() || page.parent().is_some_and(|d| d.join(word).exists())
             } else {
                 names.contains(word)
             };

@@ -35,6 +35,7 @@ pub mod sweep;
 mod top_bar;
 pub mod transport;
 pub mod tune;
+pub mod tuning;
 
 pub use action::{Action, DesignAction, Window};
 pub use error::{AppError, Notice};
@@ -65,7 +66,8 @@ use style::{highlight, panel_frame};
 use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
 use top_bar::BarInputs;
 use transport::Transport;
-use tune::{TUNE_BUDGET_SECONDS, TuneView};
+use tune::TuneView;
+use tuning::TUNE_BUDGET_SECONDS;
 use web_time::Instant;
 
 /// Share of the frame interval the simulations may take: when frames are slow (a browser

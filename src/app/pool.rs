@@ -194,7 +194,8 @@ struct Queued {
     batch: u64,
     task: usize,
     bytes: Vec<u8>,
-    /// A tuning, which runs for minutes: nothing is queued in a worker behind it.
+    /// A tuning, which runs for minutes, or a tuning's point on its fresh plants (four times
+    /// its plants, seconds to minutes): nothing is queued in a worker behind it.
     long: bool,
 }
 
@@ -396,7 +397,12 @@ impl Batch {
     pub fn submit(tasks: &[Task]) -> Result<Self, String> {
         let encoded = tasks
             .iter()
-            .map(|task| (batch::encode(task), matches!(task, Task::Tune { .. })))
+            .map(|task| {
+                (
+                    batch::encode(task),
+                    matches!(task, Task::Tune { .. } | Task::Evaluate { .. }),
+                )
+            })
             .collect();
         let id = POOL.with(|pool| pool.borrow_mut().submit(encoded))?;
         Ok(Self { id })

@@ -1,276 +1,20 @@
 //! The auto-tune window: minimise a metric of one controller's run over chosen parameters
-//! within ranges, subject to limits on others (argmin's Nelder-Mead, see `fuzzyarm-tune`), in
-//! the background ([`Job`]: a thread natively, a batch worker or frame slices in the browser)
-//! with progress and cancel. The result is applied to the live runs and pinned against the
-//! design it started from.
+//! within ranges, subject to limits on others, over the configuration's plant or over uncertain
+//! ones ([`super::tuning`] runs it in the background), with progress and cancel. The result is
+//! applied to the live runs and pinned against the design it started from.
 
 use super::action::{Action, DesignAction};
-use super::job::{Job, Runner, State, Work};
+use super::job::{Runner, State};
 use super::rects;
 use super::style;
 use super::sweep::{default_parameter, parameter_label};
+use super::tuning::{FreshCheck, TuneTask};
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::significant;
 use crate::metrics::{Better, METRICS, Metric};
 use eframe::egui;
-use fuzzyarm_tune::{
-    Comparison, Evaluation, Limit, Parameter, Progress, RobustObjective, Statistic, TUNABLE,
-    TuneSpec, Tuner,
-};
-
-/// Wall time an auto-tune may take of each frame in the browser, s; an iteration (one to a few
-/// runs) is never split, so a frame may take longer.
-pub const TUNE_BUDGET_SECONDS: f64 = 0.05;
-
-/// What a tuning reports.
-pub enum TuneUpdate {
-    /// The start, evaluated.
-    Started(Box<Evaluation>),
-    /// An iteration's progress, and the best so far.
-    Stepped(Progress, Option<Box<Evaluation>>),
-    /// Why it could not start.
-    Failed(String),
-}
-
-/// A tuning: the tuner once the start is evaluated.
-pub struct TuneWork {
-    base: Config,
-    spec: TuneSpec,
-    #[cfg(target_arch = "wasm32")]
-    engine: PageTune,
-}
-
-/// Evaluates the start; None (reported) if the tuning cannot start.
-fn begin(base: &Config, spec: &TuneSpec, report: &mut dyn FnMut(TuneUpdate)) -> Option<Tuner> {
-    match Tuner::new(base, spec.clone()) {
-        Ok(tuner) => {
-            report(TuneUpdate::Started(Box::new(tuner.start().clone())));
-            Some(tuner)
-        }
-        Err(error) => {
-            report(TuneUpdate::Failed(error.to_string()));
-            None
-        }
-    }
-}
-
-/// How the page tunes: on one of its workers (Nelder-Mead's iterations depend on each other,
-/// so one worker runs them all), or in its frames.
-#[cfg(target_arch = "wasm32")]
-enum PageTune {
-    Worker(super::pool::Batch),
-    Frames {
-        tuner: Option<Box<Tuner>>,
-        why: String,
-    },
-}
-
-impl TuneWork {
-    fn new(base: &Config, spec: &TuneSpec) -> Self {
-        #[cfg(target_arch = "wasm32")]
-        let engine = match fuzzyarm_tune::batch::Task::tune(base, spec)
-            .and_then(|task| super::pool::Batch::submit(&[task]))
-        {
-            Ok(batch) => PageTune::Worker(batch),
-            Err(why) => PageTune::Frames { tuner: None, why },
-        };
-        Self {
-            base: base.clone(),
-            spec: spec.clone(),
-            #[cfg(target_arch = "wasm32")]
-            engine,
-        }
-    }
-
-    /// Takes in the worker's reports: whether the tuning ended, or None on a problem (the
-    /// tuning then starts again in the frames: it is deterministic, so it ends the same).
-    #[cfg(target_arch = "wasm32")]
-    fn collect(&mut self, report: &mut dyn FnMut(TuneUpdate)) -> Option<bool> {
-        use fuzzyarm_tune::batch::Reply;
-        let PageTune::Worker(batch) = &mut self.engine else {
-            return None;
-        };
-        let (base, spec) = (&self.base, &self.spec);
-        let problem = match batch.poll() {
-            Ok(replies) => {
-                let mut ended = false;
-                let mut problem = None;
-                for (_, reply) in replies {
-                    match reply {
-                        Reply::TuneStarted(start) => match start.evaluation(base, spec) {
-                            Ok(start) => report(TuneUpdate::Started(Box::new(start))),
-                            Err(why) => problem = Some(why),
-                        },
-                        Reply::TuneStepped { progress, best } => {
-                            match best.map(|best| best.evaluation(base, spec)).transpose() {
-                                Ok(best) => {
-                                    report(TuneUpdate::Stepped(progress, best.map(Box::new)))
-                                }
-                                Err(why) => problem = Some(why),
-                            }
-                            ended |= progress.finished;
-                        }
-                        // The tuning could not start: the same reason the frames would find.
-                        Reply::Failed(why) => {
-                            report(TuneUpdate::Failed(why));
-                            ended = true;
-                        }
-                        _ => {}
-                    }
-                }
-                match problem {
-                    None => return Some(ended),
-                    Some(why) => why,
-                }
-            }
-            Err(why) => why,
-        };
-        self.engine = PageTune::Frames {
-            tuner: None,
-            why: problem,
-        };
-        None
-    }
-}
-
-impl Work for TuneWork {
-    type Update = TuneUpdate;
-
-    #[cfg(not(target_arch = "wasm32"))]
-    fn run(
-        self,
-        report: &(dyn Fn(Self::Update) -> bool + Sync),
-        cancel: &std::sync::atomic::AtomicBool,
-    ) -> bool {
-        let Some(mut tuner) = begin(&self.base, &self.spec, &mut |update| {
-            report(update);
-        }) else {
-            return true;
-        };
-        loop {
-            let progress = tuner.step();
-            let best = tuner.best().map(Box::new);
-            if !report(TuneUpdate::Stepped(progress, best)) {
-                return false;
-            }
-            if progress.finished {
-                return true;
-            }
-            if cancel.load(std::sync::atomic::Ordering::Relaxed) {
-                return false;
-            }
-        }
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn advance(&mut self, budget: f64, report: &mut dyn FnMut(Self::Update)) -> bool {
-        if let Some(ended) = self.collect(report) {
-            return ended;
-        }
-        let PageTune::Frames { tuner, .. } = &mut self.engine else {
-            return false;
-        };
-        let Some(tuner) = tuner else {
-            // The start's run is this frame's work.
-            *tuner = begin(&self.base, &self.spec, report).map(Box::new);
-            return tuner.is_none();
-        };
-        let started = web_time::Instant::now();
-        let progress = loop {
-            let progress = tuner.step();
-            if progress.finished || started.elapsed().as_secs_f64() >= budget {
-                break progress;
-            }
-        };
-        report(TuneUpdate::Stepped(progress, tuner.best().map(Box::new)));
-        progress.finished
-    }
-
-    #[cfg(target_arch = "wasm32")]
-    fn runner(&self) -> super::job::Runner {
-        use super::job::Runner;
-        match &self.engine {
-            PageTune::Worker(_) => Runner::Workers(1),
-            PageTune::Frames { why, .. } => Runner::Frames(why.clone()),
-        }
-    }
-}
-
-/// What a tuning has reported so far.
-pub struct TuneTask {
-    pub spec: TuneSpec,
-    pub base: Config,
-    pub start: Option<Evaluation>,
-    pub best: Option<Evaluation>,
-    pub progress: Option<Progress>,
-    /// Why the tuning could not start, or stopped.
-    pub error: Option<String>,
-    job: Job<TuneWork>,
-}
-
-impl TuneTask {
-    pub fn start(base: &Config, spec: TuneSpec) -> Self {
-        let work = TuneWork::new(base, &spec);
-        Self {
-            spec,
-            base: base.clone(),
-            start: None,
-            best: None,
-            progress: None,
-            error: None,
-            job: Job::start(work),
-        }
-    }
-
-    pub fn running(&self) -> bool {
-        self.job.running()
-    }
-
-    pub fn state(&self) -> State {
-        self.job.state()
-    }
-
-    pub fn elapsed(&self) -> f64 {
-        self.job.elapsed()
-    }
-
-    pub fn runner(&self) -> &Runner {
-        self.job.runner()
-    }
-
-    fn take(&mut self, update: TuneUpdate) {
-        match update {
-            TuneUpdate::Started(start) => self.start = Some(*start),
-            TuneUpdate::Stepped(progress, best) => {
-                self.progress = Some(progress);
-                self.best = best.map(|b| *b);
-            }
-            TuneUpdate::Failed(error) => self.error = Some(error),
-        }
-    }
-
-    /// Collects the reports; in the browser, steps the search for about `budget` seconds (at
-    /// least one iteration, a few runs).
-    pub fn poll(&mut self, budget: f64) {
-        self.collect(|job, report| job.poll(budget, report));
-        if self.state() == State::Stopped && self.error.is_none() {
-            self.error = Some("the tuning stopped unexpectedly".into());
-        }
-    }
-
-    /// Stops after the iteration under way; the best so far stays.
-    pub fn cancel(&mut self) {
-        self.collect(|job, report| job.cancel(report));
-    }
-
-    /// Takes in what `with` has the job report.
-    fn collect(&mut self, with: impl FnOnce(&mut Job<TuneWork>, &mut dyn FnMut(TuneUpdate))) {
-        let mut updates = Vec::new();
-        with(&mut self.job, &mut |update| updates.push(update));
-        updates.into_iter().for_each(|update| self.take(update));
-    }
-}
+use fuzzyarm_tune::{Comparison, Limit, Parameter, RobustObjective, Statistic, TUNABLE, TuneSpec};
 
 /// What to tune.
 pub struct TuneForm {
@@ -454,17 +198,131 @@ impl TuneView {
         serde_json::json!({
             "running": task.running(),
             "evaluations": task.progress.map(|p| p.evaluations),
+            "max_evaluations": task.spec.max_evaluations,
             "start_cost": task.start.as_ref().map(|e| e.cost),
             "best_cost": task.best.as_ref().map(|e| e.cost),
             "at_edge": task.best.as_ref().map(|e| fuzzyarm_tune::at_edge(&task.spec, &e.values)),
             "seconds": task.elapsed(),
+            "tuned_seconds": task.tuned_seconds,
+            "robust": task.spec.robust.is_some(),
+            "fresh": fresh_status(&task.fresh),
             "runner": task.runner().describe(),
+            "tuned_runner": task.tuned_runner.as_ref().map(Runner::describe),
             "fallback": match task.runner() {
                 Runner::Frames(why) => Some(why.as_str()),
                 _ => None,
             },
             "error": task.error,
         })
+    }
+}
+
+/// A robust tuning's start and best on the fresh plants: whether the gains hold beyond the
+/// plants they were tuned on.
+fn fresh_ui(ui: &mut egui::Ui, task: &TuneTask) {
+    let Some(robust) = &task.spec.robust else {
+        return;
+    };
+    let fresh = robust.fresh().uncertainty;
+    let plants = format!("{} fresh plants (seed {})", fresh.samples, fresh.seed);
+    match &task.fresh {
+        None if task.checking() => {
+            ui.weak(format!("checking the start and the best on {plants}"));
+        }
+        None => {}
+        Some(Err(why)) => {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                format!("the check on {plants} failed: {why}"),
+            );
+        }
+        Some(Ok(check)) => {
+            let (start, best) = (fresh_worst(&check.start), fresh_worst(&check.best));
+            let compared = match (start, best) {
+                (Some(start), Some(best)) => format!(
+                    "start {start:.4e}, best {best:.4e} ({:.2}x lower)",
+                    start / best
+                ),
+                _ => format!(
+                    "start {}, best {}",
+                    fresh_outcome(&check.start),
+                    fresh_outcome(&check.best)
+                ),
+            };
+            ui.label(format!(
+                "on {plants}: worst {} {compared}, checked in {:.1} s on {}",
+                task.spec.cost.key,
+                check.seconds,
+                task.runner().describe()
+            ));
+            if check.best.feasible {
+                ui.weak("every limit held on every fresh plant");
+            } else {
+                let (failed, samples) = check
+                    .best
+                    .robust
+                    .as_ref()
+                    .map_or((0, 0), |r| (r.infeasible_samples, r.samples));
+                let why: Vec<String> = check
+                    .best
+                    .divergence
+                    .iter()
+                    .map(|d| format!("diverged ({})", d.reason))
+                    .chain(check.best.violated.iter().cloned())
+                    .collect();
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "the best fails on {failed} of {samples} fresh plants: {}",
+                        why.join("; ")
+                    ),
+                );
+            }
+        }
+    }
+}
+
+/// The worst fresh plant's cost, None when a plant diverged (it has none).
+fn fresh_worst(evaluation: &fuzzyarm_tune::Evaluation) -> Option<f64> {
+    evaluation
+        .robust
+        .as_ref()
+        .and_then(|r| r.cost_spread)
+        .filter(|_| evaluation.divergence.is_none())
+        .map(|s| s.max)
+}
+
+/// A point's worst fresh plant in words.
+fn fresh_outcome(evaluation: &fuzzyarm_tune::Evaluation) -> String {
+    match (fresh_worst(evaluation), &evaluation.divergence) {
+        (Some(worst), _) => format!("{worst:.4e}"),
+        (None, Some(divergence)) => format!("diverged ({})", divergence.reason),
+        (None, None) => "not measured".into(),
+    }
+}
+
+/// The fresh check for the page status.
+fn fresh_status(fresh: &Option<Result<FreshCheck, String>>) -> serde_json::Value {
+    let side = |e: &fuzzyarm_tune::Evaluation| {
+        serde_json::json!({
+            "cost": e.cost,
+            "worst": fresh_worst(e),
+            "diverged": e.divergence.as_ref().map(|d| &d.reason),
+            "feasible": e.feasible,
+            "infeasible_plants": e.robust.as_ref().map(|r| r.infeasible_samples),
+            "violated": e.violated,
+        })
+    };
+    match fresh {
+        None => serde_json::Value::Null,
+        Some(Err(why)) => serde_json::json!({ "error": why }),
+        Some(Ok(check)) => serde_json::json!({
+            "samples": check.spec.robust.as_ref().map(|r| r.uncertainty.samples),
+            "seed": check.spec.robust.as_ref().map(|r| r.uncertainty.seed),
+            "start": side(&check.start),
+            "best": side(&check.best),
+            "seconds": check.seconds,
+        }),
     }
 }
 
@@ -498,8 +356,14 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
             })
             .response
             .labelled_by(label.id);
-        ui.label("runs at most");
-        ui.add(egui::DragValue::new(&mut form.evaluations).range(10..=2000));
+        // A robust point is a run on every plant.
+        ui.label(if form.robust {
+            "points at most"
+        } else {
+            "runs at most"
+        });
+        let evaluations = ui.add(egui::DragValue::new(&mut form.evaluations).range(10..=2000));
+        rects::record(ui.ctx(), "tune.evaluations", evaluations.rect);
     });
     ui.horizontal(|ui| {
         ui.label("minimise the worst joint's");
@@ -539,11 +403,13 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
 
 /// Over uncertain plants: the fields, the plants, the seed, the statistic and the corners.
 fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
-    ui.checkbox(&mut form.robust, "over uncertain plants")
+    let robust = ui
+        .checkbox(&mut form.robust, "over uncertain plants")
         .on_hover_text(
             "every point runs on the same sampled plants: the cost is a statistic of theirs, \
              and the limits hold on every plant",
         );
+    rects::record(ui.ctx(), "tune.robust", robust.rect);
     if !form.robust {
         return;
     }
@@ -622,16 +488,25 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
         (p.evaluations, p.max_evaluations)
     });
     let state = match task.state() {
+        State::Running if task.checking() => "tuned, checking",
         State::Running => "tuning",
         State::Cancelled => "cancelled",
         State::Finished | State::Stopped => "done",
     };
+    let unit = if task.spec.robust.is_some() {
+        "points"
+    } else {
+        "runs"
+    };
     ui.add(
         egui::ProgressBar::new((evaluations as f32 / max.max(1) as f32).min(1.0))
             .text(format!(
-                "{state}: {evaluations} / {max} runs, {:.1} s on {}",
-                task.elapsed(),
-                task.runner().describe()
+                "{state}: {evaluations} / {max} {unit}, {:.1} s on {}",
+                task.tuned_seconds.unwrap_or_else(|| task.elapsed()),
+                task.tuned_runner
+                    .as_ref()
+                    .unwrap_or(task.runner())
+                    .describe()
             ))
             .desired_height(16.0),
     );
@@ -674,10 +549,12 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
             ui.weak("evaluating the start");
         }
     }
+    fresh_ui(ui, task);
     let (Some(start), Some(best)) = (&task.start, &task.best) else {
         return Vec::new();
     };
-    let clicked = !task.running()
+    // The search's result is final once it finished, whether or not the check is done.
+    let clicked = (!task.running() || task.checking())
         && ui
             .button("Apply and pin")
             .on_hover_text(

@@ -131,10 +131,9 @@ fn fresh_check(
     start: &Evaluation,
     best: &Evaluation,
 ) -> Result<serde_json::Value> {
-    let fresh = TuneSpec {
-        robust: Some(robust.fresh()),
-        ..spec.clone()
-    };
+    let fresh = spec
+        .fresh()
+        .ok_or_else(|| anyhow!("a fresh check of a tuning that is not robust"))?;
     let uncertainty = &robust.fresh().uncertainty;
     let started = std::time::Instant::now();
     let [start, best] = [start, best].map(|e| fuzzyarm_tune::evaluate(config, &fresh, &e.values));

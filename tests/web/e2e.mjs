@@ -724,6 +724,59 @@ async function tuneInThePage(browser) {
            best_cost: done.tune.best_cost, runner: running.tune.runner };
 }
 
+/// A robust tuning in the page: the Auto-tune window's defaults over uncertain plants (c,
+/// lambda and beta for the worst max|e| after 2 s over 16 plants of mass scale 0.7..1.5 and
+/// friction 0..60 N m, the box's corners among them, with peak |tau| <= 850 N m on each) on one
+/// worker, then the start and the best checked on 64 fresh plants on the workers.
+/// E2E_ROBUST_TUNE_POINTS sets the budget: 40 points here; the issue's measurement spends the
+/// command line's 400, which take minutes.
+async function robustTuneInThePage(browser) {
+  const points = Number(process.env.E2E_ROBUST_TUNE_POINTS ?? 40);
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "robust tune");
+  await page.goto(base + "index.html");
+  await waitFor("the robust tune page to start", async () => (await simTime(page)) > 0.5, 60_000);
+  await page.keyboard.press("Space");
+  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  await page.mouse.click(...centre((await status(page)).rects["tune.open"]));
+  await waitFor("the tune window", async () => (await status(page)).rects["tune.robust"] !== undefined, 10_000);
+  await page.mouse.click(...centre((await status(page)).rects["tune.robust"]));
+  await sleep(400);
+  // A click on a drag value edits it as text.
+  await page.mouse.click(...centre((await status(page)).rects["tune.evaluations"]));
+  await sleep(300);
+  await page.keyboard.press("Control+A");
+  await page.keyboard.type(String(points));
+  await page.keyboard.press("Enter");
+  await sleep(400);
+  await page.mouse.click(...centre((await status(page)).rects["tune.start"]));
+  await waitFor("the robust tuning to start", async () => (await status(page)).tune?.running === true, 10_000);
+  const running = await status(page);
+  await waitFor("the robust tuning to finish", async () => (await status(page)).tune.running === false,
+                1_800_000, 2000);
+  const done = (await status(page)).tune;
+  await sleep(500);
+  await page.screenshot({ path: path.join(shots, "robust-tune-1400x900.png") });
+  await page.close();
+  check(running.tune.robust === true && done.max_evaluations === points,
+        `not a robust tuning of ${points} points: ${JSON.stringify(done)}`);
+  check(running.tune.runner === "1 worker" && done.tuned_runner === "1 worker" && done.fallback === null,
+        `the tuning did not run on a worker: ${running.tune.runner}, ${done.tuned_runner} (${done.fallback})`);
+  const fresh = done.fresh;
+  check(done.error === null && fresh && !fresh.error && fresh.samples === 64 && fresh.seed === 2,
+        `no check on 64 fresh plants of seed 2: ${JSON.stringify(done)}`);
+  // Tuned for the worst of 16 plants, the best must lower the worst of 64 others too; and the
+  // torque limit it held on the corners must hold on each of them (a peak grows with mass and
+  // friction, so the corners bound it).
+  check(fresh?.best?.worst < fresh?.start?.worst && fresh?.best?.feasible === true,
+        `the tuned gains do not hold on the fresh plants: ${JSON.stringify(fresh)}`);
+  return { points: done.evaluations, tuned_seconds: +done.tuned_seconds.toFixed(1),
+           check_seconds: +fresh.seconds.toFixed(1), runner: running.tune.runner, check_runner: done.runner,
+           start_worst: fresh.start.worst, best_worst: fresh.best.worst,
+           ratio: +(fresh.start.worst / fresh.best.worst).toFixed(2),
+           best_infeasible_plants: fresh.best.infeasible_plants };
+}
+
 /// The robustness window on the page's workers: the default uncertainty (mass scale 0.7..1.5,
 /// friction 0..60 N m, 32 plants) for the L2 law and the proposed one, then the worst plant
 /// of the L2 law loaded as the live run.
@@ -790,7 +843,7 @@ async function sweepWithoutWorkers(browser) {
 }
 
 // E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
-const sections = { sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const sections = { sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustTuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};
@@ -962,6 +1015,8 @@ try {
   results.sweep = await timedSection("sweep", () => sweepInThePage(browser));
   results.sweep_without_workers = await timedSection("sweep_without_workers", () => sweepWithoutWorkers(browser));
   results.tune = await timedSection("tune", () => tuneInThePage(browser));
+  // Over uncertain plants, then checked on fresh ones.
+  results.robust_tune = await timedSection("robust_tune", () => robustTuneInThePage(browser));
   // The robustness window: every plant on the workers, the worst loaded live.
   results.robustness = await timedSection("robustness", () => robustnessInThePage(browser));
 

@@ -20,7 +20,7 @@ use serde::{Deserialize, Serialize};
 
 /// The protocol's version: a worker script of another build says so in its first reply, and
 /// the page does not use it.
-pub const PROTOCOL: u32 = 2;
+pub const PROTOCOL: u32 = 3;
 
 /// One piece of work.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -35,6 +35,13 @@ pub enum Task {
     /// one holds tagged distributions, which postcard cannot read back): Nelder-Mead's
     /// iterations depend on each other, so one worker runs it and reports after each one.
     Tune { base: String, spec: String },
+    /// The point `values` of a tuning `spec` (a JSON document) over `base`, evaluated: a
+    /// robust tuning's start or best on its fresh plants ([`TuneSpec::fresh`]).
+    Evaluate {
+        base: String,
+        spec: String,
+        values: Vec<f64>,
+    },
     /// Sample `index` of the uncertainty (a JSON document: postcard cannot read its tagged
     /// distributions back) over `base`, or the nominal plant for None, with its trace.
     Trace {
@@ -92,9 +99,34 @@ impl Task {
     pub fn tune(base: &Config, spec: &TuneSpec) -> Result<Self, String> {
         Ok(Task::Tune {
             base: document(base)?,
-            spec: serde_json::to_string(spec).map_err(|error| format!("the tuning: {error}"))?,
+            spec: spec_document(spec)?,
         })
     }
+
+    /// Evaluations of the points `values` by `spec`, one task each.
+    pub fn evaluations(
+        base: &Config,
+        spec: &TuneSpec,
+        points: &[Vec<f64>],
+    ) -> Result<Vec<Self>, String> {
+        let (base, spec) = (document(base)?, spec_document(spec)?);
+        Ok(points
+            .iter()
+            .map(|values| Task::Evaluate {
+                base: base.clone(),
+                spec: spec.clone(),
+                values: values.clone(),
+            })
+            .collect())
+    }
+}
+
+fn spec_document(spec: &TuneSpec) -> Result<String, String> {
+    serde_json::to_string(spec).map_err(|error| format!("the tuning: {error}"))
+}
+
+fn read_spec(text: &str) -> Result<TuneSpec, String> {
+    serde_json::from_str(text).map_err(|error| format!("the tuning: {error}"))
 }
 
 fn document(config: &Config) -> Result<String, String> {
@@ -121,6 +153,8 @@ pub enum Reply {
     },
     /// A robustness view's run: the task's only reply.
     Trace(TraceReply),
+    /// A point evaluated: the task's only reply.
+    Evaluated(EvaluationReply),
     /// The task could not be done: it could not be read, or the tuning could not start.
     Failed(String),
 }
@@ -165,7 +199,7 @@ impl Reply {
         match self {
             Reply::Ready { .. } | Reply::TuneStarted(_) => false,
             Reply::TuneStepped { progress, .. } => progress.finished,
-            Reply::Cell { .. } | Reply::Trace(_) | Reply::Failed(_) => true,
+            Reply::Cell { .. } | Reply::Trace(_) | Reply::Evaluated(_) | Reply::Failed(_) => true,
         }
     }
 }
@@ -218,11 +252,17 @@ pub fn serve(bytes: &[u8], send: &mut dyn FnMut(Vec<u8>)) {
                 Err(error) => reply(Reply::Failed(error)),
             }
         }
+        Task::Evaluate { base, spec, values } => {
+            let evaluation = read_document(&base)
+                .and_then(|base| crate::evaluate(&base, &read_spec(&spec)?, &values));
+            match evaluation {
+                Ok(evaluation) => reply(Reply::Evaluated(EvaluationReply::from(&evaluation))),
+                Err(error) => reply(Reply::Failed(error)),
+            }
+        }
         Task::Tune { base, spec } => {
             let tuner = read_document(&base).and_then(|base| {
-                let spec: TuneSpec =
-                    serde_json::from_str(&spec).map_err(|error| format!("the tuning: {error}"))?;
-                Tuner::new(&base, spec).map_err(|error| error.to_string())
+                Tuner::new(&base, read_spec(&spec)?).map_err(|error| error.to_string())
             });
             let mut tuner = match tuner {
                 Ok(tuner) => tuner,

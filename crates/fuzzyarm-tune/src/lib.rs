@@ -384,6 +384,17 @@ pub struct TuneSpec {
     pub robust: Option<RobustObjective>,
 }
 
+impl TuneSpec {
+    /// The spec that checks a robust tuning's points on plants it was not tuned on
+    /// ([`RobustObjective::fresh`]); None when the tuning is not robust.
+    pub fn fresh(&self) -> Option<TuneSpec> {
+        self.robust.as_ref().map(|robust| TuneSpec {
+            robust: Some(robust.fresh()),
+            ..self.clone()
+        })
+    }
+}
+
 /// How a robust tuning reads a point's costs over its samples.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -280,4 +280,30 @@ fn a_robust_tuning_crosses_to_a_worker_and_ends_where_the_page_s_does() {
     );
     // Two corners (one uniform parameter) and one random plant: three plants a point.
     assert_eq!(tuner.start().robust.as_ref().map(|r| r.samples), Some(3));
+
+    // The fresh check of the start and the best: the next seed's random plants, four times
+    // as many, each point evaluated by a worker as by the page's own thread.
+    let fresh = spec.fresh().unwrap();
+    let points = [tuner.start().values.clone(), tuner.best().unwrap().values];
+    let tasks = Task::evaluations(&base, &fresh, &points).unwrap();
+    assert_eq!(tasks.len(), 2);
+    for (task, values) in tasks.iter().zip(&points) {
+        let replies = served(task);
+        let [Reply::Evaluated(served)] = replies.as_slice() else {
+            panic!("one reply, an evaluation")
+        };
+        let own = fuzzyarm_tune::evaluate(&base, &fresh, values).unwrap();
+        assert_eq!(own.robust.as_ref().map(|r| r.samples), Some(12));
+        assert_eq!(
+            evaluation_bits(served, &base, &fresh),
+            evaluation_bits(&EvaluationReply::from(&own), &base, &fresh)
+        );
+    }
+    // A point the document refuses is a reply that says why.
+    let refused = Task::evaluations(&base, &fresh, &[vec![-1.0]]).unwrap();
+    let replies = served(&refused[0]);
+    let [Reply::Failed(why)] = replies.as_slice() else {
+        panic!("a refusal")
+    };
+    assert!(why.contains("control.c"), "{why}");
 }
