@@ -2144,3 +2144,231 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
     assert_eq!(harness.state().config().control.c, 80.0);
     std::fs::remove_file(&path).unwrap();
 }
+
+/// The messages the course page got since the last look, each of the protocol's version.
+fn course_messages(harness: &mut Harness<'static, FuzzyArmApp>) -> Vec<serde_json::Value> {
+    let course = harness.state_mut().course_mut().as_mut().unwrap();
+    let messages = std::mem::take(&mut course.posted);
+    assert!(messages.iter().all(|m| m["version"] == 1), "{messages:?}");
+    messages
+}
+
+fn of_type<'a>(messages: &'a [serde_json::Value], kind: &str) -> Vec<&'a serde_json::Value> {
+    messages.iter().filter(|m| m["type"] == kind).collect()
+}
+
+/// The course page's protocol, played natively: ready once, a step as it is entered, a goal
+/// judged not met and then met after Show me and Run to end, each with its xAPI statement;
+/// commands carried out and answered once, a bad configuration refused with its errors and
+/// the configuration unchanged.
+#[test]
+fn a_course_page_hears_the_steps_and_goals_and_its_commands_are_answered() {
+    use fuzzyarm::app::course::Course;
+    use serde_json::json;
+    let mut harness = harness();
+    let course = Course::new(
+        "https://lms.example.edu",
+        "https://fuzzyarm.example/".into(),
+        &harness.ctx,
+    )
+    .unwrap();
+    *harness.state_mut().course_mut() = Some(course);
+    harness.run_steps(2);
+    let messages = course_messages(&mut harness);
+    assert_eq!(
+        of_type(&messages, "fuzzyarm:ready").len(),
+        1,
+        "{messages:?}"
+    );
+    assert!(messages.iter().all(|m| m["version"] == 1));
+
+    let send = |harness: &mut Harness<'static, FuzzyArmApp>, data: serde_json::Value| {
+        let course = harness.state_mut().course_mut().as_mut().unwrap();
+        course.receive(data);
+        harness.run_steps(2);
+        course_messages(harness)
+    };
+    let opened = send(
+        &mut harness,
+        json!({ "type": "fuzzyarm:open-lesson", "lesson": "l2-bound", "step": 2, "id": 7 }),
+    );
+    let done = of_type(&opened, "fuzzyarm:done");
+    assert_eq!(done.len(), 1, "{opened:?}");
+    assert_eq!(
+        (&done[0]["command"], &done[0]["id"]),
+        (&json!("open-lesson"), &json!(7))
+    );
+    let step = of_type(&opened, "fuzzyarm:step");
+    assert_eq!(step.len(), 1, "{opened:?}");
+    assert_eq!(
+        (&step[0]["lesson"], &step[0]["step"]),
+        (&json!("l2-bound"), &json!(2))
+    );
+    let object = &step[0]["statement"]["object"]["id"];
+    assert_eq!(object, "https://fuzzyarm.example/#lesson=l2-bound&step=2");
+    assert_eq!(
+        step[0]["statement"]["verb"]["display"]["en-US"],
+        "experienced"
+    );
+
+    // Not met as the step opens; met with the solution, once judged.
+    run_lesson_to_end(&mut harness);
+    harness.run_steps(1);
+    let first = course_messages(&mut harness);
+    let goals = of_type(&first, "fuzzyarm:goal");
+    assert_eq!(goals.len(), 1, "{first:?}");
+    assert_eq!(goals[0]["met"], false);
+    assert_eq!(goals[0]["statement"]["verb"]["display"]["en-US"], "failed");
+    harness.get_by_label("Show me").click();
+    harness.run_steps(2);
+    run_lesson_to_end(&mut harness);
+    harness.run_steps(1);
+    let solved = course_messages(&mut harness);
+    let goals = of_type(&solved, "fuzzyarm:goal");
+    assert_eq!(goals.len(), 1, "{solved:?}");
+    let goal = goals[0];
+    assert_eq!(
+        (&goal["met"], &goal["lesson"], &goal["step"]),
+        (&json!(true), &json!("l2-bound"), &json!(2))
+    );
+    let conditions = goal["conditions"].as_array().unwrap();
+    assert!(
+        !conditions.is_empty() && conditions.iter().all(|c| c["holds"] == true),
+        "{goal}"
+    );
+    let result = &goal["statement"]["result"];
+    assert_eq!(
+        (&result["success"], &result["score"]["scaled"]),
+        (&json!(true), &json!(1.0))
+    );
+    assert!(
+        goal["statement"].get("actor").is_none(),
+        "no actor: the course page knows who"
+    );
+    // Judged once: the next frames say nothing more.
+    harness.run_steps(3);
+    assert!(of_type(&course_messages(&mut harness), "fuzzyarm:goal").is_empty());
+
+    // A bad configuration: its errors, by path, and nothing changed.
+    let before = harness.state().config().clone();
+    let mut bad = serde_json::to_value(&before).unwrap();
+    bad["control"]["c"] = json!(-3);
+    let refused = send(
+        &mut harness,
+        json!({ "type": "fuzzyarm:load-config", "config": bad }),
+    );
+    let errors = of_type(&refused, "fuzzyarm:error");
+    assert_eq!(errors.len(), 1, "{refused:?}");
+    assert_eq!(errors[0]["command"], "load-config");
+    assert!(
+        errors[0]["errors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|e| e["path"] == "control.c"),
+        "{refused:?}"
+    );
+    assert_eq!(harness.state().config(), &before);
+
+    // A good one loads; pause, play and the state read back.
+    let mut good = serde_json::to_value(&before).unwrap();
+    good["control"]["c"] = json!(42.0);
+    let loaded = send(
+        &mut harness,
+        json!({ "type": "fuzzyarm:load-config", "config": good.to_string() }),
+    );
+    assert_eq!(of_type(&loaded, "fuzzyarm:done").len(), 1, "{loaded:?}");
+    assert_eq!(harness.state().config().control.c, 42.0);
+    send(&mut harness, json!({ "type": "fuzzyarm:pause" }));
+    assert!(!harness.state().playing());
+    let state = send(
+        &mut harness,
+        json!({ "type": "fuzzyarm:get-state", "id": "s" }),
+    );
+    let state = of_type(&state, "fuzzyarm:state");
+    assert_eq!(state.len(), 1);
+    assert_eq!(
+        (&state[0]["id"], &state[0]["state"]["playing"]),
+        (&json!("s"), &json!(false))
+    );
+    assert_eq!(state[0]["state"]["config"]["control"]["c"], 42.0);
+    assert_eq!(state[0]["state"]["lesson"]["name"], "l2-bound");
+    send(&mut harness, json!({ "type": "fuzzyarm:play" }));
+    assert!(harness.state().playing());
+    // Reset: back to t = 0, answered.
+    harness.run_steps(5);
+    assert!(harness.state().session().time() > 0.0);
+    let reset = send(&mut harness, json!({ "type": "fuzzyarm:reset" }));
+    assert_eq!(of_type(&reset, "fuzzyarm:done").len(), 1, "{reset:?}");
+    assert!(harness.state().session().time() < 0.1);
+    // Not ours, or the app's own messages heard back: no answer at all. Ours but unknown, or
+    // of another version: an error naming it.
+    for echo in [
+        json!({ "type": "scorm:commit" }),
+        json!({ "type": "fuzzyarm:ready", "version": 1 }),
+    ] {
+        assert!(send(&mut harness, echo.clone()).is_empty(), "{echo}");
+    }
+    for (wrong, problem) in [
+        (json!({ "type": "fuzzyarm:fly" }), "no command 'fly'"),
+        (
+            json!({ "type": "fuzzyarm:pause", "version": 2 }),
+            "speaks version 1",
+        ),
+    ] {
+        let answer = send(&mut harness, wrong);
+        let errors = of_type(&answer, "fuzzyarm:error");
+        assert_eq!(errors.len(), 1, "{answer:?}");
+        let message = errors[0]["errors"][0]["message"].as_str().unwrap();
+        assert!(message.contains(problem), "{message}");
+    }
+    assert!(harness.state().playing(), "the refused pause paused");
+}
+
+/// A prediction step tells the course page the student's choice and whether it was right once
+/// the runs reveal the answer, as an xAPI "answered" statement.
+#[test]
+fn a_course_page_hears_a_prediction_and_whether_it_was_right() {
+    use fuzzyarm::app::course::Course;
+    let mut harness = harness();
+    let course = Course::new("https://lms.example.edu", String::new(), &harness.ctx).unwrap();
+    *harness.state_mut().course_mut() = Some(course);
+    harness.state_mut().open_lesson("three-laws", 0).unwrap();
+    harness.run_steps(2);
+    course_messages(&mut harness);
+    // The runs wait for the prediction: the first choice starts them.
+    let (name, first) = harness
+        .state()
+        .rects()
+        .under("predict.choice.")
+        .next()
+        .map(|(name, rect)| (name.to_string(), rect))
+        .unwrap();
+    click_at(&mut harness, first.center());
+    // Past the answer's time at once, then the frames measure it.
+    let app = harness.state();
+    let at = app.lesson().unwrap().prediction.as_ref().unwrap().at;
+    let steps = (at / app.config().simulation.dt).ceil() as u64 + 1;
+    harness.state_mut().step_exact(steps);
+    harness.run_steps(2);
+    let right = harness
+        .state()
+        .lesson()
+        .and_then(|open| open.prediction.as_ref())
+        .and_then(|p| p.right())
+        .unwrap();
+    let messages = course_messages(&mut harness);
+    let predicted = of_type(&messages, "fuzzyarm:predict");
+    assert_eq!(predicted.len(), 1, "{messages:?}");
+    let message = predicted[0];
+    assert_eq!(message["right"], right);
+    assert_eq!(message["choice"], name);
+    let statement = &message["statement"];
+    assert_eq!(statement["verb"]["display"]["en-US"], "answered");
+    assert_eq!(statement["result"]["success"], right);
+    assert_eq!(
+        statement["object"]["id"],
+        "fuzzyarm:#lesson=three-laws&step=1"
+    );
+    assert!(message["answer"].is_string(), "{message}");
+}

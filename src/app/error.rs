@@ -51,6 +51,9 @@ pub enum AppError {
     /// The transport was asked to run while a lesson's step waits for a prediction.
     #[error("answer the lesson's question first: the runs wait for your prediction")]
     AwaitingPrediction,
+    /// `#lms-origin=` named no origin, or the page cannot hear its messages.
+    #[error("{0}")]
+    Course(String),
     /// The browser refused a step of a download.
     #[error(transparent)]
     Download(#[from] DownloadError),

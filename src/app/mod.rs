@@ -9,6 +9,7 @@ mod action;
 mod arm_scene;
 mod config_io;
 mod controls;
+pub mod course;
 mod decimate;
 pub mod designs;
 pub mod embed;
@@ -47,6 +48,7 @@ use crate::sim::BuildError;
 use crate::view::View;
 use crate::{defaults, presets};
 use controls::{ControlsInputs, ControlsView};
+use course::{Command, Course, Outcome};
 use designs::Designs;
 use eframe::egui;
 use embed::Embed;
@@ -141,6 +143,8 @@ pub struct FuzzyArmApp {
     publisher: Publisher,
     /// Where the views drew last frame.
     rects: Rects,
+    /// The course page the app reports to (`#lms-origin=`).
+    course: Option<Course>,
     /// The screen's size last frame, points: narrow ones get one column (`layout::is_narrow`).
     screen: egui::Vec2,
     /// The sheet open over a narrow screen's views.
@@ -170,6 +174,7 @@ impl FuzzyArmApp {
             profile: FrameProfile::default(),
             publisher: Publisher::default(),
             rects: Rects::default(),
+            course: None,
             screen: egui::Vec2::INFINITY,
             sheet: None,
         })
@@ -214,6 +219,12 @@ impl FuzzyArmApp {
             match Embed::parse(text) {
                 Ok(embed) => app.set_embed(Some(embed)),
                 Err(error) => problems.push(error.into()),
+            }
+        }
+        if let Some(origin) = &fragment.lms_origin {
+            match Course::new(origin, page::page_address(), &cc.egui_ctx) {
+                Ok(course) => app.course = Some(course),
+                Err(why) => problems.push(AppError::Course(why)),
             }
         }
         // The site's lessons join the menu when they arrive.
@@ -339,6 +350,12 @@ impl FuzzyArmApp {
 
     pub fn designs_mut(&mut self) -> &mut Designs {
         &mut self.designs
+    }
+
+    /// The course page the app reports to, for a test to play it (natively there is none
+    /// unless set).
+    pub fn course_mut(&mut self) -> &mut Option<Course> {
+        &mut self.course
     }
 
     pub fn lesson(&self) -> Option<&OpenLesson> {
@@ -525,6 +542,76 @@ impl FuzzyArmApp {
         Ok(())
     }
 
+    /// The course page's commands carried out and answered, then what changed told to it.
+    fn course_frame(&mut self) {
+        let Some(received) = self.course.as_mut().map(Course::take_commands) else {
+            return;
+        };
+        for message in received {
+            let outcome = match &message.command {
+                Ok(command) => self.run_course_command(command),
+                Err(problem) => Outcome::Failed(vec![(String::new(), problem.clone())]),
+            };
+            if let Some(course) = &mut self.course {
+                course.answer(&message, outcome);
+            }
+        }
+        if let Some(course) = &mut self.course {
+            course.observe(self.lesson.as_ref(), &self.session);
+        }
+    }
+
+    /// A command of the course page, carried out as the app's own controls would.
+    fn run_course_command(&mut self, command: &Command) -> Outcome {
+        let carried = match command {
+            Command::OpenLesson { lesson, step } => {
+                let opened = self.open_lesson(lesson, *step);
+                // A lesson of the site's that is not here yet opens when it arrives.
+                let here = self
+                    .lesson
+                    .as_ref()
+                    .is_some_and(|open| open.name == *lesson);
+                if opened.is_ok() && !here {
+                    return Outcome::Opening(lesson.clone());
+                }
+                opened
+            }
+            Command::LoadConfig(text) => self.load_json("the course page's configuration", text),
+            Command::Play
+                if self
+                    .lesson
+                    .as_ref()
+                    .is_some_and(OpenLesson::awaiting_prediction) =>
+            {
+                Err(AppError::AwaitingPrediction)
+            }
+            Command::Play | Command::Pause => {
+                self.transport.playing = *command == Command::Play;
+                Ok(())
+            }
+            Command::Reset => {
+                self.reset();
+                Ok(())
+            }
+            Command::GetState => {
+                return Outcome::State(serde_json::json!({
+                    "t": self.session.time(),
+                    "playing": self.transport.playing,
+                    "lesson": self.lesson.as_ref().map(|open| open.status(&self.session)),
+                    "config": self.config(),
+                }));
+            }
+        };
+        match carried {
+            Ok(()) => Outcome::Done,
+            Err(error) => {
+                let outcome = Outcome::failed(&error);
+                self.report(error);
+                outcome
+            }
+        }
+    }
+
     /// Opens a narrow screen's sheet, or closes it. On a phone a window would cover the
     /// sheet: the sheet takes its place (a sweep or a tune goes on behind it).
     fn set_sheet(&mut self, sheet: Option<Sheet>) {
@@ -692,6 +779,14 @@ impl FuzzyArmApp {
     }
 
     pub fn import_json(&mut self, origin: &str, text: &str) {
+        if let Err(error) = self.load_json(origin, text) {
+            self.report(error);
+        }
+    }
+
+    /// Replaces the configuration by a JSON text and says so; a text that does not parse or
+    /// validate changes nothing, and its problems stay listed under the JSON box.
+    fn load_json(&mut self, origin: &str, text: &str) -> Result<(), AppError> {
         let outcome = Config::from_json(text)
             .map_err(|error| AppError::Rejected {
                 origin: origin.to_string(),
@@ -707,18 +802,15 @@ impl FuzzyArmApp {
                 self.preset = preset;
                 Ok(())
             });
-        match outcome {
+        match &outcome {
             Ok(()) => {
                 self.say(format!("imported {origin}"));
                 self.rejected = None;
             }
-            Err(error) => {
-                if let AppError::Rejected { .. } = &error {
-                    self.rejected = Some(error.clone());
-                }
-                self.report(error);
-            }
+            Err(error @ AppError::Rejected { .. }) => self.rejected = Some(error.clone()),
+            Err(_) => {}
         }
+        outcome
     }
 
     /// Forks every run at simulated time `t` with the current configuration, and leaves
@@ -1360,6 +1452,13 @@ impl FuzzyArmApp {
     /// reload: `embed=...&` and `lesson=NAME&step=K&`.
     pub fn view_fields(&self) -> String {
         let mut fields = String::new();
+        // A reload in the course page's frame still reports to it.
+        if let Some(course) = &self.course {
+            fields.push_str(&format!(
+                "lms-origin={}&",
+                page::uri_component(course.origin())
+            ));
+        }
         if let Some(embed) = &self.embed {
             fields.push_str(&format!("embed={embed}&"));
         }
@@ -1506,7 +1605,12 @@ impl eframe::App for FuzzyArmApp {
         }
         self.handle_keys(ctx);
         for arrived in self.library.poll() {
-            if let Err(error) = self.open_arrived(arrived) {
+            let name = arrived.request.name.clone();
+            let opened = self.open_arrived(arrived);
+            if let Some(course) = &mut self.course {
+                course.lesson_arrived(&name, opened.as_ref().map(|_| ()));
+            }
+            if let Err(error) = opened {
                 self.report(error);
             }
         }
@@ -1532,6 +1636,7 @@ impl eframe::App for FuzzyArmApp {
         if let Some(open) = &mut self.lesson {
             open.update_prediction(&self.session);
         }
+        self.course_frame();
         // The workbench's jobs: collected here, worked on here in the browser without workers.
         #[cfg(target_arch = "wasm32")]
         {

@@ -1,5 +1,5 @@
 //! The web page around the app: the URL fragment (`#config=...&designs=...`, `#preset=`, `#embed=`,
-//! `#lesson=NAME&step=K`, `#lesson-url=URL`), links to the page, and the state published on the canvas for tests
+//! `#lesson=NAME&step=K`, `#lesson-url=URL`, `#lms-origin=ORIGIN`), links to the page, and the state published on the canvas for tests
 //! (eframe exposes no accessibility tree on the web). Natively there is no page: the fragment
 //! reads as empty and publishing does nothing.
 
@@ -48,6 +48,8 @@ pub struct Fragment {
     pub preset: Option<String>,
     /// `&step=K`, K counting from 1.
     pub step: Option<String>,
+    /// `#lms-origin=ORIGIN`: the course page's origin, which the page reports to.
+    pub lms_origin: Option<String>,
 }
 
 impl Fragment {
@@ -61,6 +63,7 @@ impl Fragment {
             lesson_url: fragment_field("lesson-url"),
             preset: fragment_field("preset"),
             step: fragment_field("step"),
+            lms_origin: fragment_field("lms-origin"),
         }
     }
 
@@ -99,7 +102,7 @@ pub fn full_app_link(config: &Config) -> Option<String> {
 }
 
 /// The page's address without its fragment (empty natively).
-fn page_address() -> String {
+pub fn page_address() -> String {
     #[cfg(target_arch = "wasm32")]
     {
         web_sys::window()

@@ -10,7 +10,8 @@
 // that a browser without workers computes it in its frames and says so; that the auto-tune
 // runs on a worker;
 // and that the build works from a subpath (/courses/control/fuzzyarm/) as an embedded page
-// (#embed=arm,error at 800x450); and that a tablet (mobile emulation, touch, 1024x768) can
+// (#embed=arm,error at 800x450); that a course page on another origin hears its steps and goals
+// and is the only one it takes commands from; and that a tablet (mobile emulation, touch, 1024x768) can
 // tap the transport, drag a slider, and pinch and pan the arm view; and that every lesson opens
 // from its link (#lesson=NAME&step=K), one walked to its goal under the subpath; and that the
 // URDF robots open from #preset= links in 3-D, turn by a drag, keep real time (ur5 with PD, L2
@@ -724,6 +725,110 @@ async function tuneInThePage(browser) {
            best_cost: done.tune.best_cost, runner: running.tune.runner };
 }
 
+/// The page in a course page on another origin (docs/course-page.html on a second port, the
+/// app opened with #lms-origin=): the host hears ready and the step, and a goal met after Show
+/// me and Run to end; its commands are answered, a bad configuration with its errors and the
+/// configuration unchanged; commands from a third origin (a frame of a third port) are ignored.
+async function inACoursePage(browser) {
+  const host = await serveDist(path.resolve("docs"));
+  const intruderDir = path.resolve("target/web-intruder");
+  fs.mkdirSync(intruderDir, { recursive: true });
+  fs.writeFileSync(path.join(intruderDir, "index.html"), `<!doctype html><title>intruder</title><script>
+    // A frame of a third origin beside the app: commands to it, which it must ignore.
+    const app = parent.frames[0];
+    app.postMessage({ type: "fuzzyarm:reset", version: 1, id: 98 }, "*");
+    app.postMessage({ type: "fuzzyarm:get-state", version: 1, id: 99 }, "*");
+    parent.postMessage("intruder:sent", "*");
+  </script>`);
+  const intruder = await serveDist(intruderDir);
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    watch(page, "course page");
+    await page.goto(`${host.base}course-page.html?app=${encodeURIComponent(base + "index.html")}&lesson=l2-bound&step=2`);
+    const messages = () => page.evaluate(() => window.fuzzyarmMessages);
+    const ofType = async (type) => (await messages()).filter((m) => m.type === `fuzzyarm:${type}`);
+    await waitFor("the app's ready and step", async () => (await ofType("step")).length > 0, 60_000);
+    const app = page.frames().find((f) => f.url().startsWith(base));
+    const appStatus = () => app.evaluate(() => JSON.parse(document.getElementById("the_canvas_id").dataset.status ?? "null"));
+    await waitFor("the app's status", async () => (await appStatus())?.lesson?.step === 2, 30_000);
+    const [ready, step] = [(await ofType("ready"))[0], (await ofType("step"))[0]];
+    check(ready?.version === 1 && step?.lesson === "l2-bound" && step?.step === 2 &&
+          step?.statement?.verb?.display?.["en-US"] === "experienced",
+          `ready and step: ${JSON.stringify([ready, step])}`);
+    const box = await page.locator("#app").boundingBox();
+    const clickIn = async (name) => {
+      const r = (await appStatus()).rects[name];
+      await page.mouse.click(box.x + r[0] + r[2] / 2, box.y + r[1] + r[3] / 2);
+    };
+    // Show me applies the solution: the configuration in the app's link changes.
+    const hash = () => app.evaluate(() => window.location.hash);
+    const unsolved = await hash();
+    await clickIn("lesson.show_me");
+    await waitFor("Show me", async () => (await hash()) !== unsolved, 10_000);
+    check((await hash()).startsWith(`#lms-origin=${encodeURIComponent(new URL(host.base).origin)}&`),
+          `the app's link lost its course page: ${(await hash()).slice(0, 60)}`);
+    await clickIn("lesson.run_to_end");
+    await waitFor("a goal met", async () => (await ofType("goal")).some((g) => g.met === true), 180_000, 250);
+    const goal = (await ofType("goal")).find((g) => g.met === true);
+    check(goal.lesson === "l2-bound" && goal.step === 2 && goal.conditions.length > 0 &&
+          goal.conditions.every((c) => c.holds === true) && goal.statement.result.success === true &&
+          goal.statement.result.score.scaled === 1 && goal.statement.actor === undefined,
+          `the goal: ${JSON.stringify(goal)}`);
+    await page.screenshot({ path: path.join(shots, "course-page-1400x900.png") });
+    // A third origin's commands: no reset, no answer.
+    const t0 = (await appStatus()).t;
+    await page.evaluate((src) => {
+      window.addEventListener("message", (e) => { if (e.data === "intruder:sent") window.intruderSent = true; });
+      const frame = document.createElement("iframe");
+      frame.src = src;
+      frame.style.display = "none";
+      document.body.append(frame);
+    }, intruder.base + "index.html");
+    await waitFor("the third origin's commands", async () => page.evaluate(() => window.intruderSent === true), 10_000);
+    await sleep(2000);
+    const after = await appStatus();
+    const answered = (await messages()).filter((m) => m.id === 98 || m.id === 99);
+    // After Run to end the runs stand at the horizon: a reset would bring them back under it.
+    check(answered.length === 0 && t0 > 5 && after.t >= t0,
+          `a third origin was heard: ${JSON.stringify(answered)}, t ${t0} -> ${after.t}`);
+    // An app frame told another origin (the third port's) posts nothing this page receives.
+    await page.evaluate((src) => {
+      window.fromElsewhere = [];
+      const frame = document.createElement("iframe");
+      window.addEventListener("message", (e) => { if (e.source === frame.contentWindow) window.fromElsewhere.push(e.data); });
+      frame.id = "elsewhere";
+      frame.src = src;
+      document.body.append(frame);
+    }, `${base}index.html#lms-origin=${encodeURIComponent(new URL(intruder.base).origin)}`);
+    const elsewhereTime = async () => {
+      const frame = page.frames().find((f) => f !== app && f.url().startsWith(base));
+      return frame ? frame.evaluate(() => Number(document.getElementById("the_canvas_id")?.dataset.simTime ?? "NaN")).catch(() => NaN) : NaN;
+    };
+    await waitFor("the other frame's app", async () => (await elsewhereTime()) > 0.5, 60_000);
+    const leaked = await page.evaluate(() => window.fromElsewhere);
+    check(leaked.length === 0, `an app told another origin posted to this page: ${JSON.stringify(leaked)}`);
+    await page.evaluate(() => document.getElementById("elsewhere").remove());
+    // The host's own commands: answered once each; a bad configuration refused by field.
+    await page.evaluate(() => window.fuzzyarmSend("get-state"));
+    await waitFor("the state", async () => (await ofType("state")).length > 0, 10_000);
+    const state = (await ofType("state"))[0].state;
+    const bad = structuredClone(state.config);
+    bad.control.c = -3;
+    await page.evaluate((config) => window.fuzzyarmSend("load-config", { config }), bad);
+    await waitFor("the refusal", async () => (await ofType("error")).length > 0, 10_000);
+    const refusal = (await ofType("error"))[0];
+    const unchanged = (await appStatus()).c === state.config.control.c;
+    check(refusal.command === "load-config" && refusal.errors.some((e) => e.path === "control.c") && unchanged,
+          `load-config with a bad document: ${JSON.stringify(refusal)}, unchanged ${unchanged}`);
+    const types = (await messages()).map((m) => m.type);
+    await page.close();
+    return { types, goal_conditions: goal.conditions.length, refusal: refusal.errors.map((e) => `${e.path}: ${e.message}`) };
+  } finally {
+    host.close();
+    intruder.close();
+  }
+}
+
 /// A robust tuning in the page: the Auto-tune window's defaults over uncertain plants (c,
 /// lambda and beta for the worst max|e| after 2 s over 16 plants of mass scale 0.7..1.5 and
 /// friction 0..60 N m, the box's corners among them, with peak |tau| <= 850 N m on each) on one
@@ -843,7 +948,7 @@ async function sweepWithoutWorkers(browser) {
 }
 
 // E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
-const sections = { sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustTuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const sections = { inACoursePage, sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustTuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};
@@ -1023,6 +1128,8 @@ try {
   // Embedded in a course page: the same dist/ served under a subpath, opened with only the
   // arm and the error plot at an iframe's 800x450.
   results.embed = await timedSection("embed", () => embeddedUnderASubpath(browser));
+  // In a course page on another origin, which hears the steps and goals and sends commands.
+  results.course_page = await timedSection("course_page", () => inACoursePage(browser));
 
   // Lessons from their links: all at the root, one walked under the subpath.
   results.lessons = await timedSection("lessons", () => lessonsFromTheirLinks(browser));
