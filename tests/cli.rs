@@ -1258,3 +1258,155 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
     assert!(checked["metrics"]["peak_abs_tau"]["max"].as_f64().unwrap() <= 1000.0);
     assert!(best["feasible"].as_bool().unwrap());
 }
+
+/// The entries of a zip, in order, with their bytes.
+fn zip_entries(path: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    use std::io::Read;
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..archive.len())
+        .map(|k| {
+            let mut entry = archive.by_index(k).unwrap();
+            let mut data = Vec::new();
+            entry.read_to_end(&mut data).unwrap();
+            (entry.name().unwrap().to_string(), data)
+        })
+        .collect()
+}
+
+#[test]
+fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
+    // A stand-in web build: what `trunk build` writes, a page and its files in folders.
+    let web = temp("scorm-web");
+    std::fs::create_dir_all(web.join("assets")).unwrap();
+    std::fs::write(
+        web.join("index.html"),
+        "<!doctype html><title>fuzzyarm</title>",
+    )
+    .unwrap();
+    std::fs::write(web.join("fuzzyarm_bg.wasm"), [0u8, 97, 115, 109]).unwrap();
+    std::fs::write(web.join("assets/icon.png"), [137u8, 80, 78, 71]).unwrap();
+    let zip = temp("l2-bound.zip");
+    let args = |lesson: &str, zip: &std::path::Path| {
+        let (zip, web) = (
+            zip.to_str().unwrap().to_string(),
+            web.to_str().unwrap().to_string(),
+        );
+        vec![
+            "scorm".to_string(),
+            "--lesson".into(),
+            lesson.into(),
+            "--out".into(),
+            zip,
+            "--web".into(),
+            web,
+        ]
+    };
+    let run = |args: Vec<String>| fuzzyarm(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let out = run(args("l2-bound", &zip));
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("a SCORM 1.2 package of"),
+        "{}",
+        stdout(&out)
+    );
+    let entries = zip_entries(&zip);
+    let names: Vec<&str> = entries.iter().map(|(name, _)| name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "imsmanifest.xml",
+            "assets/icon.png",
+            "fuzzyarm_bg.wasm",
+            "index.html",
+            "launcher.html"
+        ]
+    );
+    assert_eq!(
+        entries[2].1,
+        [0u8, 97, 115, 109],
+        "the build's bytes, unchanged"
+    );
+    let manifest = String::from_utf8(entries[0].1.clone()).unwrap();
+    for needle in [
+        "<schemaversion>1.2</schemaversion>",
+        r#"adlcp:scormtype="sco" href="launcher.html""#,
+        "<title>lambda and the L2 bound</title>",
+    ] {
+        assert!(manifest.contains(needle), "{needle} in\n{manifest}");
+    }
+    for name in &names[1..] {
+        assert!(
+            manifest.contains(&format!("<file href=\"{name}\"/>")),
+            "{name}"
+        );
+    }
+    // The launcher opens the lesson and passes once each step with a goal is met.
+    let lesson = fuzzyarm::lesson::load("l2-bound").unwrap();
+    let goals: Vec<usize> = (1..=lesson.steps.len())
+        .filter(|&k| lesson.steps[k - 1].goal.is_some())
+        .collect();
+    let launcher = String::from_utf8(entries[4].1.clone()).unwrap();
+    assert!(launcher.contains(r#""fragment":"index.html#lesson=l2-bound&step=1""#));
+    assert!(launcher.contains(&format!(
+        "\"goals\":{}",
+        serde_json::to_string(&goals).unwrap()
+    )));
+    assert!(launcher.contains(r#"api.LMSSetValue("cmi.core.lesson_status", "passed")"#));
+    // The same build packs to the same bytes.
+    let again = temp("l2-bound-again.zip");
+    assert!(run(args("l2-bound", &again)).status.success());
+    assert_eq!(std::fs::read(&zip).unwrap(), std::fs::read(&again).unwrap());
+
+    // A teacher's own lesson travels in the package and opens from it.
+    let own = temp("my-lesson.json");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/lessons/l2-bound.json"
+    ))
+    .unwrap()
+    .replace("lambda and the L2 bound", "My <own> lesson");
+    std::fs::write(&own, &text).unwrap();
+    let own_zip = temp("my-lesson.zip");
+    let out = run(args(own.to_str().unwrap(), &own_zip));
+    assert!(out.status.success(), "{}", stderr(&out));
+    let entries = zip_entries(&own_zip);
+    let carried = entries
+        .iter()
+        .find(|(name, _)| name == "lessons/my-lesson.json")
+        .unwrap();
+    assert_eq!(carried.1, text.as_bytes());
+    let manifest = String::from_utf8(entries[0].1.clone()).unwrap();
+    assert!(
+        manifest.contains("<title>My &lt;own&gt; lesson</title>"),
+        "{manifest}"
+    );
+    let launcher = &entries
+        .iter()
+        .find(|(name, _)| name == "launcher.html")
+        .unwrap()
+        .1;
+    let launcher = String::from_utf8_lossy(launcher);
+    assert!(launcher.contains("index.html#lesson-url=lessons/my-lesson.json&step=1"));
+    assert!(
+        launcher.contains(r#"My \u003cown> lesson"#),
+        "no text closes the script"
+    );
+
+    // Refused by name: an unknown lesson, a folder with no build.
+    let out = run(args("no-such-lesson", &temp("x.zip")));
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("--lesson no-such-lesson: no shipped lesson"),
+        "{}",
+        stderr(&out)
+    );
+    let mut no_build = args("l2-bound", &temp("y.zip"));
+    *no_build.last_mut().unwrap() = temp("empty-web").to_str().unwrap().to_string();
+    let out = run(no_build);
+    assert!(!out.status.success());
+    assert!(
+        stderr(&out).contains("no index.html there"),
+        "{}",
+        stderr(&out)
+    );
+}

@@ -12,6 +12,7 @@ mod preset;
 mod report;
 mod robust;
 mod schema;
+mod scorm;
 mod simulate;
 mod sweep;
 mod tune;
@@ -73,6 +74,9 @@ pub enum Command {
     Merge(merge::Args),
     /// The fields `tune` and `sweep` know a default range of, as a Markdown table.
     Parameters,
+    /// Write a lesson as a SCORM 1.2 package for an LMS: the page, a launcher that records the
+    /// score and `passed` once the lesson's goals are met, and `imsmanifest.xml`.
+    Scorm(scorm::Args),
 }
 
 /// Runs a CLI command.
@@ -92,5 +96,6 @@ pub fn run(command: Command) -> Result<()> {
         Command::Robust(args) => robust::run(&args),
         Command::Merge(args) => merge::run(&args),
         Command::Parameters => parameters::run(),
+        Command::Scorm(args) => scorm::run(&args),
     }
 }

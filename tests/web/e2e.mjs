@@ -11,7 +11,8 @@
 // runs on a worker;
 // and that the build works from a subpath (/courses/control/fuzzyarm/) as an embedded page
 // (#embed=arm,error at 800x450); that a course page on another origin hears its steps and goals
-// and is the only one it takes commands from; and that a tablet (mobile emulation, touch, 1024x768) can
+// and is the only one it takes commands from; that a lesson's SCORM package passes under
+// scorm-again's runtime; and that a tablet (mobile emulation, touch, 1024x768) can
 // tap the transport, drag a slider, and pinch and pan the arm view; and that every lesson opens
 // from its link (#lesson=NAME&step=K), one walked to its goal under the subpath; and that the
 // URDF robots open from #preset= links in 3-D, turn by a drag, keep real time (ur5 with PD, L2
@@ -53,6 +54,14 @@ async function waitFor(what, predicate, timeoutMs, pollMs = 50) {
   throw new Error(`timed out waiting for ${what}`);
 }
 function check(condition, message) { if (!condition) problems.push(message); return condition; }
+/// The status of the app in `frame` (an iframe's page), or null before it publishes one.
+const frameStatus = (frame) => frame.evaluate(() => JSON.parse(document.getElementById("the_canvas_id")?.dataset.status ?? "null")).catch(() => null);
+/// Clicks the middle of the place `name` of the app in `frame`, in the page's coordinates.
+async function clickInFrame(page, frame, name) {
+  const box = await (await frame.frameElement()).boundingBox();
+  const r = (await frameStatus(frame)).rects[name];
+  await page.mouse.click(box.x + r[0] + r[2] / 2, box.y + r[1] + r[3] / 2);
+}
 
 /// Fraction of distinct colours and luminance spread of a screenshot: a blank page has ~1 colour.
 function pictureStats(buffer) {
@@ -749,17 +758,13 @@ async function inACoursePage(browser) {
     const ofType = async (type) => (await messages()).filter((m) => m.type === `fuzzyarm:${type}`);
     await waitFor("the app's ready and step", async () => (await ofType("step")).length > 0, 60_000);
     const app = page.frames().find((f) => f.url().startsWith(base));
-    const appStatus = () => app.evaluate(() => JSON.parse(document.getElementById("the_canvas_id").dataset.status ?? "null"));
+    const appStatus = () => frameStatus(app);
     await waitFor("the app's status", async () => (await appStatus())?.lesson?.step === 2, 30_000);
     const [ready, step] = [(await ofType("ready"))[0], (await ofType("step"))[0]];
     check(ready?.version === 1 && step?.lesson === "l2-bound" && step?.step === 2 &&
           step?.statement?.verb?.display?.["en-US"] === "experienced",
           `ready and step: ${JSON.stringify([ready, step])}`);
-    const box = await page.locator("#app").boundingBox();
-    const clickIn = async (name) => {
-      const r = (await appStatus()).rects[name];
-      await page.mouse.click(box.x + r[0] + r[2] / 2, box.y + r[1] + r[3] / 2);
-    };
+    const clickIn = (name) => clickInFrame(page, app, name);
     // Show me applies the solution: the configuration in the app's link changes.
     const hash = () => app.evaluate(() => window.location.hash);
     const unsolved = await hash();
@@ -826,6 +831,79 @@ async function inACoursePage(browser) {
   } finally {
     host.close();
     intruder.close();
+  }
+}
+
+/// A lesson's SCORM 1.2 package (`fuzzyarm scorm`) in an LMS page with scorm-again's SCORM 1.2
+/// runtime as its API, as LMSs embed it: the launcher initialises and marks the lesson
+/// incomplete; the lesson walked to its goals (Show me, Run to end, Next) makes it passed with
+/// a score of 100; leaving commits and finishes.
+async function scormInAnLms(browser) {
+  const lms = path.resolve("target/scorm-lms");
+  fs.rmSync(lms, { recursive: true, force: true });
+  fs.mkdirSync(path.join(lms, "package"), { recursive: true });
+  const zip = path.join(lms, "l2-bound.zip");
+  const cli = process.env.FUZZYARM_CLI ?? path.resolve("target/release/fuzzyarm");
+  const made = spawnSync(cli, ["scorm", "--lesson", "l2-bound", "--out", zip, "--web", dist], { encoding: "utf8" });
+  if (made.status !== 0) throw new Error(`fuzzyarm scorm failed: ${made.stderr}`);
+  const unzipped = spawnSync("python3", ["-m", "zipfile", "-e", zip, path.join(lms, "package")], { encoding: "utf8" });
+  if (unzipped.status !== 0) throw new Error(`the package does not unzip: ${unzipped.stderr}`);
+  const manifest = fs.readFileSync(path.join(lms, "package", "imsmanifest.xml"), "utf8");
+  check(manifest.includes("<schemaversion>1.2</schemaversion>") && manifest.includes('adlcp:scormtype="sco" href="launcher.html"'),
+        "the manifest is not a SCORM 1.2 one with the launcher as its SCO");
+  fs.copyFileSync(path.resolve("node_modules/scorm-again/dist/scorm12.js"), path.join(lms, "scorm12.js"));
+  fs.writeFileSync(path.join(lms, "index.html"), `<!doctype html><title>an LMS</title><link rel="icon" href="data:,">
+    <script src="scorm12.js"></script>
+    <script>
+      window.API = new Scorm12API({ autocommit: false, logLevel: 5 });
+      window.calls = [];
+      for (const call of ["LMSInitialize", "LMSCommit", "LMSFinish"]) window.API.on(call, () => window.calls.push(call));
+    </script>
+    <iframe id="sco" src="package/launcher.html" style="width: 1380px; height: 860px; border: 0"></iframe>`);
+  const site = await serveDist(lms);
+  try {
+    const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    watch(page, "scorm");
+    await page.goto(site.base + "index.html");
+    const cmi = () => page.evaluate(() => ({ status: window.API.cmi.core.lesson_status, raw: window.API.cmi.core.score.raw,
+                                             calls: window.calls }));
+    await waitFor("LMSInitialize and incomplete", async () => (await cmi()).status === "incomplete", 30_000);
+    const appFrame = () => page.frames().find((f) => f.url().includes("/package/index.html"));
+    const appStatus = async () => (appFrame() ? frameStatus(appFrame()) : null);
+    await waitFor("the lesson in the app", async () => (await appStatus())?.lesson?.name === "l2-bound", 60_000);
+    const clickIn = (name) => clickInFrame(page, appFrame(), name);
+    const steps = (await appStatus()).lesson.steps;
+    const scores = [];
+    for (let k = 1; k <= steps; k++) {
+      await waitFor(`step ${k}`, async () => (await appStatus())?.lesson?.step === k, 10_000);
+      if ((await appStatus()).lesson.goal !== null) {
+        const hash = () => appFrame().evaluate(() => window.location.hash);
+        const unsolved = await hash();
+        await clickIn("lesson.show_me");
+        await waitFor(`step ${k}: Show me`, async () => (await hash()) !== unsolved, 10_000);
+        await clickIn("lesson.run_to_end");
+        await waitFor(`step ${k}: the goal met`, async () => (await appStatus()).lesson.goal === "met", 180_000, 250);
+        await sleep(300);
+        scores.push((await cmi()).raw);
+      }
+      if (k < steps) await clickIn("lesson.next");
+    }
+    await waitFor("passed", async () => (await cmi()).status === "passed", 10_000);
+    await page.screenshot({ path: path.join(shots, "scorm-lms-1400x900.png") });
+    const passed = await cmi();
+    // Leaving the SCO commits and finishes.
+    await page.evaluate(() => document.getElementById("sco").remove());
+    await waitFor("LMSFinish", async () => (await cmi()).calls.includes("LMSFinish"), 10_000);
+    const left = await cmi();
+    check(passed.raw === "100" && scores.length === 2 && scores[0] === "50",
+          `the recorded scores: ${JSON.stringify(scores)} then ${passed.raw}`);
+    check(left.calls[0] === "LMSInitialize" && left.calls.at(-1) === "LMSFinish" && left.status === "passed",
+          `the runtime's calls: ${JSON.stringify(left)}`);
+    await page.close();
+    return { status: left.status, score_raw: passed.raw, scores_on_the_way: scores, calls: left.calls.length,
+             package_bytes: fs.statSync(zip).size };
+  } finally {
+    site.close();
   }
 }
 
@@ -948,7 +1026,7 @@ async function sweepWithoutWorkers(browser) {
 }
 
 // E2E_ONLY=name,name runs only those sections (while writing one); CI runs them all.
-const sections = { inACoursePage, sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustTuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
+const sections = { inACoursePage, scormInAnLms, sweepInThePage, sweepWithoutWorkers, tuneInThePage, robustTuneInThePage, robustnessInThePage, predictionInThePage, onAPhone, lessonsFromOutside, lessonsFromTheirLinks, onATablet, robotsInThePage, embeddedUnderASubpath };
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};
@@ -1130,6 +1208,8 @@ try {
   results.embed = await timedSection("embed", () => embeddedUnderASubpath(browser));
   // In a course page on another origin, which hears the steps and goals and sends commands.
   results.course_page = await timedSection("course_page", () => inACoursePage(browser));
+  // A lesson's SCORM package in an LMS page with scorm-again's runtime.
+  results.scorm = await timedSection("scorm", () => scormInAnLms(browser));
 
   // Lessons from their links: all at the root, one walked under the subpath.
   results.lessons = await timedSection("lessons", () => lessonsFromTheirLinks(browser));
