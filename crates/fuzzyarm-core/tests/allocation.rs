@@ -10,22 +10,35 @@ use fuzzyarm_core::config::Evaluation;
 use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::sim::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 struct Counting;
 
 static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
 
+thread_local! {
+    /// Set on the stepping thread while it steps: the test harness's own threads may allocate
+    /// meanwhile (seen once, on a loaded machine), and the step loop runs on one thread.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -49,7 +62,10 @@ fn stepping_allocates_nothing() {
                 simulation.step(10).unwrap(); // first steps outside the count
                 let before = ALLOCATIONS.load(Ordering::SeqCst);
                 // 2000 steps cross 200 recorder samples and the metrics windows' first step.
-                simulation.step(2000).unwrap();
+                COUNTING.with(|counting| counting.set(true));
+                let stepped = simulation.step(2000);
+                COUNTING.with(|counting| counting.set(false));
+                stepped.unwrap();
                 let after = ALLOCATIONS.load(Ordering::SeqCst);
                 assert_eq!(
                     after - before,
@@ -62,6 +78,8 @@ fn stepping_allocates_nothing() {
     }
     // The counter works: an allocation is seen.
     let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.with(|counting| counting.set(true));
     let v = std::hint::black_box(vec![1u8; 16]);
+    COUNTING.with(|counting| counting.set(false));
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > before && v.len() == 16);
 }
