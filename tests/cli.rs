@@ -1285,6 +1285,9 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     .unwrap();
     std::fs::write(web.join("fuzzyarm_bg.wasm"), [0u8, 97, 115, 109]).unwrap();
     std::fs::write(web.join("assets/icon.png"), [137u8, 80, 78, 71]).unwrap();
+    // The shipped lessons the build serves, beside which a teacher's travels.
+    std::fs::create_dir_all(web.join("lessons")).unwrap();
+    std::fs::write(web.join("lessons/l2-bound.json"), "{}").unwrap();
     let zip = temp("l2-bound.zip");
     let args = |lesson: &str, zip: &std::path::Path| {
         let (zip, web) = (
@@ -1318,7 +1321,8 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
             "assets/icon.png",
             "fuzzyarm_bg.wasm",
             "index.html",
-            "launcher.html"
+            "launcher.html",
+            "lessons/l2-bound.json"
         ]
     );
     assert_eq!(
@@ -1334,24 +1338,30 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     ] {
         assert!(manifest.contains(needle), "{needle} in\n{manifest}");
     }
+    // Every file listed, and nothing listed that the zip lacks.
     for name in &names[1..] {
         assert!(
             manifest.contains(&format!("<file href=\"{name}\"/>")),
             "{name}"
         );
     }
+    assert_eq!(manifest.matches("<file href=").count(), names.len() - 1);
+    assert!(
+        !manifest.contains("masteryscore"),
+        "a mastery score fails a partial score"
+    );
     // The launcher opens the lesson and passes once each step with a goal is met.
     let lesson = fuzzyarm::lesson::load("l2-bound").unwrap();
     let goals: Vec<usize> = (1..=lesson.steps.len())
         .filter(|&k| lesson.steps[k - 1].goal.is_some())
         .collect();
     let launcher = String::from_utf8(entries[4].1.clone()).unwrap();
+    assert!(launcher.contains(r#""name":"l2-bound""#));
     assert!(launcher.contains(r#""fragment":"index.html#lesson=l2-bound&step=1""#));
     assert!(launcher.contains(&format!(
         "\"goals\":{}",
         serde_json::to_string(&goals).unwrap()
     )));
-    assert!(launcher.contains(r#"api.LMSSetValue("cmi.core.lesson_status", "passed")"#));
     // The same build packs to the same bytes.
     let again = temp("l2-bound-again.zip");
     assert!(run(args("l2-bound", &again)).status.success());
@@ -1372,7 +1382,7 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     let entries = zip_entries(&own_zip);
     let carried = entries
         .iter()
-        .find(|(name, _)| name == "lessons/my-lesson.json")
+        .find(|(name, _)| name == "scorm/lesson.json")
         .unwrap();
     assert_eq!(carried.1, text.as_bytes());
     let manifest = String::from_utf8(entries[0].1.clone()).unwrap();
@@ -1386,7 +1396,11 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
         .unwrap()
         .1;
     let launcher = String::from_utf8_lossy(launcher);
-    assert!(launcher.contains("index.html#lesson-url=lessons/my-lesson.json&step=1"));
+    assert!(launcher.contains("index.html#lesson-url=scorm/lesson.json&step=1"));
+    assert!(
+        launcher.contains(r#""name":"lesson""#),
+        "the app's name of it"
+    );
     assert!(
         launcher.contains(r#"My \u003cown> lesson"#),
         "no text closes the script"

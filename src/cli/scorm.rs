@@ -24,12 +24,16 @@ pub struct Args {
 
 const LAUNCHER: &str = include_str!("../../assets/scorm/launcher.html");
 
-/// A lesson to package: its name, its title, where the app opens it, and its own file when it
-/// is not shipped.
+/// Where a teacher's lesson travels in the package: a path of the package's own, which no web
+/// build has (`lessons/` holds the shipped ones).
+const OWN_LESSON: &str = "scorm/lesson.json";
+
+/// A lesson to package: its name (the app's, in its messages), its title, and its own file when
+/// it is not shipped.
 struct Packaged {
     name: String,
     lesson: Lesson,
-    file: Option<(String, String)>,
+    file: Option<String>,
 }
 
 impl Packaged {
@@ -42,21 +46,21 @@ impl Packaged {
             });
         }
         let path = Path::new(text);
-        if !path.exists() {
+        if !path.is_file() {
             bail!(
                 "--lesson {text}: no shipped lesson of that name ({}) and no such file",
                 lesson::names().collect::<Vec<_>>().join(", ")
             );
         }
-        let json = std::fs::read_to_string(path).with_context(|| format!("cannot read {text}"))?;
+        let json = std::fs::read_to_string(path)
+            .with_context(|| format!("--lesson {text}: cannot read it"))?;
         let lesson = Lesson::from_json(&json).map_err(|error| {
             let problems: Vec<String> = error.errors().iter().map(ToString::to_string).collect();
             anyhow!("--lesson {text}: {}", problems.join("; "))
         })?;
-        let name = lesson::name_of(text);
         Ok(Self {
-            file: Some((format!("lessons/{name}.json"), json)),
-            name,
+            file: Some(json),
+            name: lesson::name_of(OWN_LESSON),
             lesson,
         })
     }
@@ -65,7 +69,7 @@ impl Packaged {
     fn fragment(&self) -> String {
         match &self.file {
             None => format!("index.html#lesson={}&step=1", self.name),
-            Some((path, _)) => format!("index.html#lesson-url={path}&step=1"),
+            Some(_) => format!("index.html#lesson-url={OWN_LESSON}&step=1"),
         }
     }
 
@@ -88,11 +92,11 @@ pub fn run(args: &Args) -> Result<()> {
         );
     }
     ensure_web_build(&args.web)?;
-    let mut files = web_files(&args.web)?;
+    let mut files = web_files(&args.web, &args.out)?;
     let launcher = launcher(&packaged);
     files.push(("launcher.html".into(), launcher.into_bytes()));
-    if let Some((path, json)) = &packaged.file {
-        files.push((path.clone(), json.clone().into_bytes()));
+    if let Some(json) = &packaged.file {
+        files.push((OWN_LESSON.into(), json.clone().into_bytes()));
     }
     files.sort_by(|a, b| a.0.cmp(&b.0));
     let manifest = manifest(&packaged, &files);
@@ -114,9 +118,12 @@ fn ensure_web_build(web: &Path) -> Result<()> {
     if web.join("index.html").is_file() {
         return Ok(());
     }
-    if web != Path::new("dist") {
+    // Trunk builds dist/ from a checkout's root only.
+    let default = web.strip_prefix(".").unwrap_or(web) == Path::new("dist");
+    if !default || !Path::new("Trunk.toml").is_file() {
         bail!(
-            "--web {}: no index.html there; build the page with `trunk build --release`",
+            "--web {}: no index.html there; build the page (`trunk build --release` in a \
+             checkout) and give its folder",
             web.display()
         );
     }
@@ -131,17 +138,23 @@ fn ensure_web_build(web: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Every file of the web build, by its path in the package ('/'-separated).
-fn web_files(web: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+/// Every file of the web build, by its path in the package ('/'-separated); not `out` (a zip
+/// written into the build), and no link is followed into a folder.
+fn web_files(web: &Path, out: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+    let out = out.canonicalize().ok();
     let mut files = Vec::new();
     let mut folders = vec![web.to_path_buf()];
     while let Some(folder) = folders.pop() {
         let entries = std::fs::read_dir(&folder)
             .with_context(|| format!("cannot read {}", folder.display()))?;
         for entry in entries {
-            let path = entry?.path();
-            if path.is_dir() {
+            let entry = entry?;
+            let path = entry.path();
+            if entry.file_type()?.is_dir() {
                 folders.push(path);
+                continue;
+            }
+            if !path.is_file() || path.canonicalize().ok() == out {
                 continue;
             }
             let relative = path.strip_prefix(web)?;
@@ -166,12 +179,25 @@ fn web_files(web: &Path) -> Result<Vec<(String, Vec<u8>)>> {
 /// so no text closes the script).
 fn launcher(packaged: &Packaged) -> String {
     let lesson = serde_json::json!({
+        "name": packaged.name,
         "title": packaged.lesson.title,
         "fragment": packaged.fragment(),
         "goals": packaged.goal_steps(),
     });
     let script_safe = lesson.to_string().replace('<', "\\u003c");
     LAUNCHER.replace("/*LESSON*/null", &script_safe)
+}
+
+/// A path as a URI reference: bytes outside the unreserved set and `/` percent-encoded.
+fn href(path: &str) -> String {
+    path.bytes()
+        .map(|b| match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' => {
+                char::from(b).to_string()
+            }
+            _ => format!("%{b:02X}"),
+        })
+        .collect()
 }
 
 fn xml_escaped(text: &str) -> String {
@@ -181,7 +207,10 @@ fn xml_escaped(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// SCORM 1.2's manifest: one organisation, one item, one SCO listing every file.
+/// SCORM 1.2's manifest: one organisation, one item, one SCO listing every file. No mastery
+/// score: with one, an LMS turns a partial score into `failed` when the learner leaves, where the
+/// launcher means `incomplete` (it sets `passed` itself). No schema locations: the package does
+/// not ship the XSD files they would name.
 fn manifest(packaged: &Packaged, files: &[(String, Vec<u8>)]) -> String {
     let title = xml_escaped(&packaged.lesson.title);
     let identifier: String = packaged
@@ -191,15 +220,14 @@ fn manifest(packaged: &Packaged, files: &[(String, Vec<u8>)]) -> String {
         .collect();
     let listed: String = files
         .iter()
-        .map(|(path, _)| format!("      <file href=\"{}\"/>\n", xml_escaped(path)))
+        .map(|(path, _)| format!("      <file href=\"{}\"/>\n", xml_escaped(&href(path))))
         .collect();
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="fuzzyarm-{identifier}" version="1.0"
   xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"
   xmlns:adlcp="http://www.adlnet.org/xsd/adlcp_rootv1p2"
-  xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
-  xsi:schemaLocation="http://www.imsproject.org/xsd/imscp_rootv1p1p2 imscp_rootv1p1p2.xsd http://www.imsglobal.org/xsd/imsmd_rootv1p2p1 imsmd_rootv1p2p1.xsd http://www.adlnet.org/xsd/adlcp_rootv1p2 adlcp_rootv1p2.xsd">
+  xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
   <metadata>
     <schema>ADL SCORM</schema>
     <schemaversion>1.2</schemaversion>
@@ -209,7 +237,6 @@ fn manifest(packaged: &Packaged, files: &[(String, Vec<u8>)]) -> String {
       <title>{title}</title>
       <item identifier="item-{identifier}" identifierref="sco-{identifier}" isvisible="true">
         <title>{title}</title>
-        <adlcp:masteryscore>100</adlcp:masteryscore>
       </item>
     </organization>
   </organizations>
@@ -229,8 +256,10 @@ fn write_zip(out: &Path, manifest: &str, files: &[(String, Vec<u8>)]) -> Result<
         std::fs::create_dir_all(folder)
             .with_context(|| format!("cannot create {}", folder.display()))?;
     }
-    let file =
-        std::fs::File::create(out).with_context(|| format!("cannot write {}", out.display()))?;
+    // Written beside it, then moved: a failure leaves no half a package at `out`.
+    let partial = out.with_extension("zip.partial");
+    let file = std::fs::File::create(&partial)
+        .with_context(|| format!("--out {}: cannot write it", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let options = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -245,6 +274,8 @@ fn write_zip(out: &Path, manifest: &str, files: &[(String, Vec<u8>)]) -> Result<
         zip.write_all(data)?;
     }
     zip.finish()
-        .with_context(|| format!("cannot finish {}", out.display()))?;
+        .with_context(|| format!("--out {}: cannot finish it", out.display()))?;
+    std::fs::rename(&partial, out)
+        .with_context(|| format!("--out {}: cannot write it", out.display()))?;
     Ok(())
 }

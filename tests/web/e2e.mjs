@@ -835,9 +835,10 @@ async function inACoursePage(browser) {
 }
 
 /// A lesson's SCORM 1.2 package (`fuzzyarm scorm`) in an LMS page with scorm-again's SCORM 1.2
-/// runtime as its API, as LMSs embed it: the launcher initialises and marks the lesson
-/// incomplete; the lesson walked to its goals (Show me, Run to end, Next) makes it passed with
-/// a score of 100; leaving commits and finishes.
+/// runtime as its API, as LMSs embed it. The launcher initialises and marks the lesson
+/// incomplete; the first goal met commits a score of 50; leaving then finishes it incomplete
+/// and suspended with that step kept. Launched again on what the LMS kept, the second goal makes
+/// it passed with 100. The runtime logs its errors, which fail the test.
 async function scormInAnLms(browser) {
   const lms = path.resolve("target/scorm-lms");
   fs.rmSync(lms, { recursive: true, force: true });
@@ -852,56 +853,89 @@ async function scormInAnLms(browser) {
   check(manifest.includes("<schemaversion>1.2</schemaversion>") && manifest.includes('adlcp:scormtype="sco" href="launcher.html"'),
         "the manifest is not a SCORM 1.2 one with the launcher as its SCO");
   fs.copyFileSync(path.resolve("node_modules/scorm-again/dist/scorm12.js"), path.join(lms, "scorm12.js"));
+  // The LMS: a runtime per launch (on what the last one kept), the SCO in a frame; each commit's
+  // values and each call, as the LMS would have them.
   fs.writeFileSync(path.join(lms, "index.html"), `<!doctype html><title>an LMS</title><link rel="icon" href="data:,">
     <script src="scorm12.js"></script>
     <script>
-      window.API = new Scorm12API({ autocommit: false, logLevel: 5 });
+      window.commits = [];
       window.calls = [];
-      for (const call of ["LMSInitialize", "LMSCommit", "LMSFinish"]) window.API.on(call, () => window.calls.push(call));
-    </script>
-    <iframe id="sco" src="package/launcher.html" style="width: 1380px; height: 860px; border: 0"></iframe>`);
+      window.launch = (kept) => {
+        window.API = new Scorm12API({ autocommit: false, logLevel: 4 });
+        if (kept) window.API.loadFromJSON(kept);
+        const core = () => window.API.cmi.core;
+        for (const call of ["LMSInitialize", "LMSCommit", "LMSFinish"]) window.API.on(call, () => window.calls.push(call));
+        window.API.on("LMSCommit", () => window.commits.push({ status: core().lesson_status, raw: core().score.raw }));
+        // Write-only in SCORM 1.2: the LMS sees it as it is set.
+        window.API.on("LMSSetValue.cmi.core.exit", (element, value) => { window.exit = value; });
+        const frame = document.createElement("iframe");
+        frame.id = "sco";
+        frame.src = "package/launcher.html";
+        frame.style = "width: 1380px; height: 860px; border: 0";
+        document.body.append(frame);
+      };
+      window.leave = () => document.getElementById("sco").remove();
+      window.kept = () => {
+        const core = window.API.cmi.core;
+        return { core: { lesson_status: core.lesson_status, score: { raw: core.score.raw } }, suspend_data: window.API.cmi.suspend_data,
+                 exit: window.exit };
+      };
+    </script>`);
   const site = await serveDist(lms);
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     watch(page, "scorm");
     await page.goto(site.base + "index.html");
-    const cmi = () => page.evaluate(() => ({ status: window.API.cmi.core.lesson_status, raw: window.API.cmi.core.score.raw,
-                                             calls: window.calls }));
-    await waitFor("LMSInitialize and incomplete", async () => (await cmi()).status === "incomplete", 30_000);
+    const lmsState = () => page.evaluate(() => ({ status: window.API.cmi.core.lesson_status, raw: window.API.cmi.core.score.raw,
+                                                  calls: window.calls, commits: window.commits }));
     const appFrame = () => page.frames().find((f) => f.url().includes("/package/index.html"));
     const appStatus = async () => (appFrame() ? frameStatus(appFrame()) : null);
-    await waitFor("the lesson in the app", async () => (await appStatus())?.lesson?.name === "l2-bound", 60_000);
     const clickIn = (name) => clickInFrame(page, appFrame(), name);
-    const steps = (await appStatus()).lesson.steps;
-    const scores = [];
-    for (let k = 1; k <= steps; k++) {
-      await waitFor(`step ${k}`, async () => (await appStatus())?.lesson?.step === k, 10_000);
-      if ((await appStatus()).lesson.goal !== null) {
-        const hash = () => appFrame().evaluate(() => window.location.hash);
-        const unsolved = await hash();
-        await clickIn("lesson.show_me");
-        await waitFor(`step ${k}: Show me`, async () => (await hash()) !== unsolved, 10_000);
-        await clickIn("lesson.run_to_end");
-        await waitFor(`step ${k}: the goal met`, async () => (await appStatus()).lesson.goal === "met", 180_000, 250);
-        await sleep(300);
-        scores.push((await cmi()).raw);
-      }
-      if (k < steps) await clickIn("lesson.next");
-    }
-    await waitFor("passed", async () => (await cmi()).status === "passed", 10_000);
+    const atStep = (k) => waitFor(`step ${k}`, async () => (await appStatus())?.lesson?.step === k, 60_000);
+    const meetGoal = async (k) => {
+      const hash = () => appFrame().evaluate(() => window.location.hash);
+      const unsolved = await hash();
+      await clickIn("lesson.show_me");
+      await waitFor(`step ${k}: Show me`, async () => (await hash()) !== unsolved, 10_000);
+      await clickIn("lesson.run_to_end");
+      await waitFor(`step ${k}: the goal met`, async () => (await appStatus()).lesson.goal === "met", 180_000, 250);
+    };
+    // The first launch: step 2's goal, then away.
+    await page.evaluate(() => window.launch(null));
+    await waitFor("LMSInitialize and incomplete", async () => (await lmsState()).status === "incomplete", 30_000);
+    await atStep(1);
+    check((await appStatus()).lesson.name === "l2-bound", "the package opened another lesson");
+    await clickIn("lesson.next");
+    await atStep(2);
+    await meetGoal(2);
+    await waitFor("the first goal committed", async () => (await lmsState()).commits.some((c) => c.raw === "50"), 10_000);
+    await page.evaluate(() => window.leave());
+    await waitFor("LMSFinish", async () => (await lmsState()).calls.includes("LMSFinish"), 10_000);
+    const kept = await page.evaluate(() => window.kept());
+    check(kept.core.lesson_status === "incomplete" && kept.core.score.raw === "50" && kept.suspend_data === "2" && kept.exit === "suspend",
+          `left after one goal: ${JSON.stringify(kept)}`);
+    // The second launch, on what the LMS kept: step 3's goal passes it.
+    const firstCalls = (await lmsState()).calls.length;
+    await page.evaluate((kept) => window.launch(kept), { core: kept.core, suspend_data: kept.suspend_data });
+    await atStep(1);
+    await clickIn("lesson.next");
+    await atStep(2);
+    await clickIn("lesson.next");
+    await atStep(3);
+    await meetGoal(3);
+    await waitFor("passed", async () => (await lmsState()).commits.some((c) => c.status === "passed" && c.raw === "100"), 10_000);
     await page.screenshot({ path: path.join(shots, "scorm-lms-1400x900.png") });
-    const passed = await cmi();
-    // Leaving the SCO commits and finishes.
-    await page.evaluate(() => document.getElementById("sco").remove());
-    await waitFor("LMSFinish", async () => (await cmi()).calls.includes("LMSFinish"), 10_000);
-    const left = await cmi();
-    check(passed.raw === "100" && scores.length === 2 && scores[0] === "50",
-          `the recorded scores: ${JSON.stringify(scores)} then ${passed.raw}`);
-    check(left.calls[0] === "LMSInitialize" && left.calls.at(-1) === "LMSFinish" && left.status === "passed",
-          `the runtime's calls: ${JSON.stringify(left)}`);
+    await page.evaluate(() => window.leave());
+    await waitFor("the second LMSFinish", async () => (await lmsState()).calls.filter((c) => c === "LMSFinish").length === 2, 10_000);
+    const left = await page.evaluate(() => window.kept());
+    const state = await lmsState();
+    const second = state.calls.slice(firstCalls);
+    check(left.core.lesson_status === "passed" && left.core.score.raw === "100" && left.exit === "",
+          `left passed: ${JSON.stringify(left)}`);
+    check(second[0] === "LMSInitialize" && second.at(-1) === "LMSFinish" && second.filter((c) => c === "LMSFinish").length === 1,
+          `the second launch's calls: ${JSON.stringify(second)}`);
     await page.close();
-    return { status: left.status, score_raw: passed.raw, scores_on_the_way: scores, calls: left.calls.length,
-             package_bytes: fs.statSync(zip).size };
+    return { first_leave: kept, second_leave: left, commits: state.commits.length, package_bytes: fs.statSync(zip).size };
   } finally {
     site.close();
   }
