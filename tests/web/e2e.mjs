@@ -54,13 +54,25 @@ async function waitFor(what, predicate, timeoutMs, pollMs = 50) {
   throw new Error(`timed out waiting for ${what}`);
 }
 function check(condition, message) { if (!condition) problems.push(message); return condition; }
+/// The middle of a published place `[x, y, w, h]`.
+const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+/// A page of the app at 1400x900, once it simulates, paused (the workbench's batches get every
+/// core), its problems watched under `label`.
+async function pausedPage(browser, label) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, label);
+  await page.goto(base + "index.html");
+  await waitFor(`the ${label} page to start`, async () => (await simTime(page)) > 0.5, 60_000);
+  await page.keyboard.press("Space");
+  return page;
+}
 /// The status of the app in `frame` (an iframe's page), or null before it publishes one.
 const frameStatus = (frame) => frame.evaluate(() => JSON.parse(document.getElementById("the_canvas_id")?.dataset.status ?? "null")).catch(() => null);
 /// Clicks the middle of the place `name` of the app in `frame`, in the page's coordinates.
 async function clickInFrame(page, frame, name) {
   const box = await (await frame.frameElement()).boundingBox();
-  const r = (await frameStatus(frame)).rects[name];
-  await page.mouse.click(box.x + r[0] + r[2] / 2, box.y + r[1] + r[3] / 2);
+  const [x, y] = centre((await frameStatus(frame)).rects[name]);
+  await page.mouse.click(box.x + x, box.y + y);
 }
 
 /// Fraction of distinct colours and luminance spread of a screenshot: a blank page has ~1 colour.
@@ -109,7 +121,6 @@ async function embeddedUnderASubpath(browser) {
 /// Saves a picture through the Save PNG menu's `entry`: the browser downloads it; checks it is
 /// a PNG of many colours and returns its size.
 async function downloadPicture(page, entry, saveAs) {
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   const rectOf = async (label) => (await status(page)).rects[`export.${label}`];
   await page.mouse.click(...centre(await rectOf("menu")));
   await waitFor("the Save PNG menu", async () => (await rectOf(entry)) !== undefined, 5_000);
@@ -132,7 +143,6 @@ async function downloadPicture(page, entry, saveAs) {
 /// opened at its last step, "Show me" and "Run to end" meet the goal, Previous moves back, and
 /// the fragment keeps the step so a reload reopens it. Then the lesson as an embedded view.
 async function lessonsFromTheirLinks(browser) {
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   const opened = {};
   /// Every lesson's link, from the site at `prefix`.
   async function openEach(prefix, label) {
@@ -221,7 +231,6 @@ async function lessonsFromOutside(browser) {
   fs.writeFileSync(path.join(copy, "extra", "url-lesson.json"), JSON.stringify(linked));
   fs.writeFileSync(path.join(copy, "extra", "broken.json"), JSON.stringify(broken));
   const site = await serveDist(copy, "/courses/control/fuzzyarm/");
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   const out = {};
   try {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -321,7 +330,6 @@ async function onAPhone(browser) {
       await touch("touchEnd", []);
       await sleep(400);
     }
-    const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
     /// Scrolls the open sheet by swipes (at its right, clear of the sliders) until `name` is
     /// wholly above the bottom bar, as a finger would.
     const reveal = async (name) => {
@@ -459,7 +467,6 @@ async function predictionInThePage(browser) {
   const refused = await status(page);
   check(refused.t === 0, "Space ran the step before the prediction");
   check(refused.notice?.startsWith("answer the lesson's question first"), `Space was not refused: ${refused.notice}`);
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   // The refusal's notice moved the panel down: the button's place now.
   await sleep(300);
   await page.mouse.click(...centre((await status(page)).rects["predict.choice.smaller"]));
@@ -495,7 +502,6 @@ async function onATablet(browser) {
     await touch("touchEnd", []);
     await sleep(300);
   }
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   let s = await status(page);
   await page.touchscreen.tap(...centre(s.rects.play_button));
   await waitFor("a tap to pause", async () => (await status(page)).playing === false, 3_000).catch(() => {});
@@ -526,7 +532,6 @@ async function onATablet(browser) {
 
 async function robotsInThePage(browser) {
   const out = {};
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   for (const preset of ["ur5", "panda"]) {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     watch(page, preset);
@@ -610,7 +615,6 @@ async function sweepInThePage(browser) {
   watch(page, "sweep");
   await page.goto(base + "index.html");
   await waitFor("the sweep page to start", async () => (await simTime(page)) > 0.5, 60_000);
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   await page.mouse.click(...centre((await status(page)).rects["sweep.open"]));
   await waitFor("the sweep window", async () => (await status(page)).rects["sweep.start"] !== undefined, 10_000);
   const median = (values) => values.slice().sort((a, b) => a - b)[Math.floor(values.length / 2)];
@@ -711,12 +715,7 @@ async function sweepInThePage(browser) {
 /// The auto-tune on a worker: the issue's task (c, lambda, beta for max|e| after 2 s under
 /// 850 N m, 400 runs) from a paused page.
 async function tuneInThePage(browser) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "tune");
-  await page.goto(base + "index.html");
-  await waitFor("the tune page to start", async () => (await simTime(page)) > 0.5, 60_000);
-  await page.keyboard.press("Space");
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const page = await pausedPage(browser, "tune");
   await page.mouse.click(...centre((await status(page)).rects["tune.open"]));
   await waitFor("the tune window", async () => (await status(page)).rects["tune.start"] !== undefined, 10_000);
   await page.mouse.click(...centre((await status(page)).rects["tune.start"]));
@@ -949,12 +948,7 @@ async function scormInAnLms(browser) {
 /// command line's 400, which take minutes.
 async function robustTuneInThePage(browser) {
   const points = Number(process.env.E2E_ROBUST_TUNE_POINTS ?? 40);
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "robust tune");
-  await page.goto(base + "index.html");
-  await waitFor("the robust tune page to start", async () => (await simTime(page)) > 0.5, 60_000);
-  await page.keyboard.press("Space");
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const page = await pausedPage(browser, "robust tune");
   await page.mouse.click(...centre((await status(page)).rects["tune.open"]));
   await waitFor("the tune window", async () => (await status(page)).rects["tune.robust"] !== undefined, 10_000);
   await page.mouse.click(...centre((await status(page)).rects["tune.robust"]));
@@ -998,12 +992,7 @@ async function robustTuneInThePage(browser) {
 /// friction 0..60 N m, 32 plants) for the L2 law and the proposed one, then the worst plant
 /// of the L2 law loaded as the live run.
 async function robustnessInThePage(browser) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "robustness");
-  await page.goto(base + "index.html");
-  await waitFor("the robustness page to start", async () => (await simTime(page)) > 0.5, 60_000);
-  await page.keyboard.press("Space");
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+  const page = await pausedPage(browser, "robustness");
   await page.mouse.click(...centre((await status(page)).rects["robust.open"]));
   await waitFor("the robustness window", async () => (await status(page)).rects["robust.start"] !== undefined, 10_000);
   await page.mouse.click(...centre((await status(page)).rects["robust.start"]));
@@ -1039,7 +1028,6 @@ async function sweepWithoutWorkers(browser) {
   await page.addInitScript(() => { delete window.Worker; });
   await page.goto(base + "index.html");
   await waitFor("the page without workers to start", async () => (await simTime(page)) > 0.5, 60_000);
-  const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
   await page.mouse.click(...centre((await status(page)).rects["sweep.open"]));
   await waitFor("the sweep window", async () => (await status(page)).rects["sweep.start"] !== undefined, 10_000);
   await page.mouse.click(...centre((await status(page)).rects["sweep.start"]));

@@ -45,6 +45,21 @@ fn evaluation_bits(reply: &EvaluationReply, base: &Config, spec: &TuneSpec) -> V
     batch::encode(&EvaluationReply::from(&evaluation))
 }
 
+/// A tuning served by a worker: its replies after the start, and the page's own tuner on the
+/// same task, whose start the worker's is to the bit.
+fn served_tuning(base: &Config, spec: &TuneSpec) -> (Vec<Reply>, Tuner) {
+    let replies = served(&Task::tune(base, spec).unwrap());
+    let Some((Reply::TuneStarted(start), steps)) = replies.split_first() else {
+        panic!("{replies:?}")
+    };
+    let tuner = Tuner::new(base, spec.clone()).unwrap();
+    assert_eq!(
+        evaluation_bits(start, base, spec),
+        evaluation_bits(&EvaluationReply::from(tuner.start()), base, spec)
+    );
+    (steps.to_vec(), tuner)
+}
+
 #[test]
 fn every_preset_crosses_to_a_worker_unchanged() {
     let spec = SweepSpec {
@@ -121,15 +136,7 @@ fn a_worker_s_tuning_reports_every_iteration_and_ends_where_the_page_s_does() {
         max_evaluations: 24,
         robust: None,
     };
-    let replies = served(&Task::tune(&base, &spec).unwrap());
-    let Some((Reply::TuneStarted(start), steps)) = replies.split_first() else {
-        panic!("{replies:?}")
-    };
-    let mut tuner = Tuner::new(&base, spec.clone()).unwrap();
-    assert_eq!(
-        evaluation_bits(start, &base, &spec),
-        evaluation_bits(&EvaluationReply::from(tuner.start()), &base, &spec)
-    );
+    let (steps, mut tuner) = served_tuning(&base, &spec);
     for (k, reply) in steps.iter().enumerate() {
         let Reply::TuneStepped { progress, best } = reply else {
             panic!("step {k}: {reply:?}")
@@ -259,15 +266,7 @@ fn a_robust_tuning_crosses_to_a_worker_and_ends_where_the_page_s_does() {
             corners: true,
         }),
     };
-    let replies = served(&Task::tune(&base, &spec).unwrap());
-    let Some((Reply::TuneStarted(start), steps)) = replies.split_first() else {
-        panic!("{replies:?}")
-    };
-    let mut tuner = Tuner::new(&base, spec.clone()).unwrap();
-    assert_eq!(
-        evaluation_bits(start, &base, &spec),
-        evaluation_bits(&EvaluationReply::from(tuner.start()), &base, &spec)
-    );
+    let (steps, mut tuner) = served_tuning(&base, &spec);
     tuner.run(|_| true);
     let Some(Reply::TuneStepped { best, .. }) = steps.last() else {
         panic!("no step")
