@@ -9,6 +9,8 @@
     reason = "a test fails by panicking"
 )]
 
+mod common;
+
 use eframe::egui::{self, accesskit::Role};
 use egui_kittest::{
     Harness,
@@ -1453,6 +1455,125 @@ fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
     let (_, picture) = export_picture(&mut harness, "whole window");
     assert_eq!((picture.width(), picture.height()), (1400, 900));
     assert!(colours(&picture) > 100);
+}
+
+/// The GIF's global palette, RGB entries, the transparent one (the last) left out.
+fn gif_palette(bytes: &[u8]) -> Vec<[u8; 3]> {
+    let decoder = gif::DecodeOptions::new()
+        .read_info(std::io::Cursor::new(bytes))
+        .unwrap();
+    let table = decoder.global_palette().unwrap();
+    let mut entries: Vec<[u8; 3]> = table.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    entries.pop();
+    entries
+}
+
+/// The pixels of `frame` that are not `picture`'s colour through `palette`: farther from the
+/// picture's colour than its nearest entry (squared RGB distance, as the clip maps).
+fn off_palette_pixels(
+    picture: &image::RgbaImage,
+    frame: &image::RgbaImage,
+    palette: &[[u8; 3]],
+) -> usize {
+    let distance = |a: [u8; 3], b: [u8; 3]| {
+        (0..3)
+            .map(|c| u32::from(a[c].abs_diff(b[c])).pow(2))
+            .sum::<u32>()
+    };
+    let mut nearest = std::collections::HashMap::new();
+    picture
+        .pixels()
+        .zip(frame.pixels())
+        .filter(|(p, f)| {
+            let p = [p[0], p[1], p[2]];
+            let best = *nearest
+                .entry(p)
+                .or_insert_with(|| palette.iter().map(|&e| distance(p, e)).min().unwrap());
+            distance(p, [f[0], f[1], f[2]]) > best
+        })
+        .count()
+}
+
+#[test]
+fn record_saves_a_frame_exact_gif_whose_frame_is_the_save_png_picture_at_its_time() {
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().set_smooth(true);
+    harness.state_mut().export_mut().save = false;
+    harness.state_mut().video_mut().save = false;
+    harness.state_mut().step_exact(10_000);
+    harness.run_steps(3);
+    let t0 = harness.state().session().time();
+    harness.state_mut().video_mut().clip = fuzzyarm::app::video::Clip {
+        seconds: 0.4,
+        fps: 10,
+    };
+    harness.get_by_label("Record").click();
+    harness.run_steps(2);
+    harness.get_by_label("Start recording").click();
+    harness.run_steps(1);
+    assert_eq!(harness.state().video().progress(), Some((0, 4)));
+    // While recording the runs are held: Play is not taken.
+    harness.get_by_label("Play").click();
+    harness.run_steps(1);
+    assert!(!harness.state().playing());
+    let mut frames = 0;
+    while harness.state().video().recording() && frames < 100 {
+        harness.step();
+        frames += 1;
+    }
+    let recorded = harness.state().video().last.clone().expect("no clip");
+    // Two frames each (drawn, then settled and taken), the first waits for the labels.
+    assert!(frames <= 4 * 3 + 2, "{frames} frames for 4");
+    assert_eq!(recorded.file_name, "paper-friction-clip.gif");
+    assert_eq!(recorded.frames, 4);
+    // Frame k at t0 + k / fps: 0.1 s is 1000 steps of 1e-4 s exactly.
+    assert_eq!(recorded.times[0], t0);
+    assert!(
+        (recorded.times[1] - (t0 + 0.3)).abs() < 1e-9,
+        "{:?}",
+        recorded.times
+    );
+    assert!((harness.state().session().time() - recorded.times[1]).abs() < 1e-12);
+    let decoded = common::gif_frames(&recorded.gif);
+    assert_eq!(decoded.len(), 4);
+    assert!(decoded.iter().all(|(_, delay)| *delay == 100));
+    for pair in decoded.windows(2) {
+        assert_ne!(pair[0].0, pair[1].0, "two frames are the same");
+    }
+    std::fs::create_dir_all("target/exported").unwrap();
+    std::fs::write("target/exported/clip.gif", &recorded.gif).unwrap();
+
+    // The message goes (it moves the views down), then Save PNG takes the same time's picture.
+    harness
+        .get_by_label_contains("saved paper-friction-clip.gif: 4 frames")
+        .hover();
+    harness.get_by_label("dismiss").click();
+    harness.run_steps(2);
+    harness.get_by_label("Save PNG").click();
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Button, "arm and plots")
+        .click();
+    // The pointer (which the harness draws) leaves the views before the picture is taken.
+    harness.get_by_label("Play").hover();
+    harness.run_steps(7);
+    let exported = harness.state().export().last.clone().expect("no picture");
+    let picture = image::load_from_memory(&exported.png).unwrap().to_rgba8();
+    let last = &decoded[3].0;
+    assert_eq!(picture.dimensions(), last.dimensions());
+    assert_eq!(
+        [picture.width() as usize, picture.height() as usize],
+        recorded.size
+    );
+    // The frame is the picture through the clip's palette: each pixel the entry nearest the
+    // picture's colour.
+    let palette = gif_palette(&recorded.gif);
+    assert_eq!(off_palette_pixels(&picture, last, &palette), 0);
+    // Another time's frame is not that picture.
+    let off = off_palette_pixels(&picture, &decoded[0].0, &palette);
+    assert!(off > 1000, "{off} pixels of another time's frame differ");
 }
 
 #[test]

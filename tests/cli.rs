@@ -5,6 +5,8 @@
     reason = "a test fails by panicking"
 )]
 
+mod common;
+
 use std::process::{Command, Output};
 
 fn fuzzyarm(args: &[&str]) -> Output {
@@ -1423,4 +1425,72 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
         "{}",
         stderr(&out)
     );
+}
+
+#[test]
+fn video_records_a_run_as_a_gif_of_seconds_times_fps_frames_that_move() {
+    let gif = temp("run.gif");
+    let out = fuzzyarm(&[
+        "video",
+        "--preset",
+        "paper-friction",
+        "--views",
+        "arm,error",
+        "--seconds",
+        "0.4",
+        "--fps",
+        "10",
+        "--size",
+        "480x270",
+        "--from",
+        "0.5",
+        "--out",
+        gif.to_str().unwrap(),
+    ]);
+    if !out.status.success() && stderr(&out).contains("no wgpu adapter") {
+        // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
+        assert!(std::env::var_os("CI").is_none(), "{}", stderr(&out));
+        eprintln!("skipped: {}", stderr(&out));
+        return;
+    }
+    assert!(out.status.success(), "{}", stderr(&out));
+    // 0.4 s at 10 frames/s from t = 0.5 s: frames at 0.5, 0.6, 0.7 and 0.8 s.
+    assert!(
+        stdout(&out).contains("4 frames, t = 0.50 to 0.80 s"),
+        "{}",
+        stdout(&out)
+    );
+    let frames = common::gif_frames(&std::fs::read(&gif).unwrap());
+    assert_eq!(frames.len(), 4);
+    for (picture, delay) in &frames {
+        assert_eq!(*delay, 100, "a frame lasts 1 / fps");
+        // The views under the embedded page's bar: the whole width, most of the height.
+        assert_eq!(picture.width(), 480);
+        assert!(picture.height() > 200 && picture.height() < 270);
+    }
+    // The arm moves and the error's trace grows from frame to frame.
+    for pair in frames.windows(2) {
+        let changed = pair[0]
+            .0
+            .pixels()
+            .zip(pair[1].0.pixels())
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(changed > 200, "{changed} pixels changed between two frames");
+    }
+
+    // Bad input is refused by name, and nothing is written.
+    for (bad, refusal) in [
+        (["--fps", "30"], "fps must be one of 5, 10, 20, 25, 50"),
+        (["--views", "arm,torq"], "unknown view 'torq'"),
+        (["--views", "metrics"], "neither the arm view nor a plot"),
+        (["--size", "20x20"], "each 64 to 4096"),
+    ] {
+        let mut args = vec!["video", "--preset", "paper-friction", "--out", "x.gif"];
+        args.extend(bad);
+        let out = fuzzyarm(&args);
+        assert!(!out.status.success());
+        assert!(stderr(&out).contains(refusal), "{}", stderr(&out));
+    }
+    assert!(!std::path::Path::new("x.gif").exists());
 }

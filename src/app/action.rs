@@ -81,6 +81,11 @@ pub enum Action {
     SetSheet(Option<super::layout::Sheet>),
     SetSmooth(bool),
     SavePicture(Target),
+    /// The Record menu's duration and rate, kept for the next clip.
+    SetClip(super::video::Clip),
+    /// Records a clip of the shown views from the current time (the live view pauses).
+    Record(super::video::Clip),
+    CancelRecording,
     /// Clears the top bar's message.
     Dismiss,
     /// Reports what a view met that failed.

@@ -54,6 +54,9 @@ pub enum AppError {
     /// `#lms-origin=` named no origin, or the page cannot hear its messages.
     #[error("{0}")]
     Course(String),
+    /// A clip could not be recorded; nothing was saved.
+    #[error(transparent)]
+    Video(#[from] VideoError),
     /// The browser refused a step of a download.
     #[error(transparent)]
     Download(#[from] DownloadError),
@@ -105,6 +108,23 @@ pub enum ExportError {
     #[error("no picture of the {0}: it is not shown")]
     NotShown(String),
     #[error("the picture could not be encoded as PNG: {0}")]
+    Encode(String),
+}
+
+/// Why a clip was not recorded.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum VideoError {
+    #[error("no clip: {field} must be {range}, got {got}")]
+    Field {
+        field: &'static str,
+        range: String,
+        got: String,
+    },
+    #[error("no clip: neither the arm view nor a plot is shown")]
+    NothingShown,
+    #[error("no clip: {width} x {height} pixels is more than a GIF holds (65535 a side)")]
+    TooLarge { width: usize, height: usize },
+    #[error("the clip could not be encoded as GIF: {0}")]
     Encode(String),
 }
 

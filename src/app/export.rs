@@ -13,6 +13,8 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Target {
     Window,
+    /// The arm view and the plots together, as Record records them.
+    Views,
     Arm,
     /// A plot by its name (`torque`).
     Plot(&'static str),
@@ -23,6 +25,7 @@ impl Target {
     pub fn label(self) -> &'static str {
         match self {
             Target::Window => "whole window",
+            Target::Views => "arm and plots",
             Target::Arm => "arm view",
             Target::Plot(name) => crate::plots::plot(name).map_or(name, |plot| plot.label),
         }
@@ -32,6 +35,7 @@ impl Target {
     fn name(self) -> String {
         match self {
             Target::Window => "window".into(),
+            Target::Views => "views".into(),
             Target::Arm => "arm".into(),
             Target::Plot(_) => self.label().replace('\'', "-dot"),
         }
@@ -154,17 +158,9 @@ impl Export {
             return None;
         };
         self.stage = None;
-        // Within the image: region() indexes its pixels.
-        let pixels_per_point = ctx.pixels_per_point();
-        let whole = egui::Rect::from_min_size(
-            egui::Pos2::ZERO,
-            egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
-        );
-        let region = region.intersect(whole);
-        if !(region.width() >= 1.0 && region.height() >= 1.0) {
+        let Some(picture) = crop(&image, region, ctx.pixels_per_point()) else {
             return Some(Err(ExportError::NotShown(target.name()).into()));
-        }
-        let picture = image.region(&region, Some(pixels_per_point));
+        };
         let file_name = format!(
             "{}-{}.png",
             files::file_stem(stem),
@@ -203,6 +199,22 @@ impl Export {
             })),
         })
     }
+}
+
+/// The part of a screenshot inside `region` (points); None when nothing of it is inside.
+pub fn crop(
+    image: &egui::ColorImage,
+    region: egui::Rect,
+    pixels_per_point: f32,
+) -> Option<egui::ColorImage> {
+    // Within the image: region() indexes its pixels.
+    let whole = egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(image.size[0] as f32, image.size[1] as f32) / pixels_per_point,
+    );
+    let region = region.intersect(whole);
+    (region.width() >= 1.0 && region.height() >= 1.0)
+        .then(|| image.region(&region, Some(pixels_per_point)))
 }
 
 /// `image` as PNG bytes.

@@ -7,6 +7,7 @@
 
 mod action;
 mod arm_scene;
+mod clip_gif;
 mod config_io;
 mod controls;
 pub mod course;
@@ -29,6 +30,7 @@ mod pool;
 pub mod predict;
 pub mod profile;
 pub mod record;
+mod record_menu;
 pub mod rects;
 pub mod robustness;
 mod style;
@@ -37,6 +39,7 @@ mod top_bar;
 pub mod transport;
 pub mod tune;
 pub mod tuning;
+pub mod video;
 
 pub use action::{Action, DesignAction, Window};
 pub use error::{AppError, Notice};
@@ -133,6 +136,8 @@ pub struct FuzzyArmApp {
     views: Views,
     /// Pictures of the window, the arm view or a plot.
     export: Export,
+    /// Clips of the arm and the plots.
+    video: video::Recorder,
     /// Picked and dropped files.
     inbox: Inbox,
     notice: Option<Notice>,
@@ -168,6 +173,7 @@ impl FuzzyArmApp {
             smooth: true,
             views: Views::default(),
             export: Export::default(),
+            video: video::Recorder::default(),
             inbox: Inbox::default(),
             notice: None,
             rejected: None,
@@ -378,6 +384,14 @@ impl FuzzyArmApp {
         &mut self.export
     }
 
+    pub fn video(&self) -> &video::Recorder {
+        &self.video
+    }
+
+    pub fn video_mut(&mut self) -> &mut video::Recorder {
+        &mut self.video
+    }
+
     pub fn profile(&self) -> &FrameProfile {
         &self.profile
     }
@@ -475,6 +489,10 @@ impl FuzzyArmApp {
         {
             return Err(AppError::AwaitingPrediction);
         }
+        // A recording holds the runs and the layout: only Cancel is taken.
+        if self.video.recording() && !matches!(action, Action::CancelRecording | Action::Fail(_)) {
+            return Ok(());
+        }
         match action {
             Action::TogglePlay => self.transport.playing = !self.transport.playing,
             Action::Step => {
@@ -535,6 +553,13 @@ impl FuzzyArmApp {
             Action::SavePicture(target) => {
                 self.export.request(target);
                 ctx.request_repaint();
+            }
+            Action::SetClip(clip) => self.video.clip = clip,
+            Action::Record(clip) => self.record(clip)?,
+            Action::CancelRecording => {
+                if self.video.cancel() {
+                    self.say("recording cancelled: nothing was saved");
+                }
             }
             Action::Dismiss => self.notice = None,
             Action::Fail(error) => return Err(error),
@@ -826,6 +851,56 @@ impl FuzzyArmApp {
         Ok(())
     }
 
+    /// Records `clip` from the live time: the runs pause, a narrow screen's sheet closes, so
+    /// the whole column is recorded.
+    pub fn record(&mut self, clip: video::Clip) -> Result<(), AppError> {
+        let layout = self.layout();
+        if !(layout.arm || layout.plot_column()) {
+            return Err(error::VideoError::NothingShown.into());
+        }
+        self.video.clip = clip;
+        self.video
+            .start(clip, &self.session, &self.session.config().name)?;
+        self.scrub = None;
+        self.transport.playing = false;
+        self.transport.restarted();
+        self.sheet = None;
+        Ok(())
+    }
+
+    /// At the start of a frame: a recording's frame that arrived is kept (the last saves the
+    /// clip), and the runs move on to the next frame's time.
+    fn video_frame(&mut self, ctx: &egui::Context) {
+        let stopped = self.session.all_stopped().then(|| self.session.time());
+        match self.video.poll(ctx, stopped) {
+            Some(video::Progress::Saved(message)) => self.say(message),
+            Some(video::Progress::Failed(error)) => self.report(error),
+            None => {}
+        }
+        if let Some(step) = self.video.seek() {
+            let dt = self.config().simulation.dt;
+            let now = (self.session.time() / dt).round() as u64;
+            self.session
+                .step_for(step.saturating_sub(now), f64::INFINITY);
+            if !self.designs.list.is_empty() {
+                self.designs.step_to(self.session.time(), f64::INFINITY);
+            }
+        }
+    }
+
+    /// At the end of a frame: a settled recording frame's screenshot is asked for.
+    fn video_end_of_frame(&mut self, ctx: &egui::Context) {
+        if !self.video.recording() {
+            return;
+        }
+        let region = rects::current(ctx).get("views");
+        if let Some(video::Progress::Failed(error)) =
+            self.video.end_of_frame(ctx, region, self.session.time())
+        {
+            self.report(error);
+        }
+    }
+
     /// Back to t = 0, live.
     pub fn reset(&mut self) {
         self.scrub = None;
@@ -1072,7 +1147,9 @@ impl FuzzyArmApp {
             lessons,
             arm_shown: layout.arm,
             plots,
-            exporting: self.export.busy(),
+            exporting: self.export.busy() || self.video.recording(),
+            clip: self.video.clip,
+            recording: self.video.progress(),
             windows: [
                 self.views.sweep.open,
                 self.views.tune.open,
@@ -1182,11 +1259,12 @@ impl FuzzyArmApp {
             None => {}
         }
         if layout.arm || layout.plot_column() {
-            let actions = egui::CentralPanel::default()
+            let shown = egui::CentralPanel::default()
                 .frame(central)
-                .show(ui, |ui| self.central_ui(ui, layout))
-                .inner;
-            self.apply_all(&ctx, actions);
+                .show(ui, |ui| self.central_ui(ui, layout));
+            // What Record records, and Save PNG's "arm and plots".
+            rects::record(&ctx, "views", shown.response.rect);
+            self.apply_all(&ctx, shown.inner);
         }
         if layout.whole_app {
             let actions = self.windows_ui(&ctx);
@@ -1218,11 +1296,13 @@ impl FuzzyArmApp {
             self.apply_all(&ctx, actions);
         }
         let layout = &self.layout();
-        let actions = egui::CentralPanel::default()
+        let shown = egui::CentralPanel::default()
             .frame(central)
-            .show(ui, |ui| self.stacked_ui(ui, layout))
-            .inner;
-        self.apply_all(&ctx, actions);
+            .show(ui, |ui| self.stacked_ui(ui, layout));
+        if layout.arm || layout.plot_column() {
+            rects::record(&ctx, "views", shown.response.rect);
+        }
+        self.apply_all(&ctx, shown.inner);
         let actions = self.windows_ui(&ctx);
         self.apply_all(&ctx, actions);
     }
@@ -1302,7 +1382,7 @@ impl FuzzyArmApp {
                     smooth: self.smooth,
                     controls: true,
                     choose: !layout.plots_by_step,
-                    labelled: self.export.labelling(),
+                    labelled: self.export.labelling() || self.video.recording(),
                     stacked: Some(STACKED_PLOT_HEIGHT),
                 };
                 actions = self.views.plots.show(ui, &inputs);
@@ -1421,7 +1501,7 @@ impl FuzzyArmApp {
                 smooth: self.smooth,
                 controls: layout.whole_app,
                 choose: !layout.plots_by_step,
-                labelled: self.export.labelling(),
+                labelled: self.export.labelling() || self.video.recording(),
                 stacked: None,
             };
             let plots = &mut self.views.plots;
@@ -1552,6 +1632,7 @@ impl FuzzyArmApp {
                 },
             })),
             "export": self.export.status(),
+            "video": self.video.status(),
             "arm_view": {
                 "zoom": self.views.arm.zoom,
                 "centre": self.views.arm.centre,
@@ -1584,6 +1665,7 @@ impl FuzzyArmApp {
         let drawn = rects::current(ctx);
         let region = |target| match target {
             export::Target::Window => Some(ctx.content_rect()),
+            export::Target::Views => drawn.get("views"),
             export::Target::Arm => drawn.get("arm_view"),
             export::Target::Plot(name) => drawn
                 .get(&format!("picture:{name}"))
@@ -1597,12 +1679,39 @@ impl FuzzyArmApp {
 
 impl eframe::App for FuzzyArmApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
-        self.profile.start_frame(frame.info().cpu_usage);
+        self.frame_logic(ctx, frame.info().cpu_usage);
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.frame_ui(ui);
+    }
+
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        storage.set_string(CONFIG_KEY, self.session.config().to_json());
+        storage.set_string(DESIGNS_KEY, self.designs.to_storage());
+    }
+}
+
+impl FuzzyArmApp {
+    /// One frame without a window (`fuzzyarm video`): what eframe calls, in its order.
+    pub fn offscreen_frame(&mut self, ui: &mut egui::Ui) {
+        self.frame_logic(ui.ctx(), None);
+        self.frame_ui(ui);
+    }
+
+    /// The frame's work before the views: what arrived, the runs' steps, the jobs.
+    fn frame_logic(&mut self, ctx: &egui::Context, cpu_usage: Option<f32>) {
+        self.profile.start_frame(cpu_usage);
         match self.export.poll(ctx, &self.session.config().name) {
             Some(Ok(saved)) => self.say(saved),
             Some(Err(error)) => self.report(error),
             None => {}
         }
+        self.video_frame(ctx);
         self.handle_keys(ctx);
         for arrived in self.library.poll() {
             let name = arrived.request.name.clone();
@@ -1658,7 +1767,8 @@ impl eframe::App for FuzzyArmApp {
         }
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    /// The views, then what the frame hands on (pictures, clips, the page's status).
+    fn frame_ui(&mut self, ui: &mut egui::Ui) {
         // Feathering (egui's anti-aliasing) triples the triangles of every line; a software
         // renderer pays for each (docs/performance.md, "The browser's frame").
         if ui.ctx().tessellation_options(|o| o.feathering) != self.smooth {
@@ -1674,6 +1784,7 @@ impl eframe::App for FuzzyArmApp {
         self.screen = screen;
         self.place_views(ui);
         self.export_end_of_frame(ui.ctx());
+        self.video_end_of_frame(ui.ctx());
         self.rects = rects::take(ui.ctx());
         let fields = self.view_fields();
         let mut publisher = std::mem::take(&mut self.publisher);
@@ -1682,15 +1793,6 @@ impl eframe::App for FuzzyArmApp {
         });
         self.publisher = publisher;
         self.profile.end_frame();
-    }
-
-    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
-        visuals.panel_fill.to_normalized_gamma_f32()
-    }
-
-    fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        storage.set_string(CONFIG_KEY, self.session.config().to_json());
-        storage.set_string(DESIGNS_KEY, self.designs.to_storage());
     }
 }
 

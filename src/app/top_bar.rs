@@ -7,6 +7,7 @@ use super::error::Notice;
 use super::export;
 use super::layout::Sheet;
 use super::library::MenuEntry;
+use super::record_menu;
 use super::rects;
 use super::style::highlight;
 use super::transport::SPEEDS;
@@ -27,6 +28,9 @@ pub struct BarInputs<'a> {
     pub arm_shown: bool,
     pub plots: &'a [&'static str],
     pub exporting: bool,
+    /// The Record menu's setting, and a recording's frames taken and to take.
+    pub clip: super::video::Clip,
+    pub recording: Option<(usize, usize)>,
     /// Whether the sweep map, the auto-tune, the robustness and the observer windows are open.
     pub windows: [bool; 4],
     /// The observer's toggle is what the lesson's step points at.
@@ -54,6 +58,12 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
             inputs.arm_shown,
             inputs.plots,
             inputs.exporting,
+        ));
+        actions.extend(record_menu::record_menu_ui(
+            ui,
+            inputs.clip,
+            inputs.recording,
+            inputs.arm_shown || !inputs.plots.is_empty(),
         ));
         actions.extend(windows_ui(ui, inputs));
         ui.separator();
@@ -307,6 +317,9 @@ fn picture_entries_ui(
         }
     };
     entry(ui, export::Target::Window);
+    if arm_shown || !plots.is_empty() {
+        entry(ui, export::Target::Views);
+    }
     if arm_shown {
         entry(ui, export::Target::Arm);
     }
@@ -324,6 +337,9 @@ pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> 
         actions.extend(play_ui(ui, inputs.playing));
         actions.extend(reset_ui(ui));
         ui.label(format!("t = {:.2} s", inputs.time));
+        if let Some((frame, frames)) = inputs.recording {
+            actions.extend(record_menu::progress_ui(ui, frame, frames));
+        }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
             // A sheet, as the controls are: taller than a phone, it scrolls under a finger.
             let shown = inputs.sheet == Some(Sheet::Menu);
@@ -352,6 +368,19 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         actions.extend(picture.map(Action::SavePicture));
     });
     ui.separator();
+    ui.weak("Record");
+    match inputs.recording {
+        Some((frame, frames)) => {
+            ui.horizontal(|ui| actions.extend(record_menu::progress_ui(ui, frame, frames)));
+        }
+        None if inputs.arm_shown || !inputs.plots.is_empty() => {
+            actions.extend(record_menu::clip_settings_ui(ui, inputs.clip));
+        }
+        None => {
+            ui.weak("no arm view or plot is shown");
+        }
+    }
+    ui.separator();
     actions.extend(windows_ui(ui, inputs));
     ui.separator();
     ui.add(egui::Label::new(egui::RichText::new(&inputs.readout).small()).wrap());
@@ -369,7 +398,9 @@ fn notice_ui(ui: &mut egui::Ui, notice: Option<&Notice>) -> Option<Action> {
                     ui.colored_label(ui.visuals().error_fg_color, error.to_string())
                 }
             };
-            ui.small_button("dismiss").clicked()
+            let dismiss = ui.small_button("dismiss");
+            rects::record(ui.ctx(), "notice.dismiss", dismiss.rect);
+            dismiss.clicked()
         })
         .inner;
     dismissed.then_some(Action::Dismiss)

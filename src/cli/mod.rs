@@ -17,6 +17,7 @@ mod simulate;
 mod sweep;
 mod tune;
 mod validate;
+mod video;
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -77,6 +78,9 @@ pub enum Command {
     /// Write a lesson as a SCORM 1.2 package for an LMS: the page, a launcher that records the
     /// score and `passed` once the lesson's goals are met, and `imsmanifest.xml`.
     Scorm(scorm::Args),
+    /// Record a run as an animated GIF, frame-exact (frame k at t = k / fps), drawn offscreen by
+    /// the app's own views: the arm and the plots named.
+    Video(video::Args),
 }
 
 /// Runs a CLI command.
@@ -97,5 +101,6 @@ pub fn run(command: Command) -> Result<()> {
         Command::Merge(args) => merge::run(&args),
         Command::Parameters => parameters::run(),
         Command::Scorm(args) => scorm::run(&args),
+        Command::Video(args) => video::run(&args),
     }
 }
