@@ -504,7 +504,11 @@ fn plot_frame(
         frame = frame.grid_spacing(20.0..=300.0);
     }
     if inputs.labelled {
+        // A picture or a clip shows no readout of where the pointer happens to be.
         frame = frame
+            .show_x(false)
+            .show_y(false)
+            .show_crosshair(false)
             .x_axis_label("t (s)")
             .y_axis_label(plot.axis_label())
             .legend(egui_plot::Legend::default().position(egui_plot::Corner::RightTop));

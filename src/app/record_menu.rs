@@ -19,9 +19,13 @@ pub fn record_menu_ui(
     }
     let mut chosen = None;
     ui.add_enabled_ui(shown, |ui| {
-        let response = ui
-            .menu_button("Record", |ui| chosen = clip_settings_ui(ui, clip))
-            .response
+        // Open while its fields are edited; Start closes it.
+        let config = egui::containers::menu::MenuConfig::new()
+            .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
+        let (response, _) = egui::containers::menu::MenuButton::new("Record")
+            .config(config)
+            .ui(ui, |ui| chosen = clip_settings_ui(ui, clip));
+        let response = response
             .on_hover_text(
                 "an animated GIF of the arm and the plots from the current time, frame-exact: \
                  frame k shows t0 + k / fps",
