@@ -1524,8 +1524,10 @@ fn record_saves_a_frame_exact_gif_whose_frame_is_the_save_png_picture_at_its_tim
         frames += 1;
     }
     let recorded = harness.state().video().last.clone().expect("no clip");
-    // Two frames each (drawn, then settled and taken), the first waits for the labels.
-    assert!(frames <= 4 * 3 + 2, "{frames} frames for 4");
+    // At most two frames a clip's frame (drawn at its time, drawn again and taken; the harness
+    // hands the picture over at once), and one more for the first, which waits for the labels;
+    // fewer where egui lays a frame out in two passes.
+    assert!(frames <= 2 * 4 + 1, "{frames} frames for 4");
     assert_eq!(recorded.file_name, "paper-friction-clip.gif");
     assert_eq!(recorded.frames, 4);
     // Frame k at t0 + k / fps: 0.1 s is 1000 steps of 1e-4 s exactly.

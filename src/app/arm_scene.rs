@@ -44,7 +44,14 @@ struct Sizes {
 
 /// The scene of the live runs, with each of `designs`' runs as a ghost arm (the designs run
 /// in lockstep with the live runs), at the scrubbed time `at` or now.
-pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64>) -> ArmScene {
+/// The arm view's scene at the live time or `at`; `hints`: the legend says how to pan and zoom
+/// (not in a picture or a clip).
+pub fn arm_scene(
+    session: &Session,
+    designs: &[(&str, &Session)],
+    at: Option<f64>,
+    hints: bool,
+) -> ArmScene {
     let Some(first) = session.runs().first() else {
         return ArmScene::default();
     };
@@ -105,7 +112,7 @@ pub fn arm_scene(session: &Session, designs: &[(&str, &Session)], at: Option<f64
         ghost_arms,
         trails: trails(session, model, &sizes, at),
         arms,
-        legend: legend(session, designs, at),
+        legend: legend(session, designs, at, hints),
     }
 }
 
@@ -146,6 +153,7 @@ fn legend(
     session: &Session,
     designs: &[(&str, &Session)],
     at: Option<f64>,
+    hints: bool,
 ) -> Vec<(String, Color32)> {
     let mut legend = vec![(
         match at {
@@ -153,7 +161,7 @@ fn legend(
                 "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose",
                 session.time()
             ),
-            None if session.config().arm.urdf.is_some() => {
+            None if session.config().arm.urdf.is_some() || !hints => {
                 format!("t = {:.2} s   ghost: desired pose", session.time())
             }
             None => format!(
@@ -169,7 +177,7 @@ fn legend(
             .iter()
             .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
     );
-    if session.config().arm.urdf.is_some() && at.is_none() {
+    if session.config().arm.urdf.is_some() && at.is_none() && hints {
         legend.insert(
             1,
             (

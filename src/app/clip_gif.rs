@@ -1,6 +1,7 @@
 //! A clip's frames as an animated GIF, encoded as they come: one palette for the whole clip
-//! (NeuQuant's 256 colours, learnt on the first frame, so the colours do not flicker from
-//! frame to frame), each pixel mapped to its nearest entry, and the frames looping.
+//! (255 colours NeuQuant learns on the first frame, so the colours do not flicker from frame
+//! to frame, and a transparent entry for unchanged pixels), each pixel mapped to its nearest
+//! entry, and the frames looping.
 
 use super::error::VideoError;
 use color_quant::NeuQuant;
@@ -165,5 +166,104 @@ impl ClipGif {
                 .map_err(|e| VideoError::Encode(e.to_string())),
             None => Ok(None),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use image::AnimationDecoder;
+
+    fn image(size: [usize; 2], colour: impl Fn(usize, usize) -> egui::Color32) -> egui::ColorImage {
+        let pixels = (0..size[1])
+            .flat_map(|y| (0..size[0]).map(move |x| (x, y)))
+            .map(|(x, y)| colour(x, y))
+            .collect();
+        egui::ColorImage::new(size, pixels)
+    }
+
+    fn decoded(gif: &[u8]) -> Vec<image::RgbaImage> {
+        image::codecs::gif::GifDecoder::new(std::io::Cursor::new(gif))
+            .unwrap()
+            .into_frames()
+            .collect_frames()
+            .unwrap()
+            .into_iter()
+            .map(|frame| frame.into_buffer())
+            .collect()
+    }
+
+    #[test]
+    fn frames_come_back_as_drawn_unchanged_pixels_shown_through_and_other_sizes_fitted() {
+        let (dark, red, blue) = (
+            egui::Color32::from_rgb(20, 20, 30),
+            egui::Color32::from_rgb(220, 40, 40),
+            egui::Color32::from_rgb(40, 60, 220),
+        );
+        let first = image([8, 4], |x, _| if x < 4 { dark } else { red });
+        // One pixel changes: the rest is transparent over the first frame.
+        let second = image([8, 4], |x, y| match (x, y) {
+            (0, 0) => blue,
+            (x, _) if x < 4 => dark,
+            _ => red,
+        });
+        // Larger: cut to 8 x 4; smaller: padded with its first pixel.
+        let larger = image([10, 6], |_, _| blue);
+        let smaller = image([2, 2], |_, _| red);
+        let mut clip = ClipGif::new(4);
+        for frame in [&first, &second, &larger, &smaller] {
+            clip.add(frame).unwrap();
+        }
+        assert_eq!((clip.frames, clip.size()), (4, [8, 4]));
+        let gif = clip.finish().unwrap().unwrap();
+        let frames = decoded(&gif);
+        assert_eq!(frames.len(), 4);
+        let table = gif::DecodeOptions::new()
+            .read_info(std::io::Cursor::new(&gif))
+            .unwrap()
+            .global_palette()
+            .unwrap()
+            .to_vec();
+        let entries: Vec<[u8; 3]> = table[..3 * COLOURS]
+            .chunks_exact(3)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect();
+        let through_palette = |c: egui::Color32| {
+            let [r, g, b] = entries[usize::from(nearest(&entries, [c.r(), c.g(), c.b()]))];
+            egui::Color32::from_rgb(r, g, b)
+        };
+        let rgb = |frame: &image::RgbaImage, x, y| {
+            let p = frame.get_pixel(x, y);
+            egui::Color32::from_rgb(p[0], p[1], p[2])
+        };
+        let shown = [dark, red, blue].map(through_palette);
+        assert!(shown[0] != shown[1] && shown[1] != shown[2] && shown[0] != shown[2]);
+        // Each pixel is its colour's nearest entry (the shown one, or the one below).
+        for (frame, expected) in frames.iter().zip([&first, &second, &larger, &smaller]) {
+            assert_eq!(frame.dimensions(), (8, 4));
+            for y in 0..4 {
+                for x in 0..8 {
+                    let want = if x < expected.size[0] as u32 && y < expected.size[1] as u32 {
+                        expected.pixels[y as usize * expected.size[0] + x as usize]
+                    } else {
+                        expected.pixels[0]
+                    };
+                    assert_eq!(rgb(frame, x, y), through_palette(want), "({x}, {y})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_frame_wider_than_a_gif_holds_is_refused_by_its_size() {
+        let wide = image([70_000, 1], |_, _| egui::Color32::BLACK);
+        assert_eq!(
+            ClipGif::new(4).add(&wide),
+            Err(VideoError::TooLarge {
+                width: 70_000,
+                height: 1
+            })
+        );
+        assert_eq!(ClipGif::new(4).finish(), Ok(None));
     }
 }

@@ -112,7 +112,7 @@ pub enum ExportError {
 }
 
 /// Why a clip was not recorded.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum VideoError {
     #[error("no clip: {field} must be {range}, got {got}")]
     Field {
@@ -122,6 +122,16 @@ pub enum VideoError {
     },
     #[error("no clip: neither the arm view nor a plot is shown")]
     NothingShown,
+    #[error("a clip is being recorded: the runs wait until it is saved or cancelled")]
+    Recording,
+    #[error("no clip: a picture is being taken; record once it is saved")]
+    PictureUnderWay,
+    #[error("no clip: every run stopped at t = {0:.3} s (see the metrics table); reset first")]
+    Stopped(f64),
+    #[error("the clip was stopped: the runs moved on outside the recording; nothing was saved")]
+    Moved,
+    #[error("the clip was stopped: frame {0}'s picture never came; nothing was saved")]
+    NoPicture(usize),
     #[error("no clip: {width} x {height} pixels is more than a GIF holds (65535 a side)")]
     TooLarge { width: usize, height: usize },
     #[error("the clip could not be encoded as GIF: {0}")]

@@ -23,12 +23,16 @@ impl Default for Inbox {
 }
 
 impl Inbox {
-    /// Texts that arrived since the last frame: picked or dropped files.
-    pub fn poll(&mut self, ctx: &egui::Context) -> Vec<Arrival> {
+    /// Texts that arrived since the last frame: picked or dropped files. With `hold`, a file
+    /// dropped now is read, and it and the others wait for a later frame.
+    pub fn poll(&mut self, ctx: &egui::Context, hold: bool) -> Vec<Arrival> {
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             // A path natively, the file's name alone in a browser.
             let name = file.path().display().to_string();
             read_dropped(file, name, self.sender.clone());
+        }
+        if hold {
+            return Vec::new();
         }
         self.receiver.try_iter().collect()
     }

@@ -480,7 +480,15 @@ impl FuzzyArmApp {
     }
 
     fn try_apply(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
-        let runs = matches!(action, Action::TogglePlay | Action::Step | Action::RunToEnd);
+        // A recording holds the runs: only Cancel is taken (the views' own pan and zoom, which
+        // are no actions, still act).
+        if self.video.recording() && !matches!(action, Action::CancelRecording | Action::Fail(_)) {
+            return Ok(());
+        }
+        let runs = matches!(
+            action,
+            Action::TogglePlay | Action::Step | Action::RunToEnd | Action::Record(_)
+        );
         if runs
             && self
                 .lesson
@@ -488,10 +496,6 @@ impl FuzzyArmApp {
                 .is_some_and(OpenLesson::awaiting_prediction)
         {
             return Err(AppError::AwaitingPrediction);
-        }
-        // A recording holds the runs and the layout: only Cancel is taken.
-        if self.video.recording() && !matches!(action, Action::CancelRecording | Action::Fail(_)) {
-            return Ok(());
         }
         match action {
             Action::TogglePlay => self.transport.playing = !self.transport.playing,
@@ -588,6 +592,10 @@ impl FuzzyArmApp {
 
     /// A command of the course page, carried out as the app's own controls would.
     fn run_course_command(&mut self, command: &Command) -> Outcome {
+        // A clip holds the runs: the course page hears why (the bar shows the recording).
+        if self.video.recording() && *command != Command::GetState {
+            return Outcome::failed(&error::VideoError::Recording.into());
+        }
         let carried = match command {
             Command::OpenLesson { lesson, step } => {
                 let opened = self.open_lesson(lesson, *step);
@@ -851,12 +859,18 @@ impl FuzzyArmApp {
         Ok(())
     }
 
-    /// Records `clip` from the live time: the runs pause, a narrow screen's sheet closes, so
-    /// the whole column is recorded.
+    /// Records `clip` from the live time: the runs pause, and a narrow screen's sheet closes so
+    /// the column's views are not covered.
     pub fn record(&mut self, clip: video::Clip) -> Result<(), AppError> {
         let layout = self.layout();
         if !(layout.arm || layout.plot_column()) {
             return Err(error::VideoError::NothingShown.into());
+        }
+        if self.export.busy() {
+            return Err(error::VideoError::PictureUnderWay.into());
+        }
+        if self.session.all_stopped() {
+            return Err(error::VideoError::Stopped(self.session.time()).into());
         }
         self.video.clip = clip;
         self.video
@@ -866,6 +880,11 @@ impl FuzzyArmApp {
         self.transport.restarted();
         self.sheet = None;
         Ok(())
+    }
+
+    /// Whether this frame is drawn for a picture or a clip: the plots labelled, no hints.
+    fn picturing(&self) -> bool {
+        self.export.labelling() || self.video.recording()
     }
 
     /// At the start of a frame: a recording's frame that arrived is kept (the last saves the
@@ -880,8 +899,13 @@ impl FuzzyArmApp {
         if let Some(step) = self.video.seek() {
             let dt = self.config().simulation.dt;
             let now = (self.session.time() / dt).round() as u64;
-            self.session
-                .step_for(step.saturating_sub(now), f64::INFINITY);
+            // Only the recording moves the runs; past the frame's step, something else did.
+            if now > step {
+                self.video.cancel();
+                self.report(error::VideoError::Moved);
+                return;
+            }
+            self.session.step_for(step - now, f64::INFINITY);
             if !self.designs.list.is_empty() {
                 self.designs.step_to(self.session.time(), f64::INFINITY);
             }
@@ -1165,7 +1189,8 @@ impl FuzzyArmApp {
                 self.profile.app.median(),
                 self.profile.app.max(),
             ),
-            notice: self.notice.as_ref(),
+            // Nothing moves the views down while a clip is recorded.
+            notice: self.notice.as_ref().filter(|_| !self.video.recording()),
             full_app_link: layout
                 .embedded
                 .then(|| page::full_app_link(self.config()))
@@ -1354,6 +1379,7 @@ impl FuzzyArmApp {
     fn stacked_ui(&mut self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
         let width = ui.available_width();
         let screen = ui.ctx().content_rect().height();
+        let picturing = self.picturing();
         let designs = self.designs.shown();
         let highlighted = layout.highlighted_plots();
         let mut actions = Vec::new();
@@ -1363,7 +1389,7 @@ impl FuzzyArmApp {
             .show(ui, |ui| {
                 ui.set_max_width(width);
                 let side = width.min(screen * 0.45).max(160.0);
-                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
+                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub, !picturing);
                 let marked = layout.highlights(View::Arm);
                 arm_ui(
                     ui,
@@ -1382,7 +1408,7 @@ impl FuzzyArmApp {
                     smooth: self.smooth,
                     controls: true,
                     choose: !layout.plots_by_step,
-                    labelled: self.export.labelling() || self.video.recording(),
+                    labelled: picturing,
                     stacked: Some(STACKED_PLOT_HEIGHT),
                 };
                 actions = self.views.plots.show(ui, &inputs);
@@ -1458,6 +1484,7 @@ impl FuzzyArmApp {
     /// The arm view beside the plot column.
     fn central_ui(&mut self, ui: &mut egui::Ui, layout: &Layout) -> Vec<Action> {
         let height = ui.available_height();
+        let picturing = self.picturing();
         let designs = self.designs.shown();
         let solo: Vec<&'static crate::plots::Plot> = self
             .export
@@ -1474,7 +1501,7 @@ impl FuzzyArmApp {
                 } else {
                     ui.available_width()
                 };
-                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub);
+                let scene = arm_scene::arm_scene(&self.session, &designs, self.scrub, !picturing);
                 let marked = layout.highlights(View::Arm);
                 arm_ui(
                     ui,
@@ -1501,7 +1528,7 @@ impl FuzzyArmApp {
                 smooth: self.smooth,
                 controls: layout.whole_app,
                 choose: !layout.plots_by_step,
-                labelled: self.export.labelling() || self.video.recording(),
+                labelled: picturing,
                 stacked: None,
             };
             let plots = &mut self.views.plots;
@@ -1712,8 +1739,19 @@ impl FuzzyArmApp {
             None => {}
         }
         self.video_frame(ctx);
-        self.handle_keys(ctx);
-        for arrived in self.library.poll() {
+        // A clip holds the runs: files and lessons that arrive wait for it, Escape cancels it,
+        // and no other key is taken.
+        let recording = self.video.recording();
+        if recording && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            self.apply(ctx, Action::CancelRecording);
+        } else if !recording {
+            self.handle_keys(ctx);
+        }
+        for arrived in if recording {
+            Vec::new()
+        } else {
+            self.library.poll()
+        } {
             let name = arrived.request.name.clone();
             let opened = self.open_arrived(arrived);
             if let Some(course) = &mut self.course {
@@ -1723,7 +1761,7 @@ impl FuzzyArmApp {
                 self.report(error);
             }
         }
-        for (origin, text) in self.inbox.poll(ctx) {
+        for (origin, text) in self.inbox.poll(ctx, recording) {
             match text {
                 Ok(text) => self.import_file(&origin, &text),
                 Err(reason) => self.report(AppError::Read { origin, reason }),
@@ -1732,7 +1770,9 @@ impl FuzzyArmApp {
         let real_dt = self.transport.frame_seconds(ctx.input(|i| i.time));
         let started = Instant::now();
         let budget = self.step_budget();
-        self.transport.advance(&mut self.session, real_dt, budget);
+        if !recording {
+            self.transport.advance(&mut self.session, real_dt, budget);
+        }
         // The designs follow the live time in what the live runs left of the budget (at least
         // DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all).
         if !self.designs.list.is_empty() {

@@ -39,12 +39,12 @@ pub fn record_menu_ui(
 /// A recording's progress bar and Cancel.
 pub fn progress_ui(ui: &mut egui::Ui, frame: usize, frames: usize) -> Option<Action> {
     let share = frame as f32 / frames.max(1) as f32;
+    // No tooltip: it would drop over the views being recorded.
     ui.add(
         egui::ProgressBar::new(share)
             .desired_width(110.0)
-            .text(format!("{frame}/{frames}")),
-    )
-    .on_hover_text("recording: the live view is paused until the clip is saved");
+            .text(format!("recording {frame}/{frames}")),
+    );
     let cancel = ui.button("Cancel");
     rects::record(ui.ctx(), "record.cancel", cancel.rect);
     cancel.clicked().then_some(Action::CancelRecording)

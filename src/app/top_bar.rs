@@ -337,9 +337,6 @@ pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> 
         actions.extend(play_ui(ui, inputs.playing));
         actions.extend(reset_ui(ui));
         ui.label(format!("t = {:.2} s", inputs.time));
-        if let Some((frame, frames)) = inputs.recording {
-            actions.extend(record_menu::progress_ui(ui, frame, frames));
-        }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
             // A sheet, as the controls are: taller than a phone, it scrolls under a finger.
             let shown = inputs.sheet == Some(Sheet::Menu);
@@ -350,6 +347,10 @@ pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> 
             }
         });
     });
+    // Its own row: a phone's bar has no room beside Menu.
+    if let Some((frame, frames)) = inputs.recording {
+        ui.horizontal(|ui| actions.extend(record_menu::progress_ui(ui, frame, frames)));
+    }
     actions.extend(notice_ui(ui, inputs.notice));
     actions
 }

@@ -12,7 +12,7 @@ use super::files;
 use crate::session::Session;
 use eframe::egui;
 use std::sync::Arc;
-use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use web_time::Instant;
 
 /// What to record: how long and how often.
@@ -48,6 +48,16 @@ impl Clip {
                 got: self.seconds.to_string(),
             });
         }
+        if self.frames() == 0 {
+            return Err(VideoError::Field {
+                field: "seconds",
+                range: format!(
+                    "at least one frame long (1 / fps = {} s)",
+                    1.0 / f64::from(self.fps.max(1))
+                ),
+                got: self.seconds.to_string(),
+            });
+        }
         if !RATES.contains(&self.fps) {
             return Err(VideoError::Field {
                 field: "fps",
@@ -75,7 +85,10 @@ impl Clip {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Recorded {
     pub file_name: String,
+    /// The GIF, when it was not saved (`Recorder::save`).
     pub gif: Vec<u8>,
+    /// Its size, bytes.
+    pub bytes: usize,
     pub frames: usize,
     /// Pixels.
     pub size: [usize; 2],
@@ -85,15 +98,19 @@ pub struct Recorded {
     pub wall_seconds: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
 enum Stage {
     /// The runs are to be moved on to the next frame's time at the start of this frame.
     Seek,
-    /// Drawn at the frame's time; the screenshot is asked for at the end of the frame that
-    /// counts this down to 0 (the plots' axes settle over a frame, as for Save PNG).
+    /// Drawn at the frame's time; counted down at the end of each frame, and the frame that
+    /// finds 0 asks for the screenshot (the plots' axes settle over a frame, as for Save PNG).
     Settle(u8),
-    /// The screenshot is on its way; the region to keep, points.
-    Taken(egui::Rect),
+    /// The screenshot is on its way (its own channel, so no other request's picture is
+    /// taken for it); the region to keep, points; when it was asked for.
+    Taken {
+        region: egui::Rect,
+        picture: Receiver<Arc<egui::ColorImage>>,
+        asked: Instant,
+    },
 }
 
 struct Active {
@@ -113,29 +130,28 @@ struct Active {
 
 pub struct Recorder {
     active: Option<Active>,
-    sender: Sender<Arc<egui::ColorImage>>,
-    receiver: Receiver<Arc<egui::ColorImage>>,
     /// The Record menu's choice.
     pub clip: Clip,
-    /// Whether a clip is saved (a dialog or a download); `fuzzyarm video` and the tests keep it
-    /// in `last`.
+    /// Whether a clip is saved (a dialog or a download); otherwise (`fuzzyarm video`, the
+    /// tests) its bytes are kept in `last`.
     pub save: bool,
     pub last: Option<Recorded>,
 }
 
 impl Default for Recorder {
     fn default() -> Self {
-        let (sender, receiver) = channel();
         Self {
             active: None,
-            sender,
-            receiver,
             clip: Clip::default(),
             save: true,
             last: None,
         }
     }
 }
+
+/// Longest wait for a frame's screenshot, s: a page drawn without a GPU takes a fraction of a
+/// second; a lost one (a renderer that cannot read its picture back) never comes.
+const PICTURE_WAIT_SECONDS: f64 = 20.0;
 
 /// What a frame of the recording did, for the app to say.
 #[derive(Debug, Clone, PartialEq)]
@@ -149,8 +165,6 @@ impl Recorder {
     pub fn start(&mut self, clip: Clip, session: &Session, stem: &str) -> Result<(), VideoError> {
         clip.check()?;
         let dt = session.config().simulation.dt;
-        // Screenshots of an earlier clip still on their way are dropped.
-        self.receiver.try_iter().for_each(drop);
         self.active = Some(Active {
             clip,
             start_step: (session.time() / dt).round() as u64,
@@ -182,7 +196,7 @@ impl Recorder {
     /// (None: they stay where they are).
     pub fn seek(&mut self) -> Option<u64> {
         let active = self.active.as_mut()?;
-        if active.stage != Stage::Seek {
+        if !matches!(active.stage, Stage::Seek) {
             return None;
         }
         // The first frame also waits for the plots' labels, drawn from then on.
@@ -215,17 +229,21 @@ impl Recorder {
                     active.times[0] = time;
                 }
                 active.times[1] = time;
-                let sender = self.sender.clone();
+                let (sender, picture) = channel();
                 ctx.send_viewport_cmd(egui::ViewportCommand::Screenshot(
                     egui::ScreenshotCallback::new(move |image| {
-                        // The app is gone only when closing.
+                        // A cancelled recording dropped the receiver: nothing waits.
                         let _ = sender.send(image);
                     }),
                 ));
-                active.stage = Stage::Taken(region);
+                active.stage = Stage::Taken {
+                    region,
+                    picture,
+                    asked: Instant::now(),
+                };
                 ctx.request_repaint();
             }
-            Stage::Seek | Stage::Taken(_) => ctx.request_repaint(),
+            Stage::Seek | Stage::Taken { .. } => ctx.request_repaint(),
         }
         None
     }
@@ -235,10 +253,27 @@ impl Recorder {
     /// the last frame they reached.
     pub fn poll(&mut self, ctx: &egui::Context, stopped: Option<f64>) -> Option<Progress> {
         let active = self.active.as_mut()?;
-        let Stage::Taken(region) = active.stage else {
+        let Stage::Taken {
+            region,
+            picture,
+            asked,
+        } = &active.stage
+        else {
             return None;
         };
-        let image = self.receiver.try_iter().last()?;
+        let region = *region;
+        let image = match picture.try_recv() {
+            Ok(image) => image,
+            Err(TryRecvError::Empty) if asked.elapsed().as_secs_f64() < PICTURE_WAIT_SECONDS => {
+                return None;
+            }
+            // The renderer dropped the request, or never answered it.
+            Err(_) => {
+                let frame = active.frame;
+                self.active = None;
+                return Some(Progress::Failed(VideoError::NoPicture(frame).into()));
+            }
+        };
         let pixels_per_point = ctx.pixels_per_point();
         let Some(picture) = export::crop(&image, region, pixels_per_point) else {
             self.active = None;
@@ -267,11 +302,16 @@ impl Recorder {
             Err(error) => return Progress::Failed(error.into()),
         };
         let file_name = format!("{}-clip.gif", files::file_stem(&active.stem));
-        if self.save
-            && let Err(error) = files::save_bytes(&file_name, "image/gif", gif.clone())
-        {
-            return Progress::Failed(error.into());
-        }
+        let bytes = gif.len();
+        // A saved clip is handed over, not copied (a long one is large in a page's memory).
+        let gif = if self.save {
+            if let Err(error) = files::save_bytes(&file_name, "image/gif", gif) {
+                return Progress::Failed(error.into());
+            }
+            Vec::new()
+        } else {
+            gif
+        };
         let wall_seconds = active.started.elapsed().as_secs_f64();
         let [first, last] = active.times;
         let mut message = format!(
@@ -285,6 +325,7 @@ impl Recorder {
         self.last = Some(Recorded {
             file_name,
             gif,
+            bytes,
             frames,
             size,
             times: active.times,
@@ -302,7 +343,7 @@ impl Recorder {
             })),
             "last": self.last.as_ref().map(|r| serde_json::json!({
                 "file_name": r.file_name,
-                "bytes": r.gif.len(),
+                "bytes": r.bytes,
                 "frames": r.frames,
                 "size": r.size,
                 "times": r.times,
@@ -314,3 +355,54 @@ impl Recorder {
 
 /// Frames drawn at a frame's time before its screenshot.
 const SETTLING_FRAMES: u8 = 1;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_clip_is_checked_by_field_and_holds_seconds_times_fps_frames() {
+        assert_eq!(Clip::default().frames(), 125);
+        assert_eq!(Clip::default().check(), Ok(()));
+        let refused = |clip: Clip| clip.check().unwrap_err().to_string();
+        let message = refused(Clip {
+            seconds: 0.0,
+            fps: 25,
+        });
+        assert!(message.contains("seconds must be (0, 60]"), "{message}");
+        let message = refused(Clip {
+            seconds: 61.0,
+            fps: 25,
+        });
+        assert!(message.contains("seconds must be (0, 60]"), "{message}");
+        let message = refused(Clip {
+            seconds: f64::NAN,
+            fps: 25,
+        });
+        assert!(message.contains("seconds"), "{message}");
+        // Shorter than one frame: no clip.
+        let message = refused(Clip {
+            seconds: 0.05,
+            fps: 5,
+        });
+        assert!(message.contains("at least one frame long"), "{message}");
+        let message = refused(Clip {
+            seconds: 2.0,
+            fps: 30,
+        });
+        assert!(
+            message.contains("fps must be one of 5, 10, 20, 25, 50"),
+            "{message}"
+        );
+        let message = refused(Clip {
+            seconds: 2.0,
+            fps: 0,
+        });
+        assert!(message.contains("fps"), "{message}");
+        // Each rate's frame lasts whole hundredths of a second.
+        for fps in RATES {
+            let clip = Clip { seconds: 1.0, fps };
+            assert_eq!(u32::from(clip.delay()) * fps, 100);
+        }
+    }
+}

@@ -78,8 +78,8 @@ pub enum Command {
     /// Write a lesson as a SCORM 1.2 package for an LMS: the page, a launcher that records the
     /// score and `passed` once the lesson's goals are met, and `imsmanifest.xml`.
     Scorm(scorm::Args),
-    /// Record a run as an animated GIF, frame-exact (frame k at t = k / fps), drawn offscreen by
-    /// the app's own views: the arm and the plots named.
+    /// Record a run as an animated GIF, frame-exact (frame k at t0 + k / fps), drawn offscreen
+    /// by the app's own views: the arm and the plots named.
     Video(video::Args),
 }
 

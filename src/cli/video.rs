@@ -48,9 +48,10 @@ fn parse_size(text: &str) -> std::result::Result<(u32, u32), String> {
 #[cfg(feature = "app")]
 pub fn run(args: &Args) -> Result<()> {
     use anyhow::{Context, anyhow};
-    use fuzzyarm::app::error::Notice;
+    use fuzzyarm::app::error::{Notice, VideoError};
     use fuzzyarm::app::{FuzzyArmApp, embed::Embed, video::Clip};
     use fuzzyarm::render::{arm_view, offscreen::Offscreen};
+    use fuzzyarm::view::View;
 
     let config = args.scenario.load()?;
     let clip = Clip {
@@ -59,6 +60,14 @@ pub fn run(args: &Args) -> Result<()> {
     };
     clip.check()?;
     let embed = Embed::parse(&args.views)?;
+    // Before a device is made: a clip needs the arm or a plot.
+    if !embed
+        .views
+        .iter()
+        .any(|view| matches!(view, View::Arm | View::Plot(_)))
+    {
+        return Err(VideoError::NothingShown.into());
+    }
     if !(args.from >= 0.0 && args.from.is_finite()) {
         bail!("--from must be a time >= 0 s, got {}", args.from);
     }
