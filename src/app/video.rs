@@ -48,6 +48,15 @@ impl Clip {
                 got: self.seconds.to_string(),
             });
         }
+        if !RATES.contains(&self.fps) {
+            return Err(VideoError::Field {
+                field: "fps",
+                range:
+                    "one of 5, 10, 20, 25, 50 (a GIF's frame lasts whole hundredths of a second)"
+                        .into(),
+                got: self.fps.to_string(),
+            });
+        }
         if self.frames() == 0 {
             return Err(VideoError::Field {
                 field: "seconds",
@@ -56,15 +65,6 @@ impl Clip {
                     1.0 / f64::from(self.fps.max(1))
                 ),
                 got: self.seconds.to_string(),
-            });
-        }
-        if !RATES.contains(&self.fps) {
-            return Err(VideoError::Field {
-                field: "fps",
-                range:
-                    "one of 5, 10, 20, 25, 50 (a GIF's frame lasts whole hundredths of a second)"
-                        .into(),
-                got: self.fps.to_string(),
             });
         }
         Ok(())
@@ -364,41 +364,18 @@ mod tests {
     fn a_clip_is_checked_by_field_and_holds_seconds_times_fps_frames() {
         assert_eq!(Clip::default().frames(), 125);
         assert_eq!(Clip::default().check(), Ok(()));
-        let refused = |clip: Clip| clip.check().unwrap_err().to_string();
-        let message = refused(Clip {
-            seconds: 0.0,
-            fps: 25,
-        });
-        assert!(message.contains("seconds must be (0, 60]"), "{message}");
-        let message = refused(Clip {
-            seconds: 61.0,
-            fps: 25,
-        });
-        assert!(message.contains("seconds must be (0, 60]"), "{message}");
-        let message = refused(Clip {
-            seconds: f64::NAN,
-            fps: 25,
-        });
-        assert!(message.contains("seconds"), "{message}");
-        // Shorter than one frame: no clip.
-        let message = refused(Clip {
-            seconds: 0.05,
-            fps: 5,
-        });
-        assert!(message.contains("at least one frame long"), "{message}");
-        let message = refused(Clip {
-            seconds: 2.0,
-            fps: 30,
-        });
-        assert!(
-            message.contains("fps must be one of 5, 10, 20, 25, 50"),
-            "{message}"
-        );
-        let message = refused(Clip {
-            seconds: 2.0,
-            fps: 0,
-        });
-        assert!(message.contains("fps"), "{message}");
+        for (seconds, fps, refusal) in [
+            (0.0, 25, "seconds must be (0, 60]"),
+            (61.0, 25, "seconds must be (0, 60]"),
+            (f64::NAN, 25, "seconds must be (0, 60]"),
+            // Shorter than one frame: no clip.
+            (0.05, 5, "at least one frame long"),
+            (2.0, 30, "fps must be one of 5, 10, 20, 25, 50"),
+            (2.0, 0, "fps must be one of"),
+        ] {
+            let message = Clip { seconds, fps }.check().unwrap_err().to_string();
+            assert!(message.contains(refusal), "{message}");
+        }
         // Each rate's frame lasts whole hundredths of a second.
         for fps in RATES {
             let clip = Clip { seconds: 1.0, fps };
