@@ -2495,3 +2495,62 @@ fn a_course_page_hears_a_prediction_and_whether_it_was_right() {
     );
     assert!(message["answer"].is_string(), "{message}");
 }
+
+/// While a clip records, nothing but Cancel moves the runs: Space and Reset are not taken, the
+/// course page's commands are answered with why, `get-state` still answers, the runs are only
+/// ever at a frame's time, and Escape cancels with nothing saved.
+#[test]
+fn while_a_clip_records_only_cancel_is_taken_and_a_course_page_hears_why() {
+    use fuzzyarm::app::course::Course;
+    use serde_json::json;
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    let course = Course::new("https://lms.example.edu", String::new(), &harness.ctx).unwrap();
+    *harness.state_mut().course_mut() = Some(course);
+    harness.state_mut().step_exact(5_000);
+    harness.run_steps(3);
+    course_messages(&mut harness);
+    harness.state_mut().video_mut().save = false;
+    let t0 = harness.state().session().time();
+    harness
+        .state_mut()
+        .record(fuzzyarm::app::video::Clip {
+            seconds: 2.0,
+            fps: 25,
+        })
+        .unwrap();
+    // At a frame's time: t0 + k / 25, k frames taken or being taken.
+    let at_a_frame = |harness: &Harness<'static, FuzzyArmApp>| {
+        let k = (harness.state().session().time() - t0) * 25.0;
+        k >= 0.0 && (k - k.round()).abs() < 1e-6
+    };
+    harness.run_steps(2);
+    harness.key_press(egui::Key::Space);
+    harness.run_steps(1);
+    harness.get_by_label("Reset").click();
+    harness.run_steps(1);
+    assert!(!harness.state().playing());
+    assert!(at_a_frame(&harness), "{}", harness.state().session().time());
+    let send = |harness: &mut Harness<'static, FuzzyArmApp>, data: serde_json::Value| {
+        let course = harness.state_mut().course_mut().as_mut().unwrap();
+        course.receive(data);
+        harness.run_steps(2);
+        course_messages(harness)
+    };
+    let refused = send(&mut harness, json!({ "type": "fuzzyarm:reset", "id": 3 }));
+    let errors = of_type(&refused, "fuzzyarm:error");
+    assert_eq!(errors.len(), 1, "{refused:?}");
+    let message = errors[0]["errors"][0]["message"].as_str().unwrap();
+    assert!(message.contains("a clip is being recorded"), "{message}");
+    let state = send(&mut harness, json!({ "type": "fuzzyarm:get-state" }));
+    assert_eq!(of_type(&state, "fuzzyarm:state").len(), 1, "{state:?}");
+    assert!(at_a_frame(&harness), "{}", harness.state().session().time());
+    let (frame, frames) = harness.state().video().progress().unwrap();
+    assert!(frame > 0 && frames == 50, "{frame} of {frames}");
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(1);
+    assert!(!harness.state().video().recording());
+    assert!(harness.state().video().last.is_none());
+    harness.get_by_label_contains("recording cancelled: nothing was saved");
+}

@@ -236,6 +236,18 @@ mod tests {
             let p = frame.get_pixel(x, y);
             egui::Color32::from_rgb(p[0], p[1], p[2])
         };
+        // The second frame as stored: only its changed pixel is drawn, the rest transparent.
+        let mut options = gif::DecodeOptions::new();
+        options.set_color_output(gif::ColorOutput::Indexed);
+        let mut reader = options.read_info(std::io::Cursor::new(&gif)).unwrap();
+        reader.read_next_frame().unwrap();
+        let second_stored = reader.read_next_frame().unwrap().unwrap();
+        assert_eq!(second_stored.transparent, Some(UNCHANGED));
+        assert_eq!(second_stored.dispose, gif::DisposalMethod::Keep);
+        let drawn: Vec<usize> = (0..second_stored.buffer.len())
+            .filter(|&i| second_stored.buffer[i] != UNCHANGED)
+            .collect();
+        assert_eq!(drawn, [0]);
         let shown = [dark, red, blue].map(through_palette);
         assert!(shown[0] != shown[1] && shown[1] != shown[2] && shown[0] != shown[2]);
         // Each pixel is its colour's nearest entry (the shown one, or the one below).

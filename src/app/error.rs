@@ -109,6 +109,8 @@ pub enum ExportError {
     NotShown(String),
     #[error("the picture could not be encoded as PNG: {0}")]
     Encode(String),
+    #[error("no picture of the {0}: the renderer gave none; try again")]
+    NoPicture(String),
 }
 
 /// Why a clip was not recorded.
@@ -130,7 +132,10 @@ pub enum VideoError {
     Stopped(f64),
     #[error("the clip was stopped: the runs moved on outside the recording; nothing was saved")]
     Moved,
-    #[error("the clip was stopped: frame {0}'s picture never came; nothing was saved")]
+    #[error(
+        "the clip was stopped: the renderer gave no picture of frame {0}, asked for 6 times; \
+         nothing was saved"
+    )]
     NoPicture(usize),
     #[error("no clip: {width} x {height} pixels is more than a GIF holds (65535 a side)")]
     TooLarge { width: usize, height: usize },

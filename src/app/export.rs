@@ -51,8 +51,9 @@ enum Stage {
     /// 0 (the plots settle their axes' widths and their lines' simplification over a frame or
     /// two after a change of size).
     Labelled(Target, u8),
-    /// The screenshot is on its way; the region to keep, in points.
-    Taken(Target, egui::Rect),
+    /// The screenshot is on its way; the region to keep, in points; the frames it has been
+    /// waited for.
+    Taken(Target, egui::Rect, u32),
 }
 
 /// An exported picture.
@@ -104,7 +105,7 @@ impl Export {
     /// makes a picture a handout can use; the screen layout is back the frame after).
     pub fn solo_plot(&self) -> Option<&'static str> {
         match self.stage {
-            Some(Stage::Labelled(Target::Plot(name), _) | Stage::Taken(Target::Plot(name), _)) => {
+            Some(Stage::Labelled(Target::Plot(name), _) | Stage::Taken(Target::Plot(name), ..)) => {
                 Some(name)
             }
             _ => None,
@@ -139,7 +140,7 @@ impl Export {
                         let _ = sender.send(image);
                     }),
                 ));
-                self.stage = Some(Stage::Taken(target, region));
+                self.stage = Some(Stage::Taken(target, region, 0));
                 ctx.request_repaint();
             }
             Some(Stage::Taken(..)) | None => {}
@@ -150,10 +151,17 @@ impl Export {
     /// At the start of a frame: a screenshot that arrived is cropped, encoded and saved as
     /// `STEM-TARGET.png`. Returns what the top bar says (None: nothing arrived).
     pub fn poll(&mut self, ctx: &egui::Context, stem: &str) -> Option<Result<String, AppError>> {
-        let Some(Stage::Taken(target, region)) = self.stage else {
+        let Some(Stage::Taken(target, region, waited)) = self.stage else {
             return None;
         };
         let Some(image) = self.receiver.try_iter().last() else {
+            // It comes a frame or two after it is asked for; a lost one (a renderer that
+            // dropped it) never comes, and Save PNG and Record are free again.
+            if waited >= PICTURE_WAIT_FRAMES {
+                self.stage = None;
+                return Some(Err(ExportError::NoPicture(target.name()).into()));
+            }
+            self.stage = Some(Stage::Taken(target, region, waited + 1));
             ctx.request_repaint();
             return None;
         };
@@ -230,6 +238,9 @@ pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, ExportError> {
     writer.finish().map_err(fail)?;
     Ok(bytes)
 }
+
+/// Frames to wait for a screenshot (frames, not seconds: a hidden page draws none).
+const PICTURE_WAIT_FRAMES: u32 = 60;
 
 /// Frames drawn labelled before the picture is taken.
 const SETTLING_FRAMES: u8 = 2;

@@ -482,7 +482,7 @@ impl FuzzyArmApp {
     fn try_apply(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
         // A recording holds the runs: only Cancel is taken (the views' own pan and zoom, which
         // are no actions, still act).
-        if self.video.recording() && !matches!(action, Action::CancelRecording | Action::Fail(_)) {
+        if self.video.recording() && !matches!(action, Action::CancelRecording) {
             return Ok(());
         }
         let runs = matches!(
@@ -890,6 +890,9 @@ impl FuzzyArmApp {
     /// At the start of a frame: a recording's frame that arrived is kept (the last saves the
     /// clip), and the runs move on to the next frame's time.
     fn video_frame(&mut self, ctx: &egui::Context) {
+        if self.video_moved() {
+            return;
+        }
         let stopped = self.session.all_stopped().then(|| self.session.time());
         match self.video.poll(ctx, stopped) {
             Some(video::Progress::Saved(message)) => self.say(message),
@@ -897,24 +900,34 @@ impl FuzzyArmApp {
             None => {}
         }
         if let Some(step) = self.video.seek() {
-            let dt = self.config().simulation.dt;
-            let now = (self.session.time() / dt).round() as u64;
-            // Only the recording moves the runs; past the frame's step, something else did.
-            if now > step {
-                self.video.cancel();
-                self.report(error::VideoError::Moved);
-                return;
-            }
-            self.session.step_for(step - now, f64::INFINITY);
+            let now = self.session_step();
+            self.session
+                .step_for(step.saturating_sub(now), f64::INFINITY);
             if !self.designs.list.is_empty() {
                 self.designs.step_to(self.session.time(), f64::INFINITY);
             }
         }
     }
 
+    /// The runs' step (they move in lockstep).
+    fn session_step(&self) -> u64 {
+        (self.session.time() / self.config().simulation.dt).round() as u64
+    }
+
+    /// Whether the runs moved other than by the recording, which then stops and says so.
+    fn video_moved(&mut self) -> bool {
+        let (now, stopped) = (self.session_step(), self.session.all_stopped());
+        let Some(video::Progress::Failed(error)) = self.video.check_held(now, stopped) else {
+            return false;
+        };
+        self.report(error);
+        true
+    }
+
     /// At the end of a frame: a settled recording frame's screenshot is asked for.
     fn video_end_of_frame(&mut self, ctx: &egui::Context) {
-        if !self.video.recording() {
+        hold_tooltips(ctx, self.video.recording());
+        if !self.video.recording() || self.video_moved() {
             return;
         }
         let region = rects::current(ctx).get("views");
@@ -1181,14 +1194,19 @@ impl FuzzyArmApp {
                 self.views.observer.open,
             ],
             observer_marked: layout.highlights(View::Observer),
-            readout: format!(
-                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
-                self.session.time(),
-                self.transport.real_time_factor,
-                summary.frames_per_second,
-                self.profile.app.median(),
-                self.profile.app.max(),
-            ),
+            // Of one width while recording: a readout that grew would move the views down.
+            readout: if self.video.recording() {
+                "recording a clip: the live view waits".to_string()
+            } else {
+                format!(
+                    "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
+                    self.session.time(),
+                    self.transport.real_time_factor,
+                    summary.frames_per_second,
+                    self.profile.app.median(),
+                    self.profile.app.max(),
+                )
+            },
             // Nothing moves the views down while a clip is recorded.
             notice: self.notice.as_ref().filter(|_| !self.video.recording()),
             full_app_link: layout
@@ -1789,7 +1807,7 @@ impl FuzzyArmApp {
         // The workbench's jobs: collected here, worked on here in the browser without workers.
         #[cfg(target_arch = "wasm32")]
         {
-            pool::keep_a_core(self.transport.busy());
+            pool::keep_a_core(self.transport.busy() || self.video.recording());
             pool::wake_on_replies(ctx);
         }
         self.views.sweep.poll(SWEEP_BUDGET_SECONDS);
@@ -1835,6 +1853,28 @@ impl FuzzyArmApp {
         self.profile.end_frame();
     }
 }
+
+/// Tooltips wait while a clip is recorded (one would drop over the views): egui reads their
+/// delay from the global style, which is put back afterwards.
+fn hold_tooltips(ctx: &egui::Context, recording: bool) {
+    let id = egui::Id::unique("fuzzyarm held tooltip delay");
+    let held: Option<f32> = ctx.data(|d| d.get_temp(id));
+    match (recording, held) {
+        (true, None) => {
+            let delay = ctx.global_style().interaction.tooltip_delay;
+            ctx.data_mut(|d| d.insert_temp(id, delay));
+            ctx.all_styles_mut(|style| style.interaction.tooltip_delay = HELD_TOOLTIP_DELAY);
+        }
+        (false, Some(delay)) => {
+            ctx.data_mut(|d| d.remove::<f32>(id));
+            ctx.all_styles_mut(|style| style.interaction.tooltip_delay = delay);
+        }
+        _ => {}
+    }
+}
+
+/// Seconds: longer than any clip takes.
+const HELD_TOOLTIP_DELAY: f32 = 1.0e6;
 
 /// The arm view in `size`, framed when the lesson's step points at it.
 fn arm_ui(

@@ -57,7 +57,7 @@ impl Clip {
                 got: self.fps.to_string(),
             });
         }
-        if self.frames() == 0 {
+        if self.seconds * f64::from(self.fps) < 1.0 - 1e-9 {
             return Err(VideoError::Field {
                 field: "seconds",
                 range: format!(
@@ -105,11 +105,13 @@ enum Stage {
     /// finds 0 asks for the screenshot (the plots' axes settle over a frame, as for Save PNG).
     Settle(u8),
     /// The screenshot is on its way (its own channel, so no other request's picture is
-    /// taken for it); the region to keep, points; when it was asked for.
+    /// taken for it); the region to keep, points; how long it has been waited for.
     Taken {
         region: egui::Rect,
         picture: Receiver<Arc<egui::ColorImage>>,
-        asked: Instant,
+        /// Frames polled since it was asked for (frames, not seconds: a hidden page draws
+        /// none, and its picture comes when it is shown again).
+        waited: u32,
     },
 }
 
@@ -121,6 +123,10 @@ struct Active {
     dt: f64,
     /// The next frame to take.
     frame: usize,
+    /// The step the runs were moved to for the frame being taken (the start's before any).
+    step: u64,
+    /// Screenshots asked for again after one was dropped or never came.
+    retries: u32,
     stage: Stage,
     gif: ClipGif,
     stem: String,
@@ -149,9 +155,12 @@ impl Default for Recorder {
     }
 }
 
-/// Longest wait for a frame's screenshot, s: a page drawn without a GPU takes a fraction of a
-/// second; a lost one (a renderer that cannot read its picture back) never comes.
-const PICTURE_WAIT_SECONDS: f64 = 20.0;
+/// Frames to wait for a screenshot before asking again: it comes one or two frames after it is
+/// asked for; a lost one (a renderer that dropped it) never comes.
+const PICTURE_WAIT_FRAMES: u32 = 60;
+/// Screenshots asked for again in one clip before it stops (a renderer that cannot read its
+/// picture back at all).
+const PICTURE_RETRIES: u32 = 5;
 
 /// What a frame of the recording did, for the app to say.
 #[derive(Debug, Clone, PartialEq)]
@@ -165,11 +174,14 @@ impl Recorder {
     pub fn start(&mut self, clip: Clip, session: &Session, stem: &str) -> Result<(), VideoError> {
         clip.check()?;
         let dt = session.config().simulation.dt;
+        let start_step = (session.time() / dt).round() as u64;
         self.active = Some(Active {
             clip,
-            start_step: (session.time() / dt).round() as u64,
+            start_step,
             dt,
             frame: 0,
+            step: start_step,
+            retries: 0,
             stage: Stage::Seek,
             gif: ClipGif::new(clip.delay()),
             stem: stem.to_string(),
@@ -192,8 +204,24 @@ impl Recorder {
         self.active.as_ref().map(|a| (a.frame, a.clip.frames()))
     }
 
-    /// At the start of a frame: the step the runs are to be at before this frame is drawn
-    /// (None: they stay where they are).
+    /// The step the runs must be at: the one the recording last moved them to.
+    pub fn held_step(&self) -> Option<u64> {
+        self.active.as_ref().map(|a| a.step)
+    }
+
+    /// Stops a clip whose runs moved (`now`, their step) other than by the recording: every
+    /// frame of a clip shows one set of runs at its own time. Says so; None: they did not.
+    pub fn check_held(&mut self, now: u64, stopped: bool) -> Option<Progress> {
+        let held = self.held_step()?;
+        if now == held || stopped {
+            return None;
+        }
+        self.active = None;
+        Some(Progress::Failed(VideoError::Moved.into()))
+    }
+
+    /// At the start of a frame: the step the runs are to be moved to before this frame is
+    /// drawn (None: they stay where they are).
     pub fn seek(&mut self) -> Option<u64> {
         let active = self.active.as_mut()?;
         if !matches!(active.stage, Stage::Seek) {
@@ -203,7 +231,8 @@ impl Recorder {
         let first = u8::from(active.frame == 0);
         active.stage = Stage::Settle(SETTLING_FRAMES + first);
         let steps_per_frame = 1.0 / (f64::from(active.clip.fps) * active.dt);
-        Some(active.start_step + (active.frame as f64 * steps_per_frame).round() as u64)
+        active.step = active.start_step + (active.frame as f64 * steps_per_frame).round() as u64;
+        Some(active.step)
     }
 
     /// At the end of a frame: asks for the screenshot of a settled frame; `region` is where the
@@ -239,7 +268,7 @@ impl Recorder {
                 active.stage = Stage::Taken {
                     region,
                     picture,
-                    asked: Instant::now(),
+                    waited: 0,
                 };
                 ctx.request_repaint();
             }
@@ -256,18 +285,24 @@ impl Recorder {
         let Stage::Taken {
             region,
             picture,
-            asked,
-        } = &active.stage
+            waited,
+        } = &mut active.stage
         else {
             return None;
         };
         let region = *region;
+        *waited += 1;
         let image = match picture.try_recv() {
             Ok(image) => image,
-            Err(TryRecvError::Empty) if asked.elapsed().as_secs_f64() < PICTURE_WAIT_SECONDS => {
+            Err(TryRecvError::Empty) if *waited < PICTURE_WAIT_FRAMES => return None,
+            // The renderer dropped the request (a surface it could not read, a minimised
+            // window), or never answered: the runs have not moved, so it is asked for again.
+            Err(_) if active.retries < PICTURE_RETRIES => {
+                active.retries += 1;
+                active.stage = Stage::Settle(0);
+                ctx.request_repaint();
                 return None;
             }
-            // The renderer dropped the request, or never answered it.
             Err(_) => {
                 let frame = active.frame;
                 self.active = None;
