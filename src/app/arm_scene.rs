@@ -43,9 +43,8 @@ struct Sizes {
 }
 
 /// The scene of the live runs, with each of `designs`' runs as a ghost arm (the designs run
-/// in lockstep with the live runs), at the scrubbed time `at` or now.
-/// The arm view's scene at the live time or `at`; `hints`: the legend says how to pan and zoom
-/// (not in a picture or a clip).
+/// in lockstep with the live runs), at the scrubbed time `at` or now; with `hints`, the legend
+/// says how to pan and zoom (not in a picture or a clip).
 pub fn arm_scene(
     session: &Session,
     designs: &[(&str, &Session)],

@@ -239,8 +239,9 @@ pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, ExportError> {
     Ok(bytes)
 }
 
-/// Frames to wait for a screenshot (frames, not seconds: a hidden page draws none).
-const PICTURE_WAIT_FRAMES: u32 = 60;
+/// Frames to wait for a screenshot, for a picture or a clip's frame: it comes a frame or two
+/// after it is asked for (frames, not seconds: a hidden page draws none).
+pub const PICTURE_WAIT_FRAMES: u32 = 60;
 
 /// Frames drawn labelled before the picture is taken.
 const SETTLING_FRAMES: u8 = 2;

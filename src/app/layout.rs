@@ -144,6 +144,12 @@ impl Layout {
         self.whole_app || !self.plots.is_empty()
     }
 
+    /// Whether the arm view or the plot column is shown: what Record records, and Save PNG's
+    /// "arm and plots".
+    pub fn shows_arm_or_plots(&self) -> bool {
+        self.arm || self.plot_column()
+    }
+
     /// The views shown, as a lesson's `show` names them: what a recorded step keeps.
     pub fn shown_views(&self) -> Vec<View> {
         let mut views = Vec::new();

@@ -863,7 +863,7 @@ impl FuzzyArmApp {
     /// the column's views are not covered.
     pub fn record(&mut self, clip: video::Clip) -> Result<(), AppError> {
         let layout = self.layout();
-        if !(layout.arm || layout.plot_column()) {
+        if !(layout.shows_arm_or_plots()) {
             return Err(error::VideoError::NothingShown.into());
         }
         if self.export.busy() {
@@ -1184,6 +1184,7 @@ impl FuzzyArmApp {
             lessons,
             arm_shown: layout.arm,
             plots,
+            views_shown: layout.shows_arm_or_plots(),
             exporting: self.export.busy() || self.video.recording(),
             clip: self.video.clip,
             recording: self.video.progress(),
@@ -1301,7 +1302,7 @@ impl FuzzyArmApp {
             }
             None => {}
         }
-        if layout.arm || layout.plot_column() {
+        if layout.shows_arm_or_plots() {
             let shown = egui::CentralPanel::default()
                 .frame(central)
                 .show(ui, |ui| self.central_ui(ui, layout));
@@ -1342,7 +1343,7 @@ impl FuzzyArmApp {
         let shown = egui::CentralPanel::default()
             .frame(central)
             .show(ui, |ui| self.stacked_ui(ui, layout));
-        if layout.arm || layout.plot_column() {
+        if layout.shows_arm_or_plots() {
             rects::record(&ctx, "views", shown.response.rect);
         }
         self.apply_all(&ctx, shown.inner);
@@ -1765,11 +1766,12 @@ impl FuzzyArmApp {
         } else if !recording {
             self.handle_keys(ctx);
         }
-        for arrived in if recording {
+        let lessons = if recording {
             Vec::new()
         } else {
             self.library.poll()
-        } {
+        };
+        for arrived in lessons {
             let name = arrived.request.name.clone();
             let opened = self.open_arrived(arrived);
             if let Some(course) = &mut self.course {

@@ -27,6 +27,8 @@ pub struct BarInputs<'a> {
     /// Whether the arm view is shown, and the plots shown by name: what Save PNG offers.
     pub arm_shown: bool,
     pub plots: &'a [&'static str],
+    /// Whether either is shown (`Layout::shows_arm_or_plots`).
+    pub views_shown: bool,
     pub exporting: bool,
     /// The Record menu's setting, and a recording's frames taken and to take.
     pub clip: super::video::Clip,
@@ -53,17 +55,12 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         actions.extend(transport_ui(ui, inputs));
         ui.separator();
         actions.extend(lessons_menu_ui(ui, inputs.lessons, inputs.lesson));
-        actions.extend(save_png_menu_ui(
-            ui,
-            inputs.arm_shown,
-            inputs.plots,
-            inputs.exporting,
-        ));
+        actions.extend(save_png_menu_ui(ui, inputs));
         actions.extend(record_menu::record_menu_ui(
             ui,
             inputs.clip,
             inputs.recording,
-            inputs.arm_shown || !inputs.plots.is_empty(),
+            inputs.views_shown,
         ));
         actions.extend(windows_ui(ui, inputs));
         ui.separator();
@@ -271,19 +268,14 @@ fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     actions
 }
 
-/// The "Save PNG" menu of the top bar: the whole window, the arm view if shown, and each plot
-/// shown (`plots`, by name).
-fn save_png_menu_ui(
-    ui: &mut egui::Ui,
-    arm_shown: bool,
-    plots: &[&'static str],
-    busy: bool,
-) -> Option<Action> {
+/// The "Save PNG" menu of the top bar: the whole window, the arm and plots, the arm view if
+/// shown, and each plot shown (`plots`, by name).
+fn save_png_menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action> {
     let mut chosen = None;
-    ui.add_enabled_ui(!busy, |ui| {
+    ui.add_enabled_ui(!inputs.exporting, |ui| {
         let response = ui
             .menu_button("Save PNG", |ui| {
-                chosen = picture_entries_ui(ui, arm_shown, plots);
+                chosen = picture_entries_ui(ui, inputs);
                 if chosen.is_some() {
                     ui.close();
                 }
@@ -299,11 +291,7 @@ fn save_png_menu_ui(
 }
 
 /// The pictures Save PNG offers.
-fn picture_entries_ui(
-    ui: &mut egui::Ui,
-    arm_shown: bool,
-    plots: &[&'static str],
-) -> Option<export::Target> {
+fn picture_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<export::Target> {
     let mut chosen = None;
     let mut entry = |ui: &mut egui::Ui, target: export::Target| {
         let response = ui.button(target.label());
@@ -317,13 +305,13 @@ fn picture_entries_ui(
         }
     };
     entry(ui, export::Target::Window);
-    if arm_shown || !plots.is_empty() {
+    if inputs.views_shown {
         entry(ui, export::Target::Views);
     }
-    if arm_shown {
+    if inputs.arm_shown {
         entry(ui, export::Target::Arm);
     }
-    for &name in plots {
+    for &name in inputs.plots {
         entry(ui, export::Target::Plot(name));
     }
     chosen
@@ -365,7 +353,7 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     ui.separator();
     ui.weak("Save PNG");
     ui.add_enabled_ui(!inputs.exporting, |ui| {
-        let picture = picture_entries_ui(ui, inputs.arm_shown, inputs.plots);
+        let picture = picture_entries_ui(ui, inputs);
         actions.extend(picture.map(Action::SavePicture));
     });
     ui.separator();
@@ -374,7 +362,7 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         Some((frame, frames)) => {
             ui.horizontal(|ui| actions.extend(record_menu::progress_ui(ui, frame, frames)));
         }
-        None if inputs.arm_shown || !inputs.plots.is_empty() => {
+        None if inputs.views_shown => {
             actions.extend(record_menu::clip_settings_ui(ui, inputs.clip));
         }
         None => {

@@ -7,7 +7,7 @@
 
 use super::clip_gif::ClipGif;
 use super::error::{AppError, VideoError};
-use super::export;
+use super::export::{self, PICTURE_WAIT_FRAMES};
 use super::files;
 use crate::session::Session;
 use eframe::egui;
@@ -155,9 +155,6 @@ impl Default for Recorder {
     }
 }
 
-/// Frames to wait for a screenshot before asking again: it comes one or two frames after it is
-/// asked for; a lost one (a renderer that dropped it) never comes.
-const PICTURE_WAIT_FRAMES: u32 = 60;
 /// Screenshots asked for again in one clip before it stops (a renderer that cannot read its
 /// picture back at all).
 const PICTURE_RETRIES: u32 = 5;
@@ -216,8 +213,13 @@ impl Recorder {
         if now == held || stopped {
             return None;
         }
+        self.stop(VideoError::Moved)
+    }
+
+    /// Ends the clip unsaved, saying why.
+    fn stop(&mut self, error: impl Into<AppError>) -> Option<Progress> {
         self.active = None;
-        Some(Progress::Failed(VideoError::Moved.into()))
+        Some(Progress::Failed(error.into()))
     }
 
     /// At the start of a frame: the step the runs are to be moved to before this frame is
@@ -251,8 +253,7 @@ impl Recorder {
             }
             Stage::Settle(_) => {
                 let Some(region) = region else {
-                    self.active = None;
-                    return Some(Progress::Failed(VideoError::NothingShown.into()));
+                    return self.stop(VideoError::NothingShown);
                 };
                 if active.frame == 0 {
                     active.times[0] = time;
@@ -305,18 +306,15 @@ impl Recorder {
             }
             Err(_) => {
                 let frame = active.frame;
-                self.active = None;
-                return Some(Progress::Failed(VideoError::NoPicture(frame).into()));
+                return self.stop(VideoError::NoPicture(frame));
             }
         };
         let pixels_per_point = ctx.pixels_per_point();
         let Some(picture) = export::crop(&image, region, pixels_per_point) else {
-            self.active = None;
-            return Some(Progress::Failed(VideoError::NothingShown.into()));
+            return self.stop(VideoError::NothingShown);
         };
         if let Err(error) = active.gif.add(&picture) {
-            self.active = None;
-            return Some(Progress::Failed(error.into()));
+            return self.stop(error);
         }
         active.frame += 1;
         active.stage = Stage::Seek;
