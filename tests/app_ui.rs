@@ -684,7 +684,7 @@ fn open_sweep(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, cells: 
     shorten(harness, horizon);
     harness.get_by_label("Sweep map").click();
     harness.run_steps(2);
-    let form = &mut harness.state_mut().views_mut().sweep.form;
+    let form = &mut harness.state_mut().workbench_mut().sweep.form;
     (form.x_cells, form.y_cells) = cells;
     form.metric = fuzzyarm::metrics::metric("max_abs_e").unwrap();
     harness.run_steps(1);
@@ -713,13 +713,13 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     harness.get_by_label("6 runs of 0.3 s");
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 120.0, |app| {
-        app.views()
+        app.workbench()
             .sweep
             .task
             .as_ref()
             .is_some_and(|t| !t.running())
     });
-    let task = harness.state().views().sweep.task.as_ref().unwrap();
+    let task = harness.state().workbench().sweep.task.as_ref().unwrap();
     assert!(task.map.complete() && task.state() == State::Finished);
     // Every cell is the run `simulate` makes of its setting.
     let spec = task.map.spec.clone();
@@ -744,7 +744,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     let app = harness.state();
     assert_eq!(app.config().control.c, 200.0);
     assert_eq!(app.config().control.observer.beta, 1e5);
-    assert_eq!(app.views().sweep.loaded, Some(5));
+    assert_eq!(app.workbench().sweep.loaded, Some(5));
     assert!(
         matches!(app.notice(), Some(Notice::Info(text)) if text.starts_with("loaded the map's cell")),
         "{:?}",
@@ -753,7 +753,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
 
     // Cancel stops a large map; the cells done stay.
     {
-        let form = &mut harness.state_mut().views_mut().sweep.form;
+        let form = &mut harness.state_mut().workbench_mut().sweep.form;
         (form.x_cells, form.y_cells) = (30, 30);
     }
     harness.run_steps(1);
@@ -761,7 +761,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     harness.run_steps(3);
     harness.get_by_label("Cancel").click();
     harness.run_steps(2);
-    let task = harness.state().views().sweep.task.as_ref().unwrap();
+    let task = harness.state().workbench().sweep.task.as_ref().unwrap();
     assert!(task.state() == State::Cancelled && !task.running());
     let done = task.map.done();
     assert!(done < 900, "{done} cells");
@@ -770,7 +770,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     assert_eq!(
         harness
             .state()
-            .views()
+            .workbench()
             .sweep
             .task
             .as_ref()
@@ -790,15 +790,19 @@ fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_st
     harness.get_by_label("Auto-tune").click();
     harness.run_steps(2);
     {
-        let form = &mut harness.state_mut().views_mut().tune.form;
+        let form = &mut harness.state_mut().workbench_mut().tune.form;
         form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
         form.evaluations = 24;
     }
     harness.get_by_label("Tune").click();
     run_until(&mut harness, 300.0, |app| {
-        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
+        app.workbench()
+            .tune
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
     });
-    let task = harness.state().views().tune.task.as_ref().unwrap();
+    let task = harness.state().workbench().tune.task.as_ref().unwrap();
     assert!(task.error.is_none(), "{:?}", task.error);
     let (start, best) = (task.start.clone().unwrap(), task.best.clone().unwrap());
     assert!(
@@ -831,7 +835,7 @@ fn auto_tune_over_uncertain_plants_reads_the_worst_plant_and_holds_the_limit_on_
     harness.get_by_label("over uncertain plants").click();
     harness.run_steps(1);
     {
-        let form = &mut harness.state_mut().views_mut().tune.form;
+        let form = &mut harness.state_mut().workbench_mut().tune.form;
         form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
         form.evaluations = 8;
         form.plants = 5;
@@ -842,9 +846,13 @@ fn auto_tune_over_uncertain_plants_reads_the_worst_plant_and_holds_the_limit_on_
     harness.run_steps(1);
     harness.get_by_label("Tune").click();
     run_until(&mut harness, 300.0, |app| {
-        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
+        app.workbench()
+            .tune
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
     });
-    let task = harness.state().views().tune.task.as_ref().unwrap();
+    let task = harness.state().workbench().tune.task.as_ref().unwrap();
     assert!(task.error.is_none(), "{:?}", task.error);
     let best = task.best.as_ref().unwrap();
     let robust = best.robust.as_ref().unwrap();
@@ -883,7 +891,7 @@ fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
     harness.get_by_label("Auto-tune").click();
     harness.run_steps(2);
     {
-        let form = &mut harness.state_mut().views_mut().tune.form;
+        let form = &mut harness.state_mut().workbench_mut().tune.form;
         form.cost = fuzzyarm::metrics::metric("max_abs_e").unwrap();
         form.evaluations = 12;
         // beta alone from the paper's 800, searched up to 1e4: a faster observer lowers the
@@ -898,7 +906,11 @@ fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
     }
     harness.get_by_label("Tune").click();
     run_until(&mut harness, 300.0, |app| {
-        app.views().tune.task.as_ref().is_some_and(|t| !t.running())
+        app.workbench()
+            .tune
+            .task
+            .as_ref()
+            .is_some_and(|t| !t.running())
     });
     harness.get_by_label_contains("at the edge of its range: control.observer.beta");
 }
@@ -912,7 +924,7 @@ fn snapshot_of_a_sweep_map() {
     open_sweep(&mut harness, 0.4, (8, 8));
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 300.0, |app| {
-        app.views()
+        app.workbench()
             .sweep
             .task
             .as_ref()
@@ -937,7 +949,7 @@ fn run_robustness(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, sam
     harness.get_by_label("Robustness").click();
     harness.run_steps(2);
     {
-        let form = &mut harness.state_mut().views_mut().robustness.form;
+        let form = &mut harness.state_mut().workbench_mut().robustness.form;
         form.samples = samples;
         for (kind, ticked) in &mut form.controllers {
             *ticked = matches!(kind, ControllerKind::L2 | ControllerKind::Proposed);
@@ -946,7 +958,7 @@ fn run_robustness(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, sam
     harness.run_steps(1);
     harness.get_by_label("Run the plants").click();
     run_until(harness, 300.0, |app| {
-        app.views()
+        app.workbench()
             .robustness
             .task
             .as_ref()
@@ -960,7 +972,13 @@ fn the_robustness_window_spreads_each_controller_over_the_plants_and_loads_the_w
     let mut harness = harness();
     harness.state_mut().set_playing(false);
     run_robustness(&mut harness, 2.5, 6);
-    let task = harness.state().views().robustness.task.as_ref().unwrap();
+    let task = harness
+        .state()
+        .workbench()
+        .robustness
+        .task
+        .as_ref()
+        .unwrap();
     assert_eq!(task.done(), (14, 14), "{:?}", task.error);
     assert!(task.error.is_none(), "{:?}", task.error);
     // The L2 law without an observer leaves a steady error that grows with the friction it
@@ -1000,12 +1018,17 @@ fn a_bad_uncertainty_names_the_field_and_starts_nothing() {
     harness.state_mut().set_playing(false);
     harness.get_by_label("Robustness").click();
     harness.run_steps(2);
-    harness.state_mut().views_mut().robustness.form.parameters = "plant.mass_scale=0.05..1".into();
+    harness
+        .state_mut()
+        .workbench_mut()
+        .robustness
+        .form
+        .parameters = "plant.mass_scale=0.05..1".into();
     harness.run_steps(2);
     harness.get_by_label_contains(
         "uncertainty.parameters[0].distribution.low: must be in [0.1, 10], got 0.05",
     );
-    assert!(harness.state().views().robustness.task.is_none());
+    assert!(harness.state().workbench().robustness.task.is_none());
 }
 
 #[test]
@@ -1596,20 +1619,20 @@ fn a_picture_of_a_view_that_is_not_shown_says_so_and_saves_nothing() {
 #[test]
 fn a_lesson_step_offers_the_observer_window_without_covering_the_plots() {
     let mut harness = harness();
-    harness.state_mut().views_mut().observer.open = true;
+    harness.state_mut().workbench_mut().observer.open = true;
     harness.state_mut().open_lesson("three-laws", 0).unwrap();
     harness.run_steps(2);
     // A step without the observer closes its window.
-    assert!(!harness.state().views().observer.open);
+    assert!(!harness.state().workbench().observer.open);
     harness
         .state_mut()
         .open_lesson("observer-learns", 0)
         .unwrap();
     harness.run_steps(2);
-    assert!(!harness.state().views().observer.open);
+    assert!(!harness.state().workbench().observer.open);
     harness.get_by_label("Open Inside the observer").click();
     harness.run_steps(2);
-    assert!(harness.state().views().observer.open);
+    assert!(harness.state().workbench().observer.open);
     assert!(harness.query_by_label("Open Inside the observer").is_none());
 }
 
@@ -2021,10 +2044,10 @@ fn a_narrow_screen_stacks_the_views_and_opens_the_controls_and_the_lesson_in_she
     harness.get_by_label("Sweep map").click();
     harness.run_steps(2);
     assert_eq!(harness.state().sheet(), None);
-    assert!(harness.state().views().sweep.open);
+    assert!(harness.state().workbench().sweep.open);
     let window = harness.query_by_label("Compute map").map(|n| n.rect());
     assert!(window.is_some_and(|r| r.max.x <= phone.x), "{window:?}");
-    harness.state_mut().views_mut().sweep.open = false;
+    harness.state_mut().workbench_mut().sweep.open = false;
     // A lesson opens its sheet, with its buttons.
     harness.state_mut().open_lesson("chattering", 0).unwrap();
     harness.run_steps(2);
@@ -2152,7 +2175,7 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
     fn recording<'h>(
         harness: &'h mut Harness<'static, FuzzyArmApp>,
     ) -> &'h mut fuzzyarm::app::record::Recording {
-        let record = &mut harness.state_mut().views_mut().record;
+        let record = &mut harness.state_mut().workbench_mut().record;
         record.recording.as_mut().unwrap()
     }
     let typed = |harness: &mut Harness<'static, FuzzyArmApp>, title: &str, text: &str| {
@@ -2196,7 +2219,7 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
     assert!(
         harness
             .state()
-            .views()
+            .workbench()
             .record
             .recording
             .as_ref()
@@ -2210,7 +2233,13 @@ fn a_lesson_recorded_in_the_app_exports_checks_and_opens_again() {
     harness.run_steps(2);
     harness.get_by_label("Record the solution").click();
     harness.run_steps(2);
-    let recording = harness.state().views().record.recording.clone().unwrap();
+    let recording = harness
+        .state()
+        .workbench()
+        .record
+        .recording
+        .clone()
+        .unwrap();
     assert!(!recording.awaiting_solution());
     // What "Export lesson (JSON)" saves.
     let text = recording.to_json().unwrap();

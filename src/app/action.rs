@@ -1,12 +1,12 @@
 //! What a view asks of the app. Views read what they are given and change the session only by
 //! returning actions; `FuzzyArmApp::apply` carries each out, in one place, and reports what
-//! fails.
+//! fails. The keys and the course page's commands are actions too, so one guard sees them all.
 
-use super::error::AppError;
-use super::export::Target;
+use crate::app::error::AppError;
+use crate::app::io::export::Target;
 use crate::config::Config;
 
-/// A window of the whole app, opened from the top bar.
+/// A window of the workbench (`workbench::WINDOWS` describes each, in this order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Window {
     Sweep,
@@ -21,11 +21,16 @@ pub enum Window {
 pub enum Action {
     // The transport.
     TogglePlay,
+    /// Plays (true) or pauses, as the course page asks.
+    SetPlaying(bool),
     /// One control period forward, paused.
     Step,
     /// Back to t = 0.
     Reset,
     SetSpeed(f64),
+    /// Twice the speed, or half of it, within the transport's speeds.
+    Faster,
+    Slower,
     /// Simulate to the end of the horizon as fast as the frame allows.
     RunToEnd,
 
@@ -40,6 +45,11 @@ pub enum Action {
     LoadPreset(&'static str),
     /// A JSON text to replace the configuration, from a file or pasted.
     Import {
+        origin: String,
+        text: String,
+    },
+    /// A configuration's JSON text alone (the course page's), checked like an import.
+    LoadConfig {
         origin: String,
         text: String,
     },
@@ -58,8 +68,11 @@ pub enum Action {
     Fork(f64),
 
     // Lessons.
-    /// A lesson of the menu by name: shipped, or listed by the site.
-    OpenLesson(String),
+    /// A lesson of the menu by name, at `step` (from 0): shipped, or listed by the site.
+    OpenLesson {
+        name: String,
+        step: usize,
+    },
     /// Open a file picker for a lesson.
     PickLesson,
     /// Closes the list of a rejected lesson's problems.
@@ -75,21 +88,96 @@ pub enum Action {
     },
     CloseLesson,
 
-    // The look.
+    // The workbench.
     SetWindow(Window, bool),
+    /// Starts the window's job from its form on the live configuration.
+    StartJob(Window),
+    CancelJob(Window),
+
+    // The look.
     /// Opens a narrow screen's sheet over the views, or closes it (None).
-    SetSheet(Option<super::layout::Sheet>),
+    SetSheet(Option<crate::app::layout::Sheet>),
     SetSmooth(bool),
     SavePicture(Target),
     /// The Record menu's duration and rate, kept for the next clip.
-    SetClip(super::video::Clip),
+    SetClip(crate::app::io::video::Clip),
     /// Records a clip of the shown views from the current time (the live view pauses).
-    Record(super::video::Clip),
+    Record(crate::app::io::video::Clip),
     CancelRecording,
     /// Clears the top bar's message.
     Dismiss,
     /// Reports what a view met that failed.
     Fail(AppError),
+}
+
+/// The part of the app that carries an action out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The transport, the configuration, the designs, time, the message (`lab::Lab::apply`).
+    Lab,
+    /// The lesson flow (`teaching::Teaching::apply`).
+    Teaching,
+    /// The windows and their jobs (`workbench::Workbench::apply`).
+    Workbench,
+    /// Files, the look, pictures and clips: the root's own.
+    App,
+}
+
+impl Action {
+    /// Where the action is carried out.
+    pub fn part(&self) -> Part {
+        match self {
+            Action::TogglePlay
+            | Action::SetPlaying(_)
+            | Action::Step
+            | Action::Reset
+            | Action::SetSpeed(_)
+            | Action::Faster
+            | Action::Slower
+            | Action::RunToEnd
+            | Action::Apply(_)
+            | Action::ApplyAndSay { .. }
+            | Action::LoadPreset(_)
+            | Action::LoadConfig { .. }
+            | Action::ExportConfig
+            | Action::ExportCsv
+            | Action::Design(_)
+            | Action::Scrub(_)
+            | Action::Fork(_)
+            | Action::Dismiss
+            | Action::Fail(_) => Part::Lab,
+            Action::OpenLesson { .. }
+            | Action::DismissLessonProblems
+            | Action::Predict(_)
+            | Action::GoToStep { .. }
+            | Action::CloseLesson => Part::Teaching,
+            Action::SetWindow(..)
+            | Action::StartJob(_)
+            | Action::CancelJob(_)
+            | Action::ExportLesson(_) => Part::Workbench,
+            Action::Import { .. }
+            | Action::PickFile
+            | Action::PickLesson
+            | Action::SetSheet(_)
+            | Action::SetSmooth(_)
+            | Action::SavePicture(_)
+            | Action::SetClip(_)
+            | Action::Record(_)
+            | Action::CancelRecording => Part::App,
+        }
+    }
+
+    /// Whether it would run the simulations (what a step waiting for its prediction holds).
+    pub fn runs(&self) -> bool {
+        matches!(
+            self,
+            Action::TogglePlay
+                | Action::SetPlaying(true)
+                | Action::Step
+                | Action::RunToEnd
+                | Action::Record(_)
+        )
+    }
 }
 
 /// What the designs panel and the auto-tune ask of the pinned designs.

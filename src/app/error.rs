@@ -42,6 +42,12 @@ pub enum AppError {
     /// A sweep map's cell could not be loaded; the runs are unchanged.
     #[error("the map's setting was not loaded: {0}")]
     Sweep(String),
+    /// A workbench window's job could not start (its form does not check); nothing started.
+    #[error("{window} did not start: {reason}")]
+    Start {
+        window: &'static str,
+        reason: String,
+    },
     /// A lesson or its step could not be opened; the configuration is unchanged.
     #[error(transparent)]
     Lesson(#[from] LessonOpenError),

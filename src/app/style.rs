@@ -46,7 +46,7 @@ pub fn window<R>(
         .resizable(false);
     // On a narrow screen, the screen's width under the bar, scrolling both ways (a form row
     // wider than a phone scrolls sideways rather than pass the edge).
-    let window = if super::layout::is_narrow(screen.size()) {
+    let window = if crate::app::layout::is_narrow(screen.size()) {
         let width = screen.width() - 24.0;
         window
             .fixed_pos([8.0, 56.0])
@@ -93,4 +93,12 @@ pub fn set_touch_spacing(ctx: &egui::Context, touch: bool) {
         }
         style.spacing = spacing;
     });
+}
+
+/// Whether to draw smoothly by default: a renderer without a GPU (SwiftShader in a browser,
+/// llvmpipe or lavapipe) draws without anti-aliasing unless the user turns it on.
+pub fn smooth_by_default(render_state: Option<&eframe::egui_wgpu::RenderState>) -> bool {
+    render_state.is_none_or(|render_state| {
+        render_state.adapter.get_info().device_type != eframe::wgpu::DeviceType::Cpu
+    })
 }

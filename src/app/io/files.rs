@@ -1,0 +1,217 @@
+//! Files in and out: a save dialog natively and a download in the browser, a file picker, and
+//! files dropped on the window. A file's text arrives through an [`Inbox`], asynchronously on
+//! the web.
+
+use crate::app::error::DownloadError;
+use eframe::egui;
+use std::sync::mpsc::{Receiver, Sender, channel};
+
+/// A file's text arriving, with where it came from.
+pub type Arrival = (String, Result<String, String>);
+
+/// Where picked and dropped files arrive.
+pub struct Inbox {
+    sender: Sender<Arrival>,
+    receiver: Receiver<Arrival>,
+}
+
+impl Default for Inbox {
+    fn default() -> Self {
+        let (sender, receiver) = channel();
+        Self { sender, receiver }
+    }
+}
+
+impl Inbox {
+    /// Texts that arrived since the last frame: picked or dropped files. With `hold`, a file
+    /// dropped now is read, and it and the others wait for a later frame.
+    pub fn poll(&mut self, ctx: &egui::Context, hold: bool) -> Vec<Arrival> {
+        for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+            // A path natively, the file's name alone in a browser.
+            let name = file.path().display().to_string();
+            read_dropped(file, name, self.sender.clone());
+        }
+        if hold {
+            return Vec::new();
+        }
+        self.receiver.try_iter().collect()
+    }
+
+    /// Opens a file picker for `kind`; the chosen file's text arrives through
+    /// [`Inbox::poll`].
+    pub fn pick_file(&self, kind: Picked) {
+        pick_file(self.sender.clone(), kind);
+    }
+}
+
+fn utf8(bytes: Vec<u8>) -> Result<String, String> {
+    String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+}
+
+/// Hands a file's text to the UI; the UI is gone only when the app is closing.
+fn deliver(sender: &Sender<Arrival>, arrival: Arrival) {
+    if let Err(lost) = sender.send(arrival) {
+        log::warn!("{} arrived after the app closed", (lost.0).0);
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
+    deliver(&sender, (name, file.bytes().and_then(utf8)));
+}
+
+#[cfg(target_arch = "wasm32")]
+fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
+    wasm_bindgen_futures::spawn_local(async move {
+        let text = file.bytes_async().await.and_then(utf8);
+        deliver(&sender, (name, text));
+    });
+}
+
+/// What a picker asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Picked {
+    /// A configuration (JSON) or a robot (URDF).
+    Configuration,
+    /// A lesson (JSON).
+    Lesson,
+}
+
+impl Picked {
+    fn filter(self) -> (&'static str, &'static [&'static str]) {
+        match self {
+            Picked::Configuration => ("fuzzyarm configuration or URDF robot", &["json", "urdf"]),
+            Picked::Lesson => ("fuzzyarm lesson", &["json"]),
+        }
+    }
+}
+
+fn pick_file(sender: Sender<Arrival>, kind: Picked) {
+    let (label, extensions) = kind.filter();
+    #[cfg(target_arch = "wasm32")]
+    wasm_bindgen_futures::spawn_local(async move {
+        let dialog = rfd::AsyncFileDialog::new().add_filter(label, extensions);
+        if let Some(file) = dialog.pick_file().await {
+            deliver(&sender, (file.file_name(), utf8(file.read().await)));
+        }
+    });
+    // A dialog blocks its thread, so not the UI's.
+    #[cfg(not(target_arch = "wasm32"))]
+    std::thread::spawn(move || {
+        let dialog = rfd::FileDialog::new().add_filter(label, extensions);
+        if let Some(path) = dialog.pick_file() {
+            let text = std::fs::read(&path)
+                .map_err(|e| e.to_string())
+                .and_then(utf8);
+            deliver(&sender, (path.display().to_string(), text));
+        }
+    });
+}
+
+/// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
+pub fn save_text(suggested_name: &str, mime: &str, contents: String) -> Result<(), DownloadError> {
+    save_bytes(suggested_name, mime, contents.into_bytes())
+}
+
+/// Saves `contents` under a suggested name: a save dialog natively, a download on the web.
+pub fn save_bytes(
+    suggested_name: &str,
+    mime: &str,
+    contents: Vec<u8>,
+) -> Result<(), DownloadError> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        download(suggested_name, mime, &contents)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let name = suggested_name.to_string();
+        let extension = name.rsplit('.').next().unwrap_or_default().to_string();
+        let filter = mime.to_string();
+        std::thread::spawn(move || {
+            let dialog = rfd::FileDialog::new()
+                .set_file_name(&name)
+                .add_filter(filter, &[extension]);
+            if let Some(path) = dialog.save_file()
+                && let Err(error) = std::fs::write(&path, contents)
+            {
+                log::error!("could not write {}: {error}", path.display());
+            }
+        });
+        Ok(())
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download(name: &str, mime: &str, contents: &[u8]) -> Result<(), DownloadError> {
+    use wasm_bindgen::JsCast as _;
+    let fail = DownloadError;
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(contents));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+        .map_err(|_| fail("blob"))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no document"))?;
+    let anchor: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|_| fail("anchor"))?
+        .dyn_into()
+        .map_err(|_| fail("anchor"))?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    // The click has started the download; the object URL only holds the blob's memory, so a
+    // failure to release it is no failure of the download.
+    if web_sys::Url::revoke_object_url(&url).is_err() {
+        log::warn!("could not release the object URL of {name}");
+    }
+    Ok(())
+}
+
+/// A file name's stem from a configuration's or a design's name: letters, digits and `-`
+/// kept, anything else `_`; "fuzzyarm" for an empty name.
+pub fn file_stem(name: &str) -> String {
+    let name: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if name.is_empty() {
+        "fuzzyarm".into()
+    } else {
+        name
+    }
+}
+
+/// What a picked or dropped file holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Holds {
+    /// A lesson (it has steps, which no configuration has): a lesson with a broken base is
+    /// still named as a lesson's problems.
+    Lesson,
+    /// A robot: by its name, or an inline URDF's text.
+    Robot,
+    Configuration,
+}
+
+impl Holds {
+    pub fn of(origin: &str, text: &str) -> Self {
+        let steps = serde_json::from_str::<serde_json::Value>(text)
+            .is_ok_and(|document| document.get("steps").is_some());
+        if steps {
+            Holds::Lesson
+        } else if origin.to_ascii_lowercase().ends_with(".urdf") || crate::robots::is_inline(text) {
+            Holds::Robot
+        } else {
+            Holds::Configuration
+        }
+    }
+}

@@ -1,0 +1,130 @@
+//! The keyboard map: one table of keys, each bound in a [`Scope`] (where the keyboard focus is),
+//! each turned into an [`Action`] the app applies like a button's. A text field in focus keeps
+//! its own keys; no key does two things in one scope (a test checks the table).
+
+use crate::app::action::Action;
+use eframe::egui::{self, Key};
+
+/// Where the keyboard focus is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scope {
+    /// No text field in focus: the app's keys.
+    App,
+    /// A text field (or another widget that takes typing) is in focus: it keeps its keys.
+    Text,
+}
+
+/// Which scopes a binding acts in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scopes {
+    /// Only outside text fields.
+    App,
+    /// Wherever the focus is (a recording's Cancel).
+    Everywhere,
+}
+
+impl Scopes {
+    fn covers(self, scope: Scope) -> bool {
+        match self {
+            Scopes::App => scope == Scope::App,
+            Scopes::Everywhere => true,
+        }
+    }
+}
+
+/// One key: where it acts, what it does, and what the keys sheet says of it.
+pub struct Binding {
+    pub key: Key,
+    pub scopes: Scopes,
+    pub action: fn() -> Action,
+    pub does: &'static str,
+}
+
+/// Every key the app takes.
+pub const KEYS: [Binding; 6] = [
+    Binding {
+        key: Key::Space,
+        scopes: Scopes::App,
+        action: || Action::TogglePlay,
+        does: "play or pause",
+    },
+    Binding {
+        key: Key::ArrowRight,
+        scopes: Scopes::App,
+        action: || Action::Step,
+        does: "one control period forward, paused",
+    },
+    Binding {
+        key: Key::Backspace,
+        scopes: Scopes::App,
+        action: || Action::Reset,
+        does: "back to t = 0",
+    },
+    Binding {
+        key: Key::CloseBracket,
+        scopes: Scopes::App,
+        action: || Action::Faster,
+        does: "twice the speed",
+    },
+    Binding {
+        key: Key::OpenBracket,
+        scopes: Scopes::App,
+        action: || Action::Slower,
+        does: "half the speed",
+    },
+    Binding {
+        key: Key::Escape,
+        scopes: Scopes::Everywhere,
+        action: || Action::CancelRecording,
+        does: "cancel a recording",
+    },
+];
+
+/// Where the focus is this frame.
+pub fn scope(ctx: &egui::Context) -> Scope {
+    if ctx.egui_wants_keyboard_input() {
+        Scope::Text
+    } else {
+        Scope::App
+    }
+}
+
+/// The actions of the keys pressed this frame in `scope`, in the table's order.
+pub fn actions(ctx: &egui::Context, scope: Scope) -> Vec<Action> {
+    ctx.input(|input| {
+        KEYS.iter()
+            .filter(|binding| binding.scopes.covers(scope) && input.key_pressed(binding.key))
+            .map(|binding| (binding.action)())
+            .collect()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_key_does_two_things_in_one_scope() {
+        for scope in [Scope::App, Scope::Text] {
+            let mut seen = Vec::new();
+            for binding in KEYS.iter().filter(|b| b.scopes.covers(scope)) {
+                assert!(
+                    !seen.contains(&binding.key),
+                    "{:?} is bound twice in {scope:?}",
+                    binding.key
+                );
+                seen.push(binding.key);
+            }
+        }
+    }
+
+    #[test]
+    fn a_text_field_keeps_its_keys() {
+        let taken: Vec<Key> = KEYS
+            .iter()
+            .filter(|b| b.scopes.covers(Scope::Text))
+            .map(|b| b.key)
+            .collect();
+        assert_eq!(taken, [Key::Escape]);
+    }
+}

@@ -1,0 +1,362 @@
+//! The lab: the live runs and the preset they are, the pinned designs beside them, the clock,
+//! the scrubbed time, and the top bar's message. Every other part acts on the runs through it,
+//! and every error is reported here, once.
+
+pub mod designs;
+pub mod transport;
+
+use crate::app::action::{Action, DesignAction};
+use crate::app::error::{AppError, Notice};
+use crate::app::io::{files, page};
+use crate::config::Config;
+use crate::session::{Applied, Session};
+use crate::sim::BuildError;
+use crate::{defaults, presets};
+use designs::Designs;
+use eframe::egui;
+use transport::Transport;
+use web_time::Instant;
+
+/// The pinned designs' least budget per frame, s.
+const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
+
+pub struct Lab {
+    pub session: Session,
+    /// The preset's name while the configuration is exactly it (empty: a custom one).
+    pub preset: String,
+    /// Pinned designs, simulated beside the live runs.
+    pub designs: Designs,
+    pub transport: Transport,
+    /// The scrubbed time, s (None: the live time).
+    pub scrub: Option<f64>,
+    pub notice: Option<Notice>,
+    /// The last rejected import, listed under the JSON box until the next import.
+    pub rejected: Option<AppError>,
+}
+
+impl Lab {
+    /// The runs on `config` (already validated), playing.
+    pub fn new(config: Config, preset: &str) -> Result<Self, BuildError> {
+        Ok(Self {
+            session: Session::new(config)?,
+            preset: preset.to_string(),
+            designs: Designs::default(),
+            transport: Transport::default(),
+            scrub: None,
+            notice: None,
+            rejected: None,
+        })
+    }
+
+    /// The runs on the default preset.
+    pub fn with_default_preset() -> Self {
+        #[expect(
+            clippy::expect_used,
+            reason = "the shipped presets are validated by tests/config.rs, and the app tests open this one"
+        )]
+        let config = presets::load(presets::DEFAULT_PRESET).expect("the default preset is valid");
+        #[expect(clippy::expect_used, reason = "as above")]
+        Self::new(config, presets::DEFAULT_PRESET).expect("the default preset builds")
+    }
+
+    /// The runs on the link's configuration, else the link's preset, else the stored one, else
+    /// the default preset; with what could not be restored.
+    pub fn restored(fragment: &page::Fragment, stored: Option<String>) -> (Self, Option<AppError>) {
+        let mut problem = None;
+        let from_url = fragment
+            .config
+            .as_deref()
+            .and_then(|text| match Config::from_json(text) {
+                Ok(config) => Some(config),
+                Err(error) => {
+                    problem = Some(AppError::Restore {
+                        origin: "configuration in the URL".into(),
+                        error,
+                    });
+                    None
+                }
+            });
+        let from_preset = || {
+            let name = fragment.preset.as_deref()?;
+            match presets::load(name) {
+                Ok(config) => Some(config),
+                Err(error) => {
+                    problem = Some(AppError::Preset(error));
+                    None
+                }
+            }
+        };
+        let restored = from_url
+            .or_else(from_preset)
+            .or_else(|| stored.and_then(|text| Config::from_json(&text).ok()))
+            .map(|config| {
+                let preset = if presets::names().any(|n| n == config.name) {
+                    config.name.clone()
+                } else {
+                    String::new()
+                };
+                Self::new(config, &preset)
+            });
+        match restored {
+            Some(Ok(lab)) => (lab, problem),
+            Some(Err(error)) => (Self::with_default_preset(), Some(error.into())),
+            None => (Self::with_default_preset(), problem),
+        }
+    }
+
+    pub fn config(&self) -> &Config {
+        self.session.config()
+    }
+
+    /// Shows `error` in the top bar (an embedded page's bar too): every error goes through
+    /// here, once.
+    pub fn report(&mut self, error: impl Into<AppError>) {
+        let error = error.into();
+        log::warn!("{error}");
+        self.notice = Some(Notice::Error(error));
+    }
+
+    /// Says `text` in the top bar.
+    pub fn say(&mut self, text: impl Into<String>) {
+        self.notice = Some(Notice::Info(text.into()));
+    }
+
+    /// Carries out one of the lab's actions (the root routes only these here): the transport,
+    /// the configuration, the designs, the scrubbed time and the top bar's message.
+    pub fn apply(&mut self, ctx: &egui::Context, action: Action) -> Result<(), AppError> {
+        match action {
+            Action::TogglePlay => self.transport.playing = !self.transport.playing,
+            Action::SetPlaying(playing) => self.transport.playing = playing,
+            Action::Step => {
+                self.transport.playing = false;
+                self.step_control_period();
+            }
+            Action::Reset => self.reset(),
+            Action::SetSpeed(speed) => self.transport.speed = speed,
+            Action::Faster => self.transport.faster(),
+            Action::Slower => self.transport.slower(),
+            Action::RunToEnd => self.transport.run_to_end(),
+            Action::Apply(config) => self.configure(*config)?,
+            Action::ApplyAndSay { config, note } => {
+                self.configure(*config)?;
+                self.say(note);
+            }
+            Action::LoadPreset(name) => {
+                self.configure(presets::load(name)?)?;
+                self.preset = name.to_string();
+            }
+            Action::LoadConfig { origin, text } => self.load_json(&origin, &text)?,
+            Action::ExportConfig => save_config(&self.config().name, self.config())?,
+            Action::ExportCsv => self.export_csv()?,
+            Action::Design(action) => self.apply_to_designs(ctx, action)?,
+            Action::Scrub(t) => {
+                if t.is_some() && t != self.scrub {
+                    self.transport.playing = false;
+                }
+                self.scrub = t;
+            }
+            Action::Fork(t) => self.fork_at(t)?,
+            Action::Dismiss => self.notice = None,
+            Action::Fail(error) => return Err(error),
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Applies a configuration to the running simulations: live, or a restart that says why.
+    /// On error nothing changes.
+    pub fn configure(&mut self, config: Config) -> Result<(), AppError> {
+        if let Applied::Restarted(reasons) = self.session.apply(config)? {
+            let reasons: Vec<String> = reasons.iter().map(ToString::to_string).collect();
+            self.say(format!("restarted from t = 0: {}", reasons.join(", ")));
+            self.transport.forget_debt();
+        }
+        Ok(())
+    }
+
+    /// Replaces the configuration by a JSON text and says so; a text that does not parse or
+    /// validate changes nothing, and its problems stay listed under the JSON box.
+    pub fn load_json(&mut self, origin: &str, text: &str) -> Result<(), AppError> {
+        let outcome = Config::from_json(text)
+            .map_err(|error| AppError::Rejected {
+                origin: origin.to_string(),
+                errors: error.errors(),
+            })
+            .and_then(|config| {
+                let preset = if presets::load(&config.name).is_ok_and(|p| p == config) {
+                    config.name.clone()
+                } else {
+                    String::new()
+                };
+                self.configure(config)?;
+                self.preset = preset;
+                Ok(())
+            });
+        match &outcome {
+            Ok(()) => {
+                self.say(format!("imported {origin}"));
+                self.rejected = None;
+            }
+            Err(error @ AppError::Rejected { .. }) => self.rejected = Some(error.clone()),
+            Err(_) => {}
+        }
+        outcome
+    }
+
+    /// A robot (URDF): a new configuration with defaults argued from the arm, its text inline.
+    pub fn load_urdf(&mut self, origin: &str, text: &str) -> Result<(), AppError> {
+        let name = std::path::Path::new(origin)
+            .file_stem()
+            .map_or("robot".into(), |stem| stem.to_string_lossy().into_owned());
+        let outcome = defaults::for_urdf_text(&name, text)
+            .map_err(|error| AppError::Rejected {
+                origin: origin.to_string(),
+                errors: error.errors(),
+            })
+            .and_then(|(config, locked)| {
+                self.configure(config)?;
+                self.preset = String::new();
+                Ok(locked)
+            });
+        let locked = outcome.inspect_err(|error| {
+            if let AppError::Rejected { .. } = error {
+                self.rejected = Some(error.clone());
+            }
+        })?;
+        self.rejected = None;
+        if locked.is_empty() {
+            self.say(format!("opened the robot {origin}"));
+        } else {
+            self.say(format!(
+                "opened the robot {origin}, holding {} still (arm.locked_joints)",
+                locked.keys().cloned().collect::<Vec<_>>().join(", ")
+            ));
+        }
+        Ok(())
+    }
+
+    /// Forks every run at simulated time `t` with the current configuration, and leaves
+    /// scrubbing; a refused fork changes nothing and says why.
+    pub fn fork_at(&mut self, t: f64) -> Result<(), AppError> {
+        let config = self.config().clone();
+        self.session.fork_at(t, config)?;
+        self.scrub = None;
+        self.transport.forget_debt();
+        self.say(format!(
+            "forked at t = {t:.3} s: the history before it is kept"
+        ));
+        Ok(())
+    }
+
+    /// Back to t = 0, live.
+    pub fn reset(&mut self) {
+        self.scrub = None;
+        self.session.reset();
+        self.transport.restarted();
+    }
+
+    /// One control period forward (paused stepping).
+    pub fn step_control_period(&mut self) {
+        let steps = self.config().simulation.steps_per_control() as u64;
+        self.session.step_for(steps, f64::INFINITY);
+    }
+
+    /// The runs' step (they move in lockstep).
+    pub fn step(&self) -> u64 {
+        (self.session.time() / self.config().simulation.dt).round() as u64
+    }
+
+    /// The runs, and the designs after them, to integration step `step`, whatever it takes.
+    pub fn step_to(&mut self, step: u64) {
+        self.session
+            .step_for(step.saturating_sub(self.step()), f64::INFINITY);
+        if !self.designs.list.is_empty() {
+            self.designs.step_to(self.session.time(), f64::INFINITY);
+        }
+    }
+
+    /// The frame's simulation within `budget` seconds of wall time: the live runs as the clock
+    /// says (unless `held`), then the designs in what is left (at least
+    /// DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all). Returns
+    /// the time it took, ms.
+    pub fn advance(&mut self, real_dt: f64, budget: f64, held: bool) -> f32 {
+        let started = Instant::now();
+        if !held {
+            self.transport.advance(&mut self.session, real_dt, budget);
+        }
+        if !self.designs.list.is_empty() {
+            let left = budget - started.elapsed().as_secs_f64();
+            self.designs
+                .step_to(self.session.time(), left.max(DESIGNS_LEAST_BUDGET_SECONDS));
+        }
+        self.transport.observe(self.session.time());
+        crate::app::profile::ms(started.elapsed())
+    }
+
+    /// The pinned designs' actions.
+    pub fn apply_to_designs(
+        &mut self,
+        ctx: &egui::Context,
+        action: DesignAction,
+    ) -> Result<(), AppError> {
+        let designs = &mut self.designs;
+        match action {
+            DesignAction::Pin => designs.pin(designs.next_name(), self.session.config().clone())?,
+            DesignAction::PinTuned { start, best, note } => {
+                let taken = |k: &usize| designs.list.iter().any(|d| d.name == format!("tuned {k}"));
+                let number = (1..).find(|k| !taken(k)).unwrap_or(1);
+                designs.pin(format!("before tune {number}"), *start)?;
+                designs.pin(format!("tuned {number}"), (*best).clone())?;
+                // The live runs become the tuned design; the table compares them with the start.
+                designs.compare = Some(designs.list.len() - 2);
+                self.configure(*best)?;
+                self.say(note);
+            }
+            DesignAction::Remove(index) => designs.remove(index),
+            DesignAction::Rename(index, name) => {
+                if let Some(design) = designs.list.get_mut(index) {
+                    design.name = name;
+                }
+            }
+            DesignAction::Show(index, visible) => {
+                if let Some(design) = designs.list.get_mut(index) {
+                    design.visible = visible;
+                }
+            }
+            DesignAction::Compare(index) => designs.compare = index,
+            DesignAction::Export(index) => {
+                if let Some(design) = designs.list.get(index) {
+                    save_config(&design.name, design.session.config())?;
+                }
+            }
+            DesignAction::CopyLink => {
+                ctx.copy_text(page::link_with_designs(
+                    self.session.config(),
+                    &designs.to_storage(),
+                ));
+                self.say("copied a link with the configuration and the pinned designs");
+            }
+        }
+        Ok(())
+    }
+
+    /// Saves the live runs' recorded signals as CSV.
+    fn export_csv(&self) -> Result<(), AppError> {
+        files::save_text(
+            &format!("{}-signals.csv", files::file_stem(&self.config().name)),
+            "text/csv",
+            self.session.signals_csv(),
+        )?;
+        Ok(())
+    }
+}
+
+/// A configuration saved as `NAME.json`.
+fn save_config(name: &str, config: &Config) -> Result<(), AppError> {
+    files::save_text(
+        &format!("{}.json", files::file_stem(name)),
+        "application/json",
+        config.to_json(),
+    )?;
+    Ok(())
+}

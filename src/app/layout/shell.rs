@@ -1,0 +1,83 @@
+//! What surrounds the views: the embedded page's list, the screen's size, a narrow screen's
+//! sheet, the look (smooth drawing or not) and where the views drew last frame.
+
+use super::embed::Embed;
+use super::rects::Rects;
+use super::{Layout, Sheet, is_narrow};
+use crate::app::error::AppError;
+use crate::app::io::page::Fragment;
+use crate::app::style;
+use crate::lesson::Step;
+use eframe::egui;
+
+pub struct Shell {
+    /// Only these views, under a minimal bar (`#embed=`); None: the whole app.
+    pub embed: Option<Embed>,
+    /// The screen's size last frame, points: narrow ones get one column (`layout::is_narrow`).
+    pub screen: egui::Vec2,
+    /// The sheet open over a narrow screen's views.
+    pub sheet: Option<Sheet>,
+    /// Anti-aliased drawing (egui's feathering), filled panels and plot backgrounds. Off by
+    /// default on a renderer without a GPU, where they cost most of the frame.
+    pub smooth: bool,
+    /// Where the views drew last frame.
+    pub rects: Rects,
+}
+
+impl Default for Shell {
+    fn default() -> Self {
+        Self {
+            embed: None,
+            screen: egui::Vec2::INFINITY,
+            sheet: None,
+            smooth: true,
+            rects: Rects::default(),
+        }
+    }
+}
+
+impl Shell {
+    /// The views this frame shows, for the lesson's `step` and the plots the user chose; with
+    /// the lesson's panel when a lesson from outside was `rejected`.
+    pub fn layout(&self, step: Option<&Step>, chosen: &[&'static str], rejected: bool) -> Layout {
+        let layout = Layout::new(self.embed.as_ref(), step, chosen).for_screen(self.screen);
+        if rejected {
+            layout.with_lesson_panel()
+        } else {
+            layout
+        }
+    }
+
+    /// Before the views: egui's feathering as the look says, and on a narrow screen (touched)
+    /// targets a finger can hit.
+    pub fn start_frame(&mut self, ctx: &egui::Context) {
+        // Feathering (egui's anti-aliasing) triples the triangles of every line; a software
+        // renderer pays for each (docs/performance.md, "The browser's frame").
+        if ctx.tessellation_options(|o| o.feathering) != self.smooth {
+            ctx.tessellation_options_mut(|o| o.feathering = self.smooth);
+        }
+        let screen = ctx.content_rect().size();
+        let narrow = |size| self.embed.is_none() && is_narrow(size);
+        if narrow(screen) != narrow(self.screen) || self.screen.x.is_infinite() {
+            style::set_touch_spacing(ctx, narrow(screen));
+        }
+        self.screen = screen;
+    }
+
+    /// Only the views the link's `#embed=` list names; an unknown one is an error, and the
+    /// whole app is shown.
+    pub fn embed_from(&mut self, fragment: &Fragment) -> Option<AppError> {
+        let parsed = Embed::parse(fragment.embed.as_deref()?);
+        parsed
+            .map(|embed| self.embed = Some(embed))
+            .err()
+            .map(Into::into)
+    }
+
+    /// The fragment's field of the embedded page: `embed=...&`.
+    pub fn embed_field(&self) -> String {
+        self.embed
+            .as_ref()
+            .map_or_else(String::new, |embed| format!("embed={embed}&"))
+    }
+}

@@ -1,0 +1,217 @@
+//! A lesson step's prediction: the question while the runs wait at t = 0, the student's
+//! choice, then, once the runs reach the judging time, the measured answer beside the choice
+//! with the lesson's sentence. The answer is measured on the runs (`lesson::Measure`), never
+//! read from the lesson.
+
+use crate::app::action::Action;
+use crate::app::layout::rects;
+use crate::app::style::MET;
+use crate::config::Config;
+use crate::lesson::{self, Choice, Lesson, Measure, Measured, Predict};
+use crate::session::Session;
+use eframe::egui;
+
+/// A prediction under way.
+#[derive(Debug, Clone)]
+pub struct Prediction {
+    pub measure: Measure,
+    /// The step's configuration as it opens: what the answer is measured on, whatever the
+    /// student changes before the reveal (Show me included).
+    config: Config,
+    /// The simulated time the answer is measured at, s.
+    pub at: f64,
+    pub chosen: Option<Choice>,
+    /// The measured answer once the runs reached `at`, or why it could not be measured.
+    pub measured: Option<Result<Measured, String>>,
+}
+
+impl Prediction {
+    /// `predict` on its step's configuration `config` (the previous step's: `previous`).
+    pub fn new(
+        predict: &Predict,
+        config: &Config,
+        previous: Option<&Config>,
+    ) -> Result<Self, String> {
+        Ok(Self {
+            measure: predict.measure(config, previous)?,
+            config: config.clone(),
+            at: predict.judging_time(config),
+            chosen: None,
+            measured: None,
+        })
+    }
+
+    /// The runs wait for the student's answer.
+    pub fn waiting(&self) -> bool {
+        self.chosen.is_none()
+    }
+
+    /// Measures the answer once the live runs it reads have reached the judging time or
+    /// stopped. The live runs serve when they are the step's own and stopped exactly at the
+    /// horizon; otherwise (settings changed, Show me, an earlier judging time the frames ran
+    /// past) the step's configuration runs alone to exactly that time. A change first runs the
+    /// previous step's configuration to the same time.
+    pub fn update(&mut self, lesson: &Lesson, step: usize, session: &Session) {
+        if self.chosen.is_none() || self.measured.is_some() {
+            return;
+        }
+        let kinds = self.measure.controllers();
+        if !kinds
+            .iter()
+            .all(|&kind| lesson::reached(session, kind, self.at))
+        {
+            return;
+        }
+        let previous = match self.measure {
+            Measure::Change { .. } => match lesson.previous_value(step, &self.measure, self.at) {
+                Ok(value) => Some(value),
+                Err(problem) => {
+                    self.measured = Some(Err(problem));
+                    return;
+                }
+            },
+            _ => None,
+        };
+        let live = session.config() == &self.config
+            && self.at >= self.config.simulation.horizon
+            && session.horizon_reached();
+        self.measured = Some(if live {
+            self.measure.answer(session, previous)
+        } else {
+            let mut alone = self.config.clone();
+            alone.controllers = kinds;
+            lesson::run_to(alone, self.at).and_then(|runs| self.measure.answer(&runs, previous))
+        });
+    }
+
+    /// Whether the choice was the measured answer (None: not revealed yet).
+    pub fn right(&self) -> Option<bool> {
+        let chosen = self.chosen?;
+        match self.measured.as_ref()? {
+            Ok(measured) => Some(self.measure.is_right(chosen, measured)),
+            Err(_) => None,
+        }
+    }
+
+    /// As the page status publishes it.
+    pub fn status(&self) -> serde_json::Value {
+        let measured = self.measured.as_ref().map(|m| match m {
+            Ok(measured) => serde_json::json!({
+                "answer": choice_name(measured.answer),
+                "values": measured.values,
+            }),
+            Err(problem) => serde_json::json!({ "problem": problem }),
+        });
+        serde_json::json!({
+            "choices": self.measure.choices().into_iter().map(choice_name).collect::<Vec<_>>(),
+            "chosen": self.chosen.map(choice_name),
+            "waiting": self.waiting(),
+            "at": self.at,
+            "measured": measured,
+            "right": self.right(),
+        })
+    }
+}
+
+/// A choice's name in the status and in the names of its button's place.
+pub fn choice_name(choice: Choice) -> String {
+    match choice {
+        Choice::Controller(kind) => kind.name().to_string(),
+        Choice::Direction(direction) => format!("{direction:?}").to_lowercase(),
+        Choice::Number(value) => value.to_string(),
+    }
+}
+
+/// The prediction's box: the question and the choices, or the choice and the runs' progress,
+/// or the reveal.
+pub fn predict_ui(
+    ui: &mut egui::Ui,
+    predict: &Predict,
+    prediction: &Prediction,
+    now: f64,
+) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.label(egui::RichText::new("Predict").strong());
+    ui.add(egui::Label::new(&predict.question).wrap());
+    let Some(chosen) = prediction.chosen else {
+        actions.extend(choices_ui(ui, prediction));
+        ui.weak("The runs wait at t = 0 for your answer.");
+        return actions;
+    };
+    ui.label(format!("You predicted: {chosen}."));
+    match &prediction.measured {
+        None => {
+            ui.weak(format!(
+                "Measured at t = {:.1} s (now {now:.1} s).",
+                prediction.at
+            ));
+            let run = ui
+                .button("Run to the answer")
+                .on_hover_text("simulate to the end of the horizon as fast as the machine can");
+            rects::record(ui.ctx(), "predict.run_to_end", run.rect);
+            if run.clicked() {
+                actions.push(Action::RunToEnd);
+            }
+        }
+        Some(Err(problem)) => {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                format!("Not measured: {problem}"),
+            );
+        }
+        Some(Ok(measured)) => {
+            let right = prediction.measure.is_right(chosen, measured);
+            let (words, colour) = if right {
+                ("Right.".to_string(), MET)
+            } else {
+                (
+                    format!("Measured: {}.", measured.answer),
+                    ui.visuals().warn_fg_color,
+                )
+            };
+            ui.colored_label(colour, egui::RichText::new(words).strong());
+            ui.add(egui::Label::new(egui::RichText::new(&measured.values).small()).wrap());
+            ui.add(egui::Label::new(&predict.reveal).wrap());
+        }
+    }
+    actions
+}
+
+/// A button per choice, or a number typed and committed.
+fn choices_ui(ui: &mut egui::Ui, prediction: &Prediction) -> Option<Action> {
+    let mut chosen = None;
+    let choices = prediction.measure.choices();
+    if choices.is_empty() {
+        // The text being typed lives in egui's memory: the view only returns actions.
+        let id = egui::Id::unique("fuzzyarm predicted number");
+        let mut text: String = ui.data_mut(|d| d.get_temp(id).unwrap_or_default());
+        let unit = prediction.measure.metric().unit;
+        ui.horizontal(|ui| {
+            let field = ui.add(egui::TextEdit::singleline(&mut text).desired_width(100.0));
+            rects::record(ui.ctx(), "predict.number", field.rect);
+            ui.label(unit);
+            let value = text.trim().parse::<f64>().ok().filter(|v| v.is_finite());
+            let commit = ui.add_enabled(value.is_some(), egui::Button::new("Predict"));
+            rects::record(ui.ctx(), "predict.commit", commit.rect);
+            if commit.clicked() {
+                chosen = value.map(Choice::Number);
+            }
+        });
+        ui.data_mut(|d| d.insert_temp(id, text));
+    } else {
+        ui.horizontal_wrapped(|ui| {
+            for choice in choices {
+                let button = ui.button(choice.to_string());
+                rects::record(
+                    ui.ctx(),
+                    format!("predict.choice.{}", choice_name(choice)),
+                    button.rect,
+                );
+                if button.clicked() {
+                    chosen = Some(choice);
+                }
+            }
+        });
+    }
+    chosen.map(Action::Predict)
+}

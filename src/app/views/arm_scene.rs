@@ -1,0 +1,202 @@
+//! What the arm view shows of a session, as the plain [`ArmScene`] the renderer draws: each
+//! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
+
+use crate::app::style::{GHOST_OPACITY, controller_color};
+use crate::model::arm::{ArmData, ArmModel, joint_positions};
+use crate::render::scene::{ArmPose, ArmScene, Trail};
+use crate::session::{Run, Session};
+use crate::sim::Recorder;
+use crate::sim::{JointSignal, Signal};
+use eframe::egui::Color32;
+
+/// Seconds of end-effector trail, and the spacing of its points.
+const TRAIL_SECONDS: f64 = 2.0;
+const TRAIL_SPACING: f64 = 0.01;
+
+/// The recorded sample of `recorder` nearest after `at`, or its newest.
+fn sample_index(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
+    let newest = recorder.len().checked_sub(1)?;
+    Some(at.map_or(newest, |t| recorder.first_at_or_after(t).min(newest)))
+}
+
+/// A run's joint angles at the scrubbed time `at` (from its recorder), or now.
+fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
+    let recorder = run.simulation.recorder();
+    match (at, sample_index(recorder, at)) {
+        (Some(_), Some(i)) => (0..joints)
+            .map(|j| recorder.value(Signal::Joint(JointSignal::Position, j), i))
+            .collect(),
+        _ => run.simulation.state().q[..joints].to_vec(),
+    }
+}
+
+/// The arm's points at joint angles `q`: the base, every joint, the tip.
+fn pose_points(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[f64; 3]> {
+    joint_positions(model, data, q)
+}
+
+/// Sizes of one scene, from the arm's reach.
+struct Sizes {
+    link_radius: f64,
+    joint_radius: f64,
+    reach: f64,
+}
+
+/// The scene of the live runs, with each of `designs`' runs as a ghost arm (the designs run
+/// in lockstep with the live runs), at the scrubbed time `at` or now; with `hints`, the legend
+/// says how to pan and zoom (not in a picture or a clip).
+pub fn arm_scene(
+    session: &Session,
+    designs: &[(&str, &Session)],
+    at: Option<f64>,
+    hints: bool,
+) -> ArmScene {
+    let Some(first) = session.runs().first() else {
+        return ArmScene::default();
+    };
+    let model = first.simulation.plant_arm();
+    let joints = model.dof();
+    let reach = model.reach();
+    let mut data = ArmData::new(model);
+    let sizes = Sizes {
+        link_radius: 0.035 * reach,
+        joint_radius: 0.05 * reach,
+        reach,
+    };
+    // The desired pose from the recorded reference at that time.
+    let recorder = first.simulation.recorder();
+    let ghost = sample_index(recorder, at).map(|i| ArmPose {
+        points: {
+            let desired: Vec<f64> = (0..joints)
+                .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
+                .collect();
+            pose_points(model, &mut data, &desired)
+        },
+        color: Color32::from_rgba_unmultiplied(230, 235, 242, 56),
+        link_radius: 1.35 * sizes.link_radius,
+        joint_radius: 0.0,
+    });
+    // Later arms thinner, so coincident arms show as rings.
+    let arms = session
+        .runs()
+        .iter()
+        .enumerate()
+        .map(|(k, run)| {
+            let shrink = 1.0 - 0.12 * k as f64;
+            let alpha = if run.diverged().is_some() { 0.35 } else { 1.0 };
+            ArmPose {
+                points: pose_points(model, &mut data, &angles_at(run, joints, at)),
+                color: controller_color(run.kind).gamma_multiply(alpha),
+                link_radius: sizes.link_radius * shrink,
+                joint_radius: sizes.joint_radius * shrink,
+            }
+        })
+        .collect();
+    // A design of another arm has no pose on this one.
+    let ghost_arms = designs
+        .iter()
+        .filter(|(_, design)| design.config().arm == session.config().arm)
+        .flat_map(|(_, design)| design.runs())
+        .map(|run| ArmPose {
+            points: pose_points(model, &mut data, &angles_at(run, joints, at)),
+            color: controller_color(run.kind).gamma_multiply(GHOST_OPACITY),
+            link_radius: 0.8 * sizes.link_radius,
+            joint_radius: 0.0,
+        })
+        .collect();
+    ArmScene {
+        reach,
+        spatial: model.is_spatial(),
+        ghost,
+        ghost_arms,
+        trails: trails(session, model, &sizes, at),
+        arms,
+        legend: legend(session, designs, at, hints),
+    }
+}
+
+/// Each run's end-effector trail over the last [`TRAIL_SECONDS`] before `at` (or now).
+fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -> Vec<Trail> {
+    let record_rate = session.config().simulation.record_rate;
+    let stride = ((TRAIL_SPACING * record_rate).round() as usize).max(1);
+    let joints = model.dof();
+    let mut data = ArmData::new(model);
+    session
+        .runs()
+        .iter()
+        .map(|run| {
+            let recorder = run.simulation.recorder();
+            let count = sample_index(recorder, at).map_or(0, |i| i + 1);
+            let start = count.saturating_sub((TRAIL_SECONDS * record_rate) as usize);
+            let mut q = vec![0.0; joints];
+            let points = (start..count)
+                .step_by(stride)
+                .filter_map(|i| {
+                    for (j, angle) in q.iter_mut().enumerate() {
+                        *angle = recorder.value(Signal::Joint(JointSignal::Position, j), i);
+                    }
+                    pose_points(model, &mut data, &q).last().copied()
+                })
+                .collect();
+            Trail {
+                points,
+                color: controller_color(run.kind).gamma_multiply(0.85),
+                radius: 0.006 * sizes.reach,
+            }
+        })
+        .collect()
+}
+
+/// The time and how to use the view, each run's label in its colour, the pinned designs.
+fn legend(
+    session: &Session,
+    designs: &[(&str, &Session)],
+    at: Option<f64>,
+    hints: bool,
+) -> Vec<(String, Color32)> {
+    let mut legend = vec![(
+        match at {
+            Some(t) => format!(
+                "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose",
+                session.time()
+            ),
+            None if session.config().arm.urdf.is_some() || !hints => {
+                format!("t = {:.2} s   ghost: desired pose", session.time())
+            }
+            None => format!(
+                "t = {:.2} s   ghost: desired pose   drag: pan, scroll or pinch: zoom",
+                session.time()
+            ),
+        },
+        Color32::from_gray(170),
+    )];
+    legend.extend(
+        session
+            .runs()
+            .iter()
+            .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
+    );
+    if session.config().arm.urdf.is_some() && at.is_none() && hints {
+        legend.insert(
+            1,
+            (
+                "drag: turn, shift-drag or two fingers: pan, wheel or pinch: zoom".to_string(),
+                Color32::from_gray(150),
+            ),
+        );
+    }
+    if !designs.is_empty() {
+        legend.push((
+            format!(
+                "faint arms: pinned {}",
+                designs
+                    .iter()
+                    .map(|(name, _)| *name)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Color32::from_gray(150),
+        ));
+    }
+    legend
+}

@@ -1,0 +1,455 @@
+//! The left panel: the preset, the controllers, the gains, the observer, the plant, the
+//! simulation, the pinned designs, the configuration in and out, and where the simulator
+//! departs from the printed paper.
+
+use super::config_io::ConfigView;
+use crate::app::action::Action;
+use crate::app::error::AppError;
+use crate::app::lab::designs::{DesignRow, designs_ui};
+use crate::app::layout::rects;
+use crate::app::style::controller_color;
+use crate::config::{Config, Evaluation};
+use crate::control::{ControllerKind, ObserverInputs, SlidingWeighting};
+use crate::format::short_number;
+use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
+use crate::presets;
+use eframe::egui;
+
+/// What the panel reads.
+pub struct ControlsInputs<'a> {
+    pub config: &'a Config,
+    /// The preset's name while the configuration is exactly it (empty: a custom one).
+    pub preset: &'a str,
+    pub designs: &'a [DesignRow<'a>],
+    /// The last rejected import, listed under the JSON box until the next import.
+    pub rejected: Option<&'a AppError>,
+}
+
+/// The panel's own state: the JSON box.
+#[derive(Default)]
+pub struct ControlsView {
+    pub config_io: ConfigView,
+}
+
+impl ControlsView {
+    pub fn show(&mut self, ui: &mut egui::Ui, inputs: &ControlsInputs<'_>) -> Vec<Action> {
+        let mut actions = Vec::new();
+        actions.extend(preset_ui(ui, inputs.config, inputs.preset));
+        let mut draft = inputs.config.clone();
+        section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
+        section(ui, "Gains", true, |ui| {
+            let c = gains_ui(ui, &mut draft);
+            rects::record(ui.ctx(), "c_slider", c);
+        });
+        section(ui, "Observer", true, |ui| observer_ui(ui, &mut draft));
+        section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
+        section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
+        if draft != *inputs.config {
+            actions.push(Action::Apply(Box::new(draft)));
+        }
+        section(ui, "Designs (pin and compare)", true, |ui| {
+            actions.extend(designs_ui(ui, inputs.designs));
+        });
+        section(ui, "Configuration (JSON, CSV)", false, |ui| {
+            actions.extend(self.config_io.show(ui, inputs.config, inputs.rejected));
+        });
+        section(
+            ui,
+            "Where this departs from the printed paper",
+            false,
+            faithfulness_ui,
+        );
+        actions
+    }
+}
+
+/// A labelled section.
+fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut egui::Ui)) {
+    egui::CollapsingHeader::new(title)
+        .default_open(open)
+        .show(ui, body);
+}
+
+/// Rounds a dragged value to 4 significant digits, so a drag gives 37.28, not 37.2840909.
+fn round_dragged(value: f64) -> f64 {
+    if value == 0.0 || !value.is_finite() {
+        return value;
+    }
+    let scale = 10f64.powi(3 - value.abs().log10().floor() as i32);
+    (value * scale).round() / scale
+}
+
+/// Adds a slider over `range` that leaves a value outside the range as it is until the user
+/// drags or types a new one (`SliderClamping::Edits`: egui's default clamps and writes back
+/// every frame, which silently rewrote imported and shared configurations) and shows the exact
+/// value. A drag rounds the new value to 4 significant digits.
+fn value_slider(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    text: impl Into<egui::WidgetText>,
+    suffix: &str,
+    logarithmic: bool,
+) -> egui::Response {
+    let mut edited = *value;
+    let text = text.into();
+    let shown = format!("{}{suffix}", short_number(*value));
+    fit_rail(ui, text.text(), &shown);
+    let response = ui.add(
+        egui::Slider::new(&mut edited, range)
+            .clamping(egui::SliderClamping::Edits)
+            .custom_formatter(|v, _| short_number(v))
+            .logarithmic(logarithmic)
+            .text(text)
+            .suffix(suffix),
+    );
+    if response.changed() {
+        *value = if response.dragged() {
+            round_dragged(edited)
+        } else {
+            edited
+        };
+    }
+    response
+}
+
+/// An integer slider that, likewise, keeps an existing value outside its range.
+fn count_slider(
+    ui: &mut egui::Ui,
+    value: &mut usize,
+    range: std::ops::RangeInclusive<usize>,
+    text: &str,
+) -> egui::Response {
+    fit_rail(ui, text, &value.to_string());
+    ui.add(
+        egui::Slider::new(value, range)
+            .clamping(egui::SliderClamping::Edits)
+            .text(text),
+    )
+}
+
+/// Narrows the next slider's rail where its row (rail, value, label) would pass the panel's
+/// edge: a phone's sheet, a narrowed left panel. A slider's label never wraps.
+fn fit_rail(ui: &mut egui::Ui, label: &str, value: &str) {
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let width = |text: &str| {
+        ui.fonts_mut(|fonts| {
+            fonts
+                .layout_no_wrap(text.to_string(), font.clone(), egui::Color32::WHITE)
+                .size()
+                .x
+        })
+    };
+    let spacing = ui.spacing();
+    let value_box = (width(value) + 2.0 * spacing.button_padding.x).max(spacing.interact_size.x);
+    let room = ui.available_width() - width(label) - value_box - 2.0 * spacing.item_spacing.x;
+    let standard = ui.ctx().global_style().spacing.slider_width;
+    ui.spacing_mut().slider_width = standard.min(room).max(MIN_RAIL);
+}
+
+/// The shortest rail a slider keeps, points: a finger can still place it.
+const MIN_RAIL: f32 = 80.0;
+
+/// The corrections the simulator makes to the printed equations, in a student's terms.
+fn faithfulness_ui(ui: &mut egui::Ui) {
+    for text in [
+        "Eq. 6 prints s = e' + c e'. With that, s would not contain the position error; the law \
+         is built on s = e' + c e, and so is this simulator.",
+        "Eqs. 15-16 write beta^2 where lambda^2 completes the square: the gain on s is \
+         1/(2 lambda^2) + 1/2, and the L2 bound under the metrics uses lambda^2.",
+        "The printed nominal inertia matrix M0 is not positive definite (at q2 = pi its \
+         determinant is negative), so no arm has it. This arm is the consistent one behind the \
+         printed constants: two uniform rods, 2/3 and 4/3 kg, 1.5 m, gravity scaled to 1.",
+        "The printed Coriolis matrix does not belong to the printed M. Here C comes from M's \
+         Christoffel symbols, so M' - 2C is skew-symmetric, as the stability proof needs.",
+        "The paper gives no gains for PD and sliding mode: Kp = 100, Kd = 20 and K = 50 N m are \
+         ours, and every comparison with them says so.",
+        "On a robot from a URDF (ur5, panda) the wrist is a hundred times lighter than the \
+         shoulder, and the paper's -k s would be held back by it. There the term on s is \
+         weighted by inertia, -k M0 s / lambda_min(M0): every joint closes as fast as the \
+         lightest, and the L2 bound holds with the same lambda (while the arm is no lighter than \
+         the lambda_min(M0) found on a grid of its configurations). The paper's presets keep -k s.",
+    ] {
+        ui.add(egui::Label::new(egui::RichText::new(text).small()).wrap());
+        ui.add_space(2.0);
+    }
+}
+
+fn preset_ui(ui: &mut egui::Ui, config: &Config, preset: &str) -> Option<Action> {
+    let mut chosen = None;
+    ui.horizontal(|ui| {
+        let shown = if preset.is_empty() {
+            "(custom)"
+        } else {
+            preset
+        };
+        egui::ComboBox::from_label("Preset")
+            .selected_text(shown.to_string())
+            .show_ui(ui, |ui| {
+                for name in presets::names() {
+                    if ui.selectable_label(preset == name, name).clicked() {
+                        chosen = Some(name);
+                    }
+                }
+            });
+    });
+    if !config.description.is_empty() {
+        ui.label(egui::RichText::new(&config.description).small().weak());
+    }
+    chosen.map(Action::LoadPreset)
+}
+
+fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    for kind in ControllerKind::ALL {
+        let mut on = draft.controllers.contains(&kind);
+        ui.horizontal(|ui| {
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
+            ui.painter().rect_filled(rect, 2.0, controller_color(kind));
+            ui.checkbox(&mut on, kind.label());
+        });
+        let listed = draft.controllers.contains(&kind);
+        if on && !listed {
+            draft.controllers.push(kind);
+            // Keep the canonical order so colours and tables stay put.
+            draft
+                .controllers
+                .sort_by_key(|k| ControllerKind::ALL.iter().position(|a| a == k));
+        } else if !on && listed && draft.controllers.len() > 1 {
+            draft.controllers.retain(|k| *k != kind);
+        }
+    }
+    ui.label(
+        egui::RichText::new("(changing the set restarts from t = 0)")
+            .small()
+            .weak(),
+    );
+}
+
+/// A per-joint gain vector on one slider: joint 1's value. Equal gains move together; gains
+/// that differ (a URDF arm's, each on its joint's inertia) are scaled together, so their
+/// ratios stay.
+fn all_joints_slider(
+    ui: &mut egui::Ui,
+    values: &mut [f64],
+    range: std::ops::RangeInclusive<f64>,
+    text: &str,
+    suffix: &str,
+) {
+    let first = values.first().copied().unwrap_or(0.0);
+    let mut value = first;
+    let uniform = values.iter().all(|v| *v == first);
+    let label = if uniform {
+        text.to_string()
+    } else {
+        format!("{text}, joint 1 (joints differ; scales all)")
+    };
+    if value_slider(ui, &mut value, range, label, suffix, true).changed() {
+        if uniform || first == 0.0 {
+            values.iter_mut().for_each(|v| *v = value);
+        } else {
+            let factor = value / first;
+            values.iter_mut().for_each(|v| *v *= factor);
+            // Joint 1 exactly as the slider says, not as the product rounds.
+            values[0] = value;
+        }
+    }
+}
+
+/// Returns the rectangle of the c slider.
+fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
+    let control = &mut draft.control;
+    let c = value_slider(
+        ui,
+        &mut control.c,
+        1.0..=100.0,
+        "c (sliding slope)",
+        " 1/s",
+        false,
+    )
+    .on_hover_text(
+        "s = e' + c e (Eq. 6; the printed Eq. 6 reads c e', a misprint: with c e' the sliding \
+         variable would not contain the position error). Used by SMC and the L2 laws.",
+    );
+    value_slider(
+        ui,
+        &mut control.l2.lambda,
+        0.005..=1.0,
+        "lambda (L2 level)",
+        "",
+        true,
+    )
+    .on_hover_text(
+        "Eq. 12: the gain on s is 1/(2 lambda^2) + 1/2. The printed Eqs. 15-16 square beta \
+         where lambda^2 completes the square; the bound shown under the metrics uses lambda^2.",
+    );
+    ui.label(
+        egui::RichText::new(format!("gain on s: {:.1}", control.l2.sliding_gain()))
+            .small()
+            .weak(),
+    );
+    let mut weighted = control.l2.weighting == SlidingWeighting::Inertia;
+    if ui
+        .checkbox(&mut weighted, "weight the term on s by inertia")
+        .on_hover_text(
+            "-k M0(q) s / lambda_min(M0) instead of the paper's -k s: every joint closes at the \
+             rate of the lightest, and the L2 bound holds with the same lambda while the arm \
+             stays no lighter than lambda_min(M0) found on a grid. For arms whose joints' \
+             inertias differ a hundredfold (the URDF presets use it).",
+        )
+        .changed()
+    {
+        control.l2.weighting = if weighted {
+            SlidingWeighting::Inertia
+        } else {
+            SlidingWeighting::Identity
+        };
+    }
+    value_slider(
+        ui,
+        &mut control.observer.beta,
+        0.0..=1e6,
+        "beta (adaptation)",
+        "",
+        true,
+    )
+    .on_hover_text("Eq. 13: w' = -beta s phi (sign as printed; it cancels the cross term of V)");
+    all_joints_slider(ui, &mut control.pd.kp, 1.0..=1e4, "Kp (PD)", " N m/rad");
+    all_joints_slider(ui, &mut control.pd.kd, 0.1..=1e3, "Kd (PD)", " N m s/rad");
+    value_slider(
+        ui,
+        &mut control.smc.k,
+        0.0..=500.0,
+        "K (SMC)",
+        " N m",
+        false,
+    )
+    .on_hover_text("the paper gives no SMC gain; 50 N m is ours");
+    value_slider(
+        ui,
+        &mut control.smc.boundary_layer,
+        0.0..=1.0,
+        "SMC boundary layer",
+        " rad/s",
+        false,
+    )
+    .on_hover_text("0 = exact sgn(s); otherwise sat(s / width)");
+    c.rect
+}
+
+fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let joints = draft.dof();
+    let observer = &mut draft.control.observer;
+    let memberships_changed = count_slider(
+        ui,
+        &mut observer.memberships,
+        MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS,
+        "membership functions per input",
+    )
+    .on_hover_text("changing it restarts from t = 0")
+    .changed();
+    let conventional = observer.conventional_rules(joints);
+    let over = conventional.is_none_or(|r| r > RULE_LIMIT);
+    ui.label(format!(
+        "rules: {} per joint (proposed), {} (conventional, m^{})",
+        observer.per_joint_rules(),
+        conventional.map_or("too many".to_string(), |r| r.to_string()),
+        2 * joints
+    ));
+    if over {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!("above the limit of {RULE_LIMIT}: the conventional controller cannot run"),
+        );
+        // Only the user's own edit of the count drops the conventional controller.
+        if memberships_changed && draft.controllers.contains(&ControllerKind::Conventional) {
+            draft
+                .controllers
+                .retain(|k| *k != ControllerKind::Conventional);
+            if draft.controllers.is_empty() {
+                draft.controllers.push(ControllerKind::Proposed);
+            }
+        }
+    }
+    let observer = &mut draft.control.observer;
+    ui.horizontal(|ui| {
+        ui.label("inputs");
+        ui.radio_value(
+            &mut observer.inputs,
+            ObserverInputs::ErrorAndSliding,
+            "(e, s) paper",
+        );
+        ui.radio_value(
+            &mut observer.inputs,
+            ObserverInputs::PositionAndVelocity,
+            "(q, q')",
+        );
+    });
+}
+
+fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let plant = &mut draft.plant;
+    value_slider(
+        ui,
+        &mut plant.friction.coulomb,
+        0.0..=60.0,
+        "Coulomb friction",
+        " N m",
+        false,
+    )
+    .on_hover_text("d = F sgn(q') per joint (paper section 4.2: 30 N m); applies live");
+    let mut mismatch = (plant.mass_scale - 1.0) * 100.0;
+    if value_slider(
+        ui,
+        &mut mismatch,
+        0.0..=50.0,
+        "plant heavier by",
+        " %",
+        false,
+    )
+    .on_hover_text("true link masses and inertias relative to the controller's model; restarts")
+    .changed()
+    {
+        plant.mass_scale = 1.0 + mismatch / 100.0;
+    }
+}
+
+fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
+    let sim = &mut draft.simulation;
+    let mut dt = sim.dt;
+    if value_slider(ui, &mut dt, 1e-5..=1e-3, "dt", " s", true).changed() {
+        let multiple = sim.steps_per_control();
+        sim.dt = dt;
+        sim.control_period = (multiple > 1).then_some(dt * multiple as f64);
+    }
+    let mut multiple = sim.steps_per_control();
+    if count_slider(ui, &mut multiple, 1..=20, "control period (x dt)").changed() {
+        sim.control_period = (multiple > 1).then_some(sim.dt * multiple as f64);
+    }
+    ui.label(
+        egui::RichText::new(format!("control period {:.2e} s", sim.control_period()))
+            .small()
+            .weak(),
+    );
+    ui.horizontal(|ui| {
+        ui.label("controller evaluated");
+        ui.radio_value(&mut sim.evaluation, Evaluation::Sampled, "sampled (ZOH)");
+        ui.radio_value(
+            &mut sim.evaluation,
+            Evaluation::Continuous,
+            "every RK4 stage",
+        );
+    });
+    value_slider(
+        ui,
+        &mut sim.horizon,
+        1.0..=60.0,
+        "metrics horizon",
+        " s",
+        false,
+    );
+    ui.label(
+        egui::RichText::new("(these restart from t = 0)")
+            .small()
+            .weak(),
+    );
+}

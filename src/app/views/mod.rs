@@ -1,0 +1,510 @@
+//! The views and where they go. Each view reads what it is given and returns the actions it
+//! asks for; [`Views::show`] places one [`Phase`] of the frame (the bar, the side panels, the
+//! arm and the plots) and hands its actions back, so the app applies them before the next
+//! phase is drawn (a lesson opened from the bar shows in this very frame).
+
+pub mod arm_scene;
+pub mod config_io;
+pub mod controls;
+pub mod decimate;
+pub mod metrics;
+pub mod plots;
+pub mod record_menu;
+pub mod top_bar;
+
+use crate::app::action::Action;
+use crate::app::io::page;
+use crate::app::io::pictures::Pictures;
+use crate::app::lab::Lab;
+use crate::app::layout::shell::Shell;
+use crate::app::layout::{Layout, Place, Sheet, rects};
+use crate::app::profile::{self, FrameProfile};
+use crate::app::style::{highlight, panel_frame};
+use crate::app::teaching::Teaching;
+use crate::app::teaching::lesson::{self, LessonInputs};
+use crate::app::workbench::WindowRow;
+use crate::app::workbench::observer::ObserverView;
+use crate::render::arm_view::ArmView;
+use crate::view::View;
+use controls::{ControlsInputs, ControlsView};
+use eframe::egui;
+use plots::{PlotInputs, PlotsView};
+use top_bar::{BarInputs, PictureInputs, TransportInputs};
+use web_time::Instant;
+
+/// Share of a narrow screen's height a sheet covers: the views above it stay in sight.
+const SHEET_SHARE: f32 = 0.55;
+/// Each plot's height in a narrow screen's stacked views, points.
+const STACKED_PLOT_HEIGHT: f32 = 170.0;
+
+/// The frame's views in the order they are placed; each phase's actions are applied before the
+/// next is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// The whole app's bar, a narrow screen's compact one, or an embedded page's.
+    Bar,
+    /// The left panel of controls; on a narrow screen, the sheet tabs at the bottom.
+    Controls,
+    /// The lesson's panel; on a narrow screen, the open sheet.
+    Lesson,
+    /// The observer's and the metrics' panels, the arm and the plots; on a narrow screen, the
+    /// stacked column.
+    Main,
+}
+
+impl Phase {
+    pub const ALL: [Phase; 4] = [Phase::Bar, Phase::Controls, Phase::Lesson, Phase::Main];
+}
+
+/// What the views read this frame.
+pub struct Frame<'a> {
+    pub lab: &'a Lab,
+    pub teaching: &'a Teaching,
+    pub pictures: &'a Pictures,
+    pub shell: &'a Shell,
+    pub layout: &'a Layout,
+    /// The workbench's toggles for the bar (`Workbench::toggles`).
+    pub windows: &'a [(&'static WindowRow, bool)],
+    pub observer_open: bool,
+}
+
+/// The views' own state.
+#[derive(Default)]
+pub struct Views {
+    pub controls: ControlsView,
+    pub plots: PlotsView,
+    /// The arm view's zoom and pan.
+    pub arm: ArmView,
+}
+
+impl Views {
+    /// Places `phase`'s views; what they ask for. The observer's panel (a lesson step may show
+    /// it beside the plots) is the workbench window's own state.
+    pub fn show(
+        &mut self,
+        phase: Phase,
+        ui: &mut egui::Ui,
+        frame: &Frame<'_>,
+        observer: &mut ObserverView,
+        profile: &mut FrameProfile,
+    ) -> Vec<Action> {
+        let layout = frame.layout;
+        let style = ui.ctx().global_style();
+        let side = panel_frame(egui::Frame::side_top_panel(&style), frame.shell.smooth);
+        let central = panel_frame(egui::Frame::central_panel(&style), frame.shell.smooth);
+        match (phase, layout.narrow) {
+            (Phase::Bar, _) => {
+                egui::Panel::top("top")
+                    .show(ui, |ui| bar_ui(ui, frame, profile))
+                    .inner
+            }
+            (Phase::Controls, false) if layout.whole_app => {
+                egui::Panel::left("controls")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(300.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical()
+                            .show(ui, |ui| self.controls_ui(ui, frame))
+                            .inner
+                    })
+                    .inner
+            }
+            (Phase::Controls, false) => Vec::new(),
+            (Phase::Controls, true) => {
+                let marked = layout.lesson.is_some();
+                let sheet = frame.shell.sheet;
+                egui::Panel::bottom("sheet tabs")
+                    .frame(side)
+                    .show(ui, |ui| top_bar::sheet_tabs_ui(ui, sheet, marked))
+                    .inner
+                    .into_iter()
+                    .collect()
+            }
+            (Phase::Lesson, false) => match layout.lesson {
+                Some(Place::Side) => {
+                    egui::Panel::right("lesson")
+                        .frame(side)
+                        .resizable(true)
+                        .default_size(330.0)
+                        .show(ui, |ui| lesson_panel_ui(ui, frame))
+                        .inner
+                }
+                Some(Place::Centre) => {
+                    egui::CentralPanel::default()
+                        .frame(central)
+                        .show(ui, |ui| lesson_panel_ui(ui, frame))
+                        .inner
+                }
+                None => Vec::new(),
+            },
+            (Phase::Lesson, true) => match frame.shell.sheet {
+                Some(sheet) => {
+                    let height = (ui.ctx().content_rect().height() * SHEET_SHARE).max(200.0);
+                    egui::Panel::bottom("sheet")
+                        .frame(side)
+                        .resizable(false)
+                        .exact_size(height)
+                        .show(ui, |ui| self.sheet_ui(ui, sheet, frame, profile))
+                        .inner
+                }
+                None => Vec::new(),
+            },
+            (Phase::Main, false) => {
+                self.side_panels_ui(ui, frame, observer, (side, central));
+                if !layout.shows_arm_or_plots() {
+                    return Vec::new();
+                }
+                let shown = egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.central_ui(ui, frame, profile));
+                // What Record records, and Save PNG's "arm and plots".
+                rects::record(ui.ctx(), "views", shown.response.rect);
+                shown.inner
+            }
+            (Phase::Main, true) => {
+                let shown = egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, |ui| self.stacked_ui(ui, frame, profile));
+                if layout.shows_arm_or_plots() {
+                    rects::record(ui.ctx(), "views", shown.response.rect);
+                }
+                shown.inner
+            }
+        }
+    }
+
+    /// The observer's and the metrics' panels, where the layout places them.
+    fn side_panels_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        frame: &Frame<'_>,
+        observer: &mut ObserverView,
+        (side, central): (egui::Frame, egui::Frame),
+    ) {
+        let layout = frame.layout;
+        let (session, scrub) = (&frame.lab.session, frame.lab.scrub);
+        let observer_ui = |ui: &mut egui::Ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| observer.show(ui, session, scrub));
+        };
+        match layout.observer {
+            Some(Place::Side) => {
+                egui::Panel::right("observer")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(600.0)
+                    .show(ui, observer_ui);
+            }
+            Some(Place::Centre) => {
+                egui::CentralPanel::default()
+                    .frame(central)
+                    .show(ui, observer_ui);
+            }
+            None => {}
+        }
+        let joints = &self.plots.joints;
+        match layout.metrics {
+            Some(Place::Side) => {
+                egui::Panel::bottom("metrics")
+                    .frame(side)
+                    .resizable(true)
+                    .default_size(220.0)
+                    .show(ui, |ui| {
+                        metrics_in(ui, egui::ScrollArea::both(), frame, joints);
+                        if layout.highlights(View::Metrics) {
+                            highlight(ui, ui.min_rect());
+                        }
+                    });
+            }
+            Some(Place::Centre) => {
+                egui::CentralPanel::default().frame(central).show(ui, |ui| {
+                    metrics_in(ui, egui::ScrollArea::both(), frame, joints)
+                });
+            }
+            None => {}
+        }
+    }
+
+    /// The left panel.
+    fn controls_ui(&mut self, ui: &mut egui::Ui, frame: &Frame<'_>) -> Vec<Action> {
+        let lab = frame.lab;
+        let rows = lab.designs.rows();
+        let inputs = ControlsInputs {
+            config: lab.session.config(),
+            preset: &lab.preset,
+            designs: &rows,
+            rejected: lab.rejected.as_ref(),
+        };
+        self.controls.show(ui, &inputs)
+    }
+
+    /// A sheet: its title and Hide, its view scrolling under them.
+    fn sheet_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sheet: Sheet,
+        frame: &Frame<'_>,
+        profile: &FrameProfile,
+    ) -> Vec<Action> {
+        let mut actions = Vec::new();
+        ui.horizontal(|ui| {
+            ui.strong(sheet.label());
+            ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                // "Hide": the lesson panel has its own Close, which closes the lesson.
+                let close = ui.button("Hide").on_hover_text("back to the views");
+                rects::record(ui.ctx(), "sheet.close", close.rect);
+                if close.clicked() {
+                    actions.push(Action::SetSheet(None));
+                }
+            });
+        });
+        ui.separator();
+        actions.extend(match sheet {
+            Sheet::Controls => {
+                egui::ScrollArea::vertical()
+                    .id_salt("controls sheet")
+                    .show(ui, |ui| self.controls_ui(ui, frame))
+                    .inner
+            }
+            Sheet::Lesson => lesson_panel_ui(ui, frame),
+            Sheet::Menu => {
+                let mut chosen = with_bar_inputs(frame, profile, |inputs| {
+                    egui::ScrollArea::vertical()
+                        .id_salt("menu sheet")
+                        .show(ui, |ui| top_bar::menu_ui(ui, inputs))
+                        .inner
+                });
+                // A choice closes the menu (a lesson's sheet or a window opens instead);
+                // the speed slider leaves it open.
+                if chosen.iter().any(|a| !matches!(a, Action::SetSpeed(_))) {
+                    chosen.insert(0, Action::SetSheet(None));
+                }
+                chosen
+            }
+        });
+        actions
+    }
+
+    /// The arm view beside the plot column.
+    fn central_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        frame: &Frame<'_>,
+        profile: &mut FrameProfile,
+    ) -> Vec<Action> {
+        let (layout, lab) = (frame.layout, frame.lab);
+        let height = ui.available_height();
+        let picturing = frame.pictures.picturing();
+        let designs = lab.designs.shown();
+        let solo: Vec<&'static crate::plots::Plot> = frame
+            .pictures
+            .export
+            .solo_plot()
+            .and_then(crate::plots::plot)
+            .into_iter()
+            .collect();
+        let highlighted = layout.highlighted_plots();
+        let mut actions = Vec::new();
+        ui.horizontal_top(|ui| {
+            if layout.arm {
+                let side = if layout.plot_column() {
+                    (ui.available_width() * 0.38).min(height).max(120.0)
+                } else {
+                    ui.available_width()
+                };
+                let scene = arm_scene::arm_scene(&lab.session, &designs, lab.scrub, !picturing);
+                let marked = layout.highlights(View::Arm);
+                arm_ui(ui, &mut self.arm, &scene, egui::vec2(side, height), marked);
+            }
+            if !layout.plot_column() {
+                return;
+            }
+            let started = Instant::now();
+            let inputs = PlotInputs {
+                session: &lab.session,
+                designs: &designs,
+                plots: if solo.is_empty() {
+                    &layout.plots
+                } else {
+                    &solo
+                },
+                highlighted: &highlighted,
+                scrub: lab.scrub,
+                smooth: frame.shell.smooth,
+                controls: layout.whole_app,
+                choose: !layout.plots_by_step,
+                labelled: picturing,
+                stacked: None,
+            };
+            let plots = &mut self.plots;
+            actions = ui.vertical(|ui| plots.show(ui, &inputs)).inner;
+            profile.plots.record(profile::ms(started.elapsed()));
+        });
+        actions
+    }
+
+    /// A narrow screen's views, one under the other at the full width: the arm, the plots
+    /// with the timeline, the metrics; the column scrolls under a finger.
+    fn stacked_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        frame: &Frame<'_>,
+        profile: &mut FrameProfile,
+    ) -> Vec<Action> {
+        let (layout, lab) = (frame.layout, frame.lab);
+        let width = ui.available_width();
+        let screen = ui.ctx().content_rect().height();
+        let picturing = frame.pictures.picturing();
+        let designs = lab.designs.shown();
+        let highlighted = layout.highlighted_plots();
+        let mut actions = Vec::new();
+        egui::ScrollArea::vertical()
+            .id_salt("stacked views")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                ui.set_max_width(width);
+                let side = width.min(screen * 0.45).max(160.0);
+                let scene = arm_scene::arm_scene(&lab.session, &designs, lab.scrub, !picturing);
+                let marked = layout.highlights(View::Arm);
+                arm_ui(ui, &mut self.arm, &scene, egui::vec2(width, side), marked);
+                let started = Instant::now();
+                let inputs = PlotInputs {
+                    session: &lab.session,
+                    designs: &designs,
+                    plots: &layout.plots,
+                    highlighted: &highlighted,
+                    scrub: lab.scrub,
+                    smooth: frame.shell.smooth,
+                    controls: true,
+                    choose: !layout.plots_by_step,
+                    labelled: picturing,
+                    stacked: Some(STACKED_PLOT_HEIGHT),
+                };
+                actions = self.plots.show(ui, &inputs);
+                profile.plots.record(profile::ms(started.elapsed()));
+                ui.separator();
+                let sideways = egui::ScrollArea::horizontal().id_salt("stacked metrics");
+                let table = metrics_in(ui, sideways, frame, &self.plots.joints);
+                if layout.highlights(View::Metrics) {
+                    highlight(ui, table);
+                }
+            });
+        actions
+    }
+}
+
+/// The bar above the views: the whole app's, a narrow screen's compact one, or an embedded
+/// page's.
+fn bar_ui(ui: &mut egui::Ui, frame: &Frame<'_>, profile: &FrameProfile) -> Vec<Action> {
+    let layout = frame.layout;
+    with_bar_inputs(frame, profile, |inputs| {
+        if layout.embedded {
+            top_bar::embed_bar_ui(ui, inputs)
+        } else if layout.narrow {
+            top_bar::compact_bar_ui(ui, inputs)
+        } else {
+            top_bar::top_bar_ui(ui, inputs)
+        }
+    })
+}
+
+/// What the bars and a narrow screen's menu read, handed to `show`.
+fn with_bar_inputs<R>(
+    frame: &Frame<'_>,
+    profile: &FrameProfile,
+    show: impl FnOnce(&BarInputs<'_>) -> R,
+) -> R {
+    let (lab, layout, pictures) = (frame.lab, frame.layout, frame.pictures);
+    let plots: Vec<&'static str> = layout.plots.iter().map(|plot| plot.name).collect();
+    let lessons = frame.teaching.library.entries();
+    let summary = profile.summary();
+    let recording = pictures.recording();
+    let inputs = BarInputs {
+        transport: TransportInputs {
+            time: lab.session.time(),
+            playing: lab.transport.playing,
+            speed: lab.transport.speed,
+            horizon: lab.config().simulation.horizon,
+            horizon_reached: lab.session.horizon_reached(),
+        },
+        lesson: frame.teaching.lesson.as_ref().map(|l| l.name.as_str()),
+        lessons: &lessons,
+        pictures: PictureInputs {
+            arm_shown: layout.arm,
+            plots: &plots,
+            views_shown: layout.shows_arm_or_plots(),
+            exporting: pictures.export.busy() || recording,
+            clip: pictures.video.clip,
+            recording: pictures.video.progress(),
+        },
+        windows: frame.windows,
+        observer_marked: layout.highlights(View::Observer),
+        // Of one width while recording: a readout that grew would move the views down.
+        readout: if recording {
+            "recording a clip: the live view waits".to_string()
+        } else {
+            format!(
+                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
+                lab.session.time(),
+                lab.transport.real_time_factor,
+                summary.frames_per_second,
+                profile.app.median(),
+                profile.app.max(),
+            )
+        },
+        // Nothing moves the views down while a clip is recorded.
+        notice: lab.notice.as_ref().filter(|_| !recording),
+        full_app_link: layout
+            .embedded
+            .then(|| page::full_app_link(lab.config()))
+            .flatten(),
+        sheet: frame.shell.sheet,
+    };
+    show(&inputs)
+}
+
+fn lesson_panel_ui(ui: &mut egui::Ui, frame: &Frame<'_>) -> Vec<Action> {
+    let inputs = LessonInputs {
+        open: frame.teaching.lesson.as_ref(),
+        rejected: frame.teaching.rejected.as_ref(),
+        session: &frame.lab.session,
+        embedded: frame.layout.embedded,
+        observer_open: frame.observer_open,
+    };
+    egui::ScrollArea::vertical()
+        .id_salt("lesson panel")
+        .show(ui, |ui| lesson::lesson_ui(ui, &inputs))
+        .inner
+}
+
+/// The arm view in `size`, framed when the lesson's step points at it.
+fn arm_ui(
+    ui: &mut egui::Ui,
+    arm: &mut ArmView,
+    scene: &crate::render::scene::ArmScene,
+    size: egui::Vec2,
+    marked: bool,
+) {
+    let drawn = ui.allocate_ui(size, |ui| arm.ui(ui, scene)).inner;
+    rects::record(ui.ctx(), "arm_view", drawn.rect);
+    if marked {
+        highlight(ui, drawn.rect);
+    }
+}
+
+/// The metrics table in `scroll` (both ways in its panel; sideways in a phone's column),
+/// compared with the design the table compares with; where it drew.
+fn metrics_in(
+    ui: &mut egui::Ui,
+    scroll: egui::ScrollArea,
+    frame: &Frame<'_>,
+    joints: &[bool],
+) -> egui::Rect {
+    let designs = &frame.lab.designs;
+    let compared = designs.compared().map(|d| (d.name.as_str(), &d.session));
+    scroll
+        .show(ui, |ui| {
+            metrics::metrics_ui(ui, &frame.lab.session, compared, frame.shell.smooth, joints)
+        })
+        .inner_rect
+}

@@ -1,0 +1,334 @@
+//! The workbench: ONE list of windows (the sweep map, the auto-tune, the robustness runs, the
+//! observer's inside, writing a lesson). Each is an [`Entry`] of [`Window::ALL`], described by
+//! one row of [`WINDOWS`] (title, toggle, size); the list is wired here alone: the bar's
+//! toggles, drawing, the jobs' polling, starting and cancelling, closing them for a phone's sheet.
+//! A window changes the app only through the actions it returns; its job starts and stops
+//! through [`Action::StartJob`] and [`Action::CancelJob`], which the app's one guard sees.
+
+pub mod job;
+pub mod observer;
+#[cfg(target_arch = "wasm32")]
+pub mod pool;
+pub mod robustness;
+pub mod sweep;
+pub mod sweep_map;
+pub mod tune;
+pub mod tuning;
+
+use crate::app::action::{Action, Window};
+use crate::app::error::AppError;
+use crate::app::style;
+use crate::app::teaching::record::{RecordInputs, RecordView};
+use crate::config::Config;
+use crate::session::Session;
+use crate::view::View;
+use eframe::egui;
+use observer::ObserverView;
+use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
+use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
+use tune::TuneView;
+use tuning::TUNE_BUDGET_SECONDS;
+
+/// One window of the list: how it is named and placed.
+pub struct WindowRow {
+    pub window: Window,
+    pub title: &'static str,
+    /// The top bar's toggle, its rect's name for the browser test, and its hover text; None: the
+    /// window opens from a menu (Record a lesson).
+    pub toggle: Option<(&'static str, &'static str, &'static str)>,
+    /// Default width and position, points.
+    pub width: f32,
+    pub position: [f32; 2],
+}
+
+/// The windows, in the bar's order.
+pub const WINDOWS: [WindowRow; 5] = [
+    WindowRow {
+        window: Window::Sweep,
+        title: "Sweep map",
+        toggle: Some((
+            "Sweep map",
+            "sweep.open",
+            "a metric over a grid of two parameters, computed in the background",
+        )),
+        width: 460.0,
+        position: [340.0, 90.0],
+    },
+    WindowRow {
+        window: Window::Tune,
+        title: "Auto-tune",
+        toggle: Some((
+            "Auto-tune",
+            "tune.open",
+            "minimise a metric over chosen gains, under limits on others",
+        )),
+        width: 440.0,
+        position: [360.0, 110.0],
+    },
+    WindowRow {
+        window: Window::Robustness,
+        title: "Robustness",
+        toggle: Some((
+            "Robustness",
+            "robust.open",
+            "every controller on sampled plants: the envelopes of e and tau, a metric's spread, \
+             the worst plant",
+        )),
+        width: 560.0,
+        position: [380.0, 70.0],
+    },
+    WindowRow {
+        window: Window::Observer,
+        title: "Inside the observer",
+        toggle: Some((
+            "Inside the observer",
+            "observer.open",
+            "inside the fuzzy observer: memberships, weights, d_hat's strongest rules, V(t); \
+             follows the scrubbed time",
+        )),
+        width: 620.0,
+        position: [380.0, 70.0],
+    },
+    WindowRow {
+        window: Window::Record,
+        title: "Record a lesson",
+        toggle: None,
+        width: 440.0,
+        position: [360.0, 120.0],
+    },
+];
+
+impl Window {
+    pub const ALL: [Window; 5] = [
+        Window::Sweep,
+        Window::Tune,
+        Window::Robustness,
+        Window::Observer,
+        Window::Record,
+    ];
+
+    pub fn row(self) -> &'static WindowRow {
+        &WINDOWS[self as usize]
+    }
+}
+
+/// What a window reads.
+pub struct EntryInputs<'a> {
+    pub session: &'a Session,
+    pub scrub: Option<f64>,
+    /// The views the app shows now (a recorded lesson step's `show`).
+    pub shown: Vec<View>,
+}
+
+/// A window of the list: its contents, and its job if it has one.
+pub trait Entry {
+    fn is_open(&self) -> bool;
+    fn set_open(&mut self, open: bool);
+    /// The window's contents; what it asks of the app.
+    fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action>;
+    /// Starts the window's job on `config`; a window without one has nothing to start.
+    fn start(&mut self, _config: &Config) -> Result<(), String> {
+        Err("it has no job".into())
+    }
+    fn cancel(&mut self) {}
+    /// Takes what the job did since the last frame (working on it a while in this frame where
+    /// it runs in the frames).
+    fn poll(&mut self) {}
+    fn running(&self) -> bool {
+        false
+    }
+    /// Running on the frames' time (`Runner::needs_every_frame`).
+    fn needs_every_frame(&self) -> bool {
+        false
+    }
+}
+
+/// How the workbench wants the next frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Repaint {
+    /// A job runs in the frames.
+    EveryFrame,
+    /// A job runs elsewhere (threads, workers): a look now and then finds a worker that died.
+    Poll,
+    Idle,
+}
+
+/// The windows' own state, one field per entry of the list.
+#[derive(Default)]
+pub struct Workbench {
+    pub sweep: SweepView,
+    pub tune: TuneView,
+    pub robustness: RobustnessView,
+    pub observer: ObserverView,
+    pub record: RecordView,
+}
+
+impl Workbench {
+    pub fn entry(&self, window: Window) -> &dyn Entry {
+        match window {
+            Window::Sweep => &self.sweep,
+            Window::Tune => &self.tune,
+            Window::Robustness => &self.robustness,
+            Window::Observer => &self.observer,
+            Window::Record => &self.record,
+        }
+    }
+
+    pub fn entry_mut(&mut self, window: Window) -> &mut dyn Entry {
+        match window {
+            Window::Sweep => &mut self.sweep,
+            Window::Tune => &mut self.tune,
+            Window::Robustness => &mut self.robustness,
+            Window::Observer => &mut self.observer,
+            Window::Record => &mut self.record,
+        }
+    }
+
+    /// The top bar's toggles: each window that has one, and whether it is open.
+    pub fn toggles(&self) -> Vec<(&'static WindowRow, bool)> {
+        WINDOWS
+            .iter()
+            .filter(|row| row.toggle.is_some())
+            .map(|row| (row, self.entry(row.window).is_open()))
+            .collect()
+    }
+
+    /// Closes every window (a phone's sheet takes their place; their jobs go on).
+    pub fn close_all(&mut self) {
+        for window in Window::ALL {
+            self.entry_mut(window).set_open(false);
+        }
+    }
+
+    /// The open windows over `ctx`; a window closed by its own button asks to be closed.
+    pub fn windows_ui(
+        &mut self,
+        ctx: &egui::Context,
+        smooth: bool,
+        inputs: &EntryInputs<'_>,
+    ) -> Vec<Action> {
+        let mut actions = Vec::new();
+        for row in &WINDOWS {
+            let entry = self.entry_mut(row.window);
+            let was_open = entry.is_open();
+            let mut open = was_open;
+            // Drawn closed too, so egui fades a closed window out.
+            let shown = style::window(
+                ctx,
+                row.title,
+                (smooth, &mut open),
+                (row.width, row.position),
+                |ui| entry.contents(ui, inputs),
+            );
+            actions.extend(shown.unwrap_or_default());
+            if was_open && !open {
+                actions.push(Action::SetWindow(row.window, false));
+            }
+        }
+        actions
+    }
+
+    /// Carries out one of the workbench's actions (the root routes only these here): a
+    /// window opened or closed, its job started on `config` or cancelled, a written lesson
+    /// saved.
+    pub fn apply(&mut self, action: Action, config: &Config) -> Result<(), AppError> {
+        match action {
+            Action::SetWindow(window, open) => self.entry_mut(window).set_open(open),
+            Action::StartJob(window) => self.start(window, config)?,
+            Action::CancelJob(window) => self.entry_mut(window).cancel(),
+            Action::ExportLesson(text) => self.record.export(text)?,
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// Starts `window`'s job on `config`.
+    fn start(&mut self, window: Window, config: &Config) -> Result<(), AppError> {
+        self.entry_mut(window)
+            .start(config)
+            .map_err(|reason| AppError::Start {
+                window: window.row().title,
+                reason,
+            })
+    }
+
+    /// Takes what every job did; how the next frame is wanted.
+    pub fn poll(&mut self) -> Repaint {
+        let mut repaint = Repaint::Idle;
+        for window in Window::ALL {
+            let entry = self.entry_mut(window);
+            entry.poll();
+            if entry.needs_every_frame() {
+                repaint = Repaint::EveryFrame;
+            } else if entry.running() && repaint == Repaint::Idle {
+                repaint = Repaint::Poll;
+            }
+        }
+        repaint
+    }
+}
+
+/// An entry whose job is a task polled with a budget per frame.
+macro_rules! job_entry {
+    ($view:ty, $budget:expr) => {
+        impl Entry for $view {
+            fn is_open(&self) -> bool {
+                self.open
+            }
+            fn set_open(&mut self, open: bool) {
+                self.open = open;
+            }
+            fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
+                self.show(ui, inputs.session.config())
+            }
+            fn start(&mut self, config: &Config) -> Result<(), String> {
+                <$view>::start(self, config)
+            }
+            fn cancel(&mut self) {
+                <$view>::cancel(self)
+            }
+            fn poll(&mut self) {
+                <$view>::poll(self, $budget)
+            }
+            fn running(&self) -> bool {
+                <$view>::running(self)
+            }
+            fn needs_every_frame(&self) -> bool {
+                <$view>::needs_every_frame(self)
+            }
+        }
+    };
+}
+
+job_entry!(SweepView, SWEEP_BUDGET_SECONDS);
+job_entry!(TuneView, TUNE_BUDGET_SECONDS);
+job_entry!(RobustnessView, ROBUST_BUDGET_SECONDS);
+
+impl Entry for ObserverView {
+    fn is_open(&self) -> bool {
+        self.open
+    }
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+    fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
+        self.show(ui, inputs.session, inputs.scrub);
+        Vec::new()
+    }
+}
+
+impl Entry for RecordView {
+    fn is_open(&self) -> bool {
+        self.open
+    }
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+    fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
+        let inputs = RecordInputs {
+            config: inputs.session.config(),
+            shown: inputs.shown.clone(),
+        };
+        self.show(ui, &inputs)
+    }
+}

@@ -1,0 +1,735 @@
+//! The robustness window: an uncertainty over the plant (fields with distributions, a sample
+//! count and a seed), every chosen controller on each sampled plant in the background ([`Job`]:
+//! threads natively, the batch workers or frame slices in the browser), the envelopes of the
+//! position error and the torque over the plants (min-max and 5-95% bands) drawn behind the
+//! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
+
+use super::job::{Job, Runner, State, Work};
+use crate::app::action::{Action, Window};
+use crate::app::layout::rects;
+use crate::app::style::controller_color;
+use crate::config::Config;
+use crate::control::ControllerKind;
+use crate::format::significant;
+use crate::metrics::{Better, METRICS, Metric};
+use crate::uncertainty::Uncertainty;
+use eframe::egui;
+use fuzzyarm_tune::robust::{self, Band, RobustReport, SampleRun, TracedRun, trace_times};
+
+/// Wall time the robustness runs may take of each frame in the browser without workers, s; a
+/// run is never split, so a frame may take longer.
+pub const ROBUST_BUDGET_SECONDS: f64 = 0.08;
+
+/// A run of the window: a controller and a plant (None: the nominal one).
+type Item = (ControllerKind, Option<usize>);
+
+/// The uncertainty of a form's text (one field per line, as the command line writes them),
+/// checked over `config` as a document's.
+pub fn uncertainty_of_text(
+    config: &Config,
+    text: &str,
+    samples: usize,
+    seed: u64,
+) -> Result<Uncertainty, String> {
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty())
+        .collect();
+    let uncertainty = Uncertainty::parse(&lines, samples, seed)?;
+    config
+        .check_uncertainty(&uncertainty)
+        .map_err(|error| error.to_string())?;
+    Ok(uncertainty)
+}
+
+/// Every run of a robustness view.
+pub struct RobustWork {
+    base: Config,
+    uncertainty: Uncertainty,
+    items: Vec<Item>,
+    #[cfg(target_arch = "wasm32")]
+    engine: PageEngine,
+}
+
+/// How the page runs them: on its workers, or in its frames (from `next` on).
+#[cfg(target_arch = "wasm32")]
+enum PageEngine {
+    Workers {
+        batch: super::pool::Batch,
+        left: usize,
+    },
+    Frames {
+        next: usize,
+        why: String,
+    },
+}
+
+impl RobustWork {
+    fn new(base: &Config, uncertainty: &Uncertainty, controllers: &[ControllerKind]) -> Self {
+        let items = robust::traced_runs(controllers, uncertainty.samples);
+        #[cfg(target_arch = "wasm32")]
+        let engine = match fuzzyarm_tune::batch::Task::traces(base, uncertainty, controllers)
+            .and_then(|tasks| super::pool::Batch::submit(&tasks))
+        {
+            Ok(batch) => PageEngine::Workers {
+                batch,
+                left: items.len(),
+            },
+            Err(why) => PageEngine::Frames { next: 0, why },
+        };
+        Self {
+            base: base.clone(),
+            uncertainty: uncertainty.clone(),
+            items,
+            #[cfg(target_arch = "wasm32")]
+            engine,
+        }
+    }
+
+    fn run_item(&self, (kind, index): Item) -> Result<TracedRun, String> {
+        robust::run_traced(&self.base, &self.uncertainty, kind, index)
+    }
+
+    /// Takes in the workers' runs; on a problem, every run goes to the frames (a run is
+    /// deterministic: one done twice is the same run).
+    #[cfg(target_arch = "wasm32")]
+    fn collect(&mut self, report: &mut dyn FnMut(Result<TracedRun, String>)) -> Option<bool> {
+        use fuzzyarm_tune::batch::Reply;
+        let PageEngine::Workers { batch, left } = &mut self.engine else {
+            return None;
+        };
+        let problem = match batch.poll() {
+            Ok(replies) => replies.into_iter().find_map(|(_, reply)| match reply {
+                Reply::Trace(run) => {
+                    *left = left.saturating_sub(1);
+                    report(Ok(TracedRun::from(run)));
+                    None
+                }
+                Reply::Failed(why) => Some(format!("a worker could not run a plant: {why}")),
+                _ => None,
+            }),
+            Err(why) => Some(why),
+        };
+        let Some(why) = problem else {
+            return Some(*left == 0);
+        };
+        self.engine = PageEngine::Frames { next: 0, why };
+        None
+    }
+}
+
+impl Work for RobustWork {
+    type Update = Result<TracedRun, String>;
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn run(
+        self,
+        report: &(dyn Fn(Self::Update) -> bool + Sync),
+        cancel: &std::sync::atomic::AtomicBool,
+    ) -> bool {
+        use rayon::prelude::*;
+        use std::sync::atomic::Ordering;
+        let Ok(pool) = rayon::ThreadPoolBuilder::new()
+            .num_threads(super::sweep::sweep_threads())
+            .build()
+        else {
+            return false;
+        };
+        let gone = std::sync::atomic::AtomicBool::new(false);
+        pool.install(|| {
+            self.items.par_iter().for_each(|&item| {
+                if cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed) {
+                    return;
+                }
+                if !report(self.run_item(item)) {
+                    gone.store(true, Ordering::Relaxed);
+                }
+            });
+        });
+        !(cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed))
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn advance(&mut self, budget: f64, report: &mut dyn FnMut(Self::Update)) -> bool {
+        if let Some(finished) = self.collect(report) {
+            return finished;
+        }
+        let started = web_time::Instant::now();
+        loop {
+            let PageEngine::Frames { next, .. } = &mut self.engine else {
+                return false;
+            };
+            let Some(&item) = self.items.get(*next) else {
+                return true;
+            };
+            *next += 1;
+            report(self.run_item(item));
+            if started.elapsed().as_secs_f64() >= budget {
+                return false;
+            }
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn runner(&self) -> Runner {
+        match &self.engine {
+            PageEngine::Workers { batch, .. } => Runner::Workers(batch.workers()),
+            PageEngine::Frames { why, .. } => Runner::Frames(why.clone()),
+        }
+    }
+}
+
+/// The runs being done, or done, and what they sum up to.
+pub struct RobustTask {
+    pub base: Config,
+    pub uncertainty: Uncertainty,
+    pub controllers: Vec<ControllerKind>,
+    /// Per controller: the nominal run, and the sample runs by index.
+    pub nominal: Vec<Option<TracedRun>>,
+    pub samples: Vec<Vec<Option<TracedRun>>>,
+    pub error: Option<String>,
+    /// Per controller, the report over its finished samples, made when a run comes in.
+    pub reports: Vec<RobustReport>,
+    job: Job<RobustWork>,
+}
+
+impl RobustTask {
+    pub fn start(
+        base: &Config,
+        uncertainty: Uncertainty,
+        controllers: Vec<ControllerKind>,
+    ) -> Self {
+        let count = controllers.len();
+        Self {
+            job: Job::start(RobustWork::new(base, &uncertainty, &controllers)),
+            base: base.clone(),
+            nominal: vec![None; count],
+            samples: vec![vec![None; uncertainty.samples]; count],
+            reports: Vec::new(),
+            uncertainty,
+            controllers,
+            error: None,
+        }
+    }
+
+    pub fn running(&self) -> bool {
+        self.job.running()
+    }
+
+    pub fn state(&self) -> State {
+        self.job.state()
+    }
+
+    pub fn elapsed(&self) -> f64 {
+        self.job.elapsed()
+    }
+
+    pub fn runner(&self) -> &Runner {
+        self.job.runner()
+    }
+
+    /// Runs done, of all.
+    pub fn done(&self) -> (usize, usize) {
+        let done =
+            self.nominal.iter().flatten().count() + self.samples.iter().flatten().flatten().count();
+        (
+            done,
+            self.controllers.len() * (self.uncertainty.samples + 1),
+        )
+    }
+
+    pub fn poll(&mut self, budget: f64) {
+        let mut arrived = Vec::new();
+        self.job.poll(budget, |run| arrived.push(run));
+        self.take(arrived);
+    }
+
+    pub fn cancel(&mut self) {
+        let mut arrived = Vec::new();
+        self.job.cancel(|run| arrived.push(run));
+        self.take(arrived);
+    }
+
+    fn take(&mut self, arrived: Vec<Result<TracedRun, String>>) {
+        if arrived.is_empty() {
+            return;
+        }
+        for run in arrived {
+            let run = match run {
+                Ok(run) => run,
+                Err(error) => {
+                    self.error.get_or_insert(error);
+                    continue;
+                }
+            };
+            let Some(c) = self.controllers.iter().position(|&k| k == run.controller) else {
+                continue;
+            };
+            match run.index {
+                None => self.nominal[c] = Some(run),
+                Some(i) => {
+                    if let Some(slot) = self.samples[c].get_mut(i) {
+                        *slot = Some(run);
+                    }
+                }
+            }
+        }
+        self.reports = self
+            .controllers
+            .iter()
+            .zip(&self.samples)
+            .map(|(&kind, runs)| {
+                let finished: Vec<SampleRun> = runs
+                    .iter()
+                    .flatten()
+                    .filter_map(|run| {
+                        let index = run.index?;
+                        Some(SampleRun {
+                            index,
+                            values: self.uncertainty.sample(index),
+                            metrics: run.metrics.clone(),
+                            divergence: run.divergence.clone(),
+                        })
+                    })
+                    .collect();
+                robust::report(&self.base, &self.uncertainty, kind, &finished)
+            })
+            .collect();
+    }
+
+    /// Controller `c`'s band of a signal (error or torque) of `joint` over its finished samples.
+    fn band(&self, c: usize, joint: usize, torque: bool) -> Band {
+        Band::over(self.samples[c].iter().flatten().filter_map(|run| {
+            let signal = if torque {
+                &run.trace.torque
+            } else {
+                &run.trace.error
+            };
+            signal.get(joint).map(Vec::as_slice)
+        }))
+    }
+}
+
+/// What the window runs: the uncertainty as the command line writes it, and the controllers.
+pub struct RobustnessForm {
+    /// One uncertain field per line: `plant.mass_scale=0.7..1.5`, `plant.friction.coulomb=30~10`.
+    pub parameters: String,
+    pub samples: usize,
+    pub seed: u64,
+    pub controllers: Vec<(ControllerKind, bool)>,
+    pub metric: &'static Metric,
+    pub joint: usize,
+}
+
+impl Default for RobustnessForm {
+    fn default() -> Self {
+        Self {
+            parameters: "plant.mass_scale=0.7..1.5\nplant.friction.coulomb=0..60".into(),
+            samples: 32,
+            seed: 1,
+            // The L2 law with and without the observer: the paper's question. PD's error and
+            // SMC's chattering would set the plots' scales; a tick brings them in.
+            controllers: ControllerKind::ALL
+                .into_iter()
+                .map(|kind| {
+                    let ticked = matches!(kind, ControllerKind::L2 | ControllerKind::Proposed);
+                    (kind, ticked)
+                })
+                .collect(),
+            metric: crate::metrics::metric("max_abs_e_after_2s").unwrap_or(&METRICS[0]),
+            joint: 0,
+        }
+    }
+}
+
+impl RobustnessForm {
+    /// The uncertainty over `config`, checked as a document's, and the controllers `config`
+    /// runs that are ticked; each problem in words.
+    pub fn spec(&self, config: &Config) -> Result<(Uncertainty, Vec<ControllerKind>), String> {
+        let uncertainty = uncertainty_of_text(config, &self.parameters, self.samples, self.seed)?;
+        let controllers: Vec<ControllerKind> = self
+            .controllers
+            .iter()
+            .filter(|(kind, ticked)| *ticked && config.controllers.contains(kind))
+            .map(|(kind, _)| *kind)
+            .collect();
+        if controllers.is_empty() {
+            return Err("tick a controller the live runs have".into());
+        }
+        Ok((uncertainty, controllers))
+    }
+}
+
+/// The window's state.
+#[derive(Default)]
+pub struct RobustnessView {
+    pub open: bool,
+    pub form: RobustnessForm,
+    pub task: Option<RobustTask>,
+}
+
+impl RobustnessView {
+    pub fn running(&self) -> bool {
+        self.task.as_ref().is_some_and(RobustTask::running)
+    }
+
+    /// Running on the frames' time ([`Runner::needs_every_frame`]).
+    pub fn needs_every_frame(&self) -> bool {
+        self.task
+            .as_ref()
+            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
+    }
+
+    pub fn poll(&mut self, budget: f64) {
+        if let Some(task) = &mut self.task {
+            task.poll(budget);
+        }
+    }
+
+    /// Runs the form's plants from `config` (the Start button's action).
+    pub fn start(&mut self, config: &Config) -> Result<(), String> {
+        let (uncertainty, controllers) = self.form.spec(config)?;
+        self.task = Some(RobustTask::start(config, uncertainty, controllers));
+        Ok(())
+    }
+
+    pub fn cancel(&mut self) {
+        if let Some(task) = &mut self.task {
+            task.cancel();
+        }
+    }
+
+    pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
+        let running = self.running();
+        ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form, config));
+        let spec = self.form.spec(config);
+        let asked = ui
+            .horizontal(|ui| {
+                let mut asked = None;
+                if running {
+                    if ui.button("Cancel").clicked() {
+                        asked = Some(Action::CancelJob(Window::Robustness));
+                    }
+                } else {
+                    let start = ui
+                        .add_enabled(spec.is_ok(), egui::Button::new("Run the plants"))
+                        .on_hover_text(
+                            "every ticked controller on the nominal plant and on each sampled one, \
+                         over the horizon, in the background: natively on threads, in the \
+                         browser on Web Workers, or in a slice of every frame where there are none",
+                        );
+                    rects::record(ui.ctx(), "robust.start", start.rect);
+                    if start.clicked() {
+                        asked = Some(Action::StartJob(Window::Robustness));
+                    }
+                }
+                if let Err(problem) = &spec {
+                    ui.colored_label(ui.visuals().error_fg_color, problem);
+                }
+                asked
+            })
+            .inner;
+        let mut actions: Vec<Action> = asked.into_iter().collect();
+        let Some(task) = &self.task else {
+            ui.weak("no runs yet");
+            return actions;
+        };
+        progress_ui(ui, task);
+        let joint = self.form.joint.min(task.base.dof().saturating_sub(1));
+        envelopes_ui(ui, task, joint);
+        metric_ui(ui, &mut self.form.metric);
+        actions.extend(table_ui(ui, task, self.form.metric));
+        actions
+    }
+
+    /// The runs' state for the page status.
+    pub fn status(&self) -> serde_json::Value {
+        let Some(task) = &self.task else {
+            return serde_json::Value::Null;
+        };
+        let (done, runs) = task.done();
+        let metric = self.form.metric.key;
+        serde_json::json!({
+            "running": task.running(),
+            "done": done,
+            "runs": runs,
+            "samples": task.uncertainty.samples,
+            "seconds": task.elapsed(),
+            "runner": task.runner().describe(),
+            "workers": match task.runner() {
+                Runner::Workers(n) => *n,
+                _ => 0,
+            },
+            "fallback": match task.runner() {
+                Runner::Frames(why) => Some(why.as_str()),
+                _ => None,
+            },
+            "error": task.error,
+            "metric": metric,
+            "spreads": task.controllers.iter().zip(&task.reports).map(|(kind, report)| {
+                serde_json::json!({
+                    "controller": kind.name(),
+                    "spread": report.metrics.get(metric),
+                    "diverged": report.diverged.len(),
+                })
+            }).collect::<Vec<_>>(),
+        })
+    }
+}
+
+fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
+    ui.label("uncertain plant fields, one per line (LOW..HIGH uniform, MEAN~SD normal):");
+    ui.add(
+        egui::TextEdit::multiline(&mut form.parameters)
+            .desired_rows(2)
+            .desired_width(f32::INFINITY)
+            .code_editor(),
+    )
+    .on_hover_text(format!(
+        "the fields: {}",
+        crate::uncertainty::UNCERTAIN_FIELDS
+            .iter()
+            .map(|field| field.path)
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    ui.horizontal(|ui| {
+        let label = ui.label("plants");
+        ui.add(egui::DragValue::new(&mut form.samples).range(2..=1000))
+            .labelled_by(label.id);
+        let label = ui.label("seed");
+        ui.add(egui::DragValue::new(&mut form.seed))
+            .labelled_by(label.id);
+        if config.dof() > 1 {
+            let label = ui.label("joint");
+            let mut shown = form.joint + 1;
+            ui.add(egui::DragValue::new(&mut shown).range(1..=config.dof()))
+                .labelled_by(label.id);
+            form.joint = shown - 1;
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        for (kind, ticked) in &mut form.controllers {
+            if config.controllers.contains(kind) {
+                ui.checkbox(ticked, kind.name());
+            }
+        }
+    });
+}
+
+fn progress_ui(ui: &mut egui::Ui, task: &RobustTask) {
+    let (done, runs) = task.done();
+    let state = match task.state() {
+        State::Running => "running",
+        State::Cancelled => "cancelled",
+        State::Stopped => "stopped",
+        State::Finished => "done",
+    };
+    ui.add(
+        egui::ProgressBar::new(done as f32 / runs.max(1) as f32)
+            .text(format!(
+                "{state}: {done} / {runs} runs, {:.1} s on {}",
+                task.elapsed(),
+                task.runner().describe()
+            ))
+            .desired_height(16.0),
+    );
+    if let Some(error) = &task.error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+    }
+}
+
+/// The position error's and the torque's envelopes, one plot each.
+fn envelopes_ui(ui: &mut egui::Ui, task: &RobustTask, joint: usize) {
+    let times = trace_times(task.base.simulation.horizon);
+    for (torque, name, unit) in [(false, "position error", "rad"), (true, "torque", "N m")] {
+        ui.label(format!(
+            "{name} of joint {} over {} plants: min-max and 5-95% bands, the nominal plant's run \
+             as a line",
+            joint + 1,
+            task.uncertainty.samples
+        ));
+        let bands: Vec<(egui::Color32, Band)> = (0..task.controllers.len())
+            .map(|c| {
+                (
+                    controller_color(task.controllers[c]),
+                    task.band(c, joint, torque),
+                )
+            })
+            .collect();
+        let plot = egui_plot::Plot::new(format!("robust {name}"))
+            .height(150.0)
+            .allow_drag(false)
+            .allow_scroll(false)
+            .allow_zoom(false)
+            .show_background(false)
+            .x_axis_label("t (s)")
+            .y_axis_label(unit);
+        // The bands go behind the plot's lines: their shape's place is taken first.
+        let behind = ui.painter().add(egui::Shape::Noop);
+        let response = plot.show(ui, |plot_ui| {
+            for (c, (colour, band)) in bands.iter().enumerate() {
+                // The bands' ends, invisible, so the bounds hold them.
+                let ends: Vec<[f64; 2]> = times
+                    .iter()
+                    .zip(band.min.iter().zip(&band.max))
+                    .filter(|(_, (lo, hi))| !lo.is_nan() && !hi.is_nan())
+                    .flat_map(|(&t, (&lo, &hi))| [[t, lo], [t, hi]])
+                    .collect();
+                plot_ui.points(egui_plot::Points::new("", ends).radius(0.0).color(*colour));
+                if let Some(nominal) = &task.nominal[c] {
+                    let signal = if torque {
+                        &nominal.trace.torque
+                    } else {
+                        &nominal.trace.error
+                    };
+                    if let Some(values) = signal.get(joint) {
+                        let points: Vec<[f64; 2]> = times
+                            .iter()
+                            .zip(values)
+                            .filter(|(_, v)| !v.is_nan())
+                            .map(|(&t, &v)| [t, v])
+                            .collect();
+                        plot_ui.line(
+                            egui_plot::Line::new(task.controllers[c].name(), points)
+                                .color(*colour)
+                                .width(1.5),
+                        );
+                    }
+                }
+            }
+        });
+        let mut mesh = egui::Mesh::default();
+        for (colour, band) in &bands {
+            for (lo, hi, alpha) in [(&band.min, &band.max, 0.18), (&band.p5, &band.p95, 0.35)] {
+                band_mesh(
+                    &mut mesh,
+                    &response.transform,
+                    &times,
+                    lo,
+                    hi,
+                    colour.gamma_multiply(alpha),
+                );
+            }
+        }
+        ui.painter().set(behind, egui::Shape::mesh(mesh));
+        rects::record(
+            ui.ctx(),
+            format!("robust.{}", if torque { "torque" } else { "error" }),
+            response.response.rect,
+        );
+    }
+}
+
+/// Adds the band between `lo` and `hi` over `times` to `mesh`, in screen coordinates; a point
+/// where either is NaN breaks the band.
+fn band_mesh(
+    mesh: &mut egui::Mesh,
+    transform: &egui_plot::PlotTransform,
+    times: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+    colour: egui::Color32,
+) {
+    let mut previous: Option<u32> = None;
+    for ((&t, &low), &high) in times.iter().zip(lo).zip(hi) {
+        if low.is_nan() || high.is_nan() {
+            previous = None;
+            continue;
+        }
+        let index = mesh.vertices.len() as u32;
+        for y in [low, high] {
+            let position = transform.position_from_point(&egui_plot::PlotPoint::new(t, y));
+            mesh.colored_vertex(position, colour);
+        }
+        if let Some(before) = previous {
+            mesh.add_triangle(before, before + 1, index);
+            mesh.add_triangle(before + 1, index + 1, index);
+        }
+        previous = Some(index);
+    }
+}
+
+/// The table's metric.
+fn metric_ui(ui: &mut egui::Ui, metric: &mut &'static Metric) {
+    ui.horizontal(|ui| {
+        let label = ui.label("metric");
+        egui::ComboBox::from_id_salt("robust metric")
+            .selected_text(metric.key)
+            .width(190.0)
+            .show_ui(ui, |ui| {
+                for candidate in METRICS {
+                    ui.selectable_value(metric, candidate, candidate.key)
+                        .on_hover_text(candidate.row_label());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+    });
+}
+
+/// The chosen metric's spread per controller, with its worst plant to load.
+fn table_ui(ui: &mut egui::Ui, task: &RobustTask, metric: &'static Metric) -> Vec<Action> {
+    let mut actions = Vec::new();
+    ui.label(format!(
+        "{} over the plants (worst joint), and the plant {} it:",
+        metric.row_label(),
+        match metric.better {
+            Better::Lower => "that maximises",
+            Better::Higher => "that minimises",
+        }
+    ));
+    egui::Grid::new("robust table")
+        .striped(true)
+        .show(ui, |ui| {
+            for heading in ["controller", "min", "p50", "p95", "max", "diverged", ""] {
+                ui.strong(heading);
+            }
+            ui.end_row();
+            for (kind, report) in task.controllers.iter().zip(&task.reports) {
+                ui.colored_label(controller_color(*kind), kind.name());
+                match report.metrics.get(metric.key) {
+                    Some(spread) => {
+                        for value in [spread.min, spread.p50, spread.p95, spread.max] {
+                            ui.label(significant(value, 4));
+                        }
+                    }
+                    None => {
+                        for _ in 0..4 {
+                            ui.weak("-");
+                        }
+                    }
+                }
+                ui.label(report.diverged.len().to_string());
+                match report.worst.iter().find(|w| w.metric == metric.key) {
+                    Some(worst) if !task.running() => {
+                        let load = ui
+                            .button(format!("load plant {}", worst.sample))
+                            .on_hover_text(
+                                "run this plant live: the configuration that reproduces it",
+                            );
+                        let name = format!("robust.load.{}", kind.name());
+                        rects::record(ui.ctx(), name, load.rect);
+                        if load.clicked() {
+                            actions.push(Action::ApplyAndSay {
+                                config: Box::new(worst.config.clone()),
+                                note: format!(
+                                    "loaded the worst plant of {} for {}: plant {} of seed {}",
+                                    kind.name(),
+                                    metric.key,
+                                    worst.sample,
+                                    task.uncertainty.seed
+                                ),
+                            });
+                        }
+                    }
+                    _ => {
+                        ui.weak("");
+                    }
+                }
+                ui.end_row();
+            }
+        });
+    actions
+}

@@ -1,0 +1,559 @@
+//! The sweep map window: two parameters and their ranges, a metric, a map computed in the
+//! background ([`Job`]: a rayon pool natively, the batch workers or frame slices in the
+//! browser) with progress and
+//! cancel, drawn as a heat map with a colour bar, a hover readout and marks for the runs that
+//! diverged or that the step-size predictor rejects. A click loads a cell's setting into the
+//! live runs.
+
+use super::job::{Job, Runner, State, Work};
+use super::sweep_map::map_ui;
+use crate::app::action::{Action, Window};
+use crate::app::layout::rects;
+use crate::config::Config;
+use crate::control::ControllerKind;
+use crate::format::short_number;
+use crate::metrics::{METRICS, Metric};
+use eframe::egui;
+use fuzzyarm_tune::sweep::{Axis, Cell, SweepMap, SweepSpec};
+use fuzzyarm_tune::{Parameter, TUNABLE};
+
+/// A parameter with its default range ([`TUNABLE`]; 0..1 for another).
+pub fn default_parameter(path: &str) -> Parameter {
+    Parameter::new(path, None).unwrap_or(Parameter {
+        path: path.to_string(),
+        low: 0.0,
+        high: 1.0,
+        log: false,
+    })
+}
+
+/// A parameter's label (its path when it has none).
+pub fn parameter_label(path: &str) -> &str {
+    fuzzyarm_tune::tunable_at(path).map_or(path, |t| t.label)
+}
+
+/// Wall time a sweep may take of each frame in the browser, s (natively it runs on threads).
+pub const SWEEP_BUDGET_SECONDS: f64 = 0.08;
+
+/// Threads a sweep runs on natively: all cores but one, which the live runs and the frame keep.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn sweep_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get().saturating_sub(1).max(1))
+}
+
+/// A map's cells, computed one run each.
+pub struct SweepWork {
+    base: Config,
+    spec: SweepSpec,
+    #[cfg(target_arch = "wasm32")]
+    engine: PageEngine,
+}
+
+/// How the page computes a map: on its workers, or in its frames.
+#[cfg(target_arch = "wasm32")]
+enum PageEngine {
+    Workers {
+        batch: super::pool::Batch,
+        /// Per cell: no reply yet.
+        pending: Vec<bool>,
+        left: usize,
+    },
+    Frames {
+        job: Box<fuzzyarm_tune::sweep::SweepJob>,
+        why: String,
+    },
+}
+
+impl SweepWork {
+    pub fn new(base: &Config, spec: SweepSpec) -> Self {
+        #[cfg(target_arch = "wasm32")]
+        let engine = {
+            let batch = fuzzyarm_tune::batch::Task::cells(base, &spec)
+                .and_then(|tasks| super::pool::Batch::submit(&tasks));
+            let cells = spec.cell_count();
+            match batch {
+                Ok(batch) => PageEngine::Workers {
+                    batch,
+                    pending: vec![true; cells],
+                    left: cells,
+                },
+                Err(why) => PageEngine::Frames {
+                    job: Box::new(fuzzyarm_tune::sweep::SweepJob::new(base, spec.clone())),
+                    why,
+                },
+            }
+        };
+        Self {
+            base: base.clone(),
+            spec,
+            #[cfg(target_arch = "wasm32")]
+            engine,
+        }
+    }
+
+    /// Takes in the workers' cells; on a problem, the cells still to come go to the frames.
+    #[cfg(target_arch = "wasm32")]
+    fn collect(&mut self, report: &mut dyn FnMut((usize, Cell))) -> Option<bool> {
+        use fuzzyarm_tune::batch::Reply;
+        let PageEngine::Workers {
+            batch,
+            pending,
+            left,
+        } = &mut self.engine
+        else {
+            return None;
+        };
+        let problem = match batch.poll() {
+            Ok(replies) => replies.into_iter().find_map(|(task, reply)| match reply {
+                Reply::Cell { cell, .. } if pending.get(task) == Some(&true) => {
+                    pending[task] = false;
+                    *left -= 1;
+                    report((task, Cell::from(cell)));
+                    None
+                }
+                Reply::Failed(why) => Some(format!("a worker could not compute a cell: {why}")),
+                _ => None,
+            }),
+            Err(why) => Some(why),
+        };
+        let Some(why) = problem else {
+            return Some(*left == 0);
+        };
+        let remaining = (0..pending.len()).filter(|&i| pending[i]).collect();
+        self.engine = PageEngine::Frames {
+            job: Box::new(fuzzyarm_tune::sweep::SweepJob::over(
+                &self.base,
+                self.spec.clone(),
+                remaining,
+            )),
+            why,
+        };
+        None
+    }
+}
+
+impl Work for SweepWork {
+    /// A cell's index and the cell.
+    type Update = (usize, Cell);
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn run(
+        self,
+        report: &(dyn Fn(Self::Update) -> bool + Sync),
+        cancel: &std::sync::atomic::AtomicBool,
+    ) -> bool {
+        use rayon::prelude::*;
+        use std::sync::atomic::Ordering;
+        let Ok(pool) = rayon::ThreadPoolBuilder::new()
+            .num_threads(sweep_threads())
+            .build()
+        else {
+            return false;
+        };
+        let gone = std::sync::atomic::AtomicBool::new(false);
+        pool.install(|| {
+            (0..self.spec.cell_count())
+                .into_par_iter()
+                .for_each(|index| {
+                    if cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed) {
+                        return;
+                    }
+                    let cell = fuzzyarm_tune::sweep::evaluate_cell(&self.base, &self.spec, index);
+                    if !report((index, cell)) {
+                        gone.store(true, Ordering::Relaxed);
+                    }
+                });
+        });
+        !(cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed))
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn advance(&mut self, budget: f64, report: &mut dyn FnMut(Self::Update)) -> bool {
+        if let Some(finished) = self.collect(report) {
+            return finished;
+        }
+        match &mut self.engine {
+            PageEngine::Frames { job, .. } => {
+                job.advance(budget, |index, cell| report((index, cell)))
+            }
+            PageEngine::Workers { .. } => false,
+        }
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn runner(&self) -> super::job::Runner {
+        use super::job::Runner;
+        match &self.engine {
+            PageEngine::Workers { batch, .. } => Runner::Workers(batch.workers()),
+            PageEngine::Frames { why, .. } => Runner::Frames(why.clone()),
+        }
+    }
+}
+
+/// A map being computed, or done.
+pub struct SweepTask {
+    pub map: SweepMap,
+    /// The configuration the map was computed on.
+    pub base: Config,
+    job: Job<SweepWork>,
+}
+
+impl SweepTask {
+    pub fn start(base: &Config, spec: SweepSpec) -> Self {
+        Self {
+            map: SweepMap::new(spec.clone()),
+            base: base.clone(),
+            job: Job::start(SweepWork::new(base, spec)),
+        }
+    }
+
+    pub fn running(&self) -> bool {
+        self.job.running()
+    }
+
+    pub fn state(&self) -> State {
+        self.job.state()
+    }
+
+    pub fn elapsed(&self) -> f64 {
+        self.job.elapsed()
+    }
+
+    pub fn runner(&self) -> &Runner {
+        self.job.runner()
+    }
+
+    /// Collects finished cells; in the browser, works for about `budget` seconds first.
+    pub fn poll(&mut self, budget: f64) {
+        self.job.poll(budget, place_in(&mut self.map.cells));
+    }
+
+    /// Stops after the cells under way; the finished ones stay on the map.
+    pub fn cancel(&mut self) {
+        self.job.cancel(place_in(&mut self.map.cells));
+    }
+
+    /// How the map stands, in a word.
+    fn state_word(&self) -> &'static str {
+        match self.state() {
+            State::Running => "computing",
+            State::Cancelled => "cancelled",
+            State::Stopped => "stopped",
+            State::Finished => "done",
+        }
+    }
+}
+
+/// Puts each finished cell in its place.
+fn place_in(cells: &mut [Option<Cell>]) -> impl FnMut((usize, Cell)) + '_ {
+    |(index, cell)| {
+        if let Some(slot) = cells.get_mut(index) {
+            *slot = Some(cell);
+        }
+    }
+}
+
+/// What the map is computed for: a controller, two parameters and their cells, a metric.
+pub struct SweepForm {
+    pub controller: ControllerKind,
+    pub x: Parameter,
+    pub y: Parameter,
+    pub x_cells: usize,
+    pub y_cells: usize,
+    pub metric: &'static Metric,
+}
+
+impl Default for SweepForm {
+    fn default() -> Self {
+        let mut x = default_parameter("control.c");
+        x.low = 5.0;
+        let mut y = default_parameter("control.observer.beta");
+        // The map opens on the region where the observer adapts and the torque stays near the
+        // arm's 850 N m (beyond 1e5 the peak passes it on paper-friction); the tuner searches on
+        // to 1e6.
+        y.low = 10.0;
+        y.high = 1e5;
+        Self {
+            controller: ControllerKind::Proposed,
+            x,
+            y,
+            x_cells: 20,
+            y_cells: 20,
+            metric: crate::metrics::metric("max_abs_e_after_2s").unwrap_or(&METRICS[0]),
+        }
+    }
+}
+
+impl SweepForm {
+    pub fn spec(&self) -> Result<SweepSpec, String> {
+        if self.x.path == self.y.path {
+            return Err("choose two different parameters".into());
+        }
+        let axis = |parameter: &Parameter, cells| {
+            let checked = Parameter::new(
+                &parameter.path,
+                Some(&format!("{}..{}", parameter.low, parameter.high)),
+            )
+            .map_err(|e| e.to_string())?;
+            Axis::new(
+                Parameter {
+                    log: parameter.log && parameter.low > 0.0,
+                    ..checked
+                },
+                cells,
+            )
+            .map_err(|e| e.to_string())
+        };
+        Ok(SweepSpec {
+            controller: self.controller,
+            x: axis(&self.x, self.x_cells)?,
+            y: axis(&self.y, self.y_cells)?,
+            metric: self.metric,
+        })
+    }
+}
+
+/// The window: the form and the map.
+#[derive(Default)]
+pub struct SweepView {
+    pub open: bool,
+    pub form: SweepForm,
+    pub task: Option<SweepTask>,
+    /// The cell last loaded into the live runs.
+    pub loaded: Option<usize>,
+}
+
+impl SweepView {
+    pub fn running(&self) -> bool {
+        self.task.as_ref().is_some_and(SweepTask::running)
+    }
+
+    /// Running on the frames' time ([`Runner::needs_every_frame`]).
+    pub fn needs_every_frame(&self) -> bool {
+        self.task
+            .as_ref()
+            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
+    }
+
+    pub fn poll(&mut self, budget: f64) {
+        if let Some(task) = &mut self.task {
+            task.poll(budget);
+        }
+    }
+
+    /// Computes the form's map on `config` (the Start button's action).
+    pub fn start(&mut self, config: &Config) -> Result<(), String> {
+        let spec = self.form.spec()?;
+        self.loaded = None;
+        self.task = Some(SweepTask::start(config, spec));
+        Ok(())
+    }
+
+    pub fn cancel(&mut self) {
+        if let Some(task) = &mut self.task {
+            task.cancel();
+        }
+    }
+
+    pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
+        form_ui(ui, &mut self.form, config);
+        let spec = self.form.spec();
+        let asked = ui
+            .horizontal(|ui| {
+                let mut asked = None;
+                if self.running() {
+                    if ui.button("Cancel").clicked() {
+                        asked = Some(Action::CancelJob(Window::Sweep));
+                    }
+                } else {
+                    let start = ui
+                        .add_enabled(spec.is_ok(), egui::Button::new("Compute map"))
+                        .on_hover_text(
+                            "one run per cell over the horizon, in the background: natively on \
+                         threads, in the browser on Web Workers (every core while paused), or \
+                         in a slice of every frame where there are none",
+                        );
+                    rects::record(ui.ctx(), "sweep.start", start.rect);
+                    if start.clicked() {
+                        asked = Some(Action::StartJob(Window::Sweep));
+                    }
+                }
+                match &spec {
+                    Err(problem) => {
+                        ui.colored_label(ui.visuals().error_fg_color, problem);
+                    }
+                    Ok(spec) => {
+                        ui.weak(format!(
+                            "{} runs of {} s",
+                            spec.cell_count(),
+                            config.simulation.horizon
+                        ));
+                    }
+                }
+                asked
+            })
+            .inner;
+        let mut actions: Vec<Action> = asked.into_iter().collect();
+        let Some(task) = &self.task else {
+            ui.weak("no map yet");
+            return actions;
+        };
+        progress_ui(ui, task);
+        let (clicked, grid) = map_ui(ui, &task.map, &task.base, self.loaded);
+        rects::record(ui.ctx(), "sweep.map", grid);
+        let Some(index) = clicked else {
+            return actions;
+        };
+        let spec = &task.map.spec;
+        actions.push(match spec.config(config, index) {
+            Ok(loaded) => {
+                let (x, y) = spec.values(config, index);
+                self.loaded = Some(index);
+                Action::ApplyAndSay {
+                    config: Box::new(loaded),
+                    note: format!(
+                        "loaded the map's cell: {} = {}, {} = {}",
+                        spec.x.parameter.path,
+                        short_number(x),
+                        spec.y.parameter.path,
+                        short_number(y)
+                    ),
+                }
+            }
+            Err(error) => Action::Fail(crate::app::error::AppError::Sweep(error)),
+        });
+        actions
+    }
+
+    /// The map's state for the page status.
+    pub fn status(&self) -> serde_json::Value {
+        let Some(task) = &self.task else {
+            return serde_json::Value::Null;
+        };
+        serde_json::json!({
+            "running": task.running(),
+            "cancelled": task.state() == State::Cancelled,
+            "done": task.map.done(),
+            "cells": task.map.cells.len(),
+            "seconds": task.elapsed(),
+            "runner": task.runner().describe(),
+            "workers": match task.runner() {
+                Runner::Workers(n) => *n,
+                _ => 0,
+            },
+            "fallback": match task.runner() {
+                Runner::Frames(why) => Some(why.as_str()),
+                _ => None,
+            },
+            "controller": task.map.spec.controller.name(),
+            "x": task.map.spec.x.parameter.path,
+            "y": task.map.spec.y.parameter.path,
+            "lowest": task.map.lowest().and_then(|(_, cell)| cell.value()),
+            "median_cell_ms": task.map.median_run_seconds().map(|s| 1000.0 * s),
+        })
+    }
+}
+
+/// The controller, the metric and the two axes.
+fn form_ui(ui: &mut egui::Ui, form: &mut SweepForm, config: &Config) {
+    ui.horizontal(|ui| {
+        let label = ui.label("controller");
+        egui::ComboBox::from_id_salt("sweep controller")
+            .selected_text(form.controller.name())
+            .show_ui(ui, |ui| {
+                for kind in ControllerKind::ALL {
+                    ui.selectable_value(&mut form.controller, kind, kind.name());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        let label = ui.label("metric");
+        egui::ComboBox::from_id_salt("sweep metric")
+            .selected_text(form.metric.label_with_unit())
+            .width(180.0)
+            .show_ui(ui, |ui| {
+                for metric in METRICS {
+                    ui.selectable_value(&mut form.metric, metric, metric.label_with_unit());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+    });
+    if !config.controllers.contains(&form.controller) {
+        ui.weak(format!(
+            "{} is not among the live runs: the map still runs it on this configuration",
+            form.controller.name()
+        ));
+    }
+    parameter_ui(ui, "x", &mut form.x, &mut form.x_cells);
+    parameter_ui(ui, "y", &mut form.y, &mut form.y_cells);
+}
+
+fn parameter_ui(ui: &mut egui::Ui, id: &str, parameter: &mut Parameter, cells: &mut usize) {
+    ui.horizontal(|ui| {
+        let label = ui.label(format!("{id}:"));
+        egui::ComboBox::from_id_salt(id)
+            .selected_text(parameter_label(&parameter.path))
+            .width(170.0)
+            .show_ui(ui, |ui| {
+                for tunable in TUNABLE {
+                    if ui
+                        .selectable_label(parameter.path == tunable.path, tunable.label)
+                        .clicked()
+                    {
+                        *parameter = default_parameter(tunable.path);
+                    }
+                }
+            })
+            .response
+            .labelled_by(label.id);
+    });
+    ui.horizontal(|ui| {
+        let speed = (parameter.high - parameter.low).abs() * 0.005;
+        ui.add(
+            egui::DragValue::new(&mut parameter.low)
+                .speed(speed)
+                .prefix("from "),
+        );
+        ui.add(
+            egui::DragValue::new(&mut parameter.high)
+                .speed(speed)
+                .prefix("to "),
+        );
+        ui.checkbox(&mut parameter.log, "log")
+            .on_hover_text("cells evenly spaced on a logarithmic scale (a positive range)");
+        ui.add(
+            egui::DragValue::new(cells)
+                .range(fuzzyarm_tune::sweep::AXIS_CELLS)
+                .suffix(" cells"),
+        );
+    });
+}
+
+fn progress_ui(ui: &mut egui::Ui, task: &SweepTask) {
+    let (done, total) = (task.map.done(), task.map.cells.len());
+    ui.add(
+        egui::ProgressBar::new(done as f32 / total.max(1) as f32)
+            .text(format!(
+                "{}: {done} / {total} runs, {:.1} s on {}",
+                task.state_word(),
+                task.elapsed(),
+                task.runner().describe()
+            ))
+            .desired_height(16.0),
+    );
+    if let Runner::Frames(why) = task.runner() {
+        ui.label(format!(
+            "No batch workers ({why}): the map is computed in a slice of each frame, slower."
+        ))
+        .on_hover_text(
+            "README, \"The web build\": the page's workers and what happens without them",
+        );
+    }
+    if task.state() == State::Stopped && !task.map.complete() {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            "the sweep's threads stopped before the map was complete",
+        );
+    }
+}

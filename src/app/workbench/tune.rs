@@ -1,0 +1,575 @@
+//! The auto-tune window: minimise a metric of one controller's run over chosen parameters
+//! within ranges, subject to limits on others, over the configuration's plant or over uncertain
+//! ones ([`super::tuning`] runs it in the background), with progress and cancel. The result is
+//! applied to the live runs and pinned against the design it started from.
+
+use super::job::{Runner, State};
+use super::sweep::{default_parameter, parameter_label};
+use super::tuning::{FreshCheck, TuneTask};
+use crate::app::action::{Action, DesignAction, Window};
+use crate::app::layout::rects;
+use crate::config::Config;
+use crate::control::ControllerKind;
+use crate::format::significant;
+use crate::metrics::{Better, METRICS, Metric};
+use eframe::egui;
+use fuzzyarm_tune::{Comparison, Limit, Parameter, RobustObjective, Statistic, TUNABLE, TuneSpec};
+
+/// What to tune.
+pub struct TuneForm {
+    pub controller: ControllerKind,
+    /// Every parameter on offer, and whether it is tuned.
+    pub parameters: Vec<(bool, Parameter)>,
+    /// A metric where lower is better.
+    pub cost: &'static Metric,
+    pub limits: Vec<Limit>,
+    pub evaluations: usize,
+    /// Over uncertain plants: the cost is `statistic` of the plants' costs, the limits hold
+    /// on every plant.
+    pub robust: bool,
+    /// The uncertain fields, one per line as the command line writes them.
+    pub uncertain: String,
+    pub plants: usize,
+    pub seed: u64,
+    pub statistic: Statistic,
+    pub corners: bool,
+}
+
+impl Default for TuneForm {
+    fn default() -> Self {
+        // The issue's example: c, lambda and beta for max|e| after 2 s, under 850 N m.
+        let tuned = ["control.c", "control.l2.lambda", "control.observer.beta"];
+        let metric = |key| crate::metrics::metric(key).unwrap_or(&METRICS[0]);
+        Self {
+            controller: ControllerKind::Proposed,
+            parameters: TUNABLE
+                .iter()
+                .map(|t| (tuned.contains(&t.path), default_parameter(t.path)))
+                .collect(),
+            cost: metric("max_abs_e_after_2s"),
+            limits: vec![Limit {
+                metric: metric("peak_abs_tau"),
+                comparison: Comparison::AtMost,
+                bound: 850.0,
+            }],
+            // The command line's budget: with beta searched up to 1e6, 200 runs stop at 2.98x
+            // on paper-friction, 400 reach 5.60x (docs/performance.md, "The tuner").
+            evaluations: 400,
+            robust: false,
+            uncertain: "plant.mass_scale=0.7..1.5\nplant.friction.coulomb=0..60".into(),
+            plants: 16,
+            seed: 1,
+            statistic: Statistic::Max,
+            corners: true,
+        }
+    }
+}
+
+impl TuneForm {
+    /// The uncertain plants, checked over `config` as a document's.
+    fn robust(&self, config: &Config) -> Result<Option<RobustObjective>, String> {
+        if !self.robust {
+            return Ok(None);
+        }
+        let uncertainty = super::robustness::uncertainty_of_text(
+            config,
+            &self.uncertain,
+            self.plants,
+            self.seed,
+        )?;
+        let robust = RobustObjective {
+            uncertainty,
+            statistic: self.statistic,
+            corners: self.corners,
+        };
+        robust.plant_values().map_err(|error| error.to_string())?;
+        Ok(Some(robust))
+    }
+
+    fn spec(&self, config: &Config) -> Result<TuneSpec, String> {
+        let parameters: Vec<Parameter> = self
+            .parameters
+            .iter()
+            .filter(|(tuned, _)| *tuned)
+            .map(|(_, p)| {
+                Parameter::new(&p.path, Some(&format!("{}..{}", p.low, p.high)))
+                    .map(|checked| Parameter {
+                        log: p.log && p.low > 0.0,
+                        ..checked
+                    })
+                    .map_err(|e| e.to_string())
+            })
+            .collect::<Result<_, _>>()?;
+        if parameters.is_empty() {
+            return Err("choose at least one parameter".into());
+        }
+        Ok(TuneSpec {
+            controller: self.controller,
+            parameters,
+            cost: self.cost,
+            limits: self.limits.clone(),
+            max_evaluations: self.evaluations,
+            robust: self.robust(config)?,
+        })
+    }
+}
+
+/// The window: the form, the progress and the result.
+#[derive(Default)]
+pub struct TuneView {
+    pub open: bool,
+    pub form: TuneForm,
+    pub task: Option<TuneTask>,
+}
+
+impl TuneView {
+    pub fn running(&self) -> bool {
+        self.task.as_ref().is_some_and(TuneTask::running)
+    }
+
+    /// Running on the frames' time ([`Runner::needs_every_frame`]).
+    pub fn needs_every_frame(&self) -> bool {
+        self.task
+            .as_ref()
+            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
+    }
+
+    pub fn poll(&mut self, budget: f64) {
+        if let Some(task) = &mut self.task {
+            task.poll(budget);
+        }
+    }
+
+    /// Tunes the form's spec from `config` (the Start button's action).
+    pub fn start(&mut self, config: &Config) -> Result<(), String> {
+        let spec = self.form.spec(config)?;
+        self.task = Some(TuneTask::start(config, spec));
+        Ok(())
+    }
+
+    pub fn cancel(&mut self) {
+        if let Some(task) = &mut self.task {
+            task.cancel();
+        }
+    }
+
+    pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
+        let running = self.running();
+        ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form));
+        let spec = self.form.spec(config);
+        let asked = ui
+            .horizontal(|ui| {
+                let mut asked = None;
+                if running {
+                    if ui.button("Cancel").clicked() {
+                        asked = Some(Action::CancelJob(Window::Tune));
+                    }
+                } else {
+                    let start = ui
+                    .add_enabled(spec.is_ok(), egui::Button::new("Tune"))
+                    .on_hover_text(
+                        "Nelder-Mead from the live configuration; a run that diverges or breaks \
+                         a limit is infeasible and pushed back from",
+                    );
+                    rects::record(ui.ctx(), "tune.start", start.rect);
+                    if start.clicked() {
+                        asked = Some(Action::StartJob(Window::Tune));
+                    }
+                }
+                if let Err(problem) = &spec {
+                    ui.colored_label(ui.visuals().error_fg_color, problem);
+                }
+                asked
+            })
+            .inner;
+        let mut actions: Vec<Action> = asked.into_iter().collect();
+        if let Some(task) = &self.task {
+            actions.extend(result_ui(ui, task));
+        }
+        actions
+    }
+
+    /// The tuning's state for the page status.
+    pub fn status(&self) -> serde_json::Value {
+        let Some(task) = &self.task else {
+            return serde_json::Value::Null;
+        };
+        serde_json::json!({
+            "running": task.running(),
+            "evaluations": task.progress.map(|p| p.evaluations),
+            "max_evaluations": task.spec.max_evaluations,
+            "start_cost": task.start.as_ref().map(|e| e.cost),
+            "best_cost": task.best.as_ref().map(|e| e.cost),
+            "at_edge": task.best.as_ref().map(|e| fuzzyarm_tune::at_edge(&task.spec, &e.values)),
+            "seconds": task.elapsed(),
+            "tuned_seconds": task.tuned_seconds,
+            "robust": task.spec.robust.is_some(),
+            "fresh": fresh_status(&task.fresh),
+            "runner": task.runner().describe(),
+            "tuned_runner": task.tuned_runner.as_ref().map(Runner::describe),
+            "fallback": match task.runner() {
+                Runner::Frames(why) => Some(why.as_str()),
+                _ => None,
+            },
+            "error": task.error,
+        })
+    }
+}
+
+/// A robust tuning's start and best on the fresh plants: whether the gains hold beyond the
+/// plants they were tuned on.
+fn fresh_ui(ui: &mut egui::Ui, task: &TuneTask) {
+    let Some(robust) = &task.spec.robust else {
+        return;
+    };
+    let fresh = robust.fresh().uncertainty;
+    let plants = format!("{} fresh plants (seed {})", fresh.samples, fresh.seed);
+    match &task.fresh {
+        None if task.checking() => {
+            ui.weak(format!("checking the start and the best on {plants}"));
+        }
+        None => {}
+        Some(Err(why)) => {
+            ui.colored_label(
+                ui.visuals().error_fg_color,
+                format!("the check on {plants} failed: {why}"),
+            );
+        }
+        Some(Ok(check)) => {
+            let (start, best) = (fresh_worst(&check.start), fresh_worst(&check.best));
+            let compared = match (start, best) {
+                (Some(start), Some(best)) => format!(
+                    "start {start:.4e}, best {best:.4e} ({:.2}x lower)",
+                    start / best
+                ),
+                _ => format!(
+                    "start {}, best {}",
+                    fresh_outcome(&check.start),
+                    fresh_outcome(&check.best)
+                ),
+            };
+            ui.label(format!(
+                "on {plants}: worst {} {compared}, checked in {:.1} s on {}",
+                task.spec.cost.key,
+                check.seconds,
+                task.runner().describe()
+            ));
+            if check.best.feasible {
+                ui.weak("every limit held on every fresh plant");
+            } else {
+                let (failed, samples) = check
+                    .best
+                    .robust
+                    .as_ref()
+                    .map_or((0, 0), |r| (r.infeasible_samples, r.samples));
+                let why: Vec<String> = check
+                    .best
+                    .divergence
+                    .iter()
+                    .map(|d| format!("diverged ({})", d.reason))
+                    .chain(check.best.violated.iter().cloned())
+                    .collect();
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "the best fails on {failed} of {samples} fresh plants: {}",
+                        why.join("; ")
+                    ),
+                );
+            }
+        }
+    }
+}
+
+/// The worst fresh plant's cost, None when a plant diverged (it has none).
+fn fresh_worst(evaluation: &fuzzyarm_tune::Evaluation) -> Option<f64> {
+    evaluation
+        .robust
+        .as_ref()
+        .and_then(|r| r.cost_spread)
+        .filter(|_| evaluation.divergence.is_none())
+        .map(|s| s.max)
+}
+
+/// A point's worst fresh plant in words.
+fn fresh_outcome(evaluation: &fuzzyarm_tune::Evaluation) -> String {
+    match (fresh_worst(evaluation), &evaluation.divergence) {
+        (Some(worst), _) => format!("{worst:.4e}"),
+        (None, Some(divergence)) => format!("diverged ({})", divergence.reason),
+        (None, None) => "not measured".into(),
+    }
+}
+
+/// The fresh check for the page status.
+fn fresh_status(fresh: &Option<Result<FreshCheck, String>>) -> serde_json::Value {
+    let side = |e: &fuzzyarm_tune::Evaluation| {
+        serde_json::json!({
+            "cost": e.cost,
+            "worst": fresh_worst(e),
+            "diverged": e.divergence.as_ref().map(|d| &d.reason),
+            "feasible": e.feasible,
+            "infeasible_plants": e.robust.as_ref().map(|r| r.infeasible_samples),
+            "violated": e.violated,
+        })
+    };
+    match fresh {
+        None => serde_json::Value::Null,
+        Some(Err(why)) => serde_json::json!({ "error": why }),
+        Some(Ok(check)) => serde_json::json!({
+            "samples": check.spec.robust.as_ref().map(|r| r.uncertainty.samples),
+            "seed": check.spec.robust.as_ref().map(|r| r.uncertainty.seed),
+            "start": side(&check.start),
+            "best": side(&check.best),
+            "seconds": check.seconds,
+        }),
+    }
+}
+
+/// A picker of the metrics `allowed` takes.
+fn metric_combo(
+    ui: &mut egui::Ui,
+    id: &str,
+    metric: &mut &'static Metric,
+    allowed: impl Fn(&Metric) -> bool,
+) {
+    egui::ComboBox::from_id_salt(id)
+        .selected_text(metric.key)
+        .width(170.0)
+        .show_ui(ui, |ui| {
+            for candidate in METRICS.iter().filter(|m| allowed(m)) {
+                ui.selectable_value(metric, candidate, candidate.key)
+                    .on_hover_text(candidate.row_label());
+            }
+        });
+}
+
+fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
+    ui.horizontal(|ui| {
+        let label = ui.label("controller");
+        egui::ComboBox::from_id_salt("tune controller")
+            .selected_text(form.controller.name())
+            .show_ui(ui, |ui| {
+                for kind in ControllerKind::ALL {
+                    ui.selectable_value(&mut form.controller, kind, kind.name());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        // A robust point is a run on every plant.
+        ui.label(if form.robust {
+            "points at most"
+        } else {
+            "runs at most"
+        });
+        let evaluations = ui.add(egui::DragValue::new(&mut form.evaluations).range(10..=2000));
+        rects::record(ui.ctx(), "tune.evaluations", evaluations.rect);
+    });
+    ui.horizontal(|ui| {
+        ui.label("minimise the worst joint's");
+        // A cost is minimised: a metric better when higher can only be a limit.
+        metric_combo(ui, "tune cost", &mut form.cost, |m| {
+            m.better == Better::Lower
+        });
+    });
+    ui.label("subject to, on every joint:");
+    limits_ui(ui, &mut form.limits);
+    robust_ui(ui, form);
+    ui.label("over (ranges searched):");
+    egui::ScrollArea::vertical()
+        .max_height(170.0)
+        .id_salt("tune parameters")
+        .show(ui, |ui| {
+            egui::Grid::new("tune parameters grid")
+                .num_columns(4)
+                .show(ui, |ui| {
+                    for (tuned, parameter) in &mut form.parameters {
+                        ui.checkbox(tuned, parameter_label(&parameter.path));
+                        let speed = (parameter.high - parameter.low).abs() * 0.005;
+                        ui.add_enabled(
+                            *tuned,
+                            egui::DragValue::new(&mut parameter.low).speed(speed),
+                        );
+                        ui.add_enabled(
+                            *tuned,
+                            egui::DragValue::new(&mut parameter.high).speed(speed),
+                        );
+                        ui.add_enabled(*tuned, egui::Checkbox::new(&mut parameter.log, "log"));
+                        ui.end_row();
+                    }
+                });
+        });
+}
+
+/// Over uncertain plants: the fields, the plants, the seed, the statistic and the corners.
+fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
+    let robust = ui
+        .checkbox(&mut form.robust, "over uncertain plants")
+        .on_hover_text(
+            "every point runs on the same sampled plants: the cost is a statistic of theirs, \
+             and the limits hold on every plant",
+        );
+    rects::record(ui.ctx(), "tune.robust", robust.rect);
+    if !form.robust {
+        return;
+    }
+    ui.add(
+        egui::TextEdit::multiline(&mut form.uncertain)
+            .desired_rows(2)
+            .desired_width(f32::INFINITY)
+            .code_editor(),
+    );
+    ui.horizontal(|ui| {
+        let label = ui.label("plants");
+        ui.add(egui::DragValue::new(&mut form.plants).range(1..=256))
+            .labelled_by(label.id);
+        let label = ui.label("seed");
+        ui.add(egui::DragValue::new(&mut form.seed))
+            .labelled_by(label.id);
+        let label = ui.label("statistic");
+        egui::ComboBox::from_id_salt("tune statistic")
+            .selected_text(form.statistic.name())
+            .width(60.0)
+            .show_ui(ui, |ui| {
+                for statistic in Statistic::ALL {
+                    ui.selectable_value(&mut form.statistic, statistic, statistic.name());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        ui.checkbox(&mut form.corners, "corners").on_hover_text(
+            "the uniform box's corners among the plants, where an effect that grows with a \
+             parameter is at its worst",
+        );
+    });
+}
+
+fn limits_ui(ui: &mut egui::Ui, limits: &mut Vec<Limit>) {
+    let mut remove = None;
+    for (index, limit) in limits.iter_mut().enumerate() {
+        ui.horizontal(|ui| {
+            metric_combo(ui, &format!("limit {index}"), &mut limit.metric, |_| true);
+            egui::ComboBox::from_id_salt(format!("limit {index} comparison"))
+                .selected_text(match limit.comparison {
+                    Comparison::AtMost | Comparison::Below => "<=",
+                    Comparison::AtLeast | Comparison::Above => ">=",
+                })
+                .width(44.0)
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut limit.comparison, Comparison::AtMost, "<=");
+                    ui.selectable_value(&mut limit.comparison, Comparison::AtLeast, ">=");
+                });
+            let speed = limit.bound.abs() * 0.01;
+            ui.add(egui::DragValue::new(&mut limit.bound).speed(speed));
+            if ui.small_button("remove").clicked() {
+                remove = Some(index);
+            }
+        });
+    }
+    if let Some(index) = remove {
+        limits.remove(index);
+    }
+    if ui.small_button("add a limit").clicked() {
+        limits.push(Limit {
+            metric: crate::metrics::metric("peak_abs_tau").unwrap_or(&METRICS[0]),
+            comparison: Comparison::AtMost,
+            bound: 1000.0,
+        });
+    }
+}
+
+/// The progress, the best against the start, and "Apply and pin".
+fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
+    if let Some(error) = &task.error {
+        ui.colored_label(ui.visuals().error_fg_color, error);
+        return Vec::new();
+    }
+    let (evaluations, max) = task.progress.map_or((0, task.spec.max_evaluations), |p| {
+        (p.evaluations, p.max_evaluations)
+    });
+    let state = match task.state() {
+        State::Running if task.checking() => "tuned, checking",
+        State::Running => "tuning",
+        State::Cancelled => "cancelled",
+        State::Finished | State::Stopped => "done",
+    };
+    let unit = if task.spec.robust.is_some() {
+        "points"
+    } else {
+        "runs"
+    };
+    ui.add(
+        egui::ProgressBar::new((evaluations as f32 / max.max(1) as f32).min(1.0))
+            .text(format!(
+                "{state}: {evaluations} / {max} {unit}, {:.1} s on {}",
+                task.tuned_seconds.unwrap_or_else(|| task.elapsed()),
+                task.tuned_runner
+                    .as_ref()
+                    .unwrap_or(task.runner())
+                    .describe()
+            ))
+            .desired_height(16.0),
+    );
+    let cost = task.spec.cost.key;
+    match (&task.best, task.start.as_ref().map(|s| s.cost)) {
+        (Some(best), Some(start)) => {
+            let over = task.spec.robust.as_ref().map_or(String::new(), |r| {
+                format!(" ({} over {} plants)", r.statistic, r.uncertainty.samples)
+            });
+            ui.label(format!(
+                "best {cost}{over} = {:.4e} (start {start:.4e}, {:.2}x lower)",
+                best.cost,
+                start / best.cost
+            ));
+            let values: Vec<String> = task
+                .spec
+                .parameters
+                .iter()
+                .zip(&best.values)
+                .map(|(p, v)| format!("{} = {}", p.path, significant(*v, 4)))
+                .collect();
+            ui.weak(values.join(", "));
+            let at_edge = fuzzyarm_tune::at_edge(&task.spec, &best.values);
+            if !at_edge.is_empty() {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "at the edge of its range: {} (a wider range may find better)",
+                        at_edge.join(", ")
+                    ),
+                );
+            }
+        }
+        (None, Some(start)) => {
+            ui.label(format!(
+                "no feasible setting yet (start {cost} = {start:.4e})"
+            ));
+        }
+        _ => {
+            ui.weak("evaluating the start");
+        }
+    }
+    fresh_ui(ui, task);
+    let (Some(start), Some(best)) = (&task.start, &task.best) else {
+        return Vec::new();
+    };
+    // The search's result is final once it finished, whether or not the check is done.
+    let clicked = (!task.running() || task.checking())
+        && ui
+            .button("Apply and pin")
+            .on_hover_text(
+                "pin the starting configuration and the tuned one as designs, compared, and \
+                 run the tuned one live",
+            )
+            .clicked();
+    if !clicked {
+        return Vec::new();
+    }
+    vec![Action::Design(DesignAction::PinTuned {
+        start: Box::new(task.base.clone()),
+        best: Box::new(best.config.clone()),
+        note: format!(
+            "applied the tuned setting ({:.2}x lower {cost}), compared with the start",
+            start.cost / best.cost
+        ),
+    })]
+}
