@@ -1,93 +1,204 @@
 #!/usr/bin/env python3
-"""The shape of the code, measured: which files import each other in a loop, and how long the
-functions are. Reads the Rust sources as text (no build).
+"""The shape of the code, measured in every crate of the workspace: no files that import each
+other in a loop, no function over MAX_FUNCTION_LINES lines, no file over MAX_FILE_LINES lines,
+no struct over MAX_STRUCT_FIELDS fields (but the data-only parameter structs of
+WIDE_PARAMETER_STRUCTS). Reads the Rust sources as text (no build).
 
-    python3 scripts/architecture.py            # report
-    python3 scripts/architecture.py --check    # also fail on a loop, or a function in src/ over
-                                               # MAX_FUNCTION_LINES lines
+    python3 scripts/architecture.py            # report what it found, and every violation
+    python3 scripts/architecture.py --check    # the same, and exit 1 on any violation
 
-A file "imports" another when it names an item of it by path (`use super::io`, `crate::sim::Run`,
-`plots_ui::PLOTS` from the module that declares `plots_ui`). Two files import each other in a
-loop when each reaches the other along such arrows (a strongly connected component of more than
-one file). Test modules inside a file count like the rest of it.
+The crates are the workspace's members (the root Cargo.toml's `members`, globs expanded); each
+crate's sources are every .rs file under its src/, and its roots are src/lib.rs, src/main.rs,
+src/bin/*.rs, src/bin/*/main.rs and any `[lib]`/`[[bin]]` path its Cargo.toml names.
+
+Import loops. A file "imports" another when it names an item of it by path (`use super::io`,
+`crate::sim::Run`, `plots_ui::PLOTS` from the module that declares `plots_ui`). Two files import
+each other in a loop when each reaches the other along such arrows (a strongly connected
+component of more than one file). The files are the crate's module trees: `mod x;` followed to
+x.rs or x/mod.rs from each root (a binary's tree is its own crate: `crate::` there is the
+binary's root). Test modules inside a file count like the rest of it.
+
+Function length: from the line of the `fn` keyword to the line of the body's closing brace, both
+included; blank lines, comments and nested items inside count, the doc comment and attributes
+above do not. Every fn with a body counts (methods, trait defaults, nested fns, tests); a method
+is named `Type::name`, a nested fn `outer::name`.
+
+File length: the file's lines, as `wc -l` counts them.
+
+Struct fields: the named fields of `struct X { ... }` (generics and where clauses skipped; tuple
+and unit structs have none), visibility (`pub`, `pub(crate)`) or not, attributes and comments
+not counted.
 """
 
+import bisect
 import re
 import sys
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-# Each crate: its name, its source root, and its root file.
-CRATES = [
-    ("fuzzyarm", ROOT / "src", "lib.rs"),
-    ("fuzzyarm-core", ROOT / "crates/fuzzyarm-core/src", "lib.rs"),
-    ("fuzzyarm-tune", ROOT / "crates/fuzzyarm-tune/src", "lib.rs"),
-    ("fuzzyarm-bench", ROOT / "crates/fuzzyarm-bench/src", "lib.rs"),
-]
-# The binary's own modules hang off main.rs, not lib.rs.
-BINARY_ROOTS = {"fuzzyarm": "main.rs"}
 MAX_FUNCTION_LINES = 100
+MAX_FILE_LINES = 800
+MAX_STRUCT_FIELDS = 12
+# Data-only parameter structs (a plain serde configuration struct: fields and derives, like
+# ControlParameters) may have more fields: splitting one would only nest the JSON's keys. By
+# name, each with a one-line reason: "Name": "why". Anything else over the limit (app state, a
+# view, a runner) is a finding, not an entry here. Empty while no parameter struct is over the
+# limit (ControlParameters has 5 fields; the structs over 12 hold state or a view's inputs).
+WIDE_PARAMETER_STRUCTS = {}
+
+
+# ---------------------------------------------------------------------------------------------
+# Sources as text
+
+TOKEN = re.compile(r"//|/\*|(?<![\w])b?r(#*)\"|\"|'")
+STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.S)
+CHAR = re.compile(r"'(?:\\(?:x[0-9a-fA-F]{2}|u\{[0-9a-fA-F]*\}|.)|[^\\'\n])'")
+NOT_NEWLINE = re.compile(r"[^\n]")
 
 
 def strip_comments_and_strings(text):
     """The text with comments and string/char literals blanked (lengths and newlines kept)."""
-    out = []
-    i, n = 0, len(text)
-    while i < n:
-        c = text[i]
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            depth, j = 1, i + 2
-            while j < n and depth:
-                if text.startswith("/*", j):
-                    depth, j = depth + 1, j + 2
-                elif text.startswith("*/", j):
-                    depth, j = depth - 1, j + 2
+    out, pos, i, n = [], 0, 0, len(text)
+    while True:
+        m = TOKEN.search(text, i)
+        if m is None:
+            break
+        start, token = m.start(), m.group(0)
+        if token == "//":
+            end = text.find("\n", start)
+            end = n if end < 0 else end
+        elif token == "/*":
+            depth, j = 1, start + 2
+            while depth:
+                close = text.find("*/", j)
+                if close < 0:
+                    j = n
+                    break
+                nested = text.find("/*", j, close)
+                if nested >= 0:
+                    depth, j = depth + 1, nested + 2
                 else:
-                    j += 1
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif c == "r" and re.match(r'r#*"', text[i:]) and (i == 0 or not (text[i - 1].isalnum() or text[i - 1] == "_")):
-            hashes = re.match(r"r(#*)\"", text[i:]).group(1)
-            end = text.find('"' + hashes, i + 2 + len(hashes))
+                    depth, j = depth - 1, close + 2
+            end = j
+        elif token.endswith('"') and "r" in token:
+            hashes = m.group(1)
+            end = text.find('"' + hashes, m.end())
             end = n if end < 0 else end + 1 + len(hashes)
-            out.append(re.sub(r"[^\n]", " ", text[i:end]))
-            i = end
-        elif c == '"':
-            j = i + 1
-            while j < n and text[j] != '"':
-                j += 2 if text[j] == "\\" else 1
-            out.append(re.sub(r"[^\n]", " ", text[i : j + 1]))
-            i = j + 1
-        elif c == "'" and re.match(r"'(\\.|[^\\'])'", text[i:]):
-            m = re.match(r"'(\\[^']*|[^\\'])'", text[i:])
-            out.append(" " * len(m.group(0)))
-            i += len(m.group(0))
-        else:
-            out.append(c)
-            i += 1
+        elif token == '"':
+            s = STRING.match(text, start)
+            end = s.end() if s else n
+        else:  # a char literal, or a lifetime (left as it is)
+            c = CHAR.match(text, start)
+            if c is None:
+                i = start + 1
+                continue
+            end = c.end()
+        out.append(text[pos:start])
+        out.append(NOT_NEWLINE.sub(" ", text[start:end]))
+        pos = i = end
+    out.append(text[pos:])
     return "".join(out)
 
 
+class Source:
+    """One file: its text, blanked of comments and strings, its braces matched, its lines."""
+
+    def __init__(self, file):
+        self.file = file
+        self.name = str(file.relative_to(ROOT))
+        raw = file.read_text()
+        self.lines = len(raw.splitlines())
+        self.text = strip_comments_and_strings(raw)
+        self.newlines = [m.start() for m in re.finditer("\n", self.text)]
+        self.close = {}  # offset of `{` -> offset just past its `}`
+        stack = []
+        for m in re.finditer(r"[{}]", self.text):
+            if m.group(0) == "{":
+                stack.append(m.start())
+            elif stack:
+                self.close[stack.pop()] = m.end()
+
+    def line(self, offset):
+        return bisect.bisect_right(self.newlines, offset - 1) + 1 if offset else 1
+
+    def scan_to_brace(self, j):
+        """The offset of the first `{` from j outside (), [] and <> (a `->` is no bracket); -1
+        when a `;` comes first."""
+        text, depth = self.text, 0
+        while j < len(text):
+            c = text[j]
+            if c in "([<":
+                depth += 1
+            elif c in ")]" or (c == ">" and text[j - 1] != "-"):
+                depth -= 1
+            elif c == ";" and depth <= 0:
+                return -1
+            elif c == "{" and depth <= 0:
+                return j
+            j += 1
+        return -1
+
+
+SOURCES = {}
+
+
+def source(file):
+    if file not in SOURCES:
+        SOURCES[file] = Source(file)
+    return SOURCES[file]
+
+
+# ---------------------------------------------------------------------------------------------
+# The workspace's crates
+
+def crates():
+    """(name, src directory, [root files]) of each workspace member, in the members' order."""
+    manifest = tomllib.loads((ROOT / "Cargo.toml").read_text())
+    members = manifest.get("workspace", {}).get("members", ["."])
+    found, seen = [], set()
+    for member in members:
+        for directory in sorted(ROOT.glob(member)) if any(c in member for c in "*?[") else [ROOT / member]:
+            directory = directory.resolve()
+            if directory in seen or not (directory / "Cargo.toml").exists():
+                continue
+            seen.add(directory)
+            package = tomllib.loads((directory / "Cargo.toml").read_text())
+            name = package.get("package", {}).get("name", directory.name)
+            src = directory / "src"
+            roots = []
+            named = [package.get("lib", {}).get("path")] + [b.get("path") for b in package.get("bin", [])]
+            for candidate in [directory / p for p in named if p] + [
+                src / "lib.rs",
+                src / "main.rs",
+                *sorted((src / "bin").glob("*.rs")),
+                *sorted((src / "bin").glob("*/main.rs")),
+            ]:
+                if candidate.exists() and candidate.resolve() not in roots:
+                    roots.append(candidate.resolve())
+            found.append((name, src, roots))
+    return found
+
+
+# ---------------------------------------------------------------------------------------------
+# Import loops
+
 class Module:
-    def __init__(self, path, file):
-        self.path = path  # ("app", "plots_ui")
+    def __init__(self, path, file, root):
+        self.path = path  # ("app", "plots_ui"), under the root's own path
         self.file = file  # Path
+        self.root = root  # the path of its tree's root: () for lib.rs, ("<bin:name>",) for a binary
         self.children = {}  # name -> Module
 
 
-def module_tree(name, src, root_file):
-    """The crate's file modules: `mod x;` declarations followed to x.rs or x/mod.rs."""
+def module_trees(src, roots):
+    """Every root's file modules: `mod x;` declarations followed to x.rs or x/mod.rs."""
     modules = {}
 
-    def load(path, file, directory):
-        module = Module(path, file)
+    def load(path, file, directory, root):
+        module = Module(path, file, root)
         modules[path] = module
-        text = strip_comments_and_strings(file.read_text())
+        text = source(file).text
         for m in re.finditer(r"^\s*(?:pub(?:\([^)]*\))?\s+)?mod\s+(\w+)\s*;", text, re.M):
             child = m.group(1)
             for candidate, child_dir in (
@@ -95,15 +206,18 @@ def module_tree(name, src, root_file):
                 (directory / child / "mod.rs", directory / child),
             ):
                 if candidate.exists():
-                    module.children[child] = load(path + (child,), candidate, child_dir)
+                    module.children[child] = load(path + (child,), candidate, child_dir, root)
                     break
         return module
 
-    roots = [load((), src / root_file, src)]
-    if name in BINARY_ROOTS and (src / BINARY_ROOTS[name]).exists():
-        binary = load(("<bin>",), src / BINARY_ROOTS[name], src)
-        roots.append(binary)
-    return modules, roots
+    for file in roots:
+        if file.name == "lib.rs" and () not in modules:
+            root = ()
+        else:
+            label = file.parent.name if file.name == "main.rs" and file.parent.name not in ("src",) else file.stem
+            root = (f"<bin:{label}>",)
+        load(root, file, file.parent, root)
+    return modules
 
 
 def use_paths(tree):
@@ -139,17 +253,14 @@ def use_paths(tree):
     return [re.sub(r"\s+as\s+\w+$", "", tree)]
 
 
-def references(module, root_module):
-    """The files `module`'s file names by path."""
-    text = strip_comments_and_strings(module.file.read_text())
+def references(module, modules):
+    """The files `module`'s file names by path: {target Module: line of the first mention}."""
+    src = source(module.file)
+    text = src.text
     # Inline modules (`mod tests { ... }`): a path inside is relative to them.
     inline = []  # (start offset, end offset, name)
     for m in re.finditer(r"\bmod\s+(\w+)\s*\{", text):
-        depth, j = 1, m.end()
-        while j < len(text) and depth:
-            depth += {"{": 1, "}": -1}.get(text[j], 0)
-            j += 1
-        inline.append((m.start(), j, m.group(1)))
+        inline.append((m.start(), src.close.get(m.end() - 1, len(text)), m.group(1)))
 
     def base_at(offset):
         extra = tuple(name for start, end, name in inline if start <= offset < end)
@@ -165,15 +276,14 @@ def references(module, root_module):
     for child in module.children:
         for m in re.finditer(rf"(?<![\w:]){child}::\w+", text):
             paths.append((m.start(), m.group(0)))
-    # A name a `use` brought in that is a module: `io::save` after `use super::io`.
-    targets = set()
+    targets = {}
     for offset, path in paths:
         segments = [s for s in path.split("::") if s]
         if not segments:
             continue
         base = base_at(offset)
         if segments[0] == "crate":
-            current, segments = (), segments[1:]
+            current, segments = module.root, segments[1:]
         elif segments[0] in ("super", "self"):
             current = base
             while segments and segments[0] in ("super", "self"):
@@ -185,9 +295,9 @@ def references(module, root_module):
         else:
             continue  # another crate, or a name in scope
         # Inline modules are part of their file: resolve from the file's own module.
-        while current not in MODULES_BY_PATH and current:
+        while current not in modules and len(current) > len(module.root):
             current = current[:-1]
-        node = MODULES_BY_PATH.get(current)
+        node = modules.get(current)
         if node is None:
             continue
         for segment in segments:
@@ -195,8 +305,8 @@ def references(module, root_module):
             if child is None:
                 break
             node = child
-        if node is not module:
-            targets.add(node)
+        if node is not module and node not in targets:
+            targets[node] = src.line(offset)
     return targets
 
 
@@ -232,72 +342,239 @@ def strongly_connected(nodes, edges):
     return result
 
 
-def functions(path):
-    """(name, first line, line count) of every fn with a body in the file."""
-    text = strip_comments_and_strings(path.read_text())
+def shortest_cycle(start, component, edges):
+    """The files of a shortest loop from `start` back to it inside `component`."""
+    inside = set(component)
+    previous, frontier = {start: None}, [start]
+    while frontier:
+        following = []
+        for v in frontier:
+            for w in edges.get(v, ()):
+                if w is start:
+                    cycle = [v]
+                    while previous[cycle[-1]] is not None:
+                        cycle.append(previous[cycle[-1]])
+                    return cycle[::-1]
+                if w in inside and w not in previous:
+                    previous[w] = v
+                    following.append(w)
+        frontier = following
+    return [start]
+
+
+# ---------------------------------------------------------------------------------------------
+# Functions and structs
+
+def functions(file):
+    """(qualified name, first line, line count) of every fn with a body in the file."""
+    src = source(file)
+    text = src.text
+    blocks = []  # (start, end, kind, name): impl and trait bodies, fn bodies
+    for m in re.finditer(r"\bimpl\b|\btrait\s+(\w+)", text):
+        brace = src.scan_to_brace(m.end())
+        if brace < 0:
+            continue
+        if m.group(1):
+            name = m.group(1)
+        else:
+            header = text[m.end() : brace].strip()
+            if header.startswith("<"):  # the impl's own generics
+                depth, k = 0, 0
+                for k, c in enumerate(header):
+                    if c == "<":
+                        depth += 1
+                    elif c == ">" and header[k - 1] != "-":
+                        depth -= 1
+                        if depth == 0:
+                            break
+                header = header[k + 1 :]
+            header = re.split(r"\bwhere\b", header)[0]
+            header = re.split(r"\bfor\b(?!\s*<)", header)[-1]
+            header = re.sub(r"^[\s&!]*(?:mut\s+|dyn\s+)*", "", header)
+            name = re.split(r"[<\s]", header.strip())[0].split("::")[-1] or "impl"
+        blocks.append((brace, src.close.get(brace, len(text)), "impl", name))
     found = []
     for m in re.finditer(r"\bfn\s+(\w+)", text):
-        # The body's opening brace: the first `{` after the signature at paren depth 0, unless
-        # a `;` ends a declaration first.
-        j, parens = m.end(), 0
-        while j < len(text):
-            c = text[j]
-            if c in "([<":
-                parens += 1
-            elif c in ")]>":
-                parens -= 1 if c != ">" or text[j - 1] != "-" else 0
-            elif c == ";" and parens <= 0:
-                j = -1
-                break
-            elif c == "{" and parens <= 0:
-                break
-            j += 1
-        if j < 0 or j >= len(text):
+        brace = src.scan_to_brace(m.end())
+        if brace < 0:
             continue
-        depth, k = 1, j + 1
-        while k < len(text) and depth:
-            depth += {"{": 1, "}": -1}.get(text[k], 0)
-            k += 1
-        first = text.count("\n", 0, m.start()) + 1
-        last = text.count("\n", 0, k) + 1
-        found.append((m.group(1), first, last - first + 1))
+        end = src.close.get(brace, len(text))
+        first, last = src.line(m.start()), src.line(end - 1)
+        found.append((m.start(), end, m.group(1), first, last - first + 1))
+        blocks.append((brace, end, "fn", m.group(1)))
+    blocks.sort(key=lambda b: b[0])
+    qualified = {}  # block start -> qualified name
+    for start, end, kind, name in blocks:
+        container = None
+        for other in blocks:
+            if other[0] >= start:
+                break
+            if other[1] >= end:
+                container = other
+        prefix = qualified.get(container[0]) if container else None
+        qualified[start] = f"{prefix}::{name}" if prefix else name
+    result = []
+    for offset, end, name, first, count in found:
+        container = None
+        for other in blocks:
+            if other[0] >= offset:
+                break
+            if other[1] >= end:
+                container = other
+        prefix = qualified.get(container[0]) if container else None
+        result.append((f"{prefix}::{name}" if prefix else name, first, count))
+    return result
+
+
+def split_top_level(body):
+    """`body` cut at its commas outside (), [], {} and <> (a `->` is no bracket)."""
+    parts, depth, start = [], 0, 0
+    for j, c in enumerate(body):
+        if c in "([{<":
+            depth += 1
+        elif c in ")]}" or (c == ">" and body[j - 1] != "-"):
+            depth -= 1
+        elif c == "," and depth == 0:
+            parts.append(body[start:j])
+            start = j + 1
+    parts.append(body[start:])
+    return parts
+
+
+def without_attributes(body):
+    """`body` with its `#[...]` and `#![...]` attributes blanked."""
+    out, i = [], 0
+    for m in re.finditer(r"#!?\s*\[", body):
+        if m.start() < i:
+            continue
+        depth, j = 1, m.end()
+        while j < len(body) and depth:
+            depth += {"[": 1, "]": -1}.get(body[j], 0)
+            j += 1
+        out.append(body[i : m.start()])
+        out.append(" ")
+        i = j
+    out.append(body[i:])
+    return "".join(out)
+
+
+FIELD = re.compile(r"^\s*(?:pub\s*(?:\([^)]*\))?\s*)?(?:r#)?\w+\s*:(?!:)")
+
+
+def structs(file):
+    """(name, line, named fields) of every `struct X { ... }` in the file."""
+    src = source(file)
+    text = src.text
+    found = []
+    for m in re.finditer(r"\bstruct\s+(\w+)", text):
+        j = m.end()
+        while j < len(text) and text[j].isspace():
+            j += 1
+        if j < len(text) and text[j] == "<":  # generics
+            depth = 0
+            while j < len(text):
+                c = text[j]
+                if c == "<":
+                    depth += 1
+                elif c == ">" and text[j - 1] != "-":
+                    depth -= 1
+                    if depth == 0:
+                        j += 1
+                        break
+                j += 1
+        rest = text[j : j + 1].strip() or text[j:].lstrip()[:1]
+        if rest in ("(", ";"):
+            continue  # a tuple or unit struct
+        brace = src.scan_to_brace(j)  # past a where clause
+        if brace < 0:
+            continue
+        body = without_attributes(text[brace + 1 : src.close.get(brace, len(text)) - 1])
+        fields = sum(1 for part in split_top_level(body) if FIELD.match(part))
+        found.append((m.group(1), src.line(m.start()), fields))
     return found
 
 
-MODULES_BY_PATH = {}
-
+# ---------------------------------------------------------------------------------------------
 
 def main():
     check = "--check" in sys.argv
-    failures = []
-    for name, src, root_file in CRATES:
-        if not (src / root_file).exists():
-            continue
-        modules, _ = module_tree(name, src, root_file)
-        MODULES_BY_PATH.clear()
-        MODULES_BY_PATH.update(modules)
-        edges = {m: references(m, modules[()]) for m in modules.values()}
+    violations = []  # (file, line, what)
+    longest_overall = []
+    wide_seen = {}
+    for name, src, roots in crates():
+        crate_violations = []  # this crate's violations: (file, line, what)
+        modules = module_trees(src, roots)
+        by_file = {m.file: m for m in modules.values()}
+        files = sorted(set(by_file) | {f.resolve() for f in src.rglob("*.rs")}, key=lambda f: str(f))
+        edges, lines = {}, {}
+        for m in modules.values():
+            targets = references(m, modules)
+            edges[m] = list(targets)
+            lines.update({(m, t): line for t, line in targets.items()})
         arrows = sum(len(t) for t in edges.values())
         loops = [c for c in strongly_connected(list(modules.values()), edges) if len(c) > 1]
-        in_loops = sorted(str(m.file.relative_to(ROOT)) for c in loops for m in c)
-        print(f"{name}: {len(modules)} files, {arrows} arrows, {len(in_loops)} files in {len(loops)} import loops")
+        in_loops = sum(len(c) for c in loops)
+        print(f"{name}: {len(files)} files, {arrows} arrows, {in_loops} files in {len(loops)} import loops")
         for component in loops:
-            files = sorted(str(m.file.relative_to(ROOT)) for m in component)
-            print("  loop: " + ", ".join(files))
-            failures.append(f"{name}: files import each other in a loop: {', '.join(files)}")
-    longest = []
-    for file in sorted((ROOT / "src").rglob("*.rs")):
-        for fn, line, count in functions(file):
-            longest.append((count, f"{file.relative_to(ROOT)}:{line}", fn))
-    longest.sort(reverse=True)
-    print("longest functions in src/:")
-    for count, where, fn in longest[:8]:
+            component.sort(key=lambda m: str(m.file))
+            names = [source(m.file).name for m in component]
+            print("  loop: " + ", ".join(names))
+            cycle = shortest_cycle(component[0], component, edges)
+            route = " -> ".join(source(m.file).name for m in cycle + cycle[:1])
+            crate_violations.append((names[0], lines[(cycle[0], cycle[1 % len(cycle)])],
+                               f"import loop {route} ({len(component)} files > 1)"))
+        unreached = [source(f).name for f in files if f not in by_file]
+        if unreached:
+            print("  not reached by `mod` from a root (measured, no arrows): " + ", ".join(unreached))
+
+        longest_fn, longest_file, widest = None, None, None
+        for file in files:
+            s = source(file)
+            if longest_file is None or s.lines > longest_file[0]:
+                longest_file = (s.lines, s.name)
+            if s.lines > MAX_FILE_LINES:
+                crate_violations.append((s.name, 1, f"file ({s.lines} lines > {MAX_FILE_LINES})"))
+            for fn, line, count in functions(file):
+                longest_overall.append((count, f"{s.name}:{line}", fn))
+                if longest_fn is None or count > longest_fn[0]:
+                    longest_fn = (count, f"{s.name}:{line}", fn)
+                if count > MAX_FUNCTION_LINES:
+                    crate_violations.append((s.name, line, f"fn {fn} ({count} lines > {MAX_FUNCTION_LINES})"))
+            for struct, line, fields in structs(file):
+                if widest is None or fields > widest[0]:
+                    widest = (fields, f"{s.name}:{line}", struct)
+                if fields > MAX_STRUCT_FIELDS:
+                    if struct in WIDE_PARAMETER_STRUCTS:
+                        wide_seen[struct] = (fields, f"{s.name}:{line}")
+                    else:
+                        crate_violations.append((s.name, line, f"struct {struct} ({fields} fields > {MAX_STRUCT_FIELDS})"))
+        if longest_fn:
+            print(f"  longest function: {longest_fn[2]} ({longest_fn[1]}), {longest_fn[0]} lines")
+        if longest_file:
+            print(f"  longest file: {longest_file[1]}, {longest_file[0]} lines")
+        if widest:
+            print(f"  most fields: struct {widest[2]} ({widest[1]}), {widest[0]} fields")
+        else:
+            print("  most fields: no struct with named fields")
+        violations.extend(sorted(crate_violations, key=lambda v: (v[0], v[1])))
+
+    longest_overall.sort(reverse=True)
+    print("longest functions, every crate:")
+    for count, where, fn in longest_overall[:8]:
         print(f"  {count:4d} lines  {fn}  ({where})")
-    over = [x for x in longest if x[0] > MAX_FUNCTION_LINES]
-    for count, where, fn in over:
-        failures.append(f"{fn} ({where}) has {count} lines, more than {MAX_FUNCTION_LINES}")
-    if check and failures:
-        print("\n".join(["", "architecture check failed:"] + failures), file=sys.stderr)
+    print(f"parameter structs allowed over {MAX_STRUCT_FIELDS} fields: {len(WIDE_PARAMETER_STRUCTS) or 'none'}")
+    for struct, reason in WIDE_PARAMETER_STRUCTS.items():
+        if struct in wide_seen:
+            fields, where = wide_seen[struct]
+            print(f"  {struct} ({where}, {fields} fields): {reason}")
+        else:
+            print(f"  {struct}: no longer over {MAX_STRUCT_FIELDS} fields (or gone): drop it from the list")
+
+    print(f"violations: {len(violations)}")
+    for file, line, what in violations:
+        print(f"{file}:{line}: {what}")
+    if check and violations:
+        print(f"architecture check failed: {len(violations)} violations", file=sys.stderr)
         sys.exit(1)
 
 
