@@ -27,7 +27,7 @@ step "clippy, wasm32 (the core, and the app)"
 cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm-core -- -D warnings
 cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm --lib --bins -- -D warnings
 
-step "architecture: no file imports another in a loop, no function in src/ over 100 lines"
+step "architecture, every crate: no import loop, no function over 100 lines, no file over 800, no struct over 12 fields"
 python3 scripts/architecture.py --check
 
 step "build, wasm32 core"
