@@ -20,7 +20,7 @@
 // The checks are sections, one file an area under tests/web/sections/ (main-page, workbench,
 // embed, course, record, lessons, touch, robots), each registered once in its file's
 // `sections`; what they share is in tests/web/lib.mjs. This file serves dist/, starts the
-// browser and runs the sections in order, each given the run's context.
+// browser and runs the sections in order, each given the run's context and printing its time.
 // E2E_ONLY=name,name runs only those sections, in that order (while writing one); CI runs
 // them all.
 // Usage: node tests/web/e2e.mjs [dist-dir]   (screenshots in target/web-screenshots/)
@@ -61,6 +61,7 @@ async function runSection(section, key) {
   } finally {
     const seconds = (Date.now() - started) / 1000;
     results.section_seconds[key] = Math.round(seconds);
+    console.log(`== section ${section.name}: ${seconds.toFixed(1)} s`);
   }
 }
 if (only && process.env.CI) problems.push("E2E_ONLY is set under CI: every section must run");
