@@ -67,6 +67,11 @@ async function runSection(section, key) {
 if (only && process.env.CI) problems.push("E2E_ONLY is set under CI: every section must run");
 
 try {
+  for (const field of ["name", "key"]) {
+    const values = sections.map((s) => s[field]);
+    const twice = values.filter((v, k) => values.indexOf(v) !== k);
+    if (twice.length) throw new Error(`sections registered twice by ${field}: ${twice.join(", ")}`);
+  }
   if (only) {
     for (const name of only) {
       const section = sections.find((s) => s.name === name);
