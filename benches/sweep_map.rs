@@ -9,6 +9,7 @@
     reason = "a benchmark whose setup fails must stop"
 )]
 
+use fuzzyarm::app::job::Task;
 use fuzzyarm::app::sweep::{SweepForm, SweepTask, sweep_threads};
 use std::time::{Duration, Instant};
 

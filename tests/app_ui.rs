@@ -18,6 +18,7 @@ use egui_kittest::{
 };
 use fuzzyarm::app::error::AppError;
 use fuzzyarm::app::job::State;
+use fuzzyarm::app::job::Task;
 use fuzzyarm::app::{FuzzyArmApp, Notice};
 use fuzzyarm::control::ControllerKind;
 use std::path::{Path, PathBuf};
@@ -2582,4 +2583,80 @@ fn while_a_clip_records_only_cancel_is_taken_and_a_course_page_hears_why() {
     assert!(!harness.state().video().recording());
     assert!(harness.state().video().last.is_none());
     harness.get_by_label_contains("recording cancelled: nothing was saved");
+}
+
+/// One guard holds what a clip would not survive: pressed while a clip records, the
+/// transport's button and the open sweep window's Compute map are both actions, and both wait
+/// (the runs stay at the clip's frame, no map starts); once the clip is cancelled, the same
+/// two clicks play and compute.
+#[test]
+fn during_a_clip_the_transport_and_a_sweep_are_held_by_the_one_guard() {
+    use fuzzyarm::app::job::State;
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().workbench_mut().sweep.open = true;
+    harness.run_steps(2);
+    harness.state_mut().video_mut().save = false;
+    let clip = fuzzyarm::app::video::Clip {
+        seconds: 1.0,
+        fps: 25,
+    };
+    harness.state_mut().record(clip).unwrap();
+    harness.run_steps(2);
+    harness.get_by_label("Play").click();
+    harness.get_by_label("Compute map").click();
+    harness.run_steps(2);
+    assert!(harness.state().video().recording());
+    assert!(!harness.state().playing());
+    assert!(harness.state().workbench().sweep.task.is_none());
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(1);
+    assert!(!harness.state().video().recording());
+    harness.get_by_label("Play").click();
+    harness.get_by_label("Compute map").click();
+    harness.run_steps(1);
+    assert!(harness.state().playing());
+    let task = harness.state().workbench().sweep.task.as_ref();
+    assert!(task.is_some_and(|t| t.state() == State::Running));
+    harness.run_steps(1);
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(1);
+    let task = harness.state().workbench().sweep.task.as_ref();
+    assert!(task.is_some_and(|t| t.state() != State::Running));
+}
+
+/// The workbench is one list: every window with a toggle in the top bar opens from it and
+/// closes again through the same list (`WINDOWS`), and a phone's sheet closes them all.
+#[test]
+fn every_workbench_window_opens_and_closes_through_the_one_list() {
+    use fuzzyarm::app::workbench::WINDOWS;
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let toggled: Vec<_> = WINDOWS.iter().filter(|row| row.toggle.is_some()).collect();
+    assert_eq!(toggled.len(), 4, "sweep, tune, robustness, observer");
+    let shown = |harness: &Harness<'static, FuzzyArmApp>, title| {
+        harness
+            .query_by_role_and_label(Role::Window, title)
+            .is_some()
+    };
+    for row in &toggled {
+        let (label, _, _) = row.toggle.unwrap();
+        assert!(!harness.state().workbench().entry(row.window).is_open());
+        assert!(!shown(&harness, row.title), "{label}");
+        harness.get_by_role_and_label(Role::Button, label).click();
+        harness.run_steps(2);
+        assert!(
+            harness.state().workbench().entry(row.window).is_open(),
+            "{label} did not open"
+        );
+        assert!(shown(&harness, row.title), "{label}: no window titled so");
+        harness.get_by_role_and_label(Role::Button, label).click();
+        harness.run_steps(2);
+        assert!(
+            !harness.state().workbench().entry(row.window).is_open(),
+            "{label} did not close"
+        );
+    }
 }

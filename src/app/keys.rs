@@ -40,44 +40,55 @@ pub struct Binding {
     pub does: &'static str,
 }
 
+impl Binding {
+    const fn new(key: Key, scopes: Scopes, action: fn() -> Action, does: &'static str) -> Self {
+        Self {
+            key,
+            scopes,
+            action,
+            does,
+        }
+    }
+}
+
 /// Every key the app takes.
 pub const KEYS: [Binding; 6] = [
-    Binding {
-        key: Key::Space,
-        scopes: Scopes::App,
-        action: || Action::TogglePlay,
-        does: "play or pause",
-    },
-    Binding {
-        key: Key::ArrowRight,
-        scopes: Scopes::App,
-        action: || Action::Step,
-        does: "one control period forward, paused",
-    },
-    Binding {
-        key: Key::Backspace,
-        scopes: Scopes::App,
-        action: || Action::Reset,
-        does: "back to t = 0",
-    },
-    Binding {
-        key: Key::CloseBracket,
-        scopes: Scopes::App,
-        action: || Action::Faster,
-        does: "twice the speed",
-    },
-    Binding {
-        key: Key::OpenBracket,
-        scopes: Scopes::App,
-        action: || Action::Slower,
-        does: "half the speed",
-    },
-    Binding {
-        key: Key::Escape,
-        scopes: Scopes::Everywhere,
-        action: || Action::CancelRecording,
-        does: "cancel a recording",
-    },
+    Binding::new(
+        Key::Space,
+        Scopes::App,
+        || Action::TogglePlay,
+        "play or pause",
+    ),
+    Binding::new(
+        Key::ArrowRight,
+        Scopes::App,
+        || Action::Step,
+        "one control period on",
+    ),
+    Binding::new(
+        Key::Backspace,
+        Scopes::App,
+        || Action::Reset,
+        "back to t = 0",
+    ),
+    Binding::new(
+        Key::CloseBracket,
+        Scopes::App,
+        || Action::Faster,
+        "twice the speed",
+    ),
+    Binding::new(
+        Key::OpenBracket,
+        Scopes::App,
+        || Action::Slower,
+        "half the speed",
+    ),
+    Binding::new(
+        Key::Escape,
+        Scopes::Everywhere,
+        || Action::CancelRecording,
+        "cancel a clip",
+    ),
 ];
 
 /// Where the focus is this frame.

@@ -10,7 +10,7 @@ pub mod predict;
 pub mod record;
 
 use crate::app::action::Action;
-use crate::app::error::{AppError, LessonOpenError};
+use crate::app::error::{AppError, LessonOpenError, Notice};
 use crate::app::io::page::{self, Fragment};
 use crate::app::lab::Lab;
 use crate::app::layout::embed::Embed;
@@ -311,7 +311,7 @@ impl Teaching {
         if let Some(prediction) = prediction.filter(|p| p.waiting()) {
             prediction.chosen = Some(choice);
             lab.transport.playing = true;
-            if let Some(crate::app::Notice::Error(AppError::AwaitingPrediction)) = &lab.notice {
+            if let Some(Notice::Error(AppError::AwaitingPrediction)) = &lab.notice {
                 lab.notice = None;
             }
         }

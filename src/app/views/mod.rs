@@ -320,22 +320,13 @@ impl Views {
                 return;
             }
             let started = Instant::now();
-            let inputs = PlotInputs {
-                session: &lab.session,
-                designs: &designs,
-                plots: if solo.is_empty() {
-                    &layout.plots
-                } else {
-                    &solo
-                },
-                highlighted: &highlighted,
-                scrub: lab.scrub,
-                smooth: frame.shell.smooth,
-                controls: layout.whole_app,
-                choose: !layout.plots_by_step,
-                labelled: picturing,
-                stacked: None,
+            let plots = if solo.is_empty() {
+                &layout.plots
+            } else {
+                &solo
             };
+            let controls = layout.whole_app;
+            let inputs = plot_inputs(frame, (&designs, plots, &highlighted), controls, None);
             let plots = &mut self.plots;
             actions = ui.vertical(|ui| plots.show(ui, &inputs)).inner;
             profile.plots.record(profile::ms(started.elapsed()));
@@ -368,18 +359,8 @@ impl Views {
                 let marked = layout.highlights(View::Arm);
                 arm_ui(ui, &mut self.arm, &scene, egui::vec2(width, side), marked);
                 let started = Instant::now();
-                let inputs = PlotInputs {
-                    session: &lab.session,
-                    designs: &designs,
-                    plots: &layout.plots,
-                    highlighted: &highlighted,
-                    scrub: lab.scrub,
-                    smooth: frame.shell.smooth,
-                    controls: true,
-                    choose: !layout.plots_by_step,
-                    labelled: picturing,
-                    stacked: Some(STACKED_PLOT_HEIGHT),
-                };
+                let shown = (&designs[..], &layout.plots[..], &highlighted[..]);
+                let inputs = plot_inputs(frame, shown, true, Some(STACKED_PLOT_HEIGHT));
                 actions = self.plots.show(ui, &inputs);
                 profile.plots.record(profile::ms(started.elapsed()));
                 ui.separator();
@@ -392,6 +373,35 @@ impl Views {
         actions
     }
 }
+
+/// What the plot column reads: the live runs and the `shown` designs (as ghosts), plots and
+/// highlighted plots; with the window's and joints' `controls`; `stacked` on a phone.
+fn plot_inputs<'a>(
+    frame: &'a Frame<'_>,
+    (designs, plots, highlighted): PlotsShown<'a>,
+    controls: bool,
+    stacked: Option<f32>,
+) -> PlotInputs<'a> {
+    PlotInputs {
+        session: &frame.lab.session,
+        designs,
+        plots,
+        highlighted,
+        scrub: frame.lab.scrub,
+        smooth: frame.shell.smooth,
+        controls,
+        choose: !frame.layout.plots_by_step,
+        labelled: frame.pictures.picturing(),
+        stacked,
+    }
+}
+
+/// The shown designs, the plots and the highlighted plots' names.
+type PlotsShown<'a> = (
+    &'a [(&'a str, &'a crate::session::Session)],
+    &'a [&'static crate::plots::Plot],
+    &'a [&'static str],
+);
 
 /// The bar above the views: the whole app's, a narrow screen's compact one, or an embedded
 /// page's.

@@ -282,3 +282,29 @@ mod tests {
         assert!(seen.len() < 100_000);
     }
 }
+
+/// A window's background task: a [`Job`] and what its updates fill in (a sweep's map, a
+/// tuning's best, the robustness runs). The window's state and the app's polling read it
+/// through these.
+pub trait Task {
+    type Work: Work;
+    fn job(&self) -> &Job<Self::Work>;
+    /// Takes what arrived; in the browser without workers, works for about `budget` seconds
+    /// first.
+    fn poll(&mut self, budget: f64);
+    /// Stops after what is under way; what finished stays.
+    fn cancel(&mut self);
+
+    fn running(&self) -> bool {
+        self.job().running()
+    }
+    fn state(&self) -> State {
+        self.job().state()
+    }
+    fn elapsed(&self) -> f64 {
+        self.job().elapsed()
+    }
+    fn runner(&self) -> &Runner {
+        self.job().runner()
+    }
+}

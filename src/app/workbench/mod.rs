@@ -7,6 +7,7 @@
 
 pub mod job;
 pub mod observer;
+pub mod parameter;
 #[cfg(target_arch = "wasm32")]
 pub mod pool;
 pub mod robustness;
@@ -268,16 +269,24 @@ impl Workbench {
     }
 }
 
-/// An entry whose job is a task polled with a budget per frame.
+/// The open state every entry keeps in its `open` field.
+macro_rules! open_state {
+    () => {
+        fn is_open(&self) -> bool {
+            self.open
+        }
+        fn set_open(&mut self, open: bool) {
+            self.open = open;
+        }
+    };
+}
+
+/// An entry whose job is the [`Task`](job::Task) in its `task` field, polled with `$budget`
+/// seconds of a frame where it runs in the frames.
 macro_rules! job_entry {
     ($view:ty, $budget:expr) => {
         impl Entry for $view {
-            fn is_open(&self) -> bool {
-                self.open
-            }
-            fn set_open(&mut self, open: bool) {
-                self.open = open;
-            }
+            open_state!();
             fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
                 self.show(ui, inputs.session.config())
             }
@@ -285,16 +294,21 @@ macro_rules! job_entry {
                 <$view>::start(self, config)
             }
             fn cancel(&mut self) {
-                <$view>::cancel(self)
+                if let Some(task) = &mut self.task {
+                    job::Task::cancel(task);
+                }
             }
             fn poll(&mut self) {
-                <$view>::poll(self, $budget)
+                if let Some(task) = &mut self.task {
+                    job::Task::poll(task, $budget);
+                }
             }
             fn running(&self) -> bool {
-                <$view>::running(self)
+                self.task.as_ref().is_some_and(job::Task::running)
             }
             fn needs_every_frame(&self) -> bool {
-                <$view>::needs_every_frame(self)
+                use job::Task;
+                (self.task.as_ref()).is_some_and(|t| t.running() && t.runner().needs_every_frame())
             }
         }
     };
@@ -305,12 +319,7 @@ job_entry!(TuneView, TUNE_BUDGET_SECONDS);
 job_entry!(RobustnessView, ROBUST_BUDGET_SECONDS);
 
 impl Entry for ObserverView {
-    fn is_open(&self) -> bool {
-        self.open
-    }
-    fn set_open(&mut self, open: bool) {
-        self.open = open;
-    }
+    open_state!();
     fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
         self.show(ui, inputs.session, inputs.scrub);
         Vec::new()
@@ -318,12 +327,7 @@ impl Entry for ObserverView {
 }
 
 impl Entry for RecordView {
-    fn is_open(&self) -> bool {
-        self.open
-    }
-    fn set_open(&mut self, open: bool) {
-        self.open = open;
-    }
+    open_state!();
     fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
         let inputs = RecordInputs {
             config: inputs.session.config(),

@@ -4,7 +4,8 @@
 //! position error and the torque over the plants (min-max and 5-95% bands) drawn behind the
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
-use super::job::{Job, Runner, State, Work};
+use super::Entry;
+use super::job::{Job, Runner, State, Task, Work};
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
 use crate::app::style::controller_color;
@@ -194,6 +195,23 @@ pub struct RobustTask {
     job: Job<RobustWork>,
 }
 
+impl Task for RobustTask {
+    type Work = RobustWork;
+    fn job(&self) -> &Job<RobustWork> {
+        &self.job
+    }
+    fn poll(&mut self, budget: f64) {
+        let mut arrived = Vec::new();
+        self.job.poll(budget, |run| arrived.push(run));
+        self.take(arrived);
+    }
+    fn cancel(&mut self) {
+        let mut arrived = Vec::new();
+        self.job.cancel(|run| arrived.push(run));
+        self.take(arrived);
+    }
+}
+
 impl RobustTask {
     pub fn start(
         base: &Config,
@@ -213,22 +231,6 @@ impl RobustTask {
         }
     }
 
-    pub fn running(&self) -> bool {
-        self.job.running()
-    }
-
-    pub fn state(&self) -> State {
-        self.job.state()
-    }
-
-    pub fn elapsed(&self) -> f64 {
-        self.job.elapsed()
-    }
-
-    pub fn runner(&self) -> &Runner {
-        self.job.runner()
-    }
-
     /// Runs done, of all.
     pub fn done(&self) -> (usize, usize) {
         let done =
@@ -237,18 +239,6 @@ impl RobustTask {
             done,
             self.controllers.len() * (self.uncertainty.samples + 1),
         )
-    }
-
-    pub fn poll(&mut self, budget: f64) {
-        let mut arrived = Vec::new();
-        self.job.poll(budget, |run| arrived.push(run));
-        self.take(arrived);
-    }
-
-    pub fn cancel(&mut self) {
-        let mut arrived = Vec::new();
-        self.job.cancel(|run| arrived.push(run));
-        self.take(arrived);
     }
 
     fn take(&mut self, arrived: Vec<Result<TracedRun, String>>) {
@@ -370,34 +360,11 @@ pub struct RobustnessView {
 }
 
 impl RobustnessView {
-    pub fn running(&self) -> bool {
-        self.task.as_ref().is_some_and(RobustTask::running)
-    }
-
-    /// Running on the frames' time ([`Runner::needs_every_frame`]).
-    pub fn needs_every_frame(&self) -> bool {
-        self.task
-            .as_ref()
-            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
-    }
-
-    pub fn poll(&mut self, budget: f64) {
-        if let Some(task) = &mut self.task {
-            task.poll(budget);
-        }
-    }
-
     /// Runs the form's plants from `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
         let (uncertainty, controllers) = self.form.spec(config)?;
         self.task = Some(RobustTask::start(config, uncertainty, controllers));
         Ok(())
-    }
-
-    pub fn cancel(&mut self) {
-        if let Some(task) = &mut self.task {
-            task.cancel();
-        }
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {

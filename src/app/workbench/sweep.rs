@@ -5,7 +5,9 @@
 //! diverged or that the step-size predictor rejects. A click loads a cell's setting into the
 //! live runs.
 
-use super::job::{Job, Runner, State, Work};
+use super::Entry;
+use super::job::{Job, Runner, State, Task, Work};
+use super::parameter::{default_parameter, parameter_label};
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -16,21 +18,6 @@ use crate::metrics::{METRICS, Metric};
 use eframe::egui;
 use fuzzyarm_tune::sweep::{Axis, Cell, SweepMap, SweepSpec};
 use fuzzyarm_tune::{Parameter, TUNABLE};
-
-/// A parameter with its default range ([`TUNABLE`]; 0..1 for another).
-pub fn default_parameter(path: &str) -> Parameter {
-    Parameter::new(path, None).unwrap_or(Parameter {
-        path: path.to_string(),
-        low: 0.0,
-        high: 1.0,
-        log: false,
-    })
-}
-
-/// A parameter's label (its path when it has none).
-pub fn parameter_label(path: &str) -> &str {
-    fuzzyarm_tune::tunable_at(path).map_or(path, |t| t.label)
-}
 
 /// Wall time a sweep may take of each frame in the browser, s (natively it runs on threads).
 pub const SWEEP_BUDGET_SECONDS: f64 = 0.08;
@@ -198,6 +185,21 @@ pub struct SweepTask {
     job: Job<SweepWork>,
 }
 
+impl Task for SweepTask {
+    type Work = SweepWork;
+    fn job(&self) -> &Job<SweepWork> {
+        &self.job
+    }
+    /// Collects finished cells.
+    fn poll(&mut self, budget: f64) {
+        self.job.poll(budget, place_in(&mut self.map.cells));
+    }
+    /// Stops after the cells under way; the finished ones stay on the map.
+    fn cancel(&mut self) {
+        self.job.cancel(place_in(&mut self.map.cells));
+    }
+}
+
 impl SweepTask {
     pub fn start(base: &Config, spec: SweepSpec) -> Self {
         Self {
@@ -205,32 +207,6 @@ impl SweepTask {
             base: base.clone(),
             job: Job::start(SweepWork::new(base, spec)),
         }
-    }
-
-    pub fn running(&self) -> bool {
-        self.job.running()
-    }
-
-    pub fn state(&self) -> State {
-        self.job.state()
-    }
-
-    pub fn elapsed(&self) -> f64 {
-        self.job.elapsed()
-    }
-
-    pub fn runner(&self) -> &Runner {
-        self.job.runner()
-    }
-
-    /// Collects finished cells; in the browser, works for about `budget` seconds first.
-    pub fn poll(&mut self, budget: f64) {
-        self.job.poll(budget, place_in(&mut self.map.cells));
-    }
-
-    /// Stops after the cells under way; the finished ones stay on the map.
-    pub fn cancel(&mut self) {
-        self.job.cancel(place_in(&mut self.map.cells));
     }
 
     /// How the map stands, in a word.
@@ -324,35 +300,12 @@ pub struct SweepView {
 }
 
 impl SweepView {
-    pub fn running(&self) -> bool {
-        self.task.as_ref().is_some_and(SweepTask::running)
-    }
-
-    /// Running on the frames' time ([`Runner::needs_every_frame`]).
-    pub fn needs_every_frame(&self) -> bool {
-        self.task
-            .as_ref()
-            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
-    }
-
-    pub fn poll(&mut self, budget: f64) {
-        if let Some(task) = &mut self.task {
-            task.poll(budget);
-        }
-    }
-
     /// Computes the form's map on `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
         let spec = self.form.spec()?;
         self.loaded = None;
         self.task = Some(SweepTask::start(config, spec));
         Ok(())
-    }
-
-    pub fn cancel(&mut self) {
-        if let Some(task) = &mut self.task {
-            task.cancel();
-        }
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {

@@ -1,7 +1,7 @@
 //! The sweep map drawn: its cells in colour, the axes, the hovered cell's readout and the colour
 //! bar; a click loads a cell.
 
-use super::sweep::parameter_label;
+use super::parameter::parameter_label;
 use crate::config::Config;
 use crate::format::significant;
 use crate::metrics::Metric;

@@ -3,8 +3,9 @@
 //! ones ([`super::tuning`] runs it in the background), with progress and cancel. The result is
 //! applied to the live runs and pinned against the design it started from.
 
-use super::job::{Runner, State};
-use super::sweep::{default_parameter, parameter_label};
+use super::Entry;
+use super::job::{Runner, State, Task};
+use super::parameter::{default_parameter, parameter_label};
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
 use crate::app::layout::rects;
@@ -123,34 +124,11 @@ pub struct TuneView {
 }
 
 impl TuneView {
-    pub fn running(&self) -> bool {
-        self.task.as_ref().is_some_and(TuneTask::running)
-    }
-
-    /// Running on the frames' time ([`Runner::needs_every_frame`]).
-    pub fn needs_every_frame(&self) -> bool {
-        self.task
-            .as_ref()
-            .is_some_and(|task| task.running() && task.runner().needs_every_frame())
-    }
-
-    pub fn poll(&mut self, budget: f64) {
-        if let Some(task) = &mut self.task {
-            task.poll(budget);
-        }
-    }
-
     /// Tunes the form's spec from `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
         let spec = self.form.spec(config)?;
         self.task = Some(TuneTask::start(config, spec));
         Ok(())
-    }
-
-    pub fn cancel(&mut self) {
-        if let Some(task) = &mut self.task {
-            task.cancel();
-        }
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {

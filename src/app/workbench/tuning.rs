@@ -4,7 +4,7 @@
 //! command line does: natively on the same thread, in the browser on the batch workers (a
 //! point each) or in the frames.
 
-use super::job::{Job, Runner, State, Work};
+use super::job::{Job, Runner, State, Task, Work};
 use crate::config::Config;
 use fuzzyarm_tune::{Evaluation, Progress, TuneSpec, Tuner};
 
@@ -398,6 +398,25 @@ pub struct TuneTask {
     job: Job<TuneWork>,
 }
 
+impl Task for TuneTask {
+    type Work = TuneWork;
+    fn job(&self) -> &Job<TuneWork> {
+        &self.job
+    }
+    /// Collects the reports; in the browser, steps the search for about `budget` seconds (at
+    /// least one iteration, a few runs).
+    fn poll(&mut self, budget: f64) {
+        self.collect(|job, report| job.poll(budget, report));
+        if self.state() == State::Stopped && self.error.is_none() {
+            self.error = Some("the tuning stopped unexpectedly".into());
+        }
+    }
+    /// Stops after the iteration under way; the best so far stays.
+    fn cancel(&mut self) {
+        self.collect(|job, report| job.cancel(report));
+    }
+}
+
 impl TuneTask {
     pub fn start(base: &Config, spec: TuneSpec) -> Self {
         let work = TuneWork::new(base, &spec);
@@ -413,22 +432,6 @@ impl TuneTask {
             error: None,
             job: Job::start(work),
         }
-    }
-
-    pub fn running(&self) -> bool {
-        self.job.running()
-    }
-
-    pub fn state(&self) -> State {
-        self.job.state()
-    }
-
-    pub fn elapsed(&self) -> f64 {
-        self.job.elapsed()
-    }
-
-    pub fn runner(&self) -> &Runner {
-        self.job.runner()
     }
 
     /// Whether the search finished and its best is being checked on fresh plants.
@@ -456,20 +459,6 @@ impl TuneTask {
             TuneUpdate::Checked(checked) => self.fresh = Some(checked.map(|c| *c)),
             TuneUpdate::Failed(error) => self.error = Some(error),
         }
-    }
-
-    /// Collects the reports; in the browser, steps the search for about `budget` seconds (at
-    /// least one iteration, a few runs).
-    pub fn poll(&mut self, budget: f64) {
-        self.collect(|job, report| job.poll(budget, report));
-        if self.state() == State::Stopped && self.error.is_none() {
-            self.error = Some("the tuning stopped unexpectedly".into());
-        }
-    }
-
-    /// Stops after the iteration under way; the best so far stays.
-    pub fn cancel(&mut self) {
-        self.collect(|job, report| job.cancel(report));
     }
 
     /// Takes in what `with` has the job report.
