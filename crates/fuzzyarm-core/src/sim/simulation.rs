@@ -77,6 +77,28 @@ pub struct State {
     pub dq: JointVector,
 }
 
+/// One RK4 stage's derivative of `(q, q')` over the step's `N` joints: the stage state's
+/// velocity and the plant's acceleration there.
+struct StageDerivative<const N: usize> {
+    velocity: [f64; N],
+    acceleration: [f64; N],
+}
+
+impl<const N: usize> StageDerivative<N> {
+    /// The next stage's state, `h` along this derivative from the step start `(q, q')`; the
+    /// joints past `N` stay zero.
+    #[inline(always)]
+    fn advance(&self, q: &JointVector, dq: &JointVector, h: f64) -> (JointVector, JointVector) {
+        let mut q_stage = ZERO_VECTOR;
+        let mut dq_stage = ZERO_VECTOR;
+        for j in 0..N {
+            q_stage[j] = q[j] + h * self.velocity[j];
+            dq_stage[j] = dq[j] + h * self.acceleration[j];
+        }
+        (q_stage, dq_stage)
+    }
+}
+
 pub struct Simulation {
     kind: ControllerKind,
     config: Config,
@@ -448,146 +470,181 @@ impl Simulation {
     /// One RK4 step for the compile-time joint count `N`: the stage loops unroll.
     #[inline(always)]
     fn step_once_n<const N: usize>(&mut self) -> Result<(), Divergence> {
-        let n = N;
         let dt = self.dt;
         let step = self.state.step;
         let t = step as f64 * dt;
         let (q, dq) = (self.state.q, self.state.dq);
-        let diverged = |reason: String| Divergence { time: t, reason };
-        // Built only when a run diverges: the step's hot path carries a zero-sized error.
-        let not_positive_definite = |_: NotPositiveDefinite| {
-            diverged("the plant's mass matrix is not positive definite".to_string())
-        };
+        let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
+        self.start_step::<N>(step, t, &q, &dq, sampled);
 
+        // Stage 0 at the step start: its values feed the metrics and the recorder, which read
+        // the plant's terms there, so before stage 1 overwrites them.
+        let (tau0, k1) = self.rk4_stage::<N>(0, t, &q, &dq, sampled)?;
+        self.account_step_start::<N>(step, t, &q, &dq, &tau0, &k1.acceleration);
+        let half = 0.5 * dt;
+        let (q2, dq2) = k1.advance(&q, &dq, half);
+        let (_, k2) = self.rk4_stage::<N>(1, t + half, &q2, &dq2, sampled)?;
+        let (q3, dq3) = k2.advance(&q, &dq, half);
+        let (_, k3) = self.rk4_stage::<N>(2, t + half, &q3, &dq3, sampled)?;
+        let (q4, dq4) = k3.advance(&q, &dq, dt);
+        let (_, k4) = self.rk4_stage::<N>(3, t + dt, &q4, &dq4, sampled)?;
+
+        let sixth = dt / 6.0;
+        let (v1, v2, v3, v4) = (&k1.velocity, &k2.velocity, &k3.velocity, &k4.velocity);
+        let next_q: [f64; N] =
+            std::array::from_fn(|j| q[j] + sixth * (v1[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]));
+        let (a1, a2, a3, a4) = (
+            &k1.acceleration,
+            &k2.acceleration,
+            &k3.acceleration,
+            &k4.acceleration,
+        );
+        let next_dq: [f64; N] =
+            std::array::from_fn(|j| dq[j] + sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]));
+        self.check_next_state::<N>(&next_q, &next_dq)?;
+        // A diverging step leaves the state where it was; the joints past N stay as they are.
+        self.state.q[..N].copy_from_slice(&next_q);
+        self.state.dq[..N].copy_from_slice(&next_dq);
+        self.state.step = step + 1;
+        Ok(())
+    }
+
+    /// The step's reference, and the controller's sample when one is due (sampled evaluation):
+    /// what every stage of the step reads.
+    #[inline(always)]
+    fn start_step<const N: usize>(
+        &mut self,
+        step: u64,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+        sampled: bool,
+    ) {
         trajectory::evaluate_n::<N>(
             &self.trajectory,
             t,
             &mut self.reference_phases,
             &mut self.reference,
         );
-        let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
         // A torque sampled at every step (the paper's) skips the division.
         if sampled && (self.steps_per_control == 1 || step.is_multiple_of(self.steps_per_control)) {
             let input = ControlInput {
                 t,
-                q: &q,
-                dq: &dq,
+                q,
+                dq,
                 reference: &self.reference,
             };
-            let period = self.steps_per_control as f64 * dt;
+            let period = self.steps_per_control as f64 * self.dt;
             self.controller.compute_n::<N>(
                 &input,
                 WeightUpdate::Sampled { period },
                 &mut self.held,
             );
         }
+    }
 
-        // RK4 stage 0 at the step start (its values feed the metrics and the recorder); sampled,
-        // every stage holds the step's sample.
-        let tau0 = if sampled {
+    /// One RK4 stage at the stage state `(t, q, q')`: its torque (sampled, the step's held
+    /// sample; continuous, evaluated afresh) and the derivative of `(q, q')` it gives. Stage 0's
+    /// torque is checked before the plant sees it; a later stage's shows in the next state.
+    #[inline(always)]
+    fn rk4_stage<const N: usize>(
+        &mut self,
+        stage: usize,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+        sampled: bool,
+    ) -> Result<(JointVector, StageDerivative<N>), Divergence> {
+        let tau = if sampled {
             self.held.tau
         } else {
-            self.continuous_torque::<N>(0, t, &q, &dq)
+            self.continuous_torque::<N>(stage, t, q, dq)
         };
-        if let Some(j) = (0..n).find(|&j| !tau0[j].is_finite()) {
-            return Err(diverged(format!("joint {} torque is not finite", j + 1)));
+        if stage == 0
+            && let Some(j) = (0..N).find(|&j| !tau[j].is_finite())
+        {
+            return Err(self.diverged(format!("joint {} torque is not finite", j + 1)));
         }
-        let a1 = self
-            .plant_acceleration::<N>(t, &q, &dq, &tau0)
-            .map_err(not_positive_definite)?;
-        let errors = TrackingErrors::new(
-            n,
-            &ControlInput {
-                t,
-                q: &q,
-                dq: &dq,
-                reference: &self.reference,
-            },
-            self.config.control.c,
-        );
-        self.metrics.step_n::<N>(step, &errors, &tau0);
+        // Built only when a run diverges: the step's hot path carries a zero-sized error.
+        let acceleration =
+            self.plant_acceleration::<N>(t, q, dq, &tau)
+                .map_err(|_: NotPositiveDefinite| {
+                    self.diverged("the plant's mass matrix is not positive definite".to_string())
+                })?;
+        let derivative = StageDerivative {
+            velocity: std::array::from_fn(|j| dq[j]),
+            acceleration,
+        };
+        Ok((tau, derivative))
+    }
+
+    /// The step-start sample's share of the metrics, the L2 account and (at the record rate)
+    /// the recorder, from stage 0's torque `tau0` and acceleration `a1`.
+    #[inline(always)]
+    fn account_step_start<const N: usize>(
+        &mut self,
+        step: u64,
+        t: f64,
+        q: &JointVector,
+        dq: &JointVector,
+        tau0: &JointVector,
+        a1: &[f64; N],
+    ) {
+        let input = ControlInput {
+            t,
+            q,
+            dq,
+            reference: &self.reference,
+        };
+        let errors = TrackingErrors::new(N, &input, self.config.control.c);
+        self.metrics.step_n::<N>(step, &errors, tau0);
         if let Some(l2) = &mut self.l2 {
             l2.add_sliding::<N>(&errors.s);
         }
         if step.is_multiple_of(self.steps_per_record) {
             let mut acceleration = ZERO_VECTOR;
-            acceleration[..N].copy_from_slice(&a1);
-            let d = self.sample_metrics(step, &q, &dq, &tau0, &acceleration, &errors);
+            acceleration[..N].copy_from_slice(a1);
+            let d = self.sample_metrics(step, q, dq, tau0, &acceleration, &errors);
             if !self.options.metrics_only {
-                self.record(t, &q, &tau0, &d, &errors);
+                self.record(t, q, tau0, &d, &errors);
             }
         }
+    }
 
-        // Stages 1-3.
-        let half = 0.5 * dt;
-        let mut q_stage = ZERO_VECTOR;
-        let mut dq_stage = ZERO_VECTOR;
-        for j in 0..n {
-            q_stage[j] = q[j] + half * dq[j];
-            dq_stage[j] = dq[j] + half * a1[j];
-        }
-        let v2: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
-        let tau = if sampled {
-            tau0
-        } else {
-            self.continuous_torque::<N>(1, t + half, &q_stage, &dq_stage)
-        };
-        let a2 = self
-            .plant_acceleration::<N>(t + half, &q_stage, &dq_stage, &tau)
-            .map_err(not_positive_definite)?;
-        for j in 0..n {
-            q_stage[j] = q[j] + half * v2[j];
-            dq_stage[j] = dq[j] + half * a2[j];
-        }
-        let v3: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
-        let tau = if sampled {
-            tau0
-        } else {
-            self.continuous_torque::<N>(2, t + half, &q_stage, &dq_stage)
-        };
-        let a3 = self
-            .plant_acceleration::<N>(t + half, &q_stage, &dq_stage, &tau)
-            .map_err(not_positive_definite)?;
-        for j in 0..n {
-            q_stage[j] = q[j] + dt * v3[j];
-            dq_stage[j] = dq[j] + dt * a3[j];
-        }
-        let v4: [f64; N] = std::array::from_fn(|j| dq_stage[j]);
-        let tau = if sampled {
-            tau0
-        } else {
-            self.continuous_torque::<N>(3, t + dt, &q_stage, &dq_stage)
-        };
-        let a4 = self
-            .plant_acceleration::<N>(t + dt, &q_stage, &dq_stage, &tau)
-            .map_err(not_positive_definite)?;
-
-        let sixth = dt / 6.0;
-        let next_q: [f64; N] =
-            std::array::from_fn(|j| q[j] + sixth * (dq[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]));
-        let next_dq: [f64; N] =
-            std::array::from_fn(|j| dq[j] + sixth * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]));
+    /// Whether the step's result is a state to go on from: finite, and within the velocity
+    /// bound.
+    #[inline(always)]
+    fn check_next_state<const N: usize>(
+        &self,
+        next_q: &[f64; N],
+        next_dq: &[f64; N],
+    ) -> Result<(), Divergence> {
         let bound = self.config.simulation.max_velocity;
-        for j in 0..n {
+        for j in 0..N {
             if !next_q[j].is_finite() {
-                return Err(diverged(format!("joint {} position is not finite", j + 1)));
+                return Err(self.diverged(format!("joint {} position is not finite", j + 1)));
             }
             if !next_dq[j].is_finite() {
-                return Err(diverged(format!("joint {} velocity is not finite", j + 1)));
+                return Err(self.diverged(format!("joint {} velocity is not finite", j + 1)));
             }
             if next_dq[j].abs() > bound {
-                return Err(diverged(format!(
+                return Err(self.diverged(format!(
                     "joint {} velocity is {:.3e} rad/s, beyond the {bound} rad/s bound (simulation.max_velocity)",
                     j + 1,
                     next_dq[j]
                 )));
             }
         }
-        // A diverging step leaves the state where it was; the joints past N stay as they are.
-        self.state.q[..N].copy_from_slice(&next_q);
-        self.state.dq[..N].copy_from_slice(&next_dq);
-        self.state.step = step + 1;
         Ok(())
+    }
+
+    /// A divergence in the current step, dated at its start (the last good state).
+    #[cold]
+    fn diverged(&self, reason: String) -> Divergence {
+        Divergence {
+            time: self.time(),
+            reason,
+        }
     }
 
     /// The metrics' share of a step-start sample; returns the true total disturbance relative
