@@ -1464,9 +1464,8 @@ fn video_records_a_run_as_a_gif_of_seconds_times_fps_frames_that_move() {
     assert_eq!(frames.len(), 4);
     for (picture, delay) in &frames {
         assert_eq!(*delay, 100, "a frame lasts 1 / fps");
-        // The views under the embedded page's bar: the whole width, most of the height.
-        assert_eq!(picture.width(), 480);
-        assert!(picture.height() > 200 && picture.height() < 270);
+        // The views under the embedded page's bar, at the size asked for.
+        assert_eq!((picture.width(), picture.height()), (480, 270));
     }
     // The arm moves and the error's trace grows from frame to frame.
     for pair in frames.windows(2) {

@@ -19,7 +19,7 @@ pub struct Args {
     /// Frames per simulated second: 5, 10, 20, 25 or 50.
     #[arg(long, default_value_t = 25)]
     fps: u32,
-    /// The drawing's size, WIDTHxHEIGHT pixels; the clip is the views under the bar.
+    /// The clip's size, WIDTHxHEIGHT pixels: the views' (the drawing is taller by the bar).
     #[arg(long, default_value = "1280x720", value_parser = parse_size)]
     size: (u32, u32),
     /// The simulated time of the first frame, s.
@@ -83,8 +83,7 @@ pub fn run(args: &Args) -> Result<()> {
     app.video_mut().save = false;
     app.step_exact((args.from / dt).round() as u64);
     let ctx = eframe::egui::Context::default();
-    // One frame lays the views out before the clip starts.
-    offscreen.frame(&ctx, 0.0, |ui| app.offscreen_frame(ui))?;
+    lay_out_views(&mut offscreen, &ctx, &mut app, args.size)?;
     app.record(clip)?;
     let frames = clip.frames();
     let bar = indicatif::ProgressBar::new(frames as u64);
@@ -120,6 +119,36 @@ pub fn run(args: &Args) -> Result<()> {
         recorded.gif.len()
     );
     Ok(())
+}
+
+/// Lays the views out before the clip starts: the drawing grows by what the bar takes, so the
+/// views (what a clip records) are `width` x `height` pixels.
+#[cfg(feature = "app")]
+fn lay_out_views(
+    offscreen: &mut fuzzyarm::render::offscreen::Offscreen,
+    ctx: &eframe::egui::Context,
+    app: &mut fuzzyarm::app::FuzzyArmApp,
+    (width, height): (u32, u32),
+) -> Result<()> {
+    let mut drawing = (width, height);
+    // The second frame is at the grown size; a third would see the same bar.
+    for _ in 0..3 {
+        offscreen.set_size(drawing.0, drawing.1);
+        offscreen.frame(ctx, 0.0, |ui| app.offscreen_frame(ui))?;
+        let views = app
+            .rects()
+            .get("views")
+            .ok_or_else(|| anyhow::anyhow!("the views were not drawn"))?;
+        let drawn = (views.width().round() as u32, views.height().round() as u32);
+        if drawn == (width, height) {
+            return Ok(());
+        }
+        drawing = (
+            (drawing.0 + width).saturating_sub(drawn.0),
+            (drawing.1 + height).saturating_sub(drawn.1),
+        );
+    }
+    bail!("the views could not be laid out at {width}x{height} pixels")
 }
 
 #[cfg(not(feature = "app"))]

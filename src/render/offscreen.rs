@@ -59,6 +59,11 @@ impl Offscreen {
         })
     }
 
+    /// Paints `width` x `height` pixels from the next frame on.
+    pub fn set_size(&mut self, width: u32, height: u32) {
+        self.size = egui::vec2(width as f32, height as f32);
+    }
+
     pub fn render_state(&self) -> &RenderState {
         &self.render_state
     }
