@@ -2660,3 +2660,27 @@ fn every_workbench_window_opens_and_closes_through_the_one_list() {
         );
     }
 }
+
+/// A value from a file (or a URDF's defaults) shows in its slider's box to four significant
+/// digits, and stays exact underneath: clicking into the box and out again changes nothing.
+#[test]
+fn a_slider_box_shows_four_digits_and_keeps_the_exact_value() {
+    use egui_kittest::kittest::{By, Queryable};
+    let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
+    config.control.observer.beta = 707.106781176;
+    let exact = config.control.observer.beta;
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let value = By::new().value("707.1");
+    harness.get(value.clone()).click();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::Tab);
+    harness.run_steps(2);
+    assert_eq!(harness.state().config().control.observer.beta, exact);
+    assert!(harness.query(value).is_some(), "the box shows 707.1 again");
+    assert!(harness.query(By::new().value("707.106781176")).is_none());
+}

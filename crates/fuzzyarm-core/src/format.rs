@@ -4,15 +4,23 @@
 /// A number as short text that reads back as the same value to 12 significant digits: `1e300`,
 /// not 301 digits; `30`, not `30.000000000000004`; `0.03`, `2000000`, `1e-7`.
 pub fn short_number(value: f64) -> String {
+    short_number_to(value, 12)
+}
+
+/// `value` rounded to `digits` significant digits (at least 1), as short as
+/// [`short_number`]: plain from 1e-4 up to 1e7, scientific outside (`707.1`, `0.1139`, `1e-7`).
+pub fn short_number_to(value: f64, digits: usize) -> String {
     if !value.is_finite() {
         return format!("{value}");
     }
-    let trimmed: f64 = format!("{value:.11e}").parse().unwrap_or(value);
-    let magnitude = trimmed.abs();
+    let rounded: f64 = format!("{value:.*e}", digits.max(1) - 1)
+        .parse()
+        .unwrap_or(value);
+    let magnitude = rounded.abs();
     if magnitude != 0.0 && !(1e-4..1e7).contains(&magnitude) {
-        format!("{trimmed:e}")
+        format!("{rounded:e}")
     } else {
-        format!("{trimmed}")
+        format!("{rounded}")
     }
 }
 
@@ -67,6 +75,17 @@ mod tests {
         assert_eq!(short_number(30.000000000000004), "30");
         assert_eq!(short_number(1e300), "1e300");
         assert_eq!(short_number(f64::INFINITY), "inf");
+    }
+
+    #[test]
+    fn a_number_to_four_digits_is_short_and_keeps_short_values() {
+        assert_eq!(short_number_to(707.106781176, 4), "707.1");
+        assert_eq!(short_number_to(0.113949366139, 4), "0.1139");
+        assert_eq!(short_number_to(1e5, 4), "100000");
+        assert_eq!(short_number_to(0.0025, 4), "0.0025");
+        assert_eq!(short_number_to(2.5e-7, 4), "2.5e-7");
+        assert_eq!(short_number_to(-12.34567, 4), "-12.35");
+        assert_eq!(short_number_to(f64::NAN, 4), "NaN");
     }
 
     #[test]

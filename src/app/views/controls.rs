@@ -10,7 +10,7 @@ use crate::app::layout::rects;
 use crate::app::style::controller_color;
 use crate::config::{Config, Evaluation};
 use crate::control::{ControllerKind, ObserverInputs, SlidingWeighting};
-use crate::format::short_number;
+use crate::format::short_number_to;
 use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
 use crate::presets;
 use eframe::egui;
@@ -93,17 +93,19 @@ fn value_slider(
 ) -> egui::Response {
     let mut edited = *value;
     let text = text.into();
-    let shown = format!("{}{suffix}", short_number(*value));
-    fit_rail(ui, text.text(), &shown);
+    let shown = short_number_to(*value, BOX_DIGITS);
+    fit_rail(ui, text.text(), &format!("{shown}{suffix}"));
     let response = ui.add(
         egui::Slider::new(&mut edited, range)
             .clamping(egui::SliderClamping::Edits)
-            .custom_formatter(|v, _| short_number(v))
+            .custom_formatter(|v, _| short_number_to(v, BOX_DIGITS))
             .logarithmic(logarithmic)
             .text(text)
             .suffix(suffix),
     );
-    if response.changed() {
+    // A box left as it was shown (clicked into and out of) keeps the exact value underneath.
+    let untouched = !response.dragged() && shown.parse() == Ok(edited);
+    if response.changed() && !untouched {
         *value = if response.dragged() {
             round_dragged(edited)
         } else {
@@ -146,6 +148,9 @@ fn fit_rail(ui: &mut egui::Ui, label: &str, value: &str) {
     let standard = ui.ctx().global_style().spacing.slider_width;
     ui.spacing_mut().slider_width = standard.min(room).max(MIN_RAIL);
 }
+
+/// Significant digits a slider's box shows (`707.1`, not `707.106781176`).
+const BOX_DIGITS: usize = 4;
 
 /// The shortest rail a slider keeps, points: a finger can still place it.
 const MIN_RAIL: f32 = 80.0;
