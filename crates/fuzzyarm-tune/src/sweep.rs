@@ -89,7 +89,7 @@ pub struct SweepSpec {
     pub controller: ControllerKind,
     pub x: Axis,
     pub y: Axis,
-    #[serde(deserialize_with = "crate::metric_by_key")]
+    #[serde(deserialize_with = "crate::limit::metric_by_key")]
     pub metric: &'static Metric,
 }
 
