@@ -24,6 +24,7 @@ pub mod session;
 pub mod sim;
 pub mod trajectory;
 pub mod trig;
+pub mod tunable;
 pub mod uncertainty;
 pub mod view;
 

@@ -9,11 +9,12 @@
 //! the search is pushed back rather than stopped. When the simplex has collapsed the search
 //! restarts around the best point with a smaller simplex, until the evaluation budget is spent.
 //!
-//! The parts: the fields on offer with their default ranges (`tunable`), a tuned parameter and
-//! its scaled coordinate (`parameter`), limits and the cost's metric (`limit`), what to tune and
-//! over which plants (`spec`), one point run and judged (`evaluate`), and the search itself
-//! (`tuner`); beside them the sweep maps ([`sweep`]), the Monte-Carlo runs ([`robust`]), the
-//! page's worker protocol ([`batch`]) and shards of a run ([`shard`]). Every item is re-exported
+//! The parts: a tuned parameter and its scaled coordinate (`parameter`), limits and the cost's
+//! metric (`limit`), what to tune and over which plants (`spec`), one point run and judged
+//! (`evaluate`), and the search itself (`tuner`); beside them the sweep maps ([`sweep`]), the
+//! Monte-Carlo runs ([`robust`]), the page's worker protocol ([`batch`]) and shards of a run
+//! ([`shard`]). The fields on offer and their default ranges are the core's
+//! [`fuzzyarm_core::tunable`] (the app's sliders read them too). Every item is re-exported
 //! here, so `fuzzyarm_tune::X` names it whichever file holds it.
 
 mod error;
@@ -21,7 +22,6 @@ mod evaluate;
 mod limit;
 mod parameter;
 mod spec;
-mod tunable;
 mod tuner;
 
 pub mod batch;
@@ -32,8 +32,8 @@ pub mod sweep;
 pub use error::TuneError;
 pub use evaluate::{Evaluation, RobustEvaluation, at_edge, configure, current_values, evaluate};
 pub use fuzzyarm_core::metrics::Comparison;
+pub use fuzzyarm_core::tunable::{TUNABLE, Tunable, Values, tunable_at, tunable_table};
 pub use limit::{Limit, cost_metric};
 pub use parameter::Parameter;
 pub use spec::{RobustObjective, Statistic, TuneSpec};
-pub use tunable::{TUNABLE, Tunable, Values, tunable_at, tunable_table};
 pub use tuner::{Progress, Tuner};

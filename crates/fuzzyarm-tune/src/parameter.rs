@@ -2,7 +2,7 @@
 //! between its values and the search's coordinates in [0, 1].
 
 use crate::error::TuneError;
-use crate::tunable::{TUNABLE, Values, tunable_at};
+use fuzzyarm_core::tunable::{TUNABLE, Values, tunable_at};
 use serde::{Deserialize, Serialize};
 
 /// A tuned parameter: a configuration path and the range searched.
