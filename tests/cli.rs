@@ -1153,16 +1153,26 @@ fn robust_arguments_name_the_field_and_the_range() {
         "plant.mass_scale=1..2",
     ]);
     assert!(err.contains("plant.mass_scale: is uncertain too"), "{err}");
-    let err = tune(&[
-        "--params",
-        "control.c",
-        "--uncertain",
-        "plant.mass_scale=1..2",
-        "--samples",
-        "1",
-        "--corners",
-    ]);
-    assert!(err.contains("the box has 2 corners"), "{err}");
+    // The corners are the default, and are refused rather than cut when they outnumber the
+    // plants; --corners (the default, still accepted) says the same.
+    for corners in [None, Some("--corners")] {
+        let mut args = vec![
+            "--params",
+            "control.c",
+            "--uncertain",
+            "plant.mass_scale=1..2",
+            "--samples",
+            "1",
+        ];
+        args.extend(corners);
+        let err = tune(&args);
+        assert!(
+            err.contains("--samples 1: the box has 2 corners") && err.contains("--no-corners"),
+            "{err}"
+        );
+    }
+    let err = tune(&["--params", "control.c", "--no-corners"]);
+    assert!(err.contains("give --uncertain PATH=LOW..HIGH too"), "{err}");
     let out = fuzzyarm(&["robust", "--preset", "paper-friction", "--controller", "l2"]);
     assert!(
         stderr(&out).contains("nothing is uncertain"),
@@ -1198,6 +1208,9 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
         "1",
         "--statistic",
         "max",
+        // Random plants only, the ones `robust` draws (by default the four corners of the box
+        // would be the four plants).
+        "--no-corners",
         "--evaluations",
         "12",
         "--json",
@@ -1259,6 +1272,173 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
     // The limit held on every plant it was tuned on.
     assert!(checked["metrics"]["peak_abs_tau"]["max"].as_f64().unwrap() <= 1000.0);
     assert!(best["feasible"].as_bool().unwrap());
+}
+
+/// `fuzzyarm tune` of PD's Kp on paper-nominal with the reference at rest at the initial
+/// state, q = (0, 0) (the arm horizontal, where `fuzzyarm dynamics` gives G = (3.5, 1) N m),
+/// for 2 s, over uncertain mass scales: the start's gains alone (`--evaluations 1`). PD with
+/// gravity compensation applies G0(q); on the nominal plant G = G0 and the arm stays, e = 0.
+/// On a plant of mass scale s, gravity is s G0: the arm sags towards Kp e = (1 - s) G0 (Kp =
+/// 100 N m/rad), so |e| grows with |s - 1|, about 0.035 |s - 1| rad on joint 1.
+fn tune_at_rest(json: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "tune",
+        "--preset",
+        "paper-nominal",
+        "--set",
+        r#"trajectory=[{"kind":"sine","amplitude":0,"angular_frequency":1},{"kind":"sine","amplitude":0,"angular_frequency":1}]"#,
+        "--set",
+        "simulation.horizon=2",
+        "--controller",
+        "pd",
+        "--params",
+        "control.pd.kp",
+        "--evaluations",
+        "1",
+        "--json",
+        json.to_str().unwrap(),
+    ];
+    args.extend(extra);
+    fuzzyarm(&args)
+}
+
+#[test]
+fn a_robust_tuning_puts_the_box_s_corners_among_its_plants_unless_told_not_to() {
+    let uniform = [
+        "--cost",
+        "max_abs_e",
+        "--uncertain",
+        "plant.mass_scale=0.9..1.1",
+        "--samples",
+        "2",
+    ];
+    let run = |name: &str, extra: &[&str]| {
+        let json = temp(name);
+        let mut args = uniform.to_vec();
+        args.extend(extra);
+        let out = tune_at_rest(&json, &args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let document: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        (stdout(&out), document)
+    };
+    // By default the two plants are the box's two corners, mass scales 0.9 and 1.1: the cost,
+    // the worst plant's max |e|, is the larger of the two simulated alone, to the bit.
+    let (text, document) = run("tune-corners.json", &[]);
+    let first = text.lines().next().unwrap();
+    // No limit, and PD with gravity compensation is stable on both: the fresh check holds.
+    assert!(
+        first.starts_with("PD + gravity on paper-nominal: max over 2 plants (the box's 2 corners among them) of max_abs_e"),
+        "{text}"
+    );
+    let robust = &document["robust"];
+    assert_eq!(
+        (&robust["corners"], &robust["corner_plants"]),
+        (&true.into(), &2.into())
+    );
+    let mut config = document["best"]["config"].clone();
+    let corner_costs: Vec<f64> = ["0.9", "1.1"]
+        .iter()
+        .map(|scale| {
+            config["plant"]["mass_scale"] = serde_json::from_str(scale).unwrap();
+            max_of(&simulated_metrics(&config, "pd", "tune-corner")["max_abs_e"])
+        })
+        .collect();
+    let cost = document["best"]["cost"].as_f64().unwrap();
+    assert_eq!(
+        cost.to_bits(),
+        corner_costs[0].max(corner_costs[1]).to_bits()
+    );
+    // --corners, the default, is still accepted and changes nothing.
+    let (_, explicit) = run("tune-corners-explicit.json", &["--corners"]);
+    assert_eq!(explicit["best"]["cost"], document["best"]["cost"]);
+    assert_eq!(explicit["robust"]["corner_plants"], 2);
+
+    // --no-corners: two random plants, those `robust` draws for the same seed (0).
+    let (text, document) = run("tune-no-corners.json", &["--no-corners"]);
+    assert!(
+        text.lines()
+            .next()
+            .unwrap()
+            .contains("max over 2 plants of max_abs_e"),
+        "{text}"
+    );
+    assert!(!text.contains("corners"), "{text}");
+    let robust = &document["robust"];
+    assert_eq!(
+        (&robust["corners"], &robust["corner_plants"]),
+        (&false.into(), &0.into())
+    );
+    let report = temp("tune-no-corners-robust.json");
+    let config = temp("tune-no-corners-config.json");
+    std::fs::write(&config, document["best"]["config"].to_string()).unwrap();
+    let out = fuzzyarm(&[
+        "robust",
+        "--config",
+        config.to_str().unwrap(),
+        "--controller",
+        "pd",
+        "--uncertain",
+        "plant.mass_scale=0.9..1.1",
+        "--samples",
+        "2",
+        "--seed",
+        "0",
+        "--json",
+        report.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let checked: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let random_cost = document["best"]["cost"].as_f64().unwrap();
+    assert_eq!(
+        random_cost.to_bits(),
+        checked["metrics"]["max_abs_e"]["max"]
+            .as_f64()
+            .unwrap()
+            .to_bits()
+    );
+    // Random plants lie inside the box, where |s - 1| < 0.1: each sags less than a corner.
+    assert!(
+        random_cost < cost,
+        "{random_cost:e} against the corners' {cost:e}"
+    );
+}
+
+#[test]
+fn a_fresh_check_that_fails_says_so_on_the_first_line() {
+    // One plant, the box's one "corner": with no uniform field, the normal mass scale at its
+    // mean, 1, the nominal plant, where the arm stays at rest (e = 0 to rounding) and |e| <=
+    // 1e-6 rad holds. The fresh check's four plants draw s from N(1, 0.2): each sags about
+    // 0.035 |s - 1| rad, beyond 1e-6 unless |s - 1| < 3e-5 (probability about 1e-4 a plant), so
+    // the limit breaks on the fresh plants.
+    let json = temp("tune-fresh-fails.json");
+    let out = tune_at_rest(
+        &json,
+        &[
+            "--cost",
+            "peak_abs_tau",
+            "--limit",
+            "max_abs_e<=1e-6",
+            "--uncertain",
+            "plant.mass_scale=1~0.2",
+            "--samples",
+            "1",
+        ],
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let first = text.lines().next().unwrap();
+    assert!(
+        first.starts_with("the fresh check failed: on 4 fresh plants (seed 1) the best is infeasible, breaking max_abs_e<=0.000001"),
+        "{text}"
+    );
+    let document: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    // It held on the plant it was tuned on, and not on the fresh ones.
+    assert_eq!(document["robust"]["corner_plants"], 1);
+    assert_eq!(document["best"]["feasible"], true);
+    assert_eq!(document["robust"]["fresh"]["best"]["feasible"], false);
 }
 
 /// The entries of a zip, in order, with their bytes.

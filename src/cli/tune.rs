@@ -35,17 +35,24 @@ pub struct Args {
     /// Tune over uncertain plants: every point runs on the same plants.
     #[command(flatten)]
     plants: super::robust::UncertainArgs,
-    /// Robust: the plants start with the corners of the uniform parameters' box (2^k of the
-    /// `--samples` for k of them), where an effect that grows with a parameter is at its worst.
-    #[arg(long)]
+    /// Robust, the default (as in the app's Auto-tune): the plants start with the box's corners,
+    /// each uniform field at its low or high end, a normal one at its mean (2^k plants for k
+    /// uniform fields, counted in `--samples`), where an effect that grows with a field is at its
+    /// worst; random plants fill the rest. More corners than `--samples` is refused with an
+    /// error giving their count (no corner is dropped).
+    #[arg(long, overrides_with = "no_corners")]
     corners: bool,
+    /// Robust: random plants only, no corners (the fresh check's plants are random either way).
+    #[arg(long, overrides_with = "corners")]
+    no_corners: bool,
     /// Robust: the cost is this statistic of the plants' costs, `max` (the default), `p95` or
     /// `mean`.
     #[arg(long, value_parser = parse_statistic)]
     statistic: Option<Statistic>,
     /// `{"start": {cost, metrics, config}, "best": {...}, "at_edge", "evaluations", "seconds"}`,
-    /// and when robust `"robust": {statistic, samples, seed, "fresh": {samples, seed, start,
-    /// best}}`.
+    /// and when robust `"robust": {statistic, samples, seed, corners, corner_plants,
+    /// uncertainty, "fresh": {samples, seed, start, best}}`. A best that fails the fresh check
+    /// says so on the output's first line.
     #[arg(long)]
     json: PathBuf,
 }
@@ -83,6 +90,11 @@ pub fn run(args: &Args) -> Result<()> {
         );
     };
     let at_edge = fuzzyarm_tune::at_edge(&spec, &best.values);
+    // Checked before anything is printed: a best that fails it says so on the first line.
+    let fresh = FreshCheck::run(config, &spec, start, &best)?;
+    if let Some(failure) = fresh.as_ref().and_then(FreshCheck::failure) {
+        println!("{failure}");
+    }
     print_result(config, &spec, start, &best, finished.evaluations, seconds);
     if !at_edge.is_empty() {
         println!(
@@ -97,19 +109,29 @@ pub fn run(args: &Args) -> Result<()> {
         "evaluations": finished.evaluations,
         "seconds": seconds,
     });
-    if let Some(robust) = &spec.robust {
-        let fresh = fresh_check(config, &spec, robust, start, &best)?;
+    if let (Some(robust), Some(fresh)) = (&spec.robust, &fresh) {
+        fresh.print(&spec, robust);
         document["robust"] = json!({
             "statistic": robust.statistic,
             "samples": robust.uncertainty.samples,
             "seed": robust.uncertainty.seed,
             "corners": robust.corners,
+            "corner_plants": corner_plants(robust),
             "uncertainty": robust.uncertainty,
-            "fresh": fresh,
+            "fresh": fresh.json(),
         });
     }
     write_file(&args.json, |out| writeln!(out, "{document:#}"))?;
     Ok(())
+}
+
+/// How many of the plants tuned on are the box's corners (0 without them).
+fn corner_plants(robust: &RobustObjective) -> usize {
+    if robust.corners {
+        robust.uncertainty.corners().len()
+    } else {
+        0
+    }
 }
 
 fn side(evaluation: &Evaluation) -> serde_json::Value {
@@ -123,51 +145,95 @@ fn side(evaluation: &Evaluation) -> serde_json::Value {
     })
 }
 
-/// The start and the best on plants neither was tuned on; printed, and returned for the JSON.
-fn fresh_check(
-    config: &Config,
-    spec: &TuneSpec,
-    robust: &RobustObjective,
-    start: &Evaluation,
-    best: &Evaluation,
-) -> Result<serde_json::Value> {
-    let fresh = spec
-        .fresh()
-        .ok_or_else(|| anyhow!("a fresh check of a tuning that is not robust"))?;
-    let uncertainty = &robust.fresh().uncertainty;
-    let started = std::time::Instant::now();
-    let [start, best] = [start, best].map(|e| fuzzyarm_tune::evaluate(config, &fresh, &e.values));
-    let (start, best) = (
-        start.map_err(|e| anyhow!(e))?,
-        best.map_err(|e| anyhow!(e))?,
-    );
-    println!(
-        "checked on {} fresh plants (seed {}) in {:.1} s:",
-        uncertainty.samples,
-        uncertainty.seed,
-        started.elapsed().as_secs_f64()
-    );
-    for (name, evaluation) in [("start", &start), ("best", &best)] {
-        let spread = evaluation.robust.as_ref().and_then(|r| r.cost_spread);
-        println!(
-            "  {name:<5} {} of {} = {:.4e} (worst plant {}){}",
-            robust.statistic,
-            spec.cost.key,
-            evaluation.cost,
-            spread.map_or("-".to_string(), |s| format!("{:.4e}", s.max)),
-            if evaluation.feasible {
-                ", every limit held on every plant".to_string()
-            } else {
-                format!(", breaking {}", evaluation.violated.join(", "))
-            }
-        );
+/// The start and the best on plants neither was tuned on (random ones of the next seed, four
+/// times as many: [`RobustObjective::fresh`]).
+struct FreshCheck {
+    samples: usize,
+    seed: u64,
+    seconds: f64,
+    start: Evaluation,
+    best: Evaluation,
+}
+
+impl FreshCheck {
+    /// None when the tuning is not robust.
+    fn run(
+        config: &Config,
+        spec: &TuneSpec,
+        start: &Evaluation,
+        best: &Evaluation,
+    ) -> Result<Option<Self>> {
+        let (Some(fresh), Some(robust)) = (spec.fresh(), &spec.robust) else {
+            return Ok(None);
+        };
+        let uncertainty = &robust.fresh().uncertainty;
+        let started = std::time::Instant::now();
+        let [start, best] =
+            [start, best].map(|e| fuzzyarm_tune::evaluate(config, &fresh, &e.values));
+        Ok(Some(Self {
+            samples: uncertainty.samples,
+            seed: uncertainty.seed,
+            start: start.map_err(|e| anyhow!(e))?,
+            best: best.map_err(|e| anyhow!(e))?,
+            seconds: started.elapsed().as_secs_f64(),
+        }))
     }
-    Ok(json!({
-        "samples": uncertainty.samples,
-        "seed": uncertainty.seed,
-        "start": side(&start),
-        "best": side(&best),
-    }))
+
+    /// The line that says the best failed on the fresh plants, and how; None if it held.
+    fn failure(&self) -> Option<String> {
+        (!self.best.feasible).then(|| {
+            format!(
+                "the fresh check failed: on {} fresh plants (seed {}) the best is infeasible, {}; \
+                 its gains hold only on the plants they were tuned on",
+                self.samples,
+                self.seed,
+                broken(&self.best)
+            )
+        })
+    }
+
+    fn print(&self, spec: &TuneSpec, robust: &RobustObjective) {
+        println!(
+            "checked on {} fresh plants (seed {}) in {:.1} s:",
+            self.samples, self.seed, self.seconds
+        );
+        for (name, evaluation) in [("start", &self.start), ("best", &self.best)] {
+            let spread = evaluation.robust.as_ref().and_then(|r| r.cost_spread);
+            println!(
+                "  {name:<5} {} of {} = {:.4e} (worst plant {}){}",
+                robust.statistic,
+                spec.cost.key,
+                evaluation.cost,
+                spread.map_or("-".to_string(), |s| format!("{:.4e}", s.max)),
+                if evaluation.feasible {
+                    ", every limit held on every plant".to_string()
+                } else {
+                    format!(", {}", broken(evaluation))
+                }
+            );
+        }
+    }
+
+    fn json(&self) -> serde_json::Value {
+        json!({
+            "samples": self.samples,
+            "seed": self.seed,
+            "start": side(&self.start),
+            "best": side(&self.best),
+        })
+    }
+}
+
+/// What an infeasible evaluation did: the limits it broke, else the divergence, else why its
+/// cost is not finite.
+fn broken(evaluation: &Evaluation) -> String {
+    if !evaluation.violated.is_empty() {
+        format!("breaking {}", evaluation.violated.join(", "))
+    } else if let Some(divergence) = &evaluation.divergence {
+        format!("diverging ({})", divergence.reason)
+    } else {
+        "without a finite cost on every plant".to_string()
+    }
 }
 
 /// What to tune, from the arguments; each bad one named.
@@ -200,15 +266,19 @@ fn spec(config: &Config, args: &Args) -> Result<TuneSpec> {
         RobustObjective {
             uncertainty,
             statistic: args.statistic.unwrap_or(Statistic::Max),
-            corners: args.corners,
+            corners: !args.no_corners,
         }
     });
     let plants = &args.plants;
-    let robust_only = args.statistic.is_some() || args.corners || plants.samples.is_some();
-    if robust.is_none() && (robust_only || plants.seed.is_some()) {
+    let robust_only = args.statistic.is_some()
+        || args.corners
+        || args.no_corners
+        || plants.samples.is_some()
+        || plants.seed.is_some();
+    if robust.is_none() && robust_only {
         bail!(
-            "--statistic, --corners, --samples and --seed tune over uncertain plants: give \
-             --uncertain PATH=LOW..HIGH too"
+            "--statistic, --corners, --no-corners, --samples and --seed tune over uncertain \
+             plants: give --uncertain PATH=LOW..HIGH too"
         );
     }
     Ok(TuneSpec {
@@ -238,10 +308,10 @@ fn print_result(
             "{} over {} plants{} of ",
             r.statistic,
             r.uncertainty.samples,
-            if r.corners {
-                " (the corners among them)"
-            } else {
-                ""
+            match corner_plants(r) {
+                0 => String::new(),
+                1 => " (the plant at the means among them)".to_string(),
+                n => format!(" (the box's {n} corners among them)"),
             }
         )),
         spec.cost.key,

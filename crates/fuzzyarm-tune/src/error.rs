@@ -11,6 +11,14 @@ pub enum TuneError {
     Cost { cost: String, message: String },
     #[error("--params {path}: {message}")]
     Parameter { path: String, message: String },
+    /// The corners of the uncertainty's box come first among the plants, and there are more
+    /// of them than plants.
+    #[error(
+        "--samples {samples}: the box has {corners} corners (each uniform field at either end), \
+         and they come first among the plants: give --samples {corners} or more, or leave the \
+         corners out with --no-corners"
+    )]
+    Corners { corners: usize, samples: usize },
     #[error("the starting configuration: {0}")]
     Start(String),
 }

@@ -126,7 +126,8 @@ impl RobustObjective {
     }
 
     /// The plants' values, one list per plant: the corners if asked for, then random samples
-    /// `0, 1, ...` up to `samples` plants in all.
+    /// `0, 1, ...` up to `samples` plants in all. More corners than `samples` is an error
+    /// ([`TuneError::Corners`]): no corner is dropped.
     pub fn plant_values(&self) -> Result<Vec<Vec<f64>>, TuneError> {
         let corners = if self.corners {
             self.uncertainty.corners()
@@ -135,10 +136,10 @@ impl RobustObjective {
         };
         let samples = self.uncertainty.samples;
         if corners.len() > samples {
-            return Err(TuneError::Start(format!(
-                "the box has {} corners: --corners needs --samples of at least that, got {samples}",
-                corners.len()
-            )));
+            return Err(TuneError::Corners {
+                corners: corners.len(),
+                samples,
+            });
         }
         let random = (0..samples - corners.len()).map(|index| self.uncertainty.sample(index));
         Ok(corners.into_iter().chain(random).collect())
@@ -186,8 +187,19 @@ mod tests {
             },
             ..robust
         };
-        let error = too_few.plant_values().unwrap_err().to_string();
-        assert!(error.contains("4 corners"), "{error}");
+        let error = too_few.plant_values().unwrap_err();
+        assert_eq!(
+            error,
+            TuneError::Corners {
+                corners: 4,
+                samples: 3
+            }
+        );
+        assert!(
+            error
+                .to_string()
+                .starts_with("--samples 3: the box has 4 corners")
+        );
         // The fresh check is random plants only, four times as many, of the next seed.
         let fresh = too_few.fresh();
         assert!(!fresh.corners);
