@@ -15,10 +15,8 @@ fn validate(name: &str, source: &str) {
 
 #[test]
 fn the_arm_views_shaders_validate() {
-    validate("arm.wgsl", include_str!("../src/render/arm.wgsl"));
-    validate("arm3d.wgsl", include_str!("../src/render/arm3d.wgsl"));
-    validate(
-        "composite.wgsl",
-        include_str!("../src/render/composite.wgsl"),
-    );
+    use fuzzyarm::render::gpu;
+    validate("capsule.wgsl + arm.wgsl", gpu::ARM_SHADER);
+    validate("capsule.wgsl + arm3d.wgsl", gpu::ARM3D_SHADER);
+    validate("composite.wgsl", gpu::COMPOSITE_SHADER);
 }

@@ -1,7 +1,7 @@
-// Capsule impostors for the arm view: each capsule is a segment a-b with a radius and colour,
-// drawn as a quad around it (six vertices, each carrying the capsule and its corner). The fragment shader finds the distance to the segment, shades the
-// capsule as a lit 3D tube (or a sphere when a = b), and anti-aliases its edge. Colours are
-// written premultiplied, as egui's render pass blends them.
+// Capsule impostors for the planar arm view (after capsule.wgsl): each capsule is a segment a-b
+// with a radius and colour, drawn as a quad around it (six vertices, each carrying the capsule
+// and its corner). The fragment shader finds the distance to the segment, shades the capsule as
+// a lit 3D tube (or a sphere when a = b), and anti-aliases its edge.
 
 struct View {
     // clip = world * scale + offset
@@ -42,25 +42,14 @@ struct Varyings {
 
 @vertex
 fn vs_main(capsule: Capsule) -> Varyings {
-    let corner = capsule.corner;
-    let delta = capsule.b - capsule.a;
-    let length = length(delta);
-    var direction = vec2<f32>(1.0, 0.0);
-    if (length > 1e-6) {
-        direction = delta / length;
-    }
-    let across = vec2<f32>(-direction.y, direction.x);
-    let pad = capsule.radius + 2.0 * view.pixel;
-    let u = mix(-pad, length + pad, corner.x);
-    let v = mix(-pad, pad, corner.y);
-    let world = capsule.a + direction * u + across * v;
+    let quad = capsule_quad(capsule.a, capsule.b, capsule.radius, view.pixel, capsule.corner);
     var out: Varyings;
-    out.position = vec4<f32>(world * view.scale + view.offset, 0.0, 1.0);
-    out.local = vec2<f32>(u, v);
-    out.length = length;
+    out.position = vec4<f32>(quad.world * view.scale + view.offset, 0.0, 1.0);
+    out.local = quad.local;
+    out.length = quad.length;
     out.radius = capsule.radius;
     out.color = capsule.color;
-    out.direction = direction;
+    out.direction = quad.direction;
     out.shading = capsule.shading;
     return out;
 }
@@ -70,24 +59,15 @@ fn fs_main(in: Varyings) -> @location(0) vec4<f32> {
     let along = clamp(in.local.x, 0.0, in.length);
     let relative = vec2<f32>(in.local.x - along, in.local.y);
     let distance = length(relative);
-    let coverage = clamp((in.radius - distance) / view.pixel + 0.5, 0.0, 1.0);
+    let coverage = edge_coverage(in.radius, distance, view.pixel);
     if (coverage <= 0.0) {
         discard;
     }
     if (in.shading < 0.5) {
-        let flat_alpha = in.color.a * coverage;
-        return vec4<f32>(in.color.rgb * flat_alpha, flat_alpha);
+        return flat_fill(in.color, coverage);
     }
     let q = clamp(distance / max(in.radius, 1e-6), 0.0, 1.0);
-    let across = vec2<f32>(-in.direction.y, in.direction.x);
-    let flat_normal = (in.direction * relative.x + across * relative.y) / max(in.radius, 1e-6);
-    let normal = normalize(vec3<f32>(flat_normal, sqrt(max(1.0 - q * q, 0.0)) + 1e-3));
-    let light = normalize(view.light.xyz);
-    let diffuse = max(dot(normal, light), 0.0);
-    let halfway = normalize(light + vec3<f32>(0.0, 0.0, 1.0));
-    let specular = pow(max(dot(normal, halfway), 0.0), 40.0) * 0.45;
-    let rim = smoothstep(0.82, 1.0, q) * 0.45;
-    let rgb = in.color.rgb * (0.32 + 0.68 * diffuse) * (1.0 - rim) + vec3<f32>(specular);
-    let alpha = in.color.a * coverage;
-    return vec4<f32>(rgb * alpha, alpha);
+    let bulge = sqrt(max(1.0 - q * q, 0.0));
+    let light = view.light.xyz;
+    return lit_tube(in.color, coverage, in.direction, relative, in.radius, q, bulge, light);
 }

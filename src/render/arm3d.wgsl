@@ -1,4 +1,4 @@
-// Capsule impostors in 3-D for the arm view of a spatial arm. Each capsule is a segment a-b in
+// Capsule impostors in 3-D for the arm view of a spatial arm (after capsule.wgsl). Each capsule is a segment a-b in
 // world coordinates with a radius; an orthographic orbit camera projects both ends (a capsule
 // projects to a 2-D capsule of the same radius), the quad around the projected segment is
 // shaded as a lit tube, and each fragment writes the depth of the tube's surface facing the
@@ -57,24 +57,14 @@ fn to_view(p: vec3<f32>) -> vec3<f32> {
 fn vs_main(capsule: Capsule) -> Varyings {
     let a = to_view(capsule.a);
     let b = to_view(capsule.b);
-    let delta = b.xy - a.xy;
-    let length = length(delta);
-    var direction = vec2<f32>(1.0, 0.0);
-    if (length > 1e-6) {
-        direction = delta / length;
-    }
-    let across = vec2<f32>(-direction.y, direction.x);
-    let pad = capsule.radius + 2.0 * camera.pixel;
-    let u = mix(-pad, length + pad, capsule.corner.x);
-    let v = mix(-pad, pad, capsule.corner.y);
-    let world = a.xy + direction * u + across * v;
+    let quad = capsule_quad(a.xy, b.xy, capsule.radius, camera.pixel, capsule.corner);
     var out: Varyings;
-    out.position = vec4<f32>(world * camera.scale + camera.offset, 0.5, 1.0);
-    out.local = vec2<f32>(u, v);
-    out.length = length;
+    out.position = vec4<f32>(quad.world * camera.scale + camera.offset, 0.5, 1.0);
+    out.local = quad.local;
+    out.length = quad.length;
     out.radius = capsule.radius;
     out.color = capsule.color;
-    out.direction = direction;
+    out.direction = quad.direction;
     out.shading = capsule.shading;
     out.depths = vec2<f32>(a.z, b.z) - vec2<f32>(capsule.lift);
     return out;
@@ -90,7 +80,7 @@ fn fs_main(in: Varyings) -> Fragment {
     let along = clamp(in.local.x, 0.0, in.length);
     let relative = vec2<f32>(in.local.x - along, in.local.y);
     let distance = length(relative);
-    let coverage = clamp((in.radius - distance) / camera.pixel + 0.5, 0.0, 1.0);
+    let coverage = edge_coverage(in.radius, distance, camera.pixel);
     if (coverage <= 0.0) {
         discard;
     }
@@ -101,20 +91,10 @@ fn fs_main(in: Varyings) -> Fragment {
     var out: Fragment;
     out.depth = clamp(0.5 + 0.5 * surface / camera.depth_half_range, 0.0, 1.0);
     if (in.shading < 0.5) {
-        let flat_alpha = in.color.a * coverage;
-        out.color = vec4<f32>(in.color.rgb * flat_alpha, flat_alpha);
+        out.color = flat_fill(in.color, coverage);
         return out;
     }
-    let across = vec2<f32>(-in.direction.y, in.direction.x);
-    let flat_normal = (in.direction * relative.x + across * relative.y) / max(in.radius, 1e-6);
-    let normal = normalize(vec3<f32>(flat_normal, bulge + 1e-3));
-    let light = normalize(camera.light.xyz);
-    let diffuse = max(dot(normal, light), 0.0);
-    let halfway = normalize(light + vec3<f32>(0.0, 0.0, 1.0));
-    let specular = pow(max(dot(normal, halfway), 0.0), 40.0) * 0.45;
-    let rim = smoothstep(0.82, 1.0, q) * 0.45;
-    let rgb = in.color.rgb * (0.32 + 0.68 * diffuse) * (1.0 - rim) + vec3<f32>(specular);
-    let alpha = in.color.a * coverage;
-    out.color = vec4<f32>(rgb * alpha, alpha);
+    let light = camera.light.xyz;
+    out.color = lit_tube(in.color, coverage, in.direction, relative, in.radius, q, bulge, light);
     return out;
 }

@@ -11,6 +11,7 @@
 //! front, the shading gives the links and joints their depth. A spatial arm is drawn with one,
 //! offscreen ([`super::spatial_view`]).
 
+use super::gpu;
 use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
 use super::spatial_view::{self, Orbit};
 use eframe::egui;
@@ -28,16 +29,6 @@ pub struct Capsule {
     /// 1 shades a lit tube (or sphere), 0 a flat fill (the view's background).
     pub shading: f32,
 }
-
-/// A capsule's quad is two triangles over these corners of its bounding box (x along a -> b).
-const QUAD_CORNERS: [[f32; 2]; 6] = [
-    [0.0, 0.0],
-    [1.0, 0.0],
-    [1.0, 1.0],
-    [0.0, 0.0],
-    [1.0, 1.0],
-    [0.0, 1.0],
-];
 
 /// One vertex of a capsule's quad. The capsules go to the GPU as one plain triangle list, not
 /// as instances: SwiftShader (WebGL2 without a GPU) runs an instanced draw as one draw per
@@ -63,111 +54,39 @@ struct ViewUniform {
 /// GPU resources, created once and kept in egui_wgpu's callback resources.
 struct ArmResources {
     pipeline: wgpu::RenderPipeline,
-    bind_group: wgpu::BindGroup,
-    uniforms: wgpu::Buffer,
-    vertex_buffer: wgpu::Buffer,
-    /// Vertices the buffer holds room for.
-    capacity: usize,
-    /// This frame's vertices, kept to reuse the allocation.
-    vertices: Vec<CapsuleVertex>,
-}
-
-const INITIAL_CAPACITY: usize = 6 * 1024;
-
-fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("fuzzyarm capsules"),
-        size: (capacity * std::mem::size_of::<CapsuleVertex>()) as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
+    view: gpu::Uniform,
+    vertices: gpu::Vertices<CapsuleVertex>,
 }
 
 /// Creates the pipeline for the window's format and stores it for the callbacks.
 pub fn register(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("fuzzyarm arm shader"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("arm.wgsl").into()),
-    });
-    let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("fuzzyarm view"),
-        entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: std::num::NonZeroU64::new(
-                    std::mem::size_of::<ViewUniform>() as u64
-                ),
-            },
-            count: None,
-        }],
-    });
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("fuzzyarm arm"),
-        bind_group_layouts: &[Some(&bind_group_layout)],
-        ..Default::default()
-    });
+    let shader = gpu::shader(device, "fuzzyarm arm shader", gpu::ARM_SHADER);
+    let view = gpu::Uniform::new::<ViewUniform>(device, "fuzzyarm view");
     // a, b, radius, color, shading, corner.
     let attributes = wgpu::vertex_attr_array![
         0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2
     ];
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("fuzzyarm arm"),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<CapsuleVertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &attributes,
-            })],
+    let pipeline = gpu::pipeline(
+        device,
+        &gpu::PipelineSpec {
+            label: "fuzzyarm arm",
+            shader: &shader,
+            entry_points: ("vs_main", "fs_main"),
+            bindings: &[&view.layout],
+            vertices: Some((std::mem::size_of::<CapsuleVertex>() as u64, &attributes)),
+            format: render_state.target_format,
+            depth_write: None,
         },
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format: render_state.target_format,
-                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        multiview_mask: None,
-        cache: None,
-    });
-    let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("fuzzyarm view"),
-        size: std::mem::size_of::<ViewUniform>() as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("fuzzyarm view"),
-        layout: &bind_group_layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: uniforms.as_entire_binding(),
-        }],
-    });
+    );
     render_state
         .renderer
         .write()
         .callback_resources
         .insert(ArmResources {
             pipeline,
-            bind_group,
-            uniforms,
-            vertex_buffer: vertex_buffer(device, INITIAL_CAPACITY),
-            capacity: INITIAL_CAPACITY,
-            vertices: Vec::new(),
+            view,
+            vertices: gpu::Vertices::new(device, "fuzzyarm capsules"),
         });
     spatial_view::register(render_state);
 }
@@ -190,18 +109,13 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         let Some(arm) = resources.get_mut::<ArmResources>() else {
             return Vec::new();
         };
-        arm.vertices.clear();
-        arm.vertices.extend(
-            self.capsules
-                .iter()
-                .flat_map(|&capsule| QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })),
-        );
-        if arm.vertices.len() > arm.capacity {
-            arm.capacity = arm.vertices.len().next_power_of_two();
-            arm.vertex_buffer = vertex_buffer(device, arm.capacity);
-        }
-        queue.write_buffer(&arm.uniforms, 0, bytemuck::bytes_of(&self.view));
-        queue.write_buffer(&arm.vertex_buffer, 0, bytemuck::cast_slice(&arm.vertices));
+        let vertices = &mut arm.vertices.list;
+        vertices.clear();
+        vertices.extend(self.capsules.iter().flat_map(|&capsule| {
+            gpu::QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })
+        }));
+        arm.vertices.upload(device, queue);
+        queue.write_buffer(&arm.view.buffer, 0, bytemuck::bytes_of(&self.view));
         Vec::new()
     }
 
@@ -214,13 +128,13 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         let Some(arm) = resources.get::<ArmResources>() else {
             return;
         };
-        if arm.vertices.is_empty() {
+        if arm.vertices.list.is_empty() {
             return;
         }
         render_pass.set_pipeline(&arm.pipeline);
-        render_pass.set_bind_group(0, &arm.bind_group, &[]);
-        render_pass.set_vertex_buffer(0, arm.vertex_buffer.slice(..));
-        render_pass.draw(0..arm.vertices.len() as u32, 0..1);
+        render_pass.set_bind_group(0, &arm.view.group, &[]);
+        render_pass.set_vertex_buffer(0, arm.vertices.buffer.slice(..));
+        render_pass.draw(0..arm.vertices.list.len() as u32, 0..1);
     }
 }
 

@@ -7,6 +7,7 @@
 //! Without a wgpu renderer (a test harness) the capsules are projected on the CPU and painted
 //! back to front by their depth.
 
+use super::gpu;
 use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
@@ -48,15 +49,6 @@ struct CameraUniform {
     depth_half_range: f32,
     pad: [f32; 2],
 }
-
-const QUAD_CORNERS: [[f32; 2]; 6] = [
-    [0.0, 0.0],
-    [1.0, 0.0],
-    [1.0, 1.0],
-    [0.0, 0.0],
-    [1.0, 1.0],
-    [0.0, 1.0],
-];
 
 /// An orthographic camera orbiting a target point.
 #[derive(Debug, Clone, PartialEq)]
@@ -323,41 +315,38 @@ struct SpatialResources {
     composite_pipeline: wgpu::RenderPipeline,
     composite_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
-    camera_group: wgpu::BindGroup,
-    camera: wgpu::Buffer,
-    vertex_buffer: wgpu::Buffer,
-    capacity: usize,
-    vertices: Vec<Capsule3Vertex>,
+    camera: gpu::Uniform,
+    vertices: gpu::Vertices<Capsule3Vertex>,
     format: wgpu::TextureFormat,
     offscreen: Option<Offscreen>,
-}
-
-const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-const INITIAL_CAPACITY: usize = 6 * 1024;
-
-fn vertex_buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-    device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("fuzzyarm 3-D capsules"),
-        size: (capacity * std::mem::size_of::<Capsule3Vertex>()) as u64,
-        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    })
 }
 
 /// Creates the spatial view's pipelines for the window's format.
 pub fn register(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
     let format = render_state.target_format;
-    let (camera_layout, camera, camera_group) = camera_binding(device);
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("fuzzyarm 3-D arm shader"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("arm3d.wgsl").into()),
-    });
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("fuzzyarm 3-D arm"),
-        bind_group_layouts: &[Some(&camera_layout)],
-        ..Default::default()
-    });
+    let camera = gpu::Uniform::new::<CameraUniform>(device, "fuzzyarm camera");
+    let shader = gpu::shader(device, "fuzzyarm 3-D arm shader", gpu::ARM3D_SHADER);
+    // a, b, radius, color, shading, lift, corner.
+    let attributes = wgpu::vertex_attr_array![
+        0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32,
+        6 => Float32x2
+    ];
+    // Into the offscreen target, writing depth (opaque) or testing against it (translucent).
+    let capsules = |label, depth_write| {
+        gpu::pipeline(
+            device,
+            &gpu::PipelineSpec {
+                label,
+                shader: &shader,
+                entry_points: ("vs_main", "fs_main"),
+                bindings: &[&camera.layout],
+                vertices: Some((std::mem::size_of::<Capsule3Vertex>() as u64, &attributes)),
+                format,
+                depth_write: Some(depth_write),
+            },
+        )
+    };
     let (composite_pipeline, composite_layout) = composite_pipeline(device, format);
     let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("fuzzyarm composite"),
@@ -368,106 +357,16 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
         .write()
         .callback_resources
         .insert(SpatialResources {
-            opaque_pipeline: capsule_pipeline(device, &shader, &layout, format, true),
-            translucent_pipeline: capsule_pipeline(device, &shader, &layout, format, false),
+            opaque_pipeline: capsules("fuzzyarm 3-D opaque", true),
+            translucent_pipeline: capsules("fuzzyarm 3-D translucent", false),
             composite_pipeline,
             composite_layout,
             sampler,
-            camera_group,
             camera,
-            vertex_buffer: vertex_buffer(device, INITIAL_CAPACITY),
-            capacity: INITIAL_CAPACITY,
-            vertices: Vec::new(),
+            vertices: gpu::Vertices::new(device, "fuzzyarm 3-D capsules"),
             format,
             offscreen: None,
         });
-}
-
-/// The camera's uniform buffer, its layout and its bind group.
-fn camera_binding(device: &wgpu::Device) -> (wgpu::BindGroupLayout, wgpu::Buffer, wgpu::BindGroup) {
-    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("fuzzyarm camera"),
-        entries: &[wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: std::num::NonZeroU64::new(
-                    std::mem::size_of::<CameraUniform>() as u64
-                ),
-            },
-            count: None,
-        }],
-    });
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("fuzzyarm camera"),
-        size: std::mem::size_of::<CameraUniform>() as u64,
-        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("fuzzyarm camera"),
-        layout: &layout,
-        entries: &[wgpu::BindGroupEntry {
-            binding: 0,
-            resource: buffer.as_entire_binding(),
-        }],
-    });
-    (layout, buffer, group)
-}
-
-/// The capsules' pipeline into the offscreen target, writing depth (opaque) or not.
-fn capsule_pipeline(
-    device: &wgpu::Device,
-    shader: &wgpu::ShaderModule,
-    layout: &wgpu::PipelineLayout,
-    format: wgpu::TextureFormat,
-    depth_write: bool,
-) -> wgpu::RenderPipeline {
-    let attributes = wgpu::vertex_attr_array![
-        0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32,
-        6 => Float32x2
-    ];
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(if depth_write {
-            "fuzzyarm 3-D opaque"
-        } else {
-            "fuzzyarm 3-D translucent"
-        }),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module: shader,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<Capsule3Vertex>() as u64,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes: &attributes,
-            })],
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: shader,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: Some(wgpu::DepthStencilState {
-            format: DEPTH_FORMAT,
-            depth_write_enabled: Some(depth_write),
-            depth_compare: Some(wgpu::CompareFunction::LessEqual),
-            stencil: wgpu::StencilState::default(),
-            bias: wgpu::DepthBiasState::default(),
-        }),
-        multisample: wgpu::MultisampleState::default(),
-        multiview_mask: None,
-        cache: None,
-    })
 }
 
 /// The pipeline that draws the offscreen picture into egui's pass, and its texture's layout.
@@ -475,10 +374,7 @@ fn composite_pipeline(
     device: &wgpu::Device,
     format: wgpu::TextureFormat,
 ) -> (wgpu::RenderPipeline, wgpu::BindGroupLayout) {
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("fuzzyarm composite shader"),
-        source: wgpu::ShaderSource::Wgsl(include_str!("composite.wgsl").into()),
-    });
+    let shader = gpu::shader(device, "fuzzyarm composite shader", gpu::COMPOSITE_SHADER);
     let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
         label: Some("fuzzyarm composite"),
         entries: &[
@@ -500,36 +396,18 @@ fn composite_pipeline(
             },
         ],
     });
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("fuzzyarm composite"),
-        bind_group_layouts: &[Some(&layout)],
-        ..Default::default()
-    });
-    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("fuzzyarm composite"),
-        layout: Some(&pipeline_layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_composite"),
-            compilation_options: Default::default(),
-            buffers: &[],
+    let pipeline = gpu::pipeline(
+        device,
+        &gpu::PipelineSpec {
+            label: "fuzzyarm composite",
+            shader: &shader,
+            entry_points: ("vs_composite", "fs_composite"),
+            bindings: &[&layout],
+            vertices: None,
+            format,
+            depth_write: None,
         },
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_composite"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format,
-                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        multiview_mask: None,
-        cache: None,
-    });
+    );
     (pipeline, layout)
 }
 
@@ -537,33 +415,18 @@ impl SpatialResources {
     /// The offscreen targets at `size` pixels, made anew when the view's size changes.
     fn offscreen(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Offscreen {
         if self.offscreen.as_ref().is_none_or(|o| o.size != size) {
-            let extent = wgpu::Extent3d {
-                width: size[0],
-                height: size[1],
-                depth_or_array_layers: 1,
-            };
-            let texture = |label, format, usage| {
-                device
-                    .create_texture(&wgpu::TextureDescriptor {
-                        label: Some(label),
-                        size: extent,
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format,
-                        usage,
-                        view_formats: &[],
-                    })
-                    .create_view(&wgpu::TextureViewDescriptor::default())
-            };
-            let color = texture(
+            let color = gpu::target(
+                device,
                 "fuzzyarm 3-D picture",
+                size,
                 self.format,
                 wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
             );
-            let depth = texture(
+            let depth = gpu::target(
+                device,
                 "fuzzyarm 3-D depth",
-                DEPTH_FORMAT,
+                size,
+                gpu::DEPTH_FORMAT,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
             );
             let composite = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -613,28 +476,25 @@ impl egui_wgpu::CallbackTrait for SpatialCallback {
         let Some(view) = resources.get_mut::<SpatialResources>() else {
             return Vec::new();
         };
-        view.vertices.clear();
-        let corners =
-            |&capsule: &Capsule3| QUAD_CORNERS.map(|corner| Capsule3Vertex { capsule, corner });
-        view.vertices.extend(self.opaque.iter().flat_map(corners));
-        let opaque_vertices = view.vertices.len() as u32;
-        view.vertices
-            .extend(self.translucent.iter().flat_map(corners));
+        let vertices = &mut view.vertices.list;
+        vertices.clear();
+        let corners = |&capsule: &Capsule3| {
+            gpu::QUAD_CORNERS.map(|corner| Capsule3Vertex { capsule, corner })
+        };
+        vertices.extend(self.opaque.iter().flat_map(corners));
+        let opaque_vertices = vertices.len() as u32;
+        vertices.extend(self.translucent.iter().flat_map(corners));
         // An sRGB target takes linear colours (the scene's are sRGB), as egui's own pass does.
         if view.format.is_srgb() {
-            for vertex in &mut view.vertices {
+            for vertex in vertices.iter_mut() {
                 for channel in &mut vertex.capsule.color[..3] {
                     *channel = srgb_to_linear(*channel) as f32;
                 }
             }
         }
-        if view.vertices.len() > view.capacity {
-            view.capacity = view.vertices.len().next_power_of_two();
-            view.vertex_buffer = vertex_buffer(device, view.capacity);
-        }
-        queue.write_buffer(&view.camera, 0, bytemuck::bytes_of(&self.camera));
-        queue.write_buffer(&view.vertex_buffer, 0, bytemuck::cast_slice(&view.vertices));
-        let total = view.vertices.len() as u32;
+        let total = vertices.len() as u32;
+        view.vertices.upload(device, queue);
+        queue.write_buffer(&view.camera.buffer, 0, bytemuck::bytes_of(&self.camera));
         // A clear colour is written as given: linear for an sRGB target, as is otherwise.
         let srgb = view.format.is_srgb();
         let channel = |c: f32| {
@@ -674,8 +534,8 @@ impl egui_wgpu::CallbackTrait for SpatialCallback {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &view.camera_group, &[]);
-        pass.set_vertex_buffer(0, view.vertex_buffer.slice(..));
+        pass.set_bind_group(0, &view.camera.group, &[]);
+        pass.set_vertex_buffer(0, view.vertices.buffer.slice(..));
         pass.set_pipeline(&view.opaque_pipeline);
         pass.draw(0..opaque_vertices, 0..1);
         pass.set_pipeline(&view.translucent_pipeline);

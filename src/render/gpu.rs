@@ -1,0 +1,216 @@
+//! The wgpu objects both arm views make, in one place: their shaders (each after the shared
+//! `capsule.wgsl`), a uniform and its binding, vertex buffers, the render pipelines (with a depth
+//! test where a view has one) and the offscreen targets.
+
+use eframe::egui_wgpu::wgpu;
+
+/// The planar view's shader: the shared capsule code, then `arm.wgsl`.
+pub const ARM_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str!("arm.wgsl"));
+/// The spatial view's shader: the shared capsule code, then `arm3d.wgsl`.
+pub const ARM3D_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str!("arm3d.wgsl"));
+/// The spatial view's offscreen picture drawn into egui's pass.
+pub const COMPOSITE_SHADER: &str = include_str!("composite.wgsl");
+
+/// A capsule's quad as two triangles: each of its six vertices' corner.
+pub const QUAD_CORNERS: [[f32; 2]; 6] = [
+    [0.0, 0.0],
+    [1.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 0.0],
+    [1.0, 1.0],
+    [0.0, 1.0],
+];
+
+/// The depth target's format, where a view has one.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+pub fn shader(device: &wgpu::Device, label: &str, source: &'static str) -> wgpu::ShaderModule {
+    device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Wgsl(source.into()),
+    })
+}
+
+/// A uniform buffer of one `T`, bound at 0 for both stages, with its layout and bind group.
+pub struct Uniform {
+    pub layout: wgpu::BindGroupLayout,
+    pub buffer: wgpu::Buffer,
+    pub group: wgpu::BindGroup,
+}
+
+impl Uniform {
+    pub fn new<T>(device: &wgpu::Device, label: &str) -> Self {
+        let size = std::mem::size_of::<T>() as u64;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some(label),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: std::num::NonZeroU64::new(size),
+                },
+                count: None,
+            }],
+        });
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(label),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Self {
+            layout,
+            buffer,
+            group,
+        }
+    }
+}
+
+/// A vertex buffer with room for `capacity` vertices of type `V`.
+pub fn vertex_buffer<V>(device: &wgpu::Device, label: &str, capacity: usize) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: (capacity * std::mem::size_of::<V>()) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// Vertices of type `V` in a buffer that grows as a frame needs, the frame's vertices kept to
+/// reuse their allocation.
+pub struct Vertices<V> {
+    pub buffer: wgpu::Buffer,
+    /// Vertices the buffer holds room for.
+    capacity: usize,
+    pub list: Vec<V>,
+    label: &'static str,
+}
+
+/// Vertices a view's buffer starts with room for: six a capsule.
+const INITIAL_CAPACITY: usize = 6 * 1024;
+
+impl<V: bytemuck::Pod> Vertices<V> {
+    pub fn new(device: &wgpu::Device, label: &'static str) -> Self {
+        Self {
+            buffer: vertex_buffer::<V>(device, label, INITIAL_CAPACITY),
+            capacity: INITIAL_CAPACITY,
+            list: Vec::new(),
+            label,
+        }
+    }
+
+    /// Writes the list into the buffer, grown (doubled) first where it has no room.
+    pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
+        if self.list.len() > self.capacity {
+            self.capacity = self.list.len().next_power_of_two();
+            self.buffer = vertex_buffer::<V>(device, self.label, self.capacity);
+        }
+        if !self.list.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&self.list));
+        }
+    }
+}
+
+/// What a pipeline draws: its shader's entry points, vertices and target.
+pub struct PipelineSpec<'a> {
+    pub label: &'a str,
+    pub shader: &'a wgpu::ShaderModule,
+    pub entry_points: (&'a str, &'a str),
+    pub bindings: &'a [&'a wgpu::BindGroupLayout],
+    /// One vertex's size and attributes; None: the vertex shader makes its own.
+    pub vertices: Option<(u64, &'a [wgpu::VertexAttribute])>,
+    pub format: wgpu::TextureFormat,
+    /// The depth test, writing depth or not; None: no depth target.
+    pub depth_write: Option<bool>,
+}
+
+/// A pipeline blending premultiplied colours, as egui's render pass does.
+pub fn pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::RenderPipeline {
+    let bindings: Vec<Option<&wgpu::BindGroupLayout>> =
+        spec.bindings.iter().map(|&layout| Some(layout)).collect();
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(spec.label),
+        bind_group_layouts: &bindings,
+        ..Default::default()
+    });
+    let buffers: Vec<Option<wgpu::VertexBufferLayout<'_>>> = spec
+        .vertices
+        .iter()
+        .map(|&(stride, attributes)| {
+            Some(wgpu::VertexBufferLayout {
+                array_stride: stride,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })
+        })
+        .collect();
+    let depth_stencil = spec.depth_write.map(|write| wgpu::DepthStencilState {
+        format: DEPTH_FORMAT,
+        depth_write_enabled: Some(write),
+        depth_compare: Some(wgpu::CompareFunction::LessEqual),
+        stencil: wgpu::StencilState::default(),
+        bias: wgpu::DepthBiasState::default(),
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(spec.label),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: spec.shader,
+            entry_point: Some(spec.entry_points.0),
+            compilation_options: Default::default(),
+            buffers: &buffers,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: spec.shader,
+            entry_point: Some(spec.entry_points.1),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: spec.format,
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// An offscreen target of `size` pixels.
+pub fn target(
+    device: &wgpu::Device,
+    label: &str,
+    size: [u32; 2],
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::TextureView {
+    let extent = wgpu::Extent3d {
+        width: size[0],
+        height: size[1],
+        depth_or_array_layers: 1,
+    };
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: extent,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage,
+            view_formats: &[],
+        })
+        .create_view(&wgpu::TextureViewDescriptor::default())
+}
