@@ -404,15 +404,15 @@ fn snapshot_of_the_main_view() {
 fn beyond_every_slider() -> fuzzyarm::Config {
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     for assignment in [
-        "control.c=150",
+        "control.c=250",
         "control.l2.lambda=2.5",
         "control.observer.beta=2e6",
-        "control.pd.kp=[2e4,2e4]",
+        "control.pd.kp=[2e5,2e5]",
         "control.pd.kd=[0.05,0.05]",
-        "control.smc.k=700",
-        "control.smc.boundary_layer=1.5",
-        "plant.friction.coulomb=80",
-        "plant.mass_scale=0.8",
+        "control.smc.k=1500",
+        "control.smc.boundary_layer=2.5",
+        "plant.friction.coulomb=150",
+        "plant.mass_scale=0.4",
         "simulation.dt=2e-6",
         "simulation.control_period=5e-5",
         "simulation.horizon=90",
@@ -458,9 +458,9 @@ fn values_beyond_the_sliders_ranges_are_kept_exactly() {
     // The sliders show the exact values, not their range's ends.
     use egui_kittest::kittest::NodeT as _;
     for (label, value) in [
-        ("c (sliding slope)", 150.0),
+        ("c (sliding slope)", 250.0),
         ("beta (adaptation)", 2e6),
-        ("K (SMC)", 700.0),
+        ("K (SMC)", 1500.0),
     ] {
         let shown = slider(&harness, label).accesskit_node().numeric_value();
         assert_eq!(shown, Some(value), "{label}");
@@ -2683,4 +2683,41 @@ fn a_slider_box_shows_four_digits_and_keeps_the_exact_value() {
     assert_eq!(harness.state().config().control.observer.beta, exact);
     assert!(harness.query(value).is_some(), "the box shows 707.1 again");
     assert!(harness.query(By::new().value("707.106781176")).is_none());
+}
+
+/// Every slider of a tunable field reads its range from the one table (`fuzzyarm parameters`'s,
+/// the sweep's and the tuner's): c runs 1 to 200, as the table says.
+#[test]
+fn the_sliders_ranges_are_the_tables() {
+    use egui_kittest::kittest::NodeT as _;
+    let mut harness = harness_with_sections();
+    harness.run_steps(2);
+    let mut seen = 0;
+    for field in fuzzyarm::tunable::TUNABLE {
+        let Some(node) = harness.query_by_role_and_label(Role::Slider, field.name) else {
+            continue;
+        };
+        let node = node.accesskit_node();
+        let range = (node.min_numeric_value(), node.max_numeric_value());
+        let (low, high) = (field.low, field.high);
+        if field.is_count() {
+            assert_eq!(
+                range,
+                (Some(low.round()), Some(high.round())),
+                "{}",
+                field.path
+            );
+        } else {
+            assert_eq!(range, (Some(low), Some(high)), "{}", field.path);
+        }
+        seen += 1;
+    }
+    // c, lambda, beta, Kp, Kd, K, the boundary layer, memberships, Coulomb, the mass scale,
+    // dt, the control period and the horizon: every slider of the panel but none forgotten.
+    assert_eq!(seen, 13);
+    let c = slider(&harness, "c (sliding slope)").accesskit_node();
+    assert_eq!(
+        (c.min_numeric_value(), c.max_numeric_value()),
+        (Some(1.0), Some(200.0))
+    );
 }

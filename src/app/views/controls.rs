@@ -11,8 +11,9 @@ use crate::app::style::controller_color;
 use crate::config::{Config, Evaluation};
 use crate::control::{ControllerKind, ObserverInputs, SlidingWeighting};
 use crate::format::short_number_to;
-use crate::fuzzy::{MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, RULE_LIMIT};
+use crate::fuzzy::RULE_LIMIT;
 use crate::presets;
+use crate::tunable::{Tunable, tunable_at};
 use eframe::egui;
 
 /// What the panel reads.
@@ -115,19 +116,45 @@ fn value_slider(
     response
 }
 
-/// An integer slider that, likewise, keeps an existing value outside its range.
-fn count_slider(
-    ui: &mut egui::Ui,
-    value: &mut usize,
-    range: std::ops::RangeInclusive<usize>,
-    text: &str,
-) -> egui::Response {
-    fit_rail(ui, text, &value.to_string());
-    ui.add(
-        egui::Slider::new(value, range)
-            .clamping(egui::SliderClamping::Edits)
-            .text(text),
-    )
+/// The slider of the field at `path` as the table of tunable fields describes it (range,
+/// scale, name, unit, hover text): the same table as the sweep's, the tuner's and `fuzzyarm
+/// parameters`'. A value outside the range is kept.
+fn field_slider(ui: &mut egui::Ui, value: &mut f64, path: &str) -> Option<egui::Response> {
+    let field = field_row(ui, path)?;
+    let slider = value_slider(
+        ui,
+        value,
+        field.range(),
+        field.name,
+        &field.suffix(),
+        field.log,
+    );
+    Some(slider.on_hover_text(field.help))
+}
+
+/// The table's row of `path`; a slider without one says so in its place (a test opens every
+/// section, so a missing row is seen).
+fn field_row(ui: &mut egui::Ui, path: &str) -> Option<&'static Tunable> {
+    let row = tunable_at(path);
+    if row.is_none() {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            format!("{path}: no row in the table"),
+        );
+    }
+    row
+}
+
+/// An integer slider of the field at `path` that, likewise, keeps an existing value outside
+/// its range.
+fn count_slider(ui: &mut egui::Ui, value: &mut usize, path: &str) -> Option<egui::Response> {
+    let field = field_row(ui, path)?;
+    let range = field.low.round() as usize..=field.high.round() as usize;
+    fit_rail(ui, field.name, &value.to_string());
+    let slider = egui::Slider::new(value, range)
+        .clamping(egui::SliderClamping::Edits)
+        .text(field.name);
+    Some(ui.add(slider).on_hover_text(field.help))
 }
 
 /// Narrows the next slider's rail where its row (rail, value, label) would pass the panel's
@@ -230,25 +257,30 @@ fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
     );
 }
 
-/// A per-joint gain vector on one slider: joint 1's value. Equal gains move together; gains
-/// that differ (a URDF arm's, each on its joint's inertia) are scaled together, so their
-/// ratios stay.
-fn all_joints_slider(
-    ui: &mut egui::Ui,
-    values: &mut [f64],
-    range: std::ops::RangeInclusive<f64>,
-    text: &str,
-    suffix: &str,
-) {
+/// A per-joint gain vector on one slider (the field at `path`): joint 1's value. Equal gains
+/// move together; gains that differ (a URDF arm's, each on its joint's inertia) are scaled
+/// together, so their ratios stay.
+fn all_joints_slider(ui: &mut egui::Ui, values: &mut [f64], path: &str) {
+    let Some(field) = field_row(ui, path) else {
+        return;
+    };
     let first = values.first().copied().unwrap_or(0.0);
     let mut value = first;
     let uniform = values.iter().all(|v| *v == first);
     let label = if uniform {
-        text.to_string()
+        field.name.to_string()
     } else {
-        format!("{text}, joint 1 (joints differ; scales all)")
+        format!("{}, joint 1 (joints differ; scales all)", field.name)
     };
-    if value_slider(ui, &mut value, range, label, suffix, true).changed() {
+    let slider = value_slider(
+        ui,
+        &mut value,
+        field.range(),
+        label,
+        &field.suffix(),
+        field.log,
+    );
+    if slider.on_hover_text(field.help).changed() {
         if uniform || first == 0.0 {
             values.iter_mut().for_each(|v| *v = value);
         } else {
@@ -263,30 +295,8 @@ fn all_joints_slider(
 /// Returns the rectangle of the c slider.
 fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
     let control = &mut draft.control;
-    let c = value_slider(
-        ui,
-        &mut control.c,
-        1.0..=100.0,
-        "c (sliding slope)",
-        " 1/s",
-        false,
-    )
-    .on_hover_text(
-        "s = e' + c e (Eq. 6; the printed Eq. 6 reads c e', a misprint: with c e' the sliding \
-         variable would not contain the position error). Used by SMC and the L2 laws.",
-    );
-    value_slider(
-        ui,
-        &mut control.l2.lambda,
-        0.005..=1.0,
-        "lambda (L2 level)",
-        "",
-        true,
-    )
-    .on_hover_text(
-        "Eq. 12: the gain on s is 1/(2 lambda^2) + 1/2. The printed Eqs. 15-16 square beta \
-         where lambda^2 completes the square; the bound shown under the metrics uses lambda^2.",
-    );
+    let c = field_slider(ui, &mut control.c, "control.c");
+    field_slider(ui, &mut control.l2.lambda, "control.l2.lambda");
     ui.label(
         egui::RichText::new(format!("gain on s: {:.1}", control.l2.sliding_gain()))
             .small()
@@ -309,49 +319,27 @@ fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
             SlidingWeighting::Identity
         };
     }
-    value_slider(
-        ui,
-        &mut control.observer.beta,
-        0.0..=1e6,
-        "beta (adaptation)",
-        "",
-        true,
-    )
-    .on_hover_text("Eq. 13: w' = -beta s phi (sign as printed; it cancels the cross term of V)");
-    all_joints_slider(ui, &mut control.pd.kp, 1.0..=1e4, "Kp (PD)", " N m/rad");
-    all_joints_slider(ui, &mut control.pd.kd, 0.1..=1e3, "Kd (PD)", " N m s/rad");
-    value_slider(
-        ui,
-        &mut control.smc.k,
-        0.0..=500.0,
-        "K (SMC)",
-        " N m",
-        false,
-    )
-    .on_hover_text("the paper gives no SMC gain; 50 N m is ours");
-    value_slider(
+    field_slider(ui, &mut control.observer.beta, "control.observer.beta");
+    all_joints_slider(ui, &mut control.pd.kp, "control.pd.kp");
+    all_joints_slider(ui, &mut control.pd.kd, "control.pd.kd");
+    field_slider(ui, &mut control.smc.k, "control.smc.k");
+    field_slider(
         ui,
         &mut control.smc.boundary_layer,
-        0.0..=1.0,
-        "SMC boundary layer",
-        " rad/s",
-        false,
-    )
-    .on_hover_text("0 = exact sgn(s); otherwise sat(s / width)");
-    c.rect
+        "control.smc.boundary_layer",
+    );
+    c.map_or(egui::Rect::NOTHING, |c| c.rect)
 }
 
 fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let joints = draft.dof();
     let observer = &mut draft.control.observer;
-    let memberships_changed = count_slider(
+    let memberships = count_slider(
         ui,
         &mut observer.memberships,
-        MIN_MEMBERSHIPS..=MAX_MEMBERSHIPS,
-        "membership functions per input",
-    )
-    .on_hover_text("changing it restarts from t = 0")
-    .changed();
+        "control.observer.memberships",
+    );
+    let memberships_changed = memberships.is_some_and(|slider| slider.changed());
     let conventional = observer.conventional_rules(joints);
     let over = conventional.is_none_or(|r| r > RULE_LIMIT);
     ui.label(format!(
@@ -393,45 +381,26 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
 
 fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let plant = &mut draft.plant;
-    value_slider(
-        ui,
-        &mut plant.friction.coulomb,
-        0.0..=60.0,
-        "Coulomb friction",
-        " N m",
-        false,
-    )
-    .on_hover_text("d = F sgn(q') per joint (paper section 4.2: 30 N m); applies live");
-    let mut mismatch = (plant.mass_scale - 1.0) * 100.0;
-    if value_slider(
-        ui,
-        &mut mismatch,
-        0.0..=50.0,
-        "plant heavier by",
-        " %",
-        false,
-    )
-    .on_hover_text("true link masses and inertias relative to the controller's model; restarts")
-    .changed()
-    {
-        plant.mass_scale = 1.0 + mismatch / 100.0;
-    }
+    field_slider(ui, &mut plant.friction.coulomb, "plant.friction.coulomb");
+    field_slider(ui, &mut plant.mass_scale, "plant.mass_scale");
 }
 
 fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let sim = &mut draft.simulation;
     let mut dt = sim.dt;
-    if value_slider(ui, &mut dt, 1e-5..=1e-3, "dt", " s", true).changed() {
+    if field_slider(ui, &mut dt, "simulation.dt").is_some_and(|s| s.changed()) {
         let multiple = sim.steps_per_control();
         sim.dt = dt;
         sim.control_period = (multiple > 1).then_some(dt * multiple as f64);
     }
-    let mut multiple = sim.steps_per_control();
-    if count_slider(ui, &mut multiple, 1..=20, "control period (x dt)").changed() {
-        sim.control_period = (multiple > 1).then_some(sim.dt * multiple as f64);
+    // In seconds, as the table gives it, held to a whole number (at least one) of steps.
+    let mut period = sim.control_period();
+    if field_slider(ui, &mut period, "simulation.control_period").is_some_and(|s| s.changed()) {
+        let steps = (period / sim.dt).round().max(1.0);
+        sim.control_period = (steps > 1.0).then_some(sim.dt * steps);
     }
     ui.label(
-        egui::RichText::new(format!("control period {:.2e} s", sim.control_period()))
+        egui::RichText::new(format!("= {} steps of dt", sim.steps_per_control()))
             .small()
             .weak(),
     );
@@ -444,14 +413,7 @@ fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
             "every RK4 stage",
         );
     });
-    value_slider(
-        ui,
-        &mut sim.horizon,
-        1.0..=60.0,
-        "metrics horizon",
-        " s",
-        false,
-    );
+    field_slider(ui, &mut sim.horizon, "simulation.horizon");
     ui.label(
         egui::RichText::new("(these restart from t = 0)")
             .small()

@@ -117,7 +117,7 @@ async function sharedLinkBeyondTheSliders(ctx) {
   const gains = (s) => ({ c: s.c, beta: s.beta, coulomb: s.coulomb, smc_k: s.smc_k });
   results.shared_link_gains = gains(statusAfter);
   check(fragmentAfter === fragmentBefore, "the shared link's fragment was rewritten");
-  check(JSON.stringify(gains(statusBefore)) === JSON.stringify({ c: 150, beta: 2e6, coulomb: 80, smc_k: 700 }),
+  check(JSON.stringify(gains(statusBefore)) === JSON.stringify({ c: 250, beta: 2e6, coulomb: 150, smc_k: 1500 }),
         `the shared link's gains were changed on load: ${JSON.stringify(gains(statusBefore))}`);
   check(JSON.stringify(gains(statusAfter)) === JSON.stringify(gains(statusBefore)),
         `the shared link's gains changed while playing: ${JSON.stringify(gains(statusAfter))}`);
