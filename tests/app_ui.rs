@@ -2721,3 +2721,64 @@ fn the_sliders_ranges_are_the_tables() {
         (Some(1.0), Some(200.0))
     );
 }
+
+/// The page status is one serde struct whose fields are what the browser test and a course
+/// page read: every field it had when it was assembled by hand is still there, at the top.
+#[test]
+fn the_status_keeps_every_field_the_page_publishes() {
+    let mut harness = harness();
+    harness.run_steps(3);
+    let status: serde_json::Value = serde_json::from_str(&harness.state().status_json()).unwrap();
+    for key in [
+        "t",
+        "playing",
+        "speed",
+        "preset",
+        "c",
+        "beta",
+        "coulomb",
+        "smc_k",
+        "runs",
+        "frame_ms",
+        "profile",
+        "real_time_factor",
+        "rects",
+        "plots",
+        "shown_plots",
+        "scrub",
+        "notice",
+        "narrow",
+        "sheet",
+        "embed",
+        "lesson",
+        "lessons",
+        "lesson_problems",
+        "export",
+        "video",
+        "arm_view",
+        "dof",
+        "sweep",
+        "robustness",
+        "tune",
+        "designs",
+    ] {
+        assert!(status.get(key).is_some(), "the status lost {key}: {status}");
+    }
+    let run = &status["runs"][0];
+    for key in [
+        "controller",
+        "t",
+        "max_abs_e",
+        "last_e",
+        "diverged",
+        "l2_bound",
+    ] {
+        assert!(run.get(key).is_some(), "a run's status lost {key}: {run}");
+    }
+    assert_eq!(status["t"], harness.state().session().time());
+    assert!(
+        status["rects"]["c_slider"].is_array(),
+        "{}",
+        status["rects"]
+    );
+}

@@ -3,7 +3,8 @@
 //! the part that owns the state.
 
 use super::status::{
-    ArmViewStatus, CourseState, DesignStatus, LessonProblems, OrbitStatus, PlotStatus, Status,
+    ArmViewStatus, ClockStatus, CourseState, DesignStatus, FrameStatus, GainStatus, PageStatus,
+    PicturesStatus, Status, TeachingStatus, WorkbenchStatus,
 };
 use super::*;
 use crate::session::Session;
@@ -246,82 +247,36 @@ impl FuzzyArmApp {
         let state = CourseState {
             t: self.lab.session.time(),
             playing: self.lab.transport.playing,
-            lesson: self.lesson_status(),
+            lesson: (self.teaching.lesson.as_ref()).map(|open| open.status(&self.lab.session)),
             config: self.lab.config(),
         };
         serde_json::to_value(state).unwrap_or_default()
     }
 
-    fn lesson_status(&self) -> Option<serde_json::Value> {
-        let open = self.teaching.lesson.as_ref()?;
-        Some(open.status(&self.lab.session))
-    }
-
-    /// The state a test needs, as the page publishes it: the time, the transport, the main
-    /// gains, each run's status and L2 bound, where the views drew, the lesson, the workbench,
-    /// the pictures, the designs and the frame profile.
+    /// The state a test needs, as the page publishes it: each part's own group (the clock, the
+    /// gains, the runs, the frame, the page, the lesson, the pictures, the arm view, the
+    /// workbench, the designs).
     pub fn status(&self) -> Status<'_> {
-        let (lab, config, layout) = (&self.lab, self.lab.config(), self.layout());
-        let arm = &self.views.arm;
+        let (lab, layout) = (&self.lab, self.layout());
         Status {
-            t: lab.session.time(),
-            playing: lab.transport.playing,
-            speed: lab.transport.speed,
-            preset: &lab.preset,
-            c: config.control.c,
-            beta: config.control.observer.beta,
-            coulomb: config.plant.friction.coulomb,
-            smc_k: config.control.smc.k,
+            clock: ClockStatus::of(lab),
+            gains: GainStatus::of(lab),
             runs: status::runs(&lab.session),
-            frame_ms: self.profile.app.median(),
-            profile: self.profile.summary(),
-            real_time_factor: lab.transport.real_time_factor,
-            rects: self.shell.rects.to_json(),
-            plots: self.plot_statuses(),
-            shown_plots: layout.plots.iter().map(|p| p.name).collect(),
-            scrub: lab.scrub,
             notice: lab.notice.as_ref().map(status::notice_text),
-            narrow: layout.narrow,
-            sheet: status::sheet_name(self.shell.sheet.filter(|_| layout.narrow)),
-            embed: self.shell.embed.as_ref().map(ToString::to_string),
-            lesson: self.lesson_status(),
-            lessons: self.teaching.library.status(),
-            lesson_problems: self.teaching.rejected.as_ref().map(LessonProblems::of),
-            export: self.pictures.export.status(),
-            video: self.pictures.video.status(),
-            arm_view: ArmViewStatus {
-                zoom: arm.zoom,
-                centre: arm.centre,
-                spatial: config.arm.urdf.is_some(),
-                orbit: OrbitStatus {
-                    yaw: arm.orbit.yaw,
-                    pitch: arm.orbit.pitch,
-                    target: arm.orbit.target,
-                    zoom: arm.orbit.zoom,
-                },
+            frame: FrameStatus {
+                frame_ms: self.profile.app.median(),
+                profile: self.profile.summary(),
             },
-            dof: config.dof(),
-            sweep: self.workbench.sweep.status(),
-            robustness: self.workbench.robustness.status(),
-            tune: self.workbench.tune.status(),
-            designs: (lab.designs.list.iter())
-                .map(|d| DesignStatus {
-                    name: &d.name,
-                    visible: d.visible,
-                    t: d.session.time(),
-                })
-                .collect(),
+            page: PageStatus::of(&self.shell, &layout),
+            teaching: TeachingStatus::of(&self.teaching, &lab.session),
+            pictures: PicturesStatus {
+                export: self.pictures.export.status(),
+                video: self.pictures.video.status(),
+            },
+            arm_view: ArmViewStatus::of(&self.views.arm, lab.config().arm.urdf.is_some()),
+            workbench: WorkbenchStatus::of(&self.workbench),
+            designs: DesignStatus::all(lab),
         }
-    }
-
-    fn plot_statuses(&self) -> Vec<PlotStatus<'_>> {
-        (self.shell.rects.under("plot:"))
-            .map(|(name, rect)| PlotStatus {
-                name,
-                title: crate::plots::plot(name).map(|plot| plot.label),
-                rect: [rect.min.x, rect.min.y, rect.width(), rect.height()],
-            })
-            .collect()
     }
 
     /// [`FuzzyArmApp::status`] serialised: the page's `data-status`.

@@ -3,49 +3,204 @@
 //! [`CourseState`], with the fields `docs/course.md` documents.
 
 use crate::app::error::{LessonOpenError, Notice};
-use crate::app::layout::Sheet;
+use crate::app::io::export::ExportStatus;
+use crate::app::io::video::VideoStatus;
+use crate::app::lab::Lab;
+use crate::app::layout::rects::Rects;
+use crate::app::layout::shell::Shell;
+use crate::app::layout::{Layout, Sheet};
+use crate::app::profile::ProfileSummary;
+use crate::app::teaching::Teaching;
+use crate::app::teaching::lesson::LessonStatus;
+use crate::app::teaching::library::LibraryStatus;
+use crate::app::workbench::Workbench;
+use crate::app::workbench::robustness::RobustStatus;
+use crate::app::workbench::sweep::SweepStatus;
+use crate::app::workbench::tune::TuneStatus;
 use crate::config::Config;
+use crate::render::arm_view::ArmView;
 use crate::session::Session;
 use crate::sim::{JointSignal, Signal};
 use serde::Serialize;
-use serde_json::Value;
 
-/// What the page publishes, every field a test reads.
+/// What the page publishes, every field a test reads: each part's own group, flattened into one
+/// object.
 #[derive(Serialize)]
 pub struct Status<'a> {
+    #[serde(flatten)]
+    pub clock: ClockStatus,
+    #[serde(flatten)]
+    pub gains: GainStatus<'a>,
+    pub runs: Vec<RunStatus>,
+    pub notice: Option<String>,
+    #[serde(flatten)]
+    pub frame: FrameStatus,
+    #[serde(flatten)]
+    pub page: PageStatus<'a>,
+    #[serde(flatten)]
+    pub teaching: TeachingStatus<'a>,
+    #[serde(flatten)]
+    pub pictures: PicturesStatus<'a>,
+    pub arm_view: ArmViewStatus,
+    #[serde(flatten)]
+    pub workbench: WorkbenchStatus<'a>,
+    pub designs: Vec<DesignStatus<'a>>,
+}
+
+/// The clock: the time, the transport, the scrubbed time.
+#[derive(Serialize)]
+pub struct ClockStatus {
     pub t: f64,
     pub playing: bool,
     pub speed: f64,
+    pub real_time_factor: f64,
+    pub scrub: Option<f64>,
+}
+
+/// The preset, the main gains and the friction at a glance, and the joints.
+#[derive(Serialize)]
+pub struct GainStatus<'a> {
     pub preset: &'a str,
-    /// The main gains and the friction, at a glance.
     pub c: f64,
     pub beta: f64,
     pub coulomb: f64,
     pub smc_k: f64,
-    pub runs: Vec<RunStatus>,
+    pub dof: usize,
+}
+
+/// Where a frame goes.
+#[derive(Serialize)]
+pub struct FrameStatus {
     pub frame_ms: f32,
-    pub profile: crate::app::profile::ProfileSummary,
-    pub real_time_factor: f64,
-    /// Where the views drew, by name.
-    pub rects: Value,
+    pub profile: ProfileSummary,
+}
+
+/// The page: where the views drew, the plots shown, the layout.
+#[derive(Serialize)]
+pub struct PageStatus<'a> {
+    pub rects: &'a Rects,
     pub plots: Vec<PlotStatus<'a>>,
     pub shown_plots: Vec<&'static str>,
-    pub scrub: Option<f64>,
-    pub notice: Option<String>,
     pub narrow: bool,
     pub sheet: Option<&'static str>,
     pub embed: Option<String>,
-    pub lesson: Option<Value>,
-    pub lessons: Value,
+}
+
+/// The lesson under way, the menu's lessons, a rejected lesson's problems.
+#[derive(Serialize)]
+pub struct TeachingStatus<'a> {
+    pub lesson: Option<LessonStatus<'a>>,
+    pub lessons: LibraryStatus<'a>,
     pub lesson_problems: Option<LessonProblems>,
-    pub export: Value,
-    pub video: Value,
-    pub arm_view: ArmViewStatus,
-    pub dof: usize,
-    pub sweep: Value,
-    pub robustness: Value,
-    pub tune: Value,
-    pub designs: Vec<DesignStatus<'a>>,
+}
+
+/// Save PNG and Record.
+#[derive(Serialize)]
+pub struct PicturesStatus<'a> {
+    pub export: ExportStatus<'a>,
+    pub video: VideoStatus<'a>,
+}
+
+/// The workbench's jobs (null where none ran).
+#[derive(Serialize)]
+pub struct WorkbenchStatus<'a> {
+    pub sweep: Option<SweepStatus<'a>>,
+    pub robustness: Option<RobustStatus<'a>>,
+    pub tune: Option<TuneStatus<'a>>,
+}
+
+impl ClockStatus {
+    pub fn of(lab: &Lab) -> Self {
+        Self {
+            t: lab.session.time(),
+            playing: lab.transport.playing,
+            speed: lab.transport.speed,
+            real_time_factor: lab.transport.real_time_factor,
+            scrub: lab.scrub,
+        }
+    }
+}
+
+impl<'a> GainStatus<'a> {
+    pub fn of(lab: &'a Lab) -> Self {
+        let config = lab.config();
+        Self {
+            preset: &lab.preset,
+            c: config.control.c,
+            beta: config.control.observer.beta,
+            coulomb: config.plant.friction.coulomb,
+            smc_k: config.control.smc.k,
+            dof: config.dof(),
+        }
+    }
+}
+
+impl<'a> PageStatus<'a> {
+    pub fn of(shell: &'a Shell, layout: &Layout) -> Self {
+        let plots = (shell.rects.under("plot:"))
+            .map(|(name, rect)| PlotStatus {
+                name,
+                title: crate::plots::plot(name).map(|plot| plot.label),
+                rect: [rect.min.x, rect.min.y, rect.width(), rect.height()],
+            })
+            .collect();
+        Self {
+            rects: &shell.rects,
+            plots,
+            shown_plots: layout.plots.iter().map(|p| p.name).collect(),
+            narrow: layout.narrow,
+            sheet: shell.sheet.filter(|_| layout.narrow).map(Sheet::label),
+            embed: shell.embed.as_ref().map(ToString::to_string),
+        }
+    }
+}
+
+impl<'a> TeachingStatus<'a> {
+    pub fn of(teaching: &'a Teaching, session: &Session) -> Self {
+        Self {
+            lesson: teaching.lesson.as_ref().map(|open| open.status(session)),
+            lessons: teaching.library.status(),
+            lesson_problems: teaching.rejected.as_ref().map(LessonProblems::of),
+        }
+    }
+}
+
+impl<'a> WorkbenchStatus<'a> {
+    pub fn of(workbench: &'a Workbench) -> Self {
+        Self {
+            sweep: workbench.sweep.status(),
+            robustness: workbench.robustness.status(),
+            tune: workbench.tune.status(),
+        }
+    }
+}
+
+impl<'a> DesignStatus<'a> {
+    pub fn all(lab: &'a Lab) -> Vec<Self> {
+        (lab.designs.list.iter())
+            .map(|d| DesignStatus {
+                name: &d.name,
+                visible: d.visible,
+                t: d.session.time(),
+            })
+            .collect()
+    }
+}
+
+impl ArmViewStatus {
+    pub fn of(arm: &ArmView, spatial: bool) -> Self {
+        Self {
+            zoom: arm.zoom,
+            centre: arm.centre,
+            spatial,
+            orbit: OrbitStatus {
+                yaw: arm.orbit.yaw,
+                pitch: arm.orbit.pitch,
+                target: arm.orbit.target,
+                zoom: arm.orbit.zoom,
+            },
+        }
+    }
 }
 
 /// One live run.
@@ -120,7 +275,7 @@ pub struct DesignStatus<'a> {
 pub struct CourseState<'a> {
     pub t: f64,
     pub playing: bool,
-    pub lesson: Option<Value>,
+    pub lesson: Option<LessonStatus<'a>>,
     pub config: &'a Config,
 }
 
@@ -172,9 +327,4 @@ pub fn notice_text(notice: &Notice) -> String {
 /// Every run's status.
 pub fn runs(session: &Session) -> Vec<RunStatus> {
     session.runs().iter().map(RunStatus::of).collect()
-}
-
-/// A sheet's name where one is open.
-pub fn sheet_name(sheet: Option<Sheet>) -> Option<&'static str> {
-    sheet.map(Sheet::label)
 }

@@ -56,6 +56,20 @@ enum Stage {
     Taken(Target, egui::Rect, u32),
 }
 
+/// Save PNG in the page status: under way, and the last picture.
+#[derive(serde::Serialize)]
+pub struct ExportStatus<'a> {
+    pub busy: bool,
+    pub last: Option<PictureStatus<'a>>,
+}
+
+#[derive(serde::Serialize)]
+pub struct PictureStatus<'a> {
+    pub file_name: &'a str,
+    pub bytes: usize,
+    pub size: [usize; 2],
+}
+
 /// An exported picture.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Exported {
@@ -197,15 +211,15 @@ impl Export {
     }
 
     /// The picture's state for the page status.
-    pub fn status(&self) -> serde_json::Value {
-        serde_json::json!({
-            "busy": self.busy(),
-            "last": self.last.as_ref().map(|e| serde_json::json!({
-                "file_name": e.file_name,
-                "bytes": e.png.len(),
-                "size": e.size,
-            })),
-        })
+    pub fn status(&self) -> ExportStatus<'_> {
+        ExportStatus {
+            busy: self.busy(),
+            last: self.last.as_ref().map(|e| PictureStatus {
+                file_name: &e.file_name,
+                bytes: e.png.len(),
+                size: e.size,
+            }),
+        }
     }
 }
 

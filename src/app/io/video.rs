@@ -81,6 +81,29 @@ impl Clip {
     }
 }
 
+/// Record in the page status: the frames taken and to take, and the last clip.
+#[derive(serde::Serialize)]
+pub struct VideoStatus<'a> {
+    pub recording: Option<FramesStatus>,
+    pub last: Option<ClipStatus<'a>>,
+}
+
+#[derive(serde::Serialize)]
+pub struct FramesStatus {
+    pub frame: usize,
+    pub frames: usize,
+}
+
+#[derive(serde::Serialize)]
+pub struct ClipStatus<'a> {
+    pub file_name: &'a str,
+    pub bytes: usize,
+    pub frames: usize,
+    pub size: [usize; 2],
+    pub times: [f64; 2],
+    pub wall_seconds: f64,
+}
+
 /// A recorded clip.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Recorded {
@@ -368,21 +391,20 @@ impl Recorder {
     }
 
     /// The recording's state for the page status.
-    pub fn status(&self) -> serde_json::Value {
-        serde_json::json!({
-            "recording": self.progress().map(|(frame, frames)| serde_json::json!({
-                "frame": frame,
-                "frames": frames,
-            })),
-            "last": self.last.as_ref().map(|r| serde_json::json!({
-                "file_name": r.file_name,
-                "bytes": r.bytes,
-                "frames": r.frames,
-                "size": r.size,
-                "times": r.times,
-                "wall_seconds": r.wall_seconds,
-            })),
-        })
+    pub fn status(&self) -> VideoStatus<'_> {
+        VideoStatus {
+            recording: self
+                .progress()
+                .map(|(frame, frames)| FramesStatus { frame, frames }),
+            last: self.last.as_ref().map(|r| ClipStatus {
+                file_name: &r.file_name,
+                bytes: r.bytes,
+                frames: r.frames,
+                size: r.size,
+                times: r.times,
+                wall_seconds: r.wall_seconds,
+            }),
+        }
     }
 }
 

@@ -19,19 +19,14 @@ impl Rects {
             .iter()
             .filter_map(move |(name, rect)| Some((name.strip_prefix(prefix)?, *rect)))
     }
+}
 
-    /// `{name: [x, y, width, height]}`, in points (CSS pixels at zoom 1).
-    pub fn to_json(&self) -> serde_json::Value {
-        self.0
-            .iter()
-            .map(|(name, r)| {
-                (
-                    name.clone(),
-                    serde_json::json!([r.min.x, r.min.y, r.width(), r.height()]),
-                )
-            })
-            .collect::<serde_json::Map<_, _>>()
-            .into()
+/// `{name: [x, y, width, height]}`, in points (CSS pixels at zoom 1).
+impl serde::Serialize for Rects {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_map(
+            (self.0.iter()).map(|(name, r)| (name, [r.min.x, r.min.y, r.width(), r.height()])),
+        )
     }
 }
 

@@ -324,7 +324,10 @@ impl Course {
             && !self.told.predicted
         {
             self.told.predicted = true;
-            let measured = prediction.status()["measured"]["answer"].clone();
+            let measured = match &prediction.measured {
+                Some(Ok(measured)) => json!(choice_name(measured.answer)),
+                _ => Value::Null,
+            };
             let result = json!({
                 "success": right,
                 "score": { "scaled": if right { 1.0 } else { 0.0 } },

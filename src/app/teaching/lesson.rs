@@ -156,18 +156,32 @@ impl OpenLesson {
     }
 
     /// The lesson as the page status publishes it: name, step (from 1), the goal's verdict.
-    pub fn status(&self, session: &Session) -> serde_json::Value {
-        serde_json::json!({
-            "name": self.name,
-            "source": self.source.kind(),
-            "location": self.source.location(&self.name),
-            "step": self.step + 1,
-            "steps": self.lesson.steps.len(),
-            "title": self.current().title,
-            "goal": self.goal_state(session).map(|s| s.verdict),
-            "predict": self.prediction.as_ref().map(Prediction::status),
-        })
+    pub fn status(&self, session: &Session) -> LessonStatus<'_> {
+        LessonStatus {
+            name: &self.name,
+            source: self.source.kind(),
+            location: self.source.location(&self.name),
+            step: self.step + 1,
+            steps: self.lesson.steps.len(),
+            title: &self.current().title,
+            goal: self.goal_state(session).map(|s| s.verdict),
+            predict: self.prediction.as_ref().map(Prediction::status),
+        }
     }
+}
+
+/// The open lesson in the page status (and the course page's `get-state`).
+#[derive(serde::Serialize)]
+pub struct LessonStatus<'a> {
+    pub name: &'a str,
+    pub source: &'static str,
+    pub location: String,
+    /// From 1.
+    pub step: usize,
+    pub steps: usize,
+    pub title: &'a str,
+    pub goal: Option<crate::lesson::Verdict>,
+    pub predict: Option<super::predict::PredictionStatus<'a>>,
 }
 
 /// What the panel reads.

@@ -67,16 +67,24 @@ pub enum Listed<'a> {
 }
 
 /// One line of the Lessons menu.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct MenuEntry<'a> {
     pub name: &'a str,
     pub title: &'a str,
+    #[serde(skip)]
     pub summary: &'a str,
     pub source: &'static str,
     /// The problems of a lesson that does not check (0: it opens).
     pub problems: usize,
     /// Its text has not arrived yet.
     pub loading: bool,
+}
+
+/// The menu's lessons and the site index's problem, in the page status.
+#[derive(serde::Serialize)]
+pub struct LibraryStatus<'a> {
+    pub menu: Vec<MenuEntry<'a>>,
+    pub index_problem: Option<&'a str>,
 }
 
 /// A lesson to open once its text is here.
@@ -263,18 +271,11 @@ impl Library {
     }
 
     /// The menu as the page status publishes it, and why the index was not read.
-    pub fn status(&self) -> serde_json::Value {
-        let entries: Vec<serde_json::Value> = self
-            .entries()
-            .iter()
-            .map(|e| {
-                serde_json::json!({
-                    "name": e.name, "title": e.title, "source": e.source, "problems": e.problems,
-                    "loading": e.loading,
-                })
-            })
-            .collect();
-        serde_json::json!({ "menu": entries, "index_problem": self.index_problem })
+    pub fn status(&self) -> LibraryStatus<'_> {
+        LibraryStatus {
+            menu: self.entries(),
+            index_problem: self.index_problem.as_deref(),
+        }
     }
 }
 

@@ -94,23 +94,46 @@ impl Prediction {
     }
 
     /// As the page status publishes it.
-    pub fn status(&self) -> serde_json::Value {
-        let measured = self.measured.as_ref().map(|m| match m {
-            Ok(measured) => serde_json::json!({
-                "answer": choice_name(measured.answer),
-                "values": measured.values,
+    pub fn status(&self) -> PredictionStatus<'_> {
+        PredictionStatus {
+            choices: self
+                .measure
+                .choices()
+                .into_iter()
+                .map(choice_name)
+                .collect(),
+            chosen: self.chosen.map(choice_name),
+            waiting: self.waiting(),
+            at: self.at,
+            measured: self.measured.as_ref().map(|m| match m {
+                Ok(measured) => MeasuredStatus::Answer {
+                    answer: choice_name(measured.answer),
+                    values: &measured.values,
+                },
+                Err(problem) => MeasuredStatus::Problem { problem },
             }),
-            Err(problem) => serde_json::json!({ "problem": problem }),
-        });
-        serde_json::json!({
-            "choices": self.measure.choices().into_iter().map(choice_name).collect::<Vec<_>>(),
-            "chosen": self.chosen.map(choice_name),
-            "waiting": self.waiting(),
-            "at": self.at,
-            "measured": measured,
-            "right": self.right(),
-        })
+            right: self.right(),
+        }
     }
+}
+
+/// A step's prediction in the page status.
+#[derive(serde::Serialize)]
+pub struct PredictionStatus<'a> {
+    pub choices: Vec<String>,
+    pub chosen: Option<String>,
+    pub waiting: bool,
+    pub at: f64,
+    pub measured: Option<MeasuredStatus<'a>>,
+    pub right: Option<bool>,
+}
+
+/// The measured answer, or why there is none.
+#[derive(serde::Serialize)]
+#[serde(untagged)]
+pub enum MeasuredStatus<'a> {
+    Answer { answer: String, values: &'a str },
+    Problem { problem: &'a str },
 }
 
 /// A choice's name in the status and in the names of its button's place.

@@ -283,6 +283,31 @@ mod tests {
     }
 }
 
+/// Where a job runs, in the page status: its description, its workers, and why it runs in the
+/// frames where it does.
+#[derive(serde::Serialize)]
+pub struct RunnerStatus<'a> {
+    pub runner: String,
+    pub workers: usize,
+    pub fallback: Option<&'a str>,
+}
+
+impl Runner {
+    pub fn status(&self) -> RunnerStatus<'_> {
+        RunnerStatus {
+            runner: self.describe(),
+            workers: match self {
+                Runner::Workers(n) => *n,
+                _ => 0,
+            },
+            fallback: match self {
+                Runner::Frames(why) => Some(why.as_str()),
+                _ => None,
+            },
+        }
+    }
+}
+
 /// A window's background task: a [`Job`] and what its updates fill in (a sweep's map, a
 /// tuning's best, the robustness runs). The window's state and the app's polling read it
 /// through these.

@@ -5,7 +5,7 @@
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
 use super::Entry;
-use super::job::{Job, Runner, State, Task, Work};
+use super::job::{Job, RunnerStatus, State, Task, Work};
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
 use crate::app::style::controller_color;
@@ -411,38 +411,52 @@ impl RobustnessView {
     }
 
     /// The runs' state for the page status.
-    pub fn status(&self) -> serde_json::Value {
-        let Some(task) = &self.task else {
-            return serde_json::Value::Null;
-        };
+    pub fn status(&self) -> Option<RobustStatus<'_>> {
+        let task = self.task.as_ref()?;
         let (done, runs) = task.done();
         let metric = self.form.metric.key;
-        serde_json::json!({
-            "running": task.running(),
-            "done": done,
-            "runs": runs,
-            "samples": task.uncertainty.samples,
-            "seconds": task.elapsed(),
-            "runner": task.runner().describe(),
-            "workers": match task.runner() {
-                Runner::Workers(n) => *n,
-                _ => 0,
-            },
-            "fallback": match task.runner() {
-                Runner::Frames(why) => Some(why.as_str()),
-                _ => None,
-            },
-            "error": task.error,
-            "metric": metric,
-            "spreads": task.controllers.iter().zip(&task.reports).map(|(kind, report)| {
-                serde_json::json!({
-                    "controller": kind.name(),
-                    "spread": report.metrics.get(metric),
-                    "diverged": report.diverged.len(),
-                })
-            }).collect::<Vec<_>>(),
+        let spreads = (task.controllers.iter().zip(&task.reports))
+            .map(|(kind, report)| SpreadStatus {
+                controller: kind.name(),
+                spread: report.metrics.get(metric),
+                diverged: report.diverged.len(),
+            })
+            .collect();
+        Some(RobustStatus {
+            running: task.running(),
+            done,
+            runs,
+            samples: task.uncertainty.samples,
+            seconds: task.elapsed(),
+            runner: task.runner().status(),
+            error: task.error.as_deref(),
+            metric,
+            spreads,
         })
     }
+}
+
+/// The robustness runs in the page status.
+#[derive(serde::Serialize)]
+pub struct RobustStatus<'a> {
+    pub running: bool,
+    pub done: usize,
+    pub runs: usize,
+    pub samples: usize,
+    pub seconds: f64,
+    #[serde(flatten)]
+    pub runner: RunnerStatus<'a>,
+    pub error: Option<&'a str>,
+    pub metric: &'static str,
+    pub spreads: Vec<SpreadStatus<'a>>,
+}
+
+/// A controller's spread of the chosen metric over the plants.
+#[derive(serde::Serialize)]
+pub struct SpreadStatus<'a> {
+    pub controller: &'static str,
+    pub spread: Option<&'a fuzzyarm_tune::robust::Spread>,
+    pub diverged: usize,
 }
 
 fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {

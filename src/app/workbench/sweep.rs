@@ -6,7 +6,7 @@
 //! live runs.
 
 use super::Entry;
-use super::job::{Job, Runner, State, Task, Work};
+use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{default_parameter, parameter_label};
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
@@ -289,6 +289,23 @@ impl SweepForm {
     }
 }
 
+/// The map's state in the page status.
+#[derive(serde::Serialize)]
+pub struct SweepStatus<'a> {
+    pub running: bool,
+    pub cancelled: bool,
+    pub done: usize,
+    pub cells: usize,
+    pub seconds: f64,
+    #[serde(flatten)]
+    pub runner: RunnerStatus<'a>,
+    pub controller: &'static str,
+    pub x: &'a str,
+    pub y: &'a str,
+    pub lowest: Option<f64>,
+    pub median_cell_ms: Option<f64>,
+}
+
 /// The window: the form and the map.
 #[derive(Default)]
 pub struct SweepView {
@@ -379,30 +396,20 @@ impl SweepView {
     }
 
     /// The map's state for the page status.
-    pub fn status(&self) -> serde_json::Value {
-        let Some(task) = &self.task else {
-            return serde_json::Value::Null;
-        };
-        serde_json::json!({
-            "running": task.running(),
-            "cancelled": task.state() == State::Cancelled,
-            "done": task.map.done(),
-            "cells": task.map.cells.len(),
-            "seconds": task.elapsed(),
-            "runner": task.runner().describe(),
-            "workers": match task.runner() {
-                Runner::Workers(n) => *n,
-                _ => 0,
-            },
-            "fallback": match task.runner() {
-                Runner::Frames(why) => Some(why.as_str()),
-                _ => None,
-            },
-            "controller": task.map.spec.controller.name(),
-            "x": task.map.spec.x.parameter.path,
-            "y": task.map.spec.y.parameter.path,
-            "lowest": task.map.lowest().and_then(|(_, cell)| cell.value()),
-            "median_cell_ms": task.map.median_run_seconds().map(|s| 1000.0 * s),
+    pub fn status(&self) -> Option<SweepStatus<'_>> {
+        let task = self.task.as_ref()?;
+        Some(SweepStatus {
+            running: task.running(),
+            cancelled: task.state() == State::Cancelled,
+            done: task.map.done(),
+            cells: task.map.cells.len(),
+            seconds: task.elapsed(),
+            runner: task.runner().status(),
+            controller: task.map.spec.controller.name(),
+            x: &task.map.spec.x.parameter.path,
+            y: &task.map.spec.y.parameter.path,
+            lowest: task.map.lowest().and_then(|(_, cell)| cell.value()),
+            median_cell_ms: task.map.median_run_seconds().map(|s| 1000.0 * s),
         })
     }
 }

@@ -4,7 +4,7 @@
 //! applied to the live runs and pinned against the design it started from.
 
 use super::Entry;
-use super::job::{Runner, State, Task};
+use super::job::{Runner, RunnerStatus, State, Task};
 use super::parameter::{default_parameter, parameter_label};
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
@@ -115,6 +115,91 @@ impl TuneForm {
     }
 }
 
+/// The tuning in the page status.
+#[derive(serde::Serialize)]
+pub struct TuneStatus<'a> {
+    pub running: bool,
+    pub evaluations: Option<usize>,
+    pub max_evaluations: usize,
+    pub start_cost: Option<f64>,
+    pub best_cost: Option<f64>,
+    /// The tuned fields whose best lies at an end of its range.
+    pub at_edge: Option<Vec<String>>,
+    #[serde(flatten)]
+    pub time: TuneTimes,
+    pub robust: bool,
+    pub fresh: Option<FreshStatus<'a>>,
+    #[serde(flatten)]
+    pub runner: RunnerStatus<'a>,
+    pub error: Option<&'a str>,
+}
+
+/// How long the tuning took, and where the search ran (before its fresh check).
+#[derive(serde::Serialize)]
+pub struct TuneTimes {
+    pub seconds: f64,
+    pub tuned_seconds: Option<f64>,
+    pub tuned_runner: Option<String>,
+}
+
+/// A robust tuning's check on fresh plants, or why it failed.
+#[derive(serde::Serialize)]
+#[serde(untagged)]
+pub enum FreshStatus<'a> {
+    Failed {
+        error: &'a str,
+    },
+    Checked {
+        samples: Option<usize>,
+        seed: Option<u64>,
+        start: FreshSide<'a>,
+        best: FreshSide<'a>,
+        seconds: f64,
+    },
+}
+
+/// The start's or the best's outcome on the fresh plants.
+#[derive(serde::Serialize)]
+pub struct FreshSide<'a> {
+    pub cost: f64,
+    pub worst: Option<f64>,
+    pub diverged: Option<&'a str>,
+    pub feasible: bool,
+    pub infeasible_plants: Option<usize>,
+    pub violated: &'a [String],
+}
+
+impl<'a> FreshSide<'a> {
+    fn of(e: &'a fuzzyarm_tune::Evaluation) -> Self {
+        Self {
+            cost: e.cost,
+            worst: fresh_worst(e),
+            diverged: e.divergence.as_ref().map(|d| d.reason.as_str()),
+            feasible: e.feasible,
+            infeasible_plants: e.robust.as_ref().map(|r| r.infeasible_samples),
+            violated: &e.violated,
+        }
+    }
+}
+
+impl<'a> FreshStatus<'a> {
+    fn of(fresh: &'a Option<Result<FreshCheck, String>>) -> Option<Self> {
+        Some(match fresh.as_ref()? {
+            Err(why) => FreshStatus::Failed { error: why },
+            Ok(check) => {
+                let robust = check.spec.robust.as_ref();
+                FreshStatus::Checked {
+                    samples: robust.map(|r| r.uncertainty.samples),
+                    seed: robust.map(|r| r.uncertainty.seed),
+                    start: FreshSide::of(&check.start),
+                    best: FreshSide::of(&check.best),
+                    seconds: check.seconds,
+                }
+            }
+        })
+    }
+}
+
 /// The window: the form, the progress and the result.
 #[derive(Default)]
 pub struct TuneView {
@@ -168,28 +253,25 @@ impl TuneView {
     }
 
     /// The tuning's state for the page status.
-    pub fn status(&self) -> serde_json::Value {
-        let Some(task) = &self.task else {
-            return serde_json::Value::Null;
-        };
-        serde_json::json!({
-            "running": task.running(),
-            "evaluations": task.progress.map(|p| p.evaluations),
-            "max_evaluations": task.spec.max_evaluations,
-            "start_cost": task.start.as_ref().map(|e| e.cost),
-            "best_cost": task.best.as_ref().map(|e| e.cost),
-            "at_edge": task.best.as_ref().map(|e| fuzzyarm_tune::at_edge(&task.spec, &e.values)),
-            "seconds": task.elapsed(),
-            "tuned_seconds": task.tuned_seconds,
-            "robust": task.spec.robust.is_some(),
-            "fresh": fresh_status(&task.fresh),
-            "runner": task.runner().describe(),
-            "tuned_runner": task.tuned_runner.as_ref().map(Runner::describe),
-            "fallback": match task.runner() {
-                Runner::Frames(why) => Some(why.as_str()),
-                _ => None,
+    pub fn status(&self) -> Option<TuneStatus<'_>> {
+        let task = self.task.as_ref()?;
+        let best = task.best.as_ref();
+        Some(TuneStatus {
+            running: task.running(),
+            evaluations: task.progress.map(|p| p.evaluations),
+            max_evaluations: task.spec.max_evaluations,
+            start_cost: task.start.as_ref().map(|e| e.cost),
+            best_cost: best.map(|e| e.cost),
+            at_edge: best.map(|e| fuzzyarm_tune::at_edge(&task.spec, &e.values)),
+            time: TuneTimes {
+                seconds: task.elapsed(),
+                tuned_seconds: task.tuned_seconds,
+                tuned_runner: task.tuned_runner.as_ref().map(Runner::describe),
             },
-            "error": task.error,
+            robust: task.spec.robust.is_some(),
+            fresh: FreshStatus::of(&task.fresh),
+            runner: task.runner().status(),
+            error: task.error.as_deref(),
         })
     }
 }
@@ -275,31 +357,6 @@ fn fresh_outcome(evaluation: &fuzzyarm_tune::Evaluation) -> String {
         (Some(worst), _) => format!("{worst:.4e}"),
         (None, Some(divergence)) => format!("diverged ({})", divergence.reason),
         (None, None) => "not measured".into(),
-    }
-}
-
-/// The fresh check for the page status.
-fn fresh_status(fresh: &Option<Result<FreshCheck, String>>) -> serde_json::Value {
-    let side = |e: &fuzzyarm_tune::Evaluation| {
-        serde_json::json!({
-            "cost": e.cost,
-            "worst": fresh_worst(e),
-            "diverged": e.divergence.as_ref().map(|d| &d.reason),
-            "feasible": e.feasible,
-            "infeasible_plants": e.robust.as_ref().map(|r| r.infeasible_samples),
-            "violated": e.violated,
-        })
-    };
-    match fresh {
-        None => serde_json::Value::Null,
-        Some(Err(why)) => serde_json::json!({ "error": why }),
-        Some(Ok(check)) => serde_json::json!({
-            "samples": check.spec.robust.as_ref().map(|r| r.uncertainty.samples),
-            "seed": check.spec.robust.as_ref().map(|r| r.uncertainty.seed),
-            "start": side(&check.start),
-            "best": side(&check.best),
-            "seconds": check.seconds,
-        }),
     }
 }
 
