@@ -4,7 +4,6 @@
 //! position error and the torque over the plants (min-max and 5-95% bands) drawn behind the
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
-use super::Entry;
 use super::job::{Job, RunnerStatus, State, Task, Work};
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -368,7 +367,7 @@ impl RobustnessView {
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
-        let running = self.running();
+        let running = self.task.as_ref().is_some_and(Task::running);
         ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form, config));
         let spec = self.form.spec(config);
         let asked = ui

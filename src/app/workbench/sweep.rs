@@ -5,7 +5,6 @@
 //! diverged or that the step-size predictor rejects. A click loads a cell's setting into the
 //! live runs.
 
-use super::Entry;
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{default_parameter, parameter_label};
 use super::sweep_map::map_ui;
@@ -331,7 +330,7 @@ impl SweepView {
         let asked = ui
             .horizontal(|ui| {
                 let mut asked = None;
-                if self.running() {
+                if self.task.as_ref().is_some_and(Task::running) {
                     if ui.button("Cancel").clicked() {
                         asked = Some(Action::CancelJob(Window::Sweep));
                     }

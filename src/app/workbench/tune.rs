@@ -3,7 +3,6 @@
 //! ones ([`super::tuning`] runs it in the background), with progress and cancel. The result is
 //! applied to the live runs and pinned against the design it started from.
 
-use super::Entry;
 use super::job::{Runner, RunnerStatus, State, Task};
 use super::parameter::{default_parameter, parameter_label};
 use super::tuning::{FreshCheck, TuneTask};
@@ -217,7 +216,7 @@ impl TuneView {
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
-        let running = self.running();
+        let running = self.task.as_ref().is_some_and(Task::running);
         ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form));
         let spec = self.form.spec(config);
         let asked = ui
