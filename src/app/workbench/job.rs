@@ -283,6 +283,36 @@ mod tests {
     }
 }
 
+/// Runs `count` items (`item(index)` each) on a pool of `threads`, reporting each as it
+/// finishes; no item starts once `cancel` is set or `report` says its receiver is gone. Whether
+/// every item ran: the native `Work::run` of the jobs that are a batch of independent runs.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_parallel<U: Send>(
+    (count, threads): (usize, usize),
+    cancel: &std::sync::atomic::AtomicBool,
+    report: &(dyn Fn(U) -> bool + Sync),
+    item: impl Fn(usize) -> U + Sync,
+) -> bool {
+    use rayon::prelude::*;
+    use std::sync::atomic::Ordering;
+    let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(threads).build() else {
+        return false;
+    };
+    let gone = std::sync::atomic::AtomicBool::new(false);
+    let stopped = || cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed);
+    pool.install(|| {
+        (0..count).into_par_iter().for_each(|index| {
+            if stopped() {
+                return;
+            }
+            if !report(item(index)) {
+                gone.store(true, Ordering::Relaxed);
+            }
+        });
+    });
+    !stopped()
+}
+
 /// Where a job runs, in the page status: its description, its workers, and why it runs in the
 /// frames where it does.
 #[derive(serde::Serialize)]

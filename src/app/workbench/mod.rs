@@ -11,6 +11,7 @@ pub mod parameter;
 #[cfg(target_arch = "wasm32")]
 pub mod pool;
 pub mod robustness;
+pub mod start;
 pub mod sweep;
 pub mod sweep_map;
 pub mod tune;

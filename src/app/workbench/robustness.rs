@@ -5,6 +5,7 @@
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
 use super::job::{Job, RunnerStatus, State, Task, Work};
+use super::start::start_or_cancel;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
 use crate::app::style::controller_color;
@@ -128,26 +129,10 @@ impl Work for RobustWork {
         report: &(dyn Fn(Self::Update) -> bool + Sync),
         cancel: &std::sync::atomic::AtomicBool,
     ) -> bool {
-        use rayon::prelude::*;
-        use std::sync::atomic::Ordering;
-        let Ok(pool) = rayon::ThreadPoolBuilder::new()
-            .num_threads(super::sweep::sweep_threads())
-            .build()
-        else {
-            return false;
-        };
-        let gone = std::sync::atomic::AtomicBool::new(false);
-        pool.install(|| {
-            self.items.par_iter().for_each(|&item| {
-                if cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed) {
-                    return;
-                }
-                if !report(self.run_item(item)) {
-                    gone.store(true, Ordering::Relaxed);
-                }
-            });
-        });
-        !(cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed))
+        let runs = (self.items.len(), super::sweep::sweep_threads());
+        super::job::run_parallel(runs, cancel, report, |index| {
+            self.run_item(self.items[index])
+        })
     }
 
     #[cfg(target_arch = "wasm32")]
@@ -372,24 +357,15 @@ impl RobustnessView {
         let spec = self.form.spec(config);
         let asked = ui
             .horizontal(|ui| {
-                let mut asked = None;
-                if running {
-                    if ui.button("Cancel").clicked() {
-                        asked = Some(Action::CancelJob(Window::Robustness));
-                    }
-                } else {
-                    let start = ui
-                        .add_enabled(spec.is_ok(), egui::Button::new("Run the plants"))
-                        .on_hover_text(
-                            "every ticked controller on the nominal plant and on each sampled one, \
+                let button = (
+                    "Run the plants",
+                    "robust.start",
+                    "every ticked controller on the nominal plant and on each sampled one, \
                          over the horizon, in the background: natively on threads, in the \
                          browser on Web Workers, or in a slice of every frame where there are none",
-                        );
-                    rects::record(ui.ctx(), "robust.start", start.rect);
-                    if start.clicked() {
-                        asked = Some(Action::StartJob(Window::Robustness));
-                    }
-                }
+                );
+                let asked =
+                    start_or_cancel(ui, Window::Robustness, (running, spec.is_ok()), button);
                 if let Err(problem) = &spec {
                     ui.colored_label(ui.visuals().error_fg_color, problem);
                 }

@@ -7,6 +7,7 @@
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{default_parameter, parameter_label};
+use super::start::start_or_cancel;
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -128,29 +129,13 @@ impl Work for SweepWork {
         report: &(dyn Fn(Self::Update) -> bool + Sync),
         cancel: &std::sync::atomic::AtomicBool,
     ) -> bool {
-        use rayon::prelude::*;
-        use std::sync::atomic::Ordering;
-        let Ok(pool) = rayon::ThreadPoolBuilder::new()
-            .num_threads(sweep_threads())
-            .build()
-        else {
-            return false;
-        };
-        let gone = std::sync::atomic::AtomicBool::new(false);
-        pool.install(|| {
-            (0..self.spec.cell_count())
-                .into_par_iter()
-                .for_each(|index| {
-                    if cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed) {
-                        return;
-                    }
-                    let cell = fuzzyarm_tune::sweep::evaluate_cell(&self.base, &self.spec, index);
-                    if !report((index, cell)) {
-                        gone.store(true, Ordering::Relaxed);
-                    }
-                });
-        });
-        !(cancel.load(Ordering::Relaxed) || gone.load(Ordering::Relaxed))
+        let cells = (self.spec.cell_count(), sweep_threads());
+        super::job::run_parallel(cells, cancel, report, |index| {
+            (
+                index,
+                fuzzyarm_tune::sweep::evaluate_cell(&self.base, &self.spec, index),
+            )
+        })
     }
 
     #[cfg(target_arch = "wasm32")]
@@ -329,24 +314,19 @@ impl SweepView {
         let spec = self.form.spec();
         let asked = ui
             .horizontal(|ui| {
-                let mut asked = None;
-                if self.task.as_ref().is_some_and(Task::running) {
-                    if ui.button("Cancel").clicked() {
-                        asked = Some(Action::CancelJob(Window::Sweep));
-                    }
-                } else {
-                    let start = ui
-                        .add_enabled(spec.is_ok(), egui::Button::new("Compute map"))
-                        .on_hover_text(
-                            "one run per cell over the horizon, in the background: natively on \
+                let button = (
+                    "Compute map",
+                    "sweep.start",
+                    "one run per cell over the horizon, in the background: natively on \
                          threads, in the browser on Web Workers (every core while paused), or \
                          in a slice of every frame where there are none",
-                        );
-                    rects::record(ui.ctx(), "sweep.start", start.rect);
-                    if start.clicked() {
-                        asked = Some(Action::StartJob(Window::Sweep));
-                    }
-                }
+                );
+                let asked = start_or_cancel(
+                    ui,
+                    Window::Sweep,
+                    (self.task.as_ref().is_some_and(Task::running), spec.is_ok()),
+                    button,
+                );
                 match &spec {
                     Err(problem) => {
                         ui.colored_label(ui.visuals().error_fg_color, problem);

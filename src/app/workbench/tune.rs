@@ -5,6 +5,7 @@
 
 use super::job::{Runner, RunnerStatus, State, Task};
 use super::parameter::{default_parameter, parameter_label};
+use super::start::start_or_cancel;
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
 use crate::app::layout::rects;
@@ -221,23 +222,13 @@ impl TuneView {
         let spec = self.form.spec(config);
         let asked = ui
             .horizontal(|ui| {
-                let mut asked = None;
-                if running {
-                    if ui.button("Cancel").clicked() {
-                        asked = Some(Action::CancelJob(Window::Tune));
-                    }
-                } else {
-                    let start = ui
-                    .add_enabled(spec.is_ok(), egui::Button::new("Tune"))
-                    .on_hover_text(
-                        "Nelder-Mead from the live configuration; a run that diverges or breaks \
+                let button = (
+                    "Tune",
+                    "tune.start",
+                    "Nelder-Mead from the live configuration; a run that diverges or breaks \
                          a limit is infeasible and pushed back from",
-                    );
-                    rects::record(ui.ctx(), "tune.start", start.rect);
-                    if start.clicked() {
-                        asked = Some(Action::StartJob(Window::Tune));
-                    }
-                }
+                );
+                let asked = start_or_cancel(ui, Window::Tune, (running, spec.is_ok()), button);
                 if let Err(problem) = &spec {
                     ui.colored_label(ui.visuals().error_fg_color, problem);
                 }

@@ -1,0 +1,29 @@
+//! A job window's Start button, or Cancel while its job runs: each asks through an action, so
+//! the app's one guard sees it.
+
+use crate::app::action::{Action, Window};
+use crate::app::layout::rects;
+use eframe::egui;
+
+/// What the Start button says: its label, its place's name for the browser test, its hover.
+pub type StartButton = (&'static str, &'static str, &'static str);
+
+/// Cancel while `running`; else Start, enabled when the form is `ready`.
+pub fn start_or_cancel(
+    ui: &mut egui::Ui,
+    window: Window,
+    (running, ready): (bool, bool),
+    (label, name, hint): StartButton,
+) -> Option<Action> {
+    if running {
+        return ui
+            .button("Cancel")
+            .clicked()
+            .then_some(Action::CancelJob(window));
+    }
+    let start = ui
+        .add_enabled(ready, egui::Button::new(label))
+        .on_hover_text(hint);
+    rects::record(ui.ctx(), name, start.rect);
+    start.clicked().then_some(Action::StartJob(window))
+}
