@@ -294,7 +294,6 @@ impl Views {
     ) -> Vec<Action> {
         let (layout, lab) = (frame.layout, frame.lab);
         let height = ui.available_height();
-        let picturing = frame.pictures.picturing();
         let designs = lab.designs.shown();
         let solo: Vec<&'static crate::plots::Plot> = frame
             .pictures
@@ -312,9 +311,12 @@ impl Views {
                 } else {
                     ui.available_width()
                 };
-                let scene = arm_scene::arm_scene(&lab.session, &designs, lab.scrub, !picturing);
-                let marked = layout.highlights(View::Arm);
-                arm_ui(ui, &mut self.arm, &scene, egui::vec2(side, height), marked);
+                arm_ui(
+                    ui,
+                    &mut self.arm,
+                    (frame, &designs),
+                    egui::vec2(side, height),
+                );
             }
             if !layout.plot_column() {
                 return;
@@ -345,7 +347,6 @@ impl Views {
         let (layout, lab) = (frame.layout, frame.lab);
         let width = ui.available_width();
         let screen = ui.ctx().content_rect().height();
-        let picturing = frame.pictures.picturing();
         let designs = lab.designs.shown();
         let highlighted = layout.highlighted_plots();
         let mut actions = Vec::new();
@@ -355,9 +356,12 @@ impl Views {
             .show(ui, |ui| {
                 ui.set_max_width(width);
                 let side = width.min(screen * 0.45).max(160.0);
-                let scene = arm_scene::arm_scene(&lab.session, &designs, lab.scrub, !picturing);
-                let marked = layout.highlights(View::Arm);
-                arm_ui(ui, &mut self.arm, &scene, egui::vec2(width, side), marked);
+                arm_ui(
+                    ui,
+                    &mut self.arm,
+                    (frame, &designs),
+                    egui::vec2(width, side),
+                );
                 let started = Instant::now();
                 let shown = (&designs[..], &layout.plots[..], &highlighted[..]);
                 let inputs = plot_inputs(frame, shown, true, Some(STACKED_PLOT_HEIGHT));
@@ -487,17 +491,20 @@ fn lesson_panel_ui(ui: &mut egui::Ui, frame: &Frame<'_>) -> Vec<Action> {
         .inner
 }
 
-/// The arm view in `size`, framed when the lesson's step points at it.
+/// The arm view in `size`: the live runs and the shown designs, framed when the lesson's step
+/// points at it.
 fn arm_ui(
     ui: &mut egui::Ui,
     arm: &mut ArmView,
-    scene: &crate::render::scene::ArmScene,
+    (frame, designs): (&Frame<'_>, &[(&str, &crate::session::Session)]),
     size: egui::Vec2,
-    marked: bool,
 ) {
-    let drawn = ui.allocate_ui(size, |ui| arm.ui(ui, scene)).inner;
+    let lab = frame.lab;
+    let hints = !frame.pictures.picturing();
+    let scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
+    let drawn = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
-    if marked {
+    if frame.layout.highlights(View::Arm) {
         highlight(ui, drawn.rect);
     }
 }

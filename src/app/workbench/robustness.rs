@@ -157,7 +157,8 @@ impl Work for RobustWork {
     }
 
     #[cfg(target_arch = "wasm32")]
-    fn runner(&self) -> Runner {
+    fn runner(&self) -> super::job::Runner {
+        use super::job::Runner;
         match &self.engine {
             PageEngine::Workers { batch, .. } => Runner::Workers(batch.workers()),
             PageEngine::Frames { why, .. } => Runner::Frames(why.clone()),
