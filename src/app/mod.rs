@@ -50,15 +50,9 @@ use teaching::course::{Command, Outcome, Received};
 use views::{Frame, Phase, Views};
 use workbench::{EntryInputs, Repaint, Workbench};
 
-/// Share of the frame interval the simulations may take: when frames are slow (a browser
-/// rasterising without a GPU), the simulation still keeps real time and the rest of the
-/// interval stays for drawing. Beyond it the real-time factor drops.
-pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
 /// How often a paused page looks at its batch workers when none replies (a frame comes after
 /// each reply: `pool::wake_on_replies`): a worker that never starts is found.
 const WORKERS_POLL: std::time::Duration = std::time::Duration::from_secs(2);
-/// The simulations' wall-time budget per frame lies within these, s.
-pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
 /// Storage key of the last configuration.
 const CONFIG_KEY: &str = "fuzzyarm-config";
 /// Storage key of the pinned designs.
@@ -262,12 +256,6 @@ impl FuzzyArmApp {
         }
     }
 
-    /// The simulations' wall-time budget this frame: a share of the frame interval.
-    fn step_budget(&self) -> f64 {
-        (STEP_SHARE_OF_FRAME * self.profile.frame_interval_seconds())
-            .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end())
-    }
-
     /// The frame's work before the views: pictures and clips, the keys, what arrived (lessons,
     /// files), the runs' steps, the course page, the jobs.
     fn frame_logic(&mut self, ctx: &egui::Context, cpu_usage: Option<f32>) {
@@ -277,21 +265,10 @@ impl FuzzyArmApp {
         self.apply_all(ctx, actions);
         // A clip holds the runs: files and lessons that arrive wait for it.
         let held = self.pictures.recording();
-        if !held {
-            let embed = self.shell.embed.as_ref();
-            for error in self.teaching.poll_arrivals(&mut self.lab, embed) {
-                self.lab.report(error);
-            }
-            self.settle();
-        }
-        for (origin, text) in self.inbox.poll(ctx, held) {
-            match text {
-                Ok(text) => self.import_file(&origin, &text),
-                Err(reason) => self.lab.report(AppError::Read { origin, reason }),
-            }
-        }
+        self.take_arrivals(ctx, held);
         let real_dt = self.lab.transport.frame_seconds(ctx.input(|i| i.time));
-        let simulated = self.lab.advance(real_dt, self.step_budget(), held);
+        let interval = self.profile.frame_interval_seconds();
+        let simulated = self.lab.advance(real_dt, interval, held);
         self.profile.simulate.record(simulated);
         if let Some(open) = &mut self.teaching.lesson {
             open.update_prediction(&self.lab.session);
@@ -310,41 +287,73 @@ impl FuzzyArmApp {
         }
     }
 
+    /// The lessons and the files that arrived since the last frame (unless `held`: they wait).
+    fn take_arrivals(&mut self, ctx: &egui::Context, held: bool) {
+        if !held {
+            let embed = self.shell.embed.as_ref();
+            for error in self.teaching.poll_arrivals(&mut self.lab, embed) {
+                self.lab.report(error);
+            }
+            self.settle();
+        }
+        for (origin, text) in self.inbox.poll(ctx, held) {
+            match text {
+                Ok(text) => self.import_file(&origin, &text),
+                Err(reason) => self.lab.report(AppError::Read { origin, reason }),
+            }
+        }
+    }
+
     /// The views phase by phase, each phase's actions applied before the next is drawn; then
     /// the workbench's windows, and what the frame hands on (pictures, clips, the page).
     fn frame_ui(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         self.shell.start_frame(&ctx);
         for phase in Phase::ALL {
-            let layout = self.layout();
-            let windows = self.workbench.toggles();
-            let frame = Frame {
-                lab: &self.lab,
-                teaching: &self.teaching,
-                pictures: &self.pictures,
-                shell: &self.shell,
-                layout: &layout,
-                windows: &windows,
-                observer_open: self.workbench.observer.open,
-            };
-            let observer = &mut self.workbench.observer;
-            let actions = self
-                .views
-                .show(phase, ui, &frame, observer, &mut self.profile);
+            let actions = self.phase_ui(phase, ui);
             self.apply_all(&ctx, actions);
         }
+        let actions = self.windows_ui(&ctx);
+        self.apply_all(&ctx, actions);
+        self.end_of_frame(&ctx);
+    }
+
+    /// One phase of the views, on what the parts hold now.
+    fn phase_ui(&mut self, phase: Phase, ui: &mut egui::Ui) -> Vec<Action> {
         let layout = self.layout();
-        if layout.whole_app || layout.narrow {
-            let inputs = EntryInputs {
-                session: &self.lab.session,
-                scrub: self.lab.scrub,
-                shown: layout.shown_views(),
-            };
-            let actions = self.workbench.windows_ui(&ctx, self.shell.smooth, &inputs);
-            self.apply_all(&ctx, actions);
+        let windows = self.workbench.toggles();
+        let frame = Frame {
+            lab: &self.lab,
+            teaching: &self.teaching,
+            pictures: &self.pictures,
+            shell: &self.shell,
+            layout: &layout,
+            windows: &windows,
+            observer_open: self.workbench.observer.open,
+        };
+        let observer = &mut self.workbench.observer;
+        (self.views).show(phase, ui, &frame, observer, &mut self.profile)
+    }
+
+    /// The workbench's windows, over the whole app (an embedded page has none).
+    fn windows_ui(&mut self, ctx: &egui::Context) -> Vec<Action> {
+        let layout = self.layout();
+        if !(layout.whole_app || layout.narrow) {
+            return Vec::new();
         }
-        self.pictures.end_of_frame(&ctx, &mut self.lab);
-        self.shell.rects = rects::take(&ctx);
+        let inputs = EntryInputs {
+            session: &self.lab.session,
+            scrub: self.lab.scrub,
+            shown: layout.shown_views(),
+        };
+        self.workbench.windows_ui(ctx, self.shell.smooth, &inputs)
+    }
+
+    /// What the frame hands on: pictures and clips, where the views drew, the page's link and
+    /// status.
+    fn end_of_frame(&mut self, ctx: &egui::Context) {
+        self.pictures.end_of_frame(ctx, &mut self.lab);
+        self.shell.rects = rects::take(ctx);
         let fields = self.view_fields();
         let mut publisher = std::mem::take(&mut self.publisher);
         let (config, time) = (self.lab.config(), self.lab.session.time());

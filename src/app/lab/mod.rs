@@ -17,6 +17,12 @@ use eframe::egui;
 use transport::Transport;
 use web_time::Instant;
 
+/// Share of the frame interval the simulations may take: when frames are slow (a browser
+/// rasterising without a GPU), the simulation still keeps real time and the rest of the
+/// interval stays for drawing. Beyond it the real-time factor drops.
+pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
+/// The simulations' wall-time budget per frame lies within these, s.
+pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
 /// The pinned designs' least budget per frame, s.
 const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
 
@@ -275,11 +281,13 @@ impl Lab {
         }
     }
 
-    /// The frame's simulation within `budget` seconds of wall time: the live runs as the clock
-    /// says (unless `held`), then the designs in what is left (at least
+    /// The frame's simulation within a share of the frame `interval` (s) of wall time: the live
+    /// runs as the clock says (unless `held`), then the designs in what is left (at least
     /// DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all). Returns
     /// the time it took, ms.
-    pub fn advance(&mut self, real_dt: f64, budget: f64, held: bool) -> f32 {
+    pub fn advance(&mut self, real_dt: f64, interval: f64, held: bool) -> f32 {
+        let budget = (STEP_SHARE_OF_FRAME * interval)
+            .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
         let started = Instant::now();
         if !held {
             self.transport.advance(&mut self.session, real_dt, budget);
