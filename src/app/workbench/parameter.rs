@@ -1,6 +1,8 @@
-//! A parameter of the workbench's forms (the sweep's axes, the tuner's gains): its default
-//! range and its label, from the table of tunable fields.
+//! What the workbench's forms share: a parameter (the sweep's axes, the tuner's gains) with its
+//! default range and its label from the table of tunable fields, and the controller picker.
 
+use crate::control::ControllerKind;
+use eframe::egui;
 use fuzzyarm_tune::Parameter;
 
 /// A parameter with its default range (`TUNABLE`'s; 0..1 for another).
@@ -16,4 +18,18 @@ pub fn default_parameter(path: &str) -> Parameter {
 /// A parameter's label (its path when it has none).
 pub fn parameter_label(path: &str) -> &str {
     fuzzyarm_tune::tunable_at(path).map_or(path, |t| t.label)
+}
+
+/// The controller a form runs, labelled "controller" (`id` keeps each form's picker apart).
+pub fn controller_ui(ui: &mut egui::Ui, id: &str, controller: &mut ControllerKind) {
+    let label = ui.label("controller");
+    egui::ComboBox::from_id_salt(id)
+        .selected_text(controller.name())
+        .show_ui(ui, |ui| {
+            for kind in ControllerKind::ALL {
+                ui.selectable_value(controller, kind, kind.name());
+            }
+        })
+        .response
+        .labelled_by(label.id);
 }

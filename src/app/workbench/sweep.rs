@@ -6,7 +6,7 @@
 //! live runs.
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
-use super::parameter::{default_parameter, parameter_label};
+use super::parameter::{controller_ui, default_parameter, parameter_label};
 use super::start::start_or_cancel;
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
@@ -396,16 +396,7 @@ impl SweepView {
 /// The controller, the metric and the two axes.
 fn form_ui(ui: &mut egui::Ui, form: &mut SweepForm, config: &Config) {
     ui.horizontal(|ui| {
-        let label = ui.label("controller");
-        egui::ComboBox::from_id_salt("sweep controller")
-            .selected_text(form.controller.name())
-            .show_ui(ui, |ui| {
-                for kind in ControllerKind::ALL {
-                    ui.selectable_value(&mut form.controller, kind, kind.name());
-                }
-            })
-            .response
-            .labelled_by(label.id);
+        controller_ui(ui, "sweep controller", &mut form.controller);
         let label = ui.label("metric");
         egui::ComboBox::from_id_salt("sweep metric")
             .selected_text(form.metric.label_with_unit())

@@ -4,7 +4,7 @@
 //! applied to the live runs and pinned against the design it started from.
 
 use super::job::{Runner, RunnerStatus, State, Task};
-use super::parameter::{default_parameter, parameter_label};
+use super::parameter::{controller_ui, default_parameter, parameter_label};
 use super::start::start_or_cancel;
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
@@ -370,16 +370,7 @@ fn metric_combo(
 
 fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
     ui.horizontal(|ui| {
-        let label = ui.label("controller");
-        egui::ComboBox::from_id_salt("tune controller")
-            .selected_text(form.controller.name())
-            .show_ui(ui, |ui| {
-                for kind in ControllerKind::ALL {
-                    ui.selectable_value(&mut form.controller, kind, kind.name());
-                }
-            })
-            .response
-            .labelled_by(label.id);
+        controller_ui(ui, "tune controller", &mut form.controller);
         // A robust point is a run on every plant.
         ui.label(if form.robust {
             "points at most"
