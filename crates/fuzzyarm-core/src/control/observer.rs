@@ -287,18 +287,16 @@ macro_rules! with_memberships {
 /// Joint `i`'s `M x M` rules in one fused pass: basis `scale * u_a * v_b`.
 #[inline(always)]
 fn per_joint_pass<const M: usize>(
-    observer: &mut FuzzyObserver,
+    basis: &BasisWorkspace,
+    weights: &mut Weights,
     i: usize,
     scale: f64,
     pass: Pass,
 ) -> f64 {
     let rules = M * M;
-    let u = observer.memberships_buffer[2 * i];
-    let v = observer.memberships_buffer[2 * i + 1];
-    let range = i * rules..(i + 1) * rules;
-    let weights = &mut observer.weights[range.clone()];
-    let previous = &mut observer.stage_slope[range.clone()];
-    let sum = &mut observer.stage_sum[range];
+    let u = basis.mu[2 * i];
+    let v = basis.mu[2 * i + 1];
+    let (weights, previous, sum) = weights.joint(i * rules..(i + 1) * rules);
     let mut estimate = 0.0;
     for a in 0..M {
         let chunk = a * M..(a + 1) * M;
@@ -314,17 +312,20 @@ fn per_joint_pass<const M: usize>(
     estimate
 }
 
-/// Joint `i`'s weight vector against the shared conventional basis `prefix[o] * tail[r]`.
+/// Joint `i`'s weight vector (of `rules` rules) against the shared conventional basis
+/// `prefix[o] * tail[r]`.
 #[inline(always)]
-fn conventional_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, pass: Pass) -> f64 {
-    let rules = observer.rules;
-    let tail = &observer.tail[..M * M];
-    let range = i * rules..(i + 1) * rules;
-    let weights = &mut observer.weights[range.clone()];
-    let previous = &mut observer.stage_slope[range.clone()];
-    let sum = &mut observer.stage_sum[range];
+fn conventional_pass<const M: usize>(
+    basis: &BasisWorkspace,
+    weights: &mut Weights,
+    rules: usize,
+    i: usize,
+    pass: Pass,
+) -> f64 {
+    let tail = &basis.tail[..M * M];
+    let (weights, previous, sum) = weights.joint(i * rules..(i + 1) * rules);
     let mut estimate = 0.0;
-    for (o, &p) in observer.prefix.iter().enumerate() {
+    for (o, &p) in basis.prefix.iter().enumerate() {
         let chunk = o * M * M..(o + 1) * M * M;
         estimate += fused_chunk(
             p,
@@ -338,35 +339,81 @@ fn conventional_pass<const M: usize>(observer: &mut FuzzyObserver, i: usize, pas
     estimate
 }
 
-/// An adaptive fuzzy observer, per joint or conventional.
+/// An adaptive fuzzy observer, per joint or conventional: its fixed rule base, the gain and
+/// the weights it adapts, and the buffers an evaluation overwrites.
 #[derive(Clone)]
 pub struct FuzzyObserver {
+    rule_base: RuleBase,
+    /// Adaptation gain beta of Eq. 13 (changes live).
+    beta: f64,
+    weights: Weights,
+    /// Each joint's two inputs at the last evaluation (to show where they sit on the grids).
+    last_inputs: [[f64; 2]; MAX_JOINTS],
+    basis: BasisWorkspace,
+    reference: ReferenceWorkspace,
+}
+
+/// The observer's rules, fixed when it is built.
+#[derive(Clone)]
+struct RuleBase {
     structure: Structure,
     joints: usize,
+    /// Membership functions per input, m.
     memberships: usize,
     inputs: ObserverInputs,
     /// Grids of the two inputs of a joint (the same for every joint).
     grids: [MembershipGrid; 2],
-    beta: f64,
     /// Length of each joint's weight vector: `m^2` or `m^(2n)`.
     rules: usize,
-    /// `joints x rules`, joint-major.
-    weights: Vec<f64>,
-    /// RK4: the previous stage's weight slope, and the running weighted sum of slopes.
-    stage_slope: Vec<f64>,
-    stage_sum: Vec<f64>,
-    /// Normalised memberships of every input, `2n x m`.
-    memberships_buffer: [[f64; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
-    /// Each joint's two inputs at the last evaluation (to show where they sit on the grids).
-    last_inputs: [[f64; 2]; MAX_JOINTS],
+    /// The fast separable basis, or the paper's plain formula.
+    evaluation: BasisEvaluation,
+}
+
+/// The adapted weights W, `joints x rules`, joint-major, with their RK4 stage state.
+#[derive(Clone)]
+struct Weights {
+    w: Vec<f64>,
+    /// RK4: the previous stage's weight slope k, and the running weighted sum of the slopes.
+    k: Vec<f64>,
+    k_sum: Vec<f64>,
+}
+
+impl Weights {
+    fn new(len: usize) -> Self {
+        Self {
+            w: vec![0.0; len],
+            k: vec![0.0; len],
+            k_sum: vec![0.0; len],
+        }
+    }
+
+    /// One joint's `(w, k, k_sum)` over its `range` of rules.
+    #[inline(always)]
+    fn joint(&mut self, range: std::ops::Range<usize>) -> (&mut [f64], &mut [f64], &mut [f64]) {
+        (
+            &mut self.w[range.clone()],
+            &mut self.k[range.clone()],
+            &mut self.k_sum[range],
+        )
+    }
+}
+
+/// The fast path's basis, from the memberships to the products the fused passes read.
+#[derive(Clone)]
+struct BasisWorkspace {
+    /// Normalised memberships mu of every input, `2n x m`.
+    mu: [[f64; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
     /// Conventional: basis products of the leading `2n - 2` inputs.
     prefix: Vec<f64>,
     /// Basis products of a joint's two inputs (`m^2`).
     tail: [f64; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
-    basis: BasisEvaluation,
-    /// The reference path's basis vector and RK4 stage rates (empty on the fast path).
-    reference_basis: Vec<f64>,
-    reference_stages: Vec<[f64; 4]>,
+}
+
+/// The reference path's basis vector phi and RK4 stage rates (empty on the fast path).
+#[derive(Clone)]
+struct ReferenceWorkspace {
+    phi: Vec<f64>,
+    stages: Vec<[f64; 4]>,
 }
 
 impl FuzzyObserver {
@@ -398,37 +445,41 @@ impl FuzzyObserver {
             Structure::Conventional => rules / (m * m),
         };
         Ok(Self {
-            structure,
-            joints,
-            memberships: m,
-            inputs: parameters.inputs,
-            grids,
+            rule_base: RuleBase {
+                structure,
+                joints,
+                memberships: m,
+                inputs: parameters.inputs,
+                grids,
+                rules,
+                evaluation: basis,
+            },
             beta: parameters.beta,
-            rules,
-            weights: vec![0.0; joints * rules],
-            stage_slope: vec![0.0; joints * rules],
-            stage_sum: vec![0.0; joints * rules],
-            memberships_buffer: [[0.0; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+            weights: Weights::new(joints * rules),
             last_inputs: [[0.0; 2]; MAX_JOINTS],
-            prefix: vec![0.0; prefix_len],
-            tail: [0.0; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
-            basis,
-            reference_basis: Vec::new(),
-            reference_stages: Vec::new(),
+            basis: BasisWorkspace {
+                mu: [[0.0; MAX_MEMBERSHIPS]; 2 * MAX_JOINTS],
+                prefix: vec![0.0; prefix_len],
+                tail: [0.0; MAX_MEMBERSHIPS * MAX_MEMBERSHIPS],
+            },
+            reference: ReferenceWorkspace {
+                phi: Vec::new(),
+                stages: Vec::new(),
+            },
         })
     }
 
     pub fn structure(&self) -> Structure {
-        self.structure
+        self.rule_base.structure
     }
 
     pub fn inputs(&self) -> ObserverInputs {
-        self.inputs
+        self.rule_base.inputs
     }
 
     /// Rules per weight vector.
     pub fn rules(&self) -> usize {
-        self.rules
+        self.rule_base.rules
     }
 
     pub fn beta(&self) -> f64 {
@@ -440,18 +491,18 @@ impl FuzzyObserver {
     }
 
     pub fn reset(&mut self) {
-        self.weights.fill(0.0);
-        self.stage_slope.fill(0.0);
-        self.stage_sum.fill(0.0);
-        self.reference_stages.fill([0.0; 4]);
+        self.weights.w.fill(0.0);
+        self.weights.k.fill(0.0);
+        self.weights.k_sum.fill(0.0);
+        self.reference.stages.fill([0.0; 4]);
     }
 
     pub fn weights(&self) -> &[f64] {
-        &self.weights
+        &self.weights.w
     }
 
     pub fn weight_norm(&self) -> f64 {
-        self.weights.iter().map(|w| w * w).sum::<f64>().sqrt()
+        self.weights.w.iter().map(|w| w * w).sum::<f64>().sqrt()
     }
 
     /// The weights' share of the Lyapunov function at adaptation gain `beta`
@@ -461,23 +512,24 @@ impl FuzzyObserver {
     }
 
     pub fn joints(&self) -> usize {
-        self.joints
+        self.rule_base.joints
     }
 
     /// Membership functions per input, m.
     pub fn memberships(&self) -> usize {
-        self.memberships
+        self.rule_base.memberships
     }
 
     /// The grids of a joint's two inputs (every joint shares them).
     pub fn grids(&self) -> &[MembershipGrid; 2] {
-        &self.grids
+        &self.rule_base.grids
     }
 
     /// Joint `i`'s weights, one per rule (per joint: rule `a * m + b` pairs the first input's
     /// membership `a` with the second's `b`).
     pub fn joint_weights(&self, i: usize) -> &[f64] {
-        &self.weights[i * self.rules..(i + 1) * self.rules]
+        let rules = self.rule_base.rules;
+        &self.weights.w[i * rules..(i + 1) * rules]
     }
 
     /// Joint `i`'s two inputs at the last evaluation.
@@ -489,14 +541,15 @@ impl FuzzyObserver {
     /// `out`; they sum to 1, and `d_hat_i = sum_k w_k phi_k` (Eq. 11). None for the
     /// conventional observer, whose rules span every joint's inputs. Allocates (for display).
     pub fn joint_activations(&self, i: usize) -> Option<Vec<f64>> {
-        if self.structure != Structure::PerJoint || i >= self.joints {
+        let rule_base = &self.rule_base;
+        if rule_base.structure != Structure::PerJoint || i >= rule_base.joints {
             return None;
         }
-        let m = self.memberships;
+        let m = rule_base.memberships;
         let [first, second] = self.last_inputs[i];
         let (mut u, mut v) = ([0.0; MAX_MEMBERSHIPS], [0.0; MAX_MEMBERSHIPS]);
-        self.grids[0].normalized(first, &mut u);
-        self.grids[1].normalized(second, &mut v);
+        rule_base.grids[0].normalized(first, &mut u);
+        rule_base.grids[1].normalized(second, &mut v);
         Some((0..m * m).map(|rule| u[rule / m] * v[rule % m]).collect())
     }
 
@@ -512,56 +565,59 @@ impl FuzzyObserver {
     ) {
         let beta = self.beta;
         let pass_for = |s_i: f64| Pass::new(update, beta, s_i);
-        let (n, m) = (self.joints, self.memberships);
+        let (n, m) = (self.rule_base.joints, self.rule_base.memberships);
         for i in 0..n {
             self.last_inputs[i] = [first[i], second[i]];
         }
-        if self.basis == BasisEvaluation::Reference {
+        if self.rule_base.evaluation == BasisEvaluation::Reference {
             self.estimate_reference(first, second, s, update, out);
             return;
         }
+        let (grids, basis, weights) = (&self.rule_base.grids, &mut self.basis, &mut self.weights);
         // Relative memberships of every input; one reciprocal per joint (per-joint structure)
         // or overall (conventional) normalises them.
         let mut scale = [1.0; MAX_JOINTS];
         for i in 0..n {
-            let sum_first = self.grids[0].relative(first[i], &mut self.memberships_buffer[2 * i]);
-            let sum_second =
-                self.grids[1].relative(second[i], &mut self.memberships_buffer[2 * i + 1]);
+            let sum_first = grids[0].relative(first[i], &mut basis.mu[2 * i]);
+            let sum_second = grids[1].relative(second[i], &mut basis.mu[2 * i + 1]);
             scale[i] = 1.0 / (sum_first * sum_second);
         }
-        match self.structure {
+        match self.rule_base.structure {
             Structure::PerJoint => {
                 for i in 0..n {
-                    out[i] =
-                        with_memberships!(m, per_joint_pass(self, i, scale[i], pass_for(s[i])));
+                    out[i] = with_memberships!(
+                        m,
+                        per_joint_pass(basis, weights, i, scale[i], pass_for(s[i]))
+                    );
                 }
             }
             Structure::Conventional => {
                 let overall: f64 = scale[..n].iter().product();
                 // Leading inputs' products, expanded in place (last input fastest).
                 let mut len = 1;
-                self.prefix[0] = overall;
+                basis.prefix[0] = overall;
                 for input in 0..2 * n - 2 {
-                    let mu = &self.memberships_buffer[input];
+                    let mu = &basis.mu[input];
                     for idx in (0..len).rev() {
-                        let value = self.prefix[idx];
+                        let value = basis.prefix[idx];
                         for k in (0..m).rev() {
-                            self.prefix[idx * m + k] = value * mu[k];
+                            basis.prefix[idx * m + k] = value * mu[k];
                         }
                     }
                     len *= m;
                 }
-                let (u, v) = (
-                    self.memberships_buffer[2 * n - 2],
-                    self.memberships_buffer[2 * n - 1],
-                );
+                let (u, v) = (basis.mu[2 * n - 2], basis.mu[2 * n - 1]);
                 for a in 0..m {
                     for b in 0..m {
-                        self.tail[a * m + b] = u[a] * v[b];
+                        basis.tail[a * m + b] = u[a] * v[b];
                     }
                 }
+                let rules = self.rule_base.rules;
                 for i in 0..n {
-                    out[i] = with_memberships!(m, conventional_pass(self, i, pass_for(s[i])));
+                    out[i] = with_memberships!(
+                        m,
+                        conventional_pass(basis, weights, rules, i, pass_for(s[i]))
+                    );
                 }
             }
         }
@@ -578,24 +634,25 @@ impl FuzzyObserver {
         update: WeightUpdate,
         out: &mut JointVector,
     ) {
-        let (n, rules, beta) = (self.joints, self.rules, self.beta);
-        let mut phi = std::mem::take(&mut self.reference_basis);
-        if self.reference_stages.len() != self.weights.len() {
-            self.reference_stages = vec![[0.0; 4]; self.weights.len()];
+        let rule_base = &self.rule_base;
+        let (n, rules, beta) = (rule_base.joints, rule_base.rules, self.beta);
+        let mut phi = std::mem::take(&mut self.reference.phi);
+        if self.reference.stages.len() != self.weights.w.len() {
+            self.reference.stages = vec![[0.0; 4]; self.weights.w.len()];
         }
-        if self.structure == Structure::Conventional {
+        if rule_base.structure == Structure::Conventional {
             let grids: Vec<MembershipGrid> =
-                (0..2 * n).map(|k| self.grids[k % 2].clone()).collect();
+                (0..2 * n).map(|k| rule_base.grids[k % 2].clone()).collect();
             let inputs: Vec<f64> = (0..n).flat_map(|i| [first[i], second[i]]).collect();
             fuzzy::reference_basis(&grids, &inputs, &mut phi);
         }
         for i in 0..n {
-            if self.structure == Structure::PerJoint {
-                fuzzy::reference_basis(&self.grids, &[first[i], second[i]], &mut phi);
+            if rule_base.structure == Structure::PerJoint {
+                fuzzy::reference_basis(&rule_base.grids, &[first[i], second[i]], &mut phi);
             }
             let range = i * rules..(i + 1) * rules;
-            let weights = &mut self.weights[range.clone()];
-            let stages = &mut self.reference_stages[range];
+            let weights = &mut self.weights.w[range.clone()];
+            let stages = &mut self.reference.stages[range];
             out[i] = match update {
                 WeightUpdate::Sampled { period } => {
                     let estimate = weights.iter().zip(&phi).map(|(w, p)| w * p).sum();
@@ -627,6 +684,6 @@ impl FuzzyObserver {
                 }
             };
         }
-        self.reference_basis = phi;
+        self.reference.phi = phi;
     }
 }
