@@ -539,23 +539,48 @@ impl L2Bound {
     }
 }
 
-/// Online accumulator for [`Metrics`].
+/// Online accumulator for [`Metrics`]: the running figures of each family (the tracking
+/// error, the torque, the observer's estimate, the L2 account) over their windows.
 #[derive(Debug, Clone)]
 pub struct MetricsAccumulator {
     joints: usize,
     dt: f64,
-    horizon_steps: u64,
-    settle_step: u64,
-    steady_step: u64,
-    observer_step: u64,
     has_observer: bool,
+    windows: Windows,
     /// The L2 account over the horizon, for the laws of Eq. 12.
     l2: Option<L2Account>,
+    /// Integration steps accumulated (those inside the horizon).
     steps: u64,
+    error: ErrorFigures,
+    torque: TorqueFigures,
+    dhat: EstimateFigures,
+}
+
+/// Where the figures' windows start and end, as integration steps.
+#[derive(Debug, Clone)]
+struct Windows {
+    /// The metrics window is `[0, horizon_steps)`.
+    horizon_steps: u64,
+    /// The settle time: the velocity error's window starts.
+    settle_step: u64,
+    /// [`STEADY_AFTER`]: the steady-state figures start.
+    steady_step: u64,
+    /// [`OBSERVER_AFTER`]: the estimate's error starts.
+    observer_step: u64,
+}
+
+/// The tracking error's running figures, per joint.
+#[derive(Debug, Clone)]
+struct ErrorFigures {
     max_abs_e: JointVector,
     max_abs_de_after_settle: JointVector,
     sum_e2: JointVector,
     max_abs_e_steady: JointVector,
+}
+
+/// The torque's running figures, per joint.
+#[derive(Debug, Clone)]
+struct TorqueFigures {
     peak_abs_tau: JointVector,
     tau_min_steady: JointVector,
     tau_max_steady: JointVector,
@@ -564,8 +589,14 @@ pub struct MetricsAccumulator {
     /// the largest of the per-step rates (a division by a positive dt is monotonic).
     max_tau_change: JointVector,
     previous_tau: Option<JointVector>,
-    dhat_error2: JointVector,
-    dhat_samples: u64,
+}
+
+/// The observer's estimate against the true disturbance at the recorded samples, per joint.
+#[derive(Debug, Clone)]
+struct EstimateFigures {
+    /// The sum of (d_hat - d)^2.
+    error2: JointVector,
+    samples: u64,
 }
 
 impl MetricsAccumulator {
@@ -581,25 +612,33 @@ impl MetricsAccumulator {
         Self {
             joints,
             dt,
-            horizon_steps,
-            settle_step: step_of(settle_time),
-            steady_step: step_of(STEADY_AFTER),
-            observer_step: step_of(OBSERVER_AFTER),
             has_observer,
+            windows: Windows {
+                horizon_steps,
+                settle_step: step_of(settle_time),
+                steady_step: step_of(STEADY_AFTER),
+                observer_step: step_of(OBSERVER_AFTER),
+            },
             l2,
             steps: 0,
-            max_abs_e: ZERO_VECTOR,
-            max_abs_de_after_settle: ZERO_VECTOR,
-            sum_e2: ZERO_VECTOR,
-            max_abs_e_steady: ZERO_VECTOR,
-            peak_abs_tau: ZERO_VECTOR,
-            tau_min_steady: [f64::INFINITY; crate::linalg::MAX_JOINTS],
-            tau_max_steady: [f64::NEG_INFINITY; crate::linalg::MAX_JOINTS],
-            total_variation: ZERO_VECTOR,
-            max_tau_change: ZERO_VECTOR,
-            previous_tau: None,
-            dhat_error2: ZERO_VECTOR,
-            dhat_samples: 0,
+            error: ErrorFigures {
+                max_abs_e: ZERO_VECTOR,
+                max_abs_de_after_settle: ZERO_VECTOR,
+                sum_e2: ZERO_VECTOR,
+                max_abs_e_steady: ZERO_VECTOR,
+            },
+            torque: TorqueFigures {
+                peak_abs_tau: ZERO_VECTOR,
+                tau_min_steady: [f64::INFINITY; crate::linalg::MAX_JOINTS],
+                tau_max_steady: [f64::NEG_INFINITY; crate::linalg::MAX_JOINTS],
+                total_variation: ZERO_VECTOR,
+                max_tau_change: ZERO_VECTOR,
+                previous_tau: None,
+            },
+            dhat: EstimateFigures {
+                error2: ZERO_VECTOR,
+                samples: 0,
+            },
         }
     }
 
@@ -611,7 +650,7 @@ impl MetricsAccumulator {
     /// Whether step `step` lies inside the metrics window `[0, horizon)`.
     #[inline]
     pub fn covers(&self, step: u64) -> bool {
-        step < self.horizon_steps
+        step < self.windows.horizon_steps
     }
 
     /// Accumulates the state at the start of integration step `step`, for the simulation's
@@ -632,35 +671,36 @@ impl MetricsAccumulator {
             l2.add_sliding::<N>(&errors.s);
         }
         self.steps += 1;
-        let after_settle = step >= self.settle_step;
-        let steady = step >= self.steady_step;
+        let after_settle = step >= self.windows.settle_step;
+        let steady = step >= self.windows.steady_step;
+        let (error, torque) = (&mut self.error, &mut self.torque);
         for j in 0..N {
             let abs_e = e[j].abs();
-            self.max_abs_e[j] = larger(self.max_abs_e[j], abs_e);
-            self.sum_e2[j] += e[j] * e[j];
-            self.peak_abs_tau[j] = larger(self.peak_abs_tau[j], tau[j].abs());
+            error.max_abs_e[j] = larger(error.max_abs_e[j], abs_e);
+            error.sum_e2[j] += e[j] * e[j];
+            torque.peak_abs_tau[j] = larger(torque.peak_abs_tau[j], tau[j].abs());
         }
         if after_settle {
             for j in 0..N {
-                self.max_abs_de_after_settle[j] =
-                    larger(self.max_abs_de_after_settle[j], de[j].abs());
+                error.max_abs_de_after_settle[j] =
+                    larger(error.max_abs_de_after_settle[j], de[j].abs());
             }
         }
         if steady {
             for j in 0..N {
-                self.max_abs_e_steady[j] = larger(self.max_abs_e_steady[j], e[j].abs());
-                self.tau_min_steady[j] = smaller(self.tau_min_steady[j], tau[j]);
-                self.tau_max_steady[j] = larger(self.tau_max_steady[j], tau[j]);
+                error.max_abs_e_steady[j] = larger(error.max_abs_e_steady[j], e[j].abs());
+                torque.tau_min_steady[j] = smaller(torque.tau_min_steady[j], tau[j]);
+                torque.tau_max_steady[j] = larger(torque.tau_max_steady[j], tau[j]);
             }
         }
-        if let Some(previous) = &self.previous_tau {
+        if let Some(previous) = &torque.previous_tau {
             for j in 0..N {
                 let change = (tau[j] - previous[j]).abs();
-                self.total_variation[j] += change;
-                self.max_tau_change[j] = larger(self.max_tau_change[j], change);
+                torque.total_variation[j] += change;
+                torque.max_tau_change[j] = larger(torque.max_tau_change[j], change);
             }
         }
-        self.previous_tau = Some(*tau);
+        torque.previous_tau = Some(*tau);
     }
 
     /// Accumulates a recorded sample's disturbance figures; `lambda` is the L2 level in force.
@@ -671,11 +711,11 @@ impl MetricsAccumulator {
         if let Some(l2) = &mut self.l2 {
             l2.add_disturbance(self.joints, lambda, d);
         }
-        if step >= self.observer_step {
-            self.dhat_samples += 1;
+        if step >= self.windows.observer_step {
+            self.dhat.samples += 1;
             for j in 0..self.joints {
                 let residual = dhat[j] - d[j];
-                self.dhat_error2[j] += residual * residual;
+                self.dhat.error2[j] += residual * residual;
             }
         }
     }
@@ -687,30 +727,31 @@ impl MetricsAccumulator {
         let simulated = self.steps as f64 * self.dt;
         let steps = self.steps.max(1) as f64;
         let finite_or_zero = |x: f64| if x.is_finite() { x } else { 0.0 };
+        let (error, torque, dhat) = (&self.error, &self.torque, &self.dhat);
         Metrics {
-            max_abs_e: per_joint(&self.max_abs_e),
-            max_abs_de_after_settle: per_joint(&self.max_abs_de_after_settle),
-            rms_e: self.sum_e2[..n]
+            max_abs_e: per_joint(&error.max_abs_e),
+            max_abs_de_after_settle: per_joint(&error.max_abs_de_after_settle),
+            rms_e: error.sum_e2[..n]
                 .iter()
                 .map(|s| (s / steps).sqrt())
                 .collect(),
-            max_abs_e_after_2s: per_joint(&self.max_abs_e_steady),
-            peak_abs_tau: per_joint(&self.peak_abs_tau),
+            max_abs_e_after_2s: per_joint(&error.max_abs_e_steady),
+            peak_abs_tau: per_joint(&torque.peak_abs_tau),
             tau_pp_after_2s: (0..n)
-                .map(|j| finite_or_zero(self.tau_max_steady[j] - self.tau_min_steady[j]))
+                .map(|j| finite_or_zero(torque.tau_max_steady[j] - torque.tau_min_steady[j]))
                 .collect(),
-            chattering_index: self.total_variation[..n]
+            chattering_index: torque.total_variation[..n]
                 .iter()
                 .map(|tv| if simulated > 0.0 { tv / simulated } else { 0.0 })
                 .collect(),
-            max_abs_tau_rate: self.max_tau_change[..n]
+            max_abs_tau_rate: torque.max_tau_change[..n]
                 .iter()
                 .map(|change| change / self.dt)
                 .collect(),
-            rms_dhat_error_after_1s: (self.has_observer && self.dhat_samples > 0).then(|| {
-                self.dhat_error2[..n]
+            rms_dhat_error_after_1s: (self.has_observer && dhat.samples > 0).then(|| {
+                dhat.error2[..n]
                     .iter()
-                    .map(|s| (s / self.dhat_samples as f64).sqrt())
+                    .map(|s| (s / dhat.samples as f64).sqrt())
                     .collect()
             }),
             l2_bound: self.l2.as_ref().map(L2Account::summary),
