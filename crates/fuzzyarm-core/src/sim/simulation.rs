@@ -99,38 +99,64 @@ impl<const N: usize> StageDerivative<N> {
     }
 }
 
+/// One controller on one scenario: what the build fixed, the configuration in effect, the
+/// plant and the controller, the integrated state, the step's workspace and what the run
+/// produced (as Pinocchio keeps a read-only model apart from its mutable data).
 pub struct Simulation {
-    kind: ControllerKind,
+    setup: Setup,
+    /// The configuration in effect (a live change replaces it) and its step-size prediction.
     config: Config,
+    stability: StabilityReport,
+    /// The true plant (a live change sets its friction).
+    plant: Plant,
+    controller: Law,
+    state: State,
+    /// Controller output held over the control period (sampled), or at the step start.
+    held: ControlOutput,
+    workspace: Workspace,
+    outputs: Outputs,
+    status: Status,
+}
+
+/// What the build fixed, until a restart rebuilds it: the law, the time grid, the nominal
+/// model, the reference trajectory and the initial state.
+struct Setup {
+    kind: ControllerKind,
     options: SimulationOptions,
     joints: usize,
     dt: f64,
     steps_per_control: u64,
     steps_per_record: u64,
-    plant: Plant,
-    plant_data: ArmData,
+    /// The controller's model of the arm (read-only; its workspace is `nominal_data`).
     nominal: ArmModel,
-    nominal_data: ArmData,
-    controller: Law,
     trajectory: Vec<JointTrajectory>,
-    state: State,
     initial: State,
-    /// Controller output held over the control period (sampled), or at the step start.
-    held: ControlOutput,
-    stage_output: ControlOutput,
+    /// How light the true plant's arm gets over its configurations.
+    inertia_bounds: InertiaBounds,
+}
+
+/// What every step overwrites: the dynamics' workspaces, the references and a stage's output.
+struct Workspace {
+    /// The plant's arm's and the nominal model's data for the dynamics algorithms.
+    plant_data: ArmData,
+    nominal_data: ArmData,
+    /// The reference at the step start, and at an RK4 stage (continuous evaluation).
     reference: JointReference,
     stage_reference: JointReference,
     /// The trajectory's phase per joint (see [`CellSinCos`]).
     reference_phases: [CellSinCos; MAX_JOINTS],
+    /// The controller's output at an RK4 stage (continuous evaluation).
+    stage_output: ControlOutput,
+}
+
+/// What the run has produced so far.
+struct Outputs {
     recorder: Recorder,
     metrics: MetricsAccumulator,
     /// The L2 bound's running account for the recorder (the metrics keep their own over the
     /// horizon); None for PD and SMC.
     l2: Option<L2Account>,
-    status: Status,
-    stability: StabilityReport,
-    /// How light the true plant's arm gets over its configurations.
-    inertia_bounds: InertiaBounds,
+    /// Wall time spent stepping, s.
     wall_seconds: f64,
 }
 
@@ -169,34 +195,41 @@ impl Simulation {
         // Depends on the plant's arm only, which live changes never alter: computed once.
         let inertia_bounds = arm::inertia_bounds(&plant.arm);
         let stability = stability::predict(config, &inertia_bounds, kind);
-        Ok(Self {
-            kind,
-            config: config.clone(),
-            options,
-            joints,
-            dt: sim.dt,
-            steps_per_control: sim.steps_per_control() as u64,
-            steps_per_record: sim.steps_per_record() as u64,
+        let workspace = Workspace {
             plant_data: ArmData::new(&plant.arm),
-            plant,
             nominal_data: ArmData::new(&nominal),
-            nominal,
-            controller,
-            trajectory: config.trajectory.clone(),
-            state: initial,
-            initial,
-            held: ControlOutput::default(),
-            stage_output: ControlOutput::default(),
             reference: JointReference::default(),
             stage_reference: JointReference::default(),
             reference_phases: [CellSinCos::default(); MAX_JOINTS],
-            recorder: Recorder::new(joints, capacity),
-            metrics: Self::new_metrics(config, kind),
-            l2: Self::new_l2_account(config, kind).filter(|_| !options.metrics_only),
-            status: Status::Running,
+            stage_output: ControlOutput::default(),
+        };
+        Ok(Self {
+            setup: Setup {
+                kind,
+                options,
+                joints,
+                dt: sim.dt,
+                steps_per_control: sim.steps_per_control() as u64,
+                steps_per_record: sim.steps_per_record() as u64,
+                nominal,
+                trajectory: config.trajectory.clone(),
+                initial,
+                inertia_bounds,
+            },
+            config: config.clone(),
             stability,
-            inertia_bounds,
-            wall_seconds: 0.0,
+            plant,
+            controller,
+            state: initial,
+            held: ControlOutput::default(),
+            workspace,
+            outputs: Outputs {
+                recorder: Recorder::new(joints, capacity),
+                metrics: Self::new_metrics(config, kind),
+                l2: Self::new_l2_account(config, kind).filter(|_| !options.metrics_only),
+                wall_seconds: 0.0,
+            },
+            status: Status::Running,
         })
     }
 
@@ -223,11 +256,11 @@ impl Simulation {
     /// (W* = 0; with beta = 0 the weights are frozen, and V is infinite unless they are zero:
     /// [`FuzzyObserver::weight_energy`](crate::control::observer::FuzzyObserver::weight_energy)).
     fn twice_lyapunov(&mut self, c: f64, beta: f64) -> f64 {
-        let n = self.joints;
+        let n = self.setup.joints;
         let t = self.time();
         let mut reference = JointReference::default();
         trajectory::evaluate(
-            &self.trajectory,
+            &self.setup.trajectory,
             t,
             &mut [CellSinCos::default(); MAX_JOINTS],
             &mut reference,
@@ -240,9 +273,9 @@ impl Simulation {
             reference: &reference,
         };
         let errors = TrackingErrors::new(n, &input, c);
-        arm::kinematics(&self.nominal, &mut self.nominal_data, &q);
-        arm::mass_matrix(&self.nominal, &mut self.nominal_data);
-        let tracking = quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
+        arm::kinematics(&self.setup.nominal, &mut self.workspace.nominal_data, &q);
+        arm::mass_matrix(&self.setup.nominal, &mut self.workspace.nominal_data);
+        let tracking = quadratic_form(n, &self.workspace.nominal_data.terms().mass, &errors.s);
         let weights = self
             .controller
             .controller()
@@ -252,7 +285,7 @@ impl Simulation {
     }
 
     pub fn kind(&self) -> ControllerKind {
-        self.kind
+        self.setup.kind
     }
 
     pub fn config(&self) -> &Config {
@@ -260,7 +293,7 @@ impl Simulation {
     }
 
     pub fn time(&self) -> f64 {
-        self.state.step as f64 * self.dt
+        self.state.step as f64 * self.setup.dt
     }
 
     pub fn state(&self) -> &State {
@@ -276,7 +309,7 @@ impl Simulation {
     }
 
     pub fn recorder(&self) -> &Recorder {
-        &self.recorder
+        &self.outputs.recorder
     }
 
     pub fn controller(&self) -> &dyn Controller {
@@ -285,7 +318,7 @@ impl Simulation {
 
     /// The arm's joint limits (a URDF's) that the recorded run went beyond.
     pub fn limit_warnings(&self) -> Vec<LimitWarning> {
-        limits::limit_warnings(&self.nominal, &self.recorder)
+        limits::limit_warnings(&self.setup.nominal, &self.outputs.recorder)
     }
 
     /// The true plant's arm (for drawing).
@@ -300,20 +333,20 @@ impl Simulation {
 
     /// The figures over `[0, min(t, horizon)]`.
     pub fn metrics(&self) -> Metrics {
-        self.metrics.metrics(self.wall_seconds)
+        self.outputs.metrics.metrics(self.outputs.wall_seconds)
     }
 
     /// Back to t = 0 with the same configuration: state, weights, recorder and metrics.
     pub fn reset(&mut self) {
-        self.state = self.initial;
+        self.state = self.setup.initial;
         self.controller.reset();
         self.held = ControlOutput::default();
-        self.recorder.clear();
-        self.metrics = Self::new_metrics(&self.config, self.kind);
-        self.l2 =
-            Self::new_l2_account(&self.config, self.kind).filter(|_| !self.options.metrics_only);
+        self.outputs.recorder.clear();
+        self.outputs.metrics = Self::new_metrics(&self.config, self.setup.kind);
+        self.outputs.l2 = Self::new_l2_account(&self.config, self.setup.kind)
+            .filter(|_| !self.setup.options.metrics_only);
         self.status = Status::Running;
-        self.wall_seconds = 0.0;
+        self.outputs.wall_seconds = 0.0;
     }
 
     /// Applies a new configuration: live, keeping the state, when [`restart_reasons`](crate::sim::restart_reasons) finds
@@ -324,7 +357,7 @@ impl Simulation {
         if !needs_restart(&self.config, config) {
             // c and beta change V at this instant: the bound carries the jump.
             let (old, new) = (&self.config.control, &config.control);
-            let jump = if self.kind.is_l2_family()
+            let jump = if self.setup.kind.is_l2_family()
                 && (old.c != new.c || old.observer.beta != new.observer.beta)
             {
                 let (old_c, old_beta) = (old.c, old.observer.beta);
@@ -341,21 +374,22 @@ impl Simulation {
             } else {
                 0.0
             };
-            if let Some(l2) = &mut self.l2 {
+            if let Some(l2) = &mut self.outputs.l2 {
                 l2.add_jump(jump);
             }
-            if self.metrics.covers(self.state.step)
-                && let Some(l2) = self.metrics.l2_account()
+            if self.outputs.metrics.covers(self.state.step)
+                && let Some(l2) = self.outputs.metrics.l2_account()
             {
                 l2.add_jump(jump);
             }
             self.controller.set_gains(&config.control);
             self.plant.set_friction(config.plant.friction.clone());
             self.config = config.clone();
-            self.stability = stability::predict(&self.config, &self.inertia_bounds, self.kind);
+            self.stability =
+                stability::predict(&self.config, &self.setup.inertia_bounds, self.setup.kind);
             return Ok(false);
         }
-        *self = Self::with_options(config, self.kind, self.options)?;
+        *self = Self::with_options(config, self.setup.kind, self.setup.options)?;
         Ok(true)
     }
 
@@ -385,7 +419,7 @@ impl Simulation {
             }
             taken += 1;
         }
-        self.wall_seconds += started.elapsed().as_secs_f64();
+        self.outputs.wall_seconds += started.elapsed().as_secs_f64();
         match outcome {
             Ok(()) => Ok(taken),
             Err(divergence) => {
@@ -425,8 +459,8 @@ impl Simulation {
         for j in 0..N {
             net[j] = tau[j] - disturbance[j];
         }
-        arm::forward_dynamics(&self.plant.arm, &mut self.plant_data, q, dq, &net)?;
-        let acceleration = &self.plant_data.terms().acceleration;
+        arm::forward_dynamics(&self.plant.arm, &mut self.workspace.plant_data, q, dq, &net)?;
+        let acceleration = &self.workspace.plant_data.terms().acceleration;
         Ok(std::array::from_fn(|j| acceleration[j]))
     }
 
@@ -441,36 +475,39 @@ impl Simulation {
         dq: &JointVector,
     ) -> JointVector {
         trajectory::evaluate_n::<N>(
-            &self.trajectory,
+            &self.setup.trajectory,
             t,
-            &mut self.reference_phases,
-            &mut self.stage_reference,
+            &mut self.workspace.reference_phases,
+            &mut self.workspace.stage_reference,
         );
         let input = ControlInput {
             t,
             q,
             dq,
-            reference: &self.stage_reference,
+            reference: &self.workspace.stage_reference,
         };
         self.controller.compute_n::<N>(
             &input,
-            WeightUpdate::Rk4Stage { stage, dt: self.dt },
-            &mut self.stage_output,
+            WeightUpdate::Rk4Stage {
+                stage,
+                dt: self.setup.dt,
+            },
+            &mut self.workspace.stage_output,
         );
         if stage == 0 {
-            self.held = self.stage_output;
+            self.held = self.workspace.stage_output;
         }
-        self.stage_output.tau
+        self.workspace.stage_output.tau
     }
 
     fn step_once(&mut self) -> Result<(), Divergence> {
-        with_dof!(self.joints, self.step_once_n())
+        with_dof!(self.setup.joints, self.step_once_n())
     }
 
     /// One RK4 step for the compile-time joint count `N`: the stage loops unroll.
     #[inline(always)]
     fn step_once_n<const N: usize>(&mut self) -> Result<(), Divergence> {
-        let dt = self.dt;
+        let dt = self.setup.dt;
         let step = self.state.step;
         let t = step as f64 * dt;
         let (q, dq) = (self.state.q, self.state.dq);
@@ -521,20 +558,23 @@ impl Simulation {
         sampled: bool,
     ) {
         trajectory::evaluate_n::<N>(
-            &self.trajectory,
+            &self.setup.trajectory,
             t,
-            &mut self.reference_phases,
-            &mut self.reference,
+            &mut self.workspace.reference_phases,
+            &mut self.workspace.reference,
         );
         // A torque sampled at every step (the paper's) skips the division.
-        if sampled && (self.steps_per_control == 1 || step.is_multiple_of(self.steps_per_control)) {
+        if sampled
+            && (self.setup.steps_per_control == 1
+                || step.is_multiple_of(self.setup.steps_per_control))
+        {
             let input = ControlInput {
                 t,
                 q,
                 dq,
-                reference: &self.reference,
+                reference: &self.workspace.reference,
             };
-            let period = self.steps_per_control as f64 * self.dt;
+            let period = self.setup.steps_per_control as f64 * self.setup.dt;
             self.controller.compute_n::<N>(
                 &input,
                 WeightUpdate::Sampled { period },
@@ -594,18 +634,18 @@ impl Simulation {
             t,
             q,
             dq,
-            reference: &self.reference,
+            reference: &self.workspace.reference,
         };
         let errors = TrackingErrors::new(N, &input, self.config.control.c);
-        self.metrics.step_n::<N>(step, &errors, tau0);
-        if let Some(l2) = &mut self.l2 {
+        self.outputs.metrics.step_n::<N>(step, &errors, tau0);
+        if let Some(l2) = &mut self.outputs.l2 {
             l2.add_sliding::<N>(&errors.s);
         }
-        if step.is_multiple_of(self.steps_per_record) {
+        if step.is_multiple_of(self.setup.steps_per_record) {
             let mut acceleration = ZERO_VECTOR;
             acceleration[..N].copy_from_slice(a1);
             let d = self.sample_metrics(step, q, dq, tau0, &acceleration, &errors);
-            if !self.options.metrics_only {
+            if !self.setup.options.metrics_only {
                 self.record(t, q, tau0, &d, &errors);
             }
         }
@@ -659,23 +699,33 @@ impl Simulation {
         a1: &JointVector,
         errors: &TrackingErrors,
     ) -> JointVector {
-        let n = self.joints;
-        let nominal_torque =
-            arm::inverse_dynamics(&self.nominal, &mut self.nominal_data, q, dq, a1);
+        let n = self.setup.joints;
+        let nominal_torque = arm::inverse_dynamics(
+            &self.setup.nominal,
+            &mut self.workspace.nominal_data,
+            q,
+            dq,
+            a1,
+        );
         let mut d = ZERO_VECTOR;
         for j in 0..n {
             d[j] = tau[j] - nominal_torque[j];
         }
         if step == 0 {
             // nominal_data holds M0(q(0)) from the inverse dynamics above.
-            let start = quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
-            self.l2.iter_mut().for_each(|l2| l2.set_start(start));
-            if let Some(l2) = self.metrics.l2_account() {
+            let start = quadratic_form(n, &self.workspace.nominal_data.terms().mass, &errors.s);
+            self.outputs
+                .l2
+                .iter_mut()
+                .for_each(|l2| l2.set_start(start));
+            if let Some(l2) = self.outputs.metrics.l2_account() {
                 l2.set_start(start);
             }
         }
         let lambda = self.config.control.l2.lambda;
-        self.metrics.sample(step, lambda, &d, &self.held.estimate);
+        self.outputs
+            .metrics
+            .sample(step, lambda, &d, &self.held.estimate);
         d
     }
 
@@ -688,11 +738,11 @@ impl Simulation {
         d: &JointVector,
         errors: &TrackingErrors,
     ) {
-        let n = self.joints;
+        let n = self.setup.joints;
         let d = *d;
         let estimate = self.held.estimate;
         let lambda = self.config.control.l2.lambda;
-        let (sliding_energy, bound) = match &mut self.l2 {
+        let (sliding_energy, bound) = match &mut self.outputs.l2 {
             Some(l2) => {
                 l2.add_disturbance(n, lambda, &d);
                 (l2.sliding_energy(), l2.bound())
@@ -700,9 +750,10 @@ impl Simulation {
             None => (f64::NAN, f64::NAN),
         };
         // plant_data still holds M(q) of stage 0, nominal_data M0(q) from the inverse dynamics.
-        let v_tracking = 0.5 * quadratic_form(n, &self.plant_data.terms().mass, &errors.s);
+        let v_tracking =
+            0.5 * quadratic_form(n, &self.workspace.plant_data.terms().mass, &errors.s);
         let v_tracking_nominal =
-            0.5 * quadratic_form(n, &self.nominal_data.terms().mass, &errors.s);
+            0.5 * quadratic_form(n, &self.workspace.nominal_data.terms().mass, &errors.s);
         let weight_norm = self.controller.controller().weight_norm();
         let weight_term = self
             .controller
@@ -714,7 +765,7 @@ impl Simulation {
         for signal in JointSignal::ALL {
             sample[signal] = match signal {
                 JointSignal::Position => *q,
-                JointSignal::Desired => self.reference.position,
+                JointSignal::Desired => self.workspace.reference.position,
                 JointSignal::Error => errors.e,
                 JointSignal::VelocityError => errors.de,
                 JointSignal::Sliding => errors.s,
@@ -733,7 +784,7 @@ impl Simulation {
                 ScalarSignal::NominalTrackingEnergy => v_tracking_nominal,
             };
         }
-        self.recorder.push(&sample);
+        self.outputs.recorder.push(&sample);
     }
 }
 
@@ -771,8 +822,8 @@ impl Simulation {
             state: self.state,
             controller: self.controller.clone(),
             held: self.held,
-            metrics: self.metrics.clone(),
-            l2: self.l2,
+            metrics: self.outputs.metrics.clone(),
+            l2: self.outputs.l2,
             status: self.status.clone(),
             config: self.config.clone(),
             stability: self.stability.clone(),
@@ -785,14 +836,16 @@ impl Simulation {
         self.state = snapshot.state;
         self.controller = snapshot.controller.clone();
         self.held = snapshot.held;
-        self.metrics = snapshot.metrics.clone();
-        self.l2 = snapshot.l2;
+        self.outputs.metrics = snapshot.metrics.clone();
+        self.outputs.l2 = snapshot.l2;
         self.status = snapshot.status.clone();
         self.plant
             .set_friction(snapshot.config.plant.friction.clone());
         self.config = snapshot.config.clone();
         self.stability = snapshot.stability.clone();
-        self.recorder.truncate_from(self.time() - 0.5 * self.dt);
+        self.outputs
+            .recorder
+            .truncate_from(self.time() - 0.5 * self.setup.dt);
     }
 }
 
@@ -826,7 +879,7 @@ pub fn run_with(
         metrics: simulation.metrics(),
         stability: simulation.stability.clone(),
         limit_warnings: simulation.limit_warnings(),
-        recorder: simulation.recorder,
+        recorder: simulation.outputs.recorder,
         divergence,
     })
 }
