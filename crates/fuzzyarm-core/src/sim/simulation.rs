@@ -101,63 +101,64 @@ impl<const N: usize> StageDerivative<N> {
 
 /// One controller on one scenario: what the build fixed, the configuration in effect, the
 /// plant and the controller, the integrated state, the step's workspace and what the run
-/// produced (as Pinocchio keeps a read-only model apart from its mutable data).
+/// produced (as Pinocchio keeps a read-only model apart from its mutable data). The fields are
+/// the `sim` module's: `snapshot.rs` implements the snapshot and the restore.
 pub struct Simulation {
-    setup: Setup,
+    pub(super) setup: Setup,
     /// The configuration in effect (a live change replaces it) and its step-size prediction.
-    config: Config,
-    stability: StabilityReport,
+    pub(super) config: Config,
+    pub(super) stability: StabilityReport,
     /// The true plant (a live change sets its friction).
-    plant: Plant,
-    controller: Law,
-    state: State,
+    pub(super) plant: Plant,
+    pub(super) controller: Law,
+    pub(super) state: State,
     /// Controller output held over the control period (sampled), or at the step start.
-    held: ControlOutput,
-    workspace: Workspace,
-    outputs: Outputs,
-    status: Status,
+    pub(super) held: ControlOutput,
+    pub(super) workspace: Workspace,
+    pub(super) outputs: Outputs,
+    pub(super) status: Status,
 }
 
 /// What the build fixed, until a restart rebuilds it: the law, the time grid, the nominal
 /// model, the reference trajectory and the initial state.
-struct Setup {
-    kind: ControllerKind,
-    options: SimulationOptions,
-    joints: usize,
-    dt: f64,
-    steps_per_control: u64,
-    steps_per_record: u64,
+pub(super) struct Setup {
+    pub(super) kind: ControllerKind,
+    pub(super) options: SimulationOptions,
+    pub(super) joints: usize,
+    pub(super) dt: f64,
+    pub(super) steps_per_control: u64,
+    pub(super) steps_per_record: u64,
     /// The controller's model of the arm (read-only; its workspace is `nominal_data`).
-    nominal: ArmModel,
-    trajectory: Vec<JointTrajectory>,
-    initial: State,
+    pub(super) nominal: ArmModel,
+    pub(super) trajectory: Vec<JointTrajectory>,
+    pub(super) initial: State,
     /// How light the true plant's arm gets over its configurations.
-    inertia_bounds: InertiaBounds,
+    pub(super) inertia_bounds: InertiaBounds,
 }
 
 /// What every step overwrites: the dynamics' workspaces, the references and a stage's output.
-struct Workspace {
-    /// The plant's arm's and the nominal model's data for the dynamics algorithms.
-    plant_data: ArmData,
-    nominal_data: ArmData,
+pub(super) struct Workspace {
+    /// The dynamics algorithms' data for the plant's arm and for the nominal model.
+    pub(super) plant_data: ArmData,
+    pub(super) nominal_data: ArmData,
     /// The reference at the step start, and at an RK4 stage (continuous evaluation).
-    reference: JointReference,
-    stage_reference: JointReference,
+    pub(super) reference: JointReference,
+    pub(super) stage_reference: JointReference,
     /// The trajectory's phase per joint (see [`CellSinCos`]).
-    reference_phases: [CellSinCos; MAX_JOINTS],
+    pub(super) reference_phases: [CellSinCos; MAX_JOINTS],
     /// The controller's output at an RK4 stage (continuous evaluation).
-    stage_output: ControlOutput,
+    pub(super) stage_output: ControlOutput,
 }
 
 /// What the run has produced so far.
-struct Outputs {
-    recorder: Recorder,
-    metrics: MetricsAccumulator,
+pub(super) struct Outputs {
+    pub(super) recorder: Recorder,
+    pub(super) metrics: MetricsAccumulator,
     /// The L2 bound's running account for the recorder (the metrics keep their own over the
     /// horizon); None for PD and SMC.
-    l2: Option<L2Account>,
+    pub(super) l2: Option<L2Account>,
     /// Wall time spent stepping, s.
-    wall_seconds: f64,
+    pub(super) wall_seconds: f64,
 }
 
 impl Simulation {
@@ -785,67 +786,6 @@ impl Simulation {
             };
         }
         self.outputs.recorder.push(&sample);
-    }
-}
-
-/// A simulation's full state at one step: what stepping on from there needs (q, q', the
-/// controller with its adapted weights and held sample, the metrics' accumulators, the L2
-/// account, the configuration in effect), so a restored simulation continues bit for bit.
-/// The recorder is not in it: restoring drops its samples from the snapshot's time on, and
-/// stepping records them again.
-pub struct Snapshot {
-    state: State,
-    controller: Law,
-    held: ControlOutput,
-    metrics: MetricsAccumulator,
-    l2: Option<L2Account>,
-    status: Status,
-    config: Config,
-    stability: StabilityReport,
-}
-
-impl Snapshot {
-    pub fn step(&self) -> u64 {
-        self.state.step
-    }
-
-    /// The controller as it was, its adapted weights included.
-    pub fn controller(&self) -> &dyn Controller {
-        self.controller.controller()
-    }
-}
-
-impl Simulation {
-    /// The state to come back to (allocates: call it between steps, not inside them).
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
-            state: self.state,
-            controller: self.controller.clone(),
-            held: self.held,
-            metrics: self.outputs.metrics.clone(),
-            l2: self.outputs.l2,
-            status: self.status.clone(),
-            config: self.config.clone(),
-            stability: self.stability.clone(),
-        }
-    }
-
-    /// Back to `snapshot`, which must be this simulation's (taken since it was built or last
-    /// restarted); the recorder keeps what came before it.
-    pub fn restore(&mut self, snapshot: &Snapshot) {
-        self.state = snapshot.state;
-        self.controller = snapshot.controller.clone();
-        self.held = snapshot.held;
-        self.outputs.metrics = snapshot.metrics.clone();
-        self.outputs.l2 = snapshot.l2;
-        self.status = snapshot.status.clone();
-        self.plant
-            .set_friction(snapshot.config.plant.friction.clone());
-        self.config = snapshot.config.clone();
-        self.stability = snapshot.stability.clone();
-        self.outputs
-            .recorder
-            .truncate_from(self.time() - 0.5 * self.setup.dt);
     }
 }
 
