@@ -1,5 +1,6 @@
 //! Fixed-step simulation, recording and the step-size predictor.
 pub mod limits;
+mod live;
 pub mod recorder;
 pub mod restart;
 pub mod simulation;

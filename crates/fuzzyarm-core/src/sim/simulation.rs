@@ -19,7 +19,6 @@ use crate::model::arm::{self, ArmData, ArmModel, DynamicsKernel, InertiaBounds};
 use crate::model::plant::Plant;
 use crate::sim::limits::{self, LimitWarning};
 use crate::sim::recorder::{JointSignal, Recorder, Sample, ScalarSignal};
-use crate::sim::restart::needs_restart;
 use crate::sim::stability::{self, StabilityReport};
 use crate::trajectory::{self, JointReference, JointTrajectory};
 use crate::trig::CellSinCos;
@@ -102,7 +101,8 @@ impl<const N: usize> StageDerivative<N> {
 /// One controller on one scenario: what the build fixed, the configuration in effect, the
 /// plant and the controller, the integrated state, the step's workspace and what the run
 /// produced (as Pinocchio keeps a read-only model apart from its mutable data). The fields are
-/// the `sim` module's: `snapshot.rs` implements the snapshot and the restore.
+/// the `sim` module's: `snapshot.rs` implements the snapshot and the restore, `live.rs` the
+/// live change.
 pub struct Simulation {
     pub(super) setup: Setup,
     /// The configuration in effect (a live change replaces it) and its step-size prediction.
@@ -253,38 +253,6 @@ impl Simulation {
             .then(|| L2Account::new(sim.dt, sim.steps_per_record() as f64 * sim.dt))
     }
 
-    /// 2 V = s' M0(q) s + |W|^2 / beta at the current state for slope `c` and gain `beta`
-    /// (W* = 0; with beta = 0 the weights are frozen, and V is infinite unless they are zero:
-    /// [`FuzzyObserver::weight_energy`](crate::control::observer::FuzzyObserver::weight_energy)).
-    fn twice_lyapunov(&mut self, c: f64, beta: f64) -> f64 {
-        let n = self.setup.joints;
-        let t = self.time();
-        let mut reference = JointReference::default();
-        trajectory::evaluate(
-            &self.setup.trajectory,
-            t,
-            &mut [CellSinCos::default(); MAX_JOINTS],
-            &mut reference,
-        );
-        let (q, dq) = (self.state.q, self.state.dq);
-        let input = ControlInput {
-            t,
-            q: &q,
-            dq: &dq,
-            reference: &reference,
-        };
-        let errors = TrackingErrors::new(n, &input, c);
-        arm::kinematics(&self.setup.nominal, &mut self.workspace.nominal_data, &q);
-        arm::mass_matrix(&self.setup.nominal, &mut self.workspace.nominal_data);
-        let tracking = quadratic_form(n, &self.workspace.nominal_data.terms().mass, &errors.s);
-        let weights = self
-            .controller
-            .controller()
-            .observer()
-            .map_or(0.0, |observer| 2.0 * observer.weight_energy(beta));
-        tracking + weights
-    }
-
     pub fn kind(&self) -> ControllerKind {
         self.setup.kind
     }
@@ -348,50 +316,6 @@ impl Simulation {
             .filter(|_| !self.setup.options.metrics_only);
         self.status = Status::Running;
         self.outputs.wall_seconds = 0.0;
-    }
-
-    /// Applies a new configuration: live, keeping the state, when [`restart_reasons`](crate::sim::restart_reasons) finds
-    /// none; otherwise the simulation is rebuilt from t = 0. Returns whether it restarted. On
-    /// error nothing changes.
-    pub fn update_config(&mut self, config: &Config) -> Result<bool, BuildError> {
-        config.validate()?;
-        if !needs_restart(&self.config, config) {
-            // c and beta change V at this instant: the bound carries the jump.
-            let (old, new) = (&self.config.control, &config.control);
-            let jump = if self.setup.kind.is_l2_family()
-                && (old.c != new.c || old.observer.beta != new.observer.beta)
-            {
-                let (old_c, old_beta) = (old.c, old.observer.beta);
-                let (new_c, new_beta) = (new.c, new.observer.beta);
-                let before = self.twice_lyapunov(old_c, old_beta);
-                let after = self.twice_lyapunov(new_c, new_beta);
-                // Frozen nonzero weights (beta = 0) make V infinite: the bound then says
-                // nothing, and stays infinite even when beta comes back.
-                if before.is_finite() && after.is_finite() {
-                    after - before
-                } else {
-                    f64::INFINITY
-                }
-            } else {
-                0.0
-            };
-            if let Some(l2) = &mut self.outputs.l2 {
-                l2.add_jump(jump);
-            }
-            if self.outputs.metrics.covers(self.state.step)
-                && let Some(l2) = self.outputs.metrics.l2_account()
-            {
-                l2.add_jump(jump);
-            }
-            self.controller.set_gains(&config.control);
-            self.plant.set_friction(config.plant.friction.clone());
-            self.config = config.clone();
-            self.stability =
-                stability::predict(&self.config, &self.setup.inertia_bounds, self.setup.kind);
-            return Ok(false);
-        }
-        *self = Self::with_options(config, self.setup.kind, self.setup.options)?;
-        Ok(true)
     }
 
     /// Runs to the end of the horizon (or the divergence).
