@@ -37,6 +37,12 @@ export async function waitFor(what, predicate, timeoutMs, pollMs = 50) {
 }
 /// The middle of a published place `[x, y, w, h]`.
 export const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
+
+/// Where the c slider's rail, from the slider's left edge `x`, puts `value`: egui's rail is the
+/// widget's first `rail` points (slider_width: 100, 170 on a touch screen), inset by the handle's
+/// radius (6); c spans 1..200 on a log scale, its row of the parameter table (`fuzzyarm
+/// parameters`).
+export const cOnRail = (x, value, rail = 100) => x + 6 + Math.log10(value) / Math.log10(200) * (rail - 12);
 /// A page of the app at 1400x900, once it simulates, paused (the workbench's batches get every
 /// core), its problems watched under `label`.
 export async function pausedPage({ browser, base, watch }, label) {

@@ -3,7 +3,7 @@
 // the canvas at the classroom sizes; then real time in this browser.
 
 import { measure, realTimeCases } from "../realtime.mjs";
-import { status, simTime, sleep, waitFor, pictureStats } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, pictureStats, cOnRail } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -52,8 +52,7 @@ async function firstPage(ctx) {
   await waitFor("past the start-up transient", async () => (await simTime(page)) > 2.5, 60_000);
   const before = await proposedError();
   const [x, y, w, h] = first.rects.c_slider;
-  // egui's slider rail is the widget's first `slider_width` (100) points; c spans 1..100 linearly.
-  const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+  const railX = (value) => cOnRail(x, value);
   await page.mouse.move(railX(20), y + h / 2);
   await page.mouse.down();
   await page.mouse.move(railX(90), y + h / 2, { steps: 12 });

@@ -1,7 +1,7 @@
 // Touch screens in Chromium's mobile emulation: a tablet in landscape (the wide layout), then a
 // phone and a tablet in portrait (the one-column layout).
 
-import { status, simTime, sleep, waitFor, centre, pictureStats } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, centre, pictureStats, cOnRail } from "../lib.mjs";
 import path from "node:path";
 
 async function onATablet(ctx) {
@@ -35,7 +35,7 @@ async function onATablet(ctx) {
   check((await status(page)).playing === true, "a tap on Play did not play");
 
   const [x, y, w, h] = s.rects.c_slider;
-  const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+  const railX = (value) => cOnRail(x, value);
   await gesture([[railX(20), y + h / 2]], [[railX(60), y + h / 2]]);
   const c = (await status(page)).c;
   check(c > 40, `a finger drag on the c slider did not change c: ${c}`);
@@ -154,7 +154,7 @@ async function onAPhone(ctx) {
     const c0 = s.c;
     const [x, y, w, h] = s.rects.c_slider;
     check(x + w <= width + 0.5 && h >= 39.5, `${label}: the c slider at ${JSON.stringify(s.rects.c_slider)}`);
-    await swipe([x + 20, y + h / 2], [x + 20 + 0.5 * 150, y + h / 2]);
+    await swipe([x + 20, y + h / 2], [cOnRail(x, 150, 170), y + h / 2]);
     const c1 = (await status(page)).c;
     check(c1 > c0 + 10, `${label}: a finger drag on the c slider moved c from ${c0} to ${c1}`);
     await page.screenshot({ path: path.join(shots, `phone-${label}-controls.png`) });

@@ -2,7 +2,7 @@
 // `fuzzyarm sweep` natively, and while the live runs play; the same map without workers; the
 // auto-tune on a worker; a robust tuning over uncertain plants; the Robustness window.
 
-import { status, simTime, sleep, waitFor, centre, pausedPage } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, centre, pausedPage, cOnRail } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 import { spawnSync } from "node:child_process";
@@ -104,7 +104,7 @@ async function sweepInThePage(ctx) {
     samples.push({ fps: s.profile.frames_per_second, rtf: s.real_time_factor, done: s.sweep.done });
     if (k === 2) {
       const [x, y, w, h] = s.rects.c_slider;
-      const railX = (value) => x + 6 + (value - 1) / 99 * (100 - 12);
+      const railX = (value) => cOnRail(x, value);
       await page.mouse.move(railX(20), y + h / 2);
       await page.mouse.down();
       await page.mouse.move(railX(60), y + h / 2, { steps: 6 });
