@@ -691,17 +691,27 @@ fn open_sweep(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, cells: 
     harness.run_steps(1);
 }
 
+/// The primary button pressed (or released) at a point of the window, with `modifiers`.
+fn press(
+    harness: &mut Harness<'static, FuzzyArmApp>,
+    pos: egui::Pos2,
+    pressed: bool,
+    modifiers: egui::Modifiers,
+) {
+    harness.event(egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers,
+    });
+}
+
 /// A click at a point of the window.
 fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
     harness.hover_at(at);
     harness.run_steps(1);
     for pressed in [true, false] {
-        harness.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
+        press(harness, at, pressed, egui::Modifiers::NONE);
     }
     harness.run_steps(2);
 }
@@ -1120,23 +1130,18 @@ fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
     harness.run_steps(1);
     assert!((harness.state().views().arm.zoom - 2.0).abs() < 1e-9);
     // One finger (or the mouse) drags the view.
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
+    press(&mut harness, at, true, egui::Modifiers::NONE);
     harness.run_steps(1);
     for k in 1..=10 {
         harness.hover_at(at + egui::vec2(6.0 * k as f32, 0.0));
         harness.run_steps(1);
     }
-    harness.event(egui::Event::PointerButton {
-        pos: at + egui::vec2(60.0, 0.0),
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
+    press(
+        &mut harness,
+        at + egui::vec2(60.0, 0.0),
+        false,
+        egui::Modifiers::NONE,
+    );
     harness.run_steps(1);
     let centre = harness.state().views().arm.centre;
     assert!(centre[0] < -1e-3 && centre[1].abs() < 1e-9, "{centre:?}");
@@ -1760,24 +1765,14 @@ fn the_spatial_view_turns_by_a_drag_pans_by_shift_drag_and_resets_by_a_double_cl
     let drag = |harness: &mut Harness<'static, FuzzyArmApp>, modifiers: egui::Modifiers| {
         harness.hover_at(at);
         harness.run_steps(1);
-        harness.event(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed: true,
-            modifiers,
-        });
+        press(harness, at, true, modifiers);
         harness.run_steps(1);
         harness.event(egui::Event::ModifiersChanged(modifiers));
         for k in 1..=10 {
             harness.hover_at(at + egui::vec2(5.0 * k as f32, 3.0 * k as f32));
             harness.run_steps(1);
         }
-        harness.event(egui::Event::PointerButton {
-            pos: at + egui::vec2(50.0, 30.0),
-            button: egui::PointerButton::Primary,
-            pressed: false,
-            modifiers,
-        });
+        press(harness, at + egui::vec2(50.0, 30.0), false, modifiers);
         harness.run_steps(1);
         harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
     };
@@ -1796,30 +1791,10 @@ fn the_spatial_view_turns_by_a_drag_pans_by_shift_drag_and_resets_by_a_double_cl
     assert_eq!((panned.yaw, panned.pitch), (turned.yaw, turned.pitch));
     assert_ne!(panned.target, turned.target, "a shift-drag pans");
     harness.hover_at(at);
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: egui::Modifiers::NONE,
-    });
-    harness.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: egui::Modifiers::NONE,
-    });
+    // A double click: pressed and released twice.
+    for pressed in [true, false, true, false] {
+        press(&mut harness, at, pressed, egui::Modifiers::NONE);
+    }
     harness.run_steps(2);
     assert_eq!(
         harness.state().views().arm.orbit,
