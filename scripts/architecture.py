@@ -404,7 +404,9 @@ def functions(file):
         blocks.append((brace, end, "fn", m.group(1)))
     blocks.sort(key=lambda b: b[0])
     qualified = {}  # block start -> qualified name
-    for start, end, kind, name in blocks:
+
+    def qualify(start, end, name):
+        """`name` after the qualified name of the innermost block before `start` enclosing `end`."""
         container = None
         for other in blocks:
             if other[0] >= start:
@@ -412,18 +414,11 @@ def functions(file):
             if other[1] >= end:
                 container = other
         prefix = qualified.get(container[0]) if container else None
-        qualified[start] = f"{prefix}::{name}" if prefix else name
-    result = []
-    for offset, end, name, first, count in found:
-        container = None
-        for other in blocks:
-            if other[0] >= offset:
-                break
-            if other[1] >= end:
-                container = other
-        prefix = qualified.get(container[0]) if container else None
-        result.append((f"{prefix}::{name}" if prefix else name, first, count))
-    return result
+        return f"{prefix}::{name}" if prefix else name
+
+    for start, end, kind, name in blocks:
+        qualified[start] = qualify(start, end, name)
+    return [(qualify(offset, end, name), first, count) for offset, end, name, first, count in found]
 
 
 def split_top_level(body):
