@@ -24,6 +24,67 @@ fn stderr(output: &Output) -> String {
     String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
+/// Runs fuzzyarm and asserts that it succeeded, showing its stderr if not.
+#[track_caller]
+fn succeeds(args: &[&str]) -> Output {
+    let out = fuzzyarm(args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    out
+}
+
+/// Asserts that a run's stderr holds `needle`, showing it if not.
+#[track_caller]
+fn assert_stderr_has(out: &Output, needle: &str) {
+    assert!(stderr(out).contains(needle), "{}", stderr(out));
+}
+
+/// The JSON document in a file a run wrote.
+fn json_file(path: &std::path::Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// Runs fuzzyarm with `args` and `--json` the temporary file `name`, asserts that it
+/// succeeded, and returns its stdout and the document it wrote.
+#[track_caller]
+fn succeeds_with_json(args: Vec<&str>, name: &str) -> (String, serde_json::Value) {
+    let json = temp(name);
+    let mut args = args; // rebound: the path lives shorter than the words
+    args.extend(["--json", arg(&json)]);
+    let out = succeeds(&args);
+    (stdout(&out), json_file(&json))
+}
+
+/// The JSON document a run printed.
+fn stdout_json(out: &Output) -> serde_json::Value {
+    serde_json::from_str(&stdout(out)).unwrap()
+}
+
+/// A path as one argument.
+fn arg(path: &std::path::Path) -> &str {
+    path.to_str().unwrap()
+}
+
+/// The arguments of a command line as a user types it: its words (split at spaces), each `{}`
+/// standing for the next of `values`, whole (a path may hold a space).
+#[track_caller]
+fn line<'a>(template: &'a str, values: &[&'a str]) -> Vec<&'a str> {
+    let mut values = values.iter();
+    let args = words(template)
+        .into_iter()
+        .map(|word| match word {
+            "{}" => *values.next().expect("a value for each {}"),
+            word => word,
+        })
+        .collect();
+    assert!(values.next().is_none(), "a {{}} for each value");
+    args
+}
+
+/// The words of a command line, as a user types it.
+fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
+
 fn temp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("fuzzyarm-cli-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
@@ -32,16 +93,8 @@ fn temp(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn compare_prints_the_table_with_the_papers_claims_and_writes_json() {
-    let json = temp("compare.json");
-    let out = fuzzyarm(&[
-        "compare",
-        "--preset",
-        "paper-friction",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let text = stdout(&out);
+    let (text, document) =
+        succeeds_with_json(words("compare --preset paper-friction"), "compare.json");
     for needle in [
         "max |e| (rad)",
         "proposed",
@@ -53,8 +106,6 @@ fn compare_prints_the_table_with_the_papers_claims_and_writes_json() {
     ] {
         assert!(text.contains(needle), "missing {needle:?} in\n{text}");
     }
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(document["scenario"], "paper-friction");
     let runs = document["runs"].as_array().unwrap();
     let names: Vec<&str> = runs
@@ -85,21 +136,11 @@ fn compare_prints_the_table_with_the_papers_claims_and_writes_json() {
 #[test]
 fn every_metric_of_the_table_is_in_compare_and_its_json_for_the_laws_that_measure_it() {
     use fuzzyarm::metrics::{METRICS, Shape};
-    let json = temp("every-metric.json");
-    let out = fuzzyarm(&[
-        "compare",
-        "--preset",
-        "paper-friction",
-        // Past the observer's window of 1 s, so its error is measured.
-        "--set",
-        "simulation.horizon=1.5",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let text = stdout(&out);
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    // Past the observer's window of 1 s, so its error is measured.
+    let (text, document) = succeeds_with_json(
+        words("compare --preset paper-friction --set simulation.horizon=1.5"),
+        "every-metric.json",
+    );
     for metric in METRICS {
         assert!(
             text.contains(&metric.row_label()),
@@ -129,21 +170,14 @@ fn every_metric_of_the_table_is_in_compare_and_its_json_for_the_laws_that_measur
 
 #[test]
 fn simulate_writes_csv_and_json() {
-    let (csv, json) = (temp("run.csv"), temp("run.json"));
-    let out = fuzzyarm(&[
-        "simulate",
-        "--preset",
-        "paper-nominal",
-        "--controller",
-        "smc",
-        "--set",
-        "simulation.horizon=1",
-        "--csv",
-        csv.to_str().unwrap(),
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let csv = temp("run.csv");
+    let (_, document) = succeeds_with_json(
+        line(
+            "simulate --preset paper-nominal --controller smc --set simulation.horizon=1 --csv {}",
+            &[arg(&csv)],
+        ),
+        "run.json",
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -151,47 +185,28 @@ fn simulate_writes_csv_and_json() {
     assert!(header.contains(&"dhat2") && header.contains(&"lyapunov"));
     // Samples are taken at step starts over [0, horizon): t = 0, 1 ms, ..., 999 ms.
     assert_eq!(lines.count(), 1000);
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(document["runs"][0]["controller"], "smc");
 }
 
 #[test]
 fn user_errors_exit_nonzero_with_one_clear_line() {
     for (args, needle) in [
+        ("compare --preset nope", "no preset named 'nope'"),
         (
-            vec!["compare", "--preset", "nope"],
-            "no preset named 'nope'",
-        ),
-        (
-            vec![
-                "simulate",
-                "--preset",
-                "paper-friction",
-                "--controller",
-                "mpc",
-            ],
+            "simulate --preset paper-friction --controller mpc",
             "unknown controller 'mpc'",
         ),
         (
-            vec![
-                "simulate",
-                "--preset",
-                "paper-friction",
-                "--set",
-                "control.l2.lambda=-0.5",
-            ],
+            "simulate --preset paper-friction --set control.l2.lambda=-0.5",
             "control.l2.lambda: must be in",
         ),
         (
-            vec!["validate", "/nonexistent/file.json"],
+            "validate /nonexistent/file.json",
             "cannot read /nonexistent/file.json",
         ),
-        (
-            vec!["dynamics", "--preset", "paper-nominal", "--q", "1"],
-            "--q: needs 2",
-        ),
+        ("dynamics --preset paper-nominal --q 1", "--q: needs 2"),
     ] {
+        let args = words(args);
         let out = fuzzyarm(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         let err = stderr(&out);
@@ -208,15 +223,9 @@ fn user_errors_exit_nonzero_with_one_clear_line() {
 
 #[test]
 fn a_diverging_run_reports_when_and_fails() {
-    let out = fuzzyarm(&[
-        "simulate",
-        "--preset",
-        "paper-friction",
-        "--controller",
-        "l2",
-        "--set",
-        "simulation.control_period=1e-3",
-    ]);
+    let out = fuzzyarm(&words(
+        "simulate --preset paper-friction --controller l2 --set simulation.control_period=1e-3",
+    ));
     assert_eq!(out.status.code(), Some(2));
     let err = stderr(&out);
     assert!(
@@ -233,31 +242,22 @@ fn validate_reports_every_problem() {
         .replace("\"lambda\": 0.03", "\"lambda\": -1.0")
         .replace("\"memberships\": 5", "\"memberships\": 1");
     std::fs::write(&file, text).unwrap();
-    let out = fuzzyarm(&["validate", file.to_str().unwrap()]);
+    let out = fuzzyarm(&["validate", arg(&file)]);
     assert_eq!(out.status.code(), Some(2));
     let err = stderr(&out);
     assert!(
         err.contains("control.l2.lambda") && err.contains("control.observer.memberships"),
         "{err}"
     );
-    let out = fuzzyarm(&["validate", "assets/presets/three-link.json"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    succeeds(&["validate", "assets/presets/three-link.json"]);
 }
 
 #[test]
 fn dynamics_prints_the_papers_matrices() {
-    let out = fuzzyarm(&[
-        "dynamics",
-        "--preset",
-        "paper-nominal",
-        "--q",
-        "0.5,-1",
-        "--dq",
-        "0.2,0.3",
-        "--json",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let out = succeeds(&words(
+        "dynamics --preset paper-nominal --q 0.5,-1 --dq 0.2,0.3 --json",
+    ));
+    let v = stdout_json(&out);
     let m11 = v["M"][0][0].as_f64().unwrap();
     assert!(
         (m11 - (4.5 + 3.0 * (-1.0f64).cos())).abs() < 1e-12,
@@ -288,22 +288,11 @@ fn presets_schema_and_sweep() {
     assert_eq!(stdout(&out), include_str!("../assets/config.schema.json"));
 
     let csv = temp("sweep.csv");
-    let out = fuzzyarm(&[
-        "sweep",
-        "--preset",
-        "paper-friction",
-        "--controller",
-        "l2",
-        "--set",
-        "simulation.horizon=0.5",
-        "--grid",
-        "control.c=10,40",
-        "--grid",
-        "simulation.control_period=1e-4,1e-3",
-        "--csv",
-        csv.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = succeeds(&line(
+        "sweep --preset paper-friction --controller l2 --set simulation.horizon=0.5 \
+         --grid control.c=10,40 --grid simulation.control_period=1e-4,1e-3 --csv {}",
+        &[arg(&csv)],
+    ));
     assert!(stdout(&out).contains("4 runs of l2") && stdout(&out).contains("diverged"));
     // Piped, so no progress bar may appear.
     assert!(!stderr(&out).contains("runs,"), "{}", stderr(&out));
@@ -327,26 +316,12 @@ fn presets_schema_and_sweep() {
 fn sweep_spreads_ranges_on_their_scale_and_draws_the_map_as_a_png() {
     let csv = temp("map.csv");
     let png = temp("map.png");
-    let out = fuzzyarm(&[
-        "sweep",
-        "--preset",
-        "paper-nominal",
-        "--controller",
-        "l2",
-        "--set",
-        "simulation.horizon=0.5",
-        "--grid",
-        "control.c=5..80:3",
-        "--grid",
-        "simulation.control_period=1e-4..4e-3:3",
-        "--csv",
-        csv.to_str().unwrap(),
-        "--png",
-        png.to_str().unwrap(),
-        "--metric",
-        "l2_margin",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = succeeds(&line(
+        "sweep --preset paper-nominal --controller l2 --set simulation.horizon=0.5 \
+         --grid control.c=5..80:3 --grid simulation.control_period=1e-4..4e-3:3 --csv {} --png {} \
+         --metric l2_margin",
+        &[arg(&csv), arg(&png)],
+    ));
     assert!(stdout(&out).contains("the map of l2_margin drawn in"));
     let text = std::fs::read_to_string(&csv).unwrap();
     let labels: Vec<String> = text
@@ -371,96 +346,47 @@ fn sweep_spreads_ranges_on_their_scale_and_draws_the_map_as_a_png() {
     // diverge and are drawn grey.
     assert!(colours.contains(&[150, 150, 150]), "no diverged cell drawn");
 
-    for (args, needle) in [
+    for (grids, needle) in [
         (
-            vec!["--grid", "control.c=5..80:3"],
+            "--grid control.c=5..80:3",
             "--png draws a map of two grids, 1 given",
         ),
         (
-            vec![
-                "--grid",
-                "control.c=5..80:3",
-                "--grid",
-                "control.observer.beta=1..x:3",
-            ],
+            "--grid control.c=5..80:3 --grid control.observer.beta=1..x:3",
             "--grid control.observer.beta=1..x:3",
         ),
         (
-            vec![
-                "--grid",
-                "control.c=5..80:1",
-                "--grid",
-                "control.observer.beta=1..9:3",
-            ],
+            "--grid control.c=5..80:1 --grid control.observer.beta=1..9:3",
             "cells must be in 2..=64",
         ),
     ] {
-        let mut command = vec![
-            "sweep",
-            "--preset",
-            "paper-nominal",
-            "--controller",
-            "l2",
-            "--csv",
-            csv.to_str().unwrap(),
-            "--png",
-            png.to_str().unwrap(),
-        ];
-        command.extend(args);
+        let mut command = line(
+            "sweep --preset paper-nominal --controller l2 --csv {} --png {}",
+            &[arg(&csv), arg(&png)],
+        );
+        command.extend(words(grids));
         let out = fuzzyarm(&command);
         assert_eq!(out.status.code(), Some(2));
-        assert!(stderr(&out).contains(needle), "{}", stderr(&out));
+        assert_stderr_has(&out, needle);
     }
-    let out = fuzzyarm(&[
-        "sweep",
-        "--preset",
-        "paper-nominal",
-        "--controller",
-        "l2",
-        "--grid",
-        "control.c=5,10",
-        "--grid",
-        "control.observer.beta=1,9",
-        "--csv",
-        csv.to_str().unwrap(),
-        "--png",
-        png.to_str().unwrap(),
-        "--metric",
-        "nope",
-    ]);
-    assert!(
-        stderr(&out).contains("--metric nope: use one of max_abs_e,"),
-        "{}",
-        stderr(&out)
-    );
+    let out = fuzzyarm(&line(
+        "sweep --preset paper-nominal --controller l2 --grid control.c=5,10 \
+         --grid control.observer.beta=1,9 --csv {} --png {} --metric nope",
+        &[arg(&csv), arg(&png)],
+    ));
+    assert_stderr_has(&out, "--metric nope: use one of max_abs_e,");
 }
 
 #[test]
 fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cost() {
-    let json = temp("tune.json");
-    let args = [
-        "tune",
-        "--preset",
-        "paper-friction",
-        "--set",
-        "simulation.horizon=3",
-        "--controller",
-        "proposed",
-        "--params",
-        "control.c,control.l2.lambda,control.observer.beta",
-        "--cost",
-        "max_abs_e_after_2s",
-        "--limit",
-        "peak_abs_tau<=1000",
-        "--evaluations",
-        "30",
-        "--json",
-        json.to_str().unwrap(),
-    ];
-    let out = fuzzyarm(&args);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (_, document) = succeeds_with_json(
+        words(
+            "tune --preset paper-friction --set simulation.horizon=3 --controller proposed \
+             --params control.c,control.l2.lambda,control.observer.beta \
+             --cost max_abs_e_after_2s --limit peak_abs_tau<=1000 --evaluations 30",
+        ),
+        "tune.json",
+    );
     let keys: Vec<&String> = document.as_object().unwrap().keys().collect();
     assert_eq!(keys, ["at_edge", "best", "evaluations", "seconds", "start"]);
     let (start, best) = (&document["start"], &document["best"]);
@@ -482,77 +408,44 @@ fn tune_lowers_the_cost_within_its_limits_and_its_best_config_reproduces_the_cos
         assert!(tau.as_f64().unwrap() <= 1000.0, "limit broken: {tau}");
     }
     // The cost is the largest over the joints.
-    let largest = best["metrics"]["max_abs_e_after_2s"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|v| v.as_f64().unwrap())
-        .fold(f64::MIN, f64::max);
-    assert_eq!(largest, best_cost);
+    assert_eq!(max_of(&best["metrics"]["max_abs_e_after_2s"]), best_cost);
 
     // best.config, given to simulate --config, gives the same cost to the bit.
-    let simulated = simulated_metrics(&best["config"], "proposed", "tuned");
-    let again = max_of(&simulated["max_abs_e_after_2s"]);
+    let again = simulated_worst(&best["config"], "proposed", "max_abs_e_after_2s", "tuned");
     assert_eq!(again.to_bits(), best_cost.to_bits());
 }
 
 #[test]
 fn tune_names_the_bad_argument() {
     let json = temp("tune-bad.json");
-    let base = [
-        "tune",
-        "--preset",
-        "paper-friction",
-        "--controller",
-        "proposed",
-        "--json",
-        json.to_str().unwrap(),
-    ];
+    let base = line(
+        "tune --preset paper-friction --controller proposed --json {}",
+        &[arg(&json)],
+    );
     for (extra, needle) in [
         (
-            vec!["--params", "control.c", "--cost", "max_error"],
+            "--params control.c --cost max_error",
             "--cost max_error: unknown metric",
         ),
         (
-            vec![
-                "--params",
-                "control.c",
-                "--cost",
-                "rms_e",
-                "--limit",
-                "peak_abs_tau=<850",
-            ],
+            "--params control.c --cost rms_e --limit peak_abs_tau=<850",
             "--limit peak_abs_tau=<850",
         ),
         (
-            vec!["--params", "plant.payload_mass", "--cost", "rms_e"],
+            "--params plant.payload_mass --cost rms_e",
             "--range plant.payload_mass",
         ),
         (
-            vec![
-                "--params",
-                "control.c",
-                "--cost",
-                "rms_e",
-                "--range",
-                "control.c=9..3",
-            ],
+            "--params control.c --cost rms_e --range control.c=9..3",
             "low < high",
         ),
         (
-            vec![
-                "--params",
-                "control.nothing",
-                "--cost",
-                "rms_e",
-                "--range",
-                "control.nothing=1..2",
-            ],
+            "--params control.nothing --cost rms_e --range control.nothing=1..2",
             "control.nothing",
         ),
     ] {
-        let mut args: Vec<&str> = base.to_vec();
-        args.extend(extra);
+        let mut args = base.clone();
+        args.extend(words(extra));
         let out = fuzzyarm(&args);
         assert!(!out.status.success(), "{args:?} succeeded");
         assert!(
@@ -562,39 +455,21 @@ fn tune_names_the_bad_argument() {
         );
     }
     // The controller must measure the cost: PD has no observer error.
-    let out = fuzzyarm(&[
-        "tune",
-        "--preset",
-        "paper-friction",
-        "--controller",
-        "pd",
-        "--params",
-        "control.pd.kp",
-        "--cost",
-        "rms_dhat_error_after_1s",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(
-        stderr(&out).contains("does not measure"),
-        "{}",
-        stderr(&out)
-    );
+    let out = fuzzyarm(&line(
+        "tune --preset paper-friction --controller pd --params control.pd.kp \
+         --cost rms_dhat_error_after_1s --json {}",
+        &[arg(&json)],
+    ));
+    assert_stderr_has(&out, "does not measure");
 }
 
 #[test]
 fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_page() {
     let dir = temp("figures");
-    let out = fuzzyarm(&[
-        "figures",
-        "--preset",
-        "paper-friction",
-        "--set",
-        "simulation.horizon=1",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    succeeds(&line(
+        "figures --preset paper-friction --set simulation.horizon=1 --out {}",
+        &[arg(&dir)],
+    ));
     let names = [
         "position_error",
         "velocity_error",
@@ -645,16 +520,10 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
     assert!(svg("l2_bound").contains("J_s, L2 robust, no observer"));
 
     let page = temp("report.html");
-    let out = fuzzyarm(&[
-        "report",
-        "--preset",
-        "paper-friction",
-        "--set",
-        "simulation.horizon=1",
-        "--out",
-        page.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    succeeds(&line(
+        "report --preset paper-friction --set simulation.horizon=1 --out {}",
+        &[arg(&page)],
+    ));
     let text = std::fs::read_to_string(&page).unwrap();
     assert!(text.starts_with("<!DOCTYPE html>") && text.trim_end().ends_with("</html>"));
     assert_eq!(
@@ -684,8 +553,7 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
 
 #[test]
 fn lesson_lists_checks_and_prints_the_schema() {
-    let out = fuzzyarm(&["lesson", "list"]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = succeeds(&["lesson", "list"]);
     let listed = stdout(&out);
     for name in fuzzyarm::lesson::names() {
         assert!(listed.contains(name), "{name} not listed");
@@ -701,22 +569,18 @@ fn lesson_lists_checks_and_prints_the_schema() {
     let shipped = include_str!("../assets/lessons/three-laws.json");
     let file = temp("lesson.json");
     std::fs::write(&file, shipped).unwrap();
-    let out = fuzzyarm(&["lesson", "check", file.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = succeeds(&["lesson", "check", arg(&file)]);
     assert!(stdout(&out).contains("valid, \"Three laws on one arm\", 3 steps"));
     std::fs::write(
         &file,
         shipped.replace("pd.max_abs_e_after_2s < 1e-2", "pd.max_abs_e_after < 1e-2"),
     )
     .unwrap();
-    let out = fuzzyarm(&["lesson", "check", file.to_str().unwrap()]);
+    let out = fuzzyarm(&["lesson", "check", arg(&file)]);
     assert!(!out.status.success());
-    assert!(
-        stderr(&out).contains(
-            "steps[1].goal.all[0]: 'pd.max_abs_e_after < 1e-2': unknown metric 'max_abs_e_after'"
-        ),
-        "{}",
-        stderr(&out)
+    assert_stderr_has(
+        &out,
+        "steps[1].goal.all[0]: 'pd.max_abs_e_after < 1e-2': unknown metric 'max_abs_e_after'",
     );
 }
 
@@ -724,18 +588,11 @@ fn lesson_lists_checks_and_prints_the_schema() {
 fn a_urdf_on_the_command_line_gives_its_dynamics_runs_and_a_configuration_to_edit() {
     let ur5 = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/ur5_robot.urdf");
     // dynamics --urdf: M, C, G of the moving joints in URDF order; G agrees with the preset's.
-    let out = fuzzyarm(&[
-        "dynamics",
-        "--urdf",
-        ur5,
-        "--q",
-        "0,-1.57,1.57,0,0,0",
-        "--dq",
-        "1,0,0,0,0,0",
-        "--json",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let v: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let out = succeeds(&line(
+        "dynamics --urdf {} --q 0,-1.57,1.57,0,0,0 --dq 1,0,0,0,0,0 --json",
+        &[ur5],
+    ));
+    let v = stdout_json(&out);
     assert_eq!(v["M"].as_array().unwrap().len(), 6);
     assert_eq!(v["C"][0].as_array().unwrap().len(), 6);
     let m = |i: usize, j: usize| v["M"][i][j].as_f64().unwrap();
@@ -746,21 +603,13 @@ fn a_urdf_on_the_command_line_gives_its_dynamics_runs_and_a_configuration_to_edi
     // The shoulder pan turns about gravity: it carries no gravity torque.
     assert!(v["G"][0].as_f64().unwrap().abs() < 1e-12);
     // simulate --urdf runs with the defaults argued from the arm.
-    let json = temp("ur5.json");
-    let out = fuzzyarm(&[
-        "simulate",
-        "--urdf",
-        ur5,
-        "--controller",
-        "l2",
-        "--set",
-        "simulation.horizon=1",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let run: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (_, run) = succeeds_with_json(
+        line(
+            "simulate --urdf {} --controller l2 --set simulation.horizon=1",
+            &[ur5],
+        ),
+        "ur5.json",
+    );
     assert_eq!(
         run["runs"][0]["metrics"]["max_abs_e"]
             .as_array()
@@ -775,50 +624,31 @@ fn a_urdf_on_the_command_line_gives_its_dynamics_runs_and_a_configuration_to_edi
             .is_empty()
     );
     // preset urdf prints a configuration that validates and names the file.
-    let out = fuzzyarm(&["preset", "urdf", "--urdf", ur5]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out = succeeds(&["preset", "urdf", "--urdf", ur5]);
     let config = fuzzyarm::Config::from_json(&stdout(&out));
     assert!(
         config.is_err(),
         "the file name is registered only in the process that read it"
     );
-    let document: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let document = stdout_json(&out);
     assert_eq!(document["arm"]["urdf"].as_str().unwrap(), ur5);
     assert_eq!(document["control"]["l2"]["weighting"], "inertia");
     // The Panda needs its fingers locked, and says how.
     let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda.urdf");
     let out = fuzzyarm(&["simulate", "--urdf", panda, "--controller", "pd"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("mimic joint") && stderr(&out).contains("--locked"),
-        "{}",
-        stderr(&out)
-    );
-    let out = fuzzyarm(&[
-        "compare",
-        "--urdf",
-        panda,
-        "--locked",
-        "panda_finger_joint1=0",
-        "--locked",
-        "panda_finger_joint2=0",
-        "--set",
-        "simulation.horizon=0.5",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    assert!(
-        stderr(&out).contains("conventional: not run"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "mimic joint");
+    assert_stderr_has(&out, "--locked");
+    let out = succeeds(&line(
+        "compare --urdf {} --locked panda_finger_joint1=0 --locked panda_finger_joint2=0 \
+         --set simulation.horizon=0.5",
+        &[panda],
+    ));
+    assert_stderr_has(&out, "conventional: not run");
     assert!(stdout(&out).contains("proposed"));
     let out = fuzzyarm(&["dynamics", "--urdf", panda, "--locked", "elbow", "--q", "0"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("expected NAME=VALUE"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "expected NAME=VALUE");
 }
 
 #[test]
@@ -836,79 +666,71 @@ fn a_configuration_naming_a_urdf_beside_it_reads_that_file() {
     config["simulation"]["horizon"] = 0.5.into();
     let path = dir.join("config.json");
     std::fs::write(&path, config.to_string()).unwrap();
-    let out = fuzzyarm(&[
-        "simulate",
-        "--config",
-        path.to_str().unwrap(),
-        "--controller",
-        "pd",
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    succeeds(&["simulate", "--config", arg(&path), "--controller", "pd"]);
     // Elsewhere the name means nothing, and the error says where such files are read.
     std::fs::remove_file(dir.join("my_arm.urdf")).unwrap();
-    let out = fuzzyarm(&[
-        "simulate",
-        "--config",
-        path.to_str().unwrap(),
-        "--controller",
-        "pd",
-    ]);
+    let out = fuzzyarm(&["simulate", "--config", arg(&path), "--controller", "pd"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("arm.urdf: no URDF named 'my_arm.urdf'"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "arm.urdf: no URDF named 'my_arm.urdf'");
 }
 
+/// The uncertain plants of the robust runs and tunings on paper-friction: mass and friction.
+const MASS_AND_FRICTION: &str =
+    "--uncertain plant.mass_scale=0.7..1.5 --uncertain plant.friction.coulomb=0..60";
+
 /// `fuzzyarm robust` on paper-friction, 3 s, over mass and friction.
-fn robust_args<'a>(json: &'a str, extra: &[&'a str]) -> Vec<&'a str> {
-    let mut args = vec![
-        "robust",
-        "--preset",
-        "paper-friction",
-        "--set",
-        "simulation.horizon=3",
-        "--controller",
-        "l2",
-        "--uncertain",
-        "plant.mass_scale=0.7..1.5",
-        "--uncertain",
-        "plant.friction.coulomb=0..60",
-        "--samples",
-        "9",
-        "--seed",
-        "1",
-    ];
-    if !json.is_empty() {
-        args.extend(["--json", json]);
-    }
+fn robust_args<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args =
+        words("robust --preset paper-friction --set simulation.horizon=3 --controller l2");
+    args.extend(words(MASS_AND_FRICTION));
+    args.extend(words("--samples 9 --seed 1"));
     args.extend(extra);
     args
 }
 
-/// The metrics of `controller` on `config` (a configuration document), run by `simulate`.
-fn simulated_metrics(
-    config: &serde_json::Value,
-    controller: &str,
-    name: &str,
-) -> serde_json::Value {
+/// A configuration document written to the temporary file `name-config.json`.
+fn config_file(config: &serde_json::Value, name: &str) -> std::path::PathBuf {
     let path = temp(&format!("{name}-config.json"));
     std::fs::write(&path, config.to_string()).unwrap();
-    let metrics = temp(&format!("{name}-metrics.json"));
-    let out = fuzzyarm(&[
-        "simulate",
-        "--config",
-        path.to_str().unwrap(),
-        "--controller",
-        controller,
-        "--json",
-        metrics.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let simulated: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&metrics).unwrap()).unwrap();
-    simulated["runs"][0]["metrics"].clone()
+    path
+}
+
+/// The worst joint's `metric` of `controller` on `config` (a configuration document), run by
+/// `simulate`.
+fn simulated_worst(config: &serde_json::Value, controller: &str, metric: &str, name: &str) -> f64 {
+    let path = config_file(config, name);
+    let (_, simulated) = succeeds_with_json(
+        line(
+            "simulate --config {} --controller {}",
+            &[arg(&path), controller],
+        ),
+        &format!("{name}-metrics.json"),
+    );
+    max_of(&simulated["runs"][0]["metrics"][metric])
+}
+
+/// The report of `robust` of `controller` on `config` (a configuration document) over the
+/// plants `plants` gives (`--uncertain`, `--samples`, `--seed`).
+fn robust_report(
+    config: &serde_json::Value,
+    controller: &str,
+    plants: &str,
+    name: &str,
+) -> serde_json::Value {
+    let path = config_file(config, name);
+    let mut args = line(
+        "robust --config {} --controller {}",
+        &[arg(&path), controller],
+    );
+    args.extend(words(plants));
+    succeeds_with_json(args, &format!("{name}-robust.json")).1
+}
+
+/// Temporary paths for the `--partial` files of `shards` shards, `name-K.part`.
+fn part_files(name: &str, shards: usize) -> Vec<String> {
+    (0..shards)
+        .map(|k| arg(&temp(&format!("{name}-{k}.part"))).to_string())
+        .collect()
 }
 
 /// The largest of a per-joint list.
@@ -923,16 +745,11 @@ fn max_of(values: &serde_json::Value) -> f64 {
 
 #[test]
 fn robust_gives_each_metric_s_spread_and_its_worst_plant_as_a_configuration_that_reproduces_it() {
-    let json = temp("robust.json");
-    let out = fuzzyarm(&robust_args(json.to_str().unwrap(), &[]));
-    assert!(out.status.success(), "{}", stderr(&out));
-    let text = stdout(&out);
+    let (text, document) = succeeds_with_json(robust_args(&[]), "robust.json");
     assert!(
         text.contains("over 9 plants") && text.contains("no sample diverged"),
         "{text}"
     );
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(document["samples"], 9);
     assert_eq!(document["seed"], 1);
     assert_eq!(document["diverged"].as_array().unwrap().len(), 0);
@@ -951,43 +768,25 @@ fn robust_gives_each_metric_s_spread_and_its_worst_plant_as_a_configuration_that
         .unwrap();
     assert_eq!(worst["value"].as_f64().unwrap().to_bits(), max.to_bits());
     assert!(worst["config"].get("uncertainty").is_none());
-    let simulated = simulated_metrics(&worst["config"], "l2", "robust-worst");
-    let again = max_of(&simulated["max_abs_e_after_2s"]);
+    let again = simulated_worst(&worst["config"], "l2", "max_abs_e_after_2s", "robust-worst");
     assert_eq!(again.to_bits(), max.to_bits());
 }
 
 #[test]
 fn sharded_robust_and_sweep_runs_merge_into_the_bytes_of_the_whole_run() {
     let whole = temp("robust-whole.json");
-    let out = fuzzyarm(&robust_args(whole.to_str().unwrap(), &[]));
-    assert!(out.status.success(), "{}", stderr(&out));
-    let parts: Vec<String> = (0..3)
-        .map(|k| {
-            temp(&format!("robust-{k}.part"))
-                .to_str()
-                .unwrap()
-                .to_string()
-        })
-        .collect();
+    succeeds(&robust_args(&["--json", arg(&whole)]));
+    let parts = part_files("robust", 3);
     // Run the shards in an order of their own: a merge does not depend on it.
     for k in [2, 0, 1] {
         let shard = format!("{k}/3");
-        let out = fuzzyarm(&robust_args(
-            "",
-            &["--shard", &shard, "--partial", &parts[k]],
-        ));
-        assert!(out.status.success(), "{}", stderr(&out));
+        succeeds(&robust_args(&["--shard", &shard, "--partial", &parts[k]]));
     }
     let merged = temp("robust-merged.json");
-    let out = fuzzyarm(&[
-        "merge",
-        &parts[1],
-        &parts[0],
-        &parts[2],
-        "--json",
-        merged.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    succeeds(&line(
+        "merge {} {} {} --json {}",
+        &[&parts[1], &parts[0], &parts[2], arg(&merged)],
+    ));
     let read = |path: &std::path::Path| std::fs::read_to_string(path).unwrap();
     assert!(
         read(&merged) == read(&whole),
@@ -997,82 +796,42 @@ fn sharded_robust_and_sweep_runs_merge_into_the_bytes_of_the_whole_run() {
     );
     // A shard missing, or one given twice, is named.
     let out = fuzzyarm(&["merge", &parts[0], &parts[1], "--json", "/dev/null"]);
-    assert!(
-        stderr(&out).contains("missing shards: 2/3"),
-        "{}",
-        stderr(&out)
-    );
-    let out = fuzzyarm(&[
-        "merge",
-        &parts[0],
-        &parts[0],
-        &parts[1],
-        "--json",
-        "/dev/null",
-    ]);
-    assert!(
-        stderr(&out).contains("shard 0/3 is given twice"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "missing shards: 2/3");
+    let out = fuzzyarm(&line(
+        "merge {} {} {} --json /dev/null",
+        &[&parts[0], &parts[0], &parts[1]],
+    ));
+    assert_stderr_has(&out, "shard 0/3 is given twice");
     let not_partial = temp("not-a-partial.part");
     std::fs::write(&not_partial, "{}").unwrap();
-    let out = fuzzyarm(&[
-        "merge",
-        not_partial.to_str().unwrap(),
-        "--json",
-        "/dev/null",
-    ]);
-    assert!(
-        stderr(&out).contains("not a fuzzyarm partial result"),
-        "{}",
-        stderr(&out)
-    );
+    let out = fuzzyarm(&["merge", arg(&not_partial), "--json", "/dev/null"]);
+    assert_stderr_has(&out, "not a fuzzyarm partial result");
 
     let sweep = |extra: &[&str]| {
-        let mut args = vec![
-            "sweep",
-            "--preset",
-            "paper-nominal",
-            "--controller",
-            "proposed",
-            "--set",
-            "simulation.horizon=0.5",
-            "--grid",
-            "control.c=5..80:3",
-            "--grid",
-            "control.observer.beta=10,1e9",
-        ];
+        let mut args = words(
+            "sweep --preset paper-nominal --controller proposed --set simulation.horizon=0.5 \
+             --grid control.c=5..80:3 --grid control.observer.beta=10,1e9",
+        );
         args.extend(extra);
-        let out = fuzzyarm(&args);
-        assert!(out.status.success(), "{}", stderr(&out));
+        succeeds(&args);
     };
     let (csv, png) = (temp("sweep-whole.csv"), temp("sweep-whole.png"));
-    let map = ["--png", png.to_str().unwrap(), "--metric", "rms_e"];
-    sweep(&[&["--csv", csv.to_str().unwrap()], &map[..]].concat());
-    let parts: Vec<String> = (0..4)
-        .map(|k| {
-            temp(&format!("sweep-{k}.part"))
-                .to_str()
-                .unwrap()
-                .to_string()
-        })
-        .collect();
+    sweep(&line(
+        "--csv {} --png {} --metric rms_e",
+        &[arg(&csv), arg(&png)],
+    ));
+    let parts = part_files("sweep", 4);
     for (k, part) in parts.iter().enumerate() {
         sweep(&["--shard", &format!("{k}/4"), "--partial", part]);
     }
     let (merged_csv, merged_png) = (temp("sweep-merged.csv"), temp("sweep-merged.png"));
-    let mut args: Vec<&str> = vec!["merge"];
+    let mut args = vec!["merge"];
     args.extend(parts.iter().map(String::as_str));
-    args.extend([
-        "--csv",
-        merged_csv.to_str().unwrap(),
-        "--png",
-        merged_png.to_str().unwrap(),
-    ]);
-    args.extend(["--metric", "rms_e"]);
-    let out = fuzzyarm(&args);
-    assert!(out.status.success(), "{}", stderr(&out));
+    args.extend(line(
+        "--csv {} --png {} --metric rms_e",
+        &[arg(&merged_csv), arg(&merged_png)],
+    ));
+    succeeds(&args);
     let whole_csv = std::fs::read_to_string(&csv).unwrap();
     // beta = 1e9 diverges: a divergence crosses the merge too.
     assert!(
@@ -1113,15 +872,10 @@ fn robust_arguments_name_the_field_and_the_range() {
             "needs plant.external of kind step",
         ),
     ] {
-        let out = fuzzyarm(&[
-            "robust",
-            "--preset",
-            "paper-friction",
-            "--controller",
-            "l2",
-            "--uncertain",
-            uncertain,
-        ]);
+        let out = fuzzyarm(&line(
+            "robust --preset paper-friction --controller l2 --uncertain {}",
+            &[uncertain],
+        ));
         assert_eq!(out.status.code(), Some(2), "{uncertain}");
         assert!(
             stderr(&out).contains(needle),
@@ -1129,95 +883,47 @@ fn robust_arguments_name_the_field_and_the_range() {
             stderr(&out)
         );
     }
-    let tune = |extra: &[&str]| {
-        let mut args = vec![
-            "tune",
-            "--preset",
-            "paper-friction",
-            "--controller",
-            "l2",
-            "--cost",
-            "rms_e",
-            "--json",
-            "/dev/null",
-        ];
-        args.extend(extra);
+    let tune = |extra: &str| {
+        let mut args =
+            words("tune --preset paper-friction --controller l2 --cost rms_e --json /dev/null");
+        args.extend(words(extra));
         stderr(&fuzzyarm(&args))
     };
-    let err = tune(&["--params", "control.c", "--statistic", "p95"]);
+    let err = tune("--params control.c --statistic p95");
     assert!(err.contains("give --uncertain PATH=LOW..HIGH too"), "{err}");
-    let err = tune(&[
-        "--params",
-        "plant.mass_scale",
-        "--uncertain",
-        "plant.mass_scale=1..2",
-    ]);
+    let err = tune("--params plant.mass_scale --uncertain plant.mass_scale=1..2");
     assert!(err.contains("plant.mass_scale: is uncertain too"), "{err}");
     // The corners are the default, and are refused rather than cut when they outnumber the
     // plants; --corners (the default, still accepted) says the same.
-    for corners in [None, Some("--corners")] {
-        let mut args = vec![
-            "--params",
-            "control.c",
-            "--uncertain",
-            "plant.mass_scale=1..2",
-            "--samples",
-            "1",
-        ];
-        args.extend(corners);
-        let err = tune(&args);
+    for corners in ["", "--corners"] {
+        let err = tune(&format!(
+            "--params control.c --uncertain plant.mass_scale=1..2 --samples 1 {corners}"
+        ));
         assert!(
             err.contains("--samples 1: the box has 2 corners") && err.contains("--no-corners"),
             "{err}"
         );
     }
-    let err = tune(&["--params", "control.c", "--no-corners"]);
+    let err = tune("--params control.c --no-corners");
     assert!(err.contains("give --uncertain PATH=LOW..HIGH too"), "{err}");
     let out = fuzzyarm(&["robust", "--preset", "paper-friction", "--controller", "l2"]);
-    assert!(
-        stderr(&out).contains("nothing is uncertain"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "nothing is uncertain");
 }
 
 #[test]
 fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_on_fresh_ones() {
-    let json = temp("tune-robust.json");
-    let out = fuzzyarm(&[
-        "tune",
-        "--preset",
-        "paper-friction",
-        "--set",
-        "simulation.horizon=3",
-        "--controller",
-        "l2",
-        "--params",
-        "control.c,control.l2.lambda",
-        "--cost",
-        "max_abs_e_after_2s",
-        "--limit",
-        "peak_abs_tau<=1000",
-        "--uncertain",
-        "plant.mass_scale=0.7..1.5",
-        "--uncertain",
-        "plant.friction.coulomb=0..60",
-        "--samples",
-        "4",
-        "--seed",
-        "1",
-        "--statistic",
-        "max",
-        // Random plants only, the ones `robust` draws (by default the four corners of the box
-        // would be the four plants).
-        "--no-corners",
-        "--evaluations",
-        "12",
-        "--json",
-        json.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let text = stdout(&out);
+    let mut args = words(
+        "tune --preset paper-friction --set simulation.horizon=3 --controller l2 \
+         --params control.c,control.l2.lambda --cost max_abs_e_after_2s \
+         --limit peak_abs_tau<=1000",
+    );
+    args.extend(words(MASS_AND_FRICTION));
+    // Random plants only, the ones `robust` draws (by default the four corners of the box
+    // would be the four plants).
+    args.extend(words(
+        "--samples 4 --seed 1 --statistic max --no-corners --evaluations 12",
+    ));
+    let (text, document) = succeeds_with_json(args, "tune-robust.json");
     assert!(
         text.contains("max over 4 plants of max_abs_e_after_2s"),
         "{text}"
@@ -1226,8 +932,6 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
         text.contains("checked on 16 fresh plants (seed 2)"),
         "{text}"
     );
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let robust = &document["robust"];
     assert_eq!(
         (robust["samples"].as_u64(), robust["seed"].as_u64()),
@@ -1239,29 +943,8 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
     assert_eq!(best["robust"]["samples"], 4);
     // Common random numbers: `robust` on the best configuration's same four plants gives the
     // tuner's cost as the largest of their costs, to the bit.
-    let config = temp("tune-robust-best.json");
-    std::fs::write(&config, best["config"].to_string()).unwrap();
-    let report = temp("tune-robust-check.json");
-    let out = fuzzyarm(&[
-        "robust",
-        "--config",
-        config.to_str().unwrap(),
-        "--controller",
-        "l2",
-        "--uncertain",
-        "plant.mass_scale=0.7..1.5",
-        "--uncertain",
-        "plant.friction.coulomb=0..60",
-        "--samples",
-        "4",
-        "--seed",
-        "1",
-        "--json",
-        report.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let checked: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let plants = format!("{MASS_AND_FRICTION} --samples 4 --seed 1");
+    let checked = robust_report(&best["config"], "l2", &plants, "tune-robust-best");
     let worst_cost = checked["metrics"]["max_abs_e_after_2s"]["max"]
         .as_f64()
         .unwrap();
@@ -1279,52 +962,31 @@ fn a_robust_tuning_s_cost_is_its_statistic_over_the_same_plants_and_is_checked_o
 /// for 2 s, over uncertain mass scales: the start's gains alone (`--evaluations 1`). PD with
 /// gravity compensation applies G0(q); on the nominal plant G = G0 and the arm stays, e = 0.
 /// On a plant of mass scale s, gravity is s G0: the arm sags towards Kp e = (1 - s) G0 (Kp =
-/// 100 N m/rad), so |e| grows with |s - 1|, about 0.035 |s - 1| rad on joint 1.
-fn tune_at_rest(json: &std::path::Path, extra: &[&str]) -> Output {
-    let mut args = vec![
-        "tune",
-        "--preset",
-        "paper-nominal",
-        "--set",
-        r#"trajectory=[{"kind":"sine","amplitude":0,"angular_frequency":1},{"kind":"sine","amplitude":0,"angular_frequency":1}]"#,
-        "--set",
-        "simulation.horizon=2",
-        "--controller",
-        "pd",
-        "--params",
-        "control.pd.kp",
-        "--evaluations",
-        "1",
-        "--json",
-        json.to_str().unwrap(),
-    ];
-    args.extend(extra);
-    fuzzyarm(&args)
+/// 100 N m/rad), so |e| grows with |s - 1|, about 0.035 |s - 1| rad on joint 1. Its stdout
+/// and the document it writes to the temporary file `name`.
+fn tune_at_rest(name: &str, extra: &str) -> (String, serde_json::Value) {
+    let mut args = line(
+        "tune --preset paper-nominal --set {} --set simulation.horizon=2 --controller pd \
+         --params control.pd.kp --evaluations 1",
+        &[
+            r#"trajectory=[{"kind":"sine","amplitude":0,"angular_frequency":1},{"kind":"sine","amplitude":0,"angular_frequency":1}]"#,
+        ],
+    );
+    args.extend(words(extra));
+    succeeds_with_json(args, name)
 }
 
 #[test]
 fn a_robust_tuning_puts_the_box_s_corners_among_its_plants_unless_told_not_to() {
-    let uniform = [
-        "--cost",
-        "max_abs_e",
-        "--uncertain",
-        "plant.mass_scale=0.9..1.1",
-        "--samples",
-        "2",
-    ];
-    let run = |name: &str, extra: &[&str]| {
-        let json = temp(name);
-        let mut args = uniform.to_vec();
-        args.extend(extra);
-        let out = tune_at_rest(&json, &args);
-        assert!(out.status.success(), "{}", stderr(&out));
-        let document: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-        (stdout(&out), document)
+    let run = |name: &str, extra: &str| {
+        tune_at_rest(
+            name,
+            &format!("--cost max_abs_e --uncertain plant.mass_scale=0.9..1.1 --samples 2 {extra}"),
+        )
     };
     // By default the two plants are the box's two corners, mass scales 0.9 and 1.1: the cost,
     // the worst plant's max |e|, is the larger of the two simulated alone, to the bit.
-    let (text, document) = run("tune-corners.json", &[]);
+    let (text, document) = run("tune-corners.json", "");
     let first = text.lines().next().unwrap();
     // No limit, and PD with gravity compensation is stable on both: the fresh check holds.
     assert!(
@@ -1341,7 +1003,7 @@ fn a_robust_tuning_puts_the_box_s_corners_among_its_plants_unless_told_not_to() 
         .iter()
         .map(|scale| {
             config["plant"]["mass_scale"] = serde_json::from_str(scale).unwrap();
-            max_of(&simulated_metrics(&config, "pd", "tune-corner")["max_abs_e"])
+            simulated_worst(&config, "pd", "max_abs_e", "tune-corner")
         })
         .collect();
     let cost = document["best"]["cost"].as_f64().unwrap();
@@ -1350,12 +1012,12 @@ fn a_robust_tuning_puts_the_box_s_corners_among_its_plants_unless_told_not_to() 
         corner_costs[0].max(corner_costs[1]).to_bits()
     );
     // --corners, the default, is still accepted and changes nothing.
-    let (_, explicit) = run("tune-corners-explicit.json", &["--corners"]);
+    let (_, explicit) = run("tune-corners-explicit.json", "--corners");
     assert_eq!(explicit["best"]["cost"], document["best"]["cost"]);
     assert_eq!(explicit["robust"]["corner_plants"], 2);
 
     // --no-corners: two random plants, those `robust` draws for the same seed (0).
-    let (text, document) = run("tune-no-corners.json", &["--no-corners"]);
+    let (text, document) = run("tune-no-corners.json", "--no-corners");
     assert!(
         text.lines()
             .next()
@@ -1369,27 +1031,12 @@ fn a_robust_tuning_puts_the_box_s_corners_among_its_plants_unless_told_not_to() 
         (&robust["corners"], &robust["corner_plants"]),
         (&false.into(), &0.into())
     );
-    let report = temp("tune-no-corners-robust.json");
-    let config = temp("tune-no-corners-config.json");
-    std::fs::write(&config, document["best"]["config"].to_string()).unwrap();
-    let out = fuzzyarm(&[
-        "robust",
-        "--config",
-        config.to_str().unwrap(),
-        "--controller",
+    let checked = robust_report(
+        &document["best"]["config"],
         "pd",
-        "--uncertain",
-        "plant.mass_scale=0.9..1.1",
-        "--samples",
-        "2",
-        "--seed",
-        "0",
-        "--json",
-        report.to_str().unwrap(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
-    let checked: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+        "--uncertain plant.mass_scale=0.9..1.1 --samples 2 --seed 0",
+        "tune-no-corners",
+    );
     let random_cost = document["best"]["cost"].as_f64().unwrap();
     assert_eq!(
         random_cost.to_bits(),
@@ -1412,29 +1059,15 @@ fn a_fresh_check_that_fails_says_so_on_the_first_line() {
     // 1e-6 rad holds. The fresh check's four plants draw s from N(1, 0.2): each sags about
     // 0.035 |s - 1| rad, beyond 1e-6 unless |s - 1| < 3e-5 (probability about 1e-4 a plant), so
     // the limit breaks on the fresh plants.
-    let json = temp("tune-fresh-fails.json");
-    let out = tune_at_rest(
-        &json,
-        &[
-            "--cost",
-            "peak_abs_tau",
-            "--limit",
-            "max_abs_e<=1e-6",
-            "--uncertain",
-            "plant.mass_scale=1~0.2",
-            "--samples",
-            "1",
-        ],
+    let (text, document) = tune_at_rest(
+        "tune-fresh-fails.json",
+        "--cost peak_abs_tau --limit max_abs_e<=1e-6 --uncertain plant.mass_scale=1~0.2 --samples 1",
     );
-    assert!(out.status.success(), "{}", stderr(&out));
-    let text = stdout(&out);
     let first = text.lines().next().unwrap();
     assert!(
         first.starts_with("the fresh check failed: on 4 fresh plants (seed 1) the best is infeasible, breaking max_abs_e<=0.000001"),
         "{text}"
     );
-    let document: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     // It held on the plant it was tuned on, and not on the fresh ones.
     assert_eq!(document["robust"]["corner_plants"], 1);
     assert_eq!(document["best"]["feasible"], true);
@@ -1471,20 +1104,12 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     std::fs::create_dir_all(web.join("lessons")).unwrap();
     std::fs::write(web.join("lessons/l2-bound.json"), "{}").unwrap();
     let zip = temp("l2-bound.zip");
-    let args = |lesson: &str, zip: &std::path::Path| {
-        let (zip, web) = (
-            zip.to_str().unwrap().to_string(),
-            web.to_str().unwrap().to_string(),
+    let args = |lesson: &str, zip: &std::path::Path| -> Vec<String> {
+        let args = line(
+            "scorm --lesson {} --out {} --web {}",
+            &[lesson, arg(zip), arg(&web)],
         );
-        vec![
-            "scorm".to_string(),
-            "--lesson".into(),
-            lesson.into(),
-            "--out".into(),
-            zip,
-            "--web".into(),
-            web,
-        ]
+        args.into_iter().map(String::from).collect()
     };
     let run = |args: Vec<String>| fuzzyarm(&args.iter().map(String::as_str).collect::<Vec<_>>());
     let out = run(args("l2-bound", &zip));
@@ -1559,7 +1184,7 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     .replace("lambda and the L2 bound", "My <own> lesson");
     std::fs::write(&own, &text).unwrap();
     let own_zip = temp("my-lesson.zip");
-    let out = run(args(own.to_str().unwrap(), &own_zip));
+    let out = run(args(arg(&own), &own_zip));
     assert!(out.status.success(), "{}", stderr(&out));
     let entries = zip_entries(&own_zip);
     let carried = entries
@@ -1591,42 +1216,22 @@ fn scorm_writes_a_scorm_1_2_package_of_the_page_and_the_lesson() {
     // Refused by name: an unknown lesson, a folder with no build.
     let out = run(args("no-such-lesson", &temp("x.zip")));
     assert!(!out.status.success());
-    assert!(
-        stderr(&out).contains("--lesson no-such-lesson: no shipped lesson"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "--lesson no-such-lesson: no shipped lesson");
     let mut no_build = args("l2-bound", &temp("y.zip"));
-    *no_build.last_mut().unwrap() = temp("empty-web").to_str().unwrap().to_string();
+    *no_build.last_mut().unwrap() = arg(&temp("empty-web")).to_string();
     let out = run(no_build);
     assert!(!out.status.success());
-    assert!(
-        stderr(&out).contains("no index.html there"),
-        "{}",
-        stderr(&out)
-    );
+    assert_stderr_has(&out, "no index.html there");
 }
 
 #[test]
 fn video_records_a_run_as_a_gif_of_seconds_times_fps_frames_that_move() {
     let gif = temp("run.gif");
-    let out = fuzzyarm(&[
-        "video",
-        "--preset",
-        "paper-friction",
-        "--views",
-        "arm,error",
-        "--seconds",
-        "0.4",
-        "--fps",
-        "10",
-        "--size",
-        "480x270",
-        "--from",
-        "0.5",
-        "--out",
-        gif.to_str().unwrap(),
-    ]);
+    let out = fuzzyarm(&line(
+        "video --preset paper-friction --views arm,error --seconds 0.4 --fps 10 --size 480x270 \
+         --from 0.5 --out {}",
+        &[arg(&gif)],
+    ));
     if !out.status.success() && stderr(&out).contains("no wgpu adapter") {
         // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
         assert!(std::env::var_os("CI").is_none(), "{}", stderr(&out));
@@ -1669,7 +1274,7 @@ fn video_records_a_run_as_a_gif_of_seconds_times_fps_frames_that_move() {
         args.extend(bad);
         let out = fuzzyarm(&args);
         assert!(!out.status.success());
-        assert!(stderr(&out).contains(refusal), "{}", stderr(&out));
+        assert_stderr_has(&out, refusal);
     }
     assert!(!std::path::Path::new("x.gif").exists());
 }
