@@ -12,7 +12,7 @@ use fuzzyarm_tune::shard::Partial;
 use rayon::prelude::*;
 use serde_json::json;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Where a scenario comes from, and command-line overrides.
 #[derive(Args)]
@@ -28,6 +28,35 @@ pub struct Scenario {
     /// Override a field: `--set control.c=30 --set simulation.dt=5e-4`.
     #[arg(long = "set")]
     overrides: Vec<String>,
+}
+
+/// A scenario and the one controller run on it: `sweep`, `tune` and `robust`.
+#[derive(Args)]
+pub struct ScenarioController {
+    #[command(flatten)]
+    scenario: Scenario,
+    #[arg(long)]
+    controller: String,
+}
+
+impl ScenarioController {
+    pub fn load(&self) -> Result<Config> {
+        self.scenario.load()
+    }
+
+    pub fn kind(&self) -> Result<ControllerKind> {
+        controller_kind(&self.controller)
+    }
+}
+
+/// A scenario and where to write what is drawn of it: `figures` and `report`.
+#[derive(Args)]
+pub struct ScenarioOut {
+    #[command(flatten)]
+    pub scenario: Scenario,
+    /// `figures`: the directory to write into (created if missing); `report`: the HTML file.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// A URDF file, and the joints to hold: a new configuration with defaults argued from the arm.
@@ -122,6 +151,12 @@ pub fn read_config(path: &Path) -> Result<Config> {
         }
     }
     Config::from_json(&text).map_err(|e| anyhow!("{}:\n{e}", path.display()))
+}
+
+/// One row of `preset list` and `lesson list`: a shipped name, its column as wide in both, and
+/// its one line.
+pub fn print_listed(name: &str, line: &str) {
+    println!("{name:16} {line}");
 }
 
 pub fn controller_kind(name: &str) -> Result<ControllerKind> {

@@ -1,17 +1,8 @@
 //! `fuzzyarm figures`: the paper's figure set of a scenario as SVG and PNG.
 
-use super::common::{Scenario, run_all};
+pub use super::common::ScenarioOut as Args;
+use super::common::run_all;
 use anyhow::{Context, Result};
-use std::path::PathBuf;
-
-#[derive(clap::Args)]
-pub struct Args {
-    #[command(flatten)]
-    scenario: Scenario,
-    /// The directory to write into (created if missing).
-    #[arg(long)]
-    out: PathBuf,
-}
 
 pub fn run(args: &Args) -> Result<()> {
     let config = args.scenario.load()?;

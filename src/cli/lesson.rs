@@ -1,5 +1,6 @@
 //! `fuzzyarm lesson list | show NAME | check FILE | schema`.
 
+use super::common::print_listed;
 use anyhow::{Context, Result, anyhow};
 use clap::Subcommand;
 use fuzzyarm::lesson::{self, Lesson};
@@ -36,7 +37,7 @@ pub fn run(action: Action) -> Result<()> {
         Action::List => {
             for name in lesson::names() {
                 let shipped = lesson::load(name)?;
-                println!("{name:16} {}", shipped.title);
+                print_listed(name, &shipped.title);
                 outline(&shipped);
             }
         }

@@ -1,6 +1,6 @@
 //! `fuzzyarm preset list | show NAME | urdf FILE`.
 
-use super::common::UrdfSource;
+use super::common::{UrdfSource, print_listed};
 use anyhow::Result;
 use clap::Subcommand;
 use fuzzyarm::presets;
@@ -19,8 +19,7 @@ pub fn run(action: Action) -> Result<()> {
     match action {
         Action::List => {
             for name in presets::names() {
-                let config = presets::load(name)?;
-                println!("{name:16} {}", config.description);
+                print_listed(name, &presets::load(name)?.description);
             }
         }
         Action::Show { name } => print!("{}", presets::load(&name)?.to_json()),

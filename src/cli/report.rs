@@ -1,16 +1,8 @@
 //! `fuzzyarm report`: one self-contained HTML page for a handout (`crate::report` writes it).
 
-use super::common::{Scenario, claims_for_runs, is_unchanged_preset, run_all, write_file};
+pub use super::common::ScenarioOut as Args;
+use super::common::{claims_for_runs, is_unchanged_preset, run_all, write_file};
 use anyhow::Result;
-use std::path::PathBuf;
-
-#[derive(clap::Args)]
-pub struct Args {
-    #[command(flatten)]
-    scenario: Scenario,
-    #[arg(long)]
-    out: PathBuf,
-}
 
 pub fn run(args: &Args) -> Result<()> {
     let config = args.scenario.load()?;

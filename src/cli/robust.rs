@@ -1,7 +1,7 @@
 //! `fuzzyarm robust`: one controller on every sampled plant of an uncertainty, in parallel; the
 //! spread of each metric, the worst sample of each, and the samples that diverged.
 
-use super::common::{Scenario, controller_kind, urdf_file, write_file, write_partial};
+use super::common::{ScenarioController, urdf_file, write_file, write_partial};
 use anyhow::{Result, anyhow};
 use fuzzyarm::config::Config;
 use fuzzyarm::control::ControllerKind;
@@ -17,9 +17,7 @@ use std::path::{Path, PathBuf};
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    scenario: Scenario,
-    #[arg(long)]
-    controller: String,
+    scenario: ScenarioController,
     #[command(flatten)]
     plants: UncertainArgs,
     /// `{"controller", "samples", "seed", "uncertainty", "metrics": {KEY: {"min", "p50", "p95",
@@ -114,7 +112,7 @@ pub fn check_uncertainty(
 }
 
 pub fn run(args: &Args) -> Result<()> {
-    let kind = controller_kind(&args.controller)?;
+    let kind = args.scenario.kind()?;
     let config = args.scenario.load()?;
     let uncertainty = uncertainty_of(&config, &args.plants, 64)?
         .ok_or_else(|| {

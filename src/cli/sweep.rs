@@ -1,7 +1,7 @@
 //! `fuzzyarm sweep`: one controller over a grid of parameter values, in parallel, into a CSV,
 //! and the map of two grids as a PNG.
 
-use super::common::{Scenario, controller_kind, urdf_file, write_file, write_partial};
+use super::common::{ScenarioController, urdf_file, write_file, write_partial};
 use crate::figures::{HeatCell, HeatMap, heat_map_png};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
@@ -20,9 +20,7 @@ use std::path::{Path, PathBuf};
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    scenario: Scenario,
-    #[arg(long)]
-    controller: String,
+    scenario: ScenarioController,
     /// A field and its values, `control.c=10,20,40`, or a range and a cell count,
     /// `control.c=5..200:20` (logarithmic where the field's default range is, see
     /// `fuzzyarm parameters`); repeat for more axes.
@@ -126,7 +124,7 @@ pub type Runs = Vec<(Vec<String>, PointRun)>;
 
 pub fn run(args: &Args) -> Result<()> {
     let config = &args.scenario.load()?;
-    let kind = controller_kind(&args.controller)?;
+    let kind = args.scenario.kind()?;
     let axes: Vec<(String, Vec<String>)> = args
         .grids
         .iter()

@@ -1,7 +1,7 @@
 //! `fuzzyarm tune`: minimise a metric of one controller's run over chosen parameters
 //! (Nelder-Mead), subject to limits; writes the start and the best with their metrics.
 
-use super::common::{Scenario, controller_kind, write_file};
+use super::common::{ScenarioController, write_file};
 use anyhow::{Result, anyhow, bail};
 use fuzzyarm::config::Config;
 use fuzzyarm_tune::{
@@ -14,9 +14,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
-    scenario: Scenario,
-    #[arg(long)]
-    controller: String,
+    scenario: ScenarioController,
     /// Configuration paths, comma-separated, e.g. `control.c,control.observer.beta`.
     #[arg(long, value_delimiter = ',', required = true)]
     params: Vec<String>,
@@ -238,7 +236,7 @@ fn broken(evaluation: &Evaluation) -> String {
 
 /// What to tune, from the arguments; each bad one named.
 fn spec(config: &Config, args: &Args) -> Result<TuneSpec> {
-    let controller = controller_kind(&args.controller)?;
+    let controller = args.scenario.kind()?;
     let mut ranges = std::collections::HashMap::new();
     for range in &args.ranges {
         let (path, text) = range
