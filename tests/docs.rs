@@ -84,28 +84,38 @@ fn file_names() -> BTreeSet<String> {
     names
 }
 
+/// Asserts that `missing_in` finds nothing missing in any page, else lists each as `page: name`
+/// under `what`.
+#[track_caller]
+fn assert_none_missing(what: &str, missing_in: impl for<'t> Fn(&Path, &'t str) -> Vec<&'t str>) {
+    let pages = pages();
+    let mut missing = Vec::new();
+    for (page, text) in &pages {
+        for name in missing_in(page, text) {
+            missing.push(format!("{}: {name}", page.display()));
+        }
+    }
+    assert!(missing.is_empty(), "{what}:\n{}", missing.join("\n"));
+}
+
 #[test]
 fn every_path_the_pages_give_exists() {
     let names = file_names();
-    let mut missing = Vec::new();
-    for (page, text) in pages() {
-        for word in words(&text).filter(|w| is_path(w)) {
-            // From the root, as the pages name files, or from the page (a Markdown link).
-            let exists = if word.contains('/') {
-                root().join(word).exists() || page.parent().is_some_and(|d| d.join(word).exists())
-            } else {
-                names.contains(word)
-            };
-            if !exists {
-                missing.push(format!("{}: {word}", page.display()));
-            }
-        }
-    }
-    assert!(
-        missing.is_empty(),
-        "paths that do not exist:\n{}",
-        missing.join("\n")
-    );
+    assert_none_missing("paths that do not exist", |page, text| {
+        words(text)
+            .filter(|w| is_path(w))
+            .filter(|word| {
+                // From the root, as the pages name files, or from the page (a Markdown link).
+                let exists = if word.contains('/') {
+                    root().join(word).exists()
+                        || page.parent().is_some_and(|d| d.join(word).exists())
+                } else {
+                    names.contains(*word)
+                };
+                !exists
+            })
+            .collect()
+    });
 }
 
 /// The Rust sources' defined names: functions, types, constants, statics, modules, macros.
@@ -157,28 +167,22 @@ fn defined_names() -> BTreeSet<String> {
 #[test]
 fn every_rust_path_the_pages_name_is_defined() {
     let defined = defined_names();
-    let mut missing = Vec::new();
-    for (page, text) in pages() {
+    assert_none_missing("names that are not defined", |_, text| {
         // Inside backticks only: prose has no `a::b`.
-        for (k, quoted) in text.split('`').enumerate() {
-            if k % 2 == 0 || !quoted.contains("::") || quoted.contains(' ') {
-                continue;
-            }
-            let path = quoted.trim_end_matches("()").trim_end_matches('!');
-            let segments: Vec<&str> = path.split("::").collect();
-            let rusty = segments
-                .iter()
-                .all(|s| !s.is_empty() && s.chars().all(|c| c.is_alphanumeric() || c == '_'));
-            if rusty && segments.iter().any(|s| !defined.contains(*s)) {
-                missing.push(format!("{}: {quoted}", page.display()));
-            }
-        }
-    }
-    assert!(
-        missing.is_empty(),
-        "names that are not defined:\n{}",
-        missing.join("\n")
-    );
+        text.split('`')
+            .skip(1)
+            .step_by(2)
+            .filter(|quoted| quoted.contains("::") && !quoted.contains(' '))
+            .filter(|quoted| {
+                let path = quoted.trim_end_matches("()").trim_end_matches('!');
+                let segments: Vec<&str> = path.split("::").collect();
+                let rusty = segments
+                    .iter()
+                    .all(|s| !s.is_empty() && s.chars().all(|c| c.is_alphanumeric() || c == '_'));
+                rusty && segments.iter().any(|s| !defined.contains(*s))
+            })
+            .collect()
+    });
 }
 
 #[test]
