@@ -244,16 +244,12 @@ fn spans_unused_by_the_current_inputs_are_checked_too() {
     }
 }
 
+/// The shipped schema (tests/schemas.rs checks that it is up to date) describes the document:
+/// every top-level field is in it.
 #[test]
-fn shipped_schema_is_up_to_date() {
-    let shipped = include_str!("../../../assets/config.schema.json");
-    assert_eq!(
-        shipped,
-        Config::json_schema(),
-        "regenerate with `fuzzyarm schema > assets/config.schema.json`"
-    );
-    // And it describes the document: every top-level field is in it.
-    let schema: serde_json::Value = serde_json::from_str(shipped).unwrap();
+fn shipped_schema_has_every_top_level_field() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../../../assets/config.schema.json")).unwrap();
     for field in [
         "schema_version",
         "arm",

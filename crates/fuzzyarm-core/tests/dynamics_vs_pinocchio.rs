@@ -5,12 +5,16 @@
     reason = "a test fails by panicking"
 )]
 
+mod pinocchio;
+
 use fuzzyarm_core::linalg::{JointVector, vector_from_slice};
 use fuzzyarm_core::model::arm::{self, ArmData, ArmModel, DynamicsKernel, LinkParameters};
+use pinocchio::State;
 use serde::Deserialize;
 
+/// A fixture of a shipped planar preset's arm.
 #[derive(Deserialize)]
-struct Fixture {
+struct PresetFixture {
     preset: String,
     arm: Arm,
     states: Vec<State>,
@@ -20,21 +24,6 @@ struct Fixture {
 struct Arm {
     gravity: f64,
     links: Vec<LinkParameters>,
-}
-
-#[derive(Deserialize)]
-#[allow(non_snake_case)]
-struct State {
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-    tau: Vec<f64>,
-    M: Vec<Vec<f64>>,
-    C: Vec<Vec<f64>>,
-    nle: Vec<f64>,
-    G: Vec<f64>,
-    rnea: Vec<f64>,
-    aba: Vec<f64>,
 }
 
 const TOLERANCE: f64 = 1e-12;
@@ -47,12 +36,7 @@ fn close(what: &str, got: f64, expected: f64) {
 }
 
 fn check(file: &str) {
-    let text = std::fs::read_to_string(format!(
-        "{}/tests/fixtures/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    let fixture: Fixture = serde_json::from_str(&text).unwrap();
+    let fixture: PresetFixture = pinocchio::fixture(file);
     // The fixture must be of the arm the preset ships (same parameters), or it proves nothing.
     let preset = fuzzyarm_core::presets::load(&fixture.preset).unwrap();
     assert_eq!(
@@ -76,7 +60,7 @@ fn check(file: &str) {
     }
 }
 
-fn check_model(model: &ArmModel, fixture: &Fixture, label: &str) {
+fn check_model(model: &ArmModel, fixture: &PresetFixture, label: &str) {
     let n = model.dof();
     let mut data = ArmData::new(model);
     assert!(fixture.states.len() >= 20);

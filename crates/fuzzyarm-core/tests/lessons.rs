@@ -23,15 +23,12 @@ fn judged(goal: &lesson::Goal, config: Config) -> lesson::GoalState {
     goal.judge(&conditions, &session)
 }
 
+/// The shipped schema (tests/schemas.rs checks that it is up to date) requires a lesson's
+/// fields and names the app's views.
 #[test]
-fn shipped_schema_is_up_to_date() {
-    let shipped = include_str!("../../../assets/lesson.schema.json");
-    assert_eq!(
-        shipped,
-        lesson::json_schema(),
-        "regenerate with `fuzzyarm lesson schema > assets/lesson.schema.json`"
-    );
-    let schema: serde_json::Value = serde_json::from_str(shipped).unwrap();
+fn shipped_schema_requires_the_fields_and_names_the_views() {
+    let schema: serde_json::Value =
+        serde_json::from_str(include_str!("../../../assets/lesson.schema.json")).unwrap();
     for field in ["schema_version", "title", "summary", "base", "steps"] {
         assert!(
             schema["required"]

@@ -8,10 +8,16 @@
 
 use fuzzyarm_core::config::{Config, Evaluation};
 use fuzzyarm_core::control::ControllerKind::{self, *};
+use fuzzyarm_core::metrics::Metrics;
 use fuzzyarm_core::sim::{JointSignal, Signal, run};
 
 fn preset(name: &str) -> Config {
     fuzzyarm_core::presets::load(name).unwrap()
+}
+
+/// The metrics of each law's run on `config`.
+fn metrics_of<const N: usize>(config: &Config, laws: [ControllerKind; N]) -> [Metrics; N] {
+    laws.map(|law| run(config, law).unwrap().metrics)
 }
 
 fn max_over_joints(values: &[f64]) -> f64 {
@@ -182,9 +188,7 @@ fn the_adaptive_law_learns_a_constant_torque() {
 #[test]
 fn friction_is_rejected_by_the_robust_gain_not_by_the_observer() {
     let config = preset("paper-friction");
-    let proposed = run(&config, Proposed).unwrap().metrics;
-    let l2 = run(&config, L2).unwrap().metrics;
-    let pd = run(&config, Pd).unwrap().metrics;
+    let [proposed, l2, pd] = metrics_of(&config, [Proposed, L2, Pd]);
     // Steady state of Eq. 12 under friction F: s ~ F / k, e ~ F / (k c) = 30 / (556 * 20)
     // = 2.7e-3 rad. Both L2 laws must sit at that level (within a factor 2) ...
     for m in [&proposed, &l2] {
@@ -224,8 +228,7 @@ fn state_inputs_or_a_larger_beta_let_the_observer_learn_the_friction() {
 #[test]
 fn sampled_sliding_mode_chatters_and_the_proposed_law_does_not() {
     let config = preset("paper-friction");
-    let smc = run(&config, Smc).unwrap().metrics;
-    let proposed = run(&config, Proposed).unwrap().metrics;
+    let [smc, proposed] = metrics_of(&config, [Smc, Proposed]);
     // Sampled at 10 kHz, sgn(s) switches +-K = +-50 N m at up to 1e4 Hz: total variation up to
     // 1e6 N m/s. Chattering means at least a tenth of that on every joint ...
     for (j, &index) in smc.chattering_index.iter().enumerate() {

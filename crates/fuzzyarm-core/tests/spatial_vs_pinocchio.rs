@@ -7,36 +7,25 @@
     reason = "a test fails by panicking"
 )]
 
+mod pinocchio;
+
 use fuzzyarm_core::config::ArmParameters;
 use fuzzyarm_core::linalg::{JointMatrix, JointVector, ZERO_VECTOR, vector_from_slice};
 use fuzzyarm_core::model::arm::{self, ArmData, ArmModel};
 use fuzzyarm_core::model::spatial;
 use fuzzyarm_core::model::{Plant, PlantParameters};
+use pinocchio::State;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
+/// A fixture of a URDF arm, its joints locked as given.
 #[derive(Deserialize)]
-struct Fixture {
+struct UrdfFixture {
     urdf: String,
     locked_joints: BTreeMap<String, f64>,
     joints: Vec<String>,
     gravity: [f64; 3],
     states: Vec<State>,
-}
-
-#[derive(Deserialize)]
-#[allow(non_snake_case)]
-struct State {
-    q: Vec<f64>,
-    dq: Vec<f64>,
-    ddq: Vec<f64>,
-    tau: Vec<f64>,
-    M: Vec<Vec<f64>>,
-    C: Vec<Vec<f64>>,
-    nle: Vec<f64>,
-    G: Vec<f64>,
-    rnea: Vec<f64>,
-    aba: Vec<f64>,
 }
 
 /// The bound: relative to the size of the quantity compared (its largest entry), so
@@ -58,13 +47,8 @@ fn rows(n: usize, m: &JointMatrix) -> Vec<f64> {
     (0..n).flat_map(|i| m[i][..n].to_vec()).collect()
 }
 
-fn load(file: &str) -> (Fixture, ArmModel) {
-    let text = std::fs::read_to_string(format!(
-        "{}/tests/fixtures/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    let fixture: Fixture = serde_json::from_str(&text).unwrap();
+fn load(file: &str) -> (UrdfFixture, ArmModel) {
+    let fixture: UrdfFixture = pinocchio::fixture(file);
     let arm = ArmParameters::urdf(fixture.urdf.clone(), fixture.locked_joints.clone());
     let model = arm.model().unwrap();
     let ArmModel::Spatial(chain) = &model else {

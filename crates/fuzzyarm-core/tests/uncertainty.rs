@@ -34,6 +34,8 @@ fn a_sample_is_a_configuration_that_validates_and_has_no_uncertainty() {
 
 #[test]
 fn bad_uncertainty_names_the_field_and_the_range() {
+    // A table, one row a refusal (its uncertainty, the field path, the message): the rows are
+    // alike as the one check below is.
     let cases: [(Uncertainty, &str, &str); 5] = [
         (
             uncertainty(&["plant.mass=0.7..1.5"]),

@@ -11,8 +11,11 @@ use std::collections::BTreeMap;
 
 const LINK: &str = r#"<inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>"#;
 
-/// A robot of links `names` and joints `(name, type, parent, child, extra xml)`.
-fn robot(names: &[&str], joints: &[(&str, &str, &str, &str, &str)]) -> String {
+/// A joint: `(name, type, parent, child, extra xml)`.
+type Joint<'a> = (&'a str, &'a str, &'a str, &'a str, &'a str);
+
+/// A robot of links `names` and `joints`.
+fn robot(names: &[&str], joints: &[Joint]) -> String {
     let mut text = String::from("<robot name=\"test\">");
     for name in names {
         text += &format!("<link name=\"{name}\">{LINK}</link>");
@@ -24,6 +27,23 @@ fn robot(names: &[&str], joints: &[(&str, &str, &str, &str, &str)]) -> String {
         );
     }
     text + "</robot>"
+}
+
+/// Revolute joints from link a to b and from b to c: the chain of [`three_links`].
+const J1: Joint = ("j1", "revolute", "a", "b", "");
+const J2: Joint = ("j2", "revolute", "b", "c", "");
+
+/// A robot of links a, b and c and `joints`.
+fn three_links(joints: &[Joint]) -> String {
+    robot(&["a", "b", "c"], joints)
+}
+
+/// Link a with two children: b by joint `left`, c by joint `right`.
+fn branching() -> String {
+    three_links(&[
+        ("left", "revolute", "a", "b", ""),
+        ("right", "revolute", "a", "c", ""),
+    ])
 }
 
 fn error_of(text: &str, locked: &[(&str, f64)]) -> String {
@@ -40,31 +60,11 @@ fn unsupported_content_is_refused_by_name() {
     assert!(error_of(&floating, &[]).contains("joint 'free' is floating"));
     let planar = robot(&["a", "b"], &[("slide", "planar", "a", "b", "")]);
     assert!(error_of(&planar, &[]).contains("joint 'slide' is planar"));
-    let mimic = robot(
-        &["a", "b", "c"],
-        &[
-            ("j1", "revolute", "a", "b", ""),
-            ("j2", "revolute", "b", "c", "<mimic joint=\"j1\"/>"),
-        ],
-    );
+    let mimic = three_links(&[J1, ("j2", "revolute", "b", "c", "<mimic joint=\"j1\"/>")]);
     assert!(error_of(&mimic, &[]).contains("joint 'j2' is a mimic joint"));
-    let closed = robot(
-        &["a", "b", "c"],
-        &[
-            ("j1", "revolute", "a", "b", ""),
-            ("j2", "revolute", "b", "c", ""),
-            ("j3", "revolute", "a", "c", ""),
-        ],
-    );
+    let closed = three_links(&[J1, J2, ("j3", "revolute", "a", "c", "")]);
     assert!(error_of(&closed, &[]).contains("closed chains are not supported"));
-    let tree = robot(
-        &["a", "b", "c"],
-        &[
-            ("left", "revolute", "a", "b", ""),
-            ("right", "revolute", "a", "c", ""),
-        ],
-    );
-    let message = error_of(&tree, &[]);
+    let message = error_of(&branching(), &[]);
     assert!(message.contains("link 'a' branches") && message.contains("'left'"));
     assert!(error_of("<robot", &[]).contains("not a readable URDF"));
     let fixed_only = robot(&["a", "b"], &[("weld", "fixed", "a", "b", "")]);
@@ -73,13 +73,7 @@ fn unsupported_content_is_refused_by_name() {
 
 #[test]
 fn locked_joints_are_checked_and_held() {
-    let tree = robot(
-        &["a", "b", "c"],
-        &[
-            ("left", "revolute", "a", "b", ""),
-            ("right", "revolute", "a", "c", ""),
-        ],
-    );
+    let tree = branching();
     assert!(error_of(&tree, &[("elbow", 0.0)]).contains("no joint named 'elbow'"));
     // Locking one branch leaves a serial chain of the other.
     let arm = ArmParameters::urdf(tree, [("right".to_string(), 0.5)].into());
@@ -89,7 +83,7 @@ fn locked_joints_are_checked_and_held() {
     let joints: Vec<(String, String, String)> = (0..8)
         .map(|i| (format!("j{i}"), names[i].clone(), names[i + 1].clone()))
         .collect();
-    let joint_refs: Vec<(&str, &str, &str, &str, &str)> = joints
+    let joint_refs: Vec<Joint> = joints
         .iter()
         .map(|(j, p, c)| (j.as_str(), "revolute", p.as_str(), c.as_str(), ""))
         .collect();
@@ -187,14 +181,7 @@ fn an_imported_urdf_locks_what_it_must_and_says_so() {
 
 #[test]
 fn a_locked_joint_without_an_axis_and_a_singular_arm_are_refused_by_name() {
-    let text = robot(
-        &["a", "b", "c"],
-        &[
-            ("j1", "revolute", "a", "b", ""),
-            ("j2", "revolute", "b", "c", ""),
-        ],
-    )
-    .replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>", 1);
+    let text = three_links(&[J1, J2]).replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>", 1);
     assert!(error_of(&text, &[("j1", 0.3)]).contains("joint 'j1' needs a non-zero <axis xyz>"));
     // The last link: a point mass on its joint's axis drives no inertia about it.
     let point = "<inertial><mass value=\"1\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial>";
