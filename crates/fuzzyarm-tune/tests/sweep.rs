@@ -7,14 +7,12 @@
 
 mod common;
 
-use common::{axis, short};
+use common::{short, sweep_spec};
 use fuzzyarm_core::control::ControllerKind;
-use fuzzyarm_core::metrics::{Metrics, metric};
+use fuzzyarm_core::metrics::Metrics;
 use fuzzyarm_core::sim;
 use fuzzyarm_tune::Parameter;
-use fuzzyarm_tune::sweep::{
-    Axis, CellOutcome, SweepJob, SweepMap, SweepSpec, colour, evaluate_cell,
-};
+use fuzzyarm_tune::sweep::{Axis, CellOutcome, SweepJob, SweepMap, colour, evaluate_cell};
 
 /// The metrics without the wall-clock figure, which no two runs share.
 fn timeless(metrics: &Metrics) -> Metrics {
@@ -27,12 +25,12 @@ fn timeless(metrics: &Metrics) -> Metrics {
 #[test]
 fn a_map_in_slices_is_the_map_cell_by_cell_and_each_cell_is_simulate_s_run() {
     let base = short("paper-friction", 0.4);
-    let spec = SweepSpec {
-        controller: ControllerKind::Proposed,
-        x: axis("control.c", "5..80", 3),
-        y: axis("control.observer.beta", "10..1e4", 2),
-        metric: metric("max_abs_e").unwrap(),
-    };
+    let spec = sweep_spec(
+        ControllerKind::Proposed,
+        ("control.c", "5..80", 3),
+        ("control.observer.beta", "10..1e4", 2),
+        "max_abs_e",
+    );
     let mut job = SweepJob::new(&base, spec.clone());
     let mut map = SweepMap::new(spec.clone());
     let mut slices = 0;
@@ -72,12 +70,12 @@ fn a_control_period_beyond_the_hold_limit_is_marked_rejected_and_the_run_diverge
     // Paper gains: the fastest closed-loop rate is about 3.7e3 1/s, so a held controller is
     // stable for a period below about 2 / 3.7e3 = 5.4e-4 s (sim/stability.rs).
     let base = short("paper-nominal", 1.0);
-    let spec = SweepSpec {
-        controller: ControllerKind::L2,
-        x: axis("simulation.control_period", "1e-4..4e-3", 2),
-        y: axis("control.c", "20..20.5", 2),
-        metric: metric("l2_margin").unwrap(),
-    };
+    let spec = sweep_spec(
+        ControllerKind::L2,
+        ("simulation.control_period", "1e-4..4e-3", 2),
+        ("control.c", "20..20.5", 2),
+        "l2_margin",
+    );
     let fine = evaluate_cell(&base, &spec, 0);
     assert!(!fine.rejected);
     let margin = fine.value().unwrap();
@@ -98,22 +96,22 @@ fn a_control_period_beyond_the_hold_limit_is_marked_rejected_and_the_run_diverge
 #[test]
 fn unmeasured_and_invalid_cells_say_so() {
     let base = short("paper-friction", 0.05);
-    let pd = SweepSpec {
-        controller: ControllerKind::Pd,
-        x: axis("control.pd.kp", "10..100", 2),
-        y: axis("control.pd.kd", "1..10", 2),
-        metric: metric("l2_margin").unwrap(),
-    };
+    let pd = sweep_spec(
+        ControllerKind::Pd,
+        ("control.pd.kp", "10..100", 2),
+        ("control.pd.kd", "1..10", 2),
+        "l2_margin",
+    );
     assert_eq!(
         evaluate_cell(&base, &pd, 0).outcome,
         CellOutcome::Unmeasured
     );
-    let conventional = SweepSpec {
-        controller: ControllerKind::Conventional,
-        x: axis("control.observer.memberships", "2..9", 8),
-        y: axis("control.c", "-10..10", 2),
-        metric: metric("rms_e").unwrap(),
-    };
+    let conventional = sweep_spec(
+        ControllerKind::Conventional,
+        ("control.observer.memberships", "2..9", 8),
+        ("control.c", "-10..10", 2),
+        "rms_e",
+    );
     let values: Vec<f64> = (0..8).map(|i| conventional.values(&base, i).0).collect();
     assert_eq!(
         values,
