@@ -478,7 +478,7 @@ mod tests {
     }
 
     fn control() -> ControlParameters {
-        crate::presets::load("paper-friction").unwrap().control
+        crate::presets::paper_friction().control
     }
 
     #[test]

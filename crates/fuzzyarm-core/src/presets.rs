@@ -56,3 +56,9 @@ pub fn load(name: &str) -> Result<Config, PresetError> {
         error,
     })
 }
+
+/// The paper's friction scenario, where the unit tests start.
+#[cfg(test)]
+pub(crate) fn paper_friction() -> Config {
+    load("paper-friction").unwrap()
+}

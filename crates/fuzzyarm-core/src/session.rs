@@ -347,16 +347,13 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn friction() -> Config {
-        crate::presets::load("paper-friction").unwrap()
-    }
+    use crate::presets::paper_friction;
 
     #[test]
     fn the_signals_csv_matches_rows_by_time_and_leaves_a_stopped_run_empty() {
         // A control period of 1 ms is beyond the L2 laws' hold limit: they diverge early,
         // PD goes on.
-        let config = friction()
+        let config = paper_friction()
             .with_override("simulation.control_period=1e-3")
             .unwrap();
         let mut session = Session::new(config).unwrap();
@@ -398,7 +395,7 @@ mod tests {
 
     #[test]
     fn runs_stay_in_lockstep_and_gain_changes_apply_live() {
-        let mut session = Session::new(friction()).unwrap();
+        let mut session = Session::new(paper_friction()).unwrap();
         assert_eq!(session.runs().len(), 5);
         session.step_for(1000, 10.0);
         assert!(
@@ -414,7 +411,7 @@ mod tests {
 
     #[test]
     fn a_run_s_cost_is_measured_while_stepped_and_starts_over_on_reset() {
-        let mut session = Session::new(friction()).unwrap();
+        let mut session = Session::new(paper_friction()).unwrap();
         assert!(
             session
                 .runs()
@@ -437,7 +434,7 @@ mod tests {
 
     #[test]
     fn structural_changes_restart_with_a_reason_and_errors_change_nothing() {
-        let mut session = Session::new(friction()).unwrap();
+        let mut session = Session::new(paper_friction()).unwrap();
         session.step_for(100, 10.0);
         let more = session
             .config()
@@ -456,7 +453,7 @@ mod tests {
 
     #[test]
     fn a_diverging_run_stops_and_the_others_go_on() {
-        let mut config = friction();
+        let mut config = paper_friction();
         config.controllers = vec![ControllerKind::Pd, ControllerKind::L2];
         config.simulation.control_period = Some(1e-3);
         let mut session = Session::new(config).unwrap();
@@ -476,7 +473,7 @@ mod tests {
 
     #[test]
     fn the_budget_stops_an_unbounded_request() {
-        let mut session = Session::new(friction()).unwrap();
+        let mut session = Session::new(paper_friction()).unwrap();
         let taken = session.step_for(u64::MAX, 0.005);
         assert!(
             taken > 0 && taken < u64::MAX,

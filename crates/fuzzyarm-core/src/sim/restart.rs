@@ -94,6 +94,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             RestartReason::Memberships,
         ),
         (
+            // The fields the destructuring above names, so the list stands there and here.
             (
                 inputs,
                 error_span,
@@ -144,14 +145,11 @@ pub fn needs_restart(old: &Config, new: &Config) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn paper() -> Config {
-        crate::presets::load("paper-friction").unwrap()
-    }
+    use crate::presets::paper_friction;
 
     #[test]
     fn gains_friction_and_labels_apply_live() {
-        let old = paper();
+        let old = paper_friction();
         let mut new = old.clone();
         new.name = "mine".into();
         new.description = "tuned".into();
@@ -170,7 +168,7 @@ mod tests {
 
     #[test]
     fn each_structural_change_names_its_reason() {
-        let old = paper();
+        let old = paper_friction();
         type Change = fn(&mut Config);
         let cases: [(Change, RestartReason); 9] = [
             (|c| c.controllers.truncate(1), RestartReason::Controllers),
