@@ -11,28 +11,41 @@
     reason = "a benchmark whose setup fails must stop"
 )]
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
+use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::control::observer::BasisEvaluation;
 use fuzzyarm_core::sim::{SimulationOptions, run_with};
 use std::hint::black_box;
 use std::time::Duration;
 
-fn ten_seconds(c: &mut Criterion) {
-    let config = fuzzyarm_core::presets::load("paper-friction").unwrap();
-    let mut group = c.benchmark_group("paper-friction 10 s");
+/// A group of whole runs: ten samples in 4 s, after a second's warm-up.
+fn runs_group(c: &mut Criterion, name: String) -> BenchmarkGroup<'_, WallTime> {
+    let mut group = c.benchmark_group(name);
     group
         .sample_size(10)
         .measurement_time(Duration::from_secs(4))
         .warm_up_time(Duration::from_secs(1));
+    group
+}
+
+/// A run of `kind` on `config`, named after the law; it must not diverge.
+fn bench_run(group: &mut BenchmarkGroup<'_, WallTime>, config: &Config, kind: ControllerKind) {
+    group.bench_function(kind.name(), |b| {
+        b.iter(|| {
+            let run = run_with(black_box(config), kind, SimulationOptions::default()).unwrap();
+            assert!(run.divergence.is_none());
+            black_box(run.metrics.max_abs_e[0])
+        })
+    });
+}
+
+fn ten_seconds(c: &mut Criterion) {
+    let config = fuzzyarm_core::presets::load("paper-friction").unwrap();
+    let mut group = runs_group(c, "paper-friction 10 s".into());
     for kind in ControllerKind::ALL {
-        group.bench_function(kind.name(), |b| {
-            b.iter(|| {
-                let run = run_with(black_box(&config), kind, SimulationOptions::default()).unwrap();
-                assert!(run.divergence.is_none());
-                black_box(run.metrics.max_abs_e[0])
-            })
-        });
+        bench_run(&mut group, &config, kind);
     }
     // The plain formula (exp per membership function, full normalising sum), for the ratio.
     for kind in [ControllerKind::Proposed, ControllerKind::Conventional] {
@@ -57,20 +70,9 @@ fn ten_seconds(c: &mut Criterion) {
 fn robots_ten_seconds(c: &mut Criterion) {
     for preset in ["ur5", "panda"] {
         let config = fuzzyarm_core::presets::load(preset).unwrap();
-        let mut group = c.benchmark_group(format!("{preset} 10 s"));
-        group
-            .sample_size(10)
-            .measurement_time(Duration::from_secs(4))
-            .warm_up_time(Duration::from_secs(1));
+        let mut group = runs_group(c, format!("{preset} 10 s"));
         for &kind in &config.controllers {
-            group.bench_function(kind.name(), |b| {
-                b.iter(|| {
-                    let run =
-                        run_with(black_box(&config), kind, SimulationOptions::default()).unwrap();
-                    assert!(run.divergence.is_none());
-                    black_box(run.metrics.max_abs_e[0])
-                })
-            });
+            bench_run(&mut group, &config, kind);
         }
         group.finish();
     }
@@ -137,11 +139,7 @@ fn batch_against_hand_loops(c: &mut Criterion) {
     use fuzzyarm_bench::reference;
     use fuzzyarm_core::sim::run_metrics;
     let config = fuzzyarm_core::presets::load("paper-friction").unwrap();
-    let mut group = c.benchmark_group("paper-friction 10 s, batch and hand loop");
-    group
-        .sample_size(10)
-        .measurement_time(Duration::from_secs(4))
-        .warm_up_time(Duration::from_secs(1));
+    let mut group = runs_group(c, "paper-friction 10 s, batch and hand loop".into());
     for kind in [
         ControllerKind::L2,
         ControllerKind::Proposed,
