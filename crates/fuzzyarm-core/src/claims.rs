@@ -116,6 +116,7 @@ pub struct Claim {
 }
 
 /// A claim checked against the runs.
+// Alike in shape to `Claim`, not in kind: the fields a report prints, not the claim checked.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClaimResult {
     pub section: &'static str,
@@ -496,13 +497,22 @@ mod tests {
         }
     }
 
+    /// The friction claims over SMC's run and the proposed law's.
+    fn friction_results(smc: &Metrics, proposed: Metrics) -> Vec<ClaimResult> {
+        let runs = [(Smc, Some(smc)), (Proposed, Some(&proposed))];
+        evaluate(FRICTION_CLAIMS, &runs, &control())
+    }
+
+    /// The result of the claim whose text holds `text`.
+    fn result_of<'a>(results: &'a [ClaimResult], text: &str) -> &'a ClaimResult {
+        results.iter().find(|r| r.claim.contains(text)).unwrap()
+    }
+
     #[test]
     fn verdicts_follow_one_rule_both_ways() {
         let smc = metrics(0.2);
-        let proposed = metrics(0.02);
-        let runs = [(Smc, Some(&smc)), (Proposed, Some(&proposed))];
-        let results = evaluate(FRICTION_CLAIMS, &runs, &control());
-        let by_text = |text: &str| results.iter().find(|r| r.claim.contains(text)).unwrap();
+        let results = friction_results(&smc, metrics(0.02));
+        let by_text = |text: &str| result_of(&results, text);
         // 0.2 is within a factor 2 of 0.125.
         assert_eq!(
             by_text("SMC max position error joint 1").verdict,
@@ -534,10 +544,8 @@ mod tests {
         );
 
         // Better than the paper by more than the factor is not held either: one rule, both ways.
-        let far_better = metrics(1e-3);
-        let runs = [(Smc, Some(&smc)), (Proposed, Some(&far_better))];
-        let results = evaluate(FRICTION_CLAIMS, &runs, &control());
-        let by_text = |text: &str| results.iter().find(|r| r.claim.contains(text)).unwrap();
+        let results = friction_results(&smc, metrics(1e-3));
+        let by_text = |text: &str| result_of(&results, text);
         assert_eq!(
             by_text("proposed max position error joint 1").verdict,
             Verdict::NotHeld

@@ -175,12 +175,18 @@ pub fn vector_from_slice(values: &[f64]) -> JointVector {
 mod tests {
     use super::*;
 
+    /// A matrix of `rows`, zero beyond them.
+    fn matrix(rows: &[&[f64]]) -> JointMatrix {
+        let mut a = ZERO_MATRIX;
+        for (row, values) in a.iter_mut().zip(rows) {
+            row[..values.len()].copy_from_slice(values);
+        }
+        a
+    }
+
     #[test]
     fn cholesky_solves_a_known_system() {
-        let mut a = ZERO_MATRIX;
-        a[0][..3].copy_from_slice(&[4.0, 2.0, 0.6]);
-        a[1][..3].copy_from_slice(&[2.0, 3.0, 0.4]);
-        a[2][..3].copy_from_slice(&[0.6, 0.4, 2.0]);
+        let a = matrix(&[&[4.0, 2.0, 0.6], &[2.0, 3.0, 0.4], &[0.6, 0.4, 2.0]]);
         let expected = vector_from_slice(&[1.0, -2.0, 0.5]);
         let mut b = ZERO_VECTOR;
         mat_vec(3, &a, &expected, &mut b);
@@ -193,11 +199,7 @@ mod tests {
 
     #[test]
     fn cholesky_rejects_indefinite_and_nan() {
-        let mut a = ZERO_MATRIX;
-        a[0][0] = 1.0;
-        a[1][0] = 2.0;
-        a[0][1] = 2.0;
-        a[1][1] = 1.0;
+        let mut a = matrix(&[&[1.0, 2.0], &[2.0, 1.0]]);
         let mut x = ZERO_VECTOR;
         assert_eq!(
             cholesky_solve(2, &a, &ZERO_VECTOR, &mut x),
@@ -212,11 +214,7 @@ mod tests {
 
     #[test]
     fn smallest_eigenvalue_closed_form_matches_nalgebra() {
-        let mut a = ZERO_MATRIX;
-        a[0][0] = 3.0;
-        a[1][1] = 0.5;
-        a[0][1] = 0.7;
-        a[1][0] = 0.7;
+        let mut a = matrix(&[&[3.0, 0.7], &[0.7, 0.5]]);
         let general: f64 = nalgebra::Matrix2::new(3.0, 0.7, 0.7, 0.5)
             .symmetric_eigenvalues()
             .min();

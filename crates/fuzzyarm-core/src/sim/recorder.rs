@@ -139,31 +139,26 @@ impl Sample {
     }
 }
 
-impl std::ops::Index<JointSignal> for Sample {
-    type Output = JointVector;
-    fn index(&self, signal: JointSignal) -> &JointVector {
-        &self.joint[signal.index()]
-    }
+/// `sample[signal]` for a kind of signal, its value in the sample's array of that kind.
+macro_rules! index_by_signal {
+    ($signal:ty, $field:ident, $value:ty) => {
+        impl std::ops::Index<$signal> for Sample {
+            type Output = $value;
+            fn index(&self, signal: $signal) -> &$value {
+                &self.$field[signal.index()]
+            }
+        }
+
+        impl std::ops::IndexMut<$signal> for Sample {
+            fn index_mut(&mut self, signal: $signal) -> &mut $value {
+                &mut self.$field[signal.index()]
+            }
+        }
+    };
 }
 
-impl std::ops::IndexMut<JointSignal> for Sample {
-    fn index_mut(&mut self, signal: JointSignal) -> &mut JointVector {
-        &mut self.joint[signal.index()]
-    }
-}
-
-impl std::ops::Index<ScalarSignal> for Sample {
-    type Output = f64;
-    fn index(&self, signal: ScalarSignal) -> &f64 {
-        &self.scalar[signal.index()]
-    }
-}
-
-impl std::ops::IndexMut<ScalarSignal> for Sample {
-    fn index_mut(&mut self, signal: ScalarSignal) -> &mut f64 {
-        &mut self.scalar[signal.index()]
-    }
-}
+index_by_signal!(JointSignal, joint, JointVector);
+index_by_signal!(ScalarSignal, scalar, f64);
 
 /// Which column of a recorder.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
