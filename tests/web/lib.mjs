@@ -43,6 +43,18 @@ export const centre = (r) => [r[0] + r[2] / 2, r[1] + r[3] / 2];
 /// radius (6); c spans 1..200 on a log scale, its row of the parameter table (`fuzzyarm
 /// parameters`).
 export const cOnRail = (x, value, rail = 100) => x + 6 + Math.log10(value) / Math.log10(200) * (rail - 12);
+/// Drags the c slider published at `[x, y, w, h]` with the mouse from `from` to `to` in
+/// `steps` moves, along the middle of its rail.
+export async function dragCSlider(page, [x, y, , h], from, to, steps) {
+  await page.mouse.move(cOnRail(x, from), y + h / 2);
+  await page.mouse.down();
+  await page.mouse.move(cOnRail(x, to), y + h / 2, { steps });
+  await page.mouse.up();
+}
+/// Clicks the middle of the place `name` the app on `page` publishes.
+export async function clickPlace(page, name) {
+  await page.mouse.click(...centre((await status(page)).rects[name]));
+}
 /// A page of the app at 1400x900, once it simulates, paused (the workbench's batches get every
 /// core), its problems watched under `label`.
 export async function pausedPage({ browser, base, watch }, label) {

@@ -2,7 +2,7 @@
 // prediction step; lessons that are not compiled in (the site's, at a URL, broken ones).
 
 import { serveDist } from "../serve.mjs";
-import { status, sleep, waitFor, centre, downloadPicture } from "../lib.mjs";
+import { status, sleep, waitFor, centre, downloadPicture, clickPlace } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -39,10 +39,10 @@ async function lessonsFromTheirLinks(ctx) {
     let s = await status(page);
     check(s.coulomb === 30 && s.smc_k === 50, `step 3's configuration: coulomb ${s.coulomb}, K ${s.smc_k}`);
     await sleep(500);
-    await page.mouse.click(...centre((await status(page)).rects["lesson.show_me"]));
+    await clickPlace(page, "lesson.show_me");
     await waitFor("Show me to restart the step", async () => (await status(page)).t < 1, 10_000);
     await sleep(300);
-    await page.mouse.click(...centre((await status(page)).rects["lesson.run_to_end"]));
+    await clickPlace(page, "lesson.run_to_end");
     const started = Date.now();
     await waitFor("the goal to be judged", async () => (await status(page)).lesson.goal !== "waiting", 120_000);
     const judged = await status(page);
@@ -52,7 +52,7 @@ async function lessonsFromTheirLinks(ctx) {
     check(hash.startsWith("#lesson=chattering&step=3&config="), `the fragment lost the lesson: ${hash.slice(0, 50)}`);
     // A picture of the highlighted torque plot for the handout: a download of a PNG.
     const picture = await downloadPicture(ctx, page, "torque tau", "lesson-torque.png");
-    await page.mouse.click(...centre((await status(page)).rects["lesson.previous"]));
+    await clickPlace(page, "lesson.previous");
     await waitFor("Previous", async () => (await status(page)).lesson.step === 2, 10_000);
     await sleep(300);
     await page.reload();
@@ -100,10 +100,10 @@ async function predictionInThePage(ctx) {
   check(refused.notice?.startsWith("answer the lesson's question first"), `Space was not refused: ${refused.notice}`);
   // The refusal's notice moved the panel down: the button's place now.
   await sleep(300);
-  await page.mouse.click(...centre((await status(page)).rects["predict.choice.smaller"]));
+  await clickPlace(page, "predict.choice.smaller");
   await waitFor("the runs to start", async () => (await status(page)).t > 0.1, 10_000);
   check((await status(page)).lesson.predict.measured === null, "revealed before the judging time");
-  await page.mouse.click(...centre((await status(page)).rects["predict.run_to_end"]));
+  await clickPlace(page, "predict.run_to_end");
   await waitFor("the reveal", async () => (await status(page)).lesson.predict.measured !== null, 120_000);
   const revealed = (await status(page)).lesson.predict;
   check(revealed.chosen === "smaller" && revealed.measured.answer === "larger" && revealed.right === false,
@@ -151,7 +151,7 @@ async function lessonsFromOutside(ctx) {
     const before = await status(page);
     await page.mouse.click(...centre(before.rects.lessons_menu));
     await waitFor("the Lessons menu", async () => (await status(page)).rects["lessons_menu.teachers-own"] !== undefined, 5_000);
-    await page.mouse.click(...centre((await status(page)).rects["lessons_menu.teachers-own"]));
+    await clickPlace(page, "lessons_menu.teachers-own");
     await waitFor("the site's lesson to open", async () => (await status(page))?.lesson?.name === "teachers-own", 10_000);
     const opened = (await status(page)).lesson;
     check(opened.source === "site" && opened.title === own.steps[0].title, `the site's lesson opened as ${JSON.stringify(opened)}`);
@@ -160,9 +160,9 @@ async function lessonsFromOutside(ctx) {
     // The broken one from the menu: its problems by path, the lesson, the configuration and
     // the runs unchanged.
     const unbroken = await status(page);
-    await page.mouse.click(...centre((await status(page)).rects.lessons_menu));
+    await clickPlace(page, "lessons_menu");
     await waitFor("the Lessons menu", async () => (await status(page)).rects["lessons_menu.broken-one"] !== undefined, 5_000);
-    await page.mouse.click(...centre((await status(page)).rects["lessons_menu.broken-one"]));
+    await clickPlace(page, "lessons_menu.broken-one");
     await waitFor("the broken lesson's problems", async () => (await status(page))?.lesson_problems != null, 10_000);
     const refused = await status(page);
     const paths = refused.lesson_problems.errors.map((e) => e.path);

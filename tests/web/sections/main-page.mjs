@@ -3,7 +3,7 @@
 // the canvas at the classroom sizes; then real time in this browser.
 
 import { measure, realTimeCases } from "../realtime.mjs";
-import { status, simTime, sleep, waitFor, pictureStats, cOnRail } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, pictureStats, dragCSlider } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -51,12 +51,7 @@ async function firstPage(ctx) {
   };
   await waitFor("past the start-up transient", async () => (await simTime(page)) > 2.5, 60_000);
   const before = await proposedError();
-  const [x, y, w, h] = first.rects.c_slider;
-  const railX = (value) => cOnRail(x, value);
-  await page.mouse.move(railX(20), y + h / 2);
-  await page.mouse.down();
-  await page.mouse.move(railX(90), y + h / 2, { steps: 12 });
-  await page.mouse.up();
+  await dragCSlider(page, first.rects.c_slider, 20, 90, 12);
   await waitFor("c to change", async () => (await status(page)).c > 60, 5_000).catch(() => {});
   const changed = await status(page);
   results.c_after_drag = changed.c;

@@ -2,7 +2,7 @@
 // `fuzzyarm sweep` natively, and while the live runs play; the same map without workers; the
 // auto-tune on a worker; a robust tuning over uncertain plants; the Robustness window.
 
-import { status, simTime, sleep, waitFor, centre, pausedPage, cOnRail } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, centre, pausedPage, clickPlace, dragCSlider } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 import { spawnSync } from "node:child_process";
@@ -35,7 +35,7 @@ async function sweepInThePage(ctx) {
   watch(page, "sweep");
   await page.goto(base + "index.html");
   await waitFor("the sweep page to start", async () => (await simTime(page)) > 0.5, 60_000);
-  await page.mouse.click(...centre((await status(page)).rects["sweep.open"]));
+  await clickPlace(page, "sweep.open");
   await waitFor("the sweep window", async () => (await status(page)).rects["sweep.start"] !== undefined, 10_000);
   const median = (values) => values.slice().sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
@@ -43,7 +43,7 @@ async function sweepInThePage(ctx) {
   await page.keyboard.press("Space");
   await waitFor("the page to pause", async () => (await status(page)).playing === false, 5_000);
   const timedSweep = async () => {
-    await page.mouse.click(...centre((await status(page)).rects["sweep.start"]));
+    await clickPlace(page, "sweep.start");
     await waitFor("the sweep to start", async () => (await status(page)).sweep?.running === true, 10_000);
     // Asked once a second: the page's own clock times the sweep, and each question costs its
     // main thread and the browser a little of the cores the workers use.
@@ -94,7 +94,7 @@ async function sweepInThePage(ctx) {
   await sleep(4000);
   const before = [];
   for (let k = 0; k < 3; k++) { await sleep(2000); before.push((await status(page)).profile.frames_per_second); }
-  await page.mouse.click(...centre((await status(page)).rects["sweep.start"]));
+  await clickPlace(page, "sweep.start");
   await waitFor("the second sweep to start", async () => (await status(page)).sweep?.running === true, 10_000);
   const samples = [];
   let dragged = null;
@@ -103,12 +103,7 @@ async function sweepInThePage(ctx) {
     const s = await status(page);
     samples.push({ fps: s.profile.frames_per_second, rtf: s.real_time_factor, done: s.sweep.done });
     if (k === 2) {
-      const [x, y, w, h] = s.rects.c_slider;
-      const railX = (value) => cOnRail(x, value);
-      await page.mouse.move(railX(20), y + h / 2);
-      await page.mouse.down();
-      await page.mouse.move(railX(60), y + h / 2, { steps: 6 });
-      await page.mouse.up();
+      await dragCSlider(page, s.rects.c_slider, 20, 60, 6);
       const draggedAt = Date.now();
       await waitFor("c to change during the sweep", async () => Math.abs((await status(page)).c - 60) < 1, 5_000).catch(() => {});
       dragged = { c: (await status(page)).c, ms: Date.now() - draggedAt };
@@ -140,9 +135,9 @@ async function sweepWithoutWorkers(ctx) {
   await page.addInitScript(() => { delete window.Worker; });
   await page.goto(base + "index.html");
   await waitFor("the page without workers to start", async () => (await simTime(page)) > 0.5, 60_000);
-  await page.mouse.click(...centre((await status(page)).rects["sweep.open"]));
+  await clickPlace(page, "sweep.open");
   await waitFor("the sweep window", async () => (await status(page)).rects["sweep.start"] !== undefined, 10_000);
-  await page.mouse.click(...centre((await status(page)).rects["sweep.start"]));
+  await clickPlace(page, "sweep.start");
   await waitFor("the sweep to start", async () => (await status(page)).sweep?.running === true, 10_000);
   await waitFor("cells computed in the frames", async () => (await status(page)).sweep.done >= 10, 60_000);
   // The app's real-time factor is over about a second: the median of five, two seconds apart.
@@ -159,16 +154,23 @@ async function sweepWithoutWorkers(ctx) {
            median_real_time_factor: +rtf.toFixed(3) };
 }
 
+/// Opens a workbench window by its button `open`, waits for its `start` button and clicks it,
+/// then waits for the `job` to run (`running` of the status true); returns that status.
+async function startInItsWindow(page, { open, start, window, job, running }) {
+  await clickPlace(page, open);
+  await waitFor(window, async () => (await status(page)).rects[start] !== undefined, 10_000);
+  await clickPlace(page, start);
+  await waitFor(`${job} to start`, async () => running(await status(page)) === true, 10_000);
+  return status(page);
+}
+
 /// The auto-tune on a worker: the issue's task (c, lambda, beta for max|e| after 2 s under
 /// 850 N m, 400 runs) from a paused page.
 async function tuneInThePage(ctx) {
   const { shots, check } = ctx;
   const page = await pausedPage(ctx, "tune");
-  await page.mouse.click(...centre((await status(page)).rects["tune.open"]));
-  await waitFor("the tune window", async () => (await status(page)).rects["tune.start"] !== undefined, 10_000);
-  await page.mouse.click(...centre((await status(page)).rects["tune.start"]));
-  await waitFor("the tuning to start", async () => (await status(page)).tune?.running === true, 10_000);
-  const running = await status(page);
+  const running = await startInItsWindow(page, { open: "tune.open", start: "tune.start", window: "the tune window",
+                                                  job: "the tuning", running: (s) => s.tune?.running });
   await waitFor("the tuning to finish", async () => (await status(page)).tune.running === false, 600_000);
   const done = await status(page);
   await page.screenshot({ path: path.join(shots, "tune-1400x900.png") });
@@ -191,18 +193,18 @@ async function robustTuneInThePage(ctx) {
   const { shots, check } = ctx;
   const points = Number(process.env.E2E_ROBUST_TUNE_POINTS ?? 40);
   const page = await pausedPage(ctx, "robust tune");
-  await page.mouse.click(...centre((await status(page)).rects["tune.open"]));
+  await clickPlace(page, "tune.open");
   await waitFor("the tune window", async () => (await status(page)).rects["tune.robust"] !== undefined, 10_000);
-  await page.mouse.click(...centre((await status(page)).rects["tune.robust"]));
+  await clickPlace(page, "tune.robust");
   await sleep(400);
   // A click on a drag value edits it as text.
-  await page.mouse.click(...centre((await status(page)).rects["tune.evaluations"]));
+  await clickPlace(page, "tune.evaluations");
   await sleep(300);
   await page.keyboard.press("Control+A");
   await page.keyboard.type(String(points));
   await page.keyboard.press("Enter");
   await sleep(400);
-  await page.mouse.click(...centre((await status(page)).rects["tune.start"]));
+  await clickPlace(page, "tune.start");
   await waitFor("the robust tuning to start", async () => (await status(page)).tune?.running === true, 10_000);
   const running = await status(page);
   await waitFor("the robust tuning to finish", async () => (await status(page)).tune.running === false,
@@ -236,11 +238,8 @@ async function robustTuneInThePage(ctx) {
 async function robustnessInThePage(ctx) {
   const { shots, check } = ctx;
   const page = await pausedPage(ctx, "robustness");
-  await page.mouse.click(...centre((await status(page)).rects["robust.open"]));
-  await waitFor("the robustness window", async () => (await status(page)).rects["robust.start"] !== undefined, 10_000);
-  await page.mouse.click(...centre((await status(page)).rects["robust.start"]));
-  await waitFor("the plants to start", async () => (await status(page)).robustness?.running === true, 10_000);
-  const running = await status(page);
+  const running = await startInItsWindow(page, { open: "robust.open", start: "robust.start", window: "the robustness window",
+                                                  job: "the plants", running: (s) => s.robustness?.running });
   await waitFor("the plants to finish", async () => (await status(page)).robustness.running === false, 600_000, 1000);
   const done = (await status(page)).robustness;
   check(running.robustness.workers >= 1 && done.fallback === null,
