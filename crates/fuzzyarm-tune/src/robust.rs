@@ -272,6 +272,7 @@ pub fn traced_runs(
 }
 
 /// A sample's run with its trace, or the nominal plant's (`index` None).
+// Alike in shape to `SampleRun` only: any law's run, the nominal plant's too, with no values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TracedRun {
     pub controller: ControllerKind,
@@ -315,6 +316,7 @@ pub fn run_traced(
 }
 
 /// A signal's spread over the samples at each point: the min-max and 5-95% bands.
+// Four plain columns: alike in shape to other plain structs, nothing shared.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Band {
     pub min: Vec<f64>,
