@@ -34,37 +34,39 @@ fn a_sample_is_a_configuration_that_validates_and_has_no_uncertainty() {
 
 #[test]
 fn bad_uncertainty_names_the_field_and_the_range() {
-    // A table, one row a refusal (its uncertainty, the field path, the message): the rows are
-    // alike as the one check below is.
-    let cases: [(Uncertainty, &str, &str); 5] = [
+    // One row a refusal: the uncertain parameters, the field path, the message.
+    let cases: [(&[&str], &str, &str); 5] = [
         (
-            uncertainty(&["plant.mass=0.7..1.5"]),
+            &["plant.mass=0.7..1.5"],
             "uncertainty.parameters[0].path",
             "cannot be uncertain",
         ),
         (
-            uncertainty(&["plant.mass_scale=0.05..1"]),
+            &["plant.mass_scale=0.05..1"],
             "uncertainty.parameters[0].distribution.low",
             "must be in [0.1, 10]",
         ),
         (
-            uncertainty(&["plant.friction.coulomb=60..0"]),
+            &["plant.friction.coulomb=60..0"],
             "uncertainty.parameters[0].distribution.high",
             "must be at least low",
         ),
         (
-            uncertainty(&["plant.external.amplitude[0]=0..5"]),
+            &["plant.external.amplitude[0]=0..5"],
             "uncertainty.parameters[0].path",
             "needs plant.external of kind sine",
         ),
         (
-            uncertainty(&["plant.mass_scale=1..2", "plant.mass_scale=1..2"]),
+            &["plant.mass_scale=1..2", "plant.mass_scale=1..2"],
             "uncertainty.parameters[1].path",
             "plant.mass_scale sets what plant.mass_scale sets",
         ),
     ];
-    for (u, path, message) in cases {
-        let errors = with(u).validate().expect_err("rejected").errors();
+    for (parameters, path, message) in cases {
+        let errors = with(uncertainty(parameters))
+            .validate()
+            .expect_err("rejected")
+            .errors();
         assert!(
             errors
                 .iter()
