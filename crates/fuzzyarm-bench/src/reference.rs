@@ -169,6 +169,7 @@ impl Scenario {
     }
 
     /// The true plant's acceleration under `tau`, its friction at `dq`.
+    // The state as `Arm::terms` and `step` take it: alike in signature, not in what they do.
     #[inline(always)]
     fn acceleration(
         &self,

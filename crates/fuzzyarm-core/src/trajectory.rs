@@ -72,6 +72,7 @@ impl JointTrajectory {
     pub const DURATION: Range = Range::positive(1e6);
 
     pub fn check(&self, check: &mut Checker) {
+        // One arm a variant, naming its fields as `at_with` does: alike in shape only.
         match *self {
             JointTrajectory::Sine {
                 amplitude,

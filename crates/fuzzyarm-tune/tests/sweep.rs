@@ -14,6 +14,9 @@ use fuzzyarm_core::sim;
 use fuzzyarm_tune::Parameter;
 use fuzzyarm_tune::sweep::{Axis, CellOutcome, SweepJob, SweepMap, colour, evaluate_cell};
 
+// Each test (here and in batch.rs) builds its own base and map: alike in shape, not in what
+// they check.
+
 /// The metrics without the wall-clock figure, which no two runs share.
 fn timeless(metrics: &Metrics) -> Metrics {
     Metrics {

@@ -28,6 +28,7 @@ impl PdGravity {
     }
 
     /// [`Controller::compute`] for a compile-time joint count `N`, the arm's.
+    // Every law's `compute_n` has this signature: `Law::compute_n` calls it for the step's `N`.
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,
@@ -46,6 +47,7 @@ impl PdGravity {
     }
 }
 
+// Alike in every law: `compute` dispatches on the joint count to the law's own `compute_n`.
 impl Controller for PdGravity {
     fn kind(&self) -> ControllerKind {
         ControllerKind::Pd

@@ -73,6 +73,7 @@ fn inverse_smallest_inertia(nominal: &ArmModel, weighting: SlidingWeighting) -> 
 
 impl RobustL2 {
     /// [`Controller::compute`] for a compile-time joint count `N`, the arm's: the loops unroll.
+    // Every law's `compute_n` has this signature: `Law::compute_n` calls it for the step's `N`.
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,

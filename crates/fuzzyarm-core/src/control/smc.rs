@@ -29,6 +29,7 @@ impl SlidingMode {
     }
 
     /// [`Controller::compute`] for a compile-time joint count `N`, the arm's: the loops unroll.
+    // Every law's `compute_n` has this signature: `Law::compute_n` calls it for the step's `N`.
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,

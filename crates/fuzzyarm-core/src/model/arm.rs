@@ -106,6 +106,8 @@ fn mismatched() {
     debug_assert!(false, "ArmData was made for another kind of ArmModel");
 }
 
+// One dispatch per algorithm below, alike by design: each names its own planar and spatial code.
+
 /// The kinematics every other algorithm reads: call it first for a new `q`.
 #[inline(always)]
 pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {

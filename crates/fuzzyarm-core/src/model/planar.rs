@@ -362,6 +362,9 @@ fn compute_two_link_angles(data: &mut PlanarData, q: &JointVector) -> TwoLinkAng
     }
 }
 
+// Each term below dispatches alike by design: the closed form for two links, else the general
+// sum out of line, and that for the arm's fixed joint count `N`.
+
 /// `data.terms.mass = M(q)` (after [`compute_angles`]).
 #[inline(always)]
 pub fn mass_matrix(model: &PlanarArm, data: &mut PlanarData) {

@@ -568,6 +568,8 @@ pub fn forward_dynamics(
 }
 
 /// Articulated-body algorithm in the world frame: `data.terms.acceleration` for `tau`.
+// The signature of `forward_dynamics`: the same quantity by another algorithm (tests and
+// benches compare the two).
 pub fn aba(
     model: &SpatialModel,
     data: &mut SpatialData,
