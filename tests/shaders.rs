@@ -1,5 +1,6 @@
 //! The arm view's WGSL shaders parse and validate, as wgpu would check them when the app starts
 //! (the UI tests draw without a GPU, so nothing else compiles them).
+#![cfg(feature = "app")]
 #![allow(clippy::unwrap_used, reason = "a test fails by panicking")]
 
 fn validate(name: &str, source: &str) {
