@@ -19,7 +19,7 @@ use egui_kittest::{
 use fuzzyarm::app::error::AppError;
 use fuzzyarm::app::job::State;
 use fuzzyarm::app::job::Task;
-use fuzzyarm::app::{FuzzyArmApp, Notice};
+use fuzzyarm::app::{FuzzyArmApp, Notice, Window};
 use fuzzyarm::control::ControllerKind;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -706,6 +706,11 @@ fn press(
     });
 }
 
+/// Whether the workbench window's job started and no longer runs.
+fn ended(app: &FuzzyArmApp, window: Window) -> bool {
+    app.workbench().entry(window).ended()
+}
+
 /// A click at a point of the window.
 fn click_at(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2) {
     harness.hover_at(at);
@@ -723,13 +728,7 @@ fn a_sweep_map_is_computed_in_the_background_cancelled_and_a_click_loads_a_cell(
     open_sweep(&mut harness, 0.3, (3, 2));
     harness.get_by_label("6 runs of 0.3 s");
     harness.get_by_label("Compute map").click();
-    run_until(&mut harness, 120.0, |app| {
-        app.workbench()
-            .sweep
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(&mut harness, 120.0, |app| ended(app, Window::Sweep));
     let task = harness.state().workbench().sweep.task.as_ref().unwrap();
     assert!(task.map.complete() && task.state() == State::Finished);
     // Every cell is the run `simulate` makes of its setting.
@@ -806,13 +805,7 @@ fn auto_tune_lowers_the_cost_within_the_limit_and_pins_the_result_against_the_st
         form.evaluations = 24;
     }
     harness.get_by_label("Tune").click();
-    run_until(&mut harness, 300.0, |app| {
-        app.workbench()
-            .tune
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(&mut harness, 300.0, |app| ended(app, Window::Tune));
     let task = harness.state().workbench().tune.task.as_ref().unwrap();
     assert!(task.error.is_none(), "{:?}", task.error);
     let (start, best) = (task.start.clone().unwrap(), task.best.clone().unwrap());
@@ -856,13 +849,7 @@ fn auto_tune_over_uncertain_plants_reads_the_worst_plant_and_holds_the_limit_on_
     }
     harness.run_steps(1);
     harness.get_by_label("Tune").click();
-    run_until(&mut harness, 300.0, |app| {
-        app.workbench()
-            .tune
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(&mut harness, 300.0, |app| ended(app, Window::Tune));
     let task = harness.state().workbench().tune.task.as_ref().unwrap();
     assert!(task.error.is_none(), "{:?}", task.error);
     let best = task.best.as_ref().unwrap();
@@ -916,13 +903,7 @@ fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
         }
     }
     harness.get_by_label("Tune").click();
-    run_until(&mut harness, 300.0, |app| {
-        app.workbench()
-            .tune
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(&mut harness, 300.0, |app| ended(app, Window::Tune));
     harness.get_by_label_contains("at the edge of its range: control.observer.beta");
 }
 
@@ -934,13 +915,7 @@ fn snapshot_of_a_sweep_map() {
     harness.state_mut().set_smooth(true);
     open_sweep(&mut harness, 0.4, (8, 8));
     harness.get_by_label("Compute map").click();
-    run_until(&mut harness, 300.0, |app| {
-        app.workbench()
-            .sweep
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(&mut harness, 300.0, |app| ended(app, Window::Sweep));
     // Hover a cell for the readout; the progress bar's wall time is masked.
     let grid = harness.state().rects().get("sweep.map").unwrap();
     harness.hover_at(grid.center() + egui::vec2(grid.width() / 5.0, -grid.height() / 5.0));
@@ -968,13 +943,7 @@ fn run_robustness(harness: &mut Harness<'static, FuzzyArmApp>, horizon: f64, sam
     }
     harness.run_steps(1);
     harness.get_by_label("Run the plants").click();
-    run_until(harness, 300.0, |app| {
-        app.workbench()
-            .robustness
-            .task
-            .as_ref()
-            .is_some_and(|t| !t.running())
-    });
+    run_until(harness, 300.0, |app| ended(app, Window::Robustness));
     harness.run_steps(2);
 }
 

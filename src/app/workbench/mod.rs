@@ -143,6 +143,10 @@ pub trait Entry {
     fn needs_every_frame(&self) -> bool {
         false
     }
+    /// Its job started, and is no longer running (finished, cancelled or stopped).
+    fn ended(&self) -> bool {
+        false
+    }
 }
 
 /// How the workbench wants the next frame.
@@ -306,6 +310,9 @@ macro_rules! job_entry {
             }
             fn running(&self) -> bool {
                 self.task.as_ref().is_some_and(job::Task::running)
+            }
+            fn ended(&self) -> bool {
+                (self.task.as_ref()).is_some_and(|task| !job::Task::running(task))
             }
             fn needs_every_frame(&self) -> bool {
                 use job::Task;
