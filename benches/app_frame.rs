@@ -18,6 +18,21 @@ use fuzzyarm::app::FuzzyArmApp;
 use fuzzyarm::control::ControllerKind;
 use std::time::Duration;
 
+/// The app on `config` (a paper-friction variant), paused, at `size` points and 60 frames/s.
+fn paused_harness(
+    config: fuzzyarm::Config,
+    size: eframe::egui::Vec2,
+) -> Harness<'static, FuzzyArmApp> {
+    Harness::builder()
+        .with_size(size)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_| {
+            let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
+            app.set_playing(false);
+            app
+        })
+}
+
 fn frame(c: &mut Criterion) {
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     config.controllers = vec![
@@ -26,14 +41,7 @@ fn frame(c: &mut Criterion) {
         ControllerKind::L2,
         ControllerKind::Proposed,
     ];
-    let mut harness = Harness::builder()
-        .with_size(eframe::egui::vec2(1400.0, 900.0))
-        .with_step_dt(1.0 / 60.0)
-        .build_eframe(move |_| {
-            let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
-            app.set_playing(false);
-            app
-        });
+    let mut harness = paused_harness(config, eframe::egui::vec2(1400.0, 900.0));
     // 10 s of history first, then play at 1x.
     harness.state_mut().step_exact(100_000);
     harness.state_mut().show_full_history();
@@ -90,14 +98,7 @@ fn tessellation(harness: &Harness<'_, FuzzyArmApp>) -> (usize, usize, usize, f64
 fn what_the_gpu_gets(_: &mut Criterion) {
     for (width, height) in [(1400.0, 900.0), (1920.0, 1080.0)] {
         let config = fuzzyarm::presets::load("paper-friction").unwrap();
-        let mut harness = Harness::builder()
-            .with_size(eframe::egui::vec2(width, height))
-            .with_step_dt(1.0 / 60.0)
-            .build_eframe(move |_| {
-                let mut app = FuzzyArmApp::with_config(config, "paper-friction").unwrap();
-                app.set_playing(false);
-                app
-            });
+        let mut harness = paused_harness(config, eframe::egui::vec2(width, height));
         harness.state_mut().step_exact(30_000);
         harness.run_steps(3);
         let (vertices, triangles, in_plots, milliseconds) = tessellation(&harness);
