@@ -2643,7 +2643,12 @@ fn the_sliders_ranges_are_the_tables() {
         };
         let node = node.accesskit_node();
         let range = (node.min_numeric_value(), node.max_numeric_value());
-        let (low, high) = (field.low, field.high);
+        // The control period starts at one step of dt (a whole number of steps, at least one).
+        let low = match field.values {
+            fuzzyarm::tunable::Values::StepsOfDt => harness.state().config().simulation.dt,
+            _ => field.low,
+        };
+        let high = field.high;
         if field.is_count() {
             assert_eq!(
                 range,
@@ -2664,6 +2669,53 @@ fn the_sliders_ranges_are_the_tables() {
         (c.min_numeric_value(), c.max_numeric_value()),
         (Some(1.0), Some(200.0))
     );
+    // At a finer dt the control period still reaches one step.
+    let mut finer = harness.state().config().clone();
+    finer.simulation.dt = 2e-5;
+    harness.state_mut().apply_config(finer);
+    harness.run_steps(2);
+    let period = slider(&harness, "control period").accesskit_node();
+    assert_eq!(period.min_numeric_value(), Some(2e-5));
+}
+
+/// A clip holds the runs, not the workbench's jobs: a sweep under way when the clip starts can
+/// still be cancelled, and its window closed, while the clip records.
+#[test]
+fn during_a_clip_a_running_sweep_can_be_cancelled_and_its_window_closed() {
+    use fuzzyarm::app::job::State;
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness.state_mut().workbench_mut().sweep.open = true;
+    harness.run_steps(2);
+    harness.get_by_label("Compute map").click();
+    harness.run_steps(2);
+    let task = harness.state().workbench().sweep.task.as_ref();
+    assert!(task.is_some_and(|t| t.state() == State::Running));
+    harness.state_mut().video_mut().save = false;
+    let clip = fuzzyarm::app::video::Clip {
+        seconds: 1.0,
+        fps: 25,
+    };
+    harness.state_mut().record(clip).unwrap();
+    harness.run_steps(2);
+    // The sweep window's Cancel (the bar has the recording's own).
+    let window = harness
+        .get_by_role_and_label(Role::Window, "Sweep map")
+        .rect();
+    let cancels = harness.get_all_by_label("Cancel");
+    let mut in_window: Vec<_> = cancels.filter(|n| window.contains_rect(n.rect())).collect();
+    assert_eq!(in_window.len(), 1);
+    in_window.remove(0).click();
+    harness.run_steps(2);
+    assert!(harness.state().video().recording());
+    let task = harness.state().workbench().sweep.task.as_ref();
+    assert!(task.is_some_and(|t| t.state() != State::Running));
+    let ctx = harness.ctx.clone();
+    let close = fuzzyarm::app::Action::SetWindow(Window::Sweep, false);
+    harness.state_mut().apply(&ctx, close);
+    assert!(!harness.state().workbench().sweep.open);
+    assert!(harness.state().video().recording());
 }
 
 /// The page status is one serde struct whose fields are what the browser test and a course

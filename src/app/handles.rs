@@ -225,14 +225,6 @@ impl FuzzyArmApp {
         self.settle();
     }
 
-    /// Replaces the configuration by an imported JSON text; invalid text changes nothing, and
-    /// its problems are shown in the top bar and listed under the JSON box.
-    pub fn import_json(&mut self, origin: &str, text: &str) {
-        if let Err(error) = self.lab.load_json(origin, text) {
-            self.lab.report(error);
-        }
-    }
-
     /// The fragment's fields besides the configuration, which keep the page as it is on
     /// reload: `lms-origin=...&`, `embed=...&` and `lesson=NAME&step=K&`.
     pub fn view_fields(&self) -> String {

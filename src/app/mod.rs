@@ -291,9 +291,7 @@ impl FuzzyArmApp {
     fn take_arrivals(&mut self, ctx: &egui::Context, held: bool) {
         if !held {
             let embed = self.shell.embed.as_ref();
-            for error in self.teaching.poll_arrivals(&mut self.lab, embed) {
-                self.lab.report(error);
-            }
+            self.teaching.poll_arrivals(&mut self.lab, embed);
             self.settle();
         }
         for (origin, text) in self.inbox.poll(ctx, held) {

@@ -26,10 +26,15 @@ impl Pictures {
         self.export.labelling() || self.video.recording()
     }
 
-    /// Whether `action` waits: a recording holds the runs, and takes only Cancel (the views'
-    /// own pan and zoom, which are no actions, still act).
+    /// Whether `action` waits: a recording holds the runs and what would move the views, and
+    /// takes only its own Cancel, a job's Cancel and a window closed (the views' own pan and
+    /// zoom, which are no actions, still act).
     pub fn holds(&self, action: &Action) -> bool {
-        self.recording() && !matches!(action, Action::CancelRecording)
+        let passes = matches!(
+            action,
+            Action::CancelRecording | Action::CancelJob(_) | Action::SetWindow(_, false)
+        );
+        self.recording() && !passes
     }
 
     /// Records `clip` from the live time: the runs pause (the caller closes a narrow screen's
@@ -93,8 +98,8 @@ impl Pictures {
     /// At the end of a frame: a picture taken where its target was drawn this frame, and a
     /// settled recording frame's screenshot asked for.
     pub fn end_of_frame(&mut self, ctx: &egui::Context, lab: &mut Lab) {
-        let drawn = rects::current(ctx);
         if self.export.busy() {
+            let drawn = rects::current(ctx);
             let region = |target| match target {
                 export::Target::Window => Some(ctx.content_rect()),
                 export::Target::Views => drawn.get("views"),
@@ -111,7 +116,7 @@ impl Pictures {
         if !self.video.recording() || self.moved(lab) {
             return;
         }
-        let region = drawn.get("views");
+        let region = rects::current(ctx).get("views");
         if let Some(video::Progress::Failed(error)) =
             self.video.end_of_frame(ctx, region, lab.session.time())
         {

@@ -186,18 +186,18 @@ impl Teaching {
     }
 
     /// The lessons that arrived since the last frame, each opened if it checks (the course page
-    /// waiting for one is answered); what failed.
-    pub fn poll_arrivals(&mut self, lab: &mut Lab, embed: Option<&Embed>) -> Vec<AppError> {
-        let mut problems = Vec::new();
+    /// waiting for one is answered), or its error reported as it arrives.
+    pub fn poll_arrivals(&mut self, lab: &mut Lab, embed: Option<&Embed>) {
         for arrived in self.library.poll() {
             let name = arrived.request.name.clone();
             let opened = self.open_arrived(arrived, lab, embed);
             if let Some(course) = &mut self.course {
                 course.lesson_arrived(&name, opened.as_ref().map(|_| ()));
             }
-            problems.extend(opened.err());
+            if let Err(error) = opened {
+                lab.report(error);
+            }
         }
-        problems
     }
 
     /// A fetched lesson, opened if it checks; else its problems are listed.

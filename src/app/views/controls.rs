@@ -93,6 +93,7 @@ fn value_slider(
     logarithmic: bool,
 ) -> egui::Response {
     let mut edited = *value;
+    let (low, high) = (*range.start(), *range.end());
     let text = text.into();
     let shown = short_number_to(*value, BOX_DIGITS);
     fit_rail(ui, text.text(), &format!("{shown}{suffix}"));
@@ -104,8 +105,10 @@ fn value_slider(
             .text(text)
             .suffix(suffix),
     );
-    // A box left as it was shown (clicked into and out of) keeps the exact value underneath.
-    let untouched = !response.dragged() && shown.parse() == Ok(edited);
+    // A box left as it was shown (clicked into and out of) keeps the exact value underneath,
+    // even outside the range (egui commits the shown text clamped to it).
+    let as_committed = shown.parse::<f64>().map(|v| v.clamp(low, high));
+    let untouched = !response.dragged() && as_committed == Ok(edited);
     if response.changed() && !untouched {
         *value = if response.dragged() {
             round_dragged(edited)
@@ -280,7 +283,8 @@ fn all_joints_slider(ui: &mut egui::Ui, values: &mut [f64], path: &str) {
         &field.suffix(),
         field.log,
     );
-    if slider.on_hover_text(field.help).changed() {
+    slider.on_hover_text(field.help);
+    if value != first {
         if uniform || first == 0.0 {
             values.iter_mut().for_each(|v| *v = value);
         } else {
@@ -388,14 +392,28 @@ fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
 fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let sim = &mut draft.simulation;
     let mut dt = sim.dt;
-    if field_slider(ui, &mut dt, "simulation.dt").is_some_and(|s| s.changed()) {
+    field_slider(ui, &mut dt, "simulation.dt");
+    if dt != sim.dt {
         let multiple = sim.steps_per_control();
         sim.dt = dt;
         sim.control_period = (multiple > 1).then_some(dt * multiple as f64);
     }
-    // In seconds, as the table gives it, held to a whole number (at least one) of steps.
+    // In seconds, held to a whole number of steps: from one step (whatever dt) to the table's end.
     let mut period = sim.control_period();
-    if field_slider(ui, &mut period, "simulation.control_period").is_some_and(|s| s.changed()) {
+    let before = period;
+    if let Some(field) = field_row(ui, "simulation.control_period") {
+        let range = sim.dt.min(field.high)..=field.high;
+        let slider = value_slider(
+            ui,
+            &mut period,
+            range,
+            field.name,
+            &field.suffix(),
+            field.log,
+        );
+        slider.on_hover_text(field.help);
+    }
+    if period != before {
         let steps = (period / sim.dt).round().max(1.0);
         sim.control_period = (steps > 1.0).then_some(sim.dt * steps);
     }
