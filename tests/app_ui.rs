@@ -2529,6 +2529,17 @@ fn while_a_clip_records_only_cancel_is_taken_and_a_course_page_hears_why() {
     harness.get_by_label_contains("recording cancelled: nothing was saved");
 }
 
+/// Starts a clip of one second at 25 frames/s from the live time, kept rather than saved.
+fn record_a_second(harness: &mut Harness<'static, FuzzyArmApp>) {
+    harness.state_mut().video_mut().save = false;
+    let clip = fuzzyarm::app::video::Clip {
+        seconds: 1.0,
+        fps: 25,
+    };
+    harness.state_mut().record(clip).unwrap();
+    harness.run_steps(2);
+}
+
 /// One guard holds what a clip would not survive: pressed while a clip records, the
 /// transport's button and the open sweep window's Compute map are both actions, and both wait
 /// (the runs stay at the clip's frame, no map starts); once the clip is cancelled, the same
@@ -2541,13 +2552,7 @@ fn during_a_clip_the_transport_and_a_sweep_are_held_by_the_one_guard() {
     };
     harness.state_mut().workbench_mut().sweep.open = true;
     harness.run_steps(2);
-    harness.state_mut().video_mut().save = false;
-    let clip = fuzzyarm::app::video::Clip {
-        seconds: 1.0,
-        fps: 25,
-    };
-    harness.state_mut().record(clip).unwrap();
-    harness.run_steps(2);
+    record_a_second(&mut harness);
     harness.get_by_label("Play").click();
     harness.get_by_label("Compute map").click();
     harness.run_steps(2);
@@ -2692,13 +2697,7 @@ fn during_a_clip_a_running_sweep_can_be_cancelled_and_its_window_closed() {
     harness.run_steps(2);
     let task = harness.state().workbench().sweep.task.as_ref();
     assert!(task.is_some_and(|t| t.state() == State::Running));
-    harness.state_mut().video_mut().save = false;
-    let clip = fuzzyarm::app::video::Clip {
-        seconds: 1.0,
-        fps: 25,
-    };
-    harness.state_mut().record(clip).unwrap();
-    harness.run_steps(2);
+    record_a_second(&mut harness);
     // The sweep window's Cancel (the bar has the recording's own).
     let window = harness
         .get_by_role_and_label(Role::Window, "Sweep map")

@@ -184,26 +184,19 @@ impl FuzzyArmApp {
     /// site lists (in the page, a name the menu does not know yet is fetched from the site's
     /// folder and opens when it arrives). On error nothing changes.
     pub fn open_lesson(&mut self, name: &str, step: usize) -> Result<(), AppError> {
-        let request = library::Request::site(name, step);
-        let opened = self
-            .teaching
-            .request(request, &mut self.lab, self.shell.embed.as_ref());
-        self.settle();
-        opened
+        self.request_lesson(library::Request::site(name, step))
     }
 
     /// Opens the lesson at `url` (relative to the page; natively, a file's path) at step
     /// `step` (from 0), as `#lesson-url=` does: it opens when its text arrives.
     pub fn open_lesson_url(&mut self, url: &str, step: usize) -> Result<(), AppError> {
-        let request = library::Request {
-            name: crate::lesson::name_of(url),
-            source: library::LessonSource::Url(url.to_string()),
-            step,
-            config: None,
-        };
-        let opened = self
-            .teaching
-            .request(request, &mut self.lab, self.shell.embed.as_ref());
+        self.request_lesson(library::Request::at_url(url, step))
+    }
+
+    /// A lesson asked for from outside the frame, and what it asks of the views around it.
+    fn request_lesson(&mut self, request: library::Request) -> Result<(), AppError> {
+        let embed = self.shell.embed.as_ref();
+        let opened = self.teaching.request(request, &mut self.lab, embed);
         self.settle();
         opened
     }

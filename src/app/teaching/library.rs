@@ -108,6 +108,16 @@ impl Request {
             config: None,
         }
     }
+
+    /// The lesson at `url` (relative to the page; natively, a file's path) at `step`.
+    pub fn at_url(url: &str, step: usize) -> Self {
+        Self {
+            name: crate::lesson::name_of(url),
+            source: LessonSource::Url(url.to_string()),
+            step,
+            config: None,
+        }
+    }
 }
 
 /// A lesson's text that arrived for a [`Request`], or why it did not.
