@@ -12,7 +12,7 @@
 //! offscreen ([`super::spatial_view`]).
 
 use super::gpu;
-use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, Piece, Trail, rgba};
 use super::spatial_view::{self, Orbit};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
@@ -97,44 +97,34 @@ struct ArmCallback {
     capsules: Vec<Capsule>,
 }
 
-impl egui_wgpu::CallbackTrait for ArmCallback {
+impl gpu::ViewFrame for ArmCallback {
+    type Resources = ArmResources;
+
     fn prepare(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        _screen: &egui_wgpu::ScreenDescriptor,
         _encoder: &mut wgpu::CommandEncoder,
-        resources: &mut egui_wgpu::CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        let Some(arm) = resources.get_mut::<ArmResources>() else {
-            return Vec::new();
-        };
-        let vertices = &mut arm.vertices.list;
-        vertices.clear();
-        vertices.extend(self.capsules.iter().flat_map(|&capsule| {
-            gpu::QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })
-        }));
+        arm: &mut ArmResources,
+    ) {
+        arm.vertices.list.clear();
+        arm.vertices
+            .push_quads(&self.capsules, |capsule, corner| CapsuleVertex {
+                capsule,
+                corner,
+            });
         arm.vertices.upload(device, queue);
         queue.write_buffer(&arm.view.buffer, 0, bytemuck::bytes_of(&self.view));
-        Vec::new()
     }
 
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        render_pass: &mut wgpu::RenderPass<'static>,
-        resources: &egui_wgpu::CallbackResources,
-    ) {
-        let Some(arm) = resources.get::<ArmResources>() else {
-            return;
-        };
+    fn paint(&self, pass: &mut wgpu::RenderPass<'static>, arm: &ArmResources) {
         if arm.vertices.list.is_empty() {
             return;
         }
-        render_pass.set_pipeline(&arm.pipeline);
-        render_pass.set_bind_group(0, &arm.view.group, &[]);
-        render_pass.set_vertex_buffer(0, arm.vertices.buffer.slice(..));
-        render_pass.draw(0..arm.vertices.list.len() as u32, 0..1);
+        pass.set_pipeline(&arm.pipeline);
+        pass.set_bind_group(0, &arm.view.group, &[]);
+        pass.set_vertex_buffer(0, arm.vertices.buffer.slice(..));
+        pass.draw(0..arm.vertices.list.len() as u32, 0..1);
     }
 }
 
@@ -172,6 +162,17 @@ fn point(p: [f64; 3]) -> [f32; 2] {
     [p[0] as f32, p[1] as f32]
 }
 
+/// A piece seen from the front, shaded as a tube.
+fn lit(piece: Piece) -> Capsule {
+    Capsule {
+        a: point(piece.a),
+        b: point(piece.b),
+        radius: piece.radius as f32,
+        color: piece.color,
+        shading: 1.0,
+    }
+}
+
 /// The scene as capsules, back to front: base, ghost, ghost arms, trails, links (in the arms' order, so
 /// thicker arms drawn first show as rings around coincident thinner ones), joints and tips.
 pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
@@ -183,66 +184,11 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
         color: [0.35, 0.37, 0.42, 1.0],
         shading: 1.0,
     }];
-    let links = |pose: &ArmPose, out: &mut Vec<Capsule>| {
-        for pair in pose.points.windows(2) {
-            out.push(Capsule {
-                a: point(pair[0]),
-                b: point(pair[1]),
-                radius: pose.link_radius as f32,
-                color: rgba(pose.color),
-                shading: 1.0,
-            });
-        }
-    };
-    if let Some(ghost) = &scene.ghost {
-        links(ghost, &mut capsules);
-    }
-    for arm in &scene.ghost_arms {
-        links(arm, &mut capsules);
-    }
-    for trail in &scene.trails {
-        let segments = trail.points.len().saturating_sub(1).max(1) as f32;
-        let color = rgba(trail.color);
-        for (k, pair) in trail.points.windows(2).enumerate() {
-            let fade = (k + 1) as f32 / segments;
-            capsules.push(Capsule {
-                a: point(pair[0]),
-                b: point(pair[1]),
-                radius: trail.radius as f32,
-                color: [color[0], color[1], color[2], color[3] * fade],
-                shading: 1.0,
-            });
-        }
-    }
-    let mut joints = Vec::new();
-    for arm in &scene.arms {
-        links(arm, &mut capsules);
-        let points = &arm.points;
-        let color = rgba(arm.color);
-        if arm.joint_radius <= 0.0 {
-            continue;
-        }
-        let Some((tip, inner)) = points.split_last() else {
-            continue;
-        };
-        for &p in inner {
-            joints.push(Capsule {
-                a: point(p),
-                b: point(p),
-                radius: arm.joint_radius as f32,
-                color: [0.82, 0.84, 0.88, color[3]],
-                shading: 1.0,
-            });
-        }
-        joints.push(Capsule {
-            a: point(*tip),
-            b: point(*tip),
-            radius: 0.6 * arm.joint_radius as f32,
-            color,
-            shading: 1.0,
-        });
-    }
-    capsules.extend(joints);
+    let behind = scene.ghost.iter().chain(&scene.ghost_arms);
+    capsules.extend(behind.flat_map(ArmPose::links).map(lit));
+    capsules.extend(scene.trails.iter().flat_map(Trail::pieces).map(lit));
+    capsules.extend(scene.arms.iter().flat_map(ArmPose::links).map(lit));
+    capsules.extend(scene.arms.iter().flat_map(|arm| arm.joints(0)).map(lit));
     capsules
 }
 
@@ -376,10 +322,7 @@ impl ArmView {
             pixel: (1.0 / (ppm * pixels_per_point)) as f32,
             pad: [0.0; 3],
         };
-        painter.add(egui_wgpu::Callback::new_paint_callback(
-            rect,
-            ArmCallback { view, capsules },
-        ));
+        gpu::add_frame(painter, rect, ArmCallback { view, capsules });
     }
 
     /// The scene with egui's painter, where no wgpu renderer is.

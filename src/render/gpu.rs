@@ -2,7 +2,8 @@
 //! `capsule.wgsl`), a uniform and its binding, vertex buffers, the render pipelines (with a depth
 //! test where a view has one) and the offscreen targets.
 
-use eframe::egui_wgpu::wgpu;
+use eframe::egui;
+use eframe::egui_wgpu::{self, wgpu};
 
 /// The planar view's shader: the shared capsule code, then `arm.wgsl`.
 pub const ARM_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str!("arm.wgsl"));
@@ -109,6 +110,15 @@ impl<V: bytemuck::Pod> Vertices<V> {
         }
     }
 
+    /// Adds each capsule's quad: its six vertices, made by `vertex` from the capsule and a corner.
+    pub fn push_quads<C: Copy>(&mut self, capsules: &[C], vertex: fn(C, [f32; 2]) -> V) {
+        self.list.extend(
+            capsules
+                .iter()
+                .flat_map(|&capsule| QUAD_CORNERS.map(|corner| vertex(capsule, corner))),
+        );
+    }
+
     /// Writes the list into the buffer, grown (doubled) first where it has no room.
     pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
         if self.list.len() > self.capacity {
@@ -213,4 +223,60 @@ pub fn target(
             view_formats: &[],
         })
         .create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+/// One frame of a view for the GPU, with the resources its view registered once.
+pub trait ViewFrame: Send + Sync + 'static {
+    type Resources: Send + Sync + 'static;
+
+    /// Uploads the frame, and draws what goes offscreen into `encoder`.
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut Self::Resources,
+    );
+
+    /// Draws the frame in egui's pass.
+    fn paint(&self, pass: &mut wgpu::RenderPass<'static>, resources: &Self::Resources);
+}
+
+/// A view's frame as egui_wgpu's paint callback; a frame whose resources were never registered
+/// draws nothing.
+pub struct Callback<F>(pub F);
+
+impl<F: ViewFrame> egui_wgpu::CallbackTrait for Callback<F> {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(resources) = resources.get_mut::<F::Resources>() {
+            self.0.prepare(device, queue, encoder, resources);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(resources) = resources.get::<F::Resources>() {
+            self.0.paint(pass, resources);
+        }
+    }
+}
+
+/// Adds `frame` to `painter` over `rect`.
+pub fn add_frame(painter: &egui::Painter, rect: egui::Rect, frame: impl ViewFrame) {
+    painter.add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        Callback(frame),
+    ));
 }

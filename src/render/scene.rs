@@ -45,6 +45,67 @@ pub struct ArmScene {
     pub legend: Vec<(String, egui::Color32)>,
 }
 
+/// A segment of the scene (a point, where its ends meet) with a radius and an unmultiplied
+/// colour: what both views turn into their capsules.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    pub a: [f64; 3],
+    pub b: [f64; 3],
+    pub radius: f64,
+    pub color: [f32; 4],
+}
+
+impl ArmPose {
+    /// Its links, base to tip.
+    pub fn links(&self) -> impl Iterator<Item = Piece> + '_ {
+        let color = rgba(self.color);
+        self.points.windows(2).map(move |pair| Piece {
+            a: pair[0],
+            b: pair[1],
+            radius: self.link_radius,
+            color,
+        })
+    }
+
+    /// Discs at its points after the first `skip`, light grey, then a smaller one at its tip in
+    /// its colour; none where it has no joint radius.
+    pub fn joints(&self, skip: usize) -> impl Iterator<Item = Piece> + '_ {
+        let color = rgba(self.color);
+        let disc = |p: [f64; 3], radius: f64, color| Piece {
+            a: p,
+            b: p,
+            radius,
+            color,
+        };
+        let (tip, inner) = match self.points.split_last() {
+            Some((tip, inner)) if self.joint_radius > 0.0 => (Some(*tip), inner),
+            _ => (None, &[][..]),
+        };
+        let grey = [0.82, 0.84, 0.88, color[3]];
+        let inner = inner.iter().skip(skip);
+        inner
+            .map(move |&p| disc(p, self.joint_radius, grey))
+            .chain(tip.map(|p| disc(p, 0.6 * self.joint_radius, color)))
+    }
+}
+
+impl Trail {
+    /// Its segments, oldest first, each more opaque than the one before.
+    pub fn pieces(&self) -> impl Iterator<Item = Piece> + '_ {
+        let segments = self.points.len().saturating_sub(1).max(1) as f32;
+        let [r, g, b, a] = rgba(self.color);
+        self.points
+            .windows(2)
+            .enumerate()
+            .map(move |(k, pair)| Piece {
+                a: pair[0],
+                b: pair[1],
+                radius: self.radius,
+                color: [r, g, b, a * (k + 1) as f32 / segments],
+            })
+    }
+}
+
 /// The view's background.
 pub const BACKGROUND: egui::Color32 = egui::Color32::from_rgb(24, 27, 33);
 

@@ -8,7 +8,7 @@
 //! back to front by their depth.
 
 use super::gpu;
-use super::scene::{ArmPose, ArmScene, BACKGROUND, rgba};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, Piece, Trail, rgba};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -184,78 +184,33 @@ pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule3>, Vec<Capsule3
         lift: 0.0,
     });
     let thickest = scene.arms.first().map_or(0.0, |arm| arm.link_radius);
-    let mut pose = |pose: &ArmPose, joints: bool| {
-        let color = rgba(pose.color);
-        let lift = if joints {
-            (1.1 * (thickest - pose.link_radius)) as f32
-        } else {
-            0.0
-        };
-        let out = if color[3] < 1.0 {
-            &mut translucent
-        } else {
-            &mut opaque
-        };
-        for pair in pose.points.windows(2) {
-            out.push(Capsule3 {
-                a: point(pair[0]),
-                b: point(pair[1]),
-                radius: pose.link_radius as f32,
-                color,
-                shading: 1.0,
-                lift,
-            });
-        }
-        if !joints || pose.joint_radius <= 0.0 {
-            return;
-        }
-        let Some((tip, inner)) = pose.points.split_last() else {
-            return;
-        };
-        // The base's point is the post; the joints are the points between it and the tip.
-        for &p in inner.iter().skip(1) {
-            out.push(Capsule3 {
-                a: point(p),
-                b: point(p),
-                radius: pose.joint_radius as f32,
-                color: [0.82, 0.84, 0.88, color[3]],
-                shading: 1.0,
-                lift,
-            });
-        }
-        out.push(Capsule3 {
-            a: point(*tip),
-            b: point(*tip),
-            radius: 0.6 * pose.joint_radius as f32,
-            color,
+    // A thinner arm's surface lifted toward the viewer, so it shows through a thicker one.
+    let lifted = |arm: &ArmPose| (1.1 * (thickest - arm.link_radius)) as f32;
+    let lit = |lift: f32| {
+        move |piece: Piece| Capsule3 {
+            a: point(piece.a),
+            b: point(piece.b),
+            radius: piece.radius as f32,
+            color: piece.color,
             shading: 1.0,
             lift,
-        });
+        }
     };
-    if let Some(ghost) = &scene.ghost {
-        pose(ghost, false);
-    }
-    for arm in &scene.ghost_arms {
-        pose(arm, false);
-    }
+    let behind = scene.ghost.iter().chain(&scene.ghost_arms);
+    let mut pieces: Vec<Capsule3> = behind.flat_map(ArmPose::links).map(lit(0.0)).collect();
     for arm in &scene.arms {
-        pose(arm, true);
+        // The base's point is the post; the joints are the points between it and the tip.
+        let whole = arm.links().chain(arm.joints(1));
+        pieces.extend(whole.map(lit(lifted(arm))));
     }
-    for trail in &scene.trails {
-        let segments = trail.points.len().saturating_sub(1).max(1) as f32;
-        let color = rgba(trail.color);
-        for (k, pair) in trail.points.windows(2).enumerate() {
-            let fade = (k + 1) as f32 / segments;
-            translucent.push(Capsule3 {
-                a: point(pair[0]),
-                b: point(pair[1]),
-                radius: trail.radius as f32,
-                color: [color[0], color[1], color[2], color[3] * fade],
-                shading: 1.0,
-                lift: 0.0,
-            });
+    for capsule in pieces {
+        if capsule.color[3] < 1.0 {
+            translucent.push(capsule);
+        } else {
+            opaque.push(capsule);
         }
     }
+    translucent.extend(scene.trails.iter().flat_map(Trail::pieces).map(lit(0.0)));
     sort_back_to_front(&mut translucent, orbit);
     (opaque, translucent)
 }
@@ -464,47 +419,41 @@ struct SpatialCallback {
     size: [u32; 2],
 }
 
-impl egui_wgpu::CallbackTrait for SpatialCallback {
+impl gpu::ViewFrame for SpatialCallback {
+    type Resources = SpatialResources;
+
     fn prepare(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
-        _screen: &egui_wgpu::ScreenDescriptor,
         encoder: &mut wgpu::CommandEncoder,
-        resources: &mut egui_wgpu::CallbackResources,
-    ) -> Vec<wgpu::CommandBuffer> {
-        let Some(view) = resources.get_mut::<SpatialResources>() else {
-            return Vec::new();
-        };
-        let vertices = &mut view.vertices.list;
-        vertices.clear();
-        let corners = |&capsule: &Capsule3| {
-            gpu::QUAD_CORNERS.map(|corner| Capsule3Vertex { capsule, corner })
-        };
-        vertices.extend(self.opaque.iter().flat_map(corners));
-        let opaque_vertices = vertices.len() as u32;
-        vertices.extend(self.translucent.iter().flat_map(corners));
+        view: &mut SpatialResources,
+    ) {
+        let vertex = |capsule, corner| Capsule3Vertex { capsule, corner };
+        view.vertices.list.clear();
+        view.vertices.push_quads(&self.opaque, vertex);
+        let opaque_vertices = view.vertices.list.len() as u32;
+        view.vertices.push_quads(&self.translucent, vertex);
         // An sRGB target takes linear colours (the scene's are sRGB), as egui's own pass does.
-        if view.format.is_srgb() {
-            for vertex in vertices.iter_mut() {
+        let srgb = view.format.is_srgb();
+        if srgb {
+            for vertex in &mut view.vertices.list {
                 for channel in &mut vertex.capsule.color[..3] {
                     *channel = srgb_to_linear(*channel) as f32;
                 }
             }
         }
-        let total = vertices.len() as u32;
+        let total = view.vertices.list.len() as u32;
         view.vertices.upload(device, queue);
         queue.write_buffer(&view.camera.buffer, 0, bytemuck::bytes_of(&self.camera));
         // A clear colour is written as given: linear for an sRGB target, as is otherwise.
-        let srgb = view.format.is_srgb();
-        let channel = |c: f32| {
+        let [r, g, b, _] = rgba(BACKGROUND).map(|c| {
             if srgb {
                 srgb_to_linear(c)
             } else {
                 f64::from(c)
             }
-        };
-        let background = rgba(BACKGROUND);
+        });
         let offscreen = view.offscreen(device, self.size);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("fuzzyarm 3-D arm"),
@@ -513,12 +462,7 @@ impl egui_wgpu::CallbackTrait for SpatialCallback {
                 resolve_target: None,
                 depth_slice: None,
                 ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color {
-                        r: channel(background[0]),
-                        g: channel(background[1]),
-                        b: channel(background[2]),
-                        a: 1.0,
-                    }),
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
                     store: wgpu::StoreOp::Store,
                 },
             })],
@@ -540,24 +484,15 @@ impl egui_wgpu::CallbackTrait for SpatialCallback {
         pass.draw(0..opaque_vertices, 0..1);
         pass.set_pipeline(&view.translucent_pipeline);
         pass.draw(opaque_vertices..total, 0..1);
-        Vec::new()
     }
 
-    fn paint(
-        &self,
-        _info: egui::PaintCallbackInfo,
-        render_pass: &mut wgpu::RenderPass<'static>,
-        resources: &egui_wgpu::CallbackResources,
-    ) {
-        let Some(view) = resources.get::<SpatialResources>() else {
-            return;
-        };
+    fn paint(&self, pass: &mut wgpu::RenderPass<'static>, view: &SpatialResources) {
         let Some(offscreen) = &view.offscreen else {
             return;
         };
-        render_pass.set_pipeline(&view.composite_pipeline);
-        render_pass.set_bind_group(0, &offscreen.composite, &[]);
-        render_pass.draw(0..3, 0..1);
+        pass.set_pipeline(&view.composite_pipeline);
+        pass.set_bind_group(0, &offscreen.composite, &[]);
+        pass.draw(0..3, 0..1);
     }
 }
 
@@ -615,15 +550,13 @@ pub fn paint(
         depth_half_range: (3.0 * reach) as f32,
         pad: [0.0; 2],
     };
-    painter.add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        SpatialCallback {
-            camera,
-            opaque,
-            translucent,
-            size,
-        },
-    ));
+    let frame = SpatialCallback {
+        camera,
+        opaque,
+        translucent,
+        size,
+    };
+    gpu::add_frame(painter, rect, frame);
 }
 
 /// The capsules projected and painted back to front, where no wgpu renderer is.
