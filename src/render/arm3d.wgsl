@@ -11,16 +11,12 @@ struct Camera {
     forward: vec4<f32>,
     // The orbit's target in view coordinates (x, y, depth), w unused.
     centre: vec4<f32>,
-    // clip = view_xy * scale + offset.
-    scale: vec2<f32>,
-    offset: vec2<f32>,
-    // Light direction in view coordinates (x right, y up, z toward the viewer), w unused.
-    light: vec4<f32>,
-    // World units per physical pixel; the depth range mapped onto 0..1 (half its width).
-    pixel: f32,
+    screen: Screen,
+    // The depth range mapped onto 0..1 (half its width).
     depth_half_range: f32,
     pad0: f32,
     pad1: f32,
+    pad2: f32,
 };
 
 @group(0) @binding(0) var<uniform> camera: Camera;
@@ -36,18 +32,6 @@ struct Capsule {
     @location(6) corner: vec2<f32>,
 };
 
-struct Varyings {
-    @builtin(position) position: vec4<f32>,
-    @location(0) local: vec2<f32>,
-    @location(1) length: f32,
-    @location(2) radius: f32,
-    @location(3) color: vec4<f32>,
-    @location(4) direction: vec2<f32>,
-    @location(5) shading: f32,
-    // Depths of the two ends (view units, larger is farther).
-    @location(6) depths: vec2<f32>,
-};
-
 fn to_view(p: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(dot(p, camera.right.xyz), dot(p, camera.up.xyz), dot(p, camera.forward.xyz))
         - camera.centre.xyz;
@@ -57,15 +41,9 @@ fn to_view(p: vec3<f32>) -> vec3<f32> {
 fn vs_main(capsule: Capsule) -> Varyings {
     let a = to_view(capsule.a);
     let b = to_view(capsule.b);
-    let quad = capsule_quad(a.xy, b.xy, capsule.radius, camera.pixel, capsule.corner);
-    var out: Varyings;
-    out.position = vec4<f32>(quad.world * camera.scale + camera.offset, 0.5, 1.0);
-    out.local = quad.local;
-    out.length = quad.length;
-    out.radius = capsule.radius;
-    out.color = capsule.color;
-    out.direction = quad.direction;
-    out.shading = capsule.shading;
+    let screen = camera.screen;
+    let quad = capsule_quad(a.xy, b.xy, capsule.radius, screen.pixel, capsule.corner);
+    var out = capsule_vertex(quad, screen, 0.5, capsule.radius, capsule.color, capsule.shading);
     out.depths = vec2<f32>(a.z, b.z) - vec2<f32>(capsule.lift);
     return out;
 }
@@ -77,24 +55,14 @@ struct Fragment {
 
 @fragment
 fn fs_main(in: Varyings) -> Fragment {
-    let along = clamp(in.local.x, 0.0, in.length);
-    let relative = vec2<f32>(in.local.x - along, in.local.y);
-    let distance = length(relative);
-    let coverage = edge_coverage(in.radius, distance, camera.pixel);
-    if (coverage <= 0.0) {
+    let surface = capsule_surface(in, camera.screen.pixel);
+    if (surface.coverage <= 0.0) {
         discard;
     }
-    let t = select(0.0, along / in.length, in.length > 1e-6);
-    let q = clamp(distance / max(in.radius, 1e-6), 0.0, 1.0);
-    let bulge = sqrt(max(1.0 - q * q, 0.0));
-    let surface = mix(in.depths.x, in.depths.y, t) - in.radius * bulge;
+    let t = select(0.0, surface.along / in.length, in.length > 1e-6);
+    let depth = mix(in.depths.x, in.depths.y, t) - in.radius * surface.bulge;
     var out: Fragment;
-    out.depth = clamp(0.5 + 0.5 * surface / camera.depth_half_range, 0.0, 1.0);
-    if (in.shading < 0.5) {
-        out.color = flat_fill(in.color, coverage);
-        return out;
-    }
-    let light = camera.light.xyz;
-    out.color = lit_tube(in.color, coverage, in.direction, relative, in.radius, q, bulge, light);
+    out.depth = clamp(0.5 + 0.5 * depth / camera.depth_half_range, 0.0, 1.0);
+    out.color = capsule_color(in, surface, camera.screen.light);
     return out;
 }

@@ -41,16 +41,6 @@ struct CapsuleVertex {
     corner: [f32; 2],
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-struct ViewUniform {
-    scale: [f32; 2],
-    offset: [f32; 2],
-    light: [f32; 4],
-    pixel: f32,
-    pad: [f32; 3],
-}
-
 /// GPU resources, created once and kept in egui_wgpu's callback resources.
 struct ArmResources {
     pipeline: wgpu::RenderPipeline,
@@ -62,7 +52,7 @@ struct ArmResources {
 pub fn register(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
     let shader = gpu::shader(device, "fuzzyarm arm shader", gpu::ARM_SHADER);
-    let view = gpu::Uniform::new::<ViewUniform>(device, "fuzzyarm view");
+    let view = gpu::Uniform::new::<gpu::ScreenUniform>(device, "fuzzyarm view");
     // a, b, radius, color, shading, corner.
     let attributes = wgpu::vertex_attr_array![
         0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2
@@ -93,7 +83,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
 
 /// One frame's scene for the GPU.
 struct ArmCallback {
-    view: ViewUniform,
+    view: gpu::ScreenUniform,
     capsules: Vec<Capsule>,
 }
 
@@ -307,21 +297,8 @@ impl ArmView {
                 .map(|k| flat(on_circle(k), on_circle(k + 1), half_point, CIRCLE_COLOR)),
         );
         capsules.splice(0..0, underlay);
-        let pixels_per_point = ui.ctx().pixels_per_point() as f64;
-        let scale = [
-            2.0 * ppm / rect.width() as f64,
-            2.0 * ppm / rect.height() as f64,
-        ];
-        let view = ViewUniform {
-            scale: [scale[0] as f32, scale[1] as f32],
-            offset: [
-                (-self.centre[0] * scale[0]) as f32,
-                (-self.centre[1] * scale[1]) as f32,
-            ],
-            light: [-0.45, 0.55, 0.7, 0.0],
-            pixel: (1.0 / (ppm * pixels_per_point)) as f32,
-            pad: [0.0; 3],
-        };
+        let pixels_per_point = f64::from(ui.ctx().pixels_per_point());
+        let view = gpu::ScreenUniform::new(rect, self.centre, ppm, pixels_per_point);
         gpu::add_frame(painter, rect, ArmCallback { view, capsules });
     }
 

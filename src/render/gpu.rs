@@ -12,6 +12,37 @@ pub const ARM3D_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str
 /// The spatial view's offscreen picture drawn into egui's pass.
 pub const COMPOSITE_SHADER: &str = include_str!("composite.wgsl");
 
+/// How a view maps its plane to clip space and lights it: `Screen` in `capsule.wgsl`, the start
+/// of both views' uniforms.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct ScreenUniform {
+    scale: [f32; 2],
+    offset: [f32; 2],
+    light: [f32; 3],
+    pixel: f32,
+}
+
+impl ScreenUniform {
+    /// The plane's point `centre` at the middle of `rect`, `points_per_metre` points a metre
+    /// of it on a screen of `pixels_per_point`; lit from the upper left, in front.
+    pub fn new(
+        rect: egui::Rect,
+        centre: [f64; 2],
+        points_per_metre: f64,
+        pixels_per_point: f64,
+    ) -> Self {
+        let scale =
+            [rect.width(), rect.height()].map(|side| 2.0 * points_per_metre / f64::from(side));
+        Self {
+            scale: scale.map(|v| v as f32),
+            offset: [0, 1].map(|k| (-centre[k] * scale[k]) as f32),
+            light: [-0.45, 0.55, 0.7],
+            pixel: (1.0 / (points_per_metre * pixels_per_point)) as f32,
+        }
+    }
+}
+
 /// A capsule's quad as two triangles: each of its six vertices' corner.
 pub const QUAD_CORNERS: [[f32; 2]; 6] = [
     [0.0, 0.0],

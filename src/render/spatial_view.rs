@@ -42,12 +42,9 @@ struct CameraUniform {
     up: [f32; 4],
     forward: [f32; 4],
     target: [f32; 4],
-    scale: [f32; 2],
-    offset: [f32; 2],
-    light: [f32; 4],
-    pixel: f32,
+    screen: gpu::ScreenUniform,
     depth_half_range: f32,
-    pad: [f32; 2],
+    pad: [f32; 3],
 }
 
 /// An orthographic camera orbiting a target point.
@@ -540,15 +537,9 @@ pub fn paint(
         up: four(up),
         forward: four(forward),
         target: four(target),
-        scale: [
-            (2.0 * ppm / f64::from(rect.width())) as f32,
-            (2.0 * ppm / f64::from(rect.height())) as f32,
-        ],
-        offset: [0.0, 0.0],
-        light: [-0.45, 0.55, 0.7, 0.0],
-        pixel: (1.0 / (ppm * pixels_per_point)) as f32,
+        screen: gpu::ScreenUniform::new(rect, [0.0, 0.0], ppm, pixels_per_point),
         depth_half_range: (3.0 * reach) as f32,
-        pad: [0.0; 2],
+        pad: [0.0; 3],
     };
     let frame = SpatialCallback {
         camera,
