@@ -9,19 +9,9 @@ struct View {
 
 @group(0) @binding(0) var<uniform> view: View;
 
-struct Capsule {
-    @location(0) a: vec2<f32>,
-    @location(1) b: vec2<f32>,
-    @location(2) radius: f32,
-    @location(3) color: vec4<f32>,
-    @location(4) shading: f32,
-    // The vertex's corner of the quad, (0 or 1, 0 or 1).
-    @location(5) corner: vec2<f32>,
-};
-
 @vertex
 fn vs_main(capsule: Capsule) -> Varyings {
-    let quad = capsule_quad(capsule.a, capsule.b, capsule.radius, view.screen.pixel, capsule.corner);
+    let quad = capsule_quad(capsule.a.xy, capsule.b.xy, capsule.radius, view.screen.pixel, capsule.corner);
     return capsule_vertex(quad, view.screen, 0.0, capsule.radius, capsule.color, capsule.shading);
 }
 

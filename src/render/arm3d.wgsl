@@ -21,17 +21,6 @@ struct Camera {
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 
-struct Capsule {
-    @location(0) a: vec3<f32>,
-    @location(1) b: vec3<f32>,
-    @location(2) radius: f32,
-    @location(3) color: vec4<f32>,
-    @location(4) shading: f32,
-    // Toward the viewer, world units (a thinner arm shows through a thicker one).
-    @location(5) lift: f32,
-    @location(6) corner: vec2<f32>,
-};
-
 fn to_view(p: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(dot(p, camera.right.xyz), dot(p, camera.up.xyz), dot(p, camera.forward.xyz))
         - camera.centre.xyz;

@@ -11,41 +11,17 @@
 //! front, the shading gives the links and joints their depth. A spatial arm is drawn with one,
 //! offscreen ([`super::spatial_view`]).
 
-use super::gpu;
-use super::scene::{ArmPose, ArmScene, BACKGROUND, Piece, Trail, rgba};
+use super::gpu::{self, Capsule};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
 use super::spatial_view::{self, Orbit};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
-
-/// One capsule (a segment with a radius), as each of its six vertices carries it.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct Capsule {
-    pub a: [f32; 2],
-    pub b: [f32; 2],
-    pub radius: f32,
-    /// Unmultiplied RGBA in 0..1.
-    pub color: [f32; 4],
-    /// 1 shades a lit tube (or sphere), 0 a flat fill (the view's background).
-    pub shading: f32,
-}
-
-/// One vertex of a capsule's quad. The capsules go to the GPU as one plain triangle list, not
-/// as instances: SwiftShader (WebGL2 without a GPU) runs an instanced draw as one draw per
-/// instance, and the trails' thousand instances cost 28 ms a frame there (docs/performance.md, "The
-/// browser's frame").
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-struct CapsuleVertex {
-    capsule: Capsule,
-    corner: [f32; 2],
-}
 
 /// GPU resources, created once and kept in egui_wgpu's callback resources.
 struct ArmResources {
     pipeline: wgpu::RenderPipeline,
     view: gpu::Uniform,
-    vertices: gpu::Vertices<CapsuleVertex>,
+    vertices: gpu::Vertices<gpu::CapsuleVertex>,
 }
 
 /// Creates the pipeline for the window's format and stores it for the callbacks.
@@ -53,10 +29,6 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
     let shader = gpu::shader(device, "fuzzyarm arm shader", gpu::ARM_SHADER);
     let view = gpu::Uniform::new::<gpu::ScreenUniform>(device, "fuzzyarm view");
-    // a, b, radius, color, shading, corner.
-    let attributes = wgpu::vertex_attr_array![
-        0 => Float32x2, 1 => Float32x2, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32x2
-    ];
     let pipeline = gpu::pipeline(
         device,
         &gpu::PipelineSpec {
@@ -64,7 +36,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
             shader: &shader,
             entry_points: ("vs_main", "fs_main"),
             bindings: &[&view.layout],
-            vertices: Some((std::mem::size_of::<CapsuleVertex>() as u64, &attributes)),
+            vertices: Some(gpu::CAPSULE_VERTEX),
             format: render_state.target_format,
             depth_write: None,
         },
@@ -98,11 +70,7 @@ impl gpu::ViewFrame for ArmCallback {
         arm: &mut ArmResources,
     ) {
         arm.vertices.list.clear();
-        arm.vertices
-            .push_quads(&self.capsules, |capsule, corner| CapsuleVertex {
-                capsule,
-                corner,
-            });
+        arm.vertices.push_quads(&self.capsules);
         arm.vertices.upload(device, queue);
         queue.write_buffer(&arm.view.buffer, 0, bytemuck::bytes_of(&self.view));
     }
@@ -148,32 +116,19 @@ impl Default for ArmView {
 /// Straight pieces of the reach circle: at 96 a circle of 300 points' radius strays 0.16 points.
 const CIRCLE_SEGMENTS: usize = 96;
 
-fn point(p: [f64; 3]) -> [f32; 2] {
-    [p[0] as f32, p[1] as f32]
-}
-
-/// A piece seen from the front, shaded as a tube.
-fn lit(piece: Piece) -> Capsule {
-    Capsule {
-        a: point(piece.a),
-        b: point(piece.b),
-        radius: piece.radius as f32,
-        color: piece.color,
-        shading: 1.0,
-    }
-}
-
 /// The scene as capsules, back to front: base, ghost, ghost arms, trails, links (in the arms' order, so
 /// thicker arms drawn first show as rings around coincident thinner ones), joints and tips.
 pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
     let reach = scene.reach as f32;
     let mut capsules = vec![Capsule {
-        a: [-0.08 * reach, -0.02 * reach],
-        b: [0.08 * reach, -0.02 * reach],
+        a: [-0.08 * reach, -0.02 * reach, 0.0],
+        b: [0.08 * reach, -0.02 * reach, 0.0],
         radius: 0.04 * reach,
         color: [0.35, 0.37, 0.42, 1.0],
         shading: 1.0,
+        lift: 0.0,
     }];
+    let lit = |piece| Capsule::lit(piece, 0.0);
     let behind = scene.ghost.iter().chain(&scene.ghost_arms);
     capsules.extend(behind.flat_map(ArmPose::links).map(lit));
     capsules.extend(scene.trails.iter().flat_map(Trail::pieces).map(lit));
@@ -266,13 +221,7 @@ impl ArmView {
         // diagonal. Then the reach circle and the horizontal axis as flat capsules of one
         // point's width, so they are drawn over it.
         let [x, y] = self.centre;
-        let flat = |a: [f64; 2], b: [f64; 2], radius: f64, color| Capsule {
-            a: [a[0] as f32, a[1] as f32],
-            b: [b[0] as f32, b[1] as f32],
-            radius: radius as f32,
-            color: rgba(color),
-            shading: 0.0,
-        };
+        let flat = |a, b, radius, color| Capsule::flat(a, b, radius, rgba(color));
         let half_point = 0.5 / ppm;
         let mut underlay = vec![
             flat(

@@ -13,6 +13,21 @@ struct Screen {
     pixel: f32,
 };
 
+// A capsule as each of its six vertices carries it (gpu::CapsuleVertex); the planar view's lie
+// in z = 0.
+struct Capsule {
+    @location(0) a: vec3<f32>,
+    @location(1) b: vec3<f32>,
+    @location(2) radius: f32,
+    @location(3) color: vec4<f32>,
+    // 1: a lit tube; 0: a flat fill.
+    @location(4) shading: f32,
+    // Toward the viewer, world units (a thinner arm shows through a thicker one; 3-D only).
+    @location(5) lift: f32,
+    // The vertex's corner of the quad, (0 or 1, 0 or 1).
+    @location(6) corner: vec2<f32>,
+};
+
 // What a capsule's vertex hands its fragments, in both views.
 struct Varyings {
     @builtin(position) position: vec4<f32>,

@@ -2,6 +2,7 @@
 //! `capsule.wgsl`), a uniform and its binding, vertex buffers, the render pipelines (with a depth
 //! test where a view has one) and the offscreen targets.
 
+use super::scene::Piece;
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -42,6 +43,71 @@ impl ScreenUniform {
         }
     }
 }
+
+/// A capsule (a segment with a radius), as each of its six vertices carries it: `Capsule` in
+/// `capsule.wgsl`. The planar view's lie in z = 0.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Capsule {
+    pub a: [f32; 3],
+    pub b: [f32; 3],
+    pub radius: f32,
+    /// Unmultiplied RGBA in 0..1.
+    pub color: [f32; 4],
+    /// 1 shades a lit tube (or sphere), 0 a flat fill (a background, the grid).
+    pub shading: f32,
+    /// How far its surface is brought toward the viewer, m: a thinner arm inside a thicker one
+    /// in the same pose shows through it, as a ring does in the planar view (3-D only).
+    pub lift: f32,
+}
+
+impl Capsule {
+    /// A scene's piece, shaded as a tube, lifted by `lift`.
+    pub fn lit(piece: Piece, lift: f32) -> Self {
+        let point = |p: [f64; 3]| p.map(|v| v as f32);
+        Self {
+            a: point(piece.a),
+            b: point(piece.b),
+            radius: piece.radius as f32,
+            color: piece.color,
+            shading: 1.0,
+            lift,
+        }
+    }
+
+    /// A flat capsule in the plane z = 0.
+    pub fn flat(a: [f64; 2], b: [f64; 2], radius: f64, color: [f32; 4]) -> Self {
+        let point = |p: [f64; 2]| [p[0] as f32, p[1] as f32, 0.0];
+        Self {
+            a: point(a),
+            b: point(b),
+            radius: radius as f32,
+            color,
+            shading: 0.0,
+            lift: 0.0,
+        }
+    }
+}
+
+/// One vertex of a capsule's quad. The capsules go to the GPU as one plain triangle list, not
+/// as instances: SwiftShader (WebGL2 without a GPU) runs an instanced draw as one draw per
+/// instance, and the trails' thousand instances cost 28 ms a frame there (docs/performance.md,
+/// "The browser's frame").
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct CapsuleVertex {
+    pub capsule: Capsule,
+    pub corner: [f32; 2],
+}
+
+/// A capsule vertex's size and attributes: a, b, radius, color, shading, lift, corner.
+pub const CAPSULE_VERTEX: (u64, &[wgpu::VertexAttribute]) = (
+    std::mem::size_of::<CapsuleVertex>() as u64,
+    &wgpu::vertex_attr_array![
+        0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32,
+        6 => Float32x2
+    ],
+);
 
 /// A capsule's quad as two triangles: each of its six vertices' corner.
 pub const QUAD_CORNERS: [[f32; 2]; 6] = [
@@ -141,15 +207,6 @@ impl<V: bytemuck::Pod> Vertices<V> {
         }
     }
 
-    /// Adds each capsule's quad: its six vertices, made by `vertex` from the capsule and a corner.
-    pub fn push_quads<C: Copy>(&mut self, capsules: &[C], vertex: fn(C, [f32; 2]) -> V) {
-        self.list.extend(
-            capsules
-                .iter()
-                .flat_map(|&capsule| QUAD_CORNERS.map(|corner| vertex(capsule, corner))),
-        );
-    }
-
     /// Writes the list into the buffer, grown (doubled) first where it has no room.
     pub fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue) {
         if self.list.len() > self.capacity {
@@ -159,6 +216,17 @@ impl<V: bytemuck::Pod> Vertices<V> {
         if !self.list.is_empty() {
             queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&self.list));
         }
+    }
+}
+
+impl Vertices<CapsuleVertex> {
+    /// Adds each capsule's quad: its six vertices.
+    pub fn push_quads(&mut self, capsules: &[Capsule]) {
+        self.list.extend(
+            capsules
+                .iter()
+                .flat_map(|&capsule| QUAD_CORNERS.map(|corner| CapsuleVertex { capsule, corner })),
+        );
     }
 }
 

@@ -7,32 +7,10 @@
 //! Without a wgpu renderer (a test harness) the capsules are projected on the CPU and painted
 //! back to front by their depth.
 
-use super::gpu;
-use super::scene::{ArmPose, ArmScene, BACKGROUND, Piece, Trail, rgba};
+use super::gpu::{self, Capsule};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
-
-/// A capsule in world coordinates.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct Capsule3 {
-    pub a: [f32; 3],
-    pub b: [f32; 3],
-    pub radius: f32,
-    pub color: [f32; 4],
-    /// 1 shades a lit tube (or sphere), 0 a flat line (the grid).
-    pub shading: f32,
-    /// How far its surface is brought toward the viewer, m: a thinner arm inside a thicker one
-    /// in the same pose shows through it, as a ring does in the planar view.
-    pub lift: f32,
-}
-
-#[repr(C)]
-#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
-struct Capsule3Vertex {
-    capsule: Capsule3,
-    corner: [f32; 2],
-}
 
 /// The camera as `arm3d.wgsl` reads it.
 #[repr(C)]
@@ -166,13 +144,12 @@ impl Orbit {
 }
 
 /// The capsules of a spatial scene: the opaque ones, and the translucent ones back to front.
-pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule3>, Vec<Capsule3>) {
+pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule>, Vec<Capsule>) {
     let reach = scene.reach;
-    let point = |p: Vec3| p.map(|v| v as f32);
     let mut opaque = grid(reach);
     let mut translucent = Vec::new();
     // The base: a short post under the first joint.
-    opaque.push(Capsule3 {
+    opaque.push(Capsule {
         a: [0.0, 0.0, -0.03 * reach as f32],
         b: [0.0, 0.0, 0.0],
         radius: 0.06 * reach as f32,
@@ -183,18 +160,9 @@ pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule3>, Vec<Capsule3
     let thickest = scene.arms.first().map_or(0.0, |arm| arm.link_radius);
     // A thinner arm's surface lifted toward the viewer, so it shows through a thicker one.
     let lifted = |arm: &ArmPose| (1.1 * (thickest - arm.link_radius)) as f32;
-    let lit = |lift: f32| {
-        move |piece: Piece| Capsule3 {
-            a: point(piece.a),
-            b: point(piece.b),
-            radius: piece.radius as f32,
-            color: piece.color,
-            shading: 1.0,
-            lift,
-        }
-    };
+    let lit = |lift: f32| move |piece| Capsule::lit(piece, lift);
     let behind = scene.ghost.iter().chain(&scene.ghost_arms);
-    let mut pieces: Vec<Capsule3> = behind.flat_map(ArmPose::links).map(lit(0.0)).collect();
+    let mut pieces: Vec<Capsule> = behind.flat_map(ArmPose::links).map(lit(0.0)).collect();
     for arm in &scene.arms {
         // The base's point is the post; the joints are the points between it and the tip.
         let whole = arm.links().chain(arm.joints(1));
@@ -213,8 +181,8 @@ pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule3>, Vec<Capsule3
 }
 
 /// Farther capsules first, by the depth of their midpoint.
-fn sort_back_to_front(capsules: &mut [Capsule3], orbit: &Orbit) {
-    let depth = |c: &Capsule3| {
+fn sort_back_to_front(capsules: &mut [Capsule], orbit: &Orbit) {
+    let depth = |c: &Capsule| {
         let mid = [0, 1, 2].map(|k| 0.5 * f64::from(c.a[k] + c.b[k]));
         orbit.project(mid)[2]
     };
@@ -222,7 +190,7 @@ fn sort_back_to_front(capsules: &mut [Capsule3], orbit: &Orbit) {
 }
 
 /// A ground grid on z = 0 under the arm, as flat lines.
-fn grid(reach: f64) -> Vec<Capsule3> {
+fn grid(reach: f64) -> Vec<Capsule> {
     const CELLS: i32 = 8;
     let half = (1.2 * reach) as f32;
     let step = 2.0 * half / CELLS as f32;
@@ -239,7 +207,7 @@ fn grid(reach: f64) -> Vec<Capsule3> {
             ([at, -half, 0.0], [at, half, 0.0]),
             ([-half, at, 0.0], [half, at, 0.0]),
         ] {
-            lines.push(Capsule3 {
+            lines.push(Capsule {
                 a,
                 b,
                 radius: width,
@@ -268,7 +236,7 @@ struct SpatialResources {
     composite_layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     camera: gpu::Uniform,
-    vertices: gpu::Vertices<Capsule3Vertex>,
+    vertices: gpu::Vertices<gpu::CapsuleVertex>,
     format: wgpu::TextureFormat,
     offscreen: Option<Offscreen>,
 }
@@ -279,11 +247,6 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
     let format = render_state.target_format;
     let camera = gpu::Uniform::new::<CameraUniform>(device, "fuzzyarm camera");
     let shader = gpu::shader(device, "fuzzyarm 3-D arm shader", gpu::ARM3D_SHADER);
-    // a, b, radius, color, shading, lift, corner.
-    let attributes = wgpu::vertex_attr_array![
-        0 => Float32x3, 1 => Float32x3, 2 => Float32, 3 => Float32x4, 4 => Float32, 5 => Float32,
-        6 => Float32x2
-    ];
     // Into the offscreen target, writing depth (opaque) or testing against it (translucent).
     let capsules = |label, depth_write| {
         gpu::pipeline(
@@ -293,7 +256,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
                 shader: &shader,
                 entry_points: ("vs_main", "fs_main"),
                 bindings: &[&camera.layout],
-                vertices: Some((std::mem::size_of::<Capsule3Vertex>() as u64, &attributes)),
+                vertices: Some(gpu::CAPSULE_VERTEX),
                 format,
                 depth_write: Some(depth_write),
             },
@@ -410,8 +373,8 @@ impl SpatialResources {
 /// One frame of the spatial view for the GPU.
 struct SpatialCallback {
     camera: CameraUniform,
-    opaque: Vec<Capsule3>,
-    translucent: Vec<Capsule3>,
+    opaque: Vec<Capsule>,
+    translucent: Vec<Capsule>,
     /// The view's size in physical pixels.
     size: [u32; 2],
 }
@@ -426,11 +389,10 @@ impl gpu::ViewFrame for SpatialCallback {
         encoder: &mut wgpu::CommandEncoder,
         view: &mut SpatialResources,
     ) {
-        let vertex = |capsule, corner| Capsule3Vertex { capsule, corner };
         view.vertices.list.clear();
-        view.vertices.push_quads(&self.opaque, vertex);
+        view.vertices.push_quads(&self.opaque);
         let opaque_vertices = view.vertices.list.len() as u32;
-        view.vertices.push_quads(&self.translucent, vertex);
+        view.vertices.push_quads(&self.translucent);
         // An sRGB target takes linear colours (the scene's are sRGB), as egui's own pass does.
         let srgb = view.format.is_srgb();
         if srgb {
@@ -556,8 +518,8 @@ fn paint_cpu(
     rect: egui::Rect,
     ppm: f64,
     orbit: &Orbit,
-    opaque: Vec<Capsule3>,
-    translucent: Vec<Capsule3>,
+    opaque: Vec<Capsule>,
+    translucent: Vec<Capsule>,
 ) {
     let mut all = opaque;
     all.extend(translucent);
