@@ -12,6 +12,10 @@ use std::sync::{
     mpsc,
 };
 
+/// How work reports an update natively; false: nobody listens any more.
+#[cfg(not(target_arch = "wasm32"))]
+pub type Report<'a, U> = &'a (dyn Fn(U) -> bool + Sync);
+
 /// Work a [`Job`] runs. It reports what it has done as updates, which the job hands on.
 pub trait Work: Send + 'static {
     type Update: Send + 'static;
@@ -19,7 +23,7 @@ pub trait Work: Send + 'static {
     /// All of the work, on a thread of its own, reporting as it goes; stops early when `cancel`
     /// is set or `report` returns false (nobody listens). Returns whether it finished.
     #[cfg(not(target_arch = "wasm32"))]
-    fn run(self, report: &(dyn Fn(Self::Update) -> bool + Sync), cancel: &AtomicBool) -> bool;
+    fn run(self, report: Report<'_, Self::Update>, cancel: &AtomicBool) -> bool;
 
     /// Collects what the page's workers did, or does about `budget` seconds of the work in
     /// this frame where they cannot; returns whether it has finished.
@@ -344,11 +348,26 @@ impl Runner {
 pub trait Task {
     type Work: Work;
     fn job(&self) -> &Job<Self::Work>;
+    fn job_mut(&mut self) -> &mut Job<Self::Work>;
+    /// Takes in what the work reported; `runner` ran it before (in the page, the job may have
+    /// moved on by then).
+    fn arrived(&mut self, updates: Vec<<Self::Work as Work>::Update>, runner: &Runner);
+
     /// Takes what arrived; in the browser without workers, works for about `budget` seconds
     /// first.
-    fn poll(&mut self, budget: f64);
+    fn poll(&mut self, budget: f64)
+    where
+        Self: Sized,
+    {
+        collect(self, |job, report| job.poll(budget, report));
+    }
     /// Stops after what is under way; what finished stays.
-    fn cancel(&mut self);
+    fn cancel(&mut self)
+    where
+        Self: Sized,
+    {
+        collect(self, |job, report| job.cancel(report));
+    }
 
     fn running(&self) -> bool {
         self.job().running()
@@ -362,4 +381,29 @@ pub trait Task {
     fn runner(&self) -> &Runner {
         self.job().runner()
     }
+}
+
+/// A [`Task`]'s `Work` and its job's accessors, for a task that keeps its job in `job`.
+macro_rules! job_in_field {
+    ($work:ty) => {
+        type Work = $work;
+        fn job(&self) -> &Job<$work> {
+            &self.job
+        }
+        fn job_mut(&mut self) -> &mut Job<$work> {
+            &mut self.job
+        }
+    };
+}
+pub(crate) use job_in_field;
+
+/// Hands `task` what `with` has its job report.
+fn collect<T: Task>(
+    task: &mut T,
+    with: impl FnOnce(&mut Job<T::Work>, &mut dyn FnMut(<T::Work as Work>::Update)),
+) {
+    let runner = task.job().runner().clone();
+    let mut updates = Vec::new();
+    with(task.job_mut(), &mut |update| updates.push(update));
+    task.arrived(updates, &runner);
 }

@@ -33,3 +33,20 @@ pub fn controller_ui(ui: &mut egui::Ui, id: &str, controller: &mut ControllerKin
         .response
         .labelled_by(label.id);
 }
+
+/// `widget` after a label of `text` that names it.
+pub fn labelled(ui: &mut egui::Ui, text: &str, widget: impl egui::Widget) -> egui::Response {
+    let label = ui.label(text);
+    ui.add(widget).labelled_by(label.id)
+}
+
+/// A sampled plants' count, within `range`, and their seed.
+pub fn plants_and_seed(
+    ui: &mut egui::Ui,
+    plants: &mut usize,
+    range: std::ops::RangeInclusive<usize>,
+    seed: &mut u64,
+) {
+    labelled(ui, "plants", egui::DragValue::new(plants).range(range));
+    labelled(ui, "seed", egui::DragValue::new(seed));
+}

@@ -437,3 +437,92 @@ impl Drop for Batch {
         POOL.with(|pool| pool.borrow_mut().drop_batch(self.id));
     }
 }
+
+/// How the page does a job of many items, one task each: on its workers, or, where they cannot
+/// (there are none, or one failed), in slices of its frames (`F`: what they work through), from
+/// the items the workers had not answered.
+pub enum PageEngine<F> {
+    Workers {
+        batch: Batch,
+        /// Per item: no answer yet.
+        pending: Vec<bool>,
+        left: usize,
+    },
+    Frames {
+        frames: F,
+        why: String,
+    },
+}
+
+impl<F> PageEngine<F> {
+    /// Hands the `count` items' `tasks` to the workers, or `frames` all of them where that
+    /// fails.
+    pub fn start(
+        count: usize,
+        tasks: Result<Vec<Task>, String>,
+        frames: impl FnOnce(Vec<usize>) -> F,
+    ) -> Self {
+        match tasks.and_then(|tasks| Batch::submit(&tasks)) {
+            Ok(batch) => Self::Workers {
+                batch,
+                pending: vec![true; count],
+                left: count,
+            },
+            Err(why) => Self::Frames {
+                frames: frames((0..count).collect()),
+                why,
+            },
+        }
+    }
+
+    pub fn runner(&self) -> super::job::Runner {
+        use super::job::Runner;
+        match self {
+            Self::Workers { batch, .. } => Runner::Workers(batch.workers()),
+            Self::Frames { why, .. } => Runner::Frames(why.clone()),
+        }
+    }
+
+    /// Takes in the workers' replies: an item's first answer goes to `take` (which says whether
+    /// it was one; `doing` names an item's work in a worker's failure). Returns whether every
+    /// item is answered; None where the frames do the work, from now on when a worker failed or
+    /// the pool broke (then `frames` gets the items still to do).
+    pub fn collect(
+        &mut self,
+        doing: &str,
+        mut take: impl FnMut(usize, Reply) -> bool,
+        frames: impl FnOnce(Vec<usize>) -> F,
+    ) -> Option<bool> {
+        let Self::Workers {
+            batch,
+            pending,
+            left,
+        } = self
+        else {
+            return None;
+        };
+        let problem = match batch.poll() {
+            Ok(replies) => replies.into_iter().find_map(|(item, reply)| match reply {
+                Reply::Failed(why) => Some(format!("a worker could not {doing}: {why}")),
+                reply if pending.get(item) == Some(&true) => {
+                    if take(item, reply) {
+                        pending[item] = false;
+                        *left -= 1;
+                    }
+                    None
+                }
+                _ => None,
+            }),
+            Err(why) => Some(why),
+        };
+        let Some(why) = problem else {
+            return Some(*left == 0);
+        };
+        let remaining = (0..pending.len()).filter(|&item| pending[item]).collect();
+        *self = Self::Frames {
+            frames: frames(remaining),
+            why,
+        };
+        None
+    }
+}

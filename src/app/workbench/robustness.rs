@@ -4,7 +4,8 @@
 //! position error and the torque over the plants (min-max and 5-95% bands) drawn behind the
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
-use super::job::{Job, RunnerStatus, State, Task, Work};
+use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
+use super::parameter::{labelled, plants_and_seed};
 use super::start::start_or_cancel;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -16,6 +17,8 @@ use crate::metrics::{Better, METRICS, Metric};
 use crate::uncertainty::Uncertainty;
 use eframe::egui;
 use fuzzyarm_tune::robust::{self, Band, RobustReport, SampleRun, TracedRun, trace_times};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::AtomicBool;
 
 /// Wall time the robustness runs may take of each frame in the browser without workers, s; a
 /// run is never split, so a frame may take longer.
@@ -50,35 +53,19 @@ pub struct RobustWork {
     uncertainty: Uncertainty,
     items: Vec<Item>,
     #[cfg(target_arch = "wasm32")]
-    engine: PageEngine,
-}
-
-/// How the page runs them: on its workers, or in its frames (from `next` on).
-#[cfg(target_arch = "wasm32")]
-enum PageEngine {
-    Workers {
-        batch: super::pool::Batch,
-        left: usize,
-    },
-    Frames {
-        next: usize,
-        why: String,
-    },
+    /// In the frames: the items still to run, in order.
+    engine: super::pool::PageEngine<std::vec::IntoIter<usize>>,
 }
 
 impl RobustWork {
     fn new(base: &Config, uncertainty: &Uncertainty, controllers: &[ControllerKind]) -> Self {
         let items = robust::traced_runs(controllers, uncertainty.samples);
         #[cfg(target_arch = "wasm32")]
-        let engine = match fuzzyarm_tune::batch::Task::traces(base, uncertainty, controllers)
-            .and_then(|tasks| super::pool::Batch::submit(&tasks))
-        {
-            Ok(batch) => PageEngine::Workers {
-                batch,
-                left: items.len(),
-            },
-            Err(why) => PageEngine::Frames { next: 0, why },
-        };
+        let engine = super::pool::PageEngine::start(
+            items.len(),
+            fuzzyarm_tune::batch::Task::traces(base, uncertainty, controllers),
+            Vec::into_iter,
+        );
         Self {
             base: base.clone(),
             uncertainty: uncertainty.clone(),
@@ -92,31 +79,18 @@ impl RobustWork {
         robust::run_traced(&self.base, &self.uncertainty, kind, index)
     }
 
-    /// Takes in the workers' runs; on a problem, every run goes to the frames (a run is
-    /// deterministic: one done twice is the same run).
+    /// Takes in the workers' runs; on a problem, the runs still to come go to the frames.
     #[cfg(target_arch = "wasm32")]
     fn collect(&mut self, report: &mut dyn FnMut(Result<TracedRun, String>)) -> Option<bool> {
         use fuzzyarm_tune::batch::Reply;
-        let PageEngine::Workers { batch, left } = &mut self.engine else {
-            return None;
+        let take = |_, reply| match reply {
+            Reply::Trace(run) => {
+                report(Ok(TracedRun::from(run)));
+                true
+            }
+            _ => false,
         };
-        let problem = match batch.poll() {
-            Ok(replies) => replies.into_iter().find_map(|(_, reply)| match reply {
-                Reply::Trace(run) => {
-                    *left = left.saturating_sub(1);
-                    report(Ok(TracedRun::from(run)));
-                    None
-                }
-                Reply::Failed(why) => Some(format!("a worker could not run a plant: {why}")),
-                _ => None,
-            }),
-            Err(why) => Some(why),
-        };
-        let Some(why) = problem else {
-            return Some(*left == 0);
-        };
-        self.engine = PageEngine::Frames { next: 0, why };
-        None
+        self.engine.collect("run a plant", take, Vec::into_iter)
     }
 }
 
@@ -124,11 +98,7 @@ impl Work for RobustWork {
     type Update = Result<TracedRun, String>;
 
     #[cfg(not(target_arch = "wasm32"))]
-    fn run(
-        self,
-        report: &(dyn Fn(Self::Update) -> bool + Sync),
-        cancel: &std::sync::atomic::AtomicBool,
-    ) -> bool {
+    fn run(self, report: super::job::Report<'_, Self::Update>, cancel: &AtomicBool) -> bool {
         let runs = (self.items.len(), super::sweep::sweep_threads());
         super::job::run_parallel(runs, cancel, report, |index| {
             self.run_item(self.items[index])
@@ -142,14 +112,13 @@ impl Work for RobustWork {
         }
         let started = web_time::Instant::now();
         loop {
-            let PageEngine::Frames { next, .. } = &mut self.engine else {
+            let super::pool::PageEngine::Frames { frames, .. } = &mut self.engine else {
                 return false;
             };
-            let Some(&item) = self.items.get(*next) else {
+            let Some(index) = frames.next() else {
                 return true;
             };
-            *next += 1;
-            report(self.run_item(item));
+            report(self.run_item(self.items[index]));
             if started.elapsed().as_secs_f64() >= budget {
                 return false;
             }
@@ -158,11 +127,7 @@ impl Work for RobustWork {
 
     #[cfg(target_arch = "wasm32")]
     fn runner(&self) -> super::job::Runner {
-        use super::job::Runner;
-        match &self.engine {
-            PageEngine::Workers { batch, .. } => Runner::Workers(batch.workers()),
-            PageEngine::Frames { why, .. } => Runner::Frames(why.clone()),
-        }
+        self.engine.runner()
     }
 }
 
@@ -181,19 +146,9 @@ pub struct RobustTask {
 }
 
 impl Task for RobustTask {
-    type Work = RobustWork;
-    fn job(&self) -> &Job<RobustWork> {
-        &self.job
-    }
-    fn poll(&mut self, budget: f64) {
-        let mut arrived = Vec::new();
-        self.job.poll(budget, |run| arrived.push(run));
-        self.take(arrived);
-    }
-    fn cancel(&mut self) {
-        let mut arrived = Vec::new();
-        self.job.cancel(|run| arrived.push(run));
-        self.take(arrived);
+    super::job::job_in_field!(RobustWork);
+    fn arrived(&mut self, runs: Vec<Result<TracedRun, String>>, _: &Runner) {
+        self.take(runs);
     }
 }
 
@@ -452,17 +407,14 @@ fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
             .join(", ")
     ));
     ui.horizontal(|ui| {
-        let label = ui.label("plants");
-        ui.add(egui::DragValue::new(&mut form.samples).range(2..=1000))
-            .labelled_by(label.id);
-        let label = ui.label("seed");
-        ui.add(egui::DragValue::new(&mut form.seed))
-            .labelled_by(label.id);
+        plants_and_seed(ui, &mut form.samples, 2..=1000, &mut form.seed);
         if config.dof() > 1 {
-            let label = ui.label("joint");
             let mut shown = form.joint + 1;
-            ui.add(egui::DragValue::new(&mut shown).range(1..=config.dof()))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "joint",
+                egui::DragValue::new(&mut shown).range(1..=config.dof()),
+            );
             form.joint = shown - 1;
         }
     });

@@ -18,6 +18,8 @@ use crate::metrics::{METRICS, Metric};
 use eframe::egui;
 use fuzzyarm_tune::sweep::{Axis, Cell, SweepMap, SweepSpec};
 use fuzzyarm_tune::{Parameter, TUNABLE};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::AtomicBool;
 
 /// Wall time a sweep may take of each frame in the browser, s (natively it runs on threads).
 pub const SWEEP_BUDGET_SECONDS: f64 = 0.08;
@@ -33,43 +35,23 @@ pub struct SweepWork {
     base: Config,
     spec: SweepSpec,
     #[cfg(target_arch = "wasm32")]
-    engine: PageEngine,
-}
-
-/// How the page computes a map: on its workers, or in its frames.
-#[cfg(target_arch = "wasm32")]
-enum PageEngine {
-    Workers {
-        batch: super::pool::Batch,
-        /// Per cell: no reply yet.
-        pending: Vec<bool>,
-        left: usize,
-    },
-    Frames {
-        job: Box<fuzzyarm_tune::sweep::SweepJob>,
-        why: String,
-    },
+    engine: super::pool::PageEngine<Box<fuzzyarm_tune::sweep::SweepJob>>,
 }
 
 impl SweepWork {
     pub fn new(base: &Config, spec: SweepSpec) -> Self {
         #[cfg(target_arch = "wasm32")]
-        let engine = {
-            let batch = fuzzyarm_tune::batch::Task::cells(base, &spec)
-                .and_then(|tasks| super::pool::Batch::submit(&tasks));
-            let cells = spec.cell_count();
-            match batch {
-                Ok(batch) => PageEngine::Workers {
-                    batch,
-                    pending: vec![true; cells],
-                    left: cells,
-                },
-                Err(why) => PageEngine::Frames {
-                    job: Box::new(fuzzyarm_tune::sweep::SweepJob::new(base, spec.clone())),
-                    why,
-                },
-            }
-        };
+        let engine = super::pool::PageEngine::start(
+            spec.cell_count(),
+            fuzzyarm_tune::batch::Task::cells(base, &spec),
+            |cells| {
+                Box::new(fuzzyarm_tune::sweep::SweepJob::over(
+                    base,
+                    spec.clone(),
+                    cells,
+                ))
+            },
+        );
         Self {
             base: base.clone(),
             spec,
@@ -82,40 +64,21 @@ impl SweepWork {
     #[cfg(target_arch = "wasm32")]
     fn collect(&mut self, report: &mut dyn FnMut((usize, Cell))) -> Option<bool> {
         use fuzzyarm_tune::batch::Reply;
-        let PageEngine::Workers {
-            batch,
-            pending,
-            left,
-        } = &mut self.engine
-        else {
-            return None;
+        let take = |index, reply| match reply {
+            Reply::Cell { cell, .. } => {
+                report((index, Cell::from(cell)));
+                true
+            }
+            _ => false,
         };
-        let problem = match batch.poll() {
-            Ok(replies) => replies.into_iter().find_map(|(task, reply)| match reply {
-                Reply::Cell { cell, .. } if pending.get(task) == Some(&true) => {
-                    pending[task] = false;
-                    *left -= 1;
-                    report((task, Cell::from(cell)));
-                    None
-                }
-                Reply::Failed(why) => Some(format!("a worker could not compute a cell: {why}")),
-                _ => None,
-            }),
-            Err(why) => Some(why),
-        };
-        let Some(why) = problem else {
-            return Some(*left == 0);
-        };
-        let remaining = (0..pending.len()).filter(|&i| pending[i]).collect();
-        self.engine = PageEngine::Frames {
-            job: Box::new(fuzzyarm_tune::sweep::SweepJob::over(
-                &self.base,
-                self.spec.clone(),
-                remaining,
-            )),
-            why,
-        };
-        None
+        let (base, spec) = (&self.base, &self.spec);
+        self.engine.collect("compute a cell", take, |cells| {
+            Box::new(fuzzyarm_tune::sweep::SweepJob::over(
+                base,
+                spec.clone(),
+                cells,
+            ))
+        })
     }
 }
 
@@ -124,11 +87,7 @@ impl Work for SweepWork {
     type Update = (usize, Cell);
 
     #[cfg(not(target_arch = "wasm32"))]
-    fn run(
-        self,
-        report: &(dyn Fn(Self::Update) -> bool + Sync),
-        cancel: &std::sync::atomic::AtomicBool,
-    ) -> bool {
+    fn run(self, report: super::job::Report<'_, Self::Update>, cancel: &AtomicBool) -> bool {
         let cells = (self.spec.cell_count(), sweep_threads());
         super::job::run_parallel(cells, cancel, report, |index| {
             (
@@ -144,20 +103,16 @@ impl Work for SweepWork {
             return finished;
         }
         match &mut self.engine {
-            PageEngine::Frames { job, .. } => {
-                job.advance(budget, |index, cell| report((index, cell)))
+            super::pool::PageEngine::Frames { frames, .. } => {
+                frames.advance(budget, |index, cell| report((index, cell)))
             }
-            PageEngine::Workers { .. } => false,
+            super::pool::PageEngine::Workers { .. } => false,
         }
     }
 
     #[cfg(target_arch = "wasm32")]
     fn runner(&self) -> super::job::Runner {
-        use super::job::Runner;
-        match &self.engine {
-            PageEngine::Workers { batch, .. } => Runner::Workers(batch.workers()),
-            PageEngine::Frames { why, .. } => Runner::Frames(why.clone()),
-        }
+        self.engine.runner()
     }
 }
 
@@ -170,17 +125,14 @@ pub struct SweepTask {
 }
 
 impl Task for SweepTask {
-    type Work = SweepWork;
-    fn job(&self) -> &Job<SweepWork> {
-        &self.job
-    }
-    /// Collects finished cells.
-    fn poll(&mut self, budget: f64) {
-        self.job.poll(budget, place_in(&mut self.map.cells));
-    }
-    /// Stops after the cells under way; the finished ones stay on the map.
-    fn cancel(&mut self) {
-        self.job.cancel(place_in(&mut self.map.cells));
+    super::job::job_in_field!(SweepWork);
+    /// Puts each finished cell in its place; on a cancel, the finished ones stay on the map.
+    fn arrived(&mut self, cells: Vec<(usize, Cell)>, _: &Runner) {
+        for (index, cell) in cells {
+            if let Some(slot) = self.map.cells.get_mut(index) {
+                *slot = Some(cell);
+            }
+        }
     }
 }
 
@@ -200,15 +152,6 @@ impl SweepTask {
             State::Cancelled => "cancelled",
             State::Stopped => "stopped",
             State::Finished => "done",
-        }
-    }
-}
-
-/// Puts each finished cell in its place.
-fn place_in(cells: &mut [Option<Cell>]) -> impl FnMut((usize, Cell)) + '_ {
-    |(index, cell)| {
-        if let Some(slot) = cells.get_mut(index) {
-            *slot = Some(cell);
         }
     }
 }

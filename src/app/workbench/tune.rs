@@ -4,7 +4,7 @@
 //! applied to the live runs and pinned against the design it started from.
 
 use super::job::{Runner, RunnerStatus, State, Task};
-use super::parameter::{controller_ui, default_parameter, parameter_label};
+use super::parameter::{controller_ui, default_parameter, parameter_label, plants_and_seed};
 use super::start::start_or_cancel;
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
@@ -435,12 +435,7 @@ fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
             .code_editor(),
     );
     ui.horizontal(|ui| {
-        let label = ui.label("plants");
-        ui.add(egui::DragValue::new(&mut form.plants).range(1..=256))
-            .labelled_by(label.id);
-        let label = ui.label("seed");
-        ui.add(egui::DragValue::new(&mut form.seed))
-            .labelled_by(label.id);
+        plants_and_seed(ui, &mut form.plants, 1..=256, &mut form.seed);
         let label = ui.label("statistic");
         egui::ComboBox::from_id_salt("tune statistic")
             .selected_text(form.statistic.name())

@@ -7,6 +7,8 @@
 use super::job::{Job, Runner, State, Task, Work};
 use crate::config::Config;
 use fuzzyarm_tune::{Evaluation, Progress, TuneSpec, Tuner};
+#[cfg(not(target_arch = "wasm32"))]
+use std::sync::atomic::AtomicBool;
 
 /// Wall time an auto-tune may take of each frame in the browser, s; an iteration (one to a few
 /// runs) is never split, so a frame may take longer.
@@ -101,11 +103,7 @@ impl Work for TuneWork {
     type Update = TuneUpdate;
 
     #[cfg(not(target_arch = "wasm32"))]
-    fn run(
-        self,
-        report: &(dyn Fn(Self::Update) -> bool + Sync),
-        cancel: &std::sync::atomic::AtomicBool,
-    ) -> bool {
+    fn run(self, report: super::job::Report<'_, Self::Update>, cancel: &AtomicBool) -> bool {
         let Some(mut tuner) = begin(&self.base, &self.spec, &mut |update| {
             report(update);
         }) else {
@@ -399,21 +397,16 @@ pub struct TuneTask {
 }
 
 impl Task for TuneTask {
-    type Work = TuneWork;
-    fn job(&self) -> &Job<TuneWork> {
-        &self.job
-    }
-    /// Collects the reports; in the browser, steps the search for about `budget` seconds (at
-    /// least one iteration, a few runs).
-    fn poll(&mut self, budget: f64) {
-        self.collect(|job, report| job.poll(budget, report));
+    super::job::job_in_field!(TuneWork);
+    /// In the browser, a poll steps the search for about its budget (at least one iteration, a
+    /// few runs); a cancel stops after the iteration under way, and the best so far stays.
+    fn arrived(&mut self, updates: Vec<TuneUpdate>, runner: &Runner) {
+        for update in updates {
+            self.take(update, runner);
+        }
         if self.state() == State::Stopped && self.error.is_none() {
             self.error = Some("the tuning stopped unexpectedly".into());
         }
-    }
-    /// Stops after the iteration under way; the best so far stays.
-    fn cancel(&mut self) {
-        self.collect(|job, report| job.cancel(report));
     }
 }
 
@@ -459,15 +452,5 @@ impl TuneTask {
             TuneUpdate::Checked(checked) => self.fresh = Some(checked.map(|c| *c)),
             TuneUpdate::Failed(error) => self.error = Some(error),
         }
-    }
-
-    /// Takes in what `with` has the job report.
-    fn collect(&mut self, with: impl FnOnce(&mut Job<TuneWork>, &mut dyn FnMut(TuneUpdate))) {
-        let runner = self.job.runner().clone();
-        let mut updates = Vec::new();
-        with(&mut self.job, &mut |update| updates.push(update));
-        updates
-            .into_iter()
-            .for_each(|update| self.take(update, &runner));
     }
 }
