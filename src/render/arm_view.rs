@@ -11,6 +11,7 @@
 //! front, the shading gives the links and joints their depth. A spatial arm is drawn with one,
 //! offscreen ([`super::spatial_view`]).
 
+use super::gesture;
 use super::gpu::{self, Capsule};
 use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
 use super::spatial_view::{self, Orbit};
@@ -62,17 +63,11 @@ struct ArmCallback {
 impl gpu::ViewFrame for ArmCallback {
     type Resources = ArmResources;
 
-    fn prepare(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        _encoder: &mut wgpu::CommandEncoder,
-        arm: &mut ArmResources,
-    ) {
+    fn prepare(&self, gpu: gpu::Prepare<'_>, arm: &mut ArmResources) {
         arm.vertices.list.clear();
         arm.vertices.push_quads(&self.capsules);
-        arm.vertices.upload(device, queue);
-        queue.write_buffer(&arm.view.buffer, 0, bytemuck::bytes_of(&self.view));
+        arm.vertices.upload(gpu.device, gpu.queue);
+        (gpu.queue).write_buffer(&arm.view.buffer, 0, bytemuck::bytes_of(&self.view));
     }
 
     fn paint(&self, pass: &mut wgpu::RenderPass<'static>, arm: &ArmResources) {
@@ -188,14 +183,7 @@ impl ArmView {
             self.centre[0] -= delta.x as f64 / ppm;
             self.centre[1] += delta.y as f64 / ppm;
         }
-        if response.hovered() {
-            // A wheel, or a pinch on a touch screen (egui's zoom delta; also ctrl + wheel).
-            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            let factor = (f64::from(scroll) * 0.003).exp() * f64::from(pinch);
-            if factor != 1.0 {
-                self.zoom = (self.zoom * factor).clamp(0.2, 20.0);
-            }
-        }
+        gesture::zoom(ui, response, &mut self.zoom);
         if response.double_clicked() {
             self.zoom = 1.0;
             self.centre = [0.0, 0.0];

@@ -324,18 +324,20 @@ pub fn target(
         .create_view(&wgpu::TextureViewDescriptor::default())
 }
 
+/// What a frame is prepared with: the device, its queue, and the frame's encoder for what goes
+/// offscreen.
+pub struct Prepare<'a> {
+    pub device: &'a wgpu::Device,
+    pub queue: &'a wgpu::Queue,
+    pub encoder: &'a mut wgpu::CommandEncoder,
+}
+
 /// One frame of a view for the GPU, with the resources its view registered once.
 pub trait ViewFrame: Send + Sync + 'static {
     type Resources: Send + Sync + 'static;
 
-    /// Uploads the frame, and draws what goes offscreen into `encoder`.
-    fn prepare(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        resources: &mut Self::Resources,
-    );
+    /// Uploads the frame, and draws what goes offscreen.
+    fn prepare(&self, gpu: Prepare<'_>, resources: &mut Self::Resources);
 
     /// Draws the frame in egui's pass.
     fn paint(&self, pass: &mut wgpu::RenderPass<'static>, resources: &Self::Resources);
@@ -355,7 +357,12 @@ impl<F: ViewFrame> egui_wgpu::CallbackTrait for Callback<F> {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(resources) = resources.get_mut::<F::Resources>() {
-            self.0.prepare(device, queue, encoder, resources);
+            let gpu = Prepare {
+                device,
+                queue,
+                encoder,
+            };
+            self.0.prepare(gpu, resources);
         }
         Vec::new()
     }

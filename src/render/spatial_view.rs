@@ -7,6 +7,7 @@
 //! Without a wgpu renderer (a test harness) the capsules are projected on the CPU and painted
 //! back to front by their depth.
 
+use super::gesture;
 use super::gpu::{self, Capsule};
 use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
 use eframe::egui;
@@ -130,13 +131,7 @@ impl Orbit {
                 self.pitch = (self.pitch + f64::from(delta.y) * 0.01).clamp(-1.5, 1.5);
             }
         }
-        if response.hovered() {
-            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            let factor = (f64::from(scroll) * 0.003).exp() * f64::from(pinch);
-            if factor != 1.0 {
-                self.zoom = (self.zoom * factor).clamp(0.2, 20.0);
-            }
-        }
+        gesture::zoom(ui, response, &mut self.zoom);
         if response.double_clicked() {
             self.reset(reach);
         }
@@ -382,13 +377,12 @@ struct SpatialCallback {
 impl gpu::ViewFrame for SpatialCallback {
     type Resources = SpatialResources;
 
-    fn prepare(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        encoder: &mut wgpu::CommandEncoder,
-        view: &mut SpatialResources,
-    ) {
+    fn prepare(&self, gpu: gpu::Prepare<'_>, view: &mut SpatialResources) {
+        let gpu::Prepare {
+            device,
+            queue,
+            encoder,
+        } = gpu;
         view.vertices.list.clear();
         view.vertices.push_quads(&self.opaque);
         let opaque_vertices = view.vertices.list.len() as u32;

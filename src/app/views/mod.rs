@@ -292,9 +292,9 @@ impl Views {
         frame: &Frame<'_>,
         profile: &mut FrameProfile,
     ) -> Vec<Action> {
-        let (layout, lab) = (frame.layout, frame.lab);
+        let layout = frame.layout;
         let height = ui.available_height();
-        let designs = lab.designs.shown();
+        let lab = Shown::of(frame);
         let solo: Vec<&'static crate::plots::Plot> = frame
             .pictures
             .export
@@ -302,7 +302,6 @@ impl Views {
             .and_then(crate::plots::plot)
             .into_iter()
             .collect();
-        let highlighted = layout.highlighted_plots();
         let mut actions = Vec::new();
         ui.horizontal_top(|ui| {
             if layout.arm {
@@ -314,24 +313,23 @@ impl Views {
                 arm_ui(
                     ui,
                     &mut self.arm,
-                    (frame, &designs),
+                    (frame, &lab.designs),
                     egui::vec2(side, height),
                 );
             }
             if !layout.plot_column() {
                 return;
             }
-            let started = Instant::now();
             let plots = if solo.is_empty() {
                 &layout.plots
             } else {
                 &solo
             };
-            let controls = layout.whole_app;
-            let inputs = plot_inputs(frame, (&designs, plots, &highlighted), controls, None);
-            let plots = &mut self.plots;
-            actions = ui.vertical(|ui| plots.show(ui, &inputs)).inner;
-            profile.plots.record(profile::ms(started.elapsed()));
+            let shown = (&lab.designs[..], &plots[..], &lab.highlighted[..]);
+            let controls = (layout.whole_app, None);
+            actions = ui
+                .vertical(|ui| self.plots_ui(ui, frame, shown, controls, profile))
+                .inner;
         });
         actions
     }
@@ -344,11 +342,10 @@ impl Views {
         frame: &Frame<'_>,
         profile: &mut FrameProfile,
     ) -> Vec<Action> {
-        let (layout, lab) = (frame.layout, frame.lab);
+        let layout = frame.layout;
         let width = ui.available_width();
         let screen = ui.ctx().content_rect().height();
-        let designs = lab.designs.shown();
-        let highlighted = layout.highlighted_plots();
+        let lab = Shown::of(frame);
         let mut actions = Vec::new();
         egui::ScrollArea::vertical()
             .id_salt("stacked views")
@@ -359,14 +356,12 @@ impl Views {
                 arm_ui(
                     ui,
                     &mut self.arm,
-                    (frame, &designs),
+                    (frame, &lab.designs),
                     egui::vec2(width, side),
                 );
-                let started = Instant::now();
-                let shown = (&designs[..], &layout.plots[..], &highlighted[..]);
-                let inputs = plot_inputs(frame, shown, true, Some(STACKED_PLOT_HEIGHT));
-                actions = self.plots.show(ui, &inputs);
-                profile.plots.record(profile::ms(started.elapsed()));
+                let shown = (&lab.designs[..], &layout.plots[..], &lab.highlighted[..]);
+                let controls = (true, Some(STACKED_PLOT_HEIGHT));
+                actions = self.plots_ui(ui, frame, shown, controls, profile);
                 ui.separator();
                 let sideways = egui::ScrollArea::horizontal().id_salt("stacked metrics");
                 let table = metrics_in(ui, sideways, frame, &self.plots.joints);
@@ -375,6 +370,39 @@ impl Views {
                 }
             });
         actions
+    }
+
+    /// The plots, timed for the frame's profile; `(controls, stacked)` as [`plot_inputs`] takes
+    /// them.
+    fn plots_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        frame: &Frame<'_>,
+        shown: PlotsShown<'_>,
+        (controls, stacked): (bool, Option<f32>),
+        profile: &mut FrameProfile,
+    ) -> Vec<Action> {
+        let started = Instant::now();
+        let inputs = plot_inputs(frame, shown, controls, stacked);
+        let actions = self.plots.show(ui, &inputs);
+        profile.plots.record(profile::ms(started.elapsed()));
+        actions
+    }
+}
+
+/// What the main views show beside the live runs: the pinned designs (as ghosts) and the plots a
+/// lesson highlights.
+struct Shown<'a> {
+    designs: Vec<(&'a str, &'a crate::session::Session)>,
+    highlighted: Vec<&'static str>,
+}
+
+impl<'a> Shown<'a> {
+    fn of(frame: &'a Frame<'_>) -> Self {
+        Self {
+            designs: frame.lab.designs.shown(),
+            highlighted: frame.layout.highlighted_plots(),
+        }
     }
 }
 
