@@ -362,21 +362,31 @@ fn compute_two_link_angles(data: &mut PlanarData, q: &JointVector) -> TwoLinkAng
     }
 }
 
-// Each term below dispatches alike by design: the closed form for two links, else the general
-// sum out of line, and that for the arm's fixed joint count `N`.
+/// A term of the dynamics, `pub fn $name(model, data, args)`: the closed form `two_link::$name`
+/// for two links, inlined, else `$name_n` for the arm's fixed joint count `N`, out of line in
+/// `$general`; the result in `data.terms.$out`.
+macro_rules! planar_term {
+    ($(#[$doc:meta])* $name:ident, $general:ident, $n:ident, ($($arg:ident: $ty:ty),*), $out:ident) => {
+        $(#[$doc])*
+        #[inline(always)]
+        pub fn $name(model: &PlanarArm, data: &mut PlanarData $(, $arg: $ty)*) {
+            if let Some(k) = &model.two_link {
+                let angles = two_link_angles(data);
+                return two_link::$name(k, &angles $(, $arg)*, &mut data.terms.$out);
+            }
+            $general(model, data $(, $arg)*);
+        }
 
-/// `data.terms.mass = M(q)` (after [`compute_angles`]).
-#[inline(always)]
-pub fn mass_matrix(model: &PlanarArm, data: &mut PlanarData) {
-    if let Some(k) = &model.two_link {
-        return two_link::mass_matrix(k, &two_link_angles(data), &mut data.terms.mass);
-    }
-    general_mass_matrix(model, data);
+        fn $general(model: &PlanarArm, data: &mut PlanarData $(, $arg: $ty)*) {
+            with_dof!(model.dof(), $n(model, data $(, $arg)*))
+        }
+    };
 }
 
-fn general_mass_matrix(model: &PlanarArm, data: &mut PlanarData) {
-    with_dof!(model.dof(), mass_matrix_n(model, data))
-}
+planar_term!(
+    /// `data.terms.mass = M(q)` (after [`compute_angles`]).
+    mass_matrix, general_mass_matrix, mass_matrix_n, (), mass
+);
 
 #[inline(always)]
 fn mass_matrix_n<const N: usize>(model: &PlanarArm, data: &mut PlanarData) {
@@ -411,19 +421,11 @@ fn coefficient_times<const N: usize>(pair: &PairTerm, dq: &JointVector) -> [f64;
     out
 }
 
-/// `data.terms.coriolis = C(q, q')` from the Christoffel symbols of `M` (after [`compute_angles`]):
-/// `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
-#[inline(always)]
-pub fn coriolis_matrix(model: &PlanarArm, data: &mut PlanarData, dq: &JointVector) {
-    if let Some(k) = &model.two_link {
-        return two_link::coriolis_matrix(k, &two_link_angles(data), dq, &mut data.terms.coriolis);
-    }
-    general_coriolis_matrix(model, data, dq);
-}
-
-fn general_coriolis_matrix(model: &PlanarArm, data: &mut PlanarData, dq: &JointVector) {
-    with_dof!(model.dof(), coriolis_matrix_n(model, data, dq))
-}
+planar_term!(
+    /// `data.terms.coriolis = C(q, q')` from the Christoffel symbols of `M` (after
+    /// [`compute_angles`]): `C_jk = 1/2 sum_l (dM_jk/dq_l + dM_jl/dq_k - dM_kl/dq_j) q'_l`.
+    coriolis_matrix, general_coriolis_matrix, coriolis_matrix_n, (dq: &JointVector), coriolis
+);
 
 #[inline(always)]
 fn coriolis_matrix_n<const N: usize>(model: &PlanarArm, data: &mut PlanarData, dq: &JointVector) {
@@ -480,18 +482,10 @@ fn coriolis_torque_n<const N: usize>(model: &PlanarArm, data: &mut PlanarData, d
     }
 }
 
-/// `data.terms.gravity = G(q)` (after [`compute_angles`]).
-#[inline(always)]
-pub fn gravity_torque(model: &PlanarArm, data: &mut PlanarData) {
-    if let Some(k) = &model.two_link {
-        return two_link::gravity_torque(k, &two_link_angles(data), &mut data.terms.gravity);
-    }
-    general_gravity_torque(model, data);
-}
-
-fn general_gravity_torque(model: &PlanarArm, data: &mut PlanarData) {
-    with_dof!(model.dof(), gravity_torque_n(model, data))
-}
+planar_term!(
+    /// `data.terms.gravity = G(q)` (after [`compute_angles`]).
+    gravity_torque, general_gravity_torque, gravity_torque_n, (), gravity
+);
 
 #[inline(always)]
 fn gravity_torque_n<const N: usize>(model: &PlanarArm, data: &mut PlanarData) {
