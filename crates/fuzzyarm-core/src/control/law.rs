@@ -2,8 +2,7 @@
 //! tracking errors of Eq. 6 and the computed-torque part of SMC and Eq. 2 + 12.
 
 use super::gains::ControlParameters;
-use super::kind::ControllerKind;
-use super::observer::{FuzzyObserver, WeightUpdate};
+use super::observer::FuzzyObserver;
 use crate::linalg::{JointVector, ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::trajectory::JointReference;
@@ -36,13 +35,10 @@ impl Default for ControlOutput {
 
 /// A control law over the nominal model.
 pub trait Controller: Send {
-    fn kind(&self) -> ControllerKind;
-    /// Computes the torque; must not allocate.
-    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput);
     /// Applies the gains that may change while running ([`crate::sim::restart`] decides which).
     fn set_gains(&mut self, parameters: &ControlParameters);
-    /// Forgets adapted state (observer weights).
-    fn reset(&mut self);
+    /// Forgets adapted state (observer weights); a law without any has nothing to forget.
+    fn reset(&mut self) {}
     /// Euclidean norm of all observer weights (0 without an observer).
     fn weight_norm(&self) -> f64 {
         0.0

@@ -1,10 +1,9 @@
 //! Baseline: PD compensation, `tau = G0(q) - Kp e - Kd e'` (PD plus gravity compensation).
 
 use super::gains::ControlParameters;
-use super::kind::ControllerKind;
 use super::law::{ControlInput, ControlOutput, Controller};
 use super::observer::WeightUpdate;
-use crate::linalg::{JointVector, vector_from_slice, with_dof};
+use crate::linalg::{JointVector, vector_from_slice};
 use crate::model::arm::{self, ArmData, ArmModel};
 
 #[derive(Clone)]
@@ -47,20 +46,10 @@ impl PdGravity {
     }
 }
 
-// Alike in every law: `compute` dispatches on the joint count to the law's own `compute_n`.
 impl Controller for PdGravity {
-    fn kind(&self) -> ControllerKind {
-        ControllerKind::Pd
-    }
-
-    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
-        with_dof!(self.nominal.dof(), self.compute_n(input, update, out))
-    }
-
     fn set_gains(&mut self, parameters: &ControlParameters) {
         self.kp = vector_from_slice(&parameters.pd.kp);
         self.kd = vector_from_slice(&parameters.pd.kd);
     }
 
-    fn reset(&mut self) {}
 }

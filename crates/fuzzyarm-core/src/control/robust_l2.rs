@@ -13,12 +13,11 @@ use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
 use super::observer::{
     BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure, WeightUpdate,
 };
-use crate::linalg::{ZERO_VECTOR, mat_vec, with_dof};
+use crate::linalg::{ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 
 #[derive(Clone)]
 pub struct RobustL2 {
-    kind: ControllerKind,
     nominal: ArmModel,
     data: ArmData,
     c: f64,
@@ -47,7 +46,6 @@ impl RobustL2 {
             })
             .transpose()?;
         Ok(Self {
-            kind,
             nominal: nominal.clone(),
             data: ArmData::new(nominal),
             c: parameters.c,
@@ -105,14 +103,6 @@ impl RobustL2 {
 }
 
 impl Controller for RobustL2 {
-    fn kind(&self) -> ControllerKind {
-        self.kind
-    }
-
-    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
-        with_dof!(self.nominal.dof(), self.compute_n(input, update, out))
-    }
-
     fn set_gains(&mut self, parameters: &ControlParameters) {
         self.c = parameters.c;
         self.sliding_gain = parameters.l2.sliding_gain();

@@ -3,10 +3,8 @@
 //! none), with an optional boundary layer replacing sgn(s) by sat(s / width).
 
 use super::gains::{ControlParameters, SmcGains};
-use super::kind::ControllerKind;
 use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
 use super::observer::WeightUpdate;
-use crate::linalg::with_dof;
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::plant::sgn;
 
@@ -57,18 +55,9 @@ pub fn switching(s: f64, width: f64) -> f64 {
 }
 
 impl Controller for SlidingMode {
-    fn kind(&self) -> ControllerKind {
-        ControllerKind::Smc
-    }
-
-    fn compute(&mut self, input: &ControlInput<'_>, update: WeightUpdate, out: &mut ControlOutput) {
-        with_dof!(self.nominal.dof(), self.compute_n(input, update, out))
-    }
-
     fn set_gains(&mut self, parameters: &ControlParameters) {
         self.c = parameters.c;
         self.gains = parameters.smc;
     }
 
-    fn reset(&mut self) {}
 }
