@@ -51,5 +51,4 @@ impl Controller for PdGravity {
         self.kp = vector_from_slice(&parameters.pd.kp);
         self.kd = vector_from_slice(&parameters.pd.kd);
     }
-
 }

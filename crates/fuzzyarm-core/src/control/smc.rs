@@ -59,5 +59,4 @@ impl Controller for SlidingMode {
         self.c = parameters.c;
         self.gains = parameters.smc;
     }
-
 }

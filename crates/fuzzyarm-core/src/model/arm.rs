@@ -106,61 +106,64 @@ fn mismatched() {
     debug_assert!(false, "ArmData was made for another kind of ArmModel");
 }
 
-// One dispatch per algorithm below, alike by design: each names its own planar and spatial code.
+/// `$planar` or `$spatial` with `$arm` and `$data` bound to the model's and the data's kind;
+/// written in braces, so that each stays on one line;
+/// `$mismatched` (after a debug assertion) where they are not of one kind.
+macro_rules! on_arm {
+    (($model:ident as $arm:ident, $data:ident) $planar:expr, $spatial:expr $(, else $mismatched:expr)?) => {
+        match ($model, $data) {
+            (ArmModel::Planar($arm), ArmData::Planar($data)) => $planar,
+            (ArmModel::Spatial($arm), ArmData::Spatial($data)) => $spatial,
+            _ => {
+                mismatched();
+                $($mismatched)?
+            }
+        }
+    };
+}
 
 /// The kinematics every other algorithm reads: call it first for a new `q`.
 #[inline(always)]
 pub fn kinematics(model: &ArmModel, data: &mut ArmData, q: &JointVector) {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::compute_angles(arm, data, q),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
-            spatial::forward_kinematics(chain, data, q)
-        }
-        _ => mismatched(),
+    on_arm! { (model as arm, data)
+        planar::compute_angles(arm, data, q),
+        spatial::forward_kinematics(arm, data, q)
     }
 }
 
 /// `M(q)` (after [`kinematics`]).
 #[inline(always)]
 pub fn mass_matrix(model: &ArmModel, data: &mut ArmData) {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::mass_matrix(arm, data),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => spatial::crba(chain, data),
-        _ => mismatched(),
+    on_arm! { (model as arm, data)
+        planar::mass_matrix(arm, data),
+        spatial::crba(arm, data)
     }
 }
 
 /// `C(q, q')` with `M' - 2C` skew-symmetric (after [`kinematics`]).
 #[inline(always)]
 pub fn coriolis_matrix(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_matrix(arm, data, dq),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
-            spatial::coriolis_matrix(chain, data, dq)
-        }
-        _ => mismatched(),
+    on_arm! { (model as arm, data)
+        planar::coriolis_matrix(arm, data, dq),
+        spatial::coriolis_matrix(arm, data, dq)
     }
 }
 
 /// `C(q, q') q'` without forming `C` (after [`kinematics`]).
 #[inline]
 pub fn coriolis_torque(model: &ArmModel, data: &mut ArmData, dq: &JointVector) {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::coriolis_torque(arm, data, dq),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
-            spatial::coriolis_torque(chain, data, dq)
-        }
-        _ => mismatched(),
+    on_arm! { (model as arm, data)
+        planar::coriolis_torque(arm, data, dq),
+        spatial::coriolis_torque(arm, data, dq)
     }
 }
 
 /// `G(q)` (after [`kinematics`]).
 #[inline(always)]
 pub fn gravity_torque(model: &ArmModel, data: &mut ArmData) {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::gravity_torque(arm, data),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => spatial::gravity(chain, data),
-        _ => mismatched(),
+    on_arm! { (model as arm, data)
+        planar::gravity_torque(arm, data),
+        spatial::gravity(arm, data)
     }
 }
 
@@ -174,17 +177,10 @@ pub fn forward_dynamics(
     dq: &JointVector,
     tau_minus_d: &JointVector,
 ) -> Result<(), NotPositiveDefinite> {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => {
-            planar::forward_dynamics(arm, data, q, dq, tau_minus_d)
-        }
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
-            spatial::forward_dynamics(chain, data, q, dq, tau_minus_d)
-        }
-        _ => {
-            mismatched();
-            Err(NotPositiveDefinite)
-        }
+    on_arm! { (model as arm, data)
+        planar::forward_dynamics(arm, data, q, dq, tau_minus_d),
+        spatial::forward_dynamics(arm, data, q, dq, tau_minus_d),
+        else Err(NotPositiveDefinite)
     }
 }
 
@@ -218,15 +214,10 @@ pub fn kinetic_energy(model: &ArmModel, data: &ArmData, dq: &JointVector) -> f64
 
 /// Potential energy of gravity (after [`kinematics`]).
 pub fn potential_energy(model: &ArmModel, data: &ArmData) -> f64 {
-    match (model, data) {
-        (ArmModel::Planar(arm), ArmData::Planar(data)) => planar::potential_energy(arm, data),
-        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
-            spatial::potential_energy(chain, data)
-        }
-        _ => {
-            mismatched();
-            0.0
-        }
+    on_arm! { (model as arm, data)
+        planar::potential_energy(arm, data),
+        spatial::potential_energy(arm, data),
+        else 0.0
     }
 }
 
