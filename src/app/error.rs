@@ -13,9 +13,8 @@ use crate::view::View;
 pub enum AppError {
     /// An imported document failed to parse or validate; the configuration is unchanged.
     #[error(
-        "{origin} was not imported ({count} problem{plural}); the configuration is unchanged",
-        count = errors.len(),
-        plural = if errors.len() == 1 { "" } else { "s" }
+        "{origin} was not imported ({}); the configuration is unchanged",
+        problems(errors)
     )]
     Rejected {
         origin: String,
@@ -68,6 +67,14 @@ pub enum AppError {
     Download(#[from] DownloadError),
 }
 
+/// "1 problem", "3 problems".
+fn problems(errors: &[FieldError]) -> String {
+    match errors.len() {
+        1 => "1 problem".into(),
+        count => format!("{count} problems"),
+    }
+}
+
 /// A message shown in the top bar until dismissed or replaced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Notice {
@@ -90,9 +97,8 @@ pub enum LessonOpenError {
     BadStep(String),
     /// A lesson from outside (the site, a URL, a file) that does not check; nothing changed.
     #[error(
-        "the lesson {origin} was not opened ({count} problem{plural}); nothing changed",
-        count = errors.len(),
-        plural = if errors.len() == 1 { "" } else { "s" }
+        "the lesson {origin} was not opened ({}); nothing changed",
+        problems(errors)
     )]
     Rejected {
         origin: String,
