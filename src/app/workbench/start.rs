@@ -27,3 +27,25 @@ pub fn start_or_cancel(
     rects::record(ui.ctx(), name, start.rect);
     start.clicked().then_some(Action::StartJob(window))
 }
+
+/// The row under a job window's form: Start (or Cancel), then why the form's `spec` does not
+/// check, or `note` on it when it does.
+pub fn start_row<T>(
+    ui: &mut egui::Ui,
+    (window, running): (Window, bool),
+    spec: &Result<T, String>,
+    button: StartButton,
+    note: impl FnOnce(&mut egui::Ui, &T),
+) -> Vec<Action> {
+    ui.horizontal(|ui| {
+        let asked = start_or_cancel(ui, window, (running, spec.is_ok()), button);
+        match spec {
+            Err(problem) => {
+                ui.colored_label(ui.visuals().error_fg_color, problem);
+            }
+            Ok(spec) => note(ui, spec),
+        }
+        asked.into_iter().collect()
+    })
+    .inner
+}

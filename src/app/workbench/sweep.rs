@@ -7,7 +7,7 @@
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{controller_ui, default_parameter, parameter_label};
-use super::start::start_or_cancel;
+use super::start::{StartButton, start_row};
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -243,6 +243,15 @@ pub struct SweepView {
     pub loaded: Option<usize>,
 }
 
+/// The window's Start button.
+const START: StartButton = (
+    "Compute map",
+    "sweep.start",
+    "one run per cell over the horizon, in the background: natively on threads, in the \
+     browser on Web Workers (every core while paused), or in a slice of every frame where there \
+     are none",
+);
+
 impl SweepView {
     /// Computes the form's map on `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
@@ -255,37 +264,11 @@ impl SweepView {
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
         form_ui(ui, &mut self.form, config);
         let spec = self.form.spec();
-        let asked = ui
-            .horizontal(|ui| {
-                let button = (
-                    "Compute map",
-                    "sweep.start",
-                    "one run per cell over the horizon, in the background: natively on \
-                         threads, in the browser on Web Workers (every core while paused), or \
-                         in a slice of every frame where there are none",
-                );
-                let asked = start_or_cancel(
-                    ui,
-                    Window::Sweep,
-                    (self.task.as_ref().is_some_and(Task::running), spec.is_ok()),
-                    button,
-                );
-                match &spec {
-                    Err(problem) => {
-                        ui.colored_label(ui.visuals().error_fg_color, problem);
-                    }
-                    Ok(spec) => {
-                        ui.weak(format!(
-                            "{} runs of {} s",
-                            spec.cell_count(),
-                            config.simulation.horizon
-                        ));
-                    }
-                }
-                asked
-            })
-            .inner;
-        let mut actions: Vec<Action> = asked.into_iter().collect();
+        let running = self.task.as_ref().is_some_and(Task::running);
+        let mut actions = start_row(ui, (Window::Sweep, running), &spec, START, |ui, spec| {
+            let horizon = config.simulation.horizon;
+            ui.weak(format!("{} runs of {horizon} s", spec.cell_count()));
+        });
         let Some(task) = &self.task else {
             ui.weak("no map yet");
             return actions;
