@@ -74,12 +74,13 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
     let ObserverParameters {
         beta: _, // live
         memberships,
-        inputs,
-        error_span,
-        sliding_span,
-        position_span,
-        velocity_span,
-        width_factor,
+        // The rest restarts, compared as the observer's inputs below.
+        inputs: _,
+        error_span: _,
+        sliding_span: _,
+        position_span: _,
+        velocity_span: _,
+        width_factor: _,
     } = observer;
     let (old_observer, old_plant) = (&old.control.observer, &old.plant);
     [
@@ -94,22 +95,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             RestartReason::Memberships,
         ),
         (
-            // The fields the destructuring above names, so the list stands there and here.
-            (
-                inputs,
-                error_span,
-                sliding_span,
-                position_span,
-                velocity_span,
-                width_factor,
-            ) != (
-                &old_observer.inputs,
-                &old_observer.error_span,
-                &old_observer.sliding_span,
-                &old_observer.position_span,
-                &old_observer.velocity_span,
-                &old_observer.width_factor,
-            ),
+            observer_inputs(observer) != observer_inputs(old_observer),
             RestartReason::ObserverInputs,
         ),
         (
@@ -129,6 +115,15 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
     .into_iter()
     .filter_map(|(changed, reason)| changed.then_some(reason))
     .collect()
+}
+
+/// The observer's parameters but its gain (live) and its membership count (a reason of its own).
+fn observer_inputs(observer: &ObserverParameters) -> ObserverParameters {
+    ObserverParameters {
+        beta: 0.0,
+        memberships: 0,
+        ..observer.clone()
+    }
 }
 
 /// Two per-link factor lists alike, an empty one (or a missing entry) being 1.
