@@ -335,6 +335,13 @@ fn paused_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
     paused_wgpu_harness_of(SIZE)
 }
 
+/// [`paused_wgpu_harness`] drawing smoothly, as pictures are taken.
+fn smooth_wgpu_harness() -> Option<Harness<'static, FuzzyArmApp>> {
+    let mut harness = paused_wgpu_harness()?;
+    harness.state_mut().set_smooth(true);
+    Some(harness)
+}
+
 fn paused_wgpu_harness_of(size: egui::Vec2) -> Option<Harness<'static, FuzzyArmApp>> {
     if !wgpu_adapter_available() {
         // CI installs lavapipe (scripts/ensure-tools.sh): there a missing adapter is a failure.
@@ -577,10 +584,9 @@ fn pinned_designs_run_beside_the_live_ones_and_compare_in_the_metrics() {
 
 #[test]
 fn snapshot_of_a_comparison_with_a_pinned_design() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     // The paper's gains pinned at t = 0, then a stiffer sliding surface and a faster observer
     // live, 2 s of both.
     harness.run_steps(1);
@@ -909,10 +915,9 @@ fn auto_tune_says_when_the_best_lies_at_the_edge_of_its_range() {
 
 #[test]
 fn snapshot_of_a_sweep_map() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     open_sweep(&mut harness, 0.4, (8, 8));
     harness.get_by_label("Compute map").click();
     run_until(&mut harness, 300.0, |app| ended(app, Window::Sweep));
@@ -1013,10 +1018,9 @@ fn a_bad_uncertainty_names_the_field_and_starts_nothing() {
 
 #[test]
 fn snapshot_of_the_robustness_window() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     run_robustness(&mut harness, 3.0, 12);
     let progress = harness.get_by_label_contains("done: 26 / 26 runs").rect();
     harness.mask(progress);
@@ -1174,10 +1178,9 @@ fn the_observer_window_shows_memberships_weights_and_d_hat_s_rules_live_and_scru
 
 #[test]
 fn snapshot_of_the_observer_window() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     harness.state_mut().step_exact(20_001);
     harness.get_by_label("Inside the observer").click();
     harness.run_steps(3);
@@ -1416,10 +1419,9 @@ fn colours(picture: &image::RgbaImage) -> usize {
 
 #[test]
 fn the_window_the_arm_view_and_a_plot_save_as_png_pictures() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     harness.state_mut().export_mut().save = false;
     harness.state_mut().step_exact(20_000);
     harness.run_steps(3);
@@ -1494,10 +1496,9 @@ fn off_palette_pixels(
 
 #[test]
 fn record_saves_a_frame_exact_gif_whose_frame_is_the_save_png_picture_at_its_time() {
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = smooth_wgpu_harness() else {
         return;
     };
-    harness.state_mut().set_smooth(true);
     harness.state_mut().export_mut().save = false;
     harness.state_mut().video_mut().save = false;
     harness.state_mut().step_exact(10_000);
