@@ -65,7 +65,7 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         ui.separator();
         actions.extend(transport_ui(ui, inputs));
         ui.separator();
-        actions.extend(lessons_menu_ui(ui, inputs.lessons, inputs.lesson));
+        actions.extend(lessons_menu_ui(ui, inputs));
         actions.extend(save_png_menu_ui(ui, inputs));
         actions.extend(record_menu::record_menu_ui(
             ui,
@@ -174,14 +174,10 @@ fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
 }
 
 /// The Lessons menu: the shipped lessons and the site's, then a lesson from a file.
-fn lessons_menu_ui(
-    ui: &mut egui::Ui,
-    entries: &[MenuEntry<'_>],
-    current: Option<&str>,
-) -> Option<Action> {
+fn lessons_menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action> {
     let mut chosen = None;
     let response = ui.menu_button("Lessons", |ui| {
-        chosen = lesson_entries_ui(ui, entries, current);
+        chosen = lesson_entries_ui(ui, inputs);
         if chosen.is_some() {
             ui.close();
         }
@@ -191,11 +187,8 @@ fn lessons_menu_ui(
 }
 
 /// Each lesson of the menu, then recording one and a lesson from a file.
-fn lesson_entries_ui(
-    ui: &mut egui::Ui,
-    entries: &[MenuEntry<'_>],
-    current: Option<&str>,
-) -> Option<Action> {
+fn lesson_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action> {
+    let (entries, current) = (inputs.lessons, inputs.lesson);
     let mut chosen = None;
     {
         for entry in entries {
@@ -339,7 +332,7 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     actions.extend(speed_ui(ui, inputs));
     ui.separator();
     ui.weak("Lessons");
-    actions.extend(lesson_entries_ui(ui, inputs.lessons, inputs.lesson));
+    actions.extend(lesson_entries_ui(ui, inputs));
     ui.separator();
     ui.weak("Save PNG");
     ui.add_enabled_ui(!inputs.pictures.exporting, |ui| {
