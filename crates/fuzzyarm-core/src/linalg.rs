@@ -43,31 +43,29 @@ pub fn quadratic_form(n: usize, a: &JointMatrix, v: &JointVector) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NotPositiveDefinite;
 
-/// Calls `$f::<N>(args)` (or the method `receiver.$f::<N>(args)`) with the compile-time `N`
-/// equal to the run-time joint count `$n` (1..=7), so small-arm loops unroll and touch only
-/// the `N x N` block.
-macro_rules! with_dof {
-    ($n:expr, $receiver:ident . $f:ident ( $($arg:expr),* $(,)? )) => {
-        match $n {
-            1 => $receiver.$f::<1>($($arg),*),
-            2 => $receiver.$f::<2>($($arg),*),
-            3 => $receiver.$f::<3>($($arg),*),
-            4 => $receiver.$f::<4>($($arg),*),
-            5 => $receiver.$f::<5>($($arg),*),
-            6 => $receiver.$f::<6>($($arg),*),
-            _ => $receiver.$f::<7>($($arg),*),
+/// Calls `$f::<K>(args)` (or the method `receiver.$f::<K>(args)`) with the compile-time `K`
+/// equal to the run-time `$k`: one of the listed values, else the last.
+macro_rules! with_const {
+    ($k:expr, [$($v:literal),*] else $last:literal, $receiver:ident . $f:ident $args:tt) => {
+        match $k {
+            $($v => $receiver.$f::<$v> $args,)*
+            _ => $receiver.$f::<$last> $args,
         }
     };
-    ($n:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
-        match $n {
-            1 => $f::<1>($($arg),*),
-            2 => $f::<2>($($arg),*),
-            3 => $f::<3>($($arg),*),
-            4 => $f::<4>($($arg),*),
-            5 => $f::<5>($($arg),*),
-            6 => $f::<6>($($arg),*),
-            _ => $f::<7>($($arg),*),
+    ($k:expr, [$($v:literal),*] else $last:literal, $f:ident $args:tt) => {
+        match $k {
+            $($v => $f::<$v> $args,)*
+            _ => $f::<$last> $args,
         }
+    };
+}
+pub(crate) use with_const;
+
+/// [`with_const`] over the joint count `$n` (1..=7), so small-arm loops unroll and touch only
+/// the `N x N` block.
+macro_rules! with_dof {
+    ($n:expr, $($call:tt)*) => {
+        $crate::linalg::with_const!($n, [1, 2, 3, 4, 5, 6] else 7, $($call)*)
     };
 }
 pub(crate) use with_dof;

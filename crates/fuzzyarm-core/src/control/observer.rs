@@ -267,20 +267,11 @@ fn fused_chunk(
     estimate
 }
 
-/// Calls `$f::<M>(args)` with the compile-time `M` equal to the membership count (2..=9), so
-/// the rule loops have fixed lengths and unroll.
+/// [`with_const`] over the membership count `$m` (2..=9), so the rule loops have fixed lengths
+/// and unroll.
 macro_rules! with_memberships {
-    ($m:expr, $f:ident ( $($arg:expr),* $(,)? )) => {
-        match $m {
-            2 => $f::<2>($($arg),*),
-            3 => $f::<3>($($arg),*),
-            4 => $f::<4>($($arg),*),
-            5 => $f::<5>($($arg),*),
-            6 => $f::<6>($($arg),*),
-            7 => $f::<7>($($arg),*),
-            8 => $f::<8>($($arg),*),
-            _ => $f::<9>($($arg),*),
-        }
+    ($m:expr, $($call:tt)*) => {
+        crate::linalg::with_const!($m, [2, 3, 4, 5, 6, 7, 8] else 9, $($call)*)
     };
 }
 
