@@ -30,18 +30,8 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
     let device = &render_state.device;
     let shader = gpu::shader(device, "fuzzyarm arm shader", gpu::ARM_SHADER);
     let view = gpu::Uniform::new::<gpu::ScreenUniform>(device, "fuzzyarm view");
-    let pipeline = gpu::pipeline(
-        device,
-        &gpu::PipelineSpec {
-            label: "fuzzyarm arm",
-            shader: &shader,
-            entry_points: ("vs_main", "fs_main"),
-            bindings: &[&view.layout],
-            vertices: Some(gpu::CAPSULE_VERTEX),
-            format: render_state.target_format,
-            depth_write: None,
-        },
-    );
+    let format = render_state.target_format;
+    let pipeline = gpu::capsule_pipeline(device, ("fuzzyarm arm", &shader), &view, format, None);
     render_state
         .renderer
         .write()

@@ -297,6 +297,26 @@ pub fn pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::RenderP
     })
 }
 
+/// A pipeline drawing capsules (`vs_main`, `fs_main` of `shader`) with one uniform bound.
+pub fn capsule_pipeline(
+    device: &wgpu::Device,
+    (label, shader): (&str, &wgpu::ShaderModule),
+    uniform: &Uniform,
+    format: wgpu::TextureFormat,
+    depth_write: Option<bool>,
+) -> wgpu::RenderPipeline {
+    let spec = PipelineSpec {
+        label,
+        shader,
+        entry_points: ("vs_main", "fs_main"),
+        bindings: &[&uniform.layout],
+        vertices: Some(CAPSULE_VERTEX),
+        format,
+        depth_write,
+    };
+    pipeline(device, &spec)
+}
+
 /// An offscreen target of `size` pixels.
 pub fn target(
     device: &wgpu::Device,

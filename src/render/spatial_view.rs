@@ -244,18 +244,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
     let shader = gpu::shader(device, "fuzzyarm 3-D arm shader", gpu::ARM3D_SHADER);
     // Into the offscreen target, writing depth (opaque) or testing against it (translucent).
     let capsules = |label, depth_write| {
-        gpu::pipeline(
-            device,
-            &gpu::PipelineSpec {
-                label,
-                shader: &shader,
-                entry_points: ("vs_main", "fs_main"),
-                bindings: &[&camera.layout],
-                vertices: Some(gpu::CAPSULE_VERTEX),
-                format,
-                depth_write: Some(depth_write),
-            },
-        )
+        gpu::capsule_pipeline(device, (label, &shader), &camera, format, Some(depth_write))
     };
     let (composite_pipeline, composite_layout) = composite_pipeline(device, format);
     let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
