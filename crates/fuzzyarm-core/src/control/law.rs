@@ -2,7 +2,7 @@
 //! tracking errors of Eq. 6 and the computed-torque part of SMC and Eq. 2 + 12.
 
 use super::gains::ControlParameters;
-use super::observer::FuzzyObserver;
+use super::observer::{FuzzyObserver, WeightUpdate};
 use crate::linalg::{JointVector, ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::trajectory::JointReference;
@@ -14,6 +14,8 @@ pub struct ControlInput<'a> {
     pub q: &'a JointVector,
     pub dq: &'a JointVector,
     pub reference: &'a JointReference,
+    /// How an adaptive law advances its weights at this evaluation (the others ignore it).
+    pub update: WeightUpdate,
 }
 
 /// What a controller produces.
@@ -59,15 +61,21 @@ pub struct TrackingErrors {
 
 impl TrackingErrors {
     #[inline(always)]
-    pub fn new(n: usize, input: &ControlInput<'_>, c: f64) -> Self {
+    /// At `(q, q')` against `reference`, with the sliding slope `c`.
+    pub fn new(
+        n: usize,
+        (q, dq): (&JointVector, &JointVector),
+        reference: &JointReference,
+        c: f64,
+    ) -> Self {
         let mut errors = Self {
             e: ZERO_VECTOR,
             de: ZERO_VECTOR,
             s: ZERO_VECTOR,
         };
         for j in 0..n {
-            errors.e[j] = input.q[j] - input.reference.position[j];
-            errors.de[j] = input.dq[j] - input.reference.velocity[j];
+            errors.e[j] = q[j] - reference.position[j];
+            errors.de[j] = dq[j] - reference.velocity[j];
             errors.s[j] = errors.de[j] + c * errors.e[j];
         }
         errors
@@ -85,7 +93,7 @@ pub fn computed_torque_law<const N: usize>(
     tau: &mut JointVector,
 ) -> TrackingErrors {
     debug_assert_eq!(N, nominal.dof());
-    let errors = TrackingErrors::new(N, input, c);
+    let errors = TrackingErrors::new(N, (input.q, input.dq), input.reference, c);
     computed_torque::<N>(nominal, data, input, &errors, c, tau);
     errors
 }

@@ -73,11 +73,10 @@ impl Law {
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,
-        input: &ControlInput<'_>,
-        update: WeightUpdate,
+        input: &ControlInput,
         out: &mut ControlOutput,
     ) {
-        each_law!(self, law => law.compute_n::<N>(input, update, out))
+        each_law!(self, law => law.compute_n::<N>(input, out))
     }
 
     pub fn set_gains(&mut self, parameters: &ControlParameters) {

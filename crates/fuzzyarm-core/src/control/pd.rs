@@ -2,7 +2,6 @@
 
 use super::gains::ControlParameters;
 use super::law::{ControlInput, ControlOutput, Controller};
-use super::observer::WeightUpdate;
 use crate::linalg::{JointVector, vector_from_slice};
 use crate::model::arm::{self, ArmData, ArmModel};
 
@@ -31,8 +30,7 @@ impl PdGravity {
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,
-        input: &ControlInput<'_>,
-        _: WeightUpdate,
+        input: &ControlInput,
         out: &mut ControlOutput,
     ) {
         arm::kinematics(&self.nominal, &mut self.data, input.q);

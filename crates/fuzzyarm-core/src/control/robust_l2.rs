@@ -10,9 +10,7 @@
 use super::gains::{ControlParameters, SlidingWeighting};
 use super::kind::ControllerKind;
 use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
-use super::observer::{
-    BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure, WeightUpdate,
-};
+use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure};
 use crate::linalg::{ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 
@@ -75,8 +73,7 @@ impl RobustL2 {
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,
-        input: &ControlInput<'_>,
-        update: WeightUpdate,
+        input: &ControlInput,
         out: &mut ControlOutput,
     ) {
         let n = N;
@@ -88,7 +85,7 @@ impl RobustL2 {
                 ObserverInputs::ErrorAndSliding => (&errors.e, &errors.s),
                 ObserverInputs::PositionAndVelocity => (input.q, input.dq),
             };
-            observer.estimate(first, second, &errors.s, update, &mut out.estimate);
+            observer.estimate(first, second, &errors.s, input.update, &mut out.estimate);
         }
         let mut weighted = errors.s;
         if self.weighting == SlidingWeighting::Inertia {

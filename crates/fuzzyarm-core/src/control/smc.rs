@@ -4,7 +4,6 @@
 
 use super::gains::{ControlParameters, SmcGains};
 use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
-use super::observer::WeightUpdate;
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::plant::sgn;
 
@@ -31,8 +30,7 @@ impl SlidingMode {
     #[inline(always)]
     pub(crate) fn compute_n<const N: usize>(
         &mut self,
-        input: &ControlInput<'_>,
-        _: WeightUpdate,
+        input: &ControlInput,
         out: &mut ControlOutput,
     ) {
         let errors =

@@ -2,7 +2,7 @@
 //! restart from t = 0.
 
 use crate::config::Config;
-use crate::control::{ControlInput, TrackingErrors};
+use crate::control::TrackingErrors;
 use crate::linalg::{MAX_JOINTS, quadratic_form};
 use crate::model::arm;
 use crate::sim::restart::needs_restart;
@@ -70,13 +70,7 @@ impl Simulation {
             &mut reference,
         );
         let (q, dq) = (self.state.q, self.state.dq);
-        let input = ControlInput {
-            t,
-            q: &q,
-            dq: &dq,
-            reference: &reference,
-        };
-        let errors = TrackingErrors::new(n, &input, c);
+        let errors = TrackingErrors::new(n, (&q, &dq), &reference, c);
         arm::kinematics(&self.setup.nominal, &mut self.workspace.nominal_data, &q);
         arm::mass_matrix(&self.setup.nominal, &mut self.workspace.nominal_data);
         let tracking = quadratic_form(n, &self.workspace.nominal_data.terms().mass, &errors.s);

@@ -410,15 +410,12 @@ impl Simulation {
             q,
             dq,
             reference: &self.workspace.stage_reference,
-        };
-        self.controller.compute_n::<N>(
-            &input,
-            WeightUpdate::Rk4Stage {
+            update: WeightUpdate::Rk4Stage {
                 stage,
                 dt: self.setup.dt,
             },
-            &mut self.workspace.stage_output,
-        );
+        };
+        (self.controller).compute_n::<N>(&input, &mut self.workspace.stage_output);
         if stage == 0 {
             self.held = self.workspace.stage_output;
         }
@@ -493,18 +490,15 @@ impl Simulation {
             && (self.setup.steps_per_control == 1
                 || step.is_multiple_of(self.setup.steps_per_control))
         {
+            let period = self.setup.steps_per_control as f64 * self.setup.dt;
             let input = ControlInput {
                 t,
                 q,
                 dq,
                 reference: &self.workspace.reference,
+                update: WeightUpdate::Sampled { period },
             };
-            let period = self.setup.steps_per_control as f64 * self.setup.dt;
-            self.controller.compute_n::<N>(
-                &input,
-                WeightUpdate::Sampled { period },
-                &mut self.held,
-            );
+            self.controller.compute_n::<N>(&input, &mut self.held);
         }
     }
 
@@ -555,13 +549,8 @@ impl Simulation {
         tau0: &JointVector,
         a1: &[f64; N],
     ) {
-        let input = ControlInput {
-            t,
-            q,
-            dq,
-            reference: &self.workspace.reference,
-        };
-        let errors = TrackingErrors::new(N, &input, self.config.control.c);
+        let reference = &self.workspace.reference;
+        let errors = TrackingErrors::new(N, (q, dq), reference, self.config.control.c);
         self.outputs.metrics.step_n::<N>(step, &errors, tau0);
         if let Some(l2) = &mut self.outputs.l2 {
             l2.add_sliding::<N>(&errors.s);
