@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{short, sweep_spec};
+use common::{c_beta_map, hold_limit_map, pd_gains_map, short};
 use fuzzyarm_core::config::Config;
 use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::metrics::Metrics;
@@ -62,12 +62,7 @@ fn served_tuning(base: &Config, spec: &TuneSpec) -> (Vec<Reply>, Tuner) {
 
 #[test]
 fn every_preset_crosses_to_a_worker_unchanged() {
-    let spec = sweep_spec(
-        ControllerKind::Proposed,
-        ("control.c", "5..80", 2),
-        ("control.observer.beta", "10..1e4", 2),
-        "max_abs_e",
-    );
+    let spec = c_beta_map(2, "max_abs_e");
     for name in presets::names() {
         let mut base = presets::load(name).unwrap();
         // Values with no short decimal form, which a lossy float parser would move by an ulp.
@@ -88,12 +83,7 @@ fn every_preset_crosses_to_a_worker_unchanged() {
 fn a_worker_s_cell_is_the_page_s_cell_to_the_bit_for_every_outcome() {
     // Measured, diverged (a held controller past its step limit) and invalid (c < 0).
     let base = short("paper-nominal", 0.3);
-    let spec = sweep_spec(
-        ControllerKind::L2,
-        ("simulation.control_period", "1e-4..4e-3", 2),
-        ("control.c", "-10..20", 2),
-        "l2_margin",
-    );
+    let spec = hold_limit_map("-10..20");
     let mut outcomes = Vec::new();
     for index in 0..spec.cell_count() {
         let replies = served(&Task::cell(&base, &spec, index).unwrap());
@@ -178,12 +168,7 @@ fn a_task_a_worker_cannot_do_is_a_reply_that_says_why() {
         matches!(replies.as_slice(), [Reply::Failed(m)] if m.contains("does not decode")),
         "{replies:?}"
     );
-    let spec = sweep_spec(
-        ControllerKind::Pd,
-        ("control.pd.kp", "10..100", 2),
-        ("control.pd.kd", "1..10", 2),
-        "rms_e",
-    );
+    let spec = pd_gains_map("rms_e");
     let broken = Task::Cell {
         base: "{\"control\": 3}".into(),
         spec,

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{short, sweep_spec};
+use common::{c_beta_map, hold_limit_map, pd_gains_map, short, sweep_spec};
 use fuzzyarm_core::control::ControllerKind;
 use fuzzyarm_core::metrics::Metrics;
 use fuzzyarm_core::sim;
@@ -28,12 +28,7 @@ fn timeless(metrics: &Metrics) -> Metrics {
 #[test]
 fn a_map_in_slices_is_the_map_cell_by_cell_and_each_cell_is_simulate_s_run() {
     let base = short("paper-friction", 0.4);
-    let spec = sweep_spec(
-        ControllerKind::Proposed,
-        ("control.c", "5..80", 3),
-        ("control.observer.beta", "10..1e4", 2),
-        "max_abs_e",
-    );
+    let spec = c_beta_map(3, "max_abs_e");
     let mut job = SweepJob::new(&base, spec.clone());
     let mut map = SweepMap::new(spec.clone());
     let mut slices = 0;
@@ -73,12 +68,7 @@ fn a_control_period_beyond_the_hold_limit_is_marked_rejected_and_the_run_diverge
     // Paper gains: the fastest closed-loop rate is about 3.7e3 1/s, so a held controller is
     // stable for a period below about 2 / 3.7e3 = 5.4e-4 s (sim/stability.rs).
     let base = short("paper-nominal", 1.0);
-    let spec = sweep_spec(
-        ControllerKind::L2,
-        ("simulation.control_period", "1e-4..4e-3", 2),
-        ("control.c", "20..20.5", 2),
-        "l2_margin",
-    );
+    let spec = hold_limit_map("20..20.5");
     let fine = evaluate_cell(&base, &spec, 0);
     assert!(!fine.rejected);
     let margin = fine.value().unwrap();
@@ -99,12 +89,7 @@ fn a_control_period_beyond_the_hold_limit_is_marked_rejected_and_the_run_diverge
 #[test]
 fn unmeasured_and_invalid_cells_say_so() {
     let base = short("paper-friction", 0.05);
-    let pd = sweep_spec(
-        ControllerKind::Pd,
-        ("control.pd.kp", "10..100", 2),
-        ("control.pd.kd", "1..10", 2),
-        "l2_margin",
-    );
+    let pd = pd_gains_map("l2_margin");
     assert_eq!(
         evaluate_cell(&base, &pd, 0).outcome,
         CellOutcome::Unmeasured

@@ -35,3 +35,31 @@ pub fn sweep_spec(
         metric: metric(metric_key).unwrap(),
     }
 }
+
+/// The proposed law's `metric` over c (5 to 80, `c_cells` cells) and beta (10 to 1e4, two).
+pub fn c_beta_map(c_cells: usize, metric_key: &str) -> SweepSpec {
+    let c = ("control.c", "5..80", c_cells);
+    let beta = ("control.observer.beta", "10..1e4", 2);
+    sweep_spec(ControllerKind::Proposed, c, beta, metric_key)
+}
+
+/// The L2 law's margin over the control period (1e-4 and 4e-3 s: a held law within its limit
+/// and past it) and c over `c_range`, two cells each.
+pub fn hold_limit_map(c_range: &str) -> SweepSpec {
+    let period = ("simulation.control_period", "1e-4..4e-3", 2);
+    sweep_spec(
+        ControllerKind::L2,
+        period,
+        ("control.c", c_range, 2),
+        "l2_margin",
+    )
+}
+
+/// PD's `metric` over its two gains, two cells each.
+pub fn pd_gains_map(metric_key: &str) -> SweepSpec {
+    let (kp, kd) = (
+        ("control.pd.kp", "10..100", 2),
+        ("control.pd.kd", "1..10", 2),
+    );
+    sweep_spec(ControllerKind::Pd, kp, kd, metric_key)
+}
