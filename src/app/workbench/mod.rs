@@ -27,6 +27,7 @@ use crate::view::View;
 use eframe::egui;
 use observer::ObserverView;
 use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
+use start::StartButton;
 use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
 use tune::TuneView;
 use tuning::TUNE_BUDGET_SECONDS;
@@ -38,6 +39,8 @@ pub struct WindowRow {
     /// The top bar's toggle, its rect's name for the browser test, and its hover text; None: the
     /// window opens from a menu (Record a lesson).
     pub toggle: Option<(&'static str, &'static str, &'static str)>,
+    /// A job window's Start button; None: the window runs no job.
+    pub start: Option<StartButton>,
     /// Default width and position, points.
     pub width: f32,
     pub position: [f32; 2],
@@ -53,6 +56,13 @@ pub const WINDOWS: [WindowRow; 5] = [
             "sweep.open",
             "a metric over a grid of two parameters, computed in the background",
         )),
+        start: Some((
+            "Compute map",
+            "sweep.start",
+            "one run per cell over the horizon, in the background: natively on threads, in \
+             the browser on Web Workers (every core while paused), or in a slice of every frame \
+             where there are none",
+        )),
         width: 460.0,
         position: [340.0, 90.0],
     },
@@ -63,6 +73,12 @@ pub const WINDOWS: [WindowRow; 5] = [
             "Auto-tune",
             "tune.open",
             "minimise a metric over chosen gains, under limits on others",
+        )),
+        start: Some((
+            "Tune",
+            "tune.start",
+            "Nelder-Mead from the live configuration; a run that diverges or breaks a limit \
+             is infeasible and pushed back from",
         )),
         width: 440.0,
         position: [360.0, 110.0],
@@ -76,6 +92,13 @@ pub const WINDOWS: [WindowRow; 5] = [
             "every controller on sampled plants: the envelopes of e and tau, a metric's spread, \
              the worst plant",
         )),
+        start: Some((
+            "Run the plants",
+            "robust.start",
+            "every ticked controller on the nominal plant and on each sampled one, over the \
+             horizon, in the background: natively on threads, in the browser on Web Workers, or \
+             in a slice of every frame where there are none",
+        )),
         width: 560.0,
         position: [380.0, 70.0],
     },
@@ -88,6 +111,7 @@ pub const WINDOWS: [WindowRow; 5] = [
             "inside the fuzzy observer: memberships, weights, d_hat's strongest rules, V(t); \
              follows the scrubbed time",
         )),
+        start: None,
         width: 620.0,
         position: [380.0, 70.0],
     },
@@ -95,6 +119,7 @@ pub const WINDOWS: [WindowRow; 5] = [
         window: Window::Record,
         title: "Record a lesson",
         toggle: None,
+        start: None,
         width: 440.0,
         position: [360.0, 120.0],
     },
@@ -342,5 +367,24 @@ impl Entry for RecordView {
             shown: inputs.shown.clone(),
         };
         self.show(ui, &inputs)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A window starts its job by its Start button: every window with a job has one, and no
+    /// other window has.
+    #[test]
+    fn the_windows_with_a_job_and_only_they_have_a_start_button() {
+        let mut workbench = Workbench::default();
+        let config = crate::presets::load("paper-friction").unwrap();
+        for row in &WINDOWS {
+            let entry = workbench.entry_mut(row.window);
+            let has_job = entry.start(&config).is_ok();
+            entry.cancel();
+            assert_eq!(row.start.is_some(), has_job, "{}", row.title);
+        }
     }
 }

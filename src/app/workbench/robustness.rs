@@ -6,7 +6,7 @@
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{labelled, plants_and_seed};
-use super::start::{StartButton, start_row};
+use super::start::start_row;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
 use crate::app::style::controller_color;
@@ -299,15 +299,6 @@ pub struct RobustnessView {
     pub task: Option<RobustTask>,
 }
 
-/// The window's Start button.
-const START: StartButton = (
-    "Run the plants",
-    "robust.start",
-    "every ticked controller on the nominal plant and on each sampled one, over the horizon, in \
-     the background: natively on threads, in the browser on Web Workers, or in a slice of every \
-     frame where there are none",
-);
-
 impl RobustnessView {
     /// Runs the form's plants from `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
@@ -320,7 +311,7 @@ impl RobustnessView {
         let running = self.task.as_ref().is_some_and(Task::running);
         ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form, config));
         let spec = self.form.spec(config);
-        let mut actions = start_row(ui, (Window::Robustness, running), &spec, START, |_, _| {});
+        let mut actions = start_row(ui, (Window::Robustness, running), &spec, |_, _| {});
         let Some(task) = &self.task else {
             ui.weak("no runs yet");
             return actions;

@@ -28,15 +28,17 @@ pub fn start_or_cancel(
     start.clicked().then_some(Action::StartJob(window))
 }
 
-/// The row under a job window's form: Start (or Cancel), then why the form's `spec` does not
-/// check, or `note` on it when it does.
+/// The row under a job window's form: its Start button (or Cancel), then why the form's `spec`
+/// does not check, or `note` on it when it does. A window without a Start button has no row.
 pub fn start_row<T>(
     ui: &mut egui::Ui,
     (window, running): (Window, bool),
     spec: &Result<T, String>,
-    button: StartButton,
     note: impl FnOnce(&mut egui::Ui, &T),
 ) -> Vec<Action> {
+    let Some(button) = window.row().start else {
+        return Vec::new();
+    };
     ui.horizontal(|ui| {
         let asked = start_or_cancel(ui, window, (running, spec.is_ok()), button);
         match spec {

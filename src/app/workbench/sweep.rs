@@ -7,7 +7,7 @@
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
 use super::parameter::{controller_ui, default_parameter, parameter_label};
-use super::start::{StartButton, start_row};
+use super::start::start_row;
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
@@ -243,15 +243,6 @@ pub struct SweepView {
     pub loaded: Option<usize>,
 }
 
-/// The window's Start button.
-const START: StartButton = (
-    "Compute map",
-    "sweep.start",
-    "one run per cell over the horizon, in the background: natively on threads, in the \
-     browser on Web Workers (every core while paused), or in a slice of every frame where there \
-     are none",
-);
-
 impl SweepView {
     /// Computes the form's map on `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
@@ -265,7 +256,7 @@ impl SweepView {
         form_ui(ui, &mut self.form, config);
         let spec = self.form.spec();
         let running = self.task.as_ref().is_some_and(Task::running);
-        let mut actions = start_row(ui, (Window::Sweep, running), &spec, START, |ui, spec| {
+        let mut actions = start_row(ui, (Window::Sweep, running), &spec, |ui, spec| {
             let horizon = config.simulation.horizon;
             ui.weak(format!("{} runs of {horizon} s", spec.cell_count()));
         });

@@ -5,7 +5,7 @@
 
 use super::job::{Runner, RunnerStatus, State, Task};
 use super::parameter::{controller_ui, default_parameter, parameter_label, plants_and_seed};
-use super::start::{StartButton, start_row};
+use super::start::start_row;
 use super::tuning::{FreshCheck, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
 use crate::app::layout::rects;
@@ -208,14 +208,6 @@ pub struct TuneView {
     pub task: Option<TuneTask>,
 }
 
-/// The window's Start button.
-const START: StartButton = (
-    "Tune",
-    "tune.start",
-    "Nelder-Mead from the live configuration; a run that diverges or breaks a limit is \
-     infeasible and pushed back from",
-);
-
 impl TuneView {
     /// Tunes the form's spec from `config` (the Start button's action).
     pub fn start(&mut self, config: &Config) -> Result<(), String> {
@@ -228,7 +220,7 @@ impl TuneView {
         let running = self.task.as_ref().is_some_and(Task::running);
         ui.add_enabled_ui(!running, |ui| form_ui(ui, &mut self.form));
         let spec = self.form.spec(config);
-        let mut actions = start_row(ui, (Window::Tune, running), &spec, START, |_, _| {});
+        let mut actions = start_row(ui, (Window::Tune, running), &spec, |_, _| {});
         if let Some(task) = &self.task {
             actions.extend(result_ui(ui, task));
         }
