@@ -195,8 +195,8 @@ impl FuzzyArmApp {
 
     /// A lesson asked for from outside the frame, and what it asks of the views around it.
     fn request_lesson(&mut self, request: library::Request) -> Result<(), AppError> {
-        let embed = self.shell.embed.as_ref();
-        let opened = self.teaching.request(request, &mut self.lab, embed);
+        let (lab, embed) = (&mut self.lab, self.shell.embed.as_ref());
+        let opened = self.teaching.request(request, &mut Stage { lab, embed });
         self.settle();
         opened
     }
@@ -206,9 +206,12 @@ impl FuzzyArmApp {
     /// nothing; its problems are shown in the top bar and listed under the JSON box (or in the
     /// lesson panel).
     pub fn import_file(&mut self, origin: &str, text: &str) {
-        let embed = self.shell.embed.as_ref();
+        let (lab, embed) = (&mut self.lab, self.shell.embed.as_ref());
         let imported = match files::Holds::of(origin, text) {
-            files::Holds::Lesson => self.teaching.open_text(origin, text, &mut self.lab, embed),
+            files::Holds::Lesson => {
+                self.teaching
+                    .open_text(origin, text, &mut Stage { lab, embed })
+            }
             files::Holds::Robot => self.lab.load_urdf(origin, text),
             files::Holds::Configuration => self.lab.load_json(origin, text),
         };

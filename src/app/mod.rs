@@ -45,8 +45,8 @@ use lab::Lab;
 use layout::shell::Shell;
 use layout::{Layout, Sheet, rects};
 use profile::FrameProfile;
-use teaching::Teaching;
 use teaching::course::{Command, Outcome, Received};
+use teaching::{Stage, Teaching};
 use views::{Frame, Phase, Views};
 use workbench::{EntryInputs, Repaint, Workbench};
 
@@ -114,11 +114,11 @@ impl FuzzyArmApp {
         let designs = fragment.designs.clone().or_else(|| stored(DESIGNS_KEY));
         let left_out = designs.and_then(|text| app.lab.designs.restore(&text));
         problems.extend(app.shell.embed_from(&fragment));
-        let embed = app.shell.embed.as_ref();
-        problems.extend(
-            app.teaching
-                .from_link(&fragment, &cc.egui_ctx, &mut app.lab, embed),
-        );
+        let mut stage = Stage {
+            lab: &mut app.lab,
+            embed: app.shell.embed.as_ref(),
+        };
+        problems.extend((app.teaching).from_link(&fragment, &cc.egui_ctx, &mut stage));
         app.settle();
         // What the start-up said on its way (a restart to the link's configuration) is no
         // news; the designs left out are, unless a problem comes before them.
@@ -169,7 +169,10 @@ impl FuzzyArmApp {
         let embed = self.shell.embed.as_ref();
         match action.part() {
             Part::Lab => self.lab.apply(ctx, action)?,
-            Part::Teaching => self.teaching.apply(action, &mut self.lab, embed)?,
+            Part::Teaching => {
+                let lab = &mut self.lab;
+                self.teaching.apply(action, &mut Stage { lab, embed })?;
+            }
             Part::Workbench => self.workbench.apply(action, self.lab.config())?,
             Part::App => self.apply_own(ctx, action)?,
         }
@@ -290,8 +293,8 @@ impl FuzzyArmApp {
     /// The lessons and the files that arrived since the last frame (unless `held`: they wait).
     fn take_arrivals(&mut self, ctx: &egui::Context, held: bool) {
         if !held {
-            let embed = self.shell.embed.as_ref();
-            self.teaching.poll_arrivals(&mut self.lab, embed);
+            let (lab, embed) = (&mut self.lab, self.shell.embed.as_ref());
+            self.teaching.poll_arrivals(&mut Stage { lab, embed });
             self.settle();
         }
         for (origin, text) in self.inbox.poll(ctx, held) {

@@ -20,6 +20,13 @@ use course::{Course, Outcome, Received};
 use lesson::OpenLesson;
 use library::{Arrived, LessonSource, Library, Listed, Request};
 
+/// Where a lesson plays: the lab it drives, and the embedded page's views (None: the whole
+/// app's).
+pub struct Stage<'a> {
+    pub lab: &'a mut Lab,
+    pub embed: Option<&'a Embed>,
+}
+
 /// What entering a lesson's step asks of the views around it.
 #[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
 pub struct Follow {
@@ -52,22 +59,17 @@ impl Teaching {
     }
 
     /// Carries out one of the lesson flow's actions (the root routes only these here).
-    pub fn apply(
-        &mut self,
-        action: Action,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
-    ) -> Result<(), AppError> {
+    pub fn apply(&mut self, action: Action, stage: &mut Stage<'_>) -> Result<(), AppError> {
         match action {
             Action::OpenLesson { name, step } => {
-                self.request(Request::site(&name, step), lab, embed)?;
+                self.request(Request::site(&name, step), stage)?;
             }
             Action::DismissLessonProblems => {
                 self.rejected = None;
                 self.pending_link = None;
             }
-            Action::Predict(choice) => self.predict(choice, lab),
-            Action::GoToStep { step, solved } => self.go_to_step(step, solved, lab, embed)?,
+            Action::Predict(choice) => self.predict(choice, stage.lab),
+            Action::GoToStep { step, solved } => self.go_to_step(step, solved, stage)?,
             Action::CloseLesson => self.lesson = None,
             _ => {}
         }
@@ -80,8 +82,7 @@ impl Teaching {
         &mut self,
         fragment: &Fragment,
         ctx: &eframe::egui::Context,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
+        stage: &mut Stage<'_>,
     ) -> Vec<AppError> {
         let mut problems = Vec::new();
         if let Some(origin) = &fragment.lms_origin {
@@ -115,7 +116,7 @@ impl Teaching {
                         step,
                         config,
                     };
-                    self.request(request, lab, embed)
+                    self.request(request, stage)
                 });
             if let Err(error) = opened {
                 problems.push(error);
@@ -126,12 +127,7 @@ impl Teaching {
 
     /// Opens what `request` names now if its text is here, else fetches it; once open, the
     /// request's configuration is restored within the step.
-    pub fn request(
-        &mut self,
-        request: Request,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
-    ) -> Result<(), AppError> {
+    pub fn request(&mut self, request: Request, stage: &mut Stage<'_>) -> Result<(), AppError> {
         let name = request.name.as_str();
         let unknown =
             || LessonOpenError::Load(crate::lesson::LessonError::Unknown { name: name.into() });
@@ -167,7 +163,7 @@ impl Teaching {
                 return Ok(());
             }
         };
-        self.enter_requested(opened, request.config.as_deref(), lab, embed)
+        self.enter_requested(opened, request.config.as_deref(), stage)
     }
 
     /// A lesson's text from a file: opened at its first step if it checks.
@@ -175,38 +171,32 @@ impl Teaching {
         &mut self,
         origin: &str,
         text: &str,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
+        stage: &mut Stage<'_>,
     ) -> Result<(), AppError> {
         let source = LessonSource::File(origin.to_string());
         let name = crate::lesson::name_of(origin);
         let (open, config) = OpenLesson::from_text(&name, source, text, 0)
             .map_err(|error| self.keep_rejected(error))?;
-        self.enter_step(open, config, lab, embed)
+        self.enter_step(open, config, stage)
     }
 
     /// The lessons that arrived since the last frame, each opened if it checks (the course page
     /// waiting for one is answered), or its error reported as it arrives.
-    pub fn poll_arrivals(&mut self, lab: &mut Lab, embed: Option<&Embed>) {
+    pub fn poll_arrivals(&mut self, stage: &mut Stage<'_>) {
         for arrived in self.library.poll() {
             let name = arrived.request.name.clone();
-            let opened = self.open_arrived(arrived, lab, embed);
+            let opened = self.open_arrived(arrived, stage);
             if let Some(course) = &mut self.course {
                 course.lesson_arrived(&name, opened.as_ref().map(|_| ()));
             }
             if let Err(error) = opened {
-                lab.report(error);
+                stage.lab.report(error);
             }
         }
     }
 
     /// A fetched lesson, opened if it checks; else its problems are listed.
-    fn open_arrived(
-        &mut self,
-        arrived: Arrived,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
-    ) -> Result<(), AppError> {
+    fn open_arrived(&mut self, arrived: Arrived, stage: &mut Stage<'_>) -> Result<(), AppError> {
         let Arrived { request, text } = arrived;
         let text = text.map_err(|reason| LessonOpenError::Fetch {
             url: request.source.location(&request.name),
@@ -215,7 +205,7 @@ impl Teaching {
         let opened =
             OpenLesson::from_text(&request.name, request.source.clone(), &text, request.step)
                 .map_err(|error| self.keep_rejected(error))?;
-        self.enter_requested(opened, request.config.as_deref(), lab, embed)
+        self.enter_requested(opened, request.config.as_deref(), stage)
     }
 
     /// Enters a lesson's step, then restores a link's configuration within it.
@@ -223,14 +213,13 @@ impl Teaching {
         &mut self,
         (open, config): (OpenLesson, Config),
         link_config: Option<&str>,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
+        stage: &mut Stage<'_>,
     ) -> Result<(), AppError> {
-        self.enter_step(open, config, lab, embed)?;
+        self.enter_step(open, config, stage)?;
         if let Some(Ok(config)) = link_config.map(Config::from_json)
-            && let Err(error) = lab.configure(config)
+            && let Err(error) = stage.lab.configure(config)
         {
-            lab.report(error);
+            stage.lab.report(error);
         }
         Ok(())
     }
@@ -251,8 +240,7 @@ impl Teaching {
         &mut self,
         step: usize,
         solved: bool,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
+        stage: &mut Stage<'_>,
     ) -> Result<(), AppError> {
         let Some(open) = &self.lesson else {
             return Ok(());
@@ -263,7 +251,7 @@ impl Teaching {
         if step == open.step {
             entered.prediction = open.prediction.clone();
         }
-        self.enter_step(entered, config, lab, embed)
+        self.enter_step(entered, config, stage)
     }
 
     /// Enters a lesson's step: its configuration, the runs restarted from t = 0, playing.
@@ -271,14 +259,14 @@ impl Teaching {
         &mut self,
         mut open: OpenLesson,
         config: Config,
-        lab: &mut Lab,
-        embed: Option<&Embed>,
+        stage: &mut Stage<'_>,
     ) -> Result<(), AppError> {
         let preset = open.preset(&config);
         // An embedded page without the lesson's panel cannot ask: it plays.
-        if embed.is_some_and(|e| !e.shows(View::Lesson)) {
+        if stage.embed.is_some_and(|e| !e.shows(View::Lesson)) {
             open.prediction = None;
         }
+        let lab = &mut *stage.lab;
         lab.configure(config)
             .map_err(|error| LessonOpenError::Enter {
                 name: open.name.clone(),
@@ -298,7 +286,7 @@ impl Teaching {
         // The observer's window would cover the plots on a classroom screen: the panel
         // offers to open it, and a step that shows views without it closes it.
         let shown = &open.current().show;
-        if embed.is_none() && !shown.is_empty() && !shown.contains(&View::Observer) {
+        if stage.embed.is_none() && !shown.is_empty() && !shown.contains(&View::Observer) {
             self.follow.close_observer = true;
         }
         self.lesson = Some(open);
