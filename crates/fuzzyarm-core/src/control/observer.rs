@@ -305,6 +305,8 @@ fn per_joint_pass<const M: usize>(
 
 /// Joint `i`'s weight vector (of `rules` rules) against the shared conventional basis
 /// `prefix[o] * tail[r]`.
+// Alike in shape to `per_joint_pass`: one pass over both, chunked by a run-time length, ran the
+// conventional observer 11-17% slower (criterion, `paper-friction 10 s/conventional`).
 #[inline(always)]
 fn conventional_pass<const M: usize>(
     basis: &BasisWorkspace,
