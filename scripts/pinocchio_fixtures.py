@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Writes tests/fixtures/pinocchio_<preset>.json: M, C, C q' + G, G, RNEA and ABA computed by
-Pinocchio on the arm of a shipped preset, at seeded random states; and
+Pinocchio on the arm of a shipped preset, at seeded random states;
 tests/fixtures/pinocchio_urdf_<robot>.json, the same on the shipped URDF robots
-(assets/robots/), the Panda with its fingers locked.
+(assets/robots/), the Panda with its fingers locked; and
+tests/fixtures/pinocchio_points_<robot>.json: points on those robots' links, their world
+positions and position Jacobians.
 
     pip install pin numpy
     python3 scripts/pinocchio_fixtures.py
@@ -96,14 +98,7 @@ def urdf_fixtures():
     rng = np.random.default_rng(20261215)
     for file, locked, count in ROBOTS:
         path = ROOT / "assets" / "robots" / file
-        full = pin.buildModelFromUrdf(str(path))
-        reference = pin.neutral(full)
-        lock_ids = []
-        for name, value in locked.items():
-            joint = full.getJointId(name)
-            lock_ids.append(joint)
-            reference[full.joints[joint].idx_q] = value
-        model = pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full
+        model = reduced(file, locked)
         n = model.nv
         low = np.maximum(model.lowerPositionLimit, -np.pi)
         high = np.minimum(model.upperPositionLimit, np.pi)
@@ -121,6 +116,70 @@ def urdf_fixtures():
         print(f"wrote {out.relative_to(ROOT)} ({count} states, {n} joints)")
 
 
+def reduced(file, locked):
+    """The robot of `file` with the `locked` joints held at their values."""
+    full = pin.buildModelFromUrdf(str(ROOT / "assets" / "robots" / file))
+    reference = pin.neutral(full)
+    lock_ids = []
+    for name, value in locked.items():
+        joint = full.getJointId(name)
+        lock_ids.append(joint)
+        reference[full.joints[joint].idx_q] = value
+    return pin.buildReducedModel(full, lock_ids, reference) if lock_ids else full
+
+
+def point_fixtures():
+    """At random states, two random links each (every link a URDF names, fixed ones too) and a
+    random point in each link's frame: the point's world position and its position Jacobian,
+    J = J_v - [r]x J_w with r the point's offset from the frame's origin in the world's axes."""
+    rng = np.random.default_rng(20261224)
+    for file, locked, count in ROBOTS:
+        model = reduced(file, locked)
+        data = model.createData()
+        links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+        low = np.maximum(model.lowerPositionLimit, -np.pi)
+        high = np.minimum(model.upperPositionLimit, np.pi)
+        points = []
+        for _ in range(count):
+            q = rng.uniform(low, high, model.nv)
+            pin.computeJointJacobians(model, data, q)
+            pin.updateFramePlacements(model, data)
+            for link in rng.choice(links, 2, replace=False):
+                point = rng.uniform(-0.1, 0.1, 3)
+                frame = model.getFrameId(str(link))
+                placement = data.oMf[frame]
+                offset = placement.rotation @ point
+                frame_jacobian = pin.getFrameJacobian(model, data, frame, pin.LOCAL_WORLD_ALIGNED)
+                linear, angular = frame_jacobian[:3], frame_jacobian[3:]
+                cross = np.array([
+                    [0.0, -offset[2], offset[1]],
+                    [offset[2], 0.0, -offset[0]],
+                    [-offset[1], offset[0], 0.0],
+                ])
+                points.append({
+                    "q": q.tolist(),
+                    "link": str(link),
+                    "point": point.tolist(),
+                    "position": (placement.translation + offset).tolist(),
+                    "J": (linear - cross @ angular).tolist(),
+                })
+        stem = pathlib.Path(file).stem.replace("_robot", "")
+        out = ROOT / "crates" / "fuzzyarm-core" / "tests" / "fixtures" / f"pinocchio_points_{stem}.json"
+        out.write_text(json.dumps({
+            "urdf": file,
+            "locked_joints": locked,
+            "generator": f"scripts/pinocchio_fixtures.py, pinocchio {pin.__version__}",
+            "points": points,
+        }, indent=1) + "\n")
+        print(f"wrote {out.relative_to(ROOT)} ({len(points)} points)")
+
+
 if __name__ == "__main__":
-    main()
-    urdf_fixtures()
+    import sys
+
+    if sys.argv[1:] == ["points"]:
+        point_fixtures()
+    else:
+        main()
+        urdf_fixtures()
+        point_fixtures()

@@ -10,6 +10,7 @@ pub use crate::check::FieldError;
 use crate::check::{ANGLE, Checker, Range, SPEED, TIME};
 use crate::control::{ControlParameters, ControllerKind};
 use crate::format::short_number;
+use crate::model::plant::ArmLinks;
 use crate::model::spatial::Vec3;
 use crate::model::urdf::{self, UrdfOptions};
 use crate::model::{ArmError, ArmModel, LinkParameters, PlantParameters};
@@ -393,7 +394,11 @@ impl Config {
         }
         let n = self.dof();
         check.field("arm", |check| self.arm.check(check));
-        check.field("plant", |check| self.plant.check(n, check));
+        // A push names a link: the arm is built to know them (a URDF's is read once, cached).
+        let links = (!self.plant.pushes.is_empty())
+            .then(|| self.arm.model().ok().map(|arm| ArmLinks::of(&arm)))
+            .flatten();
+        check.field("plant", |check| self.plant.check(n, links.as_ref(), check));
         check.per_joint("trajectory", self.trajectory.len(), n);
         for (i, joint) in self.trajectory.iter().enumerate() {
             check.field("trajectory", |check| {
@@ -461,9 +466,11 @@ impl Config {
         };
         let mut document = serde_json::to_value(self)
             .map_err(|error| field_error("(document)", error.to_string()))?;
+        let mut added: Vec<(&str, &str)> = Vec::new();
         for (path, value) in changes {
             let mut slot = &mut document;
-            for key in path.split('.') {
+            let last = path.split('.').count() - 1;
+            for (depth, key) in path.split('.').enumerate() {
                 let (name, index) = match key.split_once('[') {
                     Some((name, rest)) => {
                         let index = rest
@@ -474,6 +481,16 @@ impl Config {
                     }
                     None => (key, None),
                 };
+                // A field left out when empty (`plant.pushes`, `plant.link_mass_scale`) is
+                // written in; a name no field has is then refused below.
+                if let Some(object) = slot.as_object_mut()
+                    && depth == last
+                    && index.is_none()
+                    && !object.contains_key(name)
+                {
+                    object.insert(name.to_string(), serde_json::Value::Null);
+                    added.push((path, name));
+                }
                 slot = slot
                     .get_mut(name)
                     .ok_or_else(|| field_error(path, format!("no field '{name}' here")))?;
@@ -485,7 +502,16 @@ impl Config {
             }
             *slot = value.clone();
         }
-        Config::from_json(&document.to_string())
+        Config::from_json(&document.to_string()).map_err(|error| {
+            let unknown = |name: &str| format!("unknown field `{name}`");
+            match added
+                .iter()
+                .find(|(_, name)| error.to_string().contains(&unknown(name)))
+            {
+                Some((path, name)) => field_error(path, format!("no field '{name}' here")),
+                None => error,
+            }
+        })
     }
 
     /// Checks `uncertainty` over this configuration's plant, as [`Config::validate`] does with

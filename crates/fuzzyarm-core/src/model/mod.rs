@@ -1,5 +1,6 @@
 //! The arm and the true plant (Eq. 1, 17-20): the paper's planar arms and serial arms in 3-D.
 pub mod arm;
+pub mod frames;
 pub mod planar;
 pub mod plant;
 pub mod spatial;
@@ -8,4 +9,4 @@ pub mod two_link;
 pub mod urdf;
 
 pub use arm::{ArmData, ArmError, ArmModel, DynamicsKernel, LinkParameters};
-pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters};
+pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters, Push};

@@ -22,6 +22,7 @@ use crate::linalg::{
     JointMatrix, JointVector, MAX_JOINTS, NotPositiveDefinite, ZERO_MATRIX, ZERO_VECTOR,
     cholesky_solve_n,
 };
+use crate::model::spatial::{Mat3, Placement, Vec3};
 use crate::model::terms::{ArmError, DynamicsTerms};
 use crate::model::two_link::{self, TwoLinkAngles, TwoLinkConstants};
 use crate::trig::CellSinCos;
@@ -538,6 +539,7 @@ pub fn forward_dynamics(
     general_forward_dynamics(model, data, q, dq, tau_minus_d)
 }
 
+// The signature of `forward_dynamics`, out of line: the closed form stays small enough to inline.
 fn general_forward_dynamics(
     model: &PlanarArm,
     data: &mut PlanarData,
@@ -601,6 +603,61 @@ pub fn joint_positions(model: &PlanarArm, q: &[f64]) -> Vec<[f64; 2]> {
         points.push([x, y]);
     }
     points
+}
+
+/// Link `body`'s frame in the world at `q`: at its joint, turned by the joints up to it about z.
+pub fn body_placement(model: &PlanarArm, q: &JointVector, body: usize) -> Placement {
+    let (origin, theta) = body_origin(model, q, body);
+    let (sin, cos) = theta.sin_cos();
+    Placement {
+        rotation: Mat3::new(cos, -sin, 0.0, sin, cos, 0.0, 0.0, 0.0, 1.0),
+        translation: Vec3::new(origin[0], origin[1], 0.0),
+    }
+}
+
+/// Link `body`'s joint in the world and the link's angle to the x axis, at `q`.
+fn body_origin(model: &PlanarArm, q: &JointVector, body: usize) -> ([f64; 2], f64) {
+    let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
+    for (j, link) in model.links.iter().enumerate().take(body) {
+        theta += q[j];
+        x += link.length * theta.cos();
+        y += link.length * theta.sin();
+    }
+    ([x, y], theta + q[body])
+}
+
+/// The world position of `point`, given in link `body`'s frame (at its joint, x along the
+/// link, z out of the plane), and its position Jacobian at `q`: rows x, y, z, a column per
+/// joint, zero past `body`. Joint `j` turns the point about z through its origin `o_j`, so its
+/// column is `z x (p - o_j)`.
+pub fn point_jacobian(
+    model: &PlanarArm,
+    q: &JointVector,
+    body: usize,
+    point: [f64; 3],
+) -> ([f64; 3], [JointVector; 3]) {
+    let mut origins = [[0.0; 2]; MAX_JOINTS];
+    let (mut x, mut y, mut theta) = (0.0, 0.0, 0.0);
+    for (j, link) in model.links.iter().enumerate().take(body + 1) {
+        origins[j] = [x, y];
+        theta += q[j];
+        if j < body {
+            x += link.length * theta.cos();
+            y += link.length * theta.sin();
+        }
+    }
+    let (sin, cos) = theta.sin_cos();
+    let p = [
+        x + cos * point[0] - sin * point[1],
+        y + sin * point[0] + cos * point[1],
+        point[2],
+    ];
+    let mut rows = [ZERO_VECTOR; 3];
+    for (j, origin) in origins.iter().enumerate().take(body + 1) {
+        rows[0][j] = -(p[1] - origin[1]);
+        rows[1][j] = p[0] - origin[0];
+    }
+    (p, rows)
 }
 
 #[cfg(test)]

@@ -7,7 +7,8 @@
 
 use crate::check::{Checker, Range};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
-use crate::model::arm::{ArmError, ArmModel, LinkParameters};
+use crate::model::arm::{ArmData, ArmError, ArmModel, LinkParameters};
+use crate::model::frames::{self, BodyPoint};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -35,13 +36,18 @@ pub struct PlantParameters {
     pub link_inertia_scale: Vec<f64>,
     pub friction: FrictionParameters,
     pub external: ExternalTorque,
+    /// Forces on points of the links, each for a while (a pointer's push, recorded).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub pushes: Vec<Push>,
 }
 
 impl PlantParameters {
     pub const MASS_SCALE: Range = Range::closed(0.1, 10.0);
     pub const PAYLOAD_MASS: Range = Range::non_negative(1e4);
 
-    pub fn check(&self, joints: usize, check: &mut Checker) {
+    /// Checks every field; a push is checked against the arm's links where `links` gives them
+    /// (None: the arm does not build, and says why elsewhere).
+    pub fn check(&self, joints: usize, links: Option<&ArmLinks>, check: &mut Checker) {
         check.range("mass_scale", self.mass_scale, Self::MASS_SCALE);
         check.range("payload_mass", self.payload_mass, Self::PAYLOAD_MASS);
         for (field, values) in [
@@ -54,6 +60,11 @@ impl PlantParameters {
         }
         check.field("friction", |check| self.friction.check(joints, check));
         check.field("external", |check| self.external.check(joints, check));
+        for (i, push) in self.pushes.iter().enumerate() {
+            check.field("pushes", |check| {
+                check.index(i, |check| push.check(links, check))
+            });
+        }
     }
 }
 
@@ -76,6 +87,93 @@ impl Default for PlantParameters {
             link_inertia_scale: Vec::new(),
             friction: FrictionParameters::default(),
             external: ExternalTorque::None,
+            pushes: Vec::new(),
+        }
+    }
+}
+
+/// A force on a point of a link for a while: a pointer's push as the configuration records it,
+/// or one written by hand. It acts on the plant as `tau_push = J(q)' F` (Eq. 1's left side then
+/// holds `d - J' F`: the true disturbance gains `-J' F`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Push {
+    /// The link as the arm names it: a planar arm's `link1` ... `linkN`, a URDF's own (fixed
+    /// links such as `tool0` too).
+    pub link: String,
+    /// The point in the link's frame, m (a planar link's: at its joint, x along the link).
+    #[schemars(transform = Push::POINT.schema())]
+    pub point: [f64; 3],
+    /// The force in the world frame, N.
+    #[schemars(transform = Push::FORCE.schema())]
+    pub force: [f64; 3],
+    /// It acts for `from <= t < to`, s.
+    #[schemars(transform = Push::TIME.schema())]
+    pub from: f64,
+    #[schemars(transform = Push::TIME.schema())]
+    pub to: f64,
+}
+
+/// The links a push may name, and whether the arm moves in the x-y plane alone.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmLinks {
+    pub names: Vec<String>,
+    pub planar: bool,
+}
+
+impl ArmLinks {
+    pub fn of(arm: &ArmModel) -> Self {
+        Self {
+            names: arm.link_frames().into_iter().map(|f| f.name).collect(),
+            planar: matches!(arm, ArmModel::Planar(_)),
+        }
+    }
+}
+
+impl Push {
+    /// A point within 100 m of its link's frame.
+    pub const POINT: Range = Range::symmetric(100.0);
+    pub const FORCE: Range = Range::symmetric(1e6);
+    pub const TIME: Range = Range::non_negative(1e6);
+
+    pub fn check(&self, links: Option<&ArmLinks>, check: &mut Checker) {
+        check.all("point", &self.point, Self::POINT);
+        check.all("force", &self.force, Self::FORCE);
+        check.range("from", self.from, Self::TIME);
+        if check.range("to", self.to, Self::TIME) && self.to < self.from {
+            check.fail("to", format!("must be at least from ({})", self.from));
+        }
+        let Some(links) = links else {
+            return;
+        };
+        if !links.names.contains(&self.link) {
+            let some: Vec<&str> = links.names.iter().take(8).map(String::as_str).collect();
+            let more = if links.names.len() > some.len() {
+                ", ..."
+            } else {
+                ""
+            };
+            check.fail(
+                "link",
+                format!(
+                    "the arm has no link '{}' (its links: {}{more})",
+                    self.link,
+                    some.join(", ")
+                ),
+            );
+        }
+        if links.planar {
+            for (field, values) in [("point", self.point), ("force", self.force)] {
+                if values[2] != 0.0 {
+                    check.fail(
+                        field,
+                        format!(
+                            "a planar arm moves in the x-y plane: z must be 0, got {}",
+                            values[2]
+                        ),
+                    );
+                }
+            }
         }
     }
 }
@@ -185,6 +283,38 @@ pub struct Plant {
     friction_factors: JointVector,
     external: ExternalTorque,
     external_vector: JointVector,
+    pushes: Vec<AppliedPush>,
+}
+
+/// A push as the plant applies it: at a point of a body.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct AppliedPush {
+    at: BodyPoint,
+    force: [f64; 3],
+    from: f64,
+    to: f64,
+}
+
+impl AppliedPush {
+    fn acts_at(&self, t: f64) -> bool {
+        self.from <= t && t < self.to
+    }
+}
+
+/// The pushes on `arm`'s bodies; a push on a link the arm lacks (the configuration's check
+/// refuses it) is left out.
+fn applied_pushes(arm: &ArmModel, pushes: &[Push]) -> Vec<AppliedPush> {
+    pushes
+        .iter()
+        .filter_map(|push| {
+            Some(AppliedPush {
+                at: arm.body_point(&push.link, push.point)?,
+                force: push.force,
+                from: push.from,
+                to: push.to,
+            })
+        })
+        .collect()
 }
 
 impl Plant {
@@ -205,6 +335,7 @@ impl Plant {
         };
         Ok(Self {
             friction_factors: friction_factors(&parameters.friction),
+            pushes: applied_pushes(&arm, &parameters.pushes),
             arm,
             friction: parameters.friction.clone(),
             external: parameters.external.clone(),
@@ -216,10 +347,46 @@ impl Plant {
         &self.friction
     }
 
-    /// Friction can change while a simulation runs (a live slider).
-    pub fn set_friction(&mut self, friction: FrictionParameters) {
-        self.friction_factors = friction_factors(&friction);
-        self.friction = friction;
+    /// What may change while a simulation runs: the friction (a live slider) and the pushes
+    /// (a pointer's, recorded as it pushes).
+    pub fn set_live(&mut self, parameters: &PlantParameters) {
+        self.friction_factors = friction_factors(&parameters.friction);
+        self.friction = parameters.friction.clone();
+        self.pushes = applied_pushes(&self.arm, &parameters.pushes);
+    }
+
+    /// Adds `J(q)' F` of every push acting at `t` to `tau` (a spatial arm's kinematics at `q`
+    /// are left in `data`). Without pushes it returns at once.
+    #[inline]
+    pub fn add_push_torque(
+        &self,
+        t: f64,
+        q: &JointVector,
+        data: &mut ArmData,
+        tau: &mut JointVector,
+    ) {
+        if self.pushes.is_empty() {
+            return;
+        }
+        let joints = self.arm.dof();
+        for push in self.pushes.iter().filter(|p| p.acts_at(t)) {
+            let jacobian = frames::point_jacobian(&self.arm, data, q, &push.at);
+            let torque = jacobian.transpose_times(joints, &push.force);
+            for j in 0..joints {
+                tau[j] += torque[j];
+            }
+        }
+    }
+
+    /// The sum of the forces acting at `t`, world frame, N.
+    pub fn push_force(&self, t: f64) -> [f64; 3] {
+        let mut total = [0.0; 3];
+        for push in self.pushes.iter().filter(|p| p.acts_at(t)) {
+            for (sum, f) in total.iter_mut().zip(push.force) {
+                *sum += f;
+            }
+        }
+        total
     }
 
     /// The part of `d` that is not model mismatch: friction plus external torque at time `t`,

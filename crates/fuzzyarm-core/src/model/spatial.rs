@@ -228,6 +228,17 @@ pub struct SpatialModel {
     gravity: Vec3,
     /// The end effector's frame in the last joint's frame (where a payload sits).
     tip: Placement,
+    /// Every link of the robot, fixed ones too, and where its frame rides.
+    links: Vec<LinkFrame>,
+}
+
+/// A link's frame on a chain: the moving body it rides on (None: the base, which does not
+/// move) and its placement in that body's frame (the base's: the world).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkFrame {
+    pub name: String,
+    pub body: Option<usize>,
+    pub placement: Placement,
 }
 
 impl SpatialModel {
@@ -245,7 +256,18 @@ impl SpatialModel {
             inertias,
             gravity,
             tip,
+            links: Vec::new(),
         }
+    }
+
+    /// The chain with its links' frames (the URDF reader's).
+    pub fn with_links(self, links: Vec<LinkFrame>) -> Self {
+        Self { links, ..self }
+    }
+
+    /// The robot's links, in document order.
+    pub fn links(&self) -> &[LinkFrame] {
+        &self.links
     }
 
     #[inline]
@@ -631,6 +653,29 @@ pub fn potential_energy(model: &SpatialModel, data: &SpatialData) -> f64 {
             -h.dot(&model.gravity)
         })
         .sum()
+}
+
+/// The world position of `point`, given in body `body`'s frame, and its position Jacobian:
+/// rows x, y, z, a column per joint, zero past `body` (after [`forward_kinematics`]). Joint
+/// `j`'s twist `S_j = (v_O, w)` moves a point `p` at `v_O + w x p`.
+pub fn point_jacobian(
+    model: &SpatialModel,
+    data: &SpatialData,
+    body: usize,
+    point: &Vec3,
+) -> (Vec3, [JointVector; 3]) {
+    let p = data.placements[body].act_point(point);
+    let mut rows = [ZERO_VECTOR; 3];
+    for j in 0..=body.min(model.dof().saturating_sub(1)) {
+        let axis = &data.axes[j];
+        let linear = Vec3::new(axis[0], axis[1], axis[2]);
+        let angular = Vec3::new(axis[3], axis[4], axis[5]);
+        let column = linear + angular.cross(&p);
+        for (row, value) in rows.iter_mut().zip(column.iter()) {
+            row[j] = *value;
+        }
+    }
+    (p, rows)
 }
 
 /// World positions of the base (the world's origin), every joint's origin and the tip:

@@ -9,7 +9,8 @@
 
 use crate::linalg::MAX_JOINTS;
 use crate::model::spatial::{
-    self, BodyInertia, JointKind, JointLimits, Mat3, Placement, SpatialJoint, SpatialModel, Vec3,
+    self, BodyInertia, JointKind, JointLimits, LinkFrame, Mat3, Placement, SpatialJoint,
+    SpatialModel, Vec3,
 };
 use std::collections::{BTreeMap, HashMap};
 use std::sync::Mutex;
@@ -418,9 +419,51 @@ impl<'a> Chain<'a> {
                 joint.name
             ));
         }
-        let model = SpatialModel::new(robot.name.clone(), joints, inertias, options.gravity, tip);
+        let links = self.link_frames(robot, &joints, options);
+        let model = SpatialModel::new(robot.name.clone(), joints, inertias, options.gravity, tip)
+            .with_links(links);
         check_inertia(&model)?;
         Ok(model)
+    }
+
+    /// Every link's frame, in document order: the root and what is held to it ride on the
+    /// base; a moving joint's child is its body's own frame; a held link rides on its parent's
+    /// body, at the held joint's placement.
+    fn link_frames(
+        &self,
+        robot: &urdf_rs::Robot,
+        joints: &[SpatialJoint],
+        options: &UrdfOptions<'_>,
+    ) -> Vec<LinkFrame> {
+        let mut frames: HashMap<&str, (Option<usize>, Placement)> = HashMap::new();
+        let mut stack = vec![(self.root, None, Placement::IDENTITY)];
+        while let Some((link, body, placement)) = stack.pop() {
+            frames.insert(link, (body, placement));
+            for joint in self.children.get(link).map(Vec::as_slice).unwrap_or(&[]) {
+                let child = if Self::is_moving(joint, options) {
+                    let index = joints.iter().position(|j| j.name == joint.name);
+                    (index, Placement::IDENTITY)
+                } else {
+                    (
+                        body,
+                        placement.compose(&Self::held_placement(joint, options)),
+                    )
+                };
+                stack.push((joint.child.link.as_str(), child.0, child.1));
+            }
+        }
+        robot
+            .links
+            .iter()
+            .filter_map(|link| {
+                let &(body, placement) = frames.get(link.name.as_str())?;
+                Some(LinkFrame {
+                    name: link.name.clone(),
+                    body,
+                    placement,
+                })
+            })
+            .collect()
     }
 }
 

@@ -46,7 +46,7 @@ impl Simulation {
                 l2.add_jump(jump);
             }
             self.controller.set_gains(&config.control);
-            self.plant.set_friction(config.plant.friction.clone());
+            self.plant.set_live(&config.plant);
             self.config = config.clone();
             self.stability =
                 stability::predict(&self.config, &self.setup.inertia_bounds, self.setup.kind);

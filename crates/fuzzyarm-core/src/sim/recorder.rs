@@ -71,16 +71,23 @@ pub enum ScalarSignal {
     SlidingEnergy,
     L2Bound,
     NominalTrackingEnergy,
+    /// The pushes' total force, world frame.
+    PushX,
+    PushY,
+    PushZ,
 }
 
 impl ScalarSignal {
-    pub const ALL: [ScalarSignal; 6] = [
+    pub const ALL: [ScalarSignal; 9] = [
         ScalarSignal::WeightNorm,
         ScalarSignal::TrackingEnergy,
         ScalarSignal::Lyapunov,
         ScalarSignal::SlidingEnergy,
         ScalarSignal::L2Bound,
         ScalarSignal::NominalTrackingEnergy,
+        ScalarSignal::PushX,
+        ScalarSignal::PushY,
+        ScalarSignal::PushZ,
     ];
 
     /// Position in [`ScalarSignal::ALL`].
@@ -97,6 +104,9 @@ impl ScalarSignal {
             ScalarSignal::SlidingEnergy => "l2_sliding_energy",
             ScalarSignal::L2Bound => "l2_bound",
             ScalarSignal::NominalTrackingEnergy => "v_tracking_nominal",
+            ScalarSignal::PushX => "push_fx",
+            ScalarSignal::PushY => "push_fy",
+            ScalarSignal::PushZ => "push_fz",
         }
     }
 
@@ -116,6 +126,9 @@ impl ScalarSignal {
             ScalarSignal::NominalTrackingEnergy => {
                 "1/2 s' M0(q) s with the controller's nominal M0 (the true M's unless the plant is mismatched)"
             }
+            ScalarSignal::PushX => "the pushes' total force along x, world frame, N",
+            ScalarSignal::PushY => "the pushes' total force along y, world frame, N",
+            ScalarSignal::PushZ => "the pushes' total force along z, world frame, N",
         }
     }
 }
@@ -387,7 +400,7 @@ mod tests {
         assert_eq!(lines.len(), 2);
         assert!(lines[0].starts_with("t,q1,q2,qd1,qd2,e1"));
         assert!(lines[0].ends_with(
-            "weight_norm,v_tracking,lyapunov,l2_sliding_energy,l2_bound,v_tracking_nominal"
+            "weight_norm,v_tracking,lyapunov,l2_sliding_energy,l2_bound,v_tracking_nominal,push_fx,push_fy,push_fz"
         ));
         assert_eq!(lines[1].split(',').count(), lines[0].split(',').count());
     }

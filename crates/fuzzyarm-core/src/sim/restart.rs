@@ -63,6 +63,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         link_inertia_scale,
         friction: _, // live
         external,
+        pushes: _, // live: a pointer's push is recorded as it pushes
     } = plant;
     let ControlParameters {
         c: _,  // live

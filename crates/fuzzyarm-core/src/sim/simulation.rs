@@ -384,6 +384,8 @@ impl Simulation {
         for j in 0..N {
             net[j] = tau[j] - disturbance[j];
         }
+        // A push acts as tau_push = J' F beside the controller's torque (its d: -J' F).
+        (self.plant).add_push_torque(t, q, &mut self.workspace.plant_data, &mut net);
         arm::forward_dynamics(&self.plant.arm, &mut self.workspace.plant_data, q, dq, &net)?;
         let acceleration = &self.workspace.plant_data.terms().acceleration;
         Ok(std::array::from_fn(|j| acceleration[j]))
@@ -674,6 +676,7 @@ impl Simulation {
             .controller()
             .observer()
             .map_or(0.0, |observer| weight_energy(weight_norm, observer.beta()));
+        let push = self.plant.push_force(t);
         // Exhaustive matches: a new signal does not compile until it is recorded here.
         let mut sample = Sample::at(t);
         for signal in JointSignal::ALL {
@@ -696,6 +699,9 @@ impl Simulation {
                 ScalarSignal::SlidingEnergy => sliding_energy,
                 ScalarSignal::L2Bound => bound,
                 ScalarSignal::NominalTrackingEnergy => v_tracking_nominal,
+                ScalarSignal::PushX => push[0],
+                ScalarSignal::PushY => push[1],
+                ScalarSignal::PushZ => push[2],
             };
         }
         self.outputs.recorder.push(&sample);

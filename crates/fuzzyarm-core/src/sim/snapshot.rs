@@ -57,8 +57,7 @@ impl Simulation {
         self.outputs.metrics = snapshot.metrics.clone();
         self.outputs.l2 = snapshot.l2;
         self.status = snapshot.status.clone();
-        self.plant
-            .set_friction(snapshot.config.plant.friction.clone());
+        self.plant.set_live(&snapshot.config.plant);
         self.config = snapshot.config.clone();
         self.stability = snapshot.stability.clone();
         self.outputs
