@@ -205,6 +205,18 @@ fn user_errors_exit_nonzero_with_one_clear_line() {
             "cannot read /nonexistent/file.json",
         ),
         ("dynamics --preset paper-nominal --q 1", "--q: needs 2"),
+        (
+            "dynamics --preset paper-nominal --q 0,0 --point link3:0,0,0",
+            "--point: the arm has no link 'link3' (its links: link1, link2)",
+        ),
+        (
+            "dynamics --preset paper-nominal --q 0,0 --point link2:1,2",
+            "--point: x,y,z must be three",
+        ),
+        (
+            "dynamics --preset paper-nominal --q 0,0 --point link2",
+            "--point: expected LINK:x,y,z",
+        ),
     ] {
         let args = words(args);
         let out = fuzzyarm(&args);
@@ -265,6 +277,76 @@ fn dynamics_prints_the_papers_matrices() {
     );
     let g2 = v["G"][1].as_f64().unwrap();
     assert!((g2 - (-0.5f64).cos()).abs() < 1e-12, "G2 = g2 cos(q1 + q2)");
+    assert!(v.get("J").is_none(), "no point, no Jacobian");
+}
+
+/// The tip of link 2 at q = (q1, q2): p = (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 +
+/// q2)), and J its derivative, rows x, y, z.
+#[test]
+fn dynamics_gives_a_point_s_jacobian() {
+    let links = fuzzyarm::presets::load("paper-nominal").unwrap().arm.links;
+    let (l1, l2) = (links[0].length, links[1].length);
+    let out = succeeds(&words(&format!(
+        "dynamics --preset paper-nominal --q 0.5,-1 --point link2:{l2},0,0 --json"
+    )));
+    let v = stdout_json(&out);
+    let (q1, q12) = (0.5f64, -0.5f64);
+    let expected_position = [
+        l1 * q1.cos() + l2 * q12.cos(),
+        l1 * q1.sin() + l2 * q12.sin(),
+        0.0,
+    ];
+    let expected_j = [
+        [-l1 * q1.sin() - l2 * q12.sin(), -l2 * q12.sin()],
+        [l1 * q1.cos() + l2 * q12.cos(), l2 * q12.cos()],
+        [0.0, 0.0],
+    ];
+    for k in 0..3 {
+        let p = v["position"][k].as_f64().unwrap();
+        assert!((p - expected_position[k]).abs() < 1e-12, "{v}");
+        for j in 0..2 {
+            let got = v["J"][k][j].as_f64().unwrap();
+            assert!(
+                (got - expected_j[k][j]).abs() < 1e-12,
+                "J[{k}][{j}] {got}: {v}"
+            );
+        }
+    }
+}
+
+/// `simulate` adds the pushes' force to its CSV.
+#[test]
+fn simulate_s_csv_carries_the_push() {
+    let csv = temp("push.csv");
+    succeeds(&[
+        "simulate",
+        "--preset",
+        "paper-nominal",
+        "--controller",
+        "l2",
+        "--set",
+        "simulation.horizon=0.3",
+        "--set",
+        r#"plant.pushes=[{"link":"link2","point":[0.5,0,0],"force":[3,-4,0],"from":0.1,"to":0.2}]"#,
+        "--csv",
+        arg(&csv),
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (t, fx, fy, fz) = (
+        column("t"),
+        column("push_fx"),
+        column("push_fy"),
+        column("push_fz"),
+    );
+    for line in lines {
+        let row: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        let acting = (0.1..0.2).contains(&row[t]);
+        let expected = if acting { [3.0, -4.0, 0.0] } else { [0.0; 3] };
+        assert_eq!([row[fx], row[fy], row[fz]], expected, "t = {}", row[t]);
+    }
 }
 
 #[test]
