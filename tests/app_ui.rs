@@ -376,11 +376,11 @@ fn snapshot_without_readout(harness: &mut Harness<'static, FuzzyArmApp>, name: &
         readout.min,
         egui::vec2(560.0, readout.height()),
     )];
-    // Each run's measured cost, likewise (wider than "999.9 ms/s").
+    // Each run's measured cost, likewise (wider than "999.9 ms/s", and its line's descent).
     masks.extend(
         harness
             .query_all_by_label_contains(" ms/s")
-            .map(|cost| egui::Rect::from_min_size(cost.rect().min, egui::vec2(100.0, 16.0))),
+            .map(|cost| egui::Rect::from_min_size(cost.rect().min, egui::vec2(100.0, 24.0))),
     );
     for mask in masks {
         harness.mask(mask);
@@ -2777,4 +2777,147 @@ fn the_status_keeps_every_field_the_page_publishes() {
         "{}",
         status["rects"]
     );
+}
+
+/// The planar arm held at a pose, friction off, the plant its nominal model, the proposed
+/// observer fast (beta = 8000: a constant torque is met in about 0.4 s, as
+/// crates/fuzzyarm-core/tests/pushes.rs argues).
+fn held_planar_arm() -> fuzzyarm::config::Config {
+    let mut config = fuzzyarm::presets::load("paper-nominal").unwrap();
+    for (joint, offset) in config.trajectory.iter_mut().zip([0.3, 0.5]) {
+        *joint = fuzzyarm::trajectory::JointTrajectory::Sine {
+            amplitude: 0.0,
+            angular_frequency: 0.0,
+            phase: 0.0,
+            offset,
+        };
+    }
+    config.controllers = vec![ControllerKind::Proposed, ControllerKind::L2];
+    config.control.observer.beta = 8000.0;
+    config.plant = fuzzyarm::model::PlantParameters::default();
+    config
+}
+
+/// The held planar arm, paused, its second link grabbed by a Ctrl-drag and pulled; where the
+/// pointer holds it.
+fn grab_the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Pos2 {
+    harness.state_mut().set_playing(false);
+    harness.state_mut().apply_config(held_planar_arm());
+    // A second for the arm to settle at the held pose.
+    harness.state_mut().step_exact(10_000);
+    harness.run_steps(2);
+    let view = harness.state().rects().get("arm_view").unwrap();
+    let run = &harness.state().session().runs()[0].simulation;
+    let arm = run.plant_arm().clone();
+    let map = harness.state().views().arm.planar_map(view, arm.reach());
+    // The middle of link 2 where the arm stands.
+    let q = run.state().q;
+    let points = fuzzyarm::model::arm::joint_positions(
+        &arm,
+        &mut fuzzyarm::model::arm::ArmData::new(&arm),
+        &q[..2],
+    );
+    let middle: [f64; 3] = std::array::from_fn(|k| 0.5 * (points[1][k] + points[2][k]));
+    let at = map.to_screen(middle);
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::COMMAND));
+    press(harness, at, true, egui::Modifiers::COMMAND);
+    harness.run_steps(1);
+    for k in 1..=8 {
+        harness.hover_at(at + egui::vec2(5.0 * k as f32, 4.0 * k as f32));
+        harness.run_steps(1);
+    }
+    at + egui::vec2(40.0, 32.0)
+}
+
+/// `frames` frames of the push held at `at`, 0.1 s of the runs each.
+fn hold_the_push(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2, frames: usize) {
+    for _ in 0..frames {
+        harness.state_mut().step_exact(1000);
+        harness.hover_at(at);
+        harness.run_steps(1);
+    }
+}
+
+#[test]
+fn snapshot_of_a_push_on_the_planar_arm() {
+    let Some(mut harness) = smooth_wgpu_harness() else {
+        return;
+    };
+    let at = grab_the_second_link(&mut harness);
+    hold_the_push(&mut harness, at, 25);
+    snapshot_without_readout(&mut harness, "push");
+}
+
+/// A Ctrl-drag that starts on the planar arm's second link grabs it: the spring's force acts on
+/// every run, shows as an arrow with its size, is recorded into the configuration, and the
+/// proposed observer's d_hat rises to meet the push's d. Let go, the recorded configuration
+/// replays the run to the bit.
+#[test]
+fn a_ctrl_drag_on_the_second_link_pushes_the_arm_and_d_hat_meets_it() {
+    let mut harness = harness();
+    let at = grab_the_second_link(&mut harness);
+    let status = |harness: &Harness<'static, FuzzyArmApp>| {
+        let status = harness.state().status();
+        serde_json::to_value(&status.arm_view.push).unwrap()
+    };
+    let grabbed = status(&harness);
+    assert_eq!(grabbed["link"], "link2", "{grabbed}");
+    hold_the_push(&mut harness, at, 30);
+    let pushing = status(&harness);
+    let newtons = pushing["newtons"].as_f64().unwrap();
+    assert!(newtons > 5.0, "the spring pulls: {pushing}");
+    assert!(newtons <= pushing["cap"].as_f64().unwrap() + 1e-9);
+    assert!(pushing["samples"].as_u64().unwrap() >= 2, "{pushing}");
+    // The grabbed run is the proposed law's: its d_hat has met the push's d.
+    for j in 0..2 {
+        let d = pushing["d"][j].as_f64().unwrap();
+        let dhat = pushing["dhat"][j].as_f64().unwrap();
+        assert!(d.abs() > 1.0, "the push acts on joint {}: {pushing}", j + 1);
+        assert!(
+            (dhat - d).abs() <= 0.2 * d.abs(),
+            "joint {}: {pushing}",
+            j + 1
+        );
+    }
+    press(
+        &mut harness,
+        at + egui::vec2(40.0, 32.0),
+        false,
+        egui::Modifiers::COMMAND,
+    );
+    harness.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+    harness.run_steps(1);
+    assert!(status(&harness).is_null(), "let go");
+    let config = harness.state().config().clone();
+    assert!(config.plant.pushes.len() >= 2);
+    assert!(
+        config
+            .plant
+            .pushes
+            .iter()
+            .all(|p| p.link == "link2" && p.to > p.from)
+    );
+    // Replayed from t = 0, the recorded configuration is the live run, to the bit.
+    let live = harness.state().session().runs()[0].simulation.recorder();
+    let q_live: Vec<u64> = live
+        .values(fuzzyarm::sim::Signal::Joint(
+            fuzzyarm::sim::JointSignal::Position,
+            1,
+        ))
+        .map(f64::to_bits)
+        .collect();
+    let mut replay_config = config.clone();
+    replay_config.simulation.horizon = harness.state().session().time();
+    let replay = fuzzyarm::sim::run(&replay_config, ControllerKind::Proposed).unwrap();
+    let q_replay: Vec<u64> = replay
+        .recorder
+        .values(fuzzyarm::sim::Signal::Joint(
+            fuzzyarm::sim::JointSignal::Position,
+            1,
+        ))
+        .map(f64::to_bits)
+        .collect();
+    let shared = q_live.len().min(q_replay.len());
+    assert!(shared > 2000, "{shared} samples");
+    assert_eq!(q_live[..shared], q_replay[..shared]);
 }

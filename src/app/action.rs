@@ -66,6 +66,8 @@ pub enum Action {
     Scrub(Option<f64>),
     /// Every run back to this time, going on from there with the current gains.
     Fork(f64),
+    /// What the pointer asks of the arm: a push on a link.
+    Push(crate::render::gesture::PushGesture),
 
     // Lessons.
     /// A lesson of the menu by name, at `step` (from 0): shipped, or listed by the site.
@@ -145,6 +147,7 @@ impl Action {
             | Action::Scrub(_)
             | Action::Fork(_)
             | Action::Dismiss
+            | Action::Push(_)
             | Action::Fail(_) => Part::Lab,
             Action::OpenLesson { .. }
             | Action::DismissLessonProblems

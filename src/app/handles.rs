@@ -261,7 +261,11 @@ impl FuzzyArmApp {
                 export: self.pictures.export.status(),
                 video: self.pictures.video.status(),
             },
-            arm_view: ArmViewStatus::of(&self.views.arm, lab.config().arm.urdf.is_some()),
+            arm_view: ArmViewStatus::of(
+                &self.views.arm,
+                lab.config().arm.urdf.is_some(),
+                lab.push_status(),
+            ),
             workbench: WorkbenchStatus::of(&self.workbench),
             designs: DesignStatus::all(lab),
         }

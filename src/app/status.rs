@@ -188,8 +188,13 @@ impl<'a> DesignStatus<'a> {
 }
 
 impl ArmViewStatus {
-    pub fn of(arm: &ArmView, spatial: bool) -> Self {
+    pub fn of(
+        arm: &ArmView,
+        spatial: bool,
+        push: Option<crate::app::lab::push::PushStatus>,
+    ) -> Self {
         Self {
+            push,
             zoom: arm.zoom,
             centre: arm.centre,
             spatial,
@@ -252,6 +257,8 @@ pub struct ArmViewStatus {
     pub centre: [f64; 2],
     pub spatial: bool,
     pub orbit: OrbitStatus,
+    /// A push the pointer holds.
+    pub push: Option<crate::app::lab::push::PushStatus>,
 }
 
 #[derive(Serialize)]

@@ -84,6 +84,8 @@ pub struct ArmView {
     orbit_reach: f64,
     /// Whether a wgpu renderer registered the pipeline.
     pub gpu: bool,
+    /// While a push holds the arm: the grabbed point's view depth.
+    grabbed: Option<f64>,
 }
 
 impl Default for ArmView {
@@ -94,6 +96,7 @@ impl Default for ArmView {
             orbit: Orbit::default(),
             orbit_reach: 0.0,
             gpu: false,
+            grabbed: None,
         }
     }
 }
@@ -128,29 +131,41 @@ impl ArmView {
         rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
     }
 
-    /// Draws `scene` in all of `ui`'s space: a drag pans, a wheel or a pinch zooms, a double
-    /// click resets. Returns the view's response (its rectangle).
-    pub fn ui(&mut self, ui: &mut egui::Ui, scene: &ArmScene) -> egui::Response {
+    /// Draws `scene` in all of `ui`'s space: a drag pans (turns a spatial arm), a wheel or a
+    /// pinch zooms, a double click resets, and a Ctrl-drag (Cmd-drag) that starts on an arm
+    /// pushes it. Returns the view's response (its rectangle) and the push asked, if any.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: &ArmScene,
+    ) -> (egui::Response, Option<gesture::PushGesture>) {
         let size = ui.available_size();
         let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
         let reach = scene.reach;
         if reach <= 0.0 {
-            return response;
+            return (response, None);
         }
+        let painter = ui.painter_at(rect);
         if scene.spatial {
             if self.orbit_reach != reach {
                 self.orbit.reset(reach);
                 self.orbit_reach = reach;
             }
-            self.orbit.interact(ui, &response, rect, reach);
-            let painter = ui.painter_at(rect);
+            let map = self.orbit.view_map(rect, reach);
+            let push = gesture::push(ui, &response, &map, scene, &mut self.grabbed);
+            if push.is_none() {
+                self.orbit.interact(ui, &response, rect, reach);
+            }
             spatial_view::paint(ui, &painter, rect, &self.orbit, scene, self.gpu);
-            legend(&painter, rect, scene);
-            return response;
+            self.overlay(&painter, &self.orbit.view_map(rect, reach), scene);
+            return (response, push);
         }
-        self.interact(ui, &response, rect, reach);
+        let map = gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre);
+        let push = gesture::push(ui, &response, &map, scene, &mut self.grabbed);
+        if push.is_none() {
+            self.interact(ui, &response, rect, reach);
+        }
         let ppm = self.points_per_metre(rect, reach);
-        let painter = ui.painter_at(rect);
         let capsules = capsules(scene);
         if self.gpu {
             self.paint_gpu(ui, &painter, rect, ppm, reach, capsules);
@@ -161,8 +176,22 @@ impl ArmView {
             painter.rect_filled(rect, 4.0, BACKGROUND);
             self.paint_cpu(&painter, rect, ppm, reach, &capsules);
         }
-        legend(&painter, rect, scene);
-        response
+        let map = gesture::ViewMap::planar(rect, ppm, self.centre);
+        self.overlay(&painter, &map, scene);
+        (response, push)
+    }
+
+    /// How the planar view maps the world to `rect` for an arm of `reach`.
+    pub fn planar_map(&self, rect: egui::Rect, reach: f64) -> gesture::ViewMap {
+        gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre)
+    }
+
+    /// What goes over the arm: the push's arrow, the legend.
+    fn overlay(&self, painter: &egui::Painter, map: &gesture::ViewMap, scene: &ArmScene) {
+        if let Some(arrow) = &scene.push {
+            gesture::paint_push(painter, map, arrow);
+        }
+        legend(painter, map.rect, scene);
     }
 
     /// Pan by a drag, zoom by a wheel or a pinch, reset by a double click.

@@ -1,5 +1,6 @@
 //! What both arm views do with the pointer alike.
 
+use super::scene::{ArmScene, PushArrow};
 use eframe::egui;
 
 /// Zooms by a wheel, or a pinch on a touch screen (egui's zoom delta; also ctrl + wheel), over
@@ -13,4 +14,155 @@ pub fn zoom(ui: &egui::Ui, response: &egui::Response, zoom: &mut f64) {
     if factor != 1.0 {
         *zoom = (*zoom * factor).clamp(0.2, 20.0);
     }
+}
+
+/// How a view maps the world (m) to its screen: view coordinates (x right, y up, depth away
+/// from the viewer) about the world point `origin`, `points_per_metre` points a metre about the
+/// middle of `rect`. The planar view looks along -z; the spatial one by its orbit's axes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViewMap {
+    pub rect: egui::Rect,
+    pub points_per_metre: f64,
+    pub origin: [f64; 3],
+    /// Right, up and forward in world coordinates.
+    pub axes: [[f64; 3]; 3],
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl ViewMap {
+    /// The planar view, centred on `centre` of the x-y plane.
+    pub fn planar(rect: egui::Rect, points_per_metre: f64, centre: [f64; 2]) -> Self {
+        Self {
+            rect,
+            points_per_metre,
+            origin: [centre[0], centre[1], 0.0],
+            axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]],
+        }
+    }
+
+    /// A world point in view coordinates.
+    pub fn to_view(&self, p: [f64; 3]) -> [f64; 3] {
+        let relative = [0, 1, 2].map(|k| p[k] - self.origin[k]);
+        self.axes.map(|axis| dot(relative, axis))
+    }
+
+    /// A point of view coordinates in the world.
+    pub fn to_world(&self, v: [f64; 3]) -> [f64; 3] {
+        [0, 1, 2].map(|k| self.origin[k] + (0..3).map(|a| v[a] * self.axes[a][k]).sum::<f64>())
+    }
+
+    pub fn to_screen(&self, p: [f64; 3]) -> egui::Pos2 {
+        let [x, y, _] = self.to_view(p);
+        let ppm = self.points_per_metre;
+        self.rect.center() + egui::vec2((x * ppm) as f32, (-y * ppm) as f32)
+    }
+
+    /// The world point under `pos` at view depth `depth`.
+    pub fn from_screen(&self, pos: egui::Pos2, depth: f64) -> [f64; 3] {
+        let offset = pos - self.rect.center();
+        let ppm = self.points_per_metre;
+        let view = [f64::from(offset.x) / ppm, -f64::from(offset.y) / ppm, depth];
+        self.to_world(view)
+    }
+}
+
+/// What the pointer asks of the arm: grab a point, pull it toward a target, let go. Points are
+/// in world coordinates, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PushGesture {
+    /// The scene's arm `arm` grabbed on its segment `segment` (from its point `segment` to the
+    /// next) at `at`.
+    Grab {
+        arm: usize,
+        segment: usize,
+        at: [f64; 3],
+    },
+    /// Where the pointer pulls the grabbed point toward.
+    Pull {
+        target: [f64; 3],
+    },
+    Release,
+}
+
+/// The segment of the scene's arms under `pos` (within its radius and a few points), the
+/// nearest to the viewer where several are: the arm, the segment, the point on its axis.
+pub fn pick(scene: &ArmScene, map: &ViewMap, pos: egui::Pos2) -> Option<(usize, usize, [f64; 3])> {
+    const SLACK_POINTS: f64 = 4.0;
+    let ppm = map.points_per_metre;
+    let pointer = {
+        let offset = pos - map.rect.center();
+        [f64::from(offset.x) / ppm, -f64::from(offset.y) / ppm]
+    };
+    let mut best: Option<(f64, usize, usize, [f64; 3])> = None;
+    for (k, arm) in scene.arms.iter().enumerate() {
+        for (s, pair) in arm.points.windows(2).enumerate() {
+            let (a, b) = (map.to_view(pair[0]), map.to_view(pair[1]));
+            let along = [b[0] - a[0], b[1] - a[1]];
+            let length2 = along[0] * along[0] + along[1] * along[1];
+            let u = if length2 > 0.0 {
+                (((pointer[0] - a[0]) * along[0] + (pointer[1] - a[1]) * along[1]) / length2)
+                    .clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            let nearest = [0, 1, 2].map(|i| a[i] + u * (b[i] - a[i]));
+            let distance = (pointer[0] - nearest[0]).hypot(pointer[1] - nearest[1]);
+            if distance > arm.link_radius + SLACK_POINTS / ppm {
+                continue;
+            }
+            if best.is_none_or(|(depth, ..)| nearest[2] < depth) {
+                let world = [0, 1, 2].map(|i| pair[0][i] + u * (pair[1][i] - pair[0][i]));
+                best = Some((nearest[2], k, s, world));
+            }
+        }
+    }
+    best.map(|(_, arm, segment, at)| (arm, segment, at))
+}
+
+/// A drag that starts on an arm with Ctrl (Cmd on a Mac) held grabs it and pulls it, until the
+/// drag ends; `grabbed` keeps the grabbed point's view depth meanwhile (the pointer pulls in the
+/// plane through it that faces the viewer). Other drags are left to turning and panning.
+pub fn push(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    map: &ViewMap,
+    scene: &ArmScene,
+    grabbed: &mut Option<f64>,
+) -> Option<PushGesture> {
+    let pos = response.interact_pointer_pos();
+    if grabbed.is_some() && (response.drag_stopped() || !response.dragged()) {
+        *grabbed = None;
+        return Some(PushGesture::Release);
+    }
+    if let (Some(depth), Some(pos)) = (*grabbed, pos) {
+        return Some(PushGesture::Pull {
+            target: map.from_screen(pos, depth),
+        });
+    }
+    // Where the press began, not where the drag was first noticed.
+    let (command, origin) = ui.input(|i| (i.modifiers.command, i.pointer.press_origin()));
+    if response.drag_started() && command {
+        let (arm, segment, at) = pick(scene, map, origin.or(pos)?)?;
+        *grabbed = Some(map.to_view(at)[2]);
+        return Some(PushGesture::Grab { arm, segment, at });
+    }
+    None
+}
+
+/// The push drawn as an arrow from the grabbed point toward the pointer, with its force in N.
+pub fn paint_push(painter: &egui::Painter, map: &ViewMap, arrow: &PushArrow) {
+    let (from, to) = (map.to_screen(arrow.from), map.to_screen(arrow.to));
+    let color = egui::Color32::from_rgb(255, 196, 64);
+    painter.arrow(from, to - from, egui::Stroke::new(2.5, color));
+    painter.circle_filled(from, 4.0, color);
+    painter.text(
+        to + egui::vec2(8.0, -8.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!("{:.1} N", arrow.newtons),
+        egui::FontId::proportional(13.0),
+        color,
+    );
 }

@@ -43,6 +43,17 @@ pub struct ArmScene {
     pub arms: Vec<ArmPose>,
     /// Lines of text at the top left, each in its colour.
     pub legend: Vec<(String, egui::Color32)>,
+    /// A push under way, drawn over everything.
+    pub push: Option<PushArrow>,
+}
+
+/// A push drawn as an arrow: from the grabbed point toward where the pointer pulls it, m, and
+/// the force it makes, N.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PushArrow {
+    pub from: [f64; 3],
+    pub to: [f64; 3],
+    pub newtons: f64,
 }
 
 /// A segment of the scene (a point, where its ends meet) with a radius and an unmultiplied

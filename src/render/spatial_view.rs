@@ -92,6 +92,16 @@ impl Orbit {
         rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
     }
 
+    /// How this camera maps the world to `rect`.
+    pub fn view_map(&self, rect: egui::Rect, reach: f64) -> gesture::ViewMap {
+        gesture::ViewMap {
+            rect,
+            points_per_metre: self.points_per_metre(rect, reach),
+            origin: self.target,
+            axes: self.axes(),
+        }
+    }
+
     /// The view at its start for an arm of `reach`: from the front and a little above, aimed
     /// at the middle of the arm's height.
     pub fn reset(&mut self, reach: f64) {

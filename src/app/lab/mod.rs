@@ -3,17 +3,21 @@
 //! and every error is reported here, once.
 
 pub mod designs;
+pub mod push;
 pub mod transport;
 
 use crate::app::action::{Action, DesignAction};
 use crate::app::error::{AppError, Notice};
 use crate::app::io::{files, page};
 use crate::config::Config;
+use crate::render::gesture::PushGesture;
+use crate::render::scene::PushArrow;
 use crate::session::{Applied, Session};
 use crate::sim::BuildError;
 use crate::{defaults, presets};
 use designs::Designs;
 use eframe::egui;
+use push::{PointerPush, PushStatus};
 use transport::Transport;
 use web_time::Instant;
 
@@ -28,6 +32,8 @@ const DESIGNS_LEAST_BUDGET_SECONDS: f64 = 0.002;
 
 pub struct Lab {
     pub session: Session,
+    /// A push the pointer holds on the runs.
+    pub push: Option<PointerPush>,
     /// The preset's name while the configuration is exactly it (empty: a custom one).
     pub preset: String,
     /// Pinned designs, simulated beside the live runs.
@@ -51,6 +57,7 @@ impl Lab {
             scrub: None,
             notice: None,
             rejected: None,
+            push: None,
         })
     }
 
@@ -163,6 +170,7 @@ impl Lab {
             }
             Action::Fork(t) => self.fork_at(t)?,
             Action::Dismiss => self.notice = None,
+            Action::Push(gesture) => self.push(gesture),
             Action::Fail(error) => return Err(error),
             _ => {}
         }
@@ -290,6 +298,7 @@ impl Lab {
             .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
         let started = Instant::now();
         if !held {
+            self.pull();
             self.transport.advance(&mut self.session, real_dt, budget);
         }
         if !self.designs.list.is_empty() {
@@ -299,6 +308,54 @@ impl Lab {
         }
         self.transport.observe(self.session.time());
         crate::app::profile::ms(started.elapsed())
+    }
+
+    /// Carries out what the pointer asks of the arm. A push grabs the live runs (not while
+    /// scrubbing); a grab off the arm's moving links does nothing.
+    pub fn push(&mut self, gesture: PushGesture) {
+        match gesture {
+            PushGesture::Grab { arm, segment, at } if self.scrub.is_none() => {
+                self.push = PointerPush::grab(&self.session, arm, segment, at);
+                self.pull();
+            }
+            PushGesture::Grab { .. } => {}
+            PushGesture::Pull { target } => {
+                if let Some(push) = &mut self.push {
+                    push.target = target;
+                }
+            }
+            PushGesture::Release => {
+                let released = self.push.take().and_then(|p| p.release(&self.session));
+                if let Some(config) = released
+                    && let Err(error) = self.configure(config)
+                {
+                    self.report(error);
+                }
+            }
+        }
+    }
+
+    /// The frame's pull of a push the pointer holds, recorded into the configuration.
+    fn pull(&mut self) {
+        let Some(mut push) = self.push.take() else {
+            return;
+        };
+        if let Some(config) = push.pull(&self.session) {
+            self.push = Some(push);
+            if let Err(error) = self.configure(config) {
+                self.push = None;
+                self.report(error);
+            }
+        }
+    }
+
+    /// The push drawn as an arrow, while the pointer holds one.
+    pub fn push_arrow(&self) -> Option<PushArrow> {
+        self.push.as_ref().map(PointerPush::arrow)
+    }
+
+    pub fn push_status(&self) -> Option<PushStatus> {
+        self.push.as_ref()?.status(&self.session)
     }
 
     /// The pinned designs' actions.

@@ -112,6 +112,7 @@ pub fn arm_scene(
         trails: trails(session, model, &sizes, at),
         arms,
         legend: legend(session, designs, at, hints),
+        push: None,
     }
 }
 
@@ -147,6 +148,9 @@ fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -
         .collect()
 }
 
+/// How to push the arm, as the view's legend says it.
+pub const PUSH_HINT: &str = "ctrl-drag (cmd-drag) an arm: push it";
+
 /// The time and how to use the view, each run's label in its colour, the pinned designs.
 fn legend(
     session: &Session,
@@ -176,14 +180,15 @@ fn legend(
             .iter()
             .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
     );
-    if session.config().arm.urdf.is_some() && at.is_none() && hints {
-        legend.insert(
-            1,
-            (
-                "drag: turn, shift-drag or two fingers: pan, wheel or pinch: zoom".to_string(),
-                Color32::from_gray(150),
-            ),
-        );
+    if at.is_none() && hints {
+        let hint = |text: &str| (text.to_string(), Color32::from_gray(150));
+        if session.config().arm.urdf.is_some() {
+            legend.insert(
+                1,
+                hint("drag: turn, shift-drag or two fingers: pan, wheel or pinch: zoom"),
+            );
+        }
+        legend.insert(1, hint(PUSH_HINT));
     }
     if !designs.is_empty() {
         legend.push((

@@ -286,6 +286,7 @@ impl Views {
     }
 
     /// The arm view beside the plot column.
+    // Alike in signature to `stacked_ui`, the other way to place the same views.
     fn central_ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -303,6 +304,7 @@ impl Views {
             .into_iter()
             .collect();
         let mut actions = Vec::new();
+        let mut pushed = None;
         ui.horizontal_top(|ui| {
             if layout.arm {
                 let side = if layout.plot_column() {
@@ -310,7 +312,7 @@ impl Views {
                 } else {
                     ui.available_width()
                 };
-                arm_ui(
+                pushed = arm_ui(
                     ui,
                     &mut self.arm,
                     (frame, &lab.designs),
@@ -331,6 +333,7 @@ impl Views {
                 .vertical(|ui| self.plots_ui(ui, frame, shown, controls, profile))
                 .inner;
         });
+        actions.extend(pushed);
         actions
     }
 
@@ -353,7 +356,7 @@ impl Views {
             .show(ui, |ui| {
                 ui.set_max_width(width);
                 let side = width.min(screen * 0.45).max(160.0);
-                arm_ui(
+                let pushed = arm_ui(
                     ui,
                     &mut self.arm,
                     (frame, &lab.designs),
@@ -362,6 +365,7 @@ impl Views {
                 let shown = (&lab.designs[..], &layout.plots[..], &lab.highlighted[..]);
                 let controls = (true, Some(STACKED_PLOT_HEIGHT));
                 actions = self.plots_ui(ui, frame, shown, controls, profile);
+                actions.extend(pushed);
                 ui.separator();
                 let sideways = egui::ScrollArea::horizontal().id_salt("stacked metrics");
                 let table = metrics_in(ui, sideways, frame, &self.plots.joints);
@@ -520,21 +524,23 @@ fn lesson_panel_ui(ui: &mut egui::Ui, frame: &Frame<'_>) -> Vec<Action> {
 }
 
 /// The arm view in `size`: the live runs and the shown designs, framed when the lesson's step
-/// points at it.
+/// points at it; the push the pointer asks.
 fn arm_ui(
     ui: &mut egui::Ui,
     arm: &mut ArmView,
     (frame, designs): (&Frame<'_>, &[(&str, &crate::session::Session)]),
     size: egui::Vec2,
-) {
+) -> Option<Action> {
     let lab = frame.lab;
     let hints = !frame.pictures.picturing();
-    let scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
-    let drawn = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
+    let mut scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
+    scene.push = lab.push_arrow();
+    let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
     if frame.layout.highlights(View::Arm) {
         highlight(ui, drawn.rect);
     }
+    push.map(Action::Push)
 }
 
 /// The metrics table in `scroll` (both ways in its panel; sideways in a phone's column),
