@@ -380,7 +380,7 @@ fn snapshot_without_readout(harness: &mut Harness<'static, FuzzyArmApp>, name: &
     masks.extend(
         harness
             .query_all_by_label_contains(" ms/s")
-            .map(|cost| egui::Rect::from_min_size(cost.rect().min, egui::vec2(100.0, 24.0))),
+            .map(|cost| egui::Rect::from_min_size(cost.rect().min, egui::vec2(100.0, 32.0))),
     );
     for mask in masks {
         harness.mask(mask);

@@ -86,6 +86,8 @@ pub struct ArmView {
     pub gpu: bool,
     /// While a push holds the arm: the grabbed point's view depth.
     grabbed: Option<f64>,
+    /// How the last frame mapped the world to the view.
+    pub map: Option<gesture::ViewMap>,
 }
 
 impl Default for ArmView {
@@ -97,6 +99,7 @@ impl Default for ArmView {
             orbit_reach: 0.0,
             gpu: false,
             grabbed: None,
+            map: None,
         }
     }
 }
@@ -157,7 +160,9 @@ impl ArmView {
                 self.orbit.interact(ui, &response, rect, reach);
             }
             spatial_view::paint(ui, &painter, rect, &self.orbit, scene, self.gpu);
-            self.overlay(&painter, &self.orbit.view_map(rect, reach), scene);
+            let map = self.orbit.view_map(rect, reach);
+            self.overlay(&painter, &map, scene);
+            self.map = Some(map);
             return (response, push);
         }
         let map = gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre);
@@ -178,6 +183,7 @@ impl ArmView {
         }
         let map = gesture::ViewMap::planar(rect, ppm, self.centre);
         self.overlay(&painter, &map, scene);
+        self.map = Some(map);
         (response, push)
     }
 

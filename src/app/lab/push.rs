@@ -51,7 +51,8 @@ impl Spring {
         }
     }
 
-    /// `k (target - p) - c v`, capped at `cap`, to a tenth of a newton.
+    /// `k (target - p) - c v`, capped at `cap`, to a tenth of a newton toward zero (so the
+    /// cap holds).
     fn force(&self, target: [f64; 3], position: [f64; 3], velocity: [f64; 3]) -> [f64; 3] {
         let raw: [f64; 3] = std::array::from_fn(|k| {
             self.stiffness * (target[k] - position[k]) - self.damping * velocity[k]
@@ -62,7 +63,7 @@ impl Spring {
         } else {
             1.0
         };
-        raw.map(|f| (f * scale / FORCE_STEP).round() * FORCE_STEP)
+        raw.map(|f| (f * scale / FORCE_STEP).trunc() * FORCE_STEP)
     }
 }
 
@@ -250,5 +251,33 @@ impl PointerPush {
             cap: self.spring.cap,
             samples: session.config().plant.pushes.len(),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The spring's force points from the grabbed point to the pointer, grows with the
+    /// distance, and never passes its cap, rounded or not.
+    #[test]
+    fn the_spring_pulls_toward_the_pointer_within_its_cap() {
+        let spring = Spring {
+            stiffness: 100.0,
+            damping: 10.0,
+            cap: 39.24,
+        };
+        let near = spring.force([0.1, 0.0, 0.0], [0.0; 3], [0.0; 3]);
+        assert_eq!(near, [10.0, 0.0, 0.0]);
+        for target in [[0.307, -0.245, 0.0], [5.0, 3.0, 0.0], [-2.0, 0.1, 0.7]] {
+            let force = spring.force(target, [0.0; 3], [0.0; 3]);
+            let size = force.iter().map(|f| f * f).sum::<f64>().sqrt();
+            assert!(size <= spring.cap, "{force:?}: {size}");
+            assert!(size > spring.cap - 0.2, "{force:?}: {size}");
+            assert!((0..3).all(|k| force[k] * target[k] >= 0.0), "{force:?}");
+        }
+        // Moving toward the pointer, the damper holds it back.
+        let moving = spring.force([0.1, 0.0, 0.0], [0.0; 3], [0.5, 0.0, 0.0]);
+        assert_eq!(moving, [5.0, 0.0, 0.0]);
     }
 }

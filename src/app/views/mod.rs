@@ -537,6 +537,14 @@ fn arm_ui(
     scene.push = lab.push_arrow();
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
+    // The middle of each of the first run's segments, where a test grabs a link.
+    if let (Some(map), Some(first)) = (arm.map, scene.arms.first()) {
+        for (k, pair) in first.points.windows(2).enumerate() {
+            let middle = std::array::from_fn(|i| 0.5 * (pair[0][i] + pair[1][i]));
+            let at = egui::Rect::from_center_size(map.to_screen(middle), egui::Vec2::splat(4.0));
+            rects::record(ui.ctx(), format!("arm_view.segment{k}"), at);
+        }
+    }
     if frame.layout.highlights(View::Arm) {
         highlight(ui, drawn.rect);
     }
