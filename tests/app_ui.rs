@@ -2798,9 +2798,8 @@ fn held_planar_arm() -> fuzzyarm::config::Config {
     config
 }
 
-/// The held planar arm, paused, its second link grabbed by a Ctrl-drag and pulled; where the
-/// pointer holds it.
-fn grab_the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Pos2 {
+/// The held planar arm, paused, settled; where the middle of its second link is drawn.
+fn the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Pos2 {
     harness.state_mut().set_playing(false);
     harness.state_mut().apply_config(held_planar_arm());
     // A second for the arm to settle at the held pose.
@@ -2818,7 +2817,13 @@ fn grab_the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Po
         &q[..2],
     );
     let middle: [f64; 3] = std::array::from_fn(|k| 0.5 * (points[1][k] + points[2][k]));
-    let at = map.to_screen(middle);
+    map.to_screen(middle)
+}
+
+/// The held planar arm, paused, its second link grabbed by a Ctrl-drag and pulled; where the
+/// pointer holds it.
+fn grab_the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Pos2 {
+    let at = the_second_link(harness);
     harness.event(egui::Event::ModifiersChanged(egui::Modifiers::COMMAND));
     press(harness, at, true, egui::Modifiers::COMMAND);
     harness.run_steps(1);
@@ -2830,10 +2835,15 @@ fn grab_the_second_link(harness: &mut Harness<'static, FuzzyArmApp>) -> egui::Po
 }
 
 /// `frames` frames of the push held at `at`, 0.1 s of the runs each.
+/// The pointer holds the world point under `at` (so the push does not hang on the layout, which
+/// the top bar's measured readout can shift from one frame to the next).
 fn hold_the_push(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2, frames: usize) {
+    let map = |harness: &Harness<'static, FuzzyArmApp>| harness.state().views().arm.map.unwrap();
+    let target = map(harness).from_screen(at, 0.0);
     for _ in 0..frames {
         harness.state_mut().step_exact(1000);
-        harness.hover_at(at);
+        let pos = map(harness).to_screen(target);
+        harness.hover_at(pos);
         harness.run_steps(1);
     }
 }
@@ -2920,4 +2930,46 @@ fn a_ctrl_drag_on_the_second_link_pushes_the_arm_and_d_hat_meets_it() {
     let shared = q_live.len().min(q_replay.len());
     assert!(shared > 2000, "{shared} samples");
     assert_eq!(q_live[..shared], q_replay[..shared]);
+}
+
+/// On a touch screen a long press on a link grabs it, and the finger pulls it: the push acts,
+/// and lifting the finger lets go.
+#[test]
+fn a_long_press_on_the_second_link_pushes_the_arm_on_a_touch_screen() {
+    let mut harness = harness();
+    let at = the_second_link(&mut harness);
+    let touch = |phase, pos| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(0),
+        id: egui::TouchId(0),
+        phase,
+        pos,
+        force: None,
+    };
+    harness.event(touch(egui::TouchPhase::Start, at));
+    press(&mut harness, at, true, egui::Modifiers::NONE);
+    // Held still past a long press (egui's: longer than a click, 0.8 s; a frame is 1/60 s).
+    harness.run_steps(60);
+    let status = |harness: &Harness<'static, FuzzyArmApp>| {
+        serde_json::to_value(&harness.state().status().arm_view.push).unwrap()
+    };
+    assert_eq!(
+        status(&harness)["link"],
+        "link2",
+        "a long press grabs link 2"
+    );
+    let pulled = at + egui::vec2(40.0, 32.0);
+    for k in 1..=8 {
+        let pos = at + (pulled - at) * (k as f32 / 8.0);
+        harness.event(touch(egui::TouchPhase::Move, pos));
+        harness.hover_at(pos);
+        harness.run_steps(1);
+    }
+    hold_the_push(&mut harness, pulled, 10);
+    let pushing = status(&harness);
+    assert!(pushing["newtons"].as_f64().unwrap() > 5.0, "{pushing}");
+    harness.event(touch(egui::TouchPhase::End, pulled));
+    press(&mut harness, pulled, false, egui::Modifiers::NONE);
+    harness.run_steps(1);
+    assert!(status(&harness).is_null(), "lifting the finger lets go");
+    assert!(!harness.state().config().plant.pushes.is_empty());
 }

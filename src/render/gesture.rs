@@ -122,9 +122,11 @@ pub fn pick(scene: &ArmScene, map: &ViewMap, pos: egui::Pos2) -> Option<(usize, 
     best.map(|(_, arm, segment, at)| (arm, segment, at))
 }
 
-/// A drag that starts on an arm with Ctrl (Cmd on a Mac) held grabs it and pulls it, until the
-/// drag ends; `grabbed` keeps the grabbed point's view depth meanwhile (the pointer pulls in the
-/// plane through it that faces the viewer). Other drags are left to turning and panning.
+/// A drag that starts on an arm with Ctrl (Cmd on a Mac) held, or a long press on it on a
+/// touch screen, grabs it and pulls it until the button or the finger lifts; `grabbed` keeps the
+/// grabbed point's view depth meanwhile (the pointer pulls in the plane through it that faces
+/// the viewer). Other drags are left to turning and panning. (egui ends a drag at a long press,
+/// so a push follows the pointer itself, not the view's drag.)
 pub fn push(
     ui: &egui::Ui,
     response: &egui::Response,
@@ -132,20 +134,28 @@ pub fn push(
     scene: &ArmScene,
     grabbed: &mut Option<f64>,
 ) -> Option<PushGesture> {
-    let pos = response.interact_pointer_pos();
-    if grabbed.is_some() && (response.drag_stopped() || !response.dragged()) {
+    let (command, origin, down, latest) = ui.input(|i| {
+        let pointer = &i.pointer;
+        (
+            i.modifiers.command,
+            pointer.press_origin(),
+            pointer.primary_down(),
+            pointer.latest_pos(),
+        )
+    });
+    if grabbed.is_some() && !down {
         *grabbed = None;
         return Some(PushGesture::Release);
     }
-    if let (Some(depth), Some(pos)) = (*grabbed, pos) {
+    if let (Some(depth), Some(pos)) = (*grabbed, latest) {
         return Some(PushGesture::Pull {
             target: map.from_screen(pos, depth),
         });
     }
-    // Where the press began, not where the drag was first noticed.
-    let (command, origin) = ui.input(|i| (i.modifiers.command, i.pointer.press_origin()));
-    if response.drag_started() && command {
-        let (arm, segment, at) = pick(scene, map, origin.or(pos)?)?;
+    if (response.drag_started() && command) || response.long_touched() {
+        // Where the press began, not where the drag was first noticed.
+        let pos = origin.or(response.interact_pointer_pos())?;
+        let (arm, segment, at) = pick(scene, map, pos)?;
         *grabbed = Some(map.to_view(at)[2]);
         return Some(PushGesture::Grab { arm, segment, at });
     }

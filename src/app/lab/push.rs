@@ -173,16 +173,18 @@ impl PointerPush {
         self.grip = jacobian.position;
         let wanted = self.spring.force(self.target, self.grip, velocity);
         let mut config = session.config().clone();
-        let t = session.time();
-        let start = t + 0.25 * config.simulation.dt;
+        let (t, dt) = (session.time(), config.simulation.dt);
+        let start = t + 0.25 * dt;
         let pushes = &mut config.plant.pushes;
         let held = self.sample.and_then(|i| pushes.get_mut(i));
         if held.as_ref().is_some_and(|sample| sample.from > start) {
             return None;
         }
         match held.filter(|sample| sample.to > t) {
+            // (Half a step of slack: frames a sample period apart take a sample each.)
             Some(sample)
-                if sample.force == wanted || start - sample.from < 1.0 / SAMPLES_PER_SECOND =>
+                if sample.force == wanted
+                    || start - sample.from < 1.0 / SAMPLES_PER_SECOND - 0.5 * dt =>
             {
                 // The held sample goes on; a change waits for the next sample.
                 sample.to = start + HOLD_SECONDS;

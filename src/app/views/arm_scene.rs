@@ -149,7 +149,7 @@ fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -
 }
 
 /// How to push the arm, as the view's legend says it.
-pub const PUSH_HINT: &str = "ctrl-drag (cmd-drag) an arm: push it";
+pub const PUSH_HINT: &str = "ctrl-drag (cmd-drag) or long-press an arm: push it";
 
 /// The time and how to use the view, each run's label in its colour, the pinned designs.
 fn legend(
