@@ -97,8 +97,10 @@ pub fn pick(scene: &ArmScene, map: &ViewMap, pos: egui::Pos2) -> Option<(usize, 
         [f64::from(offset.x) / ppm, -f64::from(offset.y) / ppm]
     };
     let mut best: Option<(f64, usize, usize, [f64; 3])> = None;
+    // A spatial arm's first segment is the base's post, which does not move.
+    let first = usize::from(scene.spatial);
     for (k, arm) in scene.arms.iter().enumerate() {
-        for (s, pair) in arm.points.windows(2).enumerate() {
+        for (s, pair) in arm.points.windows(2).enumerate().skip(first) {
             let (a, b) = (map.to_view(pair[0]), map.to_view(pair[1]));
             let along = [b[0] - a[0], b[1] - a[1]];
             let length2 = along[0] * along[0] + along[1] * along[1];

@@ -389,6 +389,14 @@ fn a_bad_push_is_refused_naming_its_field() {
         to: 1.0,
     }];
     assert_eq!(problems(&ur5), Vec::<String>::new());
+    // A link fixed to the base moves nothing: a push there is refused.
+    ur5.plant.pushes[0].link = "base_link".into();
+    let fixed = problems(&ur5);
+    assert_eq!(fixed.len(), 1, "{fixed:?}");
+    assert!(
+        fixed[0].contains("'base_link' is fixed to the base"),
+        "{fixed:?}"
+    );
 }
 
 /// A push on the fixed tool frame of the UR5 enters its d as -J' F too.
@@ -441,4 +449,47 @@ fn a_push_on_the_ur5_s_tool_enters_its_disturbance() {
             -tau[j]
         );
     }
+}
+
+/// A push recorded while the runs go (after the last snapshot), then a fork before its end:
+/// the fork re-simulates with the pushes as recorded, so the forked runs are the replay of the
+/// final configuration, to the bit.
+#[test]
+fn a_fork_after_a_live_push_re_simulates_the_push_as_recorded() {
+    let (mut config, push) = held_arm_pushed(800.0);
+    config.plant.pushes.clear();
+    config.controllers = vec![ControllerKind::L2];
+    let dt = config.simulation.dt;
+    let mut session = fuzzyarm_core::session::Session::new(config.clone()).unwrap();
+    // The session keeps a snapshot every 0.25 s at the end of a 64-step chunk: 1.024 s is one
+    // (step 10 240), the next is at 1.28 s. Past it, a push starts a quarter step ahead, as the
+    // pointer's do, and the fork at 1.2 s goes back to before the push was recorded.
+    session.step_for(10_300, f64::INFINITY);
+    let start = session.time() + 0.25 * dt;
+    let mut pushed = config.clone();
+    pushed.plant.pushes = vec![Push {
+        from: start,
+        to: 1.6,
+        ..push
+    }];
+    session.apply(pushed.clone()).unwrap();
+    session.step_for(9_700, f64::INFINITY);
+    session.fork_at(1.2, pushed.clone()).unwrap();
+    session.step_for(8_000, f64::INFINITY);
+    let q = |recorder: &sim::Recorder| -> Vec<u64> {
+        recorder
+            .values(Signal::Joint(JointSignal::Position, 1))
+            .map(f64::to_bits)
+            .collect()
+    };
+    let forked = q(session.runs()[0].simulation.recorder());
+    let mut replay_config = pushed;
+    replay_config.simulation.horizon = session.time();
+    let replay = q(&sim::run(&replay_config, ControllerKind::L2)
+        .unwrap()
+        .recorder);
+    let shared = forked.len().min(replay.len());
+    assert!(shared > 1900, "{shared} samples");
+    assert!(start < 1.2, "the push began before the fork's time");
+    assert_eq!(forked[..shared], replay[..shared]);
 }

@@ -6,9 +6,10 @@
 //! apply live: a new sample at most [`SAMPLES_PER_SECOND`] times a simulated second (the first
 //! at once), each held until the next. A hand changes its push a few times a second, and ten
 //! samples keep a 10 s push to about a hundred entries (about 11 kB). Each sample starts a
-//! quarter step after the step the frame stands at, between the RK4 stages of two steps, so
-//! the runs saw exactly what the configuration says: a link, a lesson or `simulate --config`
-//! replays the push bit for bit.
+//! quarter step into the step the frame stands at, after that step's first RK4 stage and
+//! before its second, and the configuration changes before that step is taken, so the runs
+//! saw exactly what the configuration says: a link, a lesson or `simulate --config` replays the
+//! push bit for bit. A fork keeps the recorded pushes (those after its time act again).
 
 use crate::config::Config;
 use crate::model::arm::{ArmData, ArmModel};
@@ -215,7 +216,8 @@ impl PointerPush {
         let t = session.time();
         let end = t + 0.25 * config.simulation.dt;
         let sample = self.sample.and_then(|i| config.plant.pushes.get_mut(i))?;
-        if sample.to <= t {
+        // Lapsed, or the runs went back before it (a reset in the same frame).
+        if sample.to <= t || sample.from > end {
             return None;
         }
         sample.to = end;

@@ -114,17 +114,24 @@ pub struct Push {
     pub to: f64,
 }
 
-/// The links a push may name, and whether the arm moves in the x-y plane alone.
+/// The links a push may name (the ones that move), those fixed to the base, and whether the
+/// arm moves in the x-y plane alone.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmLinks {
     pub names: Vec<String>,
+    pub fixed: Vec<String>,
     pub planar: bool,
 }
 
 impl ArmLinks {
     pub fn of(arm: &ArmModel) -> Self {
+        let (moving, fixed): (Vec<_>, Vec<_>) = arm
+            .link_frames()
+            .into_iter()
+            .partition(|f| f.body.is_some());
         Self {
-            names: arm.link_frames().into_iter().map(|f| f.name).collect(),
+            names: moving.into_iter().map(|f| f.name).collect(),
+            fixed: fixed.into_iter().map(|f| f.name).collect(),
             planar: matches!(arm, ArmModel::Planar(_)),
         }
     }
@@ -146,7 +153,15 @@ impl Push {
         let Some(links) = links else {
             return;
         };
-        if !links.names.contains(&self.link) {
+        if links.fixed.contains(&self.link) {
+            check.fail(
+                "link",
+                format!(
+                    "'{}' is fixed to the base: a push on it moves nothing",
+                    self.link
+                ),
+            );
+        } else if !links.names.contains(&self.link) {
             let some: Vec<&str> = links.names.iter().take(8).map(String::as_str).collect();
             let more = if links.names.len() > some.len() {
                 ", ..."
@@ -283,7 +298,9 @@ pub struct Plant {
     friction_factors: JointVector,
     external: ExternalTorque,
     external_vector: JointVector,
+    /// By their start, with the longest one's length.
     pushes: Vec<AppliedPush>,
+    longest_push: f64,
 }
 
 /// A push as the plant applies it: at a point of a body.
@@ -301,20 +318,33 @@ impl AppliedPush {
     }
 }
 
-/// The pushes on `arm`'s bodies; a push on a link the arm lacks (the configuration's check
-/// refuses it) is left out.
+/// The pushes on `arm`'s bodies, by their start; a push on a link the arm lacks or on its base
+/// (the configuration's check refuses them) is left out.
 fn applied_pushes(arm: &ArmModel, pushes: &[Push]) -> Vec<AppliedPush> {
-    pushes
+    let frames = arm.link_frames();
+    let mut applied: Vec<AppliedPush> = pushes
         .iter()
         .filter_map(|push| {
+            let frame = frames.iter().find(|f| f.name == push.link)?;
+            let point = frame.placement.act_point(&push.point.into());
             Some(AppliedPush {
-                at: arm.body_point(&push.link, push.point)?,
+                at: BodyPoint {
+                    body: Some(frame.body?),
+                    point: point.into(),
+                },
                 force: push.force,
                 from: push.from,
                 to: push.to,
             })
         })
-        .collect()
+        .collect();
+    applied.sort_by(|a, b| a.from.total_cmp(&b.from));
+    applied
+}
+
+/// The longest push, s: no push that started longer ago than this acts now.
+fn longest(pushes: &[AppliedPush]) -> f64 {
+    pushes.iter().map(|p| p.to - p.from).fold(0.0, f64::max)
 }
 
 impl Plant {
@@ -333,9 +363,11 @@ impl Plant {
             ExternalTorque::Step { torque, .. } => crate::linalg::vector_from_slice(torque),
             ExternalTorque::Sine { amplitude, .. } => crate::linalg::vector_from_slice(amplitude),
         };
+        let pushes = applied_pushes(&arm, &parameters.pushes);
         Ok(Self {
             friction_factors: friction_factors(&parameters.friction),
-            pushes: applied_pushes(&arm, &parameters.pushes),
+            longest_push: longest(&pushes),
+            pushes,
             arm,
             friction: parameters.friction.clone(),
             external: parameters.external.clone(),
@@ -353,6 +385,7 @@ impl Plant {
         self.friction_factors = friction_factors(&parameters.friction);
         self.friction = parameters.friction.clone();
         self.pushes = applied_pushes(&self.arm, &parameters.pushes);
+        self.longest_push = longest(&self.pushes);
     }
 
     /// Adds `J(q)' F` of every push acting at `t` to `tau` (a spatial arm's kinematics at `q`
@@ -369,7 +402,7 @@ impl Plant {
             return;
         }
         let joints = self.arm.dof();
-        for push in self.pushes.iter().filter(|p| p.acts_at(t)) {
+        for push in self.pushes_at(t) {
             let jacobian = frames::point_jacobian(&self.arm, data, q, &push.at);
             let torque = jacobian.transpose_times(joints, &push.force);
             for j in 0..joints {
@@ -378,10 +411,18 @@ impl Plant {
         }
     }
 
+    /// The pushes acting at `t`: of those started by then, the ones started within the longest
+    /// push's length (a recorded push is many short samples: a few are looked at, not all).
+    fn pushes_at(&self, t: f64) -> impl Iterator<Item = &AppliedPush> {
+        let end = self.pushes.partition_point(|p| p.from <= t);
+        let start = self.pushes[..end].partition_point(|p| p.from + self.longest_push <= t);
+        self.pushes[start..end].iter().filter(move |p| p.acts_at(t))
+    }
+
     /// The sum of the forces acting at `t`, world frame, N.
     pub fn push_force(&self, t: f64) -> [f64; 3] {
         let mut total = [0.0; 3];
-        for push in self.pushes.iter().filter(|p| p.acts_at(t)) {
+        for push in self.pushes_at(t) {
             for (sum, f) in total.iter_mut().zip(push.force) {
                 *sum += f;
             }

@@ -57,8 +57,13 @@ impl Simulation {
         self.outputs.metrics = snapshot.metrics.clone();
         self.outputs.l2 = snapshot.l2;
         self.status = snapshot.status.clone();
-        self.plant.set_live(&snapshot.config.plant);
+        // The pushes are a record in time that only grows ahead of the runs: the current list
+        // is what every past instant saw (the snapshot's may lack later samples, or hold a
+        // sample's provisional end).
+        let pushes = std::mem::take(&mut self.config.plant.pushes);
         self.config = snapshot.config.clone();
+        self.config.plant.pushes = pushes;
+        self.plant.set_live(&self.config.plant);
         self.stability = snapshot.stability.clone();
         self.outputs
             .recorder
