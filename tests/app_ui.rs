@@ -2541,6 +2541,14 @@ fn record_a_second(harness: &mut Harness<'static, FuzzyArmApp>) {
     harness.run_steps(2);
 }
 
+/// [`paused_wgpu_harness`] with the sweep map's window open.
+fn paused_harness_with_the_sweep_open() -> Option<Harness<'static, FuzzyArmApp>> {
+    let mut harness = paused_wgpu_harness()?;
+    harness.state_mut().workbench_mut().sweep.open = true;
+    harness.run_steps(2);
+    Some(harness)
+}
+
 /// One guard holds what a clip would not survive: pressed while a clip records, the
 /// transport's button and the open sweep window's Compute map are both actions, and both wait
 /// (the runs stay at the clip's frame, no map starts); once the clip is cancelled, the same
@@ -2548,11 +2556,9 @@ fn record_a_second(harness: &mut Harness<'static, FuzzyArmApp>) {
 #[test]
 fn during_a_clip_the_transport_and_a_sweep_are_held_by_the_one_guard() {
     use fuzzyarm::app::job::State;
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = paused_harness_with_the_sweep_open() else {
         return;
     };
-    harness.state_mut().workbench_mut().sweep.open = true;
-    harness.run_steps(2);
     record_a_second(&mut harness);
     harness.get_by_label("Play").click();
     harness.get_by_label("Compute map").click();
@@ -2689,11 +2695,9 @@ fn the_sliders_ranges_are_the_tables() {
 #[test]
 fn during_a_clip_a_running_sweep_can_be_cancelled_and_its_window_closed() {
     use fuzzyarm::app::job::State;
-    let Some(mut harness) = paused_wgpu_harness() else {
+    let Some(mut harness) = paused_harness_with_the_sweep_open() else {
         return;
     };
-    harness.state_mut().workbench_mut().sweep.open = true;
-    harness.run_steps(2);
     harness.get_by_label("Compute map").click();
     harness.run_steps(2);
     let task = harness.state().workbench().sweep.task.as_ref();

@@ -58,13 +58,18 @@ impl ArmModel {
     /// Where `point` of the link named `link` (in the link's frame, m) rides; None where the
     /// arm has no such link.
     pub fn body_point(&self, link: &str, point: [f64; 3]) -> Option<BodyPoint> {
-        let frame = self.link_frames().into_iter().find(|f| f.name == link)?;
-        let on_body = frame.placement.act_point(&Vec3::from(point));
-        Some(BodyPoint {
-            body: frame.body,
-            point: on_body.into(),
-        })
+        point_on(&self.link_frames(), link, point)
     }
+}
+
+/// Where `point` of the link named `link` (in the link's frame, m) rides, among `frames`.
+pub fn point_on(frames: &[LinkFrame], link: &str, point: [f64; 3]) -> Option<BodyPoint> {
+    let frame = frames.iter().find(|f| f.name == link)?;
+    let on_body = frame.placement.act_point(&Vec3::from(point));
+    Some(BodyPoint {
+        body: frame.body,
+        point: on_body.into(),
+    })
 }
 
 /// `at`'s world position and position Jacobian at `q` (a spatial arm's kinematics are left in

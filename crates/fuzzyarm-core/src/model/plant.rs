@@ -325,13 +325,10 @@ fn applied_pushes(arm: &ArmModel, pushes: &[Push]) -> Vec<AppliedPush> {
     let mut applied: Vec<AppliedPush> = pushes
         .iter()
         .filter_map(|push| {
-            let frame = frames.iter().find(|f| f.name == push.link)?;
-            let point = frame.placement.act_point(&push.point.into());
+            let at =
+                frames::point_on(&frames, &push.link, push.point).filter(|at| at.body.is_some())?;
             Some(AppliedPush {
-                at: BodyPoint {
-                    body: Some(frame.body?),
-                    point: point.into(),
-                },
+                at,
                 force: push.force,
                 from: push.from,
                 to: push.to,
