@@ -349,6 +349,67 @@ fn simulate_s_csv_carries_the_push() {
     }
 }
 
+/// `ur5-circle` with the proposed law: the tool's point, from the CSV's q by forward
+/// kinematics, within 1 mm of the circle once the start has passed (2 s).
+#[test]
+fn ur5_circle_keeps_the_tool_on_its_circle() {
+    use fuzzyarm::model::arm::ArmData;
+    use fuzzyarm::model::frames::point_jacobian;
+    use fuzzyarm::trajectory::PathShape;
+    let csv = temp("circle.csv");
+    let out = succeeds(&[
+        "simulate",
+        "--preset",
+        "ur5-circle",
+        "--controller",
+        "proposed",
+        "--csv",
+        arg(&csv),
+    ]);
+    assert!(!stderr(&out).contains("warning (path)"), "{}", stderr(&out));
+    let config = fuzzyarm::presets::load("ur5-circle").unwrap();
+    let path = config.path.clone().unwrap();
+    let PathShape::Circle {
+        center,
+        radius,
+        normal,
+        ..
+    } = path.shape
+    else {
+        panic!("ur5-circle is a circle");
+    };
+    let model = config.arm.model().unwrap();
+    let at = model.body_point(&path.link, path.point).unwrap();
+    let mut data = ArmData::new(&model);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (t, q1) = (column("t"), column("q1"));
+    let mut worst: f64 = 0.0;
+    let mut rows = 0;
+    for line in lines {
+        let row: Vec<f64> = line.split(',').map(|v| v.parse().unwrap()).collect();
+        if row[t] < 2.0 {
+            continue;
+        }
+        let q = fuzzyarm::linalg::vector_from_slice(&row[q1..q1 + 6]);
+        let p = point_jacobian(&model, &mut data, &q, &at).position;
+        // Distance to the circle: out of its plane, and in it from the radius.
+        let offset: [f64; 3] = std::array::from_fn(|i| p[i] - center[i]);
+        let n = normal.map(|x| x / normal.iter().map(|y| y * y).sum::<f64>().sqrt());
+        let across: f64 = (0..3).map(|i| offset[i] * n[i]).sum();
+        let in_plane: f64 = (0..3)
+            .map(|i| (offset[i] - across * n[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        worst = worst.max(across.hypot(in_plane - radius));
+        rows += 1;
+    }
+    assert!(rows > 5000, "{rows} rows after 2 s");
+    assert!(worst < 1e-3, "the tool strays {worst} m from the circle");
+}
+
 #[test]
 fn presets_schema_and_sweep() {
     let out = fuzzyarm(&["preset", "list"]);

@@ -211,7 +211,15 @@ pub fn run_json(run: &RunOutput) -> serde_json::Value {
         "divergence": run.divergence,
         "stability": run.stability,
         "limit_warnings": run.limit_warnings,
+        "path_warnings": run.path_warnings,
     })
+}
+
+/// What resolving the tool path warned of, once for all the runs (every run resolves it alike).
+pub fn print_path_warnings(run: Option<&RunOutput>) {
+    for warning in run.map_or(&[][..], |run| &run.path_warnings) {
+        eprintln!("warning (path): {warning}");
+    }
 }
 
 pub fn print_run_notes(run: &RunOutput) {

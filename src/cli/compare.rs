@@ -2,8 +2,8 @@
 //! the paper's claims beside them.
 
 use super::common::{
-    Scenario, claims_for_runs, is_unchanged_preset, print_run_notes, run_all, run_json, speed_text,
-    write_file,
+    Scenario, claims_for_runs, is_unchanged_preset, print_path_warnings, print_run_notes, run_all,
+    run_json, speed_text, write_file,
 };
 use anyhow::Result;
 use fuzzyarm::claims::{self, Verdict};
@@ -36,6 +36,7 @@ pub fn run(args: &Args) -> Result<()> {
         config.simulation.control_period(),
         config.simulation.horizon
     );
+    print_path_warnings(runs.first());
     for run in &runs {
         print_run_notes(run);
     }

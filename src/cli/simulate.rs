@@ -1,6 +1,8 @@
 //! `fuzzyarm simulate`: one controller's run, its signals as CSV and its metrics as JSON.
 
-use super::common::{Scenario, controller_kind, print_run_notes, run_json, write_file};
+use super::common::{
+    Scenario, controller_kind, print_path_warnings, print_run_notes, run_json, write_file,
+};
 use anyhow::{Result, bail};
 use fuzzyarm::metrics::METRICS;
 use fuzzyarm::sim;
@@ -29,6 +31,7 @@ pub fn run(args: &Args) -> Result<()> {
         None => config.controllers[0],
     };
     let run = sim::run(&config, kind)?;
+    print_path_warnings(Some(&run));
     print_run_notes(&run);
     let m = &run.metrics;
     println!(

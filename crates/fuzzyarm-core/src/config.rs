@@ -15,7 +15,7 @@ use crate::model::spatial::Vec3;
 use crate::model::urdf::{self, UrdfOptions};
 use crate::model::{ArmError, ArmModel, LinkParameters, PlantParameters};
 use crate::robots;
-use crate::trajectory::JointTrajectory;
+use crate::trajectory::{JointTrajectory, ToolPath};
 use crate::uncertainty::Uncertainty;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -43,8 +43,13 @@ pub struct Config {
     pub arm: ArmParameters,
     #[serde(default)]
     pub plant: PlantParameters,
-    /// One trajectory per joint.
+    /// One trajectory per joint (empty with a `path`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub trajectory: Vec<JointTrajectory>,
+    /// A point of a link along a path in task space, resolved into the joints' reference by
+    /// inverse kinematics (instead of `trajectory`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<ToolPath>,
     #[serde(default)]
     pub initial: InitialState,
     /// Controllers to run on this scenario, each in its own simulation.
@@ -394,12 +399,26 @@ impl Config {
         }
         let n = self.dof();
         check.field("arm", |check| self.arm.check(check));
-        // A push names a link: the arm is built to know them (a URDF's is read once, cached).
-        let links = (!self.plant.pushes.is_empty())
+        // A push or a path names a link: the arm is built to know them (a URDF's is read
+        // once, cached).
+        let links = (!self.plant.pushes.is_empty() || self.path.is_some())
             .then(|| self.arm.model().ok().map(|arm| ArmLinks::of(&arm)))
             .flatten();
         check.field("plant", |check| self.plant.check(n, links.as_ref(), check));
-        check.per_joint("trajectory", self.trajectory.len(), n);
+        match &self.path {
+            Some(path) => {
+                if !self.trajectory.is_empty() {
+                    check.fail(
+                        "trajectory",
+                        "give either a trajectory per joint or a path, not both",
+                    );
+                }
+                check.field("path", |check| path.check(n, links.as_ref(), check));
+            }
+            None => {
+                check.per_joint("trajectory", self.trajectory.len(), n);
+            }
+        }
         for (i, joint) in self.trajectory.iter().enumerate() {
             check.field("trajectory", |check| {
                 check.index(i, |check| joint.check(check))

@@ -21,6 +21,10 @@ pub const PRESETS: &[(&str, &str)] = &[
         include_str!("../../../assets/presets/three-link.json"),
     ),
     ("ur5", include_str!("../../../assets/presets/ur5.json")),
+    (
+        "ur5-circle",
+        include_str!("../../../assets/presets/ur5-circle.json"),
+    ),
     ("panda", include_str!("../../../assets/presets/panda.json")),
 ];
 

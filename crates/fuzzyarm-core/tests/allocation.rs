@@ -49,8 +49,9 @@ static GLOBAL: Counting = Counting;
 /// One test function, so no other test thread allocates while this one counts.
 #[test]
 fn stepping_allocates_nothing() {
-    // The planar arms, and the spatial ones (their conventional observer is beyond the limit).
-    for preset in ["paper-friction", "three-link", "ur5", "panda"] {
+    // The planar arms, and the spatial ones (their conventional observer is beyond the limit),
+    // one on a tool path.
+    for preset in ["paper-friction", "three-link", "ur5", "panda", "ur5-circle"] {
         for evaluation in [Evaluation::Sampled, Evaluation::Continuous] {
             for kind in ControllerKind::ALL {
                 let mut config = fuzzyarm_core::presets::load(preset).unwrap();

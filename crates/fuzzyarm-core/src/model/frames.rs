@@ -5,7 +5,7 @@
 use crate::linalg::{JointVector, ZERO_VECTOR};
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::planar;
-use crate::model::spatial::{self, Placement, Vec3};
+use crate::model::spatial::{self, Mat3, Placement, Vec3};
 
 pub use crate::model::spatial::LinkFrame;
 
@@ -106,6 +106,23 @@ pub fn point_jacobian(
                 rows: [ZERO_VECTOR; 3],
             }
         }
+    }
+}
+
+/// Body `body`'s rotation in the world and its angular Jacobian, rows x, y, z, for a spatial
+/// arm whose kinematics `data` holds (after [`point_jacobian`] at the same `q`); None for a
+/// planar arm, whose links turn about z alone.
+pub fn body_rotation(
+    model: &ArmModel,
+    data: &ArmData,
+    body: usize,
+) -> Option<(Mat3, [JointVector; 3])> {
+    match (model, data) {
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => Some((
+            data.placements[body].rotation,
+            spatial::angular_jacobian(chain, data, body),
+        )),
+        _ => None,
     }
 }
 

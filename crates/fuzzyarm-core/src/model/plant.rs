@@ -135,6 +135,31 @@ impl ArmLinks {
             planar: matches!(arm, ArmModel::Planar(_)),
         }
     }
+
+    /// `link` is one of the links that move (a push or a path on one fixed to the base would
+    /// move nothing).
+    pub fn check_link(&self, field: &str, link: &str, check: &mut Checker) {
+        if self.fixed.iter().any(|fixed| fixed == link) {
+            check.fail(
+                field,
+                format!("'{link}' is fixed to the base: a force or a path on it moves nothing"),
+            );
+        } else if !self.names.iter().any(|name| name == link) {
+            let some: Vec<&str> = self.names.iter().take(8).map(String::as_str).collect();
+            let more = if self.names.len() > some.len() {
+                ", ..."
+            } else {
+                ""
+            };
+            check.fail(
+                field,
+                format!(
+                    "the arm has no link '{link}' (its links: {}{more})",
+                    some.join(", ")
+                ),
+            );
+        }
+    }
 }
 
 impl Push {
@@ -153,30 +178,7 @@ impl Push {
         let Some(links) = links else {
             return;
         };
-        if links.fixed.contains(&self.link) {
-            check.fail(
-                "link",
-                format!(
-                    "'{}' is fixed to the base: a push on it moves nothing",
-                    self.link
-                ),
-            );
-        } else if !links.names.contains(&self.link) {
-            let some: Vec<&str> = links.names.iter().take(8).map(String::as_str).collect();
-            let more = if links.names.len() > some.len() {
-                ", ..."
-            } else {
-                ""
-            };
-            check.fail(
-                "link",
-                format!(
-                    "the arm has no link '{}' (its links: {}{more})",
-                    self.link,
-                    some.join(", ")
-                ),
-            );
-        }
+        links.check_link("link", &self.link, check);
         if links.planar {
             for (field, values) in [("point", self.point), ("force", self.force)] {
                 if values[2] != 0.0 {

@@ -678,6 +678,18 @@ pub fn point_jacobian(
     (p, rows)
 }
 
+/// Body `body`'s angular velocity Jacobian in the world frame, rows x, y, z (after
+/// [`forward_kinematics`]): joint `j`'s column is its axis, zero for a prismatic joint.
+pub fn angular_jacobian(model: &SpatialModel, data: &SpatialData, body: usize) -> [JointVector; 3] {
+    let mut rows = [ZERO_VECTOR; 3];
+    for j in 0..=body.min(model.dof().saturating_sub(1)) {
+        for (row, value) in rows.iter_mut().zip(&data.axes[j].as_slice()[3..]) {
+            row[j] = *value;
+        }
+    }
+    rows
+}
+
 /// World positions of the base (the world's origin), every joint's origin and the tip:
 /// `n + 2` points (after [`forward_kinematics`]).
 pub fn joint_positions(model: &SpatialModel, data: &SpatialData) -> Vec<[f64; 3]> {

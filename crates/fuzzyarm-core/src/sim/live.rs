@@ -8,7 +8,7 @@ use crate::model::arm;
 use crate::sim::restart::needs_restart;
 use crate::sim::simulation::{BuildError, Simulation};
 use crate::sim::stability;
-use crate::trajectory::{self, JointReference};
+use crate::trajectory::JointReference;
 use crate::trig::CellSinCos;
 
 impl Simulation {
@@ -63,12 +63,9 @@ impl Simulation {
         let n = self.setup.joints;
         let t = self.time();
         let mut reference = JointReference::default();
-        trajectory::evaluate(
-            &self.setup.trajectory,
-            t,
-            &mut [CellSinCos::default(); MAX_JOINTS],
-            &mut reference,
-        );
+        self.setup
+            .plan
+            .evaluate(t, &mut [CellSinCos::default(); MAX_JOINTS], &mut reference);
         let (q, dq) = (self.state.q, self.state.dq);
         let errors = TrackingErrors::new(n, (&q, &dq), &reference, c);
         arm::kinematics(&self.setup.nominal, &mut self.workspace.nominal_data, &q);

@@ -50,6 +50,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         arm,
         plant,
         trajectory,
+        path,
         initial,
         controllers,
         control,
@@ -109,7 +110,10 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             *external != old_plant.external,
             RestartReason::ExternalTorque,
         ),
-        (*trajectory != old.trajectory, RestartReason::Trajectory),
+        (
+            *trajectory != old.trajectory || *path != old.path,
+            RestartReason::Trajectory,
+        ),
         (*initial != old.initial, RestartReason::InitialState),
         (*simulation != old.simulation, RestartReason::Simulation),
     ]

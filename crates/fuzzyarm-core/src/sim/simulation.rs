@@ -20,7 +20,7 @@ use crate::model::plant::Plant;
 use crate::sim::limits::{self, LimitWarning};
 use crate::sim::recorder::{JointSignal, Recorder, Sample, ScalarSignal};
 use crate::sim::stability::{self, StabilityReport};
-use crate::trajectory::{self, JointReference, JointTrajectory};
+use crate::trajectory::{JointReference, Plan};
 use crate::trig::CellSinCos;
 use serde::Serialize;
 use web_time::Instant;
@@ -130,7 +130,7 @@ pub(super) struct Setup {
     pub(super) steps_per_record: u64,
     /// The controller's model of the arm (read-only; its workspace is `nominal_data`).
     pub(super) nominal: ArmModel,
-    pub(super) trajectory: Vec<JointTrajectory>,
+    pub(super) plan: Plan,
     pub(super) initial: State,
     /// How light the true plant's arm gets over its configurations.
     pub(super) inertia_bounds: InertiaBounds,
@@ -196,6 +196,12 @@ impl Simulation {
         // Depends on the plant's arm only, which live changes never alter: computed once.
         let inertia_bounds = arm::inertia_bounds(&plant.arm);
         let stability = stability::predict(config, &inertia_bounds, kind);
+        let plan = Plan::new(
+            &nominal,
+            &config.trajectory,
+            config.path.as_ref(),
+            &initial.q,
+        );
         let workspace = Workspace {
             plant_data: ArmData::new(&plant.arm),
             nominal_data: ArmData::new(&nominal),
@@ -213,7 +219,7 @@ impl Simulation {
                 steps_per_control: sim.steps_per_control() as u64,
                 steps_per_record: sim.steps_per_record() as u64,
                 nominal,
-                trajectory: config.trajectory.clone(),
+                plan,
                 initial,
                 inertia_bounds,
             },
@@ -288,6 +294,11 @@ impl Simulation {
     /// The arm's joint limits (a URDF's) that the recorded run went beyond.
     pub fn limit_warnings(&self) -> Vec<LimitWarning> {
         limits::limit_warnings(&self.setup.nominal, &self.outputs.recorder)
+    }
+
+    /// What resolving the configuration's tool path warned of (none for joint trajectories).
+    pub fn path_warnings(&self) -> &[crate::trajectory::PathWarning] {
+        self.setup.plan.warnings()
     }
 
     /// The true plant's arm (for drawing).
@@ -401,8 +412,7 @@ impl Simulation {
         q: &JointVector,
         dq: &JointVector,
     ) -> JointVector {
-        trajectory::evaluate_n::<N>(
-            &self.setup.trajectory,
+        self.setup.plan.evaluate_n::<N>(
             t,
             &mut self.workspace.reference_phases,
             &mut self.workspace.stage_reference,
@@ -481,8 +491,7 @@ impl Simulation {
         dq: &JointVector,
         sampled: bool,
     ) {
-        trajectory::evaluate_n::<N>(
-            &self.setup.trajectory,
+        self.setup.plan.evaluate_n::<N>(
             t,
             &mut self.workspace.reference_phases,
             &mut self.workspace.reference,
@@ -719,6 +728,8 @@ pub struct RunOutput {
     pub divergence: Option<Divergence>,
     /// The URDF's joint limits the run went beyond.
     pub limit_warnings: Vec<LimitWarning>,
+    /// What resolving the tool path warned of.
+    pub path_warnings: Vec<crate::trajectory::PathWarning>,
 }
 
 /// Runs `kind` on `config` over the horizon.
@@ -738,6 +749,7 @@ pub fn run_with(
         metrics: simulation.metrics(),
         stability: simulation.stability.clone(),
         limit_warnings: simulation.limit_warnings(),
+        path_warnings: simulation.path_warnings().to_vec(),
         recorder: simulation.outputs.recorder,
         divergence,
     })

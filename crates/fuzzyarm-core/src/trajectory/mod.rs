@@ -1,4 +1,11 @@
-//! Reference trajectories per joint, each with analytic qd, qd', qd''.
+//! Reference trajectories: per joint, each with analytic qd, qd', qd''; or a tool's path in
+//! task space ([`path`]), resolved into joint space by inverse kinematics ([`resolve`]).
+
+pub mod path;
+pub mod resolve;
+
+pub use path::{PathShape, ToolPath, Waypoint};
+pub use resolve::{PathWarning, PathWarningKind, ResolvedPath};
 
 use crate::check::{ANGLE, Checker, Range, TIME};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
@@ -179,6 +186,69 @@ impl Default for JointReference {
             position: ZERO_VECTOR,
             velocity: ZERO_VECTOR,
             acceleration: ZERO_VECTOR,
+        }
+    }
+}
+
+/// The joint-space reference a simulation follows: a trajectory per joint, or a tool path
+/// resolved into joint space when the simulation was built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Plan {
+    Joints(Vec<JointTrajectory>),
+    Path(Box<ResolvedPath>),
+}
+
+impl Plan {
+    /// The configuration's reference on `model` (a path is resolved from its posture, or
+    /// from `initial` where it gives none).
+    pub fn new(
+        model: &crate::model::ArmModel,
+        trajectory: &[JointTrajectory],
+        path: Option<&ToolPath>,
+        initial: &JointVector,
+    ) -> Self {
+        let Some(path) = path else {
+            return Plan::Joints(trajectory.to_vec());
+        };
+        let posture = match path.posture.is_empty() {
+            true => *initial,
+            false => crate::linalg::vector_from_slice(&path.posture),
+        };
+        Plan::Path(Box::new(resolve::resolve(model, path, &posture)))
+    }
+
+    /// What resolving the path warned of (nothing for joint trajectories).
+    pub fn warnings(&self) -> &[PathWarning] {
+        match self {
+            Plan::Joints(_) => &[],
+            Plan::Path(path) => &path.warnings,
+        }
+    }
+
+    /// [`evaluate_n`] or the resolved path's spline at `t`.
+    #[inline(always)]
+    pub fn evaluate_n<const N: usize>(
+        &self,
+        t: f64,
+        phases: &mut [CellSinCos; MAX_JOINTS],
+        out: &mut JointReference,
+    ) {
+        match self {
+            Plan::Joints(joints) => evaluate_n::<N>(joints, t, phases, out),
+            Plan::Path(path) => path.evaluate(t, out),
+        }
+    }
+
+    /// [`evaluate`] or the resolved path's spline at `t`.
+    pub fn evaluate(
+        &self,
+        t: f64,
+        phases: &mut [CellSinCos; MAX_JOINTS],
+        out: &mut JointReference,
+    ) {
+        match self {
+            Plan::Joints(joints) => evaluate(joints, t, phases, out),
+            Plan::Path(path) => path.evaluate(t, out),
         }
     }
 }

@@ -1,0 +1,421 @@
+//! A reference in task space: a point of a link along a line, a circle, a figure-eight or
+//! through timed waypoints (world frame, m), and optionally the link's orientation held. The
+//! simulation resolves it into joint space once, by inverse kinematics ([`super::resolve`]).
+
+use crate::check::{Checker, Range};
+use crate::model::plant::ArmLinks;
+use crate::model::spatial::Vec3;
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// The tool's path: which point follows it, the shape, and the posture the inverse kinematics
+/// starts from and stays near.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ToolPath {
+    /// The link as the arm names it: a planar arm's `link1` ... `linkN`, a URDF's own (a fixed
+    /// one such as `tool0` too).
+    pub link: String,
+    /// The point in the link's frame, m.
+    #[serde(default)]
+    #[schemars(transform = ToolPath::POSITION.schema())]
+    pub point: [f64; 3],
+    /// Also hold the link's orientation, as it is at `posture` (spatial arms only).
+    #[serde(default)]
+    pub orientation: bool,
+    /// Joint angles the inverse kinematics starts from and, where the arm has joints to spare,
+    /// stays nearest to, rad (empty: the initial state's q).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub posture: Vec<f64>,
+    pub shape: PathShape,
+}
+
+/// A path's shape in the world frame (positions in m, times in s). The closed shapes repeat
+/// with their period; waypoints hold the first before its time and the last after.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PathShape {
+    /// From `from` to `to` and back, once a `period`, at rest at both ends
+    /// (`s = (1 - cos(2 pi t / period)) / 2`).
+    Line {
+        #[schemars(transform = ToolPath::POSITION.schema())]
+        from: [f64; 3],
+        #[schemars(transform = ToolPath::POSITION.schema())]
+        to: [f64; 3],
+        #[schemars(transform = ToolPath::PERIOD.schema())]
+        period: f64,
+    },
+    /// A circle about `center` in the plane normal to `normal`, starting from the side
+    /// `start` points to, turning right-handed about `normal`, once a `period`.
+    Circle {
+        #[schemars(transform = ToolPath::POSITION.schema())]
+        center: [f64; 3],
+        #[schemars(transform = ToolPath::LENGTH.schema())]
+        radius: f64,
+        normal: [f64; 3],
+        start: [f64; 3],
+        #[schemars(transform = ToolPath::PERIOD.schema())]
+        period: f64,
+    },
+    /// Gerono's lemniscate about `center`: `width` along `start`, `height` across it in the
+    /// plane normal to `normal`, starting at the crossing, once a `period`.
+    FigureEight {
+        #[schemars(transform = ToolPath::POSITION.schema())]
+        center: [f64; 3],
+        #[schemars(transform = ToolPath::LENGTH.schema())]
+        width: f64,
+        #[schemars(transform = ToolPath::LENGTH.schema())]
+        height: f64,
+        normal: [f64; 3],
+        start: [f64; 3],
+        #[schemars(transform = ToolPath::PERIOD.schema())]
+        period: f64,
+    },
+    /// Through `points` in order, a minimum-jerk move from each to the next (at rest at each).
+    Waypoints { points: Vec<Waypoint> },
+}
+
+/// Where the point is at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Waypoint {
+    /// s
+    #[schemars(transform = crate::check::TIME.schema())]
+    pub time: f64,
+    /// m, world frame.
+    #[schemars(transform = ToolPath::POSITION.schema())]
+    pub position: [f64; 3],
+}
+
+/// When a path's positions repeat or end.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PathSpan {
+    /// It repeats every `period` from t = 0.
+    Periodic { period: f64 },
+    /// It moves over `[start, end]` and holds still outside.
+    Between { start: f64, end: f64 },
+}
+
+impl ToolPath {
+    /// Positions within 100 m of the world's origin (of the link's frame for `point`).
+    pub const POSITION: Range = Range::symmetric(100.0);
+    pub const LENGTH: Range = Range::positive(100.0);
+    /// One turn in at least 10 ms.
+    pub const PERIOD: Range = Range::closed(0.01, 1e6);
+    pub const MAX_WAYPOINTS: usize = 1000;
+
+    pub fn check(&self, joints: usize, links: Option<&ArmLinks>, check: &mut Checker) {
+        check.all("point", &self.point, Self::POSITION);
+        if !self.posture.is_empty() {
+            check.joint_values("posture", &self.posture, joints, crate::check::ANGLE);
+        }
+        check.field("shape", |check| self.shape.check(check));
+        let Some(links) = links else {
+            return;
+        };
+        links.check_link("link", &self.link, check);
+        if links.planar {
+            if self.orientation {
+                check.fail(
+                    "orientation",
+                    "a planar arm's path sets the point's position alone",
+                );
+            }
+            self.check_planar(check);
+        }
+    }
+
+    /// A planar arm moves in the x-y plane: every z is 0 and a plane's normal is z.
+    fn check_planar(&self, check: &mut Checker) {
+        let flat = |check: &mut Checker, field: &str, value: [f64; 3]| {
+            if value[2] != 0.0 {
+                check.fail(
+                    field,
+                    format!(
+                        "a planar arm moves in the x-y plane: z must be 0, got {}",
+                        value[2]
+                    ),
+                );
+            }
+        };
+        flat(check, "point", self.point);
+        check.field("shape", |check| match &self.shape {
+            PathShape::Line { from, to, .. } => {
+                flat(check, "from", *from);
+                flat(check, "to", *to);
+            }
+            PathShape::Circle {
+                center,
+                normal,
+                start,
+                ..
+            }
+            | PathShape::FigureEight {
+                center,
+                normal,
+                start,
+                ..
+            } => {
+                flat(check, "center", *center);
+                flat(check, "start", *start);
+                if normal[0] != 0.0 || normal[1] != 0.0 {
+                    check.fail("normal", "a planar arm's plane is x-y: the normal is z");
+                }
+            }
+            PathShape::Waypoints { points } => check.field("points", |check| {
+                for (i, point) in points.iter().enumerate() {
+                    check.index(i, |check| flat(check, "position", point.position));
+                }
+            }),
+        });
+    }
+
+    /// The point's world position at `t` (where the shape says it is, before any inverse
+    /// kinematics).
+    pub fn position_at(&self, t: f64) -> Vec3 {
+        self.shape.position_at(t)
+    }
+}
+
+impl PathShape {
+    fn check(&self, check: &mut Checker) {
+        match self {
+            PathShape::Line { from, to, period } => {
+                check.all("from", from, ToolPath::POSITION);
+                check.all("to", to, ToolPath::POSITION);
+                check.range("period", *period, ToolPath::PERIOD);
+            }
+            PathShape::Circle {
+                center,
+                radius,
+                normal,
+                start,
+                period,
+            } => {
+                check.all("center", center, ToolPath::POSITION);
+                check.range("radius", *radius, ToolPath::LENGTH);
+                check_plane(check, normal, start);
+                check.range("period", *period, ToolPath::PERIOD);
+            }
+            PathShape::FigureEight {
+                center,
+                width,
+                height,
+                normal,
+                start,
+                period,
+            } => {
+                check.all("center", center, ToolPath::POSITION);
+                check.range("width", *width, ToolPath::LENGTH);
+                check.range("height", *height, ToolPath::LENGTH);
+                check_plane(check, normal, start);
+                check.range("period", *period, ToolPath::PERIOD);
+            }
+            PathShape::Waypoints { points } => check.field("points", |check| {
+                if points.is_empty() || points.len() > ToolPath::MAX_WAYPOINTS {
+                    check.fail(
+                        "",
+                        format!(
+                            "must have 1 to {} waypoints, got {}",
+                            ToolPath::MAX_WAYPOINTS,
+                            points.len()
+                        ),
+                    );
+                }
+                for (i, point) in points.iter().enumerate() {
+                    check.index(i, |check| {
+                        check.all("position", &point.position, ToolPath::POSITION);
+                        let earlier = i.checked_sub(1).map(|before| points[before].time);
+                        if check.range("time", point.time, crate::check::TIME)
+                            && earlier.is_some_and(|earlier| point.time <= earlier)
+                        {
+                            check.fail(
+                                "time",
+                                format!(
+                                    "must come after the waypoint before (at {} s)",
+                                    earlier.unwrap_or_default()
+                                ),
+                            );
+                        }
+                    });
+                }
+            }),
+        }
+    }
+
+    /// When the shape repeats or ends.
+    pub fn span(&self) -> PathSpan {
+        match self {
+            PathShape::Line { period, .. }
+            | PathShape::Circle { period, .. }
+            | PathShape::FigureEight { period, .. } => PathSpan::Periodic { period: *period },
+            PathShape::Waypoints { points } => PathSpan::Between {
+                start: points.first().map_or(0.0, |p| p.time),
+                end: points.last().map_or(0.0, |p| p.time),
+            },
+        }
+    }
+
+    /// The position at `t`, m.
+    pub fn position_at(&self, t: f64) -> Vec3 {
+        match self {
+            PathShape::Line { from, to, period } => {
+                let s = 0.5 * (1.0 - (TAU * t / period).cos());
+                Vec3::from(*from) + s * (Vec3::from(*to) - Vec3::from(*from))
+            }
+            PathShape::Circle {
+                center,
+                radius,
+                normal,
+                start,
+                period,
+            } => {
+                let (u, v) = plane_axes(normal, start);
+                let (sin, cos) = (TAU * t / period).sin_cos();
+                Vec3::from(*center) + *radius * (cos * u + sin * v)
+            }
+            PathShape::FigureEight {
+                center,
+                width,
+                height,
+                normal,
+                start,
+                period,
+            } => {
+                let (u, v) = plane_axes(normal, start);
+                let angle = TAU * t / period;
+                Vec3::from(*center)
+                    + 0.5 * *width * angle.sin() * u
+                    + 0.5 * *height * (2.0 * angle).sin() * v
+            }
+            PathShape::Waypoints { points } => waypoint_position(points, t),
+        }
+    }
+}
+
+/// A plane's normal is not zero and `start` is not along it.
+fn check_plane(check: &mut Checker, normal: &[f64; 3], start: &[f64; 3]) {
+    let (n, s) = (Vec3::from(*normal), Vec3::from(*start));
+    let finite = |v: &Vec3| v.iter().all(|x| x.is_finite() && x.abs() <= 1e6);
+    if !finite(&n) || n.norm() < 1e-9 {
+        check.fail("normal", "must be a finite direction, not zero");
+    } else if !finite(&s) || n.normalize().cross(&s).norm() < 1e-9 * s.norm().max(1.0) {
+        check.fail(
+            "start",
+            "must be a finite direction that is not along the normal",
+        );
+    }
+}
+
+/// The plane's unit axes: `u` along `start` (projected into the plane), `v = n x u`.
+fn plane_axes(normal: &[f64; 3], start: &[f64; 3]) -> (Vec3, Vec3) {
+    let n = Vec3::from(*normal).normalize();
+    let s = Vec3::from(*start);
+    let u = (s - s.dot(&n) * n).normalize();
+    (u, n.cross(&u))
+}
+
+/// Minimum jerk from each waypoint to the next, the first held before, the last after.
+fn waypoint_position(points: &[Waypoint], t: f64) -> Vec3 {
+    let Some(first) = points.first() else {
+        return Vec3::zeros();
+    };
+    let next = points.partition_point(|p| p.time <= t);
+    if next == 0 {
+        return Vec3::from(first.position);
+    }
+    let Some(to) = points.get(next) else {
+        return Vec3::from(points[next - 1].position);
+    };
+    let from = &points[next - 1];
+    let tau = (t - from.time) / (to.time - from.time);
+    let blend = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+    Vec3::from(from.position) + blend * (Vec3::from(to.position) - Vec3::from(from.position))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn circle() -> PathShape {
+        PathShape::Circle {
+            center: [0.4, 0.1, 0.3],
+            radius: 0.1,
+            normal: [1.0, 0.0, 0.0],
+            start: [0.0, 0.0, 1.0],
+            period: 4.0,
+        }
+    }
+
+    #[test]
+    fn a_circle_keeps_its_radius_and_plane_and_starts_where_start_points() {
+        let shape = circle();
+        assert!((shape.position_at(0.0) - Vec3::new(0.4, 0.1, 0.4)).norm() < 1e-15);
+        // Right-handed about +x from +z: a quarter turn later it is at -y.
+        assert!((shape.position_at(1.0) - Vec3::new(0.4, 0.0, 0.3)).norm() < 1e-15);
+        for k in 0..40 {
+            let p = shape.position_at(0.1 * k as f64) - Vec3::new(0.4, 0.1, 0.3);
+            assert!((p.norm() - 0.1).abs() < 1e-15 && p.x.abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn waypoints_rest_at_each_and_hold_outside() {
+        let points = vec![
+            Waypoint {
+                time: 1.0,
+                position: [0.0, 0.0, 0.0],
+            },
+            Waypoint {
+                time: 3.0,
+                position: [1.0, 0.0, 0.0],
+            },
+        ];
+        let shape = PathShape::Waypoints { points };
+        assert_eq!(shape.position_at(0.0), Vec3::zeros());
+        assert!((shape.position_at(2.0).x - 0.5).abs() < 1e-15);
+        assert_eq!(shape.position_at(9.0), Vec3::new(1.0, 0.0, 0.0));
+        assert_eq!(
+            shape.span(),
+            PathSpan::Between {
+                start: 1.0,
+                end: 3.0
+            }
+        );
+    }
+
+    #[test]
+    fn bad_shapes_name_their_field() {
+        let mut check = Checker::at("path.shape");
+        PathShape::Circle {
+            center: [0.0; 3],
+            radius: -1.0,
+            normal: [0.0, 0.0, 1.0],
+            start: [0.0, 0.0, 2.0],
+            period: 0.0,
+        }
+        .check(&mut check);
+        let paths: Vec<String> = check
+            .finish()
+            .unwrap_err()
+            .into_iter()
+            .map(|e| e.path)
+            .collect();
+        assert_eq!(
+            paths,
+            ["path.shape.radius", "path.shape.start", "path.shape.period"]
+        );
+        let mut check = Checker::at("path.shape");
+        let at = |time| Waypoint {
+            time,
+            position: [0.0; 3],
+        };
+        PathShape::Waypoints {
+            points: vec![at(1.0), at(1.0)],
+        }
+        .check(&mut check);
+        let errors = check.finish().unwrap_err();
+        assert_eq!(errors[0].path, "path.shape.points[1].time");
+    }
+}
