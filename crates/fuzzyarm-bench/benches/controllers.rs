@@ -133,6 +133,54 @@ fn spatial_algorithms(c: &mut Criterion) {
     }
 }
 
+/// `ur5-circle`'s path: resolving it (the inverse kinematics at every knot of a period, once
+/// per run), and a step's reference read from the spline against `ur5`'s six sines.
+fn tool_path(c: &mut Criterion) {
+    use fuzzyarm_core::linalg::vector_from_slice;
+    use fuzzyarm_core::trajectory::{JointReference, Plan};
+    let circle = fuzzyarm_core::presets::load("ur5-circle").unwrap();
+    let sines = fuzzyarm_core::presets::load("ur5").unwrap();
+    let model = circle.arm.model().unwrap();
+    let initial = vector_from_slice(&circle.initial.q);
+    let mut group = c.benchmark_group("ur5-circle reference");
+    group
+        .sample_size(20)
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_millis(500));
+    group.bench_function("resolve the path (inverse kinematics at every knot)", |b| {
+        b.iter(|| {
+            black_box(Plan::new(
+                &model,
+                &[],
+                black_box(circle.path.as_ref()),
+                &initial,
+            ))
+        })
+    });
+    for (name, plan) in [
+        (
+            "a step's reference, the path's spline",
+            Plan::new(&model, &[], circle.path.as_ref(), &initial),
+        ),
+        (
+            "a step's reference, six sines",
+            Plan::new(&model, &sines.trajectory, None, &initial),
+        ),
+    ] {
+        let mut out = JointReference::default();
+        let mut phases = Default::default();
+        let mut t = 0.0;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                t += 1e-3;
+                plan.evaluate_n::<6>(black_box(t), &mut phases, &mut out);
+                black_box(out.acceleration[0])
+            })
+        });
+    }
+    group.finish();
+}
+
 /// A batch run (the metrics only) against the hand-written loop of the same algorithm, 10 s of
 /// `paper-friction`: what the core costs beyond the algorithm.
 fn batch_against_hand_loops(c: &mut Criterion) {
@@ -173,6 +221,7 @@ criterion_group!(
     ten_seconds,
     batch_against_hand_loops,
     robots_ten_seconds,
-    spatial_algorithms
+    spatial_algorithms,
+    tool_path
 );
 criterion_main!(benches);
