@@ -13,7 +13,7 @@
 
 use super::gesture;
 use super::gpu::{self, Capsule};
-use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, ToolPathLine, Trail, rgba};
 use super::spatial_view::{self, Orbit};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
@@ -123,6 +123,13 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
     let behind = scene.ghost.iter().chain(&scene.ghost_arms);
     capsules.extend(behind.flat_map(ArmPose::links).map(lit));
     capsules.extend(scene.trails.iter().flat_map(Trail::pieces).map(lit));
+    capsules.extend(
+        scene
+            .tool_path
+            .iter()
+            .flat_map(ToolPathLine::pieces)
+            .map(lit),
+    );
     capsules.extend(scene.arms.iter().flat_map(ArmPose::links).map(lit));
     capsules.extend(scene.arms.iter().flat_map(|arm| arm.joints(0)).map(lit));
     capsules

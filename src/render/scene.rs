@@ -45,6 +45,19 @@ pub struct ArmScene {
     pub legend: Vec<(String, egui::Color32)>,
     /// A push under way, drawn over everything.
     pub push: Option<PushArrow>,
+    /// The tool's path and its target now, drawn with the trails.
+    pub tool_path: Option<ToolPathLine>,
+}
+
+/// A path in task space as a line of one colour, and a disc where its point should be now.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ToolPathLine {
+    /// World points, m, in order along the path.
+    pub points: Vec<[f64; 3]>,
+    pub target: [f64; 3],
+    pub color: egui::Color32,
+    /// Half the line's width, m; the target's disc is three times that.
+    pub radius: f64,
 }
 
 /// A push drawn as an arrow: from the grabbed point toward where the pointer pulls it, m, and
@@ -114,6 +127,25 @@ impl Trail {
                 radius: self.radius,
                 color: [r, g, b, a * (k + 1) as f32 / segments],
             })
+    }
+}
+
+impl ToolPathLine {
+    /// Its segments, then the target's disc.
+    pub fn pieces(&self) -> impl Iterator<Item = Piece> + '_ {
+        let color = rgba(self.color);
+        let line = self.points.windows(2).map(move |pair| Piece {
+            a: pair[0],
+            b: pair[1],
+            radius: self.radius,
+            color,
+        });
+        line.chain(std::iter::once(Piece {
+            a: self.target,
+            b: self.target,
+            radius: 3.0 * self.radius,
+            color,
+        }))
     }
 }
 

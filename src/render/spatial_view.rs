@@ -9,7 +9,7 @@
 
 use super::gesture;
 use super::gpu::{self, Capsule};
-use super::scene::{ArmPose, ArmScene, BACKGROUND, Trail, rgba};
+use super::scene::{ArmPose, ArmScene, BACKGROUND, ToolPathLine, Trail, rgba};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
 
@@ -181,6 +181,11 @@ pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule>, Vec<Capsule>)
         }
     }
     translucent.extend(scene.trails.iter().flat_map(Trail::pieces).map(lit(0.0)));
+    translucent.extend(
+        (scene.tool_path.iter())
+            .flat_map(ToolPathLine::pieces)
+            .map(lit(0.0)),
+    );
     sort_back_to_front(&mut translucent, orbit);
     (opaque, translucent)
 }

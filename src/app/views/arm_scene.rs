@@ -3,7 +3,7 @@
 
 use crate::app::style::{GHOST_OPACITY, controller_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
-use crate::render::scene::{ArmPose, ArmScene, Trail};
+use crate::render::scene::{ArmPose, ArmScene, ToolPathLine, Trail};
 use crate::session::{Run, Session};
 use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
@@ -113,7 +113,34 @@ pub fn arm_scene(
         arms,
         legend: legend(session, designs, at, hints),
         push: None,
+        tool_path: tool_path(session, &sizes, at),
     }
+}
+
+/// Points along a drawn path.
+const PATH_POINTS: usize = 200;
+
+/// The configuration's tool path over a period (or its waypoints' span), and where its point
+/// should be at `at` (or now), as the shape gives it.
+fn tool_path(session: &Session, sizes: &Sizes, at: Option<f64>) -> Option<ToolPathLine> {
+    use crate::trajectory::path::PathSpan;
+    let path = session.config().path.as_ref()?;
+    let (start, length) = match path.shape.span() {
+        PathSpan::Periodic { period } => (0.0, period),
+        PathSpan::Between { start, end } => (start, end - start),
+    };
+    let points = (0..=PATH_POINTS)
+        .map(|k| {
+            let t = start + length * k as f64 / PATH_POINTS as f64;
+            path.position_at(t).into()
+        })
+        .collect();
+    Some(ToolPathLine {
+        points,
+        target: path.position_at(at.unwrap_or(session.time())).into(),
+        color: Color32::from_rgba_unmultiplied(250, 215, 120, 200),
+        radius: 0.005 * sizes.reach,
+    })
 }
 
 /// Each run's end-effector trail over the last [`TRAIL_SECONDS`] before `at` (or now).
@@ -158,17 +185,21 @@ fn legend(
     at: Option<f64>,
     hints: bool,
 ) -> Vec<(String, Color32)> {
+    let path = match session.config().path {
+        Some(_) => "   yellow: the tool's path",
+        None => "",
+    };
     let mut legend = vec![(
         match at {
             Some(t) => format!(
-                "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose",
+                "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose{path}",
                 session.time()
             ),
             None if session.config().arm.urdf.is_some() || !hints => {
-                format!("t = {:.2} s   ghost: desired pose", session.time())
+                format!("t = {:.2} s   ghost: desired pose{path}", session.time())
             }
             None => format!(
-                "t = {:.2} s   ghost: desired pose   drag: pan, scroll or pinch: zoom",
+                "t = {:.2} s   ghost: desired pose{path}   drag: pan, scroll or pinch: zoom",
                 session.time()
             ),
         },

@@ -196,8 +196,16 @@ fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints:
     ui.end_row();
 }
 
-/// Diverged runs, and the stability predictor's warnings and notes.
+/// What resolving the tool path warned of (once: every run resolves it alike), diverged runs,
+/// and the stability predictor's warnings and notes.
 fn notes_ui(ui: &mut egui::Ui, session: &Session) {
+    let path_warnings = session
+        .runs()
+        .first()
+        .map_or(&[][..], |run| run.simulation.path_warnings());
+    for warning in path_warnings {
+        ui.colored_label(ui.visuals().warn_fg_color, format!("path: {warning}"));
+    }
     for run in session.runs() {
         let color = controller_color(run.kind);
         if let Some(divergence) = run.diverged() {
