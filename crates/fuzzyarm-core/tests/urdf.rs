@@ -72,6 +72,30 @@ fn unsupported_content_is_refused_by_name() {
 }
 
 #[test]
+fn materials_never_make_a_robot_unreadable_and_an_empty_one_is_named() {
+    // A <texture/> without a file (example-robot-data's iCub has them), a colour without its
+    // rgba: the materials are left out and the chain reads as without them.
+    let plain = three_links(&[J1, J2]);
+    let visual = r#"<visual><geometry><box size="0.1 0.1 0.1"/></geometry><material name="skin"><texture/></material></visual>"#;
+    let textured = plain
+        .replacen(LINK, &format!("{LINK}{visual}"), 1)
+        .replacen(
+            "</robot>",
+            r#"<material name="odd"><color/></material></robot>"#,
+            1,
+        );
+    assert_ne!(textured, plain);
+    let read = |text: &str| ArmParameters::urdf(text.to_string(), BTreeMap::new()).model();
+    assert_eq!(read(&textured).unwrap(), read(&plain).unwrap());
+    // A point mass written with rounding off the diagonal (iCub's head) is no negative inertia.
+    let point_mass = r#"<inertial><mass value="1.3"/><inertia ixx="0" ixy="0" ixz="2.4e-35" iyy="0" iyz="0" izz="0"/></inertial>"#;
+    assert!(read(&plain.replacen(LINK, point_mass, 1)).is_ok());
+    // An empty robot (example-robot-data's ur3.urdf, a xacro file's comment) is no closed loop.
+    let message = error_of("<robot name=\"ur3\"><!-- a comment --></robot>", &[]);
+    assert!(message.contains("the robot has no links"), "{message}");
+}
+
+#[test]
 fn locked_joints_are_checked_and_held() {
     let tree = branching();
     assert!(error_of(&tree, &[("elbow", 0.0)]).contains("no joint named 'elbow'"));

@@ -68,12 +68,69 @@ pub struct UrdfOptions<'a> {
 
 /// Reads `text` (a URDF document) into a serial chain.
 pub fn read(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfError> {
-    let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
+    let robot = parse(text)?;
+    Chain::new(&robot, options)?.build(&robot, options)
+}
+
+/// The document as urdf-rs reads it. Materials are for drawing: where urdf-rs cannot read one
+/// (a `<texture/>` without a file, as example-robot-data's iCub has), they are left out, never
+/// fatal. An empty robot is named as such.
+fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+    let unreadable = |error: urdf_rs::UrdfError| UrdfError {
         message: format!("not a readable URDF: {error}"),
         kind: UrdfErrorKind::Unsupported,
         lock: Vec::new(),
-    })?;
-    Chain::new(&robot, options)?.build(&robot, options)
+    };
+    let robot = match urdf_rs::read_from_string(text) {
+        Ok(robot) => robot,
+        Err(error) => match without_elements(text, b"material") {
+            Some(plain) => urdf_rs::read_from_string(&plain).map_err(|_| unreadable(error))?,
+            None => return Err(unreadable(error)),
+        },
+    };
+    if robot.links.is_empty() {
+        return Err(UrdfError {
+            message: "the robot has no links (an empty <robot>: a xacro file's output without \
+                      its macros expanded?)"
+                .into(),
+            kind: UrdfErrorKind::Unsupported,
+            lock: Vec::new(),
+        });
+    }
+    Ok(robot)
+}
+
+/// `text` without its `name` elements (and what they hold), or None where it has none or is
+/// not well-formed XML.
+fn without_elements(text: &str, name: &[u8]) -> Option<String> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let mut cuts = Vec::new();
+    loop {
+        let start = reader.buffer_position() as usize;
+        match reader.read_event().ok()? {
+            Event::Empty(element) if element.local_name().as_ref() == name => {
+                cuts.push(start..reader.buffer_position() as usize);
+            }
+            Event::Start(element) if element.local_name().as_ref() == name => {
+                reader.read_to_end(element.name()).ok()?;
+                cuts.push(start..reader.buffer_position() as usize);
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+    }
+    if cuts.is_empty() {
+        return None;
+    }
+    let mut kept = String::with_capacity(text.len());
+    let mut from = 0;
+    for cut in cuts {
+        kept.push_str(text.get(from..cut.start)?);
+        from = cut.end;
+    }
+    kept.push_str(text.get(from..)?);
+    Some(kept)
 }
 
 /// [`read`], remembering the last few robots read: a configuration is validated and built
@@ -286,7 +343,9 @@ impl<'a> Chain<'a> {
             return fail(format!("link '{name}': <inertia> must be finite"));
         }
         let smallest = tensor.symmetric_eigenvalues().min();
-        if smallest < -1e-12 * tensor.norm().max(1e-300) {
+        // Rounding allowed, relative and down to 1e-12 kg m^2 (a gram 30 um from its axis):
+        // iCub's head writes a point mass as 2.4e-35 off the diagonal.
+        if smallest < -(1e-12 * tensor.norm()).max(1e-12) {
             return fail(format!(
                 "link '{name}': <inertia> must be positive semi-definite (smallest eigenvalue {smallest:.3e})"
             ));
@@ -524,11 +583,7 @@ fn moving_joint(joint: &urdf_rs::Joint, path: Placement) -> Result<SpatialJoint,
 /// (a gripper's fingers), and while they are too many, those beyond the seventh; each at 0 or
 /// the nearest limit. An import uses this and says which joints it locked.
 pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>, UrdfError> {
-    let robot = urdf_rs::read_from_string(text).map_err(|error| UrdfError {
-        message: format!("not a readable URDF: {error}"),
-        kind: UrdfErrorKind::Unsupported,
-        lock: Vec::new(),
-    })?;
+    let robot = parse(text)?;
     let held_at = |joint: &urdf_rs::Joint| {
         let (low, high) = (joint.limit.lower, joint.limit.upper);
         if low.is_finite()
