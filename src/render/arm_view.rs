@@ -157,14 +157,18 @@ impl ArmView {
         }
         let painter = ui.painter_at(rect);
         if scene.spatial {
+            // A new arm: the camera fits it (and its path) as it stands.
             if self.orbit_reach != reach {
-                self.orbit.reset(reach);
+                self.orbit.fit(rect, reach, scene);
                 self.orbit_reach = reach;
             }
             let map = self.orbit.view_map(rect, reach);
             let push = gesture::push(ui, &response, &map, scene, &mut self.grabbed);
             if push.is_none() {
                 self.orbit.interact(ui, &response, rect, reach);
+            }
+            if response.double_clicked() {
+                self.orbit.fit(rect, reach, scene);
             }
             spatial_view::paint(ui, &painter, rect, &self.orbit, scene, self.gpu);
             let map = self.orbit.view_map(rect, reach);
@@ -320,16 +324,15 @@ impl ArmView {
 
 /// The scene's lines of text at the view's top left.
 fn legend(painter: &egui::Painter, rect: egui::Rect, scene: &ArmScene) {
+    // Wrapped at the view's width, so a narrow view keeps its hints inside.
+    let wrap = (rect.width() - 16.0).max(40.0);
     let mut y = 6.0;
-    for (text, color) in &scene.legend {
-        painter.text(
-            rect.left_top() + egui::vec2(8.0, y),
-            egui::Align2::LEFT_TOP,
-            text,
-            egui::FontId::proportional(12.0),
-            *color,
-        );
-        y += if y == 6.0 { 18.0 } else { 15.0 };
+    for (k, (text, color)) in scene.legend.iter().enumerate() {
+        let font = egui::FontId::proportional(12.0);
+        let galley = painter.layout(text.clone(), font, *color, wrap);
+        let height = galley.size().y;
+        painter.galley(rect.left_top() + egui::vec2(8.0, y), galley, *color);
+        y += height + if k == 0 { 4.0 } else { 1.0 };
     }
 }
 

@@ -47,6 +47,9 @@ pub struct ArmScene {
     pub push: Option<PushArrow>,
     /// The tool's path and its target now, drawn with the trails.
     pub tool_path: Option<ToolPathLine>,
+    /// Points the arm passes on its way (the desired poses over its first seconds), not
+    /// drawn: what a camera fits.
+    pub extent: Vec<[f64; 3]>,
 }
 
 /// A path in task space as a line of one colour, and a disc where its point should be now.

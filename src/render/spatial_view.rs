@@ -112,8 +112,47 @@ impl Orbit {
         };
     }
 
+    /// The start view (see [`Orbit::reset`]), aimed at the middle of what `scene` shows (its
+    /// arms, where they are going and the tool's path) and zoomed so that it fills most of
+    /// `rect`, below the legend.
+    pub fn fit(&mut self, rect: egui::Rect, reach: f64, scene: &ArmScene) {
+        self.reset(reach);
+        self.target = [0.0; 3];
+        let points = (scene.arms.iter().flat_map(|arm| arm.points.iter()))
+            .chain(&scene.extent)
+            .chain(scene.tool_path.iter().flat_map(|path| path.points.iter()));
+        let (mut low, mut high) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in points {
+            let [x, y, _] = self.project(*p);
+            low = [low[0].min(x), low[1].min(y)];
+            high = [high[0].max(x), high[1].max(y)];
+        }
+        if !(low[0].is_finite() && low[1].is_finite()) {
+            self.reset(reach);
+            return;
+        }
+        let [right, up, _] = self.axes();
+        let (x, y) = (0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]));
+        // The legend takes some 20 points a line at the top; the rest is shared out.
+        let legend = 20.0 * scene.legend.len() as f64;
+        let (width, height) = (f64::from(rect.width()), f64::from(rect.height()));
+        let room = [0.8 * width, (0.85 * height - legend).max(0.4 * height)];
+        let size = [
+            (high[0] - low[0]).max(0.05 * reach),
+            (high[1] - low[1]).max(0.05 * reach),
+        ];
+        let wanted = (room[0] / size[0]).min(room[1] / size[1]);
+        let unit = self.points_per_metre(rect, reach) / self.zoom;
+        self.zoom = (wanted / unit).clamp(0.3, 8.0);
+        // Aimed below the middle by half the legend, so the arm sits under it.
+        let lift = 0.5 * legend / (unit * self.zoom);
+        for k in 0..3 {
+            self.target[k] = x * right[k] + (y + lift) * up[k];
+        }
+    }
+
     /// A drag turns the view, a shift-drag, a secondary-button drag or two fingers pan it, a
-    /// wheel or a pinch zooms, a double click resets.
+    /// wheel or a pinch zooms (the view's double click fits it again).
     pub fn interact(
         &mut self,
         ui: &egui::Ui,
@@ -142,9 +181,6 @@ impl Orbit {
             }
         }
         gesture::zoom(ui, response, &mut self.zoom);
-        if response.double_clicked() {
-            self.reset(reach);
-        }
     }
 }
 

@@ -114,8 +114,32 @@ pub fn arm_scene(
         legend: legend(session, designs, at, hints),
         push: None,
         tool_path: tool_path(session, &sizes, at),
+        extent: extent(first, model, &mut data),
     }
 }
+
+/// The desired poses' points at [`EXTENT_POSES`] instants over the first [`EXTENT_SECONDS`]
+/// (or the horizon, if shorter).
+fn extent(run: &Run, model: &ArmModel, data: &mut ArmData) -> Vec<[f64; 3]> {
+    let span = run
+        .simulation
+        .config()
+        .simulation
+        .horizon
+        .min(EXTENT_SECONDS);
+    let joints = model.dof();
+    (0..EXTENT_POSES)
+        .flat_map(|k| {
+            let t = span * k as f64 / (EXTENT_POSES - 1) as f64;
+            let q = run.simulation.desired_at(t);
+            pose_points(model, data, &q[..joints])
+        })
+        .collect()
+}
+
+/// How much of the reference the camera fits, and in how many poses.
+const EXTENT_SECONDS: f64 = 10.0;
+const EXTENT_POSES: usize = 24;
 
 /// Points along a drawn path.
 const PATH_POINTS: usize = 200;

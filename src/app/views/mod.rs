@@ -305,12 +305,14 @@ impl Views {
             .collect();
         let mut actions = Vec::new();
         let mut pushed = None;
+        let spatial = frame.lab.config().arm.urdf.is_some();
         ui.horizontal_top(|ui| {
+            let total = ui.available_width();
             if layout.arm {
                 let side = if layout.plot_column() {
-                    (ui.available_width() * 0.38).min(height).max(120.0)
+                    (total * arm_share(ui.ctx(), spatial)).clamp(120.0, (total - 240.0).max(120.0))
                 } else {
-                    ui.available_width()
+                    total
                 };
                 pushed = arm_ui(
                     ui,
@@ -318,6 +320,9 @@ impl Views {
                     (frame, &lab.designs),
                     egui::vec2(side, height),
                 );
+                if layout.plot_column() {
+                    splitter_ui(ui, spatial, total, height);
+                }
             }
             if !layout.plot_column() {
                 return;
@@ -392,6 +397,61 @@ impl Views {
         profile.plots.record(profile::ms(started.elapsed()));
         actions
     }
+}
+
+/// Where the arm view's share of the central width is remembered (egui's persisted memory:
+/// across reloads).
+const ARM_SHARE_ID: &str = "arm view share";
+/// The arm view's share when none was chosen: a planar arm's, and one in 3-D's (a robot needs
+/// the room more than a two-link arm).
+const ARM_SHARE: [f32; 2] = [0.38, 0.5];
+
+/// The share of the central width the arm view takes beside the plots.
+fn arm_share(ctx: &egui::Context, spatial: bool) -> f32 {
+    let chosen = ctx.data_mut(|d| d.get_persisted::<f32>(egui::Id::unique(ARM_SHARE_ID)));
+    chosen.unwrap_or(ARM_SHARE[usize::from(spatial)])
+}
+
+/// The handle between the arm view and the plots: a drag (or the arrow keys once focused)
+/// moves it, within a fifth and four fifths of the width; a double click goes back to the
+/// default.
+fn splitter_ui(ui: &mut egui::Ui, spatial: bool, total: f32, height: f32) {
+    let (rect, response) =
+        ui.allocate_exact_size(egui::vec2(8.0, height), egui::Sense::click_and_drag());
+    let share = arm_share(ui.ctx(), spatial);
+    response.widget_info(|| {
+        egui::WidgetInfo::slider(
+            true,
+            f64::from(share),
+            "arm view width (drag, or arrow keys)",
+        )
+    });
+    let keys = if response.has_focus() {
+        ui.input(|i| {
+            f32::from(u8::from(i.key_pressed(egui::Key::ArrowRight)))
+                - f32::from(u8::from(i.key_pressed(egui::Key::ArrowLeft)))
+        })
+    } else {
+        0.0
+    };
+    let moved = response.drag_delta().x / total.max(1.0) + 0.02 * keys;
+    let id = egui::Id::unique(ARM_SHARE_ID);
+    if response.double_clicked() {
+        ui.ctx().data_mut(|d| d.remove::<f32>(id));
+    } else if moved != 0.0 {
+        let share = (share + moved).clamp(0.2, 0.8);
+        ui.ctx().data_mut(|d| d.insert_persisted(id, share));
+    }
+    let active = response.hovered() || response.dragged() || response.has_focus();
+    if active {
+        ui.ctx().set_cursor_icon(egui::CursorIcon::ResizeColumn);
+    }
+    let stroke = if active {
+        ui.visuals().widgets.active.fg_stroke
+    } else {
+        ui.visuals().widgets.noninteractive.bg_stroke
+    };
+    ui.painter().vline(rect.center().x, rect.y_range(), stroke);
 }
 
 /// What the main views show beside the live runs: the pinned designs (as ghosts) and the plots a

@@ -306,6 +306,14 @@ impl Simulation {
         &self.plant.arm
     }
 
+    /// The desired joint positions at `t` (any time: the view frames what the arm will do).
+    pub fn desired_at(&self, t: f64) -> JointVector {
+        let mut reference = JointReference::default();
+        let mut phases = [CellSinCos::default(); MAX_JOINTS];
+        self.setup.plan.evaluate(t, &mut phases, &mut reference);
+        reference.position
+    }
+
     /// Whether the metrics window `[0, horizon]` is complete.
     pub fn horizon_reached(&self) -> bool {
         self.state.step >= self.config.simulation.horizon_steps()
