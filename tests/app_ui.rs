@@ -1773,6 +1773,76 @@ fn the_spatial_view_turns_by_a_drag_pans_by_shift_drag_and_resets_by_a_double_cl
     );
 }
 
+/// The splitter between the arm view and the plots: a drag widens the arm view, the arrow
+/// keys move it once it has focus, egui's persisted memory keeps it (a reload reads it back),
+/// a double click goes back; a robot in 3-D starts with half the width and fills its view.
+#[test]
+fn the_splitter_gives_the_arm_view_room_and_keeps_it() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(3);
+    let width = |harness: &Harness<'static, FuzzyArmApp>| {
+        harness.state().rects().get("arm_view").unwrap().width()
+    };
+    let label = "arm view width (drag, or arrow keys)";
+    let planar = width(&harness);
+    let at = harness
+        .get_by_role_and_label(Role::Slider, label)
+        .rect()
+        .center();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    press(&mut harness, at, true, egui::Modifiers::NONE);
+    for k in 1..=10 {
+        harness.hover_at(at + egui::vec2(10.0 * k as f32, 0.0));
+        harness.run_steps(1);
+    }
+    press(
+        &mut harness,
+        at + egui::vec2(100.0, 0.0),
+        false,
+        egui::Modifiers::NONE,
+    );
+    harness.run_steps(2);
+    let dragged = width(&harness);
+    // The view follows the handle, to the rounding of its share to whole points.
+    assert!(
+        (dragged - planar - 100.0).abs() <= 1.0,
+        "{planar} -> {dragged}"
+    );
+    harness.get_by_role_and_label(Role::Slider, label).focus();
+    harness.run_steps(1);
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run_steps(2);
+    let keyed = width(&harness);
+    assert!(keyed < dragged - 10.0, "{dragged} -> {keyed}");
+    // What a reload reads back: egui's memory, which eframe persists.
+    let share = harness
+        .ctx
+        .data_mut(|d| d.get_persisted::<f32>(egui::Id::unique("arm view share")));
+    let total = share.map(|s| keyed / s).unwrap();
+    assert!(total > 900.0, "the share {share:?} of the central width");
+    // A double click goes back to the planar arm's default.
+    let at = harness
+        .get_by_role_and_label(Role::Slider, label)
+        .rect()
+        .center();
+    harness.hover_at(at);
+    for pressed in [true, false, true, false] {
+        press(&mut harness, at, pressed, egui::Modifiers::NONE);
+    }
+    harness.run_steps(2);
+    assert_eq!(width(&harness), planar);
+    // A robot gets half the width, and its camera fits it: zoomed in past the reach's fit.
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("ur5").unwrap());
+    harness.run_steps(3);
+    let robot = width(&harness);
+    assert!(robot > planar + 50.0, "{planar} -> {robot}");
+    assert!(harness.state().views().arm.orbit.zoom > 1.3);
+}
+
 #[test]
 fn snapshot_of_a_urdf_arm_in_3d() {
     let Some(mut harness) = paused_wgpu_harness() else {

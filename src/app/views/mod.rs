@@ -310,7 +310,10 @@ impl Views {
             let total = ui.available_width();
             if layout.arm {
                 let side = if layout.plot_column() {
-                    (total * arm_share(ui.ctx(), spatial)).clamp(120.0, (total - 240.0).max(120.0))
+                    // Whole points, so the plots beside it do not sit between pixels.
+                    (total * arm_share(ui.ctx(), spatial))
+                        .clamp(120.0, (total - 240.0).max(120.0))
+                        .round()
                 } else {
                     total
                 };
