@@ -17,7 +17,7 @@ use crate::model::frames::{self, BodyPoint};
 use crate::model::plant::Push;
 use crate::render::scene::PushArrow;
 use crate::session::Session;
-use crate::sim::{JointSignal, Signal};
+use crate::sim::{JointSignal, ScalarSignal, Signal};
 use serde::Serialize;
 
 /// New samples a simulated second, at most.
@@ -94,6 +94,8 @@ pub struct PointerPush {
     spring: Spring,
     /// The sample being held: its index in `plant.pushes`.
     sample: Option<usize>,
+    /// The runs' time at the frame that read the pointer for that sample, s.
+    read_at: f64,
 }
 
 /// The push for the page's status.
@@ -110,6 +112,14 @@ pub struct PushStatus {
     /// The grabbed run's latest true disturbance and its observer's estimate, per joint, N m.
     pub d: Vec<f64>,
     pub dhat: Vec<f64>,
+    /// When the frame that read the pointer for the newest sample ran (the runs' time), when
+    /// that sample acts from, and the control period, s: it acts from the next step.
+    pub read_at: f64,
+    pub acts_from: f64,
+    pub control_period: f64,
+    /// The push force the grabbed run recorded last, N, and when.
+    pub recorded_force: [f64; 3],
+    pub recorded_at: f64,
 }
 
 /// The body that a segment of the view's arm belongs to: a planar arm's segment `k` is link
@@ -154,6 +164,7 @@ impl PointerPush {
             force: [0.0; 3],
             spring: Spring::for_arm(arm),
             sample: None,
+            read_at: 0.0,
         })
     }
 
@@ -204,6 +215,7 @@ impl PointerPush {
                 });
                 self.sample = Some(pushes.len() - 1);
                 self.force = wanted;
+                self.read_at = t;
             }
         }
         Some(config)
@@ -245,7 +257,22 @@ impl PointerPush {
                 .map(|j| recorder.last(Signal::Joint(signal, j)).unwrap_or(f64::NAN))
                 .collect()
         };
+        let config = session.config();
+        let acts_from = (self.sample)
+            .and_then(|i| config.plant.pushes.get(i))
+            .map_or(f64::NAN, |sample| sample.from);
+        let pushed = |signal| recorder.last(Signal::Scalar(signal)).unwrap_or(f64::NAN);
         Some(PushStatus {
+            read_at: self.read_at,
+            acts_from,
+            control_period: config.simulation.control_period(),
+            recorded_force: [
+                ScalarSignal::PushX,
+                ScalarSignal::PushY,
+                ScalarSignal::PushZ,
+            ]
+            .map(pushed),
+            recorded_at: recorder.last(Signal::Time).unwrap_or(f64::NAN),
             d: latest(JointSignal::Disturbance),
             dhat: latest(JointSignal::Estimate),
             link: self.link.clone(),

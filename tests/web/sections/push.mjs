@@ -1,6 +1,7 @@
 // Pushing the arm with the mouse: a Ctrl-drag on the planar arm's second link pushes it, the
-// status says the push acts and d_hat rises to meet it, real time holds, and the push is
-// recorded into the page's link.
+// status says the push acts and d_hat rises to meet it, each sample of the force acts from the
+// step after the frame that read the pointer, real time holds, and the push is recorded into the
+// page's link. On a phone a long press pushes the same link.
 
 import { status, simTime, sleep, waitFor, centre } from "../lib.mjs";
 import fs from "node:fs";
@@ -30,13 +31,28 @@ async function pushInThePage({ browser, base, shots, results, check, watch }) {
   await page.mouse.down();
   await page.mouse.move(x + 40, y + 32, { steps: 8 });
   const grabbed = await simTime(page);
-  // Held for 4 s of the page's clock, the pointer still.
+  // Held for 4 s of the page's clock, the pointer still. Each status: the newest sample of
+  // the force acts from the step after the frame that read the pointer (within a control
+  // period of it), and once the run has recorded past that instant it recorded that force.
   const rtf = [];
+  const timing = { samples: 0, latest: 0, recorded: 0 };
   const until = Date.now() + 4000;
   while (Date.now() < until) {
     await sleep(500);
-    rtf.push((await status(page)).real_time_factor);
+    const s = await status(page);
+    rtf.push(s.real_time_factor);
+    const push = s.arm_view.push;
+    if (!push || !Number.isFinite(push.acts_from)) continue;
+    const after = push.acts_from - push.read_at;
+    timing.samples += 1;
+    timing.latest = Math.max(timing.latest, after);
+    check(after > 0 && after <= push.control_period, `a sample read at ${push.read_at} s acts from ${push.acts_from} s, not within the next control period (${push.control_period} s)`);
+    if (push.recorded_at >= push.acts_from) {
+      timing.recorded += 1;
+      check(push.recorded_force.every((f, k) => f === push.force[k]), `the run recorded ${push.recorded_force} at ${push.recorded_at} s, not the sample's ${push.force}`);
+    }
   }
+  check(timing.recorded > 0, `no status saw the run past a sample's start: ${JSON.stringify(timing)}`);
   const pushing = (await status(page)).arm_view.push;
   const held = (await simTime(page)) - grabbed;
   await page.screenshot({ path: path.join(shots, "push-1400x900.png") });
@@ -54,9 +70,48 @@ async function pushInThePage({ browser, base, shots, results, check, watch }) {
   check((await status(page)).arm_view.push === null, "letting go ends the push");
   await waitFor("the link to carry the push", async () => decodeURIComponent(page.url()).includes('"pushes"'), 5_000).catch(() => {});
   check(decodeURIComponent(page.url()).includes('"pushes"'), "the page's link does not carry the recorded push");
-  results.push = { newtons: pushing?.newtons, d: pushing?.d, dhat: pushing?.dhat, samples: pushing?.samples, held_s: held, real_time_factor: rtf };
-  check(Math.min(...rtf.slice(2)) >= 0.9, `real time does not hold while pushing: ${rtf}`);
+  results.push = { newtons: pushing?.newtons, d: pushing?.d, dhat: pushing?.dhat, samples: pushing?.samples, held_s: held, real_time_factor: rtf, timing };
+  // The first second holds the grab's own frames; after it, real time as the issue asks.
+  check(Math.min(...rtf.slice(2)) >= 0.97, `real time does not hold while pushing: ${rtf}`);
   await page.close();
 }
 
-export const sections = [{ name: "pushInThePage", key: "push_in_the_page", run: pushInThePage }];
+/// A phone (390x844, dpr 3, touch): a long press on link 2 grabs it, a finger then pulls it,
+/// and the status reads the push acting; lifting the finger lets go.
+async function pushOnAPhone({ browser, base, shots, check, watch }) {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  watch(page, "phone push");
+  await page.goto(base + "index.html#config=" + encodeURIComponent(JSON.stringify(heldArm())));
+  await waitFor("the held arm to settle", async () => (await simTime(page)) > 1.5, 60_000);
+  const link2 = (await status(page)).rects["arm_view.segment1"];
+  check(link2 !== undefined, "the phone's arm view publishes where link 2 is");
+  if (!link2) return {};
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, points) => cdp.send("Input.dispatchTouchEvent", {
+    type, touchPoints: points.map(([x, y], id) => ({ x, y, id })),
+  });
+  const [x, y] = centre(link2);
+  await touch("touchStart", [[x, y]]);
+  // Longer than egui's long press, the finger still.
+  await sleep(1200);
+  for (let k = 1; k <= 8; k++) {
+    await touch("touchMove", [[x + 4 * k, y + 5 * k]]);
+    await sleep(60);
+  }
+  await sleep(1500);
+  const pushing = (await status(page)).arm_view.push;
+  await page.screenshot({ path: path.join(shots, "phone-push-390x844.png") });
+  check(pushing?.link === "link2", `a long press did not grab link 2: ${JSON.stringify(pushing)}`);
+  check(pushing?.newtons > 1 && Math.abs(pushing?.d?.[1] ?? 0) > 0.5, `the long press does not push: ${JSON.stringify(pushing)}`);
+  await touch("touchEnd", []);
+  await waitFor("the push to end", async () => (await status(page)).arm_view.push === null, 5_000).catch(() => {});
+  check((await status(page)).arm_view.push === null, "lifting the finger ends the push");
+  await context.close();
+  return { newtons: pushing?.newtons, d: pushing?.d, dhat: pushing?.dhat };
+}
+
+export const sections = [
+  { name: "pushInThePage", key: "push_in_the_page", run: pushInThePage },
+  { name: "pushOnAPhone", key: "push_on_a_phone", run: pushOnAPhone },
+];

@@ -62,11 +62,25 @@ async function robotsInThePage(ctx) {
   check(dropped.dof === 7 && dropped.arm_view.spatial, `a dropped panda.urdf did not open: dof ${dropped.dof}`);
   out.dropped = { dof: dropped.dof, spatial: dropped.arm_view.spatial };
   await page.close();
+  // ur5-circle: the tool's path in task space, drawn, in real time with its four controllers.
+  const circle = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(circle, "ur5-circle");
+  await circle.goto(base + "index.html#preset=ur5-circle");
+  await waitFor("ur5-circle to run 3 s", async () => (await simTime(circle)) > 3.0, 60_000);
+  const onPath = await status(circle);
+  check(onPath.preset === "ur5-circle" && onPath.arm_view.spatial, `#preset=ur5-circle did not open it: ${onPath.preset}`);
+  await circle.screenshot({ path: path.join(shots, "ur5-circle-1400x900.png") });
+  await circle.close();
+  const measured = await measure(browser, base + "index.html#preset=ur5-circle", { width: 1400, height: 900 });
+  check(measured.errors.length === 0, `ur5-circle real-time page: ${measured.errors.join("; ")}`);
+  check(measured.real_time_factor >= 0.97, `ur5-circle: ${measured.real_time_factor.toFixed(3)}x real time, below 0.97x`);
+  out.ur5_circle = { real_time_factor: +measured.real_time_factor.toFixed(3), browser_fps: +measured.browser_fps.toFixed(1) };
   return out;
 }
 
 export const sections = [
   // The robots from URDF: ur5 and panda from their links in 3-D, turned by a drag; ur5 keeps
-  // real time with PD, L2 and the proposed law; a dropped .urdf opens.
+  // real time with PD, L2 and the proposed law; a dropped .urdf opens; ur5-circle keeps real
+  // time with its path drawn.
   { name: "robotsInThePage", key: "robots", run: robotsInThePage },
 ];
