@@ -22,6 +22,7 @@ use fuzzyarm::app::job::Task;
 use fuzzyarm::app::{FuzzyArmApp, Notice, Window};
 use fuzzyarm::control::ControllerKind;
 use std::path::{Path, PathBuf};
+use fuzzyarm::trajectory::PathShape;
 use std::sync::Arc;
 
 const SIZE: egui::Vec2 = egui::vec2(1400.0, 900.0);
@@ -1841,6 +1842,51 @@ fn the_splitter_gives_the_arm_view_room_and_keeps_it() {
     let robot = width(&harness);
     assert!(robot > planar + 50.0, "{planar} -> {robot}");
     assert!(harness.state().views().arm.orbit.zoom > 1.3);
+}
+
+/// A plain drag from the tool path's target moves the path: drawn where it goes while the
+/// button is down, and on release the runs restart on the path moved by the drag's offset in
+/// the plane facing the viewer.
+#[test]
+fn dragging_the_target_moves_the_tool_s_path() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("ur5-circle").unwrap());
+    harness.state_mut().set_playing(false);
+    harness.state_mut().step_exact(500);
+    harness.run_steps(3);
+    let config = harness.state().config().clone();
+    let path = config.path.clone().unwrap();
+    let map = harness.state().views().arm.map.unwrap();
+    let t = harness.state().session().time();
+    let target: [f64; 3] = path.position_at(t).into();
+    let at = map.to_screen(target);
+    harness.hover_at(at);
+    harness.run_steps(1);
+    press(&mut harness, at, true, egui::Modifiers::NONE);
+    for k in 1..=10 {
+        harness.hover_at(at + egui::vec2(6.0 * k as f32, 0.0));
+        harness.run_steps(1);
+    }
+    let orbit = harness.state().views().arm.orbit.clone();
+    press(&mut harness, at + egui::vec2(60.0, 0.0), false, egui::Modifiers::NONE);
+    harness.run_steps(2);
+    assert_eq!(harness.state().views().arm.orbit, orbit, "the drag turned the view");
+    let moved = harness.state().config().path.clone().unwrap();
+    let expected = path.shape.translated(std::array::from_fn(|k| {
+        60.0 / map.points_per_metre * map.axes[0][k]
+    }));
+    let (PathShape::Circle { center: got, .. }, PathShape::Circle { center: wanted, .. }) =
+        (&moved.shape, &expected)
+    else {
+        panic!("ur5-circle is a circle");
+    };
+    for k in 0..3 {
+        assert!((got[k] - wanted[k]).abs() < 1e-9, "{got:?} against {wanted:?}");
+    }
+    assert_eq!(harness.state().session().time(), 0.0, "the runs restart on the new path");
+    harness.get_by_label_contains("the tool's path moved by");
 }
 
 #[test]

@@ -86,6 +86,11 @@ pub struct ArmView {
     pub gpu: bool,
     /// While a push holds the arm: the grabbed point's view depth.
     grabbed: Option<f64>,
+    /// While a drag moves the tool's path: the target's view depth and where the drag began.
+    target_held: Option<(f64, [f64; 3])>,
+    /// The frame's move of the tool's path: the offset (world, m), and whether it was let go
+    /// (the caller then moves the path by it).
+    pub path_moved: Option<([f64; 3], bool)>,
     /// How the last frame mapped the world to the view.
     pub map: Option<gesture::ViewMap>,
 }
@@ -99,6 +104,8 @@ impl Default for ArmView {
             orbit_reach: 0.0,
             gpu: false,
             grabbed: None,
+            target_held: None,
+            path_moved: None,
             map: None,
         }
     }
@@ -163,8 +170,13 @@ impl ArmView {
                 self.orbit_reach = reach;
             }
             let map = self.orbit.view_map(rect, reach);
-            let push = gesture::push(ui, &response, &map, scene, &mut self.grabbed);
-            if push.is_none() {
+            self.path_moved =
+                gesture::drag_target(ui, &response, &map, scene, &mut self.target_held);
+            let push = match self.path_moved {
+                Some(_) => None,
+                None => gesture::push(ui, &response, &map, scene, &mut self.grabbed),
+            };
+            if push.is_none() && self.path_moved.is_none() {
                 self.orbit.interact(ui, &response, rect, reach);
             }
             if response.double_clicked() {
@@ -177,8 +189,12 @@ impl ArmView {
             return (response, push);
         }
         let map = gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre);
-        let push = gesture::push(ui, &response, &map, scene, &mut self.grabbed);
-        if push.is_none() {
+        self.path_moved = gesture::drag_target(ui, &response, &map, scene, &mut self.target_held);
+        let push = match self.path_moved {
+            Some(_) => None,
+            None => gesture::push(ui, &response, &map, scene, &mut self.grabbed),
+        };
+        if push.is_none() && self.path_moved.is_none() {
             self.interact(ui, &response, rect, reach);
         }
         let ppm = self.points_per_metre(rect, reach);
@@ -203,10 +219,14 @@ impl ArmView {
         gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre)
     }
 
-    /// What goes over the arm: the push's arrow, the legend.
+    /// What goes over the arm: the push's arrow, the tool's path where a drag is moving it,
+    /// the legend.
     fn overlay(&self, painter: &egui::Painter, map: &gesture::ViewMap, scene: &ArmScene) {
         if let Some(arrow) = &scene.push {
             gesture::paint_push(painter, map, arrow);
+        }
+        if let (Some((offset, false)), Some(path)) = (self.path_moved, &scene.tool_path) {
+            gesture::paint_moved_path(painter, map, path, offset);
         }
         legend(painter, map.rect, scene);
     }

@@ -164,6 +164,65 @@ pub fn push(
     None
 }
 
+/// How near the tool path's target disc a drag must start to move the path, points.
+const TARGET_REACH: f32 = 14.0;
+
+/// A plain drag (no modifier) that starts on the tool path's target moves the path with the
+/// pointer, in the plane through the target that faces the viewer; `held` keeps the target's
+/// view depth and where the drag took it from. Returns the offset so far (world, m) and
+/// whether the button was let go (the path then moves there).
+pub fn drag_target(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    map: &ViewMap,
+    scene: &ArmScene,
+    held: &mut Option<(f64, [f64; 3])>,
+) -> Option<([f64; 3], bool)> {
+    let (command, origin, down, latest) = ui.input(|i| {
+        let pointer = &i.pointer;
+        (
+            i.modifiers.command,
+            pointer.press_origin(),
+            pointer.primary_down(),
+            pointer.latest_pos(),
+        )
+    });
+    if held.is_none() && response.drag_started() && !command {
+        let target = scene.tool_path.as_ref()?.target;
+        let pos = origin.or(response.interact_pointer_pos())?;
+        if map.to_screen(target).distance(pos) <= TARGET_REACH {
+            let depth = map.to_view(target)[2];
+            *held = Some((depth, map.from_screen(pos, depth)));
+        }
+    }
+    let (depth, start) = (*held)?;
+    let now = latest.map_or(start, |pos| map.from_screen(pos, depth));
+    let offset = std::array::from_fn(|k| now[k] - start[k]);
+    if !down {
+        *held = None;
+    }
+    Some((offset, !down))
+}
+
+/// The tool's path where a drag is taking it: its outline moved by `offset`, and its target.
+pub fn paint_moved_path(
+    painter: &egui::Painter,
+    map: &ViewMap,
+    path: &super::scene::ToolPathLine,
+    offset: [f64; 3],
+) {
+    let moved = |p: &[f64; 3]| map.to_screen(std::array::from_fn(|k| p[k] + offset[k]));
+    let color = egui::Color32::from_rgb(250, 215, 120);
+    let points: Vec<egui::Pos2> = path.points.iter().map(moved).collect();
+    painter.add(egui::Shape::dashed_line(
+        &points,
+        egui::Stroke::new(1.5, color),
+        6.0,
+        4.0,
+    ));
+    painter.circle_stroke(moved(&path.target), 6.0, egui::Stroke::new(2.0, color));
+}
+
 /// The push drawn as an arrow from the grabbed point toward the pointer, with its force in N.
 pub fn paint_push(painter: &egui::Painter, map: &ViewMap, arrow: &PushArrow) {
     let (from, to) = (map.to_screen(arrow.from), map.to_screen(arrow.to));

@@ -210,7 +210,7 @@ fn legend(
     hints: bool,
 ) -> Vec<(String, Color32)> {
     let path = match session.config().path {
-        Some(_) => "   yellow: the tool's path",
+        Some(_) => "   yellow: the tool's path (drag its disc to move it)",
         None => "",
     };
     let mut legend = vec![(

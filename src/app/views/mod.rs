@@ -611,6 +611,23 @@ fn arm_ui(
     if frame.layout.highlights(View::Arm) {
         highlight(ui, drawn.rect);
     }
+    // The tool's path let go where a drag took it: the runs restart on the moved path.
+    if let (Some((offset, true)), Some(path)) = (arm.path_moved, &lab.config().path)
+        && offset.iter().any(|x| *x != 0.0)
+    {
+        let mut config = lab.config().clone();
+        let moved = path.shape.translated(offset);
+        if let Some(path) = config.path.as_mut() {
+            path.shape = moved;
+        }
+        return Some(Action::ApplyAndSay {
+            config: Box::new(config),
+            note: format!(
+                "the tool's path moved by ({:.3}, {:.3}, {:.3}) m",
+                offset[0], offset[1], offset[2]
+            ),
+        });
+    }
     push.map(Action::Push)
 }
 

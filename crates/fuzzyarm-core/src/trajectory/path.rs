@@ -257,6 +257,27 @@ impl PathShape {
         }
     }
 
+    /// The same shape moved by `offset` (world frame, m): what dragging its target does.
+    pub fn translated(&self, offset: [f64; 3]) -> PathShape {
+        let moved = |p: &[f64; 3]| -> [f64; 3] { std::array::from_fn(|k| p[k] + offset[k]) };
+        let mut shape = self.clone();
+        match &mut shape {
+            PathShape::Line { from, to, .. } => {
+                *from = moved(from);
+                *to = moved(to);
+            }
+            PathShape::Circle { center, .. } | PathShape::FigureEight { center, .. } => {
+                *center = moved(center);
+            }
+            PathShape::Waypoints { points } => {
+                for point in points {
+                    point.position = moved(&point.position);
+                }
+            }
+        }
+        shape
+    }
+
     /// The position at `t`, m.
     pub fn position_at(&self, t: f64) -> Vec3 {
         match self {
@@ -357,6 +378,29 @@ mod tests {
         for k in 0..40 {
             let p = shape.position_at(0.1 * k as f64) - Vec3::new(0.4, 0.1, 0.3);
             assert!((p.norm() - 0.1).abs() < 1e-15 && p.x.abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn a_moved_shape_is_the_shape_moved() {
+        let offset = [0.05, -0.02, 0.1];
+        for shape in [
+            circle(),
+            PathShape::Line {
+                from: [0.1; 3],
+                to: [0.3, 0.0, 0.2],
+                period: 2.0,
+            },
+        ] {
+            let moved = shape.translated(offset);
+            for k in 0..10 {
+                let t = 0.37 * k as f64;
+                let shift = moved.position_at(t) - shape.position_at(t);
+                assert!(
+                    (shift - Vec3::from(offset)).norm() < 1e-15,
+                    "{shape:?} at {t}"
+                );
+            }
         }
     }
 
