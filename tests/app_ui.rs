@@ -21,8 +21,8 @@ use fuzzyarm::app::job::State;
 use fuzzyarm::app::job::Task;
 use fuzzyarm::app::{FuzzyArmApp, Notice, Window};
 use fuzzyarm::control::ControllerKind;
-use std::path::{Path, PathBuf};
 use fuzzyarm::trajectory::PathShape;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 const SIZE: egui::Vec2 = egui::vec2(1400.0, 900.0);
@@ -1870,9 +1870,18 @@ fn dragging_the_target_moves_the_tool_s_path() {
         harness.run_steps(1);
     }
     let orbit = harness.state().views().arm.orbit.clone();
-    press(&mut harness, at + egui::vec2(60.0, 0.0), false, egui::Modifiers::NONE);
+    press(
+        &mut harness,
+        at + egui::vec2(60.0, 0.0),
+        false,
+        egui::Modifiers::NONE,
+    );
     harness.run_steps(2);
-    assert_eq!(harness.state().views().arm.orbit, orbit, "the drag turned the view");
+    assert_eq!(
+        harness.state().views().arm.orbit,
+        orbit,
+        "the drag turned the view"
+    );
     let moved = harness.state().config().path.clone().unwrap();
     let expected = path.shape.translated(std::array::from_fn(|k| {
         60.0 / map.points_per_metre * map.axes[0][k]
@@ -1883,9 +1892,16 @@ fn dragging_the_target_moves_the_tool_s_path() {
         panic!("ur5-circle is a circle");
     };
     for k in 0..3 {
-        assert!((got[k] - wanted[k]).abs() < 1e-9, "{got:?} against {wanted:?}");
+        assert!(
+            (got[k] - wanted[k]).abs() < 1e-9,
+            "{got:?} against {wanted:?}"
+        );
     }
-    assert_eq!(harness.state().session().time(), 0.0, "the runs restart on the new path");
+    assert_eq!(
+        harness.state().session().time(),
+        0.0,
+        "the runs restart on the new path"
+    );
     harness.get_by_label_contains("the tool's path moved by");
 }
 

@@ -112,8 +112,14 @@ pub struct PushStatus {
     /// The grabbed run's latest true disturbance and its observer's estimate, per joint, N m.
     pub d: Vec<f64>,
     pub dhat: Vec<f64>,
-    /// When the frame that read the pointer for the newest sample ran (the runs' time), when
-    /// that sample acts from, and the control period, s: it acts from the next step.
+    pub timing: PushTiming,
+}
+
+/// When the newest sample of the force reaches the plant.
+#[derive(Debug, Clone, Serialize)]
+pub struct PushTiming {
+    /// When the frame that read the pointer for it ran (the runs' time), when it acts from,
+    /// and the control period, s: it acts from the next step.
     pub read_at: f64,
     pub acts_from: f64,
     pub control_period: f64,
@@ -262,17 +268,19 @@ impl PointerPush {
             .and_then(|i| config.plant.pushes.get(i))
             .map_or(f64::NAN, |sample| sample.from);
         let pushed = |signal| recorder.last(Signal::Scalar(signal)).unwrap_or(f64::NAN);
+        let recorded_force = [
+            ScalarSignal::PushX,
+            ScalarSignal::PushY,
+            ScalarSignal::PushZ,
+        ];
         Some(PushStatus {
-            read_at: self.read_at,
-            acts_from,
-            control_period: config.simulation.control_period(),
-            recorded_force: [
-                ScalarSignal::PushX,
-                ScalarSignal::PushY,
-                ScalarSignal::PushZ,
-            ]
-            .map(pushed),
-            recorded_at: recorder.last(Signal::Time).unwrap_or(f64::NAN),
+            timing: PushTiming {
+                read_at: self.read_at,
+                acts_from,
+                control_period: config.simulation.control_period(),
+                recorded_force: recorded_force.map(pushed),
+                recorded_at: recorder.last(Signal::Time).unwrap_or(f64::NAN),
+            },
             d: latest(JointSignal::Disturbance),
             dhat: latest(JointSignal::Estimate),
             link: self.link.clone(),

@@ -41,7 +41,7 @@ async function pushInThePage({ browser, base, shots, results, check, watch }) {
     await sleep(500);
     const s = await status(page);
     rtf.push(s.real_time_factor);
-    const push = s.arm_view.push;
+    const push = s.arm_view.push?.timing && { ...s.arm_view.push.timing, force: s.arm_view.push.force };
     if (!push || !Number.isFinite(push.acts_from)) continue;
     const after = push.acts_from - push.read_at;
     timing.samples += 1;

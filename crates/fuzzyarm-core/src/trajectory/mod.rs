@@ -2,13 +2,15 @@
 //! task space ([`path`]), resolved into joint space by inverse kinematics ([`resolve`]).
 
 pub mod path;
+mod reference;
 pub mod resolve;
 
 pub use path::{PathShape, ToolPath, Waypoint};
+pub use reference::JointReference;
 pub use resolve::{PathWarning, PathWarningKind, ResolvedPath};
 
 use crate::check::{ANGLE, Checker, Range, TIME};
-use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
+use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::trig::CellSinCos;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -168,24 +170,6 @@ impl JointTrajectory {
                         / (duration * duration),
                 }
             }
-        }
-    }
-}
-
-/// Desired joint vectors at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct JointReference {
-    pub position: JointVector,
-    pub velocity: JointVector,
-    pub acceleration: JointVector,
-}
-
-impl Default for JointReference {
-    fn default() -> Self {
-        Self {
-            position: ZERO_VECTOR,
-            velocity: ZERO_VECTOR,
-            acceleration: ZERO_VECTOR,
         }
     }
 }

@@ -6,8 +6,8 @@
 //!
 //! A step then reads one spline segment: no inverse kinematics, no allocation.
 
-use super::JointReference;
 use super::path::{PathSpan, ToolPath};
+use super::reference::JointReference;
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::frames::{self, BodyPoint};
