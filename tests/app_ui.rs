@@ -1886,11 +1886,12 @@ fn dragging_the_target_moves_the_tool_s_path() {
     let expected = path.shape.translated(std::array::from_fn(|k| {
         60.0 / map.points_per_metre * map.axes[0][k]
     }));
-    let (PathShape::Circle { center: got, .. }, PathShape::Circle { center: wanted, .. }) =
+    let (PathShape::Circle { plane: got, .. }, PathShape::Circle { plane: wanted, .. }) =
         (&moved.shape, &expected)
     else {
         panic!("ur5-circle is a circle");
     };
+    let (got, wanted) = (got.center, wanted.center);
     for k in 0..3 {
         assert!(
             (got[k] - wanted[k]).abs() < 1e-9,

@@ -369,15 +369,10 @@ fn ur5_circle_keeps_the_tool_on_its_circle() {
     assert!(!stderr(&out).contains("warning (path)"), "{}", stderr(&out));
     let config = fuzzyarm::presets::load("ur5-circle").unwrap();
     let path = config.path.clone().unwrap();
-    let PathShape::Circle {
-        center,
-        radius,
-        normal,
-        ..
-    } = path.shape
-    else {
+    let PathShape::Circle { plane, radius, .. } = path.shape else {
         panic!("ur5-circle is a circle");
     };
+    let (center, normal) = (plane.center, plane.normal);
     let model = config.arm.model().unwrap();
     let at = model.body_point(&path.link, path.point).unwrap();
     let mut data = ArmData::new(&model);

@@ -136,15 +136,7 @@ pub fn push(
     scene: &ArmScene,
     grabbed: &mut Option<f64>,
 ) -> Option<PushGesture> {
-    let (command, origin, down, latest) = ui.input(|i| {
-        let pointer = &i.pointer;
-        (
-            i.modifiers.command,
-            pointer.press_origin(),
-            pointer.primary_down(),
-            pointer.latest_pos(),
-        )
-    });
+    let (command, origin, down, latest) = pointer_now(ui);
     if grabbed.is_some() && !down {
         *grabbed = None;
         return Some(PushGesture::Release);
@@ -164,6 +156,20 @@ pub fn push(
     None
 }
 
+/// Whether Ctrl (Cmd) is held, where the press began, whether the primary button is down,
+/// where the pointer is.
+fn pointer_now(ui: &egui::Ui) -> (bool, Option<egui::Pos2>, bool, Option<egui::Pos2>) {
+    ui.input(|i| {
+        let pointer = &i.pointer;
+        (
+            i.modifiers.command,
+            pointer.press_origin(),
+            pointer.primary_down(),
+            pointer.latest_pos(),
+        )
+    })
+}
+
 /// How near the tool path's target disc a drag must start to move the path, points.
 const TARGET_REACH: f32 = 14.0;
 
@@ -178,15 +184,7 @@ pub fn drag_target(
     scene: &ArmScene,
     held: &mut Option<(f64, [f64; 3])>,
 ) -> Option<([f64; 3], bool)> {
-    let (command, origin, down, latest) = ui.input(|i| {
-        let pointer = &i.pointer;
-        (
-            i.modifiers.command,
-            pointer.press_origin(),
-            pointer.primary_down(),
-            pointer.latest_pos(),
-        )
-    });
+    let (command, origin, down, latest) = pointer_now(ui);
     if held.is_none() && response.drag_started() && !command {
         let target = scene.tool_path.as_ref()?.target;
         let pos = origin.or(response.interact_pointer_pos())?;

@@ -13,7 +13,7 @@ use fuzzyarm_core::model::arm::{ArmData, ArmModel};
 use fuzzyarm_core::model::frames::{self, point_jacobian};
 use fuzzyarm_core::presets;
 use fuzzyarm_core::trajectory::{
-    JointReference, PathShape, PathWarningKind, Plan, ToolPath, Waypoint,
+    JointReference, PathPlane, PathShape, PathWarningKind, Plan, ToolPath, Waypoint,
 };
 
 fn plan_of(config: &Config) -> (ArmModel, Plan) {
@@ -44,13 +44,20 @@ fn three_link_on(shape: PathShape) -> Config {
     config
 }
 
-fn figure_eight() -> PathShape {
-    PathShape::FigureEight {
-        center: [1.2, 0.9, 0.0],
-        width: 0.6,
-        height: 0.3,
+/// The planar arms' plane about `center`, shapes starting toward +x.
+fn xy_plane(center: [f64; 3]) -> PathPlane {
+    PathPlane {
+        center,
         normal: [0.0, 0.0, 1.0],
         start: [1.0, 0.0, 0.0],
+    }
+}
+
+fn figure_eight() -> PathShape {
+    PathShape::FigureEight {
+        plane: xy_plane([1.2, 0.9, 0.0]),
+        width: 0.6,
+        height: 0.3,
         period: 3.0,
     }
 }
@@ -168,10 +175,8 @@ fn a_closed_shape_repeats_and_the_held_orientation_holds() {
 fn out_of_reach_and_singular_stretches_are_named_with_their_time() {
     // The three-link arm reaches 2.4 m: a circle out to 2.6 m leaves its workspace.
     let far = three_link_on(PathShape::Circle {
-        center: [2.0, 0.0, 0.0],
+        plane: xy_plane([2.0, 0.0, 0.0]),
         radius: 0.6,
-        normal: [0.0, 0.0, 1.0],
-        start: [1.0, 0.0, 0.0],
         period: 4.0,
     });
     let (_, plan) = plan_of(&far);

@@ -5,7 +5,7 @@ pub mod path;
 mod reference;
 pub mod resolve;
 
-pub use path::{PathShape, ToolPath, Waypoint};
+pub use path::{PathPlane, PathShape, ToolPath, Waypoint};
 pub use reference::JointReference;
 pub use resolve::{PathWarning, PathWarningKind, ResolvedPath};
 

@@ -46,34 +46,63 @@ pub enum PathShape {
         #[schemars(transform = ToolPath::PERIOD.schema())]
         period: f64,
     },
-    /// A circle about `center` in the plane normal to `normal`, starting from the side
-    /// `start` points to, turning right-handed about `normal`, once a `period`.
+    /// A circle of `radius` about the plane's centre, starting on the side its `start` points
+    /// to, turning right-handed about its normal, once a `period`.
     Circle {
-        #[schemars(transform = ToolPath::POSITION.schema())]
-        center: [f64; 3],
+        plane: PathPlane,
         #[schemars(transform = ToolPath::LENGTH.schema())]
         radius: f64,
-        normal: [f64; 3],
-        start: [f64; 3],
         #[schemars(transform = ToolPath::PERIOD.schema())]
         period: f64,
     },
-    /// Gerono's lemniscate about `center`: `width` along `start`, `height` across it in the
-    /// plane normal to `normal`, starting at the crossing, once a `period`.
+    /// Gerono's lemniscate about the plane's centre: `width` along its `start`, `height`
+    /// across, starting at the crossing, once a `period`.
     FigureEight {
-        #[schemars(transform = ToolPath::POSITION.schema())]
-        center: [f64; 3],
+        plane: PathPlane,
         #[schemars(transform = ToolPath::LENGTH.schema())]
         width: f64,
         #[schemars(transform = ToolPath::LENGTH.schema())]
         height: f64,
-        normal: [f64; 3],
-        start: [f64; 3],
         #[schemars(transform = ToolPath::PERIOD.schema())]
         period: f64,
     },
     /// Through `points` in order, a minimum-jerk move from each to the next (at rest at each).
     Waypoints { points: Vec<Waypoint> },
+}
+
+/// Where a closed shape lies: its centre (world frame, m), the plane's normal, and the
+/// direction in the plane (projected into it) that the shape starts toward.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PathPlane {
+    #[schemars(transform = ToolPath::POSITION.schema())]
+    pub center: [f64; 3],
+    pub normal: [f64; 3],
+    pub start: [f64; 3],
+}
+
+impl PathPlane {
+    fn check(&self, check: &mut Checker) {
+        check.all("center", &self.center, ToolPath::POSITION);
+        let (n, s) = (Vec3::from(self.normal), Vec3::from(self.start));
+        let finite = |v: &Vec3| v.iter().all(|x| x.is_finite() && x.abs() <= 1e6);
+        if !finite(&n) || n.norm() < 1e-9 {
+            check.fail("normal", "must be a finite direction, not zero");
+        } else if !finite(&s) || n.normalize().cross(&s).norm() < 1e-9 * s.norm().max(1.0) {
+            check.fail(
+                "start",
+                "must be a finite direction that is not along the normal",
+            );
+        }
+    }
+
+    /// `center + a u + b v`: `u` along `start` (in the plane), `v = n x u`.
+    fn at(&self, a: f64, b: f64) -> Vec3 {
+        let n = Vec3::from(self.normal).normalize();
+        let s = Vec3::from(self.start);
+        let u = (s - s.dot(&n) * n).normalize();
+        Vec3::from(self.center) + a * u + b * n.cross(&u)
+    }
 }
 
 /// Where the point is at a time.
@@ -145,23 +174,14 @@ impl ToolPath {
                 flat(check, "from", *from);
                 flat(check, "to", *to);
             }
-            PathShape::Circle {
-                center,
-                normal,
-                start,
-                ..
-            }
-            | PathShape::FigureEight {
-                center,
-                normal,
-                start,
-                ..
-            } => {
-                flat(check, "center", *center);
-                flat(check, "start", *start);
-                if normal[0] != 0.0 || normal[1] != 0.0 {
-                    check.fail("normal", "a planar arm's plane is x-y: the normal is z");
-                }
+            PathShape::Circle { plane, .. } | PathShape::FigureEight { plane, .. } => {
+                check.field("plane", |check| {
+                    flat(check, "center", plane.center);
+                    flat(check, "start", plane.start);
+                    if plane.normal[0] != 0.0 || plane.normal[1] != 0.0 {
+                        check.fail("normal", "a planar arm's plane is x-y: the normal is z");
+                    }
+                });
             }
             PathShape::Waypoints { points } => check.field("points", |check| {
                 for (i, point) in points.iter().enumerate() {
@@ -187,29 +207,23 @@ impl PathShape {
                 check.range("period", *period, ToolPath::PERIOD);
             }
             PathShape::Circle {
-                center,
+                plane,
                 radius,
-                normal,
-                start,
                 period,
             } => {
-                check.all("center", center, ToolPath::POSITION);
+                check.field("plane", |check| plane.check(check));
                 check.range("radius", *radius, ToolPath::LENGTH);
-                check_plane(check, normal, start);
                 check.range("period", *period, ToolPath::PERIOD);
             }
             PathShape::FigureEight {
-                center,
+                plane,
                 width,
                 height,
-                normal,
-                start,
                 period,
             } => {
-                check.all("center", center, ToolPath::POSITION);
+                check.field("plane", |check| plane.check(check));
                 check.range("width", *width, ToolPath::LENGTH);
                 check.range("height", *height, ToolPath::LENGTH);
-                check_plane(check, normal, start);
                 check.range("period", *period, ToolPath::PERIOD);
             }
             PathShape::Waypoints { points } => check.field("points", |check| {
@@ -266,8 +280,8 @@ impl PathShape {
                 *from = moved(from);
                 *to = moved(to);
             }
-            PathShape::Circle { center, .. } | PathShape::FigureEight { center, .. } => {
-                *center = moved(center);
+            PathShape::Circle { plane, .. } | PathShape::FigureEight { plane, .. } => {
+                plane.center = moved(&plane.center);
             }
             PathShape::Waypoints { points } => {
                 for point in points {
@@ -286,55 +300,28 @@ impl PathShape {
                 Vec3::from(*from) + s * (Vec3::from(*to) - Vec3::from(*from))
             }
             PathShape::Circle {
-                center,
+                plane,
                 radius,
-                normal,
-                start,
                 period,
             } => {
-                let (u, v) = plane_axes(normal, start);
                 let (sin, cos) = (TAU * t / period).sin_cos();
-                Vec3::from(*center) + *radius * (cos * u + sin * v)
+                plane.at(radius * cos, radius * sin)
             }
             PathShape::FigureEight {
-                center,
+                plane,
                 width,
                 height,
-                normal,
-                start,
                 period,
             } => {
-                let (u, v) = plane_axes(normal, start);
                 let angle = TAU * t / period;
-                Vec3::from(*center)
-                    + 0.5 * *width * angle.sin() * u
-                    + 0.5 * *height * (2.0 * angle).sin() * v
+                plane.at(
+                    0.5 * width * angle.sin(),
+                    0.5 * height * (2.0 * angle).sin(),
+                )
             }
             PathShape::Waypoints { points } => waypoint_position(points, t),
         }
     }
-}
-
-/// A plane's normal is not zero and `start` is not along it.
-fn check_plane(check: &mut Checker, normal: &[f64; 3], start: &[f64; 3]) {
-    let (n, s) = (Vec3::from(*normal), Vec3::from(*start));
-    let finite = |v: &Vec3| v.iter().all(|x| x.is_finite() && x.abs() <= 1e6);
-    if !finite(&n) || n.norm() < 1e-9 {
-        check.fail("normal", "must be a finite direction, not zero");
-    } else if !finite(&s) || n.normalize().cross(&s).norm() < 1e-9 * s.norm().max(1.0) {
-        check.fail(
-            "start",
-            "must be a finite direction that is not along the normal",
-        );
-    }
-}
-
-/// The plane's unit axes: `u` along `start` (projected into the plane), `v = n x u`.
-fn plane_axes(normal: &[f64; 3], start: &[f64; 3]) -> (Vec3, Vec3) {
-    let n = Vec3::from(*normal).normalize();
-    let s = Vec3::from(*start);
-    let u = (s - s.dot(&n) * n).normalize();
-    (u, n.cross(&u))
 }
 
 /// Minimum jerk from each waypoint to the next, the first held before, the last after.
@@ -361,10 +348,12 @@ mod tests {
 
     fn circle() -> PathShape {
         PathShape::Circle {
-            center: [0.4, 0.1, 0.3],
+            plane: PathPlane {
+                center: [0.4, 0.1, 0.3],
+                normal: [1.0, 0.0, 0.0],
+                start: [0.0, 0.0, 1.0],
+            },
             radius: 0.1,
-            normal: [1.0, 0.0, 0.0],
-            start: [0.0, 0.0, 1.0],
             period: 4.0,
         }
     }
@@ -433,10 +422,12 @@ mod tests {
     fn bad_shapes_name_their_field() {
         let mut check = Checker::at("path.shape");
         PathShape::Circle {
-            center: [0.0; 3],
+            plane: PathPlane {
+                center: [0.0; 3],
+                normal: [0.0, 0.0, 1.0],
+                start: [0.0, 0.0, 2.0],
+            },
             radius: -1.0,
-            normal: [0.0, 0.0, 1.0],
-            start: [0.0, 0.0, 2.0],
             period: 0.0,
         }
         .check(&mut check);
@@ -448,7 +439,11 @@ mod tests {
             .collect();
         assert_eq!(
             paths,
-            ["path.shape.radius", "path.shape.start", "path.shape.period"]
+            [
+                "path.shape.plane.start",
+                "path.shape.radius",
+                "path.shape.period"
+            ]
         );
         let mut check = Checker::at("path.shape");
         let at = |time| Waypoint {
