@@ -713,6 +713,18 @@ fn press(
     });
 }
 
+/// A primary-button drag from `at` by `step` ten times, a frame each, then let go.
+fn drag_by(harness: &mut Harness<'static, FuzzyArmApp>, at: egui::Pos2, step: egui::Vec2) {
+    press(harness, at, true, egui::Modifiers::NONE);
+    harness.run_steps(1);
+    for k in 1..=10 {
+        harness.hover_at(at + step * k as f32);
+        harness.run_steps(1);
+    }
+    press(harness, at + step * 10.0, false, egui::Modifiers::NONE);
+    harness.run_steps(1);
+}
+
 /// Whether the workbench window's job started and no longer runs.
 fn ended(app: &FuzzyArmApp, window: Window) -> bool {
     app.workbench().entry(window).ended()
@@ -1104,19 +1116,7 @@ fn the_arm_view_pans_by_a_drag_and_zooms_by_a_pinch() {
     harness.run_steps(1);
     assert!((harness.state().views().arm.zoom - 2.0).abs() < 1e-9);
     // One finger (or the mouse) drags the view.
-    press(&mut harness, at, true, egui::Modifiers::NONE);
-    harness.run_steps(1);
-    for k in 1..=10 {
-        harness.hover_at(at + egui::vec2(6.0 * k as f32, 0.0));
-        harness.run_steps(1);
-    }
-    press(
-        &mut harness,
-        at + egui::vec2(60.0, 0.0),
-        false,
-        egui::Modifiers::NONE,
-    );
-    harness.run_steps(1);
+    drag_by(&mut harness, at, egui::vec2(6.0, 0.0));
     let centre = harness.state().views().arm.centre;
     assert!(centre[0] < -1e-3 && centre[1].abs() < 1e-9, "{centre:?}");
 }
@@ -1793,18 +1793,8 @@ fn the_splitter_gives_the_arm_view_room_and_keeps_it() {
         .center();
     harness.hover_at(at);
     harness.run_steps(1);
-    press(&mut harness, at, true, egui::Modifiers::NONE);
-    for k in 1..=10 {
-        harness.hover_at(at + egui::vec2(10.0 * k as f32, 0.0));
-        harness.run_steps(1);
-    }
-    press(
-        &mut harness,
-        at + egui::vec2(100.0, 0.0),
-        false,
-        egui::Modifiers::NONE,
-    );
-    harness.run_steps(2);
+    drag_by(&mut harness, at, egui::vec2(10.0, 0.0));
+    harness.run_steps(1);
     let dragged = width(&harness);
     // The view follows the handle, to the rounding of its share to whole points.
     assert!(
@@ -1864,19 +1854,9 @@ fn dragging_the_target_moves_the_tool_s_path() {
     let at = map.to_screen(target);
     harness.hover_at(at);
     harness.run_steps(1);
-    press(&mut harness, at, true, egui::Modifiers::NONE);
-    for k in 1..=10 {
-        harness.hover_at(at + egui::vec2(6.0 * k as f32, 0.0));
-        harness.run_steps(1);
-    }
     let orbit = harness.state().views().arm.orbit.clone();
-    press(
-        &mut harness,
-        at + egui::vec2(60.0, 0.0),
-        false,
-        egui::Modifiers::NONE,
-    );
-    harness.run_steps(2);
+    drag_by(&mut harness, at, egui::vec2(6.0, 0.0));
+    harness.run_steps(1);
     assert_eq!(
         harness.state().views().arm.orbit,
         orbit,

@@ -206,24 +206,12 @@ impl PathShape {
                 check.all("to", to, ToolPath::POSITION);
                 check.range("period", *period, ToolPath::PERIOD);
             }
-            PathShape::Circle {
-                plane,
-                radius,
-                period,
-            } => {
+            PathShape::Circle { plane, period, .. }
+            | PathShape::FigureEight { plane, period, .. } => {
                 check.field("plane", |check| plane.check(check));
-                check.range("radius", *radius, ToolPath::LENGTH);
-                check.range("period", *period, ToolPath::PERIOD);
-            }
-            PathShape::FigureEight {
-                plane,
-                width,
-                height,
-                period,
-            } => {
-                check.field("plane", |check| plane.check(check));
-                check.range("width", *width, ToolPath::LENGTH);
-                check.range("height", *height, ToolPath::LENGTH);
+                for (field, length) in self.lengths() {
+                    check.range(field, length, ToolPath::LENGTH);
+                }
                 check.range("period", *period, ToolPath::PERIOD);
             }
             PathShape::Waypoints { points } => check.field("points", |check| {
@@ -255,6 +243,17 @@ impl PathShape {
                     });
                 }
             }),
+        }
+    }
+
+    /// A closed shape's sizes, m, by field.
+    fn lengths(&self) -> Vec<(&'static str, f64)> {
+        match self {
+            PathShape::Circle { radius, .. } => vec![("radius", *radius)],
+            PathShape::FigureEight { width, height, .. } => {
+                vec![("width", *width), ("height", *height)]
+            }
+            PathShape::Line { .. } | PathShape::Waypoints { .. } => Vec::new(),
         }
     }
 
