@@ -1803,10 +1803,15 @@ fn the_splitter_gives_the_arm_view_room_and_keeps_it() {
     );
     harness.get_by_role_and_label(Role::Slider, label).focus();
     harness.run_steps(1);
-    harness.key_press(egui::Key::ArrowLeft);
-    harness.run_steps(2);
-    let keyed = width(&harness);
-    assert!(keyed < dragged - 10.0, "{dragged} -> {keyed}");
+    // Each press moves it by 2% of the width: the focus stays on the handle.
+    let mut keyed = dragged;
+    for _ in 0..2 {
+        harness.key_press(egui::Key::ArrowLeft);
+        harness.run_steps(2);
+        let now = width(&harness);
+        assert!(now < keyed - 10.0, "{keyed} -> {now}");
+        keyed = now;
+    }
     // What a reload reads back: egui's memory, which eframe persists.
     let share = harness
         .ctx

@@ -179,8 +179,9 @@ impl ArmView {
             if push.is_none() && self.path_moved.is_none() {
                 self.orbit.interact(ui, &response, rect, reach);
             }
+            // A double click fits again, next frame (the scene then carries what to fit).
             if response.double_clicked() {
-                self.orbit.fit(rect, reach, scene);
+                self.orbit_reach = 0.0;
             }
             spatial_view::paint(ui, &painter, rect, &self.orbit, scene, self.gpu);
             let map = self.orbit.view_map(rect, reach);
@@ -212,6 +213,12 @@ impl ArmView {
         self.overlay(&painter, &map, scene);
         self.map = Some(map);
         (response, push)
+    }
+
+    /// Whether the next frame fits the camera to a spatial arm of `reach` (a new arm, or a
+    /// double click): the scene must then carry its extent.
+    pub fn will_fit(&self, reach: f64) -> bool {
+        self.orbit_reach != reach
     }
 
     /// How the planar view maps the world to `rect` for an arm of `reach`.

@@ -77,9 +77,12 @@ fn world_point(model: &ArmModel, path: &ToolPath, q: &JointVector) -> [f64; 3] {
     point_jacobian(model, &mut ArmData::new(model), q, &at).position
 }
 
-/// Times that fall between knots and on them, over more than a period.
+/// Times that fall between knots and on them, over more than a period, with the instants
+/// where a spline's segment or a waypoint's move ends: in the first and last 10 ms (a closed
+/// spline's wrap), at the waypoints of [`waypoints`].
 fn times(span: f64) -> impl Iterator<Item = f64> {
-    (0..=97).map(move |k| k as f64 * span / 89.0)
+    let edges = [0.004, 0.5, 2.0, 3.0, span - 0.004, span - 1e-4];
+    (0..=97).map(move |k| k as f64 * span / 89.0).chain(edges)
 }
 
 #[test]
@@ -110,8 +113,8 @@ fn the_reference_has_exact_derivatives_and_the_point_stays_on_the_shape() {
                     "{} q_d' of joint {j} at {t}",
                     config.name
                 );
-                // Waypoints stop at their ends, where q_d' jumps from moving to held: skip
-                // the differences that straddle those two instants.
+                // The waypoints' move starts and ends at rest, where q_d'' jumps from held to
+                // moving: skip the differences that straddle those two instants.
                 if !(t - 0.5).abs().min((t - 3.0).abs()).lt(&(2.0 * h)) {
                     assert!(
                         (acceleration - r.acceleration[j]).abs() < 1e-5,
@@ -227,6 +230,64 @@ fn out_of_reach_and_singular_stretches_are_named_with_their_time() {
             .to_string()
             .contains("near a singularity from t = ")
     );
+}
+
+/// A circle about the base of the paper's two-link arm: the shoulder turns a whole turn each
+/// period, so the joints do not come back: named, and the reference jumps back each period
+/// (it does not bend to close the gap). One waypoint holds its pose.
+#[test]
+fn a_shape_that_does_not_close_is_named_and_one_waypoint_holds() {
+    let mut config = presets::load("paper-nominal").unwrap();
+    config.trajectory.clear();
+    config.path = Some(ToolPath {
+        link: "link2".into(),
+        point: [1.5, 0.0, 0.0],
+        orientation: false,
+        posture: vec![0.0, 2.0],
+        shape: PathShape::Circle {
+            plane: xy_plane([0.0; 3]),
+            radius: 1.5,
+            period: 4.0,
+        },
+    });
+    config.validate().unwrap();
+    let (model, plan) = plan_of(&config);
+    let open = plan.warnings();
+    assert_eq!(open.len(), 1, "{open:?}");
+    assert_eq!(open[0].kind, PathWarningKind::NotClosed);
+    assert!(
+        (open[0].worst - std::f64::consts::TAU).abs() < 1e-6,
+        "{open:?}"
+    );
+    let (end, start) = (reference(&plan, 4.0 - 1e-9), reference(&plan, 4.0));
+    assert!((end.position[0] - start.position[0] - std::f64::consts::TAU).abs() < 1e-6);
+    // Inside the period it is one smooth motion on the circle.
+    let path = config.path.clone().unwrap();
+    for t in times(4.0).filter(|t| *t < 4.0 - 1e-3) {
+        let at = world_point(&model, &path, &reference(&plan, t).position);
+        let goal = path.position_at(t);
+        assert!(
+            ((at[0] - goal[0]).powi(2) + (at[1] - goal[1]).powi(2)).sqrt() < 1e-6,
+            "{t}"
+        );
+    }
+    config.path.as_mut().unwrap().shape = PathShape::Waypoints {
+        points: vec![Waypoint {
+            time: 1.0,
+            position: [1.0, 1.5, 0.0],
+        }],
+    };
+    let (model, plan) = plan_of(&config);
+    assert_eq!(plan.warnings(), &[]);
+    for t in [0.0, 1.0, 7.0] {
+        let held = reference(&plan, t);
+        assert_eq!(held.velocity, [0.0; 7]);
+        let at = world_point(&model, config.path.as_ref().unwrap(), &held.position);
+        assert!(
+            ((at[0] - 1.0).powi(2) + (at[1] - 1.5).powi(2)).sqrt() < 1e-9,
+            "{at:?}"
+        );
+    }
 }
 
 #[test]

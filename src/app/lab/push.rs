@@ -123,9 +123,10 @@ pub struct PushTiming {
     pub read_at: f64,
     pub acts_from: f64,
     pub control_period: f64,
-    /// The push force the grabbed run recorded last, N, and when.
-    pub recorded_force: [f64; 3],
-    pub recorded_at: f64,
+    /// The first sample the grabbed run recorded at or after that start, and the push force
+    /// it recorded there, N (NaN until it has): what the plant was given.
+    pub first_recorded_at: f64,
+    pub first_recorded_force: [f64; 3],
 }
 
 /// The body that a segment of the view's arm belongs to: a planar arm's segment `k` is link
@@ -267,8 +268,12 @@ impl PointerPush {
         let acts_from = (self.sample)
             .and_then(|i| config.plant.pushes.get(i))
             .map_or(f64::NAN, |sample| sample.from);
-        let pushed = |signal| recorder.last(Signal::Scalar(signal)).unwrap_or(f64::NAN);
-        let recorded_force = [
+        let first = recorder.first_at_or_after(acts_from);
+        let recorded = |signal| match first < recorder.len() {
+            true => recorder.value(signal, first),
+            false => f64::NAN,
+        };
+        let force = [
             ScalarSignal::PushX,
             ScalarSignal::PushY,
             ScalarSignal::PushZ,
@@ -278,8 +283,8 @@ impl PointerPush {
                 read_at: self.read_at,
                 acts_from,
                 control_period: config.simulation.control_period(),
-                recorded_force: recorded_force.map(pushed),
-                recorded_at: recorder.last(Signal::Time).unwrap_or(f64::NAN),
+                first_recorded_at: recorded(Signal::Time),
+                first_recorded_force: force.map(|f| recorded(Signal::Scalar(f))),
             },
             d: latest(JointSignal::Disturbance),
             dhat: latest(JointSignal::Estimate),

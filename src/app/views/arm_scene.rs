@@ -114,19 +114,19 @@ pub fn arm_scene(
         legend: legend(session, designs, at, hints),
         push: None,
         tool_path: tool_path(session, &sizes, at),
-        extent: extent(first, model, &mut data),
+        extent: Vec::new(),
     }
 }
 
 /// The desired poses' points at [`EXTENT_POSES`] instants over the first [`EXTENT_SECONDS`]
-/// (or the horizon, if shorter).
-fn extent(run: &Run, model: &ArmModel, data: &mut ArmData) -> Vec<[f64; 3]> {
-    let span = run
-        .simulation
-        .config()
-        .simulation
-        .horizon
-        .min(EXTENT_SECONDS);
+/// (or the horizon, if shorter): what a camera fits (asked only when it fits).
+pub fn extent(session: &Session) -> Vec<[f64; 3]> {
+    let Some(run) = session.runs().first() else {
+        return Vec::new();
+    };
+    let model = run.simulation.plant_arm();
+    let data = &mut ArmData::new(model);
+    let span = (run.simulation.config().simulation.horizon).min(EXTENT_SECONDS);
     let joints = model.dof();
     (0..EXTENT_POSES)
         .flat_map(|k| {

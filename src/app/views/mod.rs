@@ -430,6 +430,12 @@ fn splitter_ui(ui: &mut egui::Ui, spatial: bool, total: f32, height: f32) {
         )
     });
     let keys = if response.has_focus() {
+        // The arrows move the handle, not the focus.
+        let arrows = egui::EventFilter {
+            horizontal_arrows: true,
+            ..Default::default()
+        };
+        ui.memory_mut(|m| m.set_focus_lock_filter(response.id, arrows));
         ui.input(|i| {
             f32::from(u8::from(i.key_pressed(egui::Key::ArrowRight)))
                 - f32::from(u8::from(i.key_pressed(egui::Key::ArrowLeft)))
@@ -598,6 +604,9 @@ fn arm_ui(
     let hints = !frame.pictures.picturing();
     let mut scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
     scene.push = lab.push_arrow();
+    if scene.spatial && arm.will_fit(scene.reach) {
+        scene.extent = arm_scene::extent(&lab.session);
+    }
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
     // The middle of each of the first run's segments, where a test grabs a link.

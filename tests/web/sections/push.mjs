@@ -14,6 +14,8 @@ function heldArm() {
   config.trajectory = [0.3, 0.5].map((offset) => ({ kind: "sine", amplitude: 0, angular_frequency: 0, phase: 0, offset }));
   config.controllers = ["proposed", "l2"];
   config.control.observer.beta = 8000;
+  // Every step recorded, so the first sample a push acts in is in the record.
+  config.simulation.record_rate = 1 / config.simulation.dt;
   return config;
 }
 
@@ -32,8 +34,9 @@ async function pushInThePage({ browser, base, shots, results, check, watch }) {
   await page.mouse.move(x + 40, y + 32, { steps: 8 });
   const grabbed = await simTime(page);
   // Held for 4 s of the page's clock, the pointer still. Each status: the newest sample of
-  // the force acts from the step after the frame that read the pointer (within a control
-  // period of it), and once the run has recorded past that instant it recorded that force.
+  // the force acts from the step after the frame that read the pointer, and the first step the
+  // run recorded from then on carried that force to the plant, within a control period of the
+  // frame's time.
   const rtf = [];
   const timing = { samples: 0, latest: 0, recorded: 0 };
   const until = Date.now() + 4000;
@@ -41,16 +44,17 @@ async function pushInThePage({ browser, base, shots, results, check, watch }) {
     await sleep(500);
     const s = await status(page);
     rtf.push(s.real_time_factor);
-    const push = s.arm_view.push?.timing && { ...s.arm_view.push.timing, force: s.arm_view.push.force };
-    if (!push || !Number.isFinite(push.acts_from)) continue;
-    const after = push.acts_from - push.read_at;
+    const push = s.arm_view.push;
+    const t = push?.timing;
+    if (!t || !Number.isFinite(t.acts_from)) continue;
     timing.samples += 1;
+    check(t.acts_from > t.read_at, `a sample read at ${t.read_at} s acts from ${t.acts_from} s, not after it`);
+    if (!Number.isFinite(t.first_recorded_at)) continue;
+    const after = t.first_recorded_at - t.read_at;
+    timing.recorded += 1;
     timing.latest = Math.max(timing.latest, after);
-    check(after > 0 && after <= push.control_period, `a sample read at ${push.read_at} s acts from ${push.acts_from} s, not within the next control period (${push.control_period} s)`);
-    if (push.recorded_at >= push.acts_from) {
-      timing.recorded += 1;
-      check(push.recorded_force.every((f, k) => f === push.force[k]), `the run recorded ${push.recorded_force} at ${push.recorded_at} s, not the sample's ${push.force}`);
-    }
+    check(after <= t.control_period * (1 + 1e-9), `the force read at ${t.read_at} s reached the plant at ${t.first_recorded_at} s, later than the next control period (${t.control_period} s)`);
+    check(t.first_recorded_force.every((f, k) => f === push.force[k]), `the run recorded ${t.first_recorded_force} at ${t.first_recorded_at} s, not the sample's ${push.force}`);
   }
   check(timing.recorded > 0, `no status saw the run past a sample's start: ${JSON.stringify(timing)}`);
   const pushing = (await status(page)).arm_view.push;

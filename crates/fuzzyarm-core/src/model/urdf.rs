@@ -343,9 +343,11 @@ impl<'a> Chain<'a> {
             return fail(format!("link '{name}': <inertia> must be finite"));
         }
         let smallest = tensor.symmetric_eigenvalues().min();
-        // Rounding allowed, relative and down to 1e-12 kg m^2 (a gram 30 um from its axis):
-        // iCub's head writes a point mass as 2.4e-35 off the diagonal.
-        if smallest < -(1e-12 * tensor.norm()).max(1e-12) {
+        // Rounding allowed, relative to the tensor; a tensor below 1e-12 kg m^2 altogether (a
+        // gram 30 um from its axis) is a point mass written with rounding, as iCub's head has
+        // (2.4e-35 off the diagonal).
+        let norm = tensor.norm();
+        if norm >= 1e-12 && smallest < -1e-12 * norm {
             return fail(format!(
                 "link '{name}': <inertia> must be positive semi-definite (smallest eigenvalue {smallest:.3e})"
             ));

@@ -179,7 +179,7 @@ impl JointTrajectory {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Plan {
     Joints(Vec<JointTrajectory>),
-    Path(Box<ResolvedPath>),
+    Path(std::sync::Arc<ResolvedPath>),
 }
 
 impl Plan {
@@ -198,7 +198,7 @@ impl Plan {
             true => *initial,
             false => crate::linalg::vector_from_slice(&path.posture),
         };
-        Plan::Path(Box::new(resolve::resolve(model, path, &posture)))
+        Plan::Path(resolve::resolve_cached(model, path, &posture))
     }
 
     /// What resolving the path warned of (nothing for joint trajectories).

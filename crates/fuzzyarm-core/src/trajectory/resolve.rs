@@ -23,6 +23,10 @@ pub const MAX_KNOTS: usize = 20_000;
 /// A knot whose point stays farther than this from the path is out of reach, m (or rad for
 /// the orientation).
 pub const REACH_TOLERANCE: f64 = 1e-4;
+/// A closed shape whose joints come back within this after a period closes, rad (the solves
+/// converge to 1e-12; a gap closed by the spline's last segment bends it by `6 gap / h^2`,
+/// 6e-4 rad/s^2 at this gap).
+pub const CLOSURE_TOLERANCE: f64 = 1e-8;
 /// Near a singularity: the task Jacobian's smallest singular value below this fraction of
 /// the arm's reach per radian (orientation rows are scaled by the reach, so they are in m/rad
 /// too). The inverse kinematics damps there (Maciejewski's damping, up to this value).
@@ -51,6 +55,8 @@ pub struct PathWarning {
 pub enum PathWarningKind {
     /// The inverse kinematics did not bring the point onto the path.
     OutOfReach,
+    /// It did not give the link the orientation held.
+    OrientationOutOfReach,
     /// The task Jacobian's smallest singular value fell below the threshold.
     NearSingularity,
     /// After one period the joints did not come back to where they started.
@@ -70,6 +76,11 @@ impl std::fmt::Display for PathWarning {
                 "the path leaves the arm's workspace {when}: the point stays up to {:.1} mm from it",
                 self.worst * 1e3
             ),
+            PathWarningKind::OrientationOutOfReach => write!(
+                f,
+                "the arm cannot hold the link's orientation {when}: it turns up to {:.4} rad from it",
+                self.worst
+            ),
             PathWarningKind::NearSingularity => write!(
                 f,
                 "the path comes near a singularity {when}: the Jacobian's smallest singular value \
@@ -80,7 +91,7 @@ impl std::fmt::Display for PathWarning {
             PathWarningKind::NotClosed => write!(
                 f,
                 "the path does not close in joint space: after one period the joints are {:.3} rad \
-                 from where they started, and the reference jumps there every period",
+                 from where they started, and the reference jumps back there every period",
                 self.worst
             ),
         }
@@ -92,6 +103,9 @@ impl std::fmt::Display for PathWarning {
 pub struct ResolvedPath {
     joints: usize,
     span: PathSpan,
+    /// A closed shape whose joints came back: its spline wraps round. (One that did not runs
+    /// from the first knot to the last, and jumps back each period.)
+    closed: bool,
     /// Time of the first knot and the spacing, s.
     start: f64,
     spacing: f64,
@@ -116,8 +130,9 @@ struct Task<'a> {
 /// One solve's result.
 struct Solution {
     q: JointVector,
-    /// Position error, m, and orientation error, rad.
-    residual: f64,
+    /// How far the point stays from the target, m, and the link from its orientation, rad.
+    position_miss: f64,
+    turn_miss: f64,
     smallest_singular_value: f64,
 }
 
@@ -264,13 +279,17 @@ impl<'a> Task<'a> {
         let singular = jacobian
             .try_svd(false, false, f64::EPSILON, 1000)
             .map_or(0.0, |svd| svd.singular_values.min());
-        Solution {
-            q,
-            residual: if position.is_finite() {
-                position.max(turn)
+        let finite = |miss: f64| {
+            if miss.is_finite() {
+                miss
             } else {
                 f64::INFINITY
-            },
+            }
+        };
+        Solution {
+            q,
+            position_miss: finite(position),
+            turn_miss: finite(turn),
             smallest_singular_value: smallest.min(singular),
         }
     }
@@ -310,8 +329,41 @@ impl Warnings {
     }
 }
 
+/// [`resolve`], remembering the last few paths resolved: every run of a comparison, a sweep's
+/// cells and the pinned designs resolve the same path.
+pub fn resolve_cached(
+    model: &ArmModel,
+    path: &ToolPath,
+    posture: &JointVector,
+) -> std::sync::Arc<ResolvedPath> {
+    type Entry = (
+        ArmModel,
+        ToolPath,
+        [u64; MAX_JOINTS],
+        std::sync::Arc<ResolvedPath>,
+    );
+    static CACHE: std::sync::Mutex<Vec<Entry>> = std::sync::Mutex::new(Vec::new());
+    const KEPT: usize = 4;
+    let bits = posture.map(f64::to_bits);
+    let same = |entry: &Entry| entry.2 == bits && entry.1 == *path && entry.0 == *model;
+    if let Ok(cache) = CACHE.lock()
+        && let Some(entry) = cache.iter().find(|e| same(e))
+    {
+        return entry.3.clone();
+    }
+    let resolved = std::sync::Arc::new(resolve(model, path, posture));
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= KEPT {
+            cache.remove(0);
+        }
+        cache.push((model.clone(), path.clone(), bits, resolved.clone()));
+    }
+    resolved
+}
+
 /// Resolves `path` on `model` into joint space, starting from `posture` (rad). The link must
-/// exist (the configuration's check has made sure).
+/// exist (the configuration's check has made sure); a shape of no length (not validated)
+/// holds the posture's solution.
 pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> ResolvedPath {
     let joints = model.dof();
     let at = model
@@ -325,8 +377,14 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
         PathSpan::Periodic { period } => (0.0, period, true),
         PathSpan::Between { start, end } => (start, end - start, false),
     };
-    let intervals = ((length / KNOT_SPACING).ceil() as usize)
-        .clamp(if length > 0.0 { 64 } else { 0 }, MAX_KNOTS);
+    let (start, length) = match start.is_finite() && length.is_finite() && length > 0.0 {
+        true => (start, length),
+        false => (0.0, 0.0),
+    };
+    let intervals = match length > 0.0 {
+        true => ((length / KNOT_SPACING).ceil() as usize).clamp(64, MAX_KNOTS),
+        false => 0,
+    };
     let spacing = if intervals > 0 {
         length / intervals as f64
     } else {
@@ -344,13 +402,13 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
             [] => *posture,
         };
         let solution = task.solve(&path.position_at(t), &guess, posture);
-        if solution.residual > REACH_TOLERANCE {
-            warnings.note(
-                PathWarningKind::OutOfReach,
-                (t, spacing),
-                (solution.residual, 0.0),
-                f64::max,
-            );
+        for (kind, miss) in [
+            (PathWarningKind::OutOfReach, solution.position_miss),
+            (PathWarningKind::OrientationOutOfReach, solution.turn_miss),
+        ] {
+            if miss > REACH_TOLERANCE {
+                warnings.note(kind, (t, spacing), (miss, 0.0), f64::max);
+            }
         }
         if solution.smallest_singular_value < threshold {
             let value = solution.smallest_singular_value;
@@ -363,13 +421,17 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
         }
         positions.push(solution.q);
     }
-    if periodic {
-        // The last knot is the first again, a period on.
+    // A closed shape's last knot is its first again, a period on, where the joints come back.
+    let mut closed = false;
+    if periodic && intervals > 0 {
         let (first, last) = (positions[0], positions[intervals]);
         let gap = (0..joints)
             .map(|j| (last[j] - first[j]).abs())
             .fold(0.0, f64::max);
-        if gap > REACH_TOLERANCE {
+        closed = gap <= CLOSURE_TOLERANCE;
+        if closed {
+            positions.pop();
+        } else {
             warnings.note(
                 PathWarningKind::NotClosed,
                 (length, spacing),
@@ -377,12 +439,24 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
                 f64::max,
             );
         }
-        positions.pop();
     }
-    let curvatures = spline_curvatures(&positions, spacing, periodic, joints);
+    let ends = match (closed, periodic) {
+        (true, _) => Ends::Wrapping,
+        (false, true) => Ends::Free,
+        (false, false) => Ends::AtRest,
+    };
+    let curvatures = spline_curvatures(&positions, spacing, ends, joints);
+    let span = match (periodic, length > 0.0) {
+        (true, true) => PathSpan::Periodic { period: length },
+        _ => PathSpan::Between {
+            start,
+            end: start + length,
+        },
+    };
     ResolvedPath {
         joints,
         span,
+        closed,
         start,
         spacing,
         positions,
@@ -391,11 +465,23 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
     }
 }
 
+/// How a spline ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Ends {
+    /// Round from the last knot to the first (a closed shape).
+    Wrapping,
+    /// At rest at both ends (waypoints).
+    AtRest,
+    /// No bending at either end (a closed shape that did not close: it jumps back there).
+    Free,
+}
+
 /// The cubic spline's second derivatives `M_k` at the knots: `M_(k-1) + 4 M_k + M_(k+1) =
-/// 6 (q_(k+1) - 2 q_k + q_(k-1)) / h^2`, wrapping round for a periodic spline; at rest at
-/// both ends otherwise (`2 M_0 + M_1 = 6 (q_1 - q_0) / h^2`, and its mirror). Gauss-Seidel:
-/// the rows are diagonally dominant, each sweep shrinks the error at least twofold.
-fn spline_curvatures(q: &[JointVector], h: f64, periodic: bool, joints: usize) -> Vec<JointVector> {
+/// 6 (q_(k+1) - 2 q_k + q_(k-1)) / h^2` inside; wrapping round, at rest at both ends
+/// (`2 M_0 + M_1 = 6 (q_1 - q_0) / h^2`, and its mirror), or free there (`M = 0`).
+/// Gauss-Seidel: the rows are diagonally dominant, each sweep shrinks the error at least
+/// twofold.
+fn spline_curvatures(q: &[JointVector], h: f64, ends: Ends, joints: usize) -> Vec<JointVector> {
     let count = q.len();
     let mut m = vec![ZERO_VECTOR; count];
     if count < 2 || h <= 0.0 {
@@ -406,17 +492,17 @@ fn spline_curvatures(q: &[JointVector], h: f64, periodic: bool, joints: usize) -
         let mut change: f64 = 0.0;
         let mut largest: f64 = 0.0;
         for k in 0..count {
-            let (before, after) = match (periodic, k) {
-                (true, _) => ((k + count - 1) % count, (k + 1) % count),
-                (false, 0) => (usize::MAX, 1),
-                (false, k) if k == count - 1 => (k - 1, usize::MAX),
-                (false, k) => (k - 1, k + 1),
-            };
+            let last = k == count - 1;
             for j in 0..joints {
-                let value = match (before == usize::MAX, after == usize::MAX) {
-                    (true, _) => (scale * (q[after][j] - q[k][j]) - m[after][j]) / 2.0,
-                    (_, true) => (scale * (q[before][j] - q[k][j]) - m[before][j]) / 2.0,
+                let value = match (ends, k) {
+                    (Ends::Free, _) if k == 0 || last => 0.0,
+                    (Ends::AtRest, 0) => (scale * (q[1][j] - q[0][j]) - m[1][j]) / 2.0,
+                    (Ends::AtRest, _) if last => {
+                        (scale * (q[k - 1][j] - q[k][j]) - m[k - 1][j]) / 2.0
+                    }
                     _ => {
+                        let before = (k + count - 1) % count;
+                        let after = (k + 1) % count;
                         let rhs = scale * (q[after][j] - 2.0 * q[k][j] + q[before][j]);
                         (rhs - m[before][j] - m[after][j]) / 4.0
                     }
@@ -449,7 +535,9 @@ impl ResolvedPath {
     pub fn evaluate(&self, t: f64, out: &mut JointReference) {
         let (local, moving) = match self.span {
             PathSpan::Periodic { period } => (t.rem_euclid(period), true),
-            PathSpan::Between { start, end } => (t.clamp(start, end) - start, t > start && t < end),
+            PathSpan::Between { start, end } => {
+                (t.max(start).min(end) - start, t > start && t < end)
+            }
         };
         let count = self.positions.len();
         let h = self.spacing;
@@ -460,13 +548,9 @@ impl ResolvedPath {
             return;
         }
         // A closed path's last segment runs from the last knot back to the first.
-        let segments = if moving && matches!(self.span, PathSpan::Periodic { .. }) {
-            count
-        } else {
-            count - 1
-        };
+        let segments = if self.closed { count } else { count - 1 };
         let k = ((local / h) as usize).min(segments - 1);
-        let u = local / h - k as f64;
+        let u = (local / h - k as f64).clamp(0.0, 1.0);
         let w = 1.0 - u;
         let next = (k + 1) % count;
         let (q0, q1) = (&self.positions[k], &self.positions[next]);
