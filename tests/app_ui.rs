@@ -1802,7 +1802,8 @@ fn the_splitter_gives_the_arm_view_room_and_keeps_it() {
         "{planar} -> {dragged}"
     );
     harness.get_by_role_and_label(Role::Slider, label).focus();
-    harness.run_steps(1);
+    // egui keeps the arrows for a widget from its second frame with the focus.
+    harness.run_steps(2);
     // Each press moves it by 2% of the width: the focus stays on the handle.
     let mut keyed = dragged;
     for _ in 0..2 {

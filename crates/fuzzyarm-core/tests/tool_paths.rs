@@ -79,9 +79,11 @@ fn world_point(model: &ArmModel, path: &ToolPath, q: &JointVector) -> [f64; 3] {
 
 /// Times that fall between knots and on them, over more than a period, with the instants
 /// where a spline's segment or a waypoint's move ends: in the first and last 10 ms (a closed
-/// spline's wrap), at the waypoints of [`waypoints`].
+/// spline's wrap), at the first and last waypoints of [`waypoints`] and just after the middle
+/// one (between knots: at a knot the spline's jerk jumps, which a central difference of q_d'
+/// over 1e-6 s sees as h/4 of the jump).
 fn times(span: f64) -> impl Iterator<Item = f64> {
-    let edges = [0.004, 0.5, 2.0, 3.0, span - 0.004, span - 1e-4];
+    let edges = [0.004, 0.5, 2.003, 3.0, span - 0.004, span - 1e-4];
     (0..=97).map(move |k| k as f64 * span / 89.0).chain(edges)
 }
 
