@@ -402,6 +402,8 @@ fn ur5_circle_keeps_the_tool_on_its_circle() {
         rows += 1;
     }
     assert!(rows > 5000, "{rows} rows after 2 s");
+    // The figure docs/model.md gives (`-- --nocapture` shows it).
+    eprintln!("ur5-circle, proposed: the tool at most {worst:.3e} m from its circle after 2 s");
     assert!(worst < 1e-3, "the tool strays {worst} m from the circle");
 }
 
