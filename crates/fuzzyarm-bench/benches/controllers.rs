@@ -137,7 +137,7 @@ fn spatial_algorithms(c: &mut Criterion) {
 /// per run), and a step's reference read from the spline against `ur5`'s six sines.
 fn tool_path(c: &mut Criterion) {
     use fuzzyarm_core::linalg::vector_from_slice;
-    use fuzzyarm_core::trajectory::{JointReference, Plan};
+    use fuzzyarm_core::trajectory::{JointReference, Plan, resolve};
     let circle = fuzzyarm_core::presets::load("ur5-circle").unwrap();
     let sines = fuzzyarm_core::presets::load("ur5").unwrap();
     let model = circle.arm.model().unwrap();
@@ -147,15 +147,10 @@ fn tool_path(c: &mut Criterion) {
         .sample_size(20)
         .measurement_time(Duration::from_secs(3))
         .warm_up_time(Duration::from_millis(500));
+    // Uncached: Plan::new keeps the last few paths it resolved.
+    let path = circle.path.as_ref().unwrap();
     group.bench_function("resolve the path (inverse kinematics at every knot)", |b| {
-        b.iter(|| {
-            black_box(Plan::new(
-                &model,
-                &[],
-                black_box(circle.path.as_ref()),
-                &initial,
-            ))
-        })
+        b.iter(|| black_box(resolve::resolve(&model, black_box(path), &initial)))
     });
     for (name, plan) in [
         (
