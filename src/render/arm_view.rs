@@ -170,13 +170,8 @@ impl ArmView {
                 self.orbit_reach = reach;
             }
             let map = self.orbit.view_map(rect, reach);
-            self.path_moved =
-                gesture::drag_target(ui, &response, &map, scene, &mut self.target_held);
-            let push = match self.path_moved {
-                Some(_) => None,
-                None => gesture::push(ui, &response, &map, scene, &mut self.grabbed),
-            };
-            if push.is_none() && self.path_moved.is_none() {
+            let (push, free) = self.pointer_gestures(ui, &response, &map, scene);
+            if free {
                 self.orbit.interact(ui, &response, rect, reach);
             }
             // A double click fits again, next frame (the scene then carries what to fit).
@@ -190,12 +185,8 @@ impl ArmView {
             return (response, push);
         }
         let map = gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre);
-        self.path_moved = gesture::drag_target(ui, &response, &map, scene, &mut self.target_held);
-        let push = match self.path_moved {
-            Some(_) => None,
-            None => gesture::push(ui, &response, &map, scene, &mut self.grabbed),
-        };
-        if push.is_none() && self.path_moved.is_none() {
+        let (push, free) = self.pointer_gestures(ui, &response, &map, scene);
+        if free {
             self.interact(ui, &response, rect, reach);
         }
         let ppm = self.points_per_metre(rect, reach);
@@ -213,6 +204,24 @@ impl ArmView {
         self.overlay(&painter, &map, scene);
         self.map = Some(map);
         (response, push)
+    }
+
+    /// The pointer's drags on the scene, first that of the tool path's target, else a push:
+    /// the push asked, and whether neither took the pointer (the view then turns or pans).
+    fn pointer_gestures(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        map: &gesture::ViewMap,
+        scene: &ArmScene,
+    ) -> (Option<gesture::PushGesture>, bool) {
+        self.path_moved = gesture::drag_target(ui, response, map, scene, &mut self.target_held);
+        if self.path_moved.is_some() {
+            return (None, false);
+        }
+        let push = gesture::push(ui, response, map, scene, &mut self.grabbed);
+        let free = push.is_none();
+        (push, free)
     }
 
     /// Whether the next frame fits the camera to a spatial arm of `reach` (a new arm, or a

@@ -147,12 +147,8 @@ const PATH_POINTS: usize = 200;
 /// The configuration's tool path over a period (or its waypoints' span), and where its point
 /// should be at `at` (or now), as the shape gives it.
 fn tool_path(session: &Session, sizes: &Sizes, at: Option<f64>) -> Option<ToolPathLine> {
-    use crate::trajectory::path::PathSpan;
     let path = session.config().path.as_ref()?;
-    let (start, length) = match path.shape.span() {
-        PathSpan::Periodic { period } => (0.0, period),
-        PathSpan::Between { start, end } => (start, end - start),
-    };
+    let (start, length) = path.shape.span().window();
     let points = (0..=PATH_POINTS)
         .map(|k| {
             let t = start + length * k as f64 / PATH_POINTS as f64;

@@ -126,6 +126,17 @@ pub enum PathSpan {
     Between { start: f64, end: f64 },
 }
 
+impl PathSpan {
+    /// Where one pass of the shape starts and how long it lasts, s: a period from t = 0, or
+    /// the waypoints' span.
+    pub fn window(self) -> (f64, f64) {
+        match self {
+            PathSpan::Periodic { period } => (0.0, period),
+            PathSpan::Between { start, end } => (start, end - start),
+        }
+    }
+}
+
 impl ToolPath {
     /// Positions within 100 m of the world's origin (of the link's frame for `point`).
     pub const POSITION: Range = Range::symmetric(100.0);

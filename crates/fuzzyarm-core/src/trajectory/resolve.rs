@@ -195,15 +195,6 @@ impl<'a> Task<'a> {
         (error, jacobian)
     }
 
-    fn error_norm(&mut self, q: &JointVector, target: &Vec3) -> f64 {
-        let norm = self.error_and_jacobian(q, target).0.norm();
-        if norm.is_finite() {
-            norm
-        } else {
-            f64::INFINITY
-        }
-    }
-
     /// Damped least squares from `start` towards `target`, the joints to spare pulled to
     /// `posture`: `dq = J# e + (1 - V V')(posture - q)`, with `J = U S V'`,
     /// `J# = V S/(S^2 + l^2) U'` and `l^2 = eps^2 (1 - (s_min/eps)^2)` below `s_min = eps`,
@@ -214,13 +205,14 @@ impl<'a> Task<'a> {
         let threshold = SINGULAR_FRACTION * self.reach;
         let mut q = *start;
         let mut smallest = f64::INFINITY;
+        // The error and Jacobian at q: each accepted step's trial gives the next ones.
+        let (mut error, mut jacobian) = self.error_and_jacobian(&q, target);
         for _ in 0..MAX_ITERATIONS {
-            let (error, jacobian) = self.error_and_jacobian(&q, target);
             // nalgebra's SVD would iterate forever on a NaN.
             if !error.iter().chain(jacobian.iter()).all(|x| x.is_finite()) {
                 break;
             }
-            let Some(svd) = jacobian.try_svd(true, true, f64::EPSILON, 1000) else {
+            let Some(svd) = jacobian.clone().try_svd(true, true, f64::EPSILON, 1000) else {
                 break;
             };
             let (Some(u), Some(v_t)) = (&svd.u, &svd.v_t) else {
@@ -257,20 +249,24 @@ impl<'a> Task<'a> {
             // Halve a step that takes the point farther from a target out of reach (or one
             // the linearisation misjudged); within 1 nm of it, steps toward the posture go.
             let before = error.norm().max(1e-9);
-            let mut trial = q;
+            let mut trial = None;
             for _ in 0..20 {
-                trial = std::array::from_fn(|j| if j < n { q[j] + step[j] } else { 0.0 });
-                if self.error_norm(&trial, target) <= before {
+                let at = std::array::from_fn(|j| if j < n { q[j] + step[j] } else { 0.0 });
+                let (trial_error, trial_jacobian) = self.error_and_jacobian(&at, target);
+                let norm = trial_error.norm();
+                trial = Some((at, trial_error, trial_jacobian));
+                if norm.is_finite() && norm <= before {
                     break;
                 }
                 step *= 0.5;
             }
-            q = trial;
+            if let Some(accepted) = trial {
+                (q, error, jacobian) = accepted;
+            }
             if step.amax() < 1e-12 {
                 break;
             }
         }
-        let (error, jacobian) = self.error_and_jacobian(&q, target);
         let position = error.rows(0, self.rows.min(3)).norm();
         let turn = match self.rows {
             6 => error.rows(3, 3).norm() / self.reach,
@@ -373,10 +369,8 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
             point: path.point,
         });
     let span = path.shape.span();
-    let (start, length, periodic) = match span {
-        PathSpan::Periodic { period } => (0.0, period, true),
-        PathSpan::Between { start, end } => (start, end - start, false),
-    };
+    let periodic = matches!(span, PathSpan::Periodic { .. });
+    let (start, length) = span.window();
     let (start, length) = match start.is_finite() && length.is_finite() && length > 0.0 {
         true => (start, length),
         false => (0.0, 0.0),
