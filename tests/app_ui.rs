@@ -3096,3 +3096,58 @@ fn a_long_press_on_the_second_link_pushes_the_arm_on_a_touch_screen() {
     assert!(status(&harness).is_null(), "lifting the finger lets go");
     assert!(!harness.state().config().plant.pushes.is_empty());
 }
+
+/// The robot's shape once its meshes are in (read on threads of their own), waiting up to 30 s.
+fn shape_of(harness: &mut Harness<'static, FuzzyArmApp>) -> fuzzyarm::app::io::shapes::ShapeStatus {
+    for _ in 0..3000 {
+        harness.run_steps(1);
+        let shape = harness.state().status().arm_view.shape;
+        if let Some(shape) = shape.filter(|s| s.arrived == s.files && s.files > 0) {
+            return shape;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    panic!(
+        "the robot's meshes never arrived: {:?}",
+        harness.state().status().arm_view.shape
+    );
+}
+
+/// ur5's meshes (shipped) make its shape, simplified for a software renderer, and the view's
+/// checkbox turns it off and on; a robot whose meshes are nowhere stays capsules, with a notice
+/// naming them.
+#[test]
+fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
+    let mut harness = harness();
+    harness
+        .state_mut()
+        .apply_config(fuzzyarm::presets::load("ur5").unwrap());
+    let shape = shape_of(&mut harness);
+    assert_eq!((shape.visuals, shape.files), (7, 7));
+    assert!(shape.failed.is_empty(), "{:?}", shape.failed);
+    let drawn = shape.triangles.unwrap();
+    assert!(drawn <= 12_000 && drawn < shape.read_triangles, "{shape:?}");
+    assert!(shape.shown);
+    harness
+        .get_by_role_and_label(Role::CheckBox, "robot's shape")
+        .click();
+    harness.run_steps(2);
+    assert!(!harness.state().status().arm_view.shape.unwrap().shown);
+    // The Panda named from a package that is not here.
+    let text = fuzzyarm::robots::text("panda.urdf").unwrap().replace(
+        "package://example-robot-data/robots/panda_description/meshes/visual/",
+        "package://my_panda/visual/",
+    );
+    harness.state_mut().import_file("my_panda.urdf", &text);
+    let shape = shape_of(&mut harness);
+    assert_eq!(shape.failed.len(), 10, "{shape:?}");
+    assert_eq!(shape.triangles, None, "drawn as capsules");
+    harness.run_steps(1);
+    let notice = harness.state().status().notice.unwrap_or_default();
+    assert!(
+        notice.contains("capsules")
+            && notice.contains("link0.dae")
+            && notice.contains("10 of its 10"),
+        "{notice}"
+    );
+}

@@ -20,4 +20,5 @@ fn the_arm_views_shaders_validate() {
     validate("capsule.wgsl + arm.wgsl", gpu::ARM_SHADER);
     validate("capsule.wgsl + arm3d.wgsl", gpu::ARM3D_SHADER);
     validate("composite.wgsl", gpu::COMPOSITE_SHADER);
+    validate("capsule.wgsl + arm3d.wgsl + mesh.wgsl", gpu::MESH_SHADER);
 }

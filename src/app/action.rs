@@ -100,6 +100,8 @@ pub enum Action {
     /// Opens a narrow screen's sheet over the views, or closes it (None).
     SetSheet(Option<crate::app::layout::Sheet>),
     SetSmooth(bool),
+    /// Draws the robot's own shape (its URDF's meshes), or capsules.
+    ShowShape(bool),
     SavePicture(Target),
     /// The Record menu's duration and rate, kept for the next clip.
     SetClip(crate::app::io::video::Clip),
@@ -163,6 +165,7 @@ impl Action {
             | Action::PickLesson
             | Action::SetSheet(_)
             | Action::SetSmooth(_)
+            | Action::ShowShape(_)
             | Action::SavePicture(_)
             | Action::SetClip(_)
             | Action::Record(_)

@@ -265,6 +265,7 @@ impl FuzzyArmApp {
                 &self.views.arm,
                 lab.config().arm.urdf.is_some(),
                 lab.push_status(),
+                self.shapes.status(),
             ),
             workbench: WorkbenchStatus::of(&self.workbench),
             designs: DesignStatus::all(lab),

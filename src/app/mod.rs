@@ -41,6 +41,7 @@ use error::VideoError;
 use io::files::{self, Inbox};
 use io::page::{Fragment, Publisher};
 use io::pictures::Pictures;
+use io::shapes::Shapes;
 use lab::Lab;
 use layout::shell::Shell;
 use layout::{Layout, Sheet, rects};
@@ -67,6 +68,8 @@ pub struct FuzzyArmApp {
     shell: Shell,
     /// Picked and dropped files.
     inbox: Inbox,
+    /// The robot's own shape, read from its meshes.
+    shapes: Shapes,
     publisher: Publisher,
     /// Where the frames go.
     profile: FrameProfile,
@@ -82,6 +85,7 @@ impl FuzzyArmApp {
             pictures: Pictures::default(),
             shell: Shell::default(),
             inbox: Inbox::default(),
+            shapes: Shapes::default(),
             publisher: Publisher::default(),
             profile: FrameProfile::default(),
         }
@@ -187,6 +191,7 @@ impl FuzzyArmApp {
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
             Action::SetSheet(sheet) => self.set_sheet(sheet),
             Action::SetSmooth(smooth) => self.shell.smooth = smooth,
+            Action::ShowShape(shown) => self.shapes.shown = shown,
             Action::SavePicture(target) => {
                 self.pictures.export.request(target);
                 ctx.request_repaint();
@@ -277,6 +282,9 @@ impl FuzzyArmApp {
             open.update_prediction(&self.lab.session);
         }
         self.course_frame(ctx);
+        if let Some(notice) = self.shapes.update(self.lab.config()) {
+            self.lab.say(notice);
+        }
         // The workbench's jobs: collected here, worked on here in the browser without workers.
         #[cfg(target_arch = "wasm32")]
         {
@@ -297,7 +305,15 @@ impl FuzzyArmApp {
             self.teaching.poll_arrivals(&mut Stage { lab, embed });
             self.settle();
         }
+        for (name, bytes) in self.inbox.take_meshes() {
+            self.shapes.add_dropped(name, bytes);
+        }
         for (origin, text) in self.inbox.poll(ctx, held) {
+            if cfg!(not(target_arch = "wasm32"))
+                && files::Holds::of(&origin, text.as_deref().unwrap_or("")) == files::Holds::Robot
+            {
+                self.shapes.add_root(std::path::Path::new(&origin));
+            }
             match text {
                 Ok(text) => self.import_file(&origin, &text),
                 Err(reason) => self.lab.report(AppError::Read { origin, reason }),
@@ -331,6 +347,7 @@ impl FuzzyArmApp {
             layout: &layout,
             windows: &windows,
             observer_open: self.workbench.observer.open,
+            shapes: &self.shapes,
         };
         let observer = &mut self.workbench.observer;
         (self.views).show(phase, ui, &frame, observer, &mut self.profile)

@@ -192,9 +192,11 @@ impl ArmViewStatus {
         arm: &ArmView,
         spatial: bool,
         push: Option<crate::app::lab::push::PushStatus>,
+        shape: Option<crate::app::io::shapes::ShapeStatus>,
     ) -> Self {
         Self {
             push,
+            shape,
             zoom: arm.zoom,
             centre: arm.centre,
             spatial,
@@ -259,6 +261,8 @@ pub struct ArmViewStatus {
     pub orbit: OrbitStatus,
     /// A push the pointer holds.
     pub push: Option<crate::app::lab::push::PushStatus>,
+    /// The robot's own shape, where the arm has visuals.
+    pub shape: Option<crate::app::io::shapes::ShapeStatus>,
 }
 
 #[derive(Serialize)]

@@ -10,6 +10,12 @@ use eframe::egui_wgpu::{self, wgpu};
 pub const ARM_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str!("arm.wgsl"));
 /// The spatial view's shader: the shared capsule code, then `arm3d.wgsl`.
 pub const ARM3D_SHADER: &str = concat!(include_str!("capsule.wgsl"), include_str!("arm3d.wgsl"));
+/// A robot's shape in the spatial view: the capsule code and the spatial camera, then `mesh.wgsl`.
+pub const MESH_SHADER: &str = concat!(
+    include_str!("capsule.wgsl"),
+    include_str!("arm3d.wgsl"),
+    include_str!("mesh.wgsl")
+);
 /// The spatial view's offscreen picture drawn into egui's pass.
 pub const COMPOSITE_SHADER: &str = include_str!("composite.wgsl");
 

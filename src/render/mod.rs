@@ -3,6 +3,7 @@
 pub mod arm_view;
 pub mod gesture;
 pub mod gpu;
+pub mod mesh;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 pub mod scene;

@@ -1,7 +1,9 @@
 //! What the arm view draws, as plain values: the app builds an [`ArmScene`] from its runs, the
 //! renderers (planar in `arm_view`, spatial in `spatial_view`) draw it.
 
+use super::mesh::{BodyMesh, Frame3};
 use eframe::egui;
+use std::sync::Arc;
 
 /// One arm in one colour: the points its links join.
 #[derive(Debug, Clone, PartialEq)]
@@ -50,6 +52,16 @@ pub struct ArmScene {
     /// Points the arm passes on its way (the desired poses over its first seconds), not
     /// drawn: what a camera fits.
     pub extent: Vec<[f64; 3]>,
+    /// The robot's own shape in the first arm's pose, where it is drawn (the arms are then
+    /// thin lines through it).
+    pub shape: Option<ShapePose>,
+}
+
+/// A robot's shape and where its bodies are: the base's frame, then each moving body's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShapePose {
+    pub mesh: Arc<BodyMesh>,
+    pub bodies: Vec<Frame3>,
 }
 
 /// A path in task space as a line of one colour, and a disc where its point should be now.

@@ -9,9 +9,11 @@
 
 use super::gesture;
 use super::gpu::{self, Capsule};
+use super::mesh::{BodyMesh, Frame3, MESH_BODIES, MeshVertex};
 use super::scene::{ArmPose, ArmScene, BACKGROUND, ToolPathLine, Trail, rgba};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
+use std::sync::Arc;
 
 /// The camera as `arm3d.wgsl` reads it.
 #[repr(C)]
@@ -185,27 +187,42 @@ impl Orbit {
 }
 
 /// The capsules of a spatial scene: the opaque ones, and the translucent ones back to front.
-pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule>, Vec<Capsule>) {
+/// With `shape` (the robot's shape is drawn), the arms are thin lines lifted through it, so
+/// each controller's arm shows, and the shape stands for the base's post.
+pub fn capsules(scene: &ArmScene, orbit: &Orbit, shape: bool) -> (Vec<Capsule>, Vec<Capsule>) {
     let reach = scene.reach;
     let mut opaque = grid(reach);
     let mut translucent = Vec::new();
-    // The base: a short post under the first joint.
-    opaque.push(Capsule {
-        a: [0.0, 0.0, -0.03 * reach as f32],
-        b: [0.0, 0.0, 0.0],
-        radius: 0.06 * reach as f32,
-        color: [0.35, 0.37, 0.42, 1.0],
-        shading: 1.0,
-        lift: 0.0,
-    });
+    if !shape {
+        // The base: a short post under the first joint.
+        opaque.push(Capsule {
+            a: [0.0, 0.0, -0.03 * reach as f32],
+            b: [0.0, 0.0, 0.0],
+            radius: 0.06 * reach as f32,
+            color: [0.35, 0.37, 0.42, 1.0],
+            shading: 1.0,
+            lift: 0.0,
+        });
+    }
     let thickest = scene.arms.first().map_or(0.0, |arm| arm.link_radius);
-    // A thinner arm's surface lifted toward the viewer, so it shows through a thicker one.
-    let lifted = |arm: &ArmPose| (1.1 * (thickest - arm.link_radius)) as f32;
+    // A thinner arm's surface lifted toward the viewer, so it shows through a thicker one;
+    // through the robot's shape (which reaches about twice as far from the joints' line as
+    // the thickest capsule).
+    let lifted = |arm: &ArmPose| {
+        let through = if shape { 3.0 * thickest } else { 0.0 };
+        (1.1 * (thickest - arm.link_radius) + through) as f32
+    };
     let lit = |lift: f32| move |piece| Capsule::lit(piece, lift);
     let behind = scene.ghost.iter().chain(&scene.ghost_arms);
     let mut pieces: Vec<Capsule> = behind.flat_map(ArmPose::links).map(lit(0.0)).collect();
     for arm in &scene.arms {
         // The base's point is the post; the joints are the points between it and the tip.
+        let thin = ArmPose {
+            link_radius: SHAPE_LINES * arm.link_radius,
+            joint_radius: SHAPE_LINES * arm.joint_radius,
+            ..arm.clone()
+        };
+        let arm = if shape { &thin } else { arm };
         let whole = arm.links().chain(arm.joints(1));
         pieces.extend(whole.map(lit(lifted(arm))));
     }
@@ -225,6 +242,9 @@ pub fn capsules(scene: &ArmScene, orbit: &Orbit) -> (Vec<Capsule>, Vec<Capsule>)
     sort_back_to_front(&mut translucent, orbit);
     (opaque, translucent)
 }
+
+/// How thin the arms are drawn through the robot's shape, of their width without it.
+const SHAPE_LINES: f64 = 0.3;
 
 /// Farther capsules first, by the depth of their midpoint.
 fn sort_back_to_front(capsules: &mut [Capsule], orbit: &Orbit) {
@@ -285,6 +305,93 @@ struct SpatialResources {
     vertices: gpu::Vertices<gpu::CapsuleVertex>,
     format: wgpu::TextureFormat,
     offscreen: Option<Offscreen>,
+    shape: ShapeResources,
+}
+
+/// The bodies' placements as `mesh.wgsl` reads them.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, bytemuck::Pod, bytemuck::Zeroable)]
+struct BodiesUniform {
+    placements: [[f32; 16]; MESH_BODIES],
+    srgb: f32,
+    pad: [f32; 3],
+}
+
+/// What draws a robot's shape: its pipeline, the bodies' uniform, and the buffers of the last
+/// shape drawn (its id, vertices, indices and their count).
+struct ShapeResources {
+    pipeline: wgpu::RenderPipeline,
+    bodies: gpu::Uniform,
+    buffers: Option<(u64, wgpu::Buffer, wgpu::Buffer, u32)>,
+}
+
+/// A shape's vertex: position, normal, colour (sRGB bytes) and body.
+const MESH_VERTEX: (u64, &[wgpu::VertexAttribute]) = (
+    std::mem::size_of::<MeshVertex>() as u64,
+    &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Unorm8x4, 3 => Uint32],
+);
+
+impl ShapeResources {
+    fn new(device: &wgpu::Device, camera: &gpu::Uniform, format: wgpu::TextureFormat) -> Self {
+        let shader = gpu::shader(device, "fuzzyarm robot shape shader", gpu::MESH_SHADER);
+        let bodies = gpu::Uniform::new::<BodiesUniform>(device, "fuzzyarm bodies");
+        let pipeline = gpu::pipeline(
+            device,
+            &gpu::PipelineSpec {
+                label: "fuzzyarm robot shape",
+                shader: &shader,
+                entry_points: ("vs_mesh", "fs_mesh"),
+                bindings: &[&camera.layout, &bodies.layout],
+                vertices: Some(MESH_VERTEX),
+                format,
+                depth_write: Some(true),
+            },
+        );
+        Self {
+            pipeline,
+            bodies,
+            buffers: None,
+        }
+    }
+
+    /// The shape's buffers, made anew for a shape not drawn before; the bodies' placements.
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, shape: &ShapeFrame) {
+        use wgpu::util::DeviceExt as _;
+        let mesh = &shape.mesh;
+        if self.buffers.as_ref().is_none_or(|b| b.0 != mesh.id) {
+            let buffer = |label, contents: &[u8], usage| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents,
+                    usage,
+                })
+            };
+            let vertices = buffer(
+                "fuzzyarm shape vertices",
+                bytemuck::cast_slice(&mesh.vertices),
+                wgpu::BufferUsages::VERTEX,
+            );
+            let indices = buffer(
+                "fuzzyarm shape indices",
+                bytemuck::cast_slice(&mesh.indices),
+                wgpu::BufferUsages::INDEX,
+            );
+            self.buffers = Some((mesh.id, vertices, indices, mesh.indices.len() as u32));
+        }
+        queue.write_buffer(&self.bodies.buffer, 0, bytemuck::bytes_of(&shape.bodies));
+    }
+
+    fn draw(&self, pass: &mut wgpu::RenderPass<'_>, camera: &gpu::Uniform) {
+        let Some((_, vertices, indices, count)) = &self.buffers else {
+            return;
+        };
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &camera.group, &[]);
+        pass.set_bind_group(1, &self.bodies.group, &[]);
+        pass.set_vertex_buffer(0, vertices.slice(..));
+        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..*count, 0, 0..1);
+    }
 }
 
 /// Creates the spatial view's pipelines for the window's format.
@@ -298,6 +405,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
         gpu::capsule_pipeline(device, (label, &shader), &camera, format, Some(depth_write))
     };
     let (composite_pipeline, composite_layout) = composite_pipeline(device, format);
+    let shape = ShapeResources::new(device, &camera, format);
     let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("fuzzyarm composite"),
         ..Default::default()
@@ -316,6 +424,7 @@ pub fn register(render_state: &egui_wgpu::RenderState) {
             vertices: gpu::Vertices::new(device, "fuzzyarm 3-D capsules"),
             format,
             offscreen: None,
+            shape,
         });
 }
 
@@ -405,9 +514,16 @@ impl SpatialResources {
     }
 }
 
+/// A robot's shape in one frame: its triangles and its bodies' placements.
+struct ShapeFrame {
+    mesh: Arc<BodyMesh>,
+    bodies: BodiesUniform,
+}
+
 /// One frame of the spatial view for the GPU.
 struct SpatialCallback {
     camera: CameraUniform,
+    shape: Option<ShapeFrame>,
     opaque: Vec<Capsule>,
     translucent: Vec<Capsule>,
     /// The view's size in physical pixels.
@@ -438,6 +554,14 @@ impl gpu::ViewFrame for SpatialCallback {
         }
         let total = view.vertices.list.len() as u32;
         view.vertices.upload(device, queue);
+        if let Some(shape) = &self.shape {
+            let mut shape_frame = ShapeFrame {
+                mesh: shape.mesh.clone(),
+                bodies: shape.bodies,
+            };
+            shape_frame.bodies.srgb = if srgb { 1.0 } else { 0.0 };
+            view.shape.upload(device, queue, &shape_frame);
+        }
         queue.write_buffer(&view.camera.buffer, 0, bytemuck::bytes_of(&self.camera));
         // A clear colour is written as given: linear for an sRGB target, as is otherwise.
         let [r, g, b, _] = rgba(BACKGROUND).map(|c| {
@@ -471,6 +595,9 @@ impl gpu::ViewFrame for SpatialCallback {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        if self.shape.is_some() {
+            view.shape.draw(&mut pass, &view.camera);
+        }
         pass.set_bind_group(0, &view.camera.group, &[]);
         pass.set_vertex_buffer(0, view.vertices.buffer.slice(..));
         pass.set_pipeline(&view.opaque_pipeline);
@@ -510,7 +637,9 @@ pub fn paint(
 ) {
     let reach = scene.reach;
     let ppm = orbit.points_per_metre(rect, reach);
-    let (opaque, translucent) = capsules(scene, orbit);
+    // Without a GPU the shape is left out: egui's painter has no depth to draw it with.
+    let shape = scene.shape.as_ref().filter(|_| gpu);
+    let (opaque, translucent) = capsules(scene, orbit, shape.is_some());
     if !gpu {
         painter.rect_filled(rect, 4.0, BACKGROUND);
         paint_cpu(painter, rect, ppm, orbit, opaque, translucent);
@@ -537,8 +666,23 @@ pub fn paint(
         depth_half_range: (3.0 * reach) as f32,
         pad: [0.0; 3],
     };
+    let shape = shape.map(|pose| {
+        let mut placements = [Frame3::IDENTITY.column_major(); MESH_BODIES];
+        for (slot, body) in placements.iter_mut().zip(&pose.bodies) {
+            *slot = body.column_major();
+        }
+        ShapeFrame {
+            mesh: pose.mesh.clone(),
+            bodies: BodiesUniform {
+                placements,
+                srgb: 0.0,
+                pad: [0.0; 3],
+            },
+        }
+    });
     let frame = SpatialCallback {
         camera,
+        shape,
         opaque,
         translucent,
         size,

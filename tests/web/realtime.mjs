@@ -2,7 +2,8 @@
 // size plays for a warm-up, then for a window in which it counts browser frames
 // (requestAnimationFrame) and the simulated time gained against the wall clock, and reads the
 // app's frame profile from the page status.
-// Usage as a module: measure(browser, url, { width, height, speed, warmupMs, windowMs });
+// Usage as a module: measure(browser, url, { width, height, speed, warmupMs, windowMs, device,
+// prepare(page, status) });
 // standalone: node tests/web/realtime.mjs [dist-dir] prints the table of docs/performance.md.
 import { launchChromium, serveDist } from "./serve.mjs";
 import fs from "node:fs";
@@ -11,7 +12,7 @@ import { pathToFileURL } from "node:url";
 
 const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
-export async function measure(browser, url, { width, height, speed = 1, warmupMs = 4000, windowMs = 5000, device }) {
+export async function measure(browser, url, { width, height, speed = 1, warmupMs = 4000, windowMs = 5000, device, prepare }) {
   // A device ({ deviceScaleFactor, isMobile, hasTouch }): Chromium's mobile emulation.
   const context = await browser.newContext({ viewport: { width, height }, ...(device ?? {}) });
   const page = await context.newPage();
@@ -23,6 +24,8 @@ export async function measure(browser, url, { width, height, speed = 1, warmupMs
   const status = () => page.evaluate(() => JSON.parse(document.getElementById("the_canvas_id")?.dataset.status ?? "null"));
   const until = Date.now() + 60_000;
   while (!((await simTime()) > 0) && Date.now() < until) await sleep(50);
+  // What the page is to show before it is timed (a robot's meshes, a toggle).
+  if (prepare) await prepare(page, status);
   if (speed !== 1) {
     // ] doubles the speed, from 1x: 2, 4, 8, then the 10x limit. A key press can land before
     // the canvas has the focus, so press until the page reports the speed.

@@ -249,3 +249,91 @@ fn an_import_locks_the_smaller_branch_whatever_the_document_order() {
     );
     assert!(names[0].starts_with("finger"), "{names:?}");
 }
+
+/// The chain `text` reads as, with nothing locked.
+fn chain(text: &str) -> fuzzyarm_core::model::spatial::SpatialModel {
+    match ArmParameters::urdf(text.to_string(), BTreeMap::new()).model() {
+        Ok(ArmModel::Spatial(chain)) => chain,
+        other => panic!("not a spatial arm: {other:?}"),
+    }
+}
+
+#[test]
+fn visuals_are_read_on_the_body_they_ride_with_their_colours() {
+    use fuzzyarm_core::model::visual::{VisualShape, visuals};
+    // b moves with j1; c is held to b by a fixed joint 0.5 m along x, turned a quarter about z.
+    let text = robot(&["a", "b", "c"], &[J1, ("hold", "fixed", "b", "c", r#"<origin xyz="0.5 0 0" rpy="0 0 1.5707963267948966"/>"#)])
+        .replace(
+            "<link name=\"a\">",
+            r#"<material name="blue"><color rgba="0 0 1 1"/></material><link name="a"><visual><geometry><box size="0.1 0.2 0.3"/></geometry><material name="blue"/></visual>"#,
+        )
+        .replace(
+            "<link name=\"c\">",
+            r#"<link name="c"><visual><origin xyz="0 0.1 0"/><geometry><cylinder radius="0.05" length="0.2"/></geometry><material name="red"><color rgba="1 0 0 0.5"/></material></visual><visual><geometry><sphere radius="-1"/></geometry></visual><visual><geometry><mesh filename="package://x/m.stl" scale="0.001 0.001 0.001"/></geometry></visual>"#,
+        );
+    let model = chain(&text);
+    let read = visuals(&text, &model);
+    assert_eq!(read.visuals.len(), 3, "{read:?}");
+    let [base, cylinder, mesh] = &read.visuals[..] else {
+        unreachable!()
+    };
+    assert_eq!((base.link.as_str(), base.body), ("a", None));
+    assert_eq!(
+        base.shape,
+        VisualShape::Box {
+            size: [0.1, 0.2, 0.3]
+        }
+    );
+    assert_eq!(
+        base.color,
+        Some([0.0, 0.0, 1.0, 1.0]),
+        "the robot's material by name"
+    );
+    assert_eq!(cylinder.body, Some(0), "c rides on j1's body");
+    assert_eq!(cylinder.color, Some([1.0, 0.0, 0.0, 0.5]));
+    // The visual's origin (0, 0.1, 0) in c, turned a quarter about z, lies at (-0.1, 0) from
+    // c's origin, which is 0.5 m along b's x.
+    let at = cylinder.placement.translation;
+    assert!(
+        (at - nalgebra::Vector3::new(0.4, 0.0, 0.0)).norm() < 1e-12,
+        "{at}"
+    );
+    assert_eq!(
+        mesh.shape,
+        VisualShape::Mesh {
+            filename: "package://x/m.stl".into(),
+            scale: [0.001; 3]
+        }
+    );
+    assert_eq!(read.skipped.len(), 1, "{:?}", read.skipped);
+    assert!(read.skipped[0].contains("link 'c'") && read.skipped[0].contains("sphere"));
+    assert_eq!(read.mesh_files(), ["package://x/m.stl"]);
+}
+
+#[test]
+fn the_shipped_robots_name_their_visual_meshes_on_each_body() {
+    use fuzzyarm_core::model::visual::visuals;
+    for (name, bodies) in [("ur5_robot.urdf", 6), ("panda.urdf", 7)] {
+        let text = fuzzyarm_core::robots::text(name).unwrap();
+        let (config, _) = fuzzyarm_core::defaults::for_urdf_text(name, &text).unwrap();
+        let ArmModel::Spatial(model) = config.arm.model().unwrap() else {
+            unreachable!()
+        };
+        let read = visuals(&text, &model);
+        assert!(read.skipped.is_empty(), "{name}: {:?}", read.skipped);
+        let files = read.mesh_files();
+        assert!(
+            files
+                .iter()
+                .all(|f| f.ends_with(".dae") && f.contains("/visual/")),
+            "{files:?}"
+        );
+        // Every moving body has a visual of its own, and the base one.
+        for body in (0..bodies).map(Some).chain([None]) {
+            assert!(
+                read.visuals.iter().any(|v| v.body == body),
+                "{name}: body {body:?}"
+            );
+        }
+    }
+}

@@ -3,22 +3,100 @@
 //! the web.
 
 use crate::app::error::DownloadError;
+use crate::app::io::shapes::is_mesh_file;
 use eframe::egui;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
 /// A file's text arriving, with where it came from.
 pub type Arrival = (String, Result<String, String>);
 
+/// A mesh file's bytes arriving, with its name (its path in a zip, natively on disk).
+pub type MeshArrival = (String, Vec<u8>);
+
 /// Where picked and dropped files arrive.
 pub struct Inbox {
     sender: Sender<Arrival>,
     receiver: Receiver<Arrival>,
+    meshes: (Sender<MeshArrival>, Receiver<MeshArrival>),
 }
 
 impl Default for Inbox {
     fn default() -> Self {
         let (sender, receiver) = channel();
-        Self { sender, receiver }
+        Self {
+            sender,
+            receiver,
+            meshes: channel(),
+        }
+    }
+}
+
+/// Where a dropped file's contents go: texts (configurations, lessons, robots) and meshes.
+#[derive(Clone)]
+struct Senders {
+    texts: Sender<Arrival>,
+    meshes: Sender<MeshArrival>,
+}
+
+impl Senders {
+    /// A dropped file's bytes: a mesh, a zip (its robot and meshes), else a text.
+    fn bytes(&self, name: String, bytes: Result<Vec<u8>, String>) {
+        let lower = name.to_ascii_lowercase();
+        match bytes {
+            Ok(bytes) if is_mesh_file(&name) => {
+                if self.meshes.send((name, bytes)).is_err() {
+                    log::warn!("a mesh arrived after the app closed");
+                }
+            }
+            Ok(bytes) if lower.ends_with(".zip") => self.unzip(name, bytes),
+            other => deliver(&self.texts, (name, other.and_then(utf8))),
+        }
+    }
+
+    /// A zip's meshes and its robots (`.urdf`), each under its path in the zip; what it
+    /// holds besides is left.
+    fn unzip(&self, name: String, bytes: Vec<u8>) {
+        let mut archive = match zip::ZipArchive::new(std::io::Cursor::new(bytes)) {
+            Ok(archive) => archive,
+            Err(error) => {
+                return deliver(
+                    &self.texts,
+                    (name, Err(format!("not a readable zip: {error}"))),
+                );
+            }
+        };
+        let mut robots = Vec::new();
+        for index in 0..archive.len() {
+            let Ok(mut entry) = archive.by_index(index) else {
+                continue;
+            };
+            let Ok(path) = entry.name().map(|n| n.to_string()) else {
+                continue;
+            };
+            let robot = path.to_ascii_lowercase().ends_with(".urdf");
+            if !(robot || is_mesh_file(&path)) || entry.is_dir() {
+                continue;
+            }
+            let mut contents = Vec::new();
+            let read = std::io::Read::read_to_end(&mut entry, &mut contents)
+                .map(|_| contents)
+                .map_err(|error| format!("{path} in {name}: {error}"));
+            if robot {
+                robots.push((format!("{name}/{path}"), read));
+            } else {
+                self.bytes(path, read);
+            }
+        }
+        if robots.is_empty() {
+            deliver(
+                &self.texts,
+                (name, Err("the zip holds no robot (.urdf)".into())),
+            );
+        }
+        // Its meshes first, so the robot finds them.
+        for (origin, read) in robots {
+            deliver(&self.texts, (origin, read.and_then(utf8)));
+        }
     }
 }
 
@@ -26,15 +104,24 @@ impl Inbox {
     /// Texts that arrived since the last frame: picked or dropped files. With `hold`, a file
     /// dropped now is read, and it and the others wait for a later frame.
     pub fn poll(&mut self, ctx: &egui::Context, hold: bool) -> Vec<Arrival> {
+        let senders = Senders {
+            texts: self.sender.clone(),
+            meshes: self.meshes.0.clone(),
+        };
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             // A path natively, the file's name alone in a browser.
             let name = file.path().display().to_string();
-            read_dropped(file, name, self.sender.clone());
+            read_dropped(file, name, senders.clone());
         }
         if hold {
             return Vec::new();
         }
         self.receiver.try_iter().collect()
+    }
+
+    /// Mesh files that arrived since the last frame (dropped alone, or in a zip).
+    pub fn take_meshes(&mut self) -> Vec<MeshArrival> {
+        self.meshes.1.try_iter().collect()
     }
 
     /// Opens a file picker for `kind`; the chosen file's text arrives through
@@ -55,16 +142,37 @@ fn deliver(sender: &Sender<Arrival>, arrival: Arrival) {
     }
 }
 
+/// A dropped file (natively, a folder: the robots in it, whose meshes are then looked for
+/// below it).
 #[cfg(not(target_arch = "wasm32"))]
-fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
-    deliver(&sender, (name, file.bytes().and_then(utf8)));
+fn read_dropped(file: egui::DroppedFileHandle, name: String, senders: Senders) {
+    let path = file.path().to_path_buf();
+    if !path.is_dir() {
+        return senders.bytes(name, file.bytes());
+    }
+    let robots: Vec<std::path::PathBuf> = std::fs::read_dir(&path)
+        .map(|entries| {
+            (entries.flatten().map(|e| e.path()))
+                .filter(|p| {
+                    p.extension()
+                        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    let Some(robot) = robots.into_iter().min() else {
+        let why = "the folder holds no robot (.urdf) at its top".to_string();
+        return deliver(&senders.texts, (name, Err(why)));
+    };
+    let text = std::fs::read(&robot).map_err(|e| e.to_string());
+    senders.bytes(robot.display().to_string(), text);
 }
 
 #[cfg(target_arch = "wasm32")]
-fn read_dropped(file: egui::DroppedFileHandle, name: String, sender: Sender<Arrival>) {
+fn read_dropped(file: egui::DroppedFileHandle, name: String, senders: Senders) {
     wasm_bindgen_futures::spawn_local(async move {
-        let text = file.bytes_async().await.and_then(utf8);
-        deliver(&sender, (name, text));
+        let bytes = file.bytes_async().await;
+        senders.bytes(name, bytes);
     });
 }
 
@@ -213,5 +321,65 @@ impl Holds {
         } else {
             Holds::Configuration
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write as _;
+
+    /// A zip of `entries` (path and contents), deflated.
+    fn zipped(entries: &[(&str, &[u8])]) -> Vec<u8> {
+        let mut writer = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+        let options = zip::write::SimpleFileOptions::default();
+        for (path, contents) in entries {
+            writer.start_file(*path, options).unwrap();
+            writer.write_all(contents).unwrap();
+        }
+        writer.finish().unwrap().into_inner()
+    }
+
+    #[test]
+    fn a_zip_gives_its_meshes_then_its_robot_and_a_broken_one_says_why() {
+        let (texts, text_arrivals) = channel();
+        let (meshes, mesh_arrivals) = channel();
+        let senders = Senders { texts, meshes };
+        let zip = zipped(&[
+            ("robot/robot.urdf", b"<robot name=\"r\"/>"),
+            ("robot/meshes/base.STL", b"solid base"),
+            ("robot/readme.txt", b"left"),
+        ]);
+        senders.bytes("robot.zip".into(), Ok(zip));
+        let got: Vec<MeshArrival> = mesh_arrivals.try_iter().collect();
+        assert_eq!(
+            got,
+            [("robot/meshes/base.STL".to_string(), b"solid base".to_vec())]
+        );
+        let texts: Vec<Arrival> = text_arrivals.try_iter().collect();
+        assert_eq!(
+            texts,
+            [(
+                "robot.zip/robot/robot.urdf".to_string(),
+                Ok("<robot name=\"r\"/>".to_string())
+            )]
+        );
+        senders.bytes("broken.zip".into(), Ok(b"PK not really".to_vec()));
+        senders.bytes("empty.zip".into(), Ok(zipped(&[("a.txt", b"")])));
+        let texts: Vec<Arrival> = text_arrivals.try_iter().collect();
+        assert!(
+            matches!(&texts[0], (name, Err(why)) if name == "broken.zip" && why.starts_with("not a readable zip"))
+        );
+        assert!(
+            matches!(&texts[1], (name, Err(why)) if name == "empty.zip" && why.contains("no robot"))
+        );
+        // A mesh alone goes to the meshes; a text to the texts.
+        senders.bytes("m.obj".into(), Ok(b"v 0 0 0".to_vec()));
+        senders.bytes("c.json".into(), Ok(b"{}".to_vec()));
+        assert_eq!(mesh_arrivals.try_iter().count(), 1);
+        assert_eq!(
+            text_arrivals.try_iter().next().map(|a| a.1),
+            Some(Ok("{}".into()))
+        );
     }
 }

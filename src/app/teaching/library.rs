@@ -308,7 +308,7 @@ fn shipped_entries() -> &'static [(&'static str, String, String)] {
 fn fetch(url: String, purpose: Purpose, sender: Sender<Fetched>) {
     #[cfg(target_arch = "wasm32")]
     wasm_bindgen_futures::spawn_local(async move {
-        let text = fetch_text(&url).await;
+        let text = crate::app::io::fetch::text(&url).await;
         deliver(&sender, Fetched { purpose, text });
     });
     #[cfg(not(target_arch = "wasm32"))]
@@ -322,39 +322,4 @@ fn deliver(sender: &Sender<Fetched>, fetched: Fetched) {
     if sender.send(fetched).is_err() {
         log::warn!("a lesson arrived after the app closed");
     }
-}
-
-/// A URL's text, fetched past the browser's cache (a teacher's edit shows on reload).
-#[cfg(target_arch = "wasm32")]
-async fn fetch_text(url: &str) -> Result<String, String> {
-    use wasm_bindgen::JsCast as _;
-    use wasm_bindgen_futures::JsFuture;
-    let describe = |error: wasm_bindgen::JsValue| {
-        error
-            .dyn_ref::<js_sys::Error>()
-            .map(|e| String::from(e.message()))
-            .or_else(|| error.as_string())
-            .unwrap_or_else(|| "the browser refused the request".into())
-    };
-    let window = web_sys::window().ok_or("no browser window")?;
-    let init = web_sys::RequestInit::new();
-    init.set_cache(web_sys::RequestCache::NoCache);
-    let response = JsFuture::from(window.fetch_with_str_and_init(url, &init))
-        .await
-        .map_err(describe)?;
-    let response: web_sys::Response = response
-        .dyn_into()
-        .map_err(|_| "the answer is no HTTP response".to_string())?;
-    if !response.ok() {
-        return Err(format!(
-            "HTTP {} {}",
-            response.status(),
-            response.status_text()
-        ));
-    }
-    let text = JsFuture::from(response.text().map_err(describe)?)
-        .await
-        .map_err(describe)?;
-    text.as_string()
-        .ok_or_else(|| "the answer is not text".to_string())
 }

@@ -1,9 +1,10 @@
 //! What the arm view shows of a session, as the plain [`ArmScene`] the renderer draws: each
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
+use crate::app::io::shapes::Shapes;
 use crate::app::style::{GHOST_OPACITY, controller_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
-use crate::render::scene::{ArmPose, ArmScene, ToolPathLine, Trail};
+use crate::render::scene::{ArmPose, ArmScene, ShapePose, ToolPathLine, Trail};
 use crate::session::{Run, Session};
 use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
@@ -115,7 +116,16 @@ pub fn arm_scene(
         push: None,
         tool_path: tool_path(session, &sizes, at),
         extent: Vec::new(),
+        shape: None,
     }
+}
+
+/// The robot's own shape in the first run's pose at the scrubbed time `at` (or now), where it
+/// is drawn.
+pub fn shape(session: &Session, shapes: &Shapes, at: Option<f64>) -> Option<ShapePose> {
+    let first = session.runs().first()?;
+    let model = first.simulation.plant_arm();
+    shapes.pose(model, &angles_at(first, model.dof(), at))
 }
 
 /// The desired poses' points at [`EXTENT_POSES`] instants over the first [`EXTENT_SECONDS`]

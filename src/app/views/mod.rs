@@ -66,6 +66,8 @@ pub struct Frame<'a> {
     /// The workbench's toggles for the bar (`Workbench::toggles`).
     pub windows: &'a [(&'static WindowRow, bool)],
     pub observer_open: bool,
+    /// The robot's own shape, where it has one.
+    pub shapes: &'a crate::app::io::shapes::Shapes,
 }
 
 /// The views' own state.
@@ -604,11 +606,13 @@ fn arm_ui(
     let hints = !frame.pictures.picturing();
     let mut scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
     scene.push = lab.push_arrow();
+    scene.shape = arm_scene::shape(&lab.session, frame.shapes, lab.scrub);
     if scene.spatial && arm.will_fit(scene.reach) {
         scene.extent = arm_scene::extent(&lab.session);
     }
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
+    let toggle = shape_toggle_ui(ui, drawn.rect, frame.shapes);
     // The middle of each of the first run's segments, where a test grabs a link.
     if let (Some(map), Some(first)) = (arm.map, scene.arms.first()) {
         for (k, pair) in first.points.windows(2).enumerate() {
@@ -637,7 +641,37 @@ fn arm_ui(
             ),
         });
     }
-    push.map(Action::Push)
+    push.map(Action::Push).or(toggle)
+}
+
+/// The robot's shape or capsules: a checkbox at the view's lower left, where a robot has one
+/// (without a GPU the view draws capsules either way).
+fn shape_toggle_ui(
+    ui: &mut egui::Ui,
+    view: egui::Rect,
+    shapes: &crate::app::io::shapes::Shapes,
+) -> Option<Action> {
+    if !shapes.available() {
+        return None;
+    }
+    let corner = egui::Rect::from_min_size(
+        view.left_bottom() + egui::vec2(8.0, -26.0),
+        egui::vec2((view.width() - 16.0).max(40.0), 22.0),
+    );
+    let mut shown = shapes.shown;
+    // A child over the view's corner, taking no room in the row beside it.
+    let mut corner_ui = ui.new_child(egui::UiBuilder::new().max_rect(corner));
+    // On the view's dark ground whatever the theme, as its legend is.
+    corner_ui.style_mut().visuals = egui::Visuals::dark();
+    let changed = corner_ui
+        .checkbox(&mut shown, "robot's shape")
+        .on_hover_text(
+            "Draw the robot's meshes from its URDF (the arms are thin lines through them); \
+             off: capsules",
+        )
+        .changed();
+    rects::record(ui.ctx(), "arm_view.shape_toggle", corner_ui.min_rect());
+    changed.then_some(Action::ShowShape(shown))
 }
 
 /// The metrics table in `scroll` (both ways in its panel; sideways in a phone's column),

@@ -5,6 +5,37 @@ import { status, simTime, sleep, waitFor, centre, pictureStats } from "../lib.mj
 import fs from "node:fs";
 import path from "node:path";
 
+/// Waits for the robot's shape to be built; its status.
+async function shapeReady(page, read) {
+  let shape;
+  await waitFor("the robot's shape", async () => (shape = (await read())?.arm_view?.shape)?.triangles > 0, 60_000);
+  return shape;
+}
+
+/// The shape built, then turned off by its toggle in the view.
+async function shapeOff(page, read) {
+  await shapeReady(page, read);
+  const [x, y, , h] = (await read()).rects["arm_view.shape_toggle"];
+  await page.mouse.click(x + 8, y + h / 2);
+  await waitFor("the shape to be off", async () => (await read()).arm_view.shape.shown === false, 5_000);
+}
+
+/// Drops files (name and text or bytes) on the canvas together.
+async function dropFiles(page, files) {
+  const encoded = files.map(([name, data]) => [name, Buffer.from(data).toString("base64")]);
+  await page.evaluate((encoded) => {
+    const canvas = document.getElementById("the_canvas_id");
+    const data = new DataTransfer();
+    for (const [name, base64] of encoded) {
+      const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+      data.items.add(new File([bytes], name));
+    }
+    for (const type of ["dragenter", "dragover", "drop"]) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+    }
+  }, encoded);
+}
+
 async function robotsInThePage(ctx) {
   const { browser, base, shots, check, watch } = ctx;
   const out = {};
@@ -30,6 +61,17 @@ async function robotsInThePage(ctx) {
     check(turned.yaw < s.arm_view.orbit.yaw - 0.5, `${preset}: a drag did not turn the view: ${JSON.stringify(s.arm_view.orbit)} -> ${JSON.stringify(turned)}`);
     await page.screenshot({ path: path.join(shots, `${preset}-turned-1400x900.png`) });
     out[preset] = { colours: before.colours, yaw: +turned.yaw.toFixed(3), pitch: +turned.pitch.toFixed(3) };
+    // Its meshes, fetched after the first frame, make its shape: every file read, simplified
+    // to the budget of a software renderer.
+    const shape = await shapeReady(page, () => status(page));
+    check(shape.failed.length === 0 && shape.files === shape.arrived && shape.files >= 7,
+      `${preset}: its meshes did not all arrive: ${JSON.stringify(shape)}`);
+    check(shape.triangles <= 12000 && shape.triangles < shape.read_triangles,
+      `${preset}: the shape has ${shape.triangles} triangles of ${shape.read_triangles} read`);
+    const meshed = pictureStats(await page.screenshot({ clip }));
+    check(meshed.colours > before.colours, `${preset}: the shape adds no colours to the view (${meshed.colours} against ${before.colours})`);
+    await page.screenshot({ path: path.join(shots, `${preset}-shape-1400x900.png`) });
+    out[preset].shape = shape;
     await page.close();
     // Real time with PD, L2 and the proposed law, as a user sees it.
     const config = JSON.parse(fs.readFileSync(path.resolve(`assets/presets/${preset}.json`), "utf8"));
@@ -43,6 +85,23 @@ async function robotsInThePage(ctx) {
     out[preset].real_time_factor = +measured.real_time_factor.toFixed(3);
     out[preset].browser_fps = +measured.browser_fps.toFixed(1);
   }
+  // ur5 with its shape against capsules, side by side (twice each, alternating): real time
+  // holds, and the frame rate keeps within 20% of the capsules'.
+  const ur5 = base + "index.html#preset=ur5";
+  const rates = { capsules: [], shape: [] };
+  for (let round = 0; round < 2; round++) {
+    for (const kind of ["capsules", "shape"]) {
+      const prepare = kind === "shape" ? shapeReady : shapeOff;
+      const m = await measure(browser, ur5, { width: 1400, height: 900, prepare });
+      check(m.errors.length === 0, `ur5 (${kind}) real-time page: ${m.errors.join("; ")}`);
+      check(m.real_time_factor >= 0.97, `ur5 with its ${kind}: ${m.real_time_factor.toFixed(3)}x real time, below 0.97x`);
+      rates[kind].push({ fps: +m.browser_fps.toFixed(2), app_fps: m.profile?.frames_per_second, rtf: +m.real_time_factor.toFixed(3) });
+    }
+  }
+  const mean = (list) => list.reduce((sum, r) => sum + r.fps, 0) / list.length;
+  const ratio = mean(rates.shape) / mean(rates.capsules);
+  check(ratio >= 0.8, `ur5's shape draws at ${(100 * ratio).toFixed(0)}% of the capsules' frame rate: ${JSON.stringify(rates)}`);
+  out.ur5_shape_against_capsules = { ...rates, ratio: +ratio.toFixed(3) };
   // A URDF dropped on the page opens as a new configuration: the Panda, its fingers held.
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   watch(page, "drop");
@@ -61,6 +120,21 @@ async function robotsInThePage(ctx) {
   const dropped = await status(page);
   check(dropped.dof === 7 && dropped.arm_view.spatial, `a dropped panda.urdf did not open: dof ${dropped.dof}`);
   out.dropped = { dof: dropped.dof, spatial: dropped.arm_view.spatial };
+  // A robot whose meshes are not here: capsules, and a notice naming them; dropped next, its
+  // meshes make its shape.
+  const visual = "assets/robots/panda_description/meshes/visual/";
+  const moved = text.replaceAll("package://example-robot-data/robots/panda_description/meshes/visual/", "package://my_panda/visual/");
+  await dropFiles(page, [["my_panda.urdf", moved]]);
+  await waitFor("the notice of missing meshes", async () => /capsules/.test((await status(page)).notice ?? ""), 30_000).catch(() => {});
+  const lacking = await status(page);
+  check(/link0\.dae/.test(lacking.notice ?? "") && lacking.arm_view.shape?.triangles == null,
+    `a robot without its meshes: notice ${JSON.stringify(lacking.notice)}, shape ${JSON.stringify(lacking.arm_view.shape)}`);
+  const meshes = fs.readdirSync(path.resolve(visual)).map((name) => [name, fs.readFileSync(path.resolve(visual, name))]);
+  await dropFiles(page, meshes);
+  const found = await shapeReady(page, () => status(page)).catch((e) => ({ error: String(e) }));
+  check(found.triangles > 0 && found.failed?.length === 0, `the dropped meshes did not make the shape: ${JSON.stringify(found)}`);
+  out.dropped.missing_notice = lacking.notice;
+  out.dropped.shape_from_dropped_meshes = found;
   await page.close();
   // ur5-circle: the tool's path in task space, drawn, in real time with its four controllers.
   const circle = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -79,8 +153,10 @@ async function robotsInThePage(ctx) {
 }
 
 export const sections = [
-  // The robots from URDF: ur5 and panda from their links in 3-D, turned by a drag; ur5 keeps
-  // real time with PD, L2 and the proposed law; a dropped .urdf opens; ur5-circle keeps real
-  // time with its path drawn.
+  // The robots from URDF: ur5 and panda from their links in 3-D, turned by a drag, with their
+  // meshes; ur5 keeps real time with PD, L2 and the proposed law, and its shape draws within
+  // 20% of the capsules' frame rate; a dropped .urdf opens, a robot without its meshes says
+  // so, and its meshes dropped next make its shape; ur5-circle keeps real time with its path
+  // drawn.
   { name: "robotsInThePage", key: "robots", run: robotsInThePage },
 ];

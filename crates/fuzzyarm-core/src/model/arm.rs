@@ -241,6 +241,18 @@ pub fn joint_positions(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<[
     }
 }
 
+/// Each moving body's frame in the world at joint angles `q`, base to tip (what a body's
+/// visuals are drawn in); a planar arm, drawn in its plane, has none.
+pub fn body_placements(model: &ArmModel, data: &mut ArmData, q: &[f64]) -> Vec<spatial::Placement> {
+    match (model, data) {
+        (ArmModel::Spatial(chain), ArmData::Spatial(data)) => {
+            spatial::forward_kinematics(chain, data, &crate::linalg::vector_from_slice(q));
+            data.placements[..chain.dof()].to_vec()
+        }
+        _ => Vec::new(),
+    }
+}
+
 /// The range a joint sweeps when looking for the smallest inertia: its limits, else a full
 /// turn (a revolute joint) or a metre about zero (a prismatic one).
 fn joint_range(model: &ArmModel, joint: usize) -> (f64, f64) {

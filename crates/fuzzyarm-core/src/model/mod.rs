@@ -7,6 +7,7 @@ pub mod spatial;
 pub mod terms;
 pub mod two_link;
 pub mod urdf;
+pub mod visual;
 
 pub use arm::{ArmData, ArmError, ArmModel, DynamicsKernel, LinkParameters};
 pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters, Push};

@@ -75,7 +75,7 @@ pub fn read(text: &str, options: &UrdfOptions<'_>) -> Result<SpatialModel, UrdfE
 /// The document as urdf-rs reads it. Materials are for drawing: where urdf-rs cannot read one
 /// (a `<texture/>` without a file, as example-robot-data's iCub has), they are left out, never
 /// fatal. An empty robot is named as such.
-fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
+pub(crate) fn parse(text: &str) -> Result<urdf_rs::Robot, UrdfError> {
     let unreadable = |error: urdf_rs::UrdfError| UrdfError {
         message: format!("not a readable URDF: {error}"),
         kind: UrdfErrorKind::Unsupported,
