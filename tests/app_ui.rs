@@ -1903,6 +1903,9 @@ fn snapshot_of_a_urdf_arm_in_3d() {
         .apply(&ctx, fuzzyarm::app::Action::LoadPreset("panda"));
     harness.state_mut().set_smooth(true);
     harness.state_mut().step_exact(1_600);
+    // Drawn with its meshes, once they are read.
+    let shape = shape_of(&mut harness);
+    assert!(shape.triangles.is_some(), "{shape:?}");
     harness.run_steps(2);
     snapshot_without_readout(&mut harness, "panda");
 }
@@ -3147,7 +3150,7 @@ fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
     assert!(
         notice.contains("capsules")
             && notice.contains("link0.dae")
-            && notice.contains("10 of its 10"),
+            && notice.contains("of its 10 meshes, 10 missing"),
         "{notice}"
     );
 }

@@ -90,6 +90,19 @@ export function pictureStats(buffer) {
   return { colours: colours.size, spread: Math.sqrt(Math.max(sumSq / n - mean * mean, 0)) };
 }
 
+/// The share of two same-sized pictures' pixels (one in 16) that differ by more than 24 in a
+/// channel.
+export function pictureDifference(a, b) {
+  const [p, q] = [PNG.sync.read(a), PNG.sync.read(b)];
+  let differ = 0, n = 0;
+  for (let y = 0; y < p.height; y += 4) for (let x = 0; x < p.width; x += 4) {
+    const i = (y * p.width + x) * 4;
+    if ([0, 1, 2].some((c) => Math.abs(p.data[i + c] - q.data[i + c]) > 24)) differ++;
+    n++;
+  }
+  return differ / n;
+}
+
 /// Saves a picture through the Save PNG menu's `entry`: the browser downloads it; checks it is
 /// a PNG of many colours and returns its size.
 export async function downloadPicture({ shots, check }, page, entry, saveAs) {

@@ -234,6 +234,37 @@ fn conditions_parse_metrics_paths_and_words_and_hold_for_every_joint() {
 }
 
 #[test]
+fn a_goal_reads_the_pushes_on_the_arm() {
+    let mut config = paper_friction();
+    let session = |config: &Config| Session::new(config.clone()).unwrap();
+    let judge = |text: &str, session: &Session| {
+        let condition = Condition::parse(text, session.config()).unwrap();
+        (condition.judge(session).holds, condition.reads_metrics())
+    };
+    let none = session(&config);
+    assert_eq!(judge("plant.pushes.count = 0", &none), (Some(true), false));
+    assert_eq!(judge("plant.pushes.peak > 0", &none), (Some(false), false));
+    // Two samples of a pointer's push: 3-4-0 N (5 N) for 0.1 s, then 12 N for 0.25 s.
+    let push = |force: [f64; 3], from: f64, to: f64| fuzzyarm_core::model::Push {
+        link: "link2".into(),
+        point: [0.5, 0.0, 0.0],
+        force,
+        from,
+        to,
+    };
+    config.plant.pushes = vec![
+        push([3.0, 4.0, 0.0], 1.0, 1.1),
+        push([0.0, -12.0, 0.0], 1.1, 1.35),
+    ];
+    let pushed = session(&config);
+    assert_eq!(judge("plant.pushes.count = 2", &pushed).0, Some(true));
+    assert_eq!(judge("plant.pushes.peak >= 12", &pushed).0, Some(true));
+    assert_eq!(judge("plant.pushes.peak > 12", &pushed).0, Some(false));
+    let seconds = Condition::parse("plant.pushes.seconds = 0.35", &config).unwrap();
+    assert!(seconds.judge(&pushed).value.unwrap().contains("0.35"));
+}
+
+#[test]
 fn a_bad_condition_names_what_is_wrong() {
     let config = paper_friction();
     let problem = |text: &str| Condition::parse(text, &config).unwrap_err();

@@ -269,19 +269,32 @@ impl Robot {
             return None;
         }
         self.told = true;
-        let failed: Vec<String> = (self.files.iter())
-            .filter_map(|(name, slot)| match slot {
-                Some(Err(why)) => Some(format!("{} ({why})", short_name(name))),
-                _ => None,
-            })
-            .collect();
-        if !failed.is_empty() {
+        let (mut missing, mut unreadable) = (Vec::new(), Vec::new());
+        for (name, slot) in &self.files {
+            match slot {
+                Some(Err(why)) if why.starts_with(NOT_FOUND) => missing.push(short_name(name)),
+                Some(Err(why)) => unreadable.push(why.as_str()),
+                _ => {}
+            }
+        }
+        if !(missing.is_empty() && unreadable.is_empty()) {
+            let mut problems = Vec::new();
+            if !missing.is_empty() {
+                problems.push(format!(
+                    "{} missing ({})",
+                    missing.len(),
+                    missing.join(", ")
+                ));
+            }
+            if !unreadable.is_empty() {
+                let count = unreadable.len();
+                problems.push(format!("{count} unreadable ({})", unreadable.join("; ")));
+            }
             return Some(format!(
-                "the robot is drawn as capsules: {} of its {} meshes are missing or unreadable: \
-                 {}. Drop them on the app (or a zip of the URDF and its meshes)",
-                failed.len(),
+                "the robot is drawn as capsules: of its {} meshes, {}. Drop them on the app (or a \
+                 zip of the URDF and its meshes)",
                 self.files.len(),
-                failed.join(", ")
+                problems.join(", and ")
             ));
         }
         let parts = self.parts();

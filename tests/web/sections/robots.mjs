@@ -1,7 +1,7 @@
 // The robots from URDF in the page, in 3-D.
 
 import { measure } from "../realtime.mjs";
-import { status, simTime, sleep, waitFor, centre, pictureStats } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, centre, pictureStats, pictureDifference } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -68,10 +68,14 @@ async function robotsInThePage(ctx) {
       `${preset}: its meshes did not all arrive: ${JSON.stringify(shape)}`);
     check(shape.triangles <= 12000 && shape.triangles < shape.read_triangles,
       `${preset}: the shape has ${shape.triangles} triangles of ${shape.read_triangles} read`);
-    const meshed = pictureStats(await page.screenshot({ clip }));
-    check(meshed.colours > before.colours, `${preset}: the shape adds no colours to the view (${meshed.colours} against ${before.colours})`);
     await page.screenshot({ path: path.join(shots, `${preset}-shape-1400x900.png`) });
-    out[preset].shape = shape;
+    // The toggle in the view's corner gives the capsules back: a different picture.
+    const meshed = await page.screenshot({ clip });
+    await shapeOff(page, () => status(page));
+    await sleep(300);
+    const changed = pictureDifference(meshed, await page.screenshot({ clip }));
+    check(changed > 0.05, `${preset}: turning its shape off changed ${(100 * changed).toFixed(1)}% of the view`);
+    out[preset].shape = { ...shape, toggled_off_changes: +changed.toFixed(3) };
     await page.close();
     // Real time with PD, L2 and the proposed law, as a user sees it.
     const config = JSON.parse(fs.readFileSync(path.resolve(`assets/presets/${preset}.json`), "utf8"));

@@ -5,6 +5,7 @@ use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::significant;
 use crate::metrics::{self, Comparison, Metric};
+use crate::model::Push;
 use crate::session::Session;
 use serde::Serialize;
 use std::fmt;
@@ -16,8 +17,28 @@ enum Reading {
     Text(String),
 }
 
-/// Reads `path` (`control.c`, `control.pd.kp`, `controllers[0]`) from `config`.
+/// A figure of the pushes.
+pub type PushReading = fn(&[Push]) -> f64;
+
+/// What a goal reads of the pushes on the arm (the pointer's are recorded there as they act):
+/// how many, the largest force (N) and the time they act in all (s).
+pub const PUSH_READINGS: &[(&str, PushReading)] = &[
+    ("plant.pushes.count", |pushes| pushes.len() as f64),
+    ("plant.pushes.peak", |pushes| {
+        let size = |p: &Push| p.force.iter().map(|f| f * f).sum::<f64>().sqrt();
+        pushes.iter().map(size).fold(0.0, f64::max)
+    }),
+    ("plant.pushes.seconds", |pushes| {
+        pushes.iter().map(|p| (p.to - p.from).max(0.0)).sum()
+    }),
+];
+
+/// Reads `path` (`control.c`, `control.pd.kp`, `controllers[0]`, or one of
+/// [`PUSH_READINGS`]) from `config`.
 fn read_parameter(config: &Config, path: &str) -> Result<Reading, String> {
+    if let Some((_, read)) = PUSH_READINGS.iter().find(|(name, _)| *name == path) {
+        return Ok(Reading::Numbers(vec![read(&config.plant.pushes)]));
+    }
     let document = serde_json::to_value(config).map_err(|e| e.to_string())?;
     let mut value = &document;
     for key in path.split('.') {
