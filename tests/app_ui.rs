@@ -3153,4 +3153,33 @@ fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
             && notice.contains("of its 10 meshes, 10 missing"),
         "{notice}"
     );
+    // A zip of a robot and its meshes, dropped: the robot opens with its shape.
+    use std::io::Write as _;
+    let mut writer = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    let options = zip::write::SimpleFileOptions::default();
+    let urdf = text.replace("package://my_panda/visual/", "package://zip_panda/visual/");
+    writer
+        .start_file("zip_panda/zip_panda.urdf", options)
+        .unwrap();
+    writer.write_all(urdf.as_bytes()).unwrap();
+    let meshes =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/robots/panda_description/meshes/visual");
+    for entry in std::fs::read_dir(meshes).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        writer
+            .start_file(format!("zip_panda/visual/{name}"), options)
+            .unwrap();
+        writer.write_all(&std::fs::read(&path).unwrap()).unwrap();
+    }
+    let bytes = writer.finish().unwrap().into_inner();
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: PathBuf::from("robot.zip"),
+        bytes,
+    }));
+    harness.run_steps(2);
+    assert_eq!(harness.state().config().name, "zip_panda");
+    let shape = shape_of(&mut harness);
+    assert!(shape.failed.is_empty(), "{:?}", shape.failed);
+    assert!(shape.triangles.is_some_and(|t| t <= 12_000), "{shape:?}");
 }

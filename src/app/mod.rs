@@ -282,7 +282,7 @@ impl FuzzyArmApp {
             open.update_prediction(&self.lab.session);
         }
         self.course_frame(ctx);
-        if let Some(notice) = self.shapes.update(self.lab.config()) {
+        if let Some(notice) = self.shapes.update(ctx, self.lab.config()) {
             self.lab.say(notice);
         }
         // The workbench's jobs: collected here, worked on here in the browser without workers.
@@ -305,10 +305,12 @@ impl FuzzyArmApp {
             self.teaching.poll_arrivals(&mut Stage { lab, embed });
             self.settle();
         }
+        let arrivals = self.inbox.poll(ctx, held);
+        // A zip's meshes come with its robot: taken first, so the robot finds them.
         for (name, bytes) in self.inbox.take_meshes() {
             self.shapes.add_dropped(name, bytes);
         }
-        for (origin, text) in self.inbox.poll(ctx, held) {
+        for (origin, text) in arrivals {
             if cfg!(not(target_arch = "wasm32"))
                 && files::Holds::of(&origin, text.as_deref().unwrap_or("")) == files::Holds::Robot
             {

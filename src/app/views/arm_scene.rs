@@ -125,7 +125,7 @@ pub fn arm_scene(
 pub fn shape(session: &Session, shapes: &Shapes, at: Option<f64>) -> Option<ShapePose> {
     let first = session.runs().first()?;
     let model = first.simulation.plant_arm();
-    shapes.pose(model, &angles_at(first, model.dof(), at))
+    shapes.pose(session.config(), model, &angles_at(first, model.dof(), at))
 }
 
 /// The desired poses' points at [`EXTENT_POSES`] instants over the first [`EXTENT_SECONDS`]

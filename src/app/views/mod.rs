@@ -654,9 +654,11 @@ fn shape_toggle_ui(
     if !shapes.available() {
         return None;
     }
+    // As tall as a checkbox is here (a phone's are taller), inside the view's lower edge.
+    let height = ui.spacing().interact_size.y.max(18.0) + 4.0;
     let corner = egui::Rect::from_min_size(
-        view.left_bottom() + egui::vec2(8.0, -26.0),
-        egui::vec2((view.width() - 16.0).max(40.0), 22.0),
+        view.left_bottom() + egui::vec2(8.0, -height - 4.0),
+        egui::vec2((view.width() - 16.0).max(40.0), height),
     );
     let mut shown = shapes.shown;
     // A child over the view's corner, taking no room in the row beside it.

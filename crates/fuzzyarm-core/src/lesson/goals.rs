@@ -20,8 +20,9 @@ enum Reading {
 /// A figure of the pushes.
 pub type PushReading = fn(&[Push]) -> f64;
 
-/// What a goal reads of the pushes on the arm (the pointer's are recorded there as they act):
-/// how many, the largest force (N) and the time they act in all (s).
+/// What a goal reads of the pushes on the arm (the pointer's are recorded there as they act,
+/// an entry about every 0.1 s): how many entries, the largest force (N) and the time they act
+/// in all (s).
 pub const PUSH_READINGS: &[(&str, PushReading)] = &[
     ("plant.pushes.count", |pushes| pushes.len() as f64),
     ("plant.pushes.peak", |pushes| {
