@@ -3183,3 +3183,94 @@ fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
     assert!(shape.failed.is_empty(), "{:?}", shape.failed);
     assert!(shape.triangles.is_some_and(|t| t <= 12_000), "{shape:?}");
 }
+
+/// The followed target's samples in the configuration.
+fn follow_samples(app: &FuzzyArmApp) -> Vec<fuzzyarm::trajectory::Waypoint> {
+    match app.config().path.as_ref().map(|p| &p.shape) {
+        Some(PathShape::Follow { samples, .. }) => samples.clone(),
+        other => panic!("not following: {other:?}"),
+    }
+}
+
+/// Follow mode: its checkbox makes the reference a target that starts where the tool is; with
+/// the view in focus, D held leads the target right at the path's speed (0.5 m/s), sampled
+/// into the configuration live (the runs go on), and the tool's point follows; a drag of its
+/// disc moves the goal; off, the sine reference comes back.
+#[test]
+fn follow_mode_leads_the_tool_by_keys_and_by_the_disc() {
+    let mut harness = harness();
+    harness.run_steps(30);
+    let trajectory = harness.state().config().trajectory.clone();
+    harness
+        .get_by_role_and_label(Role::CheckBox, "follow")
+        .click();
+    harness.run_steps(1);
+    assert!(harness.state().config().trajectory.is_empty());
+    let restarted = harness.state().session().time();
+    assert!(
+        restarted < 0.05,
+        "the runs restart on the target: t = {restarted}"
+    );
+    harness.run_steps(1);
+    let start = harness.state().status().arm_view.follow_goal.unwrap();
+    assert_eq!(follow_samples(harness.state())[0].position, start);
+    // A click on the view (off the disc) gives it the focus; then D, held for a second.
+    let view = harness.state().rects().get("arm_view").unwrap();
+    let corner = view.left_top() + egui::vec2(30.0, view.height() * 0.6);
+    press(&mut harness, corner, true, egui::Modifiers::NONE);
+    press(&mut harness, corner, false, egui::Modifiers::NONE);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.ctx.memory(|m| m.focused()),
+        Some(fuzzyarm::render::arm_view::ArmView::id()),
+        "a click gives the view the focus"
+    );
+    let t0 = harness.state().session().time();
+    harness.key_down(egui::Key::D);
+    harness.run_steps(60);
+    harness.key_up(egui::Key::D);
+    harness.run_steps(2);
+    let goal = harness.state().status().arm_view.follow_goal.unwrap();
+    // 60 frames of 1/60 s at 0.5 m/s: 0.5 m right, to the frames' rounding.
+    assert!(
+        (goal[0] - start[0] - 0.5).abs() < 0.02,
+        "{start:?} -> {goal:?}"
+    );
+    assert_eq!(goal[1], start[1]);
+    assert!(
+        harness.state().session().time() > t0 + 0.5,
+        "the runs went on, live"
+    );
+    // The samples trail the goal at the speed cap, 0.1 s apart.
+    for _ in 0..120 {
+        harness.run_steps(1);
+    }
+    let samples = follow_samples(harness.state());
+    assert!(samples.len() > 8, "{} samples", samples.len());
+    for pair in samples.windows(2) {
+        assert!(pair[1].time - pair[0].time >= 0.1 - 1e-9);
+    }
+    let path = harness.state().config().path.clone().unwrap();
+    let now = harness.state().session().time();
+    assert!(
+        path.position_at(now)[0] > start[0] + 0.2,
+        "the followed point moved right"
+    );
+    // A drag of the disc moves the goal by the drag: 60 points left.
+    let map = harness.state().views().arm.map.unwrap();
+    let at = map.to_screen(path.position_at(now).into());
+    harness.state_mut().set_playing(false);
+    harness.run_steps(1);
+    let before = harness.state().status().arm_view.follow_goal.unwrap();
+    drag_by(&mut harness, at, egui::vec2(-6.0, 0.0));
+    let after = harness.state().status().arm_view.follow_goal.unwrap();
+    let moved = (after[0] - before[0]) * map.points_per_metre;
+    assert!((moved + 60.0).abs() < 1.0, "{before:?} -> {after:?}");
+    // Off: the reference before, from t = 0.
+    harness
+        .get_by_role_and_label(Role::CheckBox, "follow")
+        .click();
+    harness.run_steps(2);
+    assert_eq!(harness.state().config().trajectory, trajectory);
+    assert!(harness.state().config().path.is_none());
+}

@@ -68,6 +68,8 @@ pub enum Action {
     Fork(f64),
     /// What the pointer asks of the arm: a push on a link.
     Push(crate::render::gesture::PushGesture),
+    /// Follow mode: the tool leads where a hand puts its target.
+    Follow(FollowAction),
 
     // Lessons.
     /// A lesson of the menu by name, at `step` (from 0): shipped, or listed by the site.
@@ -150,6 +152,7 @@ impl Action {
             | Action::Fork(_)
             | Action::Dismiss
             | Action::Push(_)
+            | Action::Follow(_)
             | Action::Fail(_) => Part::Lab,
             Action::OpenLesson { .. }
             | Action::DismissLessonProblems
@@ -204,4 +207,18 @@ pub enum DesignAction {
     Compare(Option<usize>),
     Export(usize),
     CopyLink,
+}
+
+/// What a hand does to the followed target.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FollowAction {
+    /// Follow mode on (the runs restart on a target where the tool starts) or off (back to
+    /// the reference before).
+    Set(bool),
+    /// The disc dragged by `offset` (world frame, m) since the drag began; `released` ends it.
+    Drag { offset: [f64; 3], released: bool },
+    /// A key held: the target moves along `direction` at the path's speed for `seconds`. A
+    /// key gives it in the view's axes (right, up, away) and no time; the app turns it into
+    /// the world's, for the frame.
+    Nudge { direction: [f64; 3], seconds: f64 },
 }

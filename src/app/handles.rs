@@ -261,12 +261,20 @@ impl FuzzyArmApp {
                 export: self.pictures.export.status(),
                 video: self.pictures.video.status(),
             },
-            arm_view: ArmViewStatus::of(
-                &self.views.arm,
-                lab.config().arm.urdf.is_some(),
-                lab.push_status(),
-                self.shapes.status(),
-            ),
+            arm_view: ArmViewStatus {
+                follow_samples: match lab.config().path.as_ref().map(|p| &p.shape) {
+                    Some(crate::trajectory::PathShape::Follow { samples, .. }) => {
+                        Some(samples.len())
+                    }
+                    _ => None,
+                },
+                ..ArmViewStatus::of(
+                    &self.views.arm,
+                    lab.config().arm.urdf.is_some(),
+                    lab.push_status(),
+                    (self.shapes.status(), lab.follow.as_ref().map(|f| f.goal)),
+                )
+            },
             workbench: WorkbenchStatus::of(&self.workbench),
             designs: DesignStatus::all(lab),
         }

@@ -2,7 +2,7 @@
 //! each turned into an [`Action`] the app applies like a button's. A text field in focus keeps
 //! its own keys; no key does two things in one scope (a test checks the table).
 
-use crate::app::action::Action;
+use crate::app::action::{Action, FollowAction};
 use eframe::egui::{self, Key};
 
 /// Where the keyboard focus is.
@@ -10,6 +10,8 @@ use eframe::egui::{self, Key};
 pub enum Scope {
     /// No text field in focus: the app's keys.
     App,
+    /// The arm view in focus: the app's keys, and those that move a followed target.
+    ArmView,
     /// A text field (or another widget that takes typing) is in focus: it keeps its keys.
     Text,
 }
@@ -19,6 +21,8 @@ pub enum Scope {
 pub enum Scopes {
     /// Only outside text fields.
     App,
+    /// Only while the arm view has the focus.
+    ArmView,
     /// Wherever the focus is (a recording's Cancel).
     Everywhere,
 }
@@ -26,7 +30,8 @@ pub enum Scopes {
 impl Scopes {
     fn covers(self, scope: Scope) -> bool {
         match self {
-            Scopes::App => scope == Scope::App,
+            Scopes::App => matches!(scope, Scope::App | Scope::ArmView),
+            Scopes::ArmView => scope == Scope::ArmView,
             Scopes::Everywhere => true,
         }
     }
@@ -38,6 +43,8 @@ pub struct Binding {
     pub scopes: Scopes,
     pub action: fn() -> Action,
     pub does: &'static str,
+    /// It acts every frame the key is held, not once a press.
+    pub held: bool,
 }
 
 impl Binding {
@@ -47,12 +54,32 @@ impl Binding {
             scopes,
             action,
             does,
+            held: false,
+        }
+    }
+
+    /// A key held in the arm view: the followed target moves along `direction` (the view's
+    /// right, up and away).
+    const fn moving(key: Key, action: fn() -> Action, does: &'static str) -> Self {
+        Self {
+            key,
+            scopes: Scopes::ArmView,
+            action,
+            does,
+            held: true,
         }
     }
 }
 
+const fn nudge(direction: [f64; 3]) -> Action {
+    Action::Follow(FollowAction::Nudge {
+        direction,
+        seconds: 0.0,
+    })
+}
+
 /// Every key the app takes.
-pub const KEYS: [Binding; 6] = [
+pub const KEYS: [Binding; 12] = [
     Binding::new(
         Key::Space,
         Scopes::App,
@@ -89,11 +116,40 @@ pub const KEYS: [Binding; 6] = [
         || Action::CancelRecording,
         "cancel a clip",
     ),
+    Binding::moving(Key::W, || nudge([0.0, 1.0, 0.0]), "the followed target up"),
+    Binding::moving(
+        Key::S,
+        || nudge([0.0, -1.0, 0.0]),
+        "the followed target down",
+    ),
+    Binding::moving(
+        Key::A,
+        || nudge([-1.0, 0.0, 0.0]),
+        "the followed target left",
+    ),
+    Binding::moving(
+        Key::D,
+        || nudge([1.0, 0.0, 0.0]),
+        "the followed target right",
+    ),
+    Binding::moving(
+        Key::Q,
+        || nudge([0.0, 0.0, -1.0]),
+        "the followed target nearer (3-D)",
+    ),
+    Binding::moving(
+        Key::E,
+        || nudge([0.0, 0.0, 1.0]),
+        "the followed target farther (3-D)",
+    ),
 ];
 
 /// Where the focus is this frame.
 pub fn scope(ctx: &egui::Context) -> Scope {
-    if ctx.egui_wants_keyboard_input() {
+    // The arm view first: egui counts any widget in focus as wanting the keyboard.
+    if ctx.memory(|m| m.focused()) == Some(crate::render::arm_view::ArmView::id()) {
+        Scope::ArmView
+    } else if ctx.egui_wants_keyboard_input() {
         Scope::Text
     } else {
         Scope::App
@@ -104,7 +160,13 @@ pub fn scope(ctx: &egui::Context) -> Scope {
 pub fn actions(ctx: &egui::Context, scope: Scope) -> Vec<Action> {
     ctx.input(|input| {
         KEYS.iter()
-            .filter(|binding| binding.scopes.covers(scope) && input.key_pressed(binding.key))
+            .filter(|binding| {
+                let on = match binding.held {
+                    true => input.key_down(binding.key),
+                    false => input.key_pressed(binding.key),
+                };
+                binding.scopes.covers(scope) && on
+            })
             .map(|binding| (binding.action)())
             .collect()
     })
@@ -116,7 +178,7 @@ mod tests {
 
     #[test]
     fn no_key_does_two_things_in_one_scope() {
-        for scope in [Scope::App, Scope::Text] {
+        for scope in [Scope::App, Scope::ArmView, Scope::Text] {
             let mut seen = Vec::new();
             for binding in KEYS.iter().filter(|b| b.scopes.covers(scope)) {
                 assert!(

@@ -25,7 +25,7 @@ pub mod teaching;
 pub mod views;
 pub mod workbench;
 
-pub use action::{Action, DesignAction, Part, Window};
+pub use action::{Action, DesignAction, FollowAction, Part, Window};
 pub use error::{AppError, Notice};
 pub use io::{export, video};
 pub use lab::designs;
@@ -270,6 +270,10 @@ impl FuzzyArmApp {
         self.profile.start_frame(cpu_usage);
         self.pictures.start_of_frame(ctx, &mut self.lab);
         let actions = keys::actions(ctx, keys::scope(ctx));
+        let actions = actions
+            .into_iter()
+            .map(|a| self.in_the_world(ctx, a))
+            .collect();
         self.apply_all(ctx, actions);
         // A clip holds the runs: files and lessons that arrive wait for it.
         let held = self.pictures.recording();
@@ -296,6 +300,24 @@ impl FuzzyArmApp {
             (false, Repaint::Poll) => ctx.request_repaint_after(WORKERS_POLL),
             (false, Repaint::Idle) => {}
         }
+    }
+
+    /// A key's nudge of the followed target, from the arm view's axes (right, up, away) to
+    /// the world's, for this frame's time.
+    fn in_the_world(&self, ctx: &egui::Context, action: Action) -> Action {
+        let Action::Follow(FollowAction::Nudge { direction, .. }) = action else {
+            return action;
+        };
+        let Some(map) = &self.views.arm.map else {
+            return action;
+        };
+        let world = std::array::from_fn(|k| (0..3).map(|a| direction[a] * map.axes[a][k]).sum());
+        // A frame's time, at most a tenth of a second (a stalled frame does not jump).
+        let seconds = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
+        Action::Follow(FollowAction::Nudge {
+            direction: world,
+            seconds,
+        })
     }
 
     /// The lessons and the files that arrived since the last frame (unless `held`: they wait).

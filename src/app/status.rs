@@ -192,11 +192,16 @@ impl ArmViewStatus {
         arm: &ArmView,
         spatial: bool,
         push: Option<crate::app::lab::push::PushStatus>,
-        shape: Option<crate::app::io::shapes::ShapeStatus>,
+        (shape, follow_goal): (
+            Option<crate::app::io::shapes::ShapeStatus>,
+            Option<[f64; 3]>,
+        ),
     ) -> Self {
         Self {
             push,
             shape,
+            follow_goal,
+            follow_samples: None,
             zoom: arm.zoom,
             centre: arm.centre,
             spatial,
@@ -263,6 +268,10 @@ pub struct ArmViewStatus {
     pub push: Option<crate::app::lab::push::PushStatus>,
     /// The robot's own shape, where the arm has visuals.
     pub shape: Option<crate::app::io::shapes::ShapeStatus>,
+    /// In follow mode, where the hand puts the target (world frame, m).
+    pub follow_goal: Option<[f64; 3]>,
+    /// A followed target's samples in the configuration.
+    pub follow_samples: Option<usize>,
 }
 
 #[derive(Serialize)]

@@ -143,6 +143,11 @@ pub fn capsules(scene: &ArmScene) -> Vec<Capsule> {
 }
 
 impl ArmView {
+    /// The view's widget id (one arm view a frame).
+    pub fn id() -> egui::Id {
+        egui::Id::unique("fuzzyarm arm view")
+    }
+
     /// Pixels (points) per metre in a rectangle.
     fn points_per_metre(&self, rect: egui::Rect, reach: f64) -> f64 {
         rect.width().min(rect.height()) as f64 / (2.3 * reach) * self.zoom
@@ -157,7 +162,13 @@ impl ArmView {
         scene: &ArmScene,
     ) -> (egui::Response, Option<gesture::PushGesture>) {
         let size = ui.available_size();
-        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+        // One id, so the keys can tell when the view has the focus: a click or a drag gives
+        // it, Tab reaches it.
+        let response = ui.interact(rect, Self::id(), egui::Sense::click_and_drag());
+        if response.clicked() || response.drag_started() {
+            response.request_focus();
+        }
         let reach = scene.reach;
         if reach <= 0.0 {
             return (response, None);
@@ -241,10 +252,20 @@ impl ArmView {
         if let Some(arrow) = &scene.push {
             gesture::paint_push(painter, map, arrow);
         }
-        if let (Some((offset, false)), Some(path)) = (self.path_moved, &scene.tool_path) {
-            gesture::paint_moved_path(painter, map, path, offset);
+        match &scene.tool_path {
+            Some(path) if path.goal.is_some() => gesture::paint_goal(painter, map, path),
+            Some(path) => {
+                if let Some((offset, false)) = self.path_moved {
+                    gesture::paint_moved_path(painter, map, path, offset);
+                }
+            }
+            None => {}
         }
         legend(painter, map.rect, scene);
+        if painter.ctx().memory(|m| m.focused()) == Some(Self::id()) {
+            let stroke = egui::Stroke::new(2.0, egui::Color32::from_rgb(120, 170, 255));
+            painter.rect_stroke(map.rect.shrink(1.0), 4.0, stroke, egui::StrokeKind::Inside);
+        }
     }
 
     /// Pan by a drag, zoom by a wheel or a pinch, reset by a double click.

@@ -221,6 +221,22 @@ pub fn paint_moved_path(
     painter.circle_stroke(moved(&path.target), 6.0, egui::Stroke::new(2.0, color));
 }
 
+/// A followed target's goal, where the hand puts it: a ring, joined to the disc that follows.
+pub fn paint_goal(painter: &egui::Painter, map: &ViewMap, path: &super::scene::ToolPathLine) {
+    let Some(goal) = path.goal else {
+        return;
+    };
+    let color = egui::Color32::from_rgb(250, 215, 120);
+    let (at, disc) = (map.to_screen(goal), map.to_screen(path.target));
+    painter.add(egui::Shape::dashed_line(
+        &[disc, at],
+        egui::Stroke::new(1.0, color),
+        4.0,
+        3.0,
+    ));
+    painter.circle_stroke(at, 8.0, egui::Stroke::new(2.0, color));
+}
+
 /// The push drawn as an arrow from the grabbed point toward the pointer, with its force in N.
 pub fn paint_push(painter: &egui::Painter, map: &ViewMap, arrow: &PushArrow) {
     let (from, to) = (map.to_screen(arrow.from), map.to_screen(arrow.to));

@@ -73,6 +73,8 @@ pub struct ToolPathLine {
     pub color: egui::Color32,
     /// Half the line's width, m; the target's disc is three times that.
     pub radius: f64,
+    /// In follow mode, where the hand puts the target (drawn as a ring the disc follows).
+    pub goal: Option<[f64; 3]>,
 }
 
 /// A push drawn as an arrow: from the grabbed point toward where the pointer pulls it, m, and

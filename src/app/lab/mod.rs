@@ -3,6 +3,7 @@
 //! and every error is reported here, once.
 
 pub mod designs;
+pub mod follow;
 pub mod push;
 pub mod transport;
 
@@ -34,6 +35,8 @@ pub struct Lab {
     pub session: Session,
     /// A push the pointer holds on the runs.
     pub push: Option<PointerPush>,
+    /// Follow mode: the hand's goal for the tool.
+    pub follow: Option<follow::Follower>,
     /// The preset's name while the configuration is exactly it (empty: a custom one).
     pub preset: String,
     /// Pinned designs, simulated beside the live runs.
@@ -58,6 +61,7 @@ impl Lab {
             notice: None,
             rejected: None,
             push: None,
+            follow: None,
         })
     }
 
@@ -171,6 +175,7 @@ impl Lab {
             Action::Fork(t) => self.fork_at(t)?,
             Action::Dismiss => self.notice = None,
             Action::Push(gesture) => self.push(gesture),
+            Action::Follow(action) => self.follow(action)?,
             Action::Fail(error) => return Err(error),
             _ => {}
         }
@@ -299,6 +304,9 @@ impl Lab {
         let started = Instant::now();
         if !held {
             self.pull();
+            if self.scrub.is_none() {
+                self.sample_follow();
+            }
             self.transport.advance(&mut self.session, real_dt, budget);
         }
         if !self.designs.list.is_empty() {
@@ -332,6 +340,63 @@ impl Lab {
                     self.report(error);
                 }
             }
+        }
+    }
+
+    /// What a hand does in follow mode.
+    fn follow(&mut self, action: crate::app::action::FollowAction) -> Result<(), AppError> {
+        use crate::app::action::FollowAction;
+        match action {
+            FollowAction::Set(true) if self.follow.is_none() => {
+                let Some((follower, config)) = follow::Follower::start(self.config()) else {
+                    self.say("this arm has no link to follow a target with");
+                    return Ok(());
+                };
+                self.configure(config)?;
+                self.follow = Some(follower);
+                self.say(
+                    "follow mode: drag the yellow disc, or hold W A S D (and Q E in 3-D) with the \
+                     view in focus; the tool leads there",
+                );
+            }
+            FollowAction::Set(false) => {
+                if let Some(follower) = self.follow.take() {
+                    let config = follower.stop(self.config());
+                    self.configure(config)?;
+                }
+            }
+            FollowAction::Set(true) => {}
+            FollowAction::Drag { offset, released } => {
+                if let Some(follower) = &mut self.follow {
+                    follower.drag(offset, released);
+                }
+            }
+            FollowAction::Nudge { direction, seconds } => {
+                let config = self.session.config().clone();
+                if let Some(follower) = &mut self.follow {
+                    follower.nudge(&config, direction, seconds);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The frame's sample of a followed target, recorded into the configuration; follow mode
+    /// ends where the configuration follows no target any more (another was loaded).
+    fn sample_follow(&mut self) {
+        let following = matches!(
+            self.config().path.as_ref().map(|p| &p.shape),
+            Some(crate::trajectory::PathShape::Follow { .. })
+        );
+        if !following {
+            self.follow = None;
+        }
+        let Some(config) = self.follow.as_ref().and_then(|f| f.sample(&self.session)) else {
+            return;
+        };
+        if let Err(error) = self.configure(config) {
+            self.follow = None;
+            self.report(error);
         }
     }
 

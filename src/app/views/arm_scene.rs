@@ -170,6 +170,7 @@ fn tool_path(session: &Session, sizes: &Sizes, at: Option<f64>) -> Option<ToolPa
         target: path.position_at(at.unwrap_or(session.time())).into(),
         color: Color32::from_rgba_unmultiplied(250, 215, 120, 200),
         radius: 0.005 * sizes.reach,
+        goal: None,
     })
 }
 
@@ -215,7 +216,10 @@ fn legend(
     at: Option<f64>,
     hints: bool,
 ) -> Vec<(String, Color32)> {
-    let path = match session.config().path {
+    let path = match session.config().path.as_ref().map(|p| &p.shape) {
+        Some(crate::trajectory::PathShape::Follow { .. }) => {
+            "   yellow: the followed target (drag its disc, or W A S D Q E: the tool leads there)"
+        }
         Some(_) => "   yellow: the tool's path (drag its disc to move it)",
         None => "",
     };

@@ -12,7 +12,7 @@ pub mod plots;
 pub mod record_menu;
 pub mod top_bar;
 
-use crate::app::action::Action;
+use crate::app::action::{Action, FollowAction};
 use crate::app::io::page;
 use crate::app::io::pictures::Pictures;
 use crate::app::lab::Lab;
@@ -607,12 +607,21 @@ fn arm_ui(
     let mut scene = arm_scene::arm_scene(&lab.session, designs, lab.scrub, hints);
     scene.push = lab.push_arrow();
     scene.shape = arm_scene::shape(&lab.session, frame.shapes, lab.scrub);
+    if let (Some(path), Some(follower)) = (scene.tool_path.as_mut(), &lab.follow) {
+        path.goal = Some(follower.goal);
+    }
+    let target = scene.tool_path.as_ref().map(|path| path.target);
     if scene.spatial && arm.will_fit(scene.reach) {
         scene.extent = arm_scene::extent(&lab.session);
     }
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
-    let toggle = shape_toggle_ui(ui, drawn.rect, frame.shapes);
+    // Where the tool path's disc is, for a test to grab.
+    if let (Some(map), Some(target)) = (arm.map, target) {
+        let at = egui::Rect::from_center_size(map.to_screen(target), egui::Vec2::splat(4.0));
+        rects::record(ui.ctx(), "arm_view.target", at);
+    }
+    let toggle = corner_toggles_ui(ui, drawn.rect, (frame.shapes, lab.follow.is_some()));
     // The middle of each of the first run's segments, where a test grabs a link.
     if let (Some(map), Some(first)) = (arm.map, scene.arms.first()) {
         for (k, pair) in first.points.windows(2).enumerate() {
@@ -624,7 +633,11 @@ fn arm_ui(
     if frame.layout.highlights(View::Arm) {
         highlight(ui, drawn.rect);
     }
-    // The tool's path let go where a drag took it: the runs restart on the moved path.
+    // In follow mode a drag of the disc leads the target; else the tool's path let go where
+    // a drag took it: the runs restart on the moved path.
+    if let (Some((offset, released)), Some(_)) = (arm.path_moved, &lab.follow) {
+        return Some(Action::Follow(FollowAction::Drag { offset, released }));
+    }
     if let (Some((offset, true)), Some(path)) = (arm.path_moved, &lab.config().path)
         && offset.iter().any(|x| *x != 0.0)
     {
@@ -644,36 +657,51 @@ fn arm_ui(
     push.map(Action::Push).or(toggle)
 }
 
-/// The robot's shape or capsules: a checkbox at the view's lower left, where a robot has one
-/// (without a GPU the view draws capsules either way).
-fn shape_toggle_ui(
+/// The view's toggles at its lower left: follow mode, and the robot's shape or capsules
+/// where a robot has one (without a GPU the view draws capsules either way).
+fn corner_toggles_ui(
     ui: &mut egui::Ui,
     view: egui::Rect,
-    shapes: &crate::app::io::shapes::Shapes,
+    (shapes, following): (&crate::app::io::shapes::Shapes, bool),
 ) -> Option<Action> {
-    if !shapes.available() {
-        return None;
-    }
     // As tall as a checkbox is here (a phone's are taller), inside the view's lower edge.
     let height = ui.spacing().interact_size.y.max(18.0) + 4.0;
     let corner = egui::Rect::from_min_size(
         view.left_bottom() + egui::vec2(8.0, -height - 4.0),
         egui::vec2((view.width() - 16.0).max(40.0), height),
     );
-    let mut shown = shapes.shown;
-    // A child over the view's corner, taking no room in the row beside it.
-    let mut corner_ui = ui.new_child(egui::UiBuilder::new().max_rect(corner));
-    // On the view's dark ground whatever the theme, as its legend is.
+    // A child over the view's corner, taking no room in the row beside it; on the view's dark
+    // ground whatever the theme, as its legend is.
+    let mut corner_ui = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(corner)
+            .layout(egui::Layout::left_to_right(egui::Align::Center)),
+    );
     corner_ui.style_mut().visuals = egui::Visuals::dark();
-    let changed = corner_ui
-        .checkbox(&mut shown, "robot's shape")
-        .on_hover_text(
-            "Draw the robot's meshes from its URDF (the arms are thin lines through them); \
+    let mut follow = following;
+    let mut action = None;
+    let toggle = corner_ui.checkbox(&mut follow, "follow").on_hover_text(
+        "The tool leads where you put its target: drag the yellow disc, or hold W A S D (and Q \
+         E in 3-D) with the view in focus. The runs restart on it; off: the reference before",
+    );
+    rects::record(ui.ctx(), "arm_view.follow_toggle", toggle.rect);
+    if toggle.changed() {
+        action = Some(Action::Follow(FollowAction::Set(follow)));
+    }
+    if shapes.available() {
+        let mut shown = shapes.shown;
+        let toggle = corner_ui
+            .checkbox(&mut shown, "robot's shape")
+            .on_hover_text(
+                "Draw the robot's meshes from its URDF (the arms are thin lines through them); \
              off: capsules",
-        )
-        .changed();
-    rects::record(ui.ctx(), "arm_view.shape_toggle", corner_ui.min_rect());
-    changed.then_some(Action::ShowShape(shown))
+            );
+        rects::record(ui.ctx(), "arm_view.shape_toggle", toggle.rect);
+        if toggle.changed() {
+            action = Some(Action::ShowShape(shown));
+        }
+    }
+    action
 }
 
 /// The metrics table in `scroll` (both ways in its panel; sideways in a phone's column),

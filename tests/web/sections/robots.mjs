@@ -156,6 +156,42 @@ async function robotsInThePage(ctx) {
   return out;
 }
 
+/// Follow mode on ur5 with its meshes: the view's checkbox, then a drag of the disc leads the
+/// target; the runs go on live, in real time, the samples recorded into the configuration.
+async function followInThePage(ctx) {
+  const { browser, base, shots, check, watch } = ctx;
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "follow");
+  await page.goto(base + "index.html#preset=ur5");
+  await waitFor("ur5 to start", async () => (await simTime(page)) > 0.5, 60_000);
+  await shapeReady(page, () => status(page));
+  let s = await status(page);
+  await page.mouse.click(...centre(s.rects["arm_view.follow_toggle"]));
+  await waitFor("follow mode", async () => (await status(page)).arm_view.follow_goal != null, 10_000);
+  await waitFor("the runs to go on", async () => (await simTime(page)) > 1.0, 30_000);
+  s = await status(page);
+  const [tx, ty] = centre(s.rects["arm_view.target"]);
+  const goal = s.arm_view.follow_goal;
+  const [t0, w0] = [s.t, Date.now()];
+  await page.mouse.move(tx, ty);
+  await page.mouse.down();
+  for (let k = 1; k <= 30; k++) { await page.mouse.move(tx - 3 * k, ty - 2 * k); await sleep(60); }
+  await sleep(700);
+  await page.screenshot({ path: path.join(shots, "ur5-follow-1400x900.png") });
+  const shot = await status(page);
+  await page.mouse.up();
+  await sleep(1500);
+  const after = await status(page);
+  const rtf = (after.t - t0) / ((Date.now() - w0) / 1000);
+  const moved = Math.hypot(...[0, 1, 2].map((k) => after.arm_view.follow_goal[k] - goal[k]));
+  check(moved > 0.05, `a drag of the disc moved the goal by ${moved.toFixed(3)} m`);
+  check(after.arm_view.follow_samples > 10, `follow mode recorded ${after.arm_view.follow_samples} samples`);
+  check(after.t > t0 + 1.0 && rtf >= 0.97, `following: ${rtf.toFixed(3)}x real time (t ${t0} -> ${after.t}), below 0.97x or restarted`);
+  await page.close();
+  return { goal_moved_m: +moved.toFixed(3), samples: after.arm_view.follow_samples, real_time_factor: +rtf.toFixed(3),
+    followed_from: t0, pictured_at: shot.t };
+}
+
 export const sections = [
   // The robots from URDF: ur5 and panda from their links in 3-D, turned by a drag, with their
   // meshes; ur5 keeps real time with PD, L2 and the proposed law, and its shape draws within
@@ -163,4 +199,6 @@ export const sections = [
   // so, and its meshes dropped next make its shape; ur5-circle keeps real time with its path
   // drawn.
   { name: "robotsInThePage", key: "robots", run: robotsInThePage },
+  // Follow mode on ur5 with its meshes: a drag of the disc leads the tool, live, in real time.
+  { name: "followInThePage", key: "follow", run: followInThePage },
 ];

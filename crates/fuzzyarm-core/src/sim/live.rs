@@ -8,7 +8,7 @@ use crate::model::arm;
 use crate::sim::restart::needs_restart;
 use crate::sim::simulation::{BuildError, Simulation};
 use crate::sim::stability;
-use crate::trajectory::JointReference;
+use crate::trajectory::{JointReference, Plan};
 use crate::trig::CellSinCos;
 
 impl Simulation {
@@ -47,6 +47,15 @@ impl Simulation {
             }
             self.controller.set_gains(&config.control);
             self.plant.set_live(&config.plant);
+            // A followed target moved on: its knots before the new samples are the same.
+            if config.path != self.config.path {
+                self.setup.plan = Plan::new(
+                    &self.setup.nominal,
+                    &config.trajectory,
+                    config.path.as_ref(),
+                    &self.setup.initial.q,
+                );
+            }
             self.config = config.clone();
             self.stability =
                 stability::predict(&self.config, &self.setup.inertia_bounds, self.setup.kind);

@@ -6,6 +6,7 @@
 use crate::config::Config;
 use crate::control::{ControlParameters, ObserverParameters};
 use crate::model::PlantParameters;
+use crate::trajectory::ToolPath;
 
 /// Why a change of configuration restarts the runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -111,7 +112,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             RestartReason::ExternalTorque,
         ),
         (
-            *trajectory != old.trajectory || *path != old.path,
+            *trajectory != old.trajectory || !(*path == old.path || follows_on(path, &old.path)),
             RestartReason::Trajectory,
         ),
         (*initial != old.initial, RestartReason::InitialState),
@@ -120,6 +121,21 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
     .into_iter()
     .filter_map(|(changed, reason)| changed.then_some(reason))
     .collect()
+}
+
+/// Whether `new` is the followed target `old` with samples added (a hand moving it on): live,
+/// the knots before the new samples staying as they were.
+fn follows_on(new: &Option<ToolPath>, old: &Option<ToolPath>) -> bool {
+    match (new, old) {
+        (Some(new), Some(old)) => {
+            new.shape.extends(&old.shape)
+                && ToolPath {
+                    shape: old.shape.clone(),
+                    ..new.clone()
+                } == *old
+        }
+        _ => false,
+    }
 }
 
 /// The observer's parameters but its gain (live) and its membership count (a reason of its own).

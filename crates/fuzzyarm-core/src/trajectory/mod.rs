@@ -1,10 +1,13 @@
 //! Reference trajectories: per joint, each with analytic qd, qd', qd''; or a tool's path in
 //! task space ([`path`]), resolved into joint space by inverse kinematics ([`resolve`]).
 
+pub mod follow;
+pub mod follow_path;
 pub mod path;
 mod reference;
 pub mod resolve;
 
+use crate::model::ArmModel;
 pub use path::{PathPlane, PathShape, ToolPath, Waypoint};
 pub use reference::JointReference;
 pub use resolve::{PathWarning, PathWarningKind, ResolvedPath};
@@ -198,7 +201,7 @@ impl Plan {
             true => *initial,
             false => crate::linalg::vector_from_slice(&path.posture),
         };
-        Plan::Path(resolve::resolve_cached(model, path, &posture))
+        Plan::Path(resolve_cached(model, path, &posture))
     }
 
     /// What resolving the path warned of (nothing for joint trajectories).
@@ -235,6 +238,59 @@ impl Plan {
             Plan::Path(path) => path.evaluate(t, out),
         }
     }
+}
+
+/// A path resolved into joint space ([`resolve::resolve`], or a followed target's
+/// [`follow_path::resolve_follow`]), remembering the last few paths resolved: every run of a comparison, a sweep's
+/// cells and the pinned designs resolve the same path.
+pub fn resolve_cached(
+    model: &ArmModel,
+    path: &ToolPath,
+    posture: &JointVector,
+) -> std::sync::Arc<ResolvedPath> {
+    type Entry = (
+        ArmModel,
+        ToolPath,
+        [u64; MAX_JOINTS],
+        std::sync::Arc<ResolvedPath>,
+    );
+    static CACHE: std::sync::Mutex<Vec<Entry>> = std::sync::Mutex::new(Vec::new());
+    const KEPT: usize = 4;
+    let bits = posture.map(f64::to_bits);
+    let same = |entry: &Entry| entry.2 == bits && entry.1 == *path && entry.0 == *model;
+    if let Ok(cache) = CACHE.lock()
+        && let Some(entry) = cache.iter().find(|e| same(e))
+    {
+        return entry.3.clone();
+    }
+    // A followed target with samples added: the entry it extends gives its knots before them.
+    let extended = CACHE.lock().ok().and_then(|cache| {
+        (cache.iter().rev())
+            .find(|e| {
+                e.2 == bits
+                    && e.0 == *model
+                    && path.shape.extends(&e.1.shape)
+                    && ToolPath {
+                        shape: e.1.shape.clone(),
+                        ..path.clone()
+                    } == e.1
+            })
+            .map(|e| e.3.clone())
+    });
+    let resolved = std::sync::Arc::new(match extended {
+        Some(prefix) => follow_path::resolve_follow(model, path, posture, Some(&prefix)),
+        None if matches!(path.shape, PathShape::Follow { .. }) => {
+            follow_path::resolve_follow(model, path, posture, None)
+        }
+        None => resolve::resolve(model, path, posture),
+    });
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= KEPT {
+            cache.remove(0);
+        }
+        cache.push((model.clone(), path.clone(), bits, resolved.clone()));
+    }
+    resolved
 }
 
 /// [`evaluate`] for the simulation's compile-time joint count `N`, the step's: unrolled.

@@ -2,6 +2,8 @@
 //! through timed waypoints (world frame, m), and optionally the link's orientation held. The
 //! simulation resolves it into joint space once, by inverse kinematics ([`super::resolve`]).
 
+use super::follow;
+pub use super::follow::Waypoint;
 use crate::check::{Checker, Range};
 use crate::model::plant::ArmLinks;
 use crate::model::spatial::Vec3;
@@ -68,6 +70,34 @@ pub enum PathShape {
     },
     /// Through `points` in order, a minimum-jerk move from each to the next (at rest at each).
     Waypoints { points: Vec<Waypoint> },
+    /// A target moved by hand, followed (`follow.rs`): each sample holds from its time, and
+    /// the point follows the target through a critically damped filter of `bandwidth` (rad/s).
+    /// A sample moves at most `speed` (m/s) times the time since the one before (at most
+    /// 0.1 s of it), which bounds the point's acceleration.
+    Follow {
+        samples: Vec<Waypoint>,
+        #[serde(default = "default_bandwidth")]
+        #[schemars(transform = FOLLOW_BANDWIDTH.schema())]
+        bandwidth: f64,
+        #[serde(default = "default_speed")]
+        #[schemars(transform = FOLLOW_SPEED.schema())]
+        speed: f64,
+    },
+}
+
+/// A follow path's filter bandwidth, rad/s: settles in about a second.
+pub const FOLLOW_BANDWIDTH: Range = Range::closed(0.5, 100.0);
+/// A follow path's speed, m/s.
+pub const FOLLOW_SPEED: Range = Range::closed(0.001, 10.0);
+/// Samples a follow path may hold: 10 a second for half an hour.
+pub const MAX_FOLLOW_SAMPLES: usize = 18_000;
+
+fn default_bandwidth() -> f64 {
+    6.0
+}
+
+fn default_speed() -> f64 {
+    0.5
 }
 
 /// Where a closed shape lies: its centre (world frame, m), the plane's normal, and the
@@ -105,18 +135,6 @@ impl PathPlane {
     }
 }
 
-/// Where the point is at a time.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
-#[serde(deny_unknown_fields)]
-pub struct Waypoint {
-    /// s
-    #[schemars(transform = crate::check::TIME.schema())]
-    pub time: f64,
-    /// m, world frame.
-    #[schemars(transform = ToolPath::POSITION.schema())]
-    pub position: [f64; 3],
-}
-
 /// When a path's positions repeat or end.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PathSpan {
@@ -139,7 +157,7 @@ impl PathSpan {
 
 impl ToolPath {
     /// Positions within 100 m of the world's origin (of the link's frame for `point`).
-    pub const POSITION: Range = Range::symmetric(100.0);
+    pub const POSITION: Range = follow::POSITION;
     pub const LENGTH: Range = Range::positive(100.0);
     /// One turn in at least 10 ms.
     pub const PERIOD: Range = Range::closed(0.01, 1e6);
@@ -194,11 +212,18 @@ impl ToolPath {
                     }
                 });
             }
-            PathShape::Waypoints { points } => check.field("points", |check| {
-                for (i, point) in points.iter().enumerate() {
-                    check.index(i, |check| flat(check, "position", point.position));
-                }
-            }),
+            PathShape::Waypoints { points: samples } | PathShape::Follow { samples, .. } => {
+                let field = if matches!(self.shape, PathShape::Follow { .. }) {
+                    "samples"
+                } else {
+                    "points"
+                };
+                check.field(field, |check| {
+                    for (i, point) in samples.iter().enumerate() {
+                        check.index(i, |check| flat(check, "position", point.position));
+                    }
+                })
+            }
         });
     }
 
@@ -224,6 +249,17 @@ impl PathShape {
                     check.range(field, length, ToolPath::LENGTH);
                 }
                 check.range("period", *period, ToolPath::PERIOD);
+            }
+            PathShape::Follow {
+                samples,
+                bandwidth,
+                speed,
+            } => {
+                check.range("bandwidth", *bandwidth, FOLLOW_BANDWIDTH);
+                check.range("speed", *speed, FOLLOW_SPEED);
+                check.field("samples", |check| {
+                    check_follow_samples(samples, *speed, check)
+                });
             }
             PathShape::Waypoints { points } => check.field("points", |check| {
                 if points.is_empty() || points.len() > ToolPath::MAX_WAYPOINTS {
@@ -264,7 +300,9 @@ impl PathShape {
             PathShape::FigureEight { width, height, .. } => {
                 vec![("width", *width), ("height", *height)]
             }
-            PathShape::Line { .. } | PathShape::Waypoints { .. } => Vec::new(),
+            PathShape::Line { .. } | PathShape::Waypoints { .. } | PathShape::Follow { .. } => {
+                Vec::new()
+            }
         }
     }
 
@@ -277,6 +315,12 @@ impl PathShape {
             PathShape::Waypoints { points } => PathSpan::Between {
                 start: points.first().map_or(0.0, |p| p.time),
                 end: points.last().map_or(0.0, |p| p.time),
+            },
+            PathShape::Follow {
+                samples, bandwidth, ..
+            } => PathSpan::Between {
+                start: samples.first().map_or(0.0, |p| p.time),
+                end: samples.last().map_or(0.0, |p| p.time) + follow::SETTLING / bandwidth,
             },
         }
     }
@@ -293,8 +337,8 @@ impl PathShape {
             PathShape::Circle { plane, .. } | PathShape::FigureEight { plane, .. } => {
                 plane.center = moved(&plane.center);
             }
-            PathShape::Waypoints { points } => {
-                for point in points {
+            PathShape::Waypoints { points: samples } | PathShape::Follow { samples, .. } => {
+                for point in samples {
                     point.position = moved(&point.position);
                 }
             }
@@ -330,7 +374,79 @@ impl PathShape {
                 )
             }
             PathShape::Waypoints { points } => waypoint_position(points, t),
+            PathShape::Follow {
+                samples, bandwidth, ..
+            } => follow::followed_at(samples, *bandwidth, t).position,
         }
+    }
+
+    /// Whether `self` is `before` with samples added after its last: a follow path a hand
+    /// moves on, which runs take live.
+    pub fn extends(&self, before: &PathShape) -> bool {
+        match (self, before) {
+            (
+                PathShape::Follow {
+                    samples,
+                    bandwidth,
+                    speed,
+                },
+                PathShape::Follow {
+                    samples: earlier,
+                    bandwidth: earlier_bandwidth,
+                    speed: earlier_speed,
+                },
+            ) => {
+                (bandwidth, speed) == (earlier_bandwidth, earlier_speed)
+                    && samples.len() >= earlier.len()
+                    && samples[..earlier.len()] == earlier[..]
+            }
+            _ => false,
+        }
+    }
+}
+
+/// A follow path's samples: 1 to [`MAX_FOLLOW_SAMPLES`], in time, each within `speed` times
+/// the time since the one before (at most [`follow::STEP_TIME`] of it), with a margin of 1e-9
+/// for rounding.
+fn check_follow_samples(samples: &[Waypoint], speed: f64, check: &mut Checker) {
+    if samples.is_empty() || samples.len() > MAX_FOLLOW_SAMPLES {
+        check.fail(
+            "",
+            format!(
+                "must have 1 to {MAX_FOLLOW_SAMPLES} samples, got {}",
+                samples.len()
+            ),
+        );
+    }
+    for (i, sample) in samples.iter().enumerate() {
+        check.index(i, |check| {
+            check.all("position", &sample.position, ToolPath::POSITION);
+            if !check.range("time", sample.time, crate::check::TIME) {
+                return;
+            }
+            let Some(before) = i.checked_sub(1).map(|k| samples[k]) else {
+                return;
+            };
+            let gap = sample.time - before.time;
+            if gap <= 0.0 {
+                check.fail(
+                    "time",
+                    format!("must come after the sample before (at {} s)", before.time),
+                );
+                return;
+            }
+            let step = (Vec3::from(sample.position) - Vec3::from(before.position)).norm();
+            let most = speed * gap.min(follow::STEP_TIME);
+            if step > most * (1.0 + 1e-9) + 1e-9 {
+                check.fail(
+                    "position",
+                    format!(
+                        "moves {step:.4} m from the sample before in {gap:.4} s: more than \
+                         speed ({speed} m/s) allows ({most:.4} m)"
+                    ),
+                );
+            }
+        });
     }
 }
 

@@ -101,21 +101,29 @@ impl std::fmt::Display for PathWarning {
 /// The resolved reference: q at evenly spaced knots and the spline's second derivatives there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResolvedPath {
-    joints: usize,
-    span: PathSpan,
+    pub(super) joints: usize,
+    pub(super) span: PathSpan,
     /// A closed shape whose joints came back: its spline wraps round. (One that did not runs
     /// from the first knot to the last, and jumps back each period.)
-    closed: bool,
+    pub(super) closed: bool,
     /// Time of the first knot and the spacing, s.
-    start: f64,
-    spacing: f64,
-    positions: Vec<JointVector>,
-    curvatures: Vec<JointVector>,
+    pub(super) start: f64,
+    pub(super) spacing: f64,
+    pub(super) positions: Vec<JointVector>,
+    pub(super) curvatures: Vec<JointVector>,
+    /// A followed target's q_d' at the knots, for the cubic Hermite segments between them
+    /// (empty: the spline's curvatures give the segments).
+    pub(super) velocities: Vec<JointVector>,
     pub warnings: Vec<PathWarning>,
+    /// A followed target's samples it was resolved with.
+    pub(super) samples_resolved: usize,
 }
 
+/// Knots a follow path may have: half an hour at [`KNOT_SPACING`].
+pub const MAX_FOLLOW_KNOTS: usize = 200_000;
+
 /// The point (and orientation) the inverse kinematics places, and its workspace.
-struct Task<'a> {
+pub(super) struct Task<'a> {
     model: &'a ArmModel,
     data: ArmData,
     at: BodyPoint,
@@ -124,12 +132,12 @@ struct Task<'a> {
     rotation: Option<Mat3>,
     /// The task's rows: x, y (a planar arm), z, and three of orientation times `reach`.
     rows: usize,
-    reach: f64,
+    pub(super) reach: f64,
 }
 
 /// One solve's result.
-struct Solution {
-    q: JointVector,
+pub(super) struct Solution {
+    pub(super) q: JointVector,
     /// How far the point stays from the target, m, and the link from its orientation, rad.
     position_miss: f64,
     turn_miss: f64,
@@ -137,7 +145,12 @@ struct Solution {
 }
 
 impl<'a> Task<'a> {
-    fn new(model: &'a ArmModel, path: &ToolPath, at: BodyPoint, posture: &JointVector) -> Self {
+    pub(super) fn new(
+        model: &'a ArmModel,
+        path: &ToolPath,
+        at: BodyPoint,
+        posture: &JointVector,
+    ) -> Self {
         let joints = model.dof();
         let mut task = Self {
             model,
@@ -195,12 +208,63 @@ impl<'a> Task<'a> {
         (error, jacobian)
     }
 
+    /// The joint velocity that moves the point at `velocity` (m/s) and keeps the orientation
+    /// held: `J# [velocity; 0]` at `q`, damped as [`Task::solve`] damps (no motion toward the
+    /// posture: it is reached at each knot).
+    pub(super) fn joint_velocity(&mut self, q: &JointVector, velocity: &Vec3) -> JointVector {
+        let threshold = SINGULAR_FRACTION * self.reach;
+        let (_, jacobian) = self.error_and_jacobian(q, &Vec3::zeros());
+        let mut task = DVector::zeros(self.rows);
+        for r in 0..self.rows.min(3) {
+            task[r] = velocity[r];
+        }
+        let mut out = ZERO_VECTOR;
+        if !jacobian.iter().all(|x| x.is_finite()) {
+            return out;
+        }
+        let Some(svd) = jacobian.try_svd(true, true, f64::EPSILON, 1000) else {
+            return out;
+        };
+        let (Some(u), Some(v_t)) = (&svd.u, &svd.v_t) else {
+            return out;
+        };
+        let sigma = &svd.singular_values;
+        let smallest = sigma.min();
+        let damping = if smallest < threshold {
+            threshold * threshold * (1.0 - (smallest / threshold).powi(2))
+        } else {
+            0.0
+        };
+        let projected = u.transpose() * task;
+        let scaled = DVector::from_iterator(
+            sigma.len(),
+            (0..sigma.len()).map(|k| {
+                let denominator = sigma[k] * sigma[k] + damping;
+                if denominator > 0.0 {
+                    sigma[k] * projected[k] / denominator
+                } else {
+                    0.0
+                }
+            }),
+        );
+        let dq = v_t.transpose() * scaled;
+        for j in 0..self.joints.min(MAX_JOINTS) {
+            out[j] = dq[j];
+        }
+        out
+    }
+
     /// Damped least squares from `start` towards `target`, the joints to spare pulled to
     /// `posture`: `dq = J# e + (1 - V V')(posture - q)`, with `J = U S V'`,
     /// `J# = V S/(S^2 + l^2) U'` and `l^2 = eps^2 (1 - (s_min/eps)^2)` below `s_min = eps`,
     /// none above (Maciejewski). At convergence the point is on the path and, of the joint
     /// vectors that put it there, q is the nearest to the posture (to first order).
-    fn solve(&mut self, target: &Vec3, start: &JointVector, posture: &JointVector) -> Solution {
+    pub(super) fn solve(
+        &mut self,
+        target: &Vec3,
+        start: &JointVector,
+        posture: &JointVector,
+    ) -> Solution {
         let n = self.joints;
         let threshold = SINGULAR_FRACTION * self.reach;
         let mut q = *start;
@@ -293,9 +357,31 @@ impl<'a> Task<'a> {
 
 /// Spans of knots where a warning holds, gathered as the knots are solved.
 #[derive(Default)]
-struct Warnings(Vec<PathWarning>);
+pub(super) struct Warnings(pub(super) Vec<PathWarning>);
 
 impl Warnings {
+    /// What the solve of the knot at `time` shows: a point or orientation out of reach, a
+    /// Jacobian near a singularity (below `threshold`).
+    pub(super) fn note_solution(&mut self, solution: &Solution, at: (f64, f64), threshold: f64) {
+        for (kind, miss) in [
+            (PathWarningKind::OutOfReach, solution.position_miss),
+            (PathWarningKind::OrientationOutOfReach, solution.turn_miss),
+        ] {
+            if miss > REACH_TOLERANCE {
+                self.note(kind, at, (miss, 0.0), f64::max);
+            }
+        }
+        if solution.smallest_singular_value < threshold {
+            let value = solution.smallest_singular_value;
+            self.note(
+                PathWarningKind::NearSingularity,
+                at,
+                (value, threshold),
+                f64::min,
+            );
+        }
+    }
+
     /// Most spans of one kind: past them the last one grows.
     const MAX_SPANS: usize = 8;
 
@@ -325,39 +411,9 @@ impl Warnings {
     }
 }
 
-/// [`resolve`], remembering the last few paths resolved: every run of a comparison, a sweep's
-/// cells and the pinned designs resolve the same path.
-pub fn resolve_cached(
-    model: &ArmModel,
-    path: &ToolPath,
-    posture: &JointVector,
-) -> std::sync::Arc<ResolvedPath> {
-    type Entry = (
-        ArmModel,
-        ToolPath,
-        [u64; MAX_JOINTS],
-        std::sync::Arc<ResolvedPath>,
-    );
-    static CACHE: std::sync::Mutex<Vec<Entry>> = std::sync::Mutex::new(Vec::new());
-    const KEPT: usize = 4;
-    let bits = posture.map(f64::to_bits);
-    let same = |entry: &Entry| entry.2 == bits && entry.1 == *path && entry.0 == *model;
-    if let Ok(cache) = CACHE.lock()
-        && let Some(entry) = cache.iter().find(|e| same(e))
-    {
-        return entry.3.clone();
-    }
-    let resolved = std::sync::Arc::new(resolve(model, path, posture));
-    if let Ok(mut cache) = CACHE.lock() {
-        if cache.len() >= KEPT {
-            cache.remove(0);
-        }
-        cache.push((model.clone(), path.clone(), bits, resolved.clone()));
-    }
-    resolved
-}
-
-/// Resolves `path` on `model` into joint space, starting from `posture` (rad). The link must
+/// Resolves `path` on `model` into joint space, starting from `posture` (rad); a followed
+/// target goes through [`super::follow_path::resolve_follow`] instead ([`resolve_cached`]
+/// picks). The link must
 /// exist (the configuration's check has made sure); a shape of no length (not validated)
 /// holds the posture's solution.
 pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> ResolvedPath {
@@ -396,23 +452,7 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
             [] => *posture,
         };
         let solution = task.solve(&path.position_at(t), &guess, posture);
-        for (kind, miss) in [
-            (PathWarningKind::OutOfReach, solution.position_miss),
-            (PathWarningKind::OrientationOutOfReach, solution.turn_miss),
-        ] {
-            if miss > REACH_TOLERANCE {
-                warnings.note(kind, (t, spacing), (miss, 0.0), f64::max);
-            }
-        }
-        if solution.smallest_singular_value < threshold {
-            let value = solution.smallest_singular_value;
-            warnings.note(
-                PathWarningKind::NearSingularity,
-                (t, spacing),
-                (value, threshold),
-                f64::min,
-            );
-        }
+        warnings.note_solution(&solution, (t, spacing), threshold);
         positions.push(solution.q);
     }
     // A closed shape's last knot is its first again, a period on, where the joints come back.
@@ -455,7 +495,9 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
         spacing,
         positions,
         curvatures,
+        velocities: Vec::new(),
         warnings: warnings.0,
+        samples_resolved: 0,
     }
 }
 
@@ -540,6 +582,9 @@ impl ResolvedPath {
             out.velocity = ZERO_VECTOR;
             out.acceleration = ZERO_VECTOR;
             return;
+        }
+        if !self.velocities.is_empty() {
+            return self.evaluate_hermite(local, moving, out);
         }
         // A closed path's last segment runs from the last knot back to the first.
         let segments = if self.closed { count } else { count - 1 };

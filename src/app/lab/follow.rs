@@ -1,0 +1,159 @@
+//! Follow mode: the tool leads where a hand puts its target (the view's disc dragged, or the
+//! keys). The configuration's `path` becomes a followed target (`PathShape::Follow`) that
+//! starts where the tool is at t = 0; the hand's goal is sampled into it as the runs go, so a
+//! link, a lesson or `simulate --config` replays the motion bit for bit:
+//! - a sample at most every [`follow::STEP_TIME`] of simulated time, moved toward the goal by at
+//!   most the path's speed times that (the configuration's own check), so the followed point's
+//!   acceleration, and with it q_d'', stays under [`follow::acceleration_bound`];
+//! - each sample stamped on the second knot after the runs' time, so the knots the runs have
+//!   used stay as they were: the samples apply live, and a replay resolves the same knots.
+
+use crate::config::Config;
+use crate::model::arm::{ArmData, ArmModel};
+use crate::model::frames;
+use crate::session::Session;
+use crate::trajectory::follow;
+use crate::trajectory::resolve::KNOT_SPACING;
+use crate::trajectory::{JointTrajectory, PathShape, ToolPath, Waypoint};
+
+/// The hand's goal and what the configuration held before following.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Follower {
+    /// Where the hand wants the tool (world frame, m).
+    pub goal: [f64; 3],
+    /// The goal when a drag of the disc began.
+    dragged_from: Option<[f64; 3]>,
+    before: (Vec<JointTrajectory>, Option<ToolPath>),
+}
+
+impl Follower {
+    /// Follow mode on `config`: its path (or the arm's tip) becomes a followed target that
+    /// starts where that point is at the initial state; the runs restart on it.
+    pub fn start(config: &Config) -> Option<(Self, Config)> {
+        let model = config.arm.model().ok()?;
+        let q = crate::linalg::vector_from_slice(&config.initial.q);
+        let (link, point, orientation, posture) = match &config.path {
+            Some(path) => (
+                path.link.clone(),
+                path.point,
+                path.orientation,
+                path.posture.clone(),
+            ),
+            None => {
+                let (link, point) = tip(&model)?;
+                (link, point, false, Vec::new())
+            }
+        };
+        let at = model.body_point(&link, point)?;
+        let start = frames::point_jacobian(&model, &mut ArmData::new(&model), &q, &at).position;
+        let mut next = config.clone();
+        next.trajectory.clear();
+        next.path = Some(ToolPath {
+            link,
+            point,
+            orientation,
+            posture,
+            shape: PathShape::Follow {
+                samples: vec![Waypoint {
+                    time: 0.0,
+                    position: start,
+                }],
+                bandwidth: 6.0,
+                speed: 0.5,
+            },
+        });
+        let follower = Self {
+            goal: start,
+            dragged_from: None,
+            before: (config.trajectory.clone(), config.path.clone()),
+        };
+        Some((follower, next))
+    }
+
+    /// Follow mode off: the configuration as it was before, its runs restarted.
+    pub fn stop(self, config: &Config) -> Config {
+        let mut config = config.clone();
+        (config.trajectory, config.path) = self.before;
+        config
+    }
+
+    /// A drag of the disc by `offset` (world frame, m) from where it began.
+    pub fn drag(&mut self, offset: [f64; 3], released: bool) {
+        let from = *self.dragged_from.get_or_insert(self.goal);
+        self.goal = std::array::from_fn(|k| from[k] + offset[k]);
+        if released {
+            self.dragged_from = None;
+        }
+    }
+
+    /// Moves the goal by `direction` (world frame, a unit or less) at the path's speed for
+    /// `seconds`, a planar arm's in its plane.
+    pub fn nudge(&mut self, config: &Config, direction: [f64; 3], seconds: f64) {
+        let speed = match config.path.as_ref().map(|p| &p.shape) {
+            Some(PathShape::Follow { speed, .. }) => *speed,
+            _ => return,
+        };
+        let planar = config.arm.urdf.is_none();
+        for k in 0..3 {
+            if !(planar && k == 2) {
+                self.goal[k] += direction[k] * speed * seconds;
+            }
+        }
+    }
+
+    /// The frame's sample, where one is due and the goal is away from the last: the session's
+    /// configuration with it added (None: nothing to add, or the configuration follows no
+    /// target any more).
+    pub fn sample(&self, session: &Session) -> Option<Config> {
+        let mut config = session.config().clone();
+        let Some(ToolPath {
+            shape: PathShape::Follow { samples, speed, .. },
+            ..
+        }) = config.path.as_mut()
+        else {
+            return None;
+        };
+        let last = *samples.last()?;
+        let h = KNOT_SPACING;
+        let time = ((session.time() / h).floor() + 2.0) * h;
+        if time < last.time + follow::STEP_TIME - 1e-9 {
+            return None;
+        }
+        let away: [f64; 3] = std::array::from_fn(|k| self.goal[k] - last.position[k]);
+        let distance = away.iter().map(|d| d * d).sum::<f64>().sqrt();
+        if distance < 1e-6 {
+            return None;
+        }
+        // Just under the most the check allows, so rounding never refuses it.
+        let most = *speed * follow::STEP_TIME * (1.0 - 1e-6);
+        let scale = (most / distance).min(1.0);
+        samples.push(Waypoint {
+            time,
+            position: std::array::from_fn(|k| last.position[k] + away[k] * scale),
+        });
+        Some(config)
+    }
+}
+
+/// The arm's tip as a link and a point on it: a planar arm's end (`linkN` at its length); a
+/// URDF's link that rides farthest out on the last moving body (its tool frame, where it has
+/// one), at the link's origin.
+fn tip(model: &ArmModel) -> Option<(String, [f64; 3])> {
+    match model {
+        ArmModel::Planar(arm) => {
+            let n = arm.dof();
+            let length = arm.links().last()?.length;
+            Some((format!("link{n}"), [length, 0.0, 0.0]))
+        }
+        ArmModel::Spatial(chain) => {
+            let last = chain.dof().checked_sub(1)?;
+            let farthest = (chain.links().iter())
+                .filter(|frame| frame.body == Some(last))
+                .max_by(|a, b| {
+                    let reach = |f: &&frames::LinkFrame| f.placement.translation.norm();
+                    reach(a).total_cmp(&reach(b))
+                })?;
+            Some((farthest.name.clone(), [0.0; 3]))
+        }
+    }
+}
