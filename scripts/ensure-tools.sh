@@ -49,7 +49,8 @@ else
   rustup target add wasm32-wasip1
 fi
 
-packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick)
+# libudev-dev and pkg-config: gilrs (gamepads) in the native build.
+packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick libudev-dev pkg-config)
 missing=()
 for package in "${packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

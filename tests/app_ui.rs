@@ -3164,7 +3164,7 @@ fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
     writer.write_all(urdf.as_bytes()).unwrap();
     let meshes =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/robots/panda_description/meshes/visual");
-    for entry in std::fs::read_dir(meshes).unwrap() {
+    for entry in std::fs::read_dir(&meshes).unwrap() {
         let path = entry.unwrap().path();
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         writer
@@ -3182,6 +3182,29 @@ fn a_robot_s_meshes_make_its_shape_and_a_missing_one_is_named() {
     let shape = shape_of(&mut harness);
     assert!(shape.failed.is_empty(), "{:?}", shape.failed);
     assert!(shape.triangles.is_some_and(|t| t <= 12_000), "{shape:?}");
+    // A folder dropped natively: its robot opens, its meshes found below it.
+    let folder = std::env::temp_dir().join(format!("fuzzyarm-folder-{}", std::process::id()));
+    let visual = folder.join("meshes/visual");
+    std::fs::create_dir_all(&visual).unwrap();
+    let urdf = text.replace(
+        "package://my_panda/visual/",
+        "package://folder_panda/meshes/visual/",
+    );
+    std::fs::write(folder.join("folder_panda.urdf"), urdf).unwrap();
+    for entry in std::fs::read_dir(&meshes).unwrap() {
+        let path = entry.unwrap().path();
+        std::fs::copy(&path, visual.join(path.file_name().unwrap())).unwrap();
+    }
+    harness.input_mut().dropped_files.push(Arc::new(Dropped {
+        path: folder.clone(),
+        bytes: Vec::new(),
+    }));
+    harness.run_steps(2);
+    assert_eq!(harness.state().config().name, "folder_panda");
+    let shape = shape_of(&mut harness);
+    std::fs::remove_dir_all(&folder).unwrap();
+    assert!(shape.failed.is_empty(), "{:?}", shape.failed);
+    assert!(shape.triangles.is_some(), "{shape:?}");
 }
 
 /// The followed target's samples in the configuration.
@@ -3193,7 +3216,7 @@ fn follow_samples(app: &FuzzyArmApp) -> Vec<fuzzyarm::trajectory::Waypoint> {
 }
 
 /// Follow mode: its checkbox makes the reference a target that starts where the tool is; with
-/// the view in focus, D held leads the target right at the path's speed (0.5 m/s), sampled
+/// the view in focus, A held leads the target left at the path's speed (0.5 m/s), sampled
 /// into the configuration live (the runs go on), and the tool's point follows; a drag of its
 /// disc moves the goal; off, the sine reference comes back.
 #[test]
@@ -3214,7 +3237,7 @@ fn follow_mode_leads_the_tool_by_keys_and_by_the_disc() {
     harness.run_steps(1);
     let start = harness.state().status().arm_view.follow_goal.unwrap();
     assert_eq!(follow_samples(harness.state())[0].position, start);
-    // A click on the view (off the disc) gives it the focus; then D, held for a second.
+    // A click on the view (off the disc) gives it the focus; then A, held for a second.
     let view = harness.state().rects().get("arm_view").unwrap();
     let corner = view.left_top() + egui::vec2(30.0, view.height() * 0.6);
     press(&mut harness, corner, true, egui::Modifiers::NONE);
@@ -3226,14 +3249,14 @@ fn follow_mode_leads_the_tool_by_keys_and_by_the_disc() {
         "a click gives the view the focus"
     );
     let t0 = harness.state().session().time();
-    harness.key_down(egui::Key::D);
+    harness.key_down(egui::Key::A);
     harness.run_steps(60);
-    harness.key_up(egui::Key::D);
+    harness.key_up(egui::Key::A);
     harness.run_steps(2);
     let goal = harness.state().status().arm_view.follow_goal.unwrap();
-    // 60 frames of 1/60 s at 0.5 m/s: 0.5 m right, to the frames' rounding.
+    // 60 frames of 1/60 s at 0.5 m/s: 0.5 m left, to the frames' rounding.
     assert!(
-        (goal[0] - start[0] - 0.5).abs() < 0.02,
+        (goal[0] - start[0] + 0.5).abs() < 0.02,
         "{start:?} -> {goal:?}"
     );
     assert_eq!(goal[1], start[1]);
@@ -3253,9 +3276,18 @@ fn follow_mode_leads_the_tool_by_keys_and_by_the_disc() {
     let path = harness.state().config().path.clone().unwrap();
     let now = harness.state().session().time();
     assert!(
-        path.position_at(now)[0] > start[0] + 0.2,
-        "the followed point moved right"
+        path.position_at(now)[0] < start[0] - 0.2,
+        "the followed point moved left"
     );
+    // Held on, a key takes the goal no farther than a little past the reach (3 m).
+    harness.key_down(egui::Key::W);
+    harness.run_steps(300);
+    harness.key_up(egui::Key::W);
+    let far = harness.state().status().arm_view.follow_goal.unwrap();
+    let distance = far.iter().map(|g| g * g).sum::<f64>().sqrt();
+    assert!((distance - 3.3).abs() < 1e-9, "{far:?}");
+    let path = harness.state().config().path.clone().unwrap();
+    let now = harness.state().session().time();
     // A drag of the disc moves the goal by the drag: 60 points left.
     let map = harness.state().views().arm.map.unwrap();
     let at = map.to_screen(path.position_at(now).into());

@@ -70,6 +70,8 @@ pub struct FuzzyArmApp {
     inbox: Inbox,
     /// The robot's own shape, read from its meshes.
     shapes: Shapes,
+    /// Gamepads, which lead a followed target.
+    gamepads: io::gamepad::Gamepads,
     publisher: Publisher,
     /// Where the frames go.
     profile: FrameProfile,
@@ -86,6 +88,7 @@ impl FuzzyArmApp {
             shell: Shell::default(),
             inbox: Inbox::default(),
             shapes: Shapes::default(),
+            gamepads: io::gamepad::Gamepads::default(),
             publisher: Publisher::default(),
             profile: FrameProfile::default(),
         }
@@ -269,9 +272,16 @@ impl FuzzyArmApp {
     fn frame_logic(&mut self, ctx: &egui::Context, cpu_usage: Option<f32>) {
         self.profile.start_frame(cpu_usage);
         self.pictures.start_of_frame(ctx, &mut self.lab);
-        let actions = keys::actions(ctx, keys::scope(ctx));
-        let actions = actions
-            .into_iter()
+        let mut actions = keys::actions(ctx, keys::scope(ctx));
+        // A pad's sticks lead a followed target as the keys do (read only while following).
+        if self.lab.follow.is_some()
+            && let Some(direction) = self.gamepads.axes().and_then(io::gamepad::direction)
+        {
+            let seconds = 0.0;
+            actions.push(Action::Follow(FollowAction::Nudge { direction, seconds }));
+            ctx.request_repaint();
+        }
+        let actions = (actions.into_iter())
             .map(|a| self.in_the_world(ctx, a))
             .collect();
         self.apply_all(ctx, actions);
@@ -312,8 +322,9 @@ impl FuzzyArmApp {
             return action;
         };
         let world = std::array::from_fn(|k| (0..3).map(|a| direction[a] * map.axes[a][k]).sum());
-        // A frame's time, at most a tenth of a second (a stalled frame does not jump).
-        let seconds = f64::from(ctx.input(|i| i.stable_dt)).min(0.1);
+        // A frame's time, at most a quarter second (a software renderer's frame is under it;
+        // a stalled one does not jump).
+        let seconds = f64::from(ctx.input(|i| i.stable_dt)).min(0.25);
         Action::Follow(FollowAction::Nudge {
             direction: world,
             seconds,

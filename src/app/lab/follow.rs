@@ -23,6 +23,8 @@ pub struct Follower {
     pub goal: [f64; 3],
     /// The goal when a drag of the disc began.
     dragged_from: Option<[f64; 3]>,
+    /// How far the goal may go from the base: a little past the arm's reach, m.
+    bound: f64,
     before: (Vec<JointTrajectory>, Option<ToolPath>),
 }
 
@@ -65,6 +67,7 @@ impl Follower {
         let follower = Self {
             goal: start,
             dragged_from: None,
+            bound: 1.1 * model.reach(),
             before: (config.trajectory.clone(), config.path.clone()),
         };
         Some((follower, next))
@@ -81,6 +84,7 @@ impl Follower {
     pub fn drag(&mut self, offset: [f64; 3], released: bool) {
         let from = *self.dragged_from.get_or_insert(self.goal);
         self.goal = std::array::from_fn(|k| from[k] + offset[k]);
+        self.keep_in_reach();
         if released {
             self.dragged_from = None;
         }
@@ -98,6 +102,17 @@ impl Follower {
             if !(planar && k == 2) {
                 self.goal[k] += direction[k] * speed * seconds;
             }
+        }
+        self.keep_in_reach();
+    }
+
+    /// The goal brought back within [`Follower::bound`] of the base (a key held on does not
+    /// send it off).
+    fn keep_in_reach(&mut self) {
+        let distance = self.goal.iter().map(|g| g * g).sum::<f64>().sqrt();
+        if distance > self.bound {
+            let scale = self.bound / distance;
+            self.goal = self.goal.map(|g| g * scale);
         }
     }
 

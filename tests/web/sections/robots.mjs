@@ -187,9 +187,22 @@ async function followInThePage(ctx) {
   check(moved > 0.05, `a drag of the disc moved the goal by ${moved.toFixed(3)} m`);
   check(after.arm_view.follow_samples > 10, `follow mode recorded ${after.arm_view.follow_samples} samples`);
   check(after.t > t0 + 1.0 && rtf >= 0.97, `following: ${rtf.toFixed(3)}x real time (t ${t0} -> ${after.t}), below 0.97x or restarted`);
+  // A gamepad (the Gamepad API, a pad of the page's own) leads it too: its left stick right
+  // moves the goal along the view's right.
+  await page.evaluate(() => {
+    const pad = Object.create(Gamepad.prototype);
+    const fields = { connected: true, axes: [0.9, 0, 0, 0], buttons: [], id: "test pad", index: 0, mapping: "standard", timestamp: 0 };
+    for (const [key, value] of Object.entries(fields)) Object.defineProperty(pad, key, { value });
+    navigator.getGamepads = () => [pad];
+  });
+  await sleep(2000);
+  await page.evaluate(() => { navigator.getGamepads = () => []; });
+  const padded = await status(page);
+  const byPad = Math.hypot(...[0, 1, 2].map((k) => padded.arm_view.follow_goal[k] - after.arm_view.follow_goal[k]));
+  check(byPad > 0.1, `a gamepad's stick moved the goal by ${byPad.toFixed(3)} m in 2 s`);
   await page.close();
   return { goal_moved_m: +moved.toFixed(3), samples: after.arm_view.follow_samples, real_time_factor: +rtf.toFixed(3),
-    followed_from: t0, pictured_at: shot.t };
+    followed_from: t0, pictured_at: shot.t, goal_moved_by_pad_m: +byPad.toFixed(3) };
 }
 
 export const sections = [
