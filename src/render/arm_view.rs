@@ -169,6 +169,15 @@ impl ArmView {
         if response.clicked() || response.drag_started() {
             response.request_focus();
         }
+        // In focus it keeps the arrow keys (the app's: a step), as Tab still leaves it.
+        if response.has_focus() {
+            let arrows = egui::EventFilter {
+                horizontal_arrows: true,
+                vertical_arrows: true,
+                ..Default::default()
+            };
+            ui.memory_mut(|m| m.set_focus_lock_filter(Self::id(), arrows));
+        }
         let reach = scene.reach;
         if reach <= 0.0 {
             return (response, None);

@@ -7,6 +7,7 @@ use crate::sim::{
     BuildError, RestartReason, Signal, Simulation, SimulationOptions, Snapshot, Status,
     restart_reasons,
 };
+use crate::trajectory::follow_path;
 use web_time::Instant;
 
 /// Seconds of history each run keeps for the plots (at least the horizon): the plots scroll on
@@ -243,7 +244,12 @@ impl Session {
         if config == self.config {
             return Ok(Applied::Unchanged);
         }
-        let reasons = restart_reasons(&self.config, &config);
+        let mut reasons = restart_reasons(&self.config, &config);
+        // Samples added to a followed target at times the runs have passed: from t = 0.
+        let (old, new) = (&self.config.path, &config.path);
+        if reasons.is_empty() && follow_path::adds_to_the_past(old, new, self.time()) {
+            reasons.push(RestartReason::Trajectory);
+        }
         if reasons.is_empty() {
             for run in &mut self.runs {
                 run.simulation.update_config(&config)?;

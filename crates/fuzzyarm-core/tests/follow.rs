@@ -188,6 +188,33 @@ fn samples_added_resolve_to_the_same_knots_before_them() {
         extended.evaluate(t, &mut b);
         assert_eq!(a, b, "at {t} s");
     }
+    // At each knot q_d' is the rate the knots themselves move at, joints to spare included:
+    // a central difference over the knots either side agrees to h^2 |q'''| / 6 (h = 10 ms,
+    // |q'''| some 20 rad/s^3 between samples here: 3e-4 rad/s), away from a sample's time,
+    // where q'' jumps. (J# r' alone misses the drift toward the posture, by 5e-3 rad/s here.)
+    let samples = shape_samples(&whole);
+    let knot = |k: usize, out: &mut JointReference| full.evaluate(k as f64 * 0.01, out);
+    let (mut before, mut after) = (JointReference::default(), JointReference::default());
+    let mut checked = 0;
+    for k in 1..400 {
+        let t = k as f64 * 0.01;
+        if samples.iter().any(|s| (s.time - t).abs() < 0.015) {
+            continue;
+        }
+        knot(k - 1, &mut before);
+        knot(k + 1, &mut after);
+        knot(k, &mut a);
+        for j in 0..3 {
+            let rate = (after.position[j] - before.position[j]) / 0.02;
+            assert!(
+                (rate - a.velocity[j]).abs() < 1e-3,
+                "knot {k}, joint {j}: {rate} against {}",
+                a.velocity[j]
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked > 200, "{checked} knots checked");
     // And q_d' is q_d's derivative, q_d'' bounded.
     let h = 1e-7;
     for k in 1..500 {

@@ -5,15 +5,18 @@
 //! - a sample at most every [`follow::STEP_TIME`] of simulated time, moved toward the goal by at
 //!   most the path's speed times that (the configuration's own check), so the followed point's
 //!   acceleration, and with it q_d'', stays under [`follow::acceleration_bound`];
-//! - each sample stamped on the second knot after the runs' time, so the knots the runs have
-//!   used stay as they were: the samples apply live, and a replay resolves the same knots.
+//! - each sample stamped on the second knot after the runs' time
+//!   ([`follow_path::earliest_new_sample`]), so the knots the runs have used stay as they were:
+//!   the samples apply live, and a replay resolves the same knots;
+//! - the last sample held again before the runs reach the span's end, which would otherwise
+//!   move under them.
 
 use crate::config::Config;
 use crate::model::arm::{ArmData, ArmModel};
 use crate::model::frames;
 use crate::session::Session;
 use crate::trajectory::follow;
-use crate::trajectory::resolve::KNOT_SPACING;
+use crate::trajectory::follow_path;
 use crate::trajectory::{JointTrajectory, PathShape, ToolPath, Waypoint};
 
 /// The hand's goal and what the configuration held before following.
@@ -25,6 +28,9 @@ pub struct Follower {
     dragged_from: Option<[f64; 3]>,
     /// How far the goal may go from the base: a little past the arm's reach, m.
     bound: f64,
+    /// The path this follower last wrote: one the configuration no longer holds (another was
+    /// loaded) ends follow mode.
+    pub written: Option<ToolPath>,
     before: (Vec<JointTrajectory>, Option<ToolPath>),
 }
 
@@ -68,6 +74,7 @@ impl Follower {
             goal: start,
             dragged_from: None,
             bound: 1.1 * model.reach(),
+            written: next.path.clone(),
             before: (config.trajectory.clone(), config.path.clone()),
         };
         Some((follower, next))
@@ -116,27 +123,36 @@ impl Follower {
         }
     }
 
-    /// The frame's sample, where one is due and the goal is away from the last: the session's
-    /// configuration with it added (None: nothing to add, or the configuration follows no
-    /// target any more).
-    pub fn sample(&self, session: &Session) -> Option<Config> {
+    /// The frame's sample, where one is due: the session's configuration with it added (None:
+    /// nothing to add, or the configuration follows no target any more). One is due where the
+    /// goal is away from the last, or where the runs near the span's end (the last sample held
+    /// again): the runs then never pass an end that a later sample moves, which a replay of the
+    /// whole would not hold at.
+    pub fn sample(&mut self, session: &Session) -> Option<Config> {
         let mut config = session.config().clone();
         let Some(ToolPath {
-            shape: PathShape::Follow { samples, speed, .. },
+            shape:
+                PathShape::Follow {
+                    samples,
+                    speed,
+                    bandwidth,
+                },
             ..
         }) = config.path.as_mut()
         else {
             return None;
         };
         let last = *samples.last()?;
-        let h = KNOT_SPACING;
-        let time = ((session.time() / h).floor() + 2.0) * h;
+        let start = samples.first().map_or(0.0, |s| s.time);
+        let time = follow_path::earliest_new_sample(start, session.time());
         if time < last.time + follow::STEP_TIME - 1e-9 {
             return None;
         }
         let away: [f64; 3] = std::array::from_fn(|k| self.goal[k] - last.position[k]);
         let distance = away.iter().map(|d| d * d).sum::<f64>().sqrt();
-        if distance < 1e-6 {
+        // The span ends SETTLING / w after the last sample; a frame steps at most a second.
+        let end = last.time + follow::SETTLING / *bandwidth;
+        if distance < 1e-6 && time < end - HOLD_AHEAD {
             return None;
         }
         // Just under the most the check allows, so rounding never refuses it.
@@ -146,9 +162,14 @@ impl Follower {
             time,
             position: std::array::from_fn(|k| last.position[k] + away[k] * scale),
         });
+        self.written = config.path.clone();
         Some(config)
     }
 }
+
+/// How long before a followed target's span ends the last sample is held again, s: longer
+/// than a frame's steps (at most a second of simulated time).
+const HOLD_AHEAD: f64 = 1.1;
 
 /// The arm's tip as a link and a point on it: a planar arm's end (`linkN` at its length); a
 /// URDF's link that rides farthest out on the last moving body (its tool frame, where it has
@@ -170,5 +191,59 @@ fn tip(model: &ArmModel) -> Option<(String, [f64; 3])> {
                 })?;
             Some((farthest.name.clone(), [0.0; 3]))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The follower as the app drives it, a frame of 1/60 s at a time: the hand moves, rests
+    /// longer than the filter's settling, and moves again. Every sample applies live, and a
+    /// replay of the finished configuration from t = 0 matches the runs bit for bit.
+    #[test]
+    fn a_followed_hand_with_a_rest_replays_bit_for_bit() {
+        let mut config = crate::presets::load("three-link").unwrap();
+        config.controllers = vec![crate::control::ControllerKind::Proposed];
+        let (mut follower, config) = Follower::start(&config).unwrap();
+        let mut session = Session::new(config).unwrap();
+        let frame = 1.0 / 60.0;
+        let steps = (frame / session.config().simulation.dt).round() as u64;
+        let mut frames = 0;
+        while session.time() < 6.0 {
+            // Left for a second, still for three and a half, then up.
+            let moving = match session.time() {
+                t if t < 1.0 => Some([-1.0, 0.0, 0.0]),
+                t if t >= 4.5 => Some([0.0, 1.0, 0.0]),
+                _ => None,
+            };
+            if let Some(direction) = moving {
+                let config = session.config().clone();
+                follower.nudge(&config, direction, frame);
+            }
+            if let Some(config) = follower.sample(&session) {
+                let applied = session.apply(config).unwrap();
+                assert!(
+                    matches!(applied, crate::session::Applied::Live),
+                    "at {}",
+                    session.time()
+                );
+            }
+            session.step_for(steps, f64::INFINITY);
+            frames += 1;
+        }
+        assert!(frames > 300);
+        let samples = match &session.config().path.as_ref().unwrap().shape {
+            PathShape::Follow { samples, .. } => samples.len(),
+            _ => unreachable!(),
+        };
+        assert!(samples > 20, "{samples} samples, the rest held among them");
+        let mut replay = Session::new(session.config().clone()).unwrap();
+        let left = ((session.time() - replay.time()) / session.config().simulation.dt).round();
+        replay.step_for(left as u64, f64::INFINITY);
+        assert_eq!(replay.time(), session.time());
+        let state = |s: &Session| *s.runs()[0].simulation.state();
+        assert_eq!(state(&replay).q, state(&session).q);
+        assert_eq!(state(&replay).dq, state(&session).dq);
     }
 }

@@ -384,14 +384,15 @@ impl Lab {
     /// The frame's sample of a followed target, recorded into the configuration; follow mode
     /// ends where the configuration follows no target any more (another was loaded).
     fn sample_follow(&mut self) {
-        let following = matches!(
-            self.config().path.as_ref().map(|p| &p.shape),
-            Some(crate::trajectory::PathShape::Follow { .. })
-        );
-        if !following {
+        // Another configuration loaded (a link, a lesson, a file): follow mode ends.
+        if self
+            .follow
+            .as_ref()
+            .is_some_and(|f| f.written != self.config().path)
+        {
             self.follow = None;
         }
-        let Some(config) = self.follow.as_ref().and_then(|f| f.sample(&self.session)) else {
+        let Some(config) = self.follow.as_mut().and_then(|f| f.sample(&self.session)) else {
             return;
         };
         if let Err(error) = self.configure(config) {

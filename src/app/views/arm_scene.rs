@@ -8,6 +8,8 @@ use crate::render::scene::{ArmPose, ArmScene, ShapePose, ToolPathLine, Trail};
 use crate::session::{Run, Session};
 use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
+use crate::trajectory::PathShape;
+use crate::trajectory::follow::FollowWalker;
 use eframe::egui::Color32;
 
 /// Seconds of end-effector trail, and the spacing of its points.
@@ -159,12 +161,17 @@ const PATH_POINTS: usize = 200;
 fn tool_path(session: &Session, sizes: &Sizes, at: Option<f64>) -> Option<ToolPathLine> {
     let path = session.config().path.as_ref()?;
     let (start, length) = path.shape.span().window();
-    let points = (0..=PATH_POINTS)
-        .map(|k| {
-            let t = start + length * k as f64 / PATH_POINTS as f64;
-            path.position_at(t).into()
-        })
-        .collect();
+    let times = (0..=PATH_POINTS).map(|k| start + length * k as f64 / PATH_POINTS as f64);
+    let points = match &path.shape {
+        // A followed target walked once through its samples, not from the first at each point.
+        PathShape::Follow {
+            samples, bandwidth, ..
+        } => {
+            let mut walker = FollowWalker::new(samples, *bandwidth);
+            times.map(|t| walker.at(t).position.into()).collect()
+        }
+        _ => times.map(|t| path.position_at(t).into()).collect(),
+    };
     Some(ToolPathLine {
         points,
         target: path.position_at(at.unwrap_or(session.time())).into(),
@@ -217,7 +224,7 @@ fn legend(
     hints: bool,
 ) -> Vec<(String, Color32)> {
     let path = match session.config().path.as_ref().map(|p| &p.shape) {
-        Some(crate::trajectory::PathShape::Follow { .. }) => {
+        Some(PathShape::Follow { .. }) => {
             "   yellow: the followed target (drag its disc, or W A S D Q E: the tool leads there)"
         }
         Some(_) => "   yellow: the tool's path (drag its disc to move it)",

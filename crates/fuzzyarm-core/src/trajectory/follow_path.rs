@@ -30,12 +30,22 @@ fn follow_knot(
     };
     let solution = task.solve(&point.position, &guess, posture);
     warnings.note_solution(&solution, (t, spacing), SINGULAR_FRACTION * task.reach);
-    let velocity = task.joint_velocity(&solution.q, &point.velocity);
+    // q_d' is the rate of the solution itself, which on an arm with joints to spare also
+    // drifts through them toward the posture (J# r' alone would miss that): a central
+    // difference of the solves at r -+ eps r', each from the knot's q (the solves converge to
+    // 1e-12 rad, so the difference is good to 1e-8 rad/s, its truncation eps^2 |q'''| / 6).
+    let step = point.velocity * TANGENT_TIME;
+    let ahead = task.solve(&(point.position + step), &solution.q, posture).q;
+    let behind = task.solve(&(point.position - step), &solution.q, posture).q;
+    let velocity = std::array::from_fn(|j| (ahead[j] - behind[j]) / (2.0 * TANGENT_TIME));
     (solution.q, velocity)
 }
 
+/// The time step of a knot's tangent, s.
+const TANGENT_TIME: f64 = 1e-4;
+
 /// A followed target in joint space: knots every [`KNOT_SPACING`] from the first sample to
-/// the span's end, each solved from the two before it, q_d' there from the point's velocity,
+/// the span's end, each solved from the two before it, q_d' there the solution's rate,
 /// cubic Hermite segments between (so q_d' and q_d'' are exact derivatives of q_d, q_d''
 /// bounded within each segment). A knot depends only on the samples up to its time and the
 /// knots before it: resolved again with samples added after `prefix`'s, the knots before the
@@ -157,4 +167,31 @@ impl ResolvedPath {
                 / (h * h);
         }
     }
+}
+
+/// The earliest time a sample may be added to a followed target starting at `start` while the
+/// runs stand at `time`: the second knot after it. The segment the runs are in ends at the
+/// knot after `time`, so no knot they have used changes.
+pub fn earliest_new_sample(start: f64, time: f64) -> f64 {
+    start + (((time - start) / KNOT_SPACING).floor() + 2.0) * KNOT_SPACING
+}
+
+/// Whether `new` adds samples to `old`'s followed target that come earlier than
+/// [`earliest_new_sample`] at `time`: they would change knots the runs have used.
+pub fn adds_to_the_past(old: &Option<ToolPath>, new: &Option<ToolPath>, time: f64) -> bool {
+    let (Some(old), Some(new)) = (old, new) else {
+        return false;
+    };
+    let (
+        PathShape::Follow {
+            samples: before, ..
+        },
+        PathShape::Follow { samples: after, .. },
+    ) = (&old.shape, &new.shape)
+    else {
+        return false;
+    };
+    let start = before.first().map_or(0.0, |s| s.time);
+    (after.len() > before.len() && after[..before.len()] == before[..])
+        && after[before.len()].time < earliest_new_sample(start, time)
 }

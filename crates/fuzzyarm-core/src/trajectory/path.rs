@@ -91,6 +91,9 @@ pub const FOLLOW_BANDWIDTH: Range = Range::closed(0.5, 100.0);
 pub const FOLLOW_SPEED: Range = Range::closed(0.001, 10.0);
 /// Samples a follow path may hold: 10 a second for half an hour.
 pub const MAX_FOLLOW_SAMPLES: usize = 18_000;
+/// A follow path's sample times, s: half an hour, so that its knots (with the filter's
+/// settling at the slowest bandwidth) stay within the most a path resolves.
+pub const FOLLOW_TIME: Range = Range::closed(0.0, 1800.0);
 
 fn default_bandwidth() -> f64 {
     6.0
@@ -421,7 +424,7 @@ fn check_follow_samples(samples: &[Waypoint], speed: f64, check: &mut Checker) {
     for (i, sample) in samples.iter().enumerate() {
         check.index(i, |check| {
             check.all("position", &sample.position, ToolPath::POSITION);
-            if !check.range("time", sample.time, crate::check::TIME) {
+            if !check.range("time", sample.time, FOLLOW_TIME) {
                 return;
             }
             let Some(before) = i.checked_sub(1).map(|k| samples[k]) else {

@@ -208,52 +208,6 @@ impl<'a> Task<'a> {
         (error, jacobian)
     }
 
-    /// The joint velocity that moves the point at `velocity` (m/s) and keeps the orientation
-    /// held: `J# [velocity; 0]` at `q`, damped as [`Task::solve`] damps (no motion toward the
-    /// posture: it is reached at each knot).
-    pub(super) fn joint_velocity(&mut self, q: &JointVector, velocity: &Vec3) -> JointVector {
-        let threshold = SINGULAR_FRACTION * self.reach;
-        let (_, jacobian) = self.error_and_jacobian(q, &Vec3::zeros());
-        let mut task = DVector::zeros(self.rows);
-        for r in 0..self.rows.min(3) {
-            task[r] = velocity[r];
-        }
-        let mut out = ZERO_VECTOR;
-        if !jacobian.iter().all(|x| x.is_finite()) {
-            return out;
-        }
-        let Some(svd) = jacobian.try_svd(true, true, f64::EPSILON, 1000) else {
-            return out;
-        };
-        let (Some(u), Some(v_t)) = (&svd.u, &svd.v_t) else {
-            return out;
-        };
-        let sigma = &svd.singular_values;
-        let smallest = sigma.min();
-        let damping = if smallest < threshold {
-            threshold * threshold * (1.0 - (smallest / threshold).powi(2))
-        } else {
-            0.0
-        };
-        let projected = u.transpose() * task;
-        let scaled = DVector::from_iterator(
-            sigma.len(),
-            (0..sigma.len()).map(|k| {
-                let denominator = sigma[k] * sigma[k] + damping;
-                if denominator > 0.0 {
-                    sigma[k] * projected[k] / denominator
-                } else {
-                    0.0
-                }
-            }),
-        );
-        let dq = v_t.transpose() * scaled;
-        for j in 0..self.joints.min(MAX_JOINTS) {
-            out[j] = dq[j];
-        }
-        out
-    }
-
     /// Damped least squares from `start` towards `target`, the joints to spare pulled to
     /// `posture`: `dq = J# e + (1 - V V')(posture - q)`, with `J = U S V'`,
     /// `J# = V S/(S^2 + l^2) U'` and `l^2 = eps^2 (1 - (s_min/eps)^2)` below `s_min = eps`,
