@@ -355,9 +355,13 @@ impl ShapeResources {
     }
 
     /// The shape's buffers, made anew for a shape not drawn before; the bodies' placements.
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, shape: &ShapeFrame) {
+    fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        (mesh, bodies): (&BodyMesh, &BodiesUniform),
+    ) {
         use wgpu::util::DeviceExt as _;
-        let mesh = &shape.mesh;
         if self.buffers.as_ref().is_none_or(|b| b.0 != mesh.id) {
             let buffer = |label, contents: &[u8], usage| {
                 device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -378,7 +382,7 @@ impl ShapeResources {
             );
             self.buffers = Some((mesh.id, vertices, indices, mesh.indices.len() as u32));
         }
-        queue.write_buffer(&self.bodies.buffer, 0, bytemuck::bytes_of(&shape.bodies));
+        queue.write_buffer(&self.bodies.buffer, 0, bytemuck::bytes_of(bodies));
     }
 
     fn draw(&self, pass: &mut wgpu::RenderPass<'_>, camera: &gpu::Uniform) {
@@ -555,12 +559,11 @@ impl gpu::ViewFrame for SpatialCallback {
         let total = view.vertices.list.len() as u32;
         view.vertices.upload(device, queue);
         if let Some(shape) = &self.shape {
-            let mut shape_frame = ShapeFrame {
-                mesh: shape.mesh.clone(),
-                bodies: shape.bodies,
+            let bodies = BodiesUniform {
+                srgb: if srgb { 1.0 } else { 0.0 },
+                ..shape.bodies
             };
-            shape_frame.bodies.srgb = if srgb { 1.0 } else { 0.0 };
-            view.shape.upload(device, queue, &shape_frame);
+            view.shape.upload(device, queue, (&shape.mesh, &bodies));
         }
         queue.write_buffer(&view.camera.buffer, 0, bytemuck::bytes_of(&self.camera));
         // A clear colour is written as given: linear for an sRGB target, as is otherwise.

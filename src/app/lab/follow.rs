@@ -129,7 +129,6 @@ impl Follower {
     /// again): the runs then never pass an end that a later sample moves, which a replay of the
     /// whole would not hold at.
     pub fn sample(&mut self, session: &Session) -> Option<Config> {
-        let mut config = session.config().clone();
         let Some(ToolPath {
             shape:
                 PathShape::Follow {
@@ -138,7 +137,7 @@ impl Follower {
                     bandwidth,
                 },
             ..
-        }) = config.path.as_mut()
+        }) = session.config().path.as_ref()
         else {
             return None;
         };
@@ -158,10 +157,19 @@ impl Follower {
         // Just under the most the check allows, so rounding never refuses it.
         let most = *speed * follow::STEP_TIME * (1.0 - 1e-6);
         let scale = (most / distance).min(1.0);
-        samples.push(Waypoint {
+        let sample = Waypoint {
             time,
             position: std::array::from_fn(|k| last.position[k] + away[k] * scale),
-        });
+        };
+        // The configuration is copied only for a sample that is due, not every frame.
+        let mut config = session.config().clone();
+        if let Some(ToolPath {
+            shape: PathShape::Follow { samples, .. },
+            ..
+        }) = config.path.as_mut()
+        {
+            samples.push(sample);
+        }
         self.written = config.path.clone();
         Some(config)
     }

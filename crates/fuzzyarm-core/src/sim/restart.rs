@@ -127,13 +127,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
 /// the knots before the new samples staying as they were.
 fn follows_on(new: &Option<ToolPath>, old: &Option<ToolPath>) -> bool {
     match (new, old) {
-        (Some(new), Some(old)) => {
-            new.shape.extends(&old.shape)
-                && ToolPath {
-                    shape: old.shape.clone(),
-                    ..new.clone()
-                } == *old
-        }
+        (Some(new), Some(old)) => new.extends(old),
         _ => false,
     }
 }

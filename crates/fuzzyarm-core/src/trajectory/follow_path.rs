@@ -12,7 +12,6 @@ use super::resolve::{
 };
 use crate::linalg::{JointVector, MAX_JOINTS};
 use crate::model::arm::ArmModel;
-use crate::model::frames::BodyPoint;
 
 /// The knot `point` (position and velocity) of a path through `task`: solved from the last two
 /// knots' extrapolation (the posture at the first), its warnings noted.
@@ -63,12 +62,7 @@ pub fn resolve_follow(
         return resolve::resolve(model, path, posture);
     };
     let joints = model.dof();
-    let at = model
-        .body_point(&path.link, path.point)
-        .unwrap_or(BodyPoint {
-            body: None,
-            point: path.point,
-        });
+    let at = resolve::tool_point(model, path);
     let (start, length) = path.shape.span().window();
     let spacing = KNOT_SPACING;
     let intervals = match start.is_finite() && length.is_finite() && length > 0.0 {
@@ -192,6 +186,6 @@ pub fn adds_to_the_past(old: &Option<ToolPath>, new: &Option<ToolPath>, time: f6
         return false;
     };
     let start = before.first().map_or(0.0, |s| s.time);
-    (after.len() > before.len() && after[..before.len()] == before[..])
-        && after[before.len()].time < earliest_new_sample(start, time)
+    let first_new = after.get(before.len()).filter(|_| new.extends(old));
+    first_new.is_some_and(|sample| sample.time < earliest_new_sample(start, time))
 }

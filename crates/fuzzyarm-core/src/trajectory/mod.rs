@@ -266,15 +266,7 @@ pub fn resolve_cached(
     // A followed target with samples added: the entry it extends gives its knots before them.
     let extended = CACHE.lock().ok().and_then(|cache| {
         (cache.iter().rev())
-            .find(|e| {
-                e.2 == bits
-                    && e.0 == *model
-                    && path.shape.extends(&e.1.shape)
-                    && ToolPath {
-                        shape: e.1.shape.clone(),
-                        ..path.clone()
-                    } == e.1
-            })
+            .find(|e| e.2 == bits && e.0 == *model && path.extends(&e.1))
             .map(|e| e.3.clone())
     });
     let resolved = std::sync::Arc::new(match extended {

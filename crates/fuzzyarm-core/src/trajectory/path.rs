@@ -230,6 +230,14 @@ impl ToolPath {
         });
     }
 
+    /// Whether `self` is `before` with samples added to its followed target (the same point,
+    /// posture and filter): what runs take live.
+    pub fn extends(&self, before: &ToolPath) -> bool {
+        (self.link == before.link && self.point == before.point)
+            && (self.orientation == before.orientation && self.posture == before.posture)
+            && self.shape.extends(&before.shape)
+    }
+
     /// The point's world position at `t` (where the shape says it is, before any inverse
     /// kinematics).
     pub fn position_at(&self, t: f64) -> Vec3 {

@@ -372,12 +372,7 @@ impl Warnings {
 /// holds the posture's solution.
 pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> ResolvedPath {
     let joints = model.dof();
-    let at = model
-        .body_point(&path.link, path.point)
-        .unwrap_or(BodyPoint {
-            body: None,
-            point: path.point,
-        });
+    let at = tool_point(model, path);
     let span = path.shape.span();
     let periodic = matches!(span, PathSpan::Periodic { .. });
     let (start, length) = span.window();
@@ -453,6 +448,17 @@ pub fn resolve(model: &ArmModel, path: &ToolPath, posture: &JointVector) -> Reso
         warnings: warnings.0,
         samples_resolved: 0,
     }
+}
+
+/// The point a path moves, on the body it rides (its link must exist: the configuration's
+/// check has made sure; else it is taken on the base).
+pub(super) fn tool_point(model: &ArmModel, path: &ToolPath) -> BodyPoint {
+    model
+        .body_point(&path.link, path.point)
+        .unwrap_or(BodyPoint {
+            body: None,
+            point: path.point,
+        })
 }
 
 /// How a spline ends.
