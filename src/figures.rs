@@ -449,17 +449,21 @@ pub fn paper_figures(config: &Config, runs: &[RunOutput]) -> Vec<Figure> {
     let scenario = config.shown_name();
     PLOTS
         .iter()
-        .filter_map(|plot| plot_figure(plot, config.dof(), scenario, runs))
+        .filter_map(|plot| plot_figure(plot, config, scenario, runs))
         .collect()
 }
 
 fn plot_figure(
     plot: &'static Plot,
-    joints: usize,
+    config: &Config,
     scenario: &str,
     runs: &[RunOutput],
 ) -> Option<Figure> {
-    let drawn: Vec<&RunOutput> = runs.iter().filter(|r| plot.runs.include(r.kind)).collect();
+    let joints = config.dof();
+    let drawn: Vec<&RunOutput> = runs
+        .iter()
+        .filter(|r| plot.runs.include(r.kind, &config.control))
+        .collect();
     drawn.first()?;
     let panels = if plot.per_joint() { joints } else { 1 };
     Some(Figure {

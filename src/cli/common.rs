@@ -5,7 +5,8 @@ use anyhow::{Context, Result, anyhow, bail};
 use clap::Args;
 use fuzzyarm::claims::{self, ClaimResult};
 use fuzzyarm::config::Config;
-use fuzzyarm::control::ControllerKind;
+use fuzzyarm::control::{ControllerKind, ScriptedLawParameters};
+use fuzzyarm::script::{Entry, Script, ScriptError};
 use fuzzyarm::sim::{self, RunOutput};
 use fuzzyarm::{defaults, presets};
 use fuzzyarm_tune::shard::Partial;
@@ -28,6 +29,12 @@ pub struct Scenario {
     /// Override a field: `--set control.c=30 --set simulation.dt=5e-4`.
     #[arg(long = "set")]
     overrides: Vec<String>,
+    /// A control law in Rhai (`fn control(x)`): run as the controller `script`, first.
+    #[arg(long)]
+    law: Option<PathBuf>,
+    /// With `--law`: run the per-joint observer beside it, its estimate in `x.dhat`.
+    #[arg(long, requires = "law")]
+    law_observer: bool,
 }
 
 /// A scenario and the one controller run on it: `sweep`, `tune` and `robust`.
@@ -125,8 +132,33 @@ impl Scenario {
                 .with_override(assignment)
                 .map_err(|e| anyhow!("--set {assignment}: {e}"))?;
         }
+        if let Some(path) = &self.law {
+            let source = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?;
+            if let Err(error) = Script::compile(&source, Entry::Control) {
+                bail!("{}", script_error_line(path, &error));
+            }
+            config.control.script = Some(ScriptedLawParameters {
+                source,
+                observer: self.law_observer,
+            });
+            config
+                .controllers
+                .retain(|kind| *kind != ControllerKind::Script);
+            config.controllers.insert(0, ControllerKind::Script);
+        }
         Ok(config)
     }
+}
+
+/// A script's fault as compilers print theirs: `FILE:LINE:COLUMN: message`.
+pub fn script_error_line(path: &Path, error: &ScriptError) -> String {
+    let place = match (error.line, error.column) {
+        (Some(line), Some(column)) => format!(":{line}:{column}"),
+        (Some(line), None) => format!(":{line}"),
+        _ => String::new(),
+    };
+    format!("{}{place}: {}", path.display(), error.message)
 }
 
 /// Reads a configuration; a URDF it names by a file name that is not shipped is read beside it.
@@ -161,7 +193,9 @@ pub fn print_listed(name: &str, line: &str) {
 
 pub fn controller_kind(name: &str) -> Result<ControllerKind> {
     ControllerKind::from_name(name).ok_or_else(|| {
-        anyhow!("unknown controller '{name}'; use one of pd, smc, l2, proposed, conventional")
+        anyhow!(
+            "unknown controller '{name}'; use one of pd, smc, l2, proposed, conventional, script"
+        )
     })
 }
 
@@ -237,8 +271,9 @@ pub fn print_run_notes(run: &RunOutput) {
     }
 }
 
-/// Every controller on `config`, in parallel; the conventional observer only where its
-/// `m^(2n)` rules fit the limit (else it says why on stderr).
+/// Every controller on `config`, in parallel (the script's where it has one); the
+/// conventional observer only where its `m^(2n)` rules fit the limit (else it says why on
+/// stderr).
 pub fn run_all(config: &Config) -> Result<Vec<RunOutput>> {
     let mut check = fuzzyarm::check::Checker::at("control.observer");
     config
@@ -251,9 +286,11 @@ pub fn run_all(config: &Config) -> Result<Vec<RunOutput>> {
             eprintln!("conventional: not run: {error}");
         }
     }
-    let kinds: Vec<ControllerKind> = ControllerKind::ALL
+    let scripted = config.control.script.is_some();
+    let kinds: Vec<ControllerKind> = ControllerKind::EVERY
         .into_iter()
         .filter(|kind| *kind != ControllerKind::Conventional || refused.is_none())
+        .filter(|kind| *kind != ControllerKind::Script || scripted)
         .collect();
     Ok(kinds
         .par_iter()

@@ -5,6 +5,7 @@ mod common;
 mod compare;
 mod dynamics;
 mod figures;
+mod law;
 mod lesson;
 mod merge;
 mod parameters;
@@ -46,6 +47,11 @@ pub enum Command {
     Preset {
         #[command(subcommand)]
         action: preset::Action,
+    },
+    /// Check a control law written in Rhai, or print a template to start one from.
+    Law {
+        #[command(subcommand)]
+        action: law::Action,
     },
     /// List, show or check lessons, or print their JSON Schema.
     Lesson {
@@ -90,6 +96,7 @@ pub fn run(command: Command) -> Result<()> {
         Command::Compare(args) => compare::run(&args),
         Command::Dynamics(args) => dynamics::run(&args),
         Command::Preset { action } => preset::run(action),
+        Command::Law { action } => law::run(action),
         Command::Lesson { action } => lesson::run(action),
         Command::Schema => schema::run(),
         Command::Validate(args) => validate::run(&args),

@@ -13,7 +13,8 @@ use std::path::PathBuf;
 pub struct Args {
     #[command(flatten)]
     scenario: Scenario,
-    /// pd, smc, l2, proposed or conventional (default: the first of the config's controllers).
+    /// pd, smc, l2, proposed, conventional or script (default: the first of the config's
+    /// controllers; with `--law`, the script).
     #[arg(long)]
     controller: Option<String>,
     /// Recorded signals, one column per signal and joint.

@@ -1,4 +1,5 @@
-//! 10 s of `paper-friction` at dt = 1e-4 s (100 000 RK4 steps) for each controller, as the
+//! 10 s of `paper-friction` at dt = 1e-4 s (100 000 RK4 steps) for each controller (and the L2
+//! template as a script), as the
 //! issue's targets are stated: proposed under 20 ms (500x real time), the 625-rule conventional
 //! observer under 65 ms (150x); 10 s of `ur5` and `panda` at dt = 1e-3 s (10 000 steps) for each
 //! controller they run; and one evaluation of the spatial algorithms (forward dynamics by CRBA
@@ -47,6 +48,16 @@ fn ten_seconds(c: &mut Criterion) {
     for kind in ControllerKind::ALL {
         bench_run(&mut group, &config, kind);
     }
+    // The L2 law as a script (its template), against the compiled `l2` above.
+    let mut scripted = config.clone();
+    scripted.control.script = Some(fuzzyarm_core::control::ScriptedLawParameters {
+        source: fuzzyarm_core::control::templates::template("l2")
+            .unwrap()
+            .source
+            .to_string(),
+        observer: false,
+    });
+    bench_run(&mut group, &scripted, ControllerKind::Script);
     // The plain formula (exp per membership function, full normalising sum), for the ratio.
     for kind in [ControllerKind::Proposed, ControllerKind::Conventional] {
         group.bench_function(format!("{}-plain-basis", kind.name()), |b| {

@@ -428,7 +428,13 @@ impl Config {
         if self.controllers.is_empty() {
             check.fail(
                 "controllers",
-                "must name at least one of pd, smc, l2, proposed, conventional",
+                "must name at least one of pd, smc, l2, proposed, conventional, script",
+            );
+        }
+        if self.controllers.contains(&ControllerKind::Script) && self.control.script.is_none() {
+            check.fail(
+                "control.script",
+                "controllers names script: give its source as control.script.source",
             );
         }
         for (i, kind) in self.controllers.iter().enumerate() {

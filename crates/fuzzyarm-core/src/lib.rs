@@ -20,6 +20,7 @@ pub mod model;
 pub mod plots;
 pub mod presets;
 pub mod robots;
+pub mod script;
 pub mod session;
 pub mod sim;
 pub mod trajectory;

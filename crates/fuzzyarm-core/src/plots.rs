@@ -61,16 +61,21 @@ pub enum Runs {
     All,
     /// The laws with an observer.
     WithObserver,
-    /// The laws of Eq. 12.
+    /// The runs that keep the L2 bound's account (Eq. 12's laws and a script).
     L2Family,
 }
 
 impl Runs {
-    pub fn include(self, kind: ControllerKind) -> bool {
+    /// Whether a run of `kind` under `control` is drawn.
+    pub fn include(
+        self,
+        kind: ControllerKind,
+        control: &crate::control::ControlParameters,
+    ) -> bool {
         match self {
             Runs::All => true,
-            Runs::WithObserver => kind.has_observer(),
-            Runs::L2Family => kind.is_l2_family(),
+            Runs::WithObserver => control.observes(kind),
+            Runs::L2Family => kind.has_l2_account(),
         }
     }
 }

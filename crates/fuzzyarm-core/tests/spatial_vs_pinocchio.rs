@@ -191,10 +191,11 @@ fn planar_as_urdf(links: &[fuzzyarm_core::model::LinkParameters]) -> String {
         offset = link.length;
     }
     // The end effector at the last link's end, where the planar model puts a payload.
-    text + &format!(
+    let tip = format!(
         "<link name=\"tip\"/><joint name=\"tool\" type=\"fixed\"><parent link=\"{parent}\"/>\
          <child link=\"tip\"/><origin xyz=\"{offset:e} 0 0\"/></joint></robot>"
-    )
+    );
+    text + tip.as_str()
 }
 
 #[test]

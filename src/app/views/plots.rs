@@ -357,7 +357,10 @@ impl Drawer<'_> {
             plot_frame(plot, self.link, self.size, inputs).show(ui, |plot_ui| {
                 plot_ui.set_plot_bounds_x(x0..=x1);
                 plot_ui.set_auto_bounds([false, true]);
-                for trace in traces.iter().filter(|t| plot.runs.include(t.run.kind)) {
+                for trace in traces.iter().filter(|t| {
+                    plot.runs
+                        .include(t.run.kind, &t.run.simulation.config().control)
+                }) {
                     for line in plot.lines {
                         self.lines_ui(plot_ui, plot, line, trace, y_scale);
                     }

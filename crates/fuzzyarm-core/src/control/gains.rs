@@ -105,6 +105,31 @@ pub struct ControlParameters {
     pub smc: SmcGains,
     pub l2: L2Gains,
     pub observer: ObserverParameters,
+    /// The scripted law's source, when `controllers` names `script` (beyond the paper).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub script: Option<ScriptedLawParameters>,
+}
+
+/// A law written in Rhai: `fn control(x)` returns the torque (`docs/scripts.md`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ScriptedLawParameters {
+    /// The script's source, Rhai.
+    pub source: String,
+    /// Runs the built-in per-joint observer beside the script, whose estimate it reads as
+    /// `x.dhat` (the torque is the script's alone).
+    #[serde(default)]
+    pub observer: bool,
+}
+
+impl ScriptedLawParameters {
+    pub fn check(&self, check: &mut Checker) {
+        if let Err(error) =
+            crate::script::Script::compile(&self.source, crate::script::Entry::Control)
+        {
+            check.fail("source", error.to_string());
+        }
+    }
 }
 
 impl ControlParameters {
@@ -116,5 +141,15 @@ impl ControlParameters {
         check.field("smc", |check| self.smc.check(check));
         check.field("l2", |check| self.l2.check(check));
         check.field("observer", |check| self.observer.check(check));
+        if let Some(script) = &self.script {
+            check.field("script", |check| script.check(check));
+        }
+    }
+
+    /// Whether `kind` runs an observer under these parameters (the script's is optional).
+    pub fn observes(&self, kind: super::ControllerKind) -> bool {
+        kind.has_observer()
+            || (kind == super::ControllerKind::Script
+                && self.script.as_ref().is_some_and(|script| script.observer))
     }
 }

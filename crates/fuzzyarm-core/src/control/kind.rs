@@ -17,15 +17,28 @@ pub enum ControllerKind {
     Proposed,
     /// Eq. 12 with the conventional fuzzy observer over all 2n inputs (m^(2n) rules).
     Conventional,
+    /// A law written in Rhai, `control.script` (beyond the paper).
+    Script,
 }
 
 impl ControllerKind {
+    /// The five compiled laws (the paper's comparison), without the script.
     pub const ALL: [ControllerKind; 5] = [
         ControllerKind::Pd,
         ControllerKind::Smc,
         ControllerKind::L2,
         ControllerKind::Proposed,
         ControllerKind::Conventional,
+    ];
+
+    /// The compiled laws and the scripted one.
+    pub const EVERY: [ControllerKind; 6] = [
+        ControllerKind::Pd,
+        ControllerKind::Smc,
+        ControllerKind::L2,
+        ControllerKind::Proposed,
+        ControllerKind::Conventional,
+        ControllerKind::Script,
     ];
 
     /// The name used in JSON and on the command line.
@@ -36,6 +49,7 @@ impl ControllerKind {
             ControllerKind::L2 => "l2",
             ControllerKind::Proposed => "proposed",
             ControllerKind::Conventional => "conventional",
+            ControllerKind::Script => "script",
         }
     }
 
@@ -47,6 +61,7 @@ impl ControllerKind {
             ControllerKind::L2 => "L2 robust, no observer",
             ControllerKind::Proposed => "L2 + adaptive fuzzy (per joint)",
             ControllerKind::Conventional => "L2 + conventional fuzzy",
+            ControllerKind::Script => "your script",
         }
     }
 
@@ -58,14 +73,16 @@ impl ControllerKind {
             ControllerKind::L2 => [156, 110, 220],
             ControllerKind::Proposed => [60, 180, 90],
             ControllerKind::Conventional => [225, 70, 80],
+            ControllerKind::Script => [40, 140, 230],
         }
     }
 
     pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|k| k.name() == name)
+        Self::EVERY.into_iter().find(|k| k.name() == name)
     }
 
-    /// Whether the law estimates the disturbance.
+    /// Whether the law always estimates the disturbance (a script's observer is optional:
+    /// [`ControlParameters::observes`](super::ControlParameters::observes)).
     pub fn has_observer(self) -> bool {
         matches!(
             self,
@@ -79,6 +96,12 @@ impl ControllerKind {
             self,
             ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional
         )
+    }
+
+    /// Whether the run keeps the L2 bound's account: Eq. 12's laws, and a script (measured
+    /// against the same bound, to see whether it holds).
+    pub fn has_l2_account(self) -> bool {
+        self.is_l2_family() || self == ControllerKind::Script
     }
 }
 

@@ -11,16 +11,21 @@ mod law;
 pub mod observer;
 pub mod pd;
 pub mod robust_l2;
+pub mod script;
 pub mod smc;
+pub mod templates;
 
 use crate::model::arm::ArmModel;
 
-pub use gains::{ControlParameters, L2Gains, PdGains, SlidingWeighting, SmcGains};
+pub use gains::{
+    ControlParameters, L2Gains, PdGains, ScriptedLawParameters, SlidingWeighting, SmcGains,
+};
 pub use kind::ControllerKind;
 pub use law::{
     ControlInput, ControlOutput, Controller, TrackingErrors, computed_torque, computed_torque_law,
 };
 pub use observer::{ObserverInputs, ObserverParameters, WeightUpdate};
+pub use script::LawError;
 
 /// The laws as one enum, so the simulation's step calls the concrete law's `compute` (inlined
 /// into the loop) rather than through a trait object.
@@ -33,6 +38,7 @@ pub enum Law {
     Pd(pd::PdGravity),
     Smc(smc::SlidingMode),
     RobustL2(robust_l2::RobustL2),
+    Script(script::ScriptedLaw),
 }
 
 /// `$body` with `$law` bound to the concrete controller of `$self`.
@@ -42,6 +48,7 @@ macro_rules! each_law {
             Law::Pd($law) => $body,
             Law::Smc($law) => $body,
             Law::RobustL2($law) => $body,
+            Law::Script($law) => $body,
         }
     };
 }
@@ -53,12 +60,15 @@ impl Law {
         nominal: &ArmModel,
         parameters: &ControlParameters,
         basis: observer::BasisEvaluation,
-    ) -> Result<Self, observer::ObserverError> {
+    ) -> Result<Self, LawError> {
         Ok(match kind {
             ControllerKind::Pd => Law::Pd(pd::PdGravity::new(nominal, parameters)),
             ControllerKind::Smc => Law::Smc(smc::SlidingMode::new(nominal, parameters)),
             ControllerKind::L2 | ControllerKind::Proposed | ControllerKind::Conventional => {
                 Law::RobustL2(robust_l2::RobustL2::new(kind, nominal, parameters, basis)?)
+            }
+            ControllerKind::Script => {
+                Law::Script(script::ScriptedLaw::new(nominal, parameters, basis)?)
             }
         })
     }
@@ -85,5 +95,21 @@ impl Law {
 
     pub fn reset(&mut self) {
         each_law!(self, law => law.reset())
+    }
+
+    /// Why a scripted law stopped its run (None for the compiled laws).
+    pub fn fault(&self) -> Option<&str> {
+        match self {
+            Law::Script(law) => law.fault(),
+            _ => None,
+        }
+    }
+
+    /// The scripted law, to read its signals.
+    pub fn script(&self) -> Option<&script::ScriptedLaw> {
+        match self {
+            Law::Script(law) => Some(law),
+            _ => None,
+        }
     }
 }

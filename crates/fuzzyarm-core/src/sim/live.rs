@@ -20,7 +20,7 @@ impl Simulation {
         if !needs_restart(&self.config, config) {
             // c and beta change V at this instant: the bound carries the jump.
             let (old, new) = (&self.config.control, &config.control);
-            let jump = if self.setup.kind.is_l2_family()
+            let jump = if self.setup.kind.has_l2_account()
                 && (old.c != new.c || old.observer.beta != new.observer.beta)
             {
                 let (old_c, old_beta) = (old.c, old.observer.beta);

@@ -13,6 +13,7 @@ use crate::trajectory::ToolPath;
 pub enum RestartReason {
     SchemaVersion,
     Controllers,
+    Script,
     Arm,
     Memberships,
     ObserverInputs,
@@ -28,6 +29,7 @@ impl std::fmt::Display for RestartReason {
         f.write_str(match self {
             RestartReason::SchemaVersion => "the schema version changed",
             RestartReason::Controllers => "the controller set changed",
+            RestartReason::Script => "the script changed",
             RestartReason::Arm => "the arm changed",
             RestartReason::Memberships => "the membership count changed",
             RestartReason::ObserverInputs => "the observer's inputs changed",
@@ -73,6 +75,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         smc: _,
         l2: _, // live, lambda and its weighting
         observer,
+        script,
     } = control;
     let ObserverParameters {
         beta: _, // live
@@ -92,6 +95,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
             RestartReason::SchemaVersion,
         ),
         (*controllers != old.controllers, RestartReason::Controllers),
+        (*script != old.control.script, RestartReason::Script),
         (*arm != old.arm, RestartReason::Arm),
         (
             *memberships != old_observer.memberships,

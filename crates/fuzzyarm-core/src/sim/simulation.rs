@@ -33,7 +33,7 @@ pub enum BuildError {
     #[error("arm: {0}")]
     Arm(#[from] crate::model::ArmError),
     #[error(transparent)]
-    Observer(#[from] control::observer::ObserverError),
+    Law(#[from] control::LawError),
 }
 
 /// A run that stopped because the state left the physically meaningful range.
@@ -247,15 +247,16 @@ impl Simulation {
             sim.dt,
             sim.horizon_steps(),
             sim.settle_time,
-            kind.has_observer(),
+            config.control.observes(kind),
             Self::new_l2_account(config, kind),
         )
     }
 
-    /// The bound's account for the laws of Eq. 12: |s|^2 at every step, d at every sample.
+    /// The bound's account for the laws of Eq. 12 and a script: |s|^2 at every step, d at
+    /// every sample.
     fn new_l2_account(config: &Config, kind: ControllerKind) -> Option<L2Account> {
         let sim = &config.simulation;
-        kind.is_l2_family()
+        kind.has_l2_account()
             .then(|| L2Account::new(sim.dt, sim.steps_per_record() as f64 * sim.dt))
     }
 
@@ -374,12 +375,17 @@ impl Simulation {
     }
 
     /// Steps for at most `budget` seconds of wall time or `max_steps` steps, whichever is first
-    /// (an app's per-frame budget). Checks the clock every 64 steps.
+    /// (an app's per-frame budget). Checks the clock every 64 steps, or every step for a
+    /// script, whose call may take up to its operation limit.
     pub fn step_for(&mut self, max_steps: u64, budget: f64) -> Result<u64, Divergence> {
         let started = Instant::now();
         let mut taken = 0;
+        let check_every = match self.controller {
+            Law::Script(_) => 1,
+            _ => 64,
+        };
         while taken < max_steps {
-            let chunk = (max_steps - taken).min(64);
+            let chunk = (max_steps - taken).min(check_every);
             taken += self.step(chunk)?;
             if started.elapsed().as_secs_f64() >= budget {
                 break;
@@ -611,12 +617,13 @@ impl Simulation {
         Ok(())
     }
 
-    /// A divergence in the current step, dated at its start (the last good state).
+    /// A divergence in the current step, dated at its start (the last good state). A script
+    /// that failed is the reason, whatever its torque did to the state.
     #[cold]
     fn diverged(&self, reason: String) -> Divergence {
         Divergence {
             time: self.time(),
-            reason,
+            reason: self.controller.fault().map_or(reason, str::to_string),
         }
     }
 

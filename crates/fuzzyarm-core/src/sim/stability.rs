@@ -93,6 +93,8 @@ pub fn predict(config: &Config, bounds: &InertiaBounds, kind: ControllerKind) ->
             };
             Some(fastest_root(inertia, control.l2.sliding_gain(), beta).max(control.c))
         }
+        // A script's rate is its own: nothing to predict.
+        ControllerKind::Script => None,
     };
     let sim = &config.simulation;
     let (step, step_name, factor) = match sim.evaluation {

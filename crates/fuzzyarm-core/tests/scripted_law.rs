@@ -1,0 +1,258 @@
+//! The scripted law (`controllers: ["script"]`): its templates against the compiled laws they
+//! copy, its state through a fork, its faults, and random sources that never panic.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a test fails by panicking"
+)]
+
+use fuzzyarm_core::config::Config;
+use fuzzyarm_core::control::templates::template;
+use fuzzyarm_core::control::{ControllerKind, ScriptedLawParameters};
+use fuzzyarm_core::session::Session;
+use fuzzyarm_core::sim::{JointSignal, Signal, run};
+use proptest::prelude::*;
+
+fn with_script(mut config: Config, source: &str, observer: bool) -> Config {
+    config.control.script = Some(ScriptedLawParameters {
+        source: source.to_string(),
+        observer,
+    });
+    config.controllers = vec![ControllerKind::Script];
+    config
+}
+
+/// Every step's torque (recorded at the step rate) of `kind` on `config`.
+fn torques(config: &Config, kind: ControllerKind) -> Vec<Vec<f64>> {
+    let output = run(config, kind).unwrap();
+    assert!(
+        output.divergence.is_none(),
+        "{kind}: {:?}",
+        output.divergence
+    );
+    (0..config.dof())
+        .map(|j| {
+            output
+                .recorder
+                .values(Signal::Joint(JointSignal::Torque, j))
+                .collect()
+        })
+        .collect()
+}
+
+/// The template's torque against the compiled law's at every step of 10 s on paper-nominal,
+/// relative to the largest: the same arithmetic, so only the order of a sum could differ (a
+/// few ulps, 1e-15 of the torque), and the runs share the plant, so they stay together.
+fn assert_template_matches(name: &str, observer: bool, kind: ControllerKind) {
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.simulation.record_rate = 1.0 / config.simulation.dt;
+    let scripted = with_script(config.clone(), template(name).unwrap().source, observer);
+    let expected = torques(&config, kind);
+    let got = torques(&scripted, ControllerKind::Script);
+    let largest = expected
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    assert!(
+        largest > 1.0,
+        "{kind}: the torques are {largest} N m at most"
+    );
+    assert_eq!(expected[0].len(), 100_000, "every step of 10 s");
+    for (j, (a, b)) in expected.iter().zip(&got).enumerate() {
+        assert_eq!(a.len(), b.len());
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst <= 1e-12 * largest,
+            "{name} against {kind}, joint {}: differs by {worst:e} N m of {largest} N m",
+            j + 1
+        );
+    }
+}
+
+#[test]
+fn the_l2_template_is_the_compiled_l2_law_at_every_step() {
+    assert_template_matches("l2", false, ControllerKind::L2);
+}
+
+#[test]
+fn the_l2_template_with_the_observer_is_the_proposed_law() {
+    assert_template_matches("l2", true, ControllerKind::Proposed);
+}
+
+#[test]
+fn the_pd_and_sliding_mode_templates_are_their_compiled_laws() {
+    assert_template_matches("pd", false, ControllerKind::Pd);
+    assert_template_matches("sliding_mode", false, ControllerKind::Smc);
+}
+
+#[test]
+fn the_computed_torque_template_tracks_on_an_exact_model() {
+    // paper-nominal's plant is its model, so the error obeys the template's triple pole at
+    // -8 rad/s, whose start is gone by t = 8 s (e^-64), but for what the torque held over
+    // each step leaves (the model's terms move within a step): small against the start's
+    // 0.029 rad, so a thousandth of it is a generous bound that a wrong sign or a missing
+    // term (errors of 1e-2 rad or a burst) does not meet.
+    let config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    let scripted = with_script(config, template("computed_torque").unwrap().source, false);
+    let output = run(&scripted, ControllerKind::Script).unwrap();
+    assert!(output.divergence.is_none(), "{:?}", output.divergence);
+    for j in 0..2 {
+        let e: Vec<f64> = output
+            .recorder
+            .values(Signal::Joint(JointSignal::Error, j))
+            .collect();
+        let start = e[..100].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let late = e[8000..].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        assert!(start > 0.01, "joint {}: starts {start} rad off", j + 1);
+        assert!(
+            late < 1e-3 * start,
+            "joint {}: |e| = {late} rad after 8 s",
+            j + 1
+        );
+    }
+}
+
+fn script_session(source: &str) -> Session {
+    let mut config = fuzzyarm_core::presets::load("paper-friction").unwrap();
+    config.control.script = Some(ScriptedLawParameters {
+        source: source.to_string(),
+        observer: false,
+    });
+    config.controllers = vec![ControllerKind::Proposed, ControllerKind::Script];
+    Session::new(config).unwrap()
+}
+
+#[test]
+fn the_script_s_state_is_forked_with_its_run_bit_for_bit() {
+    let source = template("computed_torque").unwrap().source;
+    let bits = |session: &Session| -> Vec<u64> {
+        let run = &session.runs()[1];
+        let recorder = run.simulation.recorder();
+        recorder
+            .values(Signal::Joint(JointSignal::Torque, 0))
+            .chain(recorder.values(Signal::Joint(JointSignal::Error, 1)))
+            .map(f64::to_bits)
+            .collect()
+    };
+    let mut original = script_session(source);
+    original.step_for(20_000, f64::INFINITY);
+    let expected = bits(&original);
+    let mut forked = script_session(source);
+    forked.step_for(20_000, f64::INFINITY);
+    let config = forked.config().clone();
+    forked.fork_at(1.2345, config).unwrap();
+    forked.step_for(20_000 - 12_345, f64::INFINITY);
+    assert!(
+        bits(&forked) == expected,
+        "the integral in x.state continues as it was"
+    );
+    // A reset forgets it: the rerun from t = 0 is the first run again.
+    let mut reset = script_session(source);
+    reset.step_for(5_000, f64::INFINITY);
+    reset.reset();
+    reset.step_for(20_000, f64::INFINITY);
+    assert!(
+        bits(&reset) == expected,
+        "a restart starts from an empty state"
+    );
+}
+
+#[test]
+fn a_failing_script_stops_its_run_with_when_and_why_and_the_others_go_on() {
+    let source = "fn control(x) {\n  if x.t > 0.5 { x.q[7] } else { [0.0, 0.0] }\n}";
+    let mut session = script_session(source);
+    session.step_for(20_000, f64::INFINITY);
+    let script = &session.runs()[1];
+    let divergence = script.diverged().expect("the script's run stopped");
+    assert!((divergence.time - 0.5001).abs() < 1e-9, "{divergence}");
+    let reason = &divergence.reason;
+    assert!(
+        reason.contains("fn control(x) failed at t = 0.5001 s"),
+        "{reason}"
+    );
+    assert!(reason.contains("line 2, column"), "{reason}");
+    assert!(reason.contains("out of bounds"), "{reason}");
+    let proposed = &session.runs()[0];
+    assert!(proposed.diverged().is_none());
+    assert!((proposed.simulation.time() - 2.0).abs() < 1e-9);
+
+    for (source, expected) in [
+        (
+            "fn control(x) { [1.0] }",
+            "tau must be an array of 2 numbers, not 1",
+        ),
+        ("fn control(x) { [1.0, 0.0 / 0.0] }", "tau[1] is NaN"),
+        ("fn control(x) { #{ tau: [0, 0], torque: 1 } }", "`torque`"),
+        ("fn control(x) { x.qq }", "Property not found: qq"),
+        ("fn control(x) { loop {} }", "Too many operations"),
+    ] {
+        let mut session = script_session(source);
+        session.step_for(100, f64::INFINITY);
+        let reason = &session.runs()[1].diverged().expect(source).reason;
+        assert!(reason.contains(expected), "{source}: {reason}");
+        assert!(session.runs()[0].diverged().is_none());
+    }
+}
+
+#[test]
+fn a_configuration_names_what_is_wrong_with_its_script() {
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.controllers.push(ControllerKind::Script);
+    let error = config.validate().unwrap_err().to_string();
+    assert!(error.contains("control.script"), "{error}");
+    let config = with_script(config, "fn control(x) {\n  let = 3;\n}", false);
+    let error = config.validate().unwrap_err().to_string();
+    assert!(error.contains("control.script.source"), "{error}");
+    assert!(error.contains("line 2, column"), "{error}");
+    // The source travels in the JSON and comes back unchanged.
+    let config = with_script(config, template("l2").unwrap().source, true);
+    let text = config.to_json();
+    let back = Config::from_json(&text).unwrap();
+    assert_eq!(back, config);
+}
+
+/// A source made of template pieces and arbitrary bytes, to compile and call.
+fn mutated_source() -> impl Strategy<Value = String> {
+    let pieces = fuzzyarm_core::control::templates::TEMPLATES.map(|t| t.source);
+    (
+        0..pieces.len(),
+        proptest::collection::vec((any::<prop::sample::Index>(), ".{0,6}"), 0..6),
+    )
+        .prop_map(move |(which, edits)| {
+            let mut source: Vec<char> = pieces[which].chars().collect();
+            for (at, text) in edits {
+                let i = at.index(source.len() + 1);
+                let cut = (i + text.len() / 2).min(source.len());
+                source.splice(i..cut, text.chars());
+            }
+            source.into_iter().collect()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// Random and mutated sources are refused with an error or run; none panics, and a run
+    /// that fails says why.
+    #[test]
+    fn random_and_mutated_sources_never_panic(
+        source in prop_oneof![mutated_source(), ".{0,200}"],
+    ) {
+        let mut config = fuzzyarm_core::presets::load("paper-friction").unwrap();
+        config.simulation.horizon = 0.02;
+        let config = with_script(config, &source, false);
+        match config.validate() {
+            Err(error) => prop_assert!(error.to_string().contains("control.script.source")),
+            Ok(()) => {
+                let output = run(&config, ControllerKind::Script).unwrap();
+                if let Some(divergence) = output.divergence {
+                    prop_assert!(!divergence.reason.is_empty());
+                }
+            }
+        }
+    }
+}
