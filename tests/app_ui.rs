@@ -1188,6 +1188,20 @@ fn snapshot_of_the_observer_window() {
     snapshot_without_readout(&mut harness, "observer");
 }
 
+#[test]
+fn snapshot_of_the_law_window() {
+    let Some(mut harness) = smooth_wgpu_harness() else {
+        return;
+    };
+    harness.get_by_label("Your law").click();
+    harness.run_steps(2);
+    harness.get_by_label("Apply (Ctrl+Enter)").click();
+    harness.run_steps(2);
+    harness.state_mut().step_exact(20_001);
+    harness.run_steps(3);
+    snapshot_without_readout(&mut harness, "law");
+}
+
 /// The open lesson's goal verdict on the live runs (None: no goal in this step).
 fn lesson_verdict(app: &FuzzyArmApp) -> Option<fuzzyarm::lesson::Verdict> {
     let open = app.lesson()?;

@@ -13,6 +13,8 @@ pub enum Window {
     Tune,
     Robustness,
     Observer,
+    /// Writing a control law.
+    Law,
     /// Writing a lesson.
     Record,
 }

@@ -275,7 +275,7 @@ impl FuzzyArmApp {
                     (self.shapes.status(), lab.follow.as_ref().map(|f| f.goal)),
                 )
             },
-            workbench: WorkbenchStatus::of(&self.workbench),
+            workbench: WorkbenchStatus::of(&self.workbench, lab.config()),
             designs: DesignStatus::all(lab),
         }
     }

@@ -14,6 +14,7 @@ use crate::app::teaching::Teaching;
 use crate::app::teaching::lesson::LessonStatus;
 use crate::app::teaching::library::LibraryStatus;
 use crate::app::workbench::Workbench;
+use crate::app::workbench::law::LawStatus;
 use crate::app::workbench::robustness::RobustStatus;
 use crate::app::workbench::sweep::SweepStatus;
 use crate::app::workbench::tune::TuneStatus;
@@ -107,6 +108,7 @@ pub struct WorkbenchStatus<'a> {
     pub sweep: Option<SweepStatus<'a>>,
     pub robustness: Option<RobustStatus<'a>>,
     pub tune: Option<TuneStatus<'a>>,
+    pub law: LawStatus<'a>,
 }
 
 impl ClockStatus {
@@ -166,11 +168,12 @@ impl<'a> TeachingStatus<'a> {
 }
 
 impl<'a> WorkbenchStatus<'a> {
-    pub fn of(workbench: &'a Workbench) -> Self {
+    pub fn of(workbench: &'a Workbench, config: &Config) -> Self {
         Self {
             sweep: workbench.sweep.status(),
             robustness: workbench.robustness.status(),
             tune: workbench.tune.status(),
+            law: workbench.law.status(config),
         }
     }
 }

@@ -36,6 +36,7 @@ import { sections as lessons } from "./sections/lessons.mjs";
 import { sections as touch } from "./sections/touch.mjs";
 import { sections as robots } from "./sections/robots.mjs";
 import { sections as push } from "./sections/push.mjs";
+import { sections as law } from "./sections/law.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -50,7 +51,7 @@ const { problems, results } = ctx;
 
 /// Every section, in the order a full run takes them: `name` is the one E2E_ONLY takes, `key`
 /// where a full run puts its result (what `run(ctx)` returns, if anything) and its time.
-const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push];
+const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push, ...law];
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};

@@ -235,7 +235,12 @@ fn preset_ui(ui: &mut egui::Ui, config: &Config, preset: &str) -> Option<Action>
 }
 
 fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
-    for kind in ControllerKind::ALL {
+    // The script is listed once the configuration has one (the "Your law" window writes it).
+    let scripted = draft.control.script.is_some();
+    for kind in ControllerKind::EVERY {
+        if kind == ControllerKind::Script && !scripted {
+            continue;
+        }
         let mut on = draft.controllers.contains(&kind);
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
@@ -248,7 +253,7 @@ fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
             // Keep the canonical order so colours and tables stay put.
             draft
                 .controllers
-                .sort_by_key(|k| ControllerKind::ALL.iter().position(|a| a == k));
+                .sort_by_key(|k| ControllerKind::EVERY.iter().position(|a| a == k));
         } else if !on && listed && draft.controllers.len() > 1 {
             draft.controllers.retain(|k| *k != kind);
         }

@@ -680,7 +680,7 @@ fn cursor_values(session: &Session, t: f64) -> String {
             value(Signal::Joint(JointSignal::Error, 0)),
             value(Signal::Joint(JointSignal::Torque, 0)),
         );
-        if run.kind.has_observer() {
+        if run.simulation.controller().observer().is_some() {
             text.push_str(&format!(
                 " d_hat {:.1} |W| {:.2}",
                 value(Signal::Joint(JointSignal::Estimate, 0)),

@@ -1,11 +1,12 @@
 //! The workbench: ONE list of windows (the sweep map, the auto-tune, the robustness runs, the
-//! observer's inside, writing a lesson). Each is an [`Entry`] of [`Window::ALL`], described by
+//! observer's inside, writing a law, writing a lesson). Each is an [`Entry`] of [`Window::ALL`], described by
 //! one row of [`WINDOWS`] (title, toggle, size); the list is wired here alone: the bar's
 //! toggles, drawing, the jobs' polling, starting and cancelling, closing them for a phone's sheet.
 //! A window changes the app only through the actions it returns; its job starts and stops
 //! through [`Action::StartJob`] and [`Action::CancelJob`], which the app's one guard sees.
 
 pub mod job;
+pub mod law;
 pub mod observer;
 pub mod parameter;
 #[cfg(target_arch = "wasm32")]
@@ -25,6 +26,7 @@ use crate::config::Config;
 use crate::session::Session;
 use crate::view::View;
 use eframe::egui;
+use law::LawView;
 use observer::ObserverView;
 use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
 use start::StartButton;
@@ -47,7 +49,7 @@ pub struct WindowRow {
 }
 
 /// The windows, in the bar's order.
-pub const WINDOWS: [WindowRow; 5] = [
+pub const WINDOWS: [WindowRow; 6] = [
     WindowRow {
         window: Window::Sweep,
         title: "Sweep map",
@@ -116,6 +118,18 @@ pub const WINDOWS: [WindowRow; 5] = [
         position: [380.0, 70.0],
     },
     WindowRow {
+        window: Window::Law,
+        title: "Your law",
+        toggle: Some((
+            "Your law",
+            "law.open",
+            "write a control law in Rhai and run it beside the others, as 'your script'",
+        )),
+        start: None,
+        width: 560.0,
+        position: [360.0, 80.0],
+    },
+    WindowRow {
         window: Window::Record,
         title: "Record a lesson",
         toggle: None,
@@ -126,11 +140,12 @@ pub const WINDOWS: [WindowRow; 5] = [
 ];
 
 impl Window {
-    pub const ALL: [Window; 5] = [
+    pub const ALL: [Window; 6] = [
         Window::Sweep,
         Window::Tune,
         Window::Robustness,
         Window::Observer,
+        Window::Law,
         Window::Record,
     ];
 
@@ -191,6 +206,7 @@ pub struct Workbench {
     pub tune: TuneView,
     pub robustness: RobustnessView,
     pub observer: ObserverView,
+    pub law: LawView,
     pub record: RecordView,
 }
 
@@ -201,6 +217,7 @@ impl Workbench {
             Window::Tune => &self.tune,
             Window::Robustness => &self.robustness,
             Window::Observer => &self.observer,
+            Window::Law => &self.law,
             Window::Record => &self.record,
         }
     }
@@ -211,6 +228,7 @@ impl Workbench {
             Window::Tune => &mut self.tune,
             Window::Robustness => &mut self.robustness,
             Window::Observer => &mut self.observer,
+            Window::Law => &mut self.law,
             Window::Record => &mut self.record,
         }
     }
@@ -356,6 +374,13 @@ impl Entry for ObserverView {
     fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
         self.show(ui, inputs.session, inputs.scrub);
         Vec::new()
+    }
+}
+
+impl Entry for LawView {
+    open_state!();
+    fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
+        self.show(ui, inputs.session.config())
     }
 }
 

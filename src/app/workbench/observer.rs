@@ -40,7 +40,7 @@ impl ObserverView {
         let runs: Vec<&Run> = session
             .runs()
             .iter()
-            .filter(|r| r.kind.has_observer())
+            .filter(|r| r.simulation.controller().observer().is_some())
             .collect();
         if runs.is_empty() {
             ui.label("no law with an observer runs: add L2 + adaptive fuzzy or conventional");

@@ -1,7 +1,9 @@
-// The paper's law (Eq. 2 + 12): computed torque on the nominal model plus the L2-gain term:
-//   tau = M (qd'' - c e') + C (qd' - c e) + G - (1 / (2 lambda^2) + 1/2) s + dhat.
-// With control.script.observer on, x.dhat is the built-in observer's estimate, and this is
-// the proposed law; without it, the l2 law. The sliders set c and lambda.
+// The paper's law (Eq. 2 + 12): computed torque on the nominal
+// model plus the L2-gain term on s = e' + c e:
+//   tau = M (qd'' - c e') + C (qd' - c e) + G
+//         - (1 / (2 lambda^2) + 1/2) s + dhat
+// With the observer beside it, x.dhat is its estimate and this is
+// the proposed law; without, the l2 law. The sliders set c, lambda.
 fn control(x) {
     let c = x.gains.c;
     let lambda = x.gains.lambda;

@@ -1,6 +1,7 @@
 // Computed-torque sliding mode, as the built-in smc law:
-//   tau = M (qd'' - c e') + C (qd' - c e) + G - K sat(s / width),   s = e' + c e.
-// With width = 0 the switch is sgn(s) and chatters; the sliders set c, K and the width.
+//   tau = M (qd'' - c e') + C (qd' - c e) + G - K sat(s / width)
+// with s = e' + c e. With width = 0 the switch is sgn(s), which
+// chatters; the sliders set c, K and the width.
 fn control(x) {
     let c = x.gains.c;
     let k = x.gains.k;
