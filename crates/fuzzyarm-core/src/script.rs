@@ -10,6 +10,7 @@
 use std::sync::Arc;
 
 use rhai::{AST, Array, CallFnOptions, Dynamic, Engine, EvalAltResult, FLOAT, Map, Scope};
+use web_time::{Duration, Instant};
 
 /// Which function of a script the simulation calls, and with what.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,15 +50,21 @@ impl Limits {
     /// engine runs 10-50 million a second, so a runaway call stops within a few milliseconds,
     /// inside one frame.
     pub const OPERATIONS: u64 = 100_000;
-    /// Nested function calls.
-    pub const CALL_LEVELS: usize = 32;
+    /// Wall time per call: an operation of the engine's own (a sort, a helper over a matrix)
+    /// can take longer than most, so the clock bounds a call too. A law near it could not
+    /// keep real time anyway (it is called up to 10,000 times a simulated second).
+    pub const CALL_SECONDS: f64 = 0.010;
+    /// Nested function calls (the page's stack is small).
+    pub const CALL_LEVELS: usize = 16;
     /// Nesting of expressions, at the top level and inside functions.
-    pub const EXPRESSION_DEPTH: usize = 64;
-    pub const FUNCTION_EXPRESSION_DEPTH: usize = 32;
+    pub const EXPRESSION_DEPTH: usize = 48;
+    pub const FUNCTION_EXPRESSION_DEPTH: usize = 24;
     /// Characters in a string, elements in an array, entries in a map.
     pub const STRING: usize = 1_000;
-    pub const ARRAY: usize = 1_000;
+    pub const ARRAY: usize = 256;
     pub const MAP: usize = 100;
+    /// Elements of a helper's vector, rows and columns of its matrix: the joints'.
+    pub const HELPER: usize = crate::linalg::MAX_JOINTS;
     /// Characters of source.
     pub const SOURCE: usize = 100_000;
 }
@@ -109,7 +116,10 @@ impl ScriptError {
             inner = *cause;
         }
         let position = inner.take_position();
-        let mut message = inner.to_string();
+        let mut message = match &inner {
+            EvalAltResult::ErrorTerminated(..) => TOO_LONG.to_string(),
+            _ => inner.to_string(),
+        };
         if let Some(name) = function {
             message.push_str(&format!(" (in fn {name})"));
         }
@@ -132,14 +142,35 @@ fn engine() -> Engine {
     engine.disable_symbol("eval");
     engine.on_print(|_| {});
     engine.on_debug(|_, _, _| {});
+    engine.on_progress(|operations| {
+        let late = operations.is_multiple_of(1024)
+            && DEADLINE.with(|deadline| deadline.get().is_some_and(|d| Instant::now() > d));
+        late.then(|| Dynamic::from(TOO_LONG))
+    });
     register_vector_functions(&mut engine);
     engine
 }
 
+const TOO_LONG: &str = "the call took longer than its 10 ms";
+
+thread_local! {
+    /// When the call running on this thread must end ([`Limits::CALL_SECONDS`]).
+    static DEADLINE: std::cell::Cell<Option<Instant>> = const { std::cell::Cell::new(None) };
+}
+
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
 
-/// The elements of `values` as numbers, or which is not one.
+/// The elements of `values` as numbers, or which is not one; at most [`Limits::HELPER`] of
+/// them, so a helper costs about what an operation does.
 fn numbers(function: &str, values: &Array) -> Fallible<Vec<f64>> {
+    if values.len() > Limits::HELPER {
+        return Err(format!(
+            "{function}: {} elements; the helpers take joint vectors, at most {}",
+            values.len(),
+            Limits::HELPER
+        )
+        .into());
+    }
     values
         .iter()
         .enumerate()
@@ -206,6 +237,9 @@ fn register_vector_functions(engine: &mut Engine) {
     });
     engine.register_fn("mul", |m: &mut Array, v: Array| -> Fallible<Array> {
         let v = numbers("mul", &v)?;
+        if m.len() > Limits::HELPER {
+            return Err(format!("mul: {} rows, at most {}", m.len(), Limits::HELPER).into());
+        }
         let mut out = Array::with_capacity(m.len());
         for (i, row) in m.iter().enumerate() {
             let Some(row) = row.read_lock::<Array>() else {
@@ -227,12 +261,15 @@ fn register_vector_functions(engine: &mut Engine) {
         Ok(out)
     });
     engine.register_fn("zeros", |n: rhai::INT| -> Fallible<Array> {
-        if !(0..=Limits::ARRAY as rhai::INT).contains(&n) {
-            return Err(format!("zeros: {n} is not a length from 0 to {}", Limits::ARRAY).into());
+        if !(0..=Limits::HELPER as rhai::INT).contains(&n) {
+            return Err(format!("zeros: {n} is not a length from 0 to {}", Limits::HELPER).into());
         }
         Ok(to_array(std::iter::repeat_n(0.0, n as usize)))
     });
     engine.register_fn("transpose", |m: &mut Array| -> Fallible<Array> {
+        if m.len() > Limits::HELPER {
+            return Err(format!("transpose: {} rows, at most {}", m.len(), Limits::HELPER).into());
+        }
         let rows = m
             .iter()
             .enumerate()
@@ -309,16 +346,21 @@ impl Script {
     /// Calls the entry with `argument`; every fault of the call, the sandbox's limits
     /// included, is an error.
     pub fn call(&self, argument: Dynamic) -> Result<Dynamic, ScriptError> {
+        self.call_within(argument, Duration::from_secs_f64(Limits::CALL_SECONDS))
+    }
+
+    fn call_within(&self, argument: Dynamic, limit: Duration) -> Result<Dynamic, ScriptError> {
         let options = CallFnOptions::new().eval_ast(false).rewind_scope(true);
-        self.engine
-            .call_fn_with_options::<Dynamic>(
-                options,
-                &mut Scope::new(),
-                &self.ast,
-                self.entry.function(),
-                (argument,),
-            )
-            .map_err(|error| ScriptError::from_call(*error))
+        DEADLINE.with(|deadline| deadline.set(Some(Instant::now() + limit)));
+        let outcome = self.engine.call_fn_with_options::<Dynamic>(
+            options,
+            &mut Scope::new(),
+            &self.ast,
+            self.entry.function(),
+            (argument,),
+        );
+        DEADLINE.with(|deadline| deadline.set(None));
+        outcome.map_err(|error| ScriptError::from_call(*error))
     }
 }
 
@@ -418,6 +460,30 @@ mod tests {
         let script = Script::compile("fn control(x) { control(x) }", Entry::Control).expect("ok");
         let error = script.call(Dynamic::UNIT).expect_err("stopped");
         assert!(error.message.contains("Stack overflow"), "{error}");
+    }
+
+    #[test]
+    fn a_call_past_its_time_limit_stops_and_helpers_take_joint_vectors() {
+        // The clock is read every 1,024 operations: a loop of 5,000 meets a limit of zero.
+        let source = "fn control(x) { let k = 0; for i in 0..5000 { k += i } k }";
+        let script = Script::compile(source, Entry::Control).expect("compiles");
+        assert!(script.call(Dynamic::UNIT).is_ok(), "well inside 10 ms");
+        let error = script
+            .call_within(Dynamic::UNIT, Duration::ZERO)
+            .expect_err("stopped");
+        assert!(error.message.contains("longer than its 10 ms"), "{error}");
+        assert!(
+            script.call(Dynamic::UNIT).is_ok(),
+            "the next call has its own limit"
+        );
+        let error = Script::compile(
+            "fn control(x) { let a = [1, 2, 3, 4, 5, 6, 7, 8]; dot(a, a) }",
+            Entry::Control,
+        )
+        .expect("compiles")
+        .call(Dynamic::UNIT)
+        .expect_err("too long");
+        assert!(error.message.contains("at most 7"), "{error}");
     }
 
     #[test]

@@ -16,6 +16,8 @@ pub const HISTORY_SECONDS: f64 = 10.0;
 
 /// Steps taken between checks of the clock; small enough to keep runs in lockstep.
 const CHUNK: u64 = 64;
+/// The chunk when a script runs: at most this many of its calls between two looks at the clock.
+const SCRIPT_CHUNK: u64 = 4;
 
 /// Simulated seconds between a run's snapshots: a fork re-simulates at most this much.
 pub const SNAPSHOT_SECONDS: f64 = 0.25;
@@ -326,8 +328,14 @@ impl Session {
     pub fn step_for(&mut self, steps: u64, budget: f64) -> u64 {
         let started = Instant::now();
         let mut taken = 0;
+        // A script's call may take up to its time limit: the clock is read more often.
+        let scripted = self
+            .runs
+            .iter()
+            .any(|run| run.kind == ControllerKind::Script);
+        let most = if scripted { SCRIPT_CHUNK } else { CHUNK };
         while taken < steps && !self.all_stopped() {
-            let chunk = (steps - taken).min(CHUNK);
+            let chunk = (steps - taken).min(most);
             for run in &mut self.runs {
                 // A divergence stops only its run: it is kept in the run's status, which the
                 // UI shows, and the loop skips the run from then on.

@@ -9,7 +9,7 @@ use crate::app::lab::designs::{DesignRow, designs_ui};
 use crate::app::layout::rects;
 use crate::app::style::controller_color;
 use crate::config::{Config, Evaluation};
-use crate::control::{ControllerKind, ObserverInputs, SlidingWeighting};
+use crate::control::{ControllerKind, Modification, ObserverInputs, SlidingWeighting};
 use crate::format::short_number_to;
 use crate::fuzzy::RULE_LIMIT;
 use crate::presets;
@@ -385,6 +385,78 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
             ObserverInputs::PositionAndVelocity,
             "(q, q')",
         );
+    });
+    modification_ui(ui, &mut observer.modification);
+}
+
+/// The robust modification of Eq. 13 (beyond the paper): its kind, and its one parameter.
+fn modification_ui(ui: &mut egui::Ui, modification: &mut Modification) {
+    // Each kind's starting value: what holds ur5's weights for 600 s (docs/robots.md).
+    let kinds = [
+        (Modification::None, "none (the paper's)"),
+        (Modification::Sigma { sigma: 0.01 }, "sigma"),
+        (Modification::EModification { nu: 1.0 }, "e-modification"),
+        (Modification::Projection { radius: 20.0 }, "projection"),
+        (Modification::DeadZone { width: 0.01 }, "dead-zone"),
+    ];
+    let same_kind =
+        |a: &Modification, b: &Modification| std::mem::discriminant(a) == std::mem::discriminant(b);
+    let current = kinds
+        .iter()
+        .find(|(kind, _)| same_kind(kind, modification))
+        .map_or("none (the paper's)", |(_, label)| label);
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("robust modification")
+            .selected_text(current)
+            .show_ui(ui, |ui| {
+                for (kind, label) in kinds {
+                    if ui.selectable_label(same_kind(&kind, modification), label).clicked()
+                        && !same_kind(&kind, modification)
+                    {
+                        *modification = kind;
+                    }
+                }
+            })
+            .response
+            .on_hover_text("beyond the paper: bounds the observer's weights, which Eq. 13 lets drift (Ioannou and Sun)");
+    });
+    let (value, name, range, unit) = match modification {
+        Modification::None => return,
+        Modification::Sigma { sigma } => (
+            sigma,
+            "sigma: w' = -beta (s phi + sigma w)",
+            Modification::LEAK,
+            "",
+        ),
+        Modification::EModification { nu } => (
+            nu,
+            "nu: w' = -beta (s phi + nu |s| w)",
+            Modification::LEAK,
+            "",
+        ),
+        Modification::Projection { radius } => (
+            radius,
+            "radius of each joint's weights",
+            Modification::RADIUS,
+            " N m",
+        ),
+        Modification::DeadZone { width } => (
+            width,
+            "no adaptation while |s| <=",
+            Modification::WIDTH,
+            " rad/s",
+        ),
+    };
+    ui.horizontal(|ui| {
+        let speed = *value * 0.01;
+        let drag = egui::DragValue::new(value)
+            .range(range.low.max(1e-6)..=range.high)
+            // A value from a file stays as written until it is dragged.
+            .clamp_existing_to_range(false)
+            .speed(speed)
+            .suffix(unit);
+        let label = ui.label(name);
+        ui.add(drag).labelled_by(label.id);
     });
 }
 

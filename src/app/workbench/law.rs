@@ -29,8 +29,11 @@ pub struct LawView {
     fault: Option<ScriptError>,
     /// The draft a template replaced, to go back to.
     replaced: Option<String>,
-    /// Whether the draft has been read from the configuration since the window opened.
-    loaded: bool,
+    /// The configuration's law the draft was last read from or applied as (None: the
+    /// configuration had none); the draft follows the configuration's law while unedited.
+    synced: Option<Option<ScriptedLawParameters>>,
+    /// Whether the draft or the observer box changed since then.
+    edited: bool,
 }
 
 impl Default for LawView {
@@ -41,7 +44,8 @@ impl Default for LawView {
             observer: false,
             fault: None,
             replaced: None,
-            loaded: false,
+            synced: None,
+            edited: false,
         };
         view.set_draft(TEMPLATES[3].source.to_string());
         view
@@ -71,12 +75,18 @@ impl LawView {
         self.draft = source;
     }
 
-    /// Opens the window with `source` in the editor (a lesson's template).
-    pub fn open_with(&mut self, source: &str) {
-        self.open = true;
-        self.loaded = true;
-        self.replaced = Some(std::mem::take(&mut self.draft));
-        self.set_draft(source.to_string());
+    /// The configuration's law into the draft, unless the draft has edits of its own: a link,
+    /// a file or a lesson that brings another law shows it; your text is never replaced.
+    fn follow(&mut self, config: &Config) {
+        let current = &config.control.script;
+        if self.synced.as_ref() == Some(current) || self.edited {
+            return;
+        }
+        if let Some(script) = current {
+            self.observer = script.observer;
+            self.set_draft(script.source.clone());
+        }
+        self.synced = Some(current.clone());
     }
 
     pub fn status(&self, config: &Config) -> LawStatus<'_> {
@@ -108,14 +118,7 @@ impl LawView {
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, config: &Config) -> Vec<Action> {
-        if !self.loaded {
-            // The configuration's law, when it has one (a link's, a lesson's, a file's).
-            self.loaded = true;
-            if let Some(script) = &config.control.script {
-                self.observer = script.observer;
-                self.set_draft(script.source.clone());
-            }
-        }
+        self.follow(config);
         let mut actions = Vec::new();
         self.templates_ui(ui);
         let editor_id = ui.make_persistent_id("law editor");
@@ -133,10 +136,14 @@ impl LawView {
                 .on_disabled_hover_text("the law does not compile: see the marked line");
             rects::record(ui.ctx(), "law.apply", apply.rect);
             if (apply.clicked() || apply_key) && self.fault.is_none() {
-                actions.push(Action::Apply(Box::new(self.applied(config))));
+                let applied = self.applied(config);
+                self.synced = Some(applied.control.script.clone());
+                self.edited = false;
+                actions.push(Action::Apply(Box::new(applied)));
             }
-            ui.checkbox(&mut self.observer, "observer beside it (x.dhat)")
+            let observer = ui.checkbox(&mut self.observer, "observer beside it (x.dhat)")
                 .on_hover_text("the per-joint adaptive fuzzy observer runs beside the script and hands it its estimate; the torque is the script's alone");
+            self.edited |= observer.changed();
         });
         self.verdict_ui(ui, config);
         help_ui(ui);
@@ -159,6 +166,7 @@ impl LawView {
                 if button.clicked() && self.draft != template.source {
                     self.replaced = Some(std::mem::take(&mut self.draft));
                     self.set_draft(template.source.to_string());
+                    self.edited = true;
                 }
             }
             if let Some(previous) = &self.replaced
@@ -170,6 +178,7 @@ impl LawView {
                 let previous = previous.clone();
                 self.replaced = Some(std::mem::take(&mut self.draft));
                 self.set_draft(previous);
+                self.edited = true;
             }
         });
     }
@@ -229,6 +238,7 @@ impl LawView {
         if changed {
             let draft = std::mem::take(&mut self.draft);
             self.set_draft(draft);
+            self.edited = true;
         }
     }
 
@@ -390,5 +400,36 @@ mod tests {
         let applied = view.applied(&config);
         assert_eq!(applied.controllers.last(), Some(&ControllerKind::Script));
         assert_eq!(applied.controllers.len(), config.controllers.len() + 1);
+    }
+
+    #[test]
+    fn the_draft_follows_the_configuration_s_law_until_it_is_edited() {
+        let mut view = LawView::default();
+        let mut config = crate::presets::load("paper-friction").unwrap();
+        config.control.script = Some(ScriptedLawParameters {
+            source: TEMPLATES[0].source.into(),
+            observer: true,
+        });
+        view.follow(&config);
+        assert_eq!(
+            (view.draft.as_str(), view.observer),
+            (TEMPLATES[0].source, true)
+        );
+        // Another law arrives (a link, a file): the unedited draft shows it.
+        config.control.script = Some(ScriptedLawParameters {
+            source: TEMPLATES[2].source.into(),
+            observer: false,
+        });
+        view.follow(&config);
+        assert_eq!(
+            (view.draft.as_str(), view.observer),
+            (TEMPLATES[2].source, false)
+        );
+        // Edited, the draft is the user's: a law arriving later does not replace it.
+        view.set_draft("fn control(x) { [0, 0] }".into());
+        view.edited = true;
+        config.control.script = None;
+        view.follow(&config);
+        assert_eq!(view.draft, "fn control(x) { [0, 0] }");
     }
 }

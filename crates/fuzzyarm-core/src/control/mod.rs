@@ -8,6 +8,7 @@
 mod gains;
 mod kind;
 mod law;
+pub mod modification;
 pub mod observer;
 pub mod pd;
 pub mod robust_l2;
@@ -24,6 +25,7 @@ pub use kind::ControllerKind;
 pub use law::{
     ControlInput, ControlOutput, Controller, TrackingErrors, computed_torque, computed_torque_law,
 };
+pub use modification::Modification;
 pub use observer::{ObserverInputs, ObserverParameters, WeightUpdate};
 pub use script::LawError;
 

@@ -12,6 +12,7 @@
 //! vector is never stored (the conventional observer keeps only the `m^(2n-2)` products of its
 //! leading inputs and the `m^2` products of the last two).
 
+use super::modification::Modification;
 use crate::check::{ANGLE, Checker, FieldError, Range, SPEED};
 use crate::fuzzy::{self, MAX_MEMBERSHIPS, MIN_MEMBERSHIPS, MembershipGrid, RULE_LIMIT};
 use crate::linalg::{JointVector, MAX_JOINTS};
@@ -67,6 +68,10 @@ pub struct ObserverParameters {
     #[serde(default = "one")]
     #[schemars(transform = ObserverParameters::WIDTH_FACTOR.schema())]
     pub width_factor: f64,
+    /// A robust modification of Eq. 13 (beyond the paper): sigma, e-modification, projection
+    /// or a dead-zone; none by default.
+    #[serde(default, skip_serializing_if = "Modification::is_none")]
+    pub modification: Modification,
 }
 
 fn one() -> f64 {
@@ -87,6 +92,7 @@ impl ObserverParameters {
         check.span("position_span", self.position_span, ANGLE);
         check.span("velocity_span", self.velocity_span, SPEED);
         check.range("width_factor", self.width_factor, Self::WIDTH_FACTOR);
+        check.field("modification", |check| self.modification.check(check));
     }
 
     fn check_memberships(&self, check: &mut Checker) {
@@ -174,49 +180,91 @@ pub fn weight_energy(norm: f64, beta: f64) -> f64 {
     }
 }
 
-/// One fused pass's update of a joint's weights, each integrating [`weight_rate`].
+/// One fused pass's update of a joint's weights, each integrating [`weight_rate`] less the
+/// robust modification's leak `leak w` (0 for the paper's law).
 #[derive(Clone, Copy)]
 enum Pass {
     /// Sampled: after the estimate, one explicit step over the control period, `w += period w'`.
-    Sampled { beta: f64, s: f64, period: f64 },
+    Sampled {
+        beta: f64,
+        s: f64,
+        leak: f64,
+        period: f64,
+    },
     /// RK4 stage 0 at the step's weights: `k0 = w'`.
-    First { beta: f64, s: f64 },
+    First { beta: f64, s: f64, leak: f64 },
     /// RK4 stages 1 and 2 at `w + alpha k_prev`.
-    Middle { beta: f64, s: f64, alpha: f64 },
+    Middle {
+        beta: f64,
+        s: f64,
+        leak: f64,
+        alpha: f64,
+    },
     /// RK4 stage 3 at `w + dt k_prev`, then `w += dt/6 (k0 + 2 k1 + 2 k2 + k3)`.
     Last {
         beta: f64,
         s: f64,
+        leak: f64,
         alpha: f64,
         sixth: f64,
     },
 }
 
 impl Pass {
-    fn new(update: WeightUpdate, beta: f64, s: f64) -> Self {
+    fn new(update: WeightUpdate, modification: Modification, beta: f64, s: f64) -> Self {
+        let (beta, leak) = modification.rates(beta, s);
         match update {
-            WeightUpdate::Sampled { period } => Pass::Sampled { beta, s, period },
-            WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { beta, s },
+            WeightUpdate::Sampled { period } => Pass::Sampled {
+                beta,
+                s,
+                leak,
+                period,
+            },
+            WeightUpdate::Rk4Stage { stage: 0, .. } => Pass::First { beta, s, leak },
             WeightUpdate::Rk4Stage { stage: 1 | 2, dt } => Pass::Middle {
                 beta,
                 s,
+                leak,
                 alpha: 0.5 * dt,
             },
             WeightUpdate::Rk4Stage { dt, .. } => Pass::Last {
                 beta,
                 s,
+                leak,
                 alpha: dt,
                 sixth: dt / 6.0,
             },
         }
     }
+
+    fn leak(&self) -> f64 {
+        match *self {
+            Pass::Sampled { leak, .. }
+            | Pass::First { leak, .. }
+            | Pass::Middle { leak, .. }
+            | Pass::Last { leak, .. } => leak,
+        }
+    }
+
+    /// Whether the pass commits the step's weights (where a projection applies).
+    fn commits(&self) -> bool {
+        matches!(self, Pass::Sampled { .. } | Pass::Last { .. })
+    }
+}
+
+/// The rate of a weight at its stage value `w`: [`weight_rate`], less `leak w` when `LEAKY`
+/// (the paper's law compiles without the term, so it stays bit for bit).
+#[inline(always)]
+fn leaky_rate<const LEAKY: bool>(beta: f64, s: f64, phi: f64, leak: f64, w: f64) -> f64 {
+    let rate = weight_rate(beta, s, phi);
+    if LEAKY { rate - leak * w } else { rate }
 }
 
 /// The fused kernel on one contiguous chunk of rules whose basis values are `prefix * tail[r]`.
 /// Returns the chunk's contribution to the estimate. (Splitting the sum over several
 /// accumulators was measured slower: it defeats the unrolling of the fixed-length chunks.)
 #[inline(always)]
-fn fused_chunk(
+fn fused_chunk<const LEAKY: bool>(
     prefix: f64,
     tail: &[f64],
     weights: &mut [f64],
@@ -226,27 +274,38 @@ fn fused_chunk(
 ) -> f64 {
     let mut estimate = 0.0;
     match pass {
-        Pass::Sampled { beta, s, period } => {
+        Pass::Sampled {
+            beta,
+            s,
+            leak,
+            period,
+        } => {
             for (w, &t) in weights.iter_mut().zip(tail) {
                 estimate += *w * t;
-                *w += period * weight_rate(beta, s, prefix * t);
+                *w += period * leaky_rate::<LEAKY>(beta, s, prefix * t, leak, *w);
             }
             return estimate * prefix;
         }
-        Pass::First { beta, s } => {
+        Pass::First { beta, s, leak } => {
             for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
                 estimate += w * phi;
-                let rate = weight_rate(beta, s, phi);
+                let rate = leaky_rate::<LEAKY>(beta, s, phi, leak, *w);
                 *k = rate;
                 *acc = rate;
             }
         }
-        Pass::Middle { beta, s, alpha } => {
+        Pass::Middle {
+            beta,
+            s,
+            leak,
+            alpha,
+        } => {
             for (((w, k), acc), &t) in weights.iter().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
-                estimate += (w + alpha * *k) * phi;
-                let rate = weight_rate(beta, s, phi);
+                let stage = w + alpha * *k;
+                estimate += stage * phi;
+                let rate = leaky_rate::<LEAKY>(beta, s, phi, leak, stage);
                 *k = rate;
                 *acc += 2.0 * rate;
             }
@@ -254,17 +313,34 @@ fn fused_chunk(
         Pass::Last {
             beta,
             s,
+            leak,
             alpha,
             sixth,
         } => {
             for (((w, k), acc), &t) in weights.iter_mut().zip(previous).zip(sum).zip(tail) {
                 let phi = prefix * t;
-                estimate += (*w + alpha * *k) * phi;
-                *w += sixth * (*acc + weight_rate(beta, s, phi));
+                let stage = *w + alpha * *k;
+                estimate += stage * phi;
+                *w += sixth * (*acc + leaky_rate::<LEAKY>(beta, s, phi, leak, stage));
             }
         }
     }
     estimate
+}
+
+/// [`fused_chunk`] with the leak where the pass has one.
+#[inline(always)]
+fn chunk(
+    prefix: f64,
+    tail: &[f64],
+    (weights, previous, sum): (&mut [f64], &mut [f64], &mut [f64]),
+    pass: Pass,
+) -> f64 {
+    if pass.leak() == 0.0 {
+        fused_chunk::<false>(prefix, tail, weights, previous, sum, pass)
+    } else {
+        fused_chunk::<true>(prefix, tail, weights, previous, sum, pass)
+    }
 }
 
 /// [`with_const`] over the membership count `$m` (2..=9), so the rule loops have fixed lengths
@@ -280,9 +356,9 @@ macro_rules! with_memberships {
 fn per_joint_pass<const M: usize>(
     basis: &BasisWorkspace,
     weights: &mut Weights,
-    i: usize,
-    scale: f64,
+    (i, scale): (usize, f64),
     pass: Pass,
+    modification: Modification,
 ) -> f64 {
     let rules = M * M;
     let u = basis.mu[2 * i];
@@ -290,15 +366,20 @@ fn per_joint_pass<const M: usize>(
     let (weights, previous, sum) = weights.joint(i * rules..(i + 1) * rules);
     let mut estimate = 0.0;
     for a in 0..M {
-        let chunk = a * M..(a + 1) * M;
-        estimate += fused_chunk(
+        let rows = a * M..(a + 1) * M;
+        estimate += chunk(
             scale * u[a],
             &v[..M],
-            &mut weights[chunk.clone()],
-            &mut previous[chunk.clone()],
-            &mut sum[chunk],
+            (
+                &mut weights[rows.clone()],
+                &mut previous[rows.clone()],
+                &mut sum[rows],
+            ),
             pass,
         );
+    }
+    if pass.commits() {
+        modification.project(weights);
     }
     estimate
 }
@@ -311,23 +392,28 @@ fn per_joint_pass<const M: usize>(
 fn conventional_pass<const M: usize>(
     basis: &BasisWorkspace,
     weights: &mut Weights,
-    rules: usize,
-    i: usize,
+    (rules, i): (usize, usize),
     pass: Pass,
+    modification: Modification,
 ) -> f64 {
     let tail = &basis.tail[..M * M];
     let (weights, previous, sum) = weights.joint(i * rules..(i + 1) * rules);
     let mut estimate = 0.0;
     for (o, &p) in basis.prefix.iter().enumerate() {
-        let chunk = o * M * M..(o + 1) * M * M;
-        estimate += fused_chunk(
+        let rows = o * M * M..(o + 1) * M * M;
+        estimate += chunk(
             p,
             tail,
-            &mut weights[chunk.clone()],
-            &mut previous[chunk.clone()],
-            &mut sum[chunk],
+            (
+                &mut weights[rows.clone()],
+                &mut previous[rows.clone()],
+                &mut sum[rows],
+            ),
             pass,
         );
+    }
+    if pass.commits() {
+        modification.project(weights);
     }
     estimate
 }
@@ -337,8 +423,9 @@ fn conventional_pass<const M: usize>(
 #[derive(Clone)]
 pub struct FuzzyObserver {
     rule_base: RuleBase,
-    /// Adaptation gain beta of Eq. 13 (changes live).
+    /// Adaptation gain beta of Eq. 13 and its robust modification (both change live).
     beta: f64,
+    modification: Modification,
     weights: Weights,
     /// Each joint's two inputs at the last evaluation (to show where they sit on the grids).
     last_inputs: [[f64; 2]; MAX_JOINTS],
@@ -448,6 +535,7 @@ impl FuzzyObserver {
                 evaluation: basis,
             },
             beta: parameters.beta,
+            modification: parameters.modification,
             weights: Weights::new(joints * rules),
             last_inputs: [[0.0; 2]; MAX_JOINTS],
             basis: BasisWorkspace {
@@ -481,6 +569,16 @@ impl FuzzyObserver {
 
     pub fn set_beta(&mut self, beta: f64) {
         self.beta = beta;
+    }
+
+    /// The gains that change live: beta and the robust modification.
+    pub fn set_adaptation(&mut self, parameters: &ObserverParameters) {
+        self.beta = parameters.beta;
+        self.modification = parameters.modification;
+    }
+
+    pub fn modification(&self) -> Modification {
+        self.modification
     }
 
     pub fn reset(&mut self) {
@@ -556,8 +654,8 @@ impl FuzzyObserver {
         update: WeightUpdate,
         out: &mut JointVector,
     ) {
-        let beta = self.beta;
-        let pass_for = |s_i: f64| Pass::new(update, beta, s_i);
+        let (beta, modification) = (self.beta, self.modification);
+        let pass_for = |s_i: f64| Pass::new(update, modification, beta, s_i);
         let (n, m) = (self.rule_base.joints, self.rule_base.memberships);
         for i in 0..n {
             self.last_inputs[i] = [first[i], second[i]];
@@ -580,7 +678,7 @@ impl FuzzyObserver {
                 for i in 0..n {
                     out[i] = with_memberships!(
                         m,
-                        per_joint_pass(basis, weights, i, scale[i], pass_for(s[i]))
+                        per_joint_pass(basis, weights, (i, scale[i]), pass_for(s[i]), modification)
                     );
                 }
             }
@@ -609,7 +707,7 @@ impl FuzzyObserver {
                 for i in 0..n {
                     out[i] = with_memberships!(
                         m,
-                        conventional_pass(basis, weights, rules, i, pass_for(s[i]))
+                        conventional_pass(basis, weights, (rules, i), pass_for(s[i]), modification)
                     );
                 }
             }
@@ -628,7 +726,7 @@ impl FuzzyObserver {
         out: &mut JointVector,
     ) {
         let rule_base = &self.rule_base;
-        let (n, rules, beta) = (rule_base.joints, rule_base.rules, self.beta);
+        let (n, rules, modification) = (rule_base.joints, rule_base.rules, self.modification);
         let mut phi = std::mem::take(&mut self.reference.phi);
         if self.reference.stages.len() != self.weights.w.len() {
             self.reference.stages = vec![[0.0; 4]; self.weights.w.len()];
@@ -646,12 +744,15 @@ impl FuzzyObserver {
             let range = i * rules..(i + 1) * rules;
             let weights = &mut self.weights.w[range.clone()];
             let stages = &mut self.reference.stages[range];
+            let (beta, leak) = modification.rates(self.beta, s[i]);
+            let rate = |w: f64, p: f64| weight_rate(beta, s[i], p) - leak * w;
             out[i] = match update {
                 WeightUpdate::Sampled { period } => {
                     let estimate = weights.iter().zip(&phi).map(|(w, p)| w * p).sum();
                     for (w, &p) in weights.iter_mut().zip(&phi) {
-                        *w += period * weight_rate(beta, s[i], p);
+                        *w += period * rate(*w, p);
                     }
+                    modification.project(weights);
                     estimate
                 }
                 WeightUpdate::Rk4Stage { stage, dt } => {
@@ -668,10 +769,13 @@ impl FuzzyObserver {
                         .map(|((w, k), p)| (w + offset(k)) * p)
                         .sum();
                     for ((w, k), &p) in weights.iter_mut().zip(stages.iter_mut()).zip(&phi) {
-                        k[stage.min(3)] = weight_rate(beta, s[i], p);
+                        k[stage.min(3)] = rate(*w + offset(k), p);
                         if stage >= 3 {
                             *w += dt / 6.0 * (k[0] + 2.0 * k[1] + 2.0 * k[2] + k[3]);
                         }
+                    }
+                    if stage >= 3 {
+                        modification.project(weights);
                     }
                     estimate
                 }

@@ -108,7 +108,7 @@ impl Controller for RobustL2 {
             self.inverse_smallest_inertia = inverse_smallest_inertia(&self.nominal, self.weighting);
         }
         if let Some(observer) = &mut self.observer {
-            observer.set_beta(parameters.observer.beta);
+            observer.set_adaptation(&parameters.observer);
         }
     }
 

@@ -263,7 +263,7 @@ impl Controller for ScriptedLaw {
         self.c = parameters.c;
         self.gains = gains_map(parameters);
         if let Some(observer) = &mut self.observer {
-            observer.set_beta(parameters.observer.beta);
+            observer.set_adaptation(&parameters.observer);
         }
     }
 
@@ -272,6 +272,7 @@ impl Controller for ScriptedLaw {
             observer.reset();
         }
         self.state = Dynamic::from_map(Map::new());
+        self.signal_names.clear();
         self.signal_values = [0.0; MAX_SIGNALS];
         self.fault = None;
     }

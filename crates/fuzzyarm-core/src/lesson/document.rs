@@ -33,6 +33,10 @@ pub const SHIPPED: &[(&str, &str)] = &[
         "rule-count",
         include_str!("../../../../assets/lessons/rule-count.json"),
     ),
+    (
+        "robust-adaptation",
+        include_str!("../../../../assets/lessons/robust-adaptation.json"),
+    ),
 ];
 
 pub fn names() -> impl Iterator<Item = &'static str> {

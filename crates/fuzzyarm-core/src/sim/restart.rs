@@ -87,6 +87,7 @@ pub fn restart_reasons(old: &Config, new: &Config) -> Vec<RestartReason> {
         position_span: _,
         velocity_span: _,
         width_factor: _,
+        modification: _, // live
     } = observer;
     let (old_observer, old_plant) = (&old.control.observer, &old.plant);
     [
