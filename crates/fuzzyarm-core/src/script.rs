@@ -142,9 +142,21 @@ fn engine() -> Engine {
     engine.disable_symbol("eval");
     engine.on_print(|_| {});
     engine.on_debug(|_, _, _| {});
+    // The clock is read from the 1,024th operation on, every 1,024: a law's usual call, a
+    // few hundred operations, never reads it (in the page each read is a call into JavaScript).
     engine.on_progress(|operations| {
-        let late = operations.is_multiple_of(1024)
-            && DEADLINE.with(|deadline| deadline.get().is_some_and(|d| Instant::now() > d));
+        if !operations.is_multiple_of(1024) {
+            return None;
+        }
+        let now = Instant::now();
+        let late = DEADLINE.with(|deadline| match deadline.get() {
+            Deadline::Unset(limit) => {
+                deadline.set(Deadline::At(now + limit));
+                false
+            }
+            Deadline::At(at) => now > at,
+            Deadline::None => false,
+        });
         late.then(|| Dynamic::from(TOO_LONG))
     });
     register_vector_functions(&mut engine);
@@ -153,9 +165,18 @@ fn engine() -> Engine {
 
 const TOO_LONG: &str = "the call took longer than its 10 ms";
 
+/// When the call running on this thread must end ([`Limits::CALL_SECONDS`]).
+#[derive(Clone, Copy)]
+enum Deadline {
+    /// No call runs.
+    None,
+    /// A call runs with this much time, counted from its first look at the clock.
+    Unset(Duration),
+    At(Instant),
+}
+
 thread_local! {
-    /// When the call running on this thread must end ([`Limits::CALL_SECONDS`]).
-    static DEADLINE: std::cell::Cell<Option<Instant>> = const { std::cell::Cell::new(None) };
+    static DEADLINE: std::cell::Cell<Deadline> = const { std::cell::Cell::new(Deadline::None) };
 }
 
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
@@ -295,6 +316,14 @@ pub struct Script {
     engine: Arc<Engine>,
     ast: Arc<AST>,
     entry: Entry,
+    /// The source it was compiled from: two scripts are equal when their sources are.
+    source: Arc<str>,
+}
+
+impl PartialEq for Script {
+    fn eq(&self, other: &Self) -> bool {
+        self.entry == other.entry && self.source == other.source
+    }
 }
 
 impl std::fmt::Debug for Script {
@@ -336,6 +365,7 @@ impl Script {
             engine: Arc::new(engine),
             ast: Arc::new(ast),
             entry,
+            source: source.into(),
         })
     }
 
@@ -351,7 +381,7 @@ impl Script {
 
     fn call_within(&self, argument: Dynamic, limit: Duration) -> Result<Dynamic, ScriptError> {
         let options = CallFnOptions::new().eval_ast(false).rewind_scope(true);
-        DEADLINE.with(|deadline| deadline.set(Some(Instant::now() + limit)));
+        DEADLINE.with(|deadline| deadline.set(Deadline::Unset(limit)));
         let outcome = self.engine.call_fn_with_options::<Dynamic>(
             options,
             &mut Scope::new(),
@@ -359,7 +389,7 @@ impl Script {
             self.entry.function(),
             (argument,),
         );
-        DEADLINE.with(|deadline| deadline.set(None));
+        DEADLINE.with(|deadline| deadline.set(Deadline::None));
         outcome.map_err(|error| ScriptError::from_call(*error))
     }
 }
@@ -464,7 +494,8 @@ mod tests {
 
     #[test]
     fn a_call_past_its_time_limit_stops_and_helpers_take_joint_vectors() {
-        // The clock is read every 1,024 operations: a loop of 5,000 meets a limit of zero.
+        // The clock is read every 1,024 operations: a loop of 5,000 meets a limit of zero at
+        // its second look.
         let source = "fn control(x) { let k = 0; for i in 0..5000 { k += i } k }";
         let script = Script::compile(source, Entry::Control).expect("compiles");
         assert!(script.call(Dynamic::UNIT).is_ok(), "well inside 10 ms");

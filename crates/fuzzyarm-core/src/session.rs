@@ -17,7 +17,7 @@ pub const HISTORY_SECONDS: f64 = 10.0;
 /// Steps taken between checks of the clock; small enough to keep runs in lockstep.
 const CHUNK: u64 = 64;
 /// The chunk when a script runs: at most this many of its calls between two looks at the clock.
-const SCRIPT_CHUNK: u64 = 4;
+const SCRIPT_CHUNK: u64 = 16;
 
 /// Simulated seconds between a run's snapshots: a fork re-simulates at most this much.
 pub const SNAPSHOT_SECONDS: f64 = 0.25;

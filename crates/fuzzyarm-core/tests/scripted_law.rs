@@ -256,3 +256,74 @@ proptest! {
         }
     }
 }
+
+fn with_disturbance(source: &str) -> Config {
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.plant.external = fuzzyarm_core::model::ExternalTorque::Script {
+        source: source.to_string(),
+    };
+    config.controllers = vec![ControllerKind::L2, ControllerKind::Proposed];
+    config
+}
+
+#[test]
+fn a_scripted_disturbance_is_part_of_the_true_d() {
+    // paper-nominal's plant is its model: the recorded d is the script's torque alone.
+    let config = with_disturbance(
+        "fn disturbance(x) {\n  if x.t >= 3.0 { [5.0, -2.0 * x.dq[1]] } else { [0.0, 0.0] }\n}",
+    );
+    let output = run(&config, ControllerKind::Proposed).unwrap();
+    assert!(output.divergence.is_none(), "{:?}", output.divergence);
+    let recorder = &output.recorder;
+    let t: Vec<f64> = recorder.values(Signal::Time).collect();
+    let d = |j| -> Vec<f64> {
+        recorder
+            .values(Signal::Joint(JointSignal::Disturbance, j))
+            .collect()
+    };
+    let (d1, d2) = (d(0), d(1));
+    // The model's terms cancel to rounding of torques near 800 N m: 1e-9 N m is far above it
+    // and far below the 2-5 N m the script adds.
+    for (k, &time) in t.iter().enumerate() {
+        if time < 2.999 {
+            assert!(
+                d1[k].abs() < 1e-9 && d2[k].abs() < 1e-9,
+                "d at {time} s: {} {}",
+                d1[k],
+                d2[k]
+            );
+        } else if time > 3.001 {
+            assert!((d1[k] - 5.0).abs() < 1e-9, "d1 at {time} s: {}", d1[k]);
+        }
+    }
+    // Joint 2's is -2 q2' at the step's start, the observer's d_hat meets it by the end.
+    let dq2_ok = d2[t.len() - 1].abs() > 0.01;
+    assert!(dq2_ok, "joint 2's scripted torque follows its speed");
+    let dhat = recorder
+        .values(Signal::Joint(JointSignal::Estimate, 0))
+        .last()
+        .unwrap();
+    assert!(
+        dhat > 0.5,
+        "the observer sees the scripted step: d_hat = {dhat}"
+    );
+
+    let config =
+        with_disturbance("fn disturbance(x) {\n  if x.t > 1.0 { x.nothing } else { [0, 0] }\n}");
+    let output = run(&config, ControllerKind::L2).unwrap();
+    let divergence = output.divergence.expect("the fault stops the run");
+    assert!(
+        divergence
+            .reason
+            .contains("fn disturbance(x) failed at t = 1.0001 s"),
+        "{divergence}"
+    );
+    assert!(divergence.reason.contains("line 2"), "{divergence}");
+    let error = with_disturbance("fn disturbance(t) {\n  [0, 0\n}")
+        .validate()
+        .unwrap_err();
+    assert!(
+        error.to_string().contains("plant.external.source"),
+        "{error}"
+    );
+}

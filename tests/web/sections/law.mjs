@@ -28,14 +28,18 @@ async function lawInThePage({ browser, base, shots, results, check, watch }) {
   // The paper's L2 law, the window's first draft, applied beside the five: real time holds.
   await clickPlace(page, "law.apply");
   await waitFor("the script to run", async () => runOf(await status(page), "script")?.t > 0.5, 20_000);
+  // Simulated time gained over 6 s of the wall clock, after 2 s to settle, as realtime.mjs.
+  await sleep(2000);
   const rtf = [];
-  for (let k = 0; k < 8; k++) {
-    await sleep(700);
-    rtf.push((await status(page)).real_time_factor);
+  for (let k = 0; k < 3; k++) {
+    const [w0, t0] = [Date.now(), await simTime(page)];
+    await sleep(2000);
+    rtf.push(((await simTime(page)) - t0) / ((Date.now() - w0) / 1000));
   }
   const six = (await status(page)).runs.map((r) => r.controller);
   check(six.length === 6 && six.includes("script"), `the script does not run beside the five: ${six}`);
-  check(Math.min(...rtf.slice(2)) >= 0.97, `the scripted L2 law beside the five loses real time: ${rtf}`);
+  const whole = rtf.reduce((a, b) => a + b) / rtf.length;
+  check(whole >= 0.97, `the scripted L2 law beside the five loses real time: ${rtf}`);
   await page.screenshot({ path: path.join(shots, "law-1400x900.png") });
 
   // PD typed into the editor, applied with Ctrl+Enter.

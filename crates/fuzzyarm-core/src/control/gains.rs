@@ -1,5 +1,6 @@
 //! Every controller's gains, as plain serde structs with their checks beside the fields.
 
+use super::kind::ControllerKind;
 use super::observer::ObserverParameters;
 use crate::check::{Checker, Range};
 use schemars::JsonSchema;
@@ -147,9 +148,9 @@ impl ControlParameters {
     }
 
     /// Whether `kind` runs an observer under these parameters (the script's is optional).
-    pub fn observes(&self, kind: super::ControllerKind) -> bool {
+    pub fn observes(&self, kind: ControllerKind) -> bool {
         kind.has_observer()
-            || (kind == super::ControllerKind::Script
+            || (kind == ControllerKind::Script
                 && self.script.as_ref().is_some_and(|script| script.observer))
     }
 }

@@ -9,6 +9,7 @@ use crate::check::{Checker, Range};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmData, ArmError, ArmModel, LinkParameters};
 use crate::model::frames::{self, BodyPoint};
+use crate::script::{Entry, Script};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -261,6 +262,10 @@ pub enum ExternalTorque {
         #[schemars(transform = ExternalTorque::ANGULAR_FREQUENCY.schema())]
         angular_frequency: f64,
     },
+    /// `fn disturbance(x)` in Rhai (beyond the paper; `docs/scripts.md`): `x` holds `t`, `q`
+    /// and `dq`, and it returns one torque per joint, in d's sign (as friction: it opposes a
+    /// positive tau). Evaluated at each step's start and held over the step.
+    Script { source: String },
 }
 
 impl ExternalTorque {
@@ -287,6 +292,11 @@ impl ExternalTorque {
                 );
                 check.joint_values("amplitude", amplitude, joints, Self::TORQUE);
             }
+            ExternalTorque::Script { source } => {
+                if let Err(error) = Script::compile(source, Entry::Disturbance) {
+                    check.fail("source", error.to_string());
+                }
+            }
         }
     }
 }
@@ -303,6 +313,10 @@ pub struct Plant {
     /// By their start, with the longest one's length.
     pushes: Vec<AppliedPush>,
     longest_push: f64,
+    /// A scripted disturbance, the torque it gave at this step's start, and why it failed.
+    script: Option<Script>,
+    script_torque: JointVector,
+    script_fault: Option<String>,
 }
 
 /// A push as the plant applies it: at a point of a body.
@@ -358,9 +372,14 @@ impl Plant {
             ),
         };
         let external_vector = match &parameters.external {
-            ExternalTorque::None => ZERO_VECTOR,
+            ExternalTorque::None | ExternalTorque::Script { .. } => ZERO_VECTOR,
             ExternalTorque::Step { torque, .. } => crate::linalg::vector_from_slice(torque),
             ExternalTorque::Sine { amplitude, .. } => crate::linalg::vector_from_slice(amplitude),
+        };
+        // Checked with the configuration: a script that does not compile never gets here.
+        let script = match &parameters.external {
+            ExternalTorque::Script { source } => Script::compile(source, Entry::Disturbance).ok(),
+            _ => None,
         };
         let pushes = applied_pushes(&arm, &parameters.pushes);
         Ok(Self {
@@ -371,7 +390,49 @@ impl Plant {
             friction: parameters.friction.clone(),
             external: parameters.external.clone(),
             external_vector,
+            script,
+            script_torque: ZERO_VECTOR,
+            script_fault: None,
         })
+    }
+
+    /// Evaluates the scripted disturbance at a step's start `(t, q, q')`; the step's stages
+    /// hold it. A fault leaves a non-finite torque and [`Plant::fault`].
+    pub fn sample_script<const N: usize>(&mut self, t: f64, q: &JointVector, dq: &JointVector) {
+        let Some(script) = &self.script else {
+            return;
+        };
+        if self.script_fault.is_some() {
+            return;
+        }
+        let mut x = rhai::Map::new();
+        x.insert("t".into(), rhai::Dynamic::from_float(t));
+        x.insert("q".into(), crate::script::array(&q[..N]));
+        x.insert("dq".into(), crate::script::array(&dq[..N]));
+        let outcome = script
+            .call(rhai::Dynamic::from_map(x))
+            .map_err(|error| error.to_string())
+            .and_then(|value| {
+                crate::script::read_numbers(&value, "the torque", &mut self.script_torque[..N])
+            });
+        if let Err(reason) = outcome {
+            self.script_torque = [f64::NAN; MAX_JOINTS];
+            self.script_fault = Some(format!(
+                "the disturbance's fn disturbance(x) failed at t = {t:.4} s: {reason}"
+            ));
+        }
+    }
+
+    /// Why the scripted disturbance stopped the run.
+    pub fn fault(&self) -> Option<&str> {
+        self.script_fault.as_deref()
+    }
+
+    /// Back before any step: the scripted disturbance's last torque and fault forgotten (a
+    /// reset, a fork's restore; the next step samples it afresh).
+    pub fn forget_script_sample(&mut self) {
+        self.script_torque = ZERO_VECTOR;
+        self.script_fault = None;
     }
 
     pub fn friction(&self) -> &FrictionParameters {
@@ -436,7 +497,7 @@ impl Plant {
         debug_assert_eq!(N, self.arm.dof());
         let mut out = [0.0; N];
         let external_factor = match self.external {
-            ExternalTorque::None => 0.0,
+            ExternalTorque::None | ExternalTorque::Script { .. } => 0.0,
             ExternalTorque::Step { start_time, .. } => {
                 if t >= start_time {
                     1.0
@@ -456,7 +517,8 @@ impl Plant {
                 sgn(dq[j])
             };
             out[j] = self.friction_factors[j] * (f.coulomb * direction + f.viscous * dq[j])
-                + external_factor * self.external_vector[j];
+                + external_factor * self.external_vector[j]
+                + self.script_torque[j];
         }
         out
     }

@@ -329,6 +329,7 @@ impl Simulation {
     pub fn reset(&mut self) {
         self.state = self.setup.initial;
         self.controller.reset();
+        self.plant.forget_script_sample();
         self.held = ControlOutput::default();
         self.outputs.recorder.clear();
         self.outputs.metrics = Self::new_metrics(&self.config, self.setup.kind);
@@ -375,15 +376,12 @@ impl Simulation {
     }
 
     /// Steps for at most `budget` seconds of wall time or `max_steps` steps, whichever is first
-    /// (an app's per-frame budget). Checks the clock every 64 steps, or every step for a
-    /// script, whose call may take up to its operation limit.
+    /// (an app's per-frame budget). Checks the clock every 64 steps, every step for a script.
     pub fn step_for(&mut self, max_steps: u64, budget: f64) -> Result<u64, Divergence> {
         let started = Instant::now();
         let mut taken = 0;
-        let check_every = match self.controller {
-            Law::Script(_) => 1,
-            _ => 64,
-        };
+        let scripted = matches!(self.controller, Law::Script(_));
+        let check_every = if scripted { 1 } else { 64 };
         while taken < max_steps {
             let chunk = (max_steps - taken).min(check_every);
             taken += self.step(chunk)?;
@@ -510,6 +508,7 @@ impl Simulation {
             &mut self.workspace.reference_phases,
             &mut self.workspace.reference,
         );
+        self.plant.sample_script::<N>(t, q, dq);
         // A torque sampled at every step (the paper's) skips the division.
         if sampled
             && (self.setup.steps_per_control == 1
@@ -618,12 +617,13 @@ impl Simulation {
     }
 
     /// A divergence in the current step, dated at its start (the last good state). A script
-    /// that failed is the reason, whatever its torque did to the state.
+    /// that failed (the law's, the disturbance's) is the reason, whatever it did to the state.
     #[cold]
     fn diverged(&self, reason: String) -> Divergence {
+        let fault = self.controller.fault().or(self.plant.fault());
         Divergence {
             time: self.time(),
-            reason: self.controller.fault().map_or(reason, str::to_string),
+            reason: fault.map_or(reason, str::to_string),
         }
     }
 

@@ -64,6 +64,7 @@ impl Simulation {
         self.config = snapshot.config.clone();
         self.config.plant.pushes = pushes;
         self.plant.set_live(&self.config.plant);
+        self.plant.forget_script_sample();
         self.stability = snapshot.stability.clone();
         self.outputs
             .recorder
