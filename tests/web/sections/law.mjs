@@ -28,18 +28,25 @@ async function lawInThePage({ browser, base, shots, results, check, watch }) {
   // The paper's L2 law, the window's first draft, applied beside the five: real time holds.
   await clickPlace(page, "law.apply");
   await waitFor("the script to run", async () => runOf(await status(page), "script")?.t > 0.5, 20_000);
-  // Simulated time gained over 6 s of the wall clock, after 2 s to settle, as realtime.mjs.
-  await sleep(2000);
-  const rtf = [];
-  for (let k = 0; k < 3; k++) {
+  // Simulated time gained over 5 s of the wall clock after 4 s to settle, as realtime.mjs
+  // measures: with the editor open, then with it closed (watching the runs).
+  const rate = async () => {
+    await sleep(4000);
     const [w0, t0] = [Date.now(), await simTime(page)];
-    await sleep(2000);
-    rtf.push(((await simTime(page)) - t0) / ((Date.now() - w0) / 1000));
-  }
+    await sleep(5000);
+    return ((await simTime(page)) - t0) / ((Date.now() - w0) / 1000);
+  };
+  const open = await rate();
   const six = (await status(page)).runs.map((r) => r.controller);
   check(six.length === 6 && six.includes("script"), `the script does not run beside the five: ${six}`);
-  const whole = rtf.reduce((a, b) => a + b) / rtf.length;
-  check(whole >= 0.97, `the scripted L2 law beside the five loses real time: ${rtf}`);
+  await clickPlace(page, "law.open");
+  await waitFor("the window to close", async () => !(await status(page)).law.open, 5_000).catch(() => {});
+  const closed = await rate();
+  const rtf = { editor_open: open, editor_closed: closed };
+  check(Math.min(open, closed) >= 0.97, `the scripted L2 law beside the five loses real time: ${JSON.stringify(rtf)}`);
+  await clickPlace(page, "law.open");
+  await waitFor("the law window", async () => (await status(page)).law.open, 5_000).catch(() => {});
+  await sleep(500);
   await page.screenshot({ path: path.join(shots, "law-1400x900.png") });
 
   // PD typed into the editor, applied with Ctrl+Enter.
