@@ -43,7 +43,7 @@ pub trait Controller: Send {
     fn reset(&mut self) {}
     /// Euclidean norm of all observer weights (0 without an observer).
     fn weight_norm(&self) -> f64 {
-        0.0
+        self.observer().map_or(0.0, FuzzyObserver::weight_norm)
     }
     /// The law's fuzzy observer, to look into (None without one).
     fn observer(&self) -> Option<&FuzzyObserver> {

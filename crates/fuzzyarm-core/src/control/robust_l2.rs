@@ -118,12 +118,6 @@ impl Controller for RobustL2 {
         }
     }
 
-    fn weight_norm(&self) -> f64 {
-        self.observer
-            .as_ref()
-            .map_or(0.0, FuzzyObserver::weight_norm)
-    }
-
     fn observer(&self) -> Option<&FuzzyObserver> {
         self.observer.as_ref()
     }

@@ -277,12 +277,6 @@ impl Controller for ScriptedLaw {
         self.fault = None;
     }
 
-    fn weight_norm(&self) -> f64 {
-        self.observer
-            .as_ref()
-            .map_or(0.0, FuzzyObserver::weight_norm)
-    }
-
     fn observer(&self) -> Option<&FuzzyObserver> {
         self.observer.as_ref()
     }
