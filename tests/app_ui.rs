@@ -2727,7 +2727,7 @@ fn every_workbench_window_opens_and_closes_through_the_one_list() {
     harness.state_mut().set_playing(false);
     harness.run_steps(2);
     let toggled: Vec<_> = WINDOWS.iter().filter(|row| row.toggle.is_some()).collect();
-    assert_eq!(toggled.len(), 4, "sweep, tune, robustness, observer");
+    assert_eq!(toggled.len(), 5, "sweep, tune, robustness, observer, law");
     let shown = |harness: &Harness<'static, FuzzyArmApp>, title| {
         harness
             .query_by_role_and_label(Role::Window, title)

@@ -329,10 +329,7 @@ impl Session {
         let started = Instant::now();
         let mut taken = 0;
         // A script's call may take up to its time limit: the clock is read more often.
-        let scripted = self
-            .runs
-            .iter()
-            .any(|run| run.kind == ControllerKind::Script);
+        let scripted = self.runs.iter().any(|run| run.simulation.is_scripted());
         let most = if scripted { SCRIPT_CHUNK } else { CHUNK };
         while taken < steps && !self.all_stopped() {
             let chunk = (steps - taken).min(most);

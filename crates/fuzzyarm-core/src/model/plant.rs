@@ -423,6 +423,10 @@ impl Plant {
         }
     }
 
+    pub fn has_script(&self) -> bool {
+        self.script.is_some()
+    }
+
     /// Why the scripted disturbance stopped the run.
     pub fn fault(&self) -> Option<&str> {
         self.script_fault.as_deref()

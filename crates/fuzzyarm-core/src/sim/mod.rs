@@ -1,4 +1,5 @@
 //! Fixed-step simulation, recording and the step-size predictor.
+mod budget;
 pub mod limits;
 mod live;
 pub mod recorder;

@@ -4,7 +4,7 @@
 //! grid, the scenario or the integration restarts.
 
 use crate::config::Config;
-use crate::control::{ControlParameters, ObserverParameters};
+use crate::control::{ControlParameters, Modification, ObserverParameters};
 use crate::model::PlantParameters;
 use crate::trajectory::ToolPath;
 
@@ -137,11 +137,13 @@ fn follows_on(new: &Option<ToolPath>, old: &Option<ToolPath>) -> bool {
     }
 }
 
-/// The observer's parameters but its gain (live) and its membership count (a reason of its own).
+/// The observer's parameters but its gain and its modification (live) and its membership count
+/// (a reason of its own).
 fn observer_inputs(observer: &ObserverParameters) -> ObserverParameters {
     ObserverParameters {
         beta: 0.0,
         memberships: 0,
+        modification: Modification::None,
         ..observer.clone()
     }
 }
@@ -174,6 +176,7 @@ mod tests {
         new.control.smc.boundary_layer = 0.5;
         new.control.l2.lambda = 0.2;
         new.control.observer.beta = 9.0;
+        new.control.observer.modification = Modification::Sigma { sigma: 0.01 };
         new.plant.friction.coulomb = 1.0;
         // Every link at 1 written out is the empty list's plant.
         new.plant.link_mass_scale = vec![1.0, 1.0];

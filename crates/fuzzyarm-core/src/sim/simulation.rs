@@ -375,23 +375,6 @@ impl Simulation {
         }
     }
 
-    /// Steps for at most `budget` seconds of wall time or `max_steps` steps, whichever is first
-    /// (an app's per-frame budget). Checks the clock every 64 steps, every step for a script.
-    pub fn step_for(&mut self, max_steps: u64, budget: f64) -> Result<u64, Divergence> {
-        let started = Instant::now();
-        let mut taken = 0;
-        let scripted = matches!(self.controller, Law::Script(_));
-        let check_every = if scripted { 1 } else { 64 };
-        while taken < max_steps {
-            let chunk = (max_steps - taken).min(check_every);
-            taken += self.step(chunk)?;
-            if started.elapsed().as_secs_f64() >= budget {
-                break;
-            }
-        }
-        Ok(taken)
-    }
-
     /// The plant's acceleration for a torque at one RK4 stage state (its `N` joints: the step
     /// reads no more). Inlined: a call's prologue and epilogue were a fifth of its cost.
     #[inline(always)]
@@ -459,6 +442,10 @@ impl Simulation {
         let (q, dq) = (self.state.q, self.state.dq);
         let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
         self.start_step::<N>(step, t, &q, &dq, sampled);
+        if self.plant.fault().is_some() {
+            // Before the metrics read the failed disturbance's NaN.
+            return Err(self.diverged(String::new()));
+        }
 
         // Stage 0 at the step start: its values feed the metrics and the recorder, which read
         // the plant's terms there, so before stage 1 overwrites them.
