@@ -432,6 +432,10 @@ fn beyond_every_slider() -> fuzzyarm::Config {
 }
 
 fn copied_json(harness: &mut Harness<'static, FuzzyArmApp>) -> String {
+    // The left panel scrolls: the button may lie below its fold.
+    harness.get_by_label("Copy JSON").scroll_to_me();
+    // Until egui's scroll animation has brought it there.
+    harness.run_steps(10);
     harness.get_by_label("Copy JSON").click();
     harness.run_steps(1);
     harness
