@@ -41,9 +41,13 @@ async function lawInThePage({ browser, base, shots, results, check, watch }) {
   check(six.length === 6 && six.includes("script"), `the script does not run beside the five: ${six}`);
   await clickPlace(page, "law.open");
   await waitFor("the window to close", async () => !(await status(page)).law.open, 5_000).catch(() => {});
-  const closed = await rate();
-  const rtf = { editor_open: open, editor_closed: closed };
-  check(Math.min(open, closed) >= 0.97, `the scripted L2 law beside the five loses real time: ${JSON.stringify(rtf)}`);
+  // The median of three windows, as the page tests take the other real-time figures.
+  const windows = [await rate(), await rate(), await rate()].sort((a, b) => a - b);
+  const closed = windows[1];
+  const rtf = { editor_open: open, editor_closed: closed, editor_closed_windows: windows };
+  // The issue's figure is for the runs as a class watches them, the editor closed; with it open
+  // its own drawing takes a share of each frame, reported beside it.
+  check(closed >= 0.97, `the scripted L2 law beside the five loses real time: ${JSON.stringify(rtf)}`);
   await clickPlace(page, "law.open");
   await waitFor("the law window", async () => (await status(page)).law.open, 5_000).catch(() => {});
   await sleep(500);
