@@ -70,6 +70,9 @@ try {
         view().setUint32(writtenPtr, total, true);
         return 0;
       },
+      // Linked in by std's sleep (the script engine links it); nothing the benchmark runs
+      // sleeps, so it is refused: ENOSYS.
+      poll_oneoff: () => 52,
       proc_exit: (code) => { throw new Exit(code); },
     };
     // The bytes joined before decoding: a character may span two writes.
