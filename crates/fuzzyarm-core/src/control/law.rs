@@ -2,7 +2,7 @@
 //! tracking errors of Eq. 6 and the computed-torque part of SMC and Eq. 2 + 12.
 
 use super::gains::ControlParameters;
-use super::observer::{FuzzyObserver, WeightUpdate};
+use super::observer::{FuzzyObserver, ObserverInputs, WeightUpdate};
 use crate::linalg::{JointVector, ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::trajectory::JointReference;
@@ -128,4 +128,20 @@ pub fn computed_torque<const N: usize>(
     for j in 0..n {
         tau[j] = inertial[j] + coriolis[j] + terms.gravity[j];
     }
+}
+
+/// `observer`'s estimate at this evaluation into `estimate`, fed the inputs it was built for,
+/// `(e, s)` or `(q, q')`, and adapting on `s`: the L2 laws' and the script's alike.
+#[inline(always)]
+pub(crate) fn observe(
+    observer: &mut FuzzyObserver,
+    input: &ControlInput<'_>,
+    errors: &TrackingErrors,
+    estimate: &mut JointVector,
+) {
+    let (first, second) = match observer.inputs() {
+        ObserverInputs::ErrorAndSliding => (&errors.e, &errors.s),
+        ObserverInputs::PositionAndVelocity => (input.q, input.dq),
+    };
+    observer.estimate(first, second, &errors.s, input.update, estimate);
 }

@@ -9,8 +9,8 @@
 
 use super::gains::{ControlParameters, SlidingWeighting};
 use super::kind::ControllerKind;
-use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law};
-use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure};
+use super::law::{ControlInput, ControlOutput, Controller, computed_torque_law, observe};
+use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, Structure};
 use crate::linalg::{ZERO_VECTOR, mat_vec};
 use crate::model::arm::{self, ArmData, ArmModel};
 
@@ -81,11 +81,7 @@ impl RobustL2 {
             computed_torque_law::<N>(&self.nominal, &mut self.data, input, self.c, &mut out.tau);
         out.estimate = ZERO_VECTOR;
         if let Some(observer) = &mut self.observer {
-            let (first, second) = match observer.inputs() {
-                ObserverInputs::ErrorAndSliding => (&errors.e, &errors.s),
-                ObserverInputs::PositionAndVelocity => (input.q, input.dq),
-            };
-            observer.estimate(first, second, &errors.s, input.update, &mut out.estimate);
+            observe(observer, input, &errors, &mut out.estimate);
         }
         let mut weighted = errors.s;
         if self.weighting == SlidingWeighting::Inertia {

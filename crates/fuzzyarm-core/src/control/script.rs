@@ -13,10 +13,8 @@
 use rhai::{Dynamic, Map};
 
 use super::gains::ControlParameters;
-use super::law::{ControlInput, ControlOutput, Controller, TrackingErrors};
-use super::observer::{
-    BasisEvaluation, FuzzyObserver, ObserverError, ObserverInputs, Structure, WeightUpdate,
-};
+use super::law::{ControlInput, ControlOutput, Controller, TrackingErrors, observe};
+use super::observer::{BasisEvaluation, FuzzyObserver, ObserverError, Structure, WeightUpdate};
 use crate::linalg::ZERO_VECTOR;
 use crate::model::arm::{self, ArmData, ArmModel};
 use crate::script::{self, Entry, Script, ScriptError};
@@ -103,11 +101,7 @@ impl ScriptedLaw {
         }
         let errors = TrackingErrors::new(N, (input.q, input.dq), input.reference, self.c);
         if let Some(observer) = &mut self.observer {
-            let (first, second) = match observer.inputs() {
-                ObserverInputs::ErrorAndSliding => (&errors.e, &errors.s),
-                ObserverInputs::PositionAndVelocity => (input.q, input.dq),
-            };
-            observer.estimate(first, second, &errors.s, input.update, &mut out.estimate);
+            observe(observer, input, &errors, &mut out.estimate);
         }
         let x = self.argument::<N>(input, &errors, &out.estimate);
         // A call at a step's start (or sampled) is the one whose state goes on; an RK4 stage's
