@@ -773,12 +773,13 @@ fn a_urdf_on_the_command_line_gives_its_dynamics_runs_and_a_configuration_to_edi
     let document = stdout_json(&out);
     assert_eq!(document["arm"]["urdf"].as_str().unwrap(), ur5);
     assert_eq!(document["control"]["l2"]["weighting"], "inertia");
-    // The Panda needs its fingers locked, and says how.
+    // The Panda's fingers are locked as a dropped file's would be, and named.
     let panda = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/robots/panda.urdf");
-    let out = fuzzyarm(&["simulate", "--urdf", panda, "--controller", "pd"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert_stderr_has(&out, "mimic joint");
-    assert_stderr_has(&out, "--locked");
+    let out = succeeds(&line(
+        "simulate --urdf {} --controller pd --set simulation.horizon=0.2",
+        &[panda],
+    ));
+    assert_stderr_has(&out, "locked panda_finger_joint1=0, panda_finger_joint2=0");
     let out = succeeds(&line(
         "compare --urdf {} --locked panda_finger_joint1=0 --locked panda_finger_joint2=0 \
          --set simulation.horizon=0.5",

@@ -99,24 +99,40 @@ impl UrdfSource {
         let Some(path) = &self.urdf else {
             return Ok(None);
         };
-        let name = register_urdf(path)?;
+        let (name, text) = register_urdf(path)?;
         let stem = path
             .file_stem()
             .map_or("urdf".into(), |s| s.to_string_lossy().into_owned());
-        let locked = self.locked.iter().cloned().collect();
+        // The user's locks, then the joints a dropped file would have locked besides them.
+        let gravity = fuzzyarm::model::spatial::Vec3::new(0.0, 0.0, -9.81);
+        let given = self.locked.iter().cloned().collect();
+        let locked = fuzzyarm::model::urdf::joints_to_lock_besides(&text, gravity, &given)
+            .map_err(|e| anyhow!("{}:\narm.urdf: {}", path.display(), e.message))?;
+        let automatic: Vec<String> = (locked.keys())
+            .filter(|name| !self.locked.iter().any(|(given, _)| given == *name))
+            .map(|name| format!("{name}={}", locked[name]))
+            .collect();
+        if !automatic.is_empty() {
+            eprintln!(
+                "{}: locked {} (as a dropped file would be; --locked NAME=VALUE holds a joint elsewhere)",
+                path.display(),
+                automatic.join(", ")
+            );
+        }
         let config = defaults::for_urdf(&stem, name, locked)
             .map_err(|e| anyhow!("{}:\n{e}", path.display()))?;
         Ok(Some(config))
     }
 }
 
-/// Reads a URDF file and registers its text under the name a configuration gives it.
-fn register_urdf(path: &Path) -> Result<String> {
+/// Reads a URDF file and registers its text under the name a configuration gives it; returns
+/// the name and the text.
+fn register_urdf(path: &Path) -> Result<(String, String)> {
     let text =
         std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
     let name = path.to_string_lossy().into_owned();
-    fuzzyarm::robots::register(&name, text);
-    Ok(name)
+    fuzzyarm::robots::register(&name, text.clone());
+    Ok((name, text))
 }
 
 impl Scenario {

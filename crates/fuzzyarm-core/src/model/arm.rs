@@ -281,8 +281,9 @@ pub struct InertiaBounds {
     pub smallest: f64,
     /// Per joint, the smallest inertia it drives with the other joints free, `1 / (M^-1)_jj`.
     pub joint: JointVector,
-    /// `M^-1` at up to [`INVERSE_SAMPLES`] of the grid's configurations, spread over it: what a
-    /// diagonal gain's fastest mode, the largest eigenvalue of `M^-1 K`, is found on.
+    /// `M^-1` at up to [`INVERSE_SAMPLES`] of the grid's configurations, spread over it, and at
+    /// the refined lightest ones: what a diagonal gain's fastest mode, the largest eigenvalue of
+    /// `M^-1 K`, is found on.
     pub inverse_samples: Vec<JointMatrix>,
 }
 
@@ -290,7 +291,9 @@ pub struct InertiaBounds {
 pub const INVERSE_SAMPLES: usize = 256;
 
 /// [`InertiaBounds`] over a grid (`M` does not depend on the first joint: it turns the whole
-/// arm). Not for the step loop.
+/// arm), each bound then refined from the grid point that gave it ([`refine`]): on a 6- or
+/// 7-joint arm the grid has 4 or 5 points per joint, and an arm's lightest configuration can
+/// lie between them. Not for the step loop.
 pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
     let n = model.dof();
     let dims = n.saturating_sub(1);
@@ -308,8 +311,10 @@ pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
     let mut bounds = InertiaBounds {
         smallest: f64::INFINITY,
         joint: [f64::INFINITY; crate::linalg::MAX_JOINTS],
-        inverse_samples: Vec::with_capacity(INVERSE_SAMPLES.min(total)),
+        inverse_samples: Vec::with_capacity(INVERSE_SAMPLES.min(total) + n + 1),
     };
+    // Where each bound was found: the smallest eigenvalue's, then each joint's.
+    let mut lightest = vec![ZERO_VECTOR; n + 1];
     let stride = total.div_ceil(INVERSE_SAMPLES).max(1);
     for index in 0..total {
         let mut rest = index;
@@ -318,32 +323,114 @@ pub fn inertia_bounds(model: &ArmModel) -> InertiaBounds {
             *joint = low + (rest % per_dim) as f64 / per_dim as f64 * (high - low);
             rest /= per_dim;
         }
-        kinematics(model, &mut data, &q);
-        mass_matrix(model, &mut data);
-        let mass = &data.terms().mass;
-        bounds.smallest = bounds
-            .smallest
-            .min(crate::linalg::smallest_eigenvalue(n, mass));
-        let mut inverse = crate::linalg::ZERO_MATRIX;
-        let mut solved = true;
+        let at = inertias_at(model, &mut data, &q);
+        if at.smallest < bounds.smallest {
+            (bounds.smallest, lightest[0]) = (at.smallest, q);
+        }
+        let Some(inverse) = at.inverse else {
+            continue;
+        };
         for j in 0..n {
-            let mut unit = ZERO_VECTOR;
-            unit[j] = 1.0;
-            let mut column = ZERO_VECTOR;
-            if crate::linalg::cholesky_solve(n, mass, &unit, &mut column).is_ok() {
-                bounds.joint[j] = bounds.joint[j].min(1.0 / column[j]);
-                for i in 0..n {
-                    inverse[i][j] = column[i];
-                }
-            } else {
-                solved = false;
+            if at.joint[j] < bounds.joint[j] {
+                (bounds.joint[j], lightest[j + 1]) = (at.joint[j], q);
             }
         }
-        if solved && index % stride == 0 {
+        if index % stride == 0 {
             bounds.inverse_samples.push(inverse);
         }
     }
+    if dims > 1 {
+        let step = |j: usize| (ranges[j].1 - ranges[j].0) / per_dim as f64;
+        for (target, start) in lightest.into_iter().enumerate() {
+            let measure = |at: &Inertias| match target {
+                0 => at.smallest,
+                j => at.joint[j - 1],
+            };
+            let (q, at) = refine(model, &mut data, start, &ranges, step, measure);
+            bounds.smallest = bounds.smallest.min(at.smallest);
+            for j in 0..n {
+                bounds.joint[j] = bounds.joint[j].min(at.joint[j]);
+            }
+            if let Some(inverse) = inertias_at(model, &mut data, &q).inverse {
+                bounds.inverse_samples.push(inverse);
+            }
+        }
+    }
     bounds
+}
+
+/// What [`inertia_bounds`] reads of `M(q)`: its smallest eigenvalue, each joint's inertia with
+/// the others free `1 / (M^-1)_jj`, and `M^-1` (None if `M` is not positive definite).
+struct Inertias {
+    smallest: f64,
+    joint: JointVector,
+    inverse: Option<crate::linalg::JointMatrix>,
+}
+
+fn inertias_at(model: &ArmModel, data: &mut ArmData, q: &JointVector) -> Inertias {
+    let n = model.dof();
+    kinematics(model, data, q);
+    mass_matrix(model, data);
+    let mass = &data.terms().mass;
+    let mut at = Inertias {
+        smallest: crate::linalg::smallest_eigenvalue(n, mass),
+        joint: [f64::INFINITY; crate::linalg::MAX_JOINTS],
+        inverse: None,
+    };
+    let mut inverse = crate::linalg::ZERO_MATRIX;
+    for j in 0..n {
+        let mut unit = ZERO_VECTOR;
+        unit[j] = 1.0;
+        let mut column = ZERO_VECTOR;
+        if crate::linalg::cholesky_solve(n, mass, &unit, &mut column).is_err() {
+            return at;
+        }
+        at.joint[j] = 1.0 / column[j];
+        for i in 0..n {
+            inverse[i][j] = column[i];
+        }
+    }
+    at.inverse = Some(inverse);
+    at
+}
+
+/// Coordinate descent on `measure` from `start` within `ranges` (joint 0 turns the whole arm and
+/// is left alone): steps of a half, a quarter, an eighth and a sixteenth of a grid cell
+/// (`cell(j)`), each tried both ways on every joint until none lowers it (at most four sweeps a
+/// size), at configurations where `M` is positive definite.
+fn refine(
+    model: &ArmModel,
+    data: &mut ArmData,
+    start: JointVector,
+    ranges: &[(f64, f64)],
+    cell: impl Fn(usize) -> f64,
+    measure: impl Fn(&Inertias) -> f64,
+) -> (JointVector, Inertias) {
+    const HALVINGS: usize = 4;
+    const SWEEPS: usize = 4;
+    let n = model.dof();
+    let mut q = start;
+    let mut best = inertias_at(model, data, &q);
+    for halving in 0..HALVINGS {
+        let scale = 0.5_f64.powi(halving as i32 + 1);
+        for _ in 0..SWEEPS {
+            let mut improved = false;
+            for j in 1..n {
+                for sign in [-1.0, 1.0] {
+                    let mut trial = q;
+                    trial[j] = (q[j] + sign * scale * cell(j)).clamp(ranges[j].0, ranges[j].1);
+                    let at = inertias_at(model, data, &trial);
+                    if at.inverse.is_some() && measure(&at) < measure(&best) {
+                        (q, best, improved) = (trial, at, true);
+                    }
+                }
+            }
+            if !improved {
+                break;
+            }
+        }
+    }
+    (q, best)
 }
 
 /// Smallest eigenvalue of `M` over a grid of configurations ([`inertia_bounds`]).

@@ -203,7 +203,10 @@ impl<'a> Chain<'a> {
                     joint.child.link
                 ));
             }
-            if joint.mimic.is_some() && !options.locked_joints.contains_key(name) {
+            if joint.mimic.is_some()
+                && joint.joint_type != urdf_rs::JointType::Fixed
+                && !options.locked_joints.contains_key(name)
+            {
                 return fail_as(
                     UrdfErrorKind::MimicJoint,
                     format!(
@@ -582,9 +585,20 @@ fn moving_joint(joint: &urdf_rs::Joint, path: Placement) -> Result<SpatialJoint,
 
 /// The joints to hold so that `text` reads as a serial chain of at most 7 moving joints: its
 /// mimic joints, then, while the moving joints branch, every moving joint of the smaller branch
-/// (a gripper's fingers), and while they are too many, those beyond the seventh; each at 0 or
-/// the nearest limit. An import uses this and says which joints it locked.
+/// (a gripper's fingers), and while they are too many, those beyond the seventh; then a gripper
+/// at the chain's tip ([`gripper_at_the_tip`]); each at 0 or the nearest limit. An import and
+/// the command line's `--urdf` use this and say which joints they locked.
 pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>, UrdfError> {
+    joints_to_lock_besides(text, gravity, &BTreeMap::new())
+}
+
+/// [`joints_to_lock`] when the user holds `given` already (the command line's `--locked`): they
+/// are locked at their values first, and the rest is chosen around them.
+pub fn joints_to_lock_besides(
+    text: &str,
+    gravity: Vec3,
+    given: &BTreeMap<String, f64>,
+) -> Result<BTreeMap<String, f64>, UrdfError> {
     let robot = parse(text)?;
     let held_at = |joint: &urdf_rs::Joint| {
         let (low, high) = (joint.limit.lower, joint.limit.upper);
@@ -601,16 +615,22 @@ pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>
     let mut locked: BTreeMap<String, f64> = robot
         .joints
         .iter()
-        .filter(|j| j.mimic.is_some())
+        .filter(|j| j.mimic.is_some() && j.joint_type != urdf_rs::JointType::Fixed)
         .map(|j| (j.name.clone(), held_at(j)))
         .collect();
+    locked.extend(given.iter().map(|(name, value)| (name.clone(), *value)));
     loop {
         let options = UrdfOptions {
             locked_joints: &locked,
             gravity,
         };
         match read(text, &options) {
-            Ok(_) => return Ok(locked),
+            Ok(chain) => {
+                if let Some((name, value)) = gripper_at_the_tip(&chain, &robot, held_at) {
+                    locked.insert(name, value);
+                }
+                return Ok(locked);
+            }
             Err(error)
                 if matches!(
                     error.kind,
@@ -626,6 +646,31 @@ pub fn joints_to_lock(text: &str, gravity: Vec3) -> Result<BTreeMap<String, f64>
             Err(error) => return Err(error),
         }
     }
+}
+
+/// The chain's last moving joint when its name says it is a tool's (gripper, finger, jaw,
+/// claw, hand) and the joint before it says not: a gripper at the wrist, which the defaults'
+/// reference would open and close as if it were part of the arm, driving a link far lighter
+/// than the arm's. A finger robot (every joint a finger's) keeps its joints.
+fn gripper_at_the_tip(
+    chain: &SpatialModel,
+    robot: &urdf_rs::Robot,
+    held_at: impl Fn(&urdf_rs::Joint) -> f64,
+) -> Option<(String, f64)> {
+    const TOOL_WORDS: [&str; 5] = ["gripper", "finger", "jaw", "claw", "hand"];
+    let is_tool = |name: &str| {
+        let name = name.to_ascii_lowercase();
+        TOOL_WORDS.iter().any(|word| name.contains(word))
+    };
+    let joints = chain.joints();
+    let [.., before, last] = joints else {
+        return None;
+    };
+    if !is_tool(&last.name) || is_tool(&before.name) {
+        return None;
+    }
+    let joint = robot.joints.iter().find(|j| j.name == last.name)?;
+    Some((last.name.clone(), held_at(joint)))
 }
 
 /// Refuses a chain whose mass matrix is singular at `q = 0`: a joint that drives no inertia
