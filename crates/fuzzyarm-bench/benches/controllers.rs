@@ -166,11 +166,11 @@ fn tool_path(c: &mut Criterion) {
     for (name, plan) in [
         (
             "a step's reference, the path's spline",
-            Plan::new(&model, &[], circle.path.as_ref(), &initial),
+            Plan::new(&model, &Default::default(), circle.path.as_ref(), &initial).unwrap(),
         ),
         (
             "a step's reference, six sines",
-            Plan::new(&model, &sines.trajectory, None, &initial),
+            Plan::new(&model, &sines.trajectory, None, &initial).unwrap(),
         ),
     ] {
         let mut out = JointReference::default();
@@ -179,7 +179,8 @@ fn tool_path(c: &mut Criterion) {
         group.bench_function(name, |b| {
             b.iter(|| {
                 t += 1e-3;
-                plan.evaluate_n::<6>(black_box(t), &mut phases, &mut out);
+                plan.evaluate_n::<6>(black_box(t), &mut phases, &mut out)
+                    .unwrap();
                 black_box(out.acceleration[0])
             })
         });

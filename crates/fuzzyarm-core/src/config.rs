@@ -15,7 +15,8 @@ use crate::model::spatial::Vec3;
 use crate::model::urdf::{self, UrdfOptions};
 use crate::model::{ArmError, ArmModel, LinkParameters, PlantParameters};
 use crate::robots;
-use crate::trajectory::{JointTrajectory, ToolPath};
+use crate::script::{Entry, Script};
+use crate::trajectory::{ToolPath, Trajectory};
 use crate::uncertainty::Uncertainty;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -43,9 +44,10 @@ pub struct Config {
     pub arm: ArmParameters,
     #[serde(default)]
     pub plant: PlantParameters,
-    /// One trajectory per joint (empty with a `path`).
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub trajectory: Vec<JointTrajectory>,
+    /// One trajectory per joint, or `{"kind": "script", "source": ...}` for them all (unset
+    /// with a `path`).
+    #[serde(default, skip_serializing_if = "Trajectory::is_unset")]
+    pub trajectory: Trajectory,
     /// A point of a link along a path in task space, resolved into the joints' reference by
     /// inverse kinematics (instead of `trajectory`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -407,7 +409,7 @@ impl Config {
         check.field("plant", |check| self.plant.check(n, links.as_ref(), check));
         match &self.path {
             Some(path) => {
-                if !self.trajectory.is_empty() {
+                if !self.trajectory.is_unset() {
                     check.fail(
                         "trajectory",
                         "give either a trajectory per joint or a path, not both",
@@ -415,9 +417,16 @@ impl Config {
                 }
                 check.field("path", |check| path.check(n, links.as_ref(), check));
             }
-            None => {
-                check.per_joint("trajectory", self.trajectory.len(), n);
-            }
+            None => match self.trajectory.script() {
+                Some(script) => {
+                    if let Err(error) = Script::compile(script.source(), Entry::Reference) {
+                        check.fail("trajectory.source", error.to_string());
+                    }
+                }
+                None => {
+                    check.per_joint("trajectory", self.trajectory.len(), n);
+                }
+            },
         }
         for (i, joint) in self.trajectory.iter().enumerate() {
             check.field("trajectory", |check| {

@@ -327,3 +327,129 @@ fn a_scripted_disturbance_is_part_of_the_true_d() {
         "{error}"
     );
 }
+
+/// paper-nominal with its reference written as a script: `qd = sin t` on both joints.
+fn with_reference(source: &str) -> Config {
+    let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    config.trajectory = fuzzyarm_core::trajectory::Trajectory::Script(
+        fuzzyarm_core::trajectory::ReferenceScript::Script {
+            source: source.to_string(),
+        },
+    );
+    config
+}
+
+const SINE_REFERENCE: &str = "fn reference(t) {\n  let s = t.sin();\n  let c = t.cos();\n  #{ qd: [s, s], dqd: [c, c], ddqd: [-s, -s] }\n}";
+
+#[test]
+fn a_scripted_reference_is_followed_as_the_sines_it_writes() {
+    let config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
+    let scripted = with_reference(SINE_REFERENCE);
+    scripted.validate().unwrap();
+    // The same reference to rounding (the compiled sine goes through a cached phase), so the
+    // same runs: every joint's RMS error to 1e-9 of its size.
+    for kind in [ControllerKind::Pd, ControllerKind::Proposed] {
+        let expected = run(&config, kind).unwrap();
+        let got = run(&scripted, kind).unwrap();
+        assert!(got.divergence.is_none(), "{kind}: {:?}", got.divergence);
+        for (a, b) in expected.metrics.rms_e.iter().zip(&got.metrics.rms_e) {
+            assert!(
+                (a - b).abs() <= 1e-9 * a.abs(),
+                "{kind}: RMS e {a} against {b}"
+            );
+        }
+    }
+    // It travels in the JSON as a trajectory of kind script, and comes back unchanged.
+    let text = scripted.to_json();
+    assert!(text.contains("\"kind\": \"script\""), "{text}");
+    assert_eq!(Config::from_json(&text).unwrap(), scripted);
+}
+
+#[test]
+fn a_failing_reference_stops_the_runs_with_when_and_why() {
+    let source = "fn reference(t) {\n  let q = if t > 0.25 { [0.0] } else { [0.0, 0.0] };\n  #{ qd: q, dqd: [0.0, 0.0], ddqd: [0.0, 0.0] }\n}";
+    let output = run(&with_reference(source), ControllerKind::Proposed).unwrap();
+    let divergence = output.divergence.expect("the run stops");
+    assert!((divergence.time - 0.2501).abs() < 1e-9, "{divergence}");
+    assert!(
+        (divergence.reason).contains(
+            "fn reference(t) failed at t = 0.2501 s: qd must be an array of 2 numbers, not 1"
+        ),
+        "{divergence}"
+    );
+    for (source, expected) in [
+        (
+            "fn reference(t) { [0.0, 0.0] }",
+            "the reference must be a map",
+        ),
+        (
+            "fn reference(t) { #{ qd: [0.0, 0.0], dqd: [0.0, 0.0] } }",
+            "gives no ddqd",
+        ),
+        (
+            "fn reference(t) { #{ qd: [0, 0], dqd: [0, 0], ddqd: [0, 0], q: 1 } }",
+            "a key 'q'",
+        ),
+    ] {
+        let output = run(&with_reference(source), ControllerKind::Pd).unwrap();
+        let reason = output.divergence.expect(source).reason;
+        assert!(reason.contains(expected), "{source}: {reason}");
+    }
+    // A syntax error is the configuration's, with its line.
+    let error = with_reference("fn reference(t) {\n  #{ qd: [0.0, 0.0] \n}")
+        .validate()
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("trajectory.source: line"), "{error}");
+    let error = with_reference("fn control(x) { 0 }")
+        .validate()
+        .unwrap_err();
+    assert!(
+        error.to_string().contains("defines no fn reference(t)"),
+        "{error}"
+    );
+    // A list stays one trajectory per joint, with its own errors.
+    let error = Config::from_json(
+        &fuzzyarm_core::presets::load("paper-nominal")
+            .unwrap()
+            .to_json()
+            .replace("\"angular_frequency\"", "\"frequency\""),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(error.contains("unknown field `frequency`"), "{error}");
+    // A map that is not a script says what a map and a list are.
+    let mut json: serde_json::Value = serde_json::from_str(
+        &fuzzyarm_core::presets::load("paper-nominal")
+            .unwrap()
+            .to_json(),
+    )
+    .unwrap();
+    json["trajectory"] = serde_json::json!({"kind": "sine", "amplitude": 1.0});
+    let error = Config::from_json(&json.to_string())
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("trajectory"), "{error}");
+    assert!(
+        error.contains("one trajectory per joint is a list"),
+        "{error}"
+    );
+}
+
+#[test]
+fn a_failing_reference_is_the_reason_even_for_a_scripted_law() {
+    // The law fails in turn on the reference's NaN: the reference's fault is the one reported.
+    let source = "fn reference(t) {\n  if t > 0.1 { throw \"no reference\"; }\n  #{ qd: [0.0, 0.0], dqd: [0.0, 0.0], ddqd: [0.0, 0.0] }\n}";
+    let config = with_script(
+        with_reference(source),
+        template("pd").unwrap().source,
+        false,
+    );
+    let output = run(&config, ControllerKind::Script).unwrap();
+    let reason = output.divergence.expect("the run stops").reason;
+    assert!(
+        reason.contains("fn reference(t) failed at t = 0.1001 s"),
+        "{reason}"
+    );
+    assert!(reason.contains("no reference"), "{reason}");
+}

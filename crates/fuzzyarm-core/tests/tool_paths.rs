@@ -19,13 +19,13 @@ use fuzzyarm_core::trajectory::{
 fn plan_of(config: &Config) -> (ArmModel, Plan) {
     let model = config.arm.model().unwrap();
     let initial = vector_from_slice(&config.initial.q);
-    let plan = Plan::new(&model, &config.trajectory, config.path.as_ref(), &initial);
+    let plan = Plan::new(&model, &config.trajectory, config.path.as_ref(), &initial).unwrap();
     (model, plan)
 }
 
 fn reference(plan: &Plan, t: f64) -> JointReference {
     let mut out = JointReference::default();
-    plan.evaluate(t, &mut Default::default(), &mut out);
+    plan.evaluate(t, &mut Default::default(), &mut out).unwrap();
     out
 }
 

@@ -17,7 +17,7 @@ use crate::model::frames;
 use crate::session::Session;
 use crate::trajectory::follow;
 use crate::trajectory::follow_path;
-use crate::trajectory::{JointTrajectory, PathShape, ToolPath, Waypoint};
+use crate::trajectory::{PathShape, ToolPath, Trajectory, Waypoint};
 
 /// The hand's goal and what the configuration held before following.
 #[derive(Debug, Clone, PartialEq)]
@@ -31,7 +31,7 @@ pub struct Follower {
     /// The path this follower last wrote: one the configuration no longer holds (another was
     /// loaded) ends follow mode.
     pub written: Option<ToolPath>,
-    before: (Vec<JointTrajectory>, Option<ToolPath>),
+    before: (Trajectory, Option<ToolPath>),
 }
 
 impl Follower {

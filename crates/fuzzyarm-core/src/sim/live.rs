@@ -54,7 +54,7 @@ impl Simulation {
                     &config.trajectory,
                     config.path.as_ref(),
                     &self.setup.initial.q,
-                );
+                )?;
             }
             self.config = config.clone();
             self.stability =
@@ -72,9 +72,11 @@ impl Simulation {
         let n = self.setup.joints;
         let t = self.time();
         let mut reference = JointReference::default();
-        self.setup
-            .plan
-            .evaluate(t, &mut [CellSinCos::default(); MAX_JOINTS], &mut reference);
+        // A failed script's NaN makes V NaN, as the run it stopped.
+        let _ =
+            self.setup
+                .plan
+                .evaluate(t, &mut [CellSinCos::default(); MAX_JOINTS], &mut reference);
         let (q, dq) = (self.state.q, self.state.dq);
         let errors = TrackingErrors::new(n, (&q, &dq), &reference, c);
         arm::kinematics(&self.setup.nominal, &mut self.workspace.nominal_data, &q);

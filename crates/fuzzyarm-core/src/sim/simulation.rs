@@ -34,6 +34,8 @@ pub enum BuildError {
     Arm(#[from] crate::model::ArmError),
     #[error(transparent)]
     Law(#[from] control::LawError),
+    #[error("trajectory: {0}")]
+    Reference(#[from] crate::script::ScriptError),
 }
 
 /// A run that stopped because the state left the physically meaningful range.
@@ -148,6 +150,8 @@ pub(super) struct Workspace {
     pub(super) reference_phases: [CellSinCos; MAX_JOINTS],
     /// The controller's output at an RK4 stage (continuous evaluation).
     pub(super) stage_output: ControlOutput,
+    /// Why a scripted reference failed (the run stops).
+    pub(super) reference_fault: Option<String>,
 }
 
 /// What the run has produced so far.
@@ -201,7 +205,7 @@ impl Simulation {
             &config.trajectory,
             config.path.as_ref(),
             &initial.q,
-        );
+        )?;
         let workspace = Workspace {
             plant_data: ArmData::new(&plant.arm),
             nominal_data: ArmData::new(&nominal),
@@ -209,6 +213,7 @@ impl Simulation {
             stage_reference: JointReference::default(),
             reference_phases: [CellSinCos::default(); MAX_JOINTS],
             stage_output: ControlOutput::default(),
+            reference_fault: None,
         };
         Ok(Self {
             setup: Setup {
@@ -311,8 +316,11 @@ impl Simulation {
     pub fn desired_at(&self, t: f64) -> JointVector {
         let mut reference = JointReference::default();
         let mut phases = [CellSinCos::default(); MAX_JOINTS];
-        self.setup.plan.evaluate(t, &mut phases, &mut reference);
-        reference.position
+        match self.setup.plan.evaluate(t, &mut phases, &mut reference) {
+            Ok(()) => reference.position,
+            // A failed script's reference: where the arm started, for drawing.
+            Err(_) => self.setup.initial.q,
+        }
     }
 
     /// Whether the metrics window `[0, horizon]` is complete.
@@ -330,6 +338,7 @@ impl Simulation {
         self.state = self.setup.initial;
         self.controller.reset();
         self.plant.forget_script_sample();
+        self.workspace.reference_fault = None;
         self.held = ControlOutput::default();
         self.outputs.recorder.clear();
         self.outputs.metrics = Self::new_metrics(&self.config, self.setup.kind);
@@ -407,11 +416,13 @@ impl Simulation {
         q: &JointVector,
         dq: &JointVector,
     ) -> JointVector {
-        self.setup.plan.evaluate_n::<N>(
+        if let Err(fault) = self.setup.plan.evaluate_n::<N>(
             t,
             &mut self.workspace.reference_phases,
             &mut self.workspace.stage_reference,
-        );
+        ) {
+            self.workspace.reference_fault.get_or_insert(fault);
+        }
         let input = ControlInput {
             t,
             q,
@@ -442,8 +453,8 @@ impl Simulation {
         let (q, dq) = (self.state.q, self.state.dq);
         let sampled = self.config.simulation.evaluation == Evaluation::Sampled;
         self.start_step::<N>(step, t, &q, &dq, sampled);
-        if self.plant.fault().is_some() {
-            // Before the metrics read the failed disturbance's NaN.
+        if self.plant.fault().is_some() || self.workspace.reference_fault.is_some() {
+            // Before the metrics read the failed script's NaN.
             return Err(self.diverged(String::new()));
         }
 
@@ -490,11 +501,13 @@ impl Simulation {
         dq: &JointVector,
         sampled: bool,
     ) {
-        self.setup.plan.evaluate_n::<N>(
+        if let Err(fault) = self.setup.plan.evaluate_n::<N>(
             t,
             &mut self.workspace.reference_phases,
             &mut self.workspace.reference,
-        );
+        ) {
+            self.workspace.reference_fault.get_or_insert(fault);
+        }
         self.plant.sample_script::<N>(t, q, dq);
         // A torque sampled at every step (the paper's) skips the division.
         if sampled
@@ -604,10 +617,13 @@ impl Simulation {
     }
 
     /// A divergence in the current step, dated at its start (the last good state). A script
-    /// that failed (the law's, the disturbance's) is the reason, whatever it did to the state.
+    /// that failed (the reference's, the law's, the disturbance's) is the reason.
     #[cold]
     fn diverged(&self, reason: String) -> Divergence {
-        let fault = self.controller.fault().or(self.plant.fault());
+        // A failed reference first: a scripted law fails in turn on its NaN.
+        let fault = (self.workspace.reference_fault.as_deref())
+            .or(self.controller.fault())
+            .or(self.plant.fault());
         Divergence {
             time: self.time(),
             reason: fault.map_or(reason, str::to_string),

@@ -65,6 +65,7 @@ impl Simulation {
         self.config.plant.pushes = pushes;
         self.plant.set_live(&self.config.plant);
         self.plant.forget_script_sample();
+        self.workspace.reference_fault = None;
         self.stability = snapshot.stability.clone();
         self.outputs
             .recorder

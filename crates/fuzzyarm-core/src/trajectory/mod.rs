@@ -6,11 +6,13 @@ pub mod follow_path;
 pub mod path;
 mod reference;
 pub mod resolve;
+mod scripted;
 
 use crate::model::ArmModel;
 pub use path::{PathPlane, PathShape, ToolPath, Waypoint};
 pub use reference::JointReference;
 pub use resolve::{PathWarning, PathWarningKind, ResolvedPath};
+pub use scripted::{ReferenceScript, ScriptedReference};
 
 use crate::check::{ANGLE, Checker, Range, TIME};
 use crate::linalg::{JointVector, MAX_JOINTS};
@@ -68,6 +70,118 @@ pub enum JointTrajectory {
         #[schemars(transform = JointTrajectory::DURATION.schema())]
         duration: f64,
     },
+}
+
+/// One trajectory per joint, or a script for them all.
+#[derive(Debug, Clone, PartialEq, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum Trajectory {
+    Joints(Vec<JointTrajectory>),
+    Script(ReferenceScript),
+}
+
+impl Default for Trajectory {
+    fn default() -> Self {
+        Trajectory::Joints(Vec::new())
+    }
+}
+
+impl From<Vec<JointTrajectory>> for Trajectory {
+    fn from(joints: Vec<JointTrajectory>) -> Self {
+        Trajectory::Joints(joints)
+    }
+}
+
+/// The per-joint trajectories (none for a script), to read and edit as a slice.
+impl std::ops::Deref for Trajectory {
+    type Target = [JointTrajectory];
+    fn deref(&self) -> &[JointTrajectory] {
+        match self {
+            Trajectory::Joints(joints) => joints,
+            Trajectory::Script(_) => &[],
+        }
+    }
+}
+
+impl std::ops::DerefMut for Trajectory {
+    fn deref_mut(&mut self) -> &mut [JointTrajectory] {
+        match self {
+            Trajectory::Joints(joints) => joints,
+            Trajectory::Script(_) => &mut [],
+        }
+    }
+}
+
+impl<'a> IntoIterator for &'a Trajectory {
+    type Item = &'a JointTrajectory;
+    type IntoIter = std::slice::Iter<'a, JointTrajectory>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl Trajectory {
+    /// Neither a trajectory per joint nor a script (a path gives the reference).
+    pub fn is_unset(&self) -> bool {
+        matches!(self, Trajectory::Joints(joints) if joints.is_empty())
+    }
+
+    /// No reference of its own: a path's, from now on.
+    pub fn clear(&mut self) {
+        *self = Trajectory::default();
+    }
+
+    /// The first `joints` per-joint trajectories (a script stays whole).
+    pub fn truncate(&mut self, joints: usize) {
+        if let Trajectory::Joints(list) = self {
+            list.truncate(joints);
+        }
+    }
+
+    pub fn script(&self) -> Option<&ReferenceScript> {
+        match self {
+            Trajectory::Script(script) => Some(script),
+            Trajectory::Joints(_) => None,
+        }
+    }
+}
+
+/// A list reads as one trajectory per joint, a map as a script: each with its own errors
+/// (an untagged enum would only say that neither matched).
+impl<'de> Deserialize<'de> for Trajectory {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = Trajectory;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(
+                    "a list of one trajectory per joint, or {\"kind\": \"script\", \"source\": ...}",
+                )
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> Result<Trajectory, A::Error> {
+                let deserializer = serde::de::value::SeqAccessDeserializer::new(seq);
+                Vec::deserialize(deserializer).map(Trajectory::Joints)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<Trajectory, A::Error> {
+                let deserializer = serde::de::value::MapAccessDeserializer::new(map);
+                ReferenceScript::deserialize(deserializer)
+                    .map(Trajectory::Script)
+                    .map_err(|error| {
+                        serde::de::Error::custom(format!(
+                            "a map here is a scripted reference, {{\"kind\": \"script\", \"source\": ...}}; \
+                             one trajectory per joint is a list ({error})"
+                        ))
+                    })
+            }
+        }
+        deserializer.deserialize_any(Visitor)
+    }
 }
 
 /// Desired position, velocity and acceleration of one joint.
@@ -177,66 +291,77 @@ impl JointTrajectory {
     }
 }
 
-/// The joint-space reference a simulation follows: a trajectory per joint, or a tool path
-/// resolved into joint space when the simulation was built.
+/// The joint-space reference a simulation follows: a trajectory per joint, a script for the
+/// whole arm, or a tool path resolved into joint space when the simulation was built.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Plan {
     Joints(Vec<JointTrajectory>),
+    Script(ScriptedReference),
     Path(std::sync::Arc<ResolvedPath>),
 }
 
 impl Plan {
     /// The configuration's reference on `model` (a path is resolved from its posture, or
-    /// from `initial` where it gives none).
+    /// from `initial` where it gives none); a script that does not compile is an error.
     pub fn new(
         model: &crate::model::ArmModel,
-        trajectory: &[JointTrajectory],
+        trajectory: &Trajectory,
         path: Option<&ToolPath>,
         initial: &JointVector,
-    ) -> Self {
-        let Some(path) = path else {
-            return Plan::Joints(trajectory.to_vec());
-        };
-        let posture = match path.posture.is_empty() {
-            true => *initial,
-            false => crate::linalg::vector_from_slice(&path.posture),
-        };
-        Plan::Path(resolve_cached(model, path, &posture))
+    ) -> Result<Self, crate::script::ScriptError> {
+        if let Some(path) = path {
+            let posture = match path.posture.is_empty() {
+                true => *initial,
+                false => crate::linalg::vector_from_slice(&path.posture),
+            };
+            return Ok(Plan::Path(resolve_cached(model, path, &posture)));
+        }
+        Ok(match trajectory {
+            Trajectory::Joints(joints) => Plan::Joints(joints.clone()),
+            Trajectory::Script(script) => {
+                Plan::Script(ScriptedReference::compile(script.source(), model.dof())?)
+            }
+        })
     }
 
     /// What resolving the path warned of (nothing for joint trajectories).
     pub fn warnings(&self) -> &[PathWarning] {
         match self {
-            Plan::Joints(_) => &[],
+            Plan::Joints(_) | Plan::Script(_) => &[],
             Plan::Path(path) => &path.warnings,
         }
     }
 
-    /// [`evaluate_n`] or the resolved path's spline at `t`.
+    /// [`evaluate_n`], the script, or the resolved path's spline at `t`; a script's fault
+    /// leaves NaN in `out` and says why.
     #[inline(always)]
     pub fn evaluate_n<const N: usize>(
         &self,
         t: f64,
         phases: &mut [CellSinCos; MAX_JOINTS],
         out: &mut JointReference,
-    ) {
+    ) -> Result<(), String> {
         match self {
             Plan::Joints(joints) => evaluate_n::<N>(joints, t, phases, out),
+            Plan::Script(script) => return script.evaluate(t, out),
             Plan::Path(path) => path.evaluate(t, out),
         }
+        Ok(())
     }
 
-    /// [`evaluate`] or the resolved path's spline at `t`.
+    /// [`evaluate`], the script, or the resolved path's spline at `t` (as [`Plan::evaluate_n`]).
     pub fn evaluate(
         &self,
         t: f64,
         phases: &mut [CellSinCos; MAX_JOINTS],
         out: &mut JointReference,
-    ) {
+    ) -> Result<(), String> {
         match self {
             Plan::Joints(joints) => evaluate(joints, t, phases, out),
+            Plan::Script(script) => return script.evaluate(t, out),
             Plan::Path(path) => path.evaluate(t, out),
         }
+        Ok(())
     }
 }
 
