@@ -617,10 +617,9 @@ impl Simulation {
     }
 
     /// A divergence in the current step, dated at its start (the last good state). A script
-    /// that failed (the reference's, the law's, the disturbance's) is the reason.
+    /// that failed is the reason: the reference's first (a scripted law fails on its NaN).
     #[cold]
     fn diverged(&self, reason: String) -> Divergence {
-        // A failed reference first: a scripted law fails in turn on its NaN.
         let fault = (self.workspace.reference_fault.as_deref())
             .or(self.controller.fault())
             .or(self.plant.fault());
