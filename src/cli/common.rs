@@ -104,12 +104,11 @@ impl UrdfSource {
             .file_stem()
             .map_or("urdf".into(), |s| s.to_string_lossy().into_owned());
         // The user's locks, then the joints a dropped file would have locked besides them.
-        let gravity = fuzzyarm::model::spatial::Vec3::new(0.0, 0.0, -9.81);
         let given = self.locked.iter().cloned().collect();
-        let locked = fuzzyarm::model::urdf::joints_to_lock_besides(&text, gravity, &given)
-            .map_err(|e| anyhow!("{}:\narm.urdf: {}", path.display(), e.message))?;
+        let (config, locked) = defaults::for_urdf_document(&stem, &text, name, &given)
+            .map_err(|e| anyhow!("{}:\n{e}", path.display()))?;
         let automatic: Vec<String> = (locked.keys())
-            .filter(|name| !self.locked.iter().any(|(given, _)| given == *name))
+            .filter(|name| !given.contains_key(*name))
             .map(|name| format!("{name}={}", locked[name]))
             .collect();
         if !automatic.is_empty() {
@@ -119,8 +118,6 @@ impl UrdfSource {
                 automatic.join(", ")
             );
         }
-        let config = defaults::for_urdf(&stem, name, locked)
-            .map_err(|e| anyhow!("{}:\n{e}", path.display()))?;
         Ok(Some(config))
     }
 }

@@ -13,6 +13,7 @@ use crate::model::spatial::{JointKind, SpatialJoint};
 use crate::presets::{self, PresetError};
 use crate::sim::stability::HOLD_LIMIT;
 use crate::trajectory::JointTrajectory;
+use std::collections::BTreeMap;
 
 /// The closed loop's fastest rate a new URDF arm's defaults aim at, as a fraction of the
 /// sampled loop's limit `HOLD_LIMIT / Ts` ([`crate::sim::stability`]): a fifth leaves room for
@@ -66,7 +67,7 @@ const REFERENCE_EFFORT_FRACTION: f64 = 0.5;
 pub fn for_urdf(
     name: &str,
     source: String,
-    locked_joints: std::collections::BTreeMap<String, f64>,
+    locked_joints: BTreeMap<String, f64>,
 ) -> Result<Config, ConfigError> {
     let arm = ArmParameters::urdf(source, locked_joints);
     let model = urdf_model(&arm)?;
@@ -404,14 +405,28 @@ fn leave_out_slow_conventional(config: &mut Config) {
 pub fn for_urdf_text(
     name: &str,
     text: &str,
-) -> Result<(Config, std::collections::BTreeMap<String, f64>), ConfigError> {
+) -> Result<(Config, BTreeMap<String, f64>), ConfigError> {
+    for_urdf_document(name, text, text.to_string(), &BTreeMap::new())
+}
+
+/// [`for_urdf_text`] with the joints the user holds already (`given`, the command line's
+/// `--locked`), the others chosen around them
+/// ([`crate::model::urdf::joints_to_lock_besides`]); the configuration names `source`, the text
+/// or a registered file name. Returns it and every locked joint.
+pub fn for_urdf_document(
+    name: &str,
+    text: &str,
+    source: String,
+    given: &BTreeMap<String, f64>,
+) -> Result<(Config, BTreeMap<String, f64>), ConfigError> {
     let gravity = crate::model::spatial::Vec3::new(0.0, 0.0, -9.81);
-    let locked = crate::model::urdf::joints_to_lock(text, gravity).map_err(|error| {
-        ConfigError::Invalid(vec![FieldError {
-            path: "arm.urdf".into(),
-            message: error.message,
-        }])
-    })?;
-    let config = for_urdf(name, text.to_string(), locked.clone())?;
+    let locked =
+        crate::model::urdf::joints_to_lock_besides(text, gravity, given).map_err(|error| {
+            ConfigError::Invalid(vec![FieldError {
+                path: "arm.urdf".into(),
+                message: error.message,
+            }])
+        })?;
+    let config = for_urdf(name, source, locked.clone())?;
     Ok((config, locked))
 }
