@@ -26,6 +26,10 @@ use web_time::Instant;
 /// rasterising without a GPU), the simulation still keeps real time and the rest of the
 /// interval stays for drawing. Beyond it the real-time factor drops.
 pub const STEP_SHARE_OF_FRAME: f64 = 0.4;
+/// The share after a frame whose budget ran out, and while running to the end: real time comes
+/// first, so runs that need more than STEP_SHARE_OF_FRAME (a scripted law beside the five, in a
+/// page without a GPU) take it from the frame rate, only while they need it.
+pub const STEP_SHARE_WHEN_BEHIND: f64 = 0.6;
 /// The simulations' wall-time budget per frame lies within these, s.
 pub const STEP_BUDGET_SECONDS: std::ops::RangeInclusive<f64> = 0.008..=0.1;
 /// The pinned designs' least budget per frame, s.
@@ -299,8 +303,13 @@ impl Lab {
     /// DESIGNS_LEAST_BUDGET_SECONDS, so they catch up when the live runs take it all). Returns
     /// the time it took, ms.
     pub fn advance(&mut self, real_dt: f64, interval: f64, held: bool) -> f32 {
-        let budget = (STEP_SHARE_OF_FRAME * interval)
-            .clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
+        let share = if self.transport.wants_more() {
+            STEP_SHARE_WHEN_BEHIND
+        } else {
+            STEP_SHARE_OF_FRAME
+        };
+        let budget =
+            (share * interval).clamp(*STEP_BUDGET_SECONDS.start(), *STEP_BUDGET_SECONDS.end());
         let started = Instant::now();
         if !held {
             self.pull();

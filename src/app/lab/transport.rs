@@ -11,7 +11,7 @@ pub const SPEEDS: std::ops::RangeInclusive<f64> = 0.1..=10.0;
 /// A software-rendered page on a slow machine draws at 2-3 frames/s with some frames past
 /// half a second, so a shorter limit would lose real time on them.
 const LONGEST_FRAME_SECONDS: f64 = 1.0;
-/// Budget per frame while running to the end of the horizon, s.
+/// Least budget per frame while running to the end of the horizon, s.
 const RUN_TO_END_BUDGET_SECONDS: f64 = 0.030;
 
 pub struct Transport {
@@ -24,6 +24,8 @@ pub struct Transport {
     /// ran out leaves its remainder to the next frames, and a page too slow for the speed does
     /// not owe ever more.
     time_debt: f64,
+    /// The last frame's simulations ran out of their budget before the time owed.
+    behind: bool,
     /// egui's input time at the last frame.
     last_input_time: Option<f64>,
     /// The real-time factor over about a second.
@@ -39,6 +41,7 @@ impl Default for Transport {
             speed: 1.0,
             running_to_end: false,
             time_debt: 0.0,
+            behind: false,
             last_input_time: None,
             real_time_factor: 0.0,
             window_started: Instant::now(),
@@ -87,6 +90,7 @@ impl Transport {
     /// Advances `session` for `real_dt` seconds of real time at the current speed within
     /// `budget` seconds of wall time (or towards the horizon, when running to the end).
     pub fn advance(&mut self, session: &mut Session, real_dt: f64, budget: f64) {
+        self.behind = false;
         let dt = session.config().simulation.dt;
         if self.running_to_end {
             let remaining =
@@ -94,7 +98,9 @@ impl Transport {
             if remaining <= 0.0 || session.all_stopped() {
                 self.running_to_end = false;
             } else {
-                session.step_for(remaining as u64, RUN_TO_END_BUDGET_SECONDS);
+                // The frame's budget when frames are slow: a slideshow of a page finishes
+                // sooner giving the run its share of a long frame than 30 ms of each.
+                session.step_for(remaining as u64, budget.max(RUN_TO_END_BUDGET_SECONDS));
             }
             return;
         }
@@ -109,7 +115,14 @@ impl Transport {
         if steps >= 1.0 {
             let taken = session.step_for(steps as u64, budget);
             self.time_debt = (self.time_debt - taken as f64 * dt).max(0.0);
+            self.behind = taken < steps as u64 && !session.all_stopped();
         }
+    }
+
+    /// Whether the runs want more of the next frame than its usual share: the last frame's
+    /// budget ran out before they caught up with real time, or they run to the end.
+    pub fn wants_more(&self) -> bool {
+        self.behind || self.running_to_end
     }
 
     /// Measures the real-time factor over about a second of wall time.
@@ -190,9 +203,15 @@ mod tests {
             session.time()
         );
 
-        // Owed, then a run to the end: afterwards only new real time counts.
+        // Owed, then a run to the end: afterwards only new real time counts. A frame whose
+        // budget ran out asks the next for more; one that caught up, not.
+        transport.advance(&mut session, 0.5, 0.0);
+        assert!(transport.wants_more());
+        transport.advance(&mut session, 0.0, f64::INFINITY);
+        assert!(!transport.wants_more());
         transport.advance(&mut session, 0.5, 0.0);
         transport.run_to_end();
+        assert!(transport.wants_more());
         while transport.running_to_end {
             transport.advance(&mut session, 0.0, f64::INFINITY);
         }
