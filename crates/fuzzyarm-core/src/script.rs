@@ -181,9 +181,21 @@ thread_local! {
 
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
 
+/// A joint vector a helper works on, on the stack: a helper allocates only its result.
+struct Numbers {
+    values: [f64; Limits::HELPER],
+    len: usize,
+}
+
+impl Numbers {
+    fn as_slice(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+}
+
 /// The elements of `values` as numbers, or which is not one; at most [`Limits::HELPER`] of
 /// them, so a helper costs about what an operation does.
-fn numbers(function: &str, values: &Array) -> Fallible<Vec<f64>> {
+fn numbers(function: &str, values: &Array) -> Fallible<Numbers> {
     if values.len() > Limits::HELPER {
         return Err(format!(
             "{function}: {} elements; the helpers take joint vectors, at most {}",
@@ -192,23 +204,23 @@ fn numbers(function: &str, values: &Array) -> Fallible<Vec<f64>> {
         )
         .into());
     }
-    values
-        .iter()
-        .enumerate()
-        .map(|(i, value)| {
-            number(value).ok_or_else(|| {
-                format!(
-                    "{function}: element {i} is {}, not a number",
-                    value.type_name()
-                )
-                .into()
-            })
-        })
-        .collect()
+    let mut out = Numbers {
+        values: [0.0; Limits::HELPER],
+        len: values.len(),
+    };
+    for (i, (slot, value)) in out.values.iter_mut().zip(values).enumerate() {
+        *slot = number(value).ok_or_else(|| {
+            format!(
+                "{function}: element {i} is {}, not a number",
+                value.type_name()
+            )
+        })?;
+    }
+    Ok(out)
 }
 
 /// Two arrays of numbers of one length.
-fn pair(function: &str, a: &Array, b: &Array) -> Fallible<(Vec<f64>, Vec<f64>)> {
+fn pair(function: &str, a: &Array, b: &Array) -> Fallible<(Numbers, Numbers)> {
     if a.len() != b.len() {
         return Err(format!(
             "{function}: the arrays have {} and {} elements",
@@ -224,33 +236,66 @@ fn to_array(values: impl Iterator<Item = f64>) -> Array {
     values.map(Dynamic::from_float).collect()
 }
 
+/// `a op b` element by element.
+fn elementwise(function: &str, a: &Array, b: &Array, op: fn(f64, f64) -> f64) -> Fallible<Array> {
+    let (a, b) = pair(function, a, b)?;
+    Ok(to_array(
+        a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .map(|(&x, &y)| op(x, y)),
+    ))
+}
+
+/// The rows of a helper's matrix, each checked to be an array of numbers.
+fn matrix_rows<'a>(
+    function: &'a str,
+    m: &'a Array,
+) -> Fallible<impl Iterator<Item = Fallible<Numbers>> + 'a> {
+    if m.len() > Limits::HELPER {
+        return Err(format!("{function}: {} rows, at most {}", m.len(), Limits::HELPER).into());
+    }
+    Ok(m.iter()
+        .enumerate()
+        .map(move |(i, row)| match row.read_lock::<Array>() {
+            Some(row) => numbers(function, &row),
+            None => Err(format!("{function}: row {i} is {}, not an array", row.type_name()).into()),
+        }))
+}
+
 /// Vector helpers in Rust, so a law reads as its equation and runs at the speed of the
 /// compiled laws' arithmetic (a loop over a matrix in the script costs about 2 us a term):
 /// `add(a, b)`, `sub(a, b)`, `scale(k, a)`, `mul(M, v)` (a matrix of rows times a vector),
 /// `dot(a, b)`, `norm(a)`, `zeros(n)` and `transpose(M)`. Each sums in the order the core does.
 fn register_vector_functions(engine: &mut Engine) {
-    engine.register_fn("add", |a: &mut Array, b: Array| -> Fallible<Array> {
-        let (a, b) = pair("add", a, &b)?;
-        Ok(to_array(a.iter().zip(&b).map(|(x, y)| x + y)))
+    engine.register_fn("add", |a: &mut Array, b: Array| {
+        elementwise("add", a, &b, |x, y| x + y)
     });
-    engine.register_fn("sub", |a: &mut Array, b: Array| -> Fallible<Array> {
-        let (a, b) = pair("sub", a, &b)?;
-        Ok(to_array(a.iter().zip(&b).map(|(x, y)| x - y)))
+    engine.register_fn("sub", |a: &mut Array, b: Array| {
+        elementwise("sub", a, &b, |x, y| x - y)
     });
     engine.register_fn("scale", |k: FLOAT, a: Array| -> Fallible<Array> {
-        Ok(to_array(numbers("scale", &a)?.into_iter().map(|x| k * x)))
+        Ok(to_array(
+            numbers("scale", &a)?.as_slice().iter().map(|x| k * x),
+        ))
     });
     engine.register_fn("scale", |k: rhai::INT, a: Array| -> Fallible<Array> {
+        let k = k as FLOAT;
         Ok(to_array(
-            numbers("scale", &a)?.into_iter().map(|x| k as FLOAT * x),
+            numbers("scale", &a)?.as_slice().iter().map(|x| k * x),
         ))
     });
     engine.register_fn("dot", |a: &mut Array, b: Array| -> Fallible<FLOAT> {
         let (a, b) = pair("dot", a, &b)?;
-        Ok(a.iter().zip(&b).map(|(x, y)| x * y).sum())
+        Ok(a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .map(|(x, y)| x * y)
+            .sum())
     });
     engine.register_fn("norm", |a: &mut Array| -> Fallible<FLOAT> {
         Ok(numbers("norm", a)?
+            .as_slice()
             .iter()
             .map(|x| x * x)
             .sum::<f64>()
@@ -258,25 +303,22 @@ fn register_vector_functions(engine: &mut Engine) {
     });
     engine.register_fn("mul", |m: &mut Array, v: Array| -> Fallible<Array> {
         let v = numbers("mul", &v)?;
-        if m.len() > Limits::HELPER {
-            return Err(format!("mul: {} rows, at most {}", m.len(), Limits::HELPER).into());
-        }
         let mut out = Array::with_capacity(m.len());
-        for (i, row) in m.iter().enumerate() {
-            let Some(row) = row.read_lock::<Array>() else {
-                return Err(format!("mul: row {i} is {}, not an array", row.type_name()).into());
-            };
-            if row.len() != v.len() {
+        for (i, row) in matrix_rows("mul", m)?.enumerate() {
+            let row = row?;
+            if row.len != v.len {
                 return Err(format!(
                     "mul: row {i} has {} elements, the vector {}",
-                    row.len(),
-                    v.len()
+                    row.len, v.len
                 )
                 .into());
             }
-            let row = numbers("mul", &row)?;
             out.push(Dynamic::from_float(
-                row.iter().zip(&v).map(|(x, y)| x * y).sum(),
+                row.as_slice()
+                    .iter()
+                    .zip(v.as_slice())
+                    .map(|(x, y)| x * y)
+                    .sum(),
             ));
         }
         Ok(out)
@@ -288,23 +330,13 @@ fn register_vector_functions(engine: &mut Engine) {
         Ok(to_array(std::iter::repeat_n(0.0, n as usize)))
     });
     engine.register_fn("transpose", |m: &mut Array| -> Fallible<Array> {
-        if m.len() > Limits::HELPER {
-            return Err(format!("transpose: {} rows, at most {}", m.len(), Limits::HELPER).into());
-        }
-        let rows = m
-            .iter()
-            .enumerate()
-            .map(|(i, row)| match row.read_lock::<Array>() {
-                Some(row) => numbers("transpose", &row),
-                None => Err(format!("transpose: row {i} is not an array").into()),
-            })
-            .collect::<Fallible<Vec<Vec<f64>>>>()?;
-        let width = rows.first().map_or(0, Vec::len);
-        if rows.iter().any(|row| row.len() != width) {
+        let rows = matrix_rows("transpose", m)?.collect::<Fallible<Vec<Numbers>>>()?;
+        let width = rows.first().map_or(0, |row| row.len);
+        if rows.iter().any(|row| row.len != width) {
             return Err("transpose: the rows differ in length".into());
         }
         Ok((0..width)
-            .map(|j| Dynamic::from_array(to_array(rows.iter().map(|row| row[j]))))
+            .map(|j| Dynamic::from_array(to_array(rows.iter().map(|row| row.values[j]))))
             .collect())
     });
 }
@@ -416,12 +448,12 @@ pub fn number(value: &Dynamic) -> Option<f64> {
 /// an error that names `what`.
 pub fn read_numbers(value: &Dynamic, what: &str, out: &mut [f64]) -> Result<(), String> {
     let n = out.len();
-    let expected = format!("{what} must be an array of {n} numbers");
+    let expected = || format!("{what} must be an array of {n} numbers");
     let Some(array) = value.read_lock::<Array>() else {
-        return Err(format!("{expected}, not {}", value.type_name()));
+        return Err(format!("{}, not {}", expected(), value.type_name()));
     };
     if array.len() != n {
-        return Err(format!("{expected}, not {}", array.len()));
+        return Err(format!("{}, not {}", expected(), array.len()));
     }
     for (j, (slot, element)) in out.iter_mut().zip(array.iter()).enumerate() {
         match number(element) {
