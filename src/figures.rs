@@ -514,24 +514,27 @@ fn panel_lines(line: &PlotLine, joint: usize, runs: &[&RunOutput]) -> Vec<Line> 
             .collect(),
         Role::Main | Role::Bound => runs
             .iter()
-            .map(|run| {
+            .filter_map(|run| {
                 let who = if line.role == Role::Bound {
                     run.kind.label().to_string()
                 } else {
                     legend(run)
                 };
-                Line {
+                let name = line.name_in(&run.recorder)?;
+                Some(Line {
                     label: first.then(|| {
-                        if line.name.is_empty() {
+                        if name.is_empty() {
                             who
                         } else {
-                            format!("{}, {who}", line.name)
+                            format!("{name}, {who}")
                         }
                     }),
                     colour: run.kind.rgb(),
-                    dashed: line.role == Role::Bound,
+                    // A script's second and fourth signals dashed, told apart from the others.
+                    dashed: line.role == Role::Bound
+                        || line.script_slot().is_some_and(|k| k % 2 == 1),
                     points: series(run),
-                }
+                })
             })
             .collect(),
     }

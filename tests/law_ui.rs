@@ -77,6 +77,22 @@ fn a_law_typed_into_the_editor_runs_beside_the_others_and_a_syntax_error_is_mark
         "the restart says why: {notice}"
     );
 
+    // Its signal, recorded by the name it gave, drawn once the plot menu shows its plot.
+    let recorder = run.simulation.recorder();
+    assert_eq!(
+        recorder.script_name(fuzzyarm::sim::ScalarSignal::Script1),
+        Some("e1")
+    );
+    assert_eq!(
+        recorder.last(fuzzyarm::sim::Signal::Scalar(
+            fuzzyarm::sim::ScalarSignal::Script1
+        )),
+        recorder.last(fuzzyarm::sim::Signal::Joint(
+            fuzzyarm::sim::JointSignal::Error,
+            0
+        )),
+    );
+    assert!(recorder.header().contains(&"script_e1".to_string()));
     // A syntax error: marked at its line, and neither Apply nor Ctrl+Enter applies it.
     type_law(&mut harness, "fn control(x) {\n    let tau = ;\n}\n");
     let fault = status(&harness)["law"]["fault"].clone();
@@ -101,4 +117,22 @@ fn a_law_typed_into_the_editor_runs_beside_the_others_and_a_syntax_error_is_mark
         "the applied law stays"
     );
     assert_eq!(status(&harness)["law"]["applied"], false);
+    // The window closed, the script's plot shown from the plot menu.
+    harness
+        .get_by_role_and_label(Role::Button, "Your law")
+        .click();
+    harness.run_steps(2);
+    harness.get_by_label("plots").click();
+    harness.run_steps(2);
+    harness.get_by_label("script signals").click();
+    harness.run_steps(3);
+    let plots = status(&harness)["plots"].clone();
+    assert!(
+        plots
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|p| p["title"] == "script signals"),
+        "the script's plot is drawn: {plots}"
+    );
 }

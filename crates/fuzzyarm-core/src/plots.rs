@@ -3,7 +3,7 @@
 //! and pictures name a plot by its name. A new plot is one entry here.
 
 use crate::control::ControllerKind;
-use crate::sim::recorder::{JointSignal, ScalarSignal, Signal};
+use crate::sim::recorder::{JointSignal, Recorder, ScalarSignal, Signal};
 
 /// How a plot's values axis is scaled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,6 +55,27 @@ pub struct Line {
     pub role: Role,
 }
 
+impl Line {
+    /// What this line is called in a run recorded in `recorder`: a script's signal goes by the
+    /// name the script gave it, and a slot it has not named is not drawn (None).
+    pub fn name_in<'a>(&self, recorder: &'a Recorder) -> Option<&'a str> {
+        match self.series {
+            Series::Scalar(signal) if signal.script_slot().is_some() => {
+                recorder.script_name(signal)
+            }
+            _ => Some(self.name),
+        }
+    }
+
+    /// A script signal's slot, which sets its line style.
+    pub fn script_slot(&self) -> Option<usize> {
+        match self.series {
+            Series::Scalar(signal) => signal.script_slot(),
+            Series::Joint(_) => None,
+        }
+    }
+}
+
 /// Which runs a plot draws.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Runs {
@@ -63,6 +84,8 @@ pub enum Runs {
     WithObserver,
     /// The runs that keep the L2 bound's account (Eq. 12's laws and a script).
     L2Family,
+    /// The scripted law's run.
+    Script,
 }
 
 impl Runs {
@@ -76,6 +99,7 @@ impl Runs {
             Runs::All => true,
             Runs::WithObserver => control.observes(kind),
             Runs::L2Family => kind.has_l2_account(),
+            Runs::Script => kind == ControllerKind::Script,
         }
     }
 }
@@ -222,6 +246,23 @@ pub const PLOTS: &[Plot] = &[
         runs: Runs::All,
         lines: &[main(Series::Joint(JointSignal::Sliding))],
         figure: "sliding_variable",
+        shown: false,
+    },
+    Plot {
+        name: "script",
+        label: "script signals",
+        title: "the scripted law's signals (signals in what fn control returns)",
+        unit: "the script's units",
+        symbol: "signals",
+        scale: Scale::Linear,
+        runs: Runs::Script,
+        lines: &[
+            main(Series::Scalar(ScalarSignal::Script1)),
+            main(Series::Scalar(ScalarSignal::Script2)),
+            main(Series::Scalar(ScalarSignal::Script3)),
+            main(Series::Scalar(ScalarSignal::Script4)),
+        ],
+        figure: "script_signals",
         shown: false,
     },
 ];

@@ -173,8 +173,10 @@ impl Session {
             return String::new();
         };
         let mut header = vec!["t".to_string()];
+        let mut widths = Vec::with_capacity(self.runs.len());
         for run in &self.runs {
             let names = run.simulation.recorder().header();
+            widths.push(names.len());
             header.extend(
                 names
                     .iter()
@@ -189,7 +191,7 @@ impl Session {
         for i in 0..longest.len() {
             let t = longest.value(Signal::Time, i);
             out.push_str(&t.to_string());
-            for (run, cursor) in self.runs.iter().zip(&mut cursors) {
+            for ((run, cursor), &width) in self.runs.iter().zip(&mut cursors).zip(&widths) {
                 let recorder = run.simulation.recorder();
                 let time = |i: usize| recorder.value(Signal::Time, i);
                 while *cursor < recorder.len() && time(*cursor) < t - tolerance {
@@ -197,7 +199,7 @@ impl Session {
                 }
                 let row = (*cursor < recorder.len() && (time(*cursor) - t).abs() <= tolerance)
                     .then(|| recorder.row(*cursor));
-                for k in 1..recorder.header().len() {
+                for k in 1..width {
                     out.push(',');
                     if let Some(row) = &row {
                         out.push_str(&row[k].to_string());

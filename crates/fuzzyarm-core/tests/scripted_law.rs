@@ -199,6 +199,61 @@ fn a_failing_script_stops_its_run_with_when_and_why_and_the_others_go_on() {
 }
 
 #[test]
+fn the_signals_a_law_returns_are_recorded_and_written_as_script_columns() {
+    // A signal named only from t = 0.5 s on is NaN before; the others are what the script
+    // computed from x, so they are read back from the run's own columns.
+    let source = "fn control(x) {\n  let tau = sub(x.G, add(scale(400.0, x.e), scale(40.0, x.de)));\n  \
+                  let signals = #{ e1: x.e[0], twice_t: 2.0 * x.t };\n  \
+                  if x.t >= 0.5 { signals.late = 1.0; }\n  #{ tau: tau, signals: signals }\n}";
+    let mut session = script_session(source);
+    session.step_for(10_000, f64::INFINITY);
+    let csv = session.signals_csv();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name);
+    let (e1, twice, late) = (
+        column("script.script_e1").expect("e1"),
+        column("script.script_twice_t").expect("twice_t"),
+        column("script.script_late").expect("late"),
+    );
+    let error = column("script.e1").unwrap();
+    assert!(
+        !header.iter().any(|h| h.starts_with("proposed.script_")),
+        "a built-in law writes no script columns: {header:?}"
+    );
+    assert!(
+        !(1..=4).any(|k| column(&format!("script.script_{k}")).is_some()),
+        "an unnamed slot is not written: {header:?}"
+    );
+    let mut rows = 0;
+    for line in lines {
+        let row: Vec<&str> = line.split(',').collect();
+        let value = |k: usize| row[k].parse::<f64>().unwrap();
+        let t = value(0);
+        assert_eq!(value(twice), 2.0 * t, "at t = {t}");
+        assert_eq!(value(e1), value(error), "at t = {t}");
+        if t < 0.5 - 1e-9 {
+            assert!(value(late).is_nan(), "at t = {t}");
+        } else {
+            assert_eq!(value(late), 1.0, "at t = {t}");
+        }
+        rows += 1;
+    }
+    assert!(rows >= 999, "{rows} rows");
+
+    // Five signals are one too many: the run stops and says which.
+    let source =
+        "fn control(x) { #{ tau: [0.0, 0.0], signals: #{ a: 1, b: 2, c: 3, d: 4, e: 5 } } }";
+    let mut session = script_session(source);
+    session.step_for(100, f64::INFINITY);
+    let reason = &session.runs()[1].diverged().expect("five signals").reason;
+    assert!(
+        reason.contains("signals.e: a script plots at most 4 signals (a, b, c, d)"),
+        "{reason}"
+    );
+}
+
+#[test]
 fn a_configuration_names_what_is_wrong_with_its_script() {
     let mut config = fuzzyarm_core::presets::load("paper-nominal").unwrap();
     config.controllers.push(ControllerKind::Script);

@@ -424,9 +424,14 @@ impl Drawer<'_> {
             .map(Some)
             .take(if per_joint { usize::MAX } else { 0 })
             .chain((!per_joint).then_some(None));
+        // A script's signal by the name it gave, in a style of its own; a slot without a name
+        // is not drawn.
+        let Some(line_label) = line.name_in(trace.run.simulation.recorder()) else {
+            return;
+        };
         for joint in joints {
             let points = self.series(trace, line.series.signal(joint.unwrap_or(0)), map, y_scale);
-            let name = line_name(trace, line.name, joint, self.inputs.labelled);
+            let name = line_name(trace, line_label, joint, self.inputs.labelled);
             let mut drawn = egui_plot::Line::new(name, points)
                 .allow_band(false)
                 .color(trace.color());
@@ -435,8 +440,8 @@ impl Drawer<'_> {
                 (Role::Bound, _) => drawn.style(LineStyle::Dashed { length: 8.0 }),
                 (Role::Main, _) => drawn,
             };
-            if let Some(joint) = joint {
-                drawn = drawn.style(joint_style(joint));
+            if let Some(style) = joint.or(line.script_slot()) {
+                drawn = drawn.style(joint_style(style));
             }
             plot_ui.line(drawn);
         }

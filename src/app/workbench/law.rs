@@ -268,6 +268,7 @@ fn help_ui(ui: &mut egui::Ui) {
                 "x.M, x.C (rows) and x.G: the nominal model at (q, q'); x.gains: the sliders' c, kp, kd, k, boundary_layer, lambda, beta;",
                 "x.dhat with the observer beside it; x.state: what the last call returned as state (empty at t = 0).",
                 "Return tau (an array, one number per joint), or #{ tau: ..., signals: #{ name: value }, state: #{ ... } }.",
+                "Up to four signals are drawn in the plot \"script signals\" (the plot menu) and exported as script_NAME.",
                 "Helpers: add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M).",
                 "Each call is limited to 100,000 operations: a law that loops forever stops its run with the reason.",
             ] {

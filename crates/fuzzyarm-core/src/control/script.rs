@@ -78,7 +78,7 @@ impl ScriptedLaw {
     }
 
     /// The signals the script returned at its last call, by name.
-    pub fn signals(&self) -> impl Iterator<Item = (&str, f64)> {
+    pub fn signals(&self) -> impl ExactSizeIterator<Item = (&str, f64)> {
         self.signal_names
             .iter()
             .map(String::as_str)

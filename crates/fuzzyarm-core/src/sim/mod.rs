@@ -2,6 +2,7 @@
 mod budget;
 pub mod limits;
 mod live;
+mod record;
 pub mod recorder;
 pub mod restart;
 pub mod simulation;

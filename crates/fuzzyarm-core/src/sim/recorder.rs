@@ -75,10 +75,16 @@ pub enum ScalarSignal {
     PushX,
     PushY,
     PushZ,
+    /// The signals a scripted law returns (`signals` in its result), in the order it first
+    /// named them; a column is exported once its slot has a name.
+    Script1,
+    Script2,
+    Script3,
+    Script4,
 }
 
 impl ScalarSignal {
-    pub const ALL: [ScalarSignal; 9] = [
+    pub const ALL: [ScalarSignal; 13] = [
         ScalarSignal::WeightNorm,
         ScalarSignal::TrackingEnergy,
         ScalarSignal::Lyapunov,
@@ -88,7 +94,23 @@ impl ScalarSignal {
         ScalarSignal::PushX,
         ScalarSignal::PushY,
         ScalarSignal::PushZ,
+        ScalarSignal::Script1,
+        ScalarSignal::Script2,
+        ScalarSignal::Script3,
+        ScalarSignal::Script4,
     ];
+    /// A scripted law's signals, slot by slot.
+    pub const SCRIPT: [ScalarSignal; crate::control::script::MAX_SIGNALS] = [
+        ScalarSignal::Script1,
+        ScalarSignal::Script2,
+        ScalarSignal::Script3,
+        ScalarSignal::Script4,
+    ];
+
+    /// Which of a script's signals this is.
+    pub fn script_slot(self) -> Option<usize> {
+        Self::SCRIPT.iter().position(|&signal| signal == self)
+    }
 
     /// Position in [`ScalarSignal::ALL`].
     pub const fn index(self) -> usize {
@@ -107,6 +129,10 @@ impl ScalarSignal {
             ScalarSignal::PushX => "push_fx",
             ScalarSignal::PushY => "push_fy",
             ScalarSignal::PushZ => "push_fz",
+            ScalarSignal::Script1 => "script_1",
+            ScalarSignal::Script2 => "script_2",
+            ScalarSignal::Script3 => "script_3",
+            ScalarSignal::Script4 => "script_4",
         }
     }
 
@@ -129,6 +155,12 @@ impl ScalarSignal {
             ScalarSignal::PushX => "the pushes' total force along x, world frame, N",
             ScalarSignal::PushY => "the pushes' total force along y, world frame, N",
             ScalarSignal::PushZ => "the pushes' total force along z, world frame, N",
+            ScalarSignal::Script1
+            | ScalarSignal::Script2
+            | ScalarSignal::Script3
+            | ScalarSignal::Script4 => {
+                "a signal the scripted law returns, as it names it (script_NAME in the CSV)"
+            }
         }
     }
 }
@@ -193,6 +225,8 @@ pub struct Recorder {
     columns: Vec<Vec<f64>>,
     start: usize,
     len: usize,
+    /// The names of a scripted law's signals, slot by slot (empty for a built-in law).
+    script_names: Vec<String>,
 }
 
 impl Recorder {
@@ -205,6 +239,7 @@ impl Recorder {
             columns: vec![vec![0.0; capacity]; width],
             start: 0,
             len: 0,
+            script_names: Vec::new(),
         }
     }
 
@@ -227,6 +262,41 @@ impl Recorder {
     pub fn clear(&mut self) {
         self.start = 0;
         self.len = 0;
+        self.script_names.clear();
+    }
+
+    /// The names of a scripted law's signals; a name is only ever added (allocates only then).
+    pub fn name_script_signals<'a>(&mut self, names: impl ExactSizeIterator<Item = &'a str>) {
+        if names.len() != self.script_names.len() {
+            self.script_names = names.map(str::to_string).collect();
+        }
+    }
+
+    /// The name of a script signal's column, if its slot has one.
+    pub fn script_name(&self, signal: ScalarSignal) -> Option<&str> {
+        let slot = signal.script_slot()?;
+        self.script_names.get(slot).map(String::as_str)
+    }
+
+    /// The columns written out, with their names: every one but the script signals' slots
+    /// that have no name.
+    fn exported(&self) -> impl Iterator<Item = (usize, String)> + '_ {
+        let joints = JointSignal::ALL.into_iter().flat_map(move |signal| {
+            (0..self.joints).map(move |joint| {
+                let column = self.column(Signal::Joint(signal, joint));
+                (column, format!("{}{}", signal.name(), joint + 1))
+            })
+        });
+        let scalars = ScalarSignal::ALL.into_iter().filter_map(move |signal| {
+            let name = match signal.script_slot() {
+                Some(_) => format!("script_{}", self.script_name(signal)?),
+                None => signal.name().to_string(),
+            };
+            Some((self.column(Signal::Scalar(signal)), name))
+        });
+        std::iter::once((0, "t".to_string()))
+            .chain(joints)
+            .chain(scalars)
     }
 
     /// Drops the samples at or after time `t` (a simulation restored to `t` records them again).
@@ -319,21 +389,19 @@ impl Recorder {
         low
     }
 
-    /// The i-th sample (oldest first), every column (allocates; for export).
+    /// The i-th sample (oldest first), the columns of [`Recorder::header`] (allocates; for
+    /// export).
     pub fn row(&self, i: usize) -> Vec<f64> {
         let slot = (self.start + i) % self.capacity;
-        self.columns.iter().map(|column| column[slot]).collect()
+        self.exported()
+            .map(|(column, _)| self.columns[column][slot])
+            .collect()
     }
 
-    /// Column names: `t`, then `q1 q2 ...`, `qd1 ...`, ..., then the scalars.
+    /// Column names: `t`, then `q1 q2 ...`, `qd1 ...`, ..., then the scalars, and a script's
+    /// signals as `script_NAME`.
     pub fn header(&self) -> Vec<String> {
-        let mut names = vec!["t".to_string()];
-        for signal in JointSignal::ALL {
-            let group = signal.name();
-            names.extend((1..=self.joints).map(|j| format!("{group}{j}")));
-        }
-        names.extend(ScalarSignal::ALL.map(|signal| signal.name().to_string()));
-        names
+        self.exported().map(|(_, name)| name).collect()
     }
 
     /// Writes all samples as CSV with a header row.
