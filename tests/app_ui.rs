@@ -1267,6 +1267,17 @@ fn every_lesson_walks_through_its_steps_and_each_goal_is_met() {
                     }
                 }
             }
+            if step.law.is_some() {
+                // The step's law in its editor, opened beside the plots.
+                let status: serde_json::Value =
+                    serde_json::from_str(&harness.state().status_json()).unwrap();
+                assert_eq!(status["law"]["open"], true, "{context}: {}", status["law"]);
+                assert_eq!(
+                    status["law"]["applied"], true,
+                    "{context}: {}",
+                    status["law"]
+                );
+            }
             if step.predict.is_some() {
                 // The runs wait for the prediction: the first choice starts them.
                 assert!(
@@ -1296,6 +1307,17 @@ fn every_lesson_walks_through_its_steps_and_each_goal_is_met() {
                 harness.run_steps(2);
                 let solved = lesson::apply(&entry, &goal.solution).unwrap();
                 assert_eq!(harness.state().config(), &solved, "{context}");
+                if solved.control.script != entry.control.script {
+                    // A solution's law shows in the editor, which follows an unedited draft.
+                    harness.run_steps(2);
+                    let status: serde_json::Value =
+                        serde_json::from_str(&harness.state().status_json()).unwrap();
+                    assert_eq!(
+                        status["law"]["applied"], true,
+                        "{context}: {}",
+                        status["law"]
+                    );
+                }
                 assert_eq!(
                     run_lesson_to_end(&mut harness),
                     Verdict::Met,

@@ -218,6 +218,10 @@ impl FuzzyArmApp {
         if follow.close_observer {
             self.workbench.observer.open = false;
         }
+        // On a phone the lesson's sheet stays; the Menu opens the editor.
+        if follow.open_law && !self.layout().narrow {
+            self.workbench.law.open_on(self.lab.config());
+        }
     }
 
     /// Opens a narrow screen's sheet, or closes it. On a phone a window would cover the

@@ -586,3 +586,43 @@ fn the_changes_between_two_configurations_rebuild_the_second_exactly() {
     let one = lesson::changes_between(&from, &from.with_override("control.c=33").unwrap()).unwrap();
     assert_eq!(one.keys().collect::<Vec<_>>(), ["control.c"]);
 }
+
+#[test]
+fn a_step_s_law_is_its_template_run_as_script_and_an_unknown_one_is_named() {
+    let lesson = shipped("your-law");
+    let config = lesson.config_at(0).unwrap();
+    let script = config.control.script.as_ref().expect("the step's law");
+    let pd = fuzzyarm_core::control::templates::template("pd").unwrap();
+    assert_eq!(script.source, pd.source);
+    assert_eq!(
+        config.controllers,
+        [
+            fuzzyarm_core::control::ControllerKind::Pd,
+            fuzzyarm_core::control::ControllerKind::Script
+        ]
+    );
+    // The next step keeps it; its goal's solution replaces it.
+    assert_eq!(
+        lesson.config_at(1).unwrap().control.script,
+        config.control.script
+    );
+
+    let text = lesson::SHIPPED
+        .iter()
+        .find(|(name, _)| *name == "your-law")
+        .unwrap()
+        .1;
+    let errors =
+        match Lesson::from_json(&text.replacen("\"template\": \"pd\"", "\"template\": \"pid\"", 1))
+        {
+            Err(LessonError::Invalid(errors)) => errors,
+            other => panic!("{other:?}"),
+        };
+    let problem = errors[0].to_string();
+    assert!(
+        problem.starts_with(
+            "steps[0].law.template: no template named 'pid'; the templates are pd, computed_torque"
+        ),
+        "{problem}"
+    );
+}

@@ -34,6 +34,8 @@ pub struct Follow {
     pub lesson_sheet: bool,
     /// The step shows views without the observer: its window would cover them.
     pub close_observer: bool,
+    /// The step brings a law for the student to change: its editor opens.
+    pub open_law: bool,
 }
 
 #[derive(Default)]
@@ -289,6 +291,7 @@ impl Teaching {
         if stage.embed.is_none() && !shown.is_empty() && !shown.contains(&View::Observer) {
             self.follow.close_observer = true;
         }
+        self.follow.open_law = stage.embed.is_none() && open.current().law.is_some();
         self.lesson = Some(open);
         Ok(())
     }

@@ -131,6 +131,7 @@ impl Recording {
             highlight: draft.highlight.clone(),
             predict: None,
             goal,
+            law: None,
         });
         self.starts.push(config.clone());
         // Checked now, so a goal on a metric its controller does not measure is refused here

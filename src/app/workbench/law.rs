@@ -89,6 +89,23 @@ impl LawView {
         self.synced = Some(current.clone());
     }
 
+    /// Opens the window on the configuration's law (a lesson's step brings one): an edited
+    /// draft it replaces is kept for "back to your text".
+    pub fn open_on(&mut self, config: &Config) {
+        self.open = true;
+        if let Some(script) = &config.control.script
+            && (self.draft != script.source || self.observer != script.observer)
+        {
+            if self.edited {
+                self.replaced = Some(std::mem::take(&mut self.draft));
+            }
+            self.observer = script.observer;
+            self.set_draft(script.source.clone());
+            self.synced = Some(config.control.script.clone());
+            self.edited = false;
+        }
+    }
+
     pub fn status(&self, config: &Config) -> LawStatus<'_> {
         LawStatus {
             open: self.open,

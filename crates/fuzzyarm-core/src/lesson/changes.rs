@@ -36,6 +36,10 @@ impl Lesson {
         for (j, step) in self.steps[..=k].iter().enumerate() {
             config =
                 apply(&config, &step.set).map_err(|e| invalid(format!("steps[{j}].set"), e))?;
+            if let Some(law) = &step.law {
+                law.apply(&mut config)
+                    .map_err(|e| invalid(format!("steps[{j}].law.template"), e))?;
+            }
         }
         Ok(config)
     }

@@ -3,6 +3,7 @@
 
 use crate::check::FieldError;
 use crate::config::Config;
+use crate::control::ControllerKind;
 use crate::view::View;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -36,6 +37,10 @@ pub const SHIPPED: &[(&str, &str)] = &[
     (
         "robust-adaptation",
         include_str!("../../../../assets/lessons/robust-adaptation.json"),
+    ),
+    (
+        "your-law",
+        include_str!("../../../../assets/lessons/your-law.json"),
     ),
 ];
 
@@ -97,6 +102,48 @@ pub struct Step {
     pub predict: Option<Predict>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal: Option<Goal>,
+    /// The law's editor, opened on entering the step with a template as the scripted law.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub law: Option<StepLaw>,
+}
+
+/// A step's scripted law: a template (`fuzzyarm law template`), applied after the step's
+/// `set` and run as `script` beside its controllers, for the student to change in the editor
+/// the step opens. A goal judges its run as `script.METRIC`; a solution may set
+/// `control.script.source` to a law that meets it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StepLaw {
+    /// pd, computed_torque, sliding_mode or l2.
+    pub template: String,
+    /// The built-in observer beside it, its estimate in `x.dhat`.
+    #[serde(default)]
+    pub observer: bool,
+}
+
+impl StepLaw {
+    /// `config` with the template as its scripted law, `script` among its controllers.
+    pub fn apply(&self, config: &mut Config) -> Result<(), String> {
+        let Some(template) = crate::control::templates::template(&self.template) else {
+            let names: Vec<&str> = crate::control::templates::TEMPLATES
+                .iter()
+                .map(|t| t.name)
+                .collect();
+            return Err(format!(
+                "no template named '{}'; the templates are {}",
+                self.template,
+                names.join(", ")
+            ));
+        };
+        config.control.script = Some(crate::control::ScriptedLawParameters {
+            source: template.source.to_string(),
+            observer: self.observer,
+        });
+        if !config.controllers.contains(&ControllerKind::Script) {
+            config.controllers.push(ControllerKind::Script);
+        }
+        Ok(())
+    }
 }
 
 /// A prediction: the student answers before the runs start; once they reach the judging time
