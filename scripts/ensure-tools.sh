@@ -25,8 +25,10 @@ fi
 if [ "$(trunk --version 2>/dev/null)" = "trunk $TRUNK_VERSION" ]; then
   say "trunk $TRUNK_VERSION: present"
 else
-  say "installing trunk $TRUNK_VERSION (about 12 minutes)"
-  cargo install trunk --version "$TRUNK_VERSION" --locked
+  # Unoptimised: it builds in 5 minutes instead of 12, and what it does itself (hashing and
+  # copying a few files around cargo and wasm-bindgen) takes under a second either way.
+  say "installing trunk $TRUNK_VERSION (about 5 minutes)"
+  cargo install trunk --version "$TRUNK_VERSION" --locked --debug
 fi
 
 if [ "$(wasm-bindgen --version 2>/dev/null)" = "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then

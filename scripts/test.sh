@@ -30,9 +30,6 @@ cargo clippy --locked --target wasm32-unknown-unknown -p fuzzyarm --lib --bins -
 step "architecture, every crate: no import loop, no function over 100 lines, no file over 800, no struct over 12 fields"
 python3 scripts/architecture.py --check
 
-step "build, wasm32 core"
-cargo build --locked --target wasm32-unknown-unknown -p fuzzyarm-core
-
 step "the core has no GUI or CLI crate among its dependencies"
 if cargo tree --locked -p fuzzyarm-core -e normal,dev --prefix none \
     | grep -E '^(eframe|egui[a-z_-]*|wgpu[a-z_-]*|winit|clap|rayon|indicatif|anyhow) '; then

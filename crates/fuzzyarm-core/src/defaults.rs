@@ -252,11 +252,9 @@ fn lighten_centre(
     const SWEEPS: usize = 3;
     for _ in 0..SWEEPS {
         for (j, joint) in joints.iter().enumerate() {
-            let (low, high) = match joint.limits.lower.is_finite() && joint.limits.upper.is_finite()
-            {
-                true => (joint.limits.lower, joint.limits.upper),
-                false => (-std::f64::consts::PI, std::f64::consts::PI),
-            };
+            // An unlimited joint's centre within a turn about 0.
+            let (low, high) =
+                (joint.limits.range()).unwrap_or((-std::f64::consts::PI, std::f64::consts::PI));
             let (low, high) = (low + amplitudes[j], high - amplitudes[j]);
             if low > high {
                 continue;

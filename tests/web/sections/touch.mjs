@@ -56,7 +56,8 @@ async function onATablet(ctx) {
 /// A phone (390x844, dpr 3) and a tablet in portrait (768x1024, dpr 2), touch, in Chromium's
 /// mobile emulation: one column under a compact bar; every plot at the full width inside the
 /// viewport once scrolled to; targets of 40 px; a swipe scrolls the views; the Controls sheet
-/// opens and a slider follows a finger; a lesson from the menu is walked to its goal.
+/// opens and a slider follows a finger; on the phone, a window from the Menu and a lesson
+/// walked to its goal.
 async function onAPhone(ctx) {
   const { browser, base, shots, check, watch } = ctx;
   const out = {};
@@ -160,6 +161,12 @@ async function onAPhone(ctx) {
     await page.screenshot({ path: path.join(shots, `phone-${label}-controls.png`) });
     await tap("sheet.close");
     await waitFor(`${label}: Hide to close the sheet`, async () => (await status(page)).sheet === null, 5_000);
+    // The phone goes on to a window and a lesson; the tablet's sheets are the phone's.
+    if (width > 400) {
+      out[label] = { plots: s.plots.length, scrolled_by: Math.round(bottom - lowest(s)), c: [c0, +c1.toFixed(2)] };
+      await context.close();
+      continue;
+    }
     // A workbench window from the Menu's sheet, within the screen.
     await tap("menu");
     await waitFor(`${label}: the menu`, async () => (await status(page)).sheet === "Menu", 5_000);

@@ -261,14 +261,11 @@ fn joint_range(model: &ArmModel, joint: usize) -> (f64, f64) {
         ArmModel::Planar(_) => full,
         ArmModel::Spatial(chain) => {
             let joint = &chain.joints()[joint];
-            let limits = &joint.limits;
-            if limits.lower.is_finite() && limits.upper.is_finite() {
-                (limits.lower, limits.upper)
-            } else if joint.kind == crate::model::spatial::JointKind::Prismatic {
-                (-0.5, 0.5)
-            } else {
-                full
-            }
+            let unlimited = match joint.kind {
+                crate::model::spatial::JointKind::Prismatic => (-0.5, 0.5),
+                _ => full,
+            };
+            joint.limits.range().unwrap_or(unlimited)
         }
     }
 }

@@ -103,6 +103,11 @@ impl JointLimits {
         velocity: f64::INFINITY,
         effort: f64::INFINITY,
     };
+
+    /// The position range, when both ends are given (a continuous joint has none).
+    pub fn range(&self) -> Option<(f64, f64)> {
+        (self.lower.is_finite() && self.upper.is_finite()).then_some((self.lower, self.upper))
+    }
 }
 
 /// One moving joint of the chain.

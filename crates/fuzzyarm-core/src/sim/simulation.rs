@@ -153,6 +153,21 @@ pub(super) struct Workspace {
     pub(super) reference_fault: Option<String>,
 }
 
+impl Workspace {
+    /// The reference at `t` into the step start's slot, or an RK4 stage's; its first fault
+    /// is kept.
+    #[inline(always)]
+    fn evaluate_reference<const N: usize>(&mut self, plan: &Plan, t: f64, stage: bool) {
+        let slot = match stage {
+            true => &mut self.stage_reference,
+            false => &mut self.reference,
+        };
+        if let Err(fault) = plan.evaluate_n::<N>(t, &mut self.reference_phases, slot) {
+            self.reference_fault.get_or_insert(fault);
+        }
+    }
+}
+
 /// What the run has produced so far.
 pub(super) struct Outputs {
     pub(super) recorder: Recorder,
@@ -415,13 +430,8 @@ impl Simulation {
         q: &JointVector,
         dq: &JointVector,
     ) -> JointVector {
-        if let Err(fault) = self.setup.plan.evaluate_n::<N>(
-            t,
-            &mut self.workspace.reference_phases,
-            &mut self.workspace.stage_reference,
-        ) {
-            self.workspace.reference_fault.get_or_insert(fault);
-        }
+        self.workspace
+            .evaluate_reference::<N>(&self.setup.plan, t, true);
         let input = ControlInput {
             t,
             q,
@@ -500,13 +510,8 @@ impl Simulation {
         dq: &JointVector,
         sampled: bool,
     ) {
-        if let Err(fault) = self.setup.plan.evaluate_n::<N>(
-            t,
-            &mut self.workspace.reference_phases,
-            &mut self.workspace.reference,
-        ) {
-            self.workspace.reference_fault.get_or_insert(fault);
-        }
+        self.workspace
+            .evaluate_reference::<N>(&self.setup.plan, t, false);
         self.plant.sample_script::<N>(t, q, dq);
         // A torque sampled at every step (the paper's) skips the division.
         if sampled
