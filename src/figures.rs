@@ -466,7 +466,7 @@ fn plot_figure(
         .collect();
     drawn.first()?;
     let panels = if plot.per_joint() { joints } else { 1 };
-    Some(Figure {
+    let figure = Figure {
         name: plot.figure,
         title: format!("{}, {scenario}", plot.title),
         x_label: "time t, s".into(),
@@ -485,7 +485,9 @@ fn plot_figure(
                     .collect(),
             })
             .collect(),
-    })
+    };
+    // A script that names no signals leaves its plot without lines.
+    (!figure.panels.iter().all(|panel| panel.lines.is_empty())).then_some(figure)
 }
 
 /// One plot line's lines in the panel of `joint`: one per run, but the truth once (from the

@@ -181,7 +181,8 @@ thread_local! {
 
 type Fallible<T> = Result<T, Box<EvalAltResult>>;
 
-/// A joint vector a helper works on, on the stack: a helper allocates only its result.
+/// A joint vector a helper works on, on the stack, so that most helpers allocate only their
+/// result.
 struct Numbers {
     values: [f64; Limits::HELPER],
     len: usize,

@@ -200,11 +200,13 @@ fn a_failing_script_stops_its_run_with_when_and_why_and_the_others_go_on() {
 
 #[test]
 fn the_signals_a_law_returns_are_recorded_and_written_as_script_columns() {
-    // A signal named only from t = 0.5 s on is NaN before; the others are what the script
-    // computed from x, so they are read back from the run's own columns.
+    // A signal named only from t = 0.5 s on is NaN before, one left out after 0.3 s is NaN
+    // from then on; the others are what the script computed from x, so they are read back
+    // from the run's own columns.
     let source = "fn control(x) {\n  let tau = sub(x.G, add(scale(400.0, x.e), scale(40.0, x.de)));\n  \
                   let signals = #{ e1: x.e[0], twice_t: 2.0 * x.t };\n  \
-                  if x.t >= 0.5 { signals.late = 1.0; }\n  #{ tau: tau, signals: signals }\n}";
+                  if x.t >= 0.5 { signals.late = 1.0; }\n  if x.t < 0.3 { signals.early = 3.0; }\n  \
+                  #{ tau: tau, signals: signals }\n}";
     let mut session = script_session(source);
     session.step_for(10_000, f64::INFINITY);
     let csv = session.signals_csv();
@@ -216,6 +218,7 @@ fn the_signals_a_law_returns_are_recorded_and_written_as_script_columns() {
         column("script.script_twice_t").expect("twice_t"),
         column("script.script_late").expect("late"),
     );
+    let early = column("script.script_early").expect("early");
     let error = column("script.e1").unwrap();
     assert!(
         !header.iter().any(|h| h.starts_with("proposed.script_")),
@@ -236,6 +239,11 @@ fn the_signals_a_law_returns_are_recorded_and_written_as_script_columns() {
             assert!(value(late).is_nan(), "at t = {t}");
         } else {
             assert_eq!(value(late), 1.0, "at t = {t}");
+        }
+        if t < 0.3 - 1e-9 {
+            assert_eq!(value(early), 3.0, "at t = {t}");
+        } else {
+            assert!(value(early).is_nan(), "at t = {t}");
         }
         rows += 1;
     }

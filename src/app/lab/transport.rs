@@ -72,11 +72,13 @@ impl Transport {
     pub fn restarted(&mut self) {
         self.time_debt = 0.0;
         self.running_to_end = false;
+        self.behind = false;
     }
 
     /// A fork or a restart: what real time owed is dropped.
     pub fn forget_debt(&mut self) {
         self.time_debt = 0.0;
+        self.behind = false;
     }
 
     pub fn faster(&mut self) {

@@ -291,7 +291,11 @@ impl Teaching {
         if stage.embed.is_none() && !shown.is_empty() && !shown.contains(&View::Observer) {
             self.follow.close_observer = true;
         }
-        self.follow.open_law = stage.embed.is_none() && open.current().law.is_some();
+        // A step of a lesson that brings a law (this step or an earlier one) opens the editor
+        // on the configuration's: the step's template, or the solution "Show me" applied.
+        let brings_law = open.lesson.steps[..=open.step].iter().any(|s| s.law.is_some());
+        self.follow.open_law =
+            stage.embed.is_none() && brings_law && lab.config().control.script.is_some();
         self.lesson = Some(open);
         Ok(())
     }

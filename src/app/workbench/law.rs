@@ -89,14 +89,14 @@ impl LawView {
         self.synced = Some(current.clone());
     }
 
-    /// Opens the window on the configuration's law (a lesson's step brings one): an edited
-    /// draft it replaces is kept for "back to your text".
+    /// Opens the window on the configuration's law (a lesson's step brings one, or its
+    /// solution): the text it replaces, applied or not, is kept for "back to your text".
     pub fn open_on(&mut self, config: &Config) {
         self.open = true;
         if let Some(script) = &config.control.script
             && (self.draft != script.source || self.observer != script.observer)
         {
-            if self.edited {
+            if self.draft != script.source {
                 self.replaced = Some(std::mem::take(&mut self.draft));
             }
             self.observer = script.observer;

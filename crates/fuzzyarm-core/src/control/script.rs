@@ -78,7 +78,7 @@ impl ScriptedLaw {
     }
 
     /// The signals the script returned at its last call, by name.
-    pub fn signals(&self) -> impl ExactSizeIterator<Item = (&str, f64)> {
+    pub fn signals(&self) -> impl ExactSizeIterator<Item = (&str, f64)> + Clone {
         self.signal_names
             .iter()
             .map(String::as_str)
@@ -172,6 +172,11 @@ impl ScriptedLaw {
         tau: &mut crate::linalg::JointVector,
     ) -> Result<(), String> {
         *tau = ZERO_VECTOR;
+        // The signals of the step start's call, as its torque and state; one it leaves out
+        // is NaN until it comes back.
+        if keeps_state {
+            self.signal_values = [f64::NAN; MAX_SIGNALS];
+        }
         if value.is_array() {
             return script::read_numbers(&value, "tau", &mut tau[..N]);
         }
@@ -187,7 +192,7 @@ impl ScriptedLaw {
             return Err("the result's map has no tau".to_string());
         };
         script::read_numbers(torque, "tau", &mut tau[..N])?;
-        if let Some(signals) = returned.get("signals") {
+        if keeps_state && let Some(signals) = returned.get("signals") {
             self.read_signals(signals)?;
         }
         if keeps_state && let Some(state) = returned.get("state") {

@@ -265,9 +265,10 @@ impl Recorder {
         self.script_names.clear();
     }
 
-    /// The names of a scripted law's signals; a name is only ever added (allocates only then).
-    pub fn name_script_signals<'a>(&mut self, names: impl ExactSizeIterator<Item = &'a str>) {
-        if names.len() != self.script_names.len() {
+    /// The names of a scripted law's signals, slot by slot (allocates only when they change: a
+    /// law names a signal once, and a fork's restored law may know fewer).
+    pub fn name_script_signals<'a>(&mut self, names: impl Iterator<Item = &'a str> + Clone) {
+        if !names.clone().eq(self.script_names.iter().map(String::as_str)) {
             self.script_names = names.map(str::to_string).collect();
         }
     }
@@ -278,25 +279,18 @@ impl Recorder {
         self.script_names.get(slot).map(String::as_str)
     }
 
-    /// The columns written out, with their names: every one but the script signals' slots
-    /// that have no name.
-    fn exported(&self) -> impl Iterator<Item = (usize, String)> + '_ {
+    /// The signals written out, in order: every one but the script signals' slots that have
+    /// no name.
+    fn exported(&self) -> impl Iterator<Item = Signal> + '_ {
         let joints = JointSignal::ALL.into_iter().flat_map(move |signal| {
-            (0..self.joints).map(move |joint| {
-                let column = self.column(Signal::Joint(signal, joint));
-                (column, format!("{}{}", signal.name(), joint + 1))
-            })
+            (0..self.joints).map(move |joint| Signal::Joint(signal, joint))
         });
-        let scalars = ScalarSignal::ALL.into_iter().filter_map(move |signal| {
-            let name = match signal.script_slot() {
-                Some(_) => format!("script_{}", self.script_name(signal)?),
-                None => signal.name().to_string(),
-            };
-            Some((self.column(Signal::Scalar(signal)), name))
+        let scalars = ScalarSignal::ALL.into_iter().filter(move |&signal| {
+            signal.script_slot().is_none() || self.script_name(signal).is_some()
         });
-        std::iter::once((0, "t".to_string()))
+        std::iter::once(Signal::Time)
             .chain(joints)
-            .chain(scalars)
+            .chain(scalars.map(Signal::Scalar))
     }
 
     /// Drops the samples at or after time `t` (a simulation restored to `t` records them again).
@@ -394,14 +388,23 @@ impl Recorder {
     pub fn row(&self, i: usize) -> Vec<f64> {
         let slot = (self.start + i) % self.capacity;
         self.exported()
-            .map(|(column, _)| self.columns[column][slot])
+            .map(|signal| self.columns[self.column(signal)][slot])
             .collect()
     }
 
     /// Column names: `t`, then `q1 q2 ...`, `qd1 ...`, ..., then the scalars, and a script's
     /// signals as `script_NAME`.
     pub fn header(&self) -> Vec<String> {
-        self.exported().map(|(_, name)| name).collect()
+        self.exported()
+            .map(|signal| match signal {
+                Signal::Time => "t".to_string(),
+                Signal::Joint(signal, joint) => format!("{}{}", signal.name(), joint + 1),
+                Signal::Scalar(signal) => match self.script_name(signal) {
+                    Some(name) => format!("script_{name}"),
+                    None => signal.name().to_string(),
+                },
+            })
+            .collect()
     }
 
     /// Writes all samples as CSV with a header row.
