@@ -640,8 +640,9 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
         );
         assert!(svg.contains("L2 + conventional fuzzy"), "{name}: no legend");
     }
-    // And every plot of the table has its figure.
-    for plot in fuzzyarm::plots::PLOTS {
+    // And every plot of the table has its figure, but the scripted law's without a script.
+    let scripted = |plot: &&fuzzyarm::plots::Plot| plot.runs == fuzzyarm::plots::Runs::Script;
+    for plot in fuzzyarm::plots::PLOTS.iter().filter(|p| !scripted(p)) {
         assert!(
             dir.join(format!("{}.png", plot.figure)).exists(),
             "{}",
@@ -658,6 +659,22 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
     assert!(svg("torque").contains("PD + gravity") && svg("torque").contains("tau, N m"));
     assert!(svg("disturbance").contains("true d"));
     assert!(svg("l2_bound").contains("J_s, L2 robust, no observer"));
+    assert!(!dir.join("script_signals.png").exists());
+    // With a law that returns a signal, its figure draws it by name.
+    let law = temp("signals.rhai");
+    std::fs::write(
+        &law,
+        "fn control(x) {\n  let tau = sub(x.G, add(scale(400.0, x.e), scale(40.0, x.de)));\n  \
+         #{ tau: tau, signals: #{ e1: x.e[0] } }\n}\n",
+    )
+    .unwrap();
+    let with_law = temp("figures-law");
+    succeeds(&line(
+        "figures --preset paper-friction --set simulation.horizon=1 --law {} --out {}",
+        &[arg(&law), arg(&with_law)],
+    ));
+    let script = std::fs::read_to_string(with_law.join("script_signals.svg")).unwrap();
+    assert!(script.contains("e1, "), "the signal's name in the legend");
 
     let page = temp("report.html");
     succeeds(&line(
@@ -668,7 +685,10 @@ fn figures_and_report_write_every_figure_with_its_labels_and_a_self_contained_pa
     assert!(text.starts_with("<!DOCTYPE html>") && text.trim_end().ends_with("</html>"));
     assert_eq!(
         text.matches("<svg").count(),
-        fuzzyarm::plots::PLOTS.len(),
+        fuzzyarm::plots::PLOTS
+            .iter()
+            .filter(|p| !scripted(p))
+            .count(),
         "every figure inline"
     );
     assert!(names.len() <= fuzzyarm::plots::PLOTS.len());

@@ -293,7 +293,9 @@ impl Teaching {
         }
         // A step of a lesson that brings a law (this step or an earlier one) opens the editor
         // on the configuration's: the step's template, or the solution "Show me" applied.
-        let brings_law = open.lesson.steps[..=open.step].iter().any(|s| s.law.is_some());
+        let brings_law = open.lesson.steps[..=open.step]
+            .iter()
+            .any(|s| s.law.is_some());
         self.follow.open_law =
             stage.embed.is_none() && brings_law && lab.config().control.script.is_some();
         self.lesson = Some(open);

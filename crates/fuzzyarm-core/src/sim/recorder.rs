@@ -268,7 +268,10 @@ impl Recorder {
     /// The names of a scripted law's signals, slot by slot (allocates only when they change: a
     /// law names a signal once, and a fork's restored law may know fewer).
     pub fn name_script_signals<'a>(&mut self, names: impl Iterator<Item = &'a str> + Clone) {
-        if !names.clone().eq(self.script_names.iter().map(String::as_str)) {
+        if !names
+            .clone()
+            .eq(self.script_names.iter().map(String::as_str))
+        {
             self.script_names = names.map(str::to_string).collect();
         }
     }
