@@ -345,6 +345,15 @@ impl ConfigError {
 }
 
 impl Config {
+    /// `script` as the scripted law, run as `script` (after the other controllers, unless it
+    /// is among them already).
+    pub fn set_scripted_law(&mut self, script: crate::control::ScriptedLawParameters) {
+        self.control.script = Some(script);
+        if !self.controllers.contains(&ControllerKind::Script) {
+            self.controllers.push(ControllerKind::Script);
+        }
+    }
+
     /// The name to show: its own, or "(unnamed)".
     pub fn shown_name(&self) -> &str {
         if self.name.is_empty() {

@@ -10,8 +10,8 @@
 use crate::app::action::Action;
 use crate::app::layout::rects;
 use crate::config::Config;
+use crate::control::ScriptedLawParameters;
 use crate::control::templates::TEMPLATES;
-use crate::control::{ControllerKind, ScriptedLawParameters};
 use crate::script::{Entry, Script, ScriptError};
 use eframe::egui::{self, Color32, text::LayoutJob};
 use serde::Serialize;
@@ -124,13 +124,10 @@ impl LawView {
     /// The configuration with the draft as its law, run as `script`.
     fn applied(&self, config: &Config) -> Config {
         let mut config = config.clone();
-        config.control.script = Some(ScriptedLawParameters {
+        config.set_scripted_law(ScriptedLawParameters {
             source: self.draft.clone(),
             observer: self.observer,
         });
-        if !config.controllers.contains(&ControllerKind::Script) {
-            config.controllers.push(ControllerKind::Script);
-        }
         config
     }
 
@@ -388,6 +385,7 @@ fn tokens(line: &str) -> Vec<(&str, Token)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::control::ControllerKind;
 
     #[test]
     fn the_highlighter_keeps_every_character_and_names_each_token() {

@@ -3,7 +3,6 @@
 
 use crate::check::FieldError;
 use crate::config::Config;
-use crate::control::ControllerKind;
 use crate::view::View;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -135,13 +134,10 @@ impl StepLaw {
                 names.join(", ")
             ));
         };
-        config.control.script = Some(crate::control::ScriptedLawParameters {
+        config.set_scripted_law(crate::control::ScriptedLawParameters {
             source: template.source.to_string(),
             observer: self.observer,
         });
-        if !config.controllers.contains(&ControllerKind::Script) {
-            config.controllers.push(ControllerKind::Script);
-        }
         Ok(())
     }
 }
