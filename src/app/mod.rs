@@ -5,12 +5,14 @@
 //! - [`workbench`]: ONE list of windows, their jobs included;
 //! - [`io`]: files, the page, pictures and clips;
 //! - [`layout`]: which views where, and what surrounds them;
-//! - [`keys`]: the keyboard map.
+//! - [`keys`]: the keyboard map;
+//! - [`access`]: the accessibility tree in the page.
 //!
 //! Each frame: the logic (what arrived, the runs' steps, the jobs), the views phase by phase,
 //! each phase's actions applied in one place ([`FuzzyArmApp::apply`], behind one guard), then
 //! the end of the frame (pictures, clips, the page's status). No part imports this file.
 
+pub mod access;
 mod action;
 pub mod error;
 mod handles;
@@ -111,6 +113,7 @@ impl FuzzyArmApp {
         if let Some(render_state) = cc.wgpu_render_state.as_ref() {
             arm_view::register(render_state);
         }
+        access::install(&cc.egui_ctx);
         let fragment = Fragment::read();
         let stored = |key| cc.storage.and_then(|s| s.get_string(key));
         let (lab, problem) = Lab::restored(&fragment, stored(CONFIG_KEY));
