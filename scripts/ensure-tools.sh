@@ -69,7 +69,7 @@ else
 fi
 
 command -v node >/dev/null || { echo "node is missing (the browser test needs Node.js and npm)" >&2; exit 1; }
-if [ -d node_modules/playwright-core ] && [ -d node_modules/pngjs ] && [ -d node_modules/scorm-again ] && [ -d node_modules/omggif ] && [ node_modules/.package-lock.json -nt package-lock.json ]; then
+if [ -d node_modules/playwright-core ] && [ -d node_modules/pngjs ] && [ -d node_modules/scorm-again ] && [ -d node_modules/omggif ] && [ -d node_modules/axe-core ] && [ node_modules/.package-lock.json -nt package-lock.json ]; then
   say "npm packages: present"
 else
   npm ci --no-audit --no-fund

@@ -18,7 +18,7 @@
 // URDF robots open from #preset= links in 3-D, turn by a drag, keep real time (ur5 with PD, L2
 // and the proposed law at 1x), and that a dropped .urdf opens.
 // The checks are sections, one file an area under tests/web/sections/ (main-page, workbench,
-// embed, course, record, lessons, touch, robots), each registered once in its file's
+// embed, course, record, lessons, touch, robots, push, law, access), each registered once in its file's
 // `sections`; what they share is in tests/web/lib.mjs. This file serves dist/, starts the
 // browser and runs the sections in order, each given the run's context and printing its time.
 // E2E_ONLY=name,name runs only those sections, in that order (while writing one); CI runs
@@ -37,6 +37,7 @@ import { sections as touch } from "./sections/touch.mjs";
 import { sections as robots } from "./sections/robots.mjs";
 import { sections as push } from "./sections/push.mjs";
 import { sections as law } from "./sections/law.mjs";
+import { sections as access } from "./sections/access.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -51,7 +52,7 @@ const { problems, results } = ctx;
 
 /// Every section, in the order a full run takes them: `name` is the one E2E_ONLY takes, `key`
 /// where a full run puts its result (what `run(ctx)` returns, if anything) and its time.
-const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push, ...law];
+const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push, ...law, ...access];
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};

@@ -1,0 +1,147 @@
+// Accessibility: the page's mirror of egui's accessibility tree (src/app/access), used as a
+// screen reader uses it, through roles and names (Playwright's getByRole) and the keyboard;
+// and axe-core's WCAG 2.1 A and AA rules on the page, on a lesson and on the phone layout.
+
+import { status, simTime, sleep, waitFor } from "../lib.mjs";
+import { createRequire } from "node:module";
+
+const require = createRequire(import.meta.url);
+const axeSource = require.resolve("axe-core/axe.min.js");
+const WCAG_A_AA = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa"];
+
+/// axe-core's WCAG 2.1 A and AA violations on the page as it stands, each with its rule, its
+/// impact, how many elements and the first few of them.
+export async function axeViolations(page) {
+  await page.addScriptTag({ path: axeSource });
+  return page.evaluate(async (tags) => {
+    const result = await window.axe.run(document, { runOnly: { type: "tag", values: tags } });
+    return result.violations.map((v) => ({
+      id: v.id,
+      impact: v.impact,
+      elements: v.nodes.length,
+      first: v.nodes.slice(0, 4).map((n) => `${n.target.join(" ")}: ${n.failureSummary?.split("\n")[1] ?? ""}`),
+    }));
+  }, WCAG_A_AA);
+}
+
+/// The overlay's own account: how many nodes it mirrors and what a frame's sync costs.
+const mirrorStats = (page) =>
+  page.evaluate(() => JSON.parse(document.getElementById("fuzzyarm-a11y")?.dataset.stats ?? "null"));
+
+/// Whether the browser's focus is in the overlay, and on which element (its id and name).
+const focused = (page) =>
+  page.evaluate(() => {
+    const active = document.activeElement;
+    const inMirror = !!active && !!document.getElementById("fuzzyarm-a11y")?.contains(active);
+    return { inMirror, id: active?.id, text: active?.getAttribute("aria-label") ?? active?.textContent ?? "", tag: active?.tagName };
+  });
+
+/// The page at 1400x900 through its accessibility tree: the transport's button found by role
+/// and name, focused and pressed with Enter; the c slider set by value and moved by an arrow
+/// key, Home, End and Page Up; Tab moving the browser's focus with egui's; the overlay lying where egui drew;
+/// a notice said through the status region.
+async function accessTree(ctx) {
+  const { browser, base, results, check, watch } = ctx;
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "access");
+  await page.goto(base + "index.html");
+  await waitFor("the simulation to start", async () => (await simTime(page)) > 0.2, 30_000);
+  await waitFor("the mirror's first account", async () => (await mirrorStats(page)) !== null, 10_000);
+
+  const pause = page.getByRole("button", { name: "Pause", exact: true });
+  check((await pause.count()) === 1, "one Pause button in the accessibility tree");
+  // The overlay lies where egui drew the button (CSS px against the status's points at 1x).
+  const drawn = (await status(page)).rects.play_button;
+  const box = await pause.boundingBox();
+  const off = box ? Math.max(Math.abs(box.x - drawn[0]), Math.abs(box.y - drawn[1]), Math.abs(box.width - drawn[2])) : Infinity;
+  results.access_play_offset_px = off;
+  check(off <= 1.5, `the mirrored Pause button is ${off} px from the drawn one: ${JSON.stringify(box)} vs ${drawn}`);
+
+  await pause.focus();
+  await page.keyboard.press("Enter");
+  await waitFor("Enter on the focused Pause button to pause", async () => (await status(page)).playing === false, 5_000);
+  const play = page.getByRole("button", { name: "Play", exact: true });
+  await waitFor("the button to be named Play", async () => (await play.count()) === 1, 5_000);
+  check((await focused(page)).inMirror, "the browser's focus stays on the mirrored button");
+
+  // The c slider: a real range input, named, with its value; set as a screen reader sets it.
+  const slider = page.getByRole("slider", { name: /^c\b/ });
+  check((await slider.count()) === 1, `one slider named c: ${await slider.count()}`);
+  const before = (await status(page)).c;
+  check(Number(await slider.inputValue()) === before, `the slider holds c = ${before}: ${await slider.inputValue()}`);
+  await slider.fill("40");
+  await waitFor("c to take the value set on its slider", async () => Math.abs((await status(page)).c - 40) < 1e-9, 5_000);
+  // Its arrow key moves it, through egui's own slider.
+  await slider.focus();
+  await page.keyboard.press("ArrowRight");
+  await waitFor("ArrowRight to move c", async () => (await status(page)).c > 40, 5_000);
+  check(Number(await slider.inputValue()) === (await status(page)).c, "the slider's value follows c");
+
+  // Home and End take it to the rail's ends, Page Up a tenth of the rail up (ARIA's slider keys).
+  const [low, high] = [Number(await slider.getAttribute("min")), Number(await slider.getAttribute("max"))];
+  await page.keyboard.press("Home");
+  await waitFor(`Home to set c to the rail's low end ${low}`, async () => (await status(page)).c === low, 5_000);
+  await page.keyboard.press("PageUp");
+  await waitFor("Page Up to raise c", async () => (await status(page)).c > low, 5_000);
+  await page.keyboard.press("End");
+  await waitFor(`End to set c to the rail's high end ${high}`, async () => (await status(page)).c === high, 5_000);
+  check(Number(await slider.inputValue()) === high, "the slider's value follows End");
+
+  // Tab moves egui's focus, and the browser's follows it onto the next element.
+  const from = await focused(page);
+  await page.keyboard.press("Tab");
+  await waitFor("Tab to move the focus", async () => {
+    const now = await focused(page);
+    return now.inMirror && now.id !== from.id;
+  }, 5_000);
+  results.access_tab_to = (await focused(page)).text;
+
+  // Clicking a mirrored element (a screen reader's activation) clicks the widget.
+  await play.dispatchEvent("click");
+  await waitFor("a click on the mirrored Play to play", async () => (await status(page)).playing === true, 5_000);
+
+  await sleep(2000);
+  const stats = await mirrorStats(page);
+  results.access_mirror = stats;
+  check(stats.nodes > 50 && stats.elements >= stats.nodes - 1, `the mirror holds the tree: ${JSON.stringify(stats)}`);
+  await page.close();
+
+  // A notice is said politely: written into the page's status region, which stays in place.
+  const lesson = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(lesson, "access notice");
+  await lesson.goto(base + "index.html#lesson=chattering&step=99");
+  await waitFor("the mirror", async () => (await mirrorStats(lesson)) !== null, 30_000);
+  const region = lesson.getByRole("status");
+  await waitFor("the notice in the status region", async () => /there is no step 99/.test((await region.textContent()) ?? ""), 10_000);
+  results.access_status_region = await region.textContent();
+  check((await region.getAttribute("aria-live")) === "polite", "the status region is polite");
+  await lesson.close();
+}
+
+/// axe-core on the page, on a lesson, and on the phone layout: no WCAG 2.1 A or AA violation.
+async function axePages(ctx) {
+  const { browser, base, results, check, watch } = ctx;
+  const cases = [
+    ["page", { viewport: { width: 1400, height: 900 } }, "index.html"],
+    ["lesson", { viewport: { width: 1400, height: 900 } }, "index.html#lesson=chattering"],
+    ["phone", { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true }, "index.html"],
+  ];
+  results.axe = {};
+  for (const [name, options, url] of cases) {
+    const context = await browser.newContext(options);
+    const page = await context.newPage();
+    watch(page, `axe ${name}`);
+    await page.goto(base + url);
+    await waitFor("the simulation to start", async () => (await simTime(page)) > 0.2, 30_000);
+    await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+    const violations = await axeViolations(page);
+    results.axe[name] = violations;
+    check(violations.length === 0, `axe-core, ${name}: ${JSON.stringify(violations, null, 1)}`);
+    await context.close();
+  }
+}
+
+export const sections = [
+  { name: "accessTree", key: "access_tree", run: accessTree },
+  { name: "axePages", key: "axe_pages", run: axePages },
+];
