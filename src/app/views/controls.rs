@@ -116,8 +116,44 @@ fn value_slider(
             edited
         };
     }
+    let mut response = response;
+    if response.has_focus()
+        && let Some(jumped) = jump_key(ui, *value, low, high, logarithmic)
+    {
+        *value = jumped;
+        response.mark_changed();
+    }
     response
 }
+
+/// A focused slider's Page Up/Down (a tenth of the rail, in the rail's own scale) and Home/End
+/// (its ends), as ARIA's slider pattern has them; egui's slider takes only the arrows.
+fn jump_key(ui: &egui::Ui, value: f64, low: f64, high: f64, logarithmic: bool) -> Option<f64> {
+    let pressed = |key| ui.input_mut(|input| input.consume_key(egui::Modifiers::NONE, key));
+    if pressed(egui::Key::Home) {
+        return Some(low);
+    }
+    if pressed(egui::Key::End) {
+        return Some(high);
+    }
+    let direction = if pressed(egui::Key::PageUp) {
+        1.0
+    } else if pressed(egui::Key::PageDown) {
+        -1.0
+    } else {
+        return None;
+    };
+    let on_log_rail = logarithmic && low > 0.0 && value > 0.0;
+    let moved = if on_log_rail {
+        (value.ln() + direction * (high / low).ln() / PAGE_STEPS).exp()
+    } else {
+        value + direction * (high - low) / PAGE_STEPS
+    };
+    Some(round_dragged(moved.clamp(low, high)))
+}
+
+/// Page Up presses from one end of a slider's rail to the other.
+const PAGE_STEPS: f64 = 10.0;
 
 /// The slider of the field at `path` as the table of tunable fields describes it (range,
 /// scale, name, unit, hover text): the same table as the sweep's, the tuner's and `fuzzyarm
@@ -157,7 +193,14 @@ fn count_slider(ui: &mut egui::Ui, value: &mut usize, path: &str) -> Option<egui
     let slider = egui::Slider::new(value, range)
         .clamping(egui::SliderClamping::Edits)
         .text(field.name);
-    Some(ui.add(slider).on_hover_text(field.help))
+    let mut response = ui.add(slider);
+    if response.has_focus()
+        && let Some(jumped) = jump_key(ui, *value as f64, field.low, field.high, false)
+    {
+        *value = jumped.round() as usize;
+        response.mark_changed();
+    }
+    Some(response.on_hover_text(field.help))
 }
 
 /// Narrows the next slider's rail where its row (rail, value, label) would pass the panel's
