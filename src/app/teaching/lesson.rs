@@ -4,6 +4,7 @@
 
 use super::library::LessonSource;
 use super::predict::{Prediction, predict_ui};
+use crate::app::access;
 use crate::app::action::{Action, Window};
 use crate::app::error::LessonOpenError;
 use crate::app::layout::rects;
@@ -335,7 +336,11 @@ fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usi
         });
     }
     let (words, colour) = verdict_text(ui, state, now);
-    ui.colored_label(colour, egui::RichText::new(words).strong());
+    let verdict = ui.colored_label(colour, egui::RichText::new(words).strong());
+    // Said when the goal is judged; "waiting" changes every frame and is not.
+    if state.verdict != Verdict::Waiting {
+        access::mark_live(ui.ctx(), verdict.id, egui::accesskit::Live::Polite);
+    }
     ui.horizontal_wrapped(|ui| {
         let run = ui
             .add_enabled(

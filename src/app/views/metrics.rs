@@ -2,6 +2,7 @@
 //! the stability predictor's warnings, and the paper's claims beside the measured figures for
 //! the paper presets.
 
+use crate::app::access;
 use crate::app::style::{BETTER, controller_color};
 use crate::claims::{self, Verdict};
 use crate::metrics::{Better, METRICS, Metric, Metrics};
@@ -209,13 +210,14 @@ fn notes_ui(ui: &mut egui::Ui, session: &Session) {
     for run in session.runs() {
         let color = controller_color(run.kind);
         if let Some(divergence) = run.diverged() {
-            ui.colored_label(
+            let said = ui.colored_label(
                 ui.visuals().error_fg_color,
                 format!(
                     "{}: {divergence} — this run stopped; the others go on",
                     run.kind.name()
                 ),
             );
+            access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Assertive);
         }
         let stability = run.simulation.stability();
         if let Some(warning) = &stability.warning {

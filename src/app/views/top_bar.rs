@@ -3,6 +3,7 @@
 //! (play, reset, the time and a link to the whole app).
 
 use super::record_menu;
+use crate::app::access;
 use crate::app::action::{Action, Window};
 use crate::app::error::Notice;
 use crate::app::io::export;
@@ -364,12 +365,13 @@ fn notice_ui(ui: &mut egui::Ui, notice: Option<&Notice>) -> Option<Action> {
     let notice = notice?;
     let dismissed = ui
         .horizontal_wrapped(|ui| {
-            match notice {
+            let said = match notice {
                 Notice::Info(text) => ui.label(text),
                 Notice::Error(error) => {
                     ui.colored_label(ui.visuals().error_fg_color, error.to_string())
                 }
             };
+            access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Polite);
             let dismiss = ui.small_button("dismiss");
             rects::record(ui.ctx(), "notice.dismiss", dismiss.rect);
             dismiss.clicked()
