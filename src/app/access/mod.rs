@@ -44,6 +44,22 @@ pub fn mark_live(ctx: &egui::Context, id: egui::Id, live: egui::accesskit::Live)
     ctx.accesskit_node_builder(id, |node| node.set_live(live));
 }
 
+/// Names a drawn view (the arm, a plot) and describes what it shows, as an image in the
+/// accessibility tree; `description` runs only while a screen reader or the page's mirror
+/// reads the tree.
+pub fn describe(
+    ctx: &egui::Context,
+    id: egui::Id,
+    name: &str,
+    description: impl FnOnce() -> String,
+) {
+    ctx.accesskit_node_builder(id, |node| {
+        node.set_role(egui::accesskit::Role::Image);
+        node.set_label(name);
+        node.set_description(description());
+    });
+}
+
 /// Installs the page's mirror (in the page only: natively, eframe's AccessKit adapter serves).
 pub fn install(ctx: &egui::Context) {
     if cfg!(target_arch = "wasm32") {

@@ -7,11 +7,13 @@ pub mod arm_scene;
 pub mod config_io;
 pub mod controls;
 pub mod decimate;
+pub mod describe;
 pub mod metrics;
 pub mod plots;
 pub mod record_menu;
 pub mod top_bar;
 
+use crate::app::access;
 use crate::app::action::{Action, FollowAction};
 use crate::app::io::page;
 use crate::app::io::pictures::Pictures;
@@ -616,6 +618,9 @@ fn arm_ui(
     }
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
+    access::describe(ui.ctx(), drawn.id, "arm view", || {
+        describe::arm(lab.session.runs().iter(), lab.scrub)
+    });
     // Where the tool path's disc is, for a test to grab.
     if let (Some(map), Some(target)) = (arm.map, target) {
         let at = egui::Rect::from_center_size(map.to_screen(target), egui::Vec2::splat(4.0));

@@ -4,6 +4,8 @@
 //! history and forks from it.
 
 use super::decimate::{Columns, SIMPLIFY_TOLERANCE_PIXELS, Simplifier};
+use super::describe;
+use crate::app::access;
 use crate::app::action::Action;
 use crate::app::layout::rects;
 use crate::app::style::{GHOST_OPACITY, HIGHLIGHT, controller_color};
@@ -375,6 +377,10 @@ impl Drawer<'_> {
             })
         });
         let (response, with_axes) = (scoped.inner, scoped.response.rect);
+        let live = || traces.iter().filter(|t| !t.ghost).map(|t| t.run);
+        access::describe(ui.ctx(), response.response.id, &plot.caption(), || {
+            describe::plot(plot, live(), &self.shown_joints, cursor)
+        });
         let pressed = response.response.dragged() || response.response.clicked();
         let scrubbed = pressed
             .then(|| response.response.interact_pointer_pos())

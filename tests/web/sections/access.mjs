@@ -100,6 +100,19 @@ async function accessTree(ctx) {
   await play.dispatchEvent("click");
   await waitFor("a click on the mirrored Play to play", async () => (await status(page)).playing === true, 5_000);
 
+  // The views are described: the arm by its angles and its distance from the reference, each
+  // plot by its latest values and their trend, as they change.
+  const arm = page.getByRole("img", { name: "arm view", exact: true });
+  check((await arm.count()) === 1, "the arm view in the accessibility tree");
+  const armSays = await arm.getAttribute("aria-description");
+  check(/^At t = [0-9.]+ s\. .*q = .* rad, .* rad from the reference at joint \d/.test(armSays ?? ""), `the arm view's description: ${armSays}`);
+  const errorPlot = page.getByRole("img", { name: /^position error e \(rad\)/ });
+  check((await errorPlot.count()) === 1, "the position error plot in the accessibility tree");
+  const plotSays = await errorPlot.getAttribute("aria-description");
+  check(/^In rad, at t = [0-9.]+ s\. .*joint 1 .*(rising|falling|steady)/.test(plotSays ?? ""), `the error plot's description: ${plotSays}`);
+  await waitFor("the arm's description to follow the time", async () => (await arm.getAttribute("aria-description")) !== armSays, 5_000);
+  results.access_descriptions = { arm: armSays, error_plot: plotSays };
+
   await sleep(2000);
   const stats = await mirrorStats(page);
   results.access_mirror = stats;

@@ -1,0 +1,233 @@
+//! The views in words, for a screen reader: what the arm view and each plot show at the time
+//! they show (the live time, or the scrubbed one). Given to AccessKit as the view's
+//! description, so the native platform and the page's mirror read the same text.
+
+use crate::format::short_number_to;
+use crate::plots::{Plot, Series};
+use crate::session::Run;
+use crate::sim::{JointSignal, Recorder, Signal};
+
+/// How far back a trend looks, seconds: long enough that the integrator's steps and a
+/// sampled law's ripple do not flip it, short against the plots' 5 s window.
+const TREND_SECONDS: f64 = 0.5;
+
+/// A change smaller than this share of the larger of the two values is "steady".
+const STEADY_SHARE: f64 = 0.05;
+
+/// Significant digits of a described value: a listener needs the size, not the last digit,
+/// and fewer digits change less often.
+const DIGITS: usize = 2;
+
+/// The sample shown at `at` (the scrubbed time), or the newest.
+fn shown_sample(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
+    let last = recorder.len().checked_sub(1)?;
+    Some(at.map_or(last, |t| recorder.first_at_or_after(t).min(last)))
+}
+
+/// "rising", "falling" or "steady" from `TREND_SECONDS` before sample `i` to it.
+fn trend(recorder: &Recorder, signal: Signal, i: usize) -> &'static str {
+    let t = recorder.value(Signal::Time, i);
+    let before = recorder.first_at_or_after(t - TREND_SECONDS).min(i);
+    let (then, now) = (recorder.value(signal, before), recorder.value(signal, i));
+    let scale = then.abs().max(now.abs());
+    // A NaN (a stopped run's tail) or a zero signal is steady too.
+    let moved = (now - then).abs() > STEADY_SHARE * scale;
+    if !moved {
+        "steady"
+    } else if now > then {
+        "rising"
+    } else {
+        "falling"
+    }
+}
+
+/// The arm view: each run's joint angles and how far it is from the reference, in joint space
+/// (the largest joint error).
+pub fn arm<'a>(runs: impl Iterator<Item = &'a Run>, at: Option<f64>) -> String {
+    let mut parts = Vec::new();
+    let mut time = None;
+    for run in runs {
+        let recorder = run.simulation.recorder();
+        let Some(i) = shown_sample(recorder, at) else {
+            continue;
+        };
+        time.get_or_insert(recorder.value(Signal::Time, i));
+        let joints = recorder.joints();
+        let angles: Vec<String> = (0..joints)
+            .map(|j| {
+                short_number_to(
+                    recorder.value(Signal::Joint(JointSignal::Position, j), i),
+                    DIGITS,
+                )
+            })
+            .collect();
+        let worst = (0..joints)
+            .map(|j| {
+                (
+                    j,
+                    recorder
+                        .value(Signal::Joint(JointSignal::Error, j), i)
+                        .abs(),
+                )
+            })
+            .fold(
+                (0, 0.0),
+                |best, next| if next.1 > best.1 { next } else { best },
+            );
+        let stopped = if run.diverged().is_some() {
+            ", stopped"
+        } else {
+            ""
+        };
+        parts.push(format!(
+            "{}: q = {} rad, {} rad from the reference at joint {}{stopped}",
+            run.kind.label(),
+            angles.join(", "),
+            short_number_to(worst.1, DIGITS),
+            worst.0 + 1,
+        ));
+    }
+    match time {
+        Some(t) => format!("At t = {t:.1} s. {}.", parts.join(". ")),
+        None => "No run yet.".to_owned(),
+    }
+}
+
+/// A plot: each drawn run's latest value per shown joint (or its one value), with its trend.
+pub fn plot<'a>(
+    plot: &Plot,
+    runs: impl Iterator<Item = &'a Run>,
+    shown_joints: &[bool],
+    at: Option<f64>,
+) -> String {
+    let mut parts = Vec::new();
+    let mut time = None;
+    for run in runs.filter(|run| {
+        plot.runs
+            .include(run.kind, &run.simulation.config().control)
+    }) {
+        let recorder = run.simulation.recorder();
+        let Some(i) = shown_sample(recorder, at) else {
+            continue;
+        };
+        time.get_or_insert(recorder.value(Signal::Time, i));
+        let mut values = Vec::new();
+        for line in plot.lines {
+            let Some(name) = line.name_in(recorder) else {
+                continue;
+            };
+            let joints: Vec<Option<usize>> = match line.series {
+                Series::Joint(_) => (0..recorder.joints())
+                    .filter(|j| shown_joints.get(*j).copied().unwrap_or(false))
+                    .map(Some)
+                    .collect(),
+                Series::Scalar(_) => vec![None],
+            };
+            for joint in joints {
+                let signal = line.series.signal(joint.unwrap_or(0));
+                let value = short_number_to(recorder.value(signal, i), DIGITS);
+                let what = match (name.is_empty(), joint) {
+                    (true, Some(j)) => format!("joint {}", j + 1),
+                    (true, None) => String::new(),
+                    (false, Some(j)) => format!("{name} joint {}", j + 1),
+                    (false, None) => name.to_owned(),
+                };
+                let what = if what.is_empty() {
+                    what
+                } else {
+                    format!("{what} ")
+                };
+                values.push(format!("{what}{value}, {}", trend(recorder, signal, i)));
+            }
+        }
+        if !values.is_empty() {
+            parts.push(format!("{}: {}", run.kind.label(), values.join("; ")));
+        }
+    }
+    match time {
+        Some(t) => format!("In {}, at t = {t:.1} s. {}.", plot.unit, parts.join(". ")),
+        None => "No run yet.".to_owned(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::expect_used, reason = "tests")]
+
+    use super::*;
+    use crate::plots::PLOTS;
+    use crate::session::Session;
+
+    fn session_at(seconds: f64) -> Session {
+        let config = crate::presets::load("paper-friction").unwrap();
+        let steps = (seconds / config.simulation.dt).round() as u64;
+        let mut session = Session::new(config).unwrap();
+        session.step_for(steps, f64::INFINITY);
+        session
+    }
+
+    #[test]
+    fn the_arm_is_described_by_its_angles_and_its_error() {
+        let session = session_at(1.0);
+        let text = arm(session.runs().iter(), None);
+        assert!(text.starts_with("At t = 1.0 s."), "{text}");
+        for run in session.runs() {
+            assert!(text.contains(run.kind.label()), "{text}");
+        }
+        // The described error is the recorder's largest |e| of the first run.
+        let recorder = session.runs()[0].simulation.recorder();
+        let last = recorder.len() - 1;
+        let worst = (0..recorder.joints())
+            .map(|j| {
+                recorder
+                    .value(Signal::Joint(JointSignal::Error, j), last)
+                    .abs()
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            text.contains(&format!(
+                "{} rad from the reference",
+                short_number_to(worst, DIGITS)
+            )),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn a_plot_is_described_by_each_runs_latest_values_and_trend() {
+        let session = session_at(2.0);
+        let error = PLOTS.iter().find(|p| p.name == "error").unwrap();
+        let text = plot(error, session.runs().iter(), &[true, false], None);
+        assert!(text.starts_with("In rad, at t = 2.0 s."), "{text}");
+        assert!(
+            text.contains("joint 1") && !text.contains("joint 2"),
+            "only joint 1 is shown: {text}"
+        );
+        assert!(
+            ["rising", "falling", "steady"]
+                .iter()
+                .any(|t| text.contains(t)),
+            "{text}"
+        );
+        // Scrubbed back, the plot describes that time.
+        let back = plot(error, session.runs().iter(), &[true, true], Some(0.5));
+        assert!(
+            back.starts_with("In rad, at t = 0.5 s.") && back.contains("joint 2"),
+            "{back}"
+        );
+    }
+
+    #[test]
+    fn trends_follow_the_signal() {
+        let session = session_at(1.0);
+        let recorder = session.runs()[0].simulation.recorder();
+        let last = recorder.len() - 1;
+        // Time grows by half a second against one: well past the steady share.
+        assert_eq!(trend(recorder, Signal::Time, last), "rising");
+        // At the first sample there is nothing before it to differ from.
+        assert_eq!(
+            trend(recorder, Signal::Joint(JointSignal::Error, 0), 0),
+            "steady"
+        );
+    }
+}
