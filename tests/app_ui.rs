@@ -2779,6 +2779,49 @@ fn every_workbench_window_opens_and_closes_through_the_one_list() {
     }
 }
 
+/// `?` opens the sheet of keys, which lists every key of the one map; Escape closes the window
+/// opened last, and in a text field only leaves it.
+#[test]
+fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let shown = |harness: &Harness<'static, FuzzyArmApp>, title| {
+        harness
+            .query_by_role_and_label(Role::Window, title)
+            .is_some()
+    };
+    harness
+        .get_by_role_and_label(Role::Button, "Sweep map")
+        .click();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::Questionmark);
+    harness.run_steps(2);
+    assert!(shown(&harness, "Keys"), "? did not open the keys");
+    for binding in &fuzzyarm::app::keys::KEYS {
+        assert!(
+            harness.query_by_label(binding.does).is_some(),
+            "the sheet does not list {:?}: {}",
+            binding.key,
+            binding.does
+        );
+    }
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    let workbench = harness.state().workbench();
+    assert!(
+        !workbench.entry(Window::Keys).is_open(),
+        "Escape left the keys open"
+    );
+    assert!(
+        workbench.entry(Window::Sweep).is_open(),
+        "Escape closed more than the last"
+    );
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(!harness.state().workbench().entry(Window::Sweep).is_open());
+}
+
 /// A value from a file (or a URDF's defaults) shows in its slider's box to four significant
 /// digits, and stays exact underneath: clicking into the box and out again changes nothing.
 #[test]

@@ -17,6 +17,8 @@ pub enum Window {
     Law,
     /// Writing a lesson.
     Record,
+    /// The sheet of keys (`?`).
+    Keys,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -112,6 +114,9 @@ pub enum Action {
     /// Records a clip of the shown views from the current time (the live view pauses).
     Record(crate::app::io::video::Clip),
     CancelRecording,
+    /// Escape outside a text field: cancels a clip being recorded, else closes the window
+    /// opened last.
+    Escape,
     /// Clears the top bar's message.
     Dismiss,
     /// Reports what a view met that failed.
@@ -174,7 +179,8 @@ impl Action {
             | Action::SavePicture(_)
             | Action::SetClip(_)
             | Action::Record(_)
-            | Action::CancelRecording => Part::App,
+            | Action::CancelRecording
+            | Action::Escape => Part::App,
         }
     }
 

@@ -23,8 +23,8 @@ pub enum Scopes {
     App,
     /// Only while the arm view has the focus.
     ArmView,
-    /// Wherever the focus is (a recording's Cancel).
-    Everywhere,
+    /// Only in a text field (which keeps every other key).
+    Text,
 }
 
 impl Scopes {
@@ -32,7 +32,7 @@ impl Scopes {
         match self {
             Scopes::App => matches!(scope, Scope::App | Scope::ArmView),
             Scopes::ArmView => scope == Scope::ArmView,
-            Scopes::Everywhere => true,
+            Scopes::Text => scope == Scope::Text,
         }
     }
 }
@@ -79,7 +79,7 @@ const fn nudge(direction: [f64; 3]) -> Action {
 }
 
 /// Every key the app takes.
-pub const KEYS: [Binding; 12] = [
+pub const KEYS: [Binding; 14] = [
     Binding::new(
         Key::Space,
         Scopes::App,
@@ -112,9 +112,21 @@ pub const KEYS: [Binding; 12] = [
     ),
     Binding::new(
         Key::Escape,
-        Scopes::Everywhere,
+        Scopes::App,
+        || Action::Escape,
+        "cancel a clip being recorded, else close the window opened last",
+    ),
+    Binding::new(
+        Key::Escape,
+        Scopes::Text,
         || Action::CancelRecording,
-        "cancel a clip",
+        "cancel a clip being recorded (and leave the field)",
+    ),
+    Binding::new(
+        Key::Questionmark,
+        Scopes::App,
+        || Action::SetWindow(crate::app::action::Window::Keys, true),
+        "this sheet of keys",
     ),
     Binding::moving(Key::W, || nudge([0.0, 1.0, 0.0]), "the followed target up"),
     Binding::moving(

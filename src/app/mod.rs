@@ -207,6 +207,10 @@ impl FuzzyArmApp {
             Action::CancelRecording if self.pictures.video.cancel() => {
                 self.lab.say("recording cancelled: nothing was saved");
             }
+            Action::Escape if self.pictures.video.cancel() => {
+                self.lab.say("recording cancelled: nothing was saved");
+            }
+            Action::Escape => self.workbench.close_last(),
             _ => {}
         }
         Ok(())

@@ -32,7 +32,10 @@ impl Pictures {
     pub fn holds(&self, action: &Action) -> bool {
         let passes = matches!(
             action,
-            Action::CancelRecording | Action::CancelJob(_) | Action::SetWindow(_, false)
+            Action::CancelRecording
+                | Action::Escape
+                | Action::CancelJob(_)
+                | Action::SetWindow(_, false)
         );
         self.recording() && !passes
     }

@@ -1,11 +1,12 @@
 //! The workbench: ONE list of windows (the sweep map, the auto-tune, the robustness runs, the
-//! observer's inside, writing a law, writing a lesson). Each is an [`Entry`] of [`Window::ALL`], described by
+//! observer's inside, writing a law, writing a lesson, the keys). Each is an [`Entry`] of [`Window::ALL`], described by
 //! one row of [`WINDOWS`] (title, toggle, size); the list is wired here alone: the bar's
 //! toggles, drawing, the jobs' polling, starting and cancelling, closing them for a phone's sheet.
 //! A window changes the app only through the actions it returns; its job starts and stops
 //! through [`Action::StartJob`] and [`Action::CancelJob`], which the app's one guard sees.
 
 pub mod job;
+pub mod keys_sheet;
 pub mod law;
 pub mod observer;
 pub mod parameter;
@@ -26,6 +27,7 @@ use crate::config::Config;
 use crate::session::Session;
 use crate::view::View;
 use eframe::egui;
+use keys_sheet::KeysSheet;
 use law::LawView;
 use observer::ObserverView;
 use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
@@ -49,7 +51,7 @@ pub struct WindowRow {
 }
 
 /// The windows, in the bar's order.
-pub const WINDOWS: [WindowRow; 6] = [
+pub const WINDOWS: [WindowRow; 7] = [
     WindowRow {
         window: Window::Sweep,
         title: "Sweep map",
@@ -137,16 +139,25 @@ pub const WINDOWS: [WindowRow; 6] = [
         width: 440.0,
         position: [360.0, 120.0],
     },
+    WindowRow {
+        window: Window::Keys,
+        title: "Keys",
+        toggle: None,
+        start: None,
+        width: 520.0,
+        position: [380.0, 70.0],
+    },
 ];
 
 impl Window {
-    pub const ALL: [Window; 6] = [
+    pub const ALL: [Window; 7] = [
         Window::Sweep,
         Window::Tune,
         Window::Robustness,
         Window::Observer,
         Window::Law,
         Window::Record,
+        Window::Keys,
     ];
 
     pub fn row(self) -> &'static WindowRow {
@@ -208,6 +219,9 @@ pub struct Workbench {
     pub observer: ObserverView,
     pub law: LawView,
     pub record: RecordView,
+    pub keys: KeysSheet,
+    /// The windows in the order they were opened, the last on top: what Escape closes.
+    opened: Vec<Window>,
 }
 
 impl Workbench {
@@ -219,6 +233,7 @@ impl Workbench {
             Window::Observer => &self.observer,
             Window::Law => &self.law,
             Window::Record => &self.record,
+            Window::Keys => &self.keys,
         }
     }
 
@@ -230,6 +245,7 @@ impl Workbench {
             Window::Observer => &mut self.observer,
             Window::Law => &mut self.law,
             Window::Record => &mut self.record,
+            Window::Keys => &mut self.keys,
         }
     }
 
@@ -240,6 +256,24 @@ impl Workbench {
             .filter(|row| row.toggle.is_some())
             .map(|row| (row, self.entry(row.window).is_open()))
             .collect()
+    }
+
+    /// Closes the window opened last that is still open (one opened otherwise than by an
+    /// action, such as a lesson's, counts as opened first).
+    pub fn close_last(&mut self) {
+        while let Some(window) = self.opened.pop() {
+            if self.entry(window).is_open() {
+                self.entry_mut(window).set_open(false);
+                return;
+            }
+        }
+        if let Some(window) = Window::ALL
+            .into_iter()
+            .rev()
+            .find(|w| self.entry(*w).is_open())
+        {
+            self.entry_mut(window).set_open(false);
+        }
     }
 
     /// Closes every window (a phone's sheet takes their place; their jobs go on).
@@ -282,7 +316,13 @@ impl Workbench {
     /// saved.
     pub fn apply(&mut self, action: Action, config: &Config) -> Result<(), AppError> {
         match action {
-            Action::SetWindow(window, open) => self.entry_mut(window).set_open(open),
+            Action::SetWindow(window, open) => {
+                self.opened.retain(|w| *w != window);
+                if open {
+                    self.opened.push(window);
+                }
+                self.entry_mut(window).set_open(open);
+            }
             Action::StartJob(window) => self.start(window, config)?,
             Action::CancelJob(window) => self.entry_mut(window).cancel(),
             Action::ExportLesson(text) => self.record.export(text)?,
@@ -381,6 +421,13 @@ impl Entry for LawView {
     open_state!();
     fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
         self.show(ui, inputs.session.config())
+    }
+}
+
+impl Entry for KeysSheet {
+    open_state!();
+    fn contents(&mut self, ui: &mut egui::Ui, _inputs: &EntryInputs<'_>) -> Vec<Action> {
+        self.show(ui)
     }
 }
 
