@@ -2795,6 +2795,9 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
         .get_by_role_and_label(Role::Button, "Sweep map")
         .click();
     harness.run_steps(2);
+    // From a focused button, as a keyboard user is after Tab.
+    harness.get_by_role_and_label(Role::Button, "Play").focus();
+    harness.run_steps(2);
     harness.key_press(egui::Key::Questionmark);
     harness.run_steps(2);
     assert!(shown(&harness, "Keys"), "? did not open the keys");

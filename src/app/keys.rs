@@ -8,10 +8,13 @@ use eframe::egui::{self, Key};
 /// Where the keyboard focus is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scope {
-    /// No text field in focus: the app's keys.
+    /// Nothing in focus: the app's keys.
     App,
     /// The arm view in focus: the app's keys, and those that move a followed target.
     ArmView,
+    /// A control (a button, a slider, a check box) in focus, reached by Tab or a screen
+    /// reader: it keeps the keys it takes (Space, Enter, the arrows).
+    Control,
     /// A text field (or another widget that takes typing) is in focus: it keeps its keys.
     Text,
 }
@@ -19,8 +22,10 @@ pub enum Scope {
 /// Which scopes a binding acts in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scopes {
-    /// Only outside text fields.
+    /// Anywhere outside a text field.
     App,
+    /// With nothing in focus, or the arm view: keys a focused control takes for itself.
+    Free,
     /// Only while the arm view has the focus.
     ArmView,
     /// Only in a text field (which keeps every other key).
@@ -28,14 +33,31 @@ pub enum Scopes {
 }
 
 impl Scopes {
-    fn covers(self, scope: Scope) -> bool {
+    pub fn covers(self, scope: Scope) -> bool {
         match self {
-            Scopes::App => matches!(scope, Scope::App | Scope::ArmView),
+            Scopes::App => scope != Scope::Text,
+            Scopes::Free => matches!(scope, Scope::App | Scope::ArmView),
             Scopes::ArmView => scope == Scope::ArmView,
             Scopes::Text => scope == Scope::Text,
         }
     }
 }
+
+/// The keys a focused control takes itself (egui's, and a slider's added in
+/// `views/controls.rs`): no binding outside `Free` may use them.
+pub const CONTROL_KEYS: [Key; 11] = [
+    Key::Space,
+    Key::Enter,
+    Key::Tab,
+    Key::ArrowLeft,
+    Key::ArrowRight,
+    Key::ArrowUp,
+    Key::ArrowDown,
+    Key::PageUp,
+    Key::PageDown,
+    Key::Home,
+    Key::End,
+];
 
 /// One key: where it acts, what it does, and what the keys sheet says of it.
 pub struct Binding {
@@ -82,13 +104,13 @@ const fn nudge(direction: [f64; 3]) -> Action {
 pub const KEYS: [Binding; 14] = [
     Binding::new(
         Key::Space,
-        Scopes::App,
+        Scopes::Free,
         || Action::TogglePlay,
         "play or pause",
     ),
     Binding::new(
         Key::ArrowRight,
-        Scopes::App,
+        Scopes::Free,
         || Action::Step,
         "one control period on",
     ),
@@ -158,13 +180,12 @@ pub const KEYS: [Binding; 14] = [
 
 /// Where the focus is this frame.
 pub fn scope(ctx: &egui::Context) -> Scope {
-    // The arm view first: egui counts any widget in focus as wanting the keyboard.
-    if ctx.memory(|m| m.focused()) == Some(crate::render::arm_view::ArmView::id()) {
-        Scope::ArmView
-    } else if ctx.egui_wants_keyboard_input() {
-        Scope::Text
-    } else {
-        Scope::App
+    match ctx.memory(|m| m.focused()) {
+        None => Scope::App,
+        Some(id) if id == crate::render::arm_view::ArmView::id() => Scope::ArmView,
+        // A text field keeps its state under its id (a number box being typed into too).
+        Some(id) if egui::TextEdit::load_state(ctx, id).is_some() => Scope::Text,
+        Some(_) => Scope::Control,
     }
 }
 
@@ -190,7 +211,7 @@ mod tests {
 
     #[test]
     fn no_key_does_two_things_in_one_scope() {
-        for scope in [Scope::App, Scope::ArmView, Scope::Text] {
+        for scope in [Scope::App, Scope::ArmView, Scope::Control, Scope::Text] {
             let mut seen = Vec::new();
             for binding in KEYS.iter().filter(|b| b.scopes.covers(scope)) {
                 assert!(
@@ -200,6 +221,18 @@ mod tests {
                 );
                 seen.push(binding.key);
             }
+        }
+    }
+
+    #[test]
+    fn a_focused_control_keeps_the_keys_it_takes() {
+        for binding in KEYS.iter().filter(|b| b.scopes.covers(Scope::Control)) {
+            assert!(
+                !CONTROL_KEYS.contains(&binding.key),
+                "{:?} ({}) would act while a control takes it",
+                binding.key,
+                binding.does
+            );
         }
     }
 

@@ -208,7 +208,18 @@ impl Page {
         if changes.is_empty() && !rescaled {
             return;
         }
+        // An element replaced or moved loses the browser's focus: it goes back to it.
+        let active = self
+            .document
+            .active_element()
+            .filter(|a| self.root.contains(Some(a)));
         self.write(&changes, rescaled);
+        if let Some(active) = active.and_then(|a| a.dyn_into::<HtmlElement>().ok())
+            && self.root.contains(Some(&active))
+            && !self.has_focus()
+        {
+            focus_element(&active);
+        }
         self.announce(&changes);
         self.follow_focus(&changes);
     }
@@ -257,9 +268,16 @@ impl Page {
                 self.elements.get(parent)
             };
             let Some(container) = container else { continue };
+            // Only what is out of place moves: a moved element loses the browser's focus.
+            let mut next = mirrored_from(container.first_child());
             for child in self.mirror.children(*parent) {
-                if let Some(element) = self.elements.get(child) {
-                    let _ = container.append_child(element);
+                let Some(element) = self.elements.get(child) else {
+                    continue;
+                };
+                if element.is_same_node(next.as_ref()) {
+                    next = mirrored_from(element.next_sibling());
+                } else {
+                    let _ = container.insert_before(element, next.as_ref());
                 }
             }
         }
@@ -347,6 +365,20 @@ fn live_region(
     root.append_child(&region)
         .map_err(|_| "cannot place a live region")?;
     Ok(region)
+}
+
+/// `node` or the first sibling after it that is a mirrored element (not a live region).
+fn mirrored_from(mut node: Option<web_sys::Node>) -> Option<web_sys::Node> {
+    while let Some(current) = node {
+        let mirrored = current
+            .dyn_ref::<web_sys::Element>()
+            .is_some_and(|e| e.has_attribute("data-node"));
+        if mirrored {
+            return Some(current);
+        }
+        node = current.next_sibling();
+    }
+    None
 }
 
 fn focus_element(element: &HtmlElement) {
@@ -444,8 +476,14 @@ fn write_attributes(element: &HtmlElement, node: &AriaNode, scale: f64, mirror: 
         let level = node.level.unwrap_or(2).clamp(1, 6).to_string();
         set(element, "aria-level", Some(&level));
     }
-    if kind == Element::Image && !named {
-        set(element, "role", Some("presentation"));
+    // An image with no name (nor a caption naming it) is decoration.
+    if kind == Element::Image {
+        let decoration = !named && labels.is_empty();
+        set(
+            element,
+            "role",
+            Some(if decoration { "presentation" } else { "img" }),
+        );
     }
     // A named container (a collapsing section's body, a labelled row) is a group: ARIA
     // names no plain `<div>`.

@@ -60,6 +60,21 @@ pub fn describe(
     });
 }
 
+/// As [`describe`], for a view named by a caption drawn beside it (a plot's title): the
+/// caption is its name (`aria-labelledby`), not a second copy of the text.
+pub fn describe_by(
+    ctx: &egui::Context,
+    id: egui::Id,
+    caption: egui::Id,
+    description: impl FnOnce() -> String,
+) {
+    ctx.accesskit_node_builder(id, |node| {
+        node.set_role(egui::accesskit::Role::Image);
+        node.push_labelled_by(caption.accesskit_id());
+        node.set_description(description());
+    });
+}
+
 /// Installs the page's mirror (in the page only: natively, eframe's AccessKit adapter serves).
 pub fn install(ctx: &egui::Context) {
     if cfg!(target_arch = "wasm32") {

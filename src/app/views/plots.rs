@@ -340,13 +340,11 @@ impl Drawer<'_> {
         let title = egui::RichText::new(format!("{}{joints_note}", plot.caption()))
             .small()
             .strong();
-        let caption = ui
-            .label(if highlighted {
-                title.color(HIGHLIGHT)
-            } else {
-                title
-            })
-            .rect;
+        let caption = ui.label(if highlighted {
+            title.color(HIGHLIGHT)
+        } else {
+            title
+        });
         let y_scale = self
             .scales
             .iter()
@@ -378,7 +376,7 @@ impl Drawer<'_> {
         });
         let (response, with_axes) = (scoped.inner, scoped.response.rect);
         let live = || traces.iter().filter(|t| !t.ghost).map(|t| t.run);
-        access::describe(ui.ctx(), response.response.id, &plot.caption(), || {
+        access::describe_by(ui.ctx(), response.response.id, caption.id, || {
             describe::plot(plot, live(), &self.shown_joints, cursor)
         });
         let pressed = response.response.dragged() || response.response.clicked();
@@ -402,7 +400,7 @@ impl Drawer<'_> {
         rects::record(
             ui.ctx(),
             format!("picture:{}", plot.name),
-            caption.union(with_axes),
+            caption.rect.union(with_axes),
         );
         let pixels_per_point = f64::from(ui.ctx().pixels_per_point());
         let scale = response.transform.dpos_dvalue_y().abs() * pixels_per_point;

@@ -42,6 +42,7 @@ pub struct KeysSheet {
 impl KeysSheet {
     pub fn show(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
         let groups = [
+            (Scopes::Free, "With nothing in focus (or the arm view)"),
             (Scopes::App, "Anywhere outside a text field"),
             (
                 Scopes::ArmView,

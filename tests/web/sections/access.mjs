@@ -96,6 +96,16 @@ async function accessTree(ctx) {
   }, 5_000);
   results.access_tab_to = (await focused(page)).text;
 
+  // ? opens the sheet of keys, from a focused button too (not from a number box, which takes
+  // the typing); Escape closes it.
+  await play.focus();
+  await page.keyboard.press("?");
+  const keysSheet = page.getByRole("dialog", { name: "Keys" });
+  await waitFor("? to open the sheet of keys", async () => (await keysSheet.count()) === 1, 5_000);
+  check((await page.getByText("this sheet of keys").count()) >= 1, "the sheet lists its own key");
+  await page.keyboard.press("Escape");
+  await waitFor("Escape to close the sheet", async () => (await keysSheet.count()) === 0, 5_000);
+
   // Clicking a mirrored element (a screen reader's activation) clicks the widget.
   await play.dispatchEvent("click");
   await waitFor("a click on the mirrored Play to play", async () => (await status(page)).playing === true, 5_000);
