@@ -2825,6 +2825,32 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
     assert!(!harness.state().workbench().entry(Window::Sweep).is_open());
 }
 
+/// Natively, through AccessKit, the arm view is an image described by each run's angles and
+/// error, and the description follows the runs.
+#[test]
+fn the_arm_view_is_described_through_accesskit() {
+    let mut harness = harness();
+    harness.run_steps(30);
+    let describe = |harness: &Harness<'static, FuzzyArmApp>| {
+        let arm = harness.get_by_role_and_label(Role::Image, "arm view");
+        arm.accesskit_node()
+            .description()
+            .unwrap_or_default()
+            .to_owned()
+    };
+    let said = describe(&harness);
+    assert!(
+        said.starts_with("At t = ") && said.contains("rad from the reference at joint"),
+        "{said}"
+    );
+    harness.run_steps(30);
+    assert_ne!(
+        describe(&harness),
+        said,
+        "the description did not follow the runs"
+    );
+}
+
 /// A value from a file (or a URDF's defaults) shows in its slider's box to four significant
 /// digits, and stays exact underneath: clicking into the box and out again changes nothing.
 #[test]
