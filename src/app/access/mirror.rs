@@ -585,7 +585,9 @@ mod tests {
             frame(ctx, |ui| {
                 let _ = ui.button("Play");
                 let notice = ui.label(text);
-                crate::app::access::mark_live(ui.ctx(), notice.id, Live::Polite);
+                // As `access::mark_live` marks it.
+                ui.ctx()
+                    .accesskit_node_builder(notice.id, |node| node.set_live(Live::Polite));
             })
         };
         let changes = mirror.sync(&draw(&ctx, "the runs are reset"));

@@ -41,6 +41,15 @@ pub struct KeysSheet {
 
 impl KeysSheet {
     pub fn show(&mut self, ui: &mut egui::Ui) -> Vec<Action> {
+        // Within the screen at 1280x720 and on a phone: the list scrolls.
+        let height = 0.7 * ui.ctx().content_rect().height();
+        egui::ScrollArea::vertical()
+            .max_height(height)
+            .show(ui, |ui| self.list_ui(ui));
+        Vec::new()
+    }
+
+    fn list_ui(&self, ui: &mut egui::Ui) {
         let groups = [
             (Scopes::Free, "With nothing in focus (or the arm view)"),
             (Scopes::App, "Anywhere outside a text field"),
@@ -62,7 +71,6 @@ impl KeysSheet {
         }
         ui.label(egui::RichText::new("The controls' own keys").strong());
         keys_grid(ui, "widgets", WIDGET_KEYS.iter().copied());
-        Vec::new()
     }
 }
 
