@@ -204,10 +204,7 @@ impl FuzzyArmApp {
             }
             Action::SetClip(clip) => self.pictures.video.clip = clip,
             Action::Record(clip) => self.record(clip)?,
-            Action::CancelRecording if self.pictures.video.cancel() => {
-                self.lab.say("recording cancelled: nothing was saved");
-            }
-            Action::Escape if self.pictures.video.cancel() => {
+            Action::CancelRecording | Action::Escape if self.pictures.video.cancel() => {
                 self.lab.say("recording cancelled: nothing was saved");
             }
             Action::Escape => self.workbench.close_last(),
