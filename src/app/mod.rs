@@ -114,6 +114,7 @@ impl FuzzyArmApp {
             arm_view::register(render_state);
         }
         access::install(&cc.egui_ctx);
+        style::set_readable_themes(&cc.egui_ctx);
         let fragment = Fragment::read();
         let stored = |key| cc.storage.and_then(|s| s.get_string(key));
         let (lab, problem) = Lab::restored(&fragment, stored(CONFIG_KEY));

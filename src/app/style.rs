@@ -2,6 +2,7 @@
 //! better and worse, and frames a software renderer can afford.
 
 use crate::control::ControllerKind;
+use crate::render::scene::BACKGROUND;
 use eframe::egui::{self, Color32};
 
 /// The colour that marks the views a lesson's step points at.
@@ -17,6 +18,85 @@ pub const GHOST_OPACITY: f32 = 0.35;
 pub fn controller_color(kind: ControllerKind) -> Color32 {
     let [r, g, b] = kind.rgb();
     Color32::from_rgb(r, g, b)
+}
+
+/// The app's themes: egui's, with weak text (hints, captions), warnings and errors dark
+/// enough to read at 4.5:1 (egui's light theme draws them at 2.9, 2.9 and 3.8:1).
+pub fn readable_theme(visuals: &mut egui::Visuals) {
+    let (background, ink) = (visuals.panel_fill, visuals.text_color());
+    let weak = over(visuals.weak_text_color(), background);
+    visuals.weak_text_color = Some(readable(weak, background, ink));
+    visuals.warn_fg_color = readable(visuals.warn_fg_color, background, ink);
+    visuals.error_fg_color = readable(visuals.error_fg_color, background, ink);
+}
+
+/// Sets [`readable_theme`] on both of the context's themes.
+pub fn set_readable_themes(ctx: &egui::Context) {
+    ctx.all_styles_mut(|style| readable_theme(&mut style.visuals));
+}
+
+/// What a translucent colour looks like over an opaque `background` (egui's colours are
+/// premultiplied).
+pub fn over(color: Color32, background: Color32) -> Color32 {
+    let a = f32::from(color.a()) / 255.0;
+    let mix = |c: u8, b: u8| (f32::from(c) + f32::from(b) * (1.0 - a)).round().min(255.0) as u8;
+    Color32::from_rgb(
+        mix(color.r(), background.r()),
+        mix(color.g(), background.g()),
+        mix(color.b(), background.b()),
+    )
+}
+
+/// `color` for text on `ui`'s panels: itself where it reads at 4.5:1, else toward the text.
+pub fn text_color_on(ui: &egui::Ui, color: Color32) -> Color32 {
+    let visuals = ui.visuals();
+    readable(color, visuals.panel_fill, visuals.text_color())
+}
+
+/// A controller's name in the arm view's legend, readable on its dark background.
+pub fn legend_color(kind: ControllerKind) -> Color32 {
+    readable(controller_color(kind), BACKGROUND, Color32::WHITE)
+}
+
+/// A controller's name in its colour, readable on the panel behind it.
+pub fn controller_label(
+    ui: &mut egui::Ui,
+    kind: ControllerKind,
+    text: impl Into<egui::RichText>,
+) -> egui::Response {
+    ui.colored_label(text_color_on(ui, controller_color(kind)), text)
+}
+
+/// The least step from `color` toward `ink` (the theme's text colour) that reads on
+/// `background` at WCAG's 4.5:1 for text; `ink` itself if none does.
+pub fn readable(color: Color32, background: Color32, ink: Color32) -> Color32 {
+    const STEPS: u8 = 20;
+    (0..=STEPS)
+        .map(|k| color.lerp_to_gamma(ink, f32::from(k) / f32::from(STEPS)))
+        .find(|c| contrast(*c, background) >= TEXT_CONTRAST)
+        .unwrap_or(ink)
+}
+
+/// WCAG 2.1's contrast for text (1.4.3).
+pub const TEXT_CONTRAST: f64 = 4.5;
+
+/// WCAG 2.1's contrast ratio of two opaque colours, 1 to 21.
+pub fn contrast(a: Color32, b: Color32) -> f64 {
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+/// WCAG 2.1's relative luminance of an sRGB colour.
+fn luminance(color: Color32) -> f64 {
+    let linear = |channel: u8| {
+        let c = f64::from(channel) / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * linear(color.r()) + 0.7152 * linear(color.g()) + 0.0722 * linear(color.b())
 }
 
 /// The workbench windows' frame: without smooth drawing, no shadow (a software renderer pays
@@ -101,4 +181,115 @@ pub fn smooth_by_default(render_state: Option<&eframe::egui_wgpu::RenderState>) 
     render_state.is_none_or(|render_state| {
         render_state.adapter.get_info().device_type != eframe::wgpu::DeviceType::Cpu
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// WCAG 2.1's contrast for graphics such as plot lines (1.4.11).
+    const GRAPHICS_CONTRAST: f64 = 3.0;
+
+    /// The app's two themes, as it sets them.
+    fn themes() -> [(&'static str, egui::Visuals); 2] {
+        [
+            ("light", egui::Visuals::light()),
+            ("dark", egui::Visuals::dark()),
+        ]
+        .map(|(name, mut visuals)| {
+            readable_theme(&mut visuals);
+            (name, visuals)
+        })
+    }
+
+    #[test]
+    fn contrast_is_wcag_s() {
+        assert!((contrast(Color32::BLACK, Color32::WHITE) - 21.0).abs() < 1e-9);
+        assert!((contrast(Color32::WHITE, Color32::WHITE) - 1.0).abs() < 1e-12);
+        // WCAG's own example: #767676 on white is the lightest grey at 4.5:1.
+        let grey = Color32::from_gray(0x76);
+        assert!((contrast(grey, Color32::WHITE) - 4.54).abs() < 0.01);
+    }
+
+    /// Every controller's line keeps 3:1 against what a plot is drawn on in either theme (the
+    /// app opens in the system's): the panel, the filled plot background when smooth, a
+    /// window; and against the arm view.
+    #[test]
+    fn every_controllers_line_keeps_3_to_1_on_every_background() {
+        for kind in ControllerKind::EVERY {
+            let line = controller_color(kind);
+            for (theme, visuals) in themes() {
+                for (what, background) in [
+                    ("panel", visuals.panel_fill),
+                    ("filled plot", visuals.extreme_bg_color),
+                    ("window", visuals.window_fill),
+                ] {
+                    let ratio = contrast(line, background);
+                    assert!(
+                        ratio >= GRAPHICS_CONTRAST,
+                        "{} on the {theme} {what}: {ratio:.2}:1",
+                        kind.name()
+                    );
+                }
+            }
+            let ratio = contrast(line, BACKGROUND);
+            assert!(
+                ratio >= GRAPHICS_CONTRAST,
+                "{} on the arm view: {ratio:.2}:1",
+                kind.name()
+            );
+        }
+    }
+
+    /// The theme's text, its weak text, warnings, errors and every controller's name keep
+    /// 4.5:1 on the panels and windows they are written on.
+    #[test]
+    fn text_keeps_4_5_to_1() {
+        for (theme, visuals) in themes() {
+            for (what, background) in [
+                ("panel", visuals.panel_fill),
+                ("window", visuals.window_fill),
+            ] {
+                let text = visuals.text_color();
+                let weak = over(visuals.weak_text_color(), background);
+                for (which, color) in [
+                    ("text", text),
+                    ("weak text", weak),
+                    ("a warning", visuals.warn_fg_color),
+                    ("an error", visuals.error_fg_color),
+                ] {
+                    let ratio = contrast(color, background);
+                    assert!(
+                        ratio >= TEXT_CONTRAST,
+                        "{theme} {which} on its {what}: {ratio:.2}:1"
+                    );
+                }
+                for (which, color) in [("met", MET), ("better", BETTER), ("highlight", HIGHLIGHT)] {
+                    let ratio = contrast(readable(color, background, text), background);
+                    assert!(
+                        ratio >= TEXT_CONTRAST,
+                        "{which} in the {theme} {what}: {ratio:.2}:1"
+                    );
+                }
+                for kind in ControllerKind::EVERY {
+                    let name = readable(controller_color(kind), background, text);
+                    let ratio = contrast(name, background);
+                    assert!(
+                        ratio >= TEXT_CONTRAST,
+                        "{} in the {theme} {what}: {ratio:.2}:1",
+                        kind.name()
+                    );
+                }
+            }
+        }
+        // The arm view's legend, on its own dark background.
+        for kind in ControllerKind::EVERY {
+            let name = legend_color(kind);
+            assert!(
+                contrast(name, BACKGROUND) >= TEXT_CONTRAST,
+                "{}",
+                kind.name()
+            );
+        }
+    }
 }

@@ -8,7 +8,7 @@ use crate::app::access;
 use crate::app::action::{Action, Window};
 use crate::app::error::LessonOpenError;
 use crate::app::layout::rects;
-use crate::app::style::{HIGHLIGHT, MET};
+use crate::app::style::{HIGHLIGHT, MET, text_color_on};
 use crate::config::Config;
 use crate::lesson::{self, Condition, GoalState, Lesson, Step, Verdict};
 use crate::session::Session;
@@ -303,7 +303,10 @@ fn text_ui(ui: &mut egui::Ui, current: &Step, inputs: &LessonInputs<'_>) -> Vec<
         .show(ui, |ui| {
             marked_up_ui(ui, &current.text);
             if !highlight.is_empty() {
-                ui.colored_label(HIGHLIGHT, format!("Look at: {highlight}"));
+                ui.colored_label(
+                    text_color_on(ui, HIGHLIGHT),
+                    format!("Look at: {highlight}"),
+                );
             }
             if wants_observer
                 && !inputs.observer_open
@@ -323,7 +326,7 @@ fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usi
     ui.add(egui::Label::new(text).wrap());
     for condition in &state.conditions {
         let (mark, colour) = match condition.holds {
-            Some(true) => ("holds", MET),
+            Some(true) => ("holds", text_color_on(ui, MET)),
             Some(false) => ("fails", ui.visuals().error_fg_color),
             None => ("waits", ui.visuals().weak_text_color()),
         };
@@ -366,7 +369,7 @@ fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usi
 /// The verdict in words, with its colour.
 fn verdict_text(ui: &egui::Ui, state: &GoalState, now: f64) -> (String, egui::Color32) {
     match state.verdict {
-        Verdict::Met => ("Goal met".into(), MET),
+        Verdict::Met => ("Goal met".into(), text_color_on(ui, MET)),
         Verdict::NotMet => (
             format!("Not met (judged at t = {:.1} s)", state.at),
             ui.visuals().error_fg_color,

@@ -5,7 +5,7 @@
 
 use crate::app::action::Action;
 use crate::app::layout::rects;
-use crate::app::style::MET;
+use crate::app::style::{MET, text_color_on};
 use crate::config::Config;
 use crate::lesson::{self, Choice, Lesson, Measure, Measured, Predict};
 use crate::session::Session;
@@ -185,7 +185,7 @@ pub fn predict_ui(
         Some(Ok(measured)) => {
             let right = prediction.measure.is_right(chosen, measured);
             let (words, colour) = if right {
-                ("Right.".to_string(), MET)
+                ("Right.".to_string(), text_color_on(ui, MET))
             } else {
                 (
                     format!("Measured: {}.", measured.answer),

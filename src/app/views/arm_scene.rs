@@ -2,7 +2,7 @@
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
 use crate::app::io::shapes::Shapes;
-use crate::app::style::{GHOST_OPACITY, controller_color};
+use crate::app::style::{GHOST_OPACITY, controller_color, legend_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
 use crate::render::scene::{ArmPose, ArmScene, ShapePose, ToolPathLine, Trail};
 use crate::session::{Run, Session};
@@ -250,7 +250,7 @@ fn legend(
         session
             .runs()
             .iter()
-            .map(|run| (run.kind.label().to_string(), controller_color(run.kind))),
+            .map(|run| (run.kind.label().to_string(), legend_color(run.kind))),
     );
     if at.is_none() && hints {
         let hint = |text: &str| (text.to_string(), Color32::from_gray(150));

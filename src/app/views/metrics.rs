@@ -3,7 +3,7 @@
 //! the paper presets.
 
 use crate::app::access;
-use crate::app::style::{BETTER, controller_color};
+use crate::app::style::{BETTER, controller_label, text_color_on};
 use crate::claims::{self, Verdict};
 use crate::metrics::{Better, METRICS, Metric, Metrics};
 use crate::session::{Run, Session};
@@ -147,7 +147,7 @@ pub fn metrics_ui(
 /// A live run's row: its figures and its cost.
 fn run_row_ui(ui: &mut egui::Ui, run: &Run, joints: &[bool]) {
     let metrics = run.simulation.metrics();
-    ui.colored_label(controller_color(run.kind), run.kind.label());
+    controller_label(ui, run.kind, run.kind.label());
     for metric in METRICS {
         ui.monospace(cell(metric, &metrics, joints));
     }
@@ -180,7 +180,7 @@ fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints:
             (Some(live), Some(theirs)) => {
                 let text = egui::RichText::new(compared_text(&live, &theirs)).monospace();
                 match change(&live, &theirs, metric.better) {
-                    Change::Better => ui.colored_label(BETTER, text),
+                    Change::Better => ui.colored_label(text_color_on(ui, BETTER), text),
                     Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
                     Change::Even => ui.label(text),
                 };
@@ -208,7 +208,6 @@ fn notes_ui(ui: &mut egui::Ui, session: &Session) {
         ui.colored_label(ui.visuals().warn_fg_color, format!("path: {warning}"));
     }
     for run in session.runs() {
-        let color = controller_color(run.kind);
         if let Some(divergence) = run.diverged() {
             let said = ui.colored_label(
                 ui.visuals().error_fg_color,
@@ -227,7 +226,7 @@ fn notes_ui(ui: &mut egui::Ui, session: &Session) {
             );
         }
         if let Some(note) = &stability.note {
-            ui.colored_label(color, format!("{}: {note}", run.kind.name()));
+            controller_label(ui, run.kind, format!("{}: {note}", run.kind.name()));
         }
     }
 }
@@ -283,7 +282,7 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
                 format!("{} (so far)", result.verdict)
             };
             match result.verdict {
-                Verdict::Held => ui.colored_label(BETTER, verdict),
+                Verdict::Held => ui.colored_label(text_color_on(ui, BETTER), verdict),
                 Verdict::NotHeld => ui.colored_label(ui.visuals().warn_fg_color, verdict),
                 Verdict::NotMeasured | Verdict::Reference => ui.weak(verdict),
             };

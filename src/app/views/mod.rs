@@ -683,6 +683,7 @@ fn corner_toggles_ui(
             .layout(egui::Layout::left_to_right(egui::Align::Center)),
     );
     corner_ui.style_mut().visuals = egui::Visuals::dark();
+    crate::app::style::readable_theme(&mut corner_ui.style_mut().visuals);
     let mut follow = following;
     let mut action = None;
     let toggle = corner_ui.checkbox(&mut follow, "follow").on_hover_text(

@@ -8,7 +8,9 @@ use super::describe;
 use crate::app::access;
 use crate::app::action::Action;
 use crate::app::layout::rects;
-use crate::app::style::{GHOST_OPACITY, HIGHLIGHT, controller_color};
+use crate::app::style::{
+    GHOST_OPACITY, HIGHLIGHT, controller_color, controller_label, text_color_on,
+};
 use crate::linalg::MAX_JOINTS;
 use crate::plots::{Line, PLOTS, Plot, Role, Scale};
 use crate::session::{Run, Session};
@@ -115,7 +117,7 @@ impl PlotsView {
         } else {
             ui.horizontal_wrapped(|ui| {
                 for run in session.runs() {
-                    ui.colored_label(controller_color(run.kind), run.kind.name());
+                    controller_label(ui, run.kind, run.kind.name());
                 }
             });
         }
@@ -176,7 +178,7 @@ impl PlotsView {
         }
         ui.separator();
         for run in inputs.session.runs() {
-            ui.colored_label(controller_color(run.kind), run.kind.name());
+            controller_label(ui, run.kind, run.kind.name());
         }
         ui.separator();
         let joints = inputs.session.config().dof();
@@ -341,7 +343,7 @@ impl Drawer<'_> {
             .small()
             .strong();
         let caption = ui.label(if highlighted {
-            title.color(HIGHLIGHT)
+            title.color(text_color_on(ui, HIGHLIGHT))
         } else {
             title
         });

@@ -9,7 +9,7 @@ use super::parameter::{labelled, plants_and_seed};
 use super::start::start_row;
 use crate::app::action::{Action, Window};
 use crate::app::layout::rects;
-use crate::app::style::controller_color;
+use crate::app::style::{controller_color, controller_label};
 use crate::config::Config;
 use crate::control::ControllerKind;
 use crate::format::significant;
@@ -580,7 +580,7 @@ fn table_ui(ui: &mut egui::Ui, task: &RobustTask, metric: &'static Metric) -> Ve
             }
             ui.end_row();
             for (kind, report) in task.controllers.iter().zip(&task.reports) {
-                ui.colored_label(controller_color(*kind), kind.name());
+                controller_label(ui, *kind, kind.name());
                 match report.metrics.get(metric.key) {
                     Some(spread) => {
                         for value in [spread.min, spread.p50, spread.p95, spread.max] {

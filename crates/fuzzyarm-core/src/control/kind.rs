@@ -66,14 +66,17 @@ impl ControllerKind {
     }
 
     /// The law's colour in every view and figure, sRGB (the app and the figures share it).
+    /// Okabe and Ito's colour-blind-safe hues (grey, vermillion, reddish purple, bluish green,
+    /// blue, orange), the light ones darkened so that every line keeps 3:1 against both the
+    /// light plots and the dark arm view (the app's tests check it).
     pub fn rgb(self) -> [u8; 3] {
         match self {
-            ControllerKind::Pd => [120, 144, 156],
-            ControllerKind::Smc => [239, 140, 40],
-            ControllerKind::L2 => [156, 110, 220],
-            ControllerKind::Proposed => [60, 180, 90],
-            ControllerKind::Conventional => [225, 70, 80],
-            ControllerKind::Script => [40, 140, 230],
+            ControllerKind::Pd => [118, 118, 118],
+            ControllerKind::Smc => [213, 94, 0],
+            ControllerKind::L2 => [170, 80, 140],
+            ControllerKind::Proposed => [0, 158, 115],
+            ControllerKind::Conventional => [0, 114, 178],
+            ControllerKind::Script => [175, 120, 0],
         }
     }
 
