@@ -164,7 +164,61 @@ async function axePages(ctx) {
   }
 }
 
+/// The chattering lesson from its first step to its last goal, using only the accessibility
+/// tree (roles and names) and the keyboard: Enter on the lesson's buttons and a prediction,
+/// Space on a radio button in a section opened with Enter, a slider's value set as a screen
+/// reader sets it, Enter on Reset. The page's status is only read, to know when a step has been reached.
+async function lessonByKeyboard(ctx) {
+  const { browser, base, results, check, watch } = ctx;
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "lesson by keyboard");
+  await page.goto(base + "index.html#lesson=chattering");
+  await waitFor("the lesson", async () => (await status(page))?.lesson?.name === "chattering", 60_000);
+  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+  const lesson = async () => (await status(page)).lesson;
+  const press = async (role, name, key = "Enter") => {
+    const control = page.getByRole(role, { name, exact: typeof name === "string" });
+    check((await control.count()) === 1, `one ${role} named ${name}: ${await control.count()}`);
+    await control.focus();
+    await page.keyboard.press(key);
+  };
+  const started = Date.now();
+
+  await press("button", "Next");
+  await waitFor("step 2", async () => (await lesson()).step === 2, 10_000);
+  await waitFor("the question", async () => (await lesson()).predict?.waiting === true, 10_000);
+  await press("button", "smaller");
+  await waitFor("the prediction taken", async () => (await lesson()).predict?.waiting === false, 10_000);
+  const simulation = page.getByRole("button", { name: "Simulation", exact: true });
+  if ((await simulation.getAttribute("aria-expanded")) !== "true") {
+    await press("button", "Simulation");
+  }
+  await press("radio", /every RK4 stage/, "Space");
+  await waitFor("the law evaluated at every stage", async () => (await page.getByRole("radio", { name: /every RK4 stage/ }).getAttribute("aria-checked")) === "true", 10_000);
+  await press("button", "Run to end");
+  await waitFor("step 2's goal judged", async () => (await lesson()).goal !== "waiting", 180_000);
+  check((await lesson()).goal === "met", `step 2's goal: ${(await lesson()).goal}`);
+
+  await press("button", "Next");
+  await waitFor("step 3", async () => (await lesson()).step === 3, 10_000);
+  const layer = page.getByRole("slider", { name: /boundary layer/ });
+  check((await layer.count()) === 1, `one boundary layer slider: ${await layer.count()}`);
+  await layer.fill("0.05");
+  await waitFor("the boundary layer set", async () => Number(await layer.inputValue()) === 0.05, 10_000);
+  // A gain applies live: the runs start again from t = 0 so the whole horizon has it.
+  await press("button", "Reset");
+  await waitFor("the runs reset", async () => (await status(page)).t < 0.5, 10_000);
+  await press("button", "Run to end");
+  await waitFor("step 3's goal judged", async () => (await lesson()).goal !== "waiting", 180_000);
+  check((await lesson()).goal === "met", `step 3's goal: ${(await lesson()).goal}`);
+  const verdict = await page.getByRole("status").textContent();
+  results.lesson_by_keyboard = { seconds: +((Date.now() - started) / 1000).toFixed(1), said: verdict };
+  check(/Goal met/.test(verdict ?? ""), `the status region did not say the goal: ${verdict}`);
+  await page.close();
+}
+
 export const sections = [
   { name: "accessTree", key: "access_tree", run: accessTree },
   { name: "axePages", key: "axe_pages", run: axePages },
+  { name: "lessonByKeyboard", key: "lesson_by_keyboard", run: lessonByKeyboard },
 ];
