@@ -106,6 +106,10 @@ pub enum Action {
     /// Opens a narrow screen's sheet over the views, or closes it (None).
     SetSheet(Option<crate::app::layout::Sheet>),
     SetSmooth(bool),
+    /// The high-contrast theme, or the system's.
+    SetHighContrast(bool),
+    /// The UI's scale (egui's zoom factor, 1 = 100%).
+    SetScale(f32),
     /// Draws the robot's own shape (its URDF's meshes), or capsules.
     ShowShape(bool),
     SavePicture(Target),
@@ -175,6 +179,8 @@ impl Action {
             | Action::PickLesson
             | Action::SetSheet(_)
             | Action::SetSmooth(_)
+            | Action::SetHighContrast(_)
+            | Action::SetScale(_)
             | Action::ShowShape(_)
             | Action::SavePicture(_)
             | Action::SetClip(_)

@@ -114,7 +114,7 @@ impl FuzzyArmApp {
             arm_view::register(render_state);
         }
         access::install(&cc.egui_ctx);
-        style::set_readable_themes(&cc.egui_ctx);
+        style::set_themes(&cc.egui_ctx, false);
         let fragment = Fragment::read();
         let stored = |key| cc.storage.and_then(|s| s.get_string(key));
         let (lab, problem) = Lab::restored(&fragment, stored(CONFIG_KEY));
@@ -198,6 +198,13 @@ impl FuzzyArmApp {
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
             Action::SetSheet(sheet) => self.set_sheet(sheet),
             Action::SetSmooth(smooth) => self.shell.smooth = smooth,
+            Action::SetHighContrast(high) => {
+                self.shell.high_contrast = high;
+                style::set_themes(ctx, high);
+            }
+            Action::SetScale(scale) => {
+                ctx.set_zoom_factor(scale.clamp(style::SCALES.0, style::SCALES.1))
+            }
             Action::ShowShape(shown) => self.shapes.shown = shown,
             Action::SavePicture(target) => {
                 self.pictures.export.request(target);

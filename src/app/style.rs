@@ -30,9 +30,57 @@ pub fn readable_theme(visuals: &mut egui::Visuals) {
     visuals.error_fg_color = readable(visuals.error_fg_color, background, ink);
 }
 
-/// Sets [`readable_theme`] on both of the context's themes.
-pub fn set_readable_themes(ctx: &egui::Context) {
-    ctx.all_styles_mut(|style| readable_theme(&mut style.visuals));
+/// The UI scales a user may choose (egui's zoom factor): 50% to 200%.
+pub const SCALES: (f32, f32) = (0.5, 2.0);
+
+/// The context's light and dark themes: egui's made readable, or both high contrast.
+pub fn set_themes(ctx: &egui::Context, high: bool) {
+    for theme in [egui::Theme::Light, egui::Theme::Dark] {
+        ctx.style_mut_of(theme, |style| {
+            style.visuals = match (high, theme) {
+                (true, _) => high_contrast(),
+                (false, egui::Theme::Light) => egui::Visuals::light(),
+                (false, egui::Theme::Dark) => egui::Visuals::dark(),
+            };
+            readable_theme(&mut style.visuals);
+        });
+    }
+}
+
+/// White text on black, a white frame around every control and a yellow one on the one
+/// hovered or in focus: for a student who needs more than egui's themes give (a projector in
+/// a bright room, low vision).
+pub fn high_contrast() -> egui::Visuals {
+    let mut visuals = egui::Visuals::dark();
+    let (ink, paper) = (Color32::WHITE, Color32::BLACK);
+    visuals.override_text_color = Some(ink);
+    visuals.weak_text_color = Some(Color32::from_gray(215));
+    visuals.panel_fill = paper;
+    visuals.window_fill = paper;
+    visuals.extreme_bg_color = paper;
+    visuals.faint_bg_color = Color32::from_gray(28);
+    visuals.window_stroke = egui::Stroke::new(2.0, ink);
+    visuals.hyperlink_color = Color32::from_rgb(130, 200, 255);
+    visuals.warn_fg_color = Color32::from_rgb(255, 200, 60);
+    visuals.error_fg_color = Color32::from_rgb(255, 120, 120);
+    visuals.selection.bg_fill = Color32::from_rgb(0, 90, 170);
+    visuals.selection.stroke = egui::Stroke::new(2.0, ink);
+    let focus = Color32::from_rgb(255, 220, 0);
+    let widgets = &mut visuals.widgets;
+    widgets.noninteractive.fg_stroke = egui::Stroke::new(1.0, ink);
+    widgets.noninteractive.bg_stroke = egui::Stroke::new(1.0, Color32::from_gray(160));
+    for (state, stroke) in [
+        (&mut widgets.inactive, egui::Stroke::new(1.5, ink)),
+        (&mut widgets.hovered, egui::Stroke::new(2.0, focus)),
+        (&mut widgets.active, egui::Stroke::new(2.5, focus)),
+        (&mut widgets.open, egui::Stroke::new(2.0, focus)),
+    ] {
+        state.bg_fill = Color32::from_gray(20);
+        state.weak_bg_fill = Color32::from_gray(20);
+        state.bg_stroke = stroke;
+        state.fg_stroke = egui::Stroke::new(stroke.width.max(1.5), ink);
+    }
+    visuals
 }
 
 /// What a translucent colour looks like over an opaque `background` (egui's colours are
@@ -190,16 +238,45 @@ mod tests {
     /// WCAG 2.1's contrast for graphics such as plot lines (1.4.11).
     const GRAPHICS_CONTRAST: f64 = 3.0;
 
-    /// The app's two themes, as it sets them.
-    fn themes() -> [(&'static str, egui::Visuals); 2] {
+    /// The app's themes, as it sets them.
+    fn themes() -> [(&'static str, egui::Visuals); 3] {
         [
             ("light", egui::Visuals::light()),
             ("dark", egui::Visuals::dark()),
+            ("high-contrast", high_contrast()),
         ]
         .map(|(name, mut visuals)| {
             readable_theme(&mut visuals);
             (name, visuals)
         })
+    }
+
+    /// The high-contrast theme's text reads at WCAG's enhanced 7:1 (1.4.6), its controls'
+    /// frames at 3:1 (1.4.11).
+    #[test]
+    fn the_high_contrast_theme_reads_at_7_to_1() {
+        let visuals = high_contrast();
+        let paper = visuals.panel_fill;
+        for (what, color) in [
+            ("text", visuals.text_color()),
+            ("weak text", over(visuals.weak_text_color(), paper)),
+            ("a warning", visuals.warn_fg_color),
+            ("an error", visuals.error_fg_color),
+        ] {
+            let ratio = contrast(color, paper);
+            assert!(ratio >= 7.0, "{what}: {ratio:.2}:1");
+        }
+        let widgets = &visuals.widgets;
+        for (what, stroke) in [
+            ("a control", widgets.inactive.bg_stroke),
+            ("the hovered control", widgets.hovered.bg_stroke),
+        ] {
+            let ratio = contrast(stroke.color, paper);
+            assert!(
+                ratio >= GRAPHICS_CONTRAST && stroke.width >= 1.0,
+                "{what}: {ratio:.2}:1"
+            );
+        }
     }
 
     #[test]

@@ -20,6 +20,8 @@ pub struct Shell {
     /// Anti-aliased drawing (egui's feathering), filled panels and plot backgrounds. Off by
     /// default on a renderer without a GPU, where they cost most of the frame.
     pub smooth: bool,
+    /// White on black, with strokes around every control (`style::high_contrast`).
+    pub high_contrast: bool,
     /// Where the views drew last frame.
     pub rects: Rects,
 }
@@ -31,6 +33,7 @@ impl Default for Shell {
             screen: egui::Vec2::INFINITY,
             sheet: None,
             smooth: true,
+            high_contrast: false,
             rects: Rects::default(),
         }
     }

@@ -7,7 +7,7 @@ use crate::app::action::Action;
 use crate::app::error::AppError;
 use crate::app::lab::designs::{DesignRow, designs_ui};
 use crate::app::layout::rects;
-use crate::app::style::controller_color;
+use crate::app::style::{SCALES, controller_color};
 use crate::config::{Config, Evaluation};
 use crate::control::{ControllerKind, Modification, ObserverInputs, SlidingWeighting};
 use crate::format::short_number_to;
@@ -24,6 +24,8 @@ pub struct ControlsInputs<'a> {
     pub designs: &'a [DesignRow<'a>],
     /// The last rejected import, listed under the JSON box until the next import.
     pub rejected: Option<&'a AppError>,
+    /// The high-contrast theme is on.
+    pub high_contrast: bool,
 }
 
 /// The panel's own state: the JSON box.
@@ -54,6 +56,9 @@ impl ControlsView {
         section(ui, "Configuration (JSON, CSV)", false, |ui| {
             actions.extend(self.config_io.show(ui, inputs.config, inputs.rejected));
         });
+        section(ui, "Display", false, |ui| {
+            actions.extend(display_ui(ui, inputs.high_contrast));
+        });
         section(
             ui,
             "Where this departs from the printed paper",
@@ -69,6 +74,34 @@ fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut eg
     egui::CollapsingHeader::new(title)
         .default_open(open)
         .show(ui, body);
+}
+
+/// The UI's scale and the high-contrast theme.
+fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
+    let mut actions = Vec::new();
+    let mut percent = f64::from(ui.ctx().zoom_factor()) * 100.0;
+    let (low, high) = (f64::from(SCALES.0) * 100.0, f64::from(SCALES.1) * 100.0);
+    let scale = ui
+        .add(
+            egui::Slider::new(&mut percent, low..=high)
+                .step_by(25.0)
+                .suffix(" %")
+                .text("UI scale"),
+        )
+        .on_hover_text("the size of everything drawn (also Ctrl + and Ctrl -)");
+    // Applied once let go: a scale that changes under the pointer moves the rail away.
+    if scale.drag_stopped() || (scale.changed() && !scale.dragged()) {
+        actions.push(Action::SetScale((percent / 100.0) as f32));
+    }
+    let mut high = high_contrast;
+    if ui
+        .checkbox(&mut high, "high contrast")
+        .on_hover_text("white on black, a frame around every control, yellow on the focused one")
+        .changed()
+    {
+        actions.push(Action::SetHighContrast(high));
+    }
+    actions
 }
 
 /// Rounds a dragged value to 4 significant digits, so a drag gives 37.28, not 37.2840909.

@@ -238,6 +238,7 @@ impl Views {
             preset: &lab.preset,
             designs: &rows,
             rejected: lab.rejected.as_ref(),
+            high_contrast: frame.shell.high_contrast,
         };
         self.controls.show(ui, &inputs)
     }

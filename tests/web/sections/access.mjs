@@ -4,6 +4,7 @@
 
 import { status, simTime, sleep, waitFor } from "../lib.mjs";
 import { createRequire } from "node:module";
+import path from "node:path";
 
 const require = createRequire(import.meta.url);
 const axeSource = require.resolve("axe-core/axe.min.js");
@@ -217,8 +218,62 @@ async function lessonByKeyboard(ctx) {
   await page.close();
 }
 
+/// The UI at 200% on the smallest classroom screen, set through the Display section by its
+/// slider: the app turns to its one-column layout and no view passes the screen's edges (every
+/// drawn rectangle is read). Then the high-contrast theme, ticked by its check box.
+async function scaleAndContrast(ctx) {
+  const { browser, base, shots, results, check, watch } = ctx;
+  const [width, height] = [1280, 720];
+  const page = await browser.newPage({ viewport: { width, height } });
+  watch(page, "200%");
+  await page.goto(base + "index.html");
+  await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
+  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+  const display = page.getByRole("button", { name: "Display", exact: true });
+  await display.focus();
+  await page.keyboard.press("Enter");
+  const scale = page.getByRole("slider", { name: /UI scale/ });
+  await waitFor("the UI scale slider", async () => (await scale.count()) === 1, 5_000);
+  await scale.fill("200");
+  await waitFor("the page at 200%", async () => (await status(page)).narrow === true, 10_000);
+  await sleep(1500);
+  const s = await status(page);
+  // Points at 200%: the screen is half as many.
+  const [w, h] = [width / 2, height / 2];
+  // The column scrolls under a finger, so a view may lie below the screen; none may pass
+  // its sides.
+  const clipped = Object.entries(s.rects).filter(([, [x, , rw]]) => rw > 0 && (x < -0.5 || x + rw > w + 0.5));
+  results.scale_200 = { narrow: s.narrow, rects: Object.keys(s.rects).length, past_an_edge: clipped.map(([n]) => n) };
+  check(clipped.length === 0, `at 200% on ${width}x${height}, past the screen's sides: ${JSON.stringify(clipped)}`);
+  for (const name of ["arm_view", "play_button"]) {
+    const rect = s.rects[name];
+    check(rect && rect[1] >= 0 && rect[1] + rect[3] <= h + 0.5, `at 200%, ${name} is not on the screen: ${JSON.stringify(rect)}`);
+  }
+  await page.screenshot({ path: path.join(shots, "scale-200-1280x720.png") });
+  await page.close();
+
+  const contrast = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(contrast, "high contrast");
+  await contrast.goto(base + "index.html");
+  await waitFor("the page", async () => (await simTime(contrast)) > 0.3, 60_000);
+  await waitFor("the mirror", async () => (await mirrorStats(contrast)) !== null, 10_000);
+  const open = contrast.getByRole("button", { name: "Display", exact: true });
+  await open.focus();
+  await contrast.keyboard.press("Enter");
+  const box = contrast.getByRole("checkbox", { name: "high contrast" });
+  await waitFor("the high contrast box", async () => (await box.count()) === 1, 5_000);
+  await box.focus();
+  await contrast.keyboard.press("Space");
+  await waitFor("high contrast on", async () => (await box.getAttribute("aria-checked")) === "true", 5_000);
+  await sleep(1500);
+  const picture = await contrast.screenshot({ path: path.join(shots, "high-contrast-1400x900.png") });
+  results.high_contrast = { screenshot_bytes: picture.length };
+  await contrast.close();
+}
+
 export const sections = [
   { name: "accessTree", key: "access_tree", run: accessTree },
   { name: "axePages", key: "axe_pages", run: axePages },
   { name: "lessonByKeyboard", key: "lesson_by_keyboard", run: lessonByKeyboard },
+  { name: "scaleAndContrast", key: "scale_and_contrast", run: scaleAndContrast },
 ];
