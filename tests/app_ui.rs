@@ -2825,6 +2825,53 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
     assert!(!harness.state().workbench().entry(Window::Sweep).is_open());
 }
 
+/// A focused control keeps the keys it takes: Right on the c slider moves c and does not
+/// step the runs. Escape in the law editor leaves the editor and keeps its window open.
+#[test]
+fn a_focused_control_or_field_keeps_its_keys() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let paused = harness.state().session().time();
+    let c = harness.state().config().control.c;
+    slider(&harness, "c (sliding slope)").focus();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(2);
+    assert_eq!(
+        harness.state().session().time(),
+        paused,
+        "Right on a slider stepped the runs"
+    );
+    assert!(
+        harness.state().config().control.c > c,
+        "Right did not move the focused slider"
+    );
+    harness.key_press(egui::Key::End);
+    harness.run_steps(2);
+    let high = fuzzyarm::tunable::tunable_at("control.c").unwrap().high;
+    assert_eq!(
+        harness.state().config().control.c,
+        high,
+        "End did not take c to its rail's end"
+    );
+
+    harness.get_by_label("Your law").click();
+    harness.run_steps(2);
+    harness.get_by_role(Role::MultilineTextInput).focus();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(
+        harness.state().workbench().entry(Window::Law).is_open(),
+        "Escape in the editor closed its window"
+    );
+    // Out of the editor now, Escape closes the window opened last.
+    harness.key_press(egui::Key::Escape);
+    harness.run_steps(2);
+    assert!(!harness.state().workbench().entry(Window::Law).is_open());
+}
+
 /// Natively, through AccessKit, the arm view is an image described by each run's angles and
 /// error, and the description follows the runs.
 #[test]

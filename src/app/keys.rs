@@ -178,8 +178,40 @@ pub const KEYS: [Binding; 14] = [
     ),
 ];
 
-/// Where the focus is this frame.
-pub fn scope(ctx: &egui::Context) -> Scope {
+/// Where the focus was as the last frame ended, and whether a popup (a menu, a combo box's
+/// list) was open: this frame's keys were pressed there. egui drops the focus on Escape
+/// before the app sees the frame, so the focus now would put an Escape pressed in a text
+/// field outside it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Focus {
+    pub scope: Scope,
+    pub popup: bool,
+}
+
+fn remembered() -> egui::Id {
+    egui::Id::unique("fuzzyarm key focus")
+}
+
+/// Keeps where the focus is at the end of a frame, for the next frame's keys.
+pub fn remember(ctx: &egui::Context) {
+    let focus = Focus {
+        scope: scope_now(ctx),
+        popup: egui::Popup::is_any_open(ctx),
+    };
+    ctx.data_mut(|d| d.insert_temp(remembered(), focus));
+}
+
+/// Where this frame's keys were pressed (the first frame: where the focus is).
+pub fn focus(ctx: &egui::Context) -> Focus {
+    ctx.data(|d| d.get_temp(remembered()))
+        .unwrap_or_else(|| Focus {
+            scope: scope_now(ctx),
+            popup: false,
+        })
+}
+
+/// Where the focus is now.
+fn scope_now(ctx: &egui::Context) -> Scope {
     match ctx.memory(|m| m.focused()) {
         None => Scope::App,
         Some(id) if id == crate::render::arm_view::ArmView::id() => Scope::ArmView,
@@ -189,10 +221,16 @@ pub fn scope(ctx: &egui::Context) -> Scope {
     }
 }
 
-/// The actions of the keys pressed this frame in `scope`, in the table's order.
-pub fn actions(ctx: &egui::Context, scope: Scope) -> Vec<Action> {
+/// The actions of the keys pressed this frame where `focus` says, in the table's order. A
+/// key with Ctrl or Cmd is a shortcut, not the key; Escape with a popup open only closes it.
+pub fn actions(ctx: &egui::Context, focus: Focus) -> Vec<Action> {
+    let scope = focus.scope;
     ctx.input(|input| {
+        if input.modifiers.command {
+            return Vec::new();
+        }
         KEYS.iter()
+            .filter(|binding| !(focus.popup && binding.key == Key::Escape))
             .filter(|binding| {
                 let on = match binding.held {
                     true => input.key_down(binding.key),

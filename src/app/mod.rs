@@ -288,7 +288,7 @@ impl FuzzyArmApp {
     fn frame_logic(&mut self, ctx: &egui::Context, cpu_usage: Option<f32>) {
         self.profile.start_frame(cpu_usage);
         self.pictures.start_of_frame(ctx, &mut self.lab);
-        let mut actions = keys::actions(ctx, keys::scope(ctx));
+        let mut actions = keys::actions(ctx, keys::focus(ctx));
         // A pad's sticks lead a followed target as the keys do (read only while following).
         if self.lab.follow.is_some()
             && let Some(direction) = self.gamepads.axes().and_then(io::gamepad::direction)
@@ -439,6 +439,7 @@ impl eframe::App for FuzzyArmApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.frame_ui(ui);
+        keys::remember(ui.ctx());
     }
 
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
