@@ -205,32 +205,35 @@ impl Page {
         let rescaled = (scale - self.scale).abs() > 1e-9;
         self.scale = scale;
         let changes = self.mirror.sync(update);
+        // Taken every frame: a Tab is this frame's, not a later mouse click's.
+        let tabbed = std::mem::take(&mut self.inbox.borrow_mut().tabbed);
         if changes.is_empty() && !rescaled {
             return;
         }
-        // An element replaced or moved loses the browser's focus: it goes back to it.
-        let active = self
-            .document
-            .active_element()
-            .filter(|a| self.root.contains(Some(a)));
+        let had_focus = self.has_focus();
         self.write(&changes, rescaled);
-        if let Some(active) = active.and_then(|a| a.dyn_into::<HtmlElement>().ok())
-            && self.root.contains(Some(&active))
-            && !self.has_focus()
-        {
-            focus_element(&active);
+        // An element moved, replaced or removed loses the browser's focus: it goes to the
+        // element of egui's focus, else to the canvas, never to the page's body.
+        if had_focus && !self.has_focus() {
+            let focused = self.mirror.focus().and_then(|id| self.elements.get(&id));
+            focus_element(focused.unwrap_or(&self.canvas));
         }
         self.announce(&changes);
-        self.follow_focus(&changes);
+        self.follow_focus(&changes, tabbed);
     }
 
-    /// Writes what the live nodes say into the regions; the latest of each kind stands.
+    /// Writes what the live nodes say into the regions; the latest of each kind stands. The
+    /// same words again (a notice repeated) differ by a trailing no-break space, so the region
+    /// changes and is read again.
     fn announce(&self, changes: &Changes) {
-        for (live, text) in self.mirror.announcements(changes) {
-            let region = &self.live[usize::from(live == accesskit::Live::Assertive)];
-            if region.text_content().as_deref() != Some(text.as_str()) {
-                region.set_text_content(Some(&text));
-            }
+        for (live, text) in &changes.announce {
+            let region = &self.live[usize::from(*live == accesskit::Live::Assertive)];
+            let text = if region.text_content().as_deref() == Some(text.as_str()) {
+                format!("{text}\u{a0}")
+            } else {
+                text.clone()
+            };
+            region.set_text_content(Some(&text));
         }
     }
 
@@ -293,9 +296,10 @@ impl Page {
         let Some(element) = self.elements.get(&id) else {
             return;
         };
-        // A node whose kind changed gets a new element.
-        let tag_matches = element.tag_name().eq_ignore_ascii_case(node.element.tag());
-        let element = if was_there && !tag_matches {
+        // A node whose kind changed gets a new element (its tag, type and role go with it).
+        let kind = format!("{:?}", node.element);
+        let same_kind = element.get_attribute("data-kind").as_deref() == Some(kind.as_str());
+        let element = if was_there && !same_kind {
             let Some(fresh) = create(&self.document, id, node.element) else {
                 return;
             };
@@ -313,8 +317,7 @@ impl Page {
 
     /// Moves the browser's focus with egui's when it moved by keyboard (a Tab, or keys on the
     /// overlay), never when a mouse click moved it: a pointer user keeps the canvas.
-    fn follow_focus(&mut self, changes: &Changes) {
-        let tabbed = std::mem::take(&mut self.inbox.borrow_mut().tabbed);
+    fn follow_focus(&mut self, changes: &Changes, tabbed: bool) {
         let Some(focus) = changes.focus else { return };
         if !(tabbed || self.has_focus()) {
             return;
@@ -325,11 +328,28 @@ impl Page {
             // A text field types through eframe's text agent, which takes the focus from the
             // canvas; its name goes to the agent so a screen reader says which field it is.
             Some((_, node)) => {
-                label_text_agent(&self.canvas, &node.name, false);
+                label_text_agent(&self.canvas, &self.name_of(node), false);
                 focus_element(&self.canvas);
             }
             None if self.has_focus() => focus_element(&self.canvas),
             None => {}
+        }
+    }
+
+    /// A node's name as a screen reader hears it: its own, else its labels' text.
+    fn name_of(&self, node: &AriaNode) -> String {
+        if !node.name.is_empty() {
+            return node.name.clone();
+        }
+        let labels: Vec<&str> = (node.labelled_by.iter())
+            .filter_map(|id| self.mirror.node(*id))
+            .map(|label| label.name.as_str())
+            .filter(|name| !name.is_empty())
+            .collect();
+        if labels.is_empty() {
+            AGENT_NAME.to_owned()
+        } else {
+            labels.join(" ")
         }
     }
 
@@ -410,6 +430,7 @@ fn create(document: &Document, id: u64, kind: Element) -> Option<HtmlElement> {
         .ok()?;
     let _ = element.set_attribute("id", &format!("a11y-{id}"));
     let _ = element.set_attribute("data-node", &id.to_string());
+    let _ = element.set_attribute("data-kind", &format!("{kind:?}"));
     if let Some(kind) = kind.input_type() {
         let _ = element.set_attribute("type", kind);
     }
@@ -443,7 +464,8 @@ fn number(value: f64) -> String {
 fn write_attributes(element: &HtmlElement, node: &AriaNode, scale: f64, mirror: &Mirror) {
     let kind = node.element;
     let named = !node.name.is_empty();
-    if kind.named_by_content() {
+    // Text content names it only where it holds no elements: writing it would remove them.
+    if kind.named_by_content() && !kind.holds_children() {
         if element.text_content().as_deref() != Some(node.name.as_str()) {
             element.set_text_content(Some(&node.name));
         }
@@ -470,8 +492,14 @@ fn write_attributes(element: &HtmlElement, node: &AriaNode, scale: f64, mirror: 
         "aria-disabled",
         node.states.disabled.then_some("true"),
     );
-    // Reached by egui's Tab order (keys go to egui), so out of the browser's own.
-    set(element, "tabindex", node.states.focusable.then_some("-1"));
+    // Reached by egui's Tab order (keys go to egui), so out of the browser's own; a native
+    // control egui cannot focus (a disabled one) is kept out of it too.
+    let native = matches!(kind.tag(), "button" | "input" | "textarea");
+    set(
+        element,
+        "tabindex",
+        (native || node.states.focusable).then_some("-1"),
+    );
     if kind == Element::Heading {
         let level = node.level.unwrap_or(2).clamp(1, 6).to_string();
         set(element, "aria-level", Some(&level));
@@ -550,6 +578,15 @@ fn write_state(element: &HtmlElement, node: &AriaNode) {
 }
 
 fn write_value(element: &HtmlElement, node: &AriaNode) {
+    // A field being typed into keeps what it holds: egui's value is a frame behind it.
+    let typing = node.element.takes_text()
+        && web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.active_element())
+            .is_some_and(|active| element.is_same_node(Some(&active)));
+    if typing {
+        return;
+    }
     match node.element {
         Element::Slider => {
             let Some(input) = element.dyn_ref::<web_sys::HtmlInputElement>() else {
@@ -568,7 +605,12 @@ fn write_value(element: &HtmlElement, node: &AriaNode) {
                     input.set_value(&now);
                 }
             }
-            set(element, "aria-valuetext", node.value.as_deref());
+            // The exact value, which a range input would clamp to its rail or its steps.
+            let exact = node
+                .value
+                .clone()
+                .or_else(|| node.range.map(|r| number(r.now)));
+            set(element, "aria-valuetext", exact.as_deref());
         }
         Element::SpinButton | Element::ProgressBar => {
             let range = node.range;
@@ -677,7 +719,8 @@ fn listen(
 }
 
 /// A key on the overlay goes to egui, as eframe sends the canvas's: the key, and its text when
-/// it types one. A field keeps the keys that edit it; the browser keeps its own shortcuts.
+/// it types one. A field keeps the keys that edit it; the browser keeps its own shortcuts
+/// (Ctrl or Cmd with a key, but Ctrl+Enter).
 fn forward_key(event: &web_sys::Event, inbox: &mut Inbox, pressed: bool) {
     let Some(event) = event.dyn_ref::<web_sys::KeyboardEvent>() else {
         return;
@@ -693,8 +736,12 @@ fn forward_key(event: &web_sys::Event, inbox: &mut Inbox, pressed: bool) {
     if in_field && !matches!(key.as_str(), "Tab" | "Escape") {
         return;
     }
-    let shortcut = (event.ctrl_key() || event.meta_key()) && key != "Enter";
-    if pressed && !event.ctrl_key() && !event.meta_key() && key.chars().count() == 1 {
+    // A Ctrl or Cmd shortcut stays the browser's (Ctrl+Enter, the editor's Apply, excepted).
+    let command = event.ctrl_key() || event.meta_key();
+    if command && key != "Enter" {
+        return;
+    }
+    if pressed && !command && key.chars().count() == 1 {
         inbox.events.push(egui::Event::Text(key.clone()));
     }
     if let Some(egui_event) = key_event(event, pressed) {
@@ -711,7 +758,5 @@ fn forward_key(event: &web_sys::Event, inbox: &mut Inbox, pressed: bool) {
         }
         inbox.events.push(egui_event);
     }
-    if !shortcut {
-        event.prevent_default();
-    }
+    event.prevent_default();
 }

@@ -278,6 +278,16 @@ impl AriaNode {
             && self.name.is_empty()
             && self.labelled_by.is_empty()
             && self.description.is_none()
+            && !self.states.focusable
+    }
+
+    /// What a live region says of it: its name, and its value after a colon.
+    fn said(&self) -> String {
+        match &self.value {
+            Some(value) if !self.name.is_empty() => format!("{}: {value}", self.name),
+            Some(value) => value.clone(),
+            None => self.name.clone(),
+        }
     }
 }
 
@@ -291,6 +301,8 @@ pub struct Changes {
     pub reordered: Vec<u64>,
     /// The node egui's focus moved to (`Some(None)`: to none of the mirrored nodes).
     pub focus: Option<Option<u64>>,
+    /// What live nodes say, new or changed this frame, and how urgently.
+    pub announce: Vec<(Live, String)>,
 }
 
 impl Changes {
@@ -327,25 +339,6 @@ impl Mirror {
         self.focus
     }
 
-    /// What the live nodes among `changes` say, to announce: each new or changed live node's
-    /// name and value, with how urgently.
-    pub fn announcements(&self, changes: &Changes) -> Vec<(Live, String)> {
-        changes
-            .created
-            .iter()
-            .chain(&changes.updated)
-            .filter_map(|id| {
-                let node = self.nodes.get(id)?;
-                let text = match &node.value {
-                    Some(value) if !node.name.is_empty() => format!("{}: {value}", node.name),
-                    Some(value) => value.clone(),
-                    None => node.name.clone(),
-                };
-                Some((node.live?, text)).filter(|(_, text)| !text.is_empty())
-            })
-            .collect()
-    }
-
     /// Every mirrored node in document order (depth first from the root).
     pub fn in_order(&self) -> Vec<u64> {
         let mut order = Vec::with_capacity(self.nodes.len());
@@ -375,6 +368,13 @@ impl Mirror {
                 continue;
             }
             let mut aria = AriaNode::from_node(node, container);
+            // egui's menu entries are buttons and check boxes: in a menu, ARIA wants items.
+            let in_menu = container
+                .and_then(|c| nodes.get(&c))
+                .is_some_and(|parent: &AriaNode| parent.element == Element::Menu);
+            if in_menu && matches!(aria.element, Element::Button | Element::CheckBox) {
+                aria.element = Element::MenuItem;
+            }
             let is_root = container.is_none();
             let kept = is_root || !aria.is_empty();
             let inner = if kept {
@@ -404,13 +404,22 @@ impl Mirror {
         let order = {
             let previous = std::mem::replace(&mut self.nodes, nodes);
             let previous_children = std::mem::replace(&mut self.children, children);
-            self.root = Some(root.0);
+            // A hidden root leaves nothing to mirror.
+            self.root = self.nodes.contains_key(&root.0).then_some(root.0);
             let order = self.in_order();
             for id in &order {
-                match previous.get(id) {
+                let (old, new) = (previous.get(id), self.nodes.get(id));
+                match old {
                     None => changes.created.push(*id),
-                    Some(old) if old != &self.nodes[id] => changes.updated.push(*id),
+                    Some(old) if Some(old) != new => changes.updated.push(*id),
                     Some(_) => {}
+                }
+                // A live node is said when its text appears or changes, not when it moves.
+                if let Some((live, text)) = new.and_then(|n| Some((n.live?, n.said())))
+                    && !text.is_empty()
+                    && old.map(AriaNode::said) != Some(text.clone())
+                {
+                    changes.announce.push((live, text));
                 }
                 if previous_children.get(id).map_or(&[][..], Vec::as_slice) != self.children(*id) {
                     changes.reordered.push(*id);
@@ -506,7 +515,6 @@ mod tests {
             "{slider:?}"
         );
         assert_eq!(slider.element.input_type(), Some("range"));
-        assert!(mirror.children(mirror.root().unwrap()).len() <= mirror.in_order().len());
         assert!(mirror.node(slider_id).unwrap().bounds.is_some());
     }
 
@@ -581,25 +589,31 @@ mod tests {
     fn a_live_node_is_announced_when_it_appears_or_changes() {
         let ctx = context();
         let mut mirror = Mirror::default();
-        let draw = |ctx: &egui::Context, text: &str| {
+        let draw = |ctx: &egui::Context, text: &str, moved: bool| {
             frame(ctx, |ui| {
                 let _ = ui.button("Play");
+                if moved {
+                    ui.add_space(40.0);
+                }
                 let notice = ui.label(text);
                 // As `access::mark_live` marks it.
                 ui.ctx()
                     .accesskit_node_builder(notice.id, |node| node.set_live(Live::Polite));
             })
         };
-        let changes = mirror.sync(&draw(&ctx, "the runs are reset"));
+        let changes = mirror.sync(&draw(&ctx, "the runs are reset", false));
         assert_eq!(
-            mirror.announcements(&changes),
+            changes.announce,
             vec![(Live::Polite, "the runs are reset".to_owned())]
         );
-        let again = mirror.sync(&draw(&ctx, "the runs are reset"));
-        assert!(mirror.announcements(&again).is_empty(), "said once");
-        let changed = mirror.sync(&draw(&ctx, "could not read x.json"));
+        let again = mirror.sync(&draw(&ctx, "the runs are reset", false));
+        assert!(again.announce.is_empty(), "said once");
+        let moved = mirror.sync(&draw(&ctx, "the runs are reset", true));
+        assert!(!moved.updated.is_empty(), "the notice moved: {moved:?}");
+        assert!(moved.announce.is_empty(), "said again when it only moved");
+        let changed = mirror.sync(&draw(&ctx, "could not read x.json", true));
         assert_eq!(
-            mirror.announcements(&changed),
+            changed.announce,
             vec![(Live::Polite, "could not read x.json".to_owned())]
         );
     }

@@ -52,6 +52,10 @@ pub fn arm<'a>(runs: impl Iterator<Item = &'a Run>, at: Option<f64>) -> String {
             continue;
         };
         time.get_or_insert(recorder.value(Signal::Time, i));
+        if let Some(divergence) = run.diverged() {
+            parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
+            continue;
+        }
         let joints = recorder.joints();
         let angles: Vec<String> = (0..joints)
             .map(|j| {
@@ -74,13 +78,8 @@ pub fn arm<'a>(runs: impl Iterator<Item = &'a Run>, at: Option<f64>) -> String {
                 (0, 0.0),
                 |best, next| if next.1 > best.1 { next } else { best },
             );
-        let stopped = if run.diverged().is_some() {
-            ", stopped"
-        } else {
-            ""
-        };
         parts.push(format!(
-            "{}: q = {} rad, {} rad from the reference at joint {}{stopped}",
+            "{}: q = {} rad, {} rad from the reference at joint {}",
             run.kind.label(),
             angles.join(", "),
             short_number_to(worst.1, DIGITS),
@@ -111,6 +110,10 @@ pub fn plot<'a>(
             continue;
         };
         time.get_or_insert(recorder.value(Signal::Time, i));
+        if let Some(divergence) = run.diverged() {
+            parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
+            continue;
+        }
         let mut values = Vec::new();
         for line in plot.lines {
             let Some(name) = line.name_in(recorder) else {
@@ -145,8 +148,11 @@ pub fn plot<'a>(
         }
     }
     match time {
+        Some(t) if parts.is_empty() => {
+            format!("At t = {t:.1} s, no line is drawn (no joint ticked).")
+        }
         Some(t) => format!("In {}, at t = {t:.1} s. {}.", plot.unit, parts.join(". ")),
-        None => "No run yet.".to_owned(),
+        None => "No line yet.".to_owned(),
     }
 }
 

@@ -100,6 +100,8 @@ async function accessTree(ctx) {
   // ? opens the sheet of keys, from a focused button too (not from a number box, which takes
   // the typing); Escape closes it.
   await play.focus();
+  // A key acts where the focus was as the last frame ended: a frame for the focus to land.
+  await sleep(300);
   await page.keyboard.press("?");
   const keysSheet = page.getByRole("dialog", { name: "Keys" });
   await waitFor("? to open the sheet of keys", async () => (await keysSheet.count()) === 1, 5_000);
@@ -126,8 +128,10 @@ async function accessTree(ctx) {
 
   await sleep(2000);
   const stats = await mirrorStats(page);
-  results.access_mirror = stats;
-  check(stats.nodes > 50 && stats.elements >= stats.nodes - 1, `the mirror holds the tree: ${JSON.stringify(stats)}`);
+  // The elements in the page, not the overlay's own count: one per node but the root.
+  const inPage = await page.evaluate(() => document.querySelectorAll("#fuzzyarm-a11y [data-node]").length);
+  results.access_mirror = { ...stats, in_page: inPage };
+  check(stats.nodes > 50 && inPage === stats.nodes - 1, `the mirror holds the tree: ${inPage} elements in the page for ${JSON.stringify(stats)}`);
   await page.close();
 
   // A notice is said politely: written into the page's status region, which stays in place.
@@ -142,7 +146,8 @@ async function accessTree(ctx) {
   await lesson.close();
 }
 
-/// axe-core on the page, on a lesson, and on the phone layout: no WCAG 2.1 A or AA violation.
+/// axe-core on the page (as it opens, with a menu open, with the keys open), on a lesson, and
+/// on the phone layout: no WCAG 2.1 A or AA violation.
 async function axePages(ctx) {
   const { browser, base, results, check, watch } = ctx;
   const cases = [
@@ -161,6 +166,23 @@ async function axePages(ctx) {
     const violations = await axeViolations(page);
     results.axe[name] = violations;
     check(violations.length === 0, `axe-core, ${name}: ${JSON.stringify(violations, null, 1)}`);
+    if (name === "page") {
+      // With a menu open, then with a window (the keys) open.
+      await page.getByRole("button", { name: "Lessons", exact: true }).focus();
+      await page.keyboard.press("Enter");
+      await waitFor("the Lessons menu", async () => (await page.getByRole("menu").count()) >= 1, 5_000);
+      const menu = await axeViolations(page);
+      results.axe.menu = menu;
+      check(menu.length === 0, `axe-core, a menu open: ${JSON.stringify(menu, null, 1)}`);
+      await page.keyboard.press("Escape");
+      await page.getByRole("button", { name: "Pause", exact: true }).focus();
+      await sleep(300);
+      await page.keyboard.press("?");
+      await waitFor("the keys", async () => (await page.getByRole("dialog", { name: "Keys" }).count()) === 1, 5_000);
+      const sheet = await axeViolations(page);
+      results.axe.keys_sheet = sheet;
+      check(sheet.length === 0, `axe-core, the keys open: ${JSON.stringify(sheet, null, 1)}`);
+    }
     await context.close();
   }
 }
@@ -181,6 +203,7 @@ async function lessonByKeyboard(ctx) {
     const control = page.getByRole(role, { name, exact: typeof name === "string" });
     check((await control.count()) === 1, `one ${role} named ${name}: ${await control.count()}`);
     await control.focus();
+    await sleep(200);
     await page.keyboard.press(key);
   };
   const started = Date.now();
@@ -231,6 +254,7 @@ async function scaleAndContrast(ctx) {
   await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
   const display = page.getByRole("button", { name: "Display", exact: true });
   await display.focus();
+  await sleep(200);
   await page.keyboard.press("Enter");
   const scale = page.getByRole("slider", { name: /UI scale/ });
   await waitFor("the UI scale slider", async () => (await scale.count()) === 1, 5_000);
@@ -259,10 +283,12 @@ async function scaleAndContrast(ctx) {
   await waitFor("the mirror", async () => (await mirrorStats(contrast)) !== null, 10_000);
   const open = contrast.getByRole("button", { name: "Display", exact: true });
   await open.focus();
+  await sleep(200);
   await contrast.keyboard.press("Enter");
   const box = contrast.getByRole("checkbox", { name: "high contrast" });
   await waitFor("the high contrast box", async () => (await box.count()) === 1, 5_000);
   await box.focus();
+  await sleep(200);
   await contrast.keyboard.press("Space");
   await waitFor("high contrast on", async () => (await box.getAttribute("aria-checked")) === "true", 5_000);
   await sleep(1500);
