@@ -162,6 +162,10 @@ fn value_slider(
 /// A focused slider's Page Up/Down (a tenth of the rail, in the rail's own scale) and Home/End
 /// (its ends), as ARIA's slider pattern has them; egui's slider takes only the arrows.
 fn jump_key(ui: &egui::Ui, value: f64, low: f64, high: f64, logarithmic: bool) -> Option<f64> {
+    // A rail is a range; one that is not (NaN, or reversed) takes no jump.
+    if low.partial_cmp(&high).is_none_or(|order| order.is_gt()) {
+        return None;
+    }
     let pressed = |key| ui.input_mut(|input| input.consume_key(egui::Modifiers::NONE, key));
     if pressed(egui::Key::Home) {
         return Some(low);
@@ -182,7 +186,7 @@ fn jump_key(ui: &egui::Ui, value: f64, low: f64, high: f64, logarithmic: bool) -
     } else {
         value + direction * (high - low) / PAGE_STEPS
     };
-    Some(round_dragged(moved.clamp(low, high)))
+    Some(round_dragged(moved).clamp(low, high))
 }
 
 /// Page Up presses from one end of a slider's rail to the other.

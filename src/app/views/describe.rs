@@ -209,12 +209,15 @@ mod tests {
             text.contains("joint 1") && !text.contains("joint 2"),
             "only joint 1 is shown: {text}"
         );
-        assert!(
-            ["rising", "falling", "steady"]
-                .iter()
-                .any(|t| text.contains(t)),
-            "{text}"
+        // PD's joint 1 is said at the recorder's newest value, to two digits.
+        let pd = session.runs()[0].simulation.recorder();
+        let e1 = pd.value(Signal::Joint(JointSignal::Error, 0), pd.len() - 1);
+        let said = format!(
+            "{}: joint 1 {},",
+            session.runs()[0].kind.label(),
+            short_number_to(e1, DIGITS)
         );
+        assert!(text.contains(&said), "{said} not in {text}");
         // Scrubbed back, the plot describes that time.
         let back = plot(error, session.runs().iter(), &[true, true], Some(0.5));
         assert!(
