@@ -110,6 +110,8 @@ pub enum Action {
     SetHighContrast(bool),
     /// The UI's scale (egui's zoom factor, 1 = 100%).
     SetScale(f32),
+    /// Hearing the tracking error: on or off, the volume, the run heard.
+    SetSound(crate::app::io::sound::SoundSettings),
     /// Draws the robot's own shape (its URDF's meshes), or capsules.
     ShowShape(bool),
     SavePicture(Target),
@@ -181,6 +183,7 @@ impl Action {
             | Action::SetSmooth(_)
             | Action::SetHighContrast(_)
             | Action::SetScale(_)
+            | Action::SetSound(_)
             | Action::ShowShape(_)
             | Action::SavePicture(_)
             | Action::SetClip(_)

@@ -202,6 +202,7 @@ impl FuzzyArmApp {
                 self.shell.high_contrast = high;
                 style::set_themes(ctx, high);
             }
+            Action::SetSound(settings) => self.shell.sound.settings = settings,
             Action::SetScale(scale) => {
                 ctx.set_zoom_factor(scale.clamp(style::SCALES.0, style::SCALES.1))
             }
@@ -383,6 +384,12 @@ impl FuzzyArmApp {
         }
         let actions = self.windows_ui(&ctx);
         self.apply_all(&ctx, actions);
+        let heard = &self.shell.sound.settings;
+        let error = heard
+            .on
+            .then(|| io::sound::heard_error(&self.lab.session, heard, self.lab.scrub))
+            .flatten();
+        self.shell.sound.play(error);
         self.end_of_frame(&ctx);
     }
 

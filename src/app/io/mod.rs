@@ -1,5 +1,5 @@
 //! In and out: files picked, dropped and saved; the web page around the app (its fragment, its
-//! status, its links); a robot's meshes; gamepads; pictures and clips.
+//! status, its links); a robot's meshes; gamepads; pictures and clips; the error as sound.
 
 pub mod clip_gif;
 pub mod export;
@@ -10,4 +10,5 @@ pub mod gamepad;
 pub mod page;
 pub mod pictures;
 pub mod shapes;
+pub mod sound;
 pub mod video;

@@ -22,6 +22,8 @@ pub struct Shell {
     pub smooth: bool,
     /// White on black, with strokes around every control (`style::high_contrast`).
     pub high_contrast: bool,
+    /// The tracking error heard as pitch (off unless chosen).
+    pub sound: crate::app::io::sound::Sound,
     /// Where the views drew last frame.
     pub rects: Rects,
 }
@@ -34,6 +36,7 @@ impl Default for Shell {
             sheet: None,
             smooth: true,
             high_contrast: false,
+            sound: Default::default(),
             rects: Rects::default(),
         }
     }

@@ -5,6 +5,7 @@
 use super::config_io::ConfigView;
 use crate::app::action::Action;
 use crate::app::error::AppError;
+use crate::app::io::sound::{ERRORS, PITCHES, Sound, SoundSettings};
 use crate::app::lab::designs::{DesignRow, designs_ui};
 use crate::app::layout::rects;
 use crate::app::style::{SCALES, controller_color};
@@ -26,6 +27,7 @@ pub struct ControlsInputs<'a> {
     pub rejected: Option<&'a AppError>,
     /// The high-contrast theme is on.
     pub high_contrast: bool,
+    pub sound: SoundSettings,
 }
 
 /// The panel's own state: the JSON box.
@@ -58,6 +60,7 @@ impl ControlsView {
         });
         section(ui, "Display", false, |ui| {
             actions.extend(display_ui(ui, inputs.high_contrast));
+            actions.extend(sound_ui(ui, inputs.sound, &inputs.config.controllers));
         });
         section(
             ui,
@@ -102,6 +105,33 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
         actions.push(Action::SetHighContrast(high));
     }
     actions
+}
+
+/// Hearing the tracking error: on or off, whose, how loud.
+fn sound_ui(
+    ui: &mut egui::Ui,
+    settings: SoundSettings,
+    controllers: &[ControllerKind],
+) -> Option<Action> {
+    let mut chosen = settings;
+    ui.add_enabled_ui(Sound::AVAILABLE, |ui| {
+        ui.checkbox(&mut chosen.on, "hear the tracking error")
+            .on_hover_text(format!(
+                "a note whose pitch follows the largest joint error of one run: {:.0} Hz at {:.0e}                  rad or less to {:.0} Hz at {:.0} rad or more, on a log scale",
+                PITCHES.0, ERRORS.0, PITCHES.1, ERRORS.1
+            ))
+            .on_disabled_hover_text("in the page only: the native app makes no sound yet");
+        let heard = chosen.controller.or(controllers.first().copied());
+        egui::ComboBox::from_label("heard run")
+            .selected_text(heard.map_or("none", ControllerKind::label))
+            .show_ui(ui, |ui| {
+                for kind in controllers {
+                    ui.selectable_value(&mut chosen.controller, Some(*kind), kind.label());
+                }
+            });
+        ui.add(egui::Slider::new(&mut chosen.volume, 0.0..=1.0).text("volume"));
+    });
+    (chosen != settings).then_some(Action::SetSound(chosen))
 }
 
 /// Rounds a dragged value to 4 significant digits, so a drag gives 37.28, not 37.2840909.

@@ -239,6 +239,7 @@ impl Views {
             designs: &rows,
             rejected: lab.rejected.as_ref(),
             high_contrast: frame.shell.high_contrast,
+            sound: frame.shell.sound.settings,
         };
         self.controls.show(ui, &inputs)
     }

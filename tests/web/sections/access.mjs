@@ -297,9 +297,75 @@ async function scaleAndContrast(ctx) {
   await contrast.close();
 }
 
+/// The tracking error heard: ticked in the Display section, the page opens an audio context
+/// whose note follows the heard run's error within 220 to 880 Hz, higher for PD's large error
+/// than for the proposed law's small one; unticked, the context closes. WebAudio is watched
+/// from outside the app (its constructor and `setTargetAtTime`).
+async function soundInThePage(ctx) {
+  const { browser, base, results, check, watch } = ctx;
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  watch(page, "sound");
+  await page.addInitScript(() => {
+    const heard = { contexts: 0, notes: [], context: null };
+    window.__heard = heard;
+    const Original = window.AudioContext;
+    window.AudioContext = class extends Original {
+      constructor(...args) { super(...args); heard.contexts += 1; heard.context = this; }
+    };
+    const setTarget = AudioParam.prototype.setTargetAtTime;
+    AudioParam.prototype.setTargetAtTime = function (value, time, constant) {
+      if (value > 1.5) heard.notes.push(value); // a frequency, not a gain (0 to 1)
+      return setTarget.call(this, value, time, constant);
+    };
+  });
+  await page.goto(base + "index.html");
+  await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
+  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+  const heard = () => page.evaluate(() => ({ contexts: window.__heard.contexts, notes: window.__heard.notes.slice(-20), state: window.__heard.context?.state ?? null }));
+  const display = page.getByRole("button", { name: "Display", exact: true });
+  await display.focus();
+  await sleep(200);
+  await page.keyboard.press("Enter");
+  const hear = page.getByRole("checkbox", { name: "hear the tracking error" });
+  await waitFor("the sound's box", async () => (await hear.count()) === 1, 5_000);
+  await hear.focus();
+  await sleep(200);
+  await page.keyboard.press("Space");
+  await waitFor("a note", async () => (await heard()).notes.length >= 5, 10_000);
+  await sleep(1000);
+  const pd = await heard();
+  check(pd.contexts === 1 && pd.state === "running", `the audio context: ${JSON.stringify(pd)}`);
+  check(pd.notes.every((hz) => hz >= 220 - 1e-3 && hz <= 880 + 1e-3), `notes outside 220 to 880 Hz: ${pd.notes}`);
+  // The proposed law's error is about a thousandth of PD's: three decades, an octave lower.
+  const combo = page.getByRole("combobox", { name: /heard run/ });
+  await combo.focus();
+  await sleep(200);
+  await page.keyboard.press("Enter");
+  // A choice of the list is a checkable menu item (the one chosen is checked).
+  const proposed = page.getByRole("menuitemcheckbox", { name: "L2 + adaptive fuzzy (per joint)" });
+  await waitFor("the heard run's list", async () => (await proposed.count()) === 1, 5_000).catch(async (error) => {
+    const roles = await page.evaluate(() => [...document.querySelectorAll("#fuzzyarm-a11y [role]")].map((e) => `${e.getAttribute("role")}:${e.getAttribute("aria-label") ?? e.textContent}`).filter((t) => /fuzzy|PD|list|menu/.test(t)));
+    throw new Error(`${error.message}; roles: ${JSON.stringify(roles)}`);
+  });
+  await proposed.focus();
+  await sleep(200);
+  await page.keyboard.press("Enter");
+  await sleep(1500);
+  const small = await heard();
+  const mean = (notes) => notes.reduce((a, b) => a + b, 0) / notes.length;
+  results.sound = { pd_hz: +mean(pd.notes).toFixed(1), proposed_hz: +mean(small.notes.slice(-5)).toFixed(1), state: small.state };
+  check(mean(small.notes.slice(-5)) < mean(pd.notes) / 1.5, `the note did not fall with the error: ${JSON.stringify(results.sound)}`);
+  await hear.focus();
+  await sleep(200);
+  await page.keyboard.press("Space");
+  await waitFor("the audio context closed", async () => (await heard()).state === "closed", 5_000);
+  await page.close();
+}
+
 export const sections = [
   { name: "accessTree", key: "access_tree", run: accessTree },
   { name: "axePages", key: "axe_pages", run: axePages },
   { name: "lessonByKeyboard", key: "lesson_by_keyboard", run: lessonByKeyboard },
   { name: "scaleAndContrast", key: "scale_and_contrast", run: scaleAndContrast },
+  { name: "soundInThePage", key: "sound", run: soundInThePage },
 ];
