@@ -24,6 +24,24 @@ fn shown_sample(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
     Some(at.map_or(last, |t| recorder.first_at_or_after(t).min(last)))
 }
 
+/// The sample of `run` shown at `at`, the first one's time kept in `time`; None for a run
+/// with no sample yet, or one that stopped, which `parts` then says.
+fn going(
+    run: &Run,
+    at: Option<f64>,
+    time: &mut Option<f64>,
+    parts: &mut Vec<String>,
+) -> Option<usize> {
+    let recorder = run.simulation.recorder();
+    let i = shown_sample(recorder, at)?;
+    time.get_or_insert(recorder.value(Signal::Time, i));
+    if let Some(divergence) = run.diverged() {
+        parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
+        return None;
+    }
+    Some(i)
+}
+
 /// "rising", "falling" or "steady" from `TREND_SECONDS` before sample `i` to it.
 fn trend(recorder: &Recorder, signal: Signal, i: usize) -> &'static str {
     let t = recorder.value(Signal::Time, i);
@@ -48,14 +66,9 @@ pub fn arm<'a>(runs: impl Iterator<Item = &'a Run>, at: Option<f64>) -> String {
     let mut time = None;
     for run in runs {
         let recorder = run.simulation.recorder();
-        let Some(i) = shown_sample(recorder, at) else {
+        let Some(i) = going(run, at, &mut time, &mut parts) else {
             continue;
         };
-        time.get_or_insert(recorder.value(Signal::Time, i));
-        if let Some(divergence) = run.diverged() {
-            parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
-            continue;
-        }
         let joints = recorder.joints();
         let angles: Vec<String> = (0..joints)
             .map(|j| {
@@ -106,14 +119,9 @@ pub fn plot<'a>(
             .include(run.kind, &run.simulation.config().control)
     }) {
         let recorder = run.simulation.recorder();
-        let Some(i) = shown_sample(recorder, at) else {
+        let Some(i) = going(run, at, &mut time, &mut parts) else {
             continue;
         };
-        time.get_or_insert(recorder.value(Signal::Time, i));
-        if let Some(divergence) = run.diverged() {
-            parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
-            continue;
-        }
         let mut values = Vec::new();
         for line in plot.lines {
             let Some(name) = line.name_in(recorder) else {

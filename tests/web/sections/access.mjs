@@ -241,6 +241,13 @@ async function lessonByKeyboard(ctx) {
   await page.close();
 }
 
+/// Opens the left panel's Display section by the keyboard: Enter on its header.
+async function openDisplay(page) {
+  await page.getByRole("button", { name: "Display", exact: true }).focus();
+  await sleep(200);
+  await page.keyboard.press("Enter");
+}
+
 /// The UI at 200% on the smallest classroom screen, set through the Display section by its
 /// slider: the app turns to its one-column layout and no view passes the screen's edges (every
 /// drawn rectangle is read). Then the high-contrast theme, ticked by its check box.
@@ -252,10 +259,7 @@ async function scaleAndContrast(ctx) {
   await page.goto(base + "index.html");
   await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
   await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
-  const display = page.getByRole("button", { name: "Display", exact: true });
-  await display.focus();
-  await sleep(200);
-  await page.keyboard.press("Enter");
+  await openDisplay(page);
   const scale = page.getByRole("slider", { name: /UI scale/ });
   await waitFor("the UI scale slider", async () => (await scale.count()) === 1, 5_000);
   await scale.fill("200");
@@ -281,10 +285,7 @@ async function scaleAndContrast(ctx) {
   await contrast.goto(base + "index.html");
   await waitFor("the page", async () => (await simTime(contrast)) > 0.3, 60_000);
   await waitFor("the mirror", async () => (await mirrorStats(contrast)) !== null, 10_000);
-  const open = contrast.getByRole("button", { name: "Display", exact: true });
-  await open.focus();
-  await sleep(200);
-  await contrast.keyboard.press("Enter");
+  await openDisplay(contrast);
   const box = contrast.getByRole("checkbox", { name: "high contrast" });
   await waitFor("the high contrast box", async () => (await box.count()) === 1, 5_000);
   await box.focus();
@@ -322,10 +323,7 @@ async function soundInThePage(ctx) {
   await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
   await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
   const heard = () => page.evaluate(() => ({ contexts: window.__heard.contexts, notes: window.__heard.notes.slice(-20), state: window.__heard.context?.state ?? null }));
-  const display = page.getByRole("button", { name: "Display", exact: true });
-  await display.focus();
-  await sleep(200);
-  await page.keyboard.press("Enter");
+  await openDisplay(page);
   const hear = page.getByRole("checkbox", { name: "hear the tracking error" });
   await waitFor("the sound's box", async () => (await hear.count()) === 1, 5_000);
   await hear.focus();
