@@ -201,13 +201,16 @@ pub fn remember(ctx: &egui::Context) {
     ctx.data_mut(|d| d.insert_temp(remembered(), focus));
 }
 
-/// Where this frame's keys were pressed (the first frame: where the focus is).
+/// Where this frame's keys were pressed: where the focus is, but for an Escape that egui has
+/// just taken the focus away for, where it was as the last frame ended.
 pub fn focus(ctx: &egui::Context) -> Focus {
-    ctx.data(|d| d.get_temp(remembered()))
-        .unwrap_or_else(|| Focus {
-            scope: scope_now(ctx),
-            popup: false,
-        })
+    let last: Option<Focus> = ctx.data(|d| d.get_temp(remembered()));
+    let now = scope_now(ctx);
+    let dropped = now == Scope::App && ctx.input(|i| i.key_pressed(Key::Escape));
+    Focus {
+        scope: last.filter(|_| dropped).map_or(now, |last| last.scope),
+        popup: last.is_some_and(|last| last.popup),
+    }
 }
 
 /// Where the focus is now.
@@ -226,7 +229,7 @@ fn scope_now(ctx: &egui::Context) -> Scope {
 pub fn actions(ctx: &egui::Context, focus: Focus) -> Vec<Action> {
     let scope = focus.scope;
     ctx.input(|input| {
-        if input.modifiers.command {
+        if input.modifiers.command || input.modifiers.ctrl {
             return Vec::new();
         }
         KEYS.iter()

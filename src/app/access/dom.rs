@@ -23,6 +23,8 @@ use web_sys::{Document, HtmlElement};
 pub const ROOT_ID: &str = "fuzzyarm-a11y";
 /// eframe's text agent's name until a field is focused.
 const AGENT_NAME: &str = "text entry of the focused field";
+/// Seconds within which the same words in a region are not said again.
+const REPEAT_SECONDS: f64 = 2.0;
 /// How often (frames) the overlay's cost is written to its `data-stats`.
 const STATS_EVERY: u32 = 30;
 
@@ -45,6 +47,9 @@ struct Page {
     /// `aria-live` regions that stay in the page, so what is written into them is said
     /// (a region inserted with its text is often not): polite, then assertive.
     live: [HtmlElement; 2],
+    /// What each region last said, and when: the same words again within `REPEAT_SECONDS`
+    /// are one notice met twice (a node whose id moved), not a new one.
+    said: [Option<(String, web_time::Instant)>; 2],
     elements: HashMap<u64, HtmlElement>,
     mirror: Mirror,
     inbox: Rc<RefCell<Inbox>>,
@@ -182,6 +187,7 @@ impl Page {
             canvas,
             root,
             live,
+            said: [None, None],
             elements: HashMap::new(),
             mirror: Mirror::default(),
             inbox,
@@ -215,8 +221,22 @@ impl Page {
         // An element moved, replaced or removed loses the browser's focus: it goes to the
         // element of egui's focus, else to the canvas, never to the page's body.
         if had_focus && !self.has_focus() {
-            let focused = self.mirror.focus().and_then(|id| self.elements.get(&id));
+            let focused = (self.mirror.focus())
+                .filter(|id| {
+                    self.mirror
+                        .node(*id)
+                        .is_some_and(|n| !n.element.takes_text())
+                })
+                .and_then(|id| self.elements.get(&id));
             focus_element(focused.unwrap_or(&self.canvas));
+        }
+        // A field left after typing takes egui's value again (which may have reformatted it).
+        if changes.focus.is_some() {
+            for (id, element) in &self.elements {
+                if let Some(node) = self.mirror.node(*id).filter(|n| n.element.takes_text()) {
+                    write_value(element, node);
+                }
+            }
         }
         self.announce(&changes);
         self.follow_focus(&changes, tabbed);
@@ -225,9 +245,18 @@ impl Page {
     /// Writes what the live nodes say into the regions; the latest of each kind stands. The
     /// same words again (a notice repeated) differ by a trailing no-break space, so the region
     /// changes and is read again.
-    fn announce(&self, changes: &Changes) {
+    fn announce(&mut self, changes: &Changes) {
         for (live, text) in &changes.announce {
-            let region = &self.live[usize::from(*live == accesskit::Live::Assertive)];
+            let which = usize::from(*live == accesskit::Live::Assertive);
+            let now = web_time::Instant::now();
+            let repeated = self.said[which].as_ref().is_some_and(|(said, at)| {
+                said == text && now.duration_since(*at).as_secs_f64() < REPEAT_SECONDS
+            });
+            if repeated {
+                continue;
+            }
+            self.said[which] = Some((text.clone(), now));
+            let region = &self.live[which];
             let text = if region.text_content().as_deref() == Some(text.as_str()) {
                 format!("{text}\u{a0}")
             } else {
@@ -737,8 +766,9 @@ fn forward_key(event: &web_sys::Event, inbox: &mut Inbox, pressed: bool) {
         return;
     }
     // A Ctrl or Cmd shortcut stays the browser's (Ctrl+Enter, the editor's Apply, excepted).
+    // A key's release always goes to egui, or a key held as Ctrl went down would stay down.
     let command = event.ctrl_key() || event.meta_key();
-    if command && key != "Enter" {
+    if pressed && command && key != "Enter" {
         return;
     }
     if pressed && !command && key.chars().count() == 1 {

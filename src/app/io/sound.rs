@@ -43,10 +43,16 @@ pub fn pitch(magnitude: f64) -> Option<f64> {
 
 /// The heard run's largest joint error at the shown time (the live one, or the scrubbed).
 pub fn heard_error(session: &Session, settings: &SoundSettings, at: Option<f64>) -> Option<f64> {
-    let run = match settings.controller {
-        Some(kind) => session.runs().iter().find(|run| run.kind == kind),
-        None => session.runs().first(),
-    }?;
+    // The chosen run, or the first if it is not among them (no longer configured).
+    let chosen =
+        (settings.controller).and_then(|kind| session.runs().iter().find(|r| r.kind == kind));
+    let run = chosen.or(session.runs().first())?;
+    // A stopped run is silent from its stop on.
+    if let Some(divergence) = run.diverged()
+        && at.is_none_or(|t| t >= divergence.time)
+    {
+        return None;
+    }
     let recorder = run.simulation.recorder();
     let last = recorder.len().checked_sub(1)?;
     let i = at.map_or(last, |t| recorder.first_at_or_after(t).min(last));
@@ -65,6 +71,9 @@ pub struct Sound {
     pub settings: SoundSettings,
     #[cfg(target_arch = "wasm32")]
     voice: Option<web::Voice>,
+    /// The page has no WebAudio, or refused it: not tried again each frame.
+    #[cfg(target_arch = "wasm32")]
+    refused: bool,
 }
 
 impl Sound {
@@ -76,8 +85,9 @@ impl Sound {
         let note = error.and_then(pitch).filter(|_| self.settings.on);
         #[cfg(target_arch = "wasm32")]
         {
-            if self.settings.on && self.voice.is_none() {
+            if self.settings.on && self.voice.is_none() && !self.refused {
                 self.voice = web::Voice::new();
+                self.refused = self.voice.is_none();
             }
             if !self.settings.on {
                 self.voice = None;
@@ -110,12 +120,10 @@ mod web {
         /// None where the page has no WebAudio (the toggle then does nothing).
         pub fn new() -> Option<Self> {
             let context = AudioContext::new().ok()?;
-            let oscillator = context.create_oscillator().ok()?;
-            let gain = context.create_gain().ok()?;
-            gain.gain().set_value(0.0);
-            oscillator.connect_with_audio_node(&gain).ok()?;
-            gain.connect_with_audio_node(&context.destination()).ok()?;
-            oscillator.start().ok()?;
+            let Some((oscillator, gain)) = Self::wire(&context) else {
+                let _ = context.close();
+                return None;
+            };
             // Created after the user's click (sticky activation): a suspended context resumes.
             let _ = context.resume();
             Some(Self {
@@ -123,6 +131,17 @@ mod web {
                 oscillator,
                 gain,
             })
+        }
+
+        /// The oscillator through a silent gain to the speakers, started.
+        fn wire(context: &AudioContext) -> Option<(OscillatorNode, GainNode)> {
+            let oscillator = context.create_oscillator().ok()?;
+            let gain = context.create_gain().ok()?;
+            gain.gain().set_value(0.0);
+            oscillator.connect_with_audio_node(&gain).ok()?;
+            gain.connect_with_audio_node(&context.destination()).ok()?;
+            oscillator.start().ok()?;
+            Some((oscillator, gain))
         }
 
         pub fn sound(&self, note: Option<f64>, volume: f32) {

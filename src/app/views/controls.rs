@@ -87,12 +87,14 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
     let scale = ui
         .add(
             egui::Slider::new(&mut percent, low..=high)
-                .step_by(25.0)
+                .clamping(egui::SliderClamping::Never)
+                .fixed_decimals(0)
                 .suffix(" %")
                 .text("UI scale"),
         )
-        .on_hover_text("the size of everything drawn (also Ctrl + and Ctrl -)");
-    // Applied once let go: a scale that changes under the pointer moves the rail away.
+        .on_hover_text("the size of everything drawn (natively also Ctrl + and Ctrl -)");
+    // Applied once let go (a scale that changes under the pointer moves the rail away), or
+    // as keys or a screen reader set it; never by itself, so egui's own zoom keys stand.
     if scale.drag_stopped() || (scale.changed() && !scale.dragged()) {
         actions.push(Action::SetScale((percent / 100.0) as f32));
     }
@@ -121,7 +123,9 @@ fn sound_ui(
                 PITCHES.0, ERRORS.0, PITCHES.1, ERRORS.1
             ))
             .on_disabled_hover_text("in the page only: the native app makes no sound yet");
-        let heard = chosen.controller.or(controllers.first().copied());
+        let heard = (chosen.controller)
+            .filter(|kind| controllers.contains(kind))
+            .or(controllers.first().copied());
         egui::ComboBox::from_label("heard run")
             .selected_text(heard.map_or("none", ControllerKind::label))
             .show_ui(ui, |ui| {

@@ -35,7 +35,10 @@ fn going(
     let recorder = run.simulation.recorder();
     let i = shown_sample(recorder, at)?;
     time.get_or_insert(recorder.value(Signal::Time, i));
-    if let Some(divergence) = run.diverged() {
+    // Stopped from its stop on; scrubbed back before it, it is described as it was.
+    if let Some(divergence) = run.diverged()
+        && at.is_none_or(|t| t >= divergence.time)
+    {
         parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
         return None;
     }
@@ -157,7 +160,7 @@ pub fn plot<'a>(
     }
     match time {
         Some(t) if parts.is_empty() => {
-            format!("At t = {t:.1} s, no line is drawn (no joint ticked).")
+            format!("At t = {t:.1} s, no line is drawn.")
         }
         Some(t) => format!("In {}, at t = {t:.1} s. {}.", plot.unit, parts.join(". ")),
         None => "No line yet.".to_owned(),

@@ -628,7 +628,15 @@ fn arm_ui(
         let at = egui::Rect::from_center_size(map.to_screen(target), egui::Vec2::splat(4.0));
         rects::record(ui.ctx(), "arm_view.target", at);
     }
-    let toggle = corner_toggles_ui(ui, drawn.rect, (frame.shapes, lab.follow.is_some()));
+    let toggle = corner_toggles_ui(
+        ui,
+        drawn.rect,
+        (
+            frame.shapes,
+            lab.follow.is_some(),
+            frame.shell.high_contrast,
+        ),
+    );
     // The middle of each of the first run's segments, where a test grabs a link.
     if let (Some(map), Some(first)) = (arm.map, scene.arms.first()) {
         for (k, pair) in first.points.windows(2).enumerate() {
@@ -669,7 +677,7 @@ fn arm_ui(
 fn corner_toggles_ui(
     ui: &mut egui::Ui,
     view: egui::Rect,
-    (shapes, following): (&crate::app::io::shapes::Shapes, bool),
+    (shapes, following, high_contrast): (&crate::app::io::shapes::Shapes, bool, bool),
 ) -> Option<Action> {
     // As tall as a checkbox is here (a phone's are taller), inside the view's lower edge.
     let height = ui.spacing().interact_size.y.max(18.0) + 4.0;
@@ -684,7 +692,11 @@ fn corner_toggles_ui(
             .max_rect(corner)
             .layout(egui::Layout::left_to_right(egui::Align::Center)),
     );
-    corner_ui.style_mut().visuals = egui::Visuals::dark();
+    corner_ui.style_mut().visuals = if high_contrast {
+        crate::app::style::high_contrast()
+    } else {
+        egui::Visuals::dark()
+    };
     crate::app::style::readable_theme(&mut corner_ui.style_mut().visuals);
     let mut follow = following;
     let mut action = None;

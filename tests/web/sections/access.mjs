@@ -5,6 +5,7 @@
 import { status, simTime, sleep, waitFor } from "../lib.mjs";
 import { createRequire } from "node:module";
 import path from "node:path";
+import { PNG } from "pngjs";
 
 const require = createRequire(import.meta.url);
 const axeSource = require.resolve("axe-core/axe.min.js");
@@ -294,7 +295,12 @@ async function scaleAndContrast(ctx) {
   await waitFor("high contrast on", async () => (await box.getAttribute("aria-checked")) === "true", 5_000);
   await sleep(1500);
   const picture = await contrast.screenshot({ path: path.join(shots, "high-contrast-1400x900.png") });
-  results.high_contrast = { screenshot_bytes: picture.length };
+  // The left panel's ground, below its last section, is the theme's black.
+  const png = PNG.sync.read(picture);
+  const at = (x, y) => Array.from(png.data.slice((y * png.width + x) * 4, (y * png.width + x) * 4 + 3));
+  const ground = at(6, 880);
+  results.high_contrast = { left_panel_ground: ground };
+  check(ground.every((c) => c <= 8), `the high-contrast page's left panel is not black: ${ground}`);
   await contrast.close();
 }
 

@@ -66,9 +66,9 @@ impl ControllerKind {
     }
 
     /// The law's colour in every view and figure, sRGB (the app and the figures share it).
-    /// Okabe and Ito's colour-blind-safe hues (grey, vermillion, reddish purple, bluish green,
-    /// blue, orange), the light ones darkened so that every line keeps 3:1 against both the
-    /// light plots and the dark arm view (the app's tests check it).
+    /// After Okabe and Ito's colour-blind-safe hues (grey, vermillion, reddish purple, bluish
+    /// green, blue, orange), the purple and the orange darkened so that every line keeps 3:1
+    /// against both the light plots and the dark arm view (the app's tests check it).
     pub fn rgb(self) -> [u8; 3] {
         match self {
             ControllerKind::Pd => [118, 118, 118],
