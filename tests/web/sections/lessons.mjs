@@ -52,6 +52,10 @@ async function lessonsFromTheirLinks(ctx) {
     check(hash.startsWith("#lesson=chattering&step=3&config="), `the fragment lost the lesson: ${hash.slice(0, 50)}`);
     // A picture of the highlighted torque plot for the handout: a download of a PNG.
     const picture = await downloadPicture(ctx, page, "torque tau", "lesson-torque.png");
+    // The saved picture's notice opens a row in the top bar, which moves the panel down: the
+    // click waits for the panel's new place.
+    await waitFor("the picture's notice", async () => /^saved/.test((await status(page)).notice ?? ""), 10_000);
+    await sleep(300);
     await clickPlace(page, "lesson.previous");
     await waitFor("Previous", async () => (await status(page)).lesson.step === 2, 10_000);
     await sleep(300);
