@@ -119,7 +119,7 @@ fn sound_ui(
     ui.add_enabled_ui(Sound::AVAILABLE, |ui| {
         ui.checkbox(&mut chosen.on, "hear the tracking error")
             .on_hover_text(format!(
-                "a note whose pitch follows the largest joint error of one run: {:.0} Hz at {:.0e}                  rad or less to {:.0} Hz at {:.0} rad or more, on a log scale",
+                "a note whose pitch follows the largest joint error of one run: {:.0} Hz at {:.0e} rad or less to {:.0} Hz at {:.0} rad or more, on a log scale",
                 PITCHES.0, ERRORS.0, PITCHES.1, ERRORS.1
             ))
             .on_disabled_hover_text("in the page only: the native app makes no sound yet");
