@@ -33,7 +33,7 @@ pub enum Scopes {
 }
 
 impl Scopes {
-    pub fn covers(self, scope: Scope) -> bool {
+    fn covers(self, scope: Scope) -> bool {
         match self {
             Scopes::App => scope != Scope::Text,
             Scopes::Free => matches!(scope, Scope::App | Scope::ArmView),

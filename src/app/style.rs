@@ -134,16 +134,9 @@ pub fn contrast(a: Color32, b: Color32) -> f64 {
     (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
 }
 
-/// WCAG 2.1's relative luminance of an sRGB colour.
+/// WCAG 2.1's relative luminance of an sRGB colour (ecolor's sRGB decoding is WCAG's).
 fn luminance(color: Color32) -> f64 {
-    let linear = |channel: u8| {
-        let c = f64::from(channel) / 255.0;
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    };
+    let linear = |channel| f64::from(egui::ecolor::linear_f32_from_gamma_u8(channel));
     0.2126 * linear(color.r()) + 0.7152 * linear(color.g()) + 0.0722 * linear(color.b())
 }
 

@@ -774,19 +774,7 @@ fn forward_key(event: &web_sys::Event, inbox: &mut Inbox, pressed: bool) {
     if pressed && !command && key.chars().count() == 1 {
         inbox.events.push(egui::Event::Text(key.clone()));
     }
-    if let Some(egui_event) = key_event(event, pressed) {
-        if pressed
-            && matches!(
-                egui_event,
-                egui::Event::Key {
-                    key: egui::Key::Tab,
-                    ..
-                }
-            )
-        {
-            inbox.tabbed = true;
-        }
-        inbox.events.push(egui_event);
-    }
+    // A Tab among them marks the focus as moved by keyboard when `input` hands them over.
+    inbox.events.extend(key_event(event, pressed));
     event.prevent_default();
 }
