@@ -41,6 +41,12 @@ impl Run {
         }
     }
 
+    /// Its divergence, if it had stopped by time `at` (by now with no time given): a view
+    /// scrubbed back before the stop shows the run as it was.
+    pub fn stopped_by(&self, at: Option<f64>) -> Option<&crate::sim::Divergence> {
+        self.diverged().filter(|d| at.is_none_or(|t| t >= d.time))
+    }
+
     /// The controller at the last snapshot at or before simulated time `time`, with that
     /// snapshot's time: a scrubbed time's observer weights, to within [`SNAPSHOT_SECONDS`].
     pub fn controller_at(&self, time: f64) -> Option<(f64, &dyn crate::control::Controller)> {

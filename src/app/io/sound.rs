@@ -48,14 +48,11 @@ pub fn heard_error(session: &Session, settings: &SoundSettings, at: Option<f64>)
         (settings.controller).and_then(|kind| session.runs().iter().find(|r| r.kind == kind));
     let run = chosen.or(session.runs().first())?;
     // A stopped run is silent from its stop on.
-    if let Some(divergence) = run.diverged()
-        && at.is_none_or(|t| t >= divergence.time)
-    {
+    if run.stopped_by(at).is_some() {
         return None;
     }
     let recorder = run.simulation.recorder();
-    let last = recorder.len().checked_sub(1)?;
-    let i = at.map_or(last, |t| recorder.first_at_or_after(t).min(last));
+    let i = recorder.shown_at(at)?;
     (0..recorder.joints())
         .map(|j| {
             recorder

@@ -6,7 +6,6 @@ use crate::app::style::{GHOST_OPACITY, controller_color, legend_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
 use crate::render::scene::{ArmPose, ArmScene, ShapePose, ToolPathLine, Trail};
 use crate::session::{Run, Session};
-use crate::sim::Recorder;
 use crate::sim::{JointSignal, Signal};
 use crate::trajectory::PathShape;
 use crate::trajectory::follow::FollowWalker;
@@ -16,16 +15,10 @@ use eframe::egui::Color32;
 const TRAIL_SECONDS: f64 = 2.0;
 const TRAIL_SPACING: f64 = 0.01;
 
-/// The recorded sample of `recorder` nearest after `at`, or its newest.
-fn sample_index(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
-    let newest = recorder.len().checked_sub(1)?;
-    Some(at.map_or(newest, |t| recorder.first_at_or_after(t).min(newest)))
-}
-
 /// A run's joint angles at the scrubbed time `at` (from its recorder), or now.
 fn angles_at(run: &Run, joints: usize, at: Option<f64>) -> Vec<f64> {
     let recorder = run.simulation.recorder();
-    match (at, sample_index(recorder, at)) {
+    match (at, recorder.shown_at(at)) {
         (Some(_), Some(i)) => (0..joints)
             .map(|j| recorder.value(Signal::Joint(JointSignal::Position, j), i))
             .collect(),
@@ -68,7 +61,7 @@ pub fn arm_scene(
     };
     // The desired pose from the recorded reference at that time.
     let recorder = first.simulation.recorder();
-    let ghost = sample_index(recorder, at).map(|i| ArmPose {
+    let ghost = recorder.shown_at(at).map(|i| ArmPose {
         points: {
             let desired: Vec<f64> = (0..joints)
                 .map(|j| recorder.value(Signal::Joint(JointSignal::Desired, j), i))
@@ -192,7 +185,7 @@ fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -
         .iter()
         .map(|run| {
             let recorder = run.simulation.recorder();
-            let count = sample_index(recorder, at).map_or(0, |i| i + 1);
+            let count = recorder.shown_at(at).map_or(0, |i| i + 1);
             let start = count.saturating_sub((TRAIL_SECONDS * record_rate) as usize);
             let mut q = vec![0.0; joints];
             let points = (start..count)

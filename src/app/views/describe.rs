@@ -18,12 +18,6 @@ const STEADY_SHARE: f64 = 0.05;
 /// and fewer digits change less often.
 const DIGITS: usize = 2;
 
-/// The sample shown at `at` (the scrubbed time), or the newest.
-fn shown_sample(recorder: &Recorder, at: Option<f64>) -> Option<usize> {
-    let last = recorder.len().checked_sub(1)?;
-    Some(at.map_or(last, |t| recorder.first_at_or_after(t).min(last)))
-}
-
 /// The sample of `run` shown at `at`, the first one's time kept in `time`; None for a run
 /// with no sample yet, or one that stopped, which `parts` then says.
 fn going(
@@ -33,12 +27,9 @@ fn going(
     parts: &mut Vec<String>,
 ) -> Option<usize> {
     let recorder = run.simulation.recorder();
-    let i = shown_sample(recorder, at)?;
+    let i = recorder.shown_at(at)?;
     time.get_or_insert(recorder.value(Signal::Time, i));
-    // Stopped from its stop on; scrubbed back before it, it is described as it was.
-    if let Some(divergence) = run.diverged()
-        && at.is_none_or(|t| t >= divergence.time)
-    {
+    if let Some(divergence) = run.stopped_by(at) {
         parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
         return None;
     }

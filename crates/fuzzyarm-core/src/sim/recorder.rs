@@ -372,6 +372,13 @@ impl Recorder {
         (!self.is_empty()).then(|| self.value(signal, self.len - 1))
     }
 
+    /// The sample a view shows at time `at`: the first at or after it (or the newest, past
+    /// the end), or the newest with no time given (a live view); None while empty.
+    pub fn shown_at(&self, at: Option<f64>) -> Option<usize> {
+        let newest = self.len.checked_sub(1)?;
+        Some(at.map_or(newest, |t| self.first_at_or_after(t).min(newest)))
+    }
+
     /// Index of the first sample at or after time `t` (samples are in time order).
     pub fn first_at_or_after(&self, t: f64) -> usize {
         let (mut low, mut high) = (0, self.len);
@@ -459,6 +466,11 @@ mod tests {
             vec![3.0, 4.0]
         );
         assert_eq!(recorder.first_at_or_after(2.5), 1);
+        // A view at 2.5 s shows the sample at 3 s; live, or past the end, the newest.
+        assert_eq!(recorder.shown_at(Some(2.5)), Some(1));
+        assert_eq!(recorder.shown_at(None), Some(2));
+        assert_eq!(recorder.shown_at(Some(9.0)), Some(2));
+        assert_eq!(Recorder::new(2, 4).shown_at(None), None);
         assert_eq!(recorder.last(Signal::Time), Some(4.0));
         assert_eq!(recorder.row(0)[0], 2.0);
     }
