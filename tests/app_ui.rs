@@ -2744,6 +2744,13 @@ fn during_a_clip_the_transport_and_a_sweep_are_held_by_the_one_guard() {
     assert!(task.is_some_and(|t| t.state() != State::Running));
 }
 
+/// Whether a window titled `title` is in the accessibility tree (shown).
+fn window_shown(harness: &Harness<'static, FuzzyArmApp>, title: &str) -> bool {
+    harness
+        .query_by_role_and_label(Role::Window, title)
+        .is_some()
+}
+
 /// The workbench is one list: every window with a toggle in the top bar opens from it and
 /// closes again through the same list (`WINDOWS`), and a phone's sheet closes them all.
 #[test]
@@ -2754,22 +2761,20 @@ fn every_workbench_window_opens_and_closes_through_the_one_list() {
     harness.run_steps(2);
     let toggled: Vec<_> = WINDOWS.iter().filter(|row| row.toggle.is_some()).collect();
     assert_eq!(toggled.len(), 5, "sweep, tune, robustness, observer, law");
-    let shown = |harness: &Harness<'static, FuzzyArmApp>, title| {
-        harness
-            .query_by_role_and_label(Role::Window, title)
-            .is_some()
-    };
     for row in &toggled {
         let (label, _, _) = row.toggle.unwrap();
         assert!(!harness.state().workbench().entry(row.window).is_open());
-        assert!(!shown(&harness, row.title), "{label}");
+        assert!(!window_shown(&harness, row.title), "{label}");
         harness.get_by_role_and_label(Role::Button, label).click();
         harness.run_steps(2);
         assert!(
             harness.state().workbench().entry(row.window).is_open(),
             "{label} did not open"
         );
-        assert!(shown(&harness, row.title), "{label}: no window titled so");
+        assert!(
+            window_shown(&harness, row.title),
+            "{label}: no window titled so"
+        );
         harness.get_by_role_and_label(Role::Button, label).click();
         harness.run_steps(2);
         assert!(
@@ -2786,11 +2791,6 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
     let mut harness = harness();
     harness.state_mut().set_playing(false);
     harness.run_steps(2);
-    let shown = |harness: &Harness<'static, FuzzyArmApp>, title| {
-        harness
-            .query_by_role_and_label(Role::Window, title)
-            .is_some()
-    };
     harness
         .get_by_role_and_label(Role::Button, "Sweep map")
         .click();
@@ -2800,7 +2800,7 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
     harness.run_steps(2);
     harness.key_press(egui::Key::Questionmark);
     harness.run_steps(2);
-    assert!(shown(&harness, "Keys"), "? did not open the keys");
+    assert!(window_shown(&harness, "Keys"), "? did not open the keys");
     for binding in &fuzzyarm::app::keys::KEYS {
         assert!(
             harness.query_by_label(binding.does).is_some(),
