@@ -30,6 +30,19 @@ export async function axeViolations(page) {
 const mirrorStats = (page) =>
   page.evaluate(() => JSON.parse(document.getElementById("fuzzyarm-a11y")?.dataset.stats ?? "null"));
 
+/// A page at `url` (1400x900 unless `viewport` says), watched as `label`, once it simulates
+/// (`started` s of simulated time within `within` ms) and the mirror has given its first
+/// account; `before` runs on it before it loads.
+async function mirroredPage({ browser, base, watch }, label, url, { viewport = { width: 1400, height: 900 }, before, started = 0.3, within = 60_000 } = {}) {
+  const page = await browser.newPage({ viewport });
+  watch(page, label);
+  if (before) await before(page);
+  await page.goto(base + url);
+  await waitFor(`the ${label} page to simulate`, async () => (await simTime(page)) > started, within);
+  await waitFor(`the ${label} page's mirror`, async () => (await mirrorStats(page)) !== null, 10_000);
+  return page;
+}
+
 /// Whether the browser's focus is in the overlay, and on which element (its id and name).
 const focused = (page) =>
   page.evaluate(() => {
@@ -40,15 +53,11 @@ const focused = (page) =>
 
 /// The page at 1400x900 through its accessibility tree: the transport's button found by role
 /// and name, focused and pressed with Enter; the c slider set by value and moved by an arrow
-/// key, Home, End and Page Up; Tab moving the browser's focus with egui's; the overlay lying where egui drew;
-/// a notice said through the status region.
+/// key, Home, End and Page Up; Tab moving the browser's focus with egui's; the overlay lying
+/// where egui drew; a notice said through the status region.
 async function accessTree(ctx) {
-  const { browser, base, results, check, watch } = ctx;
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "access");
-  await page.goto(base + "index.html");
-  await waitFor("the simulation to start", async () => (await simTime(page)) > 0.2, 30_000);
-  await waitFor("the mirror's first account", async () => (await mirrorStats(page)) !== null, 10_000);
+  const { results, check } = ctx;
+  const page = await mirroredPage(ctx, "access", "index.html", { started: 0.2, within: 30_000 });
 
   const pause = page.getByRole("button", { name: "Pause", exact: true });
   check((await pause.count()) === 1, "one Pause button in the accessibility tree");
@@ -136,10 +145,7 @@ async function accessTree(ctx) {
   await page.close();
 
   // A notice is said politely: written into the page's status region, which stays in place.
-  const lesson = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(lesson, "access notice");
-  await lesson.goto(base + "index.html#lesson=chattering&step=99");
-  await waitFor("the mirror", async () => (await mirrorStats(lesson)) !== null, 30_000);
+  const lesson = await mirroredPage(ctx, "access notice", "index.html#lesson=chattering&step=99");
   const region = lesson.getByRole("status");
   await waitFor("the notice in the status region", async () => /there is no step 99/.test((await region.textContent()) ?? ""), 10_000);
   results.access_status_region = await region.textContent();
@@ -193,12 +199,9 @@ async function axePages(ctx) {
 /// Space on a radio button in a section opened with Enter, a slider's value set as a screen
 /// reader sets it, Enter on Reset. The page's status is only read, to know when a step has been reached.
 async function lessonByKeyboard(ctx) {
-  const { browser, base, results, check, watch } = ctx;
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "lesson by keyboard");
-  await page.goto(base + "index.html#lesson=chattering");
+  const { results, check } = ctx;
+  const page = await mirroredPage(ctx, "lesson by keyboard", "index.html#lesson=chattering");
   await waitFor("the lesson", async () => (await status(page))?.lesson?.name === "chattering", 60_000);
-  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
   const lesson = async () => (await status(page)).lesson;
   const press = async (role, name, key = "Enter") => {
     const control = page.getByRole(role, { name, exact: typeof name === "string" });
@@ -253,13 +256,9 @@ async function openDisplay(page) {
 /// slider: the app turns to its one-column layout and no view passes the screen's edges (every
 /// drawn rectangle is read). Then the high-contrast theme, ticked by its check box.
 async function scaleAndContrast(ctx) {
-  const { browser, base, shots, results, check, watch } = ctx;
+  const { shots, results, check } = ctx;
   const [width, height] = [1280, 720];
-  const page = await browser.newPage({ viewport: { width, height } });
-  watch(page, "200%");
-  await page.goto(base + "index.html");
-  await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
-  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+  const page = await mirroredPage(ctx, "200%", "index.html", { viewport: { width, height } });
   await openDisplay(page);
   const scale = page.getByRole("slider", { name: /UI scale/ });
   await waitFor("the UI scale slider", async () => (await scale.count()) === 1, 5_000);
@@ -281,11 +280,7 @@ async function scaleAndContrast(ctx) {
   await page.screenshot({ path: path.join(shots, "scale-200-1280x720.png") });
   await page.close();
 
-  const contrast = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(contrast, "high contrast");
-  await contrast.goto(base + "index.html");
-  await waitFor("the page", async () => (await simTime(contrast)) > 0.3, 60_000);
-  await waitFor("the mirror", async () => (await mirrorStats(contrast)) !== null, 10_000);
+  const contrast = await mirroredPage(ctx, "high contrast", "index.html");
   await openDisplay(contrast);
   const box = contrast.getByRole("checkbox", { name: "high contrast" });
   await waitFor("the high contrast box", async () => (await box.count()) === 1, 5_000);
@@ -309,10 +304,8 @@ async function scaleAndContrast(ctx) {
 /// than for the proposed law's small one; unticked, the context closes. WebAudio is watched
 /// from outside the app (its constructor and `setTargetAtTime`).
 async function soundInThePage(ctx) {
-  const { browser, base, results, check, watch } = ctx;
-  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
-  watch(page, "sound");
-  await page.addInitScript(() => {
+  const { results, check } = ctx;
+  const page = await mirroredPage(ctx, "sound", "index.html", { before: (page) => page.addInitScript(() => {
     const heard = { contexts: 0, notes: [], context: null };
     window.__heard = heard;
     const Original = window.AudioContext;
@@ -324,10 +317,7 @@ async function soundInThePage(ctx) {
       if (value > 1.5) heard.notes.push(value); // a frequency, not a gain (0 to 1)
       return setTarget.call(this, value, time, constant);
     };
-  });
-  await page.goto(base + "index.html");
-  await waitFor("the page", async () => (await simTime(page)) > 0.3, 60_000);
-  await waitFor("the mirror", async () => (await mirrorStats(page)) !== null, 10_000);
+  }) });
   const heard = () => page.evaluate(() => ({ contexts: window.__heard.contexts, notes: window.__heard.notes.slice(-20), state: window.__heard.context?.state ?? null }));
   await openDisplay(page);
   const hear = page.getByRole("checkbox", { name: "hear the tracking error" });
