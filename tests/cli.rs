@@ -731,6 +731,24 @@ fn lesson_lists_checks_and_prints_the_schema() {
     std::fs::write(&file, shipped).unwrap();
     let out = succeeds(&["lesson", "check", arg(&file)]);
     assert!(stdout(&out).contains("valid, \"Three laws on one arm\", 3 steps"));
+    for lang in fuzzyarm::lesson::LANGUAGES {
+        let complete = format!("translated: {lang}, complete");
+        assert!(stdout(&out).contains(&complete), "{}", stdout(&out));
+    }
+    // The same lesson in English alone is valid, and each text it lacks is named.
+    let mut english: serde_json::Value = serde_json::from_str(shipped).unwrap();
+    english.as_object_mut().unwrap().remove("translations");
+    for step in english["steps"].as_array_mut().unwrap() {
+        step.as_object_mut().unwrap().remove("translations");
+    }
+    std::fs::write(&file, english.to_string()).unwrap();
+    let out = succeeds(&["lesson", "check", arg(&file)]);
+    for lang in fuzzyarm::lesson::LANGUAGES {
+        let missing = format!("missing in {lang} (");
+        assert!(stdout(&out).contains(&missing), "{}", stdout(&out));
+    }
+    assert!(stdout(&out).contains("title, summary, steps[0].title, steps[0].text"));
+    std::fs::write(&file, shipped).unwrap();
     std::fs::write(
         &file,
         shipped.replace("pd.max_abs_e_after_2s < 1e-2", "pd.max_abs_e_after < 1e-2"),

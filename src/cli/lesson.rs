@@ -13,7 +13,7 @@ pub enum Action {
     /// A shipped lesson's JSON.
     Show { name: String },
     /// Check a lesson file: every problem with its field path; on success, each step's
-    /// title and goal.
+    /// title and goal, and the texts it lacks in each of the app's other languages.
     Check { file: PathBuf },
     /// The lesson document's JSON Schema (assets/lesson.schema.json).
     Schema,
@@ -28,6 +28,23 @@ fn outline(lesson: &Lesson) {
         }
         if let Some(goal) = &step.goal {
             println!("     goal: {}", goal.all.join(" and "));
+        }
+    }
+}
+
+/// Each shipped language's missing texts, by path; a lesson read in a language it lacks shows
+/// those in English. Not an error: a teacher's lesson may be in English alone.
+fn report_translations(lesson: &Lesson) {
+    for lang in lesson::LANGUAGES {
+        let missing = lesson.missing_translations(lang);
+        if missing.is_empty() {
+            println!("  translated: {lang}, complete");
+        } else {
+            println!(
+                "  missing in {lang} ({} texts, shown in English): {}",
+                missing.len(),
+                missing.join(", ")
+            );
         }
     }
 }
@@ -61,6 +78,7 @@ pub fn run(action: Action) -> Result<()> {
                 checked.steps.len()
             );
             outline(&checked);
+            report_translations(&checked);
         }
         Action::Schema => print!("{}", lesson::json_schema()),
     }

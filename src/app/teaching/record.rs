@@ -132,6 +132,7 @@ impl Recording {
             predict: None,
             goal,
             law: None,
+            translations: Default::default(),
         });
         self.starts.push(config.clone());
         // Checked now, so a goal on a metric its controller does not measure is refused here
@@ -189,6 +190,7 @@ impl Recording {
             base: self.base.clone(),
             set: lesson::Changes::new(),
             steps: self.steps.clone(),
+            translations: Default::default(),
         }
     }
 

@@ -76,6 +76,7 @@ impl Lesson {
                 }
             }
         }
+        errors.extend(self.translation_problems());
         if errors.is_empty() {
             Ok(())
         } else {

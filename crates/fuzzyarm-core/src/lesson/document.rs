@@ -66,6 +66,9 @@ pub struct Lesson {
     pub set: Changes,
     /// At least one.
     pub steps: Vec<Step>,
+    /// The title and summary in other languages, by tag (`es`, `zh-CN`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub translations: Translations<LessonText>,
 }
 
 /// A lesson's starting configuration.
@@ -104,6 +107,9 @@ pub struct Step {
     /// The law's editor, opened on entering the step with a template as the scripted law.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub law: Option<StepLaw>,
+    /// The step's texts in other languages, by tag (`es`, `zh-CN`).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub translations: Translations<StepText>,
 }
 
 /// A step's scripted law: a template (`fuzzyarm law template`), applied after the step's
@@ -254,4 +260,30 @@ pub(super) fn judging_time(at: Option<f64>, config: &Config) -> f64 {
 /// The JSON Schema of a lesson, as shipped in `assets/lesson.schema.json`.
 pub fn json_schema() -> String {
     crate::config::schema_text::<Lesson>()
+}
+
+/// Translations by language tag (`es`, `zh-CN`).
+pub type Translations<T> = BTreeMap<String, T>;
+
+/// A lesson's title and summary in one language.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LessonText {
+    pub title: String,
+    pub summary: String,
+}
+
+/// A step's texts in one language. `question` and `reveal` belong to a step with a
+/// prediction, `goal` to one with a goal.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StepText {
+    pub title: String,
+    pub text: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub question: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reveal: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<String>,
 }

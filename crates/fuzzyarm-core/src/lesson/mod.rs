@@ -6,7 +6,8 @@
 //!
 //! By concern: `document.rs` the types a lesson file holds, `check.rs` their validation,
 //! `changes.rs` the configuration each step runs, `goals.rs` a goal's conditions judged on the
-//! live runs, `predict.rs` a prediction measured, `index.rs` the lessons there are.
+//! live runs, `predict.rs` a prediction measured, `index.rs` the lessons there are, `translate.rs` a
+//! lesson's own translations.
 
 mod changes;
 mod check;
@@ -14,12 +15,14 @@ mod document;
 mod goals;
 mod index;
 mod predict;
+mod translate;
 
 pub use changes::{apply, changes_between};
 pub use document::{
-    Answer, Base, Changes, Goal, Lesson, LessonError, Predict, SCHEMA_VERSION, SHIPPED, Step,
-    json_schema, names,
+    Answer, Base, Changes, Goal, Lesson, LessonError, LessonText, Predict, SCHEMA_VERSION, SHIPPED,
+    Step, StepText, Translations, json_schema, names,
 };
 pub use goals::{Condition, ConditionState, GoalState, Operand, Relation, Verdict, reached};
 pub use index::{LessonIndex, check_name, load, name_of};
 pub use predict::{Choice, Direction, Measure, Measured, direction, run_to};
+pub use translate::{LANGUAGES, StepWords};
