@@ -108,6 +108,8 @@ pub enum Action {
     SetSmooth(bool),
     /// The high-contrast theme, or the system's.
     SetHighContrast(bool),
+    /// The language of the app's words.
+    SetLang(crate::app::lang::Lang),
     /// The UI's scale (egui's zoom factor, 1 = 100%).
     SetScale(f32),
     /// Hearing the tracking error: on or off, the volume, the run heard.
@@ -183,6 +185,7 @@ impl Action {
             | Action::SetSmooth(_)
             | Action::SetHighContrast(_)
             | Action::SetScale(_)
+            | Action::SetLang(_)
             | Action::SetSound(_)
             | Action::ShowShape(_)
             | Action::SavePicture(_)

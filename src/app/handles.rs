@@ -227,7 +227,8 @@ impl FuzzyArmApp {
         let course = self.teaching.course_field();
         let embed = self.shell.embed_field();
         let lesson = self.teaching.lesson_fields();
-        format!("{course}{embed}{lesson}")
+        let lang = self.shell.lang_field();
+        format!("{course}{embed}{lang}{lesson}")
     }
 
     /// What the course page's `get-state` answers.

@@ -3,6 +3,7 @@
 //! its own keys; no key does two things in one scope (a test checks the table).
 
 use crate::app::action::{Action, FollowAction};
+use crate::app::lang::tr;
 use eframe::egui::{self, Key};
 
 /// Where the keyboard focus is.
@@ -64,30 +65,46 @@ pub struct Binding {
     pub key: Key,
     pub scopes: Scopes,
     pub action: fn() -> Action,
+    /// What it does, in English (the catalogue's English of `says`).
     pub does: &'static str,
+    /// What the keys sheet says it does, in the UI's language.
+    pub says: fn() -> String,
     /// It acts every frame the key is held, not once a press.
     pub held: bool,
 }
 
 impl Binding {
-    const fn new(key: Key, scopes: Scopes, action: fn() -> Action, does: &'static str) -> Self {
+    const fn new(
+        key: Key,
+        scopes: Scopes,
+        action: fn() -> Action,
+        does: &'static str,
+        says: fn() -> String,
+    ) -> Self {
         Self {
             key,
             scopes,
             action,
             does,
+            says,
             held: false,
         }
     }
 
     /// A key held in the arm view: the followed target moves along `direction` (the view's
     /// right, up and away).
-    const fn moving(key: Key, action: fn() -> Action, does: &'static str) -> Self {
+    const fn moving(
+        key: Key,
+        action: fn() -> Action,
+        does: &'static str,
+        says: fn() -> String,
+    ) -> Self {
         Self {
             key,
             scopes: Scopes::ArmView,
             action,
             does,
+            says,
             held: true,
         }
     }
@@ -107,74 +124,92 @@ pub const KEYS: [Binding; 14] = [
         Scopes::Free,
         || Action::TogglePlay,
         "play or pause",
+        || tr!("access-key-play"),
     ),
     Binding::new(
         Key::ArrowRight,
         Scopes::Free,
         || Action::Step,
         "one control period on",
+        || tr!("access-key-step"),
     ),
     Binding::new(
         Key::Backspace,
         Scopes::App,
         || Action::Reset,
         "back to t = 0",
+        || tr!("access-key-reset"),
     ),
     Binding::new(
         Key::CloseBracket,
         Scopes::App,
         || Action::Faster,
         "twice the speed",
+        || tr!("access-key-faster"),
     ),
     Binding::new(
         Key::OpenBracket,
         Scopes::App,
         || Action::Slower,
         "half the speed",
+        || tr!("access-key-slower"),
     ),
     Binding::new(
         Key::Escape,
         Scopes::App,
         || Action::Escape,
         "cancel a clip being recorded, else close the window opened last",
+        || tr!("access-key-escape-app"),
     ),
     Binding::new(
         Key::Escape,
         Scopes::Text,
         || Action::CancelRecording,
         "cancel a clip being recorded (and leave the field)",
+        || tr!("access-key-escape-text"),
     ),
     Binding::new(
         Key::Questionmark,
         Scopes::App,
         || Action::SetWindow(crate::app::action::Window::Keys, true),
         "this sheet of keys",
+        || tr!("access-key-sheet"),
     ),
-    Binding::moving(Key::W, || nudge([0.0, 1.0, 0.0]), "the followed target up"),
+    Binding::moving(
+        Key::W,
+        || nudge([0.0, 1.0, 0.0]),
+        "the followed target up",
+        || tr!("access-key-target-up"),
+    ),
     Binding::moving(
         Key::S,
         || nudge([0.0, -1.0, 0.0]),
         "the followed target down",
+        || tr!("access-key-target-down"),
     ),
     Binding::moving(
         Key::A,
         || nudge([-1.0, 0.0, 0.0]),
         "the followed target left",
+        || tr!("access-key-target-left"),
     ),
     Binding::moving(
         Key::D,
         || nudge([1.0, 0.0, 0.0]),
         "the followed target right",
+        || tr!("access-key-target-right"),
     ),
     Binding::moving(
         Key::Q,
         || nudge([0.0, 0.0, -1.0]),
         "the followed target nearer (3-D)",
+        || tr!("access-key-target-nearer"),
     ),
     Binding::moving(
         Key::E,
         || nudge([0.0, 0.0, 1.0]),
         "the followed target farther (3-D)",
+        || tr!("access-key-target-farther"),
     ),
 ];
 
@@ -274,6 +309,14 @@ mod tests {
                 binding.key,
                 binding.does
             );
+        }
+    }
+
+    #[test]
+    fn the_sheet_says_each_key_in_the_catalogues_english() {
+        crate::app::lang::set(crate::app::lang::Lang::En);
+        for binding in &KEYS {
+            assert_eq!((binding.says)(), binding.does, "{:?}", binding.key);
         }
     }
 

@@ -19,6 +19,7 @@ mod handles;
 pub mod io;
 pub mod keys;
 pub mod lab;
+pub mod lang;
 pub mod layout;
 pub mod profile;
 pub mod status;
@@ -45,6 +46,7 @@ use io::page::{Fragment, Publisher};
 use io::pictures::Pictures;
 use io::shapes::Shapes;
 use lab::Lab;
+use lang::Lang;
 use layout::shell::Shell;
 use layout::{Layout, Sheet, rects};
 use profile::FrameProfile;
@@ -58,6 +60,8 @@ use workbench::{EntryInputs, Repaint, Workbench};
 const WORKERS_POLL: std::time::Duration = std::time::Duration::from_secs(2);
 /// Storage key of the last configuration.
 const CONFIG_KEY: &str = "fuzzyarm-config";
+/// Storage key of the language chosen in the menu or a link.
+const LANG_KEY: &str = "fuzzyarm-lang";
 /// Storage key of the pinned designs.
 const DESIGNS_KEY: &str = "fuzzyarm-designs";
 
@@ -114,6 +118,7 @@ impl FuzzyArmApp {
             arm_view::register(render_state);
         }
         access::install(&cc.egui_ctx);
+        lang::font::install_endonyms(&cc.egui_ctx);
         style::set_themes(&cc.egui_ctx, false);
         let fragment = Fragment::read();
         let stored = |key| cc.storage.and_then(|s| s.get_string(key));
@@ -121,6 +126,7 @@ impl FuzzyArmApp {
         let mut app = Self::with_lab(lab);
         // Reported once the app is built, in the order met: the last one shows.
         let mut problems: Vec<AppError> = problem.into_iter().collect();
+        problems.extend(app.choose_lang(&cc.egui_ctx, &fragment, stored(LANG_KEY)));
         // A shared link's designs, else the ones kept from the last session.
         let designs = fragment.designs.clone().or_else(|| stored(DESIGNS_KEY));
         let left_out = designs.and_then(|text| app.lab.designs.restore(&text));
@@ -143,6 +149,30 @@ impl FuzzyArmApp {
         app.views.arm.gpu = cc.wgpu_render_state.is_some();
         app.shell.smooth = style::smooth_by_default(cc.wgpu_render_state.as_ref());
         app
+    }
+
+    /// The language: the link's `#lang=`, else the one chosen on an earlier visit, else the
+    /// browser's first shipped one. A `#lang=` the app does not ship is reported.
+    fn choose_lang(
+        &mut self,
+        ctx: &egui::Context,
+        fragment: &Fragment,
+        stored: Option<String>,
+    ) -> Option<AppError> {
+        let preferred = io::page::preferred_languages();
+        let browser = Lang::preferred(preferred.iter().map(String::as_str));
+        let from_link = fragment.lang.as_deref().map(|tag| {
+            Lang::from_tag(tag).ok_or_else(|| lang::UnknownLang(tag.to_string(), browser.code()))
+        });
+        let from_storage = stored.as_deref().and_then(Lang::from_tag);
+        let (lang, chosen, problem) = match (from_link, from_storage) {
+            (Some(Ok(lang)), _) => (lang, true, None),
+            (Some(Err(unknown)), _) => (browser, false, Some(unknown.into())),
+            (None, Some(lang)) => (lang, true, None),
+            (None, None) => (browser, false, None),
+        };
+        self.shell.set_lang(ctx, lang, chosen);
+        problem
     }
 
     /// The views this frame shows.
@@ -203,6 +233,7 @@ impl FuzzyArmApp {
                 style::set_themes(ctx, high);
             }
             Action::SetSound(settings) => self.shell.sound.settings = settings,
+            Action::SetLang(lang) => self.shell.set_lang(ctx, lang, true),
             Action::SetScale(scale) => {
                 ctx.set_zoom_factor(scale.clamp(style::SCALES.0, style::SCALES.1))
             }
@@ -214,7 +245,7 @@ impl FuzzyArmApp {
             Action::SetClip(clip) => self.pictures.video.clip = clip,
             Action::Record(clip) => self.record(clip)?,
             Action::CancelRecording | Action::Escape if self.pictures.video.cancel() => {
-                self.lab.say("recording cancelled: nothing was saved");
+                self.lab.say(lang::tr!("lab-recording-cancelled"));
             }
             Action::Escape => self.workbench.close_last(),
             _ => {}
@@ -456,5 +487,8 @@ impl eframe::App for FuzzyArmApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(CONFIG_KEY, self.lab.config().to_json());
         storage.set_string(DESIGNS_KEY, self.lab.designs.to_storage());
+        if self.shell.lang_chosen {
+            storage.set_string(LANG_KEY, lang::current().code().to_string());
+        }
     }
 }

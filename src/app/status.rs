@@ -85,6 +85,9 @@ pub struct PageStatus<'a> {
     pub narrow: bool,
     pub sheet: Option<&'static str>,
     pub embed: Option<String>,
+    /// The language of the words (`zh-CN`), and the state of the font Chinese needs.
+    pub lang: &'static str,
+    pub font: crate::app::lang::font::FontState,
 }
 
 /// The lesson under way, the menu's lessons, a rejected lesson's problems.
@@ -153,6 +156,8 @@ impl<'a> PageStatus<'a> {
             narrow: layout.narrow,
             sheet: shell.sheet.filter(|_| layout.narrow).map(Sheet::label),
             embed: shell.embed.as_ref().map(ToString::to_string),
+            lang: crate::app::lang::current().code(),
+            font: shell.font.state(),
         }
     }
 }

@@ -152,16 +152,18 @@ pub fn window_frame(ctx: &egui::Context, smooth: bool) -> egui::Frame {
 }
 
 /// A window of the whole app (the sweep map, the auto-tune, the observer), open while `open`,
-/// its frame without a shadow unless `smooth`; the contents' result while it is shown.
+/// its frame without a shadow unless `smooth`; the contents' result while it is shown. Its id
+/// is `(id, title)`'s English `id`, so its place survives a change of language.
 pub fn window<R>(
     ctx: &egui::Context,
-    title: &str,
+    (id, title): (&str, &str),
     (smooth, open): (bool, &mut bool),
     (width, position): (f32, [f32; 2]),
     contents: impl FnOnce(&mut egui::Ui) -> R,
 ) -> Option<R> {
     let screen = ctx.content_rect();
     let window = egui::Window::new(title)
+        .id(egui::Id::unique(id))
         .frame(window_frame(ctx, smooth))
         .open(open)
         .resizable(false);

@@ -9,6 +9,7 @@
 //! the browser's focus follows it onto the element, so a screen reader says where it is.
 
 use super::mirror::{AriaNode, Changes, Element, Mirror};
+use crate::app::lang::tr;
 use crate::app::profile::Span;
 use eframe::egui;
 use eframe::egui::accesskit;
@@ -22,7 +23,9 @@ use web_sys::{Document, HtmlElement};
 /// The overlay's id in the page.
 pub const ROOT_ID: &str = "fuzzyarm-a11y";
 /// eframe's text agent's name until a field is focused.
-const AGENT_NAME: &str = "text entry of the focused field";
+fn agent_name() -> String {
+    tr!("access-text-agent")
+}
 /// Seconds within which the same words in a region are not said again.
 const REPEAT_SECONDS: f64 = 2.0;
 /// How often (frames) the overlay's cost is written to its `data-stats`.
@@ -171,7 +174,7 @@ impl Page {
         root.set_id(ROOT_ID);
         // A landmark, not `role="application"`: a screen reader keeps its reading keys for
         // the lab's text; the controls take theirs when focused.
-        let _ = root.set_attribute("aria-label", "fuzzyarm lab");
+        let _ = root.set_attribute("aria-label", &tr!("access-landmark"));
         if let Some(parent) = canvas.parent_node() {
             let _ = parent.insert_before(&root, canvas.next_sibling().as_ref());
         }
@@ -206,6 +209,7 @@ impl Page {
     }
 
     fn apply(&mut self, update: &accesskit::TreeUpdate, pixels_per_point: f32) {
+        self.follow_language();
         let device_pixel_ratio = web_sys::window().map_or(1.0, |w| w.device_pixel_ratio());
         let scale = f64::from(pixels_per_point) / device_pixel_ratio.max(1e-3);
         let rescaled = (scale - self.scale).abs() > 1e-9;
@@ -240,6 +244,17 @@ impl Page {
         }
         self.announce(&changes);
         self.follow_focus(&changes, tabbed);
+    }
+
+    /// Names the overlay and the text agent again when the UI's language changed (the
+    /// landmark's name differs from the catalogue's).
+    fn follow_language(&mut self) {
+        let landmark = tr!("access-landmark");
+        if self.root.get_attribute("aria-label").as_deref() == Some(landmark.as_str()) {
+            return;
+        }
+        let _ = self.root.set_attribute("aria-label", &landmark);
+        label_text_agent(&self.canvas, &agent_name(), false);
     }
 
     /// Writes what the live nodes say into the regions; the latest of each kind stands. The
@@ -376,7 +391,7 @@ impl Page {
             .filter(|name| !name.is_empty())
             .collect();
         if labels.is_empty() {
-            AGENT_NAME.to_owned()
+            agent_name()
         } else {
             labels.join(" ")
         }
@@ -384,7 +399,7 @@ impl Page {
 
     fn publish_stats(&self) {
         // eframe adds its text agent after the app starts: named here, once it is there.
-        label_text_agent(&self.canvas, AGENT_NAME, true);
+        label_text_agent(&self.canvas, &agent_name(), true);
         let stats = format!(
             r#"{{"nodes":{},"elements":{},"median_ms":{:.3},"max_ms":{:.3}}}"#,
             self.mirror.in_order().len(),

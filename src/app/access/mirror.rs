@@ -5,6 +5,7 @@
 //! egui sends the whole tree every frame; only what differs from the last frame reaches the
 //! DOM, so a frame where nothing moved writes nothing.
 
+use crate::app::lang::tr;
 use eframe::egui::accesskit::{self, Live, Node, NodeId, Role, Toggled, TreeUpdate};
 use std::collections::HashMap;
 
@@ -284,7 +285,11 @@ impl AriaNode {
     /// What a live region says of it: its name, and its value after a colon.
     fn said(&self) -> String {
         match &self.value {
-            Some(value) if !self.name.is_empty() => format!("{}: {value}", self.name),
+            Some(value) if !self.name.is_empty() => tr!(
+                "access-live-named-value",
+                name = self.name.as_str(),
+                value = value.as_str(),
+            ),
             Some(value) => value.clone(),
             None => self.name.clone(),
         }

@@ -5,6 +5,7 @@
 
 use super::files;
 use crate::app::error::{AppError, ExportError};
+use crate::app::lang::{names, tr};
 use eframe::egui;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -28,6 +29,19 @@ impl Target {
             Target::Views => "arm and plots",
             Target::Arm => "arm view",
             Target::Plot(name) => crate::plots::plot(name).map_or(name, |plot| plot.label),
+        }
+    }
+
+    /// The menu's label in the UI's language ([`Target::label`] stays English: it names the
+    /// picture's file and the button's rect).
+    pub fn menu_label(self) -> String {
+        match self {
+            Target::Window => tr!("lab-picture-target-window"),
+            Target::Views => tr!("lab-picture-target-views"),
+            Target::Arm => tr!("lab-picture-target-arm"),
+            Target::Plot(name) => {
+                crate::plots::plot(name).map_or(name.to_string(), names::plot_label)
+            }
         }
     }
 
@@ -198,10 +212,8 @@ impl Export {
         {
             return Some(Err(error.into()));
         }
-        let message = format!(
-            "saved {file_name} ({} x {} pixels)",
-            picture.size[0], picture.size[1]
-        );
+        let (f, [w, h]) = (file_name.as_str(), picture.size.map(|n| n.to_string()));
+        let message = tr!("lab-picture-saved", file = f, width = w, height = h);
         self.last = Some(Exported {
             file_name,
             png,

@@ -1,5 +1,6 @@
 //! Fetching a URL in the page: a lesson's text, a robot's mesh.
 
+use crate::app::lang::tr;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen_futures::JsFuture;
 
@@ -9,13 +10,13 @@ fn describe(error: wasm_bindgen::JsValue) -> String {
         .dyn_ref::<js_sys::Error>()
         .map(|e| String::from(e.message()))
         .or_else(|| error.as_string())
-        .unwrap_or_else(|| "the browser refused the request".into())
+        .unwrap_or_else(|| tr!("lab-fetch-refused"))
 }
 
 /// A URL's answer, fetched past the browser's cache where `fresh` (a teacher's edit shows on
 /// reload), else as the cache has it.
 async fn response(url: &str, fresh: bool) -> Result<web_sys::Response, String> {
-    let window = web_sys::window().ok_or("no browser window")?;
+    let window = web_sys::window().ok_or_else(|| tr!("lab-fetch-no-window"))?;
     let init = web_sys::RequestInit::new();
     if fresh {
         init.set_cache(web_sys::RequestCache::NoCache);
@@ -23,9 +24,7 @@ async fn response(url: &str, fresh: bool) -> Result<web_sys::Response, String> {
     let response = JsFuture::from(window.fetch_with_str_and_init(url, &init))
         .await
         .map_err(describe)?;
-    let response: web_sys::Response = response
-        .dyn_into()
-        .map_err(|_| "the answer is no HTTP response".to_string())?;
+    let response: web_sys::Response = response.dyn_into().map_err(|_| tr!("lab-fetch-not-http"))?;
     if !response.ok() {
         return Err(format!(
             "HTTP {} {}",
@@ -42,8 +41,7 @@ pub async fn text(url: &str) -> Result<String, String> {
     let text = JsFuture::from(response.text().map_err(describe)?)
         .await
         .map_err(describe)?;
-    text.as_string()
-        .ok_or_else(|| "the answer is not text".to_string())
+    text.as_string().ok_or_else(|| tr!("lab-fetch-not-text"))
 }
 
 /// A URL's bytes, as the browser's cache has them (a shipped file changes with the app).

@@ -4,6 +4,7 @@
 
 use crate::app::error::DownloadError;
 use crate::app::io::shapes::is_mesh_file;
+use crate::app::lang::tr;
 use eframe::egui;
 use std::sync::mpsc::{Receiver, Sender, channel};
 
@@ -61,7 +62,10 @@ impl Senders {
             Err(error) => {
                 return deliver(
                     &self.texts,
-                    (name, Err(format!("not a readable zip: {error}"))),
+                    (
+                        name,
+                        Err(tr!("lab-read-not-zip", error = error.to_string())),
+                    ),
                 );
             }
         };
@@ -80,7 +84,10 @@ impl Senders {
             let mut contents = Vec::new();
             let read = std::io::Read::read_to_end(&mut entry, &mut contents)
                 .map(|_| contents)
-                .map_err(|error| format!("{path} in {name}: {error}"));
+                .map_err(|error| {
+                    let (p, z, e) = (path.as_str(), name.as_str(), error.to_string());
+                    tr!("lab-read-zip-entry", path = p, zip = z, error = e)
+                });
             if robot {
                 robots.push((format!("{name}/{path}"), read));
             } else {
@@ -88,10 +95,7 @@ impl Senders {
             }
         }
         if robots.is_empty() {
-            deliver(
-                &self.texts,
-                (name, Err("the zip holds no robot (.urdf)".into())),
-            );
+            deliver(&self.texts, (name, Err(tr!("lab-read-zip-no-robot"))));
         }
         // Its meshes first, so the robot finds them.
         for (origin, read) in robots {
@@ -131,8 +135,14 @@ impl Inbox {
     }
 }
 
+/// A file's bytes as text (on the UI's thread: its refusal is in the UI's language).
 fn utf8(bytes: Vec<u8>) -> Result<String, String> {
-    String::from_utf8(bytes).map_err(|_| "the file is not UTF-8 text".to_string())
+    utf8_or(bytes, tr!("lab-read-not-utf8"))
+}
+
+/// A file's bytes as text, else `refusal`.
+fn utf8_or(bytes: Vec<u8>, refusal: String) -> Result<String, String> {
+    String::from_utf8(bytes).map_err(|_| refusal)
 }
 
 /// Hands a file's text to the UI; the UI is gone only when the app is closing.
@@ -161,7 +171,7 @@ fn read_dropped(file: egui::DroppedFileHandle, name: String, senders: Senders) {
         })
         .unwrap_or_default();
     let Some(robot) = robots.into_iter().min() else {
-        let why = "the folder holds no robot (.urdf) at its top".to_string();
+        let why = tr!("lab-read-folder-no-robot");
         return deliver(&senders.texts, (name, Err(why)));
     };
     let text = std::fs::read(&robot).map_err(|e| e.to_string());
@@ -186,10 +196,10 @@ pub enum Picked {
 }
 
 impl Picked {
-    fn filter(self) -> (&'static str, &'static [&'static str]) {
+    fn filter(self) -> (String, &'static [&'static str]) {
         match self {
-            Picked::Configuration => ("fuzzyarm configuration or URDF robot", &["json", "urdf"]),
-            Picked::Lesson => ("fuzzyarm lesson", &["json"]),
+            Picked::Configuration => (tr!("lab-pick-configuration"), &["json", "urdf"]),
+            Picked::Lesson => (tr!("lab-pick-lesson"), &["json"]),
         }
     }
 }
@@ -203,14 +213,16 @@ fn pick_file(sender: Sender<Arrival>, kind: Picked) {
             deliver(&sender, (file.file_name(), utf8(file.read().await)));
         }
     });
-    // A dialog blocks its thread, so not the UI's.
+    // A dialog blocks its thread, so not the UI's (whose language its refusal is worded in).
+    #[cfg(not(target_arch = "wasm32"))]
+    let refusal = tr!("lab-read-not-utf8");
     #[cfg(not(target_arch = "wasm32"))]
     std::thread::spawn(move || {
         let dialog = rfd::FileDialog::new().add_filter(label, extensions);
         if let Some(path) = dialog.pick_file() {
             let text = std::fs::read(&path)
                 .map_err(|e| e.to_string())
-                .and_then(utf8);
+                .and_then(|bytes| utf8_or(bytes, refusal));
             deliver(&sender, (path.display().to_string(), text));
         }
     });

@@ -50,6 +50,8 @@ pub struct Fragment {
     pub step: Option<String>,
     /// `#lms-origin=ORIGIN`: the course page's origin, which the page reports to.
     pub lms_origin: Option<String>,
+    /// `#lang=es`: the language of the app's words.
+    pub lang: Option<String>,
 }
 
 impl Fragment {
@@ -64,6 +66,7 @@ impl Fragment {
             preset: fragment_field("preset"),
             step: fragment_field("step"),
             lms_origin: fragment_field("lms-origin"),
+            lang: fragment_field("lang"),
         }
     }
 
@@ -78,6 +81,42 @@ fn parse_step(text: Option<&str>) -> Result<usize, LessonOpenError> {
     match text.trim().parse::<usize>() {
         Ok(step) if step >= 1 => Ok(step - 1),
         _ => Err(LessonOpenError::BadStep(text.to_string())),
+    }
+}
+
+/// The languages the browser prefers, first first (natively, the locale's variables).
+pub fn preferred_languages() -> Vec<String> {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let Some(navigator) = web_sys::window().map(|w| w.navigator()) else {
+            return Vec::new();
+        };
+        let listed: Vec<String> = navigator
+            .languages()
+            .iter()
+            .filter_map(|tag| tag.as_string())
+            .collect();
+        if listed.is_empty() {
+            navigator.language().into_iter().collect()
+        } else {
+            listed
+        }
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        // POSIX's order: LC_ALL, then LC_MESSAGES, then LANG; `es_ES.UTF-8` is `es_ES`.
+        ["LC_ALL", "LC_MESSAGES", "LANG"]
+            .iter()
+            .filter_map(|name| std::env::var(name).ok())
+            .filter(|value| !value.is_empty())
+            .map(|value| {
+                value
+                    .split(['.', '@'])
+                    .next()
+                    .unwrap_or_default()
+                    .to_string()
+            })
+            .collect()
     }
 }
 

@@ -4,6 +4,7 @@
 //! [`BodyMesh`]. A shape is drawn only whole: while a file is missing the arm stays capsules,
 //! and a notice names the files.
 
+use crate::app::lang::tr;
 use crate::config::Config;
 use crate::model::arm::{ArmData, ArmModel, body_placements};
 use crate::model::spatial::Placement;
@@ -362,22 +363,16 @@ impl Robot {
         if !(missing.is_empty() && unreadable.is_empty()) {
             let mut problems = Vec::new();
             if !missing.is_empty() {
-                problems.push(format!(
-                    "{} missing ({})",
-                    missing.len(),
-                    missing.join(", ")
-                ));
+                let (count, files) = (missing.len(), missing.join(", "));
+                problems.push(tr!("lab-shape-missing", count = count, files = files));
             }
             if !unreadable.is_empty() {
-                let count = unreadable.len();
-                problems.push(format!("{count} unreadable ({})", unreadable.join("; ")));
+                let (count, files) = (unreadable.len(), unreadable.join("; "));
+                problems.push(tr!("lab-shape-unreadable", count = count, files = files));
             }
-            return Some(format!(
-                "the robot is drawn as capsules: of its {} meshes, {}. Drop them on the app (or a \
-                 zip of the URDF and its meshes)",
-                self.files.len(),
-                problems.join(", and ")
-            ));
+            let (count, problems) = (self.files.len(), problems.join(&tr!("lab-shape-and")));
+            let said = tr!("lab-shape-capsules", count = count, problems = problems);
+            return Some(said);
         }
         let parts = self.parts();
         if parts.is_empty() {
@@ -390,11 +385,8 @@ impl Robot {
         // What of the URDF's visuals was left out, said once the shape is drawn.
         let skipped = &self.visuals.skipped;
         (!skipped.is_empty()).then(|| {
-            format!(
-                "the robot's shape leaves out {} of its visuals: {}",
-                skipped.len(),
-                skipped.join("; ")
-            )
+            let (count, visuals) = (skipped.len(), skipped.join("; "));
+            tr!("lab-shape-skipped", count = count, visuals = visuals)
         })
     }
 

@@ -8,7 +8,8 @@
 use super::clip_gif::ClipGif;
 use super::export::{self, PICTURE_WAIT_FRAMES};
 use super::files;
-use crate::app::error::{AppError, VideoError};
+use crate::app::error::{AppError, ClipLimit, VideoError};
+use crate::app::lang::tr;
 use crate::session::Session;
 use eframe::egui;
 use std::sync::Arc;
@@ -44,26 +45,21 @@ impl Clip {
         if !(self.seconds > 0.0 && self.seconds <= LONGEST_SECONDS) {
             return Err(VideoError::Field {
                 field: "seconds",
-                range: format!("(0, {LONGEST_SECONDS}]"),
+                range: ClipLimit::Seconds(LONGEST_SECONDS),
                 got: self.seconds.to_string(),
             });
         }
         if !RATES.contains(&self.fps) {
             return Err(VideoError::Field {
                 field: "fps",
-                range:
-                    "one of 5, 10, 20, 25, 50 (a GIF's frame lasts whole hundredths of a second)"
-                        .into(),
+                range: ClipLimit::Rates,
                 got: self.fps.to_string(),
             });
         }
         if self.seconds * f64::from(self.fps) < 1.0 - 1e-9 {
             return Err(VideoError::Field {
                 field: "seconds",
-                range: format!(
-                    "at least one frame long (1 / fps = {} s)",
-                    1.0 / f64::from(self.fps.max(1))
-                ),
+                range: ClipLimit::OneFrame(1.0 / f64::from(self.fps.max(1))),
                 got: self.seconds.to_string(),
             });
         }
@@ -369,14 +365,18 @@ impl Recorder {
             gif
         };
         let wall_seconds = active.started.elapsed().as_secs_f64();
-        let [first, last] = active.times;
-        let mut message = format!(
-            "saved {file_name}: {frames} frames, t = {first:.2} to {last:.2} s, {} x {} pixels, \
-             recorded in {wall_seconds:.1} s",
-            size[0], size[1]
+        // What the top bar says of the clip.
+        let [a, b] = active.times.map(|t| format!("{t:.2}"));
+        let (s, w) = (
+            format!("{} x {}", size[0], size[1]),
+            format!("{wall_seconds:.1}"),
         );
+        let details = tr!("lab-clip-details", first = a, last = b, size = s, wall = w);
+        let (f, n) = (file_name.as_str(), frames);
+        let mut message = tr!("lab-clip-saved", file = f, frames = n, details = details);
         if let Some(time) = stopped {
-            message += &format!(" (the runs stopped at t = {time:.3} s: the clip ends there)");
+            let t = format!("{time:.3}");
+            message = tr!("lab-clip-saved-stopped", saved = message, time = t);
         }
         self.last = Some(Recorded {
             file_name,

@@ -4,6 +4,7 @@
 //! from t = 0, whatever was changed live before the pin.
 
 use crate::app::action::{Action, DesignAction};
+use crate::app::lang::tr;
 use crate::config::Config;
 use crate::session::Session;
 use crate::sim::BuildError;
@@ -62,10 +63,11 @@ impl Designs {
         self.compare.and_then(|i| self.list.get(i))
     }
 
-    /// A name not yet taken: "design 1", "design 2", ...
+    /// A name not yet taken: "design 1", "design 2", ... in the reader's language (the name
+    /// is then the user's own, kept as written).
     pub fn next_name(&self) -> String {
         (1..)
-            .map(|k| format!("design {k}"))
+            .map(|k| tr!("controls-design-name", number = k.to_string()))
             .find(|name| self.list.iter().all(|d| &d.name != name))
             .unwrap_or_default()
     }
@@ -109,12 +111,8 @@ impl Designs {
     pub fn restore(&mut self, text: &str) -> Option<String> {
         let (designs, dropped) = Designs::from_storage(text);
         *self = designs;
-        (!dropped.is_empty()).then(|| {
-            format!(
-                "pinned designs left out, their configuration no longer valid: {}",
-                dropped.join("; ")
-            )
-        })
+        (!dropped.is_empty())
+            .then(|| tr!("controls-designs-left-out", designs = dropped.join("; ")))
     }
 
     /// The designs kept by [`Designs::to_storage`]; a design whose configuration no longer
@@ -124,7 +122,9 @@ impl Designs {
         let mut designs = Self::default();
         let mut dropped = Vec::new();
         for value in stored {
-            let name = value["name"].as_str().unwrap_or("(unnamed)").to_string();
+            let name = value["name"]
+                .as_str()
+                .map_or_else(|| tr!("controls-design-unnamed"), str::to_string);
             let restored = serde_json::from_value::<StoredDesign>(value)
                 .map_err(|e| e.to_string())
                 .and_then(|stored| {
@@ -183,23 +183,17 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.horizontal_wrapped(|ui| {
         if ui
-            .button("Pin")
-            .on_hover_text(
-                "keep the current configuration as a design: its runs are simulated beside the \
-                 live ones and drawn as ghosts, and the metrics compare with it",
-            )
+            .button(tr!("controls-pin"))
+            .on_hover_text(tr!("controls-pin-hover"))
             .clicked()
         {
             actions.push(Action::Design(DesignAction::Pin));
         }
         if designs.is_empty() {
-            ui.weak("no design pinned");
+            ui.weak(tr!("controls-no-design"));
         } else if ui
-            .button("Copy link with designs")
-            .on_hover_text(
-                "a link to this page with the configuration and every pinned design in it \
-                 (the address bar keeps the configuration only)",
-            )
+            .button(tr!("controls-copy-link"))
+            .on_hover_text(tr!("controls-copy-link-hover"))
             .clicked()
         {
             actions.push(Action::Design(DesignAction::CopyLink));
@@ -209,8 +203,8 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
         ui.horizontal(|ui| {
             let mut visible = design.visible;
             if ui
-                .checkbox(&mut visible, "show")
-                .on_hover_text("draw its traces and arms as ghosts")
+                .checkbox(&mut visible, tr!("controls-design-show"))
+                .on_hover_text(tr!("controls-design-show-hover"))
                 .changed()
             {
                 actions.push(Action::Design(DesignAction::Show(index, visible)));
@@ -220,15 +214,15 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
             let mut name = design.name.to_string();
             if ui
                 .add(egui::TextEdit::singleline(&mut name).desired_width(90.0))
-                .on_hover_text("the design's name, in the legend and the metrics")
+                .on_hover_text(tr!("controls-design-name-hover"))
                 .labelled_by(number.id)
                 .changed()
             {
                 actions.push(Action::Design(DesignAction::Rename(index, name)));
             }
             if ui
-                .selectable_label(design.compared, "compare")
-                .on_hover_text("the metrics table shows this design beside the live runs")
+                .selectable_label(design.compared, tr!("controls-design-compare"))
+                .on_hover_text(tr!("controls-design-compare-hover"))
                 .clicked()
             {
                 actions.push(Action::Design(DesignAction::Compare(
@@ -237,12 +231,12 @@ pub fn designs_ui(ui: &mut egui::Ui, designs: &[DesignRow<'_>]) -> Vec<Action> {
             }
             if ui
                 .small_button("JSON")
-                .on_hover_text("export its configuration")
+                .on_hover_text(tr!("controls-design-export-hover"))
                 .clicked()
             {
                 actions.push(Action::Design(DesignAction::Export(index)));
             }
-            if ui.small_button("remove").clicked() {
+            if ui.small_button(tr!("controls-design-remove")).clicked() {
                 actions.push(Action::Design(DesignAction::Remove(index)));
             }
         });

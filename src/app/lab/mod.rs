@@ -10,6 +10,7 @@ pub mod transport;
 use crate::app::action::{Action, DesignAction};
 use crate::app::error::{AppError, Notice};
 use crate::app::io::{files, page};
+use crate::app::lang::tr;
 use crate::config::Config;
 use crate::render::gesture::PushGesture;
 use crate::render::scene::PushArrow;
@@ -91,7 +92,7 @@ impl Lab {
                 Ok(config) => Some(config),
                 Err(error) => {
                     problem = Some(AppError::Restore {
-                        origin: "configuration in the URL".into(),
+                        origin: crate::app::error::URL_ORIGIN.into(),
                         error,
                     });
                     None
@@ -129,8 +130,9 @@ impl Lab {
         self.session.config()
     }
 
-    /// Shows `error` in the top bar (an embedded page's bar too): every error goes through
-    /// here, once.
+    /// Shows `error` in the top bar (an embedded page's bar too; its words are
+    /// [`AppError::message`], the log's its English `Display`): every error goes through here,
+    /// once.
     pub fn report(&mut self, error: impl Into<AppError>) {
         let error = error.into();
         log::warn!("{error}");
@@ -190,8 +192,8 @@ impl Lab {
     /// On error nothing changes.
     pub fn configure(&mut self, config: Config) -> Result<(), AppError> {
         if let Applied::Restarted(reasons) = self.session.apply(config)? {
-            let reasons: Vec<String> = reasons.iter().map(ToString::to_string).collect();
-            self.say(format!("restarted from t = 0: {}", reasons.join(", ")));
+            let reasons = crate::app::error::restart_reasons(&reasons);
+            self.say(tr!("lab-restarted", reasons = reasons));
             self.transport.forget_debt();
         }
         Ok(())
@@ -217,7 +219,8 @@ impl Lab {
             });
         match &outcome {
             Ok(()) => {
-                self.say(format!("imported {origin}"));
+                let origin = crate::app::error::origin_text(origin);
+                self.say(tr!("lab-imported", origin = origin));
                 self.rejected = None;
             }
             Err(error @ AppError::Rejected { .. }) => self.rejected = Some(error.clone()),
@@ -248,12 +251,11 @@ impl Lab {
         })?;
         self.rejected = None;
         if locked.is_empty() {
-            self.say(format!("opened the robot {origin}"));
+            self.say(tr!("lab-opened-robot", origin = origin));
         } else {
-            self.say(format!(
-                "opened the robot {origin}, holding {} still (arm.locked_joints)",
-                locked.keys().cloned().collect::<Vec<_>>().join(", ")
-            ));
+            let joints = locked.keys().cloned().collect::<Vec<_>>().join(", ");
+            let said = tr!("lab-opened-robot-locked", origin = origin, joints = joints);
+            self.say(said);
         }
         Ok(())
     }
@@ -265,9 +267,7 @@ impl Lab {
         self.session.fork_at(t, config)?;
         self.scrub = None;
         self.transport.forget_debt();
-        self.say(format!(
-            "forked at t = {t:.3} s: the history before it is kept"
-        ));
+        self.say(tr!("lab-forked", time = format!("{t:.3}")));
         Ok(())
     }
 
@@ -358,15 +358,12 @@ impl Lab {
         match action {
             FollowAction::Set(true) if self.follow.is_none() => {
                 let Some((follower, config)) = follow::Follower::start(self.config()) else {
-                    self.say("this arm has no link to follow a target with");
+                    self.say(tr!("lab-follow-no-link"));
                     return Ok(());
                 };
                 self.configure(config)?;
                 self.follow = Some(follower);
-                self.say(
-                    "follow mode: drag the yellow disc, or hold W A S D (and Q E in 3-D) with the \
-                     view in focus; the tool leads there",
-                );
+                self.say(tr!("lab-follow-on"));
             }
             FollowAction::Set(false) => {
                 if let Some(follower) = self.follow.take() {
@@ -443,10 +440,11 @@ impl Lab {
         match action {
             DesignAction::Pin => designs.pin(designs.next_name(), self.session.config().clone())?,
             DesignAction::PinTuned { start, best, note } => {
-                let taken = |k: &usize| designs.list.iter().any(|d| d.name == format!("tuned {k}"));
+                let tuned = |number: usize| tr!("lab-design-tuned", number = number);
+                let taken = |k: &usize| designs.list.iter().any(|d| d.name == tuned(*k));
                 let number = (1..).find(|k| !taken(k)).unwrap_or(1);
-                designs.pin(format!("before tune {number}"), *start)?;
-                designs.pin(format!("tuned {number}"), (*best).clone())?;
+                designs.pin(tr!("lab-design-before-tune", number = number), *start)?;
+                designs.pin(tuned(number), (*best).clone())?;
                 // The live runs become the tuned design; the table compares them with the start.
                 designs.compare = Some(designs.list.len() - 2);
                 self.configure(*best)?;
@@ -474,7 +472,7 @@ impl Lab {
                     self.session.config(),
                     &designs.to_storage(),
                 ));
-                self.say("copied a link with the configuration and the pinned designs");
+                self.say(tr!("lab-copied-link"));
             }
         }
         Ok(())

@@ -7,6 +7,7 @@ pub mod rects;
 pub mod shell;
 
 use self::embed::Embed;
+use crate::app::lang::tr;
 use crate::lesson::Step;
 use crate::plots::{PLOTS, Plot};
 use crate::view::View;
@@ -33,11 +34,21 @@ pub enum Sheet {
 }
 
 impl Sheet {
+    /// Its name in the page status and the browser test's rects (English).
     pub fn label(self) -> &'static str {
         match self {
             Sheet::Controls => "Controls",
             Sheet::Lesson => "Lesson",
             Sheet::Menu => "Menu",
+        }
+    }
+
+    /// Its name as its tab and its title show it.
+    pub fn title(self) -> String {
+        match self {
+            Sheet::Controls => tr!("views-sheet-controls"),
+            Sheet::Lesson => tr!("views-sheet-lesson"),
+            Sheet::Menu => tr!("views-sheet-menu"),
         }
     }
 }

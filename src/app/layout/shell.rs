@@ -6,6 +6,7 @@ use super::rects::Rects;
 use super::{Layout, Sheet, is_narrow};
 use crate::app::error::AppError;
 use crate::app::io::page::Fragment;
+use crate::app::lang::{self, Lang, font::CjkFont};
 use crate::app::style;
 use crate::lesson::Step;
 use eframe::egui;
@@ -26,6 +27,11 @@ pub struct Shell {
     pub sound: crate::app::io::sound::Sound,
     /// Where the views drew last frame.
     pub rects: Rects,
+    /// The font Chinese needs, added when Chinese is chosen.
+    pub font: CjkFont,
+    /// The language came from the link or the menu (not the browser): links and the next
+    /// visit keep it.
+    pub lang_chosen: bool,
 }
 
 impl Default for Shell {
@@ -38,6 +44,8 @@ impl Default for Shell {
             high_contrast: false,
             sound: Default::default(),
             rects: Rects::default(),
+            font: CjkFont::default(),
+            lang_chosen: false,
         }
     }
 }
@@ -78,6 +86,35 @@ impl Shell {
             .map(|embed| self.embed = Some(embed))
             .err()
             .map(Into::into)
+    }
+
+    /// Puts the app's words in `lang`, with the font its script needs, and says so to the
+    /// page (`<html lang>`, which a screen reader's voice follows). `chosen`: by the link or
+    /// the menu, kept for links and the next visit.
+    pub fn set_lang(&mut self, ctx: &egui::Context, lang: Lang, chosen: bool) {
+        lang::set(lang);
+        self.lang_chosen |= chosen;
+        if lang.needs_cjk_font() {
+            self.font.ensure(ctx);
+        }
+        #[cfg(target_arch = "wasm32")]
+        if let Some(root) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.document_element())
+            && let Err(error) = root.set_attribute("lang", lang.code())
+        {
+            log::warn!("could not set the page's language: {error:?}");
+        }
+        ctx.request_repaint();
+    }
+
+    /// The fragment's field of the language, once chosen: `lang=zh-CN&`.
+    pub fn lang_field(&self) -> String {
+        if self.lang_chosen {
+            format!("lang={}&", lang::current().code())
+        } else {
+            String::new()
+        }
     }
 
     /// The fragment's field of the embedded page: `embed=...&`.

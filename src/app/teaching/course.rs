@@ -13,6 +13,7 @@ use super::lesson::OpenLesson;
 use super::predict::choice_name;
 use crate::app::action::Action;
 use crate::app::error::AppError;
+use crate::app::lang::tr;
 use crate::lesson::{GoalState, Verdict};
 use crate::session::Session;
 use serde_json::{Value, json};
@@ -49,7 +50,7 @@ impl Command {
                 step: *step,
             },
             Command::LoadConfig(text) => Action::LoadConfig {
-                origin: "the course page's configuration".into(),
+                origin: tr!("teaching-course-config"),
                 text: text.clone(),
             },
             Command::Play => Action::SetPlaying(true),
@@ -200,10 +201,7 @@ fn checked_origin(origin: &str) -> Result<String, String> {
     if host_ok {
         Ok(origin.to_string())
     } else {
-        Err(format!(
-            "#lms-origin={origin}: not an origin (http:// or https://, a host, a port at most); \
-             the page tells no course page"
-        ))
+        Err(tr!("teaching-course-bad-origin", origin = origin))
     }
 }
 
@@ -216,7 +214,7 @@ impl Course {
         #[cfg(target_arch = "wasm32")]
         let origin = web_sys::Url::new(&origin)
             .map(|url| url.origin())
-            .map_err(|_| format!("#lms-origin={origin}: not an origin the browser reads"))?;
+            .map_err(|_| tr!("teaching-course-unread-origin", origin = origin.as_str()))?;
         let inbox = Rc::new(RefCell::new(VecDeque::new()));
         #[cfg(target_arch = "wasm32")]
         let listener = listen(&origin, &inbox, ctx)?;
@@ -469,13 +467,15 @@ fn listen(
     ctx: &eframe::egui::Context,
 ) -> Result<wasm_bindgen::closure::Closure<dyn FnMut(web_sys::MessageEvent)>, String> {
     use wasm_bindgen::JsCast;
-    let window = web_sys::window().ok_or("no window")?;
-    let parent = window.parent().ok().flatten().ok_or("no parent window")?;
+    let window = web_sys::window().ok_or_else(|| tr!("teaching-course-no-window"))?;
+    let parent = window
+        .parent()
+        .ok()
+        .flatten()
+        .ok_or_else(|| tr!("teaching-course-no-parent"))?;
     // A page that is its own parent is in no course page's frame: it would only hear itself.
     if js_sys::Object::is(parent.as_ref(), window.as_ref()) {
-        return Err(format!(
-            "#lms-origin={origin}: the page is not in a frame, so no course page hears it"
-        ));
+        return Err(tr!("teaching-course-no-frame", origin = origin));
     }
     let (origin, inbox, ctx) = (origin.to_string(), inbox.clone(), ctx.clone());
     let listener = wasm_bindgen::closure::Closure::<dyn FnMut(web_sys::MessageEvent)>::new(
@@ -499,7 +499,7 @@ fn listen(
     );
     window
         .add_event_listener_with_callback("message", listener.as_ref().unchecked_ref())
-        .map_err(|error| format!("the course page cannot be heard: {error:?}"))?;
+        .map_err(|error| tr!("teaching-course-unheard", error = format!("{error:?}")))?;
     Ok(listener)
 }
 

@@ -7,6 +7,7 @@ use super::predict::{Prediction, predict_ui};
 use crate::app::access;
 use crate::app::action::{Action, Window};
 use crate::app::error::LessonOpenError;
+use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{HIGHLIGHT, MET, text_color_on};
 use crate::config::Config;
@@ -207,56 +208,62 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
         ui.separator();
     }
     let Some(open) = inputs.open else {
-        ui.label(format!(
-            "No lesson open: choose one from the Lessons menu, or add &lesson=NAME to the link \
-             ({}).",
-            lesson::names().collect::<Vec<_>>().join(", ")
-        ));
+        let names = lesson::names().collect::<Vec<_>>().join(", ");
+        ui.label(tr!("teaching-no-lesson", names = names));
         return Vec::new();
     };
     let (step, count) = (open.step, open.lesson.steps.len());
     let current = open.current();
+    // The lesson's own translation of what it says, where it has one.
+    let lang = crate::app::lang::current().code();
+    let words = current.words(lang);
     ui.horizontal(|ui| {
-        ui.heading(&open.lesson.title);
+        ui.heading(open.lesson.title_in(lang));
     });
     ui.label(
-        egui::RichText::new(format!("Step {} of {count}: {}", step + 1, current.title)).strong(),
+        egui::RichText::new(tr!(
+            "teaching-step-of",
+            step = step + 1,
+            count = count,
+            title = words.title
+        ))
+        .strong(),
     );
     ui.separator();
     actions.extend(text_ui(ui, current, inputs));
-    if let (Some(predict), Some(prediction)) = (&current.predict, &open.prediction) {
+    if let (Some(_), Some(prediction)) = (&current.predict, &open.prediction) {
         ui.separator();
         egui::Frame::group(ui.style()).show(ui, |ui| {
-            actions.extend(predict_ui(ui, predict, prediction, inputs.session.time()));
+            actions.extend(predict_ui(ui, words, prediction, inputs.session.time()));
         });
     }
-    if let (Some(goal), Some(state)) = (&current.goal, open.goal_state(inputs.session)) {
+    if let (Some(goal), Some(state)) = (words.goal, open.goal_state(inputs.session)) {
         ui.separator();
         egui::Frame::group(ui.style()).show(ui, |ui| {
-            actions.extend(goal_ui(ui, &goal.text, &state, inputs.session.time(), step));
+            actions.extend(goal_ui(ui, goal, &state, inputs.session.time(), step));
         });
     }
     ui.separator();
     ui.horizontal(|ui| {
-        let button = |ui: &mut egui::Ui, name: &str, enabled: bool, text: &str| {
+        let button = |ui: &mut egui::Ui, name: &str, enabled: bool, text: String| {
             let response = ui.add_enabled(enabled, egui::Button::new(text));
             rects::record(ui.ctx(), format!("lesson.{name}"), response.rect);
             response
         };
-        if button(ui, "previous", step > 0, "Previous").clicked() {
+        if button(ui, "previous", step > 0, tr!("teaching-previous")).clicked() {
             actions.push(Action::GoToStep {
                 step: step - 1,
                 solved: false,
             });
         }
-        if button(ui, "next", step + 1 < count, "Next").clicked() {
+        if button(ui, "next", step + 1 < count, tr!("teaching-next")).clicked() {
             actions.push(Action::GoToStep {
                 step: step + 1,
                 solved: false,
             });
         }
-        if button(ui, "reset", true, "Reset step")
-            .on_hover_text("the step's own settings again, from t = 0")
+        if button(ui, "reset", true, tr!("teaching-reset-step"))
+            .on_hover_text(tr!("teaching-reset-step-hover"))
             .clicked()
         {
             actions.push(Action::GoToStep {
@@ -264,7 +271,7 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
                 solved: false,
             });
         }
-        if !inputs.embedded && ui.button("Close").clicked() {
+        if !inputs.embedded && ui.button(tr!("teaching-close")).clicked() {
             actions.push(Action::CloseLesson);
         }
     });
@@ -274,7 +281,7 @@ pub fn lesson_ui(ui: &mut egui::Ui, inputs: &LessonInputs<'_>) -> Vec<Action> {
 /// Why a lesson from outside was not opened: each problem with its path, and Dismiss.
 fn rejected_ui(ui: &mut egui::Ui, rejected: &LessonOpenError) -> Option<Action> {
     let colour = ui.visuals().error_fg_color;
-    ui.colored_label(colour, egui::RichText::new(rejected.to_string()).strong());
+    ui.colored_label(colour, egui::RichText::new(rejected.message()).strong());
     if let LessonOpenError::Rejected { errors, .. } = rejected {
         for error in errors {
             ui.horizontal_wrapped(|ui| {
@@ -282,9 +289,9 @@ fn rejected_ui(ui: &mut egui::Ui, rejected: &LessonOpenError) -> Option<Action> 
                 ui.colored_label(colour, &error.message);
             });
         }
-        ui.weak("Fix the file (fuzzyarm lesson check FILE lists the same) and open it again.");
+        ui.weak(tr!("teaching-rejected-fix"));
     }
-    let dismiss = ui.button("Dismiss");
+    let dismiss = ui.button(tr!("teaching-dismiss"));
     rects::record(ui.ctx(), "lesson.dismiss", dismiss.rect);
     dismiss.clicked().then_some(Action::DismissLessonProblems)
 }
@@ -292,7 +299,7 @@ fn rejected_ui(ui: &mut egui::Ui, rejected: &LessonOpenError) -> Option<Action> 
 /// The step's text, the views to look at, and the observer's window offered where the step
 /// points at it.
 fn text_ui(ui: &mut egui::Ui, current: &Step, inputs: &LessonInputs<'_>) -> Vec<Action> {
-    let highlight: Vec<&str> = current.highlight.iter().map(|v| v.name()).collect();
+    let highlight: Vec<String> = current.highlight.iter().map(|v| names::view(*v)).collect();
     let highlight = highlight.join(", ");
     let wants_observer = !inputs.embedded
         && (current.show.contains(&View::Observer) || current.highlight.contains(&View::Observer));
@@ -301,16 +308,16 @@ fn text_ui(ui: &mut egui::Ui, current: &Step, inputs: &LessonInputs<'_>) -> Vec<
         .id_salt("lesson text")
         .max_height((ui.available_height() - 190.0).max(120.0))
         .show(ui, |ui| {
-            marked_up_ui(ui, &current.text);
+            marked_up_ui(ui, current.words(crate::app::lang::current().code()).text);
             if !highlight.is_empty() {
                 ui.colored_label(
                     text_color_on(ui, HIGHLIGHT),
-                    format!("Look at: {highlight}"),
+                    tr!("teaching-look-at", views = highlight.as_str()),
                 );
             }
             if wants_observer
                 && !inputs.observer_open
-                && ui.button("Open Inside the observer").clicked()
+                && ui.button(tr!("teaching-open-observer")).clicked()
             {
                 actions.push(Action::SetWindow(Window::Observer, true));
             }
@@ -322,13 +329,16 @@ fn text_ui(ui: &mut egui::Ui, current: &Step, inputs: &LessonInputs<'_>) -> Vec<
 /// and Show me.
 fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usize) -> Vec<Action> {
     let mut actions = Vec::new();
-    ui.label(egui::RichText::new("Goal").strong());
+    ui.label(egui::RichText::new(tr!("teaching-goal")).strong());
     ui.add(egui::Label::new(text).wrap());
     for condition in &state.conditions {
         let (mark, colour) = match condition.holds {
-            Some(true) => ("holds", text_color_on(ui, MET)),
-            Some(false) => ("fails", ui.visuals().error_fg_color),
-            None => ("waits", ui.visuals().weak_text_color()),
+            Some(true) => (tr!("teaching-condition-holds"), text_color_on(ui, MET)),
+            Some(false) => (tr!("teaching-condition-fails"), ui.visuals().error_fg_color),
+            None => (
+                tr!("teaching-condition-waits"),
+                ui.visuals().weak_text_color(),
+            ),
         };
         ui.horizontal_wrapped(|ui| {
             ui.colored_label(colour, mark);
@@ -348,16 +358,16 @@ fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usi
         let run = ui
             .add_enabled(
                 state.verdict == Verdict::Waiting,
-                egui::Button::new("Run to end"),
+                egui::Button::new(tr!("teaching-run-to-end")),
             )
-            .on_hover_text("simulate to the end of the horizon as fast as the machine can");
+            .on_hover_text(tr!("teaching-run-to-end-hover"));
         rects::record(ui.ctx(), "lesson.run_to_end", run.rect);
         if run.clicked() {
             actions.push(Action::RunToEnd);
         }
         let show = ui
-            .button("Show me")
-            .on_hover_text("restart the step with changes that meet the goal");
+            .button(tr!("teaching-show-me"))
+            .on_hover_text(tr!("teaching-show-me-hover"));
         rects::record(ui.ctx(), "lesson.show_me", show.rect);
         if show.clicked() {
             actions.push(Action::GoToStep { step, solved: true });
@@ -369,15 +379,16 @@ fn goal_ui(ui: &mut egui::Ui, text: &str, state: &GoalState, now: f64, step: usi
 /// The verdict in words, with its colour.
 fn verdict_text(ui: &egui::Ui, state: &GoalState, now: f64) -> (String, egui::Color32) {
     match state.verdict {
-        Verdict::Met => ("Goal met".into(), text_color_on(ui, MET)),
+        Verdict::Met => (tr!("teaching-goal-met"), text_color_on(ui, MET)),
         Verdict::NotMet => (
-            format!("Not met (judged at t = {:.1} s)", state.at),
+            tr!("teaching-goal-not-met", at = format!("{:.1}", state.at)),
             ui.visuals().error_fg_color,
         ),
         Verdict::Waiting => (
-            format!(
-                "Judged at t = {:.1} s (now {:.1} s); the values so far:",
-                state.at, now
+            tr!(
+                "teaching-goal-waiting",
+                at = format!("{:.1}", state.at),
+                now = format!("{now:.1}")
             ),
             ui.visuals().weak_text_color(),
         ),

@@ -5,6 +5,7 @@
 //! page fetches asynchronously: the texts arrive through the library's channel, polled once a
 //! frame. Natively a "URL" is a file's path.
 
+use crate::app::lang::{self, Lang, tr};
 use crate::check::FieldError;
 use crate::lesson::{self, Lesson, LessonIndex};
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -248,23 +249,23 @@ impl Library {
 
     /// The Lessons menu: the shipped lessons in teaching order, then the site's in its order.
     pub fn entries(&self) -> Vec<MenuEntry<'_>> {
-        let shipped = shipped_entries()
-            .iter()
-            .map(|(name, title, summary)| MenuEntry {
-                name,
-                title,
-                summary,
-                source: LessonSource::Shipped.kind(),
-                problems: 0,
-                loading: false,
-            });
+        // Each lesson's own translation of its title and summary, where it has one.
+        let code = lang::current().code();
+        let shipped = shipped_entries().iter().map(|(name, lesson)| MenuEntry {
+            name,
+            title: lesson.title_in(code),
+            summary: lesson.summary_in(code),
+            source: LessonSource::Shipped.kind(),
+            problems: 0,
+            loading: false,
+        });
         let site = self.site.iter().map(|listed| {
             let (title, summary, problems) = match &listed.lesson {
-                None => (listed.name.as_str(), "on its way from the site", 0),
-                Some(Ok(lesson)) => (lesson.title.as_str(), lesson.summary.as_str(), 0),
+                None => (listed.name.as_str(), menu_note(&LOADING, loading_note), 0),
+                Some(Ok(lesson)) => (lesson.title_in(code), lesson.summary_in(code), 0),
                 Some(Err(errors)) => (
                     listed.name.as_str(),
-                    "this lesson does not check: open it to see why",
+                    menu_note(&BROKEN, broken_note),
                     errors.len(),
                 ),
             };
@@ -289,17 +290,36 @@ impl Library {
     }
 }
 
-/// Each shipped lesson's name, title and summary, loaded once: loading checks every step's
-/// configuration, too much to redo in each frame the menu is open.
-fn shipped_entries() -> &'static [(&'static str, String, String)] {
-    static ENTRIES: std::sync::OnceLock<Vec<(&'static str, String, String)>> =
-        std::sync::OnceLock::new();
+/// A menu's note in each language, made once in each (the menu borrows its texts).
+type Notes = [std::sync::OnceLock<String>; Lang::ALL.len()];
+
+static LOADING: Notes = [const { std::sync::OnceLock::new() }; Lang::ALL.len()];
+static BROKEN: Notes = [const { std::sync::OnceLock::new() }; Lang::ALL.len()];
+
+fn loading_note() -> String {
+    tr!("teaching-menu-loading")
+}
+
+fn broken_note() -> String {
+    tr!("teaching-menu-broken")
+}
+
+/// The note of `notes` in the current language.
+fn menu_note(notes: &'static Notes, make: fn() -> String) -> &'static str {
+    let index = Lang::ALL
+        .iter()
+        .position(|l| *l == lang::current())
+        .unwrap_or(0);
+    notes.get(index).map_or("", |note| note.get_or_init(make))
+}
+
+/// Each shipped lesson by name, loaded once: loading checks every step's configuration, too
+/// much to redo in each frame the menu is open.
+fn shipped_entries() -> &'static [(&'static str, Lesson)] {
+    static ENTRIES: std::sync::OnceLock<Vec<(&'static str, Lesson)>> = std::sync::OnceLock::new();
     ENTRIES.get_or_init(|| {
         lesson::names()
-            .filter_map(|name| {
-                let shipped = lesson::load(name).ok()?;
-                Some((name, shipped.title, shipped.summary))
-            })
+            .filter_map(|name| Some((name, lesson::load(name).ok()?)))
             .collect()
     })
 }

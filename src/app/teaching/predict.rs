@@ -4,10 +4,11 @@
 //! read from the lesson.
 
 use crate::app::action::Action;
+use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{MET, text_color_on};
 use crate::config::Config;
-use crate::lesson::{self, Choice, Lesson, Measure, Measured, Predict};
+use crate::lesson::{self, Choice, Direction, Lesson, Measure, Measured, Predict, StepWords};
 use crate::session::Session;
 use eframe::egui;
 
@@ -145,32 +146,44 @@ pub fn choice_name(choice: Choice) -> String {
     }
 }
 
+/// A choice as its button and the reveal say it.
+pub fn choice_text(choice: Choice) -> String {
+    match choice {
+        Choice::Controller(kind) => names::controller(kind),
+        Choice::Direction(Direction::Larger) => tr!("teaching-direction-larger"),
+        Choice::Direction(Direction::Smaller) => tr!("teaching-direction-smaller"),
+        Choice::Direction(Direction::Same) => tr!("teaching-direction-same"),
+        Choice::Number(_) => choice.to_string(),
+    }
+}
+
 /// The prediction's box: the question and the choices, or the choice and the runs' progress,
-/// or the reveal.
+/// or the reveal; the question and the reveal in the reader's language (`texts`).
 pub fn predict_ui(
     ui: &mut egui::Ui,
-    predict: &Predict,
+    texts: StepWords<'_>,
     prediction: &Prediction,
     now: f64,
 ) -> Vec<Action> {
     let mut actions = Vec::new();
-    ui.label(egui::RichText::new("Predict").strong());
-    ui.add(egui::Label::new(&predict.question).wrap());
+    ui.label(egui::RichText::new(tr!("teaching-predict")).strong());
+    ui.add(egui::Label::new(texts.question.unwrap_or_default()).wrap());
     let Some(chosen) = prediction.chosen else {
         actions.extend(choices_ui(ui, prediction));
-        ui.weak("The runs wait at t = 0 for your answer.");
+        ui.weak(tr!("teaching-predict-waiting"));
         return actions;
     };
-    ui.label(format!("You predicted: {chosen}."));
+    ui.label(tr!("teaching-predicted", choice = choice_text(chosen)));
     match &prediction.measured {
         None => {
-            ui.weak(format!(
-                "Measured at t = {:.1} s (now {now:.1} s).",
-                prediction.at
+            ui.weak(tr!(
+                "teaching-predict-measured-at",
+                at = format!("{:.1}", prediction.at),
+                now = format!("{now:.1}")
             ));
             let run = ui
-                .button("Run to the answer")
-                .on_hover_text("simulate to the end of the horizon as fast as the machine can");
+                .button(tr!("teaching-run-to-answer"))
+                .on_hover_text(tr!("teaching-run-to-end-hover"));
             rects::record(ui.ctx(), "predict.run_to_end", run.rect);
             if run.clicked() {
                 actions.push(Action::RunToEnd);
@@ -179,22 +192,25 @@ pub fn predict_ui(
         Some(Err(problem)) => {
             ui.colored_label(
                 ui.visuals().error_fg_color,
-                format!("Not measured: {problem}"),
+                tr!("teaching-predict-not-measured", problem = problem.as_str()),
             );
         }
         Some(Ok(measured)) => {
             let right = prediction.measure.is_right(chosen, measured);
             let (words, colour) = if right {
-                ("Right.".to_string(), text_color_on(ui, MET))
+                (tr!("teaching-predict-right"), text_color_on(ui, MET))
             } else {
                 (
-                    format!("Measured: {}.", measured.answer),
+                    tr!(
+                        "teaching-predict-measured",
+                        answer = choice_text(measured.answer)
+                    ),
                     ui.visuals().warn_fg_color,
                 )
             };
             ui.colored_label(colour, egui::RichText::new(words).strong());
             ui.add(egui::Label::new(egui::RichText::new(&measured.values).small()).wrap());
-            ui.add(egui::Label::new(&predict.reveal).wrap());
+            ui.add(egui::Label::new(texts.reveal.unwrap_or_default()).wrap());
         }
     }
     actions
@@ -214,7 +230,10 @@ fn choices_ui(ui: &mut egui::Ui, prediction: &Prediction) -> Option<Action> {
             rects::record(ui.ctx(), "predict.number", field.rect);
             ui.label(unit);
             let value = text.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-            let commit = ui.add_enabled(value.is_some(), egui::Button::new("Predict"));
+            let commit = ui.add_enabled(
+                value.is_some(),
+                egui::Button::new(tr!("teaching-predict-commit")),
+            );
             rects::record(ui.ctx(), "predict.commit", commit.rect);
             if commit.clicked() {
                 chosen = value.map(Choice::Number);
@@ -224,7 +243,7 @@ fn choices_ui(ui: &mut egui::Ui, prediction: &Prediction) -> Option<Action> {
     } else {
         ui.horizontal_wrapped(|ui| {
             for choice in choices {
-                let button = ui.button(choice.to_string());
+                let button = ui.button(choice_text(choice));
                 rects::record(
                     ui.ctx(),
                     format!("predict.choice.{}", choice_name(choice)),

@@ -7,6 +7,7 @@
 use crate::app::action::Action;
 use crate::app::error::AppError;
 use crate::app::io::files;
+use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -93,21 +94,21 @@ impl Recording {
     /// next thing recorded is its solution.
     pub fn record_step(&mut self, config: &Config, shown: Vec<View>) -> Result<(), String> {
         if self.awaiting_solution {
-            return Err("record the last step's solution first".into());
+            return Err(tr!("teaching-record-solution-first"));
         }
         let draft = &self.draft;
         if draft.title.trim().is_empty() || draft.text.trim().is_empty() {
-            return Err("the step needs a title and a text".into());
+            return Err(tr!("teaching-record-needs-text"));
         }
         let set = self.pending_changes(config)?;
         let goal = draft.goal.as_ref().map(|goal| Goal {
             text: if goal.text.trim().is_empty() {
-                format!(
-                    "Bring {}'s {} {} {}.",
-                    goal.controller.label(),
-                    goal.metric,
-                    goal.comparison.symbol(),
-                    crate::format::short_number(goal.threshold)
+                tr!(
+                    "teaching-record-goal-text",
+                    controller = names::controller(goal.controller),
+                    metric = goal.metric,
+                    comparison = goal.comparison.symbol(),
+                    threshold = crate::format::short_number(goal.threshold)
                 )
             } else {
                 goal.text.clone()
@@ -167,16 +168,19 @@ impl Recording {
     /// The settings of `config` meet the last step's goal: what "Show me" will apply, as the
     /// changes from the step's start.
     pub fn record_solution(&mut self, config: &Config) -> Result<(), String> {
-        let start = self.starts.last().ok_or("no step recorded")?;
+        let start = self
+            .starts
+            .last()
+            .ok_or_else(|| tr!("teaching-record-no-step"))?;
         let solution = lesson::changes_between(start, config)?;
         if solution.is_empty() {
-            return Err("change the settings so they meet the goal, then record them".into());
+            return Err(tr!("teaching-record-solution-empty"));
         }
         let goal = self
             .steps
             .last_mut()
             .and_then(|step| step.goal.as_mut())
-            .ok_or("the last step has no goal")?;
+            .ok_or_else(|| tr!("teaching-record-no-goal"))?;
         goal.solution = solution;
         self.awaiting_solution = false;
         Ok(())
@@ -235,12 +239,8 @@ impl RecordView {
     pub fn show(&mut self, ui: &mut egui::Ui, inputs: &RecordInputs<'_>) -> Vec<Action> {
         let mut actions = Vec::new();
         let Some(recording) = &mut self.recording else {
-            ui.label(
-                "Set the app up as the lesson should start, then start recording. Each step \
-                 keeps the settings changed since the step before, the views shown, a text, and \
-                 optionally a goal.",
-            );
-            let start = ui.button("Start recording here");
+            ui.label(tr!("teaching-record-intro"));
+            let start = ui.button(tr!("teaching-record-start"));
             rects::record(ui.ctx(), "record.start", start.rect);
             if start.clicked() {
                 self.recording = Some(Recording::start(inputs.config));
@@ -251,19 +251,19 @@ impl RecordView {
         egui::Grid::new("record lesson")
             .num_columns(2)
             .show(ui, |ui| {
-                ui.label("lesson title");
+                ui.label(tr!("teaching-record-lesson-title"));
                 ui.text_edit_singleline(&mut recording.title);
                 ui.end_row();
-                ui.label("summary");
+                ui.label(tr!("teaching-record-summary"));
                 ui.text_edit_singleline(&mut recording.summary);
                 ui.end_row();
             });
         ui.horizontal(|ui| {
-            ui.label(format!("{} steps recorded", recording.steps.len()));
+            ui.label(tr!("teaching-record-steps", count = recording.steps.len()));
             if ui
                 .add_enabled(
                     !recording.steps.is_empty(),
-                    egui::Button::new("Remove the last"),
+                    egui::Button::new(tr!("teaching-record-remove-last")),
                 )
                 .clicked()
             {
@@ -275,22 +275,19 @@ impl RecordView {
         }
         ui.separator();
         if recording.awaiting_solution {
-            ui.label(
-                "Now change the settings until they meet the goal, and record them: they are \
-                 what \"Show me\" applies.",
-            );
-            let solution = ui.button("Record the solution");
+            ui.label(tr!("teaching-record-solution-intro"));
+            let solution = ui.button(tr!("teaching-record-solution"));
             rects::record(ui.ctx(), "record.solution", solution.rect);
             if solution.clicked() {
                 self.message = Some(
                     recording
                         .record_solution(inputs.config)
-                        .map(|()| "solution recorded".to_string()),
+                        .map(|()| tr!("teaching-record-solution-done")),
                 );
             }
         } else if step_form_ui(ui, recording, inputs) {
             let outcome = recording.record_step(inputs.config, inputs.shown.clone());
-            self.message = Some(outcome.map(|()| "step recorded".to_string()));
+            self.message = Some(outcome.map(|()| tr!("teaching-record-step-done")));
         }
         ui.separator();
         let mut discard = false;
@@ -298,7 +295,7 @@ impl RecordView {
         ui.horizontal(|ui| {
             let export = ui.add_enabled(
                 !recording.steps.is_empty() && !recording.awaiting_solution,
-                egui::Button::new("Export lesson (JSON)"),
+                egui::Button::new(tr!("teaching-record-export")),
             );
             rects::record(ui.ctx(), "record.export", export.rect);
             if export.clicked() {
@@ -307,7 +304,7 @@ impl RecordView {
                     Err(error) => message = Some(Err(error.to_string())),
                 }
             }
-            discard = ui.button("Discard").clicked();
+            discard = ui.button(tr!("teaching-record-discard")).clicked();
         });
         if message.is_some() {
             self.message = message;
@@ -333,15 +330,16 @@ impl RecordView {
 fn step_form_ui(ui: &mut egui::Ui, recording: &mut Recording, inputs: &RecordInputs<'_>) -> bool {
     let changes = recording.pending_changes(inputs.config);
     let draft = &mut recording.draft;
-    ui.label(egui::RichText::new(format!("Step {}", recording.steps.len() + 1)).strong());
+    let number = recording.steps.len() + 1;
+    ui.label(egui::RichText::new(tr!("teaching-record-step-heading", step = number)).strong());
     ui.horizontal(|ui| {
-        ui.label("title");
+        ui.label(tr!("teaching-record-title"));
         let title = ui.text_edit_singleline(&mut draft.title);
         rects::record(ui.ctx(), "record.title", title.rect);
     });
     let text = ui.add(
         egui::TextEdit::multiline(&mut draft.text)
-            .hint_text("what the step asks the class to look at or do")
+            .hint_text(tr!("teaching-record-text-hint"))
             .desired_rows(3),
     );
     rects::record(ui.ctx(), "record.text", text.rect);
@@ -350,15 +348,15 @@ fn step_form_ui(ui: &mut egui::Ui, recording: &mut Recording, inputs: &RecordInp
             ui.colored_label(ui.visuals().error_fg_color, problem);
         }
         Ok(changes) if changes.is_empty() => {
-            ui.weak("no settings changed since the step before");
+            ui.weak(tr!("teaching-record-no-changes"));
         }
         Ok(changes) => {
             let listed: Vec<String> = changes.iter().map(|(p, v)| format!("{p} = {v}")).collect();
-            ui.weak(format!("keeps: {}", listed.join(", ")));
+            ui.weak(tr!("teaching-record-keeps", changes = listed.join(", ")));
         }
     }
     ui.horizontal_wrapped(|ui| {
-        ui.label("highlight:");
+        ui.label(tr!("teaching-record-highlight"));
         for view in &inputs.shown {
             let mut marked = draft.highlight.contains(view);
             if ui.checkbox(&mut marked, view.name()).changed() {
@@ -379,7 +377,7 @@ fn step_form_ui(ui: &mut egui::Ui, recording: &mut Recording, inputs: &RecordInp
 /// The optional goal: one condition on a live metric.
 fn goal_form_ui(ui: &mut egui::Ui, draft: &mut StepDraft, config: &Config) {
     let mut wanted = draft.goal.is_some();
-    ui.checkbox(&mut wanted, "a goal on a live metric");
+    ui.checkbox(&mut wanted, tr!("teaching-record-goal"));
     match (&mut draft.goal, wanted) {
         (None, true) => {
             draft.goal = config.controllers.first().map(|&controller| GoalDraft {
@@ -421,10 +419,10 @@ fn goal_form_ui(ui: &mut egui::Ui, draft: &mut StepDraft, config: &Config) {
                 }
             });
         ui.add(egui::DragValue::new(&mut goal.threshold).speed(0.0))
-            .on_hover_text("the threshold; type it");
+            .on_hover_text(tr!("teaching-record-threshold-hover"));
     });
     ui.horizontal(|ui| {
-        ui.label("goal text");
+        ui.label(tr!("teaching-record-goal-text-label"));
         ui.text_edit_singleline(&mut goal.text);
     });
 }

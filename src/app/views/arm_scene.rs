@@ -2,6 +2,7 @@
 //! run's arm in its controller's colour, the desired pose as a ghost, the end-effector trails.
 
 use crate::app::io::shapes::Shapes;
+use crate::app::lang::{names, tr};
 use crate::app::style::{GHOST_OPACITY, controller_color, legend_color};
 use crate::model::arm::{ArmData, ArmModel, joint_positions};
 use crate::render::scene::{ArmPose, ArmScene, ShapePose, ToolPathLine, Trail};
@@ -207,7 +208,9 @@ fn trails(session: &Session, model: &ArmModel, sizes: &Sizes, at: Option<f64>) -
 }
 
 /// How to push the arm, as the view's legend says it.
-pub const PUSH_HINT: &str = "ctrl-drag (cmd-drag) or long-press an arm: push it";
+pub fn push_hint() -> String {
+    tr!("views-arm-legend-push")
+}
 
 /// The time and how to use the view, each run's label in its colour, the pinned designs.
 fn legend(
@@ -217,25 +220,23 @@ fn legend(
     hints: bool,
 ) -> Vec<(String, Color32)> {
     let path = match session.config().path.as_ref().map(|p| &p.shape) {
-        Some(PathShape::Follow { .. }) => {
-            "   yellow: the followed target (drag its disc, or W A S D Q E: the tool leads there)"
-        }
-        Some(_) => "   yellow: the tool's path (drag its disc to move it)",
-        None => "",
+        Some(PathShape::Follow { .. }) => format!("   {}", tr!("views-arm-legend-follow")),
+        Some(_) => format!("   {}", tr!("views-arm-legend-path")),
+        None => String::new(),
     };
+    let time = format!("{:.2}", session.time());
     let mut legend = vec![(
         match at {
-            Some(t) => format!(
-                "scrubbed: t = {t:.2} s (now {:.2} s)   ghost: desired pose{path}",
-                session.time()
+            Some(t) => tr!(
+                "views-arm-legend-scrubbed",
+                time = format!("{t:.2}"),
+                now = time,
+                path = path
             ),
             None if session.config().arm.urdf.is_some() || !hints => {
-                format!("t = {:.2} s   ghost: desired pose{path}", session.time())
+                tr!("views-arm-legend-time", time = time, path = path)
             }
-            None => format!(
-                "t = {:.2} s   ghost: desired pose{path}   drag: pan, scroll or pinch: zoom",
-                session.time()
-            ),
+            None => tr!("views-arm-legend-time-zoom", time = time, path = path),
         },
         Color32::from_gray(170),
     )];
@@ -243,23 +244,20 @@ fn legend(
         session
             .runs()
             .iter()
-            .map(|run| (run.kind.label().to_string(), legend_color(run.kind))),
+            .map(|run| (names::controller(run.kind), legend_color(run.kind))),
     );
     if at.is_none() && hints {
-        let hint = |text: &str| (text.to_string(), Color32::from_gray(150));
+        let hint = |text: String| (text, Color32::from_gray(150));
         if session.config().arm.urdf.is_some() {
-            legend.insert(
-                1,
-                hint("drag: turn, shift-drag or two fingers: pan, wheel or pinch: zoom"),
-            );
+            legend.insert(1, hint(tr!("views-arm-legend-turn")));
         }
-        legend.insert(1, hint(PUSH_HINT));
+        legend.insert(1, hint(push_hint()));
     }
     if !designs.is_empty() {
         legend.push((
-            format!(
-                "faint arms: pinned {}",
-                designs
+            tr!(
+                "views-arm-legend-pinned",
+                designs = designs
                     .iter()
                     .map(|(name, _)| *name)
                     .collect::<Vec<_>>()

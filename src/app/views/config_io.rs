@@ -5,8 +5,13 @@
 
 use crate::app::action::Action;
 use crate::app::error::AppError;
+use crate::app::lang::tr;
 use crate::config::Config;
 use eframe::egui;
+
+/// The origin of a configuration pasted in the box: in the notices and the page's status, in
+/// English; shown under the box in the reader's language.
+const PASTED: &str = "the pasted text";
 
 /// The JSON box's text.
 #[derive(Default)]
@@ -24,46 +29,41 @@ impl ConfigView {
         let mut actions = Vec::new();
         ui.horizontal_wrapped(|ui| {
             if ui
-                .button("Export JSON")
-                .on_hover_text(
-                    "the current configuration, in the schema of assets/config.schema.json",
-                )
+                .button(tr!("controls-export-json"))
+                .on_hover_text(tr!("controls-export-json-hover"))
                 .clicked()
             {
                 actions.push(Action::ExportConfig);
             }
             if ui
-                .button("Import JSON or URDF…")
-                .on_hover_text(
-                    "a configuration (.json), or a robot (.urdf): a new configuration for that \
-                     arm, with defaults argued from it. Or drop either file on the window",
-                )
+                .button(tr!("controls-import"))
+                .on_hover_text(tr!("controls-import-hover"))
                 .clicked()
             {
                 actions.push(Action::PickFile);
             }
             if ui
-                .button("Export CSV")
-                .on_hover_text("the recorded signals of every run")
+                .button(tr!("controls-export-csv"))
+                .on_hover_text(tr!("controls-export-csv-hover"))
                 .clicked()
             {
                 actions.push(Action::ExportCsv);
             }
         });
         ui.horizontal(|ui| {
-            if ui.button("Copy JSON").clicked() {
+            if ui.button(tr!("controls-copy-json")).clicked() {
                 ui.ctx().copy_text(config.to_json());
             }
-            if ui.button("Show current").clicked() {
+            if ui.button(tr!("controls-show-current")).clicked() {
                 self.text = config.to_json();
             }
             if ui
-                .button("Apply text")
-                .on_hover_text("import the JSON in the box below")
+                .button(tr!("controls-apply-text"))
+                .on_hover_text(tr!("controls-apply-text-hover"))
                 .clicked()
             {
                 actions.push(Action::Import {
-                    origin: "the pasted text".into(),
+                    origin: PASTED.into(),
                     text: self.text.clone(),
                 });
             }
@@ -72,12 +72,17 @@ impl ConfigView {
             egui::TextEdit::multiline(&mut self.text)
                 .code_editor()
                 .desired_rows(6)
-                .hint_text("paste a configuration here, then Apply text"),
+                .hint_text(tr!("controls-paste-hint")),
         );
         if let Some(AppError::Rejected { origin, errors }) = rejected {
+            let origin = if origin == PASTED {
+                tr!("controls-pasted-text")
+            } else {
+                origin.clone()
+            };
             ui.colored_label(
                 ui.visuals().error_fg_color,
-                format!("{origin} was rejected; nothing changed:"),
+                tr!("controls-rejected", origin = origin),
             );
             for error in errors {
                 ui.colored_label(ui.visuals().error_fg_color, format!("• {error}"));

@@ -7,6 +7,7 @@ use crate::app::action::Action;
 use crate::app::error::AppError;
 use crate::app::io::sound::{ERRORS, PITCHES, Sound, SoundSettings};
 use crate::app::lab::designs::{DesignRow, designs_ui};
+use crate::app::lang::{Lang, names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{SCALES, controller_color};
 use crate::config::{Config, Evaluation};
@@ -27,6 +28,8 @@ pub struct ControlsInputs<'a> {
     pub rejected: Option<&'a AppError>,
     /// The high-contrast theme is on.
     pub high_contrast: bool,
+    /// The language the words are in.
+    pub lang: Lang,
     pub sound: SoundSettings,
 }
 
@@ -41,42 +44,79 @@ impl ControlsView {
         let mut actions = Vec::new();
         actions.extend(preset_ui(ui, inputs.config, inputs.preset));
         let mut draft = inputs.config.clone();
-        section(ui, "Controllers", true, |ui| controllers_ui(ui, &mut draft));
-        section(ui, "Gains", true, |ui| {
+        let controllers = tr!("controls-section-controllers");
+        section(ui, "controllers", controllers, true, |ui| {
+            controllers_ui(ui, &mut draft);
+        });
+        section(ui, "gains", tr!("controls-section-gains"), true, |ui| {
             let c = gains_ui(ui, &mut draft);
             rects::record(ui.ctx(), "c_slider", c);
         });
-        section(ui, "Observer", true, |ui| observer_ui(ui, &mut draft));
-        section(ui, "Plant", true, |ui| plant_ui(ui, &mut draft));
-        section(ui, "Simulation", false, |ui| simulation_ui(ui, &mut draft));
+        let observer = tr!("controls-section-observer");
+        section(ui, "observer", observer, true, |ui| {
+            observer_ui(ui, &mut draft);
+        });
+        section(ui, "plant", tr!("controls-section-plant"), true, |ui| {
+            plant_ui(ui, &mut draft);
+        });
+        let simulation = tr!("controls-section-simulation");
+        section(ui, "simulation", simulation, false, |ui| {
+            simulation_ui(ui, &mut draft);
+        });
         if draft != *inputs.config {
             actions.push(Action::Apply(Box::new(draft)));
         }
-        section(ui, "Designs (pin and compare)", true, |ui| {
+        section(ui, "designs", tr!("controls-section-designs"), true, |ui| {
             actions.extend(designs_ui(ui, inputs.designs));
         });
-        section(ui, "Configuration (JSON, CSV)", false, |ui| {
+        let configuration = tr!("controls-section-configuration");
+        section(ui, "configuration", configuration, false, |ui| {
             actions.extend(self.config_io.show(ui, inputs.config, inputs.rejected));
-        });
-        section(ui, "Display", false, |ui| {
-            actions.extend(display_ui(ui, inputs.high_contrast));
-            actions.extend(sound_ui(ui, inputs.sound, &inputs.config.controllers));
         });
         section(
             ui,
-            "Where this departs from the printed paper",
+            "display",
+            tr!("controls-section-display"),
             false,
-            faithfulness_ui,
+            |ui| {
+                actions.extend(language_ui(ui, inputs.lang));
+                actions.extend(display_ui(ui, inputs.high_contrast));
+                actions.extend(sound_ui(ui, inputs.sound, &inputs.config.controllers));
+            },
         );
+        let faithfulness = tr!("controls-section-faithfulness");
+        section(ui, "faithfulness", faithfulness, false, faithfulness_ui);
         actions
     }
 }
 
-/// A labelled section.
-fn section(ui: &mut egui::Ui, title: &str, open: bool, body: impl FnOnce(&mut egui::Ui)) {
+/// A labelled section; `salt` keeps its open state whatever the language of its title.
+fn section(
+    ui: &mut egui::Ui,
+    salt: &str,
+    title: String,
+    open: bool,
+    body: impl FnOnce(&mut egui::Ui),
+) {
     egui::CollapsingHeader::new(title)
+        .id_salt(salt)
         .default_open(open)
         .show(ui, body);
+}
+
+/// The language menu: each language named in itself, so a reader finds theirs.
+fn language_ui(ui: &mut egui::Ui, lang: Lang) -> Option<Action> {
+    let mut chosen = lang;
+    egui::ComboBox::new("language", tr!("controls-language"))
+        .selected_text(lang.endonym())
+        .show_ui(ui, |ui| {
+            for each in Lang::ALL {
+                ui.selectable_value(&mut chosen, each, each.endonym());
+            }
+        })
+        .response
+        .on_hover_text(tr!("controls-language-hover"));
+    (chosen != lang).then_some(Action::SetLang(chosen))
 }
 
 /// The UI's scale and the high-contrast theme.
@@ -90,9 +130,9 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
                 .clamping(egui::SliderClamping::Never)
                 .fixed_decimals(0)
                 .suffix(" %")
-                .text("UI scale"),
+                .text(tr!("controls-ui-scale")),
         )
-        .on_hover_text("the size of everything drawn (natively also Ctrl + and Ctrl -)");
+        .on_hover_text(tr!("controls-ui-scale-hover"));
     // Applied once let go (a scale that changes under the pointer moves the rail away), or
     // as keys or a screen reader set it; never by itself, so egui's own zoom keys stand.
     if scale.drag_stopped() || (scale.changed() && !scale.dragged()) {
@@ -100,8 +140,8 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
     }
     let mut high = high_contrast;
     if ui
-        .checkbox(&mut high, "high contrast")
-        .on_hover_text("white on black, a frame around every control, yellow on the focused one")
+        .checkbox(&mut high, tr!("controls-high-contrast"))
+        .on_hover_text(tr!("controls-high-contrast-hover"))
         .changed()
     {
         actions.push(Action::SetHighContrast(high));
@@ -117,23 +157,30 @@ fn sound_ui(
 ) -> Option<Action> {
     let mut chosen = settings;
     ui.add_enabled_ui(Sound::AVAILABLE, |ui| {
-        ui.checkbox(&mut chosen.on, "hear the tracking error")
-            .on_hover_text(format!(
-                "a note whose pitch follows the largest joint error of one run: {:.0} Hz at {:.0e} rad or less to {:.0} Hz at {:.0} rad or more, on a log scale",
-                PITCHES.0, ERRORS.0, PITCHES.1, ERRORS.1
+        ui.checkbox(&mut chosen.on, tr!("controls-sound"))
+            .on_hover_text(tr!(
+                "controls-sound-hover",
+                low_pitch = format!("{:.0}", PITCHES.0),
+                low_error = format!("{:.0e}", ERRORS.0),
+                high_pitch = format!("{:.0}", PITCHES.1),
+                high_error = format!("{:.0}", ERRORS.1),
             ))
-            .on_disabled_hover_text("in the page only: the native app makes no sound yet");
+            .on_disabled_hover_text(tr!("controls-sound-disabled-hover"));
         let heard = (chosen.controller)
             .filter(|kind| controllers.contains(kind))
             .or(controllers.first().copied());
-        egui::ComboBox::from_label("heard run")
-            .selected_text(heard.map_or("none", ControllerKind::label))
+        egui::ComboBox::new("controls-heard-run", tr!("controls-heard-run"))
+            .selected_text(heard.map_or_else(|| tr!("controls-heard-none"), names::controller))
             .show_ui(ui, |ui| {
                 for kind in controllers {
-                    ui.selectable_value(&mut chosen.controller, Some(*kind), kind.label());
+                    ui.selectable_value(
+                        &mut chosen.controller,
+                        Some(*kind),
+                        names::controller(*kind),
+                    );
                 }
             });
-        ui.add(egui::Slider::new(&mut chosen.volume, 0.0..=1.0).text("volume"));
+        ui.add(egui::Slider::new(&mut chosen.volume, 0.0..=1.0).text(tr!("controls-volume")));
     });
     (chosen != settings).then_some(Action::SetSound(chosen))
 }
@@ -235,11 +282,11 @@ fn field_slider(ui: &mut egui::Ui, value: &mut f64, path: &str) -> Option<egui::
         ui,
         value,
         field.range(),
-        field.name,
+        names::field_name(field),
         &field.suffix(),
         field.log,
     );
-    Some(slider.on_hover_text(field.help))
+    Some(slider.on_hover_text(names::field_help(field)))
 }
 
 /// The table's row of `path`; a slider without one says so in its place (a test opens every
@@ -249,7 +296,7 @@ fn field_row(ui: &mut egui::Ui, path: &str) -> Option<&'static Tunable> {
     if row.is_none() {
         ui.colored_label(
             ui.visuals().error_fg_color,
-            format!("{path}: no row in the table"),
+            tr!("controls-no-row", path = path),
         );
     }
     row
@@ -260,10 +307,11 @@ fn field_row(ui: &mut egui::Ui, path: &str) -> Option<&'static Tunable> {
 fn count_slider(ui: &mut egui::Ui, value: &mut usize, path: &str) -> Option<egui::Response> {
     let field = field_row(ui, path)?;
     let range = field.low.round() as usize..=field.high.round() as usize;
-    fit_rail(ui, field.name, &value.to_string());
+    let name = names::field_name(field);
+    fit_rail(ui, &name, &value.to_string());
     let slider = egui::Slider::new(value, range)
         .clamping(egui::SliderClamping::Edits)
-        .text(field.name);
+        .text(name);
     let mut response = ui.add(slider);
     if response.has_focus()
         && let Some(jumped) = jump_key(ui, *value as f64, field.low, field.high, false)
@@ -271,7 +319,7 @@ fn count_slider(ui: &mut egui::Ui, value: &mut usize, path: &str) -> Option<egui
         *value = jumped.round() as usize;
         response.mark_changed();
     }
-    Some(response.on_hover_text(field.help))
+    Some(response.on_hover_text(names::field_help(field)))
 }
 
 /// Narrows the next slider's rail where its row (rail, value, label) would pass the panel's
@@ -302,22 +350,12 @@ const MIN_RAIL: f32 = 80.0;
 /// The corrections the simulator makes to the printed equations, in a student's terms.
 fn faithfulness_ui(ui: &mut egui::Ui) {
     for text in [
-        "Eq. 6 prints s = e' + c e'. With that, s would not contain the position error; the law \
-         is built on s = e' + c e, and so is this simulator.",
-        "Eqs. 15-16 write beta^2 where lambda^2 completes the square: the gain on s is \
-         1/(2 lambda^2) + 1/2, and the L2 bound under the metrics uses lambda^2.",
-        "The printed nominal inertia matrix M0 is not positive definite (at q2 = pi its \
-         determinant is negative), so no arm has it. This arm is the consistent one behind the \
-         printed constants: two uniform rods, 2/3 and 4/3 kg, 1.5 m, gravity scaled to 1.",
-        "The printed Coriolis matrix does not belong to the printed M. Here C comes from M's \
-         Christoffel symbols, so M' - 2C is skew-symmetric, as the stability proof needs.",
-        "The paper gives no gains for PD and sliding mode: Kp = 100, Kd = 20 and K = 50 N m are \
-         ours, and every comparison with them says so.",
-        "On a robot from a URDF (ur5, panda) the wrist is a hundred times lighter than the \
-         shoulder, and the paper's -k s would be held back by it. There the term on s is \
-         weighted by inertia, -k M0 s / lambda_min(M0): every joint closes as fast as the \
-         lightest, and the L2 bound holds with the same lambda (while the arm is no lighter than \
-         the lambda_min(M0) found on a grid of its configurations). The paper's presets keep -k s.",
+        tr!("controls-faithfulness-sliding"),
+        tr!("controls-faithfulness-square"),
+        tr!("controls-faithfulness-inertia"),
+        tr!("controls-faithfulness-coriolis"),
+        tr!("controls-faithfulness-gains"),
+        tr!("controls-faithfulness-urdf"),
     ] {
         ui.add(egui::Label::new(egui::RichText::new(text).small()).wrap());
         ui.add_space(2.0);
@@ -328,12 +366,12 @@ fn preset_ui(ui: &mut egui::Ui, config: &Config, preset: &str) -> Option<Action>
     let mut chosen = None;
     ui.horizontal(|ui| {
         let shown = if preset.is_empty() {
-            "(custom)"
+            tr!("controls-preset-custom")
         } else {
-            preset
+            preset.to_string()
         };
-        egui::ComboBox::from_label("Preset")
-            .selected_text(shown.to_string())
+        egui::ComboBox::new("controls-preset", tr!("controls-preset"))
+            .selected_text(shown)
             .show_ui(ui, |ui| {
                 for name in presets::names() {
                     if ui.selectable_label(preset == name, name).clicked() {
@@ -342,8 +380,9 @@ fn preset_ui(ui: &mut egui::Ui, config: &Config, preset: &str) -> Option<Action>
                 }
             });
     });
-    if !config.description.is_empty() {
-        ui.label(egui::RichText::new(&config.description).small().weak());
+    let description = names::description(preset, &config.description);
+    if !description.is_empty() {
+        ui.label(egui::RichText::new(description).small().weak());
     }
     chosen.map(Action::LoadPreset)
 }
@@ -359,7 +398,7 @@ fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
         ui.horizontal(|ui| {
             let (rect, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
             ui.painter().rect_filled(rect, 2.0, controller_color(kind));
-            ui.checkbox(&mut on, kind.label());
+            ui.checkbox(&mut on, names::controller(kind));
         });
         let listed = draft.controllers.contains(&kind);
         if on && !listed {
@@ -373,7 +412,7 @@ fn controllers_ui(ui: &mut egui::Ui, draft: &mut Config) {
         }
     }
     ui.label(
-        egui::RichText::new("(changing the set restarts from t = 0)")
+        egui::RichText::new(tr!("controls-controllers-restart"))
             .small()
             .weak(),
     );
@@ -389,10 +428,11 @@ fn all_joints_slider(ui: &mut egui::Ui, values: &mut [f64], path: &str) {
     let first = values.first().copied().unwrap_or(0.0);
     let mut value = first;
     let uniform = values.iter().all(|v| *v == first);
+    let name = names::field_name(field);
     let label = if uniform {
-        field.name.to_string()
+        name
     } else {
-        format!("{}, joint 1 (joints differ; scales all)", field.name)
+        tr!("controls-joints-differ", name = name)
     };
     let slider = value_slider(
         ui,
@@ -402,7 +442,7 @@ fn all_joints_slider(ui: &mut egui::Ui, values: &mut [f64], path: &str) {
         &field.suffix(),
         field.log,
     );
-    slider.on_hover_text(field.help);
+    slider.on_hover_text(names::field_help(field));
     if value != first {
         if uniform || first == 0.0 {
             values.iter_mut().for_each(|v| *v = value);
@@ -421,19 +461,17 @@ fn gains_ui(ui: &mut egui::Ui, draft: &mut Config) -> egui::Rect {
     let c = field_slider(ui, &mut control.c, "control.c");
     field_slider(ui, &mut control.l2.lambda, "control.l2.lambda");
     ui.label(
-        egui::RichText::new(format!("gain on s: {:.1}", control.l2.sliding_gain()))
-            .small()
-            .weak(),
+        egui::RichText::new(tr!(
+            "controls-sliding-gain",
+            gain = format!("{:.1}", control.l2.sliding_gain())
+        ))
+        .small()
+        .weak(),
     );
     let mut weighted = control.l2.weighting == SlidingWeighting::Inertia;
     if ui
-        .checkbox(&mut weighted, "weight the term on s by inertia")
-        .on_hover_text(
-            "-k M0(q) s / lambda_min(M0) instead of the paper's -k s: every joint closes at the \
-             rate of the lightest, and the L2 bound holds with the same lambda while the arm \
-             stays no lighter than lambda_min(M0) found on a grid. For arms whose joints' \
-             inertias differ a hundredfold (the URDF presets use it).",
-        )
+        .checkbox(&mut weighted, tr!("controls-inertia-weighting"))
+        .on_hover_text(tr!("controls-inertia-weighting-hover"))
         .changed()
     {
         control.l2.weighting = if weighted {
@@ -465,16 +503,17 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let memberships_changed = memberships.is_some_and(|slider| slider.changed());
     let conventional = observer.conventional_rules(joints);
     let over = conventional.is_none_or(|r| r > RULE_LIMIT);
-    ui.label(format!(
-        "rules: {} per joint (proposed), {} (conventional, m^{})",
-        observer.per_joint_rules(),
-        conventional.map_or("too many".to_string(), |r| r.to_string()),
-        2 * joints
+    ui.label(tr!(
+        "controls-rules",
+        proposed = observer.per_joint_rules().to_string(),
+        conventional =
+            conventional.map_or_else(|| tr!("controls-rules-too-many"), |r| r.to_string()),
+        exponent = (2 * joints).to_string(),
     ));
     if over {
         ui.colored_label(
             ui.visuals().warn_fg_color,
-            format!("above the limit of {RULE_LIMIT}: the conventional controller cannot run"),
+            tr!("controls-rules-over", limit = RULE_LIMIT.to_string()),
         );
         // Only the user's own edit of the count drops the conventional controller.
         if memberships_changed && draft.controllers.contains(&ControllerKind::Conventional) {
@@ -488,11 +527,11 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
     }
     let observer = &mut draft.control.observer;
     ui.horizontal(|ui| {
-        ui.label("inputs");
+        ui.label(tr!("controls-observer-inputs"));
         ui.radio_value(
             &mut observer.inputs,
             ObserverInputs::ErrorAndSliding,
-            "(e, s) paper",
+            tr!("controls-observer-inputs-paper"),
         );
         ui.radio_value(
             &mut observer.inputs,
@@ -507,24 +546,41 @@ fn observer_ui(ui: &mut egui::Ui, draft: &mut Config) {
 fn modification_ui(ui: &mut egui::Ui, modification: &mut Modification) {
     // Each kind's starting value: what holds ur5's weights for 600 s (docs/robots.md).
     let kinds = [
-        (Modification::None, "none (the paper's)"),
-        (Modification::Sigma { sigma: 0.01 }, "sigma"),
-        (Modification::EModification { nu: 1.0 }, "e-modification"),
-        (Modification::Projection { radius: 20.0 }, "projection"),
-        (Modification::DeadZone { width: 0.01 }, "dead-zone"),
+        (Modification::None, tr!("controls-modification-none")),
+        (
+            Modification::Sigma { sigma: 0.01 },
+            tr!("controls-modification-sigma"),
+        ),
+        (
+            Modification::EModification { nu: 1.0 },
+            tr!("controls-modification-e"),
+        ),
+        (
+            Modification::Projection { radius: 20.0 },
+            tr!("controls-modification-projection"),
+        ),
+        (
+            Modification::DeadZone { width: 0.01 },
+            tr!("controls-modification-dead-zone"),
+        ),
     ];
     let same_kind =
         |a: &Modification, b: &Modification| std::mem::discriminant(a) == std::mem::discriminant(b);
     let current = kinds
         .iter()
         .find(|(kind, _)| same_kind(kind, modification))
-        .map_or("none (the paper's)", |(_, label)| label);
+        .map_or_else(
+            || tr!("controls-modification-none"),
+            |(_, label)| label.clone(),
+        );
     ui.horizontal(|ui| {
-        egui::ComboBox::from_label("robust modification")
+        egui::ComboBox::new("controls-modification", tr!("controls-modification"))
             .selected_text(current)
             .show_ui(ui, |ui| {
                 for (kind, label) in kinds {
-                    if ui.selectable_label(same_kind(&kind, modification), label).clicked()
+                    if ui
+                        .selectable_label(same_kind(&kind, modification), label)
+                        .clicked()
                         && !same_kind(&kind, modification)
                     {
                         *modification = kind;
@@ -532,31 +588,31 @@ fn modification_ui(ui: &mut egui::Ui, modification: &mut Modification) {
                 }
             })
             .response
-            .on_hover_text("beyond the paper: bounds the observer's weights, which Eq. 13 lets drift (Ioannou and Sun)");
+            .on_hover_text(tr!("controls-modification-hover"));
     });
     let (value, name, range, unit) = match modification {
         Modification::None => return,
         Modification::Sigma { sigma } => (
             sigma,
-            "sigma: w' = -beta (s phi + sigma w)",
+            "sigma: w' = -beta (s phi + sigma w)".to_string(),
             Modification::LEAK,
             "",
         ),
         Modification::EModification { nu } => (
             nu,
-            "nu: w' = -beta (s phi + nu |s| w)",
+            "nu: w' = -beta (s phi + nu |s| w)".to_string(),
             Modification::LEAK,
             "",
         ),
         Modification::Projection { radius } => (
             radius,
-            "radius of each joint's weights",
+            tr!("controls-modification-radius"),
             Modification::RADIUS,
             " N m",
         ),
         Modification::DeadZone { width } => (
             width,
-            "no adaptation while |s| <=",
+            tr!("controls-modification-width"),
             Modification::WIDTH,
             " rad/s",
         ),
@@ -598,33 +654,40 @@ fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {
             ui,
             &mut period,
             range,
-            field.name,
+            names::field_name(field),
             &field.suffix(),
             field.log,
         );
-        slider.on_hover_text(field.help);
+        slider.on_hover_text(names::field_help(field));
     }
     if period != before {
         let steps = (period / sim.dt).round().max(1.0);
         sim.control_period = (steps > 1.0).then_some(sim.dt * steps);
     }
     ui.label(
-        egui::RichText::new(format!("= {} steps of dt", sim.steps_per_control()))
-            .small()
-            .weak(),
+        egui::RichText::new(tr!(
+            "controls-control-steps",
+            steps = sim.steps_per_control()
+        ))
+        .small()
+        .weak(),
     );
     ui.horizontal(|ui| {
-        ui.label("controller evaluated");
-        ui.radio_value(&mut sim.evaluation, Evaluation::Sampled, "sampled (ZOH)");
+        ui.label(tr!("controls-evaluation"));
+        ui.radio_value(
+            &mut sim.evaluation,
+            Evaluation::Sampled,
+            tr!("controls-evaluation-sampled"),
+        );
         ui.radio_value(
             &mut sim.evaluation,
             Evaluation::Continuous,
-            "every RK4 stage",
+            tr!("controls-evaluation-continuous"),
         );
     });
     field_slider(ui, &mut sim.horizon, "simulation.horizon");
     ui.label(
-        egui::RichText::new("(these restart from t = 0)")
+        egui::RichText::new(tr!("controls-simulation-restart"))
             .small()
             .weak(),
     );

@@ -2,6 +2,7 @@
 //! they show (the live time, or the scrubbed one). Given to AccessKit as the view's
 //! description, so the native platform and the page's mirror read the same text.
 
+use crate::app::lang::{names, tr};
 use crate::format::short_number_to;
 use crate::plots::{Plot, Series};
 use crate::session::Run;
@@ -30,14 +31,19 @@ fn going(
     let i = recorder.shown_at(at)?;
     time.get_or_insert(recorder.value(Signal::Time, i));
     if let Some(divergence) = run.stopped_by(at) {
-        parts.push(format!("{}: stopped ({divergence})", run.kind.label()));
+        parts.push(tr!(
+            "access-describe-stopped",
+            controller = names::controller(run.kind),
+            time = format!("{:.4}", divergence.time),
+            reason = divergence.reason.as_str(),
+        ));
         return None;
     }
     Some(i)
 }
 
 /// "rising", "falling" or "steady" from `TREND_SECONDS` before sample `i` to it.
-fn trend(recorder: &Recorder, signal: Signal, i: usize) -> &'static str {
+fn trend(recorder: &Recorder, signal: Signal, i: usize) -> String {
     let t = recorder.value(Signal::Time, i);
     let before = recorder.first_at_or_after(t - TREND_SECONDS).min(i);
     let (then, now) = (recorder.value(signal, before), recorder.value(signal, i));
@@ -45,11 +51,11 @@ fn trend(recorder: &Recorder, signal: Signal, i: usize) -> &'static str {
     // A NaN (a stopped run's tail) or a zero signal is steady too.
     let moved = (now - then).abs() > STEADY_SHARE * scale;
     if !moved {
-        "steady"
+        tr!("access-describe-steady")
     } else if now > then {
-        "rising"
+        tr!("access-describe-rising")
     } else {
-        "falling"
+        tr!("access-describe-falling")
     }
 }
 
@@ -85,17 +91,21 @@ pub fn arm<'a>(runs: impl Iterator<Item = &'a Run>, at: Option<f64>) -> String {
                 (0, 0.0),
                 |best, next| if next.1 > best.1 { next } else { best },
             );
-        parts.push(format!(
-            "{}: q = {} rad, {} rad from the reference at joint {}",
-            run.kind.label(),
-            angles.join(", "),
-            short_number_to(worst.1, DIGITS),
-            worst.0 + 1,
+        parts.push(tr!(
+            "access-describe-arm-run",
+            controller = names::controller(run.kind),
+            angles = angles.join(", "),
+            error = short_number_to(worst.1, DIGITS),
+            joint = (worst.0 + 1).to_string(),
         ));
     }
     match time {
-        Some(t) => format!("At t = {t:.1} s. {}.", parts.join(". ")),
-        None => "No run yet.".to_owned(),
+        Some(t) => tr!(
+            "access-describe-arm",
+            time = format!("{t:.1}"),
+            runs = parts.join(&tr!("access-describe-sentence-separator")),
+        ),
+        None => tr!("access-describe-no-run"),
     }
 }
 
@@ -132,29 +142,47 @@ pub fn plot<'a>(
                 let signal = line.series.signal(joint.unwrap_or(0));
                 let value = short_number_to(recorder.value(signal, i), DIGITS);
                 let what = match (name.is_empty(), joint) {
-                    (true, Some(j)) => format!("joint {}", j + 1),
+                    (true, Some(j)) => tr!("access-describe-joint", joint = (j + 1).to_string()),
                     (true, None) => String::new(),
-                    (false, Some(j)) => format!("{name} joint {}", j + 1),
+                    (false, Some(j)) => tr!(
+                        "access-describe-line-joint",
+                        line = name,
+                        joint = (j + 1).to_string(),
+                    ),
                     (false, None) => name.to_owned(),
                 };
-                let what = if what.is_empty() {
-                    what
+                let trend = trend(recorder, signal, i);
+                values.push(if what.is_empty() {
+                    tr!("access-describe-value", value = value, trend = trend)
                 } else {
-                    format!("{what} ")
-                };
-                values.push(format!("{what}{value}, {}", trend(recorder, signal, i)));
+                    tr!(
+                        "access-describe-named-value",
+                        what = what,
+                        value = value,
+                        trend = trend,
+                    )
+                });
             }
         }
         if !values.is_empty() {
-            parts.push(format!("{}: {}", run.kind.label(), values.join("; ")));
+            parts.push(tr!(
+                "access-describe-plot-run",
+                controller = names::controller(run.kind),
+                values = values.join(&tr!("access-describe-value-separator")),
+            ));
         }
     }
     match time {
         Some(t) if parts.is_empty() => {
-            format!("At t = {t:.1} s, no line is drawn.")
+            tr!("access-describe-plot-empty", time = format!("{t:.1}"))
         }
-        Some(t) => format!("In {}, at t = {t:.1} s. {}.", plot.unit, parts.join(". ")),
-        None => "No line yet.".to_owned(),
+        Some(t) => tr!(
+            "access-describe-plot",
+            unit = plot.unit,
+            time = format!("{t:.1}"),
+            runs = parts.join(&tr!("access-describe-sentence-separator")),
+        ),
+        None => tr!("access-describe-no-line"),
     }
 }
 

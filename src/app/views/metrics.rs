@@ -3,9 +3,10 @@
 //! the paper presets.
 
 use crate::app::access;
+use crate::app::lang::{names, tr};
 use crate::app::style::{BETTER, controller_label, text_color_on};
 use crate::claims::{self, Verdict};
-use crate::metrics::{Better, METRICS, Metric, Metrics};
+use crate::metrics::{Better, L2Bound, METRICS, Metric, Metrics};
 use crate::session::{Run, Session};
 use eframe::egui;
 
@@ -50,7 +51,14 @@ fn shown(values: &[f64], joints: &[bool]) -> Vec<f64> {
 /// first on top (so the table fits a window's width), or `-` where the law does not measure it.
 fn cell(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
     if let Some(text) = metric.cell {
-        return text(metrics).unwrap_or_else(|| "-".into());
+        let l2 = metrics
+            .l2_bound
+            .as_ref()
+            .filter(|_| metric.key == L2_MARGIN);
+        return l2
+            .map(l2_cell)
+            .or_else(|| text(metrics))
+            .unwrap_or_else(|| "-".into());
     }
     (metric.values)(metrics).map_or("-".into(), |values| {
         shown(values, joints)
@@ -59,6 +67,27 @@ fn cell(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
             .collect::<Vec<_>>()
             .join("\n")
     })
+}
+
+/// The L2 bound's metric, whose cell says whether the bound held.
+const L2_MARGIN: &str = "l2_margin";
+
+/// The L2 bound's cell, as the core's table writes it: `J_s <= B`, then held and the margin.
+fn l2_cell(bound: &L2Bound) -> String {
+    let verdict = if bound.held {
+        tr!(
+            "views-metrics-l2-held",
+            margin = format!("{:.1e}", bound.margin)
+        )
+    } else {
+        tr!("views-metrics-l2-not-held")
+    };
+    format!(
+        "{:.2e} {} {:.2e}\n{verdict}",
+        bound.sliding_energy,
+        if bound.held { "<=" } else { ">" },
+        bound.bound,
+    )
 }
 
 /// A design's per-joint values, each with the live run's change against it in percent.
@@ -80,9 +109,9 @@ fn compared_text(live: &[f64], design: &[f64]) -> String {
 /// A column's hover text: the unit and what it measures.
 fn hint(metric: &Metric) -> String {
     if metric.unit.is_empty() {
-        metric.about.to_string()
+        names::metric_about(metric)
     } else {
-        format!("{}, {}", metric.unit, metric.about)
+        format!("{}, {}", metric.unit, names::metric_about(metric))
     }
 }
 
@@ -106,30 +135,28 @@ pub fn metrics_ui(
         .map(|j| (j + 1).to_string())
         .collect();
     let which = if listed.len() == dof || listed.is_empty() {
-        "per joint, joint 1 on top".to_string()
+        tr!("views-metrics-per-joint")
     } else {
-        format!(
-            "per joint: joints {} (as the plots show)",
-            listed.join(", ")
-        )
+        tr!("views-metrics-per-shown-joint", joints = listed.join(", "))
     };
-    ui.label(format!(
-        "Metrics over [0, {horizon} s]{}; {which}",
-        if done {
-            ""
-        } else {
-            " (partial: the horizon is not reached yet)"
-        }
-    ));
+    let horizon = horizon.to_string();
+    ui.label(if done {
+        tr!("views-metrics-over", horizon = horizon, which = which)
+    } else {
+        tr!(
+            "views-metrics-over-partial",
+            horizon = horizon,
+            which = which
+        )
+    });
     egui::Grid::new("metrics").striped(striped).show(ui, |ui| {
-        ui.strong("controller");
+        ui.strong(tr!("views-metrics-controller"));
         for metric in METRICS {
-            ui.strong(metric.column).on_hover_text(hint(metric));
+            ui.strong(names::metric_column(metric))
+                .on_hover_text(hint(metric));
         }
-        ui.strong("cost").on_hover_text(
-            "wall-clock milliseconds per simulated second of this run, measured while it is \
-             stepped here, on this machine and in this browser, since the run (re)started",
-        );
+        ui.strong(tr!("views-metrics-cost"))
+            .on_hover_text(tr!("views-metrics-cost-hover"));
         ui.end_row();
         for run in session.runs() {
             run_row_ui(ui, run, joints);
@@ -147,7 +174,7 @@ pub fn metrics_ui(
 /// A live run's row: its figures and its cost.
 fn run_row_ui(ui: &mut egui::Ui, run: &Run, joints: &[bool]) {
     let metrics = run.simulation.metrics();
-    controller_label(ui, run.kind, run.kind.label());
+    controller_label(ui, run.kind, names::controller(run.kind));
     for metric in METRICS {
         ui.monospace(cell(metric, &metrics, joints));
     }
@@ -162,11 +189,12 @@ fn run_row_ui(ui: &mut egui::Ui, run: &Run, joints: &[bool]) {
 /// it, green where the live run is better and red where worse.
 fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints: &[bool]) {
     let (live, design) = (run.simulation.metrics(), pinned.simulation.metrics());
-    ui.label(egui::RichText::new(format!("  vs {name}")).weak())
-        .on_hover_text(format!(
-            "the pinned design '{name}' at t = {:.2} s; each cell: its value, then the live \
-             run's change against it (green: better, red: worse, by the worst joint)",
-            pinned.simulation.time()
+    let versus = format!("  {}", tr!("views-metrics-versus", design = name));
+    ui.label(egui::RichText::new(versus).weak())
+        .on_hover_text(tr!(
+            "views-metrics-versus-hover",
+            design = name,
+            time = format!("{:.2}", pinned.simulation.time())
         ));
     for metric in METRICS {
         // A cell that says more than its number (the bound's verdict) is shown as it is.
@@ -205,15 +233,19 @@ fn notes_ui(ui: &mut egui::Ui, session: &Session) {
         .first()
         .map_or(&[][..], |run| run.simulation.path_warnings());
     for warning in path_warnings {
-        ui.colored_label(ui.visuals().warn_fg_color, format!("path: {warning}"));
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            tr!("views-metrics-path-warning", warning = warning.to_string()),
+        );
     }
     for run in session.runs() {
         if let Some(divergence) = run.diverged() {
             let said = ui.colored_label(
                 ui.visuals().error_fg_color,
-                format!(
-                    "{}: {divergence} — this run stopped; the others go on",
-                    run.kind.name()
+                tr!(
+                    "views-metrics-diverged",
+                    controller = run.kind.name(),
+                    divergence = divergence.to_string()
                 ),
             );
             access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Assertive);
@@ -242,15 +274,15 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
     let unchanged = crate::presets::load(name).is_ok_and(|p| p == *session.config());
     wrapped_label(
         ui,
-        format!(
-            "The paper's claims (section {}) beside this run{}. Held: a figure or ratio read off the paper's plots (~x) within a factor {} of it, either way; a bound of the paper's (<= x) as stated; 'ours' marks a threshold of ours where the paper gives no number; the observer's share (> 1: the observer helps, < 1: it costs) is no claim. The model is the consistent one (see 'Where this departs from the printed paper' in the left panel): where a claim is not held, the paper's figure does not follow from it.",
-            paper[0].section,
-            if unchanged {
-                ""
+        tr!(
+            "views-claims-intro",
+            section = paper[0].section.to_string(),
+            differs = if unchanged {
+                String::new()
             } else {
-                " (the configuration differs from the preset the paper's figures refer to)"
+                tr!("views-claims-differs")
             },
-            claims::SLACK,
+            slack = claims::SLACK.to_string(),
         ),
     );
     let metrics: Vec<_> = session
@@ -264,22 +296,28 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
         .collect();
     let results = claims::evaluate(paper, &measured, &session.config().control);
     egui::Grid::new("claims").striped(striped).show(ui, |ui| {
-        ui.strong("claim");
-        ui.strong("expected");
-        ui.strong("measured");
-        ui.strong("verdict");
+        ui.strong(tr!("views-claims-claim"));
+        ui.strong(tr!("views-claims-expected"));
+        ui.strong(tr!("views-claims-measured"));
+        ui.strong(tr!("views-claims-verdict"));
         ui.end_row();
         for result in &results {
             let label = ui.label(result.claim);
             if !result.assumes.is_empty() {
-                label.on_hover_text(format!("assumes {}", result.assumes));
+                label.on_hover_text(tr!(
+                    "views-claims-assumes",
+                    assumes = result.assumes.as_str()
+                ));
             }
             ui.monospace(&result.expected);
             ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
             let verdict = if done {
-                result.verdict.to_string()
+                verdict_text(result.verdict)
             } else {
-                format!("{} (so far)", result.verdict)
+                tr!(
+                    "views-claims-so-far",
+                    verdict = verdict_text(result.verdict)
+                )
             };
             match result.verdict {
                 Verdict::Held => ui.colored_label(text_color_on(ui, BETTER), verdict),
@@ -291,10 +329,20 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
     });
     for gains in claims::assumed_baselines(&results) {
         ui.label(
-            egui::RichText::new(format!("Comparisons with a baseline assume {gains}."))
+            egui::RichText::new(tr!("views-claims-baseline", gains = gains.to_string()))
                 .small()
                 .weak(),
         );
+    }
+}
+
+/// A verdict's words (the core's `Verdict::text` in English).
+fn verdict_text(verdict: Verdict) -> String {
+    match verdict {
+        Verdict::Held => tr!("views-verdict-held"),
+        Verdict::NotHeld => tr!("views-verdict-not-held"),
+        Verdict::NotMeasured => tr!("views-verdict-not-measured"),
+        Verdict::Reference => tr!("views-verdict-reference"),
     }
 }
 

@@ -18,6 +18,7 @@ use crate::app::action::{Action, FollowAction};
 use crate::app::io::page;
 use crate::app::io::pictures::Pictures;
 use crate::app::lab::Lab;
+use crate::app::lang::tr;
 use crate::app::layout::shell::Shell;
 use crate::app::layout::{Layout, Place, Sheet, rects};
 use crate::app::profile::{self, FrameProfile};
@@ -239,6 +240,7 @@ impl Views {
             designs: &rows,
             rejected: lab.rejected.as_ref(),
             high_contrast: frame.shell.high_contrast,
+            lang: crate::app::lang::current(),
             sound: frame.shell.sound.settings,
         };
         self.controls.show(ui, &inputs)
@@ -254,10 +256,12 @@ impl Views {
     ) -> Vec<Action> {
         let mut actions = Vec::new();
         ui.horizontal(|ui| {
-            ui.strong(sheet.label());
+            ui.strong(sheet.title());
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                 // "Hide": the lesson panel has its own Close, which closes the lesson.
-                let close = ui.button("Hide").on_hover_text("back to the views");
+                let close = ui
+                    .button(tr!("views-sheet-hide"))
+                    .on_hover_text(tr!("views-sheet-hide-hover"));
                 rects::record(ui.ctx(), "sheet.close", close.rect);
                 if close.clicked() {
                     actions.push(Action::SetSheet(None));
@@ -429,11 +433,7 @@ fn splitter_ui(ui: &mut egui::Ui, spatial: bool, total: f32, height: f32) {
         ui.allocate_exact_size(egui::vec2(8.0, height), egui::Sense::click_and_drag());
     let share = arm_share(ui.ctx(), spatial);
     response.widget_info(|| {
-        egui::WidgetInfo::slider(
-            true,
-            f64::from(share),
-            "arm view width (drag, or arrow keys)",
-        )
+        egui::WidgetInfo::slider(true, f64::from(share), tr!("views-arm-splitter"))
     });
     let keys = if response.has_focus() {
         // The arrows move the handle, not the focus.
@@ -562,15 +562,15 @@ fn with_bar_inputs<R>(
         observer_marked: layout.highlights(View::Observer),
         // Of one width while recording: a readout that grew would move the views down.
         readout: if recording {
-            "recording a clip: the live view waits".to_string()
+            tr!("views-readout-recording")
         } else {
-            format!(
-                "t = {:.3} s   {:.2}x real time   {:.1} frames/s   app {:.2} ms (max {:.1})",
-                lab.session.time(),
-                lab.transport.real_time_factor,
-                summary.frames_per_second,
-                profile.app.median(),
-                profile.app.max(),
+            tr!(
+                "views-readout",
+                time = format!("{:.3}", lab.session.time()),
+                factor = format!("{:.2}", lab.transport.real_time_factor),
+                fps = format!("{:.1}", summary.frames_per_second),
+                app = format!("{:.2}", profile.app.median()),
+                max = format!("{:.1}", profile.app.max()),
             )
         },
         // Nothing moves the views down while a clip is recorded.
@@ -620,7 +620,7 @@ fn arm_ui(
     }
     let (drawn, push) = ui.allocate_ui(size, |ui| arm.ui(ui, &scene)).inner;
     rects::record(ui.ctx(), "arm_view", drawn.rect);
-    access::describe(ui.ctx(), drawn.id, "arm view", || {
+    access::describe(ui.ctx(), drawn.id, &tr!("views-arm-view"), || {
         describe::arm(lab.session.runs().iter(), lab.scrub)
     });
     // Where the tool path's disc is, for a test to grab.
@@ -663,9 +663,11 @@ fn arm_ui(
         }
         return Some(Action::ApplyAndSay {
             config: Box::new(config),
-            note: format!(
-                "the tool's path moved by ({:.3}, {:.3}, {:.3}) m",
-                offset[0], offset[1], offset[2]
+            note: tr!(
+                "views-path-moved",
+                x = format!("{:.3}", offset[0]),
+                y = format!("{:.3}", offset[1]),
+                z = format!("{:.3}", offset[2]),
             ),
         });
     }
@@ -700,10 +702,9 @@ fn corner_toggles_ui(
     crate::app::style::readable_theme(&mut corner_ui.style_mut().visuals);
     let mut follow = following;
     let mut action = None;
-    let toggle = corner_ui.checkbox(&mut follow, "follow").on_hover_text(
-        "The tool leads where you put its target: drag the yellow disc, or hold W A S D (and Q \
-         E in 3-D) with the view in focus. The runs restart on it; off: the reference before",
-    );
+    let toggle = corner_ui
+        .checkbox(&mut follow, tr!("views-follow"))
+        .on_hover_text(tr!("views-follow-hover"));
     rects::record(ui.ctx(), "arm_view.follow_toggle", toggle.rect);
     if toggle.changed() {
         action = Some(Action::Follow(FollowAction::Set(follow)));
@@ -711,11 +712,8 @@ fn corner_toggles_ui(
     if shapes.available() {
         let mut shown = shapes.shown;
         let toggle = corner_ui
-            .checkbox(&mut shown, "robot's shape")
-            .on_hover_text(
-                "Draw the robot's meshes from its URDF (the arms are thin lines through them); \
-             off: capsules",
-            );
+            .checkbox(&mut shown, tr!("views-robot-shape"))
+            .on_hover_text(tr!("views-robot-shape-hover"));
         rects::record(ui.ctx(), "arm_view.shape_toggle", toggle.rect);
         if toggle.changed() {
             action = Some(Action::ShowShape(shown));

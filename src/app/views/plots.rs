@@ -7,6 +7,7 @@ use super::decimate::{Columns, SIMPLIFY_TOLERANCE_PIXELS, Simplifier};
 use super::describe;
 use crate::app::access;
 use crate::app::action::Action;
+use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{
     GHOST_OPACITY, HIGHLIGHT, controller_color, controller_label, text_color_on,
@@ -158,7 +159,11 @@ impl PlotsView {
         self.plots_menu_ui(ui, inputs.choose);
         ui.separator();
         let scrolling = matches!(self.window, PlotWindow::Scrolling { .. });
-        if ui.selectable_label(scrolling, "scrolling").clicked() && !scrolling {
+        if ui
+            .selectable_label(scrolling, tr!("views-plots-scrolling"))
+            .clicked()
+            && !scrolling
+        {
             self.window = PlotWindow::Scrolling { seconds: 5.0 };
         }
         if let PlotWindow::Scrolling { seconds } = &mut self.window {
@@ -170,10 +175,13 @@ impl PlotsView {
                 egui::Slider::new(seconds, 0.5..=20.0)
                     .logarithmic(true)
                     .suffix(" s")
-                    .text("window"),
+                    .text(tr!("views-plots-window")),
             );
         }
-        if ui.selectable_label(!scrolling, "full history").clicked() {
+        if ui
+            .selectable_label(!scrolling, tr!("views-plots-full-history"))
+            .clicked()
+        {
             self.window = PlotWindow::FullHistory;
         }
         ui.separator();
@@ -185,13 +193,21 @@ impl PlotsView {
         for (joint, shown) in self.joints.iter_mut().enumerate().take(joints) {
             ui.checkbox(
                 shown,
-                format!("joint {} ({})", joint + 1, joint_style_name(joint)),
+                tr!(
+                    "views-plots-joint",
+                    joint = (joint + 1).to_string(),
+                    style = joint_style_name(joint)
+                ),
             );
         }
         if joints > 2 {
             let all = self.joints[..joints].iter().all(|shown| *shown);
             if ui
-                .small_button(if all { "only joint 1" } else { "all joints" })
+                .small_button(if all {
+                    tr!("views-plots-only-joint-1")
+                } else {
+                    tr!("views-plots-all-joints")
+                })
                 .clicked()
             {
                 for (joint, shown) in self.joints.iter_mut().enumerate().take(joints) {
@@ -201,11 +217,8 @@ impl PlotsView {
         }
         ui.separator();
         let mut smooth = inputs.smooth;
-        ui.checkbox(&mut smooth, "smooth").on_hover_text(
-            "anti-aliased lines, filled panels and filled plot backgrounds. Off by default when \
-             the page or the window has no GPU (a software renderer such as SwiftShader): there \
-             they take most of each frame, and turning them off about triples the frame rate",
-        );
+        ui.checkbox(&mut smooth, tr!("views-plots-smooth"))
+            .on_hover_text(tr!("views-plots-smooth-hover"));
         (smooth != inputs.smooth).then_some(Action::SetSmooth(smooth))
     }
 
@@ -213,12 +226,12 @@ impl PlotsView {
     /// chooses them).
     fn plots_menu_ui(&mut self, ui: &mut egui::Ui, choose: bool) {
         let menu = ui.add_enabled_ui(choose, |ui| {
-            ui.menu_button("plots", |ui| {
+            ui.menu_button(tr!("views-plots-menu"), |ui| {
                 for plot in PLOTS {
                     let mut shown = self.chosen.contains(&plot.name);
                     if ui
-                        .checkbox(&mut shown, plot.label)
-                        .on_hover_text(plot.caption())
+                        .checkbox(&mut shown, names::plot_label(plot))
+                        .on_hover_text(caption(plot))
                         .changed()
                     {
                         self.chosen.retain(|name| *name != plot.name);
@@ -231,9 +244,9 @@ impl PlotsView {
         });
         let menu = menu.inner.response;
         if choose {
-            menu.on_hover_text("which plots the column draws");
+            menu.on_hover_text(tr!("views-plots-menu-hover"));
         } else {
-            menu.on_disabled_hover_text("the lesson's step chooses the plots; close it to choose");
+            menu.on_disabled_hover_text(tr!("views-plots-menu-disabled-hover"));
         }
     }
 
@@ -333,13 +346,19 @@ impl Drawer<'_> {
         let joints_note = if inputs.labelled && plot.per_joint() && self.joints > 1 {
             let styles: Vec<String> = (0..self.joints)
                 .filter(|&j| self.shown_joints[j])
-                .map(|j| format!("joint {} {}", j + 1, joint_style_name(j)))
+                .map(|j| {
+                    tr!(
+                        "views-plots-joint-note",
+                        joint = (j + 1).to_string(),
+                        style = joint_style_name(j)
+                    )
+                })
                 .collect();
             format!("; {}", styles.join(", "))
         } else {
             String::new()
         };
-        let title = egui::RichText::new(format!("{}{joints_note}", plot.caption()))
+        let title = egui::RichText::new(format!("{}{joints_note}", caption(plot)))
             .small()
             .strong();
         let caption = ui.label(if highlighted {
@@ -369,7 +388,7 @@ impl Drawer<'_> {
                 }
                 if let Some(t) = cursor {
                     plot_ui.vline(
-                        egui_plot::VLine::new("scrubbed time", t)
+                        egui_plot::VLine::new(tr!("views-plots-scrubbed-time"), t)
                             .color(egui::Color32::from_gray(140))
                             .style(LineStyle::Dashed { length: 4.0 }),
                     );
@@ -555,7 +574,11 @@ fn line_name(trace: &Trace<'_>, name: &str, joint: Option<usize>, labelled: bool
         format!(" {name}")
     };
     match joint {
-        _ if labelled => format!("{}{what}{}", trace.run.kind.label(), trace.suffix),
+        _ if labelled => format!(
+            "{}{what}{}",
+            names::controller(trace.run.kind),
+            trace.suffix
+        ),
         Some(joint) => format!(
             "{}{what} j{}{}",
             trace.run.kind.name(),
@@ -566,23 +589,41 @@ fn line_name(trace: &Trace<'_>, name: &str, joint: Option<usize>, labelled: bool
     }
 }
 
-/// One line style per joint (up to seven), with the name the joint picker gives it.
-const JOINT_STYLES: [(LineStyle, &str); crate::linalg::MAX_JOINTS] = [
-    (LineStyle::Solid, "solid"),
-    (LineStyle::Dashed { length: 8.0 }, "dashed"),
-    (LineStyle::Dotted { spacing: 5.0 }, "dotted"),
-    (LineStyle::Dashed { length: 3.0 }, "short dashes"),
-    (LineStyle::Dotted { spacing: 10.0 }, "sparse dots"),
-    (LineStyle::Dashed { length: 20.0 }, "long dashes"),
-    (LineStyle::Dotted { spacing: 2.5 }, "dense dots"),
+/// One line style per joint (up to seven).
+const JOINT_STYLES: [LineStyle; crate::linalg::MAX_JOINTS] = [
+    LineStyle::Solid,
+    LineStyle::Dashed { length: 8.0 },
+    LineStyle::Dotted { spacing: 5.0 },
+    LineStyle::Dashed { length: 3.0 },
+    LineStyle::Dotted { spacing: 10.0 },
+    LineStyle::Dashed { length: 20.0 },
+    LineStyle::Dotted { spacing: 2.5 },
 ];
 
 fn joint_style(joint: usize) -> LineStyle {
-    JOINT_STYLES[joint.min(JOINT_STYLES.len() - 1)].0
+    JOINT_STYLES[joint.min(JOINT_STYLES.len() - 1)]
 }
 
-fn joint_style_name(joint: usize) -> &'static str {
-    JOINT_STYLES[joint.min(JOINT_STYLES.len() - 1)].1
+/// The name the joint picker gives a joint's line style.
+fn joint_style_name(joint: usize) -> String {
+    match joint.min(JOINT_STYLES.len() - 1) {
+        0 => tr!("views-line-solid"),
+        1 => tr!("views-line-dashed"),
+        2 => tr!("views-line-dotted"),
+        3 => tr!("views-line-short-dashes"),
+        4 => tr!("views-line-sparse-dots"),
+        5 => tr!("views-line-long-dashes"),
+        _ => tr!("views-line-dense-dots"),
+    }
+}
+
+/// What a plot shows and its unit: `title (unit)`, as the core's `Plot::caption` reads.
+fn caption(plot: &Plot) -> String {
+    tr!(
+        "views-plot-caption",
+        title = names::plot_title(plot),
+        unit = plot.unit
+    )
 }
 
 /// The x range shown, from the session's recorded span.
@@ -625,34 +666,28 @@ fn timeline_ui(
         let slider = ui
             .add(
                 egui::Slider::new(&mut t, oldest..=now.max(oldest + 1e-6))
-                    .text("time")
+                    .text(tr!("views-timeline-time"))
                     .suffix(" s")
                     // Shown to the millisecond, not rounded to it: a rounded value would read
                     // as a drag every frame.
                     .custom_formatter(|value, _| format!("{value:.3}")),
             )
-            .on_hover_text(
-                "scrub the kept history (or drag on any plot): the plots mark the time, the \
-                 arm view shows that instant, and Fork here restarts every run from there",
-            );
+            .on_hover_text(tr!("views-timeline-time-hover"));
         if slider.changed() {
             actions.push(Action::Scrub(Some(t)));
         }
         let scrubbing = scrub.is_some();
         if ui
-            .add_enabled(scrubbing, egui::Button::new("Fork here"))
-            .on_hover_text(
-                "go back to this time in every run and go on from there with the current \
-                 gains; the history before it is kept",
-            )
+            .add_enabled(scrubbing, egui::Button::new(tr!("views-timeline-fork")))
+            .on_hover_text(tr!("views-timeline-fork-hover"))
             .clicked()
             && let Some(t) = scrub
         {
             actions.push(Action::Fork(t));
         }
         if ui
-            .add_enabled(scrubbing, egui::Button::new("Live"))
-            .on_hover_text("back to the newest time")
+            .add_enabled(scrubbing, egui::Button::new(tr!("views-timeline-live")))
+            .on_hover_text(tr!("views-timeline-live-hover"))
             .clicked()
         {
             actions.push(Action::Scrub(None));
@@ -665,7 +700,7 @@ fn timeline_ui(
             .on_hover_text(text);
     } else {
         ui.label(
-            egui::RichText::new("drag the time slider or a plot to scrub the history")
+            egui::RichText::new(tr!("views-timeline-hint"))
                 .small()
                 .weak(),
         );

@@ -3,6 +3,7 @@
 
 use crate::app::action::Action;
 use crate::app::io::video::{Clip, LONGEST_SECONDS, RATES};
+use crate::app::lang::tr;
 use crate::app::layout::rects;
 use eframe::egui;
 
@@ -22,15 +23,12 @@ pub fn record_menu_ui(
         // Open while its fields are edited; Start closes it.
         let config = egui::containers::menu::MenuConfig::new()
             .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside);
-        let (response, _) = egui::containers::menu::MenuButton::new("Record")
+        let (response, _) = egui::containers::menu::MenuButton::new(tr!("views-record"))
             .config(config)
             .ui(ui, |ui| chosen = clip_settings_ui(ui, clip));
         let response = response
-            .on_hover_text(
-                "an animated GIF of the arm and the plots from the current time, frame-exact: \
-                 frame k shows t0 + k / fps",
-            )
-            .on_disabled_hover_text("no arm view or plot is shown");
+            .on_hover_text(tr!("views-record-hover"))
+            .on_disabled_hover_text(tr!("views-record-nothing-shown"));
         rects::record(ui.ctx(), "record.menu", response.rect);
     });
     chosen
@@ -40,12 +38,12 @@ pub fn record_menu_ui(
 pub fn progress_ui(ui: &mut egui::Ui, frame: usize, frames: usize) -> Option<Action> {
     let share = frame as f32 / frames.max(1) as f32;
     // No tooltip: it would drop over the views being recorded.
-    ui.add(
-        egui::ProgressBar::new(share)
-            .desired_width(110.0)
-            .text(format!("recording {frame}/{frames}")),
-    );
-    let cancel = ui.button("Cancel");
+    ui.add(egui::ProgressBar::new(share).desired_width(110.0).text(tr!(
+        "views-recording-progress",
+        frame = frame.to_string(),
+        frames = frames.to_string()
+    )));
+    let cancel = ui.button(tr!("views-record-cancel"));
     rects::record(ui.ctx(), "record.cancel", cancel.rect);
     cancel.clicked().then_some(Action::CancelRecording)
 }
@@ -55,7 +53,7 @@ pub fn progress_ui(ui: &mut egui::Ui, frame: usize, frames: usize) -> Option<Act
 pub fn clip_settings_ui(ui: &mut egui::Ui, mut clip: Clip) -> Option<Action> {
     let before = clip;
     ui.horizontal(|ui| {
-        ui.label("duration");
+        ui.label(tr!("views-record-duration"));
         let seconds = ui.add(
             egui::DragValue::new(&mut clip.seconds)
                 .range(0.2..=LONGEST_SECONDS)
@@ -65,15 +63,15 @@ pub fn clip_settings_ui(ui: &mut egui::Ui, mut clip: Clip) -> Option<Action> {
         );
         rects::record(ui.ctx(), "record.seconds", seconds.rect);
     });
-    egui::ComboBox::from_label("frames per second")
+    egui::ComboBox::new("views-record-fps", tr!("views-record-fps"))
         .selected_text(clip.fps.to_string())
         .show_ui(ui, |ui| {
             for rate in RATES {
                 ui.selectable_value(&mut clip.fps, rate, rate.to_string());
             }
         });
-    ui.weak(format!("{} frames", clip.frames()));
-    let start = ui.button("Start recording");
+    ui.weak(tr!("views-record-frames", count = clip.frames()));
+    let start = ui.button(tr!("views-record-start"));
     rects::record(ui.ctx(), "record.start", start.rect);
     if start.clicked() {
         ui.close();

@@ -8,6 +8,7 @@ use crate::app::action::{Action, Window};
 use crate::app::error::Notice;
 use crate::app::io::export;
 use crate::app::lab::transport::SPEEDS;
+use crate::app::lang::tr;
 use crate::app::layout::Sheet;
 use crate::app::layout::rects;
 use crate::app::style::highlight;
@@ -78,12 +79,7 @@ pub fn top_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         ui.separator();
         // One line: on a narrow window the whole readout moves to the next row.
         ui.add(egui::Label::new(&inputs.readout).extend())
-            .on_hover_text(
-                "simulated time; measured real-time factor; frames per second (median interval \
-                 of the last 60 frames); the app's own CPU time per frame, simulation included \
-                 (median and max of the last 60 frames; tessellation, painting and the GPU \
-                 come on top)",
-            );
+            .on_hover_text(tr!("views-readout-hover"));
     });
     actions.extend(notice_ui(ui, inputs.notice));
     actions
@@ -94,14 +90,18 @@ pub fn embed_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
     ui.horizontal(|ui| {
         actions.extend(play_ui(ui, inputs.transport.playing));
-        if ui.button("Reset").on_hover_text("back to t = 0").clicked() {
+        if ui
+            .button(tr!("views-reset"))
+            .on_hover_text(tr!("views-reset-embed-hover"))
+            .clicked()
+        {
             actions.push(Action::Reset);
         }
         ui.label(format!("t = {:.2} s", inputs.transport.time));
         match &inputs.full_app_link {
             Some(link) => {
                 ui.hyperlink_to("fuzzyarm", link)
-                    .on_hover_text("the whole app on this configuration");
+                    .on_hover_text(tr!("views-full-app-link-hover"));
             }
             None => {
                 ui.weak("fuzzyarm");
@@ -109,14 +109,18 @@ pub fn embed_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         }
     });
     if let Some(Notice::Error(error)) = inputs.notice {
-        ui.colored_label(ui.visuals().error_fg_color, error.to_string());
+        ui.colored_label(ui.visuals().error_fg_color, error.message());
     }
     actions
 }
 
 fn play_ui(ui: &mut egui::Ui, playing: bool) -> Option<Action> {
-    let label = if playing { "Pause" } else { "Play" };
-    let play = ui.button(label).on_hover_text("Space");
+    let label = if playing {
+        tr!("views-pause")
+    } else {
+        tr!("views-play")
+    };
+    let play = ui.button(label).on_hover_text(tr!("views-play-hover"));
     rects::record(ui.ctx(), "play_button", play.rect);
     play.clicked().then_some(Action::TogglePlay)
 }
@@ -131,16 +135,16 @@ fn transport_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
 }
 
 fn step_ui(ui: &mut egui::Ui) -> Option<Action> {
-    ui.button("Step")
-        .on_hover_text("one control period (Right arrow)")
+    ui.button(tr!("views-step"))
+        .on_hover_text(tr!("views-step-hover"))
         .clicked()
         .then_some(Action::Step)
 }
 
 fn reset_ui(ui: &mut egui::Ui) -> Option<Action> {
     let reset = ui
-        .button("Reset")
-        .on_hover_text("back to t = 0 (Backspace)");
+        .button(tr!("views-reset"))
+        .on_hover_text(tr!("views-reset-hover"));
     rects::record(ui.ctx(), "reset_button", reset.rect);
     reset.clicked().then_some(Action::Reset)
 }
@@ -153,10 +157,10 @@ fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         .add(
             egui::Slider::new(&mut speed, SPEEDS)
                 .logarithmic(true)
-                .text("speed")
+                .text(tr!("views-speed"))
                 .suffix("x"),
         )
-        .on_hover_text("] doubles, [ halves")
+        .on_hover_text(tr!("views-speed-hover"))
         .changed()
     {
         actions.push(Action::SetSpeed(speed));
@@ -164,9 +168,12 @@ fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     if ui
         .add_enabled(
             !inputs.transport.horizon_reached,
-            egui::Button::new(format!("Run to {} s", inputs.transport.horizon)),
+            egui::Button::new(tr!(
+                "views-run-to-end",
+                horizon = inputs.transport.horizon.to_string()
+            )),
         )
-        .on_hover_text("simulate to the end of the metrics horizon as fast as possible")
+        .on_hover_text(tr!("views-run-to-end-hover"))
         .clicked()
     {
         actions.push(Action::RunToEnd);
@@ -177,7 +184,7 @@ fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
 /// The Lessons menu: the shipped lessons and the site's, then a lesson from a file.
 fn lessons_menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action> {
     let mut chosen = None;
-    let response = ui.menu_button("Lessons", |ui| {
+    let response = ui.menu_button(tr!("views-lessons"), |ui| {
         chosen = lesson_entries_ui(ui, inputs);
         if chosen.is_some() {
             ui.close();
@@ -194,10 +201,10 @@ fn lesson_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action
     {
         for entry in entries {
             let title = if entry.problems > 0 {
-                egui::RichText::new(format!("{} (does not check)", entry.title))
+                egui::RichText::new(tr!("views-lesson-does-not-check", title = entry.title))
                     .color(ui.visuals().error_fg_color)
             } else if entry.loading {
-                egui::RichText::new(format!("{} (loading…)", entry.title)).weak()
+                egui::RichText::new(tr!("views-lesson-loading", title = entry.title)).weak()
             } else {
                 egui::RichText::new(entry.title)
             };
@@ -213,16 +220,16 @@ fn lesson_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action
             }
         }
         ui.separator();
-        let record = ui.button("Record a lesson…").on_hover_text(
-            "write a lesson in the app: each step keeps the settings, views and text you give it",
-        );
+        let record = ui
+            .button(tr!("views-record-lesson"))
+            .on_hover_text(tr!("views-record-lesson-hover"));
         rects::record(ui.ctx(), "lessons_menu.record", record.rect);
         if record.clicked() {
             chosen = Some(Action::SetWindow(Window::Record, true));
         }
-        let file = ui.button("Open a lesson file…").on_hover_text(
-            "a lesson's JSON (assets/lesson.schema.json); dropping it on the window opens it too",
-        );
+        let file = ui
+            .button(tr!("views-open-lesson-file"))
+            .on_hover_text(tr!("views-open-lesson-file-hover"));
         rects::record(ui.ctx(), "lessons_menu.file", file.rect);
         if file.clicked() {
             chosen = Some(Action::PickLesson);
@@ -239,6 +246,8 @@ fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         let Some((label, name, hint)) = row.toggle else {
             continue;
         };
+        let (label, hint) =
+            window_toggle_text(row.window).unwrap_or_else(|| (label.into(), hint.into()));
         let mut toggled = open;
         let toggle = ui.toggle_value(&mut toggled, label).on_hover_text(hint);
         if row.window == Window::Observer && inputs.observer_marked {
@@ -252,23 +261,48 @@ fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     actions
 }
 
+/// A toggled window's name and hover text, in the workbench's words (its row's are English).
+fn window_toggle_text(window: Window) -> Option<(String, String)> {
+    Some(match window {
+        Window::Sweep => (
+            tr!("workbench-window-sweep-map"),
+            tr!("workbench-window-sweep-map-hover"),
+        ),
+        Window::Tune => (
+            tr!("workbench-window-auto-tune"),
+            tr!("workbench-window-auto-tune-hover"),
+        ),
+        Window::Robustness => (
+            tr!("workbench-window-robustness"),
+            tr!("workbench-window-robustness-hover"),
+        ),
+        Window::Observer => (
+            tr!("workbench-window-inside-the-observer"),
+            tr!("workbench-window-inside-the-observer-hover"),
+        ),
+        Window::Law => (
+            tr!("workbench-window-your-law"),
+            tr!("workbench-window-your-law-hover"),
+        ),
+        // No toggle in the bar.
+        Window::Record | Window::Keys => return None,
+    })
+}
+
 /// The "Save PNG" menu of the top bar: the whole window, the arm and plots, the arm view if
 /// shown, and each plot shown (`plots`, by name).
 fn save_png_menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action> {
     let mut chosen = None;
     ui.add_enabled_ui(!inputs.pictures.exporting, |ui| {
         let response = ui
-            .menu_button("Save PNG", |ui| {
+            .menu_button(tr!("views-save-png"), |ui| {
                 chosen = picture_entries_ui(ui, inputs);
                 if chosen.is_some() {
                     ui.close();
                 }
             })
             .response
-            .on_hover_text(
-                "a picture for a handout: the plots with axis labels, units and a legend, over \
-                 the time window they show",
-            );
+            .on_hover_text(tr!("views-save-png-hover"));
         rects::record(ui.ctx(), "export.menu", response.rect);
     });
     chosen.map(Action::SavePicture)
@@ -278,7 +312,7 @@ fn save_png_menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action>
 fn picture_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<export::Target> {
     let mut chosen = None;
     let mut entry = |ui: &mut egui::Ui, target: export::Target| {
-        let response = ui.button(target.label());
+        let response = ui.button(target.menu_label());
         rects::record(
             ui.ctx(),
             format!("export.{}", target.label()),
@@ -312,7 +346,7 @@ pub fn compact_bar_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> 
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
             // A sheet, as the controls are: taller than a phone, it scrolls under a finger.
             let shown = inputs.sheet == Some(Sheet::Menu);
-            let menu = ui.add(egui::Button::selectable(shown, "Menu"));
+            let menu = ui.add(egui::Button::selectable(shown, Sheet::Menu.title()));
             rects::record(ui.ctx(), "menu", menu.rect);
             if menu.clicked() {
                 actions.push(Action::SetSheet((!shown).then_some(Sheet::Menu)));
@@ -332,16 +366,16 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions: Vec<Action> = step_ui(ui).into_iter().collect();
     actions.extend(speed_ui(ui, inputs));
     ui.separator();
-    ui.weak("Lessons");
+    ui.weak(tr!("views-lessons"));
     actions.extend(lesson_entries_ui(ui, inputs));
     ui.separator();
-    ui.weak("Save PNG");
+    ui.weak(tr!("views-save-png"));
     ui.add_enabled_ui(!inputs.pictures.exporting, |ui| {
         let picture = picture_entries_ui(ui, inputs);
         actions.extend(picture.map(Action::SavePicture));
     });
     ui.separator();
-    ui.weak("Record");
+    ui.weak(tr!("views-record"));
     match inputs.pictures.recording {
         Some((frame, frames)) => {
             ui.horizontal(|ui| actions.extend(record_menu::progress_ui(ui, frame, frames)));
@@ -350,7 +384,7 @@ pub fn menu_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
             actions.extend(record_menu::clip_settings_ui(ui, inputs.pictures.clip));
         }
         None => {
-            ui.weak("no arm view or plot is shown");
+            ui.weak(tr!("views-record-nothing-shown"));
         }
     }
     ui.separator();
@@ -368,11 +402,11 @@ fn notice_ui(ui: &mut egui::Ui, notice: Option<&Notice>) -> Option<Action> {
             let said = match notice {
                 Notice::Info(text) => ui.label(text),
                 Notice::Error(error) => {
-                    ui.colored_label(ui.visuals().error_fg_color, error.to_string())
+                    ui.colored_label(ui.visuals().error_fg_color, error.message())
                 }
             };
             access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Polite);
-            let dismiss = ui.small_button("dismiss");
+            let dismiss = ui.small_button(tr!("views-dismiss"));
             rects::record(ui.ctx(), "notice.dismiss", dismiss.rect);
             dismiss.clicked()
         })
@@ -392,7 +426,7 @@ pub fn sheet_tabs_ui(
             let shown = open == Some(sheet);
             let tab = ui.add_sized(
                 [ui.available_width(), ui.spacing().interact_size.y],
-                egui::Button::selectable(shown, sheet.label()),
+                egui::Button::selectable(shown, sheet.title()),
             );
             if sheet == Sheet::Lesson && lesson_marked && !shown {
                 highlight(ui, tab.rect.expand(1.0));

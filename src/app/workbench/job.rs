@@ -3,6 +3,7 @@
 //! each frame where there are none. Either way the frame only collects what the work reports,
 //! so the app stays responsive. The sweep map and the auto-tune are both one.
 
+use crate::app::lang::tr;
 use web_time::Instant;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -61,6 +62,15 @@ impl Runner {
             Runner::Workers(1) => "1 worker".into(),
             Runner::Workers(n) => format!("{n} workers"),
             Runner::Frames(_) => "this page's frames".into(),
+        }
+    }
+
+    /// [`Runner::describe`] in the UI's language, for the window (the status keeps English).
+    pub fn shown(&self) -> String {
+        match self {
+            Runner::Threads => tr!("workbench-runner-threads"),
+            Runner::Workers(n) => tr!("workbench-runner-workers", count = *n),
+            Runner::Frames(_) => tr!("workbench-runner-frames"),
         }
     }
 }

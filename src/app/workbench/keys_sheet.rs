@@ -3,35 +3,23 @@
 
 use crate::app::action::Action;
 use crate::app::keys::{KEYS, Scopes};
+use crate::app::lang::tr;
 use eframe::egui;
 
 /// The keys egui's widgets take, and the app's additions to them (a slider's Page Up/Down and
 /// Home/End, in `views/controls.rs`).
-const WIDGET_KEYS: [(&str, &str); 8] = [
-    (
-        "Tab, Shift+Tab",
-        "the next or the previous control, in the layout's order",
-    ),
-    (
-        "Enter, Space",
-        "press the focused button, tick the focused box",
-    ),
-    ("Left, Right", "move the focused slider a step"),
-    (
-        "Page Up, Page Down",
-        "move the focused slider a tenth of its rail",
-    ),
-    ("Home, End", "the focused slider's ends"),
-    (
-        "Escape",
-        "leave a text field or the law editor (where Tab indents); close a menu",
-    ),
-    ("Ctrl+Enter", "apply the law in the editor"),
-    (
-        "arrows",
-        "in the arm view, kept from the app's keys while it has the focus",
-    ),
-];
+fn widget_keys() -> [(String, String); 8] {
+    [
+        (tr!("access-keys-tab"), tr!("access-keys-tab-does")),
+        (tr!("access-keys-press"), tr!("access-keys-press-does")),
+        (tr!("access-keys-step"), tr!("access-keys-step-does")),
+        (tr!("access-keys-page"), tr!("access-keys-page-does")),
+        (tr!("access-keys-ends"), tr!("access-keys-ends-does")),
+        (tr!("access-keys-escape"), tr!("access-keys-escape-does")),
+        (tr!("access-keys-apply"), tr!("access-keys-apply-does")),
+        (tr!("access-keys-arrows"), tr!("access-keys-arrows-does")),
+    ]
+}
 
 /// The sheet's state: open or not.
 #[derive(Default)]
@@ -50,42 +38,50 @@ impl KeysSheet {
     }
 
     fn list_ui(&self, ui: &mut egui::Ui) {
+        // Each grid's id is its scope's, not its heading's: the same in every language.
         let groups = [
-            (Scopes::Free, "With nothing in focus (or the arm view)"),
-            (Scopes::App, "Anywhere outside a text field"),
-            (
-                Scopes::ArmView,
-                "With the arm view in focus (click it, or Tab to it)",
-            ),
-            (Scopes::Text, "In a text field"),
+            (Scopes::Free, "free", tr!("access-keys-free")),
+            (Scopes::App, "app", tr!("access-keys-app")),
+            (Scopes::ArmView, "arm-view", tr!("access-keys-arm-view")),
+            (Scopes::Text, "text", tr!("access-keys-text")),
         ];
-        for (scopes, heading) in groups {
+        for (scopes, id, heading) in groups {
             ui.label(egui::RichText::new(heading).strong());
             keys_grid(
                 ui,
-                heading,
+                id,
                 KEYS.iter()
                     .filter(|b| b.scopes == scopes)
-                    .map(|b| (key_text(b.key), b.does)),
+                    .map(|b| (key_text(b.key), (b.says)())),
             );
         }
-        ui.label(egui::RichText::new("The controls' own keys").strong());
-        keys_grid(ui, "widgets", WIDGET_KEYS.iter().copied());
+        ui.label(egui::RichText::new(tr!("access-keys-widgets")).strong());
+        keys_grid(ui, "widgets", widget_keys().into_iter());
     }
 }
 
-/// A key as the sheet writes it: its symbol (`]`, `?`) where the fonts have it, else its name
-/// (the arrows' symbols are not in the app's fonts).
-fn key_text(key: egui::Key) -> &'static str {
-    let symbol = key.symbol_or_name();
-    if symbol.is_ascii() {
-        symbol
-    } else {
-        key.name()
+/// A key as the sheet writes it: its name in the UI's language where it has one, else its
+/// symbol (`]`, `?`) where the fonts have it, else egui's name (the arrows' symbols are not in
+/// the app's fonts).
+fn key_text(key: egui::Key) -> String {
+    match key {
+        egui::Key::Space => tr!("access-key-name-space"),
+        egui::Key::ArrowRight => tr!("access-key-name-right"),
+        egui::Key::Backspace => tr!("access-key-name-backspace"),
+        egui::Key::Escape => tr!("access-key-name-escape"),
+        _ => {
+            let symbol = key.symbol_or_name();
+            if symbol.is_ascii() {
+                symbol
+            } else {
+                key.name()
+            }
+            .to_owned()
+        }
     }
 }
 
-fn keys_grid<'a>(ui: &mut egui::Ui, id: &str, rows: impl Iterator<Item = (&'a str, &'a str)>) {
+fn keys_grid(ui: &mut egui::Ui, id: &str, rows: impl Iterator<Item = (String, String)>) {
     egui::Grid::new(("keys", id))
         .striped(true)
         .num_columns(2)

@@ -8,6 +8,7 @@
 //! applied, and nothing else of the configuration changes.
 
 use crate::app::action::Action;
+use crate::app::lang::{names, text, tr};
 use crate::app::layout::rects;
 use crate::config::Config;
 use crate::control::ScriptedLawParameters;
@@ -143,11 +144,12 @@ impl LawView {
         self.editor_ui(ui, editor_id);
         ui.horizontal_wrapped(|ui| {
             let apply = ui
-                .add_enabled(self.fault.is_none(), egui::Button::new("Apply (Ctrl+Enter)"))
-                .on_hover_text(
-                    "run this law as 'your script' beside the others; every run restarts from t = 0",
+                .add_enabled(
+                    self.fault.is_none(),
+                    egui::Button::new(tr!("workbench-law-apply")),
                 )
-                .on_disabled_hover_text("the law does not compile: see the marked line");
+                .on_hover_text(tr!("workbench-law-apply-hover", script = script_name()))
+                .on_disabled_hover_text(tr!("workbench-law-apply-disabled"));
             rects::record(ui.ctx(), "law.apply", apply.rect);
             if (apply.clicked() || apply_key) && self.fault.is_none() {
                 let applied = self.applied(config);
@@ -155,8 +157,9 @@ impl LawView {
                 self.edited = false;
                 actions.push(Action::Apply(Box::new(applied)));
             }
-            let observer = ui.checkbox(&mut self.observer, "observer beside it (x.dhat)")
-                .on_hover_text("the per-joint adaptive fuzzy observer runs beside the script and hands it its estimate; the torque is the script's alone");
+            let observer = ui
+                .checkbox(&mut self.observer, tr!("workbench-law-observer"))
+                .on_hover_text(tr!("workbench-law-observer-hover"));
             self.edited |= observer.changed();
         });
         self.verdict_ui(ui, config);
@@ -166,12 +169,14 @@ impl LawView {
 
     fn templates_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.label("Start from:");
+            ui.label(tr!("workbench-law-start-from"));
             for template in &TEMPLATES {
-                let button = ui.button(template.label).on_hover_text(format!(
-                    "replace the text by the template '{}' (you can go back)",
-                    template.name
-                ));
+                let button = ui
+                    .button(names::template_label(template))
+                    .on_hover_text(tr!(
+                        "workbench-law-template-hover",
+                        template = template.name
+                    ));
                 rects::record(
                     ui.ctx(),
                     format!("law.template.{}", template.name),
@@ -185,8 +190,8 @@ impl LawView {
             }
             if let Some(previous) = &self.replaced
                 && ui
-                    .button("back to your text")
-                    .on_hover_text("the text before the last template")
+                    .button(tr!("workbench-law-back"))
+                    .on_hover_text(tr!("workbench-law-back-hover"))
                     .clicked()
             {
                 let previous = previous.clone();
@@ -211,7 +216,7 @@ impl LawView {
         };
         let mut changed = false;
         let heading = ui.label(
-            egui::RichText::new("The law, in Rhai: fn control(x) returns the torque")
+            egui::RichText::new(tr!("workbench-law-heading"))
                 .small()
                 .weak(),
         );
@@ -259,32 +264,45 @@ impl LawView {
     fn verdict_ui(&self, ui: &mut egui::Ui, config: &Config) {
         let text = match &self.fault {
             Some(fault) => egui::RichText::new(fault.to_string()).color(FAULT),
-            None if self.status(config).applied => {
-                egui::RichText::new("compiles; this is the law that runs as 'your script'")
+            None if self.status(config).applied => egui::RichText::new(tr!(
+                "workbench-law-compiles-applied",
+                script = script_name()
+            )),
+            None if config.control.script.is_some() => {
+                egui::RichText::new(tr!("workbench-law-compiles-edited"))
             }
-            None if config.control.script.is_some() => egui::RichText::new(
-                "compiles; edited since it was applied (Apply to run this text)",
-            ),
-            None => egui::RichText::new("compiles; Apply to run it beside the other laws"),
+            None => egui::RichText::new(tr!("workbench-law-compiles")),
         };
         let label = ui.label(text);
         rects::record(ui.ctx(), "law.verdict", label.rect);
     }
 }
 
+/// The scripted law's name as the tables show it ('your script').
+fn script_name() -> String {
+    names::controller(crate::control::ControllerKind::Script)
+}
+
 fn help_ui(ui: &mut egui::Ui) {
-    egui::CollapsingHeader::new("What the law is given, and returns")
+    egui::CollapsingHeader::new(tr!("workbench-law-help"))
+        .id_salt("workbench-law-help")
         .default_open(false)
         .show(ui, |ui| {
             for line in [
-                "fn control(x) is called at every control period (the configuration's).",
-                "x.t, x.dt; x.q, x.dq (measured); x.qd, x.dqd, x.ddqd (reference); x.e = q - qd, x.de, x.s = de + c e;",
-                "x.M, x.C (rows) and x.G: the nominal model at (q, q'); x.gains: the sliders' c, kp, kd, k, boundary_layer, lambda, beta;",
-                "x.dhat with the observer beside it; x.state: what the last call returned as state (empty at t = 0).",
-                "Return tau (an array, one number per joint), or #{ tau: ..., signals: #{ name: value }, state: #{ ... } }.",
-                "Up to four signals are drawn in the plot \"script signals\" (the plot menu) and exported as script_NAME.",
-                "Helpers: add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M).",
-                "Each call is limited to 100,000 operations: a law that loops forever stops its run with the reason.",
+                tr!("workbench-law-help-called"),
+                tr!("workbench-law-help-state"),
+                tr!("workbench-law-help-model"),
+                tr!("workbench-law-help-dhat"),
+                tr!(
+                    "workbench-law-help-return",
+                    map = "#{ tau: ..., signals: #{ name: value }, state: #{ ... } }"
+                ),
+                tr!(
+                    "workbench-law-help-signals",
+                    plot = text("plot-script-label")
+                ),
+                tr!("workbench-law-help-helpers"),
+                tr!("workbench-law-help-limit"),
             ] {
                 ui.label(egui::RichText::new(line).small());
             }
@@ -386,6 +404,19 @@ fn tokens(line: &str) -> Vec<(&str, Token)> {
 mod tests {
     use super::*;
     use crate::control::ControllerKind;
+
+    #[test]
+    fn every_template_has_its_label_in_the_catalogue() {
+        crate::app::lang::set(crate::app::lang::Lang::En);
+        for template in &TEMPLATES {
+            assert_eq!(
+                names::template_label(template),
+                template.label,
+                "{}",
+                template.name
+            );
+        }
+    }
 
     #[test]
     fn the_highlighter_keeps_every_character_and_names_each_token() {

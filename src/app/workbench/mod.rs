@@ -21,9 +21,11 @@ pub mod tuning;
 
 use crate::app::action::{Action, Window};
 use crate::app::error::AppError;
+use crate::app::lang::{names, tr};
 use crate::app::style;
 use crate::app::teaching::record::{RecordInputs, RecordView};
 use crate::config::Config;
+use crate::control::ControllerKind;
 use crate::session::Session;
 use crate::view::View;
 use eframe::egui;
@@ -148,6 +150,57 @@ pub const WINDOWS: [WindowRow; 7] = [
         position: [380.0, 70.0],
     },
 ];
+
+impl WindowRow {
+    /// The title as the window and the top bar show it; `title` stays its English name (errors,
+    /// tests).
+    pub fn shown_title(&self) -> String {
+        match self.window {
+            Window::Sweep => tr!("workbench-window-sweep-map"),
+            Window::Tune => tr!("workbench-window-auto-tune"),
+            Window::Robustness => tr!("workbench-window-robustness"),
+            Window::Observer => tr!("workbench-window-inside-the-observer"),
+            Window::Law => tr!("workbench-window-your-law"),
+            Window::Record => tr!("workbench-window-record-a-lesson"),
+            Window::Keys => tr!("workbench-window-keys"),
+        }
+    }
+
+    /// The top bar's toggle's hover text as shown (`toggle`'s third part in English).
+    pub fn toggle_hover(&self) -> String {
+        match self.window {
+            Window::Sweep => tr!("workbench-window-sweep-map-hover"),
+            Window::Tune => tr!("workbench-window-auto-tune-hover"),
+            Window::Robustness => tr!("workbench-window-robustness-hover"),
+            Window::Observer => tr!("workbench-window-inside-the-observer-hover"),
+            Window::Law => tr!(
+                "workbench-window-your-law-hover",
+                script = names::controller(ControllerKind::Script)
+            ),
+            Window::Record | Window::Keys => String::new(),
+        }
+    }
+
+    /// The Start button's label and hover text as shown (`start`'s first and third parts in
+    /// English).
+    pub fn start_shown(&self) -> (String, String) {
+        match self.window {
+            Window::Sweep => (
+                tr!("workbench-sweep-start"),
+                tr!("workbench-sweep-start-hover"),
+            ),
+            Window::Tune => (
+                tr!("workbench-tune-start"),
+                tr!("workbench-tune-start-hover"),
+            ),
+            Window::Robustness => (
+                tr!("workbench-robust-start"),
+                tr!("workbench-robust-start-hover"),
+            ),
+            _ => (String::new(), String::new()),
+        }
+    }
+}
 
 impl Window {
     pub const ALL: [Window; 7] = [
@@ -298,7 +351,7 @@ impl Workbench {
             // Drawn closed too, so egui fades a closed window out.
             let shown = style::window(
                 ctx,
-                row.title,
+                (row.title, &row.shown_title()),
                 (smooth, &mut open),
                 (row.width, row.position),
                 |ui| entry.contents(ui, inputs),

@@ -4,6 +4,7 @@
 //! strongest rules. The conventional observer's m^(2n) weights per joint are too many for a
 //! grid: their distribution instead. Below, V(t) and 1/2 s' M s.
 
+use crate::app::lang::{names, tr};
 use crate::control::ControllerKind;
 use crate::control::observer::{FuzzyObserver, ObserverInputs, Structure};
 use crate::format::short_number;
@@ -43,7 +44,7 @@ impl ObserverView {
             .filter(|r| r.simulation.controller().observer().is_some())
             .collect();
         if runs.is_empty() {
-            ui.label("no law with an observer runs: add L2 + adaptive fuzzy or conventional");
+            ui.label(tr!("workbench-observer-none"));
             return;
         }
         if !runs.iter().any(|r| r.kind == self.kind) {
@@ -51,7 +52,7 @@ impl ObserverView {
         }
         ui.horizontal(|ui| {
             for run in &runs {
-                ui.selectable_value(&mut self.kind, run.kind, run.kind.label());
+                ui.selectable_value(&mut self.kind, run.kind, names::controller(run.kind));
             }
         });
         let Some(run) = runs.iter().find(|r| r.kind == self.kind) else {
@@ -76,30 +77,37 @@ fn observer_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
         Some(t) => match run.controller_at(t) {
             Some((at, controller)) => (
                 controller.observer(),
-                format!(
-                    "at t = {at:.2} s, the snapshot at or before the scrubbed {t:.3} s (one every {SNAPSHOT_SECONDS} s)"
+                tr!(
+                    "workbench-observer-at-snapshot",
+                    at = format!("{at:.2}"),
+                    scrubbed = format!("{t:.3}"),
+                    every = format!("{SNAPSHOT_SECONDS}")
                 ),
             ),
             None => (None, String::new()),
         },
         None => (
             run.simulation.controller().observer(),
-            format!("live, t = {:.3} s", run.simulation.time()),
+            tr!(
+                "workbench-observer-live",
+                time = format!("{:.3}", run.simulation.time())
+            ),
         ),
     };
     let Some(observer) = observer else {
-        ui.weak("no observer state kept for this time");
+        ui.weak(tr!("workbench-observer-no-state"));
         return;
     };
-    ui.weak(format!(
-        "{when}; {} rules per joint, beta = {}, |W| = {:.3}",
-        observer.rules(),
-        short_number(observer.beta()),
-        observer.weight_norm()
+    ui.weak(tr!(
+        "workbench-observer-summary",
+        when = when,
+        rules = observer.rules(),
+        beta = short_number(observer.beta()),
+        norm = format!("{:.3}", observer.weight_norm())
     ));
     for joint in 0..observer.joints() {
         ui.separator();
-        ui.label(egui::RichText::new(format!("joint {}", joint + 1)).strong());
+        ui.label(egui::RichText::new(tr!("workbench-observer-joint", joint = joint + 1)).strong());
         match observer.structure() {
             Structure::PerJoint => per_joint_ui(ui, observer, joint),
             Structure::Conventional => conventional_ui(ui, observer, joint),
@@ -141,19 +149,21 @@ fn per_joint_ui(ui: &mut egui::Ui, observer: &FuzzyObserver, joint: usize) {
             let mut shown = 0.0;
             for &(k, c) in contributions.iter().take(STRONGEST) {
                 shown += c;
-                ui.monospace(format!(
-                    "rule ({}, {}): {:+.3} = {:+.2} x {:.3}",
-                    k / m + 1,
-                    k % m + 1,
-                    c,
-                    weights[k],
-                    phi[k]
+                ui.monospace(tr!(
+                    "workbench-observer-rule",
+                    row = k / m + 1,
+                    column = k % m + 1,
+                    contribution = format!("{c:+.3}"),
+                    weight = format!("{:+.2}", weights[k]),
+                    activation = format!("{:.3}", phi[k])
                 ));
             }
-            ui.weak(format!(
-                "the {STRONGEST} strongest give {shown:.3}; the other {} rules {:.3}",
-                phi.len().saturating_sub(STRONGEST),
-                estimate - shown
+            ui.weak(tr!(
+                "workbench-observer-strongest",
+                strongest = STRONGEST,
+                shown = format!("{shown:.3}"),
+                others = phi.len().saturating_sub(STRONGEST),
+                rest = format!("{:.3}", estimate - shown)
             ));
         });
     });
@@ -196,9 +206,9 @@ fn membership_ui(ui: &mut egui::Ui, grid: &crate::fuzzy::MembershipGrid, input: 
         }
     }
     let outside = if input == clamped {
-        ""
+        String::new()
     } else {
-        " (beyond the span)"
+        tr!("workbench-observer-beyond-span")
     };
     painter.text(
         rect.left_top(),
@@ -259,7 +269,10 @@ fn weights_ui(
     painter.text(
         rect.left_top() + egui::vec2(16.0, 0.0),
         egui::Align2::LEFT_TOP,
-        format!("W; columns {}", names[1].split(',').next().unwrap_or("")),
+        tr!(
+            "workbench-observer-weights-columns",
+            input = names[1].split(',').next().unwrap_or("")
+        ),
         font.clone(),
         text,
     );
@@ -270,10 +283,10 @@ fn weights_ui(
         font,
         text,
     );
-    response.on_hover_text(format!(
-        "the weights of the {} rules, rows the first input's memberships, columns the second's; \
-         red positive, blue negative, the strongest |w| = {scale:.3}; outlined: the most active rule",
-        m * m
+    response.on_hover_text(tr!(
+        "workbench-observer-weights-hover",
+        rules = m * m,
+        strongest = format!("{scale:.3}")
     ));
 }
 
@@ -290,9 +303,11 @@ fn conventional_ui(ui: &mut egui::Ui, observer: &FuzzyObserver, joint: usize) {
         let bin = (((w - low) / width) * HISTOGRAM_BINS as f64) as usize;
         counts[bin.min(HISTOGRAM_BINS - 1)] += 1;
     }
-    ui.label(format!(
-        "{} weights (m^(2n), over every joint's inputs): from {low:.3} to {high:.3}",
-        weights.len()
+    ui.label(tr!(
+        "workbench-observer-conventional",
+        count = weights.len(),
+        low = format!("{low:.3}"),
+        high = format!("{high:.3}")
     ));
     let (rect, _) = ui.allocate_exact_size(egui::vec2(360.0, 60.0), egui::Sense::hover());
     let painter = ui.painter_at(rect);
@@ -328,13 +343,7 @@ fn energy_plot_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
             .collect::<Vec<_>>()
             .into()
     };
-    ui.label(
-        egui::RichText::new(
-            "V(t) = 1/2 s' M s + |W|^2 / (2 beta) (W* taken as 0), 1/2 s' M s with the true \
-             plant's M, and 1/2 s' M0 s with the controller's nominal M0",
-        )
-        .small(),
-    );
+    ui.label(egui::RichText::new(tr!("workbench-observer-energy")).small());
     Plot::new("observer energy")
         .height(110.0)
         .legend(Legend::default())
@@ -348,7 +357,7 @@ fn energy_plot_ui(ui: &mut egui::Ui, run: &Run, scrub: Option<f64>) {
                     .style(egui_plot::LineStyle::Dashed { length: 6.0 }),
             );
             if let Some(t) = scrub {
-                plot_ui.vline(egui_plot::VLine::new("scrubbed time", t));
+                plot_ui.vline(egui_plot::VLine::new(tr!("workbench-observer-scrubbed"), t));
             }
         });
 }

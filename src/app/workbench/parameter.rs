@@ -1,7 +1,9 @@
 //! What the workbench's forms share: a parameter (the sweep's axes, the tuner's gains) with its
 //! default range and its label from the table of tunable fields, and the controller picker.
 
+use crate::app::lang::{names, tr};
 use crate::control::ControllerKind;
+use crate::metrics::Metric;
 use eframe::egui;
 use fuzzyarm_tune::Parameter;
 
@@ -15,19 +17,44 @@ pub fn default_parameter(path: &str) -> Parameter {
     })
 }
 
-/// A parameter's label (its path when it has none).
-pub fn parameter_label(path: &str) -> &str {
-    fuzzyarm_tune::tunable_at(path).map_or(path, |t| t.label)
+/// A parameter's label, as shown (its path when it has none).
+pub fn parameter_label(path: &str) -> String {
+    match fuzzyarm_tune::tunable_at(path) {
+        Some(tunable) => names::field_label(tunable),
+        None => path.to_string(),
+    }
 }
 
-/// The controller a form runs, labelled "controller" (`id` keeps each form's picker apart).
+/// `label, unit` (or the label alone for a ratio), as shown: a colour bar's or a picker's.
+pub fn metric_with_unit(metric: &Metric) -> String {
+    let label = names::metric_label(metric);
+    if metric.unit.is_empty() {
+        label
+    } else {
+        format!("{label}, {}", metric.unit)
+    }
+}
+
+/// `label (unit)` (or the label alone for a ratio), as shown: a row's or a hover's.
+pub fn metric_row_label(metric: &Metric) -> String {
+    let label = names::metric_label(metric);
+    if metric.unit.is_empty() {
+        label
+    } else {
+        format!("{label} ({})", metric.unit)
+    }
+}
+
+/// The controller a form runs, labelled "controller" (`id` keeps each form's picker apart). The
+/// picker shows the controllers' ids (`--controller`'s), each with its name on hover.
 pub fn controller_ui(ui: &mut egui::Ui, id: &str, controller: &mut ControllerKind) {
-    let label = ui.label("controller");
+    let label = ui.label(tr!("workbench-controller"));
     egui::ComboBox::from_id_salt(id)
         .selected_text(controller.name())
         .show_ui(ui, |ui| {
             for kind in ControllerKind::ALL {
-                ui.selectable_value(controller, kind, kind.name());
+                ui.selectable_value(controller, kind, kind.name())
+                    .on_hover_text(names::controller(kind));
             }
         })
         .response
@@ -47,6 +74,33 @@ pub fn plants_and_seed(
     range: std::ops::RangeInclusive<usize>,
     seed: &mut u64,
 ) {
-    labelled(ui, "plants", egui::DragValue::new(plants).range(range));
-    labelled(ui, "seed", egui::DragValue::new(seed));
+    labelled(
+        ui,
+        &tr!("workbench-plants"),
+        egui::DragValue::new(plants).range(range),
+    );
+    labelled(ui, &tr!("workbench-seed"), egui::DragValue::new(seed));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every field of the table has its label in the catalogue, the same in English.
+    #[test]
+    fn every_tunable_field_has_its_label_in_the_catalogue() {
+        crate::app::lang::set(crate::app::lang::Lang::En);
+        for tunable in fuzzyarm_tune::TUNABLE {
+            assert_eq!(
+                parameter_label(tunable.path),
+                tunable.label,
+                "{}",
+                tunable.path
+            );
+        }
+        for metric in crate::metrics::METRICS {
+            assert_eq!(metric_with_unit(metric), metric.label_with_unit());
+            assert_eq!(metric_row_label(metric), metric.row_label());
+        }
+    }
 }

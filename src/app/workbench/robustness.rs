@@ -5,9 +5,10 @@
 //! nominal run, a table of a metric's spread, and the worst plant loadable as the live run.
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
-use super::parameter::{labelled, plants_and_seed};
+use super::parameter::{labelled, metric_row_label, plants_and_seed};
 use super::start::start_row;
 use crate::app::action::{Action, Window};
+use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{controller_color, controller_label};
 use crate::config::Config;
@@ -285,7 +286,7 @@ impl RobustnessForm {
             .map(|(kind, _)| *kind)
             .collect();
         if controllers.is_empty() {
-            return Err("tick a controller the live runs have".into());
+            return Err(tr!("workbench-robust-no-controller"));
         }
         Ok((uncertainty, controllers))
     }
@@ -313,7 +314,7 @@ impl RobustnessView {
         let spec = self.form.spec(config);
         let mut actions = start_row(ui, (Window::Robustness, running), &spec, |_, _| {});
         let Some(task) = &self.task else {
-            ui.weak("no runs yet");
+            ui.weak(tr!("workbench-robust-no-runs"));
             return actions;
         };
         progress_ui(ui, task);
@@ -374,16 +375,16 @@ pub struct SpreadStatus<'a> {
 }
 
 fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
-    ui.label("uncertain plant fields, one per line (LOW..HIGH uniform, MEAN~SD normal):");
+    ui.label(tr!("workbench-robust-fields"));
     ui.add(
         egui::TextEdit::multiline(&mut form.parameters)
             .desired_rows(2)
             .desired_width(f32::INFINITY)
             .code_editor(),
     )
-    .on_hover_text(format!(
-        "the fields: {}",
-        crate::uncertainty::UNCERTAIN_FIELDS
+    .on_hover_text(tr!(
+        "workbench-robust-fields-hover",
+        fields = crate::uncertainty::UNCERTAIN_FIELDS
             .iter()
             .map(|field| field.path)
             .collect::<Vec<_>>()
@@ -395,7 +396,7 @@ fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
             let mut shown = form.joint + 1;
             labelled(
                 ui,
-                "joint",
+                &tr!("workbench-joint"),
                 egui::DragValue::new(&mut shown).range(1..=config.dof()),
             );
             form.joint = shown - 1;
@@ -404,7 +405,8 @@ fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
     ui.horizontal_wrapped(|ui| {
         for (kind, ticked) in &mut form.controllers {
             if config.controllers.contains(kind) {
-                ui.checkbox(ticked, kind.name());
+                ui.checkbox(ticked, kind.name())
+                    .on_hover_text(names::controller(*kind));
             }
         }
     });
@@ -413,17 +415,20 @@ fn form_ui(ui: &mut egui::Ui, form: &mut RobustnessForm, config: &Config) {
 fn progress_ui(ui: &mut egui::Ui, task: &RobustTask) {
     let (done, runs) = task.done();
     let state = match task.state() {
-        State::Running => "running",
-        State::Cancelled => "cancelled",
-        State::Stopped => "stopped",
-        State::Finished => "done",
+        State::Running => tr!("workbench-state-running"),
+        State::Cancelled => tr!("workbench-state-cancelled"),
+        State::Stopped => tr!("workbench-state-stopped"),
+        State::Finished => tr!("workbench-state-done"),
     };
     ui.add(
         egui::ProgressBar::new(done as f32 / runs.max(1) as f32)
-            .text(format!(
-                "{state}: {done} / {runs} runs, {:.1} s on {}",
-                task.elapsed(),
-                task.runner().describe()
+            .text(tr!(
+                "workbench-progress-runs",
+                state = state,
+                done = done,
+                total = runs,
+                seconds = format!("{:.1}", task.elapsed()),
+                runner = task.runner().shown()
             ))
             .desired_height(16.0),
     );
@@ -436,12 +441,20 @@ fn progress_ui(ui: &mut egui::Ui, task: &RobustTask) {
 fn envelopes_ui(ui: &mut egui::Ui, task: &RobustTask, joint: usize) {
     let times = trace_times(task.base.simulation.horizon);
     for (torque, name, unit) in [(false, "position error", "rad"), (true, "torque", "N m")] {
-        ui.label(format!(
-            "{name} of joint {} over {} plants: min-max and 5-95% bands, the nominal plant's run \
-             as a line",
-            joint + 1,
-            task.uncertainty.samples
-        ));
+        let (joint_number, plants) = (joint + 1, task.uncertainty.samples);
+        ui.label(if torque {
+            tr!(
+                "workbench-robust-envelope-torque",
+                joint = joint_number,
+                plants = plants
+            )
+        } else {
+            tr!(
+                "workbench-robust-envelope-error",
+                joint = joint_number,
+                plants = plants
+            )
+        });
         let bands: Vec<(egui::Color32, Band)> = (0..task.controllers.len())
             .map(|c| {
                 (
@@ -546,14 +559,14 @@ fn band_mesh(
 /// The table's metric.
 fn metric_ui(ui: &mut egui::Ui, metric: &mut &'static Metric) {
     ui.horizontal(|ui| {
-        let label = ui.label("metric");
+        let label = ui.label(tr!("workbench-metric"));
         egui::ComboBox::from_id_salt("robust metric")
             .selected_text(metric.key)
             .width(190.0)
             .show_ui(ui, |ui| {
                 for candidate in METRICS {
                     ui.selectable_value(metric, candidate, candidate.key)
-                        .on_hover_text(candidate.row_label());
+                        .on_hover_text(metric_row_label(candidate));
                 }
             })
             .response
@@ -564,18 +577,23 @@ fn metric_ui(ui: &mut egui::Ui, metric: &mut &'static Metric) {
 /// The chosen metric's spread per controller, with its worst plant to load.
 fn table_ui(ui: &mut egui::Ui, task: &RobustTask, metric: &'static Metric) -> Vec<Action> {
     let mut actions = Vec::new();
-    ui.label(format!(
-        "{} over the plants (worst joint), and the plant {} it:",
-        metric.row_label(),
-        match metric.better {
-            Better::Lower => "that maximises",
-            Better::Higher => "that minimises",
-        }
-    ));
+    let row_label = metric_row_label(metric);
+    ui.label(match metric.better {
+        Better::Lower => tr!("workbench-robust-table-maximises", metric = row_label),
+        Better::Higher => tr!("workbench-robust-table-minimises", metric = row_label),
+    });
     egui::Grid::new("robust table")
         .striped(true)
         .show(ui, |ui| {
-            for heading in ["controller", "min", "p50", "p95", "max", "diverged", ""] {
+            for heading in [
+                tr!("workbench-controller"),
+                tr!("workbench-robust-min"),
+                "p50".into(),
+                "p95".into(),
+                tr!("workbench-robust-max"),
+                tr!("workbench-robust-diverged"),
+                String::new(),
+            ] {
                 ui.strong(heading);
             }
             ui.end_row();
@@ -597,21 +615,19 @@ fn table_ui(ui: &mut egui::Ui, task: &RobustTask, metric: &'static Metric) -> Ve
                 match report.worst.iter().find(|w| w.metric == metric.key) {
                     Some(worst) if !task.running() => {
                         let load = ui
-                            .button(format!("load plant {}", worst.sample))
-                            .on_hover_text(
-                                "run this plant live: the configuration that reproduces it",
-                            );
+                            .button(tr!("workbench-robust-load", plant = worst.sample))
+                            .on_hover_text(tr!("workbench-robust-load-hover"));
                         let name = format!("robust.load.{}", kind.name());
                         rects::record(ui.ctx(), name, load.rect);
                         if load.clicked() {
                             actions.push(Action::ApplyAndSay {
                                 config: Box::new(worst.config.clone()),
-                                note: format!(
-                                    "loaded the worst plant of {} for {}: plant {} of seed {}",
-                                    kind.name(),
-                                    metric.key,
-                                    worst.sample,
-                                    task.uncertainty.seed
+                                note: tr!(
+                                    "workbench-robust-loaded",
+                                    controller = kind.name(),
+                                    metric = metric.key,
+                                    plant = worst.sample,
+                                    seed = task.uncertainty.seed.to_string()
                                 ),
                             });
                         }

@@ -2,22 +2,24 @@
 //! the app's one guard sees it.
 
 use crate::app::action::{Action, Window};
+use crate::app::lang::tr;
 use crate::app::layout::rects;
 use eframe::egui;
 
 /// What the Start button says: its label, its place's name for the browser test, its hover.
 pub type StartButton = (&'static str, &'static str, &'static str);
 
-/// Cancel while `running`; else Start, enabled when the form is `ready`.
+/// Cancel while `running`; else Start, enabled when the form is `ready`: `name` is its place's
+/// name, `label` and `hint` its words as shown.
 pub fn start_or_cancel(
     ui: &mut egui::Ui,
     window: Window,
     (running, ready): (bool, bool),
-    (label, name, hint): StartButton,
+    (label, name, hint): (String, &str, String),
 ) -> Option<Action> {
     if running {
         return ui
-            .button("Cancel")
+            .button(tr!("workbench-cancel"))
             .clicked()
             .then_some(Action::CancelJob(window));
     }
@@ -36,11 +38,13 @@ pub fn start_row<T>(
     spec: &Result<T, String>,
     note: impl FnOnce(&mut egui::Ui, &T),
 ) -> Vec<Action> {
-    let Some(button) = window.row().start else {
+    let row = window.row();
+    let Some((_, name, _)) = row.start else {
         return Vec::new();
     };
+    let (label, hint) = row.start_shown();
     ui.horizontal(|ui| {
-        let asked = start_or_cancel(ui, window, (running, spec.is_ok()), button);
+        let asked = start_or_cancel(ui, window, (running, spec.is_ok()), (label, name, hint));
         match spec {
             Err(problem) => {
                 ui.colored_label(ui.visuals().error_fg_color, problem);

@@ -6,10 +6,11 @@
 //! live runs.
 
 use super::job::{Job, Runner, RunnerStatus, State, Task, Work};
-use super::parameter::{controller_ui, default_parameter, parameter_label};
+use super::parameter::{controller_ui, default_parameter, metric_with_unit, parameter_label};
 use super::start::start_row;
 use super::sweep_map::map_ui;
 use crate::app::action::{Action, Window};
+use crate::app::lang::tr;
 use crate::app::layout::rects;
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -146,12 +147,12 @@ impl SweepTask {
     }
 
     /// How the map stands, in a word.
-    fn state_word(&self) -> &'static str {
+    fn state_word(&self) -> String {
         match self.state() {
-            State::Running => "computing",
-            State::Cancelled => "cancelled",
-            State::Stopped => "stopped",
-            State::Finished => "done",
+            State::Running => tr!("workbench-state-computing"),
+            State::Cancelled => tr!("workbench-state-cancelled"),
+            State::Stopped => tr!("workbench-state-stopped"),
+            State::Finished => tr!("workbench-state-done"),
         }
     }
 }
@@ -190,7 +191,7 @@ impl Default for SweepForm {
 impl SweepForm {
     pub fn spec(&self) -> Result<SweepSpec, String> {
         if self.x.path == self.y.path {
-            return Err("choose two different parameters".into());
+            return Err(tr!("workbench-sweep-same-parameters"));
         }
         let axis = |parameter: &Parameter, cells| {
             let checked = Parameter::new(
@@ -258,10 +259,14 @@ impl SweepView {
         let running = self.task.as_ref().is_some_and(Task::running);
         let mut actions = start_row(ui, (Window::Sweep, running), &spec, |ui, spec| {
             let horizon = config.simulation.horizon;
-            ui.weak(format!("{} runs of {horizon} s", spec.cell_count()));
+            ui.weak(tr!(
+                "workbench-sweep-runs-of",
+                count = spec.cell_count(),
+                horizon = format!("{horizon}")
+            ));
         });
         let Some(task) = &self.task else {
-            ui.weak("no map yet");
+            ui.weak(tr!("workbench-sweep-no-map"));
             return actions;
         };
         progress_ui(ui, task);
@@ -277,12 +282,12 @@ impl SweepView {
                 self.loaded = Some(index);
                 Action::ApplyAndSay {
                     config: Box::new(loaded),
-                    note: format!(
-                        "loaded the map's cell: {} = {}, {} = {}",
-                        spec.x.parameter.path,
-                        short_number(x),
-                        spec.y.parameter.path,
-                        short_number(y)
+                    note: tr!(
+                        "workbench-sweep-loaded",
+                        x = spec.x.parameter.path.as_str(),
+                        x_value = short_number(x),
+                        y = spec.y.parameter.path.as_str(),
+                        y_value = short_number(y)
                     ),
                 }
             }
@@ -314,22 +319,22 @@ impl SweepView {
 fn form_ui(ui: &mut egui::Ui, form: &mut SweepForm, config: &Config) {
     ui.horizontal(|ui| {
         controller_ui(ui, "sweep controller", &mut form.controller);
-        let label = ui.label("metric");
+        let label = ui.label(tr!("workbench-metric"));
         egui::ComboBox::from_id_salt("sweep metric")
-            .selected_text(form.metric.label_with_unit())
+            .selected_text(metric_with_unit(form.metric))
             .width(180.0)
             .show_ui(ui, |ui| {
                 for metric in METRICS {
-                    ui.selectable_value(&mut form.metric, metric, metric.label_with_unit());
+                    ui.selectable_value(&mut form.metric, metric, metric_with_unit(metric));
                 }
             })
             .response
             .labelled_by(label.id);
     });
     if !config.controllers.contains(&form.controller) {
-        ui.weak(format!(
-            "{} is not among the live runs: the map still runs it on this configuration",
-            form.controller.name()
+        ui.weak(tr!(
+            "workbench-sweep-not-live",
+            controller = form.controller.name()
         ));
     }
     parameter_ui(ui, "x", &mut form.x, &mut form.x_cells);
@@ -345,7 +350,10 @@ fn parameter_ui(ui: &mut egui::Ui, id: &str, parameter: &mut Parameter, cells: &
             .show_ui(ui, |ui| {
                 for tunable in TUNABLE {
                     if ui
-                        .selectable_label(parameter.path == tunable.path, tunable.label)
+                        .selectable_label(
+                            parameter.path == tunable.path,
+                            parameter_label(tunable.path),
+                        )
                         .clicked()
                     {
                         *parameter = default_parameter(tunable.path);
@@ -360,19 +368,19 @@ fn parameter_ui(ui: &mut egui::Ui, id: &str, parameter: &mut Parameter, cells: &
         ui.add(
             egui::DragValue::new(&mut parameter.low)
                 .speed(speed)
-                .prefix("from "),
+                .prefix(tr!("workbench-range-from")),
         );
         ui.add(
             egui::DragValue::new(&mut parameter.high)
                 .speed(speed)
-                .prefix("to "),
+                .prefix(tr!("workbench-range-to")),
         );
-        ui.checkbox(&mut parameter.log, "log")
-            .on_hover_text("cells evenly spaced on a logarithmic scale (a positive range)");
+        ui.checkbox(&mut parameter.log, tr!("workbench-log"))
+            .on_hover_text(tr!("workbench-sweep-log-hover"));
         ui.add(
             egui::DragValue::new(cells)
                 .range(fuzzyarm_tune::sweep::AXIS_CELLS)
-                .suffix(" cells"),
+                .suffix(tr!("workbench-sweep-cells-suffix")),
         );
     });
 }
@@ -381,26 +389,24 @@ fn progress_ui(ui: &mut egui::Ui, task: &SweepTask) {
     let (done, total) = (task.map.done(), task.map.cells.len());
     ui.add(
         egui::ProgressBar::new(done as f32 / total.max(1) as f32)
-            .text(format!(
-                "{}: {done} / {total} runs, {:.1} s on {}",
-                task.state_word(),
-                task.elapsed(),
-                task.runner().describe()
+            .text(tr!(
+                "workbench-progress-runs",
+                state = task.state_word(),
+                done = done,
+                total = total,
+                seconds = format!("{:.1}", task.elapsed()),
+                runner = task.runner().shown()
             ))
             .desired_height(16.0),
     );
     if let Runner::Frames(why) = task.runner() {
-        ui.label(format!(
-            "No batch workers ({why}): the map is computed in a slice of each frame, slower."
-        ))
-        .on_hover_text(
-            "README, \"The web build\": the page's workers and what happens without them",
-        );
+        ui.label(tr!("workbench-sweep-no-workers", why = why.as_str()))
+            .on_hover_text(tr!("workbench-no-workers-hover"));
     }
     if task.state() == State::Stopped && !task.map.complete() {
         ui.colored_label(
             ui.visuals().error_fg_color,
-            "the sweep's threads stopped before the map was complete",
+            tr!("workbench-sweep-stopped-incomplete"),
         );
     }
 }

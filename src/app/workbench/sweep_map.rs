@@ -1,7 +1,8 @@
 //! The sweep map drawn: its cells in colour, the axes, the hovered cell's readout and the colour
 //! bar; a click loads a cell.
 
-use super::parameter::parameter_label;
+use super::parameter::{metric_with_unit, parameter_label};
+use crate::app::lang::tr;
 use crate::config::Config;
 use crate::format::significant;
 use crate::metrics::Metric;
@@ -108,10 +109,7 @@ pub(super) fn map_ui(
             .on_hover_ui_at_pointer(|ui| readout_ui(ui, map, base, index));
     }
     ui.horizontal_wrapped(|ui| {
-        ui.weak(
-            "crossed grey: diverged   white ring: the step-size predictor rejects it   \
-             dark: not measured or not valid",
-        );
+        ui.weak(tr!("workbench-map-legend"));
     });
     (hovered.filter(|_| response.clicked()), grid.rect)
 }
@@ -202,11 +200,7 @@ fn axes_ui(
             text,
         );
     }
-    let y_name = painter.layout_no_wrap(
-        parameter_label(&spec.y.parameter.path).to_string(),
-        font,
-        text,
-    );
+    let y_name = painter.layout_no_wrap(parameter_label(&spec.y.parameter.path), font, text);
     painter.add(
         egui::epaint::TextShape::new(
             egui::pos2(rect.min.x, grid.rect.center().y + y_name.size().x / 2.0),
@@ -230,31 +224,35 @@ fn readout_ui(ui: &mut egui::Ui, map: &SweepMap, base: &Config, index: usize) {
         short(y)
     ));
     let Some(cell) = map.cells[index].as_ref() else {
-        ui.weak("not computed yet");
+        ui.weak(tr!("workbench-map-not-computed"));
         return;
     };
     let outcome = match &cell.outcome {
         CellOutcome::Measured(v) => {
-            format!("{} = {}", spec.metric.label_with_unit(), value_text(*v))
+            format!("{} = {}", metric_with_unit(spec.metric), value_text(*v))
         }
-        CellOutcome::Unmeasured => {
-            format!("{} does not measure this metric", spec.controller.name())
+        CellOutcome::Unmeasured => tr!(
+            "workbench-map-unmeasured",
+            controller = spec.controller.name()
+        ),
+        CellOutcome::Diverged(d) => tr!(
+            "workbench-map-diverged",
+            time = format!("{:.3}", d.time),
+            reason = d.reason.as_str()
+        ),
+        CellOutcome::Invalid(message) => {
+            tr!("workbench-map-invalid", message = message.as_str())
         }
-        CellOutcome::Diverged(d) => format!("diverged at t = {:.3} s: {}", d.time, d.reason),
-        CellOutcome::Invalid(message) => format!("not a valid setting: {message}"),
     };
     ui.label(outcome);
     if let Some(metrics) = &cell.metrics {
         let peak = metrics.peak_abs_tau.iter().copied().fold(0.0, f64::max);
-        ui.weak(format!("peak |tau| = {peak:.1} N m"));
+        ui.weak(tr!("workbench-map-peak-tau", peak = format!("{peak:.1}")));
     }
     if cell.rejected {
-        ui.colored_label(
-            ui.visuals().warn_fg_color,
-            "the step-size predictor rejects this setting",
-        );
+        ui.colored_label(ui.visuals().warn_fg_color, tr!("workbench-map-rejected"));
     }
-    ui.weak("click: load this setting into the live runs");
+    ui.weak(tr!("workbench-map-click"));
 }
 
 fn colour_bar_ui(
@@ -273,7 +271,7 @@ fn colour_bar_ui(
     painter.text(
         egui::pos2(grid.center().x, grid.min.y - 3.0),
         egui::Align2::CENTER_BOTTOM,
-        metric.label_with_unit(),
+        metric_with_unit(metric),
         font.clone(),
         text,
     );
@@ -310,7 +308,7 @@ fn colour_bar_ui(
         painter.text(
             egui::pos2(bar.max.x + 3.0, bar.max.y + 2.0),
             egui::Align2::LEFT_TOP,
-            "log",
+            tr!("workbench-log"),
             font,
             text,
         );

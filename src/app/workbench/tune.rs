@@ -4,10 +4,13 @@
 //! applied to the live runs and pinned against the design it started from.
 
 use super::job::{Runner, RunnerStatus, State, Task};
-use super::parameter::{controller_ui, default_parameter, parameter_label, plants_and_seed};
+use super::parameter::{
+    controller_ui, default_parameter, metric_row_label, parameter_label, plants_and_seed,
+};
 use super::start::start_row;
-use super::tuning::{FreshCheck, TuneTask};
+use super::tuning::{FreshCheck, STOPPED, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
+use crate::app::lang::tr;
 use crate::app::layout::rects;
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -102,7 +105,7 @@ impl TuneForm {
             })
             .collect::<Result<_, _>>()?;
         if parameters.is_empty() {
-            return Err("choose at least one parameter".into());
+            return Err(tr!("workbench-tune-no-parameter"));
         }
         Ok(TuneSpec {
             controller: self.controller,
@@ -246,7 +249,7 @@ impl TuneView {
             robust: task.spec.robust.is_some(),
             fresh: FreshStatus::of(&task.fresh),
             runner: task.runner().status(),
-            error: task.error.as_deref(),
+            error: task.error.as_deref().or(task.stopped().then_some(STOPPED)),
         })
     }
 }
@@ -258,39 +261,51 @@ fn fresh_ui(ui: &mut egui::Ui, task: &TuneTask) {
         return;
     };
     let fresh = robust.fresh().uncertainty;
-    let plants = format!("{} fresh plants (seed {})", fresh.samples, fresh.seed);
+    let plants = tr!(
+        "workbench-tune-fresh-plants",
+        count = fresh.samples,
+        seed = fresh.seed.to_string()
+    );
     match &task.fresh {
         None if task.checking() => {
-            ui.weak(format!("checking the start and the best on {plants}"));
+            ui.weak(tr!("workbench-tune-checking", plants = plants.as_str()));
         }
         None => {}
         Some(Err(why)) => {
             ui.colored_label(
                 ui.visuals().error_fg_color,
-                format!("the check on {plants} failed: {why}"),
+                tr!(
+                    "workbench-tune-check-failed",
+                    plants = plants.as_str(),
+                    why = why.as_str()
+                ),
             );
         }
         Some(Ok(check)) => {
             let (start, best) = (fresh_worst(&check.start), fresh_worst(&check.best));
             let compared = match (start, best) {
-                (Some(start), Some(best)) => format!(
-                    "start {start:.4e}, best {best:.4e} ({:.2}x lower)",
-                    start / best
+                (Some(start), Some(best)) => tr!(
+                    "workbench-tune-fresh-compared",
+                    start = format!("{start:.4e}"),
+                    best = format!("{best:.4e}"),
+                    ratio = format!("{:.2}", start / best)
                 ),
-                _ => format!(
-                    "start {}, best {}",
-                    fresh_outcome(&check.start),
-                    fresh_outcome(&check.best)
+                _ => tr!(
+                    "workbench-tune-fresh-outcomes",
+                    start = fresh_outcome(&check.start),
+                    best = fresh_outcome(&check.best)
                 ),
             };
-            ui.label(format!(
-                "on {plants}: worst {} {compared}, checked in {:.1} s on {}",
-                task.spec.cost.key,
-                check.seconds,
-                task.runner().describe()
+            ui.label(tr!(
+                "workbench-tune-fresh-result",
+                plants = plants.as_str(),
+                cost = task.spec.cost.key,
+                compared = compared,
+                seconds = format!("{:.1}", check.seconds),
+                runner = task.runner().shown()
             ));
             if check.best.feasible {
-                ui.weak("every limit held on every fresh plant");
+                ui.weak(tr!("workbench-tune-fresh-held"));
             } else {
                 let (failed, samples) = check
                     .best
@@ -301,14 +316,16 @@ fn fresh_ui(ui: &mut egui::Ui, task: &TuneTask) {
                     .best
                     .divergence
                     .iter()
-                    .map(|d| format!("diverged ({})", d.reason))
+                    .map(|d| tr!("workbench-tune-diverged", reason = d.reason.as_str()))
                     .chain(check.best.violated.iter().cloned())
                     .collect();
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
-                    format!(
-                        "the best fails on {failed} of {samples} fresh plants: {}",
-                        why.join("; ")
+                    tr!(
+                        "workbench-tune-fresh-fails",
+                        failed = failed,
+                        samples = samples,
+                        why = why.join("; ")
                     ),
                 );
             }
@@ -330,8 +347,13 @@ fn fresh_worst(evaluation: &fuzzyarm_tune::Evaluation) -> Option<f64> {
 fn fresh_outcome(evaluation: &fuzzyarm_tune::Evaluation) -> String {
     match (fresh_worst(evaluation), &evaluation.divergence) {
         (Some(worst), _) => format!("{worst:.4e}"),
-        (None, Some(divergence)) => format!("diverged ({})", divergence.reason),
-        (None, None) => "not measured".into(),
+        (None, Some(divergence)) => {
+            tr!(
+                "workbench-tune-diverged",
+                reason = divergence.reason.as_str()
+            )
+        }
+        (None, None) => tr!("workbench-tune-not-measured"),
     }
 }
 
@@ -348,7 +370,7 @@ fn metric_combo(
         .show_ui(ui, |ui| {
             for candidate in METRICS.iter().filter(|m| allowed(m)) {
                 ui.selectable_value(metric, candidate, candidate.key)
-                    .on_hover_text(candidate.row_label());
+                    .on_hover_text(metric_row_label(candidate));
             }
         });
 }
@@ -358,24 +380,24 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
         controller_ui(ui, "tune controller", &mut form.controller);
         // A robust point is a run on every plant.
         ui.label(if form.robust {
-            "points at most"
+            tr!("workbench-tune-points-at-most")
         } else {
-            "runs at most"
+            tr!("workbench-tune-runs-at-most")
         });
         let evaluations = ui.add(egui::DragValue::new(&mut form.evaluations).range(10..=2000));
         rects::record(ui.ctx(), "tune.evaluations", evaluations.rect);
     });
     ui.horizontal(|ui| {
-        ui.label("minimise the worst joint's");
+        ui.label(tr!("workbench-tune-minimise"));
         // A cost is minimised: a metric better when higher can only be a limit.
         metric_combo(ui, "tune cost", &mut form.cost, |m| {
             m.better == Better::Lower
         });
     });
-    ui.label("subject to, on every joint:");
+    ui.label(tr!("workbench-tune-subject-to"));
     limits_ui(ui, &mut form.limits);
     robust_ui(ui, form);
-    ui.label("over (ranges searched):");
+    ui.label(tr!("workbench-tune-over-ranges"));
     egui::ScrollArea::vertical()
         .max_height(170.0)
         .id_salt("tune parameters")
@@ -394,7 +416,8 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
                             *tuned,
                             egui::DragValue::new(&mut parameter.high).speed(speed),
                         );
-                        ui.add_enabled(*tuned, egui::Checkbox::new(&mut parameter.log, "log"));
+                        let log = egui::Checkbox::new(&mut parameter.log, tr!("workbench-log"));
+                        ui.add_enabled(*tuned, log);
                         ui.end_row();
                     }
                 });
@@ -404,11 +427,8 @@ fn form_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
 /// Over uncertain plants: the fields, the plants, the seed, the statistic and the corners.
 fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
     let robust = ui
-        .checkbox(&mut form.robust, "over uncertain plants")
-        .on_hover_text(
-            "every point runs on the same sampled plants: the cost is a statistic of theirs, \
-             and the limits hold on every plant",
-        );
+        .checkbox(&mut form.robust, tr!("workbench-tune-robust"))
+        .on_hover_text(tr!("workbench-tune-robust-hover"));
     rects::record(ui.ctx(), "tune.robust", robust.rect);
     if !form.robust {
         return;
@@ -421,7 +441,7 @@ fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
     );
     ui.horizontal(|ui| {
         plants_and_seed(ui, &mut form.plants, 1..=256, &mut form.seed);
-        let label = ui.label("statistic");
+        let label = ui.label(tr!("workbench-tune-statistic"));
         egui::ComboBox::from_id_salt("tune statistic")
             .selected_text(form.statistic.name())
             .width(60.0)
@@ -432,10 +452,8 @@ fn robust_ui(ui: &mut egui::Ui, form: &mut TuneForm) {
             })
             .response
             .labelled_by(label.id);
-        ui.checkbox(&mut form.corners, "corners").on_hover_text(
-            "the uniform box's corners among the plants, where an effect that grows with a \
-             parameter is at its worst",
-        );
+        ui.checkbox(&mut form.corners, tr!("workbench-tune-corners"))
+            .on_hover_text(tr!("workbench-tune-corners-hover"));
     });
 }
 
@@ -456,7 +474,7 @@ fn limits_ui(ui: &mut egui::Ui, limits: &mut Vec<Limit>) {
                 });
             let speed = limit.bound.abs() * 0.01;
             ui.add(egui::DragValue::new(&mut limit.bound).speed(speed));
-            if ui.small_button("remove").clicked() {
+            if ui.small_button(tr!("workbench-tune-remove")).clicked() {
                 remove = Some(index);
             }
         });
@@ -464,7 +482,7 @@ fn limits_ui(ui: &mut egui::Ui, limits: &mut Vec<Limit>) {
     if let Some(index) = remove {
         limits.remove(index);
     }
-    if ui.small_button("add a limit").clicked() {
+    if ui.small_button(tr!("workbench-tune-add-limit")).clicked() {
         limits.push(Limit {
             metric: crate::metrics::metric("peak_abs_tau").unwrap_or(&METRICS[0]),
             comparison: Comparison::AtMost,
@@ -473,48 +491,76 @@ fn limits_ui(ui: &mut egui::Ui, limits: &mut Vec<Limit>) {
     }
 }
 
+/// The search's progress bar: its state, evaluations out of the budget, time and runner.
+fn progress_ui(ui: &mut egui::Ui, task: &TuneTask) {
+    let (evaluations, max) = task.progress.map_or((0, task.spec.max_evaluations), |p| {
+        (p.evaluations, p.max_evaluations)
+    });
+    let state = match task.state() {
+        State::Running if task.checking() => tr!("workbench-state-checking"),
+        State::Running => tr!("workbench-state-tuning"),
+        State::Cancelled => tr!("workbench-state-cancelled"),
+        State::Finished | State::Stopped => tr!("workbench-state-done"),
+    };
+    let seconds = format!(
+        "{:.1}",
+        task.tuned_seconds.unwrap_or_else(|| task.elapsed())
+    );
+    let runner = task.tuned_runner.as_ref().unwrap_or(task.runner()).shown();
+    let progress = if task.spec.robust.is_some() {
+        tr!(
+            "workbench-progress-points",
+            state = state,
+            done = evaluations,
+            total = max,
+            seconds = seconds,
+            runner = runner
+        )
+    } else {
+        tr!(
+            "workbench-progress-runs",
+            state = state,
+            done = evaluations,
+            total = max,
+            seconds = seconds,
+            runner = runner
+        )
+    };
+    ui.add(
+        egui::ProgressBar::new((evaluations as f32 / max.max(1) as f32).min(1.0))
+            .text(progress)
+            .desired_height(16.0),
+    );
+}
+
 /// The progress, the best against the start, and "Apply and pin".
 fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
     if let Some(error) = &task.error {
         ui.colored_label(ui.visuals().error_fg_color, error);
         return Vec::new();
     }
-    let (evaluations, max) = task.progress.map_or((0, task.spec.max_evaluations), |p| {
-        (p.evaluations, p.max_evaluations)
-    });
-    let state = match task.state() {
-        State::Running if task.checking() => "tuned, checking",
-        State::Running => "tuning",
-        State::Cancelled => "cancelled",
-        State::Finished | State::Stopped => "done",
-    };
-    let unit = if task.spec.robust.is_some() {
-        "points"
-    } else {
-        "runs"
-    };
-    ui.add(
-        egui::ProgressBar::new((evaluations as f32 / max.max(1) as f32).min(1.0))
-            .text(format!(
-                "{state}: {evaluations} / {max} {unit}, {:.1} s on {}",
-                task.tuned_seconds.unwrap_or_else(|| task.elapsed()),
-                task.tuned_runner
-                    .as_ref()
-                    .unwrap_or(task.runner())
-                    .describe()
-            ))
-            .desired_height(16.0),
-    );
+    if task.stopped() {
+        ui.colored_label(ui.visuals().error_fg_color, tr!("workbench-tune-stopped"));
+        return Vec::new();
+    }
+    progress_ui(ui, task);
     let cost = task.spec.cost.key;
     match (&task.best, task.start.as_ref().map(|s| s.cost)) {
         (Some(best), Some(start)) => {
             let over = task.spec.robust.as_ref().map_or(String::new(), |r| {
-                format!(" ({} over {} plants)", r.statistic, r.uncertainty.samples)
+                tr!(
+                    "workbench-tune-over-plants",
+                    statistic = r.statistic.name(),
+                    count = r.uncertainty.samples
+                )
             });
-            ui.label(format!(
-                "best {cost}{over} = {:.4e} (start {start:.4e}, {:.2}x lower)",
-                best.cost,
-                start / best.cost
+            ui.label(tr!(
+                "workbench-tune-best",
+                cost = cost,
+                over = over,
+                best = format!("{:.4e}", best.cost),
+                start = format!("{start:.4e}"),
+                ratio = format!("{:.2}", start / best.cost)
             ));
             let values: Vec<String> = task
                 .spec
@@ -528,20 +574,19 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
             if !at_edge.is_empty() {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
-                    format!(
-                        "at the edge of its range: {} (a wider range may find better)",
-                        at_edge.join(", ")
-                    ),
+                    tr!("workbench-tune-at-edge", fields = at_edge.join(", ")),
                 );
             }
         }
         (None, Some(start)) => {
-            ui.label(format!(
-                "no feasible setting yet (start {cost} = {start:.4e})"
+            ui.label(tr!(
+                "workbench-tune-none-feasible",
+                cost = cost,
+                start = format!("{start:.4e}")
             ));
         }
         _ => {
-            ui.weak("evaluating the start");
+            ui.weak(tr!("workbench-tune-evaluating-start"));
         }
     }
     fresh_ui(ui, task);
@@ -551,11 +596,8 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
     // The search's result is final once it finished, whether or not the check is done.
     let clicked = (!task.running() || task.checking())
         && ui
-            .button("Apply and pin")
-            .on_hover_text(
-                "pin the starting configuration and the tuned one as designs, compared, and \
-                 run the tuned one live",
-            )
+            .button(tr!("workbench-tune-apply-pin"))
+            .on_hover_text(tr!("workbench-tune-apply-pin-hover"))
             .clicked();
     if !clicked {
         return Vec::new();
@@ -563,9 +605,10 @@ fn result_ui(ui: &mut egui::Ui, task: &TuneTask) -> Vec<Action> {
     vec![Action::Design(DesignAction::PinTuned {
         start: Box::new(task.base.clone()),
         best: Box::new(best.config.clone()),
-        note: format!(
-            "applied the tuned setting ({:.2}x lower {cost}), compared with the start",
-            start.cost / best.cost
+        note: tr!(
+            "workbench-tune-applied",
+            ratio = format!("{:.2}", start.cost / best.cost),
+            cost = cost
         ),
     })]
 }

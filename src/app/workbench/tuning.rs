@@ -14,6 +14,9 @@ use std::sync::atomic::AtomicBool;
 /// runs) is never split, so a frame may take longer.
 pub const TUNE_BUDGET_SECONDS: f64 = 0.05;
 
+/// The status's error when the tuning's work stopped unexpectedly.
+pub const STOPPED: &str = "the tuning stopped unexpectedly";
+
 /// What a tuning reports.
 pub enum TuneUpdate {
     /// The start, evaluated.
@@ -404,9 +407,6 @@ impl Task for TuneTask {
         for update in updates {
             self.take(update, runner);
         }
-        if self.state() == State::Stopped && self.error.is_none() {
-            self.error = Some("the tuning stopped unexpectedly".into());
-        }
     }
 }
 
@@ -425,6 +425,12 @@ impl TuneTask {
             error: None,
             job: Job::start(work),
         }
+    }
+
+    /// Whether the work stopped without finishing, and without a reason of its own ([`STOPPED`]
+    /// in the status; the window says it in the UI's language).
+    pub fn stopped(&self) -> bool {
+        self.state() == State::Stopped && self.error.is_none()
     }
 
     /// Whether the search finished and its best is being checked on fresh plants.

@@ -1,0 +1,138 @@
+# views: es
+# Las barras sobre las vistas, la columna de gráficas, la tabla de métricas, la leyenda de la vista del brazo.
+
+## La barra superior: el transporte
+views-play = Reproducir
+views-pause = Pausa
+views-play-hover = Espacio
+views-step = Avanzar
+views-step-hover = un periodo de control (flecha derecha)
+views-reset = Reiniciar
+views-reset-hover = volver a t = 0 (Retroceso)
+views-reset-embed-hover = volver a t = 0
+views-speed = velocidad
+views-speed-hover = ] la duplica, [ la reduce a la mitad
+views-run-to-end = Ejecutar hasta { $horizon } s
+views-run-to-end-hover = simular hasta el final del horizonte de las métricas lo más rápido posible
+views-full-app-link-hover = la aplicación completa con esta configuración
+views-dismiss = descartar
+
+## La barra superior: la lectura
+views-readout = t = { $time } s   { $factor }x tiempo real   { $fps } fotogramas/s   app { $app } ms (máx. { $max })
+views-readout-recording = grabando un clip: la vista en directo espera
+views-readout-hover =
+    tiempo simulado; factor de tiempo real medido; fotogramas por segundo (intervalo mediano de los últimos 60 fotogramas); el tiempo de CPU propio de la aplicación por fotograma, simulación incluida (mediana y máximo de los últimos 60 fotogramas; la teselación, el pintado y la GPU se suman aparte)
+
+## El menú Lecciones
+views-lessons = Lecciones
+views-lesson-does-not-check = { $title } (no supera la comprobación)
+views-lesson-loading = { $title } (cargando…)
+views-record-lesson = Grabar una lección…
+views-record-lesson-hover = escribir una lección en la aplicación: cada paso conserva los ajustes, las vistas y el texto que le dé
+views-open-lesson-file = Abrir un archivo de lección…
+views-open-lesson-file-hover = el JSON de una lección (assets/lesson.schema.json); soltarlo sobre la ventana también lo abre
+
+## Guardar PNG
+views-save-png = Guardar PNG
+views-save-png-hover = una imagen para un material de clase: las gráficas con rótulos de ejes, unidades y leyenda, en la ventana de tiempo que muestran
+
+## Grabar (un clip)
+views-record = Grabar
+views-record-hover = un GIF animado del brazo y las gráficas desde el instante actual, exacto por fotograma: el fotograma k muestra t0 + k / fps
+views-record-nothing-shown = no se muestra ninguna vista del brazo ni gráfica
+views-recording-progress = grabando { $frame }/{ $frames }
+views-record-cancel = Cancelar
+views-record-duration = duración
+views-record-fps = fotogramas por segundo
+views-record-frames =
+    { $count ->
+        [one] { $count } fotograma
+       *[other] { $count } fotogramas
+    }
+views-record-start = Empezar a grabar
+
+## Las hojas de una pantalla estrecha
+views-sheet-controls = Controles
+views-sheet-lesson = Lección
+views-sheet-menu = Menú
+views-sheet-hide = Ocultar
+views-sheet-hide-hover = volver a las vistas
+
+## La vista del brazo
+views-arm-view = vista del brazo
+views-arm-splitter = ancho de la vista del brazo (arrastrar, o teclas de flecha)
+views-follow = seguir
+views-follow-hover = La herramienta va adonde ponga su objetivo: arrastre el disco amarillo, o mantenga pulsadas W A S D (y Q E en 3D) con la vista enfocada. Las ejecuciones se reinician sobre él; desactivado: la referencia anterior
+views-robot-shape = forma del robot
+views-robot-shape-hover = Dibujar las mallas del robot a partir de su URDF (los brazos son líneas finas que las atraviesan); desactivado: cápsulas
+views-path-moved = la trayectoria de la herramienta se desplazó ({ $x }, { $y }, { $z }) m
+views-arm-legend-push = ctrl-arrastrar (cmd-arrastrar) o mantener pulsado un brazo: empujarlo
+views-arm-legend-follow = amarillo: el objetivo seguido (arrastrar su disco, o W A S D Q E: la herramienta va hacia allí)
+views-arm-legend-path = amarillo: la trayectoria de la herramienta (arrastrar su disco para moverla)
+views-arm-legend-scrubbed = en el historial: t = { $time } s (ahora { $now } s)   fantasma: pose deseada{ $path }
+views-arm-legend-time = t = { $time } s   fantasma: pose deseada{ $path }
+views-arm-legend-time-zoom = t = { $time } s   fantasma: pose deseada{ $path }   arrastrar: desplazar, rueda o pellizco: zoom
+views-arm-legend-turn = arrastrar: girar, mayús-arrastrar o dos dedos: desplazar, rueda o pellizco: zoom
+views-arm-legend-pinned = brazos tenues: diseños fijados { $designs }
+
+## La columna de gráficas
+views-plots-menu = gráficas
+views-plots-menu-hover = qué gráficas dibuja la columna
+views-plots-menu-disabled-hover = el paso de la lección elige las gráficas; ciérrela para elegirlas
+views-plots-scrolling = desplazamiento
+views-plots-window = ventana
+views-plots-full-history = historial completo
+views-plots-joint = articulación { $joint } ({ $style })
+views-plots-joint-note = articulación { $joint } { $style }
+views-plots-only-joint-1 = solo la articulación 1
+views-plots-all-joints = todas las articulaciones
+views-plots-smooth = suavizado
+views-plots-smooth-hover = líneas con antialiasing, paneles rellenos y fondos de gráfica rellenos. Desactivado por defecto cuando la página o la ventana no tiene GPU (un renderizador por software como SwiftShader): allí ocupan la mayor parte de cada fotograma, y desactivarlos casi triplica la tasa de fotogramas
+views-plots-scrubbed-time = instante del historial
+views-plot-caption = { $title } ({ $unit })
+views-line-solid = continua
+views-line-dashed = discontinua
+views-line-dotted = punteada
+views-line-short-dashes = guiones cortos
+views-line-sparse-dots = puntos dispersos
+views-line-long-dashes = guiones largos
+views-line-dense-dots = puntos densos
+
+## La línea de tiempo
+views-timeline-time = tiempo
+views-timeline-time-hover = recorrer el historial guardado (o arrastrar sobre cualquier gráfica): las gráficas marcan el instante, la vista del brazo muestra ese momento y «Bifurcar aquí» reinicia todas las ejecuciones desde allí
+views-timeline-fork = Bifurcar aquí
+views-timeline-fork-hover = volver a este instante en todas las ejecuciones y continuar desde allí con las ganancias actuales; el historial anterior se conserva
+views-timeline-live = En directo
+views-timeline-live-hover = volver al instante más reciente
+views-timeline-hint = arrastre el deslizador de tiempo o una gráfica para recorrer el historial
+
+## La tabla de métricas
+views-metrics-per-joint = por articulación, la articulación 1 arriba
+views-metrics-per-shown-joint = por articulación: articulaciones { $joints } (las que muestran las gráficas)
+views-metrics-over = Métricas en [0, { $horizon } s]; { $which }
+views-metrics-over-partial = Métricas en [0, { $horizon } s] (parciales: aún no se ha alcanzado el horizonte); { $which }
+views-metrics-controller = controlador
+views-metrics-cost = coste
+views-metrics-cost-hover = milisegundos de reloj por segundo simulado de esta ejecución, medidos mientras se calcula aquí, en esta máquina y en este navegador, desde que la ejecución (re)comenzó
+views-metrics-versus = frente a { $design }
+views-metrics-versus-hover = el diseño fijado '{ $design }' en t = { $time } s; cada celda: su valor y, después, el cambio de la ejecución en directo respecto a él (verde: mejor, rojo: peor, según la peor articulación)
+views-metrics-l2-held = se cumple, B/J_s { $margin }
+views-metrics-l2-not-held = NO se cumple
+views-metrics-path-warning = trayectoria: { $warning }
+views-metrics-diverged = { $controller }: { $divergence } — esta ejecución se detuvo; las demás continúan
+
+## Las afirmaciones del artículo
+views-claims-intro = Las afirmaciones del artículo (sección { $section }) junto a esta ejecución{ $differs }. Se cumple: una cifra o un cociente leído en las gráficas del artículo (~x) dentro de un factor { $slack } de ella, en cualquier sentido; una cota del artículo (<= x) tal como se enuncia; 'ours' marca un umbral nuestro donde el artículo no da cifra; la proporción del observador (> 1: el observador ayuda, < 1: perjudica) no es una afirmación. El modelo es el consistente (véase '{ controls-section-faithfulness }' en el panel izquierdo): donde una afirmación no se cumple, la cifra del artículo no se deduce de él.
+views-claims-differs = {" "}(la configuración difiere del preajuste al que se refieren las cifras del artículo)
+views-claims-claim = afirmación
+views-claims-expected = esperado
+views-claims-measured = medido
+views-claims-verdict = veredicto
+views-claims-assumes = supone { $assumes }
+views-claims-so-far = { $verdict } (por ahora)
+views-claims-baseline = Las comparaciones con una referencia base suponen { $gains }.
+views-verdict-held = se cumple
+views-verdict-not-held = no se cumple
+views-verdict-not-measured = no medido
+views-verdict-reference = como referencia
