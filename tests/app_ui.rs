@@ -372,7 +372,16 @@ fn paused_wgpu_harness_of(size: egui::Vec2) -> Option<Harness<'static, FuzzyArmA
 /// readout and the runs' measured costs masked (the frame time, the real-time factor and the
 /// costs differ from run to run; the boxes are wider than those labels can grow).
 fn snapshot_without_readout(harness: &mut Harness<'static, FuzzyArmApp>, name: &str) {
-    let readout = harness.get_by_label_contains("real time").rect();
+    // The readout in any language: `t = ... s ... ms ...` (a label's text is its value).
+    let readout = harness
+        .query_all_by_label_contains(" ms")
+        .find(|node| {
+            let node = node.accesskit_node();
+            let text = node.label().or_else(|| node.value()).unwrap_or_default();
+            text.starts_with("t = ")
+        })
+        .expect("the readout")
+        .rect();
     let mut masks = vec![egui::Rect::from_min_size(
         readout.min,
         egui::vec2(560.0, readout.height()),
@@ -406,6 +415,37 @@ fn snapshot_of_the_main_view() {
     harness.state_mut().step_exact(16_000);
     harness.run_steps(2);
     snapshot_without_readout(&mut harness, "main_view");
+}
+
+/// The page in Chinese on the `chattering` lesson's second step: the lesson's own translation,
+/// the panel, the bar and the plots in the catalogue's words, drawn with the Chinese font.
+#[test]
+fn snapshot_of_a_lesson_in_chinese() {
+    use fuzzyarm::app::Action;
+    use fuzzyarm::app::lang::{self, Lang};
+    let Some(mut harness) = paused_wgpu_harness() else {
+        return;
+    };
+    harness
+        .ctx
+        .set_missing_glyph_policy(egui::MissingGlyphPolicy::Panic);
+    harness.state_mut().set_smooth(true);
+    let ctx = harness.ctx.clone();
+    harness.state_mut().apply(&ctx, Action::SetLang(Lang::ZhCn));
+    harness.state_mut().apply(
+        &ctx,
+        Action::OpenLesson {
+            name: "chattering".into(),
+            step: 0,
+        },
+    );
+    harness.state_mut().step_exact(8_000);
+    harness.run_steps(3);
+    let lesson = fuzzyarm::lesson::load("chattering").unwrap();
+    harness.get_by_label(lesson.title_in("zh-CN"));
+    harness.get_by_label(&lang::text("controls-section-gains"));
+    snapshot_without_readout(&mut harness, "lesson_in_chinese");
+    lang::set(Lang::En);
 }
 
 /// A valid configuration with every slider-bound value outside its slider's range.
@@ -3464,4 +3504,59 @@ fn follow_mode_leads_the_tool_by_keys_and_by_the_disc() {
     harness.run_steps(2);
     assert_eq!(harness.state().config().trajectory, trajectory);
     assert!(harness.state().config().path.is_none());
+}
+
+/// Every language draws the bar, the whole left panel (every section open) and every workbench
+/// window with each glyph in a font (a missing glyph panics here: no box drawn in its place),
+/// in the catalogue's words; the Display menu switches the language as a user does.
+#[test]
+fn every_language_draws_its_words_with_no_missing_glyph() {
+    use fuzzyarm::app::Action;
+    use fuzzyarm::app::lang::{self, Lang};
+    use fuzzyarm::app::workbench::WINDOWS;
+    for language in Lang::ALL {
+        let mut harness = harness();
+        harness.state_mut().set_playing(false);
+        harness
+            .ctx
+            .set_missing_glyph_policy(egui::MissingGlyphPolicy::Panic);
+        let ctx = harness.ctx.clone();
+        harness.state_mut().apply(&ctx, Action::SetLang(language));
+        harness.run_steps(2);
+        assert_eq!(lang::current(), language);
+        for key in [
+            "controls-section-simulation",
+            "controls-section-configuration",
+            "controls-section-display",
+            "controls-section-faithfulness",
+        ] {
+            harness.get_by_label(&lang::text(key)).click();
+            harness.run_steps(2);
+        }
+        harness.get_by_label(&lang::text("controls-section-gains"));
+        for row in WINDOWS {
+            harness
+                .state_mut()
+                .apply(&ctx, Action::SetWindow(row.window, true));
+            harness.run_steps(2);
+        }
+        harness.key_press(egui::Key::Questionmark);
+        harness.run_steps(2);
+    }
+    // The menu, as a user chooses: Spanish by its own name, then English again.
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    harness.get_by_label("Display").click();
+    harness.run_steps(2);
+    for (from, to) in [("English", "Español"), ("Español", "English")] {
+        harness
+            .get_by_label_contains(&lang::text("controls-language"))
+            .click();
+        harness.run_steps(2);
+        harness.get_by_label(to).click();
+        harness.run_steps(2);
+        assert_eq!(lang::current().endonym(), to, "from {from}");
+    }
+    harness.get_by_label("Display");
 }
