@@ -259,10 +259,14 @@ pub const URL_ORIGIN: &str = "configuration in the URL";
 pub fn origin_text(origin: &str) -> String {
     match origin {
         "the pasted text" => tr!("lab-origin-pasted"),
-        "the course page's configuration" => tr!("lab-origin-course"),
+        COURSE_ORIGIN => tr!("lab-origin-course"),
         other => other.to_string(),
     }
 }
+
+/// Where a configuration the course page sent comes from, in English (errors keep it so; the
+/// top bar shows [`origin_text`]).
+pub const COURSE_ORIGIN: &str = "the course page's configuration";
 
 /// "1 problem", "3 problems", in the UI's language.
 fn problems_text(errors: &[FieldError]) -> String {

@@ -161,15 +161,18 @@ impl FuzzyArmApp {
     ) -> Option<AppError> {
         let preferred = io::page::preferred_languages();
         let browser = Lang::preferred(preferred.iter().map(String::as_str));
-        let from_link = fragment.lang.as_deref().map(|tag| {
-            Lang::from_tag(tag).ok_or_else(|| lang::UnknownLang(tag.to_string(), browser.code()))
-        });
         let from_storage = stored.as_deref().and_then(Lang::from_tag);
-        let (lang, chosen, problem) = match (from_link, from_storage) {
-            (Some(Ok(lang)), _) => (lang, true, None),
-            (Some(Err(unknown)), _) => (browser, false, Some(unknown.into())),
-            (None, Some(lang)) => (lang, true, None),
-            (None, None) => (browser, false, None),
+        // Without the link's, the one chosen before, else the browser's.
+        let fallback = from_storage.map_or((browser, false), |lang| (lang, true));
+        let (lang, chosen, problem) = match fragment.lang.as_deref() {
+            Some(tag) => match Lang::from_tag(tag) {
+                Some(lang) => (lang, true, None),
+                None => {
+                    let unknown = lang::UnknownLang(tag.to_string(), fallback.0.code());
+                    (fallback.0, fallback.1, Some(unknown.into()))
+                }
+            },
+            None => (fallback.0, fallback.1, None),
         };
         self.shell.set_lang(ctx, lang, chosen);
         problem

@@ -107,76 +107,6 @@ pub fn legend_color(kind: ControllerKind) -> Color32 {
 }
 
 /// A controller's name in its colour, readable on the panel behind it.
-/// Each controller's marker on its lines, so runs differ by shape as well as by colour (a
-/// reader who cannot tell the hues apart, a picture printed in grey).
-pub fn controller_marker(kind: ControllerKind) -> egui_plot::MarkerShape {
-    use egui_plot::MarkerShape;
-    match kind {
-        ControllerKind::Pd => MarkerShape::Circle,
-        ControllerKind::Smc => MarkerShape::Square,
-        ControllerKind::L2 => MarkerShape::Diamond,
-        ControllerKind::Proposed => MarkerShape::Up,
-        ControllerKind::Conventional => MarkerShape::Down,
-        ControllerKind::Script => MarkerShape::Cross,
-    }
-}
-
-/// A legend's entry: the controller's marker, then `text`, in its colour, as one widget (a
-/// wrapped row never parts them; a screen reader reads `text`).
-pub fn legend_entry_ui(ui: &mut egui::Ui, kind: ControllerKind, text: &str) -> egui::Response {
-    let color = text_color_on(ui, controller_color(kind));
-    let font = egui::TextStyle::Body.resolve(ui.style());
-    let galley = ui.painter().layout_no_wrap(text.to_string(), font, color);
-    let (marker, gap) = (0.7 * galley.size().y, 2.0);
-    let size = egui::vec2(marker + gap + galley.size().x, galley.size().y);
-    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
-    let key = egui::Rect::from_min_size(rect.min, egui::vec2(marker, rect.height()));
-    paint_marker(ui.painter(), key, kind);
-    let at = egui::pos2(key.max.x + gap, rect.min.y);
-    ui.painter().galley(at, galley, color);
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, text));
-    response
-}
-
-/// A controller's marker centred in `rect`, in its colour: the shapes egui_plot draws.
-fn paint_marker(painter: &egui::Painter, rect: egui::Rect, kind: ControllerKind) {
-    use egui_plot::MarkerShape;
-    let color = controller_color(kind);
-    let (c, r) = (rect.center(), 0.4 * rect.width());
-    let at = |x: f32, y: f32| c + egui::vec2(x * r, y * r);
-    let filled = |points: Vec<egui::Pos2>| {
-        painter.add(egui::Shape::convex_polygon(
-            points,
-            color,
-            egui::Stroke::NONE,
-        ));
-    };
-    match controller_marker(kind) {
-        MarkerShape::Circle => {
-            painter.circle_filled(c, r, color);
-        }
-        MarkerShape::Square => filled(vec![
-            at(-0.8, -0.8),
-            at(0.8, -0.8),
-            at(0.8, 0.8),
-            at(-0.8, 0.8),
-        ]),
-        MarkerShape::Diamond => filled(vec![
-            at(0.0, 1.0),
-            at(-1.0, 0.0),
-            at(0.0, -1.0),
-            at(1.0, 0.0),
-        ]),
-        MarkerShape::Up => filled(vec![at(0.0, -1.0), at(0.87, 0.5), at(-0.87, 0.5)]),
-        MarkerShape::Down => filled(vec![at(0.0, 1.0), at(-0.87, -0.5), at(0.87, -0.5)]),
-        _ => {
-            let stroke = egui::Stroke::new(1.5, color);
-            painter.line_segment([at(-0.8, -0.8), at(0.8, 0.8)], stroke);
-            painter.line_segment([at(-0.8, 0.8), at(0.8, -0.8)], stroke);
-        }
-    }
-}
-
 pub fn controller_label(
     ui: &mut egui::Ui,
     kind: ControllerKind,
@@ -299,17 +229,6 @@ pub fn smooth_by_default(render_state: Option<&eframe::egui_wgpu::RenderState>) 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// No two controllers share a marker: a run is told apart by its shape alone.
-    #[test]
-    fn every_controller_has_its_own_marker() {
-        let shapes: Vec<_> = ControllerKind::EVERY.map(controller_marker).to_vec();
-        for (i, a) in shapes.iter().enumerate() {
-            for b in &shapes[i + 1..] {
-                assert_ne!(a, b, "{shapes:?}");
-            }
-        }
-    }
 
     /// WCAG 2.1's contrast for graphics such as plot lines (1.4.11).
     const GRAPHICS_CONTRAST: f64 = 3.0;

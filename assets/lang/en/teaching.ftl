@@ -74,7 +74,6 @@ teaching-record-solution-empty = change the settings so they meet the goal, then
 teaching-record-no-goal = the last step has no goal
 
 ## The course page (#lms-origin=)
-teaching-course-config = the course page's configuration
 teaching-course-bad-origin = #lms-origin={ $origin }: not an origin (http:// or https://, a host, a port at most); the page tells no course page
 teaching-course-unread-origin = #lms-origin={ $origin }: not an origin the browser reads
 teaching-course-no-window = no window

@@ -34,12 +34,12 @@ access-key-slower = la mitad de velocidad
 access-key-escape-app = cancelar el clip que se está grabando; si no, cerrar la última ventana abierta
 access-key-escape-text = cancelar el clip que se está grabando (y salir del campo)
 access-key-sheet = esta hoja de teclas
-access-key-target-up = mover el punto seguido hacia arriba
-access-key-target-down = mover el punto seguido hacia abajo
-access-key-target-left = mover el punto seguido hacia la izquierda
-access-key-target-right = mover el punto seguido hacia la derecha
-access-key-target-nearer = acercar el punto seguido (3D)
-access-key-target-farther = alejar el punto seguido (3D)
+access-key-target-up = mover el objetivo seguido hacia arriba
+access-key-target-down = mover el objetivo seguido hacia abajo
+access-key-target-left = mover el objetivo seguido hacia la izquierda
+access-key-target-right = mover el objetivo seguido hacia la derecha
+access-key-target-nearer = acercar el objetivo seguido (3D)
+access-key-target-farther = alejar el objetivo seguido (3D)
 
 ## The keys sheet (workbench/keys_sheet.rs)
 
@@ -49,7 +49,7 @@ access-key-name-backspace = Retroceso
 access-key-name-escape = Esc
 access-keys-free = Sin nada con el foco (o con la vista del brazo)
 access-keys-app = En cualquier lugar fuera de un campo de texto
-access-keys-arm-view = Con el foco en la vista del brazo (haga clic en ella o llegue con Tab)
+access-keys-arm-view = Con el foco en la vista del brazo (haz clic en ella o llega con Tab)
 access-keys-text = En un campo de texto
 access-keys-widgets = Las teclas propias de los controles
 access-keys-tab = Tab, Mayús+Tab
@@ -57,17 +57,17 @@ access-keys-tab-does = el control siguiente o el anterior, en el orden de la dis
 access-keys-press = Intro, Espacio
 access-keys-press-does = pulsar el botón con el foco, marcar la casilla con el foco
 access-keys-step = Flecha izquierda, Flecha derecha
-access-keys-step-does = mover un paso el control deslizante con el foco
+access-keys-step-does = mover un paso el deslizador con el foco
 access-keys-page = Re Pág, Av Pág
-access-keys-page-does = mover el control deslizante con el foco una décima parte de su recorrido
+access-keys-page-does = mover el deslizador con el foco una décima parte de su recorrido
 access-keys-ends = Inicio, Fin
-access-keys-ends-does = los extremos del control deslizante con el foco
+access-keys-ends-does = los extremos del deslizador con el foco
 access-keys-escape = Esc
 access-keys-escape-does = salir de un campo de texto o del editor de la ley de control (donde Tab sangra); cerrar un menú
 access-keys-apply = Ctrl+Intro
 access-keys-apply-does = aplicar la ley de control del editor
 access-keys-arrows = flechas
-access-keys-arrows-does = en la vista del brazo, no actúan como teclas de la aplicación mientras esta tiene el foco
+access-keys-arrows-does = en la vista del brazo, no actúan como teclas de la aplicación mientras la vista tiene el foco
 
 ## The page's overlay (access/dom.rs, access/mirror.rs)
 

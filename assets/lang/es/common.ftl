@@ -8,24 +8,24 @@ controller-smc = modo deslizante
 controller-l2 = L2 robusto, sin observador
 controller-proposed = L2 + difuso adaptativo (por articulación)
 controller-conventional = L2 + difuso convencional
-controller-script = su script
+controller-script = tu script
 
 ## Campos ajustables: el nombre de un deslizador y su texto emergente
 
 field-control-c-name = c (pendiente de deslizamiento)
-field-control-c-help = s = e' + c e (Eq. 6; la Eq. 6 impresa dice c e', una errata: con c e' la variable de deslizamiento no contendría el error de posición). La usan el SMC y las leyes L2.
+field-control-c-help = s = e' + c e (ec. 6; la ec. 6 impresa dice c e', una errata: con c e' la variable de deslizamiento no contendría el error de posición). La usan el SMC y las leyes L2.
 field-control-observer-beta-name = beta (adaptación)
-field-control-observer-beta-help = Eq. 13: w' = -beta s phi (con el signo impreso; cancela el término cruzado de V)
+field-control-observer-beta-help = ec. 13: w' = -beta s phi (con el signo impreso; cancela el término cruzado de V)
 field-control-l2-lambda-name = lambda (nivel L2)
-field-control-l2-lambda-help = Eq. 12: la ganancia sobre s es 1/(2 lambda^2) + 1/2. Las Eqs. 15-16 impresas elevan beta al cuadrado donde lambda^2 completa el cuadrado; la cota mostrada bajo las métricas usa lambda^2.
+field-control-l2-lambda-help = ec. 12: la ganancia sobre s es 1/(2 lambda^2) + 1/2. Las ecs. 15-16 impresas elevan beta al cuadrado donde lambda^2 completa el cuadrado; la cota mostrada bajo las métricas usa lambda^2.
 field-control-smc-k-name = K (SMC)
-field-control-smc-k-help = el artículo no da ganancia para el SMC; 50 N m es nuestra
+field-control-smc-k-help = el artículo no da ganancia para el SMC; el valor de 50 N m es nuestro
 field-control-smc-boundary-layer-name = capa límite del SMC
 field-control-smc-boundary-layer-help = 0 = sgn(s) exacta; si no, sat(s / ancho)
 field-control-pd-kp-name = Kp (PD)
-field-control-pd-kp-help = la rigidez del PD, por articulación; el artículo no da ganancias PD: 100 N m/rad es nuestra
+field-control-pd-kp-help = la rigidez del PD, por articulación; el artículo no da ganancias PD: el valor de 100 N m/rad es nuestro
 field-control-pd-kd-name = Kd (PD)
-field-control-pd-kd-help = el amortiguamiento del PD, por articulación; el artículo no da ganancias PD: 20 N m s/rad es nuestra
+field-control-pd-kd-help = el amortiguamiento del PD, por articulación; el artículo no da ganancias PD: el valor de 20 N m s/rad es nuestro
 field-control-observer-memberships-name = funciones de pertenencia por entrada
 field-control-observer-memberships-help = las funciones de pertenencia por entrada del observador difuso: m^2 reglas por articulación en el observador propuesto, m^(2n) en el convencional; cambiarlo reinicia desde t = 0
 field-control-observer-width-factor-name = ancho de pertenencia
@@ -52,7 +52,7 @@ plot-torque-title = par tau
 plot-disturbance-label = perturbación
 plot-disturbance-title = perturbación: estimación d_hat frente a la d real
 plot-bound-label = cota L2
-plot-bound-title = cota L2 de la Eq. 12: J_s(t) = int |s|^2 dt, continua, <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0), discontinua; escala logarítmica
+plot-bound-title = cota L2 de la ec. 12: J_s(t) = int |s|^2 dt, continua, <= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0), discontinua; escala logarítmica
 plot-sliding-label = variable de deslizamiento s
 plot-sliding-title = variable de deslizamiento s = e' + c e
 plot-script-label = señales del script

@@ -18,12 +18,12 @@ lab-restart-external-torque = cambió el par externo
 lab-restart-trajectory = cambió la trayectoria
 lab-restart-initial-state = cambió el estado inicial
 lab-restart-simulation = cambiaron los ajustes de la simulación
-lab-forked = bifurcado en t = { $time } s: se conserva la historia anterior
+lab-forked = bifurcado en t = { $time } s: se conserva el historial anterior
 lab-follow-no-link = este brazo no tiene ningún eslabón con el que seguir un objetivo
-lab-follow-on = modo seguimiento: arrastre el disco amarillo, o mantenga W A S D (y Q E en 3-D) con la vista enfocada; la herramienta va hacia allí
+lab-follow-on = modo seguimiento: arrastra el disco amarillo, o mantén W A S D (y Q E en 3D) con el foco en la vista; la herramienta va hacia allí
 lab-copied-link = se copió un enlace con la configuración y los diseños fijados
-lab-design-tuned = ajustado { $number }
-lab-design-before-tune = antes del ajuste { $number }
+lab-design-tuned = sintonizado { $number }
+lab-design-before-tune = antes de la sintonización { $number }
 
 ## Archivos
 
@@ -50,7 +50,7 @@ lab-shape-capsules =
     el robot se dibuja con cápsulas: { $count ->
         [one] de su única malla
        *[other] de sus { $count } mallas
-    }, { $problems }. Arrastre los archivos a la aplicación (o un zip del URDF y sus mallas)
+    }, { $problems }. Arrastra los archivos a la aplicación (o un zip del URDF y sus mallas)
 lab-shape-missing =
     { $count ->
         [one] falta { $count }
@@ -61,7 +61,7 @@ lab-shape-unreadable =
         [one] { $count } ilegible
        *[other] { $count } ilegibles
     } ({ $files })
-lab-shape-and = {", y "}
+lab-shape-and = {" y "}
 lab-shape-skipped = la forma del robot omite { $count } de sus elementos visuales: { $visuals }
 
 ## Imágenes y clips
@@ -70,10 +70,10 @@ lab-picture-target-window = ventana completa
 lab-picture-target-views = brazo y gráficas
 lab-picture-target-arm = vista del brazo
 lab-picture-saved = se guardó { $file } ({ $width } x { $height } píxeles)
-lab-picture-of-window = la ventana
-lab-picture-of-views = las vistas
-lab-picture-of-arm = el brazo
-lab-picture-of-plot = la gráfica { $plot }
+lab-picture-of-window = de la ventana
+lab-picture-of-views = de las vistas
+lab-picture-of-arm = del brazo
+lab-picture-of-plot = de la gráfica { $plot }
 lab-clip-saved =
     se guardó { $file }: { $frames ->
         [one] { $frames } fotograma
@@ -99,16 +99,16 @@ lab-error-preset-unknown = no hay ningún preajuste llamado '{ $name }'; los pre
 lab-error-preset-invalid = el preajuste '{ $name }' no es válido (un defecto de compilación): { $error }
 lab-error-fork = no se bifurcó: { $error }
 lab-error-fork-restart = no se bifurcó: una bifurcación conserva la estructura de las ejecuciones; { $reasons }, lo que requiere reiniciar desde t = 0
-lab-error-fork-history = no se bifurcó: t = { $time } s está fuera de la historia conservada ({ $from } a { $to } s)
+lab-error-fork-history = no se bifurcó: t = { $time } s está fuera del historial conservado ({ $from } a { $to } s)
 lab-error-embed-unknown = #embed: vista desconocida '{ $name }'; las vistas son { $views }; se muestra la aplicación completa
 lab-error-embed-empty = #embed: no se nombró ninguna vista; las vistas son { $views }; se muestra la aplicación completa
 lab-error-lang = #lang={ $tag }: los idiomas son en, es y zh-CN; la página sigue en { $lang }
 lab-error-sweep = no se cargó el ajuste del mapa: { $reason }
 lab-error-start = { $window } no se inició: { $reason }
 lab-window-sweep = Mapa de barrido
-lab-window-tune = Ajuste automático
+lab-window-tune = Sintonización automática
 lab-window-robustness = Robustez
-lab-error-awaiting-prediction = responda primero la pregunta de la lección: las ejecuciones esperan su predicción
+lab-error-awaiting-prediction = responde primero la pregunta de la lección: las ejecuciones esperan tu predicción
 lab-error-download = la descarga falló: { $step }
 lab-error-lesson-unknown = no hay ninguna lección llamada '{ $name }'; las lecciones son: { $lessons }
 lab-error-lesson-invalid = la lección no es válida: { $errors }
@@ -117,16 +117,16 @@ lab-error-lesson-bad-step = #lesson: el paso '{ $step }' no es un número de pas
 lab-error-lesson-rejected = la lección { $origin } no se abrió ({ $problems }); nada cambió
 lab-error-lesson-fetch = no se pudo descargar la lección { $url }: { $reason }
 lab-error-lesson-enter = lección '{ $name }', paso { $step }: { $text }
-lab-error-picture-not-shown = no se tomó la imagen de { $target }: no se muestra
+lab-error-picture-not-shown = no se tomó la imagen { $target }: no se muestra
 lab-error-picture-encode = no se pudo codificar la imagen como PNG: { $error }
-lab-error-picture-none = no se tomó la imagen de { $target }: el renderizador no entregó ninguna; inténtelo de nuevo
+lab-error-picture-none = no se tomó la imagen { $target }: el renderizador no entregó ninguna; inténtalo de nuevo
 lab-error-clip-seconds = no se puede grabar el clip: la duración en segundos debe estar en (0, { $longest }], se recibió { $got }
-lab-error-clip-fps = no se puede grabar el clip: los fps deben ser 5, 10, 20, 25 o 50 (un fotograma de GIF dura centésimas de segundo enteras), se recibió { $got }
+lab-error-clip-fps = no se puede grabar el clip: los fps deben ser 5, 10, 20, 25 o 50 (un fotograma de GIF dura un número entero de centésimas de segundo), se recibió { $got }
 lab-error-clip-one-frame = no se puede grabar el clip: la duración debe ser de al menos un fotograma (1 / fps = { $frame } s), se recibió { $got }
 lab-error-clip-nothing-shown = no se puede grabar el clip: no se muestra ni la vista del brazo ni ninguna gráfica
 lab-error-clip-recording = se está grabando un clip: las ejecuciones esperan hasta que se guarde o se cancele
-lab-error-clip-picture = no se puede grabar el clip: se está tomando una imagen; grabe cuando se haya guardado
-lab-error-clip-stopped = no se puede grabar el clip: todas las ejecuciones se detuvieron en t = { $time } s (vea la tabla de métricas); reinicie primero
+lab-error-clip-picture = no se puede grabar el clip: se está tomando una imagen; graba cuando se haya guardado
+lab-error-clip-stopped = no se puede grabar el clip: todas las ejecuciones se detuvieron en t = { $time } s (mira la tabla de métricas); reinicia primero
 lab-error-clip-moved = se detuvo el clip: las ejecuciones avanzaron fuera de la grabación; no se guardó nada
 lab-error-clip-no-picture = se detuvo el clip: el renderizador no entregó imagen del fotograma { $frame } tras pedirla 6 veces; no se guardó nada
 lab-error-clip-too-large = no se puede grabar el clip: { $width } x { $height } píxeles es más de lo que admite un GIF (65535 por lado)

@@ -1,16 +1,16 @@
 # teaching: es
 
 ## The lesson panel
-teaching-no-lesson = No hay ninguna lección abierta: elija una en el menú Lecciones o añada &lesson=NAME al enlace ({ $names }).
+teaching-no-lesson = No hay ninguna lección abierta: elige una en el menú Lecciones o añade &lesson=NAME al enlace ({ $names }).
 teaching-step-of = Paso { $step } de { $count }: { $title }
 teaching-previous = Anterior
 teaching-next = Siguiente
 teaching-reset-step = Reiniciar paso
 teaching-reset-step-hover = de nuevo la configuración propia del paso, desde t = 0
 teaching-close = Cerrar
-teaching-rejected-fix = Corrija el archivo (fuzzyarm lesson check FILE muestra lo mismo) y vuelva a abrirlo.
+teaching-rejected-fix = Corrige el archivo (fuzzyarm lesson check FILE muestra lo mismo) y vuelve a abrirlo.
 teaching-dismiss = Descartar
-teaching-look-at = Observe: { $views }
+teaching-look-at = Observa: { $views }
 teaching-open-observer = Abrir «Dentro del observador»
 
 ## A step's goal
@@ -21,15 +21,15 @@ teaching-condition-waits = en espera
 teaching-run-to-end = Ejecutar hasta el final
 teaching-run-to-end-hover = simular hasta el final del horizonte tan rápido como pueda la máquina
 teaching-show-me = Mostrar cómo
-teaching-show-me-hover = reiniciar el paso con cambios que cumplen el objetivo
+teaching-show-me-hover = reiniciar el paso con cambios que cumplan el objetivo
 teaching-goal-met = Objetivo cumplido
 teaching-goal-not-met = No cumplido (evaluado en t = { $at } s)
 teaching-goal-waiting = Se evalúa en t = { $at } s (ahora { $now } s); los valores hasta ahora:
 
 ## A step's prediction
 teaching-predict = Predicción
-teaching-predict-waiting = Las ejecuciones esperan en t = 0 a su respuesta.
-teaching-predicted = Su predicción: { $choice }.
+teaching-predict-waiting = Las ejecuciones esperan en t = 0 a tu respuesta.
+teaching-predicted = Tu predicción: { $choice }.
 teaching-predict-measured-at = Se mide en t = { $at } s (ahora { $now } s).
 teaching-run-to-answer = Ejecutar hasta la respuesta
 teaching-predict-not-measured = No medido: { $problem }
@@ -42,10 +42,10 @@ teaching-direction-same = aproximadamente igual
 
 ## The Lessons menu
 teaching-menu-loading = en camino desde el sitio
-teaching-menu-broken = esta lección no supera la comprobación: ábrala para ver por qué
+teaching-menu-broken = esta lección no supera la comprobación: ábrela para ver por qué
 
 ## Recording a lesson
-teaching-record-intro = Prepare la aplicación tal como debe empezar la lección y comience a grabar. Cada paso guarda la configuración cambiada desde el paso anterior, las vistas mostradas, un texto y, opcionalmente, un objetivo.
+teaching-record-intro = Prepara la aplicación tal como debe empezar la lección y comienza a grabar. Cada paso guarda la configuración cambiada desde el paso anterior, las vistas mostradas, un texto y, opcionalmente, un objetivo.
 teaching-record-start = Empezar a grabar aquí
 teaching-record-lesson-title = título de la lección
 teaching-record-summary = resumen
@@ -55,7 +55,7 @@ teaching-record-steps =
        *[other] { $count } pasos grabados
     }
 teaching-record-remove-last = Quitar el último
-teaching-record-solution-intro = Ahora cambie la configuración hasta que cumpla el objetivo y grábela: es lo que aplica «Mostrar cómo».
+teaching-record-solution-intro = Ahora cambia la configuración hasta que cumpla el objetivo y grábala: es lo que aplica «Mostrar cómo».
 teaching-record-solution = Grabar la solución
 teaching-record-solution-done = solución grabada
 teaching-record-step-done = paso grabado
@@ -63,22 +63,21 @@ teaching-record-export = Exportar lección (JSON)
 teaching-record-discard = Descartar
 teaching-record-step-heading = Paso { $step }
 teaching-record-title = título
-teaching-record-text-hint = qué pide el paso a la clase que observe o haga
+teaching-record-text-hint = lo que el paso pide a la clase que observe o haga
 teaching-record-no-changes = no ha cambiado ninguna configuración desde el paso anterior
 teaching-record-keeps = guarda: { $changes }
 teaching-record-highlight = resaltar:
 teaching-record-goal = un objetivo sobre una métrica en vivo
-teaching-record-threshold-hover = el umbral; escríbalo
+teaching-record-threshold-hover = el umbral; escríbelo
 teaching-record-goal-text-label = texto del objetivo
-teaching-record-goal-text = Consiga que { $metric } de { $controller } sea { $comparison } { $threshold }.
-teaching-record-solution-first = grabe primero la solución del último paso
+teaching-record-goal-text = Consigue que { $metric } de { $controller } sea { $comparison } { $threshold }.
+teaching-record-solution-first = graba primero la solución del último paso
 teaching-record-needs-text = el paso necesita un título y un texto
 teaching-record-no-step = no hay ningún paso grabado
-teaching-record-solution-empty = cambie la configuración para que cumpla el objetivo y después grábela
+teaching-record-solution-empty = cambia la configuración para que cumpla el objetivo y después grábala
 teaching-record-no-goal = el último paso no tiene objetivo
 
 ## The course page (#lms-origin=)
-teaching-course-config = la configuración de la página del curso
 teaching-course-bad-origin = #lms-origin={ $origin }: no es un origen (http:// o https://, un host y como mucho un puerto); la página no informa a ninguna página de curso
 teaching-course-unread-origin = #lms-origin={ $origin }: no es un origen que el navegador pueda leer
 teaching-course-no-window = no hay ventana

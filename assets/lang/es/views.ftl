@@ -19,7 +19,7 @@ views-dismiss = descartar
 
 ## La barra superior: la lectura
 views-readout = t = { $time } s   { $factor }x tiempo real   { $fps } fotogramas/s   app { $app } ms (máx. { $max })
-views-readout-recording = grabando un clip: la vista en directo espera
+views-readout-recording = grabando un clip: la vista en vivo espera
 views-readout-hover =
     tiempo simulado; factor de tiempo real medido; fotogramas por segundo (intervalo mediano de los últimos 60 fotogramas); el tiempo de CPU propio de la aplicación por fotograma, simulación incluida (mediana y máximo de los últimos 60 fotogramas; la teselación, el pintado y la GPU se suman aparte)
 
@@ -28,7 +28,7 @@ views-lessons = Lecciones
 views-lesson-does-not-check = { $title } (no supera la comprobación)
 views-lesson-loading = { $title } (cargando…)
 views-record-lesson = Grabar una lección…
-views-record-lesson-hover = escribir una lección en la aplicación: cada paso conserva los ajustes, las vistas y el texto que le dé
+views-record-lesson-hover = escribir una lección en la aplicación: cada paso conserva los ajustes, las vistas y el texto que le des
 views-open-lesson-file = Abrir un archivo de lección…
 views-open-lesson-file-hover = el JSON de una lección (assets/lesson.schema.json); soltarlo sobre la ventana también lo abre
 
@@ -62,7 +62,7 @@ views-sheet-hide-hover = volver a las vistas
 views-arm-view = vista del brazo
 views-arm-splitter = ancho de la vista del brazo (arrastrar, o teclas de flecha)
 views-follow = seguir
-views-follow-hover = La herramienta va adonde ponga su objetivo: arrastre el disco amarillo, o mantenga pulsadas W A S D (y Q E en 3D) con la vista enfocada. Las ejecuciones se reinician sobre él; desactivado: la referencia anterior
+views-follow-hover = La herramienta va adonde pongas su objetivo: arrastra el disco amarillo, o mantén pulsadas W A S D (y Q E en 3D) con el foco en la vista. Las ejecuciones se reinician sobre él; desactivado: la referencia anterior
 views-robot-shape = forma del robot
 views-robot-shape-hover = Dibujar las mallas del robot a partir de su URDF (los brazos son líneas finas que las atraviesan); desactivado: cápsulas
 views-path-moved = la trayectoria de la herramienta se desplazó ({ $x }, { $y }, { $z }) m
@@ -78,7 +78,7 @@ views-arm-legend-pinned = brazos tenues: diseños fijados { $designs }
 ## La columna de gráficas
 views-plots-menu = gráficas
 views-plots-menu-hover = qué gráficas dibuja la columna
-views-plots-menu-disabled-hover = el paso de la lección elige las gráficas; ciérrela para elegirlas
+views-plots-menu-disabled-hover = el paso de la lección elige las gráficas; ciérrala para elegirlas
 views-plots-scrolling = desplazamiento
 views-plots-window = ventana
 views-plots-full-history = historial completo
@@ -87,7 +87,7 @@ views-plots-joint-note = articulación { $joint } { $style }
 views-plots-only-joint-1 = solo la articulación 1
 views-plots-all-joints = todas las articulaciones
 views-plots-smooth = suavizado
-views-plots-smooth-hover = líneas con antialiasing, paneles rellenos y fondos de gráfica rellenos. Desactivado por defecto cuando la página o la ventana no tiene GPU (un renderizador por software como SwiftShader): allí ocupan la mayor parte de cada fotograma, y desactivarlos casi triplica la tasa de fotogramas
+views-plots-smooth-hover = líneas con antialiasing, paneles rellenos y fondos de gráfica rellenos. Desactivado por defecto cuando la página o la ventana no tiene GPU (un renderizador por software como SwiftShader): allí ocupan la mayor parte de cada fotograma, y desactivarlos aproximadamente triplica la tasa de fotogramas
 views-plots-scrubbed-time = instante del historial
 views-plot-caption = { $title } ({ $unit })
 views-line-solid = continua
@@ -103,9 +103,9 @@ views-timeline-time = tiempo
 views-timeline-time-hover = recorrer el historial guardado (o arrastrar sobre cualquier gráfica): las gráficas marcan el instante, la vista del brazo muestra ese momento y «Bifurcar aquí» reinicia todas las ejecuciones desde allí
 views-timeline-fork = Bifurcar aquí
 views-timeline-fork-hover = volver a este instante en todas las ejecuciones y continuar desde allí con las ganancias actuales; el historial anterior se conserva
-views-timeline-live = En directo
+views-timeline-live = En vivo
 views-timeline-live-hover = volver al instante más reciente
-views-timeline-hint = arrastre el deslizador de tiempo o una gráfica para recorrer el historial
+views-timeline-hint = arrastra el deslizador de tiempo o una gráfica para recorrer el historial
 
 ## La tabla de métricas
 views-metrics-per-joint = por articulación, la articulación 1 arriba
@@ -116,14 +116,14 @@ views-metrics-controller = controlador
 views-metrics-cost = coste
 views-metrics-cost-hover = milisegundos de reloj por segundo simulado de esta ejecución, medidos mientras se calcula aquí, en esta máquina y en este navegador, desde que la ejecución (re)comenzó
 views-metrics-versus = frente a { $design }
-views-metrics-versus-hover = el diseño fijado '{ $design }' en t = { $time } s; cada celda: su valor y, después, el cambio de la ejecución en directo respecto a él (verde: mejor, rojo: peor, según la peor articulación)
+views-metrics-versus-hover = el diseño fijado '{ $design }' en t = { $time } s; cada celda: su valor y, después, el cambio de la ejecución en vivo respecto a él (verde: mejor, rojo: peor, según la peor articulación)
 views-metrics-l2-held = se cumple, B/J_s { $margin }
 views-metrics-l2-not-held = NO se cumple
 views-metrics-path-warning = trayectoria: { $warning }
 views-metrics-diverged = { $controller }: { $divergence } — esta ejecución se detuvo; las demás continúan
 
 ## Las afirmaciones del artículo
-views-claims-intro = Las afirmaciones del artículo (sección { $section }) junto a esta ejecución{ $differs }. Se cumple: una cifra o un cociente leído en las gráficas del artículo (~x) dentro de un factor { $slack } de ella, en cualquier sentido; una cota del artículo (<= x) tal como se enuncia; 'ours' marca un umbral nuestro donde el artículo no da cifra; la proporción del observador (> 1: el observador ayuda, < 1: perjudica) no es una afirmación. El modelo es el consistente (véase '{ controls-section-faithfulness }' en el panel izquierdo): donde una afirmación no se cumple, la cifra del artículo no se deduce de él.
+views-claims-intro = Las afirmaciones del artículo (sección { $section }) junto a esta ejecución{ $differs }. Se cumple: una cifra o un cociente leído en las gráficas del artículo (~x) dentro de un factor { $slack } de ella, en cualquier sentido; una cota del artículo (<= x) tal como se enuncia; 'ours' marca un umbral nuestro donde el artículo no da cifra; la proporción del observador (> 1: el observador ayuda, < 1: perjudica) no es una afirmación. El modelo es el coherente (véase '{ controls-section-faithfulness }' en el panel izquierdo): donde una afirmación no se cumple, la cifra del artículo no se deduce de él.
 views-claims-differs = {" "}(la configuración difiere del preajuste al que se refieren las cifras del artículo)
 views-claims-claim = afirmación
 views-claims-expected = esperado

@@ -1,18 +1,18 @@
 # workbench: es
-# Las ventanas del banco de trabajo: el mapa de barrido, el ajuste automático, la robustez, el
+# Las ventanas del banco de trabajo: el mapa de barrido, la sintonización automática, la robustez, el
 # interior del observador y su ley. Los identificadores y las matemáticas quedan como están.
 
 ## Los títulos de las ventanas y los textos emergentes de la barra superior
 
 workbench-window-sweep-map = Mapa de barrido
 workbench-window-sweep-map-hover = una métrica sobre una rejilla de dos parámetros, calculada en segundo plano
-workbench-window-auto-tune = Ajuste automático
+workbench-window-auto-tune = Sintonización automática
 workbench-window-auto-tune-hover = minimizar una métrica sobre las ganancias elegidas, con límites sobre otras
 workbench-window-robustness = Robustez
 workbench-window-robustness-hover = cada controlador sobre plantas muestreadas: las envolventes de e y tau, la dispersión de una métrica, la peor planta
 workbench-window-inside-the-observer = Dentro del observador
 workbench-window-inside-the-observer-hover = dentro del observador difuso: funciones de pertenencia, pesos, las reglas más fuertes de d_hat, V(t); sigue el instante seleccionado en la línea de tiempo
-workbench-window-your-law = Su ley
+workbench-window-your-law = Tu ley
 workbench-window-your-law-hover = escribir una ley de control en Rhai y ejecutarla junto a las demás, como '{ $script }'
 workbench-window-record-a-lesson = Grabar una lección
 workbench-window-keys = Teclas
@@ -21,15 +21,15 @@ workbench-window-keys = Teclas
 
 workbench-sweep-start = Calcular mapa
 workbench-sweep-start-hover = una ejecución por celda a lo largo del horizonte, en segundo plano: en nativo en hilos, en el navegador en Web Workers (todos los núcleos mientras está en pausa), o en una porción de cada fotograma donde no los hay
-workbench-tune-start = Ajustar
+workbench-tune-start = Sintonizar
 workbench-tune-start-hover = Nelder-Mead desde la configuración en vivo; una ejecución que diverge o rompe un límite es infactible y la búsqueda se aleja de ella
 workbench-robust-start = Ejecutar las plantas
 workbench-robust-start-hover = cada controlador marcado sobre la planta nominal y sobre cada planta muestreada, a lo largo del horizonte, en segundo plano: en nativo en hilos, en el navegador en Web Workers, o en una porción de cada fotograma donde no los hay
 workbench-cancel = Cancelar
 workbench-state-computing = calculando
 workbench-state-running = en ejecución
-workbench-state-tuning = ajustando
-workbench-state-checking = ajustado, comprobando
+workbench-state-tuning = sintonizando
+workbench-state-checking = sintonizado, comprobando
 workbench-state-cancelled = cancelado
 workbench-state-stopped = detenido
 workbench-state-done = terminado
@@ -51,7 +51,7 @@ workbench-metric = métrica
 workbench-plants = plantas
 workbench-seed = semilla
 workbench-joint = articulación
-workbench-log = log
+workbench-log = escala log.
 workbench-range-from = desde{" "}
 workbench-range-to = hasta{" "}
 
@@ -60,7 +60,7 @@ workbench-range-to = hasta{" "}
 
 ## El mapa de barrido
 
-workbench-sweep-same-parameters = elija dos parámetros distintos
+workbench-sweep-same-parameters = elige dos parámetros distintos
 workbench-sweep-runs-of = { $count } ejecuciones de { $horizon } s
 workbench-sweep-no-map = todavía no hay mapa
 workbench-sweep-loaded = celda del mapa cargada: { $x } = { $x_value }, { $y } = { $y_value }
@@ -78,9 +78,9 @@ workbench-map-peak-tau = |tau| máximo = { $peak } N m
 workbench-map-rejected = el predictor del paso rechaza este ajuste
 workbench-map-click = clic: cargar este ajuste en las ejecuciones en vivo
 
-## El ajuste automático
+## La sintonización automática
 
-workbench-tune-no-parameter = elija al menos un parámetro
+workbench-tune-no-parameter = elige al menos un parámetro
 workbench-tune-points-at-most = puntos como máximo
 workbench-tune-runs-at-most = ejecuciones como máximo
 workbench-tune-minimise = minimizar, en la peor articulación,
@@ -93,15 +93,15 @@ workbench-tune-corners = esquinas
 workbench-tune-corners-hover = las esquinas de la caja uniforme entre las plantas, donde un efecto que crece con un parámetro es máximo
 workbench-tune-remove = quitar
 workbench-tune-add-limit = añadir un límite
-workbench-tune-stopped = el ajuste se detuvo de forma inesperada
+workbench-tune-stopped = la sintonización se detuvo de forma inesperada
 workbench-tune-over-plants = {" "}({ $statistic } sobre { $count } plantas)
 workbench-tune-best = mejor { $cost }{ $over } = { $best } (inicio { $start }, { $ratio }x menor)
 workbench-tune-at-edge = en el borde de su intervalo: { $fields } (un intervalo más amplio podría encontrar algo mejor)
 workbench-tune-none-feasible = aún no hay ningún ajuste factible (inicio { $cost } = { $start })
 workbench-tune-evaluating-start = evaluando el inicio
 workbench-tune-apply-pin = Aplicar y fijar
-workbench-tune-apply-pin-hover = fijar la configuración de partida y la ajustada como diseños, comparadas, y ejecutar la ajustada en vivo
-workbench-tune-applied = ajuste aplicado ({ $ratio }x menor { $cost }), comparado con el inicio
+workbench-tune-apply-pin-hover = fijar la configuración de partida y la sintonizada como diseños, comparadas, y ejecutar la sintonizada en vivo
+workbench-tune-applied = se aplicó la configuración sintonizada ({ $ratio }x menor { $cost }), comparada con el inicio
 workbench-tune-fresh-plants = { $count } plantas nuevas (semilla { $seed })
 workbench-tune-checking = comprobando el inicio y el mejor en { $plants }
 workbench-tune-check-failed = la comprobación en { $plants } falló: { $why }
@@ -115,7 +115,7 @@ workbench-tune-not-measured = no medido
 
 ## Las ejecuciones de robustez
 
-workbench-robust-no-controller = marque un controlador que tengan las ejecuciones en vivo
+workbench-robust-no-controller = marca un controlador que tengan las ejecuciones en vivo
 workbench-robust-no-runs = todavía no hay ejecuciones
 workbench-robust-fields = campos inciertos de la planta, uno por línea (LOW..HIGH uniforme, MEAN~SD normal):
 workbench-robust-fields-hover = los campos: { $fields }
@@ -125,15 +125,15 @@ workbench-robust-table-maximises = { $metric } sobre las plantas (peor articulac
 workbench-robust-table-minimises = { $metric } sobre las plantas (peor articulación), y la planta que la minimiza:
 workbench-robust-min = mín
 workbench-robust-max = máx
-workbench-robust-diverged = divergidas
+workbench-robust-diverged = divergentes
 workbench-robust-load = cargar planta { $plant }
 workbench-robust-load-hover = ejecutar esta planta en vivo: la configuración que la reproduce
 workbench-robust-loaded = cargada la peor planta de { $controller } para { $metric }: planta { $plant } de la semilla { $seed }
 
 ## Dentro del observador
 
-workbench-observer-none = no se ejecuta ninguna ley con observador: añada L2 + difuso adaptativo o convencional
-workbench-observer-at-snapshot = en t = { $at } s, la instantánea en o antes del instante seleccionado, { $scrubbed } s (una cada { $every } s)
+workbench-observer-none = no se ejecuta ninguna ley con observador: añade L2 + difuso adaptativo o convencional
+workbench-observer-at-snapshot = en t = { $at } s, la última instantánea no posterior al instante seleccionado ({ $scrubbed } s; una cada { $every } s)
 workbench-observer-live = en vivo, t = { $time } s
 workbench-observer-no-state = no se guardó estado del observador para este instante
 workbench-observer-summary = { $when }; { $rules } reglas por articulación, beta = { $beta }, |W| = { $norm }
@@ -147,16 +147,16 @@ workbench-observer-conventional = { $count } pesos (m^(2n), sobre las entradas d
 workbench-observer-energy = V(t) = 1/2 s' M s + |W|^2 / (2 beta) (tomando W* = 0), 1/2 s' M s con la M de la planta real, y 1/2 s' M0 s con la M0 nominal del controlador
 workbench-observer-scrubbed = instante seleccionado
 
-## Su ley
+## Tu ley
 
-workbench-law-apply = Aplicar (Ctrl+Enter)
+workbench-law-apply = Aplicar (Ctrl+Intro)
 workbench-law-apply-hover = ejecutar esta ley como '{ $script }' junto a las demás; todas las ejecuciones reinician desde t = 0
-workbench-law-apply-disabled = la ley no compila: vea la línea marcada
+workbench-law-apply-disabled = la ley no compila: mira la línea marcada
 workbench-law-observer = observador a su lado (x.dhat)
 workbench-law-observer-hover = el observador difuso adaptativo por articulación se ejecuta junto al script y le entrega su estimación; el par es solo del script
 workbench-law-start-from = Partir de:
-workbench-law-template-hover = sustituir el texto por la plantilla '{ $template }' (puede volver atrás)
-workbench-law-back = volver a su texto
+workbench-law-template-hover = sustituir el texto por la plantilla '{ $template }' (puedes volver atrás)
+workbench-law-back = volver a tu texto
 workbench-law-back-hover = el texto anterior a la última plantilla
 workbench-law-heading = La ley, en Rhai: fn control(x) devuelve el par
 workbench-law-compiles-applied = compila; esta es la ley que se ejecuta como '{ $script }'
@@ -167,7 +167,7 @@ workbench-law-help-called = fn control(x) se llama en cada periodo de control (e
 workbench-law-help-state = x.t, x.dt; x.q, x.dq (medidas); x.qd, x.dqd, x.ddqd (referencia); x.e = q - qd, x.de, x.s = de + c e;
 workbench-law-help-model = x.M, x.C (filas) y x.G: el modelo nominal en (q, q'); x.gains: c, kp, kd, k, boundary_layer, lambda, beta de los deslizadores;
 workbench-law-help-dhat = x.dhat con el observador a su lado; x.state: lo que la última llamada devolvió como estado (vacío en t = 0).
-workbench-law-help-return = Devuelva tau (un array, un número por articulación), o { $map }.
+workbench-law-help-return = Devuelve tau (un array, un número por articulación), o { $map }.
 workbench-law-help-signals = Hasta cuatro señales se dibujan en la gráfica "{ $plot }" (el menú gráficas) y se exportan como script_NAME.
 workbench-law-help-helpers = Funciones auxiliares: add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M).
-workbench-law-help-limit = Cada llamada está limitada a 100.000 operaciones: una ley que entra en un bucle infinito detiene su ejecución indicando el motivo.
+workbench-law-help-limit = Cada llamada está limitada a 100 000 operaciones: una ley que entra en un bucle infinito detiene su ejecución indicando el motivo.

@@ -12,11 +12,11 @@ controller-script = 你的脚本
 ## 可调字段：滑块的名称及其悬停提示
 
 field-control-c-name = c（滑模面斜率）
-field-control-c-help = s = e' + c e（Eq. 6；论文印刷的 Eq. 6 写作 c e'，属印刷错误：若为 c e'，滑模变量将不含位置误差）。SMC 和 L2 控制律使用此参数。
-field-control-observer-beta-name = beta（自适应率）
-field-control-observer-beta-help = Eq. 13：w' = -beta s phi（符号与论文印刷一致；它抵消 V 的交叉项）
+field-control-c-help = s = e' + c e（公式 6；论文印刷的公式 6 写作 c e'，属印刷错误：若为 c e'，滑模变量将不含位置误差）。SMC 和 L2 控制律使用此参数。
+field-control-observer-beta-name = beta（自适应增益）
+field-control-observer-beta-help = 公式 13：w' = -beta s phi（符号与论文印刷一致；它抵消 V 的交叉项）
 field-control-l2-lambda-name = lambda（L2 衰减水平）
-field-control-l2-lambda-help = Eq. 12：s 上的增益为 1/(2 lambda^2) + 1/2。论文印刷的 Eqs. 15-16 在应由 lambda^2 配方之处写成了 beta 的平方；指标下方显示的界使用 lambda^2。
+field-control-l2-lambda-help = 公式 12：s 上的增益为 1/(2 lambda^2) + 1/2。论文印刷的公式 15-16 在应由 lambda^2 配方之处写成了 beta 的平方；指标下方显示的界使用 lambda^2。
 field-control-smc-k-name = K（SMC）
 field-control-smc-k-help = 论文未给出 SMC 增益；50 N m 为本程序所取
 field-control-smc-boundary-layer-name = SMC 边界层
@@ -51,7 +51,7 @@ plot-torque-title = 力矩 tau
 plot-disturbance-label = 扰动
 plot-disturbance-title = 扰动：估计值 d_hat 与真实值 d 对比
 plot-bound-label = L2 界
-plot-bound-title = Eq. 12 的 L2 界：J_s(t) = int |s|^2 dt（实线）<= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0)（虚线）；对数坐标
+plot-bound-title = 公式 12 的 L2 界：J_s(t) = int |s|^2 dt（实线）<= B(t) = lambda^2 int |d|^2 dt + s(0)'M0 s(0)（虚线）；对数坐标
 plot-sliding-label = 滑模变量 s
 plot-sliding-title = 滑模变量 s = e' + c e
 plot-script-label = 脚本信号
@@ -88,7 +88,7 @@ metric-rms-dhat-error-after-1s-column = RMS d_hat - d
 metric-rms-dhat-error-after-1s-about = 观测器估计值与真实扰动的偏差，1 s 之后的均方根（RMS）
 metric-l2-margin-label = L2 裕度 B / J_s
 metric-l2-margin-column = L2 界 J_s <= B
-metric-l2-margin-about = Eq. 12 的 L2 控制律保证 J_s(t) = int_0^t |s|^2 dt <= B(t) = lambda^2 int_0^t |eps|^2 dt + 2 V(0)，其中 V = 1/2 s'M0 s + |W - W*|^2 / (2 beta)。理想权值 W* 未知：W* = 0 总是可取的，因此 eps = d（相对名义模型的真实总扰动），且在 W(0) = 0 时 2 V(0) = s(0)' M0(q(0)) s(0)。B/J_s 表示该界的保守程度。证明针对连续时间控制律；控制周期较大时采样控制可能破坏它，此时这里显示“不成立”。（论文印刷的 Eq. 15-16 把补全平方所用的 lambda^2 写成了 beta^2。）
+metric-l2-margin-about = 公式 12 的 L2 控制律保证 J_s(t) = int_0^t |s|^2 dt <= B(t) = lambda^2 int_0^t |eps|^2 dt + 2 V(0)，其中 V = 1/2 s'M0 s + |W - W*|^2 / (2 beta)。理想权值 W* 未知：W* = 0 总是容许的，因此 eps = d（相对名义模型的真实总扰动），且在 W(0) = 0 时 2 V(0) = s(0)' M0(q(0)) s(0)。B/J_s 表示该界的保守程度。证明针对连续时间控制律；控制周期较大时采样控制可能破坏它，此时这里显示“不成立”。（论文印刷的公式 15-16 把补全平方所用的 lambda^2 写成了 beta^2。）
 
 ## Tunable fields: a picker's or an axis's short label, with the unit
 
@@ -96,16 +96,16 @@ field-control-c-label = c, 1/s
 field-control-observer-beta-label = beta
 field-control-l2-lambda-label = lambda
 field-control-smc-k-label = K (SMC), N m
-field-control-smc-boundary-layer-label = 边界层, rad/s
+field-control-smc-boundary-layer-label = 边界层，rad/s
 field-control-pd-kp-label = Kp, N m/rad
 field-control-pd-kd-label = Kd, N m s/rad
 field-control-observer-memberships-label = 隶属函数数 m
 field-control-observer-width-factor-label = 隶属函数宽度
-field-plant-friction-coulomb-label = 库仑摩擦, N m
+field-plant-friction-coulomb-label = 库仑摩擦，N m
 field-plant-mass-scale-label = 质量失配（比例）
 field-simulation-dt-label = dt, s
-field-simulation-control-period-label = 控制周期, s
-field-simulation-horizon-label = 指标时域, s
+field-simulation-control-period-label = 控制周期，s
+field-simulation-horizon-label = 指标时域，s
 
 ## The law editor's templates
 

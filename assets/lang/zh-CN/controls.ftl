@@ -34,8 +34,8 @@ controls-joints-differ = { $name }，关节 1（各关节不同；按比例缩�
 
 ## 仿真器与论文印刷版本的不同之处
 
-controls-faithfulness-sliding = 论文印刷的 Eq. 6 为 s = e' + c e'。这样 s 将不含位置误差；控制律是建立在 s = e' + c e 之上的，本仿真器也是如此。
-controls-faithfulness-square = Eqs. 15-16 在应由 lambda^2 完成配方之处写成了 beta^2：s 上的增益为 1/(2 lambda^2) + 1/2，指标下方的 L2 界使用 lambda^2。
+controls-faithfulness-sliding = 论文印刷的公式 6 为 s = e' + c e'。这样 s 将不含位置误差；控制律是建立在 s = e' + c e 之上的，本仿真器也是如此。
+controls-faithfulness-square = 公式 15-16 在应由 lambda^2 完成配方之处写成了 beta^2：s 上的增益为 1/(2 lambda^2) + 1/2，指标下方的 L2 界使用 lambda^2。
 controls-faithfulness-inertia = 论文印刷的名义惯性矩阵 M0 不是正定的（在 q2 = pi 处其行列式为负），因此不存在具有该矩阵的机械臂。本程序的机械臂是与印刷常数相一致的模型：两根均匀杆，质量分别为 2/3 kg 和 4/3 kg，长 1.5 m，重力缩放为 1。
 controls-faithfulness-coriolis = 论文印刷的科氏力矩阵与印刷的 M 不对应。此处 C 由 M 的 Christoffel 符号求得，因此 M' - 2C 为斜对称矩阵，这正是稳定性证明所需要的。
 controls-faithfulness-gains = 论文未给出 PD 与滑模控制的增益：Kp = 100、Kd = 20 和 K = 50 N m 为本程序所取，凡与它们进行的比较都会注明。
@@ -61,7 +61,7 @@ controls-rules-over = 超过上限 { $limit }：传统控制器无法运行
 controls-observer-inputs = 输入
 controls-observer-inputs-paper = (e, s) 论文
 controls-modification = 鲁棒修正
-controls-modification-hover = 超出论文范围：限制观测器的权值，而 Eq. 13 会任其漂移（Ioannou 与 Sun）
+controls-modification-hover = 超出论文范围：限制观测器的权值，而公式 13 会任其漂移（Ioannou 与 Sun）
 controls-modification-none = 无（论文原式）
 controls-modification-sigma = sigma 修正
 controls-modification-e = e 修正

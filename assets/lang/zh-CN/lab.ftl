@@ -19,7 +19,7 @@ lab-restart-initial-state = 初始状态已更改
 lab-restart-simulation = 仿真设置已更改
 lab-forked = 已在 t = { $time } s 处分叉：之前的历史予以保留
 lab-follow-no-link = 该机械臂没有可用于跟随目标的连杆
-lab-follow-on = 跟随模式：拖动黄色圆盘，或在视图获得焦点时按住 W A S D（3-D 中还有 Q E）；工具末端会朝那里移动
+lab-follow-on = 跟随模式：拖动黄色圆盘，或在视图获得焦点时按住 W A S D（3D 中还有 Q E）；工具末端会朝那里移动
 lab-copied-link = 已复制包含配置和已固定设计的链接
 lab-design-tuned = 整定后 { $number }
 lab-design-before-tune = 整定前 { $number }
@@ -100,7 +100,7 @@ lab-error-picture-not-shown = 未生成{ $target }的图片：它没有显示
 lab-error-picture-encode = 无法将图片编码为 PNG：{ $error }
 lab-error-picture-none = 未生成{ $target }的图片：渲染器没有给出图像；请重试
 lab-error-clip-seconds = 无法录制片段：时长（秒）必须在 (0, { $longest }] 内，实际为 { $got }
-lab-error-clip-fps = 无法录制片段：fps 必须是 5、10、20、25、50 之一（GIF 的每帧时长为整百分之一秒），实际为 { $got }
+lab-error-clip-fps = 无法录制片段：fps 必须是 5、10、20、25、50 之一（GIF 每帧时长须为百分之一秒的整数倍），实际为 { $got }
 lab-error-clip-one-frame = 无法录制片段：时长至少为一帧（1 / fps = { $frame } s），实际为 { $got }
 lab-error-clip-nothing-shown = 无法录制片段：既没有显示机械臂视图，也没有显示曲线图
 lab-error-clip-recording = 正在录制片段：运行将等待它保存或取消

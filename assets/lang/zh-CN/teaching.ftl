@@ -74,7 +74,6 @@ teaching-record-solution-empty = 请修改设置使其满足目标，然后再�
 teaching-record-no-goal = 最后一步没有目标
 
 ## The course page (#lms-origin=)
-teaching-course-config = 课程页面提供的配置
 teaching-course-bad-origin = #lms-origin={ $origin }：不是有效的源（http:// 或 https://，一个主机，至多一个端口）；页面不会向任何课程页面报告
 teaching-course-unread-origin = #lms-origin={ $origin }：浏览器无法读取该源
 teaching-course-no-window = 没有窗口

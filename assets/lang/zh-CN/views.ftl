@@ -28,7 +28,7 @@ views-lessons = 课程
 views-lesson-does-not-check = { $title }（未通过检查）
 views-lesson-loading = { $title }（加载中…）
 views-record-lesson = 录制课程…
-views-record-lesson-hover = 在应用中编写课程：每个步骤都会保存您给出的设置、视图和文字
+views-record-lesson-hover = 在应用中编写课程：每个步骤都会保存你给出的设置、视图和文字
 views-open-lesson-file = 打开课程文件…
 views-open-lesson-file-hover = 课程的 JSON 文件（assets/lesson.schema.json）；将其拖放到窗口上也可打开
 
@@ -58,7 +58,7 @@ views-sheet-hide-hover = 返回视图
 views-arm-view = 机械臂视图
 views-arm-splitter = 机械臂视图宽度（拖动或使用方向键）
 views-follow = 跟随
-views-follow-hover = 工具会跟随您放置的目标：拖动黄色圆盘，或在视图获得焦点时按住 W A S D（3-D 中还有 Q E）。各运行会在其上重新开始；关闭时：恢复之前的参考轨迹
+views-follow-hover = 工具会跟随你放置的目标：拖动黄色圆盘，或在视图获得焦点时按住 W A S D（3D 中还有 Q E）。各运行会在其上重新开始；关闭时：恢复之前的参考轨迹
 views-robot-shape = 机器人外形
 views-robot-shape-hover = 根据 URDF 绘制机器人的网格（机械臂为穿过其中的细线）；关闭时：胶囊体
 views-path-moved = 工具路径移动了 ({ $x }, { $y }, { $z }) m
@@ -85,7 +85,7 @@ views-plots-all-joints = 所有关节
 views-plots-smooth = 平滑
 views-plots-smooth-hover = 抗锯齿线条、填充面板和填充的曲线图背景。页面或窗口没有 GPU 时（如 SwiftShader 这类软件渲染器）默认关闭：在那里它们占用每帧的大部分时间，关闭后帧率约提高到三倍
 views-plots-scrubbed-time = 回看时刻
-views-plot-caption = { $title } ({ $unit })
+views-plot-caption = { $title }（{ $unit }）
 views-line-solid = 实线
 views-line-dashed = 虚线
 views-line-dotted = 点线
@@ -119,7 +119,7 @@ views-metrics-path-warning = 路径：{ $warning }
 views-metrics-diverged = { $controller }：{ $divergence }——此运行已停止；其余运行继续
 
 ## 论文的论断
-views-claims-intro = 论文的论断（第 { $section } 节）与本次运行对照{ $differs }。成立：从论文曲线图读出的数值或比值（~x）与之相差不超过 { $slack } 倍（偏大或偏小均可）；论文给出的界（<= x）按原文陈述判断；'ours' 表示论文未给出数值时由我们设定的阈值；观测器的占比（> 1：观测器有帮助，< 1：有代价）不是论断。本模型是自洽的模型（见左侧面板中的“{ controls-section-faithfulness }”）：某一论断不成立时，论文的数值并不能由该模型得出。
+views-claims-intro = 论文的论断（第 { $section } 节）与本次运行对照{ $differs }。成立：从论文曲线图读出的数值或比值（~x）与之相差不超过 { $slack } 倍（偏大或偏小均可）；论文给出的界（<= x）按原文陈述判断；“ours”表示论文未给出数值时由我们设定的阈值；观测器的占比（> 1：观测器有帮助，< 1：有代价）不是论断。本模型是自洽的模型（见左侧面板中的“{ controls-section-faithfulness }”）：某一论断不成立时，论文的数值并不能由该模型得出。
 views-claims-differs = （当前配置与论文数值所对应的预设不同）
 views-claims-claim = 论断
 views-claims-expected = 预期

@@ -10,7 +10,7 @@ workbench-window-auto-tune-hover = 在所选增益上最小化一个指标，同
 workbench-window-robustness = 鲁棒性
 workbench-window-robustness-hover = 每个控制器在采样对象上运行：e 与 tau 的包络、指标的分布、最差对象
 workbench-window-inside-the-observer = 观测器内部
-workbench-window-inside-the-observer-hover = 模糊观测器的内部：隶属函数、权重、d_hat 最强的规则、V(t)；跟随拖动到的时刻
+workbench-window-inside-the-observer-hover = 模糊观测器的内部：隶属函数、权值、d_hat 最强的规则、V(t)；跟随拖动到的时刻
 workbench-window-your-law = 你的控制律
 workbench-window-your-law-hover = 用 Rhai 编写控制律，并作为“{ $script }”与其他控制律一同运行
 workbench-window-record-a-lesson = 录制课程
@@ -23,7 +23,7 @@ workbench-sweep-start-hover = 每个单元格在整个时域上运行一次，�
 workbench-tune-start = 整定
 workbench-tune-start-hover = 从当前配置出发的 Nelder-Mead 搜索；发散或违反限制的运行视为不可行，搜索会远离它
 workbench-robust-start = 运行各对象
-workbench-robust-start-hover = 每个勾选的控制器在标称对象和每个采样对象上运行整个时域，在后台完成：本地运行时使用线程，浏览器中使用 Web Worker，若没有则在每帧中分出一段时间计算
+workbench-robust-start-hover = 每个勾选的控制器在名义对象和每个采样对象上运行整个时域，在后台完成：本地运行时使用线程，浏览器中使用 Web Worker，若没有则在每帧中分出一段时间计算
 workbench-cancel = 取消
 workbench-state-computing = 计算中
 workbench-state-running = 运行中
@@ -114,8 +114,8 @@ workbench-robust-no-controller = 请勾选一个当前运行中的控制器
 workbench-robust-no-runs = 尚无运行
 workbench-robust-fields = 对象的不确定字段，每行一个（LOW..HIGH 均匀分布，MEAN~SD 正态分布）：
 workbench-robust-fields-hover = 可用字段：{ $fields }
-workbench-robust-envelope-error = 关节 { $joint } 在 { $plants } 个对象上的位置误差：最小-最大与 5-95% 带，标称对象的运行为曲线
-workbench-robust-envelope-torque = 关节 { $joint } 在 { $plants } 个对象上的力矩：最小-最大与 5-95% 带，标称对象的运行为曲线
+workbench-robust-envelope-error = 关节 { $joint } 在 { $plants } 个对象上的位置误差：最小-最大与 5-95% 带，名义对象的运行为曲线
+workbench-robust-envelope-torque = 关节 { $joint } 在 { $plants } 个对象上的力矩：最小-最大与 5-95% 带，名义对象的运行为曲线
 workbench-robust-table-maximises = 各对象上的 { $metric }（最差关节），以及使其最大的对象：
 workbench-robust-table-minimises = 各对象上的 { $metric }（最差关节），以及使其最小的对象：
 workbench-robust-min = 最小
@@ -137,17 +137,17 @@ workbench-observer-rule = 规则 ({ $row }, { $column })：{ $contribution } = {
 workbench-observer-strongest = 最强的 { $strongest } 条贡献 { $shown }；其余 { $others } 条规则贡献 { $rest }
 workbench-observer-beyond-span = （超出范围）
 workbench-observer-weights-columns = W；列为 { $input }
-workbench-observer-weights-hover = { $rules } 条规则的权重：行为第一个输入的隶属函数，列为第二个输入的；红色为正，蓝色为负，最大 |w| = { $strongest }；带框的是最活跃的规则
-workbench-observer-conventional = { $count } 个权重（m^(2n)，覆盖所有关节的输入）：从 { $low } 到 { $high }
-workbench-observer-energy = V(t) = 1/2 s' M s + |W|^2 / (2 beta)（取 W* = 0）；1/2 s' M s 用真实对象的 M，1/2 s' M0 s 用控制器的标称 M0
+workbench-observer-weights-hover = { $rules } 条规则的权值：行为第一个输入的隶属函数，列为第二个输入的；红色为正，蓝色为负，最大 |w| = { $strongest }；带框的是最活跃的规则
+workbench-observer-conventional = { $count } 个权值（m^(2n)，覆盖所有关节的输入）：从 { $low } 到 { $high }
+workbench-observer-energy = V(t) = 1/2 s' M s + |W|^2 / (2 beta)（取 W* = 0）；1/2 s' M s 用真实对象的 M，1/2 s' M0 s 用控制器的名义 M0
 workbench-observer-scrubbed = 拖动到的时刻
 
 ## 你的控制律
 
-workbench-law-apply = 应用 (Ctrl+Enter)
+workbench-law-apply = 应用（Ctrl+Enter）
 workbench-law-apply-hover = 将此控制律作为“{ $script }”与其他控制律一同运行；所有运行从 t = 0 重新开始
 workbench-law-apply-disabled = 控制律无法编译：请查看标出的行
-workbench-law-observer = 同时运行观测器 (x.dhat)
+workbench-law-observer = 同时运行观测器（x.dhat）
 workbench-law-observer-hover = 逐关节的自适应模糊观测器与脚本一同运行，并把它的估计交给脚本；力矩完全由脚本给出
 workbench-law-start-from = 从模板开始：
 workbench-law-template-hover = 用模板“{ $template }”替换文本（可以恢复）
@@ -160,7 +160,7 @@ workbench-law-compiles = 可以编译；点击“应用”与其他控制律一�
 workbench-law-help = 控制律的输入与返回值
 workbench-law-help-called = fn control(x) 在每个控制周期（配置中的控制周期）被调用一次。
 workbench-law-help-state = x.t, x.dt；x.q, x.dq（测量值）；x.qd, x.dqd, x.ddqd（参考轨迹）；x.e = q - qd, x.de, x.s = de + c e；
-workbench-law-help-model = x.M、x.C（按行）和 x.G：在 (q, q') 处的标称模型；x.gains：滑块上的 c, kp, kd, k, boundary_layer, lambda, beta；
+workbench-law-help-model = x.M、x.C（按行）和 x.G：在 (q, q') 处的名义模型；x.gains：滑块上的 c, kp, kd, k, boundary_layer, lambda, beta；
 workbench-law-help-dhat = x.dhat：同时运行观测器时可用；x.state：上一次调用作为 state 返回的内容（t = 0 时为空）。
 workbench-law-help-return = 返回 tau（一个数组，每个关节一个数），或 { $map }。
 workbench-law-help-signals = 最多四个信号会画在“{ $plot }”曲线图中（曲线图菜单），并导出为 script_NAME。

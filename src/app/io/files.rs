@@ -291,13 +291,14 @@ fn download(name: &str, mime: &str, contents: &[u8]) -> Result<(), DownloadError
     Ok(())
 }
 
-/// A file name's stem from a configuration's or a design's name: letters, digits and `-`
-/// kept, anything else `_`; "fuzzyarm" for an empty name.
+/// A file name's stem from a configuration's or a design's name: letters and digits of any
+/// script (a design named in Chinese or Spanish keeps its name) and `-` kept, anything else
+/// (separators, punctuation, spaces) `_`; "fuzzyarm" for an empty name.
 pub fn file_stem(name: &str) -> String {
     let name: String = name
         .chars()
         .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' {
+            if c.is_alphanumeric() || c == '-' {
                 c
             } else {
                 '_'
@@ -339,6 +340,14 @@ impl Holds {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_file_stem_keeps_the_letters_of_any_script() {
+        assert_eq!(file_stem("设计 1"), "设计_1");
+        assert_eq!(file_stem("diseño/2"), "diseño_2");
+        assert_eq!(file_stem("../x y"), "___x_y");
+        assert_eq!(file_stem(""), "fuzzyarm");
+    }
     use std::io::Write as _;
 
     /// A zip of `entries` (path and contents), deflated.

@@ -54,19 +54,29 @@ impl CjkFont {
         }
     }
 
-    /// Adds the font to egui once, the first time it is needed.
+    /// Adds the font to egui once, the first time it is needed (again after a failure: the
+    /// next choice of Chinese fetches it again).
     pub fn ensure(&self, ctx: &egui::Context) {
-        if self.state() != FontState::Absent {
+        if matches!(
+            self.state(),
+            FontState::Loading | FontState::Installed { .. }
+        ) {
             return;
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
             let bytes = include_bytes!("../../../assets/fonts/NotoSansSC-fuzzyarm.otf");
-            install(ctx, NAME, bytes.to_vec());
-            self.set(FontState::Installed {
-                bytes: bytes.len(),
-                fetch_ms: 0.0,
-            });
+            match is_font(bytes.to_vec()) {
+                Ok(bytes) => {
+                    let size = bytes.len();
+                    install(ctx, NAME, bytes);
+                    self.set(FontState::Installed {
+                        bytes: size,
+                        fetch_ms: 0.0,
+                    });
+                }
+                Err(why) => self.set(FontState::Failed(why)),
+            }
         }
         #[cfg(target_arch = "wasm32")]
         {
@@ -74,7 +84,7 @@ impl CjkFont {
             let (font, ctx) = (self.clone(), ctx.clone());
             let started = js_sys::Date::now();
             wasm_bindgen_futures::spawn_local(async move {
-                match crate::app::io::fetch::bytes(URL).await {
+                match crate::app::io::fetch::bytes(URL).await.and_then(is_font) {
                     Ok(bytes) => {
                         let size = bytes.len();
                         install(&ctx, NAME, bytes);
@@ -88,6 +98,19 @@ impl CjkFont {
                 ctx.request_repaint();
             });
         }
+    }
+}
+
+/// `bytes` if they begin as an OpenType or TrueType font does (a server's page of HTML in
+/// its place is not one).
+fn is_font(bytes: Vec<u8>) -> Result<Vec<u8>, String> {
+    let known = [*b"OTTO", [0, 1, 0, 0], *b"true"];
+    match bytes.get(..4) {
+        Some(head) if known.iter().any(|k| k == head) => Ok(bytes),
+        _ => Err(format!(
+            "the answer ({} bytes) is not an OpenType font",
+            bytes.len()
+        )),
     }
 }
 
@@ -105,4 +128,18 @@ fn install(ctx: &egui::Context, name: &str, bytes: Vec<u8>) {
         egui::FontData::from_owned(bytes),
         families,
     ));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_fonts_are_fonts_and_a_page_is_not() {
+        let subset = include_bytes!("../../../assets/fonts/NotoSansSC-fuzzyarm.otf");
+        assert!(is_font(subset.to_vec()).is_ok());
+        assert!(is_font(ENDONYM.to_vec()).is_ok());
+        assert!(is_font(b"<!doctype html>".to_vec()).is_err());
+        assert!(is_font(Vec::new()).is_err());
+    }
 }

@@ -44,10 +44,11 @@ impl Lang {
             "en" => Some(Lang::En),
             "es" => Some(Lang::Es),
             "zh" => {
+                // An explicit script wins; without one, Taiwan's, Hong Kong's and Macao's
+                // Chinese is Traditional.
                 let rest: Vec<&str> = parts.collect();
-                let traditional = rest
-                    .iter()
-                    .any(|p| matches!(*p, "hant" | "tw" | "hk" | "mo"));
+                let has = |subtags: &[&str]| rest.iter().any(|p| subtags.contains(p));
+                let traditional = !has(&["hans"]) && has(&["hant", "tw", "hk", "mo"]);
                 (!traditional).then_some(Lang::ZhCn)
             }
             _ => None,

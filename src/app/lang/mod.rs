@@ -78,6 +78,8 @@ mod tests {
         assert_eq!(Lang::from_tag("zh"), Some(Lang::ZhCn));
         assert_eq!(Lang::from_tag("zh-TW"), None);
         assert_eq!(Lang::from_tag("zh-Hant"), None);
+        assert_eq!(Lang::from_tag("zh-Hans-TW"), Some(Lang::ZhCn));
+        assert_eq!(Lang::from_tag("zh-Hant-CN"), None);
         assert_eq!(Lang::from_tag("fr-FR"), None);
         assert_eq!(Lang::from_tag(""), None);
         assert_eq!(Lang::preferred(["fr", "zh-TW", "es-AR", "en"]), Lang::Es);

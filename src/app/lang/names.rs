@@ -104,9 +104,19 @@ pub fn preset_key(name: &str) -> String {
 }
 
 /// What a configuration says of itself: a shipped preset's description in the reader's
-/// language while the configuration is exactly it (`preset` is its name), else its own.
+/// language while it is the shipped one word for word (a configuration named after a preset
+/// keeps a description of its own), else its own.
 pub fn description<'a>(preset: &str, own: &'a str) -> std::borrow::Cow<'a, str> {
-    if crate::presets::names().any(|name| name == preset) {
+    static SHIPPED: std::sync::OnceLock<Vec<(&'static str, String)>> = std::sync::OnceLock::new();
+    let shipped = SHIPPED.get_or_init(|| {
+        (crate::presets::names())
+            .filter_map(|name| Some((name, crate::presets::load(name).ok()?.description)))
+            .collect()
+    });
+    if shipped
+        .iter()
+        .any(|(name, english)| *name == preset && english == own)
+    {
         text(&preset_key(preset)).into()
     } else {
         own.into()

@@ -50,7 +50,7 @@ impl Command {
                 step: *step,
             },
             Command::LoadConfig(text) => Action::LoadConfig {
-                origin: tr!("teaching-course-config"),
+                origin: crate::app::error::COURSE_ORIGIN.into(),
                 text: text.clone(),
             },
             Command::Play => Action::SetPlaying(true),

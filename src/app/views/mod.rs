@@ -8,6 +8,7 @@ pub mod config_io;
 pub mod controls;
 pub mod decimate;
 pub mod describe;
+pub mod markers;
 pub mod metrics;
 pub mod plots;
 pub mod record_menu;

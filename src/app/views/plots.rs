@@ -5,15 +5,14 @@
 
 use super::decimate::{Columns, SIMPLIFY_TOLERANCE_PIXELS, Simplifier};
 use super::describe;
+use super::markers::{MARKER_RADIUS, controller_marker, legend_entry_ui, marker_points};
 use crate::app::access;
 use crate::app::action::Action;
 use crate::app::lang::{names, tr};
 use crate::app::layout::rects;
 use crate::app::style::{
-    GHOST_OPACITY, HIGHLIGHT, controller_color, controller_label, controller_marker,
-    legend_entry_ui, text_color_on,
+    GHOST_OPACITY, HIGHLIGHT, controller_color, controller_label, text_color_on,
 };
-use crate::control::ControllerKind;
 use crate::linalg::MAX_JOINTS;
 use crate::plots::{Line, PLOTS, Plot, Role, Scale};
 use crate::session::{Run, Session};
@@ -516,38 +515,6 @@ impl Drawer<'_> {
     }
 }
 
-/// Markers along a line: this many over the shown window, each controller's shifted by a
-/// fraction of their spacing so that two runs' markers do not cover each other.
-const MARKERS_PER_LINE: usize = 6;
-/// Points: small beside the text, large enough to tell a triangle from a square.
-const MARKER_RADIUS: f32 = 3.5;
-
-/// Where a controller's markers go on a line's drawn `points` (sorted by time): the points
-/// nearest to evenly spaced times.
-fn marker_points(points: &[[f64; 2]], kind: ControllerKind) -> Vec<[f64; 2]> {
-    let (Some(first), Some(last)) = (points.first(), points.last()) else {
-        return Vec::new();
-    };
-    let span = last[0] - first[0];
-    if span.is_nan() || span <= 0.0 {
-        return Vec::new();
-    }
-    let index = ControllerKind::EVERY
-        .iter()
-        .position(|k| *k == kind)
-        .unwrap_or(0);
-    let shift = (index as f64 + 0.5) / ControllerKind::EVERY.len() as f64;
-    let spacing = span / MARKERS_PER_LINE as f64;
-    (0..MARKERS_PER_LINE)
-        .filter_map(|k| {
-            let t = first[0] + (k as f64 + shift) * spacing;
-            let at = points.partition_point(|p| p[0] < t);
-            points.get(at.min(points.len() - 1)).copied()
-        })
-        .filter(|p| p[1].is_finite())
-        .collect()
-}
-
 /// The plot's frame: size, linked axes, no pan, the scale's axis labels.
 fn plot_frame(
     plot: &Plot,
@@ -780,33 +747,4 @@ fn cursor_values(session: &Session, t: f64) -> String {
         parts.push(text);
     }
     parts.join("   ")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Each controller's markers lie on its line, spread over the window, and two
-    /// controllers' markers fall at different times.
-    #[test]
-    fn markers_lie_on_the_line_spread_and_apart() {
-        let line: Vec<[f64; 2]> = (0..=1000)
-            .map(|k| [f64::from(k) * 0.01, f64::from(k)])
-            .collect();
-        let pd = marker_points(&line, ControllerKind::Pd);
-        let smc = marker_points(&line, ControllerKind::Smc);
-        assert_eq!(pd.len(), MARKERS_PER_LINE);
-        assert!(pd.iter().all(|p| line.contains(p)));
-        // One marker per sixth of the window.
-        for (k, p) in pd.iter().enumerate() {
-            let sixth = 10.0 / MARKERS_PER_LINE as f64;
-            assert!(
-                p[0] >= k as f64 * sixth && p[0] < (k + 1) as f64 * sixth,
-                "{pd:?}"
-            );
-        }
-        assert!(pd.iter().zip(&smc).all(|(a, b)| a[0] != b[0]));
-        assert!(marker_points(&line[..1], ControllerKind::Pd).is_empty());
-        assert!(marker_points(&[], ControllerKind::Pd).is_empty());
-    }
 }

@@ -243,11 +243,11 @@ fn lesson_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action
 fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
     for &(row, open) in inputs.windows {
-        let Some((label, name, hint)) = row.toggle else {
+        let Some((_, name, _)) = row.toggle else {
             continue;
         };
-        let (label, hint) =
-            window_toggle_text(row.window).unwrap_or_else(|| (label.into(), hint.into()));
+        // The toggle's label is its window's title, in the workbench's words.
+        let (label, hint) = (row.shown_title(), row.toggle_hover());
         let mut toggled = open;
         let toggle = ui.toggle_value(&mut toggled, label).on_hover_text(hint);
         if row.window == Window::Observer && inputs.observer_marked {
@@ -259,34 +259,6 @@ fn windows_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
         }
     }
     actions
-}
-
-/// A toggled window's name and hover text, in the workbench's words (its row's are English).
-fn window_toggle_text(window: Window) -> Option<(String, String)> {
-    Some(match window {
-        Window::Sweep => (
-            tr!("workbench-window-sweep-map"),
-            tr!("workbench-window-sweep-map-hover"),
-        ),
-        Window::Tune => (
-            tr!("workbench-window-auto-tune"),
-            tr!("workbench-window-auto-tune-hover"),
-        ),
-        Window::Robustness => (
-            tr!("workbench-window-robustness"),
-            tr!("workbench-window-robustness-hover"),
-        ),
-        Window::Observer => (
-            tr!("workbench-window-inside-the-observer"),
-            tr!("workbench-window-inside-the-observer-hover"),
-        ),
-        Window::Law => (
-            tr!("workbench-window-your-law"),
-            tr!("workbench-window-your-law-hover"),
-        ),
-        // No toggle in the bar.
-        Window::Record | Window::Keys => return None,
-    })
 }
 
 /// The "Save PNG" menu of the top bar: the whole window, the arm and plots, the arm view if

@@ -2,7 +2,7 @@
 //! the texts a student reads (title, text, a prediction's question and reveal, a goal's
 //! words). What a translation leaves out is read in English; `lesson check` lists it.
 
-use super::document::{Lesson, Step, invalid};
+use super::document::{Lesson, Step, Translations, invalid};
 use crate::check::FieldError;
 
 /// The languages besides English that the app ships, and so that a shipped lesson carries.
@@ -26,6 +26,31 @@ pub struct StepWords<'a> {
     pub goal: Option<&'a str>,
 }
 
+/// A translation for `lang`: under its own tag, else under a tag of the same language
+/// (`es-MX` or `es-419` for `es`; `zh`, `zh-Hans` or `zh-SG` for `zh-CN`, but not
+/// Traditional Chinese's `zh-TW`, `zh-HK` or `zh-Hant`).
+fn translation<'a, T>(translations: &'a Translations<T>, lang: &str) -> Option<&'a T> {
+    let primary = |tag: &str| {
+        tag.split('-')
+            .next()
+            .unwrap_or_default()
+            .to_ascii_lowercase()
+    };
+    let traditional = |tag: &str| {
+        let tag = tag.to_ascii_lowercase();
+        primary(&tag) == "zh"
+            && !tag.contains("hans")
+            && ["hant", "tw", "hk", "mo"]
+                .iter()
+                .any(|t| tag.split('-').any(|p| p == *t))
+    };
+    translations.get(lang).or_else(|| {
+        (translations.iter())
+            .find(|(tag, _)| primary(tag) == primary(lang) && traditional(tag) == traditional(lang))
+            .map(|(_, text)| text)
+    })
+}
+
 /// `translated` where it says something, else `english`.
 fn either<'a>(translated: Option<&'a String>, english: &'a str) -> &'a str {
     translated
@@ -37,7 +62,7 @@ fn either<'a>(translated: Option<&'a String>, english: &'a str) -> &'a str {
 impl Step {
     /// The step's texts in `lang`.
     pub fn words(&self, lang: &str) -> StepWords<'_> {
-        let own = self.translations.get(lang);
+        let own = translation(&self.translations, lang);
         let predict = self.predict.as_ref();
         StepWords {
             title: either(own.map(|o| &o.title), &self.title),
@@ -52,13 +77,16 @@ impl Step {
 impl Lesson {
     /// The lesson's title in `lang`.
     pub fn title_in(&self, lang: &str) -> &str {
-        either(self.translations.get(lang).map(|o| &o.title), &self.title)
+        either(
+            translation(&self.translations, lang).map(|o| &o.title),
+            &self.title,
+        )
     }
 
     /// The lesson's summary in `lang`.
     pub fn summary_in(&self, lang: &str) -> &str {
         either(
-            self.translations.get(lang).map(|o| &o.summary),
+            translation(&self.translations, lang).map(|o| &o.summary),
             &self.summary,
         )
     }
@@ -67,12 +95,12 @@ impl Lesson {
     /// rest in English. English, or a language it has no word of, is the lesson itself.
     pub fn in_language(&self, lang: &str) -> Lesson {
         let mut lesson = self.clone();
-        if let Some(own) = self.translations.get(lang) {
+        if let Some(own) = translation(&self.translations, lang) {
             replace(&mut lesson.title, Some(&own.title));
             replace(&mut lesson.summary, Some(&own.summary));
         }
         for step in &mut lesson.steps {
-            let Some(own) = step.translations.get(lang).cloned() else {
+            let Some(own) = translation(&step.translations, lang).cloned() else {
                 continue;
             };
             replace(&mut step.title, Some(&own.title));
@@ -92,7 +120,7 @@ impl Lesson {
     pub fn missing_translations(&self, lang: &str) -> Vec<String> {
         let blank = |text: Option<&String>| text.is_none_or(|t| t.trim().is_empty());
         let mut missing = Vec::new();
-        match self.translations.get(lang) {
+        match translation(&self.translations, lang) {
             None => missing.extend(["title".to_string(), "summary".to_string()]),
             Some(own) => {
                 for (field, text) in [("title", &own.title), ("summary", &own.summary)] {
@@ -103,7 +131,7 @@ impl Lesson {
             }
         }
         for (k, step) in self.steps.iter().enumerate() {
-            let own = step.translations.get(lang);
+            let own = translation(&step.translations, lang);
             let mut wanted = vec![
                 ("title", own.map(|o| &o.title)),
                 ("text", own.map(|o| &o.text)),
