@@ -2841,9 +2841,14 @@ fn question_mark_opens_the_keys_and_escape_closes_the_last_window() {
     harness.key_press(egui::Key::Questionmark);
     harness.run_steps(2);
     assert!(window_shown(&harness, "Keys"), "? did not open the keys");
+    // Two keys may do one thing (`+` and `=` zoom in): each is listed on its own row.
     for binding in &fuzzyarm::app::keys::KEYS {
+        let rows = harness.query_all_by_label(binding.does).count();
+        let keys = (fuzzyarm::app::keys::KEYS.iter())
+            .filter(|b| b.does == binding.does)
+            .count();
         assert!(
-            harness.query_by_label(binding.does).is_some(),
+            rows >= keys,
             "the sheet does not list {:?}: {}",
             binding.key,
             binding.does
@@ -3559,4 +3564,87 @@ fn every_language_draws_its_words_with_no_missing_glyph() {
         assert_eq!(lang::current().endonym(), to, "from {from}");
     }
     harness.get_by_label("Display");
+}
+
+/// The arm view's keys, with the view in focus: `=` zooms in a step and `-` back out, L turns
+/// (a planar arm's view pans right), and H held pushes the first run's tool to the right:
+/// the push acts while held, is recorded into the configuration, and ends when let go.
+#[test]
+fn the_arm_view_zooms_turns_and_pushes_by_keys() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    harness
+        .get_by_role_and_label(Role::Image, "arm view")
+        .focus();
+    harness.run_steps(2);
+    let view = |harness: &Harness<'static, FuzzyArmApp>| harness.state().status().arm_view;
+    let before = view(&harness);
+    harness.key_press(egui::Key::Equals);
+    harness.run_steps(2);
+    let zoomed = view(&harness).zoom;
+    assert!((zoomed / before.zoom - 1.25).abs() < 1e-9, "{zoomed}");
+    harness.key_press(egui::Key::Minus);
+    harness.run_steps(2);
+    assert!((view(&harness).zoom - before.zoom).abs() < 1e-9);
+    harness.key_down(egui::Key::L);
+    harness.run_steps(3);
+    harness.key_up(egui::Key::L);
+    harness.run_steps(2);
+    assert!(view(&harness).centre[0] > before.centre[0], "L pans right");
+    assert_eq!(view(&harness).centre[1], before.centre[1]);
+
+    let push = |harness: &Harness<'static, FuzzyArmApp>| {
+        serde_json::to_value(&harness.state().status().arm_view.push).unwrap()
+    };
+    harness.key_down(egui::Key::H);
+    for _ in 0..20 {
+        harness.state_mut().step_exact(1000);
+        harness.run_steps(1);
+    }
+    let pushing = push(&harness);
+    assert!(pushing["newtons"].as_f64().unwrap() > 1.0, "{pushing}");
+    assert_eq!(pushing["link"], "link2", "the tool's link: {pushing}");
+    harness.key_up(egui::Key::H);
+    harness.run_steps(2);
+    assert!(push(&harness).is_null(), "let go");
+    let pushes = &harness.state().config().plant.pushes;
+    assert!(!pushes.is_empty() && pushes.iter().all(|p| p.link == "link2"));
+    // The pull was to the right on the screen: along +x for the planar arm.
+    assert!(pushes.iter().any(|p| p.force[0] > 0.0), "{pushes:?}");
+}
+
+/// A focused plot scrubs by keys: Left a hundredth of the window back from the live time,
+/// Right on again, Home to the window's start, End back to the live time.
+#[test]
+fn a_focused_plot_scrubs_by_keys() {
+    let mut harness = harness();
+    harness.state_mut().step_exact(20_000);
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let caption = fuzzyarm::plots::plot("error").unwrap().caption();
+    harness.get_by_role_and_label(Role::Image, &caption).focus();
+    harness.run_steps(2);
+    let scrub = |harness: &Harness<'static, FuzzyArmApp>| harness.state().scrub();
+    assert_eq!(scrub(&harness), None);
+    let now = harness.state().session().time();
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run_steps(2);
+    let first = scrub(&harness).expect("Left scrubs");
+    // The scrolling window is 5 s wide (0 to 5 s until the runs pass 5 s): a step of 0.05 s
+    // back from the time now.
+    assert!((first - (now - 0.05)).abs() < 1e-9, "{first} from {now}");
+    harness.key_press(egui::Key::ArrowLeft);
+    harness.run_steps(2);
+    let twice = scrub(&harness).unwrap();
+    assert!((first - twice - 0.05).abs() < 1e-9, "{first} then {twice}");
+    harness.key_press(egui::Key::ArrowRight);
+    harness.run_steps(2);
+    assert!((scrub(&harness).unwrap() - first).abs() < 1e-9);
+    harness.key_press(egui::Key::Home);
+    harness.run_steps(2);
+    assert_eq!(scrub(&harness), Some(0.0));
+    harness.key_press(egui::Key::End);
+    harness.run_steps(2);
+    assert_eq!(scrub(&harness), None, "End: back to the live time");
 }

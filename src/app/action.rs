@@ -114,6 +114,8 @@ pub enum Action {
     SetScale(f32),
     /// Hearing the tracking error: on or off, the volume, the run heard.
     SetSound(crate::app::io::sound::SoundSettings),
+    /// A key's ask of the arm view: turn, zoom, push.
+    ArmView(crate::render::arm_view::ArmKey),
     /// Draws the robot's own shape (its URDF's meshes), or capsules.
     ShowShape(bool),
     SavePicture(Target),
@@ -188,6 +190,7 @@ impl Action {
             | Action::SetLang(_)
             | Action::SetSound(_)
             | Action::ShowShape(_)
+            | Action::ArmView(_)
             | Action::SavePicture(_)
             | Action::SetClip(_)
             | Action::Record(_)

@@ -4,6 +4,7 @@
 
 use crate::app::action::{Action, FollowAction};
 use crate::app::lang::tr;
+use crate::render::arm_view::ArmKey;
 use eframe::egui::{self, Key};
 
 /// Where the keyboard focus is.
@@ -110,6 +111,17 @@ impl Binding {
     }
 }
 
+const fn turn(right: f64, up: f64) -> Action {
+    Action::ArmView(ArmKey::Turn { right, up })
+}
+
+const fn push(right: f64, up: f64) -> Action {
+    Action::ArmView(ArmKey::Push { right, up })
+}
+
+/// One press zooms the arm view in or out by this factor.
+const ZOOM_STEP: f64 = 1.25;
+
 const fn nudge(direction: [f64; 3]) -> Action {
     Action::Follow(FollowAction::Nudge {
         direction,
@@ -118,7 +130,7 @@ const fn nudge(direction: [f64; 3]) -> Action {
 }
 
 /// Every key the app takes.
-pub const KEYS: [Binding; 14] = [
+pub const KEYS: [Binding; 25] = [
     Binding::new(
         Key::Space,
         Scopes::Free,
@@ -210,6 +222,75 @@ pub const KEYS: [Binding; 14] = [
         || nudge([0.0, 0.0, 1.0]),
         "the followed target farther (3-D)",
         || tr!("access-key-target-farther"),
+    ),
+    Binding::moving(
+        Key::J,
+        || turn(-1.0, 0.0),
+        "turn the view left (a planar arm's moves)",
+        || tr!("access-key-turn-left"),
+    ),
+    Binding::moving(
+        Key::L,
+        || turn(1.0, 0.0),
+        "turn the view right (a planar arm's moves)",
+        || tr!("access-key-turn-right"),
+    ),
+    Binding::moving(
+        Key::I,
+        || turn(0.0, 1.0),
+        "turn the view up (a planar arm's moves)",
+        || tr!("access-key-turn-up"),
+    ),
+    Binding::moving(
+        Key::K,
+        || turn(0.0, -1.0),
+        "turn the view down (a planar arm's moves)",
+        || tr!("access-key-turn-down"),
+    ),
+    Binding::new(
+        Key::Plus,
+        Scopes::ArmView,
+        || Action::ArmView(ArmKey::Zoom(ZOOM_STEP)),
+        "zoom in",
+        || tr!("access-key-zoom-in"),
+    ),
+    Binding::new(
+        Key::Equals,
+        Scopes::ArmView,
+        || Action::ArmView(ArmKey::Zoom(ZOOM_STEP)),
+        "zoom in",
+        || tr!("access-key-zoom-in"),
+    ),
+    Binding::new(
+        Key::Minus,
+        Scopes::ArmView,
+        || Action::ArmView(ArmKey::Zoom(1.0 / ZOOM_STEP)),
+        "zoom out",
+        || tr!("access-key-zoom-out"),
+    ),
+    Binding::moving(
+        Key::T,
+        || push(0.0, 1.0),
+        "push the first run's tool up while held",
+        || tr!("access-key-push-up"),
+    ),
+    Binding::moving(
+        Key::G,
+        || push(0.0, -1.0),
+        "push the first run's tool down while held",
+        || tr!("access-key-push-down"),
+    ),
+    Binding::moving(
+        Key::F,
+        || push(-1.0, 0.0),
+        "push the first run's tool left while held",
+        || tr!("access-key-push-left"),
+    ),
+    Binding::moving(
+        Key::H,
+        || push(1.0, 0.0),
+        "push the first run's tool right while held",
+        || tr!("access-key-push-right"),
     ),
 ];
 

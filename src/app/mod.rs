@@ -241,6 +241,10 @@ impl FuzzyArmApp {
                 ctx.set_zoom_factor(scale.clamp(style::SCALES.0, style::SCALES.1))
             }
             Action::ShowShape(shown) => self.shapes.shown = shown,
+            Action::ArmView(key) => {
+                self.views.arm.key(key);
+                ctx.request_repaint();
+            }
             Action::SavePicture(target) => {
                 self.pictures.export.request(target);
                 ctx.request_repaint();

@@ -93,7 +93,38 @@ pub struct ArmView {
     pub path_moved: Option<([f64; 3], bool)>,
     /// How the last frame mapped the world to the view.
     pub map: Option<gesture::ViewMap>,
+    /// What the keys asked since the last frame (`ArmView::key`), and whether a push by keys
+    /// holds the tool.
+    keys: Keyed,
 }
+
+/// What a key asks of the arm view, in the view's own directions (right, up).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ArmKey {
+    /// Turn a spatial arm's camera (pan a planar view) by a step each way.
+    Turn { right: f64, up: f64 },
+    /// Zoom in (a factor above 1) or out.
+    Zoom(f64),
+    /// Pull the first run's tool along the view's right and up while held.
+    Push { right: f64, up: f64 },
+}
+
+/// The keys' asks gathered for the next frame.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Keyed {
+    turn: [f64; 2],
+    zoom: f64,
+    push: Option<[f64; 2]>,
+    /// A push by keys holds the tool, at this view depth.
+    pushing: Option<f64>,
+}
+
+/// A held turn key turns the camera this much a frame, rad (a planar view pans this
+/// fraction of the reach).
+const TURN_STEP: f64 = 0.04;
+/// A push key pulls the tool toward a point this far from it on the screen, points: the
+/// push's spring stretched as a short pointer drag stretches it.
+const PUSH_POINTS: f64 = 60.0;
 
 impl Default for ArmView {
     fn default() -> Self {
@@ -107,6 +138,7 @@ impl Default for ArmView {
             target_held: None,
             path_moved: None,
             map: None,
+            keys: Keyed::default(),
         }
     }
 }
@@ -190,7 +222,9 @@ impl ArmView {
                 self.orbit_reach = reach;
             }
             let map = self.orbit.view_map(rect, reach);
+            let keyed = self.keyed(&map, scene);
             let (push, free) = self.pointer_gestures(ui, &response, &map, scene);
+            let push = push.or(keyed);
             if free {
                 self.orbit.interact(ui, &response, rect, reach);
             }
@@ -205,7 +239,9 @@ impl ArmView {
             return (response, push);
         }
         let map = gesture::ViewMap::planar(rect, self.points_per_metre(rect, reach), self.centre);
+        let keyed = self.keyed(&map, scene);
         let (push, free) = self.pointer_gestures(ui, &response, &map, scene);
+        let push = push.or(keyed);
         if free {
             self.interact(ui, &response, rect, reach);
         }
@@ -242,6 +278,71 @@ impl ArmView {
         let push = gesture::push(ui, response, map, scene, &mut self.grabbed);
         let free = push.is_none();
         (push, free)
+    }
+
+    /// Gathers what a key asks, for the next frame (the root applies the key map's actions
+    /// after the view has drawn).
+    pub fn key(&mut self, key: ArmKey) {
+        let keys = &mut self.keys;
+        match key {
+            ArmKey::Turn { right, up } => {
+                keys.turn[0] += right;
+                keys.turn[1] += up;
+            }
+            // 0: no zoom asked yet.
+            ArmKey::Zoom(factor) if keys.zoom > 0.0 => keys.zoom *= factor,
+            ArmKey::Zoom(factor) => keys.zoom = factor,
+            ArmKey::Push { right, up } => {
+                let [r, u] = keys.push.unwrap_or_default();
+                keys.push = Some([r + right, u + up]);
+            }
+        }
+    }
+
+    /// Carries out the keys' turn and zoom; the push they ask as a gesture on the first run's
+    /// tool: grabbed when a push key goes down, pulled while held, let go when none is.
+    fn keyed(&mut self, map: &gesture::ViewMap, scene: &ArmScene) -> Option<gesture::PushGesture> {
+        let keys = std::mem::take(&mut self.keys);
+        let [right, up] = keys.turn;
+        if scene.spatial {
+            self.orbit.yaw -= right * TURN_STEP;
+            self.orbit.pitch = (self.orbit.pitch + up * TURN_STEP).clamp(-1.5, 1.5);
+        } else {
+            let step = TURN_STEP * scene.reach / self.zoom;
+            self.centre = [self.centre[0] + right * step, self.centre[1] + up * step];
+        }
+        if keys.zoom > 0.0 {
+            let zoom = if scene.spatial {
+                &mut self.orbit.zoom
+            } else {
+                &mut self.zoom
+            };
+            *zoom = (*zoom * keys.zoom).clamp(0.2, 20.0);
+        }
+        let tool = scene.arms.first().and_then(|arm| {
+            let segment = arm.points.len().checked_sub(2)?;
+            Some((segment, *arm.points.last()?))
+        });
+        match (keys.push, keys.pushing, tool) {
+            (Some(_), None, Some((segment, at))) => {
+                self.keys.pushing = Some(map.to_view(at)[2]);
+                Some(gesture::PushGesture::Grab {
+                    arm: 0,
+                    segment,
+                    at,
+                })
+            }
+            (Some([r, u]), Some(depth), Some((_, at))) => {
+                self.keys.pushing = Some(depth);
+                let from = map.to_screen(at);
+                let pulled = from + egui::vec2(r as f32, -u as f32) * PUSH_POINTS as f32;
+                Some(gesture::PushGesture::Pull {
+                    target: map.from_screen(pulled, depth),
+                })
+            }
+            (None, Some(_), _) => Some(gesture::PushGesture::Release),
+            _ => None,
+        }
     }
 
     /// Whether the next frame fits the camera to a spatial arm of `reach` (a new arm, or a

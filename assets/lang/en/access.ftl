@@ -77,3 +77,17 @@ access-landmark = fuzzyarm lab
 access-text-agent = text entry of the focused field
 # What a live region says of a named value.
 access-live-named-value = { $name }: { $value }
+
+## The arm view's turn, zoom and push; a plot's keys
+access-key-turn-left = turn the view left (a planar arm's moves)
+access-key-turn-right = turn the view right (a planar arm's moves)
+access-key-turn-up = turn the view up (a planar arm's moves)
+access-key-turn-down = turn the view down (a planar arm's moves)
+access-key-zoom-in = zoom in
+access-key-zoom-out = zoom out
+access-key-push-up = push the first run's tool up while held
+access-key-push-down = push the first run's tool down while held
+access-key-push-left = push the first run's tool left while held
+access-key-push-right = push the first run's tool right while held
+access-keys-plot = Left, Right, Home, End
+access-keys-plot-does = in a focused plot: scrub a hundredth of the window back or on, go to its start, back to the live time

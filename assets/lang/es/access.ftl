@@ -77,3 +77,17 @@ access-landmark = laboratorio fuzzyarm
 access-text-agent = entrada de texto del campo con el foco
 # What a live region says of a named value.
 access-live-named-value = { $name }: { $value }
+
+## The arm view's turn, zoom and push; a plot's keys
+access-key-turn-left = girar la vista a la izquierda (la de un brazo plano se desplaza)
+access-key-turn-right = girar la vista a la derecha (la de un brazo plano se desplaza)
+access-key-turn-up = girar la vista hacia arriba (la de un brazo plano se desplaza)
+access-key-turn-down = girar la vista hacia abajo (la de un brazo plano se desplaza)
+access-key-zoom-in = acercar
+access-key-zoom-out = alejar
+access-key-push-up = empujar hacia arriba la herramienta de la primera ejecución mientras se mantiene
+access-key-push-down = empujar hacia abajo la herramienta de la primera ejecución mientras se mantiene
+access-key-push-left = empujar a la izquierda la herramienta de la primera ejecución mientras se mantiene
+access-key-push-right = empujar a la derecha la herramienta de la primera ejecución mientras se mantiene
+access-keys-plot = Izquierda, Derecha, Inicio, Fin
+access-keys-plot-does = en una gráfica con el foco: recorrer una centésima de la ventana hacia atrás o adelante, ir a su inicio, volver al instante en vivo

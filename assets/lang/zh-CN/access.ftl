@@ -77,3 +77,17 @@ access-landmark = fuzzyarm 实验室
 access-text-agent = 当前焦点字段的文本输入
 # What a live region says of a named value.
 access-live-named-value = { $name }：{ $value }
+
+## The arm view's turn, zoom and push; a plot's keys
+access-key-turn-left = 视图向左旋转（平面机械臂则平移）
+access-key-turn-right = 视图向右旋转（平面机械臂则平移）
+access-key-turn-up = 视图向上旋转（平面机械臂则平移）
+access-key-turn-down = 视图向下旋转（平面机械臂则平移）
+access-key-zoom-in = 放大
+access-key-zoom-out = 缩小
+access-key-push-up = 按住时向上推第一个运行的末端工具
+access-key-push-down = 按住时向下推第一个运行的末端工具
+access-key-push-left = 按住时向左推第一个运行的末端工具
+access-key-push-right = 按住时向右推第一个运行的末端工具
+access-keys-plot = 左、右、Home、End
+access-keys-plot-does = 曲线图获得焦点时：按窗口的百分之一向后或向前回看，跳到窗口起点，回到实时

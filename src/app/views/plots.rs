@@ -131,7 +131,7 @@ impl PlotsView {
         };
         if let Some(height) = inputs.stacked {
             let scrubbed = self.column_ui(ui, inputs, (x0, x1), width, height);
-            actions.extend(scrubbed.map(|t| Action::Scrub(Some(t))));
+            actions.extend(scrubbed.map(Action::Scrub));
             if inputs.controls {
                 actions.extend(timeline_ui(ui, session, inputs.scrub, width));
             }
@@ -146,7 +146,7 @@ impl PlotsView {
             .show(ui, |ui| {
                 ui.set_max_width(width);
                 let scrubbed = self.column_ui(ui, inputs, (x0, x1), width, height);
-                actions.extend(scrubbed.map(|t| Action::Scrub(Some(t))));
+                actions.extend(scrubbed.map(Action::Scrub));
             });
         if inputs.controls {
             actions.extend(timeline_ui(ui, session, inputs.scrub, width));
@@ -251,7 +251,8 @@ impl PlotsView {
         }
     }
 
-    /// Every plot of `inputs.plots`; returns the time a drag on one scrubbed to.
+    /// Every plot of `inputs.plots`; returns the time a drag or a key on one scrubbed to
+    /// (`Some(None)`: back to the live time).
     fn column_ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -259,7 +260,7 @@ impl PlotsView {
         (x0, x1): (f64, f64),
         width: f32,
         height: f32,
-    ) -> Option<f64> {
+    ) -> Option<Option<f64>> {
         let columns = (width * ui.ctx().pixels_per_point()) as usize;
         let traces = traces(inputs, (x0, x1), columns);
         let mut drawer = Drawer {
@@ -333,14 +334,15 @@ struct Drawer<'a> {
 }
 
 impl Drawer<'_> {
-    /// One plot with its caption; returns the time a drag on it scrubbed to, and its vertical
-    /// scale (physical pixels per data unit).
+    /// One plot with its caption; returns the time a drag or a key on it scrubbed to
+    /// (`Some(None)`: back to the live time), and its vertical scale (physical pixels per data
+    /// unit).
     fn plot_ui(
         &mut self,
         ui: &mut egui::Ui,
         plot: &'static Plot,
         traces: &[Trace<'_>],
-    ) -> (Option<f64>, f64) {
+    ) -> (Option<Option<f64>>, f64) {
         let inputs = self.inputs;
         // A lesson's marks are for the screen, not for a picture.
         let highlighted = !inputs.labelled && inputs.highlighted.contains(&plot.name);
@@ -402,10 +404,16 @@ impl Drawer<'_> {
             describe::plot(plot, live(), &self.shown_joints, cursor)
         });
         let pressed = response.response.dragged() || response.response.clicked();
-        let scrubbed = pressed
+        let dragged = pressed
             .then(|| response.response.interact_pointer_pos())
             .flatten()
-            .map(|position| response.transform.value_from_position(position).x);
+            .map(|position| Some(response.transform.value_from_position(position).x));
+        let scrubbed = dragged.or_else(|| {
+            let focused = response.response.has_focus();
+            let live = inputs.session.time().min(self.x_range.1);
+            let at = (cursor, live);
+            focused.then(|| scrub_key(ui, response.response.id, at, self.x_range))?
+        });
         if highlighted {
             ui.painter().rect_stroke(
                 response.response.rect,
@@ -512,6 +520,39 @@ impl Drawer<'_> {
             &mut points,
         );
         points
+    }
+}
+
+/// Arrow presses from one end of the shown window to the other.
+const SCRUB_STEPS: f64 = 100.0;
+
+/// A focused plot's keys: Left and Right scrub by a hundredth of the shown window (from the
+/// `live` time at first), Home to the window's start, End back to the live time. The plot
+/// keeps the arrows while in focus (egui would move the focus with them).
+fn scrub_key(
+    ui: &egui::Ui,
+    id: egui::Id,
+    (scrub, live): (Option<f64>, f64),
+    (x0, x1): (f64, f64),
+) -> Option<Option<f64>> {
+    let arrows = egui::EventFilter {
+        horizontal_arrows: true,
+        ..Default::default()
+    };
+    ui.memory_mut(|m| m.set_focus_lock_filter(id, arrows));
+    let pressed = |key| ui.input_mut(|input| input.consume_key(egui::Modifiers::NONE, key));
+    let from = scrub.unwrap_or(live);
+    let step = (x1 - x0) / SCRUB_STEPS;
+    if pressed(egui::Key::ArrowLeft) {
+        Some(Some((from - step).max(x0)))
+    } else if pressed(egui::Key::ArrowRight) {
+        Some(Some((from + step).min(live)))
+    } else if pressed(egui::Key::Home) {
+        Some(Some(x0))
+    } else if pressed(egui::Key::End) {
+        Some(None)
+    } else {
+        None
     }
 }
 

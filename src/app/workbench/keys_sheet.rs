@@ -7,8 +7,8 @@ use crate::app::lang::tr;
 use eframe::egui;
 
 /// The keys egui's widgets take, and the app's additions to them (a slider's Page Up/Down and
-/// Home/End, in `views/controls.rs`).
-fn widget_keys() -> [(String, String); 8] {
+/// Home/End, in `views/controls.rs`; a plot's, in `views/plots.rs`).
+fn widget_keys() -> [(String, String); 9] {
     [
         (tr!("access-keys-tab"), tr!("access-keys-tab-does")),
         (tr!("access-keys-press"), tr!("access-keys-press-does")),
@@ -18,6 +18,7 @@ fn widget_keys() -> [(String, String); 8] {
         (tr!("access-keys-escape"), tr!("access-keys-escape-does")),
         (tr!("access-keys-apply"), tr!("access-keys-apply-does")),
         (tr!("access-keys-arrows"), tr!("access-keys-arrows-does")),
+        (tr!("access-keys-plot"), tr!("access-keys-plot-does")),
     ]
 }
 
