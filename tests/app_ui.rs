@@ -3648,3 +3648,36 @@ fn a_focused_plot_scrubs_by_keys() {
     harness.run_steps(2);
     assert_eq!(scrub(&harness), None, "End: back to the live time");
 }
+
+/// The metrics table is a table to a screen reader: a header row (the controller, each metric,
+/// the cost), then a row per run whose first cell, its row's header, names the controller.
+#[test]
+fn the_metrics_table_is_a_table_of_rows_and_cells() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let table = harness.get_by_role_and_label(Role::Table, "the metrics of each run");
+    let node = table.accesskit_node();
+    let rows: Vec<_> = node.children().filter(|n| n.role() == Role::Row).collect();
+    let runs = harness.state().session().runs().len();
+    assert_eq!(rows.len(), 1 + runs, "a header row and a row per run");
+    let columns = fuzzyarm::metrics::METRICS.len() + 2;
+    let text = |cell: &egui_kittest::kittest::AccessKitNode<'_>| {
+        let mut said = String::new();
+        for child in cell.children() {
+            said.push_str(&child.label().or_else(|| child.value()).unwrap_or_default());
+        }
+        said
+    };
+    let header: Vec<_> = rows[0].children().collect();
+    assert_eq!(header.len(), columns);
+    assert!(header.iter().all(|c| c.role() == Role::ColumnHeader));
+    assert_eq!(text(&header[0]), "controller");
+    for (row, run) in rows[1..].iter().zip(harness.state().session().runs()) {
+        let cells: Vec<_> = row.children().collect();
+        assert_eq!(cells.len(), columns, "{}", run.kind);
+        assert_eq!(cells[0].role(), Role::RowHeader);
+        assert_eq!(text(&cells[0]), run.kind.label());
+        assert!(cells[1..].iter().all(|c| c.role() == Role::Cell));
+    }
+}

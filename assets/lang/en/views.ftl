@@ -132,3 +132,4 @@ views-verdict-held = held
 views-verdict-not-held = not held
 views-verdict-not-measured = not measured
 views-verdict-reference = for reference
+views-metrics-table = the metrics of each run

@@ -136,3 +136,4 @@ views-verdict-held = se cumple
 views-verdict-not-held = no se cumple
 views-verdict-not-measured = no medido
 views-verdict-reference = como referencia
+views-metrics-table = las métricas de cada ejecución

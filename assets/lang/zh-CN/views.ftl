@@ -132,3 +132,4 @@ views-verdict-held = 成立
 views-verdict-not-held = 不成立
 views-verdict-not-measured = 未测量
 views-verdict-reference = 仅供参考
+views-metrics-table = 各运行的指标

@@ -38,6 +38,7 @@ pub enum Element {
     Row,
     Cell,
     ColumnHeader,
+    RowHeader,
     Tooltip,
     /// Static text.
     Text,
@@ -79,7 +80,8 @@ impl Element {
             Role::Table | Role::Grid => Self::Table,
             Role::Row => Self::Row,
             Role::Cell | Role::GridCell => Self::Cell,
-            Role::ColumnHeader | Role::RowHeader => Self::ColumnHeader,
+            Role::ColumnHeader => Self::ColumnHeader,
+            Role::RowHeader => Self::RowHeader,
             Role::Tooltip => Self::Tooltip,
             Role::Label => Self::Text,
             _ => Self::Group,
@@ -131,6 +133,7 @@ impl Element {
             Self::Row => "row",
             Self::Cell => "cell",
             Self::ColumnHeader => "columnheader",
+            Self::RowHeader => "rowheader",
             Self::Tooltip => "tooltip",
             Self::Text | Self::Group => return None,
         })
@@ -171,6 +174,7 @@ impl Element {
                 | Self::MenuItem
                 | Self::Cell
                 | Self::ColumnHeader
+                | Self::RowHeader
                 | Self::ListItem
                 | Self::Tooltip
         )

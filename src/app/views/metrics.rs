@@ -9,6 +9,7 @@ use crate::claims::{self, Verdict};
 use crate::metrics::{Better, L2Bound, METRICS, Metric, Metrics};
 use crate::session::{Run, Session};
 use eframe::egui;
+use egui::accesskit::Role;
 
 /// Whether the live value is better or worse than the design's, by the worst joint's value;
 /// within 0.5% is even.
@@ -49,7 +50,7 @@ fn shown(values: &[f64], joints: &[bool]) -> Vec<f64> {
 
 /// A metric's cell: its own text where it has one, else the shown joints' values stacked, the
 /// first on top (so the table fits a window's width), or `-` where the law does not measure it.
-fn cell(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
+fn cell_text(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
     if let Some(text) = metric.cell {
         let l2 = metrics
             .l2_bound
@@ -149,53 +150,104 @@ pub fn metrics_ui(
             which = which
         )
     });
-    egui::Grid::new("metrics").striped(striped).show(ui, |ui| {
-        ui.strong(tr!("views-metrics-controller"));
-        for metric in METRICS {
-            ui.strong(names::metric_column(metric))
-                .on_hover_text(hint(metric));
-        }
-        ui.strong(tr!("views-metrics-cost"))
-            .on_hover_text(tr!("views-metrics-cost-hover"));
-        ui.end_row();
-        for run in session.runs() {
-            run_row_ui(ui, run, joints);
-            if let Some((name, design)) = compared
-                && let Some(pinned) = design.runs().iter().find(|r| r.kind == run.kind)
-            {
-                design_row_ui(ui, run, pinned, name, joints);
+    // A table to a screen reader (a table of rows of cells, the first row its column
+    // headers), a grid on the screen.
+    let table = egui::UiBuilder::new()
+        .accessibility_role(Role::Table)
+        .accessibility_label(tr!("views-metrics-table"));
+    ui.scope_builder(table, |ui| {
+        let table = ui.unique_id();
+        egui::Grid::new("metrics").striped(striped).show(ui, |ui| {
+            let row = row_node(ui, table);
+            cell(ui, row, Role::ColumnHeader, |ui| {
+                ui.strong(tr!("views-metrics-controller"));
+            });
+            for metric in METRICS {
+                cell(ui, row, Role::ColumnHeader, |ui| {
+                    ui.strong(names::metric_column(metric))
+                        .on_hover_text(hint(metric));
+                });
             }
-        }
+            cell(ui, row, Role::ColumnHeader, |ui| {
+                ui.strong(tr!("views-metrics-cost"))
+                    .on_hover_text(tr!("views-metrics-cost-hover"));
+            });
+            ui.end_row();
+            for run in session.runs() {
+                run_row_ui(ui, table, run, joints);
+                if let Some((name, design)) = compared
+                    && let Some(pinned) = design.runs().iter().find(|r| r.kind == run.kind)
+                {
+                    design_row_ui(ui, table, (run, pinned), name, joints);
+                }
+            }
+        });
     });
     notes_ui(ui, session);
     claims_ui(ui, session, done, striped);
 }
 
 /// A live run's row: its figures and its cost.
-fn run_row_ui(ui: &mut egui::Ui, run: &Run, joints: &[bool]) {
+fn run_row_ui(ui: &mut egui::Ui, table: egui::Id, run: &Run, joints: &[bool]) {
     let metrics = run.simulation.metrics();
-    controller_label(ui, run.kind, names::controller(run.kind));
+    let row = row_node(ui, table);
+    cell(ui, row, Role::RowHeader, |ui| {
+        controller_label(ui, run.kind, names::controller(run.kind));
+    });
     for metric in METRICS {
-        ui.monospace(cell(metric, &metrics, joints));
+        cell(ui, row, Role::Cell, |ui| {
+            ui.monospace(cell_text(metric, &metrics, joints));
+        });
     }
-    ui.monospace(
-        run.wall_ms_per_simulated_second()
-            .map_or("-".into(), |ms| format!("{ms:.1} ms/s")),
-    );
+    cell(ui, row, Role::Cell, |ui| {
+        ui.monospace(
+            run.wall_ms_per_simulated_second()
+                .map_or("-".into(), |ms| format!("{ms:.1} ms/s")),
+        );
+    });
     ui.end_row();
+}
+
+/// A row of `table` in the accessibility tree: a node of no size of its own, the parent of
+/// the row's cells (the grid lays the cells out).
+fn row_node(ui: &mut egui::Ui, table: egui::Id) -> egui::Id {
+    let at = egui::Rect::from_min_size(ui.cursor().min, egui::Vec2::ZERO);
+    let row = egui::UiBuilder::new()
+        .accessibility_role(Role::Row)
+        .accessibility_parent(table)
+        .max_rect(at);
+    ui.new_child(row).unique_id()
+}
+
+/// One cell of `row`: its contents in a scope of `role` (a column's or a row's header, or a
+/// cell), one cell of the grid.
+fn cell(ui: &mut egui::Ui, row: egui::Id, role: Role, contents: impl FnOnce(&mut egui::Ui)) {
+    let builder = egui::UiBuilder::new()
+        .accessibility_role(role)
+        .accessibility_parent(row);
+    ui.scope_builder(builder, contents);
 }
 
 /// The compared design's row under a live run's: each figure with the live change against
 /// it, green where the live run is better and red where worse.
-fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints: &[bool]) {
+fn design_row_ui(
+    ui: &mut egui::Ui,
+    table: egui::Id,
+    (run, pinned): (&Run, &Run),
+    name: &str,
+    joints: &[bool],
+) {
     let (live, design) = (run.simulation.metrics(), pinned.simulation.metrics());
     let versus = format!("  {}", tr!("views-metrics-versus", design = name));
-    ui.label(egui::RichText::new(versus).weak())
-        .on_hover_text(tr!(
-            "views-metrics-versus-hover",
-            design = name,
-            time = format!("{:.2}", pinned.simulation.time())
-        ));
+    let row = row_node(ui, table);
+    cell(ui, row, Role::RowHeader, |ui| {
+        ui.label(egui::RichText::new(versus).weak())
+            .on_hover_text(tr!(
+                "views-metrics-versus-hover",
+                design = name,
+                time = format!("{:.2}", pinned.simulation.time())
+            ));
+    });
     for metric in METRICS {
         // A cell that says more than its number (the bound's verdict) is shown as it is.
         let values = |m| {
@@ -204,23 +256,25 @@ fn design_row_ui(ui: &mut egui::Ui, run: &Run, pinned: &Run, name: &str, joints:
                 .flatten()
                 .map(|values| shown(values, joints))
         };
-        match (values(&live), values(&design)) {
-            (Some(live), Some(theirs)) => {
-                let text = egui::RichText::new(compared_text(&live, &theirs)).monospace();
-                match change(&live, &theirs, metric.better) {
-                    Change::Better => ui.colored_label(text_color_on(ui, BETTER), text),
-                    Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
-                    Change::Even => ui.label(text),
-                };
+        cell(ui, row, Role::Cell, |ui| {
+            match (values(&live), values(&design)) {
+                (Some(live), Some(theirs)) => {
+                    let text = egui::RichText::new(compared_text(&live, &theirs)).monospace();
+                    match change(&live, &theirs, metric.better) {
+                        Change::Better => ui.colored_label(text_color_on(ui, BETTER), text),
+                        Change::Worse => ui.colored_label(ui.visuals().error_fg_color, text),
+                        Change::Even => ui.label(text),
+                    };
+                }
+                _ => {
+                    ui.label(
+                        egui::RichText::new(cell_text(metric, &design, joints))
+                            .monospace()
+                            .weak(),
+                    );
+                }
             }
-            _ => {
-                ui.label(
-                    egui::RichText::new(cell(metric, &design, joints))
-                        .monospace()
-                        .weak(),
-                );
-            }
-        }
+        });
     }
     ui.end_row();
 }

@@ -136,6 +136,18 @@ async function accessTree(ctx) {
   await waitFor("the arm's description to follow the time", async () => (await arm.getAttribute("aria-description")) !== armSays, 5_000);
   results.access_descriptions = { arm: armSays, error_plot: plotSays };
 
+  // The metrics table is a table: a header row, then a row per run headed by its controller.
+  const table = page.getByRole("table", { name: "the metrics of each run" });
+  check((await table.count()) === 1, "the metrics table in the accessibility tree");
+  const rows = table.getByRole("row");
+  const runs = (await status(page)).runs.length;
+  check((await rows.count()) === 1 + runs, `the metrics table's rows: ${await rows.count()} for ${runs} runs`);
+  const headers = await rows.first().getByRole("columnheader").count();
+  check(headers >= 3, `the metrics table's column headers: ${headers}`);
+  const sliding = table.getByRole("rowheader", { name: "sliding mode", exact: true });
+  check((await sliding.count()) === 1, "a row headed by its controller");
+  results.access_metrics_table = { rows: await rows.count(), columns: headers };
+
   await sleep(2000);
   const stats = await mirrorStats(page);
   // The elements in the page, not the overlay's own count: one per node but the root.
