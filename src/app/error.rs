@@ -3,7 +3,7 @@
 //! the JSON box. The `Display` text stays English (the log, the page's status, the course page,
 //! the command line); [`AppError::message`] is what the top bar shows, in the UI's language.
 
-use crate::app::lang::tr;
+use crate::app::lang::{names, tr};
 use crate::config::{ConfigError, FieldError};
 use crate::lesson::LessonError;
 use crate::presets::PresetError;
@@ -238,7 +238,7 @@ impl AppError {
             }
             AppError::Sweep(reason) => tr!("lab-error-sweep", reason = reason.as_str()),
             AppError::Start { window, reason } => {
-                let (window, reason) = (window_title(window), reason.as_str());
+                let (window, reason) = (names::window_title(window), reason.as_str());
                 tr!("lab-error-start", window = window, reason = reason)
             }
             AppError::Lesson(error) => error.message(),
@@ -271,16 +271,6 @@ pub const COURSE_ORIGIN: &str = "the course page's configuration";
 /// "1 problem", "3 problems", in the UI's language.
 fn problems_text(errors: &[FieldError]) -> String {
     tr!("lab-problems", count = errors.len())
-}
-
-/// A workbench window's title (its row's English title) in the UI's language.
-fn window_title(title: &str) -> String {
-    match title {
-        "Sweep map" => tr!("lab-window-sweep"),
-        "Auto-tune" => tr!("lab-window-tune"),
-        "Robustness" => tr!("lab-window-robustness"),
-        other => other.to_string(),
-    }
 }
 
 /// A reason the runs restart from t = 0, in the UI's language.

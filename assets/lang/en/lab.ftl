@@ -96,9 +96,6 @@ lab-error-embed-empty = #embed: no view named; the views are { $views }; the who
 lab-error-lang = #lang={ $tag }: the languages are en, es and zh-CN; the page stays in { $lang }
 lab-error-sweep = the map's setting was not loaded: { $reason }
 lab-error-start = { $window } did not start: { $reason }
-lab-window-sweep = Sweep map
-lab-window-tune = Auto-tune
-lab-window-robustness = Robustness
 lab-error-awaiting-prediction = answer the lesson's question first: the runs wait for your prediction
 lab-error-download = download failed: { $step }
 lab-error-lesson-unknown = no lesson named '{ $name }'; the lessons are: { $lessons }

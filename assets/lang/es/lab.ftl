@@ -105,9 +105,6 @@ lab-error-embed-empty = #embed: no se nombró ninguna vista; las vistas son { $v
 lab-error-lang = #lang={ $tag }: los idiomas son en, es y zh-CN; la página sigue en { $lang }
 lab-error-sweep = no se cargó el ajuste del mapa: { $reason }
 lab-error-start = { $window } no se inició: { $reason }
-lab-window-sweep = Mapa de barrido
-lab-window-tune = Sintonización automática
-lab-window-robustness = Robustez
 lab-error-awaiting-prediction = responde primero la pregunta de la lección: las ejecuciones esperan tu predicción
 lab-error-download = la descarga falló: { $step }
 lab-error-lesson-unknown = no hay ninguna lección llamada '{ $name }'; las lecciones son: { $lessons }

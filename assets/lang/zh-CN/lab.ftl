@@ -84,9 +84,6 @@ lab-error-embed-empty = #embed：未指定视图；可用视图为 { $views }；
 lab-error-lang = #lang={ $tag }：可用语言为 en、es 和 zh-CN；页面保持为 { $lang }
 lab-error-sweep = 未加载该扫描图单元的设置：{ $reason }
 lab-error-start = “{ $window }”未能启动：{ $reason }
-lab-window-sweep = 扫描图
-lab-window-tune = 自动整定
-lab-window-robustness = 鲁棒性
 lab-error-awaiting-prediction = 请先回答课程的问题：运行正在等待你的预测
 lab-error-download = 下载失败：{ $step }
 lab-error-lesson-unknown = 没有名为“{ $name }”的课程；现有课程：{ $lessons }

@@ -122,3 +122,18 @@ pub fn description<'a>(preset: &str, own: &'a str) -> std::borrow::Cow<'a, str> 
         own.into()
     }
 }
+
+/// A workbench window's title (its row's English `title`) in the reader's language: the top
+/// bar's toggle, the window, and an error that names it say the same.
+pub fn window_title(title: &str) -> String {
+    match title {
+        "Sweep map" => super::tr!("workbench-window-sweep-map"),
+        "Auto-tune" => super::tr!("workbench-window-auto-tune"),
+        "Robustness" => super::tr!("workbench-window-robustness"),
+        "Inside the observer" => super::tr!("workbench-window-inside-the-observer"),
+        "Your law" => super::tr!("workbench-window-your-law"),
+        "Record a lesson" => super::tr!("workbench-window-record-a-lesson"),
+        "Keys" => super::tr!("workbench-window-keys"),
+        other => other.to_string(),
+    }
+}

@@ -155,15 +155,7 @@ impl WindowRow {
     /// The title as the window and the top bar show it; `title` stays its English name (errors,
     /// tests).
     pub fn shown_title(&self) -> String {
-        match self.window {
-            Window::Sweep => tr!("workbench-window-sweep-map"),
-            Window::Tune => tr!("workbench-window-auto-tune"),
-            Window::Robustness => tr!("workbench-window-robustness"),
-            Window::Observer => tr!("workbench-window-inside-the-observer"),
-            Window::Law => tr!("workbench-window-your-law"),
-            Window::Record => tr!("workbench-window-record-a-lesson"),
-            Window::Keys => tr!("workbench-window-keys"),
-        }
+        names::window_title(self.title)
     }
 
     /// The top bar's toggle's hover text as shown (`toggle`'s third part in English).
