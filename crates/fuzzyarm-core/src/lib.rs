@@ -13,6 +13,7 @@ pub mod control;
 pub mod defaults;
 pub mod format;
 pub mod fuzzy;
+pub mod language;
 pub mod lesson;
 pub mod linalg;
 pub mod metrics;

@@ -38,21 +38,9 @@ impl Lang {
     /// The language a tag asks for (`es-MX`, `zh`, `zh-Hans-CN`, case aside), if shipped.
     /// Traditional Chinese (`zh-TW`, `zh-Hant`) is not Simplified: none.
     pub fn from_tag(tag: &str) -> Option<Lang> {
-        let tag = tag.trim().to_ascii_lowercase().replace('_', "-");
-        let mut parts = tag.split('-');
-        match parts.next()? {
-            "en" => Some(Lang::En),
-            "es" => Some(Lang::Es),
-            "zh" => {
-                // An explicit script wins; without one, Taiwan's, Hong Kong's and Macao's
-                // Chinese is Traditional.
-                let rest: Vec<&str> = parts.collect();
-                let has = |subtags: &[&str]| rest.iter().any(|p| subtags.contains(p));
-                let traditional = !has(&["hans"]) && has(&["hant", "tw", "hk", "mo"]);
-                (!traditional).then_some(Lang::ZhCn)
-            }
-            _ => None,
-        }
+        Lang::ALL
+            .into_iter()
+            .find(|lang| crate::language::same_language(tag, lang.code()))
     }
 
     /// The first shipped language of a list of preferred tags (the browser's), else English.

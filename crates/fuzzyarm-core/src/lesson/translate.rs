@@ -4,6 +4,7 @@
 
 use super::document::{Lesson, Step, Translations, invalid};
 use crate::check::FieldError;
+use crate::language::same_language;
 
 /// The languages besides English that the app ships, and so that a shipped lesson carries.
 pub const LANGUAGES: &[&str] = &["es", "zh-CN"];
@@ -30,23 +31,9 @@ pub struct StepWords<'a> {
 /// (`es-MX` or `es-419` for `es`; `zh`, `zh-Hans` or `zh-SG` for `zh-CN`, but not
 /// Traditional Chinese's `zh-TW`, `zh-HK` or `zh-Hant`).
 fn translation<'a, T>(translations: &'a Translations<T>, lang: &str) -> Option<&'a T> {
-    let primary = |tag: &str| {
-        tag.split('-')
-            .next()
-            .unwrap_or_default()
-            .to_ascii_lowercase()
-    };
-    let traditional = |tag: &str| {
-        let tag = tag.to_ascii_lowercase();
-        primary(&tag) == "zh"
-            && !tag.contains("hans")
-            && ["hant", "tw", "hk", "mo"]
-                .iter()
-                .any(|t| tag.split('-').any(|p| p == *t))
-    };
     translations.get(lang).or_else(|| {
         (translations.iter())
-            .find(|(tag, _)| primary(tag) == primary(lang) && traditional(tag) == traditional(lang))
+            .find(|(tag, _)| same_language(tag, lang))
             .map(|(_, text)| text)
     })
 }
