@@ -101,10 +101,15 @@ impl Metric {
 
     /// `label (unit)` (or the label alone for a ratio): a table row's label.
     pub fn row_label(&self) -> String {
+        self.row_label_of(self.label)
+    }
+
+    /// [`Metric::row_label`] with another `label` (a translation of it).
+    pub fn row_label_of(&self, label: &str) -> String {
         if self.unit.is_empty() {
-            self.label.to_string()
+            label.to_string()
         } else {
-            format!("{} ({})", self.label, self.unit)
+            format!("{label} ({})", self.unit)
         }
     }
 
@@ -119,10 +124,15 @@ impl Metric {
 
     /// `label, unit` (or the label alone for a ratio): a colour bar's or an axis's text.
     pub fn label_with_unit(&self) -> String {
+        self.label_with_unit_of(self.label)
+    }
+
+    /// [`Metric::label_with_unit`] with another `label` (a translation of it).
+    pub fn label_with_unit_of(&self, label: &str) -> String {
         if self.unit.is_empty() {
-            self.label.to_string()
+            label.to_string()
         } else {
-            format!("{}, {}", self.label, self.unit)
+            format!("{label}, {}", self.unit)
         }
     }
 }
@@ -148,17 +158,12 @@ fn every_law(_: ControllerKind) -> bool {
 /// The L2 bound as a table shows it: J_s against B, and whether it held with its margin.
 fn l2_cell(metrics: &Metrics) -> Option<String> {
     metrics.l2_bound.map(|b| {
-        format!(
-            "{:.2e} {} {:.2e}\n{}",
-            b.sliding_energy,
-            if b.held { "<=" } else { ">" },
-            b.bound,
-            if b.held {
-                format!("held, B/J_s {:.1e}", b.margin)
-            } else {
-                "NOT held".to_string()
-            }
-        )
+        let verdict = if b.held {
+            format!("held, B/J_s {}", b.margin_text())
+        } else {
+            "NOT held".to_string()
+        };
+        b.cell(&verdict)
     })
 }
 
@@ -525,6 +530,18 @@ pub struct L2Bound {
 }
 
 impl L2Bound {
+    /// The bound's table cell: J_s against B, then `verdict` (whether it held, in words).
+    pub fn cell(&self, verdict: &str) -> String {
+        let relation = if self.held { "<=" } else { ">" };
+        let (energy, bound) = (self.sliding_energy, self.bound);
+        format!("{energy:.2e} {relation} {bound:.2e}\n{verdict}")
+    }
+
+    /// B / J_s as its cell writes it, `6.3e2`.
+    pub fn margin_text(&self) -> String {
+        format!("{:.1e}", self.margin)
+    }
+
     /// `J_s = ...  B = ... (... from d, ... from s(0))  B / J_s = ...  bound held`.
     pub fn describe(&self) -> String {
         format!(

@@ -73,22 +73,15 @@ fn cell_text(metric: &Metric, metrics: &Metrics, joints: &[bool]) -> String {
 /// The L2 bound's metric, whose cell says whether the bound held.
 const L2_MARGIN: &str = "l2_margin";
 
-/// The L2 bound's cell, as the core's table writes it: `J_s <= B`, then held and the margin.
+/// The L2 bound's cell, as the core's table writes it (`L2Bound::cell`), its verdict in the
+/// reader's words.
 fn l2_cell(bound: &L2Bound) -> String {
     let verdict = if bound.held {
-        tr!(
-            "views-metrics-l2-held",
-            margin = format!("{:.1e}", bound.margin)
-        )
+        tr!("views-metrics-l2-held", margin = bound.margin_text())
     } else {
         tr!("views-metrics-l2-not-held")
     };
-    format!(
-        "{:.2e} {} {:.2e}\n{verdict}",
-        bound.sliding_energy,
-        if bound.held { "<=" } else { ">" },
-        bound.bound,
-    )
+    bound.cell(&verdict)
 }
 
 /// A design's per-joint values, each with the live run's change against it in percent.
@@ -433,5 +426,30 @@ mod tests {
             Change::Worse
         );
         assert_eq!(change(&[f64::NAN], &[2.0], Better::Higher), Change::Even);
+    }
+
+    /// In English the bound's cell is the core's own, held or not.
+    #[test]
+    fn the_bound_s_cell_is_the_core_s_in_english() {
+        crate::app::lang::set(crate::app::lang::Lang::En);
+        let metric = crate::metrics::metric(L2_MARGIN).unwrap();
+        let config = crate::presets::load("paper-friction").unwrap();
+        let mut session = crate::session::Session::new(config).unwrap();
+        session.step_for(2_000, f64::INFINITY);
+        for run in session.runs() {
+            let mut metrics = run.simulation.metrics();
+            for held in [true, false] {
+                if let Some(bound) = metrics.l2_bound.as_mut() {
+                    bound.held = held;
+                }
+                let core = (metric.cell.unwrap())(&metrics).unwrap_or_else(|| "-".into());
+                assert_eq!(
+                    cell_text(metric, &metrics, &[true, true]),
+                    core,
+                    "{}",
+                    run.kind
+                );
+            }
+        }
     }
 }

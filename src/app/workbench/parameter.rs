@@ -27,22 +27,12 @@ pub fn parameter_label(path: &str) -> String {
 
 /// `label, unit` (or the label alone for a ratio), as shown: a colour bar's or a picker's.
 pub fn metric_with_unit(metric: &Metric) -> String {
-    let label = names::metric_label(metric);
-    if metric.unit.is_empty() {
-        label
-    } else {
-        format!("{label}, {}", metric.unit)
-    }
+    metric.label_with_unit_of(&names::metric_label(metric))
 }
 
 /// `label (unit)` (or the label alone for a ratio), as shown: a row's or a hover's.
 pub fn metric_row_label(metric: &Metric) -> String {
-    let label = names::metric_label(metric);
-    if metric.unit.is_empty() {
-        label
-    } else {
-        format!("{label} ({})", metric.unit)
-    }
+    metric.row_label_of(&names::metric_label(metric))
 }
 
 /// The controller a form runs, labelled "controller" (`id` keeps each form's picker apart). The
