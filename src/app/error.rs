@@ -199,16 +199,6 @@ pub enum EmbedError {
     Empty,
 }
 
-impl Notice {
-    /// What the top bar says, in the UI's language.
-    pub fn text(&self) -> String {
-        match self {
-            Notice::Info(text) => text.clone(),
-            Notice::Error(error) => error.message(),
-        }
-    }
-}
-
 impl AppError {
     /// What the top bar says of it, in the UI's language; the core's details (a configuration's
     /// field errors, a build's reasons) stay English inside.
@@ -258,11 +248,15 @@ pub const URL_ORIGIN: &str = "configuration in the URL";
 /// error, which the page's status and the tests read) translated, a file's name as it is.
 pub fn origin_text(origin: &str) -> String {
     match origin {
-        "the pasted text" => tr!("lab-origin-pasted"),
+        PASTED_ORIGIN => tr!("lab-origin-pasted"),
         COURSE_ORIGIN => tr!("lab-origin-course"),
         other => other.to_string(),
     }
 }
+
+/// The origin of a configuration pasted in the panel's box, in English (errors keep it so; the
+/// panel and the top bar show [`origin_text`]).
+pub const PASTED_ORIGIN: &str = "the pasted text";
 
 /// Where a configuration the course page sent comes from, in English (errors keep it so; the
 /// top bar shows [`origin_text`]).
@@ -274,7 +268,7 @@ fn problems_text(errors: &[FieldError]) -> String {
 }
 
 /// A reason the runs restart from t = 0, in the UI's language.
-pub fn restart_reason(reason: &crate::sim::RestartReason) -> String {
+fn restart_reason(reason: &crate::sim::RestartReason) -> String {
     use crate::sim::RestartReason;
     match reason {
         RestartReason::SchemaVersion => tr!("lab-restart-schema-version"),

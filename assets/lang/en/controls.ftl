@@ -109,5 +109,4 @@ controls-show-current = Show current
 controls-apply-text = Apply text
 controls-apply-text-hover = import the JSON in the box below
 controls-paste-hint = paste a configuration here, then Apply text
-controls-pasted-text = the pasted text
 controls-rejected = { $origin } was rejected; nothing changed:

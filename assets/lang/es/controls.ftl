@@ -112,5 +112,4 @@ controls-show-current = Mostrar la actual
 controls-apply-text = Aplicar texto
 controls-apply-text-hover = importar el JSON del cuadro de abajo
 controls-paste-hint = pegar aquí una configuración y luego Aplicar texto
-controls-pasted-text = el texto pegado
 controls-rejected = { $origin } fue rechazado; no cambió nada:

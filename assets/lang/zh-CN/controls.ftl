@@ -109,5 +109,4 @@ controls-show-current = 显示当前配置
 controls-apply-text = 应用文本
 controls-apply-text-hover = 导入下方文本框中的 JSON
 controls-paste-hint = 在此粘贴配置，然后点击“应用文本”
-controls-pasted-text = 粘贴的文本
 controls-rejected = { $origin } 被拒绝；未做任何更改：

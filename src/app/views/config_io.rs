@@ -4,14 +4,10 @@
 //! and its every problem is listed under the box.
 
 use crate::app::action::Action;
-use crate::app::error::AppError;
+use crate::app::error::{AppError, PASTED_ORIGIN, origin_text};
 use crate::app::lang::tr;
 use crate::config::Config;
 use eframe::egui;
-
-/// The origin of a configuration pasted in the box: in the notices and the page's status, in
-/// English; shown under the box in the reader's language.
-const PASTED: &str = "the pasted text";
 
 /// The JSON box's text.
 #[derive(Default)]
@@ -63,7 +59,7 @@ impl ConfigView {
                 .clicked()
             {
                 actions.push(Action::Import {
-                    origin: PASTED.into(),
+                    origin: PASTED_ORIGIN.into(),
                     text: self.text.clone(),
                 });
             }
@@ -75,14 +71,9 @@ impl ConfigView {
                 .hint_text(tr!("controls-paste-hint")),
         );
         if let Some(AppError::Rejected { origin, errors }) = rejected {
-            let origin = if origin == PASTED {
-                tr!("controls-pasted-text")
-            } else {
-                origin.clone()
-            };
             ui.colored_label(
                 ui.visuals().error_fg_color,
-                tr!("controls-rejected", origin = origin),
+                tr!("controls-rejected", origin = origin_text(origin)),
             );
             for error in errors {
                 ui.colored_label(ui.visuals().error_fg_color, format!("• {error}"));
