@@ -3,7 +3,10 @@
 //! goes unused, and the Chinese font draws every character the catalogue and lessons use.
 
 use super::names::{self, controller_key, field_key, metric_key, plot_key, template_key};
-use super::{Catalogue, Lang, differences, messages};
+use super::{AREAS, Catalogue, Lang};
+use fluent_bundle::FluentResource;
+use fluent_syntax::ast;
+use std::collections::BTreeMap;
 use std::collections::BTreeSet;
 use std::path::Path;
 
@@ -225,4 +228,81 @@ fn the_language_menu_draws_every_languages_own_name() {
         lacking.is_empty(),
         "run scripts/font-subset.py; the menu's font lacks {lacking}"
     );
+}
+
+/// Each message of a language and the variables it reads, by key.
+fn messages(lang: Lang) -> BTreeMap<String, BTreeSet<String>> {
+    let index = Lang::ALL.iter().position(|l| *l == lang).unwrap_or(0);
+    let mut found = BTreeMap::new();
+    for area in AREAS {
+        let resource = match FluentResource::try_new(area.sources[index].to_string()) {
+            Ok(resource) | Err((resource, _)) => resource,
+        };
+        for entry in resource.entries() {
+            if let ast::Entry::Message(message) = entry {
+                let mut variables = BTreeSet::new();
+                if let Some(pattern) = &message.value {
+                    pattern_variables(pattern, &mut variables);
+                }
+                found.insert(message.id.name.to_string(), variables);
+            }
+        }
+    }
+    found
+}
+
+fn pattern_variables(pattern: &ast::Pattern<&str>, into: &mut BTreeSet<String>) {
+    for element in &pattern.elements {
+        if let ast::PatternElement::Placeable { expression } = element {
+            expression_variables(expression, into);
+        }
+    }
+}
+
+fn expression_variables(expression: &ast::Expression<&str>, into: &mut BTreeSet<String>) {
+    match expression {
+        ast::Expression::Inline(inline) => inline_variables(inline, into),
+        ast::Expression::Select { selector, variants } => {
+            inline_variables(selector, into);
+            for variant in variants {
+                pattern_variables(&variant.value, into);
+            }
+        }
+    }
+}
+
+fn inline_variables(inline: &ast::InlineExpression<&str>, into: &mut BTreeSet<String>) {
+    match inline {
+        ast::InlineExpression::VariableReference { id } => {
+            into.insert(id.name.to_string());
+        }
+        ast::InlineExpression::Placeable { expression } => expression_variables(expression, into),
+        ast::InlineExpression::FunctionReference { arguments, .. } => {
+            for argument in &arguments.positional {
+                inline_variables(argument, into);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// What differs between English and `lang`: keys missing or extra, variables not the same.
+fn differences(lang: Lang) -> Vec<String> {
+    let english = messages(Lang::En);
+    let other = messages(lang);
+    let code = lang.code();
+    let mut found = Vec::new();
+    for (key, variables) in &english {
+        match other.get(key) {
+            None => found.push(format!("{code}: `{key}` is missing")),
+            Some(theirs) if theirs != variables => found.push(format!(
+                "{code}: `{key}` reads {theirs:?}, English reads {variables:?}"
+            )),
+            Some(_) => {}
+        }
+    }
+    for key in other.keys().filter(|key| !english.contains_key(*key)) {
+        found.push(format!("{code}: `{key}` is not in English"));
+    }
+    found
 }

@@ -16,7 +16,7 @@ pub mod names;
 
 use std::cell::{Cell, RefCell};
 
-pub use catalogue::{AREAS, Area, Catalogue, differences, messages};
+pub use catalogue::{AREAS, Area, Catalogue};
 pub use language::{Lang, UnknownLang};
 
 thread_local! {
