@@ -92,8 +92,8 @@ impl Binding {
         }
     }
 
-    /// A key held in the arm view: the followed target moves along `direction` (the view's
-    /// right, up and away).
+    /// A key of the arm view that acts every frame it is held: it moves the followed target,
+    /// turns the view or pushes the tool.
     const fn moving(
         key: Key,
         action: fn() -> Action,

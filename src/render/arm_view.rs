@@ -110,13 +110,25 @@ pub enum ArmKey {
 }
 
 /// The keys' asks gathered for the next frame.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Keyed {
     turn: [f64; 2],
+    /// The zoom's factor (1: none asked).
     zoom: f64,
     push: Option<[f64; 2]>,
     /// A push by keys holds the tool, at this view depth.
     pushing: Option<f64>,
+}
+
+impl Default for Keyed {
+    fn default() -> Self {
+        Self {
+            turn: [0.0; 2],
+            zoom: 1.0,
+            push: None,
+            pushing: None,
+        }
+    }
 }
 
 /// A held turn key turns the camera this much a frame, rad (a planar view pans this
@@ -289,9 +301,7 @@ impl ArmView {
                 keys.turn[0] += right;
                 keys.turn[1] += up;
             }
-            // 0: no zoom asked yet.
-            ArmKey::Zoom(factor) if keys.zoom > 0.0 => keys.zoom *= factor,
-            ArmKey::Zoom(factor) => keys.zoom = factor,
+            ArmKey::Zoom(factor) => keys.zoom *= factor,
             ArmKey::Push { right, up } => {
                 let [r, u] = keys.push.unwrap_or_default();
                 keys.push = Some([r + right, u + up]);
@@ -305,19 +315,18 @@ impl ArmView {
         let keys = std::mem::take(&mut self.keys);
         let [right, up] = keys.turn;
         if scene.spatial {
-            self.orbit.yaw -= right * TURN_STEP;
-            self.orbit.pitch = (self.orbit.pitch + up * TURN_STEP).clamp(-1.5, 1.5);
+            self.orbit.turn(-right * TURN_STEP, up * TURN_STEP);
         } else {
             let step = TURN_STEP * scene.reach / self.zoom;
             self.centre = [self.centre[0] + right * step, self.centre[1] + up * step];
         }
-        if keys.zoom > 0.0 {
+        if keys.zoom != 1.0 {
             let zoom = if scene.spatial {
                 &mut self.orbit.zoom
             } else {
                 &mut self.zoom
             };
-            *zoom = (*zoom * keys.zoom).clamp(0.2, 20.0);
+            gesture::zoom_by(zoom, keys.zoom);
         }
         let tool = scene.arms.first().and_then(|arm| {
             let segment = arm.points.len().checked_sub(2)?;

@@ -12,8 +12,13 @@ pub fn zoom(ui: &egui::Ui, response: &egui::Response, zoom: &mut f64) {
     let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
     let factor = (f64::from(scroll) * 0.003).exp() * f64::from(pinch);
     if factor != 1.0 {
-        *zoom = (*zoom * factor).clamp(0.2, 20.0);
+        zoom_by(zoom, factor);
     }
+}
+
+/// Zooms by `factor`, within a fifth and twenty times the view that fits the arm.
+pub fn zoom_by(zoom: &mut f64, factor: f64) {
+    *zoom = (*zoom * factor).clamp(0.2, 20.0);
 }
 
 /// How a view maps the world (m) to its screen: view coordinates (x right, y up, depth away

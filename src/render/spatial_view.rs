@@ -59,6 +59,13 @@ fn dot(a: Vec3, b: Vec3) -> f64 {
 }
 
 impl Orbit {
+    /// Turns the camera about its target by `yaw` and `pitch`, rad; the pitch stays short of
+    /// looking straight down or up.
+    pub fn turn(&mut self, yaw: f64, pitch: f64) {
+        self.yaw += yaw;
+        self.pitch = (self.pitch + pitch).clamp(-1.5, 1.5);
+    }
+
     /// Right, up and forward (away from the viewer) in world coordinates.
     pub fn axes(&self) -> [Vec3; 3] {
         let (sy, cy) = self.yaw.sin_cos();
@@ -178,8 +185,7 @@ impl Orbit {
             if shift || response.dragged_by(egui::PointerButton::Secondary) {
                 pan(self, delta);
             } else {
-                self.yaw -= f64::from(delta.x) * 0.01;
-                self.pitch = (self.pitch + f64::from(delta.y) * 0.01).clamp(-1.5, 1.5);
+                self.turn(-f64::from(delta.x) * 0.01, f64::from(delta.y) * 0.01);
             }
         }
         gesture::zoom(ui, response, &mut self.zoom);

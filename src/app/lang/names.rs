@@ -20,9 +20,15 @@ pub fn controller(kind: ControllerKind) -> String {
     text(&controller_key(kind))
 }
 
+/// The key of a table row's `part`: `table-name-part`, the row's JSON name with its `.` and
+/// `_` as `-` (`field-control-observer-beta-name`).
+fn row_key(table: &str, name: &str, part: &str) -> String {
+    format!("{table}-{}-{part}", name.replace(['.', '_'], "-"))
+}
+
 /// The key of a tunable field's `part` (`name`, `label` or `help`).
 pub fn field_key(path: &str, part: &str) -> String {
-    format!("field-{}-{part}", path.replace(['.', '_'], "-"))
+    row_key("field", path, part)
 }
 
 /// What a slider calls the field, without the unit.
@@ -42,7 +48,7 @@ pub fn field_help(field: &Tunable) -> String {
 
 /// The key of a plot's `part` (`label` or `title`), by its view's name.
 pub fn plot_key(name: &str, part: &str) -> String {
-    format!("plot-{}-{part}", name.replace('_', "-"))
+    row_key("plot", name, part)
 }
 
 /// A plot's short name: menus, a picture's caption.
@@ -57,7 +63,7 @@ pub fn plot_title(plot: &Plot) -> String {
 
 /// The key of a metric's `part` (`label`, `column` or `about`), by its JSON key.
 pub fn metric_key(key: &str, part: &str) -> String {
-    format!("metric-{}-{part}", key.replace('_', "-"))
+    row_key("metric", key, part)
 }
 
 /// A metric's row or picker label.
@@ -77,7 +83,7 @@ pub fn metric_about(metric: &Metric) -> String {
 
 /// The key of a scripted law's template's label, by its name.
 pub fn template_key(name: &str) -> String {
-    format!("template-{}-label", name.replace('_', "-"))
+    row_key("template", name, "label")
 }
 
 /// A template's label in the law editor.
@@ -100,7 +106,7 @@ pub fn view(view: View) -> String {
 
 /// The key of a shipped preset's description.
 pub fn preset_key(name: &str) -> String {
-    format!("preset-{name}-description")
+    row_key("preset", name, "description")
 }
 
 /// What a configuration says of itself: a shipped preset's description in the reader's

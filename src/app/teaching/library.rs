@@ -5,7 +5,7 @@
 //! page fetches asynchronously: the texts arrive through the library's channel, polled once a
 //! frame. Natively a "URL" is a file's path.
 
-use crate::app::lang::{self, Lang, tr};
+use crate::app::lang::{self, tr};
 use crate::check::FieldError;
 use crate::lesson::{self, Lesson, LessonIndex};
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -68,12 +68,12 @@ pub enum Listed<'a> {
 }
 
 /// One line of the Lessons menu.
-#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize)]
 pub struct MenuEntry<'a> {
     pub name: &'a str,
     pub title: &'a str,
     #[serde(skip)]
-    pub summary: &'a str,
+    pub summary: std::borrow::Cow<'a, str>,
     pub source: &'static str,
     /// The problems of a lesson that does not check (0: it opens).
     pub problems: usize,
@@ -254,18 +254,18 @@ impl Library {
         let shipped = shipped_entries().iter().map(|(name, lesson)| MenuEntry {
             name,
             title: lesson.title_in(code),
-            summary: lesson.summary_in(code),
+            summary: lesson.summary_in(code).into(),
             source: LessonSource::Shipped.kind(),
             problems: 0,
             loading: false,
         });
         let site = self.site.iter().map(|listed| {
             let (title, summary, problems) = match &listed.lesson {
-                None => (listed.name.as_str(), menu_note(&LOADING, loading_note), 0),
-                Some(Ok(lesson)) => (lesson.title_in(code), lesson.summary_in(code), 0),
+                None => (listed.name.as_str(), tr!("teaching-menu-loading").into(), 0),
+                Some(Ok(lesson)) => (lesson.title_in(code), lesson.summary_in(code).into(), 0),
                 Some(Err(errors)) => (
                     listed.name.as_str(),
-                    menu_note(&BROKEN, broken_note),
+                    tr!("teaching-menu-broken").into(),
                     errors.len(),
                 ),
             };
@@ -288,29 +288,6 @@ impl Library {
             index_problem: self.index_problem.as_deref(),
         }
     }
-}
-
-/// A menu's note in each language, made once in each (the menu borrows its texts).
-type Notes = [std::sync::OnceLock<String>; Lang::ALL.len()];
-
-static LOADING: Notes = [const { std::sync::OnceLock::new() }; Lang::ALL.len()];
-static BROKEN: Notes = [const { std::sync::OnceLock::new() }; Lang::ALL.len()];
-
-fn loading_note() -> String {
-    tr!("teaching-menu-loading")
-}
-
-fn broken_note() -> String {
-    tr!("teaching-menu-broken")
-}
-
-/// The note of `notes` in the current language.
-fn menu_note(notes: &'static Notes, make: fn() -> String) -> &'static str {
-    let index = Lang::ALL
-        .iter()
-        .position(|l| *l == lang::current())
-        .unwrap_or(0);
-    notes.get(index).map_or("", |note| note.get_or_init(make))
 }
 
 /// Each shipped lesson by name, loaded once: loading checks every step's configuration, too

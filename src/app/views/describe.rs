@@ -6,7 +6,7 @@ use crate::app::lang::{names, tr};
 use crate::format::short_number_to;
 use crate::plots::{Plot, Series};
 use crate::session::Run;
-use crate::sim::{JointSignal, Recorder, Signal};
+use crate::sim::{Divergence, JointSignal, Recorder, Signal};
 
 /// How far back a trend looks, seconds: long enough that the integrator's steps and a
 /// sampled law's ripple do not flip it, short against the plots' 5 s window.
@@ -31,15 +31,21 @@ fn going(
     let i = recorder.shown_at(at)?;
     time.get_or_insert(recorder.value(Signal::Time, i));
     if let Some(divergence) = run.stopped_by(at) {
-        parts.push(tr!(
-            "access-describe-stopped",
-            controller = names::controller(run.kind),
-            time = format!("{:.4}", divergence.time),
-            reason = divergence.reason.as_str(),
-        ));
+        parts.push(stopped_text(run.kind, divergence));
         return None;
     }
     Some(i)
+}
+
+/// A run stopped by a divergence: the core's sentence (its time to 4 decimals, its reason) in
+/// the reader's words.
+fn stopped_text(kind: crate::control::ControllerKind, divergence: &Divergence) -> String {
+    tr!(
+        "access-describe-stopped",
+        controller = names::controller(kind),
+        time = format!("{:.4}", divergence.time),
+        reason = divergence.reason.as_str(),
+    )
 }
 
 /// "rising", "falling" or "steady" from `TREND_SECONDS` before sample `i` to it.
@@ -200,6 +206,19 @@ mod tests {
         let mut session = Session::new(config).unwrap();
         session.step_for(steps, f64::INFINITY);
         session
+    }
+
+    /// The English of a stopped run is the core's own sentence for its divergence.
+    #[test]
+    fn a_stopped_run_is_said_as_the_core_says_its_divergence() {
+        crate::app::lang::set(crate::app::lang::Lang::En);
+        let divergence = Divergence {
+            time: 1.23456,
+            reason: "joint 2 velocity is 1.3e3 rad/s, beyond the 1000 rad/s bound".into(),
+        };
+        let kind = crate::control::ControllerKind::Smc;
+        let core = format!("{}: stopped ({divergence})", kind.label());
+        assert_eq!(stopped_text(kind, &divergence), core);
     }
 
     #[test]

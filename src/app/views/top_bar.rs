@@ -210,7 +210,7 @@ fn lesson_entries_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Option<Action
             };
             let item = ui
                 .selectable_label(current == Some(entry.name), title)
-                .on_hover_text(entry.summary);
+                .on_hover_text(entry.summary.as_ref());
             rects::record(ui.ctx(), format!("lessons_menu.{}", entry.name), item.rect);
             if item.clicked() {
                 chosen = Some(Action::OpenLesson {
