@@ -319,6 +319,32 @@ fn a_diverging_run_is_reported_and_the_app_goes_on() {
     harness.get_by_label_contains("l2: diverged at t = ");
 }
 
+/// In Spanish, the core's findings are said in Spanish: why a run stopped, the stability
+/// predictor's warning, and the paper's claims beside the runs.
+#[test]
+fn a_divergence_its_warning_and_the_claims_are_said_in_the_reader_s_language() {
+    let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
+    config.simulation.control_period = Some(1e-3);
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    let ctx = harness.ctx.clone();
+    let spanish = fuzzyarm::app::lang::Lang::Es;
+    (harness.state_mut()).apply(&ctx, fuzzyarm::app::Action::SetLang(spanish));
+    harness.run_steps(60);
+    assert!(
+        run_of(harness.state(), ControllerKind::L2)
+            .diverged()
+            .is_some()
+    );
+    harness.get_by_label_contains("l2: divergió en t = ");
+    harness.get_by_label_contains("l2: periodo de control = 1.000e-3 s supera el límite");
+    assert!(harness.query_by_label_contains("control period").is_none());
+    harness
+        .get_by_label_contains("error de posición máximo de SMC en la articulación 1: 0.125 rad");
+}
+
 /// Whether wgpu can give this machine an adapter (lavapipe, llvmpipe or a GPU).
 fn wgpu_adapter_available() -> bool {
     std::panic::catch_unwind(|| {

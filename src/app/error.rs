@@ -3,7 +3,7 @@
 //! the JSON box. The `Display` text stays English (the log, the page's status, the course page,
 //! the command line); [`AppError::message`] is what the top bar shows, in the UI's language.
 
-use crate::app::lang::{names, tr};
+use crate::app::lang::{messages, names, tr};
 use crate::config::{ConfigError, FieldError};
 use crate::lesson::LessonError;
 use crate::presets::PresetError;
@@ -209,17 +209,20 @@ impl AppError {
                 tr!("lab-error-rejected", origin = origin, problems = problems)
             }
             AppError::Restore { origin, error } if origin == URL_ORIGIN => {
-                tr!("lab-error-restore-url", error = error.to_string())
+                tr!(
+                    "lab-error-restore-url",
+                    error = messages::config_error(error)
+                )
             }
             AppError::Restore { origin, error } => {
-                let error = error.to_string();
+                let error = messages::config_error(error);
                 tr!("lab-error-restore", origin = origin.as_str(), error = error)
             }
             AppError::Read { origin, reason } => {
                 let (origin, reason) = (origin.as_str(), reason.as_str());
                 tr!("lab-error-read", origin = origin, reason = reason)
             }
-            AppError::Build(error) => tr!("lab-error-build", error = error.to_string()),
+            AppError::Build(error) => tr!("lab-error-build", error = messages::build_error(error)),
             AppError::Preset(error) => preset_message(error),
             AppError::Fork(error) => fork_message(error),
             AppError::Embed(error) => error.message(),
@@ -298,7 +301,7 @@ fn preset_message(error: &PresetError) -> String {
             tr!("lab-error-preset-unknown", name = s, presets = p.join(", "))
         }
         PresetError::Invalid { name, error } => {
-            let (name, error) = (name.as_str(), error.to_string());
+            let (name, error) = (name.as_str(), messages::config_error(error));
             tr!("lab-error-preset-invalid", name = name, error = error)
         }
     }
@@ -306,7 +309,7 @@ fn preset_message(error: &PresetError) -> String {
 
 fn fork_message(error: &ForkError) -> String {
     match error {
-        ForkError::Build(error) => tr!("lab-error-fork", error = error.to_string()),
+        ForkError::Build(error) => tr!("lab-error-fork", error = messages::build_error(error)),
         ForkError::NeedsRestart(reasons) => {
             tr!("lab-error-fork-restart", reasons = restart_reasons(reasons))
         }
@@ -330,8 +333,9 @@ impl LessonOpenError {
                 let (s, l) = (name.as_str(), crate::lesson::names().collect::<Vec<_>>());
                 tr!("lab-error-lesson-unknown", name = s, lessons = l.join(", "))
             }
-            LessonOpenError::Load(error @ LessonError::Invalid(_)) => {
-                tr!("lab-error-lesson-invalid", errors = error.to_string())
+            LessonOpenError::Load(LessonError::Invalid(errors)) => {
+                let errors: Vec<String> = errors.iter().map(messages::field_error).collect();
+                tr!("lab-error-lesson-invalid", errors = errors.join("\n"))
             }
             LessonOpenError::Step { name, steps, step } => {
                 let (s, n, k) = (name.as_str(), steps.to_string(), step.to_string());

@@ -120,3 +120,20 @@ lab-error-clip-moved = the clip was stopped: the runs moved on outside the recor
 lab-error-clip-no-picture = the clip was stopped: the renderer gave no picture of frame { $frame }, asked for 6 times; nothing was saved
 lab-error-clip-too-large = no clip: { $width } x { $height } pixels is more than a GIF holds (65535 a side)
 lab-error-clip-encode = the clip could not be encoded as GIF: { $error }
+
+## The core's messages (src/app/lang/messages.rs): each English is the core's own sentence.
+lab-problem-not-finite = must be a finite number, got { $got }
+lab-problem-range = must be in { $range }, got { $got }
+lab-problem-per-joint = must have { $joints } entries (one per joint), got { $got }
+lab-problem-span = must be [low, high] with low < high, got [{ $low }, { $high }]
+lab-error-arm = arm: { $errors }
+lab-diverged = diverged at t = { $time } s: { $reason }
+lab-breach-torque = joint { $joint } torque is not finite
+lab-breach-mass-matrix = the plant's mass matrix is not positive definite
+lab-breach-position = joint { $joint } position is not finite
+lab-breach-velocity = joint { $joint } velocity is not finite
+lab-breach-velocity-bound = joint { $joint } velocity is { $velocity } rad/s, beyond the { $bound } rad/s bound (simulation.max_velocity)
+lab-step-control-period = control period
+lab-step-beyond = { $name } = { $step } s exceeds the stability limit { $limit } s for the fastest closed-loop rate { $rate } 1/s (smallest inertia { $inertia } kg m^2): expect the run to diverge
+lab-step-near = { $name } = { $step } s is within 20% of the stability limit { $limit } s (fastest rate { $rate } 1/s)
+lab-chatter-note = exact sgn(s) has no linear rate; sampled, it chatters with an amplitude in s of about K Ts / lambda_min(M) = { $amplitude } rad/s

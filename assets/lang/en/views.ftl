@@ -133,3 +133,36 @@ views-verdict-not-held = not held
 views-verdict-not-measured = not measured
 views-verdict-reference = for reference
 views-metrics-table = the metrics of each run
+
+## The paper's claims by id (src/app/lang/messages.rs): each English is the core's own text.
+claim-pd-overshoot = PD overshoot about 0.1 rad (max |e|)
+claim-smc-overshoot = SMC overshoot about 0.03 rad (max |e|)
+claim-proposed-overshoot = proposed overshoot about 0.01 rad (max |e|)
+claim-proposed-vs-pd = proposed 10x more accurate than PD (max |e|)
+claim-proposed-vs-smc = proposed 3.3x more accurate than SMC (max |e|)
+claim-proposed-precision = proposed steady precision 5e-5 rad (max |e| after 2 s)
+claim-share-e-after-2s = observer's share (L2 without observer / proposed): max |e| after 2 s
+claim-share-e = observer's share (L2 without observer / proposed): max |e|
+claim-torque-bound = proposed steady torque amplitude within 10 N m
+claim-torque-vs-pd = proposed steady torque amplitude 1/5 of PD's
+claim-torque-vs-smc = proposed steady torque amplitude 1/40 of SMC's
+claim-smc-e-joint-1 = SMC max position error joint 1: 0.125 rad
+claim-smc-e-joint-2 = SMC max position error joint 2: 0.1155 rad
+claim-proposed-e-joint-1 = proposed max position error joint 1: 6e-3 rad
+claim-proposed-e-joint-2 = proposed max position error joint 2: 9.5e-3 rad
+claim-e-vs-smc-joint-1 = position error 1/20 of SMC's, joint 1
+claim-e-vs-smc-joint-2 = position error 1/11 of SMC's, joint 2
+claim-smc-de-joint-1 = SMC velocity error after 0.15 s, joint 1: 0.6 rad/s
+claim-smc-de-joint-2 = SMC velocity error after 0.15 s, joint 2: 0.65 rad/s
+claim-proposed-de = proposed velocity error after 0.15 s: 0.07 rad/s
+claim-share-de = observer's share (L2 without observer / proposed): max |e'| > 0.15 s
+claim-de-vs-smc-joint-1 = velocity error 8.57x smaller than SMC's, joint 1
+claim-de-vs-smc-joint-2 = velocity error 9.57x smaller than SMC's, joint 2
+claim-observer-vs-conventional = adaptive observer 4x more accurate than conventional (RMS d_hat - d)
+claim-peak-torque-vs-smc = peak torque 6x lower than SMC's
+claim-smooth-control = smooth control: SMC's chattering index / proposed's (no number in the paper)
+claim-expected-ours = ours: >= { $at_least }
+claim-baselines = { $gains } (ours: the paper gives none)
+claim-baseline-pd = PD Kp = { $kp } N m/rad, Kd = { $kd } N m s/rad
+claim-baseline-smc-layer = SMC K = { $k } N m, boundary layer { $layer } rad/s
+claim-baseline-smc-exact = SMC K = { $k } N m, exact sgn

@@ -137,3 +137,36 @@ views-verdict-not-held = no se cumple
 views-verdict-not-measured = no medido
 views-verdict-reference = como referencia
 views-metrics-table = las métricas de cada ejecución
+
+## The paper's claims by id (src/app/lang/messages.rs).
+claim-pd-overshoot = sobreimpulso de PD de unos 0.1 rad (max |e|)
+claim-smc-overshoot = sobreimpulso de SMC de unos 0.03 rad (max |e|)
+claim-proposed-overshoot = sobreimpulso del propuesto de unos 0.01 rad (max |e|)
+claim-proposed-vs-pd = el propuesto, 10x más preciso que PD (max |e|)
+claim-proposed-vs-smc = el propuesto, 3.3x más preciso que SMC (max |e|)
+claim-proposed-precision = precisión estacionaria del propuesto de 5e-5 rad (max |e| tras 2 s)
+claim-share-e-after-2s = proporción del observador (L2 sin observador / propuesto): max |e| tras 2 s
+claim-share-e = proporción del observador (L2 sin observador / propuesto): max |e|
+claim-torque-bound = amplitud estacionaria del par del propuesto dentro de 10 N m
+claim-torque-vs-pd = amplitud estacionaria del par del propuesto, 1/5 de la de PD
+claim-torque-vs-smc = amplitud estacionaria del par del propuesto, 1/40 de la de SMC
+claim-smc-e-joint-1 = error de posición máximo de SMC en la articulación 1: 0.125 rad
+claim-smc-e-joint-2 = error de posición máximo de SMC en la articulación 2: 0.1155 rad
+claim-proposed-e-joint-1 = error de posición máximo del propuesto en la articulación 1: 6e-3 rad
+claim-proposed-e-joint-2 = error de posición máximo del propuesto en la articulación 2: 9.5e-3 rad
+claim-e-vs-smc-joint-1 = error de posición 1/20 del de SMC, articulación 1
+claim-e-vs-smc-joint-2 = error de posición 1/11 del de SMC, articulación 2
+claim-smc-de-joint-1 = error de velocidad de SMC tras 0.15 s, articulación 1: 0.6 rad/s
+claim-smc-de-joint-2 = error de velocidad de SMC tras 0.15 s, articulación 2: 0.65 rad/s
+claim-proposed-de = error de velocidad del propuesto tras 0.15 s: 0.07 rad/s
+claim-share-de = proporción del observador (L2 sin observador / propuesto): max |e'| > 0.15 s
+claim-de-vs-smc-joint-1 = error de velocidad 8.57x menor que el de SMC, articulación 1
+claim-de-vs-smc-joint-2 = error de velocidad 9.57x menor que el de SMC, articulación 2
+claim-observer-vs-conventional = observador adaptativo 4x más preciso que el convencional (RMS d_hat - d)
+claim-peak-torque-vs-smc = par máximo 6x menor que el de SMC
+claim-smooth-control = control suave: índice de chattering de SMC / el del propuesto (el artículo no da cifra)
+claim-expected-ours = ours: >= { $at_least }
+claim-baselines = { $gains } (nuestras: el artículo no da ninguna)
+claim-baseline-pd = PD Kp = { $kp } N m/rad, Kd = { $kd } N m s/rad
+claim-baseline-smc-layer = SMC K = { $k } N m, capa límite { $layer } rad/s
+claim-baseline-smc-exact = SMC K = { $k } N m, sgn exacto

@@ -107,3 +107,20 @@ lab-error-clip-moved = 片段已停止：运行在录制之外发生了推进；
 lab-error-clip-no-picture = 片段已停止：渲染器没有给出第 { $frame } 帧的图像（已请求 6 次）；未保存任何内容
 lab-error-clip-too-large = 无法录制片段：{ $width } x { $height } 像素超出了 GIF 的容量（每边最多 65535）
 lab-error-clip-encode = 无法将片段编码为 GIF：{ $error }
+
+## The core's messages (src/app/lang/messages.rs).
+lab-problem-not-finite = 必须是有限数，实际为 { $got }
+lab-problem-range = 必须在 { $range } 内，实际为 { $got }
+lab-problem-per-joint = 必须有 { $joints } 项（每个关节一项），实际为 { $got } 项
+lab-problem-span = 必须为 [下限, 上限] 且下限 < 上限，实际为 [{ $low }, { $high }]
+lab-error-arm = 机械臂：{ $errors }
+lab-diverged = 在 t = { $time } s 发散：{ $reason }
+lab-breach-torque = 关节 { $joint } 的力矩不是有限数
+lab-breach-mass-matrix = 被控对象的质量矩阵不是正定的
+lab-breach-position = 关节 { $joint } 的位置不是有限数
+lab-breach-velocity = 关节 { $joint } 的速度不是有限数
+lab-breach-velocity-bound = 关节 { $joint } 的速度为 { $velocity } rad/s，超出 { $bound } rad/s 的上限（simulation.max_velocity）
+lab-step-control-period = 控制周期
+lab-step-beyond = { $name } = { $step } s 超过了稳定极限 { $limit } s（最快闭环速率 { $rate } 1/s，最小惯量 { $inertia } kg m^2）：预计此运行会发散
+lab-step-near = { $name } = { $step } s 距稳定极限 { $limit } s 不到 20%（最快速率 { $rate } 1/s）
+lab-chatter-note = 精确的 sgn(s) 没有线性速率；采样后会抖振，s 的幅值约为 K Ts / lambda_min(M) = { $amplitude } rad/s

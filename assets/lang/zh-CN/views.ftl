@@ -133,3 +133,36 @@ views-verdict-not-held = 不成立
 views-verdict-not-measured = 未测量
 views-verdict-reference = 仅供参考
 views-metrics-table = 各运行的指标
+
+## The paper's claims by id (src/app/lang/messages.rs).
+claim-pd-overshoot = PD 超调约 0.1 rad（max |e|）
+claim-smc-overshoot = SMC 超调约 0.03 rad（max |e|）
+claim-proposed-overshoot = 所提方法超调约 0.01 rad（max |e|）
+claim-proposed-vs-pd = 所提方法比 PD 精确 10 倍（max |e|）
+claim-proposed-vs-smc = 所提方法比 SMC 精确 3.3 倍（max |e|）
+claim-proposed-precision = 所提方法稳态精度 5e-5 rad（2 s 后的 max |e|）
+claim-share-e-after-2s = 观测器的占比（无观测器的 L2 / 所提方法）：2 s 后的 max |e|
+claim-share-e = 观测器的占比（无观测器的 L2 / 所提方法）：max |e|
+claim-torque-bound = 所提方法稳态力矩幅值在 10 N m 以内
+claim-torque-vs-pd = 所提方法稳态力矩幅值为 PD 的 1/5
+claim-torque-vs-smc = 所提方法稳态力矩幅值为 SMC 的 1/40
+claim-smc-e-joint-1 = SMC 关节 1 最大位置误差：0.125 rad
+claim-smc-e-joint-2 = SMC 关节 2 最大位置误差：0.1155 rad
+claim-proposed-e-joint-1 = 所提方法关节 1 最大位置误差：6e-3 rad
+claim-proposed-e-joint-2 = 所提方法关节 2 最大位置误差：9.5e-3 rad
+claim-e-vs-smc-joint-1 = 位置误差为 SMC 的 1/20，关节 1
+claim-e-vs-smc-joint-2 = 位置误差为 SMC 的 1/11，关节 2
+claim-smc-de-joint-1 = SMC 在 0.15 s 后的速度误差，关节 1：0.6 rad/s
+claim-smc-de-joint-2 = SMC 在 0.15 s 后的速度误差，关节 2：0.65 rad/s
+claim-proposed-de = 所提方法在 0.15 s 后的速度误差：0.07 rad/s
+claim-share-de = 观测器的占比（无观测器的 L2 / 所提方法）：0.15 s 后的 max |e'|
+claim-de-vs-smc-joint-1 = 速度误差比 SMC 小 8.57 倍，关节 1
+claim-de-vs-smc-joint-2 = 速度误差比 SMC 小 9.57 倍，关节 2
+claim-observer-vs-conventional = 自适应观测器比传统观测器精确 4 倍（RMS d_hat - d）
+claim-peak-torque-vs-smc = 峰值力矩比 SMC 低 6 倍
+claim-smooth-control = 控制平滑：SMC 的抖振指数 / 所提方法的（论文未给出数值）
+claim-expected-ours = ours: >= { $at_least }
+claim-baselines = { $gains }（我们设定：论文未给出）
+claim-baseline-pd = PD Kp = { $kp } N m/rad，Kd = { $kd } N m s/rad
+claim-baseline-smc-layer = SMC K = { $k } N m，边界层 { $layer } rad/s
+claim-baseline-smc-exact = SMC K = { $k } N m，精确 sgn

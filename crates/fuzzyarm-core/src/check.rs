@@ -18,7 +18,55 @@ pub const TIME: Range = Range::non_negative(1e6);
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FieldError {
     pub path: String,
+    /// What is wrong, in English (the command line, logs, the page's status).
     pub message: String,
+    /// The same as data, for the common kinds of problem, so the app can say it in the
+    /// reader's language; `None` for the rest, which are shown as `message`. Boxed: errors
+    /// travel in `Result`s, which stay small.
+    pub problem: Option<Box<Problem>>,
+}
+
+impl FieldError {
+    /// A problem told in words only.
+    pub fn new(path: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            path: path.into(),
+            message: message.into(),
+            problem: None,
+        }
+    }
+}
+
+/// The kinds of problem the checks find most, with their numbers as written
+/// ([`short_number`]); `Display` is the English of [`FieldError::message`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Problem {
+    /// A number that is NaN or infinite.
+    NotFinite { got: String },
+    /// A number outside its range, written as `[low, high]` or `(low, high]`.
+    OutOfRange { range: String, got: String },
+    /// A list with the wrong number of entries, one per joint.
+    PerJoint { joints: usize, got: usize },
+    /// A span whose low end is not below its high end.
+    Span { low: String, high: String },
+}
+
+impl std::fmt::Display for Problem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Problem::NotFinite { got } => write!(f, "must be a finite number, got {got}"),
+            Problem::OutOfRange { range, got } => write!(f, "must be in {range}, got {got}"),
+            Problem::PerJoint { joints, got } => {
+                write!(f, "must have {joints} entries (one per joint), got {got}")
+            }
+            Problem::Span { low, high } => {
+                write!(
+                    f,
+                    "must be [low, high] with low < high, got [{low}, {high}]"
+                )
+            }
+        }
+    }
 }
 
 impl std::fmt::Display for FieldError {
@@ -152,6 +200,15 @@ impl Checker {
     }
 
     pub fn fail(&mut self, field: &str, message: impl Into<String>) {
+        self.push(field, message.into(), None);
+    }
+
+    /// A problem of a common kind, kept as data too.
+    fn fail_with(&mut self, field: &str, problem: Problem) {
+        self.push(field, problem.to_string(), Some(Box::new(problem)));
+    }
+
+    fn push(&mut self, field: &str, message: String, problem: Option<Box<Problem>>) {
         let path = self.path_of(field);
         self.errors.push(FieldError {
             path: if path.is_empty() {
@@ -159,7 +216,8 @@ impl Checker {
             } else {
                 path
             },
-            message: message.into(),
+            message,
+            problem,
         });
     }
 
@@ -174,14 +232,16 @@ impl Checker {
 
     /// `value` is a finite number in `range`.
     pub fn range(&mut self, field: &str, value: f64, range: Range) -> bool {
-        let message = if !value.is_finite() {
-            format!("must be a finite number, got {}", short_number(value))
+        let got = short_number(value);
+        let problem = if !value.is_finite() {
+            Problem::NotFinite { got }
         } else if !range.contains(value) {
-            format!("must be in {range}, got {}", short_number(value))
+            let range = range.to_string();
+            Problem::OutOfRange { range, got }
         } else {
             return true;
         };
-        self.fail(field, message);
+        self.fail_with(field, problem);
         false
     }
 
@@ -199,10 +259,8 @@ impl Checker {
         if len == joints {
             return true;
         }
-        self.fail(
-            field,
-            format!("must have {joints} entries (one per joint), got {len}"),
-        );
+        let problem = Problem::PerJoint { joints, got: len };
+        self.fail_with(field, problem);
         false
     }
 
@@ -219,10 +277,7 @@ impl Checker {
         self.all(field, &span, range);
         if self.errors.len() == before && span[0] >= span[1] {
             let (low, high) = (short_number(span[0]), short_number(span[1]));
-            self.fail(
-                field,
-                format!("must be [low, high] with low < high, got [{low}, {high}]"),
-            );
+            self.fail_with(field, Problem::Span { low, high });
         }
     }
 

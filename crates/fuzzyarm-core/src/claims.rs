@@ -108,6 +108,8 @@ pub enum Measure {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Claim {
     pub section: &'static str,
+    /// A name for it that stays when its words change ("pd-overshoot").
+    pub id: &'static str,
     pub text: &'static str,
     pub measure: Measure,
     /// None: the largest over joints.
@@ -120,20 +122,66 @@ pub struct Claim {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ClaimResult {
     pub section: &'static str,
+    #[serde(skip)]
+    pub id: &'static str,
     pub claim: &'static str,
     /// The expected figure as text: "~0.125" (the paper's, within a factor 2), "<= 10" (the
     /// paper's bound), "ours: >= 10" (our threshold), "-" (reference row).
     pub expected: String,
+    /// What `expected` writes, as data.
+    #[serde(skip)]
+    pub expectation: Expectation,
     /// The measured figure (None if a controller it needs did not run or diverged).
     pub measured: Option<f64>,
     pub verdict: Verdict,
     /// The baseline gains the figure rests on, which the paper does not give (e.g. "SMC K = 50
     /// N m"); empty when it rests on the paper's gains only.
     pub assumes: String,
+    /// What `assumes` writes, as data.
+    #[serde(skip)]
+    pub baselines: Vec<Baseline>,
+}
+
+/// The gains of a baseline controller a comparison assumes (the paper gives none); written
+/// per joint as one number when the joints agree, else as a list.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Baseline {
+    /// Kp in N m/rad, Kd in N m s/rad.
+    Pd { kp: String, kd: String },
+    /// K in N m; the boundary layer in rad/s, or `None` for an exact sgn.
+    Smc { k: String, layer: Option<String> },
+}
+
+impl std::fmt::Display for Baseline {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Baseline::Pd { kp, kd } => write!(f, "PD Kp = {kp} N m/rad, Kd = {kd} N m s/rad"),
+            Baseline::Smc {
+                k,
+                layer: Some(layer),
+            } => {
+                write!(f, "SMC K = {k} N m, boundary layer {layer} rad/s")
+            }
+            Baseline::Smc { k, layer: None } => write!(f, "SMC K = {k} N m, exact sgn"),
+        }
+    }
+}
+
+/// The words after a claim's baselines.
+pub const BASELINES_ARE_OURS: &str = "(ours: the paper gives none)";
+
+/// A list of baselines as `assumes` writes it: "...; ... (ours: the paper gives none)".
+pub fn baselines_text(baselines: &[Baseline]) -> String {
+    if baselines.is_empty() {
+        return String::new();
+    }
+    let parts: Vec<String> = baselines.iter().map(ToString::to_string).collect();
+    format!("{} {BASELINES_ARE_OURS}", parts.join("; "))
 }
 
 const fn claim(
     section: &'static str,
+    id: &'static str,
     text: &'static str,
     measure: Measure,
     joint: Option<usize>,
@@ -141,6 +189,7 @@ const fn claim(
 ) -> Claim {
     Claim {
         section,
+        id,
         text,
         measure,
         joint,
@@ -156,6 +205,7 @@ use Measure::{Ratio, Single};
 pub const NOMINAL_CLAIMS: &[Claim] = &[
     claim(
         "4.1",
+        "pd-overshoot",
         "PD overshoot about 0.1 rad (max |e|)",
         Single(Pd, MAX_ABS_E),
         None,
@@ -163,6 +213,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "smc-overshoot",
         "SMC overshoot about 0.03 rad (max |e|)",
         Single(Smc, MAX_ABS_E),
         None,
@@ -170,6 +221,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "proposed-overshoot",
         "proposed overshoot about 0.01 rad (max |e|)",
         Single(Proposed, MAX_ABS_E),
         None,
@@ -177,6 +229,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "proposed-vs-pd",
         "proposed 10x more accurate than PD (max |e|)",
         Ratio(Pd, Proposed, MAX_ABS_E),
         None,
@@ -184,6 +237,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "proposed-vs-smc",
         "proposed 3.3x more accurate than SMC (max |e|)",
         Ratio(Smc, Proposed, MAX_ABS_E),
         None,
@@ -191,6 +245,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "proposed-precision",
         "proposed steady precision 5e-5 rad (max |e| after 2 s)",
         Single(Proposed, MAX_ABS_E_AFTER_2S),
         None,
@@ -198,6 +253,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "share-e-after-2s",
         "observer's share (L2 without observer / proposed): max |e| after 2 s",
         Ratio(L2, Proposed, MAX_ABS_E_AFTER_2S),
         None,
@@ -205,6 +261,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "share-e",
         "observer's share (L2 without observer / proposed): max |e|",
         Ratio(L2, Proposed, MAX_ABS_E),
         None,
@@ -212,6 +269,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "torque-bound",
         "proposed steady torque amplitude within 10 N m",
         Single(Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
@@ -219,6 +277,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "torque-vs-pd",
         "proposed steady torque amplitude 1/5 of PD's",
         Ratio(Pd, Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
@@ -226,6 +285,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.1",
+        "torque-vs-smc",
         "proposed steady torque amplitude 1/40 of SMC's",
         Ratio(Smc, Proposed, TORQUE_AMPLITUDE_AFTER_2S),
         None,
@@ -237,6 +297,7 @@ pub const NOMINAL_CLAIMS: &[Claim] = &[
 pub const FRICTION_CLAIMS: &[Claim] = &[
     claim(
         "4.2",
+        "smc-e-joint-1",
         "SMC max position error joint 1: 0.125 rad",
         Single(Smc, MAX_ABS_E),
         Some(0),
@@ -244,6 +305,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "smc-e-joint-2",
         "SMC max position error joint 2: 0.1155 rad",
         Single(Smc, MAX_ABS_E),
         Some(1),
@@ -251,6 +313,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "proposed-e-joint-1",
         "proposed max position error joint 1: 6e-3 rad",
         Single(Proposed, MAX_ABS_E),
         Some(0),
@@ -258,6 +321,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "proposed-e-joint-2",
         "proposed max position error joint 2: 9.5e-3 rad",
         Single(Proposed, MAX_ABS_E),
         Some(1),
@@ -265,6 +329,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "share-e",
         "observer's share (L2 without observer / proposed): max |e|",
         Ratio(L2, Proposed, MAX_ABS_E),
         None,
@@ -272,6 +337,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "e-vs-smc-joint-1",
         "position error 1/20 of SMC's, joint 1",
         Ratio(Smc, Proposed, MAX_ABS_E),
         Some(0),
@@ -279,6 +345,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "e-vs-smc-joint-2",
         "position error 1/11 of SMC's, joint 2",
         Ratio(Smc, Proposed, MAX_ABS_E),
         Some(1),
@@ -286,6 +353,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "smc-de-joint-1",
         "SMC velocity error after 0.15 s, joint 1: 0.6 rad/s",
         Single(Smc, MAX_ABS_DE_AFTER_SETTLE),
         Some(0),
@@ -293,6 +361,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "smc-de-joint-2",
         "SMC velocity error after 0.15 s, joint 2: 0.65 rad/s",
         Single(Smc, MAX_ABS_DE_AFTER_SETTLE),
         Some(1),
@@ -300,6 +369,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "proposed-de",
         "proposed velocity error after 0.15 s: 0.07 rad/s",
         Single(Proposed, MAX_ABS_DE_AFTER_SETTLE),
         None,
@@ -307,6 +377,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "share-de",
         "observer's share (L2 without observer / proposed): max |e'| > 0.15 s",
         Ratio(L2, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         None,
@@ -314,6 +385,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "de-vs-smc-joint-1",
         "velocity error 8.57x smaller than SMC's, joint 1",
         Ratio(Smc, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         Some(0),
@@ -321,6 +393,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "de-vs-smc-joint-2",
         "velocity error 9.57x smaller than SMC's, joint 2",
         Ratio(Smc, Proposed, MAX_ABS_DE_AFTER_SETTLE),
         Some(1),
@@ -328,6 +401,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "observer-vs-conventional",
         "adaptive observer 4x more accurate than conventional (RMS d_hat - d)",
         Ratio(Conventional, Proposed, RMS_DHAT_ERROR),
         None,
@@ -335,6 +409,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "peak-torque-vs-smc",
         "peak torque 6x lower than SMC's",
         Ratio(Smc, Proposed, PEAK_ABS_TAU),
         None,
@@ -342,6 +417,7 @@ pub const FRICTION_CLAIMS: &[Claim] = &[
     ),
     claim(
         "4.2",
+        "smooth-control",
         "smooth control: SMC's chattering index / proposed's (no number in the paper)",
         Ratio(Smc, Proposed, CHATTERING),
         None,
@@ -359,32 +435,26 @@ pub fn claims_for(scenario: &str) -> &'static [Claim] {
 }
 
 /// The baseline gains a claim rests on (the paper gives none for PD and SMC).
-fn assumed_gains(measure: Measure, control: &ControlParameters) -> String {
+fn assumed_gains(measure: Measure, control: &ControlParameters) -> Vec<Baseline> {
     let kinds: &[ControllerKind] = match &measure {
         Single(kind, _) => std::slice::from_ref(kind),
         Ratio(top, bottom, _) => &[*top, *bottom],
     };
-    let mut parts = Vec::new();
+    let mut baselines = Vec::new();
     if kinds.contains(&Pd) {
-        parts.push(format!(
-            "PD Kp = {} N m/rad, Kd = {} N m s/rad",
-            per_joint(&control.pd.kp),
-            per_joint(&control.pd.kd)
-        ));
+        baselines.push(Baseline::Pd {
+            kp: per_joint(&control.pd.kp),
+            kd: per_joint(&control.pd.kd),
+        });
     }
     if kinds.contains(&Smc) {
-        let layer = if control.smc.boundary_layer > 0.0 {
-            format!(", boundary layer {} rad/s", control.smc.boundary_layer)
-        } else {
-            ", exact sgn".to_string()
-        };
-        parts.push(format!("SMC K = {} N m{layer}", control.smc.k));
+        let layer = control.smc.boundary_layer;
+        baselines.push(Baseline::Smc {
+            k: control.smc.k.to_string(),
+            layer: (layer > 0.0).then(|| layer.to_string()),
+        });
     }
-    if parts.is_empty() {
-        String::new()
-    } else {
-        format!("{} (ours: the paper gives none)", parts.join("; "))
-    }
+    baselines
 }
 
 /// Gains of all joints as one number when they agree, else as a list.
@@ -435,13 +505,17 @@ pub fn evaluate(
                 (Some(m), Bound(x)) => held(m <= x),
                 (Some(m), OursAtLeast(x)) => held(m >= x),
             };
+            let baselines = assumed_gains(claim.measure, control);
             ClaimResult {
                 section: claim.section,
+                id: claim.id,
                 claim: claim.text,
                 expected,
+                expectation: claim.expectation,
                 measured,
                 verdict,
-                assumes: assumed_gains(claim.measure, control),
+                assumes: baselines_text(&baselines),
+                baselines,
             }
         })
         .collect()

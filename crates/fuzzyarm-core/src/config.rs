@@ -145,12 +145,7 @@ impl ArmParameters {
         let Some(source) = &self.urdf else {
             return ArmModel::planar(&self.links, self.gravity);
         };
-        let urdf_error = |message: String| {
-            ArmError(vec![FieldError {
-                path: "urdf".into(),
-                message,
-            }])
-        };
+        let urdf_error = |message: String| ArmError(vec![FieldError::new("urdf", message)]);
         let text = robots::text(source).ok_or_else(|| {
             urdf_error(format!(
                 "no URDF named '{source}' is at hand (shipped: {}; the command line reads other files beside the configuration, the app opens them from the file menu or a drop)",
@@ -368,14 +363,12 @@ impl Config {
         let deserializer = &mut serde_json::Deserializer::from_str(text);
         let config: Config = serde_path_to_error::deserialize(deserializer).map_err(|error| {
             let path = error.path().to_string();
-            ConfigError::Parse(FieldError {
-                path: if path == "." {
-                    "(document)".into()
-                } else {
-                    path
-                },
-                message: error.into_inner().to_string(),
-            })
+            let path = if path == "." {
+                "(document)".into()
+            } else {
+                path
+            };
+            ConfigError::Parse(FieldError::new(path, error.into_inner().to_string()))
         })?;
         config.validate()?;
         Ok(config)
@@ -484,12 +477,9 @@ impl Config {
     /// `control.pd.kp=[50,50]`, `controllers=["pd","smc"]`). The value is parsed as JSON, or taken
     /// as a string if that fails. The result is validated; `self` is untouched on error.
     pub fn with_override(&self, assignment: &str) -> Result<Config, ConfigError> {
-        let (path, raw) = assignment.split_once('=').ok_or_else(|| {
-            ConfigError::Parse(FieldError {
-                path: assignment.to_string(),
-                message: "expected key=value".into(),
-            })
-        })?;
+        let (path, raw) = assignment
+            .split_once('=')
+            .ok_or_else(|| ConfigError::Parse(FieldError::new(assignment, "expected key=value")))?;
         let value: serde_json::Value = serde_json::from_str(raw.trim())
             .unwrap_or_else(|_| serde_json::Value::String(raw.trim().to_string()));
         self.with_changes([(path.trim(), &value)])
@@ -501,12 +491,8 @@ impl Config {
         &self,
         changes: impl IntoIterator<Item = (&'a str, &'a serde_json::Value)>,
     ) -> Result<Config, ConfigError> {
-        let field_error = |path: &str, message: String| {
-            ConfigError::Parse(FieldError {
-                path: path.to_string(),
-                message,
-            })
-        };
+        let field_error =
+            |path: &str, message: String| ConfigError::Parse(FieldError::new(path, message));
         let mut document = serde_json::to_value(self)
             .map_err(|error| field_error("(document)", error.to_string()))?;
         let mut added: Vec<(&str, &str)> = Vec::new();

@@ -153,7 +153,7 @@ fn urdf_model(arm: &ArmParameters) -> Result<ArmModel, ConfigError> {
                 .into_iter()
                 .map(|e| FieldError {
                     path: format!("arm.{}", e.path),
-                    message: e.message,
+                    ..e
                 })
                 .collect(),
         )
@@ -418,13 +418,8 @@ pub fn for_urdf_document(
     given: &BTreeMap<String, f64>,
 ) -> Result<(Config, BTreeMap<String, f64>), ConfigError> {
     let gravity = crate::model::spatial::Vec3::new(0.0, 0.0, -9.81);
-    let locked =
-        crate::model::urdf::joints_to_lock_besides(text, gravity, given).map_err(|error| {
-            ConfigError::Invalid(vec![FieldError {
-                path: "arm.urdf".into(),
-                message: error.message,
-            }])
-        })?;
+    let locked = crate::model::urdf::joints_to_lock_besides(text, gravity, given)
+        .map_err(|error| ConfigError::Invalid(vec![FieldError::new("arm.urdf", error.message)]))?;
     let config = for_urdf(name, source, locked.clone())?;
     Ok((config, locked))
 }

@@ -296,8 +296,7 @@ fn diverges(kind: ControllerKind, overrides: &[&str]) -> (bool, bool) {
     let warned = out
         .stability
         .warning
-        .as_deref()
-        .is_some_and(|w| w.contains("exceeds"));
+        .is_some_and(|w| w.beyond && w.to_string().contains("exceeds"));
     (out.divergence.is_some(), warned)
 }
 

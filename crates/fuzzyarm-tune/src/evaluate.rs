@@ -181,6 +181,8 @@ pub fn evaluate(base: &Config, spec: &TuneSpec, values: &[f64]) -> Result<Evalua
         metrics: worst.metrics,
         divergence: worst.divergence.map(|d| Divergence {
             reason: format!("plant {worst_sample}: {}", d.reason),
+            // The sentence names the plant: it is shown as written.
+            breach: None,
             ..d
         }),
         config,

@@ -70,6 +70,7 @@ fn table_keys() -> BTreeSet<String> {
     for metric in crate::metrics::METRICS {
         keys.extend(["label", "column", "about"].map(|part| metric_key(metric.key, part)));
     }
+    keys.extend(super::messages::claim_keys());
     keys
 }
 

@@ -12,6 +12,7 @@ mod catalogue;
 mod checks;
 pub mod font;
 mod language;
+pub mod messages;
 pub mod names;
 
 use std::cell::{Cell, RefCell};

@@ -286,7 +286,7 @@ fn rejected_ui(ui: &mut egui::Ui, rejected: &LessonOpenError) -> Option<Action> 
         for error in errors {
             ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(&error.path).code());
-                ui.colored_label(colour, &error.message);
+                ui.colored_label(colour, crate::app::lang::messages::problem(error));
             });
         }
         ui.weak(tr!("teaching-rejected-fix"));

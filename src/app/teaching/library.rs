@@ -184,10 +184,8 @@ impl Library {
                     let lesson = fetched
                         .text
                         .map_err(|reason| {
-                            vec![FieldError {
-                                path: "(document)".into(),
-                                message: format!("could not be fetched: {reason}"),
-                            }]
+                            let message = format!("could not be fetched: {reason}");
+                            vec![FieldError::new("(document)", message)]
                         })
                         .and_then(|text| Lesson::from_json(&text).map_err(|e| e.errors()));
                     if let Some(listed) = self.site.iter_mut().find(|l| l.name == name) {

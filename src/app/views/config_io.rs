@@ -76,7 +76,8 @@ impl ConfigView {
                 tr!("controls-rejected", origin = origin_text(origin)),
             );
             for error in errors {
-                ui.colored_label(ui.visuals().error_fg_color, format!("• {error}"));
+                let said = crate::app::lang::messages::field_error(error);
+                ui.colored_label(ui.visuals().error_fg_color, format!("• {said}"));
             }
         }
         actions

@@ -44,7 +44,7 @@ fn stopped_text(kind: crate::control::ControllerKind, divergence: &Divergence) -
         "access-describe-stopped",
         controller = names::controller(kind),
         time = format!("{:.4}", divergence.time),
-        reason = divergence.reason.as_str(),
+        reason = crate::app::lang::messages::reason(divergence),
     )
 }
 
@@ -215,6 +215,7 @@ mod tests {
         let divergence = Divergence {
             time: 1.23456,
             reason: "joint 2 velocity is 1.3e3 rad/s, beyond the 1000 rad/s bound".into(),
+            breach: None,
         };
         let kind = crate::control::ControllerKind::Smc;
         let core = format!("{}: stopped ({divergence})", kind.label());

@@ -3,7 +3,7 @@
 //! the paper presets.
 
 use crate::app::access;
-use crate::app::lang::{names, tr};
+use crate::app::lang::{messages, names, tr};
 use crate::app::style::{BETTER, controller_label, text_color_on};
 use crate::claims::{self, Verdict};
 use crate::metrics::{Better, L2Bound, METRICS, Metric, Metrics};
@@ -292,19 +292,21 @@ fn notes_ui(ui: &mut egui::Ui, session: &Session) {
                 tr!(
                     "views-metrics-diverged",
                     controller = run.kind.name(),
-                    divergence = divergence.to_string()
+                    divergence = messages::divergence(divergence)
                 ),
             );
             access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Assertive);
         }
         let stability = run.simulation.stability();
         if let Some(warning) = &stability.warning {
+            let warning = messages::step_warning(warning);
             ui.colored_label(
                 ui.visuals().warn_fg_color,
                 format!("{}: {warning}", run.kind.name()),
             );
         }
         if let Some(note) = &stability.note {
+            let note = messages::chatter_note(note);
             controller_label(ui, run.kind, format!("{}: {note}", run.kind.name()));
         }
     }
@@ -349,14 +351,12 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
         ui.strong(tr!("views-claims-verdict"));
         ui.end_row();
         for result in &results {
-            let label = ui.label(result.claim);
-            if !result.assumes.is_empty() {
-                label.on_hover_text(tr!(
-                    "views-claims-assumes",
-                    assumes = result.assumes.as_str()
-                ));
+            let label = ui.label(messages::claim(result));
+            if !result.baselines.is_empty() {
+                let assumes = messages::baselines(&result.baselines);
+                label.on_hover_text(tr!("views-claims-assumes", assumes = assumes));
             }
-            ui.monospace(&result.expected);
+            ui.monospace(messages::expected(result));
             ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
             let verdict = if done {
                 verdict_text(result.verdict)
@@ -374,9 +374,14 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
             ui.end_row();
         }
     });
-    for gains in claims::assumed_baselines(&results) {
+    let distinct: std::collections::BTreeSet<_> = (results.iter())
+        .map(|r| &r.baselines)
+        .filter(|b| !b.is_empty())
+        .collect();
+    for baselines in distinct {
+        let gains = messages::baselines(baselines);
         ui.label(
-            egui::RichText::new(tr!("views-claims-baseline", gains = gains.to_string()))
+            egui::RichText::new(tr!("views-claims-baseline", gains = gains))
                 .small()
                 .weak(),
         );

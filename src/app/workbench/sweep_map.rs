@@ -238,7 +238,7 @@ fn readout_ui(ui: &mut egui::Ui, map: &SweepMap, base: &Config, index: usize) {
         CellOutcome::Diverged(d) => tr!(
             "workbench-map-diverged",
             time = format!("{:.3}", d.time),
-            reason = d.reason.as_str()
+            reason = crate::app::lang::messages::reason(d)
         ),
         CellOutcome::Invalid(message) => {
             tr!("workbench-map-invalid", message = message.as_str())

@@ -10,7 +10,7 @@ use super::parameter::{
 use super::start::start_row;
 use super::tuning::{FreshCheck, STOPPED, TuneTask};
 use crate::app::action::{Action, DesignAction, Window};
-use crate::app::lang::tr;
+use crate::app::lang::{messages, tr};
 use crate::app::layout::rects;
 use crate::config::Config;
 use crate::control::ControllerKind;
@@ -316,7 +316,7 @@ fn fresh_ui(ui: &mut egui::Ui, task: &TuneTask) {
                     .best
                     .divergence
                     .iter()
-                    .map(|d| tr!("workbench-tune-diverged", reason = d.reason.as_str()))
+                    .map(|d| tr!("workbench-tune-diverged", reason = messages::reason(d)))
                     .chain(check.best.violated.iter().cloned())
                     .collect();
                 ui.colored_label(
@@ -350,7 +350,7 @@ fn fresh_outcome(evaluation: &fuzzyarm_tune::Evaluation) -> String {
         (None, Some(divergence)) => {
             tr!(
                 "workbench-tune-diverged",
-                reason = divergence.reason.as_str()
+                reason = messages::reason(divergence)
             )
         }
         (None, None) => tr!("workbench-tune-not-measured"),

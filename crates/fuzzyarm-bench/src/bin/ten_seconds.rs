@@ -45,6 +45,7 @@ fn main() -> ExitCode {
                         fuzzyarm_core::sim::Divergence {
                             time: f64::NAN,
                             reason: "the hand loop's state is not finite".into(),
+                            breach: None,
                         }
                     })),
                     Some(Err(error)) => {

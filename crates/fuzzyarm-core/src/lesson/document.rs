@@ -245,10 +245,7 @@ pub(super) fn document_error(error: serde_path_to_error::Error<serde_json::Error
 }
 
 pub(super) fn invalid(path: impl Into<String>, message: impl Into<String>) -> FieldError {
-    FieldError {
-        path: path.into(),
-        message: message.into(),
-    }
+    FieldError::new(path, message)
 }
 
 /// `at`, or the horizon of `config`, and never beyond the horizon.

@@ -13,8 +13,8 @@ pub use limits::{LimitKind, LimitWarning, limit_warnings};
 pub use recorder::{JointSignal, Recorder, Sample, ScalarSignal, Signal};
 pub use restart::{RestartReason, needs_restart, restart_reasons};
 pub use simulation::{
-    BatchOutput, BuildError, Divergence, RunOutput, Simulation, SimulationOptions, State, Status,
-    run, run_metrics, run_with,
+    BatchOutput, Breach, BuildError, Divergence, RunOutput, Simulation, SimulationOptions, State,
+    Status, run, run_metrics, run_with,
 };
 pub use snapshot::Snapshot;
-pub use stability::StabilityReport;
+pub use stability::{ChatterNote, StabilityReport, StepWarning};

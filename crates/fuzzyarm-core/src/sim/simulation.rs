@@ -43,8 +43,59 @@ pub enum BuildError {
 pub struct Divergence {
     /// Simulated time of the last good state, s.
     pub time: f64,
-    /// Which quantity and why, e.g. "joint 2 velocity is 1.3e3 rad/s, beyond the 1000 rad/s bound".
+    /// Which quantity and why, e.g. "joint 2 velocity is 1.3e3 rad/s, beyond the 1000 rad/s
+    /// bound", in English; a failed script's own message.
     pub reason: String,
+    /// The same as data when the simulator found it (`None` for a script's failure and for
+    /// reasons made elsewhere), so the app can say it in the reader's language.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub breach: Option<Breach>,
+}
+
+/// What left the physically meaningful range; `Display` is the English of
+/// [`Divergence::reason`]. Joints count from 1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Breach {
+    TorqueNotFinite {
+        joint: usize,
+    },
+    MassMatrix,
+    PositionNotFinite {
+        joint: usize,
+    },
+    VelocityNotFinite {
+        joint: usize,
+    },
+    /// `|q'|` beyond `simulation.max_velocity`, rad/s.
+    VelocityBound {
+        joint: usize,
+        velocity: f64,
+        bound: f64,
+    },
+}
+
+impl std::fmt::Display for Breach {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Breach::TorqueNotFinite { joint } => write!(f, "joint {joint} torque is not finite"),
+            Breach::MassMatrix => f.write_str("the plant's mass matrix is not positive definite"),
+            Breach::PositionNotFinite { joint } => {
+                write!(f, "joint {joint} position is not finite")
+            }
+            Breach::VelocityNotFinite { joint } => {
+                write!(f, "joint {joint} velocity is not finite")
+            }
+            Breach::VelocityBound {
+                joint,
+                velocity,
+                bound,
+            } => write!(
+                f,
+                "joint {joint} velocity is {velocity:.3e} rad/s, beyond the {bound} rad/s bound (simulation.max_velocity)"
+            ),
+        }
+    }
 }
 
 /// Where a simulation stands.
@@ -464,7 +515,7 @@ impl Simulation {
         self.start_step::<N>(step, t, &q, &dq, sampled);
         if self.plant.fault().is_some() || self.workspace.reference_fault.is_some() {
             // Before the metrics read the failed script's NaN.
-            return Err(self.diverged(String::new()));
+            return Err(self.diverged(None));
         }
 
         // Stage 0 at the step start: its values feed the metrics and the recorder, which read
@@ -550,14 +601,12 @@ impl Simulation {
         if stage == 0
             && let Some(j) = (0..N).find(|&j| !tau[j].is_finite())
         {
-            return Err(self.diverged(format!("joint {} torque is not finite", j + 1)));
+            return Err(self.diverged(Some(Breach::TorqueNotFinite { joint: j + 1 })));
         }
         // Built only when a run diverges: the step's hot path carries a zero-sized error.
-        let acceleration =
-            self.plant_acceleration::<N>(t, q, dq, &tau)
-                .map_err(|_: NotPositiveDefinite| {
-                    self.diverged("the plant's mass matrix is not positive definite".to_string())
-                })?;
+        let acceleration = self
+            .plant_acceleration::<N>(t, q, dq, &tau)
+            .map_err(|_: NotPositiveDefinite| self.diverged(Some(Breach::MassMatrix)))?;
         let derivative = StageDerivative {
             velocity: std::array::from_fn(|j| dq[j]),
             acceleration,
@@ -604,17 +653,17 @@ impl Simulation {
         let bound = self.config.simulation.max_velocity;
         for j in 0..N {
             if !next_q[j].is_finite() {
-                return Err(self.diverged(format!("joint {} position is not finite", j + 1)));
+                return Err(self.diverged(Some(Breach::PositionNotFinite { joint: j + 1 })));
             }
             if !next_dq[j].is_finite() {
-                return Err(self.diverged(format!("joint {} velocity is not finite", j + 1)));
+                return Err(self.diverged(Some(Breach::VelocityNotFinite { joint: j + 1 })));
             }
             if next_dq[j].abs() > bound {
-                return Err(self.diverged(format!(
-                    "joint {} velocity is {:.3e} rad/s, beyond the {bound} rad/s bound (simulation.max_velocity)",
-                    j + 1,
-                    next_dq[j]
-                )));
+                return Err(self.diverged(Some(Breach::VelocityBound {
+                    joint: j + 1,
+                    velocity: next_dq[j],
+                    bound,
+                })));
             }
         }
         Ok(())
@@ -623,13 +672,19 @@ impl Simulation {
     /// A divergence in the current step, dated at its start (the last good state). A script
     /// that failed is the reason: the reference's first (a scripted law fails on its NaN).
     #[cold]
-    fn diverged(&self, reason: String) -> Divergence {
+    fn diverged(&self, breach: Option<Breach>) -> Divergence {
         let fault = (self.workspace.reference_fault.as_deref())
             .or(self.controller.fault())
             .or(self.plant.fault());
+        let (reason, breach) = match (fault, breach) {
+            (Some(fault), _) => (fault.to_string(), None),
+            (None, Some(breach)) => (breach.to_string(), Some(breach)),
+            (None, None) => (String::new(), None),
+        };
         Divergence {
             time: self.time(),
-            reason: fault.map_or(reason, str::to_string),
+            reason,
+            breach,
         }
     }
 

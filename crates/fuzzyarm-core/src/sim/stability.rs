@@ -32,10 +32,72 @@ pub struct StabilityReport {
     /// Which step that is: "dt" or "control period".
     pub step_name: &'static str,
     /// The step is beyond (or within 20% of) the limit.
-    pub warning: Option<String>,
+    pub warning: Option<StepWarning>,
     /// Other facts worth showing (chattering of an exact sgn law).
-    pub note: Option<String>,
+    pub note: Option<ChatterNote>,
 }
+
+/// A step beyond, or near, its stability limit; written (and serialised) as its English.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepWarning {
+    /// Beyond the limit (else within 20% of it).
+    pub beyond: bool,
+    /// "dt" or "control period".
+    pub step_name: &'static str,
+    pub step: f64,
+    pub limit: f64,
+    /// The fastest closed-loop rate, 1/s.
+    pub rate: f64,
+    /// The smallest inertia, kg m^2.
+    pub inertia: f64,
+}
+
+impl std::fmt::Display for StepWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (name, step, limit, rate) = (self.step_name, self.step, self.limit, self.rate);
+        if self.beyond {
+            let inertia = self.inertia;
+            write!(
+                f,
+                "{name} = {step:.3e} s exceeds the stability limit {limit:.2e} s for the fastest closed-loop rate {rate:.3e} 1/s (smallest inertia {inertia:.3} kg m^2): expect the run to diverge"
+            )
+        } else {
+            write!(
+                f,
+                "{name} = {step:.3e} s is within 20% of the stability limit {limit:.2e} s (fastest rate {rate:.3e} 1/s)"
+            )
+        }
+    }
+}
+
+/// An exact sgn law, sampled: its chattering amplitude in s, rad/s; written (and serialised)
+/// as its English.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChatterNote {
+    pub amplitude: f64,
+}
+
+impl std::fmt::Display for ChatterNote {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "exact sgn(s) has no linear rate; sampled, it chatters with an amplitude in s of about K Ts / lambda_min(M) = {:.2e} rad/s",
+            self.amplitude
+        )
+    }
+}
+
+/// Both serialise as their sentence, as the reports always wrote them.
+macro_rules! serialize_as_text {
+    ($($kind:ty),*) => {$(
+        impl Serialize for $kind {
+            fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                serializer.collect_str(self)
+            }
+        }
+    )*};
+}
+serialize_as_text!(StepWarning, ChatterNote);
 
 /// The fastest rate of the diagonal PD loop `M x'' + Kd x' + Kp x = 0` over the sampled
 /// configurations: the fastest root of `r^2 + a r + b` with `a` and `b` the largest eigenvalues
@@ -103,20 +165,20 @@ pub fn predict(config: &Config, bounds: &InertiaBounds, kind: ControllerKind) ->
     };
     let step_limit = fastest_rate.map(|rate| factor / rate);
     let warning = match (fastest_rate, step_limit) {
-        (Some(rate), Some(limit)) if step > limit => Some(format!(
-            "{step_name} = {step:.3e} s exceeds the stability limit {limit:.2e} s for the fastest closed-loop rate {rate:.3e} 1/s (smallest inertia {inertia:.3} kg m^2): expect the run to diverge"
-        )),
-        (Some(rate), Some(limit)) if step > 0.8 * limit => Some(format!(
-            "{step_name} = {step:.3e} s is within 20% of the stability limit {limit:.2e} s (fastest rate {rate:.3e} 1/s)"
-        )),
+        (Some(rate), Some(limit)) if step > 0.8 * limit => Some(StepWarning {
+            beyond: step > limit,
+            step_name,
+            step,
+            limit,
+            rate,
+            inertia,
+        }),
         _ => None,
     };
-    let note = (fastest_rate.is_none() && sim.evaluation == Evaluation::Sampled).then(|| {
-        format!(
-            "exact sgn(s) has no linear rate; sampled, it chatters with an amplitude in s of about K Ts / lambda_min(M) = {:.2e} rad/s",
-            control.smc.k * sim.control_period() / inertia
-        )
-    });
+    let note =
+        (fastest_rate.is_none() && sim.evaluation == Evaluation::Sampled).then(|| ChatterNote {
+            amplitude: control.smc.k * sim.control_period() / inertia,
+        });
     StabilityReport {
         smallest_inertia: inertia,
         fastest_rate,
