@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Makes assets/fonts/NotoSansSC-fuzzyarm.otf: Noto Sans SC cut to the characters the Chinese
 catalogue (assets/lang/zh-CN/*.ftl) and the shipped lessons' Chinese text use, plus CJK
-punctuation and full-width forms; and assets/fonts/NotoSansSC-endonym.otf, the four glyphs
-of the language menu's 简体中文, which every language shows. Run it after a Chinese string changes; tests/catalogue.rs
+punctuation and full-width forms; assets/fonts/NotoSansSC-common.otf, the same with every
+character of GB 2312 (6,763), which the app adds when a text a user brings (a lesson, a script,
+a configuration, a robot) has a character the first lacks; and assets/fonts/NotoSansSC-endonym.otf,
+the four glyphs of the language menu's 简体中文, which every language shows. Run it after a Chinese string changes; tests/catalogue.rs
 fails while the font lacks a character the catalogue uses.
 
 Needs Debian's fonts-noto-cjk (the OFL font, as a collection) and fontTools (pyftsubset).
@@ -19,6 +21,19 @@ OUT = ROOT / "assets/fonts/NotoSansSC-fuzzyarm.otf"
 # The language menu names Chinese in Chinese in every language: those glyphs are always built in.
 ENDONYM = "简体中文"
 ENDONYM_OUT = ROOT / "assets/fonts/NotoSansSC-endonym.otf"
+COMMON_OUT = ROOT / "assets/fonts/NotoSansSC-common.otf"
+
+
+def gb2312():
+    """GB 2312's hanzi: rows 16-87 of its 94 x 94 table (levels 1 and 2)."""
+    found = set()
+    for row in range(0xB0, 0xF8):
+        for cell in range(0xA1, 0xFF):
+            try:
+                found.add(bytes([row, cell]).decode("gb2312"))
+            except UnicodeDecodeError:
+                pass  # the table's empty cells
+    return found
 
 
 def lesson_strings(value, inside_chinese=False):
@@ -57,6 +72,9 @@ def main():
     ranges = ["U+3000-303F", "U+FF00-FFEF"]
     subset(",".join(ranges + [f"U+{ord(c):04X}" for c in wanted]), OUT)
     print(f"{OUT.relative_to(ROOT)}: {len(wanted)} characters, {OUT.stat().st_size} bytes")
+    common = sorted(set(wanted) | gb2312())
+    subset(",".join(ranges + [f"U+{ord(c):04X}" for c in common]), COMMON_OUT)
+    print(f"{COMMON_OUT.relative_to(ROOT)}: {len(common)} characters, {COMMON_OUT.stat().st_size} bytes")
     subset(",".join(f"U+{ord(c):04X}" for c in ENDONYM), ENDONYM_OUT)
     print(f"{ENDONYM_OUT.relative_to(ROOT)}: {ENDONYM}, {ENDONYM_OUT.stat().st_size} bytes")
 

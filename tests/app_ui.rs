@@ -3707,3 +3707,32 @@ fn the_metrics_table_is_a_table_of_rows_and_cells() {
         assert!(cells[1..].iter().all(|c| c.role() == Role::Cell));
     }
 }
+
+/// A text a user brings with a Chinese character the app's own cut lacks (鑫, in GB 2312 but in
+/// no word of the app's) adds the common cut, and the character is drawn; an app whose texts
+/// have none never adds it.
+#[test]
+fn a_chinese_character_the_app_s_words_lack_brings_the_common_font() {
+    let font = egui::FontId::proportional(14.0);
+    let has = |harness: &Harness<'_, FuzzyArmApp>, c: char| {
+        harness.ctx.fonts_mut(|fonts| fonts.has_glyph(&font, c))
+    };
+    let common = |harness: &Harness<'_, FuzzyArmApp>| {
+        let status: serde_json::Value =
+            serde_json::from_str(&harness.state().status_json()).unwrap();
+        status["font_common"].clone()
+    };
+    let mut plain = harness();
+    plain.run_steps(60);
+    assert_eq!(common(&plain), serde_json::json!("absent"));
+    assert!(!has(&plain, '鑫'));
+    let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
+    config.name = "鑫的演示".into();
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    harness.run_steps(60);
+    assert!(common(&harness)["installed"]["bytes"].as_u64() > Some(2_000_000));
+    assert!(has(&harness, '鑫') && has(&harness, '演'));
+}

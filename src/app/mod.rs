@@ -468,6 +468,10 @@ impl FuzzyArmApp {
     fn end_of_frame(&mut self, ctx: &egui::Context) {
         self.pictures.end_of_frame(ctx, &mut self.lab);
         self.shell.rects = rects::take(ctx);
+        let (lab, teaching, law) = (&self.lab, &self.teaching, &self.workbench.law);
+        self.shell
+            .font
+            .cover(ctx, || users_texts(lab, teaching, law));
         let fields = self.view_fields();
         let mut publisher = std::mem::take(&mut self.publisher);
         let (config, time) = (self.lab.config(), self.lab.session.time());
@@ -475,6 +479,19 @@ impl FuzzyArmApp {
         self.publisher = publisher;
         self.profile.end_frame();
     }
+}
+
+/// The texts a user brought that the app draws: the configuration (its name, its scripts),
+/// its robot's file, the open lesson, the law being typed.
+fn users_texts(lab: &Lab, teaching: &Teaching, law: &workbench::law::LawView) -> Vec<String> {
+    let config = lab.config();
+    let robot = (config.arm.urdf.as_deref()).and_then(crate::robots::text);
+    let lesson =
+        (teaching.lesson.as_ref()).and_then(|open| serde_json::to_string(&open.lesson).ok());
+    let texts = [serde_json::to_string(config).ok(), robot, lesson];
+    (texts.into_iter().flatten())
+        .chain([law.draft().to_string()])
+        .collect()
 }
 
 impl eframe::App for FuzzyArmApp {

@@ -88,6 +88,8 @@ pub struct PageStatus<'a> {
     /// The language of the words (`zh-CN`), and the state of the font Chinese needs.
     pub lang: &'static str,
     pub font: crate::app::lang::font::FontState,
+    /// The common cut's, which a text with a CJK character the fonts lack brings.
+    pub font_common: crate::app::lang::font::FontState,
 }
 
 /// The lesson under way, the menu's lessons, a rejected lesson's problems.
@@ -158,6 +160,7 @@ impl<'a> PageStatus<'a> {
             embed: shell.embed.as_ref().map(ToString::to_string),
             lang: crate::app::lang::current().code(),
             font: shell.font.state(),
+            font_common: shell.font.common_state(),
         }
     }
 }

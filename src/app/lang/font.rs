@@ -1,9 +1,14 @@
-//! The font for Chinese. egui's own fonts have no CJK glyphs; a subset of Noto Sans SC with
-//! the glyphs the catalogue and the shipped lessons use (`scripts/font-subset.py`, SIL Open
-//! Font License in `assets/fonts/OFL.txt`) is added when Chinese is chosen: built into the
-//! native app, fetched by the page only then, so the wasm does not carry it. In the page, a
-//! glyph the subset lacks (a name a user typed, a teacher's lesson) is drawn by the browser's
-//! own fonts (eframe's canvas rasterizer, after every installed font).
+//! The fonts for Chinese. egui's own fonts have no CJK glyphs; two cuts of Noto Sans SC
+//! (`scripts/font-subset.py`, SIL Open Font License in `assets/fonts/OFL.txt`) fill in:
+//! - the app's own, the glyphs the catalogue and the shipped lessons use (323 KiB), added when
+//!   Chinese is chosen;
+//! - the common one, every character of GB 2312 besides (2.7 MiB), added when a text a user
+//!   brings (a lesson, a configuration and its scripts, the law being typed, a robot's file)
+//!   has a CJK character no installed font draws, in any language.
+//!
+//! Both are built into the native app and fetched by the page only then, so the wasm carries
+//! neither. In the page, a character beyond both is drawn by the browser's own fonts (eframe's
+//! canvas rasterizer, after every installed font); natively it shows as a box.
 
 use eframe::egui;
 use egui::epaint::text::{FontInsert, FontPriority, InsertFontFamily};
@@ -17,12 +22,35 @@ pub fn install_endonyms(ctx: &egui::Context) {
     install(ctx, "noto-sans-sc-endonym", ENDONYM.to_vec());
 }
 
-/// Where the page fetches the subset, relative to it (Trunk copies `assets/`).
-pub const URL: &str = "assets/fonts/NotoSansSC-fuzzyarm.otf";
-/// Its name among egui's fonts.
-const NAME: &str = "noto-sans-sc-fuzzyarm";
+/// One cut of the font: its name among egui's fonts, where the page fetches it (relative to
+/// the page; Trunk copies `assets/`), and its bytes in the native app.
+struct Cut {
+    name: &'static str,
+    #[cfg(target_arch = "wasm32")]
+    url: &'static str,
+    #[cfg(not(target_arch = "wasm32"))]
+    bytes: &'static [u8],
+}
 
-/// Whether the font is in egui, on its way, or failed.
+/// The app's own words and lessons.
+const OWN: Cut = Cut {
+    name: "noto-sans-sc-fuzzyarm",
+    #[cfg(target_arch = "wasm32")]
+    url: "assets/fonts/NotoSansSC-fuzzyarm.otf",
+    #[cfg(not(target_arch = "wasm32"))]
+    bytes: include_bytes!("../../../assets/fonts/NotoSansSC-fuzzyarm.otf"),
+};
+
+/// GB 2312's 6,763 hanzi and the app's own.
+const COMMON: Cut = Cut {
+    name: "noto-sans-sc-common",
+    #[cfg(target_arch = "wasm32")]
+    url: "assets/fonts/NotoSansSC-common.otf",
+    #[cfg(not(target_arch = "wasm32"))]
+    bytes: include_bytes!("../../../assets/fonts/NotoSansSC-common.otf"),
+};
+
+/// Whether a cut is in egui, on its way, or failed.
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum FontState {
@@ -37,68 +65,133 @@ pub enum FontState {
     Failed(String),
 }
 
-/// The font for Chinese, shared with the fetch that brings it.
+/// A cut's state, shared with the fetch that brings it.
 #[derive(Default, Clone)]
-pub struct CjkFont {
-    state: std::sync::Arc<std::sync::Mutex<FontState>>,
-}
+struct Slot(std::sync::Arc<std::sync::Mutex<FontState>>);
 
-impl CjkFont {
-    pub fn state(&self) -> FontState {
-        self.state.lock().map(|s| s.clone()).unwrap_or_default()
+impl Slot {
+    fn state(&self) -> FontState {
+        self.0.lock().map(|s| s.clone()).unwrap_or_default()
     }
 
     fn set(&self, state: FontState) {
-        if let Ok(mut slot) = self.state.lock() {
+        if let Ok(mut slot) = self.0.lock() {
             *slot = state;
         }
     }
 
-    /// Adds the font to egui once, the first time it is needed (again after a failure: the
-    /// next choice of Chinese fetches it again).
-    pub fn ensure(&self, ctx: &egui::Context) {
-        if matches!(
+    fn settled(&self) -> bool {
+        matches!(
             self.state(),
             FontState::Loading | FontState::Installed { .. }
-        ) {
-            return;
-        }
+        )
+    }
+
+    /// Adds `cut` to egui: at once natively, once fetched in the page.
+    fn load(&self, ctx: &egui::Context, cut: &'static Cut) {
         #[cfg(not(target_arch = "wasm32"))]
-        {
-            let bytes = include_bytes!("../../../assets/fonts/NotoSansSC-fuzzyarm.otf");
-            match is_font(bytes.to_vec()) {
-                Ok(bytes) => {
-                    let size = bytes.len();
-                    install(ctx, NAME, bytes);
-                    self.set(FontState::Installed {
-                        bytes: size,
-                        fetch_ms: 0.0,
-                    });
-                }
-                Err(why) => self.set(FontState::Failed(why)),
+        match is_font(cut.bytes.to_vec()) {
+            Ok(bytes) => {
+                let size = bytes.len();
+                install(ctx, cut.name, bytes);
+                self.set(FontState::Installed {
+                    bytes: size,
+                    fetch_ms: 0.0,
+                });
             }
+            Err(why) => self.set(FontState::Failed(why)),
         }
         #[cfg(target_arch = "wasm32")]
         {
             self.set(FontState::Loading);
-            let (font, ctx) = (self.clone(), ctx.clone());
+            let (slot, ctx) = (self.clone(), ctx.clone());
             let started = js_sys::Date::now();
             wasm_bindgen_futures::spawn_local(async move {
-                match crate::app::io::fetch::bytes(URL).await.and_then(is_font) {
+                match crate::app::io::fetch::bytes(cut.url)
+                    .await
+                    .and_then(is_font)
+                {
                     Ok(bytes) => {
                         let size = bytes.len();
-                        install(&ctx, NAME, bytes);
-                        font.set(FontState::Installed {
+                        install(&ctx, cut.name, bytes);
+                        slot.set(FontState::Installed {
                             bytes: size,
                             fetch_ms: js_sys::Date::now() - started,
                         });
                     }
-                    Err(why) => font.set(FontState::Failed(format!("{URL}: {why}"))),
+                    Err(why) => slot.set(FontState::Failed(format!("{}: {why}", cut.url))),
                 }
                 ctx.request_repaint();
             });
         }
     }
+}
+
+/// The fonts for Chinese, and what of the users' texts was last looked at.
+#[derive(Default, Clone)]
+pub struct CjkFont {
+    own: Slot,
+    common: Slot,
+    /// A hash of the texts last looked at, and when, s (egui's time).
+    looked: Option<(u64, f64)>,
+}
+
+impl CjkFont {
+    /// The app's own cut's state.
+    pub fn state(&self) -> FontState {
+        self.own.state()
+    }
+
+    /// The common cut's state.
+    pub fn common_state(&self) -> FontState {
+        self.common.state()
+    }
+
+    /// Adds the app's own cut once, the first time Chinese is chosen (again after a failure:
+    /// the next choice of Chinese fetches it again).
+    pub fn ensure(&self, ctx: &egui::Context) {
+        if !self.own.settled() {
+            self.own.load(ctx, &OWN);
+        }
+    }
+
+    /// Adds the common cut when one of the `texts` has a CJK character that no installed font
+    /// draws. The texts are asked for twice a second at most and looked at only when they
+    /// changed; a failed fetch is tried again when they change.
+    pub fn cover(&mut self, ctx: &egui::Context, texts: impl FnOnce() -> Vec<String>) {
+        let now = ctx.input(|i| i.time);
+        if self.common.settled() || self.looked.is_some_and(|(_, at)| now - at < 0.5) {
+            return;
+        }
+        let texts = texts();
+        let hash = {
+            use std::hash::{Hash, Hasher};
+            let mut hasher = std::collections::hash_map::DefaultHasher::new();
+            texts.hash(&mut hasher);
+            hasher.finish()
+        };
+        let changed = self.looked.is_none_or(|(seen, _)| seen != hash);
+        self.looked = Some((hash, now));
+        if !changed {
+            return;
+        }
+        let wanted: std::collections::BTreeSet<char> = (texts.iter())
+            .flat_map(|text| text.chars())
+            .filter(|&c| is_cjk(c))
+            .collect();
+        let font = egui::FontId::proportional(14.0);
+        let lacking = ctx.fonts_mut(|fonts| wanted.iter().any(|&c| !fonts.has_glyph(&font, c)));
+        if lacking {
+            self.common.load(ctx, &COMMON);
+        }
+    }
+}
+
+/// A character of the CJK blocks egui's own fonts lack: radicals, punctuation, kana, the
+/// unified ideographs and their extensions, compatibility ideographs, full-width forms.
+pub fn is_cjk(c: char) -> bool {
+    matches!(c as u32,
+        0x2E80..=0x9FFF | 0xF900..=0xFAFF | 0xFE30..=0xFE4F | 0xFF00..=0xFFEF | 0x20000..=0x3FFFF)
 }
 
 /// `bytes` if they begin as an OpenType or TrueType font does (a server's page of HTML in
@@ -136,8 +229,8 @@ mod tests {
 
     #[test]
     fn the_shipped_fonts_are_fonts_and_a_page_is_not() {
-        let subset = include_bytes!("../../../assets/fonts/NotoSansSC-fuzzyarm.otf");
-        assert!(is_font(subset.to_vec()).is_ok());
+        assert!(is_font(OWN.bytes.to_vec()).is_ok());
+        assert!(is_font(COMMON.bytes.to_vec()).is_ok());
         assert!(is_font(ENDONYM.to_vec()).is_ok());
         assert!(is_font(b"<!doctype html>".to_vec()).is_err());
         assert!(is_font(Vec::new()).is_err());

@@ -71,6 +71,11 @@ pub struct FaultStatus<'a> {
 }
 
 impl LawView {
+    /// The law being typed.
+    pub fn draft(&self) -> &str {
+        &self.draft
+    }
+
     fn set_draft(&mut self, source: String) {
         self.fault = Script::compile(&source, Entry::Control).err();
         self.draft = source;

@@ -3,7 +3,7 @@
 // `#lang=` reported; the phone in Spanish passing axe-core. Names are read from the catalogue
 // (assets/lang), never written here.
 
-import { status, simTime, sleep, waitFor } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, clickPlace } from "../lib.mjs";
 import { axeViolations } from "./access.mjs";
 import fs from "node:fs";
 import path from "node:path";
@@ -22,7 +22,8 @@ export function message(lang, key) {
   throw new Error(`no ${key} in assets/lang/${lang}`);
 }
 
-const FONT = /NotoSansSC-fuzzyarm\.otf$/;
+// Either cut of the Chinese font: the app's own words, or the common one (GB 2312).
+const FONT = /NotoSansSC-(fuzzyarm|common)\.otf$/;
 
 /// A page at `url` in its own context (`options`: viewport, locale), with the font's requests counted.
 async function languagePage({ browser, base, watch }, label, url, options = {}) {
@@ -111,8 +112,31 @@ async function spanishPhone(ctx) {
   await context.close();
 }
 
+/// An English page where a user types a comment in Chinese into "Your law" with a character the
+/// app's own cut lacks (鑫): the common cut is fetched, once, and the own cut is not; a
+/// screenshot of the editor to look at the characters drawn.
+async function commonFont(ctx) {
+  const { results, check, shots } = ctx;
+  const { context, page, fonts } = await languagePage(ctx, "common font", "index.html", { locale: "en-US" });
+  await clickPlace(page, "law.open");
+  await waitFor("the law window", async () => (await status(page)).rects?.["law.editor"], 10_000);
+  await clickPlace(page, "law.editor");
+  await sleep(200);
+  await page.keyboard.press("Control+Home");
+  await page.keyboard.type("// 鑫的演示\n");
+  await waitFor("the common font", async () => (await status(page)).font_common?.installed, 30_000);
+  const s = await status(page);
+  check(s.lang === "en" && s.font === "absent", `an English page keeps to English, no own cut: ${s.lang}, ${JSON.stringify(s.font)}`);
+  check(fonts.length === 1 && /NotoSansSC-common\.otf$/.test(fonts[0]), `the fonts fetched: ${JSON.stringify(fonts)}`);
+  results.lang_common = { font: s.font_common.installed, requests: fonts.length };
+  await sleep(500);
+  await page.screenshot({ path: path.join(shots, "lang-common-font-1400x900.png") });
+  await context.close();
+}
+
 export const sections = [
   { name: "chinesePage", key: "lang_zh", run: chinesePage },
   { name: "languageChoice", key: "lang_choice", run: languageChoice },
   { name: "spanishPhone", key: "lang_es_phone", run: spanishPhone },
+  { name: "commonFont", key: "lang_common", run: commonFont },
 ];
