@@ -51,8 +51,9 @@ else
   rustup target add wasm32-wasip1
 fi
 
-# libudev-dev and pkg-config: gilrs (gamepads) in the native build.
-packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick libudev-dev pkg-config)
+# libudev-dev and pkg-config: gilrs (gamepads) in the native build; libasound2-dev: cpal's ALSA
+# (the native app's sound).
+packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick libudev-dev pkg-config libasound2-dev)
 missing=()
 for package in "${packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

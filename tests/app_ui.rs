@@ -3736,3 +3736,41 @@ fn a_chinese_character_the_app_s_words_lack_brings_the_common_font() {
     assert!(common(&harness)["installed"]["bytes"].as_u64() > Some(2_000_000));
     assert!(has(&harness, '鑫') && has(&harness, '演'));
 }
+
+/// The native app's sound: switched on in Display, it sounds on the machine's output device,
+/// or says why it cannot (a machine with no sound card, as CI's), and the app goes on; off
+/// again, it is silent and forgets the reason.
+#[test]
+fn the_sound_switched_on_plays_or_says_why_not() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    harness.get_by_label("Display").click();
+    harness.run_steps(2);
+    let sound = |harness: &Harness<'_, FuzzyArmApp>| {
+        let status: serde_json::Value =
+            serde_json::from_str(&harness.state().status_json()).unwrap();
+        status["sound"].clone()
+    };
+    assert_eq!(
+        sound(&harness),
+        serde_json::json!({"on": false, "playing": false, "refused": null})
+    );
+    harness.get_by_label("hear the tracking error").click();
+    harness.run_steps(10);
+    let on = sound(&harness);
+    assert_eq!(on["on"], true);
+    match on["refused"].as_str() {
+        Some(reason) => {
+            assert_eq!(on["playing"], false);
+            harness.get_by_label(&format!("no sound: {reason}"));
+        }
+        None => assert_eq!(on["playing"], true, "{on}"),
+    }
+    assert!(harness.state().session().runs()[0].simulation.time() > 0.1);
+    harness.get_by_label("hear the tracking error").click();
+    harness.run_steps(2);
+    assert_eq!(
+        sound(&harness),
+        serde_json::json!({"on": false, "playing": false, "refused": null})
+    );
+}

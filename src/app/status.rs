@@ -90,6 +90,15 @@ pub struct PageStatus<'a> {
     pub font: crate::app::lang::font::FontState,
     /// The common cut's, which a text with a CJK character the fonts lack brings.
     pub font_common: crate::app::lang::font::FontState,
+    pub sound: SoundStatus<'a>,
+}
+
+/// The tracking error as a note: switched on, sounding, or why not.
+#[derive(Serialize)]
+pub struct SoundStatus<'a> {
+    pub on: bool,
+    pub playing: bool,
+    pub refused: Option<&'a str>,
 }
 
 /// The lesson under way, the menu's lessons, a rejected lesson's problems.
@@ -161,6 +170,11 @@ impl<'a> PageStatus<'a> {
             lang: crate::app::lang::current().code(),
             font: shell.font.state(),
             font_common: shell.font.common_state(),
+            sound: SoundStatus {
+                on: shell.sound.settings.on,
+                playing: shell.sound.playing(),
+                refused: shell.sound.refused(),
+            },
         }
     }
 }

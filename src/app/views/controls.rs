@@ -5,7 +5,7 @@
 use super::config_io::ConfigView;
 use crate::app::action::Action;
 use crate::app::error::AppError;
-use crate::app::io::sound::{ERRORS, PITCHES, Sound, SoundSettings};
+use crate::app::io::sound::{ERRORS, PITCHES, SoundSettings};
 use crate::app::lab::designs::{DesignRow, designs_ui};
 use crate::app::lang::{Lang, names, tr};
 use crate::app::layout::rects;
@@ -31,6 +31,8 @@ pub struct ControlsInputs<'a> {
     /// The language the words are in.
     pub lang: Lang,
     pub sound: SoundSettings,
+    /// Why the sound, switched on, makes none (no output device, no WebAudio).
+    pub sound_refused: Option<&'a str>,
 }
 
 /// The panel's own state: the JSON box.
@@ -81,7 +83,8 @@ impl ControlsView {
             |ui| {
                 actions.extend(language_ui(ui, inputs.lang));
                 actions.extend(display_ui(ui, inputs.high_contrast));
-                actions.extend(sound_ui(ui, inputs.sound, &inputs.config.controllers));
+                let heard = (inputs.sound, inputs.sound_refused);
+                actions.extend(sound_ui(ui, heard, &inputs.config.controllers));
             },
         );
         let faithfulness = tr!("controls-section-faithfulness");
@@ -152,11 +155,11 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
 /// Hearing the tracking error: on or off, whose, how loud.
 fn sound_ui(
     ui: &mut egui::Ui,
-    settings: SoundSettings,
+    (settings, refused): (SoundSettings, Option<&str>),
     controllers: &[ControllerKind],
 ) -> Option<Action> {
     let mut chosen = settings;
-    ui.add_enabled_ui(Sound::AVAILABLE, |ui| {
+    ui.scope(|ui| {
         ui.checkbox(&mut chosen.on, tr!("controls-sound"))
             .on_hover_text(tr!(
                 "controls-sound-hover",
@@ -164,8 +167,14 @@ fn sound_ui(
                 low_error = format!("{:.0e}", ERRORS.0),
                 high_pitch = format!("{:.0}", PITCHES.1),
                 high_error = format!("{:.0}", ERRORS.1),
-            ))
-            .on_disabled_hover_text(tr!("controls-sound-disabled-hover"));
+            ));
+        if let Some(reason) = refused {
+            let said = ui.colored_label(
+                ui.visuals().warn_fg_color,
+                tr!("controls-sound-refused", reason = reason),
+            );
+            crate::app::access::mark_live(ui.ctx(), said.id, egui::accesskit::Live::Polite);
+        }
         let heard = (chosen.controller)
             .filter(|kind| controllers.contains(kind))
             .or(controllers.first().copied());

@@ -243,6 +243,7 @@ impl Views {
             high_contrast: frame.shell.high_contrast,
             lang: crate::app::lang::current(),
             sound: frame.shell.sound.settings,
+            sound_refused: frame.shell.sound.refused(),
         };
         self.controls.show(ui, &inputs)
     }
