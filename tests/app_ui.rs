@@ -3774,3 +3774,32 @@ fn the_sound_switched_on_plays_or_says_why_not() {
         serde_json::json!({"on": false, "playing": false, "refused": null})
     );
 }
+
+/// The sliders beyond the gains take Page Up/Down and Home/End too: the speed (a log rail of
+/// ten Page Up presses from end to end) and the plots' window.
+#[test]
+fn the_speed_and_the_window_take_page_and_end_keys() {
+    let mut harness = harness();
+    harness.run_steps(2);
+    slider(&harness, "speed").focus();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::End);
+    harness.run_steps(2);
+    assert_eq!(harness.state().speed(), 10.0);
+    harness.key_press(egui::Key::Home);
+    harness.run_steps(2);
+    assert_eq!(harness.state().speed(), 0.1);
+    // From 0.1x, one tenth of the log rail up: 0.1 x 100^(1/10) = 0.158x.
+    harness.key_press(egui::Key::PageUp);
+    harness.run_steps(2);
+    let speed = harness.state().speed();
+    assert!((speed - 0.1 * 100f64.powf(0.1)).abs() < 1e-3, "{speed}");
+    slider(&harness, "window").focus();
+    harness.run_steps(2);
+    harness.key_press(egui::Key::End);
+    harness.run_steps(2);
+    assert_eq!(
+        slider(&harness, "window").accesskit_node().numeric_value(),
+        Some(20.0)
+    );
+}

@@ -3,6 +3,7 @@
 //! departs from the printed paper.
 
 use super::config_io::ConfigView;
+use super::slider_keys::{self, round_dragged};
 use crate::app::action::Action;
 use crate::app::error::AppError;
 use crate::app::io::sound::{ERRORS, PITCHES, SoundSettings};
@@ -136,6 +137,7 @@ fn display_ui(ui: &mut egui::Ui, high_contrast: bool) -> Vec<Action> {
                 .text(tr!("controls-ui-scale")),
         )
         .on_hover_text(tr!("controls-ui-scale-hover"));
+    let scale = slider_keys::jump(ui, scale, &mut percent, (low, high), false);
     // Applied once let go (a scale that changes under the pointer moves the rail away), or
     // as keys or a screen reader set it; never by itself, so egui's own zoom keys stand.
     if scale.drag_stopped() || (scale.changed() && !scale.dragged()) {
@@ -189,18 +191,13 @@ fn sound_ui(
                     );
                 }
             });
-        ui.add(egui::Slider::new(&mut chosen.volume, 0.0..=1.0).text(tr!("controls-volume")));
+        let rail = egui::Slider::new(&mut chosen.volume, 0.0..=1.0).text(tr!("controls-volume"));
+        let slider = ui.add(rail);
+        let mut volume = f64::from(chosen.volume);
+        slider_keys::jump(ui, slider, &mut volume, (0.0, 1.0), false);
+        chosen.volume = volume as f32;
     });
     (chosen != settings).then_some(Action::SetSound(chosen))
-}
-
-/// Rounds a dragged value to 4 significant digits, so a drag gives 37.28, not 37.2840909.
-fn round_dragged(value: f64) -> f64 {
-    if value == 0.0 || !value.is_finite() {
-        return value;
-    }
-    let scale = 10f64.powi(3 - value.abs().log10().floor() as i32);
-    (value * scale).round() / scale
 }
 
 /// Adds a slider over `range` that leaves a value outside the range as it is until the user
@@ -239,48 +236,8 @@ fn value_slider(
             edited
         };
     }
-    let mut response = response;
-    if response.has_focus()
-        && let Some(jumped) = jump_key(ui, *value, low, high, logarithmic)
-    {
-        *value = jumped;
-        response.mark_changed();
-    }
-    response
+    slider_keys::jump(ui, response, value, (low, high), logarithmic)
 }
-
-/// A focused slider's Page Up/Down (a tenth of the rail, in the rail's own scale) and Home/End
-/// (its ends), as ARIA's slider pattern has them; egui's slider takes only the arrows.
-fn jump_key(ui: &egui::Ui, value: f64, low: f64, high: f64, logarithmic: bool) -> Option<f64> {
-    // A rail is a range; one that is not (NaN, or reversed) takes no jump.
-    if low.partial_cmp(&high).is_none_or(|order| order.is_gt()) {
-        return None;
-    }
-    let pressed = |key| ui.input_mut(|input| input.consume_key(egui::Modifiers::NONE, key));
-    if pressed(egui::Key::Home) {
-        return Some(low);
-    }
-    if pressed(egui::Key::End) {
-        return Some(high);
-    }
-    let direction = if pressed(egui::Key::PageUp) {
-        1.0
-    } else if pressed(egui::Key::PageDown) {
-        -1.0
-    } else {
-        return None;
-    };
-    let on_log_rail = logarithmic && low > 0.0 && value > 0.0;
-    let moved = if on_log_rail {
-        (value.ln() + direction * (high / low).ln() / PAGE_STEPS).exp()
-    } else {
-        value + direction * (high - low) / PAGE_STEPS
-    };
-    Some(round_dragged(moved).clamp(low, high))
-}
-
-/// Page Up presses from one end of a slider's rail to the other.
-const PAGE_STEPS: f64 = 10.0;
 
 /// The slider of the field at `path` as the table of tunable fields describes it (range,
 /// scale, name, unit, hover text): the same table as the sweep's, the tuner's and `fuzzyarm
@@ -321,13 +278,11 @@ fn count_slider(ui: &mut egui::Ui, value: &mut usize, path: &str) -> Option<egui
     let slider = egui::Slider::new(value, range)
         .clamping(egui::SliderClamping::Edits)
         .text(name);
-    let mut response = ui.add(slider);
-    if response.has_focus()
-        && let Some(jumped) = jump_key(ui, *value as f64, field.low, field.high, false)
-    {
-        *value = jumped.round() as usize;
-        response.mark_changed();
-    }
+    let response = ui.add(slider);
+    let mut count = *value as f64;
+    let rail = (field.low, field.high);
+    let response = slider_keys::jump(ui, response, &mut count, rail, false);
+    *value = count.round() as usize;
     Some(response.on_hover_text(names::field_help(field)))
 }
 

@@ -12,6 +12,7 @@ pub mod markers;
 pub mod metrics;
 pub mod plots;
 pub mod record_menu;
+pub mod slider_keys;
 pub mod top_bar;
 
 use crate::app::access;

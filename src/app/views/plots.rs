@@ -172,12 +172,12 @@ impl PlotsView {
                 // A row of its own on a phone: wrapped, its label would pass the edge.
                 ui.end_row();
             }
-            ui.add(
-                egui::Slider::new(seconds, 0.5..=20.0)
-                    .logarithmic(true)
-                    .suffix(" s")
-                    .text(tr!("views-plots-window")),
-            );
+            let rail = egui::Slider::new(seconds, 0.5..=20.0)
+                .logarithmic(true)
+                .suffix(" s")
+                .text(tr!("views-plots-window"));
+            let window = ui.add(rail);
+            super::slider_keys::jump(ui, window, seconds, (0.5, 20.0), true);
         }
         if ui
             .selectable_label(!scrolling, tr!("views-plots-full-history"))
@@ -715,9 +715,10 @@ fn timeline_ui(
     ui.horizontal_wrapped(|ui| {
         let mut t = scrub.unwrap_or(now);
         ui.spacing_mut().slider_width = (width - 330.0).max(110.0);
+        let newest = now.max(oldest + 1e-6);
         let slider = ui
             .add(
-                egui::Slider::new(&mut t, oldest..=now.max(oldest + 1e-6))
+                egui::Slider::new(&mut t, oldest..=newest)
                     .text(tr!("views-timeline-time"))
                     .suffix(" s")
                     // Shown to the millisecond, not rounded to it: a rounded value would read
@@ -725,6 +726,7 @@ fn timeline_ui(
                     .custom_formatter(|value, _| format!("{value:.3}")),
             )
             .on_hover_text(tr!("views-timeline-time-hover"));
+        let slider = super::slider_keys::jump(ui, slider, &mut t, (oldest, newest), false);
         if slider.changed() {
             actions.push(Action::Scrub(Some(t)));
         }

@@ -153,16 +153,14 @@ fn reset_ui(ui: &mut egui::Ui) -> Option<Action> {
 fn speed_ui(ui: &mut egui::Ui, inputs: &BarInputs<'_>) -> Vec<Action> {
     let mut actions = Vec::new();
     let mut speed = inputs.transport.speed;
-    if ui
-        .add(
-            egui::Slider::new(&mut speed, SPEEDS)
-                .logarithmic(true)
-                .text(tr!("views-speed"))
-                .suffix("x"),
-        )
-        .on_hover_text(tr!("views-speed-hover"))
-        .changed()
-    {
+    let rail = egui::Slider::new(&mut speed, SPEEDS)
+        .logarithmic(true)
+        .text(tr!("views-speed"))
+        .suffix("x");
+    let slider = ui.add(rail);
+    let ends = (*SPEEDS.start(), *SPEEDS.end());
+    let slider = super::slider_keys::jump(ui, slider, &mut speed, ends, true);
+    if slider.on_hover_text(tr!("views-speed-hover")).changed() {
         actions.push(Action::SetSpeed(speed));
     }
     if ui
