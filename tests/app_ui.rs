@@ -3708,6 +3708,47 @@ fn the_metrics_table_is_a_table_of_rows_and_cells() {
     }
 }
 
+/// The paper's claims are a table too: a header row of four, then one row per claim with the
+/// claim as its row header and what is expected, measured and judged as its cells.
+#[test]
+fn the_claims_are_a_table_of_rows_and_cells() {
+    let mut harness = harness();
+    harness.state_mut().set_playing(false);
+    harness.run_steps(2);
+    let name = harness.state().config().name.clone();
+    let claims = fuzzyarm::claims::claims_for(&name);
+    assert!(
+        !claims.is_empty(),
+        "the app opens on a paper preset: {name}"
+    );
+    let table = harness.get_by_role_and_label(
+        Role::Table,
+        "the paper's claims beside the measured figures",
+    );
+    let node = table.accesskit_node();
+    let rows: Vec<_> = node.children().filter(|n| n.role() == Role::Row).collect();
+    assert_eq!(
+        rows.len(),
+        1 + claims.len(),
+        "a header row and a row per claim"
+    );
+    let header: Vec<_> = rows[0].children().collect();
+    assert_eq!(header.len(), 4);
+    assert!(header.iter().all(|c| c.role() == Role::ColumnHeader));
+    for (row, claim) in rows[1..].iter().zip(claims) {
+        let cells: Vec<_> = row.children().collect();
+        assert_eq!(cells.len(), 4, "{}", claim.id);
+        assert_eq!(cells[0].role(), Role::RowHeader);
+        let said = cells[0]
+            .children()
+            .next()
+            .and_then(|c| c.label().or_else(|| c.value()))
+            .unwrap_or_default();
+        assert_eq!(said, claim.text);
+        assert!(cells[1..].iter().all(|c| c.role() == Role::Cell));
+    }
+}
+
 /// A text a user brings with a Chinese character the app's own cut lacks (鑫, in GB 2312 but in
 /// no word of the app's) adds the common cut, and the character is drawn; an app whose texts
 /// have none never adds it.

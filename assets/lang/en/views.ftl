@@ -125,6 +125,7 @@ views-claims-claim = claim
 views-claims-expected = expected
 views-claims-measured = measured
 views-claims-verdict = verdict
+views-claims-table = the paper's claims beside the measured figures
 views-claims-assumes = assumes { $assumes }
 views-claims-so-far = { $verdict } (so far)
 views-claims-baseline = Comparisons with a baseline assume { $gains }.

@@ -129,6 +129,7 @@ views-claims-claim = afirmación
 views-claims-expected = esperado
 views-claims-measured = medido
 views-claims-verdict = veredicto
+views-claims-table = las afirmaciones del artículo junto a las cifras medidas
 views-claims-assumes = supone { $assumes }
 views-claims-so-far = { $verdict } (por ahora)
 views-claims-baseline = Las comparaciones con una referencia base suponen { $gains }.

@@ -125,6 +125,7 @@ views-claims-claim = 论断
 views-claims-expected = 预期
 views-claims-measured = 实测
 views-claims-verdict = 结论
+views-claims-table = 论文的论断与实测数值对照
 views-claims-assumes = 假设 { $assumes }
 views-claims-so-far = { $verdict }（目前）
 views-claims-baseline = 与基准控制器的比较假设 { $gains }。

@@ -2,6 +2,7 @@
 //! the stability predictor's warnings, and the paper's claims beside the measured figures for
 //! the paper presets.
 
+use super::table::{cell, row_node, table_ui};
 use crate::app::access;
 use crate::app::lang::{messages, names, tr};
 use crate::app::style::{BETTER, controller_label, text_color_on};
@@ -145,11 +146,7 @@ pub fn metrics_ui(
     });
     // A table to a screen reader (a table of rows of cells, the first row its column
     // headers), a grid on the screen.
-    let table = egui::UiBuilder::new()
-        .accessibility_role(Role::Table)
-        .accessibility_label(tr!("views-metrics-table"));
-    ui.scope_builder(table, |ui| {
-        let table = ui.unique_id();
+    table_ui(ui, tr!("views-metrics-table"), |ui, table| {
         egui::Grid::new("metrics").striped(striped).show(ui, |ui| {
             let row = row_node(ui, table);
             cell(ui, row, Role::ColumnHeader, |ui| {
@@ -199,26 +196,6 @@ fn run_row_ui(ui: &mut egui::Ui, table: egui::Id, run: &Run, joints: &[bool]) {
         );
     });
     ui.end_row();
-}
-
-/// A row of `table` in the accessibility tree: a node of no size of its own, the parent of
-/// the row's cells (the grid lays the cells out).
-fn row_node(ui: &mut egui::Ui, table: egui::Id) -> egui::Id {
-    let at = egui::Rect::from_min_size(ui.cursor().min, egui::Vec2::ZERO);
-    let row = egui::UiBuilder::new()
-        .accessibility_role(Role::Row)
-        .accessibility_parent(table)
-        .max_rect(at);
-    ui.new_child(row).unique_id()
-}
-
-/// One cell of `row`: its contents in a scope of `role` (a column's or a row's header, or a
-/// cell), one cell of the grid.
-fn cell(ui: &mut egui::Ui, row: egui::Id, role: Role, contents: impl FnOnce(&mut egui::Ui)) {
-    let builder = egui::UiBuilder::new()
-        .accessibility_role(role)
-        .accessibility_parent(row);
-    ui.scope_builder(builder, contents);
 }
 
 /// The compared design's row under a live run's: each figure with the live change against
@@ -344,35 +321,24 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
         .map(|(k, m, ok)| (*k, ok.then_some(m)))
         .collect();
     let results = claims::evaluate(paper, &measured, &session.config().control);
-    egui::Grid::new("claims").striped(striped).show(ui, |ui| {
-        ui.strong(tr!("views-claims-claim"));
-        ui.strong(tr!("views-claims-expected"));
-        ui.strong(tr!("views-claims-measured"));
-        ui.strong(tr!("views-claims-verdict"));
-        ui.end_row();
-        for result in &results {
-            let label = ui.label(messages::claim(result));
-            if !result.baselines.is_empty() {
-                let assumes = messages::baselines(&result.baselines);
-                label.on_hover_text(tr!("views-claims-assumes", assumes = assumes));
+    table_ui(ui, tr!("views-claims-table"), |ui, table| {
+        egui::Grid::new("claims").striped(striped).show(ui, |ui| {
+            let row = row_node(ui, table);
+            for header in [
+                tr!("views-claims-claim"),
+                tr!("views-claims-expected"),
+                tr!("views-claims-measured"),
+                tr!("views-claims-verdict"),
+            ] {
+                cell(ui, row, Role::ColumnHeader, |ui| {
+                    ui.strong(header);
+                });
             }
-            ui.monospace(messages::expected(result));
-            ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
-            let verdict = if done {
-                verdict_text(result.verdict)
-            } else {
-                tr!(
-                    "views-claims-so-far",
-                    verdict = verdict_text(result.verdict)
-                )
-            };
-            match result.verdict {
-                Verdict::Held => ui.colored_label(text_color_on(ui, BETTER), verdict),
-                Verdict::NotHeld => ui.colored_label(ui.visuals().warn_fg_color, verdict),
-                Verdict::NotMeasured | Verdict::Reference => ui.weak(verdict),
-            };
             ui.end_row();
-        }
+            for result in &results {
+                claim_row_ui(ui, table, result, done);
+            }
+        });
     });
     let distinct: std::collections::BTreeSet<_> = (results.iter())
         .map(|r| &r.baselines)
@@ -386,6 +352,40 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
                 .weak(),
         );
     }
+}
+
+/// One claim's row: the claim (its header), what is expected, what was measured, the verdict.
+fn claim_row_ui(ui: &mut egui::Ui, table: egui::Id, result: &claims::ClaimResult, done: bool) {
+    let row = row_node(ui, table);
+    cell(ui, row, Role::RowHeader, |ui| {
+        let label = ui.label(messages::claim(result));
+        if !result.baselines.is_empty() {
+            let assumes = messages::baselines(&result.baselines);
+            label.on_hover_text(tr!("views-claims-assumes", assumes = assumes));
+        }
+    });
+    cell(ui, row, Role::Cell, |ui| {
+        ui.monospace(messages::expected(result));
+    });
+    cell(ui, row, Role::Cell, |ui| {
+        ui.monospace(result.measured.map_or("-".into(), |m| format!("{m:.3e}")));
+    });
+    let verdict = if done {
+        verdict_text(result.verdict)
+    } else {
+        tr!(
+            "views-claims-so-far",
+            verdict = verdict_text(result.verdict)
+        )
+    };
+    cell(ui, row, Role::Cell, |ui| {
+        match result.verdict {
+            Verdict::Held => ui.colored_label(text_color_on(ui, BETTER), verdict),
+            Verdict::NotHeld => ui.colored_label(ui.visuals().warn_fg_color, verdict),
+            Verdict::NotMeasured | Verdict::Reference => ui.weak(verdict),
+        };
+    });
+    ui.end_row();
 }
 
 /// A verdict's words (the core's `Verdict::text` in English).

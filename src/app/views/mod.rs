@@ -13,6 +13,7 @@ pub mod metrics;
 pub mod plots;
 pub mod record_menu;
 pub mod slider_keys;
+pub mod table;
 pub mod top_bar;
 
 use crate::app::access;
