@@ -47,7 +47,7 @@ use io::pictures::Pictures;
 use io::shapes::Shapes;
 use lab::Lab;
 use lang::Lang;
-use layout::shell::Shell;
+use layout::shell::{KeptDisplay, Shell};
 use layout::{Layout, Sheet, rects};
 use profile::FrameProfile;
 use teaching::course::{Command, Outcome, Received};
@@ -64,6 +64,8 @@ const CONFIG_KEY: &str = "fuzzyarm-config";
 const LANG_KEY: &str = "fuzzyarm-lang";
 /// Storage key of the pinned designs.
 const DESIGNS_KEY: &str = "fuzzyarm-designs";
+/// Display's scale, theme and sound (`layout::shell::KeptDisplay`, JSON).
+const DISPLAY_KEY: &str = "fuzzyarm-display";
 
 pub struct FuzzyArmApp {
     lab: Lab,
@@ -127,6 +129,7 @@ impl FuzzyArmApp {
         // Reported once the app is built, in the order met: the last one shows.
         let mut problems: Vec<AppError> = problem.into_iter().collect();
         problems.extend(app.choose_lang(&cc.egui_ctx, &fragment, stored(LANG_KEY)));
+        app.restore_display(&cc.egui_ctx, stored(DISPLAY_KEY));
         // A shared link's designs, else the ones kept from the last session.
         let designs = fragment.designs.clone().or_else(|| stored(DESIGNS_KEY));
         let left_out = designs.and_then(|text| app.lab.designs.restore(&text));
@@ -149,6 +152,45 @@ impl FuzzyArmApp {
         app.views.arm.gpu = cc.wgpu_render_state.is_some();
         app.shell.smooth = style::smooth_by_default(cc.wgpu_render_state.as_ref());
         app
+    }
+
+    /// Display's settings into the page's storage as they change.
+    fn keep_display(&self) {
+        io::page::keep(DISPLAY_KEY, &self.shell.kept_display().to_json());
+    }
+
+    /// Display as it was left: each value through the action its control sends (so a scale
+    /// out of range is clamped as a typed one is). Kept text that does not read is logged and
+    /// left; the defaults stand.
+    fn restore_display(&mut self, ctx: &egui::Context, stored: Option<String>) {
+        let Some(text) = stored else { return };
+        let kept: KeptDisplay = match serde_json::from_str(&text) {
+            Ok(kept) => kept,
+            Err(error) => {
+                log::warn!("the kept display settings do not read ({error}): the defaults stand");
+                return;
+            }
+        };
+        let sound = io::sound::SoundSettings {
+            on: false,
+            volume: if kept.volume.is_finite() {
+                kept.volume.clamp(0.0, 1.0)
+            } else {
+                0.3
+            },
+            controller: kept.heard,
+        };
+        for action in [
+            Action::SetScale(if kept.scale.is_finite() {
+                kept.scale
+            } else {
+                1.0
+            }),
+            Action::SetHighContrast(kept.high_contrast),
+            Action::SetSound(sound),
+        ] {
+            self.apply(ctx, action);
+        }
     }
 
     /// The language: the link's `#lang=`, else the one chosen on an earlier visit, else the
@@ -234,11 +276,21 @@ impl FuzzyArmApp {
             Action::SetHighContrast(high) => {
                 self.shell.high_contrast = high;
                 style::set_themes(ctx, high);
+                self.keep_display();
             }
-            Action::SetSound(settings) => self.shell.sound.settings = settings,
-            Action::SetLang(lang) => self.shell.set_lang(ctx, lang, true),
+            Action::SetSound(settings) => {
+                self.shell.sound.settings = settings;
+                self.keep_display();
+            }
+            Action::SetLang(lang) => {
+                self.shell.set_lang(ctx, lang, true);
+                io::page::keep(LANG_KEY, lang.code());
+            }
             Action::SetScale(scale) => {
-                ctx.set_zoom_factor(scale.clamp(style::SCALES.0, style::SCALES.1))
+                let scale = scale.clamp(style::SCALES.0, style::SCALES.1);
+                ctx.set_zoom_factor(scale);
+                self.shell.zoom = scale;
+                self.keep_display();
             }
             Action::ShowShape(shown) => self.shapes.shown = shown,
             Action::ArmView(key) => {
@@ -511,6 +563,7 @@ impl eframe::App for FuzzyArmApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         storage.set_string(CONFIG_KEY, self.lab.config().to_json());
         storage.set_string(DESIGNS_KEY, self.lab.designs.to_storage());
+        storage.set_string(DISPLAY_KEY, self.shell.kept_display().to_json());
         if self.shell.lang_chosen {
             storage.set_string(LANG_KEY, lang::current().code().to_string());
         }

@@ -84,6 +84,23 @@ fn parse_step(text: Option<&str>) -> Result<usize, LessonOpenError> {
     }
 }
 
+/// Writes `text` under `key` in the page's local storage at once, where eframe's storage
+/// reads it on the next visit (eframe itself saves only every 30 s in the page, so a setting
+/// changed just before a reload would be lost). Natively eframe saves on exit: nothing here.
+pub fn keep(key: &str, text: &str) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let storage = web_sys::window().and_then(|w| w.local_storage().ok().flatten());
+        match storage.map(|storage| storage.set_item(key, text)) {
+            Some(Ok(())) => {}
+            Some(Err(error)) => log::warn!("could not keep {key}: {error:?}"),
+            None => log::warn!("could not keep {key}: the page has no local storage"),
+        }
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = (key, text);
+}
+
 /// The languages the browser prefers, first first (natively, the locale's variables).
 pub fn preferred_languages() -> Vec<String> {
     #[cfg(target_arch = "wasm32")]

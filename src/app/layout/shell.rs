@@ -16,6 +16,8 @@ pub struct Shell {
     pub embed: Option<Embed>,
     /// The screen's size last frame, points: narrow ones get one column (`layout::is_narrow`).
     pub screen: egui::Vec2,
+    /// The UI's scale last frame (egui's zoom factor), which Display keeps.
+    pub zoom: f32,
     /// The sheet open over a narrow screen's views.
     pub sheet: Option<Sheet>,
     /// Anti-aliased drawing (egui's feathering), filled panels and plot backgrounds. Off by
@@ -39,6 +41,7 @@ impl Default for Shell {
         Self {
             embed: None,
             screen: egui::Vec2::INFINITY,
+            zoom: 1.0,
             sheet: None,
             smooth: true,
             high_contrast: false,
@@ -50,7 +53,48 @@ impl Default for Shell {
     }
 }
 
+/// What Display keeps from one visit to the next (eframe's storage: the browser's local
+/// storage in the page, a file natively): the scale, the theme, the volume and the run heard.
+/// The sound itself starts off: a page may only sound after a click.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct KeptDisplay {
+    pub scale: f32,
+    pub high_contrast: bool,
+    pub volume: f32,
+    pub heard: Option<crate::control::ControllerKind>,
+}
+
+impl Default for KeptDisplay {
+    fn default() -> Self {
+        let sound = crate::app::io::sound::SoundSettings::default();
+        Self {
+            scale: 1.0,
+            high_contrast: false,
+            volume: sound.volume,
+            heard: sound.controller,
+        }
+    }
+}
+
+impl KeptDisplay {
+    pub fn to_json(&self) -> String {
+        // Plain numbers, a bool and a name: serde_json writes them always (a NaN as null).
+        serde_json::to_string(self).unwrap_or_default()
+    }
+}
+
 impl Shell {
+    /// What Display keeps.
+    pub fn kept_display(&self) -> KeptDisplay {
+        KeptDisplay {
+            scale: self.zoom,
+            high_contrast: self.high_contrast,
+            volume: self.sound.settings.volume,
+            heard: self.sound.settings.controller,
+        }
+    }
+
     /// The views this frame shows, for the lesson's `step` and the plots the user chose; with
     /// the lesson's panel when a lesson from outside was `rejected`.
     pub fn layout(&self, step: Option<&Step>, chosen: &[&'static str], rejected: bool) -> Layout {
@@ -76,6 +120,7 @@ impl Shell {
             style::set_touch_spacing(ctx, narrow(screen));
         }
         self.screen = screen;
+        self.zoom = ctx.zoom_factor();
     }
 
     /// Only the views the link's `#embed=` list names; an unknown one is an error, and the

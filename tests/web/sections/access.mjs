@@ -290,6 +290,9 @@ async function scaleAndContrast(ctx) {
     check(rect && rect[1] >= 0 && rect[1] + rect[3] <= h + 0.5, `at 200%, ${name} is not on the screen: ${JSON.stringify(rect)}`);
   }
   await page.screenshot({ path: path.join(shots, "scale-200-1280x720.png") });
+  // Kept: a reload comes back at 200%.
+  await page.reload();
+  await waitFor("the reloaded page at 200%", async () => (await status(page))?.narrow === true, 60_000);
   await page.close();
 
   const contrast = await mirroredPage(ctx, "high contrast", "index.html");
@@ -303,11 +306,17 @@ async function scaleAndContrast(ctx) {
   await sleep(1500);
   const picture = await contrast.screenshot({ path: path.join(shots, "high-contrast-1400x900.png") });
   // The left panel's ground, below its last section, is the theme's black.
-  const png = PNG.sync.read(picture);
-  const at = (x, y) => Array.from(png.data.slice((y * png.width + x) * 4, (y * png.width + x) * 4 + 3));
-  const ground = at(6, 880);
+  const at = (png, x, y) => Array.from(png.data.slice((y * png.width + x) * 4, (y * png.width + x) * 4 + 3));
+  const ground = at(PNG.sync.read(picture), 6, 880);
   results.high_contrast = { left_panel_ground: ground };
   check(ground.every((c) => c <= 8), `the high-contrast page's left panel is not black: ${ground}`);
+  // Kept: a reload comes back in the high-contrast theme.
+  await contrast.reload();
+  await waitFor("the reloaded page to simulate", async () => (await simTime(contrast)) > 0.3, 60_000);
+  await sleep(1500);
+  const kept = at(PNG.sync.read(await contrast.screenshot()), 6, 880);
+  results.high_contrast.after_reload = kept;
+  check(kept.every((c) => c <= 8), `after a reload the left panel is not black: ${kept}`);
   await contrast.close();
 }
 
