@@ -52,8 +52,9 @@ else
 fi
 
 # libudev-dev and pkg-config: gilrs (gamepads) in the native build; libasound2-dev: cpal's ALSA
-# (the native app's sound).
-packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick libudev-dev pkg-config libasound2-dev)
+# (the native app's sound); at-spi2-core, python3-pyatspi and D-Bus: the native app's tree read
+# as Orca reads it (scripts/atspi-check.sh).
+packages=(chromium xvfb xauth mesa-vulkan-drivers libegl-mesa0 libgl1-mesa-dri libvulkan1 imagemagick libudev-dev pkg-config libasound2-dev at-spi2-core python3-pyatspi dbus-daemon dbus-bin)
 missing=()
 for package in "${packages[@]}"; do
   dpkg -s "$package" >/dev/null 2>&1 || missing+=("$package")

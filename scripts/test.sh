@@ -3,8 +3,8 @@
 # clippy on native and wasm32, the architecture check (scripts/architecture.py), the core
 # crate's tests (crates/fuzzyarm-core, no GUI crate in its build), the app's, the CLI's and the
 # docs' tests (egui_kittest and wgpu snapshots on lavapipe), the web build and its test in
-# headless Chromium, a native window under Xvfb, the core's speed in wasm32 against native,
-# and the paper comparison. Usage: bash scripts/test.sh
+# headless Chromium, a native window under Xvfb and its accessibility tree over AT-SPI, the
+# core's speed in wasm32 against native, and the paper comparison. Usage: bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -68,6 +68,9 @@ step "native window under Xvfb"
 bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native.png
 # A URDF robot in 3-D, opened as a link would open it.
 FUZZYARM_LINK='#preset=ur5' bash scripts/native-screenshot.sh target/debug/fuzzyarm target/screenshots/native-ur5.png
+
+step "the native app's accessibility tree over AT-SPI, as Orca reads it"
+bash scripts/atspi-check.sh target/debug/fuzzyarm
 
 step "the core in wasm32 (the web build's profile, under Node's WASI and in Chromium) against native"
 bash scripts/wasm-vs-native.sh
