@@ -37,6 +37,14 @@ fn harness() -> Harness<'static, FuzzyArmApp> {
         .build_eframe(|cc| FuzzyArmApp::new(cc))
 }
 
+/// The app on `config`, playing.
+fn harness_on(config: fuzzyarm::config::Config) -> Harness<'static, FuzzyArmApp> {
+    Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(FRAME)
+        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap())
+}
+
 fn slider<'h>(
     harness: &'h Harness<'static, FuzzyArmApp>,
     label: &'h str,
@@ -299,14 +307,16 @@ fn pasted_json_is_applied_or_rejected_whole() {
     );
 }
 
-#[test]
-fn a_diverging_run_is_reported_and_the_app_goes_on() {
+/// paper-friction with a control period of 1 ms: the L2 law diverges, PD goes on.
+fn diverging_l2() -> fuzzyarm::config::Config {
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     config.simulation.control_period = Some(1e-3);
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    config
+}
+
+#[test]
+fn a_diverging_run_is_reported_and_the_app_goes_on() {
+    let mut harness = harness_on(diverging_l2());
     harness.run_steps(60);
     let app = harness.state();
     let l2 = run_of(app, ControllerKind::L2);
@@ -323,12 +333,7 @@ fn a_diverging_run_is_reported_and_the_app_goes_on() {
 /// predictor's warning, and the paper's claims beside the runs.
 #[test]
 fn a_divergence_its_warning_and_the_claims_are_said_in_the_reader_s_language() {
-    let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
-    config.simulation.control_period = Some(1e-3);
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    let mut harness = harness_on(diverging_l2());
     let ctx = harness.ctx.clone();
     let spanish = fuzzyarm::app::lang::Lang::Es;
     (harness.state_mut()).apply(&ctx, fuzzyarm::app::Action::SetLang(spanish));
@@ -2977,10 +2982,7 @@ fn a_slider_box_shows_four_digits_and_keeps_the_exact_value() {
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     config.control.observer.beta = 707.106781176;
     let exact = config.control.observer.beta;
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    let mut harness = harness_on(config);
     harness.state_mut().set_playing(false);
     harness.run_steps(2);
     let value = By::new().value("707.1");
@@ -3769,10 +3771,7 @@ fn a_chinese_character_the_app_s_words_lack_brings_the_common_font() {
     assert!(!has(&plain, '鑫'));
     let mut config = fuzzyarm::presets::load("paper-friction").unwrap();
     config.name = "鑫的演示".into();
-    let mut harness = Harness::builder()
-        .with_size(SIZE)
-        .with_step_dt(FRAME)
-        .build_eframe(move |_| FuzzyArmApp::with_config(config, "").unwrap());
+    let mut harness = harness_on(config);
     harness.run_steps(60);
     assert!(common(&harness)["installed"]["bytes"].as_u64() > Some(2_000_000));
     assert!(has(&harness, '鑫') && has(&harness, '演'));
