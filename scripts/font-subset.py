@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Makes assets/fonts/NotoSansSC-fuzzyarm.otf: Noto Sans SC cut to the characters the Chinese
 catalogue (assets/lang/zh-CN/*.ftl) and the shipped lessons' Chinese text use, plus CJK
-punctuation and full-width forms; assets/fonts/NotoSansSC-common.otf, the same with every
-character of GB 2312 (6,763), which the app adds when a text a user brings (a lesson, a script,
+punctuation and full-width forms; assets/fonts/NotoSansSC-common.otf, the same with each
+of GB 2312's hanzi (6,763), which the app adds when a text a user brings (a lesson, a script,
 a configuration, a robot) has a character the first lacks; and assets/fonts/NotoSansSC-endonym.otf,
 the four glyphs of the language menu's 简体中文, which every language shows. Run it after a Chinese string changes; tests/catalogue.rs
 fails while the font lacks a character the catalogue uses.

@@ -3749,6 +3749,27 @@ fn the_claims_are_a_table_of_rows_and_cells() {
         assert_eq!(said, claim.text);
         assert!(cells[1..].iter().all(|c| c.role() == Role::Cell));
     }
+    // In Spanish, every claim is the catalogue's, not the core's English.
+    let ctx = harness.ctx.clone();
+    let spanish = fuzzyarm::app::lang::Lang::Es;
+    (harness.state_mut()).apply(&ctx, fuzzyarm::app::Action::SetLang(spanish));
+    harness.run_steps(2);
+    let name = fuzzyarm::app::lang::text("views-claims-table");
+    let table = harness.get_by_role_and_label(Role::Table, &name);
+    let node = table.accesskit_node();
+    let rows: Vec<_> = node.children().filter(|n| n.role() == Role::Row).collect();
+    for (row, claim) in rows[1..].iter().zip(claims) {
+        let header = row.children().next().and_then(|c| c.children().next());
+        let said = header
+            .and_then(|c| c.label().or_else(|| c.value()))
+            .unwrap_or_default();
+        let spanish = fuzzyarm::app::lang::text(&format!("claim-{}", claim.id));
+        assert!(
+            said == spanish && said != claim.text,
+            "{}: {said}",
+            claim.id
+        );
+    }
 }
 
 /// A text a user brings with a Chinese character the app's own cut lacks (鑫, in GB 2312 but in
@@ -3795,6 +3816,13 @@ fn the_sound_switched_on_plays_or_says_why_not() {
         sound(&harness),
         serde_json::json!({"on": false, "playing": false, "refused": null})
     );
+    // Silent on a developer's speakers: the note plays at volume 0.
+    let ctx = harness.ctx.clone();
+    let quiet = fuzzyarm::app::io::sound::SoundSettings {
+        volume: 0.0,
+        ..Default::default()
+    };
+    (harness.state_mut()).apply(&ctx, fuzzyarm::app::Action::SetSound(quiet));
     harness.get_by_label("hear the tracking error").click();
     harness.run_steps(10);
     let on = sound(&harness);

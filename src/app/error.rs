@@ -200,8 +200,8 @@ pub enum EmbedError {
 }
 
 impl AppError {
-    /// What the top bar says of it, in the UI's language; the core's details (a configuration's
-    /// field errors, a build's reasons) stay English inside.
+    /// What the top bar says of it, in the UI's language, the core's details through
+    /// `lang::messages` (what the core holds only as words stays English inside).
     pub fn message(&self) -> String {
         match self {
             AppError::Rejected { origin, errors } => {
@@ -325,8 +325,8 @@ fn fork_message(error: &ForkError) -> String {
 }
 
 impl LessonOpenError {
-    /// What the top bar (and the lesson panel) says of it, in the UI's language; a lesson's
-    /// field errors stay English inside.
+    /// What the top bar (and the lesson panel) says of it, in the UI's language, a lesson's
+    /// field errors through `lang::messages`.
     pub fn message(&self) -> String {
         match self {
             LessonOpenError::Load(LessonError::Unknown { name }) => {

@@ -160,32 +160,18 @@ impl FuzzyArmApp {
     }
 
     /// Display as it was left: each value through the action its control sends (so a scale
-    /// out of range is clamped as a typed one is). Kept text that does not read is logged and
-    /// left; the defaults stand.
+    /// out of range is clamped as a typed one is). A kept value that does not read leaves its
+    /// default, and the others stand.
     fn restore_display(&mut self, ctx: &egui::Context, stored: Option<String>) {
         let Some(text) = stored else { return };
-        let kept: KeptDisplay = match serde_json::from_str(&text) {
-            Ok(kept) => kept,
-            Err(error) => {
-                log::warn!("the kept display settings do not read ({error}): the defaults stand");
-                return;
-            }
-        };
+        let kept = KeptDisplay::read(&text);
         let sound = io::sound::SoundSettings {
             on: false,
-            volume: if kept.volume.is_finite() {
-                kept.volume.clamp(0.0, 1.0)
-            } else {
-                0.3
-            },
+            volume: kept.volume,
             controller: kept.heard,
         };
         for action in [
-            Action::SetScale(if kept.scale.is_finite() {
-                kept.scale
-            } else {
-                1.0
-            }),
+            Action::SetScale(kept.scale),
             Action::SetHighContrast(kept.high_contrast),
             Action::SetSound(sound),
         ] {

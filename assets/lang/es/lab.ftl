@@ -132,7 +132,7 @@ lab-error-clip-encode = no se pudo codificar el clip como GIF: { $error }
 ## The core's messages (src/app/lang/messages.rs).
 lab-problem-not-finite = debe ser un número finito, se recibió { $got }
 lab-problem-range = debe estar en { $range }, se recibió { $got }
-lab-problem-per-joint = debe tener { $joints } entradas (una por articulación), se recibieron { $got }
+lab-problem-per-joint = debe tener { $joints } entradas (una por articulación), y tiene { $got }
 lab-problem-span = debe ser [mínimo, máximo] con mínimo < máximo, se recibió [{ $low }, { $high }]
 lab-error-arm = brazo: { $errors }
 lab-diverged = divergió en t = { $time } s: { $reason }
@@ -142,6 +142,6 @@ lab-breach-position = la posición de la articulación { $joint } no es finita
 lab-breach-velocity = la velocidad de la articulación { $joint } no es finita
 lab-breach-velocity-bound = la velocidad de la articulación { $joint } es { $velocity } rad/s, más allá del límite de { $bound } rad/s (simulation.max_velocity)
 lab-step-control-period = periodo de control
-lab-step-beyond = { $name } = { $step } s supera el límite de estabilidad { $limit } s para la tasa en lazo cerrado más rápida { $rate } 1/s (inercia mínima { $inertia } kg m^2): espera que la ejecución diverja
-lab-step-near = { $name } = { $step } s está a menos del 20% del límite de estabilidad { $limit } s (tasa más rápida { $rate } 1/s)
-lab-chatter-note = sgn(s) exacto no tiene tasa lineal; muestreado, produce chattering con una amplitud en s de aproximadamente K Ts / lambda_min(M) = { $amplitude } rad/s
+lab-step-beyond = { $name } = { $step } s supera el límite de estabilidad { $limit } s para el ritmo en lazo cerrado más rápido { $rate } 1/s (inercia mínima { $inertia } kg m^2): cabe esperar que la ejecución diverja
+lab-step-near = { $name } = { $step } s está a menos del 20% del límite de estabilidad { $limit } s (ritmo más rápido { $rate } 1/s)
+lab-chatter-note = sgn(s) exacto no tiene ritmo lineal; muestreado, produce chattering con una amplitud en s de aproximadamente K Ts / lambda_min(M) = { $amplitude } rad/s

@@ -157,10 +157,10 @@ claim-smc-de-joint-1 = SMC 在 0.15 s 后的速度误差，关节 1：0.6 rad/s
 claim-smc-de-joint-2 = SMC 在 0.15 s 后的速度误差，关节 2：0.65 rad/s
 claim-proposed-de = 所提方法在 0.15 s 后的速度误差：0.07 rad/s
 claim-share-de = 观测器的占比（无观测器的 L2 / 所提方法）：0.15 s 后的 max |e'|
-claim-de-vs-smc-joint-1 = 速度误差比 SMC 小 8.57 倍，关节 1
-claim-de-vs-smc-joint-2 = 速度误差比 SMC 小 9.57 倍，关节 2
+claim-de-vs-smc-joint-1 = 速度误差为 SMC 的 1/8.57，关节 1
+claim-de-vs-smc-joint-2 = 速度误差为 SMC 的 1/9.57，关节 2
 claim-observer-vs-conventional = 自适应观测器比传统观测器精确 4 倍（RMS d_hat - d）
-claim-peak-torque-vs-smc = 峰值力矩比 SMC 低 6 倍
+claim-peak-torque-vs-smc = 峰值力矩为 SMC 的 1/6
 claim-smooth-control = 控制平滑：SMC 的抖振指数 / 所提方法的（论文未给出数值）
 claim-expected-ours = ours: >= { $at_least }
 claim-baselines = { $gains }（我们设定：论文未给出）

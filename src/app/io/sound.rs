@@ -111,6 +111,11 @@ impl Sound {
         }
         if let Some(voice) = &self.voice {
             voice.sound(error.and_then(pitch), self.settings.volume);
+            if let Some(why) = voice.failure() {
+                log::warn!("the sound stopped: {why}");
+                self.voice = None;
+                self.refused = Some(why);
+            }
         }
     }
 }
@@ -145,6 +150,10 @@ impl Synth {
     pub fn next(&mut self, hz: f32, level: f32) -> f32 {
         self.hz += (hz - self.hz) * self.pole;
         self.level += (level - self.level) * self.pole;
+        // A silence's tail would decay into subnormals, slow on the audio thread: cut it.
+        if level == 0.0 && self.level < 1e-9 {
+            self.level = 0.0;
+        }
         self.phase = (self.phase + self.hz / self.rate).fract();
         self.level * (std::f32::consts::TAU * self.phase).sin()
     }
@@ -156,6 +165,8 @@ impl Synth {
 pub struct Targets {
     hz: std::sync::atomic::AtomicU32,
     level: std::sync::atomic::AtomicU32,
+    /// What stopped the stream after it started (a device unplugged), from the audio thread.
+    failed: std::sync::Mutex<Option<String>>,
 }
 
 impl Default for Targets {
@@ -163,6 +174,7 @@ impl Default for Targets {
         Self {
             hz: (PITCHES.0 as f32).to_bits().into(),
             level: 0.0f32.to_bits().into(),
+            failed: std::sync::Mutex::new(None),
         }
     }
 }
@@ -175,6 +187,17 @@ impl Targets {
         }
         let level = note.map_or(0.0, |_| volume.clamp(0.0, 1.0));
         self.level.store(level.to_bits(), Relaxed);
+    }
+
+    /// The stream failed, and why: the voice is dropped and the reason shown.
+    pub fn fail(&self, why: String) {
+        if let Ok(mut failed) = self.failed.lock() {
+            failed.get_or_insert(why);
+        }
+    }
+
+    pub fn failure(&self) -> Option<String> {
+        self.failed.lock().ok().and_then(|failed| failed.clone())
     }
 
     /// (hz, level).
@@ -228,6 +251,11 @@ mod native {
         pub fn sound(&self, note: Option<f64>, volume: f32) {
             self.targets.set(note, volume);
         }
+
+        /// Why the stream stopped after it started.
+        pub fn failure(&self) -> Option<String> {
+            self.targets.failure()
+        }
     }
 
     /// Every channel of a frame the same sample.
@@ -238,14 +266,14 @@ mod native {
     ) -> Result<cpal::Stream, String> {
         let mut synth = Synth::new(config.sample_rate as f32);
         let channels = usize::from(config.channels).max(1);
-        let targets = Arc::clone(targets);
+        let (targets, failing) = (Arc::clone(targets), Arc::clone(targets));
         let fill = move |data: &mut [T], _: &cpal::OutputCallbackInfo| {
             let (hz, level) = targets.get();
             for frame in data.chunks_mut(channels) {
                 frame.fill(T::from_sample(synth.next(hz, level)));
             }
         };
-        let failed = |error: cpal::Error| log::warn!("sound: {error}");
+        let failed = move |error: cpal::Error| failing.fail(error.to_string());
         (device.build_output_stream(config, fill, failed, None)).map_err(|e| e.to_string())
     }
 }
@@ -300,6 +328,12 @@ mod web {
                     .frequency()
                     .set_target_at_time(hz as f32, now, GLIDE);
             }
+        }
+
+        /// Why the browser stopped the sound after it started (it closed the context).
+        pub fn failure(&self) -> Option<String> {
+            (self.context.state() == web_sys::AudioContextState::Closed)
+                .then(|| "the browser closed the audio context".to_string())
         }
     }
 

@@ -2,7 +2,7 @@
 //! (`scripts/font-subset.py`, SIL Open Font License in `assets/fonts/OFL.txt`) fill in:
 //! - the app's own, the glyphs the catalogue and the shipped lessons use (323 KiB), added when
 //!   Chinese is chosen;
-//! - the common one, every character of GB 2312 besides (2.7 MiB), added when a text a user
+//! - the common one, GB 2312's 6,763 hanzi besides (2.7 MiB), added when a text a user
 //!   brings (a lesson, a configuration and its scripts, the law being typed, a robot's file)
 //!   has a CJK character no installed font draws, in any language.
 //!
@@ -99,7 +99,10 @@ impl Slot {
                     fetch_ms: 0.0,
                 });
             }
-            Err(why) => self.set(FontState::Failed(why)),
+            Err(why) => {
+                log::warn!("the font {} was not added: {why}", cut.name);
+                self.set(FontState::Failed(why));
+            }
         }
         #[cfg(target_arch = "wasm32")]
         {
@@ -119,7 +122,11 @@ impl Slot {
                             fetch_ms: js_sys::Date::now() - started,
                         });
                     }
-                    Err(why) => slot.set(FontState::Failed(format!("{}: {why}", cut.url))),
+                    Err(why) => {
+                        let why = format!("{}: {why}", cut.url);
+                        log::warn!("the font was not added: {why}");
+                        slot.set(FontState::Failed(why));
+                    }
                 }
                 ctx.request_repaint();
             });
@@ -150,7 +157,8 @@ impl CjkFont {
     /// Adds the app's own cut once, the first time Chinese is chosen (again after a failure:
     /// the next choice of Chinese fetches it again).
     pub fn ensure(&self, ctx: &egui::Context) {
-        if !self.own.settled() {
+        // The common cut holds every character of the own one.
+        if !self.own.settled() && !self.common.settled() {
             self.own.load(ctx, &OWN);
         }
     }
@@ -187,11 +195,11 @@ impl CjkFont {
     }
 }
 
-/// A character of the CJK blocks egui's own fonts lack: radicals, punctuation, kana, the
-/// unified ideographs and their extensions, compatibility ideographs, full-width forms.
+/// A character of the blocks the common cut draws from: CJK punctuation, the unified
+/// ideographs (where GB 2312's hanzi are) and the full-width forms. Kana, hangul and the rarer
+/// ideographs are not in the cut: they bring nothing, and the page's browser fonts draw them.
 pub fn is_cjk(c: char) -> bool {
-    matches!(c as u32,
-        0x2E80..=0x9FFF | 0xF900..=0xFAFF | 0xFE30..=0xFE4F | 0xFF00..=0xFFEF | 0x20000..=0x3FFFF)
+    matches!(c as u32, 0x3000..=0x303F | 0x4E00..=0x9FFF | 0xFF00..=0xFFEF)
 }
 
 /// `bytes` if they begin as an OpenType or TrueType font does (a server's page of HTML in

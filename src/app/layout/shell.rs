@@ -56,8 +56,7 @@ impl Default for Shell {
 /// What Display keeps from one visit to the next (eframe's storage: the browser's local
 /// storage in the page, a file natively): the scale, the theme, the volume and the run heard.
 /// The sound itself starts off: a page may only sound after a click.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(default)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct KeptDisplay {
     pub scale: f32,
     pub high_contrast: bool,
@@ -78,6 +77,44 @@ impl Default for KeptDisplay {
 }
 
 impl KeptDisplay {
+    /// What `text` keeps, field by field: a field that is missing, of another type, not finite
+    /// or out of its range (a volume outside [0, 1], a controller of another version) keeps its
+    /// default, and is logged.
+    pub fn read(text: &str) -> Self {
+        let mut kept = Self::default();
+        let Ok(serde_json::Value::Object(fields)) = serde_json::from_str(text) else {
+            log::warn!("the kept display settings are not a JSON object: the defaults stand");
+            return kept;
+        };
+        let number = |name: &str| fields.get(name).and_then(serde_json::Value::as_f64);
+        let scale = number("scale").filter(|s| s.is_finite() && *s > 0.0);
+        let volume = number("volume").filter(|v| (0.0..=1.0).contains(v));
+        let high_contrast = fields
+            .get("high_contrast")
+            .and_then(serde_json::Value::as_bool);
+        let heard = fields
+            .get("heard")
+            .map(|h| serde_json::from_value(h.clone()));
+        kept.scale = scale.map_or(kept.scale, |s| s as f32);
+        kept.volume = volume.map_or(kept.volume, |v| v as f32);
+        kept.high_contrast = high_contrast.unwrap_or(kept.high_contrast);
+        match heard {
+            Some(Ok(heard)) => kept.heard = heard,
+            Some(Err(error)) => log::warn!("the kept heard run does not read: {error}"),
+            None => {}
+        }
+        for (name, read) in [
+            ("scale", scale.is_some()),
+            ("volume", volume.is_some()),
+            ("high_contrast", high_contrast.is_some()),
+        ] {
+            if fields.contains_key(name) && !read {
+                log::warn!("the kept {name} does not read: its default stands");
+            }
+        }
+        kept
+    }
+
     pub fn to_json(&self) -> String {
         // Plain numbers, a bool and a name: serde_json writes them always (a NaN as null).
         serde_json::to_string(self).unwrap_or_default()
@@ -167,5 +204,37 @@ impl Shell {
         self.embed
             .as_ref()
             .map_or_else(String::new, |embed| format!("embed={embed}&"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::KeptDisplay;
+
+    /// Display's settings come back as written; a value that does not read leaves its default
+    /// and the others stand; nothing panics.
+    #[test]
+    fn kept_display_settings_read_back_field_by_field() {
+        let kept = KeptDisplay {
+            scale: 1.5,
+            high_contrast: true,
+            volume: 0.7,
+            heard: Some(crate::control::ControllerKind::Smc),
+        };
+        assert_eq!(KeptDisplay::read(&kept.to_json()), kept);
+        let defaults = KeptDisplay::default();
+        let partly = KeptDisplay::read(
+            r#"{"scale": null, "volume": 3, "high_contrast": true, "heard": "nonesuch"}"#,
+        );
+        assert_eq!(
+            partly,
+            KeptDisplay {
+                high_contrast: true,
+                ..defaults.clone()
+            }
+        );
+        for text in ["", "[]", "nan", "{\"scale\": -1}", "{\"scale\": 1e999}"] {
+            assert_eq!(KeptDisplay::read(text), defaults, "{text}");
+        }
     }
 }
