@@ -188,6 +188,44 @@ fn simulate_writes_csv_and_json() {
     assert_eq!(document["runs"][0]["controller"], "smc");
 }
 
+/// The simulator's own CSV is a log: `log import` reads it with its joints, rate and span, and
+/// refuses it, naming the line and column, once a position is in degrees or rows are missing.
+#[test]
+fn log_import_reads_the_simulators_csv_and_names_a_bad_line() {
+    let csv = temp("log.csv");
+    succeeds(&line(
+        "simulate --preset paper-friction --controller proposed --set simulation.horizon=2 --csv {}",
+        &[arg(&csv)],
+    ));
+    let out = succeeds(&["log", "import", arg(&csv)]);
+    let said = stdout(&out);
+    assert!(
+        said.contains("CSV log: 2 joints (joint1, joint2), 2000 samples at 1000 Hz over 1.999 s"),
+        "{said}"
+    );
+    let summary = stdout_json(&succeeds(&["log", "import", arg(&csv), "--json"]));
+    assert_eq!(summary["samples"], 2000);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut rows: Vec<String> = text.lines().map(str::to_string).collect();
+    // Line 500 (row 498) with q1 in degrees.
+    let fields: Vec<&str> = rows[499].split(',').collect();
+    let degrees = [&[fields[0], "185.2"][..], &fields[2..]].concat().join(",");
+    rows[499] = degrees;
+    let bad = temp("log-degrees.csv");
+    std::fs::write(&bad, rows.join("\n")).unwrap();
+    let out = fuzzyarm(&["log", "import", arg(&bad)]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_stderr_has(&out, "line 500: q1: 185.2 is outside [-100, 100] rad");
+    // Ten rows (10 ms) missing after line 700: a gap of 11 median steps.
+    let mut gapped: Vec<&str> = text.lines().collect();
+    gapped.drain(700..710);
+    let gap = temp("log-gap.csv");
+    std::fs::write(&gap, gapped.join("\n")).unwrap();
+    let out = fuzzyarm(&["log", "import", arg(&gap)]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_stderr_has(&out, "line 701: t: a gap of 0.011 s after t = 0.698");
+}
+
 #[test]
 fn user_errors_exit_nonzero_with_one_clear_line() {
     for (args, needle) in [

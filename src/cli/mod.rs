@@ -7,6 +7,7 @@ mod dynamics;
 mod figures;
 mod law;
 mod lesson;
+mod log;
 mod merge;
 mod parameters;
 mod preset;
@@ -58,6 +59,11 @@ pub enum Command {
         #[command(subcommand)]
         action: lesson::Action,
     },
+    /// Read and check a log a real arm recorded (a plain CSV, or UR's RTDE recording).
+    Log {
+        #[command(subcommand)]
+        action: log::Action,
+    },
     /// Print the configuration's JSON Schema.
     Schema,
     /// Check a configuration file; prints every problem with its field path.
@@ -98,6 +104,7 @@ pub fn run(command: Command) -> Result<()> {
         Command::Preset { action } => preset::run(action),
         Command::Law { action } => law::run(action),
         Command::Lesson { action } => lesson::run(action),
+        Command::Log { action } => log::run(action),
         Command::Schema => schema::run(),
         Command::Validate(args) => validate::run(&args),
         Command::Sweep(args) => sweep::run(&args),

@@ -16,6 +16,7 @@ pub mod fuzzy;
 pub mod language;
 pub mod lesson;
 pub mod linalg;
+pub mod log;
 pub mod metrics;
 pub mod model;
 pub mod plots;
