@@ -47,15 +47,18 @@ pub struct Divergence {
     /// bound", in English; a failed script's own message.
     pub reason: String,
     /// The same as data when the simulator found it (`None` for a script's failure and for
-    /// reasons made elsewhere), so the app can say it in the reader's language.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// reasons made elsewhere), so the app can say it in the reader's language. Always
+    /// written: a batch worker's replies are postcard, which reads fields by position.
+    #[serde(default)]
     pub breach: Option<Breach>,
 }
 
 /// What left the physically meaningful range; `Display` is the English of
 /// [`Divergence::reason`]. Joints count from 1.
+// Externally tagged (serde's default): postcard, a batch worker's format, cannot read a tag
+// inside the fields.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[serde(rename_all = "snake_case")]
 pub enum Breach {
     TorqueNotFinite {
         joint: usize,
