@@ -133,10 +133,10 @@ fn claims_section(page: &mut String, report: &Report<'_>) {
         ));
     }
     page.push_str("</table>\n");
-    for gains in claims::assumed_baselines(report.claims) {
+    for baselines in claims::assumed_baselines(report.claims) {
         page.push_str(&format!(
             "<p>Comparisons with a baseline assume {}.</p>\n",
-            html(gains)
+            html(&claims::baselines_text(baselines))
         ));
     }
 }

@@ -126,7 +126,8 @@ fn print_claims(config: &Config, results: &[claims::ClaimResult]) {
             r.section, r.claim, r.expected, measured, r.verdict
         );
     }
-    for gains in claims::assumed_baselines(results) {
+    for baselines in claims::assumed_baselines(results) {
+        let gains = claims::baselines_text(baselines);
         println!("Comparisons with a baseline assume {gains}.");
     }
     let claims = results

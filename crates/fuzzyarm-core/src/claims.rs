@@ -522,11 +522,11 @@ pub fn evaluate(
 }
 
 /// The distinct baseline gains a set of results assumes, each once, in a stable order.
-pub fn assumed_baselines(results: &[ClaimResult]) -> std::collections::BTreeSet<&str> {
+pub fn assumed_baselines(results: &[ClaimResult]) -> std::collections::BTreeSet<&[Baseline]> {
     results
         .iter()
-        .map(|r| r.assumes.as_str())
-        .filter(|a| !a.is_empty())
+        .map(|r| r.baselines.as_slice())
+        .filter(|b| !b.is_empty())
         .collect()
 }
 

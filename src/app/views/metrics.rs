@@ -340,11 +340,7 @@ fn claims_ui(ui: &mut egui::Ui, session: &Session, done: bool, striped: bool) {
             }
         });
     });
-    let distinct: std::collections::BTreeSet<_> = (results.iter())
-        .map(|r| &r.baselines)
-        .filter(|b| !b.is_empty())
-        .collect();
-    for baselines in distinct {
+    for baselines in claims::assumed_baselines(&results) {
         let gains = messages::baselines(baselines);
         ui.label(
             egui::RichText::new(tr!("views-claims-baseline", gains = gains))
