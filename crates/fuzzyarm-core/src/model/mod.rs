@@ -10,4 +10,4 @@ pub mod urdf;
 pub mod visual;
 
 pub use arm::{ArmData, ArmError, ArmModel, DynamicsKernel, LinkParameters};
-pub use plant::{ExternalTorque, FrictionParameters, Plant, PlantParameters, Push};
+pub use plant::{ExternalTorque, FrictionParameters, JointFriction, Plant, PlantParameters, Push};

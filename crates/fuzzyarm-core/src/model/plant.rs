@@ -197,7 +197,8 @@ impl Push {
 }
 
 /// Joint friction `d_f = coulomb * sgn(q') + viscous * q'` (paper section 4.2: coulomb = 30 N m),
-/// times a factor per joint where `per_joint` gives one.
+/// times a factor per joint where `per_joint` gives one; plus each joint's own terms where
+/// `joints` gives them (beyond the paper: friction fitted to a recorded log).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(deny_unknown_fields, default)]
 pub struct FrictionParameters {
@@ -215,6 +216,33 @@ pub struct FrictionParameters {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     #[schemars(transform = FrictionParameters::FACTOR.schema())]
     pub per_joint: Vec<f64>,
+    /// Each joint's own friction, added to the terms above; empty: none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub joints: Vec<JointFriction>,
+}
+
+/// One joint's own friction: `coulomb * sgn(q') + viscous * q' + offset` (sgn smoothed as the
+/// shared term's), N m and N m s/rad (N and N s/m for a prismatic joint).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct JointFriction {
+    #[schemars(transform = FrictionParameters::COULOMB.schema())]
+    pub coulomb: f64,
+    #[schemars(transform = FrictionParameters::VISCOUS.schema())]
+    pub viscous: f64,
+    /// A constant torque in d's sign, N m (N).
+    #[schemars(transform = JointFriction::OFFSET.schema())]
+    pub offset: f64,
+}
+
+impl JointFriction {
+    pub const OFFSET: Range = Range::symmetric(1e4);
+
+    pub fn check(&self, check: &mut Checker) {
+        check.range("coulomb", self.coulomb, FrictionParameters::COULOMB);
+        check.range("viscous", self.viscous, FrictionParameters::VISCOUS);
+        check.range("offset", self.offset, Self::OFFSET);
+    }
 }
 
 impl FrictionParameters {
@@ -229,6 +257,11 @@ impl FrictionParameters {
         check.range("viscous", self.viscous, Self::VISCOUS);
         if !self.per_joint.is_empty() {
             check.joint_values("per_joint", &self.per_joint, joints, Self::FACTOR);
+        }
+        if !self.joints.is_empty() && check.per_joint("joints", self.joints.len(), joints) {
+            for (i, joint) in self.joints.iter().enumerate() {
+                check.field("joints", |check| check.index(i, |check| joint.check(check)));
+            }
         }
     }
 
@@ -306,8 +339,9 @@ impl ExternalTorque {
 pub struct Plant {
     pub arm: ArmModel,
     friction: FrictionParameters,
-    /// `friction.factor(j)` per joint, read in the step loop.
+    /// `friction.factor(j)` per joint and each joint's own terms, read in the step loop.
     friction_factors: JointVector,
+    own_friction: [JointFriction; MAX_JOINTS],
     external: ExternalTorque,
     external_vector: JointVector,
     /// By their start, with the longest one's length.
@@ -384,6 +418,7 @@ impl Plant {
         let pushes = applied_pushes(&arm, &parameters.pushes);
         Ok(Self {
             friction_factors: friction_factors(&parameters.friction),
+            own_friction: own_friction(&parameters.friction),
             longest_push: longest(&pushes),
             pushes,
             arm,
@@ -447,6 +482,7 @@ impl Plant {
     /// (a pointer's, recorded as it pushes).
     pub fn set_live(&mut self, parameters: &PlantParameters) {
         self.friction_factors = friction_factors(&parameters.friction);
+        self.own_friction = own_friction(&parameters.friction);
         self.friction = parameters.friction.clone();
         self.pushes = applied_pushes(&self.arm, &parameters.pushes);
         self.longest_push = longest(&self.pushes);
@@ -520,7 +556,9 @@ impl Plant {
             } else {
                 sgn(dq[j])
             };
+            let own = &self.own_friction[j];
             out[j] = self.friction_factors[j] * (f.coulomb * direction + f.viscous * dq[j])
+                + (own.coulomb * direction + own.viscous * dq[j] + own.offset)
                 + external_factor * self.external_vector[j]
                 + self.script_torque[j];
         }
@@ -534,6 +572,15 @@ fn friction_factors(friction: &FrictionParameters) -> JointVector {
         *factor = friction.factor(j);
     }
     factors
+}
+
+/// Each joint's own friction terms, zero where the configuration gives none.
+fn own_friction(friction: &FrictionParameters) -> [JointFriction; MAX_JOINTS] {
+    let mut own = [JointFriction::default(); MAX_JOINTS];
+    for (slot, joint) in own.iter_mut().zip(&friction.joints) {
+        *slot = *joint;
+    }
+    own
 }
 
 /// sgn with sgn(0) = 0, as in the paper's friction and sliding-mode laws.
@@ -655,5 +702,47 @@ mod tests {
         .unwrap();
         let d = plant.disturbance_n::<2>(0.0, &crate::linalg::vector_from_slice(&[0.5, 0.0]));
         assert_eq!(d, [30.0, 0.0]);
+    }
+
+    #[test]
+    fn each_joints_own_friction_adds_to_the_shared_terms_and_is_checked_per_joint() {
+        let arm = ArmModel::planar(&[LinkParameters::uniform_rod(1.0, 1.0); 2], 1.0).unwrap();
+        let own = |coulomb, viscous, offset| JointFriction {
+            coulomb,
+            viscous,
+            offset,
+        };
+        let friction = FrictionParameters {
+            coulomb: 30.0,
+            per_joint: vec![1.0, 0.5],
+            joints: vec![own(2.0, 1.0, 0.25), own(0.0, 4.0, -1.0)],
+            ..Default::default()
+        };
+        let parameters = PlantParameters {
+            friction: friction.clone(),
+            ..Default::default()
+        };
+        let plant = Plant::new(&arm, &parameters).unwrap();
+        let d = plant.disturbance_n::<2>(0.0, &crate::linalg::vector_from_slice(&[0.5, -2.0]));
+        assert_eq!(d, [30.0 + 2.0 + 0.5 + 0.25, -15.0 - 8.0 - 1.0]);
+        // At rest only the offsets are left.
+        assert_eq!(plant.disturbance_n::<2>(0.0, &ZERO_VECTOR), [0.25, -1.0]);
+        let mut check = Checker::default();
+        let one_joint = FrictionParameters {
+            joints: vec![own(-1.0, 0.0, 0.0)],
+            ..friction
+        };
+        one_joint.check(2, &mut check);
+        let errors = check.finish().unwrap_err();
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert_eq!(errors[0].path, "joints");
+        let mut check = Checker::default();
+        let negative = FrictionParameters {
+            joints: vec![own(-1.0, 0.0, 0.0), own(0.0, 0.0, 0.0)],
+            ..Default::default()
+        };
+        negative.check(2, &mut check);
+        let errors = check.finish().unwrap_err();
+        assert_eq!(errors[0].path, "joints[0].coulomb", "{errors:?}");
     }
 }
