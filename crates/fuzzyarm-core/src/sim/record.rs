@@ -12,6 +12,7 @@ impl Simulation {
         &mut self,
         t: f64,
         q: &JointVector,
+        dq: &JointVector,
         tau: &JointVector,
         d: &JointVector,
         errors: &TrackingErrors,
@@ -44,6 +45,7 @@ impl Simulation {
         for signal in JointSignal::ALL {
             sample[signal] = match signal {
                 JointSignal::Position => *q,
+                JointSignal::Velocity => *dq,
                 JointSignal::Desired => self.workspace.reference.position,
                 JointSignal::Error => errors.e,
                 JointSignal::VelocityError => errors.de,

@@ -8,6 +8,7 @@ use crate::linalg::JointVector;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum JointSignal {
     Position,
+    Velocity,
     Desired,
     Error,
     VelocityError,
@@ -18,8 +19,9 @@ pub enum JointSignal {
 }
 
 impl JointSignal {
-    pub const ALL: [JointSignal; 8] = [
+    pub const ALL: [JointSignal; 9] = [
         JointSignal::Position,
+        JointSignal::Velocity,
         JointSignal::Desired,
         JointSignal::Error,
         JointSignal::VelocityError,
@@ -38,6 +40,7 @@ impl JointSignal {
     pub const fn name(self) -> &'static str {
         match self {
             JointSignal::Position => "q",
+            JointSignal::Velocity => "dq",
             JointSignal::Desired => "qd",
             JointSignal::Error => "e",
             JointSignal::VelocityError => "de",
@@ -51,6 +54,7 @@ impl JointSignal {
     pub const fn description(self) -> &'static str {
         match self {
             JointSignal::Position => "joint position, rad",
+            JointSignal::Velocity => "joint velocity q', rad/s",
             JointSignal::Desired => "desired position, rad",
             JointSignal::Error => "position error q - qd, rad",
             JointSignal::VelocityError => "velocity error e', rad/s",
@@ -484,7 +488,7 @@ mod tests {
         let text = String::from_utf8(out).unwrap();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 2);
-        assert!(lines[0].starts_with("t,q1,q2,qd1,qd2,e1"));
+        assert!(lines[0].starts_with("t,q1,q2,dq1,dq2,qd1,qd2,e1"));
         assert!(lines[0].ends_with(
             "weight_norm,v_tracking,lyapunov,l2_sliding_energy,l2_bound,v_tracking_nominal,push_fx,push_fy,push_fz"
         ));

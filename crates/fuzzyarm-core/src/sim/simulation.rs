@@ -640,7 +640,7 @@ impl Simulation {
             acceleration[..N].copy_from_slice(a1);
             let d = self.sample_metrics(step, q, dq, tau0, &acceleration, &errors);
             if !self.setup.options.metrics_only {
-                self.record(t, q, tau0, &d, &errors);
+                self.record(t, q, dq, tau0, &d, &errors);
             }
         }
     }
