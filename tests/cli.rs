@@ -181,7 +181,7 @@ fn simulate_writes_csv_and_json() {
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    assert_eq!(&header[..5], ["t", "q1", "q2", "qd1", "qd2"]);
+    assert_eq!(&header[..7], ["t", "q1", "q2", "dq1", "dq2", "qd1", "qd2"]);
     assert!(header.contains(&"dhat2") && header.contains(&"lyapunov"));
     // Samples are taken at step starts over [0, horizon): t = 0, 1 ms, ..., 999 ms.
     assert_eq!(lines.count(), 1000);
@@ -224,6 +224,99 @@ fn log_import_reads_the_simulators_csv_and_names_a_bad_line() {
     let out = fuzzyarm(&["log", "import", arg(&gap)]);
     assert_eq!(out.status.code(), Some(2));
     assert_stderr_has(&out, "line 701: t: a gap of 0.011 s after t = 0.698");
+}
+
+/// A CSV's column `name`, as numbers.
+fn csv_column(path: &std::path::Path, name: &str) -> Vec<f64> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let index = header.iter().position(|h| *h == name).unwrap();
+    lines
+        .map(|l| l.split(',').nth(index).unwrap().parse().unwrap())
+        .collect()
+}
+
+/// Issue 34's measure: a log recorded from `ur5` with a payload and viscous friction its preset
+/// does not have, fitted, and used as the plant, gives the logged torque back within twice the
+/// log's torque noise; the preset's own plant does not.
+#[test]
+fn a_ur5_log_fitted_and_used_as_plant_gives_its_torque_back_within_twice_its_noise() {
+    let (log, fit, fitted) = (
+        temp("ur5-log.csv"),
+        temp("ur5-fit.json"),
+        temp("ur5-plant.json"),
+    );
+    let noise = 0.5;
+    let truth = "--set plant.payload_mass=2 --set plant.friction.viscous=2";
+    succeeds(&line(
+        &format!(
+            "log record --preset ur5 --controller proposed {truth} --torque-noise {noise} --out {{}}"
+        ),
+        &[arg(&log)],
+    ));
+    let said = stdout(&succeeds(&line(
+        "log fit {} --preset ur5 --json {} --use-as-plant {}",
+        &[arg(&log), arg(&fit), arg(&fitted)],
+    )));
+    assert!(said.contains("joints matched by order"), "{said}");
+    let out = fuzzyarm(&["log", "fit", arg(&log), "--preset", "paper-friction"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_stderr_has(
+        &out,
+        "the log has 6 joints (joint1, joint2, joint3, joint4, joint5, joint6) and the arm 2 (joint1, joint2)",
+    );
+    // The preset's friction: 7.5 N m Coulomb, times 0.1867 on the wrist; the viscous 2 N m
+    // s/rad set above takes the same factors.
+    let document = json_file(&fit);
+    let joints = document["joints"].as_array().unwrap();
+    assert_eq!(joints.len(), 6);
+    for (j, joint) in joints.iter().enumerate() {
+        let factor = if j < 3 { 1.0 } else { 0.18666666666666668 };
+        let value = |key: &str| joint[key].as_f64().unwrap();
+        for (key, truth) in [("coulomb", 7.5 * factor), ("viscous", 2.0 * factor)] {
+            // Four standard errors: a 1 in 16,000 miss for a normal estimate.
+            let (fitted, se) = (value(key), value(&format!("{key}_se")));
+            assert!(
+                (fitted - truth).abs() < 4.0 * se,
+                "{j} {key}: {fitted} ± {se}"
+            );
+        }
+        assert!(
+            (value("coulomb") / (7.5 * factor) - 1.0).abs() < 0.05,
+            "{joint}"
+        );
+    }
+    let mass = document["payload"]["mass"].as_f64().unwrap();
+    let mass_se = document["payload"]["mass_se"].as_f64().unwrap();
+    assert!((mass - 2.0).abs() < 4.0 * mass_se, "{mass} ± {mass_se}");
+    // Replayed on the fitted plant, and on the preset's own, with the same law.
+    let rms_difference = |plant: &str, name: &str| -> Vec<f64> {
+        let replay = temp(name);
+        succeeds(&line(
+            &format!("simulate {plant} --controller proposed --csv {{}}"),
+            &[arg(&replay)],
+        ));
+        (1..=6)
+            .map(|j| {
+                let key = format!("tau{j}");
+                let (logged, run) = (csv_column(&log, &key), csv_column(&replay, &key));
+                assert_eq!(logged.len(), run.len());
+                let squares: f64 = logged.iter().zip(&run).map(|(a, b)| (a - b).powi(2)).sum();
+                (squares / run.len() as f64).sqrt()
+            })
+            .collect()
+    };
+    let fitted_rms = rms_difference(&format!("--config {}", arg(&fitted)), "ur5-replay.csv");
+    assert!(
+        fitted_rms.iter().all(|&rms| rms < 2.0 * noise),
+        "{fitted_rms:?}"
+    );
+    let preset_rms = rms_difference("--preset ur5", "ur5-preset.csv");
+    assert!(
+        preset_rms.iter().any(|&rms| rms > 2.0 * noise),
+        "{preset_rms:?}"
+    );
 }
 
 #[test]

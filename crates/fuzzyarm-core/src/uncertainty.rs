@@ -422,7 +422,7 @@ fn unit(rng: &mut ChaCha8Rng) -> f64 {
 }
 
 /// A standard normal deviate (Box-Muller, one of the pair), with `libm`'s portable functions.
-fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
+pub(crate) fn standard_normal(rng: &mut ChaCha8Rng) -> f64 {
     let radius_draw = 1.0 - unit(rng); // in (0, 1]: its log is finite
     let angle_draw = unit(rng);
     (-2.0 * libm::log(radius_draw)).sqrt() * libm::cos(std::f64::consts::TAU * angle_draw)

@@ -111,9 +111,7 @@ impl std::fmt::Display for LogSummary {
 impl JointLog {
     /// The median time step, s.
     pub fn median_step(&self) -> f64 {
-        let mut steps: Vec<f64> = self.t.windows(2).map(|w| w[1] - w[0]).collect();
-        steps.sort_by(f64::total_cmp);
-        steps.get(steps.len() / 2).copied().unwrap_or(f64::NAN)
+        median_step(&self.t)
     }
 
     pub fn summary(&self) -> LogSummary {
@@ -214,4 +212,11 @@ impl JointLog {
         }
         Ok(())
     }
+}
+
+/// The median step of the times `t`, s (NaN for fewer than two).
+pub(crate) fn median_step(t: &[f64]) -> f64 {
+    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    steps.get(steps.len() / 2).copied().unwrap_or(f64::NAN)
 }

@@ -2,6 +2,10 @@
 //! formats robotics tools write ([`read`]: a plain CSV, Universal Robots' RTDE recorder), then
 //! checked as one log of one arm ([`JointLog::check`]). A log that reads and checks has every
 //! joint's samples at every time, finite, in time order, without a gap, in plausible units.
+//! Against a configuration's nominal arm it gives the model residual ([`residual`], with a
+//! zero-phase [`smooth`]ing for q' and q''), and the friction and payload fitted to it
+//! ([`fit_friction`]), which make a plant ([`FrictionFit::plant`]). The lab's own runs are
+//! logged with a real arm's sensor noise by [`JointLog::recorded`].
 //!
 //! The thresholds (`docs/logs.md` states them too):
 //! - a gap: a time step beyond [`GAP_FACTOR`] times the log's median step;
@@ -11,12 +15,24 @@
 //! - at least [`MIN_SAMPLES`] samples (a filtered derivative needs a window).
 
 mod data;
+mod friction;
 mod read;
+mod record;
+mod residual;
+mod smooth;
 
 pub use data::{
     GAP_FACTOR, JointLog, LogColumns, LogError, LogFormat, LogSummary, MAX_TORQUE, MIN_SAMPLES,
 };
+pub use friction::{
+    DEFAULT_MIN_SPEED, FitOptions, FrictionFit, JointFrictionFit, PayloadFit, fit_friction,
+};
 pub use read::read;
+pub use record::SensorNoise;
+pub use residual::{JointMatch, Residual, ResidualOptions, match_joints, residual};
+pub use smooth::{Smoothed, smooth};
 
+#[cfg(test)]
+mod fit_tests;
 #[cfg(test)]
 mod tests;

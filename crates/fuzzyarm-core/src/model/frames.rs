@@ -40,6 +40,25 @@ impl PointJacobian {
 }
 
 impl ArmModel {
+    /// The moving joints' names, base first: a planar arm's `joint1` ... `jointN`, a URDF's own.
+    pub fn joint_names(&self) -> Vec<String> {
+        match self {
+            ArmModel::Planar(arm) => (1..=arm.dof()).map(|j| format!("joint{j}")).collect(),
+            ArmModel::Spatial(chain) => chain.joints().iter().map(|j| j.name.clone()).collect(),
+        }
+    }
+
+    /// Whether joint `j` slides (its torque is a force, N) rather than turns.
+    pub fn is_prismatic(&self, joint: usize) -> bool {
+        match self {
+            ArmModel::Planar(_) => false,
+            ArmModel::Spatial(chain) => chain
+                .joints()
+                .get(joint)
+                .is_some_and(|j| j.kind == spatial::JointKind::Prismatic),
+        }
+    }
+
     /// The arm's links: a planar arm's `link1` ... `linkN` (each at its joint, x along it), a
     /// URDF's own, fixed links included, each in its own frame.
     pub fn link_frames(&self) -> Vec<LinkFrame> {
