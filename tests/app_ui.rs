@@ -3871,3 +3871,73 @@ fn the_speed_and_the_window_take_page_and_end_keys() {
         Some(20.0)
     );
 }
+
+/// A log of `preset` recorded under the proposed law with a 2 kg payload and viscous friction
+/// the preset lacks, with a real arm's sensor noise, as a CSV.
+fn recorded_log(preset: &str, horizon: f64) -> String {
+    let mut truth = fuzzyarm::presets::load(preset).unwrap();
+    truth.simulation.horizon = horizon;
+    truth.plant.payload_mass = 2.0;
+    truth.plant.friction.viscous = 2.0;
+    let run = fuzzyarm::sim::run(&truth, ControllerKind::Proposed).unwrap();
+    let names = truth.arm.model().unwrap().joint_names();
+    let noise = fuzzyarm::log::SensorNoise::TYPICAL;
+    let log = fuzzyarm::log::JointLog::recorded(&run.recorder, &names, noise, 3);
+    let mut text = Vec::new();
+    log.write_csv(&mut text).unwrap();
+    String::from_utf8(text).unwrap()
+}
+
+/// A dropped log opens its window with the fitted friction as a table; "Use as plant" makes the
+/// plant the log's, and a log that does not read is refused in the window, changing nothing.
+#[test]
+fn a_dropped_log_is_fitted_and_used_as_the_plant() {
+    let mut harness = harness_on(fuzzyarm::presets::load("ur5").unwrap());
+    harness.run_steps(2);
+    drop_file(&mut harness, "ur5-log.csv", recorded_log("ur5", 4.0));
+    harness.run_steps(2);
+    assert!(harness.state().workbench().log.open);
+    let fit = harness.state().workbench().log.fitted().cloned().unwrap();
+    assert_eq!(fit.joints.len(), 6);
+    let payload = fit.payload.unwrap();
+    assert!(
+        (payload.mass - 2.0).abs() < 4.0 * payload.mass_se,
+        "{payload:?}"
+    );
+    harness.get_by_label("friction fitted to the log");
+    harness.get_by_label_contains("ur5-log.csv: CSV log, 6 joints");
+    harness.get_by_label("shoulder_pan_joint");
+    let before = harness.state().config().clone();
+    harness.get_by_label("Use as plant").click();
+    harness.run_steps(2);
+    let plant = &harness.state().config().plant;
+    assert_eq!(plant.payload_mass, payload.mass.max(0.0));
+    assert_eq!(plant.friction.joints.len(), 6);
+    assert_eq!((plant.friction.coulomb, plant.friction.viscous), (0.0, 0.0));
+    assert_eq!(harness.state().config().control, before.control);
+    // A log too short to fit is refused in the window; the plant stays the log's.
+    let plant = plant.clone();
+    let bad: String = "t,q1,tau1\n0,1.2,1\n".into();
+    drop_file(&mut harness, "short.csv", bad);
+    harness.run_steps(2);
+    harness.get_by_label_contains("short.csv is not read: 1 samples; a log needs at least 10");
+    assert_eq!(harness.state().config().plant, plant);
+    assert!(harness.state().workbench().log.fitted().is_none());
+}
+
+/// The recorded-log window over the lab: a `paper-friction` log's fitted friction, and its
+/// residual against the proposed law's observer replayed on it.
+#[test]
+fn snapshot_of_a_recorded_log() {
+    let Some(mut harness) = smooth_wgpu_harness() else {
+        return;
+    };
+    drop_file(
+        &mut harness,
+        "paper-log.csv",
+        recorded_log("paper-friction", 6.0),
+    );
+    harness.run_steps(4);
+    assert!(harness.state().workbench().log.fitted().is_some());
+    snapshot_without_readout(&mut harness, "recorded_log");
+}

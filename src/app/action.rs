@@ -15,6 +15,8 @@ pub enum Window {
     Observer,
     /// Writing a control law.
     Law,
+    /// A log a real arm recorded, and what it says about the plant.
+    Log,
     /// Writing a lesson.
     Record,
     /// The sheet of keys (`?`).
@@ -59,6 +61,8 @@ pub enum Action {
     },
     /// Open a file picker for a configuration.
     PickFile,
+    /// Open a file picker for a recorded log.
+    PickLog,
     ExportConfig,
     ExportCsv,
 
@@ -182,6 +186,7 @@ impl Action {
             | Action::ExportLesson(_) => Part::Workbench,
             Action::Import { .. }
             | Action::PickFile
+            | Action::PickLog
             | Action::PickLesson
             | Action::SetSheet(_)
             | Action::SetSmooth(_)

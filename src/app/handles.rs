@@ -213,6 +213,11 @@ impl FuzzyArmApp {
                     .open_text(origin, text, &mut Stage { lab, embed })
             }
             files::Holds::Robot => self.lab.load_urdf(origin, text),
+            files::Holds::Log => {
+                self.workbench.log.load(origin, text, self.lab.config());
+                self.workbench
+                    .apply(Action::SetWindow(Window::Log, true), self.lab.config())
+            }
             files::Holds::Configuration => self.lab.load_json(origin, text),
         };
         if let Err(error) = imported {

@@ -257,6 +257,7 @@ impl FuzzyArmApp {
             Action::Import { origin, text } => self.import_file(&origin, &text),
             Action::PickFile => self.inbox.pick_file(files::Picked::Configuration),
             Action::PickLesson => self.inbox.pick_file(files::Picked::Lesson),
+            Action::PickLog => self.inbox.pick_file(files::Picked::Log),
             Action::SetSheet(sheet) => self.set_sheet(sheet),
             Action::SetSmooth(smooth) => self.shell.smooth = smooth,
             Action::SetHighContrast(high) => {

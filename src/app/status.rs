@@ -67,6 +67,8 @@ pub struct GainStatus<'a> {
     pub coulomb: f64,
     pub smc_k: f64,
     pub dof: usize,
+    /// Joints with their own friction in the plant (a log's, used as the plant).
+    pub friction_joints: usize,
 }
 
 /// Where a frame goes.
@@ -123,6 +125,8 @@ pub struct WorkbenchStatus<'a> {
     pub robustness: Option<RobustStatus<'a>>,
     pub tune: Option<TuneStatus<'a>>,
     pub law: LawStatus<'a>,
+    /// The recorded log's fit (null until a log is open and fitted).
+    pub log: Option<&'a crate::log::FrictionFit>,
 }
 
 impl ClockStatus {
@@ -147,6 +151,7 @@ impl<'a> GainStatus<'a> {
             coulomb: config.plant.friction.coulomb,
             smc_k: config.control.smc.k,
             dof: config.dof(),
+            friction_joints: config.plant.friction.joints.len(),
         }
     }
 }
@@ -196,6 +201,7 @@ impl<'a> WorkbenchStatus<'a> {
             robustness: workbench.robustness.status(),
             tune: workbench.tune.status(),
             law: workbench.law.status(config),
+            log: workbench.log.fitted(),
         }
     }
 }

@@ -39,6 +39,7 @@ import { sections as push } from "./sections/push.mjs";
 import { sections as law } from "./sections/law.mjs";
 import { sections as access } from "./sections/access.mjs";
 import { sections as lang } from "./sections/lang.mjs";
+import { sections as logs } from "./sections/logs.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -53,7 +54,7 @@ const { problems, results } = ctx;
 
 /// Every section, in the order a full run takes them: `name` is the one E2E_ONLY takes, `key`
 /// where a full run puts its result (what `run(ctx)` returns, if anything) and its time.
-const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push, ...law, ...access, ...lang];
+const sections = [...mainPage, ...workbench, ...embed, ...course, ...record, ...lessons, ...touch, ...robots, ...push, ...law, ...logs, ...access, ...lang];
 const only = process.env.E2E_ONLY?.split(",").filter(Boolean);
 /// A section's wall time, in the results: where the test's minutes go.
 results.section_seconds = {};

@@ -122,3 +122,19 @@ export async function downloadPicture({ shots, check }, page, entry, saveAs) {
   check(download.suggestedFilename().endsWith(".png"), `the download is named ${download.suggestedFilename()}`);
   return { file: download.suggestedFilename(), size: [png.width, png.height], colours: picture.colours };
 }
+
+/// Drops files (name and text or bytes) on the canvas together.
+export async function dropFiles(page, files) {
+  const encoded = files.map(([name, data]) => [name, Buffer.from(data).toString("base64")]);
+  await page.evaluate((encoded) => {
+    const canvas = document.getElementById("the_canvas_id");
+    const data = new DataTransfer();
+    for (const [name, base64] of encoded) {
+      const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
+      data.items.add(new File([bytes], name));
+    }
+    for (const type of ["dragenter", "dragover", "drop"]) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
+    }
+  }, encoded);
+}

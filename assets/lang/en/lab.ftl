@@ -42,6 +42,7 @@ lab-read-folder-no-robot = the folder holds no robot (.urdf) at its top
 # The file picker's filter.
 lab-pick-configuration = fuzzyarm configuration or URDF robot
 lab-pick-lesson = fuzzyarm lesson
+lab-pick-log = recorded log
 lab-fetch-refused = the browser refused the request
 lab-fetch-no-window = no browser window
 lab-fetch-not-http = the answer is no HTTP response

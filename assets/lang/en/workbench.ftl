@@ -176,3 +176,37 @@ workbench-law-help-return = Return tau (an array, one number per joint), or { $m
 workbench-law-help-signals = Up to four signals are drawn in the plot "{ $plot }" (the plot menu) and exported as script_NAME.
 workbench-law-help-helpers = Helpers: add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M).
 workbench-law-help-limit = Each call is limited to 100,000 operations: a law that loops forever stops its run with the reason.
+
+## The recorded log: a real arm's log, its friction fitted, and the plant it makes
+
+workbench-window-recorded-log = Recorded log
+workbench-log-open = Open a log…
+workbench-log-open-hover = a log a real arm recorded: a plain CSV (t, q1.., optional dq1.., tau1..) or UR's RTDE recording. Or drop it on the window
+workbench-log-fit-again = Fit again on this configuration
+workbench-log-fit-again-hover = the residual, the fit and the replayed observer against the live configuration's arm
+workbench-log-none = no log yet: open one, or drop a CSV on the window
+workbench-log-refused = { $origin } is not read: { $error }
+workbench-log-summary = { $origin }: { $format } log, { $joints } joints, { $samples } samples at { $rate } Hz over { $span } s
+workbench-log-against = against { $config }'s nominal arm, joints paired { $pairing }
+workbench-log-by-name = by name
+workbench-log-by-order = by order
+workbench-log-table = friction fitted to the log
+workbench-log-joint = joint
+workbench-log-coulomb = Coulomb
+workbench-log-viscous = viscous
+workbench-log-offset = offset
+workbench-log-samples = samples
+workbench-log-rms-left = rms left
+workbench-log-payload = payload at the tip: { $mass } kg
+workbench-log-clamped-coulomb = { $joint }'s Coulomb friction fitted at { $value } becomes 0 in the plant
+workbench-log-clamped-viscous = { $joint }'s viscous friction fitted at { $value } becomes 0 in the plant
+workbench-log-clamped-payload = the payload fitted at { $value } kg becomes 0 in the plant
+workbench-log-use = Use as plant
+workbench-log-use-hover = the plant becomes the log's: this arm, the fitted payload and each joint's fitted friction. The controllers then run against the arm that was recorded
+workbench-log-used = the plant is now the one { $origin } describes
+workbench-log-plot-joint = joint
+workbench-log-residual = r, the residual
+workbench-log-dhat = d_hat of { $law }, replayed
+workbench-log-friction = the fitted friction
+workbench-log-replay-note = d_hat: { $law }'s observer fed the log's positions and velocities against this configuration's reference, adapting as in the run (what it would have estimated, not what the arm's controller did)
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) on the nominal model, q' and q'' from a quadratic fitted over ±{ $ms } ms about each sample (centred: no delay). The friction is fitted where a joint moves one way faster than { $speed } rad/s; ± one standard error

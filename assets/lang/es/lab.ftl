@@ -39,6 +39,7 @@ lab-read-not-utf8 = el archivo no es texto UTF-8
 lab-read-folder-no-robot = la carpeta no contiene ningún robot (.urdf) en su nivel superior
 lab-pick-configuration = configuración de fuzzyarm o robot URDF
 lab-pick-lesson = lección de fuzzyarm
+lab-pick-log = registro grabado
 lab-fetch-refused = el navegador rechazó la solicitud
 lab-fetch-no-window = no hay ventana del navegador
 lab-fetch-not-http = la respuesta no es una respuesta HTTP

@@ -171,3 +171,37 @@ workbench-law-help-return = Devuelve tau (un array, un número por articulación
 workbench-law-help-signals = Hasta cuatro señales se dibujan en la gráfica "{ $plot }" (el menú gráficas) y se exportan como script_NAME.
 workbench-law-help-helpers = Funciones auxiliares: add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M).
 workbench-law-help-limit = Cada llamada está limitada a 100 000 operaciones: una ley que entra en un bucle infinito detiene su ejecución indicando el motivo.
+
+## El registro grabado: el registro de un brazo real, su fricción ajustada y la planta que da
+
+workbench-window-recorded-log = Registro grabado
+workbench-log-open = Abrir un registro…
+workbench-log-open-hover = un registro grabado por un brazo real: un CSV simple (t, q1.., dq1.. opcional, tau1..) o la grabación RTDE de UR. O suéltalo en la ventana
+workbench-log-fit-again = Ajustar de nuevo con esta configuración
+workbench-log-fit-again-hover = el residuo, el ajuste y el observador reproducido frente al brazo de la configuración en vivo
+workbench-log-none = aún no hay registro: abre uno, o suelta un CSV en la ventana
+workbench-log-refused = { $origin } no se lee: { $error }
+workbench-log-summary = { $origin }: registro { $format }, { $joints } articulaciones, { $samples } muestras a { $rate } Hz durante { $span } s
+workbench-log-against = frente al brazo nominal de { $config }, articulaciones emparejadas { $pairing }
+workbench-log-by-name = por nombre
+workbench-log-by-order = por orden
+workbench-log-table = fricción ajustada al registro
+workbench-log-joint = articulación
+workbench-log-coulomb = Coulomb
+workbench-log-viscous = viscosa
+workbench-log-offset = desplazamiento
+workbench-log-samples = muestras
+workbench-log-rms-left = rms restante
+workbench-log-payload = carga en la punta: { $mass } kg
+workbench-log-clamped-coulomb = la fricción de Coulomb de { $joint }, ajustada en { $value }, es 0 en la planta
+workbench-log-clamped-viscous = la fricción viscosa de { $joint }, ajustada en { $value }, es 0 en la planta
+workbench-log-clamped-payload = la carga ajustada en { $value } kg es 0 en la planta
+workbench-log-use = Usar como planta
+workbench-log-use-hover = la planta pasa a ser la del registro: este brazo, la carga ajustada y la fricción ajustada de cada articulación. Los controladores corren entonces contra el brazo que se grabó
+workbench-log-used = la planta es ahora la que describe { $origin }
+workbench-log-plot-joint = articulación
+workbench-log-residual = r, el residuo
+workbench-log-dhat = d_hat de { $law }, reproducido
+workbench-log-friction = la fricción ajustada
+workbench-log-replay-note = d_hat: el observador de { $law } alimentado con las posiciones y velocidades del registro frente a la referencia de esta configuración, adaptándose como en la simulación (lo que habría estimado, no lo que hizo el controlador del brazo)
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) con el modelo nominal; q' y q'' de una cuadrática ajustada en ±{ $ms } ms alrededor de cada muestra (centrada: sin retraso). La fricción se ajusta donde una articulación se mueve en un sentido a más de { $speed } rad/s; ± un error estándar

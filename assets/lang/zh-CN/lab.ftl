@@ -38,6 +38,7 @@ lab-read-not-utf8 = 该文件不是 UTF-8 文本
 lab-read-folder-no-robot = 该文件夹的顶层没有机器人（.urdf）
 lab-pick-configuration = fuzzyarm 配置或 URDF 机器人
 lab-pick-lesson = fuzzyarm 课程
+lab-pick-log = 记录的日志
 lab-fetch-refused = 浏览器拒绝了该请求
 lab-fetch-no-window = 没有浏览器窗口
 lab-fetch-not-http = 应答不是 HTTP 响应

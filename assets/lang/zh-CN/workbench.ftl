@@ -166,3 +166,37 @@ workbench-law-help-return = 返回 tau（一个数组，每个关节一个数）
 workbench-law-help-signals = 最多四个信号会画在“{ $plot }”曲线图中（曲线图菜单），并导出为 script_NAME。
 workbench-law-help-helpers = 辅助函数：add(a, b), sub(a, b), scale(k, a), mul(M, v), dot(a, b), norm(a), zeros(n), transpose(M)。
 workbench-law-help-limit = 每次调用最多执行 100,000 次操作：陷入死循环的控制律会停止其运行并给出原因。
+
+## 记录的日志：真实机械臂的日志、拟合的摩擦及其给出的被控对象
+
+workbench-window-recorded-log = 记录的日志
+workbench-log-open = 打开日志…
+workbench-log-open-hover = 真实机械臂记录的日志：普通 CSV（t、q1..、可选 dq1..、tau1..）或 UR 的 RTDE 记录。也可拖放到窗口上
+workbench-log-fit-again = 按当前配置重新拟合
+workbench-log-fit-again-hover = 针对当前配置的机械臂重新计算残差、拟合和回放的观测器
+workbench-log-none = 尚无日志：打开一个，或将 CSV 拖放到窗口上
+workbench-log-refused = 无法读取 { $origin }：{ $error }
+workbench-log-summary = { $origin }：{ $format } 日志，{ $joints } 个关节，{ $samples } 个样本，{ $rate } Hz，共 { $span } s
+workbench-log-against = 对照 { $config } 的名义机械臂，关节按{ $pairing }配对
+workbench-log-by-name = 名称
+workbench-log-by-order = 顺序
+workbench-log-table = 按日志拟合的摩擦
+workbench-log-joint = 关节
+workbench-log-coulomb = 库仑
+workbench-log-viscous = 黏性
+workbench-log-offset = 偏置
+workbench-log-samples = 样本
+workbench-log-rms-left = 剩余 rms
+workbench-log-payload = 末端负载：{ $mass } kg
+workbench-log-clamped-coulomb = { $joint } 的库仑摩擦拟合为 { $value }，在被控对象中取 0
+workbench-log-clamped-viscous = { $joint } 的黏性摩擦拟合为 { $value }，在被控对象中取 0
+workbench-log-clamped-payload = 负载拟合为 { $value } kg，在被控对象中取 0
+workbench-log-use = 用作被控对象
+workbench-log-use-hover = 被控对象改为日志所描述的：此机械臂、拟合的负载及各关节拟合的摩擦。控制器随后针对被记录的机械臂运行
+workbench-log-used = 被控对象现在是 { $origin } 所描述的
+workbench-log-plot-joint = 关节
+workbench-log-residual = r，残差
+workbench-log-dhat = { $law } 的 d_hat，回放
+workbench-log-friction = 拟合的摩擦
+workbench-log-replay-note = d_hat：{ $law } 的观测器以日志的位置和速度对照此配置的参考输入，按仿真中的方式自适应（这是它本会给出的估计，而非机械臂控制器实际所为）
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0)，基于名义模型；q' 和 q'' 取自每个样本前后 ±{ $ms } ms 内拟合的二次多项式（居中：无延迟）。摩擦在关节单向运动快于 { $speed } rad/s 处拟合；± 一个标准误差

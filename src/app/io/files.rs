@@ -193,6 +193,8 @@ pub enum Picked {
     Configuration,
     /// A lesson (JSON).
     Lesson,
+    /// A recorded log (CSV, or UR's RTDE recording).
+    Log,
 }
 
 impl Picked {
@@ -200,6 +202,7 @@ impl Picked {
         match self {
             Picked::Configuration => (tr!("lab-pick-configuration"), &["json", "urdf"]),
             Picked::Lesson => (tr!("lab-pick-lesson"), &["json"]),
+            Picked::Log => (tr!("lab-pick-log"), &["csv", "txt"]),
         }
     }
 }
@@ -320,6 +323,9 @@ pub enum Holds {
     Lesson,
     /// A robot: by its name, or an inline URDF's text.
     Robot,
+    /// A recorded log: a `.csv` or `.txt` file, or a text whose first line is a log's header
+    /// (`t,` or RTDE's `timestamp `).
+    Log,
     Configuration,
 }
 
@@ -327,10 +333,22 @@ impl Holds {
     pub fn of(origin: &str, text: &str) -> Self {
         let steps = serde_json::from_str::<serde_json::Value>(text)
             .is_ok_and(|document| document.get("steps").is_some());
+        let lower = origin.to_ascii_lowercase();
+        let header = text
+            .trim_start_matches('\u{feff}')
+            .lines()
+            .next()
+            .unwrap_or("");
         if steps {
             Holds::Lesson
-        } else if origin.to_ascii_lowercase().ends_with(".urdf") || crate::robots::is_inline(text) {
+        } else if lower.ends_with(".urdf") || crate::robots::is_inline(text) {
             Holds::Robot
+        } else if lower.ends_with(".csv")
+            || lower.ends_with(".txt")
+            || header.starts_with("t,")
+            || header.starts_with("timestamp ")
+        {
+            Holds::Log
         } else {
             Holds::Configuration
         }

@@ -138,6 +138,7 @@ pub fn window_title(title: &str) -> String {
         "Robustness" => super::tr!("workbench-window-robustness"),
         "Inside the observer" => super::tr!("workbench-window-inside-the-observer"),
         "Your law" => super::tr!("workbench-window-your-law"),
+        "Recorded log" => super::tr!("workbench-window-recorded-log"),
         "Record a lesson" => super::tr!("workbench-window-record-a-lesson"),
         "Keys" => super::tr!("workbench-window-keys"),
         other => other.to_string(),

@@ -1,5 +1,5 @@
 //! The workbench: ONE list of windows (the sweep map, the auto-tune, the robustness runs, the
-//! observer's inside, writing a law, writing a lesson, the keys). Each is an [`Entry`] of [`Window::ALL`], described by
+//! observer's inside, writing a law, a recorded log, writing a lesson, the keys). Each is an [`Entry`] of [`Window::ALL`], described by
 //! one row of [`WINDOWS`] (title, toggle, size); the list is wired here alone: the bar's
 //! toggles, drawing, the jobs' polling, starting and cancelling, closing them for a phone's sheet.
 //! A window changes the app only through the actions it returns; its job starts and stops
@@ -12,6 +12,7 @@ pub mod observer;
 pub mod parameter;
 #[cfg(target_arch = "wasm32")]
 pub mod pool;
+pub mod recorded_log;
 pub mod robustness;
 pub mod start;
 pub mod sweep;
@@ -32,6 +33,7 @@ use eframe::egui;
 use keys_sheet::KeysSheet;
 use law::LawView;
 use observer::ObserverView;
+use recorded_log::LogView;
 use robustness::{ROBUST_BUDGET_SECONDS, RobustnessView};
 use start::StartButton;
 use sweep::{SWEEP_BUDGET_SECONDS, SweepView};
@@ -53,7 +55,7 @@ pub struct WindowRow {
 }
 
 /// The windows, in the bar's order.
-pub const WINDOWS: [WindowRow; 7] = [
+pub const WINDOWS: [WindowRow; 8] = [
     WindowRow {
         window: Window::Sweep,
         title: "Sweep map",
@@ -134,6 +136,14 @@ pub const WINDOWS: [WindowRow; 7] = [
         position: [360.0, 80.0],
     },
     WindowRow {
+        window: Window::Log,
+        title: "Recorded log",
+        toggle: None,
+        start: None,
+        width: 600.0,
+        position: [360.0, 70.0],
+    },
+    WindowRow {
         window: Window::Record,
         title: "Record a lesson",
         toggle: None,
@@ -169,7 +179,7 @@ impl WindowRow {
                 "workbench-window-your-law-hover",
                 script = names::controller(ControllerKind::Script)
             ),
-            Window::Record | Window::Keys => String::new(),
+            Window::Log | Window::Record | Window::Keys => String::new(),
         }
     }
 
@@ -195,12 +205,13 @@ impl WindowRow {
 }
 
 impl Window {
-    pub const ALL: [Window; 7] = [
+    pub const ALL: [Window; 8] = [
         Window::Sweep,
         Window::Tune,
         Window::Robustness,
         Window::Observer,
         Window::Law,
+        Window::Log,
         Window::Record,
         Window::Keys,
     ];
@@ -263,6 +274,7 @@ pub struct Workbench {
     pub robustness: RobustnessView,
     pub observer: ObserverView,
     pub law: LawView,
+    pub log: LogView,
     pub record: RecordView,
     pub keys: KeysSheet,
     /// The windows in the order they were opened, the last on top: what Escape closes.
@@ -277,6 +289,7 @@ impl Workbench {
             Window::Robustness => &self.robustness,
             Window::Observer => &self.observer,
             Window::Law => &self.law,
+            Window::Log => &self.log,
             Window::Record => &self.record,
             Window::Keys => &self.keys,
         }
@@ -289,6 +302,7 @@ impl Workbench {
             Window::Robustness => &mut self.robustness,
             Window::Observer => &mut self.observer,
             Window::Law => &mut self.law,
+            Window::Log => &mut self.log,
             Window::Record => &mut self.record,
             Window::Keys => &mut self.keys,
         }
@@ -463,6 +477,13 @@ impl Entry for ObserverView {
 }
 
 impl Entry for LawView {
+    open_state!();
+    fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
+        self.show(ui, inputs.session.config())
+    }
+}
+
+impl Entry for LogView {
     open_state!();
     fn contents(&mut self, ui: &mut egui::Ui, inputs: &EntryInputs<'_>) -> Vec<Action> {
         self.show(ui, inputs.session.config())

@@ -1,7 +1,7 @@
 // The robots from URDF in the page, in 3-D.
 
 import { measure } from "../realtime.mjs";
-import { status, simTime, sleep, waitFor, centre, pictureStats, pictureDifference } from "../lib.mjs";
+import { status, simTime, sleep, waitFor, centre, pictureStats, pictureDifference, dropFiles } from "../lib.mjs";
 import fs from "node:fs";
 import path from "node:path";
 
@@ -18,22 +18,6 @@ async function shapeOff(page, read) {
   const [x, y, , h] = (await read()).rects["arm_view.shape_toggle"];
   await page.mouse.click(x + 8, y + h / 2);
   await waitFor("the shape to be off", async () => (await read()).arm_view.shape.shown === false, 5_000);
-}
-
-/// Drops files (name and text or bytes) on the canvas together.
-async function dropFiles(page, files) {
-  const encoded = files.map(([name, data]) => [name, Buffer.from(data).toString("base64")]);
-  await page.evaluate((encoded) => {
-    const canvas = document.getElementById("the_canvas_id");
-    const data = new DataTransfer();
-    for (const [name, base64] of encoded) {
-      const bytes = Uint8Array.from(atob(base64), (c) => c.charCodeAt(0));
-      data.items.add(new File([bytes], name));
-    }
-    for (const type of ["dragenter", "dragover", "drop"]) {
-      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: data, bubbles: true, cancelable: true }));
-    }
-  }, encoded);
 }
 
 async function robotsInThePage(ctx) {

@@ -252,3 +252,44 @@ fn a_log_written_as_csv_reads_back_to_the_same_numbers() {
         (log.t, log.q, log.dq, log.tau)
     );
 }
+
+/// Replayed on an exact log of its own run, the observer gives the run's estimate back: the
+/// same law, states, reference and updates, when the law was sampled at the log's rate.
+#[test]
+fn the_observer_replayed_on_its_own_runs_log_gives_its_estimate_back() {
+    use crate::control::ControllerKind;
+    use crate::sim::{JointSignal, Signal};
+    let mut config = crate::presets::paper_friction();
+    config.simulation.horizon = 2.0;
+    config.simulation.control_period = Some(1.0 / config.simulation.record_rate);
+    let run = crate::sim::run(&config, ControllerKind::Proposed).unwrap();
+    let names = config.arm.model().unwrap().joint_names();
+    let exact = SensorNoise {
+        encoder_bits: 0,
+        torque: 0.0,
+    };
+    let log = JointLog::recorded(&run.recorder, &names, exact, 1);
+    let residual = residual(
+        &config.arm.model().unwrap(),
+        &log,
+        ResidualOptions::default(),
+    )
+    .unwrap();
+    let replay = replay_observer(&config, ControllerKind::Proposed, &log, &residual).unwrap();
+    for (j, replayed) in replay.d_hat.iter().enumerate() {
+        let recorded: Vec<f64> = run
+            .recorder
+            .values(Signal::Joint(JointSignal::Estimate, j))
+            .collect();
+        let peak = recorded.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(peak > 1.0, "joint {j} estimates nothing: {peak}");
+        for (k, (a, b)) in replayed.iter().zip(&recorded).enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-9 * peak,
+                "joint {j} sample {k}: {a} against {b}"
+            );
+        }
+    }
+    let pd = replay_observer(&config, ControllerKind::Pd, &log, &residual).unwrap_err();
+    assert!(pd.message.contains("no observer"), "{pd}");
+}

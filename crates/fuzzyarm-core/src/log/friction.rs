@@ -191,39 +191,67 @@ fn fitted_rows(residual: &Residual, min_speed: f64, block: usize) -> Result<Vec<
     Ok(rows)
 }
 
+/// A fitted value a plant cannot take, set to 0: a Coulomb or viscous coefficient, or the
+/// payload, fitted below zero.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clamped {
+    /// The joint's name; None for the payload.
+    pub joint: Option<String>,
+    pub term: ClampedTerm,
+    pub fitted: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ClampedTerm {
+    Coulomb,
+    Viscous,
+    Payload,
+}
+
+impl std::fmt::Display for Clamped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let value = significant(self.fitted, 3);
+        match (&self.joint, self.term) {
+            (Some(joint), ClampedTerm::Coulomb) => write!(f, "{joint}'s Coulomb friction"),
+            (Some(joint), _) => write!(f, "{joint}'s viscous friction"),
+            (None, _) => write!(f, "the payload"),
+        }?;
+        write!(f, " fitted at {value} is set to 0")
+    }
+}
+
 impl FrictionFit {
     /// The plant the log describes, on the nominal arm it was fitted against: the fitted
     /// friction as each joint's own and the fitted payload, nothing else (the log's residual
     /// already holds whatever the configuration's plant added). Coulomb's and the viscous
     /// coefficient cannot be negative in a plant, nor a payload: a fit below zero becomes 0,
     /// and the notes say so. `smoothing` is kept from `plant`.
-    pub fn plant(&self, plant: &PlantParameters) -> (PlantParameters, Vec<String>) {
-        let mut notes = Vec::new();
-        let mut at_least_zero = |value: f64, what: &str| {
-            if value < 0.0 {
-                notes.push(format!(
-                    "{what} fitted at {} is set to 0",
-                    significant(value, 3)
-                ));
+    pub fn plant(&self, plant: &PlantParameters) -> (PlantParameters, Vec<Clamped>) {
+        let mut clamped = Vec::new();
+        let mut at_least_zero = |fitted: f64, joint: Option<&str>, term| {
+            if fitted < 0.0 {
+                let joint = joint.map(str::to_string);
+                clamped.push(Clamped {
+                    joint,
+                    term,
+                    fitted,
+                });
             }
-            value.max(0.0)
+            fitted.max(0.0)
         };
         let joints = (self.joints.iter())
-            .map(|joint| JointFriction {
-                coulomb: at_least_zero(
-                    joint.coulomb,
-                    &format!("{}'s Coulomb friction", joint.name),
-                ),
-                viscous: at_least_zero(
-                    joint.viscous,
-                    &format!("{}'s viscous friction", joint.name),
-                ),
-                offset: joint.offset,
+            .map(|joint| {
+                let name = Some(joint.name.as_str());
+                JointFriction {
+                    coulomb: at_least_zero(joint.coulomb, name, ClampedTerm::Coulomb),
+                    viscous: at_least_zero(joint.viscous, name, ClampedTerm::Viscous),
+                    offset: joint.offset,
+                }
             })
             .collect();
         let payload_mass = self
             .payload
-            .map_or(0.0, |payload| at_least_zero(payload.mass, "the payload"));
+            .map_or(0.0, |p| at_least_zero(p.mass, None, ClampedTerm::Payload));
         let fitted = PlantParameters {
             payload_mass,
             friction: FrictionParameters {
@@ -233,6 +261,6 @@ impl FrictionFit {
             },
             ..PlantParameters::default()
         };
-        (fitted, notes)
+        (fitted, clamped)
     }
 }

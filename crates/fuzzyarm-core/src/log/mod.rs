@@ -18,6 +18,7 @@ mod data;
 mod friction;
 mod read;
 mod record;
+mod replay;
 mod residual;
 mod smooth;
 
@@ -25,10 +26,12 @@ pub use data::{
     GAP_FACTOR, JointLog, LogColumns, LogError, LogFormat, LogSummary, MAX_TORQUE, MIN_SAMPLES,
 };
 pub use friction::{
-    DEFAULT_MIN_SPEED, FitOptions, FrictionFit, JointFrictionFit, PayloadFit, fit_friction,
+    Clamped, ClampedTerm, DEFAULT_MIN_SPEED, FitOptions, FrictionFit, JointFrictionFit, PayloadFit,
+    fit_friction,
 };
 pub use read::read;
 pub use record::SensorNoise;
+pub use replay::{ObserverReplay, replay_observer};
 pub use residual::{JointMatch, Residual, ResidualOptions, match_joints, residual};
 pub use smooth::{Smoothed, smooth};
 

@@ -11,7 +11,8 @@ use rand_chacha::rand_core::SeedableRng;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensorNoise {
     /// An absolute encoder's bits per turn: positions are rounded to `2 pi / 2^bits` (a
-    /// prismatic joint's to that many metres); 0 leaves them exact.
+    /// prismatic joint's to that many metres) and velocities differenced from them; 0 logs
+    /// both exact, as the simulator had them.
     pub encoder_bits: u32,
     /// The torque's white noise, standard deviation, N m (N).
     pub torque: f64,
@@ -38,8 +39,8 @@ impl SensorNoise {
 impl JointLog {
     /// A run's record as its arm's sensors would log it, under `names`: positions rounded to the
     /// encoder's step, velocities as a drive takes them (the difference of rounded positions
-    /// over the sample period, the first sample's repeated from the second's), the applied torque
-    /// with white noise drawn from `seed`.
+    /// over the sample period, the first sample's repeated from the second's; exact without an
+    /// encoder), the applied torque with white noise drawn from `seed`.
     pub fn recorded(recorder: &Recorder, names: &[String], noise: SensorNoise, seed: u64) -> Self {
         let joints = recorder.joints().min(names.len());
         let t: Vec<f64> = recorder.values(Signal::Time).collect();
@@ -56,12 +57,17 @@ impl JointLog {
         for j in 0..joints {
             let signal = |kind| recorder.values(Signal::Joint(kind, j));
             let position: Vec<f64> = signal(JointSignal::Position).map(round).collect();
-            let mut velocity: Vec<f64> = (1..position.len())
-                .map(|k| (position[k] - position[k - 1]) / (t[k] - t[k - 1]))
-                .collect();
-            if let Some(&first) = velocity.first() {
-                velocity.insert(0, first);
-            }
+            let velocity = if step > 0.0 {
+                let mut differenced: Vec<f64> = (1..position.len())
+                    .map(|k| (position[k] - position[k - 1]) / (t[k] - t[k - 1]))
+                    .collect();
+                if let Some(&first) = differenced.first() {
+                    differenced.insert(0, first);
+                }
+                differenced
+            } else {
+                signal(JointSignal::Velocity).collect()
+            };
             let torque = signal(JointSignal::Torque)
                 .map(|tau| tau + noise.torque * standard_normal(&mut rng))
                 .collect();
