@@ -3915,6 +3915,7 @@ fn a_dropped_log_is_fitted_and_used_as_the_plant() {
     assert_eq!(plant.friction.joints.len(), 6);
     assert_eq!((plant.friction.coulomb, plant.friction.viscous), (0.0, 0.0));
     assert_eq!(harness.state().config().control, before.control);
+    harness.get_by_label_contains("plus each joint's own friction (a log's fit): Coulomb 7.");
     // A log too short to fit is refused in the window; the plant stays the log's.
     let plant = plant.clone();
     let bad: String = "t,q1,tau1\n0,1.2,1\n".into();

@@ -110,3 +110,4 @@ controls-apply-text = Apply text
 controls-apply-text-hover = import the JSON in the box below
 controls-paste-hint = paste a configuration here, then Apply text
 controls-rejected = { $origin } was rejected; nothing changed:
+controls-own-friction = plus each joint's own friction (a log's fit): Coulomb { $coulomb } N m; payload { $payload } kg

@@ -110,3 +110,4 @@ controls-apply-text = 应用文本
 controls-apply-text-hover = 导入下方文本框中的 JSON
 controls-paste-hint = 在此粘贴配置，然后点击“应用文本”
 controls-rejected = { $origin } 被拒绝；未做任何更改：
+controls-own-friction = 另加各关节自身的摩擦（按日志拟合）：库仑 { $coulomb } N m；负载 { $payload } kg

@@ -1,6 +1,6 @@
 //! The configuration in and out: Export JSON (a save dialog natively, a download in the
-//! browser), Import JSON (a file picker, or a file dropped on the window), Copy JSON, pasted
-//! text applied, and Export CSV of the recorded signals. A rejected document changes nothing,
+//! browser), Import JSON (a file picker, or a file dropped on the window), a recorded log
+//! opened, Copy JSON, pasted text applied, and Export CSV of the recorded signals. A rejected document changes nothing,
 //! and its every problem is listed under the box.
 
 use crate::app::action::Action;
@@ -37,6 +37,13 @@ impl ConfigView {
                 .clicked()
             {
                 actions.push(Action::PickFile);
+            }
+            if ui
+                .button(tr!("workbench-log-open"))
+                .on_hover_text(tr!("workbench-log-open-hover"))
+                .clicked()
+            {
+                actions.push(Action::PickLog);
             }
             if ui
                 .button(tr!("controls-export-csv"))

@@ -598,6 +598,20 @@ fn plant_ui(ui: &mut egui::Ui, draft: &mut Config) {
     let plant = &mut draft.plant;
     field_slider(ui, &mut plant.friction.coulomb, "plant.friction.coulomb");
     field_slider(ui, &mut plant.mass_scale, "plant.mass_scale");
+    // A log's fitted friction, per joint, acts besides the shared terms the slider sets.
+    let joints = &plant.friction.joints;
+    if !joints.is_empty() {
+        let coulomb = (joints.iter())
+            .map(|j| crate::format::significant(j.coulomb, 3))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let note = tr!(
+            "controls-own-friction",
+            coulomb = coulomb,
+            payload = crate::format::significant(plant.payload_mass, 3)
+        );
+        ui.small(note);
+    }
 }
 
 fn simulation_ui(ui: &mut egui::Ui, draft: &mut Config) {

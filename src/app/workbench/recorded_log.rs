@@ -18,7 +18,7 @@ use egui::accesskit::Role;
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 /// Points a plot's line keeps at most (a log's every sample would be too many to draw).
-const PLOT_POINTS: usize = 2000;
+const PLOT_POINTS: usize = 800;
 
 #[derive(Default)]
 pub struct LogView {

@@ -9,11 +9,12 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 
-/// The command line built by the tests before this (scripts/test.sh builds it).
+/// The command line built by the tests before this (scripts/test.sh builds it): the newer
+/// of the release and the debug build.
 function fuzzyarmBinary() {
-  const found = ["target/release/fuzzyarm", "target/debug/fuzzyarm"].find((p) => fs.existsSync(p));
-  if (!found) throw new Error("no fuzzyarm binary under target/: build it first (cargo build)");
-  return found;
+  const found = ["target/release/fuzzyarm", "target/debug/fuzzyarm"].filter((p) => fs.existsSync(p));
+  if (!found.length) throw new Error("no fuzzyarm binary under target/: build it first (cargo build)");
+  return found.sort((a, b) => fs.statSync(b).mtimeMs - fs.statSync(a).mtimeMs)[0];
 }
 
 async function logInThePage({ browser, base, shots, check, watch }) {
