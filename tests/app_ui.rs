@@ -3900,6 +3900,8 @@ fn a_dropped_log_is_fitted_and_used_as_the_plant() {
     let fit = harness.state().workbench().log.fitted().cloned().unwrap();
     assert_eq!(fit.joints.len(), 6);
     let payload = fit.payload.unwrap();
+    // Four standard errors of 4 s in some 25 blocks (log::fit_friction): Student's t with 24
+    // degrees misses 1 in 2,000.
     assert!(
         (payload.mass - 2.0).abs() < 4.0 * payload.mass_se,
         "{payload:?}"

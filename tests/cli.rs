@@ -275,7 +275,9 @@ fn a_ur5_log_fitted_and_used_as_plant_gives_its_torque_back_within_twice_its_noi
         let factor = if j < 3 { 1.0 } else { 0.18666666666666668 };
         let value = |key: &str| joint[key].as_f64().unwrap();
         for (key, truth) in [("coulomb", 7.5 * factor), ("viscous", 2.0 * factor)] {
-            // Four standard errors: a 1 in 16,000 miss for a normal estimate.
+            // Four standard errors: with some 200 blocks (log::fit_friction), a 1 in 15,000
+            // miss. The drive's differenced velocity is half a sample late: at ur5's 1 rad/s a
+            // phase of 5e-4 rad, a bias far below these errors.
             let (fitted, se) = (value(key), value(&format!("{key}_se")));
             assert!(
                 (fitted - truth).abs() < 4.0 * se,
@@ -312,6 +314,17 @@ fn a_ur5_log_fitted_and_used_as_plant_gives_its_torque_back_within_twice_its_noi
         fitted_rms.iter().all(|&rms| rms < 2.0 * noise),
         "{fitted_rms:?}"
     );
+    // Tighter: what the plant leaves beyond the log's own noise, sqrt(rms^2 - noise^2), is a
+    // fifth of the joint's Coulomb friction at most. The noise's RMS over 10,000 samples is
+    // itself known to 1 / sqrt(2 n) = 0.7%, which alone can show as 0.06 N m here.
+    for (j, rms) in fitted_rms.iter().enumerate() {
+        let coulomb = 7.5 * if j < 3 { 1.0 } else { 0.18666666666666668 };
+        let left = (rms * rms - noise * noise).max(0.0).sqrt();
+        assert!(
+            left < 0.2 * coulomb,
+            "joint {j}: {left} N m beyond the noise"
+        );
+    }
     let preset_rms = rms_difference("--preset ur5", "ur5-preset.csv");
     assert!(
         preset_rms.iter().any(|&rms| rms > 2.0 * noise),

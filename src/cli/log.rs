@@ -41,7 +41,7 @@ pub struct FitArgs {
     json: Option<PathBuf>,
     /// The smoothing's half window, s: q' and q'' are a local quadratic's over it.
     #[arg(long, default_value_t = ResidualOptions::DEFAULT_HALF_WINDOW)]
-    window: f64,
+    half_window: f64,
     /// Leave out samples slower than this, rad/s (m/s), and those within the window of one.
     #[arg(long, default_value_t = fuzzyarm::log::DEFAULT_MIN_SPEED)]
     min_speed: f64,
@@ -104,7 +104,7 @@ fn fit(args: FitArgs) -> Result<()> {
         file,
         scenario,
         json,
-        window,
+        half_window,
         min_speed,
         no_payload,
         use_as_plant,
@@ -116,14 +116,12 @@ fn fit(args: FitArgs) -> Result<()> {
             Err(anyhow!("--{name} {value}: give a number in (0, {most}]"))
         }
     };
-    positive(window, "window", 10.0)?;
+    positive(half_window, "half-window", 10.0)?;
     positive(min_speed, "min-speed", 100.0)?;
     let log = read_log(&file)?;
     let config = scenario.load()?;
     let model = config.arm.model()?;
-    let options = ResidualOptions {
-        half_window: window,
-    };
+    let options = ResidualOptions { half_window };
     let at = |e: fuzzyarm::log::LogError| anyhow!("{}: {e}", file.display());
     let residual = fuzzyarm::log::residual(&model, &log, options).map_err(at)?;
     let fit_options = FitOptions {
@@ -154,6 +152,7 @@ fn fit(args: FitArgs) -> Result<()> {
             println!("note: {note}");
         }
         let config = fuzzyarm::config::Config { plant, ..config };
+        config.validate()?;
         write_file(&path, |out| out.write_all(config.to_json().as_bytes()))?;
     }
     Ok(())

@@ -209,4 +209,5 @@ workbench-log-residual = r, the residual
 workbench-log-dhat = d_hat of { $law }, replayed
 workbench-log-friction = the fitted friction
 workbench-log-replay-note = d_hat: { $law }'s observer fed the log's positions and velocities against this configuration's reference, adapting as in the run (what it would have estimated, not what the arm's controller did)
-workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) on the nominal model, q' and q'' from a quadratic fitted over ±{ $ms } ms about each sample (centred: no delay). The friction is fitted where a joint moves one way faster than { $speed } rad/s; ± one standard error
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) on the nominal model, q' and q'' from a quadratic fitted over ±{ $ms } ms about each sample (centred: the filter adds no delay). The friction is fitted where a joint moves one way faster than { $speed } rad/s; ± one standard error
+workbench-log-other-arm = the fit was made on another arm: fit again on this configuration before using it as the plant

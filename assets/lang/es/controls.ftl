@@ -113,4 +113,4 @@ controls-apply-text = Aplicar texto
 controls-apply-text-hover = importar el JSON del cuadro de abajo
 controls-paste-hint = pegar aquí una configuración y luego Aplicar texto
 controls-rejected = { $origin } fue rechazado; no cambió nada:
-controls-own-friction = más la fricción propia de cada articulación (ajustada a un registro): Coulomb { $coulomb } N m; carga { $payload } kg
+controls-own-friction = más la fricción propia de cada articulación (ajustada a un registro): Coulomb { $coulomb } N m; carga útil { $payload } kg

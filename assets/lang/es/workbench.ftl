@@ -189,19 +189,20 @@ workbench-log-table = fricción ajustada al registro
 workbench-log-joint = articulación
 workbench-log-coulomb = Coulomb
 workbench-log-viscous = viscosa
-workbench-log-offset = desplazamiento
+workbench-log-offset = término constante
 workbench-log-samples = muestras
 workbench-log-rms-left = rms restante
-workbench-log-payload = carga en la punta: { $mass } kg
-workbench-log-clamped-coulomb = la fricción de Coulomb de { $joint }, ajustada en { $value }, es 0 en la planta
-workbench-log-clamped-viscous = la fricción viscosa de { $joint }, ajustada en { $value }, es 0 en la planta
-workbench-log-clamped-payload = la carga ajustada en { $value } kg es 0 en la planta
+workbench-log-payload = carga útil en la punta: { $mass } kg
+workbench-log-clamped-coulomb = la fricción de Coulomb de { $joint }, ajustada en { $value }, pasa a 0 en la planta
+workbench-log-clamped-viscous = la fricción viscosa de { $joint }, ajustada en { $value }, pasa a 0 en la planta
+workbench-log-clamped-payload = la carga útil ajustada en { $value } kg pasa a 0 en la planta
 workbench-log-use = Usar como planta
-workbench-log-use-hover = la planta pasa a ser la del registro: este brazo, la carga ajustada y la fricción ajustada de cada articulación. Los controladores corren entonces contra el brazo que se grabó
+workbench-log-use-hover = la planta pasa a ser la del registro: este brazo, la carga útil ajustada y la fricción ajustada de cada articulación. Los controladores se ejecutan entonces con el brazo que se grabó
 workbench-log-used = la planta es ahora la que describe { $origin }
 workbench-log-plot-joint = articulación
 workbench-log-residual = r, el residuo
 workbench-log-dhat = d_hat de { $law }, reproducido
 workbench-log-friction = la fricción ajustada
 workbench-log-replay-note = d_hat: el observador de { $law } alimentado con las posiciones y velocidades del registro frente a la referencia de esta configuración, adaptándose como en la simulación (lo que habría estimado, no lo que hizo el controlador del brazo)
-workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) con el modelo nominal; q' y q'' de una cuadrática ajustada en ±{ $ms } ms alrededor de cada muestra (centrada: sin retraso). La fricción se ajusta donde una articulación se mueve en un sentido a más de { $speed } rad/s; ± un error estándar
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0) con el modelo nominal; q' y q'' de una cuadrática ajustada en ±{ $ms } ms alrededor de cada muestra (centrada: el filtro no añade retraso). La fricción se ajusta donde una articulación se mueve en un sentido a más de { $speed } rad/s; ± un error estándar
+workbench-log-other-arm = el ajuste se hizo con otro brazo: ajusta de nuevo con esta configuración antes de usarlo como planta

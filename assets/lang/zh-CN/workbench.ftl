@@ -196,7 +196,8 @@ workbench-log-use-hover = 被控对象改为日志所描述的：此机械臂、
 workbench-log-used = 被控对象现在是 { $origin } 所描述的
 workbench-log-plot-joint = 关节
 workbench-log-residual = r，残差
-workbench-log-dhat = { $law } 的 d_hat，回放
+workbench-log-dhat = { $law } 回放的 d_hat
 workbench-log-friction = 拟合的摩擦
 workbench-log-replay-note = d_hat：{ $law } 的观测器以日志的位置和速度对照此配置的参考输入，按仿真中的方式自适应（这是它本会给出的估计，而非机械臂控制器实际所为）
-workbench-log-method = r = tau − (M0 q'' + C0 q' + G0)，基于名义模型；q' 和 q'' 取自每个样本前后 ±{ $ms } ms 内拟合的二次多项式（居中：无延迟）。摩擦在关节单向运动快于 { $speed } rad/s 处拟合；± 一个标准误差
+workbench-log-method = r = tau − (M0 q'' + C0 q' + G0)，基于名义模型；q' 和 q'' 取自每个样本前后 ±{ $ms } ms 内拟合的二次多项式（居中：滤波不引入延迟）。摩擦在关节单向运动快于 { $speed } rad/s 处拟合；± 一个标准误差
+workbench-log-other-arm = 该拟合基于另一机械臂：用作被控对象前请按当前配置重新拟合

@@ -331,8 +331,10 @@ pub enum Holds {
 
 impl Holds {
     pub fn of(origin: &str, text: &str) -> Self {
-        let steps = serde_json::from_str::<serde_json::Value>(text)
-            .is_ok_and(|document| document.get("steps").is_some());
+        let document = serde_json::from_str::<serde_json::Value>(text).ok();
+        let steps = document.as_ref().is_some_and(|d| d.get("steps").is_some());
+        // A JSON document is never a log, whatever its file's name (a configuration kept as .txt).
+        let json = document.as_ref().is_some_and(serde_json::Value::is_object);
         let lower = origin.to_ascii_lowercase();
         let header = text
             .trim_start_matches('\u{feff}')
@@ -343,6 +345,8 @@ impl Holds {
             Holds::Lesson
         } else if lower.ends_with(".urdf") || crate::robots::is_inline(text) {
             Holds::Robot
+        } else if json {
+            Holds::Configuration
         } else if lower.ends_with(".csv")
             || lower.ends_with(".txt")
             || header.starts_with("t,")

@@ -42,6 +42,8 @@ struct Read {
 /// The log against one configuration's arm.
 struct Analysis {
     against: String,
+    /// The arm it was fitted on: a plant made from the fit belongs to that arm alone.
+    arm: crate::config::ArmParameters,
     residual: Residual,
     fit: Result<FrictionFit, String>,
     replay: Result<ObserverReplay, String>,
@@ -130,7 +132,9 @@ impl LogView {
         match &analysis.fit {
             Ok(fit) => {
                 fit_ui(ui, fit);
-                if let Some(action) = use_as_plant_ui(ui, origin, fit, config) {
+                if analysis.arm != config.arm {
+                    ui.colored_label(error, tr!("workbench-log-other-arm"));
+                } else if let Some(action) = use_as_plant_ui(ui, origin, fit, config) {
                     actions.push(action);
                 }
             }
@@ -148,6 +152,9 @@ impl LogView {
 fn plot_ui(ui: &mut egui::Ui, joint: &mut usize, analysis: &Analysis) {
     let residual = &analysis.residual;
     let joints = residual.joints.len();
+    if joints == 0 {
+        return;
+    }
     *joint = (*joint).min(joints.saturating_sub(1));
     ui.horizontal(|ui| {
         let label = ui.label(tr!("workbench-log-plot-joint"));
@@ -194,7 +201,7 @@ fn plot_ui(ui: &mut egui::Ui, joint: &mut usize, analysis: &Analysis) {
         .map(|f| {
             line(&|k| {
                 let v = residual.dq[j][k];
-                f.coulomb * v.signum() * f64::from(u8::from(v != 0.0)) + f.viscous * v + f.offset
+                f.coulomb * crate::model::plant::sgn(v) + f.viscous * v + f.offset
             })
         });
     let ink = ui.visuals().text_color();
@@ -228,7 +235,7 @@ fn plot_ui(ui: &mut egui::Ui, joint: &mut usize, analysis: &Analysis) {
         }
     }
     let (ms, speed) = (
-        significant(1e3 * residual.options.half_window, 3),
+        significant(1e3 * residual.half_window, 3),
         significant(FitOptions::default().min_speed, 3),
     );
     ui.small(tr!("workbench-log-method", ms = ms, speed = speed));
@@ -261,6 +268,7 @@ fn analyse(log: &JointLog, config: &Config) -> Result<Analysis, String> {
         crate::log::replay_observer(config, observer, log, &residual).map_err(|e| e.to_string());
     Ok(Analysis {
         against: config.shown_name().to_string(),
+        arm: config.arm.clone(),
         residual,
         fit,
         replay,

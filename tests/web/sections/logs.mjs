@@ -36,7 +36,8 @@ async function logInThePage({ browser, base, shots, check, watch }) {
   let s = await status(page);
   const fit = s.log;
   check(fit.joints.length === 6, `the log's fit has ${fit.joints.length} joints`);
-  // Within four standard errors of the truth (1 in 16,000 for a normal estimate).
+  // Within four standard errors of the truth: with some 100 blocks of the fit's errors, a
+  // 1 in 10,000 miss (the drive's late velocity is a bias far below them at 1 rad/s).
   const mass = fit.payload;
   check(Math.abs(mass.mass - 2) < 4 * mass.mass_se, `the payload fitted ${JSON.stringify(mass)}, not 2 kg`);
   fit.joints.forEach((joint, j) => {

@@ -178,8 +178,8 @@ fn friction_is_fitted_within_five_percent_with_an_unknown_payload_and_noise() {
         let case = format!("velocities {velocities}, payload {payload} kg: {joint:?} {mass:?}");
         assert!((joint.coulomb - COULOMB).abs() < 0.05 * COULOMB, "{case}");
         assert!((joint.viscous - VISCOUS).abs() < 0.05 * VISCOUS, "{case}");
-        // From positions alone only noise is left, so the standard errors cover the truth: 4
-        // of them miss 1 in 16,000 for a normal estimate. (The fitted velocity's 0.6% loss at
+        // From positions alone only noise is left, so the standard errors cover the truth: with
+        // some 400 blocks (fit_friction), 4 of them miss about 1 in 16,000. (The fitted velocity's 0.6% loss at
         // 2 Hz, smooth.rs, biases the viscous term by under 0.01 N m s/rad, below its error.)
         // The drive's differenced velocity is half a sample late, a bias no standard error
         // covers: there the 5% above is the claim.
@@ -210,7 +210,7 @@ fn friction_is_fitted_within_five_percent_with_an_unknown_payload_and_noise() {
 #[test]
 fn a_log_moving_one_way_only_is_refused_by_name() {
     let mut log = Pendulum { payload: 0.0 }.log(false, 2);
-    // Half a second of the first rise only.
+    // 0.4 s of the first rise only.
     for signal in [&mut log.t, &mut log.q[0], &mut log.tau[0]] {
         signal.truncate(400);
     }
@@ -259,10 +259,12 @@ fn a_log_written_as_csv_reads_back_to_the_same_numbers() {
 fn the_observer_replayed_on_its_own_runs_log_gives_its_estimate_back() {
     use crate::control::ControllerKind;
     use crate::sim::{JointSignal, Signal};
-    let mut config = crate::presets::paper_friction();
+    // ur5 steps, controls and records at 1 kHz.
+    let mut config = crate::presets::load("ur5").unwrap();
     config.simulation.horizon = 2.0;
-    config.simulation.control_period = Some(1.0 / config.simulation.record_rate);
     let run = crate::sim::run(&config, ControllerKind::Proposed).unwrap();
+    assert!(run.divergence.is_none(), "{:?}", run.divergence);
+    assert_eq!(run.recorder.len(), 2000);
     let names = config.arm.model().unwrap().joint_names();
     let exact = SensorNoise {
         encoder_bits: 0,
@@ -282,7 +284,8 @@ fn the_observer_replayed_on_its_own_runs_log_gives_its_estimate_back() {
             .values(Signal::Joint(JointSignal::Estimate, j))
             .collect();
         let peak = recorded.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        assert!(peak > 1.0, "joint {j} estimates nothing: {peak}");
+        // Its weights have learned something to compare: 0.01 to 0.4 N m in 2 s.
+        assert!(peak > 1e-3, "joint {j} estimates nothing: {peak}");
         for (k, (a, b)) in replayed.iter().zip(&recorded).enumerate() {
             assert!(
                 (a - b).abs() <= 1e-9 * peak,

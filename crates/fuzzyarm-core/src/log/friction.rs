@@ -77,13 +77,15 @@ struct Row {
 /// moves one way faster than `min_speed` ([`Residual::moving`]). The standard errors are
 /// robust to the residual's correlation in time: the smoothing makes neighbours alike, and
 /// plain least squares would claim several times the precision. The scores are summed over
-/// blocks of four smoothing windows, and the blocks taken as independent.
+/// blocks of four smoothing windows, and the blocks taken as independent (clustered errors,
+/// with CR1's small-sample factor); a 4-SE miss then follows Student's t with one fewer degree
+/// than there are blocks.
 pub fn fit_friction(residual: &Residual, options: FitOptions) -> Result<FrictionFit, LogError> {
     let joints = residual.joints.len();
     let unknowns = 3 * joints + options.payload as usize;
     let step = median_step(&residual.t);
-    let window = (2.0 * residual.options.half_window / step).ceil();
-    let block = (4.0 * window).max(1.0) as usize;
+    let window = (2.0 * residual.half_window / step).ceil();
+    let block = (4.0 * window).clamp(1.0, residual.t.len().max(1) as f64) as usize;
     let rows = fitted_rows(residual, options.min_speed, block)?;
     let regressors = |row: &Row| -> [(usize, f64); 4] {
         let v = residual.dq[row.j][row.k];
@@ -122,13 +124,15 @@ pub fn fit_friction(residual: &Residual, options: FitOptions) -> Result<Friction
     let mut meat = DMatrix::<f64>::zeros(unknowns, unknowns);
     let mut block_score = DVector::<f64>::zeros(unknowns);
     let mut block_start = rows.first().map_or(0, |row| row.k);
+    let mut blocks = 1usize;
     let mut sum_squares = vec![0.0; joints];
     let mut counts = vec![0usize; joints];
     for row in &rows {
-        if row.k >= block_start + block {
+        if row.k >= block_start.saturating_add(block) {
             meat += &block_score * block_score.transpose();
             block_score.fill(0.0);
             block_start = row.k;
+            blocks += 1;
         }
         let x = regressors(row);
         let fitted: f64 = x.iter().map(|&(a, xa)| xa * theta[a]).sum();
@@ -140,8 +144,10 @@ pub fn fit_friction(residual: &Residual, options: FitOptions) -> Result<Friction
         counts[row.j] += 1;
     }
     meat += &block_score * block_score.transpose();
-    let n = rows.len() as f64;
-    let covariance = &inverse * meat * &inverse * (n / (n - unknowns as f64));
+    // The usual small-sample factor of clustered errors (CR1): G / (G - 1) (n - 1) / (n - p).
+    let (n, g, p) = (rows.len() as f64, blocks as f64, unknowns as f64);
+    let factor = g / (g - 1.0).max(1.0) * (n - 1.0) / (n - p).max(1.0);
+    let covariance = &inverse * meat * &inverse * factor;
     let se = |a: usize| covariance[(a, a)].max(0.0).sqrt();
     if theta.iter().any(|v| !v.is_finite()) {
         return Err(singular());
@@ -177,7 +183,7 @@ fn fitted_rows(residual: &Residual, min_speed: f64, block: usize) -> Result<Vec<
         let moving = residual.moving(j, min_speed);
         let forward = moving.iter().filter(|&&k| residual.dq[j][k] > 0.0).count();
         let backward = moving.len() - forward;
-        let needed = (2 * block).max(MIN_SAMPLES);
+        let needed = block.saturating_mul(2).max(MIN_SAMPLES);
         if forward < needed || backward < needed {
             let message = format!(
                 "joint {name} moves one way faster than {} in {forward} samples forward and {backward} backward; a fit needs {needed} each way, or Coulomb friction and the offset cannot be told apart",
@@ -211,10 +217,11 @@ pub enum ClampedTerm {
 impl std::fmt::Display for Clamped {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let value = significant(self.fitted, 3);
-        match (&self.joint, self.term) {
-            (Some(joint), ClampedTerm::Coulomb) => write!(f, "{joint}'s Coulomb friction"),
-            (Some(joint), _) => write!(f, "{joint}'s viscous friction"),
-            (None, _) => write!(f, "the payload"),
+        let joint = self.joint.as_deref().unwrap_or_default();
+        match self.term {
+            ClampedTerm::Coulomb => write!(f, "{joint}'s Coulomb friction"),
+            ClampedTerm::Viscous => write!(f, "{joint}'s viscous friction"),
+            ClampedTerm::Payload => write!(f, "the payload"),
         }?;
         write!(f, " fitted at {value} is set to 0")
     }

@@ -46,6 +46,19 @@ pub fn replay_observer(
     )
     .map_err(|e| fail(e.to_string()))?;
     let joints = residual.joints.len().min(MAX_JOINTS);
+    let samples = log.t.len();
+    let consistent = residual.t.len() == samples
+        && joints == nominal.dof()
+        && residual.dq.iter().all(|dq| dq.len() == samples)
+        && (residual.matched.log_joint.iter()).all(|&k| {
+            log.q.get(k).is_some_and(|q| q.len() == samples)
+                && (log.dq.as_ref()).is_none_or(|dq| dq.get(k).is_some_and(|v| v.len() == samples))
+        });
+    if !consistent {
+        return Err(fail(
+            "the residual was not made from this log on this configuration's arm".into(),
+        ));
+    }
     let signals = Signals {
         log,
         residual,

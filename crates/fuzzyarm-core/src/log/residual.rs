@@ -4,8 +4,8 @@
 //! `r = tau - (M0 q'' + C0 q' + G0)`: the true d (friction, what acts from outside, and the
 //! model's mismatch) as the log saw it.
 
-use super::data::{JointLog, LogError};
-use super::smooth::{Smoothed, smooth};
+use super::data::{JointLog, LogError, median_step};
+use super::smooth::{Smoothed, smooth, window_side};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmData, ArmModel, inverse_dynamics};
 use crate::model::plant::{Plant, PlantParameters};
@@ -97,10 +97,14 @@ pub struct Residual {
     pub t: Vec<f64>,
     pub dq: Vec<Vec<f64>>,
     pub ddq: Vec<Vec<f64>>,
-    /// The torque smoothed by the same filter as q'' (so r is not the sum of two filters).
+    /// The torque smoothed over the same window (its quadratic's value), so r holds no more of
+    /// the torque's noise than the window lets through.
     pub tau: Vec<Vec<f64>>,
     /// `r = tau - (M0 q'' + C0 q' + G0)`, N m (N).
     pub r: Vec<Vec<f64>>,
+    /// The half window the smoothing took, s: the samples it took on each side times the
+    /// median step (the asked one, rounded to whole samples).
+    pub half_window: f64,
     /// What 1 kg more at the tip adds to the torque at each sample, N m/kg: inverse dynamics is
     /// linear in a point mass, so a payload of m adds m times this to r.
     pub payload_torque: Vec<Vec<f64>>,
@@ -115,13 +119,19 @@ pub fn residual(
     log: &JointLog,
     options: ResidualOptions,
 ) -> Result<Residual, LogError> {
+    let h = options.half_window;
+    if !(h.is_finite() && h > 0.0) {
+        let message = format!("the smoothing's half window {h} s is not a positive time");
+        return Err(LogError::new(None, None, message));
+    }
+    // The fields are public: a log made by hand is checked as a read one is.
+    log.check(&[])?;
     let joints = model.joint_names();
     let matched = match_joints(&log.joints, &joints)?;
     if joints.len() > MAX_JOINTS {
         let message = format!("the arm has {} joints; at most {MAX_JOINTS}", joints.len());
         return Err(LogError::new(None, None, message));
     }
-    let h = options.half_window;
     let mut q = Vec::with_capacity(joints.len());
     let mut dq = Vec::with_capacity(joints.len());
     let mut ddq = Vec::with_capacity(joints.len());
@@ -161,6 +171,7 @@ pub fn residual(
         tau,
         r,
         payload_torque,
+        half_window: window_side(&log.t, h) as f64 * median_step(&log.t),
         options,
     })
 }
@@ -171,7 +182,10 @@ impl Residual {
     /// sample nearer than that to a slow one holds some of the other direction's friction.
     /// The log's ends count as slow: there the window is not centred.
     pub fn moving(&self, j: usize, min_speed: f64) -> Vec<usize> {
-        let (t, dq, h) = (&self.t, &self.dq[j], self.options.half_window);
+        let Some(dq) = self.dq.get(j) else {
+            return Vec::new();
+        };
+        let (t, h) = (&self.t, self.half_window);
         let (Some(&first), Some(&end)) = (t.first(), t.last()) else {
             return Vec::new();
         };

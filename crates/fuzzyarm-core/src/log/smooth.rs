@@ -6,7 +6,7 @@
 //! For a sine of angular frequency w (h the half window) the quadratic keeps
 //! `1 - (w h)^4 / 280` of its value, `1 - (w h)^2 / 10` of its first derivative and
 //! `1 - (w h)^2 / 14` of its second: at h = 20 ms a 2 Hz motion loses 0.6% of its velocity and
-//! 0.45% of its acceleration. Near the log's ends
+//! 0.45% of its acceleration from its position (0.6% as the derivative of a logged velocity). Near the log's ends
 //! the window is cut, and the fit uses what is there.
 
 use nalgebra::{Matrix3, Vector3};
@@ -29,8 +29,7 @@ pub fn smooth(t: &[f64], x: &[f64], half_window: f64) -> Smoothed {
         first: vec![0.0; n],
         second: vec![0.0; n],
     };
-    let step = super::data::median_step(&t[..n]);
-    let side = ((half_window / step).round() as usize).clamp(2, n.max(2));
+    let side = window_side(&t[..n], half_window);
     let width = (2 * side + 1).min(n);
     for i in 0..n {
         let from = i.saturating_sub(side).min(n - width);
@@ -41,6 +40,18 @@ pub fn smooth(t: &[f64], x: &[f64], half_window: f64) -> Smoothed {
         out.second[i] = 2.0 * c;
     }
     out
+}
+
+/// The samples [`smooth`] takes on each side of a sample: `half_window` over the median step,
+/// rounded, at least 2 and at most the samples there are.
+pub fn window_side(t: &[f64], half_window: f64) -> usize {
+    let step = super::data::median_step(t);
+    let side = (half_window / step).round();
+    if side.is_finite() {
+        (side.min(t.len() as f64) as usize).max(2)
+    } else {
+        2
+    }
 }
 
 /// `[a, b, c]` of the least-squares `x ≈ a + b u + c u^2`, `u = t - centre`. The times are
