@@ -75,6 +75,9 @@ bash scripts/atspi-check.sh target/debug/fuzzyarm
 step "the core in wasm32 (the web build's profile, under Node's WASI and in Chromium) against native"
 bash scripts/wasm-vs-native.sh
 
+step "runs as MCAP, read back by Python's mcap and mcap-ros2-support"
+bash scripts/mcap-check.sh target/release/fuzzyarm
+
 step "the paper comparison"
 cargo run --locked --release --no-default-features -- compare --preset paper-friction
 

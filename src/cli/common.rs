@@ -323,3 +323,28 @@ pub fn claims_for_runs(config: &Config, runs: &[RunOutput]) -> Vec<ClaimResult> 
 pub fn speed_text(run: &RunOutput) -> String {
     format!("{:.0}", run.metrics.sim_seconds_per_wall_second)
 }
+
+/// Writes `runs` of `config` as MCAP (`log::write_mcap`): each run's joint states and signals
+/// under `/CONTROLLER/`, the configuration as metadata.
+pub fn write_runs_mcap(
+    path: &Path,
+    config: &Config,
+    runs: &[&fuzzyarm::sim::RunOutput],
+) -> Result<()> {
+    let joints = config.arm.model()?.joint_names();
+    let runs: Vec<fuzzyarm::log::McapRun<'_>> = (runs.iter())
+        .map(|run| fuzzyarm::log::McapRun {
+            topic: run.kind.name(),
+            recorder: &run.recorder,
+        })
+        .collect();
+    let file =
+        std::fs::File::create(path).with_context(|| format!("cannot create {}", path.display()))?;
+    fuzzyarm::log::write_mcap(
+        std::io::BufWriter::new(file),
+        &runs,
+        &joints,
+        &config.to_json(),
+    )
+    .with_context(|| format!("cannot write {}", path.display()))
+}

@@ -3,7 +3,7 @@
 
 use super::common::{
     Scenario, claims_for_runs, is_unchanged_preset, print_path_warnings, print_run_notes, run_all,
-    run_json, speed_text, write_file,
+    run_json, speed_text, write_file, write_runs_mcap,
 };
 use anyhow::Result;
 use fuzzyarm::claims::{self, Verdict};
@@ -19,6 +19,9 @@ pub struct Args {
     scenario: Scenario,
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Every run as MCAP, each under `/CONTROLLER/` (as `simulate --mcap`).
+    #[arg(long)]
+    mcap: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<()> {
@@ -44,6 +47,9 @@ pub fn run(args: &Args) -> Result<()> {
     print_l2_bounds(&config, &runs);
     let results = claims_for_runs(&config, &runs);
     print_claims(&config, &results);
+    if let Some(path) = &args.mcap {
+        write_runs_mcap(path, &config, &runs.iter().collect::<Vec<_>>())?;
+    }
     if let Some(path) = &args.json {
         let document = json!({
             "scenario": config.shown_name(),

@@ -2,6 +2,7 @@
 
 use super::common::{
     Scenario, controller_kind, print_path_warnings, print_run_notes, run_json, write_file,
+    write_runs_mcap,
 };
 use anyhow::{Result, bail};
 use fuzzyarm::metrics::METRICS;
@@ -23,6 +24,10 @@ pub struct Args {
     /// Metrics, with the same keys as `compare`.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// The run as MCAP (Foxglove, PlotJuggler, ros2 bag): `/CONTROLLER/joint_states` as
+    /// sensor_msgs/JointState and `/CONTROLLER/signals`, the configuration as metadata.
+    #[arg(long)]
+    mcap: Option<PathBuf>,
 }
 
 pub fn run(args: &Args) -> Result<()> {
@@ -47,6 +52,9 @@ pub fn run(args: &Args) -> Result<()> {
     }
     if let Some(path) = &args.csv {
         write_file(path, |out| run.recorder.write_csv(out))?;
+    }
+    if let Some(path) = &args.mcap {
+        write_runs_mcap(path, &config, &[&run])?;
     }
     if let Some(path) = &args.json {
         let document = json!({"scenario": config.shown_name(), "runs": [run_json(&run)]});

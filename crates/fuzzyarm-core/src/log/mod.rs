@@ -16,6 +16,7 @@
 
 mod data;
 mod friction;
+mod mcap_file;
 mod read;
 mod record;
 mod replay;
@@ -29,6 +30,7 @@ pub use friction::{
     Clamped, ClampedTerm, DEFAULT_MIN_SPEED, FitOptions, FrictionFit, JointFrictionFit, PayloadFit,
     fit_friction,
 };
+pub use mcap_file::{McapError, McapRun, write_mcap};
 pub use read::read;
 pub use record::SensorNoise;
 pub use replay::{ObserverReplay, replay_observer};
