@@ -228,9 +228,13 @@ impl egui::DroppedFile for Dropped {
 }
 
 fn drop_file(harness: &mut Harness<'static, FuzzyArmApp>, name: &str, text: String) {
+    drop_bytes(harness, name, text.into_bytes());
+}
+
+fn drop_bytes(harness: &mut Harness<'static, FuzzyArmApp>, name: &str, bytes: Vec<u8>) {
     harness.input_mut().dropped_files.push(Arc::new(Dropped {
         path: PathBuf::from(name),
-        bytes: text.into_bytes(),
+        bytes,
     }));
     harness.run_steps(2);
 }
@@ -3926,6 +3930,22 @@ fn a_dropped_log_is_fitted_and_used_as_the_plant() {
     harness.get_by_label_contains("short.csv is not read: 1 samples; a log needs at least 10");
     assert_eq!(harness.state().config().plant, plant);
     assert!(harness.state().workbench().log.fitted().is_none());
+    // A run as MCAP (sensor_msgs/JointState), dropped, reads and fits by the arm's names.
+    let mut ur5 = fuzzyarm::presets::load("ur5").unwrap();
+    ur5.simulation.horizon = 4.0;
+    let run = fuzzyarm::sim::run(&ur5, ControllerKind::Proposed).unwrap();
+    let names = ur5.arm.model().unwrap().joint_names();
+    let mut file = std::io::Cursor::new(Vec::new());
+    let runs = [fuzzyarm::log::McapRun {
+        topic: "proposed",
+        recorder: &run.recorder,
+    }];
+    fuzzyarm::log::write_mcap(&mut file, &runs, &names, &ur5.to_json()).unwrap();
+    drop_bytes(&mut harness, "ur5.mcap", file.into_inner());
+    harness.run_steps(2);
+    harness.get_by_label_contains("ur5.mcap: MCAP log, 6 joints, 4000 samples");
+    harness.get_by_label_contains("joints paired by name");
+    assert!(harness.state().workbench().log.fitted().is_some());
 }
 
 /// The recorded-log window over the lab: a `paper-friction` log's fitted friction, and its

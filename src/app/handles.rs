@@ -214,9 +214,8 @@ impl FuzzyArmApp {
             }
             files::Holds::Robot => self.lab.load_urdf(origin, text),
             files::Holds::Log => {
-                self.workbench.log.load(origin, text, self.lab.config());
-                self.workbench
-                    .apply(Action::SetWindow(Window::Log, true), self.lab.config())
+                self.import_log(origin, text.as_bytes());
+                Ok(())
             }
             files::Holds::Configuration => self.lab.load_json(origin, text),
         };
@@ -224,6 +223,16 @@ impl FuzzyArmApp {
             self.lab.report(error);
         }
         self.settle();
+    }
+
+    /// A recorded log's bytes (a text format or MCAP): read against the live arm, in its
+    /// window.
+    pub fn import_log(&mut self, origin: &str, bytes: &[u8]) {
+        self.workbench.log.load(origin, bytes, self.lab.config());
+        let open = Action::SetWindow(Window::Log, true);
+        if let Err(error) = self.workbench.apply(open, self.lab.config()) {
+            self.lab.report(error);
+        }
     }
 
     /// The fragment's fields besides the configuration, which keep the page as it is on

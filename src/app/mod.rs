@@ -437,6 +437,9 @@ impl FuzzyArmApp {
         for (name, bytes) in self.inbox.take_meshes() {
             self.shapes.add_dropped(name, bytes);
         }
+        for (name, bytes) in self.inbox.take_logs() {
+            self.import_log(&name, &bytes);
+        }
         for (origin, text) in arrivals {
             if cfg!(not(target_arch = "wasm32"))
                 && files::Holds::of(&origin, text.as_deref().unwrap_or("")) == files::Holds::Robot

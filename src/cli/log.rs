@@ -11,8 +11,9 @@ use std::path::{Path, PathBuf};
 
 #[derive(Subcommand)]
 pub enum Action {
-    /// Read and check a recorded log: a plain CSV (t, q1..qn, optional dq1..dqn, tau1..taun)
-    /// or UR's RTDE recording (timestamp, actual_q_*, actual_qd_*, target_moment_*). Prints its
+    /// Read and check a recorded log: a plain CSV (t, q1..qn, optional dq1..dqn, tau1..taun),
+    /// UR's RTDE recording (timestamp, actual_q_*, actual_qd_*, target_moment_*), or an MCAP
+    /// file's sensor_msgs/JointState (ROS 2 CDR, uncompressed chunks). Prints its
     /// joints, samples, rate and span; a bad log names its line and column and exits 2.
     Import {
         file: PathBuf,
@@ -74,9 +75,8 @@ pub struct RecordArgs {
 }
 
 fn read_log(file: &Path) -> Result<JointLog> {
-    let text =
-        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
-    fuzzyarm::log::read(&text).map_err(|e| anyhow!("{}: {e}", file.display()))
+    let bytes = std::fs::read(file).with_context(|| format!("cannot read {}", file.display()))?;
+    fuzzyarm::log::read_bytes(&bytes).map_err(|e| anyhow!("{}: {e}", file.display()))
 }
 
 pub fn run(action: Action) -> Result<()> {

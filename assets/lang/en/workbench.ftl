@@ -181,7 +181,7 @@ workbench-law-help-limit = Each call is limited to 100,000 operations: a law tha
 
 workbench-window-recorded-log = Recorded log
 workbench-log-open = Open a log…
-workbench-log-open-hover = a log a real arm recorded: a plain CSV (t, q1.., optional dq1.., tau1..) or UR's RTDE recording. Or drop it on the window
+workbench-log-open-hover = a log a real arm recorded: a plain CSV (t, q1.., optional dq1.., tau1..), UR's RTDE recording, or an MCAP file of sensor_msgs/JointState. Or drop it on the window
 workbench-log-fit-again = Fit again on this configuration
 workbench-log-fit-again-hover = the residual, the fit and the replayed observer against the live configuration's arm
 workbench-log-none = no log yet: open one, or drop a CSV on the window

@@ -176,7 +176,7 @@ workbench-law-help-limit = Cada llamada está limitada a 100 000 operaciones: un
 
 workbench-window-recorded-log = Registro grabado
 workbench-log-open = Abrir un registro…
-workbench-log-open-hover = un registro grabado por un brazo real: un CSV simple (t, q1.., dq1.. opcional, tau1..) o la grabación RTDE de UR. O suéltalo en la ventana
+workbench-log-open-hover = un registro grabado por un brazo real: un CSV simple (t, q1.., dq1.. opcional, tau1..), la grabación RTDE de UR o un archivo MCAP de sensor_msgs/JointState. O suéltalo en la ventana
 workbench-log-fit-again = Ajustar de nuevo con esta configuración
 workbench-log-fit-again-hover = el residuo, el ajuste y el observador reproducido frente al brazo de la configuración en vivo
 workbench-log-none = aún no hay registro: abre uno, o suelta un CSV en la ventana

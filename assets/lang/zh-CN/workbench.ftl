@@ -171,7 +171,7 @@ workbench-law-help-limit = 每次调用最多执行 100,000 次操作：陷入�
 
 workbench-window-recorded-log = 记录的日志
 workbench-log-open = 打开日志…
-workbench-log-open-hover = 真实机械臂记录的日志：普通 CSV（t、q1..、可选 dq1..、tau1..）或 UR 的 RTDE 记录。也可拖放到窗口上
+workbench-log-open-hover = 真实机械臂记录的日志：普通 CSV（t、q1..、可选 dq1..、tau1..）、UR 的 RTDE 记录，或 sensor_msgs/JointState 的 MCAP 文件。也可拖放到窗口上
 workbench-log-fit-again = 按当前配置重新拟合
 workbench-log-fit-again-hover = 针对当前配置的机械臂重新计算残差、拟合和回放的观测器
 workbench-log-none = 尚无日志：打开一个，或将 CSV 拖放到窗口上

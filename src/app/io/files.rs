@@ -19,6 +19,8 @@ pub struct Inbox {
     sender: Sender<Arrival>,
     receiver: Receiver<Arrival>,
     meshes: (Sender<MeshArrival>, Receiver<MeshArrival>),
+    /// Binary logs (MCAP), by name and bytes.
+    logs: (Sender<MeshArrival>, Receiver<MeshArrival>),
 }
 
 impl Default for Inbox {
@@ -28,6 +30,7 @@ impl Default for Inbox {
             sender,
             receiver,
             meshes: channel(),
+            logs: channel(),
         }
     }
 }
@@ -37,6 +40,7 @@ impl Default for Inbox {
 struct Senders {
     texts: Sender<Arrival>,
     meshes: Sender<MeshArrival>,
+    logs: Sender<MeshArrival>,
 }
 
 impl Senders {
@@ -50,6 +54,11 @@ impl Senders {
                 }
             }
             Ok(bytes) if lower.ends_with(".zip") => self.unzip(name, bytes),
+            Ok(bytes) if bytes.starts_with(crate::log::MCAP_MAGIC) => {
+                if self.logs.send((name, bytes)).is_err() {
+                    log::warn!("a log arrived after the app closed");
+                }
+            }
             other => deliver(&self.texts, (name, other.and_then(utf8))),
         }
     }
@@ -111,6 +120,7 @@ impl Inbox {
         let senders = Senders {
             texts: self.sender.clone(),
             meshes: self.meshes.0.clone(),
+            logs: self.logs.0.clone(),
         };
         for file in ctx.input(|i| i.raw.dropped_files.clone()) {
             // A path natively, the file's name alone in a browser.
@@ -128,10 +138,15 @@ impl Inbox {
         self.meshes.1.try_iter().collect()
     }
 
+    /// Binary logs (MCAP) that arrived since the last frame, dropped or picked.
+    pub fn take_logs(&mut self) -> Vec<MeshArrival> {
+        self.logs.1.try_iter().collect()
+    }
+
     /// Opens a file picker for `kind`; the chosen file's text arrives through
-    /// [`Inbox::poll`].
+    /// [`Inbox::poll`] (a binary log's bytes through [`Inbox::take_logs`]).
     pub fn pick_file(&self, kind: Picked) {
-        pick_file(self.sender.clone(), kind);
+        pick_file((self.sender.clone(), self.logs.0.clone()), kind);
     }
 }
 
@@ -202,31 +217,49 @@ impl Picked {
         match self {
             Picked::Configuration => (tr!("lab-pick-configuration"), &["json", "urdf"]),
             Picked::Lesson => (tr!("lab-pick-lesson"), &["json"]),
-            Picked::Log => (tr!("lab-pick-log"), &["csv", "txt"]),
+            Picked::Log => (tr!("lab-pick-log"), &["csv", "txt", "mcap"]),
         }
     }
 }
 
-fn pick_file(sender: Sender<Arrival>, kind: Picked) {
+/// Hands a picked file to the UI: a binary log's bytes to the logs, else its text.
+fn deliver_picked(
+    (texts, logs): &(Sender<Arrival>, Sender<MeshArrival>),
+    name: String,
+    bytes: Result<Vec<u8>, String>,
+    refusal: &str,
+) {
+    match bytes {
+        Ok(bytes) if bytes.starts_with(crate::log::MCAP_MAGIC) => {
+            if logs.send((name, bytes)).is_err() {
+                log::warn!("a log arrived after the app closed");
+            }
+        }
+        other => deliver(
+            texts,
+            (name, other.and_then(|b| utf8_or(b, refusal.to_string()))),
+        ),
+    }
+}
+
+fn pick_file(senders: (Sender<Arrival>, Sender<MeshArrival>), kind: Picked) {
     let (label, extensions) = kind.filter();
+    let refusal = tr!("lab-read-not-utf8");
     #[cfg(target_arch = "wasm32")]
     wasm_bindgen_futures::spawn_local(async move {
         let dialog = rfd::AsyncFileDialog::new().add_filter(label, extensions);
         if let Some(file) = dialog.pick_file().await {
-            deliver(&sender, (file.file_name(), utf8(file.read().await)));
+            let bytes = Ok(file.read().await);
+            deliver_picked(&senders, file.file_name(), bytes, &refusal);
         }
     });
     // A dialog blocks its thread, so not the UI's (whose language its refusal is worded in).
     #[cfg(not(target_arch = "wasm32"))]
-    let refusal = tr!("lab-read-not-utf8");
-    #[cfg(not(target_arch = "wasm32"))]
     std::thread::spawn(move || {
         let dialog = rfd::FileDialog::new().add_filter(label, extensions);
         if let Some(path) = dialog.pick_file() {
-            let text = std::fs::read(&path)
-                .map_err(|e| e.to_string())
-                .and_then(|bytes| utf8_or(bytes, refusal));
-            deliver(&sender, (path.display().to_string(), text));
+            let bytes = std::fs::read(&path).map_err(|e| e.to_string());
+            deliver_picked(&senders, path.display().to_string(), bytes, &refusal);
         }
     });
 }
@@ -387,7 +420,11 @@ mod tests {
     fn a_zip_gives_its_meshes_then_its_robot_and_a_broken_one_says_why() {
         let (texts, text_arrivals) = channel();
         let (meshes, mesh_arrivals) = channel();
-        let senders = Senders { texts, meshes };
+        let senders = Senders {
+            texts,
+            meshes,
+            logs: channel().0,
+        };
         let zip = zipped(&[
             ("robot/robot.urdf", b"<robot name=\"r\"/>"),
             ("robot/meshes/base.STL", b"solid base"),

@@ -50,10 +50,10 @@ struct Analysis {
 }
 
 impl LogView {
-    /// Reads `text` (from `origin`) as a log and analyses it against `config`; a log that does
-    /// not read is shown with why, and nothing else changes.
-    pub fn load(&mut self, origin: &str, text: &str, config: &Config) {
-        let read = crate::log::read(text)
+    /// Reads `bytes` (from `origin`: a text format or MCAP) as a log and analyses it against
+    /// `config`; a log that does not read is shown with why, and nothing else changes.
+    pub fn load(&mut self, origin: &str, bytes: &[u8], config: &Config) {
+        let read = crate::log::read_bytes(bytes)
             .map(|log| {
                 let analysis = analyse(&log, config);
                 Read { log, analysis }

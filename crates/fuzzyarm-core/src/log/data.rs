@@ -9,6 +9,8 @@ use crate::format::{short_number, significant};
 pub enum LogFormat {
     Csv,
     Rtde,
+    /// ROS 2's `sensor_msgs/JointState` in an MCAP file.
+    Mcap,
 }
 
 impl LogFormat {
@@ -16,6 +18,7 @@ impl LogFormat {
         match self {
             LogFormat::Csv => "CSV",
             LogFormat::Rtde => "UR RTDE",
+            LogFormat::Mcap => "MCAP",
         }
     }
 }

@@ -296,3 +296,37 @@ fn the_observer_replayed_on_its_own_runs_log_gives_its_estimate_back() {
     let pd = replay_observer(&config, ControllerKind::Pd, &log, &residual).unwrap_err();
     assert!(pd.message.contains("no observer"), "{pd}");
 }
+
+/// A run written as MCAP reads back as its exact log: the joints by the arm's names, q, q' and
+/// tau to the bit, the times to the nanosecond MCAP keeps; a broken file is refused.
+#[test]
+fn a_run_written_as_mcap_reads_back_as_its_log() {
+    let mut config = crate::presets::load("ur5").unwrap();
+    config.simulation.horizon = 0.5;
+    let run = crate::sim::run(&config, crate::control::ControllerKind::Proposed).unwrap();
+    let names = config.arm.model().unwrap().joint_names();
+    let mut file = std::io::Cursor::new(Vec::new());
+    let runs = [McapRun {
+        topic: "proposed",
+        recorder: &run.recorder,
+    }];
+    write_mcap(&mut file, &runs, &names, &config.to_json()).unwrap();
+    let back = read_bytes(file.get_ref()).unwrap();
+    let exact = SensorNoise {
+        encoder_bits: 0,
+        torque: 0.0,
+    };
+    let log = JointLog::recorded(&run.recorder, &names, exact, 1);
+    assert_eq!(back.format, LogFormat::Mcap);
+    assert_eq!(back.joints, names);
+    assert_eq!((&back.q, &back.dq, &back.tau), (&log.q, &log.dq, &log.tau));
+    assert!(back.t.iter().zip(&log.t).all(|(a, b)| (a - b).abs() < 1e-9));
+    assert_eq!(back.ignored, vec!["/proposed/signals".to_string()]);
+    let broken = read_bytes(&file.get_ref()[..200]).unwrap_err();
+    assert!(broken.message.contains("not a readable MCAP"), "{broken}");
+    let neither = read_bytes(&[0xff, 0xfe, 0x00]).unwrap_err();
+    assert!(
+        neither.message.contains("neither MCAP nor UTF-8"),
+        "{neither}"
+    );
+}

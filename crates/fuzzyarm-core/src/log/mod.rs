@@ -18,6 +18,7 @@ mod data;
 mod friction;
 mod mcap_file;
 mod read;
+mod read_mcap;
 mod record;
 mod replay;
 mod residual;
@@ -32,6 +33,7 @@ pub use friction::{
 };
 pub use mcap_file::{McapError, McapRun, write_mcap};
 pub use read::read;
+pub use read_mcap::{MCAP_MAGIC, read_mcap};
 pub use record::SensorNoise;
 pub use replay::{ObserverReplay, replay_observer};
 pub use residual::{JointMatch, Residual, ResidualOptions, match_joints, residual};
@@ -41,3 +43,18 @@ pub use smooth::{Smoothed, smooth};
 mod fit_tests;
 #[cfg(test)]
 mod tests;
+
+/// A log file's bytes: MCAP (by its magic) or a text format [`read`] knows.
+pub fn read_bytes(bytes: &[u8]) -> Result<JointLog, LogError> {
+    if bytes.starts_with(MCAP_MAGIC) {
+        return read_mcap(bytes);
+    }
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        let message = format!(
+            "neither MCAP nor UTF-8 text (byte {} is not)",
+            e.valid_up_to()
+        );
+        LogError::new(None, None, message)
+    })?;
+    read(text)
+}

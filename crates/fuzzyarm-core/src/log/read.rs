@@ -9,6 +9,22 @@
 
 use super::data::{JointLog, LogColumns, LogError, LogFormat};
 
+/// The text formats, told apart by their header.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Text {
+    Csv,
+    Rtde,
+}
+
+impl Text {
+    fn format(self) -> LogFormat {
+        match self {
+            Text::Csv => LogFormat::Csv,
+            Text::Rtde => LogFormat::Rtde,
+        }
+    }
+}
+
 /// UR's joint names, base to wrist, as its URDF names them.
 const UR_JOINTS: [&str; 6] = [
     "shoulder_pan_joint",
@@ -56,7 +72,7 @@ fn stray(headers: &[&str], prefix: &str, run: &[(usize, String)]) -> Option<Stri
 }
 
 impl Layout {
-    fn of(headers: &[&str], format: LogFormat) -> Result<Self, LogError> {
+    fn of(headers: &[&str], format: Text) -> Result<Self, LogError> {
         let header = |message: String| LogError::new(Some(1), None, message);
         if let Some(repeated) = (headers.iter().enumerate())
             .find(|(k, h)| headers[..*k].contains(h))
@@ -65,8 +81,8 @@ impl Layout {
             return Err(header(format!("the column {repeated} is named twice")));
         }
         let (time, q, dq, tau, first) = match format {
-            LogFormat::Csv => ("t", "q", "dq", "tau", 1),
-            LogFormat::Rtde => ("timestamp", "actual_q_", "actual_qd_", "target_moment_", 0),
+            Text::Csv => ("t", "q", "dq", "tau", 1),
+            Text::Rtde => ("timestamp", "actual_q_", "actual_qd_", "target_moment_", 0),
         };
         let t = (headers.iter().position(|h| *h == time))
             .map(|index| (index, time.to_string()))
@@ -77,8 +93,8 @@ impl Layout {
             numbered(headers, tau, first),
         );
         let (q_name, dq_name, tau_name) = match format {
-            LogFormat::Csv => ("q", "dq", "tau"),
-            LogFormat::Rtde => ("actual_q_", "actual_qd_", "target_moment_"),
+            Text::Csv => ("q", "dq", "tau"),
+            Text::Rtde => ("actual_q_", "actual_qd_", "target_moment_"),
         };
         for (prefix, run) in [(q_name, &q), (dq_name, &dq), (tau_name, &tau)] {
             if let Some(out) = stray(headers, prefix, run) {
@@ -110,7 +126,7 @@ impl Layout {
             }
         };
         let joints = match format {
-            LogFormat::Rtde if n == UR_JOINTS.len() => UR_JOINTS.map(str::to_string).to_vec(),
+            Text::Rtde if n == UR_JOINTS.len() => UR_JOINTS.map(str::to_string).to_vec(),
             _ => (1..=n).map(|j| format!("joint{j}")).collect(),
         };
         let used: Vec<usize> = std::iter::once(t.0)
@@ -146,13 +162,13 @@ pub fn read(text: &str) -> Result<JointLog, LogError> {
         .unwrap_or_default();
     let words: Vec<&str> = first.split_whitespace().collect();
     let format = if words.contains(&"timestamp") && words.contains(&"actual_q_0") {
-        LogFormat::Rtde
+        Text::Rtde
     } else {
-        LogFormat::Csv
+        Text::Csv
     };
     let delimiter = match format {
-        LogFormat::Csv => b',',
-        LogFormat::Rtde => b' ',
+        Text::Csv => b',',
+        Text::Rtde => b' ',
     };
     let mut reader = csv::ReaderBuilder::new()
         .delimiter(delimiter)
@@ -168,7 +184,7 @@ pub fn read(text: &str) -> Result<JointLog, LogError> {
     let layout = Layout::of(&names, format)?;
     let n = layout.q.len();
     let mut log = JointLog {
-        format,
+        format: format.format(),
         joints: layout.joints.clone(),
         t: Vec::new(),
         q: vec![Vec::new(); n],
