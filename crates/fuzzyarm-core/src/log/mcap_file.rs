@@ -9,42 +9,33 @@ use crate::sim::{JointSignal, Recorder, Signal};
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 
-/// `sensor_msgs/msg/JointState` with its dependencies, as ROS 2's `ros2msg` schema encoding
-/// writes them (each dependency after a line of 80 `=` and `MSG: package/Name`).
-const JOINT_STATE_SCHEMA: &str = "\
-std_msgs/Header header
-string[] name
-float64[] position
-float64[] velocity
-float64[] effort
-================================================================================
-MSG: std_msgs/Header
-builtin_interfaces/Time stamp
-string frame_id
-================================================================================
-MSG: builtin_interfaces/Time
-int32 sec
-uint32 nanosec
-";
+/// The definitions a message with a `std_msgs/Header` depends on, as ROS 2's `ros2msg` schema
+/// encoding appends them (each after a line of 80 `=` and `MSG: package/Name`).
+macro_rules! with_header_dependencies {
+    ($fields:literal) => {
+        concat!(
+            "std_msgs/Header header\n",
+            $fields,
+            "================================================================================\n",
+            "MSG: std_msgs/Header\n",
+            "builtin_interfaces/Time stamp\n",
+            "string frame_id\n",
+            "================================================================================\n",
+            "MSG: builtin_interfaces/Time\n",
+            "int32 sec\n",
+            "uint32 nanosec\n",
+        )
+    };
+}
+
+const JOINT_STATE_SCHEMA: &str = with_header_dependencies!(
+    "string[] name\nfloat64[] position\nfloat64[] velocity\nfloat64[] effort\n"
+);
 
 /// The lab's own signals per joint, in the units of the CSV (rad, rad/s, N m).
-const SIGNALS_SCHEMA: &str = "\
-std_msgs/Header header
-string[] name
-float64[] e
-float64[] s
-float64[] tau
-float64[] d
-float64[] d_hat
-================================================================================
-MSG: std_msgs/Header
-builtin_interfaces/Time stamp
-string frame_id
-================================================================================
-MSG: builtin_interfaces/Time
-int32 sec
-uint32 nanosec
-";
+const SIGNALS_SCHEMA: &str = with_header_dependencies!(
+    "string[] name\nfloat64[] e\nfloat64[] s\nfloat64[] tau\nfloat64[] d\nfloat64[] d_hat\n"
+);
 
 /// The CDR layout of `builtin_interfaces/Time` and `std_msgs/Header`.
 #[derive(serde::Serialize)]
