@@ -5,7 +5,7 @@
 use super::common::{Scenario, controller_kind, write_file};
 use anyhow::{Context, Result, anyhow};
 use clap::Subcommand;
-use fuzzyarm::format::significant;
+use fuzzyarm::format::with_error;
 use fuzzyarm::log::{FitOptions, FrictionFit, JointLog, ResidualOptions, SensorNoise};
 use std::path::{Path, PathBuf};
 
@@ -198,31 +198,19 @@ fn record(args: RecordArgs) -> Result<()> {
 
 /// The fit as a table: each joint's three terms with their standard errors and units.
 fn print_fit(fit: &FrictionFit) {
-    let pm = |value: f64, se: f64| format!("{} ± {}", significant(value, 4), significant(se, 2));
     println!(
         "{:<22} {:>22} {:>22} {:>22} {:>8} {:>10}",
         "joint", "Coulomb", "viscous", "offset", "samples", "rms left"
     );
     for joint in &fit.joints {
-        let (force, rate) = if joint.prismatic {
-            ("N", "N s/m")
-        } else {
-            ("N m", "N m s/rad")
-        };
+        let [coulomb, viscous, offset, samples, left] = joint.cells();
         println!(
-            "{:<22} {:>22} {:>22} {:>22} {:>8} {:>10}",
-            joint.name,
-            format!("{} {force}", pm(joint.coulomb, joint.coulomb_se)),
-            format!("{} {rate}", pm(joint.viscous, joint.viscous_se)),
-            format!("{} {force}", pm(joint.offset, joint.offset_se)),
-            joint.samples,
-            format!("{} {force}", significant(joint.rms_left, 3)),
+            "{:<22} {coulomb:>22} {viscous:>22} {offset:>22} {samples:>8} {left:>10}",
+            joint.name
         );
     }
     if let Some(payload) = &fit.payload {
-        println!(
-            "payload at the tip: {} kg",
-            pm(payload.mass, payload.mass_se)
-        );
+        let mass = with_error(payload.mass, payload.mass_se);
+        println!("payload at the tip: {mass} kg");
     }
 }

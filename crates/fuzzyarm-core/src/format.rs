@@ -48,6 +48,12 @@ pub fn significant(value: f64, digits: usize) -> String {
     trim(&format!("{value:.decimals$}"))
 }
 
+/// An estimate and its standard error as text, `7.49 ± 0.016`: the value to 4 significant
+/// digits, the error to 2.
+pub fn with_error(value: f64, error: f64) -> String {
+    format!("{} ± {}", significant(value, 4), significant(error, 2))
+}
+
 /// Per-joint values as text, `1.23e-2 / 4.56e-3`, with `digits` after the point.
 pub fn per_joint_text(values: &[f64], digits: usize) -> String {
     values

@@ -55,9 +55,7 @@ impl Senders {
             }
             Ok(bytes) if lower.ends_with(".zip") => self.unzip(name, bytes),
             Ok(bytes) if bytes.starts_with(crate::log::MCAP_MAGIC) => {
-                if self.logs.send((name, bytes)).is_err() {
-                    log::warn!("a log arrived after the app closed");
-                }
+                deliver_log(&self.logs, (name, bytes));
             }
             other => deliver(&self.texts, (name, other.and_then(utf8))),
         }
@@ -160,6 +158,13 @@ fn utf8_or(bytes: Vec<u8>, refusal: String) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|_| refusal)
 }
 
+/// Hands a binary log's bytes to the UI (as [`deliver`] a text).
+fn deliver_log(sender: &Sender<MeshArrival>, arrival: MeshArrival) {
+    if let Err(lost) = sender.send(arrival) {
+        log::warn!("{} arrived after the app closed", (lost.0).0);
+    }
+}
+
 /// Hands a file's text to the UI; the UI is gone only when the app is closing.
 fn deliver(sender: &Sender<Arrival>, arrival: Arrival) {
     if let Err(lost) = sender.send(arrival) {
@@ -230,11 +235,7 @@ fn deliver_picked(
     refusal: &str,
 ) {
     match bytes {
-        Ok(bytes) if bytes.starts_with(crate::log::MCAP_MAGIC) => {
-            if logs.send((name, bytes)).is_err() {
-                log::warn!("a log arrived after the app closed");
-            }
-        }
+        Ok(bytes) if bytes.starts_with(crate::log::MCAP_MAGIC) => deliver_log(logs, (name, bytes)),
         other => deliver(
             texts,
             (name, other.and_then(|b| utf8_or(b, refusal.to_string()))),

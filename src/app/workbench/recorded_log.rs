@@ -8,9 +8,9 @@ use crate::app::lang::{names, tr};
 use crate::app::views::table::{cell, row_node, table_ui};
 use crate::config::Config;
 use crate::control::ControllerKind;
-use crate::format::significant;
+use crate::format::{significant, with_error};
 use crate::log::{
-    Clamped, ClampedTerm, FitOptions, FrictionFit, JointLog, ObserverReplay, Residual,
+    Clamped, ClampedTerm, FitOptions, FrictionFit, JointLog, LogSummary, ObserverReplay, Residual,
     ResidualOptions,
 };
 use eframe::egui;
@@ -36,6 +36,8 @@ struct Loaded {
 
 struct Read {
     log: JointLog,
+    /// Made once: it sorts the log's time steps.
+    summary: LogSummary,
     analysis: Result<Analysis, String>,
 }
 
@@ -47,6 +49,9 @@ struct Analysis {
     residual: Residual,
     fit: Result<FrictionFit, String>,
     replay: Result<ObserverReplay, String>,
+    /// The samples the plot draws, chosen once: at most [`PLOT_POINTS`], none within the
+    /// log's first and last window (there the filter is not centred).
+    plotted: Vec<usize>,
 }
 
 impl LogView {
@@ -56,7 +61,12 @@ impl LogView {
         let read = crate::log::read_bytes(bytes)
             .map(|log| {
                 let analysis = analyse(&log, config);
-                Read { log, analysis }
+                let summary = log.summary();
+                Read {
+                    log,
+                    summary,
+                    analysis,
+                }
             })
             .map_err(|error| error.to_string());
         self.loaded = Some(Loaded {
@@ -112,7 +122,7 @@ impl LogView {
                 return actions;
             }
         };
-        summary_ui(ui, origin, &read.log);
+        summary_ui(ui, origin, &read.summary);
         let analysis = match &read.analysis {
             Ok(analysis) => analysis,
             Err(why) => {
@@ -169,18 +179,9 @@ fn plot_ui(ui: &mut egui::Ui, joint: &mut usize, analysis: &Analysis) {
             .labelled_by(label.id);
     });
     let j = *joint;
-    // The log's first and last window are left out: there the filter is not centred.
-    let (t, h) = (&residual.t, residual.options.half_window);
-    let (first, end) = (
-        t.first().copied().unwrap_or(0.0),
-        t.last().copied().unwrap_or(0.0),
-    );
-    let shown: Vec<usize> = (0..t.len())
-        .filter(|&k| t[k] - first >= h && end - t[k] >= h)
-        .collect();
-    let step = shown.len().div_ceil(PLOT_POINTS).max(1);
+    let (t, first) = (&residual.t, residual.t.first().copied().unwrap_or(0.0));
     let line = |values: &dyn Fn(usize) -> f64| -> PlotPoints<'static> {
-        (shown.iter().step_by(step))
+        (analysis.plotted.iter())
             .map(|&k| [t[k] - first, values(k)])
             .collect()
     };
@@ -242,8 +243,7 @@ fn plot_ui(ui: &mut egui::Ui, joint: &mut usize, analysis: &Analysis) {
 }
 
 /// The log's joints, samples, rate and span.
-fn summary_ui(ui: &mut egui::Ui, origin: &str, log: &JointLog) {
-    let summary = log.summary();
+fn summary_ui(ui: &mut egui::Ui, origin: &str, summary: &LogSummary) {
     ui.label(tr!(
         "workbench-log-summary",
         origin = origin,
@@ -266,18 +266,33 @@ fn analyse(log: &JointLog, config: &Config) -> Result<Analysis, String> {
         .unwrap_or(ControllerKind::Proposed);
     let replay =
         crate::log::replay_observer(config, observer, log, &residual).map_err(|e| e.to_string());
+    let plotted = plotted_samples(&residual);
     Ok(Analysis {
         against: config.shown_name().to_string(),
         arm: config.arm.clone(),
         residual,
         fit,
         replay,
+        plotted,
     })
+}
+
+/// At most [`PLOT_POINTS`] evenly spaced samples, none within the log's first and last half
+/// window: there the filter is not centred.
+fn plotted_samples(residual: &Residual) -> Vec<usize> {
+    let (t, h) = (&residual.t, residual.options.half_window);
+    let (Some(&first), Some(&end)) = (t.first(), t.last()) else {
+        return Vec::new();
+    };
+    let centred: Vec<usize> = (0..t.len())
+        .filter(|&k| t[k] - first >= h && end - t[k] >= h)
+        .collect();
+    let step = centred.len().div_ceil(PLOT_POINTS).max(1);
+    centred.into_iter().step_by(step).collect()
 }
 
 /// The fitted friction as a table: a row per joint, each term with its standard error.
 fn fit_ui(ui: &mut egui::Ui, fit: &FrictionFit) {
-    let pm = |value: f64, se: f64| format!("{} ± {}", significant(value, 4), significant(se, 2));
     table_ui(ui, tr!("workbench-log-table"), |ui, table| {
         egui::Grid::new("log fit").striped(true).show(ui, |ui| {
             let row = row_node(ui, table);
@@ -295,21 +310,11 @@ fn fit_ui(ui: &mut egui::Ui, fit: &FrictionFit) {
             }
             ui.end_row();
             for joint in &fit.joints {
-                let (force, rate) = match joint.prismatic {
-                    true => ("N", "N s/m"),
-                    false => ("N m", "N m s/rad"),
-                };
                 let row = row_node(ui, table);
                 cell(ui, row, Role::RowHeader, |ui| {
                     ui.label(joint.name.as_str());
                 });
-                for text in [
-                    format!("{} {force}", pm(joint.coulomb, joint.coulomb_se)),
-                    format!("{} {rate}", pm(joint.viscous, joint.viscous_se)),
-                    format!("{} {force}", pm(joint.offset, joint.offset_se)),
-                    joint.samples.to_string(),
-                    format!("{} {force}", significant(joint.rms_left, 3)),
-                ] {
+                for text in joint.cells() {
                     cell(ui, row, Role::Cell, |ui| {
                         ui.monospace(text);
                     });
@@ -321,7 +326,7 @@ fn fit_ui(ui: &mut egui::Ui, fit: &FrictionFit) {
     if let Some(payload) = &fit.payload {
         ui.label(tr!(
             "workbench-log-payload",
-            mass = pm(payload.mass, payload.mass_se)
+            mass = with_error(payload.mass, payload.mass_se)
         ));
     }
 }

@@ -7,7 +7,7 @@
 
 use super::data::{LogError, MIN_SAMPLES, median_step};
 use super::residual::Residual;
-use crate::format::significant;
+use crate::format::{significant, with_error};
 use crate::model::plant::{FrictionParameters, JointFriction, PlantParameters};
 use nalgebra::{DMatrix, DVector};
 
@@ -50,6 +50,29 @@ pub struct JointFrictionFit {
     /// The residual's RMS left after the fit, N m (N).
     pub rms_left: f64,
     pub prismatic: bool,
+}
+
+impl JointFrictionFit {
+    /// The units of a force and of a viscous coefficient on this joint.
+    pub fn units(&self) -> (&'static str, &'static str) {
+        match self.prismatic {
+            true => ("N", "N s/m"),
+            false => ("N m", "N m s/rad"),
+        }
+    }
+
+    /// The row of a fit's table after the joint's name, with units: Coulomb, viscous and
+    /// offset each ± its standard error, the samples fitted, the RMS left.
+    pub fn cells(&self) -> [String; 5] {
+        let (force, rate) = self.units();
+        [
+            format!("{} {force}", with_error(self.coulomb, self.coulomb_se)),
+            format!("{} {rate}", with_error(self.viscous, self.viscous_se)),
+            format!("{} {force}", with_error(self.offset, self.offset_se)),
+            self.samples.to_string(),
+            format!("{} {force}", significant(self.rms_left, 3)),
+        ]
+    }
 }
 
 /// The tip's payload as fitted, kg.

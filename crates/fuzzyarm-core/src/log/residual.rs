@@ -5,7 +5,7 @@
 //! model's mismatch) as the log saw it.
 
 use super::data::{JointLog, LogError, median_step};
-use super::smooth::{Smoothed, smooth, window_side};
+use super::smooth::{Smoothed, smooth_over, window_side};
 use crate::linalg::{JointVector, MAX_JOINTS, ZERO_VECTOR};
 use crate::model::arm::{ArmData, ArmModel, inverse_dynamics};
 use crate::model::plant::{Plant, PlantParameters};
@@ -132,15 +132,17 @@ pub fn residual(
         let message = format!("the arm has {} joints; at most {MAX_JOINTS}", joints.len());
         return Err(LogError::new(None, None, message));
     }
+    // One window for every signal: the log's times are shared.
+    let side = window_side(&log.t, h);
     let mut q = Vec::with_capacity(joints.len());
     let mut dq = Vec::with_capacity(joints.len());
     let mut ddq = Vec::with_capacity(joints.len());
     let mut tau = Vec::with_capacity(joints.len());
     for &k in &matched.log_joint {
-        let position = smooth(&log.t, &log.q[k], h);
+        let position = smooth_over(&log.t, &log.q[k], side, h);
         let (velocity, acceleration) = match &log.dq {
             Some(dq) => {
-                let Smoothed { value, first, .. } = smooth(&log.t, &dq[k], h);
+                let Smoothed { value, first, .. } = smooth_over(&log.t, &dq[k], side, h);
                 (value, first)
             }
             None => (position.first, position.second),
@@ -148,7 +150,7 @@ pub fn residual(
         q.push(position.value);
         dq.push(velocity);
         ddq.push(acceleration);
-        tau.push(smooth(&log.t, &log.tau[k], h).value);
+        tau.push(smooth_over(&log.t, &log.tau[k], side, h).value);
     }
     let r = model_residual(model, &q, &dq, &ddq, &tau);
     let unit_payload = PlantParameters {
@@ -171,7 +173,7 @@ pub fn residual(
         tau,
         r,
         payload_torque,
-        half_window: window_side(&log.t, h) as f64 * median_step(&log.t),
+        half_window: side as f64 * median_step(&log.t),
         options,
     })
 }

@@ -24,17 +24,23 @@ pub struct Smoothed {
 /// window stays centred when the times jitter, and is shifted inward at the log's ends.
 pub fn smooth(t: &[f64], x: &[f64], half_window: f64) -> Smoothed {
     let n = t.len().min(x.len());
+    smooth_over(t, x, window_side(&t[..n], half_window), half_window)
+}
+
+/// [`smooth`] over `side` samples each side ([`window_side`], found once for every signal of
+/// a log), the times scaled by `scale` seconds in the fit.
+pub(crate) fn smooth_over(t: &[f64], x: &[f64], side: usize, scale: f64) -> Smoothed {
+    let n = t.len().min(x.len());
     let mut out = Smoothed {
         value: vec![0.0; n],
         first: vec![0.0; n],
         second: vec![0.0; n],
     };
-    let side = window_side(&t[..n], half_window);
     let width = (2 * side + 1).min(n);
     for i in 0..n {
         let from = i.saturating_sub(side).min(n - width);
         let to = from + width;
-        let [a, b, c] = quadratic(&t[from..to], &x[from..to], t[i], half_window);
+        let [a, b, c] = quadratic(&t[from..to], &x[from..to], t[i], scale);
         out.value[i] = a;
         out.first[i] = b;
         out.second[i] = 2.0 * c;
